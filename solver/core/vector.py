@@ -1,0 +1,108 @@
+"""Exact 3-vectors of sympy numbers."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import sympy as sp
+
+Scalar = sp.Expr
+
+
+def exact(value: object) -> sp.Expr:
+    """A sympy number from an int, Fraction, str-free value or sympy Expr (never parses text)."""
+    if isinstance(value, sp.Basic):
+        return value  # type: ignore[return-value]
+    if isinstance(value, bool):
+        raise TypeError("a truth value is not a coordinate")
+    if isinstance(value, int):
+        return sp.Integer(value)
+    if isinstance(value, float):
+        return sp.Rational(value)
+    from fractions import Fraction
+
+    if isinstance(value, Fraction):
+        return sp.Rational(value.numerator, value.denominator)
+    raise TypeError(f"cannot use {type(value).__name__} as an exact number")
+
+
+@dataclass(frozen=True)
+class Vec3:
+    """An exact vector (x, y, z); immutable, hashable, and iterable as three sympy values."""
+
+    x: Scalar
+    y: Scalar
+    z: Scalar
+
+    def __post_init__(self) -> None:
+        for name in ("x", "y", "z"):
+            object.__setattr__(self, name, exact(getattr(self, name)))
+
+    @classmethod
+    def of(cls, values: object) -> Vec3:
+        if isinstance(values, Vec3):
+            return values
+        x, y, z = values  # type: ignore[misc]
+        return cls(x, y, z)
+
+    def __iter__(self) -> Iterator[Scalar]:
+        yield self.x
+        yield self.y
+        yield self.z
+
+    def __getitem__(self, i: int) -> Scalar:
+        return (self.x, self.y, self.z)[i]
+
+    def __add__(self, other: Vec3) -> Vec3:
+        return Vec3(self.x + other.x, self.y + other.y, self.z + other.z)
+
+    def __sub__(self, other: Vec3) -> Vec3:
+        return Vec3(self.x - other.x, self.y - other.y, self.z - other.z)
+
+    def __neg__(self) -> Vec3:
+        return Vec3(-self.x, -self.y, -self.z)
+
+    def __mul__(self, k: object) -> Vec3:
+        k = exact(k)
+        return Vec3(k * self.x, k * self.y, k * self.z)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, k: object) -> Vec3:
+        k = exact(k)
+        return Vec3(self.x / k, self.y / k, self.z / k)
+
+    def dot(self, other: Vec3) -> Scalar:
+        return self.x * other.x + self.y * other.y + self.z * other.z
+
+    def cross(self, other: Vec3) -> Vec3:
+        return Vec3(
+            self.y * other.z - self.z * other.y,
+            self.z * other.x - self.x * other.z,
+            self.x * other.y - self.y * other.x,
+        )
+
+    def norm2(self) -> Scalar:
+        return self.dot(self)
+
+    def norm(self) -> Scalar:
+        return sp.sqrt(self.norm2())
+
+    def is_zero(self) -> bool:
+        return all(sp.simplify(c) == 0 for c in self)
+
+    def simplify(self) -> Vec3:
+        return Vec3(*(sp.radsimp(sp.simplify(c)) for c in self))
+
+    def unit(self) -> Vec3:
+        """This vector over its length, each component simplified."""
+        n = self.norm()
+        return Vec3(*(sp.radsimp(c / n) for c in self))
+
+    def as_tuple(self) -> tuple[Scalar, Scalar, Scalar]:
+        return (self.x, self.y, self.z)
+
+
+ORIGIN = Vec3(0, 0, 0)
+AXES = ("x", "y", "z")

@@ -1,0 +1,129 @@
+"""Small structured values for the working the notes show unsimplified.
+
+sympy simplifies as it builds (``2*0`` is ``0``, ``1/sqrt(6)`` is ``sqrt(6)/6``), but the notes
+write ``(1 + t) + 2(0) − (−2t) − 3 = 0``. These values keep such lines as structure; each output
+format prints them once, in :mod:`solver.printing`. None of them is ever a pre-formatted string.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+Math = Any  # a sympy Expr, a Vec3, or one of the classes below
+
+
+@dataclass(frozen=True)
+class Sym:
+    """A named quantity: ``t``, ``x``; with ``vector=True`` a vector such as n, v, L, R, P0, C."""
+
+    name: str
+    vector: bool = False
+
+
+@dataclass(frozen=True)
+class Norm:
+    """‖expr‖, or ‖expr‖² with ``squared=True``."""
+
+    expr: Math
+    squared: bool = False
+
+
+@dataclass(frozen=True)
+class Scaled:
+    """coef(expr) written as the notes write it: 2(0), −(−2t), (1/√3)(1, 1, 1)."""
+
+    coef: Math
+    expr: Math
+
+
+@dataclass(frozen=True)
+class Squared:
+    """(expr)², brackets kept."""
+
+    expr: Math
+
+
+@dataclass(frozen=True)
+class Terms:
+    """a + b − c …: the terms in this order, a negative term joined with a minus sign."""
+
+    items: tuple[Math, ...]
+
+
+@dataclass(frozen=True)
+class Dot:
+    """a·b, unevaluated."""
+
+    left: Math
+    right: Math
+
+
+@dataclass(frozen=True)
+class Product:
+    """a·b·c for scalars, unevaluated (√14·√57)."""
+
+    items: tuple[Math, ...]
+
+
+@dataclass(frozen=True)
+class Over:
+    """numerator / denominator, unevaluated: (1, 1, 1)/‖v‖, (4, 0, 0)/4."""
+
+    numerator: Math
+    denominator: Math
+
+
+@dataclass(frozen=True)
+class Applied:
+    """f(arg): P(1), P(11/3)."""
+
+    name: Math
+    arg: Math
+
+
+@dataclass(frozen=True)
+class Eq:
+    """a = b = c …: a chain of equal things, as the notes align them."""
+
+    items: tuple[Math, ...]
+
+
+@dataclass(frozen=True)
+class Relation:
+    """left op right for op in '<', '>', '≤', '≥', '≠', '∈'."""
+
+    left: Math
+    op: str
+    right: Math
+
+
+@dataclass(frozen=True)
+class Range:
+    """The closed interval [lo, hi] of t (lo may be −∞, hi may be ∞)."""
+
+    lo: Math
+    hi: Math
+
+
+@dataclass(frozen=True)
+class Approx:
+    """A decimal beside an exact value: ≈ 0.6667."""
+
+    value: Math
+
+
+@dataclass(frozen=True)
+class PlusMinus:
+    """a ± b (the quadratic formula)."""
+
+    left: Math
+    right: Math
+
+
+def eq(*items: Math) -> Eq:
+    return Eq(tuple(items))
+
+
+def terms(*items: Math) -> Terms:
+    return Terms(tuple(items))
