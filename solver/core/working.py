@@ -127,3 +127,17 @@ def eq(*items: Math) -> Eq:
 
 def terms(*items: Math) -> Terms:
     return Terms(tuple(items))
+
+
+@dataclass(frozen=True)
+class Implicit:
+    """A product written by juxtaposition, no sign between: ‖v‖²t², 2(P0·v)t, 2(−3)t."""
+
+    items: tuple[Math, ...]
+
+
+@dataclass(frozen=True)
+class Listing:
+    """Items separated by commas, no brackets: x = 0, x = 5, y = 0 …"""
+
+    items: tuple[Math, ...]

@@ -1,0 +1,45 @@
+"""Exact decisions on algebraic numbers: signs and comparisons that never guess."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .vector import exact
+
+T = sp.Symbol("t", real=True)
+
+
+def simplest(value: sp.Expr) -> sp.Expr:
+    """A canonical simplified form of an exact constant (radicals denested and rationalised)."""
+    value = sp.nsimplify(value) if isinstance(value, sp.Float) else value
+    if value.is_Rational:
+        return value
+    return sp.radsimp(sp.sqrtdenest(sp.simplify(value)))
+
+
+def sign(value: sp.Expr) -> int:
+    """−1, 0 or 1, decided exactly (sympy's assumptions, then a proof of zero, then 60 digits)."""
+    value = exact(value)
+    if value.is_Rational:
+        return int(bool(value > 0)) - int(bool(value < 0))
+    if value.is_zero:
+        return 0
+    if value.is_positive:
+        return 1
+    if value.is_negative:
+        return -1
+    if value.equals(0):
+        return 0
+    approx = value.evalf(60)
+    if approx.is_comparable:
+        return 1 if approx > 0 else -1
+    raise ValueError(f"cannot decide the sign of {value}")
+
+
+def compare(a: sp.Expr, b: sp.Expr) -> int:
+    """The sign of a − b."""
+    return sign(a - b)
+
+
+def is_zero(value: sp.Expr) -> bool:
+    return sign(value) == 0

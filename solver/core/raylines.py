@@ -1,0 +1,53 @@
+"""Working lines about the ray itself, shared by every solver: P(t) coordinate by coordinate."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .entities import Ray
+from .exact import T, simplest
+from .vector import AXES, Vec3
+from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq
+
+P = Sym("P")
+
+
+def coordinate(p: sp.Expr, v: sp.Expr) -> Math:
+    """p + v·t written as the notes write it: 1 + t, 9 − t, 5 − 2t, t/2, 0."""
+    if v == 0:
+        return p
+    return Terms((p, v * T)) if p != 0 else v * T
+
+
+def coordinates(ray: Ray) -> tuple[Math, Math, Math]:
+    return tuple(coordinate(p, v) for p, v in zip(ray.origin, ray.direction, strict=True))
+
+
+def parametric_lines(ray: Ray) -> list[Eq]:
+    """x = 1 + t, y = 0, z = −2t."""
+    return [eq(Sym(a), c) for a, c in zip(AXES, coordinates(ray), strict=True)]
+
+
+def parametric_point(ray: Ray) -> Eq:
+    """P(t) = (9 − t, t/2, −t/2)."""
+    return eq(Applied(P, T), coordinates(ray))
+
+
+def point_lines(ray: Ray, t: sp.Expr) -> list[Eq]:
+    """x = 1 + 2/3 = 5/3, y = 0, z = −2(2/3) = −4/3: each coordinate with t put in."""
+    lines = []
+    for axis, p, v in zip(AXES, ray.origin, ray.direction, strict=True):
+        value = simplest(p + v * t)
+        moved = t if v == 1 else Scaled(v, t)
+        shown = p if v == 0 else Terms((p, moved)) if p != 0 else moved
+        lines.append(eq(Sym(axis), value) if shown == value else eq(Sym(axis), shown, value))
+    return lines
+
+
+def point_at(ray: Ray, t: sp.Expr) -> Vec3:
+    return Vec3(*(simplest(c) for c in ray.at(t)))
+
+
+def evaluated_point(ray: Ray, t: sp.Expr) -> Eq:
+    """P(1) = (−3, 0, 0) + 1(1, 1, 0) = (−2, 1, 0)."""
+    return eq(Applied(P, t), Terms((ray.origin, Scaled(t, ray.direction))), point_at(ray, t))

@@ -1,0 +1,120 @@
+"""Reflection, as in §1.4 of the notes: L = −v/‖v‖ towards the light, n a unit normal,
+R = 2(n·L)n − L; off a sphere the normal at the hit P is (P − C)/r."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import GeometryError
+from .derivation import Working
+from .entities import Plane, Ray, Sphere
+from .exact import sign, simplest
+from .results import Hit, NormalResult, ReflectResult, Solution
+from .sphere import solve_sphere
+from .vector import Vec3
+from .working import Dot, Norm, Over, Scaled, Sym, Terms, eq
+
+N, V, L, R = (Sym(s, vector=True) for s in "nvLR")
+PT, C = Sym("P", vector=True), Sym("C", vector=True)
+
+
+def _unit(v: Vec3) -> Vec3:
+    n = sp.sqrt(v.norm2())
+    return Vec3(*(simplest(c / n) for c in v))
+
+
+def _is_unit(v: Vec3) -> bool:
+    return sign(v.norm2() - 1) == 0
+
+
+def _reflect_steps(w: Working, direction: Vec3, normal: Vec3) -> tuple[Vec3, sp.Expr, Vec3]:
+    """The light vector, n·L and R, each with its working. ``normal`` must be a unit vector."""
+    if _is_unit(direction):
+        light = -direction
+        w.step("reflect-light-unit", eq(L, Scaled(-1, V), light))
+    else:
+        light = _unit(-direction)
+        w.step("reflect-light", eq(L, Over(-direction, Norm(V)), light), norm=direction.norm())
+    n_dot_l = simplest(normal.dot(light))
+    w.step("reflect-dot", eq(Dot(N, L), Dot(normal, light), n_dot_l))
+    two_nl = simplest(2 * n_dot_l)
+    along = Vec3(*(simplest(two_nl * c) for c in normal))
+    reflected = Vec3(*(simplest(a - b) for a, b in zip(along, light, strict=True)))
+    w.step(
+        "reflect-formula",
+        eq(
+            R,
+            Terms((Scaled(Scaled(2, Dot(N, L)), N), Scaled(-1, L))),
+            Terms((Scaled(two_nl, normal), Scaled(-1, light))),
+            Terms((along, Scaled(-1, light))),
+            reflected,
+        ),
+    )
+    if sign(n_dot_l) == 0:
+        w.step("reflect-grazing", eq(R, Scaled(-1, L), V))
+    w.step("reflect-result", eq(R, reflected), reflected=reflected)
+    return light, n_dot_l, reflected
+
+
+def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane | None = None):
+    """Reflect light travelling along ``direction`` off a mirror plane (or a given normal)."""
+    if (normal is None) == (mirror is None):
+        raise GeometryError("give the mirror either as a plane or as a normal vector, not both")
+    direction = Ray(Vec3(0, 0, 0), direction).direction  # validates: non-zero, real
+    raw = mirror.normal if mirror is not None else Plane(normal).normal
+    w = Working("reflect", direction=direction, mirror=mirror, normal=raw)
+    if mirror is not None:
+        w.step("reflect-mirror-normal", eq(N, raw), plane=mirror)
+    else:
+        w.step("reflect-given-normal", eq(N, raw))
+    unit = raw if _is_unit(raw) else _unit(raw)
+    if unit != raw:
+        w.step("reflect-unit-normal", eq(N, Over(raw, Norm(N)), unit), norm=raw.norm())
+    light, n_dot_l, reflected = _reflect_steps(w, direction, unit)
+    result = ReflectResult("reflected", unit, light, n_dot_l, reflected)
+    problem = {"direction": direction, "mirror": mirror, "normal": raw}
+    return Solution("reflect", problem, result, w.done())
+
+
+def reflect_off_sphere(ray: Ray, sphere: Sphere) -> Solution:
+    """Where the ray first meets the sphere, the unit normal there, and the reflected direction."""
+    hit_solution = solve_sphere(ray, sphere)
+    first = hit_solution.result.first_hit
+    w = Working("reflect-sphere", ray=ray, sphere=sphere)
+    for step in hit_solution.derivation:
+        w.step(step.key, *step.lines, **step.values)
+    problem = {"ray": ray, "sphere": sphere}
+    if first is None:
+        w.step("reflect-sphere-no-hit")
+        return Solution("reflect-sphere", problem, ReflectResult("miss"), w.done())
+    outward = first.point - sphere.centre
+    unit = Vec3(*(simplest(c / sphere.radius) for c in outward))
+    general = Terms((PT, Scaled(-1, C))) if not sphere.at_origin() else PT
+    w.step(
+        "reflect-sphere-normal",
+        eq(N, Over(general, Sym("r")), Over(outward, sphere.radius), unit),
+        point=first.point,
+    )
+    light, n_dot_l, reflected = _reflect_steps(w, ray.direction, unit)
+    result = ReflectResult("reflected", unit, light, n_dot_l, reflected, Hit(first.t, first.point))
+    return Solution("reflect-sphere", problem, result, w.done())
+
+
+def sphere_normal(sphere: Sphere, point: Vec3) -> Solution:
+    """The outward normal P − C at a point of the sphere, and the unit normal (P − C)/r."""
+    off = simplest(sphere.value_at(point))
+    if sign(off) != 0:
+        where = "outside" if sign(off) > 0 else "inside"
+        raise GeometryError(
+            f"the point {tuple(point)} is not on the sphere: |P − C|² − r² = {off}, "
+            f"so it lies {where} it"
+        )
+    w = Working("normal", sphere=sphere, point=point)
+    w.step("normal-on-sphere", eq(Norm(Terms((PT, Scaled(-1, C))), True), sphere.r2))
+    normal = point - sphere.centre
+    shown = point if sphere.at_origin() else Terms((point, Scaled(-1, sphere.centre)))
+    w.step("normal-vector", eq(N, Terms((PT, Scaled(-1, C))), shown, normal))
+    unit = Vec3(*(simplest(c / sphere.radius) for c in normal))
+    w.step("normal-unit", eq(N, Over(normal, sphere.radius), unit), unit=unit)
+    result = NormalResult(point, normal, unit)
+    return Solution("normal", {"sphere": sphere, "point": point}, result, w.done())

@@ -1,0 +1,120 @@
+"""What each solver finds: small frozen records, one shape per kind whatever the case."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import sympy as sp
+
+from .derivation import Derivation
+from .exact import sign
+from .vector import AXES, Vec3
+
+
+@dataclass(frozen=True)
+class Hit:
+    """A parameter value and the point P(t) of the ray there."""
+
+    t: sp.Expr
+    point: Vec3
+
+    @property
+    def ahead(self) -> bool:
+        """True when the point is on the ray itself (t ≥ 0), not behind its start."""
+        return sign(self.t) >= 0
+
+
+@dataclass(frozen=True)
+class PlaneResult:
+    """``status`` is 'hit', 'parallel' (misses) or 'contained' (the line lies in the plane)."""
+
+    status: str
+    n_dot_v: sp.Expr
+    hit: Hit | None = None
+
+    @property
+    def side(self) -> str | None:
+        """'front' when n·v < 0, 'behind' when n·v > 0, None when parallel."""
+        if self.status != "hit":
+            return None
+        return "front" if sign(self.n_dot_v) < 0 else "behind"
+
+
+@dataclass(frozen=True)
+class Face:
+    """A face of a box: the plane x_axis = value (axis 0, 1, 2 for x, y, z)."""
+
+    axis: int
+    value: sp.Expr
+
+    @property
+    def name(self) -> str:
+        return AXES[self.axis]
+
+
+@dataclass(frozen=True)
+class BoxEvent:
+    """Where the line enters or leaves the box, and through which face(s)."""
+
+    t: sp.Expr
+    point: Vec3
+    faces: tuple[Face, ...]
+
+
+@dataclass(frozen=True)
+class BoxResult:
+    """``status`` is 'hit', 'touch' (a single point) or 'miss'; entry/exit over all real t."""
+
+    status: str
+    entry: BoxEvent | None = None
+    exit: BoxEvent | None = None
+
+
+@dataclass(frozen=True)
+class SphereResult:
+    """``status`` is 'two', 'tangent' or 'miss'; ``roots`` sorted by t."""
+
+    status: str
+    roots: tuple[Hit, ...] = ()
+
+    @property
+    def first_hit(self) -> Hit | None:
+        """The first root with t ≥ 0: where the ray (not the line) meets the sphere first."""
+        return next((r for r in self.roots if r.ahead), None)
+
+
+@dataclass(frozen=True)
+class ReflectResult:
+    """Unit normal n, L towards the light, n·L, R = 2(n·L)n − L; and the hit, off a sphere."""
+
+    status: str  # 'reflected', or 'miss' when a ray never reaches the sphere
+    normal: Vec3 | None = None
+    light: Vec3 | None = None
+    n_dot_l: sp.Expr | None = None
+    reflected: Vec3 | None = None
+    hit: Hit | None = None
+
+    @property
+    def grazing(self) -> bool:
+        """n·L = 0: the ray runs along the mirror, and R is the incoming direction."""
+        return self.n_dot_l is not None and sign(self.n_dot_l) == 0
+
+
+@dataclass(frozen=True)
+class NormalResult:
+    """The outward normal P − C at a point of a sphere, and that over r."""
+
+    point: Vec3
+    normal: Vec3
+    unit_normal: Vec3
+
+
+@dataclass(frozen=True)
+class Solution:
+    """A solved problem: its ``kind``, its inputs, what was found, and the working."""
+
+    kind: str
+    problem: dict[str, Any]
+    result: Any
+    derivation: Derivation
