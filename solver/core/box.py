@@ -35,6 +35,16 @@ def _face_step(w: Working, ray: Ray, box: Box, face: Face) -> sp.Expr:
     return t
 
 
+def facing_faces(ray: Ray, box: Box) -> tuple[Face, ...]:
+    """The (at most three) faces that face the ray: x = lo when v_x > 0, x = hi when v_x < 0 …"""
+    faces = []
+    for i in range(3):
+        s = sign(ray.direction[i])
+        if s:
+            faces.append(Face(i, box.lo[i] if s > 0 else box.hi[i]))
+    return tuple(faces)
+
+
 def solve_box(ray: Ray, box: Box) -> Solution:
     """Which faces the line crosses, where it enters and leaves the box, or that it misses."""
     w = Working("box", ray=ray, box=box)

@@ -1,0 +1,84 @@
+"""The notes' examples and exercises (``exercises/*.toml``): the problem as a student would type
+it, what the notes print, the right answer, and every erratum with what is wrong and why."""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Any
+
+from .api import solve_text
+from .core.results import Solution
+from .errors import RaysolveError
+from .resources import exercises_dir
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """A misprint in the notes: which value, what they print, what is right, and why."""
+
+    field: str
+    printed: str
+    correct: str
+    why: str
+
+
+@dataclass(frozen=True)
+class Exercise:
+    id: str
+    kind: str
+    section: str
+    title: str
+    question: str
+    input: dict[str, str]
+    printed: dict[str, str]
+    answer: dict[str, str]
+    errata: tuple[Erratum, ...] = ()
+    notes: tuple[str, ...] = field(default=())
+
+    def solve(self) -> Solution:
+        return solve_text(self.kind, **self.input)
+
+    def erratum(self, name: str) -> Erratum | None:
+        return next((e for e in self.errata if e.field == name), None)
+
+
+class UnknownExercise(RaysolveError):
+    pass
+
+
+def _load(path) -> Exercise:
+    with open(path, "rb") as f:
+        data: dict[str, Any] = tomllib.load(f)
+    return Exercise(
+        id=data["id"],
+        kind=data["kind"],
+        section=data["section"],
+        title=data["title"],
+        question=" ".join(data["question"].split()),
+        input=dict(data["input"]),
+        printed=dict(data.get("printed", {})),
+        answer=dict(data["answer"]),
+        errata=tuple(Erratum(**e) for e in data.get("errata", [])),
+        notes=tuple(data.get("notes", [])),
+    )
+
+
+_ORDER = ("plane", "box", "sphere", "reflect", "normal", "reflect-sphere")
+
+
+@cache
+def catalogue() -> dict[str, Exercise]:
+    """Every exercise by id, in the order of the notes."""
+    items = [_load(p) for p in sorted(exercises_dir().glob("*.toml"))]
+    items.sort(key=lambda e: (e.section, _ORDER.index(e.kind), e.id))
+    return {e.id: e for e in items}
+
+
+def get(exercise_id: str) -> Exercise:
+    try:
+        return catalogue()[exercise_id]
+    except KeyError:
+        known = ", ".join(catalogue())
+        raise UnknownExercise(f"no exercise {exercise_id!r}; the catalogue has: {known}") from None

@@ -1,0 +1,47 @@
+"""The ``raysolve`` command: one typer app, each command group in its own module."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from .. import __version__
+from . import exercise, solve
+from .common import state
+
+app = typer.Typer(
+    name="raysolve",
+    help="Solve the ray-tracing problems of the notes exactly, showing every step.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"raysolve {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    version: Annotated[
+        bool | None,
+        typer.Option("--version", callback=_version, is_eager=True, help="Print the version."),
+    ] = None,
+    debug: Annotated[
+        bool, typer.Option("--debug", help="Show tracebacks of internal errors.")
+    ] = False,
+) -> None:
+    """raysolve: rays against planes, boxes and spheres, and reflection — exactly, step by step."""
+    state["debug"] = debug
+
+
+solve.register(app)
+app.add_typer(exercise.app, name="exercise")
+
+
+def main() -> None:
+    app()

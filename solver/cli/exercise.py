@@ -1,0 +1,94 @@
+"""``raysolve exercise``: the notes' examples and exercises, solved, with their errata."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+from rich.table import Table
+from rich.text import Text
+
+from .. import catalogue
+from ..render.errata import errata_panel, question_text
+from ..render.jsonout import solution_json
+from ..render.terminal import DerivationView
+from .common import JsonOpt, PlainOpt, console, friendly, print_json
+
+app = typer.Typer(help="The examples and exercises of the notes, solved step by step.")
+
+
+def exercise_json(ex: catalogue.Exercise) -> dict:
+    out = solution_json(ex.solve())
+    out["id"] = ex.id
+    out["section"] = ex.section
+    out["question"] = ex.question
+    out["input"] = ex.input
+    out["printed"] = ex.printed.get("text")
+    out["errata"] = [vars(e) for e in ex.errata]
+    out["notes"] = list(ex.notes)
+    return out
+
+
+def _show(ex: catalogue.Exercise, plain: bool) -> None:
+    out = console(plain)
+    out.print(question_text(ex))
+    out.print()
+    out.print(DerivationView(ex.solve().derivation, plain=plain))
+    panel = errata_panel(ex, plain)
+    if panel is not None:
+        out.print()
+        out.print(panel)
+
+
+@app.command("list", epilog="Example: raysolve exercise list")
+@friendly
+def list_(json: JsonOpt = False, plain: PlainOpt = False) -> None:
+    """List every example and exercise of the notes, with its id."""
+    items = list(catalogue.catalogue().values())
+    if json:
+        print_json(
+            [
+                {
+                    "id": e.id,
+                    "kind": e.kind,
+                    "section": e.section,
+                    "title": e.title,
+                    "errata": len(e.errata),
+                }
+                for e in items
+            ]
+        )
+        return
+    table = Table("id", "§", "what", "errata", box=None, header_style="bold")
+    for e in items:
+        table.add_row(e.id, e.section, e.title, str(len(e.errata)) if e.errata else "")
+    console(plain).print(table)
+
+
+@app.command(epilog="Example: raysolve exercise show sphere-example")
+@friendly
+def show(
+    exercise_id: Annotated[str, typer.Argument(metavar="ID", help="An id from 'exercise list'.")],
+    json: JsonOpt = False,
+    plain: PlainOpt = False,
+) -> None:
+    """Solve one exercise step by step, and show what the notes print and any errata."""
+    ex = catalogue.get(exercise_id)
+    if json:
+        print_json(exercise_json(ex))
+        return
+    _show(ex, plain)
+
+
+@app.command("all", epilog="Example: raysolve exercise all --plain > solutions.txt")
+@friendly
+def all_(json: JsonOpt = False, plain: PlainOpt = False) -> None:
+    """Solve every exercise of the catalogue, one after another."""
+    items = list(catalogue.catalogue().values())
+    if json:
+        print_json([exercise_json(e) for e in items])
+        return
+    for i, ex in enumerate(items):
+        if i:
+            console(plain).print(Text("─" * 40 if not plain else "-" * 40, style="dim"))
+        _show(ex, plain)

@@ -1,0 +1,108 @@
+"""The solving commands: each parses its inputs, calls the engine, and prints. No maths here."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from ..api import solve_text
+from ..core.results import Solution
+from ..errors import RaysolveError
+from .common import JsonOpt, PlainOpt, friendly
+from .output import show_solution
+
+EXAMPLES = {
+    "plane": "Example: raysolve plane --ray '(1, 0, 0) + t(1, 0, -2)' --plane 'x + 2y - z - 3 = 0'",
+    "box": "Example: raysolve box --ray '(9, 0, 0) + t(-1, 0.5, -0.5)' "
+    "--box 'x=0, x=5, y=0, y=4, z=0, z=-2'",
+    "sphere": "Example: raysolve sphere --ray '(-3, 0, 0) + t(1, 1, 0)' "
+    "--sphere 'x^2 + y^2 + z^2 = 5'",
+    "reflect": "Examples: raysolve reflect --direction '(1/√6, 1/√6, 2/√6)' --mirror 'y = 4' ; "
+    "raysolve reflect --ray '(5, 1, 1) + t(-1, -1, -1)' --sphere 'x^2 + y^2 + z^2 = 16'",
+    "normal": "Example: raysolve normal --sphere 'x^2 + y^2 + z^2 = 25' --point '(0, 3, 4)'",
+}
+
+RayOpt = Annotated[str, typer.Option("--ray", help="The ray, e.g. '(1, 0, 0) + t(1, 0, -2)'.")]
+SphereOpt = Annotated[str, typer.Option("--sphere", help="e.g. 'x^2 + y^2 + z^2 = 16'.")]
+
+
+def register(app: typer.Typer) -> None:
+    @app.command(epilog=EXAMPLES["plane"])
+    @friendly
+    def plane(
+        ray: RayOpt,
+        plane: Annotated[str, typer.Option("--plane", help="e.g. 'x + 2y - z - 3 = 0', 'z = 0'.")],
+        json: JsonOpt = False,
+        plain: PlainOpt = False,
+    ) -> None:
+        """Where a ray meets a plane, and whether it hits the front or the back (§1.1)."""
+        show_solution(solve_text("plane", ray=ray, plane=plane), json, plain)
+
+    @app.command(epilog=EXAMPLES["box"])
+    @friendly
+    def box(
+        ray: RayOpt,
+        box: Annotated[
+            str,
+            typer.Option("--box", help="'x=0, x=5, y=0, y=4, z=0, z=-2' or '(0,0,0) to (1,1,1)'."),
+        ],
+        json: JsonOpt = False,
+        plain: PlainOpt = False,
+    ) -> None:
+        """Which faces of an axis-aligned box a ray crosses: entry and exit (§1.2)."""
+        show_solution(solve_text("box", ray=ray, box=box), json, plain)
+
+    @app.command(epilog=EXAMPLES["sphere"])
+    @friendly
+    def sphere(
+        ray: RayOpt, sphere: SphereOpt, json: JsonOpt = False, plain: PlainOpt = False
+    ) -> None:
+        """Every point where a ray meets a sphere, and which it meets first (§1.3)."""
+        show_solution(solve_text("sphere", ray=ray, sphere=sphere), json, plain)
+
+    @app.command(epilog=EXAMPLES["reflect"])
+    @friendly
+    def reflect(
+        direction: Annotated[
+            str | None, typer.Option("--direction", help="Direction the light travels, v.")
+        ] = None,
+        mirror: Annotated[str | None, typer.Option("--mirror", help="The mirror plane.")] = None,
+        normal: Annotated[str | None, typer.Option("--normal", help="The mirror's normal.")] = None,
+        ray: Annotated[
+            str | None, typer.Option("--ray", help="A ray to reflect off --sphere.")
+        ] = None,
+        sphere: Annotated[str | None, typer.Option("--sphere", help="A mirror sphere.")] = None,
+        json: JsonOpt = False,
+        plain: PlainOpt = False,
+    ) -> None:
+        """Reflect light off a mirror plane, or off a sphere where a ray first hits it (§1.4)."""
+        show_solution(_reflect(direction, mirror, normal, ray, sphere), json, plain)
+
+    @app.command(epilog=EXAMPLES["normal"])
+    @friendly
+    def normal(
+        sphere: SphereOpt,
+        point: Annotated[str, typer.Option("--point", help="A point on the sphere.")],
+        json: JsonOpt = False,
+        plain: PlainOpt = False,
+    ) -> None:
+        """The normal and unit normal to a sphere at a point of it (§1.4, the remark)."""
+        show_solution(solve_text("normal", sphere=sphere, point=point), json, plain)
+
+
+def _reflect(direction, mirror, normal, ray, sphere) -> Solution:
+    """Check which form of reflect was asked for; conflicting options get a clear message."""
+    if ray is not None or sphere is not None:
+        if ray is None or sphere is None or direction or mirror or normal:
+            raise RaysolveError(
+                "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)"
+            )
+        return solve_text("reflect", ray=ray, sphere=sphere)
+    if direction is None:
+        raise RaysolveError("give --direction with --mirror or --normal (or --ray with --sphere)")
+    if mirror is not None and normal is not None:
+        raise RaysolveError("give the mirror as --mirror PLANE or as --normal VECTOR, not both")
+    if mirror is None and normal is None:
+        raise RaysolveError("give the mirror as --mirror PLANE or as --normal VECTOR")
+    return solve_text("reflect", direction=direction, mirror=mirror, normal=normal)

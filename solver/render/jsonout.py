@@ -1,0 +1,106 @@
+"""The ``--json`` object of every solving command: exact values as sympy strings, floats beside.
+
+Field names are documented in the README and pinned by tests: keep them stable.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+from typing import Any
+
+import sympy as sp
+
+from ..core.results import (
+    BoxEvent,
+    BoxResult,
+    Hit,
+    NormalResult,
+    PlaneResult,
+    ReflectResult,
+    Solution,
+    SphereResult,
+)
+from ..core.vector import Vec3
+from ..core.working import Eq, Sym
+from ..printing import fmt, to_sympy_str
+from .words import step_sentence
+
+
+def exact(value: Any) -> Any:
+    """ "5/3", or a list of such strings for a vector; None stays None."""
+    return None if value is None else to_sympy_str(value)
+
+
+def number(value: Any) -> Any:
+    """The float twin of an exact value (a list for a vector)."""
+    if value is None:
+        return None
+    if isinstance(value, Vec3):
+        return [float(sp.N(c, 17)) for c in value]
+    return float(sp.N(value, 17))
+
+
+def _pair(out: dict, name: str, value: Any) -> None:
+    out[name] = exact(value)
+    out[f"{name}_float"] = number(value)
+
+
+def hit_json(hit: Hit | BoxEvent | None) -> dict | None:
+    if hit is None:
+        return None
+    out: dict[str, Any] = {}
+    _pair(out, "t", hit.t)
+    _pair(out, "point", hit.point)
+    out["ahead"] = bool(sp.N(hit.t, 30) >= 0)
+    if isinstance(hit, BoxEvent):
+        out["faces"] = [fmt(Eq((Sym(f.name), f.value)), "ascii") for f in hit.faces]
+    return out
+
+
+def result_json(solution: Solution) -> dict[str, Any]:
+    r = solution.result
+    out: dict[str, Any] = {
+        "kind": "reflect" if solution.kind == "reflect-sphere" else solution.kind
+    }
+    if isinstance(r, PlaneResult):
+        out["status"] = r.status
+        hit = r.hit
+        out["t"] = exact(hit and hit.t)
+        out["t_float"] = number(hit and hit.t)
+        out["point"] = exact(hit and hit.point)
+        out["point_float"] = number(hit and hit.point)
+        out["side"] = r.side
+        out["ahead"] = None if hit is None else hit.ahead
+        _pair(out, "n_dot_v", r.n_dot_v)
+    elif isinstance(r, BoxResult):
+        out["status"] = r.status
+        out["entry"] = hit_json(r.entry)
+        out["exit"] = hit_json(r.exit)
+    elif isinstance(r, SphereResult):
+        out["status"] = r.status
+        out["roots"] = [hit_json(h) for h in r.roots]
+        out["first_hit"] = hit_json(r.first_hit)
+    elif isinstance(r, ReflectResult):
+        out["status"] = r.status
+        for name in ("normal", "light", "n_dot_l", "reflected"):
+            _pair(out, name, getattr(r, name))
+        out["grazing"] = r.grazing
+        if solution.kind == "reflect-sphere":
+            out["hit"] = hit_json(r.hit)
+    elif isinstance(r, NormalResult):
+        _pair(out, "point", r.point)
+        _pair(out, "normal", r.normal)
+        _pair(out, "unit_normal", r.unit_normal)
+    return out
+
+
+def solution_json(solution: Solution, steps: bool = True) -> dict[str, Any]:
+    """The result's fields, and (``steps=True``) the working as sentences and ASCII maths."""
+    out = result_json(solution)
+    if steps:
+        show = partial(fmt, style="ascii")
+        out["steps"] = [
+            {"key": s.key, "text": step_sentence(s, show), "math": [show(m) for m in s.lines]}
+            for s in solution.derivation
+        ]
+    return out

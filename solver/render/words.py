@@ -1,0 +1,82 @@
+"""The sentences of the working, read once from ``templates/steps.toml`` and filled per format."""
+
+from __future__ import annotations
+
+import string
+import tomllib
+from collections.abc import Callable, Mapping
+from functools import cache
+from typing import Any
+
+from ..core.derivation import Derivation, Step
+from ..core.display import as_math
+from ..resources import templates_dir
+
+
+@cache
+def wording() -> dict[str, dict[str, str]]:
+    """{'titles': {...}, 'steps': {...}} from templates/steps.toml."""
+    with open(templates_dir() / "steps.toml", "rb") as f:
+        return tomllib.load(f)
+
+
+def fill(template: str, values: Mapping[str, Any], show: Callable[[Any], str]) -> str:
+    """The template with each {name} replaced by ``show`` of that value (as the notes write it)."""
+    out = []
+    for literal, name, _spec, _conv in string.Formatter().parse(template):
+        out.append(literal)
+        if name is not None:
+            value = values[name]
+            if isinstance(value, tuple) and value and not _is_vector(value):
+                out.append(_join([show(as_math(v)) for v in value]))
+            else:
+                out.append(show(as_math(value)))
+    return "".join(out)
+
+
+def _is_vector(value: tuple) -> bool:
+    return len(value) == 3 and all(hasattr(v, "is_number") for v in value)
+
+
+def _join(parts: list[str]) -> str:
+    if len(parts) <= 1:
+        return "".join(parts)
+    return ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+_ASCII = str.maketrans(
+    {
+        "·": ".",
+        "−": "-",
+        "–": "-",
+        "≤": "<=",
+        "≥": ">=",
+        "‖": "|",
+        "²": "^2",
+        "√": "sqrt",
+        "≈": "~",
+        "∈": "in",
+        "≠": "!=",
+        "→": "->",
+        "₀": "0",
+        "∞": "oo",
+        "±": "+/-",
+    }
+)
+
+
+def ascii_text(text: str) -> str:
+    """The sentence with the notes' symbols spelt in ASCII (for --plain)."""
+    return text.translate(_ASCII)
+
+
+def step_sentence(step: Step, show: Callable[[Any], str]) -> str:
+    try:
+        template = wording()["steps"][step.key]
+    except KeyError:
+        raise KeyError(f"templates/steps.toml has no wording for the step {step.key!r}") from None
+    return fill(template, step.values, show)
+
+
+def title(derivation: Derivation, show: Callable[[Any], str]) -> str:
+    return fill(wording()["titles"][derivation.key], derivation.values, show)
