@@ -15,9 +15,22 @@ from ..resources import templates_dir
 
 @cache
 def wording() -> dict[str, dict[str, str]]:
-    """{'titles': {...}, 'steps': {...}} from templates/steps.toml."""
-    with open(templates_dir() / "steps.toml", "rb") as f:
-        return tomllib.load(f)
+    """{'titles': {...}, 'steps': {...}} from templates/steps.toml and steps-*.toml beside it.
+
+    Each area (scenes, checking, accuracy modes) keeps its words in its own file; a key
+    defined twice is an error, so one sentence never silently replaces another.
+    """
+    merged: dict[str, dict[str, str]] = {"titles": {}, "steps": {}}
+    for path in sorted(templates_dir().glob("steps*.toml")):
+        with open(path, "rb") as f:
+            data = tomllib.load(f)
+        for section, table in data.items():
+            target = merged.setdefault(section, {})
+            clash = set(target) & set(table)
+            if clash:
+                raise KeyError(f"{path.name} defines {sorted(clash)} again")
+            target.update(table)
+    return merged
 
 
 def fill(template: str, values: Mapping[str, Any], show: Callable[[Any], str]) -> str:
