@@ -1,0 +1,192 @@
+"""From parsed equations to entities: planes (kept in the form written), box faces, spheres.
+
+Each function takes an :class:`Equation` and the :class:`Parser` that read it (for the text and
+the columns of error messages) and either returns the entity or raises a ParseError that says
+why the equation is not that kind of object.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import sympy as sp
+
+from ..core.entities import Box, Plane, Sphere
+from ..core.vector import AXES, Vec3
+from .expr import Equation, Parser, T, X, Y, Z
+from .tokens import Token
+
+GENS = (X, Y, Z)
+PLANE_HINT = "write a plane as x + 2y - z - 3 = 0, z = 0, or point (0, 0, 0) normal (0, 0, 1)"
+SPHERE_HINT = (
+    "write a sphere as x^2 + y^2 + z^2 = 16, (x - 1)^2 + (y + 2)^2 + z^2 = 9, "
+    "or centre (1, -2, 0) radius 3"
+)
+BOX_HINT = (
+    "write a box as its six planes x = 0, x = 5, y = 0, y = 4, z = 0, z = -2, "
+    "or as corners (0, 0, -2) to (5, 4, 0)"
+)
+
+
+def clean(value: sp.Expr) -> sp.Expr:
+    """A constant in a tidy exact form (rationals untouched)."""
+    return value if value.is_Rational else sp.radsimp(sp.expand(value))
+
+
+def column_of(p: Parser, eq: Equation, pred: Callable[[Token], bool]) -> int:
+    """The column of the first token of ``eq`` satisfying ``pred`` (else where ``eq`` starts)."""
+    for tok in p.tokens:
+        if eq.column <= tok.pos < max(eq.end, eq.column + 1) and pred(tok):
+            return tok.pos
+    return eq.column
+
+
+def _has_var(name: str) -> Callable[[Token], bool]:
+    return lambda tok: tok.kind == "name" and name in tok.text
+
+
+def _is_power(tok: Token) -> bool:
+    return tok.kind == "sup" or (tok.kind == "op" and tok.text == "^")
+
+
+def _scalar_sides(eq: Equation, p: Parser, what: str) -> tuple[sp.Expr, sp.Expr]:
+    if isinstance(eq.lhs, Vec3) or isinstance(eq.rhs, Vec3):
+        raise p.error(f"an equation between vectors is not {what}", eq.column)
+    if T in eq.lhs.free_symbols or T in eq.rhs.free_symbols:
+        raise p.error(
+            f"an equation with t in it is not {what}: t is the ray's parameter",
+            column_of(p, eq, _has_var("t")),
+        )
+    return eq.lhs, eq.rhs
+
+
+def _poly(expr: sp.Expr) -> sp.Poly:
+    return sp.Poly(expr, *GENS)
+
+
+def _source(p: Parser, eq: Equation) -> str:
+    return p.text[eq.column : eq.end].strip()
+
+
+def plane_from_equation(eq: Equation, p: Parser) -> Plane:
+    """``a x + b y + c z + constant = rhs``: normal = coefficients (left minus right)."""
+    lhs, rhs = _scalar_sides(eq, p, "a plane")
+    left, right = _poly(lhs), _poly(rhs)
+    diff = left - right
+    degree = diff.total_degree()
+    if diff.is_zero or degree == 0:
+        raise p.error(f"'{_source(p, eq)}' has no x, y or z in it, so it is not a plane", eq.column)
+    if degree > 1:
+        raise p.error(
+            f"'{_source(p, eq)}' has degree {degree}, so it is not a plane "
+            "(a plane's equation is linear)",
+            column_of(p, eq, _is_power) if degree == 2 else eq.column,
+            "a plane is like x + 2y - z - 3 = 0; an equation with x^2 + y^2 + z^2 is a sphere",
+        )
+    normal = Vec3(*(clean(diff.coeff_monomial(g)) for g in GENS))
+    return Plane(normal, clean(left.coeff_monomial(1)), clean(right.coeff_monomial(1)))
+
+
+def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
+    """``x = a`` (or ``2x = 10``, ``5 = x``) → (axis index, a)."""
+    lhs, rhs = _scalar_sides(eq, p, "a face of a box")
+    diff = _poly(lhs - rhs)
+    used = [i for i, g in enumerate(GENS) if diff.degree(g) > 0]
+    if diff.total_degree() != 1 or len(used) != 1:
+        raise p.error(
+            f"'{_source(p, eq)}' is not a face of an axis-aligned box",
+            eq.column,
+            "give each face as x = a, y = b or z = c",
+        )
+    axis = used[0]
+    return axis, clean(-diff.coeff_monomial(1) / diff.coeff_monomial(GENS[axis]))
+
+
+def box_from_faces(faces: list[tuple[int, sp.Expr, int]], p: Parser) -> Box:
+    """Six faces (axis, value, column), two per axis, in any order → Box."""
+    per_axis: list[list[sp.Expr]] = [[], [], []]
+    for axis, value, column in faces:
+        per_axis[axis].append(value)
+        if len(per_axis[axis]) > 2:
+            name = AXES[axis]
+            raise p.error(
+                f"{name} is given {len(per_axis[axis])} times: a box has exactly two {name}-faces",
+                column,
+                BOX_HINT,
+            )
+    for axis, values in enumerate(per_axis):
+        name = AXES[axis]
+        if not values:
+            raise p.error(
+                f"the box has no {name}-faces: it needs {name} = a and {name} = b",
+                len(p.text.rstrip()),
+                BOX_HINT,
+            )
+        if len(values) == 1:
+            raise p.error(
+                f"the box has only one {name}-face ({name} = {values[0]}): it needs two",
+                len(p.text.rstrip()),
+                BOX_HINT,
+            )
+    return Box(Vec3(*(v[0] for v in per_axis)), Vec3(*(v[1] for v in per_axis)))
+
+
+def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
+    """k(x² + y² + z²) + linear + constant = 0, completing the square → Sphere(centre, r²)."""
+    lhs, rhs = _scalar_sides(eq, p, "a sphere")
+    diff = _poly(lhs - rhs)
+    degree = diff.total_degree()
+    source = _source(p, eq)
+    if diff.is_zero or degree == 0:
+        raise p.error(f"'{source}' has no x, y or z in it, so it is not a sphere", eq.column)
+    if degree == 1:
+        raise p.error(
+            f"'{source}' has no squares, so it is a plane, not a sphere", eq.column, SPHERE_HINT
+        )
+    if degree > 2:
+        raise p.error(
+            f"'{source}' has degree {degree}, so it is not a sphere (a sphere has degree 2)",
+            eq.column,
+            SPHERE_HINT,
+        )
+    for (i, j), name in zip(((0, 1), (0, 2), (1, 2)), ("xy", "xz", "yz"), strict=True):
+        if diff.coeff_monomial(GENS[i] * GENS[j]) != 0:
+            raise p.error(
+                f"the equation has a term in {name}: a sphere has no cross terms",
+                eq.column,
+                SPHERE_HINT,
+            )
+    squares = [clean(diff.coeff_monomial(g**2)) for g in GENS]
+    missing = [f"{a}²" for a, c in zip(AXES, squares, strict=True) if c == 0]
+    if missing:
+        raise p.error(
+            f"{' and '.join(missing)} {'is' if len(missing) == 1 else 'are'} missing: "
+            "a sphere has x², y² and z², all with the same coefficient",
+            eq.column,
+            SPHERE_HINT,
+        )
+    k = squares[0]
+    if any(clean(c - k) != 0 for c in squares[1:]):
+        shown = ", ".join(str(c) for c in squares)
+        raise p.error(
+            f"x², y² and z² have different coefficients ({shown}): "
+            "that is an ellipsoid, not a sphere",
+            eq.column,
+            SPHERE_HINT,
+        )
+    linear = [diff.coeff_monomial(g) / k for g in GENS]
+    constant = diff.coeff_monomial(1) / k
+    centre = Vec3(*(clean(-b / 2) for b in linear))
+    r2 = clean(sum(b**2 for b in linear) / 4 - constant)
+    return Sphere(centre, r2)
+
+
+__all__ = [
+    "BOX_HINT",
+    "PLANE_HINT",
+    "SPHERE_HINT",
+    "box_face",
+    "box_from_faces",
+    "plane_from_equation",
+    "sphere_from_equation",
+]

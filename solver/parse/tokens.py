@@ -1,0 +1,275 @@
+"""The tokenizer: text → a list of :class:`Token`, with 0-based columns into the original text.
+
+It knows the notes' typography: ``·`` between two digits is a decimal point (``16·5`` is 33/2)
+and elsewhere means times; ``−`` and the other dashes are minus; ``×``, ``⋅`` and ``*`` are times;
+``²``, ``³`` are powers; ``√`` is a square root. Numbers become exact sympy Rationals, built from
+their digits (never through a float). The input limits that need no grammar are enforced here:
+length, digits in a number, and bracket depth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..errors import LimitError, ParseError
+
+MAX_LENGTH = 1000
+MAX_DIGITS = 40
+MAX_DEPTH = 30
+
+DIGITS = "0123456789"
+MINUS = "-\u2212\u2010\u2011\u2012\u2013\u2014\u2015\ufe63\uff0d"  # - − ‐ ‑ ‒ – — ― ﹣ －
+DOTS = "\u00b7\u22c5\u2219"  # · ⋅ ∙ : decimal point between digits, times elsewhere
+TIMES = "*\u00d7" + DOTS  # * ×
+DIVIDE = "/\u00f7\u2215"  # / ÷ ∕
+SUPERSCRIPTS = {c: i for i, c in enumerate("⁰¹²³⁴⁵⁶⁷⁸⁹")}
+OPENERS = {"(": ")", "[": "]", "{": "}"}
+CLOSERS = {v: k for k, v in OPENERS.items()}
+
+
+@dataclass(frozen=True)
+class Token:
+    """One token.
+
+    ``kind`` is one of ``num``, ``name``, ``op`` (``text`` is ``+ - * / ^``), ``sup`` (a
+    superscript power, ``value`` the int), ``sqrt`` (√), ``(``, ``)``, ``,``, ``;``, ``=``, ``:``
+    or ``end``. ``pos``/``end`` are columns into the original text. ``plain`` marks a number
+    written as bare digits (no point, no exponent). ``newline`` says a line break precedes it.
+    """
+
+    kind: str
+    text: str
+    pos: int
+    end: int
+    value: object = None
+    plain: bool = False
+    newline: bool = False
+
+    def __str__(self) -> str:
+        return "the end of the input" if self.kind == "end" else f"'{self.text}'"
+
+
+def check_length(text: str) -> None:
+    """Refuse input longer than :data:`MAX_LENGTH` characters."""
+    if len(text) > MAX_LENGTH:
+        raise LimitError(
+            f"the input is {len(text)} characters long; raysolve reads at most {MAX_LENGTH}"
+        )
+
+
+def tokenize(text: str) -> list[Token]:
+    """Split ``text`` into tokens, ending with an ``end`` token. Raises ParseError/LimitError."""
+    check_length(text)
+    return _Lexer(text).run()
+
+
+class _Lexer:
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.i = 0
+        self.tokens: list[Token] = []
+        self.stack: list[Token] = []
+        self.newline = False
+
+    def error(self, message: str, column: int, hint: str = "") -> ParseError:
+        return ParseError(message, self.text, column, hint)
+
+    def add(self, kind: str, text: str, start: int, end: int, **kw: object) -> Token:
+        tok = Token(kind, text, start, end, newline=self.newline, **kw)  # type: ignore[arg-type]
+        self.newline = False
+        self.tokens.append(tok)
+        return tok
+
+    def run(self) -> list[Token]:
+        text = self.text
+        while self.i < len(text):
+            c = text[self.i]
+            start = self.i
+            if c.isspace():
+                if c in "\n\r":
+                    self.newline = True
+                self.i += 1
+            elif c in DIGITS or (c == "." and self._digit_at(self.i + 1)):
+                self.number()
+            elif c.isalpha() or c == "_":
+                self.name()
+            elif c in SUPERSCRIPTS:
+                self.superscript()
+            elif c in DOTS:
+                self.check_spaced_dot(start)
+                self.i += 1
+                self.add("op", "*", start, self.i)
+            elif c == "*" and text.startswith("**", start):
+                self.i += 2
+                self.add("op", "^", start, self.i)
+            elif c in TIMES or c == ".":  # a lone '.' is the notes' "t.v"
+                self.i += 1
+                self.add("op", "*", start, self.i)
+            elif c in MINUS:
+                self.i += 1
+                self.add("op", "-", start, self.i)
+            elif c in DIVIDE:
+                self.i += 1
+                self.add("op", "/", start, self.i)
+            elif c in "+^":
+                self.i += 1
+                self.add("op", c, start, self.i)
+            elif c == "\u221a":  # √
+                self.i += 1
+                self.add("sqrt", c, start, self.i)
+            elif c in "\u221b\u221c":
+                raise self.error(
+                    f"'{c}' is not supported: raysolve works with square roots only",
+                    start,
+                    "write sqrt(2) or √2",
+                )
+            elif c in OPENERS:
+                self.open(start)
+            elif c in CLOSERS:
+                self.close(start)
+            elif c in ",;:":
+                self.i += 1
+                self.add(c, c, start, self.i)
+            elif c == "=":
+                self.i += 2 if text.startswith("==", start) else 1
+                self.add("=", "=", start, self.i)
+            else:
+                raise self.error(f"unexpected character '{c}'", start, _char_hint(c))
+        if self.stack:
+            tok = self.stack[-1]
+            raise self.error(
+                f"unbalanced brackets: '{tok.text}' is never closed",
+                tok.pos,
+                f"add the closing '{OPENERS[tok.text]}'",
+            )
+        self.tokens.append(Token("end", "", len(text), len(text), newline=self.newline))
+        return self.tokens
+
+    def _digit_at(self, i: int) -> bool:
+        return i < len(self.text) and self.text[i] in DIGITS
+
+    def digits(self) -> str:
+        start = self.i
+        while self._digit_at(self.i):
+            self.i += 1
+        return self.text[start : self.i]
+
+    def number(self) -> None:
+        """digits [(. | · between digits) digits] [e [sign] digits] → an exact Rational."""
+        text, start = self.text, self.i
+        whole = self.digits()
+        frac = ""
+        pointed = False
+        if self.i < len(text) and (
+            text[self.i] == "." or (text[self.i] in DOTS and self._digit_at(self.i + 1))
+        ):
+            pointed = True
+            self.i += 1
+            frac = self.digits()
+            if self.i < len(text) and text[self.i] in "." + DOTS and self._digit_at(self.i + 1):
+                raise self.error(
+                    "a number with two decimal points",
+                    self.i,
+                    "write one decimal point, as in 2.5 (or the notes' 2·5)",
+                )
+        exponent = 0
+        j = self.i
+        if j < len(text) and text[j] in "eE":
+            k = j + 1
+            sign = 1
+            if k < len(text) and (text[k] == "+" or text[k] in MINUS):
+                sign = -1 if text[k] in MINUS else 1
+                k += 1
+            if self._digit_at(k):
+                self.i = k
+                exp_digits = self.digits()
+                if len(exp_digits) > 3 or int(exp_digits) > MAX_DIGITS:
+                    raise LimitError(
+                        f"the exponent in {text[start : self.i]} is too large: "
+                        f"raysolve allows at most e±{MAX_DIGITS}"
+                    )
+                exponent = sign * int(exp_digits)
+        mantissa = whole + frac
+        if len(mantissa) > MAX_DIGITS:
+            raise LimitError(
+                f"the number starting '{text[start : start + 12]}…' has {len(mantissa)} digits; "
+                f"raysolve allows at most {MAX_DIGITS}"
+            )
+        value = sp.Rational(int(mantissa), 10 ** len(frac)) * sp.Rational(10) ** exponent
+        plain = not pointed and j == self.i
+        self.add("num", text[start : self.i], start, self.i, value=value, plain=plain)
+
+    def name(self) -> None:
+        text, start = self.text, self.i
+        while self.i < len(text) and (
+            text[self.i].isalpha() or text[self.i] == "_" or text[self.i] in DIGITS
+        ):
+            self.i += 1
+        self.add("name", text[start : self.i], start, self.i)
+
+    def superscript(self) -> None:
+        start = self.i
+        while self.i < len(self.text) and self.text[self.i] in SUPERSCRIPTS:
+            self.i += 1
+        run = self.text[start : self.i]
+        value = int("".join(str(SUPERSCRIPTS[c]) for c in run)) if len(run) <= 3 else 10**4
+        self.add("sup", run, start, self.i, value=value)
+
+    def check_spaced_dot(self, at: int) -> None:
+        """``16 · 5`` (spaces around a middle dot between plain digits) is ambiguous."""
+        prev = self.tokens[-1] if self.tokens else None
+        j = at + 1
+        while j < len(self.text) and self.text[j] in " \t":
+            j += 1
+        spaced = prev is not None and (prev.end != at or j != at + 1)
+        if spaced and prev.kind == "num" and prev.plain and self._digit_at(j):
+            k = j
+            while self._digit_at(k):
+                k += 1
+            if k < len(self.text) and self.text[k] in "." + DOTS:
+                return  # 2 · 3.5 can only be a product
+            a, b = prev.text, self.text[j:k]
+            raise self.error(
+                f"'{self.text[prev.pos : k]}' is ambiguous: a decimal or a product?",
+                at,
+                f"write {a}.{b} (or {a}·{b} with no spaces) for a decimal, "
+                f"or {a} × {b} for a product",
+            )
+
+    def open(self, start: int) -> None:
+        self.i += 1
+        tok = self.add("(", self.text[start], start, self.i)
+        self.stack.append(tok)
+        if len(self.stack) > MAX_DEPTH:
+            raise LimitError(
+                f"brackets are nested more than {MAX_DEPTH} deep (at column {start + 1})"
+            )
+
+    def close(self, start: int) -> None:
+        c = self.text[start]
+        if not self.stack:
+            raise self.error(
+                f"unbalanced brackets: '{c}' has no matching '{CLOSERS[c]}'",
+                start,
+                f"remove the '{c}' or add a '{CLOSERS[c]}' before it",
+            )
+        opener = self.stack.pop()
+        if OPENERS[opener.text] != c:
+            raise self.error(
+                f"mismatched brackets: '{opener.text}' at column {opener.pos + 1} "
+                f"is closed by '{c}'",
+                start,
+                f"close '{opener.text}' with '{OPENERS[opener.text]}'",
+            )
+        self.i += 1
+        self.add(")", c, start, self.i)
+
+
+def _char_hint(c: str) -> str:
+    if c in "<>≤≥":
+        return "raysolve reads equations with '=', not inequalities"
+    if c in "'\"`":
+        return "leave out quotes"
+    return "use digits, x, y, z, t, + − × / ^ √ and brackets"
