@@ -77,6 +77,11 @@ def catalogue() -> dict[str, Exercise]:
 
 
 def get(exercise_id: str) -> Exercise:
+    """An exercise of the notes by id, or a practice problem rebuilt from its id."""
+    if exercise_id.startswith("practice-"):
+        from .practice import lookup
+
+        return lookup(exercise_id)
     try:
         return catalogue()[exercise_id]
     except KeyError:
