@@ -12,6 +12,7 @@ an interval end at ±∞ is open (``[0, ∞)``).
 
 from __future__ import annotations
 
+import html
 import re
 from decimal import ROUND_HALF_UP, Decimal
 from fractions import Fraction
@@ -153,6 +154,11 @@ class _Working:
     STYLE = "ascii"
     OPS: dict[str, str] = {}
     _in_add = 0
+
+    def emptyPrinter(self, expr: Any) -> Any:
+        if isinstance(expr, (str, sp.Basic)):
+            return super().emptyPrinter(expr)
+        raise TypeError(f"cannot print {type(expr).__name__}")
 
     def _print_int(self, n: int) -> Any:
         return self._print(sp.Integer(n))
@@ -296,10 +302,11 @@ class _Working:
         return self._row(self._print(a.name), arg if _is_vector(a.arg) else self._paren(arg))
 
     def _print_Eq(self, e: Eq) -> Any:
+        """a = b = c; an Approx item follows without "=": t = 2/3 ≈ 0.6667."""
         parts = []
         for i, x in enumerate(e.items):
             if i:
-                parts.append(self._op("="))
+                parts.append(self._op("then" if isinstance(x, Approx) else "="))
             parts.append(self._print(x))
         return self._row(*parts)
 
@@ -346,7 +353,15 @@ class _AsciiPrinter(_Working, StrPrinter):
     STYLE = "ascii"
     MINUS = "-"
     OPS = {"plus": " + ", "minus": " - ", "=": " = ", "dot": ".", "times": "*", "pm": " +/- "}
-    OPS |= {"approx": "~ ", "comma": ", ", "<": " < ", ">": " > ", "≤": " <= ", "≥": " >= "}
+    OPS |= {
+        "approx": "~ ",
+        "comma": ", ",
+        "then": " ",
+        "<": " < ",
+        ">": " > ",
+        "≤": " <= ",
+        "≥": " >= ",
+    }
     OPS |= {"≠": " != ", "∈": " in "}
 
     def doprint(self, expr: Any) -> str:
@@ -486,7 +501,15 @@ class _UnicodePrinter(_AsciiPrinter):
     STYLE = "unicode"
     MINUS = "−"
     OPS = {"plus": " + ", "minus": " − ", "=": " = ", "dot": "·", "times": "·", "pm": " ± "}
-    OPS |= {"approx": "≈ ", "comma": ", ", "<": " < ", ">": " > ", "≤": " ≤ ", "≥": " ≥ "}
+    OPS |= {
+        "approx": "≈ ",
+        "comma": ", ",
+        "then": " ",
+        "<": " < ",
+        ">": " > ",
+        "≤": " ≤ ",
+        "≥": " ≥ ",
+    }
     OPS |= {"≠": " ≠ ", "∈": " ∈ "}
 
     def _bars(self, s: str) -> str:
@@ -534,7 +557,14 @@ class _LatexPrinter(_Working, LatexPrinter):
 
     STYLE = "latex"
     OPS = {"plus": " + ", "minus": " - ", "=": " = ", "dot": r" \cdot ", "times": r" \cdot "}
-    OPS |= {"pm": r" \pm ", "approx": r"\approx ", "comma": ", ", "<": " < ", ">": " > "}
+    OPS |= {
+        "pm": r" \pm ",
+        "approx": r"\approx ",
+        "comma": ", ",
+        "then": " ",
+        "<": " < ",
+        ">": " > ",
+    }
     OPS |= {"≤": r" \leq ", "≥": r" \geq ", "≠": r" \neq ", "∈": r" \in "}
 
     def _row(self, *parts: str) -> str:
@@ -613,7 +643,10 @@ class _MathMLPrinter(_Working, MathMLPresentationPrinter):
     _print_int = MathMLPresentationPrinter._print_int  # sympy's Integer printing calls it
 
     def doprint(self, expr: Any) -> str:
-        return self._print(_math(expr)).toxml()
+        """The markup, with sympy's entities (&InvisibleTimes;, &#x221E;) as characters, so that
+        it is well-formed XML as well as HTML."""
+        xml = self._print(_math(expr)).toxml()
+        return re.sub(r"&(?!lt;|gt;|amp;|quot;|apos;)#?\w+;", lambda m: html.unescape(m[0]), xml)
 
     def _el(self, tag: str, *children: Any, text: str | None = None) -> Any:
         el = self.dom.createElement(tag)
@@ -628,7 +661,7 @@ class _MathMLPrinter(_Working, MathMLPresentationPrinter):
         return parts[0] if len(parts) == 1 else self._el("mrow", *parts)
 
     def _op(self, key: str) -> Any:
-        return self._el("mo", text=self.OPS[key])
+        return None if key == "then" else self._el("mo", text=self.OPS[key])
 
     def _paren(self, x: Any, left: str = "(", right: str = ")") -> Any:
         return self._el("mrow", self._el("mo", text=left), x, self._el("mo", text=right))

@@ -371,3 +371,38 @@ def test_bad_style_and_strings():
         fmt(1, "rtf")
     with pytest.raises(TypeError):
         fmt("1/2", "unicode")
+
+
+def test_eq_with_an_approx_at_the_end():
+    line = Eq((Sym("t"), r(2, 3), Approx(r(2, 3))))
+    assert forms(line) == (
+        "t = 2/3 ≈ 0.6667",
+        "t = 2/3 ~ 0.6667",
+        r"t = \frac{2}{3} \approx 0.6667",
+    )
+
+
+def test_vector_of_lines_in_t():
+    assert to_unicode((5 - t, 1 - t, 1 - t)) == "(5 − t, 1 − t, 1 − t)"
+    assert to_ascii(Vec3(1 + t, 0, -2 * t)) == "(1 + t, 0, -2*t)"
+
+
+def test_mathml_is_well_formed_xml():
+    from xml.dom.minidom import parseString
+
+    for value in (
+        2 * t**2 - 6 * t + 4,
+        Range(-sp.oo, 8),
+        Terms((Scaled(1, 1 + t), Scaled(2, 0), Scaled(-1, -2 * t), -3)),
+        Eq((Sym("t"), r(2, 3), Approx(r(2, 3)))),
+    ):
+        parseString(to_mathml(value))
+    assert fmt(sp.oo, "mathml") == "<mi>∞</mi>"
+    assert fmt(2 * t, "mathml") == "<mrow><mn>2</mn><mo>\u2062</mo><mi>t</mi></mrow>"
+
+
+def test_only_values_print():
+    with pytest.raises(TypeError):
+        fmt(object(), "unicode")
+    with pytest.raises(TypeError):
+        to_sympy_str(Sym("t"))
