@@ -30,6 +30,8 @@ from solver.core.working import (
     Approx,
     Dot,
     Eq,
+    Implicit,
+    Listing,
     Norm,
     Over,
     PlusMinus,
@@ -247,6 +249,9 @@ class _Working:
             neg, num = _split_sign(x.numerator)
             if neg:
                 return True, self._print(Over(num, x.denominator))
+        if isinstance(x, Implicit) and x.items:
+            neg, first = self._signed(_math(x.items[0]))
+            return neg, self._implicit(first, x.items[1:])
         neg, x = _split_sign(x)
         self._in_add += in_add
         try:
@@ -342,6 +347,32 @@ class _Working:
 
     def _print_PlusMinus(self, p: PlusMinus) -> Any:
         return self._row(self._print(p.left), self._op("pm"), self._operand(p.right))
+
+    def _print_Implicit(self, m: Implicit) -> Any:
+        if not m.items:
+            return self._print(1)
+        return self._implicit(self._operand(m.items[0], True), m.items[1:])
+
+    def _implicit(self, piece: Any, rest: tuple) -> Any:
+        """Juxtapose: ‖v‖²t², 2(−3)t, t(1, 0, −2); a number after the first is bracketed."""
+        for x in map(_math, rest):
+            body = self._operand(x)
+            if isinstance(x, sp.Expr) and x.is_number and not self._is_paren(x):
+                body = self._paren(body)
+            piece = self._row(piece, self._gap(piece, body), body)
+        return piece
+
+    def _is_paren(self, x: Any) -> bool:
+        """Already bracketed by _operand (a sum, or negative)."""
+        return _sumlike(x) or _split_sign(x)[0]
+
+    def _print_Listing(self, li: Listing) -> Any:
+        parts = []
+        for i, x in enumerate(li.items):
+            if i:
+                parts.append(self._op("comma"))
+            parts.append(self._print(x))
+        return self._row(*parts)
 
 
 # Plain text: ascii, and unicode on top of it.

@@ -9,6 +9,8 @@ from solver.core.working import (
     Approx,
     Dot,
     Eq,
+    Implicit,
+    Listing,
     Norm,
     Over,
     PlusMinus,
@@ -406,3 +408,23 @@ def test_only_values_print():
         fmt(object(), "unicode")
     with pytest.raises(TypeError):
         to_sympy_str(Sym("t"))
+
+
+def test_implicit_products():
+    p0 = Sym("P0", True)
+    assert forms(Implicit((Norm(v, True), t**2))) == (
+        "‖v‖²t²",
+        "|v|^2*t^2",
+        r"\|\vec{v}\|^{2}t^{2}",
+    )
+    assert to_unicode(Implicit((Scaled(2, Dot(p0, v)), t))) == "2(P₀·v)t"
+    assert to_unicode(Implicit((Sym("t"), (1, 0, -2)))) == "t(1, 0, −2)"
+    assert to_unicode(Implicit((2, -3))) == "2(−3)"
+    line = Terms((2 * t**2, Implicit((Scaled(2, -3), t)), 9, -5))
+    assert to_unicode(line) == "2t² + 2(−3)t + 9 − 5"
+    assert to_unicode(Terms((1, Implicit((Scaled(-2, 3), t))))) == "1 − 2(3)t"
+
+
+def test_listing():
+    faces = Listing((Eq((Sym("x"), 0)), Eq((Sym("x"), 5)), Eq((Sym("z"), -2))))
+    assert forms(faces) == ("x = 0, x = 5, z = −2", "x = 0, x = 5, z = -2", "x = 0, x = 5, z = -2")
