@@ -127,6 +127,8 @@ def _surd(expr: sp.Expr) -> tuple[int, int, int] | None:
     if not (r.base.is_Integer and r.base > 1):
         return None
     ck = c * r.base
+    if ck.q != 1 and c.q % int(r.base) != 0:
+        return None  # √3/2 stays √3/2; only a denominator that holds k moves the surd down
     return int(ck.p), int(ck.q), int(r.base)
 
 
