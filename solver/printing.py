@@ -114,6 +114,10 @@ def _split_sign(x: Any) -> tuple[bool, Any]:
     x = _math(x)
     if isinstance(x, sp.Expr) and not x.is_Add and x.could_extract_minus_sign():
         return True, -x
+    if isinstance(x, Scaled):  # −4(2)(4): the sign of the innermost coefficient
+        neg, coef = _split_sign(x.coef)
+        if neg:
+            return True, Scaled(coef, x.expr)
     return False, x
 
 
@@ -127,8 +131,8 @@ def _surd(expr: sp.Expr) -> tuple[int, int, int] | None:
     if not (r.base.is_Integer and r.base > 1):
         return None
     ck = c * r.base
-    if ck.q != 1 and c.q % int(r.base) != 0:
-        return None  # √3/2 stays √3/2; only a denominator that holds k moves the surd down
+    if ck.q != 1 and ck.p % int(r.base) == 0:
+        return None  # √3/2 stays √3/2 rather than 3/(2√3); −5√14/133 becomes −10/(19√14)
     return int(ck.p), int(ck.q), int(r.base)
 
 

@@ -46,7 +46,7 @@ def solve_plane(ray: Ray, plane: Plane) -> Solution:
     w.step("plane-t", eq(T, t))
     point = point_at(ray, t)
     w.step("plane-point", *point_lines(ray, t), eq(Applied(P, t), point), point=point)
-    w.step("plane-normal", eq(N, n), eq(Dot(N, V), Dot(n, v), n_dot_v), normal=n)
+    w.step("plane-normal", eq(Dot(N, V), Dot(n, v), n_dot_v), normal=n)
     result = PlaneResult("hit", n_dot_v, Hit(t, point))
     w.step(f"plane-side-{result.side}", n_dot_v=n_dot_v)
     where = sign(t)

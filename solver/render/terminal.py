@@ -24,10 +24,11 @@ def needs_decimal(value: Any) -> bool:
     return isinstance(value, sp.Expr) and value.is_number and not value.is_Integer
 
 
-def decimal_of(value: Any) -> str:
+def decimal_of(value: Any, style: str = "ascii") -> str:
+    style = "unicode" if style == "unicode" else "ascii"
     if isinstance(value, Vec3):
-        return "(" + ", ".join(decimal(c) for c in value) + ")"
-    return decimal(value)
+        return "(" + ", ".join(decimal(c, style=style) for c in value) + ")"
+    return decimal(value, style=style)
 
 
 class DerivationView:
@@ -38,27 +39,42 @@ class DerivationView:
         self.style = "ascii" if plain else "unicode"
         self.decimals = decimals
 
-    def _line(self, math: Any) -> Text:
-        line = Text("    ")
-        line.append(fmt(math, self.style), style="bold cyan")
+    def _lines(self, math: Any, width: int) -> Iterator[Text]:
+        """A line of maths; a long chain a = b = c … breaks before each '=', aligned."""
+        whole = fmt(math, self.style)
         last = math.items[-1] if isinstance(math, Eq) else None
+        tail = ""
         if self.decimals and last is not None and needs_decimal(last):
             approx = "~" if self.style == "ascii" else "≈"
-            line.append(f"   {approx} {decimal_of(last)}", style="dim")
-        return line
+            tail = f"   {approx} {decimal_of(last, self.style)}"
+        if isinstance(math, Eq) and len(math.items) > 2 and 4 + len(whole + tail) > width:
+            head = fmt(math.items[0], self.style)
+            pieces = [fmt(item, self.style) for item in math.items[1:]]
+            for i, piece in enumerate(pieces):
+                line = Text("    " + (head if i == 0 else " " * len(head)) + " = ")
+                line.append(piece, style="bold cyan")
+                if i == len(pieces) - 1 and tail:
+                    line.append(tail, style="dim")
+                yield line
+            return
+        line = Text("    ")
+        line.append(whole, style="bold cyan")
+        if tail:
+            line.append(tail, style="dim")
+        yield line
 
-    def lines(self) -> Iterator[Text]:
+    def lines(self, width: int = 80) -> Iterator[Text]:
         show = partial(fmt, style=self.style)
         yield Text(title(self.derivation, show), style="bold underline")
         for step in self.derivation:
             yield Text("")
             yield Text(step_sentence(step, show))
             for math in step.lines:
-                yield self._line(math)
+                yield from self._lines(math, width)
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
-        yield from self.lines()
+        yield from self.lines(options.max_width)
 
-    def plain_text(self) -> str:
+    def plain_text(self, width: int = 80) -> str:
         """The same view as plain text (no colour), for files and tests."""
-        return "\n".join(t.plain for t in self.lines())
+        return "\n".join(t.plain for t in self.lines(width))
