@@ -15,7 +15,7 @@ class InputError(RaysolveError):
     def __init__(self, field: str, error: RaysolveError):
         self.field = field
         self.error = error
-        super().__init__(f"{field}: {error}")
+        super().__init__(f"--{field}: {error}")
 
 
 _PARSERS: dict[str, Callable[[str], Any]] = {

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import GeometryError
+from .exact import sign
 from .vector import AXES, Scalar, Vec3, exact
 
 
@@ -30,7 +31,7 @@ def _vec(value: object, what: str) -> Vec3:
 
 
 def _positive(value: sp.Expr) -> bool:
-    return bool(sp.simplify(value) > 0)
+    return sign(value) > 0
 
 
 @dataclass(frozen=True)
@@ -104,7 +105,7 @@ class Box:
         hi = _vec(self.hi, "the box's corner")
         ordered = []
         for axis, a, b in zip(AXES, lo, hi, strict=True):
-            if sp.simplify(a - b) == 0:
+            if sign(a - b) == 0:
                 raise GeometryError(
                     f"the box has zero thickness in {axis}: both {axis}-faces are {axis} = {a}"
                 )
@@ -115,7 +116,7 @@ class Box:
     def contains(self, point: Vec3) -> bool:
         """True when the point is inside the box or on its surface."""
         return all(
-            bool(sp.simplify(p - a) >= 0) and bool(sp.simplify(b - p) >= 0)
+            sign(p - a) >= 0 and sign(b - p) >= 0
             for p, a, b in zip(point, self.lo, self.hi, strict=True)
         )
 

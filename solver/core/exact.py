@@ -14,7 +14,9 @@ def simplest(value: sp.Expr) -> sp.Expr:
     value = sp.nsimplify(value) if isinstance(value, sp.Float) else value
     if value.is_Rational:
         return value
-    return sp.radsimp(sp.sqrtdenest(sp.simplify(value)))
+    # expand + radsimp is enough for the sums and products of surds a ray problem makes, and
+    # avoids sp.simplify, whose first call imports sympy.physics (a quarter of a second).
+    return sp.radsimp(sp.sqrtdenest(sp.expand(value)))
 
 
 def sign(value: sp.Expr) -> int:

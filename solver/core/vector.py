@@ -90,10 +90,9 @@ class Vec3:
         return sp.sqrt(self.norm2())
 
     def is_zero(self) -> bool:
-        return all(sp.simplify(c) == 0 for c in self)
+        from .exact import sign  # exact.py builds on this module
 
-    def simplify(self) -> Vec3:
-        return Vec3(*(sp.radsimp(sp.simplify(c)) for c in self))
+        return all(sign(c) == 0 for c in self)
 
     def unit(self) -> Vec3:
         """This vector over its length, each component simplified."""
