@@ -1,0 +1,85 @@
+"""``raysolve generate``: worked solutions of catalogue exercises as Markdown, LaTeX or HTML."""
+
+from __future__ import annotations
+
+import sys
+from enum import StrEnum
+from typing import Annotated
+
+import typer
+
+from .. import catalogue
+from ..render.documents import (
+    diagrams_available,
+    exercise_item,
+    render_document,
+    write_document,
+)
+from .common import err_console, fail, friendly
+
+EXAMPLE = (
+    "Examples: raysolve generate plane-example sphere-example --format html -o worked.html ; "
+    "raysolve generate --all --format tex -o solutions.tex"
+)
+
+
+class DocFormat(StrEnum):
+    md = "md"
+    tex = "tex"
+    html = "html"
+
+
+FormatOpt = Annotated[
+    DocFormat,
+    typer.Option("--format", "-f", help="md (LaTeX maths), tex (pdflatex) or html (MathML)."),
+]
+OutputOpt = Annotated[
+    str | None,
+    typer.Option("--output", "-o", metavar="FILE", help="Write to FILE instead of stdout."),
+]
+ForceOpt = Annotated[bool, typer.Option("--force", help="Overwrite FILE if it exists.")]
+NoDiagramsOpt = Annotated[
+    bool, typer.Option("--no-diagrams", help="Leave out the 3-D pictures (HTML and Markdown).")
+]
+
+
+def register(app: typer.Typer) -> None:
+    @app.command(epilog=EXAMPLE)
+    @friendly
+    def generate(
+        ids: Annotated[
+            list[str] | None,
+            typer.Argument(metavar="[ID ...]", help="Exercise ids from 'raysolve exercise list'."),
+        ] = None,
+        all_: Annotated[bool, typer.Option("--all", help="Every exercise of the notes.")] = False,
+        format: FormatOpt = DocFormat.html,
+        output: OutputOpt = None,
+        force: ForceOpt = False,
+        no_diagrams: NoDiagramsOpt = False,
+        title: Annotated[str | None, typer.Option("--title", help="The document's title.")] = None,
+    ) -> None:
+        """Write worked solutions of exercises, with their errata and diagrams, as a document."""
+        ids = list(ids or [])
+        if all_ and ids:
+            raise fail("give exercise ids or --all, not both")
+        if not all_ and not ids:
+            raise fail("give one or more exercise ids, or --all for every one")
+        exercises = (
+            list(catalogue.catalogue().values()) if all_ else [catalogue.get(i) for i in ids]
+        )
+        diagrams = not no_diagrams and format is not DocFormat.tex
+        if diagrams and not diagrams_available():
+            err_console().print(
+                "raysolve: note: matplotlib is not installed, so the document has no diagrams "
+                "(pip install 'raysolve[plot]')",
+                markup=False,
+            )
+            diagrams = False
+        text = render_document(
+            [exercise_item(e) for e in exercises], format.value, diagrams=diagrams, title=title
+        )
+        if output is None:
+            sys.stdout.write(text)
+            return
+        path = write_document(text, output, force)
+        err_console().print(f"wrote {path}", markup=False, soft_wrap=True)
