@@ -24,7 +24,10 @@ state = {"debug": False}
 
 
 def console(plain: bool = False) -> Console:
-    return Console(no_color=plain or None, highlight=False, emoji=False)
+    """Standard output; ``plain``: no colour and no styles at all (NO_COLOR is honoured too)."""
+    if plain:
+        return Console(color_system=None, highlight=False, emoji=False)
+    return Console(highlight=False, emoji=False)
 
 
 def err_console() -> Console:

@@ -31,7 +31,7 @@ def exercise_json(ex: catalogue.Exercise) -> dict:
 
 def _show(ex: catalogue.Exercise, plain: bool) -> None:
     out = console(plain)
-    out.print(question_text(ex))
+    out.print(question_text(ex, plain))
     out.print()
     out.print(DerivationView(ex.solve().derivation, plain=plain))
     panel = errata_panel(ex, plain)
@@ -90,5 +90,5 @@ def all_(json: JsonOpt = False, plain: PlainOpt = False) -> None:
         return
     for i, ex in enumerate(items):
         if i:
-            console(plain).print(Text("─" * 40 if not plain else "-" * 40, style="dim"))
+            console(plain).print(Text("-" * 40 if plain else "─" * 40, style="dim"))
         _show(ex, plain)

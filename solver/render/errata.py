@@ -2,18 +2,24 @@
 
 from __future__ import annotations
 
+from rich import box
 from rich.console import Group
 from rich.panel import Panel
 from rich.text import Text
 
 from ..catalogue import Exercise
+from .words import ascii_text
 
 
-def question_text(ex: Exercise) -> Text:
+def _words(text: str, plain: bool) -> str:
+    return ascii_text(text) if plain else text
+
+
+def question_text(ex: Exercise, plain: bool = False) -> Text:
     text = Text()
     text.append(f"{ex.id}", style="bold")
-    text.append(f"  (§{ex.section}, {ex.title})\n", style="dim")
-    text.append(ex.question)
+    text.append(_words(f"  (§{ex.section}, {ex.title})\n", plain), style="dim")
+    text.append(_words(ex.question, plain))
     return text
 
 
@@ -25,15 +31,16 @@ def errata_panel(ex: Exercise, plain: bool = False) -> Panel | None:
     for e in ex.errata:
         t = Text()
         t.append("The notes print: ", style="bold")
-        t.append(e.printed + "\n")
+        t.append(_words(e.printed, plain) + "\n")
         t.append("It should be:    ", style="bold")
-        t.append(e.correct + "\n", style="green")
-        t.append(e.why, style="italic")
+        t.append(_words(e.correct, plain) + "\n", style="green")
+        t.append(_words(e.why, plain), style="italic")
         parts.append(t)
     for note in ex.notes:
-        parts.append(Text(note, style="italic"))
+        parts.append(Text(_words(note, plain), style="italic"))
     title = f"Errata ({len(ex.errata)})" if ex.errata else "Note"
     if ex.errata and ex.notes:
         title += " and notes"
     body = Group(*[item for p in parts for item in (p, Text(""))][:-1])
-    return Panel(body, title=title, border_style="yellow", expand=True)
+    frame = box.ASCII if plain else box.ROUNDED
+    return Panel(body, title=title, border_style="yellow", expand=True, box=frame)

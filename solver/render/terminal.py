@@ -14,7 +14,7 @@ from ..core.derivation import Derivation
 from ..core.vector import Vec3
 from ..core.working import Eq
 from ..printing import decimal, fmt
-from .words import step_sentence, title
+from .words import ascii_text, step_sentence, title
 
 
 def needs_decimal(value: Any) -> bool:
@@ -63,12 +63,15 @@ class DerivationView:
             line.append(tail, style="dim")
         yield line
 
+    def _words(self, text: str) -> str:
+        return ascii_text(text) if self.style == "ascii" else text
+
     def lines(self, width: int = 80) -> Iterator[Text]:
         show = partial(fmt, style=self.style)
-        yield Text(title(self.derivation, show), style="bold underline")
+        yield Text(self._words(title(self.derivation, show)), style="bold underline")
         for step in self.derivation:
             yield Text("")
-            yield Text(step_sentence(step, show))
+            yield Text(self._words(step_sentence(step, show)))
             for math in step.lines:
                 yield from self._lines(math, width)
 
