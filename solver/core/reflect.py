@@ -12,7 +12,7 @@ from .exact import sign, simplest
 from .results import Hit, NormalResult, ReflectResult, Solution
 from .sphere import solve_sphere
 from .vector import Vec3
-from .working import Dot, Norm, Over, Scaled, Sym, Terms, eq
+from .working import Dot, Norm, Over, Scaled, Squared, Sym, Terms, eq
 
 N, V, L, R = (Sym(s, vector=True) for s in "nvLR")
 PT, C = Sym("P", vector=True), Sym("C", vector=True)
@@ -62,7 +62,8 @@ def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane
         raise GeometryError("give the mirror either as a plane or as a normal vector, not both")
     direction = Ray(Vec3(0, 0, 0), direction).direction  # validates: non-zero, real
     raw = mirror.normal if mirror is not None else Plane(normal).normal
-    w = Working("reflect", direction=direction, mirror=mirror, normal=raw)
+    key = "reflect" if mirror is not None else "reflect-normal"
+    w = Working(key, direction=direction, mirror=mirror, normal=raw)
     if mirror is not None:
         w.step("reflect-mirror-normal", eq(N, raw), plane=mirror)
     else:
@@ -110,10 +111,14 @@ def sphere_normal(sphere: Sphere, point: Vec3) -> Solution:
             f"so it lies {where} it"
         )
     w = Working("normal", sphere=sphere, point=point)
-    w.step("normal-on-sphere", eq(Norm(Terms((PT, Scaled(-1, C))), True), sphere.r2))
     normal = point - sphere.centre
-    shown = point if sphere.at_origin() else Terms((point, Scaled(-1, sphere.centre)))
-    w.step("normal-vector", eq(N, Terms((PT, Scaled(-1, C))), shown, normal))
+    squares = Terms(tuple(Squared(c) for c in normal))
+    w.step("normal-on-sphere", eq(Norm(Terms((PT, Scaled(-1, C))), True), squares, sphere.r2))
+    if sphere.at_origin():
+        w.step("normal-vector", eq(N, Terms((PT, Scaled(-1, C))), normal))
+    else:
+        shown = Terms((point, Scaled(-1, sphere.centre)))
+        w.step("normal-vector", eq(N, Terms((PT, Scaled(-1, C))), shown, normal))
     unit = Vec3(*(simplest(c / sphere.radius) for c in normal))
     w.step("normal-unit", eq(N, Over(normal, sphere.radius), unit), unit=unit)
     result = NormalResult(point, normal, unit)

@@ -68,8 +68,9 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
         eq(poly, 0),
     )
     content = sp.gcd_list([a, b, c]) if all(x.is_Rational for x in (a, b, c)) else 1
-    if content not in (0, 1):
-        w.step("sphere-divide", eq(sp.expand(poly / content), 0), by=content)
+    if content not in (0, 1):  # the notes divide 14t² − 124t + 272 = 0 by 2
+        a, b, c = a / content, b / content, c / content
+        w.step("sphere-divide", eq(a * T**2 + b * T + c, 0), by=content)
     disc = simplest(b**2 - 4 * a * c)
     where = sign(disc)
     w.step(
