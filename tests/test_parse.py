@@ -147,6 +147,31 @@ def test_comma_as_decimal_point() -> None:
     assert err.message == "a comma cannot be a decimal point: '0,5'" and err.column == 2
 
 
+def test_comma_thousands_separator_hint() -> None:
+    err = parse_error(parse_number, "1,000")
+    assert err.hint == "write 1.000 (or the notes' 1·000) for a decimal, or 1000 for a whole number"
+
+
+def test_inequality_is_not_an_equation() -> None:
+    err = parse_error(parse_plane, "x ≥ 0")
+    assert (err.message, err.column) == ("'≥' is an inequality", 2)
+
+
+def test_sympy_factorisation_bug_becomes_a_limit_error() -> None:
+    from solver.parse.values import sympy_guard
+
+    with pytest.raises(LimitError, match="known sympy bug"), sympy_guard():
+        raise ValueError("1499999999 is not a prime factor of 2249999999999999999")
+    with pytest.raises(ValueError, match="unrelated"), sympy_guard():
+        raise ValueError("unrelated")
+    # sympy 1.14 raises a bare ValueError inside sqrt for this integer (sympy#28621)
+    try:
+        value = parse_number("√2249999999999999999")
+    except LimitError:
+        return
+    assert value**2 == 2249999999999999999
+
+
 def test_spaced_middle_dot_between_digits_is_ambiguous() -> None:
     err = parse_error(parse_number, "16 · 5")
     assert err.message == "'16 · 5' is ambiguous: a decimal or a product?"
@@ -400,6 +425,26 @@ def test_ray_errors() -> None:
     err = parse_error(parse_ray, "x = y, y = 0, z = t")
     assert err.message == "the ray's x-coordinate contains y: it may only contain t"
     assert parse_error(parse_ray, "3 + t").message.startswith("expected a ray")
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "(1, 0, 0) + t(1, 0, -2), t ∈ ℝ",
+        "(1, 0, 0) + t(1, 0, -2) where t in R",
+        "(1, 0, 0) + t(1, 0, -2), t ≥ 0",
+        "x = 1 + t, y = 0, z = -2t, t ∈ ℝ",
+        "P0 = (1, 0, 0), v = (1, 0, -2)",
+        "P₀ = (1, 0, 0) v = (1, 0, -2)",
+    ],
+)
+def test_parse_ray_annotations_and_named_parts(text: str) -> None:
+    assert parse_ray(text) == RAY
+
+
+def test_ray_refuses_other_ranges_of_t() -> None:
+    err = parse_error(parse_ray, "(1, 0, 0) + t(1, 0, -2), t ≥ 1")
+    assert err.message == "raysolve cannot restrict t with 't ≥ 1'" and err.column == 27
 
 
 def test_ray_zero_direction_is_a_geometry_error() -> None:

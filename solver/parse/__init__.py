@@ -5,10 +5,11 @@ roots with ``sp.sqrt`` of rationals, and only x, y, z, t become (real) Symbols.
 
 Public API: :func:`parse_number`, :func:`parse_vector`, :func:`parse_ray`, :func:`parse_plane`,
 :func:`parse_box`, :func:`parse_sphere`, :func:`parse_expression`, :func:`parse_equation`; and,
-to build other grammars (answers) on the same rules, :class:`Parser`, :func:`tokenize`,
-:class:`Token`, :class:`Equation`, :class:`Word`, :class:`Located`.
+to build other grammars (answers) on the same rules, :class:`Parser` (on a :class:`Cursor`),
+:func:`tokenize`, :class:`Token`, :class:`Equation`, :class:`Word`, :class:`Located`.
 """
 
+from .cursor import Cursor
 from .expr import (
     KEYWORDS,
     SYMBOLS,
@@ -41,6 +42,7 @@ __all__ = [
     "MAX_POWER",
     "SYMBOLS",
     "VARIABLES",
+    "Cursor",
     "Equation",
     "Item",
     "Located",

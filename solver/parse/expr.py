@@ -21,184 +21,45 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
-from typing import Generic, TypeVar
+from typing import TypeVar
 
 import sympy as sp
 
 from ..core.vector import Vec3
-from ..errors import LimitError, ParseError
+from ..errors import LimitError
+from . import ops
 from . import values as V
-from .tokens import Token, tokenize
+from .cursor import KEYWORDS, SYMBOLS, VARIABLES, Cursor, Equation, Item, Located, Word
+from .tokens import Token
 from .values import Term, Value, VecTerm, unwrap
 
-VARIABLES = ("x", "y", "z", "t")
-SYMBOLS: dict[str, sp.Symbol] = {name: sp.Symbol(name, real=True) for name in VARIABLES}
 X, Y, Z, T = (SYMBOLS[n] for n in VARIABLES)
-
-#: Words that end an expression (the objects' keywords); a Parser may add more.
-KEYWORDS = frozenset(
-    {"point", "through", "normal", "origin", "start", "from", "direction", "dir", "centre"}
-    | {"center", "radius", "to", "and", "between", "corners", "in", "where"}
-)
 
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
 _VAR_DIGITS = re.compile(r"([xyzt])(\d+)\Z")
 _T = TypeVar("_T")
 
-
-@dataclass(frozen=True)
-class Equation:
-    """``lhs = rhs`` as sympy values (scalars or Vec3), with the columns it spans."""
-
-    lhs: sp.Expr | Vec3
-    rhs: sp.Expr | Vec3
-    column: int = 0
-    end: int = 0
-
-
-@dataclass(frozen=True)
-class Word:
-    """A bare word in a sequence (``front``, ``miss``), lower-cased."""
-
-    text: str
-    column: int = 0
+__all__ = [
+    "KEYWORDS",
+    "SYMBOLS",
+    "VARIABLES",
+    "Equation",
+    "Item",
+    "Located",
+    "Parser",
+    "Word",
+    "parse_equation",
+    "parse_expression",
+]
 
 
-@dataclass(frozen=True)
-class Located(Generic[_T]):
-    """An item of a sequence and the columns [column, end) it came from."""
+class Parser(Cursor):
+    """The grammar's rules as methods on a :class:`Cursor` (same constructor arguments).
 
-    value: _T
-    column: int
-    end: int
-
-
-Item = sp.Expr | Vec3 | Equation | Word
-
-
-class Parser:
-    """A cursor over the tokens of ``text`` with the grammar's rules as methods.
-
-    ``variables`` are the names that become symbols (a subset of x, y, z, t); ``words`` are
-    extra keywords that end an expression; ``what`` names the thing being read and ``hint`` says
-    how to write it, for error messages.
+    Build another grammar (answers, scenes) by calling :meth:`sequence`, :meth:`item`,
+    :meth:`equation`, :meth:`expression`, :meth:`scalar`, :meth:`vector`, :meth:`accept_word`
+    and :meth:`expect_end` on it.
     """
-
-    def __init__(
-        self,
-        text: str,
-        variables: Iterable[str] = VARIABLES,
-        *,
-        words: Iterable[str] = (),
-        what: str = "an expression",
-        hint: str = "",
-    ) -> None:
-        self.text = text
-        self.variables = tuple(variables)
-        unknown = set(self.variables) - set(VARIABLES)
-        if unknown:
-            raise ValueError(f"unsupported variables {sorted(unknown)}: use some of {VARIABLES}")
-        self.words = KEYWORDS | {w.lower() for w in words}
-        self.what = what
-        self.hint = hint
-        self.tokens: list[Token] = tokenize(text)
-        self.i = 0
-        if self.at("end"):
-            raise ParseError(f"the input is empty: expected {what}", text, 0, hint)
-
-    # ----- the cursor -------------------------------------------------------------------------
-
-    def peek(self, k: int = 0) -> Token:
-        return self.tokens[min(self.i + k, len(self.tokens) - 1)]
-
-    @property
-    def previous(self) -> Token | None:
-        return self.tokens[self.i - 1] if self.i > 0 else None
-
-    def advance(self) -> Token:
-        tok = self.tokens[self.i]
-        if tok.kind != "end":
-            self.i += 1
-        return tok
-
-    def at(self, kind: str, text: str | None = None) -> bool:
-        tok = self.peek()
-        return tok.kind == kind and (text is None or tok.text == text)
-
-    def accept(self, kind: str, text: str | None = None) -> Token | None:
-        return self.advance() if self.at(kind, text) else None
-
-    def at_word(self, *words: str) -> bool:
-        tok = self.peek()
-        return tok.kind == "name" and tok.text.lower() in words
-
-    def accept_word(self, *words: str) -> Token | None:
-        return self.advance() if self.at_word(*words) else None
-
-    def at_end(self) -> bool:
-        return self.at("end")
-
-    def error(self, message: str, where: Token | int | None = None, hint: str | None = None):
-        """A ParseError at a token (default: the next one) or a column."""
-        if where is None:
-            where = self.peek()
-        column = where.pos if isinstance(where, Token) else where
-        return ParseError(message, self.text, column, self.hint if hint is None else hint)
-
-    def expect(self, kind: str, text: str | None = None, message: str = "") -> Token:
-        if self.at(kind, text):
-            return self.advance()
-        want = f"'{text or kind}'"
-        raise self.error(message or f"expected {want} but found {self.peek()}")
-
-    def expect_end(self) -> None:
-        """Fail unless every token has been read."""
-        if self.at_end():
-            return
-        if self.at(","):
-            self.check_comma_decimal(self.i)
-        tok = self.peek()
-        raise self.error(f"unexpected {tok} after the end of {self.what}", tok)
-
-    def tight_comma(self, index: int) -> bool:
-        """Whether the ',' at token ``index`` touches a number on each side, as in 16,5."""
-        tok = self.tokens[index]
-        before, after = self.tokens[index - 1] if index else None, self.tokens[index + 1]
-        return (
-            before is not None
-            and before.kind == "num"
-            and after.kind == "num"
-            and before.end == tok.pos
-            and after.pos == tok.end
-        )
-
-    def check_comma_decimal(self, index: int) -> None:
-        """Raise if the ',' at token ``index`` looks like a decimal comma (16,5 but not 1,2,3)."""
-        later = self.tokens[index + 2] if index + 2 < len(self.tokens) else None
-        if self.tight_comma(index) and not (later is not None and later.kind == ","):
-            self.comma_decimal_error(index)
-
-    def comma_decimal_error(self, index: int) -> None:
-        tok, before, after = self.tokens[index], self.tokens[index - 1], self.tokens[index + 1]
-        raise self.error(
-            f"a comma cannot be a decimal point: '{before.text},{after.text}'",
-            tok,
-            f"write {before.text}.{after.text} (or the notes' {before.text}·{after.text})",
-        )
-
-    def skip_label(self) -> bool:
-        """Skip a leading name such as ``P =``, ``P(t) =``, ``v =``, ``Π:`` (not ``x =``)."""
-        tok = self.peek()
-        if tok.kind != "name" or tok.text in VARIABLES or tok.text.lower() in self.words:
-            return False
-        if self.peek(1).kind in ("=", ":"):
-            self.i += 2
-            return True
-        if [self.peek(k).kind for k in (1, 3, 4)] == ["(", ")", "="] and self.peek(2).text == "t":
-            self.i += 5
-            return True
-        return False
 
     # ----- public grammar ---------------------------------------------------------------------
 
@@ -230,13 +91,17 @@ class Parser:
         """``expression = expression``."""
         start = self.peek()
         lhs = self.expression()
+        if self.at("rel"):
+            raise self.error(
+                f"'{self.source(self.peek())}' is an inequality", hint="write an equation with '='"
+            )
         if not self.at("="):
             raise self.error(f"expected '=' but found {self.peek()}")
         self.advance()
         rhs = self.expression()
         if self.at("="):
             raise self.error("two '=' signs in one equation", hint="separate equations with commas")
-        return Equation(unwrap(lhs), unwrap(rhs), start.pos, self._end_column())
+        return Equation(unwrap(lhs), unwrap(rhs), start.pos, self.end_column())
 
     def item(self) -> Item:
         """A word (any name that cannot start an expression), an equation, or an expression."""
@@ -247,7 +112,7 @@ class Parser:
         lhs = self.expression()
         if self.accept("="):
             rhs = self.expression()
-            return Equation(unwrap(lhs), unwrap(rhs), tok.pos, self._end_column())
+            return Equation(unwrap(lhs), unwrap(rhs), tok.pos, self.end_column())
         return unwrap(lhs)
 
     def sequence(self, item: Callable[[], _T] | None = None) -> list[Located[_T]]:
@@ -257,7 +122,7 @@ class Parser:
         while True:
             start = self.peek().pos
             value = read()
-            items.append(Located(value, start, self._end_column()))  # type: ignore[arg-type]
+            items.append(Located(value, start, self.end_column()))  # type: ignore[arg-type]
             if self.at(",") or self.at(";"):
                 self.check_comma_decimal(self.i)
                 self.advance()
@@ -266,9 +131,6 @@ class Parser:
                 return items
             if self.at_end():
                 return items
-
-    def _end_column(self) -> int:
-        return self.previous.end if self.previous else 0
 
     # ----- expression grammar -----------------------------------------------------------------
 
@@ -417,29 +279,6 @@ class Parser:
             arg = V.neg(arg)
         return self._root(arg, tok)
 
-    def _root(self, arg: Value, tok: Token) -> Term:
-        if isinstance(arg, VecTerm):
-            raise self.error("cannot take the square root of a vector", tok)
-        value = arg.expr
-        if value.free_symbols:
-            names = ", ".join(sorted(str(s) for s in value.free_symbols))
-            raise self.error(
-                f"√ of an expression with {names} in it",
-                tok,
-                "raysolve takes square roots of numbers only",
-            )
-        if not value.is_Rational:
-            raise LimitError(
-                f"a surd inside a surd (column {tok.pos + 1}) is not supported: "
-                "raysolve takes square roots of rational numbers only"
-            )
-        if value < 0:
-            raise LimitError(
-                f"√({value}) at column {tok.pos + 1} is not a real number: "
-                "raysolve works with real numbers only"
-            )
-        return Term(sp.sqrt(value))
-
     def _name(self) -> Value:
         tok = self.advance()
         name = tok.text
@@ -480,81 +319,36 @@ class Parser:
             "1/2, 0.5 and 0·5",
         )
 
-    # ----- operations with their type errors ---------------------------------------------------
+    # ----- operations, with their errors placed at the operator ---------------------------------
 
     def _add(self, a: Value, b: Value, tok: Token) -> Value:
-        sign = -1 if tok.text == "-" else 1
-        if isinstance(a, Term) and isinstance(b, Term):
-            return V.add(a, b, sign)
-        if isinstance(a, VecTerm) and isinstance(b, VecTerm):
-            return VecTerm(tuple(V.add(p, q, sign) for p, q in zip(a.items, b.items, strict=True)))  # type: ignore[arg-type]
-        raise self.error(
-            f"cannot {'add' if sign > 0 else 'subtract'} a number and a vector",
-            tok,
-            "write a vector as (1, 0, -2) and a ray as (1, 0, 0) + t(1, 0, -2)",
-        )
+        return self._apply(tok, ops.add, a, b, -1 if tok.text == "-" else 1)
 
     def _mul(self, a: Value, b: Value, tok: Token) -> Value:
-        if isinstance(a, Term) and isinstance(b, Term):
-            return V.mul(a, b)
-        if isinstance(a, VecTerm) and isinstance(b, VecTerm):
-            raise self.error(
-                "cannot multiply two vectors",
-                tok,
-                "multiply a vector by a number, as in t(1, 0, -2)",
-            )
-        k, vec = (a, b) if isinstance(a, Term) else (b, a)
-        return VecTerm(tuple(V.mul(k, c) for c in vec.items))  # type: ignore[union-attr,arg-type]
+        return self._apply(tok, ops.mul, a, b)
 
     def _div(self, a: Value, b: Value, tok: Token) -> Value:
-        if isinstance(b, VecTerm):
-            raise self.error("cannot divide by a vector", tok)
-        if b.expr.free_symbols:
-            names = ", ".join(sorted(str(s) for s in b.expr.free_symbols))
-            raise self.error(
-                f"cannot divide by an expression with {names} in it",
-                tok,
-                "divide by numbers only, e.g. x/2",
-            )
-        if V.is_zero(b.expr):
-            raise self.error("division by zero", tok)
-        if isinstance(a, VecTerm):
-            return VecTerm(tuple(V.div(c, b) for c in a.items))  # type: ignore[arg-type]
-        return V.div(a, b)
+        return self._apply(tok, ops.div, a, b)
 
     def _raise(self, base: Value, exponent: Value, tok: Token) -> Value:
-        """base ** exponent, refusing anything but a whole exponent 0 … MAX_POWER."""
-        hint = f"use whole-number powers from 0 to {V.MAX_POWER}, such as x^2 or x²"
-        if isinstance(exponent, VecTerm):
-            raise self.error("an exponent cannot be a vector", tok, hint)
-        e = exponent.expr
-        if e.free_symbols:
-            raise self.error("an exponent must be a number, not an expression", tok, hint)
-        if not e.is_Rational:
-            raise self.error(f"the exponent {e} is not a whole number", tok, hint)
-        if not e.is_Integer:
-            raise self.error(
-                f"the exponent {e} is a fraction", tok, "write sqrt(…) or √ for a square root"
-            )
-        if e < 0:
-            raise self.error(
-                f"the exponent {e} is negative", tok, "write a fraction instead, such as 1/2^3"
-            )
-        if e > V.MAX_POWER:
-            shown = str(e) if len(str(e)) <= 12 else f"{str(e)[:6]}…"
-            raise LimitError(
-                f"the exponent {shown} (column {tok.pos + 1}) is too large: raysolve allows "
-                f"powers up to {V.MAX_POWER}"
-            )
-        if isinstance(base, VecTerm):
-            raise self.error("a vector cannot be raised to a power", tok)
-        return V.power(base, int(e))
+        return self._apply(tok, ops.power, base, exponent, tok.pos)
+
+    def _root(self, arg: Value, tok: Token) -> Term:
+        return self._apply(tok, ops.root, arg, tok.pos)  # type: ignore[return-value]
+
+    def _apply(self, tok: Token, op: Callable[..., Value], *args: object) -> Value:
+        try:
+            with V.sympy_guard():
+                return op(*args)
+        except ops.Problem as problem:
+            raise self.error(problem.message, tok, problem.hint) from None
 
 
 def _superscript(digits: str) -> str:
     return "".join("⁰¹²³⁴⁵⁶⁷⁸⁹"[int(d)] for d in digits)
 
 
+@V.guarded
 def parse_expression(text: str, variables: Iterable[str] = VARIABLES) -> sp.Expr:
     """A scalar expression in ``variables`` (symbols are real: ``Symbol('t', real=True)``)."""
     p = Parser(text, variables, what="an expression", hint="write an expression such as 2x - z")
@@ -563,6 +357,7 @@ def parse_expression(text: str, variables: Iterable[str] = VARIABLES) -> sp.Expr
     return value
 
 
+@V.guarded
 def parse_equation(text: str, variables: Iterable[str] = VARIABLES) -> tuple[sp.Expr, sp.Expr]:
     """A scalar equation ``lhs = rhs`` → (lhs, rhs); use :meth:`Parser.equation` for vectors."""
     p = Parser(text, variables, what="an equation", hint="write an equation such as 3t = 2")

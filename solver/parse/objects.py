@@ -17,14 +17,16 @@ from .forms import (
     sphere_from_equation,
 )
 from .tokens import Token
-from .values import Term, VecTerm
+from .values import Term, VecTerm, guarded
 
 NUMBER_HINT = "write an exact number such as 2, -1/2, 0.5, 16·5 or 1/√6"
 VECTOR_HINT = "write a vector as (1, 0, -2) or (1/√6, 1/√6, 2/√6)"
 RAY_HINT = "write a ray as (1, 0, 0) + t(1, 0, -2)"
-_SEPARATORS = (",", ";")
+_ORIGIN = ("origin", "start", "from", "p0", "p_0", "p₀")
+_DIRECTION = ("direction", "dir", "v")
 
 
+@guarded
 def parse_number(text: str) -> sp.Expr:
     """An exact real constant: ``16·5`` → 33/2, ``1/√6``, ``2.5e-3`` → 1/400."""
     p = Parser(text, (), what="a number", hint=NUMBER_HINT)
@@ -36,6 +38,7 @@ def parse_number(text: str) -> sp.Expr:
     return value.expr
 
 
+@guarded
 def parse_vector(text: str) -> Vec3:
     """An exact vector or point: ``(1/√6, 1/√6, 2/√6)``, ``(0, 0·6, 0·8)``, ``v = (1, 0, -2)``."""
     p = Parser(text, (), what="a vector", hint=VECTOR_HINT)
@@ -45,20 +48,22 @@ def parse_vector(text: str) -> Vec3:
     return vec
 
 
+@guarded
 def parse_ray(text: str) -> Ray:
     """A ray, written ``(1, 0, 0) + t(1, 0, -2)``, ``P = (1, 0, 0) + t·(1, 0, −2)``,
     ``(1 + t, 0, -2t)``, ``x = 1 + t, y = 0, z = -2t`` or ``origin (1, 0, 0) direction (1, 0, -2)``.
     """
-    p = Parser(text, VARIABLES, what="a ray", hint=RAY_HINT)
-    p.skip_label()
-    if p.at_word("origin", "start", "from", "direction", "dir"):
+    p = Parser(text, VARIABLES, words=_ORIGIN + _DIRECTION, what="a ray", hint=RAY_HINT)
+    if p.at_word(*_ORIGIN, *_DIRECTION):
         return _ray_keywords(p)
+    p.skip_label()
     if p.peek().kind == "name" and p.peek().text in AXES and p.peek(1).kind == "=":
         return _ray_parametric(p)
     tok = p.peek()
     value = p.expression()
     if p.at("="):
         raise p.error("expected a ray, not an equation", p.peek())
+    _ray_domain(p)
     p.expect_end()
     if not isinstance(value, VecTerm):
         raise p.error("expected a ray, but this is a single number or expression", tok)
@@ -67,8 +72,10 @@ def parse_ray(text: str) -> Ray:
 
 def _ray_parametric(p: Parser) -> Ray:
     coords: dict[int, tuple[sp.Expr, int]] = {}
-    for item in p.sequence(p.equation):
+    for item in p.sequence(lambda: None if _ray_domain(p) else p.equation()):
         eq = item.value
+        if eq is None:
+            continue
         lhs, rhs = eq.lhs, eq.rhs
         if rhs in (X, Y, Z) and lhs not in (X, Y, Z):
             lhs, rhs = rhs, lhs
@@ -96,10 +103,12 @@ def _ray_parametric(p: Parser) -> Ray:
 def _ray_keywords(p: Parser) -> Ray:
     found: dict[str, Vec3] = {}
     while not p.at_end():
-        kw = p.accept_word("origin", "start", "from", "direction", "dir")
+        if _ray_domain(p):
+            continue
+        kw = p.accept_word(*_ORIGIN, *_DIRECTION)
         if kw is None:
             raise p.error(f"expected 'origin' or 'direction' but found {p.peek()}")
-        role = "origin" if kw.text.lower() in ("origin", "start", "from") else "direction"
+        role = "origin" if kw.text.lower() in _ORIGIN else "direction"
         if role in found:
             raise p.error(f"the ray's {role} is given twice", kw)
         p.accept("=") or p.accept(":")
@@ -113,6 +122,31 @@ def _ray_keywords(p: Parser) -> Ray:
                 "write origin (1, 0, 0) direction (1, 0, -2)",
             )
     return Ray(found["origin"], found["direction"])
+
+
+def _ray_domain(p: Parser) -> bool:
+    """Read a trailing ``t ∈ ℝ`` / ``where t in R`` / ``t ≥ 0`` (it does not change the ray)."""
+    start = p.i
+    if p.at(",") or p.at(";"):
+        p.advance()
+    p.accept_word("where", "for")
+    if not p.at("name", "t") or not (p.peek(1).kind == "rel" or p.at_word_at(1, "in", "∈")):
+        p.i = start
+        return False
+    p.advance()
+    relation = p.advance()
+    if relation.kind == "rel":
+        bound = p.peek()
+        if relation.text not in (">=", ">") or bound.kind != "num" or bound.value != 0:
+            raise p.error(
+                f"raysolve cannot restrict t with 't {p.source(relation)} {bound.text}'",
+                relation,
+                "leave it out: raysolve solves for every t and says which roots have t ≥ 0",
+            )
+    elif not p.at_word("r", "ℝ", "reals"):
+        raise p.error(f"expected ℝ after '{relation.text}' but found {p.peek()}")
+    p.advance()
+    return True
 
 
 def _ray_from(p: Parser, components: list[sp.Expr], columns: list[int]) -> Ray:
@@ -141,6 +175,7 @@ def _ray_from(p: Parser, components: list[sp.Expr], columns: list[int]) -> Ray:
     return Ray(Vec3(*origin), Vec3(*direction))
 
 
+@guarded
 def parse_plane(text: str) -> Plane:
     """A plane, kept in its written form: ``x + 2y - z - 3 = 0`` → Plane((1, 2, -1), -3, 0);
     also ``point (0, 0, 0) normal (0, 0, 1)``."""
@@ -167,6 +202,7 @@ def parse_plane(text: str) -> Plane:
     return plane_from_equation(eq, p)
 
 
+@guarded
 def parse_box(text: str) -> Box:
     """An axis-aligned box: six planes ``x = 0, x = 5, y = 0, y = 4, z = 0, z = -2`` (any
     order) or corners ``(0, 0, -2) to (5, 4, 0)``."""
@@ -185,6 +221,7 @@ def parse_box(text: str) -> Box:
     return box_from_faces(faces, p)
 
 
+@guarded
 def parse_sphere(text: str) -> Sphere:
     """A sphere: ``x^2 + y^2 + z^2 = 16.5``, ``(x - 1)^2 + (y + 2)^2 + z^2 = 9``, the expanded
     ``x^2 + y^2 + z^2 - 2x + 4y = 4``, or ``centre (1, -2, 0) radius 3`` / ``… r^2 = 9``."""

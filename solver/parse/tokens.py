@@ -24,6 +24,7 @@ MINUS = "-\u2212\u2010\u2011\u2012\u2013\u2014\u2015\ufe63\uff0d"  # - − ‐ �
 DOTS = "\u00b7\u22c5\u2219"  # · ⋅ ∙ : decimal point between digits, times elsewhere
 TIMES = "*\u00d7" + DOTS  # * ×
 DIVIDE = "/\u00f7\u2215"  # / ÷ ∕
+SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
 SUPERSCRIPTS = {c: i for i, c in enumerate("⁰¹²³⁴⁵⁶⁷⁸⁹")}
 OPENERS = {"(": ")", "[": "]", "{": "}"}
 CLOSERS = {v: k for k, v in OPENERS.items()}
@@ -33,10 +34,11 @@ CLOSERS = {v: k for k, v in OPENERS.items()}
 class Token:
     """One token.
 
-    ``kind`` is one of ``num``, ``name``, ``op`` (``text`` is ``+ - * / ^``), ``sup`` (a
-    superscript power, ``value`` the int), ``sqrt`` (√), ``(``, ``)``, ``,``, ``;``, ``=``, ``:``
-    or ``end``. ``pos``/``end`` are columns into the original text. ``plain`` marks a number
-    written as bare digits (no point, no exponent). ``newline`` says a line break precedes it.
+    ``kind`` is one of ``num``, ``name`` (also ``∈``), ``op`` (``text`` is ``+ - * / ^``),
+    ``sup`` (a superscript power, ``value`` the int), ``sqrt`` (√), ``rel`` (``text`` is
+    ``< > <= >=``), ``(``, ``)``, ``,``, ``;``, ``=``, ``:`` or ``end``; ``text`` is normalised
+    (``−`` is ``-``) while ``pos``/``end`` are columns into the original text. ``plain`` marks a
+    number written as bare digits (no point, no exponent). ``newline``: a line break precedes it.
     """
 
     kind: str
@@ -135,6 +137,11 @@ class _Lexer:
             elif c == "=":
                 self.i += 2 if text.startswith("==", start) else 1
                 self.add("=", "=", start, self.i)
+            elif c in "<>≤≥":
+                self.relation(start)
+            elif c == "∈":
+                self.i += 1
+                self.add("name", c, start, self.i)
             else:
                 raise self.error(f"unexpected character '{c}'", start, _char_hint(c))
         if self.stack:
@@ -204,10 +211,20 @@ class _Lexer:
     def name(self) -> None:
         text, start = self.text, self.i
         while self.i < len(text) and (
-            text[self.i].isalpha() or text[self.i] == "_" or text[self.i] in DIGITS
+            text[self.i].isalpha() or text[self.i] in "_" + DIGITS + SUBSCRIPTS
         ):
             self.i += 1
         self.add("name", text[start : self.i], start, self.i)
+
+    def relation(self, start: int) -> None:
+        """``<``, ``>``, ``≤``, ``≥``, ``<=``, ``>=`` (only a ray's ``t ≥ 0`` uses them)."""
+        c = self.text[start]
+        op = {"≤": "<=", "≥": ">="}.get(c, c)
+        self.i += 1
+        if c in "<>" and self.text.startswith("=", self.i):
+            op += "="
+            self.i += 1
+        self.add("rel", op, start, self.i)
 
     def superscript(self) -> None:
         start = self.i
@@ -268,8 +285,6 @@ class _Lexer:
 
 
 def _char_hint(c: str) -> str:
-    if c in "<>≤≥":
-        return "raysolve reads equations with '=', not inequalities"
     if c in "'\"`":
         return "leave out quotes"
     return "use digits, x, y, z, t, + − × / ^ √ and brackets"

@@ -8,13 +8,20 @@ value grow checks the limits first and raises :class:`~solver.errors.LimitError`
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
+from functools import wraps
 from math import comb
+from typing import ParamSpec, TypeVar
 
 import sympy as sp
 
 from ..core.vector import Vec3
-from ..errors import LimitError
+from ..errors import LimitError, RaysolveError
+
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
 
 MAX_POWER = 4  # the largest exponent
 MAX_DEGREE = 4  # the largest total degree of a polynomial in x, y, z, t
@@ -117,3 +124,31 @@ def is_zero(expr: sp.Expr) -> bool:
     if expr.is_zero is not None:
         return bool(expr.is_zero)
     return sp.expand(sp.radsimp(expr)) == 0
+
+
+@contextmanager
+def sympy_guard() -> Iterator[None]:
+    """Turn sympy 1.14's factorisation bug (sympy#28621, some integers of 19+ digits under √)
+    into a LimitError instead of a bare ValueError."""
+    try:
+        yield
+    except RaysolveError:
+        raise
+    except ValueError as err:
+        if "is not a prime factor of" not in str(err):
+            raise
+        raise LimitError(
+            "sympy cannot take the square root of a number this large (a known sympy bug): "
+            "use smaller numbers"
+        ) from err
+
+
+def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
+    """Run ``func`` inside :func:`sympy_guard`."""
+
+    @wraps(func)
+    def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+        with sympy_guard():
+            return func(*args, **kwargs)
+
+    return wrapper

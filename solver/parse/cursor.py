@@ -1,0 +1,188 @@
+"""The token cursor every grammar here is built on, and the small result types they share."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Generic, TypeVar
+
+import sympy as sp
+
+from ..core.vector import Vec3
+from ..errors import ParseError
+from .tokens import Token, tokenize
+
+VARIABLES = ("x", "y", "z", "t")
+SYMBOLS: dict[str, sp.Symbol] = {name: sp.Symbol(name, real=True) for name in VARIABLES}
+
+#: Words that end an expression (the objects' keywords); a grammar may add more.
+KEYWORDS = frozenset(
+    {"point", "through", "normal", "origin", "start", "from", "direction", "dir", "centre"}
+    | {"center", "radius", "to", "and", "between", "corners", "in", "∈", "where", "for"}
+)
+
+_T = TypeVar("_T")
+
+
+@dataclass(frozen=True)
+class Equation:
+    """``lhs = rhs`` as sympy values (scalars or Vec3), with the columns it spans."""
+
+    lhs: sp.Expr | Vec3
+    rhs: sp.Expr | Vec3
+    column: int = 0
+    end: int = 0
+
+
+@dataclass(frozen=True)
+class Word:
+    """A bare word in a sequence (``front``, ``miss``), lower-cased."""
+
+    text: str
+    column: int = 0
+
+
+@dataclass(frozen=True)
+class Located(Generic[_T]):
+    """An item of a sequence and the columns [column, end) it came from."""
+
+    value: _T
+    column: int
+    end: int
+
+
+Item = sp.Expr | Vec3 | Equation | Word
+
+
+class Cursor:
+    """A position in the tokens of ``text``, with look-ahead, matching and placed errors.
+
+    ``variables`` are the names that become symbols (a subset of x, y, z, t); ``words`` are
+    extra keywords that end an expression; ``what`` names the thing being read and ``hint`` says
+    how to write it, for error messages.
+    """
+
+    def __init__(
+        self,
+        text: str,
+        variables: Iterable[str] = VARIABLES,
+        *,
+        words: Iterable[str] = (),
+        what: str = "an expression",
+        hint: str = "",
+    ) -> None:
+        self.text = text
+        self.variables = tuple(variables)
+        unknown = set(self.variables) - set(VARIABLES)
+        if unknown:
+            raise ValueError(f"unsupported variables {sorted(unknown)}: use some of {VARIABLES}")
+        self.words = KEYWORDS | {w.lower() for w in words}
+        self.what = what
+        self.hint = hint
+        self.tokens: list[Token] = tokenize(text)
+        self.i = 0
+        if self.at("end"):
+            raise ParseError(f"the input is empty: expected {what}", text, 0, hint)
+
+    def peek(self, k: int = 0) -> Token:
+        return self.tokens[min(self.i + k, len(self.tokens) - 1)]
+
+    @property
+    def previous(self) -> Token | None:
+        return self.tokens[self.i - 1] if self.i > 0 else None
+
+    def advance(self) -> Token:
+        tok = self.tokens[self.i]
+        if tok.kind != "end":
+            self.i += 1
+        return tok
+
+    def at(self, kind: str, text: str | None = None) -> bool:
+        tok = self.peek()
+        return tok.kind == kind and (text is None or tok.text == text)
+
+    def accept(self, kind: str, text: str | None = None) -> Token | None:
+        return self.advance() if self.at(kind, text) else None
+
+    def at_word(self, *words: str) -> bool:
+        return self.at_word_at(0, *words)
+
+    def source(self, tok: Token) -> str:
+        """The original text of a token (``text`` is normalised: ``−`` becomes ``-``)."""
+        return self.text[tok.pos : tok.end]
+
+    def at_word_at(self, k: int, *words: str) -> bool:
+        """Whether the token ``k`` ahead is one of ``words`` (lower-cased)."""
+        tok = self.peek(k)
+        return tok.kind == "name" and tok.text.lower() in words
+
+    def accept_word(self, *words: str) -> Token | None:
+        return self.advance() if self.at_word(*words) else None
+
+    def at_end(self) -> bool:
+        return self.at("end")
+
+    def error(self, message: str, where: Token | int | None = None, hint: str | None = None):
+        """A ParseError at a token (default: the next one) or a column."""
+        if where is None:
+            where = self.peek()
+        column = where.pos if isinstance(where, Token) else where
+        return ParseError(message, self.text, column, self.hint if hint is None else hint)
+
+    def expect(self, kind: str, text: str | None = None, message: str = "") -> Token:
+        if self.at(kind, text):
+            return self.advance()
+        want = f"'{text or kind}'"
+        raise self.error(message or f"expected {want} but found {self.peek()}")
+
+    def expect_end(self) -> None:
+        """Fail unless every token has been read."""
+        if self.at_end():
+            return
+        if self.at(","):
+            self.check_comma_decimal(self.i)
+        tok = self.peek()
+        raise self.error(f"unexpected {tok} after the end of {self.what}", tok)
+
+    def tight_comma(self, index: int) -> bool:
+        """Whether the ',' at token ``index`` touches a number on each side, as in 16,5."""
+        tok = self.tokens[index]
+        before, after = self.tokens[index - 1] if index else None, self.tokens[index + 1]
+        return (
+            before is not None
+            and before.kind == "num"
+            and after.kind == "num"
+            and before.end == tok.pos
+            and after.pos == tok.end
+        )
+
+    def check_comma_decimal(self, index: int) -> None:
+        """Raise if the ',' at token ``index`` looks like a decimal comma (16,5 but not 1,2,3)."""
+        later = self.tokens[index + 2] if index + 2 < len(self.tokens) else None
+        if self.tight_comma(index) and not (later is not None and later.kind == ","):
+            self.comma_decimal_error(index)
+
+    def comma_decimal_error(self, index: int) -> None:
+        tok, before, after = self.tokens[index], self.tokens[index - 1], self.tokens[index + 1]
+        a, b = before.text, after.text
+        hint = f"write {a}.{b} (or the notes' {a}·{b})"
+        if len(b) == 3 and before.plain and after.plain:
+            hint += f" for a decimal, or {a}{b} for a whole number"
+        raise self.error(f"a comma cannot be a decimal point: '{a},{b}'", tok, hint)
+
+    def skip_label(self) -> bool:
+        """Skip a leading name such as ``P =``, ``P(t) =``, ``v =``, ``Π:`` (not ``x =``)."""
+        tok = self.peek()
+        if tok.kind != "name" or tok.text in VARIABLES or tok.text.lower() in self.words:
+            return False
+        if self.peek(1).kind in ("=", ":"):
+            self.i += 2
+            return True
+        if [self.peek(k).kind for k in (1, 3, 4)] == ["(", ")", "="] and self.peek(2).text == "t":
+            self.i += 5
+            return True
+        return False
+
+    def end_column(self) -> int:
+        """The column just after the last token read."""
+        return self.previous.end if self.previous else 0

@@ -1,0 +1,114 @@
+"""Arithmetic on parsed values (scalars and vectors) with the grammar's type rules and limits.
+
+A rule broken by the *kind* of value (a vector to a power, a division by x) raises
+:class:`Problem`, which the parser turns into a ParseError at the operator's column; a value
+too big for the engine raises :class:`~solver.errors.LimitError` at once.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import LimitError
+from . import values as V
+from .values import Term, Value, VecTerm
+
+
+class Problem(Exception):
+    """A value-level error: ``message`` and ``hint``, placed by the parser."""
+
+    def __init__(self, message: str, hint: str | None = None) -> None:
+        super().__init__(message)
+        self.message = message
+        self.hint = hint
+
+
+def add(a: Value, b: Value, sign: int) -> Value:
+    """a + b or a − b (``sign`` −1): two scalars or two vectors."""
+    if isinstance(a, Term) and isinstance(b, Term):
+        return V.add(a, b, sign)
+    if isinstance(a, VecTerm) and isinstance(b, VecTerm):
+        return VecTerm(tuple(V.add(p, q, sign) for p, q in zip(a.items, b.items, strict=True)))  # type: ignore[arg-type]
+    raise Problem(
+        f"cannot {'add' if sign > 0 else 'subtract'} a number and a vector",
+        "write a vector as (1, 0, -2) and a ray as (1, 0, 0) + t(1, 0, -2)",
+    )
+
+
+def mul(a: Value, b: Value) -> Value:
+    """a·b: scalars, or a scalar and a vector."""
+    if isinstance(a, Term) and isinstance(b, Term):
+        return V.mul(a, b)
+    if isinstance(a, VecTerm) and isinstance(b, VecTerm):
+        raise Problem(
+            "cannot multiply two vectors",
+            "multiply a vector by a number, as in t(1, 0, -2)",
+        )
+    k, vec = (a, b) if isinstance(a, Term) else (b, a)
+    return VecTerm(tuple(V.mul(k, c) for c in vec.items))  # type: ignore[union-attr,arg-type]
+
+
+def div(a: Value, b: Value) -> Value:
+    """a / b for a non-zero constant b."""
+    if isinstance(b, VecTerm):
+        raise Problem("cannot divide by a vector")
+    if b.expr.free_symbols:
+        names = ", ".join(sorted(str(s) for s in b.expr.free_symbols))
+        raise Problem(
+            f"cannot divide by an expression with {names} in it",
+            "divide by numbers only, e.g. x/2",
+        )
+    if V.is_zero(b.expr):
+        raise Problem("division by zero")
+    if isinstance(a, VecTerm):
+        return VecTerm(tuple(V.div(c, b) for c in a.items))  # type: ignore[arg-type]
+    return V.div(a, b)
+
+
+def power(base: Value, exponent: Value, column: int) -> Value:
+    """base ** exponent, refusing anything but a whole exponent 0 … MAX_POWER."""
+    hint = f"use whole-number powers from 0 to {V.MAX_POWER}, such as x^2 or x²"
+    if isinstance(exponent, VecTerm):
+        raise Problem("an exponent cannot be a vector", hint)
+    e = exponent.expr
+    if e.free_symbols:
+        raise Problem("an exponent must be a number, not an expression", hint)
+    if not e.is_Rational:
+        raise Problem(f"the exponent {e} is not a whole number", hint)
+    if not e.is_Integer:
+        raise Problem(f"the exponent {e} is a fraction", "write sqrt(…) or √ for a square root")
+    if e < 0:
+        raise Problem(f"the exponent {e} is negative", "write a fraction instead, such as 1/2^3")
+    if e > V.MAX_POWER:
+        shown = str(e) if len(str(e)) <= 12 else f"{str(e)[:6]}…"
+        raise LimitError(
+            f"the exponent {shown} (column {column + 1}) is too large: raysolve allows "
+            f"powers up to {V.MAX_POWER}"
+        )
+    if isinstance(base, VecTerm):
+        raise Problem("a vector cannot be raised to a power")
+    return V.power(base, int(e))
+
+
+def root(arg: Value, column: int) -> Term:
+    """√arg for a non-negative rational arg."""
+    if isinstance(arg, VecTerm):
+        raise Problem("cannot take the square root of a vector")
+    value = arg.expr
+    if value.free_symbols:
+        names = ", ".join(sorted(str(s) for s in value.free_symbols))
+        raise Problem(
+            f"√ of an expression with {names} in it",
+            "raysolve takes square roots of numbers only",
+        )
+    if not value.is_Rational:
+        raise LimitError(
+            f"a surd inside a surd (column {column + 1}) is not supported: "
+            "raysolve takes square roots of rational numbers only"
+        )
+    if value < 0:
+        raise LimitError(
+            f"√({value}) at column {column + 1} is not a real number: "
+            "raysolve works with real numbers only"
+        )
+    return Term(sp.sqrt(value))
