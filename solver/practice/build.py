@@ -1,0 +1,126 @@
+"""Drawing, solving and keeping a practice problem: the loop behind every id.
+
+Each candidate is solved by the engine; it is kept only when the engine finds what the problem
+was built to have, every answer part is of the level's form, and the key's text reads back to
+the engine's values. Otherwise the same seeded stream draws again, so the result is still fixed
+by the id alone.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import lru_cache
+from typing import Any
+
+from ..answers import equal, read
+from ..api import solve_text
+from ..catalogue import Exercise
+from ..core.results import Solution
+from ..errors import RaysolveError
+from ..printing import fmt
+from ..render.words import fill, wording
+from . import box, forms, key, plane, reflect, sphere
+from .draft import Draft, agrees
+from .ids import Draw, PracticeId
+
+GENERATORS: dict[str, Callable[[Draw, str], Draft | None]] = {
+    "plane": plane.draw,
+    "box": box.draw,
+    "sphere": sphere.draw,
+    "reflect": reflect.draw,
+    "reflect-sphere": sphere.draw_reflect,
+}
+SECTIONS = {
+    "plane": "1.1",
+    "box": "1.2",
+    "sphere": "1.3",
+    "reflect": "1.4",
+    "reflect-sphere": "1.4",
+}
+MAX_DRAWS = 500
+
+
+class GenerationError(RaysolveError):
+    """No acceptable problem in MAX_DRAWS draws (a bug in a generator, never the user's)."""
+
+
+def accept(draft: Draft, solution: Solution, level: str) -> dict[str, str] | None:
+    """The answer key's text when the engine's answer is what was built and of the level's
+    form; None when the candidate must be drawn again."""
+    found = key.values(solution, tuple(draft.expect))
+    if not agrees(draft.expect, found):
+        return None
+    parts = {name: found[name] for name in key.fields(solution)}
+    unit_vectors = solution.kind in ("reflect", "reflect-sphere")  # 1/√6 forms even at easy
+    if not forms.all_fit(parts, level, True if unit_vectors or draft.surds else None):
+        return None
+    if draft.surds and not forms.has_surd(parts):
+        return None
+    texts = key.texts(parts)
+    if not all(equal(read(name, texts[name]), parts[name]) for name in texts):
+        return None
+    return texts
+
+
+def solved(pid: PracticeId) -> tuple[Draft, Solution, dict[str, str]]:
+    """The first candidate of the id's seeded stream that is accepted."""
+    d = pid.rng()
+    for _ in range(MAX_DRAWS):
+        draft = GENERATORS[pid.kind](d, pid.level)
+        if draft is None:
+            continue
+        try:
+            solution = solve_text(pid.kind, **draft.input)
+        except RaysolveError:
+            continue
+        answer = accept(draft, solution, pid.level)
+        if answer is not None:
+            return draft, solution, answer
+    raise GenerationError(f"could not draw an acceptable problem for {pid}")
+
+
+def words(section: str) -> dict[str, str]:
+    return wording()[section]
+
+
+def _show(value: Any) -> str:
+    return value if isinstance(value, str) else fmt(value, "unicode")
+
+
+def question(kind: str, problem: dict[str, Any], inputs: dict[str, str]) -> str:
+    """The problem statement, in the words of templates/steps-practice.toml."""
+    templates = words("practice-questions")
+    values: dict[str, Any] = dict(problem)
+    name = kind
+    if kind == "reflect" and problem.get("mirror") is None:
+        name = "reflect-normal"
+    if kind == "box":
+        values["faces"] = inputs["box"].replace("-", "−")
+    if kind == "reflect-sphere":
+        values["start"] = problem["ray"].origin
+        values["direction"] = problem["ray"].direction
+    return fill(templates[name], values, _show)
+
+
+@lru_cache(maxsize=512)
+def exercise(pid: PracticeId) -> Exercise:
+    """The practice problem ``pid`` as a catalogue Exercise (its key in ``answer``)."""
+    draft, solution, answer = solved(pid)
+    titles = words("practice-titles")
+    title = fill(
+        titles["title"], {"what": titles[pid.kind], "level": pid.level, "n": str(pid.index)}, str
+    )
+    notes = words("practice-notes")
+    note = notes.get(f"{pid.kind}-{draft.case}")
+    return Exercise(
+        id=str(pid),
+        kind=pid.kind,
+        section=SECTIONS[pid.kind],
+        title=title,
+        question=question(pid.kind, solution.problem, draft.input),
+        input=dict(draft.input),
+        printed={},
+        answer=answer,
+        errata=(),
+        notes=(note,) if note else (),
+    )
