@@ -1,0 +1,470 @@
+"""Scene files (TOML) → a :class:`~solver.scene.model.Scene`, every error with the file's line.
+
+Each object is written the way the solving commands take it (``sphere = "x^2 + y^2 + z^2 = 16"``)
+and parsed by :mod:`solver.parse`; nothing is evaluated. tomllib reports no positions, so a
+small scan of the text finds the line of each table and key (:class:`_Lines`).
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import sympy as sp
+
+from ..core.cylinder import Cylinder
+from ..core.exact import sign, simplest
+from ..core.triangle import Triangle
+from ..core.vector import Vec3, exact
+from ..errors import RaysolveError
+from ..parse import (
+    parse_box,
+    parse_equation,
+    parse_number,
+    parse_plane,
+    parse_ray,
+    parse_sphere,
+    parse_vector,
+)
+from .model import FRESNEL_METHODS, MATERIAL_KINDS, WHITE, Camera, Light, Material, Primitive, Scene
+from .shapes import BoxShape, CylinderShape, PlaneShape, SphereShape, TriangleShape
+
+SHAPES = ("plane", "box", "sphere", "cylinder", "triangle")
+_TOP = {"name", "max_bounces", "background", "ambient", "size", "ray", "camera"}
+_TOP |= {"object", "light", "material"}
+_OBJECT = {"name", "material", "colour", "color", "ior", "fresnel", *SHAPES}
+_MATERIAL = {"kind", "colour", "color", "ior", "fresnel"}
+_LIGHT = {"name", "position", "colour", "color", "intensity"}
+_CAMERA = {"eye", "look_at", "up", "width"}
+MAX_BOUNCES = 64
+
+
+class SceneError(RaysolveError):
+    """A scene file that cannot be used: says the file, the line and what is wrong."""
+
+    def __init__(self, source: str, line: int | None, message: str):
+        self.source, self.line, self.message = source, line, message
+        where = f"{source}:{line}" if line else source
+        super().__init__(f"{where}: {message}")
+
+
+class _Lines:
+    """Where each table and key is in the text: (table, index, key) → 1-based line."""
+
+    _ARRAY = re.compile(r"^\s*\[\[\s*([^\]\s]+)\s*\]\]")
+    _TABLE = re.compile(r"^\s*\[\s*([^\]\s]+)\s*\]")
+    _KEY = re.compile(r"^\s*([A-Za-z0-9_-]+|\"[^\"]*\")\s*=")
+
+    def __init__(self, text: str):
+        self.where: dict[tuple[str, int | None, str | None], int] = {}
+        counts: dict[str, int] = {}
+        table: tuple[str, int | None] = ("", None)
+        for n, line in enumerate(text.splitlines(), start=1):
+            if m := self._ARRAY.match(line):
+                name = m[1]
+                counts[name] = counts.get(name, -1) + 1
+                table = (name, counts[name])
+                self.where.setdefault((*table, None), n)
+            elif m := self._TABLE.match(line):
+                table = (m[1].replace('"', ""), None)
+                self.where.setdefault((*table, None), n)
+            elif m := self._KEY.match(line):
+                self.where.setdefault((*table, m[1].strip('"')), n)
+
+    def line(self, table: str = "", index: int | None = None, key: str | None = None) -> int | None:
+        return self.where.get((table, index, key)) or self.where.get((table, index, None))
+
+
+class _Reader:
+    """Reads one file's data, raising :class:`SceneError` at the right line."""
+
+    def __init__(self, source: str, text: str):
+        self.source = source
+        self.lines = _Lines(text)
+
+    def fail(self, message: str, table: str = "", index: int | None = None, key: str | None = None):
+        return SceneError(self.source, self.lines.line(table, index, key), message)
+
+    def check_keys(self, data: dict, allowed: set[str], what: str, table: str, index=None) -> None:
+        for key in data:
+            if key not in allowed:
+                known = ", ".join(sorted(allowed))
+                raise self.fail(
+                    f"{what} has no setting {key!r} (it takes {known})", table, index, key
+                )
+
+    def parsed(self, fn, value: Any, what: str, table: str, index=None, key=None):
+        """``fn(value)`` for a string, with a parse or geometry error put at its line."""
+        if not isinstance(value, str):
+            raise self.fail(
+                f'{what} must be written as a string, e.g. "(1, 0, 0)"', table, index, key
+            )
+        try:
+            return fn(value)
+        except RaysolveError as err:
+            raise self.fail(f"{what} {value!r}: {err}", table, index, key) from None
+
+    def number(self, value: Any, what: str, table: str, index=None, key=None) -> sp.Expr:
+        if isinstance(value, bool):
+            raise self.fail(f"{what} must be a number, not {str(value).lower()}", table, index, key)
+        if isinstance(value, int):
+            return sp.Integer(value)
+        if isinstance(value, float):
+            return exact(Fraction(repr(value)))  # 0.8 as the student typed it: 4/5
+        return self.parsed(parse_number, value, what, table, index, key)
+
+    def colour(self, value: Any, what: str, table: str, index=None, key=None):
+        if isinstance(value, str):
+            vec = self.parsed(parse_vector, value, what, table, index, key)
+            parts = tuple(vec)
+        elif isinstance(value, list) and len(value) == 3:
+            parts = tuple(self.number(v, what, table, index, key) for v in value)
+        else:
+            raise self.fail(
+                f"{what} must be three numbers such as [0.8, 0.2, 0.2]", table, index, key
+            )
+        if any(sign(c) < 0 for c in parts):
+            raise self.fail(f"{what} cannot have a negative part", table, index, key)
+        return parts
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read a scene file; every problem is a :class:`SceneError` naming the file and line."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise SceneError(str(path), None, f"cannot read the scene file ({err.strerror})") from None
+    return parse_scene(text, path.name)
+
+
+def parse_scene(text: str, source: str = "scene.toml") -> Scene:
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        m = re.search(r"\(at line (\d+), column (\d+)\)", str(err))
+        message = re.sub(r"\s*\(at line \d+, column \d+\)", "", str(err))
+        line = int(m[1]) if m else None
+        raise SceneError(source, line, f"this is not valid TOML: {message}") from None
+    r = _Reader(source, text)
+    r.check_keys(data, _TOP, "a scene", "")
+    materials = _materials(r, data.get("material", {}))
+    objects = data.get("object", [])
+    if not isinstance(objects, list) or not objects:
+        raise r.fail("the scene has no objects: add [[object]] tables", "")
+    prims = tuple(_object(r, i, obj, materials) for i, obj in enumerate(objects))
+    names = [p.name for p in prims]
+    for i, n in enumerate(names):
+        if names.index(n) != i:
+            raise r.fail(
+                f"two objects are called {n!r}: give each its own name", "object", i, "name"
+            )
+    lights = tuple(_light(r, i, lt) for i, lt in enumerate(data.get("light", [])))
+    ray = _ray(r, data.get("ray"))
+    camera = _camera(r, data.get("camera"))
+    if ray is None and camera is None:
+        raise r.fail('the scene needs a ray (ray = "(0, 1, 5) + t(0, 0, -1)") or a [camera]', "")
+    bounces = data.get("max_bounces", 4)
+    if not isinstance(bounces, int) or isinstance(bounces, bool) or not 0 <= bounces <= MAX_BOUNCES:
+        raise r.fail(
+            f"max_bounces must be a whole number from 0 to {MAX_BOUNCES}", "", None, "max_bounces"
+        )
+    ambient = r.number(data.get("ambient", "1/10"), "ambient", "", None, "ambient")
+    if sign(ambient) < 0:
+        raise r.fail("ambient cannot be negative", "", None, "ambient")
+    background = r.colour(data.get("background", [0, 0, 0]), "background", "", None, "background")
+    return Scene(
+        primitives=prims,
+        lights=lights,
+        ray=ray,
+        camera=camera,
+        max_bounces=bounces,
+        background=background,
+        ambient=ambient,
+        size=_size(r, data.get("size", "320x240")),
+        name=str(data.get("name", Path(source).stem)),
+        source=source,
+        materials=materials,
+    )
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """'320x240' → (320, 240)."""
+    m = re.fullmatch(r"\s*(\d+)\s*[x×X,]\s*(\d+)\s*", text)
+    if not m or not (0 < int(m[1]) <= 8192 and 0 < int(m[2]) <= 8192):
+        raise RaysolveError(
+            f"a size is written WIDTHxHEIGHT, such as 320x240 (each 1 to 8192), not {text!r}"
+        )
+    return int(m[1]), int(m[2])
+
+
+def _size(r: _Reader, value: Any) -> tuple[int, int]:
+    if isinstance(value, list) and len(value) == 2 and all(isinstance(v, int) for v in value):
+        value = f"{value[0]}x{value[1]}"
+    if not isinstance(value, str):
+        raise r.fail('size is written "320x240"', "", None, "size")
+    try:
+        return parse_size(value)
+    except RaysolveError as err:
+        raise r.fail(str(err), "", None, "size") from None
+
+
+def _material(r: _Reader, data: dict, name: str, table: str, index=None) -> Material:
+    kind = data.get("kind", name)
+    if kind not in MATERIAL_KINDS:
+        raise r.fail(
+            f"unknown material {kind!r}: a material is matte, mirror or glass "
+            "(or a name defined in a [material.NAME] table)",
+            table,
+            index,
+            "kind" if "kind" in data else "material",
+        )
+    colour = data.get("colour", data.get("color"))
+    key = "colour" if "colour" in data else "color"
+    col = WHITE if colour is None else r.colour(colour, "the colour", table, index, key)
+    if colour is None and kind == "matte":
+        col = (sp.Rational(4, 5),) * 3
+    ior, fresnel = None, None
+    if kind == "glass":
+        ior = r.number(data.get("ior", "3/2"), "the index of refraction", table, index, "ior")
+        if sign(ior) <= 0:
+            raise r.fail(
+                f"the index of refraction must be positive, not {ior}", table, index, "ior"
+            )
+        fresnel = _fresnel(r, data.get("fresnel", False), table, index)
+    else:
+        for key in ("ior", "fresnel"):
+            if key in data:
+                raise r.fail(f"{key} belongs to glass, not to a {kind} material", table, index, key)
+    return Material(kind, name, col, ior, fresnel)
+
+
+def _fresnel(r: _Reader, value: Any, table: str, index) -> str | None:
+    if value is False:
+        return None
+    if value is True:
+        return "schlick"
+    if value in FRESNEL_METHODS:
+        return value
+    raise r.fail(
+        'fresnel is true (Schlick\'s weights), "schlick", "fresnel" or false',
+        table,
+        index,
+        "fresnel",
+    )
+
+
+def _materials(r: _Reader, data: Any) -> dict[str, Material]:
+    if not isinstance(data, dict):
+        raise r.fail("materials are tables [material.NAME]", "")
+    out = {}
+    for name, table in data.items():
+        if not isinstance(table, dict):
+            raise r.fail(f"material {name!r} must be a table [material.{name}]", f"material.{name}")
+        r.check_keys(table, _MATERIAL, f"material {name!r}", f"material.{name}")
+        if "kind" not in table:
+            raise r.fail(
+                f'material {name!r} needs kind = "matte", "mirror" or "glass"', f"material.{name}"
+            )
+        out[name] = _material(r, table, name, f"material.{name}")
+    return out
+
+
+def _object(r: _Reader, i: int, obj: dict, materials: dict[str, Material]) -> Primitive:
+    r.check_keys(obj, _OBJECT, f"object {i + 1}", "object", i)
+    kinds = [k for k in SHAPES if k in obj]
+    if len(kinds) != 1:
+        said = ", ".join(kinds) if kinds else "none"
+        raise r.fail(
+            f"object {i + 1} must be exactly one of plane, box, sphere, cylinder or triangle "
+            f"(it has {said})",
+            "object",
+            i,
+        )
+    kind = kinds[0]
+    name = str(obj.get("name", f"{kind} {i + 1}"))
+    shape = _shape(r, kind, obj[kind], i)
+    mat_name = obj.get("material", "matte")
+    if not isinstance(mat_name, str):
+        raise r.fail(
+            "material is a name: matte, mirror, glass or a [material.NAME]", "object", i, "material"
+        )
+    extra = {k: obj[k] for k in ("colour", "color", "ior", "fresnel") if k in obj}
+    if mat_name in materials and not extra:
+        material = materials[mat_name]
+    elif mat_name in materials:
+        raise r.fail(
+            f"the material {mat_name!r} is defined in its own table: "
+            "set its colour, ior and fresnel there",
+            "object",
+            i,
+            next(iter(extra)),
+        )
+    else:
+        material = _material(r, {"kind": mat_name, **extra}, mat_name, "object", i)
+    line = r.lines.line("object", i, kind) or 0
+    return Primitive(name, shape, material, line)
+
+
+def _shape(r: _Reader, kind: str, value: Any, i: int):
+    where = ("object", i, kind)
+    if kind == "plane":
+        return PlaneShape(r.parsed(parse_plane, value, "the plane", *where))
+    if kind == "box":
+        return BoxShape(r.parsed(parse_box, value, "the box", *where))
+    if kind == "sphere":
+        return SphereShape(r.parsed(parse_sphere, value, "the sphere", *where))
+    if kind == "triangle":
+        if not (isinstance(value, list) and len(value) == 3):
+            raise r.fail(
+                'a triangle is three corners: ["(0, 0, 0)", "(1, 0, 0)", "(0, 1, 0)"]', *where
+            )
+        corners = [r.parsed(parse_vector, v, "a corner", *where) for v in value]
+        return TriangleShape(_make(r, Triangle, corners, where))
+    return CylinderShape(_cylinder(r, value, where))
+
+
+def _make(r: _Reader, cls, args: list, where: tuple):
+    try:
+        return cls(*args)
+    except RaysolveError as err:
+        raise r.fail(str(err), *where) from None
+
+
+_CYL_HINT = (
+    'a cylinder is an equation in two of x, y, z such as "x^2 + z^2 = 1" (infinite), or a table '
+    '{ from = "(0, 0, 0)", to = "(0, 2, 0)", radius = "1" } (capped)'
+)
+
+
+def _cylinder(r: _Reader, value: Any, where: tuple) -> Cylinder:
+    if isinstance(value, str):
+        lhs, rhs = r.parsed(
+            lambda s: parse_equation(s, ("x", "y", "z")), value, "the cylinder", *where
+        )
+        return _make(r, _cylinder_from_equation, [sp.expand(lhs - rhs)], where)
+    if not isinstance(value, dict):
+        raise r.fail(_CYL_HINT, *where)
+    unknown = set(value) - {"from", "to", "through", "axis", "radius", "r2", "capped"}
+    if unknown:
+        raise r.fail(f"the cylinder has no setting {sorted(unknown)[0]!r}; {_CYL_HINT}", *where)
+    if ("radius" in value) == ("r2" in value):
+        raise r.fail("give the cylinder's radius (or r2), once", *where)
+    r2 = (
+        r.number(value.get("r2"), "r2", *where)
+        if "r2" in value
+        else r.number(value["radius"], "the radius", *where) ** 2
+    )
+    if "radius" in value and sign(r.number(value["radius"], "the radius", *where)) <= 0:
+        raise r.fail("the cylinder's radius must be positive", *where)
+    if "from" in value and "to" in value:
+        a = r.parsed(parse_vector, value["from"], "from", *where)
+        b = r.parsed(parse_vector, value["to"], "to", *where)
+        capped = value.get("capped", True)
+        return _make(r, Cylinder, [a, b - a, r2, bool(capped)], where)
+    if "through" in value and "axis" in value:
+        a = r.parsed(parse_vector, value["through"], "through", *where)
+        u = r.parsed(parse_vector, value["axis"], "axis", *where)
+        return _make(r, Cylinder, [a, u, r2, False], where)
+    raise r.fail(_CYL_HINT, *where)
+
+
+def _cylinder_from_equation(expr: sp.Expr) -> Cylinder:
+    """k(x² + z²) + bx + dz + e = 0 (no cross terms, one variable absent) → centre and r²."""
+    syms = {str(s): s for s in expr.free_symbols}
+    used = [a for a in ("x", "y", "z") if a in syms]
+    if len(used) != 2:
+        raise RaysolveError(
+            "a cylinder's equation uses exactly two of x, y, z (the third is its axis)"
+        )
+    poly = sp.Poly(expr, *(syms[a] for a in used))
+    p, q = (syms[a] for a in used)
+    k = poly.coeff_monomial(p**2)
+    if (
+        poly.total_degree() != 2
+        or k != poly.coeff_monomial(q**2)
+        or sign(k) == 0
+        or poly.coeff_monomial(p * q) != 0
+    ):
+        raise RaysolveError(
+            "a cylinder's equation is (x − a)² + (z − c)² = r², with x² and z² alike"
+        )
+    centre = {
+        used[0]: simplest(-poly.coeff_monomial(p) / (2 * k)),
+        used[1]: simplest(-poly.coeff_monomial(q) / (2 * k)),
+    }
+    r2 = simplest(centre[used[0]] ** 2 + centre[used[1]] ** 2 - poly.coeff_monomial(1) / k)
+    if sign(r2) <= 0:
+        raise RaysolveError(f"this cylinder would have r² = {r2}, which is not positive")
+    axis = next(a for a in ("x", "y", "z") if a not in used)
+    point = Vec3(*(centre.get(a, 0) for a in ("x", "y", "z")))
+    direction = Vec3(*(1 if a == axis else 0 for a in ("x", "y", "z")))
+    return Cylinder(point, direction, r2, False)
+
+
+def _light(r: _Reader, i: int, data: dict) -> Light:
+    r.check_keys(data, _LIGHT, f"light {i + 1}", "light", i)
+    if "position" not in data:
+        raise r.fail(f'light {i + 1} needs a position, e.g. position = "(4, 6, 6)"', "light", i)
+    pos = r.parsed(parse_vector, data["position"], "the light's position", "light", i, "position")
+    key = "colour" if "colour" in data else "color"
+    col = r.colour(data.get(key, [1, 1, 1]), "the light's colour", "light", i, key)
+    intensity = r.number(data.get("intensity", 1), "the intensity", "light", i, "intensity")
+    if sign(intensity) < 0:
+        raise r.fail("a light's intensity cannot be negative", "light", i, "intensity")
+    line = r.lines.line("light", i) or 0
+    return Light(str(data.get("name", f"light {i + 1}")), pos, col, intensity, line)
+
+
+def _ray(r: _Reader, value: Any):
+    from ..core import Ray
+
+    if value is None:
+        return None
+    if isinstance(value, str):
+        return r.parsed(parse_ray, value, "the ray", "", None, "ray")
+    if isinstance(value, dict):
+        r.check_keys(value, {"origin", "direction"}, "the ray", "ray")
+        if set(value) != {"origin", "direction"}:
+            raise r.fail("[ray] needs origin and direction", "ray")
+        o = r.parsed(parse_vector, value["origin"], "the ray's origin", "ray", None, "origin")
+        d = r.parsed(
+            parse_vector, value["direction"], "the ray's direction", "ray", None, "direction"
+        )
+        return _make(r, Ray, [o, d], ("ray", None, "direction"))
+    raise r.fail('the ray is a string "(0, 1, 5) + t(0, 0, -1)" or a [ray] table', "", None, "ray")
+
+
+def _camera(r: _Reader, data: Any):
+    if data is None:
+        return None
+    if not isinstance(data, dict):
+        raise r.fail("the camera is a [camera] table", "camera")
+    r.check_keys(data, _CAMERA, "the camera", "camera")
+    for key in ("eye", "look_at"):
+        if key not in data:
+            raise r.fail(f"the camera needs {key}", "camera")
+    eye = r.parsed(parse_vector, data["eye"], "the eye", "camera", None, "eye")
+    at = r.parsed(parse_vector, data["look_at"], "look_at", "camera", None, "look_at")
+    up = r.parsed(parse_vector, data.get("up", "(0, 1, 0)"), "up", "camera", None, "up")
+    width = r.number(data.get("width", 1), "the width", "camera", None, "width")
+    if (at - eye).is_zero():
+        raise r.fail(
+            "the camera looks at its own eye: look_at must differ from eye",
+            "camera",
+            None,
+            "look_at",
+        )
+    if (at - eye).cross(up).is_zero():
+        raise r.fail(
+            "up is along the line of sight: choose an up the camera is not looking along",
+            "camera",
+            None,
+            "up",
+        )
+    if sign(width) <= 0:
+        raise r.fail("the image plane's width must be positive", "camera", None, "width")
+    return Camera(eye, at, up, width)
