@@ -7,8 +7,10 @@ notebook's own backend is left alone.
 from __future__ import annotations
 
 import io
+import itertools
 import math
 import os
+import textwrap
 from dataclasses import dataclass, field
 from typing import IO, Any
 
@@ -41,18 +43,22 @@ def _v(vec: Any) -> np.ndarray:
     return np.array([float(sp.N(c, 17)) for c in vec], dtype=float)
 
 
+def _n(x: Any) -> float:
+    return float(sp.N(x, 17))
+
+
 def _unit(a: np.ndarray) -> np.ndarray:
     n = float(np.linalg.norm(a))
     return a / n if n > 0 else a
 
 
-def _perp(a: np.ndarray, prefer: np.ndarray | None = None) -> np.ndarray:
-    """A unit vector at right angles to ``a``, as near ``prefer`` (default: up, z) as it can."""
-    for p in ([prefer] if prefer is not None else []) + [np.array([0.0, 0, 1]), np.eye(3)[0]]:
+def _perp(a: np.ndarray) -> np.ndarray:
+    """A unit vector at right angles to ``a``."""
+    for p in (np.array([0.0, 0, 1]), np.array([1.0, 0, 0])):
         q = p - np.dot(p, _unit(a)) * _unit(a)
         if np.linalg.norm(q) > 1e-6:
             return _unit(q)
-    return np.eye(3)[1]
+    return np.array([0.0, 1, 0])
 
 
 def _show(value: Any) -> str:
@@ -61,56 +67,51 @@ def _show(value: Any) -> str:
 
 @dataclass
 class _Scene:
-    """What to draw, in floats; labels are the exact values, printed by the project printer."""
+    """What the view must show well: every point drawn, the lines not to see end on, the
+    directions that should face the eye (the side a hit is on), and the labels to place."""
 
-    points: list[np.ndarray] = field(default_factory=list)  # everything that must be in view
-    camera: np.ndarray = field(default_factory=lambda: np.array([1.0, -1.2, 0.8]))
+    points: list[np.ndarray] = field(default_factory=list)
+    lines: list[np.ndarray] = field(default_factory=list)
+    facing: list[np.ndarray] = field(default_factory=list)
+    faces: list[np.ndarray] = field(default_factory=list)  # plane normals: not seen edge on
+    labels: list[tuple[np.ndarray, str, str]] = field(default_factory=list)
 
     def see(self, *pts: np.ndarray) -> None:
         self.points.extend(pts)
 
+    def label(self, at: np.ndarray, text: str, color: str = "black") -> None:
+        self.labels.append((at, text, color))
+
 
 def _ray(ax, scene: _Scene, p0: np.ndarray, v: np.ndarray, t_end: float, t_back: float = 0.0):
-    """The ray from P0 (a dot) with an arrow along v; a dashed line behind the start if asked."""
+    """The ray from P0 (a dot, labelled) with an arrow along v; dashed behind its start."""
     end = p0 + t_end * v
-    ax.quiver(
-        *p0,
-        *(end - p0),
-        color=_RAY,
-        arrow_length_ratio=min(0.25, 0.6 / max(t_end, 1e-9) / max(np.linalg.norm(v), 1e-9)),
-        linewidth=1.8,
-    )
+    ax.plot(*zip(p0, end, strict=True), color=_RAY, linewidth=1.8)
+    tip = 0.12 * (end - p0)
+    ax.quiver(*(end - tip), *tip, color=_RAY, arrow_length_ratio=1.0, linewidth=1.8)
     ax.scatter(*p0, color=_RAY, s=18, depthshade=False)
+    scene.label(p0, "P₀", _RAY)
     if t_back < 0:
         back = p0 + t_back * v
         ax.plot(*zip(back, p0, strict=True), color=_RAY, linestyle="--", linewidth=1)
         scene.see(back)
     scene.see(p0, end)
-
-
-def _label(ax, at: np.ndarray, text: str, color: str = "black") -> None:
-    ax.text(
-        *at,
-        " " + text,
-        fontsize=8,
-        color=color,
-        zorder=20,
-        bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.75},
-    )
+    scene.lines.append(_unit(v))
 
 
 def _hit(ax, scene: _Scene, point: Any, t: Any) -> np.ndarray:
     p = _v(point)
     ax.scatter(*p, color=_HIT, s=30, depthshade=False, zorder=15)
-    _label(ax, p, f"t = {_show(t)}: {_show(point)}", _HIT)
+    scene.label(p, f"t = {_show(t)}: {_show(point)}", _HIT)
     scene.see(p)
     return p
 
 
 def _arrow(ax, scene: _Scene, at: np.ndarray, d: np.ndarray, color: str, text: str) -> None:
-    ax.quiver(*at, *d, color=color, arrow_length_ratio=0.2, linewidth=1.6)
-    _label(ax, at + d, text, color)
+    ax.quiver(*at, *d, color=color, arrow_length_ratio=0.18, linewidth=1.6)
+    scene.label(at + d, text, color)
     scene.see(at + d)
+    scene.lines.append(0.7 * _unit(d))  # an arrow seen end on is a dot
 
 
 def _plane_patch(ax, scene: _Scene, centre: np.ndarray, n: np.ndarray, half: float) -> None:
@@ -123,11 +124,12 @@ def _plane_patch(ax, scene: _Scene, centre: np.ndarray, n: np.ndarray, half: flo
     corners = [centre + i * half * u + j * half * w for i in (-1, 1) for j in (-1, 1)]
     ax.plot(*zip(*[corners[k] for k in (0, 1, 3, 2, 0)], strict=True), color=_OBJECT, lw=0.8)
     scene.see(*corners)
+    scene.faces.append(_unit(n))
 
 
 def _sphere(ax, scene: _Scene, sphere: Any) -> tuple[np.ndarray, float]:
     c = _v(sphere.centre)
-    r = float(sp.N(sphere.radius, 17))
+    r = _n(sphere.radius)
     uu, vv = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
     xs = c[0] + r * np.cos(uu) * np.sin(vv)
     ys = c[1] + r * np.sin(uu) * np.sin(vv)
@@ -140,27 +142,25 @@ def _sphere(ax, scene: _Scene, sphere: Any) -> tuple[np.ndarray, float]:
 def _draw_plane(ax, scene: _Scene, solution: Solution) -> None:
     ray, plane, r = solution.problem["ray"], solution.problem["plane"], solution.result
     p0, v, n = _v(ray.origin), _v(ray.direction), _v(plane.normal)
-    k = float(sp.N(plane.offset, 17))
-    foot = p0 - (np.dot(n, p0) - k) / np.dot(n, n) * n  # nearest point of the plane to P0
+    unit_t = 1.0 / float(np.linalg.norm(v))
+    foot = p0 - (np.dot(n, p0) - _n(plane.offset)) / np.dot(n, n) * n  # nearest point to P0
     if r.hit is not None:
-        t = float(sp.N(r.hit.t, 17))
+        t = _n(r.hit.t)
         centre = _hit(ax, scene, r.hit.point, r.hit.t)
-        reach = max(abs(t) * 1.4, 2.0 / np.linalg.norm(v))
-        _ray(ax, scene, p0, v, reach if t >= 0 else 2.0 / np.linalg.norm(v), min(t, 0.0))
+        _ray(ax, scene, p0, v, max(t * 1.4, 2 * unit_t) if t >= 0 else 2 * unit_t, min(t, 0.0))
     else:
         centre = foot
-        _ray(ax, scene, p0, v, 4.0 / np.linalg.norm(v))
+        _ray(ax, scene, p0, v, 4 * unit_t)
     half = max(1.5, 0.6 * float(np.linalg.norm(p0 - centre)))
     _plane_patch(ax, scene, centre, n, half)
     _arrow(ax, scene, centre, _unit(n) * half * 0.7, _NORMAL, f"n = {_show(plane.normal)}")
-    scene.camera = _camera(p0 - centre if np.linalg.norm(p0 - centre) > 1e-9 else n, v)
+    side = np.sign(np.dot(p0 - centre, n)) or (-np.sign(np.dot(v, n)) or 1.0)
+    scene.facing.append(side * _unit(n))  # the eye on the side the ray comes from
 
 
 def _box_edges(ax, scene: _Scene, box: Any) -> None:
     lo, hi = _v(box.lo), _v(box.hi)
-    corners = {
-        (i, j, k): np.where([i, j, k], hi, lo) for i in (0, 1) for j in (0, 1) for k in (0, 1)
-    }
+    corners = {k: np.where(k, hi, lo) for k in itertools.product((0, 1), repeat=3)}
     for a, pa in corners.items():
         for axis in range(3):
             if a[axis] == 0:
@@ -176,29 +176,22 @@ def _draw_box(ax, scene: _Scene, solution: Solution) -> None:
     events = [e for e in (r.entry, r.exit) if e is not None]
     if r.status == "touch":
         events = events[:1]
-    ts = [float(sp.N(e.t, 17)) for e in events]
+    ts = [_n(e.t) for e in events]
     for e in events:
         _hit(ax, scene, e.point, e.t)
     centre = (_v(box.lo) + _v(box.hi)) / 2
     closest = float(np.dot(centre - p0, v) / np.dot(v, v))
-    t_end = max([*ts, closest, 0.0]) * 1.25 or 2.0 / np.linalg.norm(v)
+    t_end = max([*ts, closest, 0.0]) * 1.25
     _ray(ax, scene, p0, v, max(t_end, 1.0 / np.linalg.norm(v)), min([*ts, 0.0]))
-    focus = _v(events[0].point) if events else centre
-    scene.camera = _camera(p0 - focus if np.linalg.norm(p0 - focus) > 1e-9 else -v, v)
-
-
-def _camera(towards: np.ndarray, v: np.ndarray, lift: np.ndarray | None = None) -> np.ndarray:
-    """Look from ``towards`` (from the point of interest to the eye), turned off the ray's line
-    so that it is not seen end on."""
-    d = _unit(towards)
-    return _unit(d + 0.75 * _perp(v if np.linalg.norm(v) > 0 else d, lift))
+    if events:
+        scene.facing.append(_unit(p0 - _v(events[0].point)) if ts[0] > 0 else -_unit(v))
 
 
 def _draw_sphere(ax, scene: _Scene, solution: Solution) -> None:
     ray, sphere, r = solution.problem["ray"], solution.problem["sphere"], solution.result
     p0, v = _v(ray.origin), _v(ray.direction)
     c, radius = _sphere(ax, scene, sphere)
-    ts = [float(sp.N(h.t, 17)) for h in r.roots]
+    ts = [_n(h.t) for h in r.roots]
     for h in r.roots:
         _hit(ax, scene, h.point, h.t)
     closest = float(np.dot(c - p0, v) / np.dot(v, v))
@@ -206,28 +199,22 @@ def _draw_sphere(ax, scene: _Scene, solution: Solution) -> None:
     _ray(ax, scene, p0, v, max(t_end, 2 * radius / np.linalg.norm(v)), min([*ts, 0.0]))
     first = r.first_hit or (r.roots[0] if r.roots else None)
     if first is not None:
-        h = _v(first.point)
-        scene.camera = _camera(_unit(h - c) + _unit(p0 - h), v, h - c)
-    else:
-        scene.camera = _camera(p0 - c, v)
+        scene.facing.append(_unit(_v(first.point) - c))
 
 
 def _draw_reflect_sphere(ax, scene: _Scene, solution: Solution) -> None:
     ray, sphere, r = solution.problem["ray"], solution.problem["sphere"], solution.result
-    if r.hit is None:
-        p0, v = _v(ray.origin), _v(ray.direction)
-        c, radius = _sphere(ax, scene, sphere)
-        _ray(ax, scene, p0, v, 2 * max(np.linalg.norm(p0 - c), radius) / np.linalg.norm(v))
-        scene.camera = _camera(p0 - c, v)
-        return
     p0, v = _v(ray.origin), _v(ray.direction)
     c, radius = _sphere(ax, scene, sphere)
+    if r.hit is None:
+        _ray(ax, scene, p0, v, 2 * max(np.linalg.norm(p0 - c), radius) / np.linalg.norm(v))
+        return
     h = _hit(ax, scene, r.hit.point, r.hit.t)
-    _ray(ax, scene, p0, v, float(sp.N(r.hit.t, 17)))
+    _ray(ax, scene, p0, v, _n(r.hit.t))
     size = max(radius * 0.6, 1.0)
     _arrow(ax, scene, h, _v(r.normal) * size, _NORMAL, f"n = {_show(r.normal)}")
     _arrow(ax, scene, h, _v(r.reflected) * size * 1.6, _REFLECTED, f"R = {_show(r.reflected)}")
-    scene.camera = _camera(_unit(h - c) + _unit(p0 - h), v, h - c)
+    scene.facing.append(_unit(h - c))
 
 
 def _draw_normal(ax, scene: _Scene, solution: Solution) -> None:
@@ -235,34 +222,32 @@ def _draw_normal(ax, scene: _Scene, solution: Solution) -> None:
     c, radius = _sphere(ax, scene, sphere)
     p = _v(r.point)
     ax.scatter(*p, color=_HIT, s=30, depthshade=False)
-    _label(ax, p - _unit(p - c) * 0.15 * radius, _show(r.point), _HIT)
+    scene.label(p, _show(r.point), _HIT)
     _arrow(ax, scene, p, _v(r.unit_normal) * radius * 0.7, _NORMAL, f"n = {_show(r.unit_normal)}")
-    scene.camera = _camera(p - c, p - c, np.array([0.0, 0, 1]))
+    scene.facing.append(_unit(p - c))
 
 
 def _draw_reflect(ax, scene: _Scene, solution: Solution) -> None:
     """Light along v meets the mirror at a point of it (where is not asked), and leaves along R."""
     r, mirror = solution.result, solution.problem.get("mirror")
     n = _v(r.normal)
+    at = np.zeros(3)
     if mirror is not None:
         nm = _v(mirror.normal)
-        at = nm * float(sp.N(mirror.offset, 17)) / float(np.dot(nm, nm))
-    else:
-        at = np.zeros(3)
+        at = nm * _n(mirror.offset) / float(np.dot(nm, nm))
     v = _unit(_v(solution.problem["direction"]))
     size = 2.0
     start = at - v * size * 1.3
     ax.quiver(*start, *(at - start), color=_RAY, arrow_length_ratio=0.15, linewidth=1.8)
-    _label(ax, start, f"v = {_show(solution.problem['direction'])}", _RAY)
+    scene.label(start, f"v = {_show(solution.problem['direction'])}", _RAY)
     ax.scatter(*at, color=_HIT, s=30, depthshade=False)
     scene.see(start, at)
     _plane_patch(ax, scene, at, n, size)
     side = n if np.dot(n, -v) >= 0 else -n  # the normal on the side the light comes from
     _arrow(ax, scene, at, side * size * 0.8, _NORMAL, f"n = {_show(r.normal)}")
     _arrow(ax, scene, at, _v(r.reflected) * size * 1.3, _REFLECTED, f"R = {_show(r.reflected)}")
-    across = np.cross(n, v)
-    eye = across if np.linalg.norm(across) > 1e-9 else _perp(n)
-    scene.camera = _unit(_unit(eye) + 0.6 * side)
+    scene.lines.append(v)
+    scene.facing.append(_unit(side))
 
 
 _DRAW = {
@@ -275,8 +260,72 @@ _DRAW = {
 }
 
 
+def _eye(elev: float, azim: float) -> np.ndarray:
+    e, a = math.radians(elev), math.radians(azim)
+    return np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
+
+
+def _screen(eye: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The directions that are right and up on the screen for an orthographic eye."""
+    right = _unit(np.cross(np.array([0.0, 0, 1]), eye))
+    return right, np.cross(eye, right)
+
+
+def _score(eye: np.ndarray, elev: float, scene: _Scene, size: float) -> float:
+    """How well this eye shows the scene: lines across the view, hits on the near side, planes
+    not edge on, the labelled points apart, and a comfortable elevation."""
+    s = sum(float(np.linalg.norm(np.cross(d, eye))) for d in scene.lines)
+    s += 1.5 * sum(float(np.dot(f, eye)) for f in scene.facing)
+    s += 0.5 * sum(abs(float(np.dot(f, eye))) for f in scene.faces)
+    right, up = _screen(eye)
+    flat = [np.array([np.dot(p, right), np.dot(p, up)]) for p, _, _ in scene.labels]
+    gaps = [float(np.linalg.norm(a - b)) for a, b in itertools.combinations(flat, 2)]
+    if gaps:
+        s += 2.0 * min(min(gaps) / size, 0.25)
+    return s - abs(elev - 25) / 45
+
+
+def _view(scene: _Scene, size: float) -> tuple[float, float]:
+    candidates = [(e, a) for e in (10, 25, 40, 55) for a in range(-180, 180, 15)]
+    return max(candidates, key=lambda ea: _score(_eye(*ea), ea[0], scene, size))
+
+
+def _place_labels(ax, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarray) -> None:
+    """Each label beside its point (on the side away from the edge of the picture), moved up
+    or down the screen until it clears the others."""
+    right, up = _screen(eye)
+    h, per_char = 0.11 * half, 0.05 * half
+    centre = float(np.dot(mid, right))
+    placed: list[tuple[float, float, float, float]] = []
+    for at, text, color in scene.labels:
+        x0, y0 = float(np.dot(at, right)), float(np.dot(at, up))
+        w = per_char * (len(text) + 1)
+        leftward = x0 > centre + 0.2 * half
+        for k in (0, 1, -1, 2, -2, 3, -3, 4, -4):
+            x, y = x0 + (-0.04 if leftward else 0.04) * half, y0 + k * h
+            box = (x - w, y - h / 2, x, y + h / 2) if leftward else (x, y - h / 2, x + w, y + h / 2)
+            if all(
+                box[2] < b[0] or b[2] < box[0] or box[3] < b[1] or b[3] < box[1] for b in placed
+            ):
+                break
+        placed.append(box)
+        pos = at + (x - x0) * right + (y - y0) * up
+        if k:
+            ax.plot(*zip(at, pos, strict=True), color=color, linewidth=0.5, alpha=0.6)
+        ax.text(
+            *pos,
+            text,
+            fontsize=8,
+            color=color,
+            zorder=20,
+            va="center",
+            ha="right" if leftward else "left",
+            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
+        )
+
+
 def _frame(ax, scene: _Scene) -> None:
-    """Equal scales on x, y, z around everything drawn, seen from the scene's camera."""
+    """Equal scales on x, y, z around everything drawn, seen from the best of a few eyes."""
     pts = np.array(scene.points)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     mid, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2 * 1.1, 1.0)
@@ -284,36 +333,38 @@ def _frame(ax, scene: _Scene) -> None:
     ax.set_ylim(mid[1] - half, mid[1] + half)
     ax.set_zlim(mid[2] - half, mid[2] + half)
     ax.set_box_aspect((1, 1, 1))
+    ax.set_proj_type("ortho")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")
-    cam = _unit(scene.camera)
-    elev = max(-70.0, min(70.0, math.degrees(math.asin(max(-1.0, min(1.0, cam[2]))))))
-    ax.view_init(elev=elev, azim=math.degrees(math.atan2(cam[1], cam[0])))
     ax.tick_params(labelsize=7)
+    elev, azim = _view(scene, 2 * half)
+    ax.view_init(elev=elev, azim=azim)
+    _place_labels(ax, scene, _eye(elev, azim), half, mid)
 
 
-def figure(solution: Solution) -> Figure:
+def figure(solution: Solution, titled: bool = True) -> Figure:
     """The picture of ``solution`` as a matplotlib Figure (never shown, unknown to pyplot)."""
     if not can_plot(solution):
         raise ValueError(f"no picture for a {solution.kind!r} problem")
-    fig = Figure(figsize=(6.0, 5.4), layout="tight")
+    fig = Figure(figsize=(5.6, 5.2), layout="tight")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(projection="3d")
     scene = _Scene()
     _DRAW[solution.kind](ax, scene, solution)
     _frame(ax, scene)
-    fig.suptitle(title(solution.derivation, _show), fontsize=9, wrap=True)
+    if titled:
+        fig.suptitle(textwrap.fill(title(solution.derivation, _show), 80), fontsize=9)
     return fig
 
 
-def _save(solution: Solution, target: Any, fmt_: str) -> None:
-    if fmt_ not in PLOT_FORMATS:
-        raise ValueError(f"unknown picture format {fmt_!r}; use png or svg")
-    fig = figure(solution)
+def _save(solution: Solution, target: Any, kind: str, titled: bool = True) -> None:
+    if kind not in PLOT_FORMATS:
+        raise ValueError(f"unknown picture format {kind!r}; use png or svg")
+    fig = figure(solution, titled)
     with rc_context({"svg.hashsalt": "raysolve", "svg.fonttype": "path"}):
-        metadata = {"Date": None} if fmt_ == "svg" else {"Software": None}
-        fig.savefig(target, format=fmt_, dpi=110, metadata=metadata)
+        metadata = {"Date": None} if kind == "svg" else {"Software": None}
+        fig.savefig(target, format=kind, dpi=100, metadata=metadata)
 
 
 def plot_solution(
@@ -321,25 +372,23 @@ def plot_solution(
 ) -> None:
     """Draw ``solution`` as a PNG or SVG into a file path or a binary file object.
 
-    A path is written as it is given; use :func:`solver.render.documents.write_document` with
-    :func:`solution_png`/:func:`solution_svg` for the never-overwrite, atomic write.
+    A path is written as given; ``solver.render.documents.save_plot`` is the atomic,
+    never-overwrite-unasked write that ``--plot`` uses.
     """
     _save(solution, path_or_fileobj, fmt)
 
 
-def solution_png(solution: Solution) -> bytes:
+def solution_png(solution: Solution, titled: bool = True) -> bytes:
     buf = io.BytesIO()
-    _save(solution, buf, "png")
+    _save(solution, buf, "png", titled)
     return buf.getvalue()
 
 
-def solution_svg(solution: Solution) -> str:
+def solution_svg(solution: Solution, titled: bool = True) -> str:
     """The picture as an <svg> element to put inside HTML (no XML declaration or DOCTYPE)."""
     buf = io.BytesIO()
-    _save(solution, buf, "svg")
+    _save(solution, buf, "svg", titled)
     text = buf.getvalue().decode("utf-8")
-    start = text.find("<svg")
-    svg = text[start:]
-    return svg.replace(
-        "<svg ", '<svg role="img" aria-label="Diagram of the ray and the object" ', 1
-    )
+    svg = text[text.find("<svg") :]
+    label = 'role="img" aria-label="Diagram of the ray and the object"'
+    return svg.replace("<svg ", f"<svg {label} ", 1)

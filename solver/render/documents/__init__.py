@@ -109,15 +109,15 @@ def _environment(fmt: str) -> Environment:
 
 def _figure(solution: Solution, fmt: str) -> dict[str, str] | None:
     """The diagram for one solution as the format embeds it, or None where there is none."""
-    if fmt == "tex":
+    if fmt == "tex" or not diagrams_available():
         return None
     from .. import plot  # matplotlib only when a picture is asked for
 
     if not plot.can_plot(solution):
         return None
     if fmt == "html":
-        return {"svg": Markup(plot.solution_svg(solution))}
-    png = plot.solution_png(solution)
+        return {"svg": Markup(plot.solution_svg(solution, titled=False))}
+    png = plot.solution_png(solution, titled=False)
     return {"png": base64.b64encode(png).decode("ascii")}
 
 
