@@ -62,6 +62,7 @@ def accept(draft: Draft, solution: Solution, level: str) -> dict[str, str] | Non
     return texts
 
 
+@lru_cache(maxsize=512)
 def solved(pid: PracticeId) -> tuple[Draft, Solution, dict[str, str]]:
     """The first candidate of the id's seeded stream that is accepted."""
     d = pid.rng()
@@ -87,9 +88,10 @@ def _show(value: Any) -> str:
     return value if isinstance(value, str) else fmt(value, "unicode")
 
 
-def question(kind: str, problem: dict[str, Any], inputs: dict[str, str]) -> str:
-    """The problem statement, in the words of templates/steps-practice.toml."""
-    templates = words("practice-questions")
+def question_values(
+    kind: str, problem: dict[str, Any], inputs: dict[str, str]
+) -> tuple[str, dict[str, Any]]:
+    """Which sentence of [practice-questions] states the problem, and the values it names."""
     values: dict[str, Any] = dict(problem)
     name = kind
     if kind == "reflect" and problem.get("mirror") is None:
@@ -99,7 +101,13 @@ def question(kind: str, problem: dict[str, Any], inputs: dict[str, str]) -> str:
     if kind == "reflect-sphere":
         values["start"] = problem["ray"].origin
         values["direction"] = problem["ray"].direction
-    return fill(templates[name], values, _show)
+    return name, values
+
+
+def question(kind: str, problem: dict[str, Any], inputs: dict[str, str], show=None) -> str:
+    """The problem statement, in the words of templates/steps-practice.toml."""
+    name, values = question_values(kind, problem, inputs)
+    return fill(words("practice-questions")[name], values, show or _show)
 
 
 @lru_cache(maxsize=512)

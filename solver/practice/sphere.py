@@ -98,6 +98,8 @@ def draw(d: Draw, level: str) -> Draft | None:
     b = add(a, scale(s, v))
     t = Fraction(d.between(1, 3))
     if case == "behind":  # both points behind the start
+        if s.denominator != 1:
+            return None  # keep the start whole
         t = -(s + d.between(1, 3))
     elif case == "on":
         t = Fraction(0)

@@ -1,0 +1,194 @@
+"""``raysolve practice``: a fresh, reproducible practice set, with an answer key."""
+
+from __future__ import annotations
+
+import secrets
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ..errors import RaysolveError
+from ..fileout import OutputExists, write_atomic
+from ..practice import MAX_SEED, practice_set, student_tag
+from ..practice.sheet import ProblemList, cli_words, render_sheet
+from ..render.words import wording
+from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
+
+MAX_COUNT = 50
+EPILOG = (
+    "Examples: raysolve practice sphere --count 3 --seed 42 ; "
+    "raysolve practice box --level hard --seed 7 --student 'Ada Byron' --answers key.html ; "
+    "raysolve practice plane --seed 1 --format md -o sheet.md --answers key.md"
+)
+
+
+class Kind(StrEnum):
+    plane = "plane"
+    box = "box"
+    sphere = "sphere"
+    reflect = "reflect"
+    reflect_sphere = "reflect-sphere"
+
+
+class Level(StrEnum):
+    easy = "easy"
+    notes = "notes"
+    hard = "hard"
+
+
+class DocFormat(StrEnum):
+    md = "md"
+    tex = "tex"
+    html = "html"
+
+
+_SUFFIXES = {".md": "md", ".markdown": "md", ".tex": "tex", ".html": "html", ".htm": "html"}
+
+
+def _format_of(path: Path) -> str | None:
+    """md, tex or html from a file's extension; None for plain text."""
+    return _SUFFIXES.get(path.suffix.lower())
+
+
+def _refuse_existing(paths: list[Path], force: bool) -> None:
+    """Check every output before writing any, so a refused run writes nothing."""
+    if len(set(paths)) < len(paths):
+        raise RaysolveError("-o and --answers must name different files")
+    for p in paths:
+        if p.exists() and not force:
+            raise OutputExists(f"{p} already exists; pass --force to overwrite it")
+
+
+def _answer_key(problems, fmt: str | None, title: str, diagrams: bool) -> str:
+    """Every problem with its full worked solution: a document, or plain text."""
+    if fmt is not None:
+        from ..render.documents import exercise_item, render_document
+
+        items = [exercise_item(ex) for ex in problems]
+        return render_document(items, fmt, diagrams=diagrams, title=title)
+    from ..render.terminal import DerivationView
+
+    parts = [title, "=" * len(title)]
+    for i, ex in enumerate(problems, 1):
+        parts += ["", f"{i}. {ex.id}", ex.question, ""]
+        parts.append(DerivationView(ex.solve().derivation, decimals=False).plain_text())
+        parts += [""] + [f"{name} = {value}" for name, value in ex.answer.items()]
+        parts += list(ex.notes)
+    return "\n".join(parts) + "\n"
+
+
+def _write(text: str, path: Path, fmt: str | None, force: bool) -> None:
+    if fmt is not None:
+        from ..render.documents import write_document
+
+        write_document(text, path, force)
+    else:
+        write_atomic(path, text, force)
+
+
+def _check_student(name: str | None) -> str | None:
+    if name is not None and not student_tag(name):
+        raise typer.BadParameter("a student's name needs at least one letter or digit")
+    return name
+
+
+def register(app: typer.Typer) -> None:
+    @app.command(epilog=EPILOG)
+    @friendly
+    def practice(
+        kind: Annotated[Kind, typer.Argument(help="What the problems are about.")],
+        count: Annotated[
+            int, typer.Option("--count", "-n", min=1, max=MAX_COUNT, help="How many problems.")
+        ] = 5,
+        seed: Annotated[
+            int | None,
+            typer.Option(
+                min=0, max=MAX_SEED - 1, help="The set's seed: the same seed, the same set."
+            ),
+        ] = None,
+        level: Annotated[
+            Level, typer.Option(help="easy: whole numbers; notes: as the notes; hard: edge cases.")
+        ] = Level.notes,
+        student: Annotated[
+            str | None,
+            typer.Option(
+                callback=_check_student, help="A student's name: their own variant of the set."
+            ),
+        ] = None,
+        format: Annotated[
+            DocFormat | None, typer.Option("--format", help="Write the problems as a document.")
+        ] = None,
+        output: Annotated[
+            Path | None, typer.Option("--output", "-o", help="Write the problems to this file.")
+        ] = None,
+        answers: Annotated[
+            Path | None,
+            typer.Option(help="Write the answer key with worked solutions (.md, .tex, .html)."),
+        ] = None,
+        force: Annotated[bool, typer.Option(help="Overwrite existing files.")] = False,
+        diagrams: Annotated[
+            bool, typer.Option("--diagrams/--no-diagrams", help="Diagrams in the answer key.")
+        ] = True,
+        json: JsonOpt = False,
+        plain: PlainOpt = False,
+    ) -> None:
+        """New practice problems in the notes' style, each with an id, and an answer key."""
+        if json and (format or output):
+            raise RaysolveError("--json prints the set; leave out --format and -o")
+        _refuse_existing([p for p in (output, answers) if p is not None], force)
+        chosen = seed if seed is not None else secrets.randbelow(10**6)
+        problems = practice_set(kind.value, level.value, chosen, count, student)
+        what = wording()["practice-titles"][kind.value]
+        names = {"what": what, "level": level.value, "seed": chosen}
+        if json:
+            print_json(_set_json(kind.value, level.value, chosen, student, problems))
+        else:
+            _show_problems(problems, format, output, plain, force, names, count, student)
+        if answers is not None:
+            fmt = _format_of(answers)
+            key = _answer_key(problems, fmt, cli_words("answers-title", **names), diagrams)
+            _write(key, answers, fmt, force)
+            err_console().print(cli_words("answers-written", path=answers), markup=False)
+
+
+def _show_problems(problems, fmt, output, plain, force, names, count, student) -> None:
+    heading = (
+        cli_words("heading-student", count=count, student=student, **names)
+        if student
+        else cli_words("heading", count=count, **names)
+    )
+    doc_fmt = fmt.value if fmt is not None else (_format_of(output) if output else None)
+    if doc_fmt is not None:
+        text = render_sheet(problems, doc_fmt, cli_words("sheet-title", **names))
+    else:
+        text = ProblemList(heading, problems, plain=plain or output is not None).plain_text()
+    if output is not None:
+        _write(text, output, doc_fmt, force)
+        err_console().print(cli_words("sheet-written", path=output), markup=False)
+    elif doc_fmt is not None:
+        typer.echo(text, nl=False)
+    else:
+        console(plain).print(ProblemList(heading, problems, plain=plain))
+
+
+def _set_json(kind: str, level: str, seed: int, student: str | None, problems) -> dict:
+    return {
+        "kind": kind,
+        "level": level,
+        "seed": seed,
+        "student": student_tag(student) or None,
+        "problems": [
+            {
+                "id": ex.id,
+                "section": ex.section,
+                "title": ex.title,
+                "question": ex.question,
+                "input": ex.input,
+                "answer": ex.answer,
+                "notes": list(ex.notes),
+            }
+            for ex in problems
+        ],
+    }

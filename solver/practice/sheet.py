@@ -1,0 +1,96 @@
+"""A practice set as a problem sheet: a rich list for the terminal, plain text, or a Markdown,
+LaTeX or HTML document (the worked answers go through :mod:`solver.render.documents`)."""
+
+from __future__ import annotations
+
+import html
+from collections.abc import Iterator, Sequence
+
+from rich.console import Console, ConsoleOptions, RenderResult
+from rich.padding import Padding
+from rich.text import Text
+
+from ..catalogue import Exercise
+from ..render.words import ascii_text, fill, wording
+from .build import question, solved
+from .ids import parse_id
+
+_MARK = "\x00"
+
+
+def cli_words(key: str, **values: object) -> str:
+    return fill(wording()["practice-cli"][key], {k: str(v) for k, v in values.items()}, str)
+
+
+class ProblemList:
+    """The problems of a set, numbered, each with its id, as a rich renderable."""
+
+    def __init__(self, heading: str, problems: Sequence[Exercise], plain: bool = False):
+        self.heading, self.problems, self.plain = heading, list(problems), plain
+
+    def _say(self, text: str) -> str:
+        return ascii_text(text) if self.plain else text
+
+    def lines(self) -> Iterator[Text]:
+        yield Text(self._say(self.heading), style="bold underline")
+        for i, ex in enumerate(self.problems, 1):
+            yield Text("")
+            line = Text(f"{i}. ", style="bold")
+            line.append(ex.id, style="cyan")
+            yield line
+            yield Padding(Text(self._say(ex.question)), (0, 0, 0, 3))
+        yield Text("")
+        yield Text(self._say(cli_words("check")), style="dim")
+
+    def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
+        yield from self.lines()
+
+    def plain_text(self) -> str:
+        """The same list as plain text (for a file): one line per question, not wrapped."""
+        out = [t.plain if isinstance(t, Text) else "   " + t.renderable.plain for t in self.lines()]
+        return "\n".join(out) + "\n"
+
+
+def _question_in(ex: Exercise, fmt: str) -> str:
+    """The question with its maths printed for ``fmt`` and its words escaped for it."""
+    from ..render.documents.text import TEXT, inline_math
+
+    _, solution, _ = solved(parse_id(ex.id))
+    pieces: list[str] = []
+
+    def show(value: object) -> str:
+        pieces.append(TEXT[fmt](value) if isinstance(value, str) else inline_math(value, fmt))
+        return f"{_MARK}{len(pieces) - 1}{_MARK}"
+
+    words = str(TEXT[fmt](question(ex.kind, solution.problem, ex.input, show)))
+    for i, piece in enumerate(pieces):
+        words = words.replace(f"{_MARK}{i}{_MARK}", str(piece))
+    return words
+
+
+def render_sheet(problems: Sequence[Exercise], fmt: str, title: str) -> str:
+    """The problems (no answers) as a Markdown, LaTeX or HTML document."""
+    from ..render.documents.text import TEXT
+
+    items = [(ex.id, _question_in(ex, fmt)) for ex in problems]
+    if fmt == "md":
+        body = "\n\n".join(f"{i}. `{pid}`  \n   {q}" for i, (pid, q) in enumerate(items, 1))
+        return f"# {TEXT['md'](title)}\n\n{body}\n"
+    if fmt == "tex":
+        body = "\n".join(f"  \\item \\texttt{{{TEXT['tex'](pid)}}}\\\\\n  {q}" for pid, q in items)
+        return (
+            "\\documentclass[a4paper,11pt]{article}\n\\usepackage[utf8]{inputenc}\n"
+            "\\usepackage[T1]{fontenc}\n\\usepackage{amsmath,amssymb}\n"
+            f"\\title{{{TEXT['tex'](title)}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n"
+            f"\\begin{{enumerate}}\n{body}\n\\end{{enumerate}}\n\\end{{document}}\n"
+        )
+    body = "\n".join(f"<li><code>{html.escape(pid)}</code><br>{q}</li>" for pid, q in items)
+    return (
+        '<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
+        '<meta name="viewport" content="width=device-width, initial-scale=1">\n'
+        f"<title>{html.escape(title)}</title>\n"
+        "<style>body{font-family:system-ui,sans-serif;max-width:44rem;margin:2rem auto;"
+        "padding:0 1rem;line-height:1.5}li{margin:0 0 1rem}code{font-size:.85em;color:#555}"
+        "</style>\n</head>\n<body>\n"
+        f"<h1>{html.escape(title)}</h1>\n<ol>\n{body}\n</ol>\n</body>\n</html>\n"
+    )
