@@ -356,6 +356,7 @@ def test_tokenizer_columns_and_middle_dots() -> None:
         ("(1, 1, 1)/√3", Vec3(*(1 / sp.sqrt(3),) * 3)),
         ("(1/√14)(1, 3, 2)", Vec3(1 / sp.sqrt(14), 3 / sp.sqrt(14), 2 / sp.sqrt(14))),
         ("v = (−1, −3, −2)", Vec3(-1, -3, -2)),
+        ("P(11/3) = (4/3, -8/3, -8/3)", Vec3(R(4, 3), R(-8, 3), R(-8, 3))),
         ("2(1, 0, 0) - (0, 1, 0)", Vec3(2, -1, 0)),
     ],
 )
@@ -436,6 +437,8 @@ def test_ray_errors() -> None:
         "x = 1 + t, y = 0, z = -2t, t ∈ ℝ",
         "P0 = (1, 0, 0), v = (1, 0, -2)",
         "P₀ = (1, 0, 0) v = (1, 0, -2)",
+        "P⃗ = (1, 0, 0) + t·(1, 0, −2)",
+        "x=1+t y=0 z=-2t",
     ],
 )
 def test_parse_ray_annotations_and_named_parts(text: str) -> None:
@@ -510,6 +513,8 @@ BOX = Box(Vec3(0, 0, -2), Vec3(5, 4, 0))
         "from (0, 0, -2) to (5, 4, 0)",
         "(5, 4, 0) to (0, 0, -2)",
         "x = 0, 2x = 10, y = 0, y = 4, z = 0, -2 = z",
+        "x=0 x=5 y=0 y=4 z=0 z=-2",
+        "x = 0 and x = 5, y = 0 and y = 4, z = 0 and z = -2",
     ],
 )
 def test_parse_box(text: str) -> None:
@@ -550,6 +555,7 @@ def test_box_errors() -> None:
         ("centre (1,-2,0) r^2 = 9", Sphere(Vec3(1, -2, 0), 9)),
         ("centre (1,-2,0) r² = 16.5", Sphere(Vec3(1, -2, 0), R(33, 2))),
         ("radius 3 centre (1,-2,0)", Sphere(Vec3(1, -2, 0), 9)),
+        ("x^2 + y^2 + z^2 - 2x + 4 y = 4", Sphere(Vec3(1, -2, 0), 9)),
     ],
 )
 def test_parse_sphere(text: str, sphere: Sphere) -> None:

@@ -122,7 +122,9 @@ class Cursor:
     def at_end(self) -> bool:
         return self.at("end")
 
-    def error(self, message: str, where: Token | int | None = None, hint: str | None = None):
+    def error(
+        self, message: str, where: Token | int | None = None, hint: str | None = None
+    ) -> ParseError:
         """A ParseError at a token (default: the next one) or a column."""
         if where is None:
             where = self.peek()
@@ -171,17 +173,29 @@ class Cursor:
         raise self.error(f"a comma cannot be a decimal point: '{a},{b}'", tok, hint)
 
     def skip_label(self) -> bool:
-        """Skip a leading name such as ``P =``, ``P(t) =``, ``v =``, ``Π:`` (not ``x =``)."""
+        """Skip a leading name such as ``P =``, ``P(t) =``, ``P(11/3) =``, ``v =``, ``Π:``
+        (never ``x =``: that is an equation)."""
         tok = self.peek()
         if tok.kind != "name" or tok.text in VARIABLES or tok.text.lower() in self.words:
             return False
         if self.peek(1).kind in ("=", ":"):
             self.i += 2
             return True
-        if [self.peek(k).kind for k in (1, 3, 4)] == ["(", ")", "="] and self.peek(2).text == "t":
-            self.i += 5
-            return True
+        if self.peek(1).kind == "(":
+            depth, k = 0, 1
+            while self.peek(k).kind != "end":
+                depth += {"(": 1, ")": -1}.get(self.peek(k).kind, 0)
+                k += 1
+                if depth == 0:
+                    break
+            if self.peek(k).kind == "=":
+                self.i += k + 1
+                return True
         return False
+
+    def at_equation_start(self) -> bool:
+        """Whether the next tokens read ``name =``, as in a new equation ``y = 0``."""
+        return self.peek().kind == "name" and self.peek(1).kind == "="
 
     def end_column(self) -> int:
         """The column just after the last token read."""

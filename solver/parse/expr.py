@@ -61,6 +61,8 @@ class Parser(Cursor):
     and :meth:`expect_end` on it.
     """
 
+    _in_right_side = False  # set while reading the right side of an equation
+
     # ----- public grammar ---------------------------------------------------------------------
 
     def value(self) -> sp.Expr | Vec3:
@@ -98,7 +100,7 @@ class Parser(Cursor):
         if not self.at("="):
             raise self.error(f"expected '=' but found {self.peek()}")
         self.advance()
-        rhs = self.expression()
+        rhs = self._right_side()
         if self.at("="):
             raise self.error("two '=' signs in one equation", hint="separate equations with commas")
         return Equation(unwrap(lhs), unwrap(rhs), start.pos, self.end_column())
@@ -111,12 +113,12 @@ class Parser(Cursor):
             return Word(tok.text.lower(), tok.pos)
         lhs = self.expression()
         if self.accept("="):
-            rhs = self.expression()
+            rhs = self._right_side()
             return Equation(unwrap(lhs), unwrap(rhs), tok.pos, self.end_column())
         return unwrap(lhs)
 
     def sequence(self, item: Callable[[], _T] | None = None) -> list[Located[_T]]:
-        """Items separated by ',', ';', 'and' or line breaks."""
+        """Items separated by ',', ';', 'and' or line breaks (or nothing before ``y =``)."""
         read = item or self.item
         items: list[Located[_T]] = []
         while True:
@@ -127,7 +129,11 @@ class Parser(Cursor):
                 self.check_comma_decimal(self.i)
                 self.advance()
                 self.accept_word("and")
-            elif not (self.accept_word("and") or (self.peek().newline and not self.at_end())):
+            elif not (
+                self.accept_word("and")
+                or (self.peek().newline and not self.at_end())
+                or self.at_equation_start()  # x = 0 x = 5: a space is enough between equations
+            ):
                 return items
             if self.at_end():
                 return items
@@ -153,7 +159,7 @@ class Parser(Cursor):
                 left = (
                     self._mul(left, right, tok) if tok.text == "*" else self._div(left, right, tok)
                 )
-            elif self._starts_factor(tok) and not tok.newline:
+            elif self._starts_factor(tok) and not tok.newline and not self._next_equation(tok):
                 if tok.kind == "num":
                     prev = self.previous
                     raise self.error(
@@ -167,6 +173,24 @@ class Parser(Cursor):
                 left = self._mul(left, right, tok)
             else:
                 return left
+
+    def _right_side(self) -> Value:
+        """The right side of an equation, where ``name =`` can only start the next equation."""
+        self._in_right_side = True
+        try:
+            return self.expression()
+        finally:
+            self._in_right_side = False
+
+    def _next_equation(self, tok: Token) -> bool:
+        """``x = 1 + t y = 0``: on a right side, a spaced ``y =`` starts the next equation."""
+        prev = self.previous
+        return (
+            self._in_right_side
+            and self.at_equation_start()
+            and prev is not None
+            and prev.end < tok.pos
+        )
 
     def _starts_factor(self, tok: Token) -> bool:
         if tok.kind in ("num", "(", "sqrt"):

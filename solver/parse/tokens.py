@@ -9,6 +9,7 @@ length, digits in a number, and bracket depth.
 
 from __future__ import annotations
 
+import unicodedata
 from dataclasses import dataclass
 
 import sympy as sp
@@ -211,10 +212,13 @@ class _Lexer:
     def name(self) -> None:
         text, start = self.text, self.i
         while self.i < len(text) and (
-            text[self.i].isalpha() or text[self.i] in "_" + DIGITS + SUBSCRIPTS
+            text[self.i].isalpha()
+            or text[self.i] in "_" + DIGITS + SUBSCRIPTS
+            or unicodedata.combining(text[self.i])  # the arrow of P⃗
         ):
             self.i += 1
-        self.add("name", text[start : self.i], start, self.i)
+        name = "".join(c for c in text[start : self.i] if not unicodedata.combining(c))
+        self.add("name", name, start, self.i)
 
     def relation(self, start: int) -> None:
         """``<``, ``>``, ``≤``, ``≥``, ``<=``, ``>=`` (only a ray's ``t ≥ 0`` uses them)."""
