@@ -16,7 +16,7 @@ from .exact import T, compare, sign, simplest
 from .raylines import P, coordinate, parametric_point, point_at
 from .results import BoxEvent, BoxResult, Face, Solution
 from .vector import AXES
-from .working import Applied, Range, Relation, Sym, eq
+from .working import Applied, Listing, Range, Relation, Sym, eq
 
 
 def _face_step(w: Working, ray: Ray, box: Box, face: Face) -> sp.Expr:
@@ -70,7 +70,7 @@ def solve_box(ray: Ray, box: Box) -> Solution:
                 lo=lo,
                 hi=hi,
             )
-            ranges.append(Relation(T, "∈", Range(-sp.oo, sp.oo)))
+            ranges.append(_slab(axis, lo, hi, Range(-sp.oo, sp.oo)))
             continue
         near, far = (Face(i, lo), Face(i, hi)) if sign(v) > 0 else (Face(i, hi), Face(i, lo))
         w.step(
@@ -83,10 +83,15 @@ def solve_box(ray: Ray, box: Box) -> Solution:
         t_far = _face_step(w, ray, box, far)
         enter.append((t_near, near))
         leave.append((t_far, far))
-        ranges.append(Relation(T, "∈", Range(t_near, t_far)))
+        ranges.append(_slab(axis, lo, hi, Range(t_near, t_far)))
     result = _conclude(ray, enter, leave, never)
     _conclusion_steps(w, result, ranges, enter, leave)
     return Solution("box", {"ray": ray, "box": box}, result, w.done())
+
+
+def _slab(axis: str, lo: sp.Expr, hi: sp.Expr, when: Range) -> Listing:
+    """0 ≤ x ≤ 5, t ∈ [−2, 8]: where the line is between one pair of faces."""
+    return Listing((Relation(lo, "≤", Relation(Sym(axis), "≤", hi)), Relation(T, "∈", when)))
 
 
 def _extreme(items: list[tuple[sp.Expr, Face]], largest: bool) -> tuple[sp.Expr, tuple[Face, ...]]:
