@@ -16,7 +16,9 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+ROOT = Path(__file__).resolve().parent.parent
+README = ROOT / "README.md"
+sys.path.insert(0, str(ROOT))
 
 
 def run(command: str) -> list[str]:
