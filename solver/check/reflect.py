@@ -1,0 +1,204 @@
+"""Marking reflection answers (§1.4): R off a mirror; off a sphere, R after the hit point; and
+the normal to a sphere at a point."""
+
+from __future__ import annotations
+
+from decimal import Decimal
+
+import sympy as sp
+
+from ..core.exact import simplest
+from ..core.vector import Vec3
+from .grammar import Answer, Piece
+from .marks import Context, Marked, approx, coordinate, parallel, point_how, rounded
+from .sphere import diagnose_first, roots_of
+
+HALF = sp.Rational(1, 2)
+
+
+def _reflect(normal: Vec3, light: Vec3) -> Vec3:
+    """R = 2(n·L)n − L (n need not be a unit vector: that is one of the mistakes)."""
+    k = 2 * normal.dot(light)
+    return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
+
+
+def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, dict]:
+    """(hit point, R, {label: piece}) from the answer's vectors: labels first, then order."""
+    points = [p for p in answer.pieces if p.kind == "point"]
+    labelled = {p.label: p for p in reversed(points) if p.label not in (None, "point")}
+    free = [p for p in points if p.label in (None, "point")]
+    reflected = labelled.get("reflected")
+    hit = labelled.get("first") or labelled.get("entry")
+    if reflected is None and free:
+        reflected = free.pop()
+    if with_hit and hit is None and free:
+        hit = free.pop(0)
+    return hit, reflected, labelled
+
+
+def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
+    s = ctx.solution
+    r = s.result
+    if r.status == "miss":
+        return [_miss(answer, ctx)]
+    sphere = s.kind == "reflect-sphere"
+    hit_piece, piece, labelled = _split(answer, sphere)
+    expected = ([("hit", r.hit.point)] if sphere else []) + [("reflected", r.reflected)]
+    m = Marked(None, expected)
+    if sphere and hit_piece is not None:
+        roots = roots_of(ctx)
+        how = point_how(hit_piece, r.hit.point, ctx.rules)
+        if not m.part("hit", r.hit.point, hit_piece, how):
+            first = next((h for h in roots if h.ahead), None)
+            diagnose_first(m, hit_piece, first, roots, "hit", ctx)
+    how = point_how(piece, r.reflected, ctx.rules) if piece else None
+    if not m.part("reflected", r.reflected, piece, how):
+        if piece is None:
+            m.add("missing-part", "reflected", "reflected", expected=r.reflected)
+        else:
+            _wrong_direction(m, piece, ctx)
+    if "normal" in labelled:
+        _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=sphere)
+    if "light" in labelled:
+        _light_part(m, labelled["light"], ctx)
+    return [m]
+
+
+def _incoming(ctx: Context) -> Vec3:
+    p = ctx.solution.problem
+    return p["ray"].direction if "ray" in p else p["direction"]
+
+
+def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
+    """Why a reflected direction is wrong, in the order the notes' mistakes are likeliest."""
+    r, rules, s = ctx.solution.result, ctx.rules, ctx.solution
+    v, light, big_r = _incoming(ctx), r.light, r.reflected
+    values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
+    if point_how(piece, -big_r, rules):
+        m.add("reflected-sign", "reflected", **values)
+        return
+    for name, vec in (("v", v), ("L", light)):
+        if point_how(piece, vec, rules) or parallel(piece, vec, rules) == 1:
+            m.add("incoming-not-reflected", "reflected", name, **values)
+            return
+    if s.kind == "reflect-sphere":
+        roots = roots_of(ctx)
+        far = [h for h in roots if h.ahead and h.point != r.hit.point]
+        sphere = s.problem["sphere"]
+        for h in far:
+            far_r = _reflect((h.point - sphere.centre) / sphere.radius, light)
+            if point_how(piece, far_r, rules):
+                m.add(
+                    "far-root",
+                    "reflected",
+                    "reflected",
+                    given=piece.text,
+                    first=r.hit.point,
+                    t_first=r.hit.t,
+                    t_given=h.t,
+                    point=h.point,
+                    start=s.problem["ray"].origin,
+                )
+                return
+        raw = r.hit.point - sphere.centre
+    else:
+        raw = s.problem["normal"]
+    if raw.norm2() != 1 and any(point_how(piece, _reflect(n, light), rules) for n in (raw, -raw)):
+        m.add("normal-not-unit", "reflected", normal=raw, unit=r.normal, **values)
+        return
+    side = parallel(piece, big_r, rules)
+    length = sum(approx(c) ** 2 for c in piece.value).sqrt()  # type: ignore[union-attr]
+    if side and abs(length - 1) > Decimal("0.01"):
+        m.add("not-unit", "reflected", "" if side > 0 else "opposite", **values)
+        if side < 0:
+            m.add("reflected-sign", "reflected", **values)
+        return
+    coordinate(m, piece, big_r, "reflected", rules)
+    rounded(m, piece, big_r, "reflected", rules)
+
+
+def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only: bool) -> None:
+    rules = ctx.rules
+    how = point_how(piece, unit, rules) or (
+        None if outward_only else point_how(piece, -unit, rules)
+    )
+    m.expected.append(("normal", unit))
+    if m.part("normal", unit, piece, how, weight=HALF):
+        return
+    side = parallel(piece, unit, rules)
+    if side > 0 or (side < 0 and not outward_only):
+        m.add("not-unit", "normal", "normal", given=piece.text, unit=unit)
+    elif side < 0:
+        m.add("inward-normal", "normal", given=piece.text, normal=unit)
+    else:
+        coordinate(m, piece, unit, "normal", rules)
+        rounded(m, piece, unit, "normal", ctx.rules)
+
+
+def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
+    r, rules = ctx.solution.result, ctx.rules
+    m.expected.append(("light", r.light))
+    if m.part("light", r.light, piece, point_how(piece, r.light, rules), weight=HALF):
+        return
+    side = parallel(piece, r.light, rules)
+    if side < 0:
+        m.add("reflected-sign", "light", "light", given=piece.text, light=r.light)
+    elif side > 0:
+        m.add("not-unit", "light", "light", given=piece.text, unit=r.light)
+    else:
+        coordinate(m, piece, r.light, "light", rules)
+
+
+def _miss(answer: Answer, ctx: Context) -> Marked:
+    m = Marked(None, [("status", "miss")])
+    points = [p for p in answer.pieces if p.kind == "point"]
+    said = "miss" in answer.words() and not points
+    given = next((p for p in answer.pieces if p.kind == "word"), points[0] if points else None)
+    m.part("status", "miss", given, "exact" if said else None)
+    if not said:
+        if points:
+            m.add("hit-claimed", "status", "sphere", given=points[0].text)
+        else:
+            m.add("missing-part", "status", "miss")
+    return m
+
+
+def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
+    """The normal P − C (any positive multiple is a normal) and, if given, the unit normal."""
+    r, rules = ctx.solution.result, ctx.rules
+    points = [p for p in answer.pieces if p.kind == "point"]
+    m = Marked(None, [("normal", r.normal), ("unit_normal", r.unit_normal)])
+    if not points:
+        m.part("normal", r.normal, None, None)
+        m.add("missing-part", "normal", "normal", expected=r.normal)
+        return [m]
+    first = points[0]
+    how = point_how(first, r.normal, rules) or point_how(first, r.unit_normal, rules)
+    if how is None and parallel(first, r.normal, rules) == 1:
+        how = "exact"
+        m.remarks.append(_multiple(first, r.normal))
+    if not m.part("normal", r.normal, first, how):
+        if parallel(first, r.normal, rules) == -1:
+            m.add("inward-normal", "normal", given=first.text, normal=r.normal)
+        else:
+            coordinate(m, first, r.normal, "normal", rules)
+            rounded(m, first, r.unit_normal, "normal", ctx.rules)
+    second = points[1] if len(points) > 1 else None
+    if second is not None:
+        how = point_how(second, r.unit_normal, rules)
+        if not m.part("unit_normal", r.unit_normal, second, how):
+            side = parallel(second, r.normal, rules)
+            if side > 0:
+                m.add("not-unit", "unit_normal", "normal", given=second.text, unit=r.unit_normal)
+            elif side < 0:
+                m.add("inward-normal", "unit_normal", given=second.text, normal=r.unit_normal)
+            else:
+                coordinate(m, second, r.unit_normal, "unit_normal", rules)
+                rounded(m, second, r.unit_normal, "unit_normal", ctx.rules)
+    return [m]
+
+
+def _multiple(piece: Piece, normal: Vec3):
+    from .verdict import Remark
+
+    return Remark("accepted-multiple", {"given": piece.text, "normal": normal})

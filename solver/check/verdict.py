@@ -1,0 +1,87 @@
+"""What a check finds: each part marked, the mistakes recognised, and the score.
+
+A :class:`Verdict` holds values, not sentences: the feedback is written from its diagnoses and
+remarks by :mod:`solver.check.feedback`, in the words of ``templates/steps-check.toml``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+
+from .numbers import DIGITS, Rules
+
+
+@dataclass(frozen=True)
+class Diagnosis:
+    """A recognised mistake: its stable ``code``, the ``part`` it is in, values for its sentence.
+
+    ``variant`` picks one of the code's sentences (``[diagnosis]`` key ``code`` or
+    ``code.variant``).
+    """
+
+    code: str
+    part: str | None = None
+    values: dict[str, Any] = field(default_factory=dict, compare=False)
+    variant: str = ""
+
+    @property
+    def key(self) -> str:
+        return f"{self.code}.{self.variant}" if self.variant else self.code
+
+
+@dataclass(frozen=True)
+class Remark:
+    """Something worth saying about a right answer (a decimal accepted, the reading used)."""
+
+    key: str
+    values: dict[str, Any] = field(default_factory=dict, compare=False)
+
+
+@dataclass(frozen=True)
+class Part:
+    """One marked part: its ``name`` (point, side, t, entry, exit, point 1, reflected …).
+
+    ``how`` is 'exact', 'digits', 'zero' or 'tolerance' for a right part; 'wrong', 'missing'
+    (the answer has no such part) or 'extra' (the answer has a part the question has not).
+    """
+
+    name: str
+    expected: Any
+    given: str | None
+    correct: bool
+    how: str
+    weight: sp.Rational = sp.Integer(1)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    kind: str
+    answer: str
+    parts: tuple[Part, ...]
+    diagnoses: tuple[Diagnosis, ...]
+    expected: tuple[tuple[str, Any], ...]
+    remarks: tuple[Remark, ...] = ()
+    reading: str | None = None
+    rules: Rules = DIGITS
+    exercise: str | None = None
+    readings: tuple[tuple[str | None, tuple[tuple[str, Any], ...]], ...] = ()
+
+    @property
+    def score(self) -> sp.Rational:
+        """The right parts' share of all the parts' weight (an extra part counts against)."""
+        total = sum((p.weight for p in self.parts), sp.Integer(0))
+        if total == 0:
+            return sp.Integer(0)
+        return sum((p.weight for p in self.parts if p.correct), sp.Integer(0)) / total
+
+    @property
+    def correct(self) -> bool:
+        return bool(self.parts) and all(p.correct for p in self.parts)
+
+    @property
+    def codes(self) -> list[str]:
+        """The diagnosis codes, each once, in the order found."""
+        return list(dict.fromkeys(d.code for d in self.diagnoses))
