@@ -38,7 +38,7 @@ class ProblemList:
             line = Text(f"{i}. ", style="bold")
             line.append(ex.id, style="cyan")
             yield line
-            yield Padding(Text(self._say(ex.question)), (0, 0, 0, 3))
+            yield Padding(Text(self._say(ex.question)), (0, 0, 0, 3), expand=False)
         yield Text("")
         yield Text(self._say(cli_words("check")), style="dim")
 
