@@ -1,4 +1,7 @@
-"""The solving commands: each parses its inputs, calls the engine, and prints. No maths here."""
+"""The solving commands: each parses its inputs, calls the engine, and hands the solution on.
+
+No maths here. Every command takes the same output options (solver/cli/options.py).
+"""
 
 from __future__ import annotations
 
@@ -10,14 +13,27 @@ from ..api import solve_text
 from ..core.results import Solution
 from ..errors import RaysolveError
 from .common import JsonOpt, PlainOpt, friendly
-from .output import show_solution
+from .options import (
+    CheckOpt,
+    ForceOpt,
+    FormatOpt,
+    Mode,
+    ModeOpt,
+    NoDiagramsOpt,
+    Output,
+    OutputOpt,
+    PlotOpt,
+    ToleranceOpt,
+    finish,
+    in_mode,
+)
 
 EXAMPLES = {
     "plane": "Example: raysolve plane --ray '(1, 0, 0) + t(1, 0, -2)' --plane 'x + 2y - z - 3 = 0'",
     "box": "Example: raysolve box --ray '(9, 0, 0) + t(-1, 0.5, -0.5)' "
     "--box 'x=0, x=5, y=0, y=4, z=0, z=-2'",
     "sphere": "Example: raysolve sphere --ray '(-3, 0, 0) + t(1, 1, 0)' "
-    "--sphere 'x^2 + y^2 + z^2 = 5'",
+    "--sphere 'x^2 + y^2 + z^2 = 5' --check '(-2, 1, 0)'",
     "reflect": "Examples: raysolve reflect --direction '(1/√6, 1/√6, 2/√6)' --mirror 'y = 4' ; "
     "raysolve reflect --ray '(5, 1, 1) + t(-1, -1, -1)' --sphere 'x^2 + y^2 + z^2 = 16'",
     "normal": "Example: raysolve normal --sphere 'x^2 + y^2 + z^2 = 25' --point '(0, 3, 4)'",
@@ -25,6 +41,10 @@ EXAMPLES = {
 
 RayOpt = Annotated[str, typer.Option("--ray", help="The ray, e.g. '(1, 0, 0) + t(1, 0, -2)'.")]
 SphereOpt = Annotated[str, typer.Option("--sphere", help="e.g. 'x^2 + y^2 + z^2 = 16'.")]
+PlaneOpt = Annotated[str, typer.Option("--plane", help="e.g. 'x + 2y - z - 3 = 0', 'z = 0'.")]
+BoxOpt = Annotated[
+    str, typer.Option("--box", help="'x=0, x=5, y=0, y=4, z=0, z=-2' or '(0,0,0) to (1,1,1)'.")
+]
 
 
 def register(app: typer.Typer) -> None:
@@ -32,34 +52,61 @@ def register(app: typer.Typer) -> None:
     @friendly
     def plane(
         ray: RayOpt,
-        plane: Annotated[str, typer.Option("--plane", help="e.g. 'x + 2y - z - 3 = 0', 'z = 0'.")],
+        plane: PlaneOpt,
+        mode: ModeOpt = Mode.exact,
+        check: CheckOpt = None,
+        tolerance: ToleranceOpt = None,
+        format: FormatOpt = None,
+        output: OutputOpt = None,
+        force: ForceOpt = False,
+        plot: PlotOpt = None,
+        no_diagrams: NoDiagramsOpt = False,
         json: JsonOpt = False,
         plain: PlainOpt = False,
     ) -> None:
         """Where a ray meets a plane, and whether it hits the front or the back (§1.1)."""
-        show_solution(solve_text("plane", ray=ray, plane=plane), json, plain)
+        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
+        finish(in_mode(solve_text("plane", ray=ray, plane=plane), mode), out)
 
     @app.command(epilog=EXAMPLES["box"])
     @friendly
     def box(
         ray: RayOpt,
-        box: Annotated[
-            str,
-            typer.Option("--box", help="'x=0, x=5, y=0, y=4, z=0, z=-2' or '(0,0,0) to (1,1,1)'."),
-        ],
+        box: BoxOpt,
+        mode: ModeOpt = Mode.exact,
+        check: CheckOpt = None,
+        tolerance: ToleranceOpt = None,
+        format: FormatOpt = None,
+        output: OutputOpt = None,
+        force: ForceOpt = False,
+        plot: PlotOpt = None,
+        no_diagrams: NoDiagramsOpt = False,
         json: JsonOpt = False,
         plain: PlainOpt = False,
     ) -> None:
         """Which faces of an axis-aligned box a ray crosses: entry and exit (§1.2)."""
-        show_solution(solve_text("box", ray=ray, box=box), json, plain)
+        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
+        finish(in_mode(solve_text("box", ray=ray, box=box), mode), out)
 
     @app.command(epilog=EXAMPLES["sphere"])
     @friendly
     def sphere(
-        ray: RayOpt, sphere: SphereOpt, json: JsonOpt = False, plain: PlainOpt = False
+        ray: RayOpt,
+        sphere: SphereOpt,
+        mode: ModeOpt = Mode.exact,
+        check: CheckOpt = None,
+        tolerance: ToleranceOpt = None,
+        format: FormatOpt = None,
+        output: OutputOpt = None,
+        force: ForceOpt = False,
+        plot: PlotOpt = None,
+        no_diagrams: NoDiagramsOpt = False,
+        json: JsonOpt = False,
+        plain: PlainOpt = False,
     ) -> None:
         """Every point where a ray meets a sphere, and which it meets first (§1.3)."""
-        show_solution(solve_text("sphere", ray=ray, sphere=sphere), json, plain)
+        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
+        finish(in_mode(solve_text("sphere", ray=ray, sphere=sphere), mode), out)
 
     @app.command(epilog=EXAMPLES["reflect"])
     @friendly
@@ -73,22 +120,44 @@ def register(app: typer.Typer) -> None:
             str | None, typer.Option("--ray", help="A ray to reflect off --sphere.")
         ] = None,
         sphere: Annotated[str | None, typer.Option("--sphere", help="A mirror sphere.")] = None,
+        mode: ModeOpt = Mode.exact,
+        check: CheckOpt = None,
+        tolerance: ToleranceOpt = None,
+        format: FormatOpt = None,
+        output: OutputOpt = None,
+        force: ForceOpt = False,
+        plot: PlotOpt = None,
+        no_diagrams: NoDiagramsOpt = False,
         json: JsonOpt = False,
         plain: PlainOpt = False,
     ) -> None:
         """Reflect light off a mirror plane, or off a sphere where a ray first hits it (§1.4)."""
-        show_solution(_reflect(direction, mirror, normal, ray, sphere), json, plain)
+        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
+        finish(in_mode(_reflect(direction, mirror, normal, ray, sphere), mode), out)
 
     @app.command(epilog=EXAMPLES["normal"])
     @friendly
     def normal(
         sphere: SphereOpt,
         point: Annotated[str, typer.Option("--point", help="A point on the sphere.")],
+        check: CheckOpt = None,
+        tolerance: ToleranceOpt = None,
+        format: FormatOpt = None,
+        output: OutputOpt = None,
+        force: ForceOpt = False,
+        plot: PlotOpt = None,
+        no_diagrams: NoDiagramsOpt = False,
         json: JsonOpt = False,
         plain: PlainOpt = False,
     ) -> None:
-        """The normal and unit normal to a sphere at a point of it (§1.4, the remark)."""
-        show_solution(solve_text("normal", sphere=sphere, point=point), json, plain)
+        """The normal and unit normal to a sphere at a point of it (§1.4, the remark).
+
+        Always exact: the normal is (P − C)/r, with no decision for floats to get wrong.
+        """
+        out = Output(
+            json, plain, Mode.exact, check, tolerance, format, output, force, plot, no_diagrams
+        )
+        finish(solve_text("normal", sphere=sphere, point=point), out)
 
 
 def _reflect(direction, mirror, normal, ray, sphere) -> Solution:

@@ -21,7 +21,12 @@ def needs_decimal(value: Any) -> bool:
     """True for a value whose decimal helps: a non-integer number or a vector with one."""
     if isinstance(value, Vec3):
         return any(needs_decimal(c) for c in value)
-    return isinstance(value, sp.Expr) and value.is_number and not value.is_Integer
+    return (
+        isinstance(value, sp.Expr)
+        and value.is_number
+        and not value.is_Integer
+        and not value.has(sp.Float)  # a float is its own decimal
+    )
 
 
 def decimal_of(value: Any, style: str = "ascii") -> str:
