@@ -294,6 +294,11 @@ class Tracer:
         w.step("scene-glass", object=Sym(seg.hit.name), ior=mat.ior)
         if not self._bounce(w, seg):
             return
+        if sign(seg.normal.dot(seg.ray.direction)) == 0:
+            seg.effect = "graze"
+            w.step("scene-graze", object=Sym(seg.hit.name))
+            children.append(self._child(seg, seg.ray.direction, seg.weight))
+            return
         sol = refract(seg.ray.direction, seg.normal, mat.ior)
         for step in sol.derivation:
             w.step(step.key, *step.lines, **step.values)

@@ -1,0 +1,196 @@
+"""``raysolve trace SCENE`` and ``raysolve render SCENE -o image.png``: parse, call, print."""
+
+from __future__ import annotations
+
+import re
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ..errors import RaysolveError
+from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
+
+TRACE_EXAMPLE = (
+    "Examples: raysolve trace exercises/scenes/glass-slab.toml ; "
+    "raysolve trace exercises/scenes/sample.toml --pixel 200,150 --json"
+)
+RENDER_EXAMPLE = (
+    "Example: raysolve render exercises/scenes/sample.toml -o sample.png --size 320x240"
+)
+
+
+class Mode(StrEnum):
+    exact = "exact"
+    float = "float"
+    adaptive = "adaptive"
+
+
+SceneArg = Annotated[
+    Path, typer.Argument(help="A scene file (TOML), e.g. exercises/scenes/sample.toml.")
+]
+SizeOpt = Annotated[
+    str | None,
+    typer.Option("--size", help="The picture's size WIDTHxHEIGHT (default: the scene's)."),
+]
+
+
+def _pixel(text: str) -> tuple[int, int]:
+    m = re.fullmatch(r"\s*(\d+)\s*,\s*(\d+)\s*", text)
+    if not m:
+        raise RaysolveError(
+            f"a pixel is written X,Y (from the top left), such as 160,120, not {text!r}"
+        )
+    return int(m[1]), int(m[2])
+
+
+def register(app: typer.Typer) -> None:
+    @app.command(epilog=TRACE_EXAMPLE)
+    @friendly
+    def trace(
+        scene: SceneArg,
+        pixel: Annotated[
+            str | None, typer.Option("--pixel", help="Trace the camera's ray through pixel X,Y.")
+        ] = None,
+        size: SizeOpt = None,
+        mode: Annotated[
+            Mode, typer.Option("--mode", help="exact (default), float, or adaptive.")
+        ] = Mode.exact,
+        json: JsonOpt = False,
+        plain: PlainOpt = False,
+    ) -> None:
+        """Follow one ray through a scene exactly, with the working of every effect on its way."""
+        from ..scene import load_scene, parse_size
+        from ..scene.floattrace import trace_float
+        from ..scene.trace import Tracer
+        from ..scene.view import TraceView, trace_json
+
+        sc = load_scene(scene)
+        extra: dict = {"scene": sc.name}
+        if pixel is not None:
+            if sc.camera is None:
+                raise RaysolveError(f"{sc.source} has no [camera], so it has no pixels")
+            x, y = _pixel(pixel)
+            w, h = parse_size(size) if size else sc.size
+            if not (0 <= x < w and 0 <= y < h):
+                raise RaysolveError(f"pixel {x},{y} is outside a {w}x{h} picture")
+            ray = sc.camera.pixel_ray(x, y, w, h)
+            extra |= {"pixel": [x, y], "size": [w, h]}
+        elif sc.ray is None:
+            raise RaysolveError(f"{sc.source} has no ray: give --pixel X,Y to trace a camera ray")
+        else:
+            ray = sc.ray
+        if mode is not Mode.exact:
+            ft = trace_float(sc, ray, adaptive=mode is Mode.adaptive)
+            if mode is Mode.float or not ft.uncertain:
+                _show_float(ft, mode.value, extra, json, plain)
+                return
+            extra |= {
+                "fallback": [{"segment": i, "decision": d} for i, d in ft.uncertain],
+                "mode": "adaptive",
+            }
+            if not json:
+                seg, what = ft.uncertain[0]
+                err_console().print(
+                    f"adaptive: the float decision '{what}' on segment {seg + 1} is within the "
+                    "error margin, so the path is traced exactly",
+                    markup=False,
+                )
+        result = Tracer(sc).trace(ray)
+        if json:
+            print_json(trace_json(result, **({"mode": "exact"} | extra)))
+            return
+        console(plain).print(TraceView(result.derivation, plain=plain))
+
+    @app.command(epilog=RENDER_EXAMPLE)
+    @friendly
+    def render(
+        scene: SceneArg,
+        output: Annotated[Path, typer.Option("--output", "-o", help="The PNG file to write.")],
+        size: SizeOpt = None,
+        force: Annotated[
+            bool, typer.Option("--force", help="Overwrite the file if it exists.")
+        ] = False,
+        everything: Annotated[
+            bool,
+            typer.Option(
+                "--every-effect",
+                help="Run every effect on every hit, needed or not (for timing comparisons).",
+            ),
+        ] = False,
+        json: JsonOpt = False,
+    ) -> None:
+        """Draw the scene through its camera with the float path (numpy), as a PNG picture."""
+        import time
+
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+        from ..fileout import write_atomic
+        from ..scene import load_scene, parse_size
+        from ..scene.effects import Counts, effects_for
+        from ..scene.png import to_bytes, to_rgb8
+        from ..scene.render import render as draw
+
+        sc = load_scene(scene)
+        w, h = parse_size(size) if size else sc.size
+        if output.exists() and not force:
+            raise RaysolveError(f"{output} already exists; pass --force to overwrite it")
+        counts = Counts()
+        start = time.perf_counter()
+        with Progress(
+            TextColumn("rendering"),
+            BarColumn(),
+            TextColumn("{task.completed}/{task.total} rows"),
+            TimeElapsedColumn(),
+            console=err_console(),
+            transient=True,
+            disable=json,
+        ) as bar:
+            task = bar.add_task("render", total=h)
+            image = draw(
+                sc, (w, h), counts, everything, lambda done, _: bar.update(task, completed=done)
+            )
+        seconds = time.perf_counter() - start
+        write_atomic(output, to_bytes(to_rgb8(image)), force=force)
+        summary = {
+            "kind": "render",
+            "scene": sc.name,
+            "output": str(output),
+            "size": [w, h],
+            "seconds": round(seconds, 3),
+            "effects": list(effects_for(sc)),
+            "effect_counts": counts.effects(),
+        }
+        if json:
+            print_json(summary)
+            return
+        counted = ", ".join(f"{k} {v}" for k, v in counts.effects().items() if v)
+        console().print(
+            f"wrote {output} ({w}x{h}) in {seconds:.2f} s; effects computed: {counted or 'none'}",
+            markup=False,
+        )
+
+
+def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
+    from ..scene.floattrace import float_json
+
+    if as_json:
+        print_json(float_json(ft, mode, **extra))
+        return
+    out = console(plain)
+    out.print(f"{mode} trace of {extra.get('scene')}: {len(ft.segments)} segment(s)", markup=False)
+    for s in ft.segments:
+        hit = (
+            f"{s.hit} at t = {s.t:.6g}, P = ({', '.join(f'{c:.6g}' for c in s.point)})"
+            if s.hit
+            else "nothing"
+        )
+        direction = ", ".join(f"{c:.6g}" for c in s.direction)
+        out.print(f"  {s.index + 1}. along ({direction}): {hit}; {s.effect}", markup=False)
+    colour = ", ".join(f"{c:.6g}" for c in ft.colour)
+    out.print(f"colour ({colour})", markup=False)
+    if mode == "adaptive":
+        out.print(
+            "every decision was clear of the error margin: no exact fallback needed", markup=False
+        )
