@@ -110,7 +110,8 @@ def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "
         elif not touch and point_how(
             piece, events["exit" if name == "entry" else "entry"].point, rules
         ):
-            m.add("entry-exit-swapped", name, "one", entry=r.entry.point, exit=r.exit.point)
+            variant = "one" if name == "entry" else "one-exit"
+            m.add("entry-exit-swapped", name, variant, entry=r.entry.point, exit=r.exit.point)
         else:
             _wrong_point(m, piece, event, name, ctx)
     for extra in points:

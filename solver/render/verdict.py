@@ -1,0 +1,118 @@
+"""A checked answer, and a checked class, in the terminal: renderables that describe, the console
+prints."""
+
+from __future__ import annotations
+
+from rich import box
+from rich.console import Console, ConsoleOptions, RenderResult
+from rich.padding import Padding
+from rich.table import Table
+from rich.text import Text
+
+from ..check.batch import Batch, summary
+from ..check.feedback import sentences, shower
+from ..check.verdict import Verdict
+from .words import ascii_text
+
+_STYLE = {"right": "bold green", "partly": "bold yellow", "wrong": "bold red"}
+_MARK = {True: ("✓", "ok"), False: ("✗", "x")}
+
+
+def _status(verdict: Verdict) -> str:
+    return "right" if verdict.correct else "partly" if verdict.score > 0 else "wrong"
+
+
+class VerdictView:
+    """The headline (green, yellow or red), each part marked, then the feedback sentences."""
+
+    def __init__(self, verdict: Verdict, plain: bool = False):
+        self.verdict = verdict
+        self.style = "ascii" if plain else "unicode"
+        self.plain = plain
+
+    def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
+        v = self.verdict
+        lines = sentences(v, self.style)
+        yield Text(lines[0], style=_STYLE[_status(v)])
+        if len(v.parts) > 1 or not v.correct:
+            yield self._parts()
+        for line in lines[1:]:
+            yield Padding(Text(line), (0, 0, 0, 2))
+
+    def _parts(self) -> Table:
+        show = shower(self.style)
+        table = Table("part", "given", "expected", "", box=None, padding=(0, 2, 0, 2))
+        for p in self.verdict.parts:
+            expected = "" if p.expected is None else _shown(p.expected, show)
+            mark = _MARK[p.correct][1 if self.plain else 0]
+            given = p.given or "—"
+            table.add_row(p.name, ascii_text(given) if self.plain else given, expected, mark)
+        return table
+
+    def plain_text(self, width: int = 100) -> str:
+        import io
+
+        out = io.StringIO()
+        Console(file=out, width=width, no_color=True, _environ={}).print(self)
+        return out.getvalue()
+
+
+def _shown(value, show) -> str:
+    if isinstance(value, list):
+        return ", ".join(show(v) for v in value)
+    return show(value)
+
+
+class BatchView:
+    """A table per student and per exercise, the class's mistakes, and the bad rows."""
+
+    def __init__(self, batch: Batch, plain: bool = False):
+        self.batch = batch
+        self.summary = summary(batch)
+        self.plain = plain
+        self._box = box.ASCII if plain else box.HEAVY_HEAD
+
+    def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
+        s = self.summary
+        yield self._groups("student", s["students"])
+        yield Text("")
+        yield self._groups("exercise", s["exercises"])
+        yield Text("")
+        yield self._mistakes()
+        bad = [r for r in self.batch.rows if r.status in ("bad", "unreadable")]
+        if bad:
+            yield Text("")
+            table = Table("line", "student", "exercise", "problem", title="Rows not marked")
+            table.box = self._box
+            for r in bad:
+                table.add_row(str(r.line), r.student, r.exercise, r.error or "")
+            yield table
+        yield Text("")
+        yield Text(
+            f"{s['rows']} rows: {s['right']} right, {s['partly']} partly right, "
+            f"{s['wrong']} wrong, {s['unreadable']} unreadable, {s['bad']} bad; "
+            f"mean score {s['mean_score']:.2f}",
+            style="bold",
+        )
+
+    def _groups(self, what: str, groups: list[dict]) -> Table:
+        table = Table(what, "answers", "right", "score", "mean", "commonest mistake")
+        table.title = f"By {what}"
+        table.box = self._box
+        for g in groups:
+            table.add_row(
+                g["name"],
+                str(g["answers"]),
+                str(g["right"]),
+                f"{g['score']:g}",
+                f"{g['mean_score']:.2f}",
+                g["top_mistake"] or "",
+            )
+        return table
+
+    def _mistakes(self) -> Table:
+        table = Table("mistake", "answers", "share", title="Mistakes in the class")
+        table.box = self._box
+        for m in self.summary["mistakes"]:
+            table.add_row(m["code"], str(m["count"]), f"{100 * m['share']:.0f}%")
+        return table
