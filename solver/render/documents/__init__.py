@@ -12,6 +12,7 @@ html). Diagrams come from :mod:`solver.render.plot`, imported only when one is d
 from __future__ import annotations
 
 import base64
+import io
 import re
 from dataclasses import dataclass
 from functools import cache
@@ -232,10 +233,9 @@ def save_plot(solution: Solution, path, force: bool = False) -> Path:
 
     if not plot.can_plot(solution):
         raise RaysolveError(f"there is no picture for a {solution.kind} problem")
-    data: str | bytes = (
-        plot.solution_png(solution) if kind == "png" else plot.solution_svg(solution)
-    )
-    return write_document(data, target, force)
+    buf = io.BytesIO()
+    plot.plot_solution(solution, buf, kind)
+    return write_document(buf.getvalue(), target, force)
 
 
 def diagrams_available() -> bool:
