@@ -7,7 +7,7 @@ from typing import Annotated
 import typer
 
 from .. import __version__
-from . import exercise, solve
+from . import bench, check, exercise, generate, practice, solve, trace
 from .common import state
 
 app = typer.Typer(
@@ -41,6 +41,11 @@ def _main(
 
 solve.register(app)
 app.add_typer(exercise.app, name="exercise")
+check.register(app)
+generate.register(app)
+practice.register(app)
+trace.register(app)
+bench.register(app)
 
 
 def main() -> None:
