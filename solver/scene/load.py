@@ -292,6 +292,14 @@ def _object(r: _Reader, i: int, obj: dict, materials: dict[str, Material]) -> Pr
         raise r.fail(
             "material is a name: matte, mirror, glass or a [material.NAME]", "object", i, "material"
         )
+    if mat_name not in materials and mat_name not in MATERIAL_KINDS:
+        known = ", ".join([*MATERIAL_KINDS, *materials])
+        raise r.fail(
+            f"unknown material {mat_name!r}: the materials here are {known}",
+            "object",
+            i,
+            "material",
+        )
     extra = {k: obj[k] for k in ("colour", "color", "ior", "fresnel") if k in obj}
     if mat_name in materials and not extra:
         material = materials[mat_name]
