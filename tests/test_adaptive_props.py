@@ -1,0 +1,159 @@
+"""Property tests over random and near-degenerate problems, coordinates from 1e−8 to 1e8.
+
+The reference is exact: inputs are doubles (so exactly rationals), decisions and rational
+values come from ``fractions``, roots from mpmath at 60 digits (solver.numeric.study).
+"""
+
+# ruff: noqa: E741 - O, D: origins and directions, as in solver.numeric.kernels
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from solver.core import Ray, Sphere, Vec3, solve_sphere
+from solver.numeric import adaptive, kernels
+from solver.numeric.bounded import Bounded, BVec
+from solver.numeric.compare import decisions, errors
+from solver.numeric.modes import mode_info, solve_in_mode
+from solver.numeric.study import Batch, _exact_one
+
+SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+def scaled(lo: int = -8, hi: int = 8):
+    """Doubles m·10ᵉ with |m| ≤ 1 and e in [lo, hi]: from 1e−8 to 1e8 and zero."""
+    return st.builds(
+        lambda m, e: float(m * 10.0**e),
+        st.floats(-1, 1, allow_nan=False, width=64),
+        st.integers(lo, hi),
+    )
+
+
+vec = st.tuples(scaled(), scaled(), scaled())
+nonzero = vec.filter(lambda v: any(abs(x) > 1e-300 for x in v))
+
+
+def bv(rows: np.ndarray) -> BVec:
+    return BVec.of_arrays(rows, np.zeros_like(rows))
+
+
+@st.composite
+def sphere_problems(draw):
+    """A sphere and a ray aimed near it: a far miss, a hit, or within 10⁻ᵏ of a tangent."""
+    centre = np.array(draw(vec))
+    r = abs(draw(scaled(-4, 6))) + 1e-8
+    d = np.array(draw(nonzero.filter(lambda v: np.linalg.norm(v) > 1e-8)))
+    unit = d / np.linalg.norm(d)
+    side = np.cross(unit, (1.0, 0, 0) if abs(unit[0]) < 0.5 else (0, 1.0, 0))
+    side = side / np.linalg.norm(side)
+    gap = draw(st.sampled_from([0.0, 1e-12, -1e-12, 1e-6, 0.5, -0.5, 3.0]))
+    back = draw(st.floats(-1e3, 1e3))
+    origin = centre + side * r * (1 + gap) - d * back
+    return origin[None], d[None], centre, float(r * r)
+
+
+@SETTINGS
+@given(sphere_problems())
+def test_adaptive_sphere_decisions_exact_and_stable_within_bound(problem):
+    O, D, centre, r2 = problem
+    code, want = _exact_one("sphere", O[0], D[0], {"centre": centre, "r2": r2})
+    got = adaptive.sphere(bv(O), bv(D), BVec.of_arrays(centre, np.zeros(3)), Bounded(r2))
+    t0, t1 = kernels.sphere_hits(O, D, centre, r2)
+    if got.certain[0]:
+        if code == 0:
+            assert got.status[0] == "miss"
+        else:
+            assert got.status[0] == "two" and code // 10 == 2
+            first = 0 if t0[0] >= 0 else 1 if t1[0] >= 0 else 2
+            assert first == code % 10
+            # the stable kernel's roots are within the adaptive bound of the exact roots
+            assert abs(t0[0] - want[0]) <= got.t0.abs_bound()[0] + abs(want[0]) * 2**-53
+            assert abs(t1[0] - want[1]) <= got.t1.abs_bound()[0] + abs(want[1]) * 2**-53
+            assert (t0[0], t1[0]) == (got.t0.v[0], got.t1.v[0])
+
+
+@SETTINGS
+@given(sphere_problems())
+def test_hit_points_lie_on_the_sphere_within_their_bound(problem):
+    O, D, centre, r2 = problem
+    got = adaptive.sphere(bv(O), bv(D), BVec.of_arrays(centre, np.zeros(3)), Bounded(r2))
+    if not (got.certain[0] and got.status[0] == "two"):
+        return
+    for t in (got.t0, got.t1):
+        p = bv(O) + bv(D).scale(t)
+        e = float(p.bounds().max())
+        rel = [
+            Fraction(float(x)) - Fraction(float(c))
+            for x, c in zip(p.values()[0], centre, strict=True)
+        ]
+        residual = abs(sum(x * x for x in rel) - Fraction(r2))
+        r = float(np.sqrt(r2))
+        assert float(residual) <= (2 * np.sqrt(3) * (r + e) * e + 3 * e * e) * (1 + 1e-9)
+
+
+@SETTINGS
+@given(nonzero, nonzero)
+def test_reflection_unit_and_twice_gives_the_direction_back(d, n):
+    D, N = np.array([d]), np.array([n])
+    N = N / np.linalg.norm(N)
+    R = kernels.reflect_dirs(D, N)
+    assert abs(float(np.linalg.norm(R)) - 1) <= 4 * 2**-52
+    back = kernels.reflect_dirs(R, N)
+    assert np.allclose(back, D / np.linalg.norm(D), rtol=0, atol=16 * 2**-52)
+
+
+@SETTINGS
+@given(vec, nonzero, vec, scaled())
+def test_adaptive_plane_and_box_decisions_equal_exact(o, d, n, k):
+    O, D = np.array([o]), np.array([d])
+    if any(abs(x) > 1e-300 for x in n):
+        obj = {"normal": np.array(n), "offset": k}
+        code, _ = _exact_one("plane", o, d, obj)
+        got = adaptive.plane(bv(O), bv(D), BVec.of_arrays(obj["normal"], np.zeros(3)), Bounded(k))
+        if got.certain[0]:
+            want = 10 * int(np.sign(got.n_dot_v.v[0])) + int(np.sign(got.t.v[0])) + 2
+            assert want == code
+    lo = np.minimum(n, k)
+    hi = np.maximum(n, k) + 1e-3
+    obj = {"lo": lo, "hi": hi}
+    code, want = _exact_one("box", o, d, obj)
+    got = adaptive.box(
+        bv(O), bv(D), BVec.of_arrays(lo, np.zeros(3)), BVec.of_arrays(hi, np.zeros(3))
+    )
+    t_in, t_out = kernels.box_hits(O, D, lo, hi)
+    if got.certain[0]:
+        assert (got.status[0] == "miss") == (code == 0)
+        if code:
+            assert code // 10 == 2 and np.sign(t_in[0]) + 2 == code % 10
+            assert abs(t_in[0] - want[0]) <= got.t_in.abs_bound()[0] + abs(want[0]) * 2**-53
+    elif code == 0:
+        assert np.isnan(t_in[0]) or not np.isnan(t_out[0])
+
+
+decimal = st.builds(lambda n, k: sp.Rational(n, 10**k), st.integers(-999, 999), st.integers(0, 3))
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    st.tuples(decimal, decimal, decimal),
+    st.tuples(decimal, decimal, decimal).filter(any),
+    st.tuples(decimal, decimal, decimal),
+    st.integers(1, 50),
+)
+def test_solve_in_mode_adaptive_equals_exact_on_decimal_problems(o, d, c, r2):
+    """Typed decimals (0.1 is not a double): adaptive decisions equal exact, values in bound."""
+    ray, sphere = Ray(Vec3(*o), Vec3(*d)), Sphere(Vec3(*c), r2)
+    exact = solve_sphere(ray, sphere)
+    got = solve_in_mode("sphere", {"ray": ray, "sphere": sphere}, "adaptive")
+    assert decisions(got) == decisions(exact)
+    info = mode_info(got)
+    if not info["fell_back"]:
+        assert all(e <= info["bound"] for e, _ in errors(got, exact))
+
+
+def test_batch_is_importable_for_the_bench():
+    assert Batch("sphere", np.zeros((1, 3)), np.ones((1, 3)), {}).kind == "sphere"

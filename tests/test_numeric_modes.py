@@ -1,0 +1,102 @@
+"""solve_in_mode on the notes' problems, the working of each mode, and the bench command."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+import typer
+from typer.testing import CliRunner
+
+from solver.catalogue import catalogue
+from solver.cli.bench import register
+from solver.core import Plane, Ray, Vec3
+from solver.numeric.compare import decisions, errors
+from solver.numeric.modes import KINDS, mode_info, solve_in_mode
+
+NOTES = [
+    (ex.id, s)
+    for ex in catalogue().values()
+    if ex.kind in ("plane", "box", "sphere", "reflect")
+    for s in [ex.solve()]
+    if s.kind in KINDS
+]
+
+
+@pytest.mark.parametrize("name,exact", NOTES, ids=[n for n, _ in NOTES])
+def test_notes_problems_in_every_mode(name, exact):
+    assert solve_in_mode(exact.kind, exact.problem, "exact").result == exact.result
+    flt = solve_in_mode(exact.kind, exact.problem, "float")
+    assert flt.derivation.keys()[0] == "mode-float"
+    assert decisions(flt) == decisions(exact)
+    assert all(e <= 1e-14 * max(1.0, m) for e, m in errors(flt, exact))
+    ada = solve_in_mode(exact.kind, exact.problem, "adaptive")
+    assert decisions(ada) == decisions(exact)
+    info = mode_info(ada)
+    if info["fell_back"]:
+        assert ada.derivation.keys()[1:] == exact.derivation.keys()
+        assert ada.result == exact.result
+    else:
+        assert ada.derivation.keys() == ["mode-adaptive"]
+        assert all(e <= info["bound"] for e, _ in errors(ada, exact))
+
+
+def test_float_values_are_sympy_floats_holding_the_double():
+    ray = Ray(Vec3(1, 0, 0), Vec3(1, 1, 0))
+    sol = solve_in_mode("plane", {"ray": ray, "plane": Plane(Vec3(1, 2, -1), -3, 0)}, "float")
+    assert isinstance(sol.result.hit.t, sp.Float)
+    assert float(sol.result.hit.t) == 2 / 3
+    assert mode_info(sol) == {"mode": "float", "fell_back": False, "reason": None, "bound": None}
+
+
+def test_fallback_reason_is_the_first_step():
+    ray = Ray(Vec3(0, 0, 0), Vec3(1, 0, 0))
+    sol = solve_in_mode("plane", {"ray": ray, "plane": Plane(Vec3(0, 1, 0), 0, 0)}, "adaptive")
+    assert sol.result.status == "contained"
+    assert sol.derivation.keys()[0] == "mode-adaptive-fallback-parallel"
+
+
+def test_unknown_mode_and_kind():
+    with pytest.raises(ValueError, match="mode"):
+        solve_in_mode("plane", {}, "fast")
+    with pytest.raises(ValueError, match="kind"):
+        solve_in_mode("cone", {}, "float")
+
+
+def test_plain_solve_never_imports_numpy():
+    code = (
+        "import sys, solver.api, solver.cli.bench;"
+        "solver.api.solve_text('sphere', ray='(0,0,-5)+t(0,0,1)', sphere='x^2+y^2+z^2=4');"
+        "print('numpy' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_bench_command_json_and_table():
+    app = typer.Typer()
+
+    @app.callback()
+    def _root() -> None:
+        """raysolve."""
+
+    register(app)
+    runner = CliRunner()
+    got = runner.invoke(app, ["bench", "--problems", "100", "--rays", "2000", "--json"])
+    assert got.exit_code == 0, got.output
+    data = json.loads(got.stdout)
+    assert data["machine"]["cores"] >= 1
+    rows = data["rows"]
+    kinds = {r["kind"] for r in rows}
+    assert kinds == {"plane", "box", "sphere", "reflect"}
+    adaptive = [r for r in rows if r["mode"] == "adaptive"]
+    assert adaptive and all(r["wrong_decisions"] == 0 for r in adaptive)
+    stable = [r for r in rows if r["mode"] == "f64 stable" and r["workload"] == "hard"]
+    naive = [r for r in rows if r["mode"] == "f64 naive" and r["workload"] == "hard"]
+    assert sum(r["wrong_decisions"] for r in stable) == 0
+    assert sum(r["wrong_decisions"] for r in naive) >= 2
+    bad = runner.invoke(app, ["bench", "--problems", "5"])
+    assert bad.exit_code == 2
