@@ -38,7 +38,7 @@ def test_terminal_list(run):
     res = run("sphere", "--count", "2", "--seed", "42", "--plain")
     assert res.exit_code == 0, res.output
     assert res.output == (
-        "Practice set: 2 problems on a ray and a sphere, notes level, seed 42\n"
+        "Practice set: a ray and a sphere, notes level, seed 42\n"
         "\n"
         "1. practice-sphere-notes-s42-1\n"
         "   Find where the ray P = (6, 2, -2) + t(-2, 1, 1) intersects the sphere "

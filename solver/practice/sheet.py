@@ -7,7 +7,6 @@ import html
 from collections.abc import Iterator, Sequence
 
 from rich.console import Console, ConsoleOptions, RenderResult
-from rich.padding import Padding
 from rich.text import Text
 
 from ..catalogue import Exercise
@@ -38,7 +37,7 @@ class ProblemList:
             line = Text(f"{i}. ", style="bold")
             line.append(ex.id, style="cyan")
             yield line
-            yield Padding(Text(self._say(ex.question)), (0, 0, 0, 3), expand=False)
+            yield Text("   " + self._say(ex.question))
         yield Text("")
         yield Text(self._say(cli_words("check")), style="dim")
 
@@ -47,8 +46,7 @@ class ProblemList:
 
     def plain_text(self) -> str:
         """The same list as plain text (for a file): one line per question, not wrapped."""
-        out = [t.plain if isinstance(t, Text) else "   " + t.renderable.plain for t in self.lines()]
-        return "\n".join(out) + "\n"
+        return "\n".join(t.plain for t in self.lines()) + "\n"
 
 
 def _question_in(ex: Exercise, fmt: str) -> str:
