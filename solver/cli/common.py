@@ -12,6 +12,7 @@ import typer
 from rich.console import Console
 
 from ..errors import ParseError, RaysolveError
+from ..limits import time_limit
 
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object instead of the working.")
@@ -53,13 +54,22 @@ def _caret(err: BaseException) -> str:
     return err.caret() if isinstance(err, ParseError) else ""
 
 
-def friendly(fn: Callable) -> Callable:
-    """Turn raysolve's own errors into one clear line on stderr and exit code 2."""
+def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Callable:
+    """Turn raysolve's own errors into one clear line on stderr and exit code 2.
+
+    The command runs under :func:`~solver.limits.time_limit` (``seconds``; default the limit in
+    force, 20 s or ``RAYSOLVE_TIME_LIMIT``), so no typed problem can hang it. A command that
+    works through many problems (a batch, a picture) passes ``seconds=0`` and limits each one.
+    Use as ``@friendly`` or ``@friendly(seconds=0)``.
+    """
+    if fn is None:
+        return lambda f: friendly(f, seconds=seconds)
 
     @wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
-            return fn(*args, **kwargs)
+            with time_limit(seconds):
+                return fn(*args, **kwargs)
         except RaysolveError as err:
             raise fail(str(err), _caret(err)) from None
         except (typer.Exit, typer.Abort, KeyboardInterrupt):
