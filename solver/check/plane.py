@@ -82,7 +82,7 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
         m.part("side", r.side, side_piece, "exact" if right else None, weight=weight)
         if side_piece is None and "miss" not in answer.words():
             m.add("missing-part", "side", "side")
-        elif not right:
+        elif side_piece is not None and not right:
             m.add("wrong-side", "side", r.side, given=side_piece.text, n_dot_v=r.n_dot_v)
     return m
 
