@@ -148,9 +148,15 @@ def hard_problems(kind: str) -> list[dict]:
     ]
 
 
-def _best(fn: Callable[[], object], repeats: int = 3) -> float:
+def _best(fn: Callable[[], object], repeats: int = 3, cold: bool = False) -> float:
+    """The best of ``repeats`` timings; ``cold`` empties sympy's cache before each, so a
+    problem solved before (the reference) is not timed from the cache."""
+    from sympy.core.cache import clear_cache
+
     best = math.inf
     for _ in range(repeats):
+        if cold:
+            clear_cache()
         start = time.perf_counter()
         fn()
         best = min(best, time.perf_counter() - start)
@@ -178,14 +184,14 @@ def problem_rows(kind: str, workload: str, problems: list[dict]) -> Iterator[Row
     ref = [codes_from_solution(s) for s in exact]
     ref_c, ref_v = [c for c, _ in ref], [v for _, v in ref]
     n = len(problems)
-    t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 2) for p in problems]
+    t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 2, cold=True) for p in problems]
     yield Row(kind, "exact", workload, _median(t_exact), None, 0.0, 0, n)
     if kind == "plane":
         yield Row(
             kind,
             "sympy.geometry",
             workload,
-            _median([_best(lambda p=p: _sympy_plane(p), 2) for p in problems]),
+            _median([_best(lambda p=p: _sympy_plane(p), 2, cold=True) for p in problems]),
             None,
             None,
             None,
@@ -195,7 +201,7 @@ def problem_rows(kind: str, workload: str, problems: list[dict]) -> Iterator[Row
         sols = [solve_in_mode(kind, p, mode) for p in problems]
         got = [codes_from_solution(s) for s in sols]
         err, wrong = _score(kind, [c for c, _ in got], [v for _, v in got], ref_c, ref_v)
-        times = [_best(lambda p=p, m=mode: solve_in_mode(kind, p, m)) for p in problems]
+        times = [_best(lambda p=p, m=mode: solve_in_mode(kind, p, m), cold=True) for p in problems]
         falls = sum(mode_info(s)["fell_back"] for s in sols) if mode == "adaptive" else None
         yield Row(kind, label, workload, _median(times), None, err, wrong, n, falls)
     for label in FLOAT_MODES:
@@ -237,10 +243,10 @@ def random_rows(
     n = len(ref_c)
     big = study.big_batch(kind, rays, rng)
     sample = [_entities(b, 0) for b in batches[:20]]
-    t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 1) for p in sample]
+    t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 1, cold=True) for p in sample]
     yield Row(kind, "exact", "random", _median(t_exact), None, 0.0, 0, len(sample))
     if kind == "plane":
-        t_geo = [_best(lambda p=p: _sympy_plane(p), 1) for p in sample]
+        t_geo = [_best(lambda p=p: _sympy_plane(p), 1, cold=True) for p in sample]
         yield Row(kind, "sympy.geometry", "random", _median(t_geo), None, None, None, len(sample))
     tick()
     # adaptive: vectorised floats with bounds; uncertain rays take the exact reference
@@ -255,7 +261,7 @@ def random_rows(
         vals.append(v)
     c, v = np.concatenate(codes), np.concatenate(vals)
     same = c == ref_c
-    per = [_best(lambda p=p: solve_in_mode(kind, p, "adaptive")) for p in sample]
+    per = [_best(lambda p=p: solve_in_mode(kind, p, "adaptive"), cold=True) for p in sample]
     rps = study.rays_per_second(lambda: study.blocked_adaptive(big), rays, 1)
     yield Row(
         kind,
@@ -269,7 +275,7 @@ def random_rows(
         falls,
     )
     tick()
-    per_float = [_best(lambda p=p: solve_in_mode(kind, p, "float")) for p in sample]
+    per_float = [_best(lambda p=p: solve_in_mode(kind, p, "float"), cold=True) for p in sample]
     for label in FLOAT_MODES:
         codes, vals = [], []
         for b in batches:
