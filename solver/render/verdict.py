@@ -34,7 +34,7 @@ class VerdictView:
         v = self.verdict
         lines = sentences(v, self.style)
         yield Text(lines[0], style=_STYLE[_status(v)])
-        if len(v.parts) > 1 or not v.correct:
+        if not v.correct:
             yield self._parts()
         for line in lines[1:]:
             yield Padding(Text(line), (0, 0, 0, 2))
