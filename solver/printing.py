@@ -673,7 +673,7 @@ class _MathMLPrinter(_Working, MathMLPresentationPrinter):
     """<mfrac>, <msqrt>, <mover><mi>n</mi><mo>→</mo></mover>, brackets as <mo> in an <mrow>."""
 
     STYLE = "mathml"
-    OPS = {"plus": "+", "minus": "-", "=": "=", "dot": "·", "times": "·", "pm": "±"}
+    OPS = {"plus": "+", "minus": "−", "=": "=", "dot": "·", "times": "·", "pm": "±"}
     OPS |= {"approx": "≈", "comma": ",", "<": "&lt;", ">": "&gt;", "≤": "≤", "≥": "≥"}
     OPS |= {"≠": "≠", "∈": "∈"}
 
@@ -683,7 +683,10 @@ class _MathMLPrinter(_Working, MathMLPresentationPrinter):
         """The markup, with sympy's entities (&InvisibleTimes;, &#x221E;) as characters, so that
         it is well-formed XML as well as HTML."""
         xml = self._print(_math(expr)).toxml()
-        return re.sub(r"&(?!lt;|gt;|amp;|quot;|apos;)#?\w+;", lambda m: html.unescape(m[0]), xml)
+        xml = re.sub(r"&(?!lt;|gt;|amp;|quot;|apos;)#?\w+;", lambda m: html.unescape(m[0]), xml)
+        # a real minus sign (U+2212), never a hyphen: sympy writes <mo>-</mo> and <mn>-3</mn>
+        xml = xml.replace("<mo>-</mo>", "<mo>−</mo>")
+        return re.sub(r"<mn>-([^<]*)</mn>", r"<mrow><mo>−</mo><mn>\1</mn></mrow>", xml)
 
     def _el(self, tag: str, *children: Any, text: str | None = None) -> Any:
         el = self.dom.createElement(tag)
@@ -704,7 +707,7 @@ class _MathMLPrinter(_Working, MathMLPresentationPrinter):
         return self._el("mrow", self._el("mo", text=left), x, self._el("mo", text=right))
 
     def _neg(self, x: Any) -> Any:
-        return self._el("mrow", self._el("mo", text="-"), x)
+        return self._el("mrow", self._el("mo", text="−"), x)
 
     def _sup2(self, x: Any) -> Any:
         return self._el("msup", x, self._el("mn", text="2"))

@@ -276,7 +276,7 @@ def test_mathml_numbers():
     assert fmt(r(5, 3), "mathml") == "<mfrac><mn>5</mn><mn>3</mn></mfrac>"
     assert fmt(1 / sp.sqrt(6), "mathml") == "<mfrac><mn>1</mn><msqrt><mn>6</mn></msqrt></mfrac>"
     assert fmt(-27 * sp.sqrt(14) / 266, "mathml") == (
-        "<mrow><mo>-</mo><mfrac><mn>27</mn><mrow><mn>19</mn><mo>\u2062</mo>"
+        "<mrow><mo>−</mo><mfrac><mn>27</mn><mrow><mn>19</mn><mo>\u2062</mo>"
         "<msqrt><mn>14</mn></msqrt></mrow></mfrac></mrow>"
     )
 
