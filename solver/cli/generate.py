@@ -3,30 +3,18 @@
 from __future__ import annotations
 
 import sys
-from enum import StrEnum
 from typing import Annotated
 
 import typer
 
 from .. import catalogue
-from ..render.documents import (
-    diagrams_available,
-    exercise_item,
-    render_document,
-    write_document,
-)
 from .common import err_console, fail, friendly
+from .options import DocFormat
 
 EXAMPLE = (
     "Examples: raysolve generate plane-example sphere-example --format html -o worked.html ; "
     "raysolve generate --all --format tex -o solutions.tex"
 )
-
-
-class DocFormat(StrEnum):
-    md = "md"
-    tex = "tex"
-    html = "html"
 
 
 FormatOpt = Annotated[
@@ -59,6 +47,13 @@ def register(app: typer.Typer) -> None:
         title: Annotated[str | None, typer.Option("--title", help="The document's title.")] = None,
     ) -> None:
         """Write worked solutions of exercises, with their errata and diagrams, as a document."""
+        from ..render.documents import (  # jinja2 loads only when a document is asked for
+            diagrams_available,
+            exercise_item,
+            render_document,
+            write_document,
+        )
+
         ids = list(ids or [])
         if all_ and ids:
             raise fail("give exercise ids or --all, not both")

@@ -85,7 +85,10 @@ def solve_box(ray: Ray, box: Box) -> Solution:
         leave.append((t_far, far))
         ranges.append(_slab(axis, lo, hi, Range(t_near, t_far)))
     result = _conclude(ray, enter, leave, never)
-    _conclusion_steps(w, result, ranges, enter, leave)
+    if never:  # a zero component keeps the ray outside one pair of faces for every t
+        w.step("box-miss-slab")
+    else:
+        _conclusion_steps(w, result, ranges, enter, leave)
     return Solution("box", {"ray": ray, "box": box}, result, w.done())
 
 
@@ -120,9 +123,6 @@ def _faces(faces: tuple[Face, ...]) -> tuple:
 
 
 def _conclusion_steps(w: Working, result: BoxResult, ranges: list, enter: list, leave: list):
-    if not enter:  # every slab was decided by a zero component; only a miss gets here
-        w.step("box-miss-slab")
-        return
     w.step("box-ranges", *ranges)
     t_in, _ = _extreme(enter, largest=True)
     t_out, _ = _extreme(leave, largest=False)
