@@ -25,10 +25,12 @@ def _face_step(w: Working, ray: Ray, box: Box, face: Face) -> sp.Expr:
     t = simplest((face.value - ray.origin[i]) / ray.direction[i])
     point = point_at(ray, t)
     on = "on" if box.contains(point) else "off"
+    solve_for_t = [eq(coordinate(ray.origin[i], ray.direction[i]), face.value), eq(T, t)]
+    if solve_for_t[0] == solve_for_t[1]:  # the coordinate is t itself: t = 1 once, not twice
+        solve_for_t.pop()
     w.step(
         f"box-face-{on}",
-        eq(coordinate(ray.origin[i], ray.direction[i]), face.value),
-        eq(T, t),
+        *solve_for_t,
         eq(Applied(P, t), point),
         face=eq(Sym(face.name), face.value),
     )
