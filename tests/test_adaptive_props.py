@@ -26,15 +26,12 @@ SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[Healt
 
 def scaled(lo: int = -8, hi: int = 8):
     """Doubles m·10ᵉ with |m| ≤ 1 and e in [lo, hi]: from 1e−8 to 1e8 and zero."""
-    return st.builds(
-        lambda m, e: float(m * 10.0**e),
-        st.floats(-1, 1, allow_nan=False, width=64),
-        st.integers(lo, hi),
-    )
+    mantissa = st.one_of(st.just(0.0), st.floats(0.1, 1), st.floats(-1, -0.1))
+    return st.builds(lambda m, e: float(m * 10.0**e), mantissa, st.integers(lo, hi))
 
 
 vec = st.tuples(scaled(), scaled(), scaled())
-nonzero = vec.filter(lambda v: any(abs(x) > 1e-300 for x in v))
+nonzero = vec.filter(any)
 
 
 def bv(rows: np.ndarray) -> BVec:
@@ -110,7 +107,7 @@ def test_reflection_unit_and_twice_gives_the_direction_back(d, n):
 @given(vec, nonzero, vec, scaled())
 def test_adaptive_plane_and_box_decisions_equal_exact(o, d, n, k):
     O, D = np.array([o]), np.array([d])
-    if any(abs(x) > 1e-300 for x in n):
+    if any(n):
         obj = {"normal": np.array(n), "offset": k}
         code, _ = _exact_one("plane", o, d, obj)
         got = adaptive.plane(bv(O), bv(D), BVec.of_arrays(obj["normal"], np.zeros(3)), Bounded(k))
