@@ -136,7 +136,10 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
     )
     side: list[CylinderHit] = []
     if sign(a) == 0:
-        w.step("cylinder-parallel", eq(Norm(V_PERP, True), 0), inside=sign(c) <= 0)
+        w.step(
+            "cylinder-parallel-inside" if sign(c) <= 0 else "cylinder-parallel-outside",
+            eq(Norm(V_PERP, True), 0),
+        )
     else:
         disc = simplest(b**2 - 4 * a * c)
         where = sign(disc)
