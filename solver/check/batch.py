@@ -180,15 +180,18 @@ def escape_cell(text: str) -> str:
     return "'" + text if text.startswith(FORMULA_START) else text
 
 
-def _added(row: Row) -> dict[str, str]:
+def _added(row: Row, memo: dict[int, tuple[str, str]]) -> dict[str, str]:
     v = row.verdict
+    if v is not None and id(v) not in memo:
+        memo[id(v)] = (" ".join(sentences(v)), expected_text(v))
+    feedback, expected = memo[id(v)] if v is not None else ("", "")
     return {
         "status": row.status,
         "correct": "" if v is None else str(v.correct).lower(),
         "score": "" if v is None else f"{float(v.score):.4g}",
         "diagnoses": "" if v is None else " ".join(v.codes),
-        "feedback": "" if v is None else " ".join(sentences(v)),
-        "expected": "" if v is None else expected_text(v),
+        "feedback": feedback,
+        "expected": expected,
         "reading": "" if v is None or v.reading is None else v.reading,
         "error": row.error or "",
     }
@@ -205,8 +208,9 @@ def report_csv(batch: Batch) -> str:
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow([escape_cell(c) for c in batch.columns + list(names.values())])
+    memo: dict[int, tuple[str, str]] = {}
     for row in batch.rows:
-        added = _added(row)
+        added = _added(row, memo)
         cells = [row.cells.get(c, "") for c in batch.columns] + [added[n] for n in ADDED]
         writer.writerow([escape_cell(c) for c in cells])
     return out.getvalue()

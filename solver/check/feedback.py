@@ -35,6 +35,11 @@ def shower(style: str) -> Callable[[Any], str]:
     return show
 
 
+@lru_cache(maxsize=65536, typed=True)
+def _cached_approx(value: Any, style: str) -> str | None:
+    return _approx(value, style)
+
+
 def _approx(value: Any, style: str) -> str | None:
     if isinstance(value, Vec3):
         return decimal_vec(value, 4, style)
@@ -48,7 +53,12 @@ def say(section: str, key: str, values: dict[str, Any], style: str = "unicode") 
     template = wording()[section][key]
     full = dict(values)
     for name, value in values.items():
-        approx = _approx(value, style)
+        if not isinstance(value, (sp.Basic, Vec3)):
+            continue
+        try:
+            approx = _cached_approx(value, style)
+        except TypeError:  # unhashable
+            approx = _approx(value, style)
         if approx is not None:
             full[f"{name}_approx"] = approx
     text = fill(template, full, shower(style))

@@ -7,6 +7,7 @@ remarks by :mod:`solver.check.feedback`, in the words of ``templates/steps-check
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import sympy as sp
@@ -69,7 +70,7 @@ class Verdict:
     exercise: str | None = None
     readings: tuple[tuple[str | None, tuple[tuple[str, Any], ...]], ...] = ()
 
-    @property
+    @cached_property
     def score(self) -> sp.Rational:
         """The right parts' share of all the parts' weight (an extra part counts against)."""
         total = sum((p.weight for p in self.parts), sp.Integer(0))
