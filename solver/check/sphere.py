@@ -113,6 +113,7 @@ def _points(answer: Answer, ctx: Context, reading: str | None, want: tuple[Hit, 
                 m.add("missing-root", name, "sphere", point=hit.point, t=hit.t)
             else:
                 m.add("missing-part", name, "point", expected=hit.point)
+    m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
     for extra in left:
         m.extra(extra[0], weight)
         behind = _behind(extra, roots, want, ctx)

@@ -37,7 +37,7 @@ class VerdictView:
         if not v.correct:
             yield self._parts()
         for line in lines[1:]:
-            yield Padding(Text(line), (0, 0, 0, 2))
+            yield Padding(Text(line), (0, 0, 0, 2), expand=False)
 
     def _parts(self) -> Table:
         show = shower(self.style)
