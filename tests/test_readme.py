@@ -13,42 +13,50 @@ README = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8"
 BLOCKS = re.findall(r"```console\n(.*?)```", README, flags=re.S)
 
 
-def transcripts():
-    """(command line, expected output lines, expected exit code) for each `$ raysolve …`."""
-    for block in BLOCKS:
-        current = None
-        for line in block.splitlines():
-            if line.startswith("$ "):
-                if current:
-                    yield current
-                current = [line[2:], [], 0]
-            elif current is not None:
-                m = re.fullmatch(r"\(exit code (\d+)\)", line)
-                if m:
-                    current[2] = int(m.group(1))
-                else:
-                    current[1].append(line.rstrip())
-        if current:
-            yield current
+def transcripts(block: str):
+    """(command line, expected output lines, expected exit code) for each `$ …` in a block."""
+    current = None
+    for line in block.splitlines():
+        if line.startswith("$ "):
+            if current:
+                yield current
+            current = [line[2:], [], 0]
+        elif current is not None:
+            m = re.fullmatch(r"\(exit code (\d+)\)", line)
+            if m:
+                current[2] = int(m.group(1))
+            else:
+                current[1].append(line.rstrip())
+    if current:
+        yield current
 
 
-CASES = [c for c in transcripts() if c[0].startswith("raysolve ")]
+RUNNABLE = [
+    block
+    for block in BLOCKS
+    if any(
+        c.startswith("raysolve ") and not re.search(r"[|>;]|&&", c) for c, _, _ in transcripts(block)
+    )
+]
 
 
 def test_the_readme_has_transcripts():
-    assert len(CASES) >= 10
+    assert len(RUNNABLE) >= 10
 
 
-@pytest.mark.parametrize(("command", "lines", "code"), CASES, ids=[c[0][:60] for c in CASES])
-def test_transcript_is_the_real_output(command, lines, code, monkeypatch):
+@pytest.mark.parametrize("block", RUNNABLE, ids=[b.splitlines()[0][2:50] for b in RUNNABLE])
+def test_transcripts_are_the_real_output(block, monkeypatch, tmp_path):
+    """Each block runs in a fresh folder, its commands in order (a file written by one is there
+    for the next); pipelines and other programs are not run."""
     monkeypatch.setenv("COLUMNS", "100")
-    args = shlex.split(command)[1:]
-    if any(a in (">", "|") for a in args):
-        pytest.skip("a shell pipeline or redirection")
-    result = CliRunner().invoke(app, args)
-    assert result.exit_code == code, result.output
-    got = [line.rstrip() for line in result.output.rstrip("\n").splitlines()]
-    assert got == lines
+    monkeypatch.chdir(tmp_path)
+    for command, lines, code in transcripts(block):
+        if not command.startswith("raysolve ") or re.search(r"[|>;]|&&", command):
+            continue
+        result = CliRunner().invoke(app, shlex.split(command)[1:])
+        assert result.exit_code == code, f"{command}\n{result.output}"
+        got = [line.rstrip() for line in result.output.rstrip("\n").splitlines()]
+        assert got == lines, command
 
 
 def _command_paths():

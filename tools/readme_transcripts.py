@@ -12,6 +12,7 @@ import os
 import re
 import shlex
 import sys
+import tempfile
 from pathlib import Path
 
 from typer.testing import CliRunner
@@ -33,12 +34,23 @@ def run(command: str) -> list[str]:
 
 
 def refresh(block: str) -> str:
+    """The block with each runnable command's output replaced, run in a fresh folder."""
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory() as folder:
+        os.chdir(folder)
+        try:
+            return _refresh(block)
+        finally:
+            os.chdir(here)
+
+
+def _refresh(block: str) -> str:
     out, skipping = [], False
     for line in block.splitlines():
         if line.startswith("$ "):
             out.append(line)
             command = line[2:]
-            skipping = command.startswith("raysolve ") and not re.search(r"[|>]", command)
+            skipping = command.startswith("raysolve ") and not re.search(r"[|>;]|&&", command)
             if skipping:
                 out += run(command)
         elif not skipping:
