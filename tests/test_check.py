@@ -25,7 +25,7 @@ def w(text: str):
     return written(parse_number(text), tokens)
 
 
-# ----- the digits rule ------------------------------------------------------------------------
+# ----- the digits rule ----------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize(
@@ -58,7 +58,7 @@ def test_exact_forms_are_one_value():
         assert agree(w(text), root) == "exact", text
 
 
-# ----- the grammar ----------------------------------------------------------------------------
+# ----- the grammar --------------------------------------------------------------------------------
 
 
 def test_grammar_pieces():
@@ -95,7 +95,7 @@ def test_never_evaluates():
         parse_answer("exec(1)")
 
 
-# ----- every catalogue exercise: right in two or more forms -------------------------------------
+# ----- every catalogue exercise: right in two or more forms ---------------------------------------
 
 RIGHT = {
     "plane-example": ["(5/3, 0, -4/3), behind", "t = 2/3, (1.667, 0, −1.333), from behind"],
@@ -133,8 +133,9 @@ def test_right_forms_pass(ex, text):
     assert v.score == 1 and v.codes == []
 
 
-# ----- every applicable mistake, made on purpose ---------------------------------------------------
+# ----- every applicable mistake, made on purpose --------------------------------------------------
 
+RS1, RS2 = "reflect-sphere-example-1", "reflect-sphere-example-2"
 MISTAKES = [
     # (exercise, answer, codes, score)
     ("plane-example", "(5/3, 0, -4/3), front", ["wrong-side"], R(1, 2)),
@@ -188,15 +189,15 @@ MISTAKES = [
     ("reflect-exercise", "(-3/2, -1/√2, 3/2)", ["normal-not-unit"], 0),
     ("reflect-exercise", "(0.1, -0.7072, 0.7)", ["coordinate", "rounding"], 0),
     ("reflect-exercise", "n = (2, 0, -1), R = (1/10, -1/√2, 7/10)", ["not-unit"], R(2, 3)),
-    ("reflect-sphere-example-1", "(4/3, -8/3, -8/3), (1/√3, -1/√3, -1/√3)", ["far-root"], R(1, 2)),
-    ("reflect-sphere-example-1", "(4, 0, 0), (-1/√3, 1/√3, 1/√3)", ["reflected-sign"], R(1, 2)),
-    ("reflect-sphere-example-1", "(4, 0, 0), (-1, -1, -1)", ["incoming-not-reflected"], R(1, 2)),
-    ("reflect-sphere-example-1", "(1, -1, -1)", ["not-unit"], 0),
-    ("reflect-sphere-example-1", "(5, 1, 1), (1/√3, -1/√3, -1/√3)", ["not-on-object", "coordinate"], R(1, 2)),
-    ("reflect-sphere-example-1", "(31/√3, -1/√3, -1/√3)", ["normal-not-unit"], 0),
-    ("reflect-sphere-example-2", "(-0.379, -0.379, -0.141)", ["coordinate"], 0),
-    ("reflect-sphere-example-2", "(-2·85, -4.55, 5.3), (-0.380, -0.914, -0.141)", ["rounding", "far-root"], R(1, 2)),
-    ("reflect-sphere-example-2", "(2, 10, 15), (-0.380, -0.914, -0.141)", ["not-on-object", "coordinate"], R(1, 2)),
+    (RS1, "(4/3, -8/3, -8/3), (1/√3, -1/√3, -1/√3)", ["far-root"], R(1, 2)),
+    (RS1, "(4, 0, 0), (-1/√3, 1/√3, 1/√3)", ["reflected-sign"], R(1, 2)),
+    (RS1, "(4, 0, 0), (-1, -1, -1)", ["incoming-not-reflected"], R(1, 2)),
+    (RS1, "(1, -1, -1)", ["not-unit"], 0),
+    (RS1, "(5, 1, 1), (1/√3, -1/√3, -1/√3)", ["not-on-object", "coordinate"], R(1, 2)),
+    (RS1, "(31/√3, -1/√3, -1/√3)", ["normal-not-unit"], 0),
+    (RS2, "(-0.379, -0.379, -0.141)", ["coordinate"], 0),
+    (RS2, "(-2·85, -4.55, 5.3), (-0.380, -0.914, -0.141)", ["rounding", "far-root"], R(1, 2)),
+    (RS2, "(2, 10, 15), (-0.380, -0.914, -0.141)", ["not-on-object", "coordinate"], R(1, 2)),
     ("normal-example-1", "(-5, 0, 0)", ["inward-normal"], 0),
     ("normal-example-1", "(5, 0, 1)", ["coordinate"], 0),
     ("normal-example-2", "(0, 3, 4), (0, 3, 4)", ["not-unit"], R(1, 2)),
@@ -224,7 +225,7 @@ def test_every_code_is_produced_somewhere():
     ]
 
 
-# ----- feedback and JSON ----------------------------------------------------------------------------
+# ----- feedback and JSON --------------------------------------------------------------------------
 
 
 def test_far_root_sentence_in_the_notes_terms():
@@ -331,7 +332,7 @@ def test_tolerance_option():
     assert v.correct and verdict_json(v)["tolerance"] == {"mode": "relative", "relative": 0.06}
 
 
-# ----- --check on a problem typed in ----------------------------------------------------------------
+# ----- --check on a problem typed in --------------------------------------------------------------
 
 
 def test_check_solution_for_a_typed_problem():
