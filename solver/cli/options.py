@@ -6,15 +6,18 @@ Heavy parts load only when their option is used: numpy for --mode float|adaptive
 
 from __future__ import annotations
 
+import inspect
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
-from typing import Annotated
+from functools import wraps
+from typing import Annotated, Any, get_type_hints
 
 import typer
 
 from ..core.results import Solution
 from ..errors import RaysolveError
-from .common import console, print_json
+from .common import JsonOpt, PlainOpt, console, print_json
 
 
 class Mode(StrEnum):
@@ -61,6 +64,59 @@ PlotOpt = Annotated[
 NoDiagramsOpt = Annotated[
     bool, typer.Option("--no-diagrams", help="With --format: leave out the picture.")
 ]
+
+
+_OPTIONS: dict[str, tuple[object, object]] = {
+    "mode": (ModeOpt, Mode.exact),
+    "check": (CheckOpt, None),
+    "tolerance": (ToleranceOpt, None),
+    "format": (FormatOpt, None),
+    "output": (OutputOpt, None),
+    "force": (ForceOpt, False),
+    "plot": (PlotOpt, None),
+    "no_diagrams": (NoDiagramsOpt, False),
+    "json": (JsonOpt, False),
+    "plain": (PlainOpt, False),
+}
+
+
+def with_output(modes: bool = True) -> Callable[[Callable], Callable]:
+    """Give a solving command the shared options, handed to it as one ``out: Output``.
+
+    The command declares only its own inputs and ``out``; typer sees the full signature.
+    ``modes=False`` leaves out --mode (for a problem that is always exact).
+    """
+    names = [n for n in _OPTIONS if modes or n != "mode"]
+
+    def decorate(fn: Callable) -> Callable:
+        sig = inspect.signature(fn)
+        hints = get_type_hints(fn, include_extras=True)  # the real Annotated[...] objects
+        own = [
+            p.replace(annotation=hints.get(p.name, p.annotation))
+            for p in sig.parameters.values()
+            if p.name != "out"
+        ]
+        extra = [
+            inspect.Parameter(
+                n, inspect.Parameter.KEYWORD_ONLY, default=_OPTIONS[n][1], annotation=_OPTIONS[n][0]
+            )
+            for n in names
+        ]
+
+        @wraps(fn)
+        def command(*args: Any, **kwargs: Any) -> Any:
+            out = Output(**{n: kwargs.pop(n) for n in names})
+            return fn(*args, out=out, **kwargs)
+
+        command.__signature__ = sig.replace(parameters=own + extra)  # type: ignore[attr-defined]
+        command.__annotations__ = {
+            **{p.name: p.annotation for p in own},
+            **{n: _OPTIONS[n][0] for n in names},
+            "return": None,
+        }
+        return command
+
+    return decorate
 
 
 @dataclass(frozen=True)

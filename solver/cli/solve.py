@@ -1,6 +1,6 @@
 """The solving commands: each parses its inputs, calls the engine, and hands the solution on.
 
-No maths here. Every command takes the same output options (solver/cli/options.py).
+No maths here. Every command takes the same output options (``with_output``, in options.py).
 """
 
 from __future__ import annotations
@@ -12,28 +12,15 @@ import typer
 from ..api import solve_text
 from ..core.results import Solution
 from ..errors import RaysolveError
-from .common import JsonOpt, PlainOpt, friendly
-from .options import (
-    CheckOpt,
-    ForceOpt,
-    FormatOpt,
-    Mode,
-    ModeOpt,
-    NoDiagramsOpt,
-    Output,
-    OutputOpt,
-    PlotOpt,
-    ToleranceOpt,
-    finish,
-    in_mode,
-)
+from .common import friendly
+from .options import Output, finish, in_mode, with_output
 
 EXAMPLES = {
     "plane": "Example: raysolve plane --ray '(1, 0, 0) + t(1, 0, -2)' --plane 'x + 2y - z - 3 = 0'",
     "box": "Example: raysolve box --ray '(9, 0, 0) + t(-1, 0.5, -0.5)' "
     "--box 'x=0, x=5, y=0, y=4, z=0, z=-2'",
     "sphere": "Example: raysolve sphere --ray '(-3, 0, 0) + t(1, 1, 0)' "
-    "--sphere 'x^2 + y^2 + z^2 = 5' --check '(-2, 1, 0)'",
+    "--sphere 'x^2 + y^2 + z^2 = 5' --check '(-2, 1, 0), (-1, 2, 0)'",
     "reflect": "Examples: raysolve reflect --direction '(1/√6, 1/√6, 2/√6)' --mirror 'y = 4' ; "
     "raysolve reflect --ray '(5, 1, 1) + t(-1, -1, -1)' --sphere 'x^2 + y^2 + z^2 = 16'",
     "normal": "Example: raysolve normal --sphere 'x^2 + y^2 + z^2 = 25' --point '(0, 3, 4)'",
@@ -50,67 +37,30 @@ BoxOpt = Annotated[
 def register(app: typer.Typer) -> None:
     @app.command(epilog=EXAMPLES["plane"])
     @friendly
-    def plane(
-        ray: RayOpt,
-        plane: PlaneOpt,
-        mode: ModeOpt = Mode.exact,
-        check: CheckOpt = None,
-        tolerance: ToleranceOpt = None,
-        format: FormatOpt = None,
-        output: OutputOpt = None,
-        force: ForceOpt = False,
-        plot: PlotOpt = None,
-        no_diagrams: NoDiagramsOpt = False,
-        json: JsonOpt = False,
-        plain: PlainOpt = False,
-    ) -> None:
+    @with_output()
+    def plane(ray: RayOpt, plane: PlaneOpt, out: Output) -> None:
         """Where a ray meets a plane, and whether it hits the front or the back (§1.1)."""
-        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
-        finish(in_mode(solve_text("plane", ray=ray, plane=plane), mode), out)
+        finish(in_mode(solve_text("plane", ray=ray, plane=plane), out.mode), out)
 
     @app.command(epilog=EXAMPLES["box"])
     @friendly
-    def box(
-        ray: RayOpt,
-        box: BoxOpt,
-        mode: ModeOpt = Mode.exact,
-        check: CheckOpt = None,
-        tolerance: ToleranceOpt = None,
-        format: FormatOpt = None,
-        output: OutputOpt = None,
-        force: ForceOpt = False,
-        plot: PlotOpt = None,
-        no_diagrams: NoDiagramsOpt = False,
-        json: JsonOpt = False,
-        plain: PlainOpt = False,
-    ) -> None:
+    @with_output()
+    def box(ray: RayOpt, box: BoxOpt, out: Output) -> None:
         """Which faces of an axis-aligned box a ray crosses: entry and exit (§1.2)."""
-        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
-        finish(in_mode(solve_text("box", ray=ray, box=box), mode), out)
+        finish(in_mode(solve_text("box", ray=ray, box=box), out.mode), out)
 
     @app.command(epilog=EXAMPLES["sphere"])
     @friendly
-    def sphere(
-        ray: RayOpt,
-        sphere: SphereOpt,
-        mode: ModeOpt = Mode.exact,
-        check: CheckOpt = None,
-        tolerance: ToleranceOpt = None,
-        format: FormatOpt = None,
-        output: OutputOpt = None,
-        force: ForceOpt = False,
-        plot: PlotOpt = None,
-        no_diagrams: NoDiagramsOpt = False,
-        json: JsonOpt = False,
-        plain: PlainOpt = False,
-    ) -> None:
+    @with_output()
+    def sphere(ray: RayOpt, sphere: SphereOpt, out: Output) -> None:
         """Every point where a ray meets a sphere, and which it meets first (§1.3)."""
-        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
-        finish(in_mode(solve_text("sphere", ray=ray, sphere=sphere), mode), out)
+        finish(in_mode(solve_text("sphere", ray=ray, sphere=sphere), out.mode), out)
 
     @app.command(epilog=EXAMPLES["reflect"])
     @friendly
+    @with_output()
     def reflect(
+        out: Output,
         direction: Annotated[
             str | None, typer.Option("--direction", help="Direction the light travels, v.")
         ] = None,
@@ -120,43 +70,22 @@ def register(app: typer.Typer) -> None:
             str | None, typer.Option("--ray", help="A ray to reflect off --sphere.")
         ] = None,
         sphere: Annotated[str | None, typer.Option("--sphere", help="A mirror sphere.")] = None,
-        mode: ModeOpt = Mode.exact,
-        check: CheckOpt = None,
-        tolerance: ToleranceOpt = None,
-        format: FormatOpt = None,
-        output: OutputOpt = None,
-        force: ForceOpt = False,
-        plot: PlotOpt = None,
-        no_diagrams: NoDiagramsOpt = False,
-        json: JsonOpt = False,
-        plain: PlainOpt = False,
     ) -> None:
         """Reflect light off a mirror plane, or off a sphere where a ray first hits it (§1.4)."""
-        out = Output(json, plain, mode, check, tolerance, format, output, force, plot, no_diagrams)
-        finish(in_mode(_reflect(direction, mirror, normal, ray, sphere), mode), out)
+        finish(in_mode(_reflect(direction, mirror, normal, ray, sphere), out.mode), out)
 
     @app.command(epilog=EXAMPLES["normal"])
     @friendly
+    @with_output(modes=False)
     def normal(
         sphere: SphereOpt,
         point: Annotated[str, typer.Option("--point", help="A point on the sphere.")],
-        check: CheckOpt = None,
-        tolerance: ToleranceOpt = None,
-        format: FormatOpt = None,
-        output: OutputOpt = None,
-        force: ForceOpt = False,
-        plot: PlotOpt = None,
-        no_diagrams: NoDiagramsOpt = False,
-        json: JsonOpt = False,
-        plain: PlainOpt = False,
+        out: Output,
     ) -> None:
         """The normal and unit normal to a sphere at a point of it (§1.4, the remark).
 
         Always exact: the normal is (P − C)/r, with no decision for floats to get wrong.
         """
-        out = Output(
-            json, plain, Mode.exact, check, tolerance, format, output, force, plot, no_diagrams
-        )
         finish(solve_text("normal", sphere=sphere, point=point), out)
 
 
