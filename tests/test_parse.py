@@ -114,7 +114,10 @@ def test_number_errors_name_the_problem() -> None:
     err = parse_error(parse_number, "2x")
     assert err.message == "'x' is not allowed in a number" and err.column == 1
     err = parse_error(parse_number, "pi")
-    assert err.message == "unknown name 'pi'" and err.column == 0
+    assert err.message == (
+        "'pi' is not supported: raysolve's numbers are exact fractions and square roots"
+    )
+    assert err.column == 0
     assert "1/2, 0.5" in err.hint
 
 
@@ -181,8 +184,9 @@ def test_spaced_middle_dot_between_digits_is_ambiguous() -> None:
 
 def test_two_numbers_side_by_side() -> None:
     err = parse_error(parse_number, "2 3")
-    assert err.message == "missing an operator before the number 3"
-    assert err.column == 2 and err.hint == "write 2*3 for a product"
+    assert err.message == "a space inside a number, or a missing operator: '2 3'"
+    assert err.column == 2
+    assert err.hint == "write 23 (a number has no spaces in it), or 2*3 for a product"
 
 
 def test_two_decimal_points() -> None:
@@ -488,7 +492,7 @@ def test_parse_plane(text: str, plane: Plane) -> None:
         ("x + t = 1", "an equation with t in it is not a plane", 4),
         ("3 = 4", "'3 = 4' has no x, y or z in it, so it is not a plane", 0),
         ("x - x = 1", "has no x, y or z in it", 0),
-        ("x + 2y", "expected '=' but found the end of the input", 6),
+        ("x + 2y", "'x + 2y' has no '=' sign, so it is not an equation", 6),
         ("xy = 1", "has degree 2", 0),
     ],
 )

@@ -26,15 +26,21 @@ from typing import TypeVar
 import sympy as sp
 
 from ..core.vector import Vec3
-from ..errors import LimitError
+from ..errors import LimitError, ParseError
 from . import ops
 from . import values as V
 from .cursor import KEYWORDS, SYMBOLS, VARIABLES, Cursor, Equation, Item, Located, Word
+from .lookalike import explain_name
 from .tokens import Token
 from .values import Term, Value, VecTerm, unwrap
 
 X, Y, Z, T = (SYMBOLS[n] for n in VARIABLES)
 
+_FUNCTIONS = frozenset(
+    {"sin", "cos", "tan", "exp", "log", "ln", "abs", "max", "min", "floor", "ceil", "norm"}
+    | {"symbol", "lambda", "eval", "exec", "import", "print", "open", "dot", "cross"}
+)
+_GREEK = frozenset({"λ", "μ", "α", "β", "σ", "θ", "lambda", "mu", "alpha", "s", "k", "u"})
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
 _VAR_DIGITS = re.compile(r"([xyzt])(\d+)\Z")
 _T = TypeVar("_T")
@@ -62,6 +68,7 @@ class Parser(Cursor):
     """
 
     _in_right_side = False  # set while reading the right side of an equation
+    _depth = 0  # how many brackets deep the expression being read is
 
     # ----- public grammar ---------------------------------------------------------------------
 
@@ -82,6 +89,13 @@ class Parser(Cursor):
         tok = self.peek()
         value = self.expression()
         if not isinstance(value, VecTerm):
+            if self.at(",") and not self.tight_comma(self.i):
+                shown = self.text[tok.pos :].strip()
+                raise self.error(
+                    "a vector needs brackets around its components",
+                    tok,
+                    f"write ({shown})",
+                )
             raise self.error(
                 "expected a vector (x, y, z), but this is a single number",
                 tok,
@@ -98,6 +112,8 @@ class Parser(Cursor):
                 f"'{self.source(self.peek())}' is an inequality", hint="write an equation with '='"
             )
         if not self.at("="):
+            if self.at_end() or self.at(",") or self.at(";"):
+                raise self._no_equals(start, lhs)
             raise self.error(f"expected '=' but found {self.peek()}")
         self.advance()
         rhs = self._right_side()
@@ -161,14 +177,7 @@ class Parser(Cursor):
                 )
             elif self._starts_factor(tok) and not tok.newline and not self._next_equation(tok):
                 if tok.kind == "num":
-                    prev = self.previous
-                    raise self.error(
-                        f"missing an operator before the number {tok.text}",
-                        tok,
-                        f"write {prev.text if prev else ''}*{tok.text} for a product"
-                        if prev is not None and prev.kind == "num"
-                        else "put an operator (+ − × /) between the parts",
-                    )
+                    raise self._missing_operator(tok)
                 right = self._power()
                 left = self._mul(left, right, tok)
             else:
@@ -257,6 +266,13 @@ class Parser(Cursor):
         raise self.error(message, tok)
 
     def _group(self) -> Value:
+        self._depth += 1
+        try:
+            return self._group_items()
+        finally:
+            self._depth -= 1
+
+    def _group_items(self) -> Value:
         opener = self.advance()
         if self.at(")"):
             raise self.error("empty brackets '()'", opener, "put a number or a vector inside")
@@ -269,7 +285,13 @@ class Parser(Cursor):
                 raise self.error("a comma with nothing after it", self.tokens[commas[-1]])
             items.append(self.expression())
         if not self.at(")"):
-            raise self.error(f"expected ',' or ')' but found {self.peek()}")
+            found = self.peek()
+            raise self.error(
+                f"expected ',' or ')' but found {found}",
+                hint="separate the components of a vector with commas, as in (1, 0, -2)"
+                if found.kind in (";", ":")
+                else None,
+            )
         self.advance()
         if len(items) == 1:
             return items[0]
@@ -333,6 +355,9 @@ class Parser(Cursor):
                 tok,
                 self.hint or f"this may contain {allowed}",
             )
+        known = self._known_mistake(tok)
+        if known is not None:
+            raise self.error(known[0], tok, known[1])
         if name.lower() in self.words:
             raise self.error(f"unexpected word '{name}'", tok)
         known = ", ".join(self.variables)
@@ -343,9 +368,109 @@ class Parser(Cursor):
             "1/2, 0.5 and 0·5",
         )
 
+    # ----- the mistakes students make most, each with how to write it ---------------------------
+
+    def _missing_operator(self, tok: Token) -> ParseError:
+        """Two values side by side where the second is a number: ``1 6``, ``(1 0 -2)``, ``x 2``."""
+        prev = self.previous
+        b = self.source(tok)
+        if prev is not None and prev.kind == "num":
+            a = self.source(prev)
+            if self._depth > 0:
+                return self.error(
+                    f"missing a comma between {a} and {b}",
+                    tok,
+                    "separate the components of a vector with commas, as in (1, 0, -2)",
+                )
+            return self.error(
+                f"a space inside a number, or a missing operator: '{a} {b}'",
+                tok,
+                f"write {a}{b} (a number has no spaces in it), or {a}*{b} for a product",
+            )
+        if prev is not None and prev.kind == "name" and prev.text in VARIABLES:
+            a = prev.text
+            return self.error(
+                f"missing '^' between {a} and {b}",
+                tok,
+                f"write {a}^{b} (or {a}{_superscript(b) if b.isdigit() else b}) for a power, "
+                f"or {b}{a} for {b} times {a}",
+            )
+        return self.error(
+            f"missing an operator before the number {b}",
+            tok,
+            "put an operator (+ − × /) between the parts",
+        )
+
+    def _no_equals(self, start: Token, lhs: Value) -> ParseError:
+        """An expression where an equation was wanted: the missing ``= 0`` (or ``= r²``)."""
+        end = self.peek().pos
+        shown = self.text[start.pos : end].strip()
+        if isinstance(lhs, VecTerm):
+            has_t = any(T in c.expr.free_symbols for c in lhs.items)
+            what = "a ray" if has_t else "a vector (a point or a normal)"
+            return self.error(
+                f"'{shown}' is {what}, not {self.what}: it has no '='", end, self.hint or None
+            )
+        if self.what == "a sphere":
+            poly = sp.Poly(lhs.expr, X, Y, Z) if lhs.expr.free_symbols <= {X, Y, Z} else None
+            if poly is not None and poly.coeff_monomial(1) == 0:
+                hint = f"write {shown} = 16: the right side is r², the radius squared"
+            else:
+                hint = f"write {shown} = 0"
+        else:
+            hint = f"write {shown} = 0"
+        return self.error(f"'{shown}' has no '=' sign, so it is not an equation", end, hint)
+
+    def _known_mistake(self, tok: Token) -> tuple[str, str] | None:
+        """An unknown name that is a known slip: a look-alike letter, O for 0, NaN, r for r²,
+        another letter for the ray's t, a function raysolve does not have."""
+        name = tok.text
+        low = name.lower()
+        lookalike = explain_name(name)
+        if lookalike is not None:
+            return lookalike
+        if name in ("O", "o"):
+            return f"'{name}' is the letter {name}, not the number 0", "type the digit 0"
+        if name in ("l", "I"):
+            return f"'{name}' is the letter {name}, not the number 1", "type the digit 1"
+        if low in ("pi", "π", "e", "tau"):
+            return (
+                f"'{name}' is not supported: raysolve's numbers are exact fractions and square "
+                "roots",
+                "write numbers such as 2, -1/2, 0.5 or 1/√6",
+            )
+        if low.startswith(("root", "sqr", "squareroot")) or low in ("rt", "surd"):
+            digits = "".join(c for c in name if c.isdigit()) or "2"
+            return f"unknown name '{name}'", f"write a square root as sqrt({digits}) or √{digits}"
+        if low in _FUNCTIONS:
+            return (
+                f"'{name}' is a function raysolve does not have",
+                "raysolve reads numbers, x, y, z, t, + − × / ^, sqrt and √",
+            )
+        if low == "r" and self.what == "a sphere":
+            return (
+                "r is not a number here: the right side of a sphere's equation is r² itself",
+                "write x^2 + y^2 + z^2 = 16 for a radius of 4, or centre (0, 0, 0) radius 4",
+            )
+        if self.what == "a ray" and low not in self.words and (len(name) == 1 or low in _GREEK):
+            fixed = self.text[: tok.pos] + "t" + self.text[tok.end :]
+            return (
+                f"unknown name '{name}': raysolve calls the ray's parameter t",
+                f"write {fixed.strip()}",
+            )
+        return None
+
     # ----- operations, with their errors placed at the operator ---------------------------------
 
     def _add(self, a: Value, b: Value, tok: Token) -> Value:
+        if isinstance(a, Term) != isinstance(b, Term):
+            scalar = a if isinstance(a, Term) else b
+            if T in scalar.expr.free_symbols:  # (1, 0, 0) + t
+                raise self.error(
+                    "t must multiply the ray's direction vector",
+                    tok,
+                    "write a ray as (1, 0, 0) + t(1, 0, -2)",
+                )
         return self._apply(tok, ops.add, a, b, -1 if tok.text == "-" else 1)
 
     def _mul(self, a: Value, b: Value, tok: Token) -> Value:

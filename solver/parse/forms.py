@@ -24,7 +24,7 @@ SPHERE_HINT = (
 )
 BOX_HINT = (
     "write a box as its six planes x = 0, x = 5, y = 0, y = 4, z = 0, z = -2, "
-    "or as corners (0, 0, -2) to (5, 4, 0)"
+    "as ranges 0 ≤ x ≤ 5, 0 ≤ y ≤ 4, -2 ≤ z ≤ 0, or as corners (0, 0, -2) to (5, 4, 0)"
 )
 
 

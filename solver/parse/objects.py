@@ -62,7 +62,12 @@ def parse_ray(text: str) -> Ray:
     tok = p.peek()
     value = p.expression()
     if p.at("="):
-        raise p.error("expected a ray, not an equation", p.peek())
+        raise p.error(
+            "expected a ray, not an equation",
+            p.peek(),
+            "write a ray as (1, 0, 0) + t(1, 0, -2) or x = 1 + t, y = 0, z = -2t "
+            "(an equation such as x + 2y - z = 3 is a plane)",
+        )
     _ray_domain(p)
     p.expect_end()
     if not isinstance(value, VecTerm):
@@ -171,8 +176,24 @@ def _ray_from(p: Parser, components: list[sp.Expr], columns: list[int]) -> Ray:
     if all(d == 0 for d in direction) and not any(
         tok.kind == "name" and "t" in tok.text for tok in p.tokens
     ):
-        raise p.error("this has no t in it, so it is a point, not a ray", 0)
+        fixed = _with_t(p)
+        raise p.error(
+            "this has no t in it, so it is a point, not a ray",
+            0,
+            f"put t before the direction: {fixed}" if fixed else RAY_HINT,
+        )
     return Ray(Vec3(*origin), Vec3(*direction))
+
+
+def _with_t(p: Parser) -> str:
+    """``(1, 0, 0) + (1, 0, -2)`` with the missing t put in: ``(1, 0, 0) + t(1, 0, -2)``."""
+    depth = 0
+    for k, tok in enumerate(p.tokens[:-1]):
+        depth += {"(": 1, ")": -1}.get(tok.kind, 0)
+        after = p.tokens[k + 1]
+        if depth == 0 and tok.kind == "op" and tok.text in "+-" and after.kind == "(" and k:
+            return (p.text[: after.pos] + "t" + p.text[after.pos :]).strip()
+    return ""
 
 
 @guarded
@@ -216,9 +237,47 @@ def parse_box(text: str) -> Box:
         second = _constant_vector(p, "the box's corner")
         p.expect_end()
         return Box(first, second)
-    faces = [(*box_face(item.value, p), item.column) for item in p.sequence(p.equation)]
+    if any(tok.kind == "rel" for tok in p.tokens):
+        faces = [face for item in p.sequence(lambda: _box_range(p)) for face in item.value]
+    else:
+        faces = [(*box_face(item.value, p), item.column) for item in p.sequence(p.equation)]
     p.expect_end()
     return box_from_faces(faces, p)
+
+
+def _box_range(p: Parser) -> list[tuple[int, sp.Expr, int]]:
+    """``0 ≤ x ≤ 5`` (or with <, or both > / ≥) → the two faces x = 0 and x = 5."""
+    start = p.peek()
+    if start.kind == "name" and start.text in AXES and p.peek(1).kind == "rel":
+        raise p.error(
+            f"a range needs two bounds, as in 0 ≤ {start.text} ≤ 5",
+            start,
+            "write each pair of faces as a ≤ x ≤ b",
+        )
+    low = _constant_scalar(p, "a bound of the box")
+    first = p.accept("rel")
+    axis_tok = p.peek()
+    if first is None or axis_tok.kind != "name" or axis_tok.text not in AXES:
+        raise p.error(
+            "expected a range such as 0 ≤ x ≤ 5", start, "write each pair of faces as a ≤ x ≤ b"
+        )
+    p.advance()
+    second = p.accept("rel")
+    if second is None:
+        raise p.error(
+            f"expected a second bound, as in 0 ≤ {axis_tok.text} ≤ 5",
+            hint="write each pair of faces as a ≤ x ≤ b",
+        )
+    if (first.text[0] == "<") != (second.text[0] == "<"):
+        raise p.error(
+            f"the two inequalities point opposite ways ('{p.source(first)}' and "
+            f"'{p.source(second)}')",
+            second,
+            f"write a range as a ≤ {axis_tok.text} ≤ b",
+        )
+    high = _constant_scalar(p, "a bound of the box")
+    axis = AXES.index(axis_tok.text)
+    return [(axis, low, start.pos), (axis, high, start.pos)]
 
 
 @guarded

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..errors import LimitError, ParseError
+from .lookalike import explain_char
 
 MAX_LENGTH = 1000
 MAX_DIGITS = 40
@@ -144,7 +145,7 @@ class _Lexer:
                 self.i += 1
                 self.add("name", c, start, self.i)
             else:
-                raise self.error(f"unexpected character '{c}'", start, _char_hint(c))
+                raise self._unexpected(c, start)
         if self.stack:
             tok = self.stack[-1]
             raise self.error(
@@ -287,8 +288,11 @@ class _Lexer:
         self.i += 1
         self.add(")", c, start, self.i)
 
-
-def _char_hint(c: str) -> str:
-    if c in "'\"`":
-        return "leave out quotes"
-    return "use digits, x, y, z, t, + − × / ^ √ and brackets"
+    def _unexpected(self, c: str, start: int) -> ParseError:
+        """An unreadable character: say what it is (a look-alike, invisible …) and what to type."""
+        known = explain_char(c)
+        if known is not None:
+            return self.error(known[0], start, known[1])
+        return self.error(
+            f"unexpected character '{c}'", start, "use digits, x, y, z, t, + − × / ^ √ and brackets"
+        )
