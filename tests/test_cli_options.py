@@ -1,0 +1,99 @@
+"""The options every solving command shares: --mode, --check, --format/-o/--force, --plot."""
+
+import json
+from pathlib import Path
+
+from typer.testing import CliRunner
+
+from solver.cli.app import app
+
+SPHERE = ["sphere", "--ray", "(-3, 0, 0) + t(1, 1, 0)", "--sphere", "x^2 + y^2 + z^2 = 5"]
+TANGENT = ["sphere", "--ray", "(-3, 2, 1) + t(1, 0, 0)", "--sphere", "x^2 + y^2 + z^2 = 5"]
+
+
+def run(*args: str):
+    return CliRunner().invoke(app, list(args))
+
+
+def test_mode_float_gives_floats_and_says_so():
+    out = json.loads(run(*SPHERE, "--mode", "float", "--json").output)
+    assert out["mode"] == {"mode": "float", "fell_back": False, "reason": None, "bound": None}
+    assert [r["t_float"] for r in out["roots"]] == [1.0, 2.0]
+    assert out["steps"][0]["key"] == "mode-float"
+
+
+def test_mode_adaptive_falls_back_to_exact_on_a_tangent():
+    out = json.loads(run(*TANGENT, "--mode", "adaptive", "--json").output)
+    assert out["mode"] == {
+        "mode": "adaptive",
+        "fell_back": True,
+        "reason": "tangent",
+        "bound": None,
+    }
+    assert (out["status"], out["roots"][0]["t"]) == ("tangent", "3")
+    view = run(*TANGENT, "--mode", "adaptive").output
+    assert "too close to 0 to tell a tangent" in view
+
+
+def test_mode_adaptive_certain_case_has_a_bound():
+    out = json.loads(run(*SPHERE, "--mode", "adaptive", "--json").output)
+    assert out["mode"]["fell_back"] is False and 0 < out["mode"]["bound"] < 1e-12
+    assert out["status"] == "two"
+
+
+def test_check_right_and_wrong_exit_codes():
+    right = run(*SPHERE, "--check", "(-1, 2, 0), (-2, 1, 0)", "--json")
+    assert right.exit_code == 0
+    verdict = json.loads(right.output)
+    assert (verdict["correct"], verdict["score_exact"]) == (True, "1")
+    wrong = run(*SPHERE, "--check", "(-1, 2, 0)")
+    assert wrong.exit_code == 1
+    assert "(−2, 1, 0) (t = 1) is missing" in wrong.output
+
+
+def test_check_unreadable_answer_is_exit_2():
+    result = run(*SPHERE, "--check", "(-1, 2")
+    assert result.exit_code == 2
+    assert result.output.startswith("raysolve: error: ")
+
+
+def test_format_md_to_stdout_has_the_working_in_latex():
+    result = run(*SPHERE, "--format", "md", "--no-diagrams")
+    assert result.exit_code == 0
+    assert "2 t^{2} - 6 t + 4 &= 0" in result.output
+    assert "$$" in result.output
+
+
+def test_output_without_format_is_refused(tmp_path):
+    target = tmp_path / "x.md"
+    result = run(*SPHERE, "-o", str(target))
+    assert result.exit_code == 2
+    assert "--output needs --format md, tex or html" in result.output
+    assert not target.exists()
+
+
+def test_format_to_a_file_never_overwrites_without_force(tmp_path):
+    target = tmp_path / "sphere.html"
+    assert run(*SPHERE, "--format", "html", "-o", str(target), "--no-diagrams").exit_code == 0
+    first = target.read_text()
+    assert "<math" in first
+    target.write_text("my own notes")
+    again = run(*SPHERE, "--format", "html", "-o", str(target))
+    assert again.exit_code == 2
+    assert "already exists; pass --force to overwrite it" in again.output
+    assert target.read_text() == "my own notes"
+    assert run(*SPHERE, "--format", "html", "-o", str(target), "--force").exit_code == 0
+    assert target.read_text() != "my own notes"
+
+
+def test_plot_writes_a_png(tmp_path):
+    target = Path(tmp_path) / "sphere.png"
+    result = run(*SPHERE, "--plot", str(target))
+    assert result.exit_code == 0, result.output
+    assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_normal_is_always_exact():
+    result = run("normal", "--sphere", "x^2+y^2+z^2=25", "--point", "(0,3,4)", "--mode", "float")
+    assert result.exit_code == 2
+    assert "No such option: --mode" in result.output
