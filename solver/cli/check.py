@@ -7,12 +7,8 @@ from typing import Annotated
 
 import typer
 
-from ..check import check_exercise, rules_for, verdict_json
-from ..check.batch import report_csv, report_json, report_object, run_batch
-from ..check.jsonout import error_json
 from ..errors import RaysolveError
 from ..fileout import OutputExists, write_atomic
-from ..render.verdict import BatchView, VerdictView
 from .common import JsonOpt, PlainOpt, console, fail, friendly, print_json
 
 EPILOG = (
@@ -59,6 +55,8 @@ def register(app: typer.Typer) -> None:
         plain: PlainOpt = False,
     ) -> None:
         """Check an answer: right or not, the score, and what the mistake is (exit 0, 1 or 2)."""
+        from ..check import rules_for  # the checker loads only when it is used
+
         rules_for(tolerance)  # a bad --tolerance is bad input before anything is read
         if batch is not None:
             if exercise_id is not None or answer is not None:
@@ -75,6 +73,10 @@ def register(app: typer.Typer) -> None:
 
 
 def _single(exercise_id: str, answer: str, tolerance: float | None, as_json: bool, plain: bool):
+    from ..check import check_exercise, verdict_json
+    from ..check.jsonout import error_json
+    from ..render.verdict import VerdictView
+
     try:
         verdict = check_exercise(exercise_id, answer, tolerance)
     except RaysolveError as err:
@@ -89,6 +91,9 @@ def _single(exercise_id: str, answer: str, tolerance: float | None, as_json: boo
 
 
 def _batch(path: Path, report: Path | None, force: bool, tolerance, as_json: bool, plain: bool):
+    from ..check.batch import report_csv, report_json, report_object, run_batch
+    from ..render.verdict import BatchView
+
     if report is not None:
         if report.suffix.lower() not in (".csv", ".json"):
             raise RaysolveError(f"the report must be a .csv or .json file, not {report.name}")

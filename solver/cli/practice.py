@@ -12,7 +12,6 @@ import typer
 from ..errors import RaysolveError
 from ..fileout import OutputExists, write_atomic
 from ..practice import MAX_SEED, practice_set, student_tag
-from ..practice.sheet import ProblemList, cli_words, render_sheet
 from ..render.words import wording
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 
@@ -147,6 +146,8 @@ def register(app: typer.Typer) -> None:
         else:
             _show_problems(problems, format, output, plain, force, names, count, student)
         if answers is not None:
+            from ..practice.sheet import cli_words
+
             fmt = _format_of(answers)
             key = _answer_key(problems, fmt, cli_words("answers-title", **names), diagrams)
             _write(key, answers, fmt, force)
@@ -154,6 +155,8 @@ def register(app: typer.Typer) -> None:
 
 
 def _show_problems(problems, fmt, output, plain, force, names, count, student) -> None:
+    from ..practice.sheet import ProblemList, cli_words, render_sheet
+
     heading = (
         cli_words("heading-student", count=count, student=student, **names)
         if student

@@ -23,7 +23,7 @@ def sign(value: sp.Expr) -> int:
     """−1, 0 or 1, decided exactly (sympy's assumptions, then a proof of zero, then 60 digits)."""
     value = exact(value)
     if value.is_Rational:
-        return int(bool(value > 0)) - int(bool(value < 0))
+        return (value.p > 0) - (value.p < 0)  # plain ints: a sympy relational costs an import
     if value.is_zero:
         return 0
     if value.is_positive:

@@ -165,7 +165,7 @@ def _ray_from(p: Parser, components: list[sp.Expr], columns: list[int]) -> Ray:
                 column,
             )
         poly = sp.Poly(expr, T)
-        if poly.degree() > 1:
+        if not poly.is_zero and poly.degree() > 1:  # a zero poly has degree −oo
             raise p.error(
                 f"the ray's {AXES[axis]}-coordinate {expr} is not linear in t",
                 column,

@@ -14,9 +14,12 @@ every machine and every release; ``tests/test_practice.py`` pins a few sets exac
 
 from __future__ import annotations
 
-from ..catalogue import Exercise
-from .build import GenerationError, exercise
+from typing import TYPE_CHECKING, Any
+
 from .ids import KINDS, LEVELS, MAX_INDEX, MAX_SEED, PracticeId, parse_id, student_tag
+
+if TYPE_CHECKING:
+    from ..catalogue import Exercise
 
 __all__ = [
     "KINDS",
@@ -35,6 +38,8 @@ __all__ = [
 
 def problem(kind: str, level: str, seed: int, index: int, student: str | None = None) -> Exercise:
     """Problem ``index`` (from 1) of the set (``kind``, ``level``, ``seed``), for ``student``."""
+    from .build import exercise  # the generators load only when a problem is made
+
     return exercise(PracticeId(kind, level, seed, index, student_tag(student)))
 
 
@@ -50,4 +55,14 @@ def lookup(practice_id: str) -> Exercise:
 
     Raises :class:`solver.catalogue.UnknownExercise` for a malformed id.
     """
+    from .build import exercise
+
     return exercise(parse_id(practice_id))
+
+
+def __getattr__(name: str) -> Any:
+    if name == "GenerationError":
+        from .build import GenerationError
+
+        return GenerationError
+    raise AttributeError(name)
