@@ -8,19 +8,22 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
-from rich.table import Table
+
+if TYPE_CHECKING:
+    from rich.table import Table
 
 KINDS = ("plane", "box", "sphere", "reflect")
 
 
 def machine() -> dict:
     """Cores and CPU model, as the README quotes them."""
+    import platform
+
     model = platform.processor() or "unknown"
     try:
         with open("/proc/cpuinfo") as f:
@@ -79,6 +82,8 @@ def _num(x: float | None, fmt: str = "{:.1e}") -> str:
 
 
 def table(rows: list[dict], title: str) -> Table:
+    from rich.table import Table
+
     t = Table(title=title)
     for col in (
         "kind",

@@ -5,19 +5,16 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
-from rich.table import Table
-from rich.text import Text
 
 from .. import catalogue
-from ..render.errata import errata_panel, question_text
-from ..render.jsonout import solution_json
-from ..render.terminal import DerivationView
 from .common import JsonOpt, PlainOpt, console, friendly, print_json
 
 app = typer.Typer(help="The examples and exercises of the notes, solved step by step.")
 
 
 def exercise_json(ex: catalogue.Exercise) -> dict:
+    from ..render.jsonout import solution_json
+
     out = solution_json(ex.solve())
     out["id"] = ex.id
     out["section"] = ex.section
@@ -30,6 +27,9 @@ def exercise_json(ex: catalogue.Exercise) -> dict:
 
 
 def _show(ex: catalogue.Exercise, plain: bool) -> None:
+    from ..render.errata import errata_panel, question_text
+    from ..render.terminal import DerivationView
+
     out = console(plain)
     out.print(question_text(ex, plain))
     out.print()
@@ -59,6 +59,8 @@ def list_(json: JsonOpt = False, plain: PlainOpt = False) -> None:
             ]
         )
         return
+    from rich.table import Table
+
     table = Table("id", "§", "what", "errata", box=None, header_style="bold")
     for e in items:
         table.add_row(e.id, e.section, e.title, str(len(e.errata)) if e.errata else "")
@@ -90,5 +92,5 @@ def all_(json: JsonOpt = False, plain: PlainOpt = False) -> None:
         return
     for i, ex in enumerate(items):
         if i:
-            console(plain).print(Text("-" * 40 if plain else "─" * 40, style="dim"))
+            console(plain).print("-" * 40 if plain else "─" * 40, style="dim")
         _show(ex, plain)
