@@ -97,3 +97,12 @@ def test_normal_is_always_exact():
     result = run("normal", "--sphere", "x^2+y^2+z^2=25", "--point", "(0,3,4)", "--mode", "float")
     assert result.exit_code == 2
     assert "No such option: --mode" in result.output
+
+
+def test_reflect_off_a_normal_in_every_mode():
+    for mode in ("exact", "float", "adaptive"):
+        result = run("reflect", "--direction", "(1, 1, 0)", "--normal", "(0, 1, 0)", "--mode", mode)
+        assert result.exit_code == 0, result.output
+        assert result.output.startswith(
+            "Reflect light travelling along (1, 1, 0) off a mirror with normal (0, 1, 0)"
+        )

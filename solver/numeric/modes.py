@@ -78,7 +78,9 @@ def bscalar(x: sp.Expr) -> Bounded:
 
 
 def _title(kind: str, problem: dict[str, Any]) -> Working:
-    return Working(kind, **problem)
+    """The same title as the exact working: a mirror plane, or only its normal."""
+    key = "reflect-normal" if kind == "reflect" and problem.get("mirror") is None else kind
+    return Working(key, **problem)
 
 
 def _exact(kind: str, problem: dict[str, Any]) -> Solution:
