@@ -8,7 +8,7 @@ from rich.panel import Panel
 from rich.text import Text
 
 from ..catalogue import Exercise
-from .words import ascii_text
+from .words import ascii_text, wording
 
 
 def _words(text: str, plain: bool) -> str:
@@ -27,20 +27,20 @@ def errata_panel(ex: Exercise, plain: bool = False) -> Panel | None:
     """A boxed note listing each misprint: what the notes print, what is right, and why."""
     if not ex.errata and not ex.notes:
         return None
+    words = wording()["errata"]
     parts: list[Text] = []
     for e in ex.errata:
         t = Text()
-        t.append("The notes print: ", style="bold")
+        t.append(words["printed"], style="bold")
         t.append(_words(e.printed, plain) + "\n")
-        t.append("It should be:    ", style="bold")
+        t.append(words["correct"], style="bold")
         t.append(_words(e.correct, plain) + "\n", style="green")
         t.append(_words(e.why, plain), style="italic")
         parts.append(t)
     for note in ex.notes:
         parts.append(Text(_words(note, plain), style="italic"))
-    title = f"Errata ({len(ex.errata)})" if ex.errata else "Note"
-    if ex.errata and ex.notes:
-        title += " and notes"
+    key = "title-with-notes" if ex.errata and ex.notes else "title" if ex.errata else "title-notes"
+    title = words[key].format(count=len(ex.errata))
     body = Group(*[item for p in parts for item in (p, Text(""))][:-1])
     frame = box.ASCII if plain else box.ROUNDED
     return Panel(body, title=title, border_style="yellow", expand=True, box=frame)
