@@ -31,7 +31,8 @@ def sphere_math(sphere: Sphere) -> Eq:
     if sphere.at_origin():
         return eq(X**2 + Y**2 + Z**2, sphere.r2)
     items = tuple(
-        s**2 if c == 0 else Squared(s - c) for s, c in zip(_XYZ, sphere.centre, strict=True)
+        s**2 if c == 0 else Squared(Terms((s, -c)))
+        for s, c in zip(_XYZ, sphere.centre, strict=True)
     )
     return eq(Terms(items), sphere.r2)
 
