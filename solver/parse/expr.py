@@ -411,6 +411,12 @@ class Parser(Cursor):
             return self.error(
                 f"'{shown}' is {what}, not {self.what}: it has no '='", end, self.hint or None
             )
+        if not lhs.expr.free_symbols & {X, Y, Z}:
+            return self.error(
+                f"'{shown}' has no '=' sign and no x, y or z, so it is not {self.what}",
+                end,
+                self.hint or None,
+            )
         if self.what == "a sphere":
             poly = sp.Poly(lhs.expr, X, Y, Z) if lhs.expr.free_symbols <= {X, Y, Z} else None
             if poly is not None and poly.coeff_monomial(1) == 0:
@@ -429,6 +435,18 @@ class Parser(Cursor):
         lookalike = explain_name(name)
         if lookalike is not None:
             return lookalike
+        prev = self.previous
+        if low == "e" and prev is not None and prev.kind == "num" and prev.end == tok.pos:
+            return (
+                f"'{self.source(prev)}e' has no digits after the e",
+                "write a power of ten as in 2.5e-3, or leave out the e",
+            )
+        if low == "n" and self.what == "a plane":
+            return (
+                "a plane needs a point as well as its normal n",
+                "write point (0, 0, 0) normal (1, 2, -1), or the plane's equation such as "
+                "x + 2y - z = 3",
+            )
         if name in ("O", "o"):
             return f"'{name}' is the letter {name}, not the number 0", "type the digit 0"
         if name in ("l", "I"):

@@ -70,6 +70,11 @@ def explain_char(c: str) -> tuple[str, str] | None:
     """Why a character the tokenizer cannot read is there, and what to type instead."""
     if c == "\x00":
         return "a NUL character (a zero byte)", "the text is not plain text: retype it"
+    if unicodedata.category(c) == "Cc":
+        return (
+            f"a control character ({_describe(c)})",
+            "delete it: it is not part of any number, letter or sign",
+        )
     if invisible(c):
         return (
             f"an invisible character ({_describe(c)})",
@@ -81,6 +86,11 @@ def explain_char(c: str) -> tuple[str, str] | None:
         return f"'{c}' is a single fraction character (= {num:g})", f"type it as {frac}"
     if c in QUOTES:
         return f"unexpected quote {c}", "leave out quotes: type the maths itself"
+    if c in "≈≃≅~":
+        return (
+            f"'{c}' (approximately) cannot stand for '='",
+            "write = and the value, as in t = 0.67; raysolve judges a decimal by its digits",
+        )
     if c == "∞":
         return (
             "'∞' is not a number raysolve can use",
