@@ -154,3 +154,68 @@ def test_solve_in_mode_adaptive_equals_exact_on_decimal_problems(o, d, c, r2):
 
 def test_batch_is_importable_for_the_bench():
     assert Batch("sphere", np.zeros((1, 3)), np.ones((1, 3)), {}).kind == "sphere"
+
+
+# --- the blocked adaptive kernels (bounds as γ-terms): certain ⇒ the exact decision ----------
+
+_STUDY = __import__("solver.numeric.study", fromlist=["study"])
+
+
+def _certify(kind: str, O: np.ndarray, D: np.ndarray, obj: dict) -> None:
+    """Every ray the kernel is certain about has the exact code, and values within bound."""
+    b = Batch(kind, O, D, obj)
+    out, certain = _STUDY.adaptive_mode(b)
+    codes, values = _STUDY._codes(kind, out, b)
+    bounds = None
+    if kind == "sphere":
+        bounds = adaptive.sphere_block_bounds(O, D, obj["centre"], obj["r2"])[2:4]
+    elif kind == "plane":
+        bounds = adaptive.plane_block_bounds(O, D, obj["normal"], obj["offset"])[1:2]
+    elif kind == "box":
+        bounds = adaptive.box_block_bounds(O, D, obj["lo"], obj["hi"])[2:4]
+    for i in np.flatnonzero(certain):
+        code, want = _STUDY.exact_values(kind, O[i], D[i], obj)
+        assert codes[i] == code, (kind, i, O[i], D[i])
+        for j, w in enumerate(want):
+            if isinstance(w, float) and np.isnan(w):
+                continue
+            err = abs(Fraction(float(values[i, j])) - Fraction(float(w)))
+            bound = adaptive.REFLECT_BOUND if bounds is None else bounds[j][i]
+            assert float(err) <= bound * (1 + 1e-9) + abs(float(w)) * 2**-53
+
+
+@SETTINGS
+@given(st.lists(sphere_problems(), min_size=1, max_size=8))
+def test_blocked_adaptive_sphere_certain_means_exact(problems):
+    for O, D, centre, r2 in problems:
+        # the same sphere, many rays: the problem's ray and its near neighbours
+        shifts = np.array([0.0, 1e-15, -1e-15, 1e-9, -1e-9])[:, None] * (np.abs(O) + 1)
+        _certify("sphere", O + shifts, np.repeat(D, 5, axis=0), {"centre": centre, "r2": r2})
+
+
+@SETTINGS
+@given(st.lists(st.tuples(vec, nonzero), min_size=1, max_size=16), nonzero, scaled())
+def test_blocked_adaptive_plane_box_reflect_certain_means_exact(rays, n, k):
+    O = np.array([o for o, _ in rays], dtype=float)
+    D = np.array([d for _, d in rays], dtype=float)
+    n = np.array(n)
+    _certify("plane", O, D, {"normal": n, "offset": k})
+    lo = np.minimum(n, k)
+    _certify("box", O, D, {"lo": lo, "hi": np.maximum(n, k) + 1e-3})
+    _certify("box", O, D, {"lo": lo, "hi": lo})  # a degenerate box: every hit is a touch
+    _certify("reflect", O, D, {"normal": n / np.linalg.norm(n)})
+    # rays lying in a face plane, or aimed exactly at an edge, are exact ties: never certain
+    edge = np.array([[lo[0], lo[1] - 1, lo[2]]])
+    got = adaptive.box_block_bounds(edge, [[0.0, 1, 0]], lo, lo + 1)
+    assert not got[4][0]
+
+
+def test_blocked_adaptive_sphere_hard_decisions_fall_back():
+    """A tangent and a ray starting on the sphere are exact ties: never certain."""
+    O = np.array([[-5.0, 1, 0], [1.0, 0, 0], [-1e7, 0.095, 0]])
+    D = np.array([[1.0, 0, 0], [-1.0, 1, 0], [1.0, 0, 0]])
+    t0, t1, e0, e1, certain = adaptive.sphere_block_bounds(O, D, [0.0, 0, 0], 1.0)
+    assert list(certain[:2]) == [False, False]
+    # the small far sphere is certain through its own bound, not just decided
+    t0, t1, e0, e1, certain = adaptive.sphere_block_bounds(O[2:], D[2:], [0.0, 0, 0], 0.01)
+    assert certain[0] and e0[0] < 1e-6 and t1[0] - t0[0] > 0.06  # t ≈ 1e7: 1e-13 relative

@@ -113,3 +113,16 @@ def test_spawned_rays_never_rehit_many_spheres_and_planes():
     ok = ~np.isnan(t)
     origin, R, _ = K.spawn_off_plane(O[ok], D[ok], t[ok], normal, offset)
     assert not (K.plane_hits(origin, R, normal, offset) >= 0).any()
+
+
+def test_reflect_dirs_blocked_matches_row_by_row_across_blocks():
+    rng = np.random.default_rng(3)
+    n = K.BLOCK + 5
+    D, N = rng.normal(size=(n, 3)), rng.normal(size=(n, 3))
+    N /= np.linalg.norm(N, axis=1)[:, None]
+    R = K.reflect_dirs(D, N)
+    for i in (0, K.BLOCK - 1, K.BLOCK, n - 1):
+        assert np.array_equal(R[i], K.reflect_dirs(D[i : i + 1], N[i : i + 1])[0])
+    assert np.all(np.abs(np.linalg.norm(R, axis=1) - 1) <= 4 * 2**-52)
+    shared = K.reflect_dirs(D[:3], N[0])  # one normal for every ray
+    assert np.array_equal(shared, K.reflect_dirs(D[:3], np.repeat(N[:1], 3, axis=0)))

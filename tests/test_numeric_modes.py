@@ -91,7 +91,17 @@ def test_bench_command_json_and_table():
     assert data["machine"]["cores"] >= 1
     rows = data["rows"]
     kinds = {r["kind"] for r in rows}
-    assert kinds == {"plane", "box", "sphere", "reflect"}
+    assert kinds == {"plane", "box", "sphere", "reflect", "reflect-sphere"}
+    for kind in kinds:  # every kind on every workload, mpmath's error measured, not assumed
+        assert {r["workload"] for r in rows if r["kind"] == kind} == {"notes", "hard", "random"}
+        mp = next(r for r in rows if r["kind"] == kind and r["mode"] == "mpmath 50d")
+        assert mp["wrong_decisions"] == 0 and 0 <= mp["max_rel_error"] < 1e-40
+        f32 = next(
+            r
+            for r in rows
+            if (r["kind"], r["mode"], r["workload"]) == (kind, "f32 stable", "random")
+        )
+        assert f32["max_rel_error"] > 1e-9  # single precision really is single precision
     adaptive = [r for r in rows if r["mode"] == "adaptive"]
     assert adaptive and all(r["wrong_decisions"] == 0 for r in adaptive)
     stable = [r for r in rows if r["mode"] == "f64 stable" and r["workload"] == "hard"]
@@ -100,3 +110,51 @@ def test_bench_command_json_and_table():
     assert sum(r["wrong_decisions"] for r in naive) >= 2
     bad = runner.invoke(app, ["bench", "--problems", "5"])
     assert bad.exit_code == 2
+
+
+def _cli_json(*args: str) -> dict:
+    from solver.cli.app import app
+
+    got = CliRunner().invoke(app, [*args, "--json"])
+    assert got.exit_code == 0, got.output
+    return json.loads(got.stdout)
+
+
+SCI_SPHERE = ("sphere", "--ray", "(1e-7, 2.5E6, -0.0) + t(0, -1, 0)")
+
+
+def test_scientific_notation_and_negative_zero_mean_the_same_number_in_every_mode():
+    """1e-7, 2.5E6 and −0.0 typed: the exact number (−0.0 is 0) in float and adaptive too."""
+    sphere = ("--sphere", "x^2 + y^2 + z^2 = 4")
+    exact = _cli_json(*SCI_SPHERE, *sphere)
+    assert exact["roots"][0]["point"] == ["1/10000000", "sqrt(399999999999999)/10000000", "0"]
+    for mode in ("float", "adaptive"):
+        got = _cli_json(*SCI_SPHERE, *sphere, "--mode", mode)
+        assert got["status"] == exact["status"] == "two"
+        for g, e in zip(got["roots"], exact["roots"], strict=True):
+            gx, gy, gz = g["point_float"]
+            ex, ey, ez = e["point_float"]
+            assert (gx, gz) == (ex, ez) == (1e-7, 0.0)  # the doubles nearest 1e−7 and 0
+            assert abs(gy - ey) <= 1e-9  # P = O + tD cancels at 2.5e6: |Δt| ≈ ulp(2.5e6)
+            assert g["point"][2] == "0.0"  # never −0.0
+            assert abs(g["t_float"] - e["t_float"]) <= 2**-52 * e["t_float"]
+    plane = ("plane", "--ray", "(0, -0.0, 0) + t(1e-7, 0, -0.0)", "--plane", "x = 2.5E6")
+    values = {m: _cli_json(*plane, "--mode", m) for m in ("exact", "float", "adaptive")}
+    assert values["exact"]["t"] == "25000000000000"
+    assert {v["t_float"] for v in values.values()} == {2.5e13}
+    assert values["adaptive"]["mode"]["fell_back"] is False
+
+
+def test_typed_decimal_tangent_is_exact_in_adaptive_mode():
+    """x = 1e-7 against r² = 1e-14 is exactly a tangent: adaptive falls back and says so."""
+    sphere = ("--sphere", "x^2 + y^2 + z^2 = 1e-14")
+    exact = _cli_json(*SCI_SPHERE, *sphere)
+    got = _cli_json(*SCI_SPHERE, *sphere, "--mode", "adaptive")
+    assert exact["status"] == got["status"] == "tangent"
+    assert got["roots"] == exact["roots"]
+    assert got["mode"] == {
+        "mode": "adaptive",
+        "fell_back": True,
+        "reason": "tangent",
+        "bound": None,
+    }

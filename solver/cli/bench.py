@@ -17,7 +17,7 @@ from rich.console import Console
 if TYPE_CHECKING:
     from rich.table import Table
 
-KINDS = ("plane", "box", "sphere", "reflect")
+KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
 
 
 def machine() -> dict:

@@ -39,6 +39,13 @@ def codes_from_solution(sol: Solution) -> tuple[int, list[float]]:
         ts = [float(sp.N(h.t, 20)) for h in r.roots]
         first = next((i for i, h in enumerate(r.roots) if sign(h.t) >= 0), 2)
         return 10 * (2 if len(ts) == 2 else 1) + first, (ts * 2)[:2]
+    if isinstance(r, ReflectResult) and sol.kind == "reflect-sphere":
+        # as study._exact_reflect_sphere: 0 when nothing ahead, else the sphere's code
+        if r.reflected is None:
+            return 0, [math.nan] * 3
+        first = 0 if sign(r.n_dot_l) >= 0 else 1  # entering: n·L > 0; leaving: n·L < 0
+        code = 10 * (1 if r.grazing else 2) + first
+        return code, [float(sp.N(c, 20)) for c in r.reflected]
     if isinstance(r, ReflectResult):
         return sign(r.n_dot_l), [float(sp.N(c, 20)) for c in r.reflected]
     raise TypeError(type(r).__name__)
@@ -84,7 +91,7 @@ def notes_problems(kind: str) -> list[dict]:
 
     out = []
     for ex in catalogue().values():
-        if ex.kind in ("plane", "box", "sphere", "reflect"):
+        if ex.kind in study.KINDS:
             sol = ex.solve()
             if sol.kind == kind:
                 out.append(sol.problem)
@@ -95,6 +102,7 @@ def hard_problems(kind: str) -> list[dict]:
     """The issue's eight hard cases, by kind (case 8 gives the reflect problem at its hit)."""
     q = sp.Rational
     unit_box = Box(Vec3(0, 0, 0), Vec3(1, 1, 1))
+    unit_sphere = Sphere(Vec3(0, 0, 0), 1)
     if kind == "sphere":
         return [
             {
@@ -127,6 +135,8 @@ def hard_problems(kind: str) -> list[dict]:
             {"ray": Ray(Vec3(q(1, 2), -1, q(1, 2)), Vec3(0, 1, 0)), "box": unit_box},
             {"ray": Ray(Vec3(-1, 0, q(1, 2)), Vec3(1, 1, 0)), "box": unit_box},
         ]
+    if kind == "reflect-sphere":
+        return [{"ray": Ray(Vec3(q(7, 10), q(2, 10), -5), Vec3(0, 0, 1)), "sphere": unit_sphere}]
     if kind == "plane":
         return [
             {
@@ -299,52 +309,13 @@ def random_rows(
         )
         tick()
     yield Row(kind, "f64 (solve)", "random", _median(per_float), None, None, None, len(sample))
-    mp_rows = [_mp_time(kind, b) for b in batches[:10]]
-    yield Row(kind, "mpmath 50d", "random", _median(mp_rows), None, None, None, len(mp_rows))
+    mp_err, mp_wrong = study.mp_errors(kind, batches[0], 10)
+    mp_times = [
+        _best(lambda o=o, d=d: study.mp_solve(kind, o, d, batches[0].obj))
+        for o, d in zip(batches[0].O[:10], batches[0].D[:10], strict=True)
+    ]
+    yield Row(kind, "mpmath 50d", "random", _median(mp_times), None, mp_err, mp_wrong, 10)
 
 
 def _batch_of_first(b: Batch) -> Batch:
     return Batch(b.kind, b.O[:1], b.D[:1], b.obj)
-
-
-def _mp_time(kind: str, b: Batch) -> float:
-    """Time of one problem in mpmath at 50 digits (the reference's formulas with mpf throughout)."""
-    import mpmath
-
-    o, d = b.O[0], b.D[0]
-
-    def run() -> object:
-        with mpmath.workdps(50):
-            m = mpmath.mpf
-            if kind == "sphere":
-                f = [m(x) - m(c) for x, c in zip(o, b.obj["centre"], strict=True)]
-                a = sum(m(x) ** 2 for x in d)
-                bb = sum(x * m(y) for x, y in zip(f, d, strict=True))
-                cc = sum(x * x for x in f) - m(b.obj["r2"])
-                disc = bb * bb - a * cc
-                return (
-                    None
-                    if disc < 0
-                    else ((-bb - mpmath.sqrt(disc)) / a, (-bb + mpmath.sqrt(disc)) / a)
-                )
-            if kind == "plane":
-                n = b.obj["normal"]
-                nd = sum(m(x) * m(y) for x, y in zip(n, d, strict=True))
-                return (
-                    m(b.obj["offset"]) - sum(m(x) * m(y) for x, y in zip(n, o, strict=True))
-                ) / nd
-            if kind == "box":
-                lo, hi = b.obj["lo"], b.obj["hi"]
-                ts = [
-                    sorted(((m(lo[i]) - m(o[i])) / m(d[i]), (m(hi[i]) - m(o[i])) / m(d[i])))
-                    for i in range(3)
-                    if d[i]
-                ]
-                return max(t[0] for t in ts), min(t[1] for t in ts)
-            n = [m(x) for x in b.obj["normal"]]
-            dd = mpmath.sqrt(sum(m(x) ** 2 for x in d))
-            light = [-m(x) / dd for x in d]
-            k = 2 * sum(x * y for x, y in zip(n, light, strict=True))
-            return [k * x - y for x, y in zip(n, light, strict=True)]
-
-    return _best(run)

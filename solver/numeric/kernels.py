@@ -37,19 +37,25 @@ BLOCK = (
 
 
 def _blocked(kernel, O: Array, D: Array, n_out: int, *args) -> tuple[Array, ...]:
-    """Run ``kernel(Ox, Oy, Oz, Dx, Dy, Dz, *args)`` on cache-sized blocks of columns."""
+    """Run ``kernel(Ox, Oy, Oz, Dx, Dy, Dz, *args)`` on cache-sized blocks of columns.
+
+    The outputs take the dtype of the kernel's first block (a mask stays boolean).
+    """
     O, D = _rows(O), _rows(D)
     n = len(O)
-    outs = tuple(np.empty(n) for _ in range(n_out))
+    outs: tuple[Array, ...] | None = None
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         for i in range(0, n, BLOCK):
             cols = (
                 np.ascontiguousarray(O[i : i + BLOCK].T),
                 np.ascontiguousarray(D[i : i + BLOCK].T),
             )
-            for out, got in zip(outs, kernel(*cols[0], *cols[1], *args), strict=True):
-                out[i : i + BLOCK] = got
-    return outs
+            got = kernel(*cols[0], *cols[1], *args)
+            if outs is None:
+                outs = tuple(np.empty(n, dtype=np.asarray(g).dtype) for g in got)
+            for out, g in zip(outs, got, strict=True):
+                out[i : i + BLOCK] = g
+    return outs if outs is not None else tuple(np.empty(0) for _ in range(n_out))
 
 
 # --- spheres ------------------------------------------------------------------------------
@@ -251,16 +257,41 @@ def naive_box_hits(O: Array, D: Array, lo: Array, hi: Array) -> tuple[Array, Arr
 # --- reflection ---------------------------------------------------------------------------
 
 
+def _reflect_block(Nx, Ny, Nz, Dx, Dy, Dz):
+    # L = −D/|D|; R = 2(n·L)n − L, then renormalised
+    inv = Dx * Dx
+    inv += Dy * Dy
+    inv += Dz * Dz
+    np.sqrt(inv, out=inv)
+    np.divide(-1.0, inv, out=inv)
+    Lx, Ly, Lz = Dx * inv, Dy * inv, Dz * inv
+    k = Nx * Lx
+    k += Ny * Ly
+    k += Nz * Lz
+    k += k
+    Rx, Ry, Rz = k * Nx, k * Ny, k * Nz
+    Rx -= Lx
+    Ry -= Ly
+    Rz -= Lz
+    np.multiply(Rx, Rx, out=k)
+    k += Ry * Ry
+    k += Rz * Rz
+    np.sqrt(k, out=k)
+    Rx /= k
+    Ry /= k
+    Rz /= k
+    return Rx, Ry, Rz
+
+
 def reflect_dirs(D: Array, N: Array) -> Array:
     """Unit R = 2(n·L)n − L for incoming directions D (any length) and unit normals N.
 
     L = −D/|D| points towards the light. R is renormalised, so |R| = 1 within an ulp or two
-    even when N is only unit to rounding.
+    even when N is only unit to rounding. Cache-blocked like the intersection kernels.
     """
-    D, N = _rows(D), _rows(N)
-    L = -D / np.sqrt(_dot(D, D))[:, None]
-    R = 2 * _dot(N, L)[:, None] * N - L
-    return R / np.sqrt(_dot(R, R))[:, None]
+    D = _rows(D)
+    N = np.broadcast_to(_rows(N), D.shape)
+    return np.stack(_blocked(_reflect_block, N, D, 3), axis=1)
 
 
 def naive_reflect_dirs(D: Array, N: Array) -> Array:

@@ -20,9 +20,8 @@ import mpmath
 import numpy as np
 
 from . import adaptive, kernels
-from .bounded import Bounded, BVec
 
-KINDS = ("plane", "box", "sphere", "reflect")
+KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
 
 
 @dataclass
@@ -63,7 +62,7 @@ def random_batches(kind: str, problems: int, rng: np.random.Generator) -> list[B
 
     out = []
     for _ in range(problems // per):
-        if kind == "sphere":
+        if kind in ("sphere", "reflect-sphere"):
             centre = spread(3)
             r = abs(spread(())) + 1e-3
             target = centre + rng.normal(size=(per, 3)) * r
@@ -116,13 +115,57 @@ def _sign(x: Fraction) -> int:
     return (x > 0) - (x < 0)
 
 
+def _mp(x: Fraction) -> mpmath.mpf:
+    return mpmath.mpf(x.numerator) / x.denominator
+
+
+def _exact_sphere(o, d, obj) -> tuple[int, list]:
+    """The sphere's decision code and its roots as 60-digit mpf ([] on a miss)."""
+    f = [_fr(x) - _fr(c) for x, c in zip(o, obj["centre"], strict=True)]
+    a = _fdot(d, d)
+    bb = sum((x * _fr(y) for x, y in zip(f, d, strict=True)), Fraction(0))
+    cc = sum((x * x for x in f), Fraction(0)) - _fr(obj["r2"])
+    disc = bb * bb - a * cc
+    if disc < 0:
+        return 0, []
+    root = mpmath.sqrt(_mp(disc))
+    t0, t1 = (-_mp(bb) - root) / _mp(a), (-_mp(bb) + root) / _mp(a)
+    # the first root ahead, from exact signs: t0 ≥ 0 ⇔ b ≤ 0 and c ≥ 0; t1 ≥ 0 ⇔ b ≤ 0 or c ≤ 0
+    first = 0 if bb <= 0 and cc >= 0 else 1 if bb <= 0 or cc <= 0 else 2
+    status = 1 if disc == 0 else 2
+    return 10 * status + first, [t0, t1]
+
+
+def _exact_reflect_sphere(code: int, roots: list, o, d, obj) -> tuple[int, list[float]]:
+    """Reflection at the first hit ahead: code 0 when there is none, else the sphere's code."""
+    if code == 0 or code % 10 == 2:
+        return 0, [math.nan] * 3
+    t = roots[code % 10]
+    rel = [
+        mpmath.mpf(float(x)) + t * float(v) - float(c)
+        for x, v, c in zip(o, d, obj["centre"], strict=True)
+    ]
+    norm = mpmath.sqrt(sum(x * x for x in rel))
+    unit = [x / norm for x in rel]
+    dd = mpmath.sqrt(sum(mpmath.mpf(float(x)) ** 2 for x in d))
+    light = [-mpmath.mpf(float(x)) / dd for x in d]
+    k = 2 * sum(u * li for u, li in zip(unit, light, strict=True))
+    return code, [k * u - li for u, li in zip(unit, light, strict=True)]
+
+
 def _exact_one(kind: str, o, d, obj) -> tuple[int, list[float]]:
+    code, values = exact_values(kind, o, d, obj)
+    return code, [float(v) for v in values]
+
+
+def exact_values(kind: str, o, d, obj) -> tuple[int, list]:
+    """The decision code and the values, exact (Fraction) or 60-digit mpf; NaN where none."""
     if kind == "plane":
         nd = _fdot(obj["normal"], d)
         if nd == 0:
             return 0, [math.nan]
         t = (_fr(obj["offset"]) - _fdot(obj["normal"], o)) / nd
-        return 10 * _sign(nd) + _sign(t) + 2, [float(t)]
+        return 10 * _sign(nd) + _sign(t) + 2, [t]
     if kind == "box":
         t_in, t_out = Fraction(-(10**400)), Fraction(10**400)
         for i in range(3):
@@ -136,22 +179,12 @@ def _exact_one(kind: str, o, d, obj) -> tuple[int, list[float]]:
         if t_in > t_out:
             return 0, [math.nan, math.nan]
         status = 1 if t_in == t_out else 2
-        return 10 * status + _sign(t_in) + 2, [float(t_in), float(t_out)]
-    if kind == "sphere":
-        f = [_fr(x) - _fr(c) for x, c in zip(o, obj["centre"], strict=True)]
-        a = _fdot(d, d)
-        bb = sum((x * _fr(y) for x, y in zip(f, d, strict=True)), Fraction(0))
-        cc = sum((x * x for x in f), Fraction(0)) - _fr(obj["r2"])
-        disc = bb * bb - a * cc
-        if disc < 0:
-            return 0, [math.nan, math.nan]
-        root = mpmath.sqrt(mpmath.mpf(disc.numerator) / disc.denominator)
-        mb, ma = mpmath.mpf(-bb.numerator) / bb.denominator, mpmath.mpf(a.numerator) / a.denominator
-        t0, t1 = (mb - root) / ma, (mb + root) / ma
-        # the first root ahead, from exact signs: t0 ≥ 0 ⇔ b ≤ 0 and c ≥ 0; t1 ≥ 0 ⇔ b ≤ 0 or c ≤ 0
-        first = 0 if bb <= 0 and cc >= 0 else 1 if bb <= 0 or cc <= 0 else 2
-        status = 1 if disc == 0 else 2
-        return 10 * status + first, [float(t0), float(t1)]
+        return 10 * status + _sign(t_in) + 2, [t_in, t_out]
+    if kind in ("sphere", "reflect-sphere"):
+        code, roots = _exact_sphere(o, d, obj)
+        if kind == "sphere":
+            return code, roots or [math.nan, math.nan]
+        return _exact_reflect_sphere(code, roots, o, d, obj)
     n = obj["normal"]
     nl = -_fdot(n, d)
     dd = mpmath.sqrt(mpmath.mpf(_fdot(d, d).numerator) / _fdot(d, d).denominator)
@@ -159,7 +192,88 @@ def _exact_one(kind: str, o, d, obj) -> tuple[int, list[float]]:
     light = [-mpmath.mpf(float(x)) / dd for x in d]
     unit = [mpmath.mpf(float(x)) / nn for x in n]
     k = 2 * sum(u * li for u, li in zip(unit, light, strict=True))
-    return _sign(nl), [float(k * u - li) for u, li in zip(unit, light, strict=True)]
+    return _sign(nl), [k * u - li for u, li in zip(unit, light, strict=True)]
+
+
+def mp_solve(kind: str, o, d, obj, dps: int = 50) -> tuple[int, list]:
+    """The same problem in mpmath at ``dps`` digits throughout (a peer, not the reference)."""
+    m = mpmath.mpf
+    with mpmath.workdps(dps):
+        if kind == "plane":
+            n = [m(x) for x in obj["normal"]]
+            nd = sum(x * m(y) for x, y in zip(n, d, strict=True))
+            if nd == 0:
+                return 0, [math.nan]
+            t = (m(obj["offset"]) - sum(x * m(y) for x, y in zip(n, o, strict=True))) / nd
+            return 10 * _msign(nd) + _msign(t) + 2, [+t]
+        if kind == "box":
+            t_in, t_out = m("-inf"), m("inf")
+            for i in range(3):
+                p, v, lo, hi = m(o[i]), m(d[i]), m(obj["lo"][i]), m(obj["hi"][i])
+                if v == 0:
+                    if not lo <= p <= hi:
+                        return 0, [math.nan, math.nan]
+                    continue
+                ta, tb = (lo - p) / v, (hi - p) / v
+                t_in, t_out = max(t_in, min(ta, tb)), min(t_out, max(ta, tb))
+            if t_in > t_out:
+                return 0, [math.nan, math.nan]
+            return 10 * (1 if t_in == t_out else 2) + _msign(t_in) + 2, [t_in, t_out]
+        if kind in ("sphere", "reflect-sphere"):
+            f = [m(x) - m(c) for x, c in zip(o, obj["centre"], strict=True)]
+            a = sum(m(x) ** 2 for x in d)
+            bb = sum(x * m(y) for x, y in zip(f, d, strict=True))
+            cc = sum(x * x for x in f) - m(obj["r2"])
+            disc = bb * bb - a * cc
+            if disc < 0:
+                return 0, [math.nan] * (2 if kind == "sphere" else 3)
+            roots = [(-bb - mpmath.sqrt(disc)) / a, (-bb + mpmath.sqrt(disc)) / a]
+            first = 0 if roots[0] >= 0 else 1 if roots[1] >= 0 else 2
+            code = 10 * (1 if disc == 0 else 2) + first
+            if kind == "sphere":
+                return code, roots
+            if first == 2:
+                return 0, [math.nan] * 3
+            t = roots[first]
+            rel = [m(x) + t * m(v) - m(c) for x, v, c in zip(o, d, obj["centre"], strict=True)]
+            n, light = _munit(rel), _munit([-m(x) for x in d])
+        else:
+            n, light = _munit([m(x) for x in obj["normal"]]), _munit([-m(x) for x in d])
+            code = -_msign(sum(x * m(y) for x, y in zip(obj["normal"], d, strict=True)))
+        k = 2 * sum(x * y for x, y in zip(n, light, strict=True))
+        return code, [k * x - y for x, y in zip(n, light, strict=True)]
+
+
+def _msign(x) -> int:
+    return (x > 0) - (x < 0)
+
+
+def _munit(v: list) -> list:
+    norm = mpmath.sqrt(sum(x * x for x in v))
+    return [x / norm for x in v]
+
+
+def mp_errors(kind: str, b: Batch, count: int) -> tuple[float, int]:
+    """mpmath at 50 digits on the first ``count`` problems of a batch against the reference:
+    (largest relative error, computed at 60 digits; wrong decisions)."""
+    worst, wrong = 0.0, 0
+    for o, d in zip(b.O[:count], b.D[:count], strict=True):
+        want_code, want = exact_values(kind, o, d, b.obj)
+        code, got = mp_solve(kind, o, d, b.obj)
+        if code != want_code:
+            wrong += 1
+            continue
+        for g, w in zip(got, want, strict=True):
+            if isinstance(w, float) and math.isnan(w):
+                continue
+            w = _mp(w) if isinstance(w, Fraction) else w
+            err = (
+                abs(g - w)
+                if kind in ("reflect", "reflect-sphere") or w == 0
+                else abs(g - w) / abs(w)
+            )
+            worst = max(worst, float(err))
+    return worst, wrong
 
 
 # --- the float modes, vectorised ----------------------------------------------------------
@@ -183,6 +297,12 @@ def _codes(kind: str, vals: tuple[np.ndarray, ...], b: Batch) -> tuple[np.ndarra
         first = np.where(t0 >= 0, 0, np.where(t1 >= 0, 1, 2))
         code = np.where(status == 0, 0, 10 * status + first)
         return code.astype(int), np.stack([t0, t1], axis=1)
+    if kind == "reflect-sphere":
+        t0, t1, R = vals
+        status = np.where(np.isnan(t0), 0, np.where(t0 == t1, 1, 2))
+        first = np.where(t0 >= 0, 0, np.where(t1 >= 0, 1, 2))
+        code = np.where((status == 0) | (first == 2), 0, 10 * status + first)
+        return code.astype(int), np.where((code == 0)[:, None], np.nan, R)
     (R, nl) = vals
     return np.sign(nl).astype(int), R
 
@@ -202,6 +322,8 @@ def float_mode(mode: str, b: Batch) -> tuple[np.ndarray, ...]:
     if b.kind == "sphere":
         f = kernels.naive_sphere_hits if naive else kernels.sphere_hits
         return f(O, D, b.obj["centre"], b.obj["r2"])
+    if b.kind == "reflect-sphere":
+        return _reflect_sphere(b, naive)
     n = np.broadcast_to(b.obj["normal"], D.shape)
     f = kernels.naive_reflect_dirs if naive else kernels.reflect_dirs
     R = f(D, n)
@@ -210,10 +332,44 @@ def float_mode(mode: str, b: Batch) -> tuple[np.ndarray, ...]:
     return R, -(D @ b.obj["normal"])
 
 
+def _reflect_sphere(b: Batch, naive: bool = False) -> tuple[np.ndarray, ...]:
+    """Roots, then the reflection at the first hit ahead (NaN where there is none)."""
+    c, r2 = np.asarray(b.obj["centre"], dtype=b.O.dtype), b.obj["r2"]
+    hits = kernels.naive_sphere_hits if naive else kernels.sphere_hits
+    t0, t1 = hits(b.O, b.D, c, r2)
+    t = kernels.first_hit_ahead(t0, t1, 0.0)
+    n = b.O + t[:, None] * b.D - c
+    if naive:
+        n = n / np.sqrt(r2)
+        R = kernels.naive_reflect_dirs(b.D, n)
+        return t0, t1, R / np.linalg.norm(b.D, axis=1)[:, None]
+    return t0, t1, kernels.reflect_dirs(b.D, n / np.sqrt((n * n).sum(axis=1))[:, None])
+
+
+def reflect_sphere_adaptive(b: Batch) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
+    """Sure roots (:func:`.adaptive.sphere_block_bounds`), then the reflection there.
+
+    Certain where the sphere's decisions are; the hit is then never a tangent, so n·L ≠ 0.
+    """
+    t0, t1, _, _, certain = adaptive.sphere_block_bounds(b.O, b.D, b.obj["centre"], b.obj["r2"])
+    t = kernels.first_hit_ahead(t0, t1, 0.0)
+    R, _, _ = adaptive.reflect_block_bounds(b.D, b.O + t[:, None] * b.D - b.obj["centre"])
+    return (t0, t1, R), certain
+
+
 def _float32(b: Batch) -> tuple[np.ndarray, ...]:
     """The stable formulas in float32 (the same block kernels, single precision throughout)."""
     O, D = b.O.astype(np.float32).T.copy(), b.D.astype(np.float32).T.copy()  # noqa: E741
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        if b.kind == "reflect-sphere":
+            c = np.asarray(b.obj["centre"], dtype=np.float32)
+            t0, t1 = kernels._sphere_block(*O, *D, *c, np.float32(b.obj["r2"]))
+            t = kernels.first_hit_ahead(t0, t1, np.float32(0))
+            d = D.T
+            n = O.T + t[:, None] * d - c
+            n = n / np.sqrt((n * n).sum(axis=1))[:, None]
+            R = np.stack(kernels._reflect_block(*n.T.copy(), *D), axis=1)
+            return t0.astype(np.float64), t1.astype(np.float64), R.astype(np.float64)
         if b.kind == "sphere":
             c = [np.float32(x) for x in b.obj["centre"]]
             out = kernels._sphere_block(*O, *D, *c, np.float32(b.obj["r2"]))
@@ -234,26 +390,24 @@ def _float32(b: Batch) -> tuple[np.ndarray, ...]:
 
 
 def adaptive_mode(b: Batch) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
-    """The adaptive answers (floats) and the mask of rays it is certain about."""
-    z = np.zeros_like(b.O)
-    O, D = BVec.of_arrays(b.O, z), BVec.of_arrays(b.D, z)  # noqa: E741
-    zero3 = np.zeros(3)
+    """The adaptive answers (floats) and the mask of rays it is certain about.
+
+    The blocked kernels of :mod:`.adaptive` (bounds as γ-terms, inputs exact doubles); the
+    caller hands the uncertain rays to the exact engine.
+    """
     if b.kind == "plane":
-        g = adaptive.plane(O, D, BVec.of_arrays(b.obj["normal"], zero3), Bounded(b.obj["offset"]))
-        t = np.where(g.certain, g.t.v, np.nan)
-        return (t,), g.certain
+        t, _, certain = adaptive.plane_block_bounds(b.O, b.D, b.obj["normal"], b.obj["offset"])
+        return (np.where(certain, t, np.nan),), certain
     if b.kind == "box":
-        lo, hi = BVec.of_arrays(b.obj["lo"], zero3), BVec.of_arrays(b.obj["hi"], zero3)
-        g = adaptive.box(O, D, lo, hi)
-        hit = g.status == "hit"
-        return (np.where(hit, g.t_in.v, np.nan), np.where(hit, g.t_out.v, np.nan)), g.certain
+        t_in, t_out, _, _, certain = adaptive.box_block_bounds(b.O, b.D, b.obj["lo"], b.obj["hi"])
+        return (t_in, t_out), certain
     if b.kind == "sphere":
-        g = adaptive.sphere(O, D, BVec.of_arrays(b.obj["centre"], zero3), Bounded(b.obj["r2"]))
-        two = g.status == "two"
-        return (np.where(two, g.t0.v, np.nan), np.where(two, g.t1.v, np.nan)), g.certain
-    n = np.broadcast_to(b.obj["normal"], b.D.shape)
-    g = adaptive.reflect(D, BVec.of_arrays(n, z))
-    return (g.reflected.values(), g.n_dot_l.v), g.certain
+        t0, t1, _, _, certain = adaptive.sphere_block_bounds(b.O, b.D, b.obj["centre"], b.obj["r2"])
+        return (t0, t1), certain
+    if b.kind == "reflect-sphere":
+        return reflect_sphere_adaptive(b)
+    R, nl, certain = adaptive.reflect_block_bounds(b.D, b.obj["normal"])
+    return (R, nl), certain
 
 
 # --- measuring ----------------------------------------------------------------------------
@@ -299,13 +453,13 @@ def big_batch(kind: str, rays: int, rng: np.random.Generator) -> Batch:
     b = random_batches(kind, 100, rng)[0]
     O = rng.normal(size=(rays, 3)) * 5  # noqa: E741
     target = rng.normal(size=(rays, 3))
-    if kind == "sphere":
+    if kind in ("sphere", "reflect-sphere"):
         b.obj = {"centre": np.zeros(3), "r2": 1.0}
     if kind == "box":
         b.obj = {"lo": -np.ones(3), "hi": np.ones(3)}
     return Batch(kind, O, target - O, b.obj)
 
 
-def blocked_adaptive(b: Batch, block: int = 1 << 14) -> None:
-    for i in range(0, len(b.O), block):
-        adaptive_mode(Batch(b.kind, b.O[i : i + block], b.D[i : i + block], b.obj))
+def blocked_adaptive(b: Batch) -> None:
+    """The adaptive kernels over a whole batch (they block it themselves)."""
+    adaptive_mode(b)
