@@ -1,0 +1,234 @@
+"""Degenerate geometry in every mode: refused, or handled and said plainly, never a traceback.
+
+Zero direction, zero normal, r² ≤ 0 and zero-thickness boxes are refused before any solving, so
+they get the same message in exact, float and adaptive mode; a grazing mirror ray (R = v), a
+line inside a plane, a tangent ray and a corner touch are solved and said; conflicting options
+are refused; coincident objects in a scene are traced.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from hostile_support import assert_own_error, invoke
+
+MODES = ["exact", "float", "adaptive"]
+
+
+def _ids(value: object) -> str:
+    return " ".join(value)[:60] if isinstance(value, list) else "-"
+
+
+R = "(1, 0, 0) + t(1, 0, -2)"
+ZERO_RAY = "(1, 0, 0) + t(0, 0, 0)"
+ZERO_DIRECTION = "--ray: the ray's direction is the zero vector (0, 0, 0): it goes nowhere"
+R2_NEGATIVE = (
+    "--sphere: the sphere's r² must be positive, but it is {}: there is no sphere with r² ≤ 0"
+)
+
+REFUSED = [
+    (["plane", "--ray", ZERO_RAY, "--plane", "z = 0"], ZERO_DIRECTION),
+    (["box", "--ray", ZERO_RAY, "--box", "(0,0,0) to (1,1,1)"], ZERO_DIRECTION),
+    (["sphere", "--ray", ZERO_RAY, "--sphere", "x^2 + y^2 + z^2 = 1"], ZERO_DIRECTION),
+    (
+        ["reflect", "--ray", ZERO_RAY, "--sphere", "x^2 + y^2 + z^2 = 1"],
+        ZERO_DIRECTION,
+    ),
+    (
+        ["reflect", "--direction", "(0, 0, 0)", "--mirror", "z = 0"],
+        "the ray's direction is the zero vector (0, 0, 0): it goes nowhere",
+    ),
+    (
+        ["plane", "--ray", R, "--plane", "0x + 0y + 0z = 1"],
+        "--plane: '0x + 0y + 0z = 1' has no x, y or z in it, so it is not a plane",
+    ),
+    (
+        ["plane", "--ray", R, "--plane", "point (0, 0, 0) normal (0, 0, 0)"],
+        "--plane: the plane's normal is the zero vector",
+    ),
+    (
+        ["reflect", "--direction", "(1, 0, 0)", "--normal", "(0, 0, 0)"],
+        "the plane's normal is the zero vector",
+    ),
+    (
+        ["sphere", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 0"],
+        R2_NEGATIVE.format(0),
+    ),
+    (
+        ["sphere", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = -4"],
+        R2_NEGATIVE.format(-4),
+    ),
+    (
+        ["sphere", "--ray", R, "--sphere", "(x - 1)^2 + y^2 + z^2 + 1 = 0"],
+        R2_NEGATIVE.format(-1),
+    ),
+    (
+        ["sphere", "--ray", R, "--sphere", "centre (0, 0, 0) radius 0"],
+        "--sphere: the sphere's radius must be positive, but it is 0",
+    ),
+    (
+        ["box", "--ray", R, "--box", "x=0, x=0, y=0, y=4, z=0, z=-2"],
+        "--box: the box has zero thickness in x: both x-faces are x = 0",
+    ),
+    (
+        ["box", "--ray", R, "--box", "(0, 0, 0) to (5, 4, 0)"],
+        "--box: the box has zero thickness in z: both z-faces are z = 0",
+    ),
+    (
+        ["box", "--ray", R, "--box", "0 ≤ x ≤ 5, 1 ≤ y ≤ 1, 0 ≤ z ≤ 1"],
+        "--box: the box has zero thickness in y: both y-faces are y = 1",
+    ),
+]
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize(("args", "message"), REFUSED, ids=_ids)
+def test_degenerate_objects_are_refused_in_every_mode(args, message, mode):
+    result = invoke([*args, "--mode", mode])
+    assert_own_error(result, message)
+    assert result.stderr.startswith(f"raysolve: error: {message}")
+
+
+CONFLICTS = [
+    (
+        ["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--normal", "(0, 0, 1)"],
+        "give the mirror as --mirror PLANE or as --normal VECTOR, not both",
+    ),
+    (
+        ["reflect", "--direction", "(1, 0, 0)"],
+        "give the mirror as --mirror PLANE or as --normal VECTOR",
+    ),
+    (
+        ["reflect", "--mirror", "z = 0"],
+        "give --direction with --mirror or --normal (or --ray with --sphere)",
+    ),
+    (
+        ["reflect", "--direction", "(1, 0, 0)", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1"],
+        "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)",
+    ),
+    (
+        ["reflect", "--ray", R],
+        "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)",
+    ),
+    (
+        ["reflect", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1", "--mirror", "z = 0"],
+        "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)",
+    ),
+]
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize(("args", "message"), CONFLICTS, ids=_ids)
+def test_conflicting_options_are_refused(args, message, mode):
+    result = invoke([*args, "--mode", mode])
+    assert_own_error(result)
+    assert result.stderr == f"raysolve: error: {message}\n"
+
+
+def _json(args: list[str]) -> dict:
+    result = invoke([*args, "--json"])
+    assert result.exit_code == 0, result.output
+    return json.loads(result.stdout)
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_a_grazing_mirror_ray_is_reflected_unchanged_and_flagged(mode):
+    got = _json(["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--mode", mode])
+    assert got["grazing"] is True
+    assert got["reflected_float"] == [1.0, 0.0, 0.0]
+    assert float(got["n_dot_l"]) == 0.0
+
+
+@pytest.mark.parametrize("mode", ["exact", "adaptive"])
+def test_a_grazing_mirror_ray_is_said_in_words(mode):
+    result = invoke(
+        ["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--mode", mode, "--plain"]
+    )
+    assert result.exit_code == 0
+    assert "the light runs along the mirror's surface, so it is not turned at all" in " ".join(
+        result.stdout.split()
+    )
+    assert "R = -L = v" in result.stdout
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_a_line_in_a_plane_a_tangent_and_a_corner_touch(mode):
+    inside = _json(["plane", "--ray", "(0, 0, 1) + t(1, 0, 0)", "--plane", "z = 1", "--mode", mode])
+    assert inside["status"] == "contained"
+    tangent = _json(
+        ["sphere", "--ray", "(0, 0, 5) + t(1, 0, 0)", "--sphere", "x^2 + y^2 + z^2 = 25"]
+        + ["--mode", mode]
+    )
+    assert tangent["status"] == "tangent"
+    touch = _json(
+        ["box", "--ray", "(9, 0, 0) + t(-1, 0·5, -0·5)", "--box", "x=0, x=5, y=0, y=4, z=0, z=-2"]
+        + ["--mode", mode]
+    )
+    assert touch["status"] == "touch"
+
+
+COINCIDENT = """\
+name = "twins"
+ray = "(0, 0, 5) + t(0, 0, -1)"
+
+[[object]]
+name = "a"
+{shape} = "{value}"
+material = "matte"
+
+[[object]]
+name = "b"
+{shape} = "{value}"
+material = "mirror"
+
+[[light]]
+position = "(3, 5, 5)"
+"""
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize(
+    ("shape", "value"), [("sphere", "x^2 + y^2 + z^2 = 1"), ("plane", "z = 0")]
+)
+def test_coincident_objects_in_a_scene_are_traced_without_error(tmp_path, shape, value, mode):
+    path = tmp_path / "twins.toml"
+    path.write_text(COINCIDENT.format(shape=shape, value=value), encoding="utf-8")
+    result = invoke(["trace", str(path), "--mode", mode, "--json"])
+    assert result.exit_code == 0, result.output
+    assert "Traceback" not in result.output
+
+
+@pytest.mark.xfail(
+    reason="solver/scene: two coincident objects tie at the same t and the first is taken "
+    "without a word; the working should say they coincide (or the loader refuse them)",
+    strict=True,
+)
+def test_coincident_objects_are_named_as_coinciding(tmp_path):
+    path = tmp_path / "twins.toml"
+    path.write_text(COINCIDENT.format(shape="sphere", value="x^2 + y^2 + z^2 = 1"), "utf-8")
+    result = invoke(["trace", str(path), "--plain"])
+    assert "coincide" in result.output
+
+
+@pytest.mark.xfail(
+    reason="solver/numeric: the float-mode view of a grazing reflection gives only the numbers "
+    "(R = (1.0, 0.0, 0.0)); it should say R = v, the light runs along the mirror",
+    strict=True,
+)
+def test_a_grazing_mirror_ray_is_said_in_words_in_float_mode():
+    result = invoke(
+        ["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--mode", "float", "--plain"]
+    )
+    assert "runs along the mirror" in " ".join(result.stdout.split())
+
+
+@pytest.mark.xfail(
+    reason="solver/numeric: --plain in float mode still prints the unicode '·' in n·L and n·v",
+    strict=True,
+)
+def test_float_mode_plain_output_is_ascii():
+    result = invoke(
+        ["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--mode", "float", "--plain"]
+    )
+    assert result.stdout.isascii()
