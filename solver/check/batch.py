@@ -18,6 +18,19 @@ from .feedback import expected_text, sentences
 from .jsonout import verdict_json
 from .verdict import Verdict
 
+#: a small class to start from (``raysolve check --sample FILE``): right answers, mistakes,
+#: a formula, and an unknown exercise, so a first batch shows every kind of row
+SAMPLE = """student,exercise,answer,group
+ann,plane-example,"(5/3, 0, -4/3), behind",A
+ann,box-exercise,"enters (2, 1, 0) leaves (5, 4, 3)",A
+ann,sphere-example,"(-1, 2, 0)",A
+bob,plane-example,"(1.67, 0, -1.33), front",B
+bob,box-exercise,"(5, 4, 3), (2, 1, 0)",B
+bob,sphere-example,"(-2, 1, 0), (-1, 2, 0)",B
+cat,plane-example,=1+1,A
+cat,box-exercise,"(2, 1, 0), (5, 4, 3)",A
+cat,sphere-exercise-9,"(0, 2, 1)",A
+"""
 REQUIRED = ("student", "exercise", "answer")
 ADDED = ("status", "correct", "score", "diagnoses", "feedback", "expected", "reading", "error")
 #: a cell starting with one of these could run as a formula in a spreadsheet
@@ -44,6 +57,8 @@ class Row:
     status: str = "bad"
     verdict: Verdict | None = None
     error: str | None = None
+    feedback: str = ""
+    expected: str = ""
 
 
 @dataclass
@@ -96,7 +111,7 @@ def run_batch(text: str, tolerance: float | None = None) -> Batch:
     columns, rows = read_batch(text)
     names = _header(columns)
     batch = Batch(columns)
-    memo: dict[tuple[str, str], tuple[str, Verdict | None, str | None]] = {}
+    memo: dict[tuple[str, str], Checked] = {}
     for line, cells in rows:
         student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
         row = Row(line, cells, student, exercise, answer)
@@ -105,20 +120,31 @@ def run_batch(text: str, tolerance: float | None = None) -> Batch:
         elif (exercise, answer) not in memo:
             memo[(exercise, answer)] = _check(exercise, answer, tolerance)
         if exercise:
-            row.status, row.verdict, row.error = memo[(exercise, answer)]
+            row.status, row.verdict, row.error, row.feedback, row.expected = memo[
+                (exercise, answer)
+            ]
         batch.rows.append(row)
     return batch
 
 
-def _check(exercise: str, answer: str, tolerance: float | None):
+#: status, verdict, error, feedback (the sentences in one line) and the expected answer's text
+Checked = tuple[str, Verdict | None, str | None, str, str]
+
+
+def _check(exercise: str, answer: str, tolerance: float | None) -> Checked:
+    """One distinct answer marked, its feedback written; whatever goes wrong stays in its row."""
     try:
         verdict = check_exercise(exercise, answer, tolerance)
+        feedback, expected = " ".join(sentences(verdict)), expected_text(verdict)
     except UnknownExercise as err:
-        return "bad", None, str(err)
+        return "bad", None, str(err), "", ""
     except RaysolveError as err:
-        return "unreadable", None, str(err)
+        return "unreadable", None, str(err), "", ""
+    except Exception as err:  # noqa: BLE001 - one row's internal error must not stop the class
+        message = f"internal error ({type(err).__name__}: {err}); please report it"
+        return "bad", None, message, "", ""
     status = "right" if verdict.correct else "partly" if verdict.score > 0 else "wrong"
-    return status, verdict, None
+    return status, verdict, None, feedback, expected
 
 
 def summary(batch: Batch) -> dict[str, Any]:
@@ -180,18 +206,15 @@ def escape_cell(text: str) -> str:
     return "'" + text if text.startswith(FORMULA_START) else text
 
 
-def _added(row: Row, memo: dict[int, tuple[str, str]]) -> dict[str, str]:
+def _added(row: Row) -> dict[str, str]:
     v = row.verdict
-    if v is not None and id(v) not in memo:
-        memo[id(v)] = (" ".join(sentences(v)), expected_text(v))
-    feedback, expected = memo[id(v)] if v is not None else ("", "")
     return {
         "status": row.status,
         "correct": "" if v is None else str(v.correct).lower(),
         "score": "" if v is None else f"{float(v.score):.4g}",
         "diagnoses": "" if v is None else " ".join(v.codes),
-        "feedback": feedback,
-        "expected": expected,
+        "feedback": row.feedback,
+        "expected": row.expected,
         "reading": "" if v is None or v.reading is None else v.reading,
         "error": row.error or "",
     }
@@ -208,9 +231,8 @@ def report_csv(batch: Batch) -> str:
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow([escape_cell(c) for c in batch.columns + list(names.values())])
-    memo: dict[int, tuple[str, str]] = {}
     for row in batch.rows:
-        added = _added(row, memo)
+        added = _added(row)
         cells = [row.cells.get(c, "") for c in batch.columns] + [added[n] for n in ADDED]
         writer.writerow([escape_cell(c) for c in cells])
     return out.getvalue()

@@ -102,7 +102,10 @@ def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "
         how = point_how(piece, event.point, rules) if piece else None
         if m.part(name, event.point, piece, how, weight=weight):
             continue
-        if piece is None:
+        if piece is None and touch:
+            variant = "touch" if "touch" in answer.words() else "point"
+            m.add("missing-part", name, variant, expected=event.point)
+        elif piece is None:
             m.add("missing-root", name, name, point=event.point, t=event.t)
         elif swapped:
             if name == "entry":

@@ -56,8 +56,13 @@ def check_solution(
     marked = MARKERS[solution.kind](answer, ctx)
     best = max(marked, key=lambda m: m.score)  # the first reading wins a tie
     remarks = list(best.remarks)
-    if len(marked) > 1 and best.score > 0:
+    # An answer that scores the same under every reading does not say which one it used.
+    tie = len(marked) > 1 and all(m.score == best.score for m in marked)
+    if len(marked) > 1 and best.score > 0 and not tie:
         remarks.append(Remark(f"reading-{best.reading}"))
+    if tie and best.score == 0:  # wrong either way: say what the other reading expects too
+        for other in (m for m in marked[1:] if m.expected != best.expected):
+            remarks.append(Remark(f"other-reading-{other.reading}", {"items": other.expected}))
     readings = tuple((m.reading, tuple(m.expected)) for m in marked) if len(marked) > 1 else ()
     return Verdict(
         kind=solution.kind,
@@ -66,7 +71,7 @@ def check_solution(
         diagnoses=tuple(best.diagnoses),
         expected=tuple(best.expected),
         remarks=tuple(remarks),
-        reading=best.reading if len(marked) > 1 else None,
+        reading=best.reading if len(marked) > 1 and not tie else None,
         rules=rules,
         exercise=exercise,
         readings=readings,

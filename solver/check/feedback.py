@@ -95,5 +95,8 @@ def sentences(verdict: Verdict, style: str = "unicode") -> list[str]:
     for d in verdict.diagnoses:
         out.append(say("diagnosis", d.key, d.values, style))
     for r in verdict.remarks:
-        out.append(say("check", r.key, r.values, style))
+        values = r.values
+        if "items" in values:  # an expected answer, written in this output's style
+            values = {"expected": _expected(values["items"], style)}
+        out.append(say("check", r.key, values, style))
     return list(dict.fromkeys(out))

@@ -255,7 +255,10 @@ def _flush(p: Parser, run: list[Token]) -> list[Piece]:
     start, end = run[0].pos, run[-1].end
     run.clear()
     found = [m for m, ws in MEANINGS.items() if ws & set(words)]
-    if NEGATIVE & set(words):
+    sides = [m for m in found if m in ("front", "behind")]
+    if NEGATIVE & set(words) and len(sides) == 1 and len(found) == 1:
+        found = ["behind" if sides[0] == "front" else "front"]  # not the front: from behind
+    elif NEGATIVE & set(words):
         found = ["miss"] + [m for m in found if m not in ("front", "behind", "parallel", "touch")]
     elif "parallel" in found:
         found = ["miss" if m == "parallel" else m for m in found]

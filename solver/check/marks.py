@@ -135,8 +135,17 @@ def _names(names: list[str]) -> str:
 
 
 def rounded(m: Marked, piece: Piece, target: Vec3 | sp.Expr, part: str, rules: Rules) -> bool:
-    """A 'rounding' diagnosis when a wrong number is the exact value to fewer digits."""
+    """A 'rounding' diagnosis when a wrong number is the exact value to fewer digits.
+
+    Only when every wrong number of the point is nearly right: one rounded coordinate among
+    others that are simply wrong is not what went wrong.
+    """
     targets = list(target) if isinstance(target, Vec3) else [target]
+    reasons = [
+        rounding(w, e) for w, e in zip(piece.comps, targets, strict=True) if not agree(w, e, rules)
+    ]
+    if not reasons or None in reasons:
+        return False
     for w, e in zip(piece.comps, targets, strict=True):
         why = None if agree(w, e, rules) else rounding(w, e)
         if why is not None:

@@ -75,8 +75,9 @@ def written(value: sp.Expr, tokens: list[Token]) -> Written:
     exponent = int(exp or 0) * (-1 if esign in ("-", "\u2212") else 1)
     digits = (whole + frac).lstrip("0")
     literal = "integer" if rest[0].plain else "decimal"
-    if literal == "integer":
-        digits = digits.rstrip("0") or digits
+    if literal == "integer" and digits.rstrip("0"):
+        exponent += len(digits) - len(digits.rstrip("0"))  # 120 is written to the tens
+        digits = digits.rstrip("0")
     place = Decimal(1).scaleb(exponent - len(frac))
     return Written(value, ("-" if negative else "") + rest[0].text, literal, len(digits), place)
 
@@ -132,15 +133,19 @@ def rounding(w: Written, exact: sp.Expr) -> dict | None:
     """Why a literal that is not the exact value is nearly it, or None.
 
     'few': it is the value to the place written, but with fewer than two significant figures
-    (5 for 34/7); 'fewer': it is the value only to ``figures`` figures, fewer than written
-    (4.850 for 34/7); 'early': it is off by a unit or so in its last digit (rounded too early).
+    (5 for 34/7); 'whole': it is the value rounded to a whole number of two or more figures,
+    which is read as exact (12 for 12.3); 'fewer': it is the value only to ``figures`` figures,
+    fewer than written (4.850 for 34/7); 'early': it is off by a unit or so in its last digit
+    (rounded too early). A 0 is never a rounding of a value that is not near zero.
     """
     if w.literal is None or w.place is None or same(w.value, exact):
         return None
     e, g = approx(exact), approx(w.value)
-    if abs(e) < ZERO_LEVEL:
+    if abs(e) < ZERO_LEVEL or g == 0:
         return None
     if any(g == at_place(e, w.place, how) for how in (ROUND_HALF_UP, ROUND_DOWN)):
+        if w.literal == "integer" and w.figures >= MIN_FIGURES:
+            return {"why": "whole"}
         return {"why": "few", "figures": w.figures}
     for k in range(1, max(w.figures, 1)):
         place = w.place.scaleb(k)

@@ -80,7 +80,7 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
         )
         right = side_piece is not None and side_piece.value == r.side
         m.part("side", r.side, side_piece, "exact" if right else None, weight=weight)
-        if side_piece is None and "miss" not in answer.words():
+        if side_piece is None and (given is not None or "miss" not in answer.words()):
             m.add("missing-part", "side", "side")
         elif side_piece is not None and not right:
             m.add("wrong-side", "side", r.side, given=side_piece.text, n_dot_v=r.n_dot_v)

@@ -7,7 +7,7 @@ from decimal import Decimal
 
 import sympy as sp
 
-from ..core.exact import simplest
+from ..core.exact import sign, simplest
 from ..core.vector import Vec3
 from .grammar import Answer, Piece
 from .marks import Context, Marked, approx, coordinate, parallel, point_how, rounded
@@ -16,9 +16,12 @@ from .sphere import diagnose_first, roots_of
 HALF = sp.Rational(1, 2)
 
 
-def _reflect(normal: Vec3, light: Vec3) -> Vec3:
-    """R = 2(n·L)n − L (n need not be a unit vector: that is one of the mistakes)."""
-    k = 2 * normal.dot(light)
+def _reflect(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
+    """R = 2(n·L)n − L (n need not be a unit vector: that is one of the mistakes).
+
+    ``sign_of_dot=-1`` gives −2(n·L)n − L, what comes of the sign of n·L confused.
+    """
+    k = 2 * sign_of_dot * normal.dot(light)
     return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
 
 
@@ -43,6 +46,8 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
         return [_miss(answer, ctx)]
     sphere = s.kind == "reflect-sphere"
     hit_piece, piece, labelled = _split(answer, sphere)
+    if sphere and hit_piece is None and piece is not None and _is_hit(piece, labelled, ctx):
+        hit_piece, piece = piece, None  # only the hit point is given: R is missing
     expected = ([("hit", r.hit.point)] if sphere else []) + [("reflected", r.reflected)]
     m = Marked(None, expected)
     if sphere and hit_piece is not None:
@@ -64,6 +69,15 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     return [m]
 
 
+def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
+    """Whether a lone vector is a point (labelled P, or where the line meets the sphere)."""
+    if "reflected" in labelled or piece.label not in (None, "point"):
+        return False
+    if piece.label == "point":
+        return True
+    return any(point_how(piece, h.point, ctx.rules) for h in roots_of(ctx))
+
+
 def _incoming(ctx: Context) -> Vec3:
     p = ctx.solution.problem
     return p["ray"].direction if "ray" in p else p["direction"]
@@ -76,6 +90,11 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
     if point_how(piece, -big_r, rules):
         m.add("reflected-sign", "reflected", **values)
+        return
+    n_l = simplest(r.normal.dot(light))
+    wrong_dot = _reflect(r.normal, light, -1)  # −2(n·L)n − L: the sign of n·L dropped
+    if sign(n_l) != 0 and any(point_how(piece, d, rules) for d in (wrong_dot, -wrong_dot)):
+        m.add("reflected-sign", "reflected", "n-dot-l", n_dot_l=n_l, **values)
         return
     for name, vec in (("v", v), ("L", light)):
         if point_how(piece, vec, rules) or parallel(piece, vec, rules) == 1:

@@ -87,7 +87,9 @@ def _points(answer: Answer, ctx: Context, reading: str | None, want: tuple[Hit, 
     if not given and "miss" in answer.words():
         for i, hit in enumerate(want, 1):
             m.part(f"point {i}" if len(want) > 1 else "point", hit.point, None, None)
-        m.add("miss-claimed", None, "sphere", points=tuple(h.point for h in want))
+        ahead = [h for h in roots if h.ahead]  # the ray's points, whichever the reading
+        variant, met = ("sphere", ahead) if ahead else ("line", list(want))
+        m.add("miss-claimed", None, variant, points=tuple(h.point for h in met))
         return m
     weight = sp.Integer(1) / len(want)
     left = list(given)
@@ -112,7 +114,8 @@ def _points(answer: Answer, ctx: Context, reading: str | None, want: tuple[Hit, 
             if len(want) > 1:
                 m.add("missing-root", name, "sphere", point=hit.point, t=hit.t)
             else:
-                m.add("missing-part", name, "point", expected=hit.point)
+                touch = len(roots) == 1 and "touch" in answer.words()
+                m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
     for extra in left:
         m.extra(extra[0], weight)

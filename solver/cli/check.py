@@ -14,6 +14,7 @@ from .common import JsonOpt, PlainOpt, console, fail, friendly, print_json
 EPILOG = (
     "Examples: raysolve check plane-example '(5/3, 0, -4/3), behind' ; "
     "raysolve check sphere-example '(-1, 2, 0), (-2, 1, 0)' --json ; "
+    "raysolve check --sample answers.csv ; "
     "raysolve check --batch answers.csv --report report.csv"
 )
 
@@ -39,6 +40,14 @@ def register(app: typer.Typer) -> None:
             Path | None,
             typer.Option("--report", help="Write the batch report to this .csv or .json file."),
         ] = None,
+        sample: Annotated[
+            Path | None,
+            typer.Option(
+                "--sample",
+                metavar="FILE",
+                help="Write a small answers file (the columns a batch needs) to start from.",
+            ),
+        ] = None,
         force: Annotated[
             bool, typer.Option("--force", help="Overwrite the report file if it exists.")
         ] = False,
@@ -57,7 +66,22 @@ def register(app: typer.Typer) -> None:
         """Check an answer: right or not, the score, and what the mistake is (exit 0, 1 or 2)."""
         from ..check import rules_for  # the checker loads only when it is used
 
-        rules_for(tolerance)  # a bad --tolerance is bad input before anything is read
+        try:
+            rules_for(tolerance)  # a bad --tolerance is bad input before anything is read
+        except RaysolveError as err:
+            if json:
+                from ..check.jsonout import error_json
+
+                print_json(error_json(answer or "", str(err), exercise_id))
+            raise
+        if sample is not None:
+            if exercise_id is not None or answer is not None or batch is not None:
+                raise RaysolveError("--sample FILE goes on its own")
+            from ..check.batch import SAMPLE
+
+            write_atomic(sample, SAMPLE, force=force)
+            console(plain).print(f"wrote {sample}", markup=False)
+            raise typer.Exit(0)
         if batch is not None:
             if exercise_id is not None or answer is not None:
                 raise RaysolveError("give either ID ANSWER or --batch FILE, not both")

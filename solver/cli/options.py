@@ -185,7 +185,14 @@ def _check(solution: Solution, out: Output) -> None:
     from ..check.verdict import verdict_json
     from ..render.verdict import VerdictView
 
-    verdict = check_solution(solution, out.check, out.tolerance)
+    try:
+        verdict = check_solution(solution, out.check, out.tolerance)
+    except RaysolveError as err:
+        if out.json:  # bad input is still one JSON object, as with 'raysolve check --json'
+            from ..check.jsonout import error_json
+
+            print_json(error_json(out.check, str(err)))
+        raise
     if out.json:
         print_json(verdict_json(verdict))
     else:

@@ -10,7 +10,7 @@ from rich.table import Table
 from rich.text import Text
 
 from ..check.batch import Batch, summary
-from ..check.feedback import sentences, shower
+from ..check.feedback import say, sentences, shower
 from ..check.verdict import Verdict
 from .words import ascii_text
 
@@ -43,10 +43,11 @@ class VerdictView:
         show = shower(self.style)
         table = Table("part", "given", "expected", "", box=None, padding=(0, 2, 0, 2))
         for p in self.verdict.parts:
-            expected = "" if p.expected is None else _shown(p.expected, show)
+            expected = "" if p.expected is None else _shown(p.expected, show, self.style)
             mark = _MARK[p.correct][1 if self.plain else 0]
-            given = p.given or "—"
-            table.add_row(p.name, ascii_text(given) if self.plain else given, expected, mark)
+            given = p.given or ("-" if self.plain else "—")
+            shown = ascii_text(given) if self.plain else given
+            table.add_row(p.name, Text(shown), Text(expected), mark)  # Text: no markup
         return table
 
     def plain_text(self, width: int = 100) -> str:
@@ -57,9 +58,15 @@ class VerdictView:
         return out.getvalue()
 
 
-def _shown(value, show) -> str:
+#: what a word the checker expects means, as the headline says it ('miss': no intersection)
+_WORDS = {"miss": "status-miss", "none": "status-miss", "contained": "status-contained"}
+
+
+def _shown(value, show, style: str) -> str:
     if isinstance(value, list):
         return ", ".join(show(v) for v in value)
+    if isinstance(value, str) and value in _WORDS:
+        return say("expected", _WORDS[value], {}, style)
     return show(value)
 
 
@@ -85,7 +92,7 @@ class BatchView:
             table = Table("line", "student", "exercise", "problem", title="Rows not marked")
             table.box = self._box
             for r in bad:
-                table.add_row(str(r.line), r.student, r.exercise, r.error or "")
+                table.add_row(str(r.line), Text(r.student), Text(r.exercise), Text(r.error or ""))
             yield table
         yield Text("")
         yield Text(
@@ -101,7 +108,7 @@ class BatchView:
         table.box = self._box
         for g in groups:
             table.add_row(
-                g["name"],
+                Text(g["name"]),  # a name such as '[/b]' is text, not markup
                 str(g["answers"]),
                 str(g["right"]),
                 f"{g['score']:g}",
