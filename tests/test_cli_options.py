@@ -106,3 +106,16 @@ def test_reflect_off_a_normal_in_every_mode():
         assert result.output.startswith(
             "Reflect light travelling along (1, 1, 0) off a mirror with normal (0, 1, 0)"
         )
+
+
+def test_options_that_need_another_say_so():
+    result = run(*SPHERE, "--tolerance", "0.01")
+    assert (result.exit_code, result.output.strip()) == (
+        2,
+        "raysolve: error: --tolerance goes with --check ANSWER",
+    )
+    result = run(*SPHERE, "--no-diagrams")
+    assert (result.exit_code, result.output.strip()) == (
+        2,
+        "raysolve: error: --no-diagrams goes with --format md, tex or html",
+    )

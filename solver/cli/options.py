@@ -148,6 +148,10 @@ def finish(solution: Solution, out: Output) -> None:
     """Print, check, draw or write the solved problem as the options ask."""
     if out.output is not None and out.format is None:
         raise RaysolveError("--output needs --format md, tex or html")
+    if out.tolerance is not None and out.check is None:
+        raise RaysolveError("--tolerance goes with --check ANSWER")
+    if out.no_diagrams and out.format is None:
+        raise RaysolveError("--no-diagrams goes with --format md, tex or html")
     if out.plot is not None:
         from ..render.documents import save_plot
 
