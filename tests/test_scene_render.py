@@ -138,7 +138,7 @@ def app():
 def test_trace_command_prints_the_working(app):
     res = CliRunner().invoke(app, ["trace", str(SCENES / "tir-sphere.toml"), "--plain"])
     assert res.exit_code == 0, res.output
-    assert "k = 1 - η^2(1 - cos²θi) = -11/25" in res.output or "-11/25" in res.output
+    assert "    k = 1 - eta^2*(1 - cos^2(theta_i)) = -11/25   ~ -0.44" in res.output.splitlines()
     assert "total internal reflection" in res.output
     assert "max_bounces = 2" in res.output
 

@@ -13,12 +13,10 @@ from ..errors import RaysolveError
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 
 TRACE_EXAMPLE = (
-    "Examples: raysolve trace exercises/scenes/glass-slab.toml ; "
-    "raysolve trace exercises/scenes/sample.toml --pixel 200,150 --json"
+    "Examples: raysolve trace glass-slab (a shipped scene, by name) ; "
+    "raysolve trace my-scene.toml --pixel 200,150 --json"
 )
-RENDER_EXAMPLE = (
-    "Example: raysolve render exercises/scenes/sample.toml -o sample.png --size 320x240"
-)
+RENDER_EXAMPLE = "Example: raysolve render sample -o sample.png --size 320x240"
 
 
 class Mode(StrEnum):
@@ -28,7 +26,10 @@ class Mode(StrEnum):
 
 
 SceneArg = Annotated[
-    Path, typer.Argument(help="A scene file (TOML), e.g. exercises/scenes/sample.toml.")
+    Path,
+    typer.Argument(
+        help="A scene file (TOML), or a shipped scene by name: sample, two-mirrors, ..."
+    ),
 ]
 SizeOpt = Annotated[
     str | None,
@@ -61,10 +62,10 @@ def register(app: typer.Typer) -> None:
         plain: PlainOpt = False,
     ) -> None:
         """Follow one ray through a scene exactly, with the working of every effect on its way."""
+        from ..render.scene import TraceView, trace_json
         from ..scene import load_scene, parse_size
         from ..scene.floattrace import trace_float
         from ..scene.trace import Tracer
-        from ..scene.view import TraceView, trace_json
 
         sc = load_scene(scene)
         extra: dict = {"scene": sc.name}
@@ -183,6 +184,7 @@ def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
     for s in ft.segments:
         hit = (
             f"{s.hit} at t = {s.t:.6g}, P = ({', '.join(f'{c:.6g}' for c in s.point)})"
+            + (f" +/- {s.point_bound:.1g}" if s.point_bound is not None else "")
             if s.hit
             else "nothing"
         )
@@ -192,5 +194,6 @@ def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
     out.print(f"colour ({colour})", markup=False)
     if mode == "adaptive":
         out.print(
-            "every decision was clear of the error margin: no exact fallback needed", markup=False
+            "every decision was certified by rigorous error bounds: no exact fallback needed",
+            markup=False,
         )

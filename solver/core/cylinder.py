@@ -18,12 +18,14 @@ from .derivation import Working
 from .entities import Ray
 from .exact import T, compare, sign, simplest
 from .raylines import P, point_at
+from .refract import Label
 from .results import Solution
 from .vector import Vec3, exact
 from .working import Applied, Dot, Norm, Over, PlusMinus, Relation, Scaled, Sym, Terms, eq
 
 A, U, V, W = (Sym(s, vector=True) for s in ("A", "u", "v", "w"))
-V_PERP, W_PERP = Sym("v_⊥", vector=True), Sym("w_⊥", vector=True)
+V_PERP = Label("v_perp", "v⊥", r"\vec{v}_\perp")
+W_PERP = Label("w_perp", "w⊥", r"\vec{w}_\perp")
 
 
 @dataclass(frozen=True)
@@ -139,6 +141,7 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
         w.step(
             "cylinder-parallel-inside" if sign(c) <= 0 else "cylinder-parallel-outside",
             eq(Norm(V_PERP, True), 0),
+            v_perp=V_PERP,
         )
     else:
         disc = simplest(b**2 - 4 * a * c)

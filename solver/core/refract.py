@@ -20,11 +20,38 @@ from .results import Solution
 from .vector import Vec3, exact
 from .working import Dot, Norm, Over, Scaled, Squared, Sym, Terms, eq
 
+
+class Label(sp.Symbol):
+    """A quantity with a name of several symbols (η, cos θi, w⊥): its name is the ASCII
+    spelling (``--plain``, sympy strings), and it prints its unicode and LaTeX forms itself."""
+
+    _FORMS: dict[str, tuple[str, str]] = {}
+
+    def __new__(cls, ascii_name: str, unicode: str | None = None, latex: str | None = None):
+        obj = super().__new__(cls, ascii_name)
+        cls._FORMS.setdefault(ascii_name, (unicode or ascii_name, latex or ascii_name))
+        return obj
+
+    def _sympystr(self, printer) -> str:
+        unicode = getattr(printer, "STYLE", "") == "unicode"
+        return self._FORMS[self.name][0] if unicode else self.name
+
+    def _latex(self, printer) -> str:
+        return self._FORMS[self.name][1]
+
+    def _mathml_presentation(self, printer):
+        el = printer.dom.createElement("mi")
+        el.appendChild(printer.dom.createTextNode(self._FORMS[self.name][0]))
+        return el
+
+
 N, D, V, T_, R_ = (Sym(s, vector=True) for s in ("n", "d", "v", "T", "R"))
-COS_I, COS_T, K = sp.Symbol("cos θi"), sp.Symbol("cos θt"), sp.Symbol("k")
-COS2_I = sp.Symbol("cos²θi")
-N1, N2, ETA = sp.Symbol("n1"), sp.Symbol("n2"), sp.Symbol("η")
-R0 = sp.Symbol("R0")
+COS_I = Label("cos(theta_i)", "cos θi", r"\cos\theta_i")
+COS_T = Label("cos(theta_t)", "cos θt", r"\cos\theta_t")
+COS2_I = Label("cos^2(theta_i)", "cos²θi", r"\cos^2\theta_i")
+COS2_T = Label("cos^2(theta_t)", "cos²θt", r"\cos^2\theta_t")
+ETA = Label("eta", "η", r"\eta")
+N1, N2, K, R0 = sp.Symbol("n1"), sp.Symbol("n2"), sp.Symbol("k"), sp.Symbol("R0")
 
 
 @dataclass(frozen=True)
@@ -91,11 +118,19 @@ def refract(
     entering = sign(n_dot_d) < 0
     if entering:
         n1, n2 = outside, inside
-        w.step("refract-entering", eq(Dot(N, D), Dot(n, d), n_dot_d), n1=n1, n2=n2)
+        w.step("refract-entering", eq(Dot(N, D), Dot(n, d), n_dot_d), n1=n1, n2=n2, N1=N1, N2=N2)
     else:
         n1, n2 = inside, outside
         n = -n
-        w.step("refract-leaving", eq(Dot(N, D), Dot(-n, d), n_dot_d), n1=n1, n2=n2, normal=n)
+        w.step(
+            "refract-leaving",
+            eq(Dot(N, D), Dot(-n, d), n_dot_d),
+            n1=n1,
+            n2=n2,
+            N1=N1,
+            N2=N2,
+            normal=n,
+        )
     eta = simplest(n1 / n2)
     cos_i = simplest(-n.dot(d))
     w.step(
@@ -104,10 +139,7 @@ def refract(
         eq(COS_I, Scaled(-1, Dot(N, D)), cos_i),
     )
     k = simplest(1 - eta**2 * (1 - cos_i**2))
-    w.step(
-        "refract-k",
-        eq(K, Terms((1, -(ETA**2) * (1 - COS2_I))), k),
-    )
+    w.step("refract-k", eq(K, Terms((1, -(ETA**2) * (1 - COS2_I))), k), cos2t=COS2_T)
     reflected = _vec(d - n * (2 * n.dot(d)))
     if sign(k) < 0:
         w.step(

@@ -1,12 +1,10 @@
 """``trace --mode float|adaptive``: one ray's path with the float path, and when to distrust it.
 
 float: the renderer's own stages (:mod:`solver.scene.render`) on a single ray, segment by
-segment. adaptive: the same, and each segment's decisions (which object is nearest, hit or
-miss, total internal reflection or not, each light lit or in shadow) are re-made for the start
-and direction nudged by a relative ``NUDGE``; if any decision changes, the float answer is within
-that margin of flipping, so the whole path is traced again exactly (an exact segment needs an
-exact start, so the fallback starts from the beginning). This is an empirical margin, not a
-proven bound: it catches ties, tangents and grazing angles, and it is stated as such.
+segment. adaptive: :mod:`solver.scene.certified`, the same path in floats carrying rigorous
+error bounds, with every decision (which object is nearest, hit or miss, total internal
+reflection or not, each light lit or in shadow) certified from the bounds; the first decision
+they cannot make sends the whole ray to the exact tracer (an exact segment needs an exact start).
 """
 
 # ruff: noqa: E741
@@ -21,22 +19,13 @@ from ..core import Ray
 from . import effects as fx
 from .model import Scene
 from .render import (
-    GLASS,
     MATTE,
     MIRROR,
-    _blocked,
-    _dot,
     float_scene,
     nearest,
     normals_at,
     reflect_dirs,
     refract_dirs,
-)
-
-NUDGE = 1e-9
-_NUDGES = np.array(
-    [[0, 0, 0]] + [[s if i == j else 0 for j in range(3)] for i in range(3) for s in (1, -1)],
-    dtype=np.float64,
 )
 
 
@@ -54,6 +43,8 @@ class FloatSegment:
     effect: str = "leaves-scene"
     colour: np.ndarray = field(default_factory=lambda: np.zeros(3))
     lit: tuple[bool, ...] = ()
+    point_bound: float | None = None  # adaptive: |exact − point| ≤ this in every coordinate
+    left: tuple[int, int] = (-1, 0)  # float: the object (and part) the segment starts on
 
 
 @dataclass
@@ -61,37 +52,19 @@ class FloatTrace:
     segments: list[FloatSegment]
     colour: np.ndarray
     counts: fx.Counts
-    uncertain: list[tuple[int, str]]  # (segment, which decision) that the nudge flipped
-
-
-def _decisions(fs, scene, O: np.ndarray, D: np.ndarray, counts) -> list[tuple]:
-    """For each of the rays (the ray and its nudged twins): (object, outcome) as plain values."""
-    t, k = nearest(fs, O, D, counts)
-    out = []
-    for i in range(len(O)):
-        if k[i] < 0:
-            out.append((-1, ()))
-            continue
-        P = O[i : i + 1] + t[i] * D[i : i + 1]
-        N = normals_at(fs, P, k[i : i + 1])
-        mat = fs.material[k[i]]
-        if mat == GLASS:
-            tir = refract_dirs(fs, D[i : i + 1], N, k[i : i + 1])[2]
-            out.append((int(k[i]), ("tir",) if tir[0] else ("refract",)))
-        elif mat == MATTE and fx.SHADOW in fs.effects:
-            nf = -N if _dot(N, D[i : i + 1])[0] > 0 else N
-            lit = []
-            for pos in fs.light_pos:
-                Lv = pos - P
-                facing = _dot(nf, Lv)[0] > 0
-                lit.append(bool(facing and not _blocked(fs, P, Lv, fx.Counts())[0]))
-            out.append((int(k[i]), tuple(lit)))
-        else:
-            out.append((int(k[i]), ()))
-    return out
+    uncertain: list[tuple[int, str]]  # adaptive: (segment, the decision the bounds cannot make)
 
 
 def trace_float(scene: Scene, ray: Ray, adaptive: bool = False) -> FloatTrace:
+    """The path in floats: the renderer's stages, or (``adaptive``) the certified tracer, whose
+    ``uncertain`` names the first decision its bounds could not make (then nothing else ran)."""
+    if adaptive:
+        from .certified import Uncertain, trace_certified
+
+        try:
+            return trace_certified(scene, ray)
+        except Uncertain as err:
+            return FloatTrace([], np.zeros(3), fx.Counts(), [(err.segment, err.decision)])
     fs = float_scene(scene)
     names = [p.name for p in scene.primitives]
     counts = fx.Counts()
@@ -99,38 +72,23 @@ def trace_float(scene: Scene, ray: Ray, adaptive: bool = False) -> FloatTrace:
     D0 = np.array([float(c) for c in ray.direction])
     pending = [FloatSegment(0, None, 0, O0, D0 / np.linalg.norm(D0), np.ones(3))]
     segments: list[FloatSegment] = []
-    uncertain: list[tuple[int, str]] = []
     total = np.zeros(3)
     while pending:
         seg = pending.pop(0)
         seg.index = len(segments)
         segments.append(seg)
-        if adaptive:
-            # the first start is free to move; a later one is on a surface, so only turn it
-            scale = max(1.0, float(np.abs(seg.origin).max())) if seg.depth == 0 else 0.0
-            O = seg.origin + NUDGE * scale * _NUDGES
-            D = seg.direction + NUDGE * _NUDGES[:, ::-1]
-            got = _decisions(fs, scene, O, D, fx.Counts())
-            if any(g[0] != got[0][0] for g in got[1:]):
-                uncertain.append((seg.index, "which object is hit first (or whether any is)"))
-            elif any(g[1] != got[0][1] for g in got[1:]):
-                what = (
-                    "total internal reflection or not"
-                    if got[0][1][:1] in (("tir",), ("refract",))
-                    else "lit or in shadow"
-                )
-                uncertain.append((seg.index, what))
         children = _step(fs, scene, seg, names, counts)
         total += seg.weight * seg.colour
         for c in children:
             c.parent = seg.index
         pending[:0] = children
-    return FloatTrace(segments, total, counts, uncertain)
+    return FloatTrace(segments, total, counts, [])
 
 
 def _step(fs, scene, seg: FloatSegment, names, counts) -> list[FloatSegment]:
     O, D = seg.origin[None, :], seg.direction[None, :]
-    t, k = nearest(fs, O, D, counts)
+    left = np.array([seg.left[0]]), np.array([seg.left[1]], dtype=np.int8)
+    t, k, part = nearest(fs, O, D, counts, *left)
     if k[0] < 0:
         seg.colour = fs.background.copy()
         return []
@@ -138,19 +96,20 @@ def _step(fs, scene, seg: FloatSegment, names, counts) -> list[FloatSegment]:
     seg.hit, seg.t = names[kk], float(t[0])
     P = O + t[0] * D
     seg.point = P[0]
-    N = normals_at(fs, P, k)
+    N = normals_at(fs, P, k, part)
     mat = fs.material[kk]
     more = seg.depth < fs.max_bounces
     colour = fs.colour[kk]
 
     def child(direction, weight):
-        return FloatSegment(0, seg.index, seg.depth + 1, P[0], direction, weight)
+        here = (kk, int(part[0]))
+        return FloatSegment(0, seg.index, seg.depth + 1, P[0], direction, weight, left=here)
 
     if mat == MATTE:
         from .render import shade_matte
 
         seg.effect = "matte"
-        seg.colour = shade_matte(fs, P, N, D, k, counts, fx.SHADOW in fs.effects)[0]
+        seg.colour = shade_matte(fs, P, N, D, k, counts, fx.SHADOW in fs.effects, part)[0]
         return []
     if not more:
         seg.effect = "max-bounces"
@@ -193,6 +152,7 @@ def float_json(result: FloatTrace, mode: str, **extra: Any) -> dict[str, Any]:
                 "hit": s.hit,
                 "t_float": s.t,
                 "point_float": lst(s.point),
+                **({"point_bound": s.point_bound} if s.point_bound is not None else {}),
                 "effect": s.effect,
                 "colour_float": lst(s.colour),
             }

@@ -16,18 +16,24 @@ def _dot(a: Array, b: Array) -> Array:
     return np.einsum("ij,ij->i", a, b)
 
 
-def _nearest_ahead(ts: list[Array], t_min: float) -> Array:
-    """The smallest t ≥ t_min of each row of candidates (NaN when none)."""
-    stack = np.stack(ts, axis=1)
-    stack = np.where(stack >= t_min, stack, np.inf)
-    best = stack.min(axis=1)
-    return np.where(np.isfinite(best), best, np.nan)
+SIDE, BASE, TOP = 1, 2, 3  # the parts of a cylinder (0: not on it)
 
 
 def cylinder_hits(
-    O: Array, D: Array, point: Array, axis: Array, r2: float, capped: bool, t_min: float = 0.0
-) -> Array:
-    """The nearest t ≥ t_min where O + tD meets the cylinder (side, and caps when capped)."""
+    O: Array,
+    D: Array,
+    point: Array,
+    axis: Array,
+    r2: float,
+    capped: bool,
+    skip: Array | None = None,
+) -> tuple[Array, Array]:
+    """The nearest t > 0 where O + tD meets the cylinder (side, and caps when capped), and the
+    part met (SIDE, BASE or TOP; 0 on a miss). ``skip`` is, per ray, the part it starts on:
+    that part's crossing at t = 0 is dropped by algebra, not by a tolerance (on the side the
+    roots are then 0 and −b/a, so only −b/a is kept)."""
+    n = len(O)
+    skip = np.zeros(n, dtype=np.int8) if skip is None else skip
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         u = np.asarray(axis, dtype=np.float64)
         uu = float(u @ u)
@@ -42,24 +48,34 @@ def cylinder_hits(
         root = np.sqrt(np.where(disc >= 0, disc, np.nan))
         q = -0.5 * (b + np.copysign(root, b))  # the stable pair q/a, c/q
         t0, t1 = q / a, c / q
-        t0 = np.where(a > 0, t0, np.nan)
-        t1 = np.where(a > 0, t1, np.nan)
-        cands = [t0, t1]
+        on_side = skip == SIDE
+        t0 = np.where(a > 0, np.where(on_side, -b / a, t0), np.nan)
+        t1 = np.where((a > 0) & ~on_side, t1, np.nan)
+        cands, parts = [t0, t1], [SIDE, SIDE]
         if capped:
             for t in (t0, t1):
                 s = fu + t * du
                 t[(s < 0) | (s > uu)] = np.nan
-            for level in (0.0, uu):
+            for part, level in ((BASE, 0.0), (TOP, uu)):
                 t = (level - fu) / du
                 P = f + t[:, None] * D
                 radial = P - ((P @ u) / uu)[:, None] * u
-                t = np.where(_dot(radial, radial) <= r2, t, np.nan)
+                t = np.where((_dot(radial, radial) <= r2) & (skip != part), t, np.nan)
                 cands.append(t)
-        return _nearest_ahead(cands, t_min)
+                parts.append(part)
+        stack = np.stack(cands, axis=1)
+        stack = np.where(stack > 0, stack, np.inf)
+        best = stack.argmin(axis=1)
+        t = stack[np.arange(n), best]
+        part = np.where(np.isfinite(t), np.array(parts, dtype=np.int8)[best], 0)
+        return np.where(np.isfinite(t), t, np.nan), part
 
 
-def cylinder_normals(P: Array, point: Array, axis: Array, r2: float, capped: bool) -> Array:
-    """Outward unit normals at points of the cylinder."""
+def cylinder_normals(
+    P: Array, point: Array, axis: Array, r2: float, capped: bool, part: Array | None = None
+) -> Array:
+    """Outward unit normals at points of the cylinder (on the caps where ``part`` says so, or
+    where the point is within 1e-9·u·u of a cap's plane when the part is not known)."""
     u = np.asarray(axis, dtype=np.float64)
     uu = float(u @ u)
     w = P - np.asarray(point, dtype=np.float64)
@@ -67,10 +83,14 @@ def cylinder_normals(P: Array, point: Array, axis: Array, r2: float, capped: boo
     n = w - (s / uu)[:, None] * u
     n = n / np.sqrt(r2)
     if capped:
-        tol = 1e-9 * uu
         unit = u / np.sqrt(uu)
-        n = np.where((np.abs(s) <= tol)[:, None], -unit, n)
-        n = np.where((np.abs(s - uu) <= tol)[:, None], unit, n)
+        if part is None:
+            tol = 1e-9 * uu
+            base, top = np.abs(s) <= tol, np.abs(s - uu) <= tol
+        else:
+            base, top = part == BASE, part == TOP
+        n = np.where(base[:, None], -unit, n)
+        n = np.where(top[:, None], unit, n)
     return n / np.linalg.norm(n, axis=1)[:, None]
 
 

@@ -113,6 +113,8 @@ class _Reader:
         if isinstance(value, int):
             return sp.Integer(value)
         if isinstance(value, float):
+            if value != value or value in (float("inf"), float("-inf")):
+                raise self.fail(f"{what} must be a finite number, not {value}", table, index, key)
             return exact(Fraction(repr(value)))  # 0.8 as the student typed it: 4/5
         return self.parsed(parse_number, value, what, table, index, key)
 
@@ -131,13 +133,29 @@ class _Reader:
         return parts
 
 
-def load_scene(path: str | Path) -> Scene:
-    """Read a scene file; every problem is a :class:`SceneError` naming the file and line."""
+def find_scene(path: str | Path) -> Path:
+    """The file itself, or, when there is no such file, the scene shipped with raysolve by that
+    name: ``sample``, ``sample.toml`` or ``exercises/scenes/sample.toml`` from any folder."""
     path = Path(path)
+    if path.exists() or not (path.parent == Path() or path.parent.as_posix() == "exercises/scenes"):
+        return path
+    from ..resources import exercises_dir
+
+    shipped = exercises_dir() / "scenes" / (path.stem + ".toml")
+    return shipped if path.suffix in ("", ".toml") and shipped.is_file() else path
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read a scene file (or a shipped scene by name, :func:`find_scene`); every problem is a
+    :class:`SceneError` naming the file and line."""
+    given = Path(path)
+    path = find_scene(given)
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
-        raise SceneError(str(path), None, f"cannot read the scene file ({err.strerror})") from None
+        raise SceneError(str(given), None, f"cannot read the scene file ({err.strerror})") from None
+    except UnicodeDecodeError:
+        raise SceneError(str(given), None, "this is not a text file (a scene is TOML)") from None
     return parse_scene(text, path.name)
 
 

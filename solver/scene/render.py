@@ -6,8 +6,11 @@ then each material's rays get that material's effect. The tracer is assembled fr
 :func:`~solver.scene.effects.effects_for`: a stage for an effect the scene does not call for is
 never run. ``everything=True`` runs every stage on every hit (weights zero where the material
 does not want it), the way a renderer that does not look at its scene would; the benchmark
-compares the two. Unlike the exact tracer, the surface just left is excluded with a small
-``T_MIN``: that is the float path's approximation.
+compares the two. The surface a ray starts on is excluded the exact tracer's way, by which
+object it is and not by a tolerance on t: its crossing at t = 0 is dropped by algebra (a plane
+or triangle is not met again, a sphere only at the other root −2(f·d)/(d·d), a box only at its
+exit when the ray goes in, a cylinder's side only at −b/a), and every other object counts from
+t > 0.
 """
 
 # ruff: noqa: E741 - O and D (origins, directions), as in solver.numeric.kernels
@@ -19,13 +22,12 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from ..numeric.kernels import box_hits, first_hit_ahead, plane_hits, reflect_dirs, sphere_hits
+from ..numeric.kernels import box_hits, plane_hits, reflect_dirs, sphere_hits
 from . import effects as fx
 from .kernels import cylinder_hits, cylinder_normals, triangle_hits
 from .model import Scene
 from .png import to_rgb8
 
-T_MIN = 1e-7
 MATTE, MIRROR, GLASS = 0, 1, 2
 _KIND = {"matte": MATTE, "mirror": MIRROR, "glass": GLASS}
 
@@ -95,23 +97,48 @@ def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.sqrt(_dot(v, v))[:, None]
 
 
-def shape_hits(shape: tuple, O: np.ndarray, D: np.ndarray, t_min: float) -> np.ndarray:
-    """The nearest t ≥ t_min on one shape for each ray (NaN when none)."""
+def _ahead(t: np.ndarray) -> np.ndarray:
+    return np.where(t > 0, t, np.nan)
+
+
+def shape_hits(
+    shape: tuple, O: np.ndarray, D: np.ndarray, leaving: np.ndarray | None = None, part=None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The nearest t > 0 on one shape for each ray (NaN when none), and the part met (a
+    cylinder's; 0 otherwise). ``leaving`` marks the rays that start on this shape (``part``:
+    on which part): their crossing at t = 0 is dropped by algebra, not by a tolerance."""
     kind = shape[0]
-    if kind == "plane":
-        t = plane_hits(O, D, shape[1], shape[2])
-        return np.where(t >= t_min, t, np.nan)
-    if kind == "sphere":
-        return first_hit_ahead(*sphere_hits(O, D, shape[1], shape[2]), t_min)
-    if kind == "box":
-        return first_hit_ahead(*box_hits(O, D, shape[1], shape[2]), t_min)
+    zeros = np.zeros(len(O), dtype=np.int8)
     if kind == "cylinder":
-        return cylinder_hits(O, D, shape[1], shape[2], shape[3], shape[4], t_min)
-    return triangle_hits(O, D, shape[1], shape[2], shape[3], t_min)
+        skip = None if leaving is None else np.where(leaving, part, 0).astype(np.int8)
+        return cylinder_hits(O, D, shape[1], shape[2], shape[3], shape[4], skip)
+    if kind == "plane":
+        t = _ahead(plane_hits(O, D, shape[1], shape[2]))
+    elif kind == "triangle":
+        t = _ahead(triangle_hits(O, D, shape[1], shape[2], shape[3], 0.0))
+    elif kind == "sphere":
+        t0, t1 = sphere_hits(O, D, shape[1], shape[2])
+        t = np.where(t0 > 0, t0, _ahead(t1))
+    else:
+        t_in, t_out = box_hits(O, D, shape[1], shape[2])
+        t = np.where(t_in > 0, t_in, _ahead(t_out))
+    if leaving is None or not leaving.any():
+        return t, zeros
+    m = leaving
+    if kind == "sphere":
+        f = O[m] - shape[1]
+        other = -2 * _dot(f, D[m]) / _dot(D[m], D[m])  # the roots are 0 and −2b/a
+        t[m] = _ahead(other)
+    elif kind == "box":
+        inward = _dot(D[m], shape_normals(shape, O[m])) < 0
+        t[m] = np.where(inward, _ahead(box_hits(O[m], D[m], shape[1], shape[2])[1]), np.nan)
+    else:
+        t[m] = np.nan  # a straight ray meets a plane once, where it left it
+    return t, zeros
 
 
-def shape_normals(shape: tuple, P: np.ndarray) -> np.ndarray:
-    """Outward unit normals at points of one shape."""
+def shape_normals(shape: tuple, P: np.ndarray, part: np.ndarray | None = None) -> np.ndarray:
+    """Outward unit normals at points of one shape (``part``: a cylinder's part met)."""
     kind = shape[0]
     if kind == "plane":
         return np.broadcast_to(shape[1] / np.linalg.norm(shape[1]), P.shape).copy()
@@ -125,44 +152,55 @@ def shape_normals(shape: tuple, P: np.ndarray) -> np.ndarray:
         n[np.arange(len(P)), face % 3] = np.where(face < 3, -1.0, 1.0)
         return n
     if kind == "cylinder":
-        return cylinder_normals(P, shape[1], shape[2], shape[3], shape[4])
+        return cylinder_normals(P, shape[1], shape[2], shape[3], shape[4], part)
     e = np.cross(shape[2] - shape[1], shape[3] - shape[1])
     return np.broadcast_to(e / np.linalg.norm(e), P.shape).copy()
 
 
-def nearest(fs: FloatScene, O: np.ndarray, D: np.ndarray, counts: fx.Counts):
-    """(t, index of the object) of the nearest hit ahead; index −1 where the ray escapes."""
+def nearest(
+    fs: FloatScene,
+    O: np.ndarray,
+    D: np.ndarray,
+    counts: fx.Counts,
+    left: np.ndarray | None = None,
+    left_part: np.ndarray | None = None,
+):
+    """(t, object, part) of the nearest hit ahead; object −1 where the ray escapes. ``left``
+    is the object each ray starts on (−1: none), ``left_part`` which part of it."""
     best_t = np.full(len(O), np.inf)
     best_k = np.full(len(O), -1, dtype=np.int64)
+    best_p = np.zeros(len(O), dtype=np.int8)
     for k, shape in enumerate(fs.shapes):
         counts["intersection"] += len(O)
-        t = shape_hits(shape, O, D, T_MIN)
+        leaving = None if left is None else left == k
+        t, part = shape_hits(shape, O, D, leaving, left_part)
         closer = t < best_t  # NaN compares False
         best_t = np.where(closer, t, best_t)
         best_k = np.where(closer, k, best_k)
-    return best_t, best_k
+        best_p = np.where(closer, part, best_p)
+    return best_t, best_k, best_p
 
 
-def normals_at(fs: FloatScene, P: np.ndarray, k: np.ndarray) -> np.ndarray:
+def normals_at(fs: FloatScene, P: np.ndarray, k: np.ndarray, part=None) -> np.ndarray:
     N = np.zeros_like(P)
     for idx in np.unique(k):
         m = k == idx
-        N[m] = shape_normals(fs.shapes[idx], P[m])
+        N[m] = shape_normals(fs.shapes[idx], P[m], None if part is None else part[m])
     return N
 
 
-def _blocked(fs: FloatScene, P: np.ndarray, Lv: np.ndarray, counts: fx.Counts) -> np.ndarray:
-    """True where some object meets the shadow ray P + s·Lv for T_MIN < s < 1."""
+def _blocked(fs: FloatScene, P: np.ndarray, Lv: np.ndarray, counts: fx.Counts, k, part):
+    """True where some object meets the shadow ray P + s·Lv for 0 < s < 1; the surface the
+    point is on (object ``k``, ``part``) is excluded as in :func:`shape_hits`."""
     out = np.zeros(len(P), dtype=bool)
-    s_min = T_MIN / float(np.sqrt(_dot(Lv, Lv)).min())  # the point itself, in distance T_MIN
-    for shape in fs.shapes:
+    for idx, shape in enumerate(fs.shapes):
         counts["intersection"] += len(P)
-        s = shape_hits(shape, P, Lv, s_min)
+        s, _ = shape_hits(shape, P, Lv, k == idx, part)
         out |= s < 1.0  # NaN compares False
     return out
 
 
-def shade_matte(fs, P, N, D, k, counts: fx.Counts, lit: bool) -> np.ndarray:
+def shade_matte(fs, P, N, D, k, counts: fx.Counts, lit: bool, part=None) -> np.ndarray:
     """Albedo × (ambient + Σ lit lights' colour × cos θ); without lights, the albedo itself."""
     albedo = fs.colour[k]
     if not lit:
@@ -176,7 +214,8 @@ def shade_matte(fs, P, N, D, k, counts: fx.Counts, lit: bool) -> np.ndarray:
         counts[fx.SHADOW] += int(cast.sum())
         ok = np.zeros(len(P), dtype=bool)
         if cast.any():
-            ok[cast] = ~_blocked(fs, P[cast], Lv[cast], counts)
+            parts = np.zeros(len(P), dtype=np.int8) if part is None else part
+            ok[cast] = ~_blocked(fs, P[cast], Lv[cast], counts, k[cast], parts[cast])
         counts[fx.LAMBERT] += int(ok.sum())
         total += np.where(ok, cos, 0.0)[:, None] * col
     return albedo * total
@@ -224,43 +263,47 @@ def trace_rays(
     D = _unit(D)
     wanted = set(fx.ALL_EFFECTS) if everything else set(fs.effects)
     lit = fx.SHADOW in wanted and len(fs.light_pos) > 0
+    left, left_part = np.full(n, -1), np.zeros(n, dtype=np.int8)  # the surface each starts on
     for depth in range(fs.max_bounces + 1):
         if len(O) == 0:
             break
-        t, k = nearest(fs, O, D, counts)
+        t, k, part = nearest(fs, O, D, counts, left, left_part)
         gone = k < 0
         np.add.at(image, pix[gone], W[gone] * fs.background)
         keep = ~gone
-        O, D, W, pix, t, k = O[keep], D[keep], W[keep], pix[keep], t[keep], k[keep]
+        O, D, W, pix, t, k, part = (x[keep] for x in (O, D, W, pix, t, k, part))
         P = O + t[:, None] * D
-        N = normals_at(fs, P, k)
+        N = normals_at(fs, P, k, part)
         mat = fs.material[k]
         more = depth < fs.max_bounces
         new: list[tuple] = []
         if everything:
-            new = _all_stages(fs, P, N, D, W, pix, k, mat, image, counts, more, lit)
+            new = _all_stages(fs, P, N, D, W, pix, k, part, mat, image, counts, more, lit)
         else:
             m = mat == MATTE
             if m.any():
-                c = shade_matte(fs, P[m], N[m], D[m], k[m], counts, lit)
+                c = shade_matte(fs, P[m], N[m], D[m], k[m], counts, lit, part[m])
                 np.add.at(image, pix[m], W[m] * c)
             m = (mat == MIRROR) & more
             if m.any():
                 counts[fx.REFLECTION] += int(m.sum())
-                new.append((P[m], reflect_dirs(D[m], N[m]), W[m] * fs.colour[k[m]], pix[m]))
+                R = reflect_dirs(D[m], N[m])
+                new.append((P[m], R, W[m] * fs.colour[k[m]], pix[m], k[m], part[m]))
             m = (mat == GLASS) & more
             if m.any():
-                new += _glass(fs, P[m], N[m], D[m], W[m], pix[m], k[m], counts)
+                new += _glass(fs, P[m], N[m], D[m], W[m], pix[m], k[m], part[m], counts)
         if not new:
             break
         O = np.concatenate([x[0] for x in new])
         D = np.concatenate([x[1] for x in new])
         W = np.concatenate([x[2] for x in new])
         pix = np.concatenate([x[3] for x in new])
+        left = np.concatenate([x[4] for x in new])
+        left_part = np.concatenate([x[5] for x in new])
     return image
 
 
-def _glass(fs, P, N, D, W, pix, k, counts) -> list[tuple]:
+def _glass(fs, P, N, D, W, pix, k, part, counts) -> list[tuple]:
     T, R, tir, refl = refract_dirs(fs, D, N, k)
     W = W * fs.colour[k]
     counts[fx.TIR] += int(tir.sum())
@@ -268,16 +311,17 @@ def _glass(fs, P, N, D, W, pix, k, counts) -> list[tuple]:
     split = np.array([bool(fs.fresnel[i]) for i in range(len(fs.fresnel))])[k] & ~tir
     counts[fx.FRESNEL] += int(split.sum())
     through = ~tir
-    out = [(P[through], T[through], W[through] * (1 - refl[through])[:, None], pix[through])]
+    w = W[through] * (1 - refl[through])[:, None]
+    out = [(P[through], T[through], w, pix[through], k[through], part[through])]
     back = tir | split
-    out.append((P[back], R[back], W[back] * refl[back][:, None], pix[back]))
+    out.append((P[back], R[back], W[back] * refl[back][:, None], pix[back], k[back], part[back]))
     return out
 
 
-def _all_stages(fs, P, N, D, W, pix, k, mat, image, counts, more, lit) -> list[tuple]:
+def _all_stages(fs, P, N, D, W, pix, k, part, mat, image, counts, more, lit) -> list[tuple]:
     """Every effect on every hit, weighted by what the material wants (for the benchmark)."""
     matte = (mat == MATTE)[:, None]
-    c = shade_matte(fs, P, N, D, k, counts, lit)
+    c = shade_matte(fs, P, N, D, k, counts, lit, part)
     np.add.at(image, pix, W * c * matte)
     if not more:
         return []
@@ -290,7 +334,7 @@ def _all_stages(fs, P, N, D, W, pix, k, mat, image, counts, more, lit) -> list[t
     wm = W * fs.colour[k] * (mat == MIRROR)[:, None]
     wr = W * fs.colour[k] * (glass * refl)[:, None]
     wt = W * fs.colour[k] * (glass * (1 - refl))[:, None]
-    return [(P, mirror, wm, pix), (P, R, wr, pix), (P, T, wt, pix)]
+    return [(P, mirror, wm, pix, k, part), (P, R, wr, pix, k, part), (P, T, wt, pix, k, part)]
 
 
 def camera_rays(scene: Scene, w: int, h: int, rows: slice | None = None):

@@ -18,7 +18,7 @@ from ..core.derivation import Derivation, Working
 from ..core.display import ray_math
 from ..core.exact import T, compare, sign, simplest
 from ..core.raylines import P, point_at
-from ..core.refract import fresnel_split, refract
+from ..core.refract import Label, fresnel_split, refract
 from ..core.vector import Vec3
 from ..core.working import Applied, Dot, Implicit, Listing, Norm, Over, Sym, Terms, eq
 from ..errors import RaysolveError
@@ -33,7 +33,7 @@ _SAID = {
     fx.FRESNEL: "the Fresnel split",
 }
 N, L_ = Sym("n", vector=True), Sym("L", vector=True)
-COS = sp.Symbol("cos θ")
+COS = Label("cos(theta)", "cos θ", r"\cos\theta")
 
 
 @dataclass(frozen=True)
@@ -227,6 +227,7 @@ class Tracer:
             eq(Sym("c"), seg.colour),
             albedo=seg.hit.material.colour,
             ambient=self.scene.ambient,
+            cos=COS,
         )
 
     def _shadow(self, w: Working, seg: Segment, n: Vec3, light: Light) -> ShadowRay:
@@ -262,7 +263,7 @@ class Tracer:
             w.step("scene-shadowed", light=Sym(light.name), blocker=Sym(blocker.name), s=first)
             return ShadowRay(light, cos, blocker, first)
         self.counts[fx.LAMBERT] += 1
-        w.step("scene-lit", *lambert, light=Sym(light.name))
+        w.step("scene-lit", *lambert, light=Sym(light.name), cos=COS)
         return ShadowRay(light, cos)
 
     def _bounce(self, w: Working, seg: Segment) -> bool:

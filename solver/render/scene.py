@@ -1,0 +1,173 @@
+"""A scene trace in the terminal (a rich renderable: the tables as tables) and as a JSON object.
+
+(It lived in ``solver.scene.view``, which still re-exports it.)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from functools import partial
+from typing import TYPE_CHECKING, Any
+
+import sympy as sp
+from rich.console import Console, ConsoleOptions, RenderResult
+from rich.table import Table
+from rich.text import Text
+
+from ..core.derivation import Derivation, Step
+from ..core.working import Listing
+from ..printing import fmt, to_sympy_str
+from .terminal import decimal_of, needs_decimal
+from .words import ascii_text, step_sentence, title
+
+if TYPE_CHECKING:  # the trace's records only; render does not depend on the tracer
+    from ..scene.trace import Segment, TraceResult
+
+_TABLES = {"scene-table": ("object", "shape", "crossings", ""), "scene-shadow-ray": None}
+
+
+class TraceView:
+    """Title, then each step's sentence with its maths below; an object table as a table."""
+
+    def __init__(self, derivation: Derivation, plain: bool = False, decimals: bool = True):
+        self.derivation = derivation
+        self.style = "ascii" if plain else "unicode"
+        self.decimals = decimals
+
+    def _show(self, value: Any) -> str:
+        return fmt(value, self.style)
+
+    def _sentence(self, text: str) -> str:
+        return ascii_text(text) if self.style == "ascii" else text
+
+    def _line(self, math: Any) -> Text:
+        line = Text("    ")
+        line.append(self._sentence(self._show(math)), style="bold cyan")
+        last = getattr(math, "items", [None])[-1] if type(math).__name__ == "Eq" else None
+        if self.decimals and last is not None and needs_decimal(last):
+            approx = "~" if self.style == "ascii" else "≈"
+            line.append(f"   {approx} {decimal_of(last)}", style="dim")
+        return line
+
+    def _table(self, step: Step) -> Table:
+        table = Table(box=None, padding=(0, 2), show_header=True, header_style="bold")
+        heads = ("object", "shape", "crossings", "")
+        for h in heads:
+            table.add_column(h)
+        for row in step.lines:
+            cells = (
+                [self._sentence(self._show(c)) for c in row.items]
+                if isinstance(row, Listing)
+                else []
+            )
+            table.add_row(*(cells + [""] * (4 - len(cells))))
+        return table
+
+    def items(self) -> Iterator[Any]:
+        show = self._show
+        yield Text(self._sentence(title(self.derivation, show)), style="bold underline")
+        for step in self.derivation:
+            yield Text("")
+            yield Text(self._sentence(step_sentence(step, show)))
+            rows = [m for m in step.lines if isinstance(m, Listing)]
+            maths = [m for m in step.lines if not isinstance(m, Listing)]
+            for math in maths:
+                yield self._line(math)
+            if rows and step.key in _TABLES:
+                yield _Indented(self._table(Step(step.key, step.values, tuple(rows))))
+            else:
+                for math in rows:
+                    yield self._line(math)
+
+    def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
+        yield from self.items()
+
+    def plain_text(self, width: int = 100) -> str:
+        import io
+
+        out = io.StringIO()
+        Console(file=out, width=width, no_color=True, highlight=False, _environ={}).print(self)
+        return out.getvalue()
+
+
+class _Indented:
+    def __init__(self, inner: Any):
+        self.inner = inner
+
+    def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
+        from rich.padding import Padding
+
+        yield Padding(self.inner, (0, 0, 0, 4), expand=False)
+
+
+def _exact(value: Any) -> Any:
+    return None if value is None else to_sympy_str(value)
+
+
+def _float(value: Any) -> Any:
+    if value is None:
+        return None
+    if isinstance(value, tuple | list) or hasattr(value, "x"):
+        return [float(sp.N(c, 17)) for c in value]
+    return float(sp.N(value, 17))
+
+
+def _pair(out: dict, name: str, value: Any) -> None:
+    out[name] = _exact(tuple(value) if isinstance(value, tuple) else value)
+    out[f"{name}_float"] = _float(value)
+
+
+def segment_json(seg: Segment) -> dict[str, Any]:
+    out: dict[str, Any] = {"index": seg.index, "parent": seg.parent, "bounces": seg.depth}
+    _pair(out, "origin", seg.ray.origin)
+    _pair(out, "direction", seg.ray.direction)
+    _pair(out, "weight", seg.weight)
+    out["crossings"] = [
+        {
+            "object": c.primitive.name,
+            "t": [to_sympy_str(t) for t in c.crossings],
+            "verdict": c.verdict,
+        }
+        for c in seg.candidates
+    ]
+    out["hit"] = seg.hit.name if seg.hit else None
+    out["material"] = seg.hit.material.kind if seg.hit else None
+    _pair(out, "t", seg.t)
+    _pair(out, "point", seg.point)
+    _pair(out, "normal", seg.normal)
+    out["effect"] = seg.effect
+    if seg.shadows:
+        out["shadow_rays"] = [
+            {
+                "light": s.light.name,
+                "cast": s.cast,
+                "lit": s.cast and s.blocker is None,
+                "blocked_by": s.blocker.name if s.blocker else None,
+                "s": _exact(s.s),
+                "cos_theta": _exact(s.cos),
+                "cos_theta_float": _float(s.cos),
+            }
+            for s in seg.shadows
+        ]
+    if seg.fresnel:
+        _pair(out, "reflectance", seg.fresnel[0])
+        _pair(out, "transmittance", seg.fresnel[1])
+    _pair(out, "colour", seg.colour)
+    return out
+
+
+def trace_json(result: TraceResult, steps: bool = True, **extra: Any) -> dict[str, Any]:
+    """The path: each segment's origin, direction, hit, point and effect; the effects computed."""
+    out: dict[str, Any] = {"kind": "trace", **extra}
+    out["segments"] = [segment_json(s) for s in result.segments]
+    _pair(out, "colour", result.colour)
+    out["effects"] = list(result.effects)
+    out["effect_counts"] = result.counts.effects()
+    out["intersection_tests"] = result.counts.get("intersection", 0)
+    if steps:
+        show = partial(fmt, style="ascii")
+        out["steps"] = [
+            {"key": s.key, "text": step_sentence(s, show), "math": [show(m) for m in s.lines]}
+            for s in result.derivation
+        ]
+    return out
