@@ -125,7 +125,8 @@ def test_adaptive_plane_and_box_decisions_equal_exact(o, d, n, k):
     if got.certain[0]:
         assert (got.status[0] == "miss") == (code == 0)
         if code:
-            assert code // 10 == 2 and np.sign(t_in[0]) + 2 == code % 10
+            assert (code % 100) // 10 == 2 and np.sign(t_in[0]) + 2 == code % 10
+            assert (got.axis_in[0], got.axis_out[0]) == ((code // 100) % 10, code // 1000)
             assert abs(t_in[0] - want[0]) <= got.t_in.abs_bound()[0] + abs(want[0]) * 2**-53
     elif code == 0:
         assert np.isnan(t_in[0]) or not np.isnan(t_out[0])
@@ -173,6 +174,9 @@ def _certify(kind: str, O: np.ndarray, D: np.ndarray, obj: dict) -> None:
         bounds = adaptive.plane_block_bounds(O, D, obj["normal"], obj["offset"])[1:2]
     elif kind == "box":
         bounds = adaptive.box_block_bounds(O, D, obj["lo"], obj["hi"])[2:4]
+    elif kind == "reflect-sphere":
+        e = adaptive.reflect_sphere_bounds(O, D, obj["centre"], obj["r2"])[3]
+        bounds = (e, e, e)
     for i in np.flatnonzero(certain):
         code, want = _STUDY.exact_values(kind, O[i], D[i], obj)
         assert codes[i] == code, (kind, i, O[i], D[i])
@@ -190,7 +194,9 @@ def test_blocked_adaptive_sphere_certain_means_exact(problems):
     for O, D, centre, r2 in problems:
         # the same sphere, many rays: the problem's ray and its near neighbours
         shifts = np.array([0.0, 1e-15, -1e-15, 1e-9, -1e-9])[:, None] * (np.abs(O) + 1)
-        _certify("sphere", O + shifts, np.repeat(D, 5, axis=0), {"centre": centre, "r2": r2})
+        O5, D5, obj = O + shifts, np.repeat(D, 5, axis=0), {"centre": centre, "r2": r2}
+        _certify("sphere", O5, D5, obj)
+        _certify("reflect-sphere", O5, D5, obj)
 
 
 @SETTINGS
@@ -219,3 +225,32 @@ def test_blocked_adaptive_sphere_hard_decisions_fall_back():
     # the small far sphere is certain through its own bound, not just decided
     t0, t1, e0, e1, certain = adaptive.sphere_block_bounds(O[2:], D[2:], [0.0, 0, 0], 0.01)
     assert certain[0] and e0[0] < 1e-6 and t1[0] - t0[0] > 0.06  # t ≈ 1e7: 1e-13 relative
+
+
+@SETTINGS
+@given(vec, scaled(-6, 8), nonzero, scaled(), st.integers(0, 2**32 - 1))
+def test_spawned_rays_never_rehit_at_any_scale(centre, r, normal, offset, seed):
+    """pbrt's re-intersection test, coordinates 1e−8 to 1e8: 64 rays spawned, zero re-hits.
+
+    The sphere must be resolvable in doubles around its centre (r ≥ 1e−9·|C|): one smaller
+    than the spacing of doubles at C has no representable surface to leave.
+    """
+    centre, r = np.array(centre), abs(r) + 1e-8
+    if r < 1e-9 * np.abs(centre).max():
+        return
+    rng = np.random.default_rng(seed)
+    far = rng.choice([1.01, 1.5, 10, 1e3, 1e6], size=(64, 1))
+    O = centre + rng.normal(size=(64, 3)) * r * far
+    D = centre + rng.normal(size=(64, 3)) * r * rng.choice([0.3, 0.999999], size=(64, 1)) - O
+    t0, _ = kernels.sphere_hits(O, D, centre, r * r)
+    ok = t0 > 0
+    origin, R, _ = kernels.spawn_off_sphere(O[ok], D[ok], t0[ok], centre, r * r)
+    again = kernels.first_hit_ahead(*kernels.sphere_hits(origin, R, centre, r * r), 0.0)
+    assert np.isnan(again).all()
+    normal = np.array(normal)
+    Op = rng.normal(size=(64, 3)) * (np.abs(centre).max() + r)
+    Dp = rng.normal(size=(64, 3))
+    t = kernels.plane_hits(Op, Dp, normal, offset)
+    hit = t > 0
+    origin, R, _ = kernels.spawn_off_plane(Op[hit], Dp[hit], t[hit], normal, offset)
+    assert not (kernels.plane_hits(origin, R, normal, offset) >= 0).any()

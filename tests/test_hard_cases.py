@@ -186,6 +186,12 @@ def test_edge_graze_is_a_single_point():
     assert exact.result.status == "touch" and exact.result.entry.t == 1
     O, D = floats(ray.origin), floats(ray.direction)
     assert [x[0] for x in K.box_hits(O, D, ZERO, [1.0] * 3)] == [1.0, 1.0]
+    # the reciprocal test gets this one right too (1/0 = inf, z = 0.5 strictly inside) …
+    assert [x[0] for x in K.naive_box_hits(O, D, ZERO, [1.0] * 3)] == [1.0, 1.0]
+    # … but not the same graze along the box's face z = 1: (1 − 1)·(1/0) = NaN, a "miss"
+    O_face = np.array([[-1.0, 0.0, 1.0]])
+    assert [x[0] for x in K.box_hits(O_face, D, ZERO, [1.0] * 3)] == [1.0, 1.0]
+    assert np.isnan(K.naive_box_hits(O_face, D, ZERO, [1.0] * 3)[0][0])
     info = check_adaptive("box", {"ray": ray, "box": UNIT_BOX}, exact)
     assert info["fell_back"]  # a touch is an exact tie: floats can never certify it
     assert solve_in_mode("box", {"ray": ray, "box": UNIT_BOX}, "float").result.status == "touch"

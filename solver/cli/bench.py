@@ -126,13 +126,13 @@ def plot(rows: list[dict], path: Path) -> None:
         cost = 1 / r["rays_per_second"] if r["rays_per_second"] else r["seconds_per_solve"]
         if not cost:
             continue
-        err = max(r["max_rel_error"], 1e-20)
+        err = r["max_rel_error"] or 1e-50  # exact: 0 on a log axis
         ax.scatter(cost, err)
         ax.annotate(f"{r['kind']} {r['mode']}", (cost, err), fontsize=7)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("seconds per ray (vectorised) or per solve")
-    ax.set_ylabel("max relative error against exact (exact plotted at 1e-20)")
+    ax.set_ylabel("max relative error against exact (exact, 0, plotted at 1e-50)")
     fig.tight_layout()
     fig.savefig(path)
 

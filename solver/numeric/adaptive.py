@@ -395,3 +395,27 @@ def reflect_block_bounds(D, N):
 
 
 REFLECT_BOUND = _G128  # |R̃ᵢ − Rᵢ| ≤ γ₁₂₀ from L, n (γ₄ each), n·L (γ₁₃), R (γ₄₀), renormalising
+
+
+def reflect_sphere_bounds(O, D, centre, r2: float):
+    """Reflection at the first hit ahead: (t0, t1, R, bound on each |Rᵢ − R_exact,ᵢ|, certain).
+
+    The normal is n = (O − C) + tD, normalised; its error is at most
+    E = u|f| + |D|e_t + γ₂(|t||D| + |n|) (f = O − C, e_t the root's bound), so the unit normal
+    is within 2E/r and R within 8E/r + ``REFLECT_BOUND``. ``certain`` is the sphere's: a sure
+    hit is never a tangent, so n·L ≠ 0.
+    """
+    O, D = kernels._rows(O), kernels._rows(D)
+    c = np.asarray(centre, dtype=np.float64)
+    t0, t1, e0, e1, certain = sphere_block_bounds(O, D, c, r2)
+    ahead0 = t0 >= 0
+    t = np.where(ahead0, t0, np.where(t1 >= 0, t1, np.nan))
+    e_t = np.where(ahead0, e0, e1)
+    f = O - c
+    n = f + t[:, None] * D
+    R, _, _ = reflect_block_bounds(D, n)
+    norm = lambda v: np.sqrt((v * v).sum(axis=1))  # noqa: E731
+    dn = norm(D)
+    E = kernels.U * norm(f) + dn * e_t + _G4 * (np.abs(t) * dn + norm(n))
+    bound = (8 * (1 + _G8)) * E / np.sqrt(r2) + REFLECT_BOUND
+    return t0, t1, R, bound, certain

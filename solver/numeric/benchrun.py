@@ -32,7 +32,11 @@ def codes_from_solution(sol: Solution) -> tuple[int, list[float]]:
             return 0, [math.nan, math.nan]
         status = 1 if r.status == "touch" else 2
         ts = [float(sp.N(r.entry.t, 20)), float(sp.N(r.exit.t, 20))]
-        return 10 * status + sign(r.entry.t) + 2, ts
+        faces = sum(
+            scale * (e.faces[0].axis if len(e.faces) == 1 else 3)
+            for e, scale in ((r.entry, 100), (r.exit, 1000))
+        )
+        return 10 * status + sign(r.entry.t) + 2 + faces, ts
     if isinstance(r, SphereResult):
         if not r.roots:
             return 0, [math.nan, math.nan]

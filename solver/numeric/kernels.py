@@ -365,7 +365,8 @@ def spawn_off_sphere(
     any ray for which ``first_hit_ahead(*sphere_hits(origin, R, centre, r2), 0.0)`` is not NaN
     is pushed twice as far again until it is, so a reflected ray never re-hits the sphere it
     leaves in this arithmetic (checked, not hoped). Rays that leave inwards (grazing, n·R ≤ 0)
-    are left at the offset point.
+    are left at the offset point. The sphere must be resolvable around its centre (r well above
+    the spacing of doubles at C, say r ≥ 1e−9·|C|): a smaller one has no surface to leave.
     """
     r = float(np.sqrt(r2))
     P, err = sphere_points(O, D, t, centre, r)

@@ -153,6 +153,17 @@ def _exact_reflect_sphere(code: int, roots: list, o, d, obj) -> tuple[int, list[
     return code, [k * u - li for u, li in zip(unit, light, strict=True)]
 
 
+def _face(ts: dict, t) -> int:
+    """The axis whose slab gives t, or 3 when two or three do (an edge or a corner)."""
+    axes = [i for i, x in ts.items() if x == t]
+    return axes[0] if len(axes) == 1 else 3
+
+
+def box_code(status: int, sign_in: int, nears: dict, fars: dict, t_in, t_out) -> int:
+    """A box's decisions as one number: status, the sign of t_in, the entry and exit faces."""
+    return 10 * status + sign_in + 2 + 100 * _face(nears, t_in) + 1000 * _face(fars, t_out)
+
+
 def _exact_one(kind: str, o, d, obj) -> tuple[int, list[float]]:
     code, values = exact_values(kind, o, d, obj)
     return code, [float(v) for v in values]
@@ -167,7 +178,7 @@ def exact_values(kind: str, o, d, obj) -> tuple[int, list]:
         t = (_fr(obj["offset"]) - _fdot(obj["normal"], o)) / nd
         return 10 * _sign(nd) + _sign(t) + 2, [t]
     if kind == "box":
-        t_in, t_out = Fraction(-(10**400)), Fraction(10**400)
+        nears, fars = {}, {}
         for i in range(3):
             p, v, lo, hi = _fr(o[i]), _fr(d[i]), _fr(obj["lo"][i]), _fr(obj["hi"][i])
             if v == 0:
@@ -175,11 +186,12 @@ def exact_values(kind: str, o, d, obj) -> tuple[int, list]:
                     return 0, [math.nan, math.nan]
                 continue
             ta, tb = (lo - p) / v, (hi - p) / v
-            t_in, t_out = max(t_in, min(ta, tb)), min(t_out, max(ta, tb))
+            nears[i], fars[i] = min(ta, tb), max(ta, tb)
+        t_in, t_out = max(nears.values()), min(fars.values())
         if t_in > t_out:
             return 0, [math.nan, math.nan]
         status = 1 if t_in == t_out else 2
-        return 10 * status + _sign(t_in) + 2, [t_in, t_out]
+        return box_code(status, _sign(t_in), nears, fars, t_in, t_out), [t_in, t_out]
     if kind in ("sphere", "reflect-sphere"):
         code, roots = _exact_sphere(o, d, obj)
         if kind == "sphere":
@@ -207,7 +219,7 @@ def mp_solve(kind: str, o, d, obj, dps: int = 50) -> tuple[int, list]:
             t = (m(obj["offset"]) - sum(x * m(y) for x, y in zip(n, o, strict=True))) / nd
             return 10 * _msign(nd) + _msign(t) + 2, [+t]
         if kind == "box":
-            t_in, t_out = m("-inf"), m("inf")
+            nears, fars = {}, {}
             for i in range(3):
                 p, v, lo, hi = m(o[i]), m(d[i]), m(obj["lo"][i]), m(obj["hi"][i])
                 if v == 0:
@@ -215,10 +227,12 @@ def mp_solve(kind: str, o, d, obj, dps: int = 50) -> tuple[int, list]:
                         return 0, [math.nan, math.nan]
                     continue
                 ta, tb = (lo - p) / v, (hi - p) / v
-                t_in, t_out = max(t_in, min(ta, tb)), min(t_out, max(ta, tb))
+                nears[i], fars[i] = min(ta, tb), max(ta, tb)
+            t_in, t_out = max(nears.values()), min(fars.values())
             if t_in > t_out:
                 return 0, [math.nan, math.nan]
-            return 10 * (1 if t_in == t_out else 2) + _msign(t_in) + 2, [t_in, t_out]
+            status = 1 if t_in == t_out else 2
+            return box_code(status, _msign(t_in), nears, fars, t_in, t_out), [t_in, t_out]
         if kind in ("sphere", "reflect-sphere"):
             f = [m(x) - m(c) for x, c in zip(o, obj["centre"], strict=True)]
             a = sum(m(x) ** 2 for x in d)
@@ -290,6 +304,7 @@ def _codes(kind: str, vals: tuple[np.ndarray, ...], b: Batch) -> tuple[np.ndarra
         t_in, t_out = vals
         status = np.where(np.isnan(t_in), 0, np.where(t_in == t_out, 1, 2))
         code = np.where(status == 0, 0, 10 * status + np.sign(np.nan_to_num(t_in)) + 2)
+        code = code + np.where(status == 0, 0, _float_faces(b, t_in, t_out))
         return code.astype(int), np.stack([t_in, t_out], axis=1)
     if kind == "sphere":
         t0, t1 = vals
@@ -305,6 +320,27 @@ def _codes(kind: str, vals: tuple[np.ndarray, ...], b: Batch) -> tuple[np.ndarra
         return code.astype(int), np.where((code == 0)[:, None], np.nan, R)
     (R, nl) = vals
     return np.sign(nl).astype(int), R
+
+
+def _float_faces(b: Batch, t_in: np.ndarray, t_out: np.ndarray) -> np.ndarray:
+    """100·(entry axis) + 1000·(exit axis) as :func:`box_code` has them, from float answers.
+
+    The face is the slab whose t (recomputed in float64) is nearest the answer; 3 where two
+    slabs give the answer exactly (the float path then reports an edge).
+    """
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ta = (b.obj["lo"] - b.O) / b.D
+        tb = (b.obj["hi"] - b.O) / b.D
+    flat = b.D == 0
+    near = np.where(flat, -np.inf, np.minimum(ta, tb))
+    far = np.where(flat, np.inf, np.maximum(ta, tb))
+    out = np.zeros(len(t_in), dtype=int)
+    for ts, t, scale in ((near, t_in, 100), (far, t_out, 1000)):
+        gap = np.abs(ts - t[:, None])
+        axis = np.argmin(np.where(np.isnan(gap), np.inf, gap), axis=1)
+        axis = np.where((gap == 0).sum(axis=1) > 1, 3, axis)
+        out += scale * axis
+    return out
 
 
 def float_mode(mode: str, b: Batch) -> tuple[np.ndarray, ...]:
@@ -338,7 +374,7 @@ def _reflect_sphere(b: Batch, naive: bool = False) -> tuple[np.ndarray, ...]:
     hits = kernels.naive_sphere_hits if naive else kernels.sphere_hits
     t0, t1 = hits(b.O, b.D, c, r2)
     t = kernels.first_hit_ahead(t0, t1, 0.0)
-    n = b.O + t[:, None] * b.D - c
+    n = b.O + t[:, None] * b.D - c if naive else (b.O - c) + t[:, None] * b.D
     if naive:
         n = n / np.sqrt(r2)
         R = kernels.naive_reflect_dirs(b.D, n)
@@ -347,13 +383,8 @@ def _reflect_sphere(b: Batch, naive: bool = False) -> tuple[np.ndarray, ...]:
 
 
 def reflect_sphere_adaptive(b: Batch) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
-    """Sure roots (:func:`.adaptive.sphere_block_bounds`), then the reflection there.
-
-    Certain where the sphere's decisions are; the hit is then never a tangent, so n·L ≠ 0.
-    """
-    t0, t1, _, _, certain = adaptive.sphere_block_bounds(b.O, b.D, b.obj["centre"], b.obj["r2"])
-    t = kernels.first_hit_ahead(t0, t1, 0.0)
-    R, _, _ = adaptive.reflect_block_bounds(b.D, b.O + t[:, None] * b.D - b.obj["centre"])
+    """Sure roots, then the reflection there (:func:`.adaptive.reflect_sphere_bounds`)."""
+    t0, t1, R, _, certain = adaptive.reflect_sphere_bounds(b.O, b.D, b.obj["centre"], b.obj["r2"])
     return (t0, t1, R), certain
 
 
