@@ -1,0 +1,142 @@
+"""Hostile inputs that expose problems in modules other developers own (check, scene, numeric).
+
+Each open one is marked xfail (strict) with the problem in its reason, so it turns into a failure
+the moment the fix lands and the mark must come off. The unmarked ones were found here and have
+been fixed by their owners; they stay as guards.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import time
+
+import pytest
+from hostile_support import assert_own_error, invoke
+
+from solver.errors import RaysolveError
+
+BASE_SCENE = """\
+name = "s"
+{top}
+ray = "(0, 1, 6) + t(0, 0, -1)"
+
+[material.shiny]
+kind = "{kind}"
+{material}
+
+[[object]]
+name = "ball"
+sphere = "x^2 + (y - 1)^2 + z^2 = 1"
+material = "shiny"
+
+[{light_open}light{light_close}]
+name = "lamp"
+position = "(3, 5, 5)"
+"""
+
+
+def _scene(top: str = "", kind: str = "mirror", material: str = "", array: bool = True) -> str:
+    return BASE_SCENE.format(
+        top=top,
+        kind=kind,
+        material=material,
+        light_open="[" if array else "",
+        light_close="]" if array else "",
+    )
+
+
+@pytest.mark.parametrize("answer", ["t = 2", "49"])
+def test_a_bare_t_answer_to_a_box_exercise_is_checked(answer):
+    result = invoke(["check", "box-example-1", answer])
+    assert result.exit_code in (0, 1), result.output
+    assert "internal error" not in result.output
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        _scene(top="ambient = nan"),
+        _scene(top="ambient = inf"),
+        _scene(top="background = [nan, 0, 0]"),
+        _scene(kind="glass", material="ior = nan"),
+        _scene(kind="glass", material="ior = -inf"),
+    ],
+    ids=["ambient-nan", "ambient-inf", "background-nan", "ior-nan", "ior-inf"],
+)
+def test_nan_and_inf_in_a_scene_are_refused(text, tmp_path):
+    from solver.scene.load import parse_scene
+
+    with pytest.raises(RaysolveError, match="finite"):
+        parse_scene(text, "scene.toml")
+    path = tmp_path / "scene.toml"
+    path.write_text(text, encoding="utf-8")
+    assert_own_error(invoke(["trace", str(path)]))
+
+
+@pytest.mark.xfail(
+    reason="solver/scene: [light] (a table) instead of [[light]] (an array of tables) says "
+    "\"light 1 has no setting 'n'\": it iterates the table's keys as if they were lights",
+    strict=True,
+)
+def test_a_light_table_instead_of_an_array_says_so():
+    from solver.scene.load import parse_scene
+
+    with pytest.raises(RaysolveError) as info:
+        parse_scene(_scene(array=False), "scene.toml")
+    assert "[[light]]" in str(info.value)
+
+
+@pytest.mark.xfail(
+    reason="solver/check: an answer with commas not in double quotes is split into extra "
+    "cells; the row is marked 'unreadable' with \"unbalanced brackets\" instead of saying "
+    "the answer must be quoted",
+    strict=True,
+)
+def test_an_unquoted_answer_in_a_batch_says_to_quote_it(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a.csv").write_text(
+        "student,exercise,answer\nada,plane-example,(5/3, 0, -4/3), behind\n", "utf-8"
+    )
+    invoke(["check", "--batch", "a.csv", "--report", "r.csv"])
+    row = next(csv.DictReader(io.StringIO((tmp_path / "r.csv").read_text("utf-8"))))
+    assert "quote" in row["error"]
+
+
+@pytest.mark.xfail(
+    reason="solver/check: a batch delimited by ';' or tabs (a spreadsheet's export) gets "
+    "'it has no student, exercise, answer column' instead of naming the delimiter",
+    strict=True,
+)
+@pytest.mark.parametrize("sep", [";", "\t"])
+def test_a_batch_with_another_delimiter_names_it(sep):
+    from solver.check.batch import run_batch
+
+    text = sep.join(["student", "exercise", "answer"]) + "\n"
+    with pytest.raises(RaysolveError, match="comma"):
+        run_batch(text)
+
+
+@pytest.mark.xfail(
+    reason="solver/cli/check.py: check --batch runs under the whole-command time limit "
+    "(friendly's default), so a long batch is stopped as 'this problem took longer than "
+    "N s'; it should use friendly(seconds=0) and limit each answer instead",
+    strict=True,
+)
+def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch):
+    import solver.check.batch as batch
+
+    real = batch.check_exercise
+
+    def slow(*args, **kwargs):
+        time.sleep(0.15)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(batch, "check_exercise", slow)
+    monkeypatch.setenv("RAYSOLVE_TIME_LIMIT", "0.5")
+    monkeypatch.chdir(tmp_path)
+    rows = "".join(f'ada,plane-example,"t = {n}/3"\n' for n in range(8))
+    (tmp_path / "a.csv").write_text("student,exercise,answer\n" + rows, "utf-8")
+    result = invoke(["check", "--batch", "a.csv", "--json"])
+    assert "took longer than" not in result.output
+    assert result.exit_code == 1  # every answer read and checked; all but t = 2/3 wrong
