@@ -133,6 +133,11 @@ def test_adaptive_command_says_why_it_falls_back(app, tmp_path):
         {"segment": 0, "decision": "whether the ray meets a sphere (tangent)"}
     ]
     assert [s["effect"] for s in out["segments"]] == ["matte"]
+    res = CliRunner().invoke(app, ["trace", str(f), "--mode", "adaptive", "--plain"])
+    assert " ".join(res.stderr.split()) == (
+        "adaptive: the error bounds cannot certify whether the ray meets a sphere (tangent) on "
+        "segment 1, so the path is traced exactly"
+    )
     res = CliRunner().invoke(app, ["trace", "tir-sphere", "--mode", "adaptive", "--plain"])
     assert res.exit_code == 0
     assert res.output.splitlines()[-1] == (

@@ -94,8 +94,8 @@ def register(app: typer.Typer) -> None:
             if not json:
                 seg, what = ft.uncertain[0]
                 err_console().print(
-                    f"adaptive: the float decision '{what}' on segment {seg + 1} is within the "
-                    "error margin, so the path is traced exactly",
+                    f"adaptive: the error bounds cannot certify {what} on segment {seg + 1}, "
+                    "so the path is traced exactly",
                     markup=False,
                 )
         result = Tracer(sc).trace(ray)
