@@ -108,6 +108,21 @@ def test_each_limit_has_its_own_message():
     assert len(seen) == len(fragments)
 
 
+def test_the_readme_section_on_mistakes_is_the_real_output(monkeypatch):
+    """docs/readme-hostile.md (the 20 commonest mistakes) is what the commands print today."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "hostile_readme", ROOT / "tools/hostile_readme.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    monkeypatch.setenv("COLUMNS", "100")
+    assert len(module.MISTAKES) == 20
+    doc = (ROOT / "docs" / "readme-hostile.md").read_text(encoding="utf-8")
+    assert module.render() == doc, "run python tools/hostile_readme.py and read the diff"
+
+
 # ----- bad batch files ----------------------------------------------------------------------------
 
 
