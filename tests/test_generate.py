@@ -30,8 +30,9 @@ from solver.render.documents import (
     render_document,
     write_document,
 )
-from solver.render.documents.model import row
+from solver.render.documents.model import item_view, rows
 from solver.render.documents.text import md_latex, sentence
+from solver.render.terminal import DerivationView
 
 GOLDEN = Path(__file__).parent / "golden"
 GOLDEN_IDS = ("plane-example", "box-example-2", "reflect-sphere-example-2")
@@ -79,11 +80,31 @@ def test_every_step_in_order_with_its_maths(documents, fmt):
             assert found >= 0, f"{ex_id}: step {step.key!r} missing or out of order in {fmt}"
             pos = found + len(said)
             for math in step.lines:
-                r = row(math, fmt)
-                for piece in (r.left, r.right, r.approx):
-                    found = doc.find(str(piece), pos)
-                    assert found >= 0, f"{ex_id}: a line of {step.key!r} is missing in {fmt}"
-                    pos = found + len(piece)
+                for r in rows(math, fmt):
+                    for piece in (r.left, r.right, r.approx):
+                        found = doc.find(str(piece), pos)
+                        assert found >= 0, f"{ex_id}: a line of {step.key!r} is missing in {fmt}"
+                        pos = found + len(piece)
+
+
+@pytest.mark.parametrize("ex_id", ALL_IDS)
+def test_documents_have_the_terminals_lines_of_working(ex_id):
+    # the terminal (80 columns) breaks a long chain a = b = c before each '='; every document
+    # shows the same lines, so nothing runs off a printed page
+    sol = catalogue.get(ex_id).solve()
+    terminal = DerivationView(sol.derivation).plain_text().split("\n\n")[1:]
+    for fmt in FORMATS:
+        view = item_view(exercise_item(catalogue.get(ex_id)), fmt, 0)
+        for step, block in zip(view.steps, terminal, strict=True):
+            assert len(step.rows) == len(block.splitlines()) - 1, (ex_id, step.key, fmt)
+
+
+def test_a_long_chain_is_one_row_per_equals_sign():
+    md = render_document([exercise_item(catalogue.get("reflect-example"))], "md", diagrams=False)
+    assert (
+        "\\vec{R} &= 2(\\vec{n} \\cdot \\vec{L})\\vec{n} - \\vec{L} \\\\\n"
+        " &= -\\frac{2}{\\sqrt{6}}(0, 1, 0) - "
+    ) in md
 
 
 @pytest.mark.parametrize("fmt", FORMATS)
@@ -176,6 +197,13 @@ def test_emit_solution_returns_text_or_writes(tmp_path):
         emit_solution(sol, "html", target, diagrams=False)
     emit_solution(sol, "tex", target, force=True, diagrams=False)
     assert target.read_text(encoding="utf-8").startswith(r"\documentclass")
+
+
+def test_a_missing_folder_names_the_document_and_writes_nothing(tmp_path):
+    text = render_document([exercise_item(catalogue.get("sphere-example"))], "md")
+    with pytest.raises(Exception, match=r"cannot write .*nodir/w\.md: the folder .*nodir does"):
+        write_document(text, tmp_path / "nodir" / "w.md")
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_unknown_format_is_a_clear_error():

@@ -36,3 +36,5 @@ def test_whole_catalogue_compiles(tmp_path):
     assert (tmp_path / "worked.pdf").read_bytes()[:5] == b"%PDF-"
     log = (tmp_path / "worked.log").read_text(errors="replace")
     assert "Missing character" not in log and "Undefined control sequence" not in log
+    # long chains such as R = 2(n·L)n − L = … are broken onto lines, so nothing runs off
+    assert "Overfull \\hbox" not in log, [ln for ln in log.splitlines() if "Overfull" in ln]

@@ -55,3 +55,65 @@ def test_save_plot_picks_the_format_and_never_overwrites(tmp_path):
     save_plot(sol, tmp_path / "p.svg", force=True)
     with pytest.raises(Exception, match="needs a .png or .svg"):
         save_plot(sol, tmp_path / "p.gif")
+
+
+def _label_boxes(fig):
+    """Every label's box in the saved picture, in pixels."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    ax = fig.axes[0]
+    return {t.get_text(): plot._label_box(fig, ax, t, renderer) for t in ax.texts}
+
+
+LONG_LABELS = (
+    "reflect-sphere-example-2",  # R = (−27/(19√14), −65/(19√14), −10/(19√14))
+    "practice-sphere-hard-s2-4",  # t = √66/11 + 3: (−2 + √66/11, 1 + 3√66/11, 1 − √66/11)
+    "practice-plane-hard-s3-6",  # t = (3 − 6√5)/19: (12√5/19 + 51/19, …)
+    "practice-plane-hard-s3-2",
+)
+
+
+@pytest.mark.parametrize("ex_id", list(catalogue.catalogue()) + list(LONG_LABELS[1:]))
+def test_labels_stay_inside_the_picture(ex_id):
+    from solver.practice import lookup
+
+    ex = lookup(ex_id) if ex_id.startswith("practice-") else catalogue.get(ex_id)
+    for titled in (True, False):
+        fig = plot.figure(ex.solve(), titled=titled)
+        width, height = fig.bbox.width, fig.bbox.height
+        for text, (x0, y0, x1, y1) in _label_boxes(fig).items():
+            assert x0 >= 0 and x1 <= width and y0 >= 0 and y1 <= height, (ex_id, text)
+
+
+def test_a_long_label_goes_onto_two_lines_where_it_was():
+    from solver.practice import lookup
+
+    fig = plot.figure(lookup("practice-sphere-hard-s2-4").solve())
+    texts = {t.get_text(): t.get_ha() for t in fig.axes[0].texts}
+    assert texts["t = √66/11 + 3:\n(−2 + √66/11, 1 + 3√66/11, 1 − √66/11)"] == "left"
+    assert plot._two_lines("R = (1, 2, 3)") == "R =\n(1, 2, 3)"
+    assert plot._two_lines("t = 4: (−2, −2, 7)") == "t = 4:\n(−2, −2, 7)"
+
+
+@pytest.mark.parametrize("ex_id", list(catalogue.catalogue()))
+def test_no_two_axes_along_one_line_of_the_screen(ex_id):
+    # seen from straight along an axis, two axes' ticks pile up on one line (as x and z did
+    # in plane-exercise-1 and box-exercise)
+    ax = plot.figure(catalogue.get(ex_id).solve()).axes[0]
+    right, up = plot._screen(plot._eye(ax.elev, ax.azim))
+    assert plot._axes_overlap(right, up) == 0.0, (ax.elev, ax.azim)
+
+
+def test_several_pictures_in_one_page_share_no_id():
+    import re
+    from collections import Counter
+
+    from solver.render.documents import exercise_item, render_document
+
+    ids = ("plane-example", "box-example-2", "sphere-example")
+    page = render_document([exercise_item(catalogue.get(i)) for i in ids], "html")
+    assert page.count("<svg ") == 3
+    defined = Counter(re.findall(r'\bid="([^"]+)"', page))
+    assert [k for k, n in defined.items() if n > 1] == []  # was figure_1, glyphs … in each
+    refs = set(re.findall(r'(?:xlink:href="#|url\(#)([^")]+)', page))
+    assert refs and refs <= set(defined)

@@ -139,3 +139,17 @@ def test_bad_input_exits_2(run, args, message):
     res = run(*args)
     assert res.exit_code == 2
     assert message in res.output
+
+
+def test_a_students_sheet_and_key_say_whose_they_are(run, tmp_path):
+    res = run(
+        "sphere", "-n", "1", "--seed", "42", "--student", "Ada Byron",
+        "-o", "sheet.md", "--answers", "key.tex", "--no-diagrams",
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    sheet = (tmp_path / "sheet.md").read_text(encoding="utf-8")
+    key = (tmp_path / "key.tex").read_text(encoding="utf-8")
+    assert sheet.startswith("# Practice: a ray and a sphere, notes level, seed 42, for Ada Byron\n")
+    assert "\\section*{Answer key: a ray and a sphere, notes level, seed 42, for Ada Byron}" in key
+    res = run("sphere", "-n", "1", "--seed", "42", "--format", "md")
+    assert res.output.startswith("# Practice: a ray and a sphere, notes level, seed 42\n")

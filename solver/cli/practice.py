@@ -141,30 +141,31 @@ def register(app: typer.Typer) -> None:
         problems = practice_set(kind.value, level.value, chosen, count, student)
         what = wording()["practice-titles"][kind.value]
         names = {"what": what, "level": level.value, "seed": chosen}
+        whose = "-student" if student else ""  # a student's own variant says whose it is
+        if student:
+            names["student"] = student
         if json:
             print_json(_set_json(kind.value, level.value, chosen, student, problems))
         else:
-            _show_problems(problems, format, output, plain, force, names, count, student)
+            _show_problems(problems, format, output, plain, force, names, count)
         if answers is not None:
             from ..practice.sheet import cli_words
 
             fmt = _format_of(answers)
-            key = _answer_key(problems, fmt, cli_words("answers-title", **names), diagrams)
+            title = cli_words(f"answers-title{whose}", **names)
+            key = _answer_key(problems, fmt, title, diagrams)
             _write(key, answers, fmt, force)
             err_console().print(cli_words("answers-written", path=answers), markup=False)
 
 
-def _show_problems(problems, fmt, output, plain, force, names, count, student) -> None:
+def _show_problems(problems, fmt, output, plain, force, names, count) -> None:
     from ..practice.sheet import ProblemList, cli_words, render_sheet
 
-    heading = (
-        cli_words("heading-student", count=count, student=student, **names)
-        if student
-        else cli_words("heading", count=count, **names)
-    )
+    whose = "-student" if "student" in names else ""
+    heading = cli_words(f"heading{whose}", count=count, **names)
     doc_fmt = fmt.value if fmt is not None else (_format_of(output) if output else None)
     if doc_fmt is not None:
-        text = render_sheet(problems, doc_fmt, cli_words("sheet-title", **names))
+        text = render_sheet(problems, doc_fmt, cli_words(f"sheet-title{whose}", **names))
     else:
         text = ProblemList(heading, problems, plain=plain or output is not None).plain_text()
     if output is not None:

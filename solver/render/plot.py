@@ -6,10 +6,12 @@ notebook's own backend is left alone.
 
 from __future__ import annotations
 
+import hashlib
 import io
 import itertools
 import math
 import os
+import re
 import textwrap
 from dataclasses import dataclass, field
 from typing import IO, Any
@@ -19,7 +21,7 @@ import sympy as sp
 from matplotlib import rc_context
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" projection)
+from mpl_toolkits.mplot3d import Axes3D, proj3d  # noqa: F401  (Axes3D registers "3d")
 
 from ..core.results import Solution
 from ..printing import fmt
@@ -74,13 +76,17 @@ class _Scene:
     lines: list[np.ndarray] = field(default_factory=list)
     facing: list[np.ndarray] = field(default_factory=list)
     faces: list[np.ndarray] = field(default_factory=list)  # plane normals: not seen edge on
-    labels: list[tuple[np.ndarray, str, str]] = field(default_factory=list)
+    # each label: where, what, its colour, and the direction it should sit away from (an
+    # arrow's label goes past the tip, P₀'s behind the ray), or None
+    labels: list[tuple[np.ndarray, str, str, np.ndarray | None]] = field(default_factory=list)
 
     def see(self, *pts: np.ndarray) -> None:
         self.points.extend(pts)
 
-    def label(self, at: np.ndarray, text: str, color: str = "black") -> None:
-        self.labels.append((at, text, color))
+    def label(
+        self, at: np.ndarray, text: str, color: str = "black", away: np.ndarray | None = None
+    ) -> None:
+        self.labels.append((at, text, color, away))
 
 
 def _ray(ax, scene: _Scene, p0: np.ndarray, v: np.ndarray, t_end: float, t_back: float = 0.0):
@@ -90,7 +96,7 @@ def _ray(ax, scene: _Scene, p0: np.ndarray, v: np.ndarray, t_end: float, t_back:
     tip = 0.12 * (end - p0)
     ax.quiver(*(end - tip), *tip, color=_RAY, arrow_length_ratio=1.0, linewidth=1.8)
     ax.scatter(*p0, color=_RAY, s=18, depthshade=False)
-    scene.label(p0, "P₀", _RAY)
+    scene.label(p0, "P₀", _RAY, away=-v)
     if t_back < 0:
         back = p0 + t_back * v
         ax.plot(*zip(back, p0, strict=True), color=_RAY, linestyle="--", linewidth=1)
@@ -109,7 +115,7 @@ def _hit(ax, scene: _Scene, point: Any, t: Any) -> np.ndarray:
 
 def _arrow(ax, scene: _Scene, at: np.ndarray, d: np.ndarray, color: str, text: str) -> None:
     ax.quiver(*at, *d, color=color, arrow_length_ratio=0.18, linewidth=1.6)
-    scene.label(at + d, text, color)
+    scene.label(at + d, text, color, away=d)
     scene.see(at + d)
     scene.lines.append(0.7 * _unit(d))  # an arrow seen end on is a dot
 
@@ -239,7 +245,7 @@ def _draw_reflect(ax, scene: _Scene, solution: Solution) -> None:
     size = 2.0
     start = at - v * size * 1.3
     ax.quiver(*start, *(at - start), color=_RAY, arrow_length_ratio=0.15, linewidth=1.8)
-    scene.label(start, f"v = {_show(solution.problem['direction'])}", _RAY)
+    scene.label(start, f"v = {_show(solution.problem['direction'])}", _RAY, away=-v)
     ax.scatter(*at, color=_HIT, s=30, depthshade=False)
     scene.see(start, at)
     _plane_patch(ax, scene, at, n, size)
@@ -278,11 +284,24 @@ def _score(eye: np.ndarray, elev: float, scene: _Scene, size: float) -> float:
     s += 1.5 * sum(float(np.dot(f, eye)) for f in scene.facing)
     s += 0.5 * sum(abs(float(np.dot(f, eye))) for f in scene.faces)
     right, up = _screen(eye)
-    flat = [np.array([np.dot(p, right), np.dot(p, up)]) for p, _, _ in scene.labels]
+    flat = [np.array([np.dot(p, right), np.dot(p, up)]) for p, *_ in scene.labels]
     gaps = [float(np.linalg.norm(a - b)) for a, b in itertools.combinations(flat, 2)]
     if gaps:
         s += 2.0 * min(min(gaps) / size, 0.25)
+    s -= 3.0 * _axes_overlap(right, up)
     return s - abs(elev - 25) / 45
+
+
+def _axes_overlap(right: np.ndarray, up: np.ndarray) -> float:
+    """How nearly two of the x, y, z axes lie along one line on the screen (0 when every pair
+    is at least 30° apart): seen from straight along x, the x and z ticks pile up together."""
+    flat = [np.array([right[i], up[i]]) for i in range(3)]
+    worst = 0.0
+    for a, b in itertools.combinations(flat, 2):
+        la, lb = float(np.linalg.norm(a)), float(np.linalg.norm(b))
+        sine = abs(float(a[0] * b[1] - a[1] * b[0])) / (la * lb) if la * lb > 1e-9 else 0.0
+        worst = max(worst, 0.5 - sine)
+    return worst
 
 
 def _view(scene: _Scene, size: float) -> tuple[float, float]:
@@ -290,17 +309,25 @@ def _view(scene: _Scene, size: float) -> tuple[float, float]:
     return max(candidates, key=lambda ea: _score(_eye(*ea), ea[0], scene, size))
 
 
-def _place_labels(ax, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarray) -> None:
-    """Each label beside its point (on the side away from the edge of the picture), moved up
-    or down the screen until it clears the others."""
+def _place_labels(
+    ax, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarray
+) -> list[tuple[Any, np.ndarray]]:
+    """Each label beside its point (past an arrow's tip, else on the side away from the edge
+    of the picture), moved up or down the screen until it clears the others. Returns each
+    text with its point, for :func:`_fit_labels`."""
     right, up = _screen(eye)
     h, per_char = 0.11 * half, 0.05 * half
     centre = float(np.dot(mid, right))
     placed: list[tuple[float, float, float, float]] = []
-    for at, text, color in scene.labels:
+    texts: list[tuple[Any, np.ndarray]] = []
+    for at, text, color, away in scene.labels:
         x0, y0 = float(np.dot(at, right)), float(np.dot(at, up))
         w = per_char * (len(text) + 1)
         leftward = x0 > centre + 0.2 * half
+        if away is not None:
+            across, along = float(np.dot(away, right)), float(np.dot(away, up))
+            if abs(across) > 0.3 * math.hypot(across, along):  # not straight up or down
+                leftward = across < 0
         for k in (0, 1, -1, 2, -2, 3, -3, 4, -4):
             x, y = x0 + (-0.04 if leftward else 0.04) * half, y0 + k * h
             box = (x - w, y - h / 2, x, y + h / 2) if leftward else (x, y - h / 2, x + w, y + h / 2)
@@ -312,7 +339,7 @@ def _place_labels(ax, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarr
         pos = at + (x - x0) * right + (y - y0) * up
         if k:
             ax.plot(*zip(at, pos, strict=True), color=color, linewidth=0.5, alpha=0.6)
-        ax.text(
+        artist = ax.text(
             *pos,
             text,
             fontsize=8,
@@ -322,9 +349,77 @@ def _place_labels(ax, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarr
             ha="right" if leftward else "left",
             bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
         )
+        texts.append((artist, at))
+    return texts
 
 
-def _frame(ax, scene: _Scene) -> None:
+_MARGIN = 4.0  # pixels a label keeps from the edge of the picture
+
+
+def _label_box(fig, ax, text, renderer) -> tuple[float, float, float, float]:
+    """Where a 3-D label lands in the picture, in pixels (x0, y0, x1, y1)."""
+    x, y, _ = proj3d.proj_transform(*text.get_position_3d(), ax.get_proj())
+    px, py = ax.transData.transform((x, y))
+    ext = text.get_window_extent(renderer)  # its size; a Text3D's own position is not 2-D
+    w, hgt = ext.width, ext.height
+    x0 = {"left": px, "right": px - w, "center": px - w / 2}[text.get_ha()]
+    return x0, py - hgt / 2, x0 + w, py + hgt / 2
+
+
+def _overrun(fig, box: tuple[float, float, float, float]) -> tuple[float, float]:
+    """How far (pixels, signed) a box must move to lie inside the picture."""
+    width, height = fig.bbox.width, fig.bbox.height
+    dx = max(0.0, _MARGIN - box[0]) - max(0.0, box[2] - (width - _MARGIN))
+    dy = max(0.0, _MARGIN - box[1]) - max(0.0, box[3] - (height - _MARGIN))
+    return dx, dy
+
+
+def _two_lines(text: str) -> str:
+    """'t = 4: (…)' as 't = 4:' over '(…)'; 'R = (…)' as 'R =' over '(…)'."""
+    for sep in (": ", " = "):
+        head, found, rest = text.partition(sep)
+        if found and rest:
+            return f"{head}{found.rstrip()}\n{rest}"
+    return text
+
+
+def _fit_labels(fig, ax, texts: list[tuple[Any, np.ndarray]]) -> None:
+    """Bring back any label that runs off the picture (long exact values such as
+    R = (−27/(19√14), …) can): onto two lines where it is, else to the other side of its
+    point, else slid along the screen until it is inside."""
+    fig.canvas.draw()  # the layout fixes where the axes, and so the labels, are
+    renderer = fig.canvas.get_renderer()
+    right, up = _screen(_eye(ax.elev, ax.azim))
+    flip = {"left": "right", "right": "left", "center": "center"}
+    for text, at in texts:
+        if _overrun(fig, _label_box(fig, ax, text, renderer)) == (0.0, 0.0):
+            continue
+        pos, ha, words = np.array(text.get_position_3d()), text.get_ha(), text.get_text()
+        mirrored = 2 * at - pos + 2 * float(np.dot(pos - at, up)) * up  # across the point
+        tries = [(pos, ha, _two_lines(words)), (mirrored, flip[ha], words)]
+        tries.append((mirrored, flip[ha], _two_lines(words)))
+        for where, align, shown in [*tries, tries[0]]:
+            text.set_position_3d(where)
+            text.set_ha(align)
+            text.set_text(shown)
+            if _overrun(fig, _label_box(fig, ax, text, renderer)) == (0.0, 0.0):
+                break
+        else:  # on two lines where it was, slid inside
+            dx, dy = _overrun(fig, _label_box(fig, ax, text, renderer))
+            base = _label_box(fig, ax, text, renderer)
+            text.set_position_3d(pos + right)
+            per_right = _label_box(fig, ax, text, renderer)[0] - base[0]  # pixels per unit
+            text.set_position_3d(pos + up)
+            per_up = _label_box(fig, ax, text, renderer)[1] - base[1]
+            shift = pos.copy()
+            if abs(per_right) > 1e-9:
+                shift = shift + (dx / per_right) * right
+            if abs(per_up) > 1e-9:
+                shift = shift + (dy / per_up) * up
+            text.set_position_3d(shift)
+
+
+def _frame(ax, scene: _Scene) -> list[tuple[Any, np.ndarray]]:
     """Equal scales on x, y, z around everything drawn, seen from the best of a few eyes."""
     pts = np.array(scene.points)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
@@ -340,7 +435,7 @@ def _frame(ax, scene: _Scene) -> None:
     ax.tick_params(labelsize=7)
     elev, azim = _view(scene, 2 * half)
     ax.view_init(elev=elev, azim=azim)
-    _place_labels(ax, scene, _eye(elev, azim), half, mid)
+    return _place_labels(ax, scene, _eye(elev, azim), half, mid)
 
 
 def figure(solution: Solution, titled: bool = True) -> Figure:
@@ -352,9 +447,10 @@ def figure(solution: Solution, titled: bool = True) -> Figure:
     ax = fig.add_subplot(projection="3d")
     scene = _Scene()
     _DRAW[solution.kind](ax, scene, solution)
-    _frame(ax, scene)
+    texts = _frame(ax, scene)
     if titled:
         fig.suptitle(textwrap.fill(title(solution.derivation, _show), 80), fontsize=9)
+    _fit_labels(fig, ax, texts)
     return fig
 
 
@@ -389,6 +485,16 @@ def solution_svg(solution: Solution, titled: bool = True) -> str:
     buf = io.BytesIO()
     _save(solution, buf, "svg", titled)
     text = buf.getvalue().decode("utf-8")
-    svg = text[text.find("<svg") :]
+    svg = _own_ids(text[text.find("<svg") :])
     label = 'role="img" aria-label="Diagram of the ray and the object"'
     return svg.replace("<svg ", f"<svg {label} ", 1)
+
+
+_ID_REFS = re.compile(r'(\bid="|xlink:href="#|href="#|url\(#)([^")]+)')
+
+
+def _own_ids(svg: str) -> str:
+    """The SVG's ids (figure_1, its glyphs and clip paths) prefixed by a hash of the picture,
+    so that several pictures in one HTML page never share an id (or borrow another's glyph)."""
+    prefix = "rs" + hashlib.sha256(svg.encode("utf-8")).hexdigest()[:8] + "-"
+    return _ID_REFS.sub(lambda m: m[1] + prefix + m[2], svg)

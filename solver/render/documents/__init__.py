@@ -194,6 +194,9 @@ def write_document(text_or_bytes: str | bytes, path, force: bool = False) -> Pat
     relative path, which GitHub, Jupyter and Obsidian all render.
     """
     target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    if not folder.is_dir():  # before any picture beside it is written
+        raise RaysolveError(f"cannot write {target}: the folder {folder} does not exist")
     files: list[tuple[Path, bytes]] = []
     data = text_or_bytes
     if isinstance(data, str) and target.suffix.lower() in (".md", ".markdown"):

@@ -14,7 +14,7 @@ from markupsafe import Markup
 from ...core.working import Approx, Eq
 from ...printing import fmt as print_fmt
 from ...printing import to_latex
-from ..terminal import needs_decimal
+from ..terminal import decimal_of, needs_decimal
 from .text import TEXT, heading, md_latex, sentence
 
 
@@ -74,6 +74,38 @@ def row(math: Any, fmt: str) -> Row:
     return Row("", "", show(math), approx)
 
 
+# Documents break a long chain a = b = c … where the terminal does at its usual width, so every
+# format shows the same lines of working as `raysolve` prints (and no line runs off a page).
+TERMINAL_WIDTH = 80
+
+
+def breaks(math: Any) -> bool:
+    """True when the terminal (80 columns, decimals shown) puts each '= …' of ``math`` on a
+    line of its own."""
+    if not (isinstance(math, Eq) and len(math.items) > 2):
+        return False
+    last = math.items[-1]
+    tail = f"   ≈ {decimal_of(last, 'unicode')}" if needs_decimal(last) else ""
+    return 4 + len(print_fmt(math, "unicode") + tail) > TERMINAL_WIDTH
+
+
+def rows(math: Any, fmt: str) -> tuple[Row, ...]:
+    """A line of working as the document's rows: one, or one per '=' of a long chain (the
+    decimal beside the last), aligned on the '='."""
+    if not breaks(math):
+        return (row(math, fmt),)
+    show = _maths(fmt)
+    last = math.items[-1]
+    approx = show(Approx(last)) if needs_decimal(last) else ""
+    pieces = math.items[1:]
+    out = []
+    for i, piece in enumerate(pieces):
+        rel = "" if isinstance(piece, Approx) else "="
+        left = show(math.items[0]) if i == 0 else ""
+        out.append(Row(left, rel, show(piece), approx if i == len(pieces) - 1 else ""))
+    return tuple(out)
+
+
 def anchor(text: str) -> str:
     return "".join(c if c.isalnum() else "-" for c in text.lower()).strip("-") or "item"
 
@@ -83,7 +115,8 @@ def item_view(item: Any, fmt: str, index: int, figure: dict[str, str] | None = N
     text = TEXT[fmt]
     derivation = item.solution.derivation
     steps = tuple(
-        StepView(s.key, sentence(s, fmt), tuple(row(m, fmt) for m in s.lines)) for s in derivation
+        StepView(s.key, sentence(s, fmt), tuple(r for m in s.lines for r in rows(m, fmt)))
+        for s in derivation
     )
     errata = tuple(
         {"printed": text(e.printed), "correct": text(e.correct), "why": text(e.why)}
