@@ -64,17 +64,24 @@ def import_everything() -> None:
 
 
 @contextmanager
-def tripwire() -> Iterator[list[tuple[str, str]]]:
-    """Record (event, detail) for anything executed or sympified from text while armed."""
+def tripwire(strict: bool = True) -> Iterator[list[tuple[str, str]]]:
+    """Record (event, detail) for anything executed or sympified from text while armed.
+
+    ``strict``: any string at all reaching sympy's parser is recorded (and refused); otherwise
+    only one holding a piece of a payload (sp.nsimplify parses the digits mpmath makes of a
+    number, which solver/practice relies on: not user text, but a parse all the same).
+    """
     import_everything()
     record: list[tuple[str, str]] = []
     original = sympy_parser.parse_expr
 
-    def refuse(text, *args, **kwargs):
-        record.append(("sympy.parse_expr", repr(text)[:200]))
-        raise AssertionError(f"user text reached sympy's parser: {text!r}")
+    def guarded(text, *args, **kwargs):
+        if strict or any(m in str(text) for m in MARKERS):
+            record.append(("sympy.parse_expr", repr(text)[:200]))
+            raise AssertionError(f"user text reached sympy's parser: {text!r}")
+        return original(text, *args, **kwargs)
 
-    sympy_parser.parse_expr = refuse
+    sympy_parser.parse_expr = guarded
     _armed.append(record)
     try:
         yield record

@@ -251,6 +251,16 @@ SOLVING = [
     ["reflect", "--ray", "(5, 1, 1) + t(-1, -1, -1)", "--sphere", "{}"],
     ["normal", "--sphere", "{}", "--point", "(0, 0, 4)"],
     ["normal", "--sphere", SPHERE, "--point", "{}"],
+    ["plane", "--ray", RAY, "--plane", PLANE, "--check", "{}"],
+    [
+        "sphere",
+        "--ray",
+        "(-3, 0, 0) + t(1, 1, 0)",
+        "--sphere",
+        "x^2 + y^2 + z^2 = 5",
+        "--check",
+        "{}",
+    ],
 ]
 CHECKING = [
     ["check", "plane-example", "{}"],
@@ -260,7 +270,30 @@ CHECKING = [
     ["check", "{}", "(5/3, 0, -4/3)"],
     ["exercise", "show", "{}"],
     ["generate", "{}"],
+    ["trace", "{}"],
 ]
+#: these build a practice problem, and solver/practice calls sp.nsimplify, which sends the digits
+#: mpmath makes of a number to sympy's parser: not user text, so only payloads are refused here
+PRACTICE = [["check", "practice-plane-notes-s1-1", "{}"]]
+
+
+@pytest.mark.parametrize("template", PRACTICE, ids=lambda t: " ".join(t))
+def test_injection_through_practice_problems(template, empty_cwd):
+    with tripwire(strict=False) as executed:
+        for payload in PAYLOADS:
+            assert_own_error(invoke(_fill(template, payload)))
+    assert executed == []
+    assert _no_files(empty_cwd) == []
+
+
+def test_injection_as_a_student_name_is_only_text(empty_cwd):
+    with tripwire(strict=False) as executed:
+        for payload in PAYLOADS:
+            result = invoke(["practice", "plane", "--student", payload, "-n", "1", "--seed", "1"])
+            assert result.exit_code == 0, result.output
+            assert "Traceback" not in result.output
+    assert executed == []
+    assert _no_files(empty_cwd) == []
 
 
 def _fill(template: list[str], payload: str) -> list[str]:
