@@ -38,3 +38,23 @@ def test_whole_catalogue_compiles(tmp_path):
     assert "Missing character" not in log and "Undefined control sequence" not in log
     # long chains such as R = 2(n·L)n − L = … are broken onto lines, so nothing runs off
     assert "Overfull \\hbox" not in log, [ln for ln in log.splitlines() if "Overfull" in ln]
+
+
+@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed")
+def test_a_long_practice_id_does_not_run_off_the_heading(tmp_path):
+    from solver.practice import practice_set
+
+    problems = practice_set("reflect-sphere", "hard", 5, 2, "Zoë O'Neil")
+    text = render_document([exercise_item(p) for p in problems], "tex", title="Key")
+    assert r"\hfill\allowbreak\mbox{}\hfill{\normalfont\small\texttt{" in text
+    (tmp_path / "key.tex").write_text(text, encoding="utf-8")
+    run = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "key.tex"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert run.returncode == 0, run.stdout[-3000:]
+    log = (tmp_path / "key.log").read_text(errors="replace")
+    assert "Overfull \\hbox" not in log  # the id went past the margin after \hfill
