@@ -119,3 +119,25 @@ def test_options_that_need_another_say_so():
         2,
         "raysolve: error: --no-diagrams goes with --format md, tex or html",
     )
+
+
+def test_nothing_is_written_when_the_answer_cannot_be_read(tmp_path):
+    picture = tmp_path / "z.png"
+    result = run(*SPHERE, "--plot", str(picture), "--check", "t = 1, (")
+    assert result.exit_code == 2
+    assert not picture.exists()
+
+
+def test_an_existing_output_is_refused_before_the_picture_is_drawn(tmp_path):
+    picture, doc = tmp_path / "z.png", tmp_path / "doc.md"
+    doc.write_text("mine")
+    result = run(*SPHERE, "--plot", str(picture), "--format", "md", "-o", str(doc))
+    assert result.exit_code == 2
+    assert "doc.md already exists; pass --force to overwrite it" in result.output
+    assert not picture.exists() and doc.read_text() == "mine"
+
+
+def test_check_and_format_together_are_refused():
+    result = run(*SPHERE, "--check", "(-2, 1, 0)", "--format", "md")
+    assert result.exit_code == 2
+    assert "--check prints a verdict; leave out --format" in result.output

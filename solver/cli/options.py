@@ -11,12 +11,14 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import wraps
+from pathlib import Path
 from typing import Annotated, Any, get_type_hints
 
 import typer
 
 from ..core.results import Solution
 from ..errors import RaysolveError
+from ..fileout import OutputExists
 from .common import JsonOpt, PlainOpt, console, print_json
 
 
@@ -144,20 +146,32 @@ def in_mode(solution: Solution, mode: Mode) -> Solution:
     return solve_in_mode(solution.kind, solution.problem, mode.value)
 
 
-def finish(solution: Solution, out: Output) -> None:
-    """Print, check, draw or write the solved problem as the options ask."""
+def _refuse(out: Output) -> None:
+    """Every option combination and every output file checked before anything is written."""
     if out.output is not None and out.format is None:
         raise RaysolveError("--output needs --format md, tex or html")
     if out.tolerance is not None and out.check is None:
         raise RaysolveError("--tolerance goes with --check ANSWER")
     if out.no_diagrams and out.format is None:
         raise RaysolveError("--no-diagrams goes with --format md, tex or html")
+    if out.check is not None and out.format is not None:
+        raise RaysolveError("--check prints a verdict; leave out --format (or check separately)")
+    if not out.force:
+        for path in (out.plot, out.output):
+            if path is not None and Path(path).exists():
+                raise OutputExists(f"{path} already exists; pass --force to overwrite it")
+
+
+def finish(solution: Solution, out: Output) -> None:
+    """Print, check, draw or write the solved problem as the options ask."""
+    _refuse(out)
+    verdict = _verdict(solution, out) if out.check is not None else None  # may refuse the answer
     if out.plot is not None:
         from ..render.documents import save_plot
 
         save_plot(solution, out.plot, out.force)
-    if out.check is not None:
-        _check(solution, out)
+    if verdict is not None:
+        _show_verdict(verdict, out)
         return
     if out.format is not None:
         from ..render.documents import emit_solution
@@ -183,20 +197,25 @@ def finish(solution: Solution, out: Output) -> None:
     console(out.plain).print(DerivationView(solution.derivation, plain=out.plain))
 
 
-def _check(solution: Solution, out: Output) -> None:
-    """--check ANSWER: the verdict, and exit code 0 when right, 1 when wrong."""
+def _verdict(solution: Solution, out: Output):
+    """--check ANSWER marked; an unreadable answer is bad input (one JSON object with --json)."""
     from ..check import check_solution
-    from ..check.verdict import verdict_json
-    from ..render.verdict import VerdictView
 
     try:
-        verdict = check_solution(solution, out.check, out.tolerance)
+        return check_solution(solution, out.check, out.tolerance)
     except RaysolveError as err:
         if out.json:  # bad input is still one JSON object, as with 'raysolve check --json'
             from ..check.jsonout import error_json
 
             print_json(error_json(out.check, str(err)))
         raise
+
+
+def _show_verdict(verdict, out: Output) -> None:
+    """The verdict, and exit code 0 when right, 1 when wrong."""
+    from ..check.verdict import verdict_json
+    from ..render.verdict import VerdictView
+
     if out.json:
         print_json(verdict_json(verdict))
     else:
