@@ -102,6 +102,12 @@ def test_bench_command_json_and_table():
             if (r["kind"], r["mode"], r["workload"]) == (kind, "f32 stable", "random")
         )
         assert f32["max_rel_error"] > 1e-9  # single precision really is single precision
+    # a reflected direction is a unit vector: its error is absolute, and at most 2
+    assert all(
+        r["max_rel_error"] <= 2
+        for r in rows
+        if r["kind"].startswith("reflect") and r["max_rel_error"] is not None
+    )
     adaptive = [r for r in rows if r["mode"] == "adaptive"]
     assert adaptive and all(r["wrong_decisions"] == 0 for r in adaptive)
     stable = [r for r in rows if r["mode"] == "f64 stable" and r["workload"] == "hard"]

@@ -276,13 +276,19 @@ def random_rows(
     c, v = np.concatenate(codes), np.concatenate(vals)
     same = c == ref_c
     per = [_best(lambda p=p: solve_in_mode(kind, p, "adaptive"), cold=True) for p in sample]
-    rps = study.rays_per_second(lambda: study.blocked_adaptive(big), rays, 1)
+    rates = study.rays_per_second(
+        {
+            "adaptive": lambda: study.blocked_adaptive(big),
+            **{label: lambda m=_RAW[label]: study.float_mode(m, big) for label in FLOAT_MODES},
+        },
+        rays,
+    )
     yield Row(
         kind,
         "adaptive",
         "random",
         _median(per),
-        rps,
+        rates["adaptive"],
         study.rel_errors(v, ref_v, same, kind),
         int((~same).sum()),
         n,
@@ -298,7 +304,6 @@ def random_rows(
             vals.append(vv)
         c, v = np.concatenate(codes), np.concatenate(vals)
         same = c == ref_c
-        rps = study.rays_per_second(lambda label=label: study.float_mode(_RAW[label], big), rays)
         one = _batch_of_first(batches[0])
         t1 = _best(lambda m=_RAW[label], one=one: study.float_mode(m, one), 5)
         yield Row(
@@ -306,7 +311,7 @@ def random_rows(
             label,
             "random",
             t1,
-            rps,
+            rates[label],
             study.rel_errors(v, ref_v, same, kind),
             int((~same).sum()),
             n,

@@ -444,13 +444,21 @@ def adaptive_mode(b: Batch) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
 # --- measuring ----------------------------------------------------------------------------
 
 
-def rays_per_second(fn: Callable[[], object], rays: int, repeats: int = 3) -> float:
-    best = math.inf
+def rays_per_second(
+    fns: dict[str, Callable[[], object]], rays: int, repeats: int = 5
+) -> dict[str, float]:
+    """Rays per second of each path: the best of ``repeats`` runs, the paths interleaved.
+
+    Interleaving (a, b, c, a, b, c, …) means a burst of load from another process falls on
+    every path alike, so their ratios stay honest on a busy machine.
+    """
+    best = dict.fromkeys(fns, math.inf)
     for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return rays / best
+        for name, fn in fns.items():
+            start = time.perf_counter()
+            fn()
+            best[name] = min(best[name], time.perf_counter() - start)
+    return {name: rays / t for name, t in best.items()}
 
 
 def median_seconds(fns: list[Callable[[], object]], repeats: int = 3) -> float:
@@ -469,13 +477,17 @@ def median_seconds(fns: list[Callable[[], object]], repeats: int = 3) -> float:
 def rel_errors(got: np.ndarray, want: np.ndarray, same: np.ndarray, kind: str = "") -> float:
     """The largest relative error over rows whose decisions agree (absolute where exact is 0).
 
-    For reflect the error is |R − R_exact| per component against |R_exact| = 1.
+    For reflections the error is |R − R_exact| per component against |R_exact| = 1.
     """
     got, want = got[same], want[same]
     ok = ~np.isnan(want)
     if not ok.any():
         return 0.0
-    scale = np.where(want[ok] != 0, np.abs(want[ok]), 1.0) if kind != "reflect" else 1.0
+    scale = (
+        np.where(want[ok] != 0, np.abs(want[ok]), 1.0)
+        if kind not in ("reflect", "reflect-sphere")
+        else 1.0
+    )
     return float(np.nanmax(np.abs(got[ok] - want[ok]) / scale))
 
 
