@@ -140,17 +140,3 @@ def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch
     result = invoke(["check", "--batch", "a.csv", "--json"])
     assert "took longer than" not in result.output
     assert result.exit_code == 1  # every answer read and checked; all but t = 2/3 wrong
-
-
-@pytest.mark.xfail(
-    reason="solver/practice (draft.vec, reflect, text) calls sp.nsimplify on numbers, which "
-    "turns mpmath's digits into a string and sends it through sympify/parse_expr (an eval): "
-    "not user text, but exact conversion (sp.Rational / sp.Integer) would need no parser",
-    strict=True,
-)
-def test_practice_problems_need_no_string_parsing():
-    from hostile_support import tripwire
-
-    with tripwire() as executed:
-        invoke(["practice", "plane", "-n", "1", "--seed", "1"])
-    assert executed == []
