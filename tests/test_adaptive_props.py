@@ -216,6 +216,23 @@ def test_blocked_adaptive_plane_box_reflect_certain_means_exact(rays, n, k):
     assert not got[4][0]
 
 
+def test_blocked_adaptive_box_ray_in_a_face_plane():
+    """Lying in the face x = 1 is inside that slab: a miss through another slab is certain,
+    a hit (an exact tie with the face) falls back."""
+    O = np.array([[1.0, -1, 0.5], [1.0, -1, 3.0], [1.0, -1, 0.5], [1.0, -1, 0.5]])
+    D = np.array([[0.0, 1, 0], [0.0, 1, 0], [0.0, 1, 0.125], [0.0, 1, 1]])
+    t_in, t_out, _, _, certain = adaptive.box_block_bounds(O, D, [0.0, 0, 0], [1.0, 1, 1])
+    assert list(certain) == [False, True, False, True]  # z: t in [−0.5, 0.5], y: [1, 2]
+    assert np.isnan(t_in).all()
+    unit = {"lo": np.zeros(3), "hi": np.ones(3)}  # 1123: hit ahead (23), in and out by y
+    assert [_STUDY.exact_values("box", o, d, unit)[0] for o, d in zip(O, D, strict=True)] == [
+        1123,
+        0,
+        1123,
+        0,
+    ]
+
+
 def test_blocked_adaptive_sphere_hard_decisions_fall_back():
     """A tangent and a ray starting on the sphere are exact ties: never certain."""
     O = np.array([[-5.0, 1, 0], [1.0, 0, 0], [-1e7, 0.095, 0]])

@@ -331,7 +331,8 @@ def _box_block(Ox, Oy, Oz, Dx, Dy, Dz, lo, hi):
         tb = (b - o) / d
         near, far = np.minimum(ta, tb), np.maximum(ta, tb)
         if flat.any():
-            inside = (a < o) & (o < b)  # lying in a face plane (o = a or b) falls back
+            # lying in a face plane (o = a or b) is inside the slab, but a hit falls back
+            inside = (a <= o) & (o <= b)
             unsure |= flat & ((o == a) | (o == b))
             outside |= flat & ((o < a) | (o > b))
             near[flat] = np.where(inside[flat], -np.inf, np.inf)
