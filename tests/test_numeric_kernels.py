@@ -126,3 +126,18 @@ def test_reflect_dirs_blocked_matches_row_by_row_across_blocks():
     assert np.all(np.abs(np.linalg.norm(R, axis=1) - 1) <= 4 * 2**-52)
     shared = K.reflect_dirs(D[:3], N[0])  # one normal for every ray
     assert np.array_equal(shared, K.reflect_dirs(D[:3], np.repeat(N[:1], 3, axis=0)))
+
+
+def test_spawn_off_a_sphere_smaller_than_the_spacing_of_doubles_never_rehits():
+    """r = 7.5e−9 at |C| ≈ 1e8 (spacing 1.5e−8): a ray that cannot be certified is NaN."""
+    rng = np.random.default_rng(2)
+    centre, r = np.array([1.2e8, -0.7e8, 0.4e8]), 7.5e-9
+    O = centre + rng.normal(size=(400, 3)) * r * 10
+    D = centre + rng.normal(size=(400, 3)) * r * 0.7 - O
+    t0, _ = K.sphere_hits(O, D, centre, r * r)
+    ok = t0 > 0
+    with np.errstate(all="ignore"):
+        origin, R, n = K.spawn_off_sphere(O[ok], D[ok], t0[ok], centre, r * r)
+        again = K.first_hit_ahead(*K.sphere_hits(origin, R, centre, r * r), 0.0)
+    leaving = np.einsum("ij,ij->i", R, n) > 0
+    assert np.isnan(again[leaving]).all()

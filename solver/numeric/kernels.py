@@ -345,15 +345,19 @@ def offset_ray_origin(P: Array, P_err: Array, N: Array, W: Array) -> Array:
 
 
 def _certify(origin: Array, push: Array, rehits) -> Array:
-    """Double the push wherever the kernel still re-hits (at most 60 rounds; almost never any)."""
+    """Double the push wherever the kernel still re-hits (at most 60 rounds; almost never any).
+
+    A ray that still re-hits after that (only on a surface too small to resolve in doubles) gets
+    a NaN origin: no ray, rather than one that re-hits.
+    """
     scale = np.ones(len(origin))
     for _ in range(60):
         bad = rehits(origin)
         if not bad.any():
-            break
+            return origin
         scale = np.where(bad, scale * 2, scale)
         origin = np.where(bad[:, None], origin + scale[:, None] * push, origin)
-    return origin
+    return np.where(rehits(origin)[:, None], np.nan, origin)
 
 
 def spawn_off_sphere(
@@ -365,8 +369,8 @@ def spawn_off_sphere(
     any ray for which ``first_hit_ahead(*sphere_hits(origin, R, centre, r2), 0.0)`` is not NaN
     is pushed twice as far again until it is, so a reflected ray never re-hits the sphere it
     leaves in this arithmetic (checked, not hoped). Rays that leave inwards (grazing, n·R ≤ 0)
-    are left at the offset point. The sphere must be resolvable around its centre (r well above
-    the spacing of doubles at C, say r ≥ 1e−9·|C|): a smaller one has no surface to leave.
+    are left at the offset point. On a sphere too small to resolve around its centre (r near
+    the spacing of doubles at C) a ray that cannot be certified gets a NaN origin.
     """
     r = float(np.sqrt(r2))
     P, err = sphere_points(O, D, t, centre, r)
