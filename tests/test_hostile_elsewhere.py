@@ -117,12 +117,6 @@ def test_a_batch_with_another_delimiter_names_it(sep):
         run_batch(text)
 
 
-@pytest.mark.xfail(
-    reason="solver/cli/check.py: check --batch runs under the whole-command time limit "
-    "(friendly's default), so a long batch is stopped as 'this problem took longer than "
-    "N s'; it should use friendly(seconds=0) and limit each answer instead",
-    strict=True,
-)
 def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch):
     import solver.check.batch as batch
 
@@ -140,3 +134,29 @@ def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch
     result = invoke(["check", "--batch", "a.csv", "--json"])
     assert "took longer than" not in result.output
     assert result.exit_code == 1  # every answer read and checked; all but t = 2/3 wrong
+
+
+def test_one_slow_answer_in_a_batch_is_stopped_in_its_row(tmp_path, monkeypatch):
+    import solver.check.batch as batch
+
+    real = batch.check_exercise
+
+    def slow_for_one(exercise, answer, *args, **kwargs):
+        if answer == "t = 1/3":
+            time.sleep(5)
+        return real(exercise, answer, *args, **kwargs)
+
+    monkeypatch.setattr(batch, "check_exercise", slow_for_one)
+    monkeypatch.setenv("RAYSOLVE_TIME_LIMIT", "0.3")
+    monkeypatch.chdir(tmp_path)
+    rows = 'ada,plane-example,"t = 1/3"\nbob,plane-example,"t = 2/3"\n'
+    (tmp_path / "a.csv").write_text("student,exercise,answer\n" + rows, "utf-8")
+    start = time.monotonic()
+    invoke(["check", "--batch", "a.csv", "--report", "r.csv"])
+    assert time.monotonic() - start < 3
+    report = list(csv.DictReader(io.StringIO((tmp_path / "r.csv").read_text("utf-8"))))
+    assert [r["status"] for r in report] == ["unreadable", "partly"]
+    assert report[0]["error"] == (
+        "this answer took longer than 0.3 s, so raysolve stopped it; "
+        "use smaller numbers or simpler expressions"
+    )

@@ -13,6 +13,7 @@ from typing import Any
 
 from ..catalogue import UnknownExercise
 from ..errors import RaysolveError
+from ..limits import time_limit
 from .engine import check_exercise
 from .feedback import expected_text, sentences
 from .jsonout import verdict_json
@@ -134,8 +135,9 @@ Checked = tuple[str, Verdict | None, str | None, str, str]
 def _check(exercise: str, answer: str, tolerance: float | None) -> Checked:
     """One distinct answer marked, its feedback written; whatever goes wrong stays in its row."""
     try:
-        verdict = check_exercise(exercise, answer, tolerance)
-        feedback, expected = " ".join(sentences(verdict)), expected_text(verdict)
+        with time_limit(what="answer"):  # one slow answer cannot stop the class
+            verdict = check_exercise(exercise, answer, tolerance)
+            feedback, expected = " ".join(sentences(verdict)), expected_text(verdict)
     except UnknownExercise as err:
         return "bad", None, str(err), "", ""
     except RaysolveError as err:

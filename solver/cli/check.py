@@ -9,6 +9,7 @@ import typer
 
 from ..errors import RaysolveError
 from ..fileout import OutputExists, write_atomic
+from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, fail, friendly, print_json
 
 EPILOG = (
@@ -23,7 +24,7 @@ def register(app: typer.Typer) -> None:
     """Add the ``check`` command to ``app``."""
 
     @app.command(epilog=EPILOG)
-    @friendly
+    @friendly(seconds=0)  # each answer has its own time limit, not the whole batch
     def check(
         exercise_id: Annotated[
             str | None, typer.Argument(metavar="ID", help="An id from 'exercise list'.")
@@ -102,7 +103,8 @@ def _single(exercise_id: str, answer: str, tolerance: float | None, as_json: boo
     from ..render.verdict import VerdictView
 
     try:
-        verdict = check_exercise(exercise_id, answer, tolerance)
+        with time_limit(what="answer"):
+            verdict = check_exercise(exercise_id, answer, tolerance)
     except RaysolveError as err:
         if as_json:
             print_json(error_json(answer, str(err), exercise_id))
