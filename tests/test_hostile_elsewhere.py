@@ -74,17 +74,14 @@ def test_nan_and_inf_in_a_scene_are_refused(text, tmp_path):
     assert_own_error(invoke(["trace", str(path)]))
 
 
-@pytest.mark.xfail(
-    reason="solver/scene: [light] (a table) instead of [[light]] (an array of tables) says "
-    "\"light 1 has no setting 'n'\": it iterates the table's keys as if they were lights",
-    strict=True,
-)
 def test_a_light_table_instead_of_an_array_says_so():
     from solver.scene.load import parse_scene
 
     with pytest.raises(RaysolveError) as info:
         parse_scene(_scene(array=False), "scene.toml")
-    assert "[[light]]" in str(info.value)
+    assert str(info.value) == (
+        "scene.toml:14: each light is a [[light]] table (two brackets), with its position in it"
+    )
 
 
 @pytest.mark.xfail(

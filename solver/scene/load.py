@@ -180,7 +180,12 @@ def parse_scene(text: str, source: str = "scene.toml") -> Scene:
             raise r.fail(
                 f"two objects are called {n!r}: give each its own name", "object", i, "name"
             )
-    lights = tuple(_light(r, i, lt) for i, lt in enumerate(data.get("light", [])))
+    light_tables = data.get("light", [])
+    if not isinstance(light_tables, list) or not all(isinstance(t, dict) for t in light_tables):
+        raise r.fail(
+            "each light is a [[light]] table (two brackets), with its position in it", "light"
+        )
+    lights = tuple(_light(r, i, lt) for i, lt in enumerate(light_tables))
     ray = _ray(r, data.get("ray"))
     camera = _camera(r, data.get("camera"))
     if ray is None and camera is None:
