@@ -84,12 +84,6 @@ def test_a_light_table_instead_of_an_array_says_so():
     )
 
 
-@pytest.mark.xfail(
-    reason="solver/check: an answer with commas not in double quotes is split into extra "
-    "cells; the row is marked 'unreadable' with \"unbalanced brackets\" instead of saying "
-    "the answer must be quoted",
-    strict=True,
-)
 def test_an_unquoted_answer_in_a_batch_says_to_quote_it(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "a.csv").write_text(
@@ -97,21 +91,25 @@ def test_an_unquoted_answer_in_a_batch_says_to_quote_it(tmp_path, monkeypatch):
     )
     invoke(["check", "--batch", "a.csv", "--report", "r.csv"])
     row = next(csv.DictReader(io.StringIO((tmp_path / "r.csv").read_text("utf-8"))))
-    assert "quote" in row["error"]
+    assert row["status"] == "bad"
+    assert row["error"] == (
+        "this row has more cells than the header: an answer with commas in it must be in "
+        'double quotes, as in "(5/3, 0, -4/3), behind"'
+    )
 
 
-@pytest.mark.xfail(
-    reason="solver/check: a batch delimited by ';' or tabs (a spreadsheet's export) gets "
-    "'it has no student, exercise, answer column' instead of naming the delimiter",
-    strict=True,
-)
 @pytest.mark.parametrize("sep", [";", "\t"])
 def test_a_batch_with_another_delimiter_names_it(sep):
     from solver.check.batch import run_batch
 
     text = sep.join(["student", "exercise", "answer"]) + "\n"
-    with pytest.raises(RaysolveError, match="comma"):
+    with pytest.raises(RaysolveError) as info:
         run_batch(text)
+    name = "';'" if sep == ";" else "tabs"
+    assert str(info.value).endswith(
+        f"it has no student, exercise, answer column (its header is split by {name}: save the "
+        "file as CSV with commas)"
+    )
 
 
 def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch):

@@ -85,42 +85,64 @@ def _header(names: Iterable[str]) -> dict[str, str]:
     return found
 
 
-def read_batch(text: str) -> tuple[list[str], list[tuple[int, dict[str, str]]]]:
-    """The columns and (line, cells) of each row of a CSV text with a header row."""
+def read_batch(text: str) -> tuple[list[str], list[tuple[int, dict[str, str]]], set[int]]:
+    """The columns, the (line, cells) of each row of a CSV text with a header row, and the lines
+    of the rows with more cells than the header (kept in an 'extra' column)."""
     reader = csv.DictReader(io.StringIO(text.lstrip("\ufeff")), restkey="extra")
     columns = [c for c in (reader.fieldnames or [])]
     missing = [n for n in REQUIRED if n not in _header(columns)]
     if missing:
         raise BatchError(
             f"the batch file needs a header row with the columns {', '.join(REQUIRED)} "
-            f"(in any order); it has no {', '.join(missing)} column"
+            f"(in any order); it has no {', '.join(missing)} column{_delimiter_hint(text)}"
         )
     rows = []
+    overflow: set[int] = set()
     for cells in reader:
         extra = cells.pop("extra", None)
         clean = {k: ("" if v is None else v) for k, v in cells.items()}
         if extra:
             clean["extra"] = ",".join(extra)
+            overflow.add(reader.line_num)
         rows.append((reader.line_num, clean))
     if "extra" in {k for _, c in rows for k in c} and "extra" not in columns:
         columns.append("extra")
-    return columns, rows
+    return columns, rows, overflow
+
+
+def _delimiter_hint(text: str) -> str:
+    """A header split by ';' or tabs (a spreadsheet's export) rather than commas: say so."""
+    lines = text.lstrip("\ufeff").splitlines()
+    first = lines[0] if lines else ""
+    for sep, name in ((";", "';'"), ("\t", "tabs")):
+        if sep in first and "," not in first:
+            return f" (its header is split by {name}: save the file as CSV with commas)"
+    return ""
+
+
+#: the error of a row with more cells than the header (an answer's commas not in quotes)
+UNQUOTED = (
+    "this row has more cells than the header: an answer with commas in it must be in double "
+    'quotes, as in "(5/3, 0, -4/3), behind"'
+)
 
 
 def run_batch(text: str, tolerance: float | None = None) -> Batch:
     """Check every row; a bad row is marked in its row and never stops the batch."""
-    columns, rows = read_batch(text)
+    columns, rows, overflow = read_batch(text)
     names = _header(columns)
     batch = Batch(columns)
     memo: dict[tuple[str, str], Checked] = {}
     for line, cells in rows:
         student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
         row = Row(line, cells, student, exercise, answer)
-        if not exercise:
+        if line in overflow:
+            row.error = UNQUOTED
+        elif not exercise:
             row.error = "the row has no exercise"
-        elif (exercise, answer) not in memo:
-            memo[(exercise, answer)] = _check(exercise, answer, tolerance)
-        if exercise:
+        else:
+            if (exercise, answer) not in memo:
+                memo[(exercise, answer)] = _check(exercise, answer, tolerance)
             row.status, row.verdict, row.error, row.feedback, row.expected = memo[
                 (exercise, answer)
             ]
