@@ -155,3 +155,30 @@ def test_output_to_a_folder_or_a_missing_folder_is_refused(tmp_path):
         write_atomic(tmp_path / "dir.md", "x", force=True)
     with pytest.raises(RaysolveError, match=r"the folder .*nowhere does not exist"):
         write_atomic(tmp_path / "nowhere" / "a.md", "x")
+
+
+def test_bench_plot_refuses_an_existing_file_before_it_runs(folder):
+    target = folder / "cost.png"
+    target.write_bytes(OLD)
+    result = invoke(["bench", "--problems", "100", "--rays", "1", "--plot", "cost.png"])
+    assert_own_error(result, "cost.png already exists; pass --force to overwrite it")
+    assert target.read_bytes() == OLD
+
+
+def test_bench_plot_is_written_whole_and_only_with_force(folder):
+    from solver.cli.bench import plot
+
+    rows = [
+        {"workload": "random", "max_rel_error": 1e-16, "rays_per_second": 1e7}
+        | {"seconds_per_solve": None, "kind": "sphere", "mode": "float"},
+        {"workload": "random", "max_rel_error": 0.0, "rays_per_second": None}
+        | {"seconds_per_solve": 1e-4, "kind": "sphere", "mode": "exact"},
+    ]
+    target = folder / "cost.png"
+    target.write_bytes(OLD)
+    with pytest.raises(RaysolveError, match="already exists; pass --force"):
+        plot(rows, target)
+    assert target.read_bytes() == OLD
+    plot(rows, target, force=True)
+    assert target.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
+    assert _leftovers(folder) == []

@@ -6,6 +6,7 @@ loads them.
 
 from __future__ import annotations
 
+import io
 import json
 import os
 from pathlib import Path
@@ -13,6 +14,9 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
+
+from ..fileout import OutputExists, write_atomic
+from .common import friendly
 
 if TYPE_CHECKING:
     from rich.table import Table
@@ -112,7 +116,7 @@ def table(rows: list[dict], title: str) -> Table:
     return t
 
 
-def plot(rows: list[dict], path: Path) -> None:
+def plot(rows: list[dict], path: Path, force: bool = False) -> None:
     """Error against time per ray, log–log, one point per kind and mode (random workload)."""
     import matplotlib
 
@@ -134,13 +138,16 @@ def plot(rows: list[dict], path: Path) -> None:
     ax.set_xlabel("seconds per ray (vectorised) or per solve")
     ax.set_ylabel("max relative error against exact (exact, 0, plotted at 1e-50)")
     fig.tight_layout()
-    fig.savefig(path)
+    buf = io.BytesIO()
+    fig.savefig(buf, format=path.suffix.lstrip(".").lower() or "png")
+    write_atomic(path, buf.getvalue(), force=force)  # never over a file without --force
 
 
 def register(app: typer.Typer) -> None:
     """Add the ``bench`` command to the app."""
 
     @app.command()
+    @friendly(seconds=0)  # a benchmark runs as long as it is asked to
     def bench(
         problems: Annotated[int, typer.Option(help="Random problems per kind.")] = 10_000,
         rays: Annotated[
@@ -151,6 +158,7 @@ def register(app: typer.Typer) -> None:
         plot_file: Annotated[
             Path | None, typer.Option("--plot", help="Draw error against time (log–log) to FILE.")
         ] = None,
+        force: Annotated[bool, typer.Option("--force", help="Overwrite the --plot file.")] = False,
     ) -> None:
         """Measure time and accuracy of exact, adaptive and float modes on this machine.
 
@@ -160,6 +168,8 @@ def register(app: typer.Typer) -> None:
 
         if problems < 100 or rays < 1:
             raise typer.BadParameter("--problems must be at least 100 and --rays at least 1")
+        if plot_file is not None and plot_file.exists() and not force:  # before the long run
+            raise OutputExists(f"{plot_file} already exists; pass --force to overwrite it")
         err = Console(stderr=True)
         with Progress(console=err, transient=True, disable=as_json) as progress:
             rows = run(problems, rays, seed, progress)
@@ -177,7 +187,7 @@ def register(app: typer.Typer) -> None:
             Console().print(table(rows, title))
         if plot_file is not None:
             try:
-                plot(rows, plot_file)
+                plot(rows, plot_file, force)
             except ImportError as e:
                 raise typer.BadParameter(
                     "--plot needs matplotlib: pip install 'raysolve[plot]'"
