@@ -90,3 +90,12 @@ def test_cli_stops_a_slow_problem_with_one_line_and_exit_2(monkeypatch):
         "use smaller numbers or simpler expressions\n"
     )
     assert "Traceback" not in result.output
+
+
+def test_long_running_commands_are_not_cut_by_the_problem_limit(tmp_path, monkeypatch):
+    """render draws pixels in float64 and bench measures: neither has one 'problem' to bound."""
+    monkeypatch.setenv("RAYSOLVE_TIME_LIMIT", "0.001")
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["render", "sample", "-o", "s.png", "--size", "64x48"])
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "s.png").read_bytes().startswith(b"\x89PNG")

@@ -105,7 +105,7 @@ def register(app: typer.Typer) -> None:
         console(plain).print(TraceView(result.derivation, plain=plain))
 
     @app.command(epilog=RENDER_EXAMPLE)
-    @friendly
+    @friendly(seconds=0)  # float64 pixels, no exact algebra: a big picture may take its time
     def render(
         scene: SceneArg,
         output: Annotated[Path, typer.Option("--output", "-o", help="The PNG file to write.")],
