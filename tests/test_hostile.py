@@ -211,6 +211,7 @@ def test_a_batch_of_10000_rows_reports_every_row_it_read(tmp_path, monkeypatch):
     assert counts["bad"] == 1429 + 1428  # no such exercise (2), and no exercise at all (4)
     assert sum(counts.values()) == 10_000
     assert "10000 rows" in result.stdout
+    assert "the first 200 of 7143 students" in " ".join(result.stdout.split())
 
 
 def test_report_cells_a_spreadsheet_would_run_are_escaped(tmp_path, monkeypatch):
@@ -234,13 +235,13 @@ def test_report_cells_a_spreadsheet_would_run_are_escaped(tmp_path, monkeypatch)
 
 
 @pytest.mark.slow
-def test_a_million_row_batch_is_read_and_reported_in_full():
-    """The slowest test here (about 15 s): a 10⁶-row file, every row in the report."""
-    from solver.check.batch import report_csv, run_batch
-
-    text = _rows(1_000_000)
-    batch = run_batch(text)
-    assert len(batch.rows) == 1_000_000
-    assert batch.exit_code == 2
-    report = report_csv(batch)
-    assert report.count("\n") == 1_000_001  # the header and every row, no row lost
+def test_a_million_row_batch_is_read_and_reported_in_full(tmp_path, monkeypatch):
+    """The slowest test here (about 30 s): a 10⁶-row file, every row in the report."""
+    monkeypatch.chdir(tmp_path)
+    _write(tmp_path / "big.csv", _rows(1_000_000).encode("utf-8"))
+    result = invoke(["check", "--batch", "big.csv", "--report", "report.csv", "--plain"])
+    assert result.exit_code == 2, result.output[-2000:]
+    assert "the first 200 of 714286 students" in " ".join(result.stdout.split())
+    with (tmp_path / "report.csv").open(encoding="utf-8", newline="") as f:
+        count = sum(1 for _ in csv.reader(f)) - 1
+    assert count == 1_000_000

@@ -70,8 +70,23 @@ def _shown(value, show, style: str) -> str:
     return show(value)
 
 
+#: the most rows a batch's terminal tables show; the report (--report) has every row
+MAX_SHOWN = 200
+
+
+def _more(count: int, what: str) -> str | None:
+    """The caption of a table cut at MAX_SHOWN rows."""
+    if count <= MAX_SHOWN:
+        return None
+    return f"the first {MAX_SHOWN} of {count} {what}: the report (--report FILE) has them all"
+
+
 class BatchView:
-    """A table per student and per exercise, the class's mistakes, and the bad rows."""
+    """A table per student and per exercise, the class's mistakes, and the bad rows.
+
+    A table longer than :data:`MAX_SHOWN` rows shows its first rows and says how many more the
+    report has, so a class of a million rows prints in seconds rather than many minutes.
+    """
 
     def __init__(self, batch: Batch, plain: bool = False):
         self.batch = batch
@@ -91,8 +106,9 @@ class BatchView:
             yield Text("")
             table = Table("line", "student", "exercise", "problem", title="Rows not marked")
             table.box = self._box
-            for r in bad:
+            for r in bad[:MAX_SHOWN]:
                 table.add_row(str(r.line), Text(r.student), Text(r.exercise), Text(r.error or ""))
+            table.caption = _more(len(bad), "rows not marked")
             yield table
         yield Text("")
         yield Text(
@@ -106,7 +122,7 @@ class BatchView:
         table = Table(what, "answers", "right", "score", "mean", "commonest mistake")
         table.title = f"By {what}"
         table.box = self._box
-        for g in groups:
+        for g in groups[:MAX_SHOWN]:
             table.add_row(
                 Text(g["name"]),  # a name such as '[/b]' is text, not markup
                 str(g["answers"]),
@@ -115,6 +131,7 @@ class BatchView:
                 f"{g['mean_score']:.2f}",
                 g["top_mistake"] or "",
             )
+        table.caption = _more(len(groups), f"{what}s")
         return table
 
     def _mistakes(self) -> Table:
