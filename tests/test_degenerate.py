@@ -211,24 +211,32 @@ def test_coincident_objects_are_named_as_coinciding(tmp_path):
     assert "coincide" in result.output
 
 
-@pytest.mark.xfail(
-    reason="solver/numeric: the float-mode view of a grazing reflection gives only the numbers "
-    "(R = (1.0, 0.0, 0.0)); it should say R = v, the light runs along the mirror",
-    strict=True,
-)
 def test_a_grazing_mirror_ray_is_said_in_words_in_float_mode():
     result = invoke(
         ["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--mode", "float", "--plain"]
     )
-    assert "runs along the mirror" in " ".join(result.stdout.split())
+    assert (
+        "n.L = 0: the light runs along the mirror's surface, so it is not turned at all: R = v."
+        in (" ".join(result.stdout.split()))
+    )
 
 
-@pytest.mark.xfail(
-    reason="solver/numeric: --plain in float mode still prints the unicode '·' in n·L and n·v",
-    strict=True,
-)
 def test_float_mode_plain_output_is_ascii():
     result = invoke(
         ["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--mode", "float", "--plain"]
     )
     assert result.stdout.isascii()
+    assert "    n.L = 0.0" in result.stdout
+
+
+@pytest.mark.parametrize(
+    ("ray", "sentence"),
+    [
+        ("(0, 0, 1) + t(1, 0, 0)", "the whole line lies in the plane."),
+        ("(0, 0, 2) + t(1, 0, 0)", "the ray is parallel to the plane"),
+    ],
+)
+def test_a_line_in_or_along_a_plane_is_said_in_words_in_float_mode(ray, sentence):
+    result = invoke(["plane", "--ray", ray, "--plane", "z = 1", "--mode", "float", "--plain"])
+    assert result.exit_code == 0
+    assert sentence in " ".join(result.stdout.split())

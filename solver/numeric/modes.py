@@ -40,7 +40,7 @@ from ..core import (
 from ..core.derivation import Derivation, Step, Working
 from ..core.exact import T
 from ..core.results import BoxEvent, BoxResult, Face
-from ..core.working import Sym, eq
+from ..core.working import Dot, Sym, eq
 from . import adaptive, kernels
 from .bounded import Bounded, BVec, to_float
 
@@ -49,7 +49,8 @@ KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
 REASONS = ("tangent", "first-root", "ahead", "parallel", "slab", "face", "touch", "grazing")
 
 _P, _R, _N = Sym("P", vector=True), Sym("R", vector=True), Sym("n", vector=True)
-_NV, _NL = Sym("n·v"), Sym("n·L")
+_NV = Dot(_N, Sym("v", vector=True))  # printed n·v, or n.v in --plain
+_NL = Dot(_N, Sym("L", vector=True))
 
 
 def F(x: float) -> sp.Float:
@@ -130,7 +131,19 @@ def mode_info(solution: Solution) -> dict[str, Any]:
 def _done(kind: str, problem: dict, result: Any, key: str, lines: list, **values: Any):
     w = _title(kind, problem)
     w.step(key, *lines, **values)
+    edge = _edge_case(result)
+    if edge:  # say in words what the numbers mean when it is an edge case (R = v, n·v = 0)
+        w.step(edge)
     return Solution(kind, problem, result, w.done())
+
+
+def _edge_case(result: Any) -> str | None:
+    """The exact engine's sentence for a float result's edge case, if it is one."""
+    if isinstance(result, ReflectResult) and result.reflected is not None and result.grazing:
+        return "reflect-grazing"
+    if isinstance(result, PlaneResult) and result.status in ("parallel", "contained"):
+        return f"plane-{result.status}"
+    return None
 
 
 def _fallback(kind: str, problem: dict, reason: str) -> Solution:
