@@ -199,16 +199,14 @@ def test_coincident_objects_in_a_scene_are_traced_without_error(tmp_path, shape,
     assert "Traceback" not in result.output
 
 
-@pytest.mark.xfail(
-    reason="solver/scene: two coincident objects tie at the same t and the first is taken "
-    "without a word; the working should say they coincide (or the loader refuse them)",
-    strict=True,
-)
 def test_coincident_objects_are_named_as_coinciding(tmp_path):
     path = tmp_path / "twins.toml"
     path.write_text(COINCIDENT.format(shape="sphere", value="x^2 + y^2 + z^2 = 1"), "utf-8")
     result = invoke(["trace", str(path), "--plain"])
-    assert "coincide" in result.output
+    assert (
+        "b is hit at the same t = 4: the surfaces meet or coincide there, so the path takes a, "
+        "listed first in the scene."
+    ) in " ".join(result.stdout.split())
 
 
 def test_a_grazing_mirror_ray_is_said_in_words_in_float_mode():

@@ -177,6 +177,13 @@ class Tracer:
             material=Sym(prim.material.kind),
             t=t,
         )
+        ties = [
+            c.primitive.name
+            for c in seg.candidates
+            if c.primitive is not prim and any(compare(u, t) == 0 for u in c.ahead)
+        ]
+        if ties:  # coincident or touching surfaces: say which one the path takes
+            w.step("scene-tie", others=Sym(", ".join(ties)), object=Sym(prim.name), t=t)
         seg.normal = self._normal(w, prim, seg.point)
         self.handlers[prim.material.kind](w, seg, children)
 
