@@ -37,7 +37,7 @@ REFUSED = [
     ),
     (
         ["reflect", "--direction", "(0, 0, 0)", "--mirror", "z = 0"],
-        "the ray's direction is the zero vector (0, 0, 0): it goes nowhere",
+        "the light's direction is the zero vector (0, 0, 0): it goes nowhere",
     ),
     (
         ["plane", "--ray", R, "--plane", "0x + 0y + 0z = 1"],
@@ -49,7 +49,7 @@ REFUSED = [
     ),
     (
         ["reflect", "--direction", "(1, 0, 0)", "--normal", "(0, 0, 0)"],
-        "the plane's normal is the zero vector",
+        "the mirror's normal is the zero vector (0, 0, 0): it has no direction",
     ),
     (
         ["sphere", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 0"],

@@ -60,7 +60,11 @@ def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane
     """Reflect light travelling along ``direction`` off a mirror plane (or a given normal)."""
     if (normal is None) == (mirror is None):
         raise GeometryError("give the mirror either as a plane or as a normal vector, not both")
+    if Vec3.of(direction).is_zero():
+        raise GeometryError("the light's direction is the zero vector (0, 0, 0): it goes nowhere")
     direction = Ray(Vec3(0, 0, 0), direction).direction  # validates: non-zero, real
+    if mirror is None and Vec3.of(normal).is_zero():
+        raise GeometryError("the mirror's normal is the zero vector (0, 0, 0): it has no direction")
     raw = mirror.normal if mirror is not None else Plane(normal).normal
     key = "reflect" if mirror is not None else "reflect-normal"
     w = Working(key, direction=direction, mirror=mirror, normal=raw)
