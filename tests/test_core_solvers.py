@@ -191,4 +191,4 @@ def test_box_zero_component_outside_its_slab_concludes_with_that_slab():
     solution = solve_box(Ray((0, 5, 0), (1, 0, 1)), Box((1, 1, 1), (2, 2, 2)))
     assert solution.result.status == "miss"
     assert solution.derivation.keys()[-1] == "box-miss-slab"
-    assert "box-miss" not in solution.derivation.keys()
+    assert "box-miss" not in solution.derivation.keys()  # noqa: SIM118 (a list of step keys)

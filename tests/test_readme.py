@@ -35,7 +35,8 @@ RUNNABLE = [
     block
     for block in BLOCKS
     if any(
-        c.startswith("raysolve ") and not re.search(r"[|>;]|&&", c) for c, _, _ in transcripts(block)
+        c.startswith("raysolve ") and not re.search(r"[|>;]|&&", c)
+        for c, _, _ in transcripts(block)
     )
 ]
 
