@@ -1,4 +1,5 @@
-"""Write docs/readme-hostile.md: the 20 commonest typing mistakes and what raysolve says to each.
+"""Write the README's section "When you type it wrong": the 20 commonest typing mistakes
+and what raysolve says to each.
 
 Every transcript is real: the command is run and its output pasted. tests/test_hostile.py re-runs
 them and compares. Run ``python tools/hostile_readme.py`` after changing a message.
@@ -139,8 +140,17 @@ def _cell(text: str) -> str:
     return text.replace("|", "\\|")
 
 
+START = "<!-- section: hostile (written by tools/hostile_readme.py) -->\n"
+END = "<!-- end: hostile -->"
+
+
+def section(readme: str) -> str:
+    """The part of README.md that this tool writes."""
+    return readme[readme.index(START) + len(START) : readme.index(END)]
+
+
 if __name__ == "__main__":
-    out = ROOT / "docs" / "readme-hostile.md"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(render(), encoding="utf-8")
-    print(f"wrote {out.relative_to(ROOT)}")
+    out = ROOT / "README.md"
+    text = out.read_text(encoding="utf-8")
+    out.write_text(text.replace(section(text), render()), encoding="utf-8")
+    print(f"wrote the mistakes section of {out.relative_to(ROOT)}")
