@@ -176,7 +176,7 @@ def equal(a: Any, b: Any) -> bool:
     if isinstance(a, Vec3) and isinstance(b, Vec3):
         return all(sign(x - y) == 0 for x, y in zip(a, b, strict=True))
     if isinstance(a, frozenset) and isinstance(b, frozenset):
-        return {(i, sp.nsimplify(v)) for i, v in a} == {(i, sp.nsimplify(v)) for i, v in b}
+        return a == b  # faces are (axis, exact value) pairs: sympy's canonical forms compare
     if isinstance(a, list) and isinstance(b, list):
         return len(a) == len(b) and all(any(equal(x, y) for y in b) for x in a)
     if isinstance(a, sp.Expr) and isinstance(b, sp.Expr):

@@ -272,14 +272,13 @@ CHECKING = [
     ["generate", "{}"],
     ["trace", "{}"],
 ]
-#: these build a practice problem, and solver/practice calls sp.nsimplify, which sends the digits
-#: mpmath makes of a number to sympy's parser: not user text, so only payloads are refused here
+#: these build a practice problem from the payload (an id or a student's name)
 PRACTICE = [["check", "practice-plane-notes-s1-1", "{}"]]
 
 
 @pytest.mark.parametrize("template", PRACTICE, ids=lambda t: " ".join(t))
 def test_injection_through_practice_problems(template, empty_cwd):
-    with tripwire(strict=False) as executed:
+    with tripwire() as executed:
         for payload in PAYLOADS:
             assert_own_error(invoke(_fill(template, payload)))
     assert executed == []
@@ -287,7 +286,7 @@ def test_injection_through_practice_problems(template, empty_cwd):
 
 
 def test_injection_as_a_student_name_is_only_text(empty_cwd):
-    with tripwire(strict=False) as executed:
+    with tripwire() as executed:
         for payload in PAYLOADS:
             result = invoke(["practice", "plane", "--student", payload, "-n", "1", "--seed", "1"])
             assert result.exit_code == 0, result.output

@@ -9,7 +9,7 @@ from typing import Any
 import sympy as sp
 
 from ..answers import equal
-from ..core.vector import Vec3
+from ..core.vector import Vec3, exact
 
 Check = Callable[[Any], bool]
 
@@ -40,7 +40,7 @@ def agrees(expect: dict[str, Any], found: dict[str, Any]) -> bool:
 
 
 def vec(*xs: Any) -> Vec3:
-    return Vec3(*(sp.nsimplify(x) for x in xs))
+    return Vec3(*(exact(x) for x in xs))
 
 
 def negative(value: sp.Expr) -> bool:

@@ -12,6 +12,7 @@ import math
 
 import sympy as sp
 
+from ..core.vector import exact
 from . import text
 from .draft import Draft, vec
 from .ids import Draw
@@ -46,8 +47,8 @@ def _mirror(d: Draw, m: V) -> str:
 
 
 def _unit(v) -> sp.Expr:
-    norm = sp.sqrt(sum(sp.nsimplify(x) ** 2 for x in v))
-    return vec(*(sp.nsimplify(x) / norm for x in v))
+    norm = sp.sqrt(sum(exact(x) ** 2 for x in v))
+    return vec(*(exact(x) / norm for x in v))
 
 
 def draw(d: Draw, level: str) -> Draft | None:

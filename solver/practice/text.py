@@ -10,14 +10,14 @@ from fractions import Fraction
 
 import sympy as sp
 
-from ..core.vector import AXES
+from ..core.vector import AXES, exact
 
 
 def number(value: sp.Expr, decimal: bool = False) -> str:
     """``3``, ``-1/2`` (``-0.5`` with ``decimal``), ``1/sqrt(6)``, ``-2*sqrt(3)``, ``sqrt(2)/3``."""
     if isinstance(value, int | Fraction):
         value = sp.Rational(value.numerator, value.denominator)
-    value = sp.nsimplify(value)
+    value = exact(value)
     if value.is_Rational:
         return _rational(value, decimal)
     q, rest = value.as_coeff_Mul()
