@@ -124,7 +124,10 @@ def register(app: typer.Typer) -> None:
         ] = None,
         answers: Annotated[
             Path | None,
-            typer.Option(help="Write the answer key with worked solutions (.md, .tex, .html)."),
+            typer.Option(
+                help="Write the answer key with worked solutions: .md, .tex or .html by the "
+                "file's name, plain text for any other name."
+            ),
         ] = None,
         force: Annotated[bool, typer.Option(help="Overwrite existing files.")] = False,
         diagrams: Annotated[
