@@ -14,6 +14,7 @@ from .tokens import Token, tokenize
 
 VARIABLES = ("x", "y", "z", "t")
 SYMBOLS: dict[str, sp.Symbol] = {name: sp.Symbol(name, real=True) for name in VARIABLES}
+X, Y, Z, T = (SYMBOLS[n] for n in VARIABLES)
 
 #: Words that end an expression (the objects' keywords); a grammar may add more.
 KEYWORDS = frozenset(

@@ -14,7 +14,8 @@ Grammar (``·``, ``×``, ``*`` and juxtaposition all multiply)::
                 | ('√' | 'sqrt') (atom | '-' atom)
 
 Values are exact: numbers are Rationals, only x, y, z, t become Symbols (real), square roots are
-of rational numbers only. Nothing here ever evaluates text.
+of rational numbers only. Nothing here ever evaluates text. :class:`Parser` takes its
+errors for the commonest slips from :mod:`.mistakes` and its operations from :mod:`.ops`.
 """
 
 from __future__ import annotations
@@ -26,21 +27,18 @@ from typing import TypeVar
 import sympy as sp
 
 from ..core.vector import Vec3
-from ..errors import LimitError, ParseError
-from . import ops
+from ..errors import LimitError
 from . import values as V
-from .cursor import KEYWORDS, SYMBOLS, VARIABLES, Cursor, Equation, Item, Located, Word
-from .lookalike import explain_name
+from .cursor import KEYWORDS, SYMBOLS, VARIABLES, Equation, Item, Located, Word
+from .cursor import T as T  # T, X, Y, Z: objects and forms import them from here
+from .cursor import X as X
+from .cursor import Y as Y
+from .cursor import Z as Z
+from .mistakes import Mistakes, superscript
+from .ops import Operators
 from .tokens import Token
 from .values import Term, Value, VecTerm, unwrap
 
-X, Y, Z, T = (SYMBOLS[n] for n in VARIABLES)
-
-_FUNCTIONS = frozenset(
-    {"sin", "cos", "tan", "exp", "log", "ln", "abs", "max", "min", "floor", "ceil", "norm"}
-    | {"symbol", "lambda", "eval", "exec", "import", "print", "open", "dot", "cross"}
-)
-_GREEK = frozenset({"λ", "μ", "α", "β", "σ", "θ", "lambda", "mu", "alpha", "s", "k", "u"})
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
 _VAR_DIGITS = re.compile(r"([xyzt])(\d+)\Z")
 _T = TypeVar("_T")
@@ -59,7 +57,7 @@ __all__ = [
 ]
 
 
-class Parser(Cursor):
+class Parser(Mistakes, Operators):
     """The grammar's rules as methods on a :class:`Cursor` (same constructor arguments).
 
     Build another grammar (answers, scenes) by calling :meth:`sequence`, :meth:`item`,
@@ -346,7 +344,7 @@ class Parser(Cursor):
             raise self.error(
                 f"unknown name '{name}'",
                 tok,
-                f"write {v}^{n} or {v}{_superscript(n)} for a power, or {n}{v} for {n} times {v}",
+                f"write {v}^{n} or {v}{superscript(n)} for a power, or {n}{v} for {n} times {v}",
             )
         if name in VARIABLES or all(c in VARIABLES for c in name):
             allowed = ", ".join(self.variables) if self.variables else "no variables"
@@ -367,152 +365,6 @@ class Parser(Cursor):
             f"raysolve knows {known + ', ' if known else ''}sqrt and √, and numbers such as "
             "1/2, 0.5 and 0·5",
         )
-
-    # ----- the mistakes students make most, each with how to write it ---------------------------
-
-    def _missing_operator(self, tok: Token) -> ParseError:
-        """Two values side by side where the second is a number: ``1 6``, ``(1 0 -2)``, ``x 2``."""
-        prev = self.previous
-        b = self.source(tok)
-        if prev is not None and prev.kind == "num":
-            a = self.source(prev)
-            if self._depth > 0:
-                return self.error(
-                    f"missing a comma between {a} and {b}",
-                    tok,
-                    "separate the components of a vector with commas, as in (1, 0, -2)",
-                )
-            return self.error(
-                f"a space inside a number, or a missing operator: '{a} {b}'",
-                tok,
-                f"write {a}{b} (a number has no spaces in it), or {a}*{b} for a product",
-            )
-        if prev is not None and prev.kind == "name" and prev.text in VARIABLES:
-            a = prev.text
-            return self.error(
-                f"missing '^' between {a} and {b}",
-                tok,
-                f"write {a}^{b} (or {a}{_superscript(b) if b.isdigit() else b}) for a power, "
-                f"or {b}{a} for {b} times {a}",
-            )
-        return self.error(
-            f"missing an operator before the number {b}",
-            tok,
-            "put an operator (+ − × /) between the parts",
-        )
-
-    def _no_equals(self, start: Token, lhs: Value) -> ParseError:
-        """An expression where an equation was wanted: the missing ``= 0`` (or ``= r²``)."""
-        end = self.peek().pos
-        shown = self.text[start.pos : end].strip()
-        if isinstance(lhs, VecTerm):
-            has_t = any(T in c.expr.free_symbols for c in lhs.items)
-            what = "a ray" if has_t else "a vector (a point or a normal)"
-            return self.error(
-                f"'{shown}' is {what}, not {self.what}: it has no '='", end, self.hint or None
-            )
-        if not lhs.expr.free_symbols & {X, Y, Z}:
-            return self.error(
-                f"'{shown}' has no '=' sign and no x, y or z, so it is not {self.what}",
-                end,
-                self.hint or None,
-            )
-        if self.what == "a sphere":
-            poly = sp.Poly(lhs.expr, X, Y, Z) if lhs.expr.free_symbols <= {X, Y, Z} else None
-            if poly is not None and poly.coeff_monomial(1) == 0:
-                hint = f"write {shown} = 16: the right side is r², the radius squared"
-            else:
-                hint = f"write {shown} = 0"
-        else:
-            hint = f"write {shown} = 0"
-        return self.error(f"'{shown}' has no '=' sign, so it is not an equation", end, hint)
-
-    def _known_mistake(self, tok: Token) -> tuple[str, str] | None:
-        """An unknown name that is a known slip: a look-alike letter, O for 0, NaN, r for r²,
-        another letter for the ray's t, a function raysolve does not have."""
-        name = tok.text
-        low = name.lower()
-        lookalike = explain_name(name)
-        if lookalike is not None:
-            return lookalike
-        prev = self.previous
-        if low == "e" and prev is not None and prev.kind == "num" and prev.end == tok.pos:
-            return (
-                f"'{self.source(prev)}e' has no digits after the e",
-                "write a power of ten as in 2.5e-3, or leave out the e",
-            )
-        if low == "n" and self.what == "a plane":
-            return (
-                "a plane needs a point as well as its normal n",
-                "write point (0, 0, 0) normal (1, 2, -1), or the plane's equation such as "
-                "x + 2y - z = 3",
-            )
-        if name in ("O", "o"):
-            return f"'{name}' is the letter {name}, not the number 0", "type the digit 0"
-        if name in ("l", "I"):
-            return f"'{name}' is the letter {name}, not the number 1", "type the digit 1"
-        if low in ("pi", "π", "e", "tau"):
-            return (
-                f"'{name}' is not supported: raysolve's numbers are exact fractions and square "
-                "roots",
-                "write numbers such as 2, -1/2, 0.5 or 1/√6",
-            )
-        if low.startswith(("root", "sqr", "squareroot")) or low in ("rt", "surd"):
-            digits = "".join(c for c in name if c.isdigit()) or "2"
-            return f"unknown name '{name}'", f"write a square root as sqrt({digits}) or √{digits}"
-        if low in _FUNCTIONS:
-            return (
-                f"'{name}' is a function raysolve does not have",
-                "raysolve reads numbers, x, y, z, t, + − × / ^, sqrt and √",
-            )
-        if low == "r" and self.what == "a sphere":
-            return (
-                "r is not a number here: the right side of a sphere's equation is r² itself",
-                "write x^2 + y^2 + z^2 = 16 for a radius of 4, or centre (0, 0, 0) radius 4",
-            )
-        if self.what == "a ray" and low not in self.words and (len(name) == 1 or low in _GREEK):
-            fixed = self.text[: tok.pos] + "t" + self.text[tok.end :]
-            return (
-                f"unknown name '{name}': raysolve calls the ray's parameter t",
-                f"write {fixed.strip()}",
-            )
-        return None
-
-    # ----- operations, with their errors placed at the operator ---------------------------------
-
-    def _add(self, a: Value, b: Value, tok: Token) -> Value:
-        if isinstance(a, Term) != isinstance(b, Term):
-            scalar = a if isinstance(a, Term) else b
-            if T in scalar.expr.free_symbols:  # (1, 0, 0) + t
-                raise self.error(
-                    "t must multiply the ray's direction vector",
-                    tok,
-                    "write a ray as (1, 0, 0) + t(1, 0, -2)",
-                )
-        return self._apply(tok, ops.add, a, b, -1 if tok.text == "-" else 1)
-
-    def _mul(self, a: Value, b: Value, tok: Token) -> Value:
-        return self._apply(tok, ops.mul, a, b)
-
-    def _div(self, a: Value, b: Value, tok: Token) -> Value:
-        return self._apply(tok, ops.div, a, b)
-
-    def _raise(self, base: Value, exponent: Value, tok: Token) -> Value:
-        return self._apply(tok, ops.power, base, exponent, tok.pos)
-
-    def _root(self, arg: Value, tok: Token) -> Term:
-        return self._apply(tok, ops.root, arg, tok.pos)  # type: ignore[return-value]
-
-    def _apply(self, tok: Token, op: Callable[..., Value], *args: object) -> Value:
-        try:
-            with V.sympy_guard():
-                return op(*args)
-        except ops.Problem as problem:
-            raise self.error(problem.message, tok, problem.hint) from None
-
-
-def _superscript(digits: str) -> str:
-    return "".join("⁰¹²³⁴⁵⁶⁷⁸⁹"[int(d)] for d in digits)
 
 
 @V.guarded

@@ -7,10 +7,14 @@ too big for the engine raises :class:`~solver.errors.LimitError` at once.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import sympy as sp
 
 from ..errors import LimitError
 from . import values as V
+from .cursor import Cursor, T
+from .tokens import Token
 from .values import Term, Value, VecTerm
 
 
@@ -112,3 +116,38 @@ def root(arg: Value, column: int) -> Term:
             "raysolve works with real numbers only"
         )
     return Term(sp.sqrt(value))
+
+
+class Operators(Cursor):
+    """The operations above as parser methods (a mixin of :class:`~solver.parse.expr.Parser`):
+    a :class:`Problem` becomes a ParseError placed at the operator's token."""
+
+    def _add(self, a: Value, b: Value, tok: Token) -> Value:
+        if isinstance(a, Term) != isinstance(b, Term):
+            scalar = a if isinstance(a, Term) else b
+            if T in scalar.expr.free_symbols:  # (1, 0, 0) + t
+                raise self.error(
+                    "t must multiply the ray's direction vector",
+                    tok,
+                    "write a ray as (1, 0, 0) + t(1, 0, -2)",
+                )
+        return self._apply(tok, add, a, b, -1 if tok.text == "-" else 1)
+
+    def _mul(self, a: Value, b: Value, tok: Token) -> Value:
+        return self._apply(tok, mul, a, b)
+
+    def _div(self, a: Value, b: Value, tok: Token) -> Value:
+        return self._apply(tok, div, a, b)
+
+    def _raise(self, base: Value, exponent: Value, tok: Token) -> Value:
+        return self._apply(tok, power, base, exponent, tok.pos)
+
+    def _root(self, arg: Value, tok: Token) -> Term:
+        return self._apply(tok, root, arg, tok.pos)  # type: ignore[return-value]
+
+    def _apply(self, tok: Token, op: Callable[..., Value], *args: object) -> Value:
+        try:
+            with V.sympy_guard():
+                return op(*args)
+        except Problem as problem:
+            raise self.error(problem.message, tok, problem.hint) from None
