@@ -31,7 +31,7 @@ def markdown(data: dict) -> str:
             r["workload"],
             r["mode"],
             _time(r["seconds_per_solve"]),
-            _num(r["rays_per_second"], "{:.3g}"),
+            r.get("note") or _num(r["rays_per_second"], "{:.3g}"),
             _num(r["max_rel_error"]),
             _num(r["wrong_decisions"], "{:d}"),
             _num(r["fallbacks"], "{:d}"),

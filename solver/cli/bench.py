@@ -36,7 +36,22 @@ def machine() -> dict:
             )
     except (OSError, StopIteration):
         pass
-    return {"cores": os.cpu_count(), "cpu": model, "python": platform.python_version()}
+    return {
+        "cores": os.cpu_count(),
+        "cpu": model,
+        "python": platform.python_version(),
+        "numba": _version("numba"),
+    }
+
+
+def _version(package: str) -> str | None:
+    """An installed package's version, without importing it (None when it is not installed)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(package)
+    except PackageNotFoundError:
+        return None
 
 
 def run(problems: int, rays: int, seed: int, progress=None) -> list[dict]:
@@ -107,7 +122,7 @@ def table(rows: list[dict], title: str) -> Table:
             r["workload"],
             r["mode"],
             _time(r["seconds_per_solve"]),
-            _num(r["rays_per_second"], "{:.3g}"),
+            r.get("note") or _num(r["rays_per_second"], "{:.3g}"),  # "not installed (…)"
             _num(r["max_rel_error"]),
             _num(r["wrong_decisions"], "{:d}"),
             _num(r["fallbacks"], "{:d}"),

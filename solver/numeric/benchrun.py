@@ -12,7 +12,7 @@ import sympy as sp
 from ..core import Box, Plane, Ray, Sphere, Vec3, reflect_off_sphere
 from ..core.exact import sign
 from ..core.results import BoxResult, PlaneResult, ReflectResult, Solution, SphereResult
-from . import study
+from . import benchcompiled, study
 from .modes import floats, mode_info, solve_in_mode
 from .study import Batch, Row
 
@@ -280,6 +280,7 @@ def random_rows(
         {
             "adaptive": lambda: study.blocked_adaptive(big),
             **{label: lambda m=_RAW[label]: study.float_mode(m, big) for label in FLOAT_MODES},
+            **benchcompiled.paths(kind, big),  # numba's sphere kernel, when installed
         },
         rays,
     )
@@ -317,6 +318,7 @@ def random_rows(
             n,
         )
         tick()
+    yield from benchcompiled.rows(kind, batches, ref_c, ref_v, rates)
     yield Row(kind, "f64 (solve)", "random", _median(per_float), None, None, None, len(sample))
     mp_err, mp_wrong = study.mp_errors(kind, batches[0], 10)
     mp_times = [

@@ -1,0 +1,136 @@
+"""The stable ray–sphere kernel compiled with numba: the formulas of :func:`.kernels.sphere_hits`,
+one loop over the rays instead of a dozen numpy passes over each block.
+
+numba is an optional extra (``pip install 'raysolve[fast]'``) and is imported only here; only
+``raysolve bench`` and the benchmarks import this module, so a plain solve never loads numba
+(or LLVM). Without numba, :func:`available` is False and :func:`why_not` says how to get it.
+
+The kernel does the same IEEE operations in the same order as the numpy kernel, with
+``fastmath=False`` (no reassociation, no fused multiply–add) and ``error_model="numpy"`` (a
+division by zero gives inf or NaN, as numpy's does, instead of raising), so its t0 and t1 are
+the numpy kernel's bit for bit. The one freedom is the sign of a zero: where both candidate roots
+are zeros of opposite sign numpy's own choice depends on the ray's place in its block (its SIMD
+body and its scalar tail pick different operands); this kernel always picks the second.
+
+Compiled code is cached on disk (``cache=True``) next to this file, or in numba's user cache
+when that folder is read-only (site-packages), or in ``NUMBA_CACHE_DIR``; when no folder is
+writable the kernels compile in memory, once a process (about a second).
+"""
+
+# ruff: noqa: E741 - O and D (origins, directions) as in kernels.py
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+try:
+    import numba
+except ImportError:  # the optional extra is not installed
+    numba = None
+
+INSTALL_HINT = "pip install 'raysolve[fast]'"
+
+_OPTIONS = {"fastmath": False, "error_model": "numpy", "nogil": True}
+
+
+def available() -> bool:
+    """True when numba is installed, so the compiled kernels can run."""
+    return numba is not None
+
+
+def why_not() -> str | None:
+    """Why the compiled kernels cannot run (None when they can), with the command that fixes it."""
+    return None if available() else f"numba is not installed ({INSTALL_HINT})"
+
+
+def _jit(fn: Callable | None = None, **options) -> Callable:
+    """``numba.njit(cache=True, fastmath=False, …)``, compiling in memory when no cache folder
+    is writable (numba raises RuntimeError at decoration then); the plain function without numba.
+    """
+
+    def wrap(f: Callable) -> Callable:
+        if numba is None:
+            return f
+        try:
+            return numba.njit(cache=True, **_OPTIONS, **options)(f)
+        except RuntimeError:  # "cannot cache function …: no locator available"
+            return numba.njit(cache=False, **_OPTIONS, **options)(f)
+
+    return wrap if fn is None else wrap(fn)
+
+
+prange = numba.prange if numba is not None else range  # numba sees numba.prange
+
+
+@_jit
+def _one_ray(ox, oy, oz, dx, dy, dz, cx, cy, cz, r2):
+    # f = O − C; a t² + 2b t + c = 0
+    fx, fy, fz = ox - cx, oy - cy, oz - cz
+    a = dx * dx + dy * dy + dz * dz
+    b = fx * dx + fy * dy + fz * dz
+    c = fx * fx + fy * fy + fz * fz - r2
+    # disc = a(r² − |l|²), l = f − (b/a)D the part of f across the ray
+    k = b / a
+    lx, ly, lz = fx - k * dx, fy - k * dy, fz - k * dz
+    disc = (r2 - (lx * lx + ly * ly + lz * lz)) * a
+    # −q = b + sign(b)√disc; the roots are q/a and c/q (sqrt of a negative is NaN: a miss)
+    s = math.copysign(math.sqrt(disc), b) + b
+    ta = -(s / a)
+    tb = -(c / s)
+    # as numpy's fmin/fmax: a NaN candidate gives the other (0/0 on a tangent from the surface)
+    t0 = ta if ta < tb or tb != tb else tb
+    t1 = ta if ta > tb or tb != tb else tb
+    return t0, t1
+
+
+@_jit
+def _serial(O, D, cx, cy, cz, r2, t0, t1):
+    for i in range(O.shape[0]):
+        t0[i], t1[i] = _one_ray(
+            O[i, 0], O[i, 1], O[i, 2], D[i, 0], D[i, 1], D[i, 2], cx, cy, cz, r2
+        )
+
+
+@_jit(parallel=True)
+def _parallel(O, D, cx, cy, cz, r2, t0, t1):
+    for i in prange(O.shape[0]):
+        t0[i], t1[i] = _one_ray(
+            O[i, 0], O[i, 1], O[i, 2], D[i, 0], D[i, 1], D[i, 2], cx, cy, cz, r2
+        )
+
+
+def _run(loop: Callable, O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarray]:
+    if numba is None:
+        raise RuntimeError(why_not())
+    O = np.ascontiguousarray(np.asarray(O, dtype=np.float64).reshape(-1, 3))
+    D = np.ascontiguousarray(np.asarray(D, dtype=np.float64).reshape(-1, 3))
+    if O.shape != D.shape:
+        raise ValueError(f"O has {len(O)} rays and D {len(D)}")
+    cx, cy, cz = (float(x) for x in np.asarray(centre, dtype=np.float64).reshape(3))
+    t0, t1 = np.empty(len(O)), np.empty(len(O))
+    loop(O, D, cx, cy, cz, float(r2), t0, t1)
+    return t0, t1
+
+
+def sphere_hits(O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`.kernels.sphere_hits` compiled, on one core: t0 ≤ t1, NaN in both on a miss."""
+    return _run(_serial, O, D, centre, r2)
+
+
+def sphere_hits_parallel(O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarray]:
+    """The same, the rays shared among numba's threads (``NUMBA_NUM_THREADS``, all cores)."""
+    return _run(_parallel, O, D, centre, r2)
+
+
+def threads() -> int:
+    """How many threads :func:`sphere_hits_parallel` uses (0 without numba)."""
+    return numba.get_num_threads() if numba is not None else 0
+
+
+def warm_up() -> None:
+    """Compile (or load from the cache) both loops, so no timing includes the compiler."""
+    one = np.array([[0.0, 0.0, -5.0]]), np.array([[0.0, 0.0, 1.0]])
+    sphere_hits(*one, np.zeros(3), 1.0)
+    sphere_hits_parallel(*one, np.zeros(3), 1.0)
