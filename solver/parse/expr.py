@@ -34,7 +34,7 @@ from .cursor import T as T  # T, X, Y, Z: objects and forms import them from her
 from .cursor import X as X
 from .cursor import Y as Y
 from .cursor import Z as Z
-from .mistakes import Mistakes, superscript
+from .mistakes import Mistakes, _superscript
 from .ops import Operators
 from .tokens import Token
 from .values import Term, Value, VecTerm, unwrap
@@ -344,7 +344,7 @@ class Parser(Mistakes, Operators):
             raise self.error(
                 f"unknown name '{name}'",
                 tok,
-                f"write {v}^{n} or {v}{superscript(n)} for a power, or {n}{v} for {n} times {v}",
+                f"write {v}^{n} or {v}{_superscript(n)} for a power, or {n}{v} for {n} times {v}",
             )
         if name in VARIABLES or all(c in VARIABLES for c in name):
             allowed = ", ".join(self.variables) if self.variables else "no variables"

@@ -48,7 +48,7 @@ class Mistakes(Cursor):
             return self.error(
                 f"missing '^' between {a} and {b}",
                 tok,
-                f"write {a}^{b} (or {a}{superscript(b) if b.isdigit() else b}) for a power, "
+                f"write {a}^{b} (or {a}{_superscript(b) if b.isdigit() else b}) for a power, "
                 f"or {b}{a} for {b} times {a}",
             )
         return self.error(
@@ -135,5 +135,5 @@ class Mistakes(Cursor):
         return None
 
 
-def superscript(digits: str) -> str:
+def _superscript(digits: str) -> str:
     return "".join("⁰¹²³⁴⁵⁶⁷⁸⁹"[int(d)] for d in digits)
