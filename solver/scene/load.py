@@ -2,35 +2,25 @@
 
 Each object is written the way the solving commands take it (``sphere = "x^2 + y^2 + z^2 = 16"``)
 and parsed by :mod:`solver.parse`; nothing is evaluated. tomllib reports no positions, so a
-small scan of the text finds the line of each table and key (:class:`_Lines`).
+small scan of the text finds the line of each table and key (:mod:`.reader`). The shapes'
+values are read in :mod:`.geometry`; the tables (materials, objects, lights, ray, camera) here.
 """
 
 from __future__ import annotations
 
 import re
 import tomllib
-from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
 import sympy as sp
 
-from ..core.cylinder import Cylinder
-from ..core.exact import sign, simplest
-from ..core.triangle import Triangle
-from ..core.vector import Vec3, exact
+from ..core.exact import sign
 from ..errors import RaysolveError
-from ..parse import (
-    parse_box,
-    parse_equation,
-    parse_number,
-    parse_plane,
-    parse_ray,
-    parse_sphere,
-    parse_vector,
-)
+from ..parse import parse_ray, parse_vector
+from .geometry import _shape
 from .model import FRESNEL_METHODS, MATERIAL_KINDS, WHITE, Camera, Light, Material, Primitive, Scene
-from .shapes import BoxShape, CylinderShape, PlaneShape, SphereShape, TriangleShape
+from .reader import SceneError, _make, _Reader
 
 SHAPES = ("plane", "box", "sphere", "cylinder", "triangle")
 _TOP = {"name", "max_bounces", "background", "ambient", "size", "ray", "camera"}
@@ -40,97 +30,6 @@ _MATERIAL = {"kind", "colour", "color", "ior", "fresnel"}
 _LIGHT = {"name", "position", "colour", "color", "intensity"}
 _CAMERA = {"eye", "look_at", "up", "width"}
 MAX_BOUNCES = 64
-
-
-class SceneError(RaysolveError):
-    """A scene file that cannot be used: says the file, the line and what is wrong."""
-
-    def __init__(self, source: str, line: int | None, message: str):
-        self.source, self.line, self.message = source, line, message
-        where = f"{source}:{line}" if line else source
-        super().__init__(f"{where}: {message}")
-
-
-class _Lines:
-    """Where each table and key is in the text: (table, index, key) → 1-based line."""
-
-    _ARRAY = re.compile(r"^\s*\[\[\s*([^\]\s]+)\s*\]\]")
-    _TABLE = re.compile(r"^\s*\[\s*([^\]\s]+)\s*\]")
-    _KEY = re.compile(r"^\s*([A-Za-z0-9_-]+|\"[^\"]*\")\s*=")
-
-    def __init__(self, text: str):
-        self.where: dict[tuple[str, int | None, str | None], int] = {}
-        counts: dict[str, int] = {}
-        table: tuple[str, int | None] = ("", None)
-        for n, line in enumerate(text.splitlines(), start=1):
-            if m := self._ARRAY.match(line):
-                name = m[1]
-                counts[name] = counts.get(name, -1) + 1
-                table = (name, counts[name])
-                self.where.setdefault((*table, None), n)
-            elif m := self._TABLE.match(line):
-                table = (m[1].replace('"', ""), None)
-                self.where.setdefault((*table, None), n)
-            elif m := self._KEY.match(line):
-                self.where.setdefault((*table, m[1].strip('"')), n)
-
-    def line(self, table: str = "", index: int | None = None, key: str | None = None) -> int | None:
-        return self.where.get((table, index, key)) or self.where.get((table, index, None))
-
-
-class _Reader:
-    """Reads one file's data, raising :class:`SceneError` at the right line."""
-
-    def __init__(self, source: str, text: str):
-        self.source = source
-        self.lines = _Lines(text)
-
-    def fail(self, message: str, table: str = "", index: int | None = None, key: str | None = None):
-        return SceneError(self.source, self.lines.line(table, index, key), message)
-
-    def check_keys(self, data: dict, allowed: set[str], what: str, table: str, index=None) -> None:
-        for key in data:
-            if key not in allowed:
-                known = ", ".join(sorted(allowed))
-                raise self.fail(
-                    f"{what} has no setting {key!r} (it takes {known})", table, index, key
-                )
-
-    def parsed(self, fn, value: Any, what: str, table: str, index=None, key=None):
-        """``fn(value)`` for a string, with a parse or geometry error put at its line."""
-        if not isinstance(value, str):
-            raise self.fail(
-                f'{what} must be written as a string, e.g. "(1, 0, 0)"', table, index, key
-            )
-        try:
-            return fn(value)
-        except RaysolveError as err:
-            raise self.fail(f"{what} {value!r}: {err}", table, index, key) from None
-
-    def number(self, value: Any, what: str, table: str, index=None, key=None) -> sp.Expr:
-        if isinstance(value, bool):
-            raise self.fail(f"{what} must be a number, not {str(value).lower()}", table, index, key)
-        if isinstance(value, int):
-            return sp.Integer(value)
-        if isinstance(value, float):
-            if value != value or value in (float("inf"), float("-inf")):
-                raise self.fail(f"{what} must be a finite number, not {value}", table, index, key)
-            return exact(Fraction(repr(value)))  # 0.8 as the student typed it: 4/5
-        return self.parsed(parse_number, value, what, table, index, key)
-
-    def colour(self, value: Any, what: str, table: str, index=None, key=None):
-        if isinstance(value, str):
-            vec = self.parsed(parse_vector, value, what, table, index, key)
-            parts = tuple(vec)
-        elif isinstance(value, list) and len(value) == 3:
-            parts = tuple(self.number(v, what, table, index, key) for v in value)
-        else:
-            raise self.fail(
-                f"{what} must be three numbers such as [0.8, 0.2, 0.2]", table, index, key
-            )
-        if any(sign(c) < 0 for c in parts):
-            raise self.fail(f"{what} cannot have a negative part", table, index, key)
-        return parts
 
 
 def find_scene(path: str | Path) -> Path:
@@ -338,102 +237,6 @@ def _object(r: _Reader, i: int, obj: dict, materials: dict[str, Material]) -> Pr
         material = _material(r, {"kind": mat_name, **extra}, mat_name, "object", i)
     line = r.lines.line("object", i, kind) or 0
     return Primitive(name, shape, material, line)
-
-
-def _shape(r: _Reader, kind: str, value: Any, i: int):
-    where = ("object", i, kind)
-    if kind == "plane":
-        return PlaneShape(r.parsed(parse_plane, value, "the plane", *where))
-    if kind == "box":
-        return BoxShape(r.parsed(parse_box, value, "the box", *where))
-    if kind == "sphere":
-        return SphereShape(r.parsed(parse_sphere, value, "the sphere", *where))
-    if kind == "triangle":
-        if not (isinstance(value, list) and len(value) == 3):
-            raise r.fail(
-                'a triangle is three corners: ["(0, 0, 0)", "(1, 0, 0)", "(0, 1, 0)"]', *where
-            )
-        corners = [r.parsed(parse_vector, v, "a corner", *where) for v in value]
-        return TriangleShape(_make(r, Triangle, corners, where))
-    return CylinderShape(_cylinder(r, value, where))
-
-
-def _make(r: _Reader, cls, args: list, where: tuple):
-    try:
-        return cls(*args)
-    except RaysolveError as err:
-        raise r.fail(str(err), *where) from None
-
-
-_CYL_HINT = (
-    'a cylinder is an equation in two of x, y, z such as "x^2 + z^2 = 1" (infinite), or a table '
-    '{ from = "(0, 0, 0)", to = "(0, 2, 0)", radius = "1" } (capped)'
-)
-
-
-def _cylinder(r: _Reader, value: Any, where: tuple) -> Cylinder:
-    if isinstance(value, str):
-        lhs, rhs = r.parsed(
-            lambda s: parse_equation(s, ("x", "y", "z")), value, "the cylinder", *where
-        )
-        return _make(r, _cylinder_from_equation, [sp.expand(lhs - rhs)], where)
-    if not isinstance(value, dict):
-        raise r.fail(_CYL_HINT, *where)
-    unknown = set(value) - {"from", "to", "through", "axis", "radius", "r2", "capped"}
-    if unknown:
-        raise r.fail(f"the cylinder has no setting {sorted(unknown)[0]!r}; {_CYL_HINT}", *where)
-    if ("radius" in value) == ("r2" in value):
-        raise r.fail("give the cylinder's radius (or r2), once", *where)
-    r2 = (
-        r.number(value.get("r2"), "r2", *where)
-        if "r2" in value
-        else r.number(value["radius"], "the radius", *where) ** 2
-    )
-    if "radius" in value and sign(r.number(value["radius"], "the radius", *where)) <= 0:
-        raise r.fail("the cylinder's radius must be positive", *where)
-    if "from" in value and "to" in value:
-        a = r.parsed(parse_vector, value["from"], "from", *where)
-        b = r.parsed(parse_vector, value["to"], "to", *where)
-        capped = value.get("capped", True)
-        return _make(r, Cylinder, [a, b - a, r2, bool(capped)], where)
-    if "through" in value and "axis" in value:
-        a = r.parsed(parse_vector, value["through"], "through", *where)
-        u = r.parsed(parse_vector, value["axis"], "axis", *where)
-        return _make(r, Cylinder, [a, u, r2, False], where)
-    raise r.fail(_CYL_HINT, *where)
-
-
-def _cylinder_from_equation(expr: sp.Expr) -> Cylinder:
-    """k(x² + z²) + bx + dz + e = 0 (no cross terms, one variable absent) → centre and r²."""
-    syms = {str(s): s for s in expr.free_symbols}
-    used = [a for a in ("x", "y", "z") if a in syms]
-    if len(used) != 2:
-        raise RaysolveError(
-            "a cylinder's equation uses exactly two of x, y, z (the third is its axis)"
-        )
-    poly = sp.Poly(expr, *(syms[a] for a in used))
-    p, q = (syms[a] for a in used)
-    k = poly.coeff_monomial(p**2)
-    if (
-        poly.total_degree() != 2
-        or k != poly.coeff_monomial(q**2)
-        or sign(k) == 0
-        or poly.coeff_monomial(p * q) != 0
-    ):
-        raise RaysolveError(
-            "a cylinder's equation is (x − a)² + (z − c)² = r², with x² and z² alike"
-        )
-    centre = {
-        used[0]: simplest(-poly.coeff_monomial(p) / (2 * k)),
-        used[1]: simplest(-poly.coeff_monomial(q) / (2 * k)),
-    }
-    r2 = simplest(centre[used[0]] ** 2 + centre[used[1]] ** 2 - poly.coeff_monomial(1) / k)
-    if sign(r2) <= 0:
-        raise RaysolveError(f"this cylinder would have r² = {r2}, which is not positive")
-    axis = next(a for a in ("x", "y", "z") if a not in used)
-    point = Vec3(*(centre.get(a, 0) for a in ("x", "y", "z")))
-    direction = Vec3(*(1 if a == axis else 0 for a in ("x", "y", "z")))
-    return Cylinder(point, direction, r2, False)
 
 
 def _light(r: _Reader, i: int, data: dict) -> Light:
