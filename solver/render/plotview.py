@@ -1,0 +1,187 @@
+"""The view of a problem's picture (see :mod:`.plot`): the eye that shows the scene best, equal
+scales around it, and the labels placed beside their points, clear of each other and inside
+the picture.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from typing import Any
+
+import numpy as np
+from mpl_toolkits.mplot3d import proj3d
+
+from .plotparts import _Scene, _unit
+
+
+def _eye(elev: float, azim: float) -> np.ndarray:
+    e, a = math.radians(elev), math.radians(azim)
+    return np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
+
+
+def _screen(eye: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The directions that are right and up on the screen for an orthographic eye."""
+    right = _unit(np.cross(np.array([0.0, 0, 1]), eye))
+    return right, np.cross(eye, right)
+
+
+def _score(eye: np.ndarray, elev: float, scene: _Scene, size: float) -> float:
+    """How well this eye shows the scene: lines across the view, hits on the near side, planes
+    not edge on, the labelled points apart, and a comfortable elevation."""
+    s = sum(float(np.linalg.norm(np.cross(d, eye))) for d in scene.lines)
+    s += 1.5 * sum(float(np.dot(f, eye)) for f in scene.facing)
+    s += 0.5 * sum(abs(float(np.dot(f, eye))) for f in scene.faces)
+    right, up = _screen(eye)
+    flat = [np.array([np.dot(p, right), np.dot(p, up)]) for p, *_ in scene.labels]
+    gaps = [float(np.linalg.norm(a - b)) for a, b in itertools.combinations(flat, 2)]
+    if gaps:
+        s += 2.0 * min(min(gaps) / size, 0.25)
+    s -= 3.0 * _axes_overlap(right, up)
+    return s - abs(elev - 25) / 45
+
+
+def _axes_overlap(right: np.ndarray, up: np.ndarray) -> float:
+    """How nearly two of the x, y, z axes lie along one line on the screen (0 when every pair
+    is at least 30° apart): seen from straight along x, the x and z ticks pile up together."""
+    flat = [np.array([right[i], up[i]]) for i in range(3)]
+    worst = 0.0
+    for a, b in itertools.combinations(flat, 2):
+        la, lb = float(np.linalg.norm(a)), float(np.linalg.norm(b))
+        sine = abs(float(a[0] * b[1] - a[1] * b[0])) / (la * lb) if la * lb > 1e-9 else 0.0
+        worst = max(worst, 0.5 - sine)
+    return worst
+
+
+def _view(scene: _Scene, size: float) -> tuple[float, float]:
+    candidates = [(e, a) for e in (10, 25, 40, 55) for a in range(-180, 180, 15)]
+    return max(candidates, key=lambda ea: _score(_eye(*ea), ea[0], scene, size))
+
+
+def _place_labels(
+    ax, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarray
+) -> list[tuple[Any, np.ndarray]]:
+    """Each label beside its point (past an arrow's tip, else on the side away from the edge
+    of the picture), moved up or down the screen until it clears the others. Returns each
+    text with its point, for :func:`_fit_labels`."""
+    right, up = _screen(eye)
+    h, per_char = 0.11 * half, 0.05 * half
+    centre = float(np.dot(mid, right))
+    placed: list[tuple[float, float, float, float]] = []
+    texts: list[tuple[Any, np.ndarray]] = []
+    for at, text, color, away in scene.labels:
+        x0, y0 = float(np.dot(at, right)), float(np.dot(at, up))
+        w = per_char * (len(text) + 1)
+        leftward = x0 > centre + 0.2 * half
+        if away is not None:
+            across, along = float(np.dot(away, right)), float(np.dot(away, up))
+            if abs(across) > 0.3 * math.hypot(across, along):  # not straight up or down
+                leftward = across < 0
+        for k in (0, 1, -1, 2, -2, 3, -3, 4, -4):
+            x, y = x0 + (-0.04 if leftward else 0.04) * half, y0 + k * h
+            box = (x - w, y - h / 2, x, y + h / 2) if leftward else (x, y - h / 2, x + w, y + h / 2)
+            if all(
+                box[2] < b[0] or b[2] < box[0] or box[3] < b[1] or b[3] < box[1] for b in placed
+            ):
+                break
+        placed.append(box)
+        pos = at + (x - x0) * right + (y - y0) * up
+        if k:
+            ax.plot(*zip(at, pos, strict=True), color=color, linewidth=0.5, alpha=0.6)
+        artist = ax.text(
+            *pos,
+            text,
+            fontsize=8,
+            color=color,
+            zorder=20,
+            va="center",
+            ha="right" if leftward else "left",
+            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
+        )
+        texts.append((artist, at))
+    return texts
+
+
+_MARGIN = 4.0  # pixels a label keeps from the edge of the picture
+
+
+def _label_box(fig, ax, text, renderer) -> tuple[float, float, float, float]:
+    """Where a 3-D label lands in the picture, in pixels (x0, y0, x1, y1)."""
+    x, y, _ = proj3d.proj_transform(*text.get_position_3d(), ax.get_proj())
+    px, py = ax.transData.transform((x, y))
+    ext = text.get_window_extent(renderer)  # its size; a Text3D's own position is not 2-D
+    w, hgt = ext.width, ext.height
+    x0 = {"left": px, "right": px - w, "center": px - w / 2}[text.get_ha()]
+    return x0, py - hgt / 2, x0 + w, py + hgt / 2
+
+
+def _overrun(fig, box: tuple[float, float, float, float]) -> tuple[float, float]:
+    """How far (pixels, signed) a box must move to lie inside the picture."""
+    width, height = fig.bbox.width, fig.bbox.height
+    dx = max(0.0, _MARGIN - box[0]) - max(0.0, box[2] - (width - _MARGIN))
+    dy = max(0.0, _MARGIN - box[1]) - max(0.0, box[3] - (height - _MARGIN))
+    return dx, dy
+
+
+def _two_lines(text: str) -> str:
+    """'t = 4: (…)' as 't = 4:' over '(…)'; 'R = (…)' as 'R =' over '(…)'."""
+    for sep in (": ", " = "):
+        head, found, rest = text.partition(sep)
+        if found and rest:
+            return f"{head}{found.rstrip()}\n{rest}"
+    return text
+
+
+def _fit_labels(fig, ax, texts: list[tuple[Any, np.ndarray]]) -> None:
+    """Bring back any label that runs off the picture (long exact values such as
+    R = (−27/(19√14), …) can): onto two lines where it is, else to the other side of its
+    point, else slid along the screen until it is inside."""
+    fig.canvas.draw()  # the layout fixes where the axes, and so the labels, are
+    renderer = fig.canvas.get_renderer()
+    right, up = _screen(_eye(ax.elev, ax.azim))
+    flip = {"left": "right", "right": "left", "center": "center"}
+    for text, at in texts:
+        if _overrun(fig, _label_box(fig, ax, text, renderer)) == (0.0, 0.0):
+            continue
+        pos, ha, words = np.array(text.get_position_3d()), text.get_ha(), text.get_text()
+        mirrored = 2 * at - pos + 2 * float(np.dot(pos - at, up)) * up  # across the point
+        tries = [(pos, ha, _two_lines(words)), (mirrored, flip[ha], words)]
+        tries.append((mirrored, flip[ha], _two_lines(words)))
+        for where, align, shown in [*tries, tries[0]]:
+            text.set_position_3d(where)
+            text.set_ha(align)
+            text.set_text(shown)
+            if _overrun(fig, _label_box(fig, ax, text, renderer)) == (0.0, 0.0):
+                break
+        else:  # on two lines where it was, slid inside
+            dx, dy = _overrun(fig, _label_box(fig, ax, text, renderer))
+            base = _label_box(fig, ax, text, renderer)
+            text.set_position_3d(pos + right)
+            per_right = _label_box(fig, ax, text, renderer)[0] - base[0]  # pixels per unit
+            text.set_position_3d(pos + up)
+            per_up = _label_box(fig, ax, text, renderer)[1] - base[1]
+            shift = pos.copy()
+            if abs(per_right) > 1e-9:
+                shift = shift + (dx / per_right) * right
+            if abs(per_up) > 1e-9:
+                shift = shift + (dy / per_up) * up
+            text.set_position_3d(shift)
+
+
+def _frame(ax, scene: _Scene) -> list[tuple[Any, np.ndarray]]:
+    """Equal scales on x, y, z around everything drawn, seen from the best of a few eyes."""
+    pts = np.array(scene.points)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    mid, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2 * 1.1, 1.0)
+    ax.set_xlim(mid[0] - half, mid[0] + half)
+    ax.set_ylim(mid[1] - half, mid[1] + half)
+    ax.set_zlim(mid[2] - half, mid[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_proj_type("ortho")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    ax.tick_params(labelsize=7)
+    elev, azim = _view(scene, 2 * half)
+    ax.view_init(elev=elev, azim=azim)
+    return _place_labels(ax, scene, _eye(elev, azim), half, mid)
