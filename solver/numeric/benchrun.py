@@ -44,7 +44,7 @@ def codes_from_solution(sol: Solution) -> tuple[int, list[float]]:
         first = next((i for i, h in enumerate(r.roots) if sign(h.t) >= 0), 2)
         return 10 * (2 if len(ts) == 2 else 1) + first, (ts * 2)[:2]
     if isinstance(r, ReflectResult) and sol.kind == "reflect-sphere":
-        # as study._exact_reflect_sphere: 0 when nothing ahead, else the sphere's code
+        # as reference._exact_reflect_sphere: 0 when nothing ahead, else the sphere's code
         if r.reflected is None:
             return 0, [math.nan] * 3
         first = 0 if sign(r.n_dot_l) >= 0 else 1  # entering: n·L > 0; leaving: n·L < 0
