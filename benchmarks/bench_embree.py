@@ -146,6 +146,11 @@ def main() -> None:
             paths[name] = lambda fn=fn: fn(O, D, c, r2)
             answers[name] = first_ahead(*fn(O, D, c, r2))
             triangles[name] = "sphere"
+        # the same kernel into reused outputs: no first-touch page faults of fresh arrays
+        name, out = "raysolve f64 numba, outputs reused", (np.empty(len(O)), np.empty(len(O)))
+        paths[name] = lambda: compiled.sphere_hits(O, D, c, r2, out=out)
+        answers[name] = first_ahead(*compiled.sphere_hits(O, D, c, r2, out=out))
+        triangles[name] = "sphere"
     else:
         print(f"(the numba rows are left out: {compiled.why_not()})")
     builds = {}
@@ -164,7 +169,7 @@ def main() -> None:
     base = rates["raysolve f64 stable (numpy)"]
     f64 = answers["raysolve f64 stable (numpy)"]
     print(
-        f"{'path':<40}{'triangles':>10}{'rays / s':>11}{'× numpy':>9}"
+        f"{'path':<44}{'triangles':>10}{'rays / s':>11}{'× numpy':>9}"
         f"{'max rel. t error':>18}{'median':>10}{'wrong':>7}{'differs':>9}"
     )
     for name, rate in rates.items():
@@ -172,7 +177,7 @@ def main() -> None:
         worst, median, wrong = errors(t[:SAMPLE], exact)
         differs = int((np.isnan(t) != np.isnan(f64)).sum())
         print(
-            f"{name:<40}{triangles[name]:>10}{rate:>11.3g}{rate / base:>8.2f}×"
+            f"{name:<44}{triangles[name]:>10}{rate:>11.3g}{rate / base:>8.2f}×"
             f"{worst:>18.1e}{median:>10.1e}{wrong:>7d}{differs:>9d}"
         )
     print(

@@ -101,6 +101,20 @@ def test_inputs_as_lists_and_views():
         compiled.sphere_hits(O, D[:2], [0, 0, 0], 1.0)
 
 
+@needs_numba
+def test_into_given_outputs():
+    O, D = [[0, 0, -5], [0, 3, -5]], [[0, 0, 1], [0, 0, 1]]
+    out = np.full(2, 7.0), np.full(2, 7.0)
+    got = compiled.sphere_hits(O, D, [0, 0, 0], 4.0, out=out)
+    assert got[0] is out[0] and got[1] is out[1]
+    assert list(out[0][:1]) == [3.0] and list(out[1][:1]) == [7.0]
+    assert np.isnan(out[0][1]) and np.isnan(out[1][1])
+    with pytest.raises(ValueError, match="out must be"):
+        compiled.sphere_hits(O, D, [0, 0, 0], 4.0, out=(np.empty(2), np.empty(3)))
+    with pytest.raises(ValueError, match="out must be"):
+        compiled.sphere_hits(O, D, [0, 0, 0], 4.0, out=(np.empty(2), np.empty(2, np.float32)))
+
+
 def test_without_numba_it_says_how_to_install(monkeypatch):
     monkeypatch.setattr(compiled, "numba", None)
     assert compiled.available() is False

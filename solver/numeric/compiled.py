@@ -101,7 +101,7 @@ def _parallel(O, D, cx, cy, cz, r2, t0, t1):
         )
 
 
-def _run(loop: Callable, O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarray]:
+def _run(loop: Callable, O, D, centre, r2: float, out) -> tuple[np.ndarray, np.ndarray]:
     if numba is None:
         raise RuntimeError(why_not())
     O = np.ascontiguousarray(np.asarray(O, dtype=np.float64).reshape(-1, 3))
@@ -109,19 +109,34 @@ def _run(loop: Callable, O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarra
     if O.shape != D.shape:
         raise ValueError(f"O has {len(O)} rays and D {len(D)}")
     cx, cy, cz = (float(x) for x in np.asarray(centre, dtype=np.float64).reshape(3))
-    t0, t1 = np.empty(len(O)), np.empty(len(O))
+    if out is None:
+        out = np.empty(len(O)), np.empty(len(O))
+    elif not all(
+        isinstance(t, np.ndarray)
+        and t.dtype == np.float64
+        and t.shape == (len(O),)
+        and t.flags.c_contiguous
+        and t.flags.writeable
+        for t in out
+    ):
+        raise ValueError(f"out must be two writable contiguous float64 arrays of {len(O)}")
+    t0, t1 = out
     loop(O, D, cx, cy, cz, float(r2), t0, t1)
     return t0, t1
 
 
-def sphere_hits(O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`.kernels.sphere_hits` compiled, on one core: t0 ≤ t1, NaN in both on a miss."""
-    return _run(_serial, O, D, centre, r2)
+def sphere_hits(O, D, centre, r2: float, out=None) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`.kernels.sphere_hits` compiled, on one core: t0 ≤ t1, NaN in both on a miss.
+
+    ``out``: two float64 arrays of N to write t0 and t1 into (and return). Reusing them saves
+    the first-touch page faults of fresh 8 MB arrays, about a quarter of the time at 10⁶ rays.
+    """
+    return _run(_serial, O, D, centre, r2, out)
 
 
-def sphere_hits_parallel(O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarray]:
+def sphere_hits_parallel(O, D, centre, r2: float, out=None) -> tuple[np.ndarray, np.ndarray]:
     """The same, the rays shared among numba's threads (``NUMBA_NUM_THREADS``, all cores)."""
-    return _run(_parallel, O, D, centre, r2)
+    return _run(_parallel, O, D, centre, r2, out)
 
 
 def threads() -> int:
