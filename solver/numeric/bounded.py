@@ -100,10 +100,15 @@ class Bounded:
         return np.where(self.v > b, 1, np.where(self.v < -b, -1, 0))
 
     def lo(self) -> np.ndarray:
-        return self.v - self.abs_bound()
+        """The lower end; NaN where there is no bound (an infinite value with an infinite
+        error), and every comparison with NaN is False, so callers count it as uncertain."""
+        with np.errstate(invalid="ignore"):
+            return self.v - self.abs_bound()
 
     def hi(self) -> np.ndarray:
-        return self.v + self.abs_bound()
+        """The upper end; NaN where there is no bound (see :meth:`lo`)."""
+        with np.errstate(invalid="ignore"):
+            return self.v + self.abs_bound()
 
     def __getitem__(self, key: object) -> Bounded:
         return Bounded(self.v[key], self.e[key])
