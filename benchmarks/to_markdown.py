@@ -8,19 +8,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from solver.cli.bench import _num, _time  # noqa: E402
-
-COLUMNS = (
-    "kind",
-    "workload",
-    "mode",
-    "time / solve",
-    "rays / s",
-    "max rel. error",
-    "wrong",
-    "fallbacks",
-    "n",
-)
+from solver.cli.bench import COLUMNS, _num, _time  # noqa: E402
 
 
 def markdown(data: dict) -> str:

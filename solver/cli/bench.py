@@ -22,6 +22,18 @@ if TYPE_CHECKING:
     from rich.table import Table
 
 KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
+#: the columns of the bench table, in the terminal and in the README (benchmarks/to_markdown.py)
+COLUMNS = (
+    "kind",
+    "workload",
+    "mode",
+    "time / solve",
+    "rays / s",
+    "max rel. error",
+    "wrong",
+    "fallbacks",
+    "n",
+)
 
 
 def machine() -> dict:
@@ -104,17 +116,7 @@ def table(rows: list[dict], title: str) -> Table:
     from rich.table import Table
 
     t = Table(title=title)
-    for col in (
-        "kind",
-        "workload",
-        "mode",
-        "time / solve",
-        "rays / s",
-        "max rel. error",
-        "wrong",
-        "fallbacks",
-        "n",
-    ):
+    for col in COLUMNS:
         t.add_column(col, justify="left" if col in ("kind", "workload", "mode") else "right")
     for r in rows:
         t.add_row(
