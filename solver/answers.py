@@ -137,9 +137,7 @@ def expected(solution: Solution, name: str) -> Any:
         "roots": lambda: [h.t for h in roots],
         "points": lambda: [h.point for h in roots],
         "first": lambda: _first(solution),
-        "quadratic": lambda: sp.Add(
-            *(c * T**k for k, c in zip((2, 1, 0), quadratic(p["ray"], p["sphere"]), strict=True))
-        ),
+        "quadratic": lambda: _poly(quadratic(p["ray"], p["sphere"])),
         "normal": lambda: r.normal,
         "unit_normal": lambda: r.unit_normal,
         "light": lambda: r.light,
