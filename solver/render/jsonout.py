@@ -65,10 +65,8 @@ def result_json(solution: Solution) -> dict[str, Any]:
     if isinstance(r, PlaneResult):
         out["status"] = r.status
         hit = r.hit
-        out["t"] = exact(hit and hit.t)
-        out["t_float"] = number(hit and hit.t)
-        out["point"] = exact(hit and hit.point)
-        out["point_float"] = number(hit and hit.point)
+        _pair(out, "t", hit and hit.t)
+        _pair(out, "point", hit and hit.point)
         out["side"] = r.side
         out["ahead"] = None if hit is None else hit.ahead
         _pair(out, "n_dot_v", r.n_dot_v)
