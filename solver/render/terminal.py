@@ -13,7 +13,7 @@ from rich.text import Text
 from ..core.derivation import Derivation
 from ..core.vector import Vec3
 from ..core.working import Eq
-from ..printing import decimal, fmt
+from ..printing import decimal, decimal_vec, fmt
 from .words import ascii_text, step_sentence, title
 
 
@@ -32,7 +32,7 @@ def needs_decimal(value: Any) -> bool:
 def decimal_of(value: Any, style: str = "ascii") -> str:
     style = "unicode" if style == "unicode" else "ascii"
     if isinstance(value, Vec3):
-        return "(" + ", ".join(decimal(c, style=style) for c in value) + ")"
+        return decimal_vec(value, style=style)
     return decimal(value, style=style)
 
 
