@@ -98,10 +98,6 @@ def number_how(piece: Piece, target: sp.Expr, rules: Rules) -> str | None:
     return agree(piece.comps[0], target, rules)
 
 
-def is_point(piece: Piece, target: Vec3 | None, rules: Rules) -> bool:
-    return target is not None and point_how(piece, target, rules) is not None
-
-
 def slack(w: Written, rules: Rules) -> Decimal:
     """How far the written number may be from what it stands for (0 for exact forms)."""
     if rules.relative is not None:

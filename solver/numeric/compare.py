@@ -80,9 +80,3 @@ def errors(solution: Solution, exact: Solution) -> list[tuple[float, float]]:
         w40 = sp.N(w, 40)
         out.append((float(abs(sp.N(g, 40) - w40)), float(abs(w40))))
     return out
-
-
-def max_relative_error(solution: Solution, exact: Solution) -> float:
-    """The largest |x − exact|/|exact| over the numbers (absolute where the exact value is 0)."""
-    errs = errors(solution, exact)
-    return max((e / m if m else e for e, m in errs), default=0.0)

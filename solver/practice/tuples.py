@@ -27,10 +27,6 @@ def scale(k: Fraction | int, a: V) -> V:
     return tuple(k * x for x in a)  # type: ignore[return-value]
 
 
-def sub(a: V, b: V) -> V:
-    return add(a, scale(-1, b))
-
-
 def cross(a: V, b: V) -> V:
     return v3(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
