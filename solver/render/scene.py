@@ -14,7 +14,7 @@ from rich.console import Console, ConsoleOptions, RenderResult
 from rich.table import Table
 from rich.text import Text
 
-from ..core.derivation import Derivation, Step
+from ..core.derivation import Derivation
 from ..core.working import Listing
 from ..printing import fmt, to_sympy_str
 from .terminal import decimal_of, needs_decimal
@@ -23,7 +23,9 @@ from .words import ascii_text, step_sentence, title
 if TYPE_CHECKING:  # the trace's records only; render does not depend on the tracer
     from ..scene.trace import Segment, TraceResult
 
-_TABLES = {"scene-table": ("object", "shape", "crossings", ""), "scene-shadow-ray": None}
+#: the steps whose listings show as a table, and that table's columns
+_TABLES = frozenset({"scene-table", "scene-shadow-ray"})
+_HEADS = ("object", "shape", "crossings", "")
 
 
 class TraceView:
@@ -49,18 +51,13 @@ class TraceView:
             line.append(f"   {approx} {decimal_of(last)}", style="dim")
         return line
 
-    def _table(self, step: Step) -> Table:
+    def _table(self, rows: list[Listing]) -> Table:
         table = Table(box=None, padding=(0, 2), show_header=True, header_style="bold")
-        heads = ("object", "shape", "crossings", "")
-        for h in heads:
+        for h in _HEADS:
             table.add_column(h)
-        for row in step.lines:
-            cells = (
-                [self._sentence(self._show(c)) for c in row.items]
-                if isinstance(row, Listing)
-                else []
-            )
-            table.add_row(*(cells + [""] * (4 - len(cells))))
+        for row in rows:
+            cells = [self._sentence(self._show(c)) for c in row.items]
+            table.add_row(*(cells + [""] * (len(_HEADS) - len(cells))))
         return table
 
     def items(self) -> Iterator[Any]:
@@ -74,7 +71,7 @@ class TraceView:
             for math in maths:
                 yield self._line(math)
             if rows and step.key in _TABLES:
-                yield _Indented(self._table(Step(step.key, step.values, tuple(rows))))
+                yield _Indented(self._table(rows))
             else:
                 for math in rows:
                     yield self._line(math)
