@@ -9,7 +9,7 @@ import sympy as sp
 from ..core import Ray
 from ..core.exact import simplest
 from ..core.vector import Vec3
-from .shapes import Shape
+from .shapes import Shape, unit
 
 Colour = tuple[sp.Expr, sp.Expr, sp.Expr]
 WHITE: Colour = (sp.Integer(1), sp.Integer(1), sp.Integer(1))
@@ -64,8 +64,8 @@ class Camera:
 
     def basis(self) -> tuple[Vec3, Vec3, Vec3]:
         """Unit forward f, right r = f × up and true up u = r × f."""
-        f = _unit(self.look_at - self.eye)
-        r = _unit(f.cross(self.up))
+        f = unit(self.look_at - self.eye)
+        r = unit(f.cross(self.up))
         u = Vec3(*(simplest(c) for c in r.cross(f)))
         return f, r, u
 
@@ -82,11 +82,6 @@ class Camera:
         sx, sy = self.offsets(x, y, w, h)
         d = Vec3(*(simplest(a + sx * b + sy * c) for a, b, c in zip(f, r, u, strict=True)))
         return Ray(self.eye, d)
-
-
-def _unit(v: Vec3) -> Vec3:
-    n = sp.sqrt(simplest(v.norm2()))
-    return Vec3(*(simplest(c / n) for c in v))
 
 
 @dataclass(frozen=True)

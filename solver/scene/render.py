@@ -24,7 +24,7 @@ import sympy as sp
 
 from ..numeric.kernels import box_hits, plane_hits, reflect_dirs, sphere_hits
 from . import effects as fx
-from .kernels import cylinder_hits, cylinder_normals, triangle_hits
+from .kernels import _dot, cylinder_hits, cylinder_normals, triangle_hits
 from .model import Scene
 from .png import to_rgb8
 
@@ -87,10 +87,6 @@ def float_scene(scene: Scene) -> FloatScene:
         max_bounces=scene.max_bounces,
         effects=fx.effects_for(scene),
     )
-
-
-def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.einsum("ij,ij->i", a, b)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:

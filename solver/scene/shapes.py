@@ -32,7 +32,8 @@ class Shape(Protocol):
     def math(self) -> Math: ...
 
 
-def _unit(v: Vec3) -> Vec3:
+def unit(v: Vec3) -> Vec3:
+    """v over its length, each component in its simplest form (the scene's one copy)."""
     n = sp.sqrt(simplest(v.norm2()))
     return Vec3(*(simplest(c / n) for c in v))
 
@@ -47,7 +48,7 @@ class PlaneShape:
         return (r.hit.t,) if r.status == "hit" else ()
 
     def normal_at(self, point: Vec3) -> Vec3:
-        return _unit(self.entity.normal)
+        return unit(self.entity.normal)
 
     def math(self) -> Math:
         return plane_math(self.entity)
@@ -72,7 +73,7 @@ class BoxShape:
                 n[i] -= 1
             elif compare(point[i], self.entity.hi[i]) == 0:
                 n[i] += 1
-        return _unit(Vec3(*n))
+        return unit(Vec3(*n))
 
     def math(self) -> Math:
         return box_math(self.entity)

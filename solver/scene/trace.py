@@ -24,7 +24,7 @@ from ..core.working import Applied, Dot, Implicit, Listing, Norm, Over, Sym, Ter
 from ..errors import RaysolveError
 from . import effects as fx
 from .model import BLACK, Colour, Light, Primitive, Scene
-from .shapes import SphereShape
+from .shapes import SphereShape, unit
 
 _SAID = {
     fx.LAMBERT: "Lambert shading",
@@ -103,11 +103,6 @@ def _mul(a: Colour, b: Colour) -> Colour:
 
 def _scale(a: Colour, k: sp.Expr) -> Colour:
     return tuple(simplest(x * k) for x in a)  # type: ignore[return-value]
-
-
-def _unit(v: Vec3) -> Vec3:
-    n = sp.sqrt(simplest(v.norm2()))
-    return _vec(c / n for c in v)
 
 
 class Tracer:
@@ -239,11 +234,11 @@ class Tracer:
 
     def _shadow(self, w: Working, seg: Segment, n: Vec3, light: Light) -> ShadowRay:
         to_light = _vec(light.position - seg.point)
-        unit = _unit(to_light)
-        cos = simplest(n.dot(unit))
+        towards = unit(to_light)
+        cos = simplest(n.dot(towards))
         lambert = (
-            eq(L_, Over(to_light, Norm(to_light)), unit),
-            eq(COS, Dot(N, L_), Dot(n, unit), cos),
+            eq(L_, Over(to_light, Norm(to_light)), towards),
+            eq(COS, Dot(N, L_), Dot(n, towards), cos),
         )
         if sign(cos) <= 0:
             w.step("scene-light-behind", *lambert, light=Sym(light.name))
