@@ -10,7 +10,7 @@ from decimal import Decimal
 
 import sympy as sp
 
-from ..core.exact import sign
+from ..core.exact import compare
 from ..core.results import Hit
 from .grammar import Answer, Piece
 from .marks import (
@@ -206,32 +206,15 @@ def diagnose_first(m: Marked, piece: Piece, first: Hit | None, roots, name: str,
         if not hit.ahead:
             m.add("behind-start", name, "first", given=hit.point, t=hit.t, start=start)
         elif first is not None:
-            m.add(
-                "far-root",
-                name,
-                start=start,
-                first=first.point,
-                t_first=first.t,
-                given=hit.point,
-                t_given=hit.t,
-            )
+            _far_root(m, name, start, first, hit)
         return
     if first is None:
         m.add("hit-claimed", name, "sphere", given=piece.text)
         return
     found = early(m, piece, ray, [h.t for h in roots], name, ctx.rules)
     if found is not None:
-        if not same_t(found[1], first.t):
-            far = next(h for h in roots if same_t(h.t, found[1]))
-            m.add(
-                "far-root",
-                name,
-                start=start,
-                first=first.point,
-                t_first=first.t,
-                given=far.point,
-                t_given=far.t,
-            )
+        if compare(found[1], first.t) != 0:
+            _far_root(m, name, start, first, next(h for h in roots if compare(h.t, found[1]) == 0))
         return
     if not on_sphere(piece, ctx):
         m.add("not-on-object", name, "sphere", given=piece.text)
@@ -239,5 +222,14 @@ def diagnose_first(m: Marked, piece: Piece, first: Hit | None, roots, name: str,
     rounded(m, piece, first.point, name, ctx.rules)
 
 
-def same_t(a: sp.Expr, b: sp.Expr) -> bool:
-    return sign(a - b) == 0
+def _far_root(m: Marked, name: str, start, first: Hit, given: Hit) -> None:
+    """The point given is the line's other root, not the one the ray meets first."""
+    m.add(
+        "far-root",
+        name,
+        start=start,
+        first=first.point,
+        t_first=first.t,
+        given=given.point,
+        t_given=given.t,
+    )
