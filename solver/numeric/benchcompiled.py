@@ -7,8 +7,6 @@ missing. :mod:`.compiled`, and so numba, is imported only when the bench reaches
 
 from __future__ import annotations
 
-import math
-import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
@@ -83,7 +81,9 @@ def rows(
         c, v = np.concatenate(codes), np.concatenate(vals)
         same = c == ref_c
         one = batches[0]
-        t1 = _best(lambda h=hits, b=one: h(b.O[:1], b.D[:1], b.obj["centre"], b.obj["r2"]))
+        t1 = study.best_seconds(
+            lambda h=hits, b=one: h(b.O[:1], b.D[:1], b.obj["centre"], b.obj["r2"]), 5
+        )
         yield CompiledRow(
             kind,
             label,
@@ -94,12 +94,3 @@ def rows(
             int((~same).sum()),
             len(c),
         )
-
-
-def _best(fn: Callable[[], object], repeats: int = 5) -> float:
-    best = math.inf
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return best

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable, Iterator
 
 import numpy as np
@@ -15,6 +14,7 @@ from ..core.results import BoxResult, PlaneResult, ReflectResult, Solution, Sphe
 from . import benchcompiled, study
 from .modes import floats, mode_info, solve_in_mode
 from .study import Batch, Row
+from .study import best_seconds as _best
 
 FLOAT_MODES = ("f64 stable", "f64 naive", "f32 stable")
 _RAW = {"f64 stable": "stable", "f64 naive": "naive", "f32 stable": "float32"}
@@ -160,21 +160,6 @@ def hard_problems(kind: str) -> list[dict]:
             "normal": Vec3(0, 1, 0),
         },  # near-grazing
     ]
-
-
-def _best(fn: Callable[[], object], repeats: int = 3, cold: bool = False) -> float:
-    """The best of ``repeats`` timings; ``cold`` empties sympy's cache before each, so a
-    problem solved before (the reference) is not timed from the cache."""
-    from sympy.core.cache import clear_cache
-
-    best = math.inf
-    for _ in range(repeats):
-        if cold:
-            clear_cache()
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return best
 
 
 def _median(xs: list[float]) -> float | None:

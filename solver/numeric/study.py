@@ -33,6 +33,7 @@ __all__ = [
     "Batch",
     "Row",
     "adaptive_mode",
+    "best_seconds",
     "big_batch",
     "blocked_adaptive",
     "box_code",
@@ -85,17 +86,24 @@ def rays_per_second(
     return {name: rays / t for name, t in best.items()}
 
 
+def best_seconds(fn: Callable[[], object], repeats: int = 3, cold: bool = False) -> float:
+    """The best of ``repeats`` timings; ``cold`` empties sympy's cache before each, so a
+    problem solved before (the reference) is not timed from the cache."""
+    from sympy.core.cache import clear_cache
+
+    best = math.inf
+    for _ in range(repeats):
+        if cold:
+            clear_cache()
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
 def median_seconds(fns: list[Callable[[], object]], repeats: int = 3) -> float:
     """The median over problems of each problem's best time out of ``repeats``."""
-    times = []
-    for fn in fns:
-        best = math.inf
-        for _ in range(repeats):
-            start = time.perf_counter()
-            fn()
-            best = min(best, time.perf_counter() - start)
-        times.append(best)
-    return statistics.median(times)
+    return statistics.median(best_seconds(fn, repeats) for fn in fns)
 
 
 def rel_errors(got: np.ndarray, want: np.ndarray, same: np.ndarray, kind: str = "") -> float:
