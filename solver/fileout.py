@@ -22,6 +22,16 @@ def _umask() -> int:
     return mask
 
 
+def refuse_existing(*paths: str | os.PathLike | None, force: bool = False) -> None:
+    """Raise ``OutputExists`` for the first of ``paths`` that exists (None skipped), unless
+    ``force``: a command checks every output this way before it writes any."""
+    if force:
+        return
+    for path in paths:
+        if path is not None and Path(path).exists():
+            raise OutputExists(f"{path} already exists; pass --force to overwrite it")
+
+
 def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False) -> Path:
     """Write ``data`` to ``path`` through a temporary file in the same folder and a rename.
 
@@ -29,8 +39,7 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False
     never lost; a failure part-way leaves the old file, if any, untouched.
     """
     target = Path(path)
-    if target.exists() and not force:
-        raise OutputExists(f"{target} already exists; pass --force to overwrite it")
+    refuse_existing(target, force=force)
     if target.is_dir():
         raise RaysolveError(f"{target} is a folder, not a file")
     folder = target.parent if str(target.parent) else Path(".")

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 from rich.console import Console
 
-from ..fileout import OutputExists, write_atomic
+from ..fileout import refuse_existing, write_atomic
 from .common import friendly
 
 if TYPE_CHECKING:
@@ -185,8 +185,7 @@ def register(app: typer.Typer) -> None:
 
         if problems < 100 or rays < 1:
             raise typer.BadParameter("--problems must be at least 100 and --rays at least 1")
-        if plot_file is not None and plot_file.exists() and not force:  # before the long run
-            raise OutputExists(f"{plot_file} already exists; pass --force to overwrite it")
+        refuse_existing(plot_file, force=force)  # before the long run
         err = Console(stderr=True)
         with Progress(console=err, transient=True, disable=as_json) as progress:
             rows = run(problems, rays, seed, progress)

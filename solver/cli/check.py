@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from ..errors import RaysolveError
-from ..fileout import OutputExists, write_atomic
+from ..fileout import refuse_existing, write_atomic
 from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, fail, friendly, print_json
 
@@ -123,8 +123,7 @@ def _batch(path: Path, report: Path | None, force: bool, tolerance, as_json: boo
     if report is not None:
         if report.suffix.lower() not in (".csv", ".json"):
             raise RaysolveError(f"the report must be a .csv or .json file, not {report.name}")
-        if report.exists() and not force:
-            raise OutputExists(f"{report} already exists; pass --force to overwrite it")
+        refuse_existing(report, force=force)
     try:
         text = path.read_text(encoding="utf-8-sig")
     except OSError as err:

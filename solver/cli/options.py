@@ -11,14 +11,13 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import wraps
-from pathlib import Path
 from typing import Annotated, Any, get_type_hints
 
 import typer
 
 from ..core.results import Solution
 from ..errors import RaysolveError
-from ..fileout import OutputExists
+from ..fileout import refuse_existing
 from .common import JsonOpt, PlainOpt, console, print_json
 
 
@@ -156,10 +155,7 @@ def _refuse(out: Output) -> None:
         raise RaysolveError("--no-diagrams goes with --format md, tex or html")
     if out.check is not None and out.format is not None:
         raise RaysolveError("--check prints a verdict; leave out --format (or check separately)")
-    if not out.force:
-        for path in (out.plot, out.output):
-            if path is not None and Path(path).exists():
-                raise OutputExists(f"{path} already exists; pass --force to overwrite it")
+    refuse_existing(out.plot, out.output, force=out.force)
 
 
 def finish(solution: Solution, out: Output) -> None:

@@ -10,7 +10,7 @@ from typing import Annotated
 import typer
 
 from ..errors import RaysolveError
-from ..fileout import OutputExists, write_atomic
+from ..fileout import refuse_existing, write_atomic
 from ..practice import MAX_SEED, practice_set, student_tag
 from ..render.words import wording
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
@@ -55,9 +55,7 @@ def _refuse_existing(paths: list[Path], force: bool) -> None:
     """Check every output before writing any, so a refused run writes nothing."""
     if len(set(paths)) < len(paths):
         raise RaysolveError("-o and --answers must name different files")
-    for p in paths:
-        if p.exists() and not force:
-            raise OutputExists(f"{p} already exists; pass --force to overwrite it")
+    refuse_existing(*paths, force=force)
 
 
 def _answer_key(problems, fmt: str | None, title: str, diagrams: bool) -> str:

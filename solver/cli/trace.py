@@ -127,7 +127,7 @@ def register(app: typer.Typer) -> None:
 
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-        from ..fileout import write_atomic
+        from ..fileout import refuse_existing, write_atomic
         from ..scene import load_scene, parse_size
         from ..scene.effects import Counts, effects_for
         from ..scene.png import to_bytes, to_rgb8
@@ -135,8 +135,7 @@ def register(app: typer.Typer) -> None:
 
         sc = load_scene(scene)
         w, h = parse_size(size) if size else sc.size
-        if output.exists() and not force:
-            raise RaysolveError(f"{output} already exists; pass --force to overwrite it")
+        refuse_existing(output, force=force)
         counts = Counts()
         start = time.perf_counter()
         with Progress(
