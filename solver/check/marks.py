@@ -107,7 +107,7 @@ def slack(w: Written, rules: Rules) -> Decimal:
     return Decimal(0)
 
 
-def near_zero(piece: Piece, rules: Rules, value: Callable[[Vec3], sp.Expr], bound: Decimal):
+def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal):
     """Whether ``value`` (zero on the object) is zero at the point, to the digits written."""
     if bound == 0:
         return same(sp.expand(value(piece.value)), sp.Integer(0))  # type: ignore[arg-type]

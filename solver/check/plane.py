@@ -43,7 +43,7 @@ def _on_plane(piece: Piece, ctx: Context) -> bool:
         ),
         Decimal(0),
     )
-    return near_zero(piece, ctx.rules, plane.value_at, bound)
+    return near_zero(piece, plane.value_at, bound)
 
 
 def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:

@@ -43,7 +43,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     s = ctx.solution
     r = s.result
     if r.status == "miss":
-        return [_miss(answer, ctx)]
+        return [_miss(answer)]
     sphere = s.kind == "reflect-sphere"
     hit_piece, piece, labelled = _split(answer, sphere)
     if sphere and hit_piece is None and piece is not None and _is_hit(piece, labelled, ctx):
@@ -168,7 +168,7 @@ def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
         coordinate(m, piece, r.light, "light", rules)
 
 
-def _miss(answer: Answer, ctx: Context) -> Marked:
+def _miss(answer: Answer) -> Marked:
     m = Marked(None, [("status", "miss")])
     points = [p for p in answer.pieces if p.kind == "point"]
     said = "miss" in answer.words() and not points

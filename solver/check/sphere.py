@@ -54,7 +54,7 @@ def on_sphere(piece: Piece, ctx: Context) -> bool:
     for w, g, c in zip(piece.comps, piece.value, sphere.centre, strict=True):  # type: ignore[arg-type]
         u = slack(w, ctx.rules)
         bound += (2 * abs(approx(g - c)) + u) * u
-    return near_zero(piece, ctx.rules, sphere.value_at, bound)
+    return near_zero(piece, sphere.value_at, bound)
 
 
 def _given(answer: Answer, ctx: Context) -> list[tuple[Piece, Hit | None]]:

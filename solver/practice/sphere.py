@@ -60,7 +60,7 @@ def _shifted(d: Draw, level: str, case: str) -> V:
     return (Fraction(0),) * 3
 
 
-def _draft(case, c, r2, p0, v, expect, level, surds=None) -> Draft:
+def _draft(case, c, r2, p0, v, expect, surds=None) -> Draft:
     inputs = {"ray": text.ray(add(p0, c), v), "sphere": text.sphere(c, r2)}
     moved = {}
     for name, want in expect.items():
@@ -88,7 +88,7 @@ def draw(d: Draw, level: str) -> Draft | None:
         t = Fraction(d.between(1, 3)) * (-1 if case == "tangent-behind" else 1)
         first = a if t > 0 else "none"
         expect = {"status": "tangent", "roots": [t], "first": first}
-        return _draft(case, c, r2, add(a, scale(-t, v)), v, expect, level)
+        return _draft(case, c, r2, add(a, scale(-t, v)), v, expect)
     v = _going_in(d, a)
     if v is None:
         return None
@@ -108,7 +108,7 @@ def draw(d: Draw, level: str) -> Draft | None:
     roots = [t, t + s]
     first = {"behind": "none", "inside": b}.get(case, a)
     expect = {"status": "two", "roots": roots, "first": first}
-    return _draft(case, c, r2, add(a, scale(-t, v)), v, expect, level)
+    return _draft(case, c, r2, add(a, scale(-t, v)), v, expect)
 
 
 def _miss(d: Draw, c: V, level: str) -> Draft | None:
@@ -119,7 +119,7 @@ def _miss(d: Draw, c: V, level: str) -> Draft | None:
     if r2 is None or v is None:
         return None
     p0 = add(m, scale(-d.between(1, 3), v))
-    return _draft("miss", c, r2, p0, v, {"status": "miss", "first": "none"}, level)
+    return _draft("miss", c, r2, p0, v, {"status": "miss", "first": "none"})
 
 
 def _surd(d: Draw, c: V, level: str) -> Draft | None:
@@ -132,7 +132,7 @@ def _surd(d: Draw, c: V, level: str) -> Draft | None:
     if square(h * norm2(v)):  # then √(h/‖v‖²) is rational
         return None
     p0 = add(m, scale(-d.between(2, 4), v))
-    return _draft("surd", c, norm2(m) + h, p0, v, {"status": "two"}, level, surds=True)
+    return _draft("surd", c, norm2(m) + h, p0, v, {"status": "two"}, surds=True)
 
 
 def draw_reflect(d: Draw, level: str) -> Draft | None:
@@ -149,7 +149,7 @@ def draw_reflect(d: Draw, level: str) -> Draft | None:
             return None
         t = Fraction(d.between(1, 3))
         expect = {"roots": [t], "first": a, "n_dot_l": lambda x: x == 0}
-        return _draft(case, c, r2, add(a, scale(-t, v)), v, expect, level)
+        return _draft(case, c, r2, add(a, scale(-t, v)), v, expect)
     v = _going_in(d, a)
     if v is None or (level != "hard" and sum(1 for x in v if x) < 2):
         return None
@@ -165,4 +165,4 @@ def draw_reflect(d: Draw, level: str) -> Draft | None:
         t = -s / 2
     hit = a if case != "inside" else add(a, scale(s, v))
     expect = {"roots": [t, t + s], "first": hit}
-    return _draft(case, c, r2, add(a, scale(-t, v)), v, expect, level)
+    return _draft(case, c, r2, add(a, scale(-t, v)), v, expect)

@@ -77,7 +77,7 @@ def trace_float(scene: Scene, ray: Ray, adaptive: bool = False) -> FloatTrace:
         seg = pending.pop(0)
         seg.index = len(segments)
         segments.append(seg)
-        children = _step(fs, scene, seg, names, counts)
+        children = _step(fs, seg, names, counts)
         total += seg.weight * seg.colour
         for c in children:
             c.parent = seg.index
@@ -85,7 +85,7 @@ def trace_float(scene: Scene, ray: Ray, adaptive: bool = False) -> FloatTrace:
     return FloatTrace(segments, total, counts, [])
 
 
-def _step(fs, scene, seg: FloatSegment, names, counts) -> list[FloatSegment]:
+def _step(fs, seg: FloatSegment, names, counts) -> list[FloatSegment]:
     O, D = seg.origin[None, :], seg.direction[None, :]
     left = np.array([seg.left[0]]), np.array([seg.left[1]], dtype=np.int8)
     t, k, part = nearest(fs, O, D, counts, *left)
