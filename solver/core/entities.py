@@ -51,10 +51,6 @@ class Ray:
         """The point P(t) = P0 + t·v."""
         return self.origin + self.direction * exact(t)
 
-    def parametric(self, t: sp.Symbol) -> Vec3:
-        """The coordinates of P(t) as expressions in ``t`` (x = 1 + t, y = 0, z = −2t)."""
-        return Vec3(*(p + v * t for p, v in zip(self.origin, self.direction, strict=True)))
-
 
 @dataclass(frozen=True)
 class Plane:
