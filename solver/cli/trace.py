@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-from enum import StrEnum
 from pathlib import Path
 from typing import Annotated
 
@@ -11,18 +10,13 @@ import typer
 
 from ..errors import RaysolveError
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
+from .options import Mode
 
 TRACE_EXAMPLE = (
     "Examples: raysolve trace glass-slab (a shipped scene, by name) ; "
     "raysolve trace my-scene.toml --pixel 200,150 --json"
 )
 RENDER_EXAMPLE = "Example: raysolve render sample -o sample.png --size 320x240"
-
-
-class Mode(StrEnum):
-    exact = "exact"
-    float = "float"
-    adaptive = "adaptive"
 
 
 SceneArg = Annotated[
