@@ -156,14 +156,10 @@ class ReflectFloats:
     why: np.ndarray
 
 
-def _unit(v: BVec) -> BVec:
-    return v.scale(1 / v.dot(v).sqrt())
-
-
 def reflect(D: BVec, N: BVec) -> ReflectFloats:
     """L = −v/|v|, n = N/|N|, R = 2(n·L)n − L: certain unless n·L might be 0 (grazing)."""
-    light = _unit(BVec(-D.x, -D.y, -D.z))
-    n = _unit(N)
+    light = (-D).unit()
+    n = N.unit()
     nl = n.dot(light)
     R = n.scale(nl * 2.0) - light
     grazing = nl.certain_sign() == 0

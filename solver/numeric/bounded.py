@@ -139,11 +139,23 @@ class BVec:
     def __sub__(self, o: BVec) -> BVec:
         return BVec(self.x - o.x, self.y - o.y, self.z - o.z)
 
+    def __neg__(self) -> BVec:
+        return BVec(-self.x, -self.y, -self.z)
+
     def scale(self, k: Bounded) -> BVec:
         return BVec(self.x * k, self.y * k, self.z * k)
 
     def dot(self, o: BVec) -> Bounded:
         return self.x * o.x + self.y * o.y + self.z * o.z
+
+    def cross(self, o: BVec) -> BVec:
+        return BVec(
+            self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x
+        )
+
+    def unit(self) -> BVec:
+        """This vector over its length (the length's bound carried through)."""
+        return self.scale(1 / self.dot(self).sqrt())
 
     def values(self) -> np.ndarray:
         return np.stack([c.v for c in self], axis=-1)

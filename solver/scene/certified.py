@@ -73,18 +73,6 @@ def _maybe_sign(x: Bounded) -> int:
     return s if s else 2
 
 
-def _cross(a: BVec, b: BVec) -> BVec:
-    return BVec(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x)
-
-
-def _neg(v: BVec) -> BVec:
-    return BVec(-v.x, -v.y, -v.z)
-
-
-def _unit(v: BVec) -> BVec:
-    return v.scale(1 / v.dot(v).sqrt())
-
-
 def _floats(v: BVec) -> np.ndarray:
     return np.array([c.v[0] for c in v])
 
@@ -108,7 +96,7 @@ class _Shapes:
         e = shape.entity
         if shape.kind == "plane":
             n = _bv(e.normal)
-            return (n, _b(e.offset), _unit(n))
+            return (n, _b(e.offset), n.unit())
         if shape.kind == "sphere":
             r2 = _b(e.r2)
             return (_bv(e.centre), r2, r2.sqrt())
@@ -117,7 +105,7 @@ class _Shapes:
         if shape.kind == "triangle":
             a, b, c = _bv(e.a), _bv(e.b), _bv(e.c)
             e1, e2 = b - a, c - a
-            return (a, e1, e2, _unit(_cross(e1, e2)))
+            return (a, e1, e2, e1.cross(e2).unit())
         u = _bv(e.axis)
         r2 = _b(e.r2)
         return (_bv(e.point), u, u.dot(u), r2, r2.sqrt(), e.capped)
@@ -216,13 +204,13 @@ class _Shapes:
         a, e1, e2, _ = params
         if leaving:
             return []
-        p = _cross(D, e2)
+        p = D.cross(e2)
         det = p.dot(e1)
         if _zero(det):
             return []
         sign_of(det, "whether the ray is parallel to a triangle")
         tv = O - a
-        q = _cross(tv, e1)
+        q = tv.cross(e1)
         u, v = tv.dot(p) / det, D.dot(q) / det
         signs = [_maybe_sign(x) for x in (u, v, Bounded(1.0) - u - v)]
         if -1 in signs:
@@ -292,8 +280,8 @@ class _Shapes:
             return BVec(*(Bounded(float(side if i == axis else 0)) for i in range(3)))
         A, u, uu, _, r, _ = params
         if part in ("base", "top"):
-            n = _unit(u)
-            return n if part == "top" else _neg(n)
+            n = u.unit()
+            return n if part == "top" else -n
         w = P - A
         return (w - u.scale(w.dot(u) / uu)).scale(1 / r)
 
@@ -381,12 +369,12 @@ def _segment(scene, shapes, seg, out, counts, effects, lights, ambient, ior) -> 
         if fx.SHADOW not in effects:
             out.colour = colour
             return []
-        nf = _neg(N) if sign_of(N.dot(seg.D), "which side of a surface the ray meets") > 0 else N
+        nf = -N if sign_of(N.dot(seg.D), "which side of a surface the ray meets") > 0 else N
         light_sum = np.full(3, ambient)
         lit = []
         for pos, col in lights:
             Lv = pos - P
-            cos = nf.dot(_unit(Lv))
+            cos = nf.dot(Lv.unit())
             if sign_of(cos, "whether a light is in front of the surface") <= 0:
                 lit.append(False)
                 continue
@@ -419,14 +407,14 @@ def _segment(scene, shapes, seg, out, counts, effects, lights, ambient, ior) -> 
 
 
 def _glass(mat, ior, seg, N, out, counts, child, weight) -> list[_Seg]:
-    d = _unit(seg.D)
+    d = seg.D.unit()
     nd = N.dot(d)
     side = sign_of(nd, "whether the ray enters or leaves the glass")
     if side == 0:
         out.effect = "graze"
         return [child(seg.D, seg.weight)]
     one = Bounded(np.ones(1))
-    n1, n2, n = (one, ior, N) if side < 0 else (ior, one, _neg(N))
+    n1, n2, n = (one, ior, N) if side < 0 else (ior, one, -N)
     eta = n1 / n2
     cos_i = -n.dot(d)
     k = one - eta * eta * (one - cos_i * cos_i)
