@@ -16,7 +16,7 @@ import sympy as sp
 from ..errors import GeometryError
 from .derivation import Working
 from .entities import Ray
-from .exact import T, compare, sign, simplest
+from .exact import T, compare, sign, simplest, simplest_vec
 from .raylines import P, point_at
 from .refract import Label
 from .results import Solution
@@ -58,7 +58,7 @@ class Cylinder:
         """P − A less its component along the axis: the outward normal on the side, length r."""
         w = point - self.point
         k = w.dot(self.axis) / self.axis.norm2()
-        return Vec3(*(simplest(c) for c in w - self.axis * k))
+        return simplest_vec(w - self.axis * k)
 
     def normal_at(self, point: Vec3) -> Vec3:
         """The outward unit normal at a point of the surface (a cap's, on a cap)."""
@@ -100,14 +100,14 @@ class CylinderResult:
 
 def _perp(vec: Vec3, axis: Vec3) -> Vec3:
     k = vec.dot(axis) / axis.norm2()
-    return Vec3(*(simplest(c) for c in vec - axis * k))
+    return simplest_vec(vec - axis * k)
 
 
 def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
     """Every point where the line meets the cylinder (side and caps), sorted by t."""
     w = Working("cylinder", ray=ray, cylinder=cyl)
     u, v = cyl.axis, ray.direction
-    f = Vec3(*(simplest(c) for c in ray.origin - cyl.point))
+    f = simplest_vec(ray.origin - cyl.point)
     w.step(
         "cylinder-axis",
         eq(A, cyl.point),

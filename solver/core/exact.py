@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .vector import exact
+from .vector import Vec3, exact
 
 T = sp.Symbol("t", real=True)
 
@@ -17,6 +17,22 @@ def simplest(value: sp.Expr) -> sp.Expr:
     # expand + radsimp is enough for the sums and products of surds a ray problem makes, and
     # avoids sp.simplify, whose first call imports sympy.physics (a quarter of a second).
     return sp.radsimp(sp.sqrtdenest(sp.expand(value)))
+
+
+def simplest_vec(v: Vec3) -> Vec3:
+    """Each component of ``v`` in its simplest form."""
+    return Vec3(*(simplest(c) for c in v))
+
+
+def unit_vec(v: Vec3) -> Vec3:
+    """v/‖v‖, each component in its simplest form (‖v‖² is simplified before its root)."""
+    n = sp.sqrt(simplest(v.norm2()))
+    return Vec3(*(simplest(c / n) for c in v))
+
+
+def is_unit(v: Vec3) -> bool:
+    """‖v‖ = 1, decided exactly."""
+    return sign(v.norm2() - 1) == 0
 
 
 def sign(value: sp.Expr) -> int:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .entities import Ray
-from .exact import T, simplest
+from .exact import T, simplest, simplest_vec
 from .vector import AXES, Vec3
 from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq
 
@@ -45,7 +45,7 @@ def point_lines(ray: Ray, t: sp.Expr) -> list[Eq]:
 
 
 def point_at(ray: Ray, t: sp.Expr) -> Vec3:
-    return Vec3(*(simplest(c) for c in ray.at(t)))
+    return simplest_vec(ray.at(t))
 
 
 def evaluated_point(ray: Ray, t: sp.Expr) -> Eq:

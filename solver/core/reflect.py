@@ -8,7 +8,7 @@ import sympy as sp
 from ..errors import GeometryError
 from .derivation import Working
 from .entities import Plane, Ray, Sphere
-from .exact import sign, simplest
+from .exact import is_unit, sign, simplest
 from .results import Hit, NormalResult, ReflectResult, Solution
 from .sphere import solve_sphere
 from .vector import Vec3
@@ -23,13 +23,9 @@ def _unit(v: Vec3) -> Vec3:
     return Vec3(*(simplest(c / n) for c in v))
 
 
-def _is_unit(v: Vec3) -> bool:
-    return sign(v.norm2() - 1) == 0
-
-
 def _reflect_steps(w: Working, direction: Vec3, normal: Vec3) -> tuple[Vec3, sp.Expr, Vec3]:
     """The light vector, n·L and R, each with its working. ``normal`` must be a unit vector."""
-    if _is_unit(direction):
+    if is_unit(direction):
         light = -direction
         w.step("reflect-light-unit", eq(L, Scaled(-1, V), light))
     else:
@@ -72,7 +68,7 @@ def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane
         w.step("reflect-mirror-normal", eq(N, raw), plane=mirror)
     else:
         w.step("reflect-given-normal", eq(N, raw))
-    unit = raw if _is_unit(raw) else _unit(raw)
+    unit = raw if is_unit(raw) else _unit(raw)
     if unit != raw:
         w.step("reflect-unit-normal", eq(N, Over(raw, Norm(N)), unit), norm=raw.norm())
     light, n_dot_l, reflected = _reflect_steps(w, direction, unit)

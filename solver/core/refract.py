@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..errors import GeometryError
 from .derivation import Working
-from .exact import sign, simplest
+from .exact import is_unit, sign, simplest, simplest_vec, unit_vec
 from .results import Solution
 from .vector import Vec3, exact
 from .working import Dot, Norm, Over, Scaled, Squared, Sym, Terms, eq
@@ -81,19 +81,6 @@ class RefractResult:
         return self.status == "total-internal-reflection"
 
 
-def _unit(v: Vec3) -> Vec3:
-    n = sp.sqrt(simplest(v.norm2()))
-    return Vec3(*(simplest(c / n) for c in v))
-
-
-def _is_unit(v: Vec3) -> bool:
-    return sign(v.norm2() - 1) == 0
-
-
-def _vec(v: Vec3) -> Vec3:
-    return Vec3(*(simplest(c) for c in v))
-
-
 def refract(
     direction: Vec3, outward_normal: Vec3, index_inside: object, index_outside: object = 1
 ) -> Solution:
@@ -106,10 +93,10 @@ def refract(
     if sign(inside) <= 0 or sign(outside) <= 0:
         raise GeometryError("an index of refraction must be positive")
     w = Working("refract", direction=direction, normal=outward_normal)
-    d = direction if _is_unit(direction) else _unit(direction)
+    d = direction if is_unit(direction) else unit_vec(direction)
     if d != direction:
         w.step("refract-unit-direction", eq(D, Over(V, Norm(V)), d), norm=direction.norm())
-    n = outward_normal if _is_unit(outward_normal) else _unit(outward_normal)
+    n = outward_normal if is_unit(outward_normal) else unit_vec(outward_normal)
     if n != outward_normal:
         w.step("refract-unit-normal", eq(N, n))
     n_dot_d = simplest(n.dot(d))
@@ -140,7 +127,7 @@ def refract(
     )
     k = simplest(1 - eta**2 * (1 - cos_i**2))
     w.step("refract-k", eq(K, Terms((1, -(ETA**2) * (1 - COS2_I))), k), cos2t=COS2_T)
-    reflected = _vec(d - n * (2 * n.dot(d)))
+    reflected = simplest_vec(d - n * (2 * n.dot(d)))
     if sign(k) < 0:
         w.step(
             "refract-tir",
@@ -156,7 +143,7 @@ def refract(
     cos_t = simplest(sp.sqrt(k))
     w.step("refract-cos-t", eq(COS_T, sp.sqrt(K), cos_t))
     coef = simplest(eta * cos_i - cos_t)
-    refracted = _vec(d * eta + n * coef)
+    refracted = simplest_vec(d * eta + n * coef)
     w.step(
         "refract-formula",
         eq(

@@ -15,7 +15,7 @@ import sympy as sp
 from ..errors import GeometryError
 from .derivation import Working
 from .entities import Ray
-from .exact import T, sign, simplest
+from .exact import T, sign, simplest, simplest_vec, unit_vec
 from .raylines import P, point_at
 from .results import Hit, Solution
 from .vector import Vec3
@@ -44,7 +44,7 @@ class Triangle:
 
     @property
     def normal(self) -> Vec3:
-        return Vec3(*(simplest(c) for c in (self.b - self.a).cross(self.c - self.a)))
+        return simplest_vec((self.b - self.a).cross(self.c - self.a))
 
     @property
     def corners(self) -> tuple[Vec3, Vec3, Vec3]:
@@ -52,9 +52,7 @@ class Triangle:
 
     def normal_at(self, point: Vec3) -> Vec3:
         """The unit normal (the same everywhere on the triangle)."""
-        n = self.normal
-        length = sp.sqrt(simplest(n.norm2()))
-        return Vec3(*(simplest(c / length) for c in n))
+        return unit_vec(self.normal)
 
 
 @dataclass(frozen=True)
