@@ -14,7 +14,7 @@ from . import parse
 from .core.box import facing_faces
 from .core.exact import T, sign
 from .core.results import Solution
-from .core.sphere import quadratic
+from .core.sphere import quadratic, solve_sphere
 from .core.vector import AXES, Vec3
 from .errors import ParseError
 
@@ -118,7 +118,10 @@ def expected(solution: Solution, name: str) -> Any:
     r, p = solution.result, solution.problem
     hit = getattr(r, "hit", None)
     sphere_like = solution.kind in ("sphere", "reflect-sphere")
-    roots = _sphere_roots(solution) if sphere_like else None
+
+    def roots():  # a reflection off a sphere is solved again only when a root is asked for
+        return _sphere_roots(solution) if sphere_like else None
+
     table: dict[str, Callable[[], Any]] = {
         "t": lambda: hit.t,
         "point": lambda: hit.point,
@@ -134,8 +137,8 @@ def expected(solution: Solution, name: str) -> Any:
         "facing": lambda: _faceset(facing_faces(p["ray"], p["box"])),
         "direction": lambda: p["ray"].direction,
         "start": lambda: p["ray"].origin,
-        "roots": lambda: [h.t for h in roots],
-        "points": lambda: [h.point for h in roots],
+        "roots": lambda: [h.t for h in roots()],
+        "points": lambda: [h.point for h in roots()],
         "first": lambda: _first(solution),
         "quadratic": lambda: _poly(quadratic(p["ray"], p["sphere"])),
         "normal": lambda: r.normal,
@@ -149,8 +152,6 @@ def expected(solution: Solution, name: str) -> Any:
 
 
 def _sphere_roots(solution: Solution):
-    from .core.sphere import solve_sphere
-
     if solution.kind == "sphere":
         return solution.result.roots
     return solve_sphere(solution.problem["ray"], solution.problem["sphere"]).result.roots
