@@ -66,10 +66,10 @@ class Cylinder:
             s = self.along(point)
             length = sp.sqrt(self.axis.norm2())
             if sign(s) == 0:
-                return Vec3(*(simplest(-c / length) for c in self.axis))
+                return simplest_vec(-self.axis / length)
             if compare(s, self.axis.norm2()) == 0:
-                return Vec3(*(simplest(c / length) for c in self.axis))
-        return Vec3(*(simplest(c / sp.sqrt(self.r2)) for c in self.radial(point)))
+                return simplest_vec(self.axis / length)
+        return simplest_vec(self.radial(point) / sp.sqrt(self.r2))
 
 
 @dataclass(frozen=True)

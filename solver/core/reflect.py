@@ -8,7 +8,7 @@ import sympy as sp
 from ..errors import GeometryError
 from .derivation import Working
 from .entities import Plane, Ray, Sphere
-from .exact import is_unit, sign, simplest
+from .exact import is_unit, sign, simplest, simplest_vec
 from .results import Hit, NormalResult, ReflectResult, Solution
 from .sphere import solve_sphere
 from .vector import Vec3
@@ -19,8 +19,7 @@ PT, C = Sym("P", vector=True), Sym("C", vector=True)
 
 
 def _unit(v: Vec3) -> Vec3:
-    n = sp.sqrt(v.norm2())
-    return Vec3(*(simplest(c / n) for c in v))
+    return simplest_vec(v / v.norm())
 
 
 def _reflect_steps(w: Working, direction: Vec3, normal: Vec3) -> tuple[Vec3, sp.Expr, Vec3]:
@@ -34,8 +33,8 @@ def _reflect_steps(w: Working, direction: Vec3, normal: Vec3) -> tuple[Vec3, sp.
     n_dot_l = simplest(normal.dot(light))
     w.step("reflect-dot", eq(Dot(N, L), Dot(normal, light), n_dot_l))
     two_nl = simplest(2 * n_dot_l)
-    along = Vec3(*(simplest(two_nl * c) for c in normal))
-    reflected = Vec3(*(simplest(a - b) for a, b in zip(along, light, strict=True)))
+    along = simplest_vec(normal * two_nl)
+    reflected = simplest_vec(along - light)
     w.step(
         "reflect-formula",
         eq(
@@ -89,7 +88,7 @@ def reflect_off_sphere(ray: Ray, sphere: Sphere) -> Solution:
         w.step("reflect-sphere-no-hit")
         return Solution("reflect-sphere", problem, ReflectResult("miss"), w.done())
     outward = first.point - sphere.centre
-    unit = Vec3(*(simplest(c / sphere.radius) for c in outward))
+    unit = simplest_vec(outward / sphere.radius)
     general = Terms((PT, Scaled(-1, C))) if not sphere.at_origin() else PT
     w.step(
         "reflect-sphere-normal",
@@ -119,7 +118,7 @@ def sphere_normal(sphere: Sphere, point: Vec3) -> Solution:
     else:
         shown = Terms((point, Scaled(-1, sphere.centre)))
         w.step("normal-vector", eq(N, Terms((PT, Scaled(-1, C))), shown, normal))
-    unit = Vec3(*(simplest(c / sphere.radius) for c in normal))
+    unit = simplest_vec(normal / sphere.radius)
     w.step("normal-unit", eq(N, Over(normal, sphere.radius), unit), unit=unit)
     result = NormalResult(point, normal, unit)
     return Solution("normal", {"sphere": sphere, "point": point}, result, w.done())
