@@ -167,8 +167,7 @@ def _check(exercise: str, answer: str, tolerance: float | None) -> Checked:
     except Exception as err:  # noqa: BLE001 - one row's internal error must not stop the class
         message = f"internal error ({type(err).__name__}: {err}); please report it"
         return "bad", None, message, "", ""
-    status = "right" if verdict.correct else "partly" if verdict.score > 0 else "wrong"
-    return status, verdict, None, feedback, expected
+    return verdict.status, verdict, None, feedback, expected
 
 
 def summary(batch: Batch) -> dict[str, Any]:

@@ -84,7 +84,7 @@ def _expected(items, style: str) -> str:
 
 
 def headline(verdict: Verdict, style: str = "unicode") -> str:
-    key = "right" if verdict.correct else "partly" if verdict.score > 0 else "wrong"
+    key = verdict.status
     values = {"expected": expected_text(verdict, style), "score": verdict.score}
     return say("check", key, values, style)
 

@@ -83,6 +83,11 @@ class Verdict:
         return bool(self.parts) and all(p.correct for p in self.parts)
 
     @property
+    def status(self) -> str:
+        """'right', 'partly' (some marks) or 'wrong': the headline, the batch row, the colour."""
+        return "right" if self.correct else "partly" if self.score > 0 else "wrong"
+
+    @property
     def codes(self) -> list[str]:
         """The diagnosis codes, each once, in the order found."""
         return list(dict.fromkeys(d.code for d in self.diagnoses))

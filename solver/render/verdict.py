@@ -18,10 +18,6 @@ _STYLE = {"right": "bold green", "partly": "bold yellow", "wrong": "bold red"}
 _MARK = {True: ("✓", "ok"), False: ("✗", "x")}
 
 
-def _status(verdict: Verdict) -> str:
-    return "right" if verdict.correct else "partly" if verdict.score > 0 else "wrong"
-
-
 class VerdictView:
     """The headline (green, yellow or red), each part marked, then the feedback sentences."""
 
@@ -33,7 +29,7 @@ class VerdictView:
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         v = self.verdict
         lines = sentences(v, self.style)
-        yield Text(lines[0], style=_STYLE[_status(v)])
+        yield Text(lines[0], style=_STYLE[v.status])
         if not v.correct:
             yield self._parts()
         for line in lines[1:]:
