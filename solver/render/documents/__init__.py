@@ -24,7 +24,7 @@ from markupsafe import Markup
 
 from ...core.results import Solution
 from ...errors import RaysolveError
-from ...fileout import OutputExists, write_atomic
+from ...fileout import refuse_existing, write_atomic
 from ...resources import templates_dir
 from .model import ItemView, item_view
 from .text import FORMATS, TEXT
@@ -201,10 +201,7 @@ def write_document(text_or_bytes: str | bytes, path, force: bool = False) -> Pat
     data = text_or_bytes
     if isinstance(data, str) and target.suffix.lower() in (".md", ".markdown"):
         data, files = _figure_files(data, target)
-    if not force:
-        for p in [target, *(f for f, _ in files)]:
-            if p.exists():
-                raise OutputExists(f"{p} already exists; pass --force to overwrite it")
+    refuse_existing(target, *(f for f, _ in files), force=force)
     for p, png in files:
         write_atomic(p, png, force=force)
     return write_atomic(target, data, force=force)
