@@ -61,6 +61,11 @@ class BoxEvent:
     point: Vec3
     faces: tuple[Face, ...]
 
+    @property
+    def ahead(self) -> bool:
+        """True when the event is on the ray itself (t ≥ 0), as for :class:`Hit`."""
+        return sign(self.t) >= 0
+
 
 @dataclass(frozen=True)
 class BoxResult:

@@ -8,11 +8,8 @@ from rich.panel import Panel
 from rich.text import Text
 
 from ..catalogue import Exercise
-from .words import ascii_text, wording
-
-
-def _words(text: str, plain: bool) -> str:
-    return ascii_text(text) if plain else text
+from .words import for_output as _words
+from .words import wording
 
 
 def question_text(ex: Exercise, plain: bool = False) -> Text:

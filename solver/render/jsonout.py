@@ -51,7 +51,7 @@ def hit_json(hit: Hit | BoxEvent | None) -> dict | None:
     out: dict[str, Any] = {}
     _pair(out, "t", hit.t)
     _pair(out, "point", hit.point)
-    out["ahead"] = bool(sp.N(hit.t, 30) >= 0)
+    out["ahead"] = hit.ahead
     if isinstance(hit, BoxEvent):
         out["faces"] = [fmt(Eq((Sym(f.name), f.value)), "ascii") for f in hit.faces]
     return out

@@ -14,7 +14,7 @@ from ..core.derivation import Derivation
 from ..core.vector import Vec3
 from ..core.working import Eq
 from ..printing import decimal, decimal_vec, fmt
-from .words import ascii_text, step_sentence, title
+from .words import for_output, step_sentence, title
 
 
 def needs_decimal(value: Any) -> bool:
@@ -69,7 +69,7 @@ class DerivationView:
         yield line
 
     def _words(self, text: str) -> str:
-        return ascii_text(text) if self.style == "ascii" else text
+        return for_output(text, self.style == "ascii")
 
     def lines(self, width: int = 80) -> Iterator[Text]:
         show = partial(fmt, style=self.style)

@@ -89,6 +89,11 @@ def ascii_text(text: str) -> str:
     return text.translate(_ASCII)
 
 
+def for_output(text: str, plain: bool) -> str:
+    """The text as it is, or spelt in ASCII for --plain."""
+    return ascii_text(text) if plain else text
+
+
 def step_sentence(step: Step, show: Callable[[Any], str]) -> str:
     try:
         template = wording()["steps"][step.key]
