@@ -86,12 +86,14 @@ def solve_box(ray: Ray, box: Box) -> Solution:
         enter.append((t_near, near))
         leave.append((t_far, far))
         ranges.append(_slab(axis, lo, hi, Range(t_near, t_far)))
-    result = _conclude(ray, enter, leave, never)
+    problem = {"ray": ray, "box": box}
     if never:  # a zero component keeps the ray outside one pair of faces for every t
         w.step("box-miss-slab")
-    else:
-        _conclusion_steps(w, result, ranges, enter, leave)
-    return Solution("box", {"ray": ray, "box": box}, result, w.done())
+        return Solution("box", problem, BoxResult("miss"), w.done())
+    first, last = _extreme(enter, largest=True), _extreme(leave, largest=False)
+    result = _conclude(ray, first, last)
+    _conclusion_steps(w, result, ranges, first[0], last[0])
+    return Solution("box", problem, result, w.done())
 
 
 def _slab(axis: str, lo: sp.Expr, hi: sp.Expr, when: Range) -> Listing:
@@ -107,11 +109,9 @@ def _extreme(items: list[tuple[sp.Expr, Face]], largest: bool) -> tuple[sp.Expr,
     return best, tuple(f for t, f in items if compare(t, best) == 0)
 
 
-def _conclude(ray: Ray, enter: list, leave: list, never: bool) -> BoxResult:
-    if never:
-        return BoxResult("miss")
-    t_in, faces_in = _extreme(enter, largest=True)
-    t_out, faces_out = _extreme(leave, largest=False)
+def _conclude(ray: Ray, first: tuple, last: tuple) -> BoxResult:
+    """Hit, touch or miss from the latest entry and the earliest exit (t, faces)."""
+    (t_in, faces_in), (t_out, faces_out) = first, last
     order = compare(t_in, t_out)
     if order > 0:
         return BoxResult("miss")
@@ -124,10 +124,8 @@ def _faces(faces: tuple[Face, ...]) -> tuple:
     return tuple(eq(Sym(f.name), f.value) for f in faces)
 
 
-def _conclusion_steps(w: Working, result: BoxResult, ranges: list, enter: list, leave: list):
+def _conclusion_steps(w: Working, result: BoxResult, ranges: list, t_in, t_out) -> None:
     w.step("box-ranges", *ranges)
-    t_in, _ = _extreme(enter, largest=True)
-    t_out, _ = _extreme(leave, largest=False)
     w.step("box-overlap", eq(Sym("t_in"), t_in), eq(Sym("t_out"), t_out))
     if result.status == "miss":
         w.step("box-miss", Relation(t_in, ">", t_out))
