@@ -7,6 +7,7 @@ Library first: everything the CLI prints comes from these functions.
 2/3
 """
 
+from . import notebook as _notebook  # noqa: F401  (Jupyter reprs of a Solution)
 from .api import solve_text
 from .core import (
     Box,

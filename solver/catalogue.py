@@ -4,48 +4,13 @@ it, what the notes print, the right answer, and every erratum with what is wrong
 from __future__ import annotations
 
 import tomllib
-from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
-from .api import solve_text
-from .core.results import Solution
-from .errors import RaysolveError
+from .exercise import Erratum, Exercise, UnknownExercise
 from .resources import exercises_dir
 
-
-@dataclass(frozen=True)
-class Erratum:
-    """A misprint in the notes: which value, what they print, what is right, and why."""
-
-    field: str
-    printed: str
-    correct: str
-    why: str
-
-
-@dataclass(frozen=True)
-class Exercise:
-    id: str
-    kind: str
-    section: str
-    title: str
-    question: str
-    input: dict[str, str]
-    printed: dict[str, str]
-    answer: dict[str, str]
-    errata: tuple[Erratum, ...] = ()
-    notes: tuple[str, ...] = field(default=())
-
-    def solve(self) -> Solution:
-        return solve_text(self.kind, **self.input)
-
-    def erratum(self, name: str) -> Erratum | None:
-        return next((e for e in self.errata if e.field == name), None)
-
-
-class UnknownExercise(RaysolveError):
-    pass
+__all__ = ["Erratum", "Exercise", "UnknownExercise", "catalogue", "get"]
 
 
 def _load(path) -> Exercise:

@@ -11,8 +11,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..catalogue import UnknownExercise
 from ..errors import RaysolveError
+from ..exercise import UnknownExercise
 from ..limits import time_limit
 from .engine import check_exercise
 from .feedback import expected_text, sentences

@@ -10,7 +10,7 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..printing import decimal, decimal_vec, fmt
-from ..render.words import ascii_text, fill, wording
+from ..words import ascii_text, fill, wording
 from .verdict import Verdict
 
 

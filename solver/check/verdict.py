@@ -91,10 +91,3 @@ class Verdict:
     def codes(self) -> list[str]:
         """The diagnosis codes, each once, in the order found."""
         return list(dict.fromkeys(d.code for d in self.diagnoses))
-
-
-def verdict_json(verdict: Verdict) -> dict[str, Any]:
-    """The JSON object of a verdict (see :func:`solver.check.jsonout.verdict_json`)."""
-    from .jsonout import verdict_json as build
-
-    return build(verdict)

@@ -209,7 +209,7 @@ def _verdict(solution: Solution, out: Output):
 
 def _show_verdict(verdict, out: Output) -> None:
     """The verdict, and exit code 0 when right, 1 when wrong."""
-    from ..check.verdict import verdict_json
+    from ..check.jsonout import verdict_json
     from ..render.verdict import VerdictView
 
     if out.json:

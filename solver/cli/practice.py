@@ -12,7 +12,7 @@ import typer
 from ..errors import RaysolveError
 from ..fileout import refuse_existing, write_atomic
 from ..practice import MAX_SEED, practice_set, student_tag
-from ..render.words import wording
+from ..words import wording
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 
 MAX_COUNT = 50

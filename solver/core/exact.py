@@ -4,7 +4,20 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .vector import Vec3, exact
+from .scalar import exact, sign
+from .vector import Vec3
+
+__all__ = [
+    "T",
+    "compare",
+    "exact",
+    "is_unit",
+    "is_zero",
+    "sign",
+    "simplest",
+    "simplest_vec",
+    "unit_vec",
+]
 
 T = sp.Symbol("t", real=True)
 
@@ -33,25 +46,6 @@ def unit_vec(v: Vec3) -> Vec3:
 def is_unit(v: Vec3) -> bool:
     """‖v‖ = 1, decided exactly."""
     return sign(v.norm2() - 1) == 0
-
-
-def sign(value: sp.Expr) -> int:
-    """−1, 0 or 1, decided exactly (sympy's assumptions, then a proof of zero, then 60 digits)."""
-    value = exact(value)
-    if value.is_Rational:
-        return (value.p > 0) - (value.p < 0)  # plain ints: a sympy relational costs an import
-    if value.is_zero:
-        return 0
-    if value.is_positive:
-        return 1
-    if value.is_negative:
-        return -1
-    if value.equals(0):
-        return 0
-    approx = value.evalf(60)
-    if approx.is_comparable:
-        return 1 if approx > 0 else -1
-    raise ValueError(f"cannot decide the sign of {value}")
 
 
 def compare(a: sp.Expr, b: sp.Expr) -> int:

@@ -123,21 +123,3 @@ class Solution:
     problem: dict[str, Any]
     result: Any
     derivation: Derivation
-
-    # Jupyter shows a Solution as its worked solution; render is imported only when asked, so
-    # the core itself still imports sympy alone.
-
-    def _repr_markdown_(self) -> str:
-        from ..render.documents import fragment
-
-        return fragment(self, "md")
-
-    def _repr_latex_(self) -> str:
-        from ..render.documents import fragment
-
-        return fragment(self, "tex")
-
-    def _repr_html_(self) -> str:
-        from ..render.documents import fragment
-
-        return fragment(self, "html", diagrams=True)

@@ -7,24 +7,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-Scalar = sp.Expr
+from .scalar import Scalar, exact, sign
 
-
-def exact(value: object) -> sp.Expr:
-    """A sympy number from an int, Fraction, str-free value or sympy Expr (never parses text)."""
-    if isinstance(value, sp.Basic):
-        return value  # type: ignore[return-value]
-    if isinstance(value, bool):
-        raise TypeError("a truth value is not a coordinate")
-    if isinstance(value, int):
-        return sp.Integer(value)
-    if isinstance(value, float):
-        return sp.Rational(value)
-    from fractions import Fraction
-
-    if isinstance(value, Fraction):
-        return sp.Rational(value.numerator, value.denominator)
-    raise TypeError(f"cannot use {type(value).__name__} as an exact number")
+__all__ = ["AXES", "ORIGIN", "Scalar", "Vec3", "exact"]
 
 
 @dataclass(frozen=True)
@@ -90,8 +75,6 @@ class Vec3:
         return sp.sqrt(self.norm2())
 
     def is_zero(self) -> bool:
-        from .exact import sign  # exact.py builds on this module
-
         return all(sign(c) == 0 for c in self)
 
     def unit(self) -> Vec3:

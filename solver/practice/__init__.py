@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 from .ids import KINDS, LEVELS, MAX_INDEX, MAX_SEED, PracticeId, parse_id, student_tag
 
 if TYPE_CHECKING:
-    from ..catalogue import Exercise
+    from ..exercise import Exercise
 
 __all__ = [
     "KINDS",

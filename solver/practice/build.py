@@ -14,11 +14,11 @@ from typing import Any
 
 from ..answers import equal, read
 from ..api import solve_text
-from ..catalogue import Exercise
 from ..core.results import Solution
 from ..errors import RaysolveError
+from ..exercise import Exercise
 from ..printing import fmt
-from ..render.words import fill, wording
+from ..words import fill, wording
 from . import box, forms, key, plane, reflect, sphere
 from .draft import Draft, agrees
 from .ids import Draw, PracticeId

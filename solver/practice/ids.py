@@ -22,7 +22,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TypeVar
 
-from ..catalogue import UnknownExercise
+from ..exercise import UnknownExercise
 
 KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
 LEVELS = ("easy", "notes", "hard")

@@ -9,8 +9,8 @@ from collections.abc import Iterator, Sequence
 from rich.console import Console, ConsoleOptions, RenderResult
 from rich.text import Text
 
-from ..catalogue import Exercise
-from ..render.words import ascii_text, fill, wording
+from ..exercise import Exercise
+from ..words import ascii_text, fill, wording
 from .build import question, solved
 from .ids import parse_id
 

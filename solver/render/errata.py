@@ -7,9 +7,9 @@ from rich.console import Group
 from rich.panel import Panel
 from rich.text import Text
 
-from ..catalogue import Exercise
-from .words import for_output as _words
-from .words import wording
+from ..exercise import Exercise
+from ..words import for_output as _words
+from ..words import wording
 
 
 def question_text(ex: Exercise, plain: bool = False) -> Text:

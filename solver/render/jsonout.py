@@ -23,7 +23,7 @@ from ..core.results import (
 from ..core.vector import Vec3
 from ..core.working import Eq, Sym
 from ..printing import fmt, to_sympy_str
-from .words import step_sentence
+from ..words import step_sentence
 
 
 def exact(value: Any) -> Any:

@@ -20,6 +20,7 @@ from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (Axes3D registers "3d")
 
 from ..core.results import Solution
+from ..words import title
 from .plotparts import _DRAW, _Scene, _show
 
 # the tests reach _axes_overlap, _eye, _label_box, _screen and _two_lines through plot
@@ -29,7 +30,6 @@ from .plotview import _fit_labels, _frame
 from .plotview import _label_box as _label_box
 from .plotview import _screen as _screen
 from .plotview import _two_lines as _two_lines
-from .words import title
 
 PLOT_FORMATS = ("png", "svg")
 KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere", "normal")

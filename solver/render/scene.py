@@ -17,8 +17,8 @@ from rich.text import Text
 from ..core.derivation import Derivation
 from ..core.working import Listing
 from ..printing import fmt, to_sympy_str
+from ..words import ascii_text, step_sentence, title
 from .terminal import decimal_of, needs_decimal
-from .words import ascii_text, step_sentence, title
 
 if TYPE_CHECKING:  # the trace's records only; render does not depend on the tracer
     from ..scene.trace import Segment, TraceResult

@@ -14,7 +14,7 @@ from ..core.derivation import Derivation
 from ..core.vector import Vec3
 from ..core.working import Eq
 from ..printing import decimal, decimal_vec, fmt
-from .words import for_output, step_sentence, title
+from ..words import for_output, step_sentence, title
 
 
 def needs_decimal(value: Any) -> bool:

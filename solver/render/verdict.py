@@ -12,7 +12,7 @@ from rich.text import Text
 from ..check.batch import Batch, summary
 from ..check.feedback import say, sentences, shower
 from ..check.verdict import Verdict
-from .words import ascii_text
+from ..words import ascii_text
 
 _STYLE = {"right": "bold green", "partly": "bold yellow", "wrong": "bold red"}
 _MARK = {True: ("✓", "ok"), False: ("✗", "x")}

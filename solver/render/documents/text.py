@@ -1,7 +1,7 @@
 """Words and maths for one document format: sentences filled with that format's maths, and
 plain text (questions, errata) made safe for it.
 
-A sentence from ``templates/steps*.toml`` is filled through :func:`solver.render.words.fill`
+A sentence from ``templates/steps*.toml`` is filled through :func:`solver.words.fill`
 with a ``show`` that leaves a marker for each value; the words are then escaped for the format
 and the markers replaced by the printed maths, so words are escaped and maths never is.
 """
@@ -16,7 +16,7 @@ from markupsafe import Markup, escape
 
 from ...core.derivation import Derivation, Step
 from ...printing import to_latex, to_mathml
-from ..words import step_sentence, title
+from ...words import step_sentence, title
 
 FORMATS = ("md", "tex", "html")
 

@@ -8,9 +8,9 @@ from collections.abc import Callable, Mapping
 from functools import cache
 from typing import Any
 
-from ..core.derivation import Derivation, Step
-from ..core.display import as_math
-from ..resources import templates_dir
+from .core.derivation import Derivation, Step
+from .core.display import as_math
+from .resources import templates_dir
 
 
 @cache
