@@ -2,6 +2,29 @@
 
 from __future__ import annotations
 
+import unicodedata
+
+#: format characters that reorder or hide text on a terminal (bidi overrides and isolates)
+_HIDDEN = set("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
+
+
+def _escape(c: str) -> str:
+    if c in "\n\r\t":
+        return {"\n": "\\n", "\r": "\\r", "\t": "\\t"}[c]
+    return f"\\x{ord(c):02x}" if ord(c) < 0x100 else f"\\u{ord(c):04x}"
+
+
+def _unsafe(c: str) -> bool:
+    return c in _HIDDEN or unicodedata.category(c) in ("Cc", "Cs")
+
+
+def shown(text: str) -> str:
+    """``text`` safe to print on one terminal line: control characters (escape sequences, line
+    breaks, bidi overrides, undecodable bytes) written as ``\\x1b``, ``\\n``, ``\\u202e``…"""
+    if text.isprintable():
+        return text
+    return "".join(_escape(c) if _unsafe(c) else c for c in text)
+
 
 class RaysolveError(ValueError):
     """Base of raysolve's own errors; ``str(err)`` is the one-line message a student sees."""
@@ -27,10 +50,12 @@ class ParseError(RaysolveError):
         return f"{self.message}{where}{hint}"
 
     def caret(self) -> str:
-        """Two lines: the text, and a caret under the offending column ('' when unknown)."""
+        """Two lines: the text, and a caret under the offending column ('' when unknown).
+        Control characters in the text are shown escaped, and the caret moved to match."""
         if self.column is None or not self.text:
             return ""
-        return f"  {self.text}\n  {' ' * self.column}^"
+        before = shown(self.text[: self.column])
+        return f"  {shown(self.text)}\n  {' ' * len(before)}^"
 
 
 class LimitError(RaysolveError):

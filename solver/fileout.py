@@ -1,12 +1,26 @@
-"""Writing files safely: never over an existing file unless asked, and never half a file.
+"""Writing files safely: never over an existing file unless asked, never half a file, and one
+winner when two runs write the same name at once.
 
-Every command that writes (reports, documents, pictures) goes through :func:`write_atomic`.
+Every command that writes (reports, documents, pictures) goes through :func:`write_atomic`, or
+:func:`write_all` for a document and its figures. The bytes go to a file with no name (Linux's
+``O_TMPFILE``; elsewhere a hidden ``.raysolve-PID-XXXX.tmp``), flushed to disk, which is then
+*linked* to its name: the link fails if the name exists, so of two writers without ``--force``
+exactly one succeeds, and a reader never sees a partial file. An exception, or a signal that
+raises one (Ctrl-C, and SIGTERM/SIGHUP through the CLI), removes what it made; a run killed
+outright (SIGKILL) leaves no named output, and at most a hidden temporary file that the next
+write into that folder sweeps away once it is a minute old.
 """
 
 from __future__ import annotations
 
+import errno
 import os
-import tempfile
+import secrets
+import signal
+import threading
+import time
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import RaysolveError
@@ -16,45 +30,270 @@ class OutputExists(RaysolveError):
     pass
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+class OutputError(RaysolveError):
+    """An output path that cannot be written: its folder is missing or read-only, it is a
+    folder, its name is too long…"""
+
+
+def _is_folder(path: Path) -> bool:
+    try:
+        return path.is_dir()
+    except OSError:
+        return False
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return os.path.lexists(path)
+    except (OSError, ValueError):
+        return False
+
+
+def _folder_error(target: Path) -> OutputError:
+    return OutputError(
+        f"{target} is a folder, not a file: give a file name such as {target / 'out'}"
+        f"{target.suffix or ''}"
+    )
 
 
 def refuse_existing(*paths: str | os.PathLike | None, force: bool = False) -> None:
     """Raise ``OutputExists`` for the first of ``paths`` that exists (None skipped), unless
-    ``force``: a command checks every output this way before it writes any."""
-    if force:
-        return
+    ``force``; a folder is refused even with ``force``. A command checks every output this way
+    before it starts its work; the write itself decides again (:func:`write_atomic`)."""
     for path in paths:
-        if path is not None and Path(path).exists():
+        if path is None:
+            continue
+        target = Path(path)
+        if _is_folder(target):
+            raise _folder_error(target)
+        if not force and _exists(target):
             raise OutputExists(f"{path} already exists; pass --force to overwrite it")
 
 
+def _short(path: Path) -> str:
+    """A path for a one-line message: a very long name cut in the middle."""
+    text = str(path)
+    return text if len(text) <= 120 else f"{text[:60]}…{text[-40:]}"
+
+
+def _os_error(target: Path, err: OSError) -> OutputError:
+    folder = target.parent if str(target.parent) else Path(".")
+    if err.errno == errno.ENOENT and _is_folder(folder):
+        return OutputError(f"cannot write {_short(target)}: {folder} does not take new files")
+    reason = {
+        errno.ENAMETOOLONG: "the file name is too long",
+        errno.EACCES: "permission denied",
+        errno.EPERM: "permission denied",
+        errno.EROFS: "the folder is on a read-only file system",
+        errno.ENOSPC: "the disk is full",
+        errno.EDQUOT: "the disk quota is used up",
+        errno.ENOENT: "the folder does not exist",
+        errno.ENOTDIR: "a part of the path is not a folder",
+    }.get(err.errno or 0, err.strerror or str(err))
+    return OutputError(f"cannot write {_short(target)}: {reason}")
+
+
+#: whether to try Linux's unnamed files; off once this system has shown it cannot name one
+_unnamed = [hasattr(os, "O_TMPFILE")]
+_PREFIX = ".raysolve-"
+_STALE = 60.0  # seconds after which a dead run's temporary file is swept away
+
+
+def _temp_name(folder: Path) -> Path:
+    return folder / f"{_PREFIX}{os.getpid()}-{secrets.token_hex(4)}.tmp"
+
+
+def _sweep(folder: Path) -> None:
+    """Remove temporary files left in ``folder`` by runs that were killed (SIGKILL leaves
+    them): ours by name, their process gone, and more than a minute old."""
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return
+    now = time.time()
+    for entry in entries:
+        name = entry.name
+        if not (name.startswith(_PREFIX) and name.endswith(".tmp")):
+            continue
+        pid = name[len(_PREFIX) :].split("-", 1)[0]
+        try:
+            if now - entry.stat(follow_symlinks=False).st_mtime < _STALE or not pid.isdigit():
+                continue
+            if _alive(int(pid)):
+                continue
+            os.unlink(entry.path)
+        except OSError:
+            continue
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True
+    return True
+
+
+class _Pending:
+    """One file written but not yet named: an unnamed ``O_TMPFILE`` file where the system has
+    them, else a hidden temporary file in the target's folder."""
+
+    def __init__(self, target: Path, data: bytes) -> None:
+        self.target = target
+        self.folder = target.parent if str(target.parent) else Path(".")
+        self.data = data
+        self.fd: int | None = None
+        self.tmp: Path | None = None
+        if _unnamed[0]:
+            try:
+                self.fd = os.open(self.folder, os.O_TMPFILE | os.O_WRONLY, 0o666)  # type: ignore[attr-defined]
+            except OSError as err:
+                if err.errno not in (errno.EOPNOTSUPP, errno.EISDIR, errno.EINVAL):
+                    raise
+        if self.fd is None:
+            self._named()
+        self._write()
+
+    def _named(self) -> None:
+        self.tmp = _temp_name(self.folder)
+        self.fd = os.open(self.tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666)  # less umask
+
+    def _write(self) -> None:
+        try:
+            view = memoryview(self.data)
+            while view:
+                view = view[os.write(self.fd, view) :]  # type: ignore[arg-type]
+            os.fsync(self.fd)  # type: ignore[arg-type]
+        except BaseException:
+            self.discard()
+            raise
+
+    def _source(self) -> str:
+        return str(self.tmp) if self.tmp is not None else f"/proc/self/fd/{self.fd}"
+
+    def link(self, force: bool) -> None:
+        """Give the file its name: exclusively (FileExistsError if taken), or with ``force``
+        over what is there, in one rename."""
+        try:
+            self._link(force)
+        except FileExistsError:
+            raise
+        except OSError:
+            if self.tmp is not None:
+                raise
+            # an unnamed file this system cannot name (no /proc, or another mount of it)
+            _unnamed[0] = False
+            self.discard()
+            self._named()
+            self._write()
+            self._link(force)
+
+    def _link(self, force: bool) -> None:
+        if not force:
+            os.link(self._source(), self.target, follow_symlinks=True)
+            return
+        spare = _temp_name(self.folder)
+        os.link(self._source(), spare, follow_symlinks=True)
+        try:
+            os.replace(spare, self.target)
+        except BaseException:
+            spare.unlink(missing_ok=True)
+            raise
+
+    def discard(self) -> None:
+        if self.fd is not None:
+            os.close(self.fd)
+            self.fd = None
+        if self.tmp is not None:
+            self.tmp.unlink(missing_ok=True)
+            self.tmp = None
+
+
+@contextmanager
+def _signals_held() -> Iterator[None]:
+    """Hold SIGINT, SIGTERM and SIGHUP while files are being named, so the naming is all or
+    nothing; they are delivered the moment it ends."""
+    held = {getattr(signal, n) for n in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, n)}
+    can = (
+        hasattr(signal, "pthread_sigmask") and threading.current_thread() is threading.main_thread()
+    )
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, held) if can else None
+    try:
+        yield
+    finally:
+        if old is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def _as_bytes(data: str | bytes) -> bytes:
+    return data if isinstance(data, bytes) else data.encode("utf-8")
+
+
+def write_all(
+    files: Sequence[tuple[str | os.PathLike, str | bytes]], force: bool = False
+) -> list[Path]:
+    """Write several files (a document and its figures) as one: all of them or none.
+
+    The first is the main file (the document): its folder is checked first and it is named
+    last. Each is written unnamed first; then they are named together, with signals held. Without
+    ``force``, if any name is taken the ones named so far are removed again and
+    :class:`OutputExists` is raised: nothing is left that would stop the next run.
+    """
+    targets = [Path(p) for p, _ in files]
+    refuse_existing(*targets, force=force)
+    for target in targets:
+        folder = target.parent if str(target.parent) else Path(".")
+        if not _is_folder(folder):
+            if _exists(folder):
+                raise OutputError(f"cannot write {_short(target)}: {folder} is not a folder")
+            raise OutputError(
+                f"cannot write {_short(target)}: the folder {_short(folder)} does not exist"
+            )
+    for folder in {t.parent if str(t.parent) else Path(".") for t in targets}:
+        _sweep(folder)
+    pending: list[_Pending] = []
+    named: list[Path] = []
+    try:
+        for target, (_, data) in zip(targets, files, strict=True):
+            try:
+                pending.append(_Pending(target, _as_bytes(data)))
+            except OSError as err:
+                raise _os_error(target, err) from None
+        with _signals_held():
+            for p in reversed(pending):
+                try:
+                    p.link(force)
+                except FileExistsError:
+                    for done in named:
+                        done.unlink(missing_ok=True)
+                    if _is_folder(p.target):
+                        raise _folder_error(p.target) from None
+                    raise OutputExists(
+                        f"{p.target} already exists; pass --force to overwrite it"
+                    ) from None
+                except OSError as err:
+                    for done in named:
+                        done.unlink(missing_ok=True)
+                    if _is_folder(p.target):
+                        raise _folder_error(p.target) from None
+                    raise _os_error(p.target, err) from None
+                named.append(p.target)
+    finally:
+        for p in pending:
+            p.discard()
+    return targets
+
+
 def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False) -> Path:
-    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename.
+    """Write ``data`` to ``path`` whole, or not at all.
 
     Refuses (``OutputExists``) when the file exists and ``force`` is false, so a user's file is
-    never lost; a failure part-way leaves the old file, if any, untouched.
+    never lost; of several runs writing the same new name at once, exactly one succeeds. A
+    failure part-way leaves the old file, if any, untouched, and no temporary file.
     """
-    target = Path(path)
-    refuse_existing(target, force=force)
-    if target.is_dir():
-        raise RaysolveError(f"{target} is a folder, not a file")
-    folder = target.parent if str(target.parent) else Path(".")
-    if not folder.is_dir():
-        raise RaysolveError(f"cannot write {target}: the folder {folder} does not exist")
-    mode = "wb" if isinstance(data, bytes) else "w"
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; a document is for sharing
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return target
+    return write_all([(path, data)], force)[0]
+
+
+__all__ = ["OutputError", "OutputExists", "refuse_existing", "write_all", "write_atomic"]

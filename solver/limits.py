@@ -1,16 +1,19 @@
-"""A bound on the time one problem or one answer may take, so typed input can never hang raysolve.
+"""Bounds on the work one problem may cost, so no input can hang raysolve or exhaust the machine.
 
-The input limits (length, digits, exponents, nesting depth, surds in surds) live in
-:mod:`solver.parse`; this module adds the one they cannot give: wall-clock time. Use
-:func:`time_limit` around any piece of work::
+Four kinds of bound, each with its own one-line message (``docs/limits.md`` lists them all and
+how to raise them):
 
-    with time_limit(10):
+* :func:`time_limit` — **CPU** seconds per problem (``RAYSOLVE_TIME_LIMIT``, 20 s). CPU time, not
+  wall-clock time, so the same answer gets the same mark on an idle or a busy machine.
+* :func:`memory_limit` — megabytes of address space per problem (``RAYSOLVE_MEMORY_LIMIT``).
+* :func:`check_expression` — the size of one typed input (square roots, digits) checked on its
+  tokens, before sympy is asked to do anything with it.
+* :func:`check_render` — pixels × bounces × objects of a picture, before it is drawn.
+
+Use the first two around any piece of work (a batch uses them per row)::
+
+    with time_limit(10), memory_limit(512):
         solution = solve_text("sphere", ray=..., sphere=...)
-
-When the time runs out the work is interrupted with a :class:`~solver.errors.LimitError`
-("this problem took longer than 10 s …"). It uses ``signal.setitimer`` (SIGALRM), so it acts
-only on the main thread of a process on a system that has it; elsewhere it does nothing, and the
-input limits still apply. Limits nest: an inner limit never extends an outer one.
 """
 
 from __future__ import annotations
@@ -19,90 +22,124 @@ import os
 import signal
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
+from typing import Any
 
 from .errors import LimitError
 
-#: Seconds one command may take on one problem (``RAYSOLVE_TIME_LIMIT`` overrides it).
+#: CPU seconds one command may spend on one problem (``RAYSOLVE_TIME_LIMIT``; 0 turns it off).
 DEFAULT_SECONDS = 20.0
 ENV_VAR = "RAYSOLVE_TIME_LIMIT"
+#: megabytes of memory one problem may take beyond what raysolve holds when it starts it.
+DEFAULT_MEGABYTES = 2048
+MEMORY_ENV_VAR = "RAYSOLVE_MEMORY_LIMIT"
+#: different square roots in one typed input (``RAYSOLVE_SURD_LIMIT``): the exact engine's cost
+#: grows steeply with them (a sphere with 8 takes minutes).
+MAX_DISTINCT_SURDS = 6
+SURD_ENV_VAR = "RAYSOLVE_SURD_LIMIT"
+MAX_SURDS = 16  # square roots in one input, the same one counted each time it is written
+MAX_TOTAL_DIGITS = 160  # digits of all the numbers in one input (each number has at most 40)
+#: pixels × (bounces + 1) × objects of one picture (``RAYSOLVE_RENDER_LIMIT``), about 15 s.
+MAX_RENDER_WORK = 100_000_000
+RENDER_ENV_VAR = "RAYSOLVE_RENDER_LIMIT"
+MAX_PIXELS = 4096 * 1024  # 4 megapixels (2048x2048): the picture alone is 100 MB of floats
+
+
+def _setting(name: str, default: float) -> float:
+    """A limit from the environment: a number ≥ 0 (0 turns the limit off), else ``default``."""
+    raw = os.environ.get(name, "").strip()
+    if not raw:
+        return default
+    try:
+        value = float(raw)
+    except ValueError:
+        return default
+    return value if value >= 0 and value == value else default
+
+
+def default_seconds() -> float:
+    """The CPU-time limit in force: ``RAYSOLVE_TIME_LIMIT`` (seconds; 0 turns it off) or 20 s."""
+    return _setting(ENV_VAR, DEFAULT_SECONDS)
+
+
+def default_megabytes() -> float:
+    """The memory limit in force: ``RAYSOLVE_MEMORY_LIMIT`` (MB; 0 turns it off) or 2048 MB."""
+    return _setting(MEMORY_ENV_VAR, DEFAULT_MEGABYTES)
+
+
+def _shown(value: float) -> str:
+    return f"{value:g}"
+
+
+# ----- CPU time ------------------------------------------------------------------------------
 
 
 class TimeLimitError(LimitError):
-    """The work took longer than its time limit."""
+    """The work used more CPU time than its limit."""
 
     def __init__(self, seconds: float, what: str = "problem") -> None:
         self.seconds = seconds
         self.what = what
         super().__init__(
-            f"this {what} took longer than {_shown(seconds)} s, so raysolve stopped it; "
-            "use smaller numbers or simpler expressions"
+            f"this {what} needed more than {_shown(seconds)} s of CPU time, so raysolve stopped "
+            f"it; use smaller numbers or simpler expressions (or raise {ENV_VAR})"
         )
 
 
-def _shown(seconds: float) -> str:
-    return f"{seconds:g}"
-
-
-def default_seconds() -> float:
-    """The time limit in force: ``RAYSOLVE_TIME_LIMIT`` (seconds; 0 turns it off) or 20 s."""
-    raw = os.environ.get(ENV_VAR, "").strip()
-    if not raw:
-        return DEFAULT_SECONDS
-    try:
-        value = float(raw)
-    except ValueError:
-        return DEFAULT_SECONDS
-    return value if value >= 0 and value == value else DEFAULT_SECONDS
-
-
 def available() -> bool:
-    """Whether a time limit can act here (SIGALRM exists and this is the main thread)."""
+    """Whether a time limit can act here (a CPU timer exists and this is the main thread)."""
     return hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
 
 
 class _Deadline:
-    """One active limit: when it ends, and how to describe it."""
+    """One active limit: the process CPU time at which it ends, and how to describe it."""
 
     def __init__(self, seconds: float, what: str) -> None:
         self.seconds = seconds
         self.what = what
-        self.ends = time.monotonic() + seconds
+        self.ends = time.process_time() + seconds
 
 
 _active: list[_Deadline] = []
 
 
-def _on_alarm(signum: int, frame: object) -> None:
-    now = time.monotonic()
+def _on_timer(signum: int, frame: object) -> None:
+    now = time.process_time()
     for deadline in _active:  # the outermost limit that has run out names the message
         if deadline.ends <= now + 1e-3:
             raise TimeLimitError(deadline.seconds, deadline.what)
-    _arm()  # woken early (an outer timer was re-armed): wait for the nearest deadline
+    _arm()  # woken early (the timer counts all threads' CPU): wait for the nearest deadline
 
 
 def _arm() -> None:
+    """Set the profiling timer (it counts this process's CPU time) to the nearest deadline."""
     if not _active:
-        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.setitimer(signal.ITIMER_PROF, 0)
         return
     nearest = min(d.ends for d in _active)
-    signal.setitimer(signal.ITIMER_REAL, max(nearest - time.monotonic(), 1e-3))
+    signal.setitimer(signal.ITIMER_PROF, max(nearest - time.process_time(), 1e-3))
 
 
 @contextmanager
 def time_limit(seconds: float | None = None, what: str = "problem") -> Iterator[None]:
-    """Stop the work inside with :class:`TimeLimitError` after ``seconds`` (default: the
-    limit in force; 0 or less: no limit). ``what`` names the work in the message."""
+    """Stop the work inside with :class:`TimeLimitError` once it has used ``seconds`` of CPU
+    time (default: the limit in force; 0 or less: no limit). ``what`` names the work in the
+    message. Limits nest: an inner limit never extends an outer one.
+
+    The timer is ``ITIMER_PROF`` (SIGPROF), which counts this process's CPU time only, so a busy
+    machine neither shortens nor lengthens the budget. It acts on the main thread of a system
+    that has it; elsewhere it does nothing, and the input limits still apply.
+    """
     if seconds is None:
         seconds = default_seconds()
     if seconds <= 0 or not available():
         yield
         return
     deadline = _Deadline(seconds, what)
-    previous = signal.getsignal(signal.SIGALRM) if not _active else None
+    previous = signal.getsignal(signal.SIGPROF) if not _active else None
     if not _active:
-        signal.signal(signal.SIGALRM, _on_alarm)
+        signal.signal(signal.SIGPROF, _on_timer)
     _active.append(deadline)
     _arm()
     try:
@@ -111,14 +148,184 @@ def time_limit(seconds: float | None = None, what: str = "problem") -> Iterator[
         _active.remove(deadline)
         _arm()
         if not _active:
-            signal.signal(signal.SIGALRM, previous or signal.SIG_DFL)
+            signal.signal(signal.SIGPROF, previous or signal.SIG_DFL)
+
+
+# ----- memory --------------------------------------------------------------------------------
+
+
+class MemoryLimitError(LimitError):
+    """The work asked for more memory than its limit."""
+
+    def __init__(self, megabytes: float, what: str = "problem") -> None:
+        self.megabytes = megabytes
+        self.what = what
+        super().__init__(
+            f"this {what} needed more than {_shown(megabytes)} MB of memory, so raysolve stopped "
+            f"it (raise {MEMORY_ENV_VAR} to allow more)"
+        )
+
+
+def _address_space() -> int | None:
+    """Bytes of address space this process has mapped now (None where it cannot be read)."""
+    try:
+        with open("/proc/self/statm", "rb") as f:
+            return int(f.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+@contextmanager
+def memory_limit(megabytes: float | None = None, what: str = "problem") -> Iterator[None]:
+    """Let the work inside map at most ``megabytes`` more memory (default: the limit in force;
+    0: no limit); past it, allocation fails and :class:`MemoryLimitError` is raised instead.
+
+    It sets the soft ``RLIMIT_AS`` for the duration and puts it back after, so it nests (an
+    inner limit never extends an outer one) and works per row of a batch. Where ``RLIMIT_AS``
+    or ``/proc`` is missing it does nothing.
+    """
+    if megabytes is None:
+        megabytes = default_megabytes()
+    try:
+        import resource
+    except ImportError:  # not a Unix
+        resource = None  # type: ignore[assignment]
+    now = _address_space()
+    if megabytes <= 0 or resource is None or now is None or not hasattr(resource, "RLIMIT_AS"):
+        yield
+        return
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    own = now + int(megabytes * 2**20)
+    cap = min([own] + [b for b in (soft, hard) if b != resource.RLIM_INFINITY])
+    resource.setrlimit(resource.RLIMIT_AS, (cap, hard))
+    failed = False
+    try:
+        yield
+    except MemoryError:
+        if cap < own:  # an outer limit is the tighter one: it names itself
+            raise
+        failed = True
+    finally:
+        resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
+    if failed:
+        raise MemoryLimitError(megabytes, what)
+
+
+@contextmanager
+def budget(seconds: float | None = None, megabytes: float | None = None, what: str = "problem"):
+    """:func:`time_limit` and :func:`memory_limit` together (the CLI runs each command so)."""
+    with memory_limit(megabytes, what), time_limit(seconds, what):
+        yield
+
+
+# ----- the size of typed input ----------------------------------------------------------------
+
+
+def _ordinal(n: int) -> str:
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    return f"{n}{suffix}"
+
+
+def _radicand(tokens: list[Any], k: int) -> str:
+    """The text of what the square root at ``tokens[k]`` is taken of (its next atom)."""
+    j = k + 1
+    while j < len(tokens) and tokens[j].kind == "op" and tokens[j].text in "+-":
+        j += 1
+    if j >= len(tokens):
+        return ""
+    if tokens[j].kind != "(":
+        return tokens[j].text
+    depth, parts = 0, []
+    for tok in tokens[j:]:
+        depth += {"(": 1, ")": -1}.get(tok.kind, 0)
+        parts.append(tok.text)
+        if depth == 0:
+            break
+    return "".join(parts)
+
+
+def _is_surd(tok: Any) -> bool:
+    return tok.kind == "sqrt" or (tok.kind == "name" and tok.text.lower() == "sqrt")
+
+
+def check_expression(tokens: Iterable[Any]) -> None:
+    """Refuse one input whose exact working would be too big, from its tokens alone (kind,
+    text, pos): too many square roots, too many different ones, or too many digits.
+
+    The parser calls this before it builds anything, so the limit is met in microseconds
+    instead of after minutes of sympy (the cost of exact working grows steeply with the number
+    of different surds: see docs/limits.md).
+    """
+    tokens = list(tokens)
+    most_distinct = int(_setting(SURD_ENV_VAR, MAX_DISTINCT_SURDS)) or len(tokens)
+    seen: dict[str, int] = {}
+    surds = digits = 0
+    for k, tok in enumerate(tokens):
+        if tok.kind == "num":
+            digits += sum(c.isdigit() for c in tok.text)
+            if digits > MAX_TOTAL_DIGITS:
+                raise LimitError(
+                    f"the numbers in this input have more than {MAX_TOTAL_DIGITS} digits in all "
+                    f"(the limit is passed at column {tok.pos + 1}); use fewer or shorter numbers"
+                )
+        elif _is_surd(tok):
+            surds += 1
+            if surds > MAX_SURDS:
+                raise LimitError(
+                    f"this input has more than {MAX_SURDS} square roots (the "
+                    f"{_ordinal(MAX_SURDS + 1)} is at column {tok.pos + 1}); "
+                    "exact working is kept to fewer"
+                )
+            seen.setdefault(_radicand(tokens, k).replace(" ", ""), tok.pos)
+            if len(seen) > most_distinct:
+                raise LimitError(
+                    f"this input has more than {most_distinct} different square roots (the "
+                    f"{_ordinal(most_distinct + 1)} is at column {tok.pos + 1}); exact working "
+                    f"with so many takes too long (raise {SURD_ENV_VAR} to allow more)"
+                )
+
+
+# ----- pictures --------------------------------------------------------------------------------
+
+
+def check_render(scene: Any, size: tuple[int, int]) -> None:
+    """Refuse a picture too big to draw within the budget: more than :data:`MAX_PIXELS` pixels,
+    or pixels × (max_bounces + 1) × objects over ``RAYSOLVE_RENDER_LIMIT`` (100 million)."""
+    w, h = size
+    if w * h > MAX_PIXELS:
+        raise LimitError(
+            f"a {w}x{h} picture has {w * h:,} pixels; raysolve draws at most {MAX_PIXELS:,} "
+            "(2048x2048): choose a smaller --size"
+        )
+    objects = len(scene.primitives)
+    work = w * h * (scene.max_bounces + 1) * objects
+    most = _setting(RENDER_ENV_VAR, MAX_RENDER_WORK) or work
+    if work > most:
+        raise LimitError(
+            f"drawing {w}x{h} pixels with {objects} objects and max_bounces = "
+            f"{scene.max_bounces} is {work:,} ray tests, more than the {int(most):,} allowed: "
+            f"choose a smaller --size or fewer bounces (or raise {RENDER_ENV_VAR})"
+        )
 
 
 __all__ = [
+    "DEFAULT_MEGABYTES",
     "DEFAULT_SECONDS",
     "ENV_VAR",
+    "MAX_DISTINCT_SURDS",
+    "MAX_PIXELS",
+    "MAX_RENDER_WORK",
+    "MAX_SURDS",
+    "MAX_TOTAL_DIGITS",
+    "MEMORY_ENV_VAR",
+    "MemoryLimitError",
     "TimeLimitError",
     "available",
+    "budget",
+    "check_expression",
+    "check_render",
+    "default_megabytes",
     "default_seconds",
+    "memory_limit",
     "time_limit",
 ]

@@ -136,15 +136,15 @@ def test_a_write_that_fails_part_way_leaves_the_old_file(tmp_path, monkeypatch):
         raise OSError(28, "No space left on device")
 
     monkeypatch.setattr(os, "fsync", broken)
-    with pytest.raises(OSError, match="No space left"):
+    with pytest.raises(RaysolveError, match=r"^cannot write .*report.csv: the disk is full$"):
         write_atomic(target, "new contents", force=True)
     assert target.read_bytes() == OLD
     assert sorted(p.name for p in tmp_path.iterdir()) == ["report.csv"]
 
 
 def test_a_new_file_that_fails_part_way_is_not_left_half_written(tmp_path, monkeypatch):
-    monkeypatch.setattr(os, "replace", lambda *a: (_ for _ in ()).throw(OSError(5, "I/O error")))
-    with pytest.raises(OSError):
+    monkeypatch.setattr(os, "link", lambda *a, **k: (_ for _ in ()).throw(OSError(5, "I/O error")))
+    with pytest.raises(RaysolveError, match=r"^cannot write .*new.md: I/O error$"):
         write_atomic(tmp_path / "new.md", "x" * 10_000)
     assert list(tmp_path.iterdir()) == []
 

@@ -16,6 +16,14 @@ from hostile_support import assert_own_error, invoke
 
 from solver.errors import RaysolveError
 
+
+def _spin(cpu_seconds: float) -> None:
+    """Use CPU time, as a slow answer does (a sleep would not count against a CPU budget)."""
+    end = time.process_time() + cpu_seconds
+    while time.process_time() < end:
+        pass
+
+
 BASE_SCENE = """\
 name = "s"
 {top}
@@ -118,7 +126,7 @@ def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch
     real = batch.check_exercise
 
     def slow(*args, **kwargs):
-        time.sleep(0.15)
+        _spin(0.15)
         return real(*args, **kwargs)
 
     monkeypatch.setattr(batch, "check_exercise", slow)
@@ -127,7 +135,7 @@ def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch
     rows = "".join(f'ada,plane-example,"t = {n}/3"\n' for n in range(8))
     (tmp_path / "a.csv").write_text("student,exercise,answer\n" + rows, "utf-8")
     result = invoke(["check", "--batch", "a.csv", "--json"])
-    assert "took longer than" not in result.output
+    assert "CPU time" not in result.output
     assert result.exit_code == 1  # every answer read and checked; all but t = 2/3 wrong
 
 
@@ -138,7 +146,7 @@ def test_one_slow_answer_in_a_batch_is_stopped_in_its_row(tmp_path, monkeypatch)
 
     def slow_for_one(exercise, answer, *args, **kwargs):
         if answer == "t = 1/3":
-            time.sleep(5)
+            _spin(5)
         return real(exercise, answer, *args, **kwargs)
 
     monkeypatch.setattr(batch, "check_exercise", slow_for_one)
@@ -146,12 +154,12 @@ def test_one_slow_answer_in_a_batch_is_stopped_in_its_row(tmp_path, monkeypatch)
     monkeypatch.chdir(tmp_path)
     rows = 'ada,plane-example,"t = 1/3"\nbob,plane-example,"t = 2/3"\n'
     (tmp_path / "a.csv").write_text("student,exercise,answer\n" + rows, "utf-8")
-    start = time.monotonic()
+    start = time.process_time()
     invoke(["check", "--batch", "a.csv", "--report", "r.csv"])
-    assert time.monotonic() - start < 3
+    assert time.process_time() - start < 3
     report = list(csv.DictReader(io.StringIO((tmp_path / "r.csv").read_text("utf-8"))))
     assert [r["status"] for r in report] == ["unreadable", "partly"]
     assert report[0]["error"] == (
-        "this answer took longer than 0.3 s, so raysolve stopped it; "
-        "use smaller numbers or simpler expressions"
+        "this answer needed more than 0.3 s of CPU time, so raysolve stopped it; "
+        "use smaller numbers or simpler expressions (or raise RAYSOLVE_TIME_LIMIT)"
     )

@@ -5,10 +5,11 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
+from typer.core import TyperGroup
 
 from .. import __version__
 from . import bench, check, exercise, generate, practice, solve, trace
-from .common import state
+from .common import one_line_errors, state
 
 app = typer.Typer(
     name="raysolve",
@@ -48,5 +49,21 @@ trace.register(app)
 bench.register(app)
 
 
+#: usage errors in one line, --debug anywhere (a mixin over whatever group class app uses)
+app.info.cls = one_line_errors(app.info.cls or TyperGroup)
+
+
+def _terminate(signum: int, frame: object) -> None:
+    """SIGTERM and SIGHUP end the run as Ctrl-C does: by an exception, so every ``finally``
+    runs and no temporary file is left behind."""
+    raise SystemExit(128 + signum)
+
+
 def main() -> None:
+    """The console script ``raysolve``."""
+    import signal
+
+    for name in ("SIGTERM", "SIGHUP"):
+        if hasattr(signal, name):
+            signal.signal(getattr(signal, name), _terminate)
     app()

@@ -1,18 +1,25 @@
-"""What every command shares: its output options, printing a solution, and one-line errors."""
+"""What every command shares: its output options, printing a solution, and one-line errors.
+
+Every error a user can cause ends the same way: ``raysolve: error: …`` as one line on stderr
+(control characters from the input shown escaped), exit code 2, and with ``--json`` also
+``{"error": {"message": …, "where": …}}`` on stdout. :func:`friendly` does it for a command's
+own errors; :func:`one_line_errors` for typer's usage errors, before a command runs.
+"""
 
 from __future__ import annotations
 
 import json
+import os
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from functools import wraps
 from typing import Annotated, Any
 
 import typer
 from rich.console import Console
 
-from ..errors import ParseError, RaysolveError
-from ..limits import time_limit
+from ..errors import ParseError, RaysolveError, shown
+from ..limits import MemoryLimitError, budget, default_megabytes
 
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object instead of the working.")
@@ -21,7 +28,9 @@ PlainOpt = Annotated[
     bool, typer.Option("--plain", help="ASCII only and no colour (also when NO_COLOR is set).")
 ]
 
-state = {"debug": False}
+#: debug: show tracebacks; json: the running command was given --json; printed: it has printed
+#: its JSON object already (so an error adds no second one).
+state: dict[str, Any] = {"debug": False, "json": False, "printed": False}
 
 
 def console(plain: bool = False) -> Console:
@@ -36,11 +45,16 @@ def err_console() -> Console:
 
 
 def print_json(obj: Any) -> None:
+    state["printed"] = True
     sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False) + "\n")
 
 
-def fail(message: str, detail: str = "") -> typer.Exit:
-    """Print ``raysolve: error: message`` (and an optional caret display) to stderr; exit 2."""
+def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exit:
+    """Print ``raysolve: error: message`` (and an optional caret display) to stderr, and with
+    --json the error object on stdout; return the exit (code 2) to raise."""
+    message = shown(message)
+    if state["json"] and not state["printed"]:
+        print_json({"error": {"message": message, "where": where}})
     out = err_console()
     out.print(f"raysolve: error: {message}", markup=False, soft_wrap=True)
     if detail:
@@ -48,33 +62,79 @@ def fail(message: str, detail: str = "") -> typer.Exit:
     return typer.Exit(2)
 
 
-def _caret(err: BaseException) -> str:
-    while err is not None and not isinstance(err, ParseError):
+def _chain(err: BaseException | None) -> list[BaseException]:
+    """The error and the ones it wraps (an InputError wraps the parser's ParseError)."""
+    out = []
+    while err is not None and len(out) < 10:
+        out.append(err)
         err = getattr(err, "error", None)
-    return err.caret() if isinstance(err, ParseError) else ""
+    return out
+
+
+def _caret(err: BaseException) -> str:
+    parse = next((e for e in _chain(err) if isinstance(e, ParseError)), None)
+    return parse.caret() if parse is not None else ""
+
+
+def where(err: BaseException) -> dict | None:
+    """Where the error is, for --json: the input (``--ray``) and column, or the file and line."""
+    found: dict[str, Any] = {}
+    for e in _chain(err):
+        if getattr(e, "field", None):
+            found.setdefault("input", f"--{e.field}")
+        if isinstance(e, ParseError) and e.column is not None and e.text:
+            found.setdefault("column", e.column + 1)
+        if getattr(e, "source", None) and hasattr(e, "line"):
+            found.setdefault("file", e.source)
+            if e.line:
+                found.setdefault("line", e.line)
+        if isinstance(e, OSError) and e.filename:
+            found.setdefault("file", os.fsdecode(e.filename))
+    return found or None
+
+
+def _plain_error(err: BaseException) -> str | None:
+    """The one-line message for an error that is not a bug but not raysolve's own either."""
+    if isinstance(err, MemoryError):
+        return str(MemoryLimitError(default_megabytes(), "command"))
+    if isinstance(err, RecursionError):
+        return "this input is nested too deeply for raysolve to read"
+    if isinstance(err, UnicodeError):
+        return (
+            "some text here is not valid Unicode (an undecodable byte?), so it cannot be "
+            f"read or written: {err.reason if hasattr(err, 'reason') else err}"
+        )
+    if isinstance(err, OSError):
+        name = f"{os.fsdecode(err.filename)}: " if err.filename else ""
+        return f"cannot use {name}{err.strerror or err}"
+    return None
 
 
 def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Callable:
     """Turn raysolve's own errors into one clear line on stderr and exit code 2.
 
-    The command runs under :func:`~solver.limits.time_limit` (``seconds``; default the limit in
-    force, 20 s or ``RAYSOLVE_TIME_LIMIT``), so no typed problem can hang it. A command that
-    works through many problems (a batch, a picture) passes ``seconds=0`` and limits each one.
-    Use as ``@friendly`` or ``@friendly(seconds=0)``.
+    The command runs under :func:`~solver.limits.budget`: ``seconds`` of CPU time (default the
+    limit in force, 20 s or ``RAYSOLVE_TIME_LIMIT``) and the memory limit, so no typed problem
+    can hang it. A command that works through many problems (a batch, a picture) passes
+    ``seconds=0`` and limits each one. Use as ``@friendly`` or ``@friendly(seconds=0)``.
     """
     if fn is None:
         return lambda f: friendly(f, seconds=seconds)
 
     @wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
+        state["json"], state["printed"] = bool(kwargs.get("json")), False
         try:
-            with time_limit(seconds):
+            with budget(seconds, what="problem" if seconds != 0 else "command"):
                 return fn(*args, **kwargs)
         except RaysolveError as err:
-            raise fail(str(err), _caret(err)) from None
+            raise fail(str(err), _caret(err), where(err)) from None
         except (typer.Exit, typer.Abort, KeyboardInterrupt):
             raise
-        except Exception as err:  # a bug: say so plainly, keep the traceback for --debug
+        except Exception as err:  # a bug, unless it is one of the few plain errors
+            message = None if state["debug"] else _plain_error(err)
+            if message is not None:
+                raise fail(message, "", where(err)) from None
             if state["debug"]:
                 raise
             raise fail(
@@ -82,3 +142,105 @@ def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Cal
             ) from None
 
     return wrapper
+
+
+# ----- before a command runs: the command line itself ----------------------------------------
+
+
+def _click_exception() -> type:
+    try:  # newer typer carries its own copy of click
+        from typer._click.exceptions import ClickException
+    except ImportError:  # pragma: no cover - older typer with click beside it
+        from click.exceptions import ClickException
+    return ClickException
+
+
+def debug_first(args: Sequence[str]) -> list[str]:
+    """``--debug`` is taken anywhere on the line (``trace deep.toml --debug``): moved to the
+    front, where the top-level option is. An argument after ``--`` is left alone."""
+    args = list(args)
+    end = args.index("--") if "--" in args else len(args)
+    found = [a for a in args[:end] if a == "--debug"]
+    if not found:
+        return args
+    return ["--debug", *(a for a in args[:end] if a != "--debug"), *args[end:]]
+
+
+def _undecodable(args: Sequence[str]) -> str | None:
+    """A message for the first argument holding bytes that are not UTF-8 (Python carries them
+    as lone surrogates, which cannot be printed or written)."""
+    for n, arg in enumerate(args, start=1):
+        bad = next((i for i, c in enumerate(arg) if "\udc80" <= c <= "\udcff"), None)
+        if bad is not None:
+            byte = ord(arg[bad]) - 0xDC00
+            return (
+                f"argument {n} ({shown(arg)[:60]!s}) has the byte 0x{byte:02x} at character "
+                f"{bad + 1}, which is not UTF-8: raysolve reads UTF-8 text"
+            )
+    return None
+
+
+def _usage_where(err: BaseException) -> dict | None:
+    param = getattr(err, "param", None)
+    opts = getattr(param, "opts", None)
+    return {"input": opts[0]} if opts else None
+
+
+def one_line_errors(group_cls: type) -> type:
+    """A click group class like ``group_cls`` whose usage errors (``--tolerance abc``, a bad
+    ``--mode``, an unknown option) are one line and exit 2, like every other error; it also
+    takes ``--debug`` anywhere and refuses arguments that are not UTF-8."""
+    if getattr(group_cls, "_one_line", False):
+        return group_cls
+    click_error = _click_exception()
+
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        args = debug_first(sys.argv[1:] if args is None else args)
+        state["debug"] = "--debug" in args[:1]
+        state["json"], state["printed"] = "--json" in args, False
+        bad = _undecodable(args)
+        try:
+            if bad:
+                raise fail(bad)
+            code = group_cls.main(
+                self, args, prog_name, complete_var, standalone_mode=False, **extra
+            )
+        except click_error as err:
+            if type(err).__name__ == "NoArgsIsHelpError":  # plain `raysolve`: the help, exit 2
+                err_console().print(err.format_message(), markup=False, soft_wrap=True)
+                code = 2
+            else:
+                code = _usage_failure(err)
+        except typer.Abort:
+            err_console().print("raysolve: stopped", markup=False)
+            code = 1
+        except typer.Exit as done:
+            code = done.exit_code
+        if not standalone_mode:
+            return code
+        sys.exit(code if isinstance(code, int) else 0)
+
+    return type(group_cls.__name__, (group_cls,), {"main": main, "_one_line": True})
+
+
+def _usage_failure(err: Any) -> int:
+    message = " ".join(err.format_message().split())
+    ctx = getattr(err, "ctx", None)
+    hint = f" ({ctx.command_path} --help shows what it takes)" if ctx is not None else ""
+    fail(f"{message}{hint}", "", _usage_where(err))
+    return 2
+
+
+__all__ = [
+    "JsonOpt",
+    "PlainOpt",
+    "console",
+    "debug_first",
+    "err_console",
+    "fail",
+    "friendly",
+    "one_line_errors",
+    "print_json",
+    "state",
+    "where",
+]

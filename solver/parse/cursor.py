@@ -10,6 +10,7 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import ParseError
+from ..limits import check_expression
 from .tokens import Token, tokenize
 
 VARIABLES = ("x", "y", "z", "t")
@@ -81,6 +82,7 @@ class Cursor:
         self.what = what
         self.hint = hint
         self.tokens: list[Token] = tokenize(text)
+        check_expression(self.tokens)  # surds and digits, before sympy is asked
         self.i = 0
         if self.at("end"):
             raise ParseError(f"the input is empty: expected {what}", text, 0, hint)

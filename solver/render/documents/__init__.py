@@ -24,7 +24,7 @@ from markupsafe import Markup
 
 from ...core.results import Solution
 from ...errors import RaysolveError
-from ...fileout import refuse_existing, write_atomic
+from ...fileout import write_all
 from ...resources import templates_dir
 from .model import ItemView, item_view
 from .text import FORMATS, TEXT
@@ -191,20 +191,16 @@ def write_document(text_or_bytes: str | bytes, path, force: bool = False) -> Pat
     """Write a document (or a picture) atomically; an existing file only with ``force``.
 
     A Markdown document's diagrams are written beside it as ``NAME-figN.png`` and linked by
-    relative path, which GitHub, Jupyter and Obsidian all render.
+    relative path, which GitHub, Jupyter and Obsidian all render. The document and its figures
+    are written as one (:func:`~solver.fileout.write_all`): an interrupted run leaves none of
+    them, so nothing stops the next.
     """
     target = Path(path)
-    folder = target.parent if str(target.parent) else Path(".")
-    if not folder.is_dir():  # before any picture beside it is written
-        raise RaysolveError(f"cannot write {target}: the folder {folder} does not exist")
     files: list[tuple[Path, bytes]] = []
     data = text_or_bytes
     if isinstance(data, str) and target.suffix.lower() in (".md", ".markdown"):
         data, files = _figure_files(data, target)
-    refuse_existing(target, *(f for f, _ in files), force=force)
-    for p, png in files:
-        write_atomic(p, png, force=force)
-    return write_atomic(target, data, force=force)
+    return write_all([(target, data), *files], force=force)[0]  # all of them, or none
 
 
 def emit_solution(
