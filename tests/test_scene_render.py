@@ -79,8 +79,9 @@ def test_renderer_runs_only_the_effects_called_for():
     c = Counts()
     render(matte, (32, 24), c)
     assert all(v == 0 for v in c.effects().values())
-    mirror = scene("two-mirrors")
-    assert mirror.camera is None
+    c = Counts()
+    render(scene("two-mirrors"), (32, 24), c)  # mirrors and an unlit wall: reflection only
+    assert c["reflection"] > 0 and {k for k, v in c.effects().items() if v} == {"reflection"}
     c = Counts()
     lit = scene("sample")
     render(lit, (32, 24), c)

@@ -122,6 +122,7 @@ def register(app: typer.Typer) -> None:
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
         from ..fileout import refuse_existing, write_atomic
+        from ..limits import check_render
         from ..scene import load_scene, parse_size
         from ..scene.effects import Counts, effects_for
         from ..scene.png import to_bytes, to_rgb8
@@ -129,6 +130,7 @@ def register(app: typer.Typer) -> None:
 
         sc = load_scene(scene)
         w, h = parse_size(size) if size else sc.size
+        check_render(sc, (w, h))  # pixels × bounces × objects, before any work
         refuse_existing(output, force=force)
         counts = Counts()
         start = time.perf_counter()

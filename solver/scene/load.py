@@ -8,8 +8,10 @@ values are read in :mod:`.geometry`; the tables (materials, objects, lights, ray
 
 from __future__ import annotations
 
+import difflib
 import re
 import tomllib
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +22,7 @@ from ..errors import RaysolveError
 from ..parse import parse_ray, parse_vector
 from .geometry import _shape
 from .model import FRESNEL_METHODS, MATERIAL_KINDS, WHITE, Camera, Light, Material, Primitive, Scene
-from .reader import SceneError, _make, _Reader
+from .reader import MAX_SCENE_BYTES, SceneError, _make, _Reader, check_shape
 
 SHAPES = ("plane", "box", "sphere", "cylinder", "triangle")
 _TOP = {"name", "max_bounces", "background", "ambient", "size", "ray", "camera"}
@@ -28,8 +30,12 @@ _TOP |= {"object", "light", "material"}
 _OBJECT = {"name", "material", "colour", "color", "ior", "fresnel", *SHAPES}
 _MATERIAL = {"kind", "colour", "color", "ior", "fresnel"}
 _LIGHT = {"name", "position", "colour", "color", "intensity"}
-_CAMERA = {"eye", "look_at", "up", "width"}
+_CAMERA = {"eye", "look_at", "up", "width", "fov"}
 MAX_BOUNCES = 64
+MAX_OBJECTS = 1000
+MAX_LIGHTS = 100
+MAX_WIDTH = 1000  # the image plane one unit ahead: wider is a field of view within 0.12° of 180°
+MAX_FOV = 179  # degrees
 
 
 def find_scene(path: str | Path) -> Path:
@@ -50,15 +56,27 @@ def load_scene(path: str | Path) -> Scene:
     given = Path(path)
     path = find_scene(given)
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as f:
+            data = f.read(MAX_SCENE_BYTES + 1)
     except OSError as err:
         raise SceneError(str(given), None, f"cannot read the scene file ({err.strerror})") from None
+    if len(data) > MAX_SCENE_BYTES:
+        raise SceneError(
+            str(given),
+            None,
+            f"the file is larger than {MAX_SCENE_BYTES // 1024} KB: too big for a scene",
+        )
+    try:
+        text = data.decode("utf-8")
     except UnicodeDecodeError:
         raise SceneError(str(given), None, "this is not a text file (a scene is TOML)") from None
     return parse_scene(text, path.name)
 
 
 def parse_scene(text: str, source: str = "scene.toml") -> Scene:
+    if len(text) > MAX_SCENE_BYTES:
+        raise SceneError(source, None, f"the text is longer than {MAX_SCENE_BYTES // 1024} KB")
+    check_shape(source, text)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -66,12 +84,23 @@ def parse_scene(text: str, source: str = "scene.toml") -> Scene:
         message = re.sub(r"\s*\(at line \d+, column \d+\)", "", str(err))
         line = int(m[1]) if m else None
         raise SceneError(source, line, f"this is not valid TOML: {message}") from None
+    except (RecursionError, MemoryError):  # check_shape should have stopped it; in case not
+        raise SceneError(source, None, "this TOML is nested too deeply to read") from None
     r = _Reader(source, text)
+    _check_tables(r, data)
     r.check_keys(data, _TOP, "a scene", "")
     materials = _materials(r, data.get("material", {}))
     objects = data.get("object", [])
+    if isinstance(objects, dict):
+        raise r.fail("each object is an [[object]] table (two brackets)", "object")
     if not isinstance(objects, list) or not objects:
         raise r.fail("the scene has no objects: add [[object]] tables", "")
+    if len(objects) > MAX_OBJECTS:
+        raise r.fail(
+            f"the scene has {len(objects)} objects; raysolve takes at most {MAX_OBJECTS}",
+            "object",
+            MAX_OBJECTS,
+        )
     prims = tuple(_object(r, i, obj, materials) for i, obj in enumerate(objects))
     names = [p.name for p in prims]
     for i, n in enumerate(names):
@@ -83,6 +112,12 @@ def parse_scene(text: str, source: str = "scene.toml") -> Scene:
     if not isinstance(light_tables, list) or not all(isinstance(t, dict) for t in light_tables):
         raise r.fail(
             "each light is a [[light]] table (two brackets), with its position in it", "light"
+        )
+    if len(light_tables) > MAX_LIGHTS:
+        raise r.fail(
+            f"the scene has {len(light_tables)} lights; raysolve takes at most {MAX_LIGHTS}",
+            "light",
+            MAX_LIGHTS,
         )
     lights = tuple(_light(r, i, lt) for i, lt in enumerate(light_tables))
     ray = _ray(r, data.get("ray"))
@@ -111,6 +146,29 @@ def parse_scene(text: str, source: str = "scene.toml") -> Scene:
         source=source,
         materials=materials,
     )
+
+
+_TABLES = {"object": "[[object]]", "light": "[[light]]", "material": "[material.NAME]"}
+_TABLES |= {"camera": "[camera]", "ray": "[ray]"}
+
+
+def _check_tables(r: _Reader, data: dict) -> None:
+    """A table the scene does not have ([[objects]], [camara]) named with its line, and the
+    table it most likely meant."""
+    for key, value in data.items():
+        many = isinstance(value, list) and bool(value) and all(isinstance(v, dict) for v in value)
+        if key in _TOP or not (isinstance(value, dict) or many):
+            continue  # a plain setting: check_keys names it
+        close = difflib.get_close_matches(key, sorted(_TABLES), n=1, cutoff=0.5)
+        brackets = "[[{}]]" if many else "[{}]"
+        guess = f"did you mean {_TABLES[close[0]]}? " if close else ""
+        raise r.fail(
+            f"a scene has no {brackets.format(key)} table ({guess}it has "
+            f"{', '.join(_TABLES.values())})",
+            "",
+            None,
+            key,
+        )
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -144,8 +202,8 @@ def _material(r: _Reader, data: dict, name: str, table: str, index=None) -> Mate
             index,
             "kind" if "kind" in data else "material",
         )
-    colour = data.get("colour", data.get("color"))
-    key = "colour" if "colour" in data else "color"
+    key = r.one_of(data, ("colour", "color"), table, index)
+    colour = data.get(key)
     col = WHITE if colour is None else r.colour(colour, "the colour", table, index, key)
     if colour is None and kind == "matte":
         col = (sp.Rational(4, 5),) * 3
@@ -244,7 +302,7 @@ def _light(r: _Reader, i: int, data: dict) -> Light:
     if "position" not in data:
         raise r.fail(f'light {i + 1} needs a position, e.g. position = "(4, 6, 6)"', "light", i)
     pos = r.parsed(parse_vector, data["position"], "the light's position", "light", i, "position")
-    key = "colour" if "colour" in data else "color"
+    key = r.one_of(data, ("colour", "color"), "light", i)
     col = r.colour(data.get(key, [1, 1, 1]), "the light's colour", "light", i, key)
     intensity = r.number(data.get("intensity", 1), "the intensity", "light", i, "intensity")
     if sign(intensity) < 0:
@@ -284,7 +342,7 @@ def _camera(r: _Reader, data: Any):
     eye = r.parsed(parse_vector, data["eye"], "the eye", "camera", None, "eye")
     at = r.parsed(parse_vector, data["look_at"], "look_at", "camera", None, "look_at")
     up = r.parsed(parse_vector, data.get("up", "(0, 1, 0)"), "up", "camera", None, "up")
-    width = r.number(data.get("width", 1), "the width", "camera", None, "width")
+    width = _width(r, data)
     if (at - eye).is_zero():
         raise r.fail(
             "the camera looks at its own eye: look_at must differ from eye",
@@ -299,6 +357,37 @@ def _camera(r: _Reader, data: Any):
             None,
             "up",
         )
-    if sign(width) <= 0:
-        raise r.fail("the image plane's width must be positive", "camera", None, "width")
     return Camera(eye, at, up, width)
+
+
+def _width(r: _Reader, data: dict) -> sp.Expr:
+    """The image plane's width one unit ahead of the eye: ``width``, or ``fov`` (the horizontal
+    field of view in degrees) as width = 2·tan(fov/2) — exact when that is a plain surd (60° is
+    2/√3), else the nearest fraction with a denominator up to a million."""
+    if "fov" in data and "width" in data:
+        raise r.fail("give the camera's fov or its width, not both", "camera", None, "fov")
+    if "fov" not in data:
+        width = r.number(data.get("width", 1), "the width", "camera", None, "width")
+        if sign(width) <= 0 or sign(width - MAX_WIDTH) > 0:
+            raise r.fail(
+                f"the image plane's width must be more than 0 and at most {MAX_WIDTH} "
+                "(one unit ahead of the eye)",
+                "camera",
+                None,
+                "width",
+            )
+        return width
+    fov = r.number(data["fov"], "the field of view", "camera", None, "fov")
+    if sign(fov) <= 0 or sign(fov - MAX_FOV) > 0:
+        raise r.fail(
+            f"fov is the field of view in degrees, more than 0 and at most {MAX_FOV}, not {fov}",
+            "camera",
+            None,
+            "fov",
+        )
+    width = 2 * sp.tan(sp.pi * fov / 360) if fov.is_Rational else None
+    plain = width is not None and not width.has(sp.tan, sp.pi)
+    if plain and all(p.base.is_Rational for p in width.atoms(sp.Pow)):
+        return width
+    near = Fraction(float(2 * sp.tan(sp.pi * fov / 360))).limit_denominator(10**6)
+    return sp.Rational(near.numerator, near.denominator)

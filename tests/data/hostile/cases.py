@@ -534,7 +534,8 @@ scene('sphere = "x^2 + (y - 1)^2 + z^2 = 1"', 'torus = "x = 1"')
 scene('sphere = "x^2 + (y - 1)^2 + z^2 = 1"', "")
 scene('position = "(3, 5, 5)"', 'position = "(3, 5)"')
 scene('position = "(3, 5, 5)"', 'position = "(3, 5, nan)"')
-scene('position = "(3, 5, 5)"', "position = [3, 5, 5]")
+scene('position = "(3, 5, 5)"', "position = [3, 5]")
+scene('position = "(3, 5, 5)"', "position = [3, 5, true]")
 scene('position = "(3, 5, 5)"', "")
 scene('position = "(3, 5, 5)"', 'position = "(3, 5, 5)"\nintensity = -1')
 scene('position = "(3, 5, 5)"', 'position = "(0, 1, 0)"')
@@ -556,8 +557,19 @@ add(
 add("scene", BASE + '\n[camera]\neye = "(0, 0, 5)"\n')
 add(
     "scene",
-    BASE + '\n[camera]\neye = "(0, 0, 5)"\nlook_at = "(0, 0, 0)"\nup = "(0, 1, 0)"\nfov = 90\n',
+    BASE + '\n[camera]\neye = "(0, 0, 5)"\nlook_at = "(0, 0, 0)"\nup = "(0, 1, 0)"\nfov = 180\n',
 )
+for camera in ("fov = 60\nwidth = 1", "width = 1e308", "width = 1e30", 'fov = "wide"', "zoom = 2"):
+    add("scene", BASE + f'\n[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n{camera}\n')
+scene("[[object]]", "[[objects]]")
+scene("[[light]]", "[[lights]]")
+scene("[material.shiny]", "[materials.shiny]")
+scene('name = "ball"', 'name = "ball"\ncolour = [1, 0, 0]\ncolor = [1, 0, 0]')
+scene('name = "lamp"', 'name = "lamp"\ncolour = [1, 1, 1]\ncolor = [1, 1, 1]')
+scene('name = "s"', 'name = "s"\ndeep = ' + "[" * 200 + "]" * 200)
+scene('name = "s"', 'name = "s"\ndeep = ' + "{a = " * 200 + "1" + "}" * 200)
+scene('name = "s"', "a" + ".a" * 3000 + " = 1")
+scene('name = "s"', "[" + "t." * 50 + "t]")
 
 # ---- batch files (CSV text)
 add(
