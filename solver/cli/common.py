@@ -169,13 +169,14 @@ def debug_first(args: Sequence[str]) -> list[str]:
 def _undecodable(args: Sequence[str]) -> str | None:
     """A message for the first argument holding bytes that are not UTF-8 (Python carries them
     as lone surrogates, which cannot be printed or written)."""
-    for n, arg in enumerate(args, start=1):
+    for n, arg in enumerate(args):
         bad = next((i for i, c in enumerate(arg) if "\udc80" <= c <= "\udcff"), None)
         if bad is not None:
-            byte = ord(arg[bad]) - 0xDC00
+            option = args[n - 1] if n and args[n - 1].startswith("--") else None
+            given = f"given for {option}" if option else f"of argument {n + 1}"
             return (
-                f"argument {n} ({shown(arg)[:60]!s}) has the byte 0x{byte:02x} at character "
-                f"{bad + 1}, which is not UTF-8: raysolve reads UTF-8 text"
+                f"the text {shown(arg)[:60]!s} {given} has the byte 0x{ord(arg[bad]) - 0xDC00:02x} "
+                f"at character {bad + 1}, which is not UTF-8: raysolve reads UTF-8 text"
             )
     return None
 
