@@ -140,12 +140,16 @@ class _Pending:
     """One file written but not yet named: an unnamed ``O_TMPFILE`` file where the system has
     them, else a hidden temporary file in the target's folder."""
 
-    def __init__(self, target: Path, data: bytes) -> None:
+    def __init__(self, target: Path) -> None:
         self.target = target
         self.folder = target.parent if str(target.parent) else Path(".")
-        self.data = data
+        self.data = b""
         self.fd: int | None = None
         self.tmp: Path | None = None
+
+    def write(self, data: bytes) -> None:
+        """Put ``data`` in a new file that has no name yet (flushed to disk)."""
+        self.data = data
         if _unnamed[0]:
             try:
                 self.fd = os.open(self.folder, os.O_TMPFILE | os.O_WRONLY, 0o666)  # type: ignore[attr-defined]
@@ -157,18 +161,14 @@ class _Pending:
         self._write()
 
     def _named(self) -> None:
-        self.tmp = _temp_name(self.folder)
+        self.tmp = _temp_name(self.folder)  # named before it exists, so discard() finds it
         self.fd = os.open(self.tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666)  # less umask
 
     def _write(self) -> None:
-        try:
-            view = memoryview(self.data)
-            while view:
-                view = view[os.write(self.fd, view) :]  # type: ignore[arg-type]
-            os.fsync(self.fd)  # type: ignore[arg-type]
-        except BaseException:
-            self.discard()
-            raise
+        view = memoryview(self.data)
+        while view:
+            view = view[os.write(self.fd, view) :]  # type: ignore[arg-type]
+        os.fsync(self.fd)  # type: ignore[arg-type]
 
     def _source(self) -> str:
         return str(self.tmp) if self.tmp is not None else f"/proc/self/fd/{self.fd}"
@@ -257,8 +257,9 @@ def write_all(
     named: list[Path] = []
     try:
         for target, (_, data) in zip(targets, files, strict=True):
+            pending.append(_Pending(target))  # before any file exists: the finally removes it
             try:
-                pending.append(_Pending(target, _as_bytes(data)))
+                pending[-1].write(_as_bytes(data))
             except OSError as err:
                 raise _os_error(target, err) from None
         with _signals_held():

@@ -560,7 +560,7 @@ add(
     BASE + '\n[camera]\neye = "(0, 0, 5)"\nlook_at = "(0, 0, 0)"\nup = "(0, 1, 0)"\nfov = 180\n',
 )
 for camera in ("fov = 60\nwidth = 1", "width = 1e308", "width = 1e30", 'fov = "wide"', "zoom = 2"):
-    add("scene", BASE + f'\n[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n{camera}\n')
+    add("scene", BASE + f"\n[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n{camera}\n")
 scene("[[object]]", "[[objects]]")
 scene("[[light]]", "[[lights]]")
 scene("[material.shiny]", "[materials.shiny]")
