@@ -2,30 +2,24 @@
 
 from __future__ import annotations
 
-import unicodedata
-
-#: format characters that reorder or hide text on a terminal (bidi overrides and isolates)
-_HIDDEN = set("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
-
 
 def _escape(c: str) -> str:
     if c in "\n\r\t":
         return {"\n": "\\n", "\r": "\\r", "\t": "\\t"}[c]
     if "\udc80" <= c <= "\udcff":  # an undecodable byte, as Python carries it (surrogateescape)
         return f"\\x{ord(c) - 0xDC00:02x}"
-    return f"\\x{ord(c):02x}" if ord(c) < 0x100 else f"\\u{ord(c):04x}"
-
-
-def _unsafe(c: str) -> bool:
-    return c in _HIDDEN or unicodedata.category(c) in ("Cc", "Cs")
+    if ord(c) < 0x100:
+        return f"\\x{ord(c):02x}"
+    return f"\\u{ord(c):04x}" if ord(c) <= 0xFFFF else f"\\U{ord(c):08x}"
 
 
 def shown(text: str) -> str:
-    """``text`` safe to print on one terminal line: control characters (escape sequences, line
-    breaks, bidi overrides, undecodable bytes) written as ``\\x1b``, ``\\n``, ``\\u202e``…"""
+    """``text`` safe to print on one terminal line: every character that is not printable
+    (escape sequences, line breaks, bidi overrides, zero-width and invisible characters,
+    undecodable bytes) written as ``\\x1b``, ``\\n``, ``\\u202e``, ``\\xff``…"""
     if text.isprintable():
         return text
-    return "".join(_escape(c) if _unsafe(c) else c for c in text)
+    return "".join(c if c.isprintable() else _escape(c) for c in text)
 
 
 class RaysolveError(ValueError):

@@ -31,6 +31,10 @@ from .errors import LimitError
 #: CPU seconds one command may spend on one problem (``RAYSOLVE_TIME_LIMIT``; 0 turns it off).
 DEFAULT_SECONDS = 20.0
 ENV_VAR = "RAYSOLVE_TIME_LIMIT"
+#: CPU seconds a whole command of many problems (a batch, a picture, a benchmark) may take
+#: (``RAYSOLVE_COMMAND_LIMIT``); each problem in it still has its own limit.
+COMMAND_SECONDS = 600.0
+COMMAND_ENV_VAR = "RAYSOLVE_COMMAND_LIMIT"
 #: megabytes of memory one problem may take beyond what raysolve holds when it starts it.
 DEFAULT_MEGABYTES = 2048
 MEMORY_ENV_VAR = "RAYSOLVE_MEMORY_LIMIT"
@@ -63,6 +67,11 @@ def default_seconds() -> float:
     return _setting(ENV_VAR, DEFAULT_SECONDS)
 
 
+def default_command_seconds() -> float:
+    """The CPU-time limit of a whole command: ``RAYSOLVE_COMMAND_LIMIT`` or 600 s."""
+    return _setting(COMMAND_ENV_VAR, COMMAND_SECONDS)
+
+
 def default_megabytes() -> float:
     """The memory limit in force: ``RAYSOLVE_MEMORY_LIMIT`` (MB; 0 turns it off) or 2048 MB."""
     return _setting(MEMORY_ENV_VAR, DEFAULT_MEGABYTES)
@@ -81,10 +90,15 @@ class TimeLimitError(LimitError):
     def __init__(self, seconds: float, what: str = "problem") -> None:
         self.seconds = seconds
         self.what = what
-        super().__init__(
-            f"this {what} needed more than {_shown(seconds)} s of CPU time, so raysolve stopped "
-            f"it; use smaller numbers or simpler expressions (or raise {ENV_VAR})"
+        said = (
+            f"this {what} needed more than {_shown(seconds)} s of CPU time, so raysolve stopped it"
         )
+        if what == "command":
+            super().__init__(f"{said} (raise {COMMAND_ENV_VAR} to allow more)")
+        else:
+            super().__init__(
+                f"{said}; use smaller numbers or simpler expressions (or raise {ENV_VAR})"
+            )
 
 
 def available() -> bool:
@@ -311,6 +325,8 @@ def check_render(scene: Any, size: tuple[int, int]) -> None:
 __all__ = [
     "DEFAULT_MEGABYTES",
     "DEFAULT_SECONDS",
+    "COMMAND_ENV_VAR",
+    "COMMAND_SECONDS",
     "ENV_VAR",
     "MAX_DISTINCT_SURDS",
     "MAX_PIXELS",
@@ -324,6 +340,7 @@ __all__ = [
     "budget",
     "check_expression",
     "check_render",
+    "default_command_seconds",
     "default_megabytes",
     "default_seconds",
     "memory_limit",

@@ -260,12 +260,13 @@ def test_limits(text: str, fragment: str) -> None:
         parse_number(text)
 
 
-def test_degree_and_size_limits() -> None:
+def test_degree_and_size_limits(monkeypatch) -> None:
     with pytest.raises(LimitError, match="degree 16"):
         parse_expression("((((x + y + z + t + 1)^4)^4)^4)^4")
     with pytest.raises(LimitError, match="degree 5"):
         parse_expression("(x+1)(x+2)(x+3)(x+4)(x+5)")
-    surds = " + ".join(f"√{p}" for p in sp.primerange(2, 200))
+    surds = " + ".join(f"√{p}" for p in sp.primerange(2, 40))
+    monkeypatch.setenv("RAYSOLVE_SURD_LIMIT", "0")  # past the limit on surds, to reach this one
     with pytest.raises(LimitError, match="terms multiplied out"):
         parse_number(f"({surds})^4")
 

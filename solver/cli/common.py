@@ -19,7 +19,7 @@ import typer
 from rich.console import Console
 
 from ..errors import ParseError, RaysolveError, shown
-from ..limits import MemoryLimitError, budget, default_megabytes
+from ..limits import MemoryLimitError, budget, default_command_seconds, default_megabytes
 
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object instead of the working.")
@@ -116,21 +116,29 @@ def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Cal
     The command runs under :func:`~solver.limits.budget`: ``seconds`` of CPU time (default the
     limit in force, 20 s or ``RAYSOLVE_TIME_LIMIT``) and the memory limit, so no typed problem
     can hang it. A command that works through many problems (a batch, a picture) passes
-    ``seconds=0`` and limits each one. Use as ``@friendly`` or ``@friendly(seconds=0)``.
+    ``seconds=0``: it limits each one, and the whole command has the command limit (600 s or
+    ``RAYSOLVE_COMMAND_LIMIT``). Use as ``@friendly`` or ``@friendly(seconds=0)``.
     """
     if fn is None:
         return lambda f: friendly(f, seconds=seconds)
 
     @wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        state["json"], state["printed"] = bool(kwargs.get("json")), False
+        state["json"] = bool(kwargs.get("json") or kwargs.get("as_json"))
+        state["printed"] = False
+        whole = seconds == 0
         try:
-            with budget(seconds, what="problem" if seconds != 0 else "command"):
+            with budget(
+                default_command_seconds() if whole else seconds,
+                what="command" if whole else "problem",
+            ):
                 return fn(*args, **kwargs)
         except RaysolveError as err:
             raise fail(str(err), _caret(err), where(err)) from None
         except (typer.Exit, typer.Abort, KeyboardInterrupt):
             raise
+        except _click_exception() as err:  # typer.BadParameter raised by a command itself
+            raise fail(" ".join(err.format_message().split()), "", _usage_where(err)) from None
         except Exception as err:  # a bug, unless it is one of the few plain errors
             message = None if state["debug"] else _plain_error(err)
             if message is not None:
@@ -170,13 +178,19 @@ def _undecodable(args: Sequence[str]) -> str | None:
     """A message for the first argument holding bytes that are not UTF-8 (Python carries them
     as lone surrogates, which cannot be printed or written)."""
     for n, arg in enumerate(args):
-        bad = next((i for i, c in enumerate(arg) if "\udc80" <= c <= "\udcff"), None)
+        bad = next((i for i, c in enumerate(arg) if "\ud800" <= c <= "\udfff"), None)
         if bad is not None:
             option = args[n - 1] if n and args[n - 1].startswith("--") else None
             given = f"given for {option}" if option else f"of argument {n + 1}"
+            code = ord(arg[bad])
+            what = (
+                f"the byte 0x{code - 0xDC00:02x}"
+                if 0xDC80 <= code <= 0xDCFF
+                else "a lone surrogate"
+            )
             return (
-                f"the text {shown(arg)[:60]!s} {given} has the byte 0x{ord(arg[bad]) - 0xDC00:02x} "
-                f"at character {bad + 1}, which is not UTF-8: raysolve reads UTF-8 text"
+                f"the text {shown(arg)[:60]!s} {given} has {what} at character {bad + 1}, "
+                "which is not UTF-8: raysolve reads UTF-8 text"
             )
     return None
 

@@ -141,7 +141,7 @@ def register(app: typer.Typer) -> None:
             TimeElapsedColumn(),
             console=err_console(),
             transient=True,
-            disable=json,
+            disable=json or not err_console().is_terminal,  # no bar (nor blank line) when piped
         ) as bar:
             task = bar.add_task("render", total=h)
             image = draw(
