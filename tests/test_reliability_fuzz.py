@@ -6,7 +6,8 @@ maths signs, look-alikes, control characters and undecodable bytes. Whatever it 
 command must end inside its budget with exit 0, 1 (a wrong answer) or 2, never a traceback or an
 "internal error"; an error is one line on stderr (and a caret display), with no raw control
 character; with --json, stdout is one JSON object; a written file leaves no temporary file.
-Examples hypothesis finds failing are kept in tests/data/reliability/hypothesis and replayed.
+A command line the fuzz once found failing goes in the corpus's ``regressions`` and is run on
+every run (test_the_fuzz_s_past_findings_stay_fixed).
 """
 
 from __future__ import annotations
@@ -21,7 +22,6 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from hypothesis.database import DirectoryBasedExampleDatabase
 from typer.testing import CliRunner
 
 from solver import catalogue
@@ -29,7 +29,9 @@ from solver.cli.app import app
 from solver.limits import memory_limit, time_limit
 
 DATA = Path(__file__).resolve().parent / "data" / "reliability"
-SEEDS: dict[str, list[str]] = tomllib.loads((DATA / "corpus.toml").read_text("utf-8"))
+CORPUS = tomllib.loads((DATA / "corpus.toml").read_text("utf-8"))
+REGRESSIONS: list[list[str]] = CORPUS.pop("regressions")
+SEEDS: dict[str, list[str]] = CORPUS
 for _ex in catalogue.catalogue().values():
     for _field, _text in _ex.input.items():
         _kind = {"direction": "vector", "point": "vector", "normal": "vector"}.get(_field, _field)
@@ -140,7 +142,7 @@ COMMANDS: dict[str, st.SearchStrategy[list[str]]] = {
         positional("id"),
         optional("--format", "format"),
         optional("--title", "text"),
-        optional("--no-diagrams"),
+        st.sampled_from([["--no-diagrams"]] * 3 + [[]]),  # a diagram costs a second: fewer
         st.one_of(st.just([]), st.just(["-o", "out.html"]), st.just(["-o", "out.md"])),
     ),
     "practice": command(
@@ -229,7 +231,7 @@ def check_run(args: list[str], scene: str) -> None:
 FUZZ = settings(
     max_examples=8,
     deadline=None,
-    database=DirectoryBasedExampleDatabase(str(DATA / "hypothesis")),
+    database=None,  # what it finds goes in the corpus, by hand: the repo stays as it was
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 
@@ -242,3 +244,14 @@ def test_every_command_ends_cleanly_within_its_budget_whatever_it_is_given(name)
         check_run(args, scene)
 
     run()
+
+
+def _unescaped(arg: str) -> str:
+    return (
+        arg.encode("latin-1", "backslashreplace").decode("unicode_escape") if "\\" in arg else arg
+    )
+
+
+@pytest.mark.parametrize("args", REGRESSIONS, ids=lambda a: " ".join(a)[:50])
+def test_the_fuzz_s_past_findings_stay_fixed(args):
+    check_run([_unescaped(a) for a in args], SEEDS["scene"][0])

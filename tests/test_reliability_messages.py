@@ -188,3 +188,19 @@ def test_a_folder_that_cannot_be_written_is_one_line(here):
         run("generate", "plane-example", "--format", "html", "-o", "locked/x.html"),
         "cannot write locked/x.html: permission denied",
     )
+
+
+def test_a_terminal_that_cannot_show_the_maths_is_told_what_to_do():
+    ascii_runner = CliRunner(charset="ascii")
+    result = ascii_runner.invoke(app, ["plane", "--ray", RAY, "--plane", PLANE])
+    assert result.exit_code == 2
+    assert result.stderr.startswith(
+        "raysolve: error: this terminal's encoding (ascii) cannot show "
+    )
+    assert result.stderr.endswith(
+        ": use --plain for plain ASCII, write a file with -o, or set PYTHONIOENCODING=utf-8\n"
+    )
+    plain = ascii_runner.invoke(app, ["plane", "--ray", RAY, "--plane", PLANE, "--plain"])
+    assert plain.exit_code == 0, plain.output
+    as_json = ascii_runner.invoke(app, ["plane", "--ray", RAY, "--plane", PLANE, "--json"])
+    assert as_json.exit_code == 0 and json.loads(as_json.stdout)["kind"] == "plane"

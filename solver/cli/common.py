@@ -44,9 +44,23 @@ def err_console() -> Console:
     return Console(stderr=True, highlight=False, emoji=False)
 
 
+def _encodable(text: str, stream: Any) -> str:
+    """``text`` as ``stream`` can write it: escaped where its encoding (ASCII, on a C locale)
+    has no such character."""
+    encoding = getattr(stream, "encoding", None) or "utf-8"
+    try:
+        text.encode(encoding)
+    except (UnicodeEncodeError, LookupError):
+        return text.encode("ascii", "backslashreplace").decode("ascii")
+    return text
+
+
 def print_json(obj: Any) -> None:
     state["printed"] = True
-    sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False) + "\n")
+    text = json.dumps(obj, indent=2, ensure_ascii=False)
+    if _encodable(text, sys.stdout) != text:  # a terminal that cannot show √: JSON's own escapes
+        text = json.dumps(obj, indent=2, ensure_ascii=True)
+    sys.stdout.write(text + "\n")
 
 
 def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exit:
@@ -56,9 +70,9 @@ def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exi
     if state["json"] and not state["printed"]:
         print_json({"error": {"message": message, "where": where}})
     out = err_console()
-    out.print(f"raysolve: error: {message}", markup=False, soft_wrap=True)
+    out.print(_encodable(f"raysolve: error: {message}", out.file), markup=False, soft_wrap=True)
     if detail:
-        out.print(detail, markup=False, soft_wrap=True)
+        out.print(_encodable(detail, out.file), markup=False, soft_wrap=True)
     return typer.Exit(2)
 
 
@@ -99,6 +113,12 @@ def _plain_error(err: BaseException) -> str | None:
         return str(MemoryLimitError(default_megabytes(), "command"))
     if isinstance(err, RecursionError):
         return "this input is nested too deeply for raysolve to read"
+    if isinstance(err, UnicodeEncodeError) and not _surrogates(err.object):
+        return (
+            f"this terminal's encoding ({err.encoding}) cannot show "
+            f"{err.object[err.start : err.start + 1]!r}: use --plain for plain ASCII, write a "
+            "file with -o, or set PYTHONIOENCODING=utf-8"
+        )
     if isinstance(err, UnicodeError):
         return (
             "some text here is not valid Unicode (an undecodable byte?), so it cannot be "
@@ -108,6 +128,10 @@ def _plain_error(err: BaseException) -> str | None:
         name = f"{os.fsdecode(err.filename)}: " if err.filename else ""
         return f"cannot use {name}{err.strerror or err}"
     return None
+
+
+def _surrogates(text: Any) -> bool:
+    return isinstance(text, str) and any("\ud800" <= c <= "\udfff" for c in text)
 
 
 def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Callable:
