@@ -159,7 +159,16 @@ def test_output_to_a_folder_says_it_is_a_folder_even_with_force(here):
     (here / "adir").mkdir()
     for force in ([], ["--force"]):
         one_line(
-            run("generate", "plane-example", "--format", "html", "-o", "adir", *force),
+            run(
+                "generate",
+                "plane-example",
+                "--format",
+                "html",
+                "--no-diagrams",
+                "-o",
+                "adir",
+                *force,
+            ),
             "adir is a folder, not a file: give a file name such as adir/out",
         )
 
@@ -204,3 +213,10 @@ def test_a_terminal_that_cannot_show_the_maths_is_told_what_to_do():
     assert plain.exit_code == 0, plain.output
     as_json = ascii_runner.invoke(app, ["plane", "--ray", RAY, "--plane", PLANE, "--json"])
     assert as_json.exit_code == 0 and json.loads(as_json.stdout)["kind"] == "plane"
+
+
+def test_raysolve_alone_shows_the_help_and_exits_2():
+    result = run()
+    assert result.exit_code == 2
+    assert "Usage: raysolve [OPTIONS] COMMAND [ARGS]..." in result.stdout
+    assert result.stderr == ""

@@ -93,8 +93,8 @@ def test_a_camera_by_its_field_of_view(fov, width):
         ),
         (
             'ray = "(0, 1, 6) + t(0, 0, -1)"\n[[object]]\nplane = "y = 0"\ncolr = [1, 0, 0]\n',
-            "scene.toml:4: object 1 has no setting 'colr' (did you mean 'color'? it takes box, color, "
-            "colour, cylinder, fresnel, ior, material, name, plane, sphere, triangle)",
+            "scene.toml:4: object 1 has no setting 'colr' (did you mean 'color'? it takes box, "
+            "color, colour, cylinder, fresnel, ior, material, name, plane, sphere, triangle)",
         ),
         (
             'ray = "(0, 1, 6) + t(0, 0, -1)"\n[object]\nplane = "y = 0"\n',

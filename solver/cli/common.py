@@ -245,11 +245,8 @@ def one_line_errors(group_cls: type) -> type:
                 self, args, prog_name, complete_var, standalone_mode=False, **extra
             )
         except click_error as err:
-            if type(err).__name__ == "NoArgsIsHelpError":  # plain `raysolve`: the help, exit 2
-                err_console().print(err.format_message(), markup=False, soft_wrap=True)
-                code = 2
-            else:
-                code = _usage_failure(err)
+            help_shown = type(err).__name__ == "NoArgsIsHelpError"  # plain `raysolve`
+            code = 2 if help_shown else _usage_failure(err)
         except typer.Abort:
             err_console().print("raysolve: stopped", markup=False)
             code = 1
