@@ -1,11 +1,18 @@
-"""Solve a problem given as the text a student types: one entry point for the CLI and library."""
+"""Solve a problem given as the text a student types: one entry point for the CLI and library.
+
+A problem is a ray and a shape (any kind of :mod:`solver.registry`), a reflection (a ray off a
+shape, or light along a direction off a mirror plane or a given normal), or the normal to a
+sphere at a point. ``mode`` chooses the arithmetic: 'exact' (sympy), 'float' (float64) or
+'adaptive' (float64 with rigorous bounds, exact only where a decision is too close); the
+problem is solved once, in that arithmetic.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from typing import Any
 
-from . import core, parse
+from . import core, parse, registry
 from .errors import RaysolveError
 
 
@@ -20,13 +27,11 @@ class InputError(RaysolveError):
 
 _PARSERS: dict[str, Callable[[str], Any]] = {
     "ray": parse.parse_ray,
-    "plane": parse.parse_plane,
     "mirror": parse.parse_plane,
-    "box": parse.parse_box,
-    "sphere": parse.parse_sphere,
     "direction": parse.parse_vector,
     "normal": parse.parse_vector,
     "point": parse.parse_vector,
+    **{name: k.read for name, k in registry.SHAPES.items()},
 }
 
 
@@ -38,25 +43,52 @@ def read(field: str, text: str) -> Any:
         raise InputError(field, err) from err
 
 
-def solve_text(kind: str, **texts: str | None) -> core.Solution:
-    """Solve ``kind`` ('plane', 'box', 'sphere', 'reflect', 'normal') from typed-in text."""
+def problem_of(kind: str, **texts: str | None) -> tuple[str, dict[str, Any]]:
+    """(the Solution's kind, the problem as entities) from typed-in text, checked for sense."""
     given = {k: read(k, v) for k, v in texts.items() if v is not None}
-    if kind == "plane":
-        return core.solve_plane(given["ray"], given["plane"])
-    if kind == "box":
-        return core.solve_box(given["ray"], given["box"])
-    if kind == "sphere":
-        return core.solve_sphere(given["ray"], given["sphere"])
+    if kind in registry.SHAPES:
+        return kind, {"ray": given["ray"], kind: given[kind]}
     if kind == "normal":
-        return core.sphere_normal(given["sphere"], given["point"])
-    if kind in ("reflect", "reflect-sphere"):
-        if "ray" in given and "sphere" in given:
-            return core.reflect_off_sphere(given["ray"], given["sphere"])
+        return kind, {"sphere": given["sphere"], "point": given["point"]}
+    if kind == "reflect" or kind.startswith("reflect-"):
+        shapes = [k for k in registry.SHAPES if k in given]
+        if "ray" in given and "mirror" in given and not shapes:
+            shapes, given = ["plane"], {**given, "plane": given["mirror"]}
+        if "ray" in given and len(shapes) == 1:
+            return f"reflect-{shapes[0]}", {"ray": given["ray"], shapes[0]: given[shapes[0]]}
         if "direction" not in given:
             raise RaysolveError(
-                "reflect needs --direction with --mirror or --normal, or --ray with --sphere"
+                "reflect needs --direction with --mirror or --normal, or --ray with one shape "
+                "(--mirror, --sphere, --box …)"
             )
+        return "reflect", {
+            "direction": given["direction"],
+            "mirror": given.get("mirror"),
+            "normal": given.get("normal"),
+        }
+    raise RaysolveError(f"unknown kind of problem {kind!r}")
+
+
+def solve(kind: str, problem: dict[str, Any], mode: str = "exact") -> core.Solution:
+    """Solve a problem of ``kind`` (entities, as in ``Solution.problem``) in ``mode``."""
+    if mode != "exact":
+        from .modes import solve_in_mode
+
+        return solve_in_mode(kind, problem, mode)
+    shape = registry.shape_in(problem)
+    if kind in registry.SHAPES:
+        return shape.solve(problem["ray"])
+    if kind == "normal":
+        return core.sphere_normal(problem["sphere"], problem["point"])
+    if kind.startswith("reflect-"):
+        return core.reflect_off(problem["ray"], shape)
+    if kind == "reflect":
         return core.reflect_direction(
-            given["direction"], normal=given.get("normal"), mirror=given.get("mirror")
+            problem["direction"], normal=problem.get("normal"), mirror=problem.get("mirror")
         )
     raise RaysolveError(f"unknown kind of problem {kind!r}")
+
+
+def solve_text(kind: str, mode: str = "exact", **texts: str | None) -> core.Solution:
+    """Solve ``kind`` (a shape's name, 'reflect' or 'normal') from typed-in text, in ``mode``."""
+    return solve(*problem_of(kind, **texts), mode=mode)

@@ -10,6 +10,7 @@ from typing import Any
 
 from .core.derivation import Derivation, Step
 from .core.display import as_math
+from .core.working import Phrase
 from .resources import templates_dir
 
 
@@ -40,7 +41,9 @@ def fill(template: str, values: Mapping[str, Any], show: Callable[[Any], str]) -
         out.append(literal)
         if name is not None:
             value = values[name]
-            if isinstance(value, tuple) and value and not _is_vector(value):
+            if isinstance(value, Phrase):
+                out.append(fill(wording()["phrases"][value.key], value.values, show))
+            elif isinstance(value, tuple) and value and not _is_vector(value):
                 out.append(_join([show(as_math(v)) for v in value]))
             else:
                 out.append(show(as_math(value)))

@@ -8,7 +8,7 @@ import re
 import pytest
 import sympy as sp
 
-from solver.core.entities import Box, Plane, Ray, Sphere
+from solver.core import Box, Plane, Ray, Sphere
 from solver.core.vector import Vec3
 from solver.errors import GeometryError, LimitError, ParseError, RaysolveError
 from solver.parse import (

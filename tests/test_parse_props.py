@@ -9,7 +9,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from solver.core.entities import Plane, Ray, Sphere
+from solver.core import Plane, Ray, Sphere
 from solver.core.vector import Vec3
 from solver.errors import RaysolveError
 from solver.parse import (

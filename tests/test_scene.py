@@ -4,9 +4,9 @@ import pytest
 import sympy as sp
 
 from solver.core import Ray, Vec3
-from solver.core.cylinder import Cylinder, solve_cylinder
+from solver.core.shapes.cylinder import Cylinder, solve_cylinder
 from solver.core.refract import fresnel_split, refract
-from solver.core.triangle import Triangle, solve_triangle
+from solver.core.shapes.triangle import Triangle, solve_triangle
 from solver.resources import exercises_dir
 from solver.scene import SceneError, Tracer, effects_for, load_scene, parse_scene, trace_scene
 

@@ -32,7 +32,7 @@ LABELS = (None, "point", "entry", "exit")
 
 
 def roots_of(ctx: Context) -> tuple[Hit, ...]:
-    from ..core.sphere import solve_sphere
+    from ..core.shapes.sphere_working import solve_sphere
 
     s = ctx.solution
     if s.kind == "sphere":

@@ -136,15 +136,6 @@ class Output:
     no_diagrams: bool = False
 
 
-def in_mode(solution: Solution, mode: Mode) -> Solution:
-    """The same problem solved in ``mode`` (the exact solution is already at hand)."""
-    if mode == Mode.exact:
-        return solution
-    from ..numeric.modes import solve_in_mode
-
-    return solve_in_mode(solution.kind, solution.problem, mode.value)
-
-
 def _refuse(out: Output) -> None:
     """Every option combination and every output file checked before anything is written."""
     if out.output is not None and out.format is None:
@@ -183,7 +174,7 @@ def finish(solution: Solution, out: Output) -> None:
 
         data = solution_json(solution)
         if out.mode != Mode.exact:
-            from ..numeric.modes import mode_info
+            from ..modes import mode_info
 
             data["mode"] = mode_info(solution)
         print_json(data)

@@ -1,10 +1,12 @@
-"""The solving commands: each parses its inputs, calls the engine, and hands the solution on.
+"""The solving commands: one per kind of shape in the registry, then reflect and normal.
 
-No maths here. Every command takes the same output options (``with_output``, in options.py).
+Each parses its inputs, calls the engine in the mode asked for, and hands the solution on. No
+maths here. Every command takes the same output options (``with_output``, in options.py).
 """
 
 from __future__ import annotations
 
+import inspect
 from typing import Annotated
 
 import typer
@@ -12,51 +14,45 @@ import typer
 from ..api import solve_text
 from ..core.results import Solution
 from ..errors import RaysolveError
+from ..registry import SHAPES, Kind
 from .common import friendly
-from .options import Output, finish, in_mode, with_output
-
-EXAMPLES = {
-    "plane": "Example: raysolve plane --ray '(1, 0, 0) + t(1, 0, -2)' --plane 'x + 2y - z - 3 = 0'",
-    "box": "Example: raysolve box --ray '(9, 0, 0) + t(-1, 0.5, -0.5)' "
-    "--box 'x=0, x=5, y=0, y=4, z=0, z=-2'",
-    "sphere": "Example: raysolve sphere --ray '(-3, 0, 0) + t(1, 1, 0)' "
-    "--sphere 'x^2 + y^2 + z^2 = 5' --check '(-2, 1, 0), (-1, 2, 0)'",
-    "reflect": "Examples: raysolve reflect --direction '(1/√6, 1/√6, 2/√6)' --mirror 'y = 4' ; "
-    "raysolve reflect --ray '(5, 1, 1) + t(-1, -1, -1)' --sphere 'x^2 + y^2 + z^2 = 16'",
-    "normal": "Example: raysolve normal --sphere 'x^2 + y^2 + z^2 = 25' --point '(0, 3, 4)'",
-}
+from .options import Output, finish, with_output
 
 RayOpt = Annotated[str, typer.Option("--ray", help="The ray, e.g. '(1, 0, 0) + t(1, 0, -2)'.")]
 SphereOpt = Annotated[str, typer.Option("--sphere", help="e.g. 'x^2 + y^2 + z^2 = 16'.")]
-PlaneOpt = Annotated[str, typer.Option("--plane", help="e.g. 'x + 2y - z - 3 = 0', 'z = 0'.")]
-BoxOpt = Annotated[
-    str, typer.Option("--box", help="'x=0, x=5, y=0, y=4, z=0, z=-2' or '(0,0,0) to (1,1,1)'.")
-]
+REFLECT_EXAMPLE = (
+    "Examples: raysolve reflect --direction '(1/√6, 1/√6, 2/√6)' --mirror 'y = 4' ; "
+    "raysolve reflect --ray '(5, 1, 1) + t(-1, -1, -1)' --sphere 'x^2 + y^2 + z^2 = 16' ; "
+    "raysolve reflect --ray '(1, 0, 0) + t(1, 0, -2)' --mirror 'x + 2y - z - 3 = 0'"
+)
+NORMAL_EXAMPLE = "Example: raysolve normal --sphere 'x^2 + y^2 + z^2 = 25' --point '(0, 3, 4)'"
+
+
+def _example(k: Kind) -> str:
+    return f"Example: raysolve {k.name} --ray '{k.ray}' {k.option} '{k.example}'"
+
+
+def _shape_command(app: typer.Typer, k: Kind) -> None:
+    """``raysolve <shape> --ray RAY --<shape> SHAPE``, built from the shape's registry line."""
+
+    def command(ray: RayOpt, shape: str, out: Output) -> None:
+        finish(solve_text(k.name, mode=out.mode.value, ray=ray, **{k.name: shape}), out)
+
+    option = Annotated[str, typer.Option(k.option, help=f"e.g. '{k.example}'.")]
+    sig = inspect.signature(command)
+    params = [p.replace(annotation=option) if p.name == "shape" else p for p in sig.parameters.values()]
+    command.__signature__ = sig.replace(parameters=params)  # type: ignore[attr-defined]
+    command.__annotations__ = {**command.__annotations__, "shape": option}
+    command.__doc__ = f"{k.summary}{f' ({k.section})' if k.section else ''}."
+    command.__name__ = k.name
+    app.command(name=k.name, epilog=_example(k))(friendly(with_output()(command)))
 
 
 def register(app: typer.Typer) -> None:
-    @app.command(epilog=EXAMPLES["plane"])
-    @friendly
-    @with_output()
-    def plane(ray: RayOpt, plane: PlaneOpt, out: Output) -> None:
-        """Where a ray meets a plane, and whether it hits the front or the back (§1.1)."""
-        finish(in_mode(solve_text("plane", ray=ray, plane=plane), out.mode), out)
+    for k in SHAPES.values():
+        _shape_command(app, k)
 
-    @app.command(epilog=EXAMPLES["box"])
-    @friendly
-    @with_output()
-    def box(ray: RayOpt, box: BoxOpt, out: Output) -> None:
-        """Which faces of an axis-aligned box a ray crosses: entry and exit (§1.2)."""
-        finish(in_mode(solve_text("box", ray=ray, box=box), out.mode), out)
-
-    @app.command(epilog=EXAMPLES["sphere"])
-    @friendly
-    @with_output()
-    def sphere(ray: RayOpt, sphere: SphereOpt, out: Output) -> None:
-        """Every point where a ray meets a sphere, and which it meets first (§1.3)."""
-        finish(in_mode(solve_text("sphere", ray=ray, sphere=sphere), out.mode), out)
-
-    @app.command(epilog=EXAMPLES["reflect"])
+    @app.command(epilog=REFLECT_EXAMPLE)
     @friendly
     @with_output()
     def reflect(
@@ -67,14 +63,15 @@ def register(app: typer.Typer) -> None:
         mirror: Annotated[str | None, typer.Option("--mirror", help="The mirror plane.")] = None,
         normal: Annotated[str | None, typer.Option("--normal", help="The mirror's normal.")] = None,
         ray: Annotated[
-            str | None, typer.Option("--ray", help="A ray to reflect off --sphere.")
+            str | None, typer.Option("--ray", help="A ray to reflect off --mirror or --sphere.")
         ] = None,
         sphere: Annotated[str | None, typer.Option("--sphere", help="A mirror sphere.")] = None,
     ) -> None:
-        """Reflect light off a mirror plane, or off a sphere where a ray first hits it (§1.4)."""
-        finish(in_mode(_reflect(direction, mirror, normal, ray, sphere), out.mode), out)
+        """Reflect light off a mirror plane or a sphere: a direction off a mirror (§1.4), or a
+        ray off a mirror or a sphere where it first hits it."""
+        finish(_reflect(direction, mirror, normal, ray, sphere, out.mode.value), out)
 
-    @app.command(epilog=EXAMPLES["normal"])
+    @app.command(epilog=NORMAL_EXAMPLE)
     @friendly
     @with_output(modes=False)
     def normal(
@@ -89,18 +86,21 @@ def register(app: typer.Typer) -> None:
         finish(solve_text("normal", sphere=sphere, point=point), out)
 
 
-def _reflect(direction, mirror, normal, ray, sphere) -> Solution:
+def _reflect(direction, mirror, normal, ray, sphere, mode: str) -> Solution:
     """Check which form of reflect was asked for; conflicting options get a clear message."""
-    if ray is not None or sphere is not None:
-        if ray is None or sphere is None or direction or mirror or normal:
+    if ray is not None:
+        if direction or normal or (mirror is None) == (sphere is None):
             raise RaysolveError(
-                "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)"
+                "a ray is reflected off one mirror: give --ray with --mirror PLANE or with "
+                "--sphere (and no --direction or --normal)"
             )
-        return solve_text("reflect", ray=ray, sphere=sphere)
+        return solve_text("reflect", mode=mode, ray=ray, mirror=mirror, sphere=sphere)
+    if sphere is not None:
+        raise RaysolveError("off a sphere, give --ray and --sphere (a direction has no hit point)")
     if direction is None:
         raise RaysolveError("give --direction with --mirror or --normal (or --ray with --sphere)")
     if mirror is not None and normal is not None:
         raise RaysolveError("give the mirror as --mirror PLANE or as --normal VECTOR, not both")
     if mirror is None and normal is None:
         raise RaysolveError("give the mirror as --mirror PLANE or as --normal VECTOR")
-    return solve_text("reflect", direction=direction, mirror=mirror, normal=normal)
+    return solve_text("reflect", mode=mode, direction=direction, mirror=mirror, normal=normal)

@@ -56,43 +56,40 @@ def register(app: typer.Typer) -> None:
         plain: PlainOpt = False,
     ) -> None:
         """Follow one ray through a scene exactly, with the working of every effect on its way."""
-        from ..render.scene import TraceView, trace_json
+        from ..render.scene import TraceView, float_json, trace_json
         from ..scene import load_scene, parse_size
-        from ..scene.floattrace import trace_float
-        from ..scene.trace import Tracer
+        from ..scene.trace import pixel_ray, trace_ray
+        from ..scene.tracer import Unsure
 
         sc = load_scene(scene)
         extra: dict = {"scene": sc.name}
         if pixel is not None:
-            if sc.camera is None:
-                raise RaysolveError(f"{sc.source} has no [camera], so it has no pixels")
             x, y = _pixel(pixel)
             w, h = parse_size(size) if size else sc.size
-            if not (0 <= x < w and 0 <= y < h):
-                raise RaysolveError(f"pixel {x},{y} is outside a {w}x{h} picture")
-            ray = sc.camera.pixel_ray(x, y, w, h)
+            ray = pixel_ray(sc, x, y, (w, h))
             extra |= {"pixel": [x, y], "size": [w, h]}
         elif sc.ray is None:
             raise RaysolveError(f"{sc.source} has no ray: give --pixel X,Y to trace a camera ray")
         else:
             ray = sc.ray
         if mode is not Mode.exact:
-            ft = trace_float(sc, ray, adaptive=mode is Mode.adaptive)
-            if mode is Mode.float or not ft.uncertain:
-                _show_float(ft, mode.value, extra, json, plain)
+            try:
+                result = trace_ray(sc, ray, mode.value)
+            except Unsure as err:
+                extra |= {
+                    "fallback": [{"segment": err.segment, "decision": err.decision}],
+                    "mode": "adaptive",
+                }
+                if not json:
+                    err_console().print(
+                        f"adaptive: the error bounds cannot certify {err.decision} on segment "
+                        f"{err.segment + 1}, so the path is traced exactly",
+                        markup=False,
+                    )
+            else:
+                _show_float(result, mode.value, extra, json, plain)
                 return
-            extra |= {
-                "fallback": [{"segment": i, "decision": d} for i, d in ft.uncertain],
-                "mode": "adaptive",
-            }
-            if not json:
-                seg, what = ft.uncertain[0]
-                err_console().print(
-                    f"adaptive: the error bounds cannot certify {what} on segment {seg + 1}, "
-                    "so the path is traced exactly",
-                    markup=False,
-                )
-        result = Tracer(sc).trace(ray)
+        result = trace_ray(sc, ray, "exact")
         if json:
             print_json(trace_json(result, **({"mode": "exact"} | extra)))
             return
@@ -125,7 +122,7 @@ def register(app: typer.Typer) -> None:
         from ..scene import load_scene, parse_size
         from ..scene.effects import Counts, effects_for
         from ..scene.png import to_bytes, to_rgb8
-        from ..scene.render import render as draw
+        from ..scene.picture import render as draw
 
         sc = load_scene(scene)
         w, h = parse_size(size) if size else sc.size
@@ -167,7 +164,7 @@ def register(app: typer.Typer) -> None:
 
 
 def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
-    from ..scene.floattrace import float_json
+    from ..render.scene import float_json
 
     if as_json:
         print_json(float_json(ft, mode, **extra))
@@ -175,18 +172,29 @@ def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
     out = console(plain)
     out.print(f"{mode} trace of {extra.get('scene')}: {len(ft.segments)} segment(s)", markup=False)
     for s in ft.segments:
+        point = ", ".join(f"{c:.6g}" for c in _floats(s.point)) if s.hit else ""
         hit = (
-            f"{s.hit} at t = {s.t:.6g}, P = ({', '.join(f'{c:.6g}' for c in s.point)})"
+            f"{s.hit.name} at t = {float(_value(s.t)):.6g}, P = ({point})"
             + (f" +/- {s.point_bound:.1g}" if s.point_bound is not None else "")
             if s.hit
             else "nothing"
         )
-        direction = ", ".join(f"{c:.6g}" for c in s.direction)
+        direction = ", ".join(f"{c:.6g}" for c in _floats(s.direction))
         out.print(f"  {s.index + 1}. along ({direction}): {hit}; {s.effect}", markup=False)
-    colour = ", ".join(f"{c:.6g}" for c in ft.colour)
+    colour = ", ".join(f"{float(c):.6g}" for c in ft.colour)
     out.print(f"colour ({colour})", markup=False)
     if mode == "adaptive":
         out.print(
             "every decision was certified by rigorous error bounds: no exact fallback needed",
             markup=False,
         )
+
+
+def _value(x):
+    return getattr(x, "v", x)
+
+
+def _floats(v) -> list[float]:
+    """A record's vector as floats: a float array's, or a bounded row's values."""
+    values = getattr(v, "values", None)
+    return [float(c) for c in (values() if callable(values) else v)]

@@ -1,13 +1,13 @@
-"""The exact engine: entities, one solver per kind of object, reflection, and the working.
+"""The exact engine: entities, the shapes and their crossings, reflection, and the working.
 
-Imports sympy only (never rich, typer, jinja2 or numpy), so it is cheap and safe to embed.
+Imports sympy only (never rich, typer, jinja2 or numpy; a shape's float forms import numpy
+when they are asked for), so it is cheap and safe to embed.
 """
 
-from .box import solve_box
+from .crossings import Crossing, Crossings, Event, Line, Start, Where
 from .derivation import Derivation, Step
-from .entities import Box, Plane, Ray, Sphere
-from .plane import solve_plane
-from .reflect import reflect_direction, reflect_off_sphere, sphere_normal
+from .entities import Ray
+from .reflect import reflect_direction, reflect_off, reflect_off_sphere, sphere_normal
 from .results import (
     BoxEvent,
     BoxResult,
@@ -19,16 +19,25 @@ from .results import (
     Solution,
     SphereResult,
 )
-from .sphere import solve_sphere
+from .shapes import SHAPES, Box, Cylinder, Plane, Sphere, Triangle
+from .shapes.box_working import solve_box
+from .shapes.plane import solve_plane
+from .shapes.sphere_working import solve_sphere
 from .vector import Vec3
 
 __all__ = [
+    "SHAPES",
     "Box",
     "BoxEvent",
     "BoxResult",
+    "Crossing",
+    "Crossings",
+    "Cylinder",
     "Derivation",
+    "Event",
     "Face",
     "Hit",
+    "Line",
     "NormalResult",
     "Plane",
     "PlaneResult",
@@ -37,9 +46,13 @@ __all__ = [
     "Solution",
     "Sphere",
     "SphereResult",
+    "Start",
     "Step",
+    "Triangle",
     "Vec3",
+    "Where",
     "reflect_direction",
+    "reflect_off",
     "reflect_off_sphere",
     "solve_box",
     "solve_plane",

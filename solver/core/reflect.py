@@ -1,5 +1,6 @@
 """Reflection, as in §1.4 of the notes: L = −v/‖v‖ towards the light, n a unit normal,
-R = 2(n·L)n − L; off a sphere the normal at the hit P is (P − C)/r."""
+R = 2(n·L)n − L; off any shape the normal at the first hit P is the shape's own (off a sphere
+(P − C)/r, the notes' remark)."""
 
 from __future__ import annotations
 
@@ -7,10 +8,10 @@ import sympy as sp
 
 from ..errors import GeometryError
 from .derivation import Working
-from .entities import Plane, Ray, Sphere
+from .entities import Ray
 from .exact import is_unit, sign, simplest, simplest_vec
 from .results import Hit, NormalResult, ReflectResult, Solution
-from .sphere import solve_sphere
+from .shapes import Plane, Sphere
 from .vector import Vec3
 from .working import Dot, Norm, Over, Scaled, Squared, Sym, Terms, eq
 
@@ -76,28 +77,35 @@ def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane
     return Solution("reflect", problem, result, w.done())
 
 
-def reflect_off_sphere(ray: Ray, sphere: Sphere) -> Solution:
-    """Where the ray first meets the sphere, the unit normal there, and the reflected direction."""
-    hit_solution = solve_sphere(ray, sphere)
-    first = hit_solution.result.first_hit
-    w = Working("reflect-sphere", ray=ray, sphere=sphere)
+def reflect_off(ray: Ray, shape) -> Solution:
+    """Where the ray first meets ``shape`` (t ≥ 0), the unit normal there, and the reflected
+    direction; the working is the shape's own, then the reflection's."""
+    hit_solution = shape.solve(ray)
+    first = hit_solution.result.crossings.first_hit
+    kind = f"reflect-{shape.kind}"
+    w = Working(kind, ray=ray, **{shape.kind: shape})
     for step in hit_solution.derivation:
         w.step(step.key, *step.lines, **step.values)
-    problem = {"ray": ray, "sphere": sphere}
+    problem = {"ray": ray, shape.kind: shape}
     if first is None:
-        w.step("reflect-sphere-no-hit")
-        return Solution("reflect-sphere", problem, ReflectResult("miss"), w.done())
-    outward = first.point - sphere.centre
-    unit = simplest_vec(outward / sphere.radius)
-    general = Terms((PT, Scaled(-1, C))) if not sphere.at_origin() else PT
-    w.step(
-        "reflect-sphere-normal",
-        eq(N, Over(general, Sym("r")), Over(outward, sphere.radius), unit),
-        point=first.point,
-    )
+        w.step(f"reflect-{shape.kind}-no-hit")
+        return Solution(kind, problem, ReflectResult("miss"), w.done())
+    unit = shape.normal_at(first.point, first.part)
+    if isinstance(shape, Sphere):
+        outward = first.point - shape.centre
+        general = Terms((PT, Scaled(-1, C))) if not shape.at_origin() else PT
+        lines = (eq(N, Over(general, Sym("r")), Over(outward, shape.radius), unit),)
+    else:
+        lines = (eq(N, unit),)
+    w.step(f"reflect-{shape.kind}-normal", *lines, point=first.point)
     light, n_dot_l, reflected = _reflect_steps(w, ray.direction, unit)
     result = ReflectResult("reflected", unit, light, n_dot_l, reflected, Hit(first.t, first.point))
-    return Solution("reflect-sphere", problem, result, w.done())
+    return Solution(kind, problem, result, w.done())
+
+
+def reflect_off_sphere(ray: Ray, sphere: Sphere) -> Solution:
+    """Where the ray first meets the sphere, the unit normal there, and the reflected direction."""
+    return reflect_off(ray, sphere)
 
 
 def sphere_normal(sphere: Sphere, point: Vec3) -> Solution:

@@ -3,7 +3,9 @@ Fresnel split (Schlick's approximation or the full Fresnel equations), all exact
 
 d is the unit direction of travel, n the unit normal on the side the light comes from
 (n·d < 0), η = n₁/n₂, cos θi = −n·d and k = 1 − η²(1 − cos²θi) = cos²θt. When k < 0 no
-refracted ray exists (total internal reflection, R = d − 2(n·d)n); otherwise
+refracted ray exists (total internal reflection, R = d − 2(n·d)n); at k = 0, the critical angle,
+the refracted ray would graze the surface carrying no light (Fresnel's R is 1 there), so that is
+total internal reflection too — the rule every arithmetic of the tracer uses. Otherwise
 T = η d + (η cos θi − cos θt) n.
 """
 
@@ -16,34 +18,10 @@ import sympy as sp
 from ..errors import GeometryError
 from .derivation import Working
 from .exact import is_unit, sign, simplest, simplest_vec, unit_vec
+from .labels import Label
 from .results import Solution
 from .vector import Vec3, exact
 from .working import Dot, Norm, Over, Scaled, Squared, Sym, Terms, eq
-
-
-class Label(sp.Symbol):
-    """A quantity with a name of several symbols (η, cos θi, w⊥): its name is the ASCII
-    spelling (``--plain``, sympy strings), and it prints its unicode and LaTeX forms itself."""
-
-    _FORMS: dict[str, tuple[str, str]] = {}
-
-    def __new__(cls, ascii_name: str, unicode: str | None = None, latex: str | None = None):
-        obj = super().__new__(cls, ascii_name)
-        cls._FORMS.setdefault(ascii_name, (unicode or ascii_name, latex or ascii_name))
-        return obj
-
-    def _sympystr(self, printer) -> str:
-        unicode = getattr(printer, "STYLE", "") == "unicode"
-        return self._FORMS[self.name][0] if unicode else self.name
-
-    def _latex(self, printer) -> str:
-        return self._FORMS[self.name][1]
-
-    def _mathml_presentation(self, printer):
-        el = printer.dom.createElement("mi")
-        el.appendChild(printer.dom.createTextNode(self._FORMS[self.name][0]))
-        return el
-
 
 N, D, V, T_, R_ = (Sym(s, vector=True) for s in ("n", "d", "v", "T", "R"))
 COS_I = Label("cos(theta_i)", "cos θi", r"\cos\theta_i")
@@ -112,6 +90,7 @@ def refract(
         w.step(
             "refract-leaving",
             eq(Dot(N, D), Dot(-n, d), n_dot_d),
+            eq(Dot(N, D), Dot(n, d), simplest(-n_dot_d)),
             n1=n1,
             n2=n2,
             N1=N1,
@@ -128,9 +107,9 @@ def refract(
     k = simplest(1 - eta**2 * (1 - cos_i**2))
     w.step("refract-k", eq(K, Terms((1, -(ETA**2) * (1 - COS2_I))), k), cos2t=COS2_T)
     reflected = simplest_vec(d - n * (2 * n.dot(d)))
-    if sign(k) < 0:
+    if sign(k) <= 0:  # at the critical angle (k = 0) too: the grazing refracted ray carries none
         w.step(
-            "refract-tir",
+            "refract-tir" if sign(k) < 0 else "refract-critical",
             eq(R_, Terms((D, Scaled(Scaled(-2, Dot(N, D)), N))), reflected),
             k=k,
         )

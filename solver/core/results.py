@@ -7,8 +7,9 @@ from typing import Any
 
 import sympy as sp
 
+from .crossings import Crossing, Crossings, Event, Line
 from .derivation import Derivation
-from .exact import sign
+from .exact import compare, sign
 from .vector import AXES, Vec3
 
 
@@ -27,18 +28,27 @@ class Hit:
 
 @dataclass(frozen=True)
 class PlaneResult:
-    """``status`` is 'hit', 'parallel' (misses) or 'contained' (the line lies in the plane)."""
+    """The plane's crossings, and n·v. ``status`` is the line's: 'hit', 'parallel' (it misses)
+    or 'contained' (it lies in the plane); ``crossings`` says what the ray itself does."""
 
-    status: str
+    crossings: Crossings
     n_dot_v: sp.Expr
-    hit: Hit | None = None
+
+    @property
+    def status(self) -> str:
+        return {Line.MEETS: "hit", Line.LIES_IN: "contained"}.get(self.crossings.line, "parallel")
+
+    @property
+    def hit(self) -> Crossing | None:
+        """Where the line crosses the plane (t may be negative: see ``hit.ahead``)."""
+        return self.crossings.items[0] if self.crossings.items else None
 
     @property
     def side(self) -> str | None:
         """'front' when n·v < 0, 'behind' when n·v > 0, None when parallel."""
-        if self.status != "hit":
+        if self.hit is None:
             return None
-        return "front" if sign(self.n_dot_v) < 0 else "behind"
+        return "front" if self.hit.event is Event.FRONT else "behind"
 
 
 @dataclass(frozen=True)
@@ -69,24 +79,45 @@ class BoxEvent:
 
 @dataclass(frozen=True)
 class BoxResult:
-    """``status`` is 'hit', 'touch' (a single point) or 'miss'; entry/exit over all real t."""
+    """``status`` is the line's: 'hit', 'touch' (a single point) or 'miss'; ``entry`` and
+    ``exit`` are where the line enters and leaves the box over all real t (each with the faces
+    whose slab gives that t); ``crossings`` says what the ray itself does."""
 
-    status: str
+    crossings: Crossings
     entry: BoxEvent | None = None
     exit: BoxEvent | None = None
+
+    @property
+    def status(self) -> str:
+        if self.entry is None:
+            return "miss"
+        return "touch" if compare(self.entry.t, self.exit.t) == 0 else "hit"
+
+    @property
+    def first_hit(self) -> Crossing | None:
+        """The first point of the box the ray itself reaches (t ≥ 0): the exit when it starts
+        inside, None when the ray never meets the box."""
+        return self.crossings.first_hit
 
 
 @dataclass(frozen=True)
 class SphereResult:
-    """``status`` is 'two', 'tangent' or 'miss'; ``roots`` sorted by t."""
+    """``status`` is the line's: 'two', 'tangent' or 'miss'; ``roots`` every crossing, by t."""
 
-    status: str
-    roots: tuple[Hit, ...] = ()
+    crossings: Crossings
 
     @property
-    def first_hit(self) -> Hit | None:
+    def status(self) -> str:
+        return ("miss", "tangent", "two")[len(self.crossings.items)]
+
+    @property
+    def roots(self) -> tuple[Crossing, ...]:
+        return self.crossings.items
+
+    @property
+    def first_hit(self) -> Crossing | None:
         """The first root with t ≥ 0: where the ray (not the line) meets the sphere first."""
-        return next((r for r in self.roots if r.ahead), None)
+        return self.crossings.first_hit
 
 
 @dataclass(frozen=True)

@@ -141,3 +141,12 @@ class Listing:
     """Items separated by commas, no brackets: x = 0, x = 5, y = 0 …"""
 
     items: tuple[Math, ...]
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """Words inside a sentence, by key (``[phrases]`` in templates/): 'the edge where x = 5
+    and z = −2 meet'. ``values`` fill its {placeholders} as a step's values fill a sentence."""
+
+    key: str
+    values: dict

@@ -11,7 +11,7 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from ..core.entities import Box, Plane, Sphere
+from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
 from .expr import Equation, Parser, T, X, Y, Z
 from .tokens import Token

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..core.entities import Box, Plane, Ray, Sphere
+from ..core.entities import Ray
+from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
 from .expr import VARIABLES, Parser, T, X, Y, Z
 from .forms import (

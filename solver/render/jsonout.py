@@ -10,9 +10,11 @@ from typing import Any
 
 import sympy as sp
 
+from ..core.crossings import Crossing, Crossings
 from ..core.results import (
     BoxEvent,
     BoxResult,
+    Face,
     Hit,
     NormalResult,
     PlaneResult,
@@ -53,14 +55,43 @@ def hit_json(hit: Hit | BoxEvent | None) -> dict | None:
     _pair(out, "point", hit.point)
     out["ahead"] = hit.ahead
     if isinstance(hit, BoxEvent):
-        out["faces"] = [fmt(Eq((Sym(f.name), f.value)), "ascii") for f in hit.faces]
+        out["faces"] = _part(hit.faces)
     return out
+
+
+def _part(part: tuple) -> list[str]:
+    """A crossing's part: a box's faces as 'x = 5', a cylinder's 'side', 'base', 'top'."""
+    return [
+        fmt(Eq((Sym(f.name), f.value)), "ascii") if isinstance(f, Face) else str(f) for f in part
+    ]
+
+
+def crossing_json(c: Crossing) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    _pair(out, "t", c.t)
+    _pair(out, "point", c.point)
+    out["where"] = c.where.value
+    out["event"] = c.event.value
+    out["part"] = _part(c.part)
+    return out
+
+
+def crossings_json(found: Crossings) -> dict[str, Any]:
+    """The model's facts: every crossing of the line, and what the ray itself does."""
+    first = found.first_hit
+    return {
+        "line": found.line.value,
+        "ray": found.fate(),
+        "start": None if found.start is None else found.start.value,
+        "crossings": [crossing_json(c) for c in found.items],
+        "first_hit": None if first is None else hit_json(first),
+    }
 
 
 def result_json(solution: Solution) -> dict[str, Any]:
     r = solution.result
     out: dict[str, Any] = {
-        "kind": "reflect" if solution.kind == "reflect-sphere" else solution.kind
+        "kind": "reflect" if solution.kind.startswith("reflect") else solution.kind
     }
     if isinstance(r, PlaneResult):
         out["status"] = r.status
@@ -83,12 +114,17 @@ def result_json(solution: Solution) -> dict[str, Any]:
         for name in ("normal", "light", "n_dot_l", "reflected"):
             _pair(out, name, getattr(r, name))
         out["grazing"] = r.grazing
-        if solution.kind == "reflect-sphere":
+        if solution.kind != "reflect":
             out["hit"] = hit_json(r.hit)
+            out["off"] = solution.kind.removeprefix("reflect-")
     elif isinstance(r, NormalResult):
         _pair(out, "point", r.point)
         _pair(out, "normal", r.normal)
         _pair(out, "unit_normal", r.unit_normal)
+    elif hasattr(r, "status"):  # a shape beyond the notes' three: its status, then the model
+        out["status"] = r.status
+    if getattr(r, "crossings", None) is not None:
+        out |= crossings_json(r.crossings)
     return out
 
 

@@ -21,7 +21,8 @@ from ..words import ascii_text, step_sentence, title
 from .terminal import decimal_of, needs_decimal
 
 if TYPE_CHECKING:  # the trace's records only; render does not depend on the tracer
-    from ..scene.trace import Segment, TraceResult
+    from ..scene.trace import TraceResult
+    from ..scene.tracer import Segment
 
 #: the steps whose listings show as a table, and that table's columns
 _TABLES = frozenset({"scene-table", "scene-shadow-ray"})
@@ -115,17 +116,20 @@ def _pair(out: dict, name: str, value: Any) -> None:
 
 
 def segment_json(seg: Segment) -> dict[str, Any]:
+    from ..scene.working import verdict
+
     out: dict[str, Any] = {"index": seg.index, "parent": seg.parent, "bounces": seg.depth}
-    _pair(out, "origin", seg.ray.origin)
-    _pair(out, "direction", seg.ray.direction)
+    _pair(out, "origin", seg.origin)
+    _pair(out, "direction", seg.direction)
     _pair(out, "weight", seg.weight)
     out["crossings"] = [
         {
-            "object": c.primitive.name,
-            "t": [to_sympy_str(t) for t in c.crossings],
-            "verdict": c.verdict,
+            "object": prim.name,
+            "t": [to_sympy_str(c.t) for c in found.items],
+            "where": [c.where.value for c in found.items],
+            "verdict": verdict(found),
         }
-        for c in seg.candidates
+        for prim, found in seg.candidates
     ]
     out["hit"] = seg.hit.name if seg.hit else None
     out["material"] = seg.hit.material.kind if seg.hit else None
@@ -139,6 +143,7 @@ def segment_json(seg: Segment) -> dict[str, Any]:
                 "light": s.light.name,
                 "cast": s.cast,
                 "lit": s.cast and s.blocker is None,
+                "at_point": s.at_point,
                 "blocked_by": s.blocker.name if s.blocker else None,
                 "s": _exact(s.s),
                 "cos_theta": _exact(s.cos),
@@ -168,3 +173,42 @@ def trace_json(result: TraceResult, steps: bool = True, **extra: Any) -> dict[st
             for s in result.derivation
         ]
     return out
+
+
+def float_json(result: TraceResult, mode: str, **extra: Any) -> dict[str, Any]:
+    """A float or bounded trace: each segment's floats (and, bounded, the bound on its point)."""
+
+    def lst(a):
+        if a is None:
+            return None
+        values = getattr(a, "values", None)
+        return [float(x) for x in (values() if callable(values) else a)]
+
+    def num(x):
+        return None if x is None else float(getattr(x, "v", x))
+
+    return {
+        "kind": "trace",
+        "mode": mode,
+        **extra,
+        "segments": [
+            {
+                "index": s.index,
+                "parent": s.parent,
+                "bounces": s.depth,
+                "origin_float": lst(s.origin),
+                "direction_float": lst(s.direction),
+                "weight_float": lst(s.weight),
+                "hit": s.hit.name if s.hit else None,
+                "t_float": num(s.t),
+                "point_float": lst(s.point),
+                **({"point_bound": s.point_bound} if s.point_bound is not None else {}),
+                "effect": s.effect,
+                "colour_float": lst(s.colour),
+            }
+            for s in result.segments
+        ],
+        "colour_float": lst(result.colour),
+        "effect_counts": result.counts.effects(),
+        "uncertain": [],
+    }

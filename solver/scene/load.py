@@ -18,11 +18,11 @@ import sympy as sp
 from ..core.exact import sign
 from ..errors import RaysolveError
 from ..parse import parse_ray, parse_vector
+from ..registry import SHAPES  # the kinds a scene object can be
 from .geometry import _shape
 from .model import FRESNEL_METHODS, MATERIAL_KINDS, WHITE, Camera, Light, Material, Primitive, Scene
 from .reader import SceneError, _make, _Reader
 
-SHAPES = ("plane", "box", "sphere", "cylinder", "triangle")
 _TOP = {"name", "max_bounces", "background", "ambient", "size", "ray", "camera"}
 _TOP |= {"object", "light", "material"}
 _OBJECT = {"name", "material", "colour", "color", "ior", "fresnel", *SHAPES}

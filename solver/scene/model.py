@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import sympy as sp
 
 from ..core import Ray
 from ..core.exact import simplest
+from ..core.exact import unit_vec as unit
 from ..core.vector import Vec3
-from .shapes import Shape, unit
 
 Colour = tuple[sp.Expr, sp.Expr, sp.Expr]
 WHITE: Colour = (sp.Integer(1), sp.Integer(1), sp.Integer(1))
@@ -36,7 +37,7 @@ class Primitive:
     """A named shape with its material; ``line`` is where the file defines it."""
 
     name: str
-    shape: Shape
+    shape: Any  # a shape of solver.core.shapes
     material: Material
     line: int = 0
 

@@ -11,6 +11,7 @@ lose) before it decides anything, so a decision it makes is the exact engine's d
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
@@ -113,6 +114,10 @@ class Bounded:
     def __getitem__(self, key: object) -> Bounded:
         return Bounded(self.v[key], self.e[key])
 
+    @staticmethod
+    def join(parts: list[Bounded]) -> Bounded:
+        return Bounded(np.concatenate([p.v for p in parts]), np.concatenate([p.e for p in parts]))
+
 
 class BVec:
     """Three :class:`Bounded` components, for the few vector steps of the adaptive solvers."""
@@ -160,5 +165,91 @@ class BVec:
     def values(self) -> np.ndarray:
         return np.stack([c.v for c in self], axis=-1)
 
+    def __getitem__(self, key) -> BVec:
+        return BVec(self.x[key], self.y[key], self.z[key])
+
+    def __len__(self) -> int:
+        return len(self.x.v)
+
+    @staticmethod
+    def join(parts: list[BVec]) -> BVec:
+        return BVec(*(Bounded.join([getattr(p, a) for p in parts]) for a in "xyz"))
+
     def bounds(self) -> np.ndarray:
         return np.stack([c.abs_bound() for c in self], axis=-1)
+
+
+def bounded(value) -> Bounded:
+    """An exact scalar as a one-row Bounded: the nearest double and its error."""
+    f, e = to_float(value if isinstance(value, sp.Basic) else sp.Integer(value))
+    return Bounded(np.array([f]), np.array([e]))
+
+
+def bvec(vec) -> BVec:
+    """An exact vector as a one-row BVec."""
+    return BVec(*(bounded(c) for c in vec))
+
+
+def is_exact_zero(x: Bounded) -> np.ndarray:
+    """Exactly zero: the value and its bound are both 0 (inputs and every step were exact)."""
+    return (x.v == 0) & (x.e == 0)
+
+
+def sign3(x: Bounded) -> np.ndarray:
+    """The exact value's sign where it is certain (an exact zero is 0), else 2."""
+    s = x.certain_sign()
+    return np.where(is_exact_zero(x), 0, np.where(s == 0, 2, s))
+
+
+@dataclass
+class BoundedHits:
+    """:class:`~solver.core.floats.FloatHits` with bounds: ``t`` a Bounded of shape (N, m);
+    ``certain`` (N,) where every decision (the line's, each crossing's event and part, and the
+    sign of each t against the ray's start) is certain; ``why`` names the first one that is not
+    ('' where certain): tangent, first-root, ahead, parallel, slab, face, touch, part."""
+
+    t: Bounded
+    event: np.ndarray
+    part: np.ndarray
+    line: np.ndarray
+    certain: np.ndarray
+    why: np.ndarray
+
+
+# --- reflection and refraction, bounded (the formulas of core/reflect.py and core/refract.py) ---
+
+
+def reflect(D: BVec, N: BVec) -> tuple[BVec, BVec, Bounded, BVec, np.ndarray]:
+    """(unit n, L = −v/|v|, n·L, R = 2(n·L)n − L, certain): certain unless n·L may be 0."""
+    light = (-D).unit()
+    n = N.unit()
+    nl = n.dot(light)
+    R = n.scale(nl * 2.0) - light
+    return n, light, nl, R, sign3(nl) != 2
+
+
+def refract(D: BVec, N: BVec, inside: Bounded, outside: Bounded | None = None):
+    """Snell's law as :func:`solver.core.refract.refract` decides it, bounded: (T, R, tir, n1,
+    n2, cos_i, cos_t, certain). Entering when N·d < 0; total internal reflection when
+    k = 1 − η²(1 − cos²θi) ≤ 0 (the critical angle included); ``certain`` where both signs are
+    certain (an exact zero is certain only when every step was exact)."""
+    one = Bounded(np.ones(len(D.x.v)))
+    outside = one if outside is None else outside
+    d = D.unit()
+    nd = N.dot(d)
+    side = sign3(nd)
+    entering = side == -1
+    n1 = Bounded(np.where(entering, outside.v, inside.v), np.where(entering, outside.e, inside.e))
+    n2 = Bounded(np.where(entering, inside.v, outside.v), np.where(entering, inside.e, outside.e))
+    flip = Bounded(np.where(entering, 1.0, -1.0))
+    n = N.scale(flip)
+    eta = n1 / n2
+    cos_i = -n.dot(d)
+    k = one - eta * eta * (one - cos_i * cos_i)
+    sk = sign3(k)
+    tir = sk <= 0
+    cos_t = Bounded(np.maximum(k.v, 0.0), k.e).sqrt()
+    T = d.scale(eta) + n.scale(eta * cos_i - cos_t)
+    R = d - n.scale(n.dot(d) * 2.0)
+    certain = (side != 2) & (side != 0) & (sk != 2)
+    return T, R, tir, n1, n2, cos_i, cos_t, certain

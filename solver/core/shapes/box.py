@@ -1,0 +1,263 @@
+"""The axis-aligned box, as in §1.2 of the notes: everything about it in one place.
+
+The line is inside the box exactly where it is between all three pairs of faces (the slab
+method): for an axis along which v moves, it comes into that slab through the face it meets
+first and goes out through the other; the line enters the box at the largest entry t and
+leaves at the smallest exit t. Which faces a RAY can enter through depends on where it starts,
+not only on the signs of v: a face met at t < 0 is behind the start.
+
+Edges and corners, decided here once: a crossing's part is every face its point lies on (two
+at an edge, three at a corner); the normal there is the sum of those faces' outward normals,
+made unit (an edge is taken as rounded), in every arithmetic.
+"""
+
+# ruff: noqa: E741 - O and D are origins and directions
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import sympy as sp
+
+from ...errors import GeometryError
+from ..crossings import Crossing, Crossings, Event, Line, Start, crossing
+from ..entities import Ray, vector
+from ..exact import compare, sign, simplest, unit_vec
+from ..raylines import point_at
+from ..results import BoxEvent, BoxResult, Face, Solution
+from ..vector import AXES, Vec3
+from ..working import Listing, Relation, Sym
+
+if TYPE_CHECKING:
+    from .box_floats import BoxBounded, BoxFloats
+
+
+@dataclass(frozen=True)
+class Box:
+    """An axis-aligned box lo ≤ P ≤ hi (each axis with positive thickness)."""
+
+    lo: Vec3
+    hi: Vec3
+    kind = "box"
+    solid = True
+
+    def __post_init__(self) -> None:
+        lo = vector(self.lo, "the box's corner")
+        hi = vector(self.hi, "the box's corner")
+        ordered = []
+        for axis, a, b in zip(AXES, lo, hi, strict=True):
+            if sign(a - b) == 0:
+                raise GeometryError(
+                    f"the box has zero thickness in {axis}: both {axis}-faces are {axis} = {a}"
+                )
+            ordered.append((a, b) if sign(b - a) > 0 else (b, a))
+        object.__setattr__(self, "lo", Vec3(*(p[0] for p in ordered)))
+        object.__setattr__(self, "hi", Vec3(*(p[1] for p in ordered)))
+
+    def contains(self, point: Vec3) -> bool:
+        """True when the point is inside the box or on its surface."""
+        return all(
+            sign(p - a) >= 0 and sign(b - p) >= 0
+            for p, a, b in zip(point, self.lo, self.hi, strict=True)
+        )
+
+    def faces(self) -> list[tuple[int, sp.Expr]]:
+        """The six faces as (axis index, value): x = lo, x = hi, y = lo, …"""
+        return [(i, v) for i in range(3) for v in (self.lo[i], self.hi[i])]
+
+    def math(self) -> Listing:
+        """0 ≤ x ≤ 5, 0 ≤ y ≤ 4, −2 ≤ z ≤ 0."""
+        return Listing(
+            tuple(
+                Relation(lo, "≤", Relation(Sym(a), "≤", hi))
+                for a, lo, hi in zip(AXES, self.lo, self.hi, strict=True)
+            )
+        )
+
+    # --- exact -------------------------------------------------------------------------
+
+    def slabs(self, ray: Ray) -> list[Slab]:
+        """Each axis's pair of faces against the line (see :class:`Slab`)."""
+        out = []
+        for i in range(3):
+            p, v, lo, hi = ray.origin[i], ray.direction[i], self.lo[i], self.hi[i]
+            s = sign(v)
+            if s == 0:
+                out.append(Slab(i, v, None, None, None, None, compare(p, lo), compare(hi, p)))
+                continue
+            near, far = (Face(i, lo), Face(i, hi)) if s > 0 else (Face(i, hi), Face(i, lo))
+            t_near, t_far = (simplest((f.value - p) / v) for f in (near, far))
+            out.append(Slab(i, v, near, far, t_near, t_far))
+        return out
+
+    def crossings(self, ray: Ray) -> Crossings:
+        return self.interval(ray)[0]
+
+    def interval(self, ray: Ray) -> tuple[Crossings, BoxEvent | None, BoxEvent | None]:
+        """The crossings, and the line's entry and exit (over all real t) with their faces."""
+        slabs = self.slabs(ray)
+        flat = [s for s in slabs if s.near is None]
+        if any(s.below < 0 or s.above < 0 for s in flat):  # outside a slab for every t
+            return Crossings("box", Line.MISSES, start=Start.OUTSIDE), None, None
+        moving = [s for s in slabs if s.near is not None]
+        t_in, t_out = overlap(slabs)
+        if compare(t_in, t_out) > 0:
+            return Crossings("box", Line.MISSES, start=Start.OUTSIDE), None, None
+        entry = BoxEvent(t_in, point_at(ray, t_in), _at(moving, t_in, near=True))
+        exit_ = BoxEvent(t_out, point_at(ray, t_out), _at(moving, t_out, near=False))
+        # a zero component with the start in a face plane: the line runs in that face
+        lying = tuple(
+            Face(s.axis, self.lo[s.axis] if s.below == 0 else self.hi[s.axis])
+            for s in flat
+            if s.below == 0 or s.above == 0
+        )
+        if lying:
+            ends = (entry, exit_) if compare(t_in, t_out) < 0 else (entry,)
+            items = tuple(crossing(e.t, e.point, Event.TOUCH, lying + e.faces) for e in ends)
+            start = Start.ON if sign(t_in) <= 0 <= sign(t_out) else Start.OUTSIDE
+            return Crossings("box", Line.ALONG, items, start, (t_in, t_out)), entry, exit_
+        if compare(t_in, t_out) == 0:
+            faces = tuple(dict.fromkeys(entry.faces + exit_.faces))
+            items = (crossing(t_in, entry.point, Event.TOUCH, faces),)
+        else:
+            items = (
+                crossing(t_in, entry.point, Event.ENTER, entry.faces),
+                crossing(t_out, exit_.point, Event.LEAVE, exit_.faces),
+            )
+        s_in, s_out = sign(t_in), sign(t_out)
+        start = (
+            Start.INSIDE
+            if s_in < 0 < s_out
+            else Start.ON
+            if (s_in == 0 or s_out == 0)
+            else Start.OUTSIDE
+        )
+        return Crossings("box", Line.MEETS, items, start), entry, exit_
+
+    def outward(self, face: Face) -> Vec3:
+        """The outward normal of one face: −e for the low face of an axis, +e for the high."""
+        e = [0, 0, 0]
+        e[face.axis] = -1 if compare(face.value, self.lo[face.axis]) == 0 else 1
+        return Vec3(*e)
+
+    def faces_at(self, point: Vec3) -> tuple[Face, ...]:
+        """Every face the point lies on (none inside, one on a face, two on an edge …)."""
+        out = []
+        for i in range(3):
+            for value in (self.lo[i], self.hi[i]):
+                if compare(point[i], value) == 0:
+                    out.append(Face(i, value))
+        return tuple(out)
+
+    def normal_at(self, point: Vec3, part: tuple = ()) -> Vec3:
+        """The outward unit normal: a face's own; on an edge or a corner the sum of the normals
+        of the faces that meet there, made unit (``part``: those faces, when already known)."""
+        faces = part or self.faces_at(point)
+        if not faces:
+            raise GeometryError(f"the point {tuple(point)} is not on the box's surface")
+        total = Vec3(0, 0, 0)
+        for f in faces:
+            total = total + self.outward(f)
+        return unit_vec(total)
+
+    def solve(self, ray: Ray) -> Solution:
+        from .box_working import solve_box
+
+        return solve_box(ray, self)
+
+    def result(self, ray: Ray, found: Crossings | None = None) -> BoxResult:
+        """The result: exact from the slabs, or from a float mode's crossings (a touch's entry
+        and exit faces are then both the faces of its point)."""
+        if found is None:
+            return BoxResult(*self.interval(ray))
+        if not found.items:
+            return BoxResult(found)
+        first, last = found.items[0], found.items[-1]
+        entry = BoxEvent(first.t, first.point, first.part)
+        return BoxResult(found, entry, BoxEvent(last.t, last.point, last.part))
+
+    def conclude(self, w, ray: Ray, result: BoxResult) -> None:
+        """What the ray itself does (the float modes end with this as exact does)."""
+        from .box_working import part, ray_step
+
+        found = result.crossings
+        if found.line is Line.MISSES:
+            w.step("box-misses")
+        elif found.line is Line.MEETS and found.items[0].event is Event.TOUCH:
+            w.step("box-touch", part=part(found.items[0]))
+        ray_step(w, found, result)
+
+    def part_of(self, bits: int) -> tuple[Face, ...]:
+        """A float form's face bits (2·axis for the low face, 2·axis + 1 the high) as faces."""
+        return tuple(
+            Face(i, (self.lo, self.hi)[high][i])
+            for i in range(3)
+            for high in (0, 1)
+            if bits >> (2 * i + high) & 1
+        )
+
+    def part_code(self, faces: tuple[Face, ...]) -> int:
+        return sum(1 << (2 * f.axis + int(compare(f.value, self.hi[f.axis]) == 0)) for f in faces)
+
+    # --- float64 and bounded ------------------------------------------------------------
+
+    def floats(self) -> BoxFloats:
+        from .box_floats import BoxFloats
+
+        return BoxFloats(self)
+
+    def bounded(self) -> BoxBounded:
+        from .box_floats import BoxBounded
+
+        return BoxBounded(self)
+
+
+@dataclass(frozen=True)
+class Slab:
+    """One axis against the line: with v moving along it, the face met first (``near``) and
+    last (``far``) and their t; with that component zero, where the start is against the two
+    faces (``below`` = sign(p − lo), ``above`` = sign(hi − p))."""
+
+    axis: int
+    v: sp.Expr
+    near: Face | None
+    far: Face | None
+    t_near: sp.Expr | None
+    t_far: sp.Expr | None
+    below: int = 1
+    above: int = 1
+
+
+def overlap(slabs: list[Slab]) -> tuple[sp.Expr, sp.Expr]:
+    """(t_in, t_out): the largest entry t and the smallest exit t of the moving slabs."""
+    moving = [s for s in slabs if s.near is not None]
+    return (
+        _extreme([s.t_near for s in moving], largest=True),
+        _extreme([s.t_far for s in moving], largest=False),
+    )
+
+
+def _extreme(ts: list[sp.Expr], largest: bool) -> sp.Expr:
+    best = ts[0]
+    for t in ts[1:]:
+        if compare(t, best) * (1 if largest else -1) > 0:
+            best = t
+    return best
+
+
+def _at(slabs: list[Slab], t: sp.Expr, near: bool) -> tuple[Face, ...]:
+    """The faces (of the moving slabs) the line meets exactly at t, entering or leaving."""
+    return tuple(
+        (s.near if near else s.far) for s in slabs if compare(s.t_near if near else s.t_far, t) == 0
+    )
+
+
+def facing_faces(ray: Ray, box: Box) -> tuple[Face, ...]:
+    """The faces the LINE meets first along each axis (x = lo when v_x > 0 …). Whether the ray
+    itself can enter through one depends on where it starts (that face may be behind it)."""
+    return tuple(s.near for s in box.slabs(ray) if s.near is not None)
+
+
+def part_words(crossing: Crossing) -> str:
+    """'face', 'edge' or 'corner': how many faces meet at the crossing's point."""
+    return ("face", "face", "edge", "corner")[min(len(crossing.part), 3)]

@@ -1,0 +1,162 @@
+"""The working of a ray against a box, the way §1.2 of the notes sets it out.
+
+For each axis the signs of v say which face the LINE meets first and which last; each is
+solved for t and its point checked against the box; the slabs' ranges of t overlap from the
+largest entry t to the smallest exit t. Every decision read here (miss or touch, entry and exit
+faces, where the ray starts) comes from :meth:`Box.interval`; the sentences say what the line
+does, then what the ray itself does.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..crossings import Crossing, Event, Line, Start
+from ..derivation import Working
+from ..entities import Ray
+from ..exact import T, sign
+from ..raylines import P, coordinate, parametric_point, point_at
+from ..results import BoxResult, Face, Solution
+from ..vector import AXES
+from ..working import Applied, Listing, Phrase, Range, Relation, Sym, eq
+from .box import Box, Slab, overlap, part_words
+
+
+def _faces(faces: tuple[Face, ...]) -> tuple:
+    return tuple(eq(Sym(f.name), f.value) for f in faces)
+
+
+def part(c: Crossing) -> Phrase:
+    """'the face x = 5', 'the edge where x = 5 and z = −2 meet', 'the corner where …'."""
+    return Phrase(f"box-{part_words(c)}", {"faces": _faces(c.part)})
+
+
+def _face_step(w: Working, ray: Ray, box: Box, face: Face, t: sp.Expr) -> None:
+    """Solve coordinate(t) = face value for t, give P(t) and say if it is on the box."""
+    i = face.axis
+    point = point_at(ray, t)
+    on = "on" if box.contains(point) else "off"
+    behind = "-behind" if sign(t) < 0 else ""
+    solve_for_t = [eq(coordinate(ray.origin[i], ray.direction[i]), face.value), eq(T, t)]
+    if solve_for_t[0] == solve_for_t[1]:  # the coordinate is t itself: t = 1 once, not twice
+        solve_for_t.pop()
+    w.step(
+        f"box-face-{on}{behind}",
+        *solve_for_t,
+        eq(Applied(P, t), point),
+        face=eq(Sym(face.name), face.value),
+    )
+
+
+def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab) -> Listing:
+    """The working of one axis, and the range of t over which the line is between its faces."""
+    axis, lo, hi = AXES[s.axis], box.lo[s.axis], box.hi[s.axis]
+    if s.near is None:
+        p = ray.origin[s.axis]
+        inside = s.below >= 0 and s.above >= 0
+        key = (
+            "box-slab-never"
+            if not inside
+            else "box-slab-in-face"
+            if 0 in (s.below, s.above)
+            else "box-slab-always"
+        )
+        w.step(
+            key,
+            Relation(lo, "≤", Relation(p, "≤", hi)) if inside else eq(Sym(axis), p),
+            axis=Sym(axis),
+            value=p,
+            lo=lo,
+            hi=hi,
+        )
+        return _range(axis, lo, hi, Range(-sp.oo, sp.oo))
+    w.step(
+        "box-axis-positive" if sign(s.v) > 0 else "box-axis-negative",
+        component=eq(Sym(f"v_{axis}"), s.v),
+        near=eq(Sym(axis), s.near.value),
+        far=eq(Sym(axis), s.far.value),
+    )
+    _face_step(w, ray, box, s.near, s.t_near)
+    _face_step(w, ray, box, s.far, s.t_far)
+    return _range(axis, lo, hi, Range(s.t_near, s.t_far))
+
+
+def _range(axis: str, lo: sp.Expr, hi: sp.Expr, when: Range) -> Listing:
+    """0 ≤ x ≤ 5, t ∈ [−2, 8]: where the line is between one pair of faces."""
+    return Listing((Relation(lo, "≤", Relation(Sym(axis), "≤", hi)), Relation(T, "∈", when)))
+
+
+def solve_box(ray: Ray, box: Box) -> Solution:
+    """Which faces the line crosses, where it enters and leaves the box, and what the ray
+    itself does (misses, starts inside, starts on the surface, meets it ahead or behind)."""
+    result = BoxResult(*box.interval(ray))
+    found = result.crossings
+    w = Working("box", ray=ray, box=box)
+    w.step(
+        "box-planes",
+        *(eq(Sym(a), v) for i, a in enumerate(AXES) for v in (box.lo[i], box.hi[i])),
+        box=box,
+    )
+    w.step("box-parametric", parametric_point(ray))
+    slabs = box.slabs(ray)
+    ranges = [_slab_steps(w, ray, box, s) for s in slabs]
+    problem = {"ray": ray, "box": box}
+    if any(s.below < 0 or s.above < 0 for s in slabs if s.near is None):
+        w.step("box-miss-slab")
+        return Solution("box", problem, result, w.done())
+    w.step("box-ranges", *ranges)
+    t_in, t_out = overlap(slabs)
+    w.step("box-overlap", eq(Sym("t_in"), t_in), eq(Sym("t_out"), t_out))
+    if found.line is Line.MISSES:
+        w.step("box-miss", Relation(t_in, ">", t_out))
+        ray_step(w, found, result)
+        return Solution("box", problem, result, w.done())
+    _conclusion(w, result)
+    return Solution("box", problem, result, w.done())
+
+
+def _conclusion(w: Working, result: BoxResult) -> None:
+    """What the line does (enters and leaves, touches, runs along a face), then the ray."""
+    found, entry, exit_ = result.crossings, result.entry, result.exit
+    if found.line is Line.ALONG:
+        first = found.items[0]
+        w.step(
+            "box-along",
+            eq(Applied(P, entry.t), entry.point),
+            eq(Applied(P, exit_.t), exit_.point),
+            faces=_faces(tuple(f for f in first.part if f not in entry.faces)),
+        )
+    elif found.items[0].event is Event.TOUCH:
+        c = found.items[0]
+        w.step("box-touch", eq(Applied(P, c.t), c.point), part=part(c))
+    else:
+        w.step("box-entry", eq(Applied(P, entry.t), entry.point), faces=_faces(entry.faces))
+        w.step("box-exit", eq(Applied(P, exit_.t), exit_.point), faces=_faces(exit_.faces))
+    ray_step(w, found, result)
+
+
+def ray_step(w: Working, found, result: BoxResult) -> None:
+    """The one sentence that says what the ray itself does, read from the crossings."""
+    fate = found.fate()
+    if fate == "misses":
+        return
+    first, nxt = found.first_hit, found.next
+    touch = found.line is Line.MEETS and found.items[0].event is Event.TOUCH
+    if touch:
+        c = found.items[0]
+        w.step(f"box-touch-{c.where.value}", point=c.point, t=c.t, part=part(c))
+    elif fate == "behind":
+        w.step("box-behind-start", t=result.exit.t)
+    elif fate == "starts-inside":
+        w.step("box-starts-inside", point=nxt.point, t=nxt.t, part=part(nxt))
+    elif fate == "starts-on":
+        here = found.at_start or found.items[0]
+        if nxt is not None and found.line is not Line.ALONG:
+            w.step("box-starts-on-going-in", part=part(here), point=nxt.point, t=nxt.t)
+        elif found.line is Line.ALONG:
+            w.step("box-starts-on-along", point=result.exit.point, t=result.exit.t)
+        else:
+            w.step("box-starts-on-leaving", part=part(here), t=result.entry.t)
+    elif found.start is Start.OUTSIDE and first is not None:
+        key = "box-along-ahead" if found.line is Line.ALONG else "box-ahead"
+        w.step(key, point=first.point, t=first.t, part=part(first))

@@ -1,0 +1,325 @@
+"""The cylinder about an axis, infinite or capped: its crossings, normal and working.
+
+The axis passes through A with direction u. A point P is on the side when its distance from
+the axis is r: with w = P − A and w⊥ = w − (w·u/u·u)u, ‖w⊥‖² = r². Along the ray
+P0 + t·v that is the quadratic ‖v⊥‖²t² + 2(w⊥·v⊥)t + ‖w⊥‖² − r² = 0, the sphere's equation with
+the component along the axis taken away (the notes' remark: the normal points away from the
+axis). A capped cylinder runs from A to A + u, closed by two discs. Parts: 'side', 'base',
+'top'; a point on a cap's rim is on both, and its normal is the two normals summed, made unit
+(the rim is taken as rounded), as a box's edge is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import sympy as sp
+
+from ...errors import GeometryError
+from ..crossings import Crossing, Crossings, Event, Line, Start, crossing
+from ..derivation import Working
+from ..entities import Ray
+from ..exact import T, compare, sign, simplest, simplest_vec, unit_vec
+from ..fate import fate_step
+from ..labels import Label
+from ..raylines import P, point_at
+from ..results import Solution
+from ..vector import Vec3, exact
+from ..working import Applied, Dot, Listing, Norm, Over, PlusMinus, Relation, Scaled, Sym, Terms, eq
+
+A, U, V, W = (Sym(s, vector=True) for s in ("A", "u", "v", "w"))
+V_PERP = Label("v_perp", "v⊥", r"\vec{v}_\perp")
+W_PERP = Label("w_perp", "w⊥", r"\vec{w}_\perp")
+
+if TYPE_CHECKING:
+    from .cylinder_floats import CylinderBounded, CylinderFloats
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """Radius² ``r2`` about the axis through ``point`` along ``axis``.
+
+    ``capped`` closes it: the side runs from ``point`` to ``point + axis``, with a disc at each
+    end; otherwise it is infinite both ways.
+    """
+
+    point: Vec3
+    axis: Vec3
+    r2: sp.Expr
+    capped: bool = False
+    kind = "cylinder"
+    solid = True
+    PARTS = ("side", "base", "top")  # the float forms' part bits 1, 2, 4
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "point", Vec3.of(self.point))
+        object.__setattr__(self, "axis", Vec3.of(self.axis))
+        object.__setattr__(self, "r2", exact(self.r2))
+        if self.axis.is_zero():
+            raise GeometryError("the cylinder's axis is the zero vector: it has no direction")
+        if sign(self.r2) <= 0:
+            raise GeometryError(f"the cylinder's r² must be positive, but it is {self.r2}")
+
+    def along(self, point: Vec3) -> sp.Expr:
+        """(P − A)·u: 0 on the base disc, u·u on the top one."""
+        return simplest((point - self.point).dot(self.axis))
+
+    def radial(self, point: Vec3) -> Vec3:
+        """P − A less its component along the axis: the outward normal on the side, length r."""
+        w = point - self.point
+        k = w.dot(self.axis) / self.axis.norm2()
+        return simplest_vec(w - self.axis * k)
+
+    def math(self):
+        items = [eq(A, self.point), eq(U, self.axis), eq(sp.Symbol("r") ** 2, self.r2)]
+        if self.capped:
+            items.append(Sym("capped"))
+        return Listing(tuple(items))
+
+    # --- exact -------------------------------------------------------------------------
+
+    def analyse(self, ray: Ray) -> Analysis:
+        """Every candidate crossing (the side's roots, each cap's plane) with its test."""
+        u, v = self.axis, ray.direction
+        f = simplest_vec(ray.origin - self.point)
+        vp, fp = _perp(v, u), _perp(f, u)
+        a, b, c = simplest(vp.norm2()), simplest(2 * fp.dot(vp)), simplest(fp.norm2() - self.r2)
+        out = Analysis(f, vp, fp, a, b, c)
+        if sign(a) != 0:
+            out.disc = simplest(b**2 - 4 * a * c)
+            if sign(out.disc) >= 0:
+                root = sp.sqrt(out.disc)
+                ts = {simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))}
+                top = simplest(u.norm2())
+                for t in sorted(ts, key=lambda t: t.evalf(60)):
+                    point = point_at(ray, t)
+                    s = self.along(point)
+                    inside = not self.capped or (compare(s, 0) >= 0 and compare(top, s) >= 0)
+                    out.side.append((t, point, s, inside))
+        if self.capped:
+            out.nv = simplest(v.dot(u))
+            if sign(out.nv) != 0:
+                base = self.along(ray.origin)
+                for name, level in (("base", sp.Integer(0)), ("top", simplest(u.norm2()))):
+                    t = simplest((level - base) / out.nv)
+                    point = point_at(ray, t)
+                    dist2 = simplest(self.radial(point).norm2())
+                    out.caps.append((name, t, point, dist2, compare(dist2, self.r2) <= 0))
+        return out
+
+    def crossings(self, ray: Ray) -> Crossings:
+        return self.analyse(ray).crossings(self)
+
+    def parts_at(self, point: Vec3) -> tuple[str, ...]:
+        """The parts the point lies on: 'side', and a cap ('base' or 'top') at its rim."""
+        out = []
+        if compare(self.radial(point).norm2(), self.r2) == 0:
+            out.append("side")
+        if self.capped:
+            s = self.along(point)
+            if sign(s) == 0:
+                out.append("base")
+            elif compare(s, self.axis.norm2()) == 0:
+                out.append("top")
+        return tuple(out)
+
+    def normal_at(self, point: Vec3, part: tuple = ()) -> Vec3:
+        """The outward unit normal: the side's radial direction, a cap's ±u; at a rim the two
+        summed and made unit."""
+        parts = part or self.parts_at(point) or ("side",)
+        length = sp.sqrt(self.axis.norm2())
+        normals = {
+            "side": lambda: simplest_vec(self.radial(point) / sp.sqrt(self.r2)),
+            "base": lambda: simplest_vec(-self.axis / length),
+            "top": lambda: simplest_vec(self.axis / length),
+        }
+        total = Vec3(0, 0, 0)
+        for p in parts:
+            total = total + normals[p]()
+        return total if len(parts) == 1 else unit_vec(total)
+
+    def solve(self, ray: Ray) -> Solution:
+        return solve_cylinder(ray, self)
+
+    def result(self, ray: Ray, found: Crossings | None = None) -> CylinderResult:
+        if found is None:
+            an = self.analyse(ray)
+            return CylinderResult(an.crossings(self), parallel=an.disc is None)
+        return CylinderResult(found)
+
+    def conclude(self, w, ray: Ray, result: CylinderResult) -> None:
+        fate_step(w, ray, result.crossings)
+
+    def part_of(self, bits: int) -> tuple[str, ...]:
+        return tuple(p for i, p in enumerate(self.PARTS) if bits >> i & 1)
+
+    def part_code(self, part: tuple[str, ...]) -> int:
+        return sum(1 << self.PARTS.index(p) for p in part)
+
+    # --- float64 and bounded ------------------------------------------------------------
+
+    def floats(self) -> CylinderFloats:
+        from .cylinder_floats import CylinderFloats
+
+        return CylinderFloats(self)
+
+    def bounded(self) -> CylinderBounded:
+        from .cylinder_floats import CylinderBounded
+
+        return CylinderBounded(self)
+
+
+@dataclass
+class Analysis:
+    """The cylinder against one line: the quadratic of the side, its roots kept or not, and
+    each cap's crossing kept or not (decided once; the crossings and the working read it)."""
+
+    f: Vec3
+    vp: Vec3
+    fp: Vec3
+    a: sp.Expr
+    b: sp.Expr
+    c: sp.Expr
+    disc: sp.Expr | None = None
+    nv: sp.Expr | None = None
+    side: list = field(default_factory=list)  # (t, P, (P − A)·u, between the caps)
+    caps: list = field(default_factory=list)  # (part, t, P, distance² from the axis, on it)
+
+    def crossings(self, cyl: Cylinder) -> Crossings:
+        found: dict = {}
+        for t, point, _, inside in self.side:
+            if inside:
+                found.setdefault(t, (point, []))[1].append("side")
+        for name, t, point, _, on in self.caps:
+            if on:
+                found.setdefault(t, (point, []))[1].append(name)
+        ts = sorted(found, key=lambda t: t.evalf(60))
+        start = (
+            Start.INSIDE if sign(self.c) < 0 else Start.ON if sign(self.c) == 0 else Start.OUTSIDE
+        )
+        if cyl.capped and start is not Start.OUTSIDE:
+            s = cyl.along(cyl.point + self.f)
+            top = cyl.axis.norm2()
+            edge = sign(s) == 0 or compare(s, top) == 0
+            outside = sign(s) < 0 or compare(s, top) > 0
+            start = Start.OUTSIDE if outside else Start.ON if edge else start
+        if not ts:
+            return Crossings("cylinder", Line.MISSES, start=start)
+        events = [Event.TOUCH] if len(ts) == 1 else [Event.ENTER, Event.LEAVE]
+        items = tuple(
+            crossing(t, found[t][0], e, tuple(found[t][1])) for t, e in zip(ts, events, strict=True)
+        )
+        return Crossings("cylinder", Line.MEETS, items, start)
+
+
+@dataclass(frozen=True)
+class CylinderResult:
+    """``status`` is the line's: 'hit', 'miss' or 'parallel' (v along the axis: an infinite
+    tube never meets the line, or contains it); ``hits`` every crossing, in order of t."""
+
+    crossings: Crossings
+    parallel: bool = False
+
+    @property
+    def status(self) -> str:
+        return "hit" if self.crossings.items else "parallel" if self.parallel else "miss"
+
+    @property
+    def hits(self) -> tuple[Crossing, ...]:
+        return self.crossings.items
+
+    @property
+    def first_hit(self) -> Crossing | None:
+        return self.crossings.first_hit
+
+
+def _perp(vec: Vec3, axis: Vec3) -> Vec3:
+    k = vec.dot(axis) / axis.norm2()
+    return simplest_vec(vec - axis * k)
+
+
+def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
+    """Every point where the line meets the cylinder (side and caps), sorted by t."""
+    an = cyl.analyse(ray)
+    found = an.crossings(cyl)
+    w = Working("cylinder", ray=ray, cylinder=cyl)
+    u = cyl.axis
+    w.step(
+        "cylinder-axis",
+        eq(A, cyl.point),
+        eq(U, u),
+        eq(W, Terms((Sym("P0", True), Scaled(-1, A))), an.f),
+    )
+    w.step(
+        "cylinder-perp",
+        eq(V_PERP, Terms((V, Scaled(-1, Scaled(Over(Dot(V, U), Dot(U, U)), U)))), an.vp),
+        eq(W_PERP, Terms((W, Scaled(-1, Scaled(Over(Dot(W, U), Dot(U, U)), U)))), an.fp),
+    )
+    a, b, c = an.a, an.b, an.c
+    w.step(
+        "cylinder-quadratic",
+        eq(
+            Terms(
+                (
+                    Scaled(Norm(V_PERP, True), T**2),
+                    Scaled(Scaled(2, Dot(W_PERP, V_PERP)), T),
+                    Norm(W_PERP, True),
+                    -(sp.Symbol("r") ** 2),
+                )
+            ),
+            0,
+        ),
+        eq(a * T**2 + b * T + c, 0),
+    )
+    if an.disc is None:
+        w.step(
+            "cylinder-parallel-inside" if sign(c) <= 0 else "cylinder-parallel-outside",
+            eq(Norm(V_PERP, True), 0),
+            v_perp=V_PERP,
+        )
+    else:
+        where = sign(an.disc)
+        w.step(
+            {1: "cylinder-disc-two", 0: "cylinder-disc-tangent", -1: "cylinder-disc-miss"}[where],
+            eq(sp.Symbol("b") ** 2 - 4 * sp.Symbol("a") * sp.Symbol("c"), an.disc),
+        )
+        if an.side:
+            root = sp.sqrt(an.disc)
+            w.step(
+                "cylinder-roots",
+                eq(T, Over(PlusMinus(-b, root), 2 * a)),
+                *(eq(T, t) for t, *_ in an.side),
+            )
+    if cyl.capped:
+        _caps_steps(w, cyl, an)
+    if not found.items:
+        w.step("cylinder-miss")
+    else:
+        w.step("cylinder-hits", *(eq(Applied(P, h.t), h.point) for h in found.items))
+    result = CylinderResult(found, parallel=an.disc is None)
+    cyl.conclude(w, ray, result)
+    return Solution("cylinder", {"ray": ray, "cylinder": cyl}, result, w.done())
+
+
+def _caps_steps(w: Working, cyl: Cylinder, an: Analysis) -> None:
+    """Which side roots are between the caps, then each disc: its plane, then the distance."""
+    top = simplest(cyl.axis.norm2())
+    for t, _, s, inside in an.side:
+        w.step(
+            "cylinder-side-between" if inside else "cylinder-side-beyond",
+            eq(Dot(Terms((Sym("P", True), Scaled(-1, A))), U), s),
+            *([Relation(0, "≤", Relation(s, "≤", top))] if inside else []),
+            t=t,
+            top=top,
+        )
+    if an.nv is not None and sign(an.nv) == 0:
+        w.step("cylinder-caps-parallel")
+    for name, t, point, dist2, on in an.caps:
+        w.step(
+            "cylinder-cap-on" if on else "cylinder-cap-off",
+            eq(T, t),
+            eq(Applied(P, t), point),
+            Relation(dist2, "≤" if on else ">", cyl.r2),
+            part=Sym(name),
+        )

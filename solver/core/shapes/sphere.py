@@ -1,0 +1,161 @@
+"""The sphere, as in §1.3 of the notes: everything about its crossings and normal.
+
+Along P0 + t·v, with f = P0 − C, the sphere |P − C|² = r² is met where
+‖v‖²t² + 2(f·v)t + ‖f‖² − r² = 0: two roots (the line goes in and out), one (it touches), or
+none. The sign of ‖f‖² − r² says where the ray starts (inside, on, outside). The normal at a
+point is (P − C)/r, pointing away from the centre (the notes' remark).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import sympy as sp
+
+from ...errors import GeometryError
+from ..crossings import Crossings, Event, Line, Start, crossing
+from ..entities import Ray, real, vector
+from ..exact import sign, simplest, simplest_vec
+from ..raylines import point_at
+from ..results import Solution, SphereResult
+from ..vector import Scalar, Vec3
+from ..working import Squared, Terms, eq
+
+if TYPE_CHECKING:
+    from .sphere_floats import SphereBounded, SphereFloats
+
+XYZ = sp.symbols("x y z")
+
+
+@dataclass(frozen=True)
+class Sphere:
+    """(x − a)² + (y − b)² + (z − c)² = r²: ``centre`` (a, b, c) and ``r2`` = r² > 0."""
+
+    centre: Vec3
+    r2: Scalar
+    radius: Scalar = field(init=False, repr=False, compare=False)
+    kind = "sphere"
+    solid = True
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "centre", vector(self.centre, "the sphere's centre"))
+        r2 = real(self.r2, "the sphere's r²")
+        if sign(r2) <= 0:
+            raise GeometryError(
+                f"the sphere's r² must be positive, but it is {r2}: there is no sphere with r² ≤ 0"
+            )
+        object.__setattr__(self, "r2", r2)
+        object.__setattr__(self, "radius", sp.sqrt(r2))
+
+    @classmethod
+    def with_radius(cls, centre: Vec3, radius: object) -> Sphere:
+        r = real(radius, "the sphere's radius")
+        if sign(r) <= 0:
+            raise GeometryError(f"the sphere's radius must be positive, but it is {r}")
+        return cls(centre, r**2)
+
+    def value_at(self, point: Vec3) -> Scalar:
+        """|P − C|² − r²: zero on the sphere, negative inside."""
+        return (point - self.centre).norm2() - self.r2
+
+    def at_origin(self) -> bool:
+        return self.centre.is_zero()
+
+    def math(self):
+        """x² + y² + z² = 16, or (x − 1)² + (y + 2)² + z² = 9."""
+        if self.at_origin():
+            return eq(XYZ[0] ** 2 + XYZ[1] ** 2 + XYZ[2] ** 2, self.r2)
+        items = tuple(
+            s**2 if c == 0 else Squared(Terms((s, -c)))
+            for s, c in zip(XYZ, self.centre, strict=True)
+        )
+        return eq(Terms(items), self.r2)
+
+    # --- exact -------------------------------------------------------------------------
+
+    def crossings(self, ray: Ray) -> Crossings:
+        """Every root of the quadratic, in order: enter and leave, or one touch, or none."""
+        q = Quadratic.of(ray, self)
+        c = q.c
+        start = Start.INSIDE if sign(c) < 0 else Start.ON if sign(c) == 0 else Start.OUTSIDE
+        ts = q.roots()
+        if not ts:
+            return Crossings("sphere", Line.MISSES, start=start)
+        events = (Event.TOUCH,) if len(ts) == 1 else (Event.ENTER, Event.LEAVE)
+        items = tuple(crossing(t, point_at(ray, t), e) for t, e in zip(ts, events, strict=True))
+        return Crossings("sphere", Line.MEETS, items, start)
+
+    def normal_at(self, point: Vec3, part: tuple = ()) -> Vec3:
+        """The outward unit normal (P − C)/r."""
+        return simplest_vec((point - self.centre) / self.radius)
+
+    def solve(self, ray: Ray) -> Solution:
+        from .sphere_working import solve_sphere
+
+        return solve_sphere(ray, self)
+
+    def result(self, ray: Ray, found: Crossings | None = None) -> SphereResult:
+        return SphereResult(found or self.crossings(ray))
+
+    def conclude(self, w, ray: Ray, result: SphereResult) -> None:
+        """Which point the ray meets first, or that it meets none."""
+        from .sphere_working import first_step
+
+        if not result.roots:
+            w.step("sphere-misses")
+        else:
+            first_step(w, ray, result.crossings)
+
+    # --- float64 and bounded ------------------------------------------------------------
+
+    def floats(self) -> SphereFloats:
+        from .sphere_floats import SphereFloats
+
+        return SphereFloats(self)
+
+    def bounded(self) -> SphereBounded:
+        from .sphere_floats import SphereBounded
+
+        return SphereBounded(self)
+
+
+@dataclass(frozen=True)
+class Quadratic:
+    """a t² + b t + c = 0 along the ray (a = ‖v‖², b = 2 f·v, c = ‖f‖² − r², f = P0 − C),
+    and the same divided by the content of its rational coefficients (as the notes divide
+    14t² − 124t + 272 = 0 by 2), from which the roots are taken."""
+
+    a: sp.Expr
+    b: sp.Expr
+    c: sp.Expr
+    content: sp.Expr = sp.Integer(1)
+
+    @classmethod
+    def of(cls, ray: Ray, sphere: Sphere) -> Quadratic:
+        f, v = ray.origin - sphere.centre, ray.direction
+        a, b, c = simplest(v.norm2()), simplest(2 * f.dot(v)), simplest(f.norm2() - sphere.r2)
+        rational = all(x.is_Rational for x in (a, b, c))
+        content = sp.gcd_list([a, b, c]) if rational else sp.Integer(1)
+        return cls(a, b, c, sp.Integer(1) if content == 0 else content)
+
+    @property
+    def reduced(self) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+        k = self.content
+        return self.a / k, self.b / k, self.c / k
+
+    @property
+    def disc(self) -> sp.Expr:
+        a, b, c = self.reduced
+        return simplest(b**2 - 4 * a * c)
+
+    def roots(self) -> tuple[sp.Expr, ...]:
+        """The real roots in increasing order: two, one (a double root) or none."""
+        a, b, _ = self.reduced
+        disc = self.disc
+        s = sign(disc)
+        if s < 0:
+            return ()
+        root = sp.sqrt(disc)
+        ts = {simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))}
+        return tuple(sorted(ts, key=lambda t: t.evalf(60)))

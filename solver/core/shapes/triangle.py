@@ -1,0 +1,162 @@
+"""Ray against a triangle, exactly: the plane of the triangle, then the inside test.
+
+The plane through A, B, C has normal n = (B − A) × (C − A). The line meets it at
+t = n·(A − P0)/(n·v) (when n·v ≠ 0), and the point P is inside the triangle when it is on the
+inner side of every edge: n·((B − A) × (P − A)) ≥ 0, n·((C − B) × (P − B)) ≥ 0 and
+n·((A − C) × (P − C)) ≥ 0 (a zero is on the edge, which counts as a hit).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ...errors import GeometryError
+from ..crossings import Crossing, Crossings, Event, Line, crossing
+from ..derivation import Working
+from ..entities import Ray
+from ..exact import T, sign, simplest, simplest_vec, unit_vec
+from ..fate import fate_step
+from ..raylines import P, point_at
+from ..results import Solution
+from ..vector import Vec3
+from ..working import Applied, Dot, Listing, Over, Relation, Scaled, Sym, Terms, eq
+
+N, V, P0 = Sym("n", vector=True), Sym("v", vector=True), Sym("P0", vector=True)
+_NAMES = ("A", "B", "C")
+
+
+@dataclass(frozen=True)
+class Triangle:
+    """The triangle with corners ``a``, ``b``, ``c``; its front is the side n = (B − A) × (C − A)
+    points to (corners anticlockwise seen from the front)."""
+
+    a: Vec3
+    b: Vec3
+    c: Vec3
+    kind = "triangle"
+    solid = False
+
+    def __post_init__(self) -> None:
+        for name in ("a", "b", "c"):
+            object.__setattr__(self, name, Vec3.of(getattr(self, name)))
+        if self.normal.is_zero():
+            raise GeometryError(
+                "the triangle's corners are on one line (or repeated): it has no area"
+            )
+
+    @property
+    def normal(self) -> Vec3:
+        return simplest_vec((self.b - self.a).cross(self.c - self.a))
+
+    @property
+    def corners(self) -> tuple[Vec3, Vec3, Vec3]:
+        return (self.a, self.b, self.c)
+
+    def math(self):
+        return Listing(self.corners)
+
+    def edges(self, point: Vec3) -> list[tuple[int, sp.Expr]]:
+        """n·((end − start) × (P − start)) for the edges AB, BC, CA: all ≥ 0 inside."""
+        n = self.normal
+        out = []
+        for i in range(3):
+            start, end = self.corners[i], self.corners[(i + 1) % 3]
+            value = simplest(n.dot((end - start).cross(point - start)))
+            out.append((sign(value), value))
+        return out
+
+    def crossings(self, ray: Ray) -> Crossings:
+        """The line through the triangle's plane, if the point there is inside (an edge or a
+        corner counts as inside)."""
+        n = self.normal
+        nv = simplest(n.dot(ray.direction))
+        num = simplest(n.dot(self.a - ray.origin))
+        if sign(nv) == 0:
+            return Crossings("triangle", Line.LIES_IN if sign(num) == 0 else Line.PARALLEL)
+        t = simplest(num / nv)
+        point = point_at(ray, t)
+        if any(s < 0 for s, _ in self.edges(point)):
+            return Crossings("triangle", Line.MISSES)
+        event = Event.FRONT if sign(nv) < 0 else Event.BACK
+        return Crossings("triangle", Line.MEETS, (crossing(t, point, event),))
+
+    def normal_at(self, point: Vec3 = None, part: tuple = ()) -> Vec3:
+        """The unit normal (the same everywhere on the triangle)."""
+        return unit_vec(self.normal)
+
+    def solve(self, ray: Ray) -> Solution:
+        return solve_triangle(ray, self)
+
+    def result(self, ray: Ray, found: Crossings | None = None) -> TriangleResult:
+        nv = self.normal.dot(ray.direction)
+        if found is None:
+            return TriangleResult(self.crossings(ray), simplest(nv))
+        return TriangleResult(found, sp.Float(float(nv), 17))
+
+    def conclude(self, w, ray: Ray, result: TriangleResult) -> None:
+        fate_step(w, ray, result.crossings)
+
+    def floats(self):
+        from .triangle_floats import TriangleFloats
+
+        return TriangleFloats(self)
+
+    def bounded(self):
+        from .triangle_floats import TriangleBounded
+
+        return TriangleBounded(self)
+
+
+@dataclass(frozen=True)
+class TriangleResult:
+    """``status`` is the line's: 'hit', 'outside' (the plane is met outside the triangle) or
+    'parallel'; ``plane_point`` where the line meets the plane."""
+
+    crossings: Crossings
+    n_dot_v: sp.Expr
+    plane_point: Vec3 | None = None
+
+    @property
+    def status(self) -> str:
+        line = self.crossings.line
+        return "hit" if line is Line.MEETS else "outside" if line is Line.MISSES else "parallel"
+
+    @property
+    def hit(self) -> Crossing | None:
+        return self.crossings.items[0] if self.crossings.items else None
+
+    @property
+    def first_hit(self) -> Crossing | None:
+        return self.crossings.first_hit
+
+
+def solve_triangle(ray: Ray, tri: Triangle) -> Solution:
+    """Where the line meets the triangle's plane, and whether that point is inside it."""
+    found = tri.crossings(ray)
+    w = Working("triangle", ray=ray, triangle=tri)
+    n = tri.normal
+    w.step("triangle-normal", eq(N, n), corners=tri.corners)
+    nv = simplest(n.dot(ray.direction))
+    problem = {"ray": ray, "triangle": tri}
+    if found.line in (Line.PARALLEL, Line.LIES_IN):
+        w.step("triangle-parallel", eq(Dot(N, V), Dot(n, ray.direction), 0))
+        return Solution("triangle", problem, TriangleResult(found, nv), w.done())
+    num = simplest(n.dot(tri.a - ray.origin))
+    t = simplest(num / nv)
+    point = point_at(ray, t)
+    w.step(
+        "triangle-plane",
+        eq(T, Over(Dot(N, Terms((Sym("A", True), Scaled(-1, P0)))), Dot(N, V)), Over(num, nv), t),
+        eq(Applied(P, t), point),
+    )
+    lines = [
+        Relation(eq(Sym(f"{_NAMES[i]}{_NAMES[(i + 1) % 3]}"), value), "≥" if s >= 0 else "<", 0)
+        for i, (s, value) in enumerate(tri.edges(point))
+    ]
+    inside = found.line is Line.MEETS
+    w.step("triangle-inside" if inside else "triangle-outside", *lines, point=point)
+    result = TriangleResult(found, nv, point)
+    tri.conclude(w, ray, result)
+    return Solution("triangle", problem, result, w.done())

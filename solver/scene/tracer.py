@@ -1,0 +1,502 @@
+"""The one tracer: rays through a scene's primitives, in the arithmetic the mode chooses.
+
+``trace`` runs it exactly (with the working), ``render`` vectorised in float64, the certified
+path in bounded floats: the loop below is the same for all three (:mod:`.arith` holds what
+differs). Rays travel in batches, one bounce at a time: every ray against every primitive
+(:meth:`Tracer.nearest`), then each hit object's material does what it does — matte: shade,
+with a shadow ray to each light in front of it; mirror: reflect; glass: refract, and with
+``fresnel`` split. The tracer is assembled from the effects the scene calls for
+(:func:`~solver.scene.effects.effects_for`): the others have no handler.
+
+Rules decided here once, for every arithmetic:
+- nearest: the first crossing with t > 0. The surface a ray starts on meets it at t = 0, which
+  is not ahead (the shapes drop that crossing by algebra in floats, never by a tolerance). On a
+  tie — two surfaces at the same t — the primitive listed first in the scene is taken; in
+  bounded floats a tie that is not exact cannot be told apart, and the ray is unsure.
+- a light exactly at the hit point has no direction there: it does not light the point.
+- a ray that grazes glass (n·v = 0) carries on unchanged.
+- a path whose weight is below ``MIN_WEIGHT`` in every channel is not followed (it cannot
+  change a pixel by a level); a traced ray is followed for at most ``MAX_SEGMENTS`` segments.
+"""
+
+# ruff: noqa: E741 - O and D are origins and directions
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from . import effects as fx
+from .arith import ARITHMETICS
+from .model import Scene
+
+MIN_WEIGHT = 2.0**-10
+MAX_SEGMENTS = 256
+
+
+@dataclass
+class Segment:
+    """One straight piece of a traced path, and what was found and done there."""
+
+    index: int
+    parent: int | None
+    depth: int
+    origin: Any
+    direction: Any
+    weight: Any
+    candidates: list = field(default_factory=list)  # exact: (primitive, crossings), in order
+    hit: Any = None  # the Primitive met
+    t: Any = None
+    point: Any = None
+    normal: Any = None  # the outward normal there
+    part: Any = None
+    effect: str = "leaves-scene"
+    flipped: bool = False  # the normal facing the ray is −normal
+    shadows: list = field(default_factory=list)
+    colour: Any = None  # the light found here, before the weight
+    fresnel: Any = None  # (R, T)
+    working: dict = field(default_factory=dict)  # exact: the core's Solutions of each step
+    point_bound: float | None = None  # bounded: |exact − point| ≤ this in every coordinate
+
+
+@dataclass
+class Shadow:
+    light: Any
+    cos: Any
+    blocker: Any = None
+    s: Any = None
+    cast: bool = True  # False when the light is behind the surface or at the point itself
+    rows: list = field(default_factory=list)  # exact: (primitive, crossings) of the shadow ray
+    at_point: bool = False
+
+
+@dataclass
+class Batch:
+    """Rays of one bounce: where they start and go, the weight they carry, which pixel they
+    belong to, the primitive (and part) they start on, and their records."""
+
+    O: Any
+    D: Any
+    W: np.ndarray
+    pix: np.ndarray
+    left: np.ndarray
+    part: Any
+    seg: np.ndarray
+    depth: int = 0
+
+    def __len__(self) -> int:
+        return len(self.pix)
+
+    def __getitem__(self, m) -> Batch:
+        return Batch(
+            self.O[m],
+            self.D[m],
+            self.W[m],
+            self.pix[m],
+            self.left[m],
+            self.part[m],
+            self.seg[m],
+            self.depth,
+        )
+
+
+class Unsure(Exception):  # noqa: N818 - a decision, not a failure
+    """The first decision the bounds could not make on a traced ray."""
+
+    def __init__(self, segment: int, decision: str):
+        super().__init__(decision)
+        self.segment, self.decision = segment, decision
+
+
+class Tracer:
+    """A scene in one arithmetic ('exact', 'float' or 'adaptive'), holding handlers only for
+    the materials it has."""
+
+    def __init__(
+        self,
+        scene: Scene,
+        mode: str = "exact",
+        counts: fx.Counts | None = None,
+        everything: bool = False,
+    ):
+        self.scene = scene
+        self.mode = mode
+        self.ar = ARITHMETICS[mode]()
+        self.forms = [self.ar.form(p.shape) for p in scene.primitives]
+        self.effects = fx.effects_for(scene)
+        self.counts = counts if counts is not None else fx.Counts()
+        self.everything = everything
+        kinds = scene.material_kinds()
+        self.handlers = {
+            k: getattr(self, f"_{k}") for k in ("matte", "mirror", "glass") if k in kinds
+        }
+        self.lit = fx.SHADOW in self.effects or (everything and bool(scene.lights))
+        self.records: list[Segment] | None = None
+        self.unsure: list[tuple[int, str]] = []
+        self._black = tuple(self.ar.colour((0, 0, 0), 1)[0])
+
+    # --- the loop -----------------------------------------------------------------------
+
+    def run(self, O, D, record: bool = False) -> np.ndarray:
+        """The colour (n, 3) brought back along each ray O + tD; ``record`` keeps every
+        segment in ``records`` (depth first, as a reader follows a split)."""
+        ar = self.ar
+        n = len(D)
+        self.records = [] if record else None
+        self.unsure = []
+        image = ar.colour((0, 0, 0), n)
+        b = Batch(
+            O,
+            D,
+            ar.colour((1, 1, 1), n),
+            np.arange(n),
+            np.full(n, -1),
+            ar.no_part(n),
+            np.full(n, -1),
+        )
+        for depth in range(self.scene.max_bounces + 1):
+            if len(b) == 0:
+                break
+            b.depth = depth
+            self._open(b)
+            t, k, part = self.nearest(b)
+            gone = k < 0
+            if gone.any():
+                bg = ar.colour(self.scene.background, int(gone.sum()))
+                np.add.at(image, b.pix[gone], b.W[gone] * bg)
+                if record:
+                    for i in b.seg[gone]:
+                        self._set(i, effect="leaves-scene", colour=tuple(bg[0]))
+            children: list[Batch] = []
+            for obj in np.unique(k[~gone]):
+                m = k == obj
+                children += self._hit(b[m], t[m], int(obj), part[m], image)
+            b = self._join(children)
+            if record and len(self.records) >= MAX_SEGMENTS:
+                break
+        if self.records is not None:
+            self.records = _depth_first(self.records)
+        return ar.tidy(image)
+
+    def nearest(self, b: Batch):
+        """(t, object, part) of each ray's nearest hit ahead; object −1 where it escapes."""
+        ar = self.ar
+        n = len(b)
+        best_t, best_k, best_p = ar.none(n), np.full(n, -1), ar.no_part(n)
+        unsure, why = np.zeros(n, bool), np.full(n, "", dtype=object)
+        for k, form in enumerate(self.forms):
+            self.counts["intersection"] += n
+            t, part, extra = ar.ahead(form, b.O, b.D, b.left == k, b.part)
+            if self.mode == "adaptive":
+                new = extra[0] & ~unsure
+                why = np.where(new, extra[1], why)
+                unsure |= extra[0]
+            elif extra is not None and self.records is not None:
+                for i, found in zip(b.seg, extra, strict=True):
+                    self.records[i].candidates.append((self.scene.primitives[k], found))
+            tie = ar.unsure(t, best_t) & ~unsure
+            why = np.where(tie, "which object is hit first", why)
+            unsure |= tie
+            closer = ar.less(t, best_t)
+            best_t = ar.where(closer, t, best_t)
+            best_k = np.where(closer, k, best_k)
+            best_p = (
+                np.where(closer, part, best_p)
+                if self.mode != "exact"
+                else ar.where(closer, part, best_p)
+            )
+        self._give_up(b, unsure, why)
+        return best_t, np.where(unsure, -2, best_k), best_p
+
+    # --- one object's hits ----------------------------------------------------------------
+
+    def _hit(self, b: Batch, t, k: int, part, image) -> list[Batch]:
+        if k < 0:  # -2: unsure rays, already given up
+            return []
+        ar, prim = self.ar, self.scene.primitives[k]
+        P = ar.points(b.O, b.D, t)
+        N = ar.normals(self.forms[k], P, part)
+        if self.records is not None:
+            for j, i in enumerate(b.seg):
+                self._set(
+                    i,
+                    hit=prim,
+                    t=t[j],
+                    point=P[j],
+                    normal=N[j],
+                    part=part[j],
+                    point_bound=_bound(P, j),
+                )
+        return self.handlers[prim.material.kind](b, P, N, k, part, image)
+
+    def _children(self, b: Batch, P, directions, weights, k: int, part, keep=None) -> Batch:
+        m = np.ones(len(b), bool) if keep is None else keep
+        heavy = _heavy(weights) & m
+        kids = Batch(
+            P[heavy],
+            directions[heavy],
+            weights[heavy],
+            b.pix[heavy],
+            np.full(int(heavy.sum()), k),
+            part[heavy],
+            np.full(int(heavy.sum()), -1),
+        )
+        kids.parents = b.seg[heavy]  # type: ignore[attr-defined]
+        return kids
+
+    def _bounces_left(self, b: Batch) -> bool:
+        if b.depth < self.scene.max_bounces:
+            return True
+        if self.records is not None:
+            for i in b.seg:
+                self._set(i, effect="max-bounces")
+        return False
+
+    def _matte(self, b: Batch, P, N, k: int, part, image) -> list[Batch]:
+        ar, mat = self.ar, self.scene.primitives[k].material
+        albedo = ar.colour(mat.colour, len(b))
+        colour = albedo * self._shade(b, P, N, k, part) if self.lit else albedo
+        np.add.at(image, b.pix, b.W * colour)
+        if self.records is not None:
+            for j, i in enumerate(b.seg):
+                self._set(i, effect="matte", colour=tuple(colour[j]))
+        return []
+
+    def _shade(self, b: Batch, P, N, k: int, part) -> np.ndarray:
+        """ambient + Σ lit lights' colour × intensity × cos θ, per ray (n, 3)."""
+        ar, n = self.ar, len(b)
+        side = ar.sign(ar.dot(N, b.D))
+        self._unsure(b, side == 2, "which side of a surface the ray meets")
+        nf = ar.flip(side > 0, N)
+        if self.records is not None:
+            for j, i in enumerate(b.seg):
+                self._set(i, flipped=bool(side[j] > 0))
+        total = ar.colour([self.scene.ambient] * 3, n)
+        cast = np.zeros(n, bool)
+        for light in self.scene.lights:
+            L = ar.towards(light.position, P)
+            near = ar.sign(ar.dot(L, L))
+            self._unsure(b, near == 2, "whether a light is at the point it lights")
+            at_point = near == 0  # the light is at the point itself: it has no direction there
+            cos, _ = ar.cosine(nf, ar.vwhere(at_point, nf, L))
+            s_cos = ar.sign(cos)
+            self._unsure(b, (s_cos == 2) & ~at_point, "whether a light is in front of the surface")
+            cast = (s_cos == 1) & ~at_point
+            self.counts[fx.SHADOW] += int(cast.sum())
+            blocked, blocker, s_at, rows = self._blocked(b, P, L, k, part, cast)
+            lit = cast & ~blocked
+            self.counts[fx.LAMBERT] += int(lit.sum())
+            value = ar.value(cos)
+            add = ar.colour(light.colour, n) * light_scale(ar, light)
+            total = total + np.where(lit[:, None], add * _col(value), 0)
+            if self.records is not None:
+                for j, i in enumerate(b.seg):
+                    self.records[i].shadows.append(
+                        Shadow(
+                            light,
+                            value[j] if not at_point[j] else None,
+                            blocker[j],
+                            s_at[j],
+                            bool(cast[j]),
+                            rows[j],
+                            bool(at_point[j]),
+                        )
+                    )
+        return total
+
+    def _blocked(self, b: Batch, P, L, k: int, part, cast):
+        """Which shadow rays P + sL (0 < s < 1) meet an object; the first blocker and its s."""
+        ar, n = self.ar, len(b)
+        blocked = np.zeros(n, bool)
+        blocker, s_at = [None] * n, [None] * n
+        rows: list[list] = [[] for _ in range(n)]
+        idx = np.flatnonzero(cast)
+        if not len(idx):
+            return blocked, blocker, s_at, rows
+        Ps, Ls, parts = P[idx], L[idx], part[idx]
+        best = ar.none(len(idx))
+        for j, form in enumerate(self.forms):
+            self.counts["intersection"] += len(idx)
+            s, _, extra = ar.ahead(form, Ps, Ls, np.full(len(idx), k == j), parts)
+            below, unsure = ar.below(s, 1)
+            if self.mode == "adaptive":
+                unsure = unsure | extra[0]
+            elif extra is not None and self.records is not None:
+                for r, found in zip(idx, extra, strict=True):
+                    rows[r].append((self.scene.primitives[j], found))
+            self._unsure(b[idx], unsure, "lit or in shadow")
+            first = below & ar.less(s, best)
+            best = ar.where(first, s, best)
+            if self.records is not None:
+                for r, f in zip(idx, first, strict=True):
+                    if f:
+                        blocker[r] = self.scene.primitives[j]
+            blocked[idx] |= below
+        if self.records is not None:
+            for r, v in zip(idx, ar.value(best), strict=True):
+                s_at[r] = v if blocker[r] is not None else None
+        return blocked, blocker, s_at, rows
+
+    def _mirror(self, b: Batch, P, N, k: int, part, image) -> list[Batch]:
+        if not self._bounces_left(b):
+            return []
+        ar, mat = self.ar, self.scene.primitives[k].material
+        R, sure, sols = ar.reflect(b.D, N)
+        self._unsure(b, ~sure, "the reflection (the ray grazes the mirror)")
+        self.counts[fx.REFLECTION] += len(b)
+        if self.records is not None:
+            for j, i in enumerate(b.seg):
+                self._set(i, effect="reflection")
+                if sols is not None:
+                    self._note(i, reflect=sols[j])
+        W = b.W * ar.colour(mat.colour, len(b))
+        return [self._children(b, P, R, W, k, part, keep=sure)]
+
+    def _glass(self, b: Batch, P, N, k: int, part, image) -> list[Batch]:
+        if not self._bounces_left(b):
+            return []
+        ar, mat = self.ar, self.scene.primitives[k].material
+        side = ar.sign(ar.dot(N, b.D))
+        self._unsure(b, side == 2, "whether the ray enters or leaves the glass")
+        graze = side == 0
+        out: list[Batch] = []
+        if graze.any():
+            if self.records is not None:
+                for i in b.seg[graze]:
+                    self._set(i, effect="graze")
+            out.append(self._children(b, P, b.D, b.W, k, part, keep=graze))
+        go = (side != 0) & (side != 2)
+        if not go.any():
+            return out
+        g = b[go]
+        T, R, tir, refl, sure, sols = ar.refract(g.D, N[go], mat.ior, mat.fresnel)
+        self._unsure(g, ~sure, "total internal reflection or not")
+        W = g.W * ar.colour(mat.colour, len(g))
+        self.counts[fx.TIR] += int(tir.sum())
+        self.counts[fx.REFRACTION] += int((~tir).sum())
+        split = (~tir) & bool(mat.fresnel)
+        self.counts[fx.FRESNEL] += int(split.sum())
+        if self.records is not None:
+            for j, i in enumerate(g.seg):
+                effect = (
+                    "total-internal-reflection"
+                    if tir[j]
+                    else "fresnel-split"
+                    if split[j]
+                    else "refraction"
+                )
+                self._set(i, effect=effect, fresnel=(refl[j], 1 - refl[j]) if split[j] else None)
+                if sols is not None:
+                    self._note(i, refract=sols[j][0], fresnel=sols[j][1])
+        through = ~tir & sure
+        back = (tir | split) & sure
+        keep_r = _col(refl)
+        out.append(self._children(g, P[go], R, W * keep_r, k, part[go], keep=back))
+        out.append(self._children(g, P[go], T, W * (1 - keep_r), k, part[go], keep=through))
+        return out
+
+    # --- records ---------------------------------------------------------------------------
+
+    def _open(self, b: Batch) -> None:
+        if self.records is None:
+            return
+        parents = getattr(b, "parents", np.full(len(b), -1))
+        for j in range(len(b)):
+            seg = Segment(
+                len(self.records),
+                None if parents[j] < 0 else int(parents[j]),
+                b.depth,
+                b.O[j],
+                b.D[j],
+                tuple(b.W[j]),
+            )
+            self.records.append(seg)
+            b.seg[j] = seg.index
+
+    def _set(self, i: int, **values: Any) -> None:
+        if self.records is not None and i >= 0:
+            for name, v in values.items():
+                setattr(self.records[i], name, v)
+
+    def _note(self, i: int, **solutions: Any) -> None:
+        if self.records is not None and i >= 0:
+            self.records[i].working.update(solutions)
+
+    def _unsure(self, b: Batch, mask: np.ndarray, decision: str) -> None:
+        if mask.any():
+            self._give_up(b, mask, np.full(len(b), decision, dtype=object))
+
+    def _give_up(self, b: Batch, mask: np.ndarray, why: np.ndarray) -> None:
+        """Bounded floats: rays whose decisions are not certain are dropped; the first is
+        reported (a traced ray then goes to the exact tracer, whole)."""
+        for i, m, w in zip(b.seg, mask, why, strict=True):
+            if m:
+                self.unsure.append((int(i), str(w)))
+        if mask.any() and self.records is not None:
+            raise Unsure(int(b.seg[np.flatnonzero(mask)[0]]), str(why[np.flatnonzero(mask)[0]]))
+
+    def _join(self, parts: list[Batch]) -> Batch:
+        parts = [p for p in parts if len(p)]
+        ar = self.ar
+        if not parts:
+            return Batch(
+                ar.join([]),
+                ar.join([]),
+                np.empty((0, 3)),
+                np.empty(0, int),
+                np.empty(0, int),
+                ar.no_part(0),
+                np.empty(0, int),
+            )
+        b = Batch(
+            ar.join([p.O for p in parts]),
+            ar.join([p.D for p in parts]),
+            np.concatenate([p.W for p in parts]),
+            np.concatenate([p.pix for p in parts]),
+            np.concatenate([p.left for p in parts]),
+            np.concatenate([p.part for p in parts]),
+            np.concatenate([p.seg for p in parts]),
+        )
+        b.parents = np.concatenate([p.parents for p in parts])  # type: ignore[attr-defined]
+        return b
+
+
+def light_scale(ar, light) -> Any:
+    return light.intensity if ar.name == "exact" else float(light.intensity)
+
+
+def _col(values) -> np.ndarray:
+    return np.asarray(values, dtype=object if np.asarray(values).dtype == object else float)[
+        :, None
+    ]
+
+
+def _heavy(weights: np.ndarray) -> np.ndarray:
+    """The rays whose weight reaches MIN_WEIGHT in some channel (worth following)."""
+    if weights.dtype == object:
+        return np.array([max(float(x) for x in w) >= MIN_WEIGHT for w in weights], bool)
+    return weights.max(axis=1) >= MIN_WEIGHT
+
+
+def _bound(P, j: int) -> float | None:
+    bounds = getattr(P, "bounds", None)
+    return float(bounds()[j].max()) if bounds else None
+
+
+def _depth_first(records: list[Segment]) -> list[Segment]:
+    """The records in the order a reader follows the path: each split's parts in turn."""
+    kids: dict[int | None, list[Segment]] = {}
+    for s in records:
+        kids.setdefault(s.parent, []).append(s)
+    out: list[Segment] = []
+    stack = list(reversed(kids.get(None, [])))
+    while stack:
+        s = stack.pop()
+        out.append(s)
+        stack += reversed(kids.get(s.index, []))
+    new = {s.index: i for i, s in enumerate(out)}
+    for s in out:
+        s.index = new[s.index]
+        s.parent = None if s.parent is None else new[s.parent]
+    return out
