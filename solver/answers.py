@@ -11,9 +11,9 @@ from typing import Any
 import sympy as sp
 
 from . import parse
-from .core.shapes.box import facing_faces
 from .core.exact import T, sign
 from .core.results import Solution
+from .core.shapes.box import facing_faces
 from .core.shapes.sphere_working import quadratic, solve_sphere
 from .core.vector import AXES, Vec3
 from .errors import ParseError

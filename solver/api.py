@@ -82,10 +82,11 @@ def solve(kind: str, problem: dict[str, Any], mode: str = "exact") -> core.Solut
         return core.sphere_normal(problem["sphere"], problem["point"])
     if kind.startswith("reflect-"):
         return core.reflect_off(problem["ray"], shape)
-    if kind == "reflect":
-        return core.reflect_direction(
-            problem["direction"], normal=problem.get("normal"), mirror=problem.get("mirror")
-        )
+    if kind == "reflect":  # off the mirror plane when there is one, else off its normal
+        mirror = problem.get("mirror")
+        if mirror is not None:
+            return core.reflect_direction(problem["direction"], mirror=mirror)
+        return core.reflect_direction(problem["direction"], normal=problem["normal"])
     raise RaysolveError(f"unknown kind of problem {kind!r}")
 
 

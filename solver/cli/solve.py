@@ -40,7 +40,9 @@ def _shape_command(app: typer.Typer, k: Kind) -> None:
 
     option = Annotated[str, typer.Option(k.option, help=f"e.g. '{k.example}'.")]
     sig = inspect.signature(command)
-    params = [p.replace(annotation=option) if p.name == "shape" else p for p in sig.parameters.values()]
+    params = [
+        p.replace(annotation=option) if p.name == "shape" else p for p in sig.parameters.values()
+    ]
     command.__signature__ = sig.replace(parameters=params)  # type: ignore[attr-defined]
     command.__annotations__ = {**command.__annotations__, "shape": option}
     command.__doc__ = f"{k.summary}{f' ({k.section})' if k.section else ''}."

@@ -56,7 +56,7 @@ def register(app: typer.Typer) -> None:
         plain: PlainOpt = False,
     ) -> None:
         """Follow one ray through a scene exactly, with the working of every effect on its way."""
-        from ..render.scene import TraceView, float_json, trace_json
+        from ..render.scene import TraceView, trace_json
         from ..scene import load_scene, parse_size
         from ..scene.trace import pixel_ray, trace_ray
         from ..scene.tracer import Unsure
@@ -121,8 +121,8 @@ def register(app: typer.Typer) -> None:
         from ..fileout import refuse_existing, write_atomic
         from ..scene import load_scene, parse_size
         from ..scene.effects import Counts, effects_for
-        from ..scene.png import to_bytes, to_rgb8
         from ..scene.picture import render as draw
+        from ..scene.png import to_bytes, to_rgb8
 
         sc = load_scene(scene)
         w, h = parse_size(size) if size else sc.size

@@ -32,17 +32,23 @@ def dot(a: Array, b: Array) -> Array:
     return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
 
 
-def rows(x: object) -> Array:
-    return np.asarray(x, dtype=np.float64).reshape(-1, 3)
+def rows(x: object, dtype=None) -> Array:
+    """(N, 3) rows in ``dtype`` (float64 unless the caller asks, say, for float32); an array
+    already in a float dtype keeps it."""
+    a = np.asarray(x)
+    if dtype is None:
+        dtype = a.dtype if a.dtype in (np.float32, np.float64) else np.float64
+    return a.astype(dtype, copy=False).reshape(-1, 3)
 
 
 def unit(v: Array) -> Array:
+    v = rows(v)
     return v / np.sqrt(dot(v, v))[:, None]
 
 
-def vec(values) -> Array:
-    """An exact vector as the nearest doubles, shape (3,)."""
-    return np.array([float(c) for c in values], dtype=np.float64)
+def vec(values, dtype=np.float64) -> Array:
+    """An exact vector as the nearest doubles (or floats of ``dtype``), shape (3,)."""
+    return np.array([float(c) for c in values], dtype=dtype)
 
 
 def blocked(kernel, O: Array, D: Array, *args) -> tuple[Array, ...]:
@@ -51,6 +57,7 @@ def blocked(kernel, O: Array, D: Array, *args) -> tuple[Array, ...]:
     The outputs take the shape and dtype of the kernel's first block, per ray (N, …).
     """
     O, D = rows(O), rows(D)
+    D = D.astype(O.dtype, copy=False)
     n = len(O)
     outs: list[Array] | None = None
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):

@@ -7,8 +7,10 @@ Random problems use doubles as inputs, so every one of them is exactly known
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
+import sympy as sp
 
 
 @dataclass
@@ -19,6 +21,24 @@ class Batch:
     O: np.ndarray  # noqa: E741
     D: np.ndarray
     obj: dict
+
+    @cached_property
+    def shape(self):
+        """The object as an exact shape whose numbers are exactly these doubles (so its float
+        forms compute on the very same doubles)."""
+        from ..core import Box, Plane, Sphere
+
+        def exact(values) -> tuple:
+            return tuple(sp.Rational(float(x)) for x in np.asarray(values).reshape(-1))
+
+        o = self.obj
+        if self.kind == "plane":
+            return Plane(exact(o["normal"]), 0, sp.Rational(float(o["offset"])))
+        if self.kind == "box":
+            return Box(exact(o["lo"]), exact(o["hi"]))
+        if self.kind in ("sphere", "reflect-sphere"):
+            return Sphere(exact(o["centre"]), sp.Rational(float(o["r2"])))
+        return None
 
 
 def random_batches(kind: str, problems: int, rng: np.random.Generator) -> list[Batch]:

@@ -11,8 +11,8 @@ import sympy as sp
 from ..core import Box, Plane, Ray, Sphere, Vec3, reflect_off_sphere
 from ..core.exact import sign
 from ..core.results import BoxResult, PlaneResult, ReflectResult, Solution, SphereResult
+from ..modes import floats, mode_info, solve_in_mode
 from . import benchcompiled, study
-from .modes import floats, mode_info, solve_in_mode
 from .study import Batch, Row
 from .study import best_seconds as _best
 

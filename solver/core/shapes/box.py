@@ -201,10 +201,13 @@ class Box:
 
     # --- float64 and bounded ------------------------------------------------------------
 
-    def floats(self) -> BoxFloats:
+    def floats(self, dtype=None) -> BoxFloats:
+        """The shape in float64 (or the ``dtype`` asked for: the bench's float32 study)."""
+        import numpy as np
+
         from .box_floats import BoxFloats
 
-        return BoxFloats(self)
+        return BoxFloats(self, dtype or np.float64)
 
     def bounded(self) -> BoxBounded:
         from .box_floats import BoxBounded

@@ -70,12 +70,14 @@ class BoxFloats:
 
     m = 2
 
-    def __init__(self, box):
-        self.lo, self.hi = tuple(vec(box.lo)), tuple(vec(box.hi))
+    def __init__(self, box, dtype=np.float64):
+        self.dtype = dtype
+        self.lo, self.hi = tuple(vec(box.lo, dtype)), tuple(vec(box.hi, dtype))
 
     def hits(self, O, D, leaving=None, part=None) -> FloatHits:
         """Entry and exit over all real t (a touch has one crossing, a line in a face plane
         two TOUCHes); a line starting on the box it is leaving has its crossing there at 0."""
+        O = rows(O, self.dtype)
         t_in, t_out, ib, ob, lie, miss = blocked(_slab_block, O, D, self.lo, self.hi)
         out = hits(len(t_in), 2)
         meet = ~miss

@@ -119,8 +119,8 @@ class Plane:
 
     # --- float64 and bounded ------------------------------------------------------------
 
-    def floats(self) -> PlaneFloats:
-        return PlaneFloats(self)
+    def floats(self, dtype=None) -> PlaneFloats:
+        return PlaneFloats(self, dtype)
 
     def bounded(self) -> PlaneBounded:
         return PlaneBounded(self)
@@ -164,12 +164,15 @@ class PlaneFloats:
 
     m = 1  # at most one crossing
 
-    def __init__(self, plane: Plane):
+    def __init__(self, plane: Plane, dtype=None):
+        import numpy as np
+
         from ..floats import vec
 
-        self.n = vec(plane.normal)
-        self.k = float(plane.offset)
-        self.unit = self.n / float(sum(self.n * self.n)) ** 0.5
+        self.dtype = dtype or np.float64
+        self.n = vec(plane.normal, self.dtype)
+        self.k = self.dtype(float(plane.offset))
+        self.unit = self.n / np.sqrt(self.n @ self.n)
 
     def hits(self, O, D, leaving=None, part=None):
         """t = (k − n·O)/(n·D) for each line; parallel where |n·D| is within the rounding of
@@ -179,7 +182,7 @@ class PlaneFloats:
 
         from ..floats import EVENTS, LINES, dot, gamma, hits, rows
 
-        O, D = rows(O), rows(D)
+        O, D = rows(O, self.dtype), rows(D, self.dtype)
         out = hits(len(O), 1)
         n = self.n[None]
         nd = dot(D, n)

@@ -109,10 +109,13 @@ class Sphere:
 
     # --- float64 and bounded ------------------------------------------------------------
 
-    def floats(self) -> SphereFloats:
+    def floats(self, dtype=None) -> SphereFloats:
+        """The shape in float64 (or the ``dtype`` asked for: the bench's float32 study)."""
+        import numpy as np
+
         from .sphere_floats import SphereFloats
 
-        return SphereFloats(self)
+        return SphereFloats(self, dtype or np.float64)
 
     def bounded(self) -> SphereBounded:
         from .sphere_floats import SphereBounded

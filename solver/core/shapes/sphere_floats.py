@@ -61,12 +61,13 @@ class SphereFloats:
 
     m = 2
 
-    def __init__(self, sphere):
-        self.c = vec(sphere.centre)
-        self.r2 = float(sphere.r2)
+    def __init__(self, sphere, dtype=np.float64):
+        self.dtype = dtype
+        self.c = vec(sphere.centre, dtype)
+        self.r2 = dtype(float(sphere.r2))
 
     def hits(self, O, D, leaving=None, part=None) -> FloatHits:
-        t0, t1 = blocked(_stable_block, O, D, *self.c, self.r2)
+        t0, t1 = blocked(_stable_block, rows(O, self.dtype), D, *self.c, self.r2)
         if leaving is not None and leaving.any():
             O, D = rows(O), rows(D)
             other = -2 * dot(O - self.c, D) / dot(D, D)  # the roots are 0 and −2b/a
@@ -79,7 +80,7 @@ class SphereFloats:
 
     def naive(self, O, D):
         """The textbook roots (−b ∓ √(b² − 4ac))/2a: cancels badly far away and near tangents."""
-        return blocked(_naive_block, O, D, *self.c, self.r2)
+        return blocked(_naive_block, rows(O, self.dtype), D, *self.c, self.r2)
 
 
 def _choose(mask: np.ndarray, a: Bounded, b: Bounded) -> Bounded:
