@@ -61,11 +61,10 @@ def problem_of(kind: str, **texts: str | None) -> tuple[str, dict[str, Any]]:
                 "reflect needs --direction with --mirror or --normal, or --ray with one shape "
                 "(--mirror, --sphere, --box …)"
             )
-        return "reflect", {
-            "direction": given["direction"],
-            "mirror": given.get("mirror"),
-            "normal": given.get("normal"),
-        }
+        direction, normal = core.reflect.checked(
+            given["direction"], given.get("normal"), given.get("mirror")
+        )
+        return "reflect", {"direction": direction, "mirror": given.get("mirror"), "normal": normal}
     raise RaysolveError(f"unknown kind of problem {kind!r}")
 
 

@@ -29,7 +29,7 @@ from .core.derivation import Derivation, Step, Working
 from .core.exact import T
 from .core.floats import EVENTS, LINES
 from .core.results import Hit
-from .core.working import Dot, Sym, eq
+from .core.working import Dot, Scaled, Sym, eq
 
 MODES = ("exact", "float", "adaptive")
 REASONS = ("tangent", "first-root", "ahead", "parallel", "slab", "face", "touch", "part", "grazing")
@@ -210,7 +210,7 @@ def _done(kind: str, problem: dict, result: ReflectResult, mode: str, bound: flo
     else:
         w.step("mode-adaptive", *lines, bound=F(bound))
     if result.grazing:
-        w.step("reflect-grazing")
+        w.step("reflect-grazing", eq(_R, Scaled(-1, Sym("L", vector=True)), Sym("v", vector=True)))
     return Solution(kind, problem, result, w.done())
 
 

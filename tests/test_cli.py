@@ -98,6 +98,28 @@ def test_plane_json_fields():
         "ahead": True,
         "n_dot_v": "3",
         "n_dot_v_float": 3.0,
+        # the model: every crossing of the line, and what the ray itself does
+        "line": "meets",
+        "ray": "hits",
+        "start": None,
+        "crossings": [
+            {
+                "t": "2/3",
+                "t_float": 2 / 3,
+                "point": ["5/3", "0", "-4/3"],
+                "point_float": [5 / 3, 0.0, -4 / 3],
+                "where": "ahead",
+                "event": "back",
+                "part": [],
+            }
+        ],
+        "first_hit": {
+            "t": "2/3",
+            "t_float": 2 / 3,
+            "point": ["5/3", "0", "-4/3"],
+            "point_float": [5 / 3, 0.0, -4 / 3],
+            "ahead": True,
+        },
     }
 
 

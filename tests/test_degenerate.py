@@ -105,15 +105,24 @@ CONFLICTS = [
     ),
     (
         ["reflect", "--direction", "(1, 0, 0)", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1"],
-        "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)",
+        (
+            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with --sphere "
+            "(and no --direction or --normal)"
+        ),
     ),
     (
         ["reflect", "--ray", R],
-        "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)",
+        (
+            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with --sphere "
+            "(and no --direction or --normal)"
+        ),
     ),
     (
         ["reflect", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1", "--mirror", "z = 0"],
-        "off a sphere, give --ray and --sphere (and no --direction, --mirror or --normal)",
+        (
+            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with --sphere "
+            "(and no --direction or --normal)"
+        ),
     ),
 ]
 

@@ -4,11 +4,13 @@ import pytest
 import sympy as sp
 
 from solver.core import Ray, Vec3
-from solver.core.shapes.cylinder import Cylinder, solve_cylinder
 from solver.core.refract import fresnel_split, refract
+from solver.core.shapes.cylinder import Cylinder, solve_cylinder
 from solver.core.shapes.triangle import Triangle, solve_triangle
 from solver.resources import exercises_dir
-from solver.scene import SceneError, Tracer, effects_for, load_scene, parse_scene, trace_scene
+from solver.scene import SceneError, effects_for, load_scene, parse_scene, trace_ray, trace_scene
+from solver.scene.tracer import Tracer
+from solver.scene.working import verdict
 
 SCENES = exercises_dir() / "scenes"
 R = sp.Rational
@@ -93,9 +95,10 @@ def test_shadow_cast_by_a_box():
 
 def test_surface_left_is_excluded_exactly_at_t_zero():
     r = trace_scene(scene("glass-slab"))
-    last = r.segments[2].candidates[0]
-    assert last.primitive.name == "slab"
-    assert last.crossings == (-sp.sqrt(2), 0) and last.ahead == () and last.verdict == "left"
+    prim, found = r.segments[2].candidates[0]
+    assert prim.name == "slab"
+    assert tuple(c.t for c in found) == (-sp.sqrt(2), 0)
+    assert found.ahead == () and verdict(found) == "left"
 
 
 # --- only the effects the scene calls for -------------------------------------------------
@@ -111,17 +114,17 @@ colour = [0.9, 0.1, 0.1]
 
 
 def test_matte_only_scene_runs_no_reflection_refraction_or_shadow(monkeypatch):
-    from solver.scene import trace as tr
+    from solver.scene import arith
 
     def boom(*a, **k):
         raise AssertionError("an effect the scene does not call for was computed")
 
     for name in ("reflect_direction", "refract", "fresnel_split"):
-        monkeypatch.setattr(tr, name, boom)
+        monkeypatch.setattr(arith, name, boom)
     sc = parse_scene(MATTE_ONLY)
     tracer = Tracer(sc)
     assert effects_for(sc) == () and set(tracer.handlers) == {"matte"}
-    r = tracer.trace(sc.ray)
+    r = trace_ray(sc, sc.ray)
     assert path(r) == [("sphere 2", "matte")]
     assert all(v == 0 for v in r.counts.effects().values())
     keys = r.derivation.keys()
@@ -143,7 +146,7 @@ def test_fresnel_off_removes_the_split():
     from solver.parse import parse_ray
 
     ray = parse_ray("(0, 1, 6) + t(1/5, -1/25, -1)")  # into the glass ball
-    r = Tracer(off).trace(ray)
+    r = trace_ray(off, ray)
     assert r.counts["fresnel-split"] == 0 and r.counts["refraction"] >= 1
     assert all(s.effect != "fresnel-split" for s in r.segments)
 
@@ -166,12 +169,12 @@ def test_cylinder_capped_and_infinite():
     ray = Ray(Vec3(-5, 1, 0), Vec3(1, 0, 0))
     hits = solve_cylinder(ray, Cylinder(Vec3(0, 0, 0), Vec3(0, 1, 0), 4)).result.hits
     assert [(h.t, h.point, h.part) for h in hits] == [
-        (3, Vec3(-2, 1, 0), "side"),
-        (7, Vec3(2, 1, 0), "side"),
+        (3, Vec3(-2, 1, 0), ("side",)),
+        (7, Vec3(2, 1, 0), ("side",)),
     ]
     down = Ray(Vec3(0, 5, 0), Vec3(1, -4, 0))
     capped = solve_cylinder(down, Cylinder(Vec3(0, 0, 0), Vec3(0, 2, 0), 4, True)).result
-    assert [(h.t, h.part) for h in capped.hits] == [(R(3, 4), "top"), (R(5, 4), "base")]
+    assert [(h.t, h.part) for h in capped.hits] == [(R(3, 4), ("top",)), (R(5, 4), ("base",))]
 
 
 def test_triangle_inside_and_outside():

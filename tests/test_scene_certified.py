@@ -12,8 +12,8 @@ from typer.testing import CliRunner
 
 from solver.cli import trace as trace_cli
 from solver.resources import exercises_dir
-from solver.scene import SceneError, load_scene, parse_scene, trace_pixel, trace_scene
-from solver.scene.floattrace import trace_float
+from solver.scene import SceneError, load_scene, parse_scene, trace_pixel, trace_ray, trace_scene
+from solver.scene.tracer import Unsure
 
 SCENES = exercises_dir() / "scenes"
 
@@ -54,10 +54,14 @@ material = "glass"
 
 
 def path(result):
-    return [
-        (s.hit if isinstance(s.hit, str) or s.hit is None else s.hit.name, s.effect)
-        for s in result.segments
-    ]
+    return [(None if s.hit is None else s.hit.name, s.effect) for s in result.segments]
+
+
+def unsure(sc, ray) -> tuple[int, str]:
+    """The first decision the bounded tracer cannot make on this ray: (segment, in words)."""
+    with pytest.raises(Unsure) as err:
+        trace_ray(sc, ray, "adaptive")
+    return err.value.segment, err.value.decision
 
 
 @pytest.fixture()
@@ -78,32 +82,34 @@ def app():
 def test_a_tangent_floats_call_a_miss_is_sent_to_the_exact_tracer():
     sc = parse_scene(TANGENT)
     assert path(trace_scene(sc)) == [("ball", "matte")]  # exactly: it touches at (0, 1/10, 0)
-    assert path(trace_float(sc, sc.ray)) == [(None, "leaves-scene")]  # 0.1² > 0.01 in floats
-    adaptive = trace_float(sc, sc.ray, adaptive=True)
-    assert adaptive.uncertain == [(0, "whether the ray meets a sphere (tangent)")]
-    assert adaptive.segments == []
+    assert path(trace_ray(sc, sc.ray, "float")) == [(None, "leaves-scene")]  # 0.1² > 0.01
+    assert unsure(sc, sc.ray) == (0, "whether the ray meets a sphere (tangent)")
 
 
-def test_the_critical_angle_floats_call_total_reflection_is_sent_to_the_exact_tracer():
+def test_the_critical_angle_is_total_reflection_in_every_arithmetic():
+    """cos θi = 0.6 leaving glass of index 1.25: k = 1 − 1.5625(1 − 0.36) = 0 exactly. The rule
+    (core/refract.py) takes k = 0 as total internal reflection; floats, whose k comes out
+    within rounding of 0, apply the same rule, and bounded floats cannot tell its sign."""
     sc = parse_scene(CRITICAL)
-    exact = trace_scene(sc)
-    assert exact.segments[1].effect == "refraction" and len(exact.segments) == 3
-    assert path(trace_float(sc, sc.ray)) == [("block", "refraction"), (None, "leaves-scene")]
-    adaptive = trace_float(sc, sc.ray, adaptive=True)
-    assert adaptive.uncertain == [(0, "total internal reflection or not")]
+    exact, floats = trace_scene(sc), trace_ray(sc, sc.ray, "float")
+    assert exact.segments[0].effect == "total-internal-reflection"
+    assert [s.effect for s in floats.segments] == [s.effect for s in exact.segments]
+    assert path(floats) == path(exact)
+    keys = exact.derivation.keys()
+    assert "refract-critical" in keys and "refract-tir" not in keys
+    assert unsure(sc, sc.ray) == (0, "total internal reflection or not")
 
 
 def test_an_exact_tie_is_not_decided_in_floats():
     sc = parse_scene(TIE)
     assert path(trace_scene(sc)) == [("first", "matte")]  # the first listed, on an exact tie
-    assert trace_float(sc, sc.ray, adaptive=True).uncertain == [(0, "which object is hit first")]
+    assert unsure(sc, sc.ray) == (0, "which object is hit first")
 
 
 @pytest.mark.parametrize("name", ["two-mirrors", "glass-slab", "tir-sphere", "box-shadow"])
 def test_certified_path_is_the_exact_path_and_every_point_is_within_its_bound(name):
     sc = load_scene(SCENES / f"{name}.toml")
-    exact, adaptive = trace_scene(sc), trace_float(sc, sc.ray, adaptive=True)
-    assert adaptive.uncertain == []
+    exact, adaptive = trace_scene(sc), trace_ray(sc, sc.ray, "adaptive")
     assert path(adaptive) == path(exact)
     assert adaptive.counts.effects() == exact.counts.effects()
     for e, f in zip(exact.segments, adaptive.segments, strict=True):
@@ -117,8 +123,7 @@ def test_certified_path_is_the_exact_path_and_every_point_is_within_its_bound(na
 def test_a_pixel_certified_matches_its_exact_trace():
     sc = load_scene(SCENES / "sample.toml")
     ray = sc.camera.pixel_ray(21, 30, 64, 48)
-    adaptive, exact = trace_float(sc, ray, adaptive=True), trace_pixel(sc, 21, 30, (64, 48))
-    assert adaptive.uncertain == []
+    adaptive, exact = trace_ray(sc, ray, "adaptive"), trace_pixel(sc, 21, 30, (64, 48))
     assert path(adaptive) == path(exact) == [("mirror ball", "reflection"), ("ground", "matte")]
     assert np.allclose([float(c) for c in exact.colour], adaptive.colour, atol=1e-12)
 
@@ -151,7 +156,7 @@ def test_adaptive_command_says_why_it_falls_back(app, tmp_path):
 def test_float_path_finds_a_crossing_closer_than_any_tolerance():
     """A bead 2e-8 across: the old t ≥ 1e-7 skipped its far side."""
     sc = parse_scene(BEAD)
-    exact, approx = trace_scene(sc), trace_float(sc, sc.ray)
+    exact, approx = trace_scene(sc), trace_ray(sc, sc.ray, "float")
     assert (
         path(approx)
         == path(exact)
@@ -165,10 +170,10 @@ def test_float_path_finds_a_crossing_closer_than_any_tolerance():
     assert abs(approx.segments[1].t - 2e-8) < 1e-15
 
 
-def test_render_module_has_no_t_tolerance():
-    from solver.scene import render
+def test_the_tracer_has_no_t_tolerance():
+    from solver.scene import picture, tracer
 
-    assert not hasattr(render, "T_MIN")
+    assert not hasattr(tracer, "T_MIN") and not hasattr(picture, "T_MIN")
 
 
 # --- --plain is ASCII ------------------------------------------------------------------------

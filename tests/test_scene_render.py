@@ -13,10 +13,10 @@ from typer.testing import CliRunner
 
 from solver.cli import trace as trace_cli
 from solver.resources import exercises_dir
-from solver.scene import Counts, load_scene, parse_scene, trace_pixel
-from solver.scene.floattrace import trace_float
+from solver.scene import Counts, load_scene, parse_scene, trace_pixel, trace_ray
+from solver.scene.picture import render, render_rgb8
 from solver.scene.png import from_bytes, to_bytes, to_rgb8
-from solver.scene.render import render, render_rgb8
+from solver.scene.tracer import Unsure
 
 SCENES = exercises_dir() / "scenes"
 DATA = Path(__file__).parent / "data" / "scenes"
@@ -89,12 +89,16 @@ def test_renderer_runs_only_the_effects_called_for():
 
 
 def test_everything_mode_draws_the_same_picture_with_more_work():
+    """Every effect at every hit (shading with shadow rays, reflection, refraction), but only
+    the rays each material sends: the same picture, and more of every effect computed."""
     sc = scene("sample")
     lean, full = Counts(), Counts()
     a = render_rgb8(sc, (48, 36), counts=lean)
     b = render_rgb8(sc, (48, 36), counts=full, everything=True)
-    close(a, b)
-    assert full["intersection"] > 3 * lean["intersection"]
+    assert (a == b).all()
+    assert full["intersection"] > lean["intersection"]
+    for effect in ("shadow-ray", "reflection", "refraction"):
+        assert full[effect] > lean[effect]
 
 
 def test_float_trace_follows_the_exact_path():
@@ -103,9 +107,8 @@ def test_float_trace_follows_the_exact_path():
 
         sc = scene(name)
         exact = trace_scene(sc)
-        approx = trace_float(sc, sc.ray, adaptive=True)
+        approx = trace_ray(sc, sc.ray, "adaptive")
         assert [s.effect for s in approx.segments] == [s.effect for s in exact.segments]
-        assert approx.uncertain == []
         for e, f in zip(exact.segments, approx.segments, strict=True):
             if e.point is not None:
                 assert np.allclose([float(c) for c in e.point], f.point, atol=1e-9)
@@ -116,8 +119,9 @@ def test_adaptive_falls_back_on_a_tangent():
     from solver.parse import parse_ray
 
     sc = scene("tir-sphere")
-    r = trace_float(sc, parse_ray("(-5, 2, 0) + t(1, 0, 0)"), adaptive=True)  # touches at (0, 2, 0)
-    assert r.uncertain and r.uncertain[0][0] == 0
+    with pytest.raises(Unsure) as err:  # it touches at (0, 2, 0)
+        trace_ray(sc, parse_ray("(-5, 2, 0) + t(1, 0, 0)"), "adaptive")
+    assert err.value.segment == 0
 
 
 # --- the commands -------------------------------------------------------------------------

@@ -58,8 +58,7 @@ def register(app: typer.Typer) -> None:
         """Follow one ray through a scene exactly, with the working of every effect on its way."""
         from ..render.scene import TraceView, trace_json
         from ..scene import load_scene, parse_size
-        from ..scene.trace import pixel_ray, trace_ray
-        from ..scene.tracer import Unsure
+        from ..scene.trace import pixel_ray, trace
 
         sc = load_scene(scene)
         extra: dict = {"scene": sc.name}
@@ -72,24 +71,22 @@ def register(app: typer.Typer) -> None:
             raise RaysolveError(f"{sc.source} has no ray: give --pixel X,Y to trace a camera ray")
         else:
             ray = sc.ray
-        if mode is not Mode.exact:
-            try:
-                result = trace_ray(sc, ray, mode.value)
-            except Unsure as err:
-                extra |= {
-                    "fallback": [{"segment": err.segment, "decision": err.decision}],
-                    "mode": "adaptive",
-                }
-                if not json:
-                    err_console().print(
-                        f"adaptive: the error bounds cannot certify {err.decision} on segment "
-                        f"{err.segment + 1}, so the path is traced exactly",
-                        markup=False,
-                    )
-            else:
-                _show_float(result, mode.value, extra, json, plain)
-                return
-        result = trace_ray(sc, ray, "exact")
+        result = trace(sc, ray, mode.value)
+        if result.fallback is not None:
+            err = result.fallback
+            extra |= {
+                "fallback": [{"segment": err.segment, "decision": err.decision}],
+                "mode": "adaptive",
+            }
+            if not json:
+                err_console().print(
+                    f"adaptive: the error bounds cannot certify {err.decision} on segment "
+                    f"{err.segment + 1}, so the path is traced exactly",
+                    markup=False,
+                )
+        elif mode is not Mode.exact:
+            _show_float(result, mode.value, extra, json, plain)
+            return
         if json:
             print_json(trace_json(result, **({"mode": "exact"} | extra)))
             return

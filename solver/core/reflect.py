@@ -52,8 +52,8 @@ def _reflect_steps(w: Working, direction: Vec3, normal: Vec3) -> tuple[Vec3, sp.
     return light, n_dot_l, reflected
 
 
-def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane | None = None):
-    """Reflect light travelling along ``direction`` off a mirror plane (or a given normal)."""
+def checked(direction: Vec3, normal: Vec3 | None, mirror: Plane | None) -> tuple[Vec3, Vec3]:
+    """(the light's direction, the mirror's normal), each checked: real and non-zero."""
     if (normal is None) == (mirror is None):
         raise GeometryError("give the mirror either as a plane or as a normal vector, not both")
     if Vec3.of(direction).is_zero():
@@ -61,7 +61,12 @@ def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane
     direction = Ray(Vec3(0, 0, 0), direction).direction  # validates: non-zero, real
     if mirror is None and Vec3.of(normal).is_zero():
         raise GeometryError("the mirror's normal is the zero vector (0, 0, 0): it has no direction")
-    raw = mirror.normal if mirror is not None else Plane(normal).normal
+    return direction, mirror.normal if mirror is not None else Plane(normal).normal
+
+
+def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane | None = None):
+    """Reflect light travelling along ``direction`` off a mirror plane (or a given normal)."""
+    direction, raw = checked(direction, normal, mirror)
     key = "reflect" if mirror is not None else "reflect-normal"
     w = Working(key, direction=direction, mirror=mirror, normal=raw)
     if mirror is not None:

@@ -14,7 +14,7 @@ import sympy as sp
 from ..core.exact import sign, simplest
 from ..core.shapes import Cylinder, Triangle
 from ..core.vector import AXES, Vec3
-from ..errors import RaysolveError
+from ..errors import GeometryError
 from .expr import VARIABLES, Parser
 from .objects import _constant_scalar, _constant_vector, _skip_colon_label, _skip_separator
 from .values import guarded
@@ -38,10 +38,7 @@ def parse_cylinder(text: str) -> Cylinder:
     p.expect_end()
     if isinstance(eq.lhs, Vec3) or isinstance(eq.rhs, Vec3):
         raise p.error("expected an equation in x, y, z", 0, CYLINDER_HINT)
-    try:
-        return cylinder_from_equation(sp.expand(eq.lhs - eq.rhs))
-    except RaysolveError as err:
-        raise p.error(str(err), 0, CYLINDER_HINT) from None
+    return cylinder_from_equation(sp.expand(eq.lhs - eq.rhs))
 
 
 def _keywords(p: Parser) -> Cylinder:
@@ -84,7 +81,7 @@ def cylinder_from_equation(expr: sp.Expr) -> Cylinder:
     syms = {str(s): s for s in expr.free_symbols}
     used = [a for a in AXES if a in syms]
     if len(used) != 2 or set(syms) - set(AXES):
-        raise RaysolveError(
+        raise GeometryError(
             "a cylinder's equation uses exactly two of x, y, z (the third is its axis)"
         )
     poly = sp.Poly(expr, *(syms[a] for a in used))
@@ -96,7 +93,7 @@ def cylinder_from_equation(expr: sp.Expr) -> Cylinder:
         or sign(k) == 0
         or poly.coeff_monomial(p * q) != 0
     ):
-        raise RaysolveError(
+        raise GeometryError(
             "a cylinder's equation is (x − a)² + (z − c)² = r², with x² and z² alike"
         )
     centre = {
@@ -105,7 +102,7 @@ def cylinder_from_equation(expr: sp.Expr) -> Cylinder:
     }
     r2 = simplest(centre[used[0]] ** 2 + centre[used[1]] ** 2 - poly.coeff_monomial(1) / k)
     if sign(r2) <= 0:
-        raise RaysolveError(f"this cylinder would have r² = {r2}, which is not positive")
+        raise GeometryError(f"this cylinder would have r² = {r2}, which is not positive")
     axis = next(a for a in AXES if a not in used)
     point = Vec3(*(centre.get(a, 0) for a in AXES))
     direction = Vec3(*(1 if a == axis else 0 for a in AXES))

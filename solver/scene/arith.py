@@ -117,6 +117,10 @@ class Exact:
     def value(self, x):
         return x
 
+    def plain(self, x):
+        """A value as a record keeps it."""
+        return x
+
     def tidy(self, colours: np.ndarray) -> np.ndarray:
         return np.vectorize(simplest, otypes=[object])(colours) if colours.size else colours
 
@@ -213,6 +217,9 @@ class Float:
 
     def tidy(self, colours):
         return colours
+
+    def plain(self, x):
+        return x
 
     def reflect(self, D, N):
         return cf.reflect(D, N), np.ones(len(D), bool), None
@@ -322,6 +329,12 @@ class Adaptive:
 
     def tidy(self, colours):
         return colours
+
+    def plain(self, x):
+        """A bounded value as plain floats (its bound goes to the record separately)."""
+        if isinstance(x, BVec):
+            return x.values()
+        return float(x.v) if isinstance(x, Bounded) else x
 
     def reflect(self, D: BVec, N: BVec):
         _, _, _, R, certain = cb.reflect(D, N)

@@ -17,7 +17,7 @@ from ..core.derivation import Derivation
 from ..errors import RaysolveError
 from . import effects as fx
 from .model import Scene
-from .tracer import Segment, Tracer
+from .tracer import Segment, Tracer, Unsure
 from .working import derivation
 
 
@@ -32,6 +32,7 @@ class TraceResult:
     counts: fx.Counts
     derivation: Derivation | None
     mode: str = "exact"
+    fallback: Unsure | None = None  # adaptive: the decision its bounds could not make
 
 
 def trace_ray(
@@ -48,6 +49,18 @@ def trace_ray(
         else None
     )
     return TraceResult(segments, colour, tracer.effects, tracer.counts, work, mode)
+
+
+def trace(scene: Scene, ray: Ray, mode: str = "exact", **title: Any) -> TraceResult:
+    """Follow ``ray`` in ``mode``; in 'adaptive' mode a decision the bounds cannot make sends
+    the ray, whole, to the exact tracer (an exact segment needs an exact start), and the result
+    says which decision (``fallback``)."""
+    try:
+        return trace_ray(scene, ray, mode, **title)
+    except Unsure as err:
+        result = trace_ray(scene, ray, "exact", **title)
+        result.fallback = err
+        return result
 
 
 def trace_scene(scene: Scene, ray: Ray | None = None, counts: fx.Counts | None = None):

@@ -59,6 +59,13 @@ class Segment:
     working: dict = field(default_factory=dict)  # exact: the core's Solutions of each step
     point_bound: float | None = None  # bounded: |exact − point| ≤ this in every coordinate
 
+    @property
+    def ray(self):
+        """The segment as a ray (exact records)."""
+        from ..core import Ray
+
+        return Ray(self.origin, self.direction)
+
 
 @dataclass
 class Shadow:
@@ -102,11 +109,19 @@ class Batch:
 
 
 class Unsure(Exception):  # noqa: N818 - a decision, not a failure
-    """The first decision the bounds could not make on a traced ray."""
+    """The first decision the bounds could not make on a traced ray: ``code`` names it
+    (``[decisions]`` in templates/steps-scene.toml), ``decision`` says it in words."""
 
-    def __init__(self, segment: int, decision: str):
-        super().__init__(decision)
-        self.segment, self.decision = segment, decision
+    def __init__(self, segment: int, code: str):
+        self.segment, self.code = segment, code
+        super().__init__(self.decision)
+
+    @property
+    def decision(self) -> str:
+        from ..words import fill, wording
+
+        key, _, kind = self.code.partition(":")
+        return fill(wording()["decisions"][key], {"kind": kind}, str)
 
 
 class Tracer:
@@ -190,13 +205,15 @@ class Tracer:
             t, part, extra = ar.ahead(form, b.O, b.D, b.left == k, b.part)
             if self.mode == "adaptive":
                 new = extra[0] & ~unsure
-                why = np.where(new, extra[1], why)
+                why = np.where(
+                    new, [f"{w}:{self.scene.primitives[k].shape.kind}" for w in extra[1]], why
+                )
                 unsure |= extra[0]
             elif extra is not None and self.records is not None:
                 for i, found in zip(b.seg, extra, strict=True):
                     self.records[i].candidates.append((self.scene.primitives[k], found))
             tie = ar.unsure(t, best_t) & ~unsure
-            why = np.where(tie, "which object is hit first", why)
+            why = np.where(tie, "nearest", why)
             unsure |= tie
             closer = ar.less(t, best_t)
             best_t = ar.where(closer, t, best_t)
@@ -222,13 +239,29 @@ class Tracer:
                 self._set(
                     i,
                     hit=prim,
-                    t=t[j],
-                    point=P[j],
-                    normal=N[j],
+                    t=ar.plain(t[j]),
+                    point=ar.plain(P[j]),
+                    normal=ar.plain(N[j]),
                     part=part[j],
                     point_bound=_bound(P, j),
                 )
+        if self.everything:
+            self._every_effect(b, P, N, prim.material.kind)
         return self.handlers[prim.material.kind](b, P, N, k, part, image)
+
+    def _every_effect(self, b: Batch, P, N, kind: str) -> None:
+        """A tracer that does not look at its scene computes every effect at every hit (the
+        benchmark's comparison): what this material does not use is computed and dropped."""
+        ar = self.ar
+        if kind != "matte" and self.scene.lights:
+            self._shade(b, P, N, -1, ar.no_part(len(b)))
+        if kind != "mirror":
+            ar.reflect(b.D, N)
+            self.counts[fx.REFLECTION] += len(b)
+        if kind != "glass":
+            ar.refract(b.D, N, 1.5, "schlick")
+            self.counts[fx.REFRACTION] += len(b)
+            self.counts[fx.FRESNEL] += len(b)
 
     def _children(self, b: Batch, P, directions, weights, k: int, part, keep=None) -> Batch:
         m = np.ones(len(b), bool) if keep is None else keep
@@ -267,7 +300,7 @@ class Tracer:
         """ambient + Σ lit lights' colour × intensity × cos θ, per ray (n, 3)."""
         ar, n = self.ar, len(b)
         side = ar.sign(ar.dot(N, b.D))
-        self._unsure(b, side == 2, "which side of a surface the ray meets")
+        self._unsure(b, side == 2, "side")
         nf = ar.flip(side > 0, N)
         if self.records is not None:
             for j, i in enumerate(b.seg):
@@ -277,11 +310,11 @@ class Tracer:
         for light in self.scene.lights:
             L = ar.towards(light.position, P)
             near = ar.sign(ar.dot(L, L))
-            self._unsure(b, near == 2, "whether a light is at the point it lights")
+            self._unsure(b, near == 2, "light-at-point")
             at_point = near == 0  # the light is at the point itself: it has no direction there
             cos, _ = ar.cosine(nf, ar.vwhere(at_point, nf, L))
             s_cos = ar.sign(cos)
-            self._unsure(b, (s_cos == 2) & ~at_point, "whether a light is in front of the surface")
+            self._unsure(b, (s_cos == 2) & ~at_point, "light-front")
             cast = (s_cos == 1) & ~at_point
             self.counts[fx.SHADOW] += int(cast.sum())
             blocked, blocker, s_at, rows = self._blocked(b, P, L, k, part, cast)
@@ -325,7 +358,7 @@ class Tracer:
             elif extra is not None and self.records is not None:
                 for r, found in zip(idx, extra, strict=True):
                     rows[r].append((self.scene.primitives[j], found))
-            self._unsure(b[idx], unsure, "lit or in shadow")
+            self._unsure(b[idx], unsure, "shadow")
             first = below & ar.less(s, best)
             best = ar.where(first, s, best)
             if self.records is not None:
@@ -343,7 +376,7 @@ class Tracer:
             return []
         ar, mat = self.ar, self.scene.primitives[k].material
         R, sure, sols = ar.reflect(b.D, N)
-        self._unsure(b, ~sure, "the reflection (the ray grazes the mirror)")
+        self._unsure(b, ~sure, "mirror")
         self.counts[fx.REFLECTION] += len(b)
         if self.records is not None:
             for j, i in enumerate(b.seg):
@@ -358,7 +391,7 @@ class Tracer:
             return []
         ar, mat = self.ar, self.scene.primitives[k].material
         side = ar.sign(ar.dot(N, b.D))
-        self._unsure(b, side == 2, "whether the ray enters or leaves the glass")
+        self._unsure(b, side == 2, "glass-side")
         graze = side == 0
         out: list[Batch] = []
         if graze.any():
@@ -371,7 +404,7 @@ class Tracer:
             return out
         g = b[go]
         T, R, tir, refl, sure, sols = ar.refract(g.D, N[go], mat.ior, mat.fresnel)
-        self._unsure(g, ~sure, "total internal reflection or not")
+        self._unsure(g, ~sure, "tir")
         W = g.W * ar.colour(mat.colour, len(g))
         self.counts[fx.TIR] += int(tir.sum())
         self.counts[fx.REFRACTION] += int((~tir).sum())
@@ -407,9 +440,10 @@ class Tracer:
                 len(self.records),
                 None if parents[j] < 0 else int(parents[j]),
                 b.depth,
-                b.O[j],
-                b.D[j],
+                self.ar.plain(b.O[j]),
+                self.ar.plain(b.D[j]),
                 tuple(b.W[j]),
+                colour=self._black,
             )
             self.records.append(seg)
             b.seg[j] = seg.index

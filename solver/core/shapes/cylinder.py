@@ -271,6 +271,8 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
             0,
         ),
         eq(a * T**2 + b * T + c, 0),
+        w_perp=W_PERP,
+        v_perp=V_PERP,
     )
     if an.disc is None:
         w.step(
@@ -282,7 +284,7 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
         where = sign(an.disc)
         w.step(
             {1: "cylinder-disc-two", 0: "cylinder-disc-tangent", -1: "cylinder-disc-miss"}[where],
-            eq(sp.Symbol("b") ** 2 - 4 * sp.Symbol("a") * sp.Symbol("c"), an.disc),
+            eq(Terms((sp.Symbol("b") ** 2, -4 * sp.Symbol("a") * sp.Symbol("c"))), an.disc),
         )
         if an.side:
             root = sp.sqrt(an.disc)
