@@ -12,8 +12,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from . import core, parse, registry
+from . import core, parse, problems, registry
 from .errors import RaysolveError
+from .problems import solve_exact
 
 
 class InputError(RaysolveError):
@@ -44,49 +45,39 @@ def read(field: str, text: str) -> Any:
 
 
 def problem_of(kind: str, **texts: str | None) -> tuple[str, dict[str, Any]]:
-    """(the Solution's kind, the problem as entities) from typed-in text, checked for sense."""
+    """(the Solution's kind, the problem as entities) from typed-in text, checked for sense.
+
+    ``kind`` is a shape's name, 'reflect' (off a mirror, or a ray off whichever one shape is
+    given) or 'normal'."""
     given = {k: read(k, v) for k, v in texts.items() if v is not None}
-    if kind in registry.SHAPES:
+    family = problems.of(kind).family
+    if family is problems.Family.SHAPE:
         return kind, {"ray": given["ray"], kind: given[kind]}
-    if kind == "normal":
+    if family is problems.Family.NORMAL:
         return kind, {"sphere": given["sphere"], "point": given["point"]}
-    if kind == "reflect" or kind.startswith("reflect-"):
-        shapes = [k for k in registry.SHAPES if k in given]
-        if "ray" in given and "mirror" in given and not shapes:
-            shapes, given = ["plane"], {**given, "plane": given["mirror"]}
-        if "ray" in given and len(shapes) == 1:
-            return f"reflect-{shapes[0]}", {"ray": given["ray"], shapes[0]: given[shapes[0]]}
-        if "direction" not in given:
-            raise RaysolveError(
-                "reflect needs --direction with --mirror or --normal, or --ray with one shape "
-                "(--mirror, --sphere, --box …)"
-            )
-        direction, normal = core.reflect.checked(
-            given["direction"], given.get("normal"), given.get("mirror")
+    shapes = [k for k in registry.SHAPES if k in given]
+    if "ray" in given and "mirror" in given and not shapes:  # a mirror plane is a plane
+        shapes, given = ["plane"], {**given, "plane": given.pop("mirror")}
+    if "ray" in given and len(shapes) == 1:
+        return f"reflect-{shapes[0]}", {"ray": given["ray"], shapes[0]: given[shapes[0]]}
+    if "direction" not in given:
+        raise RaysolveError(
+            "reflect needs --direction with --mirror or --normal, or --ray with one shape "
+            "(--mirror, --sphere, --box …)"
         )
-        return "reflect", {"direction": direction, "mirror": given.get("mirror"), "normal": normal}
-    raise RaysolveError(f"unknown kind of problem {kind!r}")
+    direction, normal = core.reflect.checked(
+        given["direction"], given.get("normal"), given.get("mirror")
+    )
+    return "reflect", {"direction": direction, "mirror": given.get("mirror"), "normal": normal}
 
 
 def solve(kind: str, problem: dict[str, Any], mode: str = "exact") -> core.Solution:
     """Solve a problem of ``kind`` (entities, as in ``Solution.problem``) in ``mode``."""
-    if mode != "exact":
-        from .modes import solve_in_mode
+    if mode == "exact":
+        return solve_exact(kind, problem)
+    from .modes import solve_in_mode
 
-        return solve_in_mode(kind, problem, mode)
-    shape = registry.shape_in(problem)
-    if kind in registry.SHAPES:
-        return shape.solve(problem["ray"])
-    if kind == "normal":
-        return core.sphere_normal(problem["sphere"], problem["point"])
-    if kind.startswith("reflect-"):
-        return core.reflect_off(problem["ray"], shape)
-    if kind == "reflect":  # off the mirror plane when there is one, else off its normal
-        mirror = problem.get("mirror")
-        if mirror is not None:
-            return core.reflect_direction(problem["direction"], mirror=mirror)
-        return core.reflect_direction(problem["direction"], normal=problem["normal"])
-    raise RaysolveError(f"unknown kind of problem {kind!r}")
+    return solve_in_mode(kind, problem, mode)
 
 
 def solve_text(kind: str, mode: str = "exact", **texts: str | None) -> core.Solution:

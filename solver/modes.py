@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from . import registry
+from . import problems, registry
 from .core import Ray, ReflectResult, Solution, Vec3
 from .core.bounded import Bounded, bvec
 from .core.crossings import Crossing, Crossings, Line, Start, where
@@ -30,6 +30,7 @@ from .core.exact import T
 from .core.floats import EVENTS, LINES
 from .core.results import Hit
 from .core.working import Dot, Scaled, Sym, eq
+from .problems import Family, solve_exact
 
 MODES = ("exact", "float", "adaptive")
 REASONS = ("tangent", "first-root", "ahead", "parallel", "slab", "face", "touch", "part", "grazing")
@@ -55,17 +56,10 @@ def solve_in_mode(kind: str, problem: dict[str, Any], mode: str) -> Solution:
     """Solve ``problem`` (entities, as in ``Solution.problem``) of ``kind`` in ``mode``."""
     if mode not in MODES:
         raise ValueError(f"unknown mode {mode!r}; use one of {', '.join(MODES)}")
-    from .api import solve
-
-    if mode == "exact" or kind == "normal":  # a normal has no decision for floats to make
-        return solve(kind, problem)
-    if kind in registry.SHAPES:
-        return _intersect(kind, problem, mode)
-    if kind.startswith("reflect-"):
-        return _reflect_off(kind, problem, mode)
-    if kind == "reflect":
-        return _reflect(problem, mode)
-    raise ValueError(f"unknown kind of problem {kind!r}")
+    family = problems.of(kind).family
+    if mode == "exact" or family is Family.NORMAL:  # a normal has no decision for floats
+        return solve_exact(kind, problem)
+    return _BY_FAMILY[family](kind, problem, mode)
 
 
 def mode_info(solution: Solution) -> dict[str, Any]:
@@ -88,9 +82,7 @@ def mode_info(solution: Solution) -> dict[str, Any]:
 
 def fallback(kind: str, problem: dict, reason: str) -> Solution:
     """The exact engine's solution, its working led by the step that says why."""
-    from .api import solve
-
-    exact = solve(kind, problem)
+    exact = solve_exact(kind, problem)
     steps = (Step(f"mode-adaptive-fallback-{reason}"), *exact.derivation.steps)
     d = Derivation(exact.derivation.key, exact.derivation.values, steps)
     return Solution(exact.kind, exact.problem, exact.result, d)
@@ -151,8 +143,7 @@ def start_of(shape, line: Line, items: list[Crossing]) -> Start | None:
 
 
 def _title(kind: str, problem: dict) -> Working:
-    key = "reflect-normal" if kind == "reflect" and problem.get("mirror") is None else kind
-    return Working(key, **problem)
+    return Working(problems.of(kind).title(problem), **problem)
 
 
 def _lines(found: Crossings) -> list:
@@ -170,7 +161,7 @@ def _intersect(kind: str, problem: dict, mode: str) -> Solution:
         w.step("mode-float", *_lines(found))
     else:
         w.step("mode-adaptive", *_lines(found), bound=F(bound))
-    shape.conclude(w, ray, result)
+    registry.of(shape).conclude(w, ray, shape, result)
     return Solution(kind, problem, result, w.done())
 
 
@@ -214,7 +205,7 @@ def _done(kind: str, problem: dict, result: ReflectResult, mode: str, bound: flo
     return Solution(kind, problem, result, w.done())
 
 
-def _reflect(problem: dict, mode: str) -> Solution:
+def _reflect(kind: str, problem: dict, mode: str) -> Solution:
     normal = problem.get("normal")
     raw = problem["mirror"].normal if normal is None else normal
     D = floats(problem["direction"]) if mode == "float" else bvec(problem["direction"])
@@ -253,3 +244,6 @@ def part_code(shape, part: tuple) -> int:
     """The float forms' code of an exact part (the inverse of ``shape.part_of``)."""
     encode = getattr(shape, "part_code", None)
     return encode(part) if encode else 0
+
+
+_BY_FAMILY = {Family.SHAPE: _intersect, Family.REFLECT_OFF: _reflect_off, Family.REFLECT: _reflect}

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .core import shapes as s
+from .core.shapes import box_working, cylinder, plane, sphere_working, triangle
 from .errors import RaysolveError
 from .parse import parse_box, parse_plane, parse_sphere
 from .parse.solids import parse_cylinder, parse_triangle
@@ -27,6 +28,8 @@ class Kind:
     name: str
     shape: type
     read: Callable[[str], Any]
+    solve: Callable[[Any, Any], Any]  # (ray, shape) → Solution: the notes' working, exactly
+    conclude: Callable[..., None]  # (working, ray, shape, result): what the ray itself does
     example: str  # the shape as typed, for --help
     ray: str  # a ray that meets it, for the command's example
     summary: str  # what the command finds
@@ -44,6 +47,8 @@ SHAPES: dict[str, Kind] = {
             "plane",
             s.Plane,
             parse_plane,
+            plane.solve_plane,
+            plane.conclude,
             "x + 2y - z - 3 = 0",
             "(1, 0, 0) + t(1, 0, -2)",
             "Where a ray meets a plane, and whether it hits the front or the back",
@@ -53,6 +58,8 @@ SHAPES: dict[str, Kind] = {
             "box",
             s.Box,
             parse_box,
+            box_working.solve_box,
+            box_working.conclude,
             "x=0, x=5, y=0, y=4, z=0, z=-2",
             "(9, 0, 0) + t(-1, 0.5, -0.5)",
             "Which faces of an axis-aligned box a ray crosses: entry and exit",
@@ -62,6 +69,8 @@ SHAPES: dict[str, Kind] = {
             "sphere",
             s.Sphere,
             parse_sphere,
+            sphere_working.solve_sphere,
+            sphere_working.conclude,
             "x^2 + y^2 + z^2 = 5",
             "(-3, 0, 0) + t(1, 1, 0)",
             "Every point where a ray meets a sphere, and which it meets first",
@@ -71,6 +80,8 @@ SHAPES: dict[str, Kind] = {
             "cylinder",
             s.Cylinder,
             parse_cylinder,
+            cylinder.solve_cylinder,
+            cylinder.conclude,
             "from (0, 0, 0) to (0, 2, 0) radius 1",
             "(-5, 1, 0) + t(1, 0, 0)",
             "Every point where a ray meets a cylinder (its side and caps), and which comes first",
@@ -79,6 +90,8 @@ SHAPES: dict[str, Kind] = {
             "triangle",
             s.Triangle,
             parse_triangle,
+            triangle.solve_triangle,
+            triangle.conclude,
             "(0, 0, 0), (1, 0, 0), (0, 1, 0)",
             "(1/4, 1/4, 5) + t(0, 0, -1)",
             "Where a ray meets a triangle: its plane, then inside or outside",
@@ -99,6 +112,11 @@ def kind(name: str) -> Kind:
 def of(shape: object) -> Kind:
     """The kind of a shape object."""
     return SHAPES[shape.kind]  # type: ignore[attr-defined]
+
+
+def solve(ray, shape):
+    """The shape's exact Solution for the ray, with the notes' working."""
+    return of(shape).solve(ray, shape)
 
 
 def shape_in(problem: dict) -> object | None:

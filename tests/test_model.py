@@ -4,6 +4,8 @@ critical angle — and the float modes never solving exactly first."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -127,7 +129,7 @@ def test_a_float_mode_never_calls_the_exact_engine(kind, mode, monkeypatch):
     def boom(*args, **kw):
         raise AssertionError("solved exactly in a float mode")
 
-    monkeypatch.setattr(k.shape, "solve", boom)
+    monkeypatch.setitem(registry.SHAPES, kind, dataclasses.replace(k, solve=boom))
     monkeypatch.setattr(k.shape, "crossings", boom)
     ray, shape = CLEAR[kind]
     solution = api.solve_text(kind, mode=mode, ray=ray, **{kind: shape})

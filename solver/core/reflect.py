@@ -12,6 +12,7 @@ from .entities import Ray
 from .exact import is_unit, sign, simplest, simplest_vec
 from .results import Hit, NormalResult, ReflectResult, Solution
 from .shapes import Plane, Sphere
+from .shapes.sphere_working import solve_sphere
 from .vector import Vec3
 from .working import Dot, Norm, Over, Scaled, Squared, Sym, Terms, eq
 
@@ -82,10 +83,10 @@ def reflect_direction(direction: Vec3, normal: Vec3 | None = None, mirror: Plane
     return Solution("reflect", problem, result, w.done())
 
 
-def reflect_off(ray: Ray, shape) -> Solution:
-    """Where the ray first meets ``shape`` (t ≥ 0), the unit normal there, and the reflected
-    direction; the working is the shape's own, then the reflection's."""
-    hit_solution = shape.solve(ray)
+def reflect_off(ray: Ray, shape, hit_solution: Solution) -> Solution:
+    """Where the ray first meets ``shape`` (t ≥ 0; ``hit_solution`` is the shape's own solution
+    for the ray), the unit normal there, and the reflected direction; the working is the
+    shape's, then the reflection's."""
     first = hit_solution.result.crossings.first_hit
     kind = f"reflect-{shape.kind}"
     w = Working(kind, ray=ray, **{shape.kind: shape})
@@ -110,7 +111,7 @@ def reflect_off(ray: Ray, shape) -> Solution:
 
 def reflect_off_sphere(ray: Ray, sphere: Sphere) -> Solution:
     """Where the ray first meets the sphere, the unit normal there, and the reflected direction."""
-    return reflect_off(ray, sphere)
+    return reflect_off(ray, sphere, solve_sphere(ray, sphere))
 
 
 def sphere_normal(sphere: Sphere, point: Vec3) -> Solution:

@@ -10,6 +10,7 @@ from typing import Any
 
 import sympy as sp
 
+from .. import registry
 from ..core.crossings import Crossing, Crossings
 from ..core.results import (
     BoxEvent,
@@ -114,9 +115,10 @@ def result_json(solution: Solution) -> dict[str, Any]:
         for name in ("normal", "light", "n_dot_l", "reflected"):
             _pair(out, name, getattr(r, name))
         out["grazing"] = r.grazing
-        if solution.kind != "reflect":
+        shape = registry.shape_in(solution.problem)
+        if shape is not None:  # a ray reflected off a shape: where it hit it
             out["hit"] = hit_json(r.hit)
-            out["off"] = solution.kind.removeprefix("reflect-")
+            out["off"] = shape.kind
     elif isinstance(r, NormalResult):
         _pair(out, "point", r.point)
         _pair(out, "normal", r.normal)

@@ -22,7 +22,6 @@ Rules decided here once, for every arithmetic:
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -30,101 +29,14 @@ import numpy as np
 from . import effects as fx
 from .arith import ARITHMETICS
 from .model import Scene
+from .records import Batch, Segment, Unsure
+from .shading import Shading, _col
 
 MIN_WEIGHT = 2.0**-10
 MAX_SEGMENTS = 256
 
 
-@dataclass
-class Segment:
-    """One straight piece of a traced path, and what was found and done there."""
-
-    index: int
-    parent: int | None
-    depth: int
-    origin: Any
-    direction: Any
-    weight: Any
-    candidates: list = field(default_factory=list)  # exact: (primitive, crossings), in order
-    hit: Any = None  # the Primitive met
-    t: Any = None
-    point: Any = None
-    normal: Any = None  # the outward normal there
-    part: Any = None
-    effect: str = "leaves-scene"
-    flipped: bool = False  # the normal facing the ray is −normal
-    shadows: list = field(default_factory=list)
-    colour: Any = None  # the light found here, before the weight
-    fresnel: Any = None  # (R, T)
-    working: dict = field(default_factory=dict)  # exact: the core's Solutions of each step
-    point_bound: float | None = None  # bounded: |exact − point| ≤ this in every coordinate
-
-    @property
-    def ray(self):
-        """The segment as a ray (exact records)."""
-        from ..core import Ray
-
-        return Ray(self.origin, self.direction)
-
-
-@dataclass
-class Shadow:
-    light: Any
-    cos: Any
-    blocker: Any = None
-    s: Any = None
-    cast: bool = True  # False when the light is behind the surface or at the point itself
-    rows: list = field(default_factory=list)  # exact: (primitive, crossings) of the shadow ray
-    at_point: bool = False
-
-
-@dataclass
-class Batch:
-    """Rays of one bounce: where they start and go, the weight they carry, which pixel they
-    belong to, the primitive (and part) they start on, and their records."""
-
-    O: Any
-    D: Any
-    W: np.ndarray
-    pix: np.ndarray
-    left: np.ndarray
-    part: Any
-    seg: np.ndarray
-    depth: int = 0
-
-    def __len__(self) -> int:
-        return len(self.pix)
-
-    def __getitem__(self, m) -> Batch:
-        return Batch(
-            self.O[m],
-            self.D[m],
-            self.W[m],
-            self.pix[m],
-            self.left[m],
-            self.part[m],
-            self.seg[m],
-            self.depth,
-        )
-
-
-class Unsure(Exception):  # noqa: N818 - a decision, not a failure
-    """The first decision the bounds could not make on a traced ray: ``code`` names it
-    (``[decisions]`` in templates/steps-scene.toml), ``decision`` says it in words."""
-
-    def __init__(self, segment: int, code: str):
-        self.segment, self.code = segment, code
-        super().__init__(self.decision)
-
-    @property
-    def decision(self) -> str:
-        from ..words import fill, wording
-
-        key, _, kind = self.code.partition(":")
-        return fill(wording()["decisions"][key], {"kind": kind}, str)
-
-
-class Tracer:
+class Tracer(Shading):
     """A scene in one arithmetic ('exact', 'float' or 'adaptive'), holding handlers only for
     the materials it has."""
 
@@ -249,20 +161,6 @@ class Tracer:
             self._every_effect(b, P, N, prim.material.kind)
         return self.handlers[prim.material.kind](b, P, N, k, part, image)
 
-    def _every_effect(self, b: Batch, P, N, kind: str) -> None:
-        """A tracer that does not look at its scene computes every effect at every hit (the
-        benchmark's comparison): what this material does not use is computed and dropped."""
-        ar = self.ar
-        if kind != "matte" and self.scene.lights:
-            self._shade(b, P, N, -1, ar.no_part(len(b)))
-        if kind != "mirror":
-            ar.reflect(b.D, N)
-            self.counts[fx.REFLECTION] += len(b)
-        if kind != "glass":
-            ar.refract(b.D, N, 1.5, "schlick")
-            self.counts[fx.REFRACTION] += len(b)
-            self.counts[fx.FRESNEL] += len(b)
-
     def _children(self, b: Batch, P, directions, weights, k: int, part, keep=None) -> Batch:
         m = np.ones(len(b), bool) if keep is None else keep
         heavy = _heavy(weights) & m
@@ -285,91 +183,6 @@ class Tracer:
             for i in b.seg:
                 self._set(i, effect="max-bounces")
         return False
-
-    def _matte(self, b: Batch, P, N, k: int, part, image) -> list[Batch]:
-        ar, mat = self.ar, self.scene.primitives[k].material
-        albedo = ar.colour(mat.colour, len(b))
-        colour = albedo * self._shade(b, P, N, k, part) if self.lit else albedo
-        np.add.at(image, b.pix, b.W * colour)
-        if self.records is not None:
-            for j, i in enumerate(b.seg):
-                self._set(i, effect="matte", colour=tuple(colour[j]))
-        return []
-
-    def _shade(self, b: Batch, P, N, k: int, part) -> np.ndarray:
-        """ambient + Σ lit lights' colour × intensity × cos θ, per ray (n, 3)."""
-        ar, n = self.ar, len(b)
-        side = ar.sign(ar.dot(N, b.D))
-        self._unsure(b, side == 2, "side")
-        nf = ar.flip(side > 0, N)
-        if self.records is not None:
-            for j, i in enumerate(b.seg):
-                self._set(i, flipped=bool(side[j] > 0))
-        total = ar.colour([self.scene.ambient] * 3, n)
-        cast = np.zeros(n, bool)
-        for light in self.scene.lights:
-            L = ar.towards(light.position, P)
-            near = ar.sign(ar.dot(L, L))
-            self._unsure(b, near == 2, "light-at-point")
-            at_point = near == 0  # the light is at the point itself: it has no direction there
-            cos, _ = ar.cosine(nf, ar.vwhere(at_point, nf, L))
-            s_cos = ar.sign(cos)
-            self._unsure(b, (s_cos == 2) & ~at_point, "light-front")
-            cast = (s_cos == 1) & ~at_point
-            self.counts[fx.SHADOW] += int(cast.sum())
-            blocked, blocker, s_at, rows = self._blocked(b, P, L, k, part, cast)
-            lit = cast & ~blocked
-            self.counts[fx.LAMBERT] += int(lit.sum())
-            value = ar.value(cos)
-            add = ar.colour(light.colour, n) * light_scale(ar, light)
-            total = total + np.where(lit[:, None], add * _col(value), 0)
-            if self.records is not None:
-                for j, i in enumerate(b.seg):
-                    self.records[i].shadows.append(
-                        Shadow(
-                            light,
-                            value[j] if not at_point[j] else None,
-                            blocker[j],
-                            s_at[j],
-                            bool(cast[j]),
-                            rows[j],
-                            bool(at_point[j]),
-                        )
-                    )
-        return total
-
-    def _blocked(self, b: Batch, P, L, k: int, part, cast):
-        """Which shadow rays P + sL (0 < s < 1) meet an object; the first blocker and its s."""
-        ar, n = self.ar, len(b)
-        blocked = np.zeros(n, bool)
-        blocker, s_at = [None] * n, [None] * n
-        rows: list[list] = [[] for _ in range(n)]
-        idx = np.flatnonzero(cast)
-        if not len(idx):
-            return blocked, blocker, s_at, rows
-        Ps, Ls, parts = P[idx], L[idx], part[idx]
-        best = ar.none(len(idx))
-        for j, form in enumerate(self.forms):
-            self.counts["intersection"] += len(idx)
-            s, _, extra = ar.ahead(form, Ps, Ls, np.full(len(idx), k == j), parts)
-            below, unsure = ar.below(s, 1)
-            if self.mode == "adaptive":
-                unsure = unsure | extra[0]
-            elif extra is not None and self.records is not None:
-                for r, found in zip(idx, extra, strict=True):
-                    rows[r].append((self.scene.primitives[j], found))
-            self._unsure(b[idx], unsure, "shadow")
-            first = below & ar.less(s, best)
-            best = ar.where(first, s, best)
-            if self.records is not None:
-                for r, f in zip(idx, first, strict=True):
-                    if f:
-                        blocker[r] = self.scene.primitives[j]
-            blocked[idx] |= below
-        if self.records is not None:
-            for r, v in zip(idx, ar.value(best), strict=True):
-                s_at[r] = v if blocker[r] is not None else None
-        return blocked, blocker, s_at, rows
 
     def _mirror(self, b: Batch, P, N, k: int, part, image) -> list[Batch]:
         if not self._bounces_left(b):
@@ -494,16 +307,6 @@ class Tracer:
         )
         b.parents = np.concatenate([p.parents for p in parts])  # type: ignore[attr-defined]
         return b
-
-
-def light_scale(ar, light) -> Any:
-    return light.intensity if ar.name == "exact" else float(light.intensity)
-
-
-def _col(values) -> np.ndarray:
-    return np.asarray(values, dtype=object if np.asarray(values).dtype == object else float)[
-        :, None
-    ]
 
 
 def _heavy(weights: np.ndarray) -> np.ndarray:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..core import Ray, sphere_normal
-from ..core.crossings import Crossing, Crossings, Event, Where
+from ..core.crossings import Crossings, Where
 from ..core.derivation import Derivation, Working
 from ..core.display import ray_math
 from ..core.exact import T, compare, simplest, simplest_vec
@@ -99,11 +99,9 @@ def _segment(w: Working, scene, seg: Segment) -> None:
         w.step("scene-tie", others=Sym(", ".join(ties)), object=Sym(prim.name), t=seg.t)
     if isinstance(prim.shape, Sphere):
         _copy(w, sphere_normal(prim.shape, seg.point), skip=("normal-on-sphere",))
-    elif len(seg.part) > 1 and prim.shape.kind == "box":  # an edge or a corner: say so
-        from ..core.shapes.box_working import part
-
-        here = Crossing(seg.t, seg.point, Event.ENTER, seg.part)
-        w.step("scene-normal-edge", eq(N, seg.normal), object=Sym(prim.name), part=part(here))
+    elif len(seg.part) > 1 and hasattr(prim.shape, "part_phrase"):  # an edge or a corner
+        phrase = prim.shape.part_phrase(seg.part)
+        w.step("scene-normal-edge", eq(N, seg.normal), object=Sym(prim.name), part=phrase)
     else:
         w.step("scene-normal", eq(N, seg.normal), object=Sym(prim.name), kind=Sym(prim.shape.kind))
     getattr(_Effects, prim.material.kind)(w, scene, seg)

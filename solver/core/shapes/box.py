@@ -20,13 +20,13 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from ...errors import GeometryError
-from ..crossings import Crossing, Crossings, Event, Line, Start, crossing
+from ..crossings import Crossings, Event, Line, Start, crossing
 from ..entities import Ray, vector
 from ..exact import compare, sign, simplest, unit_vec
 from ..raylines import point_at
-from ..results import BoxEvent, BoxResult, Face, Solution
+from ..results import BoxEvent, BoxResult, Face
 from ..vector import AXES, Vec3
-from ..working import Listing, Relation, Sym
+from ..working import Listing, Phrase, Relation, Sym, eq
 
 if TYPE_CHECKING:
     from .box_floats import BoxBounded, BoxFloats
@@ -160,11 +160,6 @@ class Box:
             total = total + self.outward(f)
         return unit_vec(total)
 
-    def solve(self, ray: Ray) -> Solution:
-        from .box_working import solve_box
-
-        return solve_box(ray, self)
-
     def result(self, ray: Ray, found: Crossings | None = None) -> BoxResult:
         """The result: exact from the slabs, or from a float mode's crossings (a touch's entry
         and exit faces are then both the faces of its point)."""
@@ -176,17 +171,6 @@ class Box:
         entry = BoxEvent(first.t, first.point, first.part)
         return BoxResult(found, entry, BoxEvent(last.t, last.point, last.part))
 
-    def conclude(self, w, ray: Ray, result: BoxResult) -> None:
-        """What the ray itself does (the float modes end with this as exact does)."""
-        from .box_working import part, ray_step
-
-        found = result.crossings
-        if found.line is Line.MISSES:
-            w.step("box-misses")
-        elif found.line is Line.MEETS and found.items[0].event is Event.TOUCH:
-            w.step("box-touch", part=part(found.items[0]))
-        ray_step(w, found, result)
-
     def part_of(self, bits: int) -> tuple[Face, ...]:
         """A float form's face bits (2·axis for the low face, 2·axis + 1 the high) as faces."""
         return tuple(
@@ -195,6 +179,13 @@ class Box:
             for high in (0, 1)
             if bits >> (2 * i + high) & 1
         )
+
+    @staticmethod
+    def part_phrase(faces: tuple[Face, ...]) -> Phrase:
+        """'the face x = 5', 'the edge where x = 5 and z = −2 meet', 'the corner where …':
+        how many faces meet at a crossing's point, in words (``[phrases]`` in templates)."""
+        which = ("face", "face", "edge", "corner")[min(len(faces), 3)]
+        return Phrase(f"box-{which}", {"faces": faces_math(faces)})
 
     def part_code(self, faces: tuple[Face, ...]) -> int:
         return sum(1 << (2 * f.axis + int(compare(f.value, self.hi[f.axis]) == 0)) for f in faces)
@@ -261,6 +252,6 @@ def facing_faces(ray: Ray, box: Box) -> tuple[Face, ...]:
     return tuple(s.near for s in box.slabs(ray) if s.near is not None)
 
 
-def part_words(crossing: Crossing) -> str:
-    """'face', 'edge' or 'corner': how many faces meet at the crossing's point."""
-    return ("face", "face", "edge", "corner")[min(len(crossing.part), 3)]
+def faces_math(faces: tuple[Face, ...]) -> tuple:
+    """x = 5, z = −2: faces as the working writes them."""
+    return tuple(eq(Sym(f.name), f.value) for f in faces)

@@ -19,16 +19,13 @@ from ..raylines import P, coordinate, parametric_point, point_at
 from ..results import BoxResult, Face, Solution
 from ..vector import AXES
 from ..working import Applied, Listing, Phrase, Range, Relation, Sym, eq
-from .box import Box, Slab, overlap, part_words
-
-
-def _faces(faces: tuple[Face, ...]) -> tuple:
-    return tuple(eq(Sym(f.name), f.value) for f in faces)
+from .box import Box, Slab, overlap
+from .box import faces_math as _faces
 
 
 def part(c: Crossing) -> Phrase:
     """'the face x = 5', 'the edge where x = 5 and z = −2 meet', 'the corner where …'."""
-    return Phrase(f"box-{part_words(c)}", {"faces": _faces(c.part)})
+    return Box.part_phrase(c.part)
 
 
 def _face_step(w: Working, ray: Ray, box: Box, face: Face, t: sp.Expr) -> None:
@@ -160,3 +157,13 @@ def ray_step(w: Working, found, result: BoxResult) -> None:
     elif found.start is Start.OUTSIDE and first is not None:
         key = "box-along-ahead" if found.line is Line.ALONG else "box-ahead"
         w.step(key, point=first.point, t=first.t, part=part(first))
+
+
+def conclude(w: Working, ray: Ray, box: Box, result: BoxResult) -> None:
+    """What the ray itself does: the end of the working, and all a float mode says."""
+    found = result.crossings
+    if found.line is Line.MISSES:
+        w.step("box-misses")
+    elif found.line is Line.MEETS and found.items[0].event is Event.TOUCH:
+        w.step("box-touch", part=part(found.items[0]))
+    ray_step(w, found, result)

@@ -139,17 +139,11 @@ class Cylinder:
             total = total + normals[p]()
         return total if len(parts) == 1 else unit_vec(total)
 
-    def solve(self, ray: Ray) -> Solution:
-        return solve_cylinder(ray, self)
-
     def result(self, ray: Ray, found: Crossings | None = None) -> CylinderResult:
         if found is None:
             an = self.analyse(ray)
             return CylinderResult(an.crossings(self), parallel=an.disc is None)
         return CylinderResult(found)
-
-    def conclude(self, w, ray: Ray, result: CylinderResult) -> None:
-        fate_step(w, ray, result.crossings)
 
     def part_of(self, bits: int) -> tuple[str, ...]:
         return tuple(p for i, p in enumerate(self.PARTS) if bits >> i & 1)
@@ -300,7 +294,7 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
     else:
         w.step("cylinder-hits", *(eq(Applied(P, h.t), h.point) for h in found.items))
     result = CylinderResult(found, parallel=an.disc is None)
-    cyl.conclude(w, ray, result)
+    conclude(w, ray, cyl, result)
     return Solution("cylinder", {"ray": ray, "cylinder": cyl}, result, w.done())
 
 
@@ -325,3 +319,8 @@ def _caps_steps(w: Working, cyl: Cylinder, an: Analysis) -> None:
             Relation(dist2, "≤" if on else ">", cyl.r2),
             part=Sym(name),
         )
+
+
+def conclude(w: Working, ray: Ray, shape: Cylinder, result: CylinderResult) -> None:
+    """What the ray itself does (the end of the working, and all a float mode says)."""
+    fate_step(w, ray, result.crossings)

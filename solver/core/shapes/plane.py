@@ -91,31 +91,12 @@ class Plane:
         """The unit normal n/‖n‖ (the same everywhere; it points to the front)."""
         return unit_vec(self.normal)
 
-    def solve(self, ray: Ray) -> Solution:
-        return solve_plane(ray, self)
-
     def result(self, ray: Ray, found: Crossings | None = None) -> PlaneResult:
         """The result from the crossings (exact, or a float mode's with n·v in floats)."""
         if found is None:
             return PlaneResult(self.crossings(ray), simplest(self.normal.dot(ray.direction)))
         nd = sum(float(a) * float(b) for a, b in zip(self.normal, ray.direction, strict=True))
         return PlaneResult(found, sp.Float(nd, 17))
-
-    def conclude(self, w: Working, ray: Ray, result: PlaneResult) -> None:
-        """The side the line crosses from, and whether the ray itself gets there."""
-        n, v = self.normal, ray.direction
-        found = result.crossings
-        if found.line is not Line.MEETS:
-            status = "contained" if found.line is Line.LIES_IN else "parallel"
-            w.step(f"plane-{status}", eq(Dot(N, V), Dot(n, v), 0))
-            return
-        (c,) = found.items
-        side = "front" if c.event is Event.FRONT else "behind"
-        # the side is the line's; the ray itself reaches the plane only when t ≥ 0
-        w.step(
-            f"plane-side-{side}" if c.ahead else f"plane-line-side-{side}", n_dot_v=result.n_dot_v
-        )
-        w.step(_WHERE[c.where], t=c.t)
 
     # --- float64 and bounded ------------------------------------------------------------
 
@@ -155,8 +136,23 @@ def solve_plane(ray: Ray, plane: Plane) -> Solution:
         w.step("plane-t", eq(T, c.t))
         w.step("plane-point", *point_lines(ray, c.t), eq(Applied(P, c.t), c.point), point=c.point)
         w.step("plane-normal", eq(Dot(N, V), Dot(n, v), result.n_dot_v), normal=n)
-    plane.conclude(w, ray, result)
+    conclude(w, ray, plane, result)
     return Solution("plane", {"ray": ray, "plane": plane}, result, w.done())
+
+
+def conclude(w: Working, ray: Ray, plane: Plane, result: PlaneResult) -> None:
+    """The side the line crosses from, and whether the ray itself gets there."""
+    n, v = plane.normal, ray.direction
+    found = result.crossings
+    if found.line is not Line.MEETS:
+        status = "contained" if found.line is Line.LIES_IN else "parallel"
+        w.step(f"plane-{status}", eq(Dot(N, V), Dot(n, v), 0))
+        return
+    (c,) = found.items
+    side = "front" if c.event is Event.FRONT else "behind"
+    # the side is the line's; the ray itself reaches the plane only when t ≥ 0
+    w.step(f"plane-side-{side}" if c.ahead else f"plane-line-side-{side}", n_dot_v=result.n_dot_v)
+    w.step(_WHERE[c.where], t=c.t)
 
 
 class PlaneFloats:

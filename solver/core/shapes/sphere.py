@@ -18,7 +18,7 @@ from ..crossings import Crossings, Event, Line, Start, crossing
 from ..entities import Ray, real, vector
 from ..exact import sign, simplest, simplest_vec
 from ..raylines import point_at
-from ..results import Solution, SphereResult
+from ..results import SphereResult
 from ..vector import Scalar, Vec3
 from ..working import Squared, Terms, eq
 
@@ -90,22 +90,8 @@ class Sphere:
         """The outward unit normal (P − C)/r."""
         return simplest_vec((point - self.centre) / self.radius)
 
-    def solve(self, ray: Ray) -> Solution:
-        from .sphere_working import solve_sphere
-
-        return solve_sphere(ray, self)
-
     def result(self, ray: Ray, found: Crossings | None = None) -> SphereResult:
         return SphereResult(found or self.crossings(ray))
-
-    def conclude(self, w, ray: Ray, result: SphereResult) -> None:
-        """Which point the ray meets first, or that it meets none."""
-        from .sphere_working import first_step
-
-        if not result.roots:
-            w.step("sphere-misses")
-        else:
-            first_step(w, ray, result.crossings)
 
     # --- float64 and bounded ------------------------------------------------------------
 

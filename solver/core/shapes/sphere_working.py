@@ -90,7 +90,7 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
         *(eq(T, x.t) for x in found.items),
     )
     w.step("sphere-points", *(evaluated_point(ray, x.t) for x in found.items))
-    sphere.conclude(w, ray, result)
+    conclude(w, ray, sphere, result)
     return Solution("sphere", problem, result, w.done())
 
 
@@ -112,3 +112,11 @@ def first_step(w: Working, ray: Ray, found: Crossings) -> None:
         w.step("sphere-starts-inside", start=ray.origin, point=first.point, t=first.t)
     else:
         w.step("sphere-first", start=ray.origin, point=first.point, t=first.t)
+
+
+def conclude(w: Working, ray: Ray, sphere: Sphere, result: SphereResult) -> None:
+    """Which point the ray meets first, or that it meets none."""
+    if not result.roots:
+        w.step("sphere-misses")
+    else:
+        first_step(w, ray, result.crossings)

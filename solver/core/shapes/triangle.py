@@ -86,17 +86,11 @@ class Triangle:
         """The unit normal (the same everywhere on the triangle)."""
         return unit_vec(self.normal)
 
-    def solve(self, ray: Ray) -> Solution:
-        return solve_triangle(ray, self)
-
     def result(self, ray: Ray, found: Crossings | None = None) -> TriangleResult:
         nv = self.normal.dot(ray.direction)
         if found is None:
             return TriangleResult(self.crossings(ray), simplest(nv))
         return TriangleResult(found, sp.Float(float(nv), 17))
-
-    def conclude(self, w, ray: Ray, result: TriangleResult) -> None:
-        fate_step(w, ray, result.crossings)
 
     def floats(self):
         from .triangle_floats import TriangleFloats
@@ -158,5 +152,10 @@ def solve_triangle(ray: Ray, tri: Triangle) -> Solution:
     inside = found.line is Line.MEETS
     w.step("triangle-inside" if inside else "triangle-outside", *lines, point=point)
     result = TriangleResult(found, nv, point)
-    tri.conclude(w, ray, result)
+    conclude(w, ray, tri, result)
     return Solution("triangle", problem, result, w.done())
+
+
+def conclude(w: Working, ray: Ray, shape: Triangle, result: TriangleResult) -> None:
+    """What the ray itself does (the end of the working, and all a float mode says)."""
+    fate_step(w, ray, result.crossings)

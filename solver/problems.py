@@ -1,0 +1,86 @@
+"""The kinds of problem, in one table: a ray and a shape (each shape of the registry), a ray
+reflected off a shape, light along a direction reflected off a mirror, and a sphere's normal
+at a point. Each kind says which family it is and how it is solved exactly; the API reads
+text into it and the modes choose its arithmetic from the family, never from the name."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import Enum
+from typing import Any
+
+from . import core, registry
+from .errors import RaysolveError
+
+
+class Family(Enum):
+    SHAPE = "a ray and a shape"
+    REFLECT_OFF = "a ray reflected off a shape"
+    REFLECT = "light reflected off a mirror"
+    NORMAL = "the normal to a sphere"
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A kind of problem: its name (the Solution's ``kind``), its family, its exact solver,
+    and the title of its working (which may depend on the problem)."""
+
+    name: str
+    family: Family
+    exact: Callable[[dict[str, Any]], core.Solution]
+    title: Callable[[dict[str, Any]], str]
+
+
+def _shape(problem: dict) -> core.Solution:
+    return registry.solve(problem["ray"], registry.shape_in(problem))
+
+
+def _reflect_off(problem: dict) -> core.Solution:
+    ray, shape = problem["ray"], registry.shape_in(problem)
+    return core.reflect_off(ray, shape, registry.solve(ray, shape))
+
+
+def _reflect(problem: dict) -> core.Solution:
+    """Off the mirror plane when there is one, else off its normal."""
+    if problem.get("mirror") is not None:
+        return core.reflect_direction(problem["direction"], mirror=problem["mirror"])
+    return core.reflect_direction(problem["direction"], normal=problem["normal"])
+
+
+def _normal(problem: dict) -> core.Solution:
+    return core.sphere_normal(problem["sphere"], problem["point"])
+
+
+def _named(name: str) -> Callable[[dict], str]:
+    return lambda problem: name
+
+
+KINDS: dict[str, Problem] = {
+    **{k: Problem(k, Family.SHAPE, _shape, _named(k)) for k in registry.SHAPES},
+    **{
+        f"reflect-{k}": Problem(
+            f"reflect-{k}", Family.REFLECT_OFF, _reflect_off, _named(f"reflect-{k}")
+        )
+        for k in registry.SHAPES
+    },
+    "reflect": Problem(
+        "reflect",
+        Family.REFLECT,
+        _reflect,
+        lambda p: "reflect" if p.get("mirror") is not None else "reflect-normal",
+    ),
+    "normal": Problem("normal", Family.NORMAL, _normal, _named("normal")),
+}
+
+
+def of(kind: str) -> Problem:
+    try:
+        return KINDS[kind]
+    except KeyError:
+        raise RaysolveError(f"unknown kind of problem {kind!r}") from None
+
+
+def solve_exact(kind: str, problem: dict[str, Any]) -> core.Solution:
+    """The exact Solution of a problem of ``kind`` (entities, as in ``Solution.problem``)."""
+    return of(kind).exact(problem)

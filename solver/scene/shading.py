@@ -1,0 +1,126 @@
+"""Shading a matte surface for the one tracer: ambient light plus each light in front of the
+surface that a shadow ray reaches unblocked, Lambert's cos θ = n·L (the rule for a light at
+the hit point itself is the tracer's: it lights nothing). Written over the arithmetic, as the
+tracer is; :class:`Shading` is the part of :class:`~solver.scene.tracer.Tracer` that does it.
+"""
+
+# ruff: noqa: E741 - O and D are origins and directions
+from __future__ import annotations
+
+import numpy as np
+
+from . import effects as fx
+from .records import Batch, Shadow
+
+
+class Shading:
+    """The tracer's matte surfaces: shading, shadow rays, and every effect at every hit."""
+
+    def _matte(self, b: Batch, P, N, k: int, part, image) -> list[Batch]:
+        ar, mat = self.ar, self.scene.primitives[k].material
+        albedo = ar.colour(mat.colour, len(b))
+        colour = albedo * self._shade(b, P, N, k, part) if self.lit else albedo
+        np.add.at(image, b.pix, b.W * colour)
+        if self.records is not None:
+            for j, i in enumerate(b.seg):
+                self._set(i, effect="matte", colour=tuple(colour[j]))
+        return []
+
+    def _shade(self, b: Batch, P, N, k: int, part) -> np.ndarray:
+        """ambient + Σ lit lights' colour × intensity × cos θ, per ray (n, 3)."""
+        ar, n = self.ar, len(b)
+        side = ar.sign(ar.dot(N, b.D))
+        self._unsure(b, side == 2, "side")
+        nf = ar.flip(side > 0, N)
+        if self.records is not None:
+            for j, i in enumerate(b.seg):
+                self._set(i, flipped=bool(side[j] > 0))
+        total = ar.colour([self.scene.ambient] * 3, n)
+        cast = np.zeros(n, bool)
+        for light in self.scene.lights:
+            L = ar.towards(light.position, P)
+            near = ar.sign(ar.dot(L, L))
+            self._unsure(b, near == 2, "light-at-point")
+            at_point = near == 0  # the light is at the point itself: it has no direction there
+            cos, _ = ar.cosine(nf, ar.vwhere(at_point, nf, L))
+            s_cos = ar.sign(cos)
+            self._unsure(b, (s_cos == 2) & ~at_point, "light-front")
+            cast = (s_cos == 1) & ~at_point
+            self.counts[fx.SHADOW] += int(cast.sum())
+            blocked, blocker, s_at, rows = self._blocked(b, P, L, k, part, cast)
+            lit = cast & ~blocked
+            self.counts[fx.LAMBERT] += int(lit.sum())
+            value = ar.value(cos)
+            add = ar.colour(light.colour, n) * light_scale(ar, light)
+            total = total + np.where(lit[:, None], add * _col(value), 0)
+            if self.records is not None:
+                for j, i in enumerate(b.seg):
+                    self.records[i].shadows.append(
+                        Shadow(
+                            light,
+                            value[j] if not at_point[j] else None,
+                            blocker[j],
+                            s_at[j],
+                            bool(cast[j]),
+                            rows[j],
+                            bool(at_point[j]),
+                        )
+                    )
+        return total
+
+    def _blocked(self, b: Batch, P, L, k: int, part, cast):
+        """Which shadow rays P + sL (0 < s < 1) meet an object; the first blocker and its s."""
+        ar, n = self.ar, len(b)
+        blocked = np.zeros(n, bool)
+        blocker, s_at = [None] * n, [None] * n
+        rows: list[list] = [[] for _ in range(n)]
+        idx = np.flatnonzero(cast)
+        if not len(idx):
+            return blocked, blocker, s_at, rows
+        Ps, Ls, parts = P[idx], L[idx], part[idx]
+        best = ar.none(len(idx))
+        for j, form in enumerate(self.forms):
+            self.counts["intersection"] += len(idx)
+            s, _, extra = ar.ahead(form, Ps, Ls, np.full(len(idx), k == j), parts)
+            below, unsure = ar.below(s, 1)
+            if self.mode == "adaptive":
+                unsure = unsure | extra[0]
+            elif extra is not None and self.records is not None:
+                for r, found in zip(idx, extra, strict=True):
+                    rows[r].append((self.scene.primitives[j], found))
+            self._unsure(b[idx], unsure, "shadow")
+            first = below & ar.less(s, best)
+            best = ar.where(first, s, best)
+            if self.records is not None:
+                for r, f in zip(idx, first, strict=True):
+                    if f:
+                        blocker[r] = self.scene.primitives[j]
+            blocked[idx] |= below
+        if self.records is not None:
+            for r, v in zip(idx, ar.value(best), strict=True):
+                s_at[r] = v if blocker[r] is not None else None
+        return blocked, blocker, s_at, rows
+
+    def _every_effect(self, b: Batch, P, N, kind: str) -> None:
+        """A tracer that does not look at its scene computes every effect at every hit (the
+        benchmark's comparison): what this material does not use is computed and dropped."""
+        ar = self.ar
+        if kind != "matte" and self.scene.lights:
+            self._shade(b, P, N, -1, ar.no_part(len(b)))
+        if kind != "mirror":
+            ar.reflect(b.D, N)
+            self.counts[fx.REFLECTION] += len(b)
+        if kind != "glass":
+            ar.refract(b.D, N, 1.5, "schlick")
+            self.counts[fx.REFRACTION] += len(b)
+            self.counts[fx.FRESNEL] += len(b)
+
+
+def light_scale(ar, light):
+    return light.intensity if ar.name == "exact" else float(light.intensity)
+
+
+def _col(values) -> np.ndarray:
+    return np.asarray(values, dtype=object if np.asarray(values).dtype == object else float)[
+        :, None
+    ]
