@@ -136,7 +136,9 @@ def solve_triangle(ray: Ray, tri: Triangle) -> Solution:
     problem = {"ray": ray, "triangle": tri}
     if found.line in (Line.PARALLEL, Line.LIES_IN):
         w.step("triangle-parallel", eq(Dot(N, V), Dot(n, ray.direction), 0))
-        return Solution("triangle", problem, TriangleResult(found, nv), w.done())
+        result = TriangleResult(found, nv)
+        conclude(w, ray, tri, result)
+        return Solution("triangle", problem, result, w.done())
     num = simplest(n.dot(tri.a - ray.origin))
     t = simplest(num / nv)
     point = point_at(ray, t)
