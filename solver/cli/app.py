@@ -7,7 +7,7 @@ from typing import Annotated
 import typer
 
 from .. import __version__
-from . import bench, check, exercise, generate, practice, solve, trace
+from . import bench, check, exercise, generate, practice, question, solve, trace
 from .common import state
 
 app = typer.Typer(
@@ -40,6 +40,7 @@ def _main(
 
 
 solve.register(app)
+question.register(app)
 app.add_typer(exercise.app, name="exercise")
 check.register(app)
 generate.register(app)

@@ -11,14 +11,14 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import wraps
-from typing import Annotated, Any, get_type_hints
+from typing import Annotated, Any, Protocol, get_type_hints
 
 import typer
 
 from ..core.results import Solution
 from ..errors import RaysolveError
 from ..fileout import refuse_existing
-from .common import JsonOpt, PlainOpt, console, print_json
+from .common import JsonOpt, PlainOpt, console, err_console, print_json
 
 
 class Mode(StrEnum):
@@ -136,6 +136,24 @@ class Output:
     no_diagrams: bool = False
 
 
+class Note(Protocol):
+    """A line said before the solution (how a pasted question was read), and its JSON fields."""
+
+    def line(self, plain: bool) -> str: ...
+
+    def fields(self) -> dict[str, Any]: ...
+
+
+def _say(note: Note | None, out: Output, stderr: bool = False, gap: bool = True) -> None:
+    """The note's one line (never wrapped) and a blank line: on stdout, or on stderr when
+    stdout is a document."""
+    if note is not None:
+        target = err_console() if stderr else console(out.plain)
+        target.print(note.line(out.plain), markup=False, soft_wrap=True)
+        if gap and not stderr:
+            target.print()
+
+
 def in_mode(solution: Solution, mode: Mode) -> Solution:
     """The same problem solved in ``mode`` (the exact solution is already at hand)."""
     if mode == Mode.exact:
@@ -158,8 +176,9 @@ def _refuse(out: Output) -> None:
     refuse_existing(out.plot, out.output, force=out.force)
 
 
-def finish(solution: Solution, out: Output) -> None:
-    """Print, check, draw or write the solved problem as the options ask."""
+def finish(solution: Solution, out: Output, note: Note | None = None) -> None:
+    """Print, check, draw or write the solved problem as the options ask (``note``: a line
+    said first, or fields added to the JSON)."""
     _refuse(out)
     verdict = _verdict(solution, out) if out.check is not None else None  # may refuse the answer
     if out.plot is not None:
@@ -167,7 +186,7 @@ def finish(solution: Solution, out: Output) -> None:
 
         save_plot(solution, out.plot, out.force)
     if verdict is not None:
-        _show_verdict(verdict, out)
+        _show_verdict(verdict, out, note)
         return
     if out.format is not None:
         from ..render.documents import emit_solution
@@ -175,6 +194,7 @@ def finish(solution: Solution, out: Output) -> None:
         text = emit_solution(
             solution, out.format.value, out.output, out.force, diagrams=not out.no_diagrams
         )
+        _say(note, out, stderr=text is not None, gap=False)
         if text is not None:
             typer.echo(text, nl=False)
         return
@@ -186,10 +206,11 @@ def finish(solution: Solution, out: Output) -> None:
             from ..numeric.modes import mode_info
 
             data["mode"] = mode_info(solution)
-        print_json(data)
+        print_json({**data, **(note.fields() if note else {})})
         return
     from ..render.terminal import DerivationView
 
+    _say(note, out)
     console(out.plain).print(DerivationView(solution.derivation, plain=out.plain))
 
 
@@ -207,14 +228,15 @@ def _verdict(solution: Solution, out: Output):
         raise
 
 
-def _show_verdict(verdict, out: Output) -> None:
+def _show_verdict(verdict, out: Output, note: Note | None = None) -> None:
     """The verdict, and exit code 0 when right, 1 when wrong."""
     from ..check.jsonout import verdict_json
     from ..render.verdict import VerdictView
 
     if out.json:
-        print_json(verdict_json(verdict))
+        print_json({**verdict_json(verdict), **(note.fields() if note else {})})
     else:
+        _say(note, out)
         console(out.plain).print(VerdictView(verdict, plain=out.plain))
     if not verdict.correct:
         raise typer.Exit(1)

@@ -349,7 +349,7 @@ class Parser(Mistakes, Operators):
         if name in VARIABLES or all(c in VARIABLES for c in name):
             allowed = ", ".join(self.variables) if self.variables else "no variables"
             raise self.error(
-                f"'{name}' is not allowed in {self.what}",
+                f"'{self.source(tok)}' is not allowed in {self.what}",
                 tok,
                 self.hint or f"this may contain {allowed}",
             )

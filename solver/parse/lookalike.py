@@ -38,6 +38,8 @@ CONFUSABLES = {
     "Ζ": "Z",
     "ⅹ": "x",  # small roman numeral ten
 }
+#: X, Y, Z in capitals (as a problem sheet or a PDF may print them) are the axes x, y, z
+CAPITAL_AXES = {"X": "x", "Y": "y", "Z": "z"}
 QUOTES = "'\"`\u2018\u2019\u201a\u201b\u201c\u201d\u201e\u00b4\u2032\u2033"
 VULGAR = "¼½¾⅐⅑⅒⅓⅔⅕⅖⅗⅘⅙⅚⅛⅜⅝⅞"
 NOT_NUMBERS = {"nan", "inf", "infinity", "infty", "oo"}

@@ -9,13 +9,14 @@ length, digits in a number, and bracket depth.
 
 from __future__ import annotations
 
+import re
 import unicodedata
 from dataclasses import dataclass
 
 import sympy as sp
 
 from ..errors import LimitError, ParseError
-from .lookalike import explain_char
+from .lookalike import CAPITAL_AXES, explain_char
 
 MAX_LENGTH = 1000
 MAX_DIGITS = 40
@@ -29,6 +30,7 @@ DIVIDE = "/\u00f7\u2215"  # / ÷ ∕
 SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
 SUPERSCRIPTS = {c: i for i, c in enumerate("⁰¹²³⁴⁵⁶⁷⁸⁹")}
 OPENERS = {"(": ")", "[": "]", "{": "}"}
+_SPACED_DOT = re.compile(r"(?<![\d.·⋅∙])(\d+)(?: +[·⋅∙] *| *[·⋅∙] +)(?=\d+(?![\d.·⋅∙]))")
 CLOSERS = {v: k for k, v in OPENERS.items()}
 
 
@@ -219,7 +221,7 @@ class _Lexer:
         ):
             self.i += 1
         name = "".join(c for c in text[start : self.i] if not unicodedata.combining(c))
-        self.add("name", name, start, self.i)
+        self.add("name", CAPITAL_AXES.get(name, name), start, self.i)
 
     def relation(self, start: int) -> None:
         """``<``, ``>``, ``≤``, ``≥``, ``<=``, ``>=`` (only a ray's ``t ≥ 0`` uses them)."""
@@ -253,11 +255,15 @@ class _Lexer:
             if k < len(self.text) and self.text[k] in "." + DOTS:
                 return  # 2 · 3.5 can only be a product
             a, b = prev.text, self.text[j:k]
-            raise self.error(
-                f"'{self.text[prev.pos : k]}' is ambiguous: a decimal or a product?",
-                at,
+            hint = (
                 f"write {a}.{b} (or {a}·{b} with no spaces) for a decimal, "
-                f"or {a} × {b} for a product",
+                f"or {a} × {b} for a product"
+            )
+            fixed, count = _SPACED_DOT.subn(r"\1.", self.text)
+            if count > 1 and not re.search(r"\d\.\d+\.\d", fixed):  # (−1, 0 · 5, −0 · 5)
+                hint += f"; with decimals throughout, type {fixed.strip()}"
+            raise self.error(
+                f"'{self.text[prev.pos : k]}' is ambiguous: a decimal or a product?", at, hint
             )
 
     def open(self, start: int) -> None:

@@ -1,0 +1,52 @@
+"""``raysolve solve "QUESTION"``: a question pasted as printed, read and solved as the matching
+command would solve it, with the same options (``with_output``) and the same output path."""
+
+from __future__ import annotations
+
+import sys
+from typing import Annotated
+
+import typer
+
+from ..api import solve_text
+from ..errors import RaysolveError
+from ..parse.question import MAX_LENGTH, read_question
+from ..parse.question.messages import say
+from ..render.reading import ReadingNote
+from .common import friendly
+from .options import Mode, Output, finish, in_mode, with_output
+
+EXAMPLE = (
+    "Example: raysolve solve 'Find where the ray P = (−3, 0, 0) + t·(1, 1, 0) meets the "
+    "sphere x² + y² + z² = 5.'   (or: pbpaste | raysolve solve -)"
+)
+QuestionArg = Annotated[
+    str,
+    typer.Argument(
+        metavar="QUESTION",
+        help="The question as printed, in quotes; - reads it from standard input.",
+        show_default=False,
+    ),
+]
+
+
+def register(app: typer.Typer) -> None:
+    @app.command(epilog=EXAMPLE)
+    @friendly
+    @with_output()
+    def solve(question: QuestionArg, out: Output) -> None:
+        """Read a question as printed (pasted from the notes or a sheet) and solve it (§1.1–1.4).
+
+        Says in one line how it read the question, then solves it as plane, box, sphere,
+        reflect or normal would.
+        """
+        reading = read_question(_text(question))
+        if reading.exact_only and out.mode != Mode.exact:
+            raise RaysolveError(say("mode"))
+        solution = solve_text(reading.kind, **reading.inputs)
+        finish(in_mode(solution, out.mode), out, ReadingNote(reading))
+
+
+def _text(question: str) -> str:
+    """The question, or standard input for '-' (read no further than the longest question)."""
+    return sys.stdin.read(MAX_LENGTH + 1) if question == "-" else question

@@ -1,0 +1,81 @@
+"""A question as printed — pasted from the notes or a problem sheet — read into the inputs of one
+of raysolve's problems: :func:`read_question` returns a :class:`Reading` (which problem, and the
+text of each input for the project's parser), or raises :class:`QuestionError` naming what it
+found and what is missing.
+
+Nothing is evaluated: the text is cleaned of what a PDF leaves in it (:mod:`.clean`), split into
+runs of maths (:mod:`.scan`), each run read by the project's own parsers (:mod:`.found`), and
+the problem chosen from one table of kinds (:mod:`.kinds`, :mod:`.choose`).
+"""
+
+from __future__ import annotations
+
+import re
+
+from ...core.vector import Vec3
+from ...errors import LimitError
+from .choose import choose
+from .clean import clean
+from .found import Found, classify, corners, gap_words
+from .kinds import KINDS, Kind, QuestionError, Reading
+from .messages import say
+from .scan import Piece, scan, words
+
+__all__ = ["KINDS", "MAX_LENGTH", "Kind", "QuestionError", "Reading", "clean", "read_question"]
+
+#: the longest question read (the notes' longest worked example is about 1,500 characters)
+MAX_LENGTH = 6000
+
+_ORIGIN_PHRASES = (
+    (r"\b(?:centred|centered|centre|center)(?: is)?(?: at)? the origin\b", "centre"),
+    (r"\b(?:starts?|starting|from|leaves|through)(?: at)? the origin\b", "origin"),
+)
+
+
+def read_question(text: str) -> Reading:
+    """What the question asks, and the text of each input for the solver."""
+    if len(text) > MAX_LENGTH:
+        raise LimitError(say("too-long", length=len(text), limit=MAX_LENGTH))
+    cleaned = clean(text)
+    if not cleaned:
+        raise QuestionError(say("empty"))
+    return choose(gather(cleaned), set(words(cleaned)))
+
+
+def gather(text: str) -> list[Found]:
+    """Every piece of maths in the cleaned question, read; pieces that belong together (the six
+    faces of a box split by 'and', a box's two corners) joined first."""
+    pieces = scan(text)
+    found: list[Found] = []
+    k = 0
+    while k < len(pieces):
+        current = classify(pieces[k])
+        while k + 1 < len(pieces):
+            joined = _join(text, current, pieces[k + 1])
+            if joined is None:
+                break
+            current, k = joined, k + 1
+        found.append(current)
+        k += 1
+    for pattern, role in _ORIGIN_PHRASES:
+        for m in re.finditer(pattern, text, re.IGNORECASE):
+            piece = Piece("the origin", m.start(), m.end())
+            found.append(Found("vector", "(0, 0, 0)", Vec3(0, 0, 0), role, piece))
+    return found
+
+
+def _join(text: str, current: Found, nxt: Piece) -> Found | None:
+    """``current`` and the next piece as one, when together they read as a ray or a box."""
+    piece = current.piece
+    assert piece is not None
+    gap = gap_words(text, piece, nxt)
+    if nxt.label or gap not in ((), ("and",), ("to",)):
+        return None
+    if "=" in piece.text and "=" in nxt.text and gap != ("to",):
+        joined = classify(piece.joined(nxt))
+        return joined if joined.what in ("ray", "box") else None
+    vectors = current.what == "vector" and classify(nxt).what == "vector"
+    if vectors and (current.named == "box" or current.role == "corner"):
+        box = corners(piece, nxt)
+        return box if box.what == "box" else None
+    return None

@@ -1,0 +1,103 @@
+"""From what a question holds to what it asks: the first kind in :data:`kinds.KINDS` whose
+roles are all filled — or one line naming what was found and what is missing."""
+
+from __future__ import annotations
+
+from collections.abc import Set
+
+from ...words import wording
+from .found import Found
+from .kinds import KINDS, OBJECTS, Given, Kind, QuestionError, Reading, candidates
+from .messages import describe, error_text, joined, missing_words, say
+
+_ORDER = ("ray", "plane", "box", "sphere", "direction", "point", "normal")
+_USEFUL = ("ray", *OBJECTS)
+
+
+def choose(found: list[Found], text_words: Set[str]) -> Reading:
+    """The reading of a question whose pieces are ``found`` and whose words are ``text_words``."""
+    offers = candidates(found)
+    ready = [k for k in KINDS if all(offers[role] for role, _ in k.needs)]
+    asked = [k for k in ready if k.asks & text_words]
+    plain = [k for k in ready if not k.asks]
+    kind = asked[0] if asked else _one_object(plain, offers) if plain else None
+    if kind is None:
+        raise QuestionError(_why_not(found, offers, text_words))
+    return _reading(kind, offers)
+
+
+def _object(kind: Kind) -> str:
+    return next(role for role, _ in kind.needs if role in OBJECTS)
+
+
+def _one_object(kinds: list[Kind], offers: dict[str, list[Given]]) -> Kind:
+    """Of a ray's possible objects, the one the question names ('the sphere x² + …')."""
+    if len(kinds) == 1:
+        return kinds[0]
+    named = [k for k in kinds if any(_named(g, _object(k)) for g in offers[_object(k)])]
+    if len(named) == 1:
+        return named[0]
+    first, second = (offers[_object(k)][0].sources[0] for k in (named or kinds)[:2])
+    raise QuestionError(say("objects", first=describe(first), second=describe(second)))
+
+
+def _named(given: Given, name: str) -> bool:
+    return any(f.named == name for f in given.sources)
+
+
+def _reading(kind: Kind, offers: dict[str, list[Given]]) -> Reading:
+    inputs, values = {}, {}
+    for role, name in kind.needs:
+        given = offers[role]
+        if len(given) > 1:
+            what = "ray" if role == "ray-direction" else role
+            first, second = (describe(g.sources[0]) for g in given[:2])
+            raise QuestionError(say("two", what=what, first=first, second=second))
+        inputs[name], values[name] = given[0].text, given[0].value
+    return Reading(kind.key, kind.solve, inputs, values, kind.exact_only)
+
+
+def _why_not(found: list[Found], offers: dict[str, list[Given]], text_words: Set[str]) -> str:
+    """'found a ray (…) but no plane, box or sphere', or why a piece could not be read."""
+    lacking = {k: [r for r, _ in k.needs if not offers[r]] for k in KINDS}
+    for k in KINDS:
+        if k.asks and not k.asks & text_words:
+            lacking[k].append("asks")
+    fewest = min(len(v) for v in lacking.values())
+    best = [k for k in KINDS if len(lacking[k]) == fewest]
+    best = [k for k in best if k.asks & text_words] or [k for k in best if not k.asks] or best
+    roles = {"ray" if r == "ray-direction" else r for k in best for r in lacking[k]}
+    missing = [r for r in _ORDER if r in roles]
+    shown = _found_list(found)
+    unread = next((f for f in found if f.what == "unread" and f.role in missing), None)
+    if unread is not None:
+        values = {"what": unread.role, "text": unread.source, "error": error_text(unread.error)}
+        if not shown:
+            return say("unread-alone", **values)
+        return say("unread", found=joined(shown), **values)
+    if not shown:
+        return say("nothing")
+    if not missing:  # everything is there but the words that say what to find
+        asks = list(dict.fromkeys(wording()["question-asks"][k.key] for k in best))
+        return say("unasked", found=joined(shown), asks=joined(asks, "or"))
+    if missing == ["ray"]:
+        missing = [_ray_gap(found)]
+    return say("missing", found=joined(shown), missing=missing_words(missing))
+
+
+def _ray_gap(found: list[Found]) -> str:
+    roles = {f.role for f in found if f.what == "vector"}
+    if "origin" in roles and "direction" not in roles:
+        return "ray-direction"
+    if "direction" in roles and "origin" not in roles:
+        return "ray-start"
+    return "ray"
+
+
+def _found_list(found: list[Found]) -> list[str]:
+    out: list[str] = []
+    for f in found:
+        useful = f.what in _USEFUL or (f.what == "vector" and f.role) or f.role == "radius"
+        if useful and f.what != "unread" and describe(f) not in out:
+            out.append(describe(f))
+    return out

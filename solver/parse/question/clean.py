@@ -1,0 +1,64 @@
+"""A pasted question made plain: what text copied from a PDF or a web page carries that the
+expression parser should never have to know about.
+
+Arrows and hats over letters (P⃗ is P and U+20D7), ligatures (ﬁ), mathematical italic letters
+(𝑥), odd spaces and invisible characters, every kind of minus sign, line breaks (and words
+hyphenated across them), the PDF's spaced decimal dot (``0 · 5`` is 0·5) and superscripts lost in
+the copy (``x2 + y2 + z2``). Nothing here reads the maths: it only tidies characters.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+
+from ..lookalike import invisible
+from ..tokens import DOTS, MINUS
+
+#: blocks whose characters mean what NFKC makes of them: ligatures, mathematical
+#: alphanumerics (𝑥, 𝐏, 𝟓) and fullwidth forms (ｘ, ５)
+_COMPAT = ((0xFB00, 0xFB06), (0x1D400, 0x1D7FF), (0xFF01, 0xFF5E))
+_BRACKETS = {"⟨": "(", "⟩": ")", "〈": "(", "〉": ")", "∗": "*"}
+_HYPHENATED = re.compile(r"([A-Za-z]{2})-[ \t]*\n\s*([a-z])")
+_SPACED_DOT = re.compile(r"(\d) *· *(?=\d)")
+_LOST_SQUARE = re.compile(r"(?<![A-Za-z])([xyzXYZ])2(?![\d.·A-Za-z(])")
+_LOST_SQUARE_BRACKET = re.compile(r"\)2(?=\s*[-+=])")
+_DOMAIN = re.compile(
+    r"[,;]?\s*(?:(?:where|for|with)\s+)?\bt\s*(?:∈|\bin\b|≥|>=|>)\s*(?:ℝ|\bR\b|\breals?\b|0\b)",
+    re.IGNORECASE,
+)
+
+
+def _compat(c: str) -> bool:
+    code = ord(c)
+    return any(lo <= code <= hi for lo, hi in _COMPAT)
+
+
+def _char(c: str) -> str:
+    """One character as plain text ('' for one that shows nothing)."""
+    if c in "\n\r\t":
+        return "\n" if c != "\t" else " "
+    if unicodedata.combining(c):  # the arrow of P⃗, the hat of n̂
+        return ""
+    if c.isspace():
+        return " "
+    if invisible(c):  # zero-width spaces, soft hyphens, byte-order marks
+        return ""
+    if _compat(c):
+        return unicodedata.normalize("NFKC", c)
+    if c in MINUS:
+        return "-"
+    if c in DOTS:
+        return "·"
+    return _BRACKETS.get(c, c)
+
+
+def clean(text: str) -> str:
+    """``text`` on one line with plain characters, the notes' maths typography kept (·, ², √)."""
+    text = "".join(_char(c) for c in text)
+    text = _HYPHENATED.sub(r"\1\2", text)
+    text = " ".join(text.split())
+    text = _SPACED_DOT.sub(r"\1·", text)
+    if _LOST_SQUARE.search(text):
+        text = _LOST_SQUARE_BRACKET.sub(")²", _LOST_SQUARE.sub(r"\1²", text))
+    return _DOMAIN.sub("", text)

@@ -1,0 +1,155 @@
+"""What each piece of maths in a question is (a ray, a plane, a vector …) and what the words
+around it make of it (a direction, a light source, a centre, a radius).
+
+Each piece is handed whole to the project's parser (:func:`parse_ray`, :func:`parse_plane` …);
+the first that reads it decides what it is. The shapes a ray can meet are one table,
+:data:`SHAPES`: a new shape is one entry there.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from functools import cache
+
+from ...errors import RaysolveError
+from ..objects import parse_box, parse_number, parse_plane, parse_ray, parse_sphere, parse_vector
+from .scan import Piece, words
+
+
+@dataclass(frozen=True)
+class Shape:
+    """A shape a ray can meet: its name (the role and the solver's field), its parser, and the
+    words a question names it by."""
+
+    name: str
+    parse: Callable[[str], object]
+    nouns: frozenset[str]
+    equations: int = 1  # how many equations its text has (a box: its six faces)
+
+
+SHAPES: tuple[Shape, ...] = (
+    Shape("box", parse_box, frozenset({"box", "cube", "cuboid", "planes", "faces"}), equations=6),
+    Shape("plane", parse_plane, frozenset({"plane", "mirror"})),
+    Shape("sphere", parse_sphere, frozenset({"sphere", "ball", "globe"})),
+)
+RAY_NOUNS = frozenset({"ray", "beam", "line", "light"})
+
+#: words before a vector that say what it is; 'at' and 'point' are weak (see :func:`role_of`)
+VECTOR_CUES = {
+    **dict.fromkeys(("direction", "directions", "along", "travelling", "traveling"), "direction"),
+    **dict.fromkeys(("travels", "moving", "moves", "heading", "parallel"), "direction"),
+    **dict.fromkeys(("source", "start", "starts", "starting", "origin", "from"), "origin"),
+    **dict.fromkeys(("through", "leaves", "emitted", "fired", "passes", "passing"), "origin"),
+    **dict.fromkeys(("centre", "center", "centred", "centered"), "centre"),
+    **dict.fromkeys(("corner", "corners", "vertices", "opposite"), "corner"),
+    **dict.fromkeys(("normal", "perpendicular"), "normal"),
+    **dict.fromkeys(("point", "at", "surface"), "point"),
+}
+LABEL_ROLES = {"v": "direction", "d": "direction", "n": "normal", "c": "centre", "p0": "origin"}
+_REACH = 6  # how many words back a cue may stand
+_T = re.compile(r"(?<![A-Za-z])t(?![A-Za-z])")
+
+
+@dataclass(frozen=True)
+class Found:
+    """A piece read: ``what`` it is ('ray', a shape's name, 'vector', 'number' or 'unread'),
+    its ``role`` (for a vector or number), the text handed to the parser and the value read."""
+
+    what: str
+    text: str
+    value: object = None
+    role: str = ""
+    piece: Piece | None = None
+    error: RaysolveError | None = None
+    named: str = ""  # the object the words before it name ('sphere' …), if any
+
+    @property
+    def source(self) -> str:
+        """The maths as it stands in the question (after cleaning)."""
+        return self.piece.text if self.piece is not None else self.text
+
+
+def shape(name: str) -> Shape:
+    return next(s for s in SHAPES if s.name == name)
+
+
+def named_object(lead: Iterable[str]) -> str:
+    """The object the last naming word before a piece names: 'ray', a shape's name, or ''."""
+    for word in reversed(tuple(lead)):
+        if word in RAY_NOUNS:
+            return "ray"
+        for s in SHAPES:
+            if word in s.nouns:
+                return s.name
+    return ""
+
+
+def role_of(piece: Piece) -> str:
+    """A vector's role from the words just before it: 'a light source at (5, 1, 1)' is where
+    the ray starts, 'the direction v = …' is its direction, 'centred at' a centre, 'at' a point.
+    The label (v, n, C, P₀) decides when the words say no more than 'at' or 'point'."""
+    lead = piece.lead[-_REACH:]
+    by_label = LABEL_ROLES.get(piece.label.lower().replace("₀", "0"), "")
+    for k in range(len(lead) - 1, -1, -1):
+        role = VECTOR_CUES.get(lead[k])
+        if role == "point":  # 'source at', 'centred at', 'starts at the point'
+            for word in lead[max(0, k - 3) : k]:
+                if VECTOR_CUES.get(word) in ("origin", "centre"):
+                    return VECTOR_CUES[word]
+            return by_label or role
+        if role is not None:
+            return role
+    return by_label
+
+
+def _attempt(what: str, parse: Callable[[str], object], piece: Piece, text: str) -> Found:
+    try:
+        value = parse(text)
+    except RaysolveError as err:
+        return Found("unread", text, piece=piece, error=err, role=what)
+    return Found(what, text, value, piece=piece)
+
+
+@cache
+def classify(piece: Piece) -> Found:
+    """Read one piece with the first parser that takes it; the named shape is tried first."""
+    text = piece.text
+    named = named_object(piece.lead)
+    tries: list[tuple[str, Callable[[str], object]]] = []
+    if _T.search(text):
+        tries.append(("ray", parse_ray))
+    elif text[0] in "([" and "=" not in text:
+        tries.append(("vector", parse_vector))
+    if "=" in text or any(c in text for c in "≤≥<>"):
+        several = text.count("=") > 1 or any(c in text for c in "≤≥<>")
+        shapes = sorted(SHAPES, key=lambda s: (s.name != named, (s.equations > 1) != several))
+        tries += [(s.name, s.parse) for s in shapes]
+    elif not tries:  # no '=': 'the plane x + 2y' lacks it, '5' after 'radius' is a number
+        tries += [(s.name, s.parse) for s in SHAPES if s.name == named]
+        tries.append(("number", parse_number))
+    found: list[Found] = []
+    for what, parse in tries:
+        found.append(_attempt(what, parse, piece, text))
+        if found[-1].what != "unread":
+            break
+    good = found[-1]
+    if good.what == "unread":  # the named shape's complaint is the one worth showing
+        good = next((f for f in found if f.role == named), found[0])
+    role = role_of(piece) if good.what == "vector" else ""
+    if good.what == "number" and ("radius" in piece.lead[-3:] or piece.label.lower() == "r"):
+        role = "radius"
+    return Found(good.what, good.text, good.value, role or good.role, piece, good.error, named)
+
+
+def corners(first: Piece, second: Piece) -> Found:
+    """Two corners of a box, '(0, 0, 0) and (5, 4, 3)', read as one box."""
+    joined = Piece(f"{first.text} to {second.text}", first.start, second.end, "", first.lead)
+    found = _attempt("box", parse_box, joined, joined.text)
+    return Found(found.what, found.text, found.value, "", joined, found.error, "box")
+
+
+def gap_words(text: str, first: Piece, second: Piece) -> tuple[str, ...]:
+    """The words between two pieces (None of them when only commas or spaces)."""
+    return words(text[first.end : second.start])

@@ -1,0 +1,157 @@
+"""The problems a question can be, as one table (:data:`KINDS`), and the choice among them.
+
+A kind names the roles it needs (a ray and a sphere; a direction and a mirror plane …), the
+solver field each goes to, and the words that ask for it ('reflected', 'normal'). A new kind of
+problem is one entry in the table; a new shape one more entry in :data:`found.SHAPES`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ...errors import RaysolveError
+from ..objects import parse_plane, parse_ray, parse_sphere
+from .found import SHAPES, Found
+from .messages import say
+
+REFLECT = frozenset(
+    {"reflect", "reflects", "reflected", "reflection", "reflective", "reflecting", "mirror"}
+    | {"bounce", "bounces", "bounced"}
+)
+NORMAL = frozenset({"normal"})
+
+
+class QuestionError(RaysolveError):
+    """A question that cannot be read: the message names what was found and what is missing."""
+
+
+@dataclass(frozen=True)
+class Kind:
+    """A problem: the sentence that says how it was read (``key``), the solver's kind, the
+    roles it needs (``"plane:mirror"``: the role plane, handed to the solver as ``mirror``),
+    and the words that ask for it (any one will do; none needed when empty)."""
+
+    key: str
+    solve: str
+    roles: tuple[str, ...]
+    asks: frozenset[str] = frozenset()
+    exact_only: bool = False
+
+    @property
+    def needs(self) -> tuple[tuple[str, str], ...]:
+        """(role, solver field) for each role."""
+        return tuple((r.split(":")[0], r.split(":")[-1]) for r in self.roles)
+
+
+KINDS: tuple[Kind, ...] = (
+    Kind("reflect-sphere", "reflect", ("ray", "sphere"), REFLECT),
+    Kind("normal", "normal", ("sphere", "point"), NORMAL, exact_only=True),
+    Kind("reflect", "reflect", ("direction", "plane:mirror"), REFLECT),
+    Kind("reflect-normal", "reflect", ("direction", "normal"), REFLECT),
+    Kind("reflect-along-ray", "reflect", ("ray-direction:direction", "plane:mirror"), REFLECT),
+    Kind("box", "box", ("ray", "box")),
+    Kind("sphere", "sphere", ("ray", "sphere")),
+    Kind("plane", "plane", ("ray", "plane")),
+)
+OBJECTS = tuple(s.name for s in SHAPES)
+
+
+@dataclass(frozen=True)
+class Given:
+    """One input as the solver gets it: the text for its parser, the value, where it came from."""
+
+    text: str
+    value: object
+    sources: tuple[Found, ...]
+
+
+@dataclass(frozen=True)
+class Reading:
+    """How a question was read: the sentence key, the solver's kind, and each input by field
+    (``inputs`` are the texts handed to the parser, ``values`` what it read)."""
+
+    key: str
+    kind: str
+    inputs: dict[str, str]
+    values: dict[str, object] = field(compare=False)
+    exact_only: bool = False
+
+
+def _distinct(items: Iterable[Given]) -> list[Given]:
+    out: list[Given] = []
+    for item in items:
+        if all(item.value != other.value for other in out):
+            out.append(item)
+    return out
+
+
+def _of(found: list[Found], what: str, role: str = "") -> list[Given]:
+    return _distinct(
+        Given(f.text, f.value, (f,)) for f in found if f.what == what and f.role == role
+    )
+
+
+def _rays(found: list[Found]) -> list[Given]:
+    rays = _of(found, "ray")
+    if rays:
+        return rays
+    starts, directions = _of(found, "vector", "origin"), _of(found, "vector", "direction")
+    if len(starts) != 1 or len(directions) != 1:
+        return []
+    text = f"{starts[0].text} + t{directions[0].text}"
+    return [Given(text, parse_ray(text), starts[0].sources + directions[0].sources)]
+
+
+def _spheres(found: list[Found]) -> list[Given]:
+    written = _of(found, "sphere")
+    radii, centres = _of(found, "number", "radius"), _of(found, "vector", "centre")
+    if len(radii) == 1 and len(centres) == 1:
+        text = f"centre {centres[0].text} radius {radii[0].text}"
+        worded = Given(text, parse_sphere(text), centres[0].sources + radii[0].sources)
+        for sphere in written:
+            if sphere.value != worded.value:
+                raise QuestionError(
+                    say(
+                        "disagree",
+                        sphere=sphere.sources[0].source,
+                        radius=radii[0].text,
+                        centre=centres[0].sources[0].source,
+                    )
+                )
+        return written or [worded]
+    return written
+
+
+def _planes(found: list[Found]) -> list[Given]:
+    """Planes as written, or 'the plane through (0, 0, 0) with normal (0, 0, 1)'."""
+    written = _of(found, "plane")
+    points = _distinct(
+        Given(f.text, f.value, (f,)) for f in found if f.what == "vector" and f.named == "plane"
+    )
+    normals = _of(found, "vector", "normal")
+    if written or len(points) != 1 or len(normals) != 1:
+        return written
+    text = f"point {points[0].text} normal {normals[0].text}"
+    return [Given(text, parse_plane(text), points[0].sources + normals[0].sources)]
+
+
+def _direction(ray: Given) -> Given:
+    """A ray's direction as an input of its own (the text in sympy's spelling, which the
+    parser reads: sqrt(6)/6)."""
+    v = ray.value.direction  # type: ignore[attr-defined]
+    return Given("(" + ", ".join(sp.sstr(c) for c in v) + ")", v, ray.sources)
+
+
+def candidates(found: list[Found]) -> dict[str, list[Given]]:
+    """Every role a kind may need, and what in the question could fill it."""
+    out = {name: _of(found, name) for name in OBJECTS}
+    out["sphere"] = _spheres(found)
+    out["plane"] = _planes(found)
+    out["ray"] = _rays(found)
+    out["ray-direction"] = [_direction(g) for g in out["ray"]]
+    for role in ("direction", "point", "normal"):
+        out[role] = _of(found, "vector", role)
+    return out

@@ -1,0 +1,143 @@
+"""A cleaned question split into its maths: each run of maths is a :class:`Piece`, with the label
+written before it (``P =``, ``v =``, ``Π:``) and the words that lead up to it.
+
+A run of maths is made of numbers, brackets, operators, ``=``, the letters x, y, z and t, ``√``
+and ``sqrt``, superscripts, and the commas and spaces between them; any other word, a full stop
+or a question mark ends it. The words decide nothing here: they are kept for the reader.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from ..tokens import SUBSCRIPTS, SUPERSCRIPTS
+
+_MATH = set("0123456789()[]{},;=+-*/^·×√≤≥<>_") | set(SUPERSCRIPTS) | set(SUBSCRIPTS)
+_OPENERS, _CLOSERS = "([{", ")]}"
+_AXIS = set("xyztXYZ")
+_LETTER = r"[^\W\d_⁰¹²³⁴⁵⁶⁷⁸⁹₀₁₂₃₄₅₆₇₈₉]"
+_WORD = re.compile(_LETTER + "+")
+#: a label: one letter (P, v, Π), maybe P0 or P₀, maybe P(t), then '=' or ':'
+_LABEL = re.compile(
+    "(" + _LETTER + r"[0₀]?)(\([^()]{0,8}\))? ?[=:] ?(?=[-+(\[√\d]|sqrt|[xyztXYZ]\W)"
+)
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One run of maths: its text, where it is, its label and the words before it."""
+
+    text: str
+    start: int
+    end: int
+    label: str = ""
+    lead: tuple[str, ...] = ()
+
+    def joined(self, other: Piece) -> Piece:
+        """This piece and the next as one (``x = 0, x = 5`` and ``y = 0 …``)."""
+        return Piece(f"{self.text}, {other.text}", self.start, other.end, self.label, self.lead)
+
+
+def words(text: str) -> tuple[str, ...]:
+    """The words of ``text``, lower-cased."""
+    return tuple(w.lower() for w in _WORD.findall(text))
+
+
+def _math_word(text: str, start: int, end: int) -> bool:
+    """Whether the word text[start:end] is maths: x, y, z, t (and runs such as xy), sqrt, or
+    the e of 2.5e-3 — but not the y of 'the y-plane'."""
+    word = text[start:end]
+    if word == "sqrt":
+        return True
+    if word in ("e", "E") and start and text[start - 1].isdigit():
+        return end < len(text) and (text[end].isdigit() or text[end] in "+-")
+    if not set(word) <= _AXIS or len(word) > 3:
+        return False
+    follows = text[end : end + 2]
+    return not (follows[:1] == "-" and follows[1:].isalpha())
+
+
+def _starts_math(text: str, i: int) -> bool:
+    c = text[i]
+    if c.isdigit() or c in "([√":
+        return True
+    if c in "+-":
+        rest = text[i + 1 :].lstrip()
+        return bool(rest) and (rest[0].isdigit() or rest[0] in "(√")
+    if c.isalpha() and (i == 0 or not text[i - 1].isalpha()):
+        m = _WORD.match(text, i)
+        return m is not None and _math_word(text, i, m.end())
+    return False
+
+
+def _run_end(text: str, i: int) -> int:
+    """Where the run of maths starting at ``i`` ends."""
+    n = len(text)
+    j = i
+    while j < n:
+        c = text[j]
+        if c == " " or c in _MATH:
+            j += 1
+        elif c == ".":  # 0.5 or the notes' t.v; a full stop otherwise
+            after = text[j + 1 : j + 2]
+            if after.isdigit() or (after not in ("", " ") and text[j - 1] != " "):
+                j += 1
+            else:
+                break
+        elif c.isalpha():
+            m = _WORD.match(text, j)
+            end = m.end() if m else j + 1
+            if not _math_word(text, j, end):
+                break
+            j = end
+        else:
+            break
+    return j
+
+
+def _trim(text: str, start: int, end: int) -> tuple[int, int]:
+    """Drop trailing commas and spaces, and a closing bracket that closes nothing."""
+    while True:
+        while end > start and text[end - 1] in " ,;":
+            end -= 1
+        while start < end and text[start] in " ,;":
+            start += 1
+        span = text[start:end]
+        depth = 0
+        for c in span:
+            depth += (c in _OPENERS) - (c in _CLOSERS)
+        if depth < 0 and span and span[-1] in _CLOSERS:
+            end -= 1
+            continue
+        if depth > 0 and span and span[0] in _OPENERS and span.count(span[0]) == 1:
+            start += 1  # '(the plane x = 0' : the bracket belongs to the prose
+            continue
+        return start, end
+
+
+def scan(text: str) -> list[Piece]:
+    """Every run of maths in the cleaned ``text``, in order."""
+    pieces: list[Piece] = []
+    i, last = 0, 0
+    n = len(text)
+    while i < n:
+        label_at = i
+        label = ""
+        if i == 0 or not text[i - 1].isalnum():
+            m = _LABEL.match(text, i)
+            if m and not (set(m.group(1)) <= _AXIS):
+                label = m.group(1) + (m.group(2) or "")
+                i = m.end()
+        if i < n and _starts_math(text, i):
+            start, end = _trim(text, i, _run_end(text, i))
+            if start < end and any(c.isalnum() for c in text[start:end]):
+                lead = words(text[last:label_at])
+                pieces.append(Piece(text[start:end], start, end, label, lead))
+                last = end
+            i = max(end, i + 1)
+        elif label:
+            i = label_at + 1
+        else:
+            i += 1
+    return pieces

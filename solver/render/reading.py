@@ -1,0 +1,47 @@
+"""The line that says how a pasted question was read, for the terminal and for ``--json``."""
+
+from __future__ import annotations
+
+import shlex
+from functools import partial
+from typing import Any
+
+from ..parse.question import Reading
+from ..printing import fmt
+from ..words import fill, for_output, wording
+
+
+def reading_line(reading: Reading, plain: bool = False) -> str:
+    """'Read as: a ray and a sphere — the ray P = … and the sphere …; asked …'."""
+    show = partial(fmt, style="ascii" if plain else "unicode")
+    return for_output(fill(wording()["question"][reading.key], reading.values, show), plain)
+
+
+def command_line(reading: Reading) -> str:
+    """The ordinary command that solves the same problem, e.g. raysolve sphere --ray … ."""
+    argv = ["raysolve", reading.kind]
+    for name, text in reading.inputs.items():
+        argv += [f"--{name}", text]
+    return shlex.join(argv)
+
+
+def reading_json(reading: Reading) -> dict[str, Any]:
+    """The ``reading`` field of the JSON: the line, the inputs as read, the same command."""
+    return {
+        "text": reading_line(reading),
+        "inputs": dict(reading.inputs),
+        "command": command_line(reading),
+    }
+
+
+class ReadingNote:
+    """A :class:`Reading` as the note printed before a solution (see ``cli.options.finish``)."""
+
+    def __init__(self, reading: Reading) -> None:
+        self.reading = reading
+
+    def line(self, plain: bool) -> str:
+        return reading_line(self.reading, plain)
+
+    def fields(self) -> dict[str, Any]:
+        return {"reading": reading_json(self.reading)}
