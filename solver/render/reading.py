@@ -26,9 +26,11 @@ def command_line(reading: Reading) -> str:
 
 
 def reading_json(reading: Reading) -> dict[str, Any]:
-    """The ``reading`` field of the JSON: the line, the inputs as read, the same command."""
+    """The ``question`` field of the JSON: the question as cleaned, the line that says how it
+    was read, the inputs as handed to the parser, and the command that solves the same."""
     return {
-        "text": reading_line(reading),
+        "text": reading.text,
+        "read_as": reading_line(reading),
         "inputs": dict(reading.inputs),
         "command": command_line(reading),
     }
@@ -44,4 +46,4 @@ class ReadingNote:
         return reading_line(self.reading, plain)
 
     def fields(self) -> dict[str, Any]:
-        return {"reading": reading_json(self.reading)}
+        return {"question": reading_json(self.reading)}

@@ -11,6 +11,7 @@ the problem chosen from one table of kinds (:mod:`.kinds`, :mod:`.choose`).
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from ...core.vector import Vec3
 from ...errors import LimitError
@@ -39,7 +40,8 @@ def read_question(text: str) -> Reading:
     cleaned = clean(text)
     if not cleaned:
         raise QuestionError(say("empty"))
-    return choose(gather(cleaned), set(words(cleaned)))
+    reading = choose(gather(cleaned), set(words(cleaned)))
+    return replace(reading, text=cleaned)
 
 
 def gather(text: str) -> list[Found]:

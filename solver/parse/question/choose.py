@@ -69,6 +69,9 @@ def _why_not(found: list[Found], offers: dict[str, list[Given]], text_words: Set
     roles = {"ray" if r == "ray-direction" else r for k in best for r in lacking[k]}
     missing = [r for r in _ORDER if r in roles]
     shown = _found_list(found)
+    unsolved = next((f for f in found if f.what == "unsolved"), None)
+    if unsolved is not None:
+        return say("unsolved", what=unsolved.role, text=unsolved.source, shapes=_solvable())
     unread = next((f for f in found if f.what == "unread" and f.role in missing), None)
     if unread is not None:
         values = {"what": unread.role, "text": unread.source, "error": error_text(unread.error)}
@@ -83,6 +86,12 @@ def _why_not(found: list[Found], offers: dict[str, list[Given]], text_words: Set
     if missing == ["ray"]:
         missing = [_ray_gap(found)]
     return say("missing", found=joined(shown), missing=missing_words(missing))
+
+
+def _solvable() -> str:
+    """'a plane, a box or a sphere': the shapes of the table, in the notes' order."""
+    names = [n for n in _ORDER if n in OBJECTS] + [n for n in OBJECTS if n not in _ORDER]
+    return joined([wording()["question-found"].get(n, f"a {n}") for n in names], "or")
 
 
 def _ray_gap(found: list[Found]) -> str:

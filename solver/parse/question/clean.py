@@ -20,7 +20,7 @@ from ..tokens import DOTS, MINUS
 _COMPAT = ((0xFB00, 0xFB06), (0x1D400, 0x1D7FF), (0xFF01, 0xFF5E))
 _BRACKETS = {"⟨": "(", "⟩": ")", "〈": "(", "〉": ")", "∗": "*"}
 _HYPHENATED = re.compile(r"([A-Za-z]{2})-[ \t]*\n\s*([a-z])")
-_SPACED_DOT = re.compile(r"(\d) *· *(?=\d)")
+_SPACED_DOT = re.compile(r"(?<![\d.·])(?<!· )(\d+) *· *(?=\d+(?![\d·]|\.\d| ·))")
 _LOST_SQUARE = re.compile(r"(?<![A-Za-z])([xyzXYZ])2(?![\d.·A-Za-z(])")
 _LOST_SQUARE_BRACKET = re.compile(r"\)2(?=\s*[-+=])")
 _DOMAIN = re.compile(

@@ -35,6 +35,8 @@ SHAPES: tuple[Shape, ...] = (
     Shape("sphere", parse_sphere, frozenset({"sphere", "ball", "globe"})),
 )
 RAY_NOUNS = frozenset({"ray", "beam", "line", "light"})
+#: shapes a question may name that raysolve cannot solve a ray against (yet)
+UNSOLVED = frozenset({"cylinder", "cone", "triangle", "torus", "disc", "disk", "ellipsoid"})
 
 #: words before a vector that say what it is; 'at' and 'point' are weak (see :func:`role_of`)
 VECTOR_CUES = {
@@ -83,6 +85,8 @@ def named_object(lead: Iterable[str]) -> str:
         for s in SHAPES:
             if word in s.nouns:
                 return s.name
+        if word in UNSOLVED:
+            return word
     return ""
 
 
@@ -117,6 +121,8 @@ def classify(piece: Piece) -> Found:
     """Read one piece with the first parser that takes it; the named shape is tried first."""
     text = piece.text
     named = named_object(piece.lead)
+    if named in UNSOLVED and "=" in text:
+        return Found("unsolved", text, role=named, piece=piece, named=named)
     tries: list[tuple[str, Callable[[str], object]]] = []
     if _T.search(text):
         tries.append(("ray", parse_ray))

@@ -78,6 +78,7 @@ class Reading:
     inputs: dict[str, str]
     values: dict[str, object] = field(compare=False)
     exact_only: bool = False
+    text: str = ""  # the question as read (cleaned)
 
 
 def _distinct(items: Iterable[Given]) -> list[Given]:
@@ -129,7 +130,9 @@ def _planes(found: list[Found]) -> list[Given]:
     """Planes as written, or 'the plane through (0, 0, 0) with normal (0, 0, 1)'."""
     written = _of(found, "plane")
     points = _distinct(
-        Given(f.text, f.value, (f,)) for f in found if f.what == "vector" and f.named == "plane"
+        Given(f.text, f.value, (f,))
+        for f in found
+        if f.what == "vector" and f.named == "plane" and f.role in ("point", "origin", "")
     )
     normals = _of(found, "vector", "normal")
     if written or len(points) != 1 or len(normals) != 1:

@@ -1,0 +1,90 @@
+"""raysolve solve "QUESTION": every question of the catalogue, pasted as it stands, is read and
+solved to the same solution as its exercise, and the command prints what the matching command
+prints (plus one line saying how the question was read)."""
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from solver.api import solve_text
+from solver.catalogue import catalogue
+from solver.cli.app import app
+from solver.parse.question import read_question
+from solver.render.reading import reading_line
+
+runner = CliRunner()
+EXERCISES = list(catalogue().values())
+IDS = [e.id for e in EXERCISES]
+#: the command that solves each kind of exercise, and the option each input goes to
+COMMAND = {"reflect-sphere": "reflect"}
+
+
+def command_args(exercise) -> list[str]:
+    args = [COMMAND.get(exercise.kind, exercise.kind)]
+    for name, text in exercise.input.items():
+        args += [f"--{name}", text]
+    return args
+
+
+def test_the_catalogue_has_sixteen_questions():
+    assert len([e for e in EXERCISES if e.question]) == 16
+
+
+@pytest.mark.parametrize("exercise", EXERCISES, ids=IDS)
+def test_each_catalogue_question_is_solved_as_its_exercise(exercise):
+    reading = read_question(exercise.question)
+    assert reading.key == exercise.kind
+    solution = solve_text(reading.kind, **reading.inputs)
+    expected = exercise.solve()
+    assert solution.kind == expected.kind
+    assert solution.problem == expected.problem
+    assert solution.result == expected.result
+
+
+@pytest.mark.parametrize("exercise", EXERCISES, ids=IDS)
+def test_the_json_is_the_matching_commands_json_with_the_reading_added(exercise):
+    pasted = runner.invoke(app, ["solve", exercise.question, "--json"])
+    typed = runner.invoke(app, [*command_args(exercise), "--json"])
+    assert (pasted.exit_code, typed.exit_code) == (0, 0)
+    got, want = json.loads(pasted.stdout), json.loads(typed.stdout)
+    question = got.pop("question")
+    assert got == want
+    assert question["read_as"] == reading_line(read_question(exercise.question))
+    assert question["command"].startswith(f"raysolve {command_args(exercise)[0]} --")
+
+
+@pytest.mark.parametrize("exercise", EXERCISES, ids=IDS)
+def test_the_working_is_the_matching_commands_working_after_one_line(exercise):
+    pasted = runner.invoke(app, ["solve", exercise.question, "--plain"])
+    typed = runner.invoke(app, [*command_args(exercise), "--plain"])
+    assert (pasted.exit_code, typed.exit_code) == (0, 0)
+    first, blank, rest = pasted.stdout.split("\n", 2)
+    assert first.startswith("Read as: ") and first.isascii()
+    assert blank == ""
+    assert rest == typed.stdout
+
+
+READ_AS = {
+    "plane-example": "Read as: a ray and a plane: P = (1, 0, 0) + t(1, 0, −2) and"
+    " x + 2y − z − 3 = 0; asked where the ray meets the plane, and whether it hits the front or"
+    " the back.",
+    "box-example-1": "Read as: a ray and a box: P = (9, 0, 0) + t(−1, 1/2, −1/2) and 0 ≤ x ≤ 5,"
+    " 0 ≤ y ≤ 4, −2 ≤ z ≤ 0; asked whether the ray meets the box, and where it enters and leaves.",
+    "sphere-exercise-i": "Read as: a ray and a sphere: P = (0, 0, −3) + t(1, 1, 2) and"
+    " x² + y² + z² = 33/2; asked where the ray meets the sphere, and which point it meets first.",
+    "reflect-example": "Read as: light off a mirror plane: light travelling along"
+    " v = (1/√6, 1/√6, 2/√6) and the mirror y = 4; asked the direction of the reflected ray.",
+    "normal-example-2": "Read as: a sphere and a point on it: x² + y² + z² = 25 and the point"
+    " (0, 3, 4); asked the normal and the unit normal there.",
+    "reflect-sphere-example-1": "Read as: a ray and a mirror sphere: P = (5, 1, 1) +"
+    " t(−1, −1, −1) and x² + y² + z² = 16; asked where the ray first hits the sphere, and the"
+    " direction of the reflected ray.",
+}
+
+
+@pytest.mark.parametrize("exercise_id", sorted(READ_AS))
+def test_the_line_says_how_the_question_was_read(exercise_id):
+    result = runner.invoke(app, ["solve", catalogue()[exercise_id].question])
+    assert result.exit_code == 0
+    assert result.stdout.split("\n")[0] == READ_AS[exercise_id]
