@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from functools import cache
+from functools import lru_cache
 
 from ...errors import RaysolveError
 from ..objects import parse_box, parse_number, parse_plane, parse_ray, parse_sphere, parse_vector
@@ -73,10 +73,6 @@ class Found:
         return self.piece.text if self.piece is not None else self.text
 
 
-def shape(name: str) -> Shape:
-    return next(s for s in SHAPES if s.name == name)
-
-
 def named_object(lead: Iterable[str]) -> str:
     """The object the last naming word before a piece names: 'ray', a shape's name, or ''."""
     for word in reversed(tuple(lead)):
@@ -116,7 +112,7 @@ def _attempt(what: str, parse: Callable[[str], object], piece: Piece, text: str)
     return Found(what, text, value, piece=piece)
 
 
-@cache
+@lru_cache(maxsize=256)
 def classify(piece: Piece) -> Found:
     """Read one piece with the first parser that takes it; the named shape is tried first."""
     text = piece.text
@@ -157,5 +153,5 @@ def corners(first: Piece, second: Piece) -> Found:
 
 
 def gap_words(text: str, first: Piece, second: Piece) -> tuple[str, ...]:
-    """The words between two pieces (None of them when only commas or spaces)."""
+    """The words between two pieces: () when only commas or spaces part them."""
     return words(text[first.end : second.start])
