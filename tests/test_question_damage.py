@@ -139,6 +139,8 @@ def test_every_damage_changes_some_question():
         ("\u27e81, 2, 3\u27e9", "(1, 2, 3)"),
         ("where t \u2208 \u211d.", "."),
         (", t \u2265 0, meets", ", meets"),
+        ("+ t(1, 0, 0) (t \u2265 0) meets", "+ t(1, 0, 0) meets"),
+        ("(1, 0, 0), for t in R.", "(1, 0, 0)."),
         ("2 · 3.5", "2 · 3.5"),
         ("x-\nplane", "x- plane"),
     ],

@@ -61,6 +61,26 @@ CASES = [
         "plane",
         {"ray": "(2 + 3t, -t, 4)", "plane": "2x - z = -2"},
     ),
+    (
+        "Where does the ray P = (1, 0, 0) + t(1, 0, −2) (t ≥ 0) meet the plane x + 2y − z − 3 = 0?",
+        "plane",
+        R_PLANE,
+    ),
+    (
+        "A ray with origin (1, 1, 1) and direction (0, 1, 0) meets the plane y = 5. Where?",
+        "plane",
+        {"ray": "(1, 1, 1) + t(0, 1, 0)", "plane": "y = 5"},
+    ),
+    (
+        "x = 1 + t; y = 0; z = −2t. Where does this ray meet the plane z = 4?",
+        "plane",
+        {"ray": "(1, 0, 0) + t(1, 0, -2)", "plane": "z = 4"},
+    ),
+    (
+        "Where does the ray [1, 2, 3] + t[0, 0, 1] meet the plane z = 0?",
+        "plane",
+        {"ray": "(1, 2, 3) + t(0, 0, 1)", "plane": "z = 0"},
+    ),
     # §1.2 a ray and a box
     (
         "To determine if the ray P⃗ = (9, 0, 0) + t · (−1, 0 · 5, −0 · 5) intersects with the box "
@@ -152,6 +172,24 @@ CASES = [
         "sphere x² + y² + z² = 16·5.",
         "sphere",
         {"ray": "(0, 0, -3) + t(1, 1, 2)", "sphere": "x^2 + y^2 + z^2 = 16.5"},
+    ),
+    (
+        "The sphere has centre C = (1, 2, 3) and radius r = 3. The ray P = (1, 2, 10) + "
+        "t(0, 0, −1). Find the intersection points.",
+        "sphere",
+        {"ray": "(1, 2, 10) + t(0, 0, -1)", "sphere": "centre (1, 2, 3) radius 3"},
+    ),
+    (
+        "Does the ray from (0, 0, 0) in direction (1, 1, 1) hit the sphere centred at (5, 5, 5) "
+        "of radius 2?",
+        "sphere",
+        {"ray": "(0, 0, 0) + t(1, 1, 1)", "sphere": "centre (5, 5, 5) radius 2"},
+    ),
+    (
+        "Find where the ray P = (−3, 0, 0) + t(1, 1, 0) meets the sphere centred at (0, 0, 0) "
+        "with radius √5.",
+        "sphere",
+        {"ray": "(-3, 0, 0) + t(1, 1, 0)", "sphere": "x^2 + y^2 + z^2 = 5"},
     ),
     # §1.4 reflection off a mirror plane
     (
@@ -245,4 +283,4 @@ def test_each_wording_is_read_as_the_typed_problem(question, key, inputs):
 
 
 def test_there_are_forty_wordings_of_my_own():
-    assert len(CASES) >= 36
+    assert len(CASES) >= 40

@@ -23,8 +23,10 @@ _HYPHENATED = re.compile(r"([A-Za-z]{2})-[ \t]*\n\s*([a-z])")
 _SPACED_DOT = re.compile(r"(?<![\d.·])(?<!· )(\d+) *· *(?=\d+(?![\d·]|\.\d| ·))")
 _LOST_SQUARE = re.compile(r"(?<![A-Za-z])([xyzXYZ])2(?![\d.·A-Za-z(])")
 _LOST_SQUARE_BRACKET = re.compile(r"\)2(?=\s*[-+=])")
+#: what the notes add after a ray, which changes nothing: ', t ∈ ℝ', 'where t in R', '(t ≥ 0)'
 _DOMAIN = re.compile(
-    r"[,;]?\s*(?:(?:where|for|with)\s+)?\bt\s*(?:∈|\bin\b|≥|>=|>)\s*(?:ℝ|\bR\b|\breals?\b|0\b)",
+    r"[,;]?\s*(\()?\s*(?:(?:where|for|with)\s+)?\bt\s*(?:∈|\bin\b|≥|>=|>)\s*"
+    r"(?:ℝ|\bR\b|\breals?\b|0\b)\s*(?(1)\))",
     re.IGNORECASE,
 )
 
