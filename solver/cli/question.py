@@ -1,5 +1,8 @@
 """``raysolve solve "QUESTION"``: a question pasted as printed, read and solved as the matching
-command would solve it, with the same options (``with_output``) and the same output path."""
+command would solve it, with the same options (``with_output``) and the same output path.
+
+The reader is imported when the command runs, so the other commands start no slower.
+"""
 
 from __future__ import annotations
 
@@ -8,11 +11,6 @@ from typing import Annotated
 
 import typer
 
-from ..api import solve_text
-from ..errors import RaysolveError
-from ..parse.question import MAX_LENGTH, read_question
-from ..parse.question.messages import say
-from ..render.reading import ReadingNote
 from .common import friendly
 from .options import Mode, Output, finish, in_mode, with_output
 
@@ -40,13 +38,15 @@ def register(app: typer.Typer) -> None:
         Says in one line how it read the question, then solves it as plane, box, sphere,
         reflect or normal would.
         """
-        reading = read_question(_text(question))
+        from ..api import solve_text
+        from ..errors import RaysolveError
+        from ..parse.question import MAX_LENGTH, read_question
+        from ..parse.question.messages import say
+        from ..render.reading import ReadingNote
+
+        text = sys.stdin.read(MAX_LENGTH + 1) if question == "-" else question
+        reading = read_question(text)
         if reading.exact_only and out.mode != Mode.exact:
             raise RaysolveError(say("mode"))
         solution = solve_text(reading.kind, **reading.inputs)
         finish(in_mode(solution, out.mode), out, ReadingNote(reading))
-
-
-def _text(question: str) -> str:
-    """The question, or standard input for '-' (read no further than the longest question)."""
-    return sys.stdin.read(MAX_LENGTH + 1) if question == "-" else question
