@@ -88,3 +88,16 @@ def test_the_line_says_how_the_question_was_read(exercise_id):
     result = runner.invoke(app, ["solve", catalogue()[exercise_id].question])
     assert result.exit_code == 0
     assert result.stdout.split("\n")[0] == READ_AS[exercise_id]
+
+
+@pytest.mark.parametrize("mode", ["float", "adaptive"])
+@pytest.mark.parametrize(
+    "exercise", [e for e in EXERCISES if e.kind != "normal"], ids=lambda e: e.id
+)
+def test_every_mode_solves_as_the_matching_command(exercise, mode):
+    pasted = runner.invoke(app, ["solve", exercise.question, "--mode", mode, "--json"])
+    typed = runner.invoke(app, [*command_args(exercise), "--mode", mode, "--json"])
+    assert (pasted.exit_code, typed.exit_code) == (0, 0)
+    got = json.loads(pasted.stdout)
+    got.pop("question")
+    assert got == json.loads(typed.stdout)

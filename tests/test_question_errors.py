@@ -221,3 +221,12 @@ def test_the_help_has_an_example():
     assert result.exit_code == 0
     assert "Example: raysolve solve" in result.stdout
     assert "--check" in result.stdout and "--mode" in result.stdout
+
+
+def test_the_reader_is_not_imported_by_the_other_commands():
+    import subprocess
+    import sys
+
+    code = "import sys, solver.cli.app; print('solver.parse.question' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout == "False\n"
