@@ -90,7 +90,7 @@ def test_a_long_label_goes_onto_two_lines_where_it_was():
 
     fig = plot.figure(lookup("practice-sphere-hard-s2-4").solve())
     texts = {t.get_text(): t.get_ha() for t in fig.axes[0].texts}
-    assert texts["t = √66/11 + 3:\n(−2 + √66/11, 1 + 3√66/11, 1 − √66/11)"] == "left"
+    assert texts["t = (33 + √66)/11:\n((−22 + √66)/11, (11 + 3√66)/11, (11 − √66)/11)"] == "left"
     assert plot._two_lines("R = (1, 2, 3)") == "R =\n(1, 2, 3)"
     assert plot._two_lines("t = 4: (−2, −2, 7)") == "t = 4:\n(−2, −2, 7)"
 

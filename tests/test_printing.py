@@ -81,11 +81,11 @@ def test_surds_the_notes_way(value, uni, asc, tex):
     assert forms(value) == (uni, asc, tex)
 
 
-def test_surd_inside_a_sum_stays_sympy_like():
+def test_a_number_with_a_surd_is_one_fraction():
     assert forms(10 - sp.sqrt(39) / 200) == (
-        "10 − √39/200",
-        "10 - sqrt(39)/200",
-        r"10 - \frac{\sqrt{39}}{200}",
+        "(2000 − √39)/200",
+        "(2000 - sqrt(39))/200",
+        r"\frac{2000 - \sqrt{39}}{200}",
     )
 
 
@@ -191,11 +191,11 @@ def test_scaled_scalars(value, uni):
 
 def test_scaled_vectors():
     assert forms(Scaled(2 / sp.sqrt(3), Vec3(1, 0, 0))) == (
-        "2/√3 (1, 0, 0)",
-        "2/sqrt(3) (1, 0, 0)",
+        "(2/√3)(1, 0, 0)",
+        "(2/sqrt(3))(1, 0, 0)",
         r"\frac{2}{\sqrt{3}}(1, 0, 0)",
     )
-    assert to_unicode(Scaled(r(11, 3), (-1, -1, -1))) == "11/3 (−1, −1, −1)"
+    assert to_unicode(Scaled(r(11, 3), (-1, -1, -1))) == "(11/3)(−1, −1, −1)"
     assert to_unicode(Scaled(1, (1, 1, 0))) == "1(1, 1, 0)"
     assert to_unicode(Scaled(-1, (1, 1, 0))) == "−(1, 1, 0)"
     assert to_unicode(Scaled(Sym("t"), (-1, -1, -1))) == "t(−1, −1, −1)"
@@ -345,7 +345,12 @@ def test_to_sympy_str_vector():
         (1, "1"),
         (r(1, 2), "0.5"),
         (-1 / sp.sqrt(6), "-0.4082"),
-        (10**7 - sp.sqrt(39) / 200, "1e+07"),
+        (10**7 - sp.sqrt(39) / 200, "1.0*10^7"),
+        (10**6, "1000000"),
+        (r(999997, 6), "1.667*10^5"),
+        (r(1, 10**12), "1.0*10^-12"),
+        (r(1, 10**6), "0.000001"),
+        (r(-1, 3 * 10**7), "-3.333*10^-8"),
         (r(1, 8), "0.125"),
         (r(99999, 10000), "10"),
     ],

@@ -70,7 +70,10 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
     content = sp.gcd_list([a, b, c]) if all(x.is_Rational for x in (a, b, c)) else 1
     if content not in (0, 1):  # the notes divide 14t² − 124t + 272 = 0 by 2
         a, b, c = a / content, b / content, c / content
-        w.step("sphere-divide", eq(a * T**2 + b * T + c, 0), by=content)
+        key, by = (
+            ("sphere-divide", content) if content.is_Integer else ("sphere-multiply", 1 / content)
+        )
+        w.step(key, eq(a * T**2 + b * T + c, 0), by=by)
     disc = simplest(b**2 - 4 * a * c)
     where = sign(disc)
     w.step(

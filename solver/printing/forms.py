@@ -71,8 +71,8 @@ def _split_sign(x: Any) -> tuple[bool, Any]:
     return False, x
 
 
-def _surd(expr: sp.Expr) -> tuple[int, int, int] | None:
-    """(p, q, k) when expr = c·√k, c a rational non-integer and c·k = p/q: the notes' p/(q√k)."""
+def _surd_parts(expr: Any) -> tuple[sp.Rational, int] | None:
+    """(c, k) when expr = c·√k with c a rational non-integer and k a whole number > 1."""
     if not isinstance(expr, sp.Mul):
         return None
     c, r = expr.as_coeff_Mul()
@@ -80,10 +80,64 @@ def _surd(expr: sp.Expr) -> tuple[int, int, int] | None:
         return None
     if not (r.base.is_Integer and r.base > 1):
         return None
-    ck = c * r.base
-    if ck.q != 1 and ck.p % int(r.base) == 0:
+    return c, int(r.base)
+
+
+def _surd(expr: Any, forced: frozenset[int] = frozenset()) -> tuple[int, int, int] | None:
+    """(p, q, k) when expr = c·√k, c a rational non-integer and c·k = p/q: the notes' p/(q√k).
+
+    √3/2 stays √3/2 rather than 3/(2√3), unless k is in ``forced`` (a vector whose other
+    components are written over √k: (−8/(19√14), −8/(19√14), 28/(19√14))).
+    """
+    parts = _surd_parts(expr)
+    if parts is None:
+        return None
+    c, k = parts
+    ck = c * k
+    if ck.q != 1 and ck.p % k == 0 and k not in forced:
         return None  # √3/2 stays √3/2 rather than 3/(2√3); −5√14/133 becomes −10/(19√14)
-    return int(ck.p), int(ck.q), int(r.base)
+    return int(ck.p), int(ck.q), k
+
+
+def _common_surds(items: Any) -> frozenset[int]:
+    """The radicands k for which some component of a vector takes the p/(q√k) form: then
+    every component that is a fraction times √k takes it too."""
+    return frozenset(form[2] for x in items if (form := _surd(_math(x))) is not None)
+
+
+def _radicand(term: sp.Expr) -> int:
+    """k for a term c·√k (c rational), else 0: the order of the surd terms of a number."""
+    _, r = term.as_coeff_Mul()
+    if r.is_Pow and r.exp == sp.S.Half and r.base.is_Integer:
+        return int(r.base)
+    return 0
+
+
+def _number_order(expr: sp.Expr, terms: list) -> list:
+    """A number's terms with its rational part first, then the surds by radicand: −1 + √7,
+    3 − √5, √2 − √7 (sympy would write √5/2 + 3/2 and −√7 − 1)."""
+    if not (expr.is_number and expr.is_Add):
+        return terms
+    rational = [a for a in terms if a.is_Rational]
+    rest = sorted((a for a in terms if not a.is_Rational), key=_radicand)
+    return rational + rest
+
+
+def _over_one_denominator(expr: Any) -> tuple[sp.Expr, sp.Integer] | None:
+    """(a, d) when the number expr (a sum such as 3/2 − √5/2) is a/d with whole coefficients in
+    a and d > 1 the largest denominator of its terms: the roots (3 ± √5)/2 print as (3 − √5)/2
+    and (3 + √5)/2, 1/2 + √6/6 as (3 + √6)/6. Terms whose denominators do not all divide the
+    largest (1/10 + 5/√41) stay apart: None."""
+    if not (isinstance(expr, sp.Add) and expr.is_number):
+        return None
+    coefficients = [term.as_coeff_Mul()[0] for term in expr.args]
+    if not all(c.is_Rational for c in coefficients):
+        return None
+    denominators = [int(c.q) for c in coefficients]
+    d = max(denominators)
+    if d == 1 or any(d % q for q in denominators):
+        return None
+    return sp.Add(*(d * term for term in expr.args)), sp.Integer(d)
 
 
 def _linear_first(expr: sp.Expr, terms: list) -> list:

@@ -7,6 +7,7 @@ from typing import Any
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
+from .decimals import Digits, written
 from .forms import _GREEK, _split_name
 from .working import _Working
 
@@ -48,8 +49,8 @@ class _LatexPrinter(_Working, LatexPrinter):
     def _gap(self, coef: str, body: str) -> str:
         return " " if coef[-1].isalpha() and body[0].isalpha() else ""
 
-    def _decimal_piece(self, s: str) -> str:
-        return s
+    def _decimal(self, parts: Digits) -> str:
+        return written(parts, "latex")
 
     def _sym(self, name: str, vector: bool) -> str:
         base, sub = _split_name(name)
@@ -76,9 +77,6 @@ class _LatexPrinter(_Working, LatexPrinter):
         if r.q == 1:
             return str(r.p)
         return ("-" if r.p < 0 else "") + rf"\frac{{{abs(r.p)}}}{{{r.q}}}"
-
-    def _print_Float(self, x: sp.Float) -> str:
-        return repr(float(x))
 
     def _add(self, expr: sp.Add, order: str | None) -> str:
         return LatexPrinter._print_Add(self, expr, order)

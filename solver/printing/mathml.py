@@ -9,6 +9,7 @@ from typing import Any
 import sympy as sp
 from sympy.printing.mathml import MathMLPresentationPrinter
 
+from .decimals import Digits
 from .forms import _GREEK, _math, _split_name
 from .working import _Working
 
@@ -64,10 +65,20 @@ class _MathMLPrinter(_Working, MathMLPresentationPrinter):
     def _gap(self, coef: Any, body: Any) -> None:
         return None
 
-    def _decimal_piece(self, s: str) -> Any:
-        if s.startswith("-"):
-            return self._neg(self._decimal_piece(s[1:]))
-        return self._el("mi", text="∞") if s == "oo" else self._el("mn", text=s)
+    def _decimal(self, parts: Digits) -> Any:
+        """<mn>0.5</mn>, <mi>∞</mi>, or 1.667 × 10⁵ as <mn>1.667</mn><mo>×</mo><msup>…"""
+        if parts.mantissa == "oo":
+            piece = self._el("mi", text="∞")
+        else:
+            piece = self._el("mn", text=parts.mantissa)
+        if parts.exponent is not None:
+            power = self._el("msup", self._el("mn", text="10"), self._exponent(parts.exponent))
+            piece = self._el("mrow", piece, self._el("mo", text="×"), power)
+        return self._neg(piece) if parts.negative else piece
+
+    def _exponent(self, e: int) -> Any:
+        digits = self._el("mn", text=str(abs(e)))
+        return self._neg(digits) if e < 0 else digits
 
     def _sym(self, name: str, vector: bool) -> Any:
         base, sub = _split_name(name)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import sympy as sp
@@ -10,9 +11,11 @@ from sympy.printing.str import StrPrinter
 
 from solver.core.working import Dot, Over
 
+from .decimals import Digits, written
 from .forms import _GREEK, _math, _simple, _split_name, _sumlike
 from .working import _Working
 
+_BARE_ROOT = re.compile(r"√[^\W_]+$")  # a root with no bracket at the end: √3, 2√2, √x
 _SUPER = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
@@ -57,13 +60,16 @@ class _AsciiPrinter(_Working, StrPrinter):
         return "|" + s + "|"
 
     def _gap(self, coef: str, body: str) -> str:
-        """2*t and 2(0); a fraction keeps its distance: 2/sqrt(3) (1, 0, 0)."""
-        if not body.startswith("("):
-            return "*"
-        return " " if "/" in coef and not (coef.startswith("(") and coef.endswith(")")) else ""
+        """2*t and 2(0), (1/2)*t and (2/sqrt(3))(1, 0, 0)."""
+        return "" if body.startswith("(") else "*"
 
-    def _decimal_piece(self, s: str) -> str:
-        return s
+    def _coefficient(self, coef: str) -> str:
+        """A fraction before what it multiplies is bracketed, so that (1/2)(3/2) and
+        (2/√3)(1, 0, 0) never read as 1/(2(3/2)): on a line, / binds no tighter than a product."""
+        return self._paren(coef) if _top_level(coef, "/") else coef
+
+    def _decimal(self, parts: Digits) -> str:
+        return written(parts, self.STYLE)
 
     def _sym(self, name: str, vector: bool) -> str:
         return name
@@ -99,9 +105,6 @@ class _AsciiPrinter(_Working, StrPrinter):
         if r.q == 1:
             return self._print_Integer(r)
         return (self.MINUS if r.p < 0 else "") + f"{abs(r.p)}/{r.q}"
-
-    def _print_Float(self, x: sp.Float) -> str:
-        return repr(float(x)).replace("-", self.MINUS)
 
     def _print_Symbol(self, s: sp.Symbol) -> str:
         return self._sym(s.name, False)
@@ -186,9 +189,8 @@ class _UnicodePrinter(_AsciiPrinter):
         return "‖" + s + "‖"
 
     def _gap(self, coef: str, body: str) -> str:
-        """2t and 2(0); a fraction keeps its distance: 2/√3 (1, 0, 0), 2/3 t."""
-        bracketed = coef.startswith("(") and coef.endswith(")")
-        return " " if "/" in coef and not bracketed else ""
+        """2t, 2(0), (2/√3)(1, 0, 0), (2/3)t: nothing between a coefficient and its factor."""
+        return ""
 
     def _sym(self, name: str, vector: bool) -> str:
         base, sub = _split_name(name)
@@ -208,12 +210,24 @@ class _UnicodePrinter(_AsciiPrinter):
         return super()._exponent(e)
 
     def _join(self, a: str, b: str) -> str:
-        """2t, 2√3, 3t², but √3·t and 2·3: juxtapose unless that would misread."""
-        root_first = a.startswith("√") and not a.endswith(")")
-        return a + ("·" if root_first or (a[-1].isdigit() and b[0].isdigit()) else "") + b
+        """2t, 2√3, 3t², but √3·t, 2√2·t and 2·3: juxtapose unless that would misread (2√2t
+        reads as 2√(2t))."""
+        after_root = _BARE_ROOT.search(a) is not None and (b[0].isalnum() or b[0] == "√")
+        return a + ("·" if after_root or (a[-1].isdigit() and b[0].isdigit()) else "") + b
 
     def _print_Infinity(self, _: Any) -> str:
         return "∞"
 
     def _print_Pi(self, _: Any) -> str:
         return "π"
+
+
+def _top_level(s: str, ch: str) -> bool:
+    """True when ch occurs in s outside every bracket."""
+    depth = 0
+    for c in s:
+        depth += c in "([{"
+        depth -= c in ")]}"
+        if c == ch and depth == 0:
+            return True
+    return False

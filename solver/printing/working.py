@@ -31,8 +31,19 @@ from solver.core.working import (
     Terms,
 )
 
-from .decimals import decimal
-from .forms import _is_vector, _letter, _linear_first, _math, _split_sign, _sumlike, _surd
+from .decimals import Digits, decimal_digits, float_digits
+from .forms import (
+    _common_surds,
+    _is_vector,
+    _letter,
+    _linear_first,
+    _math,
+    _number_order,
+    _over_one_denominator,
+    _split_sign,
+    _sumlike,
+    _surd,
+)
 
 _RELATIONS = {"<": "<", ">": ">", "=": "=", "≤": "≤", "<=": "≤", "≥": "≥", ">=": "≥"}
 _RELATIONS |= {"≠": "≠", "!=": "≠", "∈": "∈", "in": "∈"}
@@ -44,6 +55,7 @@ class _Working:
     STYLE = "ascii"
     OPS: dict[str, str] = {}
     _in_add = 0
+    _forced: frozenset[int] = frozenset()  # radicands a vector writes over √k (see _vector)
 
     def emptyPrinter(self, expr: Any) -> Any:
         if isinstance(expr, (str, sp.Basic)):
@@ -68,20 +80,42 @@ class _Working:
         return self._vector(v.as_tuple())
 
     def _vector(self, items: tuple) -> Any:
-        parts = []
-        for i, x in enumerate(items):
-            if i:
-                parts.append(self._op("comma"))
-            parts.append(self._print(x))
+        """(a, b, c); components that are fractions of the same √k share the p/(q√k) form."""
+        outer, self._forced = self._forced, _common_surds(items)
+        try:
+            parts = []
+            for i, x in enumerate(items):
+                if i:
+                    parts.append(self._op("comma"))
+                parts.append(self._print(x))
+        finally:
+            self._forced = outer
         return self._paren(self._row(*parts))
 
-    # sympy values: the surd form at the top level only, sympy's own form inside a sum.
+    def _print_Float(self, x: sp.Float) -> Any:
+        """A double as its shortest digits, in the style's scientific notation if it has one."""
+        return self._decimal(float_digits(float(x)))
+
+    def _decimal(self, parts: Digits) -> Any:
+        raise NotImplementedError  # each style writes decimals its own way
+
+    def _coefficient(self, coef: Any) -> Any:
+        """A coefficient before the factor it multiplies (text styles bracket a fraction)."""
+        return coef
+
+    # sympy values: the surd form at the top level only, sympy's own form inside a sum; a
+    # number that is a sum over one denominator, its rational part first: (3 − √5)/2.
 
     def _print_Mul(self, expr: sp.Mul) -> Any:
-        form = None if self._in_add else _surd(expr)
+        form = None if self._in_add else _surd(expr, self._forced)
         return self._surd_piece(*form) if form else self._mul(expr)
 
     def _print_Add(self, expr: sp.Add, order: str | None = None) -> Any:
+        over = _over_one_denominator(expr)
+        if over is not None:
+            return self._frac(*over)
+        if expr.is_number:  # each term as it prints alone: 1/10 + 5/√41
+            return self._add(expr, order)
         self._in_add += 1
         try:
             return self._add(expr, order)
@@ -89,7 +123,8 @@ class _Working:
             self._in_add -= 1
 
     def _as_ordered_terms(self, expr: sp.Expr, order: str | None = None) -> list:
-        return _linear_first(expr, super()._as_ordered_terms(expr, order=order))
+        terms = super()._as_ordered_terms(expr, order=order)
+        return _number_order(expr, _linear_first(expr, terms))
 
     # The working classes.
 
@@ -109,21 +144,27 @@ class _Working:
         return self._sup2(piece)
 
     def _print_Scaled(self, s: Scaled) -> Any:
-        neg, piece = self._scaled(s)
+        neg, piece = self._scaled(s, alone=True)
         return self._neg(piece) if neg else piece
 
-    def _scaled(self, s: Scaled) -> tuple[bool, Any]:
-        """(negative, the rest) of coef·expr the notes' way: 2(0), −(−2t), 1(1, 1, 0), 2t."""
+    def _scaled(self, s: Scaled, alone: bool = False) -> tuple[bool, Any]:
+        """(negative, the rest) of coef·expr the notes' way: 2(0), −(−2t), 1(1, 1, 0), 2t.
+
+        A number negated on its own keeps its brackets, so that y = −(1/2) = −1/2 does not
+        read as −1/2 = −1/2; in a sum it is plain subtraction (9 − 1/2).
+        """
         neg, coef = _split_sign(s.coef)
         e = _math(s.expr)
         if isinstance(coef, sp.Expr) and coef == 1:
             if _is_vector(e):  # P0 + 1(1, 1, 0) keeps the 1 the notes substitute
                 return neg, self._print(e) if neg else self._row(self._print(1), self._print(e))
-            bare = _letter(e) or (isinstance(e, sp.Number) and e >= 0)
+            number = isinstance(e, sp.Number) and e >= 0 and not (neg and alone)
+            bare = _letter(e) or number
             return neg, self._print(e) if bare else self._paren(self._print(e))
         c = self._print(coef)
         if _sumlike(coef) or isinstance(coef, (Dot, Over, Product)):
             c = self._paren(c)
+        c = self._coefficient(c)
         body = self._print(e)
         if not (_is_vector(e) or _letter(e)):
             body = self._paren(body)
@@ -151,7 +192,7 @@ class _Working:
     def _print_Terms(self, t: Terms) -> Any:
         items: list[tuple[Any, bool]] = []
         for x in map(_math, t.items):
-            if isinstance(x, sp.Add):
+            if isinstance(x, sp.Add) and _over_one_denominator(x) is None:
                 items += [(a, True) for a in self._as_ordered_terms(x)]
             elif isinstance(x, Terms):
                 items += [(a, False) for a in x.items]
@@ -219,10 +260,10 @@ class _Working:
     def _print_Approx(self, a: Approx) -> Any:
         v = _math(a.value)
         if _is_vector(v):
-            parts = [self._decimal_piece(decimal(c, style=self.STYLE)) for c in v]
+            parts = [self._decimal(decimal_digits(c)) for c in v]
             value = self._vector_of(parts)
         else:
-            value = self._decimal_piece(decimal(v, style=self.STYLE))
+            value = self._decimal(decimal_digits(v))
         return self._row(self._op("approx"), value)
 
     def _vector_of(self, pieces: list) -> Any:
@@ -243,6 +284,7 @@ class _Working:
 
     def _implicit(self, piece: Any, rest: tuple) -> Any:
         """Juxtapose: ‖v‖²t², 2(−3)t, t(1, 0, −2); a number after the first is bracketed."""
+        piece = self._coefficient(piece) if rest else piece
         for x in map(_math, rest):
             body = self._operand(x)
             if isinstance(x, sp.Expr) and x.is_number and not self._is_paren(x):

@@ -48,7 +48,7 @@ class TraceView:
         last = getattr(math, "items", [None])[-1] if type(math).__name__ == "Eq" else None
         if self.decimals and last is not None and needs_decimal(last):
             approx = "~" if self.style == "ascii" else "≈"
-            line.append(f"   {approx} {decimal_of(last)}", style="dim")
+            line.append(f"   {approx} {decimal_of(last, self.style)}", style="dim")
         return line
 
     def _table(self, rows: list[Listing]) -> Table:
