@@ -11,9 +11,8 @@ from typing import Any
 import sympy as sp
 
 from . import parse
-from .core.box import facing_faces
-from .core.exact import T, sign
-from .core.results import Solution
+from .core.exact import T, compare, sign
+from .core.results import Face, Solution
 from .core.sphere import quadratic, solve_sphere
 from .core.vector import AXES, Vec3
 from .errors import ParseError
@@ -134,7 +133,7 @@ def expected(solution: Solution, name: str) -> Any:
         "exit": lambda: r.exit.point,
         "entry_faces": lambda: _faceset(r.entry.faces),
         "exit_faces": lambda: _faceset(r.exit.faces),
-        "facing": lambda: _faceset(facing_faces(p["ray"], p["box"])),
+        "facing": lambda: _faceset(_faces_ahead(p["ray"], p["box"])),
         "direction": lambda: p["ray"].direction,
         "start": lambda: p["ray"].origin,
         "roots": lambda: [h.t for h in roots()],
@@ -149,6 +148,24 @@ def expected(solution: Solution, name: str) -> Any:
         "normal_divisor": lambda: p["sphere"].radius,
     }
     return table[name]()
+
+
+def _faces_ahead(ray, box) -> tuple[Face, ...]:
+    """For each axis, the first of its two face planes the ray crosses after its start (t > 0):
+    the faces it can enter or leave through. Which they are depends on where the ray starts,
+    not only on v: from inside the x-slab only the far x-face is ahead (box-example-2)."""
+    faces = []
+    for i in range(3):
+        v = ray.direction[i]
+        if sign(v) == 0:
+            continue
+        crossings = [((b[i] - ray.origin[i]) / v, b[i]) for b in (box.lo, box.hi)]
+        ahead = [(t, value) for t, value in crossings if sign(t) > 0]
+        if len(ahead) == 2 and compare(ahead[1][0], ahead[0][0]) < 0:
+            ahead.reverse()
+        if ahead:
+            faces.append(Face(i, ahead[0][1]))
+    return tuple(faces)
 
 
 def _sphere_roots(solution: Solution):
