@@ -202,11 +202,10 @@ def test_malformed_ids(bad):
 
 
 def test_lookup_rebuilds_from_nothing_but_the_id():
-    from solver.practice.build import exercise, solved
+    from solver.practice.build import forget
 
     before = lookup("practice-sphere-hard-s7-3")
-    exercise.cache_clear()
-    solved.cache_clear()
+    forget()
     assert lookup("practice-sphere-hard-s7-3") == before
 
 
@@ -237,3 +236,24 @@ def test_practice_id_validates():
         PracticeId("plane", "notes", -1, 1)
     with pytest.raises(UnknownExercise):
         PracticeId("plane", "notes", 1, 1, "Not A Tag")
+
+
+@pytest.mark.parametrize("kind", ["plane", "box", "sphere", "reflect", "reflect-sphere"])
+@pytest.mark.parametrize("level", ["easy", "notes", "hard"])
+def test_no_problem_repeats_within_a_set(kind, level):
+    for seed in (42, 7):
+        inputs = [tuple(sorted(ex.input.items())) for ex in practice_set(kind, level, seed, 30)]
+        assert len(set(inputs)) == len(inputs), (kind, level, seed)
+
+
+def test_the_set_that_repeated_a_problem_no_longer_does():
+    """reflect-sphere easy seed 42 gave problem 13 = problem 10; 13 is now the next draw of its
+    own stream, and every other problem of the set is as it was."""
+    from solver.practice.build import forget
+
+    got = practice_set("reflect-sphere", "easy", 42, 20)
+    assert got[9].input == {"ray": "(7, 4, 0) + t(-1, -2, 0)", "sphere": "x^2 + y^2 + z^2 = 25"}
+    assert got[12].input != got[9].input
+    assert got[12].input == {"ray": "(7, 3, 0) + t(-1, -1, 0)", "sphere": "x^2 + y^2 + z^2 = 16"}
+    forget()  # an id on its own rebuilds the same problem (drawing the set before it)
+    assert lookup("practice-reflect-sphere-easy-s42-13") == got[12]

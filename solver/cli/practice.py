@@ -59,18 +59,28 @@ def _refuse_existing(paths: list[Path], force: bool) -> None:
 
 
 def _answer_key(problems, fmt: str | None, title: str, diagrams: bool) -> str:
-    """Every problem with its full worked solution: a document, or plain text."""
+    """Every problem with its full worked solution and its one-line answer (what the ray does):
+    a document, or plain text."""
+    from ..practice.summary import answer, answer_text
+
     if fmt is not None:
+        from dataclasses import replace
+
         from ..render.documents import exercise_item, render_document
 
-        items = [exercise_item(ex) for ex in problems]
+        items = []
+        for ex in problems:
+            item = exercise_item(ex)
+            items.append(replace(item, answer=answer(item.solution)))
         return render_document(items, fmt, diagrams=diagrams, title=title)
     from ..render.terminal import DerivationView
 
     parts = [title, "=" * len(title)]
     for i, ex in enumerate(problems, 1):
+        solution = ex.solve()
         parts += ["", f"{i}. {ex.id}", ex.question, ""]
-        parts.append(DerivationView(ex.solve().derivation, decimals=False).plain_text())
+        parts.append(DerivationView(solution.derivation, decimals=False).plain_text())
+        parts += ["", answer_text(solution)]
         parts += [""] + [f"{name} = {value}" for name, value in ex.answer.items()]
         parts += list(ex.notes)
     return "\n".join(parts) + "\n"
@@ -179,6 +189,10 @@ def _show_problems(problems, fmt, output, plain, force, names, count) -> None:
 
 
 def _set_json(kind: str, level: str, seed: int, student: str | None, problems) -> dict:
+    """The set as JSON; ``answer`` holds the key's parts (a box's ``status`` is the line's),
+    ``summary`` the one-line answer saying what the ray does, as --plain writes it."""
+    from ..practice.summary import answer_text
+
     return {
         "kind": kind,
         "level": level,
@@ -192,6 +206,7 @@ def _set_json(kind: str, level: str, seed: int, student: str | None, problems) -
                 "question": ex.question,
                 "input": ex.input,
                 "answer": ex.answer,
+                "summary": answer_text(ex.solve(), "ascii"),
                 "notes": list(ex.notes),
             }
             for ex in problems

@@ -62,13 +62,21 @@ def accept(draft: Draft, solution: Solution, level: str) -> dict[str, str] | Non
     return texts
 
 
-@lru_cache(maxsize=512)
-def solved(pid: PracticeId) -> tuple[Draft, Solution, dict[str, str]]:
-    """The first candidate of the id's seeded stream that is accepted."""
+Solved = tuple[Draft, Solution, dict[str, str]]
+
+
+def _inputs(draft: Draft) -> tuple[tuple[str, str], ...]:
+    """What makes two problems the same problem: the text a student is given to solve."""
+    return tuple(sorted(draft.input.items()))
+
+
+def _draw(pid: PracticeId, taken: frozenset) -> Solved:
+    """The first candidate of the id's seeded stream that is accepted and is not one of the
+    set's earlier problems (``taken``)."""
     d = pid.rng()
     for _ in range(MAX_DRAWS):
         draft = GENERATORS[pid.kind](d, pid.level)
-        if draft is None:
+        if draft is None or _inputs(draft) in taken:
             continue
         try:
             solution = solve_text(pid.kind, **draft.input)
@@ -78,6 +86,23 @@ def solved(pid: PracticeId) -> tuple[Draft, Solution, dict[str, str]]:
         if answer is not None:
             return draft, solution, answer
     raise GenerationError(f"could not draw an acceptable problem for {pid}")
+
+
+@lru_cache(maxsize=64)
+def _set(kind: str, level: str, seed: int, student: str) -> list[Solved]:
+    """The problems of one set drawn so far, in order (grown by :func:`solved`)."""
+    return []
+
+
+def solved(pid: PracticeId) -> Solved:
+    """Problem ``pid.index`` of its set: no problem of a set repeats an earlier one, so the
+    problems before it are drawn first (each once; a set is kept while it is in use)."""
+    problems = _set(pid.kind, pid.level, pid.seed, pid.student)
+    while len(problems) < pid.index:
+        taken = frozenset(_inputs(draft) for draft, _, _ in problems)
+        here = PracticeId(pid.kind, pid.level, pid.seed, len(problems) + 1, pid.student)
+        problems.append(_draw(here, taken))
+    return problems[pid.index - 1]
 
 
 def words(section: str) -> dict[str, str]:
@@ -132,3 +157,9 @@ def exercise(pid: PracticeId) -> Exercise:
         errata=(),
         notes=(note,) if note else (),
     )
+
+
+def forget() -> None:
+    """Drop every problem drawn so far (the next lookup draws its set again from the seed)."""
+    _set.cache_clear()
+    exercise.cache_clear()

@@ -48,7 +48,9 @@ _MD_FIGURE = re.compile(r"!\[(Diagram[^\]]*)\]\(data:image/png;base64,([A-Za-z0-
 @dataclass(frozen=True)
 class DocItem:
     """One worked solution in a document: a heading, the question, the solved problem, and the
-    catalogue's errata (``solver.catalogue.Erratum``) and notes. Empty strings are left out."""
+    catalogue's errata (``solver.catalogue.Erratum``) and notes. Empty strings are left out.
+    ``answer`` is a one-line answer (a sentence template and its values, as a practice key
+    gives one), shown after the working."""
 
     heading: str
     question: str
@@ -56,6 +58,7 @@ class DocItem:
     errata: tuple = ()
     notes: tuple = ()
     id: str | None = None
+    answer: tuple[str, dict] | None = None
 
 
 def exercise_item(ex: Any) -> DocItem:

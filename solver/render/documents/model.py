@@ -15,7 +15,7 @@ from ...core.working import Approx, Eq
 from ...printing import fmt as print_fmt
 from ...printing import to_latex
 from ..terminal import decimal_of, needs_decimal
-from .text import TEXT, heading, md_latex, sentence
+from .text import TEXT, filled, heading, md_latex, sentence
 
 
 @dataclass(frozen=True)
@@ -50,6 +50,7 @@ class ItemView:
     errata: tuple[dict[str, str], ...] = ()
     notes: tuple[str, ...] = ()
     figure: dict[str, str] | None = field(default=None)
+    answer: str = ""
 
 
 def _maths(fmt: str):
@@ -132,4 +133,5 @@ def item_view(item: Any, fmt: str, index: int, figure: dict[str, str] | None = N
         errata=errata,
         notes=tuple(text(n) for n in item.notes),
         figure=figure,
+        answer=filled(*item.answer, fmt) if item.answer else "",
     )

@@ -16,7 +16,7 @@ from markupsafe import Markup, escape
 
 from ...core.derivation import Derivation, Step
 from ...printing import to_latex, to_mathml
-from ...words import step_sentence, title
+from ...words import fill, step_sentence, title
 
 FORMATS = ("md", "tex", "html")
 
@@ -131,6 +131,11 @@ def _sentence(fmt: str, render: Callable[[Callable[[Any], str]], str]) -> str:
 def sentence(step: Step, fmt: str) -> str:
     """The step's sentence, as the terminal says it, in this format."""
     return _sentence(fmt, lambda show: step_sentence(step, show))
+
+
+def filled(template: str, values: dict[str, Any], fmt: str) -> str:
+    """A sentence template filled with ``values`` (a practice key's one-line answer)."""
+    return _sentence(fmt, lambda show: fill(template, values, show))
 
 
 def heading(derivation: Derivation, fmt: str) -> str:
