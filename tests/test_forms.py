@@ -149,6 +149,22 @@ def test_a_vectors_components_share_the_surd_form():
     assert to_unicode(2 * sp.sqrt(14) / 19) == "2√14/19"
 
 
+def test_the_vectors_of_one_line_share_the_surd_form():
+    r2 = sp.sqrt(2)
+    line = Eq(
+        (
+            Terms((Vec3(-r2 / 5, -2 * r2 / 5, 0), Scaled(-1, Vec3(-1 / r2, 0, -1 / r2)))),
+            Vec3(3 * r2 / 10, -2 * r2 / 5, 1 / r2),
+        )
+    )
+    uni, asc, tex, _ = styles(line)
+    assert uni == "(−2/(5√2), −4/(5√2), 0) − (−1/√2, 0, −1/√2) = (3/(5√2), −4/(5√2), 1/√2)"
+    assert asc.startswith("(-2/(5*sqrt(2)), -4/(5*sqrt(2)), 0) - ")
+    assert tex.startswith(r"\left(-\frac{2}{5\sqrt{2}}, -\frac{4}{5\sqrt{2}}, 0\right)")
+    assert to_unicode(Vec3(-r2 / 5, -2 * r2 / 5, 0)) == "(−√2/5, −2√2/5, 0)"  # alone: rule 2
+    assert to_unicode(Eq((Sym("t"), -2 * r2 / 5))) == "t = −2√2/5"  # scalars keep their form
+
+
 def test_a_vector_with_no_component_over_a_root_is_left_alone():
     assert to_unicode(Vec3(sp.sqrt(6) / 5, 0, -2 * sp.sqrt(6) / 5)) == "(√6/5, 0, −2√6/5)"
     assert to_unicode(Vec3(r(1, 2), -1 / sp.sqrt(2), r(1, 2))) == "(1/2, −1/√2, 1/2)"
@@ -321,3 +337,11 @@ def test_big_numbers_beside_exact_values():
 def test_scene_decimals_use_the_unicode_minus():
     out = run("trace", "two-mirrors")
     assert "≈ (0.7071, −0.7071, 0)" in out and "≈ (0.7071, -0.7071" not in out
+
+
+def test_the_vectors_of_a_reflection_share_the_form_in_the_terminal():
+    out = run("reflect", "--direction", "(1/sqrt(2), 0, 1/sqrt(2))", "--mirror", "x + 2y = -5")
+    assert (
+        "      = (−2/(5√2), −4/(5√2), 0) − (−1/√2, 0, −1/√2)\n"
+        "      = (3/(5√2), −4/(5√2), 1/√2)   ≈ (0.4243, −0.5657, 0.7071)\n"
+    ) in out

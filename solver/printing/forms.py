@@ -7,7 +7,9 @@ decide where brackets go.
 
 from __future__ import annotations
 
+import dataclasses
 import re
+from collections.abc import Iterator
 from fractions import Fraction
 from typing import Any
 
@@ -103,6 +105,29 @@ def _common_surds(items: Any) -> frozenset[int]:
     """The radicands k for which some component of a vector takes the p/(q√k) form: then
     every component that is a fraction times √k takes it too."""
     return frozenset(form[2] for x in items if (form := _surd(_math(x))) is not None)
+
+
+def _vectors(value: Any) -> Iterator[tuple]:
+    """Every vector in a value (a line of working may hold several): their components."""
+    if isinstance(value, Vec3):
+        yield value.as_tuple()
+    elif isinstance(value, (tuple, list)):
+        yield tuple(value)
+    elif dataclasses.is_dataclass(value) and not isinstance(value, type):
+        for f in dataclasses.fields(value):
+            part = getattr(value, f.name)
+            if f.name == "items":  # a tuple of items (Eq, Terms …), not a vector
+                for item in part:
+                    yield from _vectors(item)
+            else:
+                yield from _vectors(part)
+
+
+def _line_surds(value: Any) -> frozenset[int]:
+    """The radicands written over √k in any vector of a line: every vector of the line then
+    writes its fractions of √k over √k, so (−√2/5, −2√2/5, 0) − (−1/√2, 0, −1/√2) reads
+    (−2/(5√2), −4/(5√2), 0) − (−1/√2, 0, −1/√2), as the result (3/(5√2), −4/(5√2), 1/√2) does."""
+    return frozenset().union(*(_common_surds(v) for v in _vectors(value)))
 
 
 def _radicand(term: sp.Expr) -> int:

@@ -6,7 +6,7 @@ from typing import Any
 
 import sympy as sp
 
-from .forms import _is_vector, _math
+from .forms import _is_vector, _line_surds, _math
 from .latex import _LatexPrinter
 from .mathml import MATHML_NS, _MathMLPrinter
 from .text import _AsciiPrinter, _UnicodePrinter
@@ -29,7 +29,9 @@ def fmt(value: Any, style: str = "unicode") -> str:
         raise ValueError(f"unknown style {style!r}; use one of {', '.join(STYLES)}")
     if isinstance(value, str):
         raise TypeError("printing takes values, not pre-formatted strings")
-    return _PRINTERS[style]().doprint(value)
+    printer = _PRINTERS[style]()
+    printer._line = _line_surds(_math(value))
+    return printer.doprint(value)
 
 
 def to_unicode(value: Any) -> str:

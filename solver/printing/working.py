@@ -56,6 +56,7 @@ class _Working:
     OPS: dict[str, str] = {}
     _in_add = 0
     _forced: frozenset[int] = frozenset()  # radicands a vector writes over √k (see _vector)
+    _line: frozenset[int] = frozenset()  # … and every vector of the line being printed
 
     def emptyPrinter(self, expr: Any) -> Any:
         if isinstance(expr, (str, sp.Basic)):
@@ -81,7 +82,7 @@ class _Working:
 
     def _vector(self, items: tuple) -> Any:
         """(a, b, c); components that are fractions of the same √k share the p/(q√k) form."""
-        outer, self._forced = self._forced, _common_surds(items)
+        outer, self._forced = self._forced, self._line | _common_surds(items)
         try:
             parts = []
             for i, x in enumerate(items):
