@@ -134,6 +134,19 @@ class Box:
         )
         return Crossings("box", Line.MEETS, items, start), entry, exit_
 
+    def faces_ahead(self, ray: Ray) -> tuple[Face, ...]:
+        """For each axis v moves along, the first of its two face planes the ray crosses after
+        its start (t > 0): the faces it can enter or leave through. Which they are depends on
+        where the ray starts, not only on v: from inside the x-slab only the far x-face is
+        ahead (box-example-2)."""
+        out = []
+        for s in self.slabs(ray):
+            if s.near is not None and sign(s.t_near) > 0:
+                out.append(s.near)
+            elif s.far is not None and sign(s.t_far) > 0:
+                out.append(s.far)
+        return tuple(out)
+
     def outward(self, face: Face) -> Vec3:
         """The outward normal of one face: −e for the low face of an axis, +e for the high."""
         e = [0, 0, 0]
@@ -244,12 +257,6 @@ def _at(slabs: list[Slab], t: sp.Expr, near: bool) -> tuple[Face, ...]:
     return tuple(
         (s.near if near else s.far) for s in slabs if compare(s.t_near if near else s.t_far, t) == 0
     )
-
-
-def facing_faces(ray: Ray, box: Box) -> tuple[Face, ...]:
-    """The faces the LINE meets first along each axis (x = lo when v_x > 0 …). Whether the ray
-    itself can enter through one depends on where it starts (that face may be behind it)."""
-    return tuple(s.near for s in box.slabs(ray) if s.near is not None)
 
 
 def faces_math(faces: tuple[Face, ...]) -> tuple:

@@ -72,7 +72,12 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
     )
     a, b, c = q.reduced
     if q.content != 1:  # the notes divide 14t² − 124t + 272 = 0 by 2
-        w.step("sphere-divide", eq(a * T**2 + b * T + c, 0), by=q.content)
+        key, by = (
+            ("sphere-divide", q.content)
+            if q.content.is_Integer
+            else ("sphere-multiply", 1 / q.content)
+        )
+        w.step(key, eq(a * T**2 + b * T + c, 0), by=by)
     disc = q.disc
     where = sign(disc)
     w.step(
