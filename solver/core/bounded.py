@@ -33,6 +33,14 @@ def to_float(value: sp.Expr) -> tuple[float, float]:
     return f, 2 * U * abs(f) + 2.0**-1074
 
 
+def _times(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a·b for the terms of an error bound, with 0·∞ = 0: an exact zero times a value whose
+    error is unbounded (∞, but the value itself finite) adds no error, where a plain 0·∞ would
+    make the whole bound NaN."""
+    with np.errstate(invalid="ignore"):
+        return np.where((a == 0) | (b == 0), 0.0, a * b)
+
+
 class Bounded:
     """An array of doubles ``v`` with a bound ``e`` on each one's error (see the module)."""
 
@@ -67,14 +75,20 @@ class Bounded:
     def __mul__(self, other: object) -> Bounded:
         o = Bounded.of(other)
         z = self.v * o.v
-        e = np.abs(self.v) * o.e + np.abs(o.v) * self.e + self.e * o.e + U * np.abs(z)
+        with np.errstate(invalid="ignore"):
+            e = np.abs(self.v) * o.e + np.abs(o.v) * self.e + self.e * o.e + U * np.abs(z)
+        bad = np.isnan(e)
+        if bad.any():  # 0·∞ in a term: recompute those with 0·∞ = 0 (see _times)
+            x, y = np.abs(self.v), np.abs(o.v)
+            safe = _times(x, o.e) + _times(y, self.e) + _times(self.e, o.e) + U * np.abs(z)
+            e = np.where(bad, safe, e)
         return Bounded(z, e)
 
     __rmul__ = __mul__
 
     def __truediv__(self, other: object) -> Bounded:
         o = Bounded.of(other)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             z = self.v / o.v
             room = np.abs(o.v) - o.e  # the divisor is at least this far from 0
             e = (np.abs(self.v) * o.e + np.abs(o.v) * self.e) / (np.abs(o.v) * room)

@@ -1,5 +1,6 @@
-"""The stable ray–sphere kernel compiled with numba: the formulas of :func:`.kernels.sphere_hits`,
-one loop over the rays instead of a dozen numpy passes over each block.
+"""The stable ray–sphere kernel compiled with numba: the formulas of the sphere's float form
+(:class:`solver.core.shapes.sphere_floats.SphereFloats`), one loop over the rays instead of a
+dozen numpy passes over each block.
 
 numba is an optional extra (``pip install 'raysolve[fast]'``) and is imported only here; only
 ``raysolve bench`` and the benchmarks import this module, so a plain solve never loads numba
@@ -17,7 +18,7 @@ when that folder is read-only (site-packages), or in ``NUMBA_CACHE_DIR``; when n
 writable the kernels compile in memory, once a process (about a second).
 """
 
-# ruff: noqa: E741 - O and D (origins, directions) as in kernels.py
+# ruff: noqa: E741 - O and D (origins, directions) as in the float forms
 from __future__ import annotations
 
 import math
@@ -126,7 +127,8 @@ def _run(loop: Callable, O, D, centre, r2: float, out) -> tuple[np.ndarray, np.n
 
 
 def sphere_hits(O, D, centre, r2: float, out=None) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`.kernels.sphere_hits` compiled, on one core: t0 ≤ t1, NaN in both on a miss.
+    """The sphere's float roots compiled, on one core: t0 ≤ t1 (a tangent's root twice), NaN
+    in both on a miss.
 
     ``out``: two float64 arrays of N to write t0 and t1 into (and return). Reusing them saves
     the first-touch page faults of fresh 8 MB arrays, about a quarter of the time at 10⁶ rays.

@@ -150,7 +150,7 @@ class BoxBounded:
             # v may be 0 along this axis, but the start is certainly inside the slab: the line
             # stays in it for |t| < (distance to a face)/|v|, far beyond the other slabs' t
             almost = (sd == 2) & (below == 1) & (above == 1)
-            with np.errstate(invalid="ignore", divide="ignore"):
+            with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
                 room = np.minimum((o - a).lo(), (b - o).lo()) / (np.abs(d.v) + d.abs_bound())
             reach = np.where(almost, np.minimum(reach, room * (1 - 2.0**-40)), reach)
             flat = is_exact_zero(d) | almost

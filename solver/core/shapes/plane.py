@@ -187,7 +187,7 @@ class PlaneFloats:
         n = self.n[None]
         nd = dot(D, n)
         num = self.k - dot(O, n)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             t = num / nd
         parallel = np.abs(nd) <= gamma(5) * dot(np.abs(D), np.abs(n))
         parallel |= ~np.isfinite(t)
