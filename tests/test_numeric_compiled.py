@@ -1,6 +1,6 @@
-"""The numba sphere kernel gives the numpy kernel's roots bit for bit, and stays optional.
+"""The numba sphere kernel gives the sphere's float form's roots bit for bit, and stays optional.
 
-Bit for bit, not "within 1 ulp": both kernels do the same correctly rounded IEEE operations
+Bit for bit, not "within 1 ulp": both do the same correctly rounded IEEE operations
 (+, −, ×, ÷, √, copysign) in the same order, and numba compiles with ``fastmath=False``, so
 nothing is reassociated or fused into an FMA. An ulp of difference would mean the compiled code
 computes something else, which is what these tests are there to catch. (The sign of a zero root
@@ -8,14 +8,16 @@ where both candidates are ±0 is the one freedom: numpy's own choice there depen
 place in its block; no case here reaches it.)
 """
 
-# ruff: noqa: E741 - O and D (origins, directions) as in kernels.py
+# ruff: noqa: E741 - O and D (origins, directions) as in the float forms
 import subprocess
 import sys
 
 import numpy as np
 import pytest
+import sympy as sp
 
-from solver.numeric import benchcompiled, compiled, kernels, study
+from solver.core import Sphere, Vec3
+from solver.numeric import benchcompiled, compiled, study
 
 needs_numba = pytest.mark.skipif(
     not compiled.available(),
@@ -37,13 +39,21 @@ HARD = {  # the issue's sphere cases, as (origins, directions, centre, r2)
 }
 
 
+def sphere_hits(O, D, centre, r2: float) -> tuple[np.ndarray, np.ndarray]:
+    """The numpy roots t0 ≤ t1: the float form of the sphere whose numbers are exactly these
+    doubles (a tangent's one root twice, NaN in both on a miss), as the compiled kernel gives."""
+    c = Vec3(*(sp.Rational(float(x)) for x in np.asarray(centre, dtype=np.float64)))
+    h = Sphere(c, sp.Rational(float(r2))).floats().hits(O, D)
+    return h.t[:, 0], np.where(np.isnan(h.t[:, 1]), h.t[:, 0], h.t[:, 1])
+
+
 def bits(x: np.ndarray) -> np.ndarray:
     """The float64s as integers, every NaN as one value (the payload of a NaN is not a result)."""
     return np.where(np.isnan(x), np.nan, x).view(np.int64)
 
 
 def assert_same_bits(O, D, centre, r2) -> None:
-    want = kernels.sphere_hits(O, D, centre, r2)
+    want = sphere_hits(O, D, centre, r2)
     for hits in (compiled.sphere_hits, compiled.sphere_hits_parallel):
         got = hits(O, D, centre, r2)
         for g, w in zip(got, want, strict=True):
@@ -95,7 +105,7 @@ def test_inputs_as_lists_and_views():
     O = np.arange(30.0).reshape(10, 3)[::2] - 10  # a strided view
     D = [[0.0, 0.0, 1.0]] * 5
     t0, _ = compiled.sphere_hits(O, D, [0, 0, 0], 25.0)
-    want, _ = kernels.sphere_hits(O, D, np.zeros(3), 25.0)
+    want, _ = sphere_hits(O, D, np.zeros(3), 25.0)
     np.testing.assert_array_equal(bits(t0), bits(want))
     with pytest.raises(ValueError, match="rays"):
         compiled.sphere_hits(O, D[:2], [0, 0, 0], 1.0)
