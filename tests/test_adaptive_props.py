@@ -13,7 +13,6 @@ from __future__ import annotations
 from fractions import Fraction
 
 import numpy as np
-import pytest
 import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -31,11 +30,6 @@ from solver.numeric.study import Batch, _exact_one
 SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 TOUCH, FRONT = cf.EVENTS.index(Event.TOUCH), cf.EVENTS.index(Event.FRONT)
 MEETS, MISSES, ALONG = (cf.LINES.index(x) for x in (Line.MEETS, Line.MISSES, Line.ALONG))
-BOX_FACES = (
-    "a box crossing's part is every face at its point, so a ray lying exactly in a face plane "
-    "has the lying faces in its part; floatmodes._codes reads the part whole as the entry and "
-    "exit faces, while the exact reference (and BoxResult) names only the moving slabs' faces"
-)
 
 
 def scaled(lo: int = -8, hi: int = 8):
@@ -291,11 +285,7 @@ def test_blocked_adaptive_plane_box_reflect_certain_means_exact(rays, n, k):
     _certify("plane", O, D, {"normal": n, "offset": k})
     lo = np.minimum(n, k)
     for hi in (np.maximum(n, k) + 1e-3, np.nextafter(lo, np.inf)):  # the thinnest box too
-        # rays lying exactly in a face plane get other face codes (BOX_FACES): they are
-        # test_blocked_adaptive_box_ray_in_a_face_plane and its xfail below
-        keep = ~lies_in_a_face(O, D, lo, hi)
-        if keep.any():
-            _certify("box", O[keep], D[keep], {"lo": lo, "hi": hi})
+        _certify("box", O, D, {"lo": lo, "hi": hi})
     _certify("reflect", O, D, {"normal": n / np.linalg.norm(n)})
 
 
@@ -342,7 +332,6 @@ def test_blocked_adaptive_box_ray_in_a_face_plane():
     assert list(inexact.why[[0, 2]]) == ["slab", "slab"]
 
 
-@pytest.mark.xfail(strict=True, reason=BOX_FACES)
 def test_blocked_adaptive_box_ray_in_a_face_plane_has_the_exact_code():
     """The bench's adaptive mode on the rays above: certain, so its codes must be exact."""
     certain = _certify("box", FACE_O, FACE_D, UNIT)

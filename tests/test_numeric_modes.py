@@ -20,21 +20,8 @@ from solver.numeric.compare import decisions, errors
 from solver.numeric.study import KINDS
 
 # A known disagreement of the new forms' conventions, left for the lead (see the report):
-BOX_FACES = (
-    "a box crossing's part is every face at its point (lying faces and, at a touch, both the "
-    "entry and exit faces); the exact BoxResult's entry/exit faces are the moving slabs' near/far "
-    "faces only, but Box.result(ray, found) and floatmodes._codes take the part whole, so an "
-    "edge touch or a ray lying in a face has other entry/exit faces in float mode than exact"
-)
 NOTES = [
-    pytest.param(
-        ex.id,
-        s,
-        id=ex.id,
-        marks=[pytest.mark.xfail(strict=True, reason=BOX_FACES)]
-        if ex.id == "box-example-1"
-        else [],
-    )
+    pytest.param(ex.id, s, id=ex.id)
     for ex in catalogue().values()
     if ex.kind in ("plane", "box", "sphere", "reflect")
     for s in [ex.solve()]
@@ -152,17 +139,16 @@ def test_bench_command_json_and_table():
     assert adaptive and all(r["wrong_decisions"] == 0 for r in adaptive)
     stable = [r for r in rows if r["mode"] == "f64 stable" and r["workload"] == "hard"]
     naive = [r for r in rows if r["mode"] == "f64 naive" and r["workload"] == "hard"]
-    # the box's row: see test_stable_floats_make_no_wrong_decision_on_the_hard_cases (xfail)
-    assert sum(r["wrong_decisions"] for r in stable if r["kind"] != "box") == 0
+    assert sum(r["wrong_decisions"] for r in stable) == 0
     assert sum(r["wrong_decisions"] for r in naive) >= 2
     bad = runner.invoke(app, ["bench", "--problems", "5"])
     assert bad.exit_code == 2
 
 
-@pytest.mark.xfail(strict=True, reason=BOX_FACES)
 def test_stable_floats_make_no_wrong_decision_on_the_hard_cases():
     """The bench's 'f64 stable' rows on the hard workload, computed as the bench does: box
-    cases 4 (lying in a face: code 3323 for 2223) and 6 (an edge graze: 3313 for 1013)."""
+    cases 4 (lying in a face: once code 3323 for 2223) and 6 (an edge graze: once 3313 for
+    1013) name the faces as the exact slabs do."""
     wrong = []
     for kind in KINDS:
         for p in benchrun.hard_problems(kind):

@@ -12,7 +12,8 @@ from ..core import bounded as cb
 from ..core import floats as cf
 from ..core.bounded import BVec
 from ..core.crossings import Event
-from ..core.floats import EVENTS
+from ..core.floats import EVENTS, FloatHits
+from ..core.shapes.box_floats import entry_exit_bits
 from .batch import Batch
 
 _BACK = EVENTS.index(Event.BACK)
@@ -59,8 +60,7 @@ def _box(form, O, D) -> tuple[np.ndarray, ...]:
     h = form.hits(O, D)
     touch = ~np.isnan(h.t[:, 0]) & np.isnan(h.t[:, 1])
     t_out = np.where(touch, h.t[:, 0], h.t[:, 1])
-    out_bits = np.where(touch, h.part[:, 0], h.part[:, 1])
-    return h.t[:, 0], t_out, h.part[:, 0], out_bits
+    return (h.t[:, 0], t_out, *entry_exit_bits(h, D))
 
 
 def _pair(h) -> tuple[np.ndarray, np.ndarray]:
@@ -160,7 +160,12 @@ def _bounded(b: Batch) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
         return (t[:, 0],), h.certain
     if b.kind == "box":
         touch = ~np.isnan(t[:, 0]) & np.isnan(t[:, 1])
-        return (t[:, 0], np.where(touch, t[:, 0], t[:, 1]), h.part[:, 0], h.part[:, 1]), h.certain
+        floats = FloatHits(t, h.event, h.part, h.line)
+        return (
+            t[:, 0],
+            np.where(touch, t[:, 0], t[:, 1]),
+            *entry_exit_bits(floats, b.D),
+        ), h.certain
     return (t[:, 0], np.where(np.isnan(t[:, 1]), t[:, 0], t[:, 1])), h.certain
 
 

@@ -174,15 +174,19 @@ class Box:
         return unit_vec(total)
 
     def result(self, ray: Ray, found: Crossings | None = None) -> BoxResult:
-        """The result: exact from the slabs, or from a float mode's crossings (a touch's entry
-        and exit faces are then both the faces of its point)."""
+        """The result: exact from the slabs, or from a float mode's crossings (the entry's faces
+        are then the crossing's faces that a moving slab is entered by, the exit's those it is
+        left by, as the slabs name them)."""
         if found is None:
             return BoxResult(*self.interval(ray))
         if not found.items:
             return BoxResult(found)
+        near = {s.near for s in self.slabs(ray) if s.near is not None}
+        far = {s.far for s in self.slabs(ray) if s.far is not None}
         first, last = found.items[0], found.items[-1]
-        entry = BoxEvent(first.t, first.point, first.part)
-        return BoxResult(found, entry, BoxEvent(last.t, last.point, last.part))
+        entry = BoxEvent(first.t, first.point, tuple(f for f in first.part if f in near))
+        exit_ = BoxEvent(last.t, last.point, tuple(f for f in last.part if f in far))
+        return BoxResult(found, entry, exit_)
 
     def part_of(self, bits: int) -> tuple[Face, ...]:
         """A float form's face bits (2·axis for the low face, 2·axis + 1 the high) as faces."""

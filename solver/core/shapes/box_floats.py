@@ -36,6 +36,23 @@ def bits_normals(bits: np.ndarray) -> np.ndarray:
     return n / np.where(length > 0, length, 1.0)[:, None]
 
 
+def entry_exit_bits(hits: FloatHits, D) -> tuple[np.ndarray, np.ndarray]:
+    """The faces the line enters and leaves by, as the exact slabs name them: of a crossing's
+    faces, only the moving slabs' — the near face of each axis for the entry, the far one for
+    the exit (the faces a line lies in, and at a touch the other end's faces, are left out)."""
+    D = rows(D)
+    near = sum(
+        np.where(D[:, i] > 0, bit(i, False), np.where(D[:, i] < 0, bit(i, True), 0))
+        for i in range(3)
+    )
+    far = sum(
+        np.where(D[:, i] > 0, bit(i, True), np.where(D[:, i] < 0, bit(i, False), 0))
+        for i in range(3)
+    )
+    touch = np.isnan(hits.t[:, 1])
+    return hits.part[:, 0] & near, np.where(touch, hits.part[:, 0], hits.part[:, 1]) & far
+
+
 def _slab_block(Ox, Oy, Oz, Dx, Dy, Dz, lo, hi):
     n = len(Ox)
     t_in, t_out = np.full(n, -np.inf), np.full(n, np.inf)
