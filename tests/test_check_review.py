@@ -23,7 +23,7 @@ from solver.cli.app import app
 from solver.render.verdict import BatchView, VerdictView
 
 R = sp.Rational
-README = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
+README = (Path(__file__).parent.parent / "docs/checking.md").read_text(encoding="utf-8")
 
 
 def run(*args: str):

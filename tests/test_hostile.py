@@ -109,7 +109,7 @@ def test_each_limit_has_its_own_message():
 
 
 def test_the_readme_section_on_mistakes_is_the_real_output(monkeypatch):
-    """The README's 20 commonest mistakes are what the commands print today."""
+    """The 20 commonest mistakes in docs/errors.md are what the commands print today."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location(
@@ -119,7 +119,7 @@ def test_the_readme_section_on_mistakes_is_the_real_output(monkeypatch):
     spec.loader.exec_module(module)
     monkeypatch.setenv("COLUMNS", "100")
     assert len(module.MISTAKES) == 20
-    doc = module.section((ROOT / "README.md").read_text(encoding="utf-8"))
+    doc = module.section(module.PAGE.read_text(encoding="utf-8"))
     assert module.render() == doc, "run python tools/hostile_readme.py and read the diff"
 
 

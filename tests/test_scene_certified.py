@@ -252,7 +252,7 @@ def test_readme_bad_scene_example_gives_the_message_shown():
     """The README shows a bad scene file and its message; both must stay true."""
     from pathlib import Path
 
-    readme = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
+    readme = (Path(__file__).parent.parent / "docs/scene-files.md").read_text(encoding="utf-8")
     part = readme.split("A file with an error is refused")[1]
     text = part.split("```toml\n")[1].split("```")[0]
     shown = part.split("```text\n")[1].split("```")[0].strip()
@@ -265,7 +265,7 @@ def test_readme_json_lines_are_the_real_output(app):
     """The README's `trace two-mirrors --json | jq -c …` lines, computed here without jq."""
     from pathlib import Path
 
-    readme = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
+    readme = (Path(__file__).parent.parent / "docs/scenes.md").read_text(encoding="utf-8")
     block = readme.split("$ raysolve trace two-mirrors --json | jq -c '.segments[]")[1]
     shown = block.split("```")[0].splitlines()[1:]
     out = json.loads(CliRunner().invoke(app, ["trace", "two-mirrors", "--json"]).output)

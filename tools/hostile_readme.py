@@ -1,5 +1,5 @@
-"""Write the README's section "When you type it wrong": the 20 commonest typing mistakes
-and what raysolve says to each.
+"""Write the section "When you type it wrong" of docs/errors.md: the 20 commonest typing
+mistakes and what raysolve says to each.
 
 Every transcript is real: the command is run and its output pasted. tests/test_hostile.py re-runs
 them and compares. Run ``python tools/hostile_readme.py`` after changing a message.
@@ -14,6 +14,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+#: the page of the documentation site that holds the section
+PAGE = ROOT / "docs" / "errors.md"
 
 from typer.testing import CliRunner  # noqa: E402
 
@@ -69,7 +71,7 @@ ACCEPTED: list[tuple[str, list[str]]] = [
 
 
 def quoted(args: list[str]) -> str:
-    """``raysolve plane --ray "…"``: arguments with spaces in double quotes, as in the README."""
+    """``raysolve plane --ray "…"``: arguments with spaces in double quotes, as in the docs."""
     out = ["raysolve"]
     for a in args:
         out.append(f'"{a}"' if any(c in a for c in " ;()^*,≤") or not a else shlex.quote(a))
@@ -77,7 +79,7 @@ def quoted(args: list[str]) -> str:
 
 
 def run(args: list[str]) -> tuple[list[str], int]:
-    """The output lines (as the README's checker makes them: 100 columns, trailing spaces cut)."""
+    """The output lines (as tests/test_docs.py makes them: 100 columns, trailing spaces cut)."""
     os.environ["COLUMNS"] = "100"
     result = CliRunner().invoke(app, args)
     return [line.rstrip() for line in result.output.rstrip("\n").splitlines()], result.exit_code
@@ -144,13 +146,12 @@ START = "<!-- section: hostile (written by tools/hostile_readme.py) -->\n"
 END = "<!-- end: hostile -->"
 
 
-def section(readme: str) -> str:
-    """The part of README.md that this tool writes."""
-    return readme[readme.index(START) + len(START) : readme.index(END)]
+def section(page: str) -> str:
+    """The part of the page (docs/errors.md) that this tool writes."""
+    return page[page.index(START) + len(START) : page.index(END)]
 
 
 if __name__ == "__main__":
-    out = ROOT / "README.md"
-    text = out.read_text(encoding="utf-8")
-    out.write_text(text.replace(section(text), render()), encoding="utf-8")
-    print(f"wrote the mistakes section of {out.relative_to(ROOT)}")
+    text = PAGE.read_text(encoding="utf-8")
+    PAGE.write_text(text.replace(section(text), render()), encoding="utf-8")
+    print(f"wrote the mistakes section of {PAGE.relative_to(ROOT)}")

@@ -1,9 +1,12 @@
-"""Re-run every `$ raysolve …` transcript in README.md and write its real output back.
+"""Re-run every `$ raysolve …` transcript in README.md and docs/*.md and write its real output back.
 
-    python tools/readme_transcripts.py          # rewrite README.md in place
-    python tools/readme_transcripts.py --check  # exit 1 if any transcript is stale
+    python tools/readme_transcripts.py                  # README.md and every page, in place
+    python tools/readme_transcripts.py docs/checking.md # only the pages named
+    python tools/readme_transcripts.py --check          # exit 1 if any transcript is stale
 
-Pipelines (`| jq …`) are left alone; tests/test_readme.py checks the rest on every run.
+Each ```console block runs in a fresh folder, its commands in order, at 100 columns, as
+tests/test_docs.py runs them. Pipelines (`| jq …`), redirections and other programs are shown,
+not run, and their lines are left as they are.
 """
 
 from __future__ import annotations
@@ -18,8 +21,15 @@ from pathlib import Path
 from typer.testing import CliRunner
 
 ROOT = Path(__file__).resolve().parent.parent
-README = ROOT / "README.md"
 sys.path.insert(0, str(ROOT))
+
+#: a command a transcript runs: raysolve without pipes, redirections or a second command
+RUNNABLE = re.compile(r"raysolve (?!.*(?:[|>;]|&&))")
+
+
+def pages() -> list[Path]:
+    """README.md and every page of the documentation site."""
+    return [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
 
 
 def run(command: str) -> list[str]:
@@ -49,25 +59,38 @@ def _refresh(block: str) -> str:
     for line in block.splitlines():
         if line.startswith("$ "):
             out.append(line)
-            command = line[2:]
-            skipping = command.startswith("raysolve ") and not re.search(r"[|>;]|&&", command)
+            skipping = RUNNABLE.match(line[2:]) is not None
             if skipping:
-                out += run(command)
+                out += run(line[2:])
         elif not skipping:
             out.append(line)
     return "\n".join(out) + "\n"
 
 
-def main() -> int:
-    text = README.read_text(encoding="utf-8")
-    new = re.sub(
+def refreshed(text: str) -> str:
+    """A page's text with every transcript refreshed."""
+    return re.sub(
         r"```console\n(.*?)```", lambda m: f"```console\n{refresh(m.group(1))}```", text, flags=re.S
     )
-    if "--check" in sys.argv:
-        return int(new != text)
-    README.write_text(new, encoding="utf-8")
-    return 0
+
+
+def main(argv: list[str]) -> int:
+    check = "--check" in argv
+    named = [Path(a).resolve() for a in argv if a != "--check"]
+    stale = []
+    for page in named or pages():
+        text = page.read_text(encoding="utf-8")
+        new = refreshed(text)
+        if new == text:
+            continue
+        stale.append(page.relative_to(ROOT))
+        if not check:
+            page.write_text(new, encoding="utf-8")
+    verb = "stale" if check else "rewritten"
+    for page in stale:
+        print(f"{verb}: {page}")
+    return int(check and bool(stale))
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

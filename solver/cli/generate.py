@@ -33,7 +33,7 @@ NoDiagramsOpt = Annotated[
 
 def register(app: typer.Typer) -> None:
     @app.command(epilog=EXAMPLE)
-    @friendly
+    @friendly(seconds=0)  # catalogue ids, nothing typed to hang on; --all takes its time
     def generate(
         ids: Annotated[
             list[str] | None,
