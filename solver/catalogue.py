@@ -3,12 +3,14 @@ it, what the notes print, the right answer, and every erratum with what is wrong
 
 from __future__ import annotations
 
+import difflib
 import tomllib
 from functools import cache
 from typing import Any
 
 from .exercise import Erratum, Exercise, UnknownExercise
 from .resources import exercises_dir
+from .words import message
 
 __all__ = ["Erratum", "Exercise", "UnknownExercise", "catalogue", "get"]
 
@@ -50,5 +52,30 @@ def get(exercise_id: str) -> Exercise:
     try:
         return catalogue()[exercise_id]
     except KeyError:
-        known = ", ".join(catalogue())
-        raise UnknownExercise(f"no exercise {exercise_id!r}; the catalogue has: {known}") from None
+        raise _unknown(exercise_id) from None
+
+
+#: how alike (difflib's ratio, 0 to 1) a mistyped id must be to an id to be offered in its place
+NEAR = 0.75
+
+
+def nearest(exercise_id: str) -> list[str]:
+    """The catalogue's ids nearest a mistyped one (those tied for nearest), in the notes' order;
+    none when no id is near enough to be what was meant."""
+    typed = exercise_id.strip().lower()
+    ratios = {i: difflib.SequenceMatcher(None, typed, i).ratio() for i in catalogue()}
+    best = max(ratios.values(), default=0.0)
+    if best < NEAR:
+        return []
+    return [i for i, r in ratios.items() if r >= best - 0.01][:3]
+
+
+def _unknown(exercise_id: str) -> UnknownExercise:
+    known = ", ".join(catalogue())
+    near = nearest(exercise_id)
+    if not near:
+        return UnknownExercise(message("unknown-exercise", id=repr(exercise_id), known=known))
+    said = near[0] if len(near) == 1 else ", ".join(near[:-1]) + " or " + near[-1]
+    return UnknownExercise(
+        message("unknown-exercise-near", id=repr(exercise_id), near=said, known=known)
+    )

@@ -102,5 +102,10 @@ def step_sentence(step: Step, show: Callable[[Any], str]) -> str:
     return fill(template, step.values, show)
 
 
+def message(key: str, **values: object) -> str:
+    """A one-line message of the command line (templates/steps-messages.toml), filled as text."""
+    return fill(wording()["messages"][key], {k: str(v) for k, v in values.items()}, str)
+
+
 def title(derivation: Derivation, show: Callable[[Any], str]) -> str:
     return fill(wording()["titles"][derivation.key], derivation.values, show)

@@ -77,3 +77,47 @@ def test_unknown_exercise_lists_the_known_ones():
         match="no exercise 'sphere-9'; the catalogue has: plane-example, ",
     ):
         catalogue.get("sphere-9")
+
+
+ALL_IDS = ", ".join(catalogue.catalogue())
+
+
+@pytest.mark.parametrize(
+    ("typed", "near"),
+    [
+        ("box-exampel-2", "box-example-2"),  # two letters swapped
+        ("box-example2", "box-example-2"),  # a dash left out
+        ("plane-exemple", "plane-example"),
+        ("Plane-Example", "plane-example"),  # capitals
+        ("reflectexercise", "reflect-exercise"),
+        ("sphere-exercise-9", "sphere-exercise-i"),
+        ("box-example", "box-example-1 or box-example-2"),  # tied: both, in the notes' order
+        ("normal-example-3", "normal-example-1 or normal-example-2"),
+    ],
+)
+def test_a_mistyped_id_gets_the_nearest_ids_first_then_the_list(typed, near):
+    with pytest.raises(catalogue.UnknownExercise) as err:
+        catalogue.get(typed)
+    assert str(err.value) == (
+        f"no exercise {typed!r}; did you mean {near}? The catalogue has: {ALL_IDS}"
+    )
+
+
+@pytest.mark.parametrize("typed", ["nope", "sphere-9", "plane", "x" * 40, ""])
+def test_an_id_near_nothing_gets_only_the_list(typed):
+    with pytest.raises(catalogue.UnknownExercise) as err:
+        catalogue.get(typed)
+    assert str(err.value) == f"no exercise {typed!r}; the catalogue has: {ALL_IDS}"
+
+
+def test_the_command_line_says_did_you_mean_first():
+    from typer.testing import CliRunner
+
+    from solver.cli.app import app
+
+    result = CliRunner().invoke(app, ["exercise", "show", "box-exampel-2"])
+    assert result.exit_code == 2
+    assert result.output.startswith(
+        "raysolve: error: no exercise 'box-exampel-2'; did you mean box-example-2? The catalogue"
+    )
+    assert result.output.count("\n") == 1

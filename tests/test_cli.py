@@ -11,8 +11,8 @@ runner = CliRunner()
 
 PLANE = ["plane", "--ray", "x = 1 + t, y = 0, z = -2t", "--plane", "x + 2y - z - 3 = 0"]
 PLANE_VIEW = """\
-Where does the ray P = (1, 0, 0) + t(1, 0, −2) meet the plane x + 2y − z − 3 =
-0?
+Where does the ray P = (1, 0, 0) + t(1, 0, −2) meet the plane
+x + 2y − z − 3 = 0?
 
 The parametric equations of the ray are
     x = 1 + t

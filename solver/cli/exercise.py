@@ -33,7 +33,7 @@ def _show(ex: catalogue.Exercise, plain: bool) -> None:
     out = console(plain)
     out.print(question_text(ex, plain))
     out.print()
-    out.print(DerivationView(ex.solve().derivation, plain=plain))
+    out.print(DerivationView(ex.solve().derivation, plain=plain), crop=False)
     panel = errata_panel(ex, plain)
     if panel is not None:
         out.print()

@@ -190,7 +190,7 @@ def finish(solution: Solution, out: Output) -> None:
         return
     from ..render.terminal import DerivationView
 
-    console(out.plain).print(DerivationView(solution.derivation, plain=out.plain))
+    console(out.plain).print(DerivationView(solution.derivation, plain=out.plain), crop=False)
 
 
 def _verdict(solution: Solution, out: Output):

@@ -96,7 +96,7 @@ def register(app: typer.Typer) -> None:
         if json:
             print_json(trace_json(result, **({"mode": "exact"} | extra)))
             return
-        console(plain).print(TraceView(result.derivation, plain=plain))
+        console(plain).print(TraceView(result.derivation, plain=plain), crop=False)
 
     @app.command(epilog=RENDER_EXAMPLE)
     @friendly(seconds=0)  # float64 pixels, no exact algebra: a big picture may take its time

@@ -10,14 +10,16 @@ from rich.text import Text
 from ..exercise import Exercise
 from ..words import for_output as _words
 from ..words import wording
+from .prose import Prose
 
 
-def question_text(ex: Exercise, plain: bool = False) -> Text:
+def question_text(ex: Exercise, plain: bool = False) -> Prose:
+    """The id, the section and title, then the question (wrapped, never inside its maths)."""
     text = Text()
     text.append(f"{ex.id}", style="bold")
     text.append(_words(f"  (§{ex.section}, {ex.title})\n", plain), style="dim")
     text.append(_words(ex.question, plain))
-    return text
+    return Prose(text)
 
 
 def errata_panel(ex: Exercise, plain: bool = False) -> Panel | None:
@@ -25,7 +27,7 @@ def errata_panel(ex: Exercise, plain: bool = False) -> Panel | None:
     if not ex.errata and not ex.notes:
         return None
     words = wording()["errata"]
-    parts: list[Text] = []
+    parts: list[Prose] = []
     for e in ex.errata:
         t = Text()
         t.append(words["printed"], style="bold")
@@ -33,9 +35,9 @@ def errata_panel(ex: Exercise, plain: bool = False) -> Panel | None:
         t.append(words["correct"], style="bold")
         t.append(_words(e.correct, plain) + "\n", style="green")
         t.append(_words(e.why, plain), style="italic")
-        parts.append(t)
+        parts.append(Prose(t))
     for note in ex.notes:
-        parts.append(Text(_words(note, plain), style="italic"))
+        parts.append(Prose(_words(note, plain), style="italic"))
     key = "title-with-notes" if ex.errata and ex.notes else "title" if ex.errata else "title-notes"
     title = words[key].format(count=len(ex.errata))
     body = Group(*[item for p in parts for item in (p, Text(""))][:-1])

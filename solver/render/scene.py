@@ -18,6 +18,7 @@ from ..core.derivation import Derivation
 from ..core.working import Listing
 from ..printing import fmt, to_sympy_str
 from ..words import ascii_text, step_sentence, title
+from .prose import Prose
 from .terminal import decimal_of, needs_decimal
 
 if TYPE_CHECKING:  # the trace's records only; render does not depend on the tracer
@@ -43,7 +44,7 @@ class TraceView:
         return ascii_text(text) if self.style == "ascii" else text
 
     def _line(self, math: Any) -> Text:
-        line = Text("    ")
+        line = Text("    ", no_wrap=True, overflow="ignore")  # maths is never wrapped
         line.append(self._sentence(self._show(math)), style="bold cyan")
         last = getattr(math, "items", [None])[-1] if type(math).__name__ == "Eq" else None
         if self.decimals and last is not None and needs_decimal(last):
@@ -62,10 +63,10 @@ class TraceView:
 
     def items(self) -> Iterator[Any]:
         show = self._show
-        yield Text(self._sentence(title(self.derivation, show)), style="bold underline")
+        yield Prose(self._sentence(title(self.derivation, show)), style="bold underline")
         for step in self.derivation:
             yield Text("")
-            yield Text(self._sentence(step_sentence(step, show)))
+            yield Prose(self._sentence(step_sentence(step, show)))  # never broken inside maths
             rows = [m for m in step.lines if isinstance(m, Listing)]
             maths = [m for m in step.lines if not isinstance(m, Listing)]
             for math in maths:

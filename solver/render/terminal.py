@@ -15,6 +15,7 @@ from ..core.vector import Vec3
 from ..core.working import Eq
 from ..printing import decimal, decimal_vec, fmt
 from ..words import for_output, step_sentence, title
+from .prose import Prose, keep
 
 
 def needs_decimal(value: Any) -> bool:
@@ -37,7 +38,13 @@ def decimal_of(value: Any, style: str = "ascii") -> str:
 
 
 class DerivationView:
-    """Title, then each step's sentence with its maths indented below it, decimals beside."""
+    """Title, then each step's sentence with its maths indented below it, decimals beside.
+
+    In a console the sentences are wrapped to its width, never inside a piece of maths
+    (:mod:`solver.render.prose`), and a line of maths is never wrapped at all: a long chain
+    ``a = b = c …`` breaks before each '=', and a line still too long stays whole. Print it with
+    ``crop=False`` so that such a line is not cut at the console's edge.
+    """
 
     def __init__(self, derivation: Derivation, plain: bool = False, decimals: bool = True):
         self.derivation = derivation
@@ -56,13 +63,13 @@ class DerivationView:
             head = fmt(math.items[0], self.style)
             pieces = [fmt(item, self.style) for item in math.items[1:]]
             for i, piece in enumerate(pieces):
-                line = Text("    " + (head if i == 0 else " " * len(head)) + " = ")
+                line = _maths("    " + (head if i == 0 else " " * len(head)) + " = ")
                 line.append(piece, style="bold cyan")
                 if i == len(pieces) - 1 and tail:
                     line.append(tail, style="dim")
                 yield line
             return
-        line = Text("    ")
+        line = _maths("    ")
         line.append(whole, style="bold cyan")
         if tail:
             line.append(tail, style="dim")
@@ -71,18 +78,41 @@ class DerivationView:
     def _words(self, text: str) -> str:
         return for_output(text, self.style == "ascii")
 
-    def lines(self, width: int = 80) -> Iterator[Text]:
-        show = partial(fmt, style=self.style)
-        yield Text(self._words(title(self.derivation, show)), style="bold underline")
+    def _sentences(self, shown) -> Iterator[tuple[str, Any]]:
+        """("title" | "sentence", text) and ("maths", math) in order, values shown by ``shown``."""
+        yield "title", self._words(title(self.derivation, shown))
         for step in self.derivation:
-            yield Text("")
-            yield Text(self._words(step_sentence(step, show)))
+            yield "sentence", self._words(step_sentence(step, shown))
             for math in step.lines:
-                yield from self._lines(math, width)
+                yield "maths", math
+
+    def lines(self, width: int = 80) -> Iterator[Text]:
+        """Every line as a Text, each sentence on one line (for files and tests)."""
+        for kind, item in self._sentences(partial(fmt, style=self.style)):
+            if kind == "maths":
+                yield from self._lines(item, width)
+                continue
+            if kind == "sentence":
+                yield Text("")
+            yield Text(item, style="bold underline" if kind == "title" else "")
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
-        yield from self.lines(options.max_width)
+        def shown(value: Any) -> str:
+            return keep(fmt(value, self.style))
+
+        for kind, item in self._sentences(shown):
+            if kind == "maths":
+                yield from self._lines(item, options.max_width)
+                continue
+            if kind == "sentence":
+                yield Text("")
+            yield Prose(item, style="bold underline" if kind == "title" else "")
 
     def plain_text(self, width: int = 80) -> str:
         """The same view as plain text (no colour), for files and tests."""
         return "\n".join(t.plain for t in self.lines(width))
+
+
+def _maths(start: str) -> Text:
+    """A line of maths: never wrapped (and never cut, when printed with ``crop=False``)."""
+    return Text(start, no_wrap=True, overflow="ignore")

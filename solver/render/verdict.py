@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from rich import box
 from rich.console import Console, ConsoleOptions, RenderResult
-from rich.padding import Padding
 from rich.table import Table
 from rich.text import Text
 
@@ -13,6 +12,7 @@ from ..check.batch import Batch, summary
 from ..check.feedback import say, sentences, shower
 from ..check.verdict import Verdict
 from ..words import ascii_text
+from .prose import Prose
 
 _STYLE = {"right": "bold green", "partly": "bold yellow", "wrong": "bold red"}
 _MARK = {True: ("✓", "ok"), False: ("✗", "x")}
@@ -29,11 +29,11 @@ class VerdictView:
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         v = self.verdict
         lines = sentences(v, self.style)
-        yield Text(lines[0], style=_STYLE[v.status])
+        yield Prose(lines[0], style=_STYLE[v.status])
         if not v.correct:
             yield self._parts()
         for line in lines[1:]:
-            yield Padding(Text(line), (0, 0, 0, 2), expand=False)
+            yield Prose(line, indent="  ")  # wrapped, never inside a piece of maths
 
     def _parts(self) -> Table:
         show = shower(self.style)
