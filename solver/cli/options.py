@@ -18,6 +18,7 @@ import typer
 from ..core.results import Solution
 from ..errors import RaysolveError
 from ..fileout import refuse_existing
+from ..words import message
 from .common import JsonOpt, PlainOpt, console, print_json
 
 
@@ -155,7 +156,18 @@ def _refuse(out: Output) -> None:
         raise RaysolveError("--no-diagrams goes with --format md, tex or html")
     if out.check is not None and out.format is not None:
         raise RaysolveError("--check prints a verdict; leave out --format (or check separately)")
+    if out.plot is not None:
+        need_matplotlib("--plot")
     refuse_existing(out.plot, out.output, force=out.force)
+
+
+def need_matplotlib(option: str) -> None:
+    """Refuse ``option`` in one line, saying how to install the extra, when matplotlib is not
+    installed (a plain ``pip install .`` has none): not an internal error later."""
+    try:
+        import matplotlib  # noqa: F401  (only when a picture is asked for)
+    except ImportError:
+        raise RaysolveError(message("needs-matplotlib", option=option)) from None
 
 
 def finish(solution: Solution, out: Output) -> None:

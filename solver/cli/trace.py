@@ -102,7 +102,10 @@ def register(app: typer.Typer) -> None:
     @friendly(seconds=0)  # float64 pixels, no exact algebra: a big picture may take its time
     def render(
         scene: SceneArg,
-        output: Annotated[Path, typer.Option("--output", "-o", help="The PNG file to write.")],
+        output: Annotated[
+            Path,
+            typer.Option("--output", "-o", help="The picture: .png, .ppm (.jpg … with Pillow)."),
+        ],
         size: SizeOpt = None,
         force: Annotated[
             bool, typer.Option("--force", help="Overwrite the file if it exists.")
@@ -116,20 +119,22 @@ def register(app: typer.Typer) -> None:
         ] = False,
         json: JsonOpt = False,
     ) -> None:
-        """Draw the scene through its camera with the float path (numpy), as a PNG picture."""
+        """Draw the scene through its camera with the float path (numpy), as a picture."""
         import time
 
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
         from ..fileout import refuse_existing, write_atomic
+        from ..render.image import image_bytes, image_format
         from ..scene import load_scene, parse_size
         from ..scene.effects import Counts, effects_for
-        from ..scene.png import to_bytes, to_rgb8
+        from ..scene.png import to_rgb8
         from ..scene.render import render as draw
 
         sc = load_scene(scene)
         w, h = parse_size(size) if size else sc.size
         refuse_existing(output, force=force)
+        kind = image_format(output)  # .jpg gets JPEG bytes, or a refusal before drawing
         counts = Counts()
         start = time.perf_counter()
         with Progress(
@@ -146,7 +151,7 @@ def register(app: typer.Typer) -> None:
                 sc, (w, h), counts, everything, lambda done, _: bar.update(task, completed=done)
             )
         seconds = time.perf_counter() - start
-        write_atomic(output, to_bytes(to_rgb8(image)), force=force)
+        write_atomic(output, image_bytes(to_rgb8(image), kind), force=force)
         summary = {
             "kind": "render",
             "scene": sc.name,
