@@ -195,3 +195,55 @@ def test_render_without_pillow_refuses_a_jpeg_in_one_line(tmp_path, monkeypatch)
     )
     assert list(tmp_path.iterdir()) == []
     assert CliRunner().invoke(app, [*RENDER, "a.png"]).exit_code == 0  # PNG needs nothing
+
+
+# ----- shell completion ---------------------------------------------------------------------
+
+RAYSOLVE = "import sys; sys.argv[0] = 'raysolve'; from solver.cli.app import main; main()"
+
+
+def _raysolve(args, env, cwd):
+    import os
+    import subprocess
+
+    return subprocess.run(
+        [sys.executable, "-c", RAYSOLVE, *args],
+        env=os.environ | env,
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+def test_the_help_offers_completion():
+    out = CliRunner().invoke(app, ["--help"], env={"COLUMNS": "100"}).output
+    assert "--install-completion" in out
+    assert "--show-completion" in out
+
+
+def test_install_completion_writes_the_script_and_sources_it(tmp_path):
+    done = _raysolve(
+        ["--install-completion", "bash"],
+        {"HOME": str(tmp_path), "_TYPER_COMPLETE_TEST_DISABLE_SHELL_DETECTION": "1"},
+        tmp_path,
+    )
+    assert done.returncode == 0, done.stderr
+    script = tmp_path / ".bash_completions" / "raysolve.sh"
+    assert "_RAYSOLVE_COMPLETE=complete_bash" in script.read_text()
+    assert f"source '{script}'" in (tmp_path / ".bashrc").read_text()
+
+
+@pytest.mark.parametrize(
+    ("words", "cword", "expected"),
+    [
+        ("raysolve exer", "1", ["exercise"]),
+        ("raysolve sphere --r", "2", ["--ray"]),
+        ("raysolve exercise s", "2", ["show"]),
+    ],
+)
+def test_completion_completes_commands_and_options(words, cword, expected, tmp_path):
+    env = {"_RAYSOLVE_COMPLETE": "complete_bash", "COMP_WORDS": words, "COMP_CWORD": cword}
+    done = _raysolve([], env, tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == expected

@@ -15,7 +15,7 @@ app = typer.Typer(
     help="Solve the ray-tracing problems of the notes exactly, showing every step.",
     no_args_is_help=True,
     pretty_exceptions_enable=False,
-    add_completion=False,
+    add_completion=True,  # raysolve --install-completion (bash, zsh, fish, PowerShell)
 )
 
 
