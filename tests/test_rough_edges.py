@@ -247,3 +247,73 @@ def test_completion_completes_commands_and_options(words, cword, expected, tmp_p
     done = _raysolve([], env, tmp_path)
     assert done.returncode == 0, done.stderr
     assert done.stdout.split() == expected
+
+
+# ----- progress bars: on a terminal, never when piped or with --json ---------------------------
+
+BATCH = ["check", "--batch", "answers.csv"]
+
+
+def _sample(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert CliRunner().invoke(app, ["check", "--sample", "answers.csv"]).exit_code == 0
+
+
+def test_piped_long_commands_print_no_progress_bar(tmp_path, monkeypatch):
+    _sample(tmp_path, monkeypatch)
+    batch = CliRunner().invoke(app, BATCH)
+    assert batch.exit_code == 2  # the sample has a bad row
+    assert batch.stderr == ""
+    generated = CliRunner().invoke(app, ["generate", "plane-example", "box-exercise", "-o", "w.md"])
+    assert (generated.exit_code, generated.stderr) == (0, "wrote w.md\n")
+    render = CliRunner().invoke(app, [*RENDER, "p.png"])
+    assert render.exit_code == 0
+    assert render.stderr == ""
+    assert render.stdout.startswith("wrote p.png (16x12) in ")
+
+
+def test_on_a_terminal_the_long_commands_show_a_bar_on_stderr(tmp_path, monkeypatch):
+    _sample(tmp_path, monkeypatch)
+    monkeypatch.setenv("FORCE_COLOR", "1")  # rich treats stderr as a terminal
+    batch = CliRunner().invoke(app, BATCH)
+    assert "checking" in batch.stderr and "9/9 answers" in batch.stderr
+    assert "checking" not in batch.stdout
+    generated = CliRunner().invoke(app, ["generate", "plane-example", "box-exercise", "-o", "w.md"])
+    assert "2/2 solutions" in generated.stderr
+    render = CliRunner().invoke(app, [*RENDER, "p.png"])
+    assert "rendering" in render.stderr and "12/12 rows" in render.stderr
+
+
+def test_json_output_has_no_bar_even_on_a_terminal(tmp_path, monkeypatch):
+    import json
+
+    _sample(tmp_path, monkeypatch)
+    monkeypatch.setenv("FORCE_COLOR", "1")
+    batch = CliRunner().invoke(app, [*BATCH, "--json"])
+    assert batch.stderr == ""
+    assert json.loads(batch.stdout)["summary"]["rows"] == 9
+    render = CliRunner().invoke(app, [*RENDER, "p2.png", "--json"])
+    assert render.stderr == ""
+    assert json.loads(render.stdout)["size"] == [16, 12]
+
+
+@pytest.mark.parametrize(
+    ("terminal", "as_json", "shown"),
+    [(True, False, True), (False, False, False), (True, True, False)],
+)
+def test_bench_shows_its_bar_only_on_a_terminal_without_json(terminal, as_json, shown, monkeypatch):
+    import solver.cli.bench as bench
+
+    seen = []
+
+    def fake_run(problems, rays, seed, progress=None):
+        seen.append(not progress.disable)
+        return []
+
+    monkeypatch.setattr(bench, "run", fake_run)
+    if terminal:
+        monkeypatch.setenv("FORCE_COLOR", "1")
+    args = ["bench", "--problems", "100", "--rays", "1", *(["--json"] if as_json else [])]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 0, result.output
+    assert seen == [shown]

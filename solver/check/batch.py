@@ -7,7 +7,7 @@ import csv
 import io
 import json
 from collections import Counter
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -127,8 +127,11 @@ UNQUOTED = (
 )
 
 
-def run_batch(text: str, tolerance: float | None = None) -> Batch:
-    """Check every row; a bad row is marked in its row and never stops the batch."""
+def run_batch(
+    text: str, tolerance: float | None = None, done: Callable[[int, int], None] | None = None
+) -> Batch:
+    """Check every row; a bad row is marked in its row and never stops the batch.
+    ``done(rows checked, rows)`` is called after each row (for a progress bar)."""
     columns, rows, overflow = read_batch(text)
     names = _header(columns)
     batch = Batch(columns)
@@ -147,6 +150,8 @@ def run_batch(text: str, tolerance: float | None = None) -> Batch:
                 (exercise, answer)
             ]
         batch.rows.append(row)
+        if done is not None:
+            done(len(batch.rows), len(rows))
     return batch
 
 

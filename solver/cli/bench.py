@@ -187,7 +187,8 @@ def register(app: typer.Typer) -> None:
             raise typer.BadParameter("--problems must be at least 100 and --rays at least 1")
         refuse_existing(plot_file, force=force)  # before the long run
         err = Console(stderr=True)
-        with Progress(console=err, transient=True, disable=as_json) as progress:
+        quiet = as_json or not err.is_terminal  # no bar when stderr is piped
+        with Progress(console=err, transient=True, disable=quiet) as progress:
             rows = run(problems, rays, seed, progress)
         info = machine()
         if as_json:

@@ -130,7 +130,10 @@ def _batch(path: Path, report: Path | None, force: bool, tolerance, as_json: boo
         raise fail(f"cannot read {path}: {err.strerror or err}") from None
     except UnicodeDecodeError:
         raise fail(f"{path} is not a UTF-8 text file") from None
-    result = run_batch(text, tolerance)
+    from ..render.progress import progress
+
+    with progress("checking", None, "answers", quiet=as_json) as done:
+        result = run_batch(text, tolerance, done)
     if report is not None:
         data = report_json(result) if report.suffix.lower() == ".json" else report_csv(result)
         write_atomic(report, data, force=force)

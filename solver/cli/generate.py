@@ -61,6 +61,7 @@ def register(app: typer.Typer) -> None:
             render_document,
             write_document,
         )
+        from ..render.progress import progress
 
         format = format_for(format, output)
         ids = list(ids or [])
@@ -79,9 +80,9 @@ def register(app: typer.Typer) -> None:
                 markup=False,
             )
             diagrams = False
-        text = render_document(
-            [exercise_item(e) for e in exercises], format.value, diagrams=diagrams, title=title
-        )
+        with progress("writing", len(exercises), "solutions") as done:
+            items = [exercise_item(e) for e in exercises]
+            text = render_document(items, format.value, diagrams=diagrams, title=title, done=done)
         if output is None:
             sys.stdout.write(text)
             return

@@ -126,6 +126,7 @@ def register(app: typer.Typer) -> None:
 
         from ..fileout import refuse_existing, write_atomic
         from ..render.image import image_bytes, image_format
+        from ..render.progress import shows
         from ..scene import load_scene, parse_size
         from ..scene.effects import Counts, effects_for
         from ..scene.png import to_rgb8
@@ -144,7 +145,7 @@ def register(app: typer.Typer) -> None:
             TimeElapsedColumn(),
             console=err_console(),
             transient=True,
-            disable=json,
+            disable=not shows(quiet=json),  # none when stderr is piped
         ) as bar:
             task = bar.add_task("render", total=h)
             image = draw(

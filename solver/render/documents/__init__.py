@@ -122,28 +122,39 @@ def _figure(solution: Solution, fmt: str) -> dict[str, str] | None:
     return {"png": base64.b64encode(png).decode("ascii")}
 
 
-def _views(items: list[DocItem], fmt: str, diagrams: bool) -> list[ItemView]:
-    return [
-        item_view(item, fmt, i, _figure(item.solution, fmt) if diagrams else None)
-        for i, item in enumerate(items)
-    ]
+def _views(items: list[DocItem], fmt: str, diagrams: bool, done=None) -> list[ItemView]:
+    views = []
+    for i, item in enumerate(items):
+        views.append(item_view(item, fmt, i, _figure(item.solution, fmt) if diagrams else None))
+        if done is not None:  # a progress bar: a diagram takes a second or two
+            done(i + 1)
+    return views
 
 
 def _css() -> str:
     return (templates_dir() / "solution.css").read_text(encoding="utf-8")
 
 
-def render_document(items, fmt: str, *, diagrams: bool = True, title: str | None = None) -> str:
+def render_document(
+    items, fmt: str, *, diagrams: bool = True, title: str | None = None, done=None
+) -> str:
     """The worked solutions of ``items`` (DocItems) as one document in ``fmt`` (md, tex, html).
 
     In Markdown a diagram is a PNG data URI; :func:`write_document` turns those into PNG files
-    beside the document, which is what GitHub renders.
+    beside the document, which is what GitHub renders. ``done(n)`` is called as each solution is
+    laid out (for a progress bar).
     """
-    return _render(list(items), fmt, diagrams=diagrams, title=title, standalone=True)
+    return _render(list(items), fmt, diagrams=diagrams, title=title, standalone=True, done=done)
 
 
 def _render(
-    items: list[DocItem], fmt: str, *, diagrams: bool, title: str | None, standalone: bool
+    items: list[DocItem],
+    fmt: str,
+    *,
+    diagrams: bool,
+    title: str | None,
+    standalone: bool,
+    done=None,
 ) -> str:
     _check_format(fmt)
     template = _environment(fmt).get_template(f"solution.{fmt}.j2")
@@ -151,7 +162,7 @@ def _render(
     return template.render(
         title=TEXT[fmt](doc_title),
         page_title=TEXT[fmt](doc_title or _page_title(items)),
-        items=_views(items, fmt, diagrams),
+        items=_views(items, fmt, diagrams, done),
         css=Markup(_css()) if fmt == "html" else "",
         standalone=standalone,
     )

@@ -1,0 +1,53 @@
+"""A progress bar on stderr for the long commands (``generate --all``, ``check --batch``; render
+and bench use rich's own with the same rule): shown only when stderr is a terminal and the output
+is not JSON, so piped output, files and ``--json`` stay clean."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Protocol
+
+from rich.console import Console
+
+
+class Done(Protocol):
+    def __call__(self, done: int, total: int | None = None) -> None: ...
+
+
+def _nothing(done: int, total: int | None = None) -> None:
+    """Where no bar shows."""
+
+
+def shows(quiet: bool = False) -> bool:
+    """True when a progress bar would show: stderr is a terminal and nothing asked for quiet."""
+    return not quiet and Console(stderr=True).is_terminal
+
+
+@contextmanager
+def progress(what: str, total: int | None, unit: str, quiet: bool = False) -> Iterator[Done]:
+    """``with progress("checking", rows, "answers") as done: … done(n)``: n of ``total`` done
+    (``done(n, total)`` when the total is known only once the work has begun).
+
+    The bar is transient (it is gone when the work ends) and, where it would not show, ``done``
+    does nothing.
+    """
+    if total == 0 or not shows(quiet):
+        yield _nothing
+        return
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    with Progress(
+        TextColumn(what),
+        BarColumn(),
+        TextColumn(f"{{task.completed}}/{{task.total}} {unit}"),
+        TimeElapsedColumn(),
+        console=Console(stderr=True),
+        transient=True,
+    ) as bar:
+        task = bar.add_task(what, total=total)
+
+        def done(n: int, total: int | None = None) -> None:
+            bar.update(task, completed=n, **({"total": total} if total is not None else {}))
+
+        yield done
