@@ -8,7 +8,7 @@ import typer
 from typer.core import TyperGroup
 
 from .. import __version__
-from . import bench, check, exercise, generate, practice, solve, trace
+from . import bench, check, exercise, generate, practice, question, solve, trace
 from .common import one_line_errors, state
 
 app = typer.Typer(
@@ -16,7 +16,7 @@ app = typer.Typer(
     help="Solve the ray-tracing problems of the notes exactly, showing every step.",
     no_args_is_help=True,
     pretty_exceptions_enable=False,
-    add_completion=False,
+    add_completion=True,  # raysolve --install-completion (bash, zsh, fish, PowerShell)
 )
 
 
@@ -41,6 +41,7 @@ def _main(
 
 
 solve.register(app)
+question.register(app)
 app.add_typer(exercise.app, name="exercise")
 check.register(app)
 generate.register(app)

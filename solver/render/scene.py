@@ -18,10 +18,12 @@ from ..core.derivation import Derivation
 from ..core.working import Listing
 from ..printing import fmt, to_sympy_str
 from ..words import ascii_text, step_sentence, title
+from .prose import Prose
 from .terminal import decimal_of, needs_decimal
 
 if TYPE_CHECKING:  # the trace's records only; render does not depend on the tracer
-    from ..scene.trace import Segment, TraceResult
+    from ..scene.trace import TraceResult
+    from ..scene.tracer import Segment
 
 #: the steps whose listings show as a table, and that table's columns
 _TABLES = frozenset({"scene-table", "scene-shadow-ray"})
@@ -43,12 +45,12 @@ class TraceView:
         return ascii_text(text) if self.style == "ascii" else text
 
     def _line(self, math: Any) -> Text:
-        line = Text("    ")
+        line = Text("    ", no_wrap=True, overflow="ignore")  # maths is never wrapped
         line.append(self._sentence(self._show(math)), style="bold cyan")
         last = getattr(math, "items", [None])[-1] if type(math).__name__ == "Eq" else None
         if self.decimals and last is not None and needs_decimal(last):
             approx = "~" if self.style == "ascii" else "≈"
-            line.append(f"   {approx} {decimal_of(last)}", style="dim")
+            line.append(f"   {approx} {decimal_of(last, self.style)}", style="dim")
         return line
 
     def _table(self, rows: list[Listing]) -> Table:
@@ -62,10 +64,10 @@ class TraceView:
 
     def items(self) -> Iterator[Any]:
         show = self._show
-        yield Text(self._sentence(title(self.derivation, show)), style="bold underline")
+        yield Prose(self._sentence(title(self.derivation, show)), style="bold underline")
         for step in self.derivation:
             yield Text("")
-            yield Text(self._sentence(step_sentence(step, show)))
+            yield Prose(self._sentence(step_sentence(step, show)))  # never broken inside maths
             rows = [m for m in step.lines if isinstance(m, Listing)]
             maths = [m for m in step.lines if not isinstance(m, Listing)]
             for math in maths:
@@ -115,17 +117,20 @@ def _pair(out: dict, name: str, value: Any) -> None:
 
 
 def segment_json(seg: Segment) -> dict[str, Any]:
+    from ..scene.working import verdict
+
     out: dict[str, Any] = {"index": seg.index, "parent": seg.parent, "bounces": seg.depth}
-    _pair(out, "origin", seg.ray.origin)
-    _pair(out, "direction", seg.ray.direction)
+    _pair(out, "origin", seg.origin)
+    _pair(out, "direction", seg.direction)
     _pair(out, "weight", seg.weight)
     out["crossings"] = [
         {
-            "object": c.primitive.name,
-            "t": [to_sympy_str(t) for t in c.crossings],
-            "verdict": c.verdict,
+            "object": prim.name,
+            "t": [to_sympy_str(c.t) for c in found.items],
+            "where": [c.where.value for c in found.items],
+            "verdict": verdict(found),
         }
-        for c in seg.candidates
+        for prim, found in seg.candidates
     ]
     out["hit"] = seg.hit.name if seg.hit else None
     out["material"] = seg.hit.material.kind if seg.hit else None
@@ -139,6 +144,7 @@ def segment_json(seg: Segment) -> dict[str, Any]:
                 "light": s.light.name,
                 "cast": s.cast,
                 "lit": s.cast and s.blocker is None,
+                "at_point": s.at_point,
                 "blocked_by": s.blocker.name if s.blocker else None,
                 "s": _exact(s.s),
                 "cos_theta": _exact(s.cos),
@@ -168,3 +174,42 @@ def trace_json(result: TraceResult, steps: bool = True, **extra: Any) -> dict[st
             for s in result.derivation
         ]
     return out
+
+
+def float_json(result: TraceResult, mode: str, **extra: Any) -> dict[str, Any]:
+    """A float or bounded trace: each segment's floats (and, bounded, the bound on its point)."""
+
+    def lst(a):
+        if a is None:
+            return None
+        values = getattr(a, "values", None)
+        return [float(x) for x in (values() if callable(values) else a)]
+
+    def num(x):
+        return None if x is None else float(getattr(x, "v", x))
+
+    return {
+        "kind": "trace",
+        "mode": mode,
+        **extra,
+        "segments": [
+            {
+                "index": s.index,
+                "parent": s.parent,
+                "bounces": s.depth,
+                "origin_float": lst(s.origin),
+                "direction_float": lst(s.direction),
+                "weight_float": lst(s.weight),
+                "hit": s.hit.name if s.hit else None,
+                "t_float": num(s.t),
+                "point_float": lst(s.point),
+                **({"point_bound": s.point_bound} if s.point_bound is not None else {}),
+                "effect": s.effect,
+                "colour_float": lst(s.colour),
+            }
+            for s in result.segments
+        ],
+        "colour_float": lst(result.colour),
+        "effect_counts": result.counts.effects(),
+        "uncertain": [],
+    }
