@@ -12,6 +12,7 @@ from typer.testing import CliRunner
 from solver import catalogue
 from solver.cli.app import app
 from solver.core.display import as_math
+from solver.core.working import Phrase
 from solver.printing import fmt
 from solver.render.prose import Prose, keep, wrap
 from solver.render.terminal import DerivationView
@@ -109,6 +110,8 @@ def _maths_in_sentences(derivation):
     values = list(derivation.values.values())
     for step in derivation:
         values += list(step.values.values())
+    values += [x for v in values if isinstance(v, Phrase) for x in v.values.values()]
+    values = [v for v in values if not isinstance(v, Phrase)]
     for v in values:
         items = v if isinstance(v, tuple) and len(v) != 3 else (v,)
         for item in items:
