@@ -11,6 +11,7 @@ from ..errors import RaysolveError
 from ..fileout import refuse_existing, write_atomic
 from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, fail, friendly, print_json
+from .working import WorkingOpt
 
 EPILOG = (
     "Examples: raysolve check plane-example '(5/3, 0, -4/3), behind' ; "
@@ -63,6 +64,7 @@ def register(app: typer.Typer) -> None:
         ] = None,
         json: JsonOpt = False,
         plain: PlainOpt = False,
+        working: WorkingOpt = None,
     ) -> None:
         """Check an answer: right or not, the score, and what the mistake is (exit 0, 1 or 2)."""
         from ..check import rules_for  # the checker loads only when it is used
@@ -89,6 +91,10 @@ def register(app: typer.Typer) -> None:
             raise typer.Exit(_batch(batch, report, force, tolerance, json, plain))
         if report is not None:
             raise RaysolveError("--report goes with --batch FILE")
+        if working is not None and exercise_id is not None:
+            from .working import run_exercise
+
+            raise typer.Exit(run_exercise(exercise_id, working, answer, tolerance, json, plain))
         if exercise_id is None or answer is None:
             raise RaysolveError(
                 "give the exercise's id and the answer, e.g. raysolve check plane-example "

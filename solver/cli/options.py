@@ -62,6 +62,8 @@ ForceOpt = Annotated[bool, typer.Option("--force", help="Overwrite an existing o
 PlotOpt = Annotated[
     str | None, typer.Option("--plot", metavar="FILE", help="Draw the problem to FILE.png|.svg.")
 ]
+from .working import WorkingOpt  # noqa: E402  (check --working: one option, one call)
+
 NoDiagramsOpt = Annotated[
     bool, typer.Option("--no-diagrams", help="With --format: leave out the picture.")
 ]
@@ -76,6 +78,7 @@ _OPTIONS: dict[str, tuple[object, object]] = {
     "force": (ForceOpt, False),
     "plot": (PlotOpt, None),
     "no_diagrams": (NoDiagramsOpt, False),
+    "working": (WorkingOpt, None),
     "json": (JsonOpt, False),
     "plain": (PlainOpt, False),
 }
@@ -134,6 +137,7 @@ class Output:
     force: bool = False
     plot: str | None = None
     no_diagrams: bool = False
+    working: str | None = None
 
 
 def in_mode(solution: Solution, mode: Mode) -> Solution:
@@ -149,8 +153,10 @@ def _refuse(out: Output) -> None:
     """Every option combination and every output file checked before anything is written."""
     if out.output is not None and out.format is None:
         raise RaysolveError("--output needs --format md, tex or html")
-    if out.tolerance is not None and out.check is None:
+    if out.tolerance is not None and out.check is None and out.working is None:
         raise RaysolveError("--tolerance goes with --check ANSWER")
+    if out.working is not None and (out.format is not None or out.plot is not None):
+        raise RaysolveError("--working prints a checked working; leave out --format and --plot")
     if out.no_diagrams and out.format is None:
         raise RaysolveError("--no-diagrams goes with --format md, tex or html")
     if out.check is not None and out.format is not None:
@@ -161,6 +167,12 @@ def _refuse(out: Output) -> None:
 def finish(solution: Solution, out: Output) -> None:
     """Print, check, draw or write the solved problem as the options ask."""
     _refuse(out)
+    if out.working is not None:  # the working checked line by line (and --check as its answer)
+        from .working import run_solution
+
+        raise typer.Exit(
+            run_solution(solution, out.working, out.check, out.tolerance, out.json, out.plain)
+        )
     verdict = _verdict(solution, out) if out.check is not None else None  # may refuse the answer
     if out.plot is not None:
         from ..render.documents import save_plot

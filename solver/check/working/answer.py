@@ -1,0 +1,146 @@
+"""The final answer a working reaches, as the text ``raysolve check`` reads: the student's own
+last point, side, t values, entry and exit, first hit or R, each written as they wrote it (their
+decimals kept, since the number rule reads the digits)."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...core.exact import sign
+from ...core.vector import AXES
+from .numbers import same
+from .state import State, Stated
+
+
+def answer_text(state: State) -> str | None:
+    """The answer of the working, or None when it never states one."""
+    pieces = _PIECES[state.facts.kind](state)
+    pieces = [p for p in pieces if p]
+    return ", ".join(dict.fromkeys(pieces)) or None
+
+
+def _claim(state: State, role: str) -> Stated | None:
+    found = [s for r, s in state.claims if r == role]
+    return found[-1] if found else None
+
+
+def _status(state: State) -> str:
+    claim = _claim(state, "miss")
+    if claim is not None and claim.line >= max((s.line for _, s in state.claims), default=0):
+        return claim.text
+    return ""
+
+
+def _plain_points(state: State) -> list[Stated]:
+    return [s for s in state.points if s.value[0] is None]
+
+
+def _roots_points(state: State) -> list[str]:
+    """The points P(t) at the student's last t values (or the points they named)."""
+    ts = state.t_values()
+    chosen: dict[int, str] = {}
+    for s in state.points:
+        arg = s.value[0]
+        if arg is None or arg.free_symbols:
+            continue
+        for k, t in enumerate(ts):
+            if same(arg, t):
+                chosen[k] = s.text
+    if chosen:
+        return [chosen[k] for k in sorted(chosen)]
+    hits = [s.text for r, s in state.claims if r == "hit" and s.text]
+    return hits or [s.text for s in _plain_points(state)[-2:]]
+
+
+def _coordinates(state: State) -> str:
+    parts = [state.names.get(a) for a in AXES]
+    if all(p is not None for p in parts):
+        return "(" + ", ".join(p.text for p in parts) + ")"  # type: ignore[union-attr]
+    return ""
+
+
+def _plane(state: State) -> list[str]:
+    points = _plain_points(state)
+    point = points[-1].text if points else _coordinates(state)
+    if not point:
+        hits = [s.text for r, s in state.claims if r == "hit"]
+        point = hits[-1] if hits else ""
+    out = [point]
+    if not point and state.tvals is not None:
+        out.append(", ".join(f"t = {t}" for t in state.tvals.text.split(", ")))
+    if state.side is not None:
+        out.append(state.side.text)
+    return out + [_status(state)]
+
+
+def _box(state: State) -> list[str]:
+    miss = _status(state)
+    if miss:
+        return [miss]
+    out = []
+    for role, word in (
+        ("touch", "touches"),
+        ("entry", "enters"),
+        ("first", "enters"),
+        ("exit", "leaves"),
+    ):
+        claim = _claim(state, role)
+        if claim is not None and claim.text:
+            out.append(f"{word} {claim.text}")
+    return out
+
+
+def _sphere(state: State) -> list[str]:
+    miss = _status(state)
+    if miss:
+        return [miss]
+    out = _roots_points(state)
+    first = _claim(state, "first")
+    if first is not None and first.text:
+        out.append(f"first {first.text}")
+    return out
+
+
+def _first_hit(state: State) -> str:
+    first = _claim(state, "first")
+    if first is not None and first.text:
+        return f"first {first.text}"
+    ahead = [t for t in state.t_values() if sign(t) >= 0]
+    if ahead:
+        t = min(ahead, key=lambda v: sp.N(v, 30))
+        for s in state.points:
+            if s.value[0] is not None and same(s.value[0], t):
+                return f"first {s.text}"
+    return ""
+
+
+def _named(state: State, name: str) -> str:
+    stated = state.names.get(name)
+    return f"{name} = {stated.text}" if stated is not None and stated.text else ""
+
+
+def _reflect(state: State) -> list[str]:
+    return [_named(state, "R")]
+
+
+def _reflect_sphere(state: State) -> list[str]:
+    miss = _status(state)
+    if miss:
+        return [miss]
+    return [_first_hit(state), _named(state, "R")]
+
+
+def _normal(state: State) -> list[str]:
+    seen = state.history.get("n", [])
+    texts = list(dict.fromkeys(s.text for s in seen if s.text))
+    return [f"n = {t}" for t in texts[-2:]]
+
+
+_PIECES = {
+    "plane": _plane,
+    "box": _box,
+    "sphere": _sphere,
+    "reflect": _reflect,
+    "reflect-sphere": _reflect_sphere,
+    "normal": _normal,
+}

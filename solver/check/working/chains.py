@@ -1,0 +1,235 @@
+"""Judging a chain ``head = m1 = m2 …`` that states a value: every member must be the value the
+head names — true of the problem, or what the student's own earlier lines give — and the last
+member becomes the student's value of it for the lines that follow."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy as sp
+
+from ...core.exact import T, sign, simplest
+from ...core.vector import AXES, Vec3
+from ...core.working import Sym, eq
+from ...errors import ParseError
+from . import expect as E
+from .facts import Facts
+from .findings import Finding, right, wrong
+from .numbers import agrees, component_texts, places_of
+from .read import Chain, Line, Span
+from .slips import Given, diagnose
+from .state import State, Stated
+
+X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
+Values = tuple[Any, ...]
+
+
+def evaluate(line: Line, span: Span, state: State, own: bool = True) -> Values:
+    return line.values(span, state.env(own), state.stated(own))
+
+
+def symbols(values: Values) -> set[sp.Symbol]:
+    found: set[sp.Symbol] = set()
+    for v in values:
+        parts = v if isinstance(v, Vec3) else (v,)
+        for p in parts:
+            found |= p.free_symbols
+    return found
+
+
+def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) -> list[Finding]:
+    """The findings of one chain that is not about t (t is judged by :mod:`.equations`)."""
+    if chain.continued:
+        expect = state.last
+        if expect is None:
+            raise ParseError(
+                "a line that starts with '=' goes on from the line before, but there is none",
+                line.text,
+                chain.members[0].column,
+            )
+        return _members(expect, chain.members, chain, line, number, state)
+    if chain.label is not None:
+        return _labelled(chain, line, number, state, role)
+    head = chain.members[0]
+    own, true = evaluate(line, head, state), evaluate(line, head, state, own=False)
+    if symbols(own) & {X, Y, Z}:
+        return [_space(chain, line, state)]
+    if len(chain.members) == 1:
+        value = own[0]
+        if isinstance(value, Vec3):
+            expect = E.point(state, role or "point")
+            return _members(expect, chain.members, chain, line, number, state)
+        return []  # a number on its own among words: nothing to judge
+    key = line.formula(head)
+    key = key if key is not None and key.free_symbols and not key.free_symbols & {T} else None
+    expect = E.for_expression(head.text, true[0], own[0] if own[0] != true[0] else None, key)
+    return _members(expect, chain.members[1:], chain, line, number, state)
+
+
+def _labelled(chain: Chain, line: Line, number: int, state: State, role: str) -> list[Finding]:
+    label = chain.label
+    assert label is not None
+    arg = evaluate(line, label.arg, state)[0] if label.arg is not None else None
+    values = [evaluate(line, m, state) for m in chain.members]
+    has_t = any(T in symbols(v) for v in values)
+    if label.name in AXES and not has_t and len(chain.members) == 1:
+        face = _face_or_plane(AXES.index(label.name), values[0][0], state.facts)
+        if face is not None:
+            return [face]
+    expect = E.for_label(label.name, arg, has_t, state, role)
+    if expect is None:
+        return []
+    return _members(expect, chain.members, chain, line, number, state)
+
+
+def _face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
+    """x = 5 in a box problem is a face; z = 0 may be the plane itself."""
+    if isinstance(value, Vec3):
+        return None
+    face = eq(Sym(AXES[axis]), value)
+    for i, v in facts.faces():
+        if i == axis and sign(simplest(v - value)) == 0:
+            return right("face", "face", face=face)
+    plane = facts.plane
+    if plane is not None and _proportional_xyz((X, Y, Z)[axis] - value, _plane_expr(facts)):
+        return right("object-equation", "equation", object=plane)
+    return None
+
+
+def _members(
+    expect: E.Expect,
+    members: tuple[Span, ...],
+    chain: Chain,
+    line: Line,
+    number: int,
+    state: State,
+) -> list[Finding]:
+    findings: list[Finding] = []
+    last = None
+    for span in members:
+        findings.extend(check_member(expect, line, span, state))
+        last = Stated(evaluate(line, span, state)[0], number, span.text)
+    if chain.relation is not None and last is not None:
+        findings.append(_relation(chain, line, state, last.value))
+    if last is not None:
+        _store(expect.target, last, state)
+        if not isinstance(last.value, Vec3) and not sp.sympify(last.value).free_symbols:
+            state.last_scalar = last
+    state.last = expect
+    return findings
+
+
+def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list[Finding]:
+    """One member against what it should be: why it follows, or every slip in it."""
+    own = evaluate(line, span, state)[0]
+    true = evaluate(line, span, state, own=False)[0]
+    places = places_of(line, span)
+    found = _match(expect, own, true, places)
+    if found is not None:
+        return [found]
+    given = Given(own, span.text, places, component_texts(line, span), line.formula(span))
+    return diagnose(expect, given, state) or [
+        wrong("value-unknown", expect.step, name=expect.what, given=span.text)
+    ]
+
+
+def _match(expect: E.Expect, own: Any, true: Any, places: tuple) -> Finding | None:
+    for ref in expect.true:
+        if agrees(own, ref, places) or agrees(true, ref, places):
+            return right("follows-true", expect.step)
+        if E.multiple_of(own, ref, expect.multiples):
+            return right("follows-multiple", expect.step, normal=ref)
+    for ref, line in expect.own:
+        if agrees(own, ref, places):
+            if line is None:
+                return right("follows-own-values", expect.step)
+            return right("follows-own", expect.step, line=line)
+    return None
+
+
+def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:
+    """n·v = 3 > 0: is the value on that side of the bound?"""
+    op, span = chain.relation  # type: ignore[misc]
+    bound = evaluate(line, span, state)[0]
+    if isinstance(value, Vec3) or isinstance(bound, Vec3) or symbols((value, bound)):
+        return wrong("relation-unread", "sign", relation=op)
+    s = sign(simplest(value - bound))
+    holds = {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]
+    if holds:
+        return right("follows-true", "sign")
+    return wrong("relation-wrong", "sign", value=value, relation=op, bound=bound)
+
+
+def _store(target: Any, stated: Stated, state: State) -> None:
+    """Remember the chain's value where later lines will look for it."""
+    if target is None:
+        return
+    if isinstance(target, str):
+        if target == "coords":
+            state.coords = stated
+        else:
+            state.names[target] = stated
+            state.history.setdefault(target, []).append(stated)
+        return
+    what, arg = target
+    if what == "coord":
+        base = state.coordinates()
+        parts = list(base) if base is not None else [sp.Integer(0)] * 3
+        parts[arg] = stated.value
+        state.coords = Stated(Vec3(*parts), stated.line)
+    elif what == "point-coord":
+        state.names[AXES[arg]] = stated
+    elif what == "point":
+        state.points.append(Stated((arg, stated.value), stated.line, stated.text))
+    elif what == "quantity":
+        state.quantities[arg] = stated
+
+
+# ----- equations in x, y, z: the object itself ----------------------------------------------
+
+
+def _plane_expr(facts: Facts) -> sp.Expr:
+    plane = facts.plane
+    return plane.normal.dot(Vec3(X, Y, Z)) - plane.offset  # type: ignore[union-attr]
+
+
+def _objects(facts: Facts) -> list[sp.Expr]:
+    out = []
+    if facts.plane is not None:
+        out.append(_plane_expr(facts))
+    if facts.sphere is not None:
+        out.append((Vec3(X, Y, Z) - facts.sphere.centre).norm2() - facts.sphere.r2)
+    out += [(X, Y, Z)[i] - v for i, v in facts.faces()]
+    return out
+
+
+def _proportional_xyz(a: sp.Expr, b: sp.Expr) -> bool:
+    pa, pb = sp.Poly(sp.expand(a), X, Y, Z), sp.Poly(sp.expand(b), X, Y, Z)
+    if pa.is_zero or pb.is_zero:
+        return False
+    return sp.expand(pa.as_expr() * pb.LC() - pb.as_expr() * pa.LC()) == 0
+
+
+def _space(chain: Chain, line: Line, state: State) -> Finding:
+    """x + 2y − z − 3 = 0, x² + y² + z² = 5, x = 5: the object's own equation."""
+    facts = state.facts
+    if len(chain.members) < 2:
+        raise ParseError(
+            f"'{chain.members[0].text}' has x, y or z in it but no '='",
+            line.text,
+            chain.members[0].column,
+            "write an equation, such as x + 2y - z - 3 = 0",
+        )
+    first = evaluate(line, chain.members[0], state)[0]
+    for span in chain.members[1:]:
+        other = evaluate(line, span, state)[0]
+        if isinstance(first, Vec3) or isinstance(other, Vec3) or T in symbols((first, other)):
+            return wrong("mixed-equation", "equation", given=chain.text)
+        if not any(_proportional_xyz(first - other, o) for o in _objects(facts)):
+            return wrong(
+                "not-object-equation",
+                "equation",
+                given=chain.text,
+                object=facts.plane or facts.sphere or facts.box,
+            )
+    return right("object-equation", "equation", object=facts.plane or facts.sphere or facts.box)

@@ -1,0 +1,297 @@
+"""Conclusions in words: ``behind``, ``hits the front``, ``no intersection``, ``enters (5, 4, 3),
+leaves (2, 1, 0)``, ``which is outside the box``, ``this is positive``. Each is judged against
+the facts and, with follow-through, against the student's own values (the side from their n·v,
+a miss from their equation with no real root)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy as sp
+
+from ...core.exact import sign, simplest
+from ...core.vector import AXES, Vec3
+from ...core.working import Listing, Sym, eq
+from . import expect as E
+from .chains import check_member, evaluate
+from .findings import Finding, right, wrong
+from .read import Chain, Line, Words
+from .state import State, Stated
+
+#: words that give the point after them (or before them, at the end of a line) a role
+ROLES = {
+    "facing": {"facing", "faces", "could"},
+    "start": {"starts", "start", "starting", "begins", "source"},
+    "first": {"first", "nearest", "nearer", "closest"},
+    "entry": {"enters", "enter", "entry", "entering"},
+    "exit": {"leaves", "leave", "exits", "exit", "leaving"},
+    "touch": {"touches", "touch", "tangent", "tangential", "grazes"},
+    "hit": {"hits", "hit", "meets", "meet", "intersects", "intersect", "intersection"}
+    | {"intersections", "crosses", "reaches"},
+}
+CONNECTORS = {"and", "or", "then", "at", "the", "point", "points", "also", "again"}
+NEGATIVE = {"no", "not", "doesnt", "dont", "never", "cannot", "cant", "isnt", "none"}
+MISS = {"miss", "misses", "missed", "missing"}
+LATER = {"anymore", "any", "more", "further", "again", "after", "longer"}
+FRONT, BEHIND = {"front"}, {"behind", "back"}
+LOCATION = {"outside": "outside", "inside": "inside", "edge": "edge", "corner": "corner"}
+SIGNS = {"positive": 1, "negative": -1}
+
+
+def role_of(words: tuple[str, ...]) -> str:
+    found = set(words)
+    if found & BEHIND and "start" in found:
+        return ""
+    for role, vocabulary in ROLES.items():
+        if found & vocabulary:
+            return role
+    return ""
+
+
+def assign_roles(line: Line) -> dict[int, str]:
+    """The role of each chain (by its index in ``line.parts``) that words give one."""
+    roles: dict[int, str] = {}
+    pending, last_chain = "", None
+    parts = line.parts
+    for i, part in enumerate(parts):
+        if isinstance(part, Words):
+            role = role_of(part.words)
+            later = any(isinstance(p, Chain) for p in parts[i + 1 :])
+            if role:
+                pending = role
+                if not later and last_chain is not None and role != "facing":
+                    roles[last_chain] = role
+            elif not set(part.words) <= CONNECTORS:
+                pending = ""
+        else:
+            if pending:
+                roles[i] = pending
+            last_chain = i
+    return roles
+
+
+def role_findings(chain: Chain, role: str, line: Line, number: int, state: State) -> list[Finding]:
+    """A labelled point with a role (P(3) = (5, 4, 3) is where it enters): the role checked."""
+    value = evaluate(line, chain.members[-1], state)[0]
+    if not isinstance(value, Vec3) or role in ("facing", "hit"):
+        return []
+    expect = E.point(state, role)
+    found = check_member(expect, line, chain.members[-1], state)
+    state.claims.append((role, Stated(value, number, chain.members[-1].text)))
+    return found
+
+
+def word_claims(line: Line, roles: dict[int, str], number: int, state: State) -> list[Finding]:
+    """Every claim the words of a line make."""
+    words = set(line.words)
+    out: list[Finding] = []
+    facts = state.facts
+    out += _facing(line, roles, state)
+    if facts.kind == "plane" and words & (FRONT | BEHIND):
+        out.append(_side("front" if words & FRONT else "behind", number, state))
+    if words & BEHIND and facts.kind != "plane" and "start" in words:
+        out.append(_behind_start(state))
+    if (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
+        words & MISS
+    ):
+        out.append(_miss(number, state))
+    elif (words & ROLES["touch"] or {"just", "one"} <= words) and "touch" not in roles.values():
+        out.append(_touch(number, state))
+    for word, sgn in SIGNS.items():
+        if word in words:
+            out.append(_sign(sgn, line, state))
+    for word, where in LOCATION.items():
+        if word in words:
+            out.append(_location(where, line, state))
+    if "on" in words and words & {"box", "surface", "sphere"} and not words & set(LOCATION):
+        out.append(_location("on", line, state))
+    out += _on_faces(line, state)
+    return out
+
+
+def _side(claim: str, number: int, state: State) -> Finding:
+    facts = state.facts
+    true = facts.result.side
+    stated = state.quantities.get(sp.Symbol("n") * sp.Symbol("v"))
+    own = None
+    if stated is not None and not isinstance(stated.value, Vec3):
+        s = sign(simplest(stated.value))
+        own = "front" if s < 0 else "behind" if s > 0 else None
+    state.side = Stated(claim, number, claim)
+    if claim == true:
+        return right("follows-true", "side")
+    if own == claim:
+        return right("follows-own", "side", line=stated.line)  # type: ignore[union-attr]
+    n_dot_v = facts.result.n_dot_v
+    return wrong(f"side-{true}" if true else "side-parallel", "side", n_dot_v=n_dot_v)
+
+
+def _miss(number: int, state: State) -> Finding:
+    facts, result = state.facts, state.facts.result
+    state.claims.append(("miss", Stated(None, number, "no intersection")))
+    true = (
+        (facts.kind == "plane" and result.status == "parallel")
+        or (facts.kind == "box" and (result.status == "miss" or not result.exit.ahead))
+        or (facts.sphere is not None and facts.first is None)
+    )
+    if true:
+        return right("follows-true", "status")
+    if state.tvals is not None and not any(sign(t) >= 0 for t in state.t_values()):
+        return right("follows-own", "status", line=state.tvals.line)
+    if state.equation is not None and not _real(state):
+        return right("follows-own", "status", line=state.equation.line)
+    where = facts.first or (facts.points[0] if facts.points else None)
+    return wrong("miss-wrong", "status", point=where)
+
+
+def _real(state: State) -> bool:
+    from .algebra import real_roots
+
+    roots = real_roots(state.equation.value.expr)  # type: ignore[union-attr]
+    return bool(roots) and any(sign(r) >= 0 for r in roots)
+
+
+def _touch(number: int, state: State) -> Finding:
+    facts, result = state.facts, state.facts.result
+    state.claims.append(("touch", Stated(None, number, "touches")))
+    touch = getattr(result, "status", "") in ("touch", "tangent")
+    if touch:
+        return right("follows-true", "status")
+    if state.tvals is not None and len(state.t_values()) == 1 and facts.kind != "plane":
+        return right("follows-own", "status", line=state.tvals.line)
+    return wrong("touch-wrong", "status", points=facts.points)
+
+
+def _behind_start(state: State) -> Finding:
+    ts = state.t_values() or state.facts.t_values
+    if ts and all(sign(t) < 0 for t in ts):
+        return right("follows-true", "status")
+    return wrong("not-behind", "status", t=max(ts, key=lambda v: sp.N(v, 30)) if ts else None)
+
+
+def _sign(sgn: int, line: Line, state: State) -> Finding:
+    subject = _last_scalar(line, state)
+    if subject is None:
+        return right("note", "sign")
+    s = sign(simplest(subject.value))
+    if s == sgn:
+        return right("follows-true", "sign")
+    return wrong(
+        "sign-wrong-positive" if sgn > 0 else "sign-wrong-negative", "sign", value=subject.value
+    )
+
+
+def _last_scalar(line: Line, state: State) -> Stated | None:
+    return state.last_scalar
+
+
+def _subject_point(line: Line, state: State) -> Any:
+    for part in reversed(line.chains):
+        if part.label is None or part.label.name in ("P", "Q"):
+            value = evaluate(line, part.members[-1], state)[0]
+            if isinstance(value, Vec3) and not value.x.free_symbols:
+                return value
+    if state.points:
+        return state.points[-1].value[1]
+    return None
+
+
+def _location(where: str, line: Line, state: State) -> Finding:
+    """Outside, inside, on the box (or the sphere), on an edge or at a corner."""
+    point, facts = _subject_point(line, state), state.facts
+    if point is None:
+        return right("note", "location")
+    actual = _where(point, facts)
+    if actual is None:
+        return right("note", "location")
+    ok = (
+        where == actual
+        or (where == "on" and actual in ("on", "edge", "corner"))
+        or (where == "edge" and actual == "corner")
+    )
+    if ok:
+        return right("follows-true", "location")
+    return wrong(f"location-{actual}", "location", point=point)
+
+
+def _where(point: Vec3, facts: Any) -> str | None:
+    if facts.box is not None:
+        box = facts.box
+        if not box.contains(point):
+            return "outside"
+        on = sum(
+            1
+            for i in range(3)
+            if sign(point[i] - box.lo[i]) == 0 or sign(point[i] - box.hi[i]) == 0
+        )
+        return ("inside", "on", "edge", "corner")[on]
+    if facts.sphere is not None:
+        s = sign(simplest(facts.sphere.value_at(point)))
+        return "inside" if s < 0 else "outside" if s > 0 else "on"
+    return None
+
+
+def _on_faces(line: Line, state: State) -> list[Finding]:
+    """P(5) = (3.5, 8, 0) which is the plane z = 0: the point's z is 0."""
+    out = []
+    point = None
+    for part in line.parts:
+        if not isinstance(part, Chain):
+            continue
+        value = evaluate(line, part.members[-1], state)[0]
+        if part.label is not None and part.label.name in AXES and point is not None:
+            if not isinstance(value, Vec3) and not value.free_symbols:
+                i = AXES.index(part.label.name)
+                if sign(simplest(point[i] - value)) != 0:
+                    out.append(
+                        wrong("not-on-face", "location", point=point, face=eq(Sym(AXES[i]), value))
+                    )
+        elif isinstance(value, Vec3) and not any(c.free_symbols for c in value):
+            point = value
+    return out
+
+
+def _facing(line: Line, roles: dict[int, str], state: State) -> list[Finding]:
+    """'it could hit the box at x = 5 or y = 4 or z = −2': the faces that face the ray."""
+    faces = []
+    for i, part in enumerate(line.parts):
+        if roles.get(i) != "facing" or not isinstance(part, Chain) or part.label is None:
+            continue
+        if part.label.name in AXES:
+            value = evaluate(line, part.members[-1], state)[0]
+            faces.append((AXES.index(part.label.name), value))
+    facts = state.facts
+    if not faces or facts.box is None or facts.ray is None:
+        return []
+    true = _facing_faces(facts.ray.direction, facts.box)
+    own_v = state.value("v")
+    own = _facing_faces(own_v, facts.box) if isinstance(own_v, Vec3) else true
+    given = {(i, simplest(v)) for i, v in faces}
+    if given == true:
+        return [right("follows-true", "facing")]
+    if given == own and "v" in state.names:
+        return [right("follows-own", "facing", line=state.names["v"].line)]
+
+    def listing(items: set) -> Listing:
+        return Listing(tuple(eq(Sym(AXES[i]), v) for i, v in sorted(items, key=lambda f: f[0])))
+
+    away = {(i, v) for i, v in given if (i, v) not in true}
+    return [
+        wrong(
+            "facing",
+            "facing",
+            v=facts.ray.direction,
+            right=listing(true),
+            away=listing(away) if away else listing(given),
+        )
+    ]
+
+
+def _facing_faces(v: Vec3, box: Any) -> set[tuple[int, sp.Expr]]:
+    """x = lo when v_x > 0, x = hi when v_x < 0 (none when v_x = 0), for each axis."""
+    out = set()
+    for i in range(3):
+        s = sign(v[i])
+        if s:
+            out.add((i, simplest(box.lo[i] if s > 0 else box.hi[i])))
+    return out

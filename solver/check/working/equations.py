@@ -1,0 +1,256 @@
+"""Equations in t and the t values they give: each must have the same solutions as the student's
+line before it, or as the notes' equation for this problem; when it has neither, the slip is
+found by comparing polynomials (a square expanded without its middle term, a term moved across
+'=' without changing its sign, the quadratic formula over 2 instead of 2a)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy as sp
+
+from ...core.exact import T, sign, simplest
+from ...core.vector import Vec3
+from .algebra import degree, equivalent, proportional, real_roots
+from .chains import evaluate, symbols
+from .findings import Finding, right, wrong
+from .numbers import places_of, same
+from .read import Chain, Line, Span
+from .state import State, Stated, TEquation
+from .tslips import covers, equation_slip, t_slip
+
+
+def judge_equation(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:
+    """An equation in t: ``(1 + t) + 2(0) − (−2t) − 3 = 0``, ``2t² − 6t + 4 = 0``, ``8 − t = 5``."""
+    sides = [evaluate(line, m, state)[0] for m in chain.members]
+    if any(isinstance(s, Vec3) for s in sides) or len(sides) < 2:
+        return [wrong("mixed-equation", "equation", given=chain.text)]
+    findings: list[Finding] = []
+    for k in range(len(sides) - 1):
+        spans = chain.members[k], chain.members[k + 1]
+        teq = _structure(line, spans, sides[k], sides[k + 1], state)
+        findings.append(_judge(teq, spans, line, state))
+        state.equation = Stated(teq, number)
+    return findings
+
+
+def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -> Finding:
+    e, facts = teq.expr, state.facts
+    step = _step(state)
+    if T not in e.free_symbols:
+        return (
+            right("follows-true", step)
+            if sign(simplest(e)) == 0
+            else wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
+        )
+    prev = _previous(state)
+    if (
+        isinstance(prev, Stated)
+        and isinstance(prev.value, TEquation)
+        and equivalent(e, prev.value.expr)
+    ):
+        return right("follows-previous", step, line=prev.line)
+    if facts.equation is not None and equivalent(e, facts.equation):
+        return right("follows-true", step)
+    if facts.box is not None and _is_face_equation(e, state, own=False):
+        return right("follows-true", "face")
+    own = _own_equations(state)
+    for other, line_no in own:
+        if equivalent(e, other):
+            return (
+                right("follows-own", step, line=line_no)
+                if line_no
+                else right("follows-own-values", step)
+            )
+    if facts.box is not None and _is_face_equation(e, state, own=True):
+        return right("follows-own", "face", line=state.coords.line if state.coords else 0)
+    return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", prev, state, step)
+
+
+def _step(state: State) -> str:
+    prev = state.equation
+    if state.facts.box is not None:
+        return "face"
+    if prev is None:
+        return "substitute"
+    return "expand" if prev.value.squares else "collect"
+
+
+def _previous(state: State) -> Stated | None:
+    """The student's latest equation or t values, whichever came last."""
+    options = [s for s in (state.equation, state.tvals) if s is not None]
+    return max(options, key=lambda s: s.line) if options else None
+
+
+def _is_face_equation(e: sp.Expr, state: State, own: bool) -> bool:
+    coords = state.coordinates(own)
+    if coords is None or degree(e) != 1:
+        return False
+    return any(proportional(e, coords[i] - v) for i, v in state.facts.faces())
+
+
+def _own_equations(state: State) -> list[tuple[sp.Expr, int | None]]:
+    """The notes' equation from the student's own ray (P(t) as they wrote it), and the sphere's
+    ‖v‖²t² + 2(P0·v)t + ‖P0‖² − r² = 0 with the values they stated."""
+    facts, out = state.facts, []
+    if state.coords is not None:
+        coords = state.coords.value
+        if facts.plane is not None and facts.kind == "plane":
+            out.append((facts.plane.normal.dot(coords) - facts.plane.offset, state.coords.line))
+        if facts.sphere is not None:
+            out.append(
+                ((coords - facts.sphere.centre).norm2() - facts.sphere.r2, state.coords.line)
+            )
+    if facts.sphere is not None and facts.ray is not None and facts.sphere.at_origin():
+        q = state.quantities
+        keys = {
+            "vv": sp.Symbol("‖v‖") ** 2,
+            "pv": sp.Symbol("P0") * sp.Symbol("v"),
+            "pp": sp.Symbol("‖P0‖") ** 2,
+            "rr": sp.Symbol("r") ** 2,
+        }
+        if any(k in q for k in keys.values()):
+            ray, r2 = facts.ray, facts.sphere.r2
+            true = {
+                "vv": ray.direction.norm2(),
+                "pv": ray.origin.dot(ray.direction),
+                "pp": ray.origin.norm2(),
+                "rr": r2,
+            }
+            got = {n: (q[k].value if k in q else true[n]) for n, k in keys.items()}
+            out.append((got["vv"] * T**2 + 2 * got["pv"] * T + got["pp"] - got["rr"], None))
+    return out
+
+
+# ----- the structure of an equation: its terms and its squares ---------------------------------
+
+
+def _structure(line: Line, spans: tuple[Span, Span], lhs: Any, rhs: Any, state: State) -> TEquation:
+    squares, terms = [], []
+    for side, span in zip((1, -1), spans, strict=True):
+        for sgn, term in _terms(line, span):
+            value = evaluate(line, term, state)[0]
+            if isinstance(value, Vec3):
+                continue
+            terms.append((sp.expand(sgn * value), side))
+            inner = _square(line, term, state)
+            if inner is not None:
+                squares.append((inner[0], inner[1], side * sgn))
+    return TEquation(lhs, rhs, tuple(squares), tuple(terms))
+
+
+def _terms(line: Line, span: Span) -> list[tuple[int, Span]]:
+    """The top-level terms of a side, each with its sign."""
+    tokens = line.parsers[0].tokens
+    out: list[tuple[int, Span]] = []
+    depth, start, sgn = 0, span.start, 1
+    k = span.start
+    if tokens[k].kind == "op" and tokens[k].text in "+-":
+        sgn, start = (-1 if tokens[k].text == "-" else 1), k + 1
+        k += 1
+    while k < span.end:
+        tok = tokens[k]
+        depth += {"(": 1, ")": -1}.get(tok.kind, 0)
+        if depth == 0 and tok.kind == "op" and tok.text in "+-" and k > start:
+            prev = tokens[k - 1]
+            if not (prev.kind == "op" or prev.text == "^"):  # 2·−3 or t^-1: a sign, not a term
+                out.append((sgn, _span(line, start, k)))
+                sgn, start = (-1 if tok.text == "-" else 1), k + 1
+        k += 1
+    if start < span.end:
+        out.append((sgn, _span(line, start, span.end)))
+    return out
+
+
+def _span(line: Line, start: int, end: int) -> Span:
+    tokens = line.parsers[0].tokens
+    return Span(start, end, line.text[tokens[start].pos : tokens[end - 1].end], tokens[start].pos)
+
+
+def _square(line: Line, term: Span, state: State) -> tuple[Any, Any] | None:
+    """(a, b) when the term is (a + b)² (or (a + b)^2) with two terms inside."""
+    tokens = line.parsers[0].tokens
+    first, last = tokens[term.start], tokens[term.end - 1]
+    if first.kind != "(":
+        return None
+    if last.kind == "sup" and last.value == 2:
+        close = term.end - 2
+    elif last.kind == "num" and last.value == 2 and tokens[term.end - 2].text == "^":
+        close = term.end - 3
+    else:
+        return None
+    if tokens[close].kind != ")" or close <= term.start + 1:
+        return None
+    depth = 0
+    for k in range(term.start, close):
+        depth += {"(": 1, ")": -1}.get(tokens[k].kind, 0)
+        if depth == 0:
+            return None  # (a)(b)²: the bracket closes before the square
+    inner = _terms(line, _span(line, term.start + 1, close))
+    if len(inner) != 2:
+        return None
+    a, b = (s * evaluate(line, part, state)[0] for s, part in inner)
+    return a, b
+
+
+def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[Finding]:
+    """``t = 2/3``, ``t = 1, t = 2``, ``t = (6 ± √(36 − 32))/4``: every value a solution of the
+    line before (or of the problem); the values are the student's t from here on."""
+    values: list[Any] = []
+    places: list[tuple] = []
+    texts: list[str] = []
+    pm = None
+    findings: list[Finding] = []
+    for chain in chains:
+        sets = [evaluate(line, m, state) for m in chain.members]
+        if any(T in symbols(s) for s in sets):
+            return [wrong("mixed-equation", "solve", given=chain.text)]
+        last = sets[-1]
+        for member, found in zip(chain.members[:-1], sets[:-1], strict=True):
+            if not _same_set(found, last):
+                findings.append(wrong("t-link", "solve", given=member.text, right=_listing(last)))
+        if len(last) == 2:
+            pm = last
+        for v in last:
+            values.append(v)
+            places.append(places_of(line, chain.members[-1]))
+            texts.append(chain.members[-1].text if len(last) == 1 else str(v))
+    prev = _previous(state)
+    step = _t_step(line, prev)
+    if prev is not None and _covers_previous(values, places, prev):
+        findings.insert(0, right("follows-previous", step, line=prev.line))
+    elif state.facts.t_values and covers(values, places, state.facts.t_values):
+        findings.insert(0, right("follows-true", step))
+    else:
+        findings = t_slip(values, places, texts, pm, prev, state, step) + findings
+    state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
+    return findings
+
+
+def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bool:
+    if isinstance(prev.value, TEquation):
+        roots = real_roots(prev.value.expr)
+        if not roots:
+            return False
+        if degree(prev.value.expr) == 2 and len(values) == 1:
+            return covers(values, places, roots)  # one root at a time is fine
+        return covers(values, places, roots)
+    return covers(values, places, tuple(prev.value[0]))
+
+
+def _t_step(line: Line, prev: Stated | None) -> str:
+    if line.has_pm:
+        return "quadratic-formula"
+    if prev is not None and isinstance(prev.value, TEquation) and degree(prev.value.expr) == 2:
+        return "roots"
+    return "solve"
+
+
+def _same_set(a: tuple, b: tuple) -> bool:
+    return len(a) == len(b) and all(any(same(x, y) for y in b) for x in a)
+
+
+def _listing(values: tuple) -> Any:
+    from .tslips import solutions
+
+    return solutions(tuple(values))

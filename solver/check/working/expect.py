@@ -1,0 +1,284 @@
+"""What a named value in a working should be: the true value (from the facts) and the value the
+student's own earlier lines give (follow-through), for each name a chain can start with."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import sympy as sp
+
+from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
+from ...core.raylines import P
+from ...core.vector import AXES, Vec3
+from ...core.working import Applied, Sym
+from .state import State
+
+Value = sp.Expr | Vec3
+
+
+@dataclass(frozen=True)
+class Expect:
+    """What the members of a chain must equal.
+
+    ``what``: the head as sentences show it. ``true``: values true of the problem. ``own``: values
+    the student's earlier lines give, each with its line. ``multiples``: 'positive' or 'any' when a
+    multiple of a true value counts too (a normal to a plane). ``target``: where the chain's value
+    is remembered ('n', ('coord', 0), ('quantity', n·v) …). ``kind``: which slips to look for.
+    """
+
+    what: Any
+    step: str
+    true: tuple[Value, ...] = ()
+    own: tuple[tuple[Value, int | None], ...] = ()
+    multiples: str = ""
+    target: Any = None
+    kind: str = "value"
+
+
+def _own(state: State, name: str) -> tuple[tuple[Value, int | None], ...]:
+    stated = state.names.get(name)
+    return ((stated.value, stated.line),) if stated is not None else ()
+
+
+def _vec(value: Any) -> Vec3 | None:
+    return value if isinstance(value, Vec3) else None
+
+
+def multiple_of(value: Value, ref: Value, how: str) -> bool:
+    """value = k·ref with k > 0 ('positive') or k ≠ 0 ('any')."""
+    if not how or not isinstance(value, Vec3) or not isinstance(ref, Vec3) or ref.is_zero():
+        return False
+    if value.is_zero() or not value.cross(ref).is_zero():
+        return False
+    k = sign(simplest(value.dot(ref)))
+    return k > 0 or (how == "any" and k != 0)
+
+
+def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") -> Expect | None:
+    """The expectation for a chain ``name = …`` (``arg``: the value in P(…)); None for t."""
+    facts = state.facts
+    if name == "t":
+        return None
+    if name in AXES:
+        return _axis(AXES.index(name), has_t, state)
+    if name in ("P", "Q"):
+        if arg is not None and not getattr(arg, "free_symbols", None):
+            return _point_at(arg, state)
+        if has_t or arg is not None:
+            return _parametric(state)
+        return point(state, role or "point", Sym(name))
+    if name == "n":
+        return normal(state)
+    if name == "L":
+        return light(state)
+    if name == "R":
+        return reflected(state)
+    if name in ("v", "P0", "C", "r"):
+        true = facts.names.get(name)
+        if true is None:
+            return None
+        step = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}[name]
+        return Expect(Sym(name, vector=name != "r"), step, (true,), (), target=name, kind=name)
+    if name in ("a", "b", "c"):
+        return _coefficient("abc".index(name), state)
+    if "_" in name:
+        base, axis = name.split("_")
+        vec = _vec(facts.names.get(base))
+        if vec is None:
+            return None
+        i = AXES.index(axis)
+        own = _own(state, base)
+        return Expect(
+            Sym(name),
+            "direction",
+            (vec[i],),
+            tuple((v[i], line) for v, line in own if isinstance(v, Vec3)),
+        )
+    return None
+
+
+def _axis(i: int, has_t: bool, state: State) -> Expect:
+    """x = 1 + t (the ray's coordinate) or x = 5/3 (a coordinate of the point at the t found)."""
+    what = Sym(AXES[i])
+    if has_t or not (state.t_values() or state.facts.t_values):
+        true = state.coordinates(own=False)
+        own = state.coordinates(own=True)
+        line = state.coords.line if state.coords is not None else None
+        return Expect(
+            what,
+            "parametric",
+            (true[i],) if true is not None else (),
+            ((own[i], line),) if own is not None and line is not None else (),
+            target=("coord", i),
+            kind="coordinate-t",
+        )
+    true = tuple(p[i] for p in state.facts.points)
+    own = []
+    if state.tvals is not None:
+        for t in state.t_values():
+            at = state.at(t)
+            if at is not None:
+                own.append((at[i], state.tvals.line))
+    return Expect(what, "point", true, tuple(own), target=("point-coord", i), kind="coordinate")
+
+
+def _point_at(arg: sp.Expr, state: State) -> Expect:
+    true = state.at(arg, own=False)
+    own = state.at(arg, own=True)
+    line = state.coords.line if state.coords is not None else None
+    return Expect(
+        Applied(P, arg),
+        "point",
+        (true,) if true is not None else (),
+        ((own, line),) if own is not None and line is not None else (),
+        target=("point", arg),
+        kind="point",
+    )
+
+
+def _parametric(state: State) -> Expect:
+    true = state.coordinates(own=False)
+    own = state.coordinates(own=True)
+    line = state.coords.line if state.coords is not None else None
+    return Expect(
+        Applied(P, T),
+        "parametric",
+        (true,) if true is not None else (),
+        ((own, line),) if own is not None and line is not None else (),
+        target="coords",
+        kind="parametric",
+    )
+
+
+def point(state: State, role: str, what: Any = None) -> Expect:
+    """A point the working names: where the line meets the object, the first hit, the start,
+    or where the ray enters or leaves a box."""
+    facts = state.facts
+    what = what if what is not None else Sym("P")
+    result = facts.result
+    own: list[tuple[Value, int | None]] = []
+    if role == "start":
+        true: tuple[Value, ...] = (facts.names["P0"],) if "P0" in facts.names else ()
+        own.extend(_own(state, "P0"))
+    elif role == "first":
+        true = (facts.first,) if facts.first is not None else ()
+        own.extend(_own_first(state))
+    elif role in ("entry", "exit") and facts.kind == "box":
+        event = getattr(result, role, None)
+        true = (event.point,) if event is not None else ()
+    elif role == "touch" and facts.kind == "box":
+        true = (result.entry.point,) if result.entry is not None else ()
+    else:
+        true = facts.points
+        if state.tvals is not None:
+            for t in state.t_values():
+                at = state.at(t)
+                if at is not None:
+                    own.append((at, state.tvals.line))
+    step = {"start": "start", "first": "first", "entry": "entry-exit", "exit": "entry-exit"}
+    return Expect(
+        what,
+        step.get(role, "point"),
+        true,
+        tuple(own),
+        target=("point", None),
+        kind=f"point-{role}" if role != "point" else "point",
+    )
+
+
+def _own_first(state: State) -> list[tuple[Value, int | None]]:
+    """The point the student's own t values put first: the smallest t ≥ 0."""
+    ahead = [t for t in state.t_values() if sign(t) >= 0]
+    if not ahead or state.tvals is None:
+        return []
+    t = min(ahead, key=lambda v: sp.N(v, 30))
+    at = state.at(t)
+    return [(at, state.tvals.line)] if at is not None else []
+
+
+def normal(state: State) -> Expect:
+    """n: the plane's coefficients (or any positive multiple), a mirror's normal or its unit
+    vector (either sign), P − C or (P − C)/r on a sphere (at the student's own hit point too)."""
+    facts = state.facts
+    raw = facts.normal
+    true: list[Value] = [raw] if raw is not None else []
+    unit = _vec(facts.names.get("n"))
+    if unit is not None and unit not in true:
+        true.append(unit)
+    own: list[tuple[Value, int | None]] = []
+    if facts.sphere is not None:
+        hit = state.names.get("P") or state.first
+        if hit is not None and isinstance(hit.value, Vec3):
+            outward = hit.value - facts.sphere.centre
+            own += [(outward, hit.line), (simplest_vec(outward / facts.sphere.radius), hit.line)]
+        how = ""
+    else:
+        how = "positive" if facts.kind == "plane" else "any"
+    return Expect(Sym("n", vector=True), "normal", tuple(true), tuple(own), how, "n", "normal")
+
+
+def light(state: State) -> Expect:
+    """L = −v/‖v‖, towards the light (from the student's v too)."""
+    true = _vec(state.facts.names.get("L"))
+    if true is None and isinstance(state.facts.names.get("v"), Vec3):
+        true = unit_vec(-state.facts.names["v"])
+    own = []
+    if "v" in state.names and isinstance(state.names["v"].value, Vec3):
+        own.append((unit_vec(-state.names["v"].value), state.names["v"].line))
+    return Expect(
+        Sym("L", vector=True), "light", (true,) if true else (), tuple(own), "", "L", "light"
+    )
+
+
+def reflected(state: State) -> Expect:
+    """R = 2(n·L)n − L: the true R, and R from the student's own n, L and n·L."""
+    true = _vec(state.facts.names.get("R"))
+    own = []
+    n, L = state.value("n"), state.value("L")
+    units = all(isinstance(u, Vec3) and sign(simplest(u.norm2() - 1)) == 0 for u in (n, L))
+    if units:  # R from a normal that is not a unit vector is a slip of its own, not follow-through
+        nl = state.quantities.get(sp.Symbol("n") * sp.Symbol("L"))
+        dot = nl.value if nl is not None else n.dot(L)
+        lines = [s.line for k, s in state.names.items() if k in ("n", "L")]
+        lines += [nl.line] if nl is not None else []
+        own.append((simplest_vec(n * (2 * dot) - L), max(lines) if lines else None))
+    return Expect(
+        Sym("R", vector=True),
+        "reflected",
+        (true,) if true else (),
+        tuple(own),
+        "",
+        "R",
+        "reflected",
+    )
+
+
+def _coefficient(i: int, state: State) -> Expect:
+    true = state.quadratic(own=False)
+    own = state.quadratic(own=True)
+    line = state.equation.line if state.equation is not None else None
+    return Expect(
+        Sym("abc"[i]),
+        "coefficients",
+        (true[i],) if true else (),
+        ((own[i], line),) if own and line is not None else (),
+    )
+
+
+def for_expression(what: str, true: Value | None, own: Value | None, key: Any) -> Expect:
+    """A chain whose head is an expression (n·v, ‖v‖², b² − 4ac): its own value in the facts,
+    and with the student's values."""
+    step = "value"
+    if key is not None and key.is_Mul and all(a.is_Symbol for a in key.args):
+        step = "dot"
+    elif key is not None and key.is_Pow and str(key.base).startswith("‖"):
+        step = "norm"
+    return Expect(
+        what,
+        step,
+        (true,) if true is not None else (),
+        ((own, None),) if own is not None else (),
+        target=("quantity", key) if key is not None else None,
+        kind="expression",
+    )

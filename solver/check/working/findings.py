@@ -1,0 +1,141 @@
+"""What a checked working holds: a verdict per line with the reason as values (never sentences),
+and the sentences themselves, written from ``templates/steps-working.toml`` in any style."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from decimal import ROUND_HALF_UP
+from decimal import Decimal as DecimalNumber
+from typing import Any
+
+import sympy as sp
+
+from ...printing import decimal, decimal_vec, fmt
+from ...words import ascii_text, fill, wording
+from ..verdict import Verdict
+
+VERDICTS = ("follows", "wrong", "unread", "note")
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One judgement in a line: ``ok`` or not, the sentence ``key`` and its ``values``, and the
+    ``step`` of the working it is about (a stable code: 'expand', 'quadratic-formula' …)."""
+
+    ok: bool
+    key: str
+    values: dict[str, Any] = field(default_factory=dict, compare=False)
+    step: str = ""
+
+
+def right(key: str, step: str, **values: Any) -> Finding:
+    return Finding(True, key, values, step)
+
+
+def wrong(key: str, step: str, **values: Any) -> Finding:
+    return Finding(False, key, values, step)
+
+
+@dataclass(frozen=True)
+class LineCheck:
+    """One line of the file: its number (from 1, blank lines counted), text and verdict."""
+
+    line: int
+    text: str
+    verdict: str
+    findings: tuple[Finding, ...] = ()
+
+    @property
+    def step(self) -> str | None:
+        """The step this line is about; for a wrong line, the step of its first slip."""
+        pick = [f for f in self.findings if not f.ok] or list(self.findings)
+        return pick[0].step if pick and pick[0].step else None
+
+    def why(self, style: str = "unicode") -> str:
+        """The reason, in words: every slip for a wrong line, else the first finding."""
+        if self.verdict == "wrong":
+            chosen = [f for f in self.findings if not f.ok]
+        else:
+            chosen = list(self.findings[:1])
+        return " ".join(dict.fromkeys(say(f.key, f.values, style) for f in chosen))
+
+
+@dataclass(frozen=True)
+class WorkingCheck:
+    """A checked working: each line, and the final answer marked as ``raysolve check`` marks it
+    (``answer`` None, with ``answer_error`` saying why, when there is none to mark)."""
+
+    kind: str
+    lines: tuple[LineCheck, ...]
+    answer: Verdict | None = None
+    answer_text: str | None = None
+    answer_error: str | None = None
+    exercise: str | None = None
+
+    @property
+    def first_wrong(self) -> int | None:
+        return next((c.line for c in self.lines if c.verdict == "wrong"), None)
+
+    @property
+    def every_line_follows(self) -> bool:
+        return all(c.verdict in ("follows", "note") for c in self.lines)
+
+    @property
+    def exit_code(self) -> int:
+        """0: every line follows and the answer is right; 1 otherwise."""
+        answer_right = self.answer is not None and self.answer.correct
+        return 0 if self.every_line_follows and answer_right else 1
+
+
+@dataclass(frozen=True)
+class Fixed:
+    """An exact value shown to a fixed number of decimal places (−0.380, 4.86)."""
+
+    value: Any
+    places: int
+
+    def text(self, style: str) -> str:
+        digits = DecimalNumber(str(sp.N(self.value, 40)))
+        shown = format(digits.quantize(DecimalNumber(1).scaleb(-self.places), ROUND_HALF_UP), "f")
+        return "−" + shown[1:] if style == "unicode" and shown.startswith("-") else shown
+
+
+def show(style: str) -> Callable[[Any], str]:
+    """How a value is written in a sentence: text as it is (spelt in ASCII for 'ascii')."""
+
+    def written(value: Any) -> str:
+        if isinstance(value, str):
+            return ascii_text(value) if style == "ascii" else value
+        if isinstance(value, int):
+            return str(value)
+        if isinstance(value, Fixed):
+            return value.text(style)
+        return fmt(value, style)
+
+    return written
+
+
+def say(key: str, values: dict[str, Any], style: str = "unicode") -> str:
+    """One sentence of [working], filled; ``{name_approx}`` is the value's decimal."""
+    template = wording()["working"][key]
+    full = dict(values)
+    for name, value in values.items():
+        approx = _approx(value, style)
+        if approx is not None:
+            full[f"{name}_approx"] = approx
+    text = fill(template, full, show(style))
+    return ascii_text(text) if style == "ascii" else text
+
+
+def _approx(value: Any, style: str) -> str | None:
+    from ...core.vector import Vec3
+
+    try:
+        if isinstance(value, Vec3):
+            return decimal_vec(value, 4, style)
+        if hasattr(value, "is_number") and value.is_number:
+            return decimal(value, 4, style)
+    except (TypeError, ValueError):
+        return None
+    return None

@@ -1,0 +1,105 @@
+"""A whole working, line by line: read each line, judge its maths and its words against the
+facts and the student's own earlier lines, and give it a verdict (follows, wrong, unread, note)."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...core.exact import T
+from ...core.results import Solution
+from ...core.vector import Vec3
+from ...errors import LimitError, RaysolveError
+from ...parse import MAX_LENGTH
+from .chains import evaluate, judge_chain, symbols
+from .claims import assign_roles, role_findings, word_claims
+from .equations import judge_equation, judge_t
+from .facts import facts_of
+from .findings import Finding, LineCheck, right
+from .read import Chain, Line, read_line
+from .state import State
+
+MAX_LINES = 200
+X, Y, Z = (sp.Symbol(a, real=True) for a in "xyz")
+
+
+def judge_lines(solution: Solution, text: str) -> tuple[tuple[LineCheck, ...], State]:
+    """Every non-blank line of ``text`` judged in order (numbered from 1, blank lines counted)."""
+    lines = text.splitlines()
+    if len([ln for ln in lines if ln.strip()]) > MAX_LINES:
+        raise LimitError(
+            f"the working has more than {MAX_LINES} lines: raysolve checks at most that"
+        )
+    state = State(facts_of(solution))
+    out = []
+    for number, raw in enumerate(lines, 1):
+        if raw.strip():
+            out.append(judge_line(number, raw.rstrip(), state))
+    return tuple(out), state
+
+
+def judge_line(number: int, raw: str, state: State) -> LineCheck:
+    """One line's verdict; a line that cannot be read is 'unread', and the rest goes on."""
+    if len(raw) > MAX_LENGTH:
+        return LineCheck(
+            number,
+            raw,
+            "unread",
+            (
+                Finding(
+                    False, "unread", {"message": f"the line is longer than {MAX_LENGTH} characters"}
+                ),
+            ),
+        )
+    try:
+        line = read_line(raw)
+        findings = _findings(line, number, state)
+    except RaysolveError as err:
+        return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": str(err)}),))
+    except (ValueError, TypeError, ZeroDivisionError) as err:  # sympy refusing a value
+        message = f"this line cannot be worked out ({type(err).__name__})"
+        return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": message}),))
+    judged = [f for f in findings if f.key != "note"]
+    if not judged:
+        return LineCheck(number, raw, "note", (right("note", ""),))
+    verdict = "follows" if all(f.ok for f in judged) else "wrong"
+    return LineCheck(number, raw, verdict, tuple(judged))
+
+
+def _findings(line: Line, number: int, state: State) -> list[Finding]:
+    roles = assign_roles(line)
+    findings: list[Finding] = []
+    t_chains = [c for c in line.chains if _is_t_values(c)]
+    if t_chains:
+        findings += judge_t(t_chains, line, number, state)
+    for i, part in enumerate(line.parts):
+        if not isinstance(part, Chain) or part in t_chains:
+            continue
+        if not part.continued and part.label is None and _in_t(part, line, state):
+            findings += judge_equation(part, line, number, state)
+            continue
+        role = roles.get(i, "")
+        findings += judge_chain(part, line, number, state, role)
+        if role and part.label is not None:
+            findings += role_findings(part, role, line, number, state)
+        elif role and part.label is None and len(part.members) == 1:
+            value = evaluate(line, part.members[0], state)[0]
+            if isinstance(value, Vec3):
+                from .state import Stated
+
+                state.claims.append((role, Stated(value, number, part.members[0].text)))
+    findings += word_claims(line, roles, number, state)
+    return findings
+
+
+def _is_t_values(chain: Chain) -> bool:
+    return chain.label is not None and chain.label.name == "t" and not chain.continued
+
+
+def _in_t(chain: Chain, line: Line, state: State) -> bool:
+    """An equation whose sides are in t only (not x, y, z)."""
+    if len(chain.members) < 2:
+        return False
+    found = set()
+    for span in chain.members:
+        found |= symbols(evaluate(line, span, state))
+    return T in found and not found & {X, Y, Z}

@@ -1,0 +1,376 @@
+"""Why a value in a working is wrong, in the notes' terms: the normal over ‖v‖ instead of r, L the
+wrong way round, R with the sign of L flipped, a decimal cut short, one coordinate off."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
+from ...core.raylines import P
+from ...core.vector import AXES, Vec3
+from ...core.working import Applied, Dot, Implicit, Norm, Squared, Sym, Terms
+from .expect import Expect, multiple_of
+from .findings import Finding, Fixed, wrong
+from .numbers import Places, agrees, near_misses, same
+from .state import State
+
+Value = sp.Expr | Vec3
+N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")
+NOTES_R = 2 * L * N**2 - L  # R = 2(n·L)n − L with every name a symbol
+
+
+@dataclass(frozen=True)
+class Given:
+    """A member of a chain as the student wrote it: its value, text, decimal places, the text of
+    each component (for a bracket), and its formula (every name a symbol) when it has names."""
+
+    value: Value
+    text: str
+    places: Places
+    parts: tuple[str, ...] | None = None
+    formula: sp.Expr | None = None
+
+
+def diagnose(expect: Expect, given: Given, state: State) -> list[Finding]:
+    """The slips in a member that matches none of the expected values."""
+    special = _SPECIAL.get("point" if expect.kind.startswith("point") else expect.kind)
+    if special is not None:
+        found = special(expect, given, state)
+        if found:
+            return found
+    return compare(expect, given)
+
+
+def _ref(expect: Expect) -> Value | None:
+    if expect.true:
+        return expect.true[0]
+    return expect.own[0][0] if expect.own else None
+
+
+def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Finding]:
+    """A decimal near its value, one component off, or simply a different value."""
+    ref = _ref(expect) if ref is None else ref
+    step, name = expect.step, expect.what
+    if ref is None:
+        return [wrong("no-value", step, name=name, given=given.text)]
+    out = [
+        wrong(
+            "decimal-cut" if d.cut else "decimal-last",
+            step,
+            given=_part(given, i),
+            exact=d.exact,
+            places=d.places,
+            rounded=Fixed(d.rounded, d.places),
+        )
+        for i, d in near_misses(given.value, ref, given.places)
+    ]
+    near = {i for i, _ in near_misses(given.value, ref, given.places)}
+    if isinstance(ref, Vec3) and isinstance(given.value, Vec3):
+        off = [
+            i
+            for i in range(3)
+            if i not in near and not agrees(given.value[i], ref[i], _one(given.places, i))
+        ]
+        if len(off) == 1:
+            i = off[0]
+            key = "coordinate" if expect.step in ("point", "parametric", "start") else "component"
+            out.insert(
+                0,
+                wrong(
+                    key,
+                    step,
+                    name=name,
+                    right=ref,
+                    axis=AXES[i],
+                    part=ref[i],
+                    given=_part(given, i),
+                ),
+            )
+        elif off:
+            out.insert(0, wrong("value-wrong", step, name=name, right=ref, given=given.text))
+    elif not near:
+        out.append(wrong("value-wrong", step, name=name, right=ref, given=given.text))
+    return out
+
+
+def _one(places: Places, i: int) -> Places:
+    return (places[i],) if len(places) == 3 else (None,)
+
+
+def _part(given: Given, i: int | None) -> str:
+    if i is None:
+        return given.text
+    if given.parts is not None:
+        return given.parts[i]
+    value = given.value
+    return str(value[i]) if isinstance(value, Vec3) else given.text
+
+
+# ----- one diagnosis per quantity -----------------------------------------------------------------
+
+
+def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
+    facts, value = state.facts, given.value
+    if not isinstance(value, Vec3) or facts.normal is None:
+        return []
+    raw = facts.normal
+    if facts.sphere is not None:
+        r = facts.sphere.radius
+        unit = simplest_vec(raw / r)
+        v = facts.names.get("v")
+        if multiple_of(value, raw, "positive"):
+            if isinstance(v, Vec3) and same(simplest_vec(value * v.norm()), raw):
+                return [
+                    wrong("n-over-v", "normal", given=given.text, norm=v.norm(), r=r, unit=unit)
+                ]
+            return [wrong("n-not-unit-sphere", "normal", given=given.text, r=r, unit=unit)]
+        if multiple_of(value, raw, "any"):
+            return [wrong("n-inward", "normal", given=given.text, normal=raw, unit=unit)]
+        hit = facts.first
+        for p in facts.points:
+            if (
+                hit is not None
+                and not same(p, hit)
+                and multiple_of(value, p - facts.sphere.centre, "positive")
+            ):
+                return [
+                    wrong("n-far-point", "normal", given=given.text, point=hit, other=p, unit=unit)
+                ]
+        return []
+    if facts.kind == "plane" and multiple_of(value, raw, "any"):
+        return [wrong("n-reversed", "normal", given=given.text, normal=raw, plane=facts.plane)]
+    if facts.plane is not None:
+        return [wrong("n-plane", "normal", given=given.text, normal=raw, plane=facts.plane)]
+    return []
+
+
+def _light(expect: Expect, given: Given, state: State) -> list[Finding]:
+    v = state.value("v")
+    if not isinstance(v, Vec3) or not isinstance(given.value, Vec3):
+        return []
+    unit = unit_vec(-v)
+    if multiple_of(given.value, -v, "positive"):
+        return [wrong("L-not-unit", "light", given=given.text, norm=v.norm(), light=unit)]
+    if multiple_of(given.value, v, "positive"):
+        return [wrong("L-sign", "light", given=given.text, light=unit)]
+    return []
+
+
+def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
+    f = given.formula
+    if f is not None and f.free_symbols & {N, L, V}:
+        return [_formula_slip(sp.expand(f), given)]
+    value, true = given.value, _ref(expect)
+    if not isinstance(value, Vec3) or not isinstance(true, Vec3):
+        return []
+    n, light_s = state.value("n"), state.value("L")
+    if isinstance(n, Vec3) and isinstance(light_s, Vec3):
+        if sign(simplest(n.norm2() - 1)) != 0:
+            with_n = simplest_vec(n * (2 * n.dot(light_s)) - light_s)
+            if same(value, with_n) or agrees(value, with_n, given.places):
+                return [
+                    wrong("R-n-not-unit", "reflected", normal=n, unit=unit_vec(n), reflected=true)
+                ]
+        if sign(simplest(light_s.norm2() - 1)) != 0:
+            return [wrong("R-L-not-unit", "reflected", light=light_s, unit=unit_vec(light_s))]
+    if same(value, -true):
+        return [wrong("R-negated", "reflected", given=given.text, reflected=true)]
+    for name, other in (("v", state.facts.names.get("v")), ("L", state.facts.names.get("L"))):
+        if isinstance(other, Vec3) and same(value, other):
+            return [wrong(f"R-is-{name}", "reflected", given=given.text, reflected=true)]
+    if multiple_of(value, true, "positive"):
+        return [wrong("R-not-unit", "reflected", given=given.text, reflected=true)]
+    return []
+
+
+def _formula_slip(f: sp.Expr, given: Given) -> Finding:
+    """R written as a formula in n, L (and v) that is not the notes' R = 2(n·L)n − L."""
+    known = {
+        sp.expand(2 * L * N**2 + L): "R-sign-L",
+        sp.expand(L - 2 * L * N**2): "R-reversed",
+        sp.expand(L * N**2 - L): "R-no-2",
+        sp.expand(2 * N * L - L): "R-no-n",
+        sp.expand(L - 2 * L * N**2 + 2 * L): "R-formula",
+    }
+    key = known.get(f)
+    if key is None and f.has(V) and sp.expand(f.subs(V, -L)) in (NOTES_R, sp.expand(-NOTES_R)):
+        key = "R-v-for-L"
+    if key is None and f.has(V) and sp.expand(f.subs(V, L)) == NOTES_R:
+        key = "R-v-for-L"
+    return wrong(key or "R-formula", "reflected", given=given.text)
+
+
+def _coordinate(expect: Expect, given: Given, state: State) -> list[Finding]:
+    """x = 1 + 2/3 = 5/3: the coordinate of P(t) at the student's t (or the true one)."""
+    axis = AXES.index(expect.what.name)
+    for t in state.t_values() or state.facts.t_values:
+        at = state.at(t)
+        if at is None:
+            continue
+        if near_misses(given.value, at[axis], given.places):
+            return compare(expect, given, at[axis])
+        coords = state.coordinates()
+        return [
+            wrong(
+                "coordinate-at",
+                "point",
+                axis=AXES[axis],
+                t=t,
+                right=at[axis],
+                given=given.text,
+                formula=coords[axis] if coords is not None else None,
+            )
+        ]
+    return []
+
+
+def _ray_coordinate(expect: Expect, given: Given, state: State) -> list[Finding]:
+    """x = 1 + t: one coordinate of the ray, p + t·v."""
+    ref = _ref(expect)
+    if ref is None:
+        return []
+    axis = AXES.index(expect.what.name)
+    return [
+        wrong(
+            "ray-coordinate",
+            "parametric",
+            axis=AXES[axis],
+            right=ref,
+            given=given.text,
+            ray=state.facts.ray,
+        )
+    ]
+
+
+def _parametric(expect: Expect, given: Given, state: State) -> list[Finding]:
+    ref = _ref(expect)
+    if not isinstance(ref, Vec3) or not isinstance(given.value, Vec3):
+        return []
+    off = [i for i in range(3) if not same(given.value[i], ref[i])]
+    if len(off) == 1:
+        i = off[0]
+        return [
+            wrong(
+                "ray-coordinate",
+                "parametric",
+                axis=AXES[i],
+                right=ref[i],
+                given=_part(given, i),
+                ray=state.facts.ray,
+            )
+        ]
+    return [wrong("value-wrong", "parametric", name=Applied(P, T), right=ref, given=given.text)]
+
+
+def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
+    facts, value = state.facts, given.value
+    if not isinstance(value, Vec3):
+        return []
+    role = expect.kind.removeprefix("point-")
+    start = facts.names.get("P0")
+    others = [p for p in facts.points if same(p, value)]
+    if role == "first" and others and facts.first is not None:
+        return [wrong("first-far", "first", given=given.text, first=facts.first, start=start)]
+    if role == "first" and isinstance(start, Vec3) and same(value, start):
+        return [wrong("first-is-start", "first", given=given.text, first=facts.first)]
+    if role == "start" and isinstance(start, Vec3) and (others or facts.first is not None):
+        return [wrong("start-swapped", "start", given=given.text, start=start)]
+    if role in ("entry", "exit") and facts.kind == "box":
+        res = facts.result
+        other = res.exit if role == "entry" else res.entry
+        if other is not None and same(other.point, value):
+            return [
+                wrong(
+                    "entry-exit-swapped",
+                    "entry-exit",
+                    entry=res.entry.point,
+                    exit=res.exit.point,
+                    t_in=res.entry.t,
+                    t_out=res.exit.t,
+                )
+            ]
+    if role == "first" and facts.first is None:
+        return [wrong("first-none", "first", given=given.text)]
+    return _off_object(expect, given, state)
+
+
+def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
+    """A point on the ray that is not where it meets the object, or a point off the ray."""
+    facts, value = state.facts, given.value
+    if facts.ray is None or not isinstance(value, Vec3) or not facts.points:
+        return []
+    t = _t_on_ray(facts.ray.origin, facts.ray.direction, value)
+    if t is not None:
+        return [wrong("point-not-a-crossing", "point", given=given.text, t=t, points=facts.points)]
+    return []
+
+
+def _t_on_ray(p0: Vec3, v: Vec3, point: Vec3) -> sp.Expr | None:
+    """The t with P0 + t·v = point, or None when the point is not on the line."""
+    for i in range(3):
+        if sign(v[i]) != 0:
+            t = simplest((point[i] - p0[i]) / v[i])
+            return t if same(simplest_vec(p0 + v * t), point) else None
+    return None
+
+
+def _radius(expect: Expect, given: Given, state: State) -> list[Finding]:
+    sphere = state.facts.sphere
+    if sphere is not None and not isinstance(given.value, Vec3) and same(given.value, sphere.r2):
+        return [wrong("r-squared", "radius", given=given.text, r=sphere.radius, r2=sphere.r2)]
+    return []
+
+
+def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
+    """n·v = … or ‖v‖² = …: show the products or the squares that make the right value."""
+    head = expect.target[1] if isinstance(expect.target, tuple) else None
+    right = _ref(expect)
+    if head is None or right is None or isinstance(right, Vec3):
+        return []
+    env = state.env(own=False)
+    if head.is_Mul and len(head.args) == 2 and all(a.is_Symbol for a in head.args):
+        a, b = (env.get(s.name) for s in head.args)
+        if a is not None and b is not None and hasattr(a, "items") and hasattr(b, "items"):
+            u, w = a.vec3(), b.vec3()  # type: ignore[union-attr]
+            products = Terms(tuple(Implicit((p, q)) for p, q in zip(u, w, strict=True)))
+            return [
+                wrong(
+                    "dot-wrong",
+                    "dot",
+                    name=Dot(*(Sym(s.name, True) for s in head.args)),
+                    products=products,
+                    right=right,
+                    given=given.text,
+                )
+            ]
+    if head.is_Pow and head.exp == 2 and str(head.base).startswith("‖"):
+        name = str(head.base).strip("‖")
+        vec = env.get(name)
+        if vec is not None and hasattr(vec, "items"):
+            squares = Terms(tuple(Squared(c) for c in vec.vec3()))  # type: ignore[union-attr]
+            return [
+                wrong(
+                    "norm-wrong",
+                    "norm",
+                    name=Norm(Sym(name, True), True),
+                    squares=squares,
+                    right=right,
+                    given=given.text,
+                )
+            ]
+    return []
+
+
+_SPECIAL = {
+    "normal": _normal,
+    "light": _light,
+    "reflected": _reflected,
+    "coordinate": _coordinate,
+    "coordinate-t": _ray_coordinate,
+    "parametric": _parametric,
+    "point": _point_role,
+    "r": _radius,
+    "expression": _expression,
+}

@@ -1,0 +1,99 @@
+"""A line of working as typed → text the problem parser reads, with the same columns.
+
+Students write what the parser's grammar has no token for: ``‖v‖`` and ``|v|`` for a length,
+``±`` in the quadratic formula, ``∴`` and ``=>`` between steps, ``≈`` before a decimal, a full stop
+at the end of a sentence, ``x-plane`` for a face. Each is rewritten in place by a character of the
+same width, so every column the parser reports is still a column of the student's line; a length
+becomes a bracket whose column is remembered, and ``±`` gives two texts, one per sign.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+_ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: connectives, read as spaces
+_APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway
+_FACE_WORD = re.compile(r"\b([xyz])[-‐‑–](?=[a-z])")  # x-plane, y-value, z-component
+_STOP = re.compile(r"(?<=[A-Za-z)\]])\.(?=\s|$)")  # a full stop after a word or a bracket
+_PM = "±∓"
+_NOT = re.compile(r"n['’]t\b")
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """``texts``: one text (two when the line has ±: the + reading, then the − reading);
+    ``norms``: the columns of the brackets that stand for ‖ … ‖ or | … |."""
+
+    texts: tuple[str, ...]
+    norms: frozenset[int]
+
+    @property
+    def text(self) -> str:
+        return self.texts[0]
+
+
+class BarError(ValueError):
+    """A ‖ or | with no partner: ``column`` is where the lone bar is."""
+
+    def __init__(self, column: int) -> None:
+        super().__init__(column)
+        self.column = column
+
+
+def prepare(line: str) -> Prepared:
+    """The line with the notes' extra symbols rewritten, column for column."""
+    chars = list(line)
+    text = line
+    for i, c in enumerate(text):
+        if c in _ARROWS:
+            chars[i] = " "
+        elif c in _APPROX:
+            chars[i] = "="
+        elif c == "=" and text.startswith("=>", i):
+            chars[i] = chars[i + 1] = " "
+    text = "".join(chars)
+    text = _FACE_WORD.sub(lambda m: m.group(1) + "_", text)
+    text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
+    text = _STOP.sub(" ", text)
+    text, norms = _bars(text)
+    if not any(c in _PM for c in text):
+        return Prepared((text,), norms)
+    plus = text.replace("±", "+").replace("∓", "-")
+    minus = text.replace("±", "-").replace("∓", "+")
+    return Prepared((plus, minus), norms)
+
+
+def _bars(text: str) -> tuple[str, frozenset[int]]:
+    """‖v‖, ||v|| and |v| become (v) (|| as '( ' and ' )'); the opening columns are returned."""
+    chars = list(text)
+    opens: list[int] = []
+    norms: set[int] = set()
+    i = 0
+    while i < len(text):
+        c = text[i]
+        width = 2 if text.startswith("||", i) else 1
+        if c not in "‖|":
+            i += 1
+            continue
+        if not opens:  # bars do not nest: the next one closes
+            opens.append(i)
+            chars[i] = "("
+            if width == 2:
+                chars[i + 1] = " "
+        else:
+            start = opens.pop()
+            norms.add(start)
+            if width == 2:
+                chars[i] = " "
+                chars[i + 1] = ")"
+            else:
+                chars[i] = ")"
+        i += width
+    if opens:
+        raise BarError(opens[-1])
+    return "".join(chars), frozenset(norms)
+
+
+def is_blank(line: str) -> bool:
+    return not line.strip()

@@ -1,0 +1,328 @@
+"""Why an equation in t, or the t values read from one, is wrong: the slip named as the notes
+would name it, found by comparing the student's polynomial with the one it should be."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy as sp
+
+from ...core.exact import T, sign, simplest
+from ...core.vector import AXES, Vec3
+from ...core.working import Listing, Norm, Scaled, Squared, Sym, Terms, eq
+from .algebra import coefficients, degree, proportional, real_roots
+from .findings import Finding, Fixed, wrong
+from .numbers import near_misses, same
+from .state import State, Stated, TEquation
+
+X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
+
+
+def solutions(roots: tuple[sp.Expr, ...] | None) -> Any:
+    """t = 1, t = 2 (a Listing of equations), for a sentence."""
+    return Listing(tuple(eq(Sym("t"), r) for r in roots or ()))
+
+
+# ----- equations ------------------------------------------------------------------------------
+
+
+def equation_slip(
+    teq: TEquation, text: str, prev: Stated | None, state: State, step: str
+) -> Finding:
+    """The slip in an equation that has neither the previous line's solutions nor the true ones."""
+    e, facts = teq.expr, state.facts
+    prev = state.equation  # the latest equation, even with t values written after it
+    before = prev.value if prev is not None else None
+    if before is not None:
+        if _factored(teq):
+            found = _factor_signs(before, e, step)
+        else:
+            found = _expansion(before, e, step) or _moved(before, e, step)
+        if found is not None:
+            return found
+    if before is None and facts.kind == "plane":
+        found = _plane_substitution(e, state)
+        if found is not None:
+            return found
+    if before is None and facts.sphere is not None and facts.ray is not None:
+        found = _sphere_coefficients(e, state)
+        if found is not None:
+            return found
+    if facts.box is not None:
+        found = _face(teq, state)
+        if found is not None:
+            return found
+    roots = real_roots(e)
+    if before is not None:
+        was = real_roots(before.expr)
+        key = "not-same-solutions" + ("" if was else "-was-none") + ("" if roots else "-none")
+        return wrong(
+            key,
+            step,
+            line=prev.line,
+            before=solutions(was),  # type: ignore[union-attr]
+            after=solutions(roots),
+            given=text,
+        )
+    if facts.equation is None:
+        return wrong("not-the-equation-unknown", step, given=text)
+    return wrong("not-the-equation", step, right=eq(facts.equation, 0), given=text)
+
+
+def _expansion(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
+    """(a + b)² expanded without 2ab, with −2ab, or with ab: e differs from the line before by
+    that much (times how many equal squares there are)."""
+    scale = _scale(before.expr, e)
+    delta = sp.expand(scale * e - before.expr)
+    if delta == 0:
+        return None
+    for a, b, sgn in before.squares:
+        cross = sp.expand(2 * a * b)
+        copies = sum(1 for x, y, s in before.squares if same(x, a) and same(y, b) and s == sgn)
+        shapes = (
+            (-cross, Terms((sp.expand(a**2), sp.expand(b**2)))),
+            (-2 * cross, Terms((sp.expand(a**2), sp.expand(-cross), sp.expand(b**2)))),
+            (-cross / 2, Terms((sp.expand(a**2), sp.expand(cross / 2), sp.expand(b**2)))),
+        )
+        for change, given in shapes:
+            for m in range(1, copies + 1):
+                if sp.expand(delta - sgn * m * change) == 0:
+                    right = Terms((sp.expand(a**2), cross, sp.expand(b**2)))
+                    return wrong(
+                        "expand", "expand", square=Squared(Terms((a, b))), given=given, right=right
+                    )
+    return None
+
+
+def _scale(before: sp.Expr, e: sp.Expr) -> sp.Expr:
+    """k with k·e comparable to ``before``: the ratio of their t² (or t) coefficients."""
+    pb, pe = sp.Poly(before, T), sp.Poly(e, T)
+    for power in (2, 1):
+        cb, ce = pb.coeff_monomial(T**power), pe.coeff_monomial(T**power)
+        if ce != 0 and cb != 0:
+            return simplest(cb / ce)
+    return sp.Integer(1)
+
+
+def _moved(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
+    """A term taken across '=' with its sign unchanged: e ∝ (L − R) − 2·side·term."""
+    for term, side in before.terms:
+        if term == 0 or (before.squares and term.free_symbols and degree(term) == 2):
+            continue
+        if proportional(e, sp.expand(before.expr - 2 * side * term)):
+            return wrong("moved-sign", step, term=term)
+    return None
+
+
+def _factored(teq: TEquation) -> bool:
+    """(t − 1)(t − 2) = 0: one side a single product of degree 2 or more."""
+    for side in (1, -1):
+        terms = [t for t, s in teq.terms if s == side]
+        if len(terms) == 1 and (degree(terms[0]) or 0) >= 2:
+            return True
+    return False
+
+
+def _factor_signs(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
+    """(t + 1)(t + 2) = 0 for 2t² − 6t + 4 = 0: the brackets' signs are the wrong way round."""
+    was, now = real_roots(before.expr), real_roots(e)
+    if was and now and len(was) == len(now) and all(any(same(-x, y) for y in now) for x in was):
+        return wrong("factor-signs", step, right=solutions(was), after=solutions(now))
+    return None
+
+
+def _plane_substitution(e: sp.Expr, state: State) -> Finding | None:
+    """x = 1 + t, y = 0, z = −2t put into x + 2y − z − 3 = 0 with one term's sign wrong, one term
+    left out, or the plane's constant left out."""
+    facts = state.facts
+    plane, coords = facts.plane, state.coordinates()
+    if plane is None or coords is None:
+        return None
+    right = sp.expand(plane.normal.dot(coords) - plane.offset)
+    for i, (n, c) in enumerate(zip(plane.normal, coords, strict=True)):
+        if n == 0:
+            continue
+        p, v = c.subs(T, 0), sp.expand(c - c.subs(T, 0))
+        term = n * (X, Y, Z)[i]
+        flips = ((v, p - v), (p, -p + v), (c, -c))  # the t-part, the constant part, or both
+        for part, swapped in flips:
+            if part != 0 and sp.expand(e - (right - 2 * n * part)) == 0:
+                return wrong(
+                    "substitute-sign",
+                    "substitute",
+                    axis=AXES[i],
+                    coordinate=c,
+                    term=term,
+                    right=sp.expand(n * c),
+                    given=sp.expand(n * swapped),
+                )
+        if sp.expand(e - (right - n * c)) == 0:
+            return wrong(
+                "substitute-missing",
+                "substitute",
+                axis=AXES[i],
+                coordinate=c,
+                term=term,
+                right=sp.expand(n * c),
+            )
+    if plane.offset != 0 and sp.expand(e - (right + plane.offset)) == 0:
+        return wrong("substitute-constant", "substitute", constant=-plane.offset, plane=plane)
+    return None
+
+
+def _sphere_coefficients(e: sp.Expr, state: State) -> Finding | None:
+    """‖v‖²t² + 2(P0·v)t + ‖P0‖² − r² = 0 with one coefficient wrong: say which."""
+    facts = state.facts
+    if degree(e) != 2 or facts.equation is None or not facts.sphere.at_origin():  # type: ignore[union-attr]
+        return None
+    given, right = coefficients(e), coefficients(facts.equation)
+    scale = simplest(right[0] / given[0])
+    off = [i for i in range(3) if not same(simplest(given[i] * scale), right[i])]
+    if len(off) != 1:
+        return None
+    v, p0 = Sym("v", True), Sym("P0", True)
+    names = (Norm(v, True), Scaled(2, _dot(p0, v)), Terms((Norm(p0, True), -(sp.Symbol("r") ** 2))))
+    i = off[0]
+    return wrong(
+        "meets-coefficient",
+        "substitute",
+        name=names[i],
+        right=right[i],
+        given=simplest(given[i] * scale),
+    )
+
+
+def _dot(a: Any, b: Any) -> Any:
+    from ...core.working import Dot
+
+    return Dot(a, b)
+
+
+def _face(teq: TEquation, state: State) -> Finding | None:
+    """8 − t = 6 (not a face of the box), 7 − t = 5 (the y-coordinate set to an x-face)."""
+    coords, facts = state.coordinates(), state.facts
+    if coords is None:
+        return None
+    sides = [teq.lhs, teq.rhs]
+    for k in (0, 1):
+        moving, fixed = sides[k], sides[1 - k]
+        if isinstance(fixed, Vec3) or fixed.free_symbols:
+            continue
+        axes = [i for i in range(3) if same(moving, coords[i])]
+        owners = [i for i, v in facts.faces() if same(v, fixed)]
+        if axes and not set(axes) & set(owners):
+            i = axes[0]
+            own_faces = tuple(eq(Sym(AXES[i]), v) for j, v in facts.faces() if j == i)
+            if owners:
+                j = owners[0]
+                return wrong(
+                    "face-axis",
+                    "face",
+                    face=eq(Sym(AXES[j]), fixed),
+                    axis=AXES[j],
+                    right=coords[j],
+                    given=moving,
+                )
+            return wrong("face-value", "face", axis=AXES[i], faces=own_faces, given=fixed)
+        if not axes and owners:
+            j = owners[0]
+            return wrong(
+                "face-coordinate",
+                "face",
+                face=eq(Sym(AXES[j]), fixed),
+                axis=AXES[j],
+                right=coords[j],
+                given=moving,
+            )
+    return None
+
+
+# ----- t values -------------------------------------------------------------------------------
+
+
+def covers(values: list[Any], places: list[tuple], roots: tuple[sp.Expr, ...]) -> bool:
+    """Each value is a different one of the roots (exactly, or rounded to its places)."""
+    from .numbers import agrees
+
+    left = list(roots)
+    for v, p in zip(values, places, strict=True):
+        match = next((r for r in left if agrees(v, r, p)), None)
+        if match is None:
+            return False
+        left.remove(match)
+    return bool(values)
+
+
+def t_slip(
+    values: list[Any],
+    places: list[tuple],
+    texts: list[str],
+    pm: tuple | None,
+    prev: Stated | None,
+    state: State,
+    step: str,
+) -> list[Finding]:
+    """Why t values are wrong: the quadratic formula, a decimal cut short, a linear equation
+    solved the wrong way round, or simply not the solutions."""
+    latest = state.equation
+    before = latest.value if latest is not None else None
+    roots = real_roots(before.expr) if before is not None else None
+    if prev is not None and isinstance(prev.value, tuple) and prev is not latest:
+        roots = tuple(prev.value[0]) if roots is None else roots
+    if roots is None:
+        roots = state.facts.t_values
+    if pm is not None and before is not None and degree(before.expr) == 2:
+        found = _formula(before.expr, pm)
+        if found is not None:
+            return [found]
+    decimals = []
+    for v, p, text in zip(values, places, texts, strict=True):
+        for r in roots or ():
+            for _, d in near_misses(v, r, p):
+                decimals.append(
+                    wrong(
+                        "decimal-cut" if d.cut else "decimal-last",
+                        step,
+                        given=text,
+                        exact=d.exact,
+                        places=d.places,
+                        rounded=Fixed(d.rounded, d.places),
+                    )
+                )
+    if decimals:
+        return decimals
+    if roots and len(values) == len(roots) and all(any(same(-v, r) for r in roots) for v in values):
+        return [wrong("t-signs", step, right=solutions(roots), given=", ".join(texts))]
+    if before is not None and degree(before.expr) == 1 and len(values) == 1:
+        beta, alpha = sp.Poly(before.expr, T).coeff_monomial(1), sp.Poly(before.expr, T).LC()
+        right = simplest(-beta / alpha)
+        if beta != 0 and same(values[0], simplest(-alpha / beta)):
+            return [wrong("divided-wrong-way", step, right=right, given=texts[0], by=alpha)]
+        if same(values[0], -right):
+            return [wrong("t-sign", step, right=right, given=texts[0])]
+    key = "t-not-solutions" if roots else "t-no-solutions"
+    return [wrong(key, step, right=solutions(roots), given=", ".join(texts))]
+
+
+def _formula(quadratic: sp.Expr, pm: tuple[sp.Expr, sp.Expr]) -> Finding | None:
+    """t = (−b ± √(b² − 4ac))/2a with 2a, −b or b² − 4ac wrong (found from the sum and the
+    difference of the two values)."""
+    a, b, c = coefficients(quadratic)
+    disc = simplest(b**2 - 4 * a * c)
+    s_plus, s_minus = pm
+    total, gap = simplest(s_plus + s_minus), simplest(abs(s_plus - s_minus))
+    right_total = simplest(-b / a)
+    right_gap = simplest(sp.sqrt(disc) / abs(a)) if sign(disc) >= 0 else None
+    if same(total, right_total) and right_gap is not None and not same(gap, right_gap):
+        given = simplest((gap * a) ** 2)
+        return wrong(
+            "formula-discriminant", "quadratic-formula", disc=disc, given=given, a=a, b=b, c=c
+        )
+    if right_gap is None or b == 0 or sign(total) == 0:
+        return None
+    if same(total, -right_total) and same(gap, right_gap):
+        return wrong("formula-minus-b", "quadratic-formula", minus_b=-b, given=b)
+    divisor = simplest(-2 * b / total)
+    if not same(divisor, 2 * a) and same(gap, simplest(2 * sp.sqrt(disc) / abs(divisor))):
+        return wrong("formula-divisor", "quadratic-formula", two_a=simplest(2 * a), given=divisor)
+    return None
