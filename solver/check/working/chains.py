@@ -62,7 +62,10 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
         return []  # a number on its own among words: nothing to judge
     key = line.formula(head)
     key = key if key is not None and key.free_symbols and not key.free_symbols & {T} else None
-    expect = E.for_expression(head.text, true[0], own[0] if own[0] != true[0] else None, key)
+    own_value = own[0] if own[0] != true[0] else None
+    if key == sp.Symbol("n") * sp.Symbol("L") and not state.units():
+        own_value = None  # n·L with an n that is not a unit vector: the slip is marked here
+    expect = E.for_expression(head.text, true[0], own_value, key)
     return _members(expect, chain.members[1:], chain, line, number, state)
 
 
@@ -106,12 +109,22 @@ def _members(
 ) -> list[Finding]:
     findings: list[Finding] = []
     last = None
+    # a member equal to a wrong member before it carries that slip on: it is marked only once
+    before = state.last_value if chain.continued and state.last_wrong else None
     for span in members:
-        findings.extend(check_member(expect, line, span, state))
-        last = Stated(evaluate(line, span, state)[0], number, span.text)
+        value = evaluate(line, span, state)[0]
+        found = check_member(expect, line, span, state)
+        slipped = not all(f.ok for f in found)
+        if slipped and before is not None and agrees(value, before, places_of(line, span)):
+            found, slipped = [right("follows-link", expect.step)], True
+        findings.extend(found)
+        before = value if slipped else None
+        last = Stated(value, number, span.text)
+    state.last_wrong = before is not None
     if chain.relation is not None and last is not None:
         findings.append(_relation(chain, line, state, last.value))
     if last is not None:
+        state.last_value = last.value
         _store(expect.target, last, state)
         if not isinstance(last.value, Vec3) and not sp.sympify(last.value).free_symbols:
             state.last_scalar = last

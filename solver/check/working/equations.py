@@ -43,6 +43,12 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
             if sign(simplest(e)) == 0
             else wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
         )
+    if facts.box is not None and _sets_a_coordinate(teq, state):
+        if _is_face_equation(e, state, own=False):
+            return right("follows-true", "face")
+        if _is_face_equation(e, state, own=True):
+            return right("follows-own", "face", line=state.coords.line if state.coords else 0)
+        return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", None, state, step)
     prev = _previous(state)
     if (
         isinstance(prev, Stated)
@@ -65,6 +71,19 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
     if facts.box is not None and _is_face_equation(e, state, own=True):
         return right("follows-own", "face", line=state.coords.line if state.coords else 0)
     return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", prev, state, step)
+
+
+def _sets_a_coordinate(teq: TEquation, state: State) -> bool:
+    """8 − t = 5: one side is a coordinate of the ray (the student's or the true one), the other
+    a number — a new face, not a rearrangement of the line before."""
+    for side, other in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)):
+        if getattr(other, "free_symbols", {T}) or not getattr(side, "free_symbols", None):
+            continue
+        for own in (False, True):
+            coords = state.coordinates(own)
+            if coords is not None and any(sp.expand(side - c) == 0 for c in coords):
+                return True
+    return False
 
 
 def _step(state: State) -> str:
@@ -216,7 +235,7 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
             places.append(places_of(line, chain.members[-1]))
             texts.append(chain.members[-1].text if len(last) == 1 else str(v))
     prev = _previous(state)
-    step = _t_step(line, prev)
+    step = _t_step(line, state.equation)
     if prev is not None and _covers_previous(values, places, prev):
         findings.insert(0, right("follows-previous", step, line=prev.line))
     elif state.facts.t_values and covers(values, places, state.facts.t_values):

@@ -79,7 +79,8 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
         if true is None:
             return None
         step = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}[name]
-        return Expect(Sym(name, vector=name != "r"), step, (true,), (), target=name, kind=name)
+        own = _own(state, name)
+        return Expect(Sym(name, vector=name != "r"), step, (true,), own, target=name, kind=name)
     if name in ("a", "b", "c"):
         return _coefficient("abc".index(name), state)
     if "_" in name:
@@ -215,6 +216,7 @@ def normal(state: State) -> Expect:
         how = ""
     else:
         how = "positive" if facts.kind == "plane" else "any"
+    own.extend(_own(state, "n"))
     return Expect(Sym("n", vector=True), "normal", tuple(true), tuple(own), how, "n", "normal")
 
 
@@ -226,6 +228,7 @@ def light(state: State) -> Expect:
     own = []
     if "v" in state.names and isinstance(state.names["v"].value, Vec3):
         own.append((unit_vec(-state.names["v"].value), state.names["v"].line))
+    own.extend(_own(state, "L"))
     return Expect(
         Sym("L", vector=True), "light", (true,) if true else (), tuple(own), "", "L", "light"
     )
@@ -236,13 +239,14 @@ def reflected(state: State) -> Expect:
     true = _vec(state.facts.names.get("R"))
     own = []
     n, L = state.value("n"), state.value("L")
-    units = all(isinstance(u, Vec3) and sign(simplest(u.norm2() - 1)) == 0 for u in (n, L))
-    if units:  # R from a normal that is not a unit vector is a slip of its own, not follow-through
+    if isinstance(n, Vec3) and isinstance(L, Vec3) and state.units():
+        # R from an n or L that is not a unit vector is a slip of its own (marked once)
         nl = state.quantities.get(sp.Symbol("n") * sp.Symbol("L"))
         dot = nl.value if nl is not None else n.dot(L)
         lines = [s.line for k, s in state.names.items() if k in ("n", "L")]
         lines += [nl.line] if nl is not None else []
         own.append((simplest_vec(n * (2 * dot) - L), max(lines) if lines else None))
+    own.extend(_own(state, "R"))  # the student's own R again
     return Expect(
         Sym("R", vector=True),
         "reflected",

@@ -10,7 +10,7 @@ import sympy as sp
 from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
-from ...core.working import Applied, Dot, Implicit, Norm, Squared, Sym, Terms
+from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from .expect import Expect, multiple_of
 from .findings import Finding, Fixed, wrong
 from .numbers import Places, agrees, near_misses, same
@@ -170,10 +170,12 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
         if sign(simplest(n.norm2() - 1)) != 0:
             with_n = simplest_vec(n * (2 * n.dot(light_s)) - light_s)
             if same(value, with_n) or agrees(value, with_n, given.places):
+                state.marked.add("unit")
                 return [
                     wrong("R-n-not-unit", "reflected", normal=n, unit=unit_vec(n), reflected=true)
                 ]
         if sign(simplest(light_s.norm2() - 1)) != 0:
+            state.marked.add("unit")
             return [wrong("R-L-not-unit", "reflected", light=light_s, unit=unit_vec(light_s))]
     if same(value, -true):
         return [wrong("R-negated", "reflected", given=given.text, reflected=true)]
@@ -329,6 +331,13 @@ def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
     right = _ref(expect)
     if head is None or right is None or isinstance(right, Vec3):
         return []
+    if head == N * L and not state.units():
+        state.marked.add("unit")
+        n, light = state.value("n"), state.value("L")
+        if isinstance(n, Vec3) and sign(simplest(n.norm2() - 1)) != 0:
+            return [wrong("dot-n-not-unit", "dot", normal=n, unit=unit_vec(n))]
+        if isinstance(light, Vec3):
+            return [wrong("R-L-not-unit", "dot", light=light, unit=unit_vec(light))]
     env = state.env(own=False)
     if head.is_Mul and len(head.args) == 2 and all(a.is_Symbol for a in head.args):
         a, b = (env.get(s.name) for s in head.args)
@@ -339,7 +348,7 @@ def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
                 wrong(
                     "dot-wrong",
                     "dot",
-                    name=Dot(*(Sym(s.name, True) for s in head.args)),
+                    name=expect.what,
                     products=products,
                     right=right,
                     given=given.text,

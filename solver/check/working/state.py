@@ -9,7 +9,7 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, simplest_vec
+from ...core.exact import T, sign, simplest, simplest_vec
 from ...core.vector import Vec3
 from ...parse.values import Term, Value
 from .algebra import proportional
@@ -51,10 +51,23 @@ class State:
     points: list[Stated] = field(default_factory=list)
     first: Stated | None = None
     last: Any = None  # the last chain's expectation, for a line that starts with '='
+    last_value: Any = None  # and its last value
+    last_wrong: bool = False  # whether that value carries a slip already marked
     last_scalar: Stated | None = None
     side: Stated | None = None
     history: dict[str, list[Stated]] = field(default_factory=dict)  # every value of each name
     claims: list[tuple[str, Stated]] = field(default_factory=list)  # (role, what was claimed)
+    marked: set[str] = field(default_factory=set)  # slips already marked once ('unit')
+
+    def units(self) -> bool:
+        """Whether the student's n and L are unit vectors, or that slip was already marked
+        (after it, their own values are followed through)."""
+        if "unit" in self.marked:
+            return True
+        return all(
+            not isinstance(u, Vec3) or sign(simplest(u.norm2() - 1)) == 0
+            for u in (self.value("n"), self.value("L"))
+        )
 
     def value(self, name: str, own: bool = True) -> Any:
         """The student's value of a name (when ``own`` and stated), else the true one."""

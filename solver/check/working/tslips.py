@@ -105,13 +105,30 @@ def _scale(before: sp.Expr, e: sp.Expr) -> sp.Expr:
 
 
 def _moved(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
-    """A term taken across '=' with its sign unchanged: e ∝ (L − R) − 2·side·term."""
-    for term, side in before.terms:
-        if term == 0 or (before.squares and term.free_symbols and degree(term) == 2):
-            continue
-        if proportional(e, sp.expand(before.expr - 2 * side * term)):
-            return wrong("moved-sign", step, term=term)
+    """A term taken across '=' with its sign unchanged: e ∝ (L − R) − 2·side·term, for a term as
+    written or for the collected constant (3t − 2 = 0 → 3t = −2)."""
+    for term in _moved_terms(before):
+        if proportional(e, sp.expand(before.expr - 2 * term)):
+            return wrong("moved-sign", step, term=_shown(term, before))
     return None
+
+
+def _moved_terms(before: TEquation) -> list[sp.Expr]:
+    """Each term that could have been moved, signed as it counts on the left (side · term)."""
+    out = [side * term for term, side in before.terms if term != 0 and (degree(term) or 0) < 2]
+    constant = sp.Poly(before.expr, T).coeff_monomial(1)
+    if constant != 0:
+        out.append(constant)
+    out.sort(key=lambda term: bool(term.free_symbols))  # a number first: the likelier slip
+    return list(dict.fromkeys(out))
+
+
+def _shown(term: sp.Expr, before: TEquation) -> sp.Expr:
+    """The term as it stood on its own side (5 on the right, not −5)."""
+    for written, side in before.terms:
+        if sp.expand(side * written - term) == 0:
+            return written
+    return term
 
 
 def _factored(teq: TEquation) -> bool:
@@ -200,7 +217,15 @@ def _dot(a: Any, b: Any) -> Any:
 
 def _face(teq: TEquation, state: State) -> Finding | None:
     """8 − t = 6 (not a face of the box), 7 − t = 5 (the y-coordinate set to an x-face)."""
-    coords, facts = state.coordinates(), state.facts
+    for own in (False, True):
+        found = _face_with(teq, state, state.coordinates(own))
+        if found is not None:
+            return found
+    return None
+
+
+def _face_with(teq: TEquation, state: State, coords: Vec3 | None) -> Finding | None:
+    facts = state.facts
     if coords is None:
         return None
     sides = [teq.lhs, teq.rhs]
@@ -292,8 +317,13 @@ def t_slip(
     if decimals:
         return decimals
     if roots and len(values) == len(roots) and all(any(same(-v, r) for r in roots) for v in values):
+        if len(values) == 1:
+            return [wrong("t-sign", step, right=roots[0], given=texts[0])]
         return [wrong("t-signs", step, right=solutions(roots), given=", ".join(texts))]
     if before is not None and degree(before.expr) == 1 and len(values) == 1:
+        for term in _moved_terms(before):
+            if same(sp.expand(before.expr - 2 * term).subs(T, values[0]), 0):
+                return [wrong("moved-sign", step, term=_shown(term, before))]
         beta, alpha = sp.Poly(before.expr, T).coeff_monomial(1), sp.Poly(before.expr, T).LC()
         right = simplest(-beta / alpha)
         if beta != 0 and same(values[0], simplest(-alpha / beta)):
