@@ -140,10 +140,17 @@ def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list
     found = _match(expect, own, true, places)
     if found is not None:
         return [found]
-    given = Given(own, span.text, places, component_texts(line, span), line.formula(span))
+    text = span.text if not span.text.isalpha() else _shown(own)  # v → the vector it stands for
+    given = Given(own, text, places, component_texts(line, span), line.formula(span))
     return diagnose(expect, given, state) or [
         wrong("value-unknown", expect.step, name=expect.what, given=span.text)
     ]
+
+
+def _shown(value: Any) -> str:
+    from ...printing import fmt
+
+    return fmt(value, "unicode")
 
 
 def _match(expect: E.Expect, own: Any, true: Any, places: tuple) -> Finding | None:

@@ -42,6 +42,8 @@ def role_of(words: tuple[str, ...]) -> str:
     found = set(words)
     if found & BEHIND and "start" in found:
         return ""
+    if "just" in found and found & (ROLES["hit"] | ROLES["touch"]):
+        return "touch"  # "which just hits the edge of the box"
     for role, vocabulary in ROLES.items():
         if found & vocabulary:
             return role

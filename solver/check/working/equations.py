@@ -44,10 +44,10 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
             else wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
         )
     if facts.box is not None and _sets_a_coordinate(teq, state):
-        if _is_face_equation(e, state, own=False):
+        if _on_a_face(teq, state, own=False):
             return right("follows-true", "face")
-        if _is_face_equation(e, state, own=True):
-            return right("follows-own", "face", line=state.coords.line if state.coords else 0)
+        if state.coords is not None and _on_a_face(teq, state, own=True):
+            return right("follows-own", "face", line=state.coords.line)
         return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", None, state, step)
     prev = _previous(state)
     if (
@@ -71,6 +71,20 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
     if facts.box is not None and _is_face_equation(e, state, own=True):
         return right("follows-own", "face", line=state.coords.line if state.coords else 0)
     return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", prev, state, step)
+
+
+def _on_a_face(teq: TEquation, state: State, own: bool) -> bool:
+    """One side is the ray's i-th coordinate and the other the value of an i-face."""
+    coords = state.coordinates(own)
+    if coords is None:
+        return False
+    for side, other in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)):
+        if isinstance(other, Vec3) or other.free_symbols:
+            continue
+        for i, value in state.facts.faces():
+            if sp.expand(side - coords[i]) == 0 and sign(simplest(other - value)) == 0:
+                return True
+    return False
 
 
 def _sets_a_coordinate(teq: TEquation, state: State) -> bool:

@@ -340,7 +340,8 @@ def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
             return [wrong("R-L-not-unit", "dot", light=light, unit=unit_vec(light))]
     env = state.env(own=False)
     if head.is_Mul and len(head.args) == 2 and all(a.is_Symbol for a in head.args):
-        a, b = (env.get(s.name) for s in head.args)
+        names = sorted((s.name for s in head.args), key=lambda n: str(expect.what).find(n))
+        a, b = (env.get(n) for n in names)
         if a is not None and b is not None and hasattr(a, "items") and hasattr(b, "items"):
             u, w = a.vec3(), b.vec3()  # type: ignore[union-attr]
             products = Terms(tuple(Implicit((p, q)) for p, q in zip(u, w, strict=True)))

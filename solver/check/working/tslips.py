@@ -70,27 +70,24 @@ def equation_slip(
 
 
 def _expansion(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
-    """(a + b)² expanded without 2ab, with −2ab, or with ab: e differs from the line before by
-    that much (times how many equal squares there are)."""
+    """(a + b)² expanded without 2ab, with −2ab or with ab: e differs from the line before by
+    that much, for one square (or its equal copies) or for every square alike."""
     scale = _scale(before.expr, e)
     delta = sp.expand(scale * e - before.expr)
-    if delta == 0:
+    if delta == 0 or not before.squares:
         return None
-    for a, b, sgn in before.squares:
-        cross = sp.expand(2 * a * b)
-        copies = sum(1 for x, y, s in before.squares if same(x, a) and same(y, b) and s == sgn)
-        shapes = (
-            (-cross, Terms((sp.expand(a**2), sp.expand(b**2)))),
-            (-2 * cross, Terms((sp.expand(a**2), sp.expand(-cross), sp.expand(b**2)))),
-            (-cross / 2, Terms((sp.expand(a**2), sp.expand(cross / 2), sp.expand(b**2)))),
-        )
-        for change, given in shapes:
-            for m in range(1, copies + 1):
-                if sp.expand(delta - sgn * m * change) == 0:
-                    right = Terms((sp.expand(a**2), cross, sp.expand(b**2)))
-                    return wrong(
-                        "expand", "expand", square=Squared(Terms((a, b))), given=given, right=right
-                    )
+    every = sp.expand(sum(sgn * 2 * a * b for a, b, sgn in before.squares))
+    for k in (-1, -2, sp.Rational(-1, 2)):  # 2ab left out, −2ab, or ab
+        for a, b, sgn in before.squares:
+            cross = sp.expand(2 * a * b)
+            copies = sum(1 for x, y, s in before.squares if same(x, a) and same(y, b) and s == sgn)
+            changes = [sgn * m * k * cross for m in range(1, copies + 1)] + [k * every]
+            if any(sp.expand(delta - change) == 0 for change in changes):
+                given = Terms(tuple(t for t in (a**2, sp.expand((1 + k) * cross), b**2) if t != 0))
+                right = Terms((sp.expand(a**2), cross, sp.expand(b**2)))
+                return wrong(
+                    "expand", "expand", square=Squared(Terms((a, b))), given=given, right=right
+                )
     return None
 
 
