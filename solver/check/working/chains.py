@@ -19,6 +19,7 @@ from .numbers import agrees, component_texts, places_of
 from .read import Chain, Line, Span
 from .slips import Given, diagnose
 from .state import State, Stated
+from .words import phrase
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 Values = tuple[Any, ...]
@@ -42,11 +43,7 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
     if chain.continued:
         expect = state.last
         if expect is None:
-            raise ParseError(
-                "a line that starts with '=' goes on from the line before, but there is none",
-                line.text,
-                chain.members[0].column,
-            )
+            raise ParseError(phrase("continues-nothing"), line.text, chain.members[0].column)
         return _members(expect, chain.members, chain, line, number, state)
     if chain.label is not None:
         return _labelled(chain, line, number, state, role)
@@ -54,6 +51,13 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
     own, true = evaluate(line, head, state), evaluate(line, head, state, own=False)
     if symbols(own) & {X, Y, Z}:
         return [_space(chain, line, state)]
+    if len(chain.members) == 1 and T in symbols(own):
+        raise ParseError(
+            phrase("no-equals-t", given=head.text),
+            line.text,
+            head.column,
+            phrase("no-equals-t-hint"),
+        )
     if len(chain.members) == 1:
         value = own[0]
         if isinstance(value, Vec3):
@@ -235,10 +239,10 @@ def _space(chain: Chain, line: Line, state: State) -> Finding:
     facts = state.facts
     if len(chain.members) < 2:
         raise ParseError(
-            f"'{chain.members[0].text}' has x, y or z in it but no '='",
+            phrase("no-equals-xyz", given=chain.members[0].text),
             line.text,
             chain.members[0].column,
-            "write an equation, such as x + 2y - z - 3 = 0",
+            phrase("no-equals-xyz-hint"),
         )
     first = evaluate(line, chain.members[0], state)[0]
     for span in chain.members[1:]:

@@ -11,10 +11,11 @@ import sympy as sp
 
 from ...core.exact import T, sign, simplest
 from ...core.vector import Vec3
+from ...printing import fmt
 from .algebra import degree, equivalent, proportional, real_roots
 from .chains import evaluate, symbols
 from .findings import Finding, right, wrong
-from .numbers import places_of, same
+from .numbers import agrees, places_of
 from .read import Chain, Line, Span
 from .state import State, Stated, TEquation
 from .tslips import covers, equation_slip, t_slip
@@ -238,16 +239,20 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         sets = [evaluate(line, m, state) for m in chain.members]
         if any(T in symbols(s) for s in sets):
             return [wrong("mixed-equation", "solve", given=chain.text)]
-        last = sets[-1]
-        for member, found in zip(chain.members[:-1], sets[:-1], strict=True):
-            if not _same_set(found, last):
+        exact = [
+            k for k, m in enumerate(chain.members) if all(p is None for p in places_of(line, m))
+        ]
+        k = exact[0] if exact else len(sets) - 1  # t = 2/3 ≈ 0.667: the value is 2/3
+        last, member_k = sets[k], chain.members[k]
+        for member, found in zip(chain.members, sets, strict=True):
+            if member is not member_k and not _same_set(found, last, places_of(line, member)):
                 findings.append(wrong("t-link", "solve", given=member.text, right=_listing(last)))
         if len(last) == 2:
             pm = last
         for v in last:
             values.append(v)
-            places.append(places_of(line, chain.members[-1]))
-            texts.append(chain.members[-1].text if len(last) == 1 else str(v))
+            places.append(places_of(line, member_k))
+            texts.append(member_k.text if len(last) == 1 else fmt(v, "unicode"))
     prev = _previous(state)
     step = _t_step(line, state.equation)
     if prev is not None and _covers_previous(values, places, prev):
@@ -279,8 +284,9 @@ def _t_step(line: Line, prev: Stated | None) -> str:
     return "solve"
 
 
-def _same_set(a: tuple, b: tuple) -> bool:
-    return len(a) == len(b) and all(any(same(x, y) for y in b) for x in a)
+def _same_set(a: tuple, b: tuple, places: tuple) -> bool:
+    """Each of ``a`` (written with ``places``) is one of ``b``."""
+    return len(a) == len(b) and all(any(agrees(x, y, places) for y in b) for x in a)
 
 
 def _listing(values: tuple) -> Any:

@@ -24,11 +24,8 @@ from ...parse import VARIABLES, Parser, Token, tokenize
 from ...parse import values as V
 from ...parse.values import Term, Value, VecTerm
 from .text import BarError, prepare
+from .words import phrase
 
-HINT = (
-    "write one step a line, such as 3t = 2, t = 2/3, P = (5/3, 0, -4/3), n·v = 3, "
-    "R = 2(n·L)n - L, or words such as 'so it hits from behind'"
-)
 #: names that stand for vectors and numbers of the problem (P0 also as P₀, p0, P_0)
 VECTORS = frozenset({"n", "v", "L", "R", "P0", "C", "P", "Q"})
 SCALARS = frozenset({"r", "a", "b", "c"})
@@ -73,7 +70,7 @@ class WorkParser(Parser):
     plain symbol so that a formula (R = 2(n·L)n − L) can be compared with the notes' formula."""
 
     def __init__(self, text: str, words: frozenset[str], norms: frozenset[int]) -> None:
-        super().__init__(text, VARIABLES, words=words, what="a line of working", hint=HINT)
+        super().__init__(text, VARIABLES, words=words, what=phrase("what"), hint=phrase("hint"))
         self.norms = norms
         self.env: Mapping[str, Value] = {}
         self.quantities: Mapping[sp.Expr, sp.Expr] = {}
@@ -89,7 +86,7 @@ class WorkParser(Parser):
             value = self.expression()
             if not self.at_end():
                 tok = self.peek()
-                raise self.error(f"unexpected {tok} in this step", tok)
+                raise self.error(phrase("unexpected", token=tok), tok)
         finally:
             self.tokens = whole
         return value
@@ -105,7 +102,7 @@ class WorkParser(Parser):
         if self.symbolic:
             if isinstance(inner, Term) and isinstance(inner.expr, sp.Symbol):
                 return Term(sp.Symbol(f"‖{inner.expr.name}‖"), 1)
-            raise self.error("only the length of a named vector has a formula", tok)
+            raise self.error(phrase("formula-length"), tok)
         if isinstance(inner, NamedVec):
             key = sp.Symbol(f"‖{inner.name}‖")
             if key in self.quantities:
@@ -115,10 +112,10 @@ class WorkParser(Parser):
         if isinstance(inner, VecTerm):
             comps = [c.expr for c in inner.items]
             if any(c.free_symbols for c in comps):
-                raise self.error("the length of a vector with x, y, z or t in it", tok)
+                raise self.error(phrase("length-variables"), tok)
             return Term(simplest(sp.sqrt(simplest(sum(c**2 for c in comps)))))
         if inner.expr.free_symbols:
-            raise self.error("|…| of an expression with x, y, z or t in it", tok)
+            raise self.error(phrase("size-variables"), tok)
         return Term(sp.Abs(inner.expr))
 
     def _mul(self, a: Value, b: Value, tok: Token) -> Value:
@@ -262,9 +259,7 @@ def read_line(raw: str) -> Line:
     try:
         prepared = prepare(raw)
     except BarError as err:
-        raise ParseError(
-            "a ‖ or | with no partner", raw, err.column, "write a length as ‖v‖"
-        ) from None
+        raise ParseError(phrase("lone-bar"), raw, err.column, phrase("bar-hint")) from None
     tokens = tokenize(prepared.text)
     kinds = _classify(tokens)
     words = frozenset(t.text.lower() for t, k in zip(tokens, kinds, strict=True) if k == "word")
@@ -276,6 +271,10 @@ def read_line(raw: str) -> Line:
 def _classify(tokens: list[Token]) -> list[str]:
     """'word', 'punct' (a comma or colon among words) or 'math' for each token."""
     basic = [_basic(t) for t in tokens]
+    for i, tok in enumerate(tokens[:-1]):  # sin(t), sqrt(2): a name touching '(' is maths,
+        after = tokens[i + 1]  # so the parser says what it knows of it
+        if basic[i] == "word" and after.kind == "(" and after.pos == tok.end:
+            basic[i] = "math"
     kinds = list(basic)
     for i, tok in enumerate(tokens):
         if basic[i] != "math" or tok.kind != "name" or len(canon(tok.text)) != 1:
@@ -334,7 +333,23 @@ def _clauses(tokens: list[Token], start: int, end: int, text: str) -> list[Chain
             if k > begin:
                 out.append(_chain(tokens, begin, k, text))
             begin = k + 1
+        elif depth == 0 and k > begin + 2 and _starts_equation(tokens, k):
+            out.append(_chain(tokens, begin, k, text))  # x = 1 + t y = 0: a space is enough
+            begin = k
     return out
+
+
+def _starts_equation(tokens: list[Token], k: int) -> bool:
+    """``y =`` after a space, where the value before it has ended (as the parser reads it)."""
+    tok, before = tokens[k], tokens[k - 1]
+    return (
+        tok.kind == "name"
+        and canon(tok.text) in VARIABLES
+        and tokens[k + 1].kind == "="
+        and before.end < tok.pos
+        and before.kind in ("num", "name", ")", "sup")
+        and any(t.kind == "=" for t in tokens[:k])
+    )
 
 
 def _chain(tokens: list[Token], start: int, end: int, text: str) -> Chain:
@@ -344,9 +359,8 @@ def _chain(tokens: list[Token], start: int, end: int, text: str) -> Chain:
         depth += {"(": 1, ")": -1}.get(tokens[k].kind, 0)
         if depth == 0 and tokens[k].kind == "rel":
             if k + 1 >= end:
-                raise ParseError(
-                    f"'{tokens[k].text}' with nothing after it", text, tokens[k].pos, HINT
-                )
+                message = phrase("relation-empty", relation=tokens[k].text)
+                raise ParseError(message, text, tokens[k].pos, phrase("hint"))
             relation = (tokens[k].text, _span(tokens, k + 1, end, text))
             end = k
             break
@@ -361,7 +375,7 @@ def _chain(tokens: list[Token], start: int, end: int, text: str) -> Chain:
     for a, b in zip(bounds, bounds[1:], strict=False):
         if b - a <= 1:
             tok = tokens[min(b, end - 1)] if b < len(tokens) else tokens[-1]
-            raise ParseError("'=' with nothing on one side", text, tok.pos, HINT)
+            raise ParseError(phrase("equals-empty"), text, tok.pos, phrase("hint"))
         members.append(_span(tokens, a + 1, b, text))
     label = _label(tokens, members[0], text) if len(members) > 1 and not continued else None
     if label is not None:

@@ -299,7 +299,7 @@ def t_slip(
             return [found]
     decimals = []
     for v, p, text in zip(values, places, texts, strict=True):
-        for r in roots or ():
+        for r in dict.fromkeys((*(roots or ()), *state.facts.t_values)):
             for _, d in near_misses(v, r, p):
                 decimals.append(
                     wrong(
