@@ -258,7 +258,9 @@ def report_csv(batch: Batch) -> str:
         added = _added(row)
         cells = [row.cells.get(c, "") for c in batch.columns] + [added[n] for n in ADDED]
         writer.writerow([escape_cell(c) for c in cells])
-    return out.getvalue()
+    from .working.batch import with_working_columns  # the optional 'working' column (#13)
+
+    return with_working_columns(batch, out.getvalue())
 
 
 def report_json(batch: Batch) -> str:
@@ -272,4 +274,6 @@ def report_object(batch: Batch) -> dict[str, Any]:
         item["check"] = verdict_json(row.verdict) if row.verdict else None
         item["error"] = row.error
         rows.append(item)
-    return {"rows": rows, "summary": summary(batch)}
+    from .working.batch import with_working  # the optional 'working' column (#13)
+
+    return with_working(batch, {"rows": rows, "summary": summary(batch)})

@@ -130,7 +130,7 @@ def _members(
     if last is not None:
         state.last_value = last.value
         _store(expect.target, last, state)
-        if not isinstance(last.value, Vec3) and not sp.sympify(last.value).free_symbols:
+        if not isinstance(last.value, Vec3) and not symbols((last.value,)):
             state.last_scalar = last
     state.last = expect
     return findings

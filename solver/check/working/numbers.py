@@ -65,6 +65,10 @@ def same(a: Value, b: Value) -> bool:
     return sign(diff) == 0
 
 
+def _has_symbols(value: object) -> bool:
+    return bool(getattr(value, "free_symbols", ()))
+
+
 def _close(value: sp.Expr, exact: sp.Expr, places: int) -> bool:
     gap = abs(sp.N(exact - value, 40))
     return bool(gap <= sp.Rational(1, 2) * sp.Rational(10) ** -places * (1 + sp.Rational(1, 10**9)))
@@ -79,7 +83,7 @@ def agrees(value: Value, exact: Value, places: Places) -> bool:
     pairs = zip(value, exact, strict=True) if isinstance(value, Vec3) else [(value, exact)]
     spread = places if len(places) == 3 or not isinstance(value, Vec3) else (None,) * 3
     for (v, e), p in zip(pairs, spread, strict=False):
-        if sp.sympify(e).free_symbols or sp.sympify(v).free_symbols:
+        if _has_symbols(e) or _has_symbols(v):
             if not same(v, e):
                 return False
         elif not (same(v, e) or (p is not None and _close(v, e, p))):
@@ -117,7 +121,7 @@ def near_misses(value: Value, exact: Value, places: Places) -> list[tuple[int | 
     else:
         return out
     for i, v, e, p in items:
-        if p is None or sp.sympify(e).free_symbols or _close(v, e, p):
+        if p is None or _has_symbols(e) or _close(v, e, p):
             continue
         if abs(sp.N(e - v, 30)) < sp.Rational(10) ** (1 - p):
             scale = sp.Integer(10) ** p

@@ -1,0 +1,88 @@
+# ruff: noqa: E501  (exact sentences are easier to read unwrapped)
+"""``raysolve check --batch`` with a ``working`` column: the first wrong line of each student's
+working, and the step each exercise's class most often gets wrong; rows without one unchanged."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+from typer.testing import CliRunner
+
+from solver.check.batch import report_csv, report_object, run_batch
+from solver.cli.app import app
+
+CLASS = Path(__file__).parent / "data" / "working" / "batch" / "class.csv"
+
+
+def _batch():
+    return run_batch(CLASS.read_text(encoding="utf-8"))
+
+
+def test_each_working_gives_its_first_wrong_line_and_step():
+    report = report_object(_batch())
+    assert [r["working"] for r in report["rows"]] == [
+        {"first_wrong": None, "step": None, "why": ""},
+        {
+            "first_wrong": 1,
+            "step": "substitute",
+            "why": "With z = −2t, the term −z is 2t, not −2t.",
+        },
+        {
+            "first_wrong": 5,
+            "step": "side",
+            "why": "n·v = 3 is positive, so the ray hits the plane from behind, not from the front.",
+        },
+        None,  # dan wrote no working
+        {
+            "first_wrong": 2,
+            "step": "expand",
+            "why": "(−3 + t)² was expanded as 9 + t²; it is 9 − 6t + t².",
+        },
+    ]
+
+
+def test_each_exercise_says_which_step_the_class_gets_wrong_most():
+    exercises = report_object(_batch())["working"]["exercises"]
+    assert [
+        (e["exercise"], e["workings"], e["with_a_wrong_line"], e["top_step"]) for e in exercises
+    ] == [
+        ("plane-example", 3, 2, "substitute"),
+        ("sphere-example", 1, 1, "expand"),
+    ]
+    assert exercises[1]["top_step_name"] == "multiplying out the squares"
+
+
+def test_the_csv_report_gains_three_columns():
+    rows = list(csv.reader(io.StringIO(report_csv(_batch()))))
+    assert rows[0][-3:] == ["first_wrong_line", "wrong_step", "working_why"]
+    assert [r[-3:-1] for r in rows[1:]] == [
+        ["", ""],
+        ["1", "substitute"],
+        ["5", "side"],
+        ["", ""],
+        ["2", "expand"],
+    ]
+
+
+def test_a_batch_without_a_working_column_is_unchanged():
+    text = 'student,exercise,answer\nann,plane-example,"(5/3, 0, -4/3), behind"\n'
+    batch = run_batch(text)
+    assert "working" not in report_object(batch)
+    assert list(csv.reader(io.StringIO(report_csv(batch))))[0][-1] == "error"
+
+
+def test_the_terminal_shows_the_workings_tables():
+    result = CliRunner().invoke(app, ["check", "--batch", str(CLASS), "--plain"])
+    assert result.exit_code == 1
+    assert "Workings: the first line that goes wrong" in result.output
+    assert "The step the class most often gets wrong" in result.output
+    assert "4 workings checked: 1 with every line following." in result.output
+
+
+def test_the_json_of_a_batch_has_the_working_summary():
+    result = CliRunner().invoke(app, ["check", "--batch", str(CLASS), "--json"])
+    data = json.loads(result.output)
+    assert data["working"]["exercises"][0]["steps"] == {"substitute": 1, "side": 1}

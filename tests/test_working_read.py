@@ -1,0 +1,175 @@
+# ruff: noqa: E501  (a table of lines and their readings is easier to read unwrapped)
+"""Reading a line of working: which parts are maths and which are words, the notes' symbols
+(‖v‖, ±, ∴, =>, ≈, x-plane), named values, and lines that cannot be read (with how to write them)."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from solver.check.working import check_exercise_working
+from solver.check.working.read import Chain, NamedVec, Words, read_line
+from solver.check.working.text import prepare
+from solver.core.vector import Vec3
+from solver.errors import ParseError
+from solver.parse.values import Term
+
+T = sp.Symbol("t", real=True)
+
+
+def _shape(text: str) -> list:
+    """Each part of a line: ('words', …) or (label, [member texts], continued)."""
+    out = []
+    for part in read_line(text).parts:
+        if isinstance(part, Words):
+            out.append(("words", " ".join(part.words)))
+        else:
+            assert isinstance(part, Chain)
+            label = None if part.label is None else part.label.name
+            arg = None if part.label is None or part.label.arg is None else part.label.arg.text
+            out.append((label, arg, [m.text for m in part.members], part.continued))
+    return out
+
+
+@pytest.mark.parametrize(
+    ("text", "shape"),
+    [
+        (
+            "(1 + t) + 2(0) - (-2t) - 3 = 0",
+            [(None, None, ["(1 + t) + 2(0) - (-2t) - 3", "0"], False)],
+        ),
+        (
+            "x = 1 + t, y = 0, z = -2t",
+            [("x", None, ["1 + t"], False), ("y", None, ["0"], False), ("z", None, ["-2t"], False)],
+        ),
+        ("x = 1 + t y = 0", [("x", None, ["1 + t"], False), ("y", None, ["0"], False)]),
+        ("P(3) = (5, 4, 3)", [("P", "3", ["(5, 4, 3)"], False)]),
+        ("P(t) = (9 - t, 0·5t, -0·5t)", [("P", "t", ["(9 - t, 0·5t, -0·5t)"], False)]),
+        ("  = 3", [(None, None, ["3"], True)]),
+        ("‖v‖² = 14", [(None, None, ["‖v‖²", "14"], False)]),
+        ("L = -v = (1, 1, 1)", [("L", None, ["-v", "(1, 1, 1)"], False)]),
+        ("∴ t = 2/3", [("t", None, ["2/3"], False)]),
+        ("=> behind", [("words", "behind")]),
+        (
+            "since n·v = 3, it hits from behind",
+            [
+                ("words", "since"),
+                (None, None, ["n·v", "3"], False),
+                ("words", "it hits from behind"),
+            ],
+        ),
+        (
+            "enters (5, 4, 3), leaves (2, 1, 0)",
+            [
+                ("words", "enters"),
+                (None, None, ["(5, 4, 3)"], False),
+                ("words", "leaves"),
+                (None, None, ["(2, 1, 0)"], False),
+            ],
+        ),
+        ("the top y plane y = 10", [("words", "the top y plane"), ("y", None, ["10"], False)]),
+        (
+            "hits the right x-plane at (5, 11, -3)",
+            [("words", "hits the right x_plane at"), (None, None, ["(5, 11, -3)"], False)],
+        ),
+        ("it is a unit vector", [("words", "it is a unit vector")]),
+        ("b² - 4ac = 4", [(None, None, ["b² - 4ac", "4"], False)]),
+    ],
+)
+def test_a_line_is_read_into_chains_and_words(text, shape):
+    assert _shape(text) == shape
+
+
+def test_the_notes_symbols_keep_every_column():
+    prepared = prepare("∴ ‖v‖² ≈ 14, t = (6 ± 2)/4 => x-plane.")
+    assert prepared.texts == (
+        "  (v)² = 14, t = (6 + 2)/4    x_plane ",
+        "  (v)² = 14, t = (6 - 2)/4    x_plane ",
+    )
+    assert prepared.norms == frozenset({2})
+    assert prepare("||v|| = 3").texts == ("( v ) = 3",)
+
+
+def _vec(*xs, name=""):
+    return NamedVec(tuple(Term(sp.sympify(x)) for x in xs), name)
+
+
+def test_names_dot_products_and_lengths_read_to_exact_values():
+    env = {
+        "n": _vec(0, 1, 0, name="n"),
+        "L": _vec(*(-1 / sp.sqrt(6), -1 / sp.sqrt(6), -2 / sp.sqrt(6)), name="L"),
+    }
+    line = read_line("R = 2(n·L)n - L")
+    (chain,) = line.chains
+    assert line.values(chain.members[0], env, {}) == (
+        Vec3(1 / sp.sqrt(6), -1 / sp.sqrt(6), 2 / sp.sqrt(6)),
+    )
+    assert line.formula(chain.members[0]) == 2 * sp.Symbol("L") * sp.Symbol("n") ** 2 - sp.Symbol(
+        "L"
+    )
+    stated = {sp.Symbol("n") * sp.Symbol("L"): sp.Integer(5)}  # the student's own n·L is used
+    assert line.values(chain.members[0], env, stated) == (
+        Vec3(1 / sp.sqrt(6), 10 + 1 / sp.sqrt(6), 2 / sp.sqrt(6)),
+    )
+    norm = read_line("‖v‖² = ‖(1, 3, 2)‖")
+    (chain,) = norm.chains
+    assert norm.values(chain.members[0], {"v": _vec(-1, -3, -2, name="v")}, {}) == (sp.Integer(14),)
+    assert norm.values(chain.members[1], {}, {}) == (sp.sqrt(14),)
+
+
+def test_plus_minus_gives_both_values():
+    line = read_line("t = (6 ± √(36 - 32))/4")
+    assert line.has_pm
+    assert line.values(line.chains[0].members[0], {}, {}) == (sp.Integer(2), sp.Integer(1))
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("t = 2//3", "expected a value after '/' but found '/' at column 7"),
+        ("‖v = 3", "a ‖ or | with no partner at column 1"),
+        ("t = 2/3 +", "the input ends too early: expected a value after '+' at column 10"),
+        ("sin(t) = 0", "'sin' is a function raysolve does not have at column 1"),
+        (
+            "(1 + t) - 3",
+            "'(1 + t) - 3' has t in it but no '=' at column 1; write an equation, such as 3t - 2 = 0",
+        ),
+        ("x + 2y - z", "'x + 2y - z' has x, y or z in it but no '=' at column 1"),
+        ("= 3", "a line that starts with '=' goes on from the line before, but there is none"),
+        ("t = ", "'=' with nothing on one side"),
+    ],
+)
+def test_a_line_that_cannot_be_read_says_why_and_the_rest_is_still_checked(text, message):
+    check = check_exercise_working("plane-example", f"{text}\n3t - 2 = 0\nt = 2/3")
+    unread, *rest = check.lines
+    assert unread.verdict == "unread"
+    assert message in unread.why()
+    assert [c.verdict for c in rest] == ["follows", "follows"]
+
+
+def test_a_line_of_words_is_a_note_and_claims_in_words_are_judged():
+    check = check_exercise_working(
+        "plane-example", "First we find t.\nn·v = 3\nso the ray hits the plane from behind"
+    )
+    assert [c.verdict for c in check.lines] == ["note", "follows", "follows"]
+    assert check.lines[0].why() == "A note: words only."
+
+
+def test_a_relation_after_a_value_is_checked():
+    check = check_exercise_working("plane-example", "n·v = 3 > 0\nn·v = 3 < 0")
+    assert [c.verdict for c in check.lines] == ["follows", "wrong"]
+    assert check.lines[1].why() == "3 < 0 is not true."
+
+
+def test_a_line_with_too_many_characters_is_unread_not_an_error():
+    check = check_exercise_working("plane-example", "t = " + "1 + " * 300 + "1\n3t = 2")
+    assert check.lines[0].verdict == "unread"
+    assert check.lines[1].verdict == "follows"
+
+
+def test_parse_never_evaluates_text():
+    """Python in a working is just an unknown name, never run."""
+    check = check_exercise_working("plane-example", "__import__('os').system('echo hi') = 0")
+    assert check.lines[0].verdict == "unread"
+    with pytest.raises(ParseError):
+        read_line("'os'")  # a quote is no token: refused before any reading
