@@ -10,6 +10,7 @@ import typer
 from .. import catalogue
 from .common import err_console, fail, friendly
 from .options import DocFormat
+from .working import WorkingOpt, with_working
 
 EXAMPLE = (
     "Examples: raysolve generate plane-example sphere-example --format html -o worked.html ; "
@@ -45,6 +46,7 @@ def register(app: typer.Typer) -> None:
         force: ForceOpt = False,
         no_diagrams: NoDiagramsOpt = False,
         title: Annotated[str | None, typer.Option("--title", help="The document's title.")] = None,
+        working: WorkingOpt = None,
     ) -> None:
         """Write worked solutions of exercises, with their errata and diagrams, as a document."""
         from ..render.documents import (  # jinja2 loads only when a document is asked for
@@ -70,9 +72,10 @@ def register(app: typer.Typer) -> None:
                 markup=False,
             )
             diagrams = False
-        text = render_document(
-            [exercise_item(e) for e in exercises], format.value, diagrams=diagrams, title=title
-        )
+        items = [exercise_item(e) for e in exercises]
+        if working is not None:  # one exercise's solution with a student's working checked
+            items = with_working(items, working, format.value)
+        text = render_document(items, format.value, diagrams=diagrams, title=title)
         if output is None:
             sys.stdout.write(text)
             return

@@ -72,3 +72,17 @@ def _show(run, exercise_id: str | None, as_json: bool, plain: bool) -> int:
     else:
         console(plain).print(WorkingView(result, plain))
     return result.exit_code
+
+
+def with_working(items: list, source: str, fmt: str) -> list:
+    """``generate ID --format html --working FILE``: the one item with the working checked."""
+    import dataclasses
+
+    from ..check.working import check_exercise_working, read_working
+
+    if len(items) != 1 or fmt != "html":
+        raise RaysolveError("--working goes with one exercise id and --format html")
+    item = items[0]
+    with time_limit(what="working"):
+        check = check_exercise_working(item.id, read_working(source))
+    return [dataclasses.replace(item, working=check)]

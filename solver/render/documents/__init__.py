@@ -56,6 +56,7 @@ class DocItem:
     errata: tuple = ()
     notes: tuple = ()
     id: str | None = None
+    working: Any = None  # a checked working (solver.check.working.WorkingCheck), shown in html
 
 
 def exercise_item(ex: Any) -> DocItem:

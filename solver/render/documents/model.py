@@ -50,6 +50,7 @@ class ItemView:
     errata: tuple[dict[str, str], ...] = ()
     notes: tuple[str, ...] = ()
     figure: dict[str, str] | None = field(default=None)
+    working: dict[str, Any] | None = None  # a checked working (generate --working), html only
 
 
 def _maths(fmt: str):
@@ -132,4 +133,15 @@ def item_view(item: Any, fmt: str, index: int, figure: dict[str, str] | None = N
         errata=errata,
         notes=tuple(text(n) for n in item.notes),
         figure=figure,
+        working=_working(item, fmt),
     )
+
+
+def _working(item: Any, fmt: str) -> dict[str, Any] | None:
+    """A checked working's view for the HTML page (other formats leave it out)."""
+    check = getattr(item, "working", None)
+    if check is None or fmt != "html":
+        return None
+    from ...check.working.html import working_view
+
+    return working_view(check)
