@@ -173,3 +173,39 @@ def test_parse_never_evaluates_text():
     assert check.lines[0].verdict == "unread"
     with pytest.raises(ParseError):
         read_line("'os'")  # a quote is no token: refused before any reading
+
+
+_PIECES = ["t", "x", "n", "v", "L", "R", "P", "P0", "r", "a", "‖v‖", "(1, 2, 3)", "(t, 0, 1)", "2"]
+_PIECES += ["-3", "1/2", "0.5", "√2", "±", "=", "=", "+", "-", "·", "/", "^2", "²", "(", ")", ","]
+_PIECES += ["so", "behind", "enters", "first", "no", "intersection", "which", "outside", "P(1)"]
+_PIECES += ["n·v", "2(n·L)n", "x = 5", "t = 3", ">", "0", "just", "hits", "starts", "v_z", "4ac"]
+
+
+@pytest.mark.parametrize("exercise", ["plane-example", "box-exercise", "reflect-sphere-example-2"])
+def test_any_jumble_of_the_notes_symbols_gets_a_verdict_never_an_error(exercise):
+    import random
+
+    rng = random.Random(exercise)
+    lines = [" ".join(rng.choice(_PIECES) for _ in range(rng.randint(1, 9))) for _ in range(120)]
+    check = check_exercise_working(exercise, "\n".join(lines))
+    assert len(check.lines) == 120
+    assert {c.verdict for c in check.lines} <= {"follows", "wrong", "unread", "note"}
+    assert not any("cannot be worked out" in c.why() for c in check.lines)
+
+
+def test_every_sentence_the_checker_can_say_is_in_the_templates():
+    import re
+    from pathlib import Path
+
+    from solver.words import wording
+
+    source = Path(__file__).parent.parent / "solver" / "check" / "working"
+    keys = set()
+    for path in source.glob("*.py"):
+        text = path.read_text(encoding="utf-8")
+        keys |= set(re.findall(r'(?:wrong|right)\(\s*"([a-zA-Z-]+)"', text))
+        keys |= set(re.findall(r'say\(\s*"([a-zA-Z-]+)"', text))
+    keys = {k for k in keys if not k.endswith("-")}
+    missing = sorted(k for k in keys if k not in wording()["working"])
+    assert len(keys) > 60
+    assert missing == []

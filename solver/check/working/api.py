@@ -7,7 +7,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from ...core.results import Solution
-from ...errors import ParseError, RaysolveError
+from ...errors import RaysolveError
 from ..engine import check_exercise, check_solution, solved
 from .answer import answer_text
 from .findings import WorkingCheck, say
@@ -60,7 +60,7 @@ def check_working(
         return WorkingCheck(solution.kind, lines, None, None, say("no-answer", {}), exercise)
     try:
         verdict = check_solution(solution, final, tolerance, require=require, exercise=exercise)
-    except ParseError as err:
+    except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         return WorkingCheck(solution.kind, lines, None, final, str(err), exercise)
     return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
 
@@ -79,6 +79,6 @@ def check_exercise_working(
         return WorkingCheck(solution.kind, lines, None, None, say("no-answer", {}), ex.id)
     try:
         verdict = check_exercise(ex.id, final, tolerance)
-    except ParseError as err:
+    except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         return WorkingCheck(solution.kind, lines, None, final, str(err), ex.id)
     return WorkingCheck(solution.kind, lines, verdict, final, None, ex.id)

@@ -4,6 +4,7 @@ member becomes the student's value of it for the lines that follow."""
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import sympy as sp
@@ -16,7 +17,7 @@ from . import expect as E
 from .facts import Facts
 from .findings import Finding, right, wrong
 from .numbers import agrees, component_texts, places_of
-from .read import Chain, Line, Span
+from .read import VECTORS, Chain, Line, Span
 from .slips import Given, diagnose
 from .state import State, Stated
 from .words import phrase
@@ -79,6 +80,9 @@ def _labelled(chain: Chain, line: Line, number: int, state: State, role: str) ->
     arg = evaluate(line, label.arg, state)[0] if label.arg is not None else None
     values = [evaluate(line, m, state) for m in chain.members]
     has_t = any(T in symbols(v) for v in values)
+    if label.name in AXES and any(symbols(v) & {X, Y, Z} for v in values):  # x = 2y: a plane
+        first = (X, Y, Z)[AXES.index(label.name)]
+        return [_space_values(first, [v[0] for v in values], chain.text, state.facts)]
     if label.name in AXES and not has_t and len(chain.members) == 1:
         face = _face_or_plane(AXES.index(label.name), values[0][0], state.facts)
         if face is not None:
@@ -91,7 +95,7 @@ def _labelled(chain: Chain, line: Line, number: int, state: State, role: str) ->
 
 def _face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
     """x = 5 in a box problem is a face; z = 0 may be the plane itself."""
-    if isinstance(value, Vec3):
+    if isinstance(value, Vec3) or symbols((value,)):
         return None
     face = eq(Sym(AXES[axis]), value)
     for i, v in facts.faces():
@@ -144,7 +148,8 @@ def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list
     found = _match(expect, own, true, places)
     if found is not None:
         return [found]
-    text = span.text if not span.text.isalpha() else _shown(own)  # v → the vector it stands for
+    named = re.fullmatch(r"[A-Za-z][A-Za-z0-9_₀]*", span.text.strip())
+    text = _shown(own) if named else span.text  # v → the vector it stands for
     given = Given(own, text, places, component_texts(line, span), line.formula(span))
     return diagnose(expect, given, state) or [
         wrong("value-unknown", expect.step, name=expect.what, given=span.text)
@@ -186,8 +191,8 @@ def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:
 
 def _store(target: Any, stated: Stated, state: State) -> None:
     """Remember the chain's value where later lines will look for it."""
-    if target is None:
-        return
+    if target is None or not _fits(target, stated.value):
+        return  # a value of the wrong type (t = 3L) was marked where it stood; it is not kept
     if isinstance(target, str):
         if target == "coords":
             state.coords = stated
@@ -210,6 +215,22 @@ def _store(target: Any, stated: Stated, state: State) -> None:
 
 
 # ----- equations in x, y, z: the object itself ----------------------------------------------
+
+
+def _fits(target: Any, value: Any) -> bool:
+    """Whether a value can stand where ``target`` keeps it (a vector for n, a number for r …)."""
+    vector = isinstance(value, Vec3)
+    constant = not symbols((value,))
+    if isinstance(target, str):
+        if target == "coords":
+            return vector
+        return vector == (target in VECTORS) and constant
+    what = target[0]
+    if what == "coord":
+        return not vector
+    if what == "point":
+        return vector and constant
+    return constant and not vector  # a coordinate, a dot product, a length: numbers
 
 
 def _plane_expr(facts: Facts) -> sp.Expr:
@@ -245,15 +266,17 @@ def _space(chain: Chain, line: Line, state: State) -> Finding:
             phrase("no-equals-xyz-hint"),
         )
     first = evaluate(line, chain.members[0], state)[0]
-    for span in chain.members[1:]:
-        other = evaluate(line, span, state)[0]
+    others = [evaluate(line, span, state)[0] for span in chain.members[1:]]
+    return _space_values(first, others, chain.text, facts)
+
+
+def _space_values(first: Any, others: list[Any], text: str, facts: Facts) -> Finding:
+    shape = facts.plane or facts.sphere or facts.box
+    for other in others:
         if isinstance(first, Vec3) or isinstance(other, Vec3) or T in symbols((first, other)):
-            return wrong("mixed-equation", "equation", given=chain.text)
+            return wrong("mixed-equation", "equation", given=text)
+        if shape is None:
+            return wrong("mixed-equation", "equation", given=text)
         if not any(_proportional_xyz(first - other, o) for o in _objects(facts)):
-            return wrong(
-                "not-object-equation",
-                "equation",
-                given=chain.text,
-                object=facts.plane or facts.sphere or facts.box,
-            )
-    return right("object-equation", "equation", object=facts.plane or facts.sphere or facts.box)
+            return wrong("not-object-equation", "equation", given=text, object=shape)
+    return right("object-equation", "equation", object=shape)

@@ -143,6 +143,8 @@ def _miss(number: int, state: State) -> Finding:
     if state.equation is not None and not _real(state):
         return right("follows-own", "status", line=state.equation.line)
     where = facts.first or (facts.points[0] if facts.points else None)
+    if where is None:
+        return right("note", "status")  # a mirror problem has nothing to miss
     return wrong("miss-wrong", "status", point=where)
 
 
@@ -191,7 +193,7 @@ def _subject_point(line: Line, state: State) -> Any:
     for part in reversed(line.chains):
         if part.label is None or part.label.name in ("P", "Q"):
             value = evaluate(line, part.members[-1], state)[0]
-            if isinstance(value, Vec3) and not value.x.free_symbols:
+            if isinstance(value, Vec3) and not any(c.free_symbols for c in value):
                 return value
     if state.points:
         return state.points[-1].value[1]
@@ -201,7 +203,7 @@ def _subject_point(line: Line, state: State) -> Any:
 def _location(where: str, line: Line, state: State) -> Finding:
     """Outside, inside, on the box (or the sphere), on an edge or at a corner."""
     point, facts = _subject_point(line, state), state.facts
-    if point is None:
+    if not isinstance(point, Vec3):
         return right("note", "location")
     actual = _where(point, facts)
     if actual is None:
@@ -259,8 +261,8 @@ def _facing(line: Line, roles: dict[int, str], state: State) -> list[Finding]:
     for i, part in enumerate(line.parts):
         if roles.get(i) != "facing" or not isinstance(part, Chain) or part.label is None:
             continue
-        if part.label.name in AXES:
-            value = evaluate(line, part.members[-1], state)[0]
+        value = evaluate(line, part.members[-1], state)[0]
+        if part.label.name in AXES and not isinstance(value, Vec3) and not value.free_symbols:
             faces.append((AXES.index(part.label.name), value))
     facts = state.facts
     if not faces or facts.box is None or facts.ray is None:

@@ -237,8 +237,10 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     findings: list[Finding] = []
     for chain in chains:
         sets = [evaluate(line, m, state) for m in chain.members]
-        if any(T in symbols(s) for s in sets):
+        if any(symbols(s) for s in sets):  # t = 2t − 1 or t = x: not a value of t
             return [wrong("mixed-equation", "solve", given=chain.text)]
+        if any(isinstance(v, Vec3) for s in sets for v in s):
+            return [wrong("t-vector", "solve", given=chain.text)]
         exact = [
             k for k, m in enumerate(chain.members) if all(p is None for p in places_of(line, m))
         ]

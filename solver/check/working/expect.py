@@ -49,6 +49,8 @@ def multiple_of(value: Value, ref: Value, how: str) -> bool:
     """value = k·ref with k > 0 ('positive') or k ≠ 0 ('any')."""
     if not how or not isinstance(value, Vec3) or not isinstance(ref, Vec3) or ref.is_zero():
         return False
+    if any(c.free_symbols for c in (*value, *ref)):
+        return False
     if value.is_zero() or not value.cross(ref).is_zero():
         return False
     k = sign(simplest(value.dot(ref)))
@@ -61,7 +63,7 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
     if name == "t":
         return None
     if name in AXES:
-        return _axis(AXES.index(name), has_t, state)
+        return _axis(AXES.index(name), has_t, state) if facts.ray is not None else None
     if name in ("P", "Q"):
         if arg is not None and not getattr(arg, "free_symbols", None):
             return _point_at(arg, state)

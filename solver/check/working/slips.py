@@ -273,7 +273,9 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
     role = expect.kind.removeprefix("point-")
     start = facts.names.get("P0")
     others = [p for p in facts.points if same(p, value)]
-    if role == "first" and others and facts.first is not None:
+    if role == "first" and facts.first is None:
+        return [wrong("first-none", "first", given=given.text)]
+    if role == "first" and others:
         return [wrong("first-far", "first", given=given.text, first=facts.first, start=start)]
     if role == "first" and isinstance(start, Vec3) and same(value, start):
         return [wrong("first-is-start", "first", given=given.text, first=facts.first)]
@@ -293,8 +295,6 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
                     t_out=res.exit.t,
                 )
             ]
-    if role == "first" and facts.first is None:
-        return [wrong("first-none", "first", given=given.text)]
     return _off_object(expect, given, state)
 
 
