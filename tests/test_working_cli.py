@@ -142,3 +142,9 @@ def test_working_refuses_format_and_plot(slip):
     result = run(*PLANE, "--working", str(slip), "--format", "md")
     assert result.exit_code == 2
     assert "--working prints a checked working; leave out --format and --plot" in result.output
+
+
+def test_working_is_for_one_exercise_not_a_batch(slip):
+    result = run("check", "--batch", str(slip), "--working", str(slip))
+    assert result.exit_code == 2
+    assert "--working FILE goes with an exercise's ID (a batch has a column)" in result.output

@@ -135,7 +135,7 @@ def test_plus_minus_gives_both_values():
             "'(1 + t) - 3' has t in it but no '=' at column 1; write an equation, such as 3t - 2 = 0",
         ),
         ("x + 2y - z", "'x + 2y - z' has x, y or z in it but no '=' at column 1"),
-        ("= 3", "a line that starts with '=' goes on from the line before, but there is none"),
+        ("= 3", "a line that starts with '=' goes on from a line that names a value"),
         ("t = ", "'=' with nothing on one side"),
     ],
 )

@@ -77,6 +77,8 @@ def register(app: typer.Typer) -> None:
 
                 print_json(error_json(answer or "", str(err), exercise_id))
             raise
+        if working is not None and (batch is not None or sample is not None):
+            raise RaysolveError("--working FILE goes with an exercise's ID (a batch has a column)")
         if sample is not None:
             if exercise_id is not None or answer is not None or batch is not None:
                 raise RaysolveError("--sample FILE goes on its own")

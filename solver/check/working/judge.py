@@ -71,11 +71,13 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
     t_chains = [c for c in line.chains if _is_t_values(c)]
     if t_chains:
         findings += judge_t(t_chains, line, number, state)
+        state.last = None
     for i, part in enumerate(line.parts):
         if not isinstance(part, Chain) or part in t_chains:
             continue
         if not part.continued and part.label is None and _in_t(part, line, state):
             findings += judge_equation(part, line, number, state)
+            state.last = None  # an equation is not carried on by a line that starts with '='
             continue
         role = roles.get(i, "")
         findings += judge_chain(part, line, number, state, role)
