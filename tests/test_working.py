@@ -11,7 +11,8 @@ import pytest
 from solver import catalogue
 from solver.check import check_exercise
 from solver.check.working import check_exercise_working, working_json
-from solver.check.working.read import Parser, WorkParser
+from solver.check.working.names import WorkParser
+from solver.parse import Parser
 
 DATA = Path(__file__).parent / "data" / "working"
 

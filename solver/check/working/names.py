@@ -1,0 +1,152 @@
+"""The project parser with names: :class:`WorkParser` is :class:`~solver.parse.Parser` with three
+small extensions for a working — names bound to values (n, v, L, R, P0, C, P, r, a, b, c), ``a·b``
+of two vectors as their dot product, and ``‖v‖`` as a length — and a ``symbolic`` mode in which
+every name is a plain symbol, so that a formula can be compared with the notes' formula. Nothing
+is ever evaluated as text: values are built by the parser's own rules.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ...core.exact import simplest
+from ...core.vector import AXES
+from ...parse import VARIABLES, Parser, Token
+from ...parse import values as V
+from ...parse.values import Term, Value, VecTerm
+from .words import phrase
+
+#: names that stand for vectors and numbers of the problem (P0 also as P₀, p0, P_0)
+VECTORS = frozenset({"n", "v", "L", "R", "P0", "C", "P", "Q"})
+SCALARS = frozenset({"r", "a", "b", "c"})
+_COMPONENT = re.compile(r"([nvLRPC])_([xyz])\Z")
+_COMBO = re.compile(r"[abc]{2,3}\Z")  # 4ac, ab: products of the quadratic's coefficients
+_SUBSCRIPTS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
+_P0 = {"p0", "P_0", "p_0", "P0"}
+
+
+def canon(name: str) -> str:
+    """A name as the working knows it: P₀, p0 and P_0 are P0."""
+    name = name.translate(_SUBSCRIPTS)
+    return "P0" if name in _P0 else name
+
+
+def is_math_name(name: str) -> bool:
+    """A name that belongs to the maths of a line (x, t, n, P0, v_z, 4ac's ac, sqrt2 …)."""
+    name = canon(name)
+    return (
+        name in VECTORS
+        or name in SCALARS
+        or name in VARIABLES
+        or bool(_COMPONENT.match(name))
+        or bool(_COMBO.match(name))
+        or all(c in "xyzt" for c in name)
+        or name == "sqrt"
+        or bool(re.match(r"sqrt\d+\Z", name))
+    )
+
+
+@dataclass(frozen=True)
+class NamedVec(VecTerm):
+    """A vector that came from a name (n, L …): a dot product of two names may have a value the
+    student stated (``n·L = −1/√6``), which is then used instead of the one worked out."""
+
+    name: str = ""
+
+
+class WorkParser(Parser):
+    """The problem parser, with names bound to values (``env``), stated dot products and lengths
+    (``quantities``, keyed by their symbolic form), and ``symbolic`` mode, where every name is a
+    plain symbol so that a formula (R = 2(n·L)n − L) can be compared with the notes' formula."""
+
+    def __init__(self, text: str, words: frozenset[str], norms: frozenset[int]) -> None:
+        super().__init__(text, VARIABLES, words=words, what=phrase("what"), hint=phrase("hint"))
+        self.norms = norms
+        self.env: Mapping[str, Value] = {}
+        self.quantities: Mapping[sp.Expr, sp.Expr] = {}
+        self.symbolic = False
+
+    def span(self, start: int, end: int) -> Value:
+        """The value of the tokens [start, end), which must be one expression."""
+        whole = self.tokens
+        stop = whole[end]
+        self.tokens = [*whole[:end], Token("end", "", stop.pos, stop.pos)]
+        self.i = start
+        try:
+            value = self.expression()
+            if not self.at_end():
+                tok = self.peek()
+                raise self.error(phrase("unexpected", token=tok), tok)
+        finally:
+            self.tokens = whole
+        return value
+
+    def _atom(self) -> Value:
+        tok = self.peek()
+        if tok.kind == "(" and tok.pos in self.norms:
+            return self._length(super()._atom(), tok)
+        return super()._atom()
+
+    def _length(self, inner: Value, tok: Token) -> Value:
+        """‖inner‖: a vector's length (a stated one first), or a number's size."""
+        if self.symbolic:
+            if isinstance(inner, Term) and isinstance(inner.expr, sp.Symbol):
+                return Term(sp.Symbol(f"‖{inner.expr.name}‖"), 1)
+            raise self.error(phrase("formula-length"), tok)
+        if isinstance(inner, NamedVec):
+            key = sp.Symbol(f"‖{inner.name}‖")
+            if key in self.quantities:
+                return Term(self.quantities[key])
+            if key**2 in self.quantities:
+                return Term(simplest(sp.sqrt(self.quantities[key**2])))
+        if isinstance(inner, VecTerm):
+            comps = [c.expr for c in inner.items]
+            if any(c.free_symbols for c in comps):
+                raise self.error(phrase("length-variables"), tok)
+            return Term(simplest(sp.sqrt(simplest(sum(c**2 for c in comps)))))
+        if inner.expr.free_symbols:
+            raise self.error(phrase("size-variables"), tok)
+        return Term(sp.Abs(inner.expr))
+
+    def _mul(self, a: Value, b: Value, tok: Token) -> Value:
+        if isinstance(a, VecTerm) and isinstance(b, VecTerm):
+            if isinstance(a, NamedVec) and isinstance(b, NamedVec):
+                key = sp.Symbol(a.name) * sp.Symbol(b.name)
+                if key in self.quantities:
+                    return Term(self.quantities[key])
+            total = Term(sp.Integer(0))
+            for p, q in zip(a.items, b.items, strict=True):
+                total = V.add(total, V.mul(p, q))
+            return total
+        return super()._mul(a, b, tok)
+
+    def _name(self) -> Value:
+        tok = self.peek()
+        name = canon(tok.text)
+        if name in VARIABLES:
+            return super()._name()
+        if self.symbolic and (name in VECTORS or name in SCALARS):
+            self.advance()
+            return Term(sp.Symbol(name), 1)
+        found = self._named(name)
+        if found is None:
+            return super()._name()
+        self.advance()
+        return found
+
+    def _named(self, name: str) -> Value | None:
+        if name in self.env:
+            return self.env[name]
+        part = _COMPONENT.match(name)
+        if part and isinstance(self.env.get(part.group(1)), VecTerm):
+            return self.env[part.group(1)].items[AXES.index(part.group(2))]  # type: ignore[union-attr]
+        if _COMBO.match(name) and all(isinstance(self.env.get(c), Term) for c in name):
+            value: Term = self.env[name[0]]  # type: ignore[assignment]
+            for c in name[1:]:
+                value = V.mul(value, self.env[c])  # type: ignore[arg-type]
+            return value
+        return None
