@@ -74,6 +74,8 @@ def _shape(text: str) -> list:
         ),
         ("it is a unit vector", [("words", "it is a unit vector")]),
         ("b² - 4ac = 4", [(None, None, ["b² - 4ac", "4"], False)]),
+        ("t = 1, 2", [("t", None, ["1"], False), ("t", None, ["2"], False)]),
+        ("3t = 2 ⇒ t = 2/3", [(None, None, ["3t", "2"], False), ("t", None, ["2/3"], False)]),
     ],
 )
 def test_a_line_is_read_into_chains_and_words(text, shape):
@@ -83,8 +85,8 @@ def test_a_line_is_read_into_chains_and_words(text, shape):
 def test_the_notes_symbols_keep_every_column():
     prepared = prepare("∴ ‖v‖² ≈ 14, t = (6 ± 2)/4 => x-plane.")
     assert prepared.texts == (
-        "  (v)² = 14, t = (6 + 2)/4    x_plane ",
-        "  (v)² = 14, t = (6 - 2)/4    x_plane ",
+        "; (v)² = 14, t = (6 + 2)/4 ;  x_plane ",
+        "; (v)² = 14, t = (6 - 2)/4 ;  x_plane ",
     )
     assert prepared.norms == frozenset({2})
     assert prepare("||v|| = 3").texts == ("( v ) = 3",)
@@ -209,3 +211,22 @@ def test_every_sentence_the_checker_can_say_is_in_the_templates():
     missing = sorted(k for k in keys if k not in wording()["working"])
     assert len(keys) > 60
     assert missing == []
+
+
+def test_common_ways_of_writing_a_step_follow():
+    """x = 8 − t = 5 (a face and its equation at once), t = 1, 2, ⇒ between steps, n·v > 0."""
+    box = check_exercise_working(
+        "box-exercise",
+        "P(t) = (8 - t, 7 - t, 6 - t)\nx = 8 - t = 5 so t = 3\nz = 6 - t = 0 ⇒ t = 6",
+    )
+    assert [c.verdict for c in box.lines] == ["follows"] * 3
+    sphere = check_exercise_working(
+        "sphere-example", "2t² - 6t + 4 = 0 ⇒ t² - 3t + 2 = 0\nt = 1, 2"
+    )
+    assert [c.verdict for c in sphere.lines] == ["follows", "follows"]
+    plane = check_exercise_working("plane-example", "n·v > 0, so behind\nn·v < 0")
+    assert [c.verdict for c in plane.lines] == ["follows", "wrong"]
+    slip = check_exercise_working("box-exercise", "P(t) = (8 - t, 7 - t, 6 - t)\nx = 8 - t = 6")
+    assert (
+        slip.lines[1].why() == "The x-faces of the box are x = 0 and x = 5; 6 is not one of them."
+    )

@@ -59,6 +59,8 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
             head.column,
             phrase("no-equals-t-hint"),
         )
+    if len(chain.members) == 1 and chain.relation is not None:
+        return [_relation(chain, line, state, own[0])]  # n·v > 0
     if len(chain.members) == 1:
         value = own[0]
         if isinstance(value, Vec3):

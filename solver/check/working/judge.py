@@ -75,6 +75,12 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
     for i, part in enumerate(line.parts):
         if not isinstance(part, Chain) or part in t_chains:
             continue
+        split = _coordinate_equation(part, line, state)
+        if split is not None:  # x = 8 − t = 5: the ray's x, then an equation for its face
+            findings += judge_chain(split[0], line, number, state, "")
+            findings += judge_equation(split[1], line, number, state)
+            state.last = None
+            continue
         if not part.continued and part.label is None and _in_t(part, line, state):
             findings += judge_equation(part, line, number, state)
             state.last = None  # an equation is not carried on by a line that starts with '='
@@ -91,6 +97,17 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
                 state.claims.append((role, Stated(value, number, part.members[0].text)))
     findings += word_claims(line, roles, number, state)
     return findings
+
+
+def _coordinate_equation(chain: Chain, line: Line, state: State) -> tuple[Chain, Chain] | None:
+    """``x = 8 − t = 5`` as ``x = 8 − t`` and ``8 − t = 5`` (None for any other chain)."""
+    label, members = chain.label, chain.members
+    if label is None or label.name not in "xyz" or len(members) < 2 or chain.continued:
+        return None
+    first, last = (symbols(evaluate(line, m, state)) for m in (members[0], members[-1]))
+    if T not in first or last:
+        return None
+    return Chain(members[:-1], label), Chain((members[-2], members[-1]))
 
 
 def _is_t_values(chain: Chain) -> bool:

@@ -205,6 +205,19 @@ def _parts(tokens: list[Token], kinds: list[str], raw: str) -> list[Part]:
 def _clauses(tokens: list[Token], start: int, end: int, text: str) -> list[Chain]:
     """Split a run of maths at top-level commas into chains; each chain at top-level '='."""
     out: list[Chain] = []
+    for chain in _split(tokens, start, end, text):
+        if out and chain.label is None and len(chain.members) == 1 and _is_t(out[-1]):
+            chain = Chain(chain.members, out[-1].label)  # t = 1, 2: the 2 is a t too
+        out.append(chain)
+    return out
+
+
+def _is_t(chain: Chain) -> bool:
+    return chain.label is not None and chain.label.name == "t" and not chain.continued
+
+
+def _split(tokens: list[Token], start: int, end: int, text: str) -> list[Chain]:
+    out: list[Chain] = []
     depth, begin = 0, start
     for k in range(start, end + 1):
         kind = tokens[k].kind if k < end else ","

@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-_ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: connectives, read as spaces
+_ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
 _APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway
 _FACE_WORD = re.compile(r"\b([xyz])[-‐‑–](?=[a-z])")  # x-plane, y-value, z-component
 _STOP = re.compile(r"(?<=[A-Za-z)\]])\.(?=\s|$)")  # a full stop after a word or a bracket
@@ -47,11 +47,11 @@ def prepare(line: str) -> Prepared:
     text = line
     for i, c in enumerate(text):
         if c in _ARROWS:
-            chars[i] = " "
+            chars[i] = ";"
         elif c in _APPROX:
             chars[i] = "="
         elif c == "=" and text.startswith("=>", i):
-            chars[i] = chars[i + 1] = " "
+            chars[i], chars[i + 1] = ";", " "
     text = "".join(chars)
     text = _FACE_WORD.sub(lambda m: m.group(1) + "_", text)
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
