@@ -85,6 +85,8 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
         return Expect(Sym(name, vector=name != "r"), step, (true,), own, target=name, kind=name)
     if name in ("a", "b", "c"):
         return _coefficient("abc".index(name), state)
+    if name == "Δ":
+        return _discriminant(state)
     if "_" in name:
         base, axis = name.split("_")
         vec = _vec(facts.names.get(base))
@@ -269,6 +271,22 @@ def _coefficient(i: int, state: State) -> Expect:
         "coefficients",
         (true[i],) if true else (),
         ((own[i], line),) if own and line is not None else (),
+    )
+
+
+def _discriminant(state: State) -> Expect:
+    """Δ = b² − 4ac of the latest quadratic (the student's, and the true one)."""
+
+    def disc(quad: tuple | None) -> tuple:
+        return (simplest(quad[1] ** 2 - 4 * quad[0] * quad[2]),) if quad else ()
+
+    line = state.equation.line if state.equation is not None else None
+    own = disc(state.quadratic(own=True))
+    return Expect(
+        Sym("Δ"),
+        "coefficients",
+        disc(state.quadratic(own=False)),
+        ((own[0], line),) if own and line is not None else (),
     )
 
 

@@ -22,7 +22,7 @@ from .words import phrase
 
 #: names that stand for vectors and numbers of the problem (P0 also as P₀, p0, P_0)
 VECTORS = frozenset({"n", "v", "L", "R", "P0", "C", "P", "Q"})
-SCALARS = frozenset({"r", "a", "b", "c"})
+SCALARS = frozenset({"r", "a", "b", "c", "Δ"})
 _COMPONENT = re.compile(r"([nvLRPC])_([xyz])\Z")
 _COMBO = re.compile(r"[abc]{2,3}\Z")  # 4ac, ab: products of the quadratic's coefficients
 _SUBSCRIPTS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")

@@ -118,6 +118,7 @@ class State:
         quad = self.quadratic(own)
         if quad is not None:
             values.update(zip("abc", quad, strict=True))
+            values["Δ"] = simplest(quad[1] ** 2 - 4 * quad[0] * quad[2])
         out: dict[str, Value] = {}
         for name, value in values.items():
             if isinstance(value, Vec3):
