@@ -59,6 +59,7 @@ class DocItem:
     notes: tuple = ()
     id: str | None = None
     answer: tuple[str, dict] | None = None
+    working: Any = None  # a checked working (solver.check.working.WorkingCheck), shown in html
 
 
 def exercise_item(ex: Any) -> DocItem:
