@@ -105,7 +105,7 @@ def render() -> str:
         "Whatever you type, raysolve either solves it or says in one line what is wrong, where "
         "(a caret under the spot) and how to write it, with exit code 2; it never runs what you "
         "type, never shows a traceback (unless `--debug`), and never hangs (input limits, and a "
-        "time limit of 20 s per problem, `RAYSOLVE_TIME_LIMIT` to change it). These are the "
+        "limit of 20 s of CPU time per problem, `RAYSOLVE_TIME_LIMIT` to change it). These are the "
         "mistakes students make most, with what raysolve says to each:",
         "",
         "| # | the mistake | typed | raysolve says how to write it |",
