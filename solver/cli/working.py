@@ -58,7 +58,7 @@ def run_solution(
 
 def _show(run, exercise_id: str | None, as_json: bool, plain: bool) -> int:
     from ..check.working import working_json
-    from ..check.working.view import WorkingView
+    from ..render.working import WorkingView
 
     try:
         with time_limit(what="working"):

@@ -106,7 +106,7 @@ class BatchView:
                 table.add_row(str(r.line), Text(r.student), Text(r.exercise), Text(r.error or ""))
             table.caption = _more(len(bad), "rows not marked")
             yield table
-        from ..check.working.view import batch_tables  # the optional 'working' column (#13)
+        from .working_batch import batch_tables  # the optional 'working' column (#13)
 
         yield from batch_tables(self.batch, self.plain)
         yield Text("")

@@ -144,6 +144,6 @@ def _working(item: Any, fmt: str) -> dict[str, Any] | None:
     check = getattr(item, "working", None)
     if check is None or fmt != "html":
         return None
-    from ...check.working.html import working_view
+    from ..working_html import working_view
 
     return working_view(check)

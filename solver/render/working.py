@@ -8,8 +8,8 @@ from rich.padding import Padding
 from rich.table import Table
 from rich.text import Text
 
-from ...words import ascii_text, wording
-from .findings import LineCheck, WorkingCheck, say
+from ..check.working.findings import LineCheck, WorkingCheck, say
+from ..words import ascii_text
 
 _MARKS = {
     "follows": ("✓", "ok", "green"),
@@ -43,7 +43,7 @@ class WorkingView:
         yield Text("")
         yield Text(self.headline(), style="" if self.plain else "bold")
         if self.check.answer is not None:
-            from ...render.verdict import VerdictView
+            from .verdict import VerdictView
 
             yield Padding(VerdictView(self.check.answer, self.plain), (1, 0, 0, 0))
         elif self.check.answer_error:
@@ -80,66 +80,3 @@ class WorkingView:
 
 def _why_style(c: LineCheck) -> str:
     return {"wrong": "red", "unread": "yellow"}.get(c.verdict, "dim")
-
-
-def batch_tables(batch: object, plain: bool = False) -> list:
-    """A batch's workings: each row's first wrong line, and each exercise's commonest wrong step
-    (nothing when the batch has no working column)."""
-    from rich import box
-
-    from .batch import row_workings, step_name, summary
-
-    rows = row_workings(batch)
-    if not rows:
-        return []
-    frame = box.ASCII if plain else box.HEAVY_HEAD
-
-    def head(key: str) -> str:
-        return wording()["working-view"][key]
-
-    lines = Table(
-        head("line"),
-        head("student"),
-        head("exercise"),
-        head("first-wrong"),
-        head("step"),
-        title=head("title-rows"),
-        box=frame,
-    )
-    for w in rows:
-        first = "" if w.first_wrong is None else str(w.first_wrong)
-        shown = w.error or (step_name(w.step) if w.step else "")
-        lines.add_row(
-            str(w.line),
-            Text(w.student),
-            Text(w.exercise),
-            first,
-            Text(ascii_text(shown) if plain else shown),
-        )
-    steps = Table(
-        head("exercise"),
-        head("workings"),
-        head("with-a-wrong-line"),
-        head("top-step"),
-        title=head("title-steps"),
-        box=frame,
-    )
-    for e in summary(batch)["exercises"]:
-        top = e["top_step_name"] or ""
-        if top:
-            top = f"{top} ({e['top_step_count']})"
-        steps.add_row(
-            Text(e["exercise"]),
-            str(e["workings"]),
-            str(e["with_a_wrong_line"]),
-            Text(ascii_text(top) if plain else top),
-        )
-    from .batch import headline
-
-    return [
-        Text(""),
-        lines,
-        Text(""),
-        steps,
-        Text(headline(rows) if not plain else ascii_text(headline(rows))),
-    ]

@@ -5,10 +5,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from ...words import wording
-from ..feedback import sentences
-from .findings import WorkingCheck
-from .view import WorkingView
+from ..check.feedback import sentences
+from ..check.working.findings import WorkingCheck
+from ..words import wording
+from .working import WorkingView
 
 MARKS = {"follows": "✓", "wrong": "✗", "unread": "?", "note": "·"}
 

@@ -1,0 +1,72 @@
+"""A class's workings in a batch view: each row's first wrong line, and each exercise's
+commonest wrong step (the optional 'working' column of ``check --batch``)."""
+
+from __future__ import annotations
+
+from rich.table import Table
+from rich.text import Text
+
+from ..words import ascii_text, wording
+
+
+def batch_tables(batch: object, plain: bool = False) -> list:
+    """A batch's workings: each row's first wrong line, and each exercise's commonest wrong step
+    (nothing when the batch has no working column)."""
+    from rich import box
+
+    from ..check.working.batch import row_workings, step_name, summary
+
+    rows = row_workings(batch)
+    if not rows:
+        return []
+    frame = box.ASCII if plain else box.HEAVY_HEAD
+
+    def head(key: str) -> str:
+        return wording()["working-view"][key]
+
+    lines = Table(
+        head("line"),
+        head("student"),
+        head("exercise"),
+        head("first-wrong"),
+        head("step"),
+        title=head("title-rows"),
+        box=frame,
+    )
+    for w in rows:
+        first = "" if w.first_wrong is None else str(w.first_wrong)
+        shown = w.error or (step_name(w.step) if w.step else "")
+        lines.add_row(
+            str(w.line),
+            Text(w.student),
+            Text(w.exercise),
+            first,
+            Text(ascii_text(shown) if plain else shown),
+        )
+    steps = Table(
+        head("exercise"),
+        head("workings"),
+        head("with-a-wrong-line"),
+        head("top-step"),
+        title=head("title-steps"),
+        box=frame,
+    )
+    for e in summary(batch)["exercises"]:
+        top = e["top_step_name"] or ""
+        if top:
+            top = f"{top} ({e['top_step_count']})"
+        steps.add_row(
+            Text(e["exercise"]),
+            str(e["workings"]),
+            str(e["with_a_wrong_line"]),
+            Text(ascii_text(top) if plain else top),
+        )
+    from ..check.working.batch import headline
+
+    return [
+        Text(""),
+        lines,
+        Text(""),
+        steps,
+        Text(headline(rows) if not plain else ascii_text(headline(rows))),
+    ]
