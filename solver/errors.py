@@ -3,6 +3,25 @@
 from __future__ import annotations
 
 
+def _escape(c: str) -> str:
+    if c in "\n\r\t":
+        return {"\n": "\\n", "\r": "\\r", "\t": "\\t"}[c]
+    if "\udc80" <= c <= "\udcff":  # an undecodable byte, as Python carries it (surrogateescape)
+        return f"\\x{ord(c) - 0xDC00:02x}"
+    if ord(c) < 0x100:
+        return f"\\x{ord(c):02x}"
+    return f"\\u{ord(c):04x}" if ord(c) <= 0xFFFF else f"\\U{ord(c):08x}"
+
+
+def shown(text: str) -> str:
+    """``text`` safe to print on one terminal line: every character that is not printable
+    (escape sequences, line breaks, bidi overrides, zero-width and invisible characters,
+    undecodable bytes) written as ``\\x1b``, ``\\n``, ``\\u202e``, ``\\xff``…"""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else _escape(c) for c in text)
+
+
 class RaysolveError(ValueError):
     """Base of raysolve's own errors; ``str(err)`` is the one-line message a student sees."""
 
@@ -27,10 +46,12 @@ class ParseError(RaysolveError):
         return f"{self.message}{where}{hint}"
 
     def caret(self) -> str:
-        """Two lines: the text, and a caret under the offending column ('' when unknown)."""
+        """Two lines: the text, and a caret under the offending column ('' when unknown).
+        Control characters in the text are shown escaped, and the caret moved to match."""
         if self.column is None or not self.text:
             return ""
-        return f"  {self.text}\n  {' ' * self.column}^"
+        before = shown(self.text[: self.column])
+        return f"  {shown(self.text)}\n  {' ' * len(before)}^"
 
 
 class LimitError(RaysolveError):

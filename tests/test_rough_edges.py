@@ -1,5 +1,6 @@
 """The rough edges a new user hit (issue 15): each one gone, and kept gone."""
 
+import json
 import sys
 
 import pytest
@@ -41,8 +42,11 @@ def test_plot_without_matplotlib_says_how_to_install_it(args, monkeypatch, tmp_p
     monkeypatch.chdir(tmp_path)
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 2
-    assert result.output.endswith(NO_MATPLOTLIB)
+    assert result.stderr.endswith(NO_MATPLOTLIB)
     assert "internal error" not in result.output
+    if "--json" in args:  # the same message as a JSON error object on stdout
+        message = NO_MATPLOTLIB.removeprefix("raysolve: error: ").rstrip("\n")
+        assert json.loads(result.stdout) == {"error": {"message": message, "where": None}}
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 
