@@ -136,6 +136,18 @@ def test_right_forms_pass(ex, text):
 # ----- every applicable mistake, made on purpose --------------------------------------------------
 
 RS1, RS2 = "reflect-sphere-example-1", "reflect-sphere-example-2"
+
+
+def _via_v(exercise_id: str) -> tuple:
+    """R worked out with the notes' slip: n = (P − C)/‖v‖ instead of (P − C)/r."""
+    s = catalogue.get(exercise_id).solve()
+    hit, centre, v = s.result.hit.point, s.problem["sphere"].centre, s.problem["ray"].direction
+    n = [(a - c) / sp.sqrt(v.norm2()) for a, c in zip(hit, centre, strict=True)]
+    light = [-c / sp.sqrt(v.norm2()) for c in v]
+    k = 2 * sum(a * b for a, b in zip(n, light, strict=True))
+    return tuple(sp.radsimp(k * a - b) for a, b in zip(n, light, strict=True))
+
+
 MISTAKES = [
     # (exercise, answer, codes, score)
     ("plane-example", "(5/3, 0, -4/3), front", ["wrong-side"], R(1, 2)),
@@ -149,9 +161,9 @@ MISTAKES = [
     ("plane-exercise-1", "(15/2, 25/2, 0), behind", ["wrong-side"], R(1, 2)),
     ("plane-exercise-1", "(15/2, 25/2, 1), front", ["not-on-object", "coordinate"], R(1, 2)),
     ("plane-exercise-1", "(7.500, 12.5, 0), front", [], 1),
-    ("plane-exercise-1", "(7.49, 12.5, 0), front", ["coordinate", "rounding"], R(1, 2)),
+    ("plane-exercise-1", "(7.49, 12.5, 0), front", ["not-on-ray", "coordinate"], R(1, 2)),
     ("plane-exercise-2", "(0, 0, 0), front", ["wrong-side"], R(1, 2)),
-    ("plane-exercise-2", "(1, -1, 0), behind", ["coordinate"], R(1, 2)),
+    ("plane-exercise-2", "(1, -1, 0), behind", ["not-on-ray", "coordinate"], R(1, 2)),
     ("box-exercise", "enters (2, 1, 0) leaves (5, 4, 3)", ["entry-exit-swapped"], 0),
     ("box-exercise", "(2, 1, 0), (5, 4, 3)", ["entry-exit-swapped"], 0),
     ("box-exercise", "(5, 4, 3)", ["missing-root"], R(1, 2)),
@@ -169,26 +181,26 @@ MISTAKES = [
     ("sphere-example", "(-2, 1, 0), (-1, 2, 1)", ["not-on-object", "coordinate"], R(1, 2)),
     ("sphere-example", "(-2, 1, 0), (-1, 2, 0); first (-1, 2, 0)", ["far-root"], R(2, 3)),
     ("sphere-exercise-i", "first (-1/2, -1/2, -4)", ["behind-start"], 0),
-    ("sphere-exercise-i", "(-1/2, -1/2, -4)", ["missing-root"], R(1, 2)),
+    ("sphere-exercise-i", "(-1/2, -1/2, -4)", ["behind-only"], R(1, 2)),
     ("sphere-exercise-i", "no intersection", ["miss-claimed"], 0),
     ("sphere-exercise-ii", "first (0, 0, -1)", ["behind-start"], 0),
     ("sphere-exercise-ii", "(0, 0, -1)", ["missing-root"], R(1, 2)),
     ("sphere-exercise-ii", "(1, 1, 0)", ["not-on-object", "coordinate", "missing-root"], 0),
-    ("sphere-exercise-iii", "(0, 2, 1), (1, 2, 1)", ["extra-root"], R(1, 2)),
+    ("sphere-exercise-iii", "(0, 2, 1), (1, 2, 1)", ["cross-claimed"], R(1, 2)),
     ("sphere-exercise-iii", "no intersection", ["miss-claimed"], 0),
-    ("sphere-exercise-iii", "(0, 2, -1)", ["coordinate"], 0),
+    ("sphere-exercise-iii", "(0, 2, -1)", ["not-on-ray", "coordinate"], 0),
     ("reflect-example", "(-1/√6, 1/√6, -2/√6)", ["reflected-sign"], 0),
     ("reflect-example", "(1/√6, 1/√6, 2/√6)", ["incoming-not-reflected"], 0),
     ("reflect-example", "(-1/√6, -1/√6, -2/√6)", ["incoming-not-reflected"], 0),
     ("reflect-example", "(1, -1, 2)", ["not-unit"], 0),
     ("reflect-example", "(1/√6, 1/√6, -2/√6)", ["coordinate"], 0),
-    ("reflect-example", "(0.4, -0.4, 0.8)", ["not-unit"], 0),
+    ("reflect-example", "(0.4, -0.4, 0.8)", ["rounding"], 0),
     ("reflect-exercise", "(-1/10, 1/√2, -7/10)", ["reflected-sign"], 0),
     ("reflect-exercise", "(1/2, -1/√2, 1/2)", ["incoming-not-reflected"], 0),
     ("reflect-exercise", "(1/5, -sqrt(2), 7/5)", ["not-unit"], 0),
     ("reflect-exercise", "(-3/2, -1/√2, 3/2)", ["normal-not-unit"], 0),
     ("reflect-exercise", "(0.1, -0.7072, 0.7)", ["coordinate", "rounding"], 0),
-    ("reflect-exercise", "n = (2, 0, -1), R = (1/10, -1/√2, 7/10)", ["not-unit"], R(2, 3)),
+    ("reflect-exercise", "n = (2, 0, -1), R = (1/10, -1/√2, 7/10)", ["not-unit"], R(1, 2)),
     (RS1, "(4/3, -8/3, -8/3), (1/√3, -1/√3, -1/√3)", ["far-root"], R(1, 2)),
     (RS1, "(4, 0, 0), (-1/√3, 1/√3, 1/√3)", ["reflected-sign"], R(1, 2)),
     (RS1, "(4, 0, 0), (-1, -1, -1)", ["incoming-not-reflected"], R(1, 2)),
@@ -196,6 +208,9 @@ MISTAKES = [
     (RS1, "(5, 1, 1), (1/√3, -1/√3, -1/√3)", ["not-on-object", "coordinate"], R(1, 2)),
     (RS1, "(31/√3, -1/√3, -1/√3)", ["normal-not-unit"], 0),
     (RS2, "(-0.379, -0.379, -0.141)", ["coordinate"], 0),
+    (RS2, "(-2, -2, 7), " + sp.sstr(_via_v(RS2)), ["wrong-divisor"], R(1, 2)),
+    ("plane-example", "t = 1, (2, 0, -2), behind", ["follow-through", "wrong-value"], R(2, 3)),
+    ("sphere-example", "tangent at (-1, 2, 0)", ["touch-claimed"], R(1, 3)),
     (RS2, "(-2·85, -4.55, 5.3), (-0.380, -0.914, -0.141)", ["rounding", "far-root"], R(1, 2)),
     (RS2, "(2, 10, 15), (-0.380, -0.914, -0.141)", ["not-on-object", "coordinate"], R(1, 2)),
     ("normal-example-1", "(-5, 0, 0)", ["inward-normal"], 0),
@@ -220,9 +235,8 @@ def test_every_code_is_produced_somewhere():
     made = {c for *_, codes, _ in [(m[0], m[1], m[2], m[3]) for m in MISTAKES] for c in codes}
     made |= {"wrong-value", "hit-claimed"}  # t given wrong (below); a miss (typed problems)
     assert set(CODES) - made == set()
-    assert check_exercise("plane-example", "t = 3/2, (5/3, 0, -4/3), behind").codes == [
-        "wrong-value"
-    ]
+    v = check_exercise("plane-example", "t = 3/2, (5/3, 0, -4/3), behind")
+    assert (v.codes, v.score) == (["wrong-value"], R(2, 3))  # a wrong t weighs as a part
 
 
 # ----- feedback and JSON --------------------------------------------------------------------------
@@ -268,6 +282,8 @@ def test_json_of_a_check():
                 "correct": True,
                 "how": "exact",
                 "weight": "1/2",
+                "asked": True,
+                "credit": True,
             },
             {
                 "name": "side",
@@ -276,6 +292,8 @@ def test_json_of_a_check():
                 "correct": False,
                 "how": "wrong",
                 "weight": "1/2",
+                "asked": True,
+                "credit": False,
             },
         ],
         "diagnoses": ["wrong-side"],
@@ -298,6 +316,17 @@ def test_json_of_a_check():
         "reading": None,
         "readings": {},
         "tolerance": {"mode": "digits", "relative": None},
+        "rule": {
+            "rule": "figures",
+            "at_least": 2,
+            "truncation": True,
+            "tolerance": None,
+            "source": "default",
+        },
+        "rule_text": "Rule for numbers (the default): an exact form, or a decimal rounded or cut "
+        "short at its last digit with at least 2 significant figures.",
+        "follow_through": False,
+        "teacher_feedback": [],
     }
 
 
@@ -320,8 +349,8 @@ def test_both_readings_and_which_was_used():
 def test_decimal_feedback_shows_the_exact_value():
     v = check_exercise("reflect-example", "(0.408, -0.408, 0.816)")
     assert verdict_json(v)["feedback"][1] == (
-        "(0.408, -0.408, 0.816) is (1/√6, −1/√6, 2/√6) ≈ (0.4082, −0.4082, 0.8165) rounded or "
-        "cut short at its last digit, so it counts; the exact value is (1/√6, −1/√6, 2/√6)."
+        "(0.408, -0.408, 0.816) is (1/√6, −1/√6, 2/√6) ≈ (0.4082, −0.4082, 0.8165) rounded at "
+        "its last digit, so it counts; the exact value is (1/√6, −1/√6, 2/√6)."
     )
     assert verdict_json(v)["parts"][0]["how"] == "digits"
 
@@ -330,6 +359,7 @@ def test_tolerance_option():
     assert not check_exercise("sphere-example", "(-2.1, 1, 0), (-1, 2, 0)").correct
     v = check_exercise("sphere-example", "(-2.1, 1, 0), (-1, 2, 0)", tolerance=0.06)
     assert v.correct and verdict_json(v)["tolerance"] == {"mode": "relative", "relative": 0.06}
+    assert verdict_json(v)["rule"]["source"] == "option"
 
 
 # ----- --check on a problem typed in --------------------------------------------------------------

@@ -32,8 +32,8 @@ def test_every_row_is_accounted_for(batch):
         assert out["status"] == row.status
     s = summary(batch)
     assert s["rows"] == 218
-    assert s["right"] + s["partly"] + s["wrong"] + s["unreadable"] + s["bad"] == 218
-    assert s["bad"] == 2 and s["unreadable"] == 5
+    assert s["right"] + s["partly"] + s["wrong"] + s["not_read"] + s["bad"] == 218
+    assert s["bad"] == 2 and s["not_read"] == 5 and s["checked"] == 211
 
 
 def test_bad_rows_in_their_rows(batch):
@@ -41,7 +41,7 @@ def test_bad_rows_in_their_rows(batch):
     unknown = by_answer[("no-such-exercise", "(1, 2, 3)")]
     assert unknown.status == "bad" and unknown.error.startswith("no exercise 'no-such-exercise'")
     assert by_answer[("", "(1, 2, 3)")].error == "the row has no exercise"
-    assert by_answer[("plane-example", "")].status == "unreadable"
+    assert by_answer[("plane-example", "")].status == "not read"
     assert by_answer[("plane-example", "(5/3, 0")].error.startswith("unbalanced brackets")
     assert batch.exit_code == 2
 
@@ -90,6 +90,7 @@ def test_class_summary_counts_mistakes():
     assert s["students"][0] == {
         "name": "a",
         "answers": 2,
+        "not_read": 0,
         "right": 0,
         "score": 0.5,
         "mean_score": 0.25,

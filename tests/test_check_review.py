@@ -18,7 +18,7 @@ from solver.check import batch as batch_module
 from solver.check import check_exercise, check_solution, sentences, verdict_json
 from solver.check.batch import SAMPLE, report_csv, run_batch
 from solver.check.grammar import parse_answer
-from solver.check.numbers import rounding
+from solver.check.numbers import near_miss
 from solver.cli.app import app
 from solver.render.verdict import BatchView, VerdictView
 
@@ -59,10 +59,10 @@ def test_box_touch_without_its_point():
 def test_an_internal_error_stays_in_its_row(monkeypatch):
     real = batch_module.check_exercise
 
-    def flaky(exercise, answer, tolerance=None):
+    def flaky(exercise, answer, tolerance=None, **kw):
         if answer == "boom":
             raise KeyError("missing-root.point")
-        return real(exercise, answer, tolerance)
+        return real(exercise, answer, tolerance, **kw)
 
     monkeypatch.setattr(batch_module, "check_exercise", flaky)
     b = run_batch(
@@ -79,9 +79,9 @@ def test_markup_in_a_name_is_text():
         'student,exercise,answer\n[/red],plane-example,"(5/3, 0, -4/3), behind"\nz,[/b],1\n'
     )
     lines = plain(BatchView(b, plain=True))
-    assert "| [/red]  | 1       | 1     | 1     | 1.00 |                   |" in lines
+    assert "[/red]   1        1      1.00   1.00" in lines
     assert any(
-        line.startswith("| 3    | z       | [/b]     | no exercise '[/b]'") for line in lines
+        line.startswith("3     z        [/b]      bad     no exercise '[/b]'") for line in lines
     )
 
 
@@ -108,16 +108,18 @@ def _w(text):
 
 
 def test_whole_numbers_and_zero_in_the_rounding_diagnosis():
-    assert rounding(_w("12"), R(123, 10)) == {"why": "whole"}  # was 'fewer than two figures'
-    assert rounding(_w("120"), sp.Integer(123)) == {"why": "whole"}  # was 'to 1 figure'
+    assert near_miss(_w("12"), R(123, 10)) == {"why": "whole"}  # was 'fewer than two figures'
+    assert near_miss(_w("120"), sp.Integer(123)) == {"why": "whole"}  # was 'to 1 figure'
     assert _w("120").place == 10 and _w("120").figures == 2
-    assert rounding(_w("5"), R(34, 7)) == {"why": "few", "figures": 1}
-    assert rounding(_w("0"), -1 / sp.sqrt(3)) is None
+    assert near_miss(_w("5"), R(34, 7)) == {
+        "why": "few", "figures": 1, "places": 0, "at_least": 2, "suggest": "4.9"
+    }  # fmt: skip
+    assert near_miss(_w("0"), -1 / sp.sqrt(3)) is None
     v = check_exercise("reflect-sphere-example-1", "(4, 0, 0), (1, 0, 0)")
     assert v.codes == ["coordinate"]  # no '0 has fewer than two significant figures'
     s = solve_text("plane", ray="(0, 0, 0) + t(2, 0, 0)", plane="x = 12.3")
     v = check_solution(s, "(12, 0, 0)")
-    assert v.codes == ["not-on-object", "coordinate", "rounding"]
+    assert v.codes == ["coordinate", "rounding"]  # nearly right: not said to be off the plane
     assert sentences(v)[-1] == (
         "12 is 123/10 ≈ 12.3 rounded, but a whole number is read as exact: write the decimal "
         "to the digits you mean, or the exact value 123/10."
@@ -234,7 +236,7 @@ def test_sample_file(tmp_path, monkeypatch):
     assert run("check", "--sample", "x.csv", "--batch", "answers.csv").exit_code == 2
     b = run_batch(SAMPLE)
     assert [r.status for r in b.rows] == [
-        "right", "wrong", "partly", "partly", "right", "right", "unreadable", "wrong", "bad"
+        "right", "wrong", "partly", "partly", "right", "right", "not read", "wrong", "bad"
     ]  # fmt: skip
 
 

@@ -1,22 +1,27 @@
 """A class at once: a CSV of ``student,exercise,answer`` rows → a verdict per row, a summary,
-and a report (CSV or JSON) in which every input row appears, bad rows included."""
+and a report (CSV or JSON) in which every input row appears, bad rows included.
+
+Each distinct (exercise, answer) is marked once, within a time budget of its own; the whole
+batch has a budget too, and when it runs out the rows left are reported as over budget, so a
+class of answers that each take long can never run for hours. A row whose answer cannot be read
+is 'not read': it is not marked, and it is counted apart from the marks.
+"""
 
 from __future__ import annotations
 
-import csv
-import io
-import json
+import time
 from collections import Counter
-from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import RaysolveError
 from ..exercise import UnknownExercise
-from ..limits import time_limit
+from ..limits import TimeLimitError, default_seconds, time_limit
+from .batchio import REQUIRED, UNQUOTED, BatchError, Table, decode, header, read_table, too_long
 from .engine import check_exercise
 from .feedback import expected_text, sentences
-from .jsonout import verdict_json
+from .report import escape_cell, gradebook_csv, report_csv, report_json, report_object
+from .settings import NO_COURSE, Course
 from .verdict import Verdict
 
 #: a small class to start from (``raysolve check --sample FILE``): right answers, mistakes,
@@ -32,22 +37,21 @@ cat,plane-example,=1+1,A
 cat,box-exercise,"(2, 1, 0), (5, 4, 3)",A
 cat,sphere-exercise-9,"(0, 2, 1)",A
 """
-REQUIRED = ("student", "exercise", "answer")
-ADDED = ("status", "correct", "score", "diagnoses", "feedback", "expected", "reading", "error")
-#: a cell starting with one of these could run as a formula in a spreadsheet
-FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
-
-
-class BatchError(RaysolveError):
-    """The batch file as a whole cannot be read (no header, a required column missing)."""
+#: seconds one answer may take (``--row-budget``; None: the limit in force, 20 s or
+#: RAYSOLVE_TIME_LIMIT) and the whole batch (``--budget``)
+ROW_SECONDS: float | None = None
+BATCH_SECONDS = 600.0
+#: statuses of rows that are not marked (so they weigh in no mark and no mean)
+NOT_MARKED = ("not read", "over budget", "bad")
 
 
 @dataclass
 class Row:
     """One input row: its line in the file, every cell, and what the check made of it.
 
-    ``status`` is 'right', 'partly', 'wrong', 'unreadable' (the answer does not parse: it
-    counts as wrong) or 'bad' (no such exercise, or a cell missing: the row is not checked).
+    ``status`` is 'right', 'partly', 'wrong'; 'not read' (the answer cannot be read: the
+    student is told how to write it, and it is not marked); 'over budget' (it took longer
+    than its budget); or 'bad' (no such exercise, a cell missing or too long).
     """
 
     line: int
@@ -61,11 +65,16 @@ class Row:
     feedback: str = ""
     expected: str = ""
 
+    @property
+    def marked(self) -> bool:
+        return self.status not in NOT_MARKED
+
 
 @dataclass
 class Batch:
     columns: list[str]
     rows: list[Row] = field(default_factory=list)
+    encoding: str = "UTF-8"
 
     @property
     def exit_code(self) -> int:
@@ -75,95 +84,100 @@ class Batch:
         return 0 if all(r.status == "right" for r in self.rows) else 1
 
 
-def _header(names: Iterable[str]) -> dict[str, str]:
-    """The file's column for each required name (case and spaces ignored)."""
-    found: dict[str, str] = {}
-    for name in names:
-        key = (name or "").strip().lower()
-        if key in REQUIRED and key not in found:
-            found[key] = name
-    return found
-
-
-def read_batch(text: str) -> tuple[list[str], list[tuple[int, dict[str, str]]], set[int]]:
-    """The columns, the (line, cells) of each row of a CSV text with a header row, and the lines
-    of the rows with more cells than the header (kept in an 'extra' column)."""
-    reader = csv.DictReader(io.StringIO(text.lstrip("\ufeff")), restkey="extra")
-    columns = [c for c in (reader.fieldnames or [])]
-    missing = [n for n in REQUIRED if n not in _header(columns)]
-    if missing:
-        raise BatchError(
-            f"the batch file needs a header row with the columns {', '.join(REQUIRED)} "
-            f"(in any order); it has no {', '.join(missing)} column{_delimiter_hint(text)}"
-        )
-    rows = []
-    overflow: set[int] = set()
-    for cells in reader:
-        extra = cells.pop("extra", None)
-        clean = {k: ("" if v is None else v) for k, v in cells.items()}
-        if extra:
-            clean["extra"] = ",".join(extra)
-            overflow.add(reader.line_num)
-        rows.append((reader.line_num, clean))
-    if "extra" in {k for _, c in rows for k in c} and "extra" not in columns:
-        columns.append("extra")
-    return columns, rows, overflow
-
-
-def _delimiter_hint(text: str) -> str:
-    """A header split by ';' or tabs (a spreadsheet's export) rather than commas: say so."""
-    lines = text.lstrip("\ufeff").splitlines()
-    first = lines[0] if lines else ""
-    for sep, name in ((";", "';'"), ("\t", "tabs")):
-        if sep in first and "," not in first:
-            return f" (its header is split by {name}: save the file as CSV with commas)"
-    return ""
-
-
-#: the error of a row with more cells than the header (an answer's commas not in quotes)
-UNQUOTED = (
-    "this row has more cells than the header: an answer with commas in it must be in double "
-    'quotes, as in "(5/3, 0, -4/3), behind"'
-)
-
-
-def run_batch(text: str, tolerance: float | None = None) -> Batch:
-    """Check every row; a bad row is marked in its row and never stops the batch."""
-    columns, rows, overflow = read_batch(text)
-    names = _header(columns)
-    batch = Batch(columns)
-    memo: dict[tuple[str, str], Checked] = {}
-    for line, cells in rows:
-        student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
-        row = Row(line, cells, student, exercise, answer)
-        if line in overflow:
-            row.error = UNQUOTED
-        elif not exercise:
-            row.error = "the row has no exercise"
-        else:
-            if (exercise, answer) not in memo:
-                memo[(exercise, answer)] = _check(exercise, answer, tolerance)
-            row.status, row.verdict, row.error, row.feedback, row.expected = memo[
-                (exercise, answer)
-            ]
-        batch.rows.append(row)
-    return batch
-
-
 #: status, verdict, error, feedback (the sentences in one line) and the expected answer's text
 Checked = tuple[str, Verdict | None, str | None, str, str]
 
 
-def _check(exercise: str, answer: str, tolerance: float | None) -> Checked:
+def read_batch(text: str) -> tuple[list[str], list[tuple[int, dict[str, str]]], set[int]]:
+    """The columns, the (line, cells) of each row, and the lines of rows with more cells than
+    the header (kept in an 'extra' column)."""
+    table = read_table(text)
+    return table.columns, table.rows, table.overflow
+
+
+def run_batch(
+    text: str | bytes,
+    tolerance: float | None = None,
+    *,
+    course: Course = NO_COURSE,
+    row_seconds: float | None = ROW_SECONDS,
+    batch_seconds: float | None = BATCH_SECONDS,
+) -> Batch:
+    """Check every row; a bad row is marked in its row and never stops the batch.
+
+    ``text`` may be the file's bytes (decoded as UTF-8, else Windows-1252, else Latin-1).
+    ``row_seconds`` bounds each distinct answer and ``batch_seconds`` the whole batch (CPU
+    seconds; None or 0: no bound).
+    """
+    encoding = "UTF-8"
+    if isinstance(text, bytes):
+        text, encoding = decode(text)
+    table = read_table(text, encoding)
+    names = header(table.columns)
+    batch = Batch(table.columns, encoding=encoding)
+    memo: dict[tuple[str, str], Checked] = {}
+    budget = _Budget(batch_seconds)
+    for line, cells in table.rows:
+        student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
+        row = Row(line, cells, student, exercise, answer)
+        key = (exercise.lower(), answer)
+        if line in table.too_long:
+            row.error = too_long(table.too_long[line])
+        elif line in table.overflow:
+            row.error = UNQUOTED
+        elif not exercise:
+            row.error = "the row has no exercise"
+        elif key in memo:
+            row.status, row.verdict, row.error, row.feedback, row.expected = memo[key]
+        elif budget.spent():
+            row.status, row.error = "over budget", budget.message()
+        else:
+            memo[key] = _check(key[0], answer, tolerance, course, budget.row(row_seconds))
+            row.status, row.verdict, row.error, row.feedback, row.expected = memo[key]
+        batch.rows.append(row)
+    return batch
+
+
+class _Budget:
+    """The whole batch's CPU time: spent when it runs out; each row gets at most what is left."""
+
+    def __init__(self, seconds: float | None) -> None:
+        self.seconds = seconds or 0.0
+        self.start = time.process_time()
+
+    def left(self) -> float:
+        return self.seconds - (time.process_time() - self.start)
+
+    def spent(self) -> bool:
+        return self.seconds > 0 and self.left() <= 0
+
+    def row(self, seconds: float | None) -> float:
+        """The budget of the next row: its own, or what the batch has left if that is less."""
+        own = default_seconds() if seconds is None else seconds
+        if self.seconds <= 0:
+            return own
+        left = max(self.left(), 1e-3)
+        return min(own, left) if own > 0 else left
+
+    def message(self) -> str:
+        return (
+            f"the batch's time budget ({self.seconds:g} s) ran out before this row; "
+            "raise it with --budget SECONDS"
+        )
+
+
+def _check(exercise: str, answer: str, tolerance, course: Course, seconds: float) -> Checked:
     """One distinct answer marked, its feedback written; whatever goes wrong stays in its row."""
     try:
-        with time_limit(what="answer"):  # one slow answer cannot stop the class
-            verdict = check_exercise(exercise, answer, tolerance)
+        with time_limit(seconds, what="answer"):  # one slow answer cannot stop the class
+            verdict = check_exercise(exercise, answer, tolerance, course=course)
             feedback, expected = " ".join(sentences(verdict)), expected_text(verdict)
     except UnknownExercise as err:
         return "bad", None, str(err), "", ""
+    except TimeLimitError as err:
+        return "over budget", None, f"{err} (raise it with --row-budget SECONDS)", "", ""
     except RaysolveError as err:
-        return "unreadable", None, str(err), "", ""
+        return "not read", None, str(err), "", ""
     except Exception as err:  # noqa: BLE001 - one row's internal error must not stop the class
         message = f"internal error ({type(err).__name__}: {err}); please report it"
         return "bad", None, message, "", ""
@@ -171,24 +185,29 @@ def _check(exercise: str, answer: str, tolerance: float | None) -> Checked:
 
 
 def summary(batch: Batch) -> dict[str, Any]:
-    """Totals, per student, per exercise, and how often each mistake occurred."""
-    checked = [r for r in batch.rows if r.status != "bad"]
+    """Totals, per student, per exercise, and how often each mistake occurred; answers not
+    marked (not read, over budget, bad) are counted apart and weigh in no mark."""
+    marked = [r for r in batch.rows if r.marked]
     mistakes: Counter[str] = Counter()
-    for r in checked:
-        mistakes.update(r.verdict.codes if r.verdict else ["unreadable"])
+    for r in marked:
+        mistakes.update(r.verdict.codes if r.verdict else [])
+    counts = Counter(r.status for r in batch.rows)
     return {
         "rows": len(batch.rows),
-        "checked": len(checked),
-        "right": sum(r.status == "right" for r in batch.rows),
-        "partly": sum(r.status == "partly" for r in batch.rows),
-        "wrong": sum(r.status == "wrong" for r in batch.rows),
-        "unreadable": sum(r.status == "unreadable" for r in batch.rows),
-        "bad": sum(r.status == "bad" for r in batch.rows),
-        "mean_score": _mean(checked),
-        "students": _groups(checked, lambda r: r.student),
-        "exercises": _groups(checked, lambda r: r.exercise),
+        "checked": len(marked),
+        "right": counts["right"],
+        "partly": counts["partly"],
+        "wrong": counts["wrong"],
+        "not_read": counts["not read"],
+        "unreadable": counts["not read"],  # the name of earlier releases
+        "over_budget": counts["over budget"],
+        "bad": counts["bad"],
+        "encoding": batch.encoding,
+        "mean_score": _mean(marked),
+        "students": _groups(batch.rows, lambda r: r.student),
+        "exercises": _groups(batch.rows, lambda r: r.exercise.lower()),
         "mistakes": [
-            {"code": code, "count": n, "share": round(n / len(checked), 4)}
+            {"code": code, "count": n, "share": round(n / len(marked), 4)}
             for code, n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0]))
         ],
     }
@@ -205,71 +224,40 @@ def _mean(rows: list[Row]) -> float:
 def _groups(rows: list[Row], key) -> list[dict[str, Any]]:
     groups: dict[str, list[Row]] = {}
     for r in rows:
-        groups.setdefault(key(r), []).append(r)
+        if r.status != "bad":
+            groups.setdefault(key(r), []).append(r)
     out = []
     for name, items in groups.items():
+        marked = [r for r in items if r.marked]
         codes: Counter[str] = Counter()
-        for r in items:
-            codes.update(r.verdict.codes if r.verdict else ["unreadable"])
+        for r in marked:
+            codes.update(r.verdict.codes if r.verdict else [])
         out.append(
             {
                 "name": name,
-                "answers": len(items),
+                "answers": len(marked),
+                "not_read": sum(r.status == "not read" for r in items),
                 "right": sum(r.status == "right" for r in items),
-                "score": round(sum(_score(r) for r in items), 4),
-                "mean_score": _mean(items),
+                "score": round(sum(_score(r) for r in marked), 4),
+                "mean_score": _mean(marked),
                 "top_mistake": codes.most_common(1)[0][0] if codes else None,
             }
         )
     return out
 
 
-def escape_cell(text: str) -> str:
-    """A cell a spreadsheet shows as text: one starting with = + - @ gets a leading '."""
-    return "'" + text if text.startswith(FORMULA_START) else text
-
-
-def _added(row: Row) -> dict[str, str]:
-    v = row.verdict
-    return {
-        "status": row.status,
-        "correct": "" if v is None else str(v.correct).lower(),
-        "score": "" if v is None else f"{float(v.score):.4g}",
-        "diagnoses": "" if v is None else " ".join(v.codes),
-        "feedback": row.feedback,
-        "expected": row.expected,
-        "reading": "" if v is None or v.reading is None else v.reading,
-        "error": row.error or "",
-    }
-
-
-def _names(columns: list[str]) -> dict[str, str]:
-    """Our columns' names in the report: 'status', or 'check_status' if the input has one."""
-    return {n: (f"check_{n}" if n in columns else n) for n in ADDED}
-
-
-def report_csv(batch: Batch) -> str:
-    """Every input row with its cells, then the check's columns; formula-like cells escaped."""
-    names = _names(batch.columns)
-    out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow([escape_cell(c) for c in batch.columns + list(names.values())])
-    for row in batch.rows:
-        added = _added(row)
-        cells = [row.cells.get(c, "") for c in batch.columns] + [added[n] for n in ADDED]
-        writer.writerow([escape_cell(c) for c in cells])
-    return out.getvalue()
-
-
-def report_json(batch: Batch) -> str:
-    return json.dumps(report_object(batch), indent=2, ensure_ascii=False) + "\n"
-
-
-def report_object(batch: Batch) -> dict[str, Any]:
-    rows = []
-    for row in batch.rows:
-        item: dict[str, Any] = {"line": row.line, "cells": row.cells, "status": row.status}
-        item["check"] = verdict_json(row.verdict) if row.verdict else None
-        item["error"] = row.error
-        rows.append(item)
-    return {"rows": rows, "summary": summary(batch)}
+__all__ = [
+    "SAMPLE",
+    "Batch",
+    "BatchError",
+    "Row",
+    "Table",
+    "escape_cell",
+    "gradebook_csv",
+    "read_batch",
+    "report_csv",
+    "report_json",
+    "report_object",
+    "run_batch",
+    "summary",
+]

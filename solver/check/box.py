@@ -1,27 +1,24 @@
-"""Marking an answer to a ray-and-box question (§1.2): entry and exit, a touch, or a miss."""
+"""Marking an answer to a ray-and-box question (§1.2): entry and exit, a touch, or a miss.
+
+Points are given labelled (``enters … leaves …``) or in that order; t values alone are read as
+the points P(t), the smaller the entry. Whether the ray crosses the box or only touches it, and
+which crossings are behind its start, are the engine's facts (the result's status and each
+event's ``ahead``), never decided here.
+"""
 
 from __future__ import annotations
 
 from decimal import Decimal
 
-import sympy as sp
-
 from ..core.exact import sign
 from ..core.vector import AXES
 from ..core.working import Eq, Sym
+from .diagnose import wrong_point
+from .follow import point_from_t
 from .grammar import Answer, Piece
-from .marks import (
-    Context,
-    Marked,
-    approx,
-    coordinate,
-    dedupe,
-    early,
-    pieces_for,
-    point_how,
-    rounded,
-    slack,
-)
+from .items import Item, items_of
+from .marks import Context, Marked, approx, number_how, pieces_for, point_how, slack
+from .nearly import early
 
 LABELS = (None, "point", "entry", "exit", "first")
 
@@ -31,9 +28,9 @@ def mark_box(answer: Answer, ctx: Context) -> list[Marked]:
     if r.status == "miss":
         return [_miss(answer, ctx, None)]
     entry, exit_ = r.entry, r.exit
-    if sign(exit_.t) < 0:
+    if not exit_.ahead:
         return [_events(answer, ctx, "line"), _miss(answer, ctx, "ray")]
-    if sign(entry.t) < 0:
+    if not entry.ahead:
         return [_events(answer, ctx, "line"), _events(answer, ctx, "ray", ("exit",))]
     return [_events(answer, ctx, None)]
 
@@ -51,10 +48,10 @@ def face_crossing(piece: Piece, ctx: Context):
     return None
 
 
-def on_surface(piece: Piece, ctx: Context) -> bool:
+def on_surface(piece: Piece, ctx: Context, tight: bool = False) -> bool:
     box = ctx.solution.problem["box"]
     g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
-    u = [slack(w, ctx.rules) for w in piece.comps]
+    u = [slack(w, ctx.rules, tight) for w in piece.comps]
     lo, hi = [approx(c) for c in box.lo], [approx(c) for c in box.hi]
     tiny = Decimal("1e-40")
     inside = all(lo[i] - u[i] - tiny <= g[i] <= hi[i] + u[i] + tiny for i in range(3))
@@ -62,14 +59,14 @@ def on_surface(piece: Piece, ctx: Context) -> bool:
     return inside and touching
 
 
-def _slots(points: list[Piece], names: tuple[str, ...]) -> dict[str, Piece]:
-    """Labelled points to their slots, the rest in order (the first given is the entry)."""
-    slots: dict[str, Piece] = {}
-    for p in points:
-        name = "entry" if p.label == "first" else p.label
+def _slots(items: list[Item], names: tuple[str, ...]) -> dict[str, Item]:
+    """Labelled items to their slots, the rest in order (the first given is the entry)."""
+    slots: dict[str, Item] = {}
+    for item in items:
+        name = "entry" if item.label == "first" else item.label
         if name in names and name not in slots:
-            slots[name] = p
-    rest = [p for p in points if p not in slots.values()]
+            slots[name] = item
+    rest = [item for item in items if item not in slots.values()]
     for name in names:
         if name not in slots and rest:
             slots[name] = rest.pop(0)
@@ -82,50 +79,111 @@ def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "
     events = {"entry": r.entry, "exit": r.exit}
     if touch:
         names, events = ("point",), {"point": r.entry}
-    points = dedupe(pieces_for(answer, "point", LABELS))
+    items, ts = items_of(answer, ctx.ray, LABELS)
     m = Marked(reading, [(n, events[n].point) for n in names])
-    weight = sp.Integer(1) / len(names)
-    if not points and "miss" in answer.words():
-        m.part(names[0], events[names[0]].point, None, None, weight=sp.Integer(1))
+    words = answer.words()
+    if not items and "miss" in words:
+        m.part(names[0], events[names[0]].point, None, None)
         m.add("miss-claimed", names[0], "touch" if touch else "box", point=r.entry.point)
         return m
-    slots = _slots(points, names)
+    slots = _slots(items, names)
+    other = {"entry": "exit", "exit": "entry"}
     swapped = (
         not touch
         and len(names) == 2
         and all(n in slots for n in names)
-        and point_how(slots["entry"], r.exit.point, rules) is not None
-        and point_how(slots["exit"], r.entry.point, rules) is not None
+        and slots["entry"].matches(r.exit.t, r.exit.point, rules) is not None
+        and slots["exit"].matches(r.entry.t, r.entry.point, rules) is not None
     )
-    for name in names:
-        event, piece = events[name], slots.get(name)
-        how = point_how(piece, event.point, rules) if piece else None
-        if m.part(name, event.point, piece, how, weight=weight):
+    claimed_touch = not touch and "touch" in words
+    for i, name in enumerate(names):
+        event, item = events[name], slots.get(name)
+        how = item.matches(event.t, event.point, rules) if item else None
+        if m.part(name, event.point, item.piece if item else None, how):
             continue
-        if piece is None and touch:
-            variant = "touch" if "touch" in answer.words() else "point"
+        if item is None and touch:
+            variant = "touch" if "touch" in words else "point"
             m.add("missing-part", name, variant, expected=event.point)
-        elif piece is None:
-            m.add("missing-root", name, name, point=event.point, t=event.t)
+        elif item is None:
+            if _behind_only(m, slots, names, events, ctx):
+                continue
+            if not claimed_touch:
+                m.add("missing-root", name, name, point=event.point, t=event.t)
         elif swapped:
             if name == "entry":
                 m.add("entry-exit-swapped", None, entry=r.entry.point, exit=r.exit.point)
-        elif not touch and point_how(
-            piece, events["exit" if name == "entry" else "entry"].point, rules
+        elif (
+            not touch
+            and name in other
+            and item.matches(events[other[name]].t, events[other[name]].point, rules)
         ):
             variant = "one" if name == "entry" else "one-exit"
             m.add("entry-exit-swapped", name, variant, entry=r.entry.point, exit=r.exit.point)
-        else:
-            _wrong_point(m, piece, event, name, ctx)
-    for extra in points:
+        elif item.as_t is None and not point_from_t(
+            m, ctx, name, item.piece, ts[i] if len(ts) == len(names) else None, event.t
+        ):
+            _wrong_point(m, item.piece, event, name, ctx)
+        elif item.as_t is not None:
+            m.add("wrong-value", name, "t", given=item.piece.text, expected=event.t)
+    _t_values(m, ts, [events[n] for n in names], ctx)
+    for extra in items:
         if extra not in slots.values():
-            m.extra(extra, weight)
-            crossing = face_crossing(extra, ctx)
-            if crossing:
-                m.add("extra-root", "extra", "box-plane", given=extra.text, face=crossing[0])
+            m.extra(extra.piece)
+            crossing = face_crossing(extra.piece, ctx) if extra.as_t is None else None
+            if touch:
+                m.add("cross-claimed", "extra", "box", point=r.entry.point, given=extra.piece.text)
+            elif crossing:
+                m.add("extra-root", "extra", "box-plane", given=extra.piece.text, face=crossing[0])
             else:
-                m.add("extra-root", "extra", "box", given=extra.text)
+                m.add("extra-root", "extra", "box", given=extra.piece.text)
+    if claimed_touch:
+        _claim(m, answer, "touch-claimed", "box", entry=r.entry.point, exit=r.exit.point)
+    elif touch and "cross" in words and len(slots) == len(items):
+        _claim(m, answer, "cross-claimed", "box", point=r.entry.point, given=None)
     return m
+
+
+def _behind_only(m: Marked, slots, names, events, ctx: Context) -> bool:
+    """Only the crossing behind the ray's start is given, where the ray meets the box ahead."""
+    given = [n for n in names if n in slots and m.get(n) is not None and m.get(n).correct]
+    if not given or any(events[n].ahead for n in given):
+        return False
+    ahead = [events[n] for n in names if events[n].ahead]
+    if not ahead:
+        return False
+    behind = events[given[0]]
+    m.add(
+        "behind-only",
+        None,
+        "box",
+        given=behind.point,
+        t=behind.t,
+        start=ctx.ray.origin,
+        point=ahead[0].point,
+        t_ahead=ahead[0].t,
+    )
+    return True
+
+
+def _t_values(m: Marked, ts: list[Piece], events, ctx: Context) -> None:
+    """t values given beside the points: marked, but not asked (a right one weighs nothing)."""
+    targets = [e.t for e in events]
+    for i, piece in enumerate(ts):
+        name = "t" if len(ts) == 1 else f"t {i + 1}"
+        expected = targets[min(i, len(targets) - 1)]
+        how = next((h for h in (number_how(piece, t, ctx.rules) for t in targets) if h), None)
+        if not m.part(name, expected, piece, how, asked=False):
+            m.add("wrong-value", name, "t", given=piece.text, expected=expected)
+
+
+def _claim(m: Marked, answer: Answer, code: str, variant: str, **values) -> None:
+    """A wrong claim about how the ray meets the object (touches, crosses): a wrong part."""
+    word = next(
+        (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross")), None
+    )
+    if word is not None:
+        m.extra(word, "claim")
+    m.add(code, "claim", variant, **values)
 
 
 def _wrong_point(m: Marked, piece: Piece, event, name: str, ctx: Context) -> None:
@@ -136,10 +194,11 @@ def _wrong_point(m: Marked, piece: Piece, event, name: str, ctx: Context) -> Non
     if crossing:
         m.add("not-on-object", name, "box-plane", given=piece.text, face=crossing[0])
         return
-    if not on_surface(piece, ctx):
-        m.add("not-on-object", name, "box", given=piece.text)
-    coordinate(m, piece, event.point, name, ctx.rules)
-    rounded(m, piece, event.point, name, ctx.rules)
+
+    def on(p: Piece, tight: bool = False) -> bool:
+        return on_surface(p, ctx, tight)
+
+    wrong_point(m, piece, event.point, name, ctx, on, "box")
 
 
 def _miss(answer: Answer, ctx: Context, reading: str | None) -> Marked:

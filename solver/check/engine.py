@@ -8,11 +8,13 @@ from functools import lru_cache
 from .. import catalogue
 from ..core.results import Solution
 from .box import mark_box
-from .grammar import Answer, parse_answer
+from .grammar import Answer, hint, parse_answer
 from .marks import Context, Marked
-from .numbers import Rules
 from .plane import mark_plane
 from .reflect import mark_normal, mark_reflect
+from .rules import Rules, relative_option
+from .scoring import finish, score
+from .settings import NO_COURSE, Course, Settings, settings_for
 from .sphere import mark_sphere
 from .verdict import Remark, Verdict
 
@@ -27,14 +29,8 @@ MARKERS: dict[str, Callable[[Answer, Context], list[Marked]]] = {
 
 
 def rules_for(tolerance: float | None) -> Rules:
-    """The digits rule, or a relative tolerance (a positive number below 1)."""
-    if tolerance is None:
-        return Rules()
-    from ..errors import RaysolveError
-
-    if not (0 < tolerance < 1):
-        raise RaysolveError(f"--tolerance must be between 0 and 1 (such as 0.01), not {tolerance}")
-    return Rules(relative=float(tolerance))
+    """The default rule, or a relative tolerance (a positive number below 1)."""
+    return relative_option(tolerance)
 
 
 def check_solution(
@@ -44,27 +40,36 @@ def check_solution(
     *,
     require: Iterable[str] = (),
     exercise: str | None = None,
+    settings: Settings | None = None,
 ) -> Verdict:
     """Mark ``answer_text`` as an answer to ``solution``; raises ParseError for unreadable text.
 
-    ``tolerance`` is a relative tolerance (None: the digits rule); ``require`` names parts the
-    question asks for beyond the main one (``"side"`` for a plane question that asks it).
+    ``tolerance`` is a relative tolerance that overrides every other rule (``--tolerance``);
+    ``require`` names parts the question asks for beyond the main one (``"side"`` for a plane
+    question that asks it); ``settings`` are the teacher's rule, weights and sentences.
     """
-    rules = rules_for(tolerance)
-    answer = parse_answer(answer_text)
-    ctx = Context(solution, rules, frozenset(require))
+    settings = settings or Settings()
+    rules = relative_option(tolerance, settings.rules)
+    answer = parse_answer(answer_text, hint(solution.kind))
+    ctx = Context(solution, rules, frozenset(require), settings.weights)
     marked = MARKERS[solution.kind](answer, ctx)
-    best = max(marked, key=lambda m: m.score)  # the first reading wins a tie
+    for m in marked:
+        finish(m, ctx)
+    scores = [score(m) for m in marked]
+    best_score = max(scores)
+    best = marked[scores.index(best_score)]  # the first reading wins a tie
     remarks = list(best.remarks)
     # An answer that scores the same under every reading does not say which one it used.
-    tie = len(marked) > 1 and all(m.score == best.score for m in marked)
-    if len(marked) > 1 and best.score > 0 and not tie:
+    tie = len(marked) > 1 and all(s == best_score for s in scores)
+    if len(marked) > 1 and best_score > 0 and not tie:
         remarks.append(Remark(f"reading-{best.reading}"))
-    if tie and best.score == 0:  # wrong either way: say what the other reading expects too
+    if tie and best_score == 0:  # wrong either way: say what the other reading expects too
         for other in (m for m in marked[1:] if m.expected != best.expected):
             remarks.append(Remark(f"other-reading-{other.reading}", {"items": other.expected}))
+    if _has_decimal(answer) or rules.source != "default":
+        remarks.append(Remark("rule", {"rules": rules}))
     readings = tuple((m.reading, tuple(m.expected)) for m in marked) if len(marked) > 1 else ()
-    return Verdict(
+    verdict = Verdict(
         kind=solution.kind,
         answer=answer_text,
         parts=tuple(best.parts),
@@ -76,6 +81,31 @@ def check_solution(
         exercise=exercise,
         readings=readings,
     )
+    teacher = _teacher(verdict, settings)
+    if teacher:
+        from dataclasses import replace
+
+        verdict = replace(verdict, teacher=teacher)
+    return verdict
+
+
+def _has_decimal(answer: Answer) -> bool:
+    return any(w.literal == "decimal" for p in answer.pieces for w in p.comps)
+
+
+def _teacher(verdict: Verdict, settings: Settings) -> tuple[str, ...]:
+    """The teacher's own sentences that apply: by status, then by each diagnosis found."""
+    table = settings.feedback
+    if not table:
+        return ()
+    out = []
+    if verdict.status in table:
+        out.append(table[verdict.status])
+    for d in verdict.diagnoses:
+        text = table.get(d.key) or table.get(d.code)
+        if text is not None:
+            out.append(text)
+    return tuple(dict.fromkeys(out))
 
 
 @lru_cache(maxsize=256)
@@ -85,8 +115,18 @@ def solved(exercise_id: str) -> tuple[catalogue.Exercise, Solution]:
     return ex, ex.solve()
 
 
-def check_exercise(exercise_id: str, answer_text: str, tolerance: float | None = None) -> Verdict:
-    """Mark an answer to an exercise by its id (``raysolve check ID ANSWER``)."""
-    ex, solution = solved(exercise_id)
+def check_exercise(
+    exercise_id: str,
+    answer_text: str,
+    tolerance: float | None = None,
+    *,
+    course: Course = NO_COURSE,
+) -> Verdict:
+    """Mark an answer to an exercise by its id (``raysolve check ID ANSWER``); the id is read
+    whatever its case, and ``course`` is the teacher's course file."""
+    ex, solution = solved(exercise_id.strip().lower())
     require = ("side",) if "side" in ex.answer else ()
-    return check_solution(solution, answer_text, tolerance, require=require, exercise=ex.id)
+    settings = settings_for(ex.id, ex.kind, course)
+    return check_solution(
+        solution, answer_text, tolerance, require=require, exercise=ex.id, settings=settings
+    )

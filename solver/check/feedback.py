@@ -11,6 +11,7 @@ import sympy as sp
 from ..core.vector import Vec3
 from ..printing import decimal, decimal_vec, fmt
 from ..words import ascii_text, fill, wording
+from .rules import Rules
 from .verdict import Verdict
 
 
@@ -90,7 +91,8 @@ def headline(verdict: Verdict, style: str = "unicode") -> str:
 
 
 def sentences(verdict: Verdict, style: str = "unicode") -> list[str]:
-    """The headline, a sentence per mistake recognised, then the remarks (digits, reading)."""
+    """The headline, a sentence per mistake recognised, the remarks (digits, reading, the rule
+    in force), then the teacher's own sentences."""
     out = [headline(verdict, style)]
     for d in verdict.diagnoses:
         out.append(say("diagnosis", d.key, d.values, style))
@@ -98,5 +100,25 @@ def sentences(verdict: Verdict, style: str = "unicode") -> list[str]:
         values = r.values
         if "items" in values:  # an expected answer, written in this output's style
             values = {"expected": _expected(values["items"], style)}
+        elif "rules" in values:
+            values = {"rule": rule_sentence(values["rules"], style)}
         out.append(say("check", r.key, values, style))
+    out.extend(ascii_text(t) if style == "ascii" else t for t in verdict.teacher)
     return list(dict.fromkeys(out))
+
+
+def rule_sentence(rules: Rules, style: str = "unicode") -> str:
+    """The number rule in force in a sentence: 'Rule for numbers (the default): …'."""
+    words = wording()["rules"]
+    values: dict[str, Any] = {"source": words[f"source-{rules.source}"]}
+    if rules.by_digits:
+        noun = "figure" if rules.digits == "figures" else "place"
+        plural = noun if rules.at_least == 1 else f"{rules.digits}-plural"
+        values["at_least"] = f"{rules.at_least} {words[plural]}"
+        values["how"] = words["rounded-or-cut" if rules.truncation else "rounded"]
+    else:
+        tol = rules.tolerance or 0.0
+        values["tolerance"] = f"{tol:g}"
+        values["percent"] = f"{tol * 100:g}%"
+    text = fill(words[rules.kind], values, shower(style))
+    return ascii_text(text) if style == "ascii" else text

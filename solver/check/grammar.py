@@ -3,147 +3,44 @@
 It reuses the problem parser (:class:`solver.parse.Parser`): numbers, surds, vectors and the notes'
 typography (``0·5``, ``−``, ``√``) mean exactly what they mean in a problem, and nothing is ever
 evaluated. On top of that an answer may hold labels (``t =``, ``R =``, ``P(1) =``, ``enters``,
-``leaves``, ``first``) and words (``front``, ``behind``/``back``, ``no intersection``,
-``misses``, ``tangent``). Each number keeps the text it was written as, because the tolerance
-rule reads the digits (``0.50`` has two significant figures).
+``first``), words (``front``, ``behind``, ``no intersection``, ``tangent``), a point without
+brackets (``5/3, 0, -4/3``) or by coordinates (``x = 5/3, y = 0, z = -4/3``), ``±`` (``t = (3 ±
+√5)/2`` is two values), and a reason after the answer (``behind, since n·v = 3 > 0``), which is
+kept but not marked. Each number keeps the text it was written as, because the number rule reads
+the digits (``0.50`` has two significant figures).
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import ParseError
 from ..parse import Parser, Token
+from ..words import wording
 from .numbers import Written, written
-
-HINT = (
-    "write an answer as a point (5/3, 0, -4/3), points (-2, 1, 0), (-1, 2, 0), t = 2/3, "
-    "a word (front, behind, no intersection, tangent), or enters (5, 4, 3) leaves (2, 1, 0)"
+from .vocabulary import (
+    COORDINATES,
+    LABEL_WORDS,
+    LABELS,
+    MEANINGS,
+    NEGATIVE,
+    PLUS_MINUS,
+    REASONS,
+    T_INDEX,
+    VECTOR_LABELS,
+    WORDS,
+    WORKING,
 )
 
-#: label names that may stand before '=' or ':' (lower-cased), and the part each names.
-LABELS = {
-    "t": "t",
-    "p": "point",
-    "q": "point",
-    "r": "reflected",
-    "n": "normal",
-    "l": "light",
-    "v": "incoming",
-    "point": "point",
-    "entry": "entry",
-    "exit": "exit",
-    "first": "first",
-    "normal": "normal",
-    "reflected": "reflected",
-    "direction": "reflected",
-}
-_T_INDEX = re.compile(r"(t|p|q|n|r)_?\d\Z")
 
-#: words that label the value after them.
-LABEL_WORDS = {
-    "entry": {"enters", "enter", "entry", "entering", "in", "into", "entrance"},
-    "exit": {"leaves", "leave", "exits", "exit", "leaving", "out", "leaves at"},
-    "first": {"first", "nearest", "nearer", "closest"},
-    "normal": {"normal"},
-    "reflected": {"reflected"},
-}
-NEGATIVE = {"no", "not", "doesnt", "dont", "never", "none", "miss", "misses", "missed"}
-NEGATIVE |= {"nothing", "cannot", "cant", "isnt"}
-MEANINGS = {
-    "front": {"front"},
-    "behind": {"behind", "back", "rear", "backside", "underneath"},
-    "touch": {"tangent", "touch", "touches", "touching", "tangential", "grazes", "edge"},
-    "contained": {"contained", "lies", "within"},
-    "parallel": {"parallel"},
-}
-FILLER = {
-    "a",
-    "an",
-    "the",
-    "at",
-    "it",
-    "its",
-    "ray",
-    "line",
-    "hits",
-    "hit",
-    "meets",
-    "meet",
-    "and",
-    "intersects",
-    "intersect",
-    "intersection",
-    "intersections",
-    "point",
-    "points",
-    "is",
-    "are",
-    "of",
-    "on",
-    "plane",
-    "sphere",
-    "box",
-    "from",
-    "then",
-    "with",
-    "side",
-    "face",
-    "to",
-    "where",
-    "reflected",
-    "reflection",
-    "direction",
-    "so",
-    "does",
-    "do",
-    "just",
-    "only",
-    "one",
-    "two",
-    "both",
-    "there",
-    "roots",
-    "root",
-    "when",
-    "answer",
-    "mirror",
-    "vector",
-    "surface",
-    "second",
-    "again",
-    "twice",
-    "by",
-    "comes",
-    "coming",
-    "goes",
-    "passes",
-    "through",
-    "all",
-    "hence",
-    "t",
-    "p",
-    "r",
-    "n",
-    "l",
-    "v",
-    "q",
-    "x",
-    "y",
-    "z",
-    "unit",
-}
-WORDS = (
-    set(FILLER)
-    | NEGATIVE
-    | set().union(*MEANINGS.values())
-    | set().union(*LABEL_WORDS.values())
-    | set(LABELS)
-)
+def hint(kind: str | None = None) -> str:
+    """How to write an answer (to a question of ``kind``), for a message about one not read."""
+    hints = wording()["hint"]
+    return hints.get(kind or "", hints["default"])
 
 
 @dataclass(frozen=True)
@@ -166,8 +63,11 @@ class Piece:
 
 @dataclass(frozen=True)
 class Answer:
+    """The pieces of an answer, and the reasons given with it (read, never marked)."""
+
     text: str
     pieces: tuple[Piece, ...]
+    reasons: tuple[str, ...] = ()
 
     def of(self, kind: str) -> list[Piece]:
         return [p for p in self.pieces if p.kind == kind]
@@ -182,10 +82,94 @@ def _normalise(text: str) -> str:
     return re.sub(r"n['’]t\b", "nt ", text)
 
 
-def parse_answer(text: str) -> Answer:
-    """Read an answer; raises :class:`ParseError` (with the column) for text that is not one."""
+def parse_answer(text: str, hint_text: str | None = None) -> Answer:
+    """Read an answer; raises :class:`ParseError` (with the column, and ``hint_text`` saying how
+    to write one) for text that is not one."""
+    how = hint_text or hint()
     text = _normalise(text)
-    p = Parser(text, (), words=WORDS, what="an answer", hint=HINT)
+    cleaned, reasons = _reasons(text)
+    if reasons and not cleaned.strip():
+        raise ParseError("the answer gives only a reason: give the answer itself too", text, 0, how)
+    variants = _plus_minus(cleaned)
+    if variants is None:
+        pieces = _pieces(cleaned, how)
+    else:
+        pieces = _merge(_pieces(variants[0], how), _pieces(variants[1], how), text, how)
+    pieces = _bare_points(_coordinates(pieces, text, how), text)
+    if not pieces:
+        raise ParseError("the answer has no point, number or word in it", text, 0, how)
+    return Answer(text, tuple(_source(p, text) for p in pieces), tuple(reasons))
+
+
+# ----- reasons and working: read, blanked out, never marked --------------------------------------
+
+
+def _segments(text: str) -> list[tuple[int, int]]:
+    """The [start, end) of each part of the text between top-level ',' ';' and line breaks."""
+    out, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth = max(depth - 1, 0)
+        elif (ch in ",;" and depth == 0) or ch in "\n\r":
+            out.append((start, i))
+            start = i + 1
+    out.append((start, len(text)))
+    return out
+
+
+def _reasons(text: str) -> tuple[str, list[str]]:
+    """The text with its reasons blanked (same length, so columns stay true), and the reasons.
+
+    A reason runs from a word such as 'since' or 'because' to the end of its part of the text;
+    a part that is working (an inequality, a dot product such as n·v) is a reason too.
+    """
+    reasons: list[str] = []
+    chars = list(text)
+    for start, end in _segments(text):
+        part = text[start:end]
+        found = REASONS.search(part)
+        cut = start + found.start() if found else (start if WORKING.search(part) else None)
+        if cut is None:
+            continue
+        if text[cut:end].strip():
+            reasons.append(text[cut:end].strip())
+        chars[cut:end] = " " * (end - cut)
+    return "".join(chars), reasons
+
+
+def _plus_minus(text: str) -> tuple[str, str] | None:
+    """The text with ± read as + and as −, or None when it has no ±."""
+    plus = minus = text
+    for symbol, with_plus, with_minus in PLUS_MINUS:
+        plus, minus = plus.replace(symbol, with_plus), minus.replace(symbol, with_minus)
+    return None if plus == text else (plus, minus)
+
+
+def _merge(plus: list[Piece], minus: list[Piece], text: str, how: str) -> list[Piece]:
+    """Each piece of the + reading, and beside it the − reading's where the two differ."""
+    if [(p.kind, p.label) for p in plus] != [(p.kind, p.label) for p in minus]:
+        raise ParseError("'±' can stand only inside a value, as in t = (3 ± √5)/2", text, 0, how)
+    out: list[Piece] = []
+    for a, b in zip(plus, minus, strict=True):
+        out.append(a)
+        if a.value != b.value:
+            out.append(b)
+    return out
+
+
+def _source(piece: Piece, text: str) -> Piece:
+    """The piece with its text as the student typed it (±, reasons and all)."""
+    shown = text[piece.column : piece.column + len(piece.text)]
+    return piece if shown == piece.text else replace(piece, text=shown)
+
+
+# ----- the pieces --------------------------------------------------------------------------------
+
+
+def _pieces(text: str, how: str) -> list[Piece]:
+    p = Parser(text, (), words=WORDS, what="an answer", hint=how)
     pieces: list[Piece] = []
     run: list[Token] = []
     while not p.at_end():
@@ -208,15 +192,13 @@ def parse_answer(text: str) -> Answer:
         pieces.extend(_flush(p, run))
         pieces.append(_value(p, label))
     pieces.extend(_flush(p, run))
-    if not pieces:
-        raise ParseError("the answer has no point, number or word in it", text, 0, HINT)
-    return Answer(text, tuple(pieces))
+    return pieces
 
 
 def _label(p: Parser) -> str | None:
-    """``t =``, ``R:``, ``t1 =``, ``P(1) =`` (skipped, returning the part named), else None."""
+    """``t =``, ``R:``, ``t1 =``, ``x =``, ``P(1) =`` (skipped, returning the part named)."""
     low = p.peek().text.lower()
-    name = LABELS.get(low) or (LABELS.get(low[0]) if _T_INDEX.match(low) else None)
+    name = LABELS.get(low) or (LABELS.get(low[0]) if T_INDEX.match(low) else None)
     if name is None:
         return None
     if p.peek(1).kind in ("=", ":"):
@@ -260,6 +242,7 @@ def _flush(p: Parser, run: list[Token]) -> list[Piece]:
         found = ["behind" if sides[0] == "front" else "front"]  # not the front: from behind
     elif NEGATIVE & set(words):
         found = ["miss"] + [m for m in found if m not in ("front", "behind", "parallel", "touch")]
+        found = [m for m in found if m != "cross"]
     elif "parallel" in found:
         found = ["miss" if m == "parallel" else m for m in found]
     if len(found) > 1:
@@ -310,3 +293,76 @@ def _components(tokens: list[Token]) -> list[list[Token]] | None:
         else:
             groups[-1].append(tok)
     return groups if len(groups) == 3 else None
+
+
+# ----- points written without brackets -----------------------------------------------------------
+
+
+def _point(run: list[Piece], text: str, label: str | None) -> Piece:
+    """Three number pieces as one point piece, its text spanning all three."""
+    first, last = run[0], run[-1]
+    source = text[first.column : last.column + len(last.text)]
+    value = Vec3(*(p.value for p in run))
+    return Piece("point", value, source, first.column, label, tuple(p.comps[0] for p in run))
+
+
+def _coordinates(pieces: list[Piece], text: str, how: str) -> list[Piece]:
+    """``x = 5/3, y = 0, z = -4/3`` → the point (5/3, 0, −4/3)."""
+    out: list[Piece] = []
+    i = 0
+    while i < len(pieces):
+        piece = pieces[i]
+        if piece.label not in COORDINATES:
+            out.append(piece)
+            i += 1
+            continue
+        run: dict[str, Piece] = {}
+        while i < len(pieces) and pieces[i].label in COORDINATES and pieces[i].label not in run:
+            if pieces[i].kind != "number":
+                raise ParseError(
+                    f"{pieces[i].label} = … must be a number", text, pieces[i].column, how
+                )
+            run[pieces[i].label] = pieces[i]  # type: ignore[index]
+            i += 1
+        if len(run) < 3:
+            given = " and ".join(f"{a} =" for a in run)
+            raise ParseError(
+                f"the answer gives {given} but not all three coordinates: "
+                "write x = …, y = …, z = …",
+                text,
+                max(text.rfind(piece.label, 0, piece.column), 0),  # type: ignore[arg-type]
+                how,
+            )
+        ordered = [run[a] for a in COORDINATES]
+        span = sorted(run.values(), key=lambda p: p.column)
+        point = _point(ordered, text, None)
+        source = text[span[0].column : span[-1].column + len(span[-1].text)]
+        out.append(replace(point, text=source, column=span[0].column))
+    return out
+
+
+def _bare_points(pieces: list[Piece], text: str) -> list[Piece]:
+    """Runs of three numbers (``5/3, 0, -4/3``) as points; any other run stays numbers."""
+    out: list[Piece] = []
+    i = 0
+    while i < len(pieces):
+        run = [pieces[i]] if _opens_run(pieces[i]) else []
+        j = i + 1
+        while run and j < len(pieces) and pieces[j].kind == "number" and pieces[j].label is None:
+            run.append(pieces[j])
+            j += 1
+        if run and len(run) % 3 == 0:
+            for k in range(0, len(run), 3):
+                out.append(_point(run[k : k + 3], text, run[k].label))
+            i = j
+        else:
+            out.append(pieces[i])
+            i += 1
+    return out
+
+
+def _opens_run(piece: Piece) -> bool:
+    return piece.kind == "number" and piece.label in VECTOR_LABELS
+
+
+__all__ = ["Answer", "Piece", "hint", "parse_answer"]

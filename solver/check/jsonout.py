@@ -8,7 +8,7 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..printing import to_sympy_str
-from .feedback import expected_text, say, sentences
+from .feedback import expected_text, rule_sentence, say, sentences
 from .verdict import Verdict
 
 
@@ -44,6 +44,8 @@ def verdict_json(verdict: Verdict) -> dict[str, Any]:
                 "correct": p.correct,
                 "how": p.how,
                 "weight": sp.sstr(p.weight),
+                "asked": p.asked,
+                "credit": p.credit,
             }
             for p in verdict.parts
         ],
@@ -63,6 +65,10 @@ def verdict_json(verdict: Verdict) -> dict[str, Any]:
         "reading": verdict.reading,
         "readings": {name: _expected(items) for name, items in verdict.readings},
         "tolerance": {"mode": verdict.rules.mode, "relative": verdict.rules.relative},
+        "rule": verdict.rules.as_json(),
+        "rule_text": rule_sentence(verdict.rules),
+        "follow_through": verdict.follow_through,
+        "teacher_feedback": list(verdict.teacher),
     }
     return out
 

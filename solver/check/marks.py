@@ -1,33 +1,44 @@
-"""What every kind of question shares: comparing pieces with exact values, and the mistakes
-that can be in any point or direction (wrong coordinates, rounding, off the object)."""
+"""What every kind of question shares: the marking context, one reading's marks, and comparing a
+piece of the answer with an exact value under the number rule."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from decimal import Decimal
 from typing import Any
 
 import sympy as sp
 
-from ..core.entities import Ray
 from ..core.results import Solution
-from ..core.vector import AXES, Vec3
+from ..core.vector import Vec3
 from .grammar import Answer, Piece
-from .numbers import ZERO_TOL, Rules, Written, agree, approx, at_place, rounding, same
+from .numbers import ZERO_TOL, Written, agree, approx, same
+from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
 
 ONE = sp.Integer(1)
-_ORDER = {"exact": 0, "digits": 1, "zero": 2, "tolerance": 3}
+_ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}
+#: the parts a question asks for unless its exercise says otherwise, by kind
+ASKED = {
+    "plane": {"point", "status"},
+    "box": {"entry", "exit", "point", "status"},
+    "sphere": {"points", "status"},
+    "reflect": {"reflected", "status"},
+    "reflect-sphere": {"hit", "reflected", "status"},
+    "normal": {"normal"},
+}
 
 
 @dataclass(frozen=True)
 class Context:
-    """What a marker needs: the solved problem, the rules, and the parts the question asks."""
+    """What a marker needs: the solved problem, the number rule, the parts the question asks
+    beyond its kind's own (``require``), and the teacher's part weights (0 leaves a part out)."""
 
     solution: Solution
-    rules: Rules
+    rules: Rules = DIGITS
     require: frozenset[str] = frozenset()
+    weights: Mapping[str, sp.Rational] = field(default_factory=dict)
 
     @property
     def ray(self):
@@ -36,6 +47,13 @@ class Context:
     @property
     def plane(self):
         return self.solution.problem["plane"]
+
+    def asks(self, name: str) -> bool:
+        """Whether the question asks for part ``name`` (weights first, then the kind's own)."""
+        key = "points" if name.startswith("point ") else name
+        if key in self.weights:
+            return self.weights[key] != 0
+        return key in ASKED.get(self.solution.kind, set()) or key in self.require
 
 
 @dataclass
@@ -48,31 +66,39 @@ class Marked:
     diagnoses: list[Diagnosis] = field(default_factory=list)
     remarks: list[Remark] = field(default_factory=list)
 
-    def part(self, name: str, expected: Any, piece: Piece | None, how: str | None, **kw) -> bool:
+    def part(
+        self, name: str, expected: Any, piece: Piece | None, how: str | None, asked: bool = True
+    ) -> bool:
         """Add a part: right when ``how`` is a match, else wrong (or missing when no piece)."""
         given = None if piece is None else piece.text
-        if how is not None and how not in ("wrong", "missing", "extra"):
-            self.parts.append(Part(name, expected, given, True, how, **kw))
+        if how is not None and how not in ("wrong", "missing", "extra", "follow-through"):
+            self.parts.append(Part(name, expected, given, True, how, asked=asked))
             if how != "exact" and piece is not None:
                 self.remarks.append(
                     Remark(f"accepted-{how}", {"given": piece.text, "exact": expected})
                 )
             return True
         status = how or ("missing" if piece is None else "wrong")
-        self.parts.append(Part(name, expected, given, False, status, **kw))
+        self.parts.append(Part(name, expected, given, False, status, asked=asked))
         return False
 
-    def extra(self, piece: Piece, weight: sp.Rational = ONE) -> None:
-        self.parts.append(Part("extra", None, piece.text, False, "extra", weight))
+    def extra(self, piece: Piece, name: str = "extra") -> None:
+        """A point (or a claim) too many: a wrong part the question did not ask for."""
+        self.parts.append(Part(name, None, piece.text, False, "extra", asked=False))
 
     def add(self, code: str, part: str | None = None, variant: str = "", **values: Any) -> None:
         self.diagnoses.append(Diagnosis(code, part, values, variant))
 
-    @property
-    def score(self) -> sp.Rational:
-        total = sum((p.weight for p in self.parts), sp.Integer(0))
-        right = sum((p.weight for p in self.parts if p.correct), sp.Integer(0))
-        return right / total if total else sp.Integer(0)
+    def has(self, code: str) -> bool:
+        return any(d.code == code for d in self.diagnoses)
+
+    def get(self, name: str) -> Part | None:
+        return next((p for p in self.parts if p.name == name), None)
+
+    def replace_part(self, name: str, **changes: Any) -> None:
+        from dataclasses import replace
+
+        self.parts = [replace(p, **changes) if p.name == name else p for p in self.parts]
 
 
 def weakest(hows: Iterable[str | None]) -> str | None:
@@ -85,100 +111,52 @@ def weakest(hows: Iterable[str | None]) -> str | None:
     return out
 
 
-def point_how(piece: Piece, target: Vec3, rules: Rules) -> str | None:
+def point_how(piece: Piece | None, target: Vec3, rules: Rules) -> str | None:
     """How a point or direction piece is ``target``, component by component (None: it is not)."""
-    if piece.kind != "point":
+    if piece is None or piece.kind != "point":
         return None
     return weakest(agree(w, e, rules) for w, e in zip(piece.comps, target, strict=True))
 
 
-def number_how(piece: Piece, target: sp.Expr, rules: Rules) -> str | None:
-    if piece.kind != "number":
+def number_how(piece: Piece | None, target: sp.Expr, rules: Rules) -> str | None:
+    if piece is None or piece.kind != "number":
         return None
     return agree(piece.comps[0], target, rules)
 
 
-def slack(w: Written, rules: Rules) -> Decimal:
-    """How far the written number may be from what it stands for (0 for exact forms)."""
+def slack(w: Written, rules: Rules, tight: bool = False) -> Decimal:
+    """How far the written number may be from what it stands for (0 for exact forms): a unit
+    in its last place (rounded or cut short), or half of one when ``tight`` (rounded only)."""
     if rules.relative is not None:
         return abs(approx(w.value)) * Decimal(repr(rules.relative)) + ZERO_TOL
+    if rules.absolute is not None:
+        return Decimal(repr(rules.absolute))
     if w.literal == "decimal" and w.place is not None:
-        return w.place
+        return w.place / 2 if tight else w.place
     return Decimal(0)
 
 
-def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal):
+def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) -> bool:
     """Whether ``value`` (zero on the object) is zero at the point, to the digits written."""
     if bound == 0:
         return same(sp.expand(value(piece.value)), sp.Integer(0))  # type: ignore[arg-type]
     return abs(approx(sp.expand(value(piece.value)))) <= bound  # type: ignore[arg-type]
 
 
-def coordinate(m: Marked, piece: Piece, target: Vec3, part: str, rules: Rules) -> None:
-    """Name the coordinates of a point (or components of a direction) that are wrong."""
-    wrong = [
-        a for a, w, e in zip(AXES, piece.comps, target, strict=True) if agree(w, e, rules) is None
-    ]
-    if wrong and len(wrong) < 3:
-        variant = "two" if len(wrong) == 2 else ""
-        m.add("coordinate", part, variant, names=_names(wrong), given=piece.text, expected=target)
-    elif wrong:
-        m.add("coordinate", part, "all", given=piece.text, expected=target)
-
-
-def _names(names: list[str]) -> str:
-    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
-
-
-def rounded(m: Marked, piece: Piece, target: Vec3 | sp.Expr, part: str, rules: Rules) -> bool:
-    """A 'rounding' diagnosis when a wrong number is the exact value to fewer digits.
-
-    Only when every wrong number of the point is nearly right: one rounded coordinate among
-    others that are simply wrong is not what went wrong.
-    """
-    targets = list(target) if isinstance(target, Vec3) else [target]
-    reasons = [
-        rounding(w, e) for w, e in zip(piece.comps, targets, strict=True) if not agree(w, e, rules)
-    ]
-    if not reasons or None in reasons:
-        return False
-    for w, e in zip(piece.comps, targets, strict=True):
-        why = None if agree(w, e, rules) else rounding(w, e)
-        if why is not None:
-            m.add("rounding", part, why.pop("why"), given=w.text, exact=e, **why)
-            return True
-    return False
-
-
-PLACES = tuple(Decimal(1).scaleb(-k) for k in range(0, 5))
-
-
-def early_t(piece: Piece, ray: Ray, ts: Iterable[sp.Expr], rules: Rules):
-    """(t', t) when the point is P(t') for t' the root t rounded or truncated too early."""
-    for t in ts:
-        exact_t = approx(t)
-        seen = set()
-        for place in PLACES:
-            for how in (ROUND_HALF_UP, ROUND_DOWN):
-                short = at_place(exact_t, place, how)
-                if short in seen:
-                    continue
-                seen.add(short)
-                t_short = sp.Rational(str(short.normalize()))
-                if same(t_short, t) or len(str(abs(short.normalize())).strip("0.")) < 2:
-                    continue
-                if point_how(piece, ray.at(t_short), rules) is not None:
-                    return t_short, t
-    return None
-
-
-def early(m: Marked, piece: Piece, ray: Ray, ts: Iterable[sp.Expr], part: str, rules: Rules):
-    """The 'rounding' diagnosis for a point worked out from a root rounded too early."""
-    found = early_t(piece, ray, ts, rules)
-    if found is not None:
-        short = str(approx(found[0]).normalize())
-        m.add("rounding", part, "early-t", given=piece.text, short=short, t=found[1])
-    return found
+def on_ray(piece: Piece, ctx: Context) -> bool:
+    """Whether the point is P(t) for some t, to the digits written: the foot of the point on
+    the line, P(t*) with t* = (Q − P₀)·v / v·v, agrees with it under the rule (or its slack)."""
+    ray = ctx.solution.problem.get("ray")
+    if ray is None or piece.kind != "point":
+        return True
+    q: Vec3 = piece.value  # type: ignore[assignment]
+    t_star = (q - ray.origin).dot(ray.direction) / ray.direction.norm2()
+    foot = ray.at(t_star)
+    for w, e in zip(piece.comps, foot, strict=True):
+        off = abs(approx(w.value) - approx(e))
+        if off > slack(w, ctx.rules) + Decimal("1e-30"):
+            return False
+    return True
 
 
 def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
@@ -189,7 +167,7 @@ def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
     if piece.kind != "point":
         return 0
     g: Vec3 = piece.value  # type: ignore[assignment]
-    if all(w.literal != "decimal" for w in piece.comps) and rules.relative is None:
+    if all(w.literal != "decimal" for w in piece.comps) and rules.by_digits:
         if not (g.cross(target)).is_zero():
             return 0
         return 1 if approx(sp.expand(g.dot(target))) > 0 else -1
@@ -205,6 +183,14 @@ def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
         if all(abs(a - k * b) <= e for a, b, e in zip(gs, ts, u, strict=True)):
             return s
     return 0
+
+
+def unit_length(piece: Piece, rules: Rules) -> bool:
+    """Whether the vector may be a unit vector, given the digits it is written to."""
+    g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
+    length = sum(c * c for c in g).sqrt()
+    bound = sum((slack(w, rules) * 2 * abs(c) for w, c in zip(piece.comps, g, strict=True)))
+    return abs(length * length - 1) <= bound + Decimal("1e-30")
 
 
 def pieces_for(answer: Answer, kind: str, labels: tuple[str | None, ...]) -> list[Piece]:

@@ -1,45 +1,41 @@
-"""When a number the student wrote is the exact value: equality, the digits rule, tolerances.
+"""When a number the student wrote is the exact value, under the number rule in force
+(:mod:`solver.check.rules`), and, when it is not, whether it is nearly the value and how.
 
-* Exact forms compare exactly (``√2/2``, ``1/√2`` and ``sqrt(2)/2`` are one value).
-* A decimal is read from its raw text, so its precision is the place of its last digit written
-  (``0.50`` is written to hundredths). It passes when it is the exact value rounded or truncated
-  to that place, and has at least two significant figures (WeBWorK's "digits" rule: for π,
-  3.14, 3.141 and 3.142 pass, 3.143 and 3.15 fail).
-* Near zero (``|exact| < 0.001``) a decimal passes within an absolute 0.0005.
-* ``Rules(relative=REL)`` replaces the digits rule: any number within ``REL·|exact|`` passes.
+* Exact forms compare exactly (``√2/2``, ``1/√2`` and ``sqrt(2)/2`` are one value); so does a
+  decimal that is exactly the value (``0.5`` for 1/2).
+* A decimal is read from its raw text: its precision is the place of its last digit written
+  (``0.50`` is written to hundredths). Under the digits rules it passes when it is the exact value
+  rounded (half away from zero), or cut short if the rule allows it, at that place, and has enough
+  significant figures (``figures``) or decimal places (``places``). For π and two figures with
+  truncation: 3.14, 3.141 and 3.142 pass, 3.143 and 3.15 fail.
+* Near zero (``|exact| < 0.001``) the figures and relative rules are absolute: within 0.0005.
+* A tolerance rule accepts any number (a decimal, a whole number or an exact form) within it.
+
+Everything here works on :class:`~decimal.Decimal` values: a literal is its exact decimal, an
+exact value its 50-digit approximation, so judging a decimal never builds a sympy expression.
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Context, Decimal
+from fractions import Fraction
 from functools import lru_cache
 
 import sympy as sp
 
 from ..core.exact import sign
 from ..parse import Token
+from .rules import DIGITS, Rules
 
 ZERO_LEVEL = Decimal("0.001")
 ZERO_TOL = Decimal("0.0005")
 MIN_FIGURES = 2
+#: how many units of the tolerance a number may be off and still be called close to the value
+CLOSE = 10
 _CTX = Context(prec=60)
 _NUMBER = re.compile(r"(\d*)(?:[.\u00b7\u22c5\u2219](\d*))?(?:[eE]([+\-\u2212]?)(\d+))?\Z")
-
-
-@dataclass(frozen=True)
-class Rules:
-    """How numbers are compared: the digits rule (default) or a relative tolerance."""
-
-    relative: float | None = None
-
-    @property
-    def mode(self) -> str:
-        return "digits" if self.relative is None else "relative"
-
-
-DIGITS = Rules()
 
 
 @dataclass(frozen=True)
@@ -48,7 +44,7 @@ class Written:
 
     ``literal`` is 'decimal' (a point or an exponent), 'integer' (bare digits) or None (an
     expression such as 1/√2). ``figures`` are its significant figures, ``place`` the value of
-    its last digit (0.01 for 0.50).
+    its last digit (0.01 for 0.50), ``decimal`` its value as an exact Decimal (literals only).
     """
 
     value: sp.Expr
@@ -56,6 +52,18 @@ class Written:
     literal: str | None = None
     figures: int = 0
     place: Decimal | None = None
+    decimal: Decimal | None = None
+
+    @property
+    def places(self) -> int:
+        """Decimal places written: 2 for 0.50, 0 for 7, −1 for 120 (written to the tens)."""
+        return -int(self.place.as_tuple().exponent) if self.place is not None else 0
+
+    def negated(self) -> Written:
+        """The same digits with the other sign (to tell a sign slip from a wrong value)."""
+        text = self.text[1:] if self.text.startswith("-") else "-" + self.text
+        d = None if self.decimal is None else -self.decimal
+        return replace(self, value=-self.value, text=text, decimal=d)
 
 
 def written(value: sp.Expr, tokens: list[Token]) -> Written:
@@ -67,19 +75,28 @@ def written(value: sp.Expr, tokens: list[Token]) -> Written:
         negative ^= rest.pop(0).text == "-"
     if len(rest) != 1 or rest[0].kind != "num":
         return Written(value, text)
-    m = _NUMBER.match(rest[0].text)
+    return literal(value, rest[0].text, rest[0].plain, negative)
+
+
+@lru_cache(maxsize=65536)
+def literal(value: sp.Expr, digits_text: str, plain: bool, negative: bool) -> Written:
+    """A number literal (``1.667``, ``0·5``, ``2e-3``, ``120``) with its sign."""
+    m = _NUMBER.match(digits_text)
     if m is None:
-        return Written(value, text)
+        return Written(value, ("-" if negative else "") + digits_text)
     whole, frac, esign, exp = m.groups()
     frac = frac or ""
     exponent = int(exp or 0) * (-1 if esign in ("-", "\u2212") else 1)
-    digits = (whole + frac).lstrip("0")
-    literal = "integer" if rest[0].plain else "decimal"
-    if literal == "integer" and digits.rstrip("0"):
+    raw = (whole + frac) or "0"
+    exact = Decimal((int(negative), tuple(int(c) for c in raw), exponent - len(frac)))
+    digits = raw.lstrip("0")
+    kind = "integer" if plain else "decimal"
+    if kind == "integer" and digits.rstrip("0"):
         exponent += len(digits) - len(digits.rstrip("0"))  # 120 is written to the tens
         digits = digits.rstrip("0")
     place = Decimal(1).scaleb(exponent - len(frac))
-    return Written(value, ("-" if negative else "") + rest[0].text, literal, len(digits), place)
+    text = ("-" if negative else "") + digits_text
+    return Written(value, text, kind, len(digits), place, exact)
 
 
 @lru_cache(maxsize=65536)
@@ -88,6 +105,19 @@ def approx(value: sp.Expr) -> Decimal:
     if value.is_Rational:
         return _CTX.divide(Decimal(int(value.p)), Decimal(int(value.q)))
     return Decimal(str(sp.N(value, 50)))
+
+
+@lru_cache(maxsize=65536)
+def _fraction(value: sp.Expr) -> Fraction | None:
+    return Fraction(int(value.p), int(value.q)) if value.is_Rational else None
+
+
+def is_exactly(w: Written, exact: sp.Expr) -> bool:
+    """Whether the number written is exactly ``exact`` (a literal never equals a surd)."""
+    if w.decimal is None:
+        return same(w.value, exact)
+    f = _fraction(exact)
+    return f is not None and Fraction(w.decimal) == f
 
 
 @lru_cache(maxsize=65536)
@@ -104,55 +134,161 @@ def same(a: sp.Expr, b: sp.Expr) -> bool:
 
 def at_place(exact: Decimal, place: Decimal, how: str = ROUND_HALF_UP) -> Decimal:
     """``exact`` rounded (half away from zero) or truncated (``ROUND_DOWN``) to ``place``."""
-    return _CTX.multiply(_CTX.divide(exact, place).to_integral_value(rounding=how), place)
+    return exact.quantize(place, rounding=how, context=_CTX)
+
+
+def value_of(w: Written) -> Decimal:
+    """The number written, as a Decimal (exact for a literal)."""
+    return w.decimal if w.decimal is not None else approx(w.value)
+
+
+def allowed(exact: Decimal, rules: Rules) -> Decimal:
+    """How far a number may be from ``exact`` under a tolerance rule."""
+    if rules.relative is not None:
+        if abs(exact) < ZERO_LEVEL:
+            return ZERO_TOL
+        return _tol(rules.relative) * abs(exact)
+    return _tol(rules.absolute)
+
+
+@lru_cache(maxsize=64)
+def _tol(value: float | None) -> Decimal:
+    return Decimal(repr(value))
+
+
+def enough(w: Written, rules: Rules) -> bool:
+    """Whether a decimal has the figures (or places) the rule asks for."""
+    if rules.digits == "places":
+        return w.places >= rules.at_least
+    return w.figures >= rules.at_least
 
 
 def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
-    """How ``w`` is the exact value: 'exact', 'digits', 'zero', 'tolerance'; None when it is not."""
-    if same(w.value, exact):
+    """How ``w`` is the exact value: 'exact', 'digits' (rounded), 'truncated' (cut short),
+    'zero' (near zero) or 'tolerance'; None when it is not."""
+    if is_exactly(w, exact):
         return "exact"
-    e, g = approx(exact), approx(w.value)
-    near_zero = abs(e) < ZERO_LEVEL
-    if rules.relative is not None:
-        if near_zero:
-            return "zero" if abs(g - e) <= ZERO_TOL else None
-        return "tolerance" if abs(g - e) <= Decimal(repr(rules.relative)) * abs(e) else None
+    if w.decimal is None and rules.by_digits:
+        return None  # an exact form that is not the value
+    g, e = value_of(w), approx(exact)
+    if not rules.by_digits:
+        if abs(g - e) > allowed(e, rules):
+            return None
+        return "zero" if rules.relative is not None and abs(e) < ZERO_LEVEL else "tolerance"
     if w.literal != "decimal" or w.place is None:
         return None
-    if near_zero:
+    if rules.digits == "figures" and abs(e) < ZERO_LEVEL:
         return "zero" if abs(g - e) <= ZERO_TOL else None
-    if w.figures < MIN_FIGURES:
+    if not enough(w, rules):
         return None
-    for how in (ROUND_HALF_UP, ROUND_DOWN):
-        if g == at_place(e, w.place, how):
-            return "digits"
+    if g == at_place(e, w.place):
+        return "digits"
+    if rules.truncation and g == at_place(e, w.place, ROUND_DOWN):
+        return "truncated"
     return None
 
 
-def rounding(w: Written, exact: sp.Expr) -> dict | None:
-    """Why a literal that is not the exact value is nearly it, or None.
+def near_miss(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> dict | None:
+    """Why a number that is not the value is nearly it, or None when it is simply wrong.
 
-    'few': it is the value to the place written, but with fewer than two significant figures
-    (5 for 34/7); 'whole': it is the value rounded to a whole number of two or more figures,
-    which is read as exact (12 for 12.3); 'fewer': it is the value only to ``figures`` figures,
-    fewer than written (4.850 for 34/7); 'early': it is off by a unit or so in its last digit
-    (rounded too early). A 0 is never a rounding of a value that is not near zero.
+    ``why`` is 'few' (right to the digit written, but too few figures or places), 'truncated'
+    (cut short where the rule asks for rounding), 'whole' (a whole number that is the value
+    rounded: whole numbers are exact), 'fewer' (right only to fewer figures than written),
+    'last-digit' (one unit out in its last digit) or 'tolerance' (close, outside the
+    tolerance). A sign slip, a number of another size, and a value the student could have
+    written exactly to the digits given are never near misses.
     """
-    if w.literal is None or w.place is None or same(w.value, exact):
+    if w.literal is None or w.place is None or is_exactly(w, exact):
         return None
-    e, g = approx(exact), approx(w.value)
-    if abs(e) < ZERO_LEVEL or g == 0:
+    g, e = value_of(w), approx(exact)
+    if g == 0 or (abs(e) < ZERO_LEVEL and rules.kind != "places"):
         return None
-    if any(g == at_place(e, w.place, how) for how in (ROUND_HALF_UP, ROUND_DOWN)):
-        if w.literal == "integer" and w.figures >= MIN_FIGURES:
-            return {"why": "whole"}
-        return {"why": "few", "figures": w.figures}
+    if (g > 0) != (e > 0):
+        return None  # the sign is wrong: not a rounding slip
+    if not rules.by_digits:
+        off, limit = abs(g - e), allowed(e, rules)
+        if off <= CLOSE * limit:
+            return {"why": "tolerance", "off": _short(off), "allowed": _short(limit)}
+        return None
+    if w.place > Decimal(1).scaleb(e.adjusted()):
+        return None  # written to a place above the value's first digit: another size of number
+    rounded, cut = at_place(e, w.place), at_place(e, w.place, ROUND_DOWN)
+    if g in (rounded, cut):
+        if w.literal == "integer":
+            return {"why": "whole"} if w.figures >= MIN_FIGURES else _few(w, e, rules)
+        if not enough(w, rules):
+            return _few(w, e, rules)
+        if g != rounded and not rules.truncation:
+            return {"why": "truncated", "suggest": _plain(rounded)}
+        return None
     for k in range(1, max(w.figures, 1)):
         place = w.place.scaleb(k)
-        if _CTX.divide(g, place) != _CTX.divide(g, place).to_integral_value():
+        if g != at_place(g, place):
             break
-        if any(g == at_place(e, place, how) for how in (ROUND_HALF_UP, ROUND_DOWN)):
+        if g in (at_place(e, place), at_place(e, place, ROUND_DOWN)):
             return {"why": "fewer", "figures": w.figures - k, "written": w.figures}
-    if abs(g - e) <= 2 * w.place and w.literal == "decimal":
-        return {"why": "early"}
+    if _fraction(exact) is not None and e == rounded:
+        return None  # the value is exact to the digits written: nothing to round
+    if abs(g - rounded) == w.place and w.literal == "decimal":
+        return {"why": "last-digit", "suggest": _plain(rounded)}
     return None
+
+
+def _few(w: Written, e: Decimal, rules: Rules) -> dict:
+    return {
+        "why": "few-places" if rules.digits == "places" else "few",
+        "figures": w.figures,
+        "places": w.places,
+        "at_least": rules.at_least,
+        "suggest": written_to(e, rules, w),
+    }
+
+
+def written_to(e: Decimal, rules: Rules, w: Written | None = None) -> str:
+    """``e`` as the rule asks it written (at least the digits ``w`` shows): 0.4082 → 0.41."""
+    if e == 0:
+        return "0"
+    if rules.digits == "places":
+        place = Decimal(1).scaleb(-rules.at_least)
+    else:
+        place = Decimal(1).scaleb(e.adjusted() - max(rules.at_least, 1) + 1)
+    if w is not None and w.place is not None and w.place < place:
+        place = w.place
+    return _plain(at_place(e, place))
+
+
+def suggestion(exact: sp.Expr, rules: Rules, w: Written | None = None) -> str:
+    """The exact value as the rule asks it written: itself when it is a short decimal."""
+    f = _fraction(exact)
+    if f is not None and f.denominator == 1:
+        return str(f.numerator)
+    return written_to(approx(exact), rules, w)
+
+
+def _plain(d: Decimal) -> str:
+    """A Decimal in positional notation (no exponent): 0.0017, 1.70, 12."""
+    return format(d, "f")
+
+
+def _short(d: Decimal) -> str:
+    """A small distance to two significant figures: 0.0066666… → 0.0067."""
+    if d == 0:
+        return "0"
+    return _plain(at_place(d, Decimal(1).scaleb(d.adjusted() - 1)))
+
+
+__all__ = [
+    "MIN_FIGURES",
+    "ZERO_LEVEL",
+    "ZERO_TOL",
+    "Written",
+    "agree",
+    "approx",
+    "at_place",
+    "is_exactly",
+    "near_miss",
+    "same",
+    "suggestion",
+    "value_of",
+    "written",
+]

@@ -6,39 +6,29 @@ from decimal import Decimal
 
 import sympy as sp
 
-from ..core.exact import sign
+from .diagnose import wrong_point
+from .follow import point_from_t
 from .grammar import Answer, Piece
-from .marks import (
-    Context,
-    Marked,
-    coordinate,
-    early,
-    near_zero,
-    number_how,
-    pieces_for,
-    point_how,
-    rounded,
-    slack,
-)
-
-HALF = sp.Rational(1, 2)
+from .marks import Context, Marked, near_zero, number_how, pieces_for, point_how, slack
+from .nearly import early, rounded
 
 
 def mark_plane(answer: Answer, ctx: Context) -> list[Marked]:
     r = ctx.solution.result
     if r.status == "hit":
-        out = [_hit(answer, ctx, "line" if sign(r.hit.t) < 0 else None)]
-        if sign(r.hit.t) < 0:
+        behind = not r.hit.ahead
+        out = [_hit(answer, ctx, "line" if behind else None)]
+        if behind:
             out.append(_no_hit(answer, ctx, "ray"))
         return out
     return [_no_hit(answer, ctx, None)]
 
 
-def _on_plane(piece: Piece, ctx: Context) -> bool:
+def _on_plane(piece: Piece, ctx: Context, tight: bool = False) -> bool:
     plane = ctx.solution.problem["plane"]
     bound = sum(
         (
-            abs(Decimal(str(sp.N(n, 30)))) * slack(w, ctx.rules)
+            abs(Decimal(str(sp.N(n, 30)))) * slack(w, ctx.rules, tight)
             for n, w in zip(plane.normal, piece.comps, strict=True)
         ),
         Decimal(0),
@@ -51,35 +41,41 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
     hit = r.hit
     points = pieces_for(answer, "point", (None, "point", "first"))
     numbers = pieces_for(answer, "number", (None, "t"))
-    sides = [w for w in answer.words() if w in ("front", "behind")]
-    ask_side = "side" in ctx.require or bool(sides)
-    expected = [("point", hit.point), ("t", hit.t)] + ([("side", r.side)] if ask_side else [])
+    side_piece = next(
+        (p for p in answer.pieces if p.kind == "word" and p.value in ("front", "behind")), None
+    )
+    ask_side = ctx.asks("side")
+    show_side = ask_side or side_piece is not None
+    expected = [("point", hit.point), ("t", hit.t)] + ([("side", r.side)] if show_side else [])
     m = Marked(reading, expected)
-    weight = HALF if ask_side else sp.Integer(1)
     given = points[0] if points else None
-    how = point_how(given, hit.point, rules) if given else None
-    if not m.part("point", hit.point, given, how, weight=weight):
+    t_piece = numbers[0] if numbers else None
+    t_right = t_piece is not None and number_how(t_piece, hit.t, rules) is not None
+    how = point_how(given, hit.point, rules)
+    if not m.part("point", hit.point, given, how, asked=ctx.asks("point")):
         if given is None:
             if "miss" in answer.words():
                 m.add("miss-claimed", "point", "plane", point=hit.point, t=hit.t)
             else:
                 m.add("missing-part", "point", "point", expected=hit.point)
-        else:
+        elif t_right or not point_from_t(m, ctx, "point", given, t_piece, hit.t):
             _wrong_point(m, given, ctx)
     for extra in points[1:]:
-        m.extra(extra, weight)
+        m.extra(extra)
         m.add("extra-root", "extra", "plane", given=extra.text, point=hit.point)
-    if numbers:
-        t_how = number_how(numbers[0], hit.t, rules)
-        right = m.part("t", hit.t, numbers[0], t_how, weight=weight / 2)
-        if not right and not rounded(m, numbers[0], hit.t, "t", ctx.rules):
-            m.add("wrong-value", "t", "t", given=numbers[0].text, expected=hit.t)
-    if ask_side:
-        side_piece = next(
-            (p for p in answer.pieces if p.kind == "word" and p.value in ("front", "behind")), None
-        )
+    for extra in numbers[1:]:
+        m.extra(extra)
+        m.add("extra-root", "extra", "plane-t", given=extra.text, t=hit.t)
+    if t_piece is not None or ctx.asks("t"):
+        t_how = number_how(t_piece, hit.t, rules)
+        if not m.part("t", hit.t, t_piece, t_how, asked=ctx.asks("t")):
+            if t_piece is None:
+                m.add("missing-part", "t", "t", expected=hit.t)
+            elif not rounded(m, t_piece, hit.t, "t", rules):
+                m.add("wrong-value", "t", "t", given=t_piece.text, expected=hit.t)
+    if show_side:
         right = side_piece is not None and side_piece.value == r.side
-        m.part("side", r.side, side_piece, "exact" if right else None, weight=weight)
+        m.part("side", r.side, side_piece, "exact" if right else None, asked=ask_side)
         if side_piece is None and (given is not None or "miss" not in answer.words()):
             m.add("missing-part", "side", "side")
         elif side_piece is not None and not right:
@@ -91,12 +87,9 @@ def _wrong_point(m: Marked, piece: Piece, ctx: Context) -> None:
     r, ray = ctx.solution.result, ctx.solution.problem["ray"]
     if early(m, piece, ray, [r.hit.t], "point", ctx.rules):
         return
-    if not _on_plane(piece, ctx):
-        m.add(
-            "not-on-object", "point", "plane", given=piece.text, plane=ctx.solution.problem["plane"]
-        )
-    coordinate(m, piece, r.hit.point, "point", ctx.rules)
-    rounded(m, piece, r.hit.point, "point", ctx.rules)
+    plane = ctx.solution.problem["plane"]
+    on = lambda p, tight=False: _on_plane(p, ctx, tight)  # noqa: E731
+    wrong_point(m, piece, r.hit.point, "point", ctx, on, "plane", plane=plane)
 
 
 def _no_hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:

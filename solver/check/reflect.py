@@ -3,24 +3,30 @@ the normal to a sphere at a point."""
 
 from __future__ import annotations
 
-from decimal import Decimal
+from functools import lru_cache
 
 import sympy as sp
 
 from ..core.exact import sign, simplest
 from ..core.vector import Vec3
+from .diagnose import IMPRECISE, coordinate, near_whys, nearly, nearly_right
+from .follow import normal_at, reflected_from, unit_from
 from .grammar import Answer, Piece
-from .marks import Context, Marked, approx, coordinate, parallel, point_how, rounded
+from .marks import Context, Marked, parallel, point_how, unit_length
+from .nearly import rounded, short_vectors
 from .sphere import diagnose_first, roots_of
 
-HALF = sp.Rational(1, 2)
 
-
-def _reflect(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
+def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
     """R = 2(n·L)n − L (n need not be a unit vector: that is one of the mistakes).
 
     ``sign_of_dot=-1`` gives −2(n·L)n − L, what comes of the sign of n·L confused.
     """
+    return _reflect(normal, light, sign_of_dot)
+
+
+@lru_cache(maxsize=4096)
+def _reflect(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
     k = 2 * sign_of_dot * normal.dot(light)
     return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
 
@@ -50,23 +56,66 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
         hit_piece, piece = piece, None  # only the hit point is given: R is missing
     expected = ([("hit", r.hit.point)] if sphere else []) + [("reflected", r.reflected)]
     m = Marked(None, expected)
+    hit_right = True
     if sphere and hit_piece is not None:
         roots = roots_of(ctx)
         how = point_how(hit_piece, r.hit.point, ctx.rules)
-        if not m.part("hit", r.hit.point, hit_piece, how):
+        hit_right = m.part("hit", r.hit.point, hit_piece, how)
+        if not hit_right:
             first = next((h for h in roots if h.ahead), None)
             diagnose_first(m, hit_piece, first, roots, "hit", ctx)
     how = point_how(piece, r.reflected, ctx.rules) if piece else None
     if not m.part("reflected", r.reflected, piece, how):
         if piece is None:
             m.add("missing-part", "reflected", "reflected", expected=r.reflected)
-        else:
+        elif not _follows(m, piece, hit_piece if not hit_right else None, labelled, ctx):
             _wrong_direction(m, piece, ctx)
     if "normal" in labelled:
         _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=sphere)
     if "light" in labelled:
         _light_part(m, labelled["light"], ctx)
     return [m]
+
+
+def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, ctx: Context):
+    """Follow-through: R right for the answer's own hit point, own n, or own L."""
+    r = ctx.solution.result
+    if wrong_hit is not None:
+        normal = normal_at(wrong_hit.value, ctx.solution.problem["sphere"].centre)  # type: ignore[arg-type]
+        if normal is not None and reflected_from(
+            m, ctx, piece, normal, r.light, "reflected-hit", hit_given=wrong_hit.text
+        ):
+            return True
+    own_n, own_l = labelled.get("normal"), labelled.get("light")
+    if (
+        own_n is not None
+        and point_how(own_n, r.normal, ctx.rules) is None
+        and reflected_from(
+            m,
+            ctx,
+            piece,
+            own_n.value,
+            r.light,
+            "reflected-normal",
+            normal_given=own_n.text,
+            normal=r.normal,
+        )
+    ):
+        return True
+    return (
+        own_l is not None
+        and point_how(own_l, r.light, ctx.rules) is None
+        and reflected_from(
+            m,
+            ctx,
+            piece,
+            r.normal,
+            own_l.value,
+            "reflected-light",
+            light_given=own_l.text,
+            light=r.light,
+        )
+    )
 
 
 def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
@@ -83,6 +132,24 @@ def _incoming(ctx: Context) -> Vec3:
     return p["ray"].direction if "ray" in p else p["direction"]
 
 
+def _raw_normal(ctx: Context) -> Vec3:
+    """The normal before it is made a unit vector: P − C off a sphere, the mirror's n."""
+    s = ctx.solution
+    if s.kind == "reflect-sphere":
+        return s.result.hit.point - s.problem["sphere"].centre
+    return s.problem["normal"]
+
+
+def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr], ...]:
+    """The wrong lengths a normal is divided by: ‖v‖ (the notes' slip), r² or ‖n‖²."""
+    s = ctx.solution
+    raw = _raw_normal(ctx)
+    out = [("squared", simplest(raw.norm2()))]
+    if s.kind == "reflect-sphere":
+        out.insert(0, ("v", sp.sqrt(simplest(_incoming(ctx).norm2()))))
+    return tuple((name, d) for name, d in out if sign(d - raw.norm()) != 0 and sign(d) != 0)
+
+
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     """Why a reflected direction is wrong, in the order the notes' mistakes are likeliest."""
     r, rules, s = ctx.solution.result, ctx.rules, ctx.solution
@@ -92,7 +159,7 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
         m.add("reflected-sign", "reflected", **values)
         return
     n_l = simplest(r.normal.dot(light))
-    wrong_dot = _reflect(r.normal, light, -1)  # −2(n·L)n − L: the sign of n·L dropped
+    wrong_dot = reflect_formula(r.normal, light, -1)  # −2(n·L)n − L: the sign of n·L dropped
     if sign(n_l) != 0 and any(point_how(piece, d, rules) for d in (wrong_dot, -wrong_dot)):
         m.add("reflected-sign", "reflected", "n-dot-l", n_dot_l=n_l, **values)
         return
@@ -100,40 +167,89 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
         if point_how(piece, vec, rules) or parallel(piece, vec, rules) == 1:
             m.add("incoming-not-reflected", "reflected", name, **values)
             return
-    if s.kind == "reflect-sphere":
-        roots = roots_of(ctx)
-        far = [h for h in roots if h.ahead and h.point != r.hit.point]
-        sphere = s.problem["sphere"]
-        for h in far:
-            far_r = _reflect((h.point - sphere.centre) / sphere.radius, light)
-            if point_how(piece, far_r, rules):
-                m.add(
-                    "far-root",
-                    "reflected",
-                    "reflected",
-                    given=piece.text,
-                    first=r.hit.point,
-                    t_first=r.hit.t,
-                    t_given=h.t,
-                    point=h.point,
-                    start=s.problem["ray"].origin,
-                )
-                return
-        raw = r.hit.point - sphere.centre
-    else:
-        raw = s.problem["normal"]
-    if raw.norm2() != 1 and any(point_how(piece, _reflect(n, light), rules) for n in (raw, -raw)):
+    if s.kind == "reflect-sphere" and _far_reflection(m, piece, ctx):
+        return
+    raw = _raw_normal(ctx)
+    if raw.norm2() != 1 and any(
+        point_how(piece, reflect_formula(n, light), rules) for n in (raw, -raw)
+    ):
         m.add("normal-not-unit", "reflected", normal=raw, unit=r.normal, **values)
         return
+    for name, divisor in _divisors(ctx):
+        if point_how(piece, reflect_formula(raw / divisor, light), rules):
+            wrong = raw / divisor
+            m.add(
+                "wrong-divisor",
+                "reflected",
+                name,
+                normal=wrong,
+                divisor=divisor,
+                radius=raw.norm(),
+                unit=r.normal,
+                **values,
+            )
+            return
     side = parallel(piece, big_r, rules)
-    length = sum(approx(c) ** 2 for c in piece.value).sqrt()  # type: ignore[union-attr]
-    if side and abs(length - 1) > Decimal("0.01"):
+    if side and not unit_length(piece, rules):  # to the digits written, it cannot be a unit
         m.add("not-unit", "reflected", "" if side > 0 else "opposite", **values)
         if side < 0:
             m.add("reflected-sign", "reflected", **values)
         return
+    if _nearly(m, piece, big_r, "reflected", ctx):
+        return
     coordinate(m, piece, big_r, "reflected", rules)
-    rounded(m, piece, big_r, "reflected", rules)
+
+
+def _nearly(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) -> bool:
+    """Too few figures or cut short; else rounded too early (reproduced); else one digit out."""
+    whys = near_whys(piece, target, ctx.rules)
+    if whys is not None and whys <= IMPRECISE:
+        return nearly(m, piece, target, part, ctx.rules)
+    if part == "reflected" and _early(m, piece, ctx, part):
+        return True
+    return nearly(m, piece, target, part, ctx.rules)
+
+
+def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
+    """R worked out from n or L rounded too early (the answer is reproduced from it)."""
+    r, rules = ctx.solution.result, ctx.rules
+    for what, vector in (("n", r.normal), ("L", r.light)):
+        for shown, short in short_vectors(vector):
+            n, light = (short, r.light) if what == "n" else (r.normal, short)
+            if point_how(piece, reflect_formula(n, light), rules) is not None:
+                m.add(
+                    "rounding",
+                    part,
+                    f"early-{what.lower()}",
+                    given=piece.text,
+                    short=shown,
+                    exact=vector,
+                    reflected=r.reflected,
+                )
+                return True
+    return False
+
+
+def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
+    """R as reflected at the second point the line meets, not where the ray hits first."""
+    s, r = ctx.solution, ctx.solution.result
+    sphere = s.problem["sphere"]
+    for h in (h for h in roots_of(ctx) if h.ahead and h.point != r.hit.point):
+        far_r = reflect_formula((h.point - sphere.centre) / sphere.radius, r.light)
+        if point_how(piece, far_r, ctx.rules):
+            m.add(
+                "far-root",
+                "reflected",
+                "reflected",
+                given=piece.text,
+                first=r.hit.point,
+                t_first=r.hit.t,
+                t_given=h.t,
+                point=h.point,
+                start=s.problem["ray"].origin,
+            )
+            return True
+    return False
 
 
 def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only: bool) -> None:
@@ -142,29 +258,43 @@ def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only
         None if outward_only else point_how(piece, -unit, rules)
     )
     m.expected.append(("normal", unit))
-    if m.part("normal", unit, piece, how, weight=HALF):
+    if m.part("normal", unit, piece, how, asked=ctx.asks("normal")):
         return
+    raw = _raw_normal(ctx)
+    for name, divisor in _divisors(ctx):
+        if point_how(piece, raw / divisor, rules) or (
+            not outward_only and point_how(piece, -raw / divisor, rules)
+        ):
+            m.add(
+                "wrong-divisor",
+                "normal",
+                f"normal-{name}",
+                given=piece.text,
+                divisor=divisor,
+                radius=raw.norm(),
+                unit=unit,
+            )
+            return
     side = parallel(piece, unit, rules)
-    if side > 0 or (side < 0 and not outward_only):
+    if (side > 0 or (side < 0 and not outward_only)) and not unit_length(piece, rules):
         m.add("not-unit", "normal", "normal", given=piece.text, unit=unit)
-    elif side < 0:
+    elif side < 0 and outward_only:
         m.add("inward-normal", "normal", given=piece.text, normal=unit)
-    else:
+    elif not _nearly(m, piece, unit, "normal", ctx):
         coordinate(m, piece, unit, "normal", rules)
-        rounded(m, piece, unit, "normal", ctx.rules)
 
 
 def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
     r, rules = ctx.solution.result, ctx.rules
     m.expected.append(("light", r.light))
-    if m.part("light", r.light, piece, point_how(piece, r.light, rules), weight=HALF):
+    if m.part("light", r.light, piece, point_how(piece, r.light, rules), asked=ctx.asks("light")):
         return
     side = parallel(piece, r.light, rules)
     if side < 0:
         m.add("reflected-sign", "light", "light", given=piece.text, light=r.light)
-    elif side > 0:
+    elif side > 0 and not unit_length(piece, rules):
         m.add("not-unit", "light", "light", given=piece.text, unit=r.light)
-    else:
+    elif not _nearly(m, piece, r.light, "light", ctx):
         coordinate(m, piece, r.light, "light", rules)
 
 
@@ -199,22 +329,36 @@ def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     if not m.part("normal", r.normal, first, how):
         if parallel(first, r.normal, rules) == -1:
             m.add("inward-normal", "normal", given=first.text, normal=r.normal)
-        else:
+        elif not _nearly_normal(m, first, r, ctx):
             coordinate(m, first, r.normal, "normal", rules)
-            rounded(m, first, r.unit_normal, "normal", ctx.rules)
     second = points[1] if len(points) > 1 else None
     if second is not None:
         how = point_how(second, r.unit_normal, rules)
-        if not m.part("unit_normal", r.unit_normal, second, how):
-            side = parallel(second, r.normal, rules)
-            if side > 0:
-                m.add("not-unit", "unit_normal", "normal", given=second.text, unit=r.unit_normal)
-            elif side < 0:
-                m.add("inward-normal", "unit_normal", given=second.text, normal=r.unit_normal)
-            else:
-                coordinate(m, second, r.unit_normal, "unit_normal", rules)
-                rounded(m, second, r.unit_normal, "unit_normal", ctx.rules)
+        if not m.part("unit_normal", r.unit_normal, second, how, asked=ctx.asks("unit_normal")):
+            _wrong_unit(m, second, first, r, ctx)
     return [m]
+
+
+def _nearly_normal(m: Marked, piece: Piece, r, ctx: Context) -> bool:
+    """A normal given as a rounded unit normal: judged against the unit normal's digits."""
+    if not nearly_right(piece, r.unit_normal, ctx.rules):
+        return False
+    rounded(m, piece, r.unit_normal, "normal", ctx.rules)
+    return True
+
+
+def _wrong_unit(m: Marked, second: Piece, first: Piece, r, ctx: Context) -> None:
+    rules = ctx.rules
+    normal = m.get("normal")
+    if normal is not None and not normal.correct and unit_from(m, ctx, second, first):
+        return
+    side = parallel(second, r.normal, rules)
+    if side > 0 and not unit_length(second, rules):
+        m.add("not-unit", "unit_normal", "normal", given=second.text, unit=r.unit_normal)
+    elif side < 0:
+        m.add("inward-normal", "unit_normal", given=second.text, normal=r.unit_normal)
+    elif not _nearly(m, second, r.unit_normal, "unit_normal", ctx):
+        coordinate(m, second, r.unit_normal, "unit_normal", rules)
 
 
 def _multiple(piece: Piece, normal: Vec3):

@@ -1,7 +1,8 @@
 """Marking an answer to a ray-and-sphere question (§1.3): the points, as a set, in any order.
 
 The notes solve for every real t and then say which point the ray meets first, so two readings
-are accepted where they differ: the line's points (every root) and the ray's (t ≥ 0).
+are accepted where they differ: the line's points (every root) and the ray's (t ≥ 0). Which
+roots are behind the start, and whether the ray crosses or only touches, are the engine's facts.
 """
 
 from __future__ import annotations
@@ -12,21 +13,12 @@ import sympy as sp
 
 from ..core.exact import compare
 from ..core.results import Hit
+from .diagnose import coordinate, wrong_point
+from .follow import point_from_t
 from .grammar import Answer, Piece
-from .marks import (
-    Context,
-    Marked,
-    approx,
-    coordinate,
-    dedupe,
-    early,
-    near_zero,
-    number_how,
-    pieces_for,
-    point_how,
-    rounded,
-    slack,
-)
+from .items import Item, items_of
+from .marks import Context, Marked, approx, near_zero, number_how, point_how, slack
+from .nearly import early, rounded
 
 LABELS = (None, "point", "entry", "exit")
 
@@ -48,137 +40,200 @@ def mark_sphere(answer: Answer, ctx: Context) -> list[Marked]:
     return [_points(answer, ctx, "line", roots), _points(answer, ctx, "ray", ahead)]
 
 
-def on_sphere(piece: Piece, ctx: Context) -> bool:
+def on_sphere(piece: Piece, ctx: Context, tight: bool = False) -> bool:
     sphere = ctx.solution.problem["sphere"]
     bound = Decimal(0)
     for w, g, c in zip(piece.comps, piece.value, sphere.centre, strict=True):  # type: ignore[arg-type]
-        u = slack(w, ctx.rules)
+        u = slack(w, ctx.rules, tight)
         bound += (2 * abs(approx(g - c)) + u) * u
     return near_zero(piece, sphere.value_at, bound)
 
 
-def _given(answer: Answer, ctx: Context) -> list[tuple[Piece, Hit | None]]:
-    """The points given, or (when there are none) the t values given, as points P(t)."""
-    ray = ctx.solution.problem["ray"]
-    points = dedupe(pieces_for(answer, "point", LABELS))
-    if points:
-        return [(p, None) for p in points]
-    numbers = dedupe(pieces_for(answer, "number", (None, "t")))
-    return [(p, Hit(p.value, ray.at(p.value))) for p in numbers]  # type: ignore[arg-type]
+def _on(ctx: Context):
+    """``on_sphere`` for this problem, as :func:`~solver.check.diagnose.wrong_point` takes it."""
+
+    def on(piece: Piece, tight: bool = False) -> bool:
+        return on_sphere(piece, ctx, tight)
+
+    return on
 
 
-def _matches(item: tuple[Piece, Hit | None], hit: Hit, ctx: Context) -> str | None:
-    piece, as_t = item
-    if as_t is not None:
-        return number_how(piece, hit.t, ctx.rules)
-    return point_how(piece, hit.point, ctx.rules)
+def _name(i: int, count: int) -> str:
+    return f"point {i}" if count > 1 else "point"
 
 
 def _points(answer: Answer, ctx: Context, reading: str | None, want: tuple[Hit, ...]) -> Marked:
     roots = roots_of(ctx)
     m = Marked(reading, [("points", [h.point for h in want])] if want else [("status", "miss")])
-    given = _given(answer, ctx)
+    items, ts = items_of(answer, ctx.ray, LABELS)
+    words = answer.words()
     _first(answer, ctx, m, roots)
-    if not given and m.parts:
+    if not items and m.parts:
         m.expected = [e for e in m.expected if e[0] == "first"]
-        return m  # only the first point was asked for
+        m.replace_part("first", asked=True)  # only the first point was asked for
+        return m
     if not want:
-        return _none_expected(answer, ctx, m, given, roots)
-    if not given and "miss" in answer.words():
+        return _none_expected(answer, ctx, m, items, roots)
+    if not items and "miss" in words:
         for i, hit in enumerate(want, 1):
-            m.part(f"point {i}" if len(want) > 1 else "point", hit.point, None, None)
+            m.part(_name(i, len(want)), hit.point, None, None)
         ahead = [h for h in roots if h.ahead]  # the ray's points, whichever the reading
         variant, met = ("sphere", ahead) if ahead else ("line", list(want))
         m.add("miss-claimed", None, variant, points=tuple(h.point for h in met))
         return m
-    weight = sp.Integer(1) / len(want)
-    left = list(given)
+    claimed_touch = len(roots) == 2 and "touch" in words
+    left = list(items)
     unmatched: list[tuple[int, Hit]] = []
+    matched: list[Hit] = []
     for i, hit in enumerate(want, 1):
-        name = f"point {i}" if len(want) > 1 else "point"
-        found = next((g for g in left if _matches(g, hit, ctx)), None)
+        found = next((g for g in left if g.matches(hit.t, hit.point, ctx.rules)), None)
         if found is not None:
             left.remove(found)
-            m.part(name, hit.point, found[0], _matches(found, hit, ctx), weight=weight)
+            matched.append(hit)
+            m.part(
+                _name(i, len(want)),
+                hit.point,
+                found.piece,
+                found.matches(hit.t, hit.point, ctx.rules),
+            )
         else:
             unmatched.append((i, hit))
+    said_behind_only = False
     for i, hit in unmatched:
-        name = f"point {i}" if len(want) > 1 else "point"
+        name = _name(i, len(want))
         wrong = _nearest([g for g in left if not _behind(g, roots, want, ctx)], hit)
         if wrong is not None:
             left.remove(wrong)
-            m.part(name, hit.point, wrong[0], None, weight=weight)
-            _wrong_point(m, wrong, hit, name, ctx, roots)
+            m.part(name, hit.point, wrong.piece, None)
+            t_piece = _paired_t(wrong, items, ts)
+            if wrong.as_t is not None or not point_from_t(
+                m, ctx, name, wrong.piece, t_piece, hit.t
+            ):
+                _wrong_point(m, wrong, hit, name, ctx, roots)
+            continue
+        m.part(name, hit.point, None, None)
+        if not said_behind_only and _behind_only(m, matched, unmatched, ctx):
+            said_behind_only = True
+        elif said_behind_only or claimed_touch:
+            pass
+        elif len(want) > 1:
+            m.add("missing-root", name, "sphere", point=hit.point, t=hit.t)
         else:
-            m.part(name, hit.point, None, None, weight=weight)
-            if len(want) > 1:
-                m.add("missing-root", name, "sphere", point=hit.point, t=hit.t)
-            else:
-                touch = len(roots) == 1 and "touch" in answer.words()
-                m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
+            touch = len(roots) == 1 and "touch" in words
+            m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
+    _t_values(m, ts, roots, ctx)
     for extra in left:
-        m.extra(extra[0], weight)
+        m.extra(extra.piece)
         behind = _behind(extra, roots, want, ctx)
         if behind is not None:
             start = ctx.solution.problem["ray"].origin
             m.add("behind-start", "extra", "sphere", given=behind.point, t=behind.t, start=start)
+        elif len(roots) == 1:
+            m.add("cross-claimed", "extra", "sphere", point=roots[0].point, t=roots[0].t)
         else:
-            m.add("extra-root", "extra", "sphere", given=extra[0].text, count=len(want))
+            m.add("extra-root", "extra", "sphere", given=extra.piece.text, count=len(want))
+    if claimed_touch:
+        _claim(m, answer, "touch-claimed", points=tuple(h.point for h in roots))
+    elif len(roots) == 1 and "cross" in words and not left:
+        _claim(m, answer, "cross-claimed", point=roots[0].point, t=roots[0].t)
     return m
 
 
-def _nearest(left: list, hit: Hit):
-    def distance(item) -> Decimal:
-        piece, as_t = item
-        point = as_t.point if as_t else piece.value
-        return sum((abs(approx(a - b)) for a, b in zip(point, hit.point, strict=True)), Decimal(0))
+def _paired_t(item: Item, items: list[Item], ts: list[Piece]) -> Piece | None:
+    """The t value given in the same place as the point (when as many t values as points)."""
+    if len(ts) != len(items) or item not in items:
+        return None
+    return ts[items.index(item)]
+
+
+def _t_values(m: Marked, ts: list[Piece], roots: tuple[Hit, ...], ctx: Context) -> None:
+    """t values given beside the points: marked, but not asked (a right one weighs nothing)."""
+    for i, piece in enumerate(ts):
+        name = "t" if len(ts) == 1 else f"t {i + 1}"
+        found = next((h for h in roots if number_how(piece, h.t, ctx.rules)), None)
+        expected = found.t if found else roots[min(i, len(roots) - 1)].t
+        how = number_how(piece, found.t, ctx.rules) if found else None
+        if not m.part(name, expected, piece, how, asked=False):
+            m.add("wrong-value", name, "t", given=piece.text, expected=expected)
+
+
+def _behind_only(m: Marked, matched: list[Hit], unmatched, ctx: Context) -> bool:
+    """Only roots behind the ray's start are given, where the ray meets the sphere ahead."""
+    ahead = [h for _, h in unmatched if h.ahead]
+    if m.reading != "line" or not matched or any(h.ahead for h in matched) or not ahead:
+        return False
+    behind = matched[0]
+    m.add(
+        "behind-only",
+        None,
+        "sphere",
+        given=behind.point,
+        t=behind.t,
+        start=ctx.ray.origin,
+        point=ahead[0].point,
+        t_ahead=ahead[0].t,
+    )
+    return True
+
+
+def _claim(m: Marked, answer: Answer, code: str, **values) -> None:
+    """A wrong claim about how the ray meets the sphere (touches, crosses): a wrong part."""
+    word = next(
+        (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross")), None
+    )
+    if word is not None:
+        m.extra(word, "claim")
+    m.add(code, "claim", "sphere", **values)
+
+
+def _nearest(left: list[Item], hit: Hit) -> Item | None:
+    def distance(item: Item) -> Decimal:
+        return sum(
+            (abs(approx(a - b)) for a, b in zip(item.point, hit.point, strict=True)), Decimal(0)
+        )
 
     return min(left, key=distance) if left else None
 
 
-def _behind(item, roots: tuple[Hit, ...], want: tuple[Hit, ...], ctx: Context) -> Hit | None:
+def _behind(item: Item, roots: tuple[Hit, ...], want: tuple[Hit, ...], ctx: Context) -> Hit | None:
     """The root behind the ray's start that the item is, when the reading leaves it out."""
     for hit in roots:
-        if hit not in want and not hit.ahead and _matches(item, hit, ctx):
+        if hit not in want and not hit.ahead and item.matches(hit.t, hit.point, ctx.rules):
             return hit
     return None
 
 
-def _wrong_point(m: Marked, item, hit: Hit, name: str, ctx: Context, roots) -> None:
-    piece, as_t = item
-    ray = ctx.solution.problem["ray"]
-    if as_t is not None:
+def _wrong_point(m: Marked, item: Item, hit: Hit, name: str, ctx: Context, roots) -> None:
+    piece = item.piece
+    if item.as_t is not None:
         if not rounded(m, piece, hit.t, name, ctx.rules):
             m.add("wrong-value", name, "t", given=piece.text, expected=hit.t)
         return
-    if early(m, piece, ray, [h.t for h in roots], name, ctx.rules):
+    if early(m, piece, ctx.ray, [h.t for h in roots], name, ctx.rules):
         return
-    if not on_sphere(piece, ctx):
-        m.add("not-on-object", name, "sphere", given=piece.text)
-    coordinate(m, piece, hit.point, name, ctx.rules)
-    rounded(m, piece, hit.point, name, ctx.rules)
+    wrong_point(m, piece, hit.point, name, ctx, _on(ctx), "sphere")
 
 
-def _none_expected(answer: Answer, ctx: Context, m: Marked, given, roots) -> Marked:
+def _none_expected(answer: Answer, ctx: Context, m: Marked, items: list[Item], roots) -> Marked:
     """The ray (or the line) never meets the sphere: 'no intersection' is the answer."""
-    said = "miss" in answer.words() and not given
+    said = "miss" in answer.words() and not items
     word = next((p for p in answer.pieces if p.kind == "word"), None)
-    m.part("status", "miss", word or (given[0][0] if given else None), "exact" if said else None)
+    m.part("status", "miss", word or (items[0].piece if items else None), "exact" if said else None)
     if said:
         return m
-    if not given:
+    if not items:
         m.add("missing-part", "status", "miss")
         return m
-    item = given[0]
-    behind = next((h for h in roots if not h.ahead and _matches(item, h, ctx)), None)
+    item = items[0]
+    behind = next((h for h in roots if not h.ahead and item.matches(h.t, h.point, ctx.rules)), None)
     if behind is not None:
         start = ctx.solution.problem["ray"].origin
         m.add("behind-start", "status", "sphere", given=behind.point, t=behind.t, start=start)
         return m
-    m.add("hit-claimed", "status", "sphere", given=item[0].text)
-    if item[1] is None and not on_sphere(item[0], ctx):
-        m.add("not-on-object", "status", "sphere", given=item[0].text)
+    m.add("hit-claimed", "status", "sphere", given=item.piece.text)
+    if item.as_t is None and not on_sphere(item.piece, ctx):
+        m.add("not-on-object", "status", "sphere", given=item.piece.text)
     return m
 
 
@@ -191,7 +246,7 @@ def _first(answer: Answer, ctx: Context, m: Marked, roots: tuple[Hit, ...]) -> N
     target = first.point if first else "none"
     how = point_how(piece, first.point, ctx.rules) if first else None
     m.expected.append(("first", target))
-    if m.part("first", target, piece, how, weight=sp.Rational(1, 2)):
+    if m.part("first", target, piece, how, asked=ctx.asks("first")):
         return
     diagnose_first(m, piece, first, roots, "first", ctx)
 
@@ -216,10 +271,7 @@ def diagnose_first(m: Marked, piece: Piece, first: Hit | None, roots, name: str,
         if compare(found[1], first.t) != 0:
             _far_root(m, name, start, first, next(h for h in roots if compare(h.t, found[1]) == 0))
         return
-    if not on_sphere(piece, ctx):
-        m.add("not-on-object", name, "sphere", given=piece.text)
-    coordinate(m, piece, first.point, name, ctx.rules)
-    rounded(m, piece, first.point, name, ctx.rules)
+    wrong_point(m, piece, first.point, name, ctx, _on(ctx), "sphere")
 
 
 def _far_root(m: Marked, name: str, start, first: Hit, given: Hit) -> None:
@@ -233,3 +285,6 @@ def _far_root(m: Marked, name: str, start, first: Hit, given: Hit) -> None:
         given=given.point,
         t_given=given.t,
     )
+
+
+__all__ = ["coordinate", "diagnose_first", "mark_sphere", "on_sphere", "roots_of", "sp"]

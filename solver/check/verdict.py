@@ -12,7 +12,7 @@ from typing import Any
 
 import sympy as sp
 
-from .numbers import DIGITS, Rules
+from .rules import DIGITS, Rules
 
 
 @dataclass(frozen=True)
@@ -45,8 +45,12 @@ class Remark:
 class Part:
     """One marked part: its ``name`` (point, side, t, entry, exit, point 1, reflected …).
 
-    ``how`` is 'exact', 'digits', 'zero' or 'tolerance' for a right part; 'wrong', 'missing'
-    (the answer has no such part) or 'extra' (the answer has a part the question has not).
+    ``how`` is 'exact', 'digits', 'truncated', 'zero' or 'tolerance' for a right part;
+    'follow-through' for a wrong value that is right from the student's own earlier wrong
+    value (it earns its marks); 'wrong', 'missing' (the answer has no such part) or 'extra'
+    (the answer has a part the question has not). ``asked`` is False for a part the question
+    does not ask for (t beside the point, n beside R, a point too many): right, it weighs
+    nothing; wrong, it weighs as much as one asked part (see :mod:`solver.check.scoring`).
     """
 
     name: str
@@ -55,6 +59,12 @@ class Part:
     correct: bool
     how: str
     weight: sp.Rational = sp.Integer(1)
+    asked: bool = True
+
+    @property
+    def credit(self) -> bool:
+        """Whether the part earns its marks: right, or right by follow-through."""
+        return self.correct or self.how == "follow-through"
 
 
 @dataclass(frozen=True)
@@ -69,18 +79,24 @@ class Verdict:
     rules: Rules = DIGITS
     exercise: str | None = None
     readings: tuple[tuple[str | None, tuple[tuple[str, Any], ...]], ...] = ()
+    teacher: tuple[str, ...] = ()
 
     @cached_property
     def score(self) -> sp.Rational:
-        """The right parts' share of all the parts' weight (an extra part counts against)."""
+        """The credited parts' share of all the parts' weight (an extra part counts against)."""
         total = sum((p.weight for p in self.parts), sp.Integer(0))
         if total == 0:
             return sp.Integer(0)
-        return sum((p.weight for p in self.parts if p.correct), sp.Integer(0)) / total
+        return sum((p.weight for p in self.parts if p.credit), sp.Integer(0)) / total
 
     @property
     def correct(self) -> bool:
         return bool(self.parts) and all(p.correct for p in self.parts)
+
+    @property
+    def follow_through(self) -> bool:
+        """Whether some part earned its marks by follow-through."""
+        return any(p.how == "follow-through" for p in self.parts)
 
     @property
     def status(self) -> str:

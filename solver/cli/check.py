@@ -10,13 +10,14 @@ import typer
 from ..errors import RaysolveError
 from ..fileout import refuse_existing, write_atomic
 from ..limits import time_limit
-from .common import JsonOpt, PlainOpt, console, fail, friendly, print_json
+from .common import JsonOpt, PlainOpt, console, err_console, fail, friendly, print_json
 
 EPILOG = (
     "Examples: raysolve check plane-example '(5/3, 0, -4/3), behind' ; "
     "raysolve check sphere-example '(-1, 2, 0), (-2, 1, 0)' --json ; "
     "raysolve check --sample answers.csv ; "
-    "raysolve check --batch answers.csv --report report.csv"
+    "raysolve check --batch answers.csv --report report.csv --gradebook grades.csv "
+    "--course course.toml"
 )
 
 
@@ -41,6 +42,23 @@ def register(app: typer.Typer) -> None:
             Path | None,
             typer.Option("--report", help="Write the batch report to this .csv or .json file."),
         ] = None,
+        gradebook: Annotated[
+            Path | None,
+            typer.Option(
+                "--gradebook",
+                metavar="FILE",
+                help="With --batch: write a .csv with one row per student, one column per "
+                "exercise.",
+            ),
+        ] = None,
+        course: Annotated[
+            Path | None,
+            typer.Option(
+                "--course",
+                metavar="FILE",
+                help="A course file (TOML): the number rule, weights and feedback to mark by.",
+            ),
+        ] = None,
         sample: Annotated[
             Path | None,
             typer.Option(
@@ -61,6 +79,22 @@ def register(app: typer.Typer) -> None:
                 "the digits rule.",
             ),
         ] = None,
+        budget: Annotated[
+            float | None,
+            typer.Option(
+                "--budget",
+                metavar="SECONDS",
+                help="With --batch: CPU seconds for the whole batch (default 600; 0: none).",
+            ),
+        ] = None,
+        row_budget: Annotated[
+            float | None,
+            typer.Option(
+                "--row-budget",
+                metavar="SECONDS",
+                help="With --batch: CPU seconds for one answer (default: the time limit).",
+            ),
+        ] = None,
         json: JsonOpt = False,
         plain: PlainOpt = False,
     ) -> None:
@@ -69,6 +103,7 @@ def register(app: typer.Typer) -> None:
 
         try:
             rules_for(tolerance)  # a bad --tolerance is bad input before anything is read
+            the_course = _course(course)
         except RaysolveError as err:
             if json:
                 from ..check.jsonout import error_json
@@ -86,25 +121,41 @@ def register(app: typer.Typer) -> None:
         if batch is not None:
             if exercise_id is not None or answer is not None:
                 raise RaysolveError("give either ID ANSWER or --batch FILE, not both")
-            raise typer.Exit(_batch(batch, report, force, tolerance, json, plain))
-        if report is not None:
-            raise RaysolveError("--report goes with --batch FILE")
+            budgets = (row_budget, budget)
+            outputs = (report, gradebook)
+            raise typer.Exit(
+                _batch(batch, outputs, force, tolerance, the_course, budgets, json, plain)
+            )
+        for name, value in (
+            ("--report", report),
+            ("--gradebook", gradebook),
+            ("--budget", budget),
+            ("--row-budget", row_budget),
+        ):
+            if value is not None:
+                raise RaysolveError(f"{name} goes with --batch FILE")
         if exercise_id is None or answer is None:
             raise RaysolveError(
                 "give the exercise's id and the answer, e.g. raysolve check plane-example "
                 "'(5/3, 0, -4/3), behind' (or --batch FILE)"
             )
-        raise typer.Exit(_single(exercise_id, answer, tolerance, json, plain))
+        raise typer.Exit(_single(exercise_id, answer, tolerance, the_course, json, plain))
 
 
-def _single(exercise_id: str, answer: str, tolerance: float | None, as_json: bool, plain: bool):
+def _course(path: Path | None):
+    from ..check.settings import NO_COURSE, load_course
+
+    return NO_COURSE if path is None else load_course(path)
+
+
+def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, plain: bool):
     from ..check import check_exercise, verdict_json
     from ..check.jsonout import error_json
     from ..render.verdict import VerdictView
 
     try:
         with time_limit(what="answer"):
-            verdict = check_exercise(exercise_id, answer, tolerance)
+            verdict = check_exercise(exercise_id, answer, tolerance, course=course)
     except RaysolveError as err:
         if as_json:
             print_json(error_json(answer, str(err), exercise_id))
@@ -116,29 +167,57 @@ def _single(exercise_id: str, answer: str, tolerance: float | None, as_json: boo
     return 0 if verdict.correct else 1
 
 
-def _batch(path: Path, report: Path | None, force: bool, tolerance, as_json: bool, plain: bool):
-    from ..check.batch import report_csv, report_json, report_object, run_batch
+def _batch(
+    path: Path, outputs, force: bool, tolerance, course, budgets, as_json: bool, plain: bool
+) -> int:
+    from ..check.batch import (
+        BATCH_SECONDS,
+        gradebook_csv,
+        report_csv,
+        report_json,
+        report_object,
+        run_batch,
+    )
     from ..render.verdict import BatchView
 
-    if report is not None:
-        if report.suffix.lower() not in (".csv", ".json"):
-            raise RaysolveError(f"the report must be a .csv or .json file, not {report.name}")
-        refuse_existing(report, force=force)
+    report, gradebook = outputs
+    row_budget, budget = budgets
+    for seconds, name in ((row_budget, "--row-budget"), (budget, "--budget")):
+        if seconds is not None and not seconds >= 0:
+            raise RaysolveError(f"{name} must be a number of seconds, 0 or more, not {seconds}")
+    if report is not None and report.suffix.lower() not in (".csv", ".json"):
+        raise RaysolveError(f"the report must be a .csv or .json file, not {report.name}")
+    if gradebook is not None and gradebook.suffix.lower() != ".csv":
+        raise RaysolveError(f"the gradebook must be a .csv file, not {gradebook.name}")
+    if report is not None and gradebook is not None and report.resolve() == gradebook.resolve():
+        raise RaysolveError("--report and --gradebook must name different files")
+    refuse_existing(report, gradebook, force=force)
     try:
-        text = path.read_text(encoding="utf-8-sig")
+        data = path.read_bytes()
     except OSError as err:
         raise fail(f"cannot read {path}: {err.strerror or err}") from None
-    except UnicodeDecodeError:
-        raise fail(f"{path} is not a UTF-8 text file") from None
-    result = run_batch(text, tolerance)
+    result = run_batch(
+        data,
+        tolerance,
+        course=course,
+        row_seconds=row_budget,
+        batch_seconds=BATCH_SECONDS if budget is None else budget,
+    )
+    if result.encoding != "UTF-8":
+        err_console().print(
+            f"note: {path} is not UTF-8, so it was read as {result.encoding}", markup=False
+        )
     if report is not None:
-        data = report_json(result) if report.suffix.lower() == ".json" else report_csv(result)
-        write_atomic(report, data, force=force)
+        text = report_json(result) if report.suffix.lower() == ".json" else report_csv(result)
+        write_atomic(report, text, force=force)
+    if gradebook is not None:
+        write_atomic(gradebook, gradebook_csv(result), force=force)
     if as_json:
         print_json(report_object(result))
     else:
         out = console(plain)
         out.print(BatchView(result, plain))
-        if report is not None:
-            out.print(f"Report written to {report}", markup=False)
+        for written, what in ((report, "Report"), (gradebook, "Gradebook")):
+            if written is not None:
+                out.print(f"{what} written to {written}", markup=False)
     return result.exit_code

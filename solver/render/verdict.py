@@ -3,7 +3,7 @@ prints."""
 
 from __future__ import annotations
 
-from rich import box
+from rich.box import SIMPLE_HEAVY, Box
 from rich.console import Console, ConsoleOptions, RenderResult
 from rich.padding import Padding
 from rich.table import Table
@@ -15,7 +15,7 @@ from ..check.verdict import Verdict
 from ..words import ascii_text
 
 _STYLE = {"right": "bold green", "partly": "bold yellow", "wrong": "bold red"}
-_MARK = {True: ("✓", "ok"), False: ("✗", "x")}
+_MARK = {True: ("✓", "ok"), False: ("✗", "x"), "follow-through": ("✓ ft", "ok ft")}
 
 
 class VerdictView:
@@ -40,7 +40,8 @@ class VerdictView:
         table = Table("part", "given", "expected", "", box=None, padding=(0, 2, 0, 2))
         for p in self.verdict.parts:
             expected = "" if p.expected is None else _shown(p.expected, show, self.style)
-            mark = _MARK[p.correct][1 if self.plain else 0]
+            key = "follow-through" if p.how == "follow-through" else p.correct
+            mark = _MARK[key][1 if self.plain else 0]
             given = p.given or ("-" if self.plain else "—")
             shown = ascii_text(given) if self.plain else given
             table.add_row(p.name, Text(shown), Text(expected), mark)  # Text: no markup
@@ -66,6 +67,23 @@ def _shown(value, show, style: str) -> str:
     return show(value)
 
 
+#: SIMPLE_HEAVY in ASCII: a rule under the header and no vertical lines, so that the longest
+#: exercise id and the longest code both fit in 80 columns and neither is ever cut
+_ASCII_SIMPLE = Box("    \n    \n -- \n    \n    \n -- \n    \n    \n", ascii=True)
+
+
+def _table(*headers: str, title: str, style: Box) -> Table:
+    """A batch table: a rule under the header, columns two spaces apart, no outer edge."""
+    return Table(
+        *headers,
+        title=title,
+        box=style,
+        show_edge=False,
+        pad_edge=False,
+        collapse_padding=True,
+    )
+
+
 #: the most rows a batch's terminal tables show; the report (--report) has every row
 MAX_SHOWN = 200
 
@@ -88,7 +106,7 @@ class BatchView:
         self.batch = batch
         self.summary = summary(batch)
         self.plain = plain
-        self._box = box.ASCII if plain else box.HEAVY_HEAD
+        self._box = _ASCII_SIMPLE if plain else SIMPLE_HEAVY
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         s = self.summary
@@ -97,33 +115,53 @@ class BatchView:
         yield self._groups("exercise", s["exercises"])
         yield Text("")
         yield self._mistakes()
-        bad = [r for r in self.batch.rows if r.status in ("bad", "unreadable")]
+        bad = [r for r in self.batch.rows if not r.marked]
         if bad:
             yield Text("")
-            table = Table("line", "student", "exercise", "problem", title="Rows not marked")
-            table.box = self._box
+            table = _table(
+                "line",
+                "student",
+                "exercise",
+                "status",
+                "problem",
+                title="Rows not marked",
+                style=self._box,
+            )
+            _no_cut(table, 2, [r.exercise for r in bad[:MAX_SHOWN]])
             for r in bad[:MAX_SHOWN]:
-                table.add_row(str(r.line), Text(r.student), Text(r.exercise), Text(r.error or ""))
+                table.add_row(
+                    str(r.line), Text(r.student), Text(r.exercise), r.status, Text(r.error or "")
+                )
             table.caption = _more(len(bad), "rows not marked")
             yield table
         yield Text("")
+        over = f", {s['over_budget']} over budget" if s["over_budget"] else ""
         yield Text(
             f"{s['rows']} rows: {s['right']} right, {s['partly']} partly right, "
-            f"{s['wrong']} wrong, {s['unreadable']} unreadable, {s['bad']} bad; "
+            f"{s['wrong']} wrong, {s['not_read']} not read{over}, {s['bad']} bad; "
             f"mean score {s['mean_score']:.2f}",
             style="bold",
         )
 
     def _groups(self, what: str, groups: list[dict]) -> Table:
-        table = Table(what, "answers", "right", "score", "mean", "commonest mistake")
-        table.title = f"By {what}"
-        table.box = self._box
+        table = _table(
+            what,
+            "answers",
+            "right",
+            "score",
+            "mean",
+            "commonest mistake",
+            title=f"By {what}",
+            style=self._box,
+        )
+        _no_cut(table, 0, [g["name"] for g in groups[:MAX_SHOWN]] + [what])
+        _no_cut(table, 5, [g["top_mistake"] or "" for g in groups[:MAX_SHOWN]])
         for g in groups[:MAX_SHOWN]:
             table.add_row(
                 Text(g["name"]),  # a name such as '[/b]' is text, not markup
                 str(g["answers"]),
                 str(g["right"]),
-                f"{g['score']:g}",
+                f"{g['score']:.2f}",
                 f"{g['mean_score']:.2f}",
                 g["top_mistake"] or "",
             )
@@ -131,8 +169,16 @@ class BatchView:
         return table
 
     def _mistakes(self) -> Table:
-        table = Table("mistake", "answers", "share", title="Mistakes in the class")
-        table.box = self._box
+        table = _table(
+            "mistake", "answers", "share", title="Mistakes in the class", style=self._box
+        )
         for m in self.summary["mistakes"]:
             table.add_row(m["code"], str(m["count"]), f"{100 * m['share']:.0f}%")
         return table
+
+
+def _no_cut(table: Table, index: int, names: list[str]) -> None:
+    """A column of ids or names that is never cut short: as wide as its longest entry."""
+    column = table.columns[index]
+    column.no_wrap = True
+    column.min_width = max((len(n) for n in names), default=0)
