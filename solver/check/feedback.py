@@ -107,8 +107,9 @@ def sentences(verdict: Verdict, style: str = "unicode") -> list[str]:
     return list(dict.fromkeys(out))
 
 
-def rule_sentence(rules: Rules, style: str = "unicode") -> str:
-    """The number rule in force in a sentence: 'Rule for numbers (the default): …'."""
+def rule_sentence(rules: Rules, style: str = "unicode", section: str = "rules") -> str:
+    """The number rule in force in a sentence: 'Rule for numbers (the default): …' (or in the
+    words of another ``section`` that has the same keys, such as Moodle's)."""
     words = wording()["rules"]
     values: dict[str, Any] = {"source": words[f"source-{rules.source}"]}
     if rules.by_digits:
@@ -120,5 +121,5 @@ def rule_sentence(rules: Rules, style: str = "unicode") -> str:
         tol = rules.tolerance or 0.0
         values["tolerance"] = f"{tol:g}"
         values["percent"] = f"{tol * 100:g}%"
-    text = fill(words[rules.kind], values, shower(style))
+    text = fill(wording()[section][rules.kind], values, shower(style))
     return ascii_text(text) if style == "ascii" else text

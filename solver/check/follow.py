@@ -36,14 +36,16 @@ def point_from_t(m: Marked, ctx: Context, part: str, piece: Piece, t_piece: Piec
 
 
 def reflected_from(
-    m: Marked, ctx: Context, piece: Piece, normal: Vec3, light: Vec3, variant, **values
+    m: Marked, ctx: Context, piece: Piece, own: tuple[Vec3, Vec3], variant: str, **values
 ) -> bool:
-    """R is 2(n'·L')n' − L' for the answer's own n' or L' (or its own hit point's normal)."""
+    """R is 2(n'·L')n' − L' for ``own`` = (n', L'): the answer's own n or L (or the normal at
+    its own hit point), the other the engine's."""
     from .reflect import reflect_formula
 
-    if not _is_wrong(m, "reflected") or normal.is_zero():
+    n_own, l_own = own
+    if not _is_wrong(m, "reflected") or n_own.is_zero():
         return False
-    follow = reflect_formula(normal, light)
+    follow = reflect_formula(n_own, l_own)
     if point_how(piece, follow, ctx.rules) is None:
         return False
     credit(m, "reflected", variant, given=piece.text, follow=follow, **values)

@@ -83,7 +83,7 @@ def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, c
     if wrong_hit is not None:
         normal = normal_at(wrong_hit.value, ctx.solution.problem["sphere"].centre)  # type: ignore[arg-type]
         if normal is not None and reflected_from(
-            m, ctx, piece, normal, r.light, "reflected-hit", hit_given=wrong_hit.text
+            m, ctx, piece, (normal, r.light), "reflected-hit", hit_given=wrong_hit.text
         ):
             return True
     own_n, own_l = labelled.get("normal"), labelled.get("light")
@@ -94,8 +94,7 @@ def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, c
             m,
             ctx,
             piece,
-            own_n.value,
-            r.light,
+            (own_n.value, r.light),
             "reflected-normal",
             normal_given=own_n.text,
             normal=r.normal,
@@ -109,8 +108,7 @@ def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, c
             m,
             ctx,
             piece,
-            r.normal,
-            own_l.value,
+            (r.normal, own_l.value),
             "reflected-light",
             light_given=own_l.text,
             light=r.light,

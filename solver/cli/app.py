@@ -7,7 +7,7 @@ from typing import Annotated
 import typer
 
 from .. import __version__
-from . import bench, check, exercise, generate, practice, solve, trace
+from . import bench, check, exercise, export, generate, practice, solve, trace
 from .common import state
 
 app = typer.Typer(
@@ -46,6 +46,7 @@ generate.register(app)
 practice.register(app)
 trace.register(app)
 bench.register(app)
+export.register(app)
 
 
 def main() -> None:
