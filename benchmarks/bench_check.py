@@ -4,7 +4,8 @@ Not a test. Run ``python benchmarks/bench_check.py [N]``; it prints the measured
 
 * a class batch, answers drawn from the right forms and the known mistakes of every exercise
   (many students give the same answer, and a batch marks each distinct answer once);
-* N answers that are all different (decimals with random digits), so each is parsed and marked.
+* N answers that are all different (each holds digits no other has), so each is parsed and
+  marked: the target is at most 0.2 ms of CPU per distinct answer.
 """
 
 from __future__ import annotations
@@ -51,39 +52,55 @@ def class_csv(n: int, rng: random.Random) -> str:
 
 
 def distinct_csv(n: int, rng: random.Random) -> str:
-    """Every answer different: decimals near (and not near) the exact values."""
+    """n answers, every one different: each holds a number no other answer has (its digits are
+    drawn from the row's own number), near the exact values and far from them, right and wrong,
+    across every kind of question."""
     out = io.StringIO()
     w = csv.writer(out, lineterminator="\n")
     w.writerow(["student", "exercise", "answer"])
     for i in range(n):
-        k = rng.randrange(4)
+        u = f"{i:07d}"  # seven digits of its own: no two rows share them
+        k = i % 8
+        near = rng.choice((True, False))
         if k == 0:
-            x, z = 5 / 3 + rng.uniform(-0.01, 0.01), -4 / 3 + rng.uniform(-0.01, 0.01)
-            w.writerow([f"s{i}", "plane-example", f"({x:.{rng.randint(2, 6)}f}, 0, {z:.4f}), back"])
+            x = f"1.66{u}" if near else f"1.{u}"
+            w.writerow([f"s{i}", "plane-example", f"({x}, 0, -1.3333), back"])
         elif k == 1:
-            a = -2 + rng.uniform(-0.01, 0.01)
-            w.writerow([f"s{i}", "sphere-example", f"({a:.5f}, 1, 0), (-1, 2, 0)"])
+            w.writerow([f"s{i}", "sphere-example", f"(-2.00{u}, 1, 0), (-1, 2, 0)"])
         elif k == 2:
-            r = 0.4082 + rng.uniform(-0.001, 0.001)
-            w.writerow([f"s{i}", "reflect-example", f"({r:.5f}, -0.408, 0.816)"])
+            r = f"0.408{u}" if near else f"0.{u}"
+            w.writerow([f"s{i}", "reflect-example", f"({r}, -0.408, 0.816)"])
+        elif k == 3:
+            w.writerow([f"s{i}", "box-exercise", f"(5, 4.00{u}, 3), (2, 1, 0)"])
+        elif k == 4:
+            w.writerow(
+                [f"s{i}", "reflect-sphere-example-2", f"(-2, -2, 7), (-0.37{u}, -0.914, -0.141)"]
+            )
+        elif k == 5:
+            w.writerow([f"s{i}", "plane-exercise-1", f"x = 7.5, y = 12.{u}, z = 0, front"])
+        elif k == 6:
+            w.writerow([f"s{i}", "sphere-exercise-i", f"t = -0.5, t = 2.{u}"])
         else:
-            y = 4 + rng.uniform(-0.01, 0.01)
-            w.writerow([f"s{i}", "box-exercise", f"(5, {y:.5f}, 3), (2, 1, 0)"])
+            w.writerow([f"s{i}", "normal-example-2", f"(0, 3, 4), (0, 0.6{u}, 0.8)"])
     return out.getvalue()
 
 
 def measure(label: str, text: str) -> None:
-    start = time.perf_counter()
+    """Mark a batch; print wall-clock and CPU time (CPU does not count other programs' load)."""
+    start, cpu = time.perf_counter(), time.process_time()
     batch = run_batch(text)
-    marked = time.perf_counter()
+    marked, marked_cpu = time.perf_counter(), time.process_time()
     report_csv(batch)
     s = summary(batch)
-    done = time.perf_counter()
+    done, done_cpu = time.perf_counter(), time.process_time()
     n = len(batch.rows)
+    distinct = len({(r.exercise, r.answer) for r in batch.rows})
     print(
-        f"{label}: {n} answers, {s['right']} right, {s['checked'] - s['right']} not; "
-        f"marking {marked - start:.2f} s ({1e6 * (marked - start) / n:.0f} µs/answer), "
-        f"report + summary {done - marked:.2f} s, total {done - start:.2f} s"
+        f"{label}: {n} answers ({distinct} distinct), {s['right']} right, "
+        f"{s['checked'] - s['right']} not, {s['not_read']} not read; marking {marked - start:.2f} s "
+        f"wall, {marked_cpu - cpu:.2f} s CPU = {1e3 * (marked_cpu - cpu) / distinct:.3f} ms CPU "
+        f"per distinct answer; report + summary {done_cpu - marked_cpu:.2f} s CPU, "
+        f"total {done - start:.2f} s wall"
     )
 
 

@@ -9,6 +9,7 @@ event's ``ahead``), never decided here.
 from __future__ import annotations
 
 from decimal import Decimal
+from functools import lru_cache
 
 from ..core.exact import sign
 from ..core.vector import AXES
@@ -38,14 +39,24 @@ def mark_box(answer: Answer, ctx: Context) -> list[Marked]:
 def face_crossing(piece: Piece, ctx: Context):
     """(face, point) when the piece is where the ray crosses the plane of a face, off the box."""
     ray, box = ctx.solution.problem["ray"], ctx.solution.problem["box"]
+    for face, point in _outside_crossings(ray, box):
+        if point_how(piece, point, ctx.rules) is not None:
+            return face, point
+    return None
+
+
+@lru_cache(maxsize=1024)
+def _outside_crossings(ray, box) -> tuple:
+    """Where the ray's line crosses the plane of each face outside the box (once per problem)."""
+    out = []
     for axis, value in box.faces():
         v = ray.direction[axis]
         if sign(v) == 0:
             continue
         point = ray.at((value - ray.origin[axis]) / v)
-        if point_how(piece, point, ctx.rules) is not None and not box.contains(point):
-            return Eq((Sym(AXES[axis]), value)), point
-    return None
+        if not box.contains(point):
+            out.append((Eq((Sym(AXES[axis]), value)), point))
+    return tuple(out)
 
 
 def on_surface(piece: Piece, ctx: Context, tight: bool = False) -> bool:

@@ -80,6 +80,7 @@ def check_solution(
         rules=rules,
         exercise=exercise,
         readings=readings,
+        marks=best_score,
     )
     teacher = _teacher(verdict, settings)
     if teacher:

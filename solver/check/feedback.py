@@ -72,6 +72,19 @@ def expected_text(verdict: Verdict, style: str = "unicode") -> str:
 
 
 def _expected(items, style: str) -> str:
+    key = tuple((name, tuple(v) if isinstance(v, list) else v) for name, v in items)
+    try:
+        return _expected_cached(key, style)
+    except TypeError:  # an unhashable value
+        return _expected_text(key, style)
+
+
+@lru_cache(maxsize=4096)
+def _expected_cached(items, style: str) -> str:
+    return _expected_text(items, style)
+
+
+def _expected_text(items, style: str) -> str:
     out = []
     for name, value in items:
         if name in ("side", "status"):
@@ -107,6 +120,7 @@ def sentences(verdict: Verdict, style: str = "unicode") -> list[str]:
     return list(dict.fromkeys(out))
 
 
+@lru_cache(maxsize=256)
 def rule_sentence(rules: Rules, style: str = "unicode", section: str = "rules") -> str:
     """The number rule in force in a sentence: 'Rule for numbers (the default): …' (or in the
     words of another ``section`` that has the same keys, such as Moodle's)."""

@@ -14,12 +14,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import ParseError
-from ..parse import Parser, Token
+from ..parse import KEYWORDS, Parser, Token
 from ..words import wording
 from .numbers import Written, written
 from .vocabulary import (
@@ -92,7 +93,7 @@ def parse_answer(text: str, hint_text: str | None = None) -> Answer:
         raise ParseError("the answer gives only a reason: give the answer itself too", text, 0, how)
     variants = _plus_minus(cleaned)
     if variants is None:
-        pieces = _pieces(cleaned, how)
+        pieces = _pieces_by_part(cleaned, how)
     else:
         pieces = _merge(_pieces(variants[0], how), _pieces(variants[1], how), text, how)
     pieces = _bare_points(_coordinates(pieces, text, how), text)
@@ -165,11 +166,99 @@ def _source(piece: Piece, text: str) -> Piece:
     return piece if shown == piece.text else replace(piece, text=shown)
 
 
+# ----- the pieces, read part by part (each part's reading cached by its text) --------------------
+#
+# A class gives the same parts again and again — "(2, 1, 0)", "behind", "0" — inside answers that
+# differ, so each part between top-level commas (and each component of a plain (a, b, c)) is read
+# once by the same parser and kept. Reading part by part gives the pieces reading the whole text
+# gives: a run of words, a label and a value never cross a top-level comma. Where it could differ
+# (a comma that may be a decimal comma, a part that does not read) the whole text is read instead,
+# so every error is the whole text's own, with its column.
+
+
+def _pieces_by_part(text: str, how: str) -> list[Piece]:
+    parts = _top_commas(text)
+    if parts is None:
+        return _pieces(text, how)
+    out: list[Piece] = []
+    try:
+        for start, end in parts:
+            if text[start:end].strip():
+                out.extend(_shifted(p, start) for p in _part(text[start:end], how))
+    except ParseError:
+        return _pieces(text, how)  # the whole text's own error, at its own column
+    return out
+
+
+def _top_commas(text: str) -> list[tuple[int, int]] | None:
+    """The parts between top-level ',' and ';', or None when a comma touches a digit on each
+    side (16,5 may be a decimal comma: the whole text is read, to say so)."""
+    out, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+        elif ch in ",;" and depth == 0:
+            if (
+                ch == ","
+                and 0 < i < len(text) - 1
+                and text[i - 1].isdigit()
+                and text[i + 1].isdigit()
+            ):
+                return None
+            out.append((start, i))
+            start = i + 1
+    out.append((start, len(text)))
+    return out
+
+
+def _shifted(piece: Piece, by: int) -> Piece:
+    if not by:
+        return piece
+    p = piece
+    return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps)
+
+
+@lru_cache(maxsize=65536)
+def _part(text: str, how: str) -> tuple[Piece, ...]:
+    """The pieces of one part of an answer (columns from the part's start)."""
+    point = _plain_point(text, how)
+    return (point,) if point is not None else tuple(_pieces(text, how))
+
+
+def _plain_point(text: str, how: str) -> Piece | None:
+    """``(a, b, c)`` with plain numbers for a, b and c, from each component's own reading; None
+    for any other part (it is read whole)."""
+    stripped = text.strip()
+    if not (stripped.startswith("(") and stripped.endswith(")")):
+        return None
+    inner = stripped[1:-1]
+    if any(c in inner for c in "()[]{};") or inner.count(",") != 2:
+        return None
+    lead = text.index("(") + 1
+    comps, at = [], lead
+    for chunk in inner.split(","):
+        found = _part(chunk, how) if chunk.strip() else ()
+        if len(found) != 1 or found[0].kind != "number" or found[0].label is not None:
+            return None
+        comps.append(_shifted(found[0], at))
+        at += len(chunk) + 1
+    start = text.index("(")
+    value = Vec3(*(p.value for p in comps))
+    return Piece("point", value, stripped, start, None, tuple(p.comps[0] for p in comps))
+
+
 # ----- the pieces --------------------------------------------------------------------------------
 
 
+#: every word that ends an expression in an answer (the problem grammar's keywords and ours)
+_ENDS = frozenset(KEYWORDS | {w.lower() for w in WORDS})
+
+
 def _pieces(text: str, how: str) -> list[Piece]:
-    p = Parser(text, (), words=WORDS, what="an answer", hint=how)
+    p = Parser(text, (), what="an answer", hint=how)
+    p.words = _ENDS  # the same set as words=WORDS gives, built once rather than per answer
     pieces: list[Piece] = []
     run: list[Token] = []
     while not p.at_end():
@@ -336,8 +425,9 @@ def _coordinates(pieces: list[Piece], text: str, how: str) -> list[Piece]:
         ordered = [run[a] for a in COORDINATES]
         span = sorted(run.values(), key=lambda p: p.column)
         point = _point(ordered, text, None)
-        source = text[span[0].column : span[-1].column + len(span[-1].text)]
-        out.append(replace(point, text=source, column=span[0].column))
+        start = max(text.rfind(span[0].label, 0, span[0].column), 0)  # type: ignore[arg-type]
+        source = text[start : span[-1].column + len(span[-1].text)]
+        out.append(replace(point, text=source, column=start))
     return out
 
 

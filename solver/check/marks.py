@@ -13,7 +13,7 @@ import sympy as sp
 from ..core.results import Solution
 from ..core.vector import Vec3
 from .grammar import Answer, Piece
-from .numbers import ZERO_TOL, Written, agree, approx, same
+from .numbers import ZERO_TOL, Written, agree, approx, same, value_of
 from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
 
@@ -65,6 +65,7 @@ class Marked:
     parts: list[Part] = field(default_factory=list)
     diagnoses: list[Diagnosis] = field(default_factory=list)
     remarks: list[Remark] = field(default_factory=list)
+    score: sp.Rational = sp.Integer(0)  # set by scoring.finish
 
     def part(
         self, name: str, expected: Any, piece: Piece | None, how: str | None, asked: bool = True
@@ -149,12 +150,12 @@ def on_ray(piece: Piece, ctx: Context) -> bool:
     ray = ctx.solution.problem.get("ray")
     if ray is None or piece.kind != "point":
         return True
-    q: Vec3 = piece.value  # type: ignore[assignment]
-    t_star = (q - ray.origin).dot(ray.direction) / ray.direction.norm2()
-    foot = ray.at(t_star)
-    for w, e in zip(piece.comps, foot, strict=True):
-        off = abs(approx(w.value) - approx(e))
-        if off > slack(w, ctx.rules) + Decimal("1e-30"):
+    g = [value_of(w) for w in piece.comps]
+    o = [approx(c) for c in ray.origin]
+    v = [approx(c) for c in ray.direction]
+    t_star = sum((a - b) * c for a, b, c in zip(g, o, v, strict=True)) / sum(c * c for c in v)
+    for w, gi, oi, vi in zip(piece.comps, g, o, v, strict=True):
+        if abs(gi - (oi + t_star * vi)) > slack(w, ctx.rules) + Decimal("1e-30"):
             return False
     return True
 

@@ -38,7 +38,7 @@ _CTX = Context(prec=60)
 _NUMBER = re.compile(r"(\d*)(?:[.\u00b7\u22c5\u2219](\d*))?(?:[eE]([+\-\u2212]?)(\d+))?\Z")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=True)
 class Written:
     """A number as the student wrote it: its exact ``value`` and, for a literal, its digits.
 
@@ -53,6 +53,14 @@ class Written:
     figures: int = 0
     place: Decimal | None = None
     decimal: Decimal | None = None
+
+    def __hash__(self) -> int:
+        # Hashed on every comparison (the comparisons are cached): its text and kind decide it.
+        cached = self.__dict__.get("_hash")
+        if cached is None:
+            cached = hash((self.text, self.literal, self.value if self.literal is None else 0))
+            object.__setattr__(self, "_hash", cached)
+        return cached
 
     @property
     def places(self) -> int:
@@ -116,8 +124,24 @@ def is_exactly(w: Written, exact: sp.Expr) -> bool:
     """Whether the number written is exactly ``exact`` (a literal never equals a surd)."""
     if w.decimal is None:
         return same(w.value, exact)
-    f = _fraction(exact)
-    return f is not None and Fraction(w.decimal) == f
+    return _terminates(exact) and approx(exact) == w.decimal
+
+
+@lru_cache(maxsize=65536)
+def _terminates(value: sp.Expr) -> bool:
+    """Whether ``value`` is a decimal short enough for :func:`approx` (60 digits) to hold it
+    exactly: only such a value can equal a literal (which has at most 40 digits)."""
+    if not value.is_Rational:
+        return False
+    q = int(value.q)
+    twos = fives = 0
+    while q % 2 == 0:
+        q //= 2
+        twos += 1
+    while q % 5 == 0:
+        q //= 5
+        fives += 1
+    return q == 1 and len(str(abs(int(value.p)))) + max(twos, fives) <= 55  # approx is exact
 
 
 @lru_cache(maxsize=65536)
@@ -163,6 +187,7 @@ def enough(w: Written, rules: Rules) -> bool:
     return w.figures >= rules.at_least
 
 
+@lru_cache(maxsize=65536)
 def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
     """How ``w`` is the exact value: 'exact', 'digits' (rounded), 'truncated' (cut short),
     'zero' (near zero) or 'tolerance'; None when it is not."""
@@ -189,6 +214,14 @@ def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
 
 
 def near_miss(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> dict | None:
+    """Why a number that is not the value is nearly it (a dict the caller may change), or None
+    when it is simply wrong: see :func:`_near_miss`."""
+    found = _near_miss(w, exact, rules)
+    return None if found is None else dict(found)
+
+
+@lru_cache(maxsize=65536)
+def _near_miss(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
     """Why a number that is not the value is nearly it, or None when it is simply wrong.
 
     ``why`` is 'few' (right to the digit written, but too few figures or places), 'truncated'

@@ -4,12 +4,10 @@ from __future__ import annotations
 
 from decimal import Decimal
 
-import sympy as sp
-
 from .diagnose import wrong_point
 from .follow import point_from_t
 from .grammar import Answer, Piece
-from .marks import Context, Marked, near_zero, number_how, pieces_for, point_how, slack
+from .marks import Context, Marked, approx, near_zero, number_how, pieces_for, point_how, slack
 from .nearly import early, rounded
 
 
@@ -28,7 +26,7 @@ def _on_plane(piece: Piece, ctx: Context, tight: bool = False) -> bool:
     plane = ctx.solution.problem["plane"]
     bound = sum(
         (
-            abs(Decimal(str(sp.N(n, 30)))) * slack(w, ctx.rules, tight)
+            abs(approx(n)) * slack(w, ctx.rules, tight)
             for n, w in zip(plane.normal, piece.comps, strict=True)
         ),
         Decimal(0),

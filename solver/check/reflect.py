@@ -138,14 +138,29 @@ def _raw_normal(ctx: Context) -> Vec3:
     return s.problem["normal"]
 
 
-def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr], ...]:
-    """The wrong lengths a normal is divided by: ‖v‖ (the notes' slip), r² or ‖n‖²."""
+def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr, Vec3, Vec3], ...]:
+    """The wrong lengths a normal is divided by — ‖v‖ (the notes' slip), r² or ‖n‖² — each with
+    the normal so divided and the R it gives."""
     s = ctx.solution
-    raw = _raw_normal(ctx)
+    v = _incoming(ctx) if s.kind == "reflect-sphere" else None
+    return _wrong_divisors(_raw_normal(ctx), v, s.result.light)
+
+
+@lru_cache(maxsize=1024)
+def _wrong_divisors(raw: Vec3, v: Vec3 | None, light: Vec3):
     out = [("squared", simplest(raw.norm2()))]
-    if s.kind == "reflect-sphere":
-        out.insert(0, ("v", sp.sqrt(simplest(_incoming(ctx).norm2()))))
-    return tuple((name, d) for name, d in out if sign(d - raw.norm()) != 0 and sign(d) != 0)
+    if v is not None:
+        out.insert(0, ("v", sp.sqrt(simplest(v.norm2()))))
+    return tuple(
+        (name, d, raw / d, reflect_formula(raw / d, light))
+        for name, d in out
+        if sign(d - raw.norm()) != 0 and sign(d) != 0
+    )
+
+
+@lru_cache(maxsize=1024)
+def _n_dot_l(normal: Vec3, light: Vec3) -> sp.Expr:
+    return simplest(normal.dot(light))
 
 
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
@@ -156,7 +171,7 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     if point_how(piece, -big_r, rules):
         m.add("reflected-sign", "reflected", **values)
         return
-    n_l = simplest(r.normal.dot(light))
+    n_l = _n_dot_l(r.normal, light)
     wrong_dot = reflect_formula(r.normal, light, -1)  # −2(n·L)n − L: the sign of n·L dropped
     if sign(n_l) != 0 and any(point_how(piece, d, rules) for d in (wrong_dot, -wrong_dot)):
         m.add("reflected-sign", "reflected", "n-dot-l", n_dot_l=n_l, **values)
@@ -173,9 +188,8 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     ):
         m.add("normal-not-unit", "reflected", normal=raw, unit=r.normal, **values)
         return
-    for name, divisor in _divisors(ctx):
-        if point_how(piece, reflect_formula(raw / divisor, light), rules):
-            wrong = raw / divisor
+    for name, divisor, wrong, wrong_r in _divisors(ctx):
+        if point_how(piece, wrong_r, rules):
             m.add(
                 "wrong-divisor",
                 "reflected",
@@ -233,7 +247,7 @@ def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     s, r = ctx.solution, ctx.solution.result
     sphere = s.problem["sphere"]
     for h in (h for h in roots_of(ctx) if h.ahead and h.point != r.hit.point):
-        far_r = reflect_formula((h.point - sphere.centre) / sphere.radius, r.light)
+        far_r = _reflected_at(h.point, sphere, r.light)
         if point_how(piece, far_r, ctx.rules):
             m.add(
                 "far-root",
@@ -250,6 +264,12 @@ def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     return False
 
 
+@lru_cache(maxsize=1024)
+def _reflected_at(point: Vec3, sphere, light: Vec3) -> Vec3:
+    """R as reflected at another point of the sphere (its unit normal (P − C)/r)."""
+    return reflect_formula((point - sphere.centre) / sphere.radius, light)
+
+
 def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only: bool) -> None:
     rules = ctx.rules
     how = point_how(piece, unit, rules) or (
@@ -259,10 +279,8 @@ def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only
     if m.part("normal", unit, piece, how, asked=ctx.asks("normal")):
         return
     raw = _raw_normal(ctx)
-    for name, divisor in _divisors(ctx):
-        if point_how(piece, raw / divisor, rules) or (
-            not outward_only and point_how(piece, -raw / divisor, rules)
-        ):
+    for name, divisor, wrong, _ in _divisors(ctx):
+        if point_how(piece, wrong, rules) or (not outward_only and point_how(piece, -wrong, rules)):
             m.add(
                 "wrong-divisor",
                 "normal",

@@ -48,6 +48,15 @@ class Rules:
     truncation: bool = True
     source: str = "default"
 
+    def __hash__(self) -> int:
+        cached = self.__dict__.get("_hash")
+        if cached is None:
+            cached = hash(
+                (self.relative, self.absolute, self.digits, self.at_least, self.truncation)
+            )
+            object.__setattr__(self, "_hash", cached)
+        return cached
+
     @property
     def kind(self) -> str:
         """'figures', 'places', 'relative' or 'absolute'."""

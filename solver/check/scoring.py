@@ -16,11 +16,12 @@ side ½: t is not asked), and a wrong t beside the right point and side gives 2/
 
 from __future__ import annotations
 
-from dataclasses import replace
+from functools import lru_cache
 
 import sympy as sp
 
 from .marks import Context, Marked
+from .verdict import Part
 
 ZERO = sp.Integer(0)
 
@@ -34,32 +35,46 @@ def key(name: str, kind: str) -> str:
 
 def finish(m: Marked, ctx: Context) -> None:
     """Give every part of ``m`` its weight by the rule above."""
-    kind = ctx.solution.kind
-    asked = [p for p in m.parts if p.asked]
+    shape = tuple((p.name, p.asked, p.credit) for p in m.parts)
+    given = tuple(sorted(ctx.weights.items()))
+    weights, m.score = _weights(ctx.solution.kind, shape, given)
+    m.parts = [
+        Part(p.name, p.expected, p.given, p.correct, p.how, w, p.asked)
+        for p, w in zip(m.parts, weights, strict=True)
+    ]
+
+
+@lru_cache(maxsize=4096)
+def _weights(kind: str, shape: tuple, given: tuple) -> tuple[tuple[sp.Rational, ...], sp.Rational]:
+    """Each part's weight, from the parts' (name, asked, credit) and the teacher's weights, and
+    the score they give."""
+    weights = _shares(kind, shape, dict(given))
+    total = sum(weights, ZERO)
+    earned = sum((w for w, (_, _, credit) in zip(weights, shape, strict=True) if credit), ZERO)
+    return weights, (earned / total if total else ZERO)
+
+
+def _shares(kind: str, shape: tuple, table: dict) -> tuple[sp.Rational, ...]:
+    asked = [name for name, is_asked, _ in shape if is_asked]
     if not asked:
-        m.parts = [replace(p, weight=sp.Integer(1)) for p in m.parts]
-        return
+        return tuple(sp.Integer(1) for _ in shape)
     shares: dict[str, int] = {}
-    for p in asked:
-        shares[key(p.name, kind)] = shares.get(key(p.name, kind), 0) + 1
+    for name in asked:
+        shares[key(name, kind)] = shares.get(key(name, kind), 0) + 1
     raw = {
-        p.name: sp.Rational(ctx.weights.get(key(p.name, kind), 1)) / shares[key(p.name, kind)]
-        for p in asked
+        name: sp.Rational(table.get(key(name, kind), 1)) / shares[key(name, kind)] for name in asked
     }
     total = sum(raw.values(), ZERO)
     if total == 0:
         raw = {name: sp.Integer(1) for name in raw}
         total = sp.Integer(len(raw))
     average = sp.Integer(1) / len(asked)
-    out = []
-    for p in m.parts:
-        weight = raw[p.name] / total if p.asked else (ZERO if p.credit else average)
-        out.append(replace(p, weight=weight))
-    m.parts = out
+    return tuple(
+        raw[name] / total if is_asked else (ZERO if credit else average)
+        for name, is_asked, credit in shape
+    )
 
 
 def score(m: Marked) -> sp.Rational:
-    """The weight earned over the total (0 when nothing weighs)."""
-    total = sum((p.weight for p in m.parts), ZERO)
-    earned = sum((p.weight for p in m.parts if p.credit), ZERO)
-    return earned / total if total else ZERO
+    """The weight earned over the total (0 when nothing weighs), as :func:`finish` found it."""
+    return m.score

@@ -17,19 +17,33 @@ from .diagnose import coordinate, wrong_point
 from .follow import point_from_t
 from .grammar import Answer, Piece
 from .items import Item, items_of
-from .marks import Context, Marked, approx, near_zero, number_how, point_how, slack
+from .marks import Context, Marked, approx, near_zero, number_how, point_how, slack, value_of
 from .nearly import early, rounded
 
 LABELS = (None, "point", "entry", "exit")
 
 
+#: the roots of each mirror sphere's line, found once per solution (the solution kept alive,
+#: so its id is never reused while it is here)
+_ROOTS: dict[int, tuple[object, tuple[Hit, ...]]] = {}
+
+
 def roots_of(ctx: Context) -> tuple[Hit, ...]:
+    """Every root of the line and the sphere: the sphere's own result, or (off a mirror sphere,
+    whose result keeps only the hit) the sphere solved once for that solution."""
     from ..core.sphere import solve_sphere
 
     s = ctx.solution
     if s.kind == "sphere":
         return s.result.roots
-    return solve_sphere(s.problem["ray"], s.problem["sphere"]).result.roots
+    found = _ROOTS.get(id(s))
+    if found is not None and found[0] is s:
+        return found[1]
+    roots = solve_sphere(s.problem["ray"], s.problem["sphere"]).result.roots
+    if len(_ROOTS) >= 256:
+        _ROOTS.clear()
+    _ROOTS[id(s)] = (s, roots)
+    return roots
 
 
 def mark_sphere(answer: Answer, ctx: Context) -> list[Marked]:
@@ -43,9 +57,9 @@ def mark_sphere(answer: Answer, ctx: Context) -> list[Marked]:
 def on_sphere(piece: Piece, ctx: Context, tight: bool = False) -> bool:
     sphere = ctx.solution.problem["sphere"]
     bound = Decimal(0)
-    for w, g, c in zip(piece.comps, piece.value, sphere.centre, strict=True):  # type: ignore[arg-type]
+    for w, c in zip(piece.comps, sphere.centre, strict=True):
         u = slack(w, ctx.rules, tight)
-        bound += (2 * abs(approx(g - c)) + u) * u
+        bound += (2 * abs(value_of(w) - approx(c)) + u) * u
     return near_zero(piece, sphere.value_at, bound)
 
 

@@ -80,10 +80,13 @@ class Verdict:
     exercise: str | None = None
     readings: tuple[tuple[str | None, tuple[tuple[str, Any], ...]], ...] = ()
     teacher: tuple[str, ...] = ()
+    marks: sp.Rational | None = field(default=None, compare=False, repr=False)
 
     @cached_property
     def score(self) -> sp.Rational:
         """The credited parts' share of all the parts' weight (an extra part counts against)."""
+        if self.marks is not None:
+            return self.marks
         total = sum((p.weight for p in self.parts), sp.Integer(0))
         if total == 0:
             return sp.Integer(0)
