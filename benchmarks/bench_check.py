@@ -60,7 +60,7 @@ def distinct_csv(n: int, rng: random.Random) -> str:
     w.writerow(["student", "exercise", "answer"])
     for i in range(n):
         u = f"{i:07d}"  # seven digits of its own: no two rows share them
-        k = i % 8
+        k = i % 9
         near = rng.choice((True, False))
         if k == 0:
             x = f"1.66{u}" if near else f"1.{u}"
@@ -80,9 +80,21 @@ def distinct_csv(n: int, rng: random.Random) -> str:
             w.writerow([f"s{i}", "plane-exercise-1", f"x = 7.5, y = 12.{u}, z = 0, front"])
         elif k == 6:
             w.writerow([f"s{i}", "sphere-exercise-i", f"t = -0.5, t = 2.{u}"])
-        else:
+        elif k == 7:
             w.writerow([f"s{i}", "normal-example-2", f"(0, 3, 4), (0, 0.6{u}, 0.8)"])
+        else:  # right, written its own way: the spaces inside it spell i in base 4
+            gaps = [" " * int(d) for d in _base4(i, 7)]
+            text = "({}5/3{},{}0{},{}-4/3{}),{}behind".format(*gaps)
+            w.writerow([f"s{i}", "plane-example", text])
     return out.getvalue()
+
+
+def _base4(n: int, width: int) -> str:
+    digits = ""
+    for _ in range(width):
+        n, d = divmod(n, 4)
+        digits = str(d) + digits
+    return digits
 
 
 def measure(label: str, text: str) -> None:
@@ -97,8 +109,9 @@ def measure(label: str, text: str) -> None:
     distinct = len({(r.exercise, r.answer) for r in batch.rows})
     print(
         f"{label}: {n} answers ({distinct} distinct), {s['right']} right, "
-        f"{s['checked'] - s['right']} not, {s['not_read']} not read; marking {marked - start:.2f} s "
-        f"wall, {marked_cpu - cpu:.2f} s CPU = {1e3 * (marked_cpu - cpu) / distinct:.3f} ms CPU "
+        f"{s['checked'] - s['right']} not, {s['not_read']} not read; "
+        f"marking {marked - start:.2f} s wall, "
+        f"{marked_cpu - cpu:.2f} s CPU = {1e3 * (marked_cpu - cpu) / distinct:.3f} ms CPU "
         f"per distinct answer; report + summary {done_cpu - marked_cpu:.2f} s CPU, "
         f"total {done - start:.2f} s wall"
     )
