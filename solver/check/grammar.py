@@ -272,6 +272,9 @@ def _pieces(text: str, how: str) -> list[Piece]:
             label = _label(p)
             if label is not None:
                 pieces.extend(_flush(p, run))
+                if label in VECTOR_LABELS and _at_coordinate(p):  # R: x = …, y = …, z = …
+                    pieces.append(Piece("label", label, p.text[tok.pos : tok.end], tok.pos))
+                    continue
                 pieces.append(_value(p, label))
                 continue
             if tok.text.lower() in WORDS:
@@ -307,6 +310,11 @@ def _label(p: Parser) -> str | None:
                 p.advance()
             return name
     return None
+
+
+def _at_coordinate(p: Parser) -> bool:
+    """Whether the next tokens are ``x =`` (``y =``, ``z =``): a point by its coordinates."""
+    return p.peek().text.lower() in COORDINATES and p.peek(1).kind in ("=", ":")
 
 
 def _run_label(run: list[Token]) -> str | None:
@@ -401,6 +409,10 @@ def _coordinates(pieces: list[Piece], text: str, how: str) -> list[Piece]:
     i = 0
     while i < len(pieces):
         piece = pieces[i]
+        named = None
+        if piece.kind == "label" and i + 1 < len(pieces) and pieces[i + 1].label in COORDINATES:
+            named, i = piece, i + 1  # R: x = …: the point gets the label R
+            piece = pieces[i]
         if piece.label not in COORDINATES:
             out.append(piece)
             i += 1
@@ -424,7 +436,7 @@ def _coordinates(pieces: list[Piece], text: str, how: str) -> list[Piece]:
             )
         ordered = [run[a] for a in COORDINATES]
         span = sorted(run.values(), key=lambda p: p.column)
-        point = _point(ordered, text, None)
+        point = _point(ordered, text, named.value if named else None)  # type: ignore[arg-type]
         start = max(text.rfind(span[0].label, 0, span[0].column), 0)  # type: ignore[arg-type]
         source = text[start : span[-1].column + len(span[-1].text)]
         out.append(replace(point, text=source, column=start))
