@@ -14,7 +14,7 @@ from solver.errors import ParseError
 
 R = sp.Rational
 
-# ----- right answers in every common form ----------------------------------------------------------
+# ----- right answers in every common form ---------------------------------------------------
 
 FORMS = [
     ("plane-example", "5/3, 0, -4/3, behind"),  # no brackets
