@@ -205,7 +205,9 @@ def _batch(
     )
     if result.encoding != "UTF-8":
         err_console().print(
-            f"note: {path} is not UTF-8, so it was read as {result.encoding}", markup=False
+            f"note: {path} is not UTF-8, so it was read as {result.encoding}",
+            markup=False,
+            soft_wrap=True,
         )
     if report is not None:
         text = report_json(result) if report.suffix.lower() == ".json" else report_csv(result)
@@ -219,5 +221,5 @@ def _batch(
         out.print(BatchView(result, plain))
         for written, what in ((report, "Report"), (gradebook, "Gradebook")):
             if written is not None:
-                out.print(f"{what} written to {written}", markup=False)
+                out.print(f"{what} written to {written}", markup=False, soft_wrap=True)
     return result.exit_code
