@@ -338,7 +338,7 @@ def test_injection_through_batch_cells(empty_cwd):
     report = list(csv.DictReader(io.StringIO((empty_cwd / "report.csv").read_text("utf-8"))))
     assert len(report) == len(rows)
     statuses = [r["status"] for r in report]
-    assert statuses == ["unreadable"] * len(PAYLOADS) + ["bad"] * len(PAYLOADS)
+    assert statuses == ["not read"] * len(PAYLOADS) + ["bad"] * len(PAYLOADS)
     assert all(r["error"] for r in report)
     assert _no_files(empty_cwd) == ["answers.csv", "report.csv"]
 

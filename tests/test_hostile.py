@@ -131,17 +131,21 @@ def _write(path: Path, data: bytes) -> Path:
     return path
 
 
-def test_batch_in_the_wrong_encoding_is_refused(tmp_path, monkeypatch):
+def test_batch_in_another_encoding_is_read_and_named(tmp_path, monkeypatch):
+    """Spreadsheets write Windows-1252 or UTF-16: such a file is read, and says how (#16)."""
     monkeypatch.chdir(tmp_path)
     rows = 'student,exercise,answer\nbéa,plane-example,"(5/3, 0, -4/3), behind"\n'
-    for name, data in [
-        ("latin1.csv", rows.encode("latin-1")),
-        ("utf16.csv", rows.encode("utf-16")),
-        ("binary.csv", bytes(range(256)) * 4),
+    for name, data, used in [
+        ("latin1.csv", rows.encode("latin-1"), "Windows-1252 (cp1252)"),
+        ("utf16.csv", rows.encode("utf-16"), "UTF-16"),
     ]:
         _write(tmp_path / name, data)
-        result = invoke(["check", "--batch", name, "--report", "report.csv"])
-        assert_own_error(result, f"{name} is not a UTF-8 text file")
+        result = invoke(["check", "--batch", name])
+        assert result.exit_code == 0, result.output
+        assert f"note: {name} is not UTF-8, so it was read as {used}" in result.stderr
+    _write(tmp_path / "binary.csv", bytes(range(256)) * 4)
+    result = invoke(["check", "--batch", "binary.csv", "--report", "report.csv"])
+    assert_own_error(result, "the batch file needs a header row")
     assert not (tmp_path / "report.csv").exists()
 
 
@@ -171,7 +175,7 @@ def test_batch_with_embedded_nuls_marks_those_rows(tmp_path, monkeypatch):
     result = invoke(["check", "--batch", "nul.csv", "--report", "report.csv"])
     assert result.exit_code == 2  # a bad row (no such exercise)
     report = list(csv.DictReader(io.StringIO((tmp_path / "report.csv").read_text("utf-8"))))
-    assert [r["status"] for r in report] == ["unreadable", "bad", "right"]
+    assert [r["status"] for r in report] == ["not read", "bad", "right"]
     assert report[0]["error"] == (
         "a NUL character (a zero byte) at column 9; the text is not plain text: retype it"
     )

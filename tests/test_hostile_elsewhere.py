@@ -150,8 +150,8 @@ def test_one_slow_answer_in_a_batch_is_stopped_in_its_row(tmp_path, monkeypatch)
     invoke(["check", "--batch", "a.csv", "--report", "r.csv"])
     assert time.monotonic() - start < 3
     report = list(csv.DictReader(io.StringIO((tmp_path / "r.csv").read_text("utf-8"))))
-    assert [r["status"] for r in report] == ["unreadable", "partly"]
+    assert [r["status"] for r in report] == ["over budget", "wrong"]  # t alone is not asked
     assert report[0]["error"] == (
         "this answer took longer than 0.3 s, so raysolve stopped it; "
-        "use smaller numbers or simpler expressions"
+        "use smaller numbers or simpler expressions (raise it with --row-budget SECONDS)"
     )

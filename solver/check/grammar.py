@@ -177,7 +177,7 @@ def _source(piece: Piece, text: str) -> Piece:
 
 
 def _pieces_by_part(text: str, how: str) -> list[Piece]:
-    parts = _top_commas(text)
+    parts = _top_commas(text) if text.strip() else None  # an empty text: the parser says so
     if parts is None:
         return _pieces(text, how)
     out: list[Piece] = []
