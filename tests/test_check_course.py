@@ -163,3 +163,24 @@ def test_check_and_batch_read_the_course(course_file, tmp_path):
         app, ["check", "--batch", str(answers), "--course", str(course_file), "--json"]
     )
     assert json.loads(result.output)["rows"][0]["check"]["rule"]["at_least"] == 3
+
+
+def test_every_code_key_and_status_is_documented_for_teachers():
+    from pathlib import Path
+
+    from solver.check import CODES
+    from solver.check.rules import KEYS
+    from solver.check.settings import COURSE_KEYS, EXERCISE_KEYS, PARTS
+
+    page = (Path(__file__).parent.parent / "docs" / "checking.md").read_text(encoding="utf-8")
+    for code in CODES:
+        assert f"| `{code}` |" in page, code
+    for key in (*KEYS, *COURSE_KEYS, *EXERCISE_KEYS):
+        assert key in page, key
+    for parts in PARTS.values():
+        for part in parts:
+            assert f"`{part}`" in page, part
+    for status in ("right", "partly", "wrong", "not read", "over budget", "bad"):
+        assert f"`{status}`" in page, status
+    for option in ("--course", "--gradebook", "--budget", "--row-budget", "export moodle"):
+        assert option in page, option
