@@ -61,7 +61,7 @@ def check_solution(
     remarks = list(best.remarks)
     # An answer that scores the same under every reading does not say which one it used.
     tie = len(marked) > 1 and all(s == best_score for s in scores)
-    if len(marked) > 1 and best_score > 0 and not tie:
+    if len(marked) > 1 and best_score != 0 and not tie:
         remarks.append(Remark(f"reading-{best.reading}"))
     if tie and best_score == 0:  # wrong either way: say what the other reading expects too
         for other in (m for m in marked[1:] if m.expected != best.expected):

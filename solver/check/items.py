@@ -3,11 +3,10 @@ or, when the answer gives no point, each t value read as the point P(t) (``t = 3
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from functools import cached_property
 
 import sympy as sp
 
-from ..core.results import Hit
 from ..core.vector import Vec3
 from .grammar import Answer, Piece
 from .marks import dedupe, number_how, pieces_for, point_how
@@ -16,16 +15,20 @@ from .rules import Rules
 T_LABELS = (None, "t", "entry", "exit", "first")
 
 
-@dataclass(frozen=True)
 class Item:
-    """A point of the answer: a point piece, or a t value (``as_t`` is then P(t))."""
+    """A point of the answer: a point piece, or a t value (``as_t`` is then that t, and
+    ``point`` the point P(t), worked out only when it is needed)."""
 
-    piece: Piece
-    as_t: Hit | None = None
+    def __init__(self, piece: Piece, ray=None) -> None:
+        self.piece = piece
+        self.as_t: sp.Expr | None = piece.value if ray is not None else None  # type: ignore[assignment]
+        self._ray = ray
 
-    @property
+    @cached_property
     def point(self) -> Vec3:
-        return self.as_t.point if self.as_t is not None else self.piece.value  # type: ignore[return-value]
+        if self.as_t is None:
+            return self.piece.value  # type: ignore[return-value]
+        return self._ray.at(self.as_t)
 
     @property
     def label(self) -> str | None:
@@ -48,4 +51,4 @@ def items_of(answer: Answer, ray, labels: tuple[str | None, ...]) -> tuple[list[
     if points:
         return [Item(p) for p in points], numbers
     ordered = sorted(numbers, key=lambda p: float(p.value))  # type: ignore[arg-type]
-    return [Item(p, Hit(p.value, ray.at(p.value))) for p in ordered], []  # type: ignore[arg-type]
+    return [Item(p, ray) for p in ordered], []

@@ -158,6 +158,12 @@ def _wrong_divisors(raw: Vec3, v: Vec3 | None, light: Vec3):
     )
 
 
+@lru_cache(maxsize=4096)
+def _neg(v: Vec3) -> Vec3:
+    """−v, made once per vector (the same few are reversed for every answer)."""
+    return -v
+
+
 @lru_cache(maxsize=1024)
 def _n_dot_l(normal: Vec3, light: Vec3) -> sp.Expr:
     return simplest(normal.dot(light))
@@ -168,12 +174,12 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     r, rules, s = ctx.solution.result, ctx.rules, ctx.solution
     v, light, big_r = _incoming(ctx), r.light, r.reflected
     values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
-    if point_how(piece, -big_r, rules):
+    if point_how(piece, _neg(big_r), rules):
         m.add("reflected-sign", "reflected", **values)
         return
     n_l = _n_dot_l(r.normal, light)
     wrong_dot = reflect_formula(r.normal, light, -1)  # −2(n·L)n − L: the sign of n·L dropped
-    if sign(n_l) != 0 and any(point_how(piece, d, rules) for d in (wrong_dot, -wrong_dot)):
+    if sign(n_l) != 0 and any(point_how(piece, d, rules) for d in (wrong_dot, _neg(wrong_dot))):
         m.add("reflected-sign", "reflected", "n-dot-l", n_dot_l=n_l, **values)
         return
     for name, vec in (("v", v), ("L", light)):
@@ -184,7 +190,7 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
         return
     raw = _raw_normal(ctx)
     if raw.norm2() != 1 and any(
-        point_how(piece, reflect_formula(n, light), rules) for n in (raw, -raw)
+        point_how(piece, reflect_formula(n, light), rules) for n in (raw, _neg(raw))
     ):
         m.add("normal-not-unit", "reflected", normal=raw, unit=r.normal, **values)
         return
@@ -225,21 +231,31 @@ def _nearly(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) -> b
 def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
     """R worked out from n or L rounded too early (the answer is reproduced from it)."""
     r, rules = ctx.solution.result, ctx.rules
-    for what, vector in (("n", r.normal), ("L", r.light)):
-        for shown, short in short_vectors(vector):
-            n, light = (short, r.light) if what == "n" else (r.normal, short)
-            if point_how(piece, reflect_formula(n, light), rules) is not None:
-                m.add(
-                    "rounding",
-                    part,
-                    f"early-{what.lower()}",
-                    given=piece.text,
-                    short=shown,
-                    exact=vector,
-                    reflected=r.reflected,
-                )
-                return True
+    for what, shown, exact, early_r in _early_candidates(r.normal, r.light):
+        if point_how(piece, early_r, rules) is not None:
+            m.add(
+                "rounding",
+                part,
+                f"early-{what}",
+                given=piece.text,
+                short=shown,
+                exact=exact,
+                reflected=r.reflected,
+            )
+            return True
     return False
+
+
+@lru_cache(maxsize=1024)
+def _early_candidates(normal: Vec3, light: Vec3) -> tuple[tuple[str, str, Vec3, Vec3], ...]:
+    """R from n, or from L, rounded (or cut short) to 1–4 places: (which, n or L as rounded,
+    its exact value, the R it gives), once per problem."""
+    out = []
+    for what, vector in (("n", normal), ("l", light)):
+        for shown, short in short_vectors(vector):
+            n, l_ = (short, light) if what == "n" else (normal, short)
+            out.append((what, shown, vector, reflect_formula(n, l_)))
+    return tuple(out)
 
 
 def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
@@ -273,14 +289,16 @@ def _reflected_at(point: Vec3, sphere, light: Vec3) -> Vec3:
 def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only: bool) -> None:
     rules = ctx.rules
     how = point_how(piece, unit, rules) or (
-        None if outward_only else point_how(piece, -unit, rules)
+        None if outward_only else point_how(piece, _neg(unit), rules)
     )
     m.expected.append(("normal", unit))
     if m.part("normal", unit, piece, how, asked=ctx.asks("normal")):
         return
     raw = _raw_normal(ctx)
     for name, divisor, wrong, _ in _divisors(ctx):
-        if point_how(piece, wrong, rules) or (not outward_only and point_how(piece, -wrong, rules)):
+        if point_how(piece, wrong, rules) or (
+            not outward_only and point_how(piece, _neg(wrong), rules)
+        ):
             m.add(
                 "wrong-divisor",
                 "normal",

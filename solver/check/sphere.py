@@ -49,9 +49,10 @@ def roots_of(ctx: Context) -> tuple[Hit, ...]:
 def mark_sphere(answer: Answer, ctx: Context) -> list[Marked]:
     roots = roots_of(ctx)
     ahead = tuple(h for h in roots if h.ahead)
+    given = items_of(answer, ctx.ray, LABELS)  # read once, for either reading
     if len(ahead) == len(roots):
-        return [_points(answer, ctx, None, roots)]
-    return [_points(answer, ctx, "line", roots), _points(answer, ctx, "ray", ahead)]
+        return [_points(answer, ctx, None, roots, given)]
+    return [_points(answer, ctx, "line", roots, given), _points(answer, ctx, "ray", ahead, given)]
 
 
 def on_sphere(piece: Piece, ctx: Context, tight: bool = False) -> bool:
@@ -76,10 +77,12 @@ def _name(i: int, count: int) -> str:
     return f"point {i}" if count > 1 else "point"
 
 
-def _points(answer: Answer, ctx: Context, reading: str | None, want: tuple[Hit, ...]) -> Marked:
+def _points(
+    answer: Answer, ctx: Context, reading: str | None, want: tuple[Hit, ...], given
+) -> Marked:
     roots = roots_of(ctx)
     m = Marked(reading, [("points", [h.point for h in want])] if want else [("status", "miss")])
-    items, ts = items_of(answer, ctx.ray, LABELS)
+    items, ts = given
     words = answer.words()
     _first(answer, ctx, m, roots)
     if not items and m.parts:
@@ -204,7 +207,8 @@ def _claim(m: Marked, answer: Answer, code: str, **values) -> None:
 def _nearest(left: list[Item], hit: Hit) -> Item | None:
     def distance(item: Item) -> Decimal:
         return sum(
-            (abs(approx(a - b)) for a, b in zip(item.point, hit.point, strict=True)), Decimal(0)
+            (abs(approx(a) - approx(b)) for a, b in zip(item.point, hit.point, strict=True)),
+            Decimal(0),
         )
 
     return min(left, key=distance) if left else None

@@ -104,7 +104,7 @@ class Verdict:
     @property
     def status(self) -> str:
         """'right', 'partly' (some marks) or 'wrong': the headline, the batch row, the colour."""
-        return "right" if self.correct else "partly" if self.score > 0 else "wrong"
+        return "right" if self.correct else "partly" if self.score != 0 else "wrong"
 
     @property
     def codes(self) -> list[str]:
