@@ -224,3 +224,34 @@ def test_scores_follow_one_rule_across_kinds():
         "reflect-exercise", "n = (2/√5, 0, -1/√5), R = (1/10, -1/√2, 7/10)"
     )
     assert right_extra.correct and [str(p.weight) for p in right_extra.parts] == ["1", "0"]
+
+
+# ----- reading part by part gives what reading the whole text gives ------------------------------
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_NUMBERS = st.sampled_from(["0", "1", "-2", "5/3", "-4/3", "0.5", "−0·5", "1.667", "2e-3", "√2/2"])
+_PARTS = st.one_of(
+    _NUMBERS,
+    st.tuples(_NUMBERS, _NUMBERS, _NUMBERS).map(lambda c: "(" + ", ".join(c) + ")"),
+    st.sampled_from(["behind", "front", "t = 2/3", "enters (5, 4, 3)", "no intersection",
+                     "x = 1", "y = 2", "z = 3", "first (1, 2, 3)", "R = (1, 0, 0)", " ", ""]),
+)  # fmt: skip
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_PARTS, min_size=1, max_size=6), st.sampled_from([", ", ",", "; ", " ,  "]))
+def test_reading_by_parts_is_reading_the_whole(parts, comma):
+    from solver.check import grammar
+
+    text = comma.join(parts)
+    try:
+        whole = grammar._pieces(text, grammar.hint())
+    except ParseError:
+        whole = None
+    try:
+        by_part = grammar._pieces_by_part(text, grammar.hint())
+    except ParseError:
+        by_part = None
+    assert by_part == whole, text

@@ -20,7 +20,7 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import ParseError
-from ..parse import KEYWORDS, Parser, Token
+from ..parse import KEYWORDS, Parser, Token, tokenize
 from ..words import wording
 from .numbers import Written, written
 from .vocabulary import (
@@ -224,7 +224,28 @@ def _shifted(piece: Piece, by: int) -> Piece:
 def _part(text: str, how: str) -> tuple[Piece, ...]:
     """The pieces of one part of an answer (columns from the part's start)."""
     point = _plain_point(text, how)
-    return (point,) if point is not None else tuple(_pieces(text, how))
+    if point is not None:
+        return (point,)
+    number = _plain_number(text) if _NUMBER_ONLY.fullmatch(text) else None
+    return (number,) if number is not None else tuple(_pieces(text, how))
+
+
+#: what a part that is one number looks like, a cheap test before the tokenizer reads it
+_NUMBER_ONLY = re.compile(r"\s*[-+\u2212]?\s*[0-9][0-9.\u00b7]*(?:[eE][-+\u2212]?[0-9]+)?\s*")
+
+
+def _plain_number(text: str) -> Piece | None:
+    """A part that the tokenizer reads as one number (with its sign): the piece the grammar
+    would build from it, without the descent through the grammar's rules."""
+    tokens = tokenize(text)[:-1]
+    signs, num = tokens[:-1], tokens[-1] if tokens else None
+    if num is None or num.kind != "num" or any(t.kind != "op" or t.text not in "+-" for t in signs):
+        return None
+    value: sp.Expr = num.value  # type: ignore[assignment]
+    if sum(t.text == "-" for t in signs) % 2:
+        value = -value
+    source = text[tokens[0].pos : num.end]
+    return Piece("number", value, source, tokens[0].pos, None, (written(value, tokens),))
 
 
 def _plain_point(text: str, how: str) -> Piece | None:
