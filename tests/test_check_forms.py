@@ -243,15 +243,15 @@ _PARTS = st.one_of(
 @settings(max_examples=300, deadline=None)
 @given(st.lists(_PARTS, min_size=1, max_size=6), st.sampled_from([", ", ",", "; ", " ,  "]))
 def test_reading_by_parts_is_reading_the_whole(parts, comma):
-    from solver.check import grammar
+    from solver.check import byparts, grammar, reader
 
     text = comma.join(parts)
     try:
-        whole = grammar._pieces(text, grammar.hint())
+        whole = reader.read_pieces(text, grammar.hint())
     except ParseError:
         whole = None
     try:
-        by_part = grammar._pieces_by_part(text, grammar.hint())
+        by_part = byparts.pieces_by_part(text, grammar.hint())
     except ParseError:
         by_part = None
     assert by_part == whole, text

@@ -16,10 +16,10 @@ from ..core.vector import AXES
 from ..core.working import Eq, Sym
 from .diagnose import wrong_point
 from .follow import point_from_t
-from .grammar import Answer, Piece
 from .items import Item, items_of
 from .marks import Context, Marked, approx, number_how, pieces_for, point_how, slack
 from .nearly import early
+from .pieces import Answer, Piece
 
 LABELS = (None, "point", "entry", "exit", "first")
 

@@ -6,10 +6,10 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from ..core.vector import AXES, Vec3
-from .grammar import Piece
 from .marks import Context, Marked, on_ray
 from .nearly import rounded, sign_slip
 from .numbers import agree, near_miss
+from .pieces import Piece
 from .rules import Rules
 
 

@@ -10,8 +10,9 @@ from ..core.results import Solution
 from .box import mark_box
 from .grammar import Answer, hint, parse_answer
 from .marks import Context, Marked
+from .normal import mark_normal
 from .plane import mark_plane
-from .reflect import mark_normal, mark_reflect
+from .reflect import mark_reflect
 from .rules import Rules, relative_option
 from .scoring import finish, score
 from .settings import NO_COURSE, Course, Settings, settings_for

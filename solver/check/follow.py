@@ -14,8 +14,8 @@ import sympy as sp
 
 from ..core.exact import unit_vec
 from ..core.vector import Vec3
-from .grammar import Piece
 from .marks import Context, Marked, point_how
+from .pieces import Piece
 
 
 def credit(m: Marked, part: str, variant: str, **values) -> None:

@@ -8,8 +8,8 @@ from functools import cached_property
 import sympy as sp
 
 from ..core.vector import Vec3
-from .grammar import Answer, Piece
 from .marks import dedupe, number_how, pieces_for, point_how
+from .pieces import Answer, Piece
 from .rules import Rules
 
 T_LABELS = (None, "t", "entry", "exit", "first")

@@ -12,8 +12,8 @@ import sympy as sp
 
 from ..core.results import Solution
 from ..core.vector import Vec3
-from .grammar import Answer, Piece
 from .numbers import ZERO_TOL, Written, agree, approx, same, value_of
+from .pieces import Answer, Piece
 from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
 

@@ -19,9 +19,9 @@ import sympy as sp
 
 from ..core.entities import Ray
 from ..core.vector import AXES, Vec3
-from .grammar import Piece
 from .marks import Marked, point_how
 from .numbers import agree, approx, at_place, near_miss, same, suggestion
+from .pieces import Piece
 from .rules import Rules
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers

@@ -6,9 +6,9 @@ from decimal import Decimal
 
 from .diagnose import wrong_point
 from .follow import point_from_t
-from .grammar import Answer, Piece
 from .marks import Context, Marked, approx, near_zero, number_how, pieces_for, point_how, slack
 from .nearly import early, rounded
+from .pieces import Answer, Piece
 
 
 def mark_plane(answer: Answer, ctx: Context) -> list[Marked]:

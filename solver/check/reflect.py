@@ -9,11 +9,11 @@ import sympy as sp
 
 from ..core.exact import sign, simplest
 from ..core.vector import Vec3
-from .diagnose import IMPRECISE, coordinate, near_whys, nearly, nearly_right
-from .follow import normal_at, reflected_from, unit_from
-from .grammar import Answer, Piece
+from .diagnose import IMPRECISE, coordinate, near_whys, nearly
+from .follow import normal_at, reflected_from
 from .marks import Context, Marked, parallel, point_how, unit_length
-from .nearly import rounded, short_vectors
+from .nearly import short_vectors
+from .pieces import Answer, Piece
 from .sphere import diagnose_first, roots_of
 
 
@@ -213,12 +213,12 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
         if side < 0:
             m.add("reflected-sign", "reflected", **values)
         return
-    if _nearly(m, piece, big_r, "reflected", ctx):
+    if near_vector(m, piece, big_r, "reflected", ctx):
         return
     coordinate(m, piece, big_r, "reflected", rules)
 
 
-def _nearly(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) -> bool:
+def near_vector(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) -> bool:
     """Too few figures or cut short; else rounded too early (reproduced); else one digit out."""
     whys = near_whys(piece, target, ctx.rules)
     if whys is not None and whys <= IMPRECISE:
@@ -314,7 +314,7 @@ def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only
         m.add("not-unit", "normal", "normal", given=piece.text, unit=unit)
     elif side < 0 and outward_only:
         m.add("inward-normal", "normal", given=piece.text, normal=unit)
-    elif not _nearly(m, piece, unit, "normal", ctx):
+    elif not near_vector(m, piece, unit, "normal", ctx):
         coordinate(m, piece, unit, "normal", rules)
 
 
@@ -328,7 +328,7 @@ def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
         m.add("reflected-sign", "light", "light", given=piece.text, light=r.light)
     elif side > 0 and not unit_length(piece, rules):
         m.add("not-unit", "light", "light", given=piece.text, unit=r.light)
-    elif not _nearly(m, piece, r.light, "light", ctx):
+    elif not near_vector(m, piece, r.light, "light", ctx):
         coordinate(m, piece, r.light, "light", rules)
 
 
@@ -344,58 +344,3 @@ def _miss(answer: Answer) -> Marked:
         else:
             m.add("missing-part", "status", "miss")
     return m
-
-
-def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
-    """The normal P − C (any positive multiple is a normal) and, if given, the unit normal."""
-    r, rules = ctx.solution.result, ctx.rules
-    points = [p for p in answer.pieces if p.kind == "point"]
-    m = Marked(None, [("normal", r.normal), ("unit_normal", r.unit_normal)])
-    if not points:
-        m.part("normal", r.normal, None, None)
-        m.add("missing-part", "normal", "normal", expected=r.normal)
-        return [m]
-    first = points[0]
-    how = point_how(first, r.normal, rules) or point_how(first, r.unit_normal, rules)
-    if how is None and parallel(first, r.normal, rules) == 1:
-        how = "exact"
-        m.remarks.append(_multiple(first, r.normal))
-    if not m.part("normal", r.normal, first, how):
-        if parallel(first, r.normal, rules) == -1:
-            m.add("inward-normal", "normal", given=first.text, normal=r.normal)
-        elif not _nearly_normal(m, first, r, ctx):
-            coordinate(m, first, r.normal, "normal", rules)
-    second = points[1] if len(points) > 1 else None
-    if second is not None:
-        how = point_how(second, r.unit_normal, rules)
-        if not m.part("unit_normal", r.unit_normal, second, how, asked=ctx.asks("unit_normal")):
-            _wrong_unit(m, second, first, r, ctx)
-    return [m]
-
-
-def _nearly_normal(m: Marked, piece: Piece, r, ctx: Context) -> bool:
-    """A normal given as a rounded unit normal: judged against the unit normal's digits."""
-    if not nearly_right(piece, r.unit_normal, ctx.rules):
-        return False
-    rounded(m, piece, r.unit_normal, "normal", ctx.rules)
-    return True
-
-
-def _wrong_unit(m: Marked, second: Piece, first: Piece, r, ctx: Context) -> None:
-    rules = ctx.rules
-    normal = m.get("normal")
-    if normal is not None and not normal.correct and unit_from(m, ctx, second, first):
-        return
-    side = parallel(second, r.normal, rules)
-    if side > 0 and not unit_length(second, rules):
-        m.add("not-unit", "unit_normal", "normal", given=second.text, unit=r.unit_normal)
-    elif side < 0:
-        m.add("inward-normal", "unit_normal", given=second.text, normal=r.unit_normal)
-    elif not _nearly(m, second, r.unit_normal, "unit_normal", ctx):
-        coordinate(m, second, r.unit_normal, "unit_normal", rules)
-
-
-def _multiple(piece: Piece, normal: Vec3):
-    from .verdict import Remark
-
-    return Remark("accepted-multiple", {"given": piece.text, "normal": normal})

@@ -15,10 +15,10 @@ from ..core.exact import compare
 from ..core.results import Hit
 from .diagnose import coordinate, wrong_point
 from .follow import point_from_t
-from .grammar import Answer, Piece
 from .items import Item, items_of
 from .marks import Context, Marked, approx, near_zero, number_how, point_how, slack, value_of
 from .nearly import early, rounded
+from .pieces import Answer, Piece
 
 LABELS = (None, "point", "entry", "exit")
 

@@ -1,0 +1,117 @@
+"""Reading an answer part by part, each part's reading cached by its text.
+
+A class gives the same parts again and again — "(2, 1, 0)", "behind", "0" — inside answers that
+differ, so each part between top-level commas (and each component of a plain (a, b, c)) is read
+once by the same parser and kept. Reading part by part gives the pieces reading the whole text
+gives (``tests/test_check_forms.py`` checks it): a run of words, a label and a value never cross a
+top-level comma. Where it could differ (a comma that may be a decimal comma, a part that does not
+read) the whole text is read instead, so every error is the whole text's own, with its column.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+import sympy as sp
+
+from ..core.vector import Vec3
+from ..errors import ParseError
+from ..parse import tokenize
+from .numbers import written
+from .pieces import Piece
+from .reader import read_pieces
+
+
+def pieces_by_part(text: str, how: str) -> list[Piece]:
+    parts = _top_commas(text) if text.strip() else None  # an empty text: the parser says so
+    if parts is None:
+        return read_pieces(text, how)
+    out: list[Piece] = []
+    try:
+        for start, end in parts:
+            if text[start:end].strip():
+                out.extend(_shifted(p, start) for p in _part(text[start:end], how))
+    except ParseError:
+        return read_pieces(text, how)  # the whole text's own error, at its own column
+    return out
+
+
+def _top_commas(text: str) -> list[tuple[int, int]] | None:
+    """The parts between top-level ',' and ';', or None when a comma touches a digit on each
+    side (16,5 may be a decimal comma: the whole text is read, to say so)."""
+    out, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+        elif ch in ",;" and depth == 0:
+            if (
+                ch == ","
+                and 0 < i < len(text) - 1
+                and text[i - 1].isdigit()
+                and text[i + 1].isdigit()
+            ):
+                return None
+            out.append((start, i))
+            start = i + 1
+    out.append((start, len(text)))
+    return out
+
+
+def _shifted(piece: Piece, by: int) -> Piece:
+    if not by:
+        return piece
+    p = piece
+    return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps)
+
+
+@lru_cache(maxsize=65536)
+def _part(text: str, how: str) -> tuple[Piece, ...]:
+    """The pieces of one part of an answer (columns from the part's start)."""
+    point = _plain_point(text, how)
+    if point is not None:
+        return (point,)
+    number = _plain_number(text) if _NUMBER_ONLY.fullmatch(text) else None
+    return (number,) if number is not None else tuple(read_pieces(text, how))
+
+
+#: what a part that is one number looks like, a cheap test before the tokenizer reads it
+_NUMBER_ONLY = re.compile(r"\s*[-+\u2212]?\s*[0-9][0-9.\u00b7]*(?:[eE][-+\u2212]?[0-9]+)?\s*")
+
+
+def _plain_number(text: str) -> Piece | None:
+    """A part that the tokenizer reads as one number (with its sign): the piece the grammar
+    would build from it, without the descent through the grammar's rules."""
+    tokens = tokenize(text)[:-1]
+    signs, num = tokens[:-1], tokens[-1] if tokens else None
+    if num is None or num.kind != "num" or any(t.kind != "op" or t.text not in "+-" for t in signs):
+        return None
+    value: sp.Expr = num.value  # type: ignore[assignment]
+    if sum(t.text == "-" for t in signs) % 2:
+        value = -value
+    source = text[tokens[0].pos : num.end]
+    return Piece("number", value, source, tokens[0].pos, None, (written(value, tokens),))
+
+
+def _plain_point(text: str, how: str) -> Piece | None:
+    """``(a, b, c)`` with plain numbers for a, b and c, from each component's own reading; None
+    for any other part (it is read whole)."""
+    stripped = text.strip()
+    if not (stripped.startswith("(") and stripped.endswith(")")):
+        return None
+    inner = stripped[1:-1]
+    if any(c in inner for c in "()[]{};") or inner.count(",") != 2:
+        return None
+    lead = text.index("(") + 1
+    comps, at = [], lead
+    for chunk in inner.split(","):
+        found = _part(chunk, how) if chunk.strip() else ()
+        if len(found) != 1 or found[0].kind != "number" or found[0].label is not None:
+            return None
+        comps.append(_shifted(found[0], at))
+        at += len(chunk) + 1
+    start = text.index("(")
+    value = Vec3(*(p.value for p in comps))
+    return Piece("point", value, stripped, start, None, tuple(p.comps[0] for p in comps))

@@ -1,0 +1,44 @@
+"""The pieces of an answer: what the answer grammar (:mod:`solver.check.grammar`) reads a
+student's text into — points, numbers and words, each with the text it was written as."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..core.vector import Vec3
+from .numbers import Written
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One item of an answer: a ``point`` (Vec3), a ``number`` or a ``word``.
+
+    ``label`` names the part it answers when the student said so (``t``, ``entry``, ``exit``,
+    ``first``, ``point``, ``reflected``, ``normal``, ``light``, ``incoming``), else None.
+    ``comps`` are its numbers as written (three for a point, one for a number; a component
+    written as an expression such as ``1/√2`` is exact). ``text`` is the source of the piece.
+    """
+
+    kind: str
+    value: Vec3 | sp.Expr | str
+    text: str
+    column: int
+    label: str | None = None
+    comps: tuple[Written, ...] = ()
+
+
+@dataclass(frozen=True)
+class Answer:
+    """The pieces of an answer, and the reasons given with it (read, never marked)."""
+
+    text: str
+    pieces: tuple[Piece, ...]
+    reasons: tuple[str, ...] = ()
+
+    def of(self, kind: str) -> list[Piece]:
+        return [p for p in self.pieces if p.kind == kind]
+
+    def words(self) -> list[str]:
+        return [p.value for p in self.pieces if p.kind == "word"]  # type: ignore[misc]
