@@ -68,8 +68,10 @@ def test_the_catalogue_exports_and_each_answer_is_the_engines():
 
 def test_a_practice_set_exports_and_each_answer_is_the_engines():
     exercises = practice_set("sphere", "notes", 42, 5) + practice_set("box", "hard", 7, 4)
+    for kind in ("plane", "reflect", "reflect-sphere"):
+        exercises += practice_set(kind, "hard", 3, 3)
     qs = questions(quiz_xml(exercises))
-    assert len(qs) == 9
+    assert len(qs) == 18
     for q, ex in zip(qs, exercises, strict=True):
         assert q.find("idnumber").text == ex.id
         assert check_exercise(ex.id, rebuilt(q)).correct, ex.id

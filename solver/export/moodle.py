@@ -50,7 +50,8 @@ def question(exercise: Any, course: Course = NO_COURSE, solution: str = "html") 
     """One exercise as a <question type="cloze">."""
     settings = settings_for(exercise.id, exercise.kind, course)
     solved = exercise.solve()
-    ask_side = "side" in exercise.answer or "side" in settings.weights
+    side_weight = settings.weights.get("side")
+    ask_side = ("side" in exercise.answer or side_weight is not None) and side_weight != 0
     body = lines(solved, settings, ask_side=ask_side)
     how = rule_sentence(settings.rules, section="moodle")
     text = (
