@@ -152,8 +152,15 @@ def test_a_row_over_its_budget_is_reported_and_the_rest_goes_on(monkeypatch):
 
 
 def test_the_batch_budget_stops_the_rows_left(monkeypatch):
-    clock = iter([0.0, 0.0, 5.0, 5.0, 5.0, 5.0])  # the batch starts; after row 1, 5 s are spent
-    monkeypatch.setattr(batch_module.time, "process_time", lambda: next(clock, 9.0))
+    spent = {"rows": 0}
+    real = batch_module._check
+
+    def counted(*args, **kw):
+        spent["rows"] += 1
+        return real(*args, **kw)
+
+    monkeypatch.setattr(batch_module, "_check", counted)  # each row marked costs 5 s of CPU
+    monkeypatch.setattr(batch_module, "cpu_seconds", lambda: 5.0 * spent["rows"])
     text = (
         "student,exercise,answer\n"
         'a,plane-example,"(5/3, 0, -4/3), behind"\n'

@@ -138,15 +138,20 @@ def run_batch(
     return batch
 
 
+def cpu_seconds() -> float:
+    """The CPU time this process has used: the batch's clock (the same at any load)."""
+    return time.process_time()
+
+
 class _Budget:
     """The whole batch's CPU time: spent when it runs out; each row gets at most what is left."""
 
     def __init__(self, seconds: float | None) -> None:
         self.seconds = seconds or 0.0
-        self.start = time.process_time()
+        self.start = cpu_seconds()
 
     def left(self) -> float:
-        return self.seconds - (time.process_time() - self.start)
+        return self.seconds - (cpu_seconds() - self.start)
 
     def spent(self) -> bool:
         return self.seconds > 0 and self.left() <= 0

@@ -139,9 +139,12 @@ def slack(w: Written, rules: Rules, tight: bool = False) -> Decimal:
 
 def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) -> bool:
     """Whether ``value`` (zero on the object) is zero at the point, to the digits written."""
+    found = value(piece.value)  # type: ignore[arg-type]
+    if not found.is_Rational:
+        found = sp.expand(found)
     if bound == 0:
-        return same(sp.expand(value(piece.value)), sp.Integer(0))  # type: ignore[arg-type]
-    return abs(approx(sp.expand(value(piece.value)))) <= bound  # type: ignore[arg-type]
+        return same(found, sp.Integer(0))
+    return abs(approx(found)) <= bound
 
 
 def on_ray(piece: Piece, ctx: Context) -> bool:

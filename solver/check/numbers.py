@@ -18,7 +18,7 @@ exact value its 50-digit approximation, so judging a decimal never builds a symp
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Context, Decimal
 from fractions import Fraction
 from functools import lru_cache
@@ -69,9 +69,14 @@ class Written:
 
     def negated(self) -> Written:
         """The same digits with the other sign (to tell a sign slip from a wrong value)."""
-        text = self.text[1:] if self.text.startswith("-") else "-" + self.text
-        d = None if self.decimal is None else -self.decimal
-        return replace(self, value=-self.value, text=text, decimal=d)
+        return _negated(self)
+
+
+@lru_cache(maxsize=65536)
+def _negated(w: Written) -> Written:
+    text = w.text[1:] if w.text.startswith("-") else "-" + w.text
+    d = None if w.decimal is None else -w.decimal
+    return Written(-w.value, text, w.literal, w.figures, w.place, d)
 
 
 def written(value: sp.Expr, tokens: list[Token]) -> Written:
