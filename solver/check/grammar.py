@@ -80,6 +80,8 @@ def _reasons(text: str) -> tuple[str, list[str]]:
     a part that is working (an inequality, a dot product such as n·v) is a reason too.
     """
     reasons: list[str] = []
+    if not (REASONS.search(text) or WORKING.search(text)):
+        return text, reasons  # nothing that could start a reason: the common case, at once
     chars = list(text)
     for start, end in _segments(text):
         part = text[start:end]
