@@ -15,7 +15,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # run from a ch
 
 from solver.resources import exercises_dir  # noqa: E402
 from solver.scene import Counts, load_scene, parse_scene, parse_size  # noqa: E402
-from solver.scene.render import render  # noqa: E402
+from solver.scene.picture import render  # noqa: E402
 
 MATTE = """
 name = "matte only"

@@ -20,6 +20,7 @@ from .items import Item, items_of
 from .marks import Context, Marked, approx, number_how, pieces_for, point_how, slack
 from .nearly import early
 from .pieces import Answer, Piece
+from .sphere import touches
 
 LABELS = (None, "point", "entry", "exit", "first")
 
@@ -86,7 +87,7 @@ def _slots(items: list[Item], names: tuple[str, ...]) -> dict[str, Item]:
 
 def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "exit")) -> Marked:
     r, rules = ctx.solution.result, ctx.rules
-    touch = r.status == "touch"
+    touch = touches(r.crossings)  # the engine's fact: the line only touches the box
     events = {"entry": r.entry, "exit": r.exit}
     if touch:
         names, events = ("point",), {"point": r.entry}

@@ -11,6 +11,7 @@ from decimal import Decimal
 
 import sympy as sp
 
+from ..core.crossings import Event
 from ..core.exact import compare
 from ..core.results import Hit
 from .diagnose import coordinate, wrong_point
@@ -31,7 +32,7 @@ _ROOTS: dict[int, tuple[object, tuple[Hit, ...]]] = {}
 def roots_of(ctx: Context) -> tuple[Hit, ...]:
     """Every root of the line and the sphere: the sphere's own result, or (off a mirror sphere,
     whose result keeps only the hit) the sphere solved once for that solution."""
-    from ..core.sphere import solve_sphere
+    from ..core.shapes.sphere_working import solve_sphere
 
     s = ctx.solution
     if s.kind == "sphere":
@@ -73,6 +74,12 @@ def _on(ctx: Context):
     return on
 
 
+def touches(crossings) -> bool:
+    """Whether the line only touches the shape: every crossing the engine found is a touch."""
+    items = list(crossings)
+    return bool(items) and all(getattr(c, "event", None) is Event.TOUCH for c in items)
+
+
 def _name(i: int, count: int) -> str:
     return f"point {i}" if count > 1 else "point"
 
@@ -98,7 +105,8 @@ def _points(
         variant, met = ("sphere", ahead) if ahead else ("line", list(want))
         m.add("miss-claimed", None, variant, points=tuple(h.point for h in met))
         return m
-    claimed_touch = len(roots) == 2 and "touch" in words
+    tangent = touches(roots)
+    claimed_touch = bool(roots) and not tangent and "touch" in words
     left = list(items)
     unmatched: list[tuple[int, Hit]] = []
     matched: list[Hit] = []
@@ -136,7 +144,7 @@ def _points(
         elif len(want) > 1:
             m.add("missing-root", name, "sphere", point=hit.point, t=hit.t)
         else:
-            touch = len(roots) == 1 and "touch" in words
+            touch = tangent and "touch" in words
             m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
     _t_values(m, ts, roots, ctx)
@@ -146,13 +154,13 @@ def _points(
         if behind is not None:
             start = ctx.solution.problem["ray"].origin
             m.add("behind-start", "extra", "sphere", given=behind.point, t=behind.t, start=start)
-        elif len(roots) == 1:
+        elif tangent:
             m.add("cross-claimed", "extra", "sphere", point=roots[0].point, t=roots[0].t)
         else:
             m.add("extra-root", "extra", "sphere", given=extra.piece.text, count=len(want))
     if claimed_touch:
         _claim(m, answer, "touch-claimed", points=tuple(h.point for h in roots))
-    elif len(roots) == 1 and "cross" in words and not left:
+    elif tangent and "cross" in words and not left:
         _claim(m, answer, "cross-claimed", point=roots[0].point, t=roots[0].t)
     return m
 
