@@ -172,7 +172,11 @@ def test_every_code_key_and_status_is_documented_for_teachers():
     from solver.check.rules import KEYS
     from solver.check.settings import COURSE_KEYS, EXERCISE_KEYS, PARTS
 
-    page = (Path(__file__).parent.parent / "docs" / "checking.md").read_text(encoding="utf-8")
+    docs = Path(__file__).parent.parent / "docs"
+    page = "\n".join(
+        (docs / name).read_text(encoding="utf-8")
+        for name in ("checking.md", "number-rules.md", "diagnoses.md")
+    )
     for code in CODES:
         assert f"| `{code}` |" in page, code
     for key in (*KEYS, *COURSE_KEYS, *EXERCISE_KEYS):

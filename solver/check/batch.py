@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -98,6 +99,7 @@ def read_batch(text: str) -> tuple[list[str], list[tuple[int, dict[str, str]]], 
 def run_batch(
     text: str | bytes,
     tolerance: float | None = None,
+    done: Callable[[int, int], None] | None = None,
     *,
     course: Course = NO_COURSE,
     row_seconds: float | None = ROW_SECONDS,
@@ -106,6 +108,7 @@ def run_batch(
     """Check every row; a bad row is marked in its row and never stops the batch.
 
     ``text`` may be the file's bytes (decoded as UTF-8, else Windows-1252, else Latin-1).
+    ``done(rows checked, rows)`` is called after each row (for a progress bar);
     ``row_seconds`` bounds each distinct answer and ``batch_seconds`` the whole batch (CPU
     seconds; None or 0: no bound).
     """
@@ -135,6 +138,8 @@ def run_batch(
             memo[key] = _check(key[0], answer, tolerance, course, budget.row(row_seconds))
             row.status, row.verdict, row.error, row.feedback, row.expected = memo[key]
         batch.rows.append(row)
+        if done is not None:
+            done(len(batch.rows), len(table.rows))
     return batch
 
 

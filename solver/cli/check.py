@@ -196,13 +196,17 @@ def _batch(
         data = path.read_bytes()
     except OSError as err:
         raise fail(f"cannot read {path}: {err.strerror or err}") from None
-    result = run_batch(
-        data,
-        tolerance,
-        course=course,
-        row_seconds=row_budget,
-        batch_seconds=BATCH_SECONDS if budget is None else budget,
-    )
+    from ..render.progress import progress
+
+    with progress("checking", None, "answers", quiet=as_json) as done:
+        result = run_batch(
+            data,
+            tolerance,
+            done,
+            course=course,
+            row_seconds=row_budget,
+            batch_seconds=BATCH_SECONDS if budget is None else budget,
+        )
     if result.encoding != "UTF-8":
         err_console().print(
             f"note: {path} is not UTF-8, so it was read as {result.encoding}",
