@@ -6,6 +6,7 @@ typed in (``--check ANSWER``), ``check_exercise(id, answer_text, course=...)`` f
 :mod:`solver.check.batch` for a class at once.
 """
 
+from .codes import CODES
 from .engine import check_exercise, check_solution, rules_for
 from .feedback import expected_text, rule_sentence, sentences
 from .grammar import Answer, Piece, parse_answer
@@ -13,35 +14,6 @@ from .jsonout import verdict_json
 from .rules import Rules
 from .settings import Course, CourseError, Settings, load_course, settings_for
 from .verdict import Diagnosis, Part, Remark, Verdict
-
-#: every diagnosis code, stable: a code is never renamed or given a new meaning (STACK's answer
-#: notes); docs/checking.md says what each means
-CODES = (
-    "far-root",
-    "behind-start",
-    "behind-only",
-    "missing-root",
-    "extra-root",
-    "wrong-side",
-    "reflected-sign",
-    "incoming-not-reflected",
-    "not-unit",
-    "normal-not-unit",
-    "wrong-divisor",
-    "inward-normal",
-    "not-on-object",
-    "not-on-ray",
-    "entry-exit-swapped",
-    "miss-claimed",
-    "hit-claimed",
-    "touch-claimed",
-    "cross-claimed",
-    "coordinate",
-    "rounding",
-    "wrong-value",
-    "missing-part",
-    "follow-through",
-)
 
 __all__ = [
     "CODES",

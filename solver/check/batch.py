@@ -10,10 +10,7 @@ is 'not read': it is not marked, and it is counted apart from the marks.
 from __future__ import annotations
 
 import time
-from collections import Counter
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from typing import Any
 
 from ..errors import RaysolveError
 from ..exercise import UnknownExercise
@@ -21,7 +18,8 @@ from ..limits import TimeLimitError, default_seconds, time_limit
 from .batchio import REQUIRED, UNQUOTED, BatchError, Table, decode, header, read_table, too_long
 from .engine import check_exercise
 from .feedback import expected_text, sentences
-from .report import escape_cell, gradebook_csv, report_csv, report_json, report_object
+from .report import escape_cell, gradebook_csv, report_csv, report_json, report_object, summary
+from .rows import Batch, Row
 from .settings import NO_COURSE, Course
 from .verdict import Verdict
 
@@ -42,49 +40,6 @@ cat,sphere-exercise-9,"(0, 2, 1)",A
 #: RAYSOLVE_TIME_LIMIT) and the whole batch (``--budget``)
 ROW_SECONDS: float | None = None
 BATCH_SECONDS = 600.0
-#: statuses of rows that are not marked (so they weigh in no mark and no mean)
-NOT_MARKED = ("not read", "over budget", "bad")
-
-
-@dataclass
-class Row:
-    """One input row: its line in the file, every cell, and what the check made of it.
-
-    ``status`` is 'right', 'partly', 'wrong'; 'not read' (the answer cannot be read: the
-    student is told how to write it, and it is not marked); 'over budget' (it took longer
-    than its budget); or 'bad' (no such exercise, a cell missing or too long).
-    """
-
-    line: int
-    cells: dict[str, str]
-    student: str
-    exercise: str
-    answer: str
-    status: str = "bad"
-    verdict: Verdict | None = None
-    error: str | None = None
-    feedback: str = ""
-    expected: str = ""
-
-    @property
-    def marked(self) -> bool:
-        return self.status not in NOT_MARKED
-
-
-@dataclass
-class Batch:
-    columns: list[str]
-    rows: list[Row] = field(default_factory=list)
-    encoding: str = "UTF-8"
-
-    @property
-    def exit_code(self) -> int:
-        """2 when a row was bad, else 1 when an answer was not right, else 0."""
-        if any(r.status == "bad" for r in self.rows):
-            return 2
-        return 0 if all(r.status == "right" for r in self.rows) else 1
-
-
 #: status, verdict, error, feedback (the sentences in one line) and the expected answer's text
 Checked = tuple[str, Verdict | None, str | None, str, str]
 
@@ -192,68 +147,6 @@ def _check(exercise: str, answer: str, tolerance, course: Course, seconds: float
         message = f"internal error ({type(err).__name__}: {err}); please report it"
         return "bad", None, message, "", ""
     return verdict.status, verdict, None, feedback, expected
-
-
-def summary(batch: Batch) -> dict[str, Any]:
-    """Totals, per student, per exercise, and how often each mistake occurred; answers not
-    marked (not read, over budget, bad) are counted apart and weigh in no mark."""
-    marked = [r for r in batch.rows if r.marked]
-    mistakes: Counter[str] = Counter()
-    for r in marked:
-        mistakes.update(r.verdict.codes if r.verdict else [])
-    counts = Counter(r.status for r in batch.rows)
-    return {
-        "rows": len(batch.rows),
-        "checked": len(marked),
-        "right": counts["right"],
-        "partly": counts["partly"],
-        "wrong": counts["wrong"],
-        "not_read": counts["not read"],
-        "unreadable": counts["not read"],  # the name of earlier releases
-        "over_budget": counts["over budget"],
-        "bad": counts["bad"],
-        "encoding": batch.encoding,
-        "mean_score": _mean(marked),
-        "students": _groups(batch.rows, lambda r: r.student),
-        "exercises": _groups(batch.rows, lambda r: r.exercise.lower()),
-        "mistakes": [
-            {"code": code, "count": n, "share": round(n / len(marked), 4)}
-            for code, n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0]))
-        ],
-    }
-
-
-def _score(r: Row) -> float:
-    return float(r.verdict.score) if r.verdict else 0.0
-
-
-def _mean(rows: list[Row]) -> float:
-    return round(sum(_score(r) for r in rows) / len(rows), 4) if rows else 0.0
-
-
-def _groups(rows: list[Row], key) -> list[dict[str, Any]]:
-    groups: dict[str, list[Row]] = {}
-    for r in rows:
-        if r.status != "bad":
-            groups.setdefault(key(r), []).append(r)
-    out = []
-    for name, items in groups.items():
-        marked = [r for r in items if r.marked]
-        codes: Counter[str] = Counter()
-        for r in marked:
-            codes.update(r.verdict.codes if r.verdict else [])
-        out.append(
-            {
-                "name": name,
-                "answers": len(marked),
-                "not_read": sum(r.status == "not read" for r in items),
-                "right": sum(r.status == "right" for r in items),
-                "score": round(sum(_score(r) for r in marked), 4),
-                "mean_score": _mean(marked),
-                "top_mistake": codes.most_common(1)[0][0] if codes else None,
-            }
-        )
-    return out
 
 
 __all__ = [

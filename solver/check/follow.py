@@ -14,6 +14,7 @@ import sympy as sp
 
 from ..core.exact import unit_vec
 from ..core.vector import Vec3
+from .formula import reflect_formula
 from .marks import Context, Marked, point_how
 from .pieces import Piece
 
@@ -40,8 +41,6 @@ def reflected_from(
 ) -> bool:
     """R is 2(n'·L')n' − L' for ``own`` = (n', L'): the answer's own n or L (or the normal at
     its own hit point), the other the engine's."""
-    from .reflect import reflect_formula
-
     n_own, l_own = own
     if not _is_wrong(m, "reflected") or n_own.is_zero():
         return False

@@ -11,24 +11,11 @@ from ..core.exact import sign, simplest
 from ..core.vector import Vec3
 from .diagnose import IMPRECISE, coordinate, near_whys, nearly
 from .follow import normal_at, reflected_from
+from .formula import reflect_formula
 from .marks import Context, Marked, parallel, point_how, unit_length
 from .nearly import short_vectors
 from .pieces import Answer, Piece
 from .sphere import diagnose_first, roots_of
-
-
-def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
-    """R = 2(n·L)n − L (n need not be a unit vector: that is one of the mistakes).
-
-    ``sign_of_dot=-1`` gives −2(n·L)n − L, what comes of the sign of n·L confused.
-    """
-    return _reflect(normal, light, sign_of_dot)
-
-
-@lru_cache(maxsize=4096)
-def _reflect(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
-    k = 2 * sign_of_dot * normal.dot(light)
-    return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
 
 
 def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, dict]:

@@ -1,21 +1,83 @@
-"""What a batch writes: the report (every input row and the check's columns, as CSV or JSON)
-and the gradebook (one row per student, one column per exercise, ready for a spreadsheet)."""
+"""What a batch gives: its summary (totals, per student and per exercise, the class's mistakes),
+the report (every input row and the check's columns, as CSV or JSON) and the gradebook (one row
+per student, one column per exercise, ready for a spreadsheet)."""
 
 from __future__ import annotations
 
 import csv
 import io
 import json
-from typing import TYPE_CHECKING, Any
+from collections import Counter
+from typing import Any
 
 from .jsonout import verdict_json
-
-if TYPE_CHECKING:
-    from .batch import Batch, Row
+from .rows import Batch, Row
 
 ADDED = ("status", "correct", "score", "diagnoses", "feedback", "expected", "reading", "error")
 #: a cell starting with one of these could run as a formula in a spreadsheet
 FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
+def summary(batch: Batch) -> dict[str, Any]:
+    """Totals, per student, per exercise, and how often each mistake occurred; answers not
+    marked (not read, over budget, bad) are counted apart and weigh in no mark."""
+    marked = [r for r in batch.rows if r.marked]
+    mistakes: Counter[str] = Counter()
+    for r in marked:
+        mistakes.update(r.verdict.codes if r.verdict else [])
+    counts = Counter(r.status for r in batch.rows)
+    return {
+        "rows": len(batch.rows),
+        "checked": len(marked),
+        "right": counts["right"],
+        "partly": counts["partly"],
+        "wrong": counts["wrong"],
+        "not_read": counts["not read"],
+        "unreadable": counts["not read"],  # the name of earlier releases
+        "over_budget": counts["over budget"],
+        "bad": counts["bad"],
+        "encoding": batch.encoding,
+        "mean_score": _mean(marked),
+        "students": _groups(batch.rows, lambda r: r.student),
+        "exercises": _groups(batch.rows, lambda r: r.exercise.lower()),
+        "mistakes": [
+            {"code": code, "count": n, "share": round(n / len(marked), 4)}
+            for code, n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0]))
+        ],
+    }
+
+
+def _score(r: Row) -> float:
+    return float(r.verdict.score) if r.verdict else 0.0
+
+
+def _mean(rows: list[Row]) -> float:
+    return round(sum(_score(r) for r in rows) / len(rows), 4) if rows else 0.0
+
+
+def _groups(rows: list[Row], key) -> list[dict[str, Any]]:
+    groups: dict[str, list[Row]] = {}
+    for r in rows:
+        if r.status != "bad":
+            groups.setdefault(key(r), []).append(r)
+    out = []
+    for name, items in groups.items():
+        marked = [r for r in items if r.marked]
+        codes: Counter[str] = Counter()
+        for r in marked:
+            codes.update(r.verdict.codes if r.verdict else [])
+        out.append(
+            {
+                "name": name,
+                "answers": len(marked),
+                "not_read": sum(r.status == "not read" for r in items),
+                "right": sum(r.status == "right" for r in items),
+                "score": round(sum(_score(r) for r in marked), 4),
+                "mean_score": _mean(marked),
+                "top_mistake": codes.most_common(1)[0][0] if codes else None,
+            }
+        )
+    return out
 
 
 def escape_cell(text: str) -> str:
@@ -60,8 +122,6 @@ def report_json(batch: Batch) -> str:
 
 
 def report_object(batch: Batch) -> dict[str, Any]:
-    from .batch import summary
-
     rows = []
     for row in batch.rows:
         item: dict[str, Any] = {"line": row.line, "cells": row.cells, "status": row.status}

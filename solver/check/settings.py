@@ -36,6 +36,7 @@ import sympy as sp
 from ..errors import RaysolveError
 from ..resources import exercises_dir
 from ..words import wording
+from .codes import CODES
 from .rules import DIGITS, Rules, RulesError, from_table
 
 #: the parts whose weights an exercise may set, by kind
@@ -168,8 +169,6 @@ def _weights(table: Any, kind: str, where: str) -> dict[str, sp.Rational]:
 def _feedback(table: Any, where: str) -> dict[str, str]:
     if not isinstance(table, dict):
         raise CourseError(f'{where} must be a table such as {{ wrong-side = "…" }}')
-    from . import CODES
-
     variants = set(wording()["diagnosis"])
     for name, text in table.items():
         if name not in STATUSES and name not in CODES and name not in variants:
