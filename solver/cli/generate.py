@@ -13,6 +13,7 @@ from ..errors import RaysolveError
 from ..words import message
 from .common import err_console, fail, friendly
 from .options import DocFormat
+from .working import WorkingOpt, with_working
 
 EXAMPLE = (
     "Examples: raysolve generate plane-example sphere-example --format html -o worked.html ; "
@@ -53,6 +54,7 @@ def register(app: typer.Typer) -> None:
         force: ForceOpt = False,
         no_diagrams: NoDiagramsOpt = False,
         title: Annotated[str | None, typer.Option("--title", help="The document's title.")] = None,
+        working: WorkingOpt = None,
     ) -> None:
         """Write worked solutions of exercises, with their errata and diagrams, as a document."""
         from ..render.documents import (  # jinja2 loads only when a document is asked for
@@ -82,6 +84,8 @@ def register(app: typer.Typer) -> None:
             diagrams = False
         with progress("writing", len(exercises), "solutions") as done:
             items = [exercise_item(e) for e in exercises]
+            if working is not None:  # one exercise's solution with a student's working checked
+                items = with_working(items, working, format.value)
             text = render_document(items, format.value, diagrams=diagrams, title=title, done=done)
         if output is None:
             sys.stdout.write(text)

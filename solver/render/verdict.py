@@ -134,6 +134,9 @@ class BatchView:
                 )
             table.caption = _more(len(bad), "rows not marked")
             yield table
+        from .working_batch import batch_tables  # the optional 'working' column (#13)
+
+        yield from batch_tables(self.batch, self.plain)
         yield Text("")
         over = f", {s['over_budget']} over budget" if s["over_budget"] else ""
         yield Text(
