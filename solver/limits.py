@@ -93,6 +93,8 @@ class TimeLimitError(LimitError):
         said = (
             f"this {what} needed more than {_shown(seconds)} s of CPU time, so raysolve stopped it"
         )
+        #: what happened, without the advice (a caller with its own way to raise the limit adds it)
+        self.said = said
         if what == "command":
             super().__init__(f"{said} (raise {COMMAND_ENV_VAR} to allow more)")
         else:

@@ -8,7 +8,7 @@ import typer
 from typer.core import TyperGroup
 
 from .. import __version__
-from . import bench, check, exercise, generate, practice, question, solve, trace
+from . import bench, check, exercise, export, generate, practice, question, solve, trace
 from .common import one_line_errors, state
 
 app = typer.Typer(
@@ -48,6 +48,7 @@ generate.register(app)
 practice.register(app)
 trace.register(app)
 bench.register(app)
+export.register(app)
 
 
 #: usage errors in one line, --debug anywhere (a mixin over whatever group class app uses)
