@@ -5,26 +5,34 @@ Library first: everything the CLI prints comes from these functions.
 >>> from solver import solve_text
 >>> solve_text("plane", ray="(1, 0, 0) + t(1, 0, -2)", plane="x + 2y - z - 3 = 0").result.hit.t
 2/3
+
+The names below are imported on first use (a module ``__getattr__``), so that ``import solver``
+and the commands that solve nothing (``raysolve --version``, ``--help``) never load sympy.
 """
 
-from . import notebook as _notebook  # noqa: F401  (Jupyter reprs of a Solution)
-from .api import solve_text
-from .core import (
-    Box,
-    Plane,
-    Ray,
-    Solution,
-    Sphere,
-    Vec3,
-    reflect_direction,
-    reflect_off_sphere,
-    solve_box,
-    solve_plane,
-    solve_sphere,
-    sphere_normal,
-)
+from __future__ import annotations
+
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
+
+# name -> the module that defines it (relative to this package)
+_LAZY = {
+    "solve_text": ".api",
+    "Box": ".core",
+    "Plane": ".core",
+    "Ray": ".core",
+    "Solution": ".core",
+    "Sphere": ".core",
+    "Vec3": ".core",
+    "reflect_direction": ".core",
+    "reflect_off_sphere": ".core",
+    "solve_box": ".core",
+    "solve_plane": ".core",
+    "solve_sphere": ".core",
+    "sphere_normal": ".core",
+}
 
 __all__ = [
     "Box",
@@ -42,3 +50,35 @@ __all__ = [
     "solve_text",
     "sphere_normal",
 ]
+
+if TYPE_CHECKING:
+    from .api import solve_text
+    from .core import (
+        Box,
+        Plane,
+        Ray,
+        Solution,
+        Sphere,
+        Vec3,
+        reflect_direction,
+        reflect_off_sphere,
+        solve_box,
+        solve_plane,
+        solve_sphere,
+        sphere_normal,
+    )
+
+
+def __getattr__(name: str) -> Any:
+    """Import an API name the first time it is asked for, and keep it (PEP 562)."""
+    where = _LAZY.get(name)
+    if where is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import_module(".notebook", __name__)  # Jupyter reprs of a Solution, with the API
+    value = getattr(import_module(where, __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

@@ -6,6 +6,7 @@ from collections.abc import Callable
 from typing import Any
 
 from . import core, parse
+from . import notebook as _notebook  # noqa: F401  (Jupyter reprs of a Solution)
 from .errors import RaysolveError
 
 

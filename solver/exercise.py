@@ -4,10 +4,12 @@ the right answer, and every erratum. Shared by the catalogue and practice sets."
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-from .api import solve_text
-from .core.results import Solution
 from .errors import RaysolveError
+
+if TYPE_CHECKING:
+    from .core.results import Solution
 
 
 @dataclass(frozen=True)
@@ -34,6 +36,8 @@ class Exercise:
     notes: tuple[str, ...] = field(default=())
 
     def solve(self) -> Solution:
+        from .api import solve_text  # sympy loads when an exercise is solved, not listed
+
         return solve_text(self.kind, **self.input)
 
     def erratum(self, name: str) -> Erratum | None:

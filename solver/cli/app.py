@@ -1,14 +1,95 @@
-"""The ``raysolve`` command: one typer app, each command group in its own module."""
+"""The ``raysolve`` command: one typer app, each command group in its own module.
+
+Start-up matters (issue 14): the command modules import no sympy at import time, and a
+command's typer function becomes a click command only when it is run or its help is shown
+(:class:`_LazyCommands`), so ``raysolve plane …`` does not build the other thirteen.
+"""
 
 from __future__ import annotations
 
-from typing import Annotated
+from collections.abc import Iterator, MutableMapping
+from typing import Annotated, Any
 
 import typer
+import typer.main
+from typer.core import TyperGroup
 
 from .. import __version__
 from . import bench, check, exercise, generate, practice, solve, trace
 from .common import state
+
+# The commands are registered here; ``app`` below finds them by name, one at a time.
+_registry = typer.Typer()
+solve.register(_registry)
+_registry.add_typer(exercise.app, name="exercise")
+check.register(_registry)
+generate.register(_registry)
+practice.register(_registry)
+trace.register(_registry)
+bench.register(_registry)
+
+
+class _LazyCommands(MutableMapping[str, Any]):
+    """The top-level commands by name, each converted from typer to click on first lookup.
+
+    Converting all fourteen (reading every signature and its annotations) took about a tenth
+    of ``import sympy`` on every run; a run needs one. Iterating gives the names in the order
+    they were registered without converting anything.
+    """
+
+    def __init__(self, registry: typer.Typer, markup_mode: Any) -> None:
+        self._made: dict[str, Any] = {}
+        self._markup = markup_mode
+        self._todo: dict[str, Any] = {}
+        for info in registry.registered_commands:
+            self._todo[info.name or typer.main.get_command_name(info.callback.__name__)] = info
+        for group in registry.registered_groups:
+            self._todo[group.name] = group
+
+    def __getitem__(self, name: str) -> Any:
+        if name not in self._made:
+            info = self._todo[name]  # KeyError for an unknown command, as a dict would
+            self._made[name] = self._convert(info)
+        return self._made[name]
+
+    def _convert(self, info: Any) -> Any:
+        short = app.pretty_exceptions_short
+        if isinstance(info, typer.models.TyperInfo):
+            return typer.main.get_group_from_info(
+                info,
+                pretty_exceptions_short=short,
+                suggest_commands=app.suggest_commands,
+                rich_markup_mode=self._markup,
+            )
+        return typer.main.get_command_from_info(
+            info, pretty_exceptions_short=short, rich_markup_mode=self._markup
+        )
+
+    def __setitem__(self, name: str, command: Any) -> None:
+        self._todo.setdefault(name, None)
+        self._made[name] = command
+
+    def __delitem__(self, name: str) -> None:
+        del self._todo[name]
+        self._made.pop(name, None)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._todo)
+
+    def __len__(self) -> int:
+        return len(self._todo)
+
+
+class _LazyGroup(TyperGroup):
+    """The top-level group, whose commands are a :class:`_LazyCommands`."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.commands = _LazyCommands(_registry, kwargs.get("rich_markup_mode"))
+
+    def list_commands(self, ctx: Any) -> list[str]:
+        return list(self.commands)  # names only: TyperGroup's would convert every command
+
 
 app = typer.Typer(
     name="raysolve",
@@ -16,6 +97,7 @@ app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     add_completion=False,
+    cls=_LazyGroup,
 )
 
 
@@ -37,15 +119,6 @@ def _main(
 ) -> None:
     """raysolve: rays against planes, boxes and spheres, and reflection — exactly, step by step."""
     state["debug"] = debug
-
-
-solve.register(app)
-app.add_typer(exercise.app, name="exercise")
-check.register(app)
-generate.register(app)
-practice.register(app)
-trace.register(app)
-bench.register(app)
 
 
 def main() -> None:

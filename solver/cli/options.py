@@ -11,14 +11,16 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import wraps
-from typing import Annotated, Any, get_type_hints
+from typing import TYPE_CHECKING, Annotated, Any, get_type_hints
 
 import typer
 
-from ..core.results import Solution
 from ..errors import RaysolveError
 from ..fileout import refuse_existing
 from .common import JsonOpt, PlainOpt, console, print_json
+
+if TYPE_CHECKING:
+    from ..core.results import Solution
 
 
 class Mode(StrEnum):

@@ -12,7 +12,6 @@ import typer
 from ..errors import RaysolveError
 from ..fileout import refuse_existing, write_atomic
 from ..practice import MAX_SEED, practice_set, student_tag
-from ..words import wording
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 
 MAX_COUNT = 50
@@ -139,6 +138,8 @@ def register(app: typer.Typer) -> None:
             raise RaysolveError("--json prints the set; leave out --format and -o")
         _refuse_existing([p for p in (output, answers) if p is not None], force)
         chosen = seed if seed is not None else secrets.randbelow(10**6)
+        from ..words import wording  # loads the working's model (sympy): not at registration
+
         problems = practice_set(kind.value, level.value, chosen, count, student)
         what = wording()["practice-titles"][kind.value]
         names = {"what": what, "level": level.value, "seed": chosen}

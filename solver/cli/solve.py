@@ -5,15 +5,24 @@ No maths here. Every command takes the same output options (``with_output``, in 
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ..api import solve_text
-from ..core.results import Solution
 from ..errors import RaysolveError
 from .common import friendly
 from .options import Output, finish, in_mode, with_output
+
+if TYPE_CHECKING:
+    from ..core.results import Solution
+
+
+def solve_text(kind: str, **texts: str | None) -> Solution:
+    """The API's solve_text, imported when a command runs (so that --help needs no sympy)."""
+    from ..api import solve_text as solve
+
+    return solve(kind, **texts)
+
 
 EXAMPLES = {
     "plane": "Example: raysolve plane --ray '(1, 0, 0) + t(1, 0, -2)' --plane 'x + 2y - z - 3 = 0'",

@@ -1,0 +1,91 @@
+"""Start-up: the commands that solve nothing load no sympy, and ``solver`` re-exports lazily.
+
+Each case runs in a fresh interpreter (a subprocess), since this test session has long since
+imported sympy. The timings themselves are in benchmarks/startup.py, not here.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+_PROBE = """
+import contextlib, io, json, sys
+from solver.cli.app import app
+out = io.StringIO()
+with contextlib.redirect_stdout(out):
+    try:
+        app({args!r})
+    except SystemExit as exit:
+        code = exit.code
+heavy = sorted(m for m in ("sympy", "numpy", "jinja2", "matplotlib") if m in sys.modules)
+print(json.dumps({{"code": code, "heavy": heavy, "out": out.getvalue()}}))
+"""
+
+
+def _run(args: list[str]) -> dict:
+    done = subprocess.run(
+        [sys.executable, "-c", _PROBE.format(args=args)],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return json.loads(done.stdout)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--version"],
+        ["--help"],
+        [],
+        ["exercise", "list"],
+        ["exercise", "list", "--json"],
+        ["plane", "--help"],
+        ["check", "--help"],
+        ["practice", "--help"],
+        ["trace", "--help"],
+        ["bench", "--help"],
+    ],
+)
+def test_commands_that_solve_nothing_import_no_sympy(args):
+    got = _run(args)
+    assert got["heavy"] == []
+    assert got["code"] in (0, None) or (args == [] and got["code"] == 2)
+
+
+def test_the_probe_sees_sympy_when_a_command_solves():
+    """The probe can fail: a solving command does load sympy (and prints the answer)."""
+    got = _run(["plane", "--ray", "(1, 0, 0) + t(1, 0, -2)", "--plane", "z = -1", "--json"])
+    assert got["code"] in (0, None)
+    assert got["heavy"] == ["sympy"]
+    assert json.loads(got["out"])["t"] == "1/2"
+
+
+def test_version_and_list_print_what_they_did():
+    assert _run(["--version"])["out"] == "raysolve 0.1.0\n"
+    listed = json.loads(_run(["exercise", "list", "--json"])["out"])
+    assert listed[0]["id"] == "plane-example"
+
+
+def test_import_solver_is_cheap_and_names_load_on_first_use():
+    probe = (
+        "import sys, solver\n"
+        "before = 'sympy' in sys.modules\n"
+        "from solver import solve_text, Vec3\n"
+        "sol = solve_text('plane', ray='(1, 0, 0) + t(1, 0, -2)', plane='x + 2y - z - 3 = 0')\n"
+        "print(before, 'sympy' in sys.modules, sol.result.hit.t, Vec3.__name__,"
+        " hasattr(sol, '_repr_html_'), set(solver.__all__) <= set(dir(solver)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert done.stdout.split() == ["False", "True", "2/3", "Vec3", "True", "True"]
+
+
+def test_an_unknown_name_is_an_attribute_error():
+    import solver
+
+    with pytest.raises(AttributeError, match="no attribute 'solve_everything'"):
+        solver.solve_everything  # noqa: B018
