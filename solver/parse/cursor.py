@@ -86,7 +86,10 @@ class Cursor:
             raise ParseError(f"the input is empty: expected {what}", text, 0, hint)
 
     def peek(self, k: int = 0) -> Token:
-        return self.tokens[min(self.i + k, len(self.tokens) - 1)]
+        try:
+            return self.tokens[self.i + k]
+        except IndexError:  # past the end: the end token (the last) again
+            return self.tokens[-1]
 
     @property
     def previous(self) -> Token | None:

@@ -367,6 +367,7 @@ class Parser(Mistakes, Operators):
         )
 
 
+@V.remembered
 @V.guarded
 def parse_expression(text: str, variables: Iterable[str] = VARIABLES) -> sp.Expr:
     """A scalar expression in ``variables`` (symbols are real: ``Symbol('t', real=True)``)."""
@@ -376,6 +377,7 @@ def parse_expression(text: str, variables: Iterable[str] = VARIABLES) -> sp.Expr
     return value
 
 
+@V.remembered
 @V.guarded
 def parse_equation(text: str, variables: Iterable[str] = VARIABLES) -> tuple[sp.Expr, sp.Expr]:
     """A scalar equation ``lhs = rhs`` → (lhs, rhs); use :meth:`Parser.equation` for vectors."""

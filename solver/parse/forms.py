@@ -13,6 +13,7 @@ import sympy as sp
 
 from ..core.entities import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
+from .coeffs import Coefficients, coeff, coefficients, degree_in, sides, total_degree
 from .expr import Equation, Parser, T, X, Y, Z
 from .tokens import Token
 
@@ -60,8 +61,15 @@ def _scalar_sides(eq: Equation, p: Parser, what: str) -> tuple[sp.Expr, sp.Expr]
     return eq.lhs, eq.rhs
 
 
-def _poly(expr: sp.Expr) -> sp.Poly:
-    return sp.Poly(expr, *GENS)
+def _poly(expr: sp.Expr) -> Coefficients:
+    """``expr`` as a polynomial in x, y, z: {(i, j, k): coefficient} (no sympy Poly)."""
+    return coefficients(expr, GENS)
+
+
+_ONE = (0, 0, 0)
+_LINEAR = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
+_SQUARES = ((2, 0, 0), (0, 2, 0), (0, 0, 2))
+_CROSS = ((1, 1, 0), (1, 0, 1), (0, 1, 1))
 
 
 def _source(p: Parser, eq: Equation) -> str:
@@ -71,10 +79,9 @@ def _source(p: Parser, eq: Equation) -> str:
 def plane_from_equation(eq: Equation, p: Parser) -> Plane:
     """``a x + b y + c z + constant = rhs``: normal = coefficients (left minus right)."""
     lhs, rhs = _scalar_sides(eq, p, "a plane")
-    left, right = _poly(lhs), _poly(rhs)
-    diff = left - right
-    degree = diff.total_degree()
-    if diff.is_zero or degree == 0:
+    left, right, diff = sides(lhs, rhs, GENS)
+    degree = total_degree(diff)
+    if not diff or degree == 0:
         raise p.error(f"'{_source(p, eq)}' has no x, y or z in it, so it is not a plane", eq.column)
     if degree > 1:
         raise p.error(
@@ -83,23 +90,23 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
             column_of(p, eq, _is_power) if degree == 2 else eq.column,
             "a plane is like x + 2y - z - 3 = 0; an equation with x^2 + y^2 + z^2 is a sphere",
         )
-    normal = Vec3(*(clean(diff.coeff_monomial(g)) for g in GENS))
-    return Plane(normal, clean(left.coeff_monomial(1)), clean(right.coeff_monomial(1)))
+    normal = Vec3(*(clean(coeff(diff, *m)) for m in _LINEAR))
+    return Plane(normal, clean(coeff(left, *_ONE)), clean(coeff(right, *_ONE)))
 
 
 def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
     """``x = a`` (or ``2x = 10``, ``5 = x``) → (axis index, a)."""
     lhs, rhs = _scalar_sides(eq, p, "a face of a box")
     diff = _poly(lhs - rhs)
-    used = [i for i, g in enumerate(GENS) if diff.degree(g) > 0]
-    if diff.total_degree() != 1 or len(used) != 1:
+    used = [i for i in range(3) if degree_in(diff, i) > 0]
+    if total_degree(diff) != 1 or len(used) != 1:
         raise p.error(
             f"'{_source(p, eq)}' is not a face of an axis-aligned box",
             eq.column,
             "give each face as x = a, y = b or z = c",
         )
     axis = used[0]
-    return axis, clean(-diff.coeff_monomial(1) / diff.coeff_monomial(GENS[axis]))
+    return axis, clean(-coeff(diff, *_ONE) / coeff(diff, *_LINEAR[axis]))
 
 
 def box_from_faces(faces: list[tuple[int, sp.Expr, int]], p: Parser) -> Box:
@@ -135,9 +142,9 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     """k(x² + y² + z²) + linear + constant = 0, completing the square → Sphere(centre, r²)."""
     lhs, rhs = _scalar_sides(eq, p, "a sphere")
     diff = _poly(lhs - rhs)
-    degree = diff.total_degree()
+    degree = total_degree(diff)
     source = _source(p, eq)
-    if diff.is_zero or degree == 0:
+    if not diff or degree == 0:
         raise p.error(f"'{source}' has no x, y or z in it, so it is not a sphere", eq.column)
     if degree == 1:
         raise p.error(
@@ -149,14 +156,14 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
             eq.column,
             SPHERE_HINT,
         )
-    for (i, j), name in zip(((0, 1), (0, 2), (1, 2)), ("xy", "xz", "yz"), strict=True):
-        if diff.coeff_monomial(GENS[i] * GENS[j]) != 0:
+    for mono, name in zip(_CROSS, ("xy", "xz", "yz"), strict=True):
+        if coeff(diff, *mono) != 0:
             raise p.error(
                 f"the equation has a term in {name}: a sphere has no cross terms",
                 eq.column,
                 SPHERE_HINT,
             )
-    squares = [clean(diff.coeff_monomial(g**2)) for g in GENS]
+    squares = [clean(coeff(diff, *m)) for m in _SQUARES]
     missing = [f"{a}²" for a, c in zip(AXES, squares, strict=True) if c == 0]
     if missing:
         raise p.error(
@@ -174,8 +181,8 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
             eq.column,
             SPHERE_HINT,
         )
-    linear = [diff.coeff_monomial(g) / k for g in GENS]
-    constant = diff.coeff_monomial(1) / k
+    linear = [coeff(diff, *m) / k for m in _LINEAR]
+    constant = coeff(diff, *_ONE) / k
     centre = Vec3(*(clean(-b / 2) for b in linear))
     r2 = clean(sum(b**2 for b in linear) / 4 - constant)
     return Sphere(centre, r2)

@@ -6,6 +6,7 @@ import sympy as sp
 
 from ..core.entities import Box, Plane, Ray, Sphere
 from ..core.vector import AXES, Vec3
+from .coeffs import coeff, coefficients, total_degree
 from .expr import VARIABLES, Parser, T, X, Y, Z
 from .forms import (
     BOX_HINT,
@@ -17,7 +18,7 @@ from .forms import (
     sphere_from_equation,
 )
 from .tokens import Token
-from .values import Term, VecTerm, guarded
+from .values import Term, VecTerm, guarded, remembered
 
 NUMBER_HINT = "write an exact number such as 2, -1/2, 0.5, 16·5 or 1/√6"
 VECTOR_HINT = "write a vector as (1, 0, -2) or (1/√6, 1/√6, 2/√6)"
@@ -26,6 +27,7 @@ _ORIGIN = ("origin", "start", "from", "p0", "p_0", "p₀")
 _DIRECTION = ("direction", "dir", "v")
 
 
+@remembered
 @guarded
 def parse_number(text: str) -> sp.Expr:
     """An exact real constant: ``16·5`` → 33/2, ``1/√6``, ``2.5e-3`` → 1/400."""
@@ -38,6 +40,7 @@ def parse_number(text: str) -> sp.Expr:
     return value.expr
 
 
+@remembered
 @guarded
 def parse_vector(text: str) -> Vec3:
     """An exact vector or point: ``(1/√6, 1/√6, 2/√6)``, ``(0, 0·6, 0·8)``, ``v = (1, 0, -2)``."""
@@ -48,6 +51,7 @@ def parse_vector(text: str) -> Vec3:
     return vec
 
 
+@remembered
 @guarded
 def parse_ray(text: str) -> Ray:
     """A ray, written ``(1, 0, 0) + t(1, 0, -2)``, ``P = (1, 0, 0) + t·(1, 0, −2)``,
@@ -164,15 +168,15 @@ def _ray_from(p: Parser, components: list[sp.Expr], columns: list[int]) -> Ray:
                 f"the ray's {AXES[axis]}-coordinate contains {names}: it may only contain t",
                 column,
             )
-        poly = sp.Poly(expr, T)
-        if not poly.is_zero and poly.degree() > 1:  # a zero poly has degree −oo
+        poly = coefficients(expr, (T,))
+        if total_degree(poly) > 1:
             raise p.error(
                 f"the ray's {AXES[axis]}-coordinate {expr} is not linear in t",
                 column,
                 "each coordinate is a + b·t",
             )
-        origin.append(poly.coeff_monomial(1))
-        direction.append(poly.coeff_monomial(T))
+        origin.append(coeff(poly, 0))
+        direction.append(coeff(poly, 1))
     if all(d == 0 for d in direction) and not any(
         tok.kind == "name" and "t" in tok.text for tok in p.tokens
     ):
@@ -196,6 +200,7 @@ def _with_t(p: Parser) -> str:
     return ""
 
 
+@remembered
 @guarded
 def parse_plane(text: str) -> Plane:
     """A plane, kept in its written form: ``x + 2y - z - 3 = 0`` → Plane((1, 2, -1), -3, 0);
@@ -223,6 +228,7 @@ def parse_plane(text: str) -> Plane:
     return plane_from_equation(eq, p)
 
 
+@remembered
 @guarded
 def parse_box(text: str) -> Box:
     """An axis-aligned box: six planes ``x = 0, x = 5, y = 0, y = 4, z = 0, z = -2`` (any
@@ -280,6 +286,7 @@ def _box_range(p: Parser) -> list[tuple[int, sp.Expr, int]]:
     return [(axis, low, start.pos), (axis, high, start.pos)]
 
 
+@remembered
 @guarded
 def parse_sphere(text: str) -> Sphere:
     """A sphere: ``x^2 + y^2 + z^2 = 16.5``, ``(x - 1)^2 + (y + 2)^2 + z^2 = 9``, the expanded

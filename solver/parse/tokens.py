@@ -206,7 +206,9 @@ class _Lexer:
                 f"the number starting '{text[start : start + 12]}…' has {len(mantissa)} digits; "
                 f"raysolve allows at most {MAX_DIGITS}"
             )
-        value = sp.Rational(int(mantissa), 10 ** len(frac)) * sp.Rational(10) ** exponent
+        value = sp.Rational(int(mantissa), 10 ** len(frac))
+        if exponent:
+            value *= sp.Rational(10) ** exponent
         plain = not pointed and j == self.i
         self.add("num", text[start : self.i], start, self.i, value=value, plain=plain)
 

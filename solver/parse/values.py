@@ -11,9 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
-from functools import wraps
+from functools import lru_cache, wraps
 from math import comb
-from typing import ParamSpec, TypeVar
+from typing import Any, ParamSpec, TypeVar
 
 import sympy as sp
 
@@ -58,13 +58,19 @@ def unwrap(value: Value) -> sp.Expr | Vec3:
 
 def check_size(expr: sp.Expr) -> None:
     """Refuse numbers with more than about 200 digits."""
-    atoms = (expr,) if expr.is_Rational else expr.atoms(sp.Rational)
-    for a in atoms:
-        if a.p.bit_length() > MAX_BITS or a.q.bit_length() > MAX_BITS:
-            raise LimitError(
-                "a number in this calculation has more than 200 digits: raysolve refuses "
-                "numbers that large"
-            )
+    if _too_big(expr):
+        raise LimitError(
+            "a number in this calculation has more than 200 digits: raysolve refuses "
+            "numbers that large"
+        )
+
+
+def _too_big(expr: sp.Expr) -> bool:
+    """Whether any rational in the tree has more than MAX_BITS bits above or below the line
+    (a walk over ``args``: ``expr.atoms(sp.Rational)`` does the same several times slower)."""
+    if expr.is_Rational:
+        return expr.p.bit_length() > MAX_BITS or expr.q.bit_length() > MAX_BITS
+    return any(_too_big(arg) for arg in expr.args)
 
 
 def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
@@ -78,7 +84,7 @@ def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
             f"this expression would have about {size} terms multiplied out: raysolve allows "
             f"at most {MAX_TERMS}"
         )
-    if not expr.is_Atom and not expr.free_symbols and not expr.is_Add:
+    if not expr.is_Atom and not expr.is_Add and (degree == 0 or not expr.free_symbols):
         expr = sp.expand(expr)  # a constant: keep it in the canonical a + b√c form
         size = len(expr.args) if expr.is_Add else 1
     check_size(expr)
@@ -89,7 +95,7 @@ def add(a: Term, b: Term, sign: int = 1) -> Term:
     """a + b (sign 1) or a − b (sign −1)."""
     expr = a.expr + b.expr if sign > 0 else a.expr - b.expr
     size = a.size + b.size
-    if not expr.free_symbols:
+    if a.degree == b.degree == 0 or not expr.free_symbols:  # degree 0: no variable in it
         size = len(expr.args) if expr.is_Add else 1
     return _checked(expr, max(a.degree, b.degree), size)
 
@@ -151,4 +157,34 @@ def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
         with sympy_guard():
             return func(*args, **kwargs)
 
+    return wrapper
+
+
+PARSE_CACHE_SIZE = 2048  # distinct texts remembered by each entry point
+
+
+def remembered(func: Callable[..., _R]) -> Callable[..., _R]:
+    """Parse each distinct text once: the result for the same arguments comes from a cache.
+
+    Parsing is pure and what it returns is immutable (sympy values, frozen entities, tuples),
+    so a checker marking a class's answers, a batch of problems or a REPL asking again pays
+    for the parse once. A text that fails raises every time (exceptions are not cached).
+    ``variables`` (any iterable) is made a tuple, so that it can be a key.
+    """
+    cached = lru_cache(maxsize=PARSE_CACHE_SIZE)(func)
+
+    @wraps(func)
+    def wrapper(text: str, *args: Any, **kwargs: Any) -> _R:
+        if "variables" in kwargs:
+            kwargs["variables"] = tuple(kwargs["variables"])
+        args = tuple(tuple(a) if not isinstance(a, str) else a for a in args)
+        try:
+            return cached(text, *args, **kwargs)
+        except TypeError as err:  # an unhashable argument: parse it without the cache
+            if "unhashable" not in str(err):
+                raise
+            return func(text, *args, **kwargs)
+
+    wrapper.cache_info = cached.cache_info  # type: ignore[attr-defined]
+    wrapper.cache_clear = cached.cache_clear  # type: ignore[attr-defined]
     return wrapper

@@ -1,0 +1,129 @@
+"""The coefficients of a polynomial, read off the sympy tree the grammar built.
+
+``sp.Poly(expr, x, y, z)`` answers the same question, but builds its options, domain and
+monomials every time: about nine tenths of parsing a plane went there (issue 14). The grammar
+only ever builds sums, products and whole powers of x, y, z, t and exact constants, so a walk
+over that tree gives the coefficients directly. Each coefficient is put in the form Poly gives
+it (rationals as they are, any other constant expanded, as Poly expands the whole expression
+first), so nothing changes for the callers. A node of any other kind, or a surd in a denominator
+such as 1/(1 + √2) (whose written form Poly's domain arithmetic decides), falls back to Poly.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import sympy as sp
+
+Monomial = tuple[int, ...]
+Coefficients = dict[Monomial, sp.Expr]
+
+
+def coefficients(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients:
+    """{exponents: coefficient} of ``expr`` as a polynomial in ``gens``, zero terms left out:
+    what ``sp.Poly(expr, *gens).as_dict()`` gives."""
+    read = _read(expr, gens)
+    return read if read is not None else dict(sp.Poly(expr, *gens).as_dict())
+
+
+def sides(
+    lhs: sp.Expr, rhs: sp.Expr, gens: Sequence[sp.Symbol]
+) -> tuple[Coefficients, Coefficients, Coefficients]:
+    """The coefficients of ``lhs``, of ``rhs`` and of lhs − rhs, as ``Poly(lhs) - Poly(rhs)``
+    gives them. Without a surd in a denominator the difference is a plain subtraction (Poly's
+    cancelling and expanding leaves such constants as they are); with one, it is Poly's."""
+    left, right = _read(lhs, gens), _read(rhs, gens)
+    if left is None or right is None:
+        a, b = sp.Poly(lhs, *gens), sp.Poly(rhs, *gens)
+        return dict(a.as_dict()), dict(b.as_dict()), dict((a - b).as_dict())
+    diff: Coefficients = {}
+    for mono in (*left, *(m for m in right if m not in left)):
+        value = left.get(mono, sp.S.Zero) - right.get(mono, sp.S.Zero)
+        if value != 0:
+            diff[mono] = value
+    return left, right, diff
+
+
+def _read(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients | None:
+    """The coefficients in Poly's forms, or None where the walk leaves the question to Poly."""
+    index = {g: i for i, g in enumerate(gens)}
+    raw = _walk(expr, index, len(gens))
+    if raw is None:
+        return None
+    out: Coefficients = {}
+    for mono, c in raw.items():
+        value = c if c.is_Rational else sp.expand(c)
+        if value != 0:
+            out[mono] = value
+    return out
+
+
+def total_degree(coeffs: Coefficients) -> int | float:
+    """The largest total degree of a term (−∞ for the zero polynomial, as Poly says)."""
+    return max((sum(m) for m in coeffs), default=float("-inf"))
+
+
+def degree_in(coeffs: Coefficients, axis: int) -> int | float:
+    """The largest power of generator ``axis`` (−∞ for the zero polynomial)."""
+    return max((m[axis] for m in coeffs), default=float("-inf"))
+
+
+def coeff(coeffs: Coefficients, *exponents: int) -> sp.Expr:
+    """The coefficient of one monomial (zero when it is absent)."""
+    return coeffs.get(exponents, sp.S.Zero)
+
+
+def _walk(expr: sp.Expr, index: dict[sp.Symbol, int], n: int) -> Coefficients | None:
+    """Raw coefficients (not yet in Poly's forms), or None for a node the walk cannot read."""
+    if expr.is_Symbol:
+        at = index.get(expr)
+        if at is None:
+            return {(0,) * n: expr}
+        return {tuple(1 if k == at else 0 for k in range(n)): sp.S.One}
+    if expr.is_Number:
+        return {(0,) * n: expr} if expr != 0 else {}
+    if expr.is_Add:
+        total: Coefficients = {}
+        for arg in expr.args:
+            part = _walk(arg, index, n)
+            if part is None:
+                return None
+            for mono, c in part.items():
+                total[mono] = total[mono] + c if mono in total else c
+        return total
+    if expr.is_Mul:
+        product: Coefficients | None = {(0,) * n: sp.S.One}
+        for arg in expr.args:
+            part = _walk(arg, index, n)
+            if part is None:
+                return None
+            product = _times(product, part)
+        return product
+    if expr.is_Pow:
+        base, exp = expr.args
+        if not (base.free_symbols & index.keys()):
+            if exp.is_negative and not base.is_Number:
+                return None  # 1/(1 + √2): Poly's domain arithmetic decides its written form
+            return {(0,) * n: expr}  # a constant such as √2 or 1/√6
+        if exp.is_Integer and exp > 0:
+            part = _walk(base, index, n)
+            if part is None:
+                return None
+            result: Coefficients = {(0,) * n: sp.S.One}
+            for _ in range(int(exp)):
+                result = _times(result, part)
+            return result
+        return None
+    if not (expr.free_symbols & index.keys()):
+        return {(0,) * n: expr}
+    return None
+
+
+def _times(a: Coefficients, b: Coefficients) -> Coefficients:
+    out: Coefficients = {}
+    for ma, ca in a.items():
+        for mb, cb in b.items():
+            mono = tuple(p + q for p, q in zip(ma, mb, strict=True))
+            term = ca * cb
+            out[mono] = out[mono] + term if mono in out else term
+    return out
