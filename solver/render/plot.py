@@ -3,6 +3,10 @@ an arrow, the points found labelled with their exact values, the normal at the h
 reflected ray. Imported only when a picture is asked for; pyplot is never touched, so a
 notebook's own backend is left alone. What is drawn is in :mod:`.plotparts`, the view and the
 labels in :mod:`.plotview`.
+
+A figure is drawn once: :func:`figure` runs the tight layout itself (twice, without drawing)
+and fits the labels to it, and leaves no layout engine behind, so saving draws the picture once
+(a layout engine made savefig lay out and draw twice, after a first draw to place the labels).
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ from .plotparts import _DRAW, _Scene, _show
 # the tests reach _axes_overlap, _eye, _label_box, _screen and _two_lines through plot
 from .plotview import _axes_overlap as _axes_overlap
 from .plotview import _eye as _eye
-from .plotview import _fit_labels, _frame
+from .plotview import _fit_labels, _frame, _lay_out
 from .plotview import _label_box as _label_box
 from .plotview import _screen as _screen
 from .plotview import _two_lines as _two_lines
@@ -43,7 +47,7 @@ def figure(solution: Solution, titled: bool = True) -> Figure:
     """The picture of ``solution`` as a matplotlib Figure (never shown, unknown to pyplot)."""
     if not can_plot(solution):
         raise ValueError(f"no picture for a {solution.kind!r} problem")
-    fig = Figure(figsize=(5.6, 5.2), layout="tight")
+    fig = Figure(figsize=(5.6, 5.2))  # no layout engine: laid out once below, not at each draw
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(projection="3d")
     scene = _Scene()
@@ -51,14 +55,22 @@ def figure(solution: Solution, titled: bool = True) -> Figure:
     texts = _frame(ax, scene)
     if titled:
         fig.suptitle(textwrap.fill(title(solution.derivation, _show), 80), fontsize=9)
-    _fit_labels(fig, ax, texts)
+    for _ in range(_LAYOUTS):
+        _lay_out(fig, ax)
+    if _fit_labels(fig, ax, texts):
+        _lay_out(fig, ax)  # a label moved: lay out again around it
     return fig
+
+
+# The tight layout moves the axes, which moves the ticks it measured: a second pass settles it
+# (and gives the same PNG, byte for byte, as drawing three times did).
+_LAYOUTS = 2
 
 
 def _save(solution: Solution, target: Any, kind: str, titled: bool = True) -> None:
     if kind not in PLOT_FORMATS:
         raise ValueError(f"unknown picture format {kind!r}; use png or svg")
-    fig = figure(solution, titled)
+    fig = figure(solution, titled)  # laid out, never drawn: the one draw is the save
     with rc_context({"svg.hashsalt": "raysolve", "svg.fonttype": "path"}):
         metadata = {"Date": None} if kind == "svg" else {"Software": None}
         fig.savefig(target, format=kind, dpi=100, metadata=metadata)

@@ -10,6 +10,7 @@ import math
 from typing import Any
 
 import numpy as np
+from matplotlib.layout_engine import TightLayoutEngine
 from mpl_toolkits.mplot3d import proj3d
 
 from .plotparts import _Scene, _unit
@@ -53,9 +54,56 @@ def _axes_overlap(right: np.ndarray, up: np.ndarray) -> float:
     return worst
 
 
+_CANDIDATES = [(e, a) for e in (10, 25, 40, 55) for a in range(-180, 180, 15)]
+
+
 def _view(scene: _Scene, size: float) -> tuple[float, float]:
-    candidates = [(e, a) for e in (10, 25, 40, 55) for a in range(-180, 180, 15)]
-    return max(candidates, key=lambda ea: _score(_eye(*ea), ea[0], scene, size))
+    """The candidate eye with the best :func:`_score` (the first of equals). All 96 are
+    scored at once in arrays; only those within a hair of the best are scored again one by
+    one, so the choice is exactly the one-by-one choice (rounding differs in the last bits)."""
+    approx = _scores(scene, size)
+    best = float(approx.max())
+    near = [
+        ea for ea, s in zip(_CANDIDATES, approx, strict=True) if s >= best - 1e-9 * (1 + abs(best))
+    ]
+    return max(near, key=lambda ea: _score(_eye(*ea), ea[0], scene, size))
+
+
+def _rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot products."""
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+
+
+def _scores(scene: _Scene, size: float) -> np.ndarray:
+    """:func:`_score` of every candidate eye, computed over all of them at once."""
+    elev = np.radians([e for e, _ in _CANDIDATES])
+    azim = np.radians([a for _, a in _CANDIDATES])
+    eye = np.stack([np.cos(elev) * np.cos(azim), np.cos(elev) * np.sin(azim), np.sin(elev)], 1)
+    right = np.cross(np.array([0.0, 0, 1]), eye)
+    right = right / np.sqrt(_rows(right, right))[:, None]
+    up = np.cross(eye, right)
+    s = np.zeros(len(_CANDIDATES))
+    for d in scene.lines:
+        c = np.cross(d, eye)
+        s = s + np.sqrt(_rows(c, c))
+    for f in scene.facing:
+        s = s + 1.5 * (eye @ f)
+    for f in scene.faces:
+        s = s + 0.5 * np.abs(eye @ f)
+    flat = [np.stack([right @ p, up @ p], 1) for p, *_ in scene.labels]
+    if len(flat) > 1:
+        gaps = np.min([np.hypot(*(a - b).T) for a, b in itertools.combinations(flat, 2)], axis=0)
+        s = s + 2.0 * np.minimum(gaps / size, 0.25)
+    worst = np.zeros(len(_CANDIDATES))
+    for i, j in itertools.combinations(range(3), 2):
+        a, b = np.stack([right[:, i], up[:, i]], 1), np.stack([right[:, j], up[:, j]], 1)
+        la, lb = np.hypot(*a.T), np.hypot(*b.T)
+        cross = np.abs(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            sine = np.where(la * lb > 1e-9, cross / (la * lb), 0.0)
+        worst = np.maximum(worst, 0.5 - sine)
+    s = s - 3.0 * worst
+    return s - np.abs(np.degrees(elev) - 25) / 45
 
 
 def _place_labels(
@@ -132,17 +180,26 @@ def _two_lines(text: str) -> str:
     return text
 
 
-def _fit_labels(fig, ax, texts: list[tuple[Any, np.ndarray]]) -> None:
+def _lay_out(fig, ax) -> None:
+    """Run the figure's (tight) layout now, so that where the axes are, and so where the labels
+    land, is known without drawing the picture (a draw is the expensive part)."""
+    TightLayoutEngine().execute(fig)
+    ax.apply_aspect()
+
+
+def _fit_labels(fig, ax, texts: list[tuple[Any, np.ndarray]]) -> bool:
     """Bring back any label that runs off the picture (long exact values such as
     R = (−27/(19√14), …) can): onto two lines where it is, else to the other side of its
-    point, else slid along the screen until it is inside."""
-    fig.canvas.draw()  # the layout fixes where the axes, and so the labels, are
+    point, else slid along the screen until it is inside. The layout must have run
+    (:func:`_lay_out`). Returns whether a label moved."""
     renderer = fig.canvas.get_renderer()
+    moved = False
     right, up = _screen(_eye(ax.elev, ax.azim))
     flip = {"left": "right", "right": "left", "center": "center"}
     for text, at in texts:
         if _overrun(fig, _label_box(fig, ax, text, renderer)) == (0.0, 0.0):
             continue
+        moved = True
         pos, ha, words = np.array(text.get_position_3d()), text.get_ha(), text.get_text()
         mirrored = 2 * at - pos + 2 * float(np.dot(pos - at, up)) * up  # across the point
         tries = [(pos, ha, _two_lines(words)), (mirrored, flip[ha], words)]
@@ -166,6 +223,7 @@ def _fit_labels(fig, ax, texts: list[tuple[Any, np.ndarray]]) -> None:
             if abs(per_up) > 1e-9:
                 shift = shift + (dy / per_up) * up
             text.set_position_3d(shift)
+    return moved
 
 
 def _frame(ax, scene: _Scene) -> list[tuple[Any, np.ndarray]]:
