@@ -191,3 +191,27 @@ def test_bench_rows_with_numba():
         benchcompiled.paths("box", big) == {}
         and list(benchcompiled.rows("box", [], *ref[0], {})) == []
     )
+
+
+@needs_numba
+def test_column_major_rays_give_the_same_bits():
+    """The fast layout (np.asfortranarray) computes the same roots, bit for bit, as numpy."""
+    rng = np.random.default_rng(11)
+    for b in study.random_batches("sphere", 5_000, rng):
+        O, D = np.asfortranarray(b.O), np.asfortranarray(b.D)
+        assert O.flags.f_contiguous and not O.flags.c_contiguous
+        assert_same_bits(O, D, b.obj["centre"], b.obj["r2"])
+    O = rng.normal(size=(3000, 3))
+    tangent = np.sqrt(2.0) * rng.normal(size=(3000, 3)) * (1 + 1e-12)
+    assert_same_bits(np.asfortranarray(O), np.asfortranarray(tangent - O), [0, 0, 0], 2.0)
+
+
+@needs_numba
+def test_a_strided_view_is_read_as_columns():
+    base = np.arange(60.0).reshape(20, 3) - 30
+    view = base[::3]
+    assert not (view.flags.c_contiguous or view.flags.f_contiguous)
+    assert compiled._rays(view).flags.f_contiguous
+    np.testing.assert_array_equal(compiled._rays(view), view)
+    D = np.tile([0.0, 0.0, 1.0], (len(view), 1))
+    assert_same_bits(view, D, [0, 0, 0], 100.0)

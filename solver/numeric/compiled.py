@@ -12,6 +12,12 @@ the numpy kernel's bit for bit. The one freedom is the sign of a zero: where bot
 are zeros of opposite sign numpy's own choice depends on the ray's place in its block (its SIMD
 body and its scalar tail pick different operands); this kernel always picks the second.
 
+Layout: the rays are (N, 3) arrays. Given in column-major order (``np.asfortranarray(O)``: all
+the x, then all the y, then all the z) the loop runs four rays at a time in SIMD registers, about
+twice as fast as on row-major (C-order) arrays, whose x, y, z of a ray sit together and must be
+picked apart first; the arithmetic, and so every bit of the result, is the same either way.
+An array in neither order is copied to column-major.
+
 Compiled code is cached on disk (``cache=True``) next to this file, or in numba's user cache
 when that folder is read-only (site-packages), or in ``NUMBA_CACHE_DIR``; when no folder is
 writable the kernels compile in memory, once a process (about a second).
@@ -101,11 +107,16 @@ def _parallel(O, D, cx, cy, cz, r2, t0, t1):
         )
 
 
+def _rays(a) -> np.ndarray:
+    """(N, 3) float64, row- or column-major as given; a strided view becomes column-major."""
+    a = np.asarray(a, dtype=np.float64).reshape(-1, 3)
+    return a if a.flags.c_contiguous or a.flags.f_contiguous else np.asfortranarray(a)
+
+
 def _run(loop: Callable, O, D, centre, r2: float, out) -> tuple[np.ndarray, np.ndarray]:
     if numba is None:
         raise RuntimeError(why_not())
-    O = np.ascontiguousarray(np.asarray(O, dtype=np.float64).reshape(-1, 3))
-    D = np.ascontiguousarray(np.asarray(D, dtype=np.float64).reshape(-1, 3))
+    O, D = _rays(O), _rays(D)
     if O.shape != D.shape:
         raise ValueError(f"O has {len(O)} rays and D {len(D)}")
     cx, cy, cz = (float(x) for x in np.asarray(centre, dtype=np.float64).reshape(3))
@@ -130,6 +141,7 @@ def sphere_hits(O, D, centre, r2: float, out=None) -> tuple[np.ndarray, np.ndarr
 
     ``out``: two float64 arrays of N to write t0 and t1 into (and return). Reusing them saves
     the first-touch page faults of fresh 8 MB arrays, about a quarter of the time at 10⁶ rays.
+    Column-major ``O`` and ``D`` (``np.asfortranarray``) run about twice as fast (see above).
     """
     return _run(_serial, O, D, centre, r2, out)
 
@@ -145,7 +157,11 @@ def threads() -> int:
 
 
 def warm_up() -> None:
-    """Compile (or load from the cache) both loops, so no timing includes the compiler."""
-    one = np.array([[0.0, 0.0, -5.0]]), np.array([[0.0, 0.0, 1.0]])
-    sphere_hits(*one, np.zeros(3), 1.0)
-    sphere_hits_parallel(*one, np.zeros(3), 1.0)
+    """Compile (or load from the cache) both loops for both layouts, so no timing includes
+    the compiler."""
+    rows = np.array([[0.0, 0.0, -5.0]]), np.array([[0.0, 0.0, 1.0]])
+    two = np.array([[0.0, 0.0, -5.0], [0.0, 3.0, -5.0]]), np.array([[0.0, 0.0, 1.0]] * 2)
+    columns = tuple(np.asfortranarray(a) for a in two)  # (2, 3): not also C-contiguous
+    for hits in (sphere_hits, sphere_hits_parallel):
+        hits(*rows, np.zeros(3), 1.0)
+        hits(*columns, np.zeros(3), 1.0)
