@@ -1,7 +1,7 @@
 """Run ``raysolve bench`` from a checkout (the same command, on its own Typer app).
 
-python benchmarks/run_bench.py --json > benchmarks/results.json
-python benchmarks/to_markdown.py benchmarks/results.json
+python benchmarks/run_bench.py bench --json > benchmarks/baseline.json
+python benchmarks/to_markdown.py benchmarks/baseline.json
 """
 
 from __future__ import annotations

@@ -1,4 +1,7 @@
-"""The bench's JSON rows as the Markdown table the README carries."""
+"""The bench's JSON rows as the Markdown table docs/accuracy.md carries.
+
+    python benchmarks/to_markdown.py benchmarks/baseline.json [--workload near-tie]
+"""
 
 from __future__ import annotations
 
@@ -8,7 +11,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from solver.cli.bench import COLUMNS, _num, _time  # noqa: E402
+from solver.cli.bench import COLUMNS, _num, _share, _time  # noqa: E402
 
 
 def markdown(data: dict) -> str:
@@ -23,6 +26,7 @@ def markdown(data: dict) -> str:
             _num(r["max_rel_error"]),
             _num(r["wrong_decisions"], "{:d}"),
             _num(r["fallbacks"], "{:d}"),
+            _share(r.get("certified")),
             str(r["problems"]),
         )
         lines.append("| " + " | ".join(cells) + " |")
@@ -30,4 +34,7 @@ def markdown(data: dict) -> str:
 
 
 if __name__ == "__main__":
-    print(markdown(json.loads(Path(sys.argv[1]).read_text())))
+    data = json.loads(Path(sys.argv[1]).read_text())
+    if len(sys.argv) > 3 and sys.argv[2] == "--workload":
+        data = dict(data, rows=[r for r in data["rows"] if r["workload"] == sys.argv[3]])
+    print(markdown(data))

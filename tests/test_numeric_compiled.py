@@ -42,9 +42,14 @@ def bits(x: np.ndarray) -> np.ndarray:
     return np.where(np.isnan(x), np.nan, x).view(np.int64)
 
 
+def _threads_always(O, D, centre, r2):
+    """The prange loop however few the rays (sphere_hits_parallel runs small ones serially)."""
+    return compiled._run(compiled._parallel, O, D, centre, r2, None)
+
+
 def assert_same_bits(O, D, centre, r2) -> None:
     want = kernels.sphere_hits(O, D, centre, r2)
-    for hits in (compiled.sphere_hits, compiled.sphere_hits_parallel):
+    for hits in (compiled.sphere_hits, compiled.sphere_hits_parallel, _threads_always):
         got = hits(O, D, centre, r2)
         for g, w in zip(got, want, strict=True):
             assert g.dtype == np.float64 and g.shape == w.shape
@@ -215,3 +220,22 @@ def test_a_strided_view_is_read_as_columns():
     np.testing.assert_array_equal(compiled._rays(view), view)
     D = np.tile([0.0, 0.0, 1.0], (len(view), 1))
     assert_same_bits(view, D, [0, 0, 0], 100.0)
+
+
+@needs_numba
+def test_few_rays_skip_the_threads_and_many_use_them(monkeypatch):
+    used = []
+    for name in ("_serial", "_parallel"):
+        loop = getattr(compiled, name)
+        monkeypatch.setattr(
+            compiled, name, lambda *a, loop=loop, name=name: used.append(name) or loop(*a)
+        )
+    small = np.zeros((10, 3)), np.tile([0.0, 0.0, 1.0], (10, 1))
+    big = (
+        np.zeros((compiled.PARALLEL_FROM, 3)),
+        np.tile([0.0, 0.0, 1.0], (compiled.PARALLEL_FROM, 1)),
+    )
+    compiled.sphere_hits_parallel(*small, [0, 0, 5], 1.0)
+    t0, _ = compiled.sphere_hits_parallel(*big, [0, 0, 5], 1.0)
+    assert used == ["_serial", "_parallel"]
+    assert np.all(t0 == 4.0)

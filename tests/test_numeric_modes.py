@@ -85,7 +85,9 @@ def test_bench_command_json_and_table():
 
     register(app)
     runner = CliRunner()
-    got = runner.invoke(app, ["bench", "--problems", "100", "--rays", "2000", "--json"])
+    got = runner.invoke(
+        app, ["bench", "--problems", "100", "--rays", "2000", "--ties", "60", "--json"]
+    )
     assert got.exit_code == 0, got.output
     data = json.loads(got.stdout)
     assert data["machine"]["cores"] >= 1
@@ -93,7 +95,12 @@ def test_bench_command_json_and_table():
     kinds = {r["kind"] for r in rows}
     assert kinds == {"plane", "box", "sphere", "reflect", "reflect-sphere"}
     for kind in kinds:  # every kind on every workload, mpmath's error measured, not assumed
-        assert {r["workload"] for r in rows if r["kind"] == kind} == {"notes", "hard", "random"}
+        ties = {"near-tie"} if kind in ("plane", "box", "sphere") else set()
+        assert {r["workload"] for r in rows if r["kind"] == kind} == {
+            "notes",
+            "hard",
+            "random",
+        } | ties
         mp = next(r for r in rows if r["kind"] == kind and r["mode"] == "mpmath 50d")
         assert mp["wrong_decisions"] == 0 and 0 <= mp["max_rel_error"] < 1e-40
         f32 = next(
@@ -114,6 +121,15 @@ def test_bench_command_json_and_table():
     naive = [r for r in rows if r["mode"] == "f64 naive" and r["workload"] == "hard"]
     assert sum(r["wrong_decisions"] for r in stable) == 0
     assert sum(r["wrong_decisions"] for r in naive) >= 2
+    near = {(r["kind"], r["mode"]): r for r in rows if r["workload"] == "near-tie"}
+    for kind in ("plane", "box", "sphere"):  # near ties: what certainty costs, and saves
+        adaptive, paid = near[(kind, "adaptive")], near[(kind, "adaptive + exact")]
+        assert adaptive["wrong_decisions"] == paid["wrong_decisions"] == 0
+        assert 0 < adaptive["certified"] < 1 and adaptive["certified"] == paid["certified"]
+        assert adaptive["fallbacks"] == round((1 - adaptive["certified"]) * adaptive["problems"])
+        assert paid["rays_per_second"] < adaptive["rays_per_second"]  # the fallbacks cost
+        assert near[(kind, "exact")]["seconds_per_solve"] > 0
+    assert sum(near[(k, "f64 stable")]["wrong_decisions"] for k in ("plane", "box", "sphere")) > 0
     bad = runner.invoke(app, ["bench", "--problems", "5"])
     assert bad.exit_code == 2
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import io
 import json
 import os
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -22,6 +23,7 @@ if TYPE_CHECKING:
     from rich.table import Table
 
 KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
+TIE_KINDS = ("plane", "box", "sphere")  # the kinds with a near-tie workload (numeric/ties.py)
 #: the columns of the bench table, in the terminal and in the README (benchmarks/to_markdown.py)
 COLUMNS = (
     "kind",
@@ -32,8 +34,25 @@ COLUMNS = (
     "max rel. error",
     "wrong",
     "fallbacks",
+    "certified",
     "n",
 )
+
+
+@dataclass(frozen=True)
+class Plan:
+    """How much the bench measures: random problems and near-tie problems per kind, rays for
+    the rays-per-second figures, and how many problems the slow engines are timed on."""
+
+    problems: int = 2_000
+    rays: int = 250_000
+    ties: int = 1_000
+    sample: int = 10
+    geometry: bool = True  # time sympy.geometry's plane intersection (about 0.5 s a problem)
+    repeats: int = 3  # a single random problem's time: the best of this many runs
+
+
+QUICK = Plan(problems=200, rays=20_000, ties=200, sample=3, geometry=False, repeats=1)
 
 
 def machine() -> dict:
@@ -66,36 +85,51 @@ def _version(package: str) -> str | None:
         return None
 
 
-def run(problems: int, rays: int, seed: int, progress=None) -> list[dict]:
+def run(plan: Plan, seed: int, progress=None) -> list[dict]:
     """Every row of the study, as dicts (see :class:`solver.numeric.study.Row`)."""
     import numpy as np
 
-    from ..numeric import benchrun
+    from ..numeric import benchrun, ties
 
     rng = np.random.default_rng(seed)
     rows = []
-    task = progress.add_task("measuring", total=len(KINDS) * 8) if progress else None
+    total = len(KINDS) * 8 + len(TIE_KINDS)
+    task = progress.add_task("measuring", total=total) if progress else None
 
-    def tick() -> None:
-        if progress:
+    def step(what: str | None = None) -> None:
+        if progress and what is None:
             progress.advance(task)
+        elif progress:
+            progress.update(task, description=what)
 
     for kind in KINDS:
-        if progress:
-            progress.update(task, description=f"{kind}: notes' problems")
+        step(f"{kind}: notes' problems")
         rows += [
-            r.as_dict() for r in benchrun.problem_rows(kind, "notes", benchrun.notes_problems(kind))
+            r.as_dict()
+            for r in benchrun.problem_rows(
+                kind, "notes", benchrun.notes_problems(kind), plan.geometry
+            )
         ]
-        tick()
-        if progress:
-            progress.update(task, description=f"{kind}: hard cases")
+        step()
+        step(f"{kind}: hard cases")
         rows += [
-            r.as_dict() for r in benchrun.problem_rows(kind, "hard", benchrun.hard_problems(kind))
+            r.as_dict()
+            for r in benchrun.problem_rows(
+                kind, "hard", benchrun.hard_problems(kind), plan.geometry
+            )
         ]
-        tick()
-        if progress:
-            progress.update(task, description=f"{kind}: {problems} random problems")
-        rows += [r.as_dict() for r in benchrun.random_rows(kind, problems, rays, rng, tick)]
+        step()
+        step(f"{kind}: {plan.problems} random problems")
+        rows += [
+            r.as_dict()
+            for r in benchrun.random_rows(
+                kind, plan.problems, plan.rays, rng, step, plan.sample, plan.geometry, plan.repeats
+            )
+        ]
+        if kind in TIE_KINDS:
+            step(f"{kind}: {plan.ties} near ties")
+            rows += [r.as_dict() for r in ties.rows(kind, plan.ties, rng, plan.sample)]
+            step()
     return rows
 
 
@@ -128,9 +162,14 @@ def table(rows: list[dict], title: str) -> Table:
             _num(r["max_rel_error"]),
             _num(r["wrong_decisions"], "{:d}"),
             _num(r["fallbacks"], "{:d}"),
+            _share(r.get("certified")),
             str(r["problems"]),
         )
     return t
+
+
+def _share(x: float | None) -> str:
+    return "–" if x is None else f"{100 * x:.1f}%"
 
 
 def plot(rows: list[dict], path: Path, force: bool = False) -> None:
@@ -166,12 +205,36 @@ def register(app: typer.Typer) -> None:
     @app.command()
     @friendly(seconds=0)  # a benchmark runs as long as it is asked to
     def bench(
-        problems: Annotated[int, typer.Option(help="Random problems per kind.")] = 10_000,
+        problems: Annotated[
+            int | None, typer.Option(help=f"Random problems per kind [default: {Plan.problems}].")
+        ] = None,
         rays: Annotated[
-            int, typer.Option(help="Rays for the rays-per-second figures.")
-        ] = 1_000_000,
+            int | None,
+            typer.Option(help=f"Rays for the rays-per-second figures [default: {Plan.rays}]."),
+        ] = None,
+        ties: Annotated[
+            int | None,
+            typer.Option(help=f"Near-tie problems per kind [default: {Plan.ties}]."),
+        ] = None,
+        quick: Annotated[
+            bool,
+            typer.Option(
+                "--quick",
+                help=f"A small run (about 5 s): {QUICK.problems} problems, {QUICK.rays} rays, "
+                f"{QUICK.ties} near ties per kind.",
+            ),
+        ] = False,
         seed: Annotated[int, typer.Option(help="Seed of the random workload.")] = 4,
         as_json: Annotated[bool, typer.Option("--json", help="Print the rows as JSON.")] = False,
+        compare: Annotated[
+            Path | None,
+            typer.Option(
+                "--compare",
+                metavar="FILE",
+                help="Compare with a saved run of 'raysolve bench --json' "
+                "(benchmarks/baseline.json).",
+            ),
+        ] = None,
         plot_file: Annotated[
             Path | None, typer.Option("--plot", help="Draw error against time (log–log) to FILE.")
         ] = None,
@@ -179,28 +242,44 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Measure time and accuracy of exact, adaptive and float modes on this machine.
 
-        Example: raysolve bench --problems 10000 --rays 1000000 --plot cost.png
+        Example: raysolve bench --quick --compare benchmarks/baseline.json
         """
         from rich.progress import Progress
 
-        if problems < 100 or rays < 1:
-            raise typer.BadParameter("--problems must be at least 100 and --rays at least 1")
-        refuse_existing(plot_file, force=force)  # before the long run
-        err = Console(stderr=True)
-        with Progress(console=err, transient=True, disable=as_json) as progress:
-            rows = run(problems, rays, seed, progress)
-        info = machine()
-        if as_json:
-            typer.echo(
-                json.dumps(
-                    {"machine": info, "problems": problems, "rays": rays, "rows": rows}, indent=2
-                )
+        base = QUICK if quick else Plan()
+        plan = Plan(
+            problems=base.problems if problems is None else problems,
+            rays=base.rays if rays is None else rays,
+            ties=base.ties if ties is None else ties,
+            sample=base.sample,
+            geometry=base.geometry,
+            repeats=base.repeats,
+        )
+        if plan.problems < 100 or plan.rays < 1 or plan.ties < 10:
+            raise typer.BadParameter(
+                "--problems must be at least 100, --rays at least 1 and --ties at least 10"
             )
+        refuse_existing(plot_file, force=force)  # before the long run
+        baseline = _read_baseline(compare) if compare is not None else None
+        err = Console(stderr=True)
+        load_before = _load()
+        with Progress(console=err, transient=True, disable=as_json) as progress:
+            rows = run(plan, seed, progress)
+        info = machine()
+        info["load"] = [load_before, _load()]
+        result = {"machine": info, "plan": asdict(plan), "seed": seed}
+        result |= {"problems": plan.problems, "rays": plan.rays, "rows": rows}
+        if as_json:
+            typer.echo(json.dumps(result, indent=2))
         else:
             title = (
                 f"raysolve bench — {info['cores']} cores, {info['cpu']}, Python {info['python']}"
             )
             Console().print(table(rows, title))
+        if baseline is not None:
+            from ..numeric.benchjson import compare_table
+
+            Console(stderr=as_json).print(compare_table(baseline, result, str(compare)))
         if plot_file is not None:
             try:
                 plot(rows, plot_file, force)
@@ -208,3 +287,17 @@ def register(app: typer.Typer) -> None:
                 raise typer.BadParameter(
                     "--plot needs matplotlib: pip install 'raysolve[plot]'"
                 ) from e
+
+
+def _load() -> float | None:
+    try:
+        return os.getloadavg()[0]
+    except OSError:
+        return None
+
+
+def _read_baseline(path: Path) -> dict:
+    """A saved bench JSON, read before the run (so a bad file fails at once)."""
+    from ..numeric.benchjson import read_baseline
+
+    return read_baseline(path)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -91,15 +92,15 @@ def _entities(b: Batch, i: int) -> dict:
 
 
 def notes_problems(kind: str) -> list[dict]:
+    return [sol.problem for sol in _notes_solutions() if sol.kind == kind]
+
+
+@cache
+def _notes_solutions() -> tuple[Solution, ...]:
+    """The catalogue's problems of the study's kinds, solved once for every kind's rows."""
     from ..catalogue import catalogue
 
-    out = []
-    for ex in catalogue().values():
-        if ex.kind in study.KINDS:
-            sol = ex.solve()
-            if sol.kind == kind:
-                out.append(sol.problem)
-    return out
+    return tuple(ex.solve() for ex in catalogue().values() if ex.kind in study.KINDS)
 
 
 def hard_problems(kind: str) -> list[dict]:
@@ -177,20 +178,23 @@ def _score(
     return err, int((~same).sum())
 
 
-def problem_rows(kind: str, workload: str, problems: list[dict]) -> Iterator[Row]:
-    """Rows for a list of exact problems (the notes', the hard cases)."""
+def problem_rows(
+    kind: str, workload: str, problems: list[dict], geometry: bool = True
+) -> Iterator[Row]:
+    """Rows for a list of exact problems (the notes', the hard cases); ``geometry``: also
+    time sympy.geometry's plane intersection (about 0.5 s a problem), once each."""
     exact = [solve_in_mode(kind, p, "exact") for p in problems]
     ref = [codes_from_solution(s) for s in exact]
     ref_c, ref_v = [c for c, _ in ref], [v for _, v in ref]
     n = len(problems)
     t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 2, cold=True) for p in problems]
     yield Row(kind, "exact", workload, _median(t_exact), None, 0.0, 0, n)
-    if kind == "plane":
+    if kind == "plane" and geometry:
         yield Row(
             kind,
             "sympy.geometry",
             workload,
-            _median([_best(lambda p=p: _sympy_plane(p), 2, cold=True) for p in problems]),
+            _median([_best(lambda p=p: _sympy_plane(p), 1, cold=True) for p in problems]),
             None,
             None,
             None,
@@ -231,9 +235,19 @@ def _sympy_plane(p: dict):
 
 
 def random_rows(
-    kind: str, problems: int, rays: int, rng: np.random.Generator, tick: Callable[[], None]
+    kind: str,
+    problems: int,
+    rays: int,
+    rng: np.random.Generator,
+    tick: Callable[[], None],
+    sample: int = 10,
+    geometry: bool = True,
+    repeats: int = 3,
 ) -> Iterator[Row]:
-    """Rows for the random workload, and rays per second over ``rays`` rays."""
+    """Rows for the random workload, and rays per second over ``rays`` rays. The engines that
+    take milliseconds a problem (exact, sympy.geometry, one-problem adaptive and float) are
+    timed on ``sample`` of the problems, sympy.geometry (about 0.5 s each) on a third of them,
+    each the best of ``repeats`` runs from cold."""
     batches = study.random_batches(kind, problems, rng)
     ref = [study.exact_reference(b) for b in batches]
     tick()
@@ -241,12 +255,13 @@ def random_rows(
     ref_v = np.concatenate([v for _, v in ref])
     n = len(ref_c)
     big = study.big_batch(kind, rays, rng)
-    sample = [_entities(b, 0) for b in batches[:20]]
+    sample = [_entities(b, 0) for b in batches[:sample]]
     t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 1, cold=True) for p in sample]
     yield Row(kind, "exact", "random", _median(t_exact), None, 0.0, 0, len(sample))
-    if kind == "plane":
-        t_geo = [_best(lambda p=p: _sympy_plane(p), 1, cold=True) for p in sample]
-        yield Row(kind, "sympy.geometry", "random", _median(t_geo), None, None, None, len(sample))
+    if kind == "plane" and geometry:
+        few = sample[: max(1, len(sample) // 3)]
+        t_geo = [_best(lambda p=p: _sympy_plane(p), 1, cold=True) for p in few]
+        yield Row(kind, "sympy.geometry", "random", _median(t_geo), None, None, None, len(few))
     tick()
     # adaptive: vectorised floats with bounds; uncertain rays take the exact reference
     codes, vals, falls = [], [], 0
@@ -260,7 +275,9 @@ def random_rows(
         vals.append(v)
     c, v = np.concatenate(codes), np.concatenate(vals)
     same = c == ref_c
-    per = [_best(lambda p=p: solve_in_mode(kind, p, "adaptive"), cold=True) for p in sample]
+    per = [
+        _best(lambda p=p: solve_in_mode(kind, p, "adaptive"), repeats, cold=True) for p in sample
+    ]
     rates = study.rays_per_second(
         {
             "adaptive": lambda: study.blocked_adaptive(big),
@@ -281,7 +298,9 @@ def random_rows(
         falls,
     )
     tick()
-    per_float = [_best(lambda p=p: solve_in_mode(kind, p, "float"), cold=True) for p in sample]
+    per_float = [
+        _best(lambda p=p: solve_in_mode(kind, p, "float"), repeats, cold=True) for p in sample
+    ]
     for label in FLOAT_MODES:
         codes, vals = [], []
         for b in batches:
@@ -305,12 +324,13 @@ def random_rows(
         tick()
     yield from benchcompiled.rows(kind, batches, ref_c, ref_v, rates)
     yield Row(kind, "f64 (solve)", "random", _median(per_float), None, None, None, len(sample))
-    mp_err, mp_wrong = study.mp_errors(kind, batches[0], 10)
+    few = min(10, len(batches[0].O))
+    mp_err, mp_wrong = study.mp_errors(kind, batches[0], few)
     mp_times = [
         _best(lambda o=o, d=d: study.mp_solve(kind, o, d, batches[0].obj))
-        for o, d in zip(batches[0].O[:10], batches[0].D[:10], strict=True)
+        for o, d in zip(batches[0].O[:few], batches[0].D[:few], strict=True)
     ]
-    yield Row(kind, "mpmath 50d", "random", _median(mp_times), None, mp_err, mp_wrong, 10)
+    yield Row(kind, "mpmath 50d", "random", _median(mp_times), None, mp_err, mp_wrong, few)
 
 
 def _batch_of_first(b: Batch) -> Batch:

@@ -146,9 +146,15 @@ def sphere_hits(O, D, centre, r2: float, out=None) -> tuple[np.ndarray, np.ndarr
     return _run(_serial, O, D, centre, r2, out)
 
 
+#: Below this many rays the threads cost more to wake than the work: the serial loop runs.
+PARALLEL_FROM = 16_384
+
+
 def sphere_hits_parallel(O, D, centre, r2: float, out=None) -> tuple[np.ndarray, np.ndarray]:
-    """The same, the rays shared among numba's threads (``NUMBA_NUM_THREADS``, all cores)."""
-    return _run(_parallel, O, D, centre, r2, out)
+    """The same, the rays shared among numba's threads (``NUMBA_NUM_THREADS``, all cores);
+    fewer than :data:`PARALLEL_FROM` rays run on one (the same bits either way)."""
+    many = np.shape(O)[0] >= PARALLEL_FROM if np.ndim(O) == 2 else False
+    return _run(_parallel if many else _serial, O, D, centre, r2, out)
 
 
 def threads() -> int:
@@ -162,6 +168,6 @@ def warm_up() -> None:
     rows = np.array([[0.0, 0.0, -5.0]]), np.array([[0.0, 0.0, 1.0]])
     two = np.array([[0.0, 0.0, -5.0], [0.0, 3.0, -5.0]]), np.array([[0.0, 0.0, 1.0]] * 2)
     columns = tuple(np.asfortranarray(a) for a in two)  # (2, 3): not also C-contiguous
-    for hits in (sphere_hits, sphere_hits_parallel):
-        hits(*rows, np.zeros(3), 1.0)
-        hits(*columns, np.zeros(3), 1.0)
+    for loop in (_serial, _parallel):
+        _run(loop, *rows, np.zeros(3), 1.0, None)
+        _run(loop, *columns, np.zeros(3), 1.0, None)

@@ -61,6 +61,7 @@ class Row:
     wrong_decisions: int | None
     problems: int
     fallbacks: int | None = None
+    certified: float | None = None  # the share of rays adaptive certified (near-tie rows)
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -123,6 +124,12 @@ def rel_errors(got: np.ndarray, want: np.ndarray, same: np.ndarray, kind: str = 
     return float(np.nanmax(np.abs(got[ok] - want[ok]) / scale))
 
 
+BLOCK = 1 << 16  # rays per call of blocked_adaptive: bounds the temporaries, not the speed
+
+
 def blocked_adaptive(b: Batch) -> None:
-    """The adaptive kernels over a whole batch (they block it themselves)."""
-    adaptive_mode(b)
+    """The adaptive kernels over a whole batch, 2¹⁶ rays a call (most block it themselves;
+    the reflection off a sphere would otherwise hold 40 MB of temporaries at 2.5·10⁵ rays)."""
+    for start in range(0, len(b.D), BLOCK):
+        end = start + BLOCK
+        adaptive_mode(Batch(b.kind, b.O[start:end], b.D[start:end], b.obj))

@@ -1,0 +1,165 @@
+"""The near-tie workload of ``raysolve bench``: rays whose decisions are as close as doubles allow.
+
+Random rays almost never come near a tie, so there adaptive certifies everything and its price
+looks like a few array passes. Here every ray is built to sit on (or a hair from) the edge of a
+decision, at coordinates spread over decades:
+
+- sphere: rays grazing the sphere, their distance from the centre r·(1 + ε), |ε| from 10⁻¹⁸
+  (a double cannot tell) to 10⁻⁶ (it can), so hit, tangent or miss is the question;
+- plane: directions almost in the plane (n·v = δ·|n||v|, |δ| from 10⁻¹⁸ to 10⁻⁶), half of them
+  from origins a hair from the plane (the sign of t), so front or back, parallel, ahead;
+- box: rays through an edge or a corner of the box, moved by ε as above, so which face (or
+  edge), touch or cross.
+
+The inputs are doubles, so the exact reference of :mod:`.reference` knows every answer.
+"""
+
+from __future__ import annotations
+
+import statistics
+from collections.abc import Iterator
+
+import numpy as np
+
+from .batch import Batch
+from .floatmodes import _codes, adaptive_mode, float_mode
+from .reference import exact_reference
+from .study import Row, best_seconds, rel_errors
+
+KINDS = ("plane", "box", "sphere")
+WORKLOAD = "near-tie"
+
+
+def _eps(rng: np.random.Generator, n: int) -> np.ndarray:
+    """Signed relative offsets, log-uniform from 10⁻¹⁸ to 10⁻⁶ (a quarter exactly zero)."""
+    e = rng.choice([-1.0, 1.0], size=n) * 10.0 ** rng.uniform(-18, -6, size=n)
+    return np.where(rng.random(n) < 0.25, 0.0, e)
+
+
+def _unit(a: np.ndarray) -> np.ndarray:
+    return a / np.linalg.norm(a, axis=-1, keepdims=True)
+
+
+def _scale(rng: np.random.Generator) -> float:
+    return float(10.0 ** rng.integers(-3, 4))
+
+
+def near_tie_batches(kind: str, problems: int, rng: np.random.Generator) -> list[Batch]:
+    """``problems`` near-tie problems of ``kind`` as 10 objects × problems/10 rays."""
+    per = max(1, problems // 10)
+    make = {"sphere": _sphere, "plane": _plane, "box": _box}[kind]
+    return [make(rng, per) for _ in range(max(1, problems // per))]
+
+
+def _sphere(rng: np.random.Generator, n: int) -> Batch:
+    s = _scale(rng)
+    centre = rng.normal(size=3) * s
+    r = abs(rng.normal()) * s + 1e-3 * s
+    d = _unit(rng.normal(size=(n, 3)))
+    across = _unit(np.cross(d, rng.normal(size=(n, 3))))  # at right angles to the ray
+    back = (2 + rng.random((n, 1)) * 8) * r
+    O = centre + across * (r * (1 + _eps(rng, n)))[:, None] - back * d  # noqa: E741
+    return Batch(
+        "sphere", O, d * rng.uniform(0.5, 2.0, size=(n, 1)), {"centre": centre, "r2": r * r}
+    )
+
+
+def _plane(rng: np.random.Generator, n: int) -> Batch:
+    s = _scale(rng)
+    normal = rng.normal(size=3)
+    offset = float(rng.normal() * s)
+    u = _unit(normal)
+    in_plane = _unit(np.cross(u, rng.normal(size=(n, 3))))
+    d = in_plane + _eps(rng, n)[:, None] * u  # almost parallel
+    foot = u * offset / np.linalg.norm(normal) + np.cross(u, rng.normal(size=(n, 3))) * s
+    height = np.where(rng.random(n) < 0.5, _eps(rng, n) * s, rng.normal(size=n) * s)
+    O = foot + height[:, None] * u  # noqa: E741
+    return Batch("plane", O, d, {"normal": normal, "offset": offset})
+
+
+def _box(rng: np.random.Generator, n: int) -> Batch:
+    s = _scale(rng)
+    lo = rng.normal(size=3) * s
+    hi = lo + (np.abs(rng.normal(size=3)) + 0.1) * s
+    # a point on an edge (two coordinates at a bound) or a corner (three), moved by ε
+    target = lo + rng.random((n, 3)) * (hi - lo)
+    for k in range(n):
+        axes = rng.permutation(3)[: 3 if rng.random() < 0.2 else 2]
+        for a in axes:
+            bound = lo[a] if rng.random() < 0.5 else hi[a]
+            target[k, a] = bound + _eps(rng, 1)[0] * (hi[a] - lo[a])
+    d = _unit(rng.normal(size=(n, 3)))
+    O = target - (2 + rng.random((n, 1)) * 8) * np.linalg.norm(hi - lo) * d  # noqa: E741
+    return Batch("box", O, d, {"lo": lo, "hi": hi})
+
+
+def rows(kind: str, problems: int, rng: np.random.Generator, sample: int = 10) -> Iterator[Row]:
+    """The near-tie rows of ``kind``: what each path decides wrongly, and what certainty costs.
+
+    ``adaptive`` is its kernel alone over every ray, with the share it certifies;
+    ``adaptive + exact`` adds, for each ray it cannot certify, the exact engine's time on such
+    a ray (the median over ``sample`` of them, each solved from cold), which is what a caller
+    pays to get every answer right. Its decisions are exact by construction (fallbacks take the
+    exact answer), so its errors are the certified rays' errors.
+    """
+    batches = near_tie_batches(kind, problems, rng)
+    ref = [exact_reference(b) for b in batches]
+    ref_c = np.concatenate([c for c, _ in ref])
+    ref_v = np.concatenate([v for _, v in ref])
+    n = len(ref_c)
+    # adaptive, its fallbacks given the exact answers
+    codes, vals, certain_all = [], [], []
+    for b, (rc, rv) in zip(batches, ref, strict=True):
+        out, certain = adaptive_mode(b)
+        c, v = _codes(kind, out, b)
+        codes.append(np.where(certain, c, rc))
+        vals.append(np.where(certain[:, None], v, rv))
+        certain_all.append(certain)
+    c, v, certain = np.concatenate(codes), np.concatenate(vals), np.concatenate(certain_all)
+    same = c == ref_c
+    err, wrong = rel_errors(v, ref_v, same, kind), int((~same).sum())
+    falls = int((~certain).sum())
+    t_kernel = sum(best_seconds(lambda b=b: adaptive_mode(b), 3) for b in batches)
+    t_fall = _fallback_seconds(kind, batches, certain_all, sample)
+    share = 1 - falls / n
+    yield Row(kind, "exact", WORKLOAD, t_fall, None, 0.0, 0, min(sample, n))
+    yield Row(kind, "adaptive", WORKLOAD, None, n / t_kernel, err, wrong, n, falls, share)
+    total = t_kernel + falls * (t_fall or 0.0)
+    yield Row(kind, "adaptive + exact", WORKLOAD, total / n, n / total, err, wrong, n, falls, share)
+    for label, mode in (("f64 stable", "stable"), ("f64 naive", "naive")):
+        got = [_codes(kind, float_mode(mode, b), b) for b in batches]
+        c = np.concatenate([g for g, _ in got])
+        v = np.concatenate([x for _, x in got])
+        same = c == ref_c
+        t = sum(best_seconds(lambda b=b, m=mode: float_mode(m, b), 3) for b in batches)
+        yield Row(
+            kind,
+            label,
+            WORKLOAD,
+            None,
+            n / t,
+            rel_errors(v, ref_v, same, kind),
+            int((~same).sum()),
+            n,
+        )
+
+
+def _fallback_seconds(
+    kind: str, batches: list[Batch], certain: list[np.ndarray], sample: int
+) -> float | None:
+    """The exact engine's median time, from cold, on up to ``sample`` rays adaptive left to it
+    (on certified rays when it left none, so the row still says what exact costs here)."""
+    from .benchrun import _entities
+    from .modes import solve_in_mode
+
+    picked = [
+        (b, int(i)) for b, ok in zip(batches, certain, strict=True) for i in np.flatnonzero(~ok)
+    ]
+    if not picked:
+        picked = [(b, 0) for b in batches]
+    step = max(1, len(picked) // sample)
+    problems = [_entities(b, i) for b, i in picked[::step][:sample]]
+    times = [
+        best_seconds(lambda p=p: solve_in_mode(kind, p, "exact"), 1, cold=True) for p in problems
+    ]
+    return statistics.median(times) if times else None
