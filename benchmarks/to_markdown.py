@@ -1,6 +1,6 @@
 """The bench's JSON rows as the Markdown table docs/accuracy.md carries.
 
-    python benchmarks/to_markdown.py benchmarks/baseline.json [--workload near-tie]
+python benchmarks/to_markdown.py benchmarks/baseline.json [--workload near-tie]
 """
 
 from __future__ import annotations
