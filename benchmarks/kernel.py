@@ -8,9 +8,10 @@ in CPU time, for rays in column-major order (the fast layout) and in row-major o
 - in cache: 4,096 rays (256 KB of rays and results), the loop called again and again;
 - streaming: 4·10⁶ rays (256 MB), every ray read from memory;
 
-and the numpy stable kernel on the same rays, and the probe of benchmarks/bandwidth.py: the
-most rays per second any kernel can stream (its six input and two output streams). Target
-(issue 14): ≥ 10⁸ rays/s in cache, with the numpy kernel's accuracy (the same bits here).
+and the numpy stable kernel (the sphere's float form) on the same rays, and the probe of
+benchmarks/bandwidth.py: the most rays per second any kernel can stream (its six input and two
+output streams). Target (issue 14): ≥ 10⁸ rays/s in cache, with the numpy kernel's accuracy
+(the same bits here).
 """
 
 from __future__ import annotations
@@ -26,9 +27,11 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+import sympy as sp  # noqa: E402
 from bandwidth import probe  # noqa: E402
 
-from solver.numeric import compiled, kernels  # noqa: E402
+from solver.core import Sphere, Vec3  # noqa: E402
+from solver.numeric import compiled  # noqa: E402
 
 
 def _rate(fn, rays: int, calls: int, repeats: int) -> float:
@@ -64,8 +67,9 @@ def measure(repeats: int) -> dict[str, float]:
                 calls,
                 repeats,
             )
+        floats = Sphere(Vec3(*(sp.Rational(c) for c in CENTRE)), sp.Rational(R2)).floats()
         figures[f"numpy stable {where}"] = _rate(
-            lambda o=origins, d=directions: kernels.sphere_hits(o, d, np.array(CENTRE), R2),
+            lambda o=origins, d=directions, f=floats: f.hits(o, d),
             n,
             max(1, calls // 20),
             repeats,

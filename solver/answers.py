@@ -11,10 +11,9 @@ from typing import Any
 import sympy as sp
 
 from . import parse
-from .core.box import facing_faces
 from .core.exact import T, sign
 from .core.results import Solution
-from .core.sphere import quadratic, solve_sphere
+from .core.shapes.sphere_working import quadratic, solve_sphere
 from .core.vector import AXES, Vec3
 from .errors import ParseError
 
@@ -134,7 +133,7 @@ def expected(solution: Solution, name: str) -> Any:
         "exit": lambda: r.exit.point,
         "entry_faces": lambda: _faceset(r.entry.faces),
         "exit_faces": lambda: _faceset(r.exit.faces),
-        "facing": lambda: _faceset(facing_faces(p["ray"], p["box"])),
+        "facing": lambda: _faceset(p["box"].faces_ahead(p["ray"])),
         "direction": lambda: p["ray"].direction,
         "start": lambda: p["ray"].origin,
         "roots": lambda: [h.t for h in roots()],

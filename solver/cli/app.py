@@ -15,12 +15,13 @@ import typer.main
 from typer.core import TyperGroup
 
 from .. import __version__
-from . import bench, check, exercise, generate, practice, solve, trace
+from . import bench, check, exercise, generate, practice, question, solve, trace
 from .common import state
 
 # The commands are registered here; ``app`` below finds them by name, one at a time.
 _registry = typer.Typer()
 solve.register(_registry)
+question.register(_registry)
 _registry.add_typer(exercise.app, name="exercise")
 check.register(_registry)
 generate.register(_registry)
@@ -96,7 +97,7 @@ app = typer.Typer(
     help="Solve the ray-tracing problems of the notes exactly, showing every step.",
     no_args_is_help=True,
     pretty_exceptions_enable=False,
-    add_completion=False,
+    add_completion=True,  # raysolve --install-completion (bash, zsh, fish, PowerShell)
     cls=_LazyGroup,
 )
 

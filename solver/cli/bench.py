@@ -263,7 +263,8 @@ def register(app: typer.Typer) -> None:
         baseline = _read_baseline(compare) if compare is not None else None
         err = Console(stderr=True)
         load_before = _load()
-        with Progress(console=err, transient=True, disable=as_json) as progress:
+        quiet = as_json or not err.is_terminal  # no bar when stderr is piped
+        with Progress(console=err, transient=True, disable=quiet) as progress:
             rows = run(plan, seed, progress)
         info = machine()
         info["load"] = [load_before, _load()]

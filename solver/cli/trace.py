@@ -58,51 +58,48 @@ def register(app: typer.Typer) -> None:
         """Follow one ray through a scene exactly, with the working of every effect on its way."""
         from ..render.scene import TraceView, trace_json
         from ..scene import load_scene, parse_size
-        from ..scene.floattrace import trace_float
-        from ..scene.trace import Tracer
+        from ..scene.trace import pixel_ray, trace
 
         sc = load_scene(scene)
         extra: dict = {"scene": sc.name}
         if pixel is not None:
-            if sc.camera is None:
-                raise RaysolveError(f"{sc.source} has no [camera], so it has no pixels")
             x, y = _pixel(pixel)
             w, h = parse_size(size) if size else sc.size
-            if not (0 <= x < w and 0 <= y < h):
-                raise RaysolveError(f"pixel {x},{y} is outside a {w}x{h} picture")
-            ray = sc.camera.pixel_ray(x, y, w, h)
+            ray = pixel_ray(sc, x, y, (w, h))
             extra |= {"pixel": [x, y], "size": [w, h]}
         elif sc.ray is None:
             raise RaysolveError(f"{sc.source} has no ray: give --pixel X,Y to trace a camera ray")
         else:
             ray = sc.ray
-        if mode is not Mode.exact:
-            ft = trace_float(sc, ray, adaptive=mode is Mode.adaptive)
-            if mode is Mode.float or not ft.uncertain:
-                _show_float(ft, mode.value, extra, json, plain)
-                return
+        result = trace(sc, ray, mode.value)
+        if result.fallback is not None:
+            err = result.fallback
             extra |= {
-                "fallback": [{"segment": i, "decision": d} for i, d in ft.uncertain],
+                "fallback": [{"segment": err.segment, "decision": err.decision}],
                 "mode": "adaptive",
             }
             if not json:
-                seg, what = ft.uncertain[0]
                 err_console().print(
-                    f"adaptive: the error bounds cannot certify {what} on segment {seg + 1}, "
-                    "so the path is traced exactly",
+                    f"adaptive: the error bounds cannot certify {err.decision} on segment "
+                    f"{err.segment + 1}, so the path is traced exactly",
                     markup=False,
                 )
-        result = Tracer(sc).trace(ray)
+        elif mode is not Mode.exact:
+            _show_float(result, mode.value, extra, json, plain)
+            return
         if json:
             print_json(trace_json(result, **({"mode": "exact"} | extra)))
             return
-        console(plain).print(TraceView(result.derivation, plain=plain))
+        console(plain).print(TraceView(result.derivation, plain=plain), crop=False)
 
     @app.command(epilog=RENDER_EXAMPLE)
     @friendly(seconds=0)  # float64 pixels, no exact algebra: a big picture may take its time
     def render(
         scene: SceneArg,
-        output: Annotated[Path, typer.Option("--output", "-o", help="The PNG file to write.")],
+        output: Annotated[
+            Path,
+            typer.Option("--output", "-o", help="The picture: .png, .ppm (.jpg … with Pillow)."),
+        ],
         size: SizeOpt = None,
         force: Annotated[
             bool, typer.Option("--force", help="Overwrite the file if it exists.")
@@ -116,20 +113,23 @@ def register(app: typer.Typer) -> None:
         ] = False,
         json: JsonOpt = False,
     ) -> None:
-        """Draw the scene through its camera with the float path (numpy), as a PNG picture."""
+        """Draw the scene through its camera with the float path (numpy), as a picture."""
         import time
 
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
         from ..fileout import refuse_existing, write_atomic
+        from ..render.image import image_bytes, image_format
+        from ..render.progress import shows
         from ..scene import load_scene, parse_size
         from ..scene.effects import Counts, effects_for
-        from ..scene.png import to_bytes, to_rgb8
-        from ..scene.render import render as draw
+        from ..scene.picture import render as draw
+        from ..scene.png import to_rgb8
 
         sc = load_scene(scene)
         w, h = parse_size(size) if size else sc.size
         refuse_existing(output, force=force)
+        kind = image_format(output)  # .jpg gets JPEG bytes, or a refusal before drawing
         counts = Counts()
         start = time.perf_counter()
         with Progress(
@@ -139,14 +139,14 @@ def register(app: typer.Typer) -> None:
             TimeElapsedColumn(),
             console=err_console(),
             transient=True,
-            disable=json,
+            disable=not shows(quiet=json),  # none when stderr is piped
         ) as bar:
             task = bar.add_task("render", total=h)
             image = draw(
                 sc, (w, h), counts, everything, lambda done, _: bar.update(task, completed=done)
             )
         seconds = time.perf_counter() - start
-        write_atomic(output, to_bytes(to_rgb8(image)), force=force)
+        write_atomic(output, image_bytes(to_rgb8(image), kind), force=force)
         summary = {
             "kind": "render",
             "scene": sc.name,
@@ -167,7 +167,7 @@ def register(app: typer.Typer) -> None:
 
 
 def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
-    from ..scene.floattrace import float_json
+    from ..render.scene import float_json
 
     if as_json:
         print_json(float_json(ft, mode, **extra))
@@ -175,18 +175,29 @@ def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
     out = console(plain)
     out.print(f"{mode} trace of {extra.get('scene')}: {len(ft.segments)} segment(s)", markup=False)
     for s in ft.segments:
+        point = ", ".join(f"{c:.6g}" for c in _floats(s.point)) if s.hit else ""
         hit = (
-            f"{s.hit} at t = {s.t:.6g}, P = ({', '.join(f'{c:.6g}' for c in s.point)})"
+            f"{s.hit.name} at t = {float(_value(s.t)):.6g}, P = ({point})"
             + (f" +/- {s.point_bound:.1g}" if s.point_bound is not None else "")
             if s.hit
             else "nothing"
         )
-        direction = ", ".join(f"{c:.6g}" for c in s.direction)
+        direction = ", ".join(f"{c:.6g}" for c in _floats(s.direction))
         out.print(f"  {s.index + 1}. along ({direction}): {hit}; {s.effect}", markup=False)
-    colour = ", ".join(f"{c:.6g}" for c in ft.colour)
+    colour = ", ".join(f"{float(c):.6g}" for c in ft.colour)
     out.print(f"colour ({colour})", markup=False)
     if mode == "adaptive":
         out.print(
             "every decision was certified by rigorous error bounds: no exact fallback needed",
             markup=False,
         )
+
+
+def _value(x):
+    return getattr(x, "v", x)
+
+
+def _floats(v) -> list[float]:
+    """A record's vector as floats: a float array's, or a bounded row's values."""
+    values = getattr(v, "values", None)
+    return [float(c) for c in (values() if callable(values) else v)]

@@ -149,8 +149,8 @@ def _fallback_seconds(
 ) -> float | None:
     """The exact engine's median time, from cold, on up to ``sample`` rays adaptive left to it
     (on certified rays when it left none, so the row still says what exact costs here)."""
+    from ..modes import solve_in_mode
     from .benchrun import _entities
-    from .modes import solve_in_mode
 
     picked = [
         (b, int(i)) for b, ok in zip(batches, certain, strict=True) for i in np.flatnonzero(~ok)
