@@ -12,7 +12,6 @@ and the commands that solve nothing (``raysolve --version``, ``--help``) never l
 
 from __future__ import annotations
 
-from importlib import import_module
 from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
@@ -71,11 +70,16 @@ if TYPE_CHECKING:
 
 def __getattr__(name: str) -> Any:
     """Import an API name the first time it is asked for, and keep it (PEP 562)."""
-    where = _LAZY.get(name)
-    if where is None:
+    if name not in _LAZY:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    import_module(".notebook", __name__)  # Jupyter reprs of a Solution, with the API
-    value = getattr(import_module(where, __name__), name)
+    from . import notebook as _notebook  # noqa: F401  (Jupyter reprs of a Solution, with the API)
+
+    if name == "solve_text":
+        from .api import solve_text as value
+    else:
+        from . import core
+
+        value = getattr(core, name)
     globals()[name] = value
     return value
 

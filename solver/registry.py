@@ -13,11 +13,96 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from .core import shapes as s
-from .core.shapes import box_working, cylinder, plane, sphere_working, triangle
 from .errors import RaysolveError
-from .parse import parse_box, parse_plane, parse_sphere
-from .parse.solids import parse_cylinder, parse_triangle
+
+
+class _Later:
+    """A class or function imported the first time it is used: called, asked for an attribute,
+    or the class in an isinstance test. So the table itself loads no sympy, and a command line
+    that only lists the kinds (``raysolve --help``) stays fast."""
+
+    def __init__(self, name: str, find: Callable[[], Any]) -> None:
+        self._name = name
+        self._find = find
+        self._target: Any = None
+
+    def _get(self) -> Any:
+        if self._target is None:
+            self._target = self._find()
+        return self._target
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        return self._get()(*args, **kwargs)
+
+    def __getattr__(self, name: str) -> Any:
+        if name in ("_name", "_find", "_target"):  # not yet set (a copy being made)
+            raise AttributeError(name)
+        return getattr(self._get(), name)
+
+    def __instancecheck__(self, obj: object) -> bool:
+        return isinstance(obj, self._get())
+
+    def __subclasscheck__(self, cls: type) -> bool:
+        return issubclass(cls, self._get())
+
+    def __eq__(self, other: object) -> bool:
+        target = other._get() if isinstance(other, _Later) else other
+        return self._get() == target
+
+    def __hash__(self) -> int:
+        return hash(self._get())
+
+    def __repr__(self) -> str:
+        return f"<{self._name}, imported when used>"
+
+
+def _classes() -> dict[str, Any]:
+    from .core.shapes import Box, Cylinder, Plane, Sphere, Triangle
+
+    return {
+        "Plane": Plane,
+        "Box": Box,
+        "Sphere": Sphere,
+        "Cylinder": Cylinder,
+        "Triangle": Triangle,
+    }
+
+
+def _readers() -> dict[str, Any]:
+    from .parse import parse_box, parse_plane, parse_sphere
+    from .parse.solids import parse_cylinder, parse_triangle
+
+    return {
+        "plane": parse_plane,
+        "box": parse_box,
+        "sphere": parse_sphere,
+        "cylinder": parse_cylinder,
+        "triangle": parse_triangle,
+    }
+
+
+def _modules() -> dict[str, Any]:
+    from .core.shapes import box_working, cylinder, plane, sphere_working, triangle
+
+    return {
+        "plane": plane,
+        "box": box_working,
+        "sphere": sphere_working,
+        "cylinder": cylinder,
+        "triangle": triangle,
+    }
+
+
+def _class(name: str) -> _Later:
+    return _Later(f"solver.core.shapes.{name}", lambda: _classes()[name])
+
+
+def _reader(kind: str) -> _Later:
+    return _Later(f"the {kind} reader", lambda: _readers()[kind])
+
+
+def _of(kind: str, name: str) -> _Later:
+    return _Later(f"{kind}'s {name}", lambda: getattr(_modules()[kind], name))
 
 
 @dataclass(frozen=True)
@@ -26,7 +111,7 @@ class Kind:
     file's key), its class, its reader, and the help a student sees."""
 
     name: str
-    shape: type
+    shape: type  # the class (imported when first used, as are the functions below)
     read: Callable[[str], Any]
     solve: Callable[[Any, Any], Any]  # (ray, shape) → Solution: the notes' working, exactly
     conclude: Callable[..., None]  # (working, ray, shape, result): what the ray itself does
@@ -45,10 +130,10 @@ SHAPES: dict[str, Kind] = {
     for k in (
         Kind(
             "plane",
-            s.Plane,
-            parse_plane,
-            plane.solve_plane,
-            plane.conclude,
+            _class("Plane"),
+            _reader("plane"),
+            _of("plane", "solve_plane"),
+            _of("plane", "conclude"),
             "x + 2y - z - 3 = 0",
             "(1, 0, 0) + t(1, 0, -2)",
             "Where a ray meets a plane, and whether it hits the front or the back",
@@ -56,10 +141,10 @@ SHAPES: dict[str, Kind] = {
         ),
         Kind(
             "box",
-            s.Box,
-            parse_box,
-            box_working.solve_box,
-            box_working.conclude,
+            _class("Box"),
+            _reader("box"),
+            _of("box", "solve_box"),
+            _of("box", "conclude"),
             "x=0, x=5, y=0, y=4, z=0, z=-2",
             "(9, 0, 0) + t(-1, 0.5, -0.5)",
             "Which faces of an axis-aligned box a ray crosses: entry and exit",
@@ -67,10 +152,10 @@ SHAPES: dict[str, Kind] = {
         ),
         Kind(
             "sphere",
-            s.Sphere,
-            parse_sphere,
-            sphere_working.solve_sphere,
-            sphere_working.conclude,
+            _class("Sphere"),
+            _reader("sphere"),
+            _of("sphere", "solve_sphere"),
+            _of("sphere", "conclude"),
             "x^2 + y^2 + z^2 = 5",
             "(-3, 0, 0) + t(1, 1, 0)",
             "Every point where a ray meets a sphere, and which it meets first",
@@ -78,20 +163,20 @@ SHAPES: dict[str, Kind] = {
         ),
         Kind(
             "cylinder",
-            s.Cylinder,
-            parse_cylinder,
-            cylinder.solve_cylinder,
-            cylinder.conclude,
+            _class("Cylinder"),
+            _reader("cylinder"),
+            _of("cylinder", "solve_cylinder"),
+            _of("cylinder", "conclude"),
             "from (0, 0, 0) to (0, 2, 0) radius 1",
             "(-5, 1, 0) + t(1, 0, 0)",
             "Every point where a ray meets a cylinder (its side and caps), and which comes first",
         ),
         Kind(
             "triangle",
-            s.Triangle,
-            parse_triangle,
-            triangle.solve_triangle,
-            triangle.conclude,
+            _class("Triangle"),
+            _reader("triangle"),
+            _of("triangle", "solve_triangle"),
+            _of("triangle", "conclude"),
             "(0, 0, 0), (1, 0, 0), (0, 1, 0)",
             "(1/4, 1/4, 5) + t(0, 0, -1)",
             "Where a ray meets a triangle: its plane, then inside or outside",

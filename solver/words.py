@@ -6,12 +6,12 @@ import string
 import tomllib
 from collections.abc import Callable, Mapping
 from functools import cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from .core.derivation import Derivation, Step
-from .core.display import as_math
-from .core.working import Phrase
 from .resources import templates_dir
+
+if TYPE_CHECKING:  # the working's model (sympy) loads with the first value shown, not here
+    from .core.derivation import Derivation, Step
 
 
 @cache
@@ -40,14 +40,22 @@ def fill(template: str, values: Mapping[str, Any], show: Callable[[Any], str]) -
     for literal, name, _spec, _conv in string.Formatter().parse(template):
         out.append(literal)
         if name is not None:
-            value = values[name]
-            if isinstance(value, Phrase):
-                out.append(fill(wording()["phrases"][value.key], value.values, show))
-            elif isinstance(value, tuple) and value and not _is_vector(value):
-                out.append(_join([show(as_math(v)) for v in value]))
-            else:
-                out.append(show(as_math(value)))
+            out.append(_shown(values[name], show))
     return "".join(out)
+
+
+def _shown(value: Any, show: Callable[[Any], str]) -> str:
+    """One value of a sentence, as the notes write it (a message's text as it is)."""
+    if isinstance(value, str):
+        return show(value)
+    from .core.display import as_math
+    from .core.working import Phrase
+
+    if isinstance(value, Phrase):
+        return fill(wording()["phrases"][value.key], value.values, show)
+    if isinstance(value, tuple) and value and not _is_vector(value):
+        return _join([show(as_math(v)) for v in value])
+    return show(as_math(value))
 
 
 def _is_vector(value: tuple) -> bool:

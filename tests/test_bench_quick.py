@@ -81,7 +81,8 @@ def test_compare_flags_speed_accuracy_and_missing_rows(quick):
     assert counts["slower"] == 1 and counts["gone"] == 1 and counts["accuracy"] >= 2
 
 
-def test_compare_on_the_command_line(quick, tmp_path):
+def test_compare_on_the_command_line(quick, tmp_path, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "300")  # the title holds the whole path
     saved = tmp_path / "base.json"
     saved.write_text(json.dumps(quick), encoding="utf-8")
     got = runner.invoke(app, ["bench", "--quick", "--compare", str(saved)])

@@ -306,7 +306,7 @@ def test_bench_shows_its_bar_only_on_a_terminal_without_json(terminal, as_json, 
 
     seen = []
 
-    def fake_run(problems, rays, seed, progress=None):
+    def fake_run(plan, seed, progress=None):
         seen.append(not progress.disable)
         return []
 

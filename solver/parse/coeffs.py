@@ -19,11 +19,20 @@ Monomial = tuple[int, ...]
 Coefficients = dict[Monomial, sp.Expr]
 
 
+class PolyTerms(dict):
+    """The fallback: coefficients read through sympy's ``Poly``, which then answers every
+    question itself (a coefficient, a degree, zero or not), exactly as before."""
+
+    def __init__(self, poly: sp.Poly) -> None:
+        super().__init__(poly.as_dict())
+        self.poly = poly
+
+
 def coefficients(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients:
     """{exponents: coefficient} of ``expr`` as a polynomial in ``gens``, zero terms left out:
-    what ``sp.Poly(expr, *gens).as_dict()`` gives."""
+    what ``sp.Poly(expr, *gens)`` says (read off the tree, or through Poly itself)."""
     read = _read(expr, gens)
-    return read if read is not None else dict(sp.Poly(expr, *gens).as_dict())
+    return read if read is not None else PolyTerms(sp.Poly(expr, *gens))
 
 
 def sides(
@@ -35,7 +44,7 @@ def sides(
     left, right = _read(lhs, gens), _read(rhs, gens)
     if left is None or right is None:
         a, b = sp.Poly(lhs, *gens), sp.Poly(rhs, *gens)
-        return dict(a.as_dict()), dict(b.as_dict()), dict((a - b).as_dict())
+        return PolyTerms(a), PolyTerms(b), PolyTerms(a - b)
     diff: Coefficients = {}
     for mono in (*left, *(m for m in right if m not in left)):
         value = left.get(mono, sp.S.Zero) - right.get(mono, sp.S.Zero)
@@ -58,18 +67,29 @@ def _read(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients | None:
     return out
 
 
+def is_zero(coeffs: Coefficients) -> bool:
+    """Whether it is the zero polynomial."""
+    return coeffs.poly.is_zero if isinstance(coeffs, PolyTerms) else not coeffs
+
+
 def total_degree(coeffs: Coefficients) -> int | float:
     """The largest total degree of a term (−∞ for the zero polynomial, as Poly says)."""
+    if isinstance(coeffs, PolyTerms):
+        return coeffs.poly.total_degree()
     return max((sum(m) for m in coeffs), default=float("-inf"))
 
 
 def degree_in(coeffs: Coefficients, axis: int) -> int | float:
     """The largest power of generator ``axis`` (−∞ for the zero polynomial)."""
+    if isinstance(coeffs, PolyTerms):
+        return coeffs.poly.degree(coeffs.poly.gens[axis])
     return max((m[axis] for m in coeffs), default=float("-inf"))
 
 
 def coeff(coeffs: Coefficients, *exponents: int) -> sp.Expr:
     """The coefficient of one monomial (zero when it is absent)."""
+    if isinstance(coeffs, PolyTerms):
+        return coeffs.poly.coeff_monomial(exponents)
     return coeffs.get(exponents, sp.S.Zero)
 
 

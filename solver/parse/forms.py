@@ -13,7 +13,7 @@ import sympy as sp
 
 from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
-from .coeffs import Coefficients, coeff, coefficients, degree_in, sides, total_degree
+from .coeffs import Coefficients, coeff, coefficients, degree_in, is_zero, sides, total_degree
 from .expr import Equation, Parser, T, X, Y, Z
 from .tokens import Token
 
@@ -81,7 +81,7 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
     lhs, rhs = _scalar_sides(eq, p, "a plane")
     left, right, diff = sides(lhs, rhs, GENS)
     degree = total_degree(diff)
-    if not diff or degree == 0:
+    if is_zero(diff) or degree == 0:
         raise p.error(f"'{_source(p, eq)}' has no x, y or z in it, so it is not a plane", eq.column)
     if degree > 1:
         raise p.error(
@@ -144,7 +144,7 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     diff = _poly(lhs - rhs)
     degree = total_degree(diff)
     source = _source(p, eq)
-    if not diff or degree == 0:
+    if is_zero(diff) or degree == 0:
         raise p.error(f"'{source}' has no x, y or z in it, so it is not a sphere", eq.column)
     if degree == 1:
         raise p.error(
