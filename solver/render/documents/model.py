@@ -51,6 +51,7 @@ class ItemView:
     notes: tuple[str, ...] = ()
     figure: dict[str, str] | None = field(default=None)
     answer: str = ""
+    working: dict[str, Any] | None = None  # a checked working (generate --working), html only
 
 
 def _maths(fmt: str):
@@ -134,4 +135,15 @@ def item_view(item: Any, fmt: str, index: int, figure: dict[str, str] | None = N
         notes=tuple(text(n) for n in item.notes),
         figure=figure,
         answer=filled(*item.answer, fmt) if item.answer else "",
+        working=_working(item, fmt),
     )
+
+
+def _working(item: Any, fmt: str) -> dict[str, Any] | None:
+    """A checked working's view for the HTML page (other formats leave it out)."""
+    check = getattr(item, "working", None)
+    if check is None or fmt != "html":
+        return None
+    from ...check.working.html import working_view
+
+    return working_view(check)
