@@ -12,6 +12,8 @@ and the commands that solve nothing (``raysolve --version``, ``--help``) never l
 
 from __future__ import annotations
 
+import sys
+from importlib.machinery import PathFinder
 from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
@@ -68,12 +70,36 @@ if TYPE_CHECKING:
     )
 
 
+class _ReprsWithSolution:
+    """Attaches the Jupyter reprs of a Solution (:mod:`.notebook`) right after
+    ``solver.core.results`` is first imported, however it is reached (``from solver.api import
+    solve_text`` included), as importing them here did before this package became lazy."""
+
+    @staticmethod
+    def find_spec(name: str, path: Any = None, target: Any = None) -> Any:
+        if name != f"{__name__}.core.results":
+            return None
+        sys.meta_path.remove(_ReprsWithSolution)
+        spec = PathFinder.find_spec(name, path)
+        if spec is not None and spec.loader is not None:
+            run = spec.loader.exec_module
+
+            def exec_module(module: Any) -> None:
+                run(module)
+                from . import notebook as _notebook  # noqa: F401
+
+            spec.loader.exec_module = exec_module  # type: ignore[method-assign]
+        return spec
+
+
+if f"{__name__}.core.results" not in sys.modules:
+    sys.meta_path.insert(0, _ReprsWithSolution)  # type: ignore[arg-type]
+
+
 def __getattr__(name: str) -> Any:
     """Import an API name the first time it is asked for, and keep it (PEP 562)."""
     if name not in _LAZY:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    from . import notebook as _notebook  # noqa: F401  (Jupyter reprs of a Solution, with the API)
-
     if name == "solve_text":
         from .api import solve_text as value
     else:

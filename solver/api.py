@@ -13,7 +13,6 @@ from collections.abc import Callable
 from typing import Any
 
 from . import core, parse, problems, registry
-from . import notebook as _notebook  # noqa: F401  (Jupyter reprs of a Solution)
 from .errors import RaysolveError
 from .problems import solve_exact
 

@@ -3,14 +3,16 @@ and every solving command for a problem typed in). Parses, calls, renders; exit 
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ..core.results import Solution
 from ..errors import RaysolveError
 from ..limits import time_limit
 from .common import console, print_json
+
+if TYPE_CHECKING:  # the CLI's modules load no sympy until a command runs (tests/test_startup.py)
+    from ..core.results import Solution
 
 WorkingOpt = Annotated[
     str | None,
