@@ -52,9 +52,14 @@ def bits(x: np.ndarray) -> np.ndarray:
     return np.where(np.isnan(x), np.nan, x).view(np.int64)
 
 
+def _threads_always(O, D, centre, r2):
+    """The prange loop however few the rays (sphere_hits_parallel runs small ones serially)."""
+    return compiled._run(compiled._parallel, O, D, centre, r2, None)
+
+
 def assert_same_bits(O, D, centre, r2) -> None:
     want = sphere_hits(O, D, centre, r2)
-    for hits in (compiled.sphere_hits, compiled.sphere_hits_parallel):
+    for hits in (compiled.sphere_hits, compiled.sphere_hits_parallel, _threads_always):
         got = hits(O, D, centre, r2)
         for g, w in zip(got, want, strict=True):
             assert g.dtype == np.float64 and g.shape == w.shape
@@ -201,3 +206,46 @@ def test_bench_rows_with_numba():
         benchcompiled.paths("box", big) == {}
         and list(benchcompiled.rows("box", [], *ref[0], {})) == []
     )
+
+
+@needs_numba
+def test_column_major_rays_give_the_same_bits():
+    """The fast layout (np.asfortranarray) computes the same roots, bit for bit, as numpy."""
+    rng = np.random.default_rng(11)
+    for b in study.random_batches("sphere", 5_000, rng):
+        O, D = np.asfortranarray(b.O), np.asfortranarray(b.D)
+        assert O.flags.f_contiguous and not O.flags.c_contiguous
+        assert_same_bits(O, D, b.obj["centre"], b.obj["r2"])
+    O = rng.normal(size=(3000, 3))
+    tangent = np.sqrt(2.0) * rng.normal(size=(3000, 3)) * (1 + 1e-12)
+    assert_same_bits(np.asfortranarray(O), np.asfortranarray(tangent - O), [0, 0, 0], 2.0)
+
+
+@needs_numba
+def test_a_strided_view_is_read_as_columns():
+    base = np.arange(60.0).reshape(20, 3) - 30
+    view = base[::3]
+    assert not (view.flags.c_contiguous or view.flags.f_contiguous)
+    assert compiled._rays(view).flags.f_contiguous
+    np.testing.assert_array_equal(compiled._rays(view), view)
+    D = np.tile([0.0, 0.0, 1.0], (len(view), 1))
+    assert_same_bits(view, D, [0, 0, 0], 100.0)
+
+
+@needs_numba
+def test_few_rays_skip_the_threads_and_many_use_them(monkeypatch):
+    used = []
+    for name in ("_serial", "_parallel"):
+        loop = getattr(compiled, name)
+        monkeypatch.setattr(
+            compiled, name, lambda *a, loop=loop, name=name: used.append(name) or loop(*a)
+        )
+    small = np.zeros((10, 3)), np.tile([0.0, 0.0, 1.0], (10, 1))
+    big = (
+        np.zeros((compiled.PARALLEL_FROM, 3)),
+        np.tile([0.0, 0.0, 1.0], (compiled.PARALLEL_FROM, 1)),
+    )
+    compiled.sphere_hits_parallel(*small, [0, 0, 5], 1.0)
+    t0, _ = compiled.sphere_hits_parallel(*big, [0, 0, 5], 1.0)
+    assert used == ["_serial", "_parallel"]
+    assert np.all(t0 == 4.0)

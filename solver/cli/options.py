@@ -11,15 +11,17 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import wraps
-from typing import Annotated, Any, Protocol, get_type_hints
+from typing import TYPE_CHECKING, Annotated, Any, Protocol, get_type_hints
 
 import typer
 
-from ..core.results import Solution
 from ..errors import RaysolveError
 from ..fileout import refuse_existing
 from ..words import message
 from .common import JsonOpt, PlainOpt, console, err_console, print_json
+
+if TYPE_CHECKING:
+    from ..core.results import Solution
 
 
 class Mode(StrEnum):

@@ -7,16 +7,25 @@ maths here. Every command takes the same output options (``with_output``, in opt
 from __future__ import annotations
 
 import inspect
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ..api import solve_text
-from ..core.results import Solution
 from ..errors import RaysolveError
 from ..registry import SHAPES, Kind
 from .common import friendly
 from .options import Output, finish, with_output
+
+if TYPE_CHECKING:
+    from ..core.results import Solution
+
+
+def solve_text(kind: str, **texts: str | None) -> Solution:
+    """The API's solve_text, imported when a command runs (so that --help needs no sympy)."""
+    from ..api import solve_text as solve
+
+    return solve(kind, **texts)
+
 
 RayOpt = Annotated[str, typer.Option("--ray", help="The ray, e.g. '(1, 0, 0) + t(1, 0, -2)'.")]
 SphereOpt = Annotated[str, typer.Option("--sphere", help="e.g. 'x^2 + y^2 + z^2 = 16'.")]
