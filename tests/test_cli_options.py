@@ -141,3 +141,16 @@ def test_check_and_format_together_are_refused():
     result = run(*SPHERE, "--check", "(-2, 1, 0)", "--format", "md")
     assert result.exit_code == 2
     assert "--check prints a verdict; leave out --format" in result.output
+
+
+def test_json_and_format_together_are_refused_with_one_json_error(tmp_path):
+    doc = tmp_path / "doc.md"
+    result = run(*SPHERE, "--json", "--format", "md", "-o", str(doc))
+    assert result.exit_code == 2
+    assert json.loads(result.stdout) == {
+        "error": {
+            "message": "--json prints the solution as JSON; leave out --format (or --json)",
+            "where": None,
+        }
+    }
+    assert not doc.exists()

@@ -173,6 +173,8 @@ def _refuse(out: Output) -> None:
         raise RaysolveError("--no-diagrams goes with --format md, tex or html")
     if out.check is not None and out.format is not None:
         raise RaysolveError("--check prints a verdict; leave out --format (or check separately)")
+    if out.json and out.format is not None:
+        raise RaysolveError("--json prints the solution as JSON; leave out --format (or --json)")
     if out.plot is not None:
         need_matplotlib("--plot")
     refuse_existing(out.plot, out.output, force=out.force)

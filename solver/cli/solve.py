@@ -78,8 +78,10 @@ def register(app: typer.Typer) -> None:
         ] = None,
         sphere: Annotated[str | None, typer.Option("--sphere", help="A mirror sphere.")] = None,
     ) -> None:
-        """Reflect light off a mirror plane or a sphere: a direction off a mirror (§1.4), or a
-        ray off a mirror or a sphere where it first hits it."""
+        """Reflect light off a mirror (§1.4): a direction, or a ray where it first hits.
+
+        A direction off a mirror plane (--direction with --mirror or --normal), or a ray off a
+        mirror plane or a mirror sphere (--ray with --mirror or --sphere)."""
         finish(_reflect(direction, mirror, normal, ray, sphere, out.mode.value), out)
 
     @app.command(epilog=NORMAL_EXAMPLE)
