@@ -65,6 +65,6 @@ def test_the_same_batch_gets_the_same_marks_with_both_cores_busy(tmp_path, monke
             hog.kill()
             hog.wait()
     assert busy == idle
-    assert [status for _, status, _ in idle] == ["right", "partly", "right", "unreadable", "right"]
+    assert [status for _, status, _ in idle] == ["right", "partly", "right", "not read", "right"]
     assert cpu >= SPIN  # the slow answer really ran, and within its CPU budget
     print(f"busy batch: {wall:.2f} s wall for {cpu:.2f} s CPU")
