@@ -91,7 +91,7 @@ class Sphere:
         return simplest_vec((point - self.centre) / self.radius)
 
     def result(self, ray: Ray, found: Crossings | None = None) -> SphereResult:
-        return SphereResult(found or self.crossings(ray))
+        return SphereResult(self.crossings(ray) if found is None else found)
 
     # --- float64 and bounded ------------------------------------------------------------
 
