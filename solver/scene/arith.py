@@ -19,6 +19,7 @@ import numpy as np
 from ..core import bounded as cb
 from ..core import floats as cf
 from ..core.bounded import Bounded, BVec, bvec
+from ..core.crossings import Line
 from ..core.entities import Ray
 from ..core.exact import compare, sign, simplest, simplest_vec
 from ..core.reflect import reflect_direction
@@ -48,9 +49,12 @@ class Exact:
 
     def ahead(self, shape, O, D, left, part):
         """(t, part, crossings) of the first crossing with t > 0 (None where there is none);
-        the surface a ray starts on meets it at t = 0 exactly, which is not ahead."""
+        the surface a ray starts on meets it at t = 0 exactly, which is not ahead; a surface of
+        no thickness met edge-on (a triangle in whose plane the ray runs) is not seen, as the
+        float and bounded forms do not see it."""
         found = [shape.crossings(Ray(o, d)) for o, d in zip(O, D, strict=True)]
-        firsts = [f.next for f in found]
+        edge_on = not shape.solid
+        firsts = [None if edge_on and f.line is Line.ALONG else f.next for f in found]
         t = obj(c.t if c else None for c in firsts)
         return t, obj(c.part if c else () for c in firsts), found
 

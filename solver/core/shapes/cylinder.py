@@ -198,6 +198,8 @@ class Analysis:
             edge = sign(s) == 0 or compare(s, top) == 0
             outside = sign(s) < 0 or compare(s, top) > 0
             start = Start.OUTSIDE if outside else Start.ON if edge else start
+        if self.disc is None and sign(self.c) == 0:  # parallel to the axis, on the side
+            return self._on_side(ts, found)
         if not ts:
             return Crossings("cylinder", Line.MISSES, start=start)
         events = [Event.TOUCH] if len(ts) == 1 else [Event.ENTER, Event.LEAVE]
@@ -206,17 +208,32 @@ class Analysis:
         )
         return Crossings("cylinder", Line.MEETS, items, start)
 
+    def _on_side(self, ts: list, found: dict) -> Crossings:
+        """A line parallel to the axis at distance r lies in the side: along all of it (an
+        infinite tube), or from one cap's rim to the other's (a capped one)."""
+        if not ts:  # infinite: every t
+            return Crossings("cylinder", Line.ALONG, (), Start.ON, (-sp.oo, sp.oo))
+        lo, hi = ts[0], ts[-1]
+        items = tuple(
+            crossing(t, found[t][0], Event.TOUCH, ("side", *found[t][1])) for t in (lo, hi)
+        )
+        start = Start.ON if sign(lo) <= 0 <= sign(hi) else Start.OUTSIDE
+        return Crossings("cylinder", Line.ALONG, items, start, (lo, hi))
+
 
 @dataclass(frozen=True)
 class CylinderResult:
-    """``status`` is the line's: 'hit', 'miss' or 'parallel' (v along the axis: an infinite
-    tube never meets the line, or contains it); ``hits`` every crossing, in order of t."""
+    """``status`` is the line's: 'hit', 'miss', 'parallel' (v along the axis, off the side: an
+    infinite tube never meets the line) or 'along' (v along the axis at distance r: the line
+    lies in the side); ``hits`` every crossing, in order of t."""
 
     crossings: Crossings
     parallel: bool = False
 
     @property
     def status(self) -> str:
+        if self.crossings.line is Line.ALONG:
+            return "along"
         return "hit" if self.crossings.items else "parallel" if self.parallel else "miss"
 
     @property
@@ -269,11 +286,8 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
         v_perp=V_PERP,
     )
     if an.disc is None:
-        w.step(
-            "cylinder-parallel-inside" if sign(c) <= 0 else "cylinder-parallel-outside",
-            eq(Norm(V_PERP, True), 0),
-            v_perp=V_PERP,
-        )
+        where = {-1: "inside", 0: "on", 1: "outside"}[sign(c)]
+        w.step(f"cylinder-parallel-{where}", eq(Norm(V_PERP, True), 0), v_perp=V_PERP)
     else:
         where = sign(an.disc)
         w.step(
@@ -289,7 +303,10 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
             )
     if cyl.capped:
         _caps_steps(w, cyl, an)
-    if not found.items:
+    if found.line is Line.ALONG:
+        ends = [eq(Applied(P, h.t), h.point) for h in found.items]
+        w.step("cylinder-along-caps" if ends else "cylinder-along", *ends)
+    elif not found.items:
         w.step("cylinder-miss")
     else:
         w.step("cylinder-hits", *(eq(Applied(P, h.t), h.point) for h in found.items))

@@ -16,7 +16,7 @@ from ...errors import GeometryError
 from ..crossings import Crossing, Crossings, Event, Line, crossing
 from ..derivation import Working
 from ..entities import Ray
-from ..exact import T, sign, simplest, simplest_vec, unit_vec
+from ..exact import T, compare, sign, simplest, simplest_vec, unit_vec
 from ..fate import fate_step
 from ..raylines import P, point_at
 from ..results import Solution
@@ -74,13 +74,53 @@ class Triangle:
         nv = simplest(n.dot(ray.direction))
         num = simplest(n.dot(self.a - ray.origin))
         if sign(nv) == 0:
-            return Crossings("triangle", Line.LIES_IN if sign(num) == 0 else Line.PARALLEL)
+            if sign(num) != 0:
+                return Crossings("triangle", Line.PARALLEL)
+            return self.in_plane(ray)
         t = simplest(num / nv)
         point = point_at(ray, t)
         if any(s < 0 for s, _ in self.edges(point)):
             return Crossings("triangle", Line.MISSES)
         event = Event.FRONT if sign(nv) < 0 else Event.BACK
         return Crossings("triangle", Line.MEETS, (crossing(t, point, event),))
+
+    def edge_lines(self, ray: Ray) -> list[tuple[sp.Expr, sp.Expr]]:
+        """Each edge's value n·((end − start) × (P(t) − start)) along a ray in the triangle's
+        plane, as (α, β) with value α + βt: the ray is inside where all three are ≥ 0."""
+        n, out = self.normal, []
+        for i in range(3):
+            start, end = self.corners[i], self.corners[(i + 1) % 3]
+            edge = end - start
+            alpha = simplest(n.dot(edge.cross(ray.origin - start)))
+            out.append((alpha, simplest(n.dot(edge.cross(ray.direction)))))
+        return out
+
+    def stretch(self, ray: Ray) -> tuple[sp.Expr, sp.Expr] | None:
+        """The t-range in which a ray lying in the triangle's plane is on the triangle (edges
+        included), or None when it passes it by."""
+        lo, hi = -sp.oo, sp.oo
+        for alpha, beta in self.edge_lines(ray):
+            if sign(beta) == 0:
+                if sign(alpha) < 0:
+                    return None
+                continue
+            t = simplest(-alpha / beta)
+            if sign(beta) > 0:
+                lo = t if lo == -sp.oo or compare(t, lo) > 0 else lo
+            else:
+                hi = t if hi == sp.oo or compare(t, hi) < 0 else hi
+        return None if compare(lo, hi) > 0 else (lo, hi)
+
+    def in_plane(self, ray: Ray) -> Crossings:
+        """A ray in the triangle's plane (n·v = 0, P0 on the plane), edge-on: it runs across the
+        triangle for the stretch of t where it is inside, from one edge to another."""
+        found = self.stretch(ray)
+        if found is None:
+            return Crossings("triangle", Line.MISSES)
+        lo, hi = found
+        ends = (lo,) if compare(lo, hi) == 0 else (lo, hi)
+        items = tuple(crossing(t, point_at(ray, t), Event.TOUCH) for t in ends)
+        return Crossings("triangle", Line.ALONG, items, along=(lo, hi))
 
     def normal_at(self, point: Vec3 = None, part: tuple = ()) -> Vec3:
         """The unit normal (the same everywhere on the triangle)."""
@@ -105,8 +145,10 @@ class Triangle:
 
 @dataclass(frozen=True)
 class TriangleResult:
-    """``status`` is the line's: 'hit', 'outside' (the plane is met outside the triangle) or
-    'parallel'; ``plane_point`` where the line meets the plane."""
+    """``status`` is the line's: 'hit', 'along' (the line lies in the triangle's plane and runs
+    across the triangle), 'outside' (the plane is met outside the triangle, or the line lies in
+    the plane and passes the triangle by) or 'parallel'; ``plane_point`` where the line meets
+    the plane."""
 
     crossings: Crossings
     n_dot_v: sp.Expr
@@ -115,7 +157,8 @@ class TriangleResult:
     @property
     def status(self) -> str:
         line = self.crossings.line
-        return "hit" if line is Line.MEETS else "outside" if line is Line.MISSES else "parallel"
+        names = {Line.MEETS: "hit", Line.ALONG: "along", Line.MISSES: "outside"}
+        return names.get(line, "parallel")
 
     @property
     def hit(self) -> Crossing | None:
@@ -134,8 +177,13 @@ def solve_triangle(ray: Ray, tri: Triangle) -> Solution:
     w.step("triangle-normal", eq(N, n), corners=tri.corners)
     nv = simplest(n.dot(ray.direction))
     problem = {"ray": ray, "triangle": tri}
-    if found.line in (Line.PARALLEL, Line.LIES_IN):
+    if found.line is Line.PARALLEL:
         w.step("triangle-parallel", eq(Dot(N, V), Dot(n, ray.direction), 0))
+        result = TriangleResult(found, nv)
+        conclude(w, ray, tri, result)
+        return Solution("triangle", problem, result, w.done())
+    if sign(nv) == 0:  # the line lies in the triangle's plane
+        _in_plane_steps(w, ray, tri, found)
         result = TriangleResult(found, nv)
         conclude(w, ray, tri, result)
         return Solution("triangle", problem, result, w.done())
@@ -156,6 +204,32 @@ def solve_triangle(ray: Ray, tri: Triangle) -> Solution:
     result = TriangleResult(found, nv, point)
     conclude(w, ray, tri, result)
     return Solution("triangle", problem, result, w.done())
+
+
+def _in_plane_steps(w: Working, ray: Ray, tri: Triangle, found: Crossings) -> None:
+    """n·v = 0 with P0 in the plane: each edge's value along the line, then where all are ≥ 0."""
+    n = tri.normal
+    w.step(
+        "triangle-in-plane",
+        eq(Dot(N, V), Dot(n, ray.direction), 0),
+        eq(Dot(N, Terms((Sym("A", True), Scaled(-1, P0)))), 0),
+    )
+    lines = [
+        eq(Sym(f"{_NAMES[i]}{_NAMES[(i + 1) % 3]}"), simplest(alpha + beta * T))
+        for i, (alpha, beta) in enumerate(tri.edge_lines(ray))
+    ]
+    if found.line is Line.MISSES:
+        w.step("triangle-in-plane-outside", *lines)
+        return
+    lo, hi = found.along
+    w.step("triangle-in-plane-edges", *lines)
+    ends = [eq(Applied(P, c.t), c.point) for c in found.items]
+    w.step(
+        "triangle-in-plane-across" if len(ends) == 2 else "triangle-in-plane-corner",
+        *ends,
+        lo=lo,
+        hi=hi,
+    )
 
 
 def conclude(w: Working, ray: Ray, shape: Triangle, result: TriangleResult) -> None:

@@ -14,7 +14,9 @@ from ..crossings import Event, Line
 from ..floats import EVENTS, LINES, FloatHits, dot, hits, rows, vec
 
 FRONT, BACK = EVENTS.index(Event.FRONT), EVENTS.index(Event.BACK)
-MEETS, MISSES, PARALLEL = (LINES.index(x) for x in (Line.MEETS, Line.MISSES, Line.PARALLEL))
+MEETS, MISSES, PARALLEL, LIES_IN = (
+    LINES.index(x) for x in (Line.MEETS, Line.MISSES, Line.PARALLEL, Line.LIES_IN)
+)
 
 
 class TriangleFloats:
@@ -43,7 +45,9 @@ class TriangleFloats:
         out = hits(len(O), 1)
         out.t[:, 0] = np.where(inside, t, np.nan)
         out.event[:, 0] = np.where(inside, np.where(dot(D, self.unit[None]) < 0, FRONT, BACK), -1)
+        edge_on = flat & (dot(tv, self.unit[None]) == 0)  # in the plane: no t to follow
         out.line[:] = np.where(inside, MEETS, np.where(flat, PARALLEL, MISSES))
+        out.line[:] = np.where(edge_on, LIES_IN, out.line)
         return out
 
     def normals(self, P, part) -> np.ndarray:
@@ -76,9 +80,10 @@ class TriangleBounded:
         if leaving is not None:
             t = Bounded(np.where(leaving, 0.0, t.v), np.where(leaving, 0.0, t.e))
             st = np.where(leaving, 0, st)
-        certain = flat | (sdet != 2) & (outside | (inside & (st != 2)))
+        off_plane = np.abs(sign3(tv.dot(self.e1.cross(self.e2)))) == 1  # clearly off it
+        certain = (flat & off_plane) | (sdet != 2) & ~flat & (outside | (inside & (st != 2)))
         why = np.where(
-            certain, "", np.where(sdet == 2, "parallel", np.where(inside, "ahead", "part"))
+            certain, "", np.where(flat | (sdet == 2), "parallel", np.where(inside, "ahead", "part"))
         )
         out = hits(n, 1)
         nd = sign3(D.dot(self.unit))
