@@ -478,6 +478,11 @@ def test_ray_zero_direction_is_a_geometry_error() -> None:
         ("Π: x + y = 0", Plane(Vec3(1, 1, 0), 0, 0)),
         ("point (0,0,0) normal (0,0,1)", Plane(Vec3(0, 0, 1), 0, 0)),
         ("normal (1, 2, -1), point (1, 1, 0)", Plane(Vec3(1, 2, -1), 0, 3)),
+        # x, y and z only on the right: read as written there, n = (1, 2, -1), not its negative
+        ("0 = x + 2y - z - 3", Plane(Vec3(1, 2, -1), -3, 0)),
+        ("3 = x + 2y - z", Plane(Vec3(1, 2, -1), 0, 3)),
+        ("-2 = 2x - z", Plane(Vec3(2, 0, -1), 0, -2)),
+        ("4 = y", Plane(Vec3(0, 1, 0), 0, 4)),
     ],
 )
 def test_parse_plane(text: str, plane: Plane) -> None:

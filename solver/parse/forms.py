@@ -77,9 +77,16 @@ def _source(p: Parser, eq: Equation) -> str:
 
 
 def plane_from_equation(eq: Equation, p: Parser) -> Plane:
-    """``a x + b y + c z + constant = rhs``: normal = coefficients (left minus right)."""
+    """``a x + b y + c z + constant = rhs``: normal = coefficients (left minus right).
+
+    With x, y and z only on the right (``0 = x + 2y - z - 3``, ``3 = x + 2y - z``) the sides are
+    read the other way round, so the normal is the coefficients as written, (1, 2, −1), as a
+    student reads them, and not their negative."""
     lhs, rhs = _scalar_sides(eq, p, "a plane")
     left, right, diff = sides(lhs, rhs, GENS)
+    if total_degree(left) <= 0 and total_degree(right) > 0:
+        lhs, rhs = rhs, lhs
+        left, right, diff = sides(lhs, rhs, GENS)
     degree = total_degree(diff)
     if is_zero(diff) or degree == 0:
         raise p.error(f"'{_source(p, eq)}' has no x, y or z in it, so it is not a plane", eq.column)
