@@ -82,7 +82,7 @@ _ASCII = str.maketrans(
         "∈": "in",
         "≠": "!=",
         "→": "->",
-        "₀": "0",
+        **{chr(0x2080 + d): str(d) for d in range(10)},  # subscripts: P₀ → P0, v₁ → v1
         "∞": "oo",
         "±": "+/-",
         "§": "section ",

@@ -287,7 +287,9 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
     )
     if an.disc is None:
         where = {-1: "inside", 0: "on", 1: "outside"}[sign(c)]
-        w.step(f"cylinder-parallel-{where}", eq(Norm(V_PERP, True), 0), v_perp=V_PERP)
+        w.step(
+            f"cylinder-parallel-{where}", eq(Norm(V_PERP, True), 0), v_perp=V_PERP, w_perp=W_PERP
+        )
     else:
         where = sign(an.disc)
         w.step(
