@@ -14,7 +14,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from solver import catalogue  # noqa: E402
 from solver.practice import practice_set  # noqa: E402
 from solver.render import plot, plotview  # noqa: E402
-from solver.render.plotparts import _DRAW, _Scene  # noqa: E402
+from solver.render.plotparts import _Scene, draw  # noqa: E402
 
 
 @pytest.fixture
@@ -52,7 +52,7 @@ def _scene(solution) -> tuple[_Scene, float]:
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(projection="3d")
     scene = _Scene()
-    _DRAW[solution.kind](ax, scene, solution)
+    draw(ax, scene, solution)
     pts = np.array(scene.points)
     size = 2 * max(float((pts.max(0) - pts.min(0)).max()) / 2 * 1.1, 1.0)
     return scene, size
@@ -62,7 +62,7 @@ def _solutions():
     sols = [catalogue.get(i).solve() for i in catalogue.catalogue()]
     for kind in ("plane", "box", "sphere", "reflect", "reflect-sphere"):
         sols += [e.solve() for e in practice_set(kind, "hard", 3, 3)]
-    return [s for s in sols if s.kind in _DRAW]
+    return sols
 
 
 def test_the_vectorised_view_is_the_one_by_one_view():

@@ -25,7 +25,7 @@ from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (Axes3D registers "3d")
 
 from ..core.results import Solution
 from ..words import title
-from .plotparts import _DRAW, _Scene, _show
+from .plotparts import _Scene, _show, can_draw, draw
 
 # the tests reach _axes_overlap, _eye, _label_box, _screen and _two_lines through plot
 from .plotview import _axes_overlap as _axes_overlap
@@ -36,11 +36,11 @@ from .plotview import _screen as _screen
 from .plotview import _two_lines as _two_lines
 
 PLOT_FORMATS = ("png", "svg")
-KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere", "normal")
 
 
 def can_plot(solution: Solution) -> bool:
-    return solution.kind in KINDS
+    """True when the problem's family has a picture (every kind of problem has)."""
+    return can_draw(solution)
 
 
 def figure(solution: Solution, titled: bool = True) -> Figure:
@@ -51,7 +51,7 @@ def figure(solution: Solution, titled: bool = True) -> Figure:
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(projection="3d")
     scene = _Scene()
-    _DRAW[solution.kind](ax, scene, solution)
+    draw(ax, scene, solution)
     texts = _frame(ax, scene)
     if titled:
         fig.suptitle(textwrap.fill(title(solution.derivation, _show), 80), fontsize=9)

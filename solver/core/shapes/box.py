@@ -29,6 +29,7 @@ from ..vector import AXES, Vec3
 from ..working import Listing, Phrase, Relation, Sym, eq
 
 if TYPE_CHECKING:
+    from ..outline import Outline
     from .box_floats import BoxBounded, BoxFloats
 
 
@@ -221,6 +222,32 @@ class Box:
         from .box_floats import BoxBounded
 
         return BoxBounded(self)
+
+    def outline(self, ray: Ray, found: Crossings) -> Outline:
+        """The twelve edges; the ray drawn a little past the box's middle and its crossings."""
+        import itertools
+
+        import numpy as np
+
+        from .. import outline as o
+
+        lo, hi = o.floats(self.lo), o.floats(self.hi)
+        corners = {k: np.where(k, hi, lo) for k in itertools.product((0, 1), repeat=3)}
+        edges = []
+        for a, pa in corners.items():
+            for axis in range(3):
+                if a[axis] == 0:
+                    b = tuple(1 if i == axis else a[i] for i in range(3))
+                    edges.append(np.array([pa, corners[b]]))
+        centre = (lo + hi) / 2
+        return o.Outline(
+            centre,
+            float((hi - lo).max()) / 2,
+            o.reach(ray, o.crossing_ts(found), centre, 1.0, 1.25, 1.0),
+            edges=tuple(edges),
+            see=(lo, hi),
+            facing=o.towards_start(ray, found),
+        )
 
 
 @dataclass(frozen=True)

@@ -33,6 +33,7 @@ V_PERP = Label("v_perp", "v⊥", r"\vec{v}_\perp")
 W_PERP = Label("w_perp", "w⊥", r"\vec{w}_\perp")
 
 if TYPE_CHECKING:
+    from ..outline import Outline
     from .cylinder_floats import CylinderBounded, CylinderFloats
 
 
@@ -162,6 +163,40 @@ class Cylinder:
         from .cylinder_floats import CylinderBounded
 
         return CylinderBounded(self)
+
+    def outline(self, ray: Ray, found: Crossings) -> Outline:
+        """A wireframe of the side and the rims of the caps; an infinite cylinder drawn along
+        the stretch of its axis beside the ray's start and crossings."""
+        import numpy as np
+
+        from .. import outline as o
+
+        a, u, r = o.floats(self.point), o.floats(self.axis), o.number(sp.sqrt(self.r2))
+        p0, _ = o.ray_floats(ray)
+        if self.capped:
+            s = np.linspace(0.0, 1.0, 5)
+        else:  # the axis's parameter at the start and each crossing, and a radius either side
+            points = [p0, *(o.floats(c.point) for c in found)]
+            at = [float(np.dot(p - a, u) / np.dot(u, u)) for p in points]
+            margin = 2 * r / float(np.linalg.norm(u))
+            s = np.linspace(min(at) - margin, max(at) + margin, 5)
+        rims = [o.ring(a + k * u, u, r, 25) for k in s]
+        wire = tuple(np.array([rim[:, i] for rim in rims]) for i in range(3))
+        ends = (rims[0], rims[-1]) if self.capped else ()
+        centre = a + u * (s[0] + s[-1]) / 2
+        first = found.first_hit or (found.items[0] if found.items else None)
+        facing = None
+        if first is not None:
+            facing = o.unit(o.floats(self.normal_at(first.point, first.part)))
+        return o.Outline(
+            centre,
+            r,
+            o.reach(ray, o.crossing_ts(found), centre, 2.0, 1.15, 2 * r),
+            edges=ends,
+            wires=(wire,),  # type: ignore[arg-type]
+            see=(*rims[0], *rims[-1]),
+            facing=facing,
+        )
 
 
 @dataclass

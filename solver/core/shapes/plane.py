@@ -10,6 +10,7 @@ of n·v. Bounded: the same with a rigorous bound on every value. The normal is n
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -22,6 +23,9 @@ from ..raylines import P, coordinates, parametric_lines, point_at, point_lines
 from ..results import PlaneResult, Solution
 from ..vector import Scalar, Vec3
 from ..working import Applied, Dot, Eq, Scaled, Sym, Terms, eq
+
+if TYPE_CHECKING:
+    from ..outline import Outline
 
 N, V = Sym("n", vector=True), Sym("v", vector=True)
 XYZ = sp.symbols("x y z")
@@ -105,6 +109,32 @@ class Plane:
 
     def bounded(self) -> PlaneBounded:
         return PlaneBounded(self)
+
+    def outline(self, ray: Ray, found: Crossings) -> Outline:
+        """A square patch about the crossing (else the point nearest the start), wide enough to
+        be seen from the start, with the normal n drawn at its middle."""
+        import numpy as np
+
+        from .. import outline as o
+
+        p0, _ = o.ray_floats(ray)
+        n = o.floats(self.normal)
+        if found.items:
+            centre = o.floats(found.items[0].point)
+        else:  # the point of the plane nearest P0
+            centre = p0 - (np.dot(n, p0) - o.number(self.offset)) / np.dot(n, n) * n
+        half = max(1.5, 0.6 * float(np.linalg.norm(p0 - centre)))
+        patch, corners = o.square(centre, n, half)
+        return o.Outline(
+            centre,
+            half,
+            o.reach(ray, o.crossing_ts(found), centre, 0.0, 1.4, 2.0 if found.items else 4.0),
+            patches=(patch,),
+            see=tuple(corners),
+            faces=(o.unit(n),),
+            facing=o.surface_side(ray, centre, n),
+            normal=o.Arrow(centre, o.unit(n) * half * 0.7, self.normal),
+        )
 
 
 def substitution(ray: Ray, plane: Plane) -> Eq:

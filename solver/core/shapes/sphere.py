@@ -8,7 +8,7 @@ point is (P − C)/r, pointing away from the centre (the notes' remark).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import sympy as sp
@@ -23,6 +23,7 @@ from ..vector import Scalar, Vec3
 from ..working import Squared, Terms, eq
 
 if TYPE_CHECKING:
+    from ..outline import Outline
     from .sphere_floats import SphereBounded, SphereFloats
 
 XYZ = sp.symbols("x y z")
@@ -107,6 +108,30 @@ class Sphere:
         from .sphere_floats import SphereBounded
 
         return SphereBounded(self)
+
+    def outline(self, ray: Ray | None = None, found: Crossings | None = None) -> Outline:
+        """A wireframe of meridians and parallels; the eye over the first point met. Without
+        a ray (a normal at a point), the wireframe alone."""
+        import numpy as np
+
+        from .. import outline as o
+
+        c, r = o.floats(self.centre), o.number(self.radius)
+        uu, vv = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
+        wire = (
+            c[0] + r * np.cos(uu) * np.sin(vv),
+            c[1] + r * np.sin(uu) * np.sin(vv),
+            c[2] + r * np.cos(vv),
+        )
+        out = o.Outline(c, r, wires=(wire,), see=(c - r, c + r))
+        if ray is None or found is None:
+            return out
+        first = found.first_hit or (found.items[0] if found.items else None)
+        return replace(
+            out,
+            reach=o.reach(ray, o.crossing_ts(found), c, 2.0, 1.15, 2 * r),
+            facing=None if first is None else o.unit(o.floats(first.point) - c),
+        )
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ n·((A − C) × (P − C)) ≥ 0 (a zero is on the edge, which counts as a hit)
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -22,6 +23,9 @@ from ..raylines import P, point_at
 from ..results import Solution
 from ..vector import Vec3
 from ..working import Applied, Dot, Listing, Over, Relation, Scaled, Sym, Terms, eq
+
+if TYPE_CHECKING:
+    from ..outline import Outline
 
 N, V, P0 = Sym("n", vector=True), Sym("v", vector=True), Sym("P0", vector=True)
 _NAMES = ("A", "B", "C")
@@ -101,6 +105,31 @@ class Triangle:
         from .triangle_floats import TriangleBounded
 
         return TriangleBounded(self)
+
+    def outline(self, ray: Ray, found: Crossings) -> Outline:
+        """The triangle shaded, its three edges, and its normal n = (B − A) × (C − A) at the
+        hit (else at its middle)."""
+        import numpy as np
+
+        from .. import outline as o
+
+        a, b, c = (o.floats(p) for p in self.corners)
+        n = o.floats(self.normal)
+        centre = (a + b + c) / 3
+        size = max(float(np.linalg.norm(p - centre)) for p in (a, b, c))
+        grid = tuple(np.array([[a[i], b[i]], [c[i], c[i]]]) for i in range(3))
+        at = o.floats(found.items[0].point) if found.items else centre
+        return o.Outline(
+            centre,
+            size,
+            o.reach(ray, o.crossing_ts(found), centre, 1.0, 1.25, 1.0),
+            edges=(np.array([a, b, c, a]),),
+            patches=(o.Patch(grid),),  # type: ignore[arg-type]
+            see=(a, b, c),
+            faces=(o.unit(n),),
+            facing=o.surface_side(ray, centre, n),
+            normal=o.Arrow(at, o.unit(n) * size * 0.7, self.normal),
+        )
 
 
 @dataclass(frozen=True)
