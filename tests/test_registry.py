@@ -87,3 +87,89 @@ name = "it"
         assert traced.segments[0].t == first.t
     picture = render(sc, (16, 12))
     assert picture.shape == (12, 16, 3)
+
+
+def _labels(fig) -> set[str]:
+    """The picture's labels, a label moved onto two lines read as one."""
+    return {" ".join(t.get_text().split()) for t in fig.axes[0].texts}
+
+
+def _not_blank(png: bytes) -> float:
+    """The share of the PNG's pixels that are not white."""
+    import io
+
+    from matplotlib.image import imread
+
+    rgb = imread(io.BytesIO(png), format="png")[..., :3]
+    return float((rgb.min(-1) < 0.9).mean())
+
+
+def _draws_the_outline(fig, out) -> None:
+    """Each edge and patch border of the shape's outline is a line of the picture, and each
+    wireframe and patch one of its collections."""
+    import numpy as np
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
+
+    ax = fig.axes[0]
+    assert out.edges or out.wires or out.patches
+    lines = [np.array(line.get_data_3d()).T for line in ax.get_lines()]
+    borders = [p.border for p in out.patches if p.border is not None]
+    for edge in (*out.edges, *borders):
+        assert any(line.shape == edge.shape and np.allclose(line, edge) for line in lines)
+    kinds = [type(c) for c in ax.collections]
+    assert kinds.count(Line3DCollection) >= len(out.wires)
+    assert kinds.count(Poly3DCollection) >= len(out.patches)
+
+
+def _shown(value) -> str:
+    from solver.printing import fmt
+
+    return fmt(value, "unicode")
+
+
+@pytest.mark.parametrize("kind", SHAPES)
+def test_a_picture_of_it_shows_the_shape_and_every_crossing(kind):
+    pytest.importorskip("matplotlib")
+    from solver.render import plot
+
+    k = registry.SHAPES[kind]
+    solution = api.solve_text(kind, ray=k.ray, **{kind: k.example})
+    found = solution.result.crossings
+    assert found.items  # each example meets its shape
+    fig = plot.figure(solution)
+    assert {f"t = {_shown(c.t)}: {_shown(c.point)}" for c in found} | {"P₀"} <= _labels(fig)
+    _draws_the_outline(fig, api.read(kind, k.example).outline(solution.problem["ray"], found))
+    png = plot.solution_png(solution)
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert _not_blank(png) > 0.02
+
+
+@pytest.mark.parametrize("kind", SHAPES)
+def test_a_picture_of_a_reflection_off_it(kind):
+    pytest.importorskip("matplotlib")
+    from solver.render import plot
+
+    k = registry.SHAPES[kind]
+    solution = api.solve_text("reflect", ray=k.ray, **{kind: k.example})
+    r = solution.result
+    fig = plot.figure(solution)
+    hit = f"t = {_shown(r.hit.t)}: {_shown(r.hit.point)}"
+    assert {hit, f"n = {_shown(r.normal)}", f"R = {_shown(r.reflected)}"} <= _labels(fig)
+    shape, ray = api.read(kind, k.example), solution.problem["ray"]
+    _draws_the_outline(fig, shape.outline(ray, shape.crossings(ray)))
+    assert _not_blank(plot.solution_png(solution)) > 0.02
+
+
+@pytest.mark.parametrize("kind", SHAPES)
+def test_a_document_embeds_its_picture(kind):
+    pytest.importorskip("matplotlib")
+    import base64
+    import re
+
+    k = registry.SHAPES[kind]
+    solution = api.solve_text(kind, ray=k.ray, **{kind: k.example})
+    md = render_document([solution_item(solution)], "md", diagrams=True)
+    (data,) = re.findall(r"\(data:image/png;base64,([A-Za-z0-9+/=]+)\)", md)
+    assert base64.b64decode(data)[:8] == b"\x89PNG\r\n\x1a\n"
+    html = render_document([solution_item(solution)], "html", diagrams=True)
+    assert html.count('<svg role="img" aria-label="Diagram of the ray and the object"') == 1
