@@ -101,27 +101,49 @@ CONFLICTS = [
     ),
     (
         ["reflect", "--mirror", "z = 0"],
-        "give --direction with --mirror or --normal (or --ray with --sphere)",
+        (
+            "give --direction with --mirror or --normal "
+            "(or --ray with --mirror or one of --box, --sphere, --cylinder, --triangle)"
+        ),
     ),
     (
         ["reflect", "--direction", "(1, 0, 0)", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1"],
         (
-            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with --sphere "
-            "(and no --direction or --normal)"
+            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
+            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
         ),
     ),
     (
         ["reflect", "--ray", R],
         (
-            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with --sphere "
-            "(and no --direction or --normal)"
+            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
+            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
         ),
+    ),
+    (
+        [
+            "reflect",
+            "--ray",
+            R,
+            "--box",
+            "(0,0,0) to (1,1,1)",
+            "--triangle",
+            "(0,0,0), (1,0,0), (0,1,0)",
+        ],
+        (
+            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
+            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
+        ),
+    ),
+    (
+        ["reflect", "--direction", "(1, 0, 0)", "--cylinder", "from (0,0,0) to (0,2,0) radius 1"],
+        "off a cylinder, give --ray too (a direction has no hit point)",
     ),
     (
         ["reflect", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1", "--mirror", "z = 0"],
         (
-            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with --sphere "
-            "(and no --direction or --normal)"
+            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
+            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
         ),
     ),
 ]
@@ -247,3 +269,42 @@ def test_a_line_in_or_along_a_plane_is_said_in_words_in_float_mode(ray, sentence
     result = invoke(["plane", "--ray", ray, "--plane", "z = 1", "--mode", "float", "--plain"])
     assert result.exit_code == 0
     assert sentence in " ".join(result.stdout.split())
+
+
+@pytest.mark.parametrize(
+    ("option", "mirror", "ray", "hit", "reflected"),
+    [
+        (
+            "--box",
+            "(0,0,0) to (1,1,1)",
+            "(2, 1/2, 1/2) + t(-1, 1/4, 0)",
+            ["1", "3/4", "1/2"],
+            ["4*sqrt(17)/17", "sqrt(17)/17", "0"],
+        ),
+        (
+            "--cylinder",
+            "from (0,0,0) to (0,2,0) radius 1",
+            "(-5, 1, 0) + t(1, 0, 0)",
+            ["-1", "1", "0"],
+            ["-1", "0", "0"],
+        ),
+        (
+            "--triangle",
+            "(0,0,0), (1,0,0), (0,1,0)",
+            "(1/4, 1/4, 5) + t(0, 0, -1)",
+            ["1/4", "1/4", "0"],
+            ["0", "0", "1"],
+        ),
+    ],
+)
+def test_a_ray_is_reflected_off_any_registered_shape_from_the_cli(
+    option, mirror, ray, hit, reflected
+):
+    result = invoke(["reflect", "--ray", ray, option, mirror, "--json"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert (data["status"], data["hit"]["point"], data["reflected"]) == (
+        "reflected",
+        hit,
+        reflected,
+    )

@@ -51,6 +51,19 @@ def test_a_worked_document_in_every_format(kind, fmt):
 
 
 @pytest.mark.parametrize("kind", SHAPES)
+def test_the_reflect_command_takes_it_as_the_mirror(kind):
+    k = registry.SHAPES[kind]
+    result = invoke(["reflect", "--ray", k.ray, k.option, k.example, "--json"])
+    assert result.exit_code == 0, result.output
+    exact = api.solve_text("reflect", ray=k.ray, **{kind: k.example}).result
+    out = json.loads(result.stdout)
+    assert out["status"] == exact.status
+    assert out["reflected"] == (
+        None if exact.reflected is None else [str(c) for c in exact.reflected]
+    )
+
+
+@pytest.mark.parametrize("kind", SHAPES)
 def test_a_ray_reflects_off_it(kind):
     k = registry.SHAPES[kind]
     solution = api.solve_text("reflect", ray=k.ray, **{kind: k.example})

@@ -63,26 +63,7 @@ def register(app: typer.Typer) -> None:
     for k in SHAPES.values():
         _shape_command(app, k)
 
-    @app.command(epilog=REFLECT_EXAMPLE)
-    @friendly
-    @with_output()
-    def reflect(
-        out: Output,
-        direction: Annotated[
-            str | None, typer.Option("--direction", help="Direction the light travels, v.")
-        ] = None,
-        mirror: Annotated[str | None, typer.Option("--mirror", help="The mirror plane.")] = None,
-        normal: Annotated[str | None, typer.Option("--normal", help="The mirror's normal.")] = None,
-        ray: Annotated[
-            str | None, typer.Option("--ray", help="A ray to reflect off --mirror or --sphere.")
-        ] = None,
-        sphere: Annotated[str | None, typer.Option("--sphere", help="A mirror sphere.")] = None,
-    ) -> None:
-        """Reflect light off a mirror (§1.4): a direction, or a ray where it first hits.
-
-        A direction off a mirror plane (--direction with --mirror or --normal), or a ray off a
-        mirror plane or a mirror sphere (--ray with --mirror or --sphere)."""
-        finish(_reflect(direction, mirror, normal, ray, sphere, out.mode.value), out)
+    _reflect_command(app)
 
     @app.command(epilog=NORMAL_EXAMPLE)
     @friendly
@@ -99,19 +80,70 @@ def register(app: typer.Typer) -> None:
         finish(solve_text("normal", sphere=sphere, point=point), out)
 
 
-def _reflect(direction, mirror, normal, ray, sphere, mode: str) -> Solution:
-    """Check which form of reflect was asked for; conflicting options get a clear message."""
-    if ray is not None:
-        if direction or normal or (mirror is None) == (sphere is None):
-            raise RaysolveError(
-                "a ray is reflected off one mirror: give --ray with --mirror PLANE or with "
-                "--sphere (and no --direction or --normal)"
+#: the mirrors a ray can be reflected off: every registered shape (a plane also as --mirror)
+_MIRRORS = tuple(SHAPES.values())
+
+
+def _reflect_command(app: typer.Typer) -> None:
+    """``raysolve reflect``: a direction off a mirror plane, or a ray off any registered shape
+    (an option per shape, from the registry, as the shape commands are built)."""
+
+    def reflect(
+        out: Output,
+        direction: Annotated[
+            str | None, typer.Option("--direction", help="Direction the light travels, v.")
+        ] = None,
+        mirror: Annotated[str | None, typer.Option("--mirror", help="The mirror plane.")] = None,
+        normal: Annotated[str | None, typer.Option("--normal", help="The mirror's normal.")] = None,
+        ray: Annotated[
+            str | None, typer.Option("--ray", help="A ray to reflect off the one mirror given.")
+        ] = None,
+        **shapes: str | None,
+    ) -> None:
+        """Reflect light off a mirror (§1.4): a direction, or a ray where it first hits.
+
+        A direction off a mirror plane (--direction with --mirror or --normal), or a ray off a
+        mirror plane or any other shape (--ray with --mirror, --sphere, --box, …)."""
+        finish(_reflect(direction, mirror, normal, ray, shapes, out.mode.value), out)
+
+    sig = inspect.signature(reflect)
+    params = [p for p in sig.parameters.values() if p.kind is not p.VAR_KEYWORD]
+    for k in _MIRRORS:
+        option = Annotated[
+            str | None, typer.Option(k.option, help=f"A mirror {k.name}, e.g. '{k.example}'.")
+        ]
+        params.append(
+            inspect.Parameter(
+                k.name, inspect.Parameter.KEYWORD_ONLY, default=None, annotation=option
             )
-        return solve_text("reflect", mode=mode, ray=ray, mirror=mirror, sphere=sphere)
-    if sphere is not None:
-        raise RaysolveError("off a sphere, give --ray and --sphere (a direction has no hit point)")
+        )
+        reflect.__annotations__[k.name] = option
+    reflect.__signature__ = sig.replace(parameters=params)  # type: ignore[attr-defined]
+    app.command(epilog=REFLECT_EXAMPLE)(friendly(with_output()(reflect)))
+
+
+def _reflect(direction, mirror, normal, ray, shapes: dict, mode: str) -> Solution:
+    """Check which form of reflect was asked for; conflicting options get a clear message."""
+    given = {name: text for name, text in shapes.items() if text is not None}
+    if "plane" in given and mirror is None:  # --plane is the notes' --mirror
+        mirror = given.pop("plane")
+    options = ", ".join(k.option for k in _MIRRORS if k.name != "plane")
+    if ray is not None:
+        if direction or normal or len(given) + (mirror is not None) != 1:
+            raise RaysolveError(
+                "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one "
+                f"of {options} (and no --direction or --normal)"
+            )
+        return solve_text("reflect", mode=mode, ray=ray, mirror=mirror, **given)
+    if given:
+        raise RaysolveError(
+            f"off a {next(iter(given))}, give --ray too (a direction has no hit point)"
+        )
     if direction is None:
-        raise RaysolveError("give --direction with --mirror or --normal (or --ray with --sphere)")
+        raise RaysolveError(
+            "give --direction with --mirror or --normal "
+            f"(or --ray with --mirror or one of {options})"
+        )
     if mirror is not None and normal is not None:
         raise RaysolveError("give the mirror as --mirror PLANE or as --normal VECTOR, not both")
     if mirror is None and normal is None:
