@@ -89,3 +89,55 @@ def test_an_unknown_name_is_an_attribute_error():
 
     with pytest.raises(AttributeError, match="no attribute 'solve_everything'"):
         solver.solve_everything  # noqa: B018
+
+
+_HELP_PROBE = """
+import contextlib, io, json, sys
+import typer.main
+from solver.cli.app import app
+group = typer.main.get_command(app)
+
+def shown():
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        group.main(["--help"], standalone_mode=False)
+    return out.getvalue()
+
+lazy = shown()
+made = sorted(group.commands._made)
+markdown_loaded = "markdown_it" in sys.modules
+for name in group.commands:
+    group.commands[name]  # convert every command, as typer's own group would
+print(json.dumps({"lazy": lazy, "made": made, "markdown": markdown_loaded, "full": shown()}))
+"""
+
+
+def test_help_lists_every_command_without_converting_any():
+    """``raysolve --help`` reads each command's one-line help from its registration: nothing
+    is converted to click, markdown-it is not loaded, and the text is what the converted
+    commands give."""
+    done = subprocess.run(
+        [sys.executable, "-c", _HELP_PROBE], capture_output=True, text=True, check=True
+    )
+    got = json.loads(done.stdout)
+    assert got["made"] == []
+    assert got["markdown"] is False
+    assert got["lazy"] == got["full"]
+    assert "│ exercise  The examples and exercises of the notes" in got["lazy"]
+    assert "│ reflect   Reflect light off a mirror (§1.4)" in got["lazy"]
+
+
+def test_the_help_renderer_still_makes_real_markdown():
+    """After the renderer is loaded with its stand-in, ``rich.markdown`` is the real module
+    and a Markdown help text (were one ever asked for) is a real ``Markdown``."""
+    probe = (
+        "from solver.cli.helptext import load_help_renderer\n"
+        "load_help_renderer()\n"
+        "import sys, typer.rich_utils as ru\n"
+        "before = 'rich.markdown' in sys.modules\n"
+        "import rich.markdown\n"
+        "made = ru._make_rich_text(text='**x**', style='', markup_mode='markdown')\n"
+        "print(before, type(made) is rich.markdown.Markdown, hasattr(rich.markdown, 'Heading'))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert done.stdout.split() == ["False", "True", "True"]

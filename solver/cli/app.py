@@ -7,7 +7,9 @@ command's typer function becomes a click command only when it is run or its help
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Iterator, MutableMapping
+from dataclasses import dataclass
 from typing import Annotated, Any
 
 import typer
@@ -29,6 +31,22 @@ practice.register(_registry)
 trace.register(_registry)
 bench.register(_registry)
 export.register(_registry)
+
+
+@dataclass(frozen=True)
+class _Summary:
+    """What the top-level help lists of a command, read from its typer registration.
+
+    These are the attributes typer's commands panel reads (name, help, short help, hidden,
+    deprecated, panel), with the values typer would give the converted command.
+    """
+
+    name: str
+    help: str | None
+    short_help: str | None
+    hidden: bool
+    deprecated: bool | str
+    rich_help_panel: str | None
 
 
 class _LazyCommands(MutableMapping[str, Any]):
@@ -54,6 +72,27 @@ class _LazyCommands(MutableMapping[str, Any]):
             self._made[name] = self._convert(info)
         return self._made[name]
 
+    def summary(self, name: str) -> Any:
+        """The command if it is already made, else its :class:`_Summary` (nothing converted)."""
+        if name in self._made:
+            return self._made[name]
+        info = self._todo[name]
+        if isinstance(info, typer.models.TyperInfo):
+            solved = typer.main.solve_typer_info_defaults(info)
+            return _Summary(
+                name,
+                solved.help,
+                solved.short_help,
+                solved.hidden,
+                solved.deprecated,
+                solved.rich_help_panel,
+            )
+        use_help = info.help
+        use_help = inspect.getdoc(info.callback) if use_help is None else inspect.cleandoc(use_help)
+        return _Summary(
+            name, use_help, info.short_help, info.hidden, info.deprecated, info.rich_help_panel
+        )
+
     def _convert(self, info: Any) -> Any:
         short = app.pretty_exceptions_short
         if isinstance(info, typer.models.TyperInfo):
@@ -75,6 +114,9 @@ class _LazyCommands(MutableMapping[str, Any]):
         del self._todo[name]
         self._made.pop(name, None)
 
+    def __contains__(self, name: object) -> bool:
+        return name in self._todo  # the mixin's would convert the command to find out
+
     def __iter__(self) -> Iterator[str]:
         return iter(self._todo)
 
@@ -89,8 +131,24 @@ class _LazyGroup(TyperGroup):
         super().__init__(**kwargs)
         self.commands = _LazyCommands(_registry, kwargs.get("rich_markup_mode"))
 
+    _listing = False
+
     def list_commands(self, ctx: Any) -> list[str]:
         return list(self.commands)  # names only: TyperGroup's would convert every command
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        if self._listing and cmd_name in self.commands:
+            return self.commands.summary(cmd_name)
+        return super().get_command(ctx, cmd_name)
+
+    def format_help(self, ctx: Any, formatter: Any) -> None:
+        """The help, whose command list reads each command's one-line help from its
+        registration instead of converting all of them to click (a tenth of ``import sympy``)."""
+        self._listing = True
+        try:
+            super().format_help(ctx, formatter)
+        finally:
+            self._listing = False
 
 
 app = typer.Typer(

@@ -20,6 +20,7 @@ from rich.console import Console
 
 from ..errors import ParseError, RaysolveError, shown
 from ..limits import MemoryLimitError, budget, default_command_seconds, default_megabytes
+from .helptext import load_help_renderer, wants_help
 
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object instead of the working.")
@@ -238,6 +239,8 @@ def one_line_errors(group_cls: type) -> type:
         state["debug"] = "--debug" in args[:1]
         state["json"], state["printed"] = "--json" in args, False
         bad = _undecodable(args)
+        if wants_help(args):
+            load_help_renderer()
         try:
             if bad:
                 raise fail(bad)
