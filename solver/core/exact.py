@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .scalar import exact, sign
+from .scalar import exact, one_surd, sign
 from .vector import Vec3
 
 __all__ = [
@@ -25,11 +25,14 @@ T = sp.Symbol("t", real=True)
 def simplest(value: sp.Expr) -> sp.Expr:
     """A canonical simplified form of an exact constant (radicals denested and rationalised)."""
     value = sp.nsimplify(value) if isinstance(value, sp.Float) else value
-    if value.is_Rational:
-        return value
+    if value.is_Rational or one_surd(value) is not None:
+        return value  # p + q·√m is its own simplest form: denesting and radsimp keep it
     # expand + radsimp is enough for the sums and products of surds a ray problem makes, and
     # avoids sp.simplify, whose first call imports sympy.physics (a quarter of a second).
-    return sp.radsimp(sp.sqrtdenest(sp.expand(value)))
+    value = sp.expand(value)
+    if one_surd(value) is not None:
+        return value
+    return sp.radsimp(sp.sqrtdenest(value))
 
 
 def simplest_vec(v: Vec3) -> Vec3:

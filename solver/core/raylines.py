@@ -48,6 +48,7 @@ def point_at(ray: Ray, t: sp.Expr) -> Vec3:
     return simplest_vec(ray.at(t))
 
 
-def evaluated_point(ray: Ray, t: sp.Expr) -> Eq:
-    """P(1) = (−3, 0, 0) + 1(1, 1, 0) = (−2, 1, 0)."""
-    return eq(Applied(P, t), Terms((ray.origin, Scaled(t, ray.direction))), point_at(ray, t))
+def evaluated_point(ray: Ray, t: sp.Expr, point: Vec3 | None = None) -> Eq:
+    """P(1) = (−3, 0, 0) + 1(1, 1, 0) = (−2, 1, 0) (``point``: P(t), if already worked out)."""
+    point = point_at(ray, t) if point is None else point
+    return eq(Applied(P, t), Terms((ray.origin, Scaled(t, ray.direction))), point)

@@ -24,11 +24,55 @@ def exact(value: object) -> sp.Expr:
     raise TypeError(f"cannot use {type(value).__name__} as an exact number")
 
 
+def _surd_term(term: sp.Expr) -> tuple[sp.Rational, int] | None:
+    """(q, m) for a term q·√m (m a whole number > 1, q rational), else None."""
+    if term.is_Pow:
+        coeff, root = sp.S.One, term
+    elif term.is_Mul and len(term.args) == 2 and term.args[0].is_Rational:
+        coeff, root = term.args
+    else:
+        return None
+    if root.is_Pow and root.exp is sp.S.Half and root.base.is_Integer and root.base > 1:
+        m = int(root.base)
+        return None if sp.integer_nthroot(m, 2)[1] else (coeff, m)  # √4 left unevaluated
+    return None
+
+
+def one_surd(value: sp.Expr) -> tuple[sp.Rational, sp.Rational, int] | None:
+    """(p, q, m) when ``value`` is the sympy number p + q·√m (p, q rational, m a whole number
+    > 1, as sympy writes such a sum itself), else None. A ray problem's numbers are mostly of
+    this form (a sphere's roots), and for them signs and forms are decided with rationals."""
+    if value.is_Rational:
+        return value, sp.S.Zero, 1
+    if value.is_Add:
+        if len(value.args) != 2 or not value.args[0].is_Rational:
+            return None
+        found = _surd_term(value.args[1])
+        return None if found is None else (value.args[0], found[0], found[1])
+    found = _surd_term(value)
+    return None if found is None else (sp.S.Zero, found[0], found[1])
+
+
+def _rational_sign(p: sp.Rational) -> int:
+    return (p.p > 0) - (p.p < 0)  # plain ints: a sympy relational costs an import
+
+
+def _one_surd_sign(p: sp.Rational, q: sp.Rational, m: int) -> int:
+    """The sign of p + q·√m (m > 1 not a square, so p + q·√m = 0 only when p = q = 0)."""
+    sp_, sq = _rational_sign(p), _rational_sign(q)
+    if sp_ == 0 or sq == 0 or sp_ == sq:
+        return sp_ or sq
+    return sp_ * _rational_sign(p * p - q * q * m)  # |p| against |q|·√m
+
+
 def sign(value: sp.Expr) -> int:
     """−1, 0 or 1, decided exactly (sympy's assumptions, then a proof of zero, then 60 digits)."""
     value = exact(value)
     if value.is_Rational:
-        return (value.p > 0) - (value.p < 0)  # plain ints: a sympy relational costs an import
+        return _rational_sign(value)
+    surd = one_surd(value)
+    if surd is not None:
+        return _one_surd_sign(*surd)
     if value.is_zero:
         return 0
     if value.is_positive:

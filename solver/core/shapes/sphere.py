@@ -9,6 +9,7 @@ point is (P − C)/r, pointing away from the centre (the notes' remark).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import sympy as sp
@@ -75,9 +76,10 @@ class Sphere:
 
     # --- exact -------------------------------------------------------------------------
 
-    def crossings(self, ray: Ray) -> Crossings:
-        """Every root of the quadratic, in order: enter and leave, or one touch, or none."""
-        q = Quadratic.of(ray, self)
+    def crossings(self, ray: Ray, q: Quadratic | None = None) -> Crossings:
+        """Every root of the quadratic, in order: enter and leave, or one touch, or none
+        (``q``: the ray's quadratic, if the caller has it already)."""
+        q = Quadratic.of(ray, self) if q is None else q
         c = q.c
         start = Start.INSIDE if sign(c) < 0 else Start.ON if sign(c) == 0 else Start.OUTSIDE
         ts = q.roots()
@@ -158,7 +160,7 @@ class Quadratic:
         k = self.content
         return self.a / k, self.b / k, self.c / k
 
-    @property
+    @cached_property
     def disc(self) -> sp.Expr:
         a, b, c = self.reduced
         return simplest(b**2 - 4 * a * c)
@@ -170,6 +172,8 @@ class Quadratic:
         s = sign(disc)
         if s < 0:
             return ()
+        if s == 0:
+            return (simplest(-b / (2 * a)),)
         root = sp.sqrt(disc)
-        ts = {simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))}
-        return tuple(sorted(ts, key=lambda t: t.evalf(60)))
+        less, more = simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))
+        return (less, more) if sign(a) > 0 else (more, less)  # √disc > 0

@@ -39,8 +39,8 @@ def quadratic(ray: Ray, sphere: Sphere) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 
 def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
     """Every point where the line meets the sphere, and which the ray meets first."""
-    found = sphere.crossings(ray)
     q = Quadratic.of(ray, sphere)
+    found = sphere.crossings(ray, q)
     w = Working("sphere", ray=ray, sphere=sphere)
     v, f = ray.direction, ray.origin - sphere.centre
     w.step("sphere-meets", _meets_equation(ray, sphere))
@@ -94,7 +94,7 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
         eq(T, Over(PlusMinus(-b, sp.sqrt(disc)), 2 * a)),
         *(eq(T, x.t) for x in found.items),
     )
-    w.step("sphere-points", *(evaluated_point(ray, x.t) for x in found.items))
+    w.step("sphere-points", *(evaluated_point(ray, x.t, x.point) for x in found.items))
     conclude(w, ray, sphere, result)
     return Solution("sphere", problem, result, w.done())
 
