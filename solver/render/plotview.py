@@ -182,8 +182,29 @@ def _two_lines(text: str) -> str:
 
 def _lay_out(fig, ax) -> None:
     """Run the figure's (tight) layout now, so that where the axes are, and so where the labels
-    land, is known without drawing the picture (a draw is the expensive part)."""
-    TightLayoutEngine().execute(fig)
+    land, is known without drawing the picture (a draw is the expensive part).
+
+    The tight layout measures the axes twice over without moving them (once for the margins,
+    once inside them); the 3-D axes' measure (every tick label placed) is most of a layout, so
+    the first measure is kept for the second."""
+    measure = ax.get_tightbbox
+    kept: dict[tuple, Any] = {}
+
+    def measured(renderer=None, *args: Any, **kwargs: Any) -> Any:
+        key = (id(renderer), args, tuple(sorted(kwargs.items())))
+        try:
+            hash(key)
+        except TypeError:  # an artist list or the like: measure afresh
+            return measure(renderer, *args, **kwargs)
+        if key not in kept:
+            kept[key] = measure(renderer, *args, **kwargs)
+        return kept[key]
+
+    ax.get_tightbbox = measured
+    try:
+        TightLayoutEngine().execute(fig)
+    finally:
+        del ax.get_tightbbox  # the class's own again
     ax.apply_aspect()
 
 
