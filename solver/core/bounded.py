@@ -48,7 +48,9 @@ class Bounded:
 
     def __init__(self, v: object, e: object = 0.0) -> None:
         self.v = np.asarray(v, dtype=np.float64)
-        self.e = np.broadcast_to(np.asarray(e, dtype=np.float64), self.v.shape)
+        e = np.asarray(e, dtype=np.float64)
+        # an operation's bound has the value's shape already: broadcast only a scalar bound
+        self.e = e if e.shape == self.v.shape else np.broadcast_to(e, self.v.shape)
 
     @staticmethod
     def of(x: object) -> Bounded:

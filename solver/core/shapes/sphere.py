@@ -8,7 +8,7 @@ point is (P − C)/r, pointing away from the centre (the notes' remark).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import TYPE_CHECKING
 
@@ -36,7 +36,6 @@ class Sphere:
 
     centre: Vec3
     r2: Scalar
-    radius: Scalar = field(init=False, repr=False, compare=False)
     kind = "sphere"
     solid = True
 
@@ -48,7 +47,11 @@ class Sphere:
                 f"the sphere's r² must be positive, but it is {r2}: there is no sphere with r² ≤ 0"
             )
         object.__setattr__(self, "r2", r2)
-        object.__setattr__(self, "radius", sp.sqrt(r2))
+
+    @cached_property
+    def radius(self) -> Scalar:
+        """r = √r², taken when first asked for (the root of a large r² factors it)."""
+        return sp.sqrt(self.r2)
 
     @classmethod
     def with_radius(cls, centre: Vec3, radius: object) -> Sphere:
