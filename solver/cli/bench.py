@@ -11,16 +11,18 @@ import json
 import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
+from rich.box import Box
 from rich.console import Console
 
 from ..fileout import refuse_existing, write_atomic
-from .common import friendly
+from ..words import ascii_text
+from .common import PlainOpt, console, friendly
 
 if TYPE_CHECKING:
-    from rich.table import Table
+    from rich.console import Group
 
 KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
 TIE_KINDS = ("plane", "box", "sphere")  # the kinds with a near-tie workload (numeric/ties.py)
@@ -146,26 +148,70 @@ def _num(x: float | None, fmt: str = "{:.1e}") -> str:
     return "–" if x is None else fmt.format(x)
 
 
-def table(rows: list[dict], title: str) -> Table:
-    from rich.table import Table
+#: the terminal table's headers (one table per kind, rows grouped by workload), on two lines
+#: where that keeps the table within 80 columns
+HEADERS = (
+    "mode",
+    "time\n/ solve",
+    "rays / s",
+    "max rel.\nerror",
+    "wrong",
+    "fall-\nbacks",
+    "certified",
+    "n",
+)
+_ASCII_HEAD = Box("    \n    \n -- \n    \n    \n    \n    \n    \n", ascii=True)
 
-    t = Table(title=title)
-    for col in COLUMNS:
-        t.add_column(col, justify="left" if col in ("kind", "workload", "mode") else "right")
-    for r in rows:
-        t.add_row(
-            r["kind"],
-            r["workload"],
-            r["mode"],
-            _time(r["seconds_per_solve"]),
-            r.get("note") or _num(r["rays_per_second"], "{:.3g}"),  # "not installed (…)"
-            _num(r["max_rel_error"]),
-            _num(r["wrong_decisions"], "{:d}"),
-            _num(r["fallbacks"], "{:d}"),
-            _share(r.get("certified")),
-            str(r["problems"]),
+
+def _cells(r: dict) -> list[str]:
+    """A row's figures as the table shows them (the mode indented under its workload)."""
+    return [
+        "  " + r["mode"],
+        _time(r["seconds_per_solve"]),
+        _num(r["rays_per_second"], "{:.3g}"),
+        _num(r["max_rel_error"]),
+        _num(r["wrong_decisions"], "{:d}"),
+        _num(r["fallbacks"], "{:d}"),
+        _share(r.get("certified")),
+        str(r["problems"]),
+    ]
+
+
+def table(rows: list[dict], title: str, plain: bool = False) -> Group:
+    """The rows as one table per kind, each workload's rows under its name: about 80 columns
+    wide. ``plain``: ASCII only (µs as us, – as -)."""
+    from rich import box
+    from rich.console import Group
+    from rich.table import Table
+    from rich.text import Text
+
+    spell = ascii_text if plain else str
+    parts: list[Any] = [Text(spell(title))]  # Text: a CPU's name or a note is not markup
+    kinds = list(dict.fromkeys(r["kind"] for r in rows))
+    for kind in kinds:
+        t = Table(
+            title=kind,
+            title_justify="left",
+            box=_ASCII_HEAD if plain else box.SIMPLE_HEAD,
+            show_edge=False,
+            pad_edge=False,
+            padding=(0, 1, 0, 0),  # with the column divider, two spaces between columns
         )
-    return t
+        for col in HEADERS:
+            t.add_column(col, justify="left" if col == "mode" else "right")
+        mine = [r for r in rows if r["kind"] == kind]
+        notes = [f"{r['mode']}: {r['note']}" for r in mine if r.get("note")]  # not installed
+        if notes:
+            t.caption, t.caption_justify = Text(spell("; ".join(notes))), "left"
+        workloads = list(dict.fromkeys(r["workload"] for r in mine))
+        for n, workload in enumerate(workloads):
+            t.add_row(workload, *[""] * (len(HEADERS) - 1), style=None if plain else "bold")
+            group = [r for r in mine if r["workload"] == workload]
+            for k, r in enumerate(group):
+                last = k == len(group) - 1 and n < len(workloads) - 1
+                t.add_row(*(spell(c) for c in _cells(r)), end_section=last)
+        parts += ["", t]
+    return Group(*parts)
 
 
 def _share(x: float | None) -> str:
@@ -226,6 +272,7 @@ def register(app: typer.Typer) -> None:
         ] = False,
         seed: Annotated[int, typer.Option(help="Seed of the random workload.")] = 4,
         as_json: Annotated[bool, typer.Option("--json", help="Print the rows as JSON.")] = False,
+        plain: PlainOpt = False,
         compare: Annotated[
             Path | None,
             typer.Option(
@@ -276,7 +323,7 @@ def register(app: typer.Typer) -> None:
             title = (
                 f"raysolve bench — {info['cores']} cores, {info['cpu']}, Python {info['python']}"
             )
-            Console().print(table(rows, title))
+            console(plain).print(table(rows, title, plain))
         if baseline is not None:
             from ..numeric.benchjson import compare_table
 
