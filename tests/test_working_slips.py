@@ -524,3 +524,57 @@ def test_after_a_slip_later_lines_follow_from_the_students_own_values(exercise, 
     after = [c for c in check.lines if c.line > line]
     assert [c.verdict for c in after] == ["follows"] * len(later)
     assert [c.why() for c in after] == later
+
+
+# A wrong hit point, then the normal at the student's own point: it follows from their line.
+OWN_HIT = [
+    (  # a slip in the formula puts the hit at (3, -1, -1); n = P - C there follows from it
+        [
+            "P = (5 - t, 1 - t, 1 - t)",
+            "(5-t)^2 + (1-t)^2 + (1-t)^2 = 16",
+            "3t^2 - 14t + 11 = 0",
+            "t = (14 ± √(196 - 132))/3",
+            "t = 22/3, t = 2",
+            "P(2) = (3, -1, -1)",
+            "it hits the sphere at (3, -1, -1) first",
+            "n = (3, -1, -1)",
+        ],
+        4,
+        {
+            7: "Follows from your line 5 (judged on your own values from there).",
+            8: "Follows from your line 7 (judged on your own values from there).",
+        },
+    ),
+    (  # the far root taken as the hit; the unit normal there follows from that line
+        [
+            "3t^2 - 14t + 11 = 0",
+            "t = 1, t = 11/3",
+            "it hits the sphere at (4/3, -8/3, -8/3) first",
+            "n = (4/3, -8/3, -8/3)/4 = (1/3, -2/3, -2/3)",
+        ],
+        3,
+        {4: "Follows from your line 3 (judged on your own values from there)."},
+    ),
+]
+
+
+@pytest.mark.parametrize(("lines", "line", "later"), OWN_HIT)
+def test_the_normal_follows_from_the_students_own_hit_point(lines, line, later):
+    check = check_exercise_working("reflect-sphere-example-1", "\n".join(lines))
+    assert check.first_wrong == line
+    got = {c.line: (c.verdict, c.why()) for c in check.lines if c.line in later}
+    assert got == {n: ("follows", why) for n, why in later.items()}
+
+
+def test_a_normal_wrong_at_the_students_own_hit_point_is_still_wrong():
+    lines = [
+        "3t^2 - 14t + 11 = 0",
+        "t = 1, t = 11/3",
+        "it hits the sphere at (4/3, -8/3, -8/3) first",
+        "n = (4/3, -8/3, -8/3)/5",
+    ]
+    check = check_exercise_working("reflect-sphere-example-1", "\n".join(lines))
+    assert (check.first_wrong, [c.verdict for c in check.lines]) == (
+        3,
+        ["follows", "follows", "wrong", "wrong"],
+    )

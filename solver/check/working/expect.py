@@ -202,6 +202,20 @@ def _own_first(state: State) -> list[tuple[Value, int | None]]:
     return [(at, state.tvals.line)] if at is not None else []
 
 
+def _own_hits(state: State) -> list[tuple[Vec3, int | None]]:
+    """The points the student's own working takes as the hit, latest first: P = …, a point
+    said to be met first (or hit), and the point of their own first t."""
+    out: list[tuple[Vec3, int | None]] = []
+    stated = state.names.get("P")
+    if stated is not None and isinstance(stated.value, Vec3):
+        out.append((stated.value, stated.line))
+    for role, claim in reversed(state.claims):
+        if role in ("first", "hit", "enter") and isinstance(claim.value, Vec3):
+            out.append((claim.value, claim.line))
+    out += [(v, line) for v, line in _own_first(state) if isinstance(v, Vec3)]
+    return out
+
+
 def normal(state: State) -> Expect:
     """n: the plane's coefficients (or any positive multiple), a mirror's normal or its unit
     vector (either sign), P − C or (P − C)/r on a sphere (at the student's own hit point too)."""
@@ -213,10 +227,9 @@ def normal(state: State) -> Expect:
         true.append(unit)
     own: list[tuple[Value, int | None]] = []
     if facts.sphere is not None:
-        hit = state.names.get("P") or state.first
-        if hit is not None and isinstance(hit.value, Vec3):
-            outward = hit.value - facts.sphere.centre
-            own += [(outward, hit.line), (simplest_vec(outward / facts.sphere.radius), hit.line)]
+        for point, line in _own_hits(state):
+            outward = point - facts.sphere.centre
+            own += [(outward, line), (simplest_vec(outward / facts.sphere.radius), line)]
         how = ""
     else:
         how = "positive" if facts.kind == "plane" else "any"
