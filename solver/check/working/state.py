@@ -49,7 +49,6 @@ class State:
     equation: Stated | None = None  # the latest TEquation
     tvals: Stated | None = None  # the latest t values (a tuple), with their places
     points: list[Stated] = field(default_factory=list)
-    first: Stated | None = None
     last: Any = None  # the last chain's expectation, for a line that starts with '='
     last_value: Any = None  # and its last value
     last_wrong: bool = False  # whether that value carries a slip already marked
