@@ -265,6 +265,36 @@ CASES = [
         "normal",
         {"sphere": "x^2 + y^2 + z^2 = 9", "point": "(0, 0, 3)"},
     ),
+    # cylinders and triangles, in words as well as equations
+    (
+        "Find where the ray P = (-5, 1, 0) + t(1, 0, 0) meets the cylinder from (0, 0, 0) to "
+        "(0, 2, 0) with radius 1.",
+        "cylinder",
+        {"ray": "(-5, 1, 0) + t(1, 0, 0)", "cylinder": "from (0, 0, 0) to (0, 2, 0) radius 1"},
+    ),
+    (
+        "A ray starts at (-5, 1, 0) with direction (1, 0, 0). Where does it meet the cylinder "
+        "through (0, 0, 0) with axis (0, 1, 0) and radius 2?",
+        "cylinder",
+        {"ray": "(-5, 1, 0) + t(1, 0, 0)", "cylinder": "through (0, 0, 0) axis (0, 1, 0) radius 2"},
+    ),
+    (
+        "Does the ray (0, 0, 5) + t(0, 0, -1) hit the cylinder x^2 + y^2 = 1?",
+        "cylinder",
+        {"ray": "(0, 0, 5) + t(0, 0, -1)", "cylinder": "x^2 + y^2 = 1"},
+    ),
+    (
+        "Find where the ray P = (1/4, 1/4, 5) + t(0, 0, -1) meets the triangle with corners "
+        "(0,0,0), (1,0,0), (0,1,0).",
+        "triangle",
+        {"ray": "(1/4, 1/4, 5) + t(0, 0, -1)", "triangle": "(0, 0, 0), (1, 0, 0), (0, 1, 0)"},
+    ),
+    (
+        "Where does the ray (0, 0, 5) + t(0, 0, -1) meet the triangle with vertices "
+        "A = (0, 0, 0), B = (1, 0, 0) and C = (0, 1, 0)?",
+        "triangle",
+        {"ray": "(0, 0, 5) + t(0, 0, -1)", "triangle": "(0, 0, 0), (1, 0, 0), (0, 1, 0)"},
+    ),
 ]
 
 SOLVER = {"reflect-sphere": "reflect", "reflect-normal": "reflect", "reflect-ray": "reflect"}

@@ -17,7 +17,7 @@ from ...core.vector import Vec3
 from ...errors import LimitError
 from .choose import choose
 from .clean import clean
-from .found import Found, classify, corners, gap_words
+from .found import Found, classify, corners, gap_words, worded
 from .kinds import KINDS, Kind, QuestionError, Reading
 from .messages import say
 from .scan import Piece, scan, words
@@ -63,7 +63,7 @@ def gather(text: str) -> list[Found]:
         for m in re.finditer(pattern, text, re.IGNORECASE):
             piece = Piece("the origin", m.start(), m.end())
             found.append(Found("vector", "(0, 0, 0)", Vec3(0, 0, 0), role, piece))
-    return found
+    return worded(found)
 
 
 def _join(text: str, current: Found, nxt: Piece) -> Found | None:

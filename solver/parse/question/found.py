@@ -133,6 +133,8 @@ def classify(piece: Piece) -> Found:
         if named in {s.name for s in SHAPES}:  # the words name it: read it as that, or say why not
             shapes = [s for s in shapes if s.name == named]
         tries += [(s.name, s.parse) for s in shapes]
+    elif named == "triangle" and text.count("(") == 3:  # 'the triangle (0,0,0), (1,0,0), …'
+        tries.append(("triangle", parse_triangle))
     elif not tries:  # no '=': 'the plane x + 2y' lacks it, '5' after 'radius' is a number
         tries += [(s.name, s.parse) for s in SHAPES if s.name == named]
         tries.append(("number", parse_number))
@@ -160,3 +162,41 @@ def corners(first: Piece, second: Piece) -> Found:
 def gap_words(text: str, first: Piece, second: Piece) -> tuple[str, ...]:
     """The words between two pieces: () when only commas or spaces part them."""
     return words(text[first.end : second.start])
+
+
+#: the words before a cylinder's second vector that make it the axis (not the far end)
+_AXIS_WORDS = frozenset({"axis", "along", "direction", "parallel"})
+
+
+def worded(found: list[Found]) -> list[Found]:
+    """Shapes given in words and separate pieces, read as one: 'the triangle with corners
+    A = (0,0,0), B = (1,0,0) and C = (0,1,0)'; 'the cylinder from (0,0,0) to (0,2,0) with
+    radius 1', or 'through (0,0,0) with axis (0,1,0) and radius 2'."""
+    out: list[Found] = []
+    k = 0
+    while k < len(found):
+        f = found[k]
+        if f.what == "vector" and f.named == "triangle" and _vectors(found, k, 3):
+            text = ", ".join(g.text for g in found[k : k + 3])
+            out.append(_attempt("triangle", parse_triangle, f.piece, text))
+            k += 3
+            continue
+        if f.what == "vector" and f.named == "cylinder" and _vectors(found, k, 2):
+            second = found[k + 1]
+            radius = next((g for g in found[k + 2 :] if g.role == "radius"), None)
+            if radius is not None:
+                axis = second.piece is not None and bool(_AXIS_WORDS & set(second.piece.lead))
+                first, then = ("through", "axis") if axis else ("from", "to")
+                text = f"{first} {f.text} {then} {second.text} radius {radius.text}"
+                out.append(_attempt("cylinder", parse_cylinder, f.piece, text))
+                k += 2
+                continue
+        out.append(f)
+        k += 1
+    return out
+
+
+def _vectors(found: list[Found], k: int, n: int) -> bool:
+    """Whether found[k : k + n] are n vectors."""
+    run = found[k : k + n]
+    return len(run) == n and all(g.what == "vector" for g in run)
