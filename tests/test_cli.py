@@ -237,7 +237,7 @@ def test_exercise_show_prints_the_errata_box():
         ),
         (
             ["normal", "--sphere", "x^2+y^2+z^2=25", "--point", "(1,1,1)"],
-            "raysolve: error: the point (1, 1, 1) is not on the sphere: |P − C|² − r² = -22, "
+            "raysolve: error: the point (1, 1, 1) is not on the sphere: |P − C|² − r² = −22, "
             "so it lies inside it",
         ),
         (["exercise", "show", "nope"], "raysolve: error: no exercise 'nope'; the catalogue has: "),

@@ -105,7 +105,7 @@ UNREADABLE = [
     ),
     (
         "Find the normal to the sphere x² + y² + z² = 25 at (1, 1, 1).",
-        "the point (1, 1, 1) is not on the sphere: |P − C|² − r² = -22, so it lies inside it",
+        "the point (1, 1, 1) is not on the sphere: |P − C|² − r² = −22, so it lies inside it",
     ),
 ]
 

@@ -120,7 +120,8 @@ def sphere_normal(sphere: Sphere, point: Vec3) -> Solution:
     if sign(off) != 0:
         where = "outside" if sign(off) > 0 else "inside"
         raise GeometryError(
-            f"the point {tuple(point)} is not on the sphere: |P − C|² − r² = {off}, "
+            f"the point {tuple(point)} is not on the sphere: |P − C|² − r² = "
+            f"{str(off).replace('-', '−')}, "
             f"so it lies {where} it"
         )
     w = Working("normal", sphere=sphere, point=point)
