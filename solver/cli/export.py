@@ -11,6 +11,7 @@ import typer
 from ..errors import RaysolveError
 from ..fileout import write_atomic
 from .common import console, friendly
+from .practice import Kind, Level  # the kinds and levels of a practice set, said once
 
 EPILOG = (
     "Examples: raysolve export moodle --all -o notes.xml ; "
@@ -19,20 +20,6 @@ EPILOG = (
 )
 
 app = typer.Typer(help="Export exercises to where teachers mark (a Moodle XML quiz).")
-
-
-class Kind(StrEnum):
-    plane = "plane"
-    box = "box"
-    sphere = "sphere"
-    reflect = "reflect"
-    reflect_sphere = "reflect-sphere"
-
-
-class Level(StrEnum):
-    easy = "easy"
-    notes = "notes"
-    hard = "hard"
 
 
 class Solution(StrEnum):
