@@ -22,8 +22,6 @@ from .common import friendly
 if TYPE_CHECKING:
     from rich.table import Table
 
-KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
-TIE_KINDS = ("plane", "box", "sphere")  # the kinds with a near-tie workload (numeric/ties.py)
 #: the columns of the bench table, in the terminal and in the README (benchmarks/to_markdown.py)
 COLUMNS = (
     "kind",
@@ -89,11 +87,11 @@ def run(plan: Plan, seed: int, progress=None) -> list[dict]:
     """Every row of the study, as dicts (see :class:`solver.numeric.study.Row`)."""
     import numpy as np
 
-    from ..numeric import benchrun, ties
+    from ..numeric import benchrun, study, ties
 
     rng = np.random.default_rng(seed)
     rows = []
-    total = len(KINDS) * 8 + len(TIE_KINDS)
+    total = len(study.KINDS) * 8 + len(ties.KINDS)
     task = progress.add_task("measuring", total=total) if progress else None
 
     def step(what: str | None = None) -> None:
@@ -102,7 +100,7 @@ def run(plan: Plan, seed: int, progress=None) -> list[dict]:
         elif progress:
             progress.update(task, description=what)
 
-    for kind in KINDS:
+    for kind in study.KINDS:  # each kind's entry is in solver/numeric/kinds
         step(f"{kind}: notes' problems")
         rows += [
             r.as_dict()
@@ -126,7 +124,7 @@ def run(plan: Plan, seed: int, progress=None) -> list[dict]:
                 kind, plan.problems, plan.rays, rng, step, plan.sample, plan.geometry, plan.repeats
             )
         ]
-        if kind in TIE_KINDS:
+        if kind in ties.KINDS:
             step(f"{kind}: {plan.ties} near ties")
             rows += [r.as_dict() for r in ties.rows(kind, plan.ties, rng, plan.sample)]
             step()

@@ -1,19 +1,17 @@
-"""The runs of ``raysolve bench``: every kind, mode and workload, measured in one go."""
+"""The runs of ``raysolve bench``: every kind, mode and workload, measured in one go (what
+each kind brings, its problems, its codes and its peers, is its entry in :mod:`.kinds`)."""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Iterator
 from functools import cache
 
 import numpy as np
-import sympy as sp
 
-from ..core import Box, Plane, Ray, Sphere, Vec3, reflect_off_sphere
-from ..core.exact import sign
-from ..core.results import BoxResult, PlaneResult, ReflectResult, Solution, SphereResult
-from ..modes import floats, mode_info, solve_in_mode
+from ..core.results import Solution
+from ..modes import mode_info, solve_in_mode
 from . import benchcompiled, study
+from .kinds import study_kind
 from .study import Batch, Row
 from .study import best_seconds as _best
 
@@ -23,72 +21,19 @@ _RAW = {"f64 stable": "stable", "f64 naive": "naive", "f32 stable": "float32"}
 
 def codes_from_solution(sol: Solution) -> tuple[int, list[float]]:
     """A solution's decisions and numbers in the form of :func:`study._exact_one`."""
-    r = sol.result
-    if isinstance(r, PlaneResult):
-        if r.hit is None:
-            return 0, [math.nan]
-        return 10 * sign(r.n_dot_v) + sign(r.hit.t) + 2, [float(sp.N(r.hit.t, 20))]
-    if isinstance(r, BoxResult):
-        if r.entry is None:
-            return 0, [math.nan, math.nan]
-        status = 1 if r.status == "touch" else 2
-        ts = [float(sp.N(r.entry.t, 20)), float(sp.N(r.exit.t, 20))]
-        faces = sum(
-            scale * (e.faces[0].axis if len(e.faces) == 1 else 3)
-            for e, scale in ((r.entry, 100), (r.exit, 1000))
-        )
-        return 10 * status + sign(r.entry.t) + 2 + faces, ts
-    if isinstance(r, SphereResult):
-        if not r.roots:
-            return 0, [math.nan, math.nan]
-        ts = [float(sp.N(h.t, 20)) for h in r.roots]
-        first = next((i for i, h in enumerate(r.roots) if sign(h.t) >= 0), 2)
-        return 10 * (2 if len(ts) == 2 else 1) + first, (ts * 2)[:2]
-    if isinstance(r, ReflectResult) and sol.kind == "reflect-sphere":
-        # as reference._exact_reflect_sphere: 0 when nothing ahead, else the sphere's code
-        if r.reflected is None:
-            return 0, [math.nan] * 3
-        first = 0 if sign(r.n_dot_l) >= 0 else 1  # entering: n·L > 0; leaving: n·L < 0
-        code = 10 * (1 if r.grazing else 2) + first
-        return code, [float(sp.N(c, 20)) for c in r.reflected]
-    if isinstance(r, ReflectResult):
-        return sign(r.n_dot_l), [float(sp.N(c, 20)) for c in r.reflected]
-    raise TypeError(type(r).__name__)
+    if sol.kind not in study.KINDS:
+        raise TypeError(type(sol.result).__name__)
+    return study_kind(sol.kind).solution_codes(sol.result)
 
 
 def _batch_of(kind: str, problem: dict) -> Batch:
     """One problem as a one-ray batch of the doubles nearest its exact inputs."""
-    if kind == "reflect":
-        n = floats(problem["normal"])[0]
-        return Batch(
-            kind, np.zeros((1, 3)), floats(problem["direction"]), {"normal": n / np.sqrt(n @ n)}
-        )
-    O, D = floats(problem["ray"].origin), floats(problem["ray"].direction)  # noqa: E741
-    if kind == "plane":
-        pl = problem["plane"]
-        obj = {"normal": floats(pl.normal)[0], "offset": float(sp.N(pl.offset, 20))}
-    elif kind == "box":
-        obj = {"lo": floats(problem["box"].lo)[0], "hi": floats(problem["box"].hi)[0]}
-    else:
-        s = problem["sphere"]
-        obj = {"centre": floats(s.centre)[0], "r2": float(sp.N(s.r2, 20))}
-    return Batch(kind, O, D, obj)
+    return Batch(kind, *study_kind(kind).from_problem(problem))
 
 
 def _entities(b: Batch, i: int) -> dict:
     """Problem i of a random batch as exact core entities (the doubles, exactly)."""
-
-    def v(a) -> Vec3:
-        return Vec3(*(sp.Rational(float(x)) for x in a))
-
-    if b.kind == "reflect":
-        return {"direction": v(b.D[i]), "mirror": None, "normal": v(b.obj["normal"])}
-    ray = Ray(v(b.O[i]), v(b.D[i]))
-    if b.kind == "plane":
-        return {"ray": ray, "plane": Plane(v(b.obj["normal"]), 0, sp.Rational(b.obj["offset"]))}
-    if b.kind == "box":
-        return {"ray": ray, "box": Box(v(b.obj["lo"]), v(b.obj["hi"]))}
-    return {"ray": ray, "sphere": Sphere(v(b.obj["centre"]), sp.Rational(b.obj["r2"]))}
+    return b.study.to_problem(b, i)
 
 
 def notes_problems(kind: str) -> list[dict]:
@@ -105,62 +50,7 @@ def _notes_solutions() -> tuple[Solution, ...]:
 
 def hard_problems(kind: str) -> list[dict]:
     """The issue's eight hard cases, by kind (case 8 gives the reflect problem at its hit)."""
-    q = sp.Rational
-    unit_box = Box(Vec3(0, 0, 0), Vec3(1, 1, 1))
-    unit_sphere = Sphere(Vec3(0, 0, 0), 1)
-    if kind == "sphere":
-        return [
-            {
-                "ray": Ray(Vec3(-(10**7), q(95, 1000), 0), Vec3(1, 0, 0)),
-                "sphere": Sphere(Vec3(0, 0, 0), q(1, 100)),
-            },
-            {
-                "ray": Ray(Vec3(-10, 1 - q(1, 10**9), 0), Vec3(1, 0, 0)),
-                "sphere": Sphere(Vec3(0, 0, 0), 1),
-            },
-            {
-                "ray": Ray(Vec3(0, 1, 0), Vec3(1 / sp.sqrt(2), -1 / sp.sqrt(2), 0)),
-                "sphere": Sphere(Vec3(0, -(10**6), 0), 10**12),
-            },
-            {
-                "ray": Ray(Vec3(q(7, 10), q(2, 10), -5), Vec3(0, 0, 1)),
-                "sphere": Sphere(Vec3(0, 0, 0), 1),
-            },
-        ]
-    if kind == "box":
-        face = Box(
-            Vec3(q(3223, 1000), q(241, 1000), q(2119, 1000)),
-            Vec3(q(3225, 1000), q(243, 1000), q(2121, 1000)),
-        )
-        return [
-            {
-                "ray": Ray(Vec3(q(3225, 1000), q(243, 1000), q(2221, 1000)), Vec3(0, 0, -1)),
-                "box": face,
-            },
-            {"ray": Ray(Vec3(q(1, 2), -1, q(1, 2)), Vec3(0, 1, 0)), "box": unit_box},
-            {"ray": Ray(Vec3(-1, 0, q(1, 2)), Vec3(1, 1, 0)), "box": unit_box},
-        ]
-    if kind == "reflect-sphere":
-        return [{"ray": Ray(Vec3(q(7, 10), q(2, 10), -5), Vec3(0, 0, 1)), "sphere": unit_sphere}]
-    if kind == "plane":
-        return [
-            {
-                "ray": Ray(Vec3(0, 0, 0), Vec3(q(1, 10), q(2, 10), q(-3, 10))),
-                "plane": Plane(Vec3(1, 1, 1), 0, 1),
-            }
-        ]
-    mirror = reflect_off_sphere(
-        Ray(Vec3(q(7, 10), q(2, 10), -5), Vec3(0, 0, 1)), Sphere(Vec3(0, 0, 0), 1)
-    )
-    n = mirror.result.normal
-    return [
-        {"direction": Vec3(0, 0, 1), "mirror": None, "normal": n},
-        {
-            "direction": Vec3(1, q(1, 10**12), 0),
-            "mirror": None,
-            "normal": Vec3(0, 1, 0),
-        },  # near-grazing
-    ]
+    return study_kind(kind).hard()
 
 
 def _median(xs: list[float]) -> float | None:
@@ -189,12 +79,13 @@ def problem_rows(
     n = len(problems)
     t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 2, cold=True) for p in problems]
     yield Row(kind, "exact", workload, _median(t_exact), None, 0.0, 0, n)
-    if kind == "plane" and geometry:
+    peer = study_kind(kind).geometry
+    if peer and geometry:
         yield Row(
             kind,
             "sympy.geometry",
             workload,
-            _median([_best(lambda p=p: _sympy_plane(p), 1, cold=True) for p in problems]),
+            _median([_best(lambda p=p: peer(p), 1, cold=True) for p in problems]),
             None,
             None,
             None,
@@ -217,21 +108,6 @@ def problem_rows(
             times.append(_best(lambda b=b, m=_RAW[label]: study.float_mode(m, b)))
         err, wrong = _score(kind, [c for c, _ in got], [v for _, v in got], ref_c, ref_v)
         yield Row(kind, label, workload, _median(times), None, err, wrong, n)
-
-
-def _sympy_plane(p: dict):
-    from sympy.geometry import Line3D, Point3D
-    from sympy.geometry import Plane as GPlane
-
-    ray, plane = p["ray"], p["plane"]
-    o, d, n = ray.origin, ray.direction, plane.normal
-    k = plane.offset
-    i = max(range(3), key=lambda j: abs(n[j]))
-    point = [0, 0, 0]
-    point[i] = k / n[i]
-    return GPlane(Point3D(*point), normal_vector=tuple(n)).intersection(
-        Line3D(Point3D(*o), direction_ratio=tuple(d))
-    )
 
 
 def random_rows(
@@ -258,9 +134,10 @@ def random_rows(
     sample = [_entities(b, 0) for b in batches[:sample]]
     t_exact = [_best(lambda p=p: solve_in_mode(kind, p, "exact"), 1, cold=True) for p in sample]
     yield Row(kind, "exact", "random", _median(t_exact), None, 0.0, 0, len(sample))
-    if kind == "plane" and geometry:
+    peer = study_kind(kind).geometry
+    if peer and geometry:
         few = sample[: max(1, len(sample) // 3)]
-        t_geo = [_best(lambda p=p: _sympy_plane(p), 1, cold=True) for p in few]
+        t_geo = [_best(lambda p=p: peer(p), 1, cold=True) for p in few]
         yield Row(kind, "sympy.geometry", "random", _median(t_geo), None, None, None, len(few))
     tick()
     # adaptive: vectorised floats with bounds; uncertain rays take the exact reference

@@ -22,10 +22,11 @@ import numpy as np
 from .batch import Batch, big_batch, random_batches
 from .floatmodes import _codes as _codes  # benchrun and the tests use it through study
 from .floatmodes import adaptive_mode, float_mode, reflect_sphere_adaptive
+from .kinds import STUDY_KINDS, study_kind
 from .reference import _exact_one as _exact_one  # the tests use it through study
 from .reference import box_code, exact_reference, exact_values, mp_errors, mp_solve
 
-KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
+KINDS = tuple(STUDY_KINDS)  # plane, box, sphere, reflect, reflect-sphere: see .kinds
 
 # the study's whole API, defined here or in batch, reference and floatmodes
 __all__ = [
@@ -110,17 +111,15 @@ def median_seconds(fns: list[Callable[[], object]], repeats: int = 3) -> float:
 def rel_errors(got: np.ndarray, want: np.ndarray, same: np.ndarray, kind: str = "") -> float:
     """The largest relative error over rows whose decisions agree (absolute where exact is 0).
 
-    For reflections the error is |R − R_exact| per component against |R_exact| = 1.
+    For reflections (a kind whose values are a unit vector's) the error is |R − R_exact| per
+    component against |R_exact| = 1.
     """
     got, want = got[same], want[same]
     ok = ~np.isnan(want)
     if not ok.any():
         return 0.0
-    scale = (
-        np.where(want[ok] != 0, np.abs(want[ok]), 1.0)
-        if kind not in ("reflect", "reflect-sphere")
-        else 1.0
-    )
+    absolute = bool(kind) and study_kind(kind).unit_values
+    scale = 1.0 if absolute else np.where(want[ok] != 0, np.abs(want[ok]), 1.0)
     return float(np.nanmax(np.abs(got[ok] - want[ok]) / scale))
 
 

@@ -11,7 +11,8 @@ decision, at coordinates spread over decades:
 - box: rays through an edge or a corner of the box, moved by ε as above, so which face (or
   edge), touch or cross.
 
-The inputs are doubles, so the exact reference of :mod:`.reference` knows every answer.
+Each kind's near ties are drawn by its entry (:mod:`.kinds`). The inputs are doubles, so the
+exact reference of :mod:`.reference` knows every answer.
 """
 
 from __future__ import annotations
@@ -23,74 +24,19 @@ import numpy as np
 
 from .batch import Batch
 from .floatmodes import _codes, adaptive_mode, float_mode
+from .kinds import STUDY_KINDS, study_kind
 from .reference import exact_reference
 from .study import Row, best_seconds, rel_errors
 
-KINDS = ("plane", "box", "sphere")
+KINDS = tuple(name for name, k in STUDY_KINDS.items() if k.near_ties)  # plane, box, sphere
 WORKLOAD = "near-tie"
-
-
-def _eps(rng: np.random.Generator, n: int) -> np.ndarray:
-    """Signed relative offsets, log-uniform from 10⁻¹⁸ to 10⁻⁶ (a quarter exactly zero)."""
-    e = rng.choice([-1.0, 1.0], size=n) * 10.0 ** rng.uniform(-18, -6, size=n)
-    return np.where(rng.random(n) < 0.25, 0.0, e)
-
-
-def _unit(a: np.ndarray) -> np.ndarray:
-    return a / np.linalg.norm(a, axis=-1, keepdims=True)
-
-
-def _scale(rng: np.random.Generator) -> float:
-    return float(10.0 ** rng.integers(-3, 4))
 
 
 def near_tie_batches(kind: str, problems: int, rng: np.random.Generator) -> list[Batch]:
     """``problems`` near-tie problems of ``kind`` as 10 objects × problems/10 rays."""
     per = max(1, problems // 10)
-    make = {"sphere": _sphere, "plane": _plane, "box": _box}[kind]
-    return [make(rng, per) for _ in range(max(1, problems // per))]
-
-
-def _sphere(rng: np.random.Generator, n: int) -> Batch:
-    s = _scale(rng)
-    centre = rng.normal(size=3) * s
-    r = abs(rng.normal()) * s + 1e-3 * s
-    d = _unit(rng.normal(size=(n, 3)))
-    across = _unit(np.cross(d, rng.normal(size=(n, 3))))  # at right angles to the ray
-    back = (2 + rng.random((n, 1)) * 8) * r
-    O = centre + across * (r * (1 + _eps(rng, n)))[:, None] - back * d  # noqa: E741
-    return Batch(
-        "sphere", O, d * rng.uniform(0.5, 2.0, size=(n, 1)), {"centre": centre, "r2": r * r}
-    )
-
-
-def _plane(rng: np.random.Generator, n: int) -> Batch:
-    s = _scale(rng)
-    normal = rng.normal(size=3)
-    offset = float(rng.normal() * s)
-    u = _unit(normal)
-    in_plane = _unit(np.cross(u, rng.normal(size=(n, 3))))
-    d = in_plane + _eps(rng, n)[:, None] * u  # almost parallel
-    foot = u * offset / np.linalg.norm(normal) + np.cross(u, rng.normal(size=(n, 3))) * s
-    height = np.where(rng.random(n) < 0.5, _eps(rng, n) * s, rng.normal(size=n) * s)
-    O = foot + height[:, None] * u  # noqa: E741
-    return Batch("plane", O, d, {"normal": normal, "offset": offset})
-
-
-def _box(rng: np.random.Generator, n: int) -> Batch:
-    s = _scale(rng)
-    lo = rng.normal(size=3) * s
-    hi = lo + (np.abs(rng.normal(size=3)) + 0.1) * s
-    # a point on an edge (two coordinates at a bound) or a corner (three), moved by ε
-    target = lo + rng.random((n, 3)) * (hi - lo)
-    for k in range(n):
-        axes = rng.permutation(3)[: 3 if rng.random() < 0.2 else 2]
-        for a in axes:
-            bound = lo[a] if rng.random() < 0.5 else hi[a]
-            target[k, a] = bound + _eps(rng, 1)[0] * (hi[a] - lo[a])
-    d = _unit(rng.normal(size=(n, 3)))
-    O = target - (2 + rng.random((n, 1)) * 8) * np.linalg.norm(hi - lo) * d  # noqa: E741
-    return Batch("box", O, d, {"lo": lo, "hi": hi})
+    make = study_kind(kind).near_ties
+    return [Batch(kind, *make(rng, per)) for _ in range(max(1, problems // per))]
 
 
 def rows(kind: str, problems: int, rng: np.random.Generator, sample: int = 10) -> Iterator[Row]:
