@@ -33,6 +33,7 @@ V_PERP = Label("v_perp", "v⊥", r"\vec{v}_\perp")
 W_PERP = Label("w_perp", "w⊥", r"\vec{w}_\perp")
 
 if TYPE_CHECKING:
+    from ..outline import Outline
     from .cylinder_floats import CylinderBounded, CylinderFloats
 
 
@@ -163,6 +164,40 @@ class Cylinder:
 
         return CylinderBounded(self)
 
+    def outline(self, ray: Ray, found: Crossings) -> Outline:
+        """A wireframe of the side and the rims of the caps; an infinite cylinder drawn along
+        the stretch of its axis beside the ray's start and crossings."""
+        import numpy as np
+
+        from .. import outline as o
+
+        a, u, r = o.floats(self.point), o.floats(self.axis), o.number(sp.sqrt(self.r2))
+        p0, _ = o.ray_floats(ray)
+        if self.capped:
+            s = np.linspace(0.0, 1.0, 5)
+        else:  # the axis's parameter at the start and each crossing, and a radius either side
+            points = [p0, *(o.floats(c.point) for c in found)]
+            at = [float(np.dot(p - a, u) / np.dot(u, u)) for p in points]
+            margin = 2 * r / float(np.linalg.norm(u))
+            s = np.linspace(min(at) - margin, max(at) + margin, 5)
+        rims = [o.ring(a + k * u, u, r, 25) for k in s]
+        wire = tuple(np.array([rim[:, i] for rim in rims]) for i in range(3))
+        ends = (rims[0], rims[-1]) if self.capped else ()
+        centre = a + u * (s[0] + s[-1]) / 2
+        first = found.first_hit or (found.items[0] if found.items else None)
+        facing = None
+        if first is not None:
+            facing = o.unit(o.floats(self.normal_at(first.point, first.part)))
+        return o.Outline(
+            centre,
+            r,
+            o.reach(ray, o.crossing_ts(found), centre, 2.0, 1.15, 2 * r),
+            edges=ends,
+            wires=(wire,),  # type: ignore[arg-type]
+            see=(*rims[0], *rims[-1]),
+            facing=facing,
+        )
+
 
 @dataclass
 class Analysis:
@@ -198,6 +233,8 @@ class Analysis:
             edge = sign(s) == 0 or compare(s, top) == 0
             outside = sign(s) < 0 or compare(s, top) > 0
             start = Start.OUTSIDE if outside else Start.ON if edge else start
+        if self.disc is None and sign(self.c) == 0:  # parallel to the axis, on the side
+            return self._on_side(ts, found)
         if not ts:
             return Crossings("cylinder", Line.MISSES, start=start)
         events = [Event.TOUCH] if len(ts) == 1 else [Event.ENTER, Event.LEAVE]
@@ -206,17 +243,32 @@ class Analysis:
         )
         return Crossings("cylinder", Line.MEETS, items, start)
 
+    def _on_side(self, ts: list, found: dict) -> Crossings:
+        """A line parallel to the axis at distance r lies in the side: along all of it (an
+        infinite tube), or from one cap's rim to the other's (a capped one)."""
+        if not ts:  # infinite: every t
+            return Crossings("cylinder", Line.ALONG, (), Start.ON, (-sp.oo, sp.oo))
+        lo, hi = ts[0], ts[-1]
+        items = tuple(
+            crossing(t, found[t][0], Event.TOUCH, ("side", *found[t][1])) for t in (lo, hi)
+        )
+        start = Start.ON if sign(lo) <= 0 <= sign(hi) else Start.OUTSIDE
+        return Crossings("cylinder", Line.ALONG, items, start, (lo, hi))
+
 
 @dataclass(frozen=True)
 class CylinderResult:
-    """``status`` is the line's: 'hit', 'miss' or 'parallel' (v along the axis: an infinite
-    tube never meets the line, or contains it); ``hits`` every crossing, in order of t."""
+    """``status`` is the line's: 'hit', 'miss', 'parallel' (v along the axis, off the side: an
+    infinite tube never meets the line) or 'along' (v along the axis at distance r: the line
+    lies in the side); ``hits`` every crossing, in order of t."""
 
     crossings: Crossings
     parallel: bool = False
 
     @property
     def status(self) -> str:
+        if self.crossings.line is Line.ALONG:
+            return "along"
         return "hit" if self.crossings.items else "parallel" if self.parallel else "miss"
 
     @property
@@ -269,10 +321,9 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
         v_perp=V_PERP,
     )
     if an.disc is None:
+        where = {-1: "inside", 0: "on", 1: "outside"}[sign(c)]
         w.step(
-            "cylinder-parallel-inside" if sign(c) <= 0 else "cylinder-parallel-outside",
-            eq(Norm(V_PERP, True), 0),
-            v_perp=V_PERP,
+            f"cylinder-parallel-{where}", eq(Norm(V_PERP, True), 0), v_perp=V_PERP, w_perp=W_PERP
         )
     else:
         where = sign(an.disc)
@@ -289,7 +340,10 @@ def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
             )
     if cyl.capped:
         _caps_steps(w, cyl, an)
-    if not found.items:
+    if found.line is Line.ALONG:
+        ends = [eq(Applied(P, h.t), h.point) for h in found.items]
+        w.step("cylinder-along-caps" if ends else "cylinder-along", *ends)
+    elif not found.items:
         w.step("cylinder-miss")
     else:
         w.step("cylinder-hits", *(eq(Applied(P, h.t), h.point) for h in found.items))
