@@ -14,7 +14,7 @@ bench`` (rational arithmetic, mpmath at 60 digits): the largest and the median r
 where both hit, and the rays whose hit or miss differs from exact. A benchmark, not a test.
 """
 
-# ruff: noqa: E741 - O and D (origins, directions) as in solver/numeric/kernels.py
+# ruff: noqa: E741 - O and D (origins, directions) as in solver/core/shapes/sphere_floats.py
 from __future__ import annotations
 
 import argparse
@@ -27,7 +27,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from solver.numeric import compiled, kernels, study  # noqa: E402
+from solver.core.floats import blocked  # noqa: E402
+from solver.core.shapes.sphere_floats import _stable_block  # noqa: E402
+from solver.numeric import compiled, study  # noqa: E402
 
 SAMPLE = 10_000
 MISS = np.float32(1e37)  # embreex's tfar when a ray hits nothing
@@ -104,8 +106,14 @@ def embree_scene(level: int):
     return scene, len(f)
 
 
+def sphere_hits(O, D, c, r2) -> tuple[np.ndarray, np.ndarray]:
+    """The sphere's stable float64 form (the one every raysolve path uses), on raw arrays."""
+    return blocked(_stable_block, O, D, *c, r2)
+
+
 def first_ahead(t0: np.ndarray, t1: np.ndarray) -> np.ndarray:
-    return kernels.first_hit_ahead(t0, t1, 0.0)
+    """The first root with t > 0, NaN where neither is."""
+    return np.where(t0 > 0, t0, np.where(t1 > 0, t1, np.nan))
 
 
 def errors(t: np.ndarray, exact: np.ndarray) -> tuple[float, float, int]:
@@ -134,8 +142,8 @@ def main() -> None:
     _, ref = study.exact_reference(sample)
     exact = first_ahead(ref[:, 0], ref[:, 1])
 
-    paths = {"raysolve f64 stable (numpy)": lambda: kernels.sphere_hits(O, D, c, r2)}
-    answers = {"raysolve f64 stable (numpy)": first_ahead(*kernels.sphere_hits(O, D, c, r2))}
+    paths = {"raysolve f64 stable (numpy)": lambda: sphere_hits(O, D, c, r2)}
+    answers = {"raysolve f64 stable (numpy)": first_ahead(*sphere_hits(O, D, c, r2))}
     triangles = {"raysolve f64 stable (numpy)": "sphere"}
     if compiled.available():
         compiled.warm_up()
