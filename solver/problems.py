@@ -24,12 +24,14 @@ class Family(Enum):
 @dataclass(frozen=True)
 class Problem:
     """A kind of problem: its name (the Solution's ``kind``), its family, its exact solver,
-    and the title of its working (which may depend on the problem)."""
+    the title of its working (which may depend on the problem), and how the checker marks an
+    answer to it (``mark(answer, context)``: the shape's own, or the reflection's)."""
 
     name: str
     family: Family
     exact: Callable[[dict[str, Any]], core.Solution]
     title: Callable[[dict[str, Any]], str]
+    mark: Callable[..., Any]
 
 
 def _shape(problem: dict) -> core.Solution:
@@ -52,15 +54,28 @@ def _normal(problem: dict) -> core.Solution:
     return core.sphere_normal(problem["sphere"], problem["point"])
 
 
+def _mark_reflect(answer, ctx):
+    """R (and, off a shape, the hit point before it), for every reflect-<shape> and a mirror."""
+    from .check.reflect import mark_reflect
+
+    return mark_reflect(answer, ctx)
+
+
+def _mark_normal(answer, ctx):
+    from .check.normal import mark_normal
+
+    return mark_normal(answer, ctx)
+
+
 def _named(name: str) -> Callable[[dict], str]:
     return lambda problem: name
 
 
 KINDS: dict[str, Problem] = {
-    **{k: Problem(k, Family.SHAPE, _shape, _named(k)) for k in registry.SHAPES},
+    **{k: Problem(k, Family.SHAPE, _shape, _named(k), s.mark) for k, s in registry.SHAPES.items()},
     **{
         f"reflect-{k}": Problem(
-            f"reflect-{k}", Family.REFLECT_OFF, _reflect_off, _named(f"reflect-{k}")
+            f"reflect-{k}", Family.REFLECT_OFF, _reflect_off, _named(f"reflect-{k}"), _mark_reflect
         )
         for k in registry.SHAPES
     },
@@ -69,8 +84,9 @@ KINDS: dict[str, Problem] = {
         Family.REFLECT,
         _reflect,
         lambda p: "reflect" if p.get("mirror") is not None else "reflect-normal",
+        _mark_reflect,
     ),
-    "normal": Problem("normal", Family.NORMAL, _normal, _named("normal")),
+    "normal": Problem("normal", Family.NORMAL, _normal, _named("normal"), _mark_normal),
 }
 
 

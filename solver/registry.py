@@ -93,6 +93,19 @@ def _modules() -> dict[str, Any]:
     }
 
 
+def _markers() -> dict[str, Any]:
+    from .check.anyshape import mark_any
+    from .check.box import mark_box
+    from .check.plane import mark_plane
+    from .check.sphere import mark_sphere
+
+    return {"any": mark_any, "plane": mark_plane, "box": mark_box, "sphere": mark_sphere}
+
+
+def _marker(name: str) -> _Later:
+    return _Later(f"the checker's {name} marker", lambda: _markers()[name])
+
+
 def _class(name: str) -> _Later:
     return _Later(f"solver.core.shapes.{name}", lambda: _classes()[name])
 
@@ -108,7 +121,8 @@ def _of(kind: str, name: str) -> _Later:
 @dataclass(frozen=True)
 class Kind:
     """One kind of shape: ``name`` (the command, the option, the JSON kind and the scene
-    file's key), its class, its reader, and the help a student sees."""
+    file's key), its class, its reader, the help a student sees, and how the checker marks an
+    answer to it (``mark``: any shape's marker, from its crossings, unless it has its own)."""
 
     name: str
     shape: type  # the class (imported when first used, as are the functions below)
@@ -119,6 +133,7 @@ class Kind:
     ray: str  # a ray that meets it, for the command's example
     summary: str  # what the command finds
     section: str = ""  # where the notes teach it
+    mark: Callable[..., Any] = _marker("any")  # (answer, Context) → readings' marks
 
     @property
     def option(self) -> str:
@@ -138,6 +153,7 @@ SHAPES: dict[str, Kind] = {
             "(1, 0, 0) + t(1, 0, -2)",
             "Where a ray meets a plane, and whether it hits the front or the back",
             "§1.1",
+            _marker("plane"),
         ),
         Kind(
             "box",
@@ -149,6 +165,7 @@ SHAPES: dict[str, Kind] = {
             "(9, 0, 0) + t(-1, 0.5, -0.5)",
             "Which faces of an axis-aligned box a ray crosses: entry and exit",
             "§1.2",
+            _marker("box"),
         ),
         Kind(
             "sphere",
@@ -160,6 +177,7 @@ SHAPES: dict[str, Kind] = {
             "(-3, 0, 0) + t(1, 1, 0)",
             "Every point where a ray meets a sphere, and which it meets first",
             "§1.3",
+            _marker("sphere"),
         ),
         Kind(
             "cylinder",

@@ -20,7 +20,7 @@ from .items import Item, items_of
 from .marks import Context, Marked, approx, number_how, pieces_for, point_how, slack
 from .nearly import early
 from .pieces import Answer, Piece
-from .sphere import touches
+from .points import touches
 
 LABELS = (None, "point", "entry", "exit", "first")
 

@@ -2,31 +2,17 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from functools import lru_cache
 
-from .. import catalogue
+from .. import catalogue, problems
 from ..core.results import Solution
-from .box import mark_box
 from .grammar import Answer, hint, parse_answer
 from .marks import Context, Marked
-from .normal import mark_normal
-from .plane import mark_plane
-from .reflect import mark_reflect
 from .rules import Rules, relative_option
 from .scoring import finish, score
 from .settings import NO_COURSE, Course, Settings, settings_for
-from .sphere import mark_sphere
 from .verdict import Remark, Verdict
-
-MARKERS: dict[str, Callable[[Answer, Context], list[Marked]]] = {
-    "plane": mark_plane,
-    "box": mark_box,
-    "sphere": mark_sphere,
-    "reflect": mark_reflect,
-    "reflect-sphere": mark_reflect,
-    "normal": mark_normal,
-}
 
 
 def rules_for(tolerance: float | None) -> Rules:
@@ -53,7 +39,7 @@ def check_solution(
     rules = relative_option(tolerance, settings.rules)
     answer = parse_answer(answer_text, hint(solution.kind))
     ctx = Context(solution, rules, frozenset(require), settings.weights)
-    marked = MARKERS[solution.kind](answer, ctx)
+    marked: list[Marked] = problems.of(solution.kind).mark(answer, ctx)  # the kind's marker
     for m in marked:
         finish(m, ctx)
     scores = [score(m) for m in marked]

@@ -14,6 +14,7 @@ from .vocabulary import (
     LABELS,
     MEANINGS,
     NEGATIVE,
+    PARTS,
     T_INDEX,
     VECTOR_LABELS,
     WORDS,
@@ -117,7 +118,8 @@ def _flush(p: Parser, run: list[Token]) -> list[Piece]:
             start,
         )
     if not found:
-        return []
+        part = next((f"part-{name}" for name, ws in PARTS.items() if ws & set(words)), None)
+        return [Piece("word", part, p.text[start:end], start)] if part else []
     return [Piece("word", found[0], p.text[start:end], start)]
 
 

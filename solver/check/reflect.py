@@ -1,5 +1,8 @@
-"""Marking reflection answers (§1.4): R off a mirror; off a sphere, R after the hit point; and
-the normal to a sphere at a point."""
+"""Marking reflection answers (§1.4): R off a mirror; off any shape (a sphere, a plane, a box, a
+cylinder, a triangle), R after the hit point; and the normal to a sphere at a point. Where the
+ray meets the shape, and so the hit, is read from the shape's crossings (the sphere's with its
+own sentences and on-the-sphere test, any other shape's as :mod:`solver.check.anyshape` reads
+them)."""
 
 from __future__ import annotations
 
@@ -8,14 +11,17 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.exact import sign, simplest
+from ..core.shapes import Sphere
 from ..core.vector import Vec3
+from . import anyshape
 from .diagnose import IMPRECISE, coordinate, near_whys, nearly
 from .follow import normal_at, reflected_from
 from .formula import reflect_formula
 from .marks import Context, Marked, parallel, point_how, unit_length
 from .nearly import short_vectors
 from .pieces import Answer, Piece
-from .sphere import diagnose_first, roots_of
+from .points import Target, diagnose_first
+from .sphere import target
 
 
 def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, dict]:
@@ -32,25 +38,40 @@ def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, 
     return hit, reflected, labelled
 
 
+def _shape(ctx: Context):
+    """The mirror shape the ray reflects off (None for light along a direction)."""
+    return anyshape.shape_of(ctx) if "ray" in ctx.solution.problem else None
+
+
+def _sphere(ctx: Context) -> bool:
+    """Whether the mirror is a sphere (its own sentences, P − C and its follow-through)."""
+    return isinstance(_shape(ctx), Sphere)
+
+
+def _target(ctx: Context) -> Target:
+    return target(ctx) if _sphere(ctx) else anyshape.target(ctx)
+
+
 def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     s = ctx.solution
     r = s.result
+    shape = _shape(ctx)
     if r.status == "miss":
-        return [_miss(answer)]
-    sphere = s.kind == "reflect-sphere"
-    hit_piece, piece, labelled = _split(answer, sphere)
-    if sphere and hit_piece is None and piece is not None and _is_hit(piece, labelled, ctx):
+        return [_miss(answer, ctx)]
+    off = shape is not None  # off a shape: the hit point, then R
+    hit_piece, piece, labelled = _split(answer, off)
+    if off and hit_piece is None and piece is not None and _is_hit(piece, labelled, ctx):
         hit_piece, piece = piece, None  # only the hit point is given: R is missing
-    expected = ([("hit", r.hit.point)] if sphere else []) + [("reflected", r.reflected)]
+    expected = ([("hit", r.hit.point)] if off else []) + [("reflected", r.reflected)]
     m = Marked(None, expected)
     hit_right = True
-    if sphere and hit_piece is not None:
-        roots = roots_of(ctx)
+    if off and hit_piece is not None:
+        tg = _target(ctx)
         how = point_how(hit_piece, r.hit.point, ctx.rules)
         hit_right = m.part("hit", r.hit.point, hit_piece, how)
         if not hit_right:
-            first = next((h for h in roots if h.ahead), None)
-            diagnose_first(m, hit_piece, first, roots, "hit", ctx)
+            first = next((h for h in tg.roots if h.ahead), None)
+            diagnose_first(m, hit_piece, first, tg, "hit", ctx)
     how = point_how(piece, r.reflected, ctx.rules) if piece else None
     if not m.part("reflected", r.reflected, piece, how):
         if piece is None:
@@ -58,7 +79,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
         elif not _follows(m, piece, hit_piece if not hit_right else None, labelled, ctx):
             _wrong_direction(m, piece, ctx)
     if "normal" in labelled:
-        _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=sphere)
+        _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=off and shape.solid)
     if "light" in labelled:
         _light_part(m, labelled["light"], ctx)
     return [m]
@@ -67,7 +88,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
 def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, ctx: Context):
     """Follow-through: R right for the answer's own hit point, own n, or own L."""
     r = ctx.solution.result
-    if wrong_hit is not None:
+    if wrong_hit is not None and _sphere(ctx):
         normal = normal_at(wrong_hit.value, ctx.solution.problem["sphere"].centre)  # type: ignore[arg-type]
         if normal is not None and reflected_from(
             m, ctx, piece, (normal, r.light), "reflected-hit", hit_given=wrong_hit.text
@@ -109,7 +130,7 @@ def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
         return False
     if piece.label == "point":
         return True
-    return any(point_how(piece, h.point, ctx.rules) for h in roots_of(ctx))
+    return any(point_how(piece, h.point, ctx.rules) for h in _target(ctx).roots)
 
 
 def _incoming(ctx: Context) -> Vec3:
@@ -118,10 +139,15 @@ def _incoming(ctx: Context) -> Vec3:
 
 
 def _raw_normal(ctx: Context) -> Vec3:
-    """The normal before it is made a unit vector: P − C off a sphere, the mirror's n."""
+    """The normal before it is made a unit vector: P − C off a sphere, the mirror's n (a plane's
+    or a triangle's own n), else the unit normal itself (a box's face, a cylinder's)."""
     s = ctx.solution
-    if s.kind == "reflect-sphere":
+    if _sphere(ctx):
         return s.result.hit.point - s.problem["sphere"].centre
+    shape = _shape(ctx)
+    if shape is not None:
+        raw = getattr(shape, "normal", None)
+        return raw if isinstance(raw, Vec3) else s.result.normal
     return s.problem["normal"]
 
 
@@ -129,7 +155,7 @@ def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr, Vec3, Vec3], ...]:
     """The wrong lengths a normal is divided by — ‖v‖ (the notes' slip), r² or ‖n‖² — each with
     the normal so divided and the R it gives."""
     s = ctx.solution
-    v = _incoming(ctx) if s.kind == "reflect-sphere" else None
+    v = _incoming(ctx) if _sphere(ctx) else None
     return _wrong_divisors(_raw_normal(ctx), v, s.result.light)
 
 
@@ -158,7 +184,7 @@ def _n_dot_l(normal: Vec3, light: Vec3) -> sp.Expr:
 
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     """Why a reflected direction is wrong, in the order the notes' mistakes are likeliest."""
-    r, rules, s = ctx.solution.result, ctx.rules, ctx.solution
+    r, rules = ctx.solution.result, ctx.rules
     v, light, big_r = _incoming(ctx), r.light, r.reflected
     values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
     if point_how(piece, _neg(big_r), rules):
@@ -173,7 +199,7 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
         if point_how(piece, vec, rules) or parallel(piece, vec, rules) == 1:
             m.add("incoming-not-reflected", "reflected", name, **values)
             return
-    if s.kind == "reflect-sphere" and _far_reflection(m, piece, ctx):
+    if _shape(ctx) is not None and _far_reflection(m, piece, ctx):
         return
     raw = _raw_normal(ctx)
     if raw.norm2() != 1 and any(
@@ -248,9 +274,12 @@ def _early_candidates(normal: Vec3, light: Vec3) -> tuple[tuple[str, str, Vec3, 
 def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     """R as reflected at the second point the line meets, not where the ray hits first."""
     s, r = ctx.solution, ctx.solution.result
-    sphere = s.problem["sphere"]
-    for h in (h for h in roots_of(ctx) if h.ahead and h.point != r.hit.point):
-        far_r = _reflected_at(h.point, sphere, r.light)
+    shape = _shape(ctx)
+    for h in (h for h in _target(ctx).roots if h.ahead and h.point != r.hit.point):
+        if isinstance(shape, Sphere):
+            far_r = _reflected_at(h.point, shape, r.light)
+        else:
+            far_r = reflect_formula(shape.normal_at(h.point, h.part), r.light)
         if point_how(piece, far_r, ctx.rules):
             m.add(
                 "far-root",
@@ -319,7 +348,7 @@ def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
         coordinate(m, piece, r.light, "light", rules)
 
 
-def _miss(answer: Answer) -> Marked:
+def _miss(answer: Answer, ctx: Context) -> Marked:
     m = Marked(None, [("status", "miss")])
     points = [p for p in answer.pieces if p.kind == "point"]
     said = "miss" in answer.words() and not points
@@ -327,7 +356,7 @@ def _miss(answer: Answer) -> Marked:
     m.part("status", "miss", given, "exact" if said else None)
     if not said:
         if points:
-            m.add("hit-claimed", "status", "sphere", given=points[0].text)
+            _target(ctx).add(m, "hit-claimed", "status", given=points[0].text)
         else:
             m.add("missing-part", "status", "miss")
     return m

@@ -50,6 +50,14 @@ MEANINGS = {
     "contained": {"contained", "lies", "within"},
     "parallel": {"parallel"},
 }
+#: words that name the part of a shape a point is on (``side``, ``cap``); a run of words with
+#: another meaning keeps that one (``the front side`` is the front)
+PARTS = {
+    "side": {"side", "curved", "lateral"},
+    "base": {"base", "bottom"},
+    "top": {"top"},
+    "cap": {"cap", "caps", "end", "disc", "disk"},
+}
 _FILLER = """a an the at it its ray line hits hit meets meet and intersects intersect intersection
     intersections point points is are of on plane sphere box from then with side face to where
     reflected reflection direction so does do just only one two both there roots root when answer
@@ -64,6 +72,7 @@ WORDS = (
     set(FILLER)
     | NEGATIVE
     | set().union(*MEANINGS.values())
+    | set().union(*PARTS.values())
     | set().union(*LABEL_WORDS.values())
     | set(LABELS)
 )

@@ -1,0 +1,122 @@
+"""Marking an answer to a question about any registered shape, from its
+:class:`~solver.core.crossings.Crossings` alone: the points (or t values) where the line meets
+it, as a set in any order, under the line's and the ray's readings; "no intersection" for a ray
+that meets nothing ahead; which point is met first (``first …``); and the part of the shape
+each point is on (``side``, ``base``, ``top``, ``cap``) when the answer names it.
+
+A cylinder or a triangle is marked so with no code of its own: what the line does there is the
+engine's fact, decided once in the shape's module.
+"""
+
+from __future__ import annotations
+
+from ..core.crossings import Crossing, Crossings, Line
+from ..words import wording
+from .items import Item, items_of
+from .marks import Context, Marked
+from .pieces import Answer, Piece
+from .points import SHAPE, Target, mark_points
+
+LABELS = (None, "point", "entry", "exit")
+
+
+def shape_of(ctx: Context):
+    """The shape of the solved problem (a ray and a shape, or a ray reflected off one)."""
+    return next(v for k, v in ctx.solution.problem.items() if k != "ray" and hasattr(v, "kind"))
+
+
+def crossings_of(ctx: Context) -> Crossings:
+    """The shape's crossings for the ray: the result's own, or (off a mirror shape, whose
+    result keeps only the hit) the shape's for the ray."""
+    found = getattr(ctx.solution.result, "crossings", None)
+    return found if found is not None else shape_of(ctx).crossings(ctx.ray)
+
+
+def noun(kind: str) -> str:
+    """The shape's name in a sentence ('cylinder')."""
+    return wording()["shape-nouns"][kind]
+
+
+def target(ctx: Context) -> Target:
+    """Any shape as the points marker reads it: its crossings, and its name in the sentences."""
+    shape = shape_of(ctx)
+    return Target(crossings_of(ctx).items, shape.solid, None, SHAPE, {"shape": noun(shape.kind)})
+
+
+def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
+    """The points of any shape; the part each is on, where the answer names it."""
+    found = crossings_of(ctx)
+    given = items_of(answer, ctx.ray, LABELS)
+    if found.line is Line.LIES_IN:
+        return [_lies_in(answer)]
+    tg = target(ctx)
+    marked = mark_points(answer, ctx, tg, given)
+    for m in marked:
+        _parts(m, answer, given[0], tg, ctx)
+    return marked
+
+
+def _lies_in(answer: Answer) -> Marked:
+    """The whole line lies in the shape's plane (a triangle's): 'contained' is the answer."""
+    m = Marked(None, [("status", "contained")])
+    said = next((p for p in answer.pieces if p.kind == "word" and p.value == "contained"), None)
+    given = said or next(iter(answer.pieces), None)
+    m.part("status", "contained", given, "exact" if said is not None else None)
+    if said is None:
+        m.add("missing-part", "status", "contained")
+    return m
+
+
+def _parts(m: Marked, answer: Answer, items: list[Item], tg: Target, ctx: Context) -> None:
+    """Each part the answer names, against the part of the crossing its point is (not asked:
+    right, it weighs nothing; wrong, it counts against)."""
+    named = [p for p in answer.pieces if p.kind == "word" and str(p.value).startswith("part-")]
+    pairs = _paired(named, items, answer)
+    for i, (word, item) in enumerate(pairs, 1):
+        hit = _crossing(item, tg, m, ctx)
+        if hit is None or not hit.part:
+            continue
+        name = "part" if len(pairs) == 1 else f"part {i}"
+        expected = " and ".join(hit.part)
+        said = str(word.value).removeprefix("part-")
+        right = said in hit.part or (said == "cap" and bool({"base", "top"} & set(hit.part)))
+        if not m.part(name, expected, word, "exact" if right else None, asked=False):
+            parts = wording()["shape-parts"]
+            m.add(
+                "wrong-side",
+                name,
+                "part",
+                point=hit.point,
+                part=" and ".join(parts[p] for p in hit.part),
+                named=parts[said],
+                **tg.values,
+            )
+
+
+def _paired(named: list[Piece], items: list[Item], answer: Answer) -> list[tuple[Piece, Item]]:
+    """Each part word with its point: the point after it when the answer names the part first
+    (``the side at (…)``), else the point before it (``(…) on the side``)."""
+    if not named or not items:
+        return []
+    order = sorted(named + [i.piece for i in items], key=lambda p: p.column)
+    first_named = order[0].kind == "word"
+    out = []
+    for word in named:
+        if first_named:
+            after = [i for i in items if i.piece.column > word.column]
+            item = min(after, key=lambda i: i.piece.column) if after else None
+        else:
+            before = [i for i in items if i.piece.column < word.column]
+            item = max(before, key=lambda i: i.piece.column) if before else None
+        if item is not None:
+            out.append((word, item))
+    return out
+
+
+def _crossing(item: Item, tg: Target, m: Marked, ctx: Context) -> Crossing | None:
+    """The crossing of this reading the item is (None when it is none of them)."""
+    wanted = [p.expected for p in m.parts if p.name.startswith("point")]
+    for c in tg.roots:
+        if c.point in wanted and item.matches(c.t, c.point, ctx.rules):
+            return c
+    return None

@@ -1,0 +1,312 @@
+"""Marking the points where a ray meets a shape, as a set, in any order: the sphere's, and any
+registered shape's from its :class:`~solver.core.crossings.Crossings`.
+
+The notes solve for every real t and then say which point the ray meets first, so two readings
+are accepted where they differ: the line's points (every crossing) and the ray's (t ≥ 0). Which
+crossings are behind the start, and whether the line crosses or only touches, are the engine's
+facts (each crossing's ``where`` and ``event``), never decided here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from decimal import Decimal
+from typing import Any
+
+from ..core.crossings import Crossing, Event
+from ..core.exact import compare
+from .diagnose import coordinate, nearly, wrong_point
+from .follow import point_from_t
+from .items import Item
+from .marks import Context, Marked, approx, number_how, on_ray, point_how
+from .nearly import early, rounded
+from .pieces import Answer, Piece
+
+#: the sentences' variants of the sphere (its own words), and of any other shape ({shape})
+SPHERE = {"object": "sphere", "line": "line", "first": "first"}
+SHAPE = {"object": "shape", "line": "shape-line", "first": "shape-first"}
+
+
+@dataclass(frozen=True)
+class Target:
+    """What the points marker needs of the shape: every crossing of the line (in order of t),
+    whether the line may only touch it (a solid), the test of a point on it to the digits
+    written (None where the checker has none: then a point is only tested against the ray),
+    and the variants and values of its sentences."""
+
+    roots: tuple[Crossing, ...]
+    solid: bool
+    on: Callable[..., bool] | None
+    names: Mapping[str, str] = field(default_factory=lambda: SPHERE)
+    values: Mapping[str, Any] = field(default_factory=dict)
+
+    def add(self, m: Marked, code: str, part: str | None, which: str = "object", **values):
+        """A diagnosis in this shape's words (``which`` of its variants)."""
+        m.add(code, part, self.names[which], **values, **self.values)
+
+    def wrong_point(self, m: Marked, piece: Piece, target, part: str, ctx: Context) -> None:
+        """Off the shape, or on it but off the ray; then the wrong coordinates, then rounding."""
+        if self.on is not None:
+            wrong_point(m, piece, target, part, ctx, self.on, self.names["object"], **self.values)
+        elif not nearly(m, piece, target, part, ctx.rules):
+            if not on_ray(piece, ctx):
+                self.add(m, "not-on-ray", part, given=piece.text, start=ctx.ray.origin)
+            coordinate(m, piece, target, part, ctx.rules)
+
+
+def touches(crossings) -> bool:
+    """Whether the line only touches the shape: every crossing the engine found is a touch."""
+    items = list(crossings)
+    return bool(items) and all(getattr(c, "event", None) is Event.TOUCH for c in items)
+
+
+def mark_points(answer: Answer, ctx: Context, tg: Target, given) -> list[Marked]:
+    """One reading when every crossing is ahead of the start, else the line's and the ray's."""
+    ahead = tuple(h for h in tg.roots if h.ahead)
+    if len(ahead) == len(tg.roots):
+        return [points(answer, ctx, None, tg.roots, given, tg)]
+    return [
+        points(answer, ctx, "line", tg.roots, given, tg),
+        points(answer, ctx, "ray", ahead, given, tg),
+    ]
+
+
+def _name(i: int, count: int) -> str:
+    return f"point {i}" if count > 1 else "point"
+
+
+def points(
+    answer: Answer, ctx: Context, reading: str | None, want: tuple, given, tg: Target
+) -> Marked:
+    """One reading's marks: the points ``want`` (the line's, or the ray's), in any order."""
+    roots = tg.roots
+    m = Marked(reading, [("points", [h.point for h in want])] if want else [("status", "miss")])
+    items, ts = given
+    words = answer.words()
+    _first(answer, ctx, m, tg)
+    if not items and m.parts:
+        m.expected = [e for e in m.expected if e[0] == "first"]
+        m.replace_part("first", asked=True)  # only the first point was asked for
+        return m
+    if not want:
+        return _none_expected(answer, ctx, m, items, tg)
+    if not items and "miss" in words:
+        for i, hit in enumerate(want, 1):
+            m.part(_name(i, len(want)), hit.point, None, None)
+        ahead = [h for h in roots if h.ahead]  # the ray's points, whichever the reading
+        variant, met = ("object", ahead) if ahead else ("line", list(want))
+        tg.add(m, "miss-claimed", None, variant, points=tuple(h.point for h in met))
+        return m
+    tangent = tg.solid and touches(roots)
+    claimed_touch = tg.solid and bool(roots) and not tangent and "touch" in words
+    left = list(items)
+    unmatched: list[tuple[int, Crossing]] = []
+    matched: list[Crossing] = []
+    for i, hit in enumerate(want, 1):
+        found = next((g for g in left if g.matches(hit.t, hit.point, ctx.rules)), None)
+        if found is not None:
+            left.remove(found)
+            matched.append(hit)
+            m.part(
+                _name(i, len(want)),
+                hit.point,
+                found.piece,
+                found.matches(hit.t, hit.point, ctx.rules),
+            )
+        else:
+            unmatched.append((i, hit))
+    said_behind_only = False
+    for i, hit in unmatched:
+        name = _name(i, len(want))
+        wrong = _nearest([g for g in left if not _behind(g, roots, want, ctx)], hit)
+        if wrong is not None:
+            left.remove(wrong)
+            m.part(name, hit.point, wrong.piece, None)
+            t_piece = _paired_t(wrong, items, ts)
+            if wrong.as_t is not None or not point_from_t(
+                m, ctx, name, wrong.piece, t_piece, hit.t
+            ):
+                _wrong_point(m, wrong, hit, name, ctx, tg)
+            continue
+        m.part(name, hit.point, None, None)
+        if not said_behind_only and _behind_only(m, matched, unmatched, ctx, tg):
+            said_behind_only = True
+        elif said_behind_only or claimed_touch:
+            pass
+        elif len(want) > 1:
+            tg.add(m, "missing-root", name, point=hit.point, t=hit.t, count=len(want))
+        else:
+            touch = tangent and "touch" in words
+            m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
+    m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
+    _t_values(m, ts, roots, ctx)
+    for extra in left:
+        m.extra(extra.piece)
+        behind = _behind(extra, roots, want, ctx)
+        if behind is not None:
+            start = ctx.solution.problem["ray"].origin
+            tg.add(m, "behind-start", "extra", given=behind.point, t=behind.t, start=start)
+        elif tangent:
+            tg.add(m, "cross-claimed", "extra", point=roots[0].point, t=roots[0].t)
+        else:
+            tg.add(m, "extra-root", "extra", given=extra.piece.text, count=len(want))
+    if claimed_touch:
+        _claim(m, answer, tg, "touch-claimed", points=tuple(h.point for h in roots))
+    elif tangent and "cross" in words and not left:
+        _claim(m, answer, tg, "cross-claimed", point=roots[0].point, t=roots[0].t)
+    return m
+
+
+def _paired_t(item: Item, items: list[Item], ts: list[Piece]) -> Piece | None:
+    """The t value given in the same place as the point (when as many t values as points)."""
+    if len(ts) != len(items) or item not in items:
+        return None
+    return ts[items.index(item)]
+
+
+def _t_values(m: Marked, ts: list[Piece], roots: tuple[Crossing, ...], ctx: Context) -> None:
+    """t values given beside the points: marked, but not asked (a right one weighs nothing)."""
+    for i, piece in enumerate(ts):
+        name = "t" if len(ts) == 1 else f"t {i + 1}"
+        found = next((h for h in roots if number_how(piece, h.t, ctx.rules)), None)
+        expected = found.t if found else roots[min(i, len(roots) - 1)].t
+        how = number_how(piece, found.t, ctx.rules) if found else None
+        if not m.part(name, expected, piece, how, asked=False):
+            m.add("wrong-value", name, "t", given=piece.text, expected=expected)
+
+
+def _behind_only(m: Marked, matched: list[Crossing], unmatched, ctx: Context, tg: Target) -> bool:
+    """Only roots behind the ray's start are given, where the ray meets the shape ahead."""
+    ahead = [h for _, h in unmatched if h.ahead]
+    if m.reading != "line" or not matched or any(h.ahead for h in matched) or not ahead:
+        return False
+    behind = matched[0]
+    tg.add(
+        m,
+        "behind-only",
+        None,
+        given=behind.point,
+        t=behind.t,
+        start=ctx.ray.origin,
+        point=ahead[0].point,
+        t_ahead=ahead[0].t,
+    )
+    return True
+
+
+def _claim(m: Marked, answer: Answer, tg: Target, code: str, **values) -> None:
+    """A wrong claim about how the ray meets the shape (touches, crosses): a wrong part."""
+    word = next(
+        (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross")), None
+    )
+    if word is not None:
+        m.extra(word, "claim")
+    tg.add(m, code, "claim", **values)
+
+
+def _nearest(left: list[Item], hit: Crossing) -> Item | None:
+    def distance(item: Item) -> Decimal:
+        return sum(
+            (abs(approx(a) - approx(b)) for a, b in zip(item.point, hit.point, strict=True)),
+            Decimal(0),
+        )
+
+    return min(left, key=distance) if left else None
+
+
+def _behind(item: Item, roots: tuple, want: tuple, ctx: Context) -> Crossing | None:
+    """The root behind the ray's start that the item is, when the reading leaves it out."""
+    for hit in roots:
+        if hit not in want and not hit.ahead and item.matches(hit.t, hit.point, ctx.rules):
+            return hit
+    return None
+
+
+def _wrong_point(m: Marked, item: Item, hit: Crossing, name: str, ctx: Context, tg: Target):
+    piece = item.piece
+    if item.as_t is not None:
+        if not rounded(m, piece, hit.t, name, ctx.rules):
+            m.add("wrong-value", name, "t", given=piece.text, expected=hit.t)
+        return
+    if early(m, piece, ctx.ray, [h.t for h in tg.roots], name, ctx.rules):
+        return
+    tg.wrong_point(m, piece, hit.point, name, ctx)
+
+
+def _none_expected(answer: Answer, ctx: Context, m: Marked, items: list[Item], tg: Target):
+    """The ray (or the line) never meets the shape: 'no intersection' is the answer."""
+    roots = tg.roots
+    said = "miss" in answer.words() and not items
+    word = next((p for p in answer.pieces if p.kind == "word"), None)
+    m.part("status", "miss", word or (items[0].piece if items else None), "exact" if said else None)
+    if said:
+        return m
+    if not items:
+        m.add("missing-part", "status", "miss")
+        return m
+    item = items[0]
+    behind = next((h for h in roots if not h.ahead and item.matches(h.t, h.point, ctx.rules)), None)
+    if behind is not None:
+        start = ctx.solution.problem["ray"].origin
+        tg.add(m, "behind-start", "status", given=behind.point, t=behind.t, start=start)
+        return m
+    tg.add(m, "hit-claimed", "status", given=item.piece.text)
+    if item.as_t is None and tg.on is not None and not tg.on(item.piece):
+        tg.add(m, "not-on-object", "status", given=item.piece.text)
+    return m
+
+
+def _first(answer: Answer, ctx: Context, m: Marked, tg: Target) -> None:
+    """A point labelled 'first' is marked against where the ray meets the shape first."""
+    roots = tg.roots
+    piece = next((p for p in answer.pieces if p.kind == "point" and p.label == "first"), None)
+    if piece is None:
+        return
+    first = next((h for h in roots if h.ahead), None)
+    target = first.point if first else "none"
+    how = point_how(piece, first.point, ctx.rules) if first else None
+    m.expected.append(("first", target))
+    if m.part("first", target, piece, how, asked=ctx.asks("first")):
+        return
+    diagnose_first(m, piece, first, tg, "first", ctx)
+
+
+def diagnose_first(m: Marked, piece: Piece, first, tg: Target, name: str, ctx: Context) -> None:
+    """Why a point given as the first hit is not it: the far root, behind the start, off …"""
+    roots = tg.roots
+    ray = ctx.solution.problem["ray"]
+    start = ray.origin
+    for hit in roots:
+        if hit is first or not point_how(piece, hit.point, ctx.rules):
+            continue
+        if not hit.ahead:
+            tg.add(m, "behind-start", name, "first", given=hit.point, t=hit.t, start=start)
+        elif first is not None:
+            _far_root(m, name, start, first, hit)
+        return
+    if first is None:
+        tg.add(m, "hit-claimed", name, given=piece.text)
+        return
+    found = early(m, piece, ray, [h.t for h in roots], name, ctx.rules)
+    if found is not None:
+        if compare(found[1], first.t) != 0:
+            _far_root(m, name, start, first, next(h for h in roots if compare(h.t, found[1]) == 0))
+        return
+    tg.wrong_point(m, piece, first.point, name, ctx)
+
+
+def _far_root(m: Marked, name: str, start, first: Crossing, given: Crossing) -> None:
+    """The point given is the line's other root, not the one the ray meets first."""
+    m.add(
+        "far-root",
+        name,
+        start=start,
+        first=first.point,
+        t_first=first.t,
+        given=given.point,
+        t_given=given.t,
+    )
+
+
+__all__ = ["Target", "diagnose_first", "mark_points", "touches"]
