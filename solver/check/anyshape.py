@@ -62,7 +62,9 @@ def _lies_in(answer: Answer) -> Marked:
     said = next((p for p in answer.pieces if p.kind == "word" and p.value == "contained"), None)
     given = said or next(iter(answer.pieces), None)
     m.part("status", "contained", given, "exact" if said is not None else None)
-    if said is None:
+    if said is None and "miss" in answer.words():
+        m.add("miss-claimed", "status", "contained")
+    elif said is None:
         m.add("missing-part", "status", "contained")
     return m
 
@@ -87,7 +89,7 @@ def _parts(m: Marked, answer: Answer, items: list[Item], tg: Target, ctx: Contex
                 name,
                 "part",
                 point=hit.point,
-                part=" and ".join(parts[p] for p in hit.part),
+                on=" and ".join(parts[p] for p in hit.part),
                 named=parts[said],
                 **tg.values,
             )
