@@ -1,15 +1,20 @@
 """Every shape of the registry goes through every path — the command, --json in every mode,
-a worked document in every format, a reflection off it, and a scene traced and drawn — so a
-new shape that skips a step fails here."""
+a worked document in every format, a reflection off it, a scene traced and drawn, and an
+answer to it checked — so a new shape that skips a step fails here."""
 
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import pytest
+import sympy as sp
 from hostile_support import invoke
 
 from solver import api, registry
+from solver.check import check_solution
+from solver.check.feedback import sentences
+from solver.core.vector import Vec3
 from solver.render.documents import render_document, solution_item
 from solver.scene import parse_scene, trace_scene
 from solver.scene.picture import render
@@ -87,3 +92,62 @@ name = "it"
         assert traced.segments[0].t == first.t
     picture = render(sc, (16, 12))
     assert picture.shape == (12, 16, 3)
+
+
+def _right_answer(crossings) -> str:
+    """The answer the crossings give, as a student writes it: the points the ray meets ahead
+    of its start, in order of t (a box's entry then exit), or no intersection."""
+    ahead = [c.point for c in crossings.items if c.ahead]
+    if not ahead:
+        return "no intersection"
+    return ", ".join("(" + ", ".join(sp.sstr(x) for x in p) + ")" for p in ahead)
+
+
+def _reversed_ray(text: str) -> str:
+    """The same ray turned round: its line meets the shape only behind its start, or never."""
+    ray = api.read("ray", text)
+    o, v = ray.origin, ray.direction
+    return f"({', '.join(sp.sstr(x) for x in o)}) + t({', '.join(sp.sstr(-x) for x in v)})"
+
+
+@pytest.mark.parametrize("kind", SHAPES)
+def test_the_checker_marks_the_shapes_own_example_from_its_crossings(kind):
+    k = registry.SHAPES[kind]
+    solution = api.solve_text(kind, ray=k.ray, **{kind: k.example})
+    found = solution.result.crossings
+    right = check_solution(solution, _right_answer(found))
+    assert (right.score, right.codes) == (1, [])
+    first = found.first_hit
+    assert first is not None  # the registry's example ray meets its shape
+    wrong = first.point + Vec3(1, 0, 0)
+    given = "(" + ", ".join(sp.sstr(x) for x in wrong) + ")"
+    answer = _right_answer(found).replace(_right_answer(replace(found, items=(first,))), given, 1)
+    v = check_solution(solution, answer)
+    assert v.score < 1 and "coordinate" in v.codes
+    assert f"In {given} the x-coordinate is wrong" in " ".join(sentences(v, "ascii"))
+
+
+@pytest.mark.parametrize("kind", SHAPES)
+def test_the_checker_says_no_intersection_for_a_ray_that_misses_each_shape(kind):
+    k = registry.SHAPES[kind]
+    away = _reversed_ray(k.ray)
+    solution = api.solve_text(kind, ray=away, **{kind: k.example})
+    assert solution.result.crossings.first_hit is None
+    for answer in ("no intersection", "misses", "no hit"):
+        v = check_solution(solution, answer)
+        assert (v.score, v.codes) == (1, []), answer
+    v = check_solution(solution, "(100, 100, 100)")  # a point the ray never reaches
+    assert v.score == 0 and v.codes
+
+
+@pytest.mark.parametrize("kind", SHAPES)
+def test_the_checker_marks_a_reflection_off_each_shape(kind):
+    k = registry.SHAPES[kind]
+    solution = api.solve_text("reflect", ray=k.ray, **{kind: k.example})
+    r = solution.result
+    point = "(" + ", ".join(sp.sstr(x) for x in r.hit.point) + ")"
+    big_r = "(" + ", ".join(sp.sstr(x) for x in r.reflected) + ")"
+    assert check_solution(solution, f"{point}, R = {big_r}").score == 1
+    flipped = "(" + ", ".join(sp.sstr(-x) for x in r.reflected) + ")"
+    v = check_solution(solution, f"{point}, R = {flipped}")
+    assert (v.score, v.codes) == (sp.Rational(1, 2), ["reflected-sign"])
