@@ -48,8 +48,9 @@ SHAPES = [
     ('triangle', '(1/2, 1/2, 5) + t(0, 0, -1)', TRI, '(1/2, 1/2, 0)', '1', [], ['Right: (1/2, 1/2, 0).']),
     ('triangle', '(1/4, 1/4, -5) + t(0, 0, -1)', TRI, 'no intersection', '1', [], ['Right: no intersection.', 'This answer reads the problem as the ray itself (t ≥ 0): only the points ahead of its start count.']),
     ('triangle', '(1/4, 1/4, -5) + t(0, 0, -1)', TRI, '(1/4, 1/4, 0)', '1', [], ['Right: (1/4, 1/4, 0).', "This answer reads the problem as the line P = P₀ + t·v for every real t, as the notes do when they solve for t: it counts the points behind the ray's start too."]),
-    ('triangle', '(1/4, 1/4, 0) + t(1, 0, 0)', TRI, 'the line lies in the plane, contained', '1', [], ['Right: the line lies in the plane.']),
-    ('triangle', '(1/4, 1/4, 0) + t(1, 0, 0)', TRI, 'no intersection', '0', ['miss-claimed'], ['Not right. The answer is the line lies in the plane.', 'The ray does not miss the plane: the whole line lies in it.']),
+    # edge-on (the ray in the triangle's plane): it runs across the triangle between two edges
+    ('triangle', '(-1, 1/4, 0) + t(1, 0, 0)', TRI, '(0, 1/4, 0), (3/4, 1/4, 0)', '1', [], ['Right: (0, 1/4, 0) and (3/4, 1/4, 0).']),
+    ('triangle', '(-1, 1/4, 0) + t(1, 0, 0)', TRI, 'no intersection', '0', ['miss-claimed'], ['Not right. The answer is (0, 1/4, 0) and (3/4, 1/4, 0).', 'The ray does meet the triangle: at (0, 1/4, 0) and (3/4, 1/4, 0).']),
 ]  # fmt: skip
 
 REFLECTIONS = [

@@ -10,7 +10,7 @@ engine's fact, decided once in the shape's module.
 
 from __future__ import annotations
 
-from ..core.crossings import Crossing, Crossings, Line
+from ..core.crossings import Crossing, Crossings
 from ..words import wording
 from .items import Item, items_of
 from .marks import Context, Marked
@@ -45,28 +45,12 @@ def target(ctx: Context) -> Target:
 
 def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
     """The points of any shape; the part each is on, where the answer names it."""
-    found = crossings_of(ctx)
     given = items_of(answer, ctx.ray, LABELS)
-    if found.line is Line.LIES_IN:
-        return [_lies_in(answer)]
     tg = target(ctx)
     marked = mark_points(answer, ctx, tg, given)
     for m in marked:
         _parts(m, answer, given[0], tg, ctx)
     return marked
-
-
-def _lies_in(answer: Answer) -> Marked:
-    """The whole line lies in the shape's plane (a triangle's): 'contained' is the answer."""
-    m = Marked(None, [("status", "contained")])
-    said = next((p for p in answer.pieces if p.kind == "word" and p.value == "contained"), None)
-    given = said or next(iter(answer.pieces), None)
-    m.part("status", "contained", given, "exact" if said is not None else None)
-    if said is None and "miss" in answer.words():
-        m.add("miss-claimed", "status", "contained")
-    elif said is None:
-        m.add("missing-part", "status", "contained")
-    return m
 
 
 def _parts(m: Marked, answer: Answer, items: list[Item], tg: Target, ctx: Context) -> None:
