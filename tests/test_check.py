@@ -185,7 +185,8 @@ MISTAKES = [
     ("sphere-exercise-i", "no intersection", ["miss-claimed"], 0),
     ("sphere-exercise-ii", "first (0, 0, -1)", ["behind-start"], 0),
     ("sphere-exercise-ii", "(0, 0, -1)", ["missing-root"], R(1, 2)),
-    ("sphere-exercise-ii", "(1, 1, 0)", ["not-on-object", "coordinate", "missing-root"], 0),
+    # (1, 1, 0) is nearer (2/3, 2/3, -1/3) than (0, 0, -1): it is told about that one
+    ("sphere-exercise-ii", "(1, 1, 0)", ["missing-root", "not-on-object", "coordinate"], 0),
     ("sphere-exercise-iii", "(0, 2, 1), (1, 2, 1)", ["cross-claimed"], R(1, 2)),
     ("sphere-exercise-iii", "no intersection", ["miss-claimed"], 0),
     ("sphere-exercise-iii", "(0, 2, -1)", ["not-on-ray", "coordinate"], 0),
@@ -390,3 +391,15 @@ def test_parallel_plane_and_missed_box():
     s = solve_text("box", ray="(9, 9, 9) + t(1, 0, 0)", box="(0, 0, 0) to (1, 1, 1)")
     assert check_solution(s, "misses").correct
     assert check_solution(s, "(1, 1, 1)").codes == ["hit-claimed"]
+
+
+def test_a_wrong_point_is_told_about_the_expected_point_nearest_it():
+    """(1.83, 0.83, 0) is near ((1 + √7)/2, (−1 + √7)/2, 0) ≈ (1.823, 0.823, 0), the second
+    root, not the first in t: its feedback is about that point and its last digit."""
+    solution = solve_text("sphere", ray="(1, 0, 0) + t(1, 1, 0)", sphere="x^2 + y^2 + z^2 = 4")
+    v = check_solution(solution, "(1.83, 0.83, 0)")
+    s7 = sp.sqrt(7)
+    given = {p.name: (p.given, p.expected) for p in v.parts}
+    assert given["point 2"] == ("(1.83, 0.83, 0)", Vec3((1 + s7) / 2, (-1 + s7) / 2, 0))
+    assert given["point 1"][0] is None
+    assert v.codes == ["missing-root", "coordinate", "rounding"]

@@ -117,9 +117,10 @@ def points(
         else:
             unmatched.append((i, hit))
     said_behind_only = False
+    paired = _pairs(unmatched, [g for g in left if not _behind(g, roots, want, ctx)])
     for i, hit in unmatched:
         name = _name(i, len(want))
-        wrong = _nearest([g for g in left if not _behind(g, roots, want, ctx)], hit)
+        wrong = paired.get(i)
         if wrong is not None:
             left.remove(wrong)
             m.part(name, hit.point, wrong.piece, None)
@@ -205,14 +206,27 @@ def _claim(m: Marked, answer: Answer, tg: Target, code: str, **values) -> None:
     tg.add(m, code, "claim", **values)
 
 
-def _nearest(left: list[Item], hit: Crossing) -> Item | None:
-    def distance(item: Item) -> Decimal:
-        return sum(
-            (abs(approx(a) - approx(b)) for a, b in zip(item.point, hit.point, strict=True)),
-            Decimal(0),
-        )
+def _distance(item: Item, hit: Crossing) -> Decimal:
+    return sum(
+        (abs(approx(a) - approx(b)) for a, b in zip(item.point, hit.point, strict=True)),
+        Decimal(0),
+    )
 
-    return min(left, key=distance) if left else None
+
+def _pairs(unmatched: list[tuple[int, Crossing]], left: list[Item]) -> dict[int, Item]:
+    """Each wrong point given paired with the expected point nearest it, nearest pairs first
+    (so (1.83, 0.83, 0) is told about the point near it, not about the first in t)."""
+    ranked = sorted(
+        ((_distance(g, hit), i, k) for i, hit in unmatched for k, g in enumerate(left)),
+        key=lambda x: x[0],
+    )
+    out: dict[int, Item] = {}
+    used: set[int] = set()
+    for _, i, k in ranked:
+        if i not in out and k not in used:
+            out[i] = left[k]
+            used.add(k)
+    return out
 
 
 def _behind(item: Item, roots: tuple, want: tuple, ctx: Context) -> Crossing | None:
