@@ -250,3 +250,14 @@ def _after(command: str) -> str:
 def test_readme_batch_files_are_the_real_ones():
     assert _after("cat answers.csv") == SAMPLE
     assert _after("cat report.csv") == report_csv(run_batch(SAMPLE))
+
+
+def test_a_group_with_no_answer_marked_shows_no_score():
+    """An exercise whose only answer was not read has nothing marked: no score, not 0.00."""
+    b = run_batch(
+        'student,exercise,answer\na,plane-example,"(5/3, 0, -4/3), behind"\n'
+        'b,sphere-example,"((("\n'
+    )
+    lines = plain(BatchView(b, plain=True))
+    assert "sphere-example  0        0      -      -" in lines
+    assert "plane-example   1        1      1.00   1.00" in lines

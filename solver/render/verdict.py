@@ -159,13 +159,14 @@ class BatchView:
         )
         _no_cut(table, 0, [g["name"] for g in groups[:MAX_SHOWN]] + [what])
         _no_cut(table, 5, [g["top_mistake"] or "" for g in groups[:MAX_SHOWN]])
+        none = "-" if self.plain else "—"
         for g in groups[:MAX_SHOWN]:
             table.add_row(
                 Text(g["name"]),  # a name such as '[/b]' is text, not markup
                 str(g["answers"]),
                 str(g["right"]),
-                f"{g['score']:.2f}",
-                f"{g['mean_score']:.2f}",
+                f"{g['score']:.2f}" if g["answers"] else none,  # none marked: no score yet
+                f"{g['mean_score']:.2f}" if g["answers"] else none,
                 g["top_mistake"] or "",
             )
         table.caption = _more(len(groups), f"{what}s")
