@@ -9,6 +9,7 @@ from typer.testing import CliRunner
 
 from solver.cli import bench
 from solver.cli.app import app
+from solver.numeric import study
 
 MODES = (
     "exact",
@@ -28,7 +29,7 @@ MODES = (
 def _rows() -> list[dict]:
     """Every kind, workload and mode, with the widest figures a full run gives."""
     rows = []
-    for kind in bench.KINDS:
+    for kind in study.KINDS:
         for workload in ("notes", "hard", "random", "near-tie"):
             for mode in MODES:
                 rows.append(
@@ -65,7 +66,7 @@ def test_every_row_fits_80_columns_with_its_names_whole():
     assert not any("…" in line for line in lines)  # nothing cut short
     modes = {line[2:].split("  ")[0] for line in lines if line.startswith("  ") and line[2] != " "}
     assert modes == set(MODES)
-    assert [line.strip() for line in lines if line.strip() in bench.KINDS] == list(bench.KINDS)
+    assert [line.strip() for line in lines if line.strip() in study.KINDS] == list(study.KINDS)
     row = next(line for line in lines if line.startswith("  adaptive + exact"))
     assert row.split()[-8:] == [
         "123",
