@@ -8,7 +8,8 @@ point is (P − C)/r, pointing away from the centre (the notes' remark).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import sympy as sp
@@ -35,7 +36,6 @@ class Sphere:
 
     centre: Vec3
     r2: Scalar
-    radius: Scalar = field(init=False, repr=False, compare=False)
     kind = "sphere"
     solid = True
 
@@ -47,7 +47,11 @@ class Sphere:
                 f"the sphere's r² must be positive, but it is {r2}: there is no sphere with r² ≤ 0"
             )
         object.__setattr__(self, "r2", r2)
-        object.__setattr__(self, "radius", sp.sqrt(r2))
+
+    @cached_property
+    def radius(self) -> Scalar:
+        """r = √r², taken when first asked for (the root of a large r² factors it)."""
+        return sp.sqrt(self.r2)
 
     @classmethod
     def with_radius(cls, centre: Vec3, radius: object) -> Sphere:
@@ -75,9 +79,10 @@ class Sphere:
 
     # --- exact -------------------------------------------------------------------------
 
-    def crossings(self, ray: Ray) -> Crossings:
-        """Every root of the quadratic, in order: enter and leave, or one touch, or none."""
-        q = Quadratic.of(ray, self)
+    def crossings(self, ray: Ray, q: Quadratic | None = None) -> Crossings:
+        """Every root of the quadratic, in order: enter and leave, or one touch, or none
+        (``q``: the ray's quadratic, if the caller has it already)."""
+        q = Quadratic.of(ray, self) if q is None else q
         c = q.c
         start = Start.INSIDE if sign(c) < 0 else Start.ON if sign(c) == 0 else Start.OUTSIDE
         ts = q.roots()
@@ -158,7 +163,7 @@ class Quadratic:
         k = self.content
         return self.a / k, self.b / k, self.c / k
 
-    @property
+    @cached_property
     def disc(self) -> sp.Expr:
         a, b, c = self.reduced
         return simplest(b**2 - 4 * a * c)
@@ -170,6 +175,8 @@ class Quadratic:
         s = sign(disc)
         if s < 0:
             return ()
+        if s == 0:
+            return (simplest(-b / (2 * a)),)
         root = sp.sqrt(disc)
-        ts = {simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))}
-        return tuple(sorted(ts, key=lambda t: t.evalf(60)))
+        less, more = simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))
+        return (less, more) if sign(a) > 0 else (more, less)  # √disc > 0
