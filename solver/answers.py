@@ -10,10 +10,10 @@ from typing import Any
 
 import sympy as sp
 
-from . import parse
+from . import parse, problems
 from .core.exact import T, sign
 from .core.results import Solution
-from .core.shapes.sphere_working import quadratic, solve_sphere
+from .core.shapes.sphere_working import quadratic
 from .core.vector import AXES, Vec3
 from .errors import ParseError
 
@@ -28,6 +28,8 @@ WORDS = {
     "none",
     "parallel",
     "contained",
+    "along",
+    "outside",
 }
 
 
@@ -116,10 +118,7 @@ def expected(solution: Solution, name: str) -> Any:
     """Answer part ``name`` as the engine found it."""
     r, p = solution.result, solution.problem
     hit = getattr(r, "hit", None)
-    sphere_like = solution.kind in ("sphere", "reflect-sphere")
-
-    def roots():  # a reflection off a sphere is solved again only when a root is asked for
-        return _sphere_roots(solution) if sphere_like else None
+    form = problems.of(solution.kind).answer  # a reflection is solved again only for a root
 
     table: dict[str, Callable[[], Any]] = {
         "t": lambda: hit.t,
@@ -136,9 +135,9 @@ def expected(solution: Solution, name: str) -> Any:
         "facing": lambda: _faceset(p["box"].faces_ahead(p["ray"])),
         "direction": lambda: p["ray"].direction,
         "start": lambda: p["ray"].origin,
-        "roots": lambda: [h.t for h in roots()],
-        "points": lambda: [h.point for h in roots()],
-        "first": lambda: _first(solution),
+        "roots": lambda: [h.t for h in form.roots(solution)],
+        "points": lambda: [h.point for h in form.roots(solution)],
+        "first": lambda: _first(form.first(solution)),
         "quadratic": lambda: _poly(quadratic(p["ray"], p["sphere"])),
         "normal": lambda: r.normal,
         "unit_normal": lambda: r.unit_normal,
@@ -150,20 +149,12 @@ def expected(solution: Solution, name: str) -> Any:
     return table[name]()
 
 
-def _sphere_roots(solution: Solution):
-    if solution.kind == "sphere":
-        return solution.result.roots
-    return solve_sphere(solution.problem["ray"], solution.problem["sphere"]).result.roots
-
-
 def _poly(coefficients: tuple[sp.Expr, sp.Expr, sp.Expr]) -> sp.Expr:
     a, b, c = coefficients
     return a * T**2 + b * T + c
 
 
-def _first(solution: Solution) -> Vec3 | str:
-    r = solution.result
-    hit = r.hit if solution.kind == "reflect-sphere" else r.first_hit
+def _first(hit) -> Vec3 | str:
     return "none" if hit is None else hit.point
 
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import Any
 
-from . import core, registry
+from . import answer_forms, core, registry
 from .errors import RaysolveError
 
 
@@ -24,14 +24,17 @@ class Family(Enum):
 @dataclass(frozen=True)
 class Problem:
     """A kind of problem: its name (the Solution's ``kind``), its family, its exact solver,
-    the title of its working (which may depend on the problem), and how the checker marks an
-    answer to it (``mark(answer, context)``: the shape's own, or the reflection's)."""
+    the title of its working (which may depend on the problem), how the checker marks an
+    answer to it (``mark(answer, context)``: the shape's own, or the reflection's), and what
+    its answer consists of (``answer``: an :class:`~solver.answer_forms.AnswerForm`, read by
+    the answer key, the one-line answer and the Moodle export)."""
 
     name: str
     family: Family
     exact: Callable[[dict[str, Any]], core.Solution]
     title: Callable[[dict[str, Any]], str]
     mark: Callable[..., Any]
+    answer: answer_forms.AnswerForm
 
 
 def _shape(problem: dict) -> core.Solution:
@@ -72,12 +75,20 @@ def _named(name: str) -> Callable[[dict], str]:
 
 
 KINDS: dict[str, Problem] = {
-    **{k: Problem(k, Family.SHAPE, _shape, _named(k), s.mark) for k, s in registry.SHAPES.items()},
+    **{
+        k: Problem(k, Family.SHAPE, _shape, _named(k), s.mark, s.answer)
+        for k, s in registry.SHAPES.items()
+    },
     **{
         f"reflect-{k}": Problem(
-            f"reflect-{k}", Family.REFLECT_OFF, _reflect_off, _named(f"reflect-{k}"), _mark_reflect
+            f"reflect-{k}",
+            Family.REFLECT_OFF,
+            _reflect_off,
+            _named(f"reflect-{k}"),
+            _mark_reflect,
+            s.answer.reflected,
         )
-        for k in registry.SHAPES
+        for k, s in registry.SHAPES.items()
     },
     "reflect": Problem(
         "reflect",
@@ -85,8 +96,11 @@ KINDS: dict[str, Problem] = {
         _reflect,
         lambda p: "reflect" if p.get("mirror") is not None else "reflect-normal",
         _mark_reflect,
+        answer_forms.MIRROR,
     ),
-    "normal": Problem("normal", Family.NORMAL, _normal, _named("normal"), _mark_normal),
+    "normal": Problem(
+        "normal", Family.NORMAL, _normal, _named("normal"), _mark_normal, answer_forms.NORMAL
+    ),
 }
 
 

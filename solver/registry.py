@@ -102,6 +102,15 @@ def _markers() -> dict[str, Any]:
     return {"any": mark_any, "plane": mark_plane, "box": mark_box, "sphere": mark_sphere}
 
 
+def _form(name: str) -> _Later:
+    def find() -> Any:
+        from . import answer_forms
+
+        return getattr(answer_forms, name)
+
+    return _Later(f"the answer form {name}", find)
+
+
 def _marker(name: str) -> _Later:
     return _Later(f"the checker's {name} marker", lambda: _markers()[name])
 
@@ -122,7 +131,9 @@ def _of(kind: str, name: str) -> _Later:
 class Kind:
     """One kind of shape: ``name`` (the command, the option, the JSON kind and the scene
     file's key), its class, its reader, the help a student sees, and how the checker marks an
-    answer to it (``mark``: any shape's marker, from its crossings, unless it has its own)."""
+    answer to it (``mark``: any shape's marker, from its crossings, unless it has its own), and
+    what its answer consists of (``answer``: any shape's form, from its crossings, unless the
+    notes set it out their own way; see :mod:`solver.answer_forms`)."""
 
     name: str
     shape: type  # the class (imported when first used, as are the functions below)
@@ -134,6 +145,7 @@ class Kind:
     summary: str  # what the command finds
     section: str = ""  # where the notes teach it
     mark: Callable[..., Any] = _marker("any")  # (answer, Context) → readings' marks
+    answer: Any = _form("SHAPE")  # an AnswerForm: its parts, its sentence, its Moodle blanks
 
     @property
     def option(self) -> str:
@@ -154,6 +166,7 @@ SHAPES: dict[str, Kind] = {
             "Where a ray meets a plane, and whether it hits the front or the back",
             "§1.1",
             _marker("plane"),
+            _form("PLANE"),
         ),
         Kind(
             "box",
@@ -166,6 +179,7 @@ SHAPES: dict[str, Kind] = {
             "Which faces of an axis-aligned box a ray crosses: entry and exit",
             "§1.2",
             _marker("box"),
+            _form("BOX"),
         ),
         Kind(
             "sphere",
@@ -178,6 +192,7 @@ SHAPES: dict[str, Kind] = {
             "Every point where a ray meets a sphere, and which it meets first",
             "§1.3",
             _marker("sphere"),
+            _form("SPHERE"),
         ),
         Kind(
             "cylinder",

@@ -12,11 +12,14 @@ from solver.api import solve_text
 from solver.cli.app import app
 from solver.practice import practice_set
 from solver.practice.summary import answer, answer_text
+from solver.problems import of
 from solver.words import wording
 
 runner = CliRunner()
 BOX = "(0, 0, 0) to (2, 2, 2)"
 UNIT = "x^2 + y^2 + z^2 = 1"
+CYL = "from (0, 0, 0) to (0, 2, 0) radius 1"
+TRI = "(0, 0, 0), (1, 0, 0), (0, 1, 0)"
 
 CASES = [
     (
@@ -182,6 +185,66 @@ CASES = [
         {"ray": "(2, 2, 0) + t(1, 0, 0)", "sphere": UNIT},
         "Answer: the beam never reaches the sphere, so nothing is reflected.",
     ),
+    # any other shape's answer, from its crossings (solver/answer_forms.py)
+    (
+        "cylinder",
+        {"ray": "(-5, 1, 0) + t(1, 0, 0)", "cylinder": CYL},
+        "Answer: the ray meets the cylinder first at (−1, 1, 0) (t = 4).",
+    ),
+    (
+        "cylinder",
+        {"ray": "(-5, 5, 0) + t(1, 0, 0)", "cylinder": CYL},
+        "Answer: the ray never meets the cylinder.",
+    ),
+    (
+        "cylinder",
+        {"ray": "(5, 1, 0) + t(1, 0, 0)", "cylinder": CYL},
+        "Answer: the line meets the cylinder only behind the ray's start, so the ray misses it.",
+    ),
+    (
+        "cylinder",
+        {"ray": "(0, 1, 0) + t(1, 0, 0)", "cylinder": CYL},
+        "Answer: the ray starts inside the cylinder and leaves it at (1, 1, 0) (t = 1).",
+    ),
+    (
+        "cylinder",
+        {"ray": "(-1, 1, 0) + t(1, 0, 0)", "cylinder": CYL},
+        "Answer: the ray starts on the cylinder, at (−1, 1, 0), and meets it next at (1, 1, 0) "
+        "(t = 2).",
+    ),
+    (
+        "triangle",
+        {"ray": "(1/4, 1/4, 0) + t(0, 0, 1)", "triangle": TRI},
+        "Answer: the ray starts on the triangle, at (1/4, 1/4, 0), and meets it nowhere else.",
+    ),
+    (
+        "triangle",
+        {"ray": "(1/4, 1/4, 5) + t(1, 0, 0)", "triangle": TRI},
+        "Answer: the ray never meets the triangle.",
+    ),
+    (
+        "reflect-triangle",
+        {"ray": "(1/4, 1/4, 5) + t(0, 0, -1)", "triangle": TRI},
+        "Answer: the beam hits the triangle at (1/4, 1/4, 0) (t = 5) and is reflected along "
+        "R = (0, 0, 1).",
+    ),
+    (
+        "reflect-cylinder",
+        {"ray": "(-5, 1, 1) + t(1, 0, 0)", "cylinder": CYL},
+        "Answer: the beam grazes the cylinder at (0, 1, 1) (t = 5), so it goes on along "
+        "R = (1, 0, 0).",
+    ),
+    (
+        "reflect-cylinder",
+        {"ray": "(-5, 1, 0) + t(-1, 0, 0)", "cylinder": CYL},
+        "Answer: the beam never reaches the cylinder, so nothing is reflected.",
+    ),
+    (
+        "normal",
+        {"sphere": "x^2 + y^2 + z^2 = 25", "point": "(0, 3, 4)"},
+        "Answer: the outward normal at (0, 3, 4) is n = (0, 3, 4), and the unit normal is "
+        "(0, 3/5, 4/5).",
+    ),
 ]
 
 
@@ -191,8 +254,14 @@ def test_the_one_line_answer_says_what_the_ray_does(kind, problem, line):
 
 
 def test_every_sentence_of_the_answers_is_used():
-    used = {answer(solve_text(kind, **problem))[0] for kind, problem, _ in CASES}
-    assert used == set(wording()["practice-answers"].values())
+    used = {of(kind).answer.sentence(solve_text(kind, **problem))[0] for kind, problem, _ in CASES}
+    assert used == set(wording()["practice-answers"])
+
+
+def test_a_shape_named_in_a_sentence_is_written_in_as_its_noun():
+    template, values = answer(solve_text("cylinder", ray="(-5, 1, 0) + t(1, 0, 0)", cylinder=CYL))
+    assert template == "Answer: the ray meets the cylinder first at {point} (t = {t})."
+    assert set(values) == {"point", "t"}
 
 
 def test_the_plain_answer_is_ascii():

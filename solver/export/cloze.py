@@ -15,12 +15,13 @@ from decimal import Decimal
 
 import sympy as sp
 
+from ..answer_forms import Ask
 from ..check.numbers import ZERO_LEVEL, ZERO_TOL, approx
 from ..check.rules import Rules
 from ..check.scoring import key
 from ..check.settings import Settings
 from ..core.results import Solution
-from ..core.vector import Vec3
+from ..problems import of
 from ..words import wording
 
 #: significant digits of the value a numerical blank is given (far beyond any tolerance)
@@ -112,70 +113,27 @@ def _words() -> dict[str, str]:
     return wording()["moodle"]
 
 
-def _vector(part: str, key_: str, vec: Vec3, weight: sp.Rational, rules: Rules) -> Line:
-    blanks = tuple(Blank(weight / 3, value(c), tolerance(c, rules), exact=c) for c in vec)
-    return Line(part, _words()[key_], blanks)
-
-
-def _choice(part: str, key_: str, right: str, others: tuple[str, ...], weight) -> Line:
+def _line(ask: Ask, weight: sp.Rational, rules: Rules) -> Line:
     words = _words()
-    return Line(
-        part, words[key_], (Blank(weight, choices=(words[right], *(words[o] for o in others))),)
-    )
+    if ask.vector is not None:
+        vec = ask.vector
+        blanks = tuple(Blank(weight / 3, value(c), tolerance(c, rules), exact=c) for c in vec)
+        return Line(ask.part, words[ask.sentence], blanks)
+    choices = tuple(words[c] for c in ask.choices)
+    return Line(ask.part, words[ask.sentence], (Blank(weight, choices=choices),))
 
 
 def lines(solution: Solution, settings: Settings, ask_side: bool = True) -> list[Line]:
-    """The question's lines for one solved problem, each part weighed as the exercise says."""
-    r, kind, rules = solution.result, solution.kind, settings.rules
+    """The question's lines for one solved problem (the blanks its kind's answer form asks
+    for), each part weighed as the exercise says."""
+    kind, rules = solution.kind, settings.rules
 
-    def w(name: str) -> sp.Rational:
-        return sp.Rational(settings.weights.get(key(name, kind), 1))
+    def w(ask: Ask) -> sp.Rational:
+        if ask.weight is None:
+            return sp.Integer(1)
+        return sp.Rational(settings.weights.get(key(ask.weight, kind), 1)) / ask.share
 
-    if kind == "plane":
-        if r.status != "hit":
-            right = "status-contained" if r.status == "contained" else "status-miss"
-            others = tuple(
-                k for k in ("status-miss", "status-meets", "status-contained") if k != right
-            )
-            return [_choice("status", "status", right, others, sp.Integer(1))]
-        out = [_vector("point", "point", r.hit.point, w("point"), rules)]
-        if ask_side:
-            side = f"side-{r.side}"
-            other = "side-behind" if r.side == "front" else "side-front"
-            out.append(_choice("side", "side", side, (other,), w("side")))
-        return out
-    if kind == "box":
-        if r.status == "miss" or not r.exit.ahead:
-            return [_choice("status", "status", "status-miss", ("status-meets",), sp.Integer(1))]
-        if r.status == "touch":
-            return [_vector("point", "touch", r.entry.point, w("point"), rules)]
-        out = []
-        if r.entry.ahead:
-            out.append(_vector("entry", "entry", r.entry.point, w("entry"), rules))
-        out.append(_vector("exit", "exit", r.exit.point, w("exit"), rules))
-        return out
-    if kind == "sphere":
-        ahead = [h for h in r.roots if h.ahead]
-        if not ahead:
-            return [_choice("status", "status", "status-miss", ("status-meets",), sp.Integer(1))]
-        share = w("points") / len(ahead)
-        if len(ahead) == 1:
-            return [_vector("point", "only-point", ahead[0].point, share, rules)]
-        return [
-            _vector("point 1", "first-point", ahead[0].point, share, rules),
-            _vector("point 2", "second-point", ahead[1].point, share, rules),
-        ]
-    if kind in ("reflect", "reflect-sphere"):
-        if r.status == "miss":
-            return [_choice("status", "status", "status-miss", ("status-meets",), sp.Integer(1))]
-        out = []
-        if kind == "reflect-sphere":
-            out.append(_vector("hit", "hit", r.hit.point, w("hit"), rules))
-        out.append(_vector("reflected", "reflected", r.reflected, w("reflected"), rules))
-        return out
-    if kind == "normal":
-        return [_vector("unit_normal", "unit-normal", r.unit_normal, sp.Integer(1), rules)]
-    raise ValueError(f"no Moodle layout for a {kind} problem")
+    return [_line(ask, w(ask), rules) for ask in of(kind).answer.blanks(solution, ask_side)]
 
 
 def integer_weights(all_lines: list[Line]) -> list[list[int]]:

@@ -18,6 +18,7 @@ from ..core.results import Solution
 from ..errors import RaysolveError
 from ..exercise import Exercise
 from ..printing import fmt
+from ..problems import of
 from ..words import fill, wording
 from . import box, forms, key, plane, reflect, sphere
 from .draft import Draft, agrees
@@ -51,7 +52,7 @@ def accept(draft: Draft, solution: Solution, level: str) -> dict[str, str] | Non
     if not agrees(draft.expect, found):
         return None
     parts = {name: found[name] for name in key.fields(solution)}
-    unit_vectors = solution.kind in ("reflect", "reflect-sphere")  # 1/√6 forms even at easy
+    unit_vectors = of(solution.kind).answer.unit_vectors  # 1/√6 forms even at easy
     if not forms.all_fit(parts, level, True if unit_vectors or draft.surds else None):
         return None
     if draft.surds and not forms.has_surd(parts):
@@ -116,17 +117,15 @@ def _show(value: Any) -> str:
 def question_values(
     kind: str, problem: dict[str, Any], inputs: dict[str, str]
 ) -> tuple[str, dict[str, Any]]:
-    """Which sentence of [practice-questions] states the problem, and the values it names."""
+    """Which sentence of [practice-questions] states the problem (named as its working is
+    titled), and the values it names: the problem's entities, a ray's start and direction,
+    and each input as typed (``typed_box``, with − for -)."""
     values: dict[str, Any] = dict(problem)
-    name = kind
-    if kind == "reflect" and problem.get("mirror") is None:
-        name = "reflect-normal"
-    if kind == "box":
-        values["faces"] = inputs["box"].replace("-", "−")
-    if kind == "reflect-sphere":
-        values["start"] = problem["ray"].origin
-        values["direction"] = problem["ray"].direction
-    return name, values
+    ray = problem.get("ray")
+    if ray is not None:
+        values |= {"start": ray.origin, "direction": ray.direction}
+    values |= {f"typed_{name}": text.replace("-", "−") for name, text in inputs.items()}
+    return of(kind).title(problem), values
 
 
 def question(kind: str, problem: dict[str, Any], inputs: dict[str, str], show=None) -> str:

@@ -9,26 +9,12 @@ from ..answers import expected
 from ..core.results import Solution
 from ..core.vector import Vec3
 from ..printing import fmt
+from ..problems import of
 
 
 def fields(solution: Solution) -> tuple[str, ...]:
-    """The answer parts of a solution, by kind and by what happened."""
-    r = solution.result
-    if solution.kind == "plane":
-        return ("t", "point", "side") if r.status == "hit" else ("status",)
-    if solution.kind == "box":
-        if r.status == "miss":
-            return ("status",)
-        return ("status", "entry_t", "entry", "entry_faces", "exit_t", "exit", "exit_faces")
-    if solution.kind == "sphere":
-        return ("status", "first") if r.status == "miss" else ("status", "roots", "points", "first")
-    if solution.kind == "reflect":
-        return ("normal", "reflected")
-    if r.status == "miss":  # reflect-sphere that never reaches the sphere
-        line = solution.derivation
-        has_roots = any(step.key == "sphere-roots" for step in line)
-        return ("status", "roots", "points", "first") if has_roots else ("status", "first")
-    return ("roots", "points", "first", "normal", "reflected")
+    """The answer parts of a solution, by kind and by what happened (its kind's answer form)."""
+    return of(solution.kind).answer.fields(solution)
 
 
 def values(solution: Solution, extra: tuple[str, ...] = ()) -> dict[str, Any]:

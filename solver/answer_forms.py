@@ -1,0 +1,337 @@
+"""What the answer to each kind of problem consists of, said once per kind: its parts (the
+names of :data:`solver.answers.READERS`), the one-line sentence that says what the ray does
+(a key of ``[practice-answers]`` and its values), and the blanks of a Moodle question (keys of
+``[moodle]``). A problem's form is ``problems.of(kind).answer``; a shape's is its registry
+entry's ``Kind.answer``, any shape's :data:`SHAPE` (read from its :class:`Crossings`) unless the
+notes set its answer out their own way (plane, box, sphere). The answer key, the one-line
+answer, the answer checker's expected values and the Moodle export read it from here.
+
+Only keys and values live here; the words are in ``templates/``, the printing elsewhere.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from .core.crossings import Crossing, Crossings
+from .core.exact import sign
+from .core.results import Solution
+from .core.vector import Vec3
+from .core.working import Eq, Sym
+
+Sentence = tuple[str, dict[str, Any]]
+
+
+@dataclass(frozen=True)
+class Noun:
+    """A shape named in a sentence (``{shape}``): its word is ``[shape-nouns]`` of ``kind``."""
+
+    kind: str
+
+
+@dataclass(frozen=True)
+class Ask:
+    """One line of a Moodle question: the part it asks for, its sentence (a key of
+    ``[moodle]``), and either a vector (three numerical blanks) or a drop-down of ``choices``
+    (keys of ``[moodle]``, the right one first). It weighs the exercise's weight of part
+    ``weight`` shared among ``share`` lines, or 1 when ``weight`` is None."""
+
+    part: str
+    sentence: str
+    vector: Vec3 | None = None
+    choices: tuple[str, ...] = ()
+    weight: str | None = None
+    share: int = 1
+
+
+def _status(right: str = "status-miss", *others: str) -> Ask:
+    return Ask("status", "status", choices=(right, *(others or ("status-meets",))))
+
+
+def _shape_of(problem: dict[str, Any]) -> Any:
+    """The shape of a problem: the entity with crossings (the other is the ray)."""
+    return next(v for v in problem.values() if hasattr(v, "crossings"))
+
+
+class AnswerForm:
+    """The answer of one kind of problem. ``unit_vectors``: its answers are unit vectors
+    (1/√6 forms even at the easy level of practice)."""
+
+    unit_vectors = False
+
+    def fields(self, solution: Solution) -> tuple[str, ...]:
+        """The parts of the answer, by what happened."""
+        raise NotImplementedError
+
+    def roots(self, solution: Solution) -> tuple[Crossing, ...]:
+        """Every point where the line meets the shape (``roots``, ``points``)."""
+        return solution.result.crossings.items
+
+    def first(self, solution: Solution) -> Any:
+        """The first point of the shape the ray itself reaches (``first``), or None."""
+        return solution.result.crossings.first_hit
+
+    def sentence(self, solution: Solution) -> Sentence:
+        """The key of ``[practice-answers]`` that says what the ray does, and its values."""
+        raise NotImplementedError
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        """The lines of a Moodle question asking for the answer."""
+        raise ValueError(f"no Moodle layout for a {solution.kind} problem")
+
+
+class ShapeAnswer(AnswerForm):
+    """Any shape's answer, from its crossings: the status, every point where the line meets
+    it and the first the ray reaches; a point for each crossing the ray reaches in Moodle.
+    ``points`` are the ``[moodle]`` keys of the first, second and only point."""
+
+    points = ("first-crossing", "second-crossing", "only-crossing")
+
+    @property
+    def reflected(self) -> ReflectOff:
+        """The answer of a ray reflected off this shape."""
+        return REFLECT_OFF
+
+    def fields(self, solution: Solution) -> tuple[str, ...]:
+        if not solution.result.crossings.items:
+            return ("status", "first")
+        return ("status", "roots", "points", "first")
+
+    def sentence(self, solution: Solution) -> Sentence:
+        found: Crossings = solution.result.crossings
+        shape = {"shape": Noun(_shape_of(solution.problem).kind)}
+        fate = found.fate()
+        if fate in ("misses", "parallel"):
+            return "shape-misses", shape
+        if fate == "behind":
+            return "shape-behind", shape
+        if fate == "starts-on":
+            values = shape | {"start": solution.problem["ray"].origin}
+            if found.next is None:
+                return "shape-starts-on-only", values
+            return "shape-starts-on", values | {"point": found.next.point, "t": found.next.t}
+        c = found.next if fate == "starts-inside" else found.first_hit
+        return f"shape-{fate}", shape | {"point": c.point, "t": c.t}
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        ahead = [c for c in solution.result.crossings.items if c.ahead]
+        if not ahead:
+            return (_status(),)
+        first, second, only = self.points
+        if len(ahead) == 1:
+            return (Ask("point", only, ahead[0].point, weight="points"),)
+        n = len(ahead)
+        return tuple(
+            Ask(f"point {i}", first if i == 1 else second, c.point, weight="points", share=n)
+            for i, c in enumerate(ahead, 1)
+        )
+
+
+class PlaneAnswer(ShapeAnswer):
+    """§1.1: t, the point and the side (front or behind); a status when n·v = 0."""
+
+    def fields(self, solution: Solution) -> tuple[str, ...]:
+        return ("t", "point", "side") if solution.result.status == "hit" else ("status",)
+
+    def sentence(self, solution: Solution) -> Sentence:
+        r = solution.result
+        if r.status != "hit":
+            return f"plane-{r.status}", {}
+        hit = r.hit
+        values = {"point": hit.point, "t": hit.t}
+        if not hit.ahead:
+            return "plane-behind-start", values
+        if sign(hit.t) == 0:
+            return "plane-at-start", values
+        return f"plane-{r.side}", values
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        r = solution.result
+        if r.status != "hit":
+            right = "status-contained" if r.status == "contained" else "status-miss"
+            others = (k for k in ("status-miss", "status-meets", "status-contained") if k != right)
+            return (_status(right, *others),)
+        out = [Ask("point", "point", r.hit.point, weight="point")]
+        if ask_side:
+            side = f"side-{r.side}"
+            other = "side-behind" if r.side == "front" else "side-front"
+            out.append(Ask("side", "side", choices=(side, other), weight="side"))
+        return tuple(out)
+
+
+def _faces(faces) -> tuple[Eq, ...]:
+    return tuple(Eq((Sym(f.name), f.value)) for f in faces)
+
+
+class BoxAnswer(ShapeAnswer):
+    """§1.2: the line's status, where it enters and leaves and through which faces."""
+
+    def fields(self, solution: Solution) -> tuple[str, ...]:
+        if solution.result.status == "miss":
+            return ("status",)
+        return ("status", "entry_t", "entry", "entry_faces", "exit_t", "exit", "exit_faces")
+
+    def sentence(self, solution: Solution) -> Sentence:
+        r = solution.result
+        if r.status == "miss":
+            return "box-miss", {}
+        entry, exit_ = r.entry, r.exit
+        values = {
+            "entry": entry.point,
+            "entry_t": entry.t,
+            "entry_faces": _faces(entry.faces),
+            "exit": exit_.point,
+            "exit_t": exit_.t,
+            "exit_faces": _faces(exit_.faces),
+        }
+        if r.status == "touch":
+            values["faces"] = _faces(tuple(dict.fromkeys(entry.faces + exit_.faces)))
+            if not entry.ahead:
+                return "box-touch-behind", values
+            return ("box-touch-at-start" if sign(entry.t) == 0 else "box-touch"), values
+        if not exit_.ahead:
+            return "box-behind", values
+        if sign(exit_.t) == 0:
+            return "box-leaves-at-start", values
+        if not entry.ahead:
+            return "box-starts-inside", values
+        return ("box-starts-on" if sign(entry.t) == 0 else "box-hit"), values
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        r = solution.result
+        if r.status == "miss" or not r.exit.ahead:
+            return (_status(),)
+        if r.status == "touch":
+            return (Ask("point", "touch", r.entry.point, weight="point"),)
+        out = []
+        if r.entry.ahead:
+            out.append(Ask("entry", "entry", r.entry.point, weight="entry"))
+        out.append(Ask("exit", "exit", r.exit.point, weight="exit"))
+        return tuple(out)
+
+
+class SphereAnswer(ShapeAnswer):
+    """§1.3: every root and its point, and the first the ray meets (any shape's parts and
+    blanks, in the sphere's words)."""
+
+    points = ("first-point", "second-point", "only-point")
+
+    @property
+    def reflected(self) -> ReflectOff:
+        return REFLECT_OFF_SPHERE
+
+    def sentence(self, solution: Solution) -> Sentence:
+        r, start = solution.result, solution.problem["ray"].origin
+        if r.status == "miss":
+            return "sphere-miss", {}
+        first = r.first_hit
+        if r.status == "tangent":
+            hit = r.roots[0]
+            values = {"point": hit.point, "t": hit.t}
+            if first is None:
+                return "sphere-tangent-behind", values
+            return ("sphere-tangent-at-start" if sign(hit.t) == 0 else "sphere-tangent"), values
+        near, far = r.roots
+        if first is None:
+            return "sphere-behind", {"t1": near.t, "t2": far.t}
+        if sign(first.t) == 0:
+            if first is far:
+                return "sphere-leaves-at-start", {"start": start}
+            return "sphere-starts-on", {"start": start, "point": far.point, "t": far.t}
+        if first is far:
+            return "sphere-starts-inside", {"point": far.point, "t": far.t}
+        return "sphere-two", {"point": near.point, "t": near.t, "point2": far.point, "t2": far.t}
+
+
+class MirrorAnswer(AnswerForm):
+    """§1.4: light off a mirror: the unit normal and R."""
+
+    unit_vectors = True
+    words = "reflect"  # the [practice-answers] keys: reflect, reflect-grazing
+
+    def fields(self, solution: Solution) -> tuple[str, ...]:
+        return ("normal", "reflected")
+
+    def first(self, solution: Solution) -> Any:
+        return solution.result.hit
+
+    def named(self, solution: Solution) -> dict[str, Noun]:
+        """The shape the sentence names: none for a mirror."""
+        return {}
+
+    def sentence(self, solution: Solution) -> Sentence:
+        r = solution.result
+        if r.status == "miss":
+            return f"{self.words}-miss", self.named(solution)
+        values: dict[str, Any] = {"reflected": r.reflected}
+        if r.hit is not None:
+            values |= {"point": r.hit.point, "t": r.hit.t}
+        values |= self.named(solution)
+        return (f"{self.words}-grazing" if r.grazing else self.words), values
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        r = solution.result
+        if r.status == "miss":
+            return (_status(),)
+        return (Ask("reflected", "reflected", r.reflected, weight="reflected"),)
+
+
+class ReflectOff(MirrorAnswer):
+    """A ray reflected off a shape: where it first hits it (every root on the way), the unit
+    normal there and R. ``words`` is the stem of its ``[practice-answers]`` keys, ``hit`` the
+    ``[moodle]`` key of the hit point."""
+
+    def __init__(self, words: str = "reflect-shape", hit: str = "hit-shape") -> None:
+        self.words = words
+        self.hit = hit
+
+    def named(self, solution: Solution) -> dict[str, Noun]:
+        return {"shape": Noun(_shape_of(solution.problem).kind)}
+
+    def roots(self, solution: Solution) -> tuple[Crossing, ...]:
+        """Solved again: the reflection keeps only the first hit."""
+        p = solution.problem
+        return _shape_of(p).crossings(p["ray"]).items
+
+    def fields(self, solution: Solution) -> tuple[str, ...]:
+        if solution.result.status == "miss":  # the ray never reaches the shape
+            met = bool(self.roots(solution))  # the line meets it behind the ray's start
+            return ("status", "roots", "points", "first") if met else ("status", "first")
+        return ("roots", "points", "first", "normal", "reflected")
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        r = solution.result
+        if r.status == "miss":
+            return (_status(),)
+        hit = Ask("hit", self.hit, r.hit.point, weight="hit")
+        return (hit, Ask("reflected", "reflected", r.reflected, weight="reflected"))
+
+
+class NormalAnswer(AnswerForm):
+    """§1.4: the outward normal P − C at a point of a sphere, and the unit normal."""
+
+    unit_vectors = True
+
+    def fields(self, solution: Solution) -> tuple[str, ...]:
+        return ("normal", "unit_normal")
+
+    def first(self, solution: Solution) -> Any:
+        return None
+
+    def sentence(self, solution: Solution) -> Sentence:
+        r = solution.result
+        return "normal", {"point": r.point, "normal": r.normal, "unit_normal": r.unit_normal}
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        return (Ask("unit_normal", "unit-normal", solution.result.unit_normal),)
+
+
+SHAPE = ShapeAnswer()
+PLANE = PlaneAnswer()
+BOX = BoxAnswer()
+SPHERE = SphereAnswer()
+MIRROR = MirrorAnswer()
+REFLECT_OFF = ReflectOff()
+REFLECT_OFF_SPHERE = ReflectOff("reflect-sphere", "hit")
+NORMAL = NormalAnswer()
