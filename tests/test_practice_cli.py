@@ -153,3 +153,17 @@ def test_a_students_sheet_and_key_say_whose_they_are(run, tmp_path):
     assert "\\section*{Answer key: a ray and a sphere, notes level, seed 42, for Ada Byron}" in key
     res = run("sphere", "-n", "1", "--seed", "42", "--format", "md")
     assert res.output.startswith("# Practice: a ray and a sphere, notes level, seed 42\n")
+
+
+def test_a_format_that_contradicts_the_files_ending_is_refused_before_anything_is_written(
+    run, tmp_path
+):
+    res = run("plane", "--seed", "1", "--format", "md", "-o", "sheet.tex", "--answers", "k.md")
+    assert res.exit_code == 2
+    assert res.stderr == (
+        "raysolve: error: --format md does not match the file sheet.tex, whose ending .tex means "
+        "LaTeX: leave out --format or change the ending\n"
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+    res = run("plane", "--seed", "1", "--format", "tex", "-o", "sheet.tex")
+    assert res.exit_code == 0 and (tmp_path / "sheet.tex").read_text("utf-8").startswith("\\")

@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from .. import catalogue
-from ..errors import RaysolveError
-from ..words import message
 from .common import err_console, fail, friendly
-from .options import DocFormat
+from .options import DocFormat, format_for
 from .working import WorkingOpt, with_working
 
 EXAMPLE = (
@@ -92,36 +89,3 @@ def register(app: typer.Typer) -> None:
             return
         path = write_document(text, output, force)
         err_console().print(f"wrote {path}", markup=False, soft_wrap=True)
-
-
-#: the format each file ending means (as in ``raysolve practice``)
-ENDINGS = {".md": "md", ".markdown": "md", ".tex": "tex", ".html": "html", ".htm": "html"}
-_MEANS = {"md": "Markdown", "tex": "LaTeX", "html": "HTML"}
-
-
-def format_for(asked: DocFormat | None, output: str | None) -> DocFormat:
-    """The document's format: --format if given, else the file's ending, else HTML (stdout).
-
-    A --format that contradicts the file's ending (``--format html -o x.tex``) is refused, and
-    so is a file whose ending means no format when --format does not say which.
-    """
-    ending = Path(output).suffix.lower() if output else ""
-    implied = ENDINGS.get(ending)
-    if asked is not None:
-        if implied is not None and implied != asked.value:
-            raise RaysolveError(
-                message(
-                    "format-contradicts-file",
-                    format=asked.value,
-                    file=output,
-                    ending=ending,
-                    means=_MEANS[implied],
-                )
-            )
-        return asked
-    if output is None:
-        return DocFormat.html
-    if implied is None:
-        endings = ", ".join(ENDINGS)
-        raise RaysolveError(message("format-unknown-ending", file=output, endings=endings))
-    return DocFormat(implied)

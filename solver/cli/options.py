@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import wraps
+from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Protocol, get_type_hints
 
 import typer
@@ -34,6 +35,47 @@ class DocFormat(StrEnum):
     md = "md"
     tex = "tex"
     html = "html"
+
+
+#: the format each file ending means (generate, practice and their -o, --answers)
+ENDINGS = {".md": "md", ".markdown": "md", ".tex": "tex", ".html": "html", ".htm": "html"}
+_MEANS = {"md": "Markdown", "tex": "LaTeX", "html": "HTML"}
+
+
+def format_for(asked: DocFormat | None, output: str | None) -> DocFormat:
+    """The document's format: --format if given, else the file's ending, else HTML (stdout).
+
+    A --format that contradicts the file's ending (``--format html -o x.tex``) is refused, and
+    so is a file whose ending means no format when --format does not say which.
+    """
+    ending = Path(output).suffix.lower() if output else ""
+    implied = ENDINGS.get(ending)
+    if asked is not None:
+        if implied is not None and implied != asked.value:
+            raise RaysolveError(
+                message(
+                    "format-contradicts-file",
+                    format=asked.value,
+                    file=output,
+                    ending=ending,
+                    means=_MEANS[implied],
+                )
+            )
+        return asked
+    if output is None:
+        return DocFormat.html
+    if implied is None:
+        endings = ", ".join(ENDINGS)
+        raise RaysolveError(message("format-unknown-ending", file=output, endings=endings))
+    return DocFormat(implied)
+
+
+def implied_format(output: Path | str | None, asked: DocFormat | None = None) -> str | None:
+    """The document format of a file: ``asked`` (refused when the file's ending means another
+    one, as :func:`format_for` refuses it), else its ending's, else None (plain text)."""
+    if asked is not None:
+        return format_for(asked, str(output) if output is not None else None).value
+    return ENDINGS.get(Path(output).suffix.lower()) if output is not None else None
 
 
 ModeOpt = Annotated[

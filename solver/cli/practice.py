@@ -13,6 +13,7 @@ from ..errors import RaysolveError
 from ..fileout import refuse_existing, write_atomic
 from ..practice import MAX_SEED, practice_set, student_tag
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
+from .options import DocFormat, implied_format
 
 MAX_COUNT = 50
 EPILOG = (
@@ -34,20 +35,6 @@ class Level(StrEnum):
     easy = "easy"
     notes = "notes"
     hard = "hard"
-
-
-class DocFormat(StrEnum):
-    md = "md"
-    tex = "tex"
-    html = "html"
-
-
-_SUFFIXES = {".md": "md", ".markdown": "md", ".tex": "tex", ".html": "html", ".htm": "html"}
-
-
-def _format_of(path: Path) -> str | None:
-    """md, tex or html from a file's extension; None for plain text."""
-    return _SUFFIXES.get(path.suffix.lower())
 
 
 def _refuse_existing(paths: list[Path], force: bool) -> None:
@@ -163,7 +150,7 @@ def register(app: typer.Typer) -> None:
         if answers is not None:
             from ..practice.sheet import cli_words
 
-            fmt = _format_of(answers)
+            fmt = implied_format(answers)
             title = cli_words(f"answers-title{whose}", **names)
             key = _answer_key(problems, fmt, title, diagrams)
             _write(key, answers, fmt, force)
@@ -175,7 +162,7 @@ def _show_problems(problems, fmt, output, plain, force, names, count) -> None:
 
     whose = "-student" if "student" in names else ""
     heading = cli_words(f"heading{whose}", count=count, **names)
-    doc_fmt = fmt.value if fmt is not None else (_format_of(output) if output else None)
+    doc_fmt = implied_format(output, fmt) if output else (fmt.value if fmt else None)
     if doc_fmt is not None:
         text = render_sheet(problems, doc_fmt, cli_words(f"sheet-title{whose}", **names))
     else:
