@@ -58,6 +58,11 @@ class AnswerForm:
     """The answer of one kind of problem. ``unit_vectors``: its answers are unit vectors
     (1/√6 forms even at the easy level of practice)."""
 
+    #: the parts a question of this kind asks for (the checker marks them even when missing)
+    asked: frozenset[str] = frozenset()
+    #: the parts a teacher may weigh (a course file's or an exercise's [check] weights)
+    weighable: tuple[str, ...] = ()
+
     unit_vectors = False
 
     def fields(self, solution: Solution) -> tuple[str, ...]:
@@ -85,6 +90,9 @@ class ShapeAnswer(AnswerForm):
     """Any shape's answer, from its crossings: the status, every point where the line meets
     it and the first the ray reaches; a point for each crossing the ray reaches in Moodle.
     ``points`` are the ``[moodle]`` keys of the first, second and only point."""
+
+    asked = frozenset({"points", "status"})
+    weighable = ("points", "first", "t")
 
     points = ("first-crossing", "second-crossing", "only-crossing")
 
@@ -131,6 +139,9 @@ class ShapeAnswer(AnswerForm):
 class PlaneAnswer(ShapeAnswer):
     """§1.1: t, the point and the side (front or behind); a status when n·v = 0."""
 
+    asked = frozenset({"point", "status"})
+    weighable = ("point", "side", "t")
+
     def fields(self, solution: Solution) -> tuple[str, ...]:
         return ("t", "point", "side") if solution.result.status == "hit" else ("status",)
 
@@ -166,6 +177,9 @@ def _faces(faces) -> tuple[Eq, ...]:
 
 class BoxAnswer(ShapeAnswer):
     """§1.2: the line's status, where it enters and leaves and through which faces."""
+
+    asked = frozenset({"entry", "exit", "point", "status"})
+    weighable = ("entry", "exit", "point", "t")
 
     def fields(self, solution: Solution) -> tuple[str, ...]:
         if solution.result.status == "miss":
@@ -247,6 +261,9 @@ class SphereAnswer(ShapeAnswer):
 class MirrorAnswer(AnswerForm):
     """§1.4: light off a mirror: the unit normal and R."""
 
+    asked = frozenset({"reflected", "status"})
+    weighable = ("reflected", "normal", "light")
+
     unit_vectors = True
     words = "reflect"  # the [practice-answers] keys: reflect, reflect-grazing
 
@@ -282,6 +299,9 @@ class ReflectOff(MirrorAnswer):
     normal there and R. ``words`` is the stem of its ``[practice-answers]`` keys, ``hit`` the
     ``[moodle]`` key of the hit point."""
 
+    asked = frozenset({"hit", "reflected", "status"})
+    weighable = ("hit", "reflected", "normal", "light")
+
     def __init__(self, words: str = "reflect-shape", hit: str = "hit-shape") -> None:
         self.words = words
         self.hit = hit
@@ -310,6 +330,9 @@ class ReflectOff(MirrorAnswer):
 
 class NormalAnswer(AnswerForm):
     """§1.4: the outward normal P − C at a point of a sphere, and the unit normal."""
+
+    asked = frozenset({"normal"})
+    weighable = ("normal", "unit_normal")
 
     unit_vectors = True
 

@@ -170,7 +170,8 @@ def test_every_code_key_and_status_is_documented_for_teachers():
 
     from solver.check import CODES
     from solver.check.rules import KEYS
-    from solver.check.settings import COURSE_KEYS, EXERCISE_KEYS, PARTS
+    from solver import problems
+    from solver.check.settings import COURSE_KEYS, EXERCISE_KEYS
 
     docs = Path(__file__).parent.parent / "docs"
     page = "\n".join(
@@ -181,8 +182,8 @@ def test_every_code_key_and_status_is_documented_for_teachers():
         assert f"| `{code}` |" in page, code
     for key in (*KEYS, *COURSE_KEYS, *EXERCISE_KEYS):
         assert key in page, key
-    for parts in PARTS.values():
-        for part in parts:
+    for kind in problems.KINDS:  # every kind's parts a teacher may weigh
+        for part in problems.of(kind).answer.weighable:
             assert f"`{part}`" in page, part
     for status in ("right", "partly", "wrong", "not read", "over budget", "bad"):
         assert f"`{status}`" in page, status

@@ -38,7 +38,8 @@ def check_solution(
     settings = settings or Settings()
     rules = relative_option(tolerance, settings.rules)
     answer = parse_answer(answer_text, hint(solution.kind))
-    ctx = Context(solution, rules, frozenset(require), settings.weights)
+    asked = problems.of(solution.kind).answer.asked
+    ctx = Context(solution, rules, frozenset(require), settings.weights, asked)
     marked: list[Marked] = problems.of(solution.kind).mark(answer, ctx)  # the kind's marker
     for m in marked:
         finish(m, ctx)

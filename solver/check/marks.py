@@ -19,17 +19,9 @@ from .verdict import Diagnosis, Part, Remark
 
 ONE = sp.Integer(1)
 _ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}
+
+
 #: the parts a question asks for unless its exercise says otherwise, by kind
-ASKED = {
-    "plane": {"point", "status"},
-    "box": {"entry", "exit", "point", "status"},
-    "sphere": {"points", "status"},
-    "reflect": {"reflected", "status"},
-    "reflect-sphere": {"hit", "reflected", "status"},
-    "normal": {"normal"},
-}
-
-
 @dataclass(frozen=True)
 class Context:
     """What a marker needs: the solved problem, the number rule, the parts the question asks
@@ -39,6 +31,7 @@ class Context:
     rules: Rules = DIGITS
     require: frozenset[str] = frozenset()
     weights: Mapping[str, sp.Rational] = field(default_factory=dict)
+    asked: frozenset[str] = frozenset()  # the kind's own parts (its answer form's ``asked``)
 
     @property
     def ray(self):
@@ -53,7 +46,7 @@ class Context:
         key = "points" if name.startswith("point ") else name
         if key in self.weights:
             return self.weights[key] != 0
-        return key in ASKED.get(self.solution.kind, set()) or key in self.require
+        return key in self.asked or key in self.require
 
 
 @dataclass

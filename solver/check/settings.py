@@ -33,6 +33,7 @@ from typing import Any
 
 import sympy as sp
 
+from .. import problems
 from ..errors import RaysolveError
 from ..resources import exercises_dir
 from ..words import wording
@@ -40,14 +41,6 @@ from .codes import CODES
 from .rules import DIGITS, Rules, RulesError, from_table
 
 #: the parts whose weights an exercise may set, by kind
-PARTS = {
-    "plane": ("point", "side", "t"),
-    "box": ("entry", "exit", "point", "t"),
-    "sphere": ("points", "first", "t"),
-    "reflect": ("reflected", "normal", "light"),
-    "reflect-sphere": ("hit", "reflected", "normal", "light"),
-    "normal": ("normal", "unit_normal"),
-}
 STATUSES = ("right", "partly", "wrong")
 EXERCISE_KEYS = ("numbers", "weights", "feedback")
 COURSE_KEYS = ("numbers", "feedback", "exercises")
@@ -150,7 +143,7 @@ def _exercise_table(table: Any, kind: str, where: str) -> dict[str, Any]:
 def _weights(table: Any, kind: str, where: str) -> dict[str, sp.Rational]:
     if not isinstance(table, dict):
         raise CourseError(f"{where} must be a table such as {{ point = 2, side = 1 }}")
-    allowed = PARTS[kind]
+    allowed = problems.of(kind).answer.weighable
     out: dict[str, sp.Rational] = {}
     for name, value in table.items():
         if name not in allowed:
