@@ -14,7 +14,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from .core.crossings import Crossing, Crossings
+import sympy as sp
+
+from .core.crossings import Crossing, Crossings, Line
 from .core.exact import sign
 from .core.results import Solution
 from .core.vector import Vec3
@@ -116,6 +118,11 @@ class ShapeAnswer(AnswerForm):
             return "shape-behind", shape
         if fate == "starts-on":
             values = shape | {"start": solution.problem["ray"].origin}
+            if found.line is Line.ALONG and found.along[1] == sp.oo:
+                return "shape-starts-on-along-ever", values
+            if found.line is Line.ALONG and sign(found.along[1]) > 0:
+                end = next(c for c in found.items if c.t == found.along[1])
+                return "shape-starts-on-along", values | {"point": end.point, "t": end.t}
             if found.next is None:
                 return "shape-starts-on-only", values
             return "shape-starts-on", values | {"point": found.next.point, "t": found.next.t}
@@ -208,6 +215,8 @@ class BoxAnswer(ShapeAnswer):
             return "box-behind", values
         if sign(exit_.t) == 0:
             return "box-leaves-at-start", values
+        if r.crossings.line is Line.ALONG and not entry.ahead:  # along a face from its start
+            return "box-starts-on-along", values
         if not entry.ahead:
             return "box-starts-inside", values
         return ("box-starts-on" if sign(entry.t) == 0 else "box-hit"), values

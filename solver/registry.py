@@ -82,13 +82,13 @@ def _readers() -> dict[str, Any]:
 
 
 def _modules() -> dict[str, Any]:
-    from .core.shapes import box_working, cylinder, plane, sphere_working, triangle
+    from .core.shapes import box_working, cylinder_working, plane, sphere_working, triangle
 
     return {
         "plane": plane,
         "box": box_working,
         "sphere": sphere_working,
-        "cylinder": cylinder,
+        "cylinder": cylinder_working,
         "triangle": triangle,
     }
 

@@ -168,9 +168,9 @@ def test_check_and_batch_read_the_course(course_file, tmp_path):
 def test_every_code_key_and_status_is_documented_for_teachers():
     from pathlib import Path
 
+    from solver import problems
     from solver.check import CODES
     from solver.check.rules import KEYS
-    from solver import problems
     from solver.check.settings import COURSE_KEYS, EXERCISE_KEYS
 
     docs = Path(__file__).parent.parent / "docs"

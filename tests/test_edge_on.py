@@ -108,3 +108,62 @@ def test_a_ray_on_an_infinite_tube_runs_along_it_for_ever():
     inside = solve_text("cylinder", ray="(0, 0, 1) + t(0, 1, 0)", cylinder="x^2 + z^2 = 4")
     assert inside.result.status == "parallel"
     assert "cylinder-parallel-inside" in [st.key for st in inside.derivation.steps]
+
+
+def test_a_ray_in_a_caps_plane_runs_across_the_disc_from_rim_to_rim():
+    s = solve_text("cylinder", ray="(0, 0, 0) + t(1, 0, 0)", cylinder=CAPPED)
+    found = s.result.crossings
+    assert (found.line, found.along, found.start) == (Line.ALONG, (-1, 1), Start.ON)
+    assert [(c.point, c.part) for c in found.items] == [
+        (Vec3(-1, 0, 0), ("side", "base")),
+        (Vec3(1, 0, 0), ("side", "base")),
+    ]
+    assert "cylinder-in-cap" in [st.key for st in s.derivation.steps]
+    assert found.fate() == "starts-on"
+    ad = solve_text("cylinder", mode="adaptive", ray="(0, 0, 0) + t(1, 0, 0)", cylinder=CAPPED)
+    assert mode_info(ad)["fell_back"] is True and ad.result.crossings.along == (-1, 1)
+    mid = solve_text("cylinder", mode="adaptive", ray="(0, 1, 0) + t(1, 0, 0)", cylinder=CAPPED)
+    assert mode_info(mid)["fell_back"] is False  # off the caps' planes: certain as before
+
+
+def test_a_stretch_that_ends_where_the_ray_starts_leaves_nothing_ahead():
+    for kind, ray, shape in [
+        ("triangle", "(1, 0, 0) + t(1, 0, 0)", TRI),
+        ("cylinder", "(1, 2, 0) + t(0, 1, 0)", CAPPED),
+    ]:
+        s = solve_text(kind, ray=ray, **{kind: shape})
+        start = ray.split(" + ")[0]
+        assert last(s) == (
+            f"The ray starts on its surface, at {start} (t = 0), and meets it nowhere else ahead."
+        )
+    box = solve_text("box", ray="(2, 0, 0) + t(1, 0, 0)", box="(0,0,0) to (2,2,2)")
+    assert [st.key for st in box.derivation.steps][-1] == "box-starts-on-leaving"
+
+
+def test_the_json_and_the_practice_answer_read_a_stretch_as_the_working_does():
+    from solver.practice.summary import answer_text
+
+    s = solve_text("triangle", ray="(1/4, 1/4, 0) + t(1, 0, 0)", triangle=TRI)
+    assert s.result.crossings.fate() == "starts-on"
+    assert answer_text(s) == (
+        "Answer: the ray starts on the triangle, at (1/4, 1/4, 0), and runs along its surface "
+        "until it leaves it at (3/4, 1/4, 0) (t = 1/2)."
+    )
+    tube = solve_text("cylinder", ray="(0, 0, 2) + t(0, 1, 0)", cylinder="x^2 + z^2 = 4")
+    assert answer_text(tube) == (
+        "Answer: the ray starts on the cylinder, at (0, 0, 2), and runs along its surface for "
+        "every t ≥ 0."
+    )
+    edge = solve_text("box", ray="(1, 0, 0) + t(1, 0, 0)", box="(0,0,0) to (2,2,2)")
+    assert answer_text(edge) == (
+        "Answer: the ray starts on the surface of the box and runs along it, leaving it through "
+        "x = 2 at (2, 0, 0) (t = 1)."
+    )
+
+
+def test_adaptive_leaves_a_ray_along_an_infinite_tubes_axis_to_the_exact_engine():
+    for ray in ("(0, 0, 0) + t(0, 1, 0)", "(1, 0, 0) + t(0, 1, 0)"):
+        ad = solve_text("cylinder", mode="adaptive", ray=ray, cylinder="x^2 + z^2 = 1")
+        ex = solve_text("cylinder", ray=ray, cylinder="x^2 + z^2 = 1")
+        assert mode_info(ad)["fell_back"] is True
+        assert ad.result.crossings.start == ex.result.crossings.start

@@ -222,6 +222,24 @@ CASES = [
         {"ray": "(1/4, 1/4, 5) + t(1, 0, 0)", "triangle": TRI},
         "Answer: the ray never meets the triangle.",
     ),
+    (  # a ray lying in a surface: its stretch, from its start
+        "triangle",
+        {"ray": "(1/4, 1/4, 0) + t(1, 0, 0)", "triangle": TRI},
+        "Answer: the ray starts on the triangle, at (1/4, 1/4, 0), and runs along its surface "
+        "until it leaves it at (3/4, 1/4, 0) (t = 1/2).",
+    ),
+    (
+        "cylinder",
+        {"ray": "(0, 0, 2) + t(0, 1, 0)", "cylinder": "x^2 + z^2 = 4"},
+        "Answer: the ray starts on the cylinder, at (0, 0, 2), and runs along its surface for "
+        "every t ≥ 0.",
+    ),
+    (
+        "box",
+        {"ray": "(1, 0, 0) + t(1, 0, 0)", "box": "(0,0,0) to (2,2,2)"},
+        "Answer: the ray starts on the surface of the box and runs along it, leaving it through "
+        "x = 2 at (2, 0, 0) (t = 1).",
+    ),
     (
         "reflect-triangle",
         {"ray": "(1/4, 1/4, 5) + t(0, 0, -1)", "triangle": TRI},

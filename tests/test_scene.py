@@ -5,7 +5,8 @@ import sympy as sp
 
 from solver.core import Ray, Vec3
 from solver.core.refract import fresnel_split, refract
-from solver.core.shapes.cylinder import Cylinder, solve_cylinder
+from solver.core.shapes.cylinder import Cylinder
+from solver.core.shapes.cylinder_working import solve_cylinder
 from solver.core.shapes.triangle import Triangle, solve_triangle
 from solver.resources import exercises_dir
 from solver.scene import SceneError, effects_for, load_scene, parse_scene, trace_ray, trace_scene

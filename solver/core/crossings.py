@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import Any
 
+import sympy as sp
+
 from .scalar import sign
 from .vector import Vec3
 
@@ -135,8 +137,18 @@ class Crossings:
         """
         if self.line in (Line.MISSES, Line.PARALLEL, Line.LIES_IN):
             return self.line.value
+        if self.line is Line.ALONG and self.along is not None:  # on the surface from lo to hi
+            lo, hi = (_sign(x) for x in self.along)
+            return "behind" if hi < 0 else "starts-on" if lo <= 0 else "hits"
         if self.start is Start.INSIDE:
             return "starts-inside"
         if self.at_start is not None or self.start is Start.ON:
             return "starts-on"
         return "hits" if self.first_hit is not None else "behind"
+
+
+def _sign(x: Any) -> int:
+    """The sign of an end of a stretch: ±oo as ±1, a number by its exact sign."""
+    if x in (sp.oo, -sp.oo):
+        return 1 if x == sp.oo else -1
+    return sign(x)

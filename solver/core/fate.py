@@ -42,6 +42,8 @@ def _along(w: Working, ray: Ray, found: Crossings) -> None:
     elif lo == -sp.oo or sign(lo) <= 0:
         if hi == sp.oo:
             w.step("ray-along-from-start", start=ray.origin)
+        elif sign(hi) == 0:  # the stretch ends where the ray starts: nothing of it ahead
+            w.step("ray-starts-on", start=ray.origin)
         else:
             end = ends[hi]
             w.step("ray-along-from-start-until", start=ray.origin, point=end.point, t=end.t)

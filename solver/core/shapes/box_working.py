@@ -150,7 +150,7 @@ def ray_step(w: Working, found, result: BoxResult) -> None:
         here = found.at_start or found.items[0]
         if nxt is not None and found.line is not Line.ALONG:
             w.step("box-starts-on-going-in", part=part(here), point=nxt.point, t=nxt.t)
-        elif found.line is Line.ALONG:
+        elif found.line is Line.ALONG and sign(result.exit.t) > 0:
             w.step("box-starts-on-along", point=result.exit.point, t=result.exit.t)
         else:
             w.step("box-starts-on-leaving", part=part(here), t=result.entry.t)

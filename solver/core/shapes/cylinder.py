@@ -18,15 +18,12 @@ import sympy as sp
 
 from ...errors import GeometryError
 from ..crossings import Crossing, Crossings, Event, Line, Start, crossing
-from ..derivation import Working
 from ..entities import Ray
-from ..exact import T, compare, sign, simplest, simplest_vec, unit_vec
-from ..fate import fate_step
+from ..exact import compare, sign, simplest, simplest_vec, unit_vec
 from ..labels import Label
-from ..raylines import P, point_at
-from ..results import Solution
+from ..raylines import point_at
 from ..vector import Vec3, exact
-from ..working import Applied, Dot, Listing, Norm, Over, PlusMinus, Relation, Scaled, Sym, Terms, eq
+from ..working import Listing, Sym, eq
 
 A, U, V, W = (Sym(s, vector=True) for s in ("A", "u", "v", "w"))
 V_PERP = Label("v_perp", "v⊥", r"\vec{v}_\perp")
@@ -235,6 +232,9 @@ class Analysis:
             start = Start.OUTSIDE if outside else Start.ON if edge else start
         if self.disc is None and sign(self.c) == 0:  # parallel to the axis, on the side
             return self._on_side(ts, found)
+        cap = self.in_cap_plane(cyl)
+        if cap is not None:  # the line lies in a cap's plane: across the disc, rim to rim
+            return self._across_cap(ts, found, cap)
         if not ts:
             return Crossings("cylinder", Line.MISSES, start=start)
         events = [Event.TOUCH] if len(ts) == 1 else [Event.ENTER, Event.LEAVE]
@@ -242,6 +242,27 @@ class Analysis:
             crossing(t, found[t][0], e, tuple(found[t][1])) for t, e in zip(ts, events, strict=True)
         )
         return Crossings("cylinder", Line.MEETS, items, start)
+
+    def in_cap_plane(self, cyl: Cylinder) -> str | None:
+        """'base' or 'top' when the line lies in that cap's plane (v·u = 0, P0 in the plane)."""
+        if not cyl.capped or self.nv is None or sign(self.nv) != 0:
+            return None
+        s = cyl.along(cyl.point + self.f)
+        return "base" if sign(s) == 0 else "top" if compare(s, cyl.axis.norm2()) == 0 else None
+
+    def _across_cap(self, ts: list, found: dict, cap: str) -> Crossings:
+        """A line in a cap's plane meets the cylinder where it is on the disc: from the rim
+        where the side's first root is to the rim where its second is (one point if it only
+        touches the rim), running across the cap between them."""
+        if not ts:
+            return Crossings("cylinder", Line.MISSES, start=Start.OUTSIDE)
+        lo, hi = ts[0], ts[-1]
+        ends = (lo,) if lo == hi else (lo, hi)
+        items = tuple(crossing(t, found[t][0], Event.TOUCH, ("side", cap)) for t in ends)
+        start = Start.ON if sign(lo) <= 0 <= sign(hi) else Start.OUTSIDE
+        if lo == hi:
+            return Crossings("cylinder", Line.MEETS, items, start)
+        return Crossings("cylinder", Line.ALONG, items, start, (lo, hi))
 
     def _on_side(self, ts: list, found: dict) -> Crossings:
         """A line parallel to the axis at distance r lies in the side: along all of it (an
@@ -283,98 +304,3 @@ class CylinderResult:
 def _perp(vec: Vec3, axis: Vec3) -> Vec3:
     k = vec.dot(axis) / axis.norm2()
     return simplest_vec(vec - axis * k)
-
-
-def solve_cylinder(ray: Ray, cyl: Cylinder) -> Solution:
-    """Every point where the line meets the cylinder (side and caps), sorted by t."""
-    an = cyl.analyse(ray)
-    found = an.crossings(cyl)
-    w = Working("cylinder", ray=ray, cylinder=cyl)
-    u = cyl.axis
-    w.step(
-        "cylinder-axis",
-        eq(A, cyl.point),
-        eq(U, u),
-        eq(W, Terms((Sym("P0", True), Scaled(-1, A))), an.f),
-    )
-    w.step(
-        "cylinder-perp",
-        eq(V_PERP, Terms((V, Scaled(-1, Scaled(Over(Dot(V, U), Dot(U, U)), U)))), an.vp),
-        eq(W_PERP, Terms((W, Scaled(-1, Scaled(Over(Dot(W, U), Dot(U, U)), U)))), an.fp),
-    )
-    a, b, c = an.a, an.b, an.c
-    w.step(
-        "cylinder-quadratic",
-        eq(
-            Terms(
-                (
-                    Scaled(Norm(V_PERP, True), T**2),
-                    Scaled(Scaled(2, Dot(W_PERP, V_PERP)), T),
-                    Norm(W_PERP, True),
-                    -(sp.Symbol("r") ** 2),
-                )
-            ),
-            0,
-        ),
-        eq(a * T**2 + b * T + c, 0),
-        w_perp=W_PERP,
-        v_perp=V_PERP,
-    )
-    if an.disc is None:
-        where = {-1: "inside", 0: "on", 1: "outside"}[sign(c)]
-        w.step(
-            f"cylinder-parallel-{where}", eq(Norm(V_PERP, True), 0), v_perp=V_PERP, w_perp=W_PERP
-        )
-    else:
-        where = sign(an.disc)
-        w.step(
-            {1: "cylinder-disc-two", 0: "cylinder-disc-tangent", -1: "cylinder-disc-miss"}[where],
-            eq(Terms((sp.Symbol("b") ** 2, -4 * sp.Symbol("a") * sp.Symbol("c"))), an.disc),
-        )
-        if an.side:
-            root = sp.sqrt(an.disc)
-            w.step(
-                "cylinder-roots",
-                eq(T, Over(PlusMinus(-b, root), 2 * a)),
-                *(eq(T, t) for t, *_ in an.side),
-            )
-    if cyl.capped:
-        _caps_steps(w, cyl, an)
-    if found.line is Line.ALONG:
-        ends = [eq(Applied(P, h.t), h.point) for h in found.items]
-        w.step("cylinder-along-caps" if ends else "cylinder-along", *ends)
-    elif not found.items:
-        w.step("cylinder-miss")
-    else:
-        w.step("cylinder-hits", *(eq(Applied(P, h.t), h.point) for h in found.items))
-    result = CylinderResult(found, parallel=an.disc is None)
-    conclude(w, ray, cyl, result)
-    return Solution("cylinder", {"ray": ray, "cylinder": cyl}, result, w.done())
-
-
-def _caps_steps(w: Working, cyl: Cylinder, an: Analysis) -> None:
-    """Which side roots are between the caps, then each disc: its plane, then the distance."""
-    top = simplest(cyl.axis.norm2())
-    for t, _, s, inside in an.side:
-        w.step(
-            "cylinder-side-between" if inside else "cylinder-side-beyond",
-            eq(Dot(Terms((Sym("P", True), Scaled(-1, A))), U), s),
-            *([Relation(0, "≤", Relation(s, "≤", top))] if inside else []),
-            t=t,
-            top=top,
-        )
-    if an.nv is not None and sign(an.nv) == 0:
-        w.step("cylinder-caps-parallel")
-    for name, t, point, dist2, on in an.caps:
-        w.step(
-            "cylinder-cap-on" if on else "cylinder-cap-off",
-            eq(T, t),
-            eq(Applied(P, t), point),
-            Relation(dist2, "≤" if on else ">", cyl.r2),
-            part=Sym(name),
-        )
-
-
-def conclude(w: Working, ray: Ray, shape: Cylinder, result: CylinderResult) -> None:
-    """What the ray itself does (the end of the working, and all a float mode says)."""
-    fate_step(w, ray, result.crossings)

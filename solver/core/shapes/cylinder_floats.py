@@ -118,6 +118,8 @@ class CylinderBounded:
         on_side = (left & SIDE) != 0
         sb = sign3(b)
         unsure = (sa == 2) | (~on_side & (sa == 1) & (sd == 2)) | (on_side & (sb == 2))
+        if not self.capped:  # along the axis the tube is never crossed: where the ray is
+            unsure |= (sa == 0) & (sign3(c) != 1)  # (inside, on the side) is the exact's
         q = (b + disc.sqrt() * Bounded(np.where(b.v >= 0, 1.0, -1.0))) * -0.5
         r0, r1 = q / a, c / q
         half = -b / (a * 2.0)
@@ -139,6 +141,10 @@ class CylinderBounded:
                 keeps[i] = keeps[i] & (lo >= 0) & (hi >= 0)
             sdu = sign3(du)
             unsure |= sdu == 2
+            # v·u = 0 with the start in (or not surely off) a cap's plane: the line may lie in
+            # the cap, which the exact engine decides (it runs across the disc, rim to rim)
+            in_base, in_top = np.abs(sign3(fu)) != 1, np.abs(sign3(uu - fu)) != 1
+            unsure |= (sdu == 0) & (in_base | in_top)
             for bit, level in ((BASE, Bounded(0.0)), (TOP, uu)):
                 t = (level - fu) / _where(sdu == 0, Bounded(np.ones(n)), du)
                 P = f + D.scale(t)
