@@ -123,11 +123,6 @@ class Crossings:
         """The first crossing strictly ahead of the start (t > 0), or None."""
         return next((c for c in self.items if c.where is Where.AHEAD), None)
 
-    @property
-    def reached(self) -> bool:
-        """True when the ray itself (not only the line) meets the shape."""
-        return self.first_hit is not None or self.start in (Start.INSIDE, Start.ON)
-
     def fate(self) -> str:
         """What the ray does, in one word, for the sentences and the JSON:
 

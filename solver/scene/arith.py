@@ -73,9 +73,6 @@ class Exact:
     def no_part(self, n: int):
         return obj([()] * n)
 
-    def exists(self, t) -> np.ndarray:
-        return np.array([x is not None for x in t], bool)
-
     def where(self, mask, a, b):
         return obj(x if m else y for m, x, y in zip(mask, a, b, strict=True))
 
@@ -175,9 +172,6 @@ class Float:
 
     def no_part(self, n: int):
         return np.zeros(n, np.int64)
-
-    def exists(self, t) -> np.ndarray:
-        return ~np.isnan(t)
 
     def where(self, mask, a, b):
         return np.where(mask, a, b)
@@ -280,9 +274,6 @@ class Adaptive:
 
     def no_part(self, n: int):
         return np.zeros(n, np.int64)
-
-    def exists(self, t: Bounded) -> np.ndarray:
-        return ~np.isnan(t.v)
 
     def where(self, mask, a: Bounded, b: Bounded):
         return Bounded(np.where(mask, a.v, b.v), np.where(mask, a.e, b.e))
