@@ -121,7 +121,11 @@ def found_in(shape, ray: Ray, mode: str) -> tuple[Crossings | None, str, float]:
         event = EVENTS[h.event[0, j]]
         items.append(Crossing(F(t[0, j]), fvec(point), event, part, where(F(t[0, j]))))
     line = LINES[h.line[0]]
-    return Crossings(shape.kind, line, tuple(items), start_of(shape, line, items)), "", worst
+    along = None
+    if line is Line.ALONG:  # the stretch in the surface: between its ends, or all of the line
+        along = (items[0].t, items[-1].t) if items else (-sp.oo, sp.oo)
+    start = start_of(shape, line, items)
+    return Crossings(shape.kind, line, tuple(items), start, along), "", worst
 
 
 def shape_part(shape, code: int) -> tuple:
@@ -135,7 +139,7 @@ def start_of(shape, line: Line, items: list[Crossing]) -> Start | None:
     if not getattr(shape, "solid", False):
         return None
     signs = [int(np.sign(float(c.t))) for c in items]
-    if 0 in signs:
+    if 0 in signs or (line is Line.ALONG and not items):  # on the surface (a tube: all of it)
         return Start.ON
     if line is Line.ALONG and len(signs) == 2 and signs[0] < 0 < signs[1]:
         return Start.ON

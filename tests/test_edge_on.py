@@ -167,3 +167,17 @@ def test_adaptive_leaves_a_ray_along_an_infinite_tubes_axis_to_the_exact_engine(
         ex = solve_text("cylinder", ray=ray, cylinder="x^2 + z^2 = 1")
         assert mode_info(ad)["fell_back"] is True
         assert ad.result.crossings.start == ex.result.crossings.start
+
+
+def test_float_mode_sees_a_line_lying_in_a_cylinders_side():
+    tube = solve_text(
+        "cylinder", mode="float", ray="(1, 0, -5) + t(0, 0, 1)", cylinder="x^2 + y^2 = 1"
+    )
+    found = tube.result.crossings
+    assert (found.line, found.along, found.start) == (Line.ALONG, (-sp.oo, sp.oo), Start.ON)
+    assert found.fate() == "starts-on"
+    capped = solve_text("cylinder", mode="float", ray="(1, -1, 0) + t(0, 1, 0)", cylinder=CAPPED)
+    found = capped.result.crossings
+    assert (found.line, found.start) == (Line.ALONG, Start.OUTSIDE)
+    assert tuple(float(t) for t in found.along) == (1.0, 3.0)
+    assert found.fate() == "hits"

@@ -17,7 +17,7 @@ from ..floats import EVENTS, LINES, FloatHits, dot, hits, rows, vec
 
 SIDE, BASE, TOP = 1, 2, 4
 ENTER, LEAVE, TOUCH = (EVENTS.index(e) for e in (Event.ENTER, Event.LEAVE, Event.TOUCH))
-MEETS, MISSES = LINES.index(Line.MEETS), LINES.index(Line.MISSES)
+MEETS, MISSES, ALONG = (LINES.index(x) for x in (Line.MEETS, Line.MISSES, Line.ALONG))
 
 
 def _order(cols: list[np.ndarray], parts: list[int], out):
@@ -79,6 +79,8 @@ class CylinderFloats:
                 parts += [BASE, TOP]
         out = hits(n, 4)
         out.t, out.event, out.part, out.line = _order(cols, parts, out)
+        # along the axis at distance r (a = 0, c = 0 as computed): the line lies in the side
+        out.line[:] = np.where((a == 0) & (c == 0) & ~on_side, ALONG, out.line)
         return out
 
     def normals(self, P, part) -> np.ndarray:
