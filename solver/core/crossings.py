@@ -142,6 +142,17 @@ class Crossings:
         return "hits" if self.first_hit is not None else "behind"
 
 
+def lying(shape: str, ends: tuple[tuple[Any, Vec3, tuple], ...], solid: bool = True) -> Crossings:
+    """A line that lies in the surface from the first of ``ends`` to the last (each a
+    (t, point, part)): touches at its ends, the stretch of t between them, and (for a solid)
+    the ray starting on the surface when the stretch holds t = 0. One end: the stretch is that
+    point (a line that runs in a face plane and only reaches the shape there)."""
+    items = tuple(crossing(t, point, Event.TOUCH, part) for t, point, part in ends)
+    lo, hi = ends[0][0], ends[-1][0]
+    start = (Start.ON if sign(lo) <= 0 <= sign(hi) else Start.OUTSIDE) if solid else None
+    return Crossings(shape, Line.ALONG, items, start, (lo, hi))
+
+
 def _sign(x: Any) -> int:
     """The sign of an end of a stretch: ±oo as ±1, a number by its exact sign."""
     if x in (sp.oo, -sp.oo):

@@ -14,13 +14,13 @@ made unit (an edge is taken as rounded), in every arithmetic.
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ...errors import GeometryError
-from ..crossings import Crossings, Event, Line, Start, crossing
+from ..crossings import Crossings, Event, Line, Start, crossing, lying
 from ..entities import Ray, vector
 from ..exact import compare, sign, simplest, unit_vec
 from ..raylines import point_at
@@ -107,16 +107,15 @@ class Box:
         entry = BoxEvent(t_in, point_at(ray, t_in), _at(moving, t_in, near=True))
         exit_ = BoxEvent(t_out, point_at(ray, t_out), _at(moving, t_out, near=False))
         # a zero component with the start in a face plane: the line runs in that face
-        lying = tuple(
+        faces_in = tuple(
             Face(s.axis, self.lo[s.axis] if s.below == 0 else self.hi[s.axis])
             for s in flat
             if s.below == 0 or s.above == 0
         )
-        if lying:
+        if faces_in:
             ends = (entry, exit_) if compare(t_in, t_out) < 0 else (entry,)
-            items = tuple(crossing(e.t, e.point, Event.TOUCH, lying + e.faces) for e in ends)
-            start = Start.ON if sign(t_in) <= 0 <= sign(t_out) else Start.OUTSIDE
-            return Crossings("box", Line.ALONG, items, start, (t_in, t_out)), entry, exit_
+            found = lying("box", tuple((e.t, e.point, faces_in + e.faces) for e in ends))
+            return replace(found, along=(t_in, t_out)), entry, exit_
         if compare(t_in, t_out) == 0:
             faces = tuple(dict.fromkeys(entry.faces + exit_.faces))
             items = (crossing(t_in, entry.point, Event.TOUCH, faces),)

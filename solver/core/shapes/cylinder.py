@@ -11,13 +11,13 @@ axis). A capped cylinder runs from A to A + u, closed by two discs. Parts: 'side
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ...errors import GeometryError
-from ..crossings import Crossing, Crossings, Event, Line, Start, crossing
+from ..crossings import Crossing, Crossings, Event, Line, Start, crossing, lying
 from ..entities import Ray
 from ..exact import compare, sign, simplest, simplest_vec, unit_vec
 from ..labels import Label
@@ -256,25 +256,19 @@ class Analysis:
         touches the rim), running across the cap between them."""
         if not ts:
             return Crossings("cylinder", Line.MISSES, start=Start.OUTSIDE)
-        lo, hi = ts[0], ts[-1]
-        ends = (lo,) if lo == hi else (lo, hi)
-        items = tuple(crossing(t, found[t][0], Event.TOUCH, ("side", cap)) for t in ends)
-        start = Start.ON if sign(lo) <= 0 <= sign(hi) else Start.OUTSIDE
-        if lo == hi:
-            return Crossings("cylinder", Line.MEETS, items, start)
-        return Crossings("cylinder", Line.ALONG, items, start, (lo, hi))
+        stretch = lying("cylinder", tuple((t, found[t][0], ("side", cap)) for t in (ts[0], ts[-1])))
+        if ts[0] == ts[-1]:  # it only touches the rim: one point, met as a touch
+            return replace(stretch, line=Line.MEETS, items=stretch.items[:1], along=None)
+        return stretch
 
     def _on_side(self, ts: list, found: dict) -> Crossings:
         """A line parallel to the axis at distance r lies in the side: along all of it (an
         infinite tube), or from one cap's rim to the other's (a capped one)."""
         if not ts:  # infinite: every t
             return Crossings("cylinder", Line.ALONG, (), Start.ON, (-sp.oo, sp.oo))
-        lo, hi = ts[0], ts[-1]
-        items = tuple(
-            crossing(t, found[t][0], Event.TOUCH, ("side", *found[t][1])) for t in (lo, hi)
+        return lying(
+            "cylinder", tuple((t, found[t][0], ("side", *found[t][1])) for t in (ts[0], ts[-1]))
         )
-        start = Start.ON if sign(lo) <= 0 <= sign(hi) else Start.OUTSIDE
-        return Crossings("cylinder", Line.ALONG, items, start, (lo, hi))
 
 
 @dataclass(frozen=True)

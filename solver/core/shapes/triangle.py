@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from ...errors import GeometryError
-from ..crossings import Crossing, Crossings, Event, Line, crossing
+from ..crossings import Crossing, Crossings, Event, Line, crossing, lying
 from ..derivation import Working
 from ..entities import Ray
 from ..exact import T, compare, sign, simplest, simplest_vec, unit_vec
@@ -123,8 +123,7 @@ class Triangle:
             return Crossings("triangle", Line.MISSES)
         lo, hi = found
         ends = (lo,) if compare(lo, hi) == 0 else (lo, hi)
-        items = tuple(crossing(t, point_at(ray, t), Event.TOUCH) for t in ends)
-        return Crossings("triangle", Line.ALONG, items, along=(lo, hi))
+        return lying("triangle", tuple((t, point_at(ray, t), ()) for t in ends), solid=False)
 
     def normal_at(self, point: Vec3 = None, part: tuple = ()) -> Vec3:
         """The unit normal (the same everywhere on the triangle)."""
