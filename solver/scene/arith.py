@@ -150,8 +150,8 @@ class Float:
     name = "float"
 
     def rays(self, rays: list[Ray]):
-        O = np.array([[float(c) for c in r.origin] for r in rays]).reshape(-1, 3)
-        D = np.array([[float(c) for c in r.direction] for r in rays]).reshape(-1, 3)
+        O = np.array([cf.vec(r.origin) for r in rays]).reshape(-1, 3)
+        D = np.array([cf.vec(r.direction) for r in rays]).reshape(-1, 3)
         return O, cf.unit(D)
 
     def form(self, shape):
