@@ -32,7 +32,7 @@ def _without_matplotlib(monkeypatch):
     "args",
     [
         [*SPHERE, "--plot", "p.png"],
-        [*SPHERE, "--plot", "p.svg", "--json"],
+        [*SPHERE, "--plot", "p.png", "--json"],
         ["plane", "--ray", "(1, 0, 0) + t(1, 0, -2)", "--plane", "z = 0", "--plot", "p.png"],
         ["normal", "--sphere", "x^2 + y^2 + z^2 = 25", "--point", "(0, 3, 4)", "--plot", "n.png"],
     ],
@@ -48,6 +48,17 @@ def test_plot_without_matplotlib_says_how_to_install_it(args, monkeypatch, tmp_p
         message = NO_MATPLOTLIB.removeprefix("raysolve: error: ").rstrip("\n")
         assert json.loads(result.stdout) == {"error": {"message": message, "where": None}}
     assert list(tmp_path.iterdir()) == []  # nothing written
+
+
+def test_an_svg_plot_needs_no_matplotlib(monkeypatch, tmp_path):
+    _without_matplotlib(monkeypatch)
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, [*SPHERE, "--plot", "p.svg"])
+    assert result.exit_code == 0, result.output
+    svg = (tmp_path / "p.svg").read_text(encoding="utf-8")
+    assert svg.startswith('<?xml version="1.0" encoding="utf-8"?>\n<svg ')
+    assert "<text" in svg and "t = 1: (−2, 1, 0)" in svg
+    assert all(m is None for n, m in sys.modules.items() if n.partition(".")[0] == "matplotlib")
 
 
 def test_an_import_hook_that_refuses_matplotlib_gives_the_same_line(monkeypatch, tmp_path):

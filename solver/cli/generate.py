@@ -72,7 +72,7 @@ def register(app: typer.Typer) -> None:
             list(catalogue.catalogue().values()) if all_ else [catalogue.get(i) for i in ids]
         )
         diagrams = not no_diagrams and format is not DocFormat.tex
-        if diagrams and not diagrams_available():
+        if diagrams and not diagrams_available(format.value):
             err_console().print(
                 "raysolve: note: matplotlib is not installed, so the document has no diagrams "
                 "(pip install 'raysolve[plot]')",

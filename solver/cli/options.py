@@ -1,7 +1,7 @@
 """The options every solving command shares, and what to do with a solution once it is solved.
 
 Heavy parts load only when their option is used: numpy for --mode float|adaptive, jinja2 for
---format, matplotlib for --plot, the checker for --check. A plain solve imports none of them.
+--format, matplotlib for --plot FILE.png, the checker for --check. A plain solve imports none of them.
 """
 
 from __future__ import annotations
@@ -217,8 +217,8 @@ def _refuse(out: Output) -> None:
         raise RaysolveError("--check prints a verdict; leave out --format (or check separately)")
     if out.json and out.format is not None:
         raise RaysolveError("--json prints the solution as JSON; leave out --format (or --json)")
-    if out.plot is not None:
-        need_matplotlib("--plot")
+    if out.plot is not None and not str(out.plot).lower().endswith(".svg"):
+        need_matplotlib("--plot")  # a PNG is drawn with matplotlib; an SVG needs nothing
     refuse_existing(out.plot, out.output, force=out.force)
 
 

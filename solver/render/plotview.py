@@ -1,19 +1,17 @@
 """The view of a problem's picture (see :mod:`.plot`): the eye that shows the scene best, equal
-scales around it, and the labels placed beside their points, clear of each other and inside
-the picture.
+scales around it (the cube :class:`View` frames), and the labels placed beside their points,
+clear of each other (:mod:`.svgview` keeps them inside the picture).
 """
 
 from __future__ import annotations
 
 import itertools
 import math
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
-from matplotlib.layout_engine import TightLayoutEngine
-from mpl_toolkits.mplot3d import proj3d
 
-from .plotparts import _Scene, _unit
+from .plotparts import Drawing, _Scene, _unit
 
 
 def _eye(elev: float, azim: float) -> np.ndarray:
@@ -106,17 +104,14 @@ def _scores(scene: _Scene, size: float) -> np.ndarray:
     return s - np.abs(np.degrees(elev) - 25) / 45
 
 
-def _place_labels(
-    ax, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarray
-) -> list[tuple[Any, np.ndarray]]:
+def _place_labels(d: Drawing, scene: _Scene, eye: np.ndarray, half: float, mid: np.ndarray):
     """Each label beside its point (past an arrow's tip, else on the side away from the edge
-    of the picture), moved up or down the screen until it clears the others. Returns each
-    text with its point, for :func:`_fit_labels`."""
+    of the picture), moved up or down the screen until it clears the others; a label moved
+    gets a thin line back to its point."""
     right, up = _screen(eye)
     h, per_char = 0.11 * half, 0.05 * half
     centre = float(np.dot(mid, right))
     placed: list[tuple[float, float, float, float]] = []
-    texts: list[tuple[Any, np.ndarray]] = []
     for at, text, color, away in scene.labels:
         x0, y0 = float(np.dot(at, right)), float(np.dot(at, up))
         w = per_char * (len(text) + 1)
@@ -135,40 +130,8 @@ def _place_labels(
         placed.append(box)
         pos = at + (x - x0) * right + (y - y0) * up
         if k:
-            ax.plot(*zip(at, pos, strict=True), color=color, linewidth=0.5, alpha=0.6)
-        artist = ax.text(
-            *pos,
-            text,
-            fontsize=8,
-            color=color,
-            zorder=20,
-            va="center",
-            ha="right" if leftward else "left",
-            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
-        )
-        texts.append((artist, at))
-    return texts
-
-
-_MARGIN = 4.0  # pixels a label keeps from the edge of the picture
-
-
-def _label_box(fig, ax, text, renderer) -> tuple[float, float, float, float]:
-    """Where a 3-D label lands in the picture, in pixels (x0, y0, x1, y1)."""
-    x, y, _ = proj3d.proj_transform(*text.get_position_3d(), ax.get_proj())
-    px, py = ax.transData.transform((x, y))
-    ext = text.get_window_extent(renderer)  # its size; a Text3D's own position is not 2-D
-    w, hgt = ext.width, ext.height
-    x0 = {"left": px, "right": px - w, "center": px - w / 2}[text.get_ha()]
-    return x0, py - hgt / 2, x0 + w, py + hgt / 2
-
-
-def _overrun(fig, box: tuple[float, float, float, float]) -> tuple[float, float]:
-    """How far (pixels, signed) a box must move to lie inside the picture."""
-    width, height = fig.bbox.width, fig.bbox.height
-    dx = max(0.0, _MARGIN - box[0]) - max(0.0, box[2] - (width - _MARGIN))
-    dy = max(0.0, _MARGIN - box[1]) - max(0.0, box[3] - (height - _MARGIN))
-    return dx, dy
+            d.line([at, pos], color, 0.5, alpha=0.6, role="leader")
+        d.label(pos, text, color, "right" if leftward else "left", at)
 
 
 def _two_lines(text: str) -> str:
@@ -180,87 +143,27 @@ def _two_lines(text: str) -> str:
     return text
 
 
-def _lay_out(fig, ax) -> None:
-    """Run the figure's (tight) layout now, so that where the axes are, and so where the labels
-    land, is known without drawing the picture (a draw is the expensive part).
+@dataclass(frozen=True)
+class View:
+    """The cube the picture shows (its middle and half its side: equal scales on x, y, z) and
+    the eye it is seen from (degrees: elevation, azimuth), looking orthographically."""
 
-    The tight layout measures the axes twice over without moving them (once for the margins,
-    once inside them); the 3-D axes' measure (every tick label placed) is most of a layout, so
-    the first measure is kept for the second."""
-    measure = ax.get_tightbbox
-    kept: dict[tuple, Any] = {}
+    mid: np.ndarray
+    half: float
+    elev: float
+    azim: float
 
-    def measured(renderer=None, *args: Any, **kwargs: Any) -> Any:
-        key = (id(renderer), args, tuple(sorted(kwargs.items())))
-        try:
-            hash(key)
-        except TypeError:  # an artist list or the like: measure afresh
-            return measure(renderer, *args, **kwargs)
-        if key not in kept:
-            kept[key] = measure(renderer, *args, **kwargs)
-        return kept[key]
-
-    ax.get_tightbbox = measured
-    try:
-        TightLayoutEngine().execute(fig)
-    finally:
-        del ax.get_tightbbox  # the class's own again
-    ax.apply_aspect()
+    @property
+    def eye(self) -> np.ndarray:
+        return _eye(self.elev, self.azim)
 
 
-def _fit_labels(fig, ax, texts: list[tuple[Any, np.ndarray]]) -> bool:
-    """Bring back any label that runs off the picture (long exact values such as
-    R = (−27/(19√14), …) can): onto two lines where it is, else to the other side of its
-    point, else slid along the screen until it is inside. The layout must have run
-    (:func:`_lay_out`). Returns whether a label moved."""
-    renderer = fig.canvas.get_renderer()
-    moved = False
-    right, up = _screen(_eye(ax.elev, ax.azim))
-    flip = {"left": "right", "right": "left", "center": "center"}
-    for text, at in texts:
-        if _overrun(fig, _label_box(fig, ax, text, renderer)) == (0.0, 0.0):
-            continue
-        moved = True
-        pos, ha, words = np.array(text.get_position_3d()), text.get_ha(), text.get_text()
-        mirrored = 2 * at - pos + 2 * float(np.dot(pos - at, up)) * up  # across the point
-        tries = [(pos, ha, _two_lines(words)), (mirrored, flip[ha], words)]
-        tries.append((mirrored, flip[ha], _two_lines(words)))
-        for where, align, shown in [*tries, tries[0]]:
-            text.set_position_3d(where)
-            text.set_ha(align)
-            text.set_text(shown)
-            if _overrun(fig, _label_box(fig, ax, text, renderer)) == (0.0, 0.0):
-                break
-        else:  # on two lines where it was, slid inside
-            dx, dy = _overrun(fig, _label_box(fig, ax, text, renderer))
-            base = _label_box(fig, ax, text, renderer)
-            text.set_position_3d(pos + right)
-            per_right = _label_box(fig, ax, text, renderer)[0] - base[0]  # pixels per unit
-            text.set_position_3d(pos + up)
-            per_up = _label_box(fig, ax, text, renderer)[1] - base[1]
-            shift = pos.copy()
-            if abs(per_right) > 1e-9:
-                shift = shift + (dx / per_right) * right
-            if abs(per_up) > 1e-9:
-                shift = shift + (dy / per_up) * up
-            text.set_position_3d(shift)
-    return moved
-
-
-def _frame(ax, scene: _Scene) -> list[tuple[Any, np.ndarray]]:
-    """Equal scales on x, y, z around everything drawn, seen from the best of a few eyes."""
+def _frame(d: Drawing, scene: _Scene) -> View:
+    """Equal scales on x, y, z around everything drawn, seen from the best of a few eyes; the
+    labels placed for that eye."""
     pts = np.array(scene.points)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     mid, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2 * 1.1, 1.0)
-    ax.set_xlim(mid[0] - half, mid[0] + half)
-    ax.set_ylim(mid[1] - half, mid[1] + half)
-    ax.set_zlim(mid[2] - half, mid[2] + half)
-    ax.set_box_aspect((1, 1, 1))
-    ax.set_proj_type("ortho")
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.set_zlabel("z")
-    ax.tick_params(labelsize=7)
     elev, azim = _view(scene, 2 * half)
-    ax.view_init(elev=elev, azim=azim)
-    return _place_labels(ax, scene, _eye(elev, azim), half, mid)
+    _place_labels(d, scene, _eye(elev, azim), half, mid)
+    return View(mid, half, elev, azim)

@@ -2,7 +2,8 @@
 
 Every format shows the same Derivation with the same sentences, in the same order, as the
 terminal view; the maths is printed by :mod:`solver.printing` (LaTeX for tex and md, MathML for
-html). Diagrams come from :mod:`solver.render.plot`, imported only when one is drawn.
+html). Diagrams come from :mod:`solver.render.plot`, imported only when one is drawn: SVG
+in HTML (numpy only), PNG in Markdown (drawn with matplotlib).
 
     render_document(items, "html")            -> the text of the document
     write_document(text, "out.html", force)   -> writes it atomically (never over a file unasked)
@@ -114,9 +115,9 @@ def _environment(fmt: str) -> Environment:
 
 def _figure(solution: Solution, fmt: str) -> dict[str, str] | None:
     """The diagram for one solution as the format embeds it, or None where there is none."""
-    if fmt == "tex" or not diagrams_available():
+    if fmt == "tex" or not diagrams_available(fmt):
         return None
-    from .. import plot  # matplotlib only when a picture is asked for
+    from .. import plot  # only when a picture is asked for (matplotlib only for a PNG)
 
     if not plot.can_plot(solution):
         return None
@@ -240,7 +241,7 @@ def save_plot(solution: Solution, path, force: bool = False) -> Path:
     kind = target.suffix.lower().lstrip(".")
     if kind not in ("png", "svg"):
         raise RaysolveError(f"--plot needs a .png or .svg file name, not {target.name!r}")
-    from .. import plot  # matplotlib only when a picture is asked for
+    from .. import plot  # only when a picture is asked for (matplotlib only for a PNG)
 
     if not plot.can_plot(solution):
         raise RaysolveError(f"there is no picture for a {solution.kind} problem")
@@ -249,8 +250,11 @@ def save_plot(solution: Solution, path, force: bool = False) -> Path:
     return write_document(buf.getvalue(), target, force)
 
 
-def diagrams_available() -> bool:
-    """True when matplotlib is installed (``pip install 'raysolve[plot]'``)."""
+def diagrams_available(fmt: str = "md") -> bool:
+    """True when a ``fmt`` document can have its diagrams: always in HTML (SVG, written by
+    raysolve itself); in Markdown (PNG) when matplotlib is installed (``raysolve[plot]``)."""
     import importlib.util
 
+    if fmt == "html":
+        return True
     return importlib.util.find_spec("matplotlib") is not None
