@@ -1,7 +1,8 @@
 """The options every solving command shares, and what to do with a solution once it is solved.
 
 Heavy parts load only when their option is used: numpy for --mode float|adaptive, jinja2 for
---format, matplotlib for --plot FILE.png, the checker for --check. A plain solve imports none of them.
+--format, matplotlib for --plot FILE.png, the checker for --check. A plain solve imports none
+of them.
 """
 
 from __future__ import annotations
