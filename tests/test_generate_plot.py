@@ -12,6 +12,7 @@ from solver import catalogue  # noqa: E402
 from solver.fileout import OutputExists  # noqa: E402
 from solver.render import plot  # noqa: E402
 from solver.render.documents import save_plot  # noqa: E402
+from solver.render.svgview import box_of  # noqa: E402
 
 
 @pytest.mark.parametrize("ex_id", list(catalogue.catalogue()))
@@ -21,21 +22,25 @@ def test_every_exercise_has_a_picture(ex_id):
     assert buf.getvalue()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def _labels(solution, titled: bool = True) -> dict[str, str]:
+    """The picture's labels as drawn (their lines joined), each with its anchor."""
+    pic = plot.diagram(solution, titled).picture
+    return {" ".join(m.lines): m.anchor for m in pic.marks if m.role == "label"}
+
+
 def test_labels_axes_and_view():
     sol = catalogue.get("sphere-example").solve()
-    fig = plot.figure(sol)
-    ax = fig.axes[0]
-    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("x", "y", "z")
-    texts = {t.get_text() for t in ax.texts}
-    assert {"t = 1: (−2, 1, 0)", "t = 2: (−1, 2, 0)", "P₀"} <= texts
+    dg = plot.diagram(sol)
+    names = {m.lines[0] for m in dg.picture.marks if m.role == "axis-name"}
+    assert names == {"x", "y", "z"}
+    assert {"t = 1: (−2, 1, 0)", "t = 2: (−1, 2, 0)", "P₀"} <= set(_labels(sol))
     # the first hit (−2, 1, 0) is on the side of the sphere that faces the eye
-    eye = plot._eye(ax.elev, ax.azim)
+    eye = plot._eye(dg.view.elev, dg.view.azim)
     assert eye @ [-2, 1, 0] > 0
 
 
 def test_reflection_shows_normal_and_reflected_ray():
-    fig = plot.figure(catalogue.get("reflect-sphere-example-1").solve())
-    texts = {t.get_text() for t in fig.axes[0].texts}
+    texts = set(_labels(catalogue.get("reflect-sphere-example-1").solve()))
     assert "R = (1/√3, −1/√3, −1/√3)" in texts and "n = (1, 0, 0)" in texts
     assert "t = 1: (4, 0, 0)" in texts
 
@@ -55,14 +60,8 @@ def test_save_plot_picks_the_format_and_never_overwrites(tmp_path):
     save_plot(sol, tmp_path / "p.svg", force=True)
     with pytest.raises(Exception, match="needs a .png or .svg"):
         save_plot(sol, tmp_path / "p.gif")
-
-
-def _label_boxes(fig):
-    """Every label's box in the saved picture, in pixels."""
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
-    ax = fig.axes[0]
-    return {t.get_text(): plot._label_box(fig, ax, t, renderer) for t in ax.texts}
+    save_plot(sol, tmp_path / "p.png")
+    assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 LONG_LABELS = (
@@ -79,18 +78,20 @@ def test_labels_stay_inside_the_picture(ex_id):
 
     ex = lookup(ex_id) if ex_id.startswith("practice-") else catalogue.get(ex_id)
     for titled in (True, False):
-        fig = plot.figure(ex.solve(), titled=titled)
-        width, height = fig.bbox.width, fig.bbox.height
-        for text, (x0, y0, x1, y1) in _label_boxes(fig).items():
-            assert x0 >= 0 and x1 <= width and y0 >= 0 and y1 <= height, (ex_id, text)
+        pic = plot.diagram(ex.solve(), titled=titled).picture
+        for m in pic.marks:
+            if m.role == "label":
+                x0, y0, x1, y1 = box_of(m)
+                assert x0 >= 0 and x1 <= pic.width and y0 >= 0 and y1 <= pic.height, (ex_id, m)
 
 
 def test_a_long_label_goes_onto_two_lines_where_it_was():
     from solver.practice import lookup
 
-    fig = plot.figure(lookup("practice-sphere-hard-s2-4").solve())
-    texts = {t.get_text(): t.get_ha() for t in fig.axes[0].texts}
-    assert texts["t = (33 + √66)/11:\n((−22 + √66)/11, (11 + 3√66)/11, (11 − √66)/11)"] == "left"
+    pic = plot.diagram(lookup("practice-sphere-hard-s2-4").solve()).picture
+    (label,) = [m for m in pic.marks if m.role == "label" and m.lines[0].startswith("t = (33 +")]
+    assert label.lines == ("t = (33 + √66)/11:", "((−22 + √66)/11, (11 + 3√66)/11, (11 − √66)/11)")
+    assert label.anchor == "start"
     assert plot._two_lines("R = (1, 2, 3)") == "R =\n(1, 2, 3)"
     assert plot._two_lines("t = 4: (−2, −2, 7)") == "t = 4:\n(−2, −2, 7)"
 
@@ -99,9 +100,9 @@ def test_a_long_label_goes_onto_two_lines_where_it_was():
 def test_no_two_axes_along_one_line_of_the_screen(ex_id):
     # seen from straight along an axis, two axes' ticks pile up on one line (as x and z did
     # in plane-exercise-1 and box-exercise)
-    ax = plot.figure(catalogue.get(ex_id).solve()).axes[0]
-    right, up = plot._screen(plot._eye(ax.elev, ax.azim))
-    assert plot._axes_overlap(right, up) == 0.0, (ax.elev, ax.azim)
+    view = plot.diagram(catalogue.get(ex_id).solve()).view
+    right, up = plot._screen(plot._eye(view.elev, view.azim))
+    assert plot._axes_overlap(right, up) == 0.0, (view.elev, view.azim)
 
 
 def test_several_pictures_in_one_page_share_no_id():
@@ -114,6 +115,6 @@ def test_several_pictures_in_one_page_share_no_id():
     page = render_document([exercise_item(catalogue.get(i)) for i in ids], "html")
     assert page.count("<svg ") == 3
     defined = Counter(re.findall(r'\bid="([^"]+)"', page))
-    assert [k for k, n in defined.items() if n > 1] == []  # was figure_1, glyphs … in each
-    refs = set(re.findall(r'(?:xlink:href="#|url\(#)([^")]+)', page))
-    assert refs and refs <= set(defined)
+    assert [k for k, n in defined.items() if n > 1] == []
+    refs = {r for refs in re.findall(r'aria-labelledby="([^"]+)"', page) for r in refs.split()}
+    assert len(refs) == 6 and refs <= set(defined)

@@ -1,25 +1,40 @@
-"""A diagram is drawn once (laid out without drawing, then saved), and the eye chosen by the
-vectorised scoring is exactly the eye the one-by-one scoring chooses."""
+"""A diagram is projected and written by raysolve itself: an SVG loads no matplotlib, a PNG is
+the same picture painted once, and the eye chosen by the vectorised scoring is exactly the eye
+the one-by-one scoring chooses."""
 
 from __future__ import annotations
+
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
-pytest.importorskip("matplotlib", reason="matplotlib is not installed (pip install '.[plot]')")
-
-from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-from solver import catalogue  # noqa: E402
-from solver.practice import practice_set  # noqa: E402
-from solver.render import plot, plotview  # noqa: E402
-from solver.render.plotparts import _Scene, draw  # noqa: E402
+from solver import catalogue
+from solver.practice import practice_set
+from solver.render import plotview
+from solver.render.plotparts import Drawing, _Scene, draw
 
 
-@pytest.fixture
-def draws(monkeypatch):
-    """How many times a figure is drawn (rendered or not) while the test runs."""
+def test_an_svg_loads_no_matplotlib():
+    code = (
+        "import sys\n"
+        "from solver import catalogue\n"
+        "from solver.render import plot\n"
+        "svg = plot.solution_svg(catalogue.get('sphere-example').solve())\n"
+        "print(len(svg) > 1000, sorted(m for m in sys.modules if m.startswith('matplotlib')))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout == "True []\n"
+
+
+@pytest.mark.parametrize("ex_id", ["plane-example", "box-example-2", "reflect-sphere-example-1"])
+def test_a_png_is_painted_once_from_the_same_picture(ex_id, monkeypatch):
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    from solver.render import plot
+
     count = {"n": 0}
     original = Figure.draw
 
@@ -28,31 +43,14 @@ def draws(monkeypatch):
         return original(self, renderer)
 
     monkeypatch.setattr(Figure, "draw", counted)
-    return count
-
-
-@pytest.mark.parametrize("ex_id", ["plane-example", "box-example-2", "reflect-sphere-example-1"])
-@pytest.mark.parametrize("save", [plot.solution_svg, plot.solution_png])
-def test_each_picture_is_drawn_once(draws, ex_id, save):
-    out = save(catalogue.get(ex_id).solve())
-    assert len(out) > 1000
-    assert draws["n"] == 1
-
-
-def test_a_figure_is_laid_out_but_not_drawn(draws):
-    fig = plot.figure(catalogue.get("sphere-example").solve())
-    assert draws["n"] == 0
-    assert fig.get_layout_engine() is None  # saving does not lay it out (and draw) again
-    left, bottom = fig.subplotpars.left, fig.subplotpars.bottom
-    assert (left, bottom) != (0.125, 0.11)  # matplotlib's defaults: the tight layout ran
+    png = plot.solution_png(catalogue.get(ex_id).solve())
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 1000
+    assert count["n"] == 1
 
 
 def _scene(solution) -> tuple[_Scene, float]:
-    fig = Figure()
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot(projection="3d")
     scene = _Scene()
-    draw(ax, scene, solution)
+    draw(Drawing(), scene, solution)
     pts = np.array(scene.points)
     size = 2 * max(float((pts.max(0) - pts.min(0)).max()) / 2 * 1.1, 1.0)
     return scene, size

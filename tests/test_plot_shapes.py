@@ -4,22 +4,17 @@ that misses a triangle drawn with no point found."""
 
 from __future__ import annotations
 
-import pytest
-
-pytest.importorskip("matplotlib", reason="matplotlib is not installed (pip install '.[plot]')")
-
-from solver import api  # noqa: E402
-from solver.render import plot  # noqa: E402
+from solver import api
+from solver.render import plot
 
 
 def _labels(solution) -> set[str]:
-    return {" ".join(t.get_text().split()) for t in plot.figure(solution).axes[0].texts}
+    return {p.text for p in plot.diagram(solution).drawing.of("label")}
 
 
 def _dashed(solution) -> int:
     """How many dashed lines the picture has (the ray behind its start)."""
-    ax = plot.figure(solution).axes[0]
-    return sum(line.get_linestyle() == "--" for line in ax.get_lines())
+    return sum(p.dashed for p in plot.diagram(solution).drawing.of("line"))
 
 
 CAPPED = "from (0, 0, 0) to (0, 2, 0) radius 1"
@@ -56,8 +51,8 @@ def test_a_triangle_missed_shows_no_point():
     )
     assert sol.result.status == "outside"
     assert _labels(sol) == {"P₀", "n = (1, 1, 1)"}
-    ax = plot.figure(sol).axes[0]
-    assert len(ax.get_lines()) >= 2  # the triangle's edges and the ray
+    lines = plot.diagram(sol).drawing.of("line")
+    assert {p.role for p in lines} >= {"edge", "ray"}  # the triangle's edges and the ray
 
 
 def test_a_reflection_off_a_cylinder_shows_the_normal_and_r():

@@ -107,9 +107,9 @@ name = "it"
     assert picture.shape == (12, 16, 3)
 
 
-def _labels(fig) -> set[str]:
+def _labels(dg) -> set[str]:
     """The picture's labels, a label moved onto two lines read as one."""
-    return {" ".join(t.get_text().split()) for t in fig.axes[0].texts}
+    return {" ".join(m.lines) for m in dg.picture.marks if m.role == "label"}
 
 
 def _not_blank(png: bytes) -> float:
@@ -122,21 +122,24 @@ def _not_blank(png: bytes) -> float:
     return float((rgb.min(-1) < 0.9).mean())
 
 
-def _draws_the_outline(fig, out) -> None:
-    """Each edge and patch border of the shape's outline is a line of the picture, and each
-    wireframe and patch one of its collections."""
+def _draws_the_outline(dg, out) -> None:
+    """Each edge and patch border of the shape's outline is a line of the picture (a path of
+    the SVG where the view projects it), and each wireframe and patch is drawn."""
     import numpy as np
-    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-    ax = fig.axes[0]
+    from solver.render.svgview import camera
+
     assert out.edges or out.wires or out.patches
-    lines = [np.array(line.get_data_3d()).T for line in ax.get_lines()]
+    lines = [p.points[0] for p in dg.drawing.of("line")]
+    paths = [m.points for m in dg.picture.marks if m.kind == "path" and m.role == "edge"]
     borders = [p.border for p in out.patches if p.border is not None]
+    cam = camera(dg.view, len(dg.picture.heading))
     for edge in (*out.edges, *borders):
         assert any(line.shape == edge.shape and np.allclose(line, edge) for line in lines)
-    kinds = [type(c) for c in ax.collections]
-    assert kinds.count(Line3DCollection) >= len(out.wires)
-    assert kinds.count(Poly3DCollection) >= len(out.patches)
+        assert any(path.shape == (len(edge), 2) and np.allclose(path, cam(edge)) for path in paths)
+    roles = [p.role for p in dg.drawing.parts]
+    assert roles.count("wire") >= len(out.wires)
+    assert roles.count("surface") >= len(out.patches)
 
 
 def _shown(value) -> str:
@@ -154,9 +157,9 @@ def test_a_picture_of_it_shows_the_shape_and_every_crossing(kind):
     solution = api.solve_text(kind, ray=k.ray, **{kind: k.example})
     found = solution.result.crossings
     assert found.items  # each example meets its shape
-    fig = plot.figure(solution)
-    assert {f"t = {_shown(c.t)}: {_shown(c.point)}" for c in found} | {"P₀"} <= _labels(fig)
-    _draws_the_outline(fig, api.read(kind, k.example).outline(solution.problem["ray"], found))
+    dg = plot.diagram(solution)
+    assert {f"t = {_shown(c.t)}: {_shown(c.point)}" for c in found} | {"P₀"} <= _labels(dg)
+    _draws_the_outline(dg, api.read(kind, k.example).outline(solution.problem["ray"], found))
     png = plot.solution_png(solution)
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
     assert _not_blank(png) > 0.02
@@ -170,11 +173,11 @@ def test_a_picture_of_a_reflection_off_it(kind):
     k = registry.SHAPES[kind]
     solution = api.solve_text("reflect", ray=k.ray, **{kind: k.example})
     r = solution.result
-    fig = plot.figure(solution)
+    dg = plot.diagram(solution)
     hit = f"t = {_shown(r.hit.t)}: {_shown(r.hit.point)}"
-    assert {hit, f"n = {_shown(r.normal)}", f"R = {_shown(r.reflected)}"} <= _labels(fig)
+    assert {hit, f"n = {_shown(r.normal)}", f"R = {_shown(r.reflected)}"} <= _labels(dg)
     shape, ray = api.read(kind, k.example), solution.problem["ray"]
-    _draws_the_outline(fig, shape.outline(ray, shape.crossings(ray)))
+    _draws_the_outline(dg, shape.outline(ray, shape.crossings(ray)))
     assert _not_blank(plot.solution_png(solution)) > 0.02
 
 
@@ -190,7 +193,8 @@ def test_a_document_embeds_its_picture(kind):
     (data,) = re.findall(r"\(data:image/png;base64,([A-Za-z0-9+/=]+)\)", md)
     assert base64.b64decode(data)[:8] == b"\x89PNG\r\n\x1a\n"
     html = render_document([solution_item(solution)], "html", diagrams=True)
-    assert html.count('<svg role="img" aria-label="Diagram of the ray and the object"') == 1
+    assert html.count('<svg xmlns="http://www.w3.org/2000/svg"') == 1
+    assert html.count('role="img" aria-labelledby="') == 1
 
 
 def _right_answer(crossings) -> str:
