@@ -23,10 +23,23 @@ def _n(x: float) -> str:
     return "0" if text == "-0" else text
 
 
+def _join(numbers: list[float]) -> str:
+    """Numbers as SVG path data: a space between them, none before a minus sign."""
+    out = ""
+    for x in numbers:
+        text = f"{x:g}"
+        out += text if (not out or text[0] == "-") else " " + text
+    return out
+
+
 def _d(pts: np.ndarray, closed: bool) -> str:
-    flat = (np.round(pts, 1) + 0.0).tolist()  # + 0.0: no −0
-    d = "M" + "L".join(f"{x:g} {y:g}" for x, y in flat)
-    return d + "Z" if closed else d
+    """A polyline as path data: a move to its first point, then relative lines (to 0.1 px)."""
+    at = np.round(np.asarray(pts, dtype=float) * 10).astype(np.int64)
+    steps = np.diff(at, axis=0) / 10
+    d = "M" + _join((at[0] / 10).tolist())
+    if len(steps):
+        d += "l" + _join(steps.ravel().tolist())
+    return d + "z" if closed else d
 
 
 def _style(m: Mark) -> str:
@@ -41,20 +54,22 @@ def _style(m: Mark) -> str:
     return out
 
 
-def _text(m: Mark) -> str:
+def _text(m: Mark, size: float = 0.0) -> str:
+    """A text; with ``size``, one whose size (and colour and anchor) its group says."""
+    size = size or m.size
     x, y = (float(c) for c in m.points[0])
-    first = y - 0.6 * m.size * (len(m.lines) - 1) + _BASELINE * m.size
+    first = y - 0.6 * size * (len(m.lines) - 1) + _BASELINE * size
     anchor = "" if m.anchor == "start" else f' text-anchor="{m.anchor}"'
-    size = f' font-size="{_n(m.size)}"'
+    size_attr = f' font-size="{_n(m.size)}"' if m.size else ""
     colour = "" if m.color == "#000000" else f' fill="{m.color}"'
     if len(m.lines) == 1:
         body = escape(m.lines[0])
     else:
         body = "".join(
-            f'<tspan x="{_n(x)}" y="{_n(first + 1.2 * m.size * i)}">{escape(line)}</tspan>'
+            f'<tspan x="{_n(x)}" y="{_n(first + 1.2 * size * i)}">{escape(line)}</tspan>'
             for i, line in enumerate(m.lines)
         )
-    text = f'<text x="{_n(x)}" y="{_n(first)}"{anchor}{size}{colour}>{body}</text>'
+    text = f'<text x="{_n(x)}" y="{_n(first)}"{anchor}{size_attr}{colour}>{body}</text>'
     if not m.boxed:
         return text
     x0, y0, x1, y1 = box_of(m)
@@ -76,9 +91,58 @@ def _mark(m: Mark) -> str:
     return f'<path{role} d="{_d(m.points, m.filled)}"{fill} {_style(m)}/>'
 
 
+def _same_stroke(a: Mark, b: Mark) -> bool:
+    return (a.kind, a.role, a.color, a.width, a.alpha, a.dashed, a.filled) == (
+        b.kind,
+        b.role,
+        b.color,
+        b.width,
+        b.alpha,
+        b.dashed,
+        b.filled,
+    )
+
+
+def _marks(marks: list[Mark]) -> list[str]:
+    """The marks as elements; a run of lines drawn alike (a wireframe, the grid, the ticks) is
+    one path of several pieces."""
+    out: list[str] = []
+    i = 0
+    while i < len(marks):
+        m = marks[i]
+        j = i + 1
+        if m.kind == "path" and not m.filled:
+            while j < len(marks) and _same_stroke(m, marks[j]):
+                j += 1
+        elif m.kind == "text" and not m.boxed:
+            while j < len(marks) and _same_text(m, marks[j]):
+                j += 1
+        if j - i > 1 and m.kind == "path":
+            d = "".join(_d(x.points, False) for x in marks[i:j])
+            out.append(f'<path class="{m.role}" d="{d}" fill="none" {_style(m)}/>')
+        elif j - i > 1:  # texts alike: their size, colour and anchor said once
+            plain = [
+                Mark(**{**x.__dict__, "size": 0, "color": "#000000", "anchor": "start"})
+                for x in marks[i:j]
+            ]
+            texts = "".join(_text(x, m.size) for x in plain)
+            anchor = "" if m.anchor == "start" else f' text-anchor="{m.anchor}"'
+            colour = "" if m.color == "#000000" else f' fill="{m.color}"'
+            out.append(f'<g class="{m.role}" font-size="{_n(m.size)}"{anchor}{colour}>{texts}</g>')
+        else:
+            out.append(_mark(m))
+        i = j
+    return out
+
+
+def _same_text(a: Mark, b: Mark) -> bool:
+    keys = ("kind", "role", "color", "size", "anchor", "boxed")
+    return all(getattr(a, k) == getattr(b, k) for k in keys)
+
+
 def svg(pic: Picture, title: str, desc: str, standalone: bool) -> str:
     """The picture as an ``<svg>`` element (with an XML declaration when ``standalone``)."""
-    body = [_mark(m) for m in pic.marks]
+    body = _marks(pic.marks)
     if pic.heading:
         y0 = 0.02 * pic.height + HEADING
         for i, line in enumerate(pic.heading):
