@@ -37,7 +37,9 @@ def _env() -> dict[str, str]:
 
 def _cpu(cmd: list[str]) -> float:
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(cmd, env=_env(), check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+    subprocess.run(
+        cmd, env=_env(), check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT
+    )
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 

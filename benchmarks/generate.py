@@ -2,8 +2,9 @@
 
     python benchmarks/generate.py [--runs 3]
 
-Target (issue 14): with diagrams ≤ 1.5 s. Each diagram is laid out without drawing and drawn
-once, when it is saved (solver/render/plot.py). The CPU figure (user + system of the child) is
+Target (issue 14): with diagrams ≤ 1.5 s. Each diagram is projected and written as SVG by
+raysolve itself (solver/render/plot.py); benchmarks/diagrams.py measures the same commands as
+ratios to ``import sympy`` (issue 24). The CPU figure (user + system of the child) is
 the one to compare on a shared machine; the difference between the two commands is what the
 diagrams cost. The time limit is turned off (RAYSOLVE_TIME_LIMIT=0) so that a loaded machine
 measures instead of stopping.

@@ -1,7 +1,7 @@
 """A shape as its picture draws it, in floats: what each shape's ``outline(ray, crossings)``
 returns (numpy; imported only when a picture is drawn). The shape decides the geometry — its
 edges, the pieces of surface to shade, the wireframe over a curved surface, where its middle
-is, how far along the ray the picture runs and which side the eye should be on; matplotlib
+is, how far along the ray the picture runs and which side the eye should be on; the picture
 draws it in :mod:`solver.render.plotparts` and knows no kind of shape.
 """
 
