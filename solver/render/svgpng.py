@@ -1,17 +1,19 @@
 """A :class:`~.svgview.Picture` as a PNG: the same marks the SVG has (paths, dots, texts on
 their white boxes, in the same order and at the same pixels), painted by matplotlib's Agg on
-a plain 2-D canvas in pixel coordinates. Matplotlib is imported only here, when a PNG is asked
-for (``--plot FILE.png``, Markdown documents); an SVG never needs it.
+a plain 2-D canvas in pixel coordinates (a run of lines drawn alike as one collection), and
+written by raysolve's own PNG writer (:mod:`solver.scene.png`). Matplotlib is imported only
+here, when a PNG is asked for (``--plot FILE.png``, Markdown documents); an SVG never needs it.
 """
 
 from __future__ import annotations
 
-import io
-
+import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon, Rectangle
 
+from ..scene.png import to_bytes
 from .svgview import HEADING, PX, Picture, box_of
 
 _ALIGN = {"start": "left", "middle": "center", "end": "right"}
@@ -25,6 +27,8 @@ def png(pic: Picture) -> bytes:
     ax.set_xlim(0, pic.width)
     ax.set_ylim(pic.height, 0)
     ax.set_axis_off()
+    runs: list[tuple[tuple, list, int]] = []
+    last = -2  # the last line's place in the marks: a run is of lines one after another
     for z, m in enumerate(pic.marks):
         if m.kind == "dot":
             x, y = m.points[0]
@@ -50,23 +54,33 @@ def png(pic: Picture) -> bytes:
             )
         elif m.filled:
             ax.add_patch(Polygon(m.points, closed=True, fc=m.color, alpha=m.alpha, lw=0, zorder=z))
-        else:
+        else:  # lines drawn alike (a wireframe, the grid) go in one collection
             style = (0, (3.7, 1.6)) if m.dashed else "-"
-            ax.plot(
-                *m.points.T,
-                color=m.color,
-                lw=m.width / PX,
-                alpha=m.alpha,
-                ls=style,
+            key = (m.color, m.width, m.alpha, style)
+            if runs and runs[-1][0] == key and last == z - 1:
+                runs[-1][1].append(m.points)
+            else:
+                runs.append((key, [m.points], z))
+            last = z
+    for (color, width, alpha, style), lines, z in runs:
+        ax.add_collection(
+            LineCollection(
+                lines,
+                colors=color,
+                linewidths=width / PX,
+                alpha=alpha,
+                linestyles=style,
+                capstyle="round",
+                joinstyle="round",
                 zorder=z,
-                solid_capstyle="round",
-                solid_joinstyle="round",
-            )
+            ),
+            autolim=False,
+        )
     for i, line in enumerate(pic.heading):
         y = 0.02 * pic.height + HEADING * (0.5 + 1.2 * i)
         ax.text(
             pic.width / 2, y, line, fontsize=HEADING / PX, ha="center", va="center", family=_FONT
         )
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, metadata={"Software": None})
-    return buf.getvalue()
+    fig.canvas.draw()
+    rgba = np.asarray(fig.canvas.buffer_rgba())
+    return to_bytes(np.ascontiguousarray(rgba[..., :3]))
