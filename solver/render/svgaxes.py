@@ -54,11 +54,9 @@ def ticks(lo: float, hi: float) -> list[float]:
 
 
 def number(value: float, step: float) -> str:
-    """A tick's number as matplotlib's ScalarFormatter writes it (the step's decimals, − for
-    minus)."""
-    decimals = max(0, -math.floor(math.log10(step) + 1e-9)) if step < 1 else 0
-    if step < 1 and abs(round(step * 10**decimals) - step * 10**decimals) > 1e-6:
-        decimals += 1  # 0.25
+    """A tick's number as matplotlib's ScalarFormatter writes it: as many decimals as the step
+    needs (2.5 → 7.5, 0.25 → 0.75), − for minus."""
+    decimals = next(d for d in range(7) if abs(step * 10**d - round(step * 10**d)) < 1e-6)
     text = f"{value:.{decimals}f}"
     if float(text) == 0:
         text = text.lstrip("-")

@@ -156,7 +156,8 @@ def svg(pic: Picture, title: str, desc: str, standalone: bool) -> str:
     inner = "\n".join(body)
     ident = "rs" + hashlib.sha256((title + desc + inner).encode("utf-8")).hexdigest()[:8]
     head = (
-        f'<svg xmlns="http://www.w3.org/2000/svg" width="{pic.width}" height="{pic.height}"'
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{_n(pic.width * 0.72)}pt"'
+        f' height="{_n(pic.height * 0.72)}pt"'
         f' viewBox="0 0 {pic.width} {pic.height}" role="img"'
         f' aria-labelledby="{ident}-title {ident}-desc" font-family="{FONT}"'
         ' stroke-linecap="round" stroke-linejoin="round">\n'
