@@ -25,11 +25,7 @@ def _n(x: float) -> str:
 
 def _join(numbers: list[float]) -> str:
     """Numbers as SVG path data: a space between them, none before a minus sign."""
-    out = ""
-    for x in numbers:
-        text = f"{x:g}"
-        out += text if (not out or text[0] == "-") else " " + text
-    return out
+    return " ".join(map("{:g}".format, numbers)).replace(" -", "-")
 
 
 def _d(pts: np.ndarray, closed: bool) -> str:
