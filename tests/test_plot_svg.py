@@ -113,3 +113,29 @@ def test_a_standalone_svg_file_is_xml_with_its_declaration():
     svg = plot.solution_svg(catalogue.get("box-example-1").solve(), standalone=True)
     assert svg.startswith('<?xml version="1.0" encoding="utf-8"?>\n<svg ')
     _parse(svg.split("\n", 1)[1])
+
+
+@pytest.mark.parametrize(
+    ("kind", "ray", "inputs", "said"),
+    [
+        ("plane", "(0, 0, 0) + t(1, 0, 0)", {"plane": "z = 0"}, "It lies in the plane:"),
+        ("plane", "(0, 0, 1) + t(1, 0, 0)", {"plane": "z = 0"}, "It runs parallel to the plane"),
+        (
+            "box",
+            "(0, 0, 0) + t(1, 0, 0)",
+            {"box": "0 <= x <= 1, 0 <= y <= 1, 0 <= z <= 1"},
+            "along",
+        ),
+        ("cylinder", "(0, 1, 0) + t(0, 0, 1)", {"cylinder": "x^2 + y^2 = 1"}, "along"),
+        ("sphere", "(0, 0, 5) + t(1, 0, 0)", {"sphere": "x^2 + y^2 + z^2 = 1"}, "does not meet"),
+    ],
+)
+def test_how_the_whole_line_meets_the_shape_is_said(kind, ray, inputs, said):
+    solution = api.solve_text(kind, ray=ray, **inputs)
+    desc = _parse(plot.solution_svg(solution)).find("svg:desc", NS).text
+    expected = {
+        "along": f"It runs along the surface of the {kind} for a stretch.",
+        "does not meet": f"It does not meet the {kind}.",
+    }.get(said, said)
+    assert expected in desc
+    assert ("does not meet" in desc) == (said == "does not meet")  # never "misses" wrongly

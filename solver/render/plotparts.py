@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import registry
 from ..core import outline as o
-from ..core.crossings import Where
+from ..core.crossings import Line, Where
 from ..core.results import Solution
 from ..printing import fmt
 from ..problems import KINDS as KINDS_OF_PROBLEM
@@ -206,6 +206,10 @@ def _patches(d: Drawing, out: o.Outline) -> None:
             d.line(patch.border, _OBJECT, 0.8, role="edge")
 
 
+# how the whole line meets the shape, when that is more than its crossings say
+_LINE_SAID = {Line.LIES_IN: "lies-in", Line.ALONG: "along", Line.PARALLEL: "parallel"}
+
+
 def _shape_name(problem: dict) -> str:
     """The name of the problem's kind of shape (the registry's), as the words say it."""
     return next(k for k in registry.SHAPES if problem.get(k) is not None)
@@ -225,7 +229,10 @@ def _draw_shape(d: Drawing, scene: _Scene, solution: Solution) -> None:
         scene.say(str(c.event), shape=shape, t=c.t, point=c.point)
         if c.where is Where.BEHIND:
             scene.say("behind", shape=shape)
-    if not found.items:
+    line = _LINE_SAID.get(found.line)
+    if line is not None:
+        scene.say(line, shape=shape)
+    elif not found.items:
         scene.say("misses", shape=shape)
     _ray(d, scene, _v(ray.origin), _v(ray.direction), out.reach, min([*ts, 0.0]))
     _patches(d, out)
