@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 
 def _escape(c: str) -> str:
     if c in "\n\r\t":
@@ -13,13 +15,32 @@ def _escape(c: str) -> str:
     return f"\\u{ord(c):04x}" if ord(c) <= 0xFFFF else f"\\U{ord(c):08x}"
 
 
-def shown(text: str) -> str:
+def shown(text: str, keep: str = "") -> str:
     """``text`` safe to print on one terminal line: every character that is not printable
     (escape sequences, line breaks, bidi overrides, zero-width and invisible characters,
-    undecodable bytes) written as ``\\x1b``, ``\\n``, ``\\u202e``, ``\\xff``…"""
+    undecodable bytes) written as ``\\x1b``, ``\\n``, ``\\u202e``, ``\\xff``…
+
+    The one escaping function for every string that came from outside (files, arguments,
+    environment) on its way to a terminal; ``keep`` names characters left alone (the console
+    keeps its own line breaks, ``keep="\\n"``)."""
     if text.isprintable():
         return text
-    return "".join(c if c.isprintable() else _escape(c) for c in text)
+    return "".join(c if c.isprintable() or c in keep else _escape(c) for c in text)
+
+
+#: what XML 1.0 does not allow (C0 controls but tab and line breaks, lone surrogates, U+FFFE/F),
+#: with the C1 controls and bidi overrides that it allows but a reader's terminal may act on
+_NOT_XML = re.compile(
+    "[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069"
+    "\ud800-\udfff\ufffe\uffff]"
+)
+
+
+def xml_safe(text: str) -> str:
+    """An XML or HTML document with every character XML 1.0 does not allow (and every C1 or
+    bidi control) written visibly as :func:`shown` writes it (``\\x1b``), so the document
+    parses and shows what was there."""
+    return _NOT_XML.sub(lambda m: _escape(m.group()), text)
 
 
 class RaysolveError(ValueError):

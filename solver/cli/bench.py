@@ -15,11 +15,11 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.box import Box
-from rich.console import Console
+from rich.console import Console  # noqa: F401
 
 from ..fileout import refuse_existing, write_atomic
 from ..words import ascii_text
-from .common import PlainOpt, console, friendly
+from .common import PlainOpt, console, err_console, friendly
 
 if TYPE_CHECKING:
     from rich.console import Group
@@ -306,7 +306,7 @@ def register(app: typer.Typer) -> None:
             )
         refuse_existing(plot_file, force=force)  # before the long run
         baseline = _read_baseline(compare) if compare is not None else None
-        err = Console(stderr=True)
+        err = err_console()
         load_before = _load()
         quiet = as_json or not err.is_terminal  # no bar when stderr is piped
         with Progress(console=err, transient=True, disable=quiet) as progress:
@@ -325,7 +325,9 @@ def register(app: typer.Typer) -> None:
         if baseline is not None:
             from ..numeric.benchjson import compare_table
 
-            Console(stderr=as_json).print(compare_table(baseline, result, str(compare)))
+            (err if as_json else console(plain)).print(
+                compare_table(baseline, result, str(compare))
+            )
         if plot_file is not None:
             try:
                 plot(rows, plot_file, force)

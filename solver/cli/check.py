@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ..errors import RaysolveError
+from ..errors import RaysolveError, shown
 from ..fileout import refuse_existing, write_atomic
 from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, err_console, fail, friendly, print_json
@@ -120,7 +120,7 @@ def register(app: typer.Typer) -> None:
             from ..check.batch import SAMPLE
 
             write_atomic(sample, SAMPLE, force=force)
-            console(plain).print(f"wrote {sample}", markup=False)
+            console(plain).print(f"wrote {shown(str(sample))}", markup=False)
             raise typer.Exit(0)
         if batch is not None:
             if exercise_id is not None or answer is not None:
@@ -233,5 +233,5 @@ def _batch(
         out.print(BatchView(result, plain))
         for written, what in ((report, "Report"), (gradebook, "Gradebook")):
             if written is not None:
-                out.print(f"{what} written to {written}", markup=False, soft_wrap=True)
+                out.print(f"{what} written to {shown(str(written))}", markup=False, soft_wrap=True)
     return result.exit_code

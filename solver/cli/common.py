@@ -17,6 +17,7 @@ from typing import Annotated, Any
 
 import typer
 from rich.console import Console
+from rich.segment import Segment
 
 from ..errors import ParseError, RaysolveError, shown
 from ..limits import MemoryLimitError, budget, default_command_seconds, default_megabytes
@@ -34,15 +35,53 @@ PlainOpt = Annotated[
 state: dict[str, Any] = {"debug": False, "json": False, "printed": False}
 
 
+#: the terminal size when COLUMNS or LINES is 0, not a number or absurd (issue 26)
+FALLBACK_WIDTH, FALLBACK_HEIGHT, MOST_COLUMNS = 80, 25, 4096
+
+
+def _size(name: str, fallback: int) -> int | None:
+    """COLUMNS or LINES when it is a sane number; ``fallback`` when it is set but 0, garbage or
+    absurd (rich would print nothing at width 0); None when unset (rich asks the terminal)."""
+    raw = os.environ.get(name)
+    if raw is None:
+        return None
+    raw = raw.strip()
+    if raw.isascii() and raw.isdigit() and 0 < int(raw) <= MOST_COLUMNS:
+        return int(raw)
+    return fallback
+
+
+class SafeConsole(Console):
+    """A rich console that never interprets markup and never sends a control character it did
+    not make itself: every piece of text is passed through :func:`~solver.errors.shown` as it
+    is written, so an escape sequence or bidi override from a file is shown as ``\\x1b`` or
+    ``\\u202e`` however it got into the output. Its width is sane whatever COLUMNS says."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        kwargs.setdefault("markup", False)
+        kwargs.setdefault("highlight", False)
+        kwargs.setdefault("emoji", False)
+        if "width" not in kwargs:
+            kwargs["width"] = _size("COLUMNS", FALLBACK_WIDTH)
+        if "height" not in kwargs:
+            kwargs["height"] = _size("LINES", FALLBACK_HEIGHT)
+        super().__init__(**kwargs)
+
+    def _render_buffer(self, buffer: Any) -> str:
+        return super()._render_buffer(
+            seg if seg.control else Segment(shown(seg.text, "\n"), seg.style) for seg in buffer
+        )
+
+
 def console(plain: bool = False) -> Console:
     """Standard output; ``plain``: no colour and no styles at all (NO_COLOR is honoured too)."""
     if plain:
-        return Console(color_system=None, highlight=False, emoji=False)
-    return Console(highlight=False, emoji=False)
+        return SafeConsole(color_system=None)
+    return SafeConsole()
 
 
 def err_console() -> Console:
-    return Console(stderr=True, highlight=False, emoji=False)
+    return SafeConsole(stderr=True)
 
 
 def _encodable(text: str, stream: Any) -> str:
@@ -61,7 +100,15 @@ def print_json(obj: Any) -> None:
     text = json.dumps(obj, indent=2, ensure_ascii=False)
     if _encodable(text, sys.stdout) != text:  # a terminal that cannot show √: JSON's own escapes
         text = json.dumps(obj, indent=2, ensure_ascii=True)
+    elif not text.isprintable():  # C1 controls, bidi overrides: JSON's escapes, not raw
+        text = "".join(c if c.isprintable() or c == "\n" else _json_escape(c) for c in text)
     sys.stdout.write(text + "\n")
+
+
+def _json_escape(c: str) -> str:
+    """A character inside a JSON string written as JSON's ``\\u…`` escape (outside strings
+    JSON has only spaces and line breaks, which are kept)."""
+    return json.dumps(c, ensure_ascii=True)[1:-1]
 
 
 def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exit:

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ..errors import RaysolveError
+from ..errors import RaysolveError, shown
 from ..fileout import write_atomic
 from .common import console, friendly
 from .practice import Kind, Level  # the kinds and levels of a practice set, said once
@@ -91,7 +91,9 @@ def moodle(
         typer.echo(text, nl=False)
         return
     write_atomic(output, text, force=force)
-    console().print(f"wrote {output} ({len(chosen)} questions)", markup=False, soft_wrap=True)
+    console().print(
+        f"wrote {shown(str(output))} ({len(chosen)} questions)", markup=False, soft_wrap=True
+    )
 
 
 def register(app_: typer.Typer) -> None:

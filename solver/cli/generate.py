@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from .. import catalogue
+from ..errors import shown
 from .common import err_console, fail, friendly
 from .options import DocFormat, format_for
 from .working import WorkingOpt, with_working
@@ -88,4 +89,4 @@ def register(app: typer.Typer) -> None:
             sys.stdout.write(text)
             return
         path = write_document(text, output, force)
-        err_console().print(f"wrote {path}", markup=False, soft_wrap=True)
+        err_console().print(f"wrote {shown(str(path))}", markup=False, soft_wrap=True)

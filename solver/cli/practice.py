@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from ..errors import RaysolveError
+from ..errors import RaysolveError, shown
 from ..fileout import refuse_existing, write_atomic
 from ..practice import MAX_SEED, practice_set, student_tag
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
@@ -154,7 +154,9 @@ def register(app: typer.Typer) -> None:
             title = cli_words(f"answers-title{whose}", **names)
             key = _answer_key(problems, fmt, title, diagrams)
             _write(key, answers, fmt, force)
-            err_console().print(cli_words("answers-written", path=answers), markup=False)
+            err_console().print(
+                cli_words("answers-written", path=shown(str(answers))), markup=False
+            )
 
 
 def _show_problems(problems, fmt, output, plain, force, names, count) -> None:
@@ -169,7 +171,7 @@ def _show_problems(problems, fmt, output, plain, force, names, count) -> None:
         text = ProblemList(heading, problems, plain=plain or output is not None).plain_text()
     if output is not None:
         _write(text, output, doc_fmt, force)
-        err_console().print(cli_words("sheet-written", path=output), markup=False)
+        err_console().print(cli_words("sheet-written", path=shown(str(output))), markup=False)
     elif doc_fmt is not None:
         typer.echo(text, nl=False)
     else:

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ..errors import RaysolveError
+from ..errors import RaysolveError, shown
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 from .options import Mode
 
@@ -163,7 +163,8 @@ def register(app: typer.Typer) -> None:
             return
         counted = ", ".join(f"{k} {v}" for k, v in counts.effects().items() if v)
         console().print(
-            f"wrote {output} ({w}x{h}) in {seconds:.2f} s; effects computed: {counted or 'none'}",
+            f"wrote {shown(str(output))} ({w}x{h}) in {seconds:.2f} s; "
+            f"effects computed: {counted or 'none'}",
             markup=False,
         )
 
@@ -175,11 +176,14 @@ def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
         print_json(float_json(ft, mode, **extra))
         return
     out = console(plain)
-    out.print(f"{mode} trace of {extra.get('scene')}: {len(ft.segments)} segment(s)", markup=False)
+    out.print(
+        f"{mode} trace of {shown(str(extra.get('scene')))}: {len(ft.segments)} segment(s)",
+        markup=False,
+    )
     for s in ft.segments:
         point = ", ".join(f"{c:.6g}" for c in _floats(s.point)) if s.hit else ""
         hit = (
-            f"{s.hit.name} at t = {float(_value(s.t)):.6g}, P = ({point})"
+            f"{shown(s.hit.name)} at t = {float(_value(s.t)):.6g}, P = ({point})"
             + (f" +/- {s.point_bound:.1g}" if s.point_bound is not None else "")
             if s.hit
             else "nothing"

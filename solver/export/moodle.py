@@ -14,6 +14,7 @@ from typing import Any
 
 from ..check.feedback import rule_sentence
 from ..check.settings import NO_COURSE, Course, settings_for
+from ..errors import xml_safe
 from .cloze import lines, question_html
 
 FORMATS = ("html", "text")
@@ -88,4 +89,5 @@ def quiz_xml(
     for ex in exercises:
         quiz.append(question(ex, course, solution))
     ET.indent(quiz)
-    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(quiz, "unicode") + "\n"
+    text = ET.tostring(quiz, "unicode")
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + xml_safe(text) + "\n"  # XML 1.0 only

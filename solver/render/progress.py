@@ -9,6 +9,7 @@ from contextlib import contextmanager
 from typing import Protocol
 
 from rich.console import Console
+from rich.text import Text
 
 
 class Done(Protocol):
@@ -35,12 +36,20 @@ def progress(what: str, total: int | None, unit: str, quiet: bool = False) -> It
     if total == 0 or not shows(quiet):
         yield _nothing
         return
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import BarColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
+
+    class Count(ProgressColumn):
+        """``3/10 answers``, or ``3 answers`` while the total is not known (never ``3/None``)."""
+
+        def render(self, task) -> Text:
+            done = f"{task.completed:g}"
+            total = f"/{task.total:g}" if task.total is not None else ""
+            return Text(f"{done}{total} {unit}")
 
     with Progress(
         TextColumn(what),
         BarColumn(),
-        TextColumn(f"{{task.completed}}/{{task.total}} {unit}"),
+        Count(),
         TimeElapsedColumn(),
         console=Console(stderr=True),
         transient=True,

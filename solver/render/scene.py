@@ -16,6 +16,7 @@ from rich.text import Text
 
 from ..core.derivation import Derivation
 from ..core.working import Listing
+from ..errors import shown
 from ..printing import fmt, to_sympy_str
 from ..words import ascii_text, step_sentence, title
 from .prose import Prose
@@ -42,6 +43,7 @@ class TraceView:
         return fmt(value, self.style)
 
     def _sentence(self, text: str) -> str:
+        text = shown(text)  # object names come from the scene file
         return ascii_text(text) if self.style == "ascii" else text
 
     def _line(self, math: Any) -> Text:

@@ -11,6 +11,7 @@ from rich.text import Text
 from ..check.batch import Batch, summary
 from ..check.feedback import say, sentences, shower
 from ..check.verdict import Verdict
+from ..errors import shown as outside
 from ..words import ascii_text
 from .prose import Prose
 
@@ -44,7 +45,9 @@ class VerdictView:
             mark = _MARK[key][1 if self.plain else 0]
             given = p.given or ("-" if self.plain else "—")
             shown = ascii_text(given) if self.plain else given
-            table.add_row(p.name, Text(shown), Text(expected), mark)  # Text: no markup
+            table.add_row(
+                Text(outside(p.name)), Text(outside(shown)), Text(expected), mark
+            )  # Text: no markup
         return table
 
     def plain_text(self, width: int = 100) -> str:
@@ -130,7 +133,11 @@ class BatchView:
             _no_cut(table, 2, [r.exercise for r in bad[:MAX_SHOWN]])
             for r in bad[:MAX_SHOWN]:
                 table.add_row(
-                    str(r.line), Text(r.student), Text(r.exercise), r.status, Text(r.error or "")
+                    str(r.line),
+                    Text(outside(r.student)),
+                    Text(outside(r.exercise)),
+                    r.status,
+                    Text(outside(r.error or "")),
                 )
             table.caption = _more(len(bad), "rows not marked")
             yield table
@@ -162,12 +169,12 @@ class BatchView:
         none = "-" if self.plain else "—"
         for g in groups[:MAX_SHOWN]:
             table.add_row(
-                Text(g["name"]),  # a name such as '[/b]' is text, not markup
+                Text(outside(g["name"])),  # a name such as '[/b]' is text, not markup
                 str(g["answers"]),
                 str(g["right"]),
                 f"{g['score']:.2f}" if g["answers"] else none,  # none marked: no score yet
                 f"{g['mean_score']:.2f}" if g["answers"] else none,
-                g["top_mistake"] or "",
+                Text(outside(g["top_mistake"] or "")),
             )
         table.caption = _more(len(groups), f"{what}s")
         return table
@@ -177,7 +184,7 @@ class BatchView:
             "mistake", "answers", "share", title="Mistakes in the class", style=self._box
         )
         for m in self.summary["mistakes"]:
-            table.add_row(m["code"], str(m["count"]), f"{100 * m['share']:.0f}%")
+            table.add_row(Text(outside(m["code"])), str(m["count"]), f"{100 * m['share']:.0f}%")
         return table
 
 

@@ -9,6 +9,7 @@ from rich.table import Table
 from rich.text import Text
 
 from ..check.working.findings import LineCheck, WorkingCheck, say
+from ..errors import shown
 from ..words import ascii_text
 
 _MARKS = {
@@ -68,6 +69,7 @@ class WorkingView:
         return ""
 
     def _text(self, text: str) -> str:
+        text = shown(text)  # a line of the student's working
         return ascii_text(text) if self.plain else text
 
     def plain_text(self, width: int = 100) -> str:

@@ -6,6 +6,7 @@ from __future__ import annotations
 from rich.table import Table
 from rich.text import Text
 
+from ..errors import shown as outside
 from ..words import ascii_text, wording
 
 
@@ -38,10 +39,10 @@ def batch_tables(batch: object, plain: bool = False) -> list:
         shown = w.error or (step_name(w.step) if w.step else "")
         lines.add_row(
             str(w.line),
-            Text(w.student),
-            Text(w.exercise),
+            Text(outside(w.student)),
+            Text(outside(w.exercise)),
             first,
-            Text(ascii_text(shown) if plain else shown),
+            Text(ascii_text(outside(shown)) if plain else outside(shown)),
         )
     steps = Table(
         head("exercise"),
@@ -56,7 +57,7 @@ def batch_tables(batch: object, plain: bool = False) -> list:
         if top:
             top = f"{top} ({e['top_step_count']})"
         steps.add_row(
-            Text(e["exercise"]),
+            Text(outside(e["exercise"])),
             str(e["workings"]),
             str(e["with_a_wrong_line"]),
             Text(ascii_text(top) if plain else top),

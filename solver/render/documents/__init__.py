@@ -23,7 +23,7 @@ from jinja2 import Environment, FileSystemLoader, StrictUndefined
 from markupsafe import Markup
 
 from ...core.results import Solution
-from ...errors import RaysolveError
+from ...errors import RaysolveError, xml_safe
 from ...fileout import write_all
 from ...resources import templates_dir
 from .model import ItemView, item_view
@@ -163,13 +163,14 @@ def _render(
     _check_format(fmt)
     template = _environment(fmt).get_template(f"solution.{fmt}.j2")
     doc_title = title if title is not None else _default_title(items)
-    return template.render(
+    text = template.render(
         title=TEXT[fmt](doc_title),
         page_title=TEXT[fmt](doc_title or _page_title(items)),
         items=_views(items, fmt, diagrams, done),
         css=Markup(_css()) if fmt == "html" else "",
         standalone=standalone,
     )
+    return xml_safe(text)  # no character XML 1.0 forbids, no terminal escape, in any format
 
 
 def _default_title(items: list[DocItem]) -> str:
