@@ -76,4 +76,13 @@ class ParseError(RaysolveError):
 
 
 class LimitError(RaysolveError):
-    """Input that would make the engine work too hard (huge numbers, deep nesting, time)."""
+    """Input that would make the engine work too hard (huge numbers, deep nesting)."""
+
+
+class BudgetError(Exception):
+    """The work ran out of its budget (CPU time, memory) while it ran.
+
+    Not the input's fault, and deliberately not a :class:`RaysolveError` (nor a ``ValueError``):
+    no handler of bad input (a parser trying another reading, ``--ray: …``) can catch it and
+    call the input unreadable. It reaches the budget's owner, which names it where it ran out
+    (a batch row "over budget", the command's one line)."""

@@ -26,7 +26,7 @@ from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from typing import Any
 
-from .errors import LimitError
+from .errors import BudgetError, LimitError
 
 #: CPU seconds one command may spend on one problem (``RAYSOLVE_TIME_LIMIT``; 0 turns it off).
 DEFAULT_SECONDS = 20.0
@@ -50,16 +50,35 @@ RENDER_ENV_VAR = "RAYSOLVE_RENDER_LIMIT"
 MAX_PIXELS = 4096 * 1024  # 4 megapixels (2048x2048): the picture alone is 100 MB of floats
 
 
+#: what a limit variable may say for "no limit", besides 0 (any case)
+NO_LIMIT_WORDS = frozenset({"0", "inf", "infinity", "none", "off", "no", "unlimited"})
+#: CPU seconds (30 years) and megabytes (a petabyte) at or past which a limit is no limit: the
+#: timer and the kernel cannot hold such numbers, and no run reaches them
+FOREVER_SECONDS = 1e9
+ALL_MEGABYTES = 2.0**30
+
+
 def _setting(name: str, default: float) -> float:
-    """A limit from the environment: a number ≥ 0 (0 turns the limit off), else ``default``."""
+    """A limit from the environment: a number ≥ 0, or 0 for no limit (``0``, ``inf``, ``none``,
+    ``off``, ``unlimited``, or a number too big to reach); ``default`` when it is unset, empty,
+    negative or not a number."""
     raw = os.environ.get(name, "").strip()
     if not raw:
         return default
+    if raw.lower() in NO_LIMIT_WORDS:
+        return 0.0
     try:
         value = float(raw)
     except ValueError:
         return default
-    return value if value >= 0 and value == value else default
+    if value != value or value < 0:
+        return default
+    return 0.0 if value == float("inf") else value
+
+
+def _no_limit(value: float, beyond: float) -> bool:
+    """0 or less, NaN, infinite or at least ``beyond``: the limit is off."""
+    return not 0 < value < beyond
 
 
 def default_seconds() -> float:
@@ -84,7 +103,7 @@ def _shown(value: float) -> str:
 # ----- CPU time ------------------------------------------------------------------------------
 
 
-class TimeLimitError(LimitError):
+class TimeLimitError(BudgetError):
     """The work used more CPU time than its limit."""
 
     def __init__(self, seconds: float, what: str = "problem") -> None:
@@ -149,7 +168,7 @@ def time_limit(seconds: float | None = None, what: str = "problem") -> Iterator[
     """
     if seconds is None:
         seconds = default_seconds()
-    if seconds <= 0 or not available():
+    if _no_limit(seconds, FOREVER_SECONDS) or not available():
         yield
         return
     deadline = _Deadline(seconds, what)
@@ -170,7 +189,7 @@ def time_limit(seconds: float | None = None, what: str = "problem") -> Iterator[
 # ----- memory --------------------------------------------------------------------------------
 
 
-class MemoryLimitError(LimitError):
+class MemoryLimitError(BudgetError):
     """The work asked for more memory than its limit."""
 
     def __init__(self, megabytes: float, what: str = "problem") -> None:
@@ -207,7 +226,12 @@ def memory_limit(megabytes: float | None = None, what: str = "problem") -> Itera
     except ImportError:  # not a Unix
         resource = None  # type: ignore[assignment]
     now = _address_space()
-    if megabytes <= 0 or resource is None or now is None or not hasattr(resource, "RLIMIT_AS"):
+    if (
+        _no_limit(megabytes, ALL_MEGABYTES)
+        or resource is None
+        or now is None
+        or not hasattr(resource, "RLIMIT_AS")
+    ):
         yield
         return
     soft, hard = resource.getrlimit(resource.RLIMIT_AS)

@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 from solver import parse
 from solver.cli import solve as solve_cli
 from solver.cli.app import app
-from solver.errors import LimitError
+from solver.errors import BudgetError, LimitError
 from solver.limits import (
     MAX_SURDS,
     MAX_TOTAL_DIGITS,
@@ -40,7 +40,8 @@ def test_time_limit_stops_busy_work_with_its_message():
     with pytest.raises(TimeLimitError) as info, time_limit(0.2):
         _spin(5)
     assert time.process_time() - start < 1.0
-    assert isinstance(info.value, LimitError)
+    # a budget running out is not bad input: no handler of bad input may catch it (issue 26)
+    assert isinstance(info.value, BudgetError) and not isinstance(info.value, ValueError)
     assert str(info.value) == (
         "this problem needed more than 0.2 s of CPU time, so raysolve stopped it; "
         "use smaller numbers or simpler expressions (or raise RAYSOLVE_TIME_LIMIT)"

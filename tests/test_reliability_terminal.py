@@ -245,3 +245,11 @@ def test_an_html_document_with_a_hostile_working_has_no_control_character(tmp_pa
     html = out.read_text("utf-8")
     assert [c for c in set(html) if not c.isprintable() and c not in "\n\t\u2062"] == []
     assert "t = 2/3\\x1b]0;PWNED\\x07\\x1b[2J\\x9b2J" in html
+
+
+@pytest.mark.parametrize("columns", ["0", "abc", "-1"])
+def test_help_at_a_width_of_zero_or_garbage_is_printed_at_80_columns(columns):
+    result = run(["plane", "--help"], COLUMNS=columns)
+    assert result.exit_code == 0
+    assert "--ray" in text(result.stdout)
+    assert max(len(line) for line in text(result.stdout).splitlines()) == FALLBACK_WIDTH

@@ -140,6 +140,8 @@ def _check(exercise: str, answer: str, tolerance, course: Course, seconds: float
     except UnknownExercise as err:
         return "bad", None, str(err), "", ""
     except TimeLimitError as err:
+        if err.what != "answer":  # the command's budget, not this row's: it stops the command
+            raise
         advice = "use smaller numbers or simpler expressions (or raise --row-budget SECONDS)"
         return "over budget", None, f"{err.said}; {advice}", "", ""
     except RaysolveError as err:

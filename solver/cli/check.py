@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ..errors import RaysolveError, shown
+from ..errors import BudgetError, RaysolveError, shown
 from ..fileout import refuse_existing, write_atomic
 from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, err_console, fail, friendly, print_json
@@ -164,7 +164,7 @@ def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, pla
     try:
         with time_limit(what="answer"):
             verdict = check_exercise(exercise_id, answer, tolerance, course=course)
-    except RaysolveError as err:
+    except (RaysolveError, BudgetError) as err:
         if as_json:
             print_json(error_json(answer, str(err), exercise_id))
         raise

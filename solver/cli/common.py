@@ -19,7 +19,7 @@ import typer
 from rich.console import Console
 from rich.segment import Segment
 
-from ..errors import ParseError, RaysolveError, shown
+from ..errors import BudgetError, ParseError, RaysolveError, shown
 from ..limits import MemoryLimitError, budget, default_command_seconds, default_megabytes
 from .helptext import load_help_renderer, wants_help
 
@@ -49,6 +49,15 @@ def _size(name: str, fallback: int) -> int | None:
     if raw.isascii() and raw.isdigit() and 0 < int(raw) <= MOST_COLUMNS:
         return int(raw)
     return fallback
+
+
+def sane_size() -> None:
+    """Set COLUMNS and LINES to 80 and 25 where they are 0, garbage or absurd, for the consoles
+    raysolve does not make itself (typer's help)."""
+    for name, fallback in (("COLUMNS", FALLBACK_WIDTH), ("LINES", FALLBACK_HEIGHT)):
+        size = _size(name, fallback)
+        if size is not None and os.environ.get(name) != str(size):
+            os.environ[name] = str(size)
 
 
 class SafeConsole(Console):
@@ -205,7 +214,7 @@ def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Cal
                 what="command" if whole else "problem",
             ):
                 return fn(*args, **kwargs)
-        except RaysolveError as err:
+        except (RaysolveError, BudgetError) as err:
             raise fail(str(err), _caret(err), where(err)) from None
         except (typer.Exit, typer.Abort, KeyboardInterrupt):
             raise
@@ -283,6 +292,7 @@ def one_line_errors(group_cls: type) -> type:
 
     def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
         args = debug_first(sys.argv[1:] if args is None else args)
+        sane_size()  # typer's help and errors read COLUMNS too
         state["debug"] = "--debug" in args[:1]
         state["json"], state["printed"] = "--json" in args, False
         bad = _undecodable(args)

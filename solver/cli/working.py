@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ..errors import RaysolveError
+from ..errors import BudgetError, RaysolveError
 from ..limits import time_limit
 from .common import console, print_json
 
@@ -65,7 +65,7 @@ def _show(run, exercise_id: str | None, as_json: bool, plain: bool) -> int:
     try:
         with time_limit(what="working"):
             result = run()
-    except RaysolveError as err:
+    except (RaysolveError, BudgetError) as err:
         if as_json:
             print_json({"exercise": exercise_id, "error": str(err)})
         raise

@@ -10,7 +10,7 @@ from functools import lru_cache
 from typing import Any
 
 from ...errors import RaysolveError
-from ...limits import time_limit
+from ...limits import TimeLimitError, time_limit
 from ...words import wording
 from .api import check_exercise_working
 from .findings import WorkingCheck, say
@@ -75,6 +75,10 @@ def _checked(exercise: str, text: str) -> tuple[WorkingCheck | None, str | None]
         with time_limit(what="working"):  # one slow working cannot stop the class
             return check_exercise_working(exercise, text), None
     except RaysolveError as err:
+        return None, str(err)
+    except TimeLimitError as err:  # this working's own budget; the command's stops the command
+        if err.what != "working":
+            raise
         return None, str(err)
 
 
