@@ -48,6 +48,8 @@ MAX_TOTAL_DIGITS = 160  # digits of all the numbers in one input (each number ha
 MAX_RENDER_WORK = 100_000_000
 RENDER_ENV_VAR = "RAYSOLVE_RENDER_LIMIT"
 MAX_PIXELS = 4096 * 1024  # 4 megapixels (2048x2048): the picture alone is 100 MB of floats
+#: bytes of one working (``--working FILE`` or ``-``): about a thousand lines of steps
+MAX_WORKING_BYTES = 100_000
 
 
 #: what a limit variable may say for "no limit", besides 0 (any case)
@@ -358,6 +360,7 @@ __all__ = [
     "MAX_PIXELS",
     "MAX_RENDER_WORK",
     "MAX_SURDS",
+    "MAX_WORKING_BYTES",
     "MAX_TOTAL_DIGITS",
     "MEMORY_ENV_VAR",
     "MemoryLimitError",

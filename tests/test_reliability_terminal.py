@@ -16,7 +16,7 @@ import pytest
 from typer.testing import CliRunner
 
 from solver.cli.app import app
-from solver.cli.common import FALLBACK_WIDTH, SafeConsole
+from solver.cli.streams import FALLBACK_WIDTH, SafeConsole
 from solver.errors import shown
 
 runner = CliRunner()
@@ -249,7 +249,8 @@ def test_an_html_document_with_a_hostile_working_has_no_control_character(tmp_pa
 
 @pytest.mark.parametrize("columns", ["0", "abc", "-1"])
 def test_help_at_a_width_of_zero_or_garbage_is_printed_at_80_columns(columns):
-    result = run(["plane", "--help"], COLUMNS=columns)
+    # no FORCE_COLOR here: typer reads it once, when its help module is first imported
+    result = runner.invoke(app, ["plane", "--help"], env={"COLUMNS": columns})
     assert result.exit_code == 0
     assert "--ray" in text(result.stdout)
     assert max(len(line) for line in text(result.stdout).splitlines()) == FALLBACK_WIDTH

@@ -1,0 +1,21 @@
+"""The command line. :func:`main` is the console script and ``python -m solver``: it imports the
+commands inside its own guard, so Ctrl-C at any moment, even in the first tenth of a second
+while they load, ends the run with one line and exit code 130, never a traceback."""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+
+
+def main() -> None:
+    """``raysolve``: the commands (:func:`solver.cli.app.main`), Ctrl-C anywhere one line."""
+    try:
+        from .app import main as run
+
+        run()
+    except KeyboardInterrupt:  # while importing, or between the command and the exit
+        if sys.stderr is not None:
+            with contextlib.suppress(OSError, ValueError):
+                sys.stderr.write("raysolve: stopped\n")
+        sys.exit(130)

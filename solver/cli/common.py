@@ -8,20 +8,31 @@ own errors; :func:`one_line_errors` for typer's usage errors, before a command r
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import sys
 from collections.abc import Callable, Sequence
+from contextlib import suppress
 from functools import wraps
 from typing import Annotated, Any
 
 import typer
-from rich.console import Console
-from rich.segment import Segment
 
 from ..errors import BudgetError, ParseError, RaysolveError, shown
 from ..limits import MemoryLimitError, budget, default_command_seconds, default_megabytes
 from .helptext import load_help_renderer, wants_help
+from .streams import (
+    GONE,
+    STDOUT_CLOSED,
+    STDOUT_GONE,
+    STOPPED,
+    console,
+    err_console,
+    sane_size,
+    silence_stdout,
+    stopped,
+)
 
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object instead of the working.")
@@ -33,64 +44,6 @@ PlainOpt = Annotated[
 #: debug: show tracebacks; json: the running command was given --json; printed: it has printed
 #: its JSON object already (so an error adds no second one).
 state: dict[str, Any] = {"debug": False, "json": False, "printed": False}
-
-
-#: the terminal size when COLUMNS or LINES is 0, not a number or absurd (issue 26)
-FALLBACK_WIDTH, FALLBACK_HEIGHT, MOST_COLUMNS = 80, 25, 4096
-
-
-def _size(name: str, fallback: int) -> int | None:
-    """COLUMNS or LINES when it is a sane number; ``fallback`` when it is set but 0, garbage or
-    absurd (rich would print nothing at width 0); None when unset (rich asks the terminal)."""
-    raw = os.environ.get(name)
-    if raw is None:
-        return None
-    raw = raw.strip()
-    if raw.isascii() and raw.isdigit() and 0 < int(raw) <= MOST_COLUMNS:
-        return int(raw)
-    return fallback
-
-
-def sane_size() -> None:
-    """Set COLUMNS and LINES to 80 and 25 where they are 0, garbage or absurd, for the consoles
-    raysolve does not make itself (typer's help)."""
-    for name, fallback in (("COLUMNS", FALLBACK_WIDTH), ("LINES", FALLBACK_HEIGHT)):
-        size = _size(name, fallback)
-        if size is not None and os.environ.get(name) != str(size):
-            os.environ[name] = str(size)
-
-
-class SafeConsole(Console):
-    """A rich console that never interprets markup and never sends a control character it did
-    not make itself: every piece of text is passed through :func:`~solver.errors.shown` as it
-    is written, so an escape sequence or bidi override from a file is shown as ``\\x1b`` or
-    ``\\u202e`` however it got into the output. Its width is sane whatever COLUMNS says."""
-
-    def __init__(self, **kwargs: Any) -> None:
-        kwargs.setdefault("markup", False)
-        kwargs.setdefault("highlight", False)
-        kwargs.setdefault("emoji", False)
-        if "width" not in kwargs:
-            kwargs["width"] = _size("COLUMNS", FALLBACK_WIDTH)
-        if "height" not in kwargs:
-            kwargs["height"] = _size("LINES", FALLBACK_HEIGHT)
-        super().__init__(**kwargs)
-
-    def _render_buffer(self, buffer: Any) -> str:
-        return super()._render_buffer(
-            seg if seg.control else Segment(shown(seg.text, "\n"), seg.style) for seg in buffer
-        )
-
-
-def console(plain: bool = False) -> Console:
-    """Standard output; ``plain``: no colour and no styles at all (NO_COLOR is honoured too)."""
-    if plain:
-        return SafeConsole(color_system=None)
-    return SafeConsole()
-
-
-def err_console() -> Console:
-    return SafeConsole(stderr=True)
 
 
 def _encodable(text: str, stream: Any) -> str:
@@ -125,7 +78,8 @@ def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exi
     --json the error object on stdout; return the exit (code 2) to raise."""
     message = shown(message)
     if state["json"] and not state["printed"]:
-        print_json({"error": {"message": message, "where": where}})
+        with suppress(OSError, ValueError, AttributeError):  # stdout gone: stderr still says it
+            print_json({"error": {"message": message, "where": where}})
     out = err_console()
     out.print(_encodable(f"raysolve: error: {message}", out.file), markup=False, soft_wrap=True)
     if detail:
@@ -181,6 +135,9 @@ def _plain_error(err: BaseException) -> str | None:
             "some text here is not valid Unicode (an undecodable byte?), so it cannot be "
             f"read or written: {err.reason if hasattr(err, 'reason') else err}"
         )
+    if isinstance(err, OSError) and err.errno in GONE and not err.filename:
+        silence_stdout()
+        return STDOUT_GONE
     if isinstance(err, OSError):
         name = f"{os.fsdecode(err.filename)}: " if err.filename else ""
         return f"cannot use {name}{err.strerror or err}"
@@ -301,6 +258,8 @@ def one_line_errors(group_cls: type) -> type:
         try:
             if bad:
                 raise fail(bad)
+            if sys.stdout is None:  # started with stdout closed (`>&-`): nothing could be seen
+                raise fail(STDOUT_CLOSED)
             code = group_cls.main(
                 self, args, prog_name, complete_var, standalone_mode=False, **extra
             )
@@ -312,11 +271,38 @@ def one_line_errors(group_cls: type) -> type:
             code = 1
         except typer.Exit as done:
             code = done.exit_code
+        except KeyboardInterrupt:  # Ctrl-C outside the command (typer turns it into 130)
+            code = STOPPED
+        except SystemExit as done:  # typer's exit when a pipe's reader has gone: say so
+            context = done.__context__
+            if not (isinstance(context, OSError) and context.errno == errno.EPIPE):
+                raise
+            silence_stdout()
+            fail(STDOUT_GONE)
+            code = 2
+        if code == STOPPED:
+            stopped()
+        code = _flushed(code)
         if not standalone_mode:
             return code
         sys.exit(code if isinstance(code, int) else 0)
 
     return type(group_cls.__name__, (group_cls,), {"main": main, "_one_line": True})
+
+
+def _flushed(code: Any) -> Any:
+    """Flush stdout at the end; if it was closed under us (a pipe's reader gone), say so in one
+    line on stderr, exit non-zero, and leave nothing for Python to complain about at exit."""
+    try:
+        if sys.stdout is not None:
+            sys.stdout.flush()
+        return code
+    except (OSError, ValueError):
+        silence_stdout()
+        if code in (0, None):
+            fail(STDOUT_GONE)
+            return 2
+        return code
 
 
 def _usage_failure(err: Any) -> int:

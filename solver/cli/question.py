@@ -6,7 +6,6 @@ The reader is imported when the command runs, so the other commands start no slo
 
 from __future__ import annotations
 
-import sys
 from typing import Annotated
 
 import typer
@@ -40,11 +39,12 @@ def register(app: typer.Typer) -> None:
         """
         from ..api import solve_text
         from ..errors import RaysolveError
+        from ..fileout import read_stdin
         from ..parse.question import MAX_LENGTH, read_question
         from ..parse.question.messages import say
         from ..render.reading import ReadingNote
 
-        text = sys.stdin.read(MAX_LENGTH + 1) if question == "-" else question
+        text = read_stdin(MAX_LENGTH, "question") if question == "-" else question
         reading = read_question(text)
         if reading.exact_only and out.mode != Mode.exact:
             raise RaysolveError(say("mode"))

@@ -19,11 +19,12 @@ import sympy as sp
 
 from ..core.exact import sign
 from ..errors import RaysolveError
+from ..fileout import InputFileError, read_regular
 from ..parse import parse_ray, parse_vector
 from ..registry import SHAPES  # the kinds a scene object can be
 from .geometry import _shape
 from .model import FRESNEL_METHODS, MATERIAL_KINDS, WHITE, Camera, Light, Material, Primitive, Scene
-from .reader import MAX_SCENE_BYTES, SceneError, _make, _Reader, check_shape
+from .reader import MAX_SCENE_BYTES, SceneError, _make, _Reader, check_shape, too_many_digits
 
 _TOP = {"name", "max_bounces", "background", "ambient", "size", "ray", "camera"}
 _TOP |= {"object", "light", "material"}
@@ -56,8 +57,9 @@ def load_scene(path: str | Path) -> Scene:
     given = Path(path)
     path = find_scene(given)
     try:
-        with open(path, "rb") as f:
-            data = f.read(MAX_SCENE_BYTES + 1)
+        data = read_regular(path, MAX_SCENE_BYTES, "scene")  # a FIFO is refused, not waited on
+    except InputFileError as err:
+        raise SceneError(str(given), None, f"cannot read the scene file: {err.reason}") from None
     except OSError as err:
         raise SceneError(str(given), None, f"cannot read the scene file ({err.strerror})") from None
     if len(data) > MAX_SCENE_BYTES:
@@ -86,6 +88,8 @@ def parse_scene(text: str, source: str = "scene.toml") -> Scene:
         raise SceneError(source, line, f"this is not valid TOML: {message}") from None
     except (RecursionError, MemoryError):  # check_shape should have stopped it; in case not
         raise SceneError(source, None, "this TOML is nested too deeply to read") from None
+    except ValueError:  # Python's own bound on int(): an integer of more than 4300 digits
+        raise too_many_digits(source, text) from None
     r = _Reader(source, text)
     _check_tables(r, data)
     r.check_keys(data, _TOP, "a scene", "")

@@ -15,7 +15,7 @@ import sympy as sp
 from ..core.exact import sign
 from ..core.vector import Vec3
 from ..errors import RaysolveError
-from ..parse import parse_number, parse_vector
+from ..parse import MAX_DIGITS, parse_number, parse_vector
 
 MAX_SCENE_BYTES = 256 * 1024  # a scene of 1000 objects is about 100 KB
 MAX_TOML_DEPTH = 10  # arrays and inline tables inside each other (a scene needs 3)
@@ -208,6 +208,17 @@ def check_shape(source: str, text: str) -> None:
         if c in "[]{}=,":
             dots = 0
         i += 1
+
+
+def too_many_digits(source: str, text: str) -> SceneError:
+    """The error of a scene that tomllib cannot read because an integer in it has more digits
+    than Python converts (4300): on the line of its longest run of digits."""
+    best = max(re.finditer(r"[0-9][0-9_]*", text), key=lambda m: len(m[0]), default=None)
+    line = text.count("\n", 0, best.start()) + 1 if best else None
+    digits = sum(c.isdigit() for c in best[0]) if best else 0
+    return SceneError(
+        source, line, f"a number here has {digits} digits; raysolve allows at most {MAX_DIGITS}"
+    )
 
 
 def _string_end(text: str, i: int) -> int:

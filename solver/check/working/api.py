@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Iterable
 from pathlib import Path
 
 from ...core.results import Solution
 from ...errors import RaysolveError
+from ...fileout import read_regular, read_stdin
+from ...limits import MAX_WORKING_BYTES
 from ..engine import check_exercise, check_solution, solved
 from .answer import answer_text
 from .findings import WorkingCheck, say
@@ -20,12 +21,16 @@ class WorkingError(RaysolveError):
 
 def read_working(source: str) -> str:
     """The text of ``--working FILE`` (``-`` for standard input)."""
+    most = MAX_WORKING_BYTES
     if source == "-":
-        text = sys.stdin.read()
+        text = read_stdin(most, "working")
+        size = len(text.encode("utf-8", "surrogateescape"))
     else:
         path = Path(source)
         try:
-            text = path.read_text(encoding="utf-8-sig")
+            data = read_regular(path, most, "working")
+            size = len(data)
+            text = data[:most].decode("utf-8-sig") if size <= most else ""
         except FileNotFoundError:
             raise WorkingError(f"cannot read the working {source}: there is no such file") from None
         except IsADirectoryError:
@@ -34,6 +39,11 @@ def read_working(source: str) -> str:
             raise WorkingError(f"the working {source} is not a UTF-8 text file") from None
         except OSError as err:
             raise WorkingError(f"cannot read the working {source}: {err.strerror or err}") from None
+    if size > most:
+        raise WorkingError(
+            f"the working is more than {most:,} bytes long; raysolve reads at most {most:,} "
+            "(a working is one step a line)"
+        )
     if "\x00" in text:
         raise WorkingError("the working is not plain text (it has NUL bytes in it)")
     if not text.strip():

@@ -1,0 +1,113 @@
+"""The consoles raysolve prints on, and its standard streams (issue 26).
+
+Every console is a :class:`SafeConsole`: it never interprets markup, writes every control
+character it did not make itself visibly (through :func:`solver.errors.shown`), and has a sane
+width whatever ``COLUMNS`` says. The rest is what a closed stream or Ctrl-C prints.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import sys
+from typing import Any
+
+from rich.console import Console
+from rich.segment import Segment
+
+from ..errors import shown
+
+#: the terminal size when COLUMNS or LINES is 0, not a number or absurd (issue 26)
+FALLBACK_WIDTH, FALLBACK_HEIGHT, MOST_COLUMNS = 80, 25, 4096
+
+
+def _size(name: str, fallback: int) -> int | None:
+    """COLUMNS or LINES when it is a sane number; ``fallback`` when it is set but 0, garbage or
+    absurd (rich would print nothing at width 0); None when unset (rich asks the terminal)."""
+    raw = os.environ.get(name)
+    if raw is None:
+        return None
+    raw = raw.strip()
+    if raw.isascii() and raw.isdigit() and 0 < int(raw) <= MOST_COLUMNS:
+        return int(raw)
+    return fallback
+
+
+def sane_size() -> None:
+    """Set COLUMNS and LINES to 80 and 25 where they are 0, garbage or absurd, for the consoles
+    raysolve does not make itself (typer's help)."""
+    for name, fallback in (("COLUMNS", FALLBACK_WIDTH), ("LINES", FALLBACK_HEIGHT)):
+        size = _size(name, fallback)
+        if size is not None and os.environ.get(name) != str(size):
+            os.environ[name] = str(size)
+
+
+class SafeConsole(Console):
+    """A rich console that never interprets markup and never sends a control character it did
+    not make itself: every piece of text is passed through :func:`~solver.errors.shown` as it
+    is written, so an escape sequence or bidi override from a file is shown as ``\\x1b`` or
+    ``\\u202e`` however it got into the output. Its width is sane whatever COLUMNS says."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        kwargs.setdefault("markup", False)
+        kwargs.setdefault("highlight", False)
+        kwargs.setdefault("emoji", False)
+        if "width" not in kwargs:
+            kwargs["width"] = _size("COLUMNS", FALLBACK_WIDTH)
+        if "height" not in kwargs:
+            kwargs["height"] = _size("LINES", FALLBACK_HEIGHT)
+        super().__init__(**kwargs)
+
+    def _render_buffer(self, buffer: Any) -> str:
+        return super()._render_buffer(
+            seg if seg.control else Segment(shown(seg.text, "\n"), seg.style) for seg in buffer
+        )
+
+
+def console(plain: bool = False) -> Console:
+    """Standard output; ``plain``: no colour and no styles at all (NO_COLOR is honoured too)."""
+    if plain:
+        return SafeConsole(color_system=None)
+    return SafeConsole()
+
+
+def err_console() -> Console:
+    return SafeConsole(stderr=True)
+
+
+#: errors of writing to a stream whose other end is gone (a pipe's reader, a closed descriptor)
+GONE = frozenset({errno.EPIPE, errno.EBADF})
+
+
+#: the exit code of a run stopped by Ctrl-C (128 + SIGINT), as a shell reports it
+STOPPED = 130
+STDOUT_CLOSED = (
+    "standard output is closed, so nothing raysolve writes there could be seen: "
+    "run it with its output going somewhere (a file, a pipe, /dev/null)"
+)
+
+
+STDOUT_GONE = (
+    "standard output was closed before raysolve had written everything to it "
+    "(the program reading it stopped?)"
+)
+
+
+def stopped() -> None:
+    """The one line of a run stopped by Ctrl-C."""
+    if sys.stderr is not None:
+        try:
+            sys.stderr.write("raysolve: stopped\n")
+            sys.stderr.flush()
+        except (OSError, ValueError):
+            pass
+
+
+def silence_stdout() -> None:
+    """Point stdout at /dev/null once it is gone, so Python's exit has nothing to complain of."""
+    try:
+        fd = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(fd, sys.stdout.fileno())
+        os.close(fd)
+    except (OSError, ValueError, AttributeError):
+        pass
