@@ -18,7 +18,6 @@ import os
 import secrets
 import signal
 import stat
-import sys
 import threading
 import time
 from collections.abc import Iterator, Sequence
@@ -26,6 +25,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import RaysolveError
+from .filein import kind_of
 
 
 class OutputExists(RaysolveError):
@@ -70,6 +70,27 @@ def refuse_existing(*paths: str | os.PathLike | None, force: bool = False) -> No
             raise _folder_error(target)
         if not force and _exists(target):
             raise OutputExists(f"{path} already exists; pass --force to overwrite it")
+        special = _special(target)
+        if special:
+            raise OutputError(
+                f"{_short(target)} is {special}, not a regular file: raysolve replaces only "
+                "regular files, even with --force"
+            )
+
+
+def _special(path: Path) -> str | None:
+    """What ``path`` is when it exists and is not a regular file (a device such as /dev/null, a
+    named pipe, a socket), itself or where its symbolic link points; else None."""
+    for look in (os.lstat, os.stat):
+        try:
+            mode = look(path).st_mode
+        except (OSError, ValueError):
+            return None
+        if stat.S_ISLNK(mode):
+            continue
+        if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+            return kind_of(mode)
+    return None
 
 
 def _short(path: Path) -> str:
@@ -256,7 +277,6 @@ def write_all(
     for folder in {t.parent if str(t.parent) else Path(".") for t in targets}:
         _sweep(folder)
     pending: list[_Pending] = []
-    named: list[Path] = []
     try:
         for target, (_, data) in zip(targets, files, strict=True):
             pending.append(_Pending(target))  # before any file exists: the finally removes it
@@ -264,29 +284,78 @@ def write_all(
                 pending[-1].write(_as_bytes(data))
             except OSError as err:
                 raise _os_error(target, err) from None
-        with _signals_held():
-            for p in reversed(pending):
-                try:
-                    p.link(force)
-                except FileExistsError:
-                    for done in named:
-                        done.unlink(missing_ok=True)
-                    if _is_folder(p.target):
-                        raise _folder_error(p.target) from None
-                    raise OutputExists(
-                        f"{p.target} already exists; pass --force to overwrite it"
-                    ) from None
-                except OSError as err:
-                    for done in named:
-                        done.unlink(missing_ok=True)
-                    if _is_folder(p.target):
-                        raise _folder_error(p.target) from None
-                    raise _os_error(p.target, err) from None
-                named.append(p.target)
+        if force:  # a device or FIFO that appeared since the check is still never replaced
+            refuse_existing(*targets, force=True)
+        with _signals_held(), _folder_lock(pending[0].folder):
+            _name_all(pending, force)
     finally:
         for p in pending:
             p.discard()
     return targets
+
+
+def _name_all(pending: list[_Pending], force: bool) -> None:
+    """Name every pending file, the main one last; if one cannot be named, put back what was
+    there before each name already given (the old file, with ``force``), so the set is the old
+    one or the new one, never part of each."""
+    named: list[tuple[Path, Path | None]] = []
+    try:
+        for p in reversed(pending):
+            old = _set_aside(p.target) if force else None
+            try:
+                p.link(force)
+            except BaseException:
+                if old is not None:
+                    old.unlink(missing_ok=True)
+                raise
+            named.append((p.target, old))
+    except BaseException as err:
+        for target, old in reversed(named):
+            if old is not None:
+                os.replace(old, target)
+            else:
+                target.unlink(missing_ok=True)
+        if isinstance(err, OSError) and _is_folder(p.target):
+            raise _folder_error(p.target) from None
+        if isinstance(err, FileExistsError):
+            raise OutputExists(f"{p.target} already exists; pass --force to overwrite it") from None
+        if isinstance(err, OSError):
+            raise _os_error(p.target, err) from None
+        raise
+    for _, old in named:
+        if old is not None:
+            old.unlink(missing_ok=True)
+
+
+def _set_aside(target: Path) -> Path | None:
+    """A hidden second name for the file at ``target`` (a hard link: no bytes copied), so that
+    it can be put back if the rest of its set cannot be written; None if there is none."""
+    if not _exists(target) or _is_folder(target):
+        return None
+    spare = _temp_name(target.parent if str(target.parent) else Path("."))
+    try:
+        os.link(target, spare, follow_symlinks=False)
+    except OSError:
+        return None
+    return spare
+
+
+@contextmanager
+def _folder_lock(folder: Path) -> Iterator[None]:
+    """Hold an exclusive lock on ``folder`` while a set of files is named in it, so two runs
+    writing the same set at once name theirs one after the other: the set is one run's."""
+    try:
+        import fcntl
+
+        fd = os.open(folder, os.O_RDONLY)
+    except (ImportError, OSError):
+        yield
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # closing releases the lock
 
 
 def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False) -> Path:
@@ -299,79 +368,9 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False
     return write_all([(path, data)], force)[0]
 
 
-# ----- reading ---------------------------------------------------------------------------------
-
-
-class InputFileError(RaysolveError):
-    """An input that cannot be read as a file: closed stdin, a FIFO or device, too big…
-    ``reason`` is the message without the file's name (for a caller that names it itself)."""
-
-    def __init__(self, message: str, reason: str = "") -> None:
-        super().__init__(message)
-        self.reason = reason or message
-
-
-def read_stdin(most: int, what: str) -> str:
-    """At most ``most`` characters of standard input (one more, so that the caller can tell it
-    was longer); a closed stdin (``<&-``, how some servers run jobs) is one clear error."""
-    stream = sys.stdin
-    if stream is None:
-        raise InputFileError(
-            f"standard input is closed, so there is no {what} to read from '-': "
-            "pipe it in, or give a file"
-        )
-    try:
-        return stream.read(most + 1)
-    except (OSError, ValueError) as err:
-        reason = getattr(err, "strerror", None) or "it is closed"
-        raise InputFileError(f"cannot read the {what} from standard input: {reason}") from None
-
-
-def read_regular(path: str | os.PathLike, most: int, what: str) -> bytes:
-    """The bytes of the regular file ``path``, at most ``most`` (one more, so that the caller can
-    tell it was longer). A FIFO, a device or a socket is refused at once, without waiting for a
-    writer that may never come (the file is opened non-blocking, then checked)."""
-    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
-    fd = os.open(path, flags)  # OSError (missing, permission, folder) is the caller's to say
-    try:
-        info = os.fstat(fd)
-        if stat.S_ISDIR(info.st_mode):
-            raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), os.fspath(path))
-        if not stat.S_ISREG(info.st_mode):
-            reason = f"it is {_kind(info.st_mode)}, not a regular file"
-            raise InputFileError(
-                f"{_short(Path(path))} is {_kind(info.st_mode)}, not a file: "
-                f"raysolve reads a {what} from a regular file (or '-' for standard input)",
-                reason,
-            )
-        chunks, left = [], most + 1
-        while left > 0:
-            chunk = os.read(fd, min(left, 1 << 20))
-            if not chunk:
-                break
-            chunks.append(chunk)
-            left -= len(chunk)
-        return b"".join(chunks)
-    finally:
-        os.close(fd)
-
-
-def _kind(mode: int) -> str:
-    if stat.S_ISFIFO(mode):
-        return "a named pipe (FIFO)"
-    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
-        return "a device"
-    if stat.S_ISSOCK(mode):
-        return "a socket"
-    return "a special file"
-
-
 __all__ = [
-    "InputFileError",
     "OutputError",
     "OutputExists",
-    "read_regular",
-    "read_stdin",
     "refuse_existing",
     "write_all",
     "write_atomic",

@@ -346,6 +346,15 @@ def _load() -> float | None:
 
 def _read_baseline(path: Path) -> dict:
     """A saved bench JSON, read before the run (so a bad file fails at once)."""
-    from ..numeric.benchjson import read_baseline
+    from ..errors import RaysolveError
+    from ..numeric.benchjson import compare_table, read_baseline
 
-    return read_baseline(path)
+    data = read_baseline(path)
+    try:  # its shape, before the long run: compared with itself, as it will be with the run
+        compare_table(data, data, str(path))
+    except (KeyError, TypeError, AttributeError, ValueError, IndexError) as err:
+        raise RaysolveError(
+            f"--compare: {path} is not a saved raysolve bench --json: its rows have the wrong "
+            f"shape ({type(err).__name__}: {str(err)[:80]}); save one with raysolve bench --json"
+        ) from None
+    return data

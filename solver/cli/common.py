@@ -11,6 +11,7 @@ from __future__ import annotations
 import errno
 import json
 import os
+import re
 import sys
 from collections.abc import Callable, Sequence
 from contextlib import suppress
@@ -176,7 +177,8 @@ def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Cal
         except (typer.Exit, typer.Abort, KeyboardInterrupt):
             raise
         except _click_exception() as err:  # typer.BadParameter raised by a command itself
-            raise fail(" ".join(err.format_message().split()), "", _usage_where(err)) from None
+            said = cut_long(" ".join(err.format_message().split()))
+            raise fail(said, "", _usage_where(err)) from None
         except Exception as err:  # a bug, unless it is one of the few plain errors
             message = None if state["debug"] else _plain_error(err)
             if message is not None:
@@ -233,6 +235,44 @@ def _undecodable(args: Sequence[str]) -> str | None:
     return None
 
 
+#: the options that name a file raysolve writes
+OUTPUT_OPTIONS = frozenset(
+    {"-o", "--output", "--report", "--gradebook", "--plot", "--answers", "--sample"}
+)
+
+
+def _folder_output(args: Sequence[str]) -> str | None:
+    """A message for an output file given with a trailing '/' (``-o new.html/``): that names a
+    folder, and the path typer makes of it would silently drop the '/'."""
+    end = args.index("--") if "--" in args else len(args)
+    for n, arg in enumerate(args[:end]):
+        option, _, value = arg.partition("=")
+        if option in OUTPUT_OPTIONS and not value and n + 1 < end:
+            value = args[n + 1]
+        if option in OUTPUT_OPTIONS and value.endswith(("/", os.sep)) and value.strip("/"):
+            return (
+                f"{option} {shown(value)[:200]}: the name ends with '/', so it names a folder, "
+                f"not a file: give a file name such as {shown(value.rstrip('/'))[:200]}"
+            )
+    return None
+
+
+#: quoted values in a usage message longer than this are cut (a 130 KB --mode on one line)
+LONGEST_QUOTED = 80
+_QUOTED = re.compile(rf"'([^']{{{LONGEST_QUOTED + 1},}})'")
+
+
+def cut_long(message: str) -> str:
+    """``message`` with each quoted value longer than :data:`LONGEST_QUOTED` characters cut to
+    its start and end, saying how long it was."""
+
+    def cut(m: re.Match) -> str:
+        value = m[1]
+        return f"'{value[:40]}…{value[-20:]}' ({len(value):,} characters)"
+
+    return _QUOTED.sub(cut, message)
+
+
 def _usage_where(err: BaseException) -> dict | None:
     param = getattr(err, "param", None)
     opts = getattr(param, "opts", None)
@@ -252,7 +292,7 @@ def one_line_errors(group_cls: type) -> type:
         sane_size()  # typer's help and errors read COLUMNS too
         state["debug"] = "--debug" in args[:1]
         state["json"], state["printed"] = "--json" in args, False
-        bad = _undecodable(args)
+        bad = _undecodable(args) or _folder_output(args)
         if wants_help(args):
             load_help_renderer()
         try:
@@ -306,7 +346,7 @@ def _flushed(code: Any) -> Any:
 
 
 def _usage_failure(err: Any) -> int:
-    message = " ".join(err.format_message().split())
+    message = cut_long(" ".join(err.format_message().split()))
     ctx = getattr(err, "ctx", None)
     hint = f" ({ctx.command_path} --help shows what it takes)" if ctx is not None else ""
     fail(f"{message}{hint}", "", _usage_where(err))

@@ -39,7 +39,7 @@ def register(app: typer.Typer) -> None:
         """
         from ..api import solve_text
         from ..errors import RaysolveError
-        from ..fileout import read_stdin
+        from ..filein import read_stdin
         from ..parse.question import MAX_LENGTH, read_question
         from ..parse.question.messages import say
         from ..render.reading import ReadingNote

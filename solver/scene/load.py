@@ -19,7 +19,7 @@ import sympy as sp
 
 from ..core.exact import sign
 from ..errors import RaysolveError
-from ..fileout import InputFileError, read_regular
+from ..filein import InputFileError, read_regular
 from ..parse import parse_ray, parse_vector
 from ..registry import SHAPES  # the kinds a scene object can be
 from .geometry import _shape

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ...core.results import Solution
 from ...errors import RaysolveError
-from ...fileout import read_regular, read_stdin
+from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
 from ..engine import check_exercise, check_solution, solved
 from .answer import answer_text
