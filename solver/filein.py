@@ -61,7 +61,7 @@ def read_regular(path: str | os.PathLike, most: int, what: str) -> bytes:
             reason = f"it is {kind_of(info.st_mode)}, not a regular file"
             raise InputFileError(
                 f"{_short(Path(path))} is {kind_of(info.st_mode)}, not a file: "
-                f"raysolve reads a {what} from a regular file (or '-' for standard input)",
+                f"raysolve reads a {what} only from a regular file",
                 reason,
             )
         chunks, left = [], most + 1

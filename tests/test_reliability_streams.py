@@ -134,7 +134,7 @@ def test_a_fifo_as_a_working_is_refused_at_once(fifo):
     assert result.exit_code == 2
     assert result.stderr == (
         f"raysolve: error: {fifo} is a named pipe (FIFO), not a file: raysolve reads a working "
-        "from a regular file (or '-' for standard input)\n"
+        "only from a regular file\n"
     )
 
 

@@ -15,7 +15,16 @@ from collections.abc import Callable
 from ..errors import RaysolveError
 from ..exercise import UnknownExercise
 from ..limits import TimeLimitError, default_seconds, time_limit
-from .batchio import REQUIRED, UNQUOTED, BatchError, Table, decode, header, read_table, too_long
+from .batchio import (
+    REQUIRED,
+    UNQUOTED,
+    BatchError,
+    Table,
+    decode_rows,
+    header,
+    read_table,
+    too_long,
+)
 from .engine import check_exercise
 from .feedback import expected_text, sentences
 from .report import escape_cell, gradebook_csv, report_csv, report_json, report_object, summary
@@ -67,10 +76,10 @@ def run_batch(
     ``row_seconds`` bounds each distinct answer and ``batch_seconds`` the whole batch (CPU
     seconds; None or 0: no bound).
     """
-    encoding = "UTF-8"
+    encoding, problems = "UTF-8", {}
     if isinstance(text, bytes):
-        text, encoding = decode(text)
-    table = read_table(text, encoding)
+        text, encoding, problems = decode_rows(text)  # a row in another encoding: bad, alone
+    table = read_table(text, encoding, problems)
     names = header(table.columns)
     batch = Batch(table.columns, encoding=encoding)
     memo: dict[tuple[str, str], Checked] = {}
@@ -79,7 +88,9 @@ def run_batch(
         student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
         row = Row(line, cells, student, exercise, answer)
         key = (exercise.lower(), answer)
-        if line in table.too_long:
+        if line in table.problems:  # an open quote, another encoding than the file's
+            row.error = table.problems[line]
+        elif line in table.too_long:
             row.error = too_long(table.too_long[line])
         elif line in table.overflow:
             row.error = UNQUOTED

@@ -1,23 +1,32 @@
 """Reading a class's answers file: the bytes decoded (UTF-8, else what spreadsheets write), the
 header checked (the three columns there, no name twice), and every row kept, however odd.
 
-A file that is not UTF-8 is read as UTF-16 (with its byte-order mark), Windows-1252 (cp1252) or
-Latin-1, and says which; a cell
-longer than :data:`MAX_CELL` characters does not stop the batch: its row is reported bad.
+A file that is not UTF-8 is read as UTF-16 or UTF-32 (with a byte-order mark, or known by its
+zero bytes without one), Windows-1252 (cp1252) or Latin-1, and says which. The encoding is the
+file's: a UTF-8 file with a row in another encoding keeps UTF-8 and reports that row bad,
+rather than reading every name wrongly. Each record is read on its own, so a quote left open
+costs its row, not the rest of the file; a cell longer than :data:`MAX_CELL` characters does
+not stop the batch either: its row is reported bad.
 """
 
 from __future__ import annotations
 
 import csv
 import io
-from collections.abc import Iterable
-from dataclasses import dataclass
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
 
 from ..errors import RaysolveError
 
 REQUIRED = ("student", "exercise", "answer")
 #: the longest cell a row may have (csv's own default limit): a longer one makes its row bad
 MAX_CELL = 131_072
+#: the lines one record may span (a quoted answer with line breaks in it); a quote still open
+#: after them was never closed, and costs its own row only
+MAX_RECORD_LINES = 20
+#: the bytes and the rows of one batch file (``check --batch``): a million answers
+MAX_BATCH_BYTES = 256 * 2**20
+MAX_ROWS = 1_000_000
 #: the encodings tried, in order, and how each is named in the note that says which was used
 ENCODINGS = (
     ("utf-8-sig", "UTF-8"),
@@ -40,22 +49,107 @@ class Table:
     overflow: set[int]
     too_long: dict[int, int]
     encoding: str = "UTF-8"
+    #: rows that cannot be read as the rest of the file (an open quote, another encoding)
+    problems: dict[int, str] = field(default_factory=dict)
 
 
 def decode(data: bytes) -> tuple[str, str]:
     """The text of a batch file and the name of the encoding it was read in (a UTF-16 file,
     what a spreadsheet's "Unicode text" is, is known by its byte-order mark)."""
-    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+    text, name, _ = decode_rows(data)
+    return text, name
+
+
+def decode_rows(data: bytes) -> tuple[str, str, dict[int, str]]:
+    """The text of a batch file, the name of its encoding, and the lines (1-based) that are
+    not in it: in a UTF-8 file, each line that is not UTF-8 is read as Windows-1252 so that it
+    can be shown, and reported (its row is bad), instead of the whole file being read as
+    Windows-1252 and every UTF-8 name garbled."""
+    wide = _wide(data)
+    if wide is not None:
+        codec, name = wide
         try:
-            return data.decode("utf-16"), "UTF-16"
+            return data.decode(codec), name, {}
         except UnicodeDecodeError:
             pass
-    for codec, name in ENCODINGS:
+    try:
+        return data.decode("utf-8-sig"), "UTF-8", {}
+    except UnicodeDecodeError:
+        pass
+    lines = data.split(b"\n")
+    good = [ln for ln in lines if not ln.isascii() and _utf8(ln)]
+    if good:  # some lines are UTF-8 beyond ASCII: the file is UTF-8, the others are wrong
+        bad: dict[int, str] = {}
+        out = []
+        for n, ln in enumerate(lines, 1):
+            if _utf8(ln):
+                out.append(ln.decode("utf-8-sig" if n == 1 else "utf-8"))
+                continue
+            out.append(ln.decode("cp1252", errors="replace"))
+            bad[n] = _not_utf8(ln)
+        return "\n".join(out), "UTF-8", bad
+    for codec, name in ENCODINGS[1:]:
         try:
-            return data.decode(codec), name
+            return data.decode(codec), name, {}
         except UnicodeDecodeError:
             continue
     raise AssertionError("latin-1 decodes every byte")  # pragma: no cover
+
+
+def _utf8(line: bytes) -> bool:
+    try:
+        line.decode("utf-8")
+    except UnicodeDecodeError:
+        return False
+    return True
+
+
+def _not_utf8(line: bytes) -> str:
+    try:
+        line.decode("utf-8")
+    except UnicodeDecodeError as err:
+        where, byte = err.start + 1, line[err.start]
+    return (
+        f"this row is not UTF-8 like the rest of the file (the byte 0x{byte:02x} at byte "
+        f"{where}; Windows-1252 or Latin-1?), so its names and answer cannot be trusted: save "
+        "the file again as UTF-8"
+    )
+
+
+#: byte-order marks, longest first (UTF-32's begins like UTF-16's)
+_BOMS = (
+    (b"\xff\xfe\x00\x00", "utf-32", "UTF-32"),
+    (b"\x00\x00\xfe\xff", "utf-32", "UTF-32"),
+    (b"\xff\xfe", "utf-16", "UTF-16"),
+    (b"\xfe\xff", "utf-16", "UTF-16"),
+)
+
+
+def _wide(data: bytes) -> tuple[str, str] | None:
+    """UTF-16 or UTF-32, by its byte-order mark or, without one, by where its zero bytes are
+    (a CSV is mostly ASCII: every other byte, or three in four, is zero)."""
+    for bom, codec, name in _BOMS:
+        if data.startswith(bom):
+            return codec, name
+    sample = data[:4096]
+    if len(sample) < 4 or b"\x00" not in sample:
+        return None
+    size = len(sample) // 4 * 4
+    sample = sample[:size]
+
+    def zeros(start: int, step: int) -> float:
+        part = sample[start::step]
+        return part.count(0) / max(len(part), 1)
+
+    if zeros(1, 4) > 0.9 and zeros(2, 4) > 0.9 and zeros(3, 4) > 0.9 and zeros(0, 4) < 0.5:
+        return "utf-32-le", "UTF-32 (little-endian, no byte-order mark)"
+    if zeros(0, 4) > 0.9 and zeros(1, 4) > 0.9 and zeros(2, 4) > 0.9 and zeros(3, 4) < 0.5:
+        return "utf-32-be", "UTF-32 (big-endian, no byte-order mark)"
+    if zeros(1, 2) > 0.6 and zeros(0, 2) < 0.2:
+        return "utf-16-le", "UTF-16 (little-endian, no byte-order mark)"
+    if zeros(0, 2) > 0.6 and zeros(1, 2) < 0.2:
+        return "utf-16-be", "UTF-16 (big-endian, no byte-order mark)"
+    return None
 
 
 def header(names: Iterable[str]) -> dict[str, str]:
@@ -86,21 +180,81 @@ def _duplicates(columns: list[str]) -> None:
         )
 
 
-def read_table(text: str, encoding: str = "UTF-8") -> Table:
-    """The columns and rows of a CSV text with a header row."""
+def read_table(text: str, encoding: str = "UTF-8", problems: dict[int, str] | None = None) -> Table:
+    """The columns and rows of a CSV text with a header row; ``problems`` are lines already
+    known to be bad (another encoding), whose rows are reported so."""
     limit = csv.field_size_limit()
     csv.field_size_limit(max(limit, 1 << 30))  # a long cell is a bad row, not a failed batch
     try:
-        return _read(text.lstrip("\ufeff"), encoding)
+        return _read(text.lstrip("\ufeff"), encoding, dict(problems or {}))
     except csv.Error as err:
         raise BatchError(f"the batch file cannot be read as CSV: {err}") from None
     finally:
         csv.field_size_limit(limit)
 
 
-def _read(text: str, encoding: str) -> Table:
-    reader = csv.DictReader(io.StringIO(text, newline=""), restkey="\x00extra")
-    columns = list(reader.fieldnames or [])
+#: the error of a row whose double quote is never closed (or stands where CSV allows none)
+OPEN_QUOTE = (
+    "this row has a double quote that is never closed (or one in the middle of a cell): a cell "
+    'is quoted whole, as in "(5/3, 0, -4/3), behind"; the rows after it are read as usual'
+)
+
+
+class _RunsOn(Exception):
+    """A record has run past :data:`MAX_RECORD_LINES` lines: its quote was never closed."""
+
+
+class _Lines:
+    """The lines of a CSV text fed to one csv reader, counting where each record begins."""
+
+    def __init__(self, lines: list[str], start: int) -> None:
+        self.lines = lines
+        self.at = self.begins = start  # the next line to give; the line the record began on
+
+    def __iter__(self) -> _Lines:
+        return self
+
+    def __next__(self) -> str:
+        if self.at >= len(self.lines):
+            raise StopIteration
+        if self.at - self.begins >= MAX_RECORD_LINES:
+            raise _RunsOn
+        self.at += 1
+        return self.lines[self.at - 1]
+
+
+def records(text: str) -> Iterator[tuple[int, int, list[str], bool]]:
+    """Each CSV record of ``text`` as (first line, last line, cells, read whole), one at a time.
+
+    A quote left open (the record would run past :data:`MAX_RECORD_LINES` lines, or to the end
+    of the file, or into a quote where CSV allows none) makes its first line a record of its
+    own, read as far as it goes and marked not whole, and reading goes on at the next line: one
+    bad quote costs one row, not the rest of the file.
+    """
+    lines = io.StringIO(text, newline="").readlines()
+    start = 0
+    while start < len(lines):
+        feed = _Lines(lines, start)
+        try:
+            for cells in csv.reader(feed, strict=True):
+                yield feed.begins + 1, feed.at, cells, True
+                feed.begins = feed.at
+            return
+        except (csv.Error, _RunsOn) as err:
+            first = feed.begins
+            one_line = feed.at - first <= 1 and "unexpected end of data" not in str(err)
+            cells = next(csv.reader([lines[first].rstrip("\r\n")]), [])
+            yield first + 1, first + 1, cells, one_line  # a stray quote in one line: csv's way
+            start = first + 1
+
+
+def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
+    found = records(text)
+    columns: list[str] = []
+    for _, _, cells, _ in found:
+        if cells:  # the header: the first record with anything in it
+            columns = list(cells)
+            break
     missing = [n for n in REQUIRED if n not in header(columns)]
     if missing:
         raise BatchError(
@@ -111,20 +265,39 @@ def _read(text: str, encoding: str) -> Table:
     rows = []
     overflow: set[int] = set()
     too_long: dict[int, int] = {}
-    for cells in reader:
-        line = reader.line_num
-        extra = cells.pop("\x00extra", None)
-        clean = {k: ("" if v is None else v) for k, v in cells.items()}
-        if extra:
-            clean["extra"] = ",".join(extra)
+    bad: dict[int, str] = {}
+    width = len(columns)
+    for first, line, cells, whole in found:
+        if not cells:  # a blank line
+            continue
+        if len(rows) >= MAX_ROWS:
+            raise BatchError(
+                f"the batch file has more than {MAX_ROWS:,} rows (the limit is passed at line "
+                f"{line}); split the class into smaller files"
+            )
+        said = _said(problems, first, line) if problems else None
+        if not whole:
+            said = said or OPEN_QUOTE
+        clean = dict(zip(columns, cells, strict=False))
+        if len(cells) < width:
+            clean.update(dict.fromkeys(columns[len(cells) :], ""))
+        elif len(cells) > width:
+            clean["extra"] = ",".join(cells[width:])
             overflow.add(line)
         longest = max((len(v) for v in clean.values()), default=0)
         if longest > MAX_CELL:
             too_long[line] = longest
+        if said:
+            bad[line] = said
         rows.append((line, clean))
     if overflow and "extra" not in columns:
         columns.append("extra")
-    return Table(columns, rows, overflow, too_long, encoding)
+    return Table(columns, rows, overflow, too_long, encoding, bad)
+
+
+def _said(problems: dict[int, str], first: int, last: int) -> str | None:
+    """The problem known on any line of a record, if any."""
+    return next((problems[n] for n in range(first, last + 1) if n in problems), None)
 
 
 def _delimiter_hint(text: str) -> str:

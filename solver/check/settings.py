@@ -75,15 +75,30 @@ NO_COURSE = Course()
 def load_course(path: str | Path) -> Course:
     """Read and check a course file; a bad one raises :class:`CourseError` (one line)."""
     name = str(path)
-    try:
-        with open(path, "rb") as f:
-            data = tomllib.load(f)
+    from ..filein import InputFileError, read_regular
+    from ..scene.reader import MAX_SCENE_BYTES, check_shape
+
+    try:  # a FIFO is refused at once; the TOML bounded as a scene's is, before tomllib reads it
+        raw = read_regular(path, MAX_SCENE_BYTES, "course file")
+        if len(raw) > MAX_SCENE_BYTES:
+            raise CourseError(f"{name} is larger than {MAX_SCENE_BYTES // 1024} KB")
+        text = raw.decode("utf-8")
+        check_shape(name, text)
+        data = tomllib.loads(text)
+    except InputFileError as err:
+        raise CourseError(f"cannot read the course file {name}: {err.reason}") from None
+    except UnicodeDecodeError:
+        raise CourseError(f"{name} is not a UTF-8 text file") from None
     except OSError as err:
         raise CourseError(f"cannot read the course file {name}: {err.strerror or err}") from None
     except tomllib.TOMLDecodeError as err:
         raise CourseError(f"{name} is not a valid TOML file: {err}") from None
     except RecursionError:
         raise CourseError(f"{name} is nested too deeply to be a course file") from None
+    except ValueError as err:  # Python's bound on int(): more than 4300 digits
+        if isinstance(err, RaysolveError):
+            raise
+        raise CourseError(f"{name} has a number of more than 4300 digits") from None
     return course_from(data, name)
 
 

@@ -200,10 +200,18 @@ def _batch(
     if report is not None and gradebook is not None and report.resolve() == gradebook.resolve():
         raise RaysolveError("--report and --gradebook must name different files")
     refuse_existing(report, gradebook, force=force)
-    try:
-        data = path.read_bytes()
+    from ..check.batchio import MAX_BATCH_BYTES
+    from ..filein import read_regular
+
+    try:  # a FIFO or a device is refused at once; a file past the limit before it is read
+        data = read_regular(path, MAX_BATCH_BYTES, "batch file")
     except OSError as err:
         raise fail(f"cannot read {path}: {err.strerror or err}") from None
+    if len(data) > MAX_BATCH_BYTES:
+        raise fail(
+            f"{path} is larger than {MAX_BATCH_BYTES // 2**20} MB: raysolve reads a batch file "
+            "of at most that; split the class into smaller files"
+        )
     from ..render.progress import progress
 
     with progress("checking", None, "answers", quiet=as_json) as done:
