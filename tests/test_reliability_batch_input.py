@@ -166,7 +166,9 @@ def test_a_course_file_that_is_a_fifo_or_has_a_huge_number_is_one_line(tmp_path)
     deep.write_text("x = " + "[" * 50 + "]" * 50 + "\n", "utf-8")
     said = {}
     for path in (fifo, big, deep):
-        result = runner.invoke(app, ["check", "plane-example", "(5/3, 0, -4/3)", "--course", str(path)])
+        result = runner.invoke(
+            app, ["check", "plane-example", "(5/3, 0, -4/3)", "--course", str(path)]
+        )
         assert result.exit_code == 2, result.output
         said[path.name] = result.stderr
     assert said == {
