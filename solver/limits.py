@@ -350,6 +350,32 @@ def check_render(scene: Any, size: tuple[int, int]) -> None:
         )
 
 
+def counted_render(counts: Any, scene: Any, size: tuple[int, int]) -> Any:
+    """``counts`` (the tracer's Counter of its work) made to stop the drawing, as it goes, once
+    the ray tests actually made pass ``RAYSOLVE_RENDER_LIMIT``: :func:`check_render` foresees
+    pixels × (bounces + 1) × objects, but every split at glass (Fresnel) is one more ray, so
+    only counting them as they are traced bounds the work."""
+    most = _setting(RENDER_ENV_VAR, MAX_RENDER_WORK)
+    if not most:
+        return counts
+    w, h = size
+
+    class Counted(type(counts)):  # type: ignore[misc, valid-type]
+        def __setitem__(self, key: Any, value: Any) -> None:
+            if key == "intersection" and value > most:
+                raise LimitError(
+                    f"drawing {w}x{h} pixels stopped after {int(most):,} ray tests: the rays "
+                    f"split at glass and bounce (max_bounces = {scene.max_bounces}) more than "
+                    f"pixels x bounces x objects foresaw; choose a smaller --size or fewer "
+                    f"bounces (or raise {RENDER_ENV_VAR})"
+                )
+            super().__setitem__(key, value)
+
+    out = Counted()
+    out.update(counts)
+    return out
+
+
 __all__ = [
     "DEFAULT_MEGABYTES",
     "DEFAULT_SECONDS",
@@ -369,6 +395,7 @@ __all__ = [
     "budget",
     "check_expression",
     "check_render",
+    "counted_render",
     "default_command_seconds",
     "default_megabytes",
     "default_seconds",

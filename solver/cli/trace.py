@@ -119,7 +119,7 @@ def register(app: typer.Typer) -> None:
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
         from ..fileout import refuse_existing, write_atomic
-        from ..limits import check_render
+        from ..limits import check_render, counted_render
         from ..render.image import image_bytes, image_format
         from ..render.progress import shows
         from ..scene import load_scene, parse_size
@@ -132,7 +132,7 @@ def register(app: typer.Typer) -> None:
         check_render(sc, (w, h))  # pixels × bounces × objects, before any work
         refuse_existing(output, force=force)
         kind = image_format(output)  # .jpg gets JPEG bytes, or a refusal before drawing
-        counts = Counts()
+        counts = counted_render(Counts(), sc, (w, h))  # the rays traced, Fresnel splits too
         start = time.perf_counter()
         with Progress(
             TextColumn("rendering"),

@@ -211,6 +211,8 @@ def _material(r: _Reader, data: dict, name: str, table: str, index=None) -> Mate
     col = WHITE if colour is None else r.colour(colour, "the colour", table, index, key)
     if colour is None and kind == "matte":
         col = (sp.Rational(4, 5),) * 3
+    if kind != "matte":  # a mirror or glass passes light on: more than all of it never fades
+        r.a_share(col, kind, table, index, key)
     ior, fresnel = None, None
     if kind == "glass":
         ior = r.number(data.get("ior", "3/2"), "the index of refraction", table, index, "ior")

@@ -157,6 +157,20 @@ class _Reader:
             raise self.fail(f"{what} cannot have a negative part", table, index, key)
         return parts
 
+    def a_share(self, parts: tuple, kind: str, table: str, index=None, key=None) -> None:
+        """Refuse a mirror's or glass's colour with a part above 1: it is the share of the light
+        that goes on, and more than all of it would make the light grow at every bounce (a
+        mirror of colour 5 in front of another took every bounce, and 2 GB, to draw)."""
+        over = next((c for c in parts if sign(c - 1) > 0), None)
+        if over is not None:
+            raise self.fail(
+                f"a {kind}'s colour is the share of light it passes on, each part from 0 to 1, "
+                f"not {over}",
+                table,
+                index,
+                key,
+            )
+
 
 def _make(r: _Reader, cls, args: list, where: tuple):
     try:
