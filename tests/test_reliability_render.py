@@ -115,7 +115,6 @@ def test_a_mirror_or_glass_passing_on_more_light_than_it_gets_is_refused(
 
 
 def test_a_matte_colour_above_1_is_still_allowed():
-    scene = parse_scene(
-        'name = "x"\nray = "(0, 1, 0) + t(1, 1, 0)"\n[[object]]\nplane = "y = 0"\ncolour = [2, 1, 1]\n'
-    )
+    text = 'name = "x"\nray = "(0, 1, 0) + t(1, 1, 0)"\n'
+    scene = parse_scene(text + '[[object]]\nplane = "y = 0"\ncolour = [2, 1, 1]\n')
     assert scene.primitives[0].material.colour[0] == 2
