@@ -208,3 +208,12 @@ def test_a_usage_error_cuts_a_long_value(length):
 def test_a_usage_error_keeps_a_short_value_whole():
     result = runner.invoke(app, ["plane", "--ray", "a", "--plane", "b", "--mode", "x" * 80])
     assert f"'{'x' * 80}' is not one of" in result.stderr
+
+
+def test_a_usage_error_cuts_a_long_unknown_option():
+    result = runner.invoke(app, ["plane", "--ray", "a", "--plane", "b", "--" + "y" * 5000])
+    assert result.exit_code == 2
+    assert result.stderr == (
+        f"raysolve: error: No such option: --{'y' * 38}…{'y' * 20} (5,002 characters) "
+        "(raysolve plane --help shows what it takes)\n"
+    )

@@ -260,17 +260,21 @@ def _folder_output(args: Sequence[str]) -> str | None:
 #: quoted values in a usage message longer than this are cut (a 130 KB --mode on one line)
 LONGEST_QUOTED = 80
 _QUOTED = re.compile(rf"'([^']{{{LONGEST_QUOTED + 1},}})'")
+_WORD = re.compile(rf"[^\s']{{{4 * LONGEST_QUOTED + 1},}}")  # an unquoted option or command
 
 
 def cut_long(message: str) -> str:
-    """``message`` with each quoted value longer than :data:`LONGEST_QUOTED` characters cut to
-    its start and end, saying how long it was."""
+    """``message`` with each quoted value longer than :data:`LONGEST_QUOTED` characters (and
+    each unquoted word four times that) cut to its start and end, saying how long it was."""
 
     def cut(m: re.Match) -> str:
         value = m[1]
         return f"'{value[:40]}…{value[-20:]}' ({len(value):,} characters)"
 
-    return _QUOTED.sub(cut, message)
+    def cut_word(m: re.Match) -> str:
+        return f"{m[0][:40]}…{m[0][-20:]} ({len(m[0]):,} characters)"
+
+    return _WORD.sub(cut_word, _QUOTED.sub(cut, message))
 
 
 def _usage_where(err: BaseException) -> dict | None:
