@@ -79,8 +79,7 @@ def _setting(name: str, default: float) -> float:
 
 
 def _no_limit(value: float, beyond: float) -> bool:
-    """0 or less, NaN, infinite or at least ``beyond``: the limit is off."""
-    return not 0 < value < beyond
+    return not 0 < value < beyond  # 0 or less, NaN, infinite or past ``beyond``: no limit
 
 
 def default_seconds() -> float:
@@ -351,10 +350,9 @@ def check_render(scene: Any, size: tuple[int, int]) -> None:
 
 
 def counted_render(counts: Any, scene: Any, size: tuple[int, int]) -> Any:
-    """``counts`` (the tracer's Counter of its work) made to stop the drawing, as it goes, once
-    the ray tests actually made pass ``RAYSOLVE_RENDER_LIMIT``: :func:`check_render` foresees
-    pixels × (bounces + 1) × objects, but every split at glass (Fresnel) is one more ray, so
-    only counting them as they are traced bounds the work."""
+    """``counts`` (the tracer's Counter) made to stop the drawing once the ray tests actually
+    made pass ``RAYSOLVE_RENDER_LIMIT``: each split at glass (Fresnel) is a ray more than
+    :func:`check_render` foresees, so only counting them as they are traced bounds the work."""
     most = _setting(RENDER_ENV_VAR, MAX_RENDER_WORK)
     if not most:
         return counts
@@ -371,9 +369,7 @@ def counted_render(counts: Any, scene: Any, size: tuple[int, int]) -> Any:
                 )
             super().__setitem__(key, value)
 
-    out = Counted()
-    out.update(counts)
-    return out
+    return Counted(counts)
 
 
 __all__ = [

@@ -5,6 +5,9 @@ out is named where it ran out (a batch row "over budget"), whatever was running.
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
@@ -27,6 +30,7 @@ from solver.limits import (
 )
 
 runner = CliRunner()
+ROOT = Path(__file__).resolve().parents[1]
 VARIABLES = [ENV_VAR, COMMAND_ENV_VAR, MEMORY_ENV_VAR, RENDER_ENV_VAR, SURD_ENV_VAR]
 NO_LIMIT = ["inf", "INF", "Infinity", "none", "None", "off", "unlimited", "0", "0.0", "1e400"]
 PLANE = ["plane", "--ray", "(1, 0, 0) + t(1, 0, -2)", "--plane", "x + 2y - z - 3 = 0"]
@@ -111,8 +115,12 @@ def test_rows_out_of_their_budget_are_over_budget_wherever_it_ran_out(tmp_path):
             rows.append(f's{i},{exercise},"{answer}"')
     csv = tmp_path / "class.csv"
     csv.write_text("\n".join(rows) + "\n", "utf-8")
-    result = runner.invoke(app, ["check", "--batch", str(csv), "--row-budget", "0.0005", "--json"])
-    report = json.loads(result.stdout)
+    # a fresh process: nothing solved yet, so the budget runs out while exercises are read
+    args = ["check", "--batch", str(csv), "--row-budget", "0.0005", "--json"]
+    done = subprocess.run(
+        [sys.executable, "-m", "solver", *args], cwd=ROOT, capture_output=True, timeout=300
+    )
+    report = json.loads(done.stdout)
     by_status: dict[str, int] = {}
     for row in report["rows"]:
         by_status[row["status"]] = by_status.get(row["status"], 0) + 1
