@@ -63,15 +63,17 @@ def print_json(obj: Any) -> None:
     text = json.dumps(obj, indent=2, ensure_ascii=False)
     if _encodable(text, sys.stdout) != text:  # a terminal that cannot show √: JSON's own escapes
         text = json.dumps(obj, indent=2, ensure_ascii=True)
-    elif not text.isprintable():  # C1 controls, bidi overrides: JSON's escapes, not raw
-        text = "".join(c if c.isprintable() or c == "\n" else _json_escape(c) for c in text)
+    elif not text.replace("\n", "").isprintable():  # C1 controls, bidi: JSON's escapes
+        text = "\n".join(map(_json_line, text.split("\n")))
     sys.stdout.write(text + "\n")
 
 
-def _json_escape(c: str) -> str:
-    """A character inside a JSON string written as JSON's ``\\u…`` escape (outside strings
-    JSON has only spaces and line breaks, which are kept)."""
-    return json.dumps(c, ensure_ascii=True)[1:-1]
+def _json_line(line: str) -> str:
+    """A line of JSON with every character Python does not print written as JSON's own
+    ``\\u…`` escape (only strings can hold one: outside them JSON has spaces alone)."""
+    if line.isprintable():
+        return line
+    return "".join(c if c.isprintable() else json.dumps(c)[1:-1] for c in line)
 
 
 def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exit:
