@@ -17,6 +17,7 @@ import errno
 import os
 import secrets
 import signal
+import stat
 import threading
 import time
 from collections.abc import Iterator, Sequence
@@ -24,6 +25,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import RaysolveError
+from .filein import kind_of
 
 
 class OutputExists(RaysolveError):
@@ -68,6 +70,27 @@ def refuse_existing(*paths: str | os.PathLike | None, force: bool = False) -> No
             raise _folder_error(target)
         if not force and _exists(target):
             raise OutputExists(f"{path} already exists; pass --force to overwrite it")
+        special = _special(target)
+        if special:
+            raise OutputError(
+                f"{_short(target)} is {special}, not a regular file: raysolve replaces only "
+                "regular files, even with --force"
+            )
+
+
+def _special(path: Path) -> str | None:
+    """What ``path`` is when it exists and is not a regular file (a device such as /dev/null, a
+    named pipe, a socket), itself or where its symbolic link points; else None."""
+    for look in (os.lstat, os.stat):
+        try:
+            mode = look(path).st_mode
+        except (OSError, ValueError):
+            return None
+        if stat.S_ISLNK(mode):
+            continue
+        if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+            return kind_of(mode)
+    return None
 
 
 def _short(path: Path) -> str:
@@ -254,7 +277,6 @@ def write_all(
     for folder in {t.parent if str(t.parent) else Path(".") for t in targets}:
         _sweep(folder)
     pending: list[_Pending] = []
-    named: list[Path] = []
     try:
         for target, (_, data) in zip(targets, files, strict=True):
             pending.append(_Pending(target))  # before any file exists: the finally removes it
@@ -262,29 +284,78 @@ def write_all(
                 pending[-1].write(_as_bytes(data))
             except OSError as err:
                 raise _os_error(target, err) from None
-        with _signals_held():
-            for p in reversed(pending):
-                try:
-                    p.link(force)
-                except FileExistsError:
-                    for done in named:
-                        done.unlink(missing_ok=True)
-                    if _is_folder(p.target):
-                        raise _folder_error(p.target) from None
-                    raise OutputExists(
-                        f"{p.target} already exists; pass --force to overwrite it"
-                    ) from None
-                except OSError as err:
-                    for done in named:
-                        done.unlink(missing_ok=True)
-                    if _is_folder(p.target):
-                        raise _folder_error(p.target) from None
-                    raise _os_error(p.target, err) from None
-                named.append(p.target)
+        if force:  # a device or FIFO that appeared since the check is still never replaced
+            refuse_existing(*targets, force=True)
+        with _signals_held(), _folder_lock(pending[0].folder):
+            _name_all(pending, force)
     finally:
         for p in pending:
             p.discard()
     return targets
+
+
+def _name_all(pending: list[_Pending], force: bool) -> None:
+    """Name every pending file, the main one last; if one cannot be named, put back what was
+    there before each name already given (the old file, with ``force``), so the set is the old
+    one or the new one, never part of each."""
+    named: list[tuple[Path, Path | None]] = []
+    try:
+        for p in reversed(pending):
+            old = _set_aside(p.target) if force else None
+            try:
+                p.link(force)
+            except BaseException:
+                if old is not None:
+                    old.unlink(missing_ok=True)
+                raise
+            named.append((p.target, old))
+    except BaseException as err:
+        for target, old in reversed(named):
+            if old is not None:
+                os.replace(old, target)
+            else:
+                target.unlink(missing_ok=True)
+        if isinstance(err, OSError) and _is_folder(p.target):
+            raise _folder_error(p.target) from None
+        if isinstance(err, FileExistsError):
+            raise OutputExists(f"{p.target} already exists; pass --force to overwrite it") from None
+        if isinstance(err, OSError):
+            raise _os_error(p.target, err) from None
+        raise
+    for _, old in named:
+        if old is not None:
+            old.unlink(missing_ok=True)
+
+
+def _set_aside(target: Path) -> Path | None:
+    """A hidden second name for the file at ``target`` (a hard link: no bytes copied), so that
+    it can be put back if the rest of its set cannot be written; None if there is none."""
+    if not _exists(target) or _is_folder(target):
+        return None
+    spare = _temp_name(target.parent if str(target.parent) else Path("."))
+    try:
+        os.link(target, spare, follow_symlinks=False)
+    except OSError:
+        return None
+    return spare
+
+
+@contextmanager
+def _folder_lock(folder: Path) -> Iterator[None]:
+    """Hold an exclusive lock on ``folder`` while a set of files is named in it, so two runs
+    writing the same set at once name theirs one after the other: the set is one run's."""
+    try:
+        import fcntl
+
+        fd = os.open(folder, os.O_RDONLY)
+    except (ImportError, OSError):
+        yield
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # closing releases the lock
 
 
 def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False) -> Path:
@@ -297,4 +368,10 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False
     return write_all([(path, data)], force)[0]
 
 
-__all__ = ["OutputError", "OutputExists", "refuse_existing", "write_all", "write_atomic"]
+__all__ = [
+    "OutputError",
+    "OutputExists",
+    "refuse_existing",
+    "write_all",
+    "write_atomic",
+]

@@ -15,11 +15,11 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.box import Box
-from rich.console import Console
+from rich.console import Console  # noqa: F401
 
 from ..fileout import refuse_existing, write_atomic
 from ..words import ascii_text
-from .common import PlainOpt, console, friendly
+from .common import PlainOpt, console, err_console, friendly
 
 if TYPE_CHECKING:
     from rich.console import Group
@@ -306,7 +306,7 @@ def register(app: typer.Typer) -> None:
             )
         refuse_existing(plot_file, force=force)  # before the long run
         baseline = _read_baseline(compare) if compare is not None else None
-        err = Console(stderr=True)
+        err = err_console()
         load_before = _load()
         quiet = as_json or not err.is_terminal  # no bar when stderr is piped
         with Progress(console=err, transient=True, disable=quiet) as progress:
@@ -325,7 +325,9 @@ def register(app: typer.Typer) -> None:
         if baseline is not None:
             from ..numeric.benchjson import compare_table
 
-            Console(stderr=as_json).print(compare_table(baseline, result, str(compare)))
+            (err if as_json else console(plain)).print(
+                compare_table(baseline, result, str(compare))
+            )
         if plot_file is not None:
             try:
                 plot(rows, plot_file, force)
@@ -344,6 +346,15 @@ def _load() -> float | None:
 
 def _read_baseline(path: Path) -> dict:
     """A saved bench JSON, read before the run (so a bad file fails at once)."""
-    from ..numeric.benchjson import read_baseline
+    from ..errors import RaysolveError
+    from ..numeric.benchjson import compare_table, read_baseline
 
-    return read_baseline(path)
+    data = read_baseline(path)
+    try:  # its shape, before the long run: compared with itself, as it will be with the run
+        compare_table(data, data, str(path))
+    except (KeyError, TypeError, AttributeError, ValueError, IndexError) as err:
+        raise RaysolveError(
+            f"--compare: {path} is not a saved raysolve bench --json: its rows have the wrong "
+            f"shape ({type(err).__name__}: {str(err)[:80]}); save one with raysolve bench --json"
+        ) from None
+    return data

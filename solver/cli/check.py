@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ..errors import RaysolveError
+from ..errors import BudgetError, RaysolveError, shown
 from ..fileout import refuse_existing, write_atomic
 from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, err_console, fail, friendly, print_json
@@ -120,7 +120,7 @@ def register(app: typer.Typer) -> None:
             from ..check.batch import SAMPLE
 
             write_atomic(sample, SAMPLE, force=force)
-            console(plain).print(f"wrote {sample}", markup=False)
+            console(plain).print(f"wrote {shown(str(sample))}", markup=False)
             raise typer.Exit(0)
         if batch is not None:
             if exercise_id is not None or answer is not None:
@@ -164,7 +164,7 @@ def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, pla
     try:
         with time_limit(what="answer"):
             verdict = check_exercise(exercise_id, answer, tolerance, course=course)
-    except RaysolveError as err:
+    except (RaysolveError, BudgetError) as err:
         if as_json:
             print_json(error_json(answer, str(err), exercise_id))
         raise
@@ -200,10 +200,18 @@ def _batch(
     if report is not None and gradebook is not None and report.resolve() == gradebook.resolve():
         raise RaysolveError("--report and --gradebook must name different files")
     refuse_existing(report, gradebook, force=force)
-    try:
-        data = path.read_bytes()
+    from ..check.batchio import MAX_BATCH_BYTES
+    from ..filein import read_regular
+
+    try:  # a FIFO or a device is refused at once; a file past the limit before it is read
+        data = read_regular(path, MAX_BATCH_BYTES, "batch file")
     except OSError as err:
         raise fail(f"cannot read {path}: {err.strerror or err}") from None
+    if len(data) > MAX_BATCH_BYTES:
+        raise fail(
+            f"{path} is larger than {MAX_BATCH_BYTES // 2**20} MB: raysolve reads a batch file "
+            "of at most that; split the class into smaller files"
+        )
     from ..render.progress import progress
 
     with progress("checking", None, "answers", quiet=as_json) as done:
@@ -233,5 +241,5 @@ def _batch(
         out.print(BatchView(result, plain))
         for written, what in ((report, "Report"), (gradebook, "Gradebook")):
             if written is not None:
-                out.print(f"{what} written to {written}", markup=False, soft_wrap=True)
+                out.print(f"{what} written to {shown(str(written))}", markup=False, soft_wrap=True)
     return result.exit_code

@@ -8,19 +8,32 @@ own errors; :func:`one_line_errors` for typer's usage errors, before a command r
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import re
 import sys
 from collections.abc import Callable, Sequence
+from contextlib import suppress
 from functools import wraps
 from typing import Annotated, Any
 
 import typer
-from rich.console import Console
 
-from ..errors import ParseError, RaysolveError, shown
+from ..errors import BudgetError, ParseError, RaysolveError, shown
 from ..limits import MemoryLimitError, budget, default_command_seconds, default_megabytes
 from .helptext import load_help_renderer, wants_help
+from .streams import (
+    GONE,
+    STDOUT_CLOSED,
+    STDOUT_GONE,
+    STOPPED,
+    console,
+    err_console,
+    sane_size,
+    silence_stdout,
+    stopped,
+)
 
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object instead of the working.")
@@ -32,17 +45,6 @@ PlainOpt = Annotated[
 #: debug: show tracebacks; json: the running command was given --json; printed: it has printed
 #: its JSON object already (so an error adds no second one).
 state: dict[str, Any] = {"debug": False, "json": False, "printed": False}
-
-
-def console(plain: bool = False) -> Console:
-    """Standard output; ``plain``: no colour and no styles at all (NO_COLOR is honoured too)."""
-    if plain:
-        return Console(color_system=None, highlight=False, emoji=False)
-    return Console(highlight=False, emoji=False)
-
-
-def err_console() -> Console:
-    return Console(stderr=True, highlight=False, emoji=False)
 
 
 def _encodable(text: str, stream: Any) -> str:
@@ -61,7 +63,17 @@ def print_json(obj: Any) -> None:
     text = json.dumps(obj, indent=2, ensure_ascii=False)
     if _encodable(text, sys.stdout) != text:  # a terminal that cannot show √: JSON's own escapes
         text = json.dumps(obj, indent=2, ensure_ascii=True)
+    elif not text.replace("\n", "").isprintable():  # C1 controls, bidi: JSON's escapes
+        text = "\n".join(map(_json_line, text.split("\n")))
     sys.stdout.write(text + "\n")
+
+
+def _json_line(line: str) -> str:
+    """A line of JSON with every character Python does not print written as JSON's own
+    ``\\u…`` escape (only strings can hold one: outside them JSON has spaces alone)."""
+    if line.isprintable():
+        return line
+    return "".join(c if c.isprintable() else json.dumps(c)[1:-1] for c in line)
 
 
 def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exit:
@@ -69,7 +81,8 @@ def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exi
     --json the error object on stdout; return the exit (code 2) to raise."""
     message = shown(message)
     if state["json"] and not state["printed"]:
-        print_json({"error": {"message": message, "where": where}})
+        with suppress(OSError, ValueError, AttributeError):  # stdout gone: stderr still says it
+            print_json({"error": {"message": message, "where": where}})
     out = err_console()
     out.print(_encodable(f"raysolve: error: {message}", out.file), markup=False, soft_wrap=True)
     if detail:
@@ -125,6 +138,9 @@ def _plain_error(err: BaseException) -> str | None:
             "some text here is not valid Unicode (an undecodable byte?), so it cannot be "
             f"read or written: {err.reason if hasattr(err, 'reason') else err}"
         )
+    if isinstance(err, OSError) and err.errno in GONE and not err.filename:
+        silence_stdout()
+        return STDOUT_GONE
     if isinstance(err, OSError):
         name = f"{os.fsdecode(err.filename)}: " if err.filename else ""
         return f"cannot use {name}{err.strerror or err}"
@@ -158,12 +174,13 @@ def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Cal
                 what="command" if whole else "problem",
             ):
                 return fn(*args, **kwargs)
-        except RaysolveError as err:
+        except (RaysolveError, BudgetError) as err:
             raise fail(str(err), _caret(err), where(err)) from None
         except (typer.Exit, typer.Abort, KeyboardInterrupt):
             raise
         except _click_exception() as err:  # typer.BadParameter raised by a command itself
-            raise fail(" ".join(err.format_message().split()), "", _usage_where(err)) from None
+            said = cut_long(" ".join(err.format_message().split()))
+            raise fail(said, "", _usage_where(err)) from None
         except Exception as err:  # a bug, unless it is one of the few plain errors
             message = None if state["debug"] else _plain_error(err)
             if message is not None:
@@ -220,6 +237,48 @@ def _undecodable(args: Sequence[str]) -> str | None:
     return None
 
 
+#: the options that name a file raysolve writes
+OUTPUT_OPTIONS = frozenset(
+    {"-o", "--output", "--report", "--gradebook", "--plot", "--answers", "--sample"}
+)
+
+
+def _folder_output(args: Sequence[str]) -> str | None:
+    """A message for an output file given with a trailing '/' (``-o new.html/``): that names a
+    folder, and the path typer makes of it would silently drop the '/'."""
+    end = args.index("--") if "--" in args else len(args)
+    for n, arg in enumerate(args[:end]):
+        option, _, value = arg.partition("=")
+        if option in OUTPUT_OPTIONS and not value and n + 1 < end:
+            value = args[n + 1]
+        if option in OUTPUT_OPTIONS and value.endswith(("/", os.sep)) and value.strip("/"):
+            return (
+                f"{option} {shown(value)[:200]}: the name ends with '/', so it names a folder, "
+                f"not a file: give a file name such as {shown(value.rstrip('/'))[:200]}"
+            )
+    return None
+
+
+#: quoted values in a usage message longer than this are cut (a 130 KB --mode on one line)
+LONGEST_QUOTED = 80
+_QUOTED = re.compile(rf"'([^']{{{LONGEST_QUOTED + 1},}})'")
+_WORD = re.compile(rf"[^\s']{{{4 * LONGEST_QUOTED + 1},}}")  # an unquoted option or command
+
+
+def cut_long(message: str) -> str:
+    """``message`` with each quoted value longer than :data:`LONGEST_QUOTED` characters (and
+    each unquoted word four times that) cut to its start and end, saying how long it was."""
+
+    def cut(m: re.Match) -> str:
+        value = m[1]
+        return f"'{value[:40]}…{value[-20:]}' ({len(value):,} characters)"
+
+    def cut_word(m: re.Match) -> str:
+        return f"{m[0][:40]}…{m[0][-20:]} ({len(m[0]):,} characters)"
+
+    return _WORD.sub(cut_word, _QUOTED.sub(cut, message))
+
+
 def _usage_where(err: BaseException) -> dict | None:
     param = getattr(err, "param", None)
     opts = getattr(param, "opts", None)
@@ -236,14 +295,17 @@ def one_line_errors(group_cls: type) -> type:
 
     def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
         args = debug_first(sys.argv[1:] if args is None else args)
+        sane_size()  # typer's help and errors read COLUMNS too
         state["debug"] = "--debug" in args[:1]
         state["json"], state["printed"] = "--json" in args, False
-        bad = _undecodable(args)
+        bad = _undecodable(args) or _folder_output(args)
         if wants_help(args):
             load_help_renderer()
         try:
             if bad:
                 raise fail(bad)
+            if sys.stdout is None:  # started with stdout closed (`>&-`): nothing could be seen
+                raise fail(STDOUT_CLOSED)
             code = group_cls.main(
                 self, args, prog_name, complete_var, standalone_mode=False, **extra
             )
@@ -255,6 +317,18 @@ def one_line_errors(group_cls: type) -> type:
             code = 1
         except typer.Exit as done:
             code = done.exit_code
+        except KeyboardInterrupt:  # Ctrl-C outside the command (typer turns it into 130)
+            code = STOPPED
+        except SystemExit as done:  # typer's exit when a pipe's reader has gone: say so
+            context = done.__context__
+            if not (isinstance(context, OSError) and context.errno == errno.EPIPE):
+                raise
+            silence_stdout()
+            fail(STDOUT_GONE)
+            code = 2
+        if code == STOPPED:
+            stopped()
+        code = _flushed(code)
         if not standalone_mode:
             return code
         sys.exit(code if isinstance(code, int) else 0)
@@ -262,8 +336,23 @@ def one_line_errors(group_cls: type) -> type:
     return type(group_cls.__name__, (group_cls,), {"main": main, "_one_line": True})
 
 
+def _flushed(code: Any) -> Any:
+    """Flush stdout at the end; if it was closed under us (a pipe's reader gone), say so in one
+    line on stderr, exit non-zero, and leave nothing for Python to complain about at exit."""
+    try:
+        if sys.stdout is not None:
+            sys.stdout.flush()
+        return code
+    except (OSError, ValueError):
+        silence_stdout()
+        if code in (0, None):
+            fail(STDOUT_GONE)
+            return 2
+        return code
+
+
 def _usage_failure(err: Any) -> int:
-    message = " ".join(err.format_message().split())
+    message = cut_long(" ".join(err.format_message().split()))
     ctx = getattr(err, "ctx", None)
     hint = f" ({ctx.command_path} --help shows what it takes)" if ctx is not None else ""
     fail(f"{message}{hint}", "", _usage_where(err))
