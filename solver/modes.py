@@ -227,7 +227,7 @@ def _reflect_off(kind: str, problem: dict, mode: str) -> Solution:
         return fallback(kind, problem, why)
     first = found.first_hit
     if first is None:
-        return _done(kind, problem, ReflectResult("miss"), mode, 0.0)
+        return _done(kind, problem, ReflectResult("miss", crossings=found), mode, 0.0)
     O, D = _rays(ray, mode)
     form = shape.floats() if mode == "float" else shape.bounded()
     code = np.array([part_code(shape, first.part)])
@@ -240,7 +240,7 @@ def _reflect_off(kind: str, problem: dict, mode: str) -> Solution:
         n, L, nl, R, certain, b = _reflected(D, N, mode)
         if not certain:
             return fallback(kind, problem, "grazing")
-    result = ReflectResult("reflected", n, L, nl, R, Hit(first.t, first.point))
+    result = ReflectResult("reflected", n, L, nl, R, Hit(first.t, first.point), found)
     return _done(kind, problem, result, mode, max(bound, b))
 
 

@@ -35,6 +35,7 @@ class Problem:
     title: Callable[[dict[str, Any]], str]
     mark: Callable[..., Any]
     answer: answer_forms.AnswerForm
+    graph: Callable[[Any], None] | None = None  # the kind's own quantities (Kind.graph)
 
 
 def _shape(problem: dict) -> core.Solution:
@@ -76,7 +77,7 @@ def _named(name: str) -> Callable[[dict], str]:
 
 KINDS: dict[str, Problem] = {
     **{
-        k: Problem(k, Family.SHAPE, _shape, _named(k), s.mark, s.answer)
+        k: Problem(k, Family.SHAPE, _shape, _named(k), s.mark, s.answer, s.graph)
         for k, s in registry.SHAPES.items()
     },
     **{
@@ -87,6 +88,7 @@ KINDS: dict[str, Problem] = {
             _named(f"reflect-{k}"),
             _mark_reflect,
             s.answer.reflected,
+            s.graph,
         )
         for k, s in registry.SHAPES.items()
     },

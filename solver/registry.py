@@ -146,6 +146,7 @@ class Kind:
     section: str = ""  # where the notes teach it
     mark: Callable[..., Any] = _marker("any")  # (answer, Context) → readings' marks
     answer: Any = _form("SHAPE")  # an AnswerForm: its parts, its sentence, its Moodle blanks
+    graph: Callable[[Any], None] | None = None  # adds its own quantities to the solution graph
 
     @property
     def option(self) -> str:

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 from decimal import Decimal
 
-from ..core.results import Hit
 from .items import items_of
 from .marks import Context, Marked, approx, near_zero, slack, value_of
 from .pieces import Answer, Piece
@@ -18,27 +17,10 @@ from .points import Target, mark_points, touches
 LABELS = (None, "point", "entry", "exit")
 
 
-#: the roots of each mirror sphere's line, found once per solution (the solution kept alive,
-#: so its id is never reused while it is here)
-_ROOTS: dict[int, tuple[object, tuple[Hit, ...]]] = {}
-
-
-def roots_of(ctx: Context) -> tuple[Hit, ...]:
-    """Every root of the line and the sphere: the sphere's own result, or (off a mirror sphere,
-    whose result keeps only the hit) the sphere solved once for that solution."""
-    from ..core.shapes.sphere_working import solve_sphere
-
-    s = ctx.solution
-    if s.kind == "sphere":
-        return s.result.roots
-    found = _ROOTS.get(id(s))
-    if found is not None and found[0] is s:
-        return found[1]
-    roots = solve_sphere(s.problem["ray"], s.problem["sphere"]).result.roots
-    if len(_ROOTS) >= 256:
-        _ROOTS.clear()
-    _ROOTS[id(s)] = (s, roots)
-    return roots
+def roots_of(ctx: Context) -> tuple:
+    """Every root of the line and the sphere: the sphere's own crossings, or (off a mirror
+    sphere) the crossings its reflection keeps."""
+    return ctx.solution.result.crossings.items
 
 
 def target(ctx: Context) -> Target:

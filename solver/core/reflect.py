@@ -95,7 +95,8 @@ def reflect_off(ray: Ray, shape, hit_solution: Solution) -> Solution:
     problem = {"ray": ray, shape.kind: shape}
     if first is None:
         w.step(f"reflect-{shape.kind}-no-hit")
-        return Solution(kind, problem, ReflectResult("miss"), w.done())
+        found = hit_solution.result.crossings
+        return Solution(kind, problem, ReflectResult("miss", crossings=found), w.done())
     unit = shape.normal_at(first.point, first.part)
     if isinstance(shape, Sphere):
         outward = first.point - shape.centre
@@ -105,7 +106,8 @@ def reflect_off(ray: Ray, shape, hit_solution: Solution) -> Solution:
         lines = (eq(N, unit),)
     w.step(f"reflect-{shape.kind}-normal", *lines, point=first.point)
     light, n_dot_l, reflected = _reflect_steps(w, ray.direction, unit)
-    result = ReflectResult("reflected", unit, light, n_dot_l, reflected, Hit(first.t, first.point))
+    hit, found = Hit(first.t, first.point), hit_solution.result.crossings
+    result = ReflectResult("reflected", unit, light, n_dot_l, reflected, hit, found)
     return Solution(kind, problem, result, w.done())
 
 

@@ -122,14 +122,16 @@ class SphereResult:
 
 @dataclass(frozen=True)
 class ReflectResult:
-    """Unit normal n, L towards the light, n·L, R = 2(n·L)n − L; and the hit, off a sphere."""
+    """Unit normal n, L towards the light, n·L, R = 2(n·L)n − L; and, off a shape, the hit and
+    the shape's own :class:`Crossings` for the ray (so nothing solves the shape again)."""
 
-    status: str  # 'reflected', or 'miss' when a ray never reaches the sphere
+    status: str  # 'reflected', or 'miss' when a ray never reaches the shape
     normal: Vec3 | None = None
     light: Vec3 | None = None
     n_dot_l: sp.Expr | None = None
     reflected: Vec3 | None = None
     hit: Hit | None = None
+    crossings: Crossings | None = None  # off a shape: every crossing of the line and the shape
 
     @property
     def grazing(self) -> bool:

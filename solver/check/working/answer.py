@@ -13,8 +13,12 @@ from .state import State, Stated
 
 
 def answer_text(state: State) -> str | None:
-    """The answer of the working, or None when it never states one."""
-    pieces = _PIECES[state.facts.kind](state)
+    """The answer of the working, or None when it never states one: its pieces are the parts
+    the kind's question asks for (its answer form's ``asked``), whatever the kind."""
+    from ... import problems
+
+    asked = problems.of(state.facts.kind).answer.asked
+    pieces = next(build for part, build in _PIECES if part in asked)(state)
     pieces = [p for p in pieces if p]
     return ", ".join(dict.fromkeys(pieces)) or None
 
@@ -136,11 +140,12 @@ def _normal(state: State) -> list[str]:
     return [f"n = {t}" for t in texts[-2:]]
 
 
-_PIECES = {
-    "plane": _plane,
-    "box": _box,
-    "sphere": _sphere,
-    "reflect": _reflect,
-    "reflect-sphere": _reflect_sphere,
-    "normal": _normal,
-}
+#: the pieces of an answer, by the first part the question asks for that is here
+_PIECES = (
+    ("normal", _normal),
+    ("hit", _reflect_sphere),
+    ("reflected", _reflect),
+    ("entry", _box),
+    ("point", _plane),
+    ("points", _sphere),
+)

@@ -9,6 +9,7 @@ from typing import Any
 
 import sympy as sp
 
+from ...core.crossings import Event
 from ...core.entities import Ray
 from ...core.exact import sign, simplest
 from ...core.vector import AXES, Vec3
@@ -90,9 +91,9 @@ def word_claims(line: Line, roles: dict[int, str], number: int, state: State) ->
     out: list[Finding] = []
     facts = state.facts
     out += _facing(line, roles, state)
-    if facts.kind == "plane" and words & (FRONT | BEHIND):
+    if facts.sided and words & (FRONT | BEHIND):
         out.append(_side("front" if words & FRONT else "behind", number, state))
-    if words & BEHIND and facts.kind != "plane" and "start" in words:
+    if words & BEHIND and not facts.sided and "start" in words:
         out.append(_behind_start(state))
     if (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
         words & MISS
@@ -114,7 +115,7 @@ def word_claims(line: Line, roles: dict[int, str], number: int, state: State) ->
 
 def _side(claim: str, number: int, state: State) -> Finding:
     facts = state.facts
-    true = facts.result.side
+    true = facts.graph.get("side")
     stated = state.quantities.get(sp.Symbol("n") * sp.Symbol("v"))
     own = None
     if stated is not None and not isinstance(stated.value, Vec3):
@@ -125,19 +126,14 @@ def _side(claim: str, number: int, state: State) -> Finding:
         return right("follows-true", "side")
     if own == claim:
         return right("follows-own", "side", line=stated.line)  # type: ignore[union-attr]
-    n_dot_v = facts.result.n_dot_v
+    n_dot_v = facts.graph.get("n·v")
     return wrong(f"side-{true}" if true else "side-parallel", "side", n_dot_v=n_dot_v)
 
 
 def _miss(number: int, state: State) -> Finding:
-    facts, result = state.facts, state.facts.result
+    facts = state.facts
     state.claims.append(("miss", Stated(None, number, "no intersection")))
-    true = (
-        (facts.kind == "plane" and result.status == "parallel")
-        or (facts.kind == "box" and (result.status == "miss" or not result.exit.ahead))
-        or (facts.sphere is not None and facts.first is None)
-    )
-    if true:
+    if facts.missed:  # what the ray does, from Crossings.fate()
         return right("follows-true", "status")
     if state.tvals is not None and not any(sign(t) >= 0 for t in state.t_values()):
         return right("follows-own", "status", line=state.tvals.line)
@@ -157,12 +153,12 @@ def _real(state: State) -> bool:
 
 
 def _touch(number: int, state: State) -> Finding:
-    facts, result = state.facts, state.facts.result
+    facts = state.facts
     state.claims.append(("touch", Stated(None, number, "touches")))
-    touch = getattr(result, "status", "") in ("touch", "tangent")
-    if touch:
+    found = facts.graph.crossings
+    if found is not None and found.items and all(c.event is Event.TOUCH for c in found.items):
         return right("follows-true", "status")
-    if state.tvals is not None and len(state.t_values()) == 1 and facts.kind != "plane":
+    if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:
         return right("follows-own", "status", line=state.tvals.line)
     return wrong("touch-wrong", "status", points=facts.points)
 

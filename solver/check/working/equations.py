@@ -129,7 +129,7 @@ def _own_equations(state: State) -> list[tuple[sp.Expr, int | None]]:
     facts, out = state.facts, []
     if state.coords is not None:
         coords = state.coords.value
-        if facts.plane is not None and facts.kind == "plane":
+        if facts.plane is not None and facts.ray is not None:
             out.append((facts.plane.normal.dot(coords) - facts.plane.offset, state.coords.line))
         if facts.sphere is not None:
             out.append(

@@ -161,7 +161,6 @@ def point(state: State, role: str, what: Any = None) -> Expect:
     or where the ray enters or leaves a box."""
     facts = state.facts
     what = what if what is not None else Sym("P")
-    result = facts.result
     own: list[tuple[Value, int | None]] = []
     if role == "start":
         true: tuple[Value, ...] = (facts.names["P0"],) if "P0" in facts.names else ()
@@ -169,11 +168,11 @@ def point(state: State, role: str, what: Any = None) -> Expect:
     elif role == "first":
         true = (facts.first,) if facts.first is not None else ()
         own.extend(_own_first(state))
-    elif role in ("entry", "exit") and facts.kind == "box":
-        event = getattr(result, role, None)
-        true = (event.point,) if event is not None else ()
-    elif role == "touch" and facts.kind == "box":
-        true = (result.entry.point,) if result.entry is not None else ()
+    elif role in ("entry", "exit") and facts.solid:
+        true = (facts.graph.get(role),) if role in facts.graph else ()
+    elif role == "touch" and facts.box is not None:
+        found = facts.graph.crossings
+        true = (found.items[0].point,) if found is not None and found.items else ()
     else:
         true = facts.points
         if state.tvals is not None:
@@ -232,7 +231,7 @@ def normal(state: State) -> Expect:
             own += [(outward, line), (simplest_vec(outward / facts.sphere.radius), line)]
         how = ""
     else:
-        how = "positive" if facts.kind == "plane" else "any"
+        how = "positive" if facts.sided else "any"
     own.extend(_own(state, "n"))
     return Expect(Sym("n", vector=True), "normal", tuple(true), tuple(own), how, "n", "normal")
 

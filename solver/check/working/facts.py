@@ -1,6 +1,7 @@
-"""What is true of a problem, taken from the exact engine's Solution: every value a working may
-state (P0, v, n, L, R, the roots, the points), the equation in t the notes set up, and the
-object itself (to test a point against a face, a box or a sphere)."""
+"""What is true of a problem, as a working checker reads it: the solution graph's values under the
+names a working uses (P0, v, n, L, R, C, r, P), the equation in t, the t values and the points,
+and the shape itself (to test a point against a face, a box or a sphere). Built from the graph
+for every kind of problem, so no kind needs a table of its own here."""
 
 from __future__ import annotations
 
@@ -9,12 +10,12 @@ from typing import Any
 
 import sympy as sp
 
-from ...core import solve_sphere
 from ...core.entities import Ray
-from ...core.exact import T, sign, simplest, simplest_vec
+from ...core.exact import T, simplest, simplest_vec
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
 from ...core.vector import Vec3
+from ..graph import Graph, graph_of
 
 Value = sp.Expr | Vec3
 
@@ -25,13 +26,15 @@ class Facts:
 
     ``names``: the values of the names a working uses (P0, v, n, L, R, C, r, P). ``normal``: the
     normal before it is made a unit vector (the plane's coefficients, P − C on a sphere).
-    ``equation``: the notes' equation in t (left side minus right side), None for a box or a mirror.
+    ``equation``: the equation in t of the shape's surface (left side minus right side), None
+    when the shape has no one surface function (a box, a cylinder) or there is no ray.
     ``t_values``: every t the working may find (a box: where the line crosses each face's plane).
     ``points``: where the line meets the object. ``first``: where the ray meets it first.
     """
 
     solution: Solution
     kind: str
+    graph: Graph
     ray: Ray | None = None
     plane: Plane | None = None
     box: Box | None = None
@@ -47,6 +50,25 @@ class Facts:
     def result(self) -> Any:
         return self.solution.result
 
+    @property
+    def sided(self) -> bool:
+        """A surface the ray crosses from its front or its back, whose side is asked (a plane)."""
+        return "side" in self.graph or ("n·v" in self.graph and not self.reflection)
+
+    @property
+    def solid(self) -> bool:
+        """A solid the line enters and leaves (a box, a cylinder)."""
+        return "entry" in self.graph or "exit" in self.graph
+
+    @property
+    def reflection(self) -> bool:
+        return "R" in self.graph
+
+    @property
+    def missed(self) -> bool:
+        """The ray never reaches the shape (read from ``Crossings.fate()``)."""
+        return self.graph.fate() in ("misses", "parallel", "behind")
+
     def coordinates(self) -> Vec3 | None:
         """P(t) = P0 + t·v, a vector of expressions in t."""
         return None if self.ray is None else self.ray.origin + self.ray.direction * T
@@ -56,131 +78,58 @@ class Facts:
 
 
 def facts_of(solution: Solution) -> Facts:
-    """The facts of a solved problem (any kind the catalogue has)."""
-    return _BUILDERS[solution.kind](solution)
-
-
-def _plane(s: Solution) -> Facts:
-    ray, plane, result = s.problem["ray"], s.problem["plane"], s.result
-    coords = ray.origin + ray.direction * T
-    equation = sp.expand(plane.normal.dot(coords) - plane.offset)
-    names = {"P0": ray.origin, "v": ray.direction, "n": plane.normal}
-    hit = result.hit
-    if hit is not None:
-        names["P"] = hit.point
+    """The facts of a solved problem, of any kind, from its solution graph."""
+    g = graph_of(solution)
+    problem, result, shape, ray = solution.problem, solution.result, g.shape, g.ray
+    names: dict[str, Value] = {
+        k: g.get(k) for k in ("P0", "v", "C", "r", "n", "L", "R", "P") if k in g
+    }
+    plane = shape if isinstance(shape, Plane) else problem.get("mirror")
+    normal = problem.get("normal")
+    if isinstance(shape, Plane) and "R" not in g:
+        normal = names["n"] = shape.normal  # the plane's own coefficients, as the notes use them
+    elif isinstance(shape, Sphere) and "P" in g:
+        normal = g.get("P") - shape.centre
+    elif "P − C" in g:
+        normal = g.get("P − C")
+    elif normal is None:
+        normal = names.get("n")
+    found = g.crossings
+    if "P" not in names and isinstance(shape, Sphere):
+        if g.get("first") is not None:
+            names["P"] = g.get("first")
+    elif "P" not in names and found is not None and found.items:
+        events = [c for c in found.items if c.event.value in ("enter", "leave", "touch")]
+        names["P"] = (events or found.items)[0].point
+    ts, points = g.get("t", ()), g.get("points", ())
+    if isinstance(shape, Box) and ray is not None:  # every face plane the line crosses
+        ts = _face_ts(ray, shape)
+        points = tuple(simplest_vec(ray.at(t)) for t in ts)
+    if "P − C" in g:
+        points = (g.get("P"),)
     return Facts(
-        s,
-        "plane",
+        solution,
+        solution.kind,
+        g,
         ray=ray,
         plane=plane,
+        box=shape if isinstance(shape, Box) else None,
+        sphere=shape if isinstance(shape, Sphere) else problem.get("sphere"),
         names=names,
-        normal=plane.normal,
-        equation=equation,
-        t_values=(hit.t,) if hit is not None else (),
-        points=(hit.point,) if hit is not None else (),
-        first=hit.point if hit is not None and hit.ahead else None,
+        normal=normal,
+        equation=g.get("equation"),
+        t_values=tuple(ts),
+        points=tuple(points),
+        first=g.get("first") if "P − C" not in g else g.get("P"),
     )
 
 
-def _box(s: Solution) -> Facts:
-    ray, box, result = s.problem["ray"], s.problem["box"], s.result
-    crossings = []
-    for axis, value in box.faces():
-        if sign(ray.direction[axis]) != 0:
-            crossings.append(simplest((value - ray.origin[axis]) / ray.direction[axis]))
-    ts = tuple(sorted(set(crossings), key=lambda t: t.evalf(30)))
-    names: dict[str, Value] = {"P0": ray.origin, "v": ray.direction}
-    events = [e for e in (result.entry, result.exit) if e is not None]
-    if events:
-        names["P"] = events[0].point
-    first = next((e.point for e in events if e.ahead), None)
-    return Facts(
-        s,
-        "box",
-        ray=ray,
-        box=box,
-        names=names,
-        t_values=ts,
-        points=tuple(simplest_vec(ray.at(t)) for t in ts),
-        first=first,
-    )
+def _face_ts(ray: Ray, box: Box) -> tuple[sp.Expr, ...]:
+    from ...core.exact import sign
 
-
-def _sphere_parts(ray: Ray, sphere: Sphere) -> dict[str, Any]:
-    coords = ray.origin + ray.direction * T
-    equation = sp.expand((coords - sphere.centre).norm2() - sphere.r2)
-    result = solve_sphere(ray, sphere).result
-    first = result.first_hit
-    return {
-        "equation": equation,
-        "t_values": tuple(r.t for r in result.roots),
-        "points": tuple(r.point for r in result.roots),
-        "first": first.point if first is not None else None,
-    }
-
-
-def _sphere(s: Solution) -> Facts:
-    ray, sphere = s.problem["ray"], s.problem["sphere"]
-    parts = _sphere_parts(ray, sphere)
-    names: dict[str, Value] = {
-        "P0": ray.origin,
-        "v": ray.direction,
-        "C": sphere.centre,
-        "r": sphere.radius,
-    }
-    if parts["first"] is not None:
-        names["P"] = parts["first"]
-    return Facts(s, "sphere", ray=ray, sphere=sphere, names=names, **parts)
-
-
-def _reflect_names(result: Any, names: dict[str, Value]) -> None:
-    for name, value in (("n", result.normal), ("L", result.light), ("R", result.reflected)):
-        if value is not None:
-            names[name] = value
-
-
-def _reflect(s: Solution) -> Facts:
-    problem, result = s.problem, s.result
-    names: dict[str, Value] = {"v": problem["direction"]}
-    _reflect_names(result, names)
-    return Facts(s, "reflect", plane=problem.get("mirror"), names=names, normal=problem["normal"])
-
-
-def _reflect_sphere(s: Solution) -> Facts:
-    ray, sphere, result = s.problem["ray"], s.problem["sphere"], s.result
-    parts = _sphere_parts(ray, sphere)
-    names: dict[str, Value] = {
-        "P0": ray.origin,
-        "v": ray.direction,
-        "C": sphere.centre,
-        "r": sphere.radius,
-    }
-    _reflect_names(result, names)
-    normal = None
-    if result.hit is not None:
-        names["P"] = result.hit.point
-        normal = result.hit.point - sphere.centre
-    return Facts(s, "reflect-sphere", ray=ray, sphere=sphere, names=names, normal=normal, **parts)
-
-
-def _normal(s: Solution) -> Facts:
-    sphere, point, result = s.problem["sphere"], s.problem["point"], s.result
-    names: dict[str, Value] = {
-        "C": sphere.centre,
-        "r": sphere.radius,
-        "P": point,
-        "n": result.unit_normal,
-    }
-    return Facts(
-        s, "normal", sphere=sphere, names=names, normal=result.normal, points=(point,), first=point
-    )
-
-
-_BUILDERS = {
-    "plane": _plane,
-    "box": _box,
-    "sphere": _sphere,
-    "reflect": _reflect,
-    "reflect-sphere": _reflect_sphere,
-    "normal": _normal,
-}
+    found = [
+        simplest((value - ray.origin[axis]) / ray.direction[axis])
+        for axis, value in box.faces()
+        if sign(ray.direction[axis]) != 0
+    ]
+    return tuple(sorted(set(found), key=lambda t: t.evalf(30)))

@@ -139,7 +139,7 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
                     wrong("n-far-point", "normal", given=given.text, point=hit, other=p, unit=unit)
                 ]
         return []
-    if facts.kind == "plane" and multiple_of(value, raw, "any"):
+    if facts.sided and multiple_of(value, raw, "any"):
         return [wrong("n-reversed", "normal", given=given.text, normal=raw, plane=facts.plane)]
     if facts.plane is not None:
         return [wrong("n-plane", "normal", given=given.text, normal=raw, plane=facts.plane)]
@@ -281,18 +281,20 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         return [wrong("first-is-start", "first", given=given.text, first=facts.first)]
     if role == "start" and isinstance(start, Vec3) and (others or facts.first is not None):
         return [wrong("start-swapped", "start", given=given.text, start=start)]
-    if role in ("entry", "exit") and facts.kind == "box":
-        res = facts.result
-        other = res.exit if role == "entry" else res.entry
-        if other is not None and same(other.point, value):
+    g = facts.graph
+    if role in ("entry", "exit") and "entry" in g and "exit" in g:
+        other = g.get("exit" if role == "entry" else "entry")
+        if same(other, value):
+            entry, exit_ = g.get("entry"), g.get("exit")
+            ts = {id(p): c.t for p in (entry, exit_) for c in g.crossings if same(c.point, p)}
             return [
                 wrong(
                     "entry-exit-swapped",
                     "entry-exit",
-                    entry=res.entry.point,
-                    exit=res.exit.point,
-                    t_in=res.entry.t,
-                    t_out=res.exit.t,
+                    entry=entry,
+                    exit=exit_,
+                    t_in=ts.get(id(entry)),
+                    t_out=ts.get(id(exit_)),
                 )
             ]
     return _off_object(expect, given, state)

@@ -40,7 +40,7 @@ def equation_slip(
             found = _expansion(before, e, step) or _moved(before, e, step)
         if found is not None:
             return found
-    if before is None and facts.kind == "plane":
+    if before is None and facts.plane is not None and facts.ray is not None:
         found = _plane_substitution(e, state)
         if found is not None:
             return found

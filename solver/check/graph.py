@@ -1,0 +1,231 @@
+"""A problem's solution as a graph of named quantities, built once from its Solution.
+
+Each :class:`Quantity` has its exact value and the names it follows from, with a way to work it
+out again from those (``redo``), so a value downstream of a student's own slip can be recomputed
+from the student's value (follow-through: a slip is marked once). Every kind gets its graph from
+its :class:`~solver.core.crossings.Crossings` and its ray (the defaults below, for any shape);
+a kind may add quantities of its own through the registry (``Kind.graph``). The working checker,
+the answer checker and the tutor read the same graph.
+
+Names: ``P0``, ``v``, ``P(t)``, ``‖v‖²``, ``P0·v``, ``equation`` (the shape's surface function at
+P(t), left minus right), ``a``, ``b``, ``c``, ``Δ`` (a quadratic's), ``t`` (every crossing's t),
+``points``, ``first``, ``fate``, ``n·v`` and ``side`` (a surface met from its front or back),
+``entry`` and ``exit`` (a solid's, with their parts), ``n``, ``L``, ``n·L``, ``R`` (a reflection),
+``C``, ``r``, ``P`` (a sphere's normal problem).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+
+from ..core.crossings import Crossings, Event
+from ..core.exact import T, sign, simplest, simplest_vec, unit_vec
+from ..core.results import Solution
+from ..core.vector import Vec3
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One named value of the solution, what it follows from, and how to work it out again
+    from those (``redo(value)``: ``value(name)`` gives each of ``after``'s values)."""
+
+    name: str
+    value: Any
+    after: tuple[str, ...] = ()
+    redo: Callable[[Callable[[str], Any]], Any] | None = None
+
+
+@dataclass
+class Graph:
+    """The quantities of one solved problem, in the order a working reaches them."""
+
+    solution: Solution
+    quantities: dict[str, Quantity] = field(default_factory=dict)
+    crossings: Crossings | None = None
+    ray: Any = None
+    shape: Any = None
+
+    def add(self, name: str, value: Any, after: Iterable[str] = (), redo=None) -> None:
+        if value is not None:
+            self.quantities[name] = Quantity(name, value, tuple(after), redo)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.quantities
+
+    def get(self, name: str, default: Any = None) -> Any:
+        q = self.quantities.get(name)
+        return q.value if q is not None else default
+
+    def names(self) -> dict[str, Any]:
+        return {k: q.value for k, q in self.quantities.items()}
+
+    def fate(self) -> str | None:
+        """What the ray does (``Crossings.fate()``), or None for a problem without a ray."""
+        return self.crossings.fate() if self.crossings is not None else None
+
+    def upstream(self, name: str) -> set[str]:
+        """Every quantity ``name`` follows from, however far back."""
+        out: set[str] = set()
+        todo = list(self.quantities[name].after) if name in self.quantities else []
+        while todo:
+            n = todo.pop()
+            if n not in out:
+                out.add(n)
+                todo += self.quantities[n].after if n in self.quantities else ()
+        return out
+
+    def downstream(self, name: str) -> list[str]:
+        """The quantities that follow from ``name``, in order."""
+        return [k for k in self.quantities if name in self.upstream(k)]
+
+    def value(self, name: str, own: Mapping[str, Any] | None = None) -> Any:
+        """The value of ``name``: the student's own (``own``) when they gave it, else worked out
+        again from their own values upstream of it, else the true one."""
+        own = own or {}
+        if name in own:
+            return own[name]
+        q = self.quantities.get(name)
+        if q is None:
+            return None
+        if q.redo is None or not (self.upstream(name) & set(own)):
+            return q.value
+        try:
+            return q.redo(lambda n: self.value(n, own))
+        except (TypeError, ValueError, ZeroDivisionError, AttributeError):
+            return q.value
+
+    def next_unreached(self, reached: Iterable[str]) -> Quantity | None:
+        """The first quantity, in the working's order, not yet reached (the tutor's hint)."""
+        done = set(reached)
+        return next((q for k, q in self.quantities.items() if k not in done), None)
+
+
+def graph_of(solution: Solution) -> Graph:
+    """The solution graph of any solved problem: the defaults from its ray and its crossings,
+    then the quantities its kind adds (``Kind.graph`` in the registry, when it has one)."""
+    from .. import problems, registry
+
+    problem, result = solution.problem, solution.result
+    g = Graph(solution)
+    g.ray, g.shape = problem.get("ray"), registry.shape_in(problem)
+    g.crossings = getattr(result, "crossings", None)
+    if g.ray is not None:
+        _ray(g)
+    if g.crossings is not None:
+        _crossings(g)
+    if problem.get("direction") is not None or getattr(result, "reflected", None) is not None:
+        _reflection(g, problem, result)
+    if hasattr(result, "unit_normal"):
+        _normal(g, problem, result)
+    hook = problems.of(solution.kind).graph
+    if hook is not None:
+        hook(g)
+    return g
+
+
+def _ray(g: Graph) -> None:
+    ray = g.ray
+    g.add("P0", ray.origin)
+    g.add("v", ray.direction)
+    g.add("P(t)", ray.origin + ray.direction * T, ("P0", "v"), lambda q: q("P0") + q("v") * T)
+    g.add("‖v‖²", simplest(ray.direction.norm2()), ("v",), lambda q: simplest(q("v").norm2()))
+    g.add("P0·v", simplest(ray.origin.dot(ray.direction)), ("P0", "v"), _dot("P0", "v"))
+    for name, attr in (("C", "centre"), ("r", "radius")):
+        g.add(name, getattr(g.shape, attr, None))
+    surface = getattr(g.shape, "value_at", None)
+    if surface is None:
+        return
+    equation = sp.expand(surface(ray.origin + ray.direction * T))
+    g.add("equation", equation, ("P(t)",), lambda q: sp.expand(surface(q("P(t)"))))
+    poly = sp.Poly(equation, T)
+    if poly.degree() == 2:
+        for i, name in enumerate("abc"):
+            g.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i))
+        a, b, c = poly.all_coeffs()
+        g.add("Δ", simplest(b**2 - 4 * a * c), ("a", "b", "c"), _disc)
+
+
+def _dot(a: str, b: str):
+    return lambda q: simplest(q(a).dot(q(b)))
+
+
+def _coefficient(i: int):
+    return lambda q: sp.Poly(q("equation"), T).all_coeffs()[i]
+
+
+def _disc(q) -> sp.Expr:
+    return simplest(q("b") ** 2 - 4 * q("a") * q("c"))
+
+
+def _at(ts: tuple, coords: Vec3) -> tuple[Vec3, ...]:
+    return tuple(simplest_vec(Vec3(*(c.subs(T, t) for c in coords))) for t in ts)
+
+
+def _first_of(q) -> Vec3 | None:
+    ts, points = q("t"), q("points")
+    ahead = [(sp.N(t, 30), p) for t, p in zip(ts, points, strict=False) if sign(t) >= 0]
+    return min(ahead, key=lambda tp: tp[0])[1] if ahead else None
+
+
+def _crossings(g: Graph) -> None:
+    found = g.crossings
+    ts = tuple(c.t for c in found.items)
+    after = ("equation",) if "equation" in g else ("P(t)",)
+    g.add("t", ts, after)
+    g.add("points", tuple(c.point for c in found.items), ("t", "P(t)"), _points)
+    first = found.first_hit
+    g.add("first", first.point if first is not None else None, ("t", "points"), _first_of)
+    g.add("fate", found.fate(), ("t",))
+    sides = [c for c in found.items if c.event in (Event.FRONT, Event.BACK)]
+    normal = getattr(g.shape, "normal", None)
+    if sides and isinstance(normal, Vec3) and g.ray is not None:
+        g.add("n·v", simplest(normal.dot(g.ray.direction)), ("v",), _n_dot_v(normal))
+        side = "front" if sides[0].event is Event.FRONT else "behind"
+        g.add("side", side, ("n·v",), _side)
+    for name, event in (("entry", Event.ENTER), ("exit", Event.LEAVE)):
+        c = next((c for c in found.items if c.event is event), None)
+        if c is not None:
+            g.add(name, c.point, ("t", "P(t)"))
+            g.add(f"{name} part", c.part, (name,))
+
+
+def _points(q) -> tuple[Vec3, ...]:
+    return _at(q("t"), q("P(t)"))
+
+
+def _n_dot_v(normal: Vec3):
+    return lambda q: simplest(normal.dot(q("v")))
+
+
+def _side(q) -> str | None:
+    s = sign(q("n·v"))
+    return "front" if s < 0 else "behind" if s > 0 else None
+
+
+def _reflection(g: Graph, problem: dict, result: Any) -> None:
+    if "v" not in g:
+        g.add("v", problem.get("direction"))
+    hit = getattr(result, "hit", None)
+    if hit is not None:
+        g.add("P", hit.point, ("first",) if "first" in g else ())
+    g.add("n", result.normal, ("P",) if "P" in g else ())
+    g.add("L", result.light, ("v",), lambda q: unit_vec(-q("v")))
+    g.add("n·L", result.n_dot_l, ("n", "L"), _dot("n", "L"))
+    g.add("R", result.reflected, ("n", "L", "n·L"), _reflected)
+
+
+def _reflected(q) -> Vec3:
+    return simplest_vec(q("n") * (2 * q("n·L")) - q("L"))
+
+
+def _normal(g: Graph, problem: dict, result: Any) -> None:
+    sphere = problem["sphere"]
+    g.add("C", sphere.centre)
+    g.add("r", sphere.radius)
+    g.add("P", problem["point"])
+    g.add("P − C", result.normal, ("P", "C"), lambda q: q("P") - q("C"))
+    g.add("n", result.unit_normal, ("P − C", "r"), lambda q: simplest_vec(q("P − C") / q("r")))
