@@ -80,7 +80,7 @@ class Facts:
 def facts_of(solution: Solution) -> Facts:
     """The facts of a solved problem, of any kind, from its solution graph."""
     g = graph_of(solution)
-    problem, result, shape, ray = solution.problem, solution.result, g.shape, g.ray
+    problem, shape, ray = solution.problem, g.shape, g.ray
     names: dict[str, Value] = {
         k: g.get(k) for k in ("P0", "v", "C", "r", "n", "L", "R", "P") if k in g
     }
