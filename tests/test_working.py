@@ -10,11 +10,15 @@ import pytest
 
 from solver import catalogue
 from solver.check import check_exercise
+from solver.check.settings import Course
 from solver.check.working import check_exercise_working, working_json
 from solver.check.working.names import WorkParser
 from solver.parse import Parser
 
 DATA = Path(__file__).parent / "data" / "working"
+#: the errata count a decimal cut short as a misprint (4·85 for 34/7): the notes are read under
+#: a rounding-only rule, the one rule of both the answer checker and the working checker
+ROUNDING = Course(numbers={"truncation": False})
 
 #: the lines the notes misprint, and the errata (fields of exercises/ID.toml) they show
 MISPRINTS: dict[str, dict[int, tuple[str, ...]]] = {
@@ -48,7 +52,7 @@ def test_every_catalogue_exercise_has_a_transcribed_working():
 
 @pytest.mark.parametrize("exercise_id", sorted(catalogue.catalogue()))
 def test_the_notes_working_follows_except_where_the_notes_misprint(exercise_id):
-    check = check_exercise_working(exercise_id, _working(exercise_id))
+    check = check_exercise_working(exercise_id, _working(exercise_id), course=ROUNDING)
     misprints = MISPRINTS.get(exercise_id, {}) | UNRECORDED.get(exercise_id, {})
     for line in check.lines:
         if line.line in misprints:
@@ -68,7 +72,7 @@ def test_a_misprinted_line_is_wrong_for_the_reason_of_its_erratum(exercise_id, l
     assert erratum is not None
     why = next(
         c
-        for c in check_exercise_working(exercise_id, _working(exercise_id)).lines
+        for c in check_exercise_working(exercise_id, _working(exercise_id), course=ROUNDING).lines
         if c.line == line
     ).why()
     recorded = _plain(" ".join((erratum.printed, erratum.correct, erratum.why)))
@@ -90,8 +94,22 @@ def test_the_notes_faces_for_a_ray_starting_on_two_faces_follow():
 
 def test_the_notes_points_from_the_cut_short_root_follow_through():
     """P(4·85) is worked out from the student's own t = 4·85: not marked again (follow-through)."""
-    check = check_exercise_working("reflect-sphere-example-2", _working("reflect-sphere-example-2"))
-    assert [c.verdict for c in check.lines[4:6]] == ["follows", "follows"]
+    text = _working("reflect-sphere-example-2")
+    check = check_exercise_working("reflect-sphere-example-2", text, course=ROUNDING)
+    assert [c.verdict for c in check.lines[3:6]] == ["wrong", "follows", "follows"]
+
+
+def test_a_decimal_cut_short_has_the_answer_checkers_verdict_in_a_working():
+    """Under the default rule (rounded or cut short, two figures) 4·85 for 34/7 and −0·379 for
+    −27/(19√14) pass, in a working as in an answer; the notes' R is still wrong in y."""
+    text = _working("reflect-sphere-example-2")
+    check = check_exercise_working("reflect-sphere-example-2", text)
+    assert [c.line for c in check.lines if c.verdict == "wrong"] == [7, 9, 12]
+    assert check.lines[11].why() == (
+        "R = (−27/(19√14), −65/(19√14), −10/(19√14)): its y-component is −65/(19√14), not -0·379."
+    )
+    cut = check_exercise("reflect-sphere-example-2", "(-2, -2, 7), (-0.379, -0.914, -0.141)")
+    assert cut.correct  # the same −0·379 is right as an answer
 
 
 @pytest.mark.parametrize("exercise_id", sorted(catalogue.catalogue()))

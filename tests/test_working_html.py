@@ -42,6 +42,8 @@ def _generate(*args: str):
 
 
 def test_each_line_has_its_verdict_and_the_first_wrong_is_marked():
+    # under the default rule 4·85 (34/7 cut short) passes, as it does in an answer: line 7 is
+    # the first wrong line of the notes' working
     result = _generate(
         "reflect-sphere-example-2",
         "--format",
@@ -54,18 +56,11 @@ def test_each_line_has_its_verdict_and_the_first_wrong_is_marked():
     parser.feed(result.output)
     classes = [c for c, _ in parser.items]
     assert len(classes) == 12
-    assert classes[3] == "wrong first"
+    assert classes[6] == "wrong first"
     assert classes.count("wrong first") == 1
-    assert [c for c in classes if c.startswith("wrong")] == [
-        "wrong first",
-        "wrong",
-        "wrong",
-        "wrong",
-    ]
-    assert (
-        "4·85 cuts 34/7 ≈ 4.857 short: to 2 decimal places it rounds to 4.86." in parser.items[3][1]
-    )
-    assert "Line 4 is the first that goes wrong." in result.output
+    assert [c for c in classes if c.startswith("wrong")] == ["wrong first", "wrong", "wrong"]
+    assert "(2, 10, 15) is the ray's start" in parser.items[6][1]
+    assert "Line 7 is the first that goes wrong." in result.output
 
 
 def test_without_a_working_the_page_is_as_before():

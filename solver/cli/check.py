@@ -141,7 +141,9 @@ def register(app: typer.Typer) -> None:
         if working is not None and exercise_id is not None:
             from .working import run_exercise
 
-            raise typer.Exit(run_exercise(exercise_id, working, answer, tolerance, json, plain))
+            raise typer.Exit(
+                run_exercise(exercise_id, working, answer, tolerance, json, plain, the_course)
+            )
         if exercise_id is None or answer is None:
             raise RaysolveError(
                 "give the exercise's id and the answer, e.g. raysolve check plane-example "

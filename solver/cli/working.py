@@ -31,12 +31,15 @@ def run_exercise(
     tolerance: float | None,
     as_json: bool,
     plain: bool,
+    course=None,
 ) -> int:
-    """``raysolve check ID [ANSWER] --working FILE``."""
+    """``raysolve check ID [ANSWER] --working FILE`` (``--course``: the course's number rule)."""
+    from ..check.settings import NO_COURSE
     from ..check.working import check_exercise_working, read_working
 
     def run():
-        return check_exercise_working(exercise_id, read_working(source), answer, tolerance)
+        text = read_working(source)
+        return check_exercise_working(exercise_id, text, answer, tolerance, course or NO_COURSE)
 
     return _show(run, exercise_id, as_json, plain)
 

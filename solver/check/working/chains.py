@@ -16,7 +16,7 @@ from ...errors import ParseError
 from . import expect as E
 from .facts import Facts
 from .findings import Finding, right, wrong
-from .numbers import agrees, component_texts, places_of
+from .numbers import agrees, component_texts, places_of, same
 from .read import VECTORS, Chain, Line, Span
 from .slips import Given, diagnose
 from .state import State, Stated
@@ -124,9 +124,11 @@ def _members(
     for span in members:
         value = evaluate(line, span, state)[0]
         found = check_member(expect, line, span, state)
-        slipped = not all(f.ok for f in found)
+        slipped = not all(f.ok for f in found) or any(f.values.get("again") for f in found)
         if slipped and before is not None and agrees(value, before, places_of(line, span)):
             found, slipped = [right("follows-link", expect.step)], True
+        elif slipped and not all(f.ok for f in found):
+            state.slipped.append(Stated(value, number, span.text))
         findings.extend(found)
         before = value if slipped else None
         last = Stated(value, number, span.text)
@@ -147,9 +149,12 @@ def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list
     own = evaluate(line, span, state)[0]
     true = evaluate(line, span, state, own=False)[0]
     places = places_of(line, span)
-    found = _match(expect, own, true, places)
+    found = _match(expect, own, true, places, state, span.text)
     if found is not None:
         return [found]
+    prior = restated(own, places, expect, state)
+    if prior is not None:  # the slip of an earlier line said again: it is marked once, there
+        return [right("follows-own", expect.step, line=prior.line, again=True)]
     named = re.fullmatch(r"[A-Za-z][A-Za-z0-9_₀]*", span.text.strip())
     text = _shown(own) if named else span.text  # v → the vector it stands for
     given = Given(own, text, places, component_texts(line, span), line.formula(span))
@@ -164,9 +169,13 @@ def _shown(value: Any) -> str:
     return fmt(value, "unicode")
 
 
-def _match(expect: E.Expect, own: Any, true: Any, places: tuple) -> Finding | None:
+def _match(
+    expect: E.Expect, own: Any, true: Any, places: tuple, state: State, text: str
+) -> Finding | None:
     for ref in expect.true:
         if agrees(own, ref, places) or agrees(true, ref, places):
+            if not (same(own, ref) or same(true, ref)):
+                state.rounded_lines.add(state.number)  # right under the rule, but rounded
             return right("follows-true", expect.step)
         if E.multiple_of(own, ref, expect.multiples):
             return right("follows-multiple", expect.step, normal=ref)
@@ -174,8 +183,42 @@ def _match(expect: E.Expect, own: Any, true: Any, places: tuple) -> Finding | No
         if agrees(own, ref, places):
             if line is None:
                 return right("follows-own-values", expect.step)
+            if line in state.rounded_lines and expect.true:  # worked on from a rounded value
+                prior = restated(own, places, expect, state)
+                if prior is not None:
+                    return right("follows-own", expect.step, line=prior.line)
+                return wrong(
+                    "rounded-early", expect.step, line=line, given=text, right=expect.true[0]
+                )
             return right("follows-own", expect.step, line=line)
     return None
+
+
+def restated(own: Any, places: tuple, expect: E.Expect, state: State) -> Stated | None:
+    """The latest earlier line whose wrong value this value says again (each component of a
+    vector true, or a value already marked wrong), or None."""
+    for s in reversed(state.slipped):
+        if s.line != state.number and agrees(own, s.value, places):
+            return s
+    if not isinstance(own, Vec3) or not expect.true or not isinstance(expect.true[0], Vec3):
+        return None
+    ref, found = expect.true[0], None
+    for i, c in enumerate(own):
+        p = (places[i],) if len(places) == 3 else (None,)
+        if agrees(c, ref[i], p):
+            continue
+        s = next(
+            (
+                s
+                for s in reversed(state.slipped)
+                if s.line != state.number and agrees(c, s.value, p)
+            ),
+            None,
+        )
+        if s is None:
+            return None
+        found = s if found is None or s.line > found.line else found
+    return found
 
 
 def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:

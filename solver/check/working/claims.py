@@ -170,8 +170,20 @@ def _behind_start(state: State) -> Finding:
     return wrong("not-behind", "status", t=max(ts, key=lambda v: sp.N(v, 30)) if ts else None)
 
 
+PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "are"}
+
+
 def _sign(sgn: int, line: Line, state: State) -> Finding:
     subject = _last_scalar(line, state)
+    tvals = state.tvals
+    if tvals is not None and (
+        subject is None or tvals.line > subject.line or set(line.words) & PLURAL
+    ):  # "both are negative": the t values found, each of them
+        wrong_one = next((t for t in state.t_values() if sign(simplest(t)) != sgn), None)
+        if wrong_one is None:
+            return right("follows-true", "sign")
+        key = "sign-wrong-positive" if sgn > 0 else "sign-wrong-negative"
+        return wrong(key, "sign", value=wrong_one)
     if subject is None:
         return right("note", "sign")
     s = sign(simplest(subject.value))

@@ -259,12 +259,29 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     step = _t_step(line, state.equation)
     if prev is not None and _covers_previous(values, places, prev):
         findings.insert(0, right("follows-previous", step, line=prev.line))
+        _note_rounding(values, _roots_of(prev), state)
     elif state.facts.t_values and covers(values, places, state.facts.t_values):
         findings.insert(0, right("follows-true", step))
+        _note_rounding(values, state.facts.t_values, state)
     else:
         findings = t_slip(values, places, texts, pm, prev, state, step) + findings
     state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
     return findings
+
+
+def _roots_of(prev: Stated) -> tuple:
+    if isinstance(prev.value, TEquation):
+        return tuple(real_roots(prev.value.expr) or ())
+    return tuple(prev.value[0])
+
+
+def _note_rounding(values: list[Any], roots: tuple, state: State) -> None:
+    """A t that agrees with a root only under the number rule (rounded, or cut short) is
+    remembered: a value worked on from it may be off by more than the rule allows."""
+    from .numbers import same
+
+    if any(not any(same(v, r) for r in roots) for v in values):
+        state.rounded_lines.add(state.number)
 
 
 def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bool:

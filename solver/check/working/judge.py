@@ -10,11 +10,13 @@ from ...core.results import Solution
 from ...core.vector import Vec3
 from ...errors import LimitError, RaysolveError
 from ...parse import MAX_LENGTH
+from ..rules import DIGITS, Rules
 from .chains import evaluate, judge_chain, symbols
 from .claims import assign_roles, role_findings, word_claims
 from .equations import judge_equation, judge_t
 from .facts import facts_of
 from .findings import Finding, LineCheck, right
+from .numbers import RULES
 from .read import Chain, Line, read_line
 from .state import State
 
@@ -22,14 +24,16 @@ MAX_LINES = 200
 X, Y, Z = (sp.Symbol(a, real=True) for a in "xyz")
 
 
-def judge_lines(solution: Solution, text: str) -> tuple[tuple[LineCheck, ...], State]:
+def judge_lines(
+    solution: Solution, text: str, rules: Rules = DIGITS
+) -> tuple[tuple[LineCheck, ...], State]:
     """Every non-blank line of ``text`` judged in order (numbered from 1, blank lines counted)."""
     lines = text.splitlines()
     if len([ln for ln in lines if ln.strip()]) > MAX_LINES:
         raise LimitError(
             f"the working has more than {MAX_LINES} lines: raysolve checks at most that"
         )
-    state = State(facts_of(solution))
+    state = State(facts_of(solution), rules=rules)
     out = []
     for number, raw in enumerate(lines, 1):
         if raw.strip():
@@ -38,7 +42,21 @@ def judge_lines(solution: Solution, text: str) -> tuple[tuple[LineCheck, ...], S
 
 
 def judge_line(number: int, raw: str, state: State) -> LineCheck:
-    """One line's verdict; a line that cannot be read is 'unread', and the rest goes on."""
+    """One line's verdict, given the state the lines before it left (state in, verdict out; the
+    state takes the line's values). A line that cannot be read is 'unread', and the rest goes
+    on. Every number is judged under ``state.rules``."""
+    token = RULES.set(state.rules)
+    state.number = number
+    try:
+        check = _judge_line(number, raw, state)
+    finally:
+        RULES.reset(token)
+    if check.verdict == "wrong":
+        state.wrong_lines.add(number)
+    return check
+
+
+def _judge_line(number: int, raw: str, state: State) -> LineCheck:
     if len(raw) > MAX_LENGTH:
         return LineCheck(
             number,

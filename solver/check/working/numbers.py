@@ -1,16 +1,22 @@
-"""When a value in a working is the value it should be: exactly, or as a decimal rounded to the
-places it is written with (``4·857`` for 34/7). A decimal that is cut short (``4·85``) or wrong in
-its last place is not the value: the line that writes it is wrong, and says which it is."""
+"""When a value in a working is the value it should be: exactly, or as a decimal that passes the
+number rule in force (:mod:`solver.check.rules`, the same rule and the same reading of digits as
+the answer checker's, so ``x = 1.66`` gets one verdict in a working and in an answer). A decimal
+that nearly passes (cut short under a rounding rule, off in its last digit, too few figures) is
+not the value: the line that writes it is wrong, and says why, as the answer checker would."""
 
 from __future__ import annotations
 
+from contextvars import ContextVar
 from dataclasses import dataclass
+from decimal import Decimal as DecimalNumber
 
 import sympy as sp
 
 from ...core.exact import sign, simplest
 from ...core.vector import Vec3
 from ...parse import Token
+from ..numbers import Written, agree, literal, near_miss
+from ..rules import DIGITS, Rules
 from .read import Line, Span
 
 Value = sp.Expr | Vec3
@@ -42,11 +48,15 @@ def _components(tokens: list[Token]) -> list[list[Token]] | None:
 
 
 def _number_places(tokens: list[Token]) -> int | None:
-    """A single decimal number (with an optional sign): its places; else None (exact)."""
-    rest = [t for t in tokens if not (t.kind == "op" and t.text in "+-")]
-    if len(rest) != 1 or rest[0].kind != "num" or rest[0].plain:
-        return None
-    text = rest[0].text
+    """A decimal number (with an optional sign): its places. An expression with decimals in it
+    (``1 + 0.67``, ``-2(0.67)``) is known to the places of its least precise decimal. None:
+    exact (no decimal written)."""
+    found = [_places(t.text) for t in tokens if t.kind == "num" and not t.plain]
+    found = [p for p in found if p is not None]
+    return min(found) if found else None
+
+
+def _places(text: str) -> int | None:
     for point in ".·⋅∙":
         if point in text and "e" not in text.lower():
             return len(text.split(point, 1)[1])
@@ -69,37 +79,62 @@ def _has_symbols(value: object) -> bool:
     return bool(getattr(value, "free_symbols", ()))
 
 
-def _close(value: sp.Expr, exact: sp.Expr, places: int) -> bool:
-    gap = abs(sp.N(exact - value, 40))
-    return bool(gap <= sp.Rational(1, 2) * sp.Rational(10) ** -places * (1 + sp.Rational(1, 10**9)))
+#: the number rule in force while a working is judged: the course's, the exercise's or the
+#: option's, exactly as the answer checker takes it (one rule for answers and workings)
+RULES: ContextVar[Rules] = ContextVar("working_rules", default=DIGITS)
+
+
+def _written(value: sp.Expr, places: int) -> Written | None:
+    """The decimal the student wrote (its exact value, to ``places`` places), as the answer
+    checker reads a number: its digits, figures and last place."""
+    if not getattr(value, "is_Rational", False):
+        return None
+    d = DecimalNumber(int(value.p)) / DecimalNumber(int(value.q))
+    text = format(abs(d).quantize(DecimalNumber(1).scaleb(-places)), "f")
+    return literal(value, text, False, sign(value) < 0)
+
+
+def _one_agrees(v: sp.Expr, e: sp.Expr, p: int | None) -> bool:
+    if same(v, e):
+        return True
+    if p is None or _has_symbols(e) or _has_symbols(v):
+        return False
+    w = _written(v, p)
+    return w is not None and agree(w, e, RULES.get()) is not None
 
 
 def agrees(value: Value, exact: Value, places: Places) -> bool:
-    """The value is the exact one, or each decimal component is it rounded to its places."""
+    """The value is the exact one, or each decimal component passes the number rule in force."""
     if same(value, exact):
         return True
     if isinstance(value, Vec3) != isinstance(exact, Vec3):
         return False
     pairs = zip(value, exact, strict=True) if isinstance(value, Vec3) else [(value, exact)]
     spread = places if len(places) == 3 or not isinstance(value, Vec3) else (None,) * 3
-    for (v, e), p in zip(pairs, spread, strict=False):
-        if _has_symbols(e) or _has_symbols(v):
-            if not same(v, e):
-                return False
-        elif not (same(v, e) or (p is not None and _close(v, e, p))):
-            return False
-    return True
+    return all(_one_agrees(v, e, p) for (v, e), p in zip(pairs, spread, strict=False))
+
+
+def exactly(value: Value, exact: Value) -> bool:
+    """Equal without any rounding (a rounded decimal agrees, but is not exactly the value)."""
+    return same(value, exact)
 
 
 @dataclass(frozen=True)
 class Decimal:
-    """A decimal component that is not its exact value: cut short, or off in its last place."""
+    """A decimal component that is not the value under the rule but nearly it: ``why`` as the
+    answer checker says it ('truncated', 'last-digit', 'few', 'fewer', 'whole', 'tolerance'),
+    with the rest of its reason (``reason``) and the exact value rounded at its last digit."""
 
     given: sp.Expr
     exact: sp.Expr
     places: int
     rounded: sp.Expr
-    cut: bool
+    why: str
+    reason: tuple = ()
+
+    @property
+    def cut(self) -> bool:
+        return self.why == "truncated"
 
 
 def rounded(exact: sp.Expr, places: int) -> sp.Expr:
@@ -111,8 +146,9 @@ def rounded(exact: sp.Expr, places: int) -> sp.Expr:
 
 
 def near_misses(value: Value, exact: Value, places: Places) -> list[tuple[int | None, Decimal]]:
-    """The decimal components that are near their exact value (within ten in the last place)
-    but not right: each with its component index (None for a number)."""
+    """The decimal components that are nearly their exact value under the rule in force (the
+    answer checker's near misses) but not right: each with its component index (None for a
+    number)."""
     out: list[tuple[int | None, Decimal]] = []
     if isinstance(value, Vec3) and isinstance(exact, Vec3) and len(places) == 3:
         items = [(i, v, e, p) for i, (v, e, p) in enumerate(zip(value, exact, places, strict=True))]
@@ -121,13 +157,13 @@ def near_misses(value: Value, exact: Value, places: Places) -> list[tuple[int | 
     else:
         return out
     for i, v, e, p in items:
-        if p is None or _has_symbols(e) or _close(v, e, p):
+        if p is None or _has_symbols(e) or _has_symbols(v) or _one_agrees(v, e, p):
             continue
-        if abs(sp.N(e - v, 30)) < sp.Rational(10) ** (1 - p):
-            scale = sp.Integer(10) ** p
-            cut = sp.Rational(int(sp.floor(sp.N(abs(e) * scale, 50))), scale)
-            cut = cut if sign(e) >= 0 else -cut
-            out.append((i, Decimal(v, simplest(e), p, rounded(e, p), same(cut, v))))
+        w = _written(v, p)
+        reason = near_miss(w, e, RULES.get()) if w is not None else None
+        if reason is not None:
+            why = reason.pop("why")
+            out.append((i, Decimal(v, simplest(e), p, rounded(e, p), why, tuple(reason.items()))))
     return out
 
 
@@ -140,3 +176,21 @@ def component_texts(line: Line, span: Span) -> tuple[str, ...] | None:
     if groups is None or any(not g for g in groups):
         return None
     return tuple(line.text[g[0].pos : g[-1].end] for g in groups)
+
+
+def decimal_slip(d: Decimal, step: str, given: str):
+    """The finding for a decimal that nearly passes the rule: why, in the answer checker's
+    terms (cut short, off in its last digit, too few figures …)."""
+    from .findings import Fixed, wrong
+
+    key = {"truncated": "decimal-cut", "last-digit": "decimal-last"}.get(d.why, f"decimal-{d.why}")
+    values = dict(d.reason)
+    return wrong(
+        key,
+        step,
+        given=given,
+        exact=d.exact,
+        places=d.places,
+        rounded=Fixed(d.rounded, d.places),
+        **{k: v for k, v in values.items() if k not in ("exact", "given", "places")},
+    )

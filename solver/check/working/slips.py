@@ -12,8 +12,8 @@ from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from .expect import Expect, multiple_of
-from .findings import Finding, Fixed, wrong
-from .numbers import Places, agrees, near_misses, same
+from .findings import Finding, wrong
+from .numbers import Places, agrees, decimal_slip, near_misses, same
 from .state import State
 
 Value = sp.Expr | Vec3
@@ -56,14 +56,7 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
     if ref is None:
         return [wrong("no-value", step, name=name, given=given.text)]
     out = [
-        wrong(
-            "decimal-cut" if d.cut else "decimal-last",
-            step,
-            given=_part(given, i),
-            exact=d.exact,
-            places=d.places,
-            rounded=Fixed(d.rounded, d.places),
-        )
+        decimal_slip(d, step, _part(given, i))
         for i, d in near_misses(given.value, ref, given.places)
     ]
     near = {i for i, _ in near_misses(given.value, ref, given.places)}

@@ -57,6 +57,11 @@ class State:
     history: dict[str, list[Stated]] = field(default_factory=dict)  # every value of each name
     claims: list[tuple[str, Stated]] = field(default_factory=list)  # (role, what was claimed)
     marked: set[str] = field(default_factory=set)  # slips already marked once ('unit')
+    rules: Any = None  # the number rule in force (a check.rules.Rules)
+    number: int = 0  # the line being judged
+    wrong_lines: set[int] = field(default_factory=set)  # lines already marked wrong
+    rounded_lines: set[int] = field(default_factory=set)  # lines with a value rounded, not exact
+    slipped: list[Stated] = field(default_factory=list)  # values already marked wrong, by line
 
     def units(self) -> bool:
         """Whether the student's n and L are unit vectors, or that slip was already marked

@@ -11,8 +11,8 @@ from ...core.exact import T, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Norm, Scaled, Squared, Sym, Terms, eq
 from .algebra import coefficients, degree, proportional, real_roots
-from .findings import Finding, Fixed, wrong
-from .numbers import near_misses, same
+from .findings import Finding, wrong
+from .numbers import decimal_slip, near_misses, same
 from .state import State, Stated, TEquation
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
@@ -301,16 +301,7 @@ def t_slip(
     for v, p, text in zip(values, places, texts, strict=True):
         for r in dict.fromkeys((*(roots or ()), *state.facts.t_values)):
             for _, d in near_misses(v, r, p):
-                decimals.append(
-                    wrong(
-                        "decimal-cut" if d.cut else "decimal-last",
-                        step,
-                        given=text,
-                        exact=d.exact,
-                        places=d.places,
-                        rounded=Fixed(d.rounded, d.places),
-                    )
-                )
+                decimals.append(decimal_slip(d, step, text))
     if decimals:
         return decimals
     if roots and len(values) == len(roots) and all(any(same(-v, r) for r in roots) for v in values):
