@@ -180,10 +180,11 @@ MISTAKES = [
     ("sphere-example", "no intersection", ["miss-claimed"], 0),
     ("sphere-example", "(-2, 1, 0), (-1, 2, 1)", ["not-on-object", "coordinate"], R(1, 2)),
     ("sphere-example", "(-2, 1, 0), (-1, 2, 0); first (-1, 2, 0)", ["far-root"], R(2, 3)),
-    ("sphere-exercise-i", "first (-1/2, -1/2, -4)", ["behind-start"], 0),
+    # a point given as the first hit is one of the points too (marked once as a point)
+    ("sphere-exercise-i", "first (-1/2, -1/2, -4)", ["behind-start", "behind-only"], R(1, 3)),
     ("sphere-exercise-i", "(-1/2, -1/2, -4)", ["behind-only"], R(1, 2)),
     ("sphere-exercise-i", "no intersection", ["miss-claimed"], 0),
-    ("sphere-exercise-ii", "first (0, 0, -1)", ["behind-start"], 0),
+    ("sphere-exercise-ii", "first (0, 0, -1)", ["behind-start", "missing-root"], R(1, 3)),
     ("sphere-exercise-ii", "(0, 0, -1)", ["missing-root"], R(1, 2)),
     # (1, 1, 0) is nearer (2/3, 2/3, -1/3) than (0, 0, -1): it is told about that one
     ("sphere-exercise-ii", "(1, 1, 0)", ["missing-root", "not-on-object", "coordinate"], 0),
@@ -260,8 +261,8 @@ def test_rounded_too_early_like_the_notes():
         "code": "rounding",
         "part": "hit",
         "variant": "early-t",
-        "text": "(-2·85, -4.55, 5.3) is P(4.85), worked out from t rounded to 4.85; the root is "
-        "t = 34/7 ≈ 4.857. Round only at the end: the point is P(34/7).",
+        "text": "(-2·85, -4.55, 5.3) is P(4.85), worked out from t cut short to 4.85; the root "
+        "is t = 34/7 ≈ 4.857. Round only at the end: the point is P(34/7).",
     }
 
 

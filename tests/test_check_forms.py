@@ -211,7 +211,10 @@ def test_follow_through_sentence_and_without_it():
 
 
 def test_scores_follow_one_rule_across_kinds():
-    assert check_exercise("plane-example", "t = 2/3, behind").score == R(1, 2)  # was 3/5
+    # t only is read as the point P(t) for every kind (was 1/2 for a plane, full for the rest)
+    assert check_exercise("plane-example", "t = 2/3, behind").score == 1
+    assert check_exercise("plane-example", "t = 2/3").score == R(1, 2)  # the side is missing
+    assert check_exercise("sphere-example", "t = 1, t = 2").score == 1
     assert check_exercise("plane-example", "(5/3, 0, -4/3)").score == R(1, 2)
     assert check_exercise("plane-example", "t = 2/3, (5/3, 0, -4/3), behind").score == 1
     assert check_exercise("plane-example", "t = 3/2, (5/3, 0, -4/3), behind").score == R(2, 3)

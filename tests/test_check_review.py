@@ -165,17 +165,27 @@ def test_miss_claimed_names_the_rays_points_only():
     assert v.reading is None
 
 
-def test_an_answer_right_under_both_readings_names_neither():
+def test_a_first_point_is_marked_as_a_point_not_as_the_whole_answer():
     v = check_exercise("sphere-exercise-i", "first (5/2, 5/2, 2)")
-    assert v.correct and v.reading is None
-    assert sentences(v) == ["Right: first (5/2, 5/2, 2)."]
+    assert v.correct and v.reading == "ray"  # the ray's one point, and the first
+    assert sentences(v)[0] == "Right: (5/2, 5/2, 2), first (5/2, 5/2, 2)."
     assert check_exercise("sphere-exercise-i", "(5/2, 5/2, 2)").reading == "ray"
+    first, plain_ = (
+        check_exercise("sphere-example", a) for a in ("first (-2, 1, 0)", "(-2, 1, 0)")
+    )
+    assert first.score == plain_.score == R(1, 2)  # one of the two points either way
+    assert first.codes == plain_.codes == ["missing-root"]
 
 
 def test_wrong_under_both_readings_does_not_repeat_the_headline():
-    v = check_exercise("sphere-exercise-ii", "first (0, 0, -1)")
-    assert v.codes == ["behind-start"]
-    assert len(sentences(v)) == 2
+    v = check_exercise("sphere-exercise-ii", "first (1, 1, 1)")
+    assert v.codes == ["hit-claimed", "missing-root", "not-on-object", "coordinate"]
+    said = sentences(v)
+    assert sum(s.startswith("Not right") for s in said) == 1
+    assert said[-1] == (
+        "Read as the ray itself (t ≥ 0), only the points ahead of its start count: the answer "
+        "is then no intersection."
+    )
 
 
 # ----- plane: a negated side, and a side never silently missing -----------------------------------
@@ -195,9 +205,11 @@ def test_negated_side():
 
 def test_table_words_and_plain_dash():
     v = check_exercise("sphere-exercise-ii", "first (0, 0, -1)")
-    assert plain(VerdictView(v, plain=True))[1:3] == [
-        "  part     given         expected",
-        "  first    (0, 0, -1)    no intersection    x",
+    assert plain(VerdictView(v, plain=True))[1:5] == [
+        "  part       given         expected",
+        "  first      (0, 0, -1)    no intersection     x",
+        "  point 1    (0, 0, -1)    (0, 0, -1)          ok",
+        "  point 2    -             (2/3, 2/3, -1/3)    x",
     ]
     v = check_exercise("plane-example", "no intersection")
     assert plain(VerdictView(v, plain=True))[3] == "  side     -        behind            x"

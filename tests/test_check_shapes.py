@@ -17,11 +17,12 @@ from solver.check.grammar import hint
 from solver.errors import ParseError
 
 CAPPED = "from (0, 0, 0) to (0, 2, 0) radius 1"
+T_AS_POINTS = "The question asks where the ray meets it: each t given is read as the point P(t) of the ray there. Write the point itself too."
 TRI = "(0, 0, 0), (1, 0, 0), (0, 1, 0)"
 
 SHAPES = [
     ('cylinder', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, '(-1, 1, 0), (1, 1, 0)', '1', [], ['Right: (−1, 1, 0) and (1, 1, 0).']),
-    ('cylinder', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, 't = 4, t = 6', '1', [], ['Right: (−1, 1, 0) and (1, 1, 0).']),
+    ('cylinder', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, 't = 4, t = 6', '1', [], ['Right: (−1, 1, 0) and (1, 1, 0).', T_AS_POINTS]),
     ('cylinder', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, '(-1, 1, 0)', '1/2', ['missing-root'], ['Partly right (1/2 of the marks). The answer is (−1, 1, 0) and (1, 1, 0).', 'The line meets the cylinder at 2 points: (1, 1, 0) (t = 6) is missing.']),
     ('cylinder', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, '(1, 1, 0), (-1, 1, 0), (0, 1, 0)', '2/3', ['extra-root'], ['Partly right (2/3 of the marks). The answer is (−1, 1, 0) and (1, 1, 0).', '(0, 1, 0) is one point too many: it is not a point where the line meets the cylinder.']),
     ('cylinder', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, '(-1, 1, 0) on the side, (1, 1, 0) top', '2/3', ['wrong-side'], ['Partly right (2/3 of the marks). The answer is (−1, 1, 0) and (1, 1, 0).', '(1, 1, 0) is on the side of the cylinder, not on the top (the disc at A + u).']),
@@ -38,7 +39,7 @@ SHAPES = [
     ('cylinder', '(-5, 1, 1) + t(1, 0, 0)', CAPPED, 'touches at (0, 1, 1)', '1', [], ['Right: (0, 1, 1).']),
     ('cylinder', '(-5, 1, 1) + t(1, 0, 0)', CAPPED, 'crosses at (0, 1, 1)', '1/2', ['cross-claimed'], ['Partly right (1/2 of the marks). The answer is (0, 1, 1).', 'The ray only touches the cylinder, at (0, 1, 1) (t = 5): it does not go through it, so there is no second point.']),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, '(1/4, 1/4, 0)', '1', [], ['Right: (1/4, 1/4, 0).']),
-    ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, 't = 5', '1', [], ['Right: (1/4, 1/4, 0).']),
+    ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, 't = 5', '1', [], ['Right: (1/4, 1/4, 0).', T_AS_POINTS]),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, '(1/4, 1/4, 1)', '0', ['coordinate'], ['Not right. The answer is (1/4, 1/4, 0).', 'In (1/4, 1/4, 1) the z-coordinate is wrong: the answer is (1/4, 1/4, 0).']),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, '(1/2, 1/4, 0)', '0', ['not-on-ray', 'coordinate'], ['Not right. The answer is (1/4, 1/4, 0).', '(1/2, 1/4, 0) is not on the ray: no t gives P₀ + t·v = (1/2, 1/4, 0) (the ray starts at (1/4, 1/4, 5)), so the ray cannot meet the triangle there.', 'In (1/2, 1/4, 0) the x-coordinate is wrong: the answer is (1/4, 1/4, 0).']),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, 'no intersection', '0', ['miss-claimed'], ['Not right. The answer is (1/4, 1/4, 0).', 'The ray does meet the triangle: at (1/4, 1/4, 0).']),

@@ -5,9 +5,10 @@ makes a value wrong, and a sign claim about the roots read as about the roots.""
 from __future__ import annotations
 
 import pytest
+import sympy as sp
 
 from solver import api
-from solver.check import check_exercise
+from solver.check import check_exercise, sentences
 from solver.check.settings import Course
 from solver.check.working import check_exercise_working, check_working
 
@@ -87,3 +88,51 @@ def test_both_roots_negative_is_about_the_roots_not_the_discriminant():
     assert check.answer.correct
     wrong = check_working(solution, text.replace("-2, t = -8", "-2, t = 8"))
     assert wrong.lines[3].why() == "8 is positive, not negative."
+
+
+T_AS_POINTS = (
+    "The question asks where the ray meets it: each t given is read as the point P(t) of the "
+    "ray there. Write the point itself too."
+)
+
+
+@pytest.mark.parametrize(
+    ("exercise", "answer", "score"),
+    [
+        ("plane-example", "t = 2/3, behind", 1),
+        ("plane-example", "t = 2/3", sp.Rational(1, 2)),  # the side is asked too
+        ("plane-example", "t = 1/2, behind", sp.Rational(1, 2)),
+        ("sphere-example", "t = 1, t = 2", 1),
+        ("sphere-example", "t = 1", sp.Rational(1, 2)),
+        ("box-exercise", "t = 3, t = 6", 1),
+        ("sphere-exercise-ii", "t = -1/4", sp.Rational(1, 2)),  # as (0, 0, -1) is
+    ],
+)
+def test_t_only_answers_are_read_alike_for_every_kind_and_the_feedback_says_so(
+    exercise, answer, score
+):
+    v = check_exercise(exercise, answer)
+    assert v.score == score
+    assert T_AS_POINTS in sentences(v)
+
+
+def test_a_point_given_as_first_is_one_of_the_points():
+    first, plain = (check_exercise("sphere-example", a) for a in ("first (-2, 1, 0)", "(-2, 1, 0)"))
+    assert first.score == plain.score == sp.Rational(1, 2)
+    assert [p.name for p in first.parts if p.asked] == ["point 1", "point 2"]
+
+
+def test_a_rounding_message_names_only_what_the_number_really_was():
+    absolute = Course(numbers={"rule": "absolute", "tolerance": 0.05})
+    v = check_exercise(
+        "reflect-sphere-example-2", "(-2, -2, 7), (-0.3, -0.9, -0.1)", course=absolute
+    )
+    assert "(0.2, 0.8, 0.5)" not in " ".join(sentences(v))  # L = (0.267, …) cut, not rounded
+    cut = check_exercise(
+        "reflect-sphere-example-2", "(-2·85, -4.55, 5.3), (-0.380, -0.914, -0.141)"
+    )
+    assert "worked out from t cut short to 4.85" in sentences(cut)[1]
+    text = "(1.67, 0, -1.34), behind"  # P(0.67): 2/3 rounded
+    assert "worked out from t rounded to 0.67" in " ".join(
+        sentences(check_exercise("plane-example", text))
+    )

@@ -54,6 +54,8 @@ def check_solution(
     if tie and best_score == 0:  # wrong either way: say what the other reading expects too
         for other in (m for m in marked[1:] if m.expected != best.expected):
             remarks.append(Remark(f"other-reading-{other.reading}", {"items": other.expected}))
+    if _t_only(answer):
+        remarks.append(Remark("t-as-points"))
     if _has_decimal(answer) or rules.source != "default":
         remarks.append(Remark("rule", {"rules": rules}))
     readings = tuple((m.reading, tuple(m.expected)) for m in marked) if len(marked) > 1 else ()
@@ -76,6 +78,13 @@ def check_solution(
 
         verdict = replace(verdict, teacher=teacher)
     return verdict
+
+
+def _t_only(answer: Answer) -> bool:
+    """t values and no point: each t is read as the point of the ray there, for every kind."""
+    kinds = {p.kind for p in answer.pieces}
+    has_t = any(p.kind == "number" and p.label in (None, "t") for p in answer.pieces)
+    return has_t and "point" not in kinds
 
 
 def _has_decimal(answer: Answer) -> bool:

@@ -89,6 +89,17 @@ def sign_slip(piece: Piece, target: Vec3, rules: Rules) -> list[str]:
     return []
 
 
+def _how(short: sp.Rational, exact: sp.Expr) -> str:
+    """'rounded' when ``short`` is ``exact`` rounded at its last digit, else 'cut short' (the
+    words of [rules]): a sentence names only what the number really was."""
+    from ..words import wording
+
+    d = approx(short).normalize()
+    place = Decimal(1).scaleb(min(d.as_tuple().exponent, 0))
+    key = "rounded" if at_place(approx(exact), place) == approx(short) else "cut"
+    return wording()["rules"][key]
+
+
 # ----- rounded too early, reproduced ------------------------------------------------------------
 
 
@@ -136,12 +147,14 @@ def early(m: Marked, piece: Piece, ray: Ray, ts: Iterable[sp.Expr], part: str, r
     found = early_t(piece, ray, ts, rules)
     if found is not None:
         short = str(approx(found[0]).normalize())
-        m.add("rounding", part, "early-t", given=piece.text, short=short, t=found[1])
+        how = _how(found[0], found[1])
+        m.add("rounding", part, "early-t", given=piece.text, short=short, t=found[1], how=how)
     return found
 
 
 def short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
-    """``vector`` with every component rounded (or cut short) to 1–4 decimal places."""
+    """``vector`` with every component rounded to 1–4 decimal places (rounded, never cut short:
+    a sentence that says a value was rounded to it names only what it really rounds to)."""
     return _short_vectors(vector)
 
 
@@ -150,7 +163,7 @@ def _short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
     out: list[tuple[str, Vec3]] = []
     seen: set[tuple[Decimal, ...]] = set()
     for place in PLACES[1:]:
-        for how in (ROUND_HALF_UP, ROUND_DOWN):
+        for how in (ROUND_HALF_UP,):
             comps = tuple(at_place(approx(c), place, how) for c in vector)
             if comps in seen:
                 continue

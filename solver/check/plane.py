@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from decimal import Decimal
 
 from .diagnose import wrong_point
@@ -50,21 +51,29 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
     t_piece = numbers[0] if numbers else None
     t_right = t_piece is not None and number_how(t_piece, hit.t, rules) is not None
     how = point_how(given, hit.point, rules)
+    from_t = given is None and t_piece is not None  # t only: read as the point P(t), as for
+    if from_t:  # every kind (the question asks for the point; the feedback says how it was read)
+        given, how = t_piece, number_how(t_piece, hit.t, rules)
+    said = len(m.remarks)
     if not m.part("point", hit.point, given, how, asked=ctx.asks("point")):
-        if given is None:
+        if from_t and not rounded(m, t_piece, hit.t, "point", rules):
+            m.add("wrong-value", "point", "t", given=t_piece.text, expected=hit.t)
+        elif given is None:
             if "miss" in answer.words():
                 m.add("miss-claimed", "point", "plane", point=hit.point, t=hit.t)
             else:
                 m.add("missing-part", "point", "point", expected=hit.point)
         elif t_right or not point_from_t(m, ctx, "point", given, t_piece, hit.t):
             _wrong_point(m, given, ctx)
+    if from_t and len(m.remarks) > said:  # the t was accepted as t, to its digits
+        m.remarks[-1] = replace(m.remarks[-1], values={"given": t_piece.text, "exact": hit.t})
     for extra in points[1:]:
         m.extra(extra)
         m.add("extra-root", "extra", "plane", given=extra.text, point=hit.point)
     for extra in numbers[1:]:
         m.extra(extra)
         m.add("extra-root", "extra", "plane-t", given=extra.text, t=hit.t)
-    if t_piece is not None or ctx.asks("t"):
+    if (t_piece is not None and not from_t) or ctx.asks("t"):
         t_how = number_how(t_piece, hit.t, rules)
         if not m.part("t", hit.t, t_piece, t_how, asked=ctx.asks("t")):
             if t_piece is None:

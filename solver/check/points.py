@@ -85,10 +85,8 @@ def points(
     items, ts = given
     words = answer.words()
     _first(answer, ctx, m, tg)
-    if not items and m.parts:
-        m.expected = [e for e in m.expected if e[0] == "first"]
-        m.replace_part("first", asked=True)  # only the first point was asked for
-        return m
+    if not items and m.parts:  # a point given as the first hit is one of the points too
+        items = [Item(p) for p in answer.pieces if p.kind == "point" and p.label == "first"]
     if not want:
         return _none_expected(answer, ctx, m, items, tg)
     if not items and "miss" in words:
@@ -280,7 +278,8 @@ def _first(answer: Answer, ctx: Context, m: Marked, tg: Target) -> None:
     first = next((h for h in roots if h.ahead), None)
     target = first.point if first else "none"
     how = point_how(piece, first.point, ctx.rules) if first else None
-    m.expected.append(("first", target))
+    if first is not None:  # no first hit: the status says so once
+        m.expected.append(("first", target))
     if m.part("first", target, piece, how, asked=ctx.asks("first")):
         return
     diagnose_first(m, piece, first, tg, "first", ctx)
