@@ -39,7 +39,7 @@ def mark_box(answer: Answer, ctx: Context) -> list[Marked]:
 
 def face_crossing(piece: Piece, ctx: Context):
     """(face, point) when the piece is where the ray crosses the plane of a face, off the box."""
-    ray, box = ctx.solution.problem["ray"], ctx.solution.problem["box"]
+    ray, box = ctx.solution.problem["ray"], ctx.shape
     for face, point in _outside_crossings(ray, box):
         if point_how(piece, point, ctx.rules) is not None:
             return face, point
@@ -61,7 +61,7 @@ def _outside_crossings(ray, box) -> tuple:
 
 
 def on_surface(piece: Piece, ctx: Context, tight: bool = False) -> bool:
-    box = ctx.solution.problem["box"]
+    box = ctx.shape
     g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
     u = [slack(w, ctx.rules, tight) for w in piece.comps]
     lo, hi = [approx(c) for c in box.lo], [approx(c) for c in box.hi]

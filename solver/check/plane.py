@@ -24,7 +24,7 @@ def mark_plane(answer: Answer, ctx: Context) -> list[Marked]:
 
 
 def _on_plane(piece: Piece, ctx: Context, tight: bool = False) -> bool:
-    plane = ctx.solution.problem["plane"]
+    plane = ctx.shape
     bound = sum(
         (
             abs(approx(n)) * slack(w, ctx.rules, tight)
@@ -94,7 +94,7 @@ def _wrong_point(m: Marked, piece: Piece, ctx: Context) -> None:
     r, ray = ctx.solution.result, ctx.solution.problem["ray"]
     if early(m, piece, ray, [r.hit.t], "point", ctx.rules):
         return
-    plane = ctx.solution.problem["plane"]
+    plane = ctx.shape
     on = lambda p, tight=False: _on_plane(p, ctx, tight)  # noqa: E731
     wrong_point(m, piece, r.hit.point, "point", ctx, on, "plane", plane=plane)
 
@@ -130,7 +130,7 @@ def _no_hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
                     "status",
                     "plane",
                     given=points[0].text,
-                    plane=ctx.solution.problem["plane"],
+                    plane=ctx.shape,
                 )
         else:
             m.add("wrong-value", "status", "contained")

@@ -89,7 +89,7 @@ def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, c
     """Follow-through: R right for the answer's own hit point, own n, or own L."""
     r = ctx.solution.result
     if wrong_hit is not None and _sphere(ctx):
-        normal = normal_at(wrong_hit.value, ctx.solution.problem["sphere"].centre)  # type: ignore[arg-type]
+        normal = normal_at(wrong_hit.value, _shape(ctx).centre)  # type: ignore[arg-type]
         if normal is not None and reflected_from(
             m, ctx, piece, (normal, r.light), "reflected-hit", hit_given=wrong_hit.text
         ):
@@ -143,7 +143,7 @@ def _raw_normal(ctx: Context) -> Vec3:
     or a triangle's own n), else the unit normal itself (a box's face, a cylinder's)."""
     s = ctx.solution
     if _sphere(ctx):
-        return s.result.hit.point - s.problem["sphere"].centre
+        return s.result.hit.point - _shape(ctx).centre
     shape = _shape(ctx)
     if shape is not None:
         raw = getattr(shape, "normal", None)

@@ -10,8 +10,9 @@
    weighing as much as an asked part on average (1 / the number of asked parts).
 4. The score is the weight earned over the total weight; the answer is right when every part is.
 
-So ``(5/3, 0, -4/3)`` and ``t = 2/3, behind`` both score 1/2 on plane-example (point ½ and
-side ½: t is not asked), and a wrong t beside the right point and side gives 2/3.
+So ``(5/3, 0, -4/3)`` and ``t = 2/3`` both score 1/2 on plane-example (point ½ and side ½:
+t alone is read as the point P(t), as for every kind), and a wrong t beside the right point and
+side gives 2/3.
 """
 
 from __future__ import annotations
@@ -27,10 +28,18 @@ ZERO = sp.Integer(0)
 
 
 def key(name: str, kind: str) -> str:
-    """The weight a part takes: 'points' for each point of a sphere, else its own name."""
-    if kind == "sphere" and (name == "point" or name.startswith("point ")):
+    """The weight a part takes: 'points' for each point of a set of points (a kind whose answer
+    form weighs 'points': any shape met at several points), else its own name."""
+    if (name == "point" or name.startswith("point ")) and "points" in _weighable(kind):
         return "points"
     return name
+
+
+@lru_cache(maxsize=64)
+def _weighable(kind: str) -> tuple[str, ...]:
+    from .. import problems
+
+    return problems.of(kind).answer.weighable
 
 
 def finish(m: Marked, ctx: Context) -> None:

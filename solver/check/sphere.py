@@ -34,7 +34,7 @@ def mark_sphere(answer: Answer, ctx: Context) -> list[Marked]:
 
 
 def on_sphere(piece: Piece, ctx: Context, tight: bool = False) -> bool:
-    sphere = ctx.solution.problem["sphere"]
+    sphere = ctx.shape
     bound = Decimal(0)
     for w, c in zip(piece.comps, sphere.centre, strict=True):
         u = slack(w, ctx.rules, tight)
