@@ -9,8 +9,9 @@ import sympy as sp
 
 from solver import api
 from solver.check import check_exercise, sentences
+from solver.check.engine import solved
 from solver.check.settings import Course
-from solver.check.working import check_exercise_working, check_working
+from solver.check.working import Session, check_exercise_working, check_working
 
 ROUNDING = Course(numbers={"truncation": False})
 ABSOLUTE = Course(numbers={"rule": "absolute", "tolerance": 0.05})
@@ -136,3 +137,61 @@ def test_a_rounding_message_names_only_what_the_number_really_was():
     assert "worked out from t rounded to 0.67" in " ".join(
         sentences(check_exercise("plane-example", text))
     )
+
+
+def _session(exercise: str, lines: list[str]) -> tuple[Session, list[tuple[str, str | None]]]:
+    session = Session(solved(exercise)[1])
+    out = []
+    for line in lines:
+        check = session.judge(line)
+        nxt = session.next_unreached()
+        out.append((check.verdict, nxt.name if nxt is not None else None))
+    return session, out
+
+
+def test_a_session_judges_one_line_at_a_time_and_names_the_next_step():
+    session, seen = _session(
+        "plane-example",
+        [
+            "x = 1 + t, y = 0, z = -2t",
+            "3t = 2",
+            "t = 2/3",
+            "P = (5/3, 0, -4/3)",
+            "n·v = 3",
+            "behind",
+        ],
+    )
+    assert Session(solved("plane-example")[1]).next_unreached().name == "P(t)"
+    assert seen == [
+        ("follows", "equation"),
+        ("follows", "t"),
+        ("follows", "points"),
+        ("follows", "n·v"),
+        ("follows", "side"),
+        ("follows", None),
+    ]
+    assert session.answer() == "(5/3, 0, -4/3), behind"
+    assert session.graph.get("t") == (sp.Rational(2, 3),)
+
+
+def test_a_wrong_line_reaches_nothing_and_a_skipped_step_is_reached_by_what_follows():
+    _, seen = _session("sphere-example", ["t = 1, t = 3", "t = 1, t = 2", "first (-2, 1, 0)"])
+    assert seen == [("wrong", "P(t)"), ("follows", "points"), ("follows", None)]
+    _, seen = _session("reflect-example", ["L = (-1/√6, -1/√6, -2/√6)", "R = (1/√6, -1/√6, 2/√6)"])
+    assert seen == [("follows", "n"), ("follows", None)]  # R follows from n: n is reached
+
+
+def test_the_graph_recomputes_downstream_of_a_students_own_value():
+    g = solved("plane-example")[1]
+    from solver.check.graph import graph_of
+    from solver.core.vector import Vec3
+
+    graph = graph_of(g)
+    assert graph.value("side") == "behind"
+    assert graph.value("side", {"v": Vec3(-1, 0, 2)}) == "front"  # n·v = −3 from their v
+    assert graph.downstream("n·v") == ["side"]
+    r = graph_of(solved("reflect-example")[1])
+    own_n = Vec3(0, -1, 0)
+    assert r.value("R", {"n": own_n}) == Vec3(
+        *(2 * own_n.dot(r.get("L")) * c for c in own_n)
+    ) - r.get("L")

@@ -17,7 +17,7 @@ P(t), left minus right), ``a``, ``b``, ``c``, ``Δ`` (a quadratic's), ``t`` (eve
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import sympy as sp
@@ -37,6 +37,8 @@ class Quantity:
     value: Any
     after: tuple[str, ...] = ()
     redo: Callable[[Callable[[str], Any]], Any] | None = None
+    given: bool = False  # part of the question (P0, v, C, r): never a step to reach
+    optional: bool = False  # a step some workings take and others skip (‖v‖², a, b, c …)
 
 
 @dataclass
@@ -49,9 +51,9 @@ class Graph:
     ray: Any = None
     shape: Any = None
 
-    def add(self, name: str, value: Any, after: Iterable[str] = (), redo=None) -> None:
+    def add(self, name: str, value: Any, after: Iterable[str] = (), redo=None, **how) -> None:
         if value is not None:
-            self.quantities[name] = Quantity(name, value, tuple(after), redo)
+            self.quantities[name] = Quantity(name, value, tuple(after), redo, **how)
 
     def __contains__(self, name: str) -> bool:
         return name in self.quantities
@@ -99,9 +101,17 @@ class Graph:
             return q.value
 
     def next_unreached(self, reached: Iterable[str]) -> Quantity | None:
-        """The first quantity, in the working's order, not yet reached (the tutor's hint)."""
+        """The first step of the solution, in the working's order, not yet reached (the tutor's
+        hint); what the question gives and the optional steps are never next."""
         done = set(reached)
-        return next((q for k, q in self.quantities.items() if k not in done), None)
+        return next(
+            (
+                q
+                for k, q in self.quantities.items()
+                if k not in done and not q.given and not q.optional
+            ),
+            None,
+        )
 
 
 def graph_of(solution: Solution) -> Graph:
@@ -121,21 +131,28 @@ def graph_of(solution: Solution) -> Graph:
         _reflection(g, problem, result)
     if hasattr(result, "unit_normal"):
         _normal(g, problem, result)
-    hook = problems.of(solution.kind).graph
-    if hook is not None:
-        hook(g)
+    kind = problems.of(solution.kind)
+    asked = kind.answer.asked
+    for name in ("entry", "exit", "Δ"):  # steps only where the question asks for them
+        q = g.quantities.get(name)
+        if q is not None and name not in asked:
+            g.quantities[name] = replace(q, optional=True)
+    if kind.graph is not None:
+        kind.graph(g)
     return g
 
 
 def _ray(g: Graph) -> None:
     ray = g.ray
-    g.add("P0", ray.origin)
-    g.add("v", ray.direction)
+    g.add("P0", ray.origin, given=True)
+    g.add("v", ray.direction, given=True)
     g.add("P(t)", ray.origin + ray.direction * T, ("P0", "v"), lambda q: q("P0") + q("v") * T)
-    g.add("‖v‖²", simplest(ray.direction.norm2()), ("v",), lambda q: simplest(q("v").norm2()))
-    g.add("P0·v", simplest(ray.origin.dot(ray.direction)), ("P0", "v"), _dot("P0", "v"))
+    norm2 = simplest(ray.direction.norm2())
+    g.add("‖v‖²", norm2, ("v",), lambda q: simplest(q("v").norm2()), optional=True)
+    dot = simplest(ray.origin.dot(ray.direction))
+    g.add("P0·v", dot, ("P0", "v"), _dot("P0", "v"), optional=True)
     for name, attr in (("C", "centre"), ("r", "radius")):
-        g.add(name, getattr(g.shape, attr, None))
+        g.add(name, getattr(g.shape, attr, None), given=True)
     surface = getattr(g.shape, "value_at", None)
     if surface is None:
         return
@@ -144,7 +161,7 @@ def _ray(g: Graph) -> None:
     poly = sp.Poly(equation, T)
     if poly.degree() == 2:
         for i, name in enumerate("abc"):
-            g.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i))
+            g.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i), optional=True)
         a, b, c = poly.all_coeffs()
         g.add("Δ", simplest(b**2 - 4 * a * c), ("a", "b", "c"), _disc)
 
@@ -190,7 +207,7 @@ def _crossings(g: Graph) -> None:
         c = next((c for c in found.items if c.event is event), None)
         if c is not None:
             g.add(name, c.point, ("t", "P(t)"))
-            g.add(f"{name} part", c.part, (name,))
+            g.add(f"{name} part", c.part, (name,), optional=True)
 
 
 def _points(q) -> tuple[Vec3, ...]:
@@ -208,7 +225,7 @@ def _side(q) -> str | None:
 
 def _reflection(g: Graph, problem: dict, result: Any) -> None:
     if "v" not in g:
-        g.add("v", problem.get("direction"))
+        g.add("v", problem.get("direction"), given=True)
     hit = getattr(result, "hit", None)
     if hit is not None:
         g.add("P", hit.point, ("first",) if "first" in g else ())
@@ -224,8 +241,8 @@ def _reflected(q) -> Vec3:
 
 def _normal(g: Graph, problem: dict, result: Any) -> None:
     sphere = problem["sphere"]
-    g.add("C", sphere.centre)
-    g.add("r", sphere.radius)
-    g.add("P", problem["point"])
+    g.add("C", sphere.centre, given=True)
+    g.add("r", sphere.radius, given=True)
+    g.add("P", problem["point"], given=True)
     g.add("P − C", result.normal, ("P", "C"), lambda q: q("P") - q("C"))
     g.add("n", result.unit_normal, ("P − C", "r"), lambda q: simplest_vec(q("P − C") / q("r")))

@@ -5,10 +5,11 @@ id, text)`` for the catalogue, ``working_json(check)`` for ``--json``, :class:`W
 terminal. Each line of the working is read by the problem parser (never evaluated as text) and is
 ``follows`` (true of the problem, or following from the student's own earlier lines), ``wrong``
 (with the slip named), ``unread`` (with how to write it) or a ``note``; the final answer is marked
-by :func:`solver.check.check_solution`, exactly as ``raysolve check`` marks it.
+by :func:`solver.check.check_solution`, exactly as ``raysolve check`` marks it. A tutor judges
+one line at a time with :class:`Session` (``judge(line)``, ``next_unreached()``).
 """
 
-from .api import check_exercise_working, check_working, read_working
+from .api import Session, check_exercise_working, check_working, read_working, rules_in_force
 from .findings import VERDICTS, Finding, LineCheck, WorkingCheck
 from .jsonout import working_json
 
@@ -16,9 +17,11 @@ __all__ = [
     "VERDICTS",
     "Finding",
     "LineCheck",
+    "Session",
     "WorkingCheck",
     "check_exercise_working",
     "check_working",
     "read_working",
+    "rules_in_force",
     "working_json",
 ]

@@ -102,3 +102,72 @@ def check_exercise_working(
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         return WorkingCheck(solution.kind, lines, None, final, str(err), ex.id)
     return WorkingCheck(solution.kind, lines, verdict, final, None, ex.id)
+
+
+class Session:
+    """A working judged one line at a time, as a tutor takes it: the state the lines before
+    left goes in, the line's verdict comes out (``judge``), and the solution graph says what is
+    still to reach (``next_unreached``). The same judge as :func:`check_working`.
+
+    ``solution``: the solved problem; ``rules``: the number rule (the course's, the exercise's
+    or ``tolerance``: :func:`rules_in_force`)."""
+
+    def __init__(self, solution: Solution, rules: Rules | None = None) -> None:
+        from .facts import facts_of
+        from .state import State
+
+        self.state = State(facts_of(solution), rules=rules or relative_option(None))
+        self.lines: list = []
+
+    @property
+    def graph(self):
+        """The solution graph (:class:`solver.check.graph.Graph`) the lines are judged against."""
+        return self.state.facts.graph
+
+    def judge(self, text: str):
+        """The verdict (a :class:`LineCheck`) of the next line, judged after the lines before it
+        (numbered from 1); the state takes its values for the lines after it."""
+        from .judge import judge_line
+
+        if not text.strip():
+            raise WorkingError("a line of working is empty: write one step")
+        check = judge_line(len(self.lines) + 1, text.rstrip(), self.state)
+        self.lines.append(check)
+        return check
+
+    def reached(self) -> set[str]:
+        """The names of the graph's quantities that lines which follow have stated."""
+        s, ok = self.state, lambda st: st is not None and st.line not in self.state.wrong_lines
+        found = {name for name, st in s.names.items() if ok(st)}
+        found |= {"P(t)"} if ok(s.coords) else set()
+        found |= {"equation"} if ok(s.equation) else set()
+        found |= {"t"} if ok(s.tvals) else set()
+        found |= {"points"} if any(ok(p) for p in s.points) else set()
+        found |= {"side"} if ok(s.side) else set()
+        for role, st in s.claims:
+            if ok(st):
+                found.add({"miss": "fate", "touch": "fate", "hit": "points"}.get(role, role))
+        if "first" in found or ("points" in found and len(self.graph.get("t", ())) <= 1):
+            found |= {"first", "points"}
+        for key, st in s.quantities.items():
+            if ok(st):
+                found.add(str(key).replace("*", "·").replace("L·n", "n·L").replace("v·n", "n·v"))
+        g = self.graph
+        if {"entry", "exit"} & set(g.quantities) and all(
+            k in found for k in ("entry", "exit") if k in g
+        ):
+            found |= {"points", "first"}  # a solid's points are where it enters and leaves
+        if "fate" not in found and "first" in found:
+            found.add("fate")  # saying where it first meets it says what the ray does
+        for name in list(found):  # a value reached means what it follows from was reached
+            found |= g.upstream(name)
+        return found & set(g.quantities)
+
+    def next_unreached(self):
+        """The next step of the solution the lines have not reached (a graph Quantity), or None
+        when the working is complete."""
+        return self.graph.next_unreached(self.reached())
+
+    def answer(self) -> str | None:
+        """The final answer the lines reach so far, as ``raysolve check`` reads it."""
+        return answer_text(self.state)
