@@ -38,8 +38,9 @@ _PARSERS: dict[str, Callable[[str], Any]] = {
 
 def read(field: str, text: str) -> Any:
     """Parse one input by its field name; errors name the field."""
+    parser = _PARSERS.get(field) or registry.kind(field).read  # a shape added at run time too
     try:
-        return _PARSERS[field](text)
+        return parser(text)
     except RaysolveError as err:
         raise InputError(field, err) from err
 

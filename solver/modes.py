@@ -30,6 +30,7 @@ from .core.exact import T
 from .core.floats import EVENTS, LINES
 from .core.results import Hit
 from .core.working import Dot, Scaled, Sym, eq
+from .errors import RaysolveError
 from .problems import Family, solve_exact
 
 MODES = ("exact", "float", "adaptive")
@@ -101,8 +102,10 @@ def found_in(shape, ray: Ray, mode: str) -> tuple[Crossings | None, str, float]:
     """The shape's crossings with the ray in ``mode`` ('float' or 'adaptive'), the reason when
     adaptive cannot certify them (then None), and the largest bound on a value (adaptive)."""
     O, D = _rays(ray, mode)
-    form = shape.floats() if mode == "float" else shape.bounded()
-    h = form.hits(O, D)
+    make = getattr(shape, "floats" if mode == "float" else "bounded", None)
+    if make is None:  # a shape added without its float forms (docs/adding-a-shape.md)
+        raise RaysolveError(f"a {shape.kind} has no {mode} form: solve it with --mode exact")
+    h = make().hits(O, D)
     if mode == "adaptive" and not h.certain[0]:
         return None, str(h.why[0]), 0.0
     t = h.t if mode == "float" else h.t.v

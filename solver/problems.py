@@ -75,22 +75,28 @@ def _named(name: str) -> Callable[[dict], str]:
     return lambda problem: name
 
 
-KINDS: dict[str, Problem] = {
-    **{
-        k: Problem(k, Family.SHAPE, _shape, _named(k), s.mark, s.answer, s.graph)
-        for k, s in registry.SHAPES.items()
-    },
-    **{
-        f"reflect-{k}": Problem(
-            f"reflect-{k}",
+def _shape_problems(s: registry.Kind) -> dict[str, Problem]:
+    """The two problems of a shape: a ray and it, and a ray reflected off it."""
+    k, off = s.name, f"reflect-{s.name}"
+    return {
+        k: Problem(k, Family.SHAPE, _shape, _named(k), s.mark, s.answer, s.graph),
+        off: Problem(
+            off,
             Family.REFLECT_OFF,
             _reflect_off,
-            _named(f"reflect-{k}"),
+            _named(off),
             _mark_reflect,
             s.answer.reflected,
             s.graph,
-        )
-        for k, s in registry.SHAPES.items()
+        ),
+    }
+
+
+KINDS: dict[str, Problem] = {
+    **{s.name: _shape_problems(s)[s.name] for s in registry.SHAPES.values()},
+    **{
+        f"reflect-{s.name}": _shape_problems(s)[f"reflect-{s.name}"]
+        for s in registry.SHAPES.values()
     },
     "reflect": Problem(
         "reflect",
@@ -104,6 +110,13 @@ KINDS: dict[str, Problem] = {
         "normal", Family.NORMAL, _normal, _named("normal"), _mark_normal, answer_forms.NORMAL
     ),
 }
+
+
+def register_shape(shape: registry.Kind) -> None:
+    """Add a shape at run time (a plug-in, or a test's toy shape): its registry line and its
+    two problems, exactly as the shapes of :data:`registry.SHAPES` get them."""
+    registry.SHAPES[shape.name] = shape
+    KINDS.update(_shape_problems(shape))
 
 
 def of(kind: str) -> Problem:
