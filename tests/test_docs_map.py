@@ -1,0 +1,49 @@
+"""docs/development.md maps every folder of the repository and names no path that is not
+there; docs/adding-a-shape.md names only modules that exist."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).parent.parent
+SKIP = {"__pycache__", ".git", ".hypothesis", ".ruff_cache", ".benchmarks", "site"}
+
+
+def _folders() -> set[str]:
+    out = {p.name for p in ROOT.iterdir() if p.is_dir() and p.name not in SKIP}
+    out |= {
+        str(p.relative_to(ROOT))
+        for p in (ROOT / "solver").rglob("*")
+        if p.is_dir() and p.name not in SKIP
+    }
+    return out
+
+
+def _named(page: str) -> set[str]:
+    text = (ROOT / "docs" / page).read_text(encoding="utf-8")
+    return {
+        m.rstrip("/")
+        for m in re.findall(r"`([\w./-]+/[\w./-]*|[\w-]+\.(?:py|md|toml|j2|css))`", text)
+    }
+
+
+def test_every_folder_is_mapped():
+    text = (ROOT / "docs" / "development.md").read_text(encoding="utf-8")
+    missing = sorted(f for f in _folders() if f"`{f}/`" not in text)
+    assert missing == []
+
+
+def test_every_path_named_is_there():
+    for page in ("development.md", "adding-a-shape.md"):
+        for name in _named(page):
+            if "…" in name or "<" in name or "wedge" in name or name.startswith((".", "/")):
+                continue
+            found = (
+                (ROOT / name).exists()
+                or any(
+                    (base / name).exists() for base in (ROOT / "solver", ROOT / "solver" / "core")
+                )
+                or list(ROOT.rglob(name))
+            )
+            assert found, (page, name)
