@@ -195,3 +195,33 @@ def test_the_graph_recomputes_downstream_of_a_students_own_value():
     assert r.value("R", {"n": own_n}) == Vec3(
         *(2 * own_n.dot(r.get("L")) * c for c in own_n)
     ) - r.get("L")
+
+
+def test_a_box_slip_said_again_is_marked_once_and_a_face_point_is_not_a_crossing():
+    text = (
+        "P(t) = (1 + 0.5t, 3 + t, 5 - t)\nt = 7\nit enters the box at (4.5, 10, -2)\n"
+        "so it enters at (4.5, 10, -2) and leaves at (5, 11, -3)\n"
+    )
+    check = check_exercise_working("box-example-2", text)
+    assert check.first_wrong == 3
+    last = check.lines[3]
+    assert [f.key for f in last.findings if not f.ok] == ["point-not-a-crossing"]
+    assert last.why() == (
+        "(5, 11, -3) is on the line (at t = 8) but is not where it meets the object: that is at "
+        "(7/2, 8, 0) and (9/2, 10, −2)."
+    )
+    assert any(f.key == "follows-own" and f.values["line"] == 3 for f in last.findings)
+
+
+def test_a_normal_over_the_wrong_length_is_marked_once():
+    text = "t = 4\nP = (-2, -2, 7)\nn = (-2, -2, 7)/√14\nn = (-2/√14, -2/√14, 7/√14)\n"
+    check = check_exercise_working("reflect-sphere-example-2", text)
+    assert [c.verdict for c in check.lines] == ["follows", "follows", "wrong", "follows"]
+    assert check.lines[3].why() == OWN.format(3)
+
+
+@pytest.mark.parametrize("answer", ["t = 0.68, behind", "t = 0.6, front", "t = 2/3 ± 1"])
+def test_a_near_t_alone_is_a_t_slip_not_a_point(answer):
+    v = check_exercise("plane-example", answer)
+    assert not v.correct
+    assert any(d.part == "point" for d in v.diagnoses)

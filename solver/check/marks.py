@@ -17,7 +17,6 @@ from .pieces import Answer, Piece
 from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
 
-ONE = sp.Integer(1)
 _ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}
 
 

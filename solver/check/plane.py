@@ -56,8 +56,9 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
         given, how = t_piece, number_how(t_piece, hit.t, rules)
     said = len(m.remarks)
     if not m.part("point", hit.point, given, how, asked=ctx.asks("point")):
-        if from_t and not rounded(m, t_piece, hit.t, "point", rules):
-            m.add("wrong-value", "point", "t", given=t_piece.text, expected=hit.t)
+        if from_t:  # the t alone: a near miss, or a wrong t
+            if not rounded(m, t_piece, hit.t, "point", rules):
+                m.add("wrong-value", "point", "t", given=t_piece.text, expected=hit.t)
         elif given is None:
             if "miss" in answer.words():
                 m.add("miss-claimed", "point", "plane", point=hit.point, t=hit.t)

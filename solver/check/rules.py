@@ -15,7 +15,7 @@ Exact forms (1/√6, 5/3) always compare exactly, whatever the rule.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 from ..errors import RaysolveError
@@ -145,10 +145,6 @@ def relative_option(tolerance: float | None, base: Rules = DIGITS) -> Rules:
     if not (0 < tolerance < 1):
         raise RulesError(f"--tolerance must be between 0 and 1 (such as 0.01), not {tolerance}")
     return Rules(relative=float(tolerance), source="option")
-
-
-def with_source(rules: Rules, source: str) -> Rules:
-    return replace(rules, source=source)
 
 
 __all__ = ["DIGITS", "KINDS", "Rules", "RulesError", "from_table", "relative_option"]

@@ -114,11 +114,6 @@ def agrees(value: Value, exact: Value, places: Places) -> bool:
     return all(_one_agrees(v, e, p) for (v, e), p in zip(pairs, spread, strict=False))
 
 
-def exactly(value: Value, exact: Value) -> bool:
-    """Equal without any rounding (a rounded decimal agrees, but is not exactly the value)."""
-    return same(value, exact)
-
-
 @dataclass(frozen=True)
 class Decimal:
     """A decimal component that is not the value under the rule but nearly it: ``why`` as the

@@ -300,7 +300,8 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     t = _t_on_ray(facts.ray.origin, facts.ray.direction, value)
     if t is not None:
-        return [wrong("point-not-a-crossing", "point", given=given.text, t=t, points=facts.points)]
+        met = facts.graph.get("points") or facts.points  # where it meets the shape itself
+        return [wrong("point-not-a-crossing", "point", given=given.text, t=t, points=met)]
     return []
 
 
