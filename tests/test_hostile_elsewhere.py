@@ -158,7 +158,7 @@ def test_one_slow_answer_in_a_batch_is_stopped_in_its_row(tmp_path, monkeypatch)
     invoke(["check", "--batch", "a.csv", "--report", "r.csv"])
     assert time.process_time() - start < 3
     report = list(csv.DictReader(io.StringIO((tmp_path / "r.csv").read_text("utf-8"))))
-    assert [r["status"] for r in report] == ["over budget", "wrong"]  # t alone is not asked
+    assert [r["status"] for r in report] == ["over budget", "partly"]  # t alone: P(t), no side
     assert report[0]["error"] == (
         "this answer needed more than 0.3 s of CPU time, so raysolve stopped it; "
         "use smaller numbers or simpler expressions (or raise --row-budget SECONDS)"
