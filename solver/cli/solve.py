@@ -98,12 +98,20 @@ def _reflect_command(app: typer.Typer) -> None:
         ray: Annotated[
             str | None, typer.Option("--ray", help="A ray to reflect off the one mirror given.")
         ] = None,
+        light: Annotated[
+            str | None,
+            typer.Option("--light", help="The notes' L, towards the light (it travels along -L)."),
+        ] = None,
         **shapes: str | None,
     ) -> None:
         """Reflect light off a mirror (§1.4): a direction, or a ray where it first hits.
 
         A direction off a mirror plane (--direction with --mirror or --normal), or a ray off a
         mirror plane or any other shape (--ray with --mirror, --sphere, --box, …)."""
+        if light is not None:
+            if direction is not None:
+                raise RaysolveError("give the light as --direction v or as --light L, not both")
+            direction = _travelling(light)
         finish(_reflect(direction, mirror, normal, ray, shapes, out.mode.value), out)
 
     sig = inspect.signature(reflect)
@@ -120,6 +128,17 @@ def _reflect_command(app: typer.Typer) -> None:
         reflect.__annotations__[k.name] = option
     reflect.__signature__ = sig.replace(parameters=params)  # type: ignore[attr-defined]
     app.command(epilog=REFLECT_EXAMPLE)(friendly(with_output()(reflect)))
+
+
+def _travelling(light: str) -> str:
+    """--light L (towards the light) as the direction the light travels, v = −L."""
+    from ..api import InputError
+    from ..parse.light import travelling
+
+    try:
+        return travelling(light)
+    except RaysolveError as err:
+        raise InputError("light", err) from err
 
 
 def _reflect(direction, mirror, normal, ray, shapes: dict, mode: str) -> Solution:

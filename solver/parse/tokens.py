@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
 from ..errors import LimitError, ParseError
+from .front import Plain, plain
 from .lookalike import CAPITAL_AXES, explain_char
 
 MAX_LENGTH = 1000
@@ -68,7 +69,24 @@ def check_length(text: str) -> None:
 def tokenize(text: str) -> list[Token]:
     """Split ``text`` into tokens, ending with an ``end`` token. Raises ParseError/LimitError."""
     check_length(text)
-    return _Lexer(text).run()
+    front = plain(text)
+    if not front.changed:
+        return _Lexer(text).run()
+    try:
+        tokens = _Lexer(front.text).run()
+    except ParseError as err:
+        column = None if err.column is None else front.column(err.column)
+        raise ParseError(err.message, text, column, err.hint) from None
+    return [_moved(tok, front) for tok in tokens]
+
+
+def _moved(tok: Token, front: Plain) -> Token:
+    """A token of the plain text placed at the columns of the text as typed."""
+    if tok.kind == "end":
+        return replace(tok, pos=len(front.original), end=len(front.original))
+    start = front.column(tok.pos)
+    end = max(front.column(tok.end - 1) + 1, start + 1)
+    return replace(tok, pos=start, end=end)
 
 
 class _Lexer:

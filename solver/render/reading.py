@@ -14,7 +14,16 @@ from ..words import fill, for_output, wording
 def reading_line(reading: Reading, plain: bool = False) -> str:
     """'Read as: a ray and a sphere — the ray P = … and the sphere …; asked …'."""
     show = partial(fmt, style="ascii" if plain else "unicode")
-    return for_output(fill(wording()["question"][reading.key], reading.values, show), plain)
+    said = [fill(wording()["question"][reading.key], reading.values, show)]
+    for key, values in reading.notes:
+        template = wording()["question-notes"][key]
+        for name, value in values.items():  # what was typed is said as typed
+            if isinstance(value, str):
+                template = template.replace(
+                    f"{{{name}}}", value.replace("{", "{{").replace("}", "}}")
+                )
+        said.append(fill(template, values, show))
+    return for_output(" ".join(said), plain)
 
 
 def command_line(reading: Reading) -> str:

@@ -16,7 +16,7 @@ from dataclasses import replace
 from ...core.vector import Vec3
 from ...errors import LimitError
 from .choose import choose
-from .clean import clean
+from .clean import clean, decimals_of
 from .found import Found, classify, corners, gap_words, worded
 from .kinds import KINDS, Kind, QuestionError, Reading
 from .messages import say
@@ -41,7 +41,8 @@ def read_question(text: str) -> Reading:
     if not cleaned:
         raise QuestionError(say("empty"))
     reading = choose(gather(cleaned), set(words(cleaned)))
-    return replace(reading, text=cleaned)
+    decimals = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
+    return replace(reading, text=cleaned, notes=decimals + reading.notes)
 
 
 def gather(text: str) -> list[Found]:

@@ -7,7 +7,7 @@ from collections.abc import Set
 
 from ...words import wording
 from .found import Found
-from .kinds import KINDS, OBJECTS, Given, Kind, QuestionError, Reading, candidates
+from .kinds import KINDS, OBJECTS, Given, Kind, QuestionError, Reading, candidates, notes_of
 from .messages import describe, error_text, joined, missing_words, say
 
 _ORDER = ("ray", "plane", "box", "sphere", "direction", "point", "normal")
@@ -47,6 +47,7 @@ def _named(given: Given, name: str) -> bool:
 
 def _reading(kind: Kind, offers: dict[str, list[Given]]) -> Reading:
     inputs, values = {}, {}
+    notes: list[tuple[str, dict[str, object]]] = []
     for role, name in kind.needs:
         given = offers[role]
         if len(given) > 1:
@@ -54,7 +55,8 @@ def _reading(kind: Kind, offers: dict[str, list[Given]]) -> Reading:
             first, second = (describe(g.sources[0]) for g in given[:2])
             raise QuestionError(say("two", what=what, first=first, second=second))
         inputs[name], values[name] = given[0].text, given[0].value
-    return Reading(kind.key, kind.solve, inputs, values, kind.exact_only)
+        notes += notes_of(given[0])
+    return Reading(kind.key, kind.solve, inputs, values, kind.exact_only, notes=tuple(notes))
 
 
 def _why_not(found: list[Found], offers: dict[str, list[Given]], text_words: Set[str]) -> str:

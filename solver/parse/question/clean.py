@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 import unicodedata
 
+from ..front import plain
 from ..lookalike import invisible
 from ..tokens import DOTS, MINUS
 
@@ -55,9 +56,33 @@ def _char(c: str) -> str:
     return _BRACKETS.get(c, c)
 
 
+#: Markdown's emphasis and headings, which carry no maths: **Example**, *Solution:*, ## 1.3
+_EMPHASIS = re.compile(r"\*\*|__|(?<![\w*])\*(?=\S)|(?<=\S)\*(?![\w*])|^#+ ", re.MULTILINE)
+#: a list bullet and an item numeral at the start of a line: '- i', '- (ii)', '(iii)', '2.', 'b)'
+_BULLET = re.compile(
+    r"^[ \t]*(?:[-*+•‣◦][ \t]+)?(?:\((?:[ivx]{1,4}|[a-h]|\d{1,2})\)(?=[ \t]+[A-Za-z])"
+    r"|(?:[ivx]{1,4}|\d{1,2}|[a-h])[.)]?(?=[ \t]+[A-Z]))[ \t]+"
+    r"|^[ \t]*[-*+•‣◦][ \t]+(?=[A-Za-z]{2})",
+    re.MULTILINE,
+)
+
+
+def markdown(text: str) -> str:
+    """``text`` without Markdown's bullets, item numerals, emphasis and LaTeX (see
+    :mod:`..front`): the words and the maths in the plain notation."""
+    text = _BULLET.sub("", text)
+    text = plain(_EMPHASIS.sub("", text)).text
+    return text
+
+
+def decimals_of(text: str) -> tuple[tuple[str, str], ...]:
+    """Each ``\\cdot`` of the question read as a decimal point: (as typed, as read), once each."""
+    return tuple(dict.fromkeys(plain(_EMPHASIS.sub("", _BULLET.sub("", text))).decimals))
+
+
 def clean(text: str) -> str:
     """``text`` on one line with plain characters, the notes' maths typography kept (·, ², √)."""
-    text = "".join(_char(c) for c in text)
+    text = "".join(_char(c) for c in markdown(text))
     text = _HYPHENATED.sub(r"\1\2", text)
     text = " ".join(text.split())
     text = _SPACED_DOT.sub(r"\1·", text)

@@ -53,6 +53,16 @@ VECTOR_CUES = {
     **dict.fromkeys(("point", "at", "surface"), "point"),
 }
 LABEL_ROLES = {"v": "direction", "d": "direction", "n": "normal", "c": "centre", "p0": "origin"}
+#: the notes' L: a direction TOWARDS the light ('the light source lies in the direction …',
+#: 'the direction to the light', 'L = …'), not the direction the light travels
+_TOWARDS_LIGHT = re.compile(
+    r"\b(?:(?:towards?|to|of) (?:the )?(?:light|lamp|source)|(?:source|lamp|light) "
+    r"(?:\w+ )?(?:lies|lie|lying|is|located|situated|placed|sits)(?: \w+)? (?:in )?(?:the )?"
+    r"(?:direction|along))\b(?: source)?(?: (?:is|lies|direction))*(?: (?:in )?(?:the )?direction)?"
+    r"(?: of)?(?: the)?(?: vector)?\Z"
+)
+#: words that make a vector after 'light … direction' the direction the light travels
+_TRAVELS = frozenset({"travelling", "traveling", "travels", "moving", "moves", "heading", "coming"})
 _REACH = 6  # how many words back a cue may stand
 _T = re.compile(r"(?<![A-Za-z])t(?![A-Za-z])")
 
@@ -94,6 +104,10 @@ def role_of(piece: Piece) -> str:
     the ray starts, 'the direction v = …' is its direction, 'centred at' a centre, 'at' a point.
     The label (v, n, C, P₀) decides when the words say no more than 'at' or 'point'."""
     lead = piece.lead[-_REACH:]
+    if piece.label == "L" or (
+        _TOWARDS_LIGHT.search(" ".join(piece.lead[-8:])) and not _TRAVELS & set(lead)
+    ):
+        return "light"
     by_label = LABEL_ROLES.get(piece.label.lower().replace("₀", "0"), "")
     for k in range(len(lead) - 1, -1, -1):
         role = VECTOR_CUES.get(lead[k])

@@ -81,6 +81,9 @@ class Reading:
     values: dict[str, object] = field(compare=False)
     exact_only: bool = False
     text: str = ""  # the question as read (cleaned)
+    #: what the reading took where the text allows two readings: (key of [question-notes],
+    #: its values), said after the "Read as" line's sentence
+    notes: tuple[tuple[str, dict[str, object]], ...] = field(default=(), compare=False)
 
 
 def _distinct(items: Iterable[Given]) -> list[Given]:
@@ -159,4 +162,19 @@ def candidates(found: list[Found]) -> dict[str, list[Given]]:
     out["ray-direction"] = [_direction(g) for g in out["ray"]]
     for role in ("direction", "point", "normal"):
         out[role] = _of(found, "vector", role)
+    out["direction"] = _distinct([*out["direction"], *map(_travels, _of(found, "vector", "light"))])
     return out
+
+
+def _travels(light: Given) -> Given:
+    """The direction the light travels, v = −L, from the notes' L (towards the light)."""
+    v = -light.value  # type: ignore[operator]
+    return Given("(" + ", ".join(sp.sstr(c) for c in v) + ")", v, light.sources)
+
+
+def notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
+    """What a reading of ``given`` took that the words could have meant otherwise."""
+    light = next((f for f in given.sources if f.role == "light"), None)
+    if light is None:
+        return ()
+    return (("light", {"light": light.value, "direction": given.value}),)
