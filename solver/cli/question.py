@@ -10,6 +10,7 @@ import sys
 from typing import Annotated
 
 import typer
+import typer.core
 
 from .common import friendly
 from .options import Mode, Output, finish, with_output
@@ -28,8 +29,19 @@ QuestionArg = Annotated[
 ]
 
 
+class _QuestionCommand(typer.core.TyperCommand):
+    """A question that starts with a list bullet ('- i Find where …') is the question, not an
+    option: no option starts with '-' and a space, so such an argument goes after '--'."""
+
+    def parse_args(self, ctx, args):  # type: ignore[no-untyped-def]
+        bulleted = [a for a in args if a[:1] == "-" and a[1:2].isspace()]
+        if bulleted and "--" not in args:
+            args = [a for a in args if a not in bulleted] + ["--", *bulleted]
+        return super().parse_args(ctx, args)
+
+
 def register(app: typer.Typer) -> None:
-    @app.command(epilog=EXAMPLE)
+    @app.command(epilog=EXAMPLE, cls=_QuestionCommand)
     @friendly
     @with_output()
     def solve(question: QuestionArg, out: Output) -> None:

@@ -82,6 +82,8 @@ class Cursor:
         self.what = what
         self.hint = hint
         self.tokens: list[Token] = tokenize(text)
+        #: i, j, k are the unit vectors when the text writes a vector with them (3i − j + 2k)
+        self.basis = any(t.kind == "name" and t.text in ("i", "j") for t in self.tokens)
         check_expression(self.tokens)  # surds and digits, before sympy is asked
         self.i = 0
         if self.at("end"):

@@ -42,6 +42,7 @@ from .values import Term, Value, VecTerm, unwrap
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
 _VAR_DIGITS = re.compile(r"([xyzt])(\d+)\Z")
 _T = TypeVar("_T")
+_UNITS = {"i": (1, 0, 0), "j": (0, 1, 0), "k": (0, 0, 1)}  # when the text writes 3i − j + 2k
 
 __all__ = [
     "KEYWORDS",
@@ -202,6 +203,8 @@ class Parser(Mistakes, Operators):
     def _starts_factor(self, tok: Token) -> bool:
         if tok.kind in ("num", "(", "sqrt"):
             return True
+        if self.basis and tok.kind == "name" and tok.text in _UNITS:
+            return True
         return tok.kind == "name" and tok.text.lower() not in self.words
 
     def _is_expression_name(self, name: str) -> bool:
@@ -328,6 +331,8 @@ class Parser(Mistakes, Operators):
         name = tok.text
         if name in self.variables:
             return Term(SYMBOLS[name], 1)
+        if self.basis and name in _UNITS:
+            return VecTerm(tuple(Term(sp.Integer(c)) for c in _UNITS[name]))  # type: ignore[arg-type]
         if name == "sqrt":
             return self._sqrt(tok)
         match = _SQRT_NAME.match(name)

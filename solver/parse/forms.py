@@ -7,6 +7,7 @@ why the equation is not that kind of object.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 
 import sympy as sp
@@ -15,9 +16,41 @@ from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
 from .coeffs import Coefficients, coeff, coefficients, degree_in, is_zero, sides, total_degree
 from .expr import Equation, Parser, T, X, Y, Z
+from .front import plain
 from .tokens import Token
 
 GENS = (X, Y, Z)
+_INTERVAL = r"\[([^\[\]]*)\]"
+#: a box as the product of its three ranges, [0, 1] × [0, 2] × [0, 3], or a cube [0, 1]³
+_PRODUCT = re.compile(rf"\s*{_INTERVAL}\s*[×x*]\s*{_INTERVAL}\s*[×x*]\s*{_INTERVAL}\s*\Z")
+_CUBE = re.compile(rf"\s*{_INTERVAL}\s*(?:\^\s*3|³)\s*\Z")
+
+
+def is_product(text: str) -> bool:
+    """Whether ``text`` is a box written as a product of ranges: [0, 1] × [0, 1] × [0, 1]."""
+    written = plain(text).text
+    return bool(_PRODUCT.match(written) or _CUBE.match(written))
+
+
+def box_product(text: str) -> Box:
+    """The box [a, b] × [c, d] × [e, f] (or the cube [a, b]³)."""
+    written = plain(text).text
+    m = _PRODUCT.match(written) or _CUBE.match(written)
+    assert m is not None
+    groups = m.groups() if len(m.groups()) == 3 else m.groups() * 3
+    lows, highs = [], []
+    for axis, group in enumerate(groups):
+        start = plain(text).column(m.start(min(axis + 1, len(m.groups()))))
+        p = Parser(group, (), what=f"the box's {AXES[axis]}-range", hint=BOX_HINT)
+        low = p.scalar()
+        p.expect(",", message=f"a range is two numbers, [low, high], at column {start + 1}")
+        high = p.scalar()
+        p.expect_end()
+        lows.append(low)
+        highs.append(high)
+    return Box(Vec3(*lows), Vec3(*highs))
+
+
 PLANE_HINT = "write a plane as x + 2y - z - 3 = 0, z = 0, or point (0, 0, 0) normal (0, 0, 1)"
 SPHERE_HINT = (
     "write a sphere as x^2 + y^2 + z^2 = 16, (x - 1)^2 + (y + 2)^2 + z^2 = 9, "

@@ -7,6 +7,7 @@ import sympy as sp
 from ..core.entities import Ray
 from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
+from ..errors import ParseError
 from .coeffs import coeff, coefficients, total_degree
 from .expr import VARIABLES, Parser, T, X, Y, Z
 from .forms import (
@@ -15,9 +16,13 @@ from .forms import (
     SPHERE_HINT,
     box_face,
     box_from_faces,
+    box_product,
+    is_product,
     plane_from_equation,
     sphere_from_equation,
 )
+from .letters import parameter_of, respelled
+from .rays import other_form
 from .tokens import Token
 from .values import Term, VecTerm, guarded, remembered
 
@@ -58,6 +63,17 @@ def parse_ray(text: str) -> Ray:
     """A ray, written ``(1, 0, 0) + t(1, 0, -2)``, ``P = (1, 0, 0) + t·(1, 0, −2)``,
     ``(1 + t, 0, -2t)``, ``x = 1 + t, y = 0, z = -2t`` or ``origin (1, 0, 0) direction (1, 0, -2)``.
     """
+    letter = parameter_of(text)
+    if letter:  # (1, 0, 0) + λ(1, 0, −2): the parameter is the notes' t, column for column
+        try:
+            return _ray(respelled(text, letter))
+        except ParseError as err:
+            raise ParseError(err.message, text, err.column, err.hint) from None
+    other = other_form(text)
+    return other if other is not None else _ray(text)
+
+
+def _ray(text: str) -> Ray:
     p = Parser(text, VARIABLES, words=_ORIGIN + _DIRECTION, what="a ray", hint=RAY_HINT)
     if p.at_word(*_ORIGIN, *_DIRECTION):
         return _ray_keywords(p)
@@ -234,6 +250,8 @@ def parse_plane(text: str) -> Plane:
 def parse_box(text: str) -> Box:
     """An axis-aligned box: six planes ``x = 0, x = 5, y = 0, y = 4, z = 0, z = -2`` (any
     order) or corners ``(0, 0, -2) to (5, 4, 0)``."""
+    if is_product(text):
+        return box_product(text)
     p = Parser(text, VARIABLES, what="a box", hint=BOX_HINT)
     _skip_colon_label(p)
     if p.at_word("from", "between", "corners") or p.at("("):

@@ -15,6 +15,7 @@ from dataclasses import replace
 
 from ...core.vector import Vec3
 from ...errors import LimitError
+from ..letters import parameter_of, respelled
 from .choose import choose
 from .clean import clean, decimals_of
 from .found import Found, classify, corners, gap_words, worded
@@ -40,9 +41,13 @@ def read_question(text: str) -> Reading:
     cleaned = clean(text)
     if not cleaned:
         raise QuestionError(say("empty"))
+    letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
+    cleaned = respelled(cleaned, letter)
     reading = choose(gather(cleaned), set(words(cleaned)))
-    decimals = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
-    return replace(reading, text=cleaned, notes=decimals + reading.notes)
+    notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
+    if letter:
+        notes += (("parameter", {"letter": letter}),)
+    return replace(reading, text=cleaned, notes=notes + reading.notes)
 
 
 def gather(text: str) -> list[Found]:

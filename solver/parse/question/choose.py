@@ -98,9 +98,9 @@ def _solvable() -> str:
 
 def _ray_gap(found: list[Found]) -> str:
     roles = {f.role for f in found if f.what == "vector"}
-    if "origin" in roles and "direction" not in roles:
+    if roles & {"origin", "through"} and "direction" not in roles:
         return "ray-direction"
-    if "direction" in roles and "origin" not in roles:
+    if "direction" in roles and not roles & {"origin", "through"}:
         return "ray-start"
     return "ray"
 

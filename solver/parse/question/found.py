@@ -10,11 +10,14 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 from ...errors import RaysolveError
+from ..forms import is_product
+from ..letters import writes_basis
 from ..objects import parse_box, parse_number, parse_plane, parse_ray, parse_sphere, parse_vector
+from ..rays import is_symmetric
 from ..solids import parse_cylinder, parse_triangle
 from .scan import Piece, words
 
@@ -46,7 +49,8 @@ VECTOR_CUES = {
     **dict.fromkeys(("direction", "directions", "along", "travelling", "traveling"), "direction"),
     **dict.fromkeys(("travels", "moving", "moves", "heading", "parallel"), "direction"),
     **dict.fromkeys(("source", "start", "starts", "starting", "origin", "from"), "origin"),
-    **dict.fromkeys(("through", "leaves", "emitted", "fired", "passes", "passing"), "origin"),
+    **dict.fromkeys(("leaves", "emitted", "fired"), "origin"),
+    **dict.fromkeys(("through", "passes", "passing", "towards", "toward", "via"), "through"),
     **dict.fromkeys(("centre", "center", "centred", "centered"), "centre"),
     **dict.fromkeys(("corner", "corners", "vertices", "opposite"), "corner"),
     **dict.fromkeys(("normal", "perpendicular"), "normal"),
@@ -113,7 +117,7 @@ def role_of(piece: Piece) -> str:
         role = VECTOR_CUES.get(lead[k])
         if role == "point":  # 'source at', 'centred at', 'starts at the point'
             for word in lead[max(0, k - 3) : k]:
-                if VECTOR_CUES.get(word) in ("origin", "centre"):
+                if VECTOR_CUES.get(word) in ("origin", "centre", "through"):
                     return VECTOR_CUES[word]
             return by_label or role
         if role is not None:
@@ -137,9 +141,11 @@ def classify(piece: Piece) -> Found:
     if named in UNSOLVED and "=" in text:
         return Found("unsolved", text, role=named, piece=piece, named=named)
     tries: list[tuple[str, Callable[[str], object]]] = []
-    if _T.search(text):
+    if is_product(text):  # [0, 1] × [0, 1] × [0, 1]
+        tries.append(("box", parse_box))
+    if _T.search(text) or is_symmetric(text):
         tries.append(("ray", parse_ray))
-    elif text[0] in "([" and "=" not in text:
+    elif (text[0] in "([" or writes_basis(text)) and "=" not in text:
         tries.append(("vector", parse_vector))
     if "=" in text or any(c in text for c in "≤≥<>"):
         several = text.count("=") > 1 or any(c in text for c in "≤≥<>")
@@ -189,7 +195,7 @@ def worded(found: list[Found]) -> list[Found]:
     out: list[Found] = []
     k = 0
     while k < len(found):
-        f = found[k]
+        f = _second_point(found[k], out[-1] if out else None)
         if f.what == "vector" and f.named == "triangle" and _vectors(found, k, 3):
             text = ", ".join(g.text for g in found[k : k + 3])
             out.append(_attempt("triangle", parse_triangle, f.piece, text))
@@ -208,6 +214,18 @@ def worded(found: list[Found]) -> list[Found]:
         out.append(f)
         k += 1
     return out
+
+
+def _second_point(f: Found, before: Found | None) -> Found:
+    """'through A(1, 0, 0) and B(3, 1, 2)', 'from (1, 0, 0) to (3, 1, 2)': the second point,
+    which no word of its own names, is a point the ray goes through."""
+    lead = f.piece.lead if f.piece is not None else ()
+    after_point = before is not None and before.what == "vector"
+    if f.what != "vector" or f.role or not after_point or before.role not in ("origin", "through"):
+        return f
+    if lead[:1] in (("and",), ("to",)) and len(lead) <= 2 and all(len(w) == 1 for w in lead[1:]):
+        return replace(f, role="through")
+    return f
 
 
 def _vectors(found: list[Found], k: int, n: int) -> bool:

@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ...core.entities import Ray
+from ...core.vector import Vec3
 from ...errors import RaysolveError
 from ..objects import parse_plane, parse_ray, parse_sphere
 from .found import SHAPES, Found
@@ -105,10 +107,30 @@ def _rays(found: list[Found]) -> list[Given]:
     if rays:
         return rays
     starts, directions = _of(found, "vector", "origin"), _of(found, "vector", "direction")
+    throughs = _of(found, "vector", "through")
+    if not directions:
+        return _two_points(starts, throughs)
+    if not starts and len(throughs) == 1:  # 'a ray through (1, 2, 3) in the direction …'
+        starts = throughs
     if len(starts) != 1 or len(directions) != 1:
         return []
     text = f"{starts[0].text} + t{directions[0].text}"
     return [Given(text, parse_ray(text), starts[0].sources + directions[0].sources)]
+
+
+def _two_points(starts: list[Given], throughs: list[Given]) -> list[Given]:
+    """'from the origin through (1, 2, 2)', 'passes through A(1, 0, 0) and B(3, 1, 2)': the ray
+    starts at the first point and its direction is the second minus the first."""
+    points = sorted(starts + throughs, key=lambda g: g.sources[0].piece.start)  # type: ignore[union-attr]
+    if len(starts) > 1 or len(points) != 2:
+        return []
+    first, second = starts or points[:1], [g for g in points if g not in starts][-1:]
+    a, b = first[0], second[0] if starts else points[1]
+    direction = b.value - a.value  # type: ignore[operator]
+    if direction == Vec3(0, 0, 0):
+        return []
+    text = f"{a.text} + t(" + ", ".join(sp.sstr(c) for c in direction) + ")"
+    return [Given(text, Ray(a.value, direction), a.sources + b.sources)]  # type: ignore[arg-type]
 
 
 def _spheres(found: list[Found]) -> list[Given]:
@@ -131,13 +153,18 @@ def _spheres(found: list[Found]) -> list[Given]:
     return written
 
 
+_ON_PLANE = ("point", "origin", "through", "")
+
+
 def _planes(found: list[Found]) -> list[Given]:
     """Planes as written, or 'the plane through (0, 0, 0) with normal (0, 0, 1)'."""
     written = _of(found, "plane")
     points = _distinct(
         Given(f.text, f.value, (f,))
         for f in found
-        if f.what == "vector" and f.named == "plane" and f.role in ("point", "origin", "")
+        if f.what == "vector"
+        and f.named == "plane"
+        and f.role in ("point", "origin", "through", "")
     )
     normals = _of(found, "vector", "normal")
     if written or len(points) != 1 or len(normals) != 1:
@@ -175,6 +202,12 @@ def _travels(light: Given) -> Given:
 def notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
     """What a reading of ``given`` took that the words could have meant otherwise."""
     light = next((f for f in given.sources if f.role == "light"), None)
-    if light is None:
-        return ()
-    return (("light", {"light": light.value, "direction": given.value}),)
+    if light is not None:
+        return (("light", {"light": light.value, "direction": given.value}),)
+    vectors = [f for f in given.sources if f.what == "vector"]
+    if len(vectors) == 2 and all(f.role in ("origin", "through") for f in vectors):
+        a, b = vectors
+        return (
+            ("two-points", {"start": a.value, "through": b.value, "direction": b.value - a.value}),
+        )  # type: ignore[operator]
+    return ()

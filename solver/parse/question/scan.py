@@ -11,11 +11,13 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ..letters import writes_basis
 from ..tokens import SUBSCRIPTS, SUPERSCRIPTS
 
 _MATH = set("0123456789()[]{},;=+-*/^·×√≤≥<>_") | set(SUPERSCRIPTS) | set(SUBSCRIPTS)
 _OPENERS, _CLOSERS = "([{", ")]}"
-_AXIS = set("xyztXYZ")
+_AXIS = frozenset("xyztXYZ")
+_IJK = _AXIS | frozenset("ijk")  # in a question that writes vectors as 3i − j + 2k
 _LETTER = r"[^\W\d_⁰¹²³⁴⁵⁶⁷⁸⁹₀₁₂₃₄₅₆₇₈₉]"
 _WORD = re.compile(_LETTER + "+")
 #: a label: one letter (P, v, Π), maybe P0 or P₀, maybe P(t), then '=' or ':'
@@ -44,7 +46,7 @@ def words(text: str) -> tuple[str, ...]:
     return tuple(w.lower() for w in _WORD.findall(text))
 
 
-def _math_word(text: str, start: int, end: int) -> bool:
+def _math_word(text: str, start: int, end: int, axis: frozenset[str] = _AXIS) -> bool:
     """Whether the word text[start:end] is maths: x, y, z, t (and runs such as xy), sqrt, or
     the e of 2.5e-3 — but not the y of 'the y-plane'."""
     word = text[start:end]
@@ -52,13 +54,13 @@ def _math_word(text: str, start: int, end: int) -> bool:
         return True
     if word in ("e", "E") and start and text[start - 1].isdigit():
         return end < len(text) and (text[end].isdigit() or text[end] in "+-")
-    if not set(word) <= _AXIS or len(word) > 3:
+    if not set(word) <= axis or len(word) > 3:
         return False
     follows = text[end : end + 2]
     return not (follows[:1] == "-" and follows[1:].isalpha())
 
 
-def _starts_math(text: str, i: int) -> bool:
+def _starts_math(text: str, i: int, axis: frozenset[str] = _AXIS) -> bool:
     c = text[i]
     if c.isdigit() or c in "([√":
         return True
@@ -67,11 +69,11 @@ def _starts_math(text: str, i: int) -> bool:
         return bool(rest) and (rest[0].isdigit() or rest[0] in "(√")
     if c.isalpha() and (i == 0 or not text[i - 1].isalpha()):
         m = _WORD.match(text, i)
-        return m is not None and _math_word(text, i, m.end())
+        return m is not None and _math_word(text, i, m.end(), axis)
     return False
 
 
-def _run_end(text: str, i: int) -> int:
+def _run_end(text: str, i: int, axis: frozenset[str] = _AXIS) -> int:
     """Where the run of maths starting at ``i`` ends."""
     n = len(text)
     j = i
@@ -88,7 +90,7 @@ def _run_end(text: str, i: int) -> int:
         elif c.isalpha():
             m = _WORD.match(text, j)
             end = m.end() if m else j + 1
-            if not _math_word(text, j, end):
+            if not _math_word(text, j, end, axis):
                 break
             j = end
         else:
@@ -113,6 +115,9 @@ def _trim(text: str, start: int, end: int) -> tuple[int, int]:
         if depth > 0 and span and span[0] in _OPENERS and span.count(span[0]) == 1:
             start += 1  # '(the plane x = 0' : the bracket belongs to the prose
             continue
+        if depth > 0 and span and span[-1] in _OPENERS:
+            end -= 1  # 'x² + y² + z² = 25 (radius 5)': the bracket opens an aside
+            continue
         return start, end
 
 
@@ -121,6 +126,7 @@ def scan(text: str) -> list[Piece]:
     pieces: list[Piece] = []
     i, last = 0, 0
     n = len(text)
+    axis = _IJK if writes_basis(text) else _AXIS
     while i < n:
         label_at = i
         label = ""
@@ -129,8 +135,8 @@ def scan(text: str) -> list[Piece]:
             if m and not (set(m.group(1)) <= _AXIS):
                 label = m.group(1) + (m.group(2) or "")
                 i = m.end()
-        if i < n and _starts_math(text, i):
-            start, end = _trim(text, i, _run_end(text, i))
+        if i < n and _starts_math(text, i, axis):
+            start, end = _trim(text, i, _run_end(text, i, axis))
             if start < end and any(c.isalnum() for c in text[start:end]):
                 lead = words(text[last:label_at])
                 pieces.append(Piece(text[start:end], start, end, label, lead))
