@@ -17,11 +17,20 @@ from dataclasses import replace
 
 from ..core.vector import Vec3
 from ..errors import ParseError
+from ..parse.answers import Aside, plain_answer, with_points
 from ..words import wording
 from .byparts import pieces_by_part
 from .pieces import Answer, Piece
 from .reader import read_pieces
-from .vocabulary import COORDINATES, PLUS_MINUS, REASONS, VECTOR_LABELS, WORKING
+from .vocabulary import (
+    CONCLUSION,
+    COORDINATES,
+    OUTSIDE,
+    PLUS_MINUS,
+    REASONS,
+    VECTOR_LABELS,
+    WORKING,
+)
 
 
 def hint(kind: str | None = None) -> str:
@@ -40,7 +49,22 @@ def parse_answer(text: str, hint_text: str | None = None) -> Answer:
     """Read an answer; raises :class:`ParseError` (with the column, and ``hint_text`` saying how
     to write one) for text that is not one."""
     how = hint_text or hint()
-    text = _normalise(text)
+    typed = text
+    text, asides = plain_answer(_normalise(text))  # the same length: columns stay the typed ones
+    try:
+        pieces, reasons = _read(text, how)
+    except ParseError as err:  # said of the text as typed
+        raise ParseError(err.message, typed, err.column, err.hint) from None
+    pieces = _outside(pieces, text)
+    points = [(p.column, p.value) for p in pieces if p.kind == "point"]
+    asides = with_points(asides, points)  # type: ignore[arg-type]
+    reasons += [a.text.strip() for a in asides if a.kind == "aside"]
+    pieces += [_face(a, pieces) for a in asides if a.face is not None]
+    pieces.sort(key=lambda p: p.column)
+    return Answer(typed, tuple(_source(p, typed) for p in pieces), tuple(reasons))
+
+
+def _read(text: str, how: str) -> tuple[list[Piece], list[str]]:
     cleaned, reasons = _reasons(text)
     if reasons and not cleaned.strip():
         raise ParseError("the answer gives only a reason: give the answer itself too", text, 0, how)
@@ -52,7 +76,31 @@ def parse_answer(text: str, hint_text: str | None = None) -> Answer:
     pieces = _bare_points(_coordinates(pieces, text, how), text)
     if not pieces:
         raise ParseError("the answer has no point, number or word in it", text, 0, how)
-    return Answer(text, tuple(_source(p, text) for p in pieces), tuple(reasons))
+    return pieces, reasons
+
+
+def _outside(pieces: list[Piece], text: str) -> list[Piece]:
+    """A point the answer says is outside the box ('(5, 11, −3) outside the box', the notes'
+    way of listing the planes' points) is labelled 'outside': it is no answer to mark."""
+    out = list(pieces)
+    for m in OUTSIDE.finditer(text):
+        before = [k for k, p in enumerate(out) if p.kind == "point" and p.column < m.start()]
+        if before and ";" not in text[out[before[-1]].column : m.start()]:
+            out[before[-1]] = replace(out[before[-1]], label="outside")
+    return out
+
+
+def _face(aside: Aside, pieces: list[Piece]) -> Piece:
+    """A face named in the answer as a piece ('face', its :class:`Face`), labelled as the point
+    it goes with is (entry, exit …)."""
+    face = aside.face
+    assert face is not None
+    label = next((p.label for p in pieces if p.kind == "point" and p.value == face.point), None)
+    return Piece("face", face, aside.text.strip(), aside.column + _lead(aside.text), label)  # type: ignore[arg-type]
+
+
+def _lead(text: str) -> int:
+    return len(text) - len(text.lstrip())
 
 
 # ----- reasons and working: read, blanked out, never marked --------------------------------------
@@ -89,9 +137,11 @@ def _reasons(text: str) -> tuple[str, list[str]]:
         cut = start + found.start() if found else (start if WORKING.search(part) else None)
         if cut is None:
             continue
-        if text[cut:end].strip():
-            reasons.append(text[cut:end].strip())
-        chars[cut:end] = " " * (end - cut)
+        then = CONCLUSION.search(text, cut, end)  # 'n·v > 0 so behind': the verdict stays
+        stop = then.start() if then is not None else end
+        if text[cut:stop].strip():
+            reasons.append(text[cut:stop].strip())
+        chars[cut:stop] = " " * (stop - cut)
     return "".join(chars), reasons
 
 

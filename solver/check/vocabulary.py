@@ -62,10 +62,15 @@ _FILLER = """a an the at it its ray line hits hit meets meet and intersects inte
     intersections point points is are of on plane sphere box from then with side face to where
     reflected reflection direction so does do just only one two both there roots root when answer
     mirror vector surface second again by comes coming goes passes through all hence t p r n l v q
-    x y z unit or therefore thus which"""
+    x y z unit or therefore thus which this that these must will would be been can could just
+    firsts outside inside positive negative π ω answer solution hence we find found gives"""
 FILLER = set(_FILLER.split())
 #: words that start a reason, which runs to the next top-level ',' or ';' and is not marked
-REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|∵)(?![\w])")
+REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)(?![\w])")
+#: what says a point of the answer is not on the box (the notes list the planes' points too)
+OUTSIDE = re.compile(r"(?i)\boutside (?:of )?(?:the )?(?:box|cube|cuboid)\b")
+#: a word after a reason that starts the verdict again: 'n·v > 0 so behind'
+CONCLUSION = re.compile(r"(?i)(?<![\w])(so|hence|therefore|thus|meaning|∴|⇒|=>)(?![\w])")
 #: a segment that is working, not an answer: an inequality or a dot product such as n·v
 WORKING = re.compile(r"[<>≤≥]|(?<![\w])[nvlNVL]\s*[·⋅.*]\s*[nvlNVL](?![\w])")
 WORDS = (

@@ -1,0 +1,170 @@
+"""What an answer or a line of working says around its maths, made plain column for column
+(every rewrite keeps the text's length, so a column the grammar reports is one the student typed):
+
+- Markdown's ``**bold**`` and a sentence's closing ``.``, ``!`` or ``?`` (never a decimal point);
+- ``≈`` after a name (``t ≈ 0.67``) is ``=``: a decimal is judged by its digits anyway;
+- ``the origin`` is (0, 0, 0) where no point follows it;
+- ``{…}`` and ``[…]`` around a list of points are separators, not a vector;
+- an aside in brackets, ``(the start of the ray)``, is set aside (kept, never marked);
+- a face of a box named in the answer, ``on z = 0``, ``the top y-plane``, ``the front z-plane,
+  z = 0``, is read as a :class:`Face` (its axis, its value or word, and the point it goes with)
+  and set aside from the maths, so that the grammar reads the points and the judge marks the faces.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..core.vector import Vec3
+from ..errors import RaysolveError
+
+_BOLD = re.compile(r"\*\*|__")
+_STOP = re.compile(r"(?<![\d])[.!?](?=[\s$]|\Z)|[.!?]+(?=\s*\Z)")
+_SENTENCE = re.compile(r"\s+[A-Z]")  # what follows a full stop that ends a sentence
+_ORIGIN = re.compile(r"(?i)\b(?:the\s+)?origin\b(?!\s*[$(\[⟨<])")
+_ORIGIN_WORD = re.compile(r"(?i)\borigin\b(?=\s*[$(\[⟨<])")
+_SIDE_WORDS = "top|bottom|base|front|back|rear|left|right|near|far|upper|lower"
+_NUMBER = r"\$?\s*([-−+]?\s*[\d.·/√]+(?:\s*\\cdot\s*\d+)?)\s*\$?"
+#: 'on z = 0', 'at the face x = 5', 'through the plane y = 10'
+_FACE_EQUATION = re.compile(
+    r"(?i)\b(?:on|at|through|via|in|onto)\s+(?:the\s+)?(?:(?:face|plane|side)\s+)?\$?\s*([xyz])\s*=\s*"
+    + _NUMBER
+    + r"(?=\s*(?:[,;)]|\s(?:and|then|at|when|where|so|which)\b|\Z))"
+)
+#: 'the top y-plane', 'the front z-plane, z = 0,', 'the right side x-plane'
+_FACE_NAMED = re.compile(
+    r"(?i)\b(?:(?:on|at|through|via|in|onto)\s+)?(?:the\s+)?(?:((?:"
+    + _SIDE_WORDS
+    + r")(?:\s+side)?)\s+)?([xyz])\s*[-‐‑– ]\s*"
+    r"(?:plane|face)\b(?:\s*,?\s*\$?\s*([xyz])\s*=\s*" + _NUMBER + r"\s*,?)?"
+)
+_ASIDE_WORD = re.compile(r"[A-Za-z]{3,}")
+_MATH_WORDS = frozenset({"sqrt", "cdot", "frac", "left", "right", "vec", "text", "times"})
+
+
+@dataclass(frozen=True)
+class Face:
+    """A face of a box named in an answer: its axis ('x', 'y', 'z'), its value when the answer
+    gives it (``y = 10``), the word it is named by ('top', 'front', '' for none), and the point
+    of the answer it goes with (None when there is none beside it)."""
+
+    axis: str
+    at: sp.Expr | None
+    word: str
+    point: Vec3 | None = None
+
+
+@dataclass(frozen=True)
+class Aside:
+    """Text set aside from the maths: ``kind`` 'face' (with the :class:`Face`) or 'aside'."""
+
+    kind: str
+    text: str
+    column: int
+    face: Face | None = None
+
+
+def _blank(chars: list[str], start: int, end: int) -> None:
+    chars[start:end] = " " * (end - start)
+
+
+def _number(text: str) -> sp.Expr | None:
+    from .objects import parse_number
+
+    try:
+        return parse_number(text.strip())
+    except RaysolveError:
+        return None
+
+
+def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
+    """``text`` made plain for the answer grammar (same length), and what was set aside."""
+    chars = list(text)
+    asides: list[Aside] = []
+    for m in _BOLD.finditer(text):
+        _blank(chars, m.start(), m.end())
+    if "$" in text:  # an answer's $ only ever delimits LaTeX
+        chars = [" " if c == "$" else c for c in chars]
+    text = "".join(chars)
+    for m in _FACE_EQUATION.finditer(text):
+        at = _number(m.group(2))
+        if at is not None:
+            face = Face(m.group(1).lower(), at, "")
+            asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), face))
+            _blank(chars, m.start(), m.end())
+    text = "".join(chars)
+    for m in _FACE_NAMED.finditer(text):
+        word = " ".join((m.group(1) or "").lower().split())
+        at = _number(m.group(4)) if m.group(4) else None
+        axis = m.group(2).lower()
+        if m.group(3) and m.group(3).lower() != axis:
+            continue
+        asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), Face(axis, at, word)))
+        _blank(chars, m.start(), m.end())
+    text = "".join(chars)
+    for m in _ORIGIN.finditer(text):
+        shown = "(0, 0, 0)"
+        if m.end() - m.start() >= len(shown):
+            chars[m.start() : m.end()] = shown.ljust(m.end() - m.start())
+    for m in _ORIGIN_WORD.finditer(text):
+        _blank(chars, m.start(), m.end())
+    text = "".join(chars)
+    text = _separators(text, chars, asides)
+    for m in _STOP.finditer(text):  # a stop between sentences parts them, as ';' does
+        _blank(chars, m.start(), m.end())
+        if m.end() - m.start() == 1 and _SENTENCE.match(text, m.end()):
+            chars[m.start()] = ";"
+    text = "".join(chars)
+    for i, c in enumerate(text):
+        if c in "≈≃≅":
+            before = text[:i].rstrip()[-1:]
+            chars[i] = "=" if before and (before.isalnum() or before in ")]}") else " "
+    asides.sort(key=lambda a: a.column)
+    return "".join(chars), tuple(asides)
+
+
+def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
+    """``{…}`` and ``[…]`` around points are separators; ``(words)`` is an aside."""
+    stack: list[int] = []
+    for i, c in enumerate(text):
+        if c in "([{":
+            stack.append(i)
+        elif c in ")]}" and stack:
+            start = stack.pop()
+            inner = text[start + 1 : i]
+            if stack:
+                continue
+            if text[start] in "[{" and "(" in inner:
+                chars[start] = chars[i] = " "
+            elif text[start] == "(" and _is_aside(inner):
+                asides.append(Aside("aside", text[start : i + 1], start))
+                _blank(chars, start, i + 1)
+    return "".join(chars)
+
+
+def _is_aside(inner: str) -> bool:
+    """Whether bracketed text is words (an aside), not maths: a word of three letters or more
+    that is not a name the maths uses."""
+    words = [w.lower() for w in _ASIDE_WORD.findall(inner)]
+    return any(w not in _MATH_WORDS for w in words) and "=" not in inner
+
+
+def with_points(asides: tuple[Aside, ...], points: list[tuple[int, Vec3]]) -> tuple[Aside, ...]:
+    """Each face with the point it goes with: the point just before it ('(3.5, 8, 0) on z = 0')
+    when the face is named by where ('on', 'at'), else the point just after it ('the top y-plane
+    at (4.5, 10, −2)'), else the one before."""
+    out = []
+    for aside in asides:
+        if aside.face is None:
+            out.append(aside)
+            continue
+        before = [v for col, v in points if col < aside.column]
+        after = [v for col, v in points if col > aside.column]
+        where = aside.text.lstrip().lower().startswith(("on", "at", "through", "via", "in"))
+        point = (before[-1:] or after[:1]) if where else (after[:1] or before[-1:])
+        face = Face(aside.face.axis, aside.face.at, aside.face.word, point[0] if point else None)
+        out.append(Aside(aside.kind, aside.text, aside.column, face))
+    return tuple(out)
