@@ -49,7 +49,11 @@ MISTAKES: list[tuple[str, list[str]]] = [
         ["plane", "--ray", "(1, 0) + t(1, 0, -2)", "--plane", "z = 0"],
     ),
     ("a bracket never closed", ["plane", "--ray", "(1, 0, 0) + t(1, 0, -2", "--plane", "z = 0"]),
-    ("another letter for `t`", ["plane", "--ray", "(1, 0, 0) + s(1, 0, -2)", "--plane", "z = 0"]),
+    (
+        "a second parameter beside `t` (one other letter alone, as in `(1, 0, 0) + s(1, 0, -2)`,"
+        " is read as t)",
+        ["plane", "--ray", "(1, 0, 0) + s(1, 0, -2) + t(0, 1, 0)", "--plane", "z = 0"],
+    ),
     ("the letter O for zero", ["plane", "--ray", R, "--plane", "x + 2y - z = O"]),
     ("a look-alike letter (Cyrillic х)", ["plane", "--ray", R, "--plane", "х + 2y - z = 3"]),
 ]

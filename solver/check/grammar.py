@@ -72,7 +72,11 @@ def _read(text: str, how: str) -> tuple[list[Piece], list[str]]:
     if variants is None:
         pieces = pieces_by_part(cleaned, how)
     else:
-        pieces = _merge(read_pieces(variants[0], how), read_pieces(variants[1], how), text, how)
+        try:
+            plus, minus = read_pieces(variants[0], how), read_pieces(variants[1], how)
+        except ParseError as err:  # said with the ± as typed, not the + or − read for it
+            raise ParseError(_as_typed(err.message, text), text, err.column, err.hint) from None
+        pieces = _merge(plus, minus, text, how)
     pieces = _bare_points(_coordinates(pieces, text, how), text)
     if not pieces:
         raise ParseError("the answer has no point, number or word in it", text, 0, how)
@@ -88,6 +92,14 @@ def _outside(pieces: list[Piece], text: str) -> list[Piece]:
         if before and ";" not in text[out[before[-1]].column : m.start()]:
             out[before[-1]] = replace(out[before[-1]], label="outside")
     return out
+
+
+def _as_typed(message: str, text: str) -> str:
+    """A message about a ± reading, naming the ± where the student typed no + or −."""
+    for sign in "+-":
+        if sign not in text.replace("+/-", "").replace("+-", ""):
+            message = message.replace(f"'{sign}'", "'±'")
+    return message
 
 
 def _face(aside: Aside, pieces: list[Piece]) -> Piece:

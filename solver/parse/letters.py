@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 
 #: the letters besides t a ray's parameter is written with (k only where i and j are not used)
-PARAMETERS = "sλμτuk"
+PARAMETERS = "sλμuk"
 _STANDALONE = "(?<![^\\W\\d_]){}(?![^\\W\\d_₀-₉0-9])"
 _T_ALONE = re.compile(_STANDALONE.format("t"))
 _BASIS = re.compile(_STANDALONE.format("[ij]"))

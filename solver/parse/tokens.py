@@ -53,9 +53,10 @@ class Token:
     value: object = None
     plain: bool = False
     newline: bool = False
+    typed: str = ""  # the characters as typed, where they differ from ``text`` ('.' for '*')
 
     def __str__(self) -> str:
-        return "the end of the input" if self.kind == "end" else f"'{self.text}'"
+        return "the end of the input" if self.kind == "end" else f"'{self.typed or self.text}'"
 
 
 def check_length(text: str) -> None:
@@ -86,7 +87,8 @@ def _moved(tok: Token, front: Plain) -> Token:
         return replace(tok, pos=len(front.original), end=len(front.original))
     start = front.column(tok.pos)
     end = max(front.column(tok.end - 1) + 1, start + 1)
-    return replace(tok, pos=start, end=end)
+    typed = front.original[start:end]
+    return replace(tok, pos=start, end=end, typed="" if typed == tok.text else typed)
 
 
 class _Lexer:
@@ -101,6 +103,8 @@ class _Lexer:
         return ParseError(message, self.text, column, hint)
 
     def add(self, kind: str, text: str, start: int, end: int, **kw: object) -> Token:
+        typed = self.text[start:end]
+        kw.setdefault("typed", "" if typed == text else typed)
         tok = Token(kind, text, start, end, newline=self.newline, **kw)  # type: ignore[arg-type]
         self.newline = False
         self.tokens.append(tok)
