@@ -47,7 +47,7 @@ def parameter_of(text: str, loose: bool = False) -> str:
                 after in _AFTER
                 and after
                 or (before in _BEFORE and before and after not in ("=", "'", "’"))
-                or (loose and after == "=" and not before)
+                or (loose and after == "=" and (not before or before in _BEFORE))
             ):
                 found.append(letter)
                 break

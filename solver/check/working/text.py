@@ -12,6 +12,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ...parse.letters import parameter_of, respelled
+
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
 _APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway
 _FACE_WORD = re.compile(r"\b([xyz])[-‐‑–](?=[a-z])")  # x-plane, y-value, z-component
@@ -43,6 +45,7 @@ class BarError(ValueError):
 
 def prepare(line: str) -> Prepared:
     """The line with the notes' extra symbols rewritten, column for column."""
+    line = respelled(line, _parameter(line))  # 3λ = 2, s = 2/3: the notes' t, column for column
     chars = list(line)
     text = line
     for i, c in enumerate(text):
@@ -62,6 +65,13 @@ def prepare(line: str) -> Prepared:
     plus = text.replace("±", "+").replace("∓", "-")
     minus = text.replace("±", "-").replace("∓", "+")
     return Prepared((plus, minus), norms)
+
+
+def _parameter(line: str) -> str:
+    """The letter a line of working writes the ray's parameter with, when it is not t (λ, μ, s;
+    k and u are too often other names in a working)."""
+    letter = parameter_of(line, loose=True)
+    return letter if letter in "sλμ" else ""
 
 
 def _bars(text: str) -> tuple[str, frozenset[int]]:
