@@ -114,8 +114,13 @@ def _rays(found: list[Found]) -> list[Given]:
         starts = throughs
     if len(starts) != 1 or len(directions) != 1:
         return []
-    text = f"{starts[0].text} + t{directions[0].text}"
+    text = f"{_bracketed(starts[0].text)} + t{_bracketed(directions[0].text)}"
     return [Given(text, parse_ray(text), starts[0].sources + directions[0].sources)]
+
+
+def _bracketed(text: str) -> str:
+    """A vector's text in brackets ('2i + j' becomes '(2i + j)'; '(2, 1, 0)' stays)."""
+    return text if text.startswith(("(", "[")) else f"({text})"
 
 
 def _two_points(starts: list[Given], throughs: list[Given]) -> list[Given]:

@@ -54,7 +54,7 @@ def _math_word(text: str, start: int, end: int, axis: frozenset[str] = _AXIS) ->
         return True
     if word in ("e", "E") and start and text[start - 1].isdigit():
         return end < len(text) and (text[end].isdigit() or text[end] in "+-")
-    if not set(word) <= axis or len(word) > 3:
+    if not set(word) <= axis or len(word) > 3 or (len(word) > 1 and set(word) & set("ijk")):
         return False
     follows = text[end : end + 2]
     return not (follows[:1] == "-" and follows[1:].isalpha())
@@ -66,6 +66,8 @@ def _starts_math(text: str, i: int, axis: frozenset[str] = _AXIS) -> bool:
         return True
     if c in "+-":
         rest = text[i + 1 :].lstrip()
+        if rest and rest[0] in axis - _AXIS:  # −i + 3k
+            return _math_word(text, len(text) - len(rest), len(text) - len(rest) + 1, axis)
         return bool(rest) and (rest[0].isdigit() or rest[0] in "(√")
     if c.isalpha() and (i == 0 or not text[i - 1].isalpha()):
         m = _WORD.match(text, i)
