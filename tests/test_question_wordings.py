@@ -1,3 +1,4 @@
+# ruff: noqa: E501
 """Questions worded as textbooks and problem sheets word them — LaTeX, i j k, λ and other
 parameter letters, two points, the symmetric form, the notes' L, list bullets, boxes as products,
 angle brackets and column vectors — each read and solved as the same problem typed in options."""

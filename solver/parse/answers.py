@@ -20,6 +20,7 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import RaysolveError
+from .front import ANGLE
 
 _BOLD = re.compile(r"\*\*|__")
 _STOP = re.compile(r"(?<![\d])[.!?](?=[\s$]|\Z)|[.!?]+(?=\s*\Z)")
@@ -112,6 +113,9 @@ def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
     for m in _ORIGIN_WORD.finditer(text):
         _blank(chars, m.start(), m.end())
     text = "".join(chars)
+    for m in ANGLE.finditer(text):  # <a, b, c> is a vector, not two inequalities
+        chars[m.start()], chars[m.end() - 1] = "(", ")"
+    text = "".join(chars)
     text = _separators(text, chars, asides)
     for m in _STOP.finditer(text):  # a stop between sentences parts them, as ';' does
         _blank(chars, m.start(), m.end())
@@ -148,7 +152,7 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
 def _is_aside(inner: str) -> bool:
     """Whether bracketed text is words (an aside), not maths: a word of three letters or more
     that is not a name the maths uses."""
-    words = [w.lower() for w in _ASIDE_WORD.findall(inner)]
+    words = [w.lower() for w in _ASIDE_WORD.findall(re.sub(r"\\[A-Za-z]+", " ", inner))]
     return any(w not in _MATH_WORDS for w in words) and "=" not in inner
 
 

@@ -110,7 +110,7 @@ FRACTIONS = frozenset({"frac", "dfrac", "tfrac", "cfrac"})
 SPACES = {",": " ", ";": " ", ":": " ", "!": "", " ": " ", "|": "‖", "{": "{", "}": "}"}
 MATRICES = frozenset({"pmatrix", "bmatrix", "matrix", "vmatrix", "Bmatrix", "smallmatrix"})
 _SIMPLE = re.compile(r"[-−]?[\w.·]+\Z")
-_ANGLE = re.compile(r"[<⟨〈]([^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*)[>⟩〉]")
+ANGLE = _ANGLE = re.compile(r"[<⟨〈]([^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*)[>⟩〉]")
 
 
 @dataclass(frozen=True)
@@ -326,7 +326,7 @@ class _Writer:
             self.put(text[i:j], i)
             return j
         for n, (a, b) in enumerate(parts):
-            simple = _SIMPLE.match(text[a:b].strip()) is not None
+            simple = _SIMPLE.match(text[a:b].strip()) is not None or not text[a:b].strip()
             if n:
                 self.put("/", i)
             if not simple:

@@ -18,6 +18,7 @@ from ...core.vector import Vec3
 from ...errors import ParseError, RaysolveError
 from ...parse import VARIABLES, Token, tokenize
 from ...parse import values as V
+from ...parse.letters import writes_basis
 from ...parse.values import Term, Value
 from .names import _COMPONENT, SCALARS, VECTORS, NamedVec, WorkParser, canon, is_math_name
 from .text import BarError, prepare
@@ -141,16 +142,18 @@ def read_line(raw: str) -> Line:
     except BarError as err:
         raise ParseError(phrase("lone-bar"), raw, err.column, phrase("bar-hint")) from None
     tokens = tokenize(prepared.text)
-    kinds = _classify(tokens)
+    kinds = _classify(tokens, writes_basis(prepared.text))
     words = frozenset(t.text.lower() for t, k in zip(tokens, kinds, strict=True) if k == "word")
     parts = tuple(_parts(tokens, kinds, raw))
     parsers = tuple(WorkParser(text, words, prepared.norms) for text in prepared.texts)
     return Line(raw, parts, parsers)
 
 
-def _classify(tokens: list[Token]) -> list[str]:
-    """'word', 'punct' (a comma or colon among words) or 'math' for each token."""
-    basic = [_basic(t) for t in tokens]
+def _classify(tokens: list[Token], basis: bool = False) -> list[str]:
+    """'word', 'punct' (a comma or colon among words) or 'math' for each token; ``basis``: the
+    line writes vectors with i, j, k (5/3 i − 4/3 k), which are then maths."""
+    units = ("i", "j", "k") if basis else ()
+    basic = ["math" if t.kind == "name" and t.text in units else _basic(t) for t in tokens]
     for i, tok in enumerate(tokens[:-1]):  # sin(t), sqrt(2): a name touching '(' is maths,
         after = tokens[i + 1]  # so the parser says what it knows of it
         if basic[i] == "word" and after.kind == "(" and after.pos == tok.end:
