@@ -105,3 +105,19 @@ def test_a_direction_the_light_travels_is_v(light):
     assert reading.values["direction"] == Vec3(0, sp.Rational(3, 5), sp.Rational(4, 5))
     assert reading.notes == ()
     assert "travelling along v = (0, 3/5, 4/5)" in reading_line(reading)
+
+
+def test_a_question_starting_with_a_list_bullet_is_the_question_not_an_option():
+    from typer.testing import CliRunner
+
+    from solver.cli.app import app
+
+    runner = CliRunner()
+    bulleted = runner.invoke(app, ["solve", NOTES["sphere-exercise-ii"], "--plain"])
+    after = runner.invoke(app, ["solve", "--plain", NOTES["sphere-exercise-i"]])
+    typed = runner.invoke(
+        app, ["sphere", "--ray", "(0,0,-3)+t(1,1,2)", "--sphere", "x^2+y^2+z^2=16.5", "--plain"]
+    )
+    assert (bulleted.exit_code, after.exit_code) == (0, 0)
+    assert NOTES["sphere-exercise-ii"].startswith("- ii ")
+    assert after.stdout.split("\n", 2)[2] == typed.stdout
