@@ -15,8 +15,9 @@ from dataclasses import replace
 
 from ...core.vector import Vec3
 from ...errors import LimitError
+from ..letters import parameter_of, respelled
 from .choose import choose
-from .clean import clean
+from .clean import clean, decimals_of
 from .found import Found, classify, corners, gap_words, worded
 from .kinds import KINDS, Kind, QuestionError, Reading
 from .messages import say
@@ -40,8 +41,13 @@ def read_question(text: str) -> Reading:
     cleaned = clean(text)
     if not cleaned:
         raise QuestionError(say("empty"))
+    letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
+    cleaned = respelled(cleaned, letter)
     reading = choose(gather(cleaned), set(words(cleaned)))
-    return replace(reading, text=cleaned)
+    notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
+    if letter:
+        notes += (("parameter", {"letter": letter}),)
+    return replace(reading, text=cleaned, notes=notes + reading.notes)
 
 
 def gather(text: str) -> list[Found]:
