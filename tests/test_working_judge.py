@@ -225,3 +225,21 @@ def test_a_near_t_alone_is_a_t_slip_not_a_point(answer):
     v = check_exercise("plane-example", answer)
     assert not v.correct
     assert any(d.part == "point" for d in v.diagnoses)
+
+
+@pytest.mark.parametrize(
+    ("answer", "right"),
+    [
+        ("enters (5, 4, 3) on x = 5, leaves (2, 1, 0) on z = 0", True),
+        ("enters (5, 4, 3) on the x-plane, leaves (2, 1, 0)", True),  # a word: its axis
+        ("enters (5, 4, 3) on y = 0, leaves (2, 1, 0)", False),
+    ],
+)
+def test_a_face_named_beside_a_point_is_marked_from_the_crossings(answer, right):
+    v = check_exercise("box-exercise", answer)
+    assert v.correct is right
+    if not right:
+        assert v.score == sp.Rational(2, 3)  # not asked: a wrong one counts against
+        assert (
+            sentences(v)[1] == "(5, 4, 3) is where the ray crosses x = 5 and z = 3, not on y = 0."
+        )
