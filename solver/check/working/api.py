@@ -62,7 +62,7 @@ def check_working(
     lines, state = judge_lines(solution, text, relative_option(tolerance, settings.rules))
     final = answer if answer is not None else answer_text(state)
     if final is None:
-        return WorkingCheck(solution.kind, lines, None, None, say("no-answer", {}), exercise)
+        return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution), exercise)
     try:
         verdict = check_solution(
             solution, final, tolerance, require=require, exercise=exercise, settings=settings
@@ -70,6 +70,13 @@ def check_working(
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         return WorkingCheck(solution.kind, lines, None, final, str(err), exercise)
     return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
+
+
+def _no_answer(solution: Solution) -> str:
+    """Say there is no final answer, and how this kind's answer is written."""
+    from ..grammar import hint
+
+    return say("no-answer", {"hint": hint(solution.kind)})
 
 
 def rules_in_force(
@@ -96,7 +103,7 @@ def check_exercise_working(
     lines, state = judge_lines(solution, text, rules)
     final = answer if answer is not None else answer_text(state)
     if final is None:
-        return WorkingCheck(solution.kind, lines, None, None, say("no-answer", {}), ex.id)
+        return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution), ex.id)
     try:
         verdict = check_exercise(ex.id, final, tolerance, course=course)
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
