@@ -4,7 +4,9 @@ is its own module's, in :mod:`solver.core.shapes`; the CLI, the API, the checker
 documents, plots, JSON and scenes find a kind here, and nothing else tests a kind's name.
 
 Adding a shape: its module in ``solver/core/shapes/``, its words in ``templates/``, a reader
-in ``solver/parse/`` if it needs a new syntax, and one line in :data:`SHAPES` below.
+in ``solver/parse/`` if it needs a new syntax, and one line in :data:`SHAPES` below (or, at run
+time, ``problems.register_shape(Kind(...))``). Its solution graph, marking and working checks
+come from its crossings (``Kind.graph`` adds quantities of its own); see docs/adding-a-shape.md.
 """
 
 from __future__ import annotations
@@ -133,7 +135,8 @@ class Kind:
     file's key), its class, its reader, the help a student sees, and how the checker marks an
     answer to it (``mark``: any shape's marker, from its crossings, unless it has its own), and
     what its answer consists of (``answer``: any shape's form, from its crossings, unless the
-    notes set it out their own way; see :mod:`solver.answer_forms`)."""
+    notes set it out their own way; see :mod:`solver.answer_forms`), and (``graph``, optional)
+    the quantities it adds to its problems' solution graph (:mod:`solver.check.graph`)."""
 
     name: str
     shape: type  # the class (imported when first used, as are the functions below)
