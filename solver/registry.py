@@ -99,7 +99,7 @@ def _markers() -> dict[str, Any]:
     from .check.anyshape import mark_any
     from .check.box import mark_box
     from .check.plane import mark_plane
-    from .check.sphere import mark_sphere
+    from .check.points import mark_sphere
 
     return {"any": mark_any, "plane": mark_plane, "box": mark_box, "sphere": mark_sphere}
 

@@ -1,5 +1,6 @@
-"""Marking the points where a ray meets a shape, as a set, in any order: the sphere's, and any
-registered shape's from its :class:`~solver.core.crossings.Crossings`.
+"""Marking the points where a ray meets a shape, as a set, in any order: the sphere's (its own
+test of a point on it and its own words: :func:`mark_sphere`), and any registered shape's from
+its :class:`~solver.core.crossings.Crossings`.
 
 The notes solve for every real t and then say which point the ray meets first, so two readings
 are accepted where they differ: the line's points (every crossing) and the ray's (t ≥ 0). Which
@@ -18,8 +19,18 @@ from ..core.crossings import Crossing, Event
 from ..core.exact import compare
 from .diagnose import coordinate, nearly, wrong_point
 from .follow import point_from_t
-from .items import Item
-from .marks import Context, Marked, approx, number_how, on_ray, point_how
+from .items import Item, items_of
+from .marks import (
+    Context,
+    Marked,
+    approx,
+    near_zero,
+    number_how,
+    on_ray,
+    point_how,
+    slack,
+    value_of,
+)
 from .nearly import early, rounded
 from .pieces import Answer, Piece
 
@@ -323,3 +334,42 @@ def _far_root(m: Marked, name: str, start, first: Crossing, given: Crossing) -> 
 
 
 __all__ = ["Target", "diagnose_first", "mark_points", "touches"]
+
+
+# ----- the sphere (§1.3): its roots, its own test of a point on it, its own words -----
+
+SPHERE_LABELS = (None, "point", "entry", "exit")
+
+
+def _sphere_roots(ctx: Context) -> tuple:
+    """Every root of the line and the sphere: the sphere's own crossings, or (off a mirror
+    sphere) the crossings its reflection keeps."""
+    return ctx.solution.result.crossings.items
+
+
+def sphere_target(ctx: Context) -> Target:
+    """The sphere as the points marker reads it: its roots, its own test and its own words."""
+    return Target(_sphere_roots(ctx), True, _on(ctx))
+
+
+def mark_sphere(answer: Answer, ctx: Context) -> list[Marked]:
+    given = items_of(answer, ctx.ray, SPHERE_LABELS)  # read once, for either reading
+    return mark_points(answer, ctx, sphere_target(ctx), given)
+
+
+def on_sphere(piece: Piece, ctx: Context, tight: bool = False) -> bool:
+    sphere = ctx.shape
+    bound = Decimal(0)
+    for w, c in zip(piece.comps, sphere.centre, strict=True):
+        u = slack(w, ctx.rules, tight)
+        bound += (2 * abs(value_of(w) - approx(c)) + u) * u
+    return near_zero(piece, sphere.value_at, bound)
+
+
+def _on(ctx: Context):
+    """``on_sphere`` for this problem, as :func:`~solver.check.diagnose.wrong_point` takes it."""
+
+    def on(piece: Piece, tight: bool = False) -> bool:
+        return on_sphere(piece, ctx, tight)
+
+    return on

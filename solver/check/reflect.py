@@ -15,13 +15,12 @@ from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from . import anyshape
 from .diagnose import IMPRECISE, coordinate, near_whys, nearly
-from .follow import normal_at, reflected_from
-from .formula import reflect_formula
+from .follow import normal_at, reflect_formula, reflected_from
 from .marks import Context, Marked, parallel, point_how, unit_length
 from .nearly import short_vectors
 from .pieces import Answer, Piece
 from .points import Target, diagnose_first
-from .sphere import target
+from .points import sphere_target as target
 
 
 def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, dict]:
