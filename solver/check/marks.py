@@ -17,7 +17,6 @@ from .pieces import Answer, Piece
 from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
 
-ONE = sp.Integer(1)
 _ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}
 
 
@@ -38,8 +37,14 @@ class Context:
         return self.solution.problem["ray"]
 
     @property
+    def shape(self):
+        """The problem's shape, whichever kind it is: the entity the ray meets."""
+        problem = self.solution.problem
+        return next((v for v in problem.values() if hasattr(v, "normal_at")), None)
+
+    @property
     def plane(self):
-        return self.solution.problem["plane"]
+        return self.shape
 
     def asks(self, name: str) -> bool:
         """Whether the question asks for part ``name`` (weights first, then the kind's own)."""

@@ -10,6 +10,8 @@ from ...errors import RaysolveError
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
 from ..engine import check_exercise, check_solution, solved
+from ..rules import Rules, relative_option
+from ..settings import NO_COURSE, Course, settings_for
 from .answer import answer_text
 from .findings import WorkingCheck, say
 from .judge import judge_lines
@@ -59,36 +61,130 @@ def check_working(
     tolerance: float | None = None,
     require: Iterable[str] = (),
     exercise: str | None = None,
+    course: Course = NO_COURSE,
 ) -> WorkingCheck:
     """Check every line of ``text`` against ``solution``, and mark the final answer (``answer``,
-    or the one the working reaches) as ``check_solution`` marks it."""
+    or the one the working reaches) as ``check_solution`` marks it: the lines and the answer
+    under one number rule (the course's, the exercise's, or ``tolerance``)."""
     if not text.strip():
         raise WorkingError("the working is empty: write one step a line")
-    lines, state = judge_lines(solution, text)
+    settings = settings_for(exercise, solution.kind, course)
+    lines, state = judge_lines(solution, text, relative_option(tolerance, settings.rules))
     final = answer if answer is not None else answer_text(state)
     if final is None:
-        return WorkingCheck(solution.kind, lines, None, None, say("no-answer", {}), exercise)
+        return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution), exercise)
     try:
-        verdict = check_solution(solution, final, tolerance, require=require, exercise=exercise)
+        verdict = check_solution(
+            solution, final, tolerance, require=require, exercise=exercise, settings=settings
+        )
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         return WorkingCheck(solution.kind, lines, None, final, str(err), exercise)
     return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
 
 
+def _no_answer(solution: Solution) -> str:
+    """Say there is no final answer, and how this kind's answer is written."""
+    from ..grammar import hint
+
+    return say("no-answer", {"hint": hint(solution.kind)})
+
+
+def rules_in_force(
+    kind: str, exercise: str | None, tolerance: float | None, course: Course = NO_COURSE
+) -> Rules:
+    """The number rule that marks an answer to this exercise (or problem): the same for its
+    working's lines."""
+    return relative_option(tolerance, settings_for(exercise, kind, course).rules)
+
+
 def check_exercise_working(
-    exercise_id: str, text: str, answer: str | None = None, tolerance: float | None = None
+    exercise_id: str,
+    text: str,
+    answer: str | None = None,
+    tolerance: float | None = None,
+    course: Course = NO_COURSE,
 ) -> WorkingCheck:
     """Check a working of a catalogue exercise (``raysolve check ID --working FILE``); the final
-    answer is marked by :func:`solver.check.check_exercise`."""
+    answer is marked by :func:`solver.check.check_exercise`, the lines under its rule."""
     ex, solution = solved(exercise_id)
     if not text.strip():
         raise WorkingError("the working is empty: write one step a line")
-    lines, state = judge_lines(solution, text)
+    rules = rules_in_force(solution.kind, ex.id, tolerance, course)
+    lines, state = judge_lines(solution, text, rules)
     final = answer if answer is not None else answer_text(state)
     if final is None:
-        return WorkingCheck(solution.kind, lines, None, None, say("no-answer", {}), ex.id)
+        return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution), ex.id)
     try:
-        verdict = check_exercise(ex.id, final, tolerance)
+        verdict = check_exercise(ex.id, final, tolerance, course=course)
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         return WorkingCheck(solution.kind, lines, None, final, str(err), ex.id)
     return WorkingCheck(solution.kind, lines, verdict, final, None, ex.id)
+
+
+class Session:
+    """A working judged one line at a time, as a tutor takes it: the state the lines before
+    left goes in, the line's verdict comes out (``judge``), and the solution graph says what is
+    still to reach (``next_unreached``). The same judge as :func:`check_working`.
+
+    ``solution``: the solved problem; ``rules``: the number rule (the course's, the exercise's
+    or ``tolerance``: :func:`rules_in_force`)."""
+
+    def __init__(self, solution: Solution, rules: Rules | None = None) -> None:
+        from .facts import facts_of
+        from .state import State
+
+        self.state = State(facts_of(solution), rules=rules or relative_option(None))
+        self.lines: list = []
+
+    @property
+    def graph(self):
+        """The solution graph (:class:`solver.check.graph.Graph`) the lines are judged against."""
+        return self.state.facts.graph
+
+    def judge(self, text: str):
+        """The verdict (a :class:`LineCheck`) of the next line, judged after the lines before it
+        (numbered from 1); the state takes its values for the lines after it."""
+        from .judge import judge_line
+
+        if not text.strip():
+            raise WorkingError("a line of working is empty: write one step")
+        check = judge_line(len(self.lines) + 1, text.rstrip(), self.state)
+        self.lines.append(check)
+        return check
+
+    def reached(self) -> set[str]:
+        """The names of the graph's quantities that lines which follow have stated."""
+        s, ok = self.state, lambda st: st is not None and st.line not in self.state.wrong_lines
+        found = {name for name, st in s.names.items() if ok(st)}
+        found |= {"P(t)"} if ok(s.coords) else set()
+        found |= {"equation"} if ok(s.equation) else set()
+        found |= {"t"} if ok(s.tvals) else set()
+        found |= {"points"} if any(ok(p) for p in s.points) else set()
+        found |= {"side"} if ok(s.side) else set()
+        for role, st in s.claims:
+            if ok(st):
+                found.add({"miss": "fate", "touch": "fate", "hit": "points"}.get(role, role))
+        if "first" in found or ("points" in found and len(self.graph.get("t", ())) <= 1):
+            found |= {"first", "points"}
+        for key, st in s.quantities.items():
+            if ok(st):
+                found.add(str(key).replace("*", "·").replace("L·n", "n·L").replace("v·n", "n·v"))
+        g = self.graph
+        if {"entry", "exit"} & set(g.quantities) and all(
+            k in found for k in ("entry", "exit") if k in g
+        ):
+            found |= {"points", "first"}  # a solid's points are where it enters and leaves
+        if "fate" not in found and "first" in found:
+            found.add("fate")  # saying where it first meets it says what the ray does
+        for name in list(found):  # a value reached means what it follows from was reached
+            found |= g.upstream(name)
+        return found & set(g.quantities)
+
+    def next_unreached(self):
+        """The next step of the solution the lines have not reached (a graph Quantity), or None
+        when the working is complete."""
+        return self.graph.next_unreached(self.reached())
+
+    def answer(self) -> str | None:
+        """The final answer the lines reach so far, as ``raysolve check`` reads it."""
+        return answer_text(self.state)

@@ -1,0 +1,245 @@
+"""One judge: the number rule of the answer checker in a working's lines, a slip marked once
+(a line that says it again follows from it), early rounding found on the line where it first
+makes a value wrong, and a sign claim about the roots read as about the roots."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from solver import api
+from solver.check import check_exercise, sentences
+from solver.check.engine import solved
+from solver.check.settings import Course
+from solver.check.working import Session, check_exercise_working, check_working
+
+ROUNDING = Course(numbers={"truncation": False})
+ABSOLUTE = Course(numbers={"rule": "absolute", "tolerance": 0.05})
+OWN = "Follows from your line {} (judged on your own values from there)."
+START = "x = 1 + t, y = 0, z = -2t\n(1 + t) + 2(0) - (-2t) - 3 = 0\n3t = 2\n"
+
+
+def _verdicts(check) -> list[str]:
+    return [c.verdict for c in check.lines]
+
+
+@pytest.mark.parametrize(
+    ("course", "verdict", "answer"),
+    [(Course(), "follows", True), (ROUNDING, "wrong", False)],
+)
+def test_a_decimal_has_one_verdict_in_a_working_and_in_an_answer(course, verdict, answer):
+    text = START + "t = 2/3\nx = 1.66\nP = (1.66, 0, -1.33), behind\n"
+    check = check_exercise_working("plane-example", text, course=course)
+    assert check.lines[4].verdict == verdict
+    assert check.answer.correct is answer
+    assert check_exercise("plane-example", "(1.66, 0, -1.33), behind", course=course).correct is (
+        answer
+    )
+
+
+def test_a_slip_is_marked_once_and_a_line_saying_it_again_follows():
+    text = START + "t = 2/3\nx = 1.66\nP = (1.66, 0, -1.33), behind\n"
+    check = check_exercise_working("plane-example", text, course=ROUNDING)
+    assert check.first_wrong == 5
+    assert check.lines[4].why() == (
+        "1.66 cuts 5/3 ≈ 1.667 short: to 2 decimal places it rounds to 1.67."
+    )
+    assert check.lines[5].verdict == "follows"
+    assert (
+        check.lines[5].why() == "Follows from your line 5 (judged on your own values from there)."
+    )
+
+
+def test_early_rounding_is_the_first_wrong_line():
+    text = START + "t = 0.67\nx = 1 + 0.67 = 1.67\nz = -2(0.67) = -1.34\nP = (1.67, 0, -1.34)\n"
+    check = check_exercise_working("plane-example", text)
+    assert _verdicts(check) == ["follows"] * 5 + ["wrong", "follows"]
+    assert check.first_wrong == 6
+    assert check.lines[5].findings[0].key == "rounded-early"
+    assert check.lines[5].findings[0].values["line"] == 4
+    assert (
+        check.lines[6].why() == "Follows from your line 6 (judged on your own values from there)."
+    )
+    assert not check.answer.correct  # the answer checker: a point from t rounded too early
+
+
+def test_early_rounding_of_another_problem():
+    """6t = 1: t = 0.17 passes, but x = 3(0.17) = 0.51 is not 1/2 to two places."""
+    solution = api.solve_text("plane", ray="(0, 0, 0) + t(3, 1, 2)", plane="x + y + z = 1")
+    text = "6t = 1\nt = 0.17\ny = 0.17\nx = 3(0.17) = 0.51\n"
+    check = check_working(solution, text)
+    assert _verdicts(check) == ["follows", "follows", "follows", "wrong"]
+    assert check.lines[3].findings[0].key == "rounded-early"
+
+
+def test_a_tolerance_rule_judges_a_line_as_it_judges_an_answer():
+    text = START + "t = 0.7\n"
+    assert _verdicts(check_exercise_working("plane-example", text, course=ABSOLUTE))[3] == "follows"
+    assert _verdicts(check_exercise_working("plane-example", text))[3] == "wrong"  # one figure
+
+
+def test_both_roots_negative_is_about_the_roots_not_the_discriminant():
+    solution = api.solve_text("sphere", ray="(5, 0, 0) + t(1, 0, 0)", sphere="x^2 + y^2 + z^2 = 9")
+    text = (
+        "t^2 + 10t + 16 = 0\nb^2 - 4ac = 100 - 64 = 36\nt = -2, t = -8\n"
+        "both are negative so the ray does not meet the sphere\n"
+    )
+    check = check_working(solution, text)
+    assert _verdicts(check) == ["follows"] * 4
+    assert check.answer.correct
+    wrong = check_working(solution, text.replace("-2, t = -8", "-2, t = 8"))
+    assert wrong.lines[3].why() == "8 is positive, not negative."
+
+
+T_AS_POINTS = (
+    "The question asks where the ray meets it: each t given is read as the point P(t) of the "
+    "ray there. Write the point itself too."
+)
+
+
+@pytest.mark.parametrize(
+    ("exercise", "answer", "score"),
+    [
+        ("plane-example", "t = 2/3, behind", 1),
+        ("plane-example", "t = 2/3", sp.Rational(1, 2)),  # the side is asked too
+        ("plane-example", "t = 1/2, behind", sp.Rational(1, 2)),
+        ("sphere-example", "t = 1, t = 2", 1),
+        ("sphere-example", "t = 1", sp.Rational(1, 2)),
+        ("box-exercise", "t = 3, t = 6", 1),
+        ("sphere-exercise-ii", "t = -1/4", sp.Rational(1, 2)),  # as (0, 0, -1) is
+    ],
+)
+def test_t_only_answers_are_read_alike_for_every_kind_and_the_feedback_says_so(
+    exercise, answer, score
+):
+    v = check_exercise(exercise, answer)
+    assert v.score == score
+    assert T_AS_POINTS in sentences(v)
+
+
+def test_a_point_given_as_first_is_one_of_the_points():
+    first, plain = (check_exercise("sphere-example", a) for a in ("first (-2, 1, 0)", "(-2, 1, 0)"))
+    assert first.score == plain.score == sp.Rational(1, 2)
+    assert [p.name for p in first.parts if p.asked] == ["point 1", "point 2"]
+
+
+def test_a_rounding_message_names_only_what_the_number_really_was():
+    absolute = Course(numbers={"rule": "absolute", "tolerance": 0.05})
+    v = check_exercise(
+        "reflect-sphere-example-2", "(-2, -2, 7), (-0.3, -0.9, -0.1)", course=absolute
+    )
+    assert "(0.2, 0.8, 0.5)" not in " ".join(sentences(v))  # L = (0.267, …) cut, not rounded
+    cut = check_exercise(
+        "reflect-sphere-example-2", "(-2·85, -4.55, 5.3), (-0.380, -0.914, -0.141)"
+    )
+    assert "worked out from t cut short to 4.85" in sentences(cut)[1]
+    text = "(1.67, 0, -1.34), behind"  # P(0.67): 2/3 rounded
+    assert "worked out from t rounded to 0.67" in " ".join(
+        sentences(check_exercise("plane-example", text))
+    )
+
+
+def _session(exercise: str, lines: list[str]) -> tuple[Session, list[tuple[str, str | None]]]:
+    session = Session(solved(exercise)[1])
+    out = []
+    for line in lines:
+        check = session.judge(line)
+        nxt = session.next_unreached()
+        out.append((check.verdict, nxt.name if nxt is not None else None))
+    return session, out
+
+
+def test_a_session_judges_one_line_at_a_time_and_names_the_next_step():
+    session, seen = _session(
+        "plane-example",
+        [
+            "x = 1 + t, y = 0, z = -2t",
+            "3t = 2",
+            "t = 2/3",
+            "P = (5/3, 0, -4/3)",
+            "n·v = 3",
+            "behind",
+        ],
+    )
+    assert Session(solved("plane-example")[1]).next_unreached().name == "P(t)"
+    assert seen == [
+        ("follows", "equation"),
+        ("follows", "t"),
+        ("follows", "points"),
+        ("follows", "n·v"),
+        ("follows", "side"),
+        ("follows", None),
+    ]
+    assert session.answer() == "(5/3, 0, -4/3), behind"
+    assert session.graph.get("t") == (sp.Rational(2, 3),)
+
+
+def test_a_wrong_line_reaches_nothing_and_a_skipped_step_is_reached_by_what_follows():
+    _, seen = _session("sphere-example", ["t = 1, t = 3", "t = 1, t = 2", "first (-2, 1, 0)"])
+    assert seen == [("wrong", "P(t)"), ("follows", "points"), ("follows", None)]
+    _, seen = _session("reflect-example", ["L = (-1/√6, -1/√6, -2/√6)", "R = (1/√6, -1/√6, 2/√6)"])
+    assert seen == [("follows", "n"), ("follows", None)]  # R follows from n: n is reached
+
+
+def test_the_graph_recomputes_downstream_of_a_students_own_value():
+    g = solved("plane-example")[1]
+    from solver.check.graph import graph_of
+    from solver.core.vector import Vec3
+
+    graph = graph_of(g)
+    assert graph.value("side") == "behind"
+    assert graph.value("side", {"v": Vec3(-1, 0, 2)}) == "front"  # n·v = −3 from their v
+    assert graph.downstream("n·v") == ["side"]
+    r = graph_of(solved("reflect-example")[1])
+    own_n = Vec3(0, -1, 0)
+    assert r.value("R", {"n": own_n}) == Vec3(
+        *(2 * own_n.dot(r.get("L")) * c for c in own_n)
+    ) - r.get("L")
+
+
+def test_a_box_slip_said_again_is_marked_once_and_a_face_point_is_not_a_crossing():
+    text = (
+        "P(t) = (1 + 0.5t, 3 + t, 5 - t)\nt = 7\nit enters the box at (4.5, 10, -2)\n"
+        "so it enters at (4.5, 10, -2) and leaves at (5, 11, -3)\n"
+    )
+    check = check_exercise_working("box-example-2", text)
+    assert check.first_wrong == 3
+    last = check.lines[3]
+    assert [f.key for f in last.findings if not f.ok] == ["point-not-a-crossing"]
+    assert last.why() == (
+        "(5, 11, -3) is on the line (at t = 8) but is not where it meets the object: that is at "
+        "(7/2, 8, 0) and (9/2, 10, −2)."
+    )
+    assert any(f.key == "follows-own" and f.values["line"] == 3 for f in last.findings)
+
+
+def test_a_normal_over_the_wrong_length_is_marked_once():
+    text = "t = 4\nP = (-2, -2, 7)\nn = (-2, -2, 7)/√14\nn = (-2/√14, -2/√14, 7/√14)\n"
+    check = check_exercise_working("reflect-sphere-example-2", text)
+    assert [c.verdict for c in check.lines] == ["follows", "follows", "wrong", "follows"]
+    assert check.lines[3].why() == OWN.format(3)
+
+
+@pytest.mark.parametrize("answer", ["t = 0.68, behind", "t = 0.6, front", "t = 2/3 ± 1"])
+def test_a_near_t_alone_is_a_t_slip_not_a_point(answer):
+    v = check_exercise("plane-example", answer)
+    assert not v.correct
+    assert any(d.part == "point" for d in v.diagnoses)
+
+
+@pytest.mark.parametrize(
+    ("answer", "right"),
+    [
+        ("enters (5, 4, 3) on x = 5, leaves (2, 1, 0) on z = 0", True),
+        ("enters (5, 4, 3) on the x-plane, leaves (2, 1, 0)", True),  # a word: its axis
+        ("enters (5, 4, 3) on y = 0, leaves (2, 1, 0)", False),
+    ],
+)
+def test_a_face_named_beside_a_point_is_marked_from_the_crossings(answer, right):
+    v = check_exercise("box-exercise", answer)
+    assert v.correct is right
+    if not right:
+        assert v.score == sp.Rational(2, 3)  # not asked: a wrong one counts against
+        assert (
+            sentences(v)[1] == "(5, 4, 3) is where the ray crosses x = 5 and z = 3, not on y = 0."
+        )
