@@ -83,3 +83,13 @@ def solve(kind: str, problem: dict[str, Any], mode: str = "exact") -> core.Solut
 def solve_text(kind: str, mode: str = "exact", **texts: str | None) -> core.Solution:
     """Solve ``kind`` (a shape's name, 'reflect' or 'normal') from typed-in text, in ``mode``."""
     return solve(*problem_of(kind, **texts), mode=mode)
+
+
+def __getattr__(name: str) -> Any:
+    """``Tutor`` (a tutoring session, :class:`solver.tutor.Tutor`), imported on first use: the
+    tutor imports the checker, which imports this module, so it is found by name here."""
+    if name == "Tutor":
+        import importlib
+
+        return importlib.import_module("solver.tutor").Tutor
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

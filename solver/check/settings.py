@@ -43,7 +43,7 @@ from .rules import DIGITS, Rules, RulesError, from_table
 #: the parts whose weights an exercise may set, by kind
 STATUSES = ("right", "partly", "wrong")
 EXERCISE_KEYS = ("numbers", "weights", "feedback")
-COURSE_KEYS = ("numbers", "feedback", "exercises")
+COURSE_KEYS = ("numbers", "feedback", "exercises", "tutor")  # [tutor]: solver/tutor/course.py
 
 
 class CourseError(RaysolveError):

@@ -17,7 +17,7 @@ import typer.main
 from typer.core import TyperGroup
 
 from .. import __version__
-from . import bench, check, exercise, export, generate, practice, question, solve, trace
+from . import bench, check, exercise, export, generate, practice, question, solve, trace, tutor
 from .common import one_line_errors, state
 
 # The commands are registered here; ``app`` below finds them by name, one at a time.
@@ -31,6 +31,7 @@ practice.register(_registry)
 trace.register(_registry)
 bench.register(_registry)
 export.register(_registry)
+tutor.register(_registry)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,161 @@
+"""The tutor's one door into the judge: one line judged given the lines before it, what a line is
+about (so the tutor can tell which step of the solution it reaches), and the answer the lines
+reach, marked as ``raysolve check`` marks it.
+
+This is the only module of the tutor that calls into :mod:`solver.check.working`; when the one
+judge over the solution graph lands, it is the module to switch to it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from ..core.results import Solution
+from ..errors import RaysolveError
+from ..words import wording
+
+VERDICTS = ("follows", "wrong", "unread", "note")
+
+
+class TutorError(RaysolveError):
+    """A problem or a session the tutor cannot take (one clear line, exit 2)."""
+
+
+def _say(key: str, **values: Any) -> str:
+    return wording()["tutor"][key].format(**values)
+
+
+@dataclass(frozen=True)
+class About:
+    """What a line is about: the names it gives values to (``x``, ``P(2/3)``, ``n·v``, ``eq`` for
+    an equation in t, ``role:first`` for a point given a role by words, ``words`` for words only)
+    and the steps of the working its judgements name (``parametric``, ``collect``, ``side`` …)."""
+
+    heads: frozenset[str]
+    steps: frozenset[str]
+
+    @property
+    def loose(self) -> frozenset[str]:
+        """The heads without their argument: P(2/3) is a P."""
+        return frozenset(h.split("(", 1)[0] if not h.startswith("(") else h for h in self.heads)
+
+
+class Judge:
+    """One session's judge: the facts of the problem and what the lines so far have said."""
+
+    def __init__(
+        self,
+        solution: Solution,
+        exercise: str | None = None,
+        tolerance: float | None = None,
+        require: Iterable[str] = (),
+        course: Any = None,
+    ) -> None:
+        from ..check.settings import NO_COURSE
+        from ..check.working.facts import facts_of
+        from ..check.working.state import State
+
+        self.solution = solution
+        self.exercise = exercise
+        self.tolerance = tolerance
+        self.require = tuple(require)
+        self.course = course if course is not None else NO_COURSE
+        try:
+            facts = facts_of(solution)
+        except (KeyError, AttributeError, TypeError):
+            raise TutorError(_say("cannot-judge", kind=solution.kind)) from None
+        self.state = State(facts)
+
+    def line(self, number: int, text: str) -> Any:
+        """The verdict of one line (a LineCheck: verdict, findings, why()), given the lines
+        judged before it; the line's values are remembered for those after it."""
+        from ..check.working.judge import judge_line
+
+        try:
+            return judge_line(number, text.rstrip(), self.state)
+        except (KeyError, AttributeError, IndexError) as err:  # a kind the checker half-knows
+            raise TutorError(_say("cannot-judge-line", kind=self.solution.kind)) from err
+
+    def about(self, text: str, check: Any) -> About:
+        """What the line ``text`` (judged as ``check``) is about."""
+        from ..check.working.claims import role_of
+        from ..check.working.read import Chain, Words, canon, read_line
+
+        steps = frozenset(f.step for f in check.findings if f.step)
+        heads: set[str] = set()
+        try:
+            line = read_line(text)
+        except (RaysolveError, ValueError, TypeError):
+            return About(frozenset(), steps)
+        for part in line.parts:
+            if isinstance(part, Words):
+                role = role_of(part.words)
+                if role:
+                    heads.add(f"role:{role}")
+            elif isinstance(part, Chain) and part.members:
+                heads.add(_head(part, canon))
+        return About(frozenset(heads or {"words"}), steps)
+
+    def answer_text(self) -> str | None:
+        """The answer the lines so far reach, as ``check`` reads it (None: none yet)."""
+        from ..check.working.answer import answer_text
+
+        return answer_text(self.state)
+
+    def final(self) -> Any:
+        """The answer the lines reach, marked as ``check`` marks it (a Verdict), or None."""
+        from ..check.engine import check_exercise, check_solution
+        from ..check.settings import settings_for
+
+        text = self.answer_text()
+        if text is None:
+            return None
+        try:
+            if self.exercise is not None:
+                return check_exercise(self.exercise, text, self.tolerance, course=self.course)
+            settings = settings_for(None, self.solution.kind, self.course)
+            return check_solution(
+                self.solution, text, self.tolerance, require=self.require, settings=settings
+            )
+        except (ValueError, TypeError):  # a ParseError: the answer cannot be marked yet
+            return None
+
+    def own(self) -> dict[str, Any]:
+        """The student's own values of the problem's names (the true ones where they gave none),
+        and a, b, c of their quadratic: the numbers a teaching hint is written with."""
+        out: dict[str, Any] = dict(self.state.facts.names)
+        out.update({k: s.value for k, s in self.state.names.items()})
+        quad = self.state.quadratic(own=True)
+        if quad is not None:
+            out.update(zip("abc", quad, strict=True))
+        return out
+
+
+def _head(chain: Any, canon: Any) -> str:
+    label = chain.label
+    if label is not None:
+        name = canon(label.name)
+        if label.arg is not None:
+            return f"{name}({''.join(label.arg.text.split())})"
+        return name
+    first = "".join(chain.members[0].text.split())
+    if len(chain.members) > 1 and "t" in first and not set(first) & set("xyzPnLR"):
+        return "eq"
+    return first
+
+
+def line_json(check: Any) -> dict[str, Any]:
+    """One line as ``check --working --json`` writes it (line, text, verdict, why, step)."""
+    return {
+        "line": check.line,
+        "text": check.text,
+        "verdict": check.verdict,
+        "why": check.why(),
+        "step": check.step,
+    }
+
+
+def why_of(check: Any, style: str = "unicode") -> str:
+    return check.why(style)

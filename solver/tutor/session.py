@@ -1,0 +1,371 @@
+"""A tutoring session: the student writes the working one line at a time; each line is judged at
+once (follows, wrong with why, not read, note, with follow-through), and help comes on request,
+for the first step of the solution the student has not yet reached, in three hints: pointing
+(what to do), teaching (how, with the student's own numbers) and bottom-out (the line itself).
+
+Library first: :class:`solver.api.Tutor` builds one from an id, a question or typed-in inputs;
+then ``.question``, ``.answer(line)``, ``.hint()``, ``.why()``, ``.summary()``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..core.results import Solution
+from ..words import ascii_text, wording
+from .course import HintCosts
+from .judge import Judge, TutorError, line_json
+from .plan import Step, hint_words, plan_of
+
+LEVELS = ("pointing", "teaching", "bottom-out")
+MAX_LINES = 200
+
+
+def say(key: str, style: str = "unicode", **values: Any) -> str:
+    text = wording()["tutor"][key].format(**values)
+    return ascii_text(text) if style == "ascii" else text
+
+
+@dataclass(frozen=True)
+class Reply:
+    """The verdict of one line: its number, text, verdict (follows, wrong, unread, note), the
+    reason in the words of ``check --working``, and whether the session is over."""
+
+    line: int
+    text: str
+    verdict: str
+    why: str
+    step: str | None
+    done: bool = False
+
+    def json(self) -> dict[str, Any]:
+        return {"line": self.line, "text": self.text, "verdict": self.verdict}
+
+
+@dataclass(frozen=True)
+class Hint:
+    """One hint: its level (pointing, teaching, bottom-out), its sentence, and the step."""
+
+    level: str
+    text: str
+    step: str
+    line: str = ""  # the bottom-out line, given to the working
+
+
+@dataclass(frozen=True)
+class Summary:
+    """How the session went: every line's verdict, the slips, the hints at each level, the
+    answer marked as ``check`` marks it and the score after the course's hint costs."""
+
+    lines: int
+    follows: int
+    slips: tuple[int, ...]
+    unread: int
+    hints: dict[str, int]
+    given: int
+    answer: str | None
+    answer_score: Any
+    cost: Any
+    score: Any
+    done: bool
+    by_hints: bool = False  # every line stating the answer was given by a bottom-out hint
+
+    @property
+    def full_marks(self) -> bool:
+        return self.done and self.score == 1 and not self.slips
+
+    def json(self) -> dict[str, Any]:
+        return {
+            "lines": self.lines,
+            "follows": self.follows,
+            "slips": list(self.slips),
+            "unread": self.unread,
+            "hints": dict(self.hints),
+            "given": self.given,
+            "answer": self.answer,
+            "answer_score": str(self.answer_score),
+            "hint_cost": str(self.cost),
+            "score": str(self.score),
+            "done": self.done,
+            "by_hints": self.by_hints,
+        }
+
+
+@dataclass
+class _Entry:
+    check: Any
+    given: bool = False
+
+
+@dataclass
+class Session:
+    """One session on one problem's solution (:class:`Tutor` builds one from what a student
+    types)."""
+
+    solution: Solution
+    question: str
+    exercise: str | None = None
+    costs: HintCosts = field(default_factory=HintCosts)
+    style: str = "unicode"
+    course: Any = None
+    tolerance: float | None = None
+
+    def __post_init__(self) -> None:
+        require = ("side",) if "side" in self._fields() else ()
+        if self.exercise is not None:
+            from .. import catalogue
+
+            require = ("side",) if "side" in catalogue.get(self.exercise).answer else ()
+
+        def judge() -> Judge:
+            return Judge(self.solution, self.exercise, self.tolerance, require, self.course)
+
+        self._judge = judge()
+        self.plan: tuple[Step, ...] = plan_of(judge, self.solution, self.style)
+        if not self.plan:
+            raise TutorError(say("no-steps", kind=self.solution.kind))
+        self._reached: set[int] = set()
+        self._given: set[int] = set()  # the steps a bottom-out hint gave
+        self._entries: list[_Entry] = []
+        self._level: dict[int, int] = {}
+        self.hints_used = dict.fromkeys(LEVELS, 0)
+        self.events: list[dict[str, Any]] = []
+        self.done = False
+        self._final: Any = None
+
+    # ----- building ------------------------------------------------------------------------
+
+    def _fields(self) -> tuple[str, ...]:
+        from ..problems import of
+
+        return of(self.solution.kind).answer.fields(self.solution)
+
+    # ----- the session -----------------------------------------------------------------------
+
+    @property
+    def number(self) -> int:
+        """The number the next line gets (from 1)."""
+        return len(self._entries) + 1
+
+    def answer(self, text: str) -> Reply:
+        """Judge one line of the student's working, given the lines before it."""
+        if self.done:
+            raise TutorError(say("done"))
+        if len(self._entries) >= MAX_LINES:
+            raise TutorError(f"a session takes at most {MAX_LINES} lines")
+        check = self._judge.line(self.number, text)
+        self._entries.append(_Entry(check))
+        self._reach(text, check)
+        reply = self._reply(check)
+        self.events.append({"event": "line", **_line(check)})
+        return reply
+
+    def _reply(self, check: Any) -> Reply:
+        self._update_done()
+        return Reply(
+            check.line, check.text, check.verdict, check.why(self.style), check.step, self.done
+        )
+
+    def _reach(self, text: str, check: Any) -> None:
+        """Mark the steps this line reaches: the step it writes out word for word, else for each
+        thing it is about, the first step not yet reached that is about the same (P = … reaches
+        the first P(t) = … not yet reached), and the earlier steps with the same name (the
+        substituted equation is behind the collected one)."""
+        if check.verdict == "unread":
+            return
+        about = self._judge.about(text, check)
+        same = _plain(text)
+        exact = next(
+            (
+                i
+                for i, s in enumerate(self.plan)
+                if i not in self._reached and _plain(s.text) == same
+            ),
+            None,
+        )
+        if exact is not None:
+            self._reach_step(exact, self.plan[exact].about.heads)
+            return
+        for head in sorted(about.heads):
+            one = type(about)(frozenset({head}), about.steps)
+            found = self._first(one, loose=False)
+            if found is None and "(" not in head:
+                found = self._first(one, loose=True)
+            if found is not None:
+                self._reach_step(found, one.heads)
+
+    def _reach_step(self, found: int, heads: frozenset[str]) -> None:
+        self._reached.add(found)
+        for i, step in enumerate(self.plan[:found]):
+            if i not in self._reached and step.about.heads & heads:
+                self._reached.add(i)
+
+    def _first(self, about: Any, loose: bool) -> int | None:
+        return next(
+            (
+                i
+                for i, step in enumerate(self.plan)
+                if i not in self._reached and step.matches(about, loose)
+            ),
+            None,
+        )
+
+    def _update_done(self) -> None:
+        verdict = self._judge.final()
+        self._final = verdict
+        if verdict is None:
+            return
+        finals = [i for i, s in enumerate(self.plan) if s.final]
+        asked_given = not any(p.how == "missing" for p in verdict.parts)
+        self.done = asked_given and all(i in self._reached for i in finals)
+
+    def next_step(self) -> int | None:
+        """The first step of the solution the student has not reached (None: all reached)."""
+        return next((i for i in range(len(self.plan)) if i not in self._reached), None)
+
+    def hint(self) -> Hint:
+        """The next hint for the next step: pointing, then teaching, then the line itself (which
+        then joins the working, so the next hint is about the step after it)."""
+        i = self.next_step()
+        if i is None or self.done:
+            return Hint("none", say("hint-none", self.style), "")
+        level = self._level.get(i, 0)
+        step = self.plan[i]
+        name = LEVELS[level]
+        text = step.text if name == "bottom-out" else self._words(step, name)
+        self.hints_used[name] += 1
+        self._level[i] = min(level + 1, 2)
+        hint = Hint(name, text, step.key, step.text if name == "bottom-out" else "")
+        self.events.append({"event": "hint", "level": name, "step": step.key, "text": text})
+        if name == "bottom-out":
+            check = self._judge.line(self.number, step.text)
+            self._entries.append(_Entry(check, given=True))
+            self._given.add(i)
+            self._reach_step(i, step.about.heads)
+            self._update_done()
+            self.events.append({"event": "line", "given": True, **_line(check)})
+        return hint
+
+    def _words(self, step: Step, level: str) -> str:
+        values = {**self._judge.own(), **step.values}
+        section = "tutor-pointing" if level == "pointing" else "tutor-teaching"
+        found = hint_words(section, step.key, values, self.style)
+        if found is not None:
+            return found
+        if step.final:
+            part = wording()["tutor-part"].get(step.values.get("part", ""), "")
+            return say(f"{level}-answer", self.style, part=part)
+        head = ", ".join(sorted(step.about.heads - {"eq", "words"})) or step.text.split("=")[0]
+        return say(f"{level}-default", self.style, head=head, sentence=step.sentence.rstrip(":"))
+
+    def why(self) -> str:
+        """Why the last line got its verdict, in the words of ``check --working``."""
+        mine = [e for e in self._entries if not e.given]
+        if not mine:
+            return say("why-none", self.style)
+        last = mine[-1].check
+        return say("why-line", self.style, number=last.line, why=last.why(self.style))
+
+    def working(self) -> list[tuple[Any, bool]]:
+        """Every line so far with its verdict (a LineCheck), and whether a hint gave it."""
+        return [(e.check, e.given) for e in self._entries]
+
+    def solution_lines(self) -> list[str]:
+        """The engine's working, a line per step of the plan (what `answer` shows)."""
+        return [s.text for s in self.plan]
+
+    def reveal(self) -> list[str]:
+        """End the session by showing the solution (the `answer` command)."""
+        self.events.append({"event": "answer"})
+        return self.solution_lines()
+
+    def summary(self) -> Summary:
+        import sympy as sp
+
+        mine = [e.check for e in self._entries if not e.given]
+        verdict = self._final if self._final is not None else self._judge.final()
+        answer_score = verdict.score if verdict is not None else sp.Integer(0)
+        cost = self.costs.total(self.hints_used)
+        finals = {i for i, s in enumerate(self.plan) if s.final}
+        score = max(sp.Integer(0), answer_score - cost)
+        result = Summary(
+            lines=len(mine),
+            follows=sum(1 for c in mine if c.verdict == "follows"),
+            slips=tuple(c.line for c in mine if c.verdict == "wrong"),
+            unread=sum(1 for c in mine if c.verdict == "unread"),
+            hints=dict(self.hints_used),
+            given=sum(1 for e in self._entries if e.given),
+            answer=self._judge.answer_text(),
+            answer_score=answer_score,
+            cost=cost,
+            score=score,
+            done=self.done,
+            by_hints=self.done and finals <= self._given,
+        )
+        return result
+
+    def transcript(self) -> list[dict[str, Any]]:
+        """The session as JSON objects, one per event (a line judged, a hint shown), then the
+        summary: what ``--transcript FILE`` writes, a line each."""
+        return [*self.events, {"event": "summary", **self.summary().json()}]
+
+
+def _plain(text: str) -> str:
+    """A line with its spaces taken out, and - as −: to find a step written out as it is."""
+    return "".join(text.split()).replace("-", "−")
+
+
+def _line(check: Any) -> dict[str, Any]:
+    return line_json(check)
+
+
+def title_of(solution: Solution, style: str = "unicode") -> str:
+    """The question of a problem typed in: its working's title (where does the ray … meet …?)."""
+    from functools import partial
+
+    from ..printing import fmt
+    from ..words import title
+
+    return title(solution.derivation, partial(fmt, style=style))
+
+
+class Tutor(Session):
+    """A tutoring session (``raysolve tutor``): ``Tutor("plane-example")`` (a catalogue or
+    practice id), ``Tutor.for_question(text)`` or ``Tutor.for_problem("sphere", ray=…,
+    sphere=…)``; then ``.question``, ``.answer(line)`` (a verdict), ``.hint()``, ``.why()``,
+    ``.summary()`` and ``.transcript()``. Options: ``costs`` (HintCosts), ``course``, ``style``."""
+
+    def __init__(self, exercise_id: str | None = None, **options: Any) -> None:
+        if exercise_id is not None:
+            from .. import catalogue
+
+            ex = catalogue.get(exercise_id.strip().lower())
+            found = {"solution": ex.solve(), "question": ex.question, "exercise": ex.id}
+            options = found | options
+        super().__init__(**options)
+
+    @classmethod
+    def for_exercise(cls, exercise_id: str, **options: Any) -> Tutor:
+        return cls(exercise_id, **options)
+
+    @classmethod
+    def for_question(cls, text: str, **options: Any) -> Tutor:
+        """A session on a question pasted as printed."""
+        from ..api import solve_text
+        from ..parse.question import read_question
+
+        reading = read_question(text)
+        solution = solve_text(reading.kind, **reading.inputs)
+        return cls(solution=solution, question=" ".join(text.split()), **options)
+
+    @classmethod
+    def for_problem(cls, kind: str, **texts: Any) -> Tutor:
+        """A session on a problem typed in as the solving commands take it (``kind``: a shape,
+        'reflect' or 'normal'; ``texts``: ray=…, sphere=…, direction=…, mirror=…)."""
+        from ..api import solve_text
+
+        options = {k: texts.pop(k) for k in ("costs", "style", "course", "tolerance") if k in texts}
+        solution = solve_text(kind, **texts)
+        style = options.get("style", "unicode")
+        return cls(solution=solution, question=title_of(solution, style), **options)
