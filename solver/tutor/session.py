@@ -196,9 +196,12 @@ class Session:
                 self._reach_step(found, one.heads)
 
     def _reach_step(self, found: int, heads: frozenset[str]) -> None:
+        """Step ``found`` reached, and the earlier steps it stands on: those with the same
+        name, and for a value of t the equations in t before it (t is found from them)."""
         self._reached.add(found)
+        behind = set(heads) | ({"eq"} if "t" in heads else set())
         for i, step in enumerate(self.plan[:found]):
-            if i not in self._reached and step.about.heads & heads:
+            if i not in self._reached and step.about.heads & behind:
                 self._reached.add(i)
 
     def _first(self, about: Any, loose: bool) -> int | None:
