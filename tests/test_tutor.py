@@ -217,3 +217,26 @@ def test_why_explains_the_last_line():
     assert tutor.why() == (
         "Line 1: 3t = 3 is not where the ray meets the object: that is −2 + 3t = 0."
     )
+
+
+#: the catalogue's workings (tests/data/working/) with a line the notes misprint
+MISPRINTED = {"box-example-2": 1, "reflect-sphere-example-2": 4}
+
+
+@pytest.mark.parametrize("exercise_id", IDS)
+def test_the_notes_transcribed_working_follows_line_by_line(exercise_id):
+    from pathlib import Path
+
+    text = (Path(__file__).parent / "data" / "working" / f"{exercise_id}.txt").read_text("utf-8")
+    tutor = Tutor(exercise_id)
+    verdicts = []
+    for line in (ln for ln in text.splitlines() if ln.strip()):
+        if tutor.done:
+            break
+        verdicts.append(tutor.answer(line).verdict)
+    if exercise_id in MISPRINTED:
+        assert verdicts[MISPRINTED[exercise_id] - 1] == "wrong"  # marked at once
+        assert tutor.summary().slips[0] == MISPRINTED[exercise_id]
+        return
+    assert set(verdicts) <= {"follows", "note"}
+    assert tutor.done and tutor.summary().full_marks

@@ -127,6 +127,7 @@ class Session:
             raise TutorError(say("no-steps", kind=self.solution.kind))
         self._reached: set[int] = set()
         self._given: set[int] = set()  # the steps a bottom-out hint gave
+        self._by_hints = False  # the line that ended the session was a bottom-out hint
         self._entries: list[_Entry] = []
         self._level: dict[int, int] = {}
         self.hints_used = dict.fromkeys(LEVELS, 0)
@@ -215,13 +216,18 @@ class Session:
         )
 
     def _update_done(self) -> None:
+        """The session is over when the working's answer, marked as ``check`` marks it, has
+        every part the question asks for, and is right or the lines stating the answer (the
+        last steps of the solution) are reached: a working with a slip ends when it states its
+        own answer, not when the checker could first piece one together from it."""
         verdict = self._judge.final()
         self._final = verdict
-        if verdict is None:
+        if verdict is None or not verdict.parts:
+            return
+        if any(p.how == "missing" for p in verdict.parts):
             return
         finals = [i for i, s in enumerate(self.plan) if s.final]
-        asked_given = not any(p.how == "missing" for p in verdict.parts)
-        self.done = asked_given and all(i in self._reached for i in finals)
+        self.done = verdict.correct or all(i in self._reached for i in finals)
 
     def next_step(self) -> int | None:
         """The first step of the solution the student has not reached (None: all reached)."""
@@ -247,6 +253,7 @@ class Session:
             self._given.add(i)
             self._reach_step(i, step.about.heads)
             self._update_done()
+            self._by_hints = self.done
             self.events.append({"event": "line", "given": True, **_line(check)})
         return hint
 
@@ -290,7 +297,6 @@ class Session:
         verdict = self._final if self._final is not None else self._judge.final()
         answer_score = verdict.score if verdict is not None else sp.Integer(0)
         cost = self.costs.total(self.hints_used)
-        finals = {i for i, s in enumerate(self.plan) if s.final}
         score = max(sp.Integer(0), answer_score - cost)
         result = Summary(
             lines=len(mine),
@@ -304,7 +310,7 @@ class Session:
             cost=cost,
             score=score,
             done=self.done,
-            by_hints=self.done and finals <= self._given,
+            by_hints=self._by_hints,
         )
         return result
 

@@ -1,0 +1,160 @@
+"""raysolve tutor from the command line: piped lines get their verdicts as they are read, the
+commands work, --plain is ASCII, --transcript writes JSON lines, bad input is one line, exit 2."""
+
+from __future__ import annotations
+
+import json
+
+from typer.testing import CliRunner
+
+from solver.cli.app import app
+from solver.registry import SHAPES
+
+PLANE = ["tutor", "--ray", SHAPES["plane"].ray, "--plane", SHAPES["plane"].example]
+
+
+def run(*args: str, input: str = ""):
+    return CliRunner().invoke(app, list(args), input=input)
+
+
+def test_piped_lines_get_a_verdict_each_and_the_session_ends_with_the_answer():
+    lines = [
+        "x = 1 + t, y = 0, z = -2t",
+        "(1 + t) + 2(0) - (-2t) - 3 = 0",
+        "t = 2/3",
+        "P = (5/3, 0, -4/3)",
+        "n.v = 3",
+        "so it hits from behind",
+        "this line is never read",
+    ]
+    result = run("tutor", "plane-example", "--plain", input="\n".join(lines) + "\n")
+    assert result.exit_code == 0, result.output
+    out = result.output.splitlines()
+    verdicts = [ln for ln in out if ln[:1].isdigit()]
+    right = "follows: Right: this is true of the problem."
+    assert verdicts == [f"1 {right}", f"2 {right}", "3 follows: Same solutions as line 2."] + [
+        f"{n} {right}" for n in (4, 5, 6)
+    ]
+    assert "Your working states the answer." in out
+    assert "Lines that follow: 6 of 6." in out
+    assert "Score: 1 (the answer 1, hints cost 0)." in out
+    assert out[-1] == "Full marks."
+    assert result.output.isascii()
+
+
+def test_the_commands_hint_why_show_and_quit():
+    result = run("tutor", "plane-example", "--plain", input="3t = 3\nwhy\nhint\nhint\nshow\nquit\n")
+    assert result.exit_code == 1  # ended before the answer
+    out = result.output.splitlines()
+    assert "1 wrong: 3t = 3 is not where the ray meets the object: that is -2 + 3t = 0." in out
+    assert "Line 1: 3t = 3 is not where the ray meets the object: that is -2 + 3t = 0." in out
+    assert any(ln.startswith("Hint (what to do): ") for ln in out)
+    assert any(ln.startswith("Hint (how): ") for ln in out)
+    assert "  1 wrong    3t = 3" in out
+    assert "Session ended before the answer." in out
+    assert "Slips: 1, at line 1." in out
+
+
+def test_answer_shows_the_solution_beside_the_students_working():
+    result = run("tutor", "plane-example", "--plain", input="x = 1 + t\nanswer\n")
+    out = result.output.splitlines()
+    assert result.exit_code == 1
+    assert "The solution, beside your working:" in out
+    row = next(ln for ln in out if ln.strip().startswith("x = 1 + t ") or ln.strip() == "x = 1 + t")
+    assert row.split() == ["x", "=", "1", "+", "t", "x", "=", "1", "+", "t"]
+
+
+def test_only_hints_end_the_session_and_the_summary_says_so():
+    result = run("tutor", "normal-example-1", "--plain", input="hint\n" * 30)
+    assert result.exit_code == 0
+    assert "The answer was reached by bottom-out hints." in result.output.splitlines()
+
+
+def test_a_typed_problem_and_a_question_start_sessions():
+    typed = run(*PLANE, "--plain", input="x = 1 + t, y = 0, z = -2t\n")
+    assert typed.output.splitlines()[0] == (
+        "Where does the ray P = (1, 0, 0) + t(1, 0, -2) meet the plane x + 2y - z - 3 = 0?"
+    )
+    assert "1 follows: Right: this is true of the problem." in typed.output.splitlines()
+    question = "Find where the ray P = (-3, 0, 0) + t(1, 1, 0) meets the sphere x^2 + y^2 = 5."
+    asked = run("tutor", question, "--plain", input="(-3 + t)^2 + t^2 = 5\n")
+    assert "1 follows: Right: this is true of the problem." in asked.output.splitlines()
+
+
+def test_reflect_and_normal_sessions_from_options():
+    off = run(
+        "tutor", "--ray", "(5, 1, 1) + t(-1, -1, -1)", "--sphere", "x^2 + y^2 + z^2 = 16",
+        "--reflect", "--plain", input="(5 - t)^2 + (1 - t)^2 + (1 - t)^2 = 16\n",
+    )  # fmt: skip
+    assert "1 follows: Right: this is true of the problem." in off.output.splitlines()
+    normal = run(
+        "tutor", "--sphere", "x^2 + y^2 + z^2 = 25", "--point", "(0, 3, 4)", "--plain",
+        input="n = (0, 3, 4)\nn = (0, 3/5, 4/5)\n",
+    )  # fmt: skip
+    assert normal.exit_code == 0, normal.output
+
+
+def test_the_transcript_is_json_lines_in_the_words_of_check_working_json(tmp_path):
+    path = tmp_path / "session.jsonl"
+    run("tutor", "plane-example", "--transcript", str(path), input="x = 1 + t\nhint\n3t = 3\n")
+    events = [json.loads(line) for line in path.read_text("utf-8").splitlines()]
+    assert [e["event"] for e in events] == ["line", "hint", "line", "summary"]
+    assert events[0] == {
+        "event": "line",
+        "line": 1,
+        "text": "x = 1 + t",
+        "verdict": "follows",
+        "why": "Right: this is true of the problem.",
+        "step": "parametric",
+    }
+    assert events[1]["level"] == "pointing"
+    assert events[2]["verdict"] == "wrong"
+    assert events[3]["slips"] == [2] and events[3]["done"] is False
+
+
+def test_a_course_file_sets_what_hints_cost(tmp_path):
+    course = tmp_path / "course.toml"
+    course.write_text("[tutor]\nhints = { pointing = 0.25 }\n", encoding="utf-8")
+    lines = "hint\nx = 1 + t, y = 0, z = -2t\nt = 2/3\nP = (5/3, 0, -4/3)\nso it hits from behind\n"
+    result = run("tutor", "plane-example", "--plain", "--course", str(course), input=lines)
+    assert "Score: 3/4 (the answer 1, hints cost 1/4)." in result.output.splitlines()
+    checked = run("check", "plane-example", "(5/3, 0, -4/3), behind", "--course", str(course))
+    assert checked.exit_code == 0  # check reads the same file
+
+
+def _one_line_error(result, message: str) -> None:
+    assert result.exit_code == 2
+    assert result.output.splitlines() == [f"raysolve: error: {message}"]
+
+
+def test_bad_input_is_one_line_and_exit_2(tmp_path):
+    cylinder = SHAPES["cylinder"]
+    _one_line_error(
+        run("tutor", "--ray", cylinder.ray, "--cylinder", cylinder.example),
+        "the tutor cannot judge the lines of a cylinder problem yet: the working checker "
+        "does not know this kind",
+    )
+    _one_line_error(
+        run("tutor"),
+        "give the tutor a problem: an exercise id (raysolve exercise list), a question in "
+        "quotes, or --ray with a shape",
+    )
+    _one_line_error(
+        run("tutor", "plane-example", "--ray", "(0, 0, 0) + t(1, 0, 0)"),
+        "give the tutor one problem: an id or a question, or the options, not both",
+    )
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[tutor]\nhints = { hard = 1 }\n", encoding="utf-8")
+    _one_line_error(
+        run("tutor", "plane-example", "--course", str(bad)),
+        f"{bad}: [tutor]: there is no hint level 'hard'; the levels are pointing, teaching, "
+        "bottom-out",
+    )
+    result = run("tutor", "nosuch-exercise")
+    assert result.exit_code == 2 and len(result.output.splitlines()) == 1
+
+
+def test_the_help_shows_an_example():
+    result = run("tutor", "--help")
+    assert result.exit_code == 0
+    assert "Examples: printf" in result.output
