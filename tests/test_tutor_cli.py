@@ -76,7 +76,7 @@ def test_a_typed_problem_and_a_question_start_sessions():
         "Where does the ray P = (1, 0, 0) + t(1, 0, -2) meet the plane x + 2y - z - 3 = 0?"
     )
     assert "1 follows: Right: this is true of the problem." in typed.output.splitlines()
-    question = "Find where the ray P = (-3, 0, 0) + t(1, 1, 0) meets the sphere x^2 + y^2 = 5."
+    question = "Find where the ray P = (-3, 0, 0) + t(1, 1, 0) meets the sphere x^2+y^2+z^2 = 5."
     asked = run("tutor", question, "--plain", input="(-3 + t)^2 + t^2 = 5\n")
     assert "1 follows: Right: this is true of the problem." in asked.output.splitlines()
 
