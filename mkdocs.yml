@@ -41,6 +41,7 @@ nav:
   - Checking:
       - Checking answers: checking.md
       - Checking the working: working.md
+      - The tutor: tutor.md
       - The number rules: number-rules.md
       - The diagnosis codes: diagnoses.md
   - Teaching:

@@ -111,7 +111,7 @@ def test_another_valid_order_is_never_marked_wrong_and_the_next_step_is_not_push
     for line in ("P₀·v = -3", "‖P₀‖² = 9", "‖v‖² = 2", "r² = 5"):
         assert tutor.answer(line).verdict == "follows"
     nxt = tutor.plan[tutor.next_step()]
-    assert nxt.key == "sphere-meets"  # the substitution, not a coefficient again
+    assert nxt.text == "2t² + 2(−3)t + 9 − 5 = 0"  # on from the coefficients, not back to them
     reached = {tutor.plan[i].text for i in tutor._reached}
     assert {"‖v‖² = 2", "P₀·v = −3", "‖P₀‖² = 9", "r² = 5"} <= reached
 

@@ -158,3 +158,31 @@ def test_the_help_shows_an_example():
     result = run("tutor", "--help")
     assert result.exit_code == 0
     assert "Examples: printf" in result.output
+
+
+def _piped_transcripts():
+    """(printf's text, the raysolve command, expected lines, exit code) of docs/tutor.md."""
+    import re
+    import shlex
+    from pathlib import Path
+
+    page = (Path(__file__).parent.parent / "docs" / "tutor.md").read_text("utf-8")
+    for block in re.findall(r"```console\n(.*?)```", page, flags=re.S):
+        lines = block.rstrip("\n").splitlines()
+        printf, command = lines[0].removeprefix("$ ").split(" | ", 1)
+        code = 0
+        if re.fullmatch(r"\(exit code \d+\)", lines[-1]):
+            code = int(lines[-1][11:-1])
+            lines = lines[:-1]
+        text = shlex.split(printf)[1].replace("\\n", "\n")
+        yield text, shlex.split(command)[1:], [ln.rstrip() for ln in lines[1:]], code
+
+
+def test_the_transcripts_of_docs_tutor_are_the_real_output(monkeypatch):
+    monkeypatch.setenv("COLUMNS", "100")
+    found = list(_piped_transcripts())
+    assert len(found) == 3
+    for text, args, expected, code in found:
+        result = run(*args, input=text)
+        assert result.exit_code == code, args
+        assert [ln.rstrip() for ln in result.output.rstrip("\n").splitlines()] == expected, args

@@ -73,7 +73,8 @@ class Summary:
 
     @property
     def full_marks(self) -> bool:
-        return self.done and self.score == 1 and not self.slips
+        """The student's own working reached the answer: no slip, score 1, not by hints."""
+        return self.done and self.score == 1 and not self.slips and not self.by_hints
 
     def json(self) -> dict[str, Any]:
         return {
@@ -230,8 +231,14 @@ class Session:
         self.done = verdict.correct or all(i in self._reached for i in finals)
 
     def next_step(self) -> int | None:
-        """The first step of the solution the student has not reached (None: all reached)."""
-        return next((i for i in range(len(self.plan)) if i not in self._reached), None)
+        """The step to help with: the first not yet reached after the furthest step the student
+        has reached (the steps they went past are another route, not a step they owe), else the
+        first not reached at all; None when every step is reached."""
+        todo = [i for i in range(len(self.plan)) if i not in self._reached]
+        if not todo:
+            return None
+        furthest = max(self._reached, default=-1)
+        return next((i for i in todo if i > furthest), todo[0])
 
     def hint(self) -> Hint:
         """The next hint for the next step: pointing, then teaching, then the line itself (which
