@@ -186,3 +186,24 @@ def test_the_transcripts_of_docs_tutor_are_the_real_output(monkeypatch):
         result = run(*args, input=text)
         assert result.exit_code == code, args
         assert [ln.rstrip() for ln in result.output.rstrip("\n").splitlines()] == expected, args
+
+
+def test_check_marks_a_transcript_as_the_working_it_holds(tmp_path):
+    path = tmp_path / "session.jsonl"
+    typed = "x = 1 + t, y = 0, z = -2t\n3t = 3\nhint\nt = 1\nP = (2, 0, -2)\nso it hits from behind"
+    run("tutor", "plane-example", "--transcript", str(path), input=typed)
+    events = [json.loads(line) for line in path.read_text("utf-8").splitlines()]
+    lines = [e for e in events if e["event"] == "line"]
+    checked = run("check", "plane-example", "--working", str(path), "--json")
+    got = json.loads(checked.output)["lines"]
+    assert got == [{k: e[k] for k in ("line", "text", "verdict", "why", "step")} for e in lines]
+    assert json.loads(checked.output)["first_wrong"] == 2
+    batch = tmp_path / "class.csv"
+    cell = path.read_text("utf-8").replace('"', '""')
+    batch.write_text(
+        f'student,exercise,answer,working\nada,plane-example,"(2, 0, -2), behind","{cell}"\n',
+        encoding="utf-8",
+    )
+    report = run("check", "--batch", str(batch), "--json")
+    row = json.loads(report.output)["rows"][0]
+    assert row["working"]["first_wrong"] == 2, row

@@ -53,7 +53,6 @@ class Judge:
         require: Iterable[str] = (),
         course: Any = None,
     ) -> None:
-        from ..check.settings import NO_COURSE
         from ..check.working.facts import facts_of
         from ..check.working.state import State
 
@@ -61,7 +60,7 @@ class Judge:
         self.exercise = exercise
         self.tolerance = tolerance
         self.require = tuple(require)
-        self.course = course if course is not None else NO_COURSE
+        self.course = course  # None: no course file
         try:
             facts = facts_of(solution)
         except (KeyError, AttributeError, TypeError):
@@ -106,16 +105,17 @@ class Judge:
 
     def final(self) -> Any:
         """The answer the lines reach, marked as ``check`` marks it (a Verdict), or None."""
-        from ..check.engine import check_exercise, check_solution
-        from ..check.settings import settings_for
-
         text = self.answer_text()
         if text is None:
             return None
+        from ..check.engine import check_exercise, check_solution
+        from ..check.settings import NO_COURSE, settings_for
+
+        course = self.course if self.course is not None else NO_COURSE
         try:
             if self.exercise is not None:
-                return check_exercise(self.exercise, text, self.tolerance, course=self.course)
-            settings = settings_for(None, self.solution.kind, self.course)
+                return check_exercise(self.exercise, text, self.tolerance, course=course)
+            settings = settings_for(None, self.solution.kind, course)
             return check_solution(
                 self.solution, text, self.tolerance, require=self.require, settings=settings
             )

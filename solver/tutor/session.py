@@ -17,6 +17,7 @@ from ..words import ascii_text, wording
 from .course import HintCosts
 from .judge import Judge, TutorError, line_json
 from .plan import Step, hint_words, plan_of
+from .records import Hint, Reply, Summary
 
 LEVELS = ("pointing", "teaching", "bottom-out")
 MAX_LINES = 200
@@ -25,72 +26,6 @@ MAX_LINES = 200
 def say(key: str, style: str = "unicode", **values: Any) -> str:
     text = wording()["tutor"][key].format(**values)
     return ascii_text(text) if style == "ascii" else text
-
-
-@dataclass(frozen=True)
-class Reply:
-    """The verdict of one line: its number, text, verdict (follows, wrong, unread, note), the
-    reason in the words of ``check --working``, and whether the session is over."""
-
-    line: int
-    text: str
-    verdict: str
-    why: str
-    step: str | None
-    done: bool = False
-
-    def json(self) -> dict[str, Any]:
-        return {"line": self.line, "text": self.text, "verdict": self.verdict}
-
-
-@dataclass(frozen=True)
-class Hint:
-    """One hint: its level (pointing, teaching, bottom-out), its sentence, and the step."""
-
-    level: str
-    text: str
-    step: str
-    line: str = ""  # the bottom-out line, given to the working
-
-
-@dataclass(frozen=True)
-class Summary:
-    """How the session went: every line's verdict, the slips, the hints at each level, the
-    answer marked as ``check`` marks it and the score after the course's hint costs."""
-
-    lines: int
-    follows: int
-    slips: tuple[int, ...]
-    unread: int
-    hints: dict[str, int]
-    given: int
-    answer: str | None
-    answer_score: Any
-    cost: Any
-    score: Any
-    done: bool
-    by_hints: bool = False  # every line stating the answer was given by a bottom-out hint
-
-    @property
-    def full_marks(self) -> bool:
-        """The student's own working reached the answer: no slip, score 1, not by hints."""
-        return self.done and self.score == 1 and not self.slips and not self.by_hints
-
-    def json(self) -> dict[str, Any]:
-        return {
-            "lines": self.lines,
-            "follows": self.follows,
-            "slips": list(self.slips),
-            "unread": self.unread,
-            "hints": dict(self.hints),
-            "given": self.given,
-            "answer": self.answer,
-            "answer_score": str(self.answer_score),
-            "hint_cost": str(self.cost),
-            "score": str(self.score),
-            "done": self.done,
-            "by_hints": self.by_hints,
-        }
 
 
 @dataclass
@@ -122,10 +57,10 @@ class Session:
         def judge() -> Judge:
             return Judge(self.solution, self.exercise, self.tolerance, require, self.course)
 
-        self._judge = judge()
-        self.plan: tuple[Step, ...] = plan_of(judge, self.solution, self.style)
-        if not self.plan:
-            raise TutorError(say("no-steps", kind=self.solution.kind))
+        self._new_judge = judge
+        self._judge = judge()  # a kind the judge cannot take is refused here, at once
+        self._plan: tuple[Step, ...] | None = None
+        self._pending: list[tuple[str, Any]] = []  # lines judged before the plan was made
         self._reached: set[int] = set()
         self._given: set[int] = set()  # the steps a bottom-out hint gave
         self._by_hints = False  # the line that ended the session was a bottom-out hint
@@ -137,6 +72,19 @@ class Session:
         self._final: Any = None
 
     # ----- building ------------------------------------------------------------------------
+
+    @property
+    def plan(self) -> tuple[Step, ...]:
+        """The steps of the solution, made the first time they are needed (after the first
+        verdict, so that it is printed at once), then the lines judged before are placed."""
+        if self._plan is None:
+            self._plan = plan_of(self._new_judge, self.solution, self.style)
+            if not self._plan:
+                raise TutorError(say("no-steps", kind=self.solution.kind))
+            pending, self._pending = self._pending, []
+            for text, check in pending:
+                self._reach(text, check)
+        return self._plan
 
     def _fields(self) -> tuple[str, ...]:
         from ..problems import of
@@ -158,7 +106,10 @@ class Session:
             raise TutorError(f"a session takes at most {MAX_LINES} lines")
         check = self._judge.line(self.number, text)
         self._entries.append(_Entry(check))
-        self._reach(text, check)
+        if self._plan is None:
+            self._pending.append((text, check))
+        else:
+            self._reach(text, check)
         reply = self._reply(check)
         self.events.append({"event": "line", **_line(check)})
         return reply
@@ -227,8 +178,11 @@ class Session:
             return
         if any(p.how == "missing" for p in verdict.parts):
             return
+        if verdict.correct:
+            self.done = True
+            return
         finals = [i for i, s in enumerate(self.plan) if s.final]
-        self.done = verdict.correct or all(i in self._reached for i in finals)
+        self.done = all(i in self._reached for i in finals)
 
     def next_step(self) -> int | None:
         """The step to help with: the first not yet reached after the furthest step the student

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ...core.results import Solution
 from ...errors import RaysolveError
+from ...tutor.transcript import working_of
 from ..engine import check_exercise, check_solution, solved
 from .answer import answer_text
 from .findings import WorkingCheck, say
@@ -36,6 +37,7 @@ def read_working(source: str) -> str:
             raise WorkingError(f"cannot read the working {source}: {err.strerror or err}") from None
     if "\x00" in text:
         raise WorkingError("the working is not plain text (it has NUL bytes in it)")
+    text = working_of(text)  # a tutor's transcript (raysolve tutor --transcript) is its lines
     if not text.strip():
         raise WorkingError("the working is empty: write one step a line")
     return text

@@ -11,6 +11,7 @@ from typing import Any
 
 from ...errors import RaysolveError
 from ...limits import time_limit
+from ...tutor.transcript import working_of
 from ...words import wording
 from .api import check_exercise_working
 from .findings import WorkingCheck, say
@@ -46,7 +47,7 @@ def row_workings(batch: Any) -> list[RowWorking]:
         return []
     out = []
     for row in batch.rows:
-        text = (row.cells.get(name) or "").replace("\r\n", "\n")
+        text = working_of((row.cells.get(name) or "").replace("\r\n", "\n"))  # or a transcript
         if not text.strip() or not row.exercise:
             continue
         out.append(_row(row.line, row.student, row.exercise, text))
