@@ -240,3 +240,20 @@ def test_the_notes_transcribed_working_follows_line_by_line(exercise_id):
         return
     assert set(verdicts) <= {"follows", "note"}
     assert tutor.done and tutor.summary().full_marks
+
+
+@pytest.mark.parametrize("kind", sorted(problems.KINDS))
+def test_every_step_of_every_kinds_working_has_a_pointing_hint(kind):
+    """The hints are the solution's own steps' (by the engine's step keys), for every kind,
+    whether or not the present checker judges its lines."""
+    from solver.api import solve_text
+    from solver.tutor.plan import hint_words
+
+    family = problems.of(kind).family
+    asked = "reflect" if family in (problems.Family.REFLECT_OFF, problems.Family.REFLECT) else kind
+    solution = solve_text(asked, **_typed(kind))
+    names = {"P0", "v", "n", "C", "r", "L", "a", "b", "c", "P"}
+    for step in solution.derivation:
+        if step.lines:
+            values = {**dict.fromkeys(names, sp.Integer(1)), **step.values}
+            assert hint_words("tutor-pointing", step.key, values, "unicode"), step.key

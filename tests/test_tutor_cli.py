@@ -150,6 +150,10 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path):
         f"{bad}: [tutor]: there is no hint level 'hard'; the levels are pointing, teaching, "
         "bottom-out",
     )
+    _one_line_error(
+        run("tutor", "plane-example", "--transcript", str(tmp_path / "no" / "s.jsonl")),
+        f"cannot write the transcript {tmp_path / 'no' / 's.jsonl'}: there is no such folder",
+    )
     result = run("tutor", "nosuch-exercise")
     assert result.exit_code == 2 and len(result.output.splitlines()) == 1
 

@@ -69,6 +69,8 @@ def register(app: typer.Typer) -> None:
         given = {k: v for k, v in shapes.items() if v is not None}
         texts = {"ray": ray, "direction": direction, "mirror": mirror, "normal": normal}
         texts |= {"point": point}
+        if transcript is not None and not transcript.parent.is_dir():
+            raise RaysolveError(_say("transcript-folder", path=transcript))
         session = _session(problem, texts, given, reflect, course)
         raise typer.Exit(run(session, plain, transcript))
 
@@ -168,7 +170,8 @@ def run(session: Any, plain: bool, transcript: Path | None) -> int:
     say(_say("intro") if not plain else ascii_text(_say("intro")), markup=False, soft_wrap=True)
     revealed = False
     try:
-        for raw in _lines(lambda: _say("prompt-plain", number=session.number)):
+        prompt = "prompt-plain" if plain else "prompt"
+        for raw in _lines(lambda: _say(prompt, number=session.number)):
             command = raw.strip().lower()
             if not command:
                 continue
