@@ -165,22 +165,10 @@ def _typed(kind: str) -> dict[str, str]:
     return {"sphere": "x^2 + y^2 + z^2 = 25", "point": "(0, 3, 4)"}
 
 
-#: the kinds the present working checker has facts for (the judge of issue 21 adds the rest)
-JUDGED = {"plane", "box", "sphere", "reflect", "reflect-sphere", "normal"}
-
-
 @pytest.mark.parametrize("kind", sorted(problems.KINDS))
-def test_every_registered_kind_runs_a_scripted_session_or_says_in_one_line_why_not(kind):
+def test_every_registered_kind_runs_a_scripted_session(kind):
     family = problems.of(kind).family
     asked = "reflect" if family in (problems.Family.REFLECT_OFF, problems.Family.REFLECT) else kind
-    if kind not in JUDGED:
-        with pytest.raises(TutorError) as err:
-            Tutor.for_problem(asked, **_typed(kind))
-        assert str(err.value) == (
-            f"the tutor cannot judge the lines of a {kind} problem yet: the working checker "
-            "does not know this kind"
-        )
-        return
     tutor = Tutor.for_problem(asked, **_typed(kind))
     assert tutor.solution.kind == kind
     first = tutor.hint()
@@ -188,6 +176,21 @@ def test_every_registered_kind_runs_a_scripted_session_or_says_in_one_line_why_n
     replies = _type_all(tutor)
     assert {r.verdict for r in replies} == {"follows"}
     assert tutor.done and tutor.summary().score == 1
+
+
+def test_a_kind_the_judge_has_no_facts_for_is_refused_in_one_line(monkeypatch):
+    import solver.check.working.facts as facts
+
+    def no_facts(solution):
+        raise KeyError(solution.kind)
+
+    monkeypatch.setattr(facts, "facts_of", no_facts)
+    with pytest.raises(TutorError) as err:
+        Tutor("plane-example")
+    assert str(err.value) == (
+        "the tutor cannot judge the lines of a plane problem yet: the working checker does not "
+        "know this kind"
+    )
 
 
 def test_a_question_as_printed_starts_a_session():
@@ -219,27 +222,30 @@ def test_why_explains_the_last_line():
     )
 
 
-#: the catalogue's workings (tests/data/working/) with a line the notes misprint
-MISPRINTED = {"box-example-2": 1, "reflect-sphere-example-2": 4}
-
-
 @pytest.mark.parametrize("exercise_id", IDS)
-def test_the_notes_transcribed_working_follows_line_by_line(exercise_id):
+def test_the_notes_transcribed_working_gets_the_verdicts_of_check_working(exercise_id):
+    """Each line of the notes' own working (tests/data/working/), typed one at a time, gets the
+    verdict `check --working` gives it in the whole working; where the notes slip, the slip is
+    marked at once; a working that does not slip follows line by line to full marks."""
     from pathlib import Path
 
     text = (Path(__file__).parent / "data" / "working" / f"{exercise_id}.txt").read_text("utf-8")
+    whole = check_exercise_working(exercise_id, text).lines
     tutor = Tutor(exercise_id)
-    verdicts = []
+    replies = []
     for line in (ln for ln in text.splitlines() if ln.strip()):
         if tutor.done:
             break
-        verdicts.append(tutor.answer(line).verdict)
-    if exercise_id in MISPRINTED:
-        assert verdicts[MISPRINTED[exercise_id] - 1] == "wrong"  # marked at once
-        assert tutor.summary().slips[0] == MISPRINTED[exercise_id]
-        return
-    assert set(verdicts) <= {"follows", "note"}
-    assert tutor.done and tutor.summary().full_marks
+        replies.append(tutor.answer(line))
+    assert [(r.verdict, r.why) for r in replies] == [
+        (c.verdict, c.why()) for c in whole[: len(replies)]
+    ]
+    slips = [c.line for c in whole if c.verdict == "wrong"]
+    if slips:
+        assert tutor.summary().slips[0] == slips[0]
+    else:
+        assert {r.verdict for r in replies} <= {"follows", "note"}
+        assert tutor.done and tutor.summary().full_marks
 
 
 @pytest.mark.parametrize("kind", sorted(problems.KINDS))

@@ -128,11 +128,9 @@ def _one_line_error(result, message: str) -> None:
 
 
 def test_bad_input_is_one_line_and_exit_2(tmp_path):
-    cylinder = SHAPES["cylinder"]
     _one_line_error(
-        run("tutor", "--ray", cylinder.ray, "--cylinder", cylinder.example),
-        "the tutor cannot judge the lines of a cylinder problem yet: the working checker "
-        "does not know this kind",
+        run("tutor", "--ray", "(0, 0, 0) + t(0, 0, 0)", "--plane", "z = 1"),
+        "--ray: the ray's direction is the zero vector (0, 0, 0): it goes nowhere",
     )
     _one_line_error(
         run("tutor"),

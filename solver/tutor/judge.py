@@ -53,6 +53,8 @@ class Judge:
         require: Iterable[str] = (),
         course: Any = None,
     ) -> None:
+        from ..check.settings import NO_COURSE
+        from ..check.working.api import rules_in_force
         from ..check.working.facts import facts_of
         from ..check.working.state import State
 
@@ -65,7 +67,8 @@ class Judge:
             facts = facts_of(solution)
         except (KeyError, AttributeError, TypeError):
             raise TutorError(_say("cannot-judge", kind=solution.kind)) from None
-        self.state = State(facts)
+        rules = rules_in_force(solution.kind, exercise, tolerance, course or NO_COURSE)
+        self.state = State(facts, rules=rules)  # the lines under the answer's number rule
 
     def line(self, number: int, text: str) -> Any:
         """The verdict of one line (a LineCheck: verdict, findings, why()), given the lines

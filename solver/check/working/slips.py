@@ -12,8 +12,8 @@ from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from .expect import Expect, multiple_of
-from .findings import Finding, Fixed, wrong
-from .numbers import Places, agrees, near_misses, same
+from .findings import Finding, wrong
+from .numbers import Places, agrees, decimal_slip, near_misses, same
 from .state import State
 
 Value = sp.Expr | Vec3
@@ -56,14 +56,7 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
     if ref is None:
         return [wrong("no-value", step, name=name, given=given.text)]
     out = [
-        wrong(
-            "decimal-cut" if d.cut else "decimal-last",
-            step,
-            given=_part(given, i),
-            exact=d.exact,
-            places=d.places,
-            rounded=Fixed(d.rounded, d.places),
-        )
+        decimal_slip(d, step, _part(given, i))
         for i, d in near_misses(given.value, ref, given.places)
     ]
     near = {i for i, _ in near_misses(given.value, ref, given.places)}
@@ -139,7 +132,7 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
                     wrong("n-far-point", "normal", given=given.text, point=hit, other=p, unit=unit)
                 ]
         return []
-    if facts.kind == "plane" and multiple_of(value, raw, "any"):
+    if facts.sided and multiple_of(value, raw, "any"):
         return [wrong("n-reversed", "normal", given=given.text, normal=raw, plane=facts.plane)]
     if facts.plane is not None:
         return [wrong("n-plane", "normal", given=given.text, normal=raw, plane=facts.plane)]
@@ -281,18 +274,20 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         return [wrong("first-is-start", "first", given=given.text, first=facts.first)]
     if role == "start" and isinstance(start, Vec3) and (others or facts.first is not None):
         return [wrong("start-swapped", "start", given=given.text, start=start)]
-    if role in ("entry", "exit") and facts.kind == "box":
-        res = facts.result
-        other = res.exit if role == "entry" else res.entry
-        if other is not None and same(other.point, value):
+    g = facts.graph
+    if role in ("entry", "exit") and "entry" in g and "exit" in g:
+        other = g.get("exit" if role == "entry" else "entry")
+        if same(other, value):
+            entry, exit_ = g.get("entry"), g.get("exit")
+            ts = {id(p): c.t for p in (entry, exit_) for c in g.crossings if same(c.point, p)}
             return [
                 wrong(
                     "entry-exit-swapped",
                     "entry-exit",
-                    entry=res.entry.point,
-                    exit=res.exit.point,
-                    t_in=res.entry.t,
-                    t_out=res.exit.t,
+                    entry=entry,
+                    exit=exit_,
+                    t_in=ts.get(id(entry)),
+                    t_out=ts.get(id(exit_)),
                 )
             ]
     return _off_object(expect, given, state)
