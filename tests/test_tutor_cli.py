@@ -209,3 +209,14 @@ def test_check_marks_a_transcript_as_the_working_it_holds(tmp_path):
     report = run("check", "--batch", str(batch), "--json")
     row = json.loads(report.output)["rows"][0]
     assert row["working"]["first_wrong"] == 2, row
+
+
+def test_hostile_lines_are_not_read_and_the_session_goes_on():
+    lines = ["HINT", "x" * 5000, "\x00\x01", "1/0 = t", "t = 10^10^10", "(" * 40 + "t" + ")" * 40]
+    result = run("tutor", "plane-example", "--plain", input="\n".join([*lines, "x = 1 + t"]) + "\n")
+    assert result.exit_code == 1
+    out = result.output.splitlines()
+    assert out[2].startswith("Hint (what to do): ")  # commands in any case
+    verdicts = [ln.split(":", 1)[0] for ln in out if ln[:1].isdigit()]
+    assert verdicts == [f"{n} not read" for n in range(1, 6)] + ["6 follows"]
+    assert "Lines not read: 5." in out

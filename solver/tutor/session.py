@@ -103,7 +103,7 @@ class Session:
         if self.done:
             raise TutorError(say("done"))
         if len(self._entries) >= MAX_LINES:
-            raise TutorError(f"a session takes at most {MAX_LINES} lines")
+            raise TutorError(say("too-long", count=MAX_LINES))
         check = self._judge.line(self.number, text)
         self._entries.append(_Entry(check))
         if self._plan is None:
