@@ -263,3 +263,17 @@ def test_every_step_of_every_kinds_working_has_a_pointing_hint(kind):
         if step.lines:
             values = {**dict.fromkeys(names, sp.Integer(1)), **step.values}
             assert hint_words("tutor-pointing", step.key, values, "unicode"), step.key
+
+
+@pytest.mark.parametrize("kind", sorted(problems.KINDS))
+def test_only_hints_walk_every_kind_to_its_answer(kind):
+    family = problems.of(kind).family
+    asked = "reflect" if family in (problems.Family.REFLECT_OFF, problems.Family.REFLECT) else kind
+    tutor = Tutor.for_problem(asked, **_typed(kind))
+    for _ in range(3 * len(tutor.plan)):
+        tutor.hint()
+        if tutor.done:
+            break
+    summary = tutor.summary()
+    assert tutor.done and summary.by_hints and summary.score == 1
+    assert summary.hints["bottom-out"] == summary.given > 0
