@@ -16,8 +16,6 @@ from ..core.results import Solution
 from ..errors import RaysolveError
 from ..words import wording
 
-VERDICTS = ("follows", "wrong", "unread", "note")
-
 
 class TutorError(RaysolveError):
     """A problem or a session the tutor cannot take (one clear line, exit 2)."""
@@ -158,7 +156,3 @@ def line_json(check: Any) -> dict[str, Any]:
         "why": check.why(),
         "step": check.step,
     }
-
-
-def why_of(check: Any, style: str = "unicode") -> str:
-    return check.why(style)

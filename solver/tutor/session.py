@@ -14,12 +14,11 @@ from typing import Any
 
 from ..core.results import Solution
 from ..words import ascii_text, wording
-from .course import HintCosts
+from .course import LEVELS, HintCosts
 from .judge import Judge, TutorError, line_json
 from .plan import Step, hint_words, plan_of
 from .records import Hint, Reply, Summary
 
-LEVELS = ("pointing", "teaching", "bottom-out")
 MAX_LINES = 200
 
 
@@ -111,7 +110,7 @@ class Session:
         else:
             self._reach(text, check)
         reply = self._reply(check)
-        self.events.append({"event": "line", **_line(check)})
+        self.events.append({"event": "line", **line_json(check)})
         return reply
 
     def _reply(self, check: Any) -> Reply:
@@ -215,7 +214,7 @@ class Session:
             self._reach_step(i, step.about.heads)
             self._update_done()
             self._by_hints = self.done
-            self.events.append({"event": "line", "given": True, **_line(check)})
+            self.events.append({"event": "line", "given": True, **line_json(check)})
         return hint
 
     def _words(self, step: Step, level: str) -> str:
@@ -284,10 +283,6 @@ class Session:
 def _plain(text: str) -> str:
     """A line with its spaces taken out, and - as −: to find a step written out as it is."""
     return "".join(text.split()).replace("-", "−")
-
-
-def _line(check: Any) -> dict[str, Any]:
-    return line_json(check)
 
 
 def title_of(solution: Solution, style: str = "unicode") -> str:
