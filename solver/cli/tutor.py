@@ -140,20 +140,27 @@ def _lines(prompt: Callable[[], str]) -> Iterator[str]:
         for raw in sys.stdin:
             yield raw.rstrip("\n")
         return
-    try:
-        from prompt_toolkit import PromptSession
-
-        prompt_session: Any = PromptSession()
-        ask = prompt_session.prompt
-    except ImportError:  # pragma: no cover - without prompt_toolkit
-        with contextlib.suppress(ImportError):
-            import readline  # noqa: F401  (history and editing for input())
-        ask = input
+    ask = _asker()
     while True:
         try:
             yield ask(prompt())
         except EOFError:
             return
+
+
+def _asker() -> Callable[[str], str]:
+    """prompt_toolkit's prompt (history, editing) when it is installed and the output is a
+    terminal too; else input(), with the stdlib's readline for history and editing."""
+    if sys.stdout.isatty():
+        try:
+            from prompt_toolkit import PromptSession
+        except ImportError:
+            pass
+        else:
+            return PromptSession().prompt
+    with contextlib.suppress(ImportError):
+        import readline  # noqa: F401  (input() gains history and editing)
+    return input
 
 
 def run(session: Any, plain: bool, transcript: Path | None) -> int:
