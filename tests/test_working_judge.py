@@ -5,11 +5,13 @@ makes a value wrong, and a sign claim about the roots read as about the roots.""
 from __future__ import annotations
 
 import pytest
+import sympy as sp
 
 from solver import api
-from solver.check import check_exercise
+from solver.check import check_exercise, sentences
+from solver.check.engine import solved
 from solver.check.settings import Course
-from solver.check.working import check_exercise_working, check_working
+from solver.check.working import Session, check_exercise_working, check_working
 
 ROUNDING = Course(numbers={"truncation": False})
 ABSOLUTE = Course(numbers={"rule": "absolute", "tolerance": 0.05})
@@ -87,3 +89,109 @@ def test_both_roots_negative_is_about_the_roots_not_the_discriminant():
     assert check.answer.correct
     wrong = check_working(solution, text.replace("-2, t = -8", "-2, t = 8"))
     assert wrong.lines[3].why() == "8 is positive, not negative."
+
+
+T_AS_POINTS = (
+    "The question asks where the ray meets it: each t given is read as the point P(t) of the "
+    "ray there. Write the point itself too."
+)
+
+
+@pytest.mark.parametrize(
+    ("exercise", "answer", "score"),
+    [
+        ("plane-example", "t = 2/3, behind", 1),
+        ("plane-example", "t = 2/3", sp.Rational(1, 2)),  # the side is asked too
+        ("plane-example", "t = 1/2, behind", sp.Rational(1, 2)),
+        ("sphere-example", "t = 1, t = 2", 1),
+        ("sphere-example", "t = 1", sp.Rational(1, 2)),
+        ("box-exercise", "t = 3, t = 6", 1),
+        ("sphere-exercise-ii", "t = -1/4", sp.Rational(1, 2)),  # as (0, 0, -1) is
+    ],
+)
+def test_t_only_answers_are_read_alike_for_every_kind_and_the_feedback_says_so(
+    exercise, answer, score
+):
+    v = check_exercise(exercise, answer)
+    assert v.score == score
+    assert T_AS_POINTS in sentences(v)
+
+
+def test_a_point_given_as_first_is_one_of_the_points():
+    first, plain = (check_exercise("sphere-example", a) for a in ("first (-2, 1, 0)", "(-2, 1, 0)"))
+    assert first.score == plain.score == sp.Rational(1, 2)
+    assert [p.name for p in first.parts if p.asked] == ["point 1", "point 2"]
+
+
+def test_a_rounding_message_names_only_what_the_number_really_was():
+    absolute = Course(numbers={"rule": "absolute", "tolerance": 0.05})
+    v = check_exercise(
+        "reflect-sphere-example-2", "(-2, -2, 7), (-0.3, -0.9, -0.1)", course=absolute
+    )
+    assert "(0.2, 0.8, 0.5)" not in " ".join(sentences(v))  # L = (0.267, …) cut, not rounded
+    cut = check_exercise(
+        "reflect-sphere-example-2", "(-2·85, -4.55, 5.3), (-0.380, -0.914, -0.141)"
+    )
+    assert "worked out from t cut short to 4.85" in sentences(cut)[1]
+    text = "(1.67, 0, -1.34), behind"  # P(0.67): 2/3 rounded
+    assert "worked out from t rounded to 0.67" in " ".join(
+        sentences(check_exercise("plane-example", text))
+    )
+
+
+def _session(exercise: str, lines: list[str]) -> tuple[Session, list[tuple[str, str | None]]]:
+    session = Session(solved(exercise)[1])
+    out = []
+    for line in lines:
+        check = session.judge(line)
+        nxt = session.next_unreached()
+        out.append((check.verdict, nxt.name if nxt is not None else None))
+    return session, out
+
+
+def test_a_session_judges_one_line_at_a_time_and_names_the_next_step():
+    session, seen = _session(
+        "plane-example",
+        [
+            "x = 1 + t, y = 0, z = -2t",
+            "3t = 2",
+            "t = 2/3",
+            "P = (5/3, 0, -4/3)",
+            "n·v = 3",
+            "behind",
+        ],
+    )
+    assert Session(solved("plane-example")[1]).next_unreached().name == "P(t)"
+    assert seen == [
+        ("follows", "equation"),
+        ("follows", "t"),
+        ("follows", "points"),
+        ("follows", "n·v"),
+        ("follows", "side"),
+        ("follows", None),
+    ]
+    assert session.answer() == "(5/3, 0, -4/3), behind"
+    assert session.graph.get("t") == (sp.Rational(2, 3),)
+
+
+def test_a_wrong_line_reaches_nothing_and_a_skipped_step_is_reached_by_what_follows():
+    _, seen = _session("sphere-example", ["t = 1, t = 3", "t = 1, t = 2", "first (-2, 1, 0)"])
+    assert seen == [("wrong", "P(t)"), ("follows", "points"), ("follows", None)]
+    _, seen = _session("reflect-example", ["L = (-1/√6, -1/√6, -2/√6)", "R = (1/√6, -1/√6, 2/√6)"])
+    assert seen == [("follows", "n"), ("follows", None)]  # R follows from n: n is reached
+
+
+def test_the_graph_recomputes_downstream_of_a_students_own_value():
+    g = solved("plane-example")[1]
+    from solver.check.graph import graph_of
+    from solver.core.vector import Vec3
+
+    graph = graph_of(g)
+    assert graph.value("side") == "behind"
+    assert graph.value("side", {"v": Vec3(-1, 0, 2)}) == "front"  # n·v = −3 from their v
+    assert graph.downstream("n·v") == ["side"]
+    r = graph_of(solved("reflect-example")[1])
+    own_n = Vec3(0, -1, 0)
+    assert r.value("R", {"n": own_n}) == Vec3(
+        *(2 * own_n.dot(r.get("L")) * c for c in own_n)
+    ) - r.get("L")
