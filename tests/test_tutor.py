@@ -122,10 +122,11 @@ def test_the_side_before_the_point_is_followed_and_the_session_waits_for_the_poi
         assert tutor.answer(line).verdict == "follows"
         assert not tutor.done
     assert tutor.plan[tutor.next_step()].key == "plane-parametric"
-    for line in ("x = 1 + t, y = 0, z = -2t", "(1 + t) + 2(0) - (-2t) - 3 = 0", "t = 2/3"):
-        tutor.answer(line)
-    assert tutor.plan[tutor.next_step()].key == "plane-point"
-    tutor.answer("P = (5/3, 0, -4/3)")
+    for line in ("x = 1 + t, y = 0, z = -2t", "(1 + t) + 2(0) - (-2t) - 3 = 0"):
+        assert tutor.answer(line).verdict == "follows"
+        assert not tutor.done
+    assert tutor.plan[tutor.next_step()].key in ("plane-collect", "plane-t")
+    tutor.answer("P = (5/3, 0, -4/3)")  # the point without t: another route
     assert tutor.done and tutor.summary().full_marks
 
 

@@ -52,31 +52,34 @@ class Judge:
         course: Any = None,
     ) -> None:
         from ..check.settings import NO_COURSE
-        from ..check.working.api import rules_in_force
-        from ..check.working.facts import facts_of
-        from ..check.working.state import State
+        from ..check.working import Session, rules_in_force
 
         self.solution = solution
         self.exercise = exercise
         self.tolerance = tolerance
         self.require = tuple(require)
         self.course = course  # None: no course file
-        try:
-            facts = facts_of(solution)
+        rules = rules_in_force(solution.kind, exercise, tolerance, course or NO_COURSE)
+        try:  # the judge's own session: a line in, its verdict out, the graph's next step
+            self.session = Session(solution, rules)
         except (KeyError, AttributeError, TypeError):
             raise TutorError(_say("cannot-judge", kind=solution.kind)) from None
-        rules = rules_in_force(solution.kind, exercise, tolerance, course or NO_COURSE)
-        self.state = State(facts, rules=rules)  # the lines under the answer's number rule
+        self.state = self.session.state  # the lines under the answer's number rule
 
     def line(self, number: int, text: str) -> Any:
         """The verdict of one line (a LineCheck: verdict, findings, why()), given the lines
-        judged before it; the line's values are remembered for those after it."""
-        from ..check.working.judge import judge_line
-
+        judged before it (numbered from 1, ``number`` being the next); the line's values are
+        remembered for those after it."""
+        assert number == len(self.session.lines) + 1, (number, len(self.session.lines))
         try:
-            return judge_line(number, text.rstrip(), self.state)
+            return self.session.judge(text)
         except (KeyError, AttributeError, IndexError) as err:  # a kind the checker half-knows
             raise TutorError(_say("cannot-judge-line", kind=self.solution.kind)) from err
+
+    def reached(self) -> frozenset[str]:
+        """The solution graph's quantities the lines that follow have reached (with what each
+        follows from)."""
+        return frozenset(self.session.reached())
 
     def about(self, text: str, check: Any) -> About:
         """What the line ``text`` (judged as ``check``) is about."""

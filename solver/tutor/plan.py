@@ -27,6 +27,7 @@ class Step:
     about: About
     sentence: str = ""
     final: bool = False
+    names: frozenset[str] = frozenset()  # the solution graph's quantities this line first reaches
 
     def matches(self, about: About, loose: bool = False) -> bool:
         """Whether a line about ``about`` reaches this step (the same name, the same kind of
@@ -81,18 +82,21 @@ def plan_of(judge_for: Any, solution: Solution, style: str = "unicode") -> tuple
     for _ in range(3):
         judge: Judge = judge_for()
         kept, dropped = [], False
+        seen = judge.reached()
         for n, item in enumerate(candidates, 1):
             check = judge.line(n, item[1])
             if check.verdict == "follows":
-                kept.append((item, judge.about(item[1], check)))
+                now = judge.reached()
+                kept.append((item, judge.about(item[1], check), now - seen))
+                seen = now
             else:
                 dropped = True
-        candidates = [item for item, _ in kept]
+        candidates = [item for item, _, _ in kept]
         if not dropped:
             break
     steps = [
-        Step(key, text, values, about, sentence, final)
-        for (key, text, values, sentence, final), about in kept
+        Step(key, text, values, about, sentence, final, names)
+        for (key, text, values, sentence, final), about, names in kept
     ]
     return _without_repeats(steps)
 
@@ -118,7 +122,7 @@ def _without_repeats(steps: list[Step]) -> tuple[Step, ...]:
             out.append(step)
         else:
             s = out[twin]
-            out[twin] = Step(s.key, s.text, s.values, s.about, s.sentence, True)
+            out[twin] = Step(s.key, s.text, s.values, s.about, s.sentence, True, s.names)
     return tuple(out)
 
 

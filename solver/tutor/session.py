@@ -126,6 +126,10 @@ class Session:
         substituted equation is behind the collected one)."""
         if check.verdict == "unread":
             return
+        self._reach_lines(text, check)
+        self._reach_names()
+
+    def _reach_lines(self, text: str, check: Any) -> None:
         about = self._judge.about(text, check)
         same = _plain(text)
         exact = next(
@@ -146,6 +150,14 @@ class Session:
                 found = self._first(one, loose=True)
             if found is not None:
                 self._reach_step(found, one.heads)
+
+    def _reach_names(self) -> None:
+        """The steps whose quantities the graph counts as reached (a value reached reaches what
+        it follows from: t reaches the equation in t)."""
+        reached = self._judge.reached()
+        for i, step in enumerate(self.plan):
+            if step.names and step.names <= reached:
+                self._reached.add(i)
 
     def _reach_step(self, found: int, heads: frozenset[str]) -> None:
         """Step ``found`` reached, and the earlier steps it stands on: those with the same
@@ -186,7 +198,9 @@ class Session:
     def next_step(self) -> int | None:
         """The step to help with: the first not yet reached after the furthest step the student
         has reached (the steps they went past are another route, not a step they owe), else the
-        first not reached at all; None when every step is reached."""
+        first not reached at all; None when every step is reached. (The steps are the lines of
+        the engine's working, finer than the solution graph's quantities, which mark them
+        reached: see :meth:`_reach_names`.)"""
         todo = [i for i in range(len(self.plan)) if i not in self._reached]
         if not todo:
             return None
@@ -212,6 +226,7 @@ class Session:
             self._entries.append(_Entry(check, given=True))
             self._given.add(i)
             self._reach_step(i, step.about.heads)
+            self._reach_names()
             self._update_done()
             self._by_hints = self.done
             self.events.append({"event": "line", "given": True, **line_json(check)})
