@@ -33,6 +33,7 @@ _LAZY = {
     "solve_plane": ".core",
     "solve_sphere": ".core",
     "sphere_normal": ".core",
+    "Tutor": ".tutor",
 }
 
 __all__ = [
@@ -41,6 +42,7 @@ __all__ = [
     "Ray",
     "Solution",
     "Sphere",
+    "Tutor",
     "Vec3",
     "__version__",
     "reflect_direction",
@@ -68,6 +70,7 @@ if TYPE_CHECKING:
         solve_sphere,
         sphere_normal,
     )
+    from .tutor import Tutor
 
 
 class _ReprsWithSolution:
@@ -102,6 +105,8 @@ def __getattr__(name: str) -> Any:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
     if name == "solve_text":
         from .api import solve_text as value
+    elif name == "Tutor":
+        from .tutor import Tutor as value
     else:
         from . import core
 

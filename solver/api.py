@@ -86,10 +86,11 @@ def solve_text(kind: str, mode: str = "exact", **texts: str | None) -> core.Solu
 
 
 def __getattr__(name: str) -> Any:
-    """``Tutor`` (a tutoring session, :class:`solver.tutor.Tutor`), imported on first use: the
-    tutor imports the checker, which imports this module, so it is found by name here."""
+    """``Tutor`` (a tutoring session, :class:`solver.tutor.Tutor`), found through the package
+    (``solver.Tutor``, imported on first use): the tutor imports the checker, which imports this
+    module, so this module names it rather than importing it."""
     if name == "Tutor":
-        import importlib
+        import sys
 
-        return importlib.import_module("solver.tutor").Tutor
+        return getattr(sys.modules[__package__], name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
