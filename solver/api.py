@@ -84,3 +84,14 @@ def solve(kind: str, problem: dict[str, Any], mode: str = "exact") -> core.Solut
 def solve_text(kind: str, mode: str = "exact", **texts: str | None) -> core.Solution:
     """Solve ``kind`` (a shape's name, 'reflect' or 'normal') from typed-in text, in ``mode``."""
     return solve(*problem_of(kind, **texts), mode=mode)
+
+
+def __getattr__(name: str) -> Any:
+    """``Tutor`` (a tutoring session, :class:`solver.tutor.Tutor`), found through the package
+    (``solver.Tutor``, imported on first use): the tutor imports the checker, which imports this
+    module, so this module names it rather than importing it."""
+    if name == "Tutor":
+        import sys
+
+        return getattr(sys.modules[__package__], name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

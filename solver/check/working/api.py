@@ -7,8 +7,12 @@ from pathlib import Path
 
 from ...core.results import Solution
 from ...errors import RaysolveError
+<<<<<<< HEAD
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
+=======
+from ...tutor.transcript import working_of
+>>>>>>> h3/tutor
 from ..engine import check_exercise, check_solution, solved
 from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
@@ -48,6 +52,7 @@ def read_working(source: str) -> str:
         )
     if "\x00" in text:
         raise WorkingError("the working is not plain text (it has NUL bytes in it)")
+    text = working_of(text)  # a tutor's transcript (raysolve tutor --transcript) is its lines
     if not text.strip():
         raise WorkingError("the working is empty: write one step a line")
     return text
