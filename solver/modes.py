@@ -34,6 +34,11 @@ from .problems import Family, solve_exact
 
 MODES = ("exact", "float", "adaptive")
 REASONS = ("tangent", "first-root", "ahead", "parallel", "slab", "face", "touch", "part", "grazing")
+# a float decision within the rounding (the float forms' ``why``): float's best guess, said so
+UNCERTAIN = (
+    *("parallel", "along", "tangent", "rim", "cap-plane", "ahead", "edge", "slab", "touch"),
+    "shallow",
+)
 _P, _R, _N = Sym("P", vector=True), Sym("R", vector=True), Sym("n", vector=True)
 _NL = Dot(_N, Sym("L", vector=True))
 
@@ -64,9 +69,18 @@ def solve_in_mode(kind: str, problem: dict[str, Any], mode: str) -> Solution:
 
 def mode_info(solution: Solution) -> dict[str, Any]:
     """{'mode', 'fell_back', 'reason', 'bound'} read from a solution's first step, for --json."""
-    first = solution.derivation.steps[0] if solution.derivation.steps else Step("")
+    steps = solution.derivation.steps
+    first = steps[0] if steps else Step("")
     if first.key == "mode-float":
-        return {"mode": "float", "fell_back": False, "reason": None, "bound": None}
+        near = [s.key.removeprefix("mode-float-uncertain-") for s in steps[1:2]]
+        near = [k for k in near if k in UNCERTAIN]
+        return {
+            "mode": "float",
+            "fell_back": False,
+            "reason": None,
+            "bound": None,
+            "uncertain": near,
+        }
     if first.key == "mode-adaptive":
         return {
             "mode": "adaptive",
@@ -98,13 +112,15 @@ def _rays(ray: Ray, mode: str):
 
 
 def found_in(shape, ray: Ray, mode: str) -> tuple[Crossings | None, str, float]:
-    """The shape's crossings with the ray in ``mode`` ('float' or 'adaptive'), the reason when
-    adaptive cannot certify them (then None), and the largest bound on a value (adaptive)."""
+    """The shape's crossings with the ray in ``mode`` ('float' or 'adaptive'); the reason when
+    adaptive cannot certify them (then None), or when a float decision was within the rounding
+    (the crossings are float's best guess); and the largest bound on a value (adaptive)."""
     O, D = _rays(ray, mode)
     form = shape.floats() if mode == "float" else shape.bounded()
     h = form.hits(O, D)
     if mode == "adaptive" and not h.certain[0]:
         return None, str(h.why[0]), 0.0
+    near = str(h.why[0]) if mode == "float" and h.why is not None else ""
     t = h.t if mode == "float" else h.t.v
     items, worst = [], 0.0
     for j in range(t.shape[1]):
@@ -125,7 +141,7 @@ def found_in(shape, ray: Ray, mode: str) -> tuple[Crossings | None, str, float]:
     if line is Line.ALONG:  # the stretch in the surface: between its ends, or all of the line
         along = (items[0].t, items[-1].t) if items else (-sp.oo, sp.oo)
     start = start_of(shape, line, items)
-    return Crossings(shape.kind, line, tuple(items), start, along), "", worst
+    return Crossings(shape.kind, line, tuple(items), start, along), near, worst
 
 
 def shape_part(shape, code: int) -> tuple:
@@ -163,6 +179,8 @@ def _intersect(kind: str, problem: dict, mode: str) -> Solution:
     result = shape.result(ray, found)
     if mode == "float":
         w.step("mode-float", *_lines(found))
+        if why:
+            w.step(f"mode-float-uncertain-{why}")
     else:
         w.step("mode-adaptive", *_lines(found), bound=F(bound))
     registry.of(shape).conclude(w, ray, shape, result)
@@ -197,11 +215,15 @@ def _reflect_lines(r: ReflectResult) -> list:
     return lines
 
 
-def _done(kind: str, problem: dict, result: ReflectResult, mode: str, bound: float) -> Solution:
+def _done(
+    kind: str, problem: dict, result: ReflectResult, mode: str, bound: float, why: str = ""
+) -> Solution:
     w = _title(kind, problem)
     lines = _reflect_lines(result)
     if mode == "float":
         w.step("mode-float", *lines)
+        if why:
+            w.step(f"mode-float-uncertain-{why}")
     else:
         w.step("mode-adaptive", *lines, bound=F(bound))
     if result.grazing:
@@ -227,7 +249,7 @@ def _reflect_off(kind: str, problem: dict, mode: str) -> Solution:
         return fallback(kind, problem, why)
     first = found.first_hit
     if first is None:
-        return _done(kind, problem, ReflectResult("miss"), mode, 0.0)
+        return _done(kind, problem, ReflectResult("miss"), mode, 0.0, why)
     O, D = _rays(ray, mode)
     form = shape.floats() if mode == "float" else shape.bounded()
     code = np.array([part_code(shape, first.part)])
@@ -241,7 +263,7 @@ def _reflect_off(kind: str, problem: dict, mode: str) -> Solution:
         if not certain:
             return fallback(kind, problem, "grazing")
     result = ReflectResult("reflected", n, L, nl, R, Hit(first.t, first.point))
-    return _done(kind, problem, result, mode, max(bound, b))
+    return _done(kind, problem, result, mode, max(bound, b), why if mode == "float" else "")
 
 
 def part_code(shape, part: tuple) -> int:

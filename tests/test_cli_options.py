@@ -17,7 +17,13 @@ def run(*args: str):
 
 def test_mode_float_gives_floats_and_says_so():
     out = json.loads(run(*SPHERE, "--mode", "float", "--json").output)
-    assert out["mode"] == {"mode": "float", "fell_back": False, "reason": None, "bound": None}
+    assert out["mode"] == {
+        "mode": "float",
+        "fell_back": False,
+        "reason": None,
+        "bound": None,
+        "uncertain": [],
+    }
     assert [r["t_float"] for r in out["roots"]] == [1.0, 2.0]
     assert out["steps"][0]["key"] == "mode-float"
 

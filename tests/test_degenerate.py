@@ -308,3 +308,14 @@ def test_a_ray_is_reflected_off_any_registered_shape_from_the_cli(
         hit,
         reflected,
     )
+
+
+def test_square_roots_of_large_products_survive_sympys_factor_cache():
+    """sympy 1.14 raised ValueError ('… is not a prime factor of …', sympy#28621) for some
+    roots of large whole numbers; the exact engine meets such numbers with decimal inputs."""
+    import sympy as sp
+
+    import solver.core  # noqa: F401 - guards the cache on import
+
+    got = (sp.sqrt(989034254522489566) / 10**9) * (sp.sqrt(989034254830458946) / 10**9)
+    assert got**2 == sp.Rational(989034254522489566 * 989034254830458946, 10**36)

@@ -52,7 +52,7 @@ def test_notes_problems_in_every_mode(name, exact):
 def assert_concludes_as_exact(got, exact) -> None:
     """After its one step of values, a float or adaptive working ends with the exact working's
     own conclusion (the shape's sentences, from the same crossings' decisions)."""
-    tail = got.derivation.keys()[1:]
+    tail = [k for k in got.derivation.keys()[1:] if not k.startswith("mode-float-uncertain-")]
     assert tail == exact.derivation.keys()[len(exact.derivation.keys()) - len(tail) :]
     if exact.kind != "reflect":  # a reflection has no conclusion beyond its values
         assert tail
@@ -63,7 +63,13 @@ def test_float_values_are_sympy_floats_holding_the_double():
     sol = solve_in_mode("plane", {"ray": ray, "plane": Plane(Vec3(1, 2, -1), -3, 0)}, "float")
     assert isinstance(sol.result.hit.t, sp.Float)
     assert float(sol.result.hit.t) == 2 / 3
-    assert mode_info(sol) == {"mode": "float", "fell_back": False, "reason": None, "bound": None}
+    assert mode_info(sol) == {
+        "mode": "float",
+        "fell_back": False,
+        "reason": None,
+        "bound": None,
+        "uncertain": [],
+    }
 
 
 def test_fallback_reason_is_the_first_step():

@@ -21,6 +21,7 @@ EVENTS = tuple(Event)  # a crossing's event as a small integer: its index here
 LINES = tuple(Line)
 NONE = -1  # no crossing in this column
 BLOCK = 8192  # rays per block: a block's temporaries stay in cache
+NEAR = 64 * U  # a float form's allowance for rounding: a decision within it is called near
 
 
 def gamma(n: int) -> float:
@@ -81,13 +82,22 @@ class FloatHits:
     ``t`` (N, m) is NaN where a column has no crossing; ``event`` (N, m) holds the index of the
     crossing's :class:`Event` in ``EVENTS`` (``NONE`` where there is none); ``part`` (N, m) a
     code the shape's module defines (a box's faces as bits, a cylinder's side or caps; 0 when
-    the shape has one part); ``line`` (N,) the index of the :class:`Line` in ``LINES``.
+    the shape has one part); ``line`` (N,) the index of the :class:`Line` in ``LINES``;
+    ``why`` (N,) names a decision the rounding could have turned ('' where none was near):
+    the answer is float's best guess there, and ``--mode float`` says it is uncertain.
     """
 
     t: Array
     event: Array
     part: Array
     line: Array
+    why: Array | None = None
+
+    def uncertain(self) -> Array:
+        """Where a decision was within the rounding (see ``why``)."""
+        if self.why is None:
+            return np.zeros(len(self.line), bool)
+        return self.why != ""
 
     def nearest_ahead(self) -> tuple[Array, Array]:
         """(t, part) of the first crossing with t > 0 per line; NaN and 0 where there is none."""
@@ -106,7 +116,13 @@ def hits(n: int, m: int) -> FloatHits:
         np.full((n, m), NONE, dtype=np.int8),
         np.zeros((n, m), dtype=np.int64),
         np.full(n, LINES.index(Line.MISSES), dtype=np.int8),
+        np.full(n, "", dtype=object),
     )
+
+
+def near(why: Array, mask: Array, reason: str) -> Array:
+    """``why`` with ``reason`` where ``mask`` holds and no earlier reason was given."""
+    return np.where(mask & (why == ""), reason, why)
 
 
 # --- reflection and refraction (the formulas of core/reflect.py and core/refract.py) ---------

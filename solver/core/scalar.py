@@ -2,9 +2,31 @@
 
 from __future__ import annotations
 
+import contextlib
+
 import sympy as sp
 
 Scalar = sp.Expr
+
+
+def _guard_factor_cache() -> None:
+    """sympy 1.14's factorint(limit=…) can hand its cache a composite as a prime factor, and
+    the cache raises ValueError (sympy#28621, fixed upstream by #28624): √ of some large
+    rationals failed. The cache keeps only what it can check; the factorisation goes on."""
+    try:
+        from sympy.ntheory.factor_ import factor_cache
+    except ImportError:  # a sympy without the cache
+        return
+    add = type(factor_cache).add
+
+    def add_checked(n: int, factors) -> None:
+        with contextlib.suppress(ValueError):
+            add(factor_cache, n, factors)
+
+    factor_cache.add = add_checked  # type: ignore[method-assign]
+
+
+_guard_factor_cache()
 
 
 def exact(value: object) -> sp.Expr:

@@ -113,8 +113,11 @@ class Box:
             if s.below == 0 or s.above == 0
         )
         if faces_in:
-            ends = (entry, exit_) if compare(t_in, t_out) < 0 else (entry,)
-            found = lying("box", tuple((e.t, e.point, faces_in + e.faces) for e in ends))
+            if compare(t_in, t_out) < 0:
+                ends = tuple((e.t, e.point, _ordered(faces_in + e.faces)) for e in (entry, exit_))
+            else:  # it reaches the box at one point: every face there (a corner's three)
+                ends = ((t_in, entry.point, _ordered(faces_in + entry.faces + exit_.faces)),)
+            found = lying("box", ends)
             return replace(found, along=(t_in, t_out)), entry, exit_
         if compare(t_in, t_out) == 0:
             faces = tuple(dict.fromkeys(entry.faces + exit_.faces))
@@ -287,6 +290,11 @@ def _at(slabs: list[Slab], t: sp.Expr, near: bool) -> tuple[Face, ...]:
     return tuple(
         (s.near if near else s.far) for s in slabs if compare(s.t_near if near else s.t_far, t) == 0
     )
+
+
+def _ordered(faces: tuple[Face, ...]) -> tuple[Face, ...]:
+    """Faces once each, in the order of their axes (the float forms' bits give the same)."""
+    return tuple(sorted(dict.fromkeys(faces), key=lambda f: f.axis))
 
 
 def faces_math(faces: tuple[Face, ...]) -> tuple:

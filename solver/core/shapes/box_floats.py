@@ -16,7 +16,7 @@ import numpy as np
 
 from ..bounded import Bounded, BoundedHits, BVec, bvec, is_exact_zero, sign3
 from ..crossings import Event, Line
-from ..floats import EVENTS, LINES, FloatHits, blocked, dot, hits, rows, vec
+from ..floats import EVENTS, LINES, NEAR, FloatHits, blocked, dot, hits, near, rows, vec
 
 ENTER, LEAVE, TOUCH = (EVENTS.index(e) for e in (Event.ENTER, Event.LEAVE, Event.TOUCH))
 MEETS, MISSES, ALONG = (LINES.index(x) for x in (Line.MEETS, Line.MISSES, Line.ALONG))
@@ -111,7 +111,43 @@ class BoxFloats:
         out.part[:, 0] = np.where(touch, ib | ob, ib) | lie
         out.part[:, 1] = ob | lie
         out.line[:] = np.where(miss, MISSES, np.where(along, ALONG, MEETS))
+        out.why = self._near(O, rows(D, O.dtype), t_in, t_out, leaving)
         return out
+
+    def _near(self, O, D, t_in, t_out, leaving) -> np.ndarray:
+        """Which decision of the slab test was within the rounding, if any: v nearly 0 along
+        an axis, the start nearly in a flat slab's face plane, two slabs' t nearly tied (an
+        edge), the entry and exit nearly one point (a touch), a crossing nearly at t = 0."""
+        why = np.full(len(O), "", dtype=object)
+        if O.dtype != np.float64:
+            return why
+        size = np.abs(D).sum(axis=1)
+        nears, fars, errs = [], [], []
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            for i in range(3):
+                o, d, a, b = O[:, i], D[:, i], self.lo[i], self.hi[i]
+                flat = d == 0
+                why = near(why, ~flat & (np.abs(d) <= NEAR * size), "parallel")
+                in_face = (np.abs(o - a) <= NEAR * (abs(a) + np.abs(o))) | (
+                    np.abs(b - o) <= NEAR * (abs(b) + np.abs(o))
+                )
+                why = near(why, flat & in_face, "slab")
+                ta, tb = (a - o) / d, (b - o) / d
+                e = NEAR * (max(abs(a), abs(b)) + np.abs(o)) / np.abs(d)
+                nears.append(np.where(flat, np.nan, np.minimum(ta, tb)))
+                fars.append(np.where(flat, np.nan, np.maximum(ta, tb)))
+                errs.append(np.where(flat, np.nan, e + NEAR * np.maximum(np.abs(ta), np.abs(tb))))
+            e_in = np.nanmax(np.stack(errs), axis=0)
+            for ts, best in ((nears, t_in), (fars, t_out)):  # two slabs at nearly one t
+                close = sum(np.where(np.abs(t - best) <= e_in, 1, 0) for t in ts)
+                why = near(why, close >= 2, "edge")
+            why = near(why, np.abs(t_in - t_out) <= e_in, "touch")
+            for t in (t_in, t_out):
+                at_start = np.isfinite(t) & (np.abs(t) <= e_in)
+                if leaving is not None:
+                    at_start &= ~leaving
+                why = near(why, at_start, "ahead")
+        return why
 
     def normals(self, P, part) -> np.ndarray:
         return bits_normals(part)

@@ -11,12 +11,16 @@ import numpy as np
 
 from ..bounded import Bounded, BoundedHits, BVec, bvec, is_exact_zero, sign3
 from ..crossings import Event, Line
-from ..floats import EVENTS, LINES, FloatHits, dot, hits, rows, vec
+from ..floats import EVENTS, LINES, NEAR, FloatHits, dot, hits, near, rows, vec
 
 FRONT, BACK = EVENTS.index(Event.FRONT), EVENTS.index(Event.BACK)
 MEETS, MISSES, PARALLEL, LIES_IN = (
     LINES.index(x) for x in (Line.MEETS, Line.MISSES, Line.PARALLEL, Line.LIES_IN)
 )
+
+
+def _norm(x: np.ndarray) -> np.ndarray:
+    return np.sqrt(dot(x, x))
 
 
 class TriangleFloats:
@@ -26,6 +30,10 @@ class TriangleFloats:
         self.a, self.b, self.c = vec(tri.a), vec(tri.b), vec(tri.c)
         n = np.cross(self.b - self.a, self.c - self.a)
         self.unit = n / np.sqrt(n @ n)
+        self.size = max(float(np.sqrt(p @ p)) for p in (self.a, self.b, self.c))
+        e1, e2 = self.b - self.a, self.c - self.a
+        self.e12 = float(np.sqrt(e1 @ e1) * np.sqrt(e2 @ e2))
+        self.emax = float(max(np.sqrt(e1 @ e1), np.sqrt(e2 @ e2)))
 
     def hits(self, O, D, leaving=None, part=None) -> FloatHits:
         O, D = rows(O), rows(D)
@@ -38,16 +46,35 @@ class TriangleFloats:
             q = np.cross(tv, e1)
             v = dot(D, q) / det
             t = (q @ e2) / det
+            # the rounding of the triple products over det (the inputs' rounding too): u, v
+            # and 1 − u − v within it of 0 are on an edge, which counts as inside
+            size = _norm(O) + self.size
+            e_det = NEAR * _norm(D) * self.e12
+            e_uv = NEAR * size * _norm(D) * self.emax / np.abs(det)
+            e_t = NEAR * size * self.e12 / np.abs(det) + NEAR * np.abs(t)
+            off = dot(tv, self.unit[None])  # the start's distance from the plane
+            w = 1 - u - v
+        near_flat = np.abs(det) <= e_det
         flat = det == 0
-        inside = ~flat & (u >= 0) & (v >= 0) & (u + v <= 1)
+        e = np.where(near_flat, 0.0, e_uv)  # nearly parallel: u and v are as computed
+        inside = ~flat & (u >= -e) & (v >= -e) & (w >= -e)
+        on_edge = inside & ((np.abs(u) <= e) | (np.abs(v) <= e) | (np.abs(w) <= e))
+        in_plane = near_flat & (np.abs(off) <= NEAR * size)
+        why = near(np.full(len(O), "", dtype=object), in_plane, "along")
+        why = near(why, near_flat, "parallel")
+        why = near(why, on_edge, "edge")
+        start = inside & (np.abs(t) <= e_t)
         if leaving is not None:
             t = np.where(leaving, 0.0, t)
+            start &= ~leaving  # its own surface: t = 0 by algebra
+        why = near(why, start, "ahead")
         out = hits(len(O), 1)
         out.t[:, 0] = np.where(inside, t, np.nan)
         out.event[:, 0] = np.where(inside, np.where(dot(D, self.unit[None]) < 0, FRONT, BACK), -1)
         edge_on = flat & (dot(tv, self.unit[None]) == 0)  # in the plane: no t to follow
         out.line[:] = np.where(inside, MEETS, np.where(flat, PARALLEL, MISSES))
         out.line[:] = np.where(edge_on, LIES_IN, out.line)
+        out.why = why
         return out
 
     def normals(self, P, part) -> np.ndarray:
