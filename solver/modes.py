@@ -38,6 +38,7 @@ REASONS = ("tangent", "first-root", "ahead", "parallel", "slab", "face", "touch"
 UNCERTAIN = (
     *("parallel", "along", "tangent", "rim", "cap-plane", "ahead", "edge", "slab", "touch"),
     "shallow",
+    "nearest",
 )
 _P, _R, _N = Sym("P", vector=True), Sym("R", vector=True), Sym("n", vector=True)
 _NL = Dot(_N, Sym("L", vector=True))

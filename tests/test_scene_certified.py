@@ -281,3 +281,77 @@ def test_readme_json_lines_are_the_real_output(app):
     lines.append("$ raysolve trace two-mirrors --json | jq -c '[.effects, .effect_counts]'")
     lines.append(json.dumps([out["effects"], out["effect_counts"]], separators=(",", ":")))
     assert shown == lines
+
+
+# a ball of radius 1 about (−1, 0, 0) and the wall x = −2 touching it: the ray along x meets
+# both at t = 3 exactly
+BALL = """
+[[object]]
+name = "ball"
+sphere = "centre (-1, 0, 0) radius 1"
+"""
+WALL = """
+[[object]]
+name = "wall"
+plane = "x = -2"
+"""
+
+
+@pytest.mark.parametrize("mode", ["exact", "float"])
+def test_a_tie_between_objects_goes_to_the_one_listed_first(mode):
+    """Two objects met at the same t: whichever is listed first is hit, in exact and float."""
+    ray = 'ray = "(-5, 0, 0) + t(1, 0, 0)"\n'
+    for objects, first in ((BALL + WALL, "ball"), (WALL + BALL, "wall")):
+        sc = parse_scene(ray + objects)
+        got = trace_ray(sc, sc.ray, mode)
+        assert got.segments[0].hit.name == first
+        assert got.segments[0].t == 3
+        if mode == "float":  # and float says the two were within the rounding
+            assert (0, f"nearest:{'wall' if first == 'ball' else 'ball'}") in got.uncertain
+
+
+def test_the_refracted_branch_says_k_above_zero_and_k_zero_is_total_internal_reflection():
+    """k ≤ 0 is total internal reflection in every mode and every sentence: the refracted
+    branch's text says k > 0 (it said k ≥ 0), and k = 0 takes the critical-angle step."""
+    from solver.core.derivation import Step
+    from solver.words import step_sentence
+
+    assert step_sentence(Step("refract-cos-t"), str).startswith("k > 0, so a refracted ray")
+    from solver.scene.trace import trace
+
+    sc = parse_scene(CRITICAL)
+    for mode in ("exact", "float", "adaptive"):
+        assert trace(sc, sc.ray, mode).segments[0].effect == "total-internal-reflection"
+
+
+def test_float_and_adaptive_trace_json_carry_the_documented_fields(app):
+    """colour (strings) and colour_float, effects, intersection_tests and steps, as the
+    exact trace's JSON has them (docs/scenes.md); float's uncertain lists its near decisions."""
+    for mode in ("float", "adaptive"):
+        res = CliRunner().invoke(app, ["trace", "glass-slab", "--mode", mode, "--json"])
+        assert res.exit_code == 0
+        out = json.loads(res.stdout)
+        exact = json.loads(CliRunner().invoke(app, ["trace", "glass-slab", "--json"]).stdout)
+        assert out["effects"] == exact["effects"] == ["refraction", "total-internal-reflection"]
+        assert out["intersection_tests"] == exact["intersection_tests"]
+        assert [float(c) for c in out["colour"]] == out["colour_float"]
+        assert out["colour_float"] == pytest.approx(exact["colour_float"], abs=1e-12)
+        assert out["steps"][0]["key"] == f"mode-{mode}"
+        assert out["uncertain"] == []
+
+
+def test_a_float_trace_reports_a_rim_it_met_within_the_rounding():
+    """A ray through a glass drum's rim (side and top at t = 1): float takes it as the exact
+    engine does and says the decision was within the rounding."""
+    text = """
+ray = "(0, 2, 2) + t(0, -1, -1)"
+[[object]]
+name = "drum"
+cylinder = { from = "(0, 0, 0)", to = "(0, 1, 0)", radius = "1" }
+material = "glass"
+"""
+    sc = parse_scene(text)
+    got = trace_ray(sc, sc.ray, "float")
+    assert got.uncertain[0] == (0, "rim:drum")
+    exact = trace_ray(sc, sc.ray, "exact")
+    assert got.segments[0].part == 1 | 4 and exact.segments[0].part == ("side", "top")

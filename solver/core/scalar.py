@@ -87,14 +87,74 @@ def _one_surd_sign(p: sp.Rational, q: sp.Rational, m: int) -> int:
     return sp_ * _rational_sign(p * p - q * q * m)  # |p| against |q|·√m
 
 
+#: the precisions (bits) of the interval rungs of :func:`sign`: 2×, 4× and 8× a double's
+PRECISIONS = (106, 212, 424)
+
+
+def _interval(value: sp.Expr, iv):
+    """``value`` as an mpmath interval at iv's precision (every operation rounded outward, so
+    the exact value is inside), or None for a node this evaluator does not know."""
+    if value.is_Rational:
+        return iv.mpf(int(value.p)) / iv.mpf(int(value.q))
+    if value.is_Add or value.is_Mul:
+        parts = [_interval(a, iv) for a in value.args]
+        if any(p is None for p in parts):
+            return None
+        out = parts[0]
+        for p in parts[1:]:
+            out = out + p if value.is_Add else out * p
+        return out
+    if value.is_Pow:
+        base, e = _interval(value.base, iv), value.exp
+        if base is None or not e.is_Rational:
+            return None
+        if e.q == 1:
+            return base ** int(e.p) if e.p > 0 else 1 / base ** int(-e.p)
+        if e.q == 2 and base.a >= 0:
+            root = iv.sqrt(base)
+            return root ** int(e.p) if e.p > 0 else 1 / root ** int(-e.p)
+    return None
+
+
+def _filtered_sign(value: sp.Expr) -> int | None:
+    """The sign of ``value`` where an interval evaluation at 2×, 4× or 8× a double's precision
+    excludes 0 (the filtered predicates of CGAL's lazy kernel and Shewchuk); None where every
+    interval holds 0 (the value may be 0: only a proof decides) or the value is not a sum
+    and product of rationals and their powers and square roots."""
+    from mpmath import iv
+
+    old = iv.prec
+    try:
+        for prec in PRECISIONS:
+            iv.prec = prec
+            try:
+                box = _interval(value, iv)
+            except (ZeroDivisionError, ValueError):
+                return None
+            if box is None:
+                return None
+            if box.a > 0:
+                return 1
+            if box.b < 0:
+                return -1
+        return None
+    finally:
+        iv.prec = old
+
+
 def sign(value: sp.Expr) -> int:
-    """−1, 0 or 1, decided exactly (sympy's assumptions, then a proof of zero, then 60 digits)."""
+    """−1, 0 or 1, decided exactly: rationals and p + q√m by rational arithmetic; otherwise
+    intervals at rising precision where they exclude 0, then sympy's assumptions, a proof of
+    zero, and 60 digits."""
     value = exact(value)
     if value.is_Rational:
         return _rational_sign(value)
     surd = one_surd(value)
     if surd is not None:
         return _one_surd_sign(*surd)
+    filtered = _filtered_sign(value)
+    if filtered is not None:
+        return filtered
     if value.is_zero:
         return 0
     if value.is_positive:

@@ -14,7 +14,7 @@ from rich.console import Console, ConsoleOptions, RenderResult
 from rich.table import Table
 from rich.text import Text
 
-from ..core.derivation import Derivation
+from ..core.derivation import Derivation, Step
 from ..core.working import Listing
 from ..printing import fmt, to_sympy_str
 from ..words import ascii_text, step_sentence, title
@@ -209,7 +209,31 @@ def float_json(result: TraceResult, mode: str, **extra: Any) -> dict[str, Any]:
             }
             for s in result.segments
         ],
+        "colour": [str(sp.Float(float(c), 17)) for c in result.colour],
         "colour_float": lst(result.colour),
+        "effects": list(result.effects),
         "effect_counts": result.counts.effects(),
-        "uncertain": [],
+        "intersection_tests": result.counts.get("intersection", 0),
+        "steps": _float_steps(result, mode),
+        "uncertain": [{"segment": i, "decision": w} for i, w in result.uncertain],
     }
+
+
+def _float_steps(result: TraceResult, mode: str) -> list[dict[str, Any]]:
+    """The one step a float or certified trace has: the arithmetic, and (float) each decision
+    that was within the rounding."""
+    from ..modes import UNCERTAIN
+
+    show = partial(fmt, style="ascii")
+    bounds = [s.point_bound for s in result.segments if s.point_bound is not None]
+    steps = (
+        [Step("mode-float")]
+        if mode == "float"
+        else [Step("mode-adaptive", {"bound": sp.Float(max(bounds, default=0.0), 17)})]
+    )
+    steps += [
+        Step(f"mode-float-uncertain-{w.split(':')[0]}")
+        for w in dict.fromkeys(w for _, w in result.uncertain)
+        if w.split(":")[0] in UNCERTAIN
+    ]
+    return [{"key": s.key, "text": step_sentence(s, show), "math": []} for s in steps]

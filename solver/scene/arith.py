@@ -158,8 +158,11 @@ class Float:
         return shape.floats()
 
     def ahead(self, form, O, D, left, part):
-        t, p = form.hits(O, D, left, part).nearest_ahead()
-        return t, p, None
+        """(t, part, why): ``why`` names a decision of the shape's float form that was within
+        the rounding ('' where none), for the trace's ``uncertain``."""
+        h = form.hits(O, D, left, part)
+        t, p = h.nearest_ahead()
+        return t, p, h.why
 
     def less(self, a, b):
         return ~np.isnan(a) & (np.isnan(b) | (a < b))

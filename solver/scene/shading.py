@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core.floats import NEAR
 from . import effects as fx
 from .records import Batch, Shadow
 
@@ -85,6 +86,8 @@ class Shading:
             below, unsure = ar.below(s, 1)
             if self.mode == "adaptive":
                 unsure = unsure | extra[0]
+            elif self.mode == "float":
+                self._near(b[idx], extra, j, s, best, "shadow")
             elif extra is not None and self.records is not None:
                 for r, found in zip(idx, extra, strict=True):
                     rows[r].append((self.scene.primitives[j], found))
@@ -100,6 +103,22 @@ class Shading:
             for r, v in zip(idx, ar.value(best), strict=True):
                 s_at[r] = v if blocker[r] is not None else None
         return blocked, blocker, s_at, rows
+
+    def _near(self, b: Batch, why, k: int, t, best, ray: str = "ray") -> None:
+        """Float: each decision within the rounding on a traced ray's way (the shape forms'
+        ``why``, and two objects met at t within the rounding of each other), kept in
+        ``near`` as (segment, 'decision:object'); float's answer is then its best guess."""
+        if self.records is None or why is None:
+            return
+        name = self.scene.primitives[k].name
+        with np.errstate(invalid="ignore"):
+            tie = np.abs(t - best) <= NEAR * np.maximum(np.abs(t), np.abs(best))
+        tail = "" if ray == "ray" else f":{ray}"
+        for j, i in enumerate(b.seg):
+            if why[j]:
+                self.near.append((int(i), f"{why[j]}:{name}{tail}"))
+            if tie[j] and ray == "ray":  # two objects at one t: which is nearest
+                self.near.append((int(i), f"nearest:{name}"))
 
     def _every_effect(self, b: Batch, P, N, kind: str) -> None:
         """A tracer that does not look at its scene computes every effect at every hit (the

@@ -9,7 +9,7 @@ traces the ray exactly.
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from ..core import Ray
@@ -33,6 +33,7 @@ class TraceResult:
     derivation: Derivation | None
     mode: str = "exact"
     fallback: Unsure | None = None  # adaptive: the decision its bounds could not make
+    uncertain: list[tuple[int, str]] = field(default_factory=list)  # float: (segment, why)
 
 
 def trace_ray(
@@ -48,7 +49,9 @@ def trace_ray(
         if mode == "exact"
         else None
     )
-    return TraceResult(segments, colour, tracer.effects, tracer.counts, work, mode)
+    result = TraceResult(segments, colour, tracer.effects, tracer.counts, work, mode)
+    result.uncertain = list(dict.fromkeys(tracer.near))
+    return result
 
 
 def trace(scene: Scene, ray: Ray, mode: str = "exact", **title: Any) -> TraceResult:

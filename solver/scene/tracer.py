@@ -72,6 +72,7 @@ class Tracer(Shading):
         n = len(D)
         self.records = [] if record else None
         self.unsure = []
+        self.near: list[tuple[int, str]] = []  # float: decisions within the rounding
         image = ar.colour((0, 0, 0), n)
         b = Batch(
             O,
@@ -121,6 +122,8 @@ class Tracer(Shading):
                     new, [f"{w}:{self.scene.primitives[k].shape.kind}" for w in extra[1]], why
                 )
                 unsure |= extra[0]
+            elif self.mode == "float":
+                self._near(b, extra, k, t, best_t)
             elif extra is not None and self.records is not None:
                 for i, found in zip(b.seg, extra, strict=True):
                     self.records[i].candidates.append((self.scene.primitives[k], found))
