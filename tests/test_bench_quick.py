@@ -114,3 +114,47 @@ def test_the_committed_baseline_reads():
 
     base = read_baseline(Path(__file__).parents[1] / "benchmarks" / "baseline.json")
     assert base["plan"]["problems"] >= 1000 and base["rows"]
+
+
+def test_the_accuracy_page_is_written_from_the_bench_json(quick, tmp_path):
+    """benchmarks/accuracy_page.py on the --quick run's JSON: the page's sections, the plan and
+    machine as the JSON has them, the near-tie rungs and every row; docs/accuracy.md has the
+    same sections (it is that script's output on the default plan)."""
+    import re
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    saved = tmp_path / "run.json"
+    saved.write_text(json.dumps(quick))
+    page = tmp_path / "accuracy.md"
+    done = subprocess.run(
+        [
+            sys.executable,
+            str(root / "benchmarks" / "accuracy_page.py"),
+            str(saved),
+            "-o",
+            str(page),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 0, done.stderr
+    text = page.read_text()
+    heads = re.findall(r"^#+ .*$", text, flags=re.M)
+    assert heads == ["# What accuracy costs", "## The run", "## Every row", "## Elsewhere"]
+    plan = quick["plan"]
+    assert f"the plan {plan['problems']} random problems and {plan['ties']} near-tie" in text
+    assert f"{plan['rays']} rays for each rays-per-second figure" in text
+    assert f"seed {quick['seed']}" in text and quick["machine"]["cpu"] in text
+    rungs = [
+        line for line in text.splitlines() if re.match(r"\| (plane|box|sphere) \| \d+ of", line)
+    ]
+    assert [r.split(" | ")[0] for r in rungs] == ["| plane", "| box", "| sphere"]
+    table = [line for line in text.splitlines() if line.count(" | ") == 9]
+    assert len(table) == len(quick["rows"]) + 1  # the header and every row
+    shipped = (root / "docs" / "accuracy.md").read_text()
+    assert re.findall(r"^#+ .*$", shipped, flags=re.M) == heads
+    assert "written by `benchmarks/accuracy_page.py`" in shipped

@@ -246,3 +246,18 @@ def test_a_float_miss_is_the_floats_answer_not_the_exact_one():
     adaptive = solve_in_mode("sphere", problem, "adaptive")
     assert mode_info(adaptive)["fell_back"] is True
     assert adaptive.result.status == "tangent"
+
+
+def test_the_box_naive_kernel_is_scored_on_the_t_it_computes():
+    """The reciprocal slab test returns t_in and t_out only: scored on hit or miss, touch and
+    the sign of t, its t values on the notes' boxes are right (it was counted wrong on faces it
+    does not compute), and it still loses the hard case of a ray lying in a face."""
+    from solver.numeric import benchrun
+
+    for workload, problems, wrong in (
+        ("notes", benchrun.notes_problems("box"), 0),
+        ("hard", benchrun.hard_problems("box"), 1),
+    ):
+        rows = benchrun.problem_rows("box", workload, problems, geometry=False)
+        naive = next(r for r in rows if r.mode == "f64 naive")
+        assert (naive.wrong_decisions, naive.problems) == (wrong, len(problems))

@@ -355,3 +355,24 @@ material = "glass"
     assert got.uncertain[0] == (0, "rim:drum")
     exact = trace_ray(sc, sc.ray, "exact")
     assert got.segments[0].part == 1 | 4 and exact.segments[0].part == ("side", "top")
+
+
+NEAR_CRITICAL = CRITICAL.replace("t(0.8, 0.6, 0)", "t(0.8, 0.6000000001, 0)").replace(
+    "ior = 1.25", 'ior = 1.25\nfresnel = "schlick"'
+)
+
+
+def test_adaptive_does_not_certify_a_fresnel_split_its_bounds_cannot_carry():
+    """Just inside the critical angle (k ≈ 2·10⁻¹⁰): cos θt = √k is known to ±10⁻¹⁰ only, so
+    the split's weights are not certain to the colour's precision; adaptive used to certify a
+    colour 4.5·10⁻¹² (relative) from the exact one with no bound, and now hands the ray to the
+    exact tracer, whose colour it then gives."""
+    from solver.scene.trace import trace
+
+    sc = parse_scene(NEAR_CRITICAL)
+    block = next(p for p in sc.primitives if p.name == "block")
+    assert block.material.fresnel == "schlick"
+    exact = trace_ray(sc, sc.ray, "exact")
+    assert exact.segments[0].effect == "fresnel-split"
+    got = trace(sc, sc.ray, "adaptive")
+    assert got.fallback is not None and got.colour == exact.colour

@@ -269,3 +269,19 @@ def refract(D: BVec, N: BVec, inside: Bounded, outside: Bounded | None = None):
     R = d - n.scale(n.dot(d) * 2.0)
     certain = (side != 2) & (side != 0) & (sk != 2)
     return T, R, tir, n1, n2, cos_i, cos_t, certain
+
+
+def fresnel(method: str, n1: Bounded, n2: Bounded, cos_i: Bounded, cos_t: Bounded) -> Bounded:
+    """The reflected share R of :func:`solver.core.floats.fresnel`, bounded: Schlick's
+    R0 + (1 − R0)(1 − cos θ)⁵, or the full equations for unpolarised light."""
+    one = Bounded(np.ones(len(n1.v)))
+    if method == "schlick":
+        r0 = (n1 - n2) / (n1 + n2)
+        r0 = r0 * r0
+        denser = n1.v <= n2.v
+        cos = Bounded(np.where(denser, cos_i.v, cos_t.v), np.where(denser, cos_i.e, cos_t.e))
+        m = one - cos
+        return r0 + (one - r0) * (m * m * m * m * m)
+    rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t)
+    rp = (n1 * cos_t - n2 * cos_i) / (n1 * cos_t + n2 * cos_i)
+    return (rs * rs + rp * rp) * 0.5

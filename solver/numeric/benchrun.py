@@ -53,6 +53,15 @@ def hard_problems(kind: str) -> list[dict]:
     return study_kind(kind).hard()
 
 
+def _scored(kind: str, label: str, codes, ref):
+    """The codes a raw float mode is scored on, and the reference's: what the kernel computes
+    (the box's naive slab test returns t only, so its faces are not counted)."""
+    keep = study_kind(kind).scored
+    if keep is None:
+        return np.asarray(codes), np.asarray(ref)
+    return keep(np.asarray(codes), _RAW[label]), keep(np.asarray(ref), _RAW[label])
+
+
 def _median(xs: list[float]) -> float | None:
     return float(np.median(xs)) if xs else None
 
@@ -106,7 +115,8 @@ def problem_rows(
             codes, vals = study._codes(kind, study.float_mode(_RAW[label], b), b)
             got.append((int(codes[0]), list(vals[0])))
             times.append(_best(lambda b=b, m=_RAW[label]: study.float_mode(m, b)))
-        err, wrong = _score(kind, [c for c, _ in got], [v for _, v in got], ref_c, ref_v)
+        codes, ref = _scored(kind, label, [c for c, _ in got], ref_c)
+        err, wrong = _score(kind, list(codes), [v for _, v in got], list(ref), ref_v)
         yield Row(kind, label, workload, _median(times), None, err, wrong, n)
 
 
@@ -185,7 +195,8 @@ def random_rows(
             codes.append(cc)
             vals.append(vv)
         c, v = np.concatenate(codes), np.concatenate(vals)
-        same = c == ref_c
+        c, ref = _scored(kind, label, c, ref_c)
+        same = c == ref
         one = _batch_of_first(batches[0])
         t1 = _best(lambda m=_RAW[label], one=one: study.float_mode(m, one), 5)
         yield Row(

@@ -76,7 +76,8 @@ def rows(kind: str, problems: int, rng: np.random.Generator, sample: int = 10) -
         got = [_codes(kind, float_mode(mode, b), b) for b in batches]
         c = np.concatenate([g for g, _ in got])
         v = np.concatenate([x for _, x in got])
-        same = c == ref_c
+        keep = study_kind(kind).scored  # what the kernel computes (the box's naive: t only)
+        same = keep(c, mode) == keep(ref_c, mode) if keep else c == ref_c
         t = sum(best_seconds(lambda b=b, m=mode: float_mode(m, b), 3) for b in batches)
         yield Row(
             kind,

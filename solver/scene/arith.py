@@ -145,9 +145,11 @@ class Exact:
 
 
 class Float:
-    """float64: scalars (n,), vectors (n, 3); directions kept unit."""
+    """float64: scalars (n,), vectors (n, 3); directions kept unit. ``explain``: the forms
+    also name their near decisions (a traced ray's, not a picture's)."""
 
     name = "float"
+    explain = False
 
     def rays(self, rays: list[Ray]):
         O = np.array([cf.vec(r.origin) for r in rays]).reshape(-1, 3)
@@ -160,6 +162,7 @@ class Float:
     def ahead(self, form, O, D, left, part):
         """(t, part, why): ``why`` names a decision of the shape's float form that was within
         the rounding ('' where none), for the trace's ``uncertain``."""
+        form.near = self.explain
         h = form.hits(O, D, left, part)
         t, p = h.nearest_ahead()
         return t, p, h.why
@@ -343,8 +346,17 @@ class Adaptive:
         T, R, tir, n1, n2, ci, ct, certain = cb.refract(D, N, inside)
         refl = np.zeros(len(D))
         if fresnel:
-            refl = cf.fresnel(fresnel, n1.v, n2.v, ci.v, ct.v)
+            # the split's weights carry R's bound: near the critical angle cos θt = √k is known
+            # only to √(k's bound), and a colour weighted by it would not be certain
+            with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                share = cb.fresnel(fresnel, n1, n2, ci, ct)
+            refl = share.v
+            certain = certain & (tir | (share.abs_bound() <= FRESNEL_BOUND))
         return T, R, tir, np.where(tir, 1.0, refl), certain, None
 
+
+#: the largest bound on a Fresnel share that adaptive certifies a split's weights with: a
+#: colour then moves by at most this (relative) from the exact one
+FRESNEL_BOUND = 2.0**-40
 
 ARITHMETICS = {"exact": Exact, "float": Float, "adaptive": Adaptive}

@@ -73,6 +73,7 @@ class Tracer(Shading):
         self.records = [] if record else None
         self.unsure = []
         self.near: list[tuple[int, str]] = []  # float: decisions within the rounding
+        ar.explain = record
         image = ar.colour((0, 0, 0), n)
         b = Batch(
             O,

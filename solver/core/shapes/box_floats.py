@@ -83,9 +83,12 @@ def _slab_block(Ox, Oy, Oz, Dx, Dy, Dz, lo, hi):
 
 
 class BoxFloats:
-    """The box lo ≤ P ≤ hi in float64."""
+    """The box lo ≤ P ≤ hi in float64. ``near``: also say which decisions were within the
+    rounding (``why``; a second pass over the slabs, which the bench's kernels and a render
+    leave out)."""
 
     m = 2
+    near = True
 
     def __init__(self, box, dtype=np.float64):
         self.dtype = dtype
@@ -111,7 +114,8 @@ class BoxFloats:
         out.part[:, 0] = np.where(touch, ib | ob, ib) | lie
         out.part[:, 1] = ob | lie
         out.line[:] = np.where(miss, MISSES, np.where(along, ALONG, MEETS))
-        out.why = self._near(O, rows(D, O.dtype), t_in, t_out, leaving)
+        if self.near:
+            out.why = self._near(O, rows(D, O.dtype), t_in, t_out, leaving)
         return out
 
     def _near(self, O, D, t_in, t_out, leaving) -> np.ndarray:

@@ -41,6 +41,7 @@ def _floats(b: Workload, mode: str) -> tuple:
     if mode == "naive":
         return b.shape.floats().naive(b.O, b.D)
     form, O, D = float_inputs(b, mode)
+    form.near = False  # the bare slab kernel: no second pass naming near decisions
     h = form.hits(O, D)
     touch = ~np.isnan(h.t[:, 0]) & np.isnan(h.t[:, 1])
     t_out = np.where(touch, h.t[:, 0], h.t[:, 1])
@@ -183,4 +184,5 @@ BOX = StudyKind(
     solution_codes=_solution_codes,
     hard=_hard,
     near_ties=_near_ties,
+    scored=lambda codes, mode: np.asarray(codes) % 100 if mode == "naive" else codes,
 )

@@ -71,6 +71,9 @@ class StudyKind:
     hard: Callable[[], list[dict]]
     geometry: Callable[[dict], object] | None = None
     near_ties: Callable[[np.random.Generator, int], tuple] | None = None
+    scored: Callable[[np.ndarray, str], np.ndarray] | None = None
+    """``scored(codes, mode)``: the part of the decision codes a raw mode computes, to score
+    it on (None: all of them); the box's naive kernel returns t only, not faces."""
 
 
 def float_inputs(b: Workload, mode: str):
