@@ -232,14 +232,17 @@ def test_typed_decimal_tangent_is_exact_in_adaptive_mode():
 
 def test_a_float_miss_is_the_floats_answer_not_the_exact_one():
     """(-3, 0.1, 0) + t(1, 0, 0) exactly touches r² = 0.01; float64 rounds 0.1² and 0.01 apart
-    and finds no real root. Float mode says what float64 found (a miss), with no exact point."""
+    and finds no real root. Float mode says what float64 found (a miss), with no exact point,
+    and that the tangent was within the rounding."""
     problem = {
         "ray": Ray(Vec3(-3, sp.Rational(1, 10), 0), Vec3(1, 0, 0)),
         "sphere": Sphere(Vec3(0, 0, 0), sp.Rational(1, 100)),
     }
     got = solve_in_mode("sphere", problem, "float")
     assert got.result.status == "miss" and got.result.crossings.items == ()
-    assert [s.key for s in got.derivation.steps] == ["mode-float", "sphere-misses"]
+    keys = [s.key for s in got.derivation.steps]
+    assert keys == ["mode-float", "mode-float-uncertain-tangent", "sphere-misses"]
+    assert mode_info(got)["uncertain"] == ["tangent"]
     exact = solve_in_mode("sphere", problem, "exact")
     assert exact.result.status == "tangent"
     assert exact.result.crossings.items[0].point == Vec3(0, sp.Rational(1, 10), 0)

@@ -189,6 +189,7 @@ class PlaneFloats:
     """The plane in float64: n·P = k with n and k the doubles nearest the exact values."""
 
     m = 1  # at most one crossing
+    near = True  # also name the decisions within the rounding (``why``)
 
     def __init__(self, plane: Plane, dtype=None):
         import numpy as np
@@ -229,6 +230,14 @@ class PlaneFloats:
             LINES.index(Line.MEETS),
             np.where(lies, LINES.index(Line.LIES_IN), LINES.index(Line.PARALLEL)),
         )
+        if self.near:  # parallel within the rounding, or the start within it of the plane
+            from ..floats import NEAR, near
+
+            scale = abs(self.k) + dot(np.abs(O), np.abs(n))
+            start = meets & (np.abs(num) <= NEAR * scale)
+            if leaving is not None:
+                start &= ~leaving
+            out.why = near(near(out.why, parallel, "parallel"), start, "ahead")
         return out
 
     def normals(self, P, part):

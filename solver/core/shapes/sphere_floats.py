@@ -14,7 +14,7 @@ import numpy as np
 
 from ..bounded import Bounded, BoundedHits, BVec, bounded, bvec, sign3
 from ..crossings import Event, Line
-from ..floats import EVENTS, LINES, FloatHits, blocked, dot, hits, rows, unit, vec
+from ..floats import EVENTS, LINES, NEAR, FloatHits, blocked, dot, hits, near, rows, unit, vec
 
 ENTER, LEAVE, TOUCH = (EVENTS.index(e) for e in (Event.ENTER, Event.LEAVE, Event.TOUCH))
 MEETS, MISSES = LINES.index(Line.MEETS), LINES.index(Line.MISSES)
@@ -60,6 +60,7 @@ class SphereFloats:
     """The sphere |P − C|² = r² in float64."""
 
     m = 2
+    near = True  # also name the decisions within the rounding (``why``)
 
     def __init__(self, sphere, dtype=np.float64):
         self.dtype = dtype
@@ -73,7 +74,30 @@ class SphereFloats:
             other = -2 * dot(O - self.c, D) / dot(D, D)  # the roots are 0 and −2b/a
             t0 = np.where(leaving, np.minimum(0.0, other), t0)
             t1 = np.where(leaving, np.maximum(0.0, other), t1)
-        return _events(t0, t1, hits(len(t0), 2))
+        out = _events(t0, t1, hits(len(t0), 2))
+        if self.near and self.dtype == np.float64:
+            out.why = self._near(rows(O), rows(D), t0, t1, leaving)
+        return out
+
+    def _near(self, O, D, t0, t1, leaving) -> np.ndarray:
+        """A tangent within the rounding (r² − |l|² against its bound), or a root within it
+        of t = 0 (the start's own root, 0 by algebra, aside)."""
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            f = O - self.c
+            a, b = dot(D, D), dot(f, D)
+            k = b / a
+            l = f - k[:, None] * D
+            ll = dot(l, l)
+            e_l = NEAR * (np.sqrt(dot(O, O)) + np.sqrt(self.c @ self.c)) + np.abs(
+                k
+            ) * NEAR * np.sqrt(a)
+            e_g = 2 * np.sqrt(ll) * e_l + e_l * e_l + NEAR * (self.r2 + ll)
+            why = near(np.full(len(O), "", dtype=object), np.abs(self.r2 - ll) <= e_g, "tangent")
+            e_t = e_l / np.sqrt(a) + NEAR * np.maximum(np.abs(t0), np.abs(t1))
+            own = np.zeros(len(O), bool) if leaving is None else leaving
+            for t in (t0, t1):
+                why = near(why, ~own & ~np.isnan(t) & (np.abs(t) <= e_t), "ahead")
+        return why
 
     def normals(self, P, part) -> np.ndarray:
         return unit(rows(P) - self.c)

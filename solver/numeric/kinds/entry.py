@@ -78,9 +78,11 @@ class StudyKind:
 
 def float_inputs(b: Workload, mode: str):
     """The shape's float form and the rays in the precision of ``mode`` ('float32' or not)."""
+    form = b.shape.floats(np.float32) if mode == "float32" else b.shape.floats()
+    form.near = False  # the bare kernel: no pass naming the decisions within the rounding
     if mode == "float32":
-        return b.shape.floats(np.float32), b.O.astype(np.float32), b.D.astype(np.float32)
-    return b.shape.floats(), b.O, b.D
+        return form, b.O.astype(np.float32), b.D.astype(np.float32)
+    return form, b.O, b.D
 
 
 def first_ahead(t0: np.ndarray, t1: np.ndarray) -> np.ndarray:
