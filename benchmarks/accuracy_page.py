@@ -42,8 +42,8 @@ every number*: where a decision (hit or miss, tangent, which root is first, whic
 back, parallel or not, ahead or behind) lies within the bound, that problem goes to the exact
 engine, and the working and the JSON say so (`mode-adaptive-fallback-<reason>`). Adaptive's
 decisions are the exact engine's; exact ties always fall back, since no float can certify a zero.
-The exact engine itself decides a sign with intervals at 106, 212 and 424 bits before it asks
-sympy for a proof (only a true zero needs the proof).
+The exact engine itself decides a sign with intervals at {precisions} bits before it asks sympy
+for a proof (only a true zero needs the proof).
 """
 
 READING = """How to read it. *time / solve* is the median over problems of the best of a few
@@ -60,8 +60,8 @@ for every decision, mpmath at 60 digits for square roots.
 """
 
 ELSEWHERE = """Other measurements print their own figures when run, and are not quoted here:
-`python benchmarks/targets.py` (the three vectorised float64 paths, best of 7 interleaved runs
-over 10⁶ rays), `python benchmarks/bench_embree.py` (Embree on triangulated spheres) and, with
+`python benchmarks/targets.py` (the three vectorised float64 paths, more repeats and rays than
+the bench), `python benchmarks/bench_embree.py` (Embree on triangulated spheres) and, with
 numba installed, the bench's `f64 numba` rows. What the hard cases show is asserted by
 `tests/test_hard_cases.py` and `tests/test_float_uncertain_props.py`.
 """
@@ -187,13 +187,19 @@ def rungs(data: dict) -> str:
         "**The rungs on the near-tie workload.** Every near-tie ray sits on, or a hair from, the "
         "edge of a decision. Adaptive decides with float64 intervals where they exclude the "
         "tie and hands the rest to the exact engine (whose signs are decided by intervals at "
-        "106–424 bits, then by proof):\n\n" + "\n".join(out) + "\n"
+        f"{_bits()} bits, then by proof):\n\n" + "\n".join(out) + "\n"
     )
+
+
+def _bits() -> str:
+    from solver.core.scalar import PRECISIONS
+
+    return ", ".join(str(p) for p in PRECISIONS[:-1]) + f" and {PRECISIONS[-1]}"
 
 
 def page(data: dict) -> str:
     parts = [
-        INTRO,
+        INTRO.format(precisions=_bits()),
         "## The run\n",
         setup(data),
         "```console\n$ python benchmarks/accuracy_page.py --run -o docs/accuracy.md\n```\n",

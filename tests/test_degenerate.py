@@ -319,3 +319,21 @@ def test_square_roots_of_large_products_survive_sympys_factor_cache():
 
     got = (sp.sqrt(989034254522489566) / 10**9) * (sp.sqrt(989034254830458946) / 10**9)
     assert got**2 == sp.Rational(989034254522489566 * 989034254830458946, 10**36)
+
+
+def test_exact_signs_are_decided_by_intervals_at_rising_precision_then_by_proof():
+    """sign() tries mpmath intervals at 106, 212 and 424 bits before sympy's assumptions: a
+    difference of 10⁻⁴⁰ is decided by an interval; a true zero written two ways (√2 + √3 and
+    √(5 + 2√6)) leaves every interval holding 0, and the proof finds 0; π is not a form the
+    intervals know, so sympy decides it."""
+    import sympy as sp
+
+    from solver.core.scalar import PRECISIONS, _filtered_sign, sign
+
+    assert PRECISIONS == (106, 212, 424)
+    close = sp.Rational(int(sp.sqrt(2).evalf(45) * 10**40), 10**40)  # √2 to 40 digits, below
+    assert _filtered_sign(sp.sqrt(2) - close) == 1 and sign(sp.sqrt(2) - close) == 1
+    assert sign(close - sp.sqrt(2)) == -1
+    zero = sp.sqrt(2) + sp.sqrt(3) - sp.sqrt(5 + 2 * sp.sqrt(6))
+    assert _filtered_sign(zero) is None and sign(zero) == 0
+    assert _filtered_sign(sp.pi - 3) is None and sign(sp.pi - 3) == 1  # not an algebraic form
