@@ -90,6 +90,10 @@ class TriangleBounded:
         self.unit = self.e1.cross(self.e2).unit()
 
     def hits(self, O: BVec, D: BVec, leaving=None, part=None) -> BoundedHits:
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            return self._hits(O, D, leaving, part)
+
+    def _hits(self, O: BVec, D: BVec, leaving=None, part=None) -> BoundedHits:
         p = D.cross(self.e2)
         det = p.dot(self.e1)
         n = len(det.v)
