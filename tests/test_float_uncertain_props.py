@@ -190,6 +190,9 @@ def test_the_issues_cylinders_right_or_flagged_in_float_and_right_in_adaptive():
     thin = solve_in_mode("cylinder", {"ray": cases[1][0], "cylinder": tube}, "float")
     assert [float(c.t) for c in thin.result.crossings] == [99999999.99913397, 100000000.00086603]
     assert mode_info(thin)["uncertain"] == []
+    certified = solve_in_mode("cylinder", {"ray": cases[1][0], "cylinder": tube}, "adaptive")
+    assert mode_info(certified)["fell_back"] is False  # the bounded form's discriminant too
+    assert 0 < mode_info(certified)["bound"] < 1e-6
     for ray, cyl in cases[2:]:
         flt = solve_in_mode("cylinder", {"ray": ray, "cylinder": cyl}, "float")
         assert flt.result.status == "along"
