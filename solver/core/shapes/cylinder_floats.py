@@ -13,9 +13,10 @@ import numpy as np
 
 from ..bounded import Bounded, BoundedHits, BVec, bounded, bvec, sign3
 from ..crossings import Event, Line
-from ..floats import EVENTS, LINES, NEAR, FloatHits, dot, hits, near, rows, vec
+from ..floats import EVENTS, LINES, NEAR, FloatHits, dot, hits, rows, vec
 
 SIDE, BASE, TOP = 1, 2, 4
+WHY = ("", "parallel", "along", "tangent", "rim", "cap-plane", "ahead", "shallow")
 ENTER, LEAVE, TOUCH = (EVENTS.index(e) for e in (Event.ENTER, Event.LEAVE, Event.TOUCH))
 MEETS, MISSES, ALONG = (LINES.index(x) for x in (Line.MEETS, Line.MISSES, Line.ALONG))
 
@@ -49,6 +50,7 @@ class CylinderFloats:
     """
 
     m = 4
+    near = True  # also name the decisions within the rounding (``why``)
 
     def __init__(self, cyl):
         self.A, self.u = vec(cyl.point), vec(cyl.axis)
@@ -76,7 +78,7 @@ class CylinderFloats:
         out.event[:] = np.where(lying[:, None] & (out.event >= 0), TOUCH, out.event)
         two = ~np.isnan(out.t[:, 1])
         out.line[:] = np.where(lying & (two | (s.lies & ~self.capped)), ALONG, out.line)
-        out.why = s.why
+        out.why = np.array(WHY, dtype=object)[s.code] if self.near else None
         return out
 
     def _caps(self, s: _Side, left, cols, bits, errs) -> np.ndarray:
@@ -148,7 +150,7 @@ class _Side:
 
     def __init__(self, cyl: CylinderFloats, O, D, left) -> None:
         u, uu, r2, r = cyl.u, cyl.uu, cyl.r2, cyl.r
-        self.why = np.full(len(O), "", dtype=object)
+        self.code = np.zeros(len(O), np.int8)  # the first near decision, as its index in WHY
         f = O - cyl.A
         self.du, self.fu = D @ u, f @ u
         self.vp = vp = D - (self.du / uu)[:, None] * u
@@ -196,7 +198,7 @@ class _Side:
         )
 
     def flag(self, mask: np.ndarray, reason: str) -> None:
-        self.why = near(self.why, mask, reason)
+        self.code = np.where(mask & (self.code == 0), WHY.index(reason), self.code)
 
 
 def _outer(cols: list, bits: list, s: _Side) -> None:

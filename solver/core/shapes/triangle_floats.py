@@ -11,7 +11,7 @@ import numpy as np
 
 from ..bounded import Bounded, BoundedHits, BVec, bvec, is_exact_zero, sign3
 from ..crossings import Event, Line
-from ..floats import EVENTS, LINES, NEAR, FloatHits, dot, hits, near, rows, vec
+from ..floats import EVENTS, LINES, NEAR, FloatHits, dot, hits, rows, vec
 
 FRONT, BACK = EVENTS.index(Event.FRONT), EVENTS.index(Event.BACK)
 MEETS, MISSES, PARALLEL, LIES_IN = (
@@ -25,6 +25,7 @@ def _norm(x: np.ndarray) -> np.ndarray:
 
 class TriangleFloats:
     m = 1
+    near = True  # also name the decisions within the rounding (``why``)
 
     def __init__(self, tri):
         self.a, self.b, self.c = vec(tri.a), vec(tri.b), vec(tri.c)
@@ -60,14 +61,14 @@ class TriangleFloats:
         inside = ~flat & (u >= -e) & (v >= -e) & (w >= -e)
         on_edge = inside & ((np.abs(u) <= e) | (np.abs(v) <= e) | (np.abs(w) <= e))
         in_plane = near_flat & (np.abs(off) <= NEAR * size)
-        why = near(np.full(len(O), "", dtype=object), in_plane, "along")
-        why = near(why, near_flat, "parallel")
-        why = near(why, on_edge, "edge")
         start = inside & (np.abs(t) <= e_t)
         if leaving is not None:
             t = np.where(leaving, 0.0, t)
             start &= ~leaving  # its own surface: t = 0 by algebra
-        why = near(why, start, "ahead")
+        why = None
+        if self.near:
+            code = np.select([in_plane, near_flat, on_edge, start], [1, 2, 3, 4], 0)
+            why = np.array(("", "along", "parallel", "edge", "ahead"), dtype=object)[code]
         out = hits(len(O), 1)
         out.t[:, 0] = np.where(inside, t, np.nan)
         out.event[:, 0] = np.where(inside, np.where(dot(D, self.unit[None]) < 0, FRONT, BACK), -1)
