@@ -169,7 +169,8 @@ def rungs(data: dict) -> str:
     """The near-tie workload: how often each rung of adaptive decides and what each costs."""
     head = (
         "| kind | float64 intervals decide | exact decides | intervals: rays / s "
-        "| exact: time / problem | every answer right: time / problem |\n|---|---|---|---|---|---|"
+        "| exact: time / problem | exact's signs, by rung | every answer right: time / problem |"
+        "\n|---|---|---|---|---|---|---|"
     )
     out = [head]
     for kind in dict.fromkeys(r["kind"] for r in _rows(data, workload="near-tie")):
@@ -181,14 +182,26 @@ def rungs(data: dict) -> str:
         out.append(
             f"| {kind} | {n - falls} of {n} ({ada['certified']:.1%}) | {falls} of {n} "
             f"| {ada['rays_per_second']:.3g} | {_time(exact and exact['seconds_per_solve'])} "
-            f"| {_time(both and both['seconds_per_solve'])} |"
+            f"| {_signs(exact)} | {_time(both and both['seconds_per_solve'])} |"
         )
     return (
         "**The rungs on the near-tie workload.** Every near-tie ray sits on, or a hair from, the "
         "edge of a decision. Adaptive decides with float64 intervals where they exclude the "
-        "tie and hands the rest to the exact engine (whose signs are decided by intervals at "
-        f"{_bits()} bits, then by proof):\n\n" + "\n".join(out) + "\n"
+        "tie and hands the rest to the exact engine, whose signs are decided by rational "
+        f"arithmetic (p + q√m too), then by intervals at {_bits()} bits, then by proof; the "
+        "exact column counts its signs by rung on the problems it was timed on:\n\n"
+        + "\n".join(out)
+        + "\n"
     )
+
+
+def _signs(row: dict | None) -> str:
+    """How many of the exact engine's signs each rung decided (rational, p + q√m, an interval
+    at so many bits, a proof) on the problems it was timed on."""
+    rungs = (row or {}).get("rungs")
+    if not rungs:
+        return "–"
+    return ", ".join(f"{k} {v}" for k, v in rungs.items())
 
 
 def _bits() -> str:

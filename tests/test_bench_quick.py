@@ -158,3 +158,14 @@ def test_the_accuracy_page_is_written_from_the_bench_json(quick, tmp_path):
     shipped = (root / "docs" / "accuracy.md").read_text()
     assert re.findall(r"^#+ .*$", shipped, flags=re.M) == heads
     assert "written by `benchmarks/accuracy_page.py`" in shipped
+
+
+def test_the_near_tie_exact_rows_count_the_signs_each_rung_decided(quick):
+    """The exact engine's sign() on the near-tie problems it was timed on: how many signs were
+    rational (or p + q√m), decided by an interval at 106, 212 or 424 bits, or needed a proof."""
+    rungs = {"rational", "surd", "interval-106", "interval-212", "interval-424", "proof"}
+    exact = [r for r in quick["rows"] if r["mode"] == "exact" and r["workload"] == "near-tie"]
+    assert [r["kind"] for r in exact] == ["plane", "box", "sphere"]
+    for r in exact:
+        assert r["rungs"] and set(r["rungs"]) <= rungs
+        assert all(isinstance(v, int) and v > 0 for v in r["rungs"].values())

@@ -89,6 +89,13 @@ def _one_surd_sign(p: sp.Rational, q: sp.Rational, m: int) -> int:
 
 #: the precisions (bits) of the interval rungs of :func:`sign`: 2×, 4× and 8× a double's
 PRECISIONS = (106, 212, 424)
+#: how many signs each rung of :func:`sign` decided in this process ('rational', 'surd',
+#: 'interval-106' …, 'proof'), for the bench
+RUNGS: dict[str, int] = {}
+
+
+def _count(rung: str) -> None:
+    RUNGS[rung] = RUNGS.get(rung, 0) + 1
 
 
 def _interval(value: sp.Expr, iv):
@@ -133,10 +140,9 @@ def _filtered_sign(value: sp.Expr) -> int | None:
                 return None
             if box is None:
                 return None
-            if box.a > 0:
-                return 1
-            if box.b < 0:
-                return -1
+            if box.a > 0 or box.b < 0:
+                _count(f"interval-{prec}")
+                return 1 if box.a > 0 else -1
         return None
     finally:
         iv.prec = old
@@ -148,13 +154,16 @@ def sign(value: sp.Expr) -> int:
     zero, and 60 digits."""
     value = exact(value)
     if value.is_Rational:
+        _count("rational")
         return _rational_sign(value)
     surd = one_surd(value)
     if surd is not None:
+        _count("surd")
         return _one_surd_sign(*surd)
     filtered = _filtered_sign(value)
     if filtered is not None:
         return filtered
+    _count("proof")
     if value.is_zero:
         return 0
     if value.is_positive:

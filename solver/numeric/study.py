@@ -63,6 +63,7 @@ class Row:
     problems: int
     fallbacks: int | None = None
     certified: float | None = None  # the share of rays adaptive certified (near-tie rows)
+    rungs: dict | None = None  # exact near-tie rows: how many signs each rung of sign() decided
 
     def as_dict(self) -> dict:
         return asdict(self)

@@ -22,6 +22,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
+from ..core.scalar import RUNGS
 from .batch import Batch
 from .floatmodes import _codes, adaptive_mode, float_mode
 from .kinds import STUDY_KINDS, study_kind
@@ -66,9 +67,11 @@ def rows(kind: str, problems: int, rng: np.random.Generator, sample: int = 10) -
     err, wrong = rel_errors(v, ref_v, same, kind), int((~same).sum())
     falls = int((~certain).sum())
     t_kernel = sum(best_seconds(lambda b=b: adaptive_mode(b), 3) for b in batches)
+    before = dict(RUNGS)
     t_fall = _fallback_seconds(kind, batches, certain_all, sample)
+    rungs = {k: v - before.get(k, 0) for k, v in RUNGS.items() if v > before.get(k, 0)}
     share = 1 - falls / n
-    yield Row(kind, "exact", WORKLOAD, t_fall, None, 0.0, 0, min(sample, n))
+    yield Row(kind, "exact", WORKLOAD, t_fall, None, 0.0, 0, min(sample, n), rungs=rungs)
     yield Row(kind, "adaptive", WORKLOAD, None, n / t_kernel, err, wrong, n, falls, share)
     total = t_kernel + falls * (t_fall or 0.0)
     yield Row(kind, "adaptive + exact", WORKLOAD, total / n, n / total, err, wrong, n, falls, share)
