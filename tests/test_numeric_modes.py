@@ -52,7 +52,7 @@ def test_notes_problems_in_every_mode(name, exact):
 def assert_concludes_as_exact(got, exact) -> None:
     """After its one step of values, a float or adaptive working ends with the exact working's
     own conclusion (the shape's sentences, from the same crossings' decisions)."""
-    tail = got.derivation.keys()[1:]
+    tail = [k for k in got.derivation.keys()[1:] if not k.startswith("mode-float-uncertain-")]
     assert tail == exact.derivation.keys()[len(exact.derivation.keys()) - len(tail) :]
     if exact.kind != "reflect":  # a reflection has no conclusion beyond its values
         assert tail
@@ -63,7 +63,13 @@ def test_float_values_are_sympy_floats_holding_the_double():
     sol = solve_in_mode("plane", {"ray": ray, "plane": Plane(Vec3(1, 2, -1), -3, 0)}, "float")
     assert isinstance(sol.result.hit.t, sp.Float)
     assert float(sol.result.hit.t) == 2 / 3
-    assert mode_info(sol) == {"mode": "float", "fell_back": False, "reason": None, "bound": None}
+    assert mode_info(sol) == {
+        "mode": "float",
+        "fell_back": False,
+        "reason": None,
+        "bound": None,
+        "uncertain": [],
+    }
 
 
 def test_fallback_reason_is_the_first_step():
@@ -226,17 +232,35 @@ def test_typed_decimal_tangent_is_exact_in_adaptive_mode():
 
 def test_a_float_miss_is_the_floats_answer_not_the_exact_one():
     """(-3, 0.1, 0) + t(1, 0, 0) exactly touches r² = 0.01; float64 rounds 0.1² and 0.01 apart
-    and finds no real root. Float mode says what float64 found (a miss), with no exact point."""
+    and finds no real root. Float mode says what float64 found (a miss), with no exact point,
+    and that the tangent was within the rounding."""
     problem = {
         "ray": Ray(Vec3(-3, sp.Rational(1, 10), 0), Vec3(1, 0, 0)),
         "sphere": Sphere(Vec3(0, 0, 0), sp.Rational(1, 100)),
     }
     got = solve_in_mode("sphere", problem, "float")
     assert got.result.status == "miss" and got.result.crossings.items == ()
-    assert [s.key for s in got.derivation.steps] == ["mode-float", "sphere-misses"]
+    keys = [s.key for s in got.derivation.steps]
+    assert keys == ["mode-float", "mode-float-uncertain-tangent", "sphere-misses"]
+    assert mode_info(got)["uncertain"] == ["tangent"]
     exact = solve_in_mode("sphere", problem, "exact")
     assert exact.result.status == "tangent"
     assert exact.result.crossings.items[0].point == Vec3(0, sp.Rational(1, 10), 0)
     adaptive = solve_in_mode("sphere", problem, "adaptive")
     assert mode_info(adaptive)["fell_back"] is True
     assert adaptive.result.status == "tangent"
+
+
+def test_the_box_naive_kernel_is_scored_on_the_t_it_computes():
+    """The reciprocal slab test returns t_in and t_out only: scored on hit or miss, touch and
+    the sign of t, its t values on the notes' boxes are right (it was counted wrong on faces it
+    does not compute), and it still loses the hard case of a ray lying in a face."""
+    from solver.numeric import benchrun
+
+    for workload, problems, wrong in (
+        ("notes", benchrun.notes_problems("box"), 0),
+        ("hard", benchrun.hard_problems("box"), 1),
+    ):
+        rows = benchrun.problem_rows("box", workload, problems, geometry=False)
+        naive = next(r for r in rows if r.mode == "f64 naive")
+        assert (naive.wrong_decisions, naive.problems) == (wrong, len(problems))

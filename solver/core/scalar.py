@@ -2,9 +2,31 @@
 
 from __future__ import annotations
 
+import contextlib
+
 import sympy as sp
 
 Scalar = sp.Expr
+
+
+def _guard_factor_cache() -> None:
+    """sympy 1.14's factorint(limit=…) can hand its cache a composite as a prime factor, and
+    the cache raises ValueError (sympy#28621, fixed upstream by #28624): √ of some large
+    rationals failed. The cache keeps only what it can check; the factorisation goes on."""
+    try:
+        from sympy.ntheory.factor_ import factor_cache
+    except ImportError:  # a sympy without the cache
+        return
+    add = type(factor_cache).add
+
+    def add_checked(n: int, factors) -> None:
+        with contextlib.suppress(ValueError):
+            add(factor_cache, n, factors)
+
+    factor_cache.add = add_checked  # type: ignore[method-assign]
+
+
+_guard_factor_cache()
 
 
 def exact(value: object) -> sp.Expr:
@@ -65,14 +87,83 @@ def _one_surd_sign(p: sp.Rational, q: sp.Rational, m: int) -> int:
     return sp_ * _rational_sign(p * p - q * q * m)  # |p| against |q|·√m
 
 
+#: the precisions (bits) of the interval rungs of :func:`sign`: 2×, 4× and 8× a double's
+PRECISIONS = (106, 212, 424)
+#: how many signs each rung of :func:`sign` decided in this process ('rational', 'surd',
+#: 'interval-106' …, 'proof'), for the bench
+RUNGS: dict[str, int] = {}
+
+
+def _count(rung: str) -> None:
+    RUNGS[rung] = RUNGS.get(rung, 0) + 1
+
+
+def _interval(value: sp.Expr, iv):
+    """``value`` as an mpmath interval at iv's precision (every operation rounded outward, so
+    the exact value is inside), or None for a node this evaluator does not know."""
+    if value.is_Rational:
+        return iv.mpf(int(value.p)) / iv.mpf(int(value.q))
+    if value.is_Add or value.is_Mul:
+        parts = [_interval(a, iv) for a in value.args]
+        if any(p is None for p in parts):
+            return None
+        out = parts[0]
+        for p in parts[1:]:
+            out = out + p if value.is_Add else out * p
+        return out
+    if value.is_Pow:
+        base, e = _interval(value.base, iv), value.exp
+        if base is None or not e.is_Rational:
+            return None
+        if e.q == 1:
+            return base ** int(e.p) if e.p > 0 else 1 / base ** int(-e.p)
+        if e.q == 2 and base.a >= 0:
+            root = iv.sqrt(base)
+            return root ** int(e.p) if e.p > 0 else 1 / root ** int(-e.p)
+    return None
+
+
+def _filtered_sign(value: sp.Expr) -> int | None:
+    """The sign of ``value`` where an interval evaluation at 2×, 4× or 8× a double's precision
+    excludes 0 (the filtered predicates of CGAL's lazy kernel and Shewchuk); None where every
+    interval holds 0 (the value may be 0: only a proof decides) or the value is not a sum
+    and product of rationals and their powers and square roots."""
+    from mpmath import iv
+
+    old = iv.prec
+    try:
+        for prec in PRECISIONS:
+            iv.prec = prec
+            try:
+                box = _interval(value, iv)
+            except (ZeroDivisionError, ValueError):
+                return None
+            if box is None:
+                return None
+            if box.a > 0 or box.b < 0:
+                _count(f"interval-{prec}")
+                return 1 if box.a > 0 else -1
+        return None
+    finally:
+        iv.prec = old
+
+
 def sign(value: sp.Expr) -> int:
-    """−1, 0 or 1, decided exactly (sympy's assumptions, then a proof of zero, then 60 digits)."""
+    """−1, 0 or 1, decided exactly: rationals and p + q√m by rational arithmetic; otherwise
+    intervals at rising precision where they exclude 0, then sympy's assumptions, a proof of
+    zero, and 60 digits."""
     value = exact(value)
     if value.is_Rational:
+        _count("rational")
         return _rational_sign(value)
     surd = one_surd(value)
     if surd is not None:
+        _count("surd")
         return _one_surd_sign(*surd)
+    filtered = _filtered_sign(value)
+    if filtered is not None:
+        return filtered
+    _count("proof")
     if value.is_zero:
         return 0
     if value.is_positive:
