@@ -7,12 +7,9 @@ from pathlib import Path
 
 from ...core.results import Solution
 from ...errors import RaysolveError
-<<<<<<< HEAD
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
-=======
 from ...tutor.transcript import working_of
->>>>>>> h3/tutor
 from ..engine import check_exercise, check_solution, solved
 from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
