@@ -83,6 +83,11 @@ class AnswerForm:
         """The key of ``[practice-answers]`` that says what the ray does, and its values."""
         raise NotImplementedError
 
+    def reaches(self, solution: Solution) -> bool:
+        """Whether the ray itself (t ≥ 0) reaches the shape: when it does not, its sentence
+        says it misses and a practice key's ``status`` is 'miss' (the line's facts aside)."""
+        return solution.result.crossings.fate() not in ("misses", "parallel", "behind")
+
     def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
         """The lines of a Moodle question asking for the answer."""
         raise ValueError(f"no Moodle layout for a {solution.kind} problem")
@@ -152,6 +157,10 @@ class PlaneAnswer(ShapeAnswer):
     def fields(self, solution: Solution) -> tuple[str, ...]:
         return ("t", "point", "side") if solution.result.status == "hit" else ("status",)
 
+    def reaches(self, solution: Solution) -> bool:
+        r = solution.result
+        return r.status == "contained" or (r.status == "hit" and r.hit.ahead)
+
     def sentence(self, solution: Solution) -> Sentence:
         r = solution.result
         if r.status != "hit":
@@ -192,6 +201,10 @@ class BoxAnswer(ShapeAnswer):
         if solution.result.status == "miss":
             return ("status",)
         return ("status", "entry_t", "entry", "entry_faces", "exit_t", "exit", "exit_faces")
+
+    def reaches(self, solution: Solution) -> bool:
+        r = solution.result
+        return r.status != "miss" and r.exit.ahead
 
     def sentence(self, solution: Solution) -> Sentence:
         r = solution.result
@@ -240,6 +253,9 @@ class SphereAnswer(ShapeAnswer):
 
     points = ("first-point", "second-point", "only-point")
 
+    def reaches(self, solution: Solution) -> bool:
+        return solution.result.first_hit is not None
+
     @property
     def reflected(self) -> ReflectOff:
         return REFLECT_OFF_SPHERE
@@ -281,6 +297,9 @@ class MirrorAnswer(AnswerForm):
 
     def first(self, solution: Solution) -> Any:
         return solution.result.hit
+
+    def reaches(self, solution: Solution) -> bool:
+        return solution.result.status != "miss"
 
     def named(self, solution: Solution) -> dict[str, Noun]:
         """The shape the sentence names: none for a mirror."""
@@ -350,6 +369,9 @@ class NormalAnswer(AnswerForm):
 
     def first(self, solution: Solution) -> Any:
         return None
+
+    def reaches(self, solution: Solution) -> bool:
+        return True
 
     def sentence(self, solution: Solution) -> Sentence:
         r = solution.result

@@ -10,9 +10,9 @@ import pytest
 import sympy as sp
 
 from solver import catalogue
-from solver.answers import equal, expected, read
+from solver.answers import equal, read
 from solver.catalogue import UnknownExercise
-from solver.practice import PracticeId, lookup, parse_id, practice_set, problem, student_tag
+from solver.practice import PracticeId, key, lookup, parse_id, practice_set, problem, student_tag
 from solver.practice.forms import fits
 from solver.practice.ids import Draw
 
@@ -213,7 +213,7 @@ def test_key_reads_back_to_the_engine():
     for ex in practice_set("box", "hard", 3, 6):
         solution = ex.solve()
         for name, text in ex.answer.items():
-            assert equal(read(name, text), expected(solution, name)), (ex.id, name)
+            assert equal(read(name, text), key.parts(solution)[name]), (ex.id, name)
 
 
 def test_forms():

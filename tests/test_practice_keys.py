@@ -295,10 +295,10 @@ BEHIND = "Answer: the line is inside the box from t = "
 
 
 def _behind_problem():
-    """A hard box problem whose box is behind the ray: its key's status is the line's, 'hit'."""
+    """A hard box problem whose box is behind the ray: its key's status is the ray's, 'miss'."""
     for seed in range(1, 40):
         for ex in practice_set("box", "hard", seed, 6):
-            if ex.answer.get("status") == "hit" and ex.answer["exit_t"].startswith("-"):
+            if answer_text(ex.solve()).startswith(BEHIND):
                 return seed, ex
     raise AssertionError("no hard box set with the box behind the ray")
 
@@ -314,7 +314,7 @@ def test_every_key_format_has_the_one_line_answer(tmp_path, suffix):
     assert text.count("Answer: ") == 6
     assert BEHIND in text
     if suffix == "txt":
-        assert answer_text(ex.solve()) + "\n\nstatus = hit\n" in text
+        assert answer_text(ex.solve()) + "\n\nstatus = miss\n" in text
     if suffix == "html":
         assert '<p class="answer"><strong>Answer: the line is inside the box from t = <math' in text
 
@@ -328,6 +328,6 @@ def test_the_json_set_has_a_summary_per_problem():
     problems = json.loads(result.output)["problems"]
     assert all(p["summary"].startswith("Answer: ") for p in problems)
     mine = next(p for p in problems if p["id"] == ex.id)
-    assert mine["answer"]["status"] == "hit"  # the line's status, as documented
+    assert mine["answer"] == {"status": "miss"}  # the ray's status, as its summary says
     assert mine["summary"] == answer_text(ex.solve(), "ascii")
     assert mine["summary"].startswith(BEHIND) and mine["summary"].isascii()

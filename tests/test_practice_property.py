@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from solver.answers import equal, expected, read
 from solver.api import solve_text
 from solver.practice import KINDS, LEVELS, lookup, parse_id, problem
+from solver.practice import key as keys
 from solver.practice.build import accept, solved
 from solver.practice.forms import all_fit
 
@@ -25,8 +26,8 @@ def test_every_problem_is_solvable_at_its_level(kind, level, seed, index, studen
     solution = solve_text(kind, **ex.input)  # the typed-in text solves on its own
     assert ex.answer, ex.id
     for name, text in ex.answer.items():
-        assert equal(read(name, text), expected(solution, name)), (ex.id, name, text)
-    parts = {name: expected(solution, name) for name in ex.answer}
+        assert equal(read(name, text), keys.parts(solution)[name]), (ex.id, name, text)
+    parts = {name: expected(solution, name) for name in ex.answer if name != "status"}
     assert all_fit(parts, level, True if kind.startswith("reflect") or level != "easy" else None)
     draft, _, key = solved(parse_id(ex.id))
     assert accept(draft, solution, level) == key == ex.answer

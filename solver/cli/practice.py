@@ -177,7 +177,7 @@ def _show_problems(problems, fmt, output, plain, force, names, count) -> None:
 
 
 def _set_json(kind: str, level: str, seed: int, student: str | None, problems) -> dict:
-    """The set as JSON; ``answer`` holds the key's parts (a box's ``status`` is the line's),
+    """The set as JSON; ``answer`` holds the key's parts (the ``status`` is the ray's),
     ``summary`` the one-line answer saying what the ray does, as --plain writes it."""
     from ..practice.summary import answer_text
 

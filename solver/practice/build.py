@@ -51,12 +51,13 @@ def accept(draft: Draft, solution: Solution, level: str) -> dict[str, str] | Non
     found = key.values(solution, tuple(draft.expect))
     if not agrees(draft.expect, found):
         return None
-    parts = {name: found[name] for name in key.fields(solution)}
+    line = {name: found[name] for name in of(solution.kind).answer.fields(solution)}
     unit_vectors = of(solution.kind).answer.unit_vectors  # 1/√6 forms even at easy
-    if not forms.all_fit(parts, level, True if unit_vectors or draft.surds else None):
+    if not forms.all_fit(line, level, True if unit_vectors or draft.surds else None):
         return None
-    if draft.surds and not forms.has_surd(parts):
+    if draft.surds and not forms.has_surd(line):
         return None
+    parts = key.parts(solution)
     texts = key.texts(parts)
     if not all(equal(read(name, texts[name]), parts[name]) for name in texts):
         return None

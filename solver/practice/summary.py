@@ -1,7 +1,7 @@
 """The one-line answer of a practice problem: what the ray itself does, in words.
 
-The answer key's parts keep the line's facts (a box's ``status`` is the line's: 'hit' even when
-the box is behind the ray's start); this line says what the ray does, read from the engine's
+The answer key's ``status`` is the ray's too ('miss' when the box is behind the ray's start,
+:mod:`solver.practice.key`); this line says what the ray does, read from the engine's
 result by the kind's answer form (:mod:`solver.answer_forms`), never decided again here. Its
 sentences are in ``[practice-answers]`` of templates/steps-practice.toml.
 
