@@ -19,8 +19,16 @@ import sympy as sp
 from .core.crossings import Crossing, Crossings, Line
 from .core.exact import sign
 from .core.results import Solution
-from .core.vector import Vec3
 from .core.working import Eq, Sym
+from .moodle_asks import (
+    Ask,
+    crossing_asks,
+    discriminant_ask,
+    number_ask,
+    roots_behind,
+    status_ask,
+    wrong_reflections,
+)
 
 Sentence = tuple[str, dict[str, Any]]
 
@@ -30,25 +38,6 @@ class Noun:
     """A shape named in a sentence (``{shape}``): its word is ``[shape-nouns]`` of ``kind``."""
 
     kind: str
-
-
-@dataclass(frozen=True)
-class Ask:
-    """One line of a Moodle question: the part it asks for, its sentence (a key of
-    ``[moodle]``), and either a vector (three numerical blanks) or a drop-down of ``choices``
-    (keys of ``[moodle]``, the right one first). It weighs the exercise's weight of part
-    ``weight`` shared among ``share`` lines, or 1 when ``weight`` is None."""
-
-    part: str
-    sentence: str
-    vector: Vec3 | None = None
-    choices: tuple[str, ...] = ()
-    weight: str | None = None
-    share: int = 1
-
-
-def _status(right: str = "status-miss", *others: str) -> Ask:
-    return Ask("status", "status", choices=(right, *(others or ("status-meets",))))
 
 
 def _shape_of(problem: dict[str, Any]) -> Any:
@@ -84,8 +73,7 @@ class AnswerForm:
         raise NotImplementedError
 
     def reaches(self, solution: Solution) -> bool:
-        """Whether the ray itself (t ≥ 0) reaches the shape: when it does not, its sentence
-        says it misses and a practice key's ``status`` is 'miss' (the line's facts aside)."""
+        """Whether the ray itself (t ≥ 0) reaches the shape (else a key's status is 'miss')."""
         return solution.result.crossings.fate() not in ("misses", "parallel", "behind")
 
     def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
@@ -135,17 +123,7 @@ class ShapeAnswer(AnswerForm):
         return f"shape-{fate}", shape | {"point": c.point, "t": c.t}
 
     def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
-        ahead = [c for c in solution.result.crossings.items if c.ahead]
-        if not ahead:
-            return (_status(),)
-        first, second, only = self.points
-        if len(ahead) == 1:
-            return (Ask("point", only, ahead[0].point, weight="points"),)
-        n = len(ahead)
-        return tuple(
-            Ask(f"point {i}", first if i == 1 else second, c.point, weight="points", share=n)
-            for i, c in enumerate(ahead, 1)
-        )
+        return crossing_asks(solution.result.crossings, self.points)
 
 
 class PlaneAnswer(ShapeAnswer):
@@ -177,13 +155,17 @@ class PlaneAnswer(ShapeAnswer):
         r = solution.result
         if r.status != "hit":
             right = "status-contained" if r.status == "contained" else "status-miss"
-            others = (k for k in ("status-miss", "status-meets", "status-contained") if k != right)
-            return (_status(right, *others),)
+            plane = ("status-miss", "status-meets", "status-contained")
+            others = (k for k in plane if k != right)
+            return (status_ask(right, *others), number_ask("n-dot-v", r.n_dot_v, "side"))
+        if not r.hit.ahead:  # the line meets it behind the start: t < 0 says so
+            return (status_ask(), number_ask("t-only", r.hit.t, "t"))
         out = [Ask("point", "point", r.hit.point, weight="point")]
-        if ask_side:
+        if ask_side:  # n·v decides the side: it shares the side's weight with the drop-down
             side = f"side-{r.side}"
             other = "side-behind" if r.side == "front" else "side-front"
-            out.append(Ask("side", "side", choices=(side, other), weight="side"))
+            out.append(number_ask("n-dot-v", r.n_dot_v, "side", 2))
+            out.append(Ask("side", "side", choices=(side, other), weight="side", share=2))
         return tuple(out)
 
 
@@ -236,14 +218,22 @@ class BoxAnswer(ShapeAnswer):
 
     def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
         r = solution.result
-        if r.status == "miss" or not r.exit.ahead:
-            return (_status(),)
+        if r.status == "miss":
+            return (status_ask(),)
+        if not r.exit.ahead:  # the line is in the box only behind the start
+            return (
+                status_ask(),
+                number_ask("t-entry", r.entry.t, "t", 2),
+                number_ask("t-exit", r.exit.t, "t", 2),
+            )
         if r.status == "touch":
             return (Ask("point", "touch", r.entry.point, weight="point"),)
         out = []
         if r.entry.ahead:
-            out.append(Ask("entry", "entry", r.entry.point, weight="entry"))
-        out.append(Ask("exit", "exit", r.exit.point, weight="exit"))
+            out.append(
+                Ask("entry", "entry", r.entry.point, weight="entry", mistakes=(r.exit.point,))
+            )
+        out.append(Ask("exit", "exit", r.exit.point, weight="exit", mistakes=(r.entry.point,)))
         return tuple(out)
 
 
@@ -252,6 +242,10 @@ class SphereAnswer(ShapeAnswer):
     blanks, in the sphere's words)."""
 
     points = ("first-point", "second-point", "only-point")
+
+    def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
+        asks = super().blanks(solution, ask_side)
+        return asks if solution.result.crossings.items else (*asks, discriminant_ask(solution))
 
     def reaches(self, solution: Solution) -> bool:
         return solution.result.first_hit is not None
@@ -318,8 +312,9 @@ class MirrorAnswer(AnswerForm):
     def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
         r = solution.result
         if r.status == "miss":
-            return (_status(),)
-        return (Ask("reflected", "reflected", r.reflected, weight="reflected"),)
+            return (status_ask(),)
+        wrong = wrong_reflections(r)
+        return (Ask("reflected", "reflected", r.reflected, weight="reflected", mistakes=wrong),)
 
 
 class ReflectOff(MirrorAnswer):
@@ -350,10 +345,16 @@ class ReflectOff(MirrorAnswer):
 
     def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
         r = solution.result
+        roots = self.roots(solution)
         if r.status == "miss":
-            return (_status(),)
-        hit = Ask("hit", self.hit, r.hit.point, weight="hit")
-        return (hit, Ask("reflected", "reflected", r.reflected, weight="reflected"))
+            return (
+                status_ask(),
+                *roots_behind(_shape_of(solution.problem).crossings(solution.problem["ray"])),
+            )
+        others = tuple(c.point for c in roots if c.point != r.hit.point)
+        hit = Ask("hit", self.hit, r.hit.point, weight="hit", mistakes=others)
+        wrong = wrong_reflections(r)
+        return (hit, Ask("reflected", "reflected", r.reflected, weight="reflected", mistakes=wrong))
 
 
 class NormalAnswer(AnswerForm):
@@ -378,7 +379,9 @@ class NormalAnswer(AnswerForm):
         return "normal", {"point": r.point, "normal": r.normal, "unit_normal": r.unit_normal}
 
     def blanks(self, solution: Solution, ask_side: bool = True) -> tuple[Ask, ...]:
-        return (Ask("unit_normal", "unit-normal", solution.result.unit_normal),)
+        r = solution.result
+        wrong = (-r.unit_normal, r.normal)
+        return (Ask("unit_normal", "unit-normal", r.unit_normal, mistakes=wrong),)
 
 
 SHAPE = ShapeAnswer()

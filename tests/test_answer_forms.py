@@ -116,8 +116,22 @@ def test_moodle_asks_for_each_point_of_any_shape_the_ray_reaches():
     assert _asked("cylinder", ray="(0, 1, 0) + t(1, 0, 0)", cylinder=CYL) == [
         ("point", (Decimal(1), Decimal(1), Decimal(0))),
     ]
-    miss = [("status", (("it does not meet it", "it meets it"),))]
-    assert _asked("cylinder", ray="(5, 1, 0) + t(1, 0, 0)", cylinder=CYL) == miss
+    miss = [
+        (
+            "status",
+            (
+                (
+                    "it does not meet it",
+                    "it meets it",
+                    "it only touches it",
+                    "it starts inside it and leaves it",
+                ),
+            ),
+        )
+    ]
+    assert _asked("cylinder", ray="(5, 5, 0) + t(1, 0, 0)", cylinder=CYL) == miss
+    behind = miss + [("t-first", (Decimal(-6),)), ("t-second", (Decimal(-4),))]
+    assert _asked("cylinder", ray="(5, 1, 0) + t(1, 0, 0)", cylinder=CYL) == behind
     assert _asked("reflect-triangle", ray="(1/4, 1/4, 5) + t(0, 0, -1)", triangle=TRI) == [
         ("hit", (Decimal("0.25"), Decimal("0.25"), Decimal(0))),
         ("reflected", (Decimal(0), Decimal(0), Decimal(1))),

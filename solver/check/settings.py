@@ -43,7 +43,11 @@ from .rules import DIGITS, Rules, RulesError, from_table
 #: the parts whose weights an exercise may set, by kind
 STATUSES = ("right", "partly", "wrong")
 EXERCISE_KEYS = ("numbers", "weights", "feedback")
-COURSE_KEYS = ("numbers", "feedback", "exercises")
+COURSE_KEYS = ("numbers", "feedback", "exercises", "moodle", "batch")
+#: what a [moodle] table may hold (the export's), and what a [batch] table may (the class view's)
+MOODLE_KEYS = ("guess",)
+BATCH_KEYS = ("attempts",)
+ATTEMPTS = ("best", "last", "first", "mean")
 
 
 class CourseError(RaysolveError):
@@ -67,6 +71,10 @@ class Course:
     numbers: Mapping[str, Any] | None = None
     feedback: Mapping[str, str] = field(default_factory=dict)
     exercises: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    #: the share of a Moodle question's marks a guess may win at most ([moodle] guess)
+    guess: float = 0.25
+    #: which of a student's attempts at an exercise counts in the class view ([batch] attempts)
+    attempts: str = "best"
 
 
 NO_COURSE = Course()
@@ -102,7 +110,25 @@ def course_from(data: Mapping[str, Any], name: str = "the course file") -> Cours
         where = f"{name}: [exercises.{ex_id}]"
         kind = _kind_of(ex_id, where)
         checked[ex_id.lower()] = _exercise_table(table, kind, where)
-    return Course(name, numbers, feedback, checked)
+    guess = _guess(data.get("moodle", {}), f"{name}: [moodle]")
+    attempts = _attempts(data.get("batch", {}), f"{name}: [batch]")
+    return Course(name, numbers, feedback, checked, guess, attempts)
+
+
+def _guess(table: Any, where: str) -> float:
+    _known(table, MOODLE_KEYS, where)
+    value = table.get("guess", 0.25)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value <= 1:
+        raise CourseError(f"{where} guess must be a number above 0 and at most 1, not {value!r}")
+    return float(value)
+
+
+def _attempts(table: Any, where: str) -> str:
+    _known(table, BATCH_KEYS, where)
+    value = table.get("attempts", "best")
+    if value not in ATTEMPTS:
+        raise CourseError(f"{where} attempts must be one of {', '.join(ATTEMPTS)}, not {value!r}")
+    return value
 
 
 def _known(table: Any, keys: tuple[str, ...], where: str) -> None:

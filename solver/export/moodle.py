@@ -1,8 +1,9 @@
 """Exercises as a Moodle XML quiz (Question bank → Import → Moodle XML format).
 
 Each exercise is one "cloze" (embedded answers) question: the exercise's question, then a blank
-per number of the answer (Moodle's numerical answers, with the tolerance of the number rule in
-force) and a drop-down per word; the worked solution, written by the project's document
+per number of the answer (Moodle's numerical answers, accepting exactly what ``check`` accepts
+under the number rule in force, each mistake the checker names a 0 % alternative with its
+sentence) and a drop-down per word; the worked solution, written by the project's document
 renderer, is the question's general feedback, shown to a student after the attempt.
 """
 
@@ -14,7 +15,8 @@ from typing import Any
 
 from ..check.feedback import rule_sentence
 from ..check.settings import NO_COURSE, Course, settings_for
-from .cloze import lines, question_html
+from .cloze import GuessError, asks, lines, question_html
+from .mistakes import why
 
 FORMATS = ("html", "text")
 
@@ -52,13 +54,15 @@ def question(exercise: Any, course: Course = NO_COURSE, solution: str = "html") 
     solved = exercise.solve()
     side_weight = settings.weights.get("side")
     ask_side = ("side" in exercise.answer or side_weight is not None) and side_weight != 0
-    body = lines(solved, settings, ask_side=ask_side)
-    how = rule_sentence(settings.rules, section="moodle")
-    text = (
-        f"<p>{escape(exercise.question)}</p>\n"
-        + question_html(body)
-        + f"\n<p><small>{escape(how)}</small></p>"
-    )
+    named = why(exercise.id, asks(solved, ask_side), course)
+    try:
+        body = lines(solved, settings, ask_side=ask_side, why=named, limit=course.guess)
+    except GuessError as err:
+        raise GuessError(f"{exercise.id}: {err}") from None
+    text = f"<p>{escape(exercise.question)}</p>\n" + question_html(body)
+    if any(b.choices == () for line in body for b in line.blanks):  # a number is typed
+        how = rule_sentence(settings.rules, section="moodle")
+        text += f"\n<p><small>{escape(how)}</small></p>"
     q = ET.Element("question", {"type": "cloze"})
     name = ET.SubElement(q, "name")
     ET.SubElement(name, "text").text = f"{exercise.id}: {exercise.title}"
