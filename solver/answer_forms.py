@@ -353,7 +353,7 @@ class ReflectOff(MirrorAnswer):
             )
         others = tuple(c.point for c in roots if c.point != r.hit.point)
         hit = Ask("hit", self.hit, r.hit.point, weight="hit", mistakes=others)
-        wrong = wrong_reflections(r)
+        wrong = wrong_reflections(r, solution)
         return (hit, Ask("reflected", "reflected", r.reflected, weight="reflected", mistakes=wrong))
 
 

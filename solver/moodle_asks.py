@@ -55,9 +55,20 @@ def roots_behind(crossings: Crossings) -> tuple[Ask, ...]:
     return tuple(number_ask(names[i], c.t, "t", n) for i, c in enumerate(behind[:2]))
 
 
-def wrong_reflections(r: Any) -> tuple[Vec3, ...]:
-    """The reflected directions the checker names a mistake for: −R, L and −L (= v/‖v‖)."""
-    return tuple(v for v in (-r.reflected, r.light, -r.light) if v != r.reflected)
+def wrong_reflections(r: Any, solution: Any = None) -> tuple[Vec3, ...]:
+    """The reflected directions the checker names a mistake for: −R, L and −L (= v/‖v‖); off
+    a shape with a radius, R worked out with P − C over ‖v‖ or over r² instead of over r."""
+    out = [-r.reflected, r.light, -r.light]
+    radius = getattr(_shape(solution), "radius", None) if solution is not None else None
+    if radius is not None and r.normal is not None:
+        v = solution.problem["ray"].direction
+        for n in (r.normal * (radius / sp.sqrt(v.dot(v))), r.normal * (1 / radius)):
+            out.append(n * (2 * n.dot(r.light)) - r.light)
+    return tuple(dict.fromkeys(w for w in out if w != r.reflected))
+
+
+def _shape(solution: Any) -> Any:
+    return next((v for v in solution.problem.values() if hasattr(v, "crossings")), None)
 
 
 def crossing_asks(found: Crossings, names: tuple[str, str, str]) -> tuple[Ask, ...]:

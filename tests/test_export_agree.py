@@ -183,6 +183,10 @@ def test_named_mistakes_are_wrong_alternatives_with_checks_sentence() -> None:
         match(s, format(float(c), ".12g")).feedback for s, c in zip(far, roots[1], strict=False)
     }
     assert any("second point the line meets" in f for f in said), said
+    feedback = {a.feedback for sub in _cloze("reflect-sphere-example-1") for a in sub.answers}
+    assert any("the normal divided by ‖v‖ = √3" in f for f in feedback)  # n/‖v‖
+    inside = {a.feedback for sub in _cloze("sphere-exercise-i") for a in sub.answers}
+    assert any("behind the ray's start" in f for f in inside)  # the line's point behind
 
 
 def solved_roots(ex_id: str):
