@@ -210,10 +210,11 @@ def test_gradebook_one_row_per_student_one_column_per_exercise(tmp_path):
             "total",
             "answered",
             "not read",
+            "missing",
         ],
-        ["ann", "1", "0.5", "", "", "1.5", "2", "0"],
-        ["bob", "", "", "1", "", "1", "1", "1"],
-        ["cy", "", "", "", "0.5", "0.5", "1", "0"],
+        ["ann", "1", "0.5", "", "", "1.5", "2", "0", "0"],
+        ["bob", "", "", "1", "", "1", "1", "1", "0"],
+        ["cy", "", "", "", "0.5", "0.5", "1", "0", "0"],
     ]
     path, out = tmp_path / "a.csv", tmp_path / "grades.csv"
     path.write_text(CLASS, encoding="utf-8")
@@ -253,4 +254,6 @@ def test_ids_are_never_cut_and_totals_have_two_places():
     assert "reflect-sphere-example-2" in joined and "a-student-with-a-long-name" in joined
     assert "incoming-not-reflected" in joined
     student = next(line for line in lines if line.startswith("a-student-with-a-long-name"))
-    assert student.split()[3:5] == ["1.50", "0.38"]  # 0.5 · 3 over 4 answers, two places
+    # three tries at one exercise count their best (0.5), as the gradebook counts them: 0.5 + 0
+    # over two exercises, two places
+    assert student.split()[3:5] == ["0.50", "0.25"]

@@ -4,7 +4,9 @@ and a report (CSV or JSON) in which every input row appears, bad rows included.
 Each distinct (exercise, answer) is marked once, within a time budget of its own; the whole
 batch has a budget too, and when it runs out the rows left are reported as over budget, so a
 class of answers that each take long can never run for hours. A row whose answer cannot be read
-is 'not read': it is not marked, and it is counted apart from the marks.
+is 'not read': it is not marked, and it is counted apart from the marks. A blank answer is
+'missing': it scores 0 in every mean and is counted apart. A student's repeated answers to one
+exercise count once, by the course's ``[batch] attempts`` rule (the best by default).
 """
 
 from __future__ import annotations
@@ -72,7 +74,7 @@ def run_batch(
         text, encoding = decode(text)
     table = read_table(text, encoding)
     names = header(table.columns)
-    batch = Batch(table.columns, encoding=encoding)
+    batch = Batch(table.columns, encoding=encoding, attempts=course.attempts)
     memo: dict[tuple[str, str], Checked] = {}
     budget = _Budget(batch_seconds)
     for line, cells in table.rows:
@@ -85,6 +87,8 @@ def run_batch(
             row.error = UNQUOTED
         elif not exercise:
             row.error = "the row has no exercise"
+        elif not answer:  # a blank cell: no answer, a 0 counted apart (if the exercise exists)
+            row.status, row.error = _missing(key[0])
         elif key in memo:
             row.status, row.verdict, row.error, row.feedback, row.expected = memo[key]
         elif budget.spent():
@@ -96,6 +100,20 @@ def run_batch(
         if done is not None:
             done(len(batch.rows), len(table.rows))
     return batch
+
+
+MISSING = "no answer (the cell is blank): it counts 0"
+
+
+def _missing(exercise: str) -> tuple[str, str]:
+    """A blank answer: 'missing' when the exercise exists, 'bad' when it does not."""
+    from .. import catalogue
+
+    try:
+        catalogue.get(exercise)
+    except UnknownExercise as err:
+        return "bad", str(err)
+    return "missing", MISSING
 
 
 def cpu_seconds() -> float:

@@ -19,27 +19,33 @@ FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 
 
 def summary(batch: Batch) -> dict[str, Any]:
-    """Totals, per student, per exercise, and how often each mistake occurred; answers not
-    marked (not read, over budget, bad) are counted apart and weigh in no mark."""
+    """Totals, per student, per exercise, and how often each mistake occurred. A blank answer
+    is 'missing': it scores 0 in every mean and is counted apart; answers not read, over
+    budget or bad weigh in no mark. A student's repeated answers to an exercise count once,
+    by the batch's attempts rule (the best by default), in every view."""
     marked = [r for r in batch.rows if r.marked]
     mistakes: Counter[str] = Counter()
     for r in marked:
         mistakes.update(r.verdict.codes if r.verdict else [])
     counts = Counter(r.status for r in batch.rows)
+    scores = batch.counted()
     return {
         "rows": len(batch.rows),
         "checked": len(marked),
         "right": counts["right"],
         "partly": counts["partly"],
         "wrong": counts["wrong"],
+        "missing": counts["missing"],
         "not_read": counts["not read"],
         "unreadable": counts["not read"],  # the name of earlier releases
         "over_budget": counts["over budget"],
         "bad": counts["bad"],
         "encoding": batch.encoding,
-        "mean_score": _mean(marked),
-        "students": _groups(batch.rows, lambda r: r.student),
-        "exercises": _groups(batch.rows, lambda r: r.exercise.lower()),
+        "attempts": batch.attempts,
+        "repeated": batch.repeated,
+        "mean_score": _mean(list(scores.values())),
+        "students": _groups(batch, scores, 0),
+        "exercises": _groups(batch, scores, 1),
         "mistakes": [
             {"code": code, "count": n, "share": round(n / len(marked), 4)}
             for code, n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0]))
@@ -47,34 +53,45 @@ def summary(batch: Batch) -> dict[str, Any]:
     }
 
 
-def _score(r: Row) -> float:
-    return float(r.verdict.score) if r.verdict else 0.0
+def _mean(scores: list[float]) -> float:
+    return round(sum(scores) / len(scores), 4) if scores else 0.0
 
 
-def _mean(rows: list[Row]) -> float:
-    return round(sum(_score(r) for r in rows) / len(rows), 4) if rows else 0.0
+def top(codes: Counter[str]) -> list[str]:
+    """The commonest of ``codes``, every one that ties for it, in order of name."""
+    if not codes:
+        return []
+    most = max(codes.values())
+    return sorted(c for c, n in codes.items() if n == most)
 
 
-def _groups(rows: list[Row], key) -> list[dict[str, Any]]:
+def _groups(batch: Batch, scores: dict[tuple[str, str], float], by: int) -> list[dict[str, Any]]:
+    """Per student (``by`` = 0) or per exercise (1): answers marked, missing, not read, right,
+    the total and mean of the counted scores (one per student and exercise), and the
+    commonest mistakes (all that tie)."""
     groups: dict[str, list[Row]] = {}
-    for r in rows:
+    for r in batch.rows:
         if r.status != "bad":
-            groups.setdefault(key(r), []).append(r)
+            groups.setdefault((r.student, r.exercise.lower())[by], []).append(r)
     out = []
     for name, items in groups.items():
         marked = [r for r in items if r.marked]
         codes: Counter[str] = Counter()
         for r in marked:
             codes.update(r.verdict.codes if r.verdict else [])
+        mine = [v for k, v in scores.items() if k[by] == name]
+        tied = top(codes)
         out.append(
             {
                 "name": name,
                 "answers": len(marked),
+                "missing": sum(r.status == "missing" for r in items),
                 "not_read": sum(r.status == "not read" for r in items),
                 "right": sum(r.status == "right" for r in items),
-                "score": round(sum(_score(r) for r in marked), 4),
-                "mean_score": _mean(marked),
-                "top_mistake": codes.most_common(1)[0][0] if codes else None,
+                "score": round(sum(mine), 4),
+                "mean_score": _mean(mine),
+                "top_mistake": ", ".join(tied) if tied else None,
+                "top_mistakes": tied,
             }
         )
     return out
@@ -104,19 +121,37 @@ def _names(columns: list[str]) -> dict[str, str]:
     return {n: (f"check_{n}" if n in columns else n) for n in ADDED}
 
 
+def csv_line(cells: list[str]) -> str:
+    """One CSV record: a cell with a comma, a quote, a newline or a carriage return in quotes
+    (Python's csv writer leaves a lone carriage return bare, which no reader reads back)."""
+    out = []
+    for c in cells:
+        if any(ch in c for ch in ',"\n\r'):
+            c = '"' + c.replace('"', '""') + '"'
+        out.append(c)
+    return ",".join(out) + "\n"
+
+
 def report_csv(batch: Batch) -> str:
-    """Every input row with its cells, then the check's columns; formula-like cells escaped."""
+    """Every input row with its cells, then the check's columns (and the working's, when the
+    file has a working column); formula-like cells escaped."""
+    from .working.batch import ADDED as WORKING  # the optional 'working' column (#13)
+    from .working.batch import added_cells, column
+
     names = _names(batch.columns)
-    out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow([escape_cell(c) for c in batch.columns + list(names.values())])
+    header = batch.columns + list(names.values())
+    working = column(batch.columns) is not None
+    found = added_cells(batch) if working else {}
+    if working:
+        header += [f"check_{n}" if n in header else n for n in WORKING]
+    lines = [csv_line([escape_cell(c) for c in header])]
     for row in batch.rows:
         added = _added(row)
         cells = [row.cells.get(c, "") for c in batch.columns] + [added[n] for n in ADDED]
-        writer.writerow([escape_cell(c) for c in cells])
-    from .working.batch import with_working_columns  # the optional 'working' column (#13)
-
-    return with_working_columns(batch, out.getvalue())
+        if working:
+            cells += [found.get(row.line, {}).get(n, "") for n in WORKING]
+        lines.append(csv_line([escape_cell(c) for c in cells]))
+    return "".join(lines)
 
 
 def report_json(batch: Batch) -> str:
@@ -136,26 +171,31 @@ def report_object(batch: Batch) -> dict[str, Any]:
 
 
 def gradebook(batch: Batch) -> tuple[list[str], list[dict[str, Any]]]:
-    """The exercises (in the order first met) and, per student, the best score on each.
-
-    An exercise a student answered several times counts its best answer (Moodle's "highest
-    grade"); an answer not marked (not read, over budget) gives no score and is counted in
-    the student's ``not read``; a bad row (no such exercise) is left out.
+    """The exercises (in the order first met) and, per student, the score on each counted by
+    the batch's attempts rule (the best by default, Moodle's "highest grade"), as every view
+    counts it; a blank answer (missing) scores 0 and is counted in ``missing``; an answer not
+    read or over budget gives no score and is counted in ``not read``; a bad row is left out.
     """
     exercises: list[str] = []
     students: dict[str, dict[str, Any]] = {}
+    scores = batch.counted()
     for row in batch.rows:
         if row.status == "bad" or not row.student:
             continue
         ex = row.exercise.lower()
         if ex not in exercises:
             exercises.append(ex)
-        entry = students.setdefault(row.student, {"scores": {}, "not_read": 0})
-        if not row.marked:
+        entry = students.setdefault(
+            row.student, {"scores": {}, "not_read": 0, "missing": 0, "answered": set()}
+        )
+        if row.marked:
+            entry["answered"].add(ex)
+        elif row.status == "missing":
+            entry["missing"] += 1
+        elif not row.marked:
             entry["not_read"] += 1
-            continue
-        score = float(row.verdict.score) if row.verdict else 0.0
-        entry["scores"][ex] = max(score, entry["scores"].get(ex, 0.0))
+        if (row.student, ex) in scores:
+            entry["scores"][ex] = scores[(row.student, ex)]
     table = [{"student": name, **entry} for name, entry in students.items()]
     return exercises, table
 
@@ -166,16 +206,17 @@ def _two_places(x: float) -> str:
 
 
 def gradebook_csv(batch: Batch) -> str:
-    """``student, <exercise>…, total, answered, not read``: scores 0 to 1, two places."""
+    """``student, <exercise>…, total, answered, not read, missing``: scores 0 to 1, two
+    places (a blank answer is a 0 and counted in ``missing``)."""
     exercises, table = gradebook(batch)
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(["student", *exercises, "total", "answered", "not read"])
+    writer.writerow(["student", *exercises, "total", "answered", "not read", "missing"])
     for entry in table:
         scores = entry["scores"]
         cells = [_two_places(scores[ex]) if ex in scores else "" for ex in exercises]
         total = _two_places(sum(scores.values()))
-        writer.writerow(
-            [escape_cell(entry["student"]), *cells, total, len(scores), entry["not_read"]]
-        )
+        answered = len(entry["answered"])
+        row = [escape_cell(entry["student"]), *cells, total, answered, entry["not_read"]]
+        writer.writerow([*row, entry["missing"]])
     return out.getvalue()

@@ -8,15 +8,18 @@ from dataclasses import dataclass, field
 from .verdict import Verdict
 
 #: statuses of rows that are not marked (so they weigh in no mark and no mean)
-NOT_MARKED = ("not read", "over budget", "bad")
+NOT_MARKED = ("not read", "over budget", "bad", "missing")
+#: how a student's repeated answers to one exercise count ([batch] attempts of a course file)
+ATTEMPTS = ("best", "last", "first", "mean")
 
 
 @dataclass
 class Row:
     """One input row: its line in the file, every cell, and what the check made of it.
 
-    ``status`` is 'right', 'partly', 'wrong'; 'not read' (the answer cannot be read: the
-    student is told how to write it, and it is not marked); 'over budget' (it took longer
+    ``status`` is 'right', 'partly', 'wrong'; 'missing' (the answer cell is blank: no answer,
+    which scores 0 and is counted apart); 'not read' (the answer cannot be read: the student is
+    told how to write it, and it is not marked); 'over budget' (it took longer
     than its budget); or 'bad' (no such exercise, a cell missing or too long).
     """
 
@@ -35,12 +38,48 @@ class Row:
     def marked(self) -> bool:
         return self.status not in NOT_MARKED
 
+    @property
+    def counts(self) -> bool:
+        """Whether the row weighs in the marks: marked, or missing (as 0)."""
+        return self.marked or self.status == "missing"
+
+    @property
+    def score(self) -> float:
+        return float(self.verdict.score) if self.verdict else 0.0
+
 
 @dataclass
 class Batch:
     columns: list[str]
     rows: list[Row] = field(default_factory=list)
     encoding: str = "UTF-8"
+    attempts: str = "best"  # which of a student's answers to an exercise counts: ATTEMPTS
+
+    def counted(self) -> dict[tuple[str, str], float]:
+        """One score per (student, exercise) answered, by the attempts rule: the best (the
+        default, Moodle's "highest grade"), the last, the first or the mean of the student's
+        answers to it; a blank answer (missing) scores 0. Every view reads this."""
+        tries: dict[tuple[str, str], list[float]] = {}
+        for r in self.rows:
+            if r.counts:
+                tries.setdefault((r.student, r.exercise.lower()), []).append(r.score)
+        pick = {
+            "best": max,
+            "last": lambda xs: xs[-1],
+            "first": lambda xs: xs[0],
+            "mean": lambda xs: sum(xs) / len(xs),
+        }[self.attempts]
+        return {k: pick(v) for k, v in tries.items()}
+
+    @property
+    def repeated(self) -> int:
+        """How many (student, exercise) pairs were answered more than once."""
+        seen: dict[tuple[str, str], int] = {}
+        for r in self.rows:
+            if r.counts:
+                k = (r.student, r.exercise.lower())
+                seen[k] = seen.get(k, 0) + 1
+        return sum(1 for n in seen.values() if n > 1)
 
     @property
     def exit_code(self) -> int:

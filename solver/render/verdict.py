@@ -139,34 +139,35 @@ class BatchView:
         yield from batch_tables(self.batch, self.plain)
         yield Text("")
         over = f", {s['over_budget']} over budget" if s["over_budget"] else ""
+        missing = f", {s['missing']} missing (counted 0)" if s["missing"] else ""
         yield Text(
             f"{s['rows']} rows: {s['right']} right, {s['partly']} partly right, "
-            f"{s['wrong']} wrong, {s['not_read']} not read{over}, {s['bad']} bad; "
+            f"{s['wrong']} wrong{missing}, {s['not_read']} not read{over}, {s['bad']} bad; "
             f"mean score {s['mean_score']:.2f}",
             style="bold",
         )
+        if s["repeated"]:
+            yield Text(
+                f"{s['repeated']} answered more than once: the {s['attempts']} "
+                "answer counts, in these tables and the gradebook ([batch] attempts)"
+            )
 
     def _groups(self, what: str, groups: list[dict]) -> Table:
-        table = _table(
-            what,
-            "answers",
-            "right",
-            "score",
-            "mean",
-            "commonest mistake",
-            title=f"By {what}",
-            style=self._box,
-        )
+        missing = any(g["missing"] for g in groups)  # a column of its own only when any
+        heads = ["answers", *(["missing"] if missing else []), "right", "score", "mean"]
+        table = _table(what, *heads, "commonest mistake", title=f"By {what}", style=self._box)
         _no_cut(table, 0, [g["name"] for g in groups[:MAX_SHOWN]] + [what])
-        _no_cut(table, 5, [g["top_mistake"] or "" for g in groups[:MAX_SHOWN]])
+        _no_cut(table, len(heads) + 1, [g["top_mistake"] or "" for g in groups[:MAX_SHOWN]])
         none = "-" if self.plain else "—"
         for g in groups[:MAX_SHOWN]:
+            counted = g["answers"] or g["missing"]  # none marked nor missing: no score yet
             table.add_row(
                 Text(g["name"]),  # a name such as '[/b]' is text, not markup
                 str(g["answers"]),
+                *([str(g["missing"])] if missing else []),
                 str(g["right"]),
-                f"{g['score']:.2f}" if g["answers"] else none,  # none marked: no score yet
-                f"{g['mean_score']:.2f}" if g["answers"] else none,
+                f"{g['score']:.2f}" if counted else none,
+                f"{g['mean_score']:.2f}" if counted else none,
                 g["top_mistake"] or "",
             )
         table.caption = _more(len(groups), f"{what}s")

@@ -52,7 +52,7 @@ def batch_tables(batch: object, plain: bool = False) -> list:
         box=frame,
     )
     for e in summary(batch)["exercises"]:
-        top = e["top_step_name"] or ""
+        top = ", ".join(step_name(t) for t in e.get("top_steps", ()))  # ties all shown
         if top:
             top = f"{top} ({e['top_step_count']})"
         steps.add_row(

@@ -123,6 +123,7 @@ def _exercise(name: str, items: list[RowWorking]) -> dict[str, Any]:
         "top_step_name": step_name(top[0]) if top[0] else None,
         "top_step_count": top[1],
         "steps": dict(steps.most_common()),
+        "top_steps": sorted(s for s, n in steps.items() if n == top[1]),  # every tie for it
     }
 
 
