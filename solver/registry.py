@@ -146,6 +146,10 @@ class Kind:
     section: str = ""  # where the notes teach it
     mark: Callable[..., Any] = _marker("any")  # (answer, Context) → readings' marks
     answer: Any = _form("SHAPE")  # an AnswerForm: its parts, its sentence, its Moodle blanks
+    #: its practice generators, 'module:function' in solver/practice (a ray and the shape; a
+    #: ray reflected off it), or "" for none: data, read by solver.practice, never imported here
+    practice: str = ""
+    practice_reflect: str = ""
 
     @property
     def option(self) -> str:
@@ -167,6 +171,7 @@ SHAPES: dict[str, Kind] = {
             "§1.1",
             _marker("plane"),
             _form("PLANE"),
+            practice="plane:draw",
         ),
         Kind(
             "box",
@@ -180,6 +185,7 @@ SHAPES: dict[str, Kind] = {
             "§1.2",
             _marker("box"),
             _form("BOX"),
+            practice="box:draw",
         ),
         Kind(
             "sphere",
@@ -193,6 +199,8 @@ SHAPES: dict[str, Kind] = {
             "§1.3",
             _marker("sphere"),
             _form("SPHERE"),
+            practice="sphere:draw",
+            practice_reflect="sphere:draw_reflect",
         ),
         Kind(
             "cylinder",
@@ -203,6 +211,7 @@ SHAPES: dict[str, Kind] = {
             "from (0, 0, 0) to (0, 2, 0) radius 1",
             "(-5, 1, 0) + t(1, 0, 0)",
             "Every point where a ray meets a cylinder (its side and caps), and which comes first",
+            practice="cylinder:draw",
         ),
         Kind(
             "triangle",
@@ -213,9 +222,26 @@ SHAPES: dict[str, Kind] = {
             "(0, 0, 0), (1, 0, 0), (0, 1, 0)",
             "(1/4, 1/4, 5) + t(0, 0, -1)",
             "Where a ray meets a triangle: its plane, then inside or outside",
+            practice="triangle:draw",
         ),
     )
 }
+
+
+#: the mirror's practice generator (light off a plane mirror, §1.4), and its section
+MIRROR_PRACTICE = "reflect:draw"
+
+
+def practice_kinds() -> dict[str, tuple[str, str]]:
+    """Every kind of problem a practice set can be drawn for: (its generator, 'module:function'
+    in solver/practice, and the notes' section). A shape's come from its registration, a
+    reflection off it from ``practice_reflect``; the mirror is §1.4's."""
+    out = {k: (s.practice, s.section.lstrip("§")) for k, s in SHAPES.items() if s.practice}
+    out["reflect"] = (MIRROR_PRACTICE, "1.4")
+    out |= {
+        f"reflect-{k}": (s.practice_reflect, "1.4") for k, s in SHAPES.items() if s.practice_reflect
+    }
+    return out
 
 
 def kind(name: str) -> Kind:

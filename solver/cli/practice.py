@@ -11,7 +11,7 @@ import typer
 
 from ..errors import RaysolveError
 from ..fileout import refuse_existing, write_atomic
-from ..practice import MAX_SEED, practice_set, student_tag
+from ..practice import KINDS, MAX_SEED, practice_set, student_tag
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 from .options import DocFormat, implied_format
 
@@ -23,12 +23,8 @@ EPILOG = (
 )
 
 
-class Kind(StrEnum):
-    plane = "plane"
-    box = "box"
-    sphere = "sphere"
-    reflect = "reflect"
-    reflect_sphere = "reflect-sphere"
+#: the kinds of a practice set, as the registry finds them (each with a generator)
+Kind = StrEnum("Kind", {k.replace("-", "_"): k for k in KINDS})
 
 
 class Level(StrEnum):

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
 
+from .. import registry
 from ..answers import equal, read
 from ..api import solve_text
 from ..core.results import Solution
@@ -20,25 +21,25 @@ from ..exercise import Exercise
 from ..printing import fmt
 from ..problems import of
 from ..words import fill, wording
-from . import box, forms, key, plane, reflect, sphere
+from . import forms, key
 from .draft import Draft, agrees
 from .ids import Draw, PracticeId
 
-GENERATORS: dict[str, Callable[[Draw, str], Draft | None]] = {
-    "plane": plane.draw,
-    "box": box.draw,
-    "sphere": sphere.draw,
-    "reflect": reflect.draw,
-    "reflect-sphere": sphere.draw_reflect,
-}
-SECTIONS = {
-    "plane": "1.1",
-    "box": "1.2",
-    "sphere": "1.3",
-    "reflect": "1.4",
-    "reflect-sphere": "1.4",
-}
 MAX_DRAWS = 500
+
+
+@lru_cache(maxsize=32)
+def generator(kind: str) -> Callable[[Draw, str], Draft | None]:
+    """The generator of a kind, as its registration names it ('module:function' here)."""
+    import importlib
+
+    module, function = registry.practice_kinds()[kind][0].split(":")
+    return getattr(importlib.import_module(f".{module}", __package__), function)
+
+
+def section(kind: str) -> str:
+    """The notes' section of a kind, from its registration."""
+    return registry.practice_kinds()[kind][1]
 
 
 class GenerationError(RaysolveError):
@@ -72,12 +73,12 @@ def _inputs(draft: Draft) -> tuple[tuple[str, str], ...]:
     return tuple(sorted(draft.input.items()))
 
 
-def _draw(pid: PracticeId, taken: frozenset) -> Solved:
+def _draw(pid: PracticeId, taken: set) -> Solved:
     """The first candidate of the id's seeded stream that is accepted and is not one of the
     set's earlier problems (``taken``)."""
     d = pid.rng()
     for _ in range(MAX_DRAWS):
-        draft = GENERATORS[pid.kind](d, pid.level)
+        draft = generator(pid.kind)(d, pid.level)
         if draft is None or _inputs(draft) in taken:
             continue
         try:
@@ -91,19 +92,21 @@ def _draw(pid: PracticeId, taken: frozenset) -> Solved:
 
 
 @lru_cache(maxsize=64)
-def _set(kind: str, level: str, seed: int, student: str) -> list[Solved]:
-    """The problems of one set drawn so far, in order (grown by :func:`solved`)."""
-    return []
+def _set(kind: str, level: str, seed: int, student: str) -> tuple[list[Solved], set]:
+    """The problems of one set drawn so far, in order, and the inputs they took (grown by
+    :func:`solved`: each problem adds its own, so problem n costs the same at any n)."""
+    return [], set()
 
 
 def solved(pid: PracticeId) -> Solved:
     """Problem ``pid.index`` of its set: no problem of a set repeats an earlier one, so the
     problems before it are drawn first (each once; a set is kept while it is in use)."""
-    problems = _set(pid.kind, pid.level, pid.seed, pid.student)
+    problems, taken = _set(pid.kind, pid.level, pid.seed, pid.student)
     while len(problems) < pid.index:
-        taken = frozenset(_inputs(draft) for draft, _, _ in problems)
         here = PracticeId(pid.kind, pid.level, pid.seed, len(problems) + 1, pid.student)
-        problems.append(_draw(here, taken))
+        problem = _draw(here, taken)
+        problems.append(problem)
+        taken.add(_inputs(problem[0]))
     return problems[pid.index - 1]
 
 
@@ -148,7 +151,7 @@ def exercise(pid: PracticeId) -> Exercise:
     return Exercise(
         id=str(pid),
         kind=pid.kind,
-        section=SECTIONS[pid.kind],
+        section=section(pid.kind),
         title=title,
         question=question(pid.kind, solution.problem, draft.input),
         input=dict(draft.input),

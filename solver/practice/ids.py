@@ -22,9 +22,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TypeVar
 
+from .. import registry
 from ..exercise import UnknownExercise
 
-KINDS = ("plane", "box", "sphere", "reflect", "reflect-sphere")
+#: every kind a practice set can be drawn for, found through the registry (its generators)
+KINDS = tuple(registry.practice_kinds())
 LEVELS = ("easy", "notes", "hard")
 MAX_SEED = 10**12
 MAX_INDEX = 1000
@@ -33,7 +35,9 @@ MAX_STUDENT = 40
 _SALT = "raysolve-practice-v1"
 
 _ID = re.compile(
-    r"practice-(?P<kind>reflect-sphere|plane|box|sphere|reflect)-(?P<level>easy|notes|hard)"
+    r"practice-(?P<kind>"
+    + "|".join(re.escape(k) for k in sorted(KINDS, key=len, reverse=True))
+    + r")-(?P<level>easy|notes|hard)"
     r"-s(?P<seed>0|[1-9][0-9]*)-(?P<index>[1-9][0-9]*)(?:-(?P<student>[^\s-]+(?:-[^\s-]+)*))?"
 )
 
