@@ -26,6 +26,8 @@ from .draft import Draft, agrees
 from .ids import Draw, PracticeId
 
 MAX_DRAWS = 500
+#: the largest size of a coordinate of a ray's start or direction in any problem
+LIMIT = 20
 
 
 @lru_cache(maxsize=32)
@@ -85,10 +87,19 @@ def _draw(pid: PracticeId, taken: set) -> Solved:
             solution = solve_text(pid.kind, **draft.input)
         except RaysolveError:
             continue
+        if not _bounded(solution):
+            continue
         answer = accept(draft, solution, pid.level)
         if answer is not None:
             return draft, solution, answer
     raise GenerationError(f"could not draw an acceptable problem for {pid}")
+
+
+def _bounded(solution: Solution) -> bool:
+    """Whether the ray's start and direction are within ±LIMIT, as docs/practice.md says."""
+    ray = solution.problem.get("ray")
+    values = list(ray.origin) + list(ray.direction) if ray is not None else []
+    return all(abs(float(x)) <= LIMIT for x in values)
 
 
 @lru_cache(maxsize=64)

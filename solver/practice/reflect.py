@@ -21,7 +21,8 @@ from .tuples import V, add, cross, dot, ints, is_zero, norm2, reduced, scale, v3
 CASES = {
     "easy": ("axis",),
     "notes": ("plane",),
-    "hard": ("grazing", "head-on", "non-unit", "mixed", "given-normal"),
+    # each edge case twice, grazing (n·L = 0, R = v) once: one hard problem in nine grazes
+    "hard": ("head-on", "non-unit", "mixed", "given-normal") * 2 + ("grazing",),
 }
 # Unit vectors with mixed forms, as in the notes' exercise: (1/2, −1/√2, 1/2) and kin.
 _R2, _R3 = sp.sqrt(2), sp.sqrt(3)

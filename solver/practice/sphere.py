@@ -29,7 +29,8 @@ CASES = {
 REFLECT_CASES = {
     "easy": ("axis",),
     "notes": ("whole",),
-    "hard": ("surd-normal", "grazing", "inside", "miss"),
+    # the light always outside the mirror sphere; a graze and a miss one problem in five each
+    "hard": ("surd-normal", "surd-normal", "surd-normal", "grazing", "miss"),
 }
 MAX_DEN = {"easy": 1, "notes": 4, "hard": 6}
 
