@@ -214,3 +214,18 @@ def test_a_question_with_nothing_but_a_guess_is_refused() -> None:
     miss = next(e for e in practice_set("box", "hard", 0, 5) if e.answer == {"status": "miss"})
     with pytest.raises(GuessError, match=r"a guess wins 25% .* \[moodle\] guess = 0.2"):
         quiz_xml([miss], course_from({"moodle": {"guess": 0.2}}))
+
+
+@pytest.mark.parametrize(
+    ("table", "message"),
+    [
+        ({"guess": 0}, "[moodle] guess must be a number above 0 and at most 1, not 0"),
+        ({"odds": 1}, "[moodle] has no key 'odds'; the keys are guess"),
+    ],
+)
+def test_a_bad_moodle_table_is_one_line(table, message):
+    from solver.check.settings import CourseError
+
+    with pytest.raises(CourseError) as err:
+        course_from({"moodle": table}, "course.toml")
+    assert str(err.value) == f"course.toml: {message}"
