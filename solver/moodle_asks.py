@@ -44,7 +44,7 @@ def status_ask(right: str = "status-miss", *others: str) -> Ask:
 
 
 def number_ask(part: str, value: Any, weight: str | None = None, share: int = 1) -> Ask:
-    return Ask(part, part, number=sp.sympify(value), weight=weight, share=share)
+    return Ask(part, part, number=value, weight=weight, share=share)
 
 
 def roots_behind(crossings: Crossings) -> tuple[Ask, ...]:

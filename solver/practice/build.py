@@ -21,7 +21,7 @@ from ..exercise import Exercise
 from ..printing import fmt
 from ..problems import of
 from ..words import fill, wording
-from . import forms, key
+from . import box, cylinder, forms, key, plane, reflect, sphere, triangle
 from .draft import Draft, agrees
 from .ids import Draw, PracticeId
 
@@ -30,13 +30,17 @@ MAX_DRAWS = 500
 LIMIT = 20
 
 
+#: the generator modules a registration may name (no module is imported by a name in text)
+MODULES = {
+    m.__name__.rsplit(".", 1)[-1]: m for m in (plane, box, sphere, cylinder, triangle, reflect)
+}
+
+
 @lru_cache(maxsize=32)
 def generator(kind: str) -> Callable[[Draw, str], Draft | None]:
     """The generator of a kind, as its registration names it ('module:function' here)."""
-    import importlib
-
     module, function = registry.practice_kinds()[kind][0].split(":")
-    return getattr(importlib.import_module(f".{module}", __package__), function)
+    return getattr(MODULES[module], function)
 
 
 def section(kind: str) -> str:

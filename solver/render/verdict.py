@@ -153,18 +153,19 @@ class BatchView:
             )
 
     def _groups(self, what: str, groups: list[dict]) -> Table:
-        missing = any(g["missing"] for g in groups)  # a column of its own only when any
-        heads = ["answers", *(["missing"] if missing else []), "right", "score", "mean"]
+        # a blank answer is in the score and mean as 0; it is shown apart, under the tables
+        heads = ["answers", "right", "score", "mean"]
         table = _table(what, *heads, "commonest mistake", title=f"By {what}", style=self._box)
         _no_cut(table, 0, [g["name"] for g in groups[:MAX_SHOWN]] + [what])
-        _no_cut(table, len(heads) + 1, [g["top_mistake"] or "" for g in groups[:MAX_SHOWN]])
+        codes = [c for g in groups[:MAX_SHOWN] for c in g["top_mistakes"]]
+        _no_cut(table, len(heads) + 1, codes)  # each code whole; tied codes one a line if need be
+        table.columns[len(heads) + 1].no_wrap = False
         none = "-" if self.plain else "—"
         for g in groups[:MAX_SHOWN]:
             counted = g["answers"] or g["missing"]  # none marked nor missing: no score yet
             table.add_row(
                 Text(g["name"]),  # a name such as '[/b]' is text, not markup
                 str(g["answers"]),
-                *([str(g["missing"])] if missing else []),
                 str(g["right"]),
                 f"{g['score']:.2f}" if counted else none,
                 f"{g['mean_score']:.2f}" if counted else none,
