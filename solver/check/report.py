@@ -73,13 +73,16 @@ def _groups(batch: Batch, scores: dict[tuple[str, str], float], by: int) -> list
     for r in batch.rows:
         if r.status != "bad":
             groups.setdefault((r.student, r.exercise.lower())[by], []).append(r)
+    counted: dict[str, list[float]] = {}
+    for k, v in scores.items():  # one pass: a million rows stay linear
+        counted.setdefault(k[by], []).append(v)
     out = []
     for name, items in groups.items():
         marked = [r for r in items if r.marked]
         codes: Counter[str] = Counter()
         for r in marked:
             codes.update(r.verdict.codes if r.verdict else [])
-        mine = [v for k, v in scores.items() if k[by] == name]
+        mine = counted.get(name, [])
         tied = top(codes)
         out.append(
             {
