@@ -4,19 +4,28 @@ there; docs/adding-a-shape.md names only modules that exist."""
 from __future__ import annotations
 
 import re
+import subprocess
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).parent.parent
 SKIP = {"__pycache__", ".git", ".hypothesis", ".ruff_cache", ".benchmarks", "site"}
 
 
 def _folders() -> set[str]:
-    out = {p.name for p in ROOT.iterdir() if p.is_dir() and p.name not in SKIP}
-    out |= {
-        str(p.relative_to(ROOT))
-        for p in (ROOT / "solver").rglob("*")
-        if p.is_dir() and p.name not in SKIP
-    }
+    """The repository's folders: those git tracks a file in (a clone's build/, egg-info or a
+    venv are not the project's), at the top and under solver/."""
+    done = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.skip("not a git checkout: the tracked folders are unknown")
+    out: set[str] = set()
+    for name in done.stdout.splitlines():
+        parts = Path(name).parts[:-1]
+        if parts and parts[0] not in SKIP:
+            out.add(parts[0])
+        if parts[:1] == ("solver",):
+            out |= {"/".join(parts[:k]) for k in range(2, len(parts) + 1)}
     return out
 
 
