@@ -146,7 +146,9 @@ class Plain:
 
 def is_marked_up(text: str) -> bool:
     """Whether ``text`` holds anything :func:`plain` rewrites."""
-    return any(c in text for c in "\\$⟨〈") or ("<" in text and _ANGLE.search(text) is not None)
+    if "\\" in text or "$" in text or "⟨" in text or "〈" in text:
+        return True
+    return "<" in text and _ANGLE.search(text) is not None
 
 
 @lru_cache(maxsize=1024)

@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 import sympy as sp
 
 from ..errors import LimitError, ParseError
-from .front import Plain, plain
+from .front import Plain, is_marked_up, plain
 from .lookalike import CAPITAL_AXES, explain_char
 
 MAX_LENGTH = 1000
@@ -70,6 +70,8 @@ def check_length(text: str) -> None:
 def tokenize(text: str) -> list[Token]:
     """Split ``text`` into tokens, ending with an ``end`` token. Raises ParseError/LimitError."""
     check_length(text)
+    if not is_marked_up(text):  # the common case: nothing for the front end to do
+        return _Lexer(text).run()
     front = plain(text)
     if not front.changed:
         return _Lexer(text).run()
@@ -103,8 +105,6 @@ class _Lexer:
         return ParseError(message, self.text, column, hint)
 
     def add(self, kind: str, text: str, start: int, end: int, **kw: object) -> Token:
-        typed = self.text[start:end]
-        kw.setdefault("typed", "" if typed == text else typed)
         tok = Token(kind, text, start, end, newline=self.newline, **kw)  # type: ignore[arg-type]
         self.newline = False
         self.tokens.append(tok)
@@ -128,19 +128,19 @@ class _Lexer:
             elif c in DOTS:
                 self.check_spaced_dot(start)
                 self.i += 1
-                self.add("op", "*", start, self.i)
+                self.add("op", "*", start, self.i, typed=c)
             elif c == "*" and text.startswith("**", start):
                 self.i += 2
-                self.add("op", "^", start, self.i)
+                self.add("op", "^", start, self.i, typed="**")
             elif c in TIMES or c == ".":  # a lone '.' is the notes' "t.v"
                 self.i += 1
-                self.add("op", "*", start, self.i)
+                self.add("op", "*", start, self.i, typed="" if c == "*" else c)
             elif c in MINUS:
                 self.i += 1
-                self.add("op", "-", start, self.i)
+                self.add("op", "-", start, self.i, typed="" if c == "-" else c)
             elif c in DIVIDE:
                 self.i += 1
-                self.add("op", "/", start, self.i)
+                self.add("op", "/", start, self.i, typed="" if c == "/" else c)
             elif c in "+^":
                 self.i += 1
                 self.add("op", c, start, self.i)
@@ -244,8 +244,10 @@ class _Lexer:
             or unicodedata.combining(text[self.i])  # the arrow of P⃗
         ):
             self.i += 1
-        name = "".join(c for c in text[start : self.i] if not unicodedata.combining(c))
-        self.add("name", CAPITAL_AXES.get(name, name), start, self.i)
+        typed = text[start : self.i]
+        name = "".join(c for c in typed if not unicodedata.combining(c))
+        shown = CAPITAL_AXES.get(name, name)
+        self.add("name", shown, start, self.i, typed="" if shown == typed else typed)
 
     def relation(self, start: int) -> None:
         """``<``, ``>``, ``≤``, ``≥``, ``<=``, ``>=`` (only a ray's ``t ≥ 0`` uses them)."""
