@@ -121,3 +121,31 @@ def test_a_question_starting_with_a_list_bullet_is_the_question_not_an_option():
     assert (bulleted.exit_code, after.exit_code) == (0, 0)
     assert NOTES["sphere-exercise-ii"].startswith("- ii ")
     assert after.stdout.split("\n", 2)[2] == typed.stdout
+
+
+@pytest.mark.parametrize(
+    ("question", "said"),
+    [
+        (
+            "Find where the ray r = (1, 0, 0) + λ(1, 0, −2) meets the plane z = 2.",
+            "The parameter λ is read as t.",
+        ),
+        (
+            "A ray passes through A(1, 0, 0) and B(3, 1, 2). Where does it meet the plane z = 4?",
+            "The ray starts at (1, 0, 0) and goes through (3, 1, 2), so v = (3, 1, 2) − (1, 0, 0)"
+            " = (2, 1, 2).",
+        ),
+        (
+            "Where does the line (x − 1)/2 = (y + 1)/3 = z/(−1) meet the plane z = -2?",
+            "The line in symmetric form is read as the ray from (1, −1, 0) along its denominators,"
+            " v = (2, 3, −1).",
+        ),
+    ],
+)
+def test_a_reading_that_could_go_another_way_is_said(question, said):
+    assert reading_line(read_question(question)).endswith(" " + said)
+
+
+def test_a_plain_question_has_nothing_more_to_say():
+    reading = read_question(CATALOGUE["plane-example"].question)
+    assert reading.notes == ()

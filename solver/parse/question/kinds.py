@@ -16,6 +16,7 @@ from ...core.entities import Ray
 from ...core.vector import Vec3
 from ...errors import RaysolveError
 from ..objects import parse_plane, parse_ray, parse_sphere
+from ..rays import is_symmetric
 from .found import SHAPES, Found
 from .messages import say
 
@@ -209,6 +210,10 @@ def notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
     light = next((f for f in given.sources if f.role == "light"), None)
     if light is not None:
         return (("light", {"light": light.value, "direction": given.value}),)
+    symmetric = next((f for f in given.sources if f.what == "ray" and is_symmetric(f.text)), None)
+    if symmetric is not None:  # a line: which way along it the ray goes is a reading
+        ray = given.value
+        return (("symmetric", {"start": ray.origin, "direction": ray.direction}),)  # type: ignore[attr-defined]
     vectors = [f for f in given.sources if f.what == "vector"]
     if len(vectors) == 2 and all(f.role in ("origin", "through") for f in vectors):
         a, b = vectors
