@@ -130,6 +130,11 @@ CASES = [
         "plane",
         {"ray": "(1, 1, 1) + t(1, 1, 1)", "plane": "x + y + z = 12"},
     ),
+    (
+        "A ray with origin (0, 0, 5) and direction -k hits the sphere x^2 + y^2 + z^2 = 4. Where?",
+        "sphere",
+        {"ray": "(0, 0, 5) + t(0, 0, -1)", "sphere": "x^2 + y^2 + z^2 = 4"},
+    ),
     # other parameter letters
     (
         "Find where the ray r = (1, 0, 0) + λ(1, 0, −2) meets the plane x + 2y − z = 3.",

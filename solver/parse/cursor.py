@@ -83,7 +83,13 @@ class Cursor:
         self.hint = hint
         self.tokens: list[Token] = tokenize(text)
         #: i, j, k are the unit vectors when the text writes a vector with them (3i − j + 2k)
-        self.basis = any(t.kind == "name" and t.text in ("i", "j") for t in self.tokens)
+        self.basis = (
+            any(t.kind == "name" and t.text in ("i", "j") for t in self.tokens)
+            or any(
+                t.kind == "name" and t.text == "k" and after.kind != "("  # k(1, 0, 0): a parameter
+                for t, after in zip(self.tokens, self.tokens[1:], strict=False)
+            )
+        )
         check_expression(self.tokens)  # surds and digits, before sympy is asked
         self.i = 0
         if self.at("end"):

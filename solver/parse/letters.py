@@ -21,6 +21,7 @@ def uses_basis(text: str) -> bool:
 
 _WRITTEN_BASIS = re.compile(
     r"(?<![^\W\d_])[ijk](?![^\W\d_])\s*[-+−]\s*(?:[\d./]+\s*)?[ijk](?![^\W\d_])"
+    r"|(?:[-−]|\d)\s*[ijk](?![^\W\d_])"  # −k, 5k: one unit vector with a sign or a number
 )
 
 
@@ -43,6 +44,8 @@ def parameter_of(text: str, loose: bool = False) -> str:
         for m in re.finditer(_STANDALONE.format(letter), text):
             before = text[: m.start()].rstrip()[-1:]
             after = text[m.end() :].lstrip()[:1]
+            if letter == "k" and after not in _AFTER:  # −k, 5k: the unit vector; k(…): a parameter
+                continue
             if (
                 after in _AFTER
                 and after

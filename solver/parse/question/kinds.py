@@ -115,13 +115,15 @@ def _rays(found: list[Found]) -> list[Given]:
         starts = throughs
     if len(starts) != 1 or len(directions) != 1:
         return []
-    text = f"{_bracketed(starts[0].text)} + t{_bracketed(directions[0].text)}"
+    text = f"{_bracketed(starts[0])} + t{_bracketed(directions[0])}"
     return [Given(text, parse_ray(text), starts[0].sources + directions[0].sources)]
 
 
-def _bracketed(text: str) -> str:
-    """A vector's text in brackets ('2i + j' becomes '(2i + j)'; '(2, 1, 0)' stays)."""
-    return text if text.startswith(("(", "[")) else f"({text})"
+def _bracketed(given: Given) -> str:
+    """A vector's text as a bracket: '(2, 1, 0)' as written; '2i + j' as (2, 1, 0)."""
+    if given.text.startswith(("(", "[")):
+        return given.text
+    return "(" + ", ".join(sp.sstr(c) for c in given.value) + ")"  # type: ignore[attr-defined]
 
 
 def _two_points(starts: list[Given], throughs: list[Given]) -> list[Given]:
