@@ -16,6 +16,7 @@ from ...core.entities import Ray
 from ...core.vector import Vec3
 from ...errors import RaysolveError
 from ..objects import parse_plane, parse_ray, parse_sphere
+from ..rays import is_symmetric
 from .found import SHAPES, Found
 from .messages import say
 
@@ -114,13 +115,15 @@ def _rays(found: list[Found]) -> list[Given]:
         starts = throughs
     if len(starts) != 1 or len(directions) != 1:
         return []
-    text = f"{_bracketed(starts[0].text)} + t{_bracketed(directions[0].text)}"
+    text = f"{_bracketed(starts[0])} + t{_bracketed(directions[0])}"
     return [Given(text, parse_ray(text), starts[0].sources + directions[0].sources)]
 
 
-def _bracketed(text: str) -> str:
-    """A vector's text in brackets ('2i + j' becomes '(2i + j)'; '(2, 1, 0)' stays)."""
-    return text if text.startswith(("(", "[")) else f"({text})"
+def _bracketed(given: Given) -> str:
+    """A vector's text as a bracket: '(2, 1, 0)' as written; '2i + j' as (2, 1, 0)."""
+    if given.text.startswith(("(", "[")):
+        return given.text
+    return "(" + ", ".join(sp.sstr(c) for c in given.value) + ")"  # type: ignore[attr-defined]
 
 
 def _two_points(starts: list[Given], throughs: list[Given]) -> list[Given]:
@@ -209,6 +212,10 @@ def notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
     light = next((f for f in given.sources if f.role == "light"), None)
     if light is not None:
         return (("light", {"light": light.value, "direction": given.value}),)
+    symmetric = next((f for f in given.sources if f.what == "ray" and is_symmetric(f.text)), None)
+    if symmetric is not None:  # a line: which way along it the ray goes is a reading
+        ray = given.value
+        return (("symmetric", {"start": ray.origin, "direction": ray.direction}),)  # type: ignore[attr-defined]
     vectors = [f for f in given.sources if f.what == "vector"]
     if len(vectors) == 2 and all(f.role in ("origin", "through") for f in vectors):
         a, b = vectors
