@@ -57,7 +57,11 @@ def test_every_svg_has_a_title_a_desc_and_its_labels_as_text(name):
     assert drawn and drawn <= set(texts)  # every label of the picture is a <text>
     r = solution.result
     crossings = getattr(r, "crossings", None)
-    if crossings is not None:  # a shape: the ray, and each crossing in words and as a label
+    reflected = getattr(r, "reflected", None)
+    if crossings is not None and reflected is not None:  # a reflection: where the light meets it
+        first = crossings.first_hit
+        assert f"at t = {_show(first.t)}, the point {_show(first.point)};" in desc
+    elif crossings is not None:  # a shape: the ray, and each crossing in words and as a label
         ray = solution.problem["ray"]
         assert f"P₀ = {_show(ray.origin)} and runs along v = {_show(ray.direction)}." in desc
         for c in crossings:
@@ -65,7 +69,7 @@ def test_every_svg_has_a_title_a_desc_and_its_labels_as_text(name):
             assert f"t = {_show(c.t)}: {_show(c.point)}" in texts
         if not crossings.items:
             assert "It does not meet the" in desc
-    if getattr(r, "reflected", None) is not None:  # a reflection: n and R, said and labelled
+    if reflected is not None:  # a reflection: n and R, said and labelled
         assert f"R = {_show(r.reflected)}" in desc and f"R = {_show(r.reflected)}" in texts
         assert f"n = {_show(r.normal)}" in desc and f"n = {_show(r.normal)}" in texts
 
