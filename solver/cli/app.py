@@ -1,194 +1,110 @@
-"""The ``raysolve`` command: one typer app, each command group in its own module.
+"""The console script ``raysolve`` (:func:`main`), and the typer app it runs (``app``).
 
-Start-up matters (issue 14): the command modules import no sympy at import time, and a
-command's typer function becomes a click command only when it is run or its help is shown
-(:class:`_LazyCommands`), so ``raysolve plane …`` does not build the other thirteen.
+Start-up is most of a command's cost (issue 24), so :func:`main` does three things besides
+running the app (:mod:`solver.cli.commands`, loaded here only when it is needed):
+
+- ``raysolve --version`` prints the version without loading typer at all;
+- a command that solves loads sympy first, with the cyclic garbage collector off, and then
+  freezes what it loaded (``gc.freeze``): the collections during the run no longer walk the
+  million objects of sympy's modules, which only the end of the process frees;
+- once the command has finished, every output flushed and every ``finally`` run (so no
+  temporary file is left: :mod:`solver.fileout`), the process leaves at once with the
+  command's exit status (``os._exit``), without the interpreter's teardown, which freed those
+  objects one by one (a third of a solving command's time). Where that would lose anything —
+  an output that cannot be flushed, another thread still running, an exit that is not a number
+  — it leaves the ordinary way instead.
 """
 
 from __future__ import annotations
 
-import inspect
-from collections.abc import Iterator, MutableMapping
-from dataclasses import dataclass
-from typing import Annotated, Any
-
-import typer
-import typer.main
-from typer.core import TyperGroup
+import os
+import sys
+from typing import Any
 
 from .. import __version__
-from . import bench, check, exercise, export, generate, practice, question, solve, trace
-from .common import one_line_errors, state
-
-# The commands are registered here; ``app`` below finds them by name, one at a time.
-_registry = typer.Typer()
-solve.register(_registry)
-question.register(_registry)
-_registry.add_typer(exercise.app, name="exercise")
-check.register(_registry)
-generate.register(_registry)
-practice.register(_registry)
-trace.register(_registry)
-bench.register(_registry)
-export.register(_registry)
+from .helptext import wants_help
 
 
-@dataclass(frozen=True)
-class _Summary:
-    """What the top-level help lists of a command, read from its typer registration.
+def __getattr__(name: str) -> Any:
+    """``app`` (and the rest of :mod:`solver.cli.commands`) on first use."""
+    if name.startswith("__"):
+        raise AttributeError(name)
+    from . import commands
 
-    These are the attributes typer's commands panel reads (name, help, short help, hidden,
-    deprecated, panel), with the values typer would give the converted command.
-    """
-
-    name: str
-    help: str | None
-    short_help: str | None
-    hidden: bool
-    deprecated: bool | str
-    rich_help_panel: str | None
-
-
-class _LazyCommands(MutableMapping[str, Any]):
-    """The top-level commands by name, each converted from typer to click on first lookup.
-
-    Converting all fourteen (reading every signature and its annotations) took about a tenth
-    of ``import sympy`` on every run; a run needs one. Iterating gives the names in the order
-    they were registered without converting anything.
-    """
-
-    def __init__(self, registry: typer.Typer, markup_mode: Any) -> None:
-        self._made: dict[str, Any] = {}
-        self._markup = markup_mode
-        self._todo: dict[str, Any] = {}
-        for info in registry.registered_commands:
-            self._todo[info.name or typer.main.get_command_name(info.callback.__name__)] = info
-        for group in registry.registered_groups:
-            self._todo[group.name] = group
-
-    def __getitem__(self, name: str) -> Any:
-        if name not in self._made:
-            info = self._todo[name]  # KeyError for an unknown command, as a dict would
-            self._made[name] = self._convert(info)
-        return self._made[name]
-
-    def summary(self, name: str) -> Any:
-        """The command if it is already made, else its :class:`_Summary` (nothing converted)."""
-        if name in self._made:
-            return self._made[name]
-        info = self._todo[name]
-        if isinstance(info, typer.models.TyperInfo):
-            solved = typer.main.solve_typer_info_defaults(info)
-            return _Summary(
-                name,
-                solved.help,
-                solved.short_help,
-                solved.hidden,
-                solved.deprecated,
-                solved.rich_help_panel,
-            )
-        use_help = info.help
-        use_help = inspect.getdoc(info.callback) if use_help is None else inspect.cleandoc(use_help)
-        return _Summary(
-            name, use_help, info.short_help, info.hidden, info.deprecated, info.rich_help_panel
-        )
-
-    def _convert(self, info: Any) -> Any:
-        short = app.pretty_exceptions_short
-        if isinstance(info, typer.models.TyperInfo):
-            return typer.main.get_group_from_info(
-                info,
-                pretty_exceptions_short=short,
-                suggest_commands=app.suggest_commands,
-                rich_markup_mode=self._markup,
-            )
-        return typer.main.get_command_from_info(
-            info, pretty_exceptions_short=short, rich_markup_mode=self._markup
-        )
-
-    def __setitem__(self, name: str, command: Any) -> None:
-        self._todo.setdefault(name, None)
-        self._made[name] = command
-
-    def __delitem__(self, name: str) -> None:
-        del self._todo[name]
-        self._made.pop(name, None)
-
-    def __contains__(self, name: object) -> bool:
-        return name in self._todo  # the mixin's would convert the command to find out
-
-    def __iter__(self) -> Iterator[str]:
-        return iter(self._todo)
-
-    def __len__(self) -> int:
-        return len(self._todo)
-
-
-class _LazyGroup(TyperGroup):
-    """The top-level group, whose commands are a :class:`_LazyCommands`."""
-
-    def __init__(self, **kwargs: Any) -> None:
-        super().__init__(**kwargs)
-        self.commands = _LazyCommands(_registry, kwargs.get("rich_markup_mode"))
-
-    _listing = False
-
-    def list_commands(self, ctx: Any) -> list[str]:
-        return list(self.commands)  # names only: TyperGroup's would convert every command
-
-    def get_command(self, ctx: Any, cmd_name: str) -> Any:
-        if self._listing and cmd_name in self.commands:
-            return self.commands.summary(cmd_name)
-        return super().get_command(ctx, cmd_name)
-
-    def format_help(self, ctx: Any, formatter: Any) -> None:
-        """The help, whose command list reads each command's one-line help from its
-        registration instead of converting all of them to click (a tenth of ``import sympy``)."""
-        self._listing = True
-        try:
-            super().format_help(ctx, formatter)
-        finally:
-            self._listing = False
-
-
-app = typer.Typer(
-    name="raysolve",
-    help="Solve the ray-tracing problems of the notes exactly, showing every step.",
-    no_args_is_help=True,
-    pretty_exceptions_enable=False,
-    add_completion=True,  # raysolve --install-completion (bash, zsh, fish, PowerShell)
-    cls=_LazyGroup,
-)
-
-
-def _version(value: bool) -> None:
-    if value:
-        typer.echo(f"raysolve {__version__}")
-        raise typer.Exit()
-
-
-@app.callback()
-def _main(
-    version: Annotated[
-        bool | None,
-        typer.Option("--version", callback=_version, is_eager=True, help="Print the version."),
-    ] = None,
-    debug: Annotated[
-        bool, typer.Option("--debug", help="Show tracebacks of internal errors.")
-    ] = False,
-) -> None:
-    """raysolve: rays against planes, boxes and spheres, and reflection — exactly, step by step."""
-    state["debug"] = debug
-
-
-#: usage errors in one line, --debug anywhere (a mixin over whatever group class app uses)
-app.info.cls = one_line_errors(app.info.cls or TyperGroup)
+    try:
+        return getattr(commands, name)
+    except AttributeError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
 
 
 def _terminate(signum: int, frame: object) -> None:
     """SIGTERM and SIGHUP end the run as Ctrl-C does: by an exception, so every ``finally``
     runs and no temporary file is left behind."""
     raise SystemExit(128 + signum)
+
+
+def _solves(args: list[str]) -> bool:
+    """Whether this run will do sympy's work: a command, not help, the version, the list of
+    exercises or shell completion (which load no sympy)."""
+    if wants_help(args) or any(k.startswith("_") and k.endswith("_COMPLETE") for k in os.environ):
+        return False
+    words = [a for a in args if not a.startswith("-")]
+    return bool(words) and words[:2] != ["exercise", "list"]
+
+
+def _load_frozen() -> None:
+    """Import sympy with the collector off, then move everything loaded so far out of its
+    reach (the objects of modules live until the process ends anyway)."""
+    import gc
+
+    gc.disable()
+    try:
+        import sympy  # noqa: F401
+    finally:
+        gc.freeze()
+        gc.enable()
+
+
+def _flushed() -> bool:
+    """Flush standard output and error; False if either cannot be (a closed pipe…), in which
+    case the ordinary exit reports it as it always has."""
+    for stream in (sys.stdout, sys.stderr):
+        if stream is None:
+            continue
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            return False
+    return True
+
+
+def _leave(code: object) -> None:
+    """End the process now with exit status ``code``, if nothing can be lost by skipping the
+    interpreter's teardown; otherwise return, and the caller leaves the ordinary way."""
+    if code is None:
+        code = 0
+    if not isinstance(code, int) or isinstance(code, bool):
+        return  # sys.exit("message") prints the message: the ordinary way
+    threading = sys.modules.get("threading")
+    if threading is not None and threading.active_count() > 1:
+        return  # a thread still at work: the ordinary exit waits for it
+    import atexit
+
+    atexit._run_exitfuncs()  # what the teardown would have run (weakref finalizers among them)
+    if not _flushed():
+        return
+    os._exit(code & 0xFF)
+
+
+def _version() -> bool:
+    """``raysolve --version``, printed as typer prints it; False if stdout would not take it."""
+    if sys.stdout is None:
+        return False
+    try:
+        sys.stdout.write(f"raysolve {__version__}\n")
+    except (OSError, ValueError):
+        return False
+    return True
 
 
 def main() -> None:
@@ -198,4 +114,17 @@ def main() -> None:
     for name in ("SIGTERM", "SIGHUP"):
         if hasattr(signal, name):
             signal.signal(getattr(signal, name), _terminate)
-    app()
+    args = sys.argv[1:]
+    if args == ["--version"] and _version():
+        _leave(0)
+        return
+    if _solves(args):
+        _load_frozen()
+    from .commands import app
+
+    try:
+        app()
+    except SystemExit as done:
+        _leave(done.code)
+        raise
+    _leave(0)

@@ -1,0 +1,186 @@
+"""The ``raysolve`` typer app: one group, each command group in its own module.
+
+Start-up matters (issue 14): the command modules import no sympy at import time, and a
+command's typer function becomes a click command only when it is run or its help is shown
+(:class:`_LazyCommands`), so ``raysolve plane …`` does not build the other thirteen. The console
+script itself is :func:`solver.cli.app.main`, which loads this module only when it needs typer.
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Iterator, MutableMapping
+from dataclasses import dataclass
+from typing import Annotated, Any
+
+import typer
+import typer.main
+from typer.core import TyperGroup
+
+from .. import __version__
+from . import bench, check, exercise, export, generate, practice, question, solve, trace
+from .common import one_line_errors, state
+
+# The commands are registered here; ``app`` below finds them by name, one at a time.
+_registry = typer.Typer()
+solve.register(_registry)
+question.register(_registry)
+_registry.add_typer(exercise.app, name="exercise")
+check.register(_registry)
+generate.register(_registry)
+practice.register(_registry)
+trace.register(_registry)
+bench.register(_registry)
+export.register(_registry)
+
+
+@dataclass(frozen=True)
+class _Summary:
+    """What the top-level help lists of a command, read from its typer registration.
+
+    These are the attributes typer's commands panel reads (name, help, short help, hidden,
+    deprecated, panel), with the values typer would give the converted command.
+    """
+
+    name: str
+    help: str | None
+    short_help: str | None
+    hidden: bool
+    deprecated: bool | str
+    rich_help_panel: str | None
+
+
+class _LazyCommands(MutableMapping[str, Any]):
+    """The top-level commands by name, each converted from typer to click on first lookup.
+
+    Converting all fourteen (reading every signature and its annotations) took about a tenth
+    of ``import sympy`` on every run; a run needs one. Iterating gives the names in the order
+    they were registered without converting anything.
+    """
+
+    def __init__(self, registry: typer.Typer, markup_mode: Any) -> None:
+        self._made: dict[str, Any] = {}
+        self._markup = markup_mode
+        self._todo: dict[str, Any] = {}
+        for info in registry.registered_commands:
+            self._todo[info.name or typer.main.get_command_name(info.callback.__name__)] = info
+        for group in registry.registered_groups:
+            self._todo[group.name] = group
+
+    def __getitem__(self, name: str) -> Any:
+        if name not in self._made:
+            info = self._todo[name]  # KeyError for an unknown command, as a dict would
+            self._made[name] = self._convert(info)
+        return self._made[name]
+
+    def summary(self, name: str) -> Any:
+        """The command if it is already made, else its :class:`_Summary` (nothing converted)."""
+        if name in self._made:
+            return self._made[name]
+        info = self._todo[name]
+        if isinstance(info, typer.models.TyperInfo):
+            solved = typer.main.solve_typer_info_defaults(info)
+            return _Summary(
+                name,
+                solved.help,
+                solved.short_help,
+                solved.hidden,
+                solved.deprecated,
+                solved.rich_help_panel,
+            )
+        use_help = info.help
+        use_help = inspect.getdoc(info.callback) if use_help is None else inspect.cleandoc(use_help)
+        return _Summary(
+            name, use_help, info.short_help, info.hidden, info.deprecated, info.rich_help_panel
+        )
+
+    def _convert(self, info: Any) -> Any:
+        short = app.pretty_exceptions_short
+        if isinstance(info, typer.models.TyperInfo):
+            return typer.main.get_group_from_info(
+                info,
+                pretty_exceptions_short=short,
+                suggest_commands=app.suggest_commands,
+                rich_markup_mode=self._markup,
+            )
+        return typer.main.get_command_from_info(
+            info, pretty_exceptions_short=short, rich_markup_mode=self._markup
+        )
+
+    def __setitem__(self, name: str, command: Any) -> None:
+        self._todo.setdefault(name, None)
+        self._made[name] = command
+
+    def __delitem__(self, name: str) -> None:
+        del self._todo[name]
+        self._made.pop(name, None)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._todo  # the mixin's would convert the command to find out
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._todo)
+
+    def __len__(self) -> int:
+        return len(self._todo)
+
+
+class _LazyGroup(TyperGroup):
+    """The top-level group, whose commands are a :class:`_LazyCommands`."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.commands = _LazyCommands(_registry, kwargs.get("rich_markup_mode"))
+
+    _listing = False
+
+    def list_commands(self, ctx: Any) -> list[str]:
+        return list(self.commands)  # names only: TyperGroup's would convert every command
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        if self._listing and cmd_name in self.commands:
+            return self.commands.summary(cmd_name)
+        return super().get_command(ctx, cmd_name)
+
+    def format_help(self, ctx: Any, formatter: Any) -> None:
+        """The help, whose command list reads each command's one-line help from its
+        registration instead of converting all of them to click (a tenth of ``import sympy``)."""
+        self._listing = True
+        try:
+            super().format_help(ctx, formatter)
+        finally:
+            self._listing = False
+
+
+app = typer.Typer(
+    name="raysolve",
+    help="Solve the ray-tracing problems of the notes exactly, showing every step.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=True,  # raysolve --install-completion (bash, zsh, fish, PowerShell)
+    cls=_LazyGroup,
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"raysolve {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    version: Annotated[
+        bool | None,
+        typer.Option("--version", callback=_version, is_eager=True, help="Print the version."),
+    ] = None,
+    debug: Annotated[
+        bool, typer.Option("--debug", help="Show tracebacks of internal errors.")
+    ] = False,
+) -> None:
+    """raysolve: rays against planes, boxes and spheres, and reflection — exactly, step by step."""
+    state["debug"] = debug
+
+
+#: usage errors in one line, --debug anywhere (a mixin over whatever group class app uses)
+app.info.cls = one_line_errors(app.info.cls or TyperGroup)
