@@ -36,10 +36,28 @@ def obj(values) -> np.ndarray:
     return out
 
 
+def put(mask, sub, full):
+    """``full`` with ``sub`` in the places ``mask`` marks (arrays, or Bounded): a test of some
+    rays of a batch (the ones that reach an object's bounding box) spread back over all."""
+    if isinstance(full, Bounded):
+        v, e = full.v.copy(), np.array(full.e, dtype=np.float64)
+        v[mask], e[mask] = sub.v, sub.e
+        return Bounded(v, e)
+    out = full.copy()
+    out[mask] = sub
+    return out
+
+
 class Exact:
     """sympy values: object arrays of sympy numbers, and of Vec3 for vectors."""
 
     name = "exact"
+    #: ``ahead`` hands back each object's crossings, which a traced ray's working lists
+    working = True
+
+    def approx(self, V) -> np.ndarray:
+        """Vectors as float64 (n, 3): for the bounding volumes, which widen for the rounding."""
+        return np.array([[float(c) for c in v] for v in V], dtype=np.float64).reshape(-1, 3)
 
     def rays(self, rays: list[Ray]):
         return obj(r.origin for r in rays), obj(r.direction for r in rays)
@@ -148,6 +166,10 @@ class Float:
     """float64: scalars (n,), vectors (n, 3); directions kept unit."""
 
     name = "float"
+    working = False
+
+    def approx(self, V) -> np.ndarray:
+        return V
 
     def rays(self, rays: list[Ray]):
         O = np.array([cf.vec(r.origin) for r in rays]).reshape(-1, 3)
@@ -233,6 +255,10 @@ class Adaptive:
     unsure (``why`` names the decision)."""
 
     name = "adaptive"
+    working = False
+
+    def approx(self, V: BVec) -> np.ndarray:
+        return V.values()
 
     def rays(self, rays: list[Ray]):
         parts = [(bvec(r.origin), bvec(r.direction)) for r in rays]

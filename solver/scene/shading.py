@@ -79,9 +79,8 @@ class Shading:
             return blocked, blocker, s_at, rows
         Ps, Ls, parts = P[idx], L[idx], part[idx]
         best = ar.none(len(idx))
-        for j, form in enumerate(self.forms):
-            self.counts["intersection"] += len(idx)
-            s, _, extra = ar.ahead(form, Ps, Ls, np.full(len(idx), k == j), parts)
+        for j, some, _ in self.tests(Ps, Ls, np.ones(len(idx))):  # blockers before the light
+            s, _, extra = self.ahead(j, Ps, Ls, np.full(len(idx), k == j), parts, some)
             below, unsure = ar.below(s, 1)
             if self.mode == "adaptive":
                 unsure = unsure | extra[0]

@@ -8,6 +8,12 @@ with a shadow ray to each light in front of it; mirror: reflect; glass: refract,
 ``fresnel`` split. The tracer is assembled from the effects the scene calls for
 (:func:`~solver.scene.effects.effects_for`): the others have no handler.
 
+A scene of many objects (``CULL_FROM`` or more) tests each ray only against the objects whose
+bounding box it reaches (:mod:`.bvh`, a bounding-volume hierarchy walked by the whole batch at
+once), in every arithmetic; the boxes are widened for rounding, so this skips only tests that
+would have found nothing ahead, and the objects are still asked in the order listed. An exact
+trace that keeps its working asks every object, as its working lists every object's crossings.
+
 Rules decided here once, for every arithmetic:
 - nearest: the first crossing with t > 0. The surface a ray starts on meets it at t = 0, which
   is not ahead (the shapes drop that crossing by algebra in floats, never by a tolerance). On a
@@ -27,13 +33,16 @@ from typing import Any
 import numpy as np
 
 from . import effects as fx
-from .arith import ARITHMETICS
+from .arith import ARITHMETICS, put
+from .bvh import Hierarchy
 from .model import Scene
 from .records import Batch, Segment, Unsure
 from .shading import Shading, _col
 
 MIN_WEIGHT = 2.0**-10
 MAX_SEGMENTS = 256
+#: from this many objects a scene's rays are tested only against the boxes they reach
+CULL_FROM = 8
 
 
 class Tracer(Shading):
@@ -46,7 +55,10 @@ class Tracer(Shading):
         mode: str = "exact",
         counts: fx.Counts | None = None,
         everything: bool = False,
+        cull: bool | None = None,
     ):
+        """``cull``: test rays only against the objects whose boxes they reach (None: when the
+        scene has ``CULL_FROM`` objects or more)."""
         self.scene = scene
         self.mode = mode
         self.ar = ARITHMETICS[mode]()
@@ -62,6 +74,10 @@ class Tracer(Shading):
         self.records: list[Segment] | None = None
         self.unsure: list[tuple[int, str]] = []
         self._black = tuple(self.ar.colour((0, 0, 0), 1)[0])
+        if cull is None:
+            cull = len(self.forms) >= CULL_FROM
+        tree = Hierarchy([p.shape for p in scene.primitives]) if cull else None
+        self.bvh = tree if tree is not None and tree.bounded else None
 
     # --- the loop -----------------------------------------------------------------------
 
@@ -112,9 +128,12 @@ class Tracer(Shading):
         n = len(b)
         best_t, best_k, best_p = ar.none(n), np.full(n, -1), ar.no_part(n)
         unsure, why = np.zeros(n, bool), np.full(n, "", dtype=object)
-        for k, form in enumerate(self.forms):
-            self.counts["intersection"] += n
-            t, part, extra = ar.ahead(form, b.O, b.D, b.left == k, b.part)
+        for k, rays, entry in self.tests(b.O, b.D):
+            if rays is not None and self.mode == "float":
+                rays = rays[~(entry > best_t[rays])]  # its box is beyond the nearest hit so far
+                if not len(rays):
+                    continue
+            t, part, extra = self.ahead(k, b.O, b.D, b.left == k, b.part, rays)
             if self.mode == "adaptive":
                 new = extra[0] & ~unsure
                 why = np.where(
@@ -137,6 +156,44 @@ class Tracer(Shading):
             )
         self._give_up(b, unsure, why)
         return best_t, np.where(unsure, -2, best_k), best_p
+
+    def tests(self, O, D, tmax=None):
+        """(object, rays, entry t) in the order the scene lists the objects, for each object a
+        ray of the batch can meet: ``rays`` the indices of the rays that reach its box (with
+        each one's t there), or None for every ray (a scene not culled, an unbounded object,
+        an exact trace keeping its working). ``tmax``: only rays that reach a box before it."""
+        if self.bvh is None or (self.records is not None and self.ar.working):
+            for k in range(len(self.forms)):
+                yield k, None, None
+            return
+        r, k, e = self.bvh.candidates(self.ar.approx(O), self.ar.approx(D), tmax)
+        order = np.lexsort((r, k))
+        r, k, e = r[order], k[order], e[order]
+        objects, starts = np.unique(k, return_index=True)
+        ends = np.append(starts[1:], len(k)) if len(k) else starts
+        found = {int(o): (a, z) for o, a, z in zip(objects, starts, ends, strict=True)}
+        for obj in sorted({*found, *(int(u) for u in self.bvh.unbounded)}):
+            if obj in found:
+                a, z = found[obj]
+                yield obj, r[a:z], e[a:z]
+            else:
+                yield obj, None, None
+
+    def ahead(self, k: int, O, D, left, part, rays=None):
+        """The arithmetic's ``ahead`` for object ``k``: for every ray, or for the ``rays``
+        given, spread back over the batch (the others: no crossing)."""
+        ar, form, n = self.ar, self.forms[k], len(D)
+        if rays is None:
+            self.counts["intersection"] += n
+            return ar.ahead(form, O, D, left, part)
+        self.counts["intersection"] += len(rays)
+        m = np.zeros(n, bool)
+        m[rays] = True
+        t, p, extra = ar.ahead(form, O[m], D[m], left[m], part[m])
+        t, p = put(m, t, ar.none(n)), put(m, p, ar.no_part(n))
+        if self.mode == "adaptive":
+            extra = (put(m, extra[0], np.zeros(n, bool)), put(m, extra[1], np.full(n, "", object)))
+        return t, p, (extra if self.mode == "adaptive" else None)
 
     # --- one object's hits ----------------------------------------------------------------
 

@@ -209,6 +209,10 @@ class Box:
 
     # --- float64 and bounded ------------------------------------------------------------
 
+    def extent(self) -> tuple[tuple[Vec3, ...], sp.Expr]:
+        """Points and a radius whose balls' hull covers the shape: its two corners."""
+        return (self.lo, self.hi), sp.Integer(0)
+
     def floats(self, dtype=None) -> BoxFloats:
         """The shape in float64 (or the ``dtype`` asked for: the bench's float32 study)."""
         import numpy as np

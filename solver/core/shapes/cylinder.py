@@ -151,6 +151,13 @@ class Cylinder:
 
     # --- float64 and bounded ------------------------------------------------------------
 
+    def extent(self) -> tuple[tuple[Vec3, ...], sp.Expr] | None:
+        """Points and a radius whose balls' hull covers the shape: a capped cylinder's two
+        axis ends and r; an infinite one has none (None)."""
+        if not self.capped:
+            return None
+        return (self.point, self.point + self.axis), sp.sqrt(self.r2)
+
     def floats(self) -> CylinderFloats:
         from .cylinder_floats import CylinderFloats
 

@@ -51,7 +51,7 @@ class CylinderFloats:
         u, uu = self.u, self.uu
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             f = O - self.A
-            du, fu = D @ u, f @ u
+            du, fu = dot(D, u[None]), dot(f, u[None])  # row by row, whatever the batch
             vp, fp = D - (du / uu)[:, None] * u, f - (fu / uu)[:, None] * u
             a, b, c = dot(vp, vp), 2 * dot(fp, vp), dot(fp, fp) - self.r2
             root = np.sqrt(b * b - 4 * a * c)
@@ -70,7 +70,7 @@ class CylinderFloats:
                 for bit, level in ((BASE, 0.0), (TOP, uu)):
                     t = (level - fu) / du
                     P = f + t[:, None] * D
-                    radial = P - ((P @ u) / uu)[:, None] * u
+                    radial = P - (dot(P, u[None]) / uu)[:, None] * u
                     t = np.where(dot(radial, radial) <= self.r2, t, np.nan)
                     cols.append(np.where((left & bit) != 0, 0.0, t))
                     parts.append(bit)
@@ -87,7 +87,7 @@ class CylinderFloats:
         P = rows(P)
         part = np.asarray(part, dtype=np.int64)
         w = P - self.A
-        side = w - ((w @ self.u) / self.uu)[:, None] * self.u
+        side = w - (dot(w, self.u[None]) / self.uu)[:, None] * self.u
         side = side / np.sqrt(self.r2)
         cap = self.u / np.sqrt(self.uu)
         n = np.where((part & SIDE != 0)[:, None], side, 0.0)

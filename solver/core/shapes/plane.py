@@ -104,6 +104,10 @@ class Plane:
 
     # --- float64 and bounded ------------------------------------------------------------
 
+    def extent(self) -> None:
+        """A plane is unbounded: no points and radius cover it (see the sphere's)."""
+        return None
+
     def floats(self, dtype=None) -> PlaneFloats:
         return PlaneFloats(self, dtype)
 

@@ -101,6 +101,10 @@ class Sphere:
 
     # --- float64 and bounded ------------------------------------------------------------
 
+    def extent(self) -> tuple[tuple[Vec3, ...], Scalar]:
+        """Points and a radius whose balls cover the shape (a scene's bounding volumes): C, r."""
+        return (self.centre,), self.radius
+
     def floats(self, dtype=None) -> SphereFloats:
         """The shape in float64 (or the ``dtype`` asked for: the bench's float32 study)."""
         import numpy as np

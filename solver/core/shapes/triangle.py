@@ -135,6 +135,10 @@ class Triangle:
             return TriangleResult(self.crossings(ray), simplest(nv))
         return TriangleResult(found, sp.Float(float(nv), 17))
 
+    def extent(self) -> tuple[tuple[Vec3, ...], sp.Expr]:
+        """Points and a radius whose balls' hull covers the shape: its corners."""
+        return self.corners, sp.Integer(0)
+
     def floats(self):
         from .triangle_floats import TriangleFloats
 

@@ -32,12 +32,12 @@ class TriangleFloats:
         e1, e2 = self.b - self.a, self.c - self.a
         with np.errstate(invalid="ignore", divide="ignore"):
             p = np.cross(D, e2)
-            det = p @ e1
+            det = dot(p, e1[None])  # row by row: the same bits in a batch of any size
             tv = O - self.a
             u = dot(tv, p) / det
             q = np.cross(tv, e1)
             v = dot(D, q) / det
-            t = (q @ e2) / det
+            t = dot(q, e2[None]) / det
         flat = det == 0
         inside = ~flat & (u >= 0) & (v >= 0) & (u + v <= 1)
         if leaving is not None:
