@@ -7,7 +7,9 @@ time, so that other work on a shared machine does not count):
 
 - ``same text``: the same typed text solved again and again (the parse cache hits);
 - ``new text``: a different problem each time (numbers drawn afresh, so neither the parse
-  cache nor sympy's own cache has seen it), split into parse and solve;
+  cache nor sympy's own cache has seen it), split into parse and solve; no text is drawn twice
+  in a run, across the kinds too (each kind has its own seed, and a repeat is drawn again), so
+  the box and sphere figures are not helped by the plane run's parse cache;
 - ``parse share``: parse / (parse + solve) of the new-text figure.
 
 Target (issue 14): a warm typed-in solve ≤ 0.3 ms (300 µs) for a plane, box or sphere.
@@ -37,8 +39,20 @@ NOTES = {
 }
 
 
+#: every ray and shape text drawn in this run: none is handed out twice
+SEEN: set[str] = set()
+
+
 def fresh(kind: str, rng: random.Random) -> tuple[str, str]:
-    """A problem of ``kind`` in the notes' style with numbers not seen before."""
+    """A problem of ``kind`` in the notes' style with numbers not seen before in this run."""
+    while True:
+        ray, obj = _draw(kind, rng)
+        if ray not in SEEN and obj not in SEEN:
+            SEEN.update((ray, obj))
+            return ray, obj
+
+
+def _draw(kind: str, rng: random.Random) -> tuple[str, str]:
     a, b, c = (rng.randint(-9, 9) for _ in range(3))
     d, e, f = (rng.randint(1, 9) for _ in range(3))
     ray = f"({a}, {b}, {c}) + t({d}, -{e}, {f}/2)"
@@ -91,7 +105,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
-    figures = {kind: measure(kind, args.repeats) for kind in NOTES}
+    figures = {kind: measure(kind, args.repeats, seed=i + 1) for i, kind in enumerate(NOTES)}
     load = os.getloadavg()
     if args.json:
         print(json.dumps({"load": load, "kinds": figures}, indent=2))
