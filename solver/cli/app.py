@@ -53,13 +53,16 @@ def _solves(args: list[str]) -> bool:
 
 
 def _load_frozen() -> None:
-    """Import sympy with the collector off, then move everything loaded so far out of its
-    reach (the objects of modules live until the process ends anyway)."""
+    """Import sympy and the commands with the collector off, then move everything loaded so
+    far out of its reach (the objects of modules live until the process ends anyway)."""
     import gc
 
     gc.disable()
     try:
         import sympy  # noqa: F401
+        import sympy.tensor.tensor  # noqa: F401 - what sympy's Add loads on its first use
+
+        from . import commands  # noqa: F401
     finally:
         gc.freeze()
         gc.enable()
