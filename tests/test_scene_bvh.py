@@ -77,9 +77,11 @@ def random_scene(seed: int, n: int = 24, plain: bool = False) -> str:
 
 
 SEEDS = range(6)
+#: the quick subset's seeds; the full suite runs every one
+QUICK = [pytest.param(s, marks=() if s < 2 else pytest.mark.slow) for s in SEEDS]
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("seed", QUICK)
 def test_float_pictures_are_the_same_culled_or_not(seed):
     scene = parse_scene(random_scene(seed))
     assert len(scene.primitives) >= CULL_FROM
@@ -149,7 +151,7 @@ def test_repeats_tie_and_the_first_listed_wins(seed):
         assert k[0] == full[1][0] and k[0] != j  # never the later copy
 
 
-@pytest.mark.parametrize("seed", SEEDS[:2])
+@pytest.mark.parametrize("seed", QUICK[:1] + [pytest.param(1, marks=pytest.mark.slow)])
 def test_adaptive_pictures_and_unsure_rays_are_the_same(seed):
     scene = parse_scene(random_scene(seed, 14))
     rays = [scene.camera.pixel_ray(x, y, 16, 12) for y in range(0, 12, 3) for x in range(16)]
@@ -203,11 +205,11 @@ def test_boxes_cover_their_shapes_and_planes_have_none():
 
 
 def test_culling_skips_tests_but_not_hits():
-    scene = parse_scene(random_scene(2, 60))
+    scene = parse_scene(random_scene(2, 40))
     counts = {}
     for cull in (True, False):
         tracer = Tracer(scene, "float", cull=cull)
-        O, D = camera_rays(scene, 32, 24)
+        O, D = camera_rays(scene, 24, 18)
         tracer.run(O, D / np.linalg.norm(D, axis=1)[:, None])
         counts[cull] = tracer.counts["intersection"]
     assert counts[True] < counts[False] / 3

@@ -34,6 +34,8 @@ CASES = [
     (["nosuch"], 2),
     (["generate", "--all", "--format", "md", "--no-diagrams"], 0),
 ]
+#: the quick subset runs these three (0, 1 and 2 with --json); the full suite every case
+QUICK = (0, 2, 4)
 
 
 def _script(args: list[str], before: str = "") -> list[str]:
@@ -46,7 +48,13 @@ def _in_process(args: list[str]):
     return CliRunner().invoke(app, args, env={"COLUMNS": "100", "NO_COLOR": "1"})
 
 
-@pytest.mark.parametrize(("args", "code"), CASES, ids=lambda c: str(c)[:30])
+@pytest.mark.parametrize(
+    ("args", "code"),
+    [
+        pytest.param(*c, marks=() if i in QUICK else pytest.mark.slow, id=f"case{i}")
+        for i, c in enumerate(CASES)
+    ],
+)
 def test_through_a_pipe_everything_arrives_with_the_exit_status(args, code):
     done = subprocess.run(_script(args), capture_output=True, text=True, env=ENV, timeout=120)
     assert done.returncode == code
@@ -58,6 +66,7 @@ def test_through_a_pipe_everything_arrives_with_the_exit_status(args, code):
         assert "Traceback" not in done.stderr
 
 
+@pytest.mark.slow
 def test_into_files_everything_arrives(tmp_path):
     for i, (args, code) in enumerate(CASES[1::2]):
         out, err = tmp_path / f"out{i}", tmp_path / f"err{i}"
@@ -69,6 +78,7 @@ def test_into_files_everything_arrives(tmp_path):
             assert err.read_text().startswith("raysolve: error: "), args
 
 
+@pytest.mark.slow
 def test_a_slow_reader_of_the_pipe_still_gets_all_of_it():
     proc = subprocess.Popen(
         _script(CASES[-1][0]), stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV
