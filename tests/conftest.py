@@ -11,6 +11,8 @@ SLOW = (
     "test_adaptive_props.py::test_blocked_adaptive_plane_box_reflect_certain_means_exact",
     "test_adaptive_props.py::test_blocked_adaptive_sphere_certain_means_exact",
     "test_audit.py::test_injection_through_every_option",
+    "test_bench_quick.py::test_a_run_compared_with_itself_flags_nothing",
+    "test_bench_quick.py::test_compare_flags_speed_accuracy_and_missing_rows",
     "test_bench_quick.py::test_compare_on_the_command_line",
     "test_bench_quick.py::test_quick_runs_the_quick_plan_on_every_workload",
     "test_check_forms.py::test_reading_by_parts_is_reading_the_whole",
