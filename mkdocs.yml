@@ -52,6 +52,7 @@ nav:
       - The scene file: scene-files.md
   - Reference:
       - What accuracy costs: accuracy.md
+      - Speed: speed.md
       - "--json": json.md
       - The library and Jupyter: library.md
       - Adding a shape: adding-a-shape.md

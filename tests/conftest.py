@@ -3,7 +3,7 @@ the slow tests are marked ``slow`` so that ``pytest -m "not slow"`` is a quick s
 
 import pytest
 
-#: tests of a second or more each (all their cases together; measured one process, idle
+#: tests of 0.8 s or more each (all their cases together; measured in one process, idle
 #: machine, with ``--durations=0``), marked ``slow`` here in one list rather than one decorator
 #: each; tests/test_suite_split.py checks that every name still names a test. The full suite,
 #: slow ones included, is what CI runs (see docs/development.md, "The quick subset").

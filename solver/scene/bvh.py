@@ -93,11 +93,15 @@ class Hierarchy:
             empty = np.empty(0, np.int64)
             return empty, empty, np.empty(0)
         slack = WIDEN * (1.0 + np.abs(O).max(axis=1))
+        # 1/D, with a direction parallel to a pair of faces as a tiny step instead of none: its
+        # t there is ±huge (or 0 on the face), so "inside that slab or never in it" falls out
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            inv = np.clip(1.0 / np.where(D == 0, 1e-300, D), -1e300, 1e300)
         rays = np.arange(n)
         nodes = np.zeros(n, np.int64)
         found_r, found_k, found_t = [], [], []
         while len(rays):
-            entry, reach = self._slab(O[rays], D[rays], slack[rays], nodes)
+            entry, reach = self._slab(O[rays], inv[rays], slack[rays], nodes)
             if tmax is not None:
                 limit = tmax[rays]
                 reach &= ~(entry > limit + WIDEN * (1.0 + np.abs(limit)))
@@ -113,17 +117,11 @@ class Hierarchy:
             nodes = np.concatenate([self._left[nodes], self._right[nodes]])
         return np.concatenate(found_r), np.concatenate(found_k), np.concatenate(found_t)
 
-    def _slab(self, O, D, slack, nodes) -> tuple[np.ndarray, np.ndarray]:
+    def _slab(self, O, inv, slack, nodes) -> tuple[np.ndarray, np.ndarray]:
         """Each ray against its node's box: (entry t, whether it reaches the box at t ≥ 0)."""
-        lo = self._lo[nodes] - slack[:, None]
-        hi = self._hi[nodes] + slack[:, None]
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            t1 = (lo - O) / D
-            t2 = (hi - O) / D
-        near, far = np.fmin(t1, t2), np.fmax(t1, t2)
-        flat = D == 0  # parallel to a pair of faces: inside that slab or never in it
-        inside = (lo - O <= 0) & (hi - O >= 0)
-        near = np.where(flat, np.where(inside, -np.inf, np.inf), near)
-        far = np.where(flat, np.where(inside, np.inf, -np.inf), far)
-        entry, leave = near.max(axis=1), far.min(axis=1)
+        with np.errstate(invalid="ignore", over="ignore"):
+            t1 = (self._lo[nodes] - slack[:, None] - O) * inv
+            t2 = (self._hi[nodes] + slack[:, None] - O) * inv
+        entry = np.fmin(t1, t2).max(axis=1)
+        leave = np.fmax(t1, t2).min(axis=1)
         return entry, (entry <= leave) & (leave >= 0)
