@@ -141,3 +141,26 @@ def test_the_help_renderer_still_makes_real_markdown():
     )
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     assert done.stdout.split() == ["False", "True", "True"]
+
+
+def test_help_loads_no_traceback_renderer_and_a_traceback_is_still_real():
+    """``--help`` does not load rich's tracebacks (nor pygments, which they bring); typer's
+    ``get_traceback``, were it ever called, still makes a real ``rich.traceback.Traceback``."""
+    probe = (
+        "import contextlib, io, sys\n"
+        "from solver.cli.app import app\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    try:\n"
+        "        app(['--help'])\n"
+        "    except SystemExit:\n"
+        "        pass\n"
+        "print('rich.traceback' in sys.modules, 'pygments' in sys.modules)\n"
+        "import typer.rich_utils as ru, rich.traceback\n"
+        "try:\n"
+        "    1 / 0\n"
+        "except ZeroDivisionError as err:\n"
+        "    made = ru.get_traceback(err, ru.DeveloperExceptionConfig(), [])\n"
+        "print(type(made) is rich.traceback.Traceback, hasattr(rich.traceback, 'install'))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert done.stdout.split() == ["False", "False", "True", "True"]

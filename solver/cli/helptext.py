@@ -1,9 +1,11 @@
-"""typer's help renderer, loaded without markdown-it.
+"""typer's help renderer, loaded without markdown-it and without rich's tracebacks.
 
 ``typer.rich_utils`` imports ``rich.markdown`` (and with it markdown-it, about 0.15×
 ``import sympy``) only to render help written in Markdown, which raysolve never asks for: its
-markup mode is "rich". For ``--help`` the renderer is loaded with a stand-in for that module,
-whose ``Markdown`` would load the real one if it were ever made (issue 14).
+markup mode is "rich". It imports ``rich.traceback`` (and with it pygments and ``rich.pretty``,
+about half of what ``--help`` did after start-up) only for typer's pretty tracebacks, which
+raysolve turns off. For ``--help`` the renderer is loaded with a stand-in for each module, whose
+class loads the real one if it is ever used (issues 14 and 24).
 """
 
 from __future__ import annotations
@@ -23,22 +25,46 @@ class _Markdown:
         return Markdown(*args, **kwargs)
 
 
+class _Traceback:
+    """Stands in for ``rich.traceback.Traceback`` in ``typer.rich_utils``; making one, or one
+    from an exception, makes the real one."""
+
+    def __new__(cls, *args: Any, **kwargs: Any) -> Any:
+        from rich.traceback import Traceback
+
+        return Traceback(*args, **kwargs)
+
+    @staticmethod
+    def from_exception(*args: Any, **kwargs: Any) -> Any:
+        from rich.traceback import Traceback
+
+        return Traceback.from_exception(*args, **kwargs)
+
+
+_STAND_INS = {"rich.markdown": ("Markdown", _Markdown), "rich.traceback": ("Traceback", _Traceback)}
+
+
 def load_help_renderer() -> None:
-    """Import ``typer.rich_utils`` with the stand-in, if neither it nor ``rich.markdown`` is
-    loaded yet; afterwards ``import rich.markdown`` loads the real module as usual."""
-    if "typer.rich_utils" in sys.modules or "rich.markdown" in sys.modules:
+    """Import ``typer.rich_utils`` with the stand-ins for the modules not loaded yet (none if it
+    is loaded already); afterwards ``import rich.markdown`` or ``rich.traceback`` loads the real
+    module as usual."""
+    if "typer.rich_utils" in sys.modules:
         return
-    stand_in = types.ModuleType("rich.markdown")
-    stand_in.Markdown = _Markdown  # type: ignore[attr-defined]
-    sys.modules["rich.markdown"] = stand_in
+    made = {}
+    for name, (attr, cls) in _STAND_INS.items():
+        if name not in sys.modules:
+            made[name] = sys.modules[name] = types.ModuleType(name)
+            setattr(made[name], attr, cls)
     try:
         import typer.rich_utils  # noqa: F401
     finally:
-        del sys.modules["rich.markdown"]
         import rich
 
-        if getattr(rich, "markdown", None) is stand_in:
-            del rich.markdown  # type: ignore[attr-defined]
+        for name, stand_in in made.items():
+            del sys.modules[name]
+            short = name.split(".")[1]
+            if getattr(rich, short, None) is stand_in:
+                delattr(rich, short)
 
 
 def wants_help(args: list[str]) -> bool:
