@@ -57,7 +57,10 @@ class Exact:
 
     def approx(self, V) -> np.ndarray:
         """Vectors as float64 (n, 3): for the bounding volumes, which widen for the rounding."""
-        return np.array([[float(c) for c in v] for v in V], dtype=np.float64).reshape(-1, 3)
+        try:
+            return np.array([[float(c) for c in v] for v in V], np.float64).reshape(-1, 3)
+        except OverflowError:  # beyond float64: the tracer then tests every object
+            return np.full((len(V), 3), np.inf)
 
     def rays(self, rays: list[Ray]):
         return obj(r.origin for r in rays), obj(r.direction for r in rays)

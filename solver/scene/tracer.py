@@ -162,11 +162,14 @@ class Tracer(Shading):
         ray of the batch can meet: ``rays`` the indices of the rays that reach its box (with
         each one's t there), or None for every ray (a scene not culled, an unbounded object,
         an exact trace keeping its working). ``tmax``: only rays that reach a box before it."""
-        if self.bvh is None or (self.records is not None and self.ar.working):
-            for k in range(len(self.forms)):
+        Of = Df = None
+        if self.bvh is not None and not (self.records is not None and self.ar.working):
+            Of, Df = self.ar.approx(O), self.ar.approx(D)
+        if Of is None or not (np.isfinite(Of).all() and np.isfinite(Df).all()):
+            for k in range(len(self.forms)):  # (rays beyond float64's range: every object)
                 yield k, None, None
             return
-        r, k, e = self.bvh.candidates(self.ar.approx(O), self.ar.approx(D), tmax)
+        r, k, e = self.bvh.candidates(Of, Df, tmax)
         order = np.lexsort((r, k))
         r, k, e = r[order], k[order], e[order]
         objects, starts = np.unique(k, return_index=True)
