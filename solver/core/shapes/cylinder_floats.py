@@ -136,7 +136,7 @@ class CylinderFloats:
         P = rows(P)
         part = np.asarray(part, dtype=np.int64)
         w = P - self.A
-        side = w - ((w @ self.u) / self.uu)[:, None] * self.u
+        side = w - (dot(w, self.u[None]) / self.uu)[:, None] * self.u
         side = side / np.sqrt(self.r2)
         cap = self.u / np.sqrt(self.uu)
         n = np.where((part & SIDE != 0)[:, None], side, 0.0)
@@ -152,7 +152,7 @@ class _Side:
         u, uu, r2, r = cyl.u, cyl.uu, cyl.r2, cyl.r
         self.code = np.zeros(len(O), np.int8)  # the first near decision, as its index in WHY
         f = O - cyl.A
-        self.du, self.fu = D @ u, f @ u
+        self.du, self.fu = dot(D, u[None]), dot(f, u[None])  # row by row, whatever the batch
         self.vp = vp = D - (self.du / uu)[:, None] * u
         self.fp = fp = f - (self.fu / uu)[:, None] * u
         self.a = a = dot(vp, vp)
