@@ -48,7 +48,6 @@ SLOW = (
     "test_parse_props.py::test_rays_round_trip",
     "test_parse_props.py::test_spheres_round_trip",
     "test_parse_speed.py::test_coefficients_are_polys_on_many_random_equations",
-    "test_plot_once.py::test_each_picture_is_drawn_once",
     "test_plot_once.py::test_the_vectorised_view_is_the_one_by_one_view",
     "test_practice.py::test_no_problem_repeats_within_a_set",
     "test_practice.py::test_same_set_in_a_fresh_interpreter_with_another_hash_seed",

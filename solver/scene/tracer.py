@@ -8,11 +8,9 @@ with a shadow ray to each light in front of it; mirror: reflect; glass: refract,
 ``fresnel`` split. The tracer is assembled from the effects the scene calls for
 (:func:`~solver.scene.effects.effects_for`): the others have no handler.
 
-A scene of many objects (``CULL_FROM`` or more) tests each ray only against the objects whose
-bounding box it reaches (:mod:`.bvh`, a bounding-volume hierarchy walked by the whole batch at
-once), in every arithmetic; the boxes are widened for rounding, so this skips only tests that
-would have found nothing ahead, and the objects are still asked in the order listed. An exact
-trace that keeps its working asks every object, as its working lists every object's crossings.
+A scene of ``CULL_FROM`` objects or more tests a ray only against the objects whose bounding
+box (:mod:`.bvh`, widened for rounding, walked by the whole batch) it reaches, still in the
+order listed; an exact trace that keeps its working asks every object, as it lists them all.
 
 Rules decided here once, for every arithmetic:
 - nearest: the first crossing with t > 0. The surface a ray starts on meets it at t = 0, which
@@ -91,15 +89,8 @@ class Tracer(Shading):
         self.near: list[tuple[int, str]] = []  # float: decisions within the rounding
         ar.explain = record
         image = ar.colour((0, 0, 0), n)
-        b = Batch(
-            O,
-            D,
-            ar.colour((1, 1, 1), n),
-            np.arange(n),
-            np.full(n, -1),
-            ar.no_part(n),
-            np.full(n, -1),
-        )
+        one, none = ar.colour((1, 1, 1), n), np.full(n, -1)
+        b = Batch(O, D, one, np.arange(n), none, ar.no_part(n), none.copy())
         for depth in range(self.scene.max_bounces + 1):
             if len(b) == 0:
                 break
