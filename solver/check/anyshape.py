@@ -12,8 +12,7 @@ from __future__ import annotations
 
 from ..core.crossings import Crossing, Crossings
 from ..words import wording
-from .items import Item, items_of
-from .marks import Context, Marked
+from .marks import Context, Item, Marked, items_of
 from .pieces import Answer, Piece
 from .points import SHAPE, Target, mark_points
 

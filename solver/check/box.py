@@ -16,8 +16,17 @@ from ..core.vector import AXES
 from ..core.working import Eq, Sym
 from .diagnose import wrong_point
 from .follow import point_from_t
-from .items import Item, items_of
-from .marks import Context, Marked, approx, number_how, pieces_for, point_how, slack
+from .marks import (
+    Context,
+    Item,
+    Marked,
+    approx,
+    items_of,
+    number_how,
+    pieces_for,
+    point_how,
+    slack,
+)
 from .nearly import early
 from .pieces import Answer, Piece
 from .points import touches

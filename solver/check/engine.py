@@ -10,6 +10,7 @@ import sympy as sp
 from .. import catalogue, problems
 from ..core.results import Solution
 from .grammar import Answer, hint, parse_answer
+from .graph import graph_of
 from .marks import Context, Marked
 from .rules import Rules, relative_option
 from .scoring import finish, score
@@ -41,7 +42,8 @@ def check_solution(
     rules = relative_option(tolerance, settings.rules)
     answer = parse_answer(answer_text, hint(solution.kind))
     asked = problems.of(solution.kind).answer.asked
-    ctx = Context(solution, rules, frozenset(require), settings.weights, asked)
+    graph = graph_of(solution)  # what each claim is marked against, as a working's lines are
+    ctx = Context(solution, rules, frozenset(require), settings.weights, asked, graph)
     marked: list[Marked] = problems.of(solution.kind).mark(answer, ctx)  # the kind's marker
     for m in marked:
         _faces(m, answer, ctx)

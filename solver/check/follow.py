@@ -4,8 +4,9 @@ student's own earlier wrong value, earns its marks and says so (code ``follow-th
 Each two-part answer has its pair: a point and the t it is P(t) of (plane, box, sphere, the hit
 of a mirror sphere); R and the hit point it reflects at; R and the answer's own n or L; a unit
 normal and the normal it is the unit vector of. The earlier value is always the student's own;
-the later one is computed from it with the engine's own operations (P(t), unit vectors, the
-reflection formula), and compared under the number rule.
+the later one is worked out again from it by the problem's solution graph
+(:meth:`solver.check.graph.Graph.value`, the recompute the working checker follows through
+with: the points from the student's t, R from their n or L), and compared under the number rule.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ def point_from_t(m: Marked, ctx: Context, part: str, piece: Piece, t_piece: Piec
     if t_piece is None or t_piece.kind != "number" or not _is_wrong(m, part):
         return False
     t_given: sp.Expr = t_piece.value  # type: ignore[assignment]
-    if point_how(piece, ctx.ray.at(t_given), ctx.rules) is None:
+    if point_how(piece, _own(ctx, "points", t=(t_given,))[0], ctx.rules) is None:
         return False
     credit(m, part, "point-t", given=piece.text, t_given=t_piece.text, t=t)
     return True
@@ -58,11 +59,16 @@ def reflected_from(
     n_own, l_own = own
     if not _is_wrong(m, "reflected") or n_own.is_zero():
         return False
-    follow = reflect_formula(n_own, l_own)
+    follow = _own(ctx, "R", n=n_own, L=l_own)
     if point_how(piece, follow, ctx.rules) is None:
         return False
     credit(m, "reflected", variant, given=piece.text, follow=follow, **values)
     return True
+
+
+def _own(ctx: Context, name: str, **own):
+    """Quantity ``name`` of the solution graph worked out again from the student's own values."""
+    return ctx.graph.value(name, own)
 
 
 def normal_at(point: Vec3, centre: Vec3) -> Vec3 | None:

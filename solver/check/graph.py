@@ -116,7 +116,18 @@ class Graph:
 
 def graph_of(solution: Solution) -> Graph:
     """The solution graph of any solved problem: the defaults from its ray and its crossings,
-    then the quantities its kind adds (``Kind.graph`` in the registry, when it has one)."""
+    then the quantities its kind adds (``Kind.graph`` in the registry, when it has one). Built
+    once per solution and kept with it (the answer checker, the working checker and the tutor
+    read the same graph; nothing changes a graph once built)."""
+    kept = vars(solution).get("_graph")
+    if kept is not None:
+        return kept
+    g = _build(solution)
+    object.__setattr__(solution, "_graph", g)  # a frozen Solution: kept beside its fields
+    return g
+
+
+def _build(solution: Solution) -> Graph:
     from .. import problems, registry
 
     problem, result = solution.problem, solution.result

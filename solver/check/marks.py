@@ -1,11 +1,14 @@
-"""What every kind of question shares: the marking context, one reading's marks, and comparing a
-piece of the answer with an exact value under the number rule."""
+"""What every kind of question shares: the marking context, one reading's marks, comparing a
+piece of the answer with an exact value under the number rule, and an answer's points as items
+to match against the crossings (each point given, or, when the answer gives no point, each t
+value read as the point P(t): ``t = 3, t = 6``)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from decimal import Decimal
+from functools import cached_property
 from typing import Any
 
 import sympy as sp
@@ -20,17 +23,19 @@ from .verdict import Diagnosis, Part, Remark
 _ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}
 
 
-#: the parts a question asks for unless its exercise says otherwise, by kind
 @dataclass(frozen=True)
 class Context:
     """What a marker needs: the solved problem, the number rule, the parts the question asks
-    beyond its kind's own (``require``), and the teacher's part weights (0 leaves a part out)."""
+    beyond its kind's own (``require``), and the teacher's part weights (0 leaves a part out).
+    ``graph`` is the problem's solution graph (:mod:`solver.check.graph`), the one the working
+    checker follows: what a claim is marked against and what follow-through recomputes."""
 
     solution: Solution
     rules: Rules = DIGITS
     require: frozenset[str] = frozenset()
     weights: Mapping[str, sp.Rational] = field(default_factory=dict)
     asked: frozenset[str] = frozenset()  # the kind's own parts (its answer form's ``asked``)
+    graph: Any = None  # the solution graph (:func:`solver.check.graph.graph_of`)
 
     @property
     def ray(self):
@@ -206,3 +211,46 @@ def dedupe(pieces: list[Piece]) -> list[Piece]:
         if not any(q.kind == p.kind and q.value == p.value for q in out):
             out.append(p)
     return out
+
+
+#: the labels a t value of an answer may carry
+T_LABELS = (None, "t", "entry", "exit", "first")
+
+
+class Item:
+    """A point of the answer: a point piece, or a t value (``as_t`` is then that t, and
+    ``point`` the point P(t), worked out only when it is needed)."""
+
+    def __init__(self, piece: Piece, ray=None) -> None:
+        self.piece = piece
+        self.as_t: sp.Expr | None = piece.value if ray is not None else None  # type: ignore[assignment]
+        self._ray = ray
+
+    @cached_property
+    def point(self) -> Vec3:
+        if self.as_t is None:
+            return self.piece.value  # type: ignore[return-value]
+        return self._ray.at(self.as_t)
+
+    @property
+    def label(self) -> str | None:
+        return self.piece.label
+
+    def matches(self, t: sp.Expr, point: Vec3, rules: Rules) -> str | None:
+        """How the item is the crossing at ``t`` (``point``): its t, or its point."""
+        if self.as_t is not None:
+            return number_how(self.piece, t, rules)
+        return point_how(self.piece, point, rules)
+
+
+def items_of(answer: Answer, ray, labels: tuple[str | None, ...]) -> tuple[list[Item], list[Piece]]:
+    """The items of an answer, and the t values it gives beside its points (for follow-through).
+
+    With no point given, the t values are the items, in increasing order of t.
+    """
+    points = dedupe(pieces_for(answer, "point", labels))
+    numbers = dedupe(pieces_for(answer, "number", T_LABELS))
+    if points:
+        return [Item(p) for p in points], numbers
+    ordered = sorted(numbers, key=lambda p: float(p.value))  # type: ignore[arg-type]
+    return [Item(p, ray) for p in ordered], []

@@ -19,11 +19,12 @@ from ..core.crossings import Crossing, Event
 from ..core.exact import compare
 from .diagnose import coordinate, nearly, wrong_point
 from .follow import point_from_t
-from .items import Item, items_of
 from .marks import (
     Context,
+    Item,
     Marked,
     approx,
+    items_of,
     near_zero,
     number_how,
     on_ray,
