@@ -105,6 +105,43 @@ class Marked:
         self.parts = [replace(p, **changes) if p.name == name else p for p in self.parts]
 
 
+def graph_value(ctx: Context, name: str, at: int | None = None) -> Any:
+    """Quantity ``name`` of the solution graph (its ``at``-th value when it has several)."""
+    value = ctx.graph.get(name)
+    return value if at is None or value is None else value[at]
+
+
+def how_of(piece: Piece | None, value: Any, rules: Rules) -> str | None:
+    """How a piece of the answer is ``value`` (a graph quantity) under the number rule: a point
+    or a direction component by component, a number as a number, a word as that word (None: it
+    is not)."""
+    if piece is None or value is None:
+        return None
+    if isinstance(value, Vec3):
+        return point_how(piece, value, rules)
+    if isinstance(value, str):
+        return "exact" if piece.kind == "word" and piece.value == value else None
+    return number_how(piece, value, rules)
+
+
+def claim(
+    m: Marked,
+    ctx: Context,
+    name: str,
+    piece: Piece | None,
+    part: str | None = None,
+    asked: bool | None = None,
+    at: int | None = None,
+) -> bool:
+    """One claim of the answer judged against quantity ``name`` of the solution graph (its
+    ``at``-th value, for ``t`` and ``points``) under the number rule, the judge a working's
+    lines meet: a part of the marks (``part``, else ``name``), right or wrong."""
+    value = graph_value(ctx, name, at)
+    part = part or name
+    asked = ctx.asks(part) if asked is None else asked
+    return m.part(part, value, piece, how_of(piece, value, ctx.rules), asked=asked)
+
+
 def weakest(hows: Iterable[str | None]) -> str | None:
     """The loosest way several numbers matched (None if any did not)."""
     out = "exact"

@@ -1,4 +1,6 @@
-"""Marking an answer to a ray-and-plane question (§1.1): the point, the side, and t."""
+"""Marking an answer to a ray-and-plane question (§1.1): the point, the side, and t, each claim
+against the solution graph's quantity (``points``, ``t``, ``side``, ``n·v``; what the ray does
+from ``fate``) under the number rule; the plane's own diagnoses on top."""
 
 from __future__ import annotations
 
@@ -7,15 +9,26 @@ from decimal import Decimal
 
 from .diagnose import wrong_point
 from .follow import point_from_t
-from .marks import Context, Marked, approx, near_zero, number_how, pieces_for, point_how, slack
+from .marks import (
+    Context,
+    Marked,
+    approx,
+    claim,
+    graph_value,
+    near_zero,
+    number_how,
+    pieces_for,
+    point_how,
+    slack,
+)
 from .nearly import early, rounded
 from .pieces import Answer, Piece
 
 
 def mark_plane(answer: Answer, ctx: Context) -> list[Marked]:
-    r = ctx.solution.result
-    if r.status == "hit":
-        behind = not r.hit.ahead
+    fate = ctx.graph.fate()
+    if fate not in ("parallel", "lies-in"):  # the line crosses the plane
+        behind = fate == "behind"
         out = [_hit(answer, ctx, "line" if behind else None)]
         if behind:
             out.append(_no_hit(answer, ctx, "ray"))
@@ -36,8 +49,8 @@ def _on_plane(piece: Piece, ctx: Context, tight: bool = False) -> bool:
 
 
 def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
-    r, rules = ctx.solution.result, ctx.rules
-    hit = r.hit
+    rules = ctx.rules
+    point, t, side = graph_value(ctx, "points", 0), graph_value(ctx, "t", 0), ctx.graph.get("side")
     points = pieces_for(answer, "point", (None, "point", "first"))
     numbers = pieces_for(answer, "number", (None, "t"))
     side_piece = next(
@@ -45,65 +58,63 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
     )
     ask_side = ctx.asks("side")
     show_side = ask_side or side_piece is not None
-    expected = [("point", hit.point), ("t", hit.t)] + ([("side", r.side)] if show_side else [])
+    expected = [("point", point), ("t", t)] + ([("side", side)] if show_side else [])
     m = Marked(reading, expected)
     given = points[0] if points else None
     t_piece = numbers[0] if numbers else None
-    t_right = t_piece is not None and number_how(t_piece, hit.t, rules) is not None
-    how = point_how(given, hit.point, rules)
+    t_right = t_piece is not None and number_how(t_piece, t, rules) is not None
+    how = point_how(given, point, rules)
     from_t = given is None and t_piece is not None  # t only: read as the point P(t), as for
     if from_t:  # every kind (the question asks for the point; the feedback says how it was read)
-        given, how = t_piece, number_how(t_piece, hit.t, rules)
+        given, how = t_piece, number_how(t_piece, t, rules)
     said = len(m.remarks)
-    if not m.part("point", hit.point, given, how, asked=ctx.asks("point")):
+    if not m.part("point", point, given, how, asked=ctx.asks("point")):
         if from_t:  # the t alone: a near miss, or a wrong t
-            if not rounded(m, t_piece, hit.t, "point", rules):
-                m.add("wrong-value", "point", "t", given=t_piece.text, expected=hit.t)
+            if not rounded(m, t_piece, t, "point", rules):
+                m.add("wrong-value", "point", "t", given=t_piece.text, expected=t)
         elif given is None:
             if "miss" in answer.words():
-                m.add("miss-claimed", "point", "plane", point=hit.point, t=hit.t)
+                m.add("miss-claimed", "point", "plane", point=point, t=t)
             else:
-                m.add("missing-part", "point", "point", expected=hit.point)
-        elif t_right or not point_from_t(m, ctx, "point", given, t_piece, hit.t):
+                m.add("missing-part", "point", "point", expected=point)
+        elif t_right or not point_from_t(m, ctx, "point", given, t_piece, t):
             _wrong_point(m, given, ctx)
     if from_t and len(m.remarks) > said:  # the t was accepted as t, to its digits
-        m.remarks[-1] = replace(m.remarks[-1], values={"given": t_piece.text, "exact": hit.t})
+        m.remarks[-1] = replace(m.remarks[-1], values={"given": t_piece.text, "exact": t})
     for extra in points[1:]:
         m.extra(extra)
-        m.add("extra-root", "extra", "plane", given=extra.text, point=hit.point)
+        m.add("extra-root", "extra", "plane", given=extra.text, point=point)
     for extra in numbers[1:]:
         m.extra(extra)
-        m.add("extra-root", "extra", "plane-t", given=extra.text, t=hit.t)
-    if (t_piece is not None and not from_t) or ctx.asks("t"):
-        t_how = number_how(t_piece, hit.t, rules)
-        if not m.part("t", hit.t, t_piece, t_how, asked=ctx.asks("t")):
-            if t_piece is None:
-                m.add("missing-part", "t", "t", expected=hit.t)
-            elif not rounded(m, t_piece, hit.t, "t", rules):
-                m.add("wrong-value", "t", "t", given=t_piece.text, expected=hit.t)
-    if show_side:
-        right = side_piece is not None and side_piece.value == r.side
-        m.part("side", r.side, side_piece, "exact" if right else None, asked=ask_side)
+        m.add("extra-root", "extra", "plane-t", given=extra.text, t=t)
+    if ((t_piece is not None and not from_t) or ctx.asks("t")) and not claim(
+        m, ctx, "t", t_piece, at=0
+    ):
+        if t_piece is None:
+            m.add("missing-part", "t", "t", expected=t)
+        elif not rounded(m, t_piece, t, "t", rules):
+            m.add("wrong-value", "t", "t", given=t_piece.text, expected=t)
+    if show_side and not claim(m, ctx, "side", side_piece, asked=ask_side):
         if side_piece is None and (given is not None or "miss" not in answer.words()):
             m.add("missing-part", "side", "side")
-        elif side_piece is not None and not right:
-            m.add("wrong-side", "side", r.side, given=side_piece.text, n_dot_v=r.n_dot_v)
+        elif side_piece is not None:
+            m.add("wrong-side", "side", side, given=side_piece.text, n_dot_v=ctx.graph.get("n·v"))
     return m
 
 
 def _wrong_point(m: Marked, piece: Piece, ctx: Context) -> None:
-    r, ray = ctx.solution.result, ctx.solution.problem["ray"]
-    if early(m, piece, ray, [r.hit.t], "point", ctx.rules):
+    ray, t = ctx.solution.problem["ray"], graph_value(ctx, "t", 0)
+    if early(m, piece, ray, [t], "point", ctx.rules):
         return
     plane = ctx.shape
     on = lambda p, tight=False: _on_plane(p, ctx, tight)  # noqa: E731
-    wrong_point(m, piece, r.hit.point, "point", ctx, on, "plane", plane=plane)
+    wrong_point(m, piece, graph_value(ctx, "points", 0), "point", ctx, on, "plane", plane=plane)
 
 
 def _no_hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
     """The ray never meets the plane: parallel, behind its start (the ray's reading), or in it."""
-    r, rules = ctx.solution.result, ctx.rules
-    want = "contained" if r.status == "contained" else "miss"
+    rules = ctx.rules
+    want = "contained" if ctx.graph.fate() == "lies-in" else "miss"
     m = Marked(reading, [("status", want)])
     words = [p for p in answer.pieces if p.kind == "word" and p.value in ("miss", "contained")]
     points = pieces_for(answer, "point", (None, "point", "first"))
@@ -113,14 +124,14 @@ def _no_hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
     if right:
         return m
     if points:
-        hit = r.hit
-        if hit is not None and point_how(points[0], hit.point, rules):
+        behind = graph_value(ctx, "points", 0) if ctx.graph.get("points") else None
+        if behind is not None and point_how(points[0], behind, rules):
             m.add(
                 "behind-start",
                 "status",
                 "plane",
-                given=hit.point,
-                t=hit.t,
+                given=behind,
+                t=graph_value(ctx, "t", 0),
                 start=ctx.solution.problem["ray"].origin,
             )
         elif want == "miss":
