@@ -14,7 +14,7 @@ from .reflect import near_vector
 
 def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     """The normal P − C (any positive multiple is a normal) and, if given, the unit normal."""
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _Normal(ctx), ctx.rules
     points = [p for p in answer.pieces if p.kind == "point"]
     m = Marked(None, [("normal", r.normal), ("unit_normal", r.unit_normal)])
     if not points:
@@ -37,6 +37,14 @@ def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
         if not m.part("unit_normal", r.unit_normal, second, how, asked=ctx.asks("unit_normal")):
             _wrong_unit(m, second, first, r, ctx)
     return [m]
+
+
+class _Normal:
+    """What the answer is marked against, read from the solution graph: ``normal`` (P − C) and
+    ``unit_normal`` (n)."""
+
+    def __init__(self, ctx: Context) -> None:
+        self.normal, self.unit_normal = ctx.graph.get("P − C"), ctx.graph.get("n")
 
 
 def _nearly_normal(m: Marked, piece: Piece, r, ctx: Context) -> bool:

@@ -51,23 +51,39 @@ def _target(ctx: Context) -> Target:
     return target(ctx) if _sphere(ctx) else anyshape.target(ctx)
 
 
+class _Graph:
+    """What a reflection answer's claims are marked against, read from the solution graph:
+    ``reflected`` (R), ``light`` (L), ``normal`` (n) and, off a shape, the ``point`` the ray
+    first meets it at (P) and its ``t``."""
+
+    def __init__(self, ctx: Context) -> None:
+        g = ctx.graph
+        self.reflected, self.light, self.normal = g.get("R"), g.get("L"), g.get("n")
+        self.point = g.get("P")
+        first = g.crossings.first_hit if g.crossings is not None else None
+        self.t = first.t if first is not None else None
+
+
+def _of(ctx: Context) -> _Graph:
+    return _Graph(ctx)
+
+
 def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
-    s = ctx.solution
-    r = s.result
+    r = _of(ctx)
     shape = _shape(ctx)
-    if r.status == "miss":
+    if r.reflected is None:  # the ray never reaches the mirror
         return [_miss(answer, ctx)]
     off = shape is not None  # off a shape: the hit point, then R
     hit_piece, piece, labelled = _split(answer, off)
     if off and hit_piece is None and piece is not None and _is_hit(piece, labelled, ctx):
         hit_piece, piece = piece, None  # only the hit point is given: R is missing
-    expected = ([("hit", r.hit.point)] if off else []) + [("reflected", r.reflected)]
+    expected = ([("hit", r.point)] if off else []) + [("reflected", r.reflected)]
     m = Marked(None, expected)
     hit_right = True
     if off and hit_piece is not None:
         tg = _target(ctx)
-        how = point_how(hit_piece, r.hit.point, ctx.rules)
-        hit_right = m.part("hit", r.hit.point, hit_piece, how)
+        how = point_how(hit_piece, r.point, ctx.rules)
+        hit_right = m.part("hit", r.point, hit_piece, how)
         if not hit_right:
             first = next((h for h in tg.roots if h.ahead), None)
             diagnose_first(m, hit_piece, first, tg, "hit", ctx)
@@ -86,7 +102,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
 
 def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, ctx: Context):
     """Follow-through: R right for the answer's own hit point, own n, or own L."""
-    r = ctx.solution.result
+    r = _of(ctx)
     if wrong_hit is not None and _sphere(ctx):
         normal = normal_at(wrong_hit.value, _shape(ctx).centre)  # type: ignore[arg-type]
         if normal is not None and reflected_from(
@@ -142,20 +158,19 @@ def _raw_normal(ctx: Context) -> Vec3:
     or a triangle's own n), else the unit normal itself (a box's face, a cylinder's)."""
     s = ctx.solution
     if _sphere(ctx):
-        return s.result.hit.point - _shape(ctx).centre
+        return _of(ctx).point - _shape(ctx).centre
     shape = _shape(ctx)
     if shape is not None:
         raw = getattr(shape, "normal", None)
-        return raw if isinstance(raw, Vec3) else s.result.normal
+        return raw if isinstance(raw, Vec3) else _of(ctx).normal
     return s.problem["normal"]
 
 
 def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr, Vec3, Vec3], ...]:
     """The wrong lengths a normal is divided by — ‖v‖ (the notes' slip), r² or ‖n‖² — each with
     the normal so divided and the R it gives."""
-    s = ctx.solution
     v = _incoming(ctx) if _sphere(ctx) else None
-    return _wrong_divisors(_raw_normal(ctx), v, s.result.light)
+    return _wrong_divisors(_raw_normal(ctx), v, _of(ctx).light)
 
 
 @lru_cache(maxsize=1024)
@@ -183,7 +198,7 @@ def _n_dot_l(normal: Vec3, light: Vec3) -> sp.Expr:
 
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     """Why a reflected direction is wrong, in the order the notes' mistakes are likeliest."""
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _of(ctx), ctx.rules
     v, light, big_r = _incoming(ctx), r.light, r.reflected
     values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
     if point_how(piece, _neg(big_r), rules):
@@ -242,7 +257,7 @@ def near_vector(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) 
 
 def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
     """R worked out from n or L rounded too early (the answer is reproduced from it)."""
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _of(ctx), ctx.rules
     for what, shown, exact, early_r in _early_candidates(r.normal, r.light):
         if point_how(piece, early_r, rules) is not None:
             m.add(
@@ -272,9 +287,9 @@ def _early_candidates(normal: Vec3, light: Vec3) -> tuple[tuple[str, str, Vec3, 
 
 def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     """R as reflected at the second point the line meets, not where the ray hits first."""
-    s, r = ctx.solution, ctx.solution.result
+    s, r = ctx.solution, _of(ctx)
     shape = _shape(ctx)
-    for h in (h for h in _target(ctx).roots if h.ahead and h.point != r.hit.point):
+    for h in (h for h in _target(ctx).roots if h.ahead and h.point != r.point):
         if isinstance(shape, Sphere):
             far_r = _reflected_at(h.point, shape, r.light)
         else:
@@ -285,8 +300,8 @@ def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
                 "reflected",
                 "reflected",
                 given=piece.text,
-                first=r.hit.point,
-                t_first=r.hit.t,
+                first=r.point,
+                t_first=r.t,
                 t_given=h.t,
                 point=h.point,
                 start=s.problem["ray"].origin,
@@ -334,7 +349,7 @@ def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only
 
 
 def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _of(ctx), ctx.rules
     m.expected.append(("light", r.light))
     if m.part("light", r.light, piece, point_how(piece, r.light, rules), asked=ctx.asks("light")):
         return
