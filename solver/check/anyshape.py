@@ -25,10 +25,9 @@ def shape_of(ctx: Context):
 
 
 def crossings_of(ctx: Context) -> Crossings:
-    """The shape's crossings for the ray: the result's own, or (off a mirror shape, whose
-    result keeps only the hit) the shape's for the ray."""
-    found = getattr(ctx.solution.result, "crossings", None)
-    return found if found is not None else shape_of(ctx).crossings(ctx.ray)
+    """The shape's crossings for the ray, as the solution graph holds them (a reflection's
+    result keeps its mirror's: nothing solves the shape again)."""
+    return ctx.graph.crossings
 
 
 def noun(kind: str) -> str:

@@ -89,7 +89,7 @@ def _faces(m: Marked, answer: Answer, ctx: Context) -> None:
     """Each face an answer names beside a point (``(5, 4, 3) on x = 5``), against the faces of
     the crossing at that point, read from the crossings (not asked: right, it weighs nothing;
     wrong, it counts against). A face named by a word alone (the top z-plane) is its axis."""
-    found = getattr(ctx.solution.result, "crossings", None)
+    found = ctx.graph.crossings
     faces = [p for p in answer.pieces if p.kind == "face" and p.value.point is not None]
     if found is None or not faces:
         return

@@ -345,7 +345,7 @@ SPHERE_LABELS = (None, "point", "entry", "exit")
 def _sphere_roots(ctx: Context) -> tuple:
     """Every root of the line and the sphere: the sphere's own crossings, or (off a mirror
     sphere) the crossings its reflection keeps."""
-    return ctx.solution.result.crossings.items
+    return ctx.graph.crossings.items
 
 
 def sphere_target(ctx: Context) -> Target:
