@@ -1,4 +1,5 @@
-"""The ``--json`` object of a check. Field names are documented in the README; tests pin them."""
+"""The ``--json`` object of a check, and of a checked working (its lines, and its answer as a
+check gives it). Field names are documented in the README and docs/working.md; tests pin them."""
 
 from __future__ import annotations
 
@@ -79,3 +80,27 @@ def error_json(answer: str, message: str, exercise: str | None = None) -> dict[s
 
 
 __all__ = ["Vec3", "error_json", "verdict_json"]
+
+
+def working_json(check) -> dict[str, Any]:
+    """lines (line, text, verdict, why, step), first_wrong, and the answer as check --json gives."""
+    if check.answer is not None:
+        answer = verdict_json(check.answer)
+    else:
+        answer = error_json(check.answer_text or "", check.answer_error or "", check.exercise)
+    return {
+        "exercise": check.exercise,
+        "kind": check.kind,
+        "lines": [
+            {
+                "line": c.line,
+                "text": c.text,
+                "verdict": c.verdict,
+                "why": c.why(),
+                "step": c.step,
+            }
+            for c in check.lines
+        ],
+        "first_wrong": check.first_wrong,
+        "answer": answer,
+    }

@@ -9,9 +9,9 @@ by :func:`solver.check.check_solution`, exactly as ``raysolve check`` marks it. 
 one line at a time with :class:`Session` (``judge(line)``, ``next_unreached()``).
 """
 
+from ..jsonout import working_json
 from .api import Session, check_exercise_working, check_working, read_working, rules_in_force
 from .findings import VERDICTS, Finding, LineCheck, WorkingCheck
-from .jsonout import working_json
 
 __all__ = [
     "VERDICTS",
