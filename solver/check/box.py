@@ -2,7 +2,7 @@
 
 Points are given labelled (``enters … leaves …``) or in that order; t values alone are read as
 the points P(t), the smaller the entry. Whether the ray crosses the box or only touches it, and
-which crossings are behind its start, are the engine's facts (the result's status and each
+which crossings are behind its start, are the engine's facts (the crossings, and each
 event's ``ahead``), never decided here.
 """
 
@@ -34,9 +34,20 @@ from .points import touches
 LABELS = (None, "point", "entry", "exit", "first")
 
 
+class _Events:
+    """Where the line enters and leaves the box (``entry``, ``exit``: the first and the last of
+    its crossings, as the solution graph holds them, one point when it only touches), and the
+    crossings themselves."""
+
+    def __init__(self, ctx: Context) -> None:
+        self.crossings = ctx.graph.crossings
+        items = self.crossings.items
+        self.entry, self.exit = (items[0], items[-1]) if items else (None, None)
+
+
 def mark_box(answer: Answer, ctx: Context) -> list[Marked]:
-    r = ctx.solution.result
-    if r.status == "miss":
+    r = _Events(ctx)
+    if r.entry is None:
         return [_miss(answer, ctx, None)]
     entry, exit_ = r.entry, r.exit
     if not exit_.ahead:
@@ -95,7 +106,7 @@ def _slots(items: list[Item], names: tuple[str, ...]) -> dict[str, Item]:
 
 
 def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "exit")) -> Marked:
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _Events(ctx), ctx.rules
     touch = touches(r.crossings)  # the engine's fact: the line only touches the box
     events = {"entry": r.entry, "exit": r.exit}
     if touch:
@@ -223,7 +234,7 @@ def _wrong_point(m: Marked, piece: Piece, event, name: str, ctx: Context) -> Non
 
 
 def _miss(answer: Answer, ctx: Context, reading: str | None) -> Marked:
-    r = ctx.solution.result
+    r = _Events(ctx)
     m = Marked(reading, [("status", "miss")])
     points = pieces_for(answer, "point", LABELS)
     said = "miss" in answer.words() and not points
@@ -232,7 +243,7 @@ def _miss(answer: Answer, ctx: Context, reading: str | None) -> Marked:
     if said:
         return m
     if points:
-        behind = r.status != "miss" and any(
+        behind = r.entry is not None and any(
             point_how(points[0], e.point, ctx.rules) for e in (r.entry, r.exit)
         )
         if behind:
