@@ -10,24 +10,13 @@ engine's fact, decided once in the shape's module.
 
 from __future__ import annotations
 
-from ..core.crossings import Crossing, Crossings
+from ..core.crossings import Crossing
 from ..words import wording
 from .marks import Context, Item, Marked, items_of
 from .pieces import Answer, Piece
 from .points import SHAPE, Target, mark_points
 
 LABELS = (None, "point", "entry", "exit")
-
-
-def shape_of(ctx: Context):
-    """The shape of the solved problem (a ray and a shape, or a ray reflected off one)."""
-    return next(v for k, v in ctx.solution.problem.items() if k != "ray" and hasattr(v, "kind"))
-
-
-def crossings_of(ctx: Context) -> Crossings:
-    """The shape's crossings for the ray, as the solution graph holds them (a reflection's
-    result keeps its mirror's: nothing solves the shape again)."""
-    return ctx.graph.crossings
 
 
 def noun(kind: str) -> str:
@@ -37,8 +26,8 @@ def noun(kind: str) -> str:
 
 def target(ctx: Context) -> Target:
     """Any shape as the points marker reads it: its crossings, and its name in the sentences."""
-    shape = shape_of(ctx)
-    return Target(crossings_of(ctx).items, shape.solid, None, SHAPE, {"shape": noun(shape.kind)})
+    shape = ctx.shape
+    return Target(ctx.graph.crossings.items, shape.solid, None, SHAPE, {"shape": noun(shape.kind)})
 
 
 def mark_any(answer: Answer, ctx: Context) -> list[Marked]:

@@ -43,13 +43,8 @@ class Context:
 
     @property
     def shape(self):
-        """The problem's shape, whichever kind it is: the entity the ray meets."""
-        problem = self.solution.problem
-        return next((v for v in problem.values() if hasattr(v, "normal_at")), None)
-
-    @property
-    def plane(self):
-        return self.shape
+        """The problem's shape, whichever kind it is: the entity the ray meets (the graph's)."""
+        return self.graph.shape
 
     def asks(self, name: str) -> bool:
         """Whether the question asks for part ``name`` (weights first, then the kind's own)."""

@@ -39,7 +39,7 @@ def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, 
 
 def _shape(ctx: Context):
     """The mirror shape the ray reflects off (None for light along a direction)."""
-    return anyshape.shape_of(ctx) if "ray" in ctx.solution.problem else None
+    return ctx.shape if ctx.graph.ray is not None else None
 
 
 def _sphere(ctx: Context) -> bool:
