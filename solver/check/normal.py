@@ -6,7 +6,7 @@ from __future__ import annotations
 from ..core.vector import Vec3
 from .diagnose import coordinate, nearly_right
 from .follow import unit_from
-from .marks import Context, Marked, parallel, point_how, unit_length
+from .marks import Context, Marked, claim, parallel, point_how, unit_length
 from .nearly import rounded
 from .pieces import Answer, Piece
 from .reflect import near_vector
@@ -32,10 +32,8 @@ def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
         elif not _nearly_normal(m, first, r, ctx):
             coordinate(m, first, r.normal, "normal", rules)
     second = points[1] if len(points) > 1 else None
-    if second is not None:
-        how = point_how(second, r.unit_normal, rules)
-        if not m.part("unit_normal", r.unit_normal, second, how, asked=ctx.asks("unit_normal")):
-            _wrong_unit(m, second, first, r, ctx)
+    if second is not None and not claim(m, ctx, "n", second, "unit_normal"):
+        _wrong_unit(m, second, first, r, ctx)
     return [m]
 
 

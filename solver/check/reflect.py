@@ -16,7 +16,7 @@ from ..core.vector import Vec3
 from . import anyshape
 from .diagnose import IMPRECISE, coordinate, near_whys, nearly
 from .follow import normal_at, reflect_formula, reflected_from
-from .marks import Context, Marked, parallel, point_how, unit_length
+from .marks import Context, Marked, claim, parallel, point_how, unit_length
 from .nearly import short_vectors
 from .pieces import Answer, Piece
 from .points import Target, diagnose_first
@@ -82,13 +82,11 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     hit_right = True
     if off and hit_piece is not None:
         tg = _target(ctx)
-        how = point_how(hit_piece, r.point, ctx.rules)
-        hit_right = m.part("hit", r.point, hit_piece, how)
+        hit_right = claim(m, ctx, "P", hit_piece, "hit", asked=True)
         if not hit_right:
             first = next((h for h in tg.roots if h.ahead), None)
             diagnose_first(m, hit_piece, first, tg, "hit", ctx)
-    how = point_how(piece, r.reflected, ctx.rules) if piece else None
-    if not m.part("reflected", r.reflected, piece, how):
+    if not claim(m, ctx, "R", piece, "reflected", asked=True):
         if piece is None:
             m.add("missing-part", "reflected", "reflected", expected=r.reflected)
         elif not _follows(m, piece, hit_piece if not hit_right else None, labelled, ctx):
@@ -351,7 +349,7 @@ def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only
 def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
     r, rules = _of(ctx), ctx.rules
     m.expected.append(("light", r.light))
-    if m.part("light", r.light, piece, point_how(piece, r.light, rules), asked=ctx.asks("light")):
+    if claim(m, ctx, "L", piece, "light"):
         return
     side = parallel(piece, r.light, rules)
     if side < 0:
