@@ -14,7 +14,7 @@ from functools import lru_cache
 from ..core.exact import sign
 from ..core.vector import AXES
 from ..core.working import Eq, Sym
-from .diagnose import wrong_point
+from .diagnose import early, wrong_point
 from .follow import point_from_t
 from .marks import (
     Context,
@@ -27,7 +27,6 @@ from .marks import (
     point_how,
     slack,
 )
-from .nearly import early
 from .pieces import Answer, Piece
 from .points import touches
 

@@ -1,16 +1,184 @@
-"""The diagnoses of a wrong point or direction that every kind shares: which coordinates are
-wrong (and whether only their sign is), whether it is on the object, on the ray, or nearly right."""
+"""The diagnoses of a wrong claim that every kind shares: which coordinates are wrong (and
+whether only their sign is), whether a point is on the object or on the ray, and answers that are
+nearly right, told apart so that every message about decimals is true:
+
+* too few figures (or decimal places) for the rule, though right to the digits written;
+* cut short where the rule asks for rounding;
+* wrong in the last digit (one unit out), or outside the tolerance but close;
+* rounded too early: only when the answer is reproduced from a rounded intermediate value (a
+  point P(t) from t rounded, R from n or L rounded), so the claim is never a guess;
+* a sign slip is never a rounding slip, and a value the student could have written exactly to
+  the digits given has nothing to round: it is simply wrong (the coordinate diagnosis says so).
+"""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from functools import lru_cache
 
+import sympy as sp
+
+from ..core.entities import Ray
 from ..core.vector import AXES, Vec3
-from .marks import Context, Marked, on_ray
-from .nearly import rounded, sign_slip
-from .numbers import agree, near_miss
+from .marks import Context, Marked, on_ray, point_how
+from .numbers import agree, approx, at_place, near_miss, same, suggestion
 from .pieces import Piece
 from .rules import Rules
+
+#: point-level reasons first: they describe the whole answer, not one of its numbers
+_POINT_LEVEL = ("few", "few-places", "truncated")
+PLACES = tuple(Decimal(1).scaleb(-k) for k in range(0, 5))
+
+
+def rounded(m: Marked, piece: Piece, target: Vec3 | sp.Expr, part: str, rules: Rules) -> bool:
+    """A 'rounding' diagnosis when every wrong number of the piece is nearly its value.
+
+    One rounded coordinate among others that are simply wrong is not what went wrong, so then
+    nothing is said here (the coordinate diagnosis names the wrong ones).
+    """
+    targets = list(target) if isinstance(target, Vec3) else [target]
+    wrong = [
+        (w, e) for w, e in zip(piece.comps, targets, strict=True) if agree(w, e, rules) is None
+    ]
+    reasons = [near_miss(w, e, rules) for w, e in wrong]
+    if not reasons or None in reasons:
+        return False
+    whys = [r["why"] for r in reasons]  # type: ignore[index]
+    for why in _POINT_LEVEL:
+        if why in whys:
+            first = reasons[whys.index(why)]
+            values = {k: v for k, v in first.items() if k in ("at_least",)}  # type: ignore[union-attr]
+            m.add(
+                "rounding",
+                part,
+                why,
+                given=piece.text,
+                exact=target,
+                suggest=_suggest(piece, targets, rules, why),
+                **values,
+            )
+            return True
+    (w, e), reason = wrong[0], dict(reasons[0])  # type: ignore[arg-type]
+    m.add("rounding", part, reason.pop("why"), given=w.text, exact=e, **reason)
+    return True
+
+
+def _suggest(piece: Piece, targets: list[sp.Expr], rules: Rules, why: str) -> str:
+    """The value as the rule asks it written: (0.41, -0.41, 0.82) for (0.4, -0.4, 0.8)."""
+    if why == "truncated":
+        shown = [_rounded_at(w, e) for w, e in zip(piece.comps, targets, strict=True)]
+    else:
+        shown = [suggestion(e, rules, w) for w, e in zip(piece.comps, targets, strict=True)]
+    return shown[0] if len(shown) == 1 else "(" + ", ".join(shown) + ")"
+
+
+def _rounded_at(w, e: sp.Expr) -> str:
+    if w.place is None or w.literal != "decimal":
+        return w.text
+    return format(at_place(approx(e), w.place), "f")
+
+
+def sign_slip(piece: Piece, target: Vec3, rules: Rules) -> list[str]:
+    """The coordinates that are right but for their sign (only when every wrong one is so)."""
+    wrong = [
+        (a, w, e)
+        for a, w, e in zip(AXES, piece.comps, target, strict=True)
+        if agree(w, e, rules) is None
+    ]
+    if wrong and all(agree(w.negated(), e, rules) is not None for _, w, e in wrong):
+        return [a for a, _, _ in wrong]
+    return []
+
+
+def _how(short: sp.Rational, exact: sp.Expr) -> str:
+    """'rounded' when ``short`` is ``exact`` rounded at its last digit, else 'cut short' (the
+    words of [rules]): a sentence names only what the number really was."""
+    from ..words import wording
+
+    d = approx(short).normalize()
+    place = Decimal(1).scaleb(min(d.as_tuple().exponent, 0))
+    key = "rounded" if at_place(approx(exact), place) == approx(short) else "cut"
+    return wording()["rules"][key]
+
+
+# ----- rounded too early, reproduced ------------------------------------------------------------
+
+
+def short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
+    """``value`` rounded and cut short to 0–4 decimal places (each with two figures or more),
+    each once, as (how it is written, the exact Rational)."""
+    return _short_values(value)
+
+
+@lru_cache(maxsize=4096)
+def _short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
+    exact = approx(value)
+    out: list[tuple[str, sp.Rational]] = []
+    seen: set[Decimal] = set()
+    for place in PLACES:
+        for how in (ROUND_HALF_UP, ROUND_DOWN):
+            short = at_place(exact, place, how)
+            if short in seen:
+                continue
+            seen.add(short)
+            shown = str(short.normalize())
+            as_rational = sp.Rational(shown)
+            if same(as_rational, value) or len(shown.lstrip("-").strip("0.")) < 2:
+                continue
+            out.append((shown, as_rational))
+    return tuple(out)
+
+
+@lru_cache(maxsize=4096)
+def _points_from_short_t(ray: Ray, t: sp.Expr) -> tuple[tuple[str, Vec3], ...]:
+    return tuple((shown, ray.at(short)) for shown, short in short_values(t))
+
+
+def early_t(piece: Piece, ray: Ray, ts: Iterable[sp.Expr], rules: Rules):
+    """(t', t) when the point is P(t') for t' the root t rounded or truncated too early."""
+    for t in ts:
+        for shown, point in _points_from_short_t(ray, t):
+            if point_how(piece, point, rules) is not None:
+                return sp.Rational(shown), t
+    return None
+
+
+def early(m: Marked, piece: Piece, ray: Ray, ts: Iterable[sp.Expr], part: str, rules: Rules):
+    """The 'rounding' diagnosis for a point worked out from a root rounded too early."""
+    found = early_t(piece, ray, ts, rules)
+    if found is not None:
+        short = str(approx(found[0]).normalize())
+        how = _how(found[0], found[1])
+        m.add("rounding", part, "early-t", given=piece.text, short=short, t=found[1], how=how)
+    return found
+
+
+def short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
+    """``vector`` with every component rounded to 1–4 decimal places (rounded, never cut short:
+    a sentence that says a value was rounded to it names only what it really rounds to)."""
+    return _short_vectors(vector)
+
+
+@lru_cache(maxsize=4096)
+def _short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
+    out: list[tuple[str, Vec3]] = []
+    seen: set[tuple[Decimal, ...]] = set()
+    for place in PLACES[1:]:
+        for how in (ROUND_HALF_UP,):
+            comps = tuple(at_place(approx(c), place, how) for c in vector)
+            if comps in seen:
+                continue
+            seen.add(comps)
+            short = Vec3(*(sp.Rational(str(c.normalize())) for c in comps))
+            if short == vector:
+                continue
+            shown = "(" + ", ".join(format(c, "f") for c in comps) + ")"
+            out.append((shown, short))
+    return tuple(out)
+
+
+__all__ = ["early", "early_t", "rounded", "short_values", "short_vectors", "sign_slip"]
 
 
 def coordinate(m: Marked, piece: Piece, target: Vec3, part: str, rules: Rules) -> None:

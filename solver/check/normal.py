@@ -4,10 +4,9 @@ is a normal) and, if given after it, the unit normal."""
 from __future__ import annotations
 
 from ..core.vector import Vec3
-from .diagnose import coordinate, nearly_right
+from .diagnose import coordinate, nearly_right, rounded
 from .follow import unit_from
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
-from .nearly import rounded
 from .pieces import Answer, Piece
 from .reflect import near_vector
 

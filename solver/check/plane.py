@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 from decimal import Decimal
 
-from .diagnose import wrong_point
+from .diagnose import early, rounded, wrong_point
 from .follow import point_from_t
 from .marks import (
     Context,
@@ -21,7 +21,6 @@ from .marks import (
     point_how,
     slack,
 )
-from .nearly import early, rounded
 from .pieces import Answer, Piece
 
 

@@ -17,7 +17,7 @@ from typing import Any
 
 from ..core.crossings import Crossing, Event
 from ..core.exact import compare
-from .diagnose import coordinate, nearly, wrong_point
+from .diagnose import coordinate, early, nearly, rounded, wrong_point
 from .follow import point_from_t
 from .marks import (
     Context,
@@ -32,7 +32,6 @@ from .marks import (
     slack,
     value_of,
 )
-from .nearly import early, rounded
 from .pieces import Answer, Piece
 
 #: the sentences' variants of the sphere (its own words), and of any other shape ({shape})

@@ -14,10 +14,9 @@ from ..core.exact import sign, simplest
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from . import anyshape
-from .diagnose import IMPRECISE, coordinate, near_whys, nearly
+from .diagnose import IMPRECISE, coordinate, near_whys, nearly, short_vectors
 from .follow import normal_at, reflect_formula, reflected_from
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
-from .nearly import short_vectors
 from .pieces import Answer, Piece
 from .points import Target, diagnose_first
 from .points import sphere_target as target

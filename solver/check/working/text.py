@@ -103,7 +103,3 @@ def _bars(text: str) -> tuple[str, frozenset[int]]:
     if opens:
         raise BarError(opens[-1])
     return "".join(chars), frozenset(norms)
-
-
-def is_blank(line: str) -> bool:
-    return not line.strip()
