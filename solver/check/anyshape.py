@@ -10,6 +10,8 @@ engine's fact, decided once in the shape's module.
 
 from __future__ import annotations
 
+import sympy as sp
+
 from ..core.crossings import Crossing
 from ..words import wording
 from .marks import Context, Item, Marked, items_of
@@ -93,3 +95,31 @@ def _crossing(item: Item, tg: Target, m: Marked, ctx: Context) -> Crossing | Non
         if c.point in wanted and item.matches(c.t, c.point, ctx.rules):
             return c
     return None
+
+
+def named_faces(m: Marked, answer: Answer, ctx: Context) -> None:
+    """Each face an answer names beside a point (``(5, 4, 3) on x = 5``), against the faces of
+    the crossing at that point, read from the crossings (not asked: right, it weighs nothing;
+    wrong, it counts against). A face named by a word alone (the top z-plane) is its axis."""
+    found = ctx.graph.crossings
+    faces = [p for p in answer.pieces if p.kind == "face" and p.value.point is not None]
+    if found is None or not faces:
+        return
+    for i, piece in enumerate(faces, 1):
+        face = piece.value
+        hit = next((c for c in found if _same_point(c.point, face.point)), None)
+        parts = [f for f in (hit.part if hit is not None else ()) if hasattr(f, "axis")]
+        if not parts:
+            continue
+        name = "face" if len(faces) == 1 else f"face {i}"
+        right = any(
+            f.name == face.axis and (face.at is None or sp.simplify(f.value - face.at) == 0)
+            for f in parts
+        )
+        expected = " and ".join(f"{f.name} = {f.value}" for f in parts)
+        if not m.part(name, expected, piece, "exact" if right else None, asked=False):
+            m.add("wrong-side", name, "face", point=hit.point, on=expected, named=piece.text)
+
+
+def _same_point(a, b) -> bool:
+    return all(sp.simplify(x - y) == 0 for x, y in zip(a, b, strict=True))

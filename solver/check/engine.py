@@ -5,10 +5,9 @@ from __future__ import annotations
 from collections.abc import Iterable
 from functools import lru_cache
 
-import sympy as sp
-
 from .. import catalogue, problems
 from ..core.results import Solution
+from .anyshape import named_faces
 from .grammar import Answer, hint, parse_answer
 from .graph import graph_of
 from .marks import Context, Marked
@@ -46,7 +45,7 @@ def check_solution(
     ctx = Context(solution, rules, frozenset(require), settings.weights, asked, graph)
     marked: list[Marked] = problems.of(solution.kind).mark(answer, ctx)  # the kind's marker
     for m in marked:
-        _faces(m, answer, ctx)
+        named_faces(m, answer, ctx)
         finish(m, ctx)
     scores = [score(m) for m in marked]
     best_score = max(scores)
@@ -83,34 +82,6 @@ def check_solution(
 
         verdict = replace(verdict, teacher=teacher)
     return verdict
-
-
-def _faces(m: Marked, answer: Answer, ctx: Context) -> None:
-    """Each face an answer names beside a point (``(5, 4, 3) on x = 5``), against the faces of
-    the crossing at that point, read from the crossings (not asked: right, it weighs nothing;
-    wrong, it counts against). A face named by a word alone (the top z-plane) is its axis."""
-    found = ctx.graph.crossings
-    faces = [p for p in answer.pieces if p.kind == "face" and p.value.point is not None]
-    if found is None or not faces:
-        return
-    for i, piece in enumerate(faces, 1):
-        face = piece.value
-        hit = next((c for c in found if _same_point(c.point, face.point)), None)
-        parts = [f for f in (hit.part if hit is not None else ()) if hasattr(f, "axis")]
-        if not parts:
-            continue
-        name = "face" if len(faces) == 1 else f"face {i}"
-        right = any(
-            f.name == face.axis and (face.at is None or sp.simplify(f.value - face.at) == 0)
-            for f in parts
-        )
-        expected = " and ".join(f"{f.name} = {f.value}" for f in parts)
-        if not m.part(name, expected, piece, "exact" if right else None, asked=False):
-            m.add("wrong-side", name, "face", point=hit.point, on=expected, named=piece.text)
-
-
-def _same_point(a, b) -> bool:
-    return all(sp.simplify(x - y) == 0 for x, y in zip(a, b, strict=True))
 
 
 def _t_only(answer: Answer) -> bool:

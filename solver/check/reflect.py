@@ -50,7 +50,7 @@ def _target(ctx: Context) -> Target:
     return target(ctx) if _sphere(ctx) else anyshape.target(ctx)
 
 
-class _Graph:
+class _Claims:
     """What a reflection answer's claims are marked against, read from the solution graph:
     ``reflected`` (R), ``light`` (L), ``normal`` (n) and, off a shape, the ``point`` the ray
     first meets it at (P) and its ``t``."""
@@ -63,12 +63,8 @@ class _Graph:
         self.t = first.t if first is not None else None
 
 
-def _of(ctx: Context) -> _Graph:
-    return _Graph(ctx)
-
-
 def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
-    r = _of(ctx)
+    r = _Claims(ctx)
     shape = _shape(ctx)
     if r.reflected is None:  # the ray never reaches the mirror
         return [_miss(answer, ctx)]
@@ -99,7 +95,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
 
 def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, ctx: Context):
     """Follow-through: R right for the answer's own hit point, own n, or own L."""
-    r = _of(ctx)
+    r = _Claims(ctx)
     if wrong_hit is not None and _sphere(ctx):
         normal = normal_at(wrong_hit.value, _shape(ctx).centre)  # type: ignore[arg-type]
         if normal is not None and reflected_from(
@@ -155,11 +151,11 @@ def _raw_normal(ctx: Context) -> Vec3:
     or a triangle's own n), else the unit normal itself (a box's face, a cylinder's)."""
     s = ctx.solution
     if _sphere(ctx):
-        return _of(ctx).point - _shape(ctx).centre
+        return _Claims(ctx).point - _shape(ctx).centre
     shape = _shape(ctx)
     if shape is not None:
         raw = getattr(shape, "normal", None)
-        return raw if isinstance(raw, Vec3) else _of(ctx).normal
+        return raw if isinstance(raw, Vec3) else _Claims(ctx).normal
     return s.problem["normal"]
 
 
@@ -167,7 +163,7 @@ def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr, Vec3, Vec3], ...]:
     """The wrong lengths a normal is divided by — ‖v‖ (the notes' slip), r² or ‖n‖² — each with
     the normal so divided and the R it gives."""
     v = _incoming(ctx) if _sphere(ctx) else None
-    return _wrong_divisors(_raw_normal(ctx), v, _of(ctx).light)
+    return _wrong_divisors(_raw_normal(ctx), v, _Claims(ctx).light)
 
 
 @lru_cache(maxsize=1024)
@@ -195,7 +191,7 @@ def _n_dot_l(normal: Vec3, light: Vec3) -> sp.Expr:
 
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     """Why a reflected direction is wrong, in the order the notes' mistakes are likeliest."""
-    r, rules = _of(ctx), ctx.rules
+    r, rules = _Claims(ctx), ctx.rules
     v, light, big_r = _incoming(ctx), r.light, r.reflected
     values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
     if point_how(piece, _neg(big_r), rules):
@@ -254,7 +250,7 @@ def near_vector(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) 
 
 def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
     """R worked out from n or L rounded too early (the answer is reproduced from it)."""
-    r, rules = _of(ctx), ctx.rules
+    r, rules = _Claims(ctx), ctx.rules
     for what, shown, exact, early_r in _early_candidates(r.normal, r.light):
         if point_how(piece, early_r, rules) is not None:
             m.add(
@@ -284,7 +280,7 @@ def _early_candidates(normal: Vec3, light: Vec3) -> tuple[tuple[str, str, Vec3, 
 
 def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     """R as reflected at the second point the line meets, not where the ray hits first."""
-    s, r = ctx.solution, _of(ctx)
+    s, r = ctx.solution, _Claims(ctx)
     shape = _shape(ctx)
     for h in (h for h in _target(ctx).roots if h.ahead and h.point != r.point):
         if isinstance(shape, Sphere):
@@ -346,7 +342,7 @@ def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only
 
 
 def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
-    r, rules = _of(ctx), ctx.rules
+    r, rules = _Claims(ctx), ctx.rules
     m.expected.append(("light", r.light))
     if claim(m, ctx, "L", piece, "light"):
         return
