@@ -319,9 +319,8 @@ class ReflectOff(MirrorAnswer):
         return {"shape": Noun(_shape_of(solution.problem).kind)}
 
     def roots(self, solution: Solution) -> tuple[Crossing, ...]:
-        """Solved again: the reflection keeps only the first hit."""
-        p = solution.problem
-        return _shape_of(p).crossings(p["ray"]).items
+        """The mirror's crossings, as the reflection keeps them (nothing solves it again)."""
+        return solution.result.crossings.items
 
     def fields(self, solution: Solution) -> tuple[str, ...]:
         if solution.result.status == "miss":  # the ray never reaches the shape
