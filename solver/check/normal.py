@@ -4,17 +4,16 @@ is a normal) and, if given after it, the unit normal."""
 from __future__ import annotations
 
 from ..core.vector import Vec3
-from .diagnose import coordinate, nearly_right
+from .diagnose import coordinate, nearly_right, rounded
 from .follow import unit_from
-from .marks import Context, Marked, parallel, point_how, unit_length
-from .nearly import rounded
+from .marks import Context, Marked, claim, parallel, point_how, unit_length
 from .pieces import Answer, Piece
 from .reflect import near_vector
 
 
 def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     """The normal P − C (any positive multiple is a normal) and, if given, the unit normal."""
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _Normal(ctx), ctx.rules
     points = [p for p in answer.pieces if p.kind == "point"]
     m = Marked(None, [("normal", r.normal), ("unit_normal", r.unit_normal)])
     if not points:
@@ -32,11 +31,17 @@ def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
         elif not _nearly_normal(m, first, r, ctx):
             coordinate(m, first, r.normal, "normal", rules)
     second = points[1] if len(points) > 1 else None
-    if second is not None:
-        how = point_how(second, r.unit_normal, rules)
-        if not m.part("unit_normal", r.unit_normal, second, how, asked=ctx.asks("unit_normal")):
-            _wrong_unit(m, second, first, r, ctx)
+    if second is not None and not claim(m, ctx, "n", second, "unit_normal"):
+        _wrong_unit(m, second, first, r, ctx)
     return [m]
+
+
+class _Normal:
+    """What the answer is marked against, read from the solution graph: ``normal`` (P − C) and
+    ``unit_normal`` (n)."""
+
+    def __init__(self, ctx: Context) -> None:
+        self.normal, self.unit_normal = ctx.graph.get("P − C"), ctx.graph.get("n")
 
 
 def _nearly_normal(m: Marked, piece: Piece, r, ctx: Context) -> bool:

@@ -17,13 +17,14 @@ from typing import Any
 
 from ..core.crossings import Crossing, Event
 from ..core.exact import compare
-from .diagnose import coordinate, nearly, wrong_point
+from .diagnose import coordinate, early, nearly, rounded, wrong_point
 from .follow import point_from_t
-from .items import Item, items_of
 from .marks import (
     Context,
+    Item,
     Marked,
     approx,
+    items_of,
     near_zero,
     number_how,
     on_ray,
@@ -31,7 +32,6 @@ from .marks import (
     slack,
     value_of,
 )
-from .nearly import early, rounded
 from .pieces import Answer, Piece
 
 #: the sentences' variants of the sphere (its own words), and of any other shape ({shape})
@@ -344,7 +344,7 @@ SPHERE_LABELS = (None, "point", "entry", "exit")
 def _sphere_roots(ctx: Context) -> tuple:
     """Every root of the line and the sphere: the sphere's own crossings, or (off a mirror
     sphere) the crossings its reflection keeps."""
-    return ctx.solution.result.crossings.items
+    return ctx.graph.crossings.items
 
 
 def sphere_target(ctx: Context) -> Target:

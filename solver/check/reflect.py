@@ -14,10 +14,9 @@ from ..core.exact import sign, simplest
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from . import anyshape
-from .diagnose import IMPRECISE, coordinate, near_whys, nearly
+from .diagnose import IMPRECISE, coordinate, near_whys, nearly, short_vectors
 from .follow import normal_at, reflect_formula, reflected_from
-from .marks import Context, Marked, parallel, point_how, unit_length
-from .nearly import short_vectors
+from .marks import Context, Marked, claim, parallel, point_how, unit_length
 from .pieces import Answer, Piece
 from .points import Target, diagnose_first
 from .points import sphere_target as target
@@ -39,7 +38,7 @@ def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, 
 
 def _shape(ctx: Context):
     """The mirror shape the ray reflects off (None for light along a direction)."""
-    return anyshape.shape_of(ctx) if "ray" in ctx.solution.problem else None
+    return ctx.shape if ctx.graph.ray is not None else None
 
 
 def _sphere(ctx: Context) -> bool:
@@ -51,28 +50,38 @@ def _target(ctx: Context) -> Target:
     return target(ctx) if _sphere(ctx) else anyshape.target(ctx)
 
 
+class _Claims:
+    """What a reflection answer's claims are marked against, read from the solution graph:
+    ``reflected`` (R), ``light`` (L), ``normal`` (n) and, off a shape, the ``point`` the ray
+    first meets it at (P) and its ``t``."""
+
+    def __init__(self, ctx: Context) -> None:
+        g = ctx.graph
+        self.reflected, self.light, self.normal = g.get("R"), g.get("L"), g.get("n")
+        self.point = g.get("P")
+        first = g.crossings.first_hit if g.crossings is not None else None
+        self.t = first.t if first is not None else None
+
+
 def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
-    s = ctx.solution
-    r = s.result
+    r = _Claims(ctx)
     shape = _shape(ctx)
-    if r.status == "miss":
+    if r.reflected is None:  # the ray never reaches the mirror
         return [_miss(answer, ctx)]
     off = shape is not None  # off a shape: the hit point, then R
     hit_piece, piece, labelled = _split(answer, off)
     if off and hit_piece is None and piece is not None and _is_hit(piece, labelled, ctx):
         hit_piece, piece = piece, None  # only the hit point is given: R is missing
-    expected = ([("hit", r.hit.point)] if off else []) + [("reflected", r.reflected)]
+    expected = ([("hit", r.point)] if off else []) + [("reflected", r.reflected)]
     m = Marked(None, expected)
     hit_right = True
     if off and hit_piece is not None:
         tg = _target(ctx)
-        how = point_how(hit_piece, r.hit.point, ctx.rules)
-        hit_right = m.part("hit", r.hit.point, hit_piece, how)
+        hit_right = claim(m, ctx, "P", hit_piece, "hit", asked=True)
         if not hit_right:
             first = next((h for h in tg.roots if h.ahead), None)
             diagnose_first(m, hit_piece, first, tg, "hit", ctx)
-    how = point_how(piece, r.reflected, ctx.rules) if piece else None
-    if not m.part("reflected", r.reflected, piece, how):
+    if not claim(m, ctx, "R", piece, "reflected", asked=True):
         if piece is None:
             m.add("missing-part", "reflected", "reflected", expected=r.reflected)
         elif not _follows(m, piece, hit_piece if not hit_right else None, labelled, ctx):
@@ -86,7 +95,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
 
 def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, ctx: Context):
     """Follow-through: R right for the answer's own hit point, own n, or own L."""
-    r = ctx.solution.result
+    r = _Claims(ctx)
     if wrong_hit is not None and _sphere(ctx):
         normal = normal_at(wrong_hit.value, _shape(ctx).centre)  # type: ignore[arg-type]
         if normal is not None and reflected_from(
@@ -142,20 +151,19 @@ def _raw_normal(ctx: Context) -> Vec3:
     or a triangle's own n), else the unit normal itself (a box's face, a cylinder's)."""
     s = ctx.solution
     if _sphere(ctx):
-        return s.result.hit.point - _shape(ctx).centre
+        return _Claims(ctx).point - _shape(ctx).centre
     shape = _shape(ctx)
     if shape is not None:
         raw = getattr(shape, "normal", None)
-        return raw if isinstance(raw, Vec3) else s.result.normal
+        return raw if isinstance(raw, Vec3) else _Claims(ctx).normal
     return s.problem["normal"]
 
 
 def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr, Vec3, Vec3], ...]:
     """The wrong lengths a normal is divided by — ‖v‖ (the notes' slip), r² or ‖n‖² — each with
     the normal so divided and the R it gives."""
-    s = ctx.solution
     v = _incoming(ctx) if _sphere(ctx) else None
-    return _wrong_divisors(_raw_normal(ctx), v, s.result.light)
+    return _wrong_divisors(_raw_normal(ctx), v, _Claims(ctx).light)
 
 
 @lru_cache(maxsize=1024)
@@ -183,7 +191,7 @@ def _n_dot_l(normal: Vec3, light: Vec3) -> sp.Expr:
 
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     """Why a reflected direction is wrong, in the order the notes' mistakes are likeliest."""
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _Claims(ctx), ctx.rules
     v, light, big_r = _incoming(ctx), r.light, r.reflected
     values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
     if point_how(piece, _neg(big_r), rules):
@@ -242,7 +250,7 @@ def near_vector(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) 
 
 def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
     """R worked out from n or L rounded too early (the answer is reproduced from it)."""
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _Claims(ctx), ctx.rules
     for what, shown, exact, early_r in _early_candidates(r.normal, r.light):
         if point_how(piece, early_r, rules) is not None:
             m.add(
@@ -272,9 +280,9 @@ def _early_candidates(normal: Vec3, light: Vec3) -> tuple[tuple[str, str, Vec3, 
 
 def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     """R as reflected at the second point the line meets, not where the ray hits first."""
-    s, r = ctx.solution, ctx.solution.result
+    s, r = ctx.solution, _Claims(ctx)
     shape = _shape(ctx)
-    for h in (h for h in _target(ctx).roots if h.ahead and h.point != r.hit.point):
+    for h in (h for h in _target(ctx).roots if h.ahead and h.point != r.point):
         if isinstance(shape, Sphere):
             far_r = _reflected_at(h.point, shape, r.light)
         else:
@@ -285,8 +293,8 @@ def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
                 "reflected",
                 "reflected",
                 given=piece.text,
-                first=r.hit.point,
-                t_first=r.hit.t,
+                first=r.point,
+                t_first=r.t,
                 t_given=h.t,
                 point=h.point,
                 start=s.problem["ray"].origin,
@@ -334,9 +342,9 @@ def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only
 
 
 def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
-    r, rules = ctx.solution.result, ctx.rules
+    r, rules = _Claims(ctx), ctx.rules
     m.expected.append(("light", r.light))
-    if m.part("light", r.light, piece, point_how(piece, r.light, rules), asked=ctx.asks("light")):
+    if claim(m, ctx, "L", piece, "light"):
         return
     side = parallel(piece, r.light, rules)
     if side < 0:
