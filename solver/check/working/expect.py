@@ -120,11 +120,11 @@ def _axis(i: int, has_t: bool, state: State) -> Expect:
         )
     true = tuple(p[i] for p in state.facts.points)
     own = []
-    if state.tvals is not None:
-        for t in state.t_values():
-            at = state.at(t)
-            if at is not None:
-                own.append((at[i], state.tvals.line))
+    ts, line = state.own_ts() or ((), None)
+    for t in ts:
+        at = state.at(t)
+        if at is not None:
+            own.append((at[i], line))
     return Expect(what, "point", true, tuple(own), target=("point-coord", i), kind="coordinate")
 
 
@@ -175,11 +175,11 @@ def point(state: State, role: str, what: Any = None) -> Expect:
         true = (found.items[0].point,) if found is not None and found.items else ()
     else:
         true = facts.points
-        if state.tvals is not None:
-            for t in state.t_values():
-                at = state.at(t)
-                if at is not None:
-                    own.append((at, state.tvals.line))
+        ts, line = state.own_ts() or ((), None)
+        for t in ts:
+            at = state.at(t)
+            if at is not None:
+                own.append((at, line))
     step = {"start": "start", "first": "first", "entry": "entry-exit", "exit": "entry-exit"}
     return Expect(
         what,
@@ -193,12 +193,13 @@ def point(state: State, role: str, what: Any = None) -> Expect:
 
 def _own_first(state: State) -> list[tuple[Value, int | None]]:
     """The point the student's own t values put first: the smallest t ≥ 0."""
-    ahead = [t for t in state.t_values() if sign(t) >= 0]
-    if not ahead or state.tvals is None:
+    ts, line = state.own_ts() or ((), None)
+    ahead = [t for t in ts if sign(t) >= 0]
+    if not ahead:
         return []
     t = min(ahead, key=lambda v: sp.N(v, 30))
     at = state.at(t)
-    return [(at, state.tvals.line)] if at is not None else []
+    return [(at, line)] if at is not None else []
 
 
 def _own_hits(state: State) -> list[tuple[Vec3, int | None]]:

@@ -53,11 +53,14 @@ class LineCheck:
         return pick[0].step if pick and pick[0].step else None
 
     def why(self, style: str = "unicode") -> str:
-        """The reason, in words: every slip for a wrong line, else the first finding."""
+        """The reason, in words: every slip for a wrong line; for a line that follows, where it
+        follows from the student's own values if any part of it does (a line with one true
+        point and one from their own slip is not 'true of the problem'), else the first."""
         if self.verdict == "wrong":
             chosen = [f for f in self.findings if not f.ok]
         else:
-            chosen = list(self.findings[:1])
+            own = [f for f in self.findings if f.key.startswith("follows-own")]
+            chosen = own or list(self.findings[:1])
         return " ".join(dict.fromkeys(say(f.key, f.values, style) for f in chosen))
 
 

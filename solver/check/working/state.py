@@ -12,7 +12,7 @@ import sympy as sp
 from ...core.exact import T, sign, simplest, simplest_vec
 from ...core.vector import Vec3
 from ...parse.values import Term, Value
-from .algebra import proportional
+from .algebra import proportional, real_roots
 from .facts import Facts
 from .read import NamedVec
 
@@ -97,6 +97,18 @@ class State:
 
     def t_values(self) -> tuple[sp.Expr, ...]:
         return tuple(self.tvals.value[0]) if self.tvals is not None else ()
+
+    def own_ts(self) -> tuple[tuple[sp.Expr, ...], int] | None:
+        """The student's own t values and the line that gave them: their ``t = …`` line, or,
+        when they went on without one, the solutions of their latest equation in t (3t = 3
+        then P = (2, 0, −2) follows from the 3t = 3 line)."""
+        if self.tvals is not None:
+            return self.t_values(), self.tvals.line
+        eq = self.equation
+        if eq is None or not isinstance(eq.value, TEquation) or T not in eq.value.expr.free_symbols:
+            return None
+        roots = real_roots(eq.value.expr)
+        return (roots, eq.line) if roots else None
 
     def quadratic(self, own: bool = True) -> tuple[sp.Expr, sp.Expr, sp.Expr] | None:
         """(a, b, c) of the latest equation in t when it is a quadratic."""
