@@ -37,6 +37,23 @@ def __getattr__(name: str) -> Any:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
 
 
+#: the Ctrl-C signals received: a KeyboardInterrupt that lands inside a library's bare
+#: ``except:`` (some optional imports are guarded so) is lost, so the flag is looked at again
+_interrupts: list[int] = []
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    """Ctrl-C: as Python's own handler (a KeyboardInterrupt), and remembered."""
+    _interrupts.append(signum)
+    raise KeyboardInterrupt
+
+
+def _honour_interrupt() -> None:
+    """Stop now if a Ctrl-C came and was swallowed on its way (the caller prints the line)."""
+    if _interrupts:
+        raise KeyboardInterrupt
+
+
 def _terminate(signum: int, frame: object) -> None:
     """SIGTERM and SIGHUP end the run as Ctrl-C does: by an exception, so every ``finally``
     runs and no temporary file is left behind."""
@@ -94,6 +111,8 @@ def _leave(code: object) -> None:
     import atexit
 
     atexit._run_exitfuncs()  # what the teardown would have run (weakref finalizers among them)
+    if code == 0:
+        _honour_interrupt()  # a Ctrl-C a library swallowed: not a run that went well
     if not _flushed():
         return
     os._exit(code & 0xFF)
@@ -117,6 +136,8 @@ def main() -> None:
     for name in ("SIGTERM", "SIGHUP"):
         if hasattr(signal, name):
             signal.signal(getattr(signal, name), _terminate)
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        signal.signal(signal.SIGINT, _interrupt)
     args = sys.argv[1:]
     if args == ["--version"] and _version():
         _leave(0)
@@ -124,6 +145,8 @@ def main() -> None:
     if _solves(args):
         _load_frozen()
     from .commands import app
+
+    _honour_interrupt()
 
     try:
         app()
