@@ -13,9 +13,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..core import Ray
+from ..core import intervals as ci
 from ..core.derivation import Derivation
 from ..errors import RaysolveError
 from . import effects as fx
+from .interval import Intervals
 from .model import Scene
 from .tracer import Segment, Tracer, Unsure
 from .working import derivation
@@ -33,6 +35,10 @@ class TraceResult:
     derivation: Derivation | None
     mode: str = "exact"
     fallback: Unsure | None = None  # adaptive: the decision its bounds could not make
+    #: adaptive: the rung that decided ('float64', 'interval-106', …, 'exact'), and each rung
+    #: tried below it with the decision it could not make
+    rung: str = ""
+    ladder: list[tuple[str, Unsure]] = field(default_factory=list)
     uncertain: list[tuple[int, str]] = field(default_factory=list)  # float: (segment, why)
 
 
@@ -59,11 +65,38 @@ def trace(scene: Scene, ray: Ray, mode: str = "exact", **title: Any) -> TraceRes
     the ray, whole, to the exact tracer (an exact segment needs an exact start), and the result
     says which decision (``fallback``)."""
     try:
-        return trace_ray(scene, ray, mode, **title)
-    except Unsure as err:
-        result = trace_ray(scene, ray, "exact", **title)
-        result.fallback = err
+        result = trace_ray(scene, ray, mode, **title)
+        result.rung = "float64" if mode == "adaptive" else ""
         return result
+    except Unsure as err:
+        ladder = [("float64", err)]
+        for prec in ci.PRECISIONS:  # the interval rungs, each at twice the last's precision
+            try:
+                result = trace_intervals(scene, ray, prec)
+            except Unsure as finer:
+                ladder.append((f"interval-{prec}", finer))
+                continue
+            if result is None:  # a shape this rung has no form for
+                break
+            result.ladder = ladder
+            return result
+        result = trace_ray(scene, ray, "exact", **title)
+        result.fallback, result.rung, result.ladder = err, "exact", ladder
+        return result
+
+
+def trace_intervals(scene: Scene, ray: Ray, prec: int) -> TraceResult | None:
+    """The certified path in intervals of ``prec`` bits (None where a shape of the scene has no
+    interval form); :class:`Unsure` where a decision is still too close."""
+    tracer = Tracer(scene, "adaptive", arithmetic=Intervals(prec))
+    if any(f is None for f in tracer.forms):
+        return None
+    with ci.at(prec):
+        O, D = tracer.ar.rays([ray])
+        colour = tuple(tracer.run(O, D, record=True)[0])
+    result = TraceResult(tracer.records or [], colour, tracer.effects, tracer.counts, None)
+    result.mode, result.rung = "adaptive", f"interval-{prec}"
+    return result
 
 
 def trace_scene(scene: Scene, ray: Ray | None = None, counts: fx.Counts | None = None):

@@ -54,12 +54,14 @@ class Tracer(Shading):
         counts: fx.Counts | None = None,
         everything: bool = False,
         cull: bool | None = None,
+        arithmetic=None,
     ):
         """``cull``: test rays only against the objects whose boxes they reach (None: when the
-        scene has ``CULL_FROM`` objects or more)."""
+        scene has ``CULL_FROM`` objects or more); ``arithmetic``: another one for ``mode``
+        (adaptive's interval rungs, :mod:`.interval`)."""
         self.scene = scene
         self.mode = mode
-        self.ar = ARITHMETICS[mode]()
+        self.ar = arithmetic if arithmetic is not None else ARITHMETICS[mode]()
         self.forms = [self.ar.form(p.shape) for p in scene.primitives]
         self.effects = fx.effects_for(scene)
         self.counts = counts if counts is not None else fx.Counts()

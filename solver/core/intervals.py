@@ -1,0 +1,200 @@
+"""Exact values enclosed in mpmath intervals, and the shapes the certified scene path can meet at
+a precision above float64's: the rung of adaptive's ladder between float64 error bounds and the
+exact engine (CGAL's filtered predicates: the cheap arithmetic first, a finer one only where
+it cannot decide).
+
+An interval holds the exact value the exact engine would compute (a decimal 0.1 is 1/10);
+every operation rounds outward (``mpmath.iv``), so a sign the interval decides is the exact
+engine's sign. The working precision is ``iv.prec``, set by the caller (:func:`at`).
+
+The shape forms here answer one ray at a time: the crossings ahead of the ray's start, each
+(t, part code), or the decision the intervals cannot make. They follow the bounded forms'
+formulas (the cancellation-free discriminant a(r² − |l|²)); a shape without a form here (a
+capped cylinder, a box, a triangle) is not tried at this rung.
+"""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+
+import sympy as sp
+from mpmath import iv
+
+#: the rung's precisions, in bits: 2×, 4× and 8× float64's 53
+PRECISIONS = (106, 212, 424)
+
+
+@contextmanager
+def at(prec: int):
+    """Intervals at ``prec`` bits inside the block."""
+    old = iv.prec
+    iv.prec = prec
+    try:
+        yield
+    finally:
+        iv.prec = old
+
+
+def num(x) -> iv.mpf:
+    """The interval enclosing an exact value (a sympy number, int or float)."""
+    x = x if isinstance(x, sp.Basic) else sp.nsimplify(x) if isinstance(x, float) else sp.S(x)
+    if x.is_Rational:
+        return iv.mpf(int(x.p)) / iv.mpf(int(x.q))
+    digits = int(iv.prec * 0.302) + 20
+    mid = iv.mpf(str(sp.Float(x.evalf(digits), digits)))
+    return mid + iv.mpf([-1, 1]) * abs(mid) * iv.mpf(2) ** (4 - iv.prec)
+
+
+def vec(v) -> tuple:
+    return tuple(num(c) for c in v)
+
+
+def sign(x) -> int:
+    """1 or −1 where certain, 0 for an exact zero, 2 where the interval holds 0 and more."""
+    if x is None:
+        return 2
+    if x.a > 0:
+        return 1
+    if x.b < 0:
+        return -1
+    return 0 if (x.a == 0 and x.b == 0) else 2
+
+
+def sqrt(x):
+    """√x of an interval whose exact value is ≥ 0 (its lower end clipped at 0)."""
+    lo = x.a if x.a > 0 else iv.mpf(0)
+    return iv.sqrt(iv.mpf([lo, x.b]))
+
+
+def mid(x) -> float:
+    return float(x.mid)
+
+
+def width(x) -> float:
+    """A bound on the distance of the exact value from the interval's middle."""
+    return float(x.delta.b) / 2 * (1 + 2.0**-40) + 2.0**-1074
+
+
+def add(a, b):
+    return tuple(x + y for x, y in zip(a, b, strict=True))
+
+
+def sub(a, b):
+    return tuple(x - y for x, y in zip(a, b, strict=True))
+
+
+def scale(a, k):
+    return tuple(x * k for x in a)
+
+
+def dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def unit(a):
+    return scale(a, 1 / sqrt(dot(a, a)))
+
+
+class Unsure(Exception):  # noqa: N818 - a decision, not a failure
+    """A decision this precision cannot make (the message names it)."""
+
+
+# --- the shapes -------------------------------------------------------------------------------
+
+
+def _two_roots(a, b, c, disc, leaving: bool) -> list:
+    """The crossings of a t² + 2b t + c = 0 (disc = b² − ac, in a stable form) with t ≠ 0 when
+    the ray starts on the surface (the roots are then 0 and −2b/a)."""
+    if leaving:
+        sb = sign(b)
+        if sb == 2:
+            raise Unsure("side")
+        return [b * -2 / a] if sb == -1 else []
+    sd = sign(disc)
+    if sd == 2:
+        raise Unsure("tangent")
+    if sd == -1:
+        return []
+    if sd == 0:
+        return [-b / a]
+    s = b + sqrt(disc) * (1 if b.mid >= 0 else -1)
+    if sign(s) == 2:
+        raise Unsure("tangent")
+    r0, r1 = -s / a, -c / s
+    r0, r1 = (r0, r1) if r0.mid <= r1.mid else (r1, r0)
+    if not r0.b < r1.a:
+        raise Unsure("tangent")
+    return [r0, r1]
+
+
+class SphereIntervals:
+    def __init__(self, sphere):
+        self.c, self.r2 = vec(sphere.centre), num(sphere.r2)
+        self.r = sqrt(self.r2)
+
+    def hits(self, o, d, leaving: bool, part: int) -> list:
+        f = sub(o, self.c)
+        a, b, c = dot(d, d), dot(f, d), dot(f, f) - self.r2
+        lp = sub(f, scale(d, b / a))
+        return [(t, 0) for t in _two_roots(a, b, c, a * (self.r2 - dot(lp, lp)), leaving)]
+
+    def normal(self, p, part: int):
+        return scale(sub(p, self.c), 1 / self.r)
+
+
+class TubeIntervals:
+    """An uncapped cylinder (its side, part code 1)."""
+
+    def __init__(self, cyl):
+        self.A, self.u, self.r2 = vec(cyl.point), vec(cyl.axis), num(cyl.r2)
+        self.uu, self.r = dot(self.u, self.u), sqrt(self.r2)
+
+    def _perp(self, w):
+        return sub(w, scale(self.u, dot(w, self.u) / self.uu))
+
+    def hits(self, o, d, leaving: bool, part: int) -> list:
+        f = sub(o, self.A)
+        vp, fp = self._perp(d), self._perp(f)
+        a, b, c = dot(vp, vp), dot(fp, vp), dot(fp, fp) - self.r2
+        sa = sign(a)
+        if sa == 2:
+            raise Unsure("parallel")
+        if sa == 0:  # along the axis: never crossed (lying in the side: the exact's to say)
+            if sign(c) != 1:
+                raise Unsure("parallel")
+            return []
+        lp = sub(fp, scale(vp, b / a))
+        return [(t, 1) for t in _two_roots(a, b, c, a * (self.r2 - dot(lp, lp)), leaving)]
+
+    def normal(self, p, part: int):
+        return scale(self._perp(sub(p, self.A)), 1 / self.r)
+
+
+class PlaneIntervals:
+    def __init__(self, plane):
+        self.n, self.k = vec(plane.normal), num(plane.offset)
+        self.unit = unit(self.n)
+
+    def hits(self, o, d, leaving: bool, part: int) -> list:
+        if leaving:  # a plane is met once: at the start, t = 0, which is not ahead
+            return []
+        nd = dot(self.n, d)
+        s = sign(nd)
+        if s == 2:
+            raise Unsure("parallel")
+        return [] if s == 0 else [((self.k - dot(self.n, o)) / nd, 0)]
+
+    def normal(self, p, part: int):
+        return self.unit
+
+
+def form(shape):
+    """The shape's interval form, or None where this rung has none."""
+    from .shapes.cylinder import Cylinder
+    from .shapes.plane import Plane
+    from .shapes.sphere import Sphere
+
+    if isinstance(shape, Cylinder):
+        return None if shape.capped else TubeIntervals(shape)
+    make = {Sphere: SphereIntervals, Plane: PlaneIntervals}.get(type(shape))
+    return make(shape) if make else None
