@@ -72,6 +72,14 @@ def register(app: typer.Typer) -> None:
         else:
             ray = sc.ray
         result = trace(sc, ray, mode.value)
+        if result.rung:  # adaptive: the rung of the ladder that decided, and those that could not
+            extra |= {
+                "rung": result.rung,
+                "ladder": [
+                    {"rung": r, "segment": e.segment, "decision": e.decision}
+                    for r, e in result.ladder
+                ],
+            }
         if result.fallback is not None:
             err = result.fallback
             extra |= {
@@ -197,6 +205,8 @@ def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:
             "every decision was certified by rigorous error bounds: no exact fallback needed",
             markup=False,
         )
+        if extra.get("ladder"):  # decided by a finer rung than float64's
+            out.print(f"(decided by the {extra['rung']} rung of the ladder)", markup=False)
 
 
 def _value(x):
