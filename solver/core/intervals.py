@@ -71,8 +71,9 @@ def mid(x) -> float:
 
 
 def width(x) -> float:
-    """A bound on the distance of the exact value from the interval's middle."""
-    return float(x.delta.b) / 2 * (1 + 2.0**-40) + 2.0**-1074
+    """A bound on the distance of the exact value from :func:`mid`, the double nearest the
+    interval's middle: half the width, and that double's own rounding."""
+    return (float(x.delta.b) / 2 + 2.0**-53 * abs(mid(x))) * (1 + 2.0**-40) + 2.0**-1074
 
 
 def add(a, b):
