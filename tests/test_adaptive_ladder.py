@@ -112,11 +112,12 @@ def test_a_far_thin_shape_is_answered_by_the_ladder_within_the_budget(shape):
 
 
 def test_a_shape_with_no_interval_form_goes_straight_to_exact():
-    """A capped drum (no interval form yet) at the critical angle: float64, then exact."""
+    """The same near glass as a capped drum (no interval form yet): float64, then exact."""
     text = glass("tube", "10000", "0.0001", "0.0000000025", 1).replace(
         'through = "(10000, 0, 0)", axis = "(0, 1, 0)"',
         'from = "(10000, -1, 0)", to = "(10000, 1, 0)"',
     )
+    assert "from = " in text
     sc = parse_scene(text)
     assert trace_intervals(sc, sc.ray, 106) is None
     got = trace(sc, sc.ray, "adaptive")
