@@ -157,3 +157,48 @@ def test_the_json_names_the_rung_that_decided(tmp_path):
         {"rung": "float64", "segment": 0, "decision": "total internal reflection or not"}
     ]
     assert out["segments"][0]["t_float"] == 99999999.99913397
+
+
+SMALL = """
+max_bounces = 2
+background = [0.2, 0.2, 0.3]
+ray = "({ox}, {oy}, -6) + t({dx}, {dy}, 1)"
+[[object]]
+name = "ball"
+sphere = "centre ({cx}, {cy}, 0) radius {r}"
+material = "{material}"
+[[object]]
+name = "floor"
+plane = "y = -3"
+[[light]]
+position = "(0, 5, -5)"
+"""
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_interval_rung_takes_the_exact_path(seed):
+    """Small random scenes of a ball over a floor: where the 106-bit rung certifies a ray, its
+    path is the exact tracer's and its colour the exact colour (within the split bound)."""
+    import random
+    from fractions import Fraction
+
+    rng = random.Random(seed)
+    o, c = (rng.randint(-2, 2), rng.randint(-2, 2)), (rng.randint(-1, 1), rng.randint(-1, 1))
+    aim = [Fraction(c[i] - o[i], 6) + Fraction(rng.randint(-2, 2), 37) for i in (0, 1)]
+    values = {
+        "ox": o[0],
+        "oy": o[1],
+        "dx": str(aim[0]),
+        "dy": str(aim[1]),
+        "cx": c[0],
+        "cy": c[1],
+        "r": rng.choice(["1", "3/2", "2"]),
+        "material": ["mirror", "matte", "glass"][seed % 3],
+    }
+    sc = parse_scene(SMALL.format(**values))
+    got = trace_intervals(sc, sc.ray, 106)
+    exact = trace_ray(sc, sc.ray, "exact")
+    assert effects(got) == effects(exact)
+    assert effects(got)[0][0] == "ball"  # aimed at the ball: every case meets it
+    for a, b in zip(got.colour, exact.colour, strict=True):
+        assert abs(a - float(b)) <= 2.0**-40 * max(1.0, float(b))
