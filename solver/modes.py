@@ -83,12 +83,15 @@ def mode_info(solution: Solution) -> dict[str, Any]:
             "bound": None,
             "uncertain": near,
         }
-    if first.key == "mode-adaptive":
+    if first.key in ("mode-adaptive", "mode-adaptive-intervals"):
+        bits = first.values.get("bits")
+        rung = {"rung": f"interval-{bits}"} if bits else {}  # decided by a finer rung
         return {
             "mode": "adaptive",
             "fell_back": False,
             "reason": None,
             "bound": float(first.values["bound"]),
+            **rung,
         }
     if first.key.startswith("mode-adaptive-fallback-"):
         reason = first.key.removeprefix("mode-adaptive-fallback-")
@@ -177,14 +180,22 @@ def _lines(found: Crossings) -> list:
 def _intersect(kind: str, problem: dict, mode: str) -> Solution:
     shape, ray = problem[kind], problem["ray"]
     found, why, bound = found_in(shape, ray, mode)
-    if found is None:
-        return fallback(kind, problem, why)
+    bits = 0
+    if found is None:  # float64's bounds cannot decide: intervals at 106, 212, 424 bits
+        from .ladder import crossings
+
+        finer = crossings(shape, ray, shape_part, start_of)
+        if finer is None:
+            return fallback(kind, problem, why)
+        found, bound, bits = finer
     w = _title(kind, problem)
     result = shape.result(ray, found)
     if mode == "float":
         w.step("mode-float", *_lines(found))
         if why:
             w.step(f"mode-float-uncertain-{why}")
+    elif bits:
+        w.step("mode-adaptive-intervals", *_lines(found), bound=F(bound), bits=bits)
     else:
         w.step("mode-adaptive", *_lines(found), bound=F(bound))
     registry.of(shape).conclude(w, ray, shape, result)

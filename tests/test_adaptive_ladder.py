@@ -202,3 +202,37 @@ def test_the_interval_rung_takes_the_exact_path(seed):
     assert effects(got)[0][0] == "ball"  # aimed at the ball: every case meets it
     for a, b in zip(got.colour, exact.colour, strict=True):
         assert abs(a - float(b)) <= 2.0**-40 * max(1.0, float(b))
+
+
+@pytest.mark.parametrize("kind", ["cylinder", "sphere"])
+def test_one_far_thin_shape_float64_cannot_decide_is_decided_by_intervals(kind):
+    """Nearly tangent to a tube (or bead) of radius 10⁻³ at 10⁸: float64's bounds cannot tell
+    two crossings from a touch; the 106-bit rung can, and its values are the exact ones."""
+    from solver.core import Cylinder, Ray, Sphere, Vec3
+    from solver.modes import mode_info, solve_in_mode
+    from solver.problems import solve_exact
+
+    shape = (
+        Cylinder(Vec3(10**8, 0, 0), Vec3(0, 1, 0), sp.Rational(1, 10**6))
+        if kind == "cylinder"
+        else Sphere(Vec3(10**8, 0, 0), sp.Rational(1, 10**6))
+    )
+    ray = Ray(Vec3(0, 0, 0), Vec3(1, 0, sp.Rational(99999999, 10**19)))
+    problem = {"ray": ray, kind: shape}
+    got = solve_in_mode(kind, problem, "adaptive")
+    info = mode_info(got)
+    assert info == {
+        "mode": "adaptive",
+        "fell_back": False,
+        "reason": None,
+        "bound": info["bound"],
+        "rung": "interval-106",
+    }
+    assert 2.0**-54 * 1e8 < info["bound"] < 2.0**-52 * 1e8  # the reported double's rounding
+    assert got.derivation.steps[0].key == "mode-adaptive-intervals"
+    exact = solve_exact(kind, problem)
+    assert [c.event for c in got.result.crossings] == [c.event for c in exact.result.crossings]
+    assert [c.part for c in got.result.crossings] == [c.part for c in exact.result.crossings]
+    assert len(exact.result.crossings) == 2
+    for mine, theirs in zip(got.result.crossings, exact.result.crossings, strict=True):
+        assert abs(mine.t - theirs.t) <= info["bound"]

@@ -44,7 +44,8 @@ def test_notes_problems_in_every_mode(name, exact):
         assert ada.derivation.keys()[1:] == exact.derivation.keys()
         assert ada.result == exact.result
     else:
-        assert ada.derivation.keys()[0] == "mode-adaptive"
+        # float64's bounds, or (where they cannot decide) intervals of 106-424 bits
+        assert ada.derivation.keys()[0] in ("mode-adaptive", "mode-adaptive-intervals")
         assert_concludes_as_exact(ada, exact)
         assert all(e <= info["bound"] for e, _ in errors(ada, exact))
 
