@@ -88,10 +88,10 @@ def trace(scene: Scene, ray: Ray, mode: str = "exact", **title: Any) -> TraceRes
 def trace_intervals(scene: Scene, ray: Ray, prec: int) -> TraceResult | None:
     """The certified path in intervals of ``prec`` bits (None where a shape of the scene has no
     interval form); :class:`Unsure` where a decision is still too close."""
-    tracer = Tracer(scene, "adaptive", arithmetic=Intervals(prec))
-    if any(f is None for f in tracer.forms):
-        return None
-    with ci.at(prec):
+    with ci.at(prec):  # the shapes' own numbers enclosed at this precision too
+        tracer = Tracer(scene, "adaptive", arithmetic=Intervals(prec))
+        if any(f is None for f in tracer.forms):
+            return None
         O, D = tracer.ar.rays([ray])
         colour = tuple(tracer.run(O, D, record=True)[0])
     result = TraceResult(tracer.records or [], colour, tracer.effects, tracer.counts, None)
