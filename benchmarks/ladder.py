@@ -24,6 +24,7 @@ from solver.scene.trace import trace  # noqa: E402
 CASES = (  # (name, shape, x, radius, dz, bounces, exact feasible)
     ("tube r 1e-3 at 1e8", "tube", "100000000", "0.001", "0.000000000005", 4, False),
     ("bead r 1e-3 at 1e8", "bead", "100000000", "0.001", "0.000000000005", 4, False),
+    ("tube r 1e-3 at 1e20", "tube", "1" + "0" * 20, "0.001", "0." + "0" * 23 + "5", 4, False),
     ("tube r 1e-4 at 1e4", "tube", "10000", "0.0001", "0.0000000025", 1, True),
 )
 

@@ -236,3 +236,16 @@ def test_one_far_thin_shape_float64_cannot_decide_is_decided_by_intervals(kind):
     assert len(exact.result.crossings) == 2
     for mine, theirs in zip(got.result.crossings, exact.result.crossings, strict=True):
         assert abs(mine.t - theirs.t) <= info["bound"]
+
+
+def test_farther_glass_climbs_to_the_212_bit_rung():
+    """r = 0.001 at 10²⁰: float64 cannot even tell a hit from a tangent, 106 bits cannot carry the
+    Fresnel split's bound; 212 bits certify the path."""
+    sc = parse_scene(glass("tube", "1" + "0" * 20, "0.001", "0.000000000000000000000005", 4))
+    got = trace(sc, sc.ray, "adaptive")
+    assert got.rung == "interval-212" and got.fallback is None
+    assert [(r, e.code) for r, e in got.ladder] == [
+        ("float64", "tangent:cylinder"),
+        ("interval-106", "tir"),
+    ]
+    assert (got.segments[0].hit.name, got.segments[0].effect) == ("glass", "fresnel-split")
