@@ -205,3 +205,18 @@ def test_box_corner_touch_in_a_face_lists_its_three_faces_in_every_mode():
     for mode in ("exact", "float", "adaptive"):
         (only,) = solve_in_mode("box", problem, mode).result.crossings.items
         assert [f.name + " = " + str(f.value) for f in only.part] == ["x = 1", "y = 1", "z = 1"]
+
+
+def test_a_box_slab_crossed_shallowly_is_uncertain_in_float():
+    """Found by the property test: the start 1e-13 above the face z = 1 and v nearly along it,
+    so float's z-slab t (1/2 exactly) comes out with only three figures right: said, not hidden."""
+    problem = {
+        "ray": Ray(Vec3(R(1, 2), R(-1, 2), 1 + R(1, 10**13)), Vec3(0, 2, R(-1, 5 * 10**12))),
+        "box": Box(Vec3(0, 0, 1), Vec3(1, 1, 2)),
+    }
+    assert [c.t for c in solve_in_mode("box", problem, "exact").result.crossings.items] == [
+        R(1, 4),
+        R(1, 2),
+    ]
+    assert mode_info(solve_in_mode("box", problem, "float"))["uncertain"] == ["shallow"]
+    check("box", problem)

@@ -145,6 +145,10 @@ class BoxFloats:
             for ts, best in ((nears, t_in), (fars, t_out)):  # two slabs at nearly one t
                 close = sum(np.where(np.abs(t - best) <= e_in, 1, 0) for t in ts)
                 why = near(why, close >= 2, "edge")
+                # the slab that gave it crossed so shallowly that its t is not known to 9 figures
+                gave = [np.where(t == best, e, 0.0) for t, e in zip(ts, errs, strict=True)]
+                shallow = np.nanmax(gave, axis=0) > 1e-9 * (1 + np.abs(best))
+                why = near(why, np.isfinite(best) & shallow, "shallow")
             why = near(why, np.abs(t_in - t_out) <= e_in, "touch")
             for t in (t_in, t_out):
                 at_start = np.isfinite(t) & (np.abs(t) <= e_in)
