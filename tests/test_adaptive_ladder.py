@@ -58,7 +58,9 @@ def test_intervals_enclose_the_exact_value_and_decide_signs():
         lo, hi = ends(ci.num(sp.sqrt(2)))
         assert lo**2 < 2 < hi**2
         assert 0 < float(tenth.delta.b) < 2.0**-100  # the interval itself
-        assert 2.0**-53 * 0.1 < ci.width(tenth) < 2.0**-52 * 0.1  # and the reported double's
+        # and the reported double's, the nearest to the middle: half an ulp and the interval
+        assert ci.mid(tenth) == 0.1
+        assert abs(sp.Rational(0.1) - sp.Rational(1, 10)) <= ci.width(tenth) < 2.0**-52 * 0.1
     assert iv.prec == 53  # the block's precision does not leak
 
 

@@ -150,7 +150,10 @@ def check(kind: str, problem: dict) -> None:
         if info["fell_back"]:
             assert g.t == e.t
         else:
-            assert abs(float(g.t) - float(e.t.evalf(30))) <= info["bound"] * (1 + 2**-40) + 1e-300
+            # the error of the double itself, exactly (a double minus the exact value rounded
+            # to a double can be one ulp while the true error is within the bound)
+            err = abs((sp.Rational(float(g.t)) - e.t).evalf(40))
+            assert err <= info["bound"] * (1 + 2**-40) + 1e-300
 
 
 @SETTINGS
@@ -220,3 +223,26 @@ def test_a_box_slab_crossed_shallowly_is_uncertain_in_float():
     ]
     assert mode_info(solve_in_mode("box", problem, "float"))["uncertain"] == ["shallow"]
     check("box", problem)
+
+
+def test_adaptive_bound_is_on_the_printed_double_not_on_a_rounded_reference():
+    """Found by the property test: a far-off nearly tangent crossing decided at 106 bits; its
+    double is within the bound of the exact root, though not the double nearest to it."""
+    problem = {
+        "ray": Ray(Vec3(R(1000000003, 10**9), 0, -3), Vec3(R(-1, 10**9), 0, 1)),
+        "cylinder": Cylinder(point=Vec3(0, 0, 0), axis=Vec3(0, 1, 0), r2=1, capped=False),
+    }
+    check("cylinder", problem)
+
+
+def test_adaptive_reports_the_double_nearest_an_interval_and_bounds_it():
+    """Found by the property test: the 106-bit rung took ``float`` of an mpmath interval, which
+    truncates, so an exact t = 3 came out as 2.9999999999999996 with a bound of 3.3e-16."""
+    problem = {
+        "ray": Ray(Vec3(R(9999999999997, 10**13), 0, -3), Vec3(R(1, 10**13), 0, 1)),
+        "cylinder": Cylinder(point=Vec3(0, 0, 0), axis=Vec3(0, 1, 0), r2=1, capped=False),
+    }
+    solved = solve_in_mode("cylinder", problem, "adaptive")
+    assert mode_info(solved)["rung"] == "interval-106"
+    assert float(solved.result.crossings.items[1].t) == 3.0
+    check("cylinder", problem)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 
+import mpmath
 import sympy as sp
 from mpmath import iv
 
@@ -67,7 +68,10 @@ def sqrt(x):
 
 
 def mid(x) -> float:
-    return float(x.mid)
+    """The double nearest the interval's middle (``float`` of an mpmath interval truncates:
+    3 − 2⁻¹⁰⁰ would give the double below 3)."""
+    with mpmath.workprec(iv.prec):
+        return float(mpmath.mpf(x.mid._mpi_[0]))
 
 
 def width(x) -> float:
