@@ -12,6 +12,7 @@ from typing import Any
 
 from .jsonout import verdict_json
 from .rows import Batch, Row
+from .tally import Group
 
 ADDED = ("status", "correct", "score", "diagnoses", "feedback", "expected", "reading", "error")
 #: a cell starting with one of these could run as a formula in a spreadsheet
@@ -22,16 +23,14 @@ def summary(batch: Batch) -> dict[str, Any]:
     """Totals, per student, per exercise, and how often each mistake occurred. A blank answer
     is 'missing': it scores 0 in every mean and is counted apart; answers not read, over
     budget or bad weigh in no mark. A student's repeated answers to an exercise count once,
-    by the batch's attempts rule (the best by default), in every view."""
-    marked = [r for r in batch.rows if r.marked]
-    mistakes: Counter[str] = Counter()
-    for r in marked:
-        mistakes.update(r.verdict.codes if r.verdict else [])
-    counts = Counter(r.status for r in batch.rows)
+    by the batch's attempts rule (the best by default), in every view. Read from the batch's
+    tally, so the rows need not be kept."""
+    t = batch.marks
+    counts = t.statuses
     scores = batch.counted()
     return {
-        "rows": len(batch.rows),
-        "checked": len(marked),
+        "rows": t.rows,
+        "checked": t.marked,
         "right": counts["right"],
         "partly": counts["partly"],
         "wrong": counts["wrong"],
@@ -42,13 +41,13 @@ def summary(batch: Batch) -> dict[str, Any]:
         "bad": counts["bad"],
         "encoding": batch.encoding,
         "attempts": batch.attempts,
-        "repeated": batch.repeated,
+        "repeated": t.repeated,
         "mean_score": _mean(list(scores.values())),
-        "students": _groups(batch, scores, 0),
-        "exercises": _groups(batch, scores, 1),
+        "students": _groups(t.groups[0], scores),
+        "exercises": _groups(t.groups[1], scores),
         "mistakes": [
-            {"code": code, "count": n, "share": round(n / len(marked), 4)}
-            for code, n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0]))
+            {"code": code, "count": n, "share": round(n / t.marked, 4)}
+            for code, n in sorted(t.mistakes.items(), key=lambda kv: (-kv[1], kv[0]))
         ],
     }
 
@@ -65,32 +64,21 @@ def top(codes: Counter[str]) -> list[str]:
     return sorted(c for c, n in codes.items() if n == most)
 
 
-def _groups(batch: Batch, scores: dict[tuple[str, str], float], by: int) -> list[dict[str, Any]]:
-    """Per student (``by`` = 0) or per exercise (1): answers marked, missing, not read, right,
-    the total and mean of the counted scores (one per student and exercise), and the
-    commonest mistakes (all that tie)."""
-    groups: dict[str, list[Row]] = {}
-    for r in batch.rows:
-        if r.status != "bad":
-            groups.setdefault((r.student, r.exercise.lower())[by], []).append(r)
-    counted: dict[str, list[float]] = {}
-    for k, v in scores.items():  # one pass: a million rows stay linear
-        counted.setdefault(k[by], []).append(v)
+def _groups(groups: dict[str, Group], scores: dict[tuple[str, str], float]) -> list[dict]:
+    """Per student or per exercise: answers marked, missing, not read, right, the total and
+    mean of the counted scores (one per student and exercise), and the commonest mistakes
+    (all that tie)."""
     out = []
-    for name, items in groups.items():
-        marked = [r for r in items if r.marked]
-        codes: Counter[str] = Counter()
-        for r in marked:
-            codes.update(r.verdict.codes if r.verdict else [])
-        mine = counted.get(name, [])
-        tied = top(codes)
+    for name, g in groups.items():
+        mine = [scores[p] for p in g.pairs]
+        tied = top(g.codes)
         out.append(
             {
                 "name": name,
-                "answers": len(marked),
-                "missing": sum(r.status == "missing" for r in items),
-                "not_read": sum(r.status == "not read" for r in items),
-                "right": sum(r.status == "right" for r in items),
+                "answers": g.answers,
+                "missing": g.missing,
+                "not_read": g.not_read,
+                "right": g.right,
                 "score": round(sum(mine), 4),
                 "mean_score": _mean(mine),
                 "top_mistake": ", ".join(tied) if tied else None,
@@ -179,28 +167,14 @@ def gradebook(batch: Batch) -> tuple[list[str], list[dict[str, Any]]]:
     counts it; a blank answer (missing) scores 0 and is counted in ``missing``; an answer not
     read or over budget gives no score and is counted in ``not read``; a bad row is left out.
     """
-    exercises: list[str] = []
-    students: dict[str, dict[str, Any]] = {}
+    t = batch.marks
     scores = batch.counted()
-    for row in batch.rows:
-        if row.status == "bad" or not row.student:
-            continue
-        ex = row.exercise.lower()
-        if ex not in exercises:
-            exercises.append(ex)
-        entry = students.setdefault(
-            row.student, {"scores": {}, "not_read": 0, "missing": 0, "answered": set()}
-        )
-        if row.marked:
-            entry["answered"].add(ex)
-        elif row.status == "missing":
-            entry["missing"] += 1
-        elif not row.marked:
-            entry["not_read"] += 1
-        if (row.student, ex) in scores:
-            entry["scores"][ex] = scores[(row.student, ex)]
-    table = [{"student": name, **entry} for name, entry in students.items()]
-    return exercises, table
+    table = []
+    for name, p in t.pupils.items():
+        mine = {ex: scores[(name, ex)] for ex in p.seen if (name, ex) in scores}
+        entry = {"scores": mine, "not_read": p.not_read, "missing": p.missing}
+        table.append({"student": name, **entry, "answered": p.answered})
+    return list(t.exercises), table
 
 
 def _two_places(x: float) -> str:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from .tally import Tally
 from .verdict import Verdict
 
 #: statuses of rows that are not marked (so they weigh in no mark and no mean)
@@ -50,40 +51,42 @@ class Row:
 
 @dataclass
 class Batch:
+    """A batch's columns and marks. ``rows`` holds the rows only when they are kept
+    (:func:`~solver.check.batch.run_batch`); a streamed batch keeps its :class:`Tally` alone."""
+
     columns: list[str]
     rows: list[Row] = field(default_factory=list)
     encoding: str = "UTF-8"
     attempts: str = "best"  # which of a student's answers to an exercise counts: ATTEMPTS
+    tally: Tally = field(default_factory=Tally)
+
+    def add(self, row: Row, keep: bool = True) -> None:
+        """Count ``row`` in (and keep it, if ``keep``)."""
+        self.tally.add(row)
+        if keep:
+            self.rows.append(row)
+
+    @property
+    def marks(self) -> Tally:
+        """The tally of every row (rebuilt if rows were put in ``rows`` by hand)."""
+        if self.rows and self.tally.rows != len(self.rows):
+            self.tally = Tally()
+            for r in self.rows:
+                self.tally.add(r)
+        return self.tally
 
     def counted(self) -> dict[tuple[str, str], float]:
         """One score per (student, exercise) answered, by the attempts rule: the best (the
         default, Moodle's "highest grade"), the last, the first or the mean of the student's
         answers to it; a blank answer (missing) scores 0. Every view reads this."""
-        tries: dict[tuple[str, str], list[float]] = {}
-        for r in self.rows:
-            if r.counts:
-                tries.setdefault((r.student, r.exercise.lower()), []).append(r.score)
-        pick = {
-            "best": max,
-            "last": lambda xs: xs[-1],
-            "first": lambda xs: xs[0],
-            "mean": lambda xs: sum(xs) / len(xs),
-        }[self.attempts]
-        return {k: pick(v) for k, v in tries.items()}
+        return self.marks.counted(self.attempts)
 
     @property
     def repeated(self) -> int:
         """How many (student, exercise) pairs were answered more than once."""
-        seen: dict[tuple[str, str], int] = {}
-        for r in self.rows:
-            if r.counts:
-                k = (r.student, r.exercise.lower())
-                seen[k] = seen.get(k, 0) + 1
-        return sum(1 for n in seen.values() if n > 1)
+        return self.marks.repeated
 
     @property
     def exit_code(self) -> int:
         """2 when a row was bad, else 1 when an answer was not right, else 0."""
-        if any(r.status == "bad" for r in self.rows):
-            return 2
-        return 0 if all(r.status == "right" for r in self.rows) else 1
+        return self.marks.exit_code

@@ -1,0 +1,137 @@
+"""A batch's marks kept as they come: per student, per exercise and per (student, exercise)
+aggregates fed one row at a time, so a batch's summary and gradebook need no row kept and its
+memory grows with the students and exercises, not with the rows."""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Any
+
+#: the rows not marked that are kept for the terminal's table (it shows the first 200)
+KEPT_UNMARKED = 200
+
+
+@dataclass
+class Group:
+    """One student's or one exercise's rows (bad rows left out)."""
+
+    answers: int = 0
+    missing: int = 0
+    not_read: int = 0
+    right: int = 0
+    codes: Counter[str] = field(default_factory=Counter)
+    pairs: list[tuple[str, str]] = field(default_factory=list)  # the pairs counted, in order
+
+
+@dataclass
+class Tries:
+    """A student's answers to one exercise: what each attempts rule needs."""
+
+    first: float
+    last: float
+    best: float
+    total: float
+    n: int = 1
+
+    def add(self, score: float) -> None:
+        self.last = score
+        self.best = max(self.best, score)
+        self.total += score
+        self.n += 1
+
+    def pick(self, rule: str) -> float:
+        if rule == "mean":
+            return self.total / self.n
+        return {"best": self.best, "last": self.last, "first": self.first}[rule]
+
+
+@dataclass
+class Pupil:
+    """A student's gradebook line: the exercises met (in order), answered, missing, not read."""
+
+    seen: dict[str, None] = field(default_factory=dict)
+    answered: set[str] = field(default_factory=set)
+    not_read: int = 0
+    missing: int = 0
+
+
+class Tally:
+    """Everything the summary, the gradebook, the exit code and the terminal need of the rows."""
+
+    def __init__(self) -> None:
+        self.rows = 0
+        self.marked = 0
+        self.statuses: Counter[str] = Counter()
+        self.mistakes: Counter[str] = Counter()
+        self.groups: tuple[dict[str, Group], dict[str, Group]] = ({}, {})
+        self.tries: dict[tuple[str, str], Tries] = {}
+        self.exercises: dict[str, None] = {}  # the gradebook's columns, in the order first met
+        self.pupils: dict[str, Pupil] = {}
+        self.unmarked: list[Any] = []  # the first rows not marked (for the terminal's table)
+
+    def add(self, row: Any) -> None:
+        """Count one checked row in."""
+        self.rows += 1
+        self.statuses[row.status] += 1
+        codes = row.verdict.codes if row.marked and row.verdict else []
+        if row.marked:
+            self.marked += 1
+            self.mistakes.update(codes)
+        elif len(self.unmarked) < KEPT_UNMARKED:
+            self.unmarked.append(row)
+        if row.status == "bad":
+            return
+        ex = row.exercise.lower()
+        pair = (row.student, ex)
+        if row.counts:
+            if pair in self.tries:
+                self.tries[pair].add(row.score)
+            else:
+                s = row.score
+                self.tries[pair] = Tries(s, s, s, s)
+                for by, key in enumerate(pair):
+                    self._group(by, key).pairs.append(pair)
+        for by, key in enumerate(pair):
+            g = self._group(by, key)
+            g.answers += row.marked
+            g.missing += row.status == "missing"
+            g.not_read += row.status == "not read"
+            g.right += row.status == "right"
+            g.codes.update(codes)
+        if row.student:
+            self._pupil(row, ex)
+
+    def _group(self, by: int, key: str) -> Group:
+        found = self.groups[by].get(key)
+        if found is None:
+            found = self.groups[by][key] = Group()
+        return found
+
+    def _pupil(self, row: Any, ex: str) -> None:
+        self.exercises.setdefault(ex)
+        p = self.pupils.get(row.student)
+        if p is None:
+            p = self.pupils[row.student] = Pupil()
+        p.seen.setdefault(ex)
+        if row.marked:
+            p.answered.add(ex)
+        elif row.status == "missing":
+            p.missing += 1
+        else:
+            p.not_read += 1
+
+    def counted(self, rule: str) -> dict[tuple[str, str], float]:
+        """One score per (student, exercise) answered, by the attempts rule."""
+        return {k: t.pick(rule) for k, t in self.tries.items()}
+
+    @property
+    def repeated(self) -> int:
+        return sum(1 for t in self.tries.values() if t.n > 1)
+
+    @property
+    def exit_code(self) -> int:
+        """2 when a row was bad, else 1 when an answer was not right, else 0."""
+        if self.statuses["bad"]:
+            return 2
+        return 0 if self.statuses["right"] == self.rows else 1
