@@ -12,20 +12,20 @@ exercise count once, by the course's ``[batch] attempts`` rule (the best by defa
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections import OrderedDict
+from collections.abc import Callable, Iterator
 
 from ..errors import RaysolveError
 from ..exercise import UnknownExercise
 from ..limits import TimeLimitError, default_seconds, time_limit
 from .batchio import (
     REQUIRED,
-    UNQUOTED,
     BatchError,
     Table,
     decode_rows,
     header,
+    open_table,
     read_table,
-    too_long,
 )
 from .engine import check_exercise
 from .feedback import expected_text, sentences
@@ -76,41 +76,96 @@ def run_batch(
     ``text`` may be the file's bytes (decoded as UTF-8, else Windows-1252, else Latin-1).
     ``done(rows checked, rows)`` is called after each row (for a progress bar);
     ``row_seconds`` bounds each distinct answer and ``batch_seconds`` the whole batch (CPU
-    seconds; None or 0: no bound).
+    seconds; None or 0: no bound). The rows are kept in the batch (see :func:`stream_batch`).
     """
+    batch, rows = stream_batch(
+        text,
+        tolerance,
+        done,
+        course=course,
+        row_seconds=row_seconds,
+        batch_seconds=batch_seconds,
+        keep=True,
+    )
+    for _ in rows:
+        pass
+    return batch
+
+
+def stream_batch(
+    text: str | bytes,
+    tolerance: float | None = None,
+    done: Callable[[int, int], None] | None = None,
+    *,
+    course: Course = NO_COURSE,
+    row_seconds: float | None = ROW_SECONDS,
+    batch_seconds: float | None = BATCH_SECONDS,
+    keep: bool = False,
+) -> tuple[Batch, Iterator[Row]]:
+    """The batch (its columns known, its tally empty) and its rows, each read, checked and
+    counted into the batch's tally as it is taken: a report written as they come keeps no
+    row (``keep``: keep them in ``batch.rows`` too). The header is checked before this
+    returns; the rows are checked as :func:`run_batch` says."""
     encoding, problems = "UTF-8", {}
     if isinstance(text, bytes):
         text, encoding, problems = decode_rows(text)  # a row in another encoding: bad, alone
-    table = read_table(text, encoding, problems)
-    names = header(table.columns)
+    table = open_table(text, encoding, problems)
     batch = Batch(table.columns, encoding=encoding, attempts=course.attempts)
-    memo: dict[tuple[str, str], Checked] = {}
+    return batch, _rows(batch, table, tolerance, done, course, (row_seconds, batch_seconds), keep)
+
+
+def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: bool):
+    row_seconds, batch_seconds = budgets
+    names = header(table.columns)
+    memo = _Memo()
     budget = _Budget(batch_seconds)
-    for line, cells in table.rows:
+    for line, cells, error in table.rows:
         student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
         row = Row(line, cells, student, exercise, answer)
         key = (exercise.lower(), answer)
-        if line in table.problems:  # an open quote, another encoding than the file's
-            row.error = table.problems[line]
-        elif line in table.too_long:
-            row.error = too_long(table.too_long[line])
-        elif line in table.overflow:
-            row.error = UNQUOTED
+        found = memo.get(key)
+        if error is not None:  # an open quote, another encoding, a long cell, too many cells
+            row.error = error
         elif not exercise:
             row.error = "the row has no exercise"
         elif not answer:  # a blank cell: no answer, a 0 counted apart (if the exercise exists)
             row.status, row.error = _missing(key[0])
-        elif key in memo:
-            row.status, row.verdict, row.error, row.feedback, row.expected = memo[key]
+        elif found is not None:
+            row.status, row.verdict, row.error, row.feedback, row.expected = found
         elif budget.spent():
             row.status, row.error = "over budget", budget.message()
         else:
-            memo[key] = _check(key[0], answer, tolerance, course, budget.row(row_seconds))
-            row.status, row.verdict, row.error, row.feedback, row.expected = memo[key]
-        batch.rows.append(row)
+            found = _check(key[0], answer, tolerance, course, budget.row(row_seconds))
+            memo.put(key, found)
+            row.status, row.verdict, row.error, row.feedback, row.expected = found
+        batch.add(row, keep)
         if done is not None:
-            done(len(batch.rows), len(table.rows))
-    return batch
+            done(batch.tally.rows, table.count)
+        yield row
+
+
+class _Memo:
+    """Each distinct answer's check, kept once: the most recent :data:`MEMO_SIZE` of them, so
+    a class of a million distinct answers does not keep a million checks."""
+
+    def __init__(self) -> None:
+        self.found: OrderedDict[tuple[str, str], Checked] = OrderedDict()
+
+    def get(self, key: tuple[str, str]) -> Checked | None:
+        found = self.found.get(key)
+        if found is not None:
+            self.found.move_to_end(key)
+        return found
+
+    def put(self, key: tuple[str, str], checked: Checked) -> None:
+        self.found[key] = checked
+        if len(self.found) > MEMO_SIZE:
+            self.found.popitem(last=False)
+
+
+#: the distinct answers whose checks a batch keeps at once (an answer met again after more
+#: than this many others is checked again, with the same result)
+MEMO_SIZE = 4096
 
 
 MISSING = "no answer (the cell is blank): it counts 0"

@@ -205,51 +205,91 @@ class _RunsOn(Exception):
 
 
 class _Lines:
-    """The lines of a CSV text fed to one csv reader, counting where each record begins."""
+    """The lines of a CSV text fed to one csv reader, counting where each record begins; the
+    lines of the record being read are kept, so that reading can go back to its second line."""
 
-    def __init__(self, lines: list[str], start: int) -> None:
-        self.lines = lines
+    def __init__(self, source: Iterator[str], back: list[str], start: int) -> None:
+        self.source, self.back = source, back  # ``back``: lines to read again, the next last
         self.at = self.begins = start  # the next line to give; the line the record began on
+        self.taken: list[str] = []
 
     def __iter__(self) -> _Lines:
         return self
 
     def __next__(self) -> str:
-        if self.at >= len(self.lines):
-            raise StopIteration
+        line = self.back.pop() if self.back else next(self.source)
         if self.at - self.begins >= MAX_RECORD_LINES:
+            self.back.append(line)
             raise _RunsOn
         self.at += 1
-        return self.lines[self.at - 1]
+        self.taken.append(line)
+        return line
+
+    def done(self) -> None:
+        """The record read: the next begins here."""
+        self.begins = self.at
+        self.taken.clear()
 
 
 def records(text: str) -> Iterator[tuple[int, int, list[str], bool]]:
-    """Each CSV record of ``text`` as (first line, last line, cells, read whole), one at a time.
+    """Each CSV record of ``text`` as (first line, last line, cells, read whole), one at a time
+    (the lines are read as they come: no list of them is made).
 
     A quote left open (the record would run past :data:`MAX_RECORD_LINES` lines, or to the end
     of the file, or into a quote where CSV allows none) makes its first line a record of its
     own, read as far as it goes and marked not whole, and reading goes on at the next line: one
     bad quote costs one row, not the rest of the file.
     """
-    lines = io.StringIO(text, newline="").readlines()
+    source = iter(io.StringIO(text, newline=""))
+    back: list[str] = []
     start = 0
-    while start < len(lines):
-        feed = _Lines(lines, start)
+    while True:
+        feed = _Lines(source, back, start)
         try:
             for cells in csv.reader(feed, strict=True):
                 yield feed.begins + 1, feed.at, cells, True
-                feed.begins = feed.at
+                feed.done()
             return
         except (csv.Error, _RunsOn) as err:
             first = feed.begins
             one_line = feed.at - first <= 1 and "unexpected end of data" not in str(err)
-            cells = next(csv.reader([lines[first].rstrip("\r\n")]), [])
+            if not feed.taken:  # pragma: no cover - a record's error comes after its first line
+                return
+            cells = next(csv.reader([feed.taken[0].rstrip("\r\n")]), [])
             yield first + 1, first + 1, cells, one_line  # a stray quote in one line: csv's way
+            back.extend(reversed(feed.taken[1:]))
             start = first + 1
 
 
-def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
-    found = records(text)
+@dataclass(frozen=True)
+class Opened:
+    """A batch file's columns (with 'extra' when a row has more cells than the header), how
+    many rows it has, and its rows, read one at a time as (line, cells, error or None)."""
+
+    columns: list[str]
+    count: int
+    rows: Iterator[tuple[int, dict[str, str], str | None]]
+
+
+def open_table(text: str, encoding: str = "UTF-8", problems: dict[int, str] | None = None):
+    """The batch file's header checked and its rows counted (one pass that keeps nothing), and
+    its rows to read one at a time: what :func:`read_table` reads, without keeping the rows."""
+    limit = csv.field_size_limit()
+    csv.field_size_limit(max(limit, 1 << 30))  # a long cell is a bad row, not a failed batch
+    try:
+        text = text.lstrip("\ufeff")
+        columns, count, overflow = _scan(text)
+    except csv.Error as err:
+        raise BatchError(f"the batch file cannot be read as CSV: {err}") from None
+    finally:
+        csv.field_size_limit(limit)
+    width = len(columns)
+    if overflow and "extra" not in columns:
+        columns = [*columns, "extra"]
+    return Opened(columns, count, _stream(text, width, dict(problems or {})))
+
+
+def _header(found: Iterator[tuple[int, int, list[str], bool]], text: str) -> list[str]:
     columns: list[str] = []
     for _, _, cells, _ in found:
         if cells:  # the header: the first record with anything in it
@@ -262,6 +302,64 @@ def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
             f"(in any order); it has no {', '.join(missing)} column{_delimiter_hint(text)}"
         )
     _duplicates(columns)
+    return columns
+
+
+def _scan(text: str) -> tuple[list[str], int, bool]:
+    found = records(text)
+    columns = _header(found, text)
+    count, overflow = 0, False
+    for _, line, cells, _ in found:
+        if not cells:  # a blank line
+            continue
+        if count >= MAX_ROWS:
+            raise BatchError(
+                f"the batch file has more than {MAX_ROWS:,} rows (the limit is passed at line "
+                f"{line}); split the class into smaller files"
+            )
+        count += 1
+        overflow = overflow or len(cells) > len(columns)
+    return columns, count, overflow
+
+
+def _stream(text: str, width: int, problems: dict[int, str]):
+    limit = csv.field_size_limit()
+    found = records(text)
+    csv.field_size_limit(max(limit, 1 << 30))
+    try:
+        columns = _header(found, text)
+    finally:
+        csv.field_size_limit(limit)
+    while True:
+        csv.field_size_limit(max(limit, 1 << 30))
+        try:
+            item = next(found, None)
+        finally:
+            csv.field_size_limit(limit)
+        if item is None:
+            return
+        first, line, cells, whole = item
+        if not cells:
+            continue
+        said = _said(problems, first, line) if problems else None
+        if not whole:
+            said = said or OPEN_QUOTE
+        clean = dict(zip(columns, cells, strict=False))
+        if len(cells) < width:
+            clean.update(dict.fromkeys(columns[len(cells) :], ""))
+        elif len(cells) > width:
+            clean["extra"] = ",".join(cells[width:])
+        longest = max((len(v) for v in clean.values()), default=0)
+        if said is None and longest > MAX_CELL:
+            said = too_long(longest)
+        if said is None and len(cells) > width:
+            said = UNQUOTED
+        yield line, clean, said
+
+
+def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
+    found = records(text)
+    columns = _header(found, text)
     rows = []
     overflow: set[int] = set()
     too_long: dict[int, int] = {}
