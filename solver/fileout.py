@@ -20,7 +20,7 @@ import signal
 import stat
 import threading
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -183,6 +183,27 @@ class _Pending:
             self._named()
         self._write()
 
+    def write_chunks(self, chunks: Iterable[str | bytes]) -> None:
+        """Like :meth:`write`, the data made as it is written (a report written as its rows
+        are marked): only one chunk is held at a time. Always a named temporary file, which
+        can be named without writing the data again."""
+        self._named()
+        held: list[bytes] = []
+        size = 0
+        for chunk in chunks:
+            held.append(_as_bytes(chunk))
+            size += len(held[-1])
+            if size >= 1 << 16:  # written 64 KB at a time, flushed to disk once at the end
+                self._put(b"".join(held))
+                held, size = [], 0
+        self._put(b"".join(held))
+        os.fsync(self.fd)  # type: ignore[arg-type]
+
+    def _put(self, data: bytes) -> None:
+        view = memoryview(data)
+        while view:
+            view = view[os.write(self.fd, view) :]  # type: ignore[arg-type]
+
     def _named(self) -> None:
         self.tmp = _temp_name(self.folder)  # named before it exists, so discard() finds it
         self.fd = os.open(self.tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666)  # less umask
@@ -255,7 +276,7 @@ def _as_bytes(data: str | bytes) -> bytes:
 
 
 def write_all(
-    files: Sequence[tuple[str | os.PathLike, str | bytes]], force: bool = False
+    files: Sequence[tuple[str | os.PathLike, str | bytes | Iterable[str]]], force: bool = False
 ) -> list[Path]:
     """Write several files (a document and its figures) as one: all of them or none.
 
@@ -281,7 +302,10 @@ def write_all(
         for target, (_, data) in zip(targets, files, strict=True):
             pending.append(_Pending(target))  # before any file exists: the finally removes it
             try:
-                pending[-1].write(_as_bytes(data))
+                if isinstance(data, str | bytes):
+                    pending[-1].write(_as_bytes(data))
+                else:  # chunks made as they are written (a streamed report)
+                    pending[-1].write_chunks(data)
             except OSError as err:
                 raise _os_error(target, err) from None
         if force:  # a device or FIFO that appeared since the check is still never replaced
@@ -358,7 +382,9 @@ def _folder_lock(folder: Path) -> Iterator[None]:
         os.close(fd)  # closing releases the lock
 
 
-def write_atomic(path: str | os.PathLike, data: str | bytes, force: bool = False) -> Path:
+def write_atomic(
+    path: str | os.PathLike, data: str | bytes | Iterable[str], force: bool = False
+) -> Path:
     """Write ``data`` to ``path`` whole, or not at all.
 
     Refuses (``OutputExists``) when the file exists and ``force`` is false, so a user's file is

@@ -100,17 +100,22 @@ def stream_batch(
     course: Course = NO_COURSE,
     row_seconds: float | None = ROW_SECONDS,
     batch_seconds: float | None = BATCH_SECONDS,
-    keep: bool = False,
+    keep: bool | None = False,
 ) -> tuple[Batch, Iterator[Row]]:
     """The batch (its columns known, its tally empty) and its rows, each read, checked and
     counted into the batch's tally as it is taken: a report written as they come keeps no
-    row (``keep``: keep them in ``batch.rows`` too). The header is checked before this
+    row (``keep``: keep them in ``batch.rows`` too; None: keep them when the file has a
+    working column, whose views read the rows). The header is checked before this
     returns; the rows are checked as :func:`run_batch` says."""
     encoding, problems = "UTF-8", {}
     if isinstance(text, bytes):
         text, encoding, problems = decode_rows(text)  # a row in another encoding: bad, alone
     table = open_table(text, encoding, problems)
-    batch = Batch(table.columns, encoding=encoding, attempts=course.attempts)
+    if keep is None:
+        from .working.batch import column
+
+        keep = column(table.columns) is not None
+    batch = Batch(table.columns, encoding=encoding, attempts=course.attempts, kept=keep)
     return batch, _rows(batch, table, tolerance, done, course, (row_seconds, batch_seconds), keep)
 
 

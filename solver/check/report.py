@@ -7,7 +7,9 @@ from __future__ import annotations
 import csv
 import io
 import json
+import textwrap
 from collections import Counter
+from collections.abc import Iterable, Iterator
 from typing import Any
 
 from .jsonout import verdict_json
@@ -126,23 +128,49 @@ def csv_line(cells: list[str]) -> str:
 def report_csv(batch: Batch) -> str:
     """Every input row with its cells, then the check's columns (and the working's, when the
     file has a working column); formula-like cells escaped."""
+    return "".join(report_csv_lines(batch, batch.rows))
+
+
+def report_csv_lines(batch: Batch, rows: Iterable[Row]) -> Iterator[str]:
+    """:func:`report_csv` one line at a time, each row's as it is taken from ``rows`` (a
+    streamed batch's: the header is known before any row is checked)."""
     from .working.batch import ADDED as WORKING  # the optional 'working' column (#13)
     from .working.batch import added_cells, column
 
     names = _names(batch.columns)
     header = batch.columns + list(names.values())
     working = column(batch.columns) is not None
-    found = added_cells(batch) if working else {}
+    found = added_cells(batch) if working else {}  # a batch with workings keeps its rows
     if working:
         header += [f"check_{n}" if n in header else n for n in WORKING]
-    lines = [csv_line([escape_cell(c) for c in header])]
-    for row in batch.rows:
+    yield csv_line([escape_cell(c) for c in header])
+    for row in rows:
         added = _added(row)
         cells = [row.cells.get(c, "") for c in batch.columns] + [added[n] for n in ADDED]
         if working:
             cells += [found.get(row.line, {}).get(n, "") for n in WORKING]
-        lines.append(csv_line([escape_cell(c) for c in cells]))
-    return "".join(lines)
+        yield csv_line([escape_cell(c) for c in cells])
+
+
+def report_json_chunks(batch: Batch, rows: Iterable[Row]) -> Iterator[str]:
+    """:func:`report_json` of a batch without a working column, each row's part as it is
+    taken from ``rows``, the summary (made from the tally) last."""
+    yield '{\n  "rows": ['
+    n = 0
+    for row in rows:
+        text = json.dumps(_item(row), indent=2, ensure_ascii=False)
+        yield ("," if n else "") + "\n" + textwrap.indent(text, "    ")
+        n += 1
+    yield "\n  ]" if n else "]"
+    tail = json.dumps({"summary": summary(batch)}, indent=2, ensure_ascii=False)
+    yield "," + tail[1:] + "\n"
+
+
+def _item(row: Row) -> dict[str, Any]:
+    item: dict[str, Any] = {"line": row.line, "cells": row.cells, "status": row.status}
+    item["check"] = verdict_json(row.verdict) if row.verdict else None
+    item["error"] = row.error
+    return item
 
 
 def report_json(batch: Batch) -> str:
@@ -150,12 +178,7 @@ def report_json(batch: Batch) -> str:
 
 
 def report_object(batch: Batch) -> dict[str, Any]:
-    rows = []
-    for row in batch.rows:
-        item: dict[str, Any] = {"line": row.line, "cells": row.cells, "status": row.status}
-        item["check"] = verdict_json(row.verdict) if row.verdict else None
-        item["error"] = row.error
-        rows.append(item)
+    rows = [_item(row) for row in batch.rows]
     from .working.batch import with_working  # the optional 'working' column (#13)
 
     return with_working(batch, {"rows": rows, "summary": summary(batch)})

@@ -59,6 +59,7 @@ class Batch:
     encoding: str = "UTF-8"
     attempts: str = "best"  # which of a student's answers to an exercise counts: ATTEMPTS
     tally: Tally = field(default_factory=Tally)
+    kept: bool = True  # whether every row is in ``rows``
 
     def add(self, row: Row, keep: bool = True) -> None:
         """Count ``row`` in (and keep it, if ``keep``)."""

@@ -180,14 +180,7 @@ def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, pla
 def _batch(
     path: Path, outputs, force: bool, tolerance, course, budgets, as_json: bool, plain: bool
 ) -> int:
-    from ..check.batch import (
-        BATCH_SECONDS,
-        gradebook_csv,
-        report_csv,
-        report_json,
-        report_object,
-        run_batch,
-    )
+    from ..check.batch import BATCH_SECONDS, gradebook_csv, report_object, stream_batch
     from ..render.verdict import BatchView
 
     report, gradebook = outputs
@@ -217,23 +210,23 @@ def _batch(
     from ..render.progress import progress
 
     with progress("checking", None, "answers", quiet=as_json) as done:
-        result = run_batch(
+        result, rows = stream_batch(
             data,
             tolerance,
             done,
             course=course,
             row_seconds=row_budget,
             batch_seconds=BATCH_SECONDS if budget is None else budget,
+            keep=True if as_json else None,  # None: kept for a working column
         )
+        del data  # the rows are read from the text: the bytes are no longer needed
+        _write_report(report, result, rows, force)
     if result.encoding != "UTF-8":
         err_console().print(
             f"note: {path} is not UTF-8, so it was read as {result.encoding}",
             markup=False,
             soft_wrap=True,
         )
-    if report is not None:
-        text = report_json(result) if report.suffix.lower() == ".json" else report_csv(result)
-        write_atomic(report, text, force=force)
     if gradebook is not None:
         write_atomic(gradebook, gradebook_csv(result), force=force)
     if as_json:
@@ -245,3 +238,21 @@ def _batch(
             if written is not None:
                 out.print(f"{what} written to {shown(str(written))}", markup=False, soft_wrap=True)
     return result.exit_code
+
+
+def _write_report(report: Path | None, batch, rows, force: bool) -> None:
+    """The report written as the rows are checked and named when the last one is (a batch
+    that keeps its rows, for a working column or --json, is checked first, then written)."""
+    from ..check.report import report_csv, report_csv_lines, report_json, report_json_chunks
+
+    json_report = report is not None and report.suffix.lower() == ".json"
+    if report is None or batch.kept:
+        for _ in rows:
+            pass
+    if report is None:
+        return
+    if batch.kept:
+        write_atomic(report, report_json(batch) if json_report else report_csv(batch), force=force)
+    else:
+        chunks = report_json_chunks if json_report else report_csv_lines
+        write_atomic(report, chunks(batch, rows), force=force)

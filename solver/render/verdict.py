@@ -118,7 +118,8 @@ class BatchView:
         yield self._groups("exercise", s["exercises"])
         yield Text("")
         yield self._mistakes()
-        bad = [r for r in self.batch.rows if not r.marked]
+        marks = self.batch.marks  # the first rows not marked are kept, however many rows
+        bad, unmarked = marks.unmarked, marks.rows - marks.marked
         if bad:
             yield Text("")
             table = _table(
@@ -139,7 +140,7 @@ class BatchView:
                     r.status,
                     Text(outside(r.error or "")),
                 )
-            table.caption = _more(len(bad), "rows not marked")
+            table.caption = _more(unmarked, "rows not marked")
             yield table
         from .working_batch import batch_tables  # the optional 'working' column (#13)
 
