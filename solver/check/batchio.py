@@ -12,7 +12,7 @@ not stop the batch either: its row is reported bad.
 from __future__ import annotations
 
 import csv
-import io
+import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
@@ -240,7 +240,7 @@ def records(text: str) -> Iterator[tuple[int, int, list[str], bool]]:
     own, read as far as it goes and marked not whole, and reading goes on at the next line: one
     bad quote costs one row, not the rest of the file.
     """
-    source = iter(io.StringIO(text, newline=""))
+    source = (m.group() for m in _LINE.finditer(text))  # as io.StringIO(newline="") splits
     back: list[str] = []
     start = 0
     while True:
@@ -259,6 +259,11 @@ def records(text: str) -> Iterator[tuple[int, int, list[str], bool]]:
             yield first + 1, first + 1, cells, one_line  # a stray quote in one line: csv's way
             back.extend(reversed(feed.taken[1:]))
             start = first + 1
+
+
+#: a line and its end, as a file opened with ``newline=""`` reads it (\n, \r or \r\n); not
+#: io.StringIO, which copies the text at four bytes a character
+_LINE = re.compile(r"[^\r\n]*(?:\r\n?|\n)|[^\r\n]+")
 
 
 @dataclass(frozen=True)
