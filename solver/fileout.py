@@ -188,8 +188,7 @@ class _Pending:
         are marked): only one chunk is held at a time. Always a named temporary file, which
         can be named without writing the data again."""
         self._named()
-        held: list[bytes] = []
-        size = 0
+        held, size = [], 0
         for chunk in chunks:
             held.append(_as_bytes(chunk))
             size += len(held[-1])
@@ -209,9 +208,7 @@ class _Pending:
         self.fd = os.open(self.tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666)  # less umask
 
     def _write(self) -> None:
-        view = memoryview(self.data)
-        while view:
-            view = view[os.write(self.fd, view) :]  # type: ignore[arg-type]
+        self._put(self.data)
         os.fsync(self.fd)  # type: ignore[arg-type]
 
     def _source(self) -> str:

@@ -24,9 +24,9 @@ from .batchio import (
     Table,
     decode_rows,
     header,
-    open_table,
     read_table,
 )
+from .batchstream import open_table
 from .engine import check_exercise
 from .feedback import expected_text, sentences
 from .report import escape_cell, gradebook_csv, report_csv, report_json, report_object, summary

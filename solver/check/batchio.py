@@ -266,34 +266,6 @@ def records(text: str) -> Iterator[tuple[int, int, list[str], bool]]:
 _LINE = re.compile(r"[^\r\n]*(?:\r\n?|\n)|[^\r\n]+")
 
 
-@dataclass(frozen=True)
-class Opened:
-    """A batch file's columns (with 'extra' when a row has more cells than the header), how
-    many rows it has, and its rows, read one at a time as (line, cells, error or None)."""
-
-    columns: list[str]
-    count: int
-    rows: Iterator[tuple[int, dict[str, str], str | None]]
-
-
-def open_table(text: str, encoding: str = "UTF-8", problems: dict[int, str] | None = None):
-    """The batch file's header checked and its rows counted (one pass that keeps nothing), and
-    its rows to read one at a time: what :func:`read_table` reads, without keeping the rows."""
-    limit = csv.field_size_limit()
-    csv.field_size_limit(max(limit, 1 << 30))  # a long cell is a bad row, not a failed batch
-    try:
-        text = text.lstrip("\ufeff")
-        columns, count, overflow = _scan(text)
-    except csv.Error as err:
-        raise BatchError(f"the batch file cannot be read as CSV: {err}") from None
-    finally:
-        csv.field_size_limit(limit)
-    width = len(columns)
-    if overflow and "extra" not in columns:
-        columns = [*columns, "extra"]
-    return Opened(columns, count, _stream(text, width, dict(problems or {})))
-
-
 def _header(found: Iterator[tuple[int, int, list[str], bool]], text: str) -> list[str]:
     columns: list[str] = []
     for _, _, cells, _ in found:
@@ -308,58 +280,6 @@ def _header(found: Iterator[tuple[int, int, list[str], bool]], text: str) -> lis
         )
     _duplicates(columns)
     return columns
-
-
-def _scan(text: str) -> tuple[list[str], int, bool]:
-    found = records(text)
-    columns = _header(found, text)
-    count, overflow = 0, False
-    for _, line, cells, _ in found:
-        if not cells:  # a blank line
-            continue
-        if count >= MAX_ROWS:
-            raise BatchError(
-                f"the batch file has more than {MAX_ROWS:,} rows (the limit is passed at line "
-                f"{line}); split the class into smaller files"
-            )
-        count += 1
-        overflow = overflow or len(cells) > len(columns)
-    return columns, count, overflow
-
-
-def _stream(text: str, width: int, problems: dict[int, str]):
-    limit = csv.field_size_limit()
-    found = records(text)
-    csv.field_size_limit(max(limit, 1 << 30))
-    try:
-        columns = _header(found, text)
-    finally:
-        csv.field_size_limit(limit)
-    while True:
-        csv.field_size_limit(max(limit, 1 << 30))
-        try:
-            item = next(found, None)
-        finally:
-            csv.field_size_limit(limit)
-        if item is None:
-            return
-        first, line, cells, whole = item
-        if not cells:
-            continue
-        said = _said(problems, first, line) if problems else None
-        if not whole:
-            said = said or OPEN_QUOTE
-        clean = dict(zip(columns, cells, strict=False))
-        if len(cells) < width:
-            clean.update(dict.fromkeys(columns[len(cells) :], ""))
-        elif len(cells) > width:
-            clean["extra"] = ",".join(cells[width:])
-        longest = max((len(v) for v in clean.values()), default=0)
-        if said is None and longest > MAX_CELL:
-            said = too_long(longest)
-        if said is None and len(cells) > width:
-            said = UNQUOTED
-        yield line, clean, said
 
 
 def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
