@@ -95,3 +95,32 @@ def test_memory_per_row_does_not_grow_with_the_rows() -> None:
     small, large = _peak(2_000), _peak(20_000)
     per_row = (large - small) / 18_000
     assert per_row < 150, f"{per_row:.0f} bytes a row"
+
+
+def test_a_line_break_of_unicode_in_a_cell_stays_in_its_json_line() -> None:
+    """U+0085 and U+2028 are line breaks to str.splitlines: the streamed JSON indents at \\n
+    alone, so the report is still json.dumps' own."""
+    data = 'student,exercise,answer\nx\u0085y,plane-example,"\u2028(1, 0, 0)"\n'.encode()
+    batch, rows = stream_batch(data)
+    text = "".join(report_json_chunks(batch, rows))
+    assert text == report_json(run_batch(data))
+    assert json.loads(text)["rows"][0]["cells"]["student"] == "x\u0085y"
+
+
+def test_json_on_stdout_streamed_is_print_jsons_document(tmp_path, capsys) -> None:
+    """``check --batch --json``: the rows spooled to a file, the document printed from it is
+    byte for byte print_json's of the kept batch."""
+    from solver.check.report import report_object
+    from solver.cli.batchjson import Spool
+    from solver.cli.common import print_json
+
+    data = _class(40) + "ann,plane-example,\u202e(1; 0)\n".encode()
+    batch, rows = stream_batch(data, batch_seconds=0)
+    spool = Spool()
+    for _ in spool.tee(rows):
+        pass
+    spool.print(batch)
+    streamed = capsys.readouterr().out
+    print_json(report_object(run_batch(data, batch_seconds=0)))
+    assert streamed == capsys.readouterr().out
+    assert "\\u202e" in streamed and json.loads(streamed)["summary"]["rows"] == 43

@@ -7,7 +7,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-import textwrap
 from collections import Counter
 from collections.abc import Iterable, Iterator
 from typing import Any
@@ -155,15 +154,26 @@ def report_csv_lines(batch: Batch, rows: Iterable[Row]) -> Iterator[str]:
 def report_json_chunks(batch: Batch, rows: Iterable[Row]) -> Iterator[str]:
     """:func:`report_json` of a batch without a working column, each row's part as it is
     taken from ``rows``, the summary (made from the tally) last."""
+    return json_chunks(batch, (_item(row) for row in rows))
+
+
+def json_chunks(batch: Batch, items: Iterable[dict[str, Any]]) -> Iterator[str]:
+    """:func:`report_json_chunks` of the rows' items (each row's ``line``, ``cells``,
+    ``status``, ``check`` and ``error``)."""
     yield '{\n  "rows": ['
     n = 0
-    for row in rows:
-        text = json.dumps(_item(row), indent=2, ensure_ascii=False)
-        yield ("," if n else "") + "\n" + textwrap.indent(text, "    ")
+    for item in items:
+        text = json.dumps(item, indent=2, ensure_ascii=False)  # split at \n alone (not U+0085)
+        yield ("," if n else "") + "\n" + "\n".join("    " + line for line in text.split("\n"))
         n += 1
     yield "\n  ]" if n else "]"
     tail = json.dumps({"summary": summary(batch)}, indent=2, ensure_ascii=False)
     yield "," + tail[1:] + "\n"
+
+
+def row_item(row: Row) -> dict[str, Any]:
+    """A row in the JSON report."""
+    return _item(row)
 
 
 def _item(row: Row) -> dict[str, Any]:

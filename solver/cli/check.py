@@ -217,9 +217,14 @@ def _batch(
             course=course,
             row_seconds=row_budget,
             batch_seconds=BATCH_SECONDS if budget is None else budget,
-            keep=True if as_json else None,  # None: kept for a working column
+            keep=None,  # kept only for a working column, whose views read the rows
         )
         del data  # the rows are read from the text: the bytes are no longer needed
+        if as_json and not result.kept:
+            from .batchjson import Spool
+
+            spool = Spool()
+            rows = spool.tee(rows)
         _write_report(report, result, rows, force)
     if result.encoding != "UTF-8":
         err_console().print(
@@ -229,7 +234,9 @@ def _batch(
         )
     if gradebook is not None:
         write_atomic(gradebook, gradebook_csv(result), force=force)
-    if as_json:
+    if as_json and not result.kept:
+        spool.print(result)
+    elif as_json:
         print_json(report_object(result))
     else:
         out = console(plain)
