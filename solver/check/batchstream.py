@@ -8,9 +8,8 @@ import csv
 from collections.abc import Iterator
 from dataclasses import dataclass
 
+from . import batchio  # its limits read when used (a test may lower them)
 from .batchio import (
-    MAX_CELL,
-    MAX_ROWS,
     OPEN_QUOTE,
     UNQUOTED,
     BatchError,
@@ -56,10 +55,10 @@ def _scan(text: str) -> tuple[list[str], int, bool]:
     for _, line, cells, _ in found:
         if not cells:  # a blank line
             continue
-        if count >= MAX_ROWS:
+        if count >= batchio.MAX_ROWS:
             raise BatchError(
-                f"the batch file has more than {MAX_ROWS:,} rows (the limit is passed at line "
-                f"{line}); split the class into smaller files"
+                f"the batch file has more than {batchio.MAX_ROWS:,} rows (the limit is passed "
+                f"at line {line}); split the class into smaller files"
             )
         count += 1
         overflow = overflow or len(cells) > len(columns)
@@ -94,7 +93,7 @@ def _stream(text: str, width: int, problems: dict[int, str]):
         elif len(cells) > width:
             clean["extra"] = ",".join(cells[width:])
         longest = max((len(v) for v in clean.values()), default=0)
-        if said is None and longest > MAX_CELL:
+        if said is None and longest > batchio.MAX_CELL:
             said = too_long(longest)
         if said is None and len(cells) > width:
             said = UNQUOTED
