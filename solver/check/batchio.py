@@ -12,7 +12,7 @@ not stop the batch either: its row is reported bad.
 from __future__ import annotations
 
 import csv
-import io
+import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
@@ -205,51 +205,68 @@ class _RunsOn(Exception):
 
 
 class _Lines:
-    """The lines of a CSV text fed to one csv reader, counting where each record begins."""
+    """The lines of a CSV text fed to one csv reader, counting where each record begins; the
+    lines of the record being read are kept, so that reading can go back to its second line."""
 
-    def __init__(self, lines: list[str], start: int) -> None:
-        self.lines = lines
+    def __init__(self, source: Iterator[str], back: list[str], start: int) -> None:
+        self.source, self.back = source, back  # ``back``: lines to read again, the next last
         self.at = self.begins = start  # the next line to give; the line the record began on
+        self.taken: list[str] = []
 
     def __iter__(self) -> _Lines:
         return self
 
     def __next__(self) -> str:
-        if self.at >= len(self.lines):
-            raise StopIteration
+        line = self.back.pop() if self.back else next(self.source)
         if self.at - self.begins >= MAX_RECORD_LINES:
+            self.back.append(line)
             raise _RunsOn
         self.at += 1
-        return self.lines[self.at - 1]
+        self.taken.append(line)
+        return line
+
+    def done(self) -> None:
+        """The record read: the next begins here."""
+        self.begins = self.at
+        self.taken.clear()
 
 
 def records(text: str) -> Iterator[tuple[int, int, list[str], bool]]:
-    """Each CSV record of ``text`` as (first line, last line, cells, read whole), one at a time.
+    """Each CSV record of ``text`` as (first line, last line, cells, read whole), one at a time
+    (the lines are read as they come: no list of them is made).
 
     A quote left open (the record would run past :data:`MAX_RECORD_LINES` lines, or to the end
     of the file, or into a quote where CSV allows none) makes its first line a record of its
     own, read as far as it goes and marked not whole, and reading goes on at the next line: one
     bad quote costs one row, not the rest of the file.
     """
-    lines = io.StringIO(text, newline="").readlines()
+    source = (m.group() for m in _LINE.finditer(text))  # as io.StringIO(newline="") splits
+    back: list[str] = []
     start = 0
-    while start < len(lines):
-        feed = _Lines(lines, start)
+    while True:
+        feed = _Lines(source, back, start)
         try:
             for cells in csv.reader(feed, strict=True):
                 yield feed.begins + 1, feed.at, cells, True
-                feed.begins = feed.at
+                feed.done()
             return
         except (csv.Error, _RunsOn) as err:
             first = feed.begins
             one_line = feed.at - first <= 1 and "unexpected end of data" not in str(err)
-            cells = next(csv.reader([lines[first].rstrip("\r\n")]), [])
+            if not feed.taken:  # pragma: no cover - a record's error comes after its first line
+                return
+            cells = next(csv.reader([feed.taken[0].rstrip("\r\n")]), [])
             yield first + 1, first + 1, cells, one_line  # a stray quote in one line: csv's way
+            back.extend(reversed(feed.taken[1:]))
             start = first + 1
 
 
-def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
-    found = records(text)
+#: a line and its end, as a file opened with ``newline=""`` reads it (\n, \r or \r\n); not
+#: io.StringIO, which copies the text at four bytes a character
+_LINE = re.compile(r"[^\r\n]*(?:\r\n?|\n)|[^\r\n]+")
+
+
+def _header(found: Iterator[tuple[int, int, list[str], bool]], text: str) -> list[str]:
     columns: list[str] = []
     for _, _, cells, _ in found:
         if cells:  # the header: the first record with anything in it
@@ -262,6 +279,12 @@ def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
             f"(in any order); it has no {', '.join(missing)} column{_delimiter_hint(text)}"
         )
     _duplicates(columns)
+    return columns
+
+
+def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
+    found = records(text)
+    columns = _header(found, text)
     rows = []
     overflow: set[int] = set()
     too_long: dict[int, int] = {}
