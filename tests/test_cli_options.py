@@ -9,6 +9,10 @@ from solver.cli.app import app
 
 SPHERE = ["sphere", "--ray", "(-3, 0, 0) + t(1, 1, 0)", "--sphere", "x^2 + y^2 + z^2 = 5"]
 TANGENT = ["sphere", "--ray", "(-3, 2, 1) + t(1, 0, 0)", "--sphere", "x^2 + y^2 + z^2 = 5"]
+TENTH_TANGENT = [
+    *("sphere", "--ray", "(-3, 0.1, 0) + t(1, 0, 0)"),
+    *("--sphere", "x^2 + y^2 + z^2 = 0.01"),
+]
 
 
 def run(*args: str):
@@ -28,8 +32,9 @@ def test_mode_float_gives_floats_and_says_so():
     assert out["steps"][0]["key"] == "mode-float"
 
 
-def test_mode_adaptive_falls_back_to_exact_on_a_tangent():
-    out = json.loads(run(*TANGENT, "--mode", "adaptive", "--json").output)
+def test_mode_adaptive_falls_back_to_exact_on_a_tangent_no_interval_decides():
+    # 0.1 is no binary fraction: at every precision the discriminant's interval holds 0
+    out = json.loads(run(*TENTH_TANGENT, "--mode", "adaptive", "--json").output)
     assert out["mode"] == {
         "mode": "adaptive",
         "fell_back": True,
@@ -37,8 +42,19 @@ def test_mode_adaptive_falls_back_to_exact_on_a_tangent():
         "bound": None,
     }
     assert (out["status"], out["roots"][0]["t"]) == ("tangent", "3")
-    view = run(*TANGENT, "--mode", "adaptive").output
+    view = run(*TENTH_TANGENT, "--mode", "adaptive").output
     assert "too close to 0 to tell a tangent" in view
+
+
+def test_mode_adaptive_decides_an_exact_tangent_in_intervals():
+    # whole numbers: the 106-bit intervals compute the discriminant exactly, an exact 0
+    out = json.loads(run(*TANGENT, "--mode", "adaptive", "--json").output)
+    mode = out["mode"]
+    assert (mode["fell_back"], mode["reason"], mode["rung"]) == (False, None, "interval-106")
+    assert 0 < mode["bound"] < 1e-15
+    assert (out["status"], out["roots"][0]["t"]) == ("tangent", "3.0000000000000000")
+    view = run(*TANGENT, "--mode", "adaptive").output
+    assert "so the ray was solved again in intervals\nof 106 bits" in view
 
 
 def test_mode_adaptive_certain_case_has_a_bound():

@@ -224,5 +224,9 @@ def test_a_light_at_the_hit_point_lights_nothing_in_every_mode_and_says_so():
     # the albedo 0.8 times (ambient 0.25 + the sun's cos θ = 4/5); the buried light adds none
     assert colours["exact"] == pytest.approx([0.8 * (0.25 + 0.8)] * 3)
     assert colours["float"] == pytest.approx(colours["exact"]) == colours["adaptive"]
-    assert r.fallback.decision == "whether a light is at the point it lights"  # adaptive
+    # adaptive: float64's bounds cannot tell, the 106-bit intervals can
+    assert r.fallback is None and r.rung == "interval-106"
+    assert [(rung, u.decision) for rung, u in r.ladder] == [
+        ("float64", "whether a light is at the point it lights")
+    ]
     assert "scene-light-at-point" in trace_ray(sc, sc.ray).derivation.keys()  # noqa: SIM118

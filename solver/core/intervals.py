@@ -38,7 +38,10 @@ def at(prec: int):
 
 def num(x) -> iv.mpf:
     """The interval enclosing an exact value (a sympy number, int or float)."""
-    x = x if isinstance(x, sp.Basic) else sp.nsimplify(x) if isinstance(x, float) else sp.S(x)
+    if isinstance(x, int):
+        x = sp.Integer(x)
+    elif isinstance(x, float):
+        x = sp.nsimplify(x)
     if x.is_Rational:
         return iv.mpf(int(x.p)) / iv.mpf(int(x.q))
     digits = int(iv.prec * 0.302) + 20
