@@ -49,3 +49,16 @@ def negative(value: sp.Expr) -> bool:
 
 def positive(value: sp.Expr) -> bool:
     return bool(value > 0)
+
+
+def by_case(
+    d: Any, cases: list[str] | tuple[str, ...], build: Callable[[Any, str], Draft | None]
+) -> Draft | None:
+    """A draft of one of ``cases``: the case is drawn first, then built up to 20 times, so a case
+    that is harder to build is not drawn less often than its level says (None: draw again)."""
+    case = d.choice(cases)
+    for _ in range(20):
+        draft = build(d, case)
+        if draft is not None:
+            return draft
+    return None

@@ -12,7 +12,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from . import text
-from .draft import Draft, vec
+from .draft import Draft, by_case, vec
 from .ids import Draw
 from .tuples import V, add, cross, dot, ints, is_zero, reduced, scale, v3
 
@@ -45,13 +45,8 @@ def _vertices(d: Draw, level: str) -> tuple[V, V, V]:
 
 
 def draw(d: Draw, level: str) -> Draft | None:
-    """A draft of the level's cases (each tried a few times, so none is drawn less often)."""
-    case = d.choice(CASES[level])
-    for _ in range(20):
-        draft = _draft(d, level, case)
-        if draft is not None:
-            return draft
-    return None
+    """A draft of one of the level's cases (:func:`.draft.by_case`)."""
+    return by_case(d, CASES[level], lambda d, case: _draft(d, level, case))
 
 
 def _draft(d: Draw, level: str, case: str) -> Draft | None:
