@@ -298,16 +298,9 @@ def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
                 f"the batch file has more than {MAX_ROWS:,} rows (the limit is passed at line "
                 f"{line}); split the class into smaller files"
             )
-        said = _said(problems, first, line) if problems else None
-        if not whole:
-            said = said or OPEN_QUOTE
-        clean = dict(zip(columns, cells, strict=False))
-        if len(cells) < width:
-            clean.update(dict.fromkeys(columns[len(cells) :], ""))
-        elif len(cells) > width:
-            clean["extra"] = ",".join(cells[width:])
+        said, clean, longest = record_cells(columns, first, line, cells, whole, problems)
+        if len(cells) > width:
             overflow.add(line)
-        longest = max((len(v) for v in clean.values()), default=0)
         if longest > MAX_CELL:
             too_long[line] = longest
         if said:
@@ -316,6 +309,29 @@ def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
     if overflow and "extra" not in columns:
         columns.append("extra")
     return Table(columns, rows, overflow, too_long, encoding, bad)
+
+
+def record_cells(
+    columns: list[str],
+    first: int,
+    line: int,
+    cells: list[str],
+    whole: bool,
+    problems: dict[int, str] | None,
+) -> tuple[str | None, dict[str, str], int]:
+    """One record as its row's cells by column: what is wrong with its reading (an encoding
+    problem on its lines, an unclosed quote) or None, the cells (missing ones blank, extra ones
+    joined in an 'extra' column) and the length of its longest cell."""
+    said = _said(problems, first, line) if problems else None
+    if not whole:
+        said = said or OPEN_QUOTE
+    clean = dict(zip(columns, cells, strict=False))
+    width = len(columns)
+    if len(cells) < width:
+        clean.update(dict.fromkeys(columns[len(cells) :], ""))
+    elif len(cells) > width:
+        clean["extra"] = ",".join(cells[width:])
+    return said, clean, max((len(v) for v in clean.values()), default=0)
 
 
 def _said(problems: dict[int, str], first: int, last: int) -> str | None:

@@ -9,15 +9,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 from . import batchio  # its limits read when used (a test may lower them)
-from .batchio import (
-    OPEN_QUOTE,
-    UNQUOTED,
-    BatchError,
-    _header,
-    _said,
-    records,
-    too_long,
-)
+from .batchio import UNQUOTED, BatchError, _header, record_cells, records, too_long
 
 
 @dataclass(frozen=True)
@@ -84,15 +76,7 @@ def _stream(text: str, width: int, problems: dict[int, str]):
         first, line, cells, whole = item
         if not cells:
             continue
-        said = _said(problems, first, line) if problems else None
-        if not whole:
-            said = said or OPEN_QUOTE
-        clean = dict(zip(columns, cells, strict=False))
-        if len(cells) < width:
-            clean.update(dict.fromkeys(columns[len(cells) :], ""))
-        elif len(cells) > width:
-            clean["extra"] = ",".join(cells[width:])
-        longest = max((len(v) for v in clean.values()), default=0)
+        said, clean, longest = record_cells(columns, first, line, cells, whole, problems)
         if said is None and longest > batchio.MAX_CELL:
             said = too_long(longest)
         if said is None and len(cells) > width:
