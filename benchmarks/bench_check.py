@@ -19,7 +19,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from solver.check.batch import report_csv, run_batch, summary  # noqa: E402
+from solver.classwork.batch import report_csv, run_batch, summary  # noqa: E402
 
 POOL = {
     "plane-example": ["(5/3, 0, -4/3), behind", "(5/3, 0, -4/3), front", "(1.67, 0, -1.33) back"],

@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT))
 
 from typer.testing import CliRunner  # noqa: E402
 
-from solver.check.batchio import read_table  # noqa: E402
+from solver.classwork.batchio import read_table  # noqa: E402
 from solver.cli.app import app  # noqa: E402
 
 CORRIDOR = """name = "glass corridor"

@@ -161,7 +161,7 @@ def child_batch(rows: int) -> None:
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from bench_check import POOL, class_csv, distinct_csv
 
-    from solver.check.batch import run_batch
+    from solver.classwork.batch import run_batch
 
     rng = random.Random(1)
     run_batch(class_csv(len(POOL), rng))  # solve each exercise once

@@ -11,7 +11,7 @@ come from its crossings (``Kind.graph`` adds quantities of its own); see docs/ad
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -99,9 +99,8 @@ def _markers() -> dict[str, Any]:
     from .check.anyshape import mark_any
     from .check.box import mark_box
     from .check.plane import mark_plane
-    from .check.points import mark_sphere
 
-    return {"any": mark_any, "plane": mark_plane, "box": mark_box, "sphere": mark_sphere}
+    return {"any": mark_any, "plane": mark_plane, "box": mark_box}
 
 
 def _form(name: str) -> _Later:
@@ -150,6 +149,9 @@ class Kind:
     mark: Callable[..., Any] = _marker("any")  # (answer, Context) → readings' marks
     answer: Any = _form("SHAPE")  # an AnswerForm: its parts, its sentence, its Moodle blanks
     graph: Callable[[Any], None] | None = None  # adds its own quantities to the solution graph
+    #: the variants of the checker's sentences about it (``object``, ``line``, ``first`` in
+    #: templates/steps-check.toml), where it has its own; else any shape's, with its name
+    words: Mapping[str, str] | None = None
     #: its practice generators, 'module:function' in solver/practice (a ray and the shape; a
     #: ray reflected off it), or "" for none: data, read by solver.practice, never imported here
     practice: str = ""
@@ -201,8 +203,8 @@ SHAPES: dict[str, Kind] = {
             "(-3, 0, 0) + t(1, 1, 0)",
             "Every point where a ray meets a sphere, and which it meets first",
             "§1.3",
-            _marker("sphere"),
-            _form("SPHERE"),
+            answer=_form("SPHERE"),
+            words={"object": "sphere", "line": "line", "first": "first"},
             practice="sphere:draw",
             practice_reflect="sphere:draw_reflect",
         ),

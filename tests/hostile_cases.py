@@ -30,7 +30,7 @@ def run_case(kind: str, text: str, **extra: str) -> Any:
 
         return parse_scene(text, "scene.toml")
     if kind == "csv":
-        from solver.check.batch import run_batch
+        from solver.classwork.batch import run_batch
 
         return run_batch(text)
     return RUNNERS[kind](text)

@@ -10,9 +10,16 @@ from pathlib import Path
 import pytest
 from rich.console import Console
 
-from solver.check.batch import BatchError, escape_cell, report_csv, report_json, run_batch, summary
-from solver.check.report import gradebook_csv
 from solver.check.settings import CourseError, course_from
+from solver.classwork.batch import (
+    BatchError,
+    escape_cell,
+    report_csv,
+    report_json,
+    run_batch,
+    summary,
+)
+from solver.classwork.report import gradebook_csv
 from solver.render.verdict import BatchView
 
 DATA = Path(__file__).parent / "data" / "check"

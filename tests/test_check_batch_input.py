@@ -12,9 +12,9 @@ import pytest
 from rich.console import Console
 from typer.testing import CliRunner
 
-from solver.check import batch as batch_module
-from solver.check.batch import BatchError, gradebook_csv, report_csv, run_batch, summary
-from solver.check.batchio import MAX_CELL, decode
+from solver.classwork import batch as batch_module
+from solver.classwork.batch import BatchError, gradebook_csv, report_csv, run_batch, summary
+from solver.classwork.batchio import MAX_CELL, decode
 from solver.cli.app import app
 from solver.limits import TimeLimitError
 from solver.render.verdict import BatchView

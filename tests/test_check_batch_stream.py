@@ -6,8 +6,9 @@ from __future__ import annotations
 import json
 import tracemalloc
 
-from solver.check.batch import run_batch, stream_batch
-from solver.check.report import (
+from solver.check.settings import NO_COURSE
+from solver.classwork.batch import run_batch, stream_batch
+from solver.classwork.report import (
     gradebook_csv,
     report_csv,
     report_csv_lines,
@@ -15,7 +16,6 @@ from solver.check.report import (
     report_json_chunks,
     summary,
 )
-from solver.check.settings import NO_COURSE
 
 ANSWERS = {
     "plane-example": ['"(5/3, 0, -4/3), behind"', '"(1.67, 0, -1.33), front"', "=1+1", ""],
@@ -110,7 +110,7 @@ def test_a_line_break_of_unicode_in_a_cell_stays_in_its_json_line() -> None:
 def test_json_on_stdout_streamed_is_print_jsons_document(tmp_path, capsys) -> None:
     """``check --batch --json``: the rows spooled to a file, the document printed from it is
     byte for byte print_json's of the kept batch."""
-    from solver.check.report import report_object
+    from solver.classwork.report import report_object
     from solver.cli.batchjson import Spool
     from solver.cli.common import print_json
 

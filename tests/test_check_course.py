@@ -10,7 +10,6 @@ import sympy as sp
 from typer.testing import CliRunner
 
 from solver.check import check_exercise, sentences, verdict_json
-from solver.check.batch import run_batch
 from solver.check.settings import (
     CourseError,
     course_from,
@@ -18,6 +17,7 @@ from solver.check.settings import (
     load_course,
     settings_for,
 )
+from solver.classwork.batch import run_batch
 from solver.cli.app import app
 
 R = sp.Rational

@@ -108,7 +108,7 @@ def test_an_unquoted_answer_in_a_batch_says_to_quote_it(tmp_path, monkeypatch):
 
 @pytest.mark.parametrize("sep", [";", "\t"])
 def test_a_batch_with_another_delimiter_names_it(sep):
-    from solver.check.batch import run_batch
+    from solver.classwork.batch import run_batch
 
     text = sep.join(["student", "exercise", "answer"]) + "\n"
     with pytest.raises(RaysolveError) as info:
@@ -121,7 +121,7 @@ def test_a_batch_with_another_delimiter_names_it(sep):
 
 
 def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch):
-    import solver.check.batch as batch
+    import solver.classwork.batch as batch
 
     real = batch.check_exercise
 
@@ -140,7 +140,7 @@ def test_a_long_batch_is_limited_per_answer_not_as_a_whole(tmp_path, monkeypatch
 
 
 def test_one_slow_answer_in_a_batch_is_stopped_in_its_row(tmp_path, monkeypatch):
-    import solver.check.batch as batch
+    import solver.classwork.batch as batch
 
     real = batch.check_exercise
 

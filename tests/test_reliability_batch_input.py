@@ -13,9 +13,9 @@ import os
 import pytest
 from typer.testing import CliRunner
 
-from solver.check import batchio
-from solver.check.batch import run_batch
-from solver.check.batchio import OPEN_QUOTE, decode_rows
+from solver.classwork import batchio
+from solver.classwork.batch import run_batch
+from solver.classwork.batchio import OPEN_QUOTE, decode_rows
 from solver.cli.app import app
 
 runner = CliRunner()

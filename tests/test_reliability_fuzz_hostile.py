@@ -16,7 +16,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from solver.check.batch import run_batch
+from solver.classwork.batch import run_batch
 from solver.cli.app import app
 from solver.limits import MAX_WORKING_BYTES
 

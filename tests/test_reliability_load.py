@@ -39,7 +39,7 @@ def _marks(folder, name: str) -> list[tuple[str, str, str]]:
 
 
 def test_the_same_batch_gets_the_same_marks_with_both_cores_busy(tmp_path, monkeypatch):
-    import solver.check.batch as batch
+    import solver.classwork.batch as batch
 
     real = batch.check_exercise
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
-from solver.check.batch import report_csv, report_object, run_batch
+from solver.classwork.batch import report_csv, report_object, run_batch
 from solver.cli.app import app
 
 CLASS = Path(__file__).parent / "data" / "working" / "batch" / "class.csv"

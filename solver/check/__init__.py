@@ -3,7 +3,7 @@
 Library first: ``check_solution(solution, answer_text, tolerance=None) -> Verdict`` for a problem
 typed in (``--check ANSWER``), ``check_exercise(id, answer_text, course=...)`` for the catalogue,
 ``verdict_json(verdict)`` for ``--json``, :func:`load_course` for a teacher's course file, and
-:mod:`solver.check.batch` for a class at once.
+:mod:`solver.classwork.batch` for a class at once.
 """
 
 from .codes import CODES

@@ -14,7 +14,7 @@ import sympy as sp
 
 from ..core.crossings import Crossing
 from ..words import wording
-from .marks import Context, Item, Marked, items_of
+from .marks import Context, Item, Marked, items_of, on_surface
 from .pieces import Answer, Piece
 from .points import SHAPE, Target, mark_points
 
@@ -27,9 +27,20 @@ def noun(kind: str) -> str:
 
 
 def target(ctx: Context) -> Target:
-    """Any shape as the points marker reads it: its crossings, and its name in the sentences."""
+    """Any shape as the points marker reads it: its crossings; the test of a point on its
+    surface, when it has one surface function (``value_at``: a plane, a sphere); and its
+    sentences, its own where its registry line names them (``Kind.words``), else any shape's
+    with its name in them."""
     shape = ctx.shape
-    return Target(ctx.graph.crossings.items, shape.solid, None, SHAPE, {"shape": noun(shape.kind)})
+    on = None
+    if getattr(shape, "value_at", None) is not None:
+
+        def on(piece: Piece, tight: bool = False) -> bool:
+            return on_surface(piece, shape, ctx.rules, tight)
+
+    words = ctx.graph.words
+    values = {} if words else {"shape": noun(shape.kind)}
+    return Target(ctx.graph.crossings.items, shape.solid, on, words or SHAPE, values)
 
 
 def mark_any(answer: Answer, ctx: Context) -> list[Marked]:

@@ -260,5 +260,5 @@ def wrong_point(
     if not on_object(piece):
         m.add("not-on-object", part, variant, given=piece.text, **values)
     elif on_object(piece, True) and not on_ray(piece, ctx):
-        m.add("not-on-ray", part, variant, given=piece.text, start=ctx.ray.origin)
+        m.add("not-on-ray", part, variant, given=piece.text, start=ctx.ray.origin, **values)
     coordinate(m, piece, target, part, ctx.rules)

@@ -50,6 +50,7 @@ class Graph:
     crossings: Crossings | None = None
     ray: Any = None
     shape: Any = None
+    words: Mapping[str, str] | None = None  # the shape's own sentences' variants (Kind.words)
 
     def add(self, name: str, value: Any, after: Iterable[str] = (), redo=None, **how) -> None:
         if value is not None:
@@ -133,6 +134,8 @@ def _build(solution: Solution) -> Graph:
     problem, result = solution.problem, solution.result
     g = Graph(solution)
     g.ray, g.shape = problem.get("ray"), registry.shape_in(problem)
+    own = registry.SHAPES.get(getattr(g.shape, "kind", None))
+    g.words = own.words if own is not None else None
     g.crossings = getattr(result, "crossings", None)
     if g.ray is not None:
         _ray(g)

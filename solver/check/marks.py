@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from decimal import Decimal
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import Any
 
 import sympy as sp
@@ -180,6 +180,32 @@ def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) ->
     if bound == 0:
         return same(found, sp.Integer(0))
     return abs(approx(found)) <= bound
+
+
+def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> bool:
+    """Whether the point is on the shape's surface f = 0 (``shape.value_at``, of degree 2 at
+    most), to the digits written: f at the point is within how far f can move when each
+    coordinate moves by its slack u, Σ|∂f/∂xᵢ|·uᵢ + Σ|∂²f/∂xᵢ∂xⱼ|·uᵢuⱼ/2 (for a plane
+    Σ|nᵢ|·uᵢ, for a sphere Σ(2|xᵢ − cᵢ| + uᵢ)·uᵢ)."""
+    grad, hess = _derivatives(shape)
+    at = dict(zip(_XYZ, piece.value, strict=True))  # type: ignore[arg-type]
+    u = [slack(w, rules, tight) for w in piece.comps]
+    bound = sum((abs(approx(g.subs(at))) * ui for g, ui in zip(grad, u, strict=True)), Decimal(0))
+    for (i, j), h in hess.items():
+        bound += abs(approx(h)) * u[i] * u[j] / 2
+    return near_zero(piece, shape.value_at, bound)
+
+
+_XYZ = sp.symbols("x y z", real=True)
+
+
+@lru_cache(maxsize=256)
+def _derivatives(shape: Any) -> tuple[tuple[sp.Expr, ...], dict[tuple[int, int], sp.Expr]]:
+    """The surface function's gradient, and its (constant) second derivatives that are not 0."""
+    f = sp.expand(shape.value_at(Vec3(*_XYZ)))
+    grad = tuple(sp.diff(f, x) for x in _XYZ)
+    hess = {(i, j): sp.diff(g, x) for i, g in enumerate(grad) for j, x in enumerate(_XYZ)}
+    return grad, {k: h for k, h in hess.items() if h != 0}
 
 
 def on_ray(piece: Piece, ctx: Context) -> bool:

@@ -5,21 +5,18 @@ from ``fate``) under the number rule; the plane's own diagnoses on top."""
 from __future__ import annotations
 
 from dataclasses import replace
-from decimal import Decimal
 
 from .diagnose import early, rounded, wrong_point
 from .follow import point_from_t
 from .marks import (
     Context,
     Marked,
-    approx,
     claim,
     graph_value,
-    near_zero,
     number_how,
+    on_surface,
     pieces_for,
     point_how,
-    slack,
 )
 from .pieces import Answer, Piece
 
@@ -36,15 +33,7 @@ def mark_plane(answer: Answer, ctx: Context) -> list[Marked]:
 
 
 def _on_plane(piece: Piece, ctx: Context, tight: bool = False) -> bool:
-    plane = ctx.shape
-    bound = sum(
-        (
-            abs(approx(n)) * slack(w, ctx.rules, tight)
-            for n, w in zip(plane.normal, piece.comps, strict=True)
-        ),
-        Decimal(0),
-    )
-    return near_zero(piece, plane.value_at, bound)
+    return on_surface(piece, ctx.shape, ctx.rules, tight)
 
 
 def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:

@@ -1,6 +1,6 @@
-"""Marking the points where a ray meets a shape, as a set, in any order: the sphere's (its own
-test of a point on it and its own words: :func:`mark_sphere`), and any registered shape's from
-its :class:`~solver.core.crossings.Crossings`.
+"""Marking the points where a ray meets a shape, as a set, in any order, from its
+:class:`~solver.core.crossings.Crossings` (:func:`solver.check.anyshape.target` says what of the
+shape the marker reads: its crossings, its test of a point on it, its words).
 
 The notes solve for every real t and then say which point the ray meets first, so two readings
 are accepted where they differ: the line's points (every crossing) and the ray's (t ≥ 0). Which
@@ -24,18 +24,14 @@ from .marks import (
     Item,
     Marked,
     approx,
-    items_of,
-    near_zero,
     number_how,
     on_ray,
     point_how,
-    slack,
-    value_of,
 )
 from .pieces import Answer, Piece
 
-#: the sentences' variants of the sphere (its own words), and of any other shape ({shape})
-SPHERE = {"object": "sphere", "line": "line", "first": "first"}
+#: the sentences' variants of any shape ({shape} in them); a kind may have its own
+#: (``Kind.words`` in the registry)
 SHAPE = {"object": "shape", "line": "shape-line", "first": "shape-first"}
 
 
@@ -49,7 +45,7 @@ class Target:
     roots: tuple[Crossing, ...]
     solid: bool
     on: Callable[..., bool] | None
-    names: Mapping[str, str] = field(default_factory=lambda: SPHERE)
+    names: Mapping[str, str] = field(default_factory=lambda: SHAPE)
     values: Mapping[str, Any] = field(default_factory=dict)
 
     def add(self, m: Marked, code: str, part: str | None, which: str = "object", **values):
@@ -334,42 +330,3 @@ def _far_root(m: Marked, name: str, start, first: Crossing, given: Crossing) -> 
 
 
 __all__ = ["Target", "diagnose_first", "mark_points", "touches"]
-
-
-# ----- the sphere (§1.3): its roots, its own test of a point on it, its own words -----
-
-SPHERE_LABELS = (None, "point", "entry", "exit")
-
-
-def _sphere_roots(ctx: Context) -> tuple:
-    """Every root of the line and the sphere: the sphere's own crossings, or (off a mirror
-    sphere) the crossings its reflection keeps."""
-    return ctx.graph.crossings.items
-
-
-def sphere_target(ctx: Context) -> Target:
-    """The sphere as the points marker reads it: its roots, its own test and its own words."""
-    return Target(_sphere_roots(ctx), True, _on(ctx))
-
-
-def mark_sphere(answer: Answer, ctx: Context) -> list[Marked]:
-    given = items_of(answer, ctx.ray, SPHERE_LABELS)  # read once, for either reading
-    return mark_points(answer, ctx, sphere_target(ctx), given)
-
-
-def on_sphere(piece: Piece, ctx: Context, tight: bool = False) -> bool:
-    sphere = ctx.shape
-    bound = Decimal(0)
-    for w, c in zip(piece.comps, sphere.centre, strict=True):
-        u = slack(w, ctx.rules, tight)
-        bound += (2 * abs(value_of(w) - approx(c)) + u) * u
-    return near_zero(piece, sphere.value_at, bound)
-
-
-def _on(ctx: Context):
-    """``on_sphere`` for this problem, as :func:`~solver.check.diagnose.wrong_point` takes it."""
-
-    def on(piece: Piece, tight: bool = False) -> bool:
-        return on_sphere(piece, ctx, tight)
-
-    return on

@@ -18,8 +18,7 @@ from .diagnose import IMPRECISE, coordinate, near_whys, nearly, short_vectors
 from .follow import normal_at, reflect_formula, reflected_from
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
 from .pieces import Answer, Piece
-from .points import Target, diagnose_first
-from .points import sphere_target as target
+from .points import diagnose_first
 
 
 def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, dict]:
@@ -44,10 +43,6 @@ def _shape(ctx: Context):
 def _sphere(ctx: Context) -> bool:
     """Whether the mirror is a sphere (its own sentences, P − C and its follow-through)."""
     return isinstance(_shape(ctx), Sphere)
-
-
-def _target(ctx: Context) -> Target:
-    return target(ctx) if _sphere(ctx) else anyshape.target(ctx)
 
 
 class _Claims:
@@ -76,7 +71,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     m = Marked(None, expected)
     hit_right = True
     if off and hit_piece is not None:
-        tg = _target(ctx)
+        tg = anyshape.target(ctx)
         hit_right = claim(m, ctx, "P", hit_piece, "hit", asked=True)
         if not hit_right:
             first = next((h for h in tg.roots if h.ahead), None)
@@ -138,7 +133,7 @@ def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
         return False
     if piece.label == "point":
         return True
-    return any(point_how(piece, h.point, ctx.rules) for h in _target(ctx).roots)
+    return any(point_how(piece, h.point, ctx.rules) for h in anyshape.target(ctx).roots)
 
 
 def _incoming(ctx: Context) -> Vec3:
@@ -282,7 +277,7 @@ def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     """R as reflected at the second point the line meets, not where the ray hits first."""
     s, r = ctx.solution, _Claims(ctx)
     shape = _shape(ctx)
-    for h in (h for h in _target(ctx).roots if h.ahead and h.point != r.point):
+    for h in (h for h in anyshape.target(ctx).roots if h.ahead and h.point != r.point):
         if isinstance(shape, Sphere):
             far_r = _reflected_at(h.point, shape, r.light)
         else:
@@ -363,7 +358,7 @@ def _miss(answer: Answer, ctx: Context) -> Marked:
     m.part("status", "miss", given, "exact" if said else None)
     if not said:
         if points:
-            _target(ctx).add(m, "hit-claimed", "status", given=points[0].text)
+            anyshape.target(ctx).add(m, "hit-claimed", "status", given=points[0].text)
         else:
             m.add("missing-part", "status", "miss")
     return m

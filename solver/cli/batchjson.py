@@ -22,7 +22,7 @@ class Spool:
 
     def tee(self, rows: Iterator[Any]) -> Iterator[Any]:
         """``rows``, each one's item kept as it goes by."""
-        from ..check.report import row_item
+        from ..classwork.report import row_item
 
         for row in rows:
             self.file.write(json.dumps(row_item(row), ensure_ascii=False) + "\n")
@@ -35,8 +35,8 @@ class Spool:
 
     def print(self, batch: Any) -> None:
         """The batch's JSON document on standard output, byte for byte what ``print_json``
-        prints of :func:`~solver.check.report.report_object`."""
-        from ..check.report import json_chunks
+        prints of :func:`~solver.classwork.report.report_object`."""
+        from ..classwork.report import json_chunks
 
         state["printed"] = True
         ascii_only = any(_encodable(c, sys.stdout) != c for c in json_chunks(batch, self.items()))

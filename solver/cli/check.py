@@ -117,7 +117,7 @@ def register(app: typer.Typer) -> None:
         if sample is not None:
             if exercise_id is not None or answer is not None or batch is not None:
                 raise RaysolveError("--sample FILE goes on its own")
-            from ..check.batch import SAMPLE
+            from ..classwork.batch import SAMPLE
 
             write_atomic(sample, SAMPLE, force=force)
             console(plain).print(f"wrote {shown(str(sample))}", markup=False)
@@ -180,7 +180,7 @@ def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, pla
 def _batch(
     path: Path, outputs, force: bool, tolerance, course, budgets, as_json: bool, plain: bool
 ) -> int:
-    from ..check.batch import BATCH_SECONDS, gradebook_csv, report_object, stream_batch
+    from ..classwork.batch import BATCH_SECONDS, gradebook_csv, report_object, stream_batch
     from ..render.verdict import BatchView
 
     report, gradebook = outputs
@@ -195,7 +195,7 @@ def _batch(
     if report is not None and gradebook is not None and report.resolve() == gradebook.resolve():
         raise RaysolveError("--report and --gradebook must name different files")
     refuse_existing(report, gradebook, force=force)
-    from ..check.batchio import MAX_BATCH_BYTES
+    from ..classwork.batchio import MAX_BATCH_BYTES
     from ..filein import read_regular
 
     try:  # a FIFO or a device is refused at once; a file past the limit before it is read
@@ -250,7 +250,7 @@ def _batch(
 def _write_report(report: Path | None, batch, rows, force: bool) -> None:
     """The report written as the rows are checked and named when the last one is (a batch
     that keeps its rows, for a working column or --json, is checked first, then written)."""
-    from ..check.report import report_csv, report_csv_lines, report_json, report_json_chunks
+    from ..classwork.report import report_csv, report_csv_lines, report_json, report_json_chunks
 
     json_report = report is not None and report.suffix.lower() == ".json"
     if report is None or batch.kept:

@@ -8,9 +8,9 @@ from rich.console import Console, ConsoleOptions, RenderResult
 from rich.table import Table
 from rich.text import Text
 
-from ..check.batch import Batch, summary
 from ..check.feedback import say, sentences, shower
 from ..check.verdict import Verdict
+from ..classwork.batch import Batch, summary
 from ..errors import shown as outside
 from ..words import ascii_text
 from .prose import Prose

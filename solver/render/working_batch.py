@@ -15,7 +15,7 @@ def batch_tables(batch: object, plain: bool = False) -> list:
     (nothing when the batch has no working column)."""
     from rich import box
 
-    from ..check.working.batch import row_workings, step_name, summary
+    from ..classwork.workings import row_workings, step_name, summary
 
     rows = row_workings(batch)
     if not rows:
@@ -62,7 +62,7 @@ def batch_tables(batch: object, plain: bool = False) -> list:
             str(e["with_a_wrong_line"]),
             Text(ascii_text(top) if plain else top),
         )
-    from ..check.working.batch import headline
+    from ..classwork.workings import headline
 
     return [
         Text(""),

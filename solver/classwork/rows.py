@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..check.verdict import Verdict
 from .tally import Tally
-from .verdict import Verdict
 
 #: statuses of rows that are not marked (so they weigh in no mark and no mean)
 NOT_MARKED = ("not read", "over budget", "bad", "missing")
@@ -52,7 +52,7 @@ class Row:
 @dataclass
 class Batch:
     """A batch's columns and marks. ``rows`` holds the rows only when they are kept
-    (:func:`~solver.check.batch.run_batch`); a streamed batch keeps its :class:`Tally` alone."""
+    (:func:`~solver.classwork.batch.run_batch`); a streamed batch keeps its :class:`Tally` alone."""
 
     columns: list[str]
     rows: list[Row] = field(default_factory=list)

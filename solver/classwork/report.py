@@ -11,7 +11,7 @@ from collections import Counter
 from collections.abc import Iterable, Iterator
 from typing import Any
 
-from .jsonout import verdict_json
+from ..check.jsonout import verdict_json
 from .rows import Batch, Row
 from .tally import Group
 
@@ -133,8 +133,8 @@ def report_csv(batch: Batch) -> str:
 def report_csv_lines(batch: Batch, rows: Iterable[Row]) -> Iterator[str]:
     """:func:`report_csv` one line at a time, each row's as it is taken from ``rows`` (a
     streamed batch's: the header is known before any row is checked)."""
-    from .working.batch import ADDED as WORKING  # the optional 'working' column (#13)
-    from .working.batch import added_cells, column
+    from .workings import ADDED as WORKING  # the optional 'working' column (#13)
+    from .workings import added_cells, column
 
     names = _names(batch.columns)
     header = batch.columns + list(names.values())
@@ -189,7 +189,7 @@ def report_json(batch: Batch) -> str:
 
 def report_object(batch: Batch) -> dict[str, Any]:
     rows = [_item(row) for row in batch.rows]
-    from .working.batch import with_working  # the optional 'working' column (#13)
+    from .workings import with_working  # the optional 'working' column (#13)
 
     return with_working(batch, {"rows": rows, "summary": summary(batch)})
 

@@ -1,6 +1,6 @@
 """A batch file read one row at a time: its header checked and its rows counted in a first
 pass that keeps nothing, then each row given with its cells and its error, if any (what
-:func:`~solver.check.batchio.read_table` reads, without a list of the rows)."""
+:func:`~solver.classwork.batchio.read_table` reads, without a list of the rows)."""
 
 from __future__ import annotations
 

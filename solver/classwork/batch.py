@@ -15,6 +15,10 @@ import time
 from collections import OrderedDict
 from collections.abc import Callable, Iterator
 
+from ..check.engine import check_exercise
+from ..check.feedback import expected_text, sentences
+from ..check.settings import NO_COURSE, Course
+from ..check.verdict import Verdict
 from ..errors import RaysolveError
 from ..exercise import UnknownExercise
 from ..limits import TimeLimitError, default_seconds, time_limit
@@ -27,12 +31,8 @@ from .batchio import (
     read_table,
 )
 from .batchstream import open_table
-from .engine import check_exercise
-from .feedback import expected_text, sentences
 from .report import escape_cell, gradebook_csv, report_csv, report_json, report_object, summary
 from .rows import Batch, Row
-from .settings import NO_COURSE, Course
-from .verdict import Verdict
 
 #: a small class to start from (``raysolve check --sample FILE``): right answers, mistakes,
 #: a formula, and an unknown exercise, so a first batch shows every kind of row
@@ -112,7 +112,7 @@ def stream_batch(
         text, encoding, problems = decode_rows(text)  # a row in another encoding: bad, alone
     table = open_table(text, encoding, problems)
     if keep is None:
-        from .working.batch import column
+        from .workings import column
 
         keep = column(table.columns) is not None
     batch = Batch(table.columns, encoding=encoding, attempts=course.attempts, kept=keep)

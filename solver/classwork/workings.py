@@ -9,12 +9,12 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
-from ...errors import RaysolveError
-from ...limits import TimeLimitError, time_limit
-from ...tutor.transcript import working_of
-from ...words import wording
-from .api import check_exercise_working
-from .findings import WorkingCheck, say
+from ..check.working.api import check_exercise_working
+from ..check.working.findings import WorkingCheck, say
+from ..errors import RaysolveError
+from ..limits import TimeLimitError, time_limit
+from ..tutor.transcript import working_of
+from ..words import wording
 
 COLUMN = "working"
 #: the columns a report gains when the batch has a working column
