@@ -187,12 +187,13 @@ def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> b
     most), to the digits written: f at the point is within how far f can move when each
     coordinate moves by its slack u, Σ|∂f/∂xᵢ|·uᵢ + Σ|∂²f/∂xᵢ∂xⱼ|·uᵢuⱼ/2 (for a plane
     Σ|nᵢ|·uᵢ, for a sphere Σ(2|xᵢ − cᵢ| + uᵢ)·uᵢ)."""
-    grad, hess = _derivatives(shape)
-    at = dict(zip(_XYZ, piece.value, strict=True))  # type: ignore[arg-type]
+    g0, hess = _derivatives(shape)
+    at = [value_of(w) for w in piece.comps]
     u = [slack(w, rules, tight) for w in piece.comps]
-    bound = sum((abs(approx(g.subs(at))) * ui for g, ui in zip(grad, u, strict=True)), Decimal(0))
-    for (i, j), h in hess.items():
-        bound += abs(approx(h)) * u[i] * u[j] / 2
+    bound = Decimal(0)
+    for i in range(3):  # ∂f/∂xᵢ at the point: its value at 0 plus Σⱼ Hᵢⱼ·xⱼ (f is quadratic)
+        grad = g0[i] + sum((hess[i][j] * at[j] for j in range(3)), Decimal(0))
+        bound += abs(grad) * u[i] + sum((abs(hess[i][j]) * u[i] * u[j] / 2 for j in range(3)))
     return near_zero(piece, shape.value_at, bound)
 
 
@@ -200,12 +201,14 @@ _XYZ = sp.symbols("x y z", real=True)
 
 
 @lru_cache(maxsize=256)
-def _derivatives(shape: Any) -> tuple[tuple[sp.Expr, ...], dict[tuple[int, int], sp.Expr]]:
-    """The surface function's gradient, and its (constant) second derivatives that are not 0."""
+def _derivatives(shape: Any) -> tuple[tuple[Decimal, ...], tuple[tuple[Decimal, ...], ...]]:
+    """The surface function's gradient at the origin and its (constant) second derivatives."""
     f = sp.expand(shape.value_at(Vec3(*_XYZ)))
-    grad = tuple(sp.diff(f, x) for x in _XYZ)
-    hess = {(i, j): sp.diff(g, x) for i, g in enumerate(grad) for j, x in enumerate(_XYZ)}
-    return grad, {k: h for k, h in hess.items() if h != 0}
+    grad = [sp.diff(f, x) for x in _XYZ]
+    origin = dict.fromkeys(_XYZ, 0)
+    g0 = tuple(approx(g.subs(origin)) for g in grad)
+    hess = tuple(tuple(approx(sp.diff(g, x)) for x in _XYZ) for g in grad)
+    return g0, hess
 
 
 def on_ray(piece: Piece, ctx: Context) -> bool:
