@@ -246,7 +246,7 @@ _PARTS = st.one_of(
 @settings(max_examples=300, deadline=None)
 @given(st.lists(_PARTS, min_size=1, max_size=6), st.sampled_from([", ", ",", "; ", " ,  "]))
 def test_reading_by_parts_is_reading_the_whole(parts, comma):
-    from solver.check import byparts, grammar, reader
+    from solver.parse.answer import byparts, grammar, reader
 
     text = comma.join(parts)
     try:

@@ -7,11 +7,11 @@ import pytest
 import sympy as sp
 from typer.testing import CliRunner
 
-from solver.check.grammar import parse_answer
 from solver.check.working.read import read_line
 from solver.cli.app import app
 from solver.core.vector import Vec3
 from solver.errors import ParseError
+from solver.parse.answer.grammar import parse_answer
 from solver.parse.answers import Face
 
 runner = CliRunner()

@@ -15,11 +15,11 @@ from typer.testing import CliRunner
 
 from solver.api import solve_text
 from solver.check import check_exercise, check_solution, sentences, verdict_json
-from solver.check.grammar import parse_answer
 from solver.check.numbers import near_miss
 from solver.classwork import batch as batch_module
 from solver.classwork.batch import SAMPLE, report_csv, run_batch
 from solver.cli.app import app
+from solver.parse.answer.grammar import parse_answer
 from solver.render.verdict import BatchView, VerdictView
 
 R = sp.Rational

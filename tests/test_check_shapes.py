@@ -13,8 +13,8 @@ import sympy as sp
 from solver import api, problems
 from solver.check import check_solution
 from solver.check.feedback import sentences
-from solver.check.grammar import hint
 from solver.errors import ParseError
+from solver.parse.answer.grammar import hint
 
 CAPPED = "from (0, 0, 0) to (0, 2, 0) radius 1"
 T_AS_POINTS = "The question asks where the ray meets it: each t given is read as the point P(t) of the ray there. Write the point itself too."

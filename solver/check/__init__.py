@@ -6,10 +6,10 @@ typed in (``--check ANSWER``), ``check_exercise(id, answer_text, course=...)`` f
 :mod:`solver.classwork.batch` for a class at once.
 """
 
+from ..parse.answer.grammar import Answer, Piece, parse_answer
 from .codes import CODES
 from .engine import check_exercise, check_solution, rules_for
 from .feedback import expected_text, rule_sentence, sentences
-from .grammar import Answer, Piece, parse_answer
 from .jsonout import verdict_json
 from .rules import Rules
 from .settings import Course, CourseError, Settings, load_course, settings_for

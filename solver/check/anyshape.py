@@ -13,9 +13,9 @@ from __future__ import annotations
 import sympy as sp
 
 from ..core.crossings import Crossing
+from ..parse.answer.pieces import Answer, Piece
 from ..words import wording
 from .marks import Context, Item, Marked, items_of, on_surface
-from .pieces import Answer, Piece
 from .points import SHAPE, Target, mark_points
 
 LABELS = (None, "point", "entry", "exit")

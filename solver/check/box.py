@@ -14,6 +14,7 @@ from functools import lru_cache
 from ..core.exact import sign
 from ..core.vector import AXES
 from ..core.working import Eq, Sym
+from ..parse.answer.pieces import Answer, Piece
 from .diagnose import early, wrong_point
 from .follow import point_from_t
 from .marks import (
@@ -27,7 +28,6 @@ from .marks import (
     point_how,
     slack,
 )
-from .pieces import Answer, Piece
 from .points import touches
 
 LABELS = (None, "point", "entry", "exit", "first")

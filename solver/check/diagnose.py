@@ -21,9 +21,9 @@ import sympy as sp
 
 from ..core.entities import Ray
 from ..core.vector import AXES, Vec3
+from ..parse.answer.pieces import Piece
 from .marks import Context, Marked, on_ray, point_how
 from .numbers import agree, approx, at_place, near_miss, same, suggestion
-from .pieces import Piece
 from .rules import Rules
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers

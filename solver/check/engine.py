@@ -7,8 +7,8 @@ from functools import lru_cache
 
 from .. import catalogue, problems
 from ..core.results import Solution
+from ..parse.answer.grammar import Answer, hint, parse_answer
 from .anyshape import named_faces
-from .grammar import Answer, hint, parse_answer
 from .graph import graph_of
 from .marks import Context, Marked
 from .rules import Rules, relative_option

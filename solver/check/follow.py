@@ -17,8 +17,8 @@ import sympy as sp
 
 from ..core.exact import simplest, unit_vec
 from ..core.vector import Vec3
+from ..parse.answer.pieces import Piece
 from .marks import Context, Marked, point_how
-from .pieces import Piece
 
 
 def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:

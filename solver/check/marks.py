@@ -15,8 +15,8 @@ import sympy as sp
 
 from ..core.results import Solution
 from ..core.vector import Vec3
+from ..parse.answer.pieces import Answer, Piece
 from .numbers import ZERO_TOL, Written, agree, approx, same, value_of
-from .pieces import Answer, Piece
 from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
 
@@ -193,7 +193,7 @@ def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> b
     bound = Decimal(0)
     for i in range(3):  # ∂f/∂xᵢ at the point: its value at 0 plus Σⱼ Hᵢⱼ·xⱼ (f is quadratic)
         grad = g0[i] + sum((hess[i][j] * at[j] for j in range(3)), Decimal(0))
-        bound += abs(grad) * u[i] + sum((abs(hess[i][j]) * u[i] * u[j] / 2 for j in range(3)))
+        bound += abs(grad) * u[i] + sum(abs(hess[i][j]) * u[i] * u[j] / 2 for j in range(3))
     return near_zero(piece, shape.value_at, bound)
 
 

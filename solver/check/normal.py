@@ -4,10 +4,10 @@ is a normal) and, if given after it, the unit normal."""
 from __future__ import annotations
 
 from ..core.vector import Vec3
+from ..parse.answer.pieces import Answer, Piece
 from .diagnose import coordinate, nearly_right, rounded
 from .follow import unit_from
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
-from .pieces import Answer, Piece
 from .reflect import near_vector
 
 

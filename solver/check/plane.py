@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from ..parse.answer.pieces import Answer, Piece
 from .diagnose import early, rounded, wrong_point
 from .follow import point_from_t
 from .marks import (
@@ -18,7 +19,6 @@ from .marks import (
     pieces_for,
     point_how,
 )
-from .pieces import Answer, Piece
 
 
 def mark_plane(answer: Answer, ctx: Context) -> list[Marked]:

@@ -17,6 +17,7 @@ from typing import Any
 
 from ..core.crossings import Crossing, Event
 from ..core.exact import compare
+from ..parse.answer.pieces import Answer, Piece
 from .diagnose import coordinate, early, nearly, rounded, wrong_point
 from .follow import point_from_t
 from .marks import (
@@ -28,7 +29,6 @@ from .marks import (
     on_ray,
     point_how,
 )
-from .pieces import Answer, Piece
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own
 #: (``Kind.words`` in the registry)

@@ -13,11 +13,11 @@ import sympy as sp
 from ..core.exact import sign, simplest
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
+from ..parse.answer.pieces import Answer, Piece
 from . import anyshape
 from .diagnose import IMPRECISE, coordinate, near_whys, nearly, short_vectors
 from .follow import normal_at, reflect_formula, reflected_from
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
-from .pieces import Answer, Piece
 from .points import diagnose_first
 
 

@@ -86,7 +86,7 @@ def check_working(
 
 def _no_answer(solution: Solution) -> str:
     """Say there is no final answer, and how this kind's answer is written."""
-    from ..grammar import hint
+    from ...parse.answer.grammar import hint
 
     return say("no-answer", {"hint": hint(solution.kind)})
 

@@ -15,12 +15,12 @@ from functools import lru_cache
 
 import sympy as sp
 
-from ..core.vector import Vec3
-from ..errors import ParseError
-from ..parse import tokenize
-from .numbers import written
+from ...core.vector import Vec3
+from ...errors import ParseError
+from .. import tokenize
 from .pieces import Piece
 from .reader import read_pieces
+from .written import written
 
 
 def pieces_by_part(text: str, how: str) -> list[Piece]:

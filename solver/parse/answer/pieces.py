@@ -1,4 +1,4 @@
-"""The pieces of an answer: what the answer grammar (:mod:`solver.check.grammar`) reads a
+"""The pieces of an answer: what the answer grammar (:mod:`solver.parse.answer.grammar`) reads a
 student's text into — points, numbers and words, each with the text it was written as."""
 
 from __future__ import annotations
@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..core.vector import Vec3
-from .numbers import Written
+from ...core.vector import Vec3
+from .written import Written
 
 
 @dataclass(frozen=True)

@@ -4,9 +4,8 @@ meaning, and values (a point, a number) with their digits as written."""
 
 from __future__ import annotations
 
-from ..core.vector import Vec3
-from ..parse import KEYWORDS, Parser, Token
-from .numbers import written
+from ...core.vector import Vec3
+from .. import KEYWORDS, Parser, Token
 from .pieces import Piece
 from .vocabulary import (
     COORDINATES,
@@ -19,6 +18,7 @@ from .vocabulary import (
     VECTOR_LABELS,
     WORDS,
 )
+from .written import written
 
 #: every word that ends an expression in an answer (the problem grammar's keywords and ours)
 _ENDS = frozenset(KEYWORDS | {w.lower() for w in WORDS})

@@ -15,10 +15,10 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from ..core.vector import Vec3
-from ..errors import ParseError
-from ..parse.answers import Aside, plain_answer, with_points
-from ..words import wording
+from ...core.vector import Vec3
+from ...errors import ParseError
+from ...words import wording
+from ..answers import Aside, plain_answer, with_points
 from .byparts import pieces_by_part
 from .pieces import Answer, Piece
 from .reader import read_pieces
