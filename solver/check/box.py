@@ -23,12 +23,11 @@ from .marks import (
     Marked,
     approx,
     items_of,
-    number_how,
     pieces_for,
     point_how,
     slack,
 )
-from .points import touches
+from .points import claim_word, t_values, touches
 
 LABELS = (None, "point", "entry", "exit", "first")
 
@@ -156,7 +155,7 @@ def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "
             _wrong_point(m, item.piece, event, name, ctx)
         elif item.as_t is not None:
             m.add("wrong-value", name, "t", given=item.piece.text, expected=event.t)
-    _t_values(m, ts, [events[n] for n in names], ctx)
+    t_values(m, ts, [events[n] for n in names], ctx)
     for extra in items:
         if extra not in slots.values():
             m.extra(extra.piece)
@@ -168,9 +167,9 @@ def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "
             else:
                 m.add("extra-root", "extra", "box", given=extra.piece.text)
     if claimed_touch:
-        _claim(m, answer, "touch-claimed", "box", entry=r.entry.point, exit=r.exit.point)
+        claim_word(m, answer, "touch-claimed", "box", entry=r.entry.point, exit=r.exit.point)
     elif touch and "cross" in words and len(slots) == len(items):
-        _claim(m, answer, "cross-claimed", "box", point=r.entry.point, given=None)
+        claim_word(m, answer, "cross-claimed", "box", point=r.entry.point, given=None)
     return m
 
 
@@ -194,27 +193,6 @@ def _behind_only(m: Marked, slots, names, events, ctx: Context) -> bool:
         t_ahead=ahead[0].t,
     )
     return True
-
-
-def _t_values(m: Marked, ts: list[Piece], events, ctx: Context) -> None:
-    """t values given beside the points: marked, but not asked (a right one weighs nothing)."""
-    targets = [e.t for e in events]
-    for i, piece in enumerate(ts):
-        name = "t" if len(ts) == 1 else f"t {i + 1}"
-        expected = targets[min(i, len(targets) - 1)]
-        how = next((h for h in (number_how(piece, t, ctx.rules) for t in targets) if h), None)
-        if not m.part(name, expected, piece, how, asked=False):
-            m.add("wrong-value", name, "t", given=piece.text, expected=expected)
-
-
-def _claim(m: Marked, answer: Answer, code: str, variant: str, **values) -> None:
-    """A wrong claim about how the ray meets the object (touches, crosses): a wrong part."""
-    word = next(
-        (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross")), None
-    )
-    if word is not None:
-        m.extra(word, "claim")
-    m.add(code, "claim", variant, **values)
 
 
 def _wrong_point(m: Marked, piece: Piece, event, name: str, ctx: Context) -> None:

@@ -146,7 +146,7 @@ def points(
             touch = tangent and "touch" in words
             m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
-    _t_values(m, ts, roots, ctx)
+    t_values(m, ts, roots, ctx)
     for extra in left:
         m.extra(extra.piece)
         behind = _behind(extra, roots, want, ctx)
@@ -171,7 +171,7 @@ def _paired_t(item: Item, items: list[Item], ts: list[Piece]) -> Piece | None:
     return ts[items.index(item)]
 
 
-def _t_values(m: Marked, ts: list[Piece], roots: tuple[Crossing, ...], ctx: Context) -> None:
+def t_values(m: Marked, ts: list[Piece], roots, ctx: Context) -> None:
     """t values given beside the points: marked, but not asked (a right one weighs nothing)."""
     for i, piece in enumerate(ts):
         name = "t" if len(ts) == 1 else f"t {i + 1}"
@@ -202,13 +202,17 @@ def _behind_only(m: Marked, matched: list[Crossing], unmatched, ctx: Context, tg
 
 
 def _claim(m: Marked, answer: Answer, tg: Target, code: str, **values) -> None:
+    claim_word(m, answer, code, tg.names["object"], **values, **tg.values)
+
+
+def claim_word(m: Marked, answer: Answer, code: str, variant: str, **values) -> None:
     """A wrong claim about how the ray meets the shape (touches, crosses): a wrong part."""
     word = next(
         (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross")), None
     )
     if word is not None:
         m.extra(word, "claim")
-    tg.add(m, code, "claim", **values)
+    m.add(code, "claim", variant, **values)
 
 
 def _distance(item: Item, hit: Crossing) -> Decimal:
@@ -329,4 +333,4 @@ def _far_root(m: Marked, name: str, start, first: Crossing, given: Crossing) -> 
     )
 
 
-__all__ = ["Target", "diagnose_first", "mark_points", "touches"]
+__all__ = ["Target", "claim_word", "diagnose_first", "mark_points", "t_values", "touches"]
