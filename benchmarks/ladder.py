@@ -1,5 +1,6 @@
-"""Adaptive's ladder on far thin glass: which rung decides each traced ray and what each rung
-costs (float64 bounds, mpmath intervals at 106/212/424 bits, exact).
+"""Adaptive's ladder on far thin glass (tubes, beads, capped drums): which rung decides each
+traced ray and what each rung costs (float64 bounds, mpmath intervals at 106/212/424 bits,
+exact).
 
     python benchmarks/ladder.py            # the far tube and bead, and a nearer tube
     python benchmarks/ladder.py --exact    # also time the exact tracer where it is feasible
@@ -25,16 +26,19 @@ CASES = (  # (name, shape, x, radius, dz, bounces, exact feasible)
     ("tube r 1e-3 at 1e8", "tube", "100000000", "0.001", "0.000000000005", 4, False),
     ("bead r 1e-3 at 1e8", "bead", "100000000", "0.001", "0.000000000005", 4, False),
     ("tube r 1e-3 at 1e20", "tube", "1" + "0" * 20, "0.001", "0." + "0" * 23 + "5", 4, False),
+    ("drum r 1e-3 at 1e8", "drum", "100000000", "0.001", "0.000000000005", 4, False),
     ("tube r 1e-4 at 1e4", "tube", "10000", "0.0001", "0.0000000025", 1, True),
+    ("drum r 1e-4 at 1e4", "drum", "10000", "0.0001", "0.0000000025", 1, True),
 )
 
 
 def scene(shape: str, x: str, radius: str, dz: str, bounces: int) -> str:
-    obj = (
-        f'cylinder = {{ through = "({x}, 0, 0)", axis = "(0, 1, 0)", radius = "{radius}" }}'
-        if shape == "tube"
-        else f'sphere = "centre ({x}, 0, 0) radius {radius}"'
-    )
+    r = f'radius = "{radius}"'
+    obj = {
+        "tube": f'cylinder = {{ through = "({x}, 0, 0)", axis = "(0, 1, 0)", {r} }}',
+        "drum": f'cylinder = {{ from = "({x}, -1, 0)", to = "({x}, 1, 0)", {r} }}',
+        "bead": f'sphere = "centre ({x}, 0, 0) radius {radius}"',
+    }[shape]
     return (
         f"max_bounces = {bounces}\nbackground = [0.2, 0.2, 0.3]\n"
         f'ray = "(0, 0, 0) + t(1, 0, {dz})"\n'

@@ -113,19 +113,6 @@ def test_a_far_thin_shape_is_answered_by_the_ladder_within_the_budget(shape):
     assert all(0 < c < 0.3 for c in got.colour)
 
 
-def test_a_shape_with_no_interval_form_goes_straight_to_exact():
-    """The same near glass as a capped drum (no interval form yet): float64, then exact."""
-    text = glass("tube", "10000", "0.0001", "0.0000000025", 1).replace(
-        'through = "(10000, 0, 0)", axis = "(0, 1, 0)"',
-        'from = "(10000, -1, 0)", to = "(10000, 1, 0)"',
-    )
-    assert "from = " in text
-    sc = parse_scene(text)
-    assert trace_intervals(sc, sc.ray, 106) is None
-    got = trace(sc, sc.ray, "adaptive")
-    assert got.rung == "exact" and [r for r, _ in got.ladder] == ["float64"]
-
-
 def test_an_exact_tangent_is_left_to_exact_by_every_rung():
     sc = parse_scene(
         'ray = "(-1, 0.1, 0) + t(1, 0, 0)"\n[[object]]\nname = "ball"\n'

@@ -233,7 +233,9 @@ def test_edge_graze_is_a_single_point():
     assert [x[0] for x in box_hits(O_face, D, ZERO, [1.0] * 3)] == [1.0, 1.0]
     assert np.isnan(naive_box_hits(O_face, D, ZERO, [1.0] * 3)[0][0])
     info = check_adaptive("box", {"ray": ray, "box": UNIT_BOX}, exact)
-    assert info["fell_back"]  # a touch is an exact tie: floats can never certify it
+    # a touch is an exact tie: float64's bounds can never certify it; the 106-bit intervals
+    # compute t_out − t_in of these binary numbers as an exact 0
+    assert (info["fell_back"], info["rung"]) == (False, "interval-106")
     assert solve_in_mode("box", {"ray": ray, "box": UNIT_BOX}, "float").result.status == "touch"
 
 

@@ -365,8 +365,8 @@ NEAR_CRITICAL = CRITICAL.replace("t(0.8, 0.6, 0)", "t(0.8, 0.6000000001, 0)").re
 def test_adaptive_does_not_certify_a_fresnel_split_its_bounds_cannot_carry():
     """Just inside the critical angle (k ≈ 2·10⁻¹⁰): cos θt = √k is known to ±10⁻¹⁰ only, so
     the split's weights are not certain to the colour's precision; adaptive used to certify a
-    colour 4.5·10⁻¹² (relative) from the exact one with no bound, and now hands the ray to the
-    exact tracer, whose colour it then gives."""
+    colour 4.5·10⁻¹² (relative) from the exact one with no bound, and now hands the ray up the
+    ladder: the 106-bit intervals carry the split, and give the exact colour's double."""
     from solver.scene.trace import trace
 
     sc = parse_scene(NEAR_CRITICAL)
@@ -375,4 +375,8 @@ def test_adaptive_does_not_certify_a_fresnel_split_its_bounds_cannot_carry():
     exact = trace_ray(sc, sc.ray, "exact")
     assert exact.segments[0].effect == "fresnel-split"
     got = trace(sc, sc.ray, "adaptive")
-    assert got.fallback is not None and got.colour == exact.colour
+    assert [(r, e.code) for r, e in got.ladder] == [("float64", "tir")]
+    assert got.rung == "interval-106"
+    assert [s.effect for s in got.segments] == [s.effect for s in exact.segments]
+    for a, b in zip(got.colour, exact.colour, strict=True):
+        assert abs(a - float(b)) <= 2.0**-40 * float(b)

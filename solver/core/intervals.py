@@ -9,8 +9,8 @@ engine's sign. The working precision is ``iv.prec``, set by the caller (:func:`a
 
 The shape forms here answer one ray at a time: the crossings ahead of the ray's start, each
 (t, part code), or the decision the intervals cannot make. They follow the bounded forms'
-formulas (the cancellation-free discriminant a(r² − |l|²)); a shape without a form here (a
-capped cylinder, a box, a triangle) is not tried at this rung.
+formulas (the cancellation-free discriminant a(r² − |l|²)); cylinders, boxes and triangles are
+their case analysis of :mod:`.shapes.cases` run in :class:`IntervalArith`.
 """
 
 from __future__ import annotations
@@ -20,6 +20,9 @@ from contextlib import contextmanager
 import mpmath
 import sympy as sp
 from mpmath import iv
+
+from .crossings import Event, Line
+from .shapes import cases
 
 #: the rung's precisions, in bits: 2×, 4× and 8× float64's 53
 PRECISIONS = (106, 212, 424)
@@ -103,8 +106,29 @@ def unit(a):
     return scale(a, 1 / sqrt(dot(a, a)))
 
 
-class Unsure(Exception):  # noqa: N818 - a decision, not a failure
-    """A decision this precision cannot make (the message names it)."""
+#: a decision this precision cannot make (the message names it); :class:`~.shapes.cases.Lying`
+#: where the line lies in a surface (the exact engine's stretch at every precision)
+Unsure = cases.Undecided
+
+
+class IntervalArith:
+    """The arithmetic :mod:`.shapes.cases` runs in at this rung: a sign the interval decides,
+    or :class:`Unsure` naming the decision (2 when ``why`` is None)."""
+
+    zero = iv.mpf(0)
+    num, vec, sqrt = staticmethod(num), staticmethod(vec), staticmethod(sqrt)
+
+    def sign(self, x, why: str | None = "") -> int:
+        s = sign(x)
+        if s == 2 and why is not None:
+            raise Unsure(why)
+        return s
+
+    def lean(self, x) -> int:
+        return 1 if x.mid >= 0 else -1
+
+
+ARITH = IntervalArith()
 
 
 # --- the shapes -------------------------------------------------------------------------------
@@ -149,33 +173,36 @@ class SphereIntervals:
     def normal(self, p, part: int):
         return scale(sub(p, self.c), 1 / self.r)
 
+    def line(self, o, d) -> tuple[Line, list]:
+        roots = self.hits(o, d, False, 0)
+        events = [Event.TOUCH] if len(roots) == 1 else [Event.ENTER, Event.LEAVE]
+        items = [(t, code, e) for (t, code), e in zip(roots, events, strict=False)]
+        return (Line.MEETS if items else Line.MISSES), items
 
-class TubeIntervals:
-    """An uncapped cylinder (its side, part code 1)."""
 
-    def __init__(self, cyl):
-        self.A, self.u, self.r2 = vec(cyl.point), vec(cyl.axis), num(cyl.r2)
-        self.uu, self.r = dot(self.u, self.u), sqrt(self.r2)
+class CaseIntervals:
+    """A cylinder (capped or not), a box or a triangle: its case analysis of
+    :mod:`.shapes.cases` in intervals, so a case it decides is the exact engine's."""
 
-    def _perp(self, w):
-        return sub(w, scale(self.u, dot(w, self.u) / self.uu))
+    def __init__(self, shape) -> None:
+        self.shape, self.run = shape, cases.SHAPES[shape.kind]
 
     def hits(self, o, d, leaving: bool, part: int) -> list:
-        f = sub(o, self.A)
-        vp, fp = self._perp(d), self._perp(f)
-        a, b, c = dot(vp, vp), dot(fp, vp), dot(fp, fp) - self.r2
-        sa = sign(a)
-        if sa == 2:
-            raise Unsure("parallel")
-        if sa == 0:  # along the axis: never crossed (lying in the side: the exact's to say)
-            if sign(c) != 1:
-                raise Unsure("parallel")
-            return []
-        lp = sub(fp, scale(vp, b / a))
-        return [(t, 1) for t in _two_roots(a, b, c, a * (self.r2 - dot(lp, lp)), leaving)]
+        """(t, part bits) of the line's crossings (the part it leaves at t = 0 left out)."""
+        try:
+            _, items = self.run(ARITH, self.shape, o, d, part if leaving else 0)
+        except cases.Lying as err:
+            if not self.shape.solid:  # a triangle met edge-on is not seen, as in exact
+                return []
+            raise Unsure(str(err)) from None
+        return [(t, bits) for t, bits, *_ in items]
+
+    def line(self, o, d) -> tuple[Line, list]:
+        """(line, [(t, part bits, event)]) as the exact engine has them."""
+        return self.run(ARITH, self.shape, o, d, 0)
 
     def normal(self, p, part: int):
-        return scale(self._perp(sub(p, self.A)), 1 / self.r)
+        return unit(cases.normal(ARITH, self.shape, p, part))
 
 
 class PlaneIntervals:
@@ -198,11 +225,10 @@ class PlaneIntervals:
 
 def form(shape):
     """The shape's interval form, or None where this rung has none."""
-    from .shapes.cylinder import Cylinder
     from .shapes.plane import Plane
     from .shapes.sphere import Sphere
 
-    if isinstance(shape, Cylinder):
-        return None if shape.capped else TubeIntervals(shape)
+    if shape.kind in cases.SHAPES:
+        return CaseIntervals(shape)
     make = {Sphere: SphereIntervals, Plane: PlaneIntervals}.get(type(shape))
     return make(shape) if make else None

@@ -40,6 +40,16 @@ class IVecs:
         return np.array([[ci.width(c) for c in r] for r in self.rows], np.float64).reshape(-1, 3)
 
 
+#: the case analysis's names for its decisions as the trace's decisions name them
+_DECISIONS = {"rim": "part", "cap-plane": "part", "along": "parallel", "edge": "part"}
+
+
+def _decision(form, why: str) -> str:
+    if why == "edge" and getattr(getattr(form, "shape", None), "kind", "") == "box":
+        return "face"  # two slabs' t nearly tied: which face it enters or leaves by
+    return _DECISIONS.get(why, why)
+
+
 def _map(f, *batches) -> IVecs:
     return IVecs(f(*rows) for rows in zip(*(b.rows for b in batches), strict=True))
 
@@ -70,7 +80,7 @@ class Intervals:
             try:
                 found = form.hits(O.rows[i], D.rows[i], bool(left[i]), int(part[i]))
             except ci.Unsure as err:
-                unsure[i], why[i] = True, str(err)
+                unsure[i], why[i] = True, _decision(form, str(err))
                 continue
             signs = [ci.sign(x) for x, _ in found]
             if 2 in signs:
