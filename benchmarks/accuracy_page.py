@@ -39,11 +39,14 @@ across the axis for cylinders; a slab test safe for 0, −0.0 and rays lying in 
 which of its decisions were within float64's rounding (`mode.uncertain` in the JSON: there its
 answer is a best guess). `--mode adaptive` solves it in float64 *with a rigorous error bound on
 every number*: where a decision (hit or miss, tangent, which root is first, which face, front or
-back, parallel or not, ahead or behind) lies within the bound, that problem goes to the exact
-engine, and the working and the JSON say so (`mode-adaptive-fallback-<reason>`). Adaptive's
-decisions are the exact engine's; exact ties always fall back, since no float can certify a zero.
-The exact engine itself decides a sign with intervals at {precisions} bits before it asks sympy
-for a proof (only a true zero needs the proof).
+back, parallel or not, ahead or behind) lies within the bound, that problem climbs a ladder:
+the same case analysis in mpmath intervals at {ladder} bits (`mode-adaptive-intervals`, the JSON's
+`mode.rung`), and the exact engine only where no interval decides
+(`mode-adaptive-fallback-<reason>`). Adaptive's decisions are the exact engine's. An exact tie of
+binary numbers is an exact zero in the intervals, so they decide it too; one in decimals (a
+tenth is no binary fraction) falls to the exact engine. The exact engine itself decides a sign
+with intervals at {precisions} bits before it asks sympy for a proof (only a true zero needs the
+proof).
 """
 
 READING = """How to read it. *time / solve* is the median over problems of the best of a few
@@ -52,11 +55,12 @@ single-problem runs (sympy's cache emptied before each exact, adaptive and `f64 
 same result objects and working as the exact engine; `f64 stable`, `f64 naive` and `f32 stable`
 are the bare kernels. *rays / s* is one call over the plan's rays. *max rel. error* is against
 exact, over the problems whose decisions agree with exact; *wrong* counts wrong decisions;
-*fallbacks* counts problems adaptive handed to the exact engine; *certified* is the share of
-near-tie rays adaptive's float64 intervals decided. Each kernel is scored on what it computes:
-the box's naive slab test returns t only, so it is scored on hit or miss, touch and the sign of
-t, not on faces. The reference is exact (inputs are doubles, so rationals): rational arithmetic
-for every decision, mpmath at 60 digits for square roots.
+*fallbacks* counts problems adaptive's float64 bounds handed up; *certified* is the share of
+near-tie rays adaptive's float64 intervals decided, and on a `rung …` row the share that rung
+decided (its *n* the rays, its *time / solve* what one of them cost there). Each kernel is
+scored on what it computes: the box's naive slab test returns t only, so it is scored on hit or
+miss, touch and the sign of t, not on faces. The reference is exact (inputs are doubles, so
+rationals): rational arithmetic for every decision, mpmath at 60 digits for square roots.
 """
 
 ELSEWHERE = """Other measurements print their own figures when run, and are not quoted here:
@@ -162,6 +166,20 @@ def summary(data: dict) -> str:
         f"- adaptive: {wrong} wrong decisions in {n} problems over every workload; "
         f"{falls} fallbacks in {randoms} random problems."
     )
+    climbed = _rows(data, workload="near-tie")
+    up = {
+        name: sum(r["problems"] for r in climbed if r["mode"] == f"rung {name}")
+        for name in ("float64", "exact")
+    }
+    between = sum(
+        r["problems"] for r in climbed if r["mode"].startswith("rung interval-")
+    )  # fmt: skip
+    if between or up["exact"]:
+        lines[-1] = lines[-1].removesuffix(".") + ";"
+        lines.append(
+            f"- adaptive's ladder on the near ties: {up['float64']} rays decided by float64's "
+            f"bounds, {between} by the interval rungs, {up['exact']} by the exact engine."
+        )
     return "In short, from this run:\n\n" + "\n".join(lines) + "\n"
 
 
@@ -195,6 +213,45 @@ def rungs(data: dict) -> str:
     )
 
 
+def ladder(data: dict) -> str:
+    """The near-tie workload up adaptive's ladder: each rung's share and cost (solver/numeric/
+    rungs.py's rows)."""
+    from solver.numeric.rungs import RUNGS
+
+    head = "| kind | " + " | ".join(RUNGS) + " | every rung: time / ray | wrong |"
+    out = [head, "|---" * (len(RUNGS) + 3) + "|"]
+    wrong = n_all = 0
+    for kind in dict.fromkeys(r["kind"] for r in _rows(data, workload="near-tie")):
+        got = {r["mode"]: r for r in _rows(data, kind=kind, workload="near-tie")}
+        cells = [got.get(f"rung {r}") for r in RUNGS]
+        total = got.get("ladder (every rung)")
+        if total is None or None in cells:
+            continue
+        bad = sum(c["wrong_decisions"] or 0 for c in cells)
+        wrong, n_all = wrong + bad, n_all + total["problems"]
+        shown = [
+            f"{c['problems']} ({c['certified']:.1%}), {_time(c['seconds_per_solve'])}"
+            if c["problems"]
+            else "0"
+            for c in cells
+        ]
+        out.append(
+            f"| {kind} | " + " | ".join(shown) + f" | {_time(total['seconds_per_solve'])} | {bad} |"
+        )
+    if len(out) == 2:
+        return ""
+    return (
+        "**Adaptive's ladder on the near-tie workload.** Each near-tie ray that float64's "
+        "bounds cannot decide climbs the ladder; a cell is the rays that rung decided (their "
+        "share) and what one of them cost there (float64: the kernel's time a ray; an interval "
+        "rung: the median time to its answer, the rungs below it included; exact: the median "
+        "exact solve from cold plus the rungs it climbed first). The decided rays are scored "
+        f"against the exact reference: {wrong} wrong decisions in {n_all} rays.\n\n"
+        + "\n".join(out)
+        + "\n"
+    )
+
+
 def _signs(row: dict | None) -> str:
     """How many of the exact engine's signs each rung decided (rational, p + q√m, an interval
     at so many bits, a proof) on the problems it was timed on."""
@@ -210,14 +267,21 @@ def _bits() -> str:
     return ", ".join(str(p) for p in PRECISIONS[:-1]) + f" and {PRECISIONS[-1]}"
 
 
+def _ladder_bits() -> str:
+    from solver.core.intervals import PRECISIONS
+
+    return ", ".join(str(p) for p in PRECISIONS[:-1]) + f" and {PRECISIONS[-1]}"
+
+
 def page(data: dict) -> str:
     parts = [
-        INTRO.format(precisions=_bits()),
+        INTRO.format(precisions=_bits(), ladder=_ladder_bits()),
         "## The run\n",
         setup(data),
         "```console\n$ python benchmarks/accuracy_page.py --run -o docs/accuracy.md\n```\n",
         summary(data),
         rungs(data),
+        ladder(data),
         "## Every row\n",
         READING,
         markdown(data) + "\n",

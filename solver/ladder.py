@@ -1,8 +1,8 @@
 """Adaptive's middle rungs for one shape: a ray's crossings in mpmath intervals at 106, 212 and
 424 bits (:mod:`solver.core.intervals`), tried when float64's bounds cannot decide and before
-the exact engine. Spheres, cylinders (capped or not), boxes and triangles are tried (a plane's
-lying-in and parallel cases are the exact engine's); every decision must be certain, as in
-bounded floats, and a line lying in a surface (a stretch) goes to the exact engine at once."""
+the exact engine. Every shape with an interval form is tried (spheres, planes, cylinders capped
+or not, boxes, triangles); every decision must be certain, as in bounded floats, and a line
+lying in a surface (a stretch, or a plane's every point) goes to the exact engine at once."""
 
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
@@ -29,7 +29,7 @@ def crossings(shape, ray: Ray, part_of, start_of) -> tuple[Crossings, float, int
         with ci.at(prec):
             form = ci.form(shape)
             if not hasattr(form, "line"):
-                return None  # (a plane's lying-in and parallel cases: the exact engine's)
+                return None  # (a shape with no interval form: the exact engine's)
             try:
                 got = _found(shape, form, ray, part_of, start_of)
             except Lying:

@@ -222,6 +222,17 @@ class PlaneIntervals:
     def normal(self, p, part: int):
         return self.unit
 
+    def line(self, o, d) -> tuple[Line, list]:
+        """:meth:`~.shapes.plane.Plane.crossings`: parallel off the plane, in it (a
+        :class:`~.shapes.cases.Lying`), else from the front (n·v < 0) or from behind."""
+        nd, k = dot(self.n, d), self.k - dot(self.n, o)
+        s = ARITH.sign(nd, "parallel")
+        if s == 0:
+            if ARITH.sign(k, "parallel") == 0:
+                raise cases.Lying("lies-in")
+            return Line.PARALLEL, []
+        return Line.MEETS, [(k / nd, 0, Event.FRONT if s < 0 else Event.BACK)]
+
 
 def form(shape):
     """The shape's interval form, or None where this rung has none."""

@@ -9,7 +9,7 @@ import sympy as sp
 
 from .crossings import Crossing, Crossings, Event, Line
 from .derivation import Derivation
-from .exact import compare, sign
+from .exact import sign
 from .vector import AXES, Vec3
 
 
@@ -91,7 +91,9 @@ class BoxResult:
     def status(self) -> str:
         if self.entry is None:
             return "miss"
-        return "touch" if compare(self.entry.t, self.exit.t) == 0 else "hit"
+        # one crossing (a float mode's too: two crossings decided apart whose doubles are
+        # equal are still two)
+        return "touch" if len(self.crossings.items) == 1 else "hit"
 
     @property
     def first_hit(self) -> Crossing | None:

@@ -27,6 +27,7 @@ from .batch import Batch
 from .floatmodes import _codes, adaptive_mode, float_mode
 from .kinds import STUDY_KINDS, study_kind
 from .reference import exact_reference
+from .rungs import rung_rows
 from .study import Row, best_seconds, rel_errors
 
 KINDS = tuple(name for name, k in STUDY_KINDS.items() if k.near_ties)  # plane, box, sphere
@@ -75,6 +76,7 @@ def rows(kind: str, problems: int, rng: np.random.Generator, sample: int = 10) -
     yield Row(kind, "adaptive", WORKLOAD, None, n / t_kernel, err, wrong, n, falls, share)
     total = t_kernel + falls * (t_fall or 0.0)
     yield Row(kind, "adaptive + exact", WORKLOAD, total / n, n / total, err, wrong, n, falls, share)
+    yield from rung_rows(kind, batches, ref, certain_all, (t_kernel, wrong, err), sample)
     for label, mode in (("f64 stable", "stable"), ("f64 naive", "naive")):
         got = [_codes(kind, float_mode(mode, b), b) for b in batches]
         c = np.concatenate([g for g, _ in got])

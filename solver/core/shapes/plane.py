@@ -100,6 +100,9 @@ class Plane:
         if found is None:
             return PlaneResult(self.crossings(ray), simplest(self.normal.dot(ray.direction)))
         nd = sum(float(a) * float(b) for a, b in zip(self.normal, ray.direction, strict=True))
+        event = found.items[0].event if found.items else None
+        if (event is Event.FRONT and nd >= 0) or (event is Event.BACK and nd <= 0):
+            nd = float(self.normal.dot(ray.direction))  # its sign is the crossing's (rounded once)
         return PlaneResult(found, sp.Float(nd, 17))
 
     # --- float64 and bounded ------------------------------------------------------------
