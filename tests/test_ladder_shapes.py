@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import sympy as sp
 from hypothesis import HealthCheck, given, settings
-from test_adaptive_ladder import effects, glass
+from test_adaptive_ladder import effects, ends, glass
 from test_float_uncertain_props import box_problems, check, cylinder_problems, triangle_problems
 
 from solver.core import Ray, Vec3
 from solver.core import intervals as ci
 from solver.core.crossings import Line, Start
+from solver.core.exact import sign
 from solver.core.shapes import cases
 from solver.core.shapes.box import Box
 from solver.core.shapes.cylinder import Cylinder
@@ -223,3 +224,73 @@ def test_the_interval_forms_name_their_undecided_decisions():
         else:
             raise AssertionError("a rim in tenths is no binary fraction: undecided")
     assert rung("cylinder", {"ray": tenth, "cylinder": DRUM}) == "exact"
+
+
+def interval_facts(kind: str, problem: dict, left: int = 0, shift=0):
+    """The interval form's crossings at 106 bits as (t interval, part, event), or None where
+    it cannot decide; with ``left``, the tracer's form from a start on that part."""
+    shape, ray = problem[kind], problem["ray"]
+    with ci.at(106):
+        form = ci.form(shape)
+        o, d = ci.vec(ray.origin), ci.vec(ray.direction)
+        try:
+            if left:
+                return [
+                    (t, frozenset(shape_part(shape, b)), None)
+                    for t, b in form.hits(o, d, True, left)
+                ]
+            line, items = form.line(o, d)
+        except ci.Unsure:
+            return None
+        return line, [(t, frozenset(shape_part(shape, b)), e) for t, b, e in items]
+
+
+def holds(t, value) -> bool:
+    """The interval holds the exact value (decided exactly)."""
+    lo, hi = ends(t)
+    return sign(value - lo) >= 0 and sign(hi - value) >= 0
+
+
+def decided_as_exact(kind: str, problem: dict) -> None:
+    exact = solve_exact(kind, problem).result.crossings
+    got = interval_facts(kind, problem)
+    if got is None:
+        return
+    line, items = got
+    assert line is exact.line, (problem, exact)
+    assert [(p, e) for _, p, e in items] == [(frozenset(c.part), c.event) for c in exact.items]
+    for (t, _, _), c in zip(items, exact.items, strict=True):
+        assert holds(t, c.t), (problem, c.t)
+    # from each exact crossing, leaving that part: the other crossings, at t less that one's
+    shape, ray = problem[kind], problem["ray"]
+    for c in exact.items:
+        if not shape.solid or exact.line is not Line.MEETS:
+            break
+        bits = shape.part_code(c.part)
+        moved = {"ray": Ray(c.point, ray.direction), kind: shape}
+        rest = interval_facts(kind, moved, left=bits)
+        if rest is None:
+            continue
+        others = [x for x in exact.items if x is not c]
+        assert sorted(p for _, p, _ in rest) == sorted(frozenset(x.part) for x in others)
+        for t, p, _ in rest:
+            (x,) = [x for x in others if frozenset(x.part) == p]
+            assert holds(t, x.t - c.t), (problem, c, x)
+
+
+@SETTINGS
+@given(cylinder_problems())
+def test_the_cylinder_intervals_decide_as_exact_or_not_at_all(problem):
+    decided_as_exact(*problem)
+
+
+@SETTINGS
+@given(box_problems())
+def test_the_box_intervals_decide_as_exact_or_not_at_all(problem):
+    decided_as_exact(*problem)
+
+
+@SETTINGS
+@given(triangle_problems())
+def test_the_triangle_intervals_decide_as_exact_or_not_at_all(problem):
+    decided_as_exact(*problem)
