@@ -40,7 +40,9 @@ class ExactArith:
     zero = sp.Integer(0)
 
     def num(self, x):
-        return sp.nsimplify(x) if isinstance(x, (float, sp.Float)) else sp.sympify(x)
+        if isinstance(x, (float, sp.Float)):
+            return sp.Rational(x)  # the double, exactly
+        return sp.Integer(x) if isinstance(x, int) else x
 
     def vec(self, v) -> tuple:
         return tuple(self.num(c) for c in v)
