@@ -186,7 +186,7 @@ def summary(data: dict) -> str:
 def rungs(data: dict) -> str:
     """The near-tie workload: how often each rung of adaptive decides and what each costs."""
     head = (
-        "| kind | float64 intervals decide | exact decides | intervals: rays / s "
+        "| kind | float64 intervals decide | handed up | intervals: rays / s "
         "| exact: time / problem | exact's signs, by rung | every answer right: time / problem |"
         "\n|---|---|---|---|---|---|---|"
     )
@@ -203,13 +203,13 @@ def rungs(data: dict) -> str:
             f"| {_signs(exact)} | {_time(both and both['seconds_per_solve'])} |"
         )
     return (
-        "**The rungs on the near-tie workload.** Every near-tie ray sits on, or a hair from, the "
-        "edge of a decision. Adaptive decides with float64 intervals where they exclude the "
-        "tie and hands the rest to the exact engine, whose signs are decided by rational "
-        f"arithmetic (p + q√m too), then by intervals at {_bits()} bits, then by proof; the "
-        "exact column counts its signs by rung on the problems it was timed on:\n\n"
-        + "\n".join(out)
-        + "\n"
+        "**The near-tie workload.** Every near-tie ray sits on, or a hair from, the edge of a "
+        "decision. Adaptive decides with float64 intervals where they exclude the tie and hands "
+        "the rest up its ladder (the next table). The exact engine, timed here on rays float64 "
+        "handed up, decides its own signs by rational arithmetic (p + q√m too), then by "
+        f"intervals at {_bits()} bits, then by proof (its signs counted by rung on the problems "
+        "it was timed on); *every answer right* is float64's kernel with the exact engine for "
+        "every ray handed up, no interval rung between:\n\n" + "\n".join(out) + "\n"
     )
 
 
