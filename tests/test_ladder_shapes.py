@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import sympy as sp
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from test_adaptive_ladder import effects, ends, glass
 from test_float_uncertain_props import box_problems, check, cylinder_problems, triangle_problems
 
@@ -23,6 +24,7 @@ from solver.modes import found_in, mode_info, shape_part, solve_in_mode
 from solver.problems import solve_exact
 from solver.scene import parse_scene, trace_ray
 from solver.scene.trace import trace, trace_intervals
+from solver.scene.tracer import Unsure
 
 R = sp.Rational
 SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -294,3 +296,71 @@ def test_the_box_intervals_decide_as_exact_or_not_at_all(problem):
 @given(triangle_problems())
 def test_the_triangle_intervals_decide_as_exact_or_not_at_all(problem):
     decided_as_exact(*problem)
+
+
+SCENE = """
+max_bounces = 2
+background = [0.2, 0.2, 0.3]
+ray = "(0, 0, 9) + t(0, 0, -1)"
+[[object]]
+name = "thing"
+{obj}
+material = "{material}"
+[[object]]
+name = "floor"
+plane = "y = -3"
+[[light]]
+position = "(0, 5, -5)"
+"""
+
+
+def _text(v: Vec3) -> str:
+    return "(" + ", ".join(str(c) for c in v) + ")"
+
+
+@st.composite
+def scenes(draw):
+    """A drum, a box or a triangle met near a rim, an edge or a corner (the hypothesis
+    problems' rays), mirror or matte, over a floor with a light."""
+    kind, problem = draw(st.sampled_from(["cylinder", "box", "triangle"]).flatmap(_problems))
+    shape, ray = problem[kind], problem["ray"]
+    if kind == "cylinder":
+        if not shape.capped:
+            shape = Cylinder(shape.point, shape.axis, shape.r2, True)
+        top = shape.point + shape.axis
+        obj = (
+            f'cylinder = {{ from = "{_text(shape.point)}", to = "{_text(top)}", '
+            f'radius = "{sp.sqrt(shape.r2)}" }}'
+        )
+    elif kind == "box":
+        obj = f'box = "{_text(shape.lo)} to {_text(shape.hi)}"'
+    else:
+        obj = "triangle = [" + ", ".join(f'"{_text(p)}"' for p in shape.corners) + "]"
+    material = draw(st.sampled_from(["mirror", "matte"]))
+    return SCENE.format(obj=obj, material=material), ray
+
+
+def _problems(kind: str):
+    return {"cylinder": cylinder_problems, "box": box_problems, "triangle": triangle_problems}[
+        kind
+    ]()
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes())
+def test_a_scene_ray_the_interval_rung_certifies_takes_the_exact_path(drawn):
+    text, ray = drawn
+    sc = parse_scene(text)
+    try:
+        got = trace_intervals(sc, ray, 106)
+    except Unsure:  # a decision the 106 bits cannot make: the next rung's
+        return
+    exact = trace_ray(sc, ray, "exact")
+    assert effects(got) == effects(exact)
+    for mine, theirs in zip(got.segments, exact.segments, strict=True):
+        if theirs.hit is not None:
+            assert mine.part is not None
+            shape = theirs.hit.shape
+            assert frozenset(shape_part(shape, int(mine.part))) == frozenset(theirs.part or ())
+    for a, b in zip(got.colour, exact.colour, strict=True):
+        assert abs(a - float(b)) <= 2.0**-40 * max(1.0, float(b))
