@@ -8,8 +8,8 @@ import sympy as sp
 
 from ...core.exact import sign
 from ...core.vector import AXES
+from .facts import State, Stated
 from .numbers import same
-from .state import State, Stated
 
 
 def answer_text(state: State) -> str | None:

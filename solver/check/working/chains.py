@@ -14,13 +14,12 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
 from ...errors import ParseError
 from . import expect as E
-from .facts import Facts
+from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
 from .numbers import agrees, component_texts, places_of, same
 from .read import VECTORS, Chain, Line, Span
 from .slips import Given, diagnose
-from .state import State, Stated
-from .words import phrase
+from .text import phrase
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 Values = tuple[Any, ...]

@@ -16,9 +16,10 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from . import expect as E
 from .chains import check_member, evaluate
+from .facts import State, Stated
 from .findings import Finding, right, wrong
+from .numbers import real_roots
 from .read import Chain, Line, Words
-from .state import State, Stated
 
 #: words that give the point after them (or before them, at the end of a line) a role
 ROLES = {
@@ -146,8 +147,6 @@ def _miss(number: int, state: State) -> Finding:
 
 
 def _real(state: State) -> bool:
-    from .algebra import real_roots
-
     roots = real_roots(state.equation.value.expr)  # type: ignore[union-attr]
     return bool(roots) and any(sign(r) >= 0 for r in roots)
 

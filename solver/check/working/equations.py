@@ -12,12 +12,11 @@ import sympy as sp
 from ...core.exact import T, sign, simplest
 from ...core.vector import Vec3
 from ...printing import fmt
-from .algebra import degree, equivalent, proportional, real_roots
 from .chains import evaluate, symbols
+from .facts import State, Stated, TEquation
 from .findings import Finding, right, wrong
-from .numbers import agrees, places_of
+from .numbers import agrees, degree, equivalent, places_of, proportional, real_roots, same
 from .read import Chain, Line, Span
-from .state import State, Stated, TEquation
 from .tslips import covers, equation_slip, t_slip
 
 
@@ -278,7 +277,6 @@ def _roots_of(prev: Stated) -> tuple:
 def _note_rounding(values: list[Any], roots: tuple, state: State) -> None:
     """A t that agrees with a root only under the number rule (rounded, or cut short) is
     remembered: a value worked on from it may be off by more than the rule allows."""
-    from .numbers import same
 
     if any(not any(same(v, r) for r in roots) for v in values):
         state.rounded_lines.add(state.number)

@@ -12,7 +12,7 @@ from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
-from .state import State
+from .facts import State
 
 Value = sp.Expr | Vec3
 

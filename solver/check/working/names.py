@@ -18,7 +18,7 @@ from ...core.vector import AXES
 from ...parse import VARIABLES, Parser, Token
 from ...parse import values as V
 from ...parse.values import Term, Value, VecTerm
-from .words import phrase
+from .text import phrase
 
 #: names that stand for vectors and numbers of the problem (P0 also as P₀, p0, P_0)
 VECTORS = frozenset({"n", "v", "L", "R", "P0", "C", "P", "Q"})

@@ -2,7 +2,10 @@
 number rule in force (:mod:`solver.check.rules`, the same rule and the same reading of digits as
 the answer checker's, so ``x = 1.66`` gets one verdict in a working and in an answer). A decimal
 that nearly passes (cut short under a rounding rule, off in its last digit, too few figures) is
-not the value: the line that writes it is wrong, and says why, as the answer checker would."""
+not the value: the line that writes it is wrong, and says why, as the answer checker would.
+
+Equations in t are compared as the notes compare them: two equations are the same step when they
+have the same solutions (proportional polynomials, or the same set of real roots)."""
 
 from __future__ import annotations
 
@@ -12,7 +15,7 @@ from decimal import Decimal as DecimalNumber
 
 import sympy as sp
 
-from ...core.exact import sign, simplest
+from ...core.exact import T, sign, simplest
 from ...core.vector import Vec3
 from ...parse import Token
 from ..numbers import Written, agree, literal, near_miss
@@ -189,3 +192,65 @@ def decimal_slip(d: Decimal, step: str, given: str):
         rounded=Fixed(d.rounded, d.places),
         **{k: v for k, v in values.items() if k not in ("exact", "given", "places")},
     )
+
+
+# ----- equations in t -------------------------------------------------------------------------
+
+MAX_DEGREE = 4
+
+
+def poly(expr: sp.Expr) -> sp.Poly | None:
+    """``expr`` as a polynomial in t (None when it is not one, or is of degree above 4)."""
+    if expr.free_symbols - {T}:
+        return None
+    p = sp.Poly(sp.expand(expr), T)
+    return p if p.degree() <= MAX_DEGREE else None
+
+
+def proportional(a: sp.Expr, b: sp.Expr) -> bool:
+    """a = k·b for a constant k ≠ 0 (as polynomials in t)."""
+    pa, pb = poly(a), poly(b)
+    if pa is None or pb is None or pa.is_zero or pb.is_zero or pa.degree() != pb.degree():
+        return False
+    la, lb = pa.LC(), pb.LC()
+    return _zero(pa.as_expr() * lb - pb.as_expr() * la)
+
+
+def _zero(expr: sp.Expr) -> bool:
+    p = sp.Poly(sp.expand(expr), T)
+    return all(sign(simplest(c)) == 0 for c in p.all_coeffs())
+
+
+def real_roots(expr: sp.Expr) -> tuple[sp.Expr, ...] | None:
+    """The real solutions of expr = 0, smallest first (None: not a polynomial in t, or 0 = 0)."""
+    p = poly(expr)
+    if p is None or p.is_zero:
+        return None
+    if p.degree() == 0:
+        return ()
+    found = sp.roots(p, T)
+    if sum(found.values()) != p.degree():  # a quartic sympy cannot solve in radicals
+        return None
+    real = {simplest(r) for r in found if r.is_real}
+    return tuple(sorted(real, key=lambda r: sp.N(r, 30)))
+
+
+def equivalent(a: sp.Expr, b: sp.Expr) -> bool:
+    """Same solutions: proportional, or the same non-empty set of real roots."""
+    if proportional(a, b):
+        return True
+    ra, rb = real_roots(a), real_roots(b)
+    if not ra or not rb or len(ra) != len(rb):
+        return False
+    return all(sign(simplest(x - y)) == 0 for x, y in zip(ra, rb, strict=True))
+
+
+def degree(expr: sp.Expr) -> int | None:
+    p = poly(expr)
+    return None if p is None or p.is_zero else p.degree()
+
+
+def coefficients(expr: sp.Expr) -> tuple[sp.Expr, ...]:
+    """(a, b, c) of a t² + b t + c (or (a, b) of a linear one), highest power first."""
+    p = poly(expr)
+    return tuple(p.all_coeffs()) if p is not None else ()

@@ -21,8 +21,7 @@ from ...parse import values as V
 from ...parse.letters import writes_basis
 from ...parse.values import Term, Value
 from .names import _COMPONENT, SCALARS, VECTORS, NamedVec, WorkParser, canon, is_math_name
-from .text import BarError, prepare
-from .words import phrase
+from .text import BarError, phrase, prepare
 
 __all__ = [
     "SCALARS",

@@ -12,9 +12,9 @@ from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from .expect import Expect, multiple_of
+from .facts import State
 from .findings import Finding, wrong
 from .numbers import Places, agrees, decimal_slip, near_misses, same
-from .state import State
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")

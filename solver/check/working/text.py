@@ -4,15 +4,18 @@ Students write what the parser's grammar has no token for: ``‖v‖`` and ``|v|
 ``±`` in the quadratic formula, ``∴`` and ``=>`` between steps, ``≈`` before a decimal, a full stop
 at the end of a sentence, ``x-plane`` for a face. Each is rewritten in place by a character of the
 same width, so every column the parser reports is still a column of the student's line; a length
-becomes a bracket whose column is remembered, and ``±`` gives two texts, one per sign.
+becomes a bracket whose column is remembered, and ``±`` gives two texts, one per sign. The
+reader's own messages (:func:`phrase`) are here too.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import Any
 
 from ...parse.letters import parameter_of, respelled
+from ...words import wording
 
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
 _APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway
@@ -103,3 +106,9 @@ def _bars(text: str) -> tuple[str, frozenset[int]]:
     if opens:
         raise BarError(opens[-1])
     return "".join(chars), frozenset(norms)
+
+
+def phrase(key: str, **values: Any) -> str:
+    """A message of the working's reader ([working-read] in templates/steps-working.toml), its
+    {names} filled with plain text."""
+    return wording()["working-read"][key].format(**values)

@@ -10,10 +10,18 @@ import sympy as sp
 from ...core.exact import T, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Norm, Scaled, Squared, Sym, Terms, eq
-from .algebra import coefficients, degree, proportional, real_roots
+from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
-from .numbers import decimal_slip, near_misses, same
-from .state import State, Stated, TEquation
+from .numbers import (
+    agrees,
+    coefficients,
+    decimal_slip,
+    degree,
+    near_misses,
+    proportional,
+    real_roots,
+    same,
+)
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 
@@ -264,8 +272,6 @@ def _face_with(teq: TEquation, state: State, coords: Vec3 | None) -> Finding | N
 
 def covers(values: list[Any], places: list[tuple], roots: tuple[sp.Expr, ...]) -> bool:
     """Each value is a different one of the roots (exactly, or rounded to its places)."""
-    from .numbers import agrees
-
     left = list(roots)
     for v, p in zip(values, places, strict=True):
         match = next((r for r in left if agrees(v, r, p)), None)
