@@ -193,10 +193,15 @@ def _at(ts: tuple, coords: Vec3) -> tuple[Vec3, ...]:
     return tuple(simplest_vec(Vec3(*(c.subs(T, t) for c in coords))) for t in ts)
 
 
-def _first_of(q) -> Vec3 | None:
-    ts, points = q("t"), q("points")
+def first_ahead(ts: Iterable[sp.Expr], points: Iterable[Vec3]) -> Vec3 | None:
+    """The point of the smallest t ≥ 0 (where a ray with these crossings first meets the
+    shape), or None when every t is behind the start."""
     ahead = [(sp.N(t, 30), p) for t, p in zip(ts, points, strict=False) if sign(t) >= 0]
     return min(ahead, key=lambda tp: tp[0])[1] if ahead else None
+
+
+def _first_of(q) -> Vec3 | None:
+    return first_ahead(q("t"), q("points"))
 
 
 def _crossings(g: Graph) -> None:

@@ -8,11 +8,12 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
+from ...core.exact import T, sign, simplest, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
-from .facts import State
+from ..graph import first_ahead
+from .facts import PRODUCTS, State
 
 Value = sp.Expr | Vec3
 
@@ -119,13 +120,9 @@ def _axis(i: int, has_t: bool, state: State) -> Expect:
             kind="coordinate-t",
         )
     true = tuple(p[i] for p in state.facts.points)
-    own = []
-    ts, line = state.own_ts() or ((), None)
-    for t in ts:
-        at = state.at(t)
-        if at is not None:
-            own.append((at[i], line))
-    return Expect(what, "point", true, tuple(own), target=("point-coord", i), kind="coordinate")
+    points, line = state.own_points()
+    own = tuple((p[i], line) for p in points)
+    return Expect(what, "point", true, own, target=("point-coord", i), kind="coordinate")
 
 
 def _point_at(arg: sp.Expr, state: State) -> Expect:
@@ -175,11 +172,8 @@ def point(state: State, role: str, what: Any = None) -> Expect:
         true = (found.items[0].point,) if found is not None and found.items else ()
     else:
         true = facts.points
-        ts, line = state.own_ts() or ((), None)
-        for t in ts:
-            at = state.at(t)
-            if at is not None:
-                own.append((at, line))
+        points, line = state.own_points()
+        own.extend((p, line) for p in points)
     step = {"start": "start", "first": "first", "entry": "entry-exit", "exit": "entry-exit"}
     return Expect(
         what,
@@ -193,13 +187,9 @@ def point(state: State, role: str, what: Any = None) -> Expect:
 
 def _own_first(state: State) -> list[tuple[Value, int | None]]:
     """The point the student's own t values put first: the smallest t ≥ 0."""
-    ts, line = state.own_ts() or ((), None)
-    ahead = [t for t in ts if sign(t) >= 0]
-    if not ahead:
-        return []
-    t = min(ahead, key=lambda v: sp.N(v, 30))
-    at = state.at(t)
-    return [(at, line)] if at is not None else []
+    points, line = state.own_points()
+    first = first_ahead(state.own_ts()[0], points) if points else None  # type: ignore[index]
+    return [(first, line)] if first is not None else []
 
 
 def _own_hits(state: State) -> list[tuple[Vec3, int | None]]:
@@ -226,10 +216,9 @@ def normal(state: State) -> Expect:
     if unit is not None and unit not in true:
         true.append(unit)
     own: list[tuple[Value, int | None]] = []
-    if facts.sphere is not None:
+    if facts.sphere is not None:  # P − C and the sphere's own unit normal at their own hit
         for point, line in _own_hits(state):
-            outward = point - facts.sphere.centre
-            own += [(outward, line), (simplest_vec(outward / facts.sphere.radius), line)]
+            own += [(point - facts.sphere.centre, line), (facts.sphere.normal_at(point), line)]
         how = ""
     else:
         how = "positive" if facts.sided else "any"
@@ -238,13 +227,16 @@ def normal(state: State) -> Expect:
 
 
 def light(state: State) -> Expect:
-    """L = −v/‖v‖, towards the light (from the student's v too)."""
-    true = _vec(state.facts.names.get("L"))
-    if true is None and isinstance(state.facts.names.get("v"), Vec3):
-        true = unit_vec(-state.facts.names["v"])
+    """L = −v/‖v‖, towards the light (from the student's v too, as the graph works it out)."""
+    facts = state.facts
+    v, true = facts.names.get("v"), _vec(facts.names.get("L"))
+    if true is None and isinstance(v, Vec3):
+        true = unit_vec(-v)
     own = []
-    if "v" in state.names and isinstance(state.names["v"].value, Vec3):
-        own.append((unit_vec(-state.names["v"].value), state.names["v"].line))
+    mine = state.names.get("v")
+    if mine is not None and isinstance(mine.value, Vec3):
+        redo = state.follow("L", "v") if "L" in facts.graph else unit_vec(-mine.value)
+        own.append((redo, mine.line))
     own.extend(_own(state, "L"))
     return Expect(
         Sym("L", vector=True), "light", (true,) if true else (), tuple(own), "", "L", "light"
@@ -255,14 +247,12 @@ def reflected(state: State) -> Expect:
     """R = 2(n·L)n − L: the true R, and R from the student's own n, L and n·L."""
     true = _vec(state.facts.names.get("R"))
     own = []
-    n, L = state.value("n"), state.value("L")
-    if isinstance(n, Vec3) and isinstance(L, Vec3) and state.units():
+    if true is not None and state.units():
         # R from an n or L that is not a unit vector is a slip of its own (marked once)
-        nl = state.quantities.get(sp.Symbol("n") * sp.Symbol("L"))
-        dot = nl.value if nl is not None else n.dot(L)
+        nl = state.quantities.get(PRODUCTS["n·L"])
         lines = [s.line for k, s in state.names.items() if k in ("n", "L")]
         lines += [nl.line] if nl is not None else []
-        own.append((simplest_vec(n * (2 * dot) - L), max(lines) if lines else None))
+        own.append((state.follow("R", "n", "L", "n·L"), max(lines) if lines else None))
     own.extend(_own(state, "R"))  # the student's own R again
     return Expect(
         Sym("R", vector=True),

@@ -78,10 +78,6 @@ class Facts:
         """The ray never reaches the shape (read from ``Crossings.fate()``)."""
         return self.graph.fate() in ("misses", "parallel", "behind")
 
-    def coordinates(self) -> Vec3 | None:
-        """P(t) = P0 + t·v, a vector of expressions in t."""
-        return None if self.ray is None else self.ray.origin + self.ray.direction * T
-
     def faces(self) -> list[tuple[int, sp.Expr]]:
         return self.box.faces() if self.box is not None else []
 
@@ -140,6 +136,11 @@ def _face_ts(ray: Ray, box: Box) -> tuple[sp.Expr, ...]:
         if sign(ray.direction[axis]) != 0
     ]
     return tuple(sorted(set(found), key=lambda t: t.evalf(30)))
+
+
+#: the quantities the student's P(t) follows from, and the products they may state by name
+RAY = ("P(t)", "P0", "v")
+PRODUCTS = {"n·L": sp.Symbol("n") * sp.Symbol("L"), "n·v": sp.Symbol("n") * sp.Symbol("v")}
 
 
 @dataclass(frozen=True)
@@ -204,15 +205,41 @@ class State:
             return self.names[name].value
         return self.facts.names.get(name)
 
+    def own(self, *names: str) -> dict[str, Any]:
+        """The student's own values of the graph's quantities ``names``, those their lines
+        stated: the ray's P(t), its P0 and v, their t values, n·L, n, L and so on."""
+        out: dict[str, Any] = {}
+        for name in names:
+            if name == "P(t)":
+                found = self.coords
+            elif name == "t":
+                ts = self.own_ts()
+                found = Stated(ts[0], ts[1]) if ts is not None else None
+            elif name in PRODUCTS:
+                found = self.quantities.get(PRODUCTS[name])
+            else:
+                found = self.names.get(name)
+            if found is not None:
+                out[name] = found.value
+        return out
+
+    def follow(self, name: str, *using: str) -> Any:
+        """The graph's ``name`` worked out again from the student's own values of ``using``
+        (:meth:`~solver.check.graph.Graph.value`): what a line after a slip should say."""
+        return self.facts.graph.value(name, self.own(*using))
+
     def coordinates(self, own: bool = True) -> Vec3 | None:
-        """The ray's P(t): the student's when they wrote one (and ``own``), else the true one."""
-        if own and self.coords is not None:
-            return self.coords.value
-        if own and ("P0" in self.names or "v" in self.names):
-            p0, v = self.value("P0"), self.value("v")
-            if isinstance(p0, Vec3) and isinstance(v, Vec3):
-                return p0 + v * T
-        return self.facts.coordinates()
+        """The ray's P(t): the student's when they wrote one (or P0 + t·v from their own P0
+        or v) when ``own``, else the true one."""
+        return self.follow("P(t)", *(RAY if own else ()))
+
+    def own_points(self) -> tuple[tuple[Vec3, ...], int | None]:
+        """The points at the student's own t values, on their own ray, and the line of those t
+        (none when they have found no t)."""
+        ts = self.own_ts()
+        if ts is None or "points" not in self.facts.graph:
+            return (), None
+        return tuple(self.follow("points", "t", *RAY)), ts[1]
 
     def at(self, t: sp.Expr, own: bool = True) -> Vec3 | None:
         coords = self.coordinates(own)
