@@ -173,7 +173,7 @@ PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "a
 
 
 def _sign(sgn: int, line: Line, state: State) -> Finding:
-    subject = _last_scalar(line, state)
+    subject = state.last_scalar
     tvals = state.tvals
     if tvals is not None and (
         subject is None or tvals.line > subject.line or set(line.words) & PLURAL
@@ -191,10 +191,6 @@ def _sign(sgn: int, line: Line, state: State) -> Finding:
     return wrong(
         "sign-wrong-positive" if sgn > 0 else "sign-wrong-negative", "sign", value=subject.value
     )
-
-
-def _last_scalar(line: Line, state: State) -> Stated | None:
-    return state.last_scalar
 
 
 def _subject_point(line: Line, state: State) -> Any:

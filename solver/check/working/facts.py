@@ -108,7 +108,8 @@ def facts_of(solution: Solution) -> Facts:
         names["P"] = (events or found.items)[0].point
     ts, points = g.get("t", ()), g.get("points", ())
     if isinstance(shape, Box) and ray is not None:  # every face plane the line crosses
-        ts = _face_ts(ray, shape)
+        found = {t for s in shape.slabs(ray) if s.near is not None for t in (s.t_near, s.t_far)}
+        ts = sorted(found, key=lambda t: t.evalf(30))
         points = tuple(simplest_vec(ray.at(t)) for t in ts)
     if "P − C" in g:
         points = (g.get("P"),)
@@ -127,15 +128,6 @@ def facts_of(solution: Solution) -> Facts:
         points=tuple(points),
         first=g.get("first") if "P − C" not in g else g.get("P"),
     )
-
-
-def _face_ts(ray: Ray, box: Box) -> tuple[sp.Expr, ...]:
-    found = [
-        simplest((value - ray.origin[axis]) / ray.direction[axis])
-        for axis, value in box.faces()
-        if sign(ray.direction[axis]) != 0
-    ]
-    return tuple(sorted(set(found), key=lambda t: t.evalf(30)))
 
 
 #: the quantities the student's P(t) follows from, and the products they may state by name
@@ -268,8 +260,6 @@ class State:
         true = self.facts.equation
         if not own and (expr is None or true is None or not proportional(expr, true)):
             expr = true  # the student's own scaling is as true as the notes' (7t² − 62t + 136)
-        if expr is None:
-            return None
         if expr is None:
             return None
         poly = sp.Poly(expr, T)

@@ -18,7 +18,7 @@ import sympy as sp
 from ...core.exact import T, sign, simplest
 from ...core.vector import Vec3
 from ...parse import Token
-from ..numbers import Written, agree, literal, near_miss
+from ..numbers import Written, agree, approx, at_place, literal, near_miss
 from ..rules import DIGITS, Rules
 from .read import Line, Span
 
@@ -137,10 +137,7 @@ class Decimal:
 
 def rounded(exact: sp.Expr, places: int) -> sp.Expr:
     """The exact value rounded (half away from zero) to ``places`` decimal places."""
-    scale = sp.Integer(10) ** places
-    scaled = sp.N(abs(exact) * scale, 50)
-    whole = sp.floor(scaled + sp.Rational(1, 2))
-    return sp.Rational(int(whole), scale) * (1 if sign(exact) >= 0 else -1)
+    return sp.Rational(str(at_place(approx(exact), DecimalNumber(1).scaleb(-places))))
 
 
 def near_misses(value: Value, exact: Value, places: Places) -> list[tuple[int | None, Decimal]]:

@@ -11,6 +11,7 @@ from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
+from ..follow import reflect_formula
 from .expect import Expect, multiple_of
 from .facts import State
 from .findings import Finding, wrong
@@ -161,7 +162,7 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     n, light_s = state.value("n"), state.value("L")
     if isinstance(n, Vec3) and isinstance(light_s, Vec3):
         if sign(simplest(n.norm2() - 1)) != 0:
-            with_n = simplest_vec(n * (2 * n.dot(light_s)) - light_s)
+            with_n = reflect_formula(n, light_s)
             if same(value, with_n) or agrees(value, with_n, given.places):
                 state.marked.add("unit")
                 return [
