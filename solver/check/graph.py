@@ -174,7 +174,7 @@ def _ray(g: Graph) -> None:
         for i, name in enumerate("abc"):
             g.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i), optional=True)
         a, b, c = poly.all_coeffs()
-        g.add("Δ", simplest(b**2 - 4 * a * c), ("a", "b", "c"), _disc)
+        g.add("Δ", discriminant(a, b, c), ("a", "b", "c"), _disc)
 
 
 def _dot(a: str, b: str):
@@ -185,8 +185,13 @@ def _coefficient(i: int):
     return lambda q: sp.Poly(q("equation"), T).all_coeffs()[i]
 
 
+def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
+    """b² − 4ac of a t² + b t + c."""
+    return simplest(b**2 - 4 * a * c)
+
+
 def _disc(q) -> sp.Expr:
-    return simplest(q("b") ** 2 - 4 * q("a") * q("c"))
+    return discriminant(q("a"), q("b"), q("c"))
 
 
 def _at(ts: tuple, coords: Vec3) -> tuple[Vec3, ...]:

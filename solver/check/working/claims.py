@@ -16,7 +16,7 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from . import expect as E
 from .chains import check_member, evaluate
-from .facts import State, Stated
+from .facts import PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
 from .numbers import real_roots
 from .read import Chain, Line, Words
@@ -117,11 +117,8 @@ def word_claims(line: Line, roles: dict[int, str], number: int, state: State) ->
 def _side(claim: str, number: int, state: State) -> Finding:
     facts = state.facts
     true = facts.graph.get("side")
-    stated = state.quantities.get(sp.Symbol("n") * sp.Symbol("v"))
-    own = None
-    if stated is not None and not isinstance(stated.value, Vec3):
-        s = sign(simplest(stated.value))
-        own = "front" if s < 0 else "behind" if s > 0 else None
+    stated = state.quantities.get(PRODUCTS["n·v"])  # the side their own n·v gives (the graph's)
+    own = state.follow("side", "n·v") if stated is not None else None
     state.side = Stated(claim, number, claim)
     if claim == true:
         return right("follows-true", "side")

@@ -84,10 +84,8 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
         step = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}[name]
         own = _own(state, name)
         return Expect(Sym(name, vector=name != "r"), step, (true,), own, target=name, kind=name)
-    if name in ("a", "b", "c"):
-        return _coefficient("abc".index(name), state)
-    if name == "Δ":
-        return _discriminant(state)
+    if name in ("a", "b", "c", "Δ"):
+        return _coefficient(name, state)
     if "_" in name:
         base, axis = name.split("_")
         vec = _vec(facts.names.get(base))
@@ -104,18 +102,25 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
     return None
 
 
+def _one(value: Any) -> tuple:
+    return (value,) if value is not None else ()
+
+
+def _mine(value: Any, line: int | None) -> tuple:
+    """The student's own value and its line, when both are known."""
+    return ((value, line),) if value is not None and line is not None else ()
+
+
 def _axis(i: int, has_t: bool, state: State) -> Expect:
     """x = 1 + t (the ray's coordinate) or x = 5/3 (a coordinate of the point at the t found)."""
     what = Sym(AXES[i])
     if has_t or not (state.t_values() or state.facts.t_values):
-        true = state.coordinates(own=False)
-        own = state.coordinates(own=True)
-        line = state.coords.line if state.coords is not None else None
+        true, own = state.coordinates(own=False), state.coordinates(own=True)
         return Expect(
             what,
             "parametric",
-            (true[i],) if true is not None else (),
-            ((own[i], line),) if own is not None and line is not None else (),
+            _one(true[i] if true is not None else None),
+            _mine(own[i] if own is not None else None, _ray_line(state)),
             target=("coord", i),
             kind="coordinate-t",
         )
@@ -125,32 +130,20 @@ def _axis(i: int, has_t: bool, state: State) -> Expect:
     return Expect(what, "point", true, own, target=("point-coord", i), kind="coordinate")
 
 
+def _ray_line(state: State) -> int | None:
+    return state.coords.line if state.coords is not None else None
+
+
 def _point_at(arg: sp.Expr, state: State) -> Expect:
-    true = state.at(arg, own=False)
-    own = state.at(arg, own=True)
-    line = state.coords.line if state.coords is not None else None
-    return Expect(
-        Applied(P, arg),
-        "point",
-        (true,) if true is not None else (),
-        ((own, line),) if own is not None and line is not None else (),
-        target=("point", arg),
-        kind="point",
-    )
+    true, own = state.at(arg, own=False), state.at(arg, own=True)
+    mine = _mine(own, _ray_line(state))
+    return Expect(Applied(P, arg), "point", _one(true), mine, target=("point", arg), kind="point")
 
 
 def _parametric(state: State) -> Expect:
-    true = state.coordinates(own=False)
-    own = state.coordinates(own=True)
-    line = state.coords.line if state.coords is not None else None
-    return Expect(
-        Applied(P, T),
-        "parametric",
-        (true,) if true is not None else (),
-        ((own, line),) if own is not None and line is not None else (),
-        target="coords",
-        kind="parametric",
-    )
+    true, own = state.coordinates(own=False), state.coordinates(own=True)
+    mine = _mine(own, _ray_line(state))
+    return Expect(Applied(P, T), "parametric", _one(true), mine, target="coords", kind="parametric")
 
 
 def point(state: State, role: str, what: Any = None) -> Expect:
@@ -238,9 +231,7 @@ def light(state: State) -> Expect:
         redo = state.follow("L", "v") if "L" in facts.graph else unit_vec(-mine.value)
         own.append((redo, mine.line))
     own.extend(_own(state, "L"))
-    return Expect(
-        Sym("L", vector=True), "light", (true,) if true else (), tuple(own), "", "L", "light"
-    )
+    return Expect(Sym("L", vector=True), "light", _one(true), tuple(own), "", "L", "light")
 
 
 def reflected(state: State) -> Expect:
@@ -254,43 +245,14 @@ def reflected(state: State) -> Expect:
         lines += [nl.line] if nl is not None else []
         own.append((state.follow("R", "n", "L", "n·L"), max(lines) if lines else None))
     own.extend(_own(state, "R"))  # the student's own R again
-    return Expect(
-        Sym("R", vector=True),
-        "reflected",
-        (true,) if true else (),
-        tuple(own),
-        "",
-        "R",
-        "reflected",
-    )
+    return Expect(Sym("R", vector=True), "reflected", _one(true), tuple(own), "", "R", "reflected")
 
 
-def _coefficient(i: int, state: State) -> Expect:
-    true = state.quadratic(own=False)
-    own = state.quadratic(own=True)
+def _coefficient(name: str, state: State) -> Expect:
+    """a, b, c or Δ = b² − 4ac of the latest quadratic (the student's, and the true one)."""
     line = state.equation.line if state.equation is not None else None
-    return Expect(
-        Sym("abc"[i]),
-        "coefficients",
-        (true[i],) if true else (),
-        ((own[i], line),) if own and line is not None else (),
-    )
-
-
-def _discriminant(state: State) -> Expect:
-    """Δ = b² − 4ac of the latest quadratic (the student's, and the true one)."""
-
-    def disc(quad: tuple | None) -> tuple:
-        return (simplest(quad[1] ** 2 - 4 * quad[0] * quad[2]),) if quad else ()
-
-    line = state.equation.line if state.equation is not None else None
-    own = disc(state.quadratic(own=True))
-    return Expect(
-        Sym("Δ"),
-        "coefficients",
-        disc(state.quadratic(own=False)),
-        ((own[0], line),) if own and line is not None else (),
-    )
+    true, own = state.coefficients(own=False).get(name), state.coefficients(own=True).get(name)
+    return Expect(Sym(name), "coefficients", _one(true), _mine(own, line))
 
 
 def for_expression(what: str, true: Value | None, own: Value | None, key: Any) -> Expect:
@@ -304,8 +266,8 @@ def for_expression(what: str, true: Value | None, own: Value | None, key: Any) -
     return Expect(
         what,
         step,
-        (true,) if true is not None else (),
-        ((own, None),) if own is not None else (),
+        _one(true),
+        _one((own, None) if own is not None else None),
         target=("quantity", key) if key is not None else None,
         kind="expression",
     )

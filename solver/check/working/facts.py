@@ -22,7 +22,7 @@ from ...core.shapes import Box, Plane, Sphere
 from ...core.vector import Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
-from ..graph import Graph, graph_of
+from ..graph import Graph, discriminant, graph_of
 from .numbers import proportional, real_roots
 from .read import NamedVec
 
@@ -260,23 +260,26 @@ class State:
         true = self.facts.equation
         if not own and (expr is None or true is None or not proportional(expr, true)):
             expr = true  # the student's own scaling is as true as the notes' (7t² − 62t + 136)
-        if expr is None:
-            return None
-        poly = sp.Poly(expr, T)
-        if poly.degree() != 2:
+        poly = sp.Poly(expr, T) if expr is not None else None
+        if poly is None or poly.degree() != 2:
             return None
         a, b, c = poly.all_coeffs()
         return a, b, c
+
+    def coefficients(self, own: bool = True) -> dict[str, sp.Expr]:
+        """a, b, c and Δ = b² − 4ac of the latest quadratic (none when it is not one)."""
+        quad = self.quadratic(own)
+        if quad is None:
+            return {}
+        a, b, c = quad
+        return {"a": a, "b": b, "c": c, "Δ": discriminant(a, b, c)}
 
     def env(self, own: bool = True) -> dict[str, ParsedValue]:
         """Every name's value as the parser takes it: the student's (``own``) or the facts'."""
         values: dict[str, Any] = dict(self.facts.names)
         if own:
             values.update({k: s.value for k, s in self.names.items()})
-        quad = self.quadratic(own)
-        if quad is not None:
-            values.update(zip("abc", quad, strict=True))
-            values["Δ"] = simplest(quad[1] ** 2 - 4 * quad[0] * quad[2])
+        values.update(self.coefficients(own))
         out: dict[str, ParsedValue] = {}
         for name, value in values.items():
             if isinstance(value, Vec3):
