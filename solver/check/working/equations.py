@@ -126,14 +126,8 @@ def _own_equations(state: State) -> list[tuple[sp.Expr, int | None]]:
     """The notes' equation from the student's own ray (P(t) as they wrote it), and the sphere's
     ‖v‖²t² + 2(P0·v)t + ‖P0‖² − r² = 0 with the values they stated."""
     facts, out = state.facts, []
-    if state.coords is not None:
-        coords = state.coords.value
-        if facts.plane is not None and facts.ray is not None:
-            out.append((facts.plane.normal.dot(coords) - facts.plane.offset, state.coords.line))
-        if facts.sphere is not None:
-            out.append(
-                ((coords - facts.sphere.centre).norm2() - facts.sphere.r2, state.coords.line)
-            )
+    if state.coords is not None and "equation" in facts.graph:  # the graph's, at their P(t)
+        out.append((state.follow("equation", "P(t)"), state.coords.line))
     if facts.sphere is not None and facts.ray is not None and facts.sphere.at_origin():
         q = state.quantities
         keys = {
