@@ -42,22 +42,27 @@ class Facts:
     """
 
     solution: Solution
-    kind: str
     graph: Graph
-    ray: Ray | None = None
     plane: Plane | None = None
     box: Box | None = None
     sphere: Sphere | None = None
     names: dict[str, Value] = field(default_factory=dict)
     normal: Vec3 | None = None
-    equation: sp.Expr | None = None
     t_values: tuple[sp.Expr, ...] = ()
     points: tuple[Vec3, ...] = ()
     first: Vec3 | None = None
 
     @property
-    def result(self) -> Any:
-        return self.solution.result
+    def kind(self) -> str:
+        return self.solution.kind
+
+    @property
+    def ray(self) -> Ray | None:
+        return self.graph.ray
+
+    @property
+    def equation(self) -> sp.Expr | None:
+        return self.graph.get("equation")
 
     @property
     def sided(self) -> bool:
@@ -115,15 +120,12 @@ def facts_of(solution: Solution) -> Facts:
         points = (g.get("P"),)
     return Facts(
         solution,
-        solution.kind,
         g,
-        ray=ray,
         plane=plane,
         box=shape if isinstance(shape, Box) else None,
         sphere=shape if isinstance(shape, Sphere) else problem.get("sphere"),
         names=names,
         normal=normal,
-        equation=g.get("equation"),
         t_values=tuple(ts),
         points=tuple(points),
         first=g.get("first") if "P − C" not in g else g.get("P"),

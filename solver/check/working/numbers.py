@@ -28,12 +28,18 @@ Places = tuple[int | None, ...]  # per component (one for a number): decimal pla
 
 def places_of(line: Line, span: Span) -> Places:
     """How many decimal places each component of a span is written with (None: exact)."""
-    tokens = line.parsers[0].tokens[span.start : span.end]
-    if len(tokens) >= 2 and tokens[0].kind == "(" and tokens[-1].kind == ")":
-        groups = _components(tokens[1:-1])
-        if groups is not None:
-            return tuple(_number_places(g) for g in groups)
+    tokens, groups = _bracket(line, span)
+    if groups is not None:
+        return tuple(_number_places(g) for g in groups)
     return (_number_places(tokens),)
+
+
+def _bracket(line: Line, span: Span) -> tuple[list[Token], list[list[Token]] | None]:
+    """The span's tokens, and its three components when it is one bracket (a, b, c)."""
+    tokens = line.parsers[0].tokens[span.start : span.end]
+    if len(tokens) < 2 or tokens[0].kind != "(" or tokens[-1].kind != ")":
+        return tokens, None
+    return tokens, _components(tokens[1:-1])
 
 
 def _components(tokens: list[Token]) -> list[list[Token]] | None:
@@ -164,10 +170,7 @@ def near_misses(value: Value, exact: Value, places: Places) -> list[tuple[int | 
 
 def component_texts(line: Line, span: Span) -> tuple[str, ...] | None:
     """The text of each component of a span written as one bracket (a, b, c), else None."""
-    tokens = line.parsers[0].tokens[span.start : span.end]
-    if len(tokens) < 2 or tokens[0].kind != "(" or tokens[-1].kind != ")":
-        return None
-    groups = _components(tokens[1:-1])
+    groups = _bracket(line, span)[1]
     if groups is None or any(not g for g in groups):
         return None
     return tuple(line.text[g[0].pos : g[-1].end] for g in groups)

@@ -56,11 +56,9 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
     step, name = expect.step, expect.what
     if ref is None:
         return [wrong("no-value", step, name=name, given=given.text)]
-    out = [
-        decimal_slip(d, step, _part(given, i))
-        for i, d in near_misses(given.value, ref, given.places)
-    ]
-    near = {i for i, _ in near_misses(given.value, ref, given.places)}
+    found = near_misses(given.value, ref, given.places)
+    out = [decimal_slip(d, step, _part(given, i)) for i, d in found]
+    near = {i for i, _ in found}
     if isinstance(ref, Vec3) and isinstance(given.value, Vec3):
         off = [
             i

@@ -9,7 +9,8 @@ import sympy as sp
 
 from ...core.exact import T, sign, simplest
 from ...core.vector import AXES, Vec3
-from ...core.working import Listing, Norm, Scaled, Squared, Sym, Terms, eq
+from ...core.working import Dot, Listing, Norm, Scaled, Squared, Sym, Terms, eq
+from ..graph import discriminant
 from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
 from .numbers import (
@@ -203,7 +204,7 @@ def _sphere_coefficients(e: sp.Expr, state: State) -> Finding | None:
     if len(off) != 1:
         return None
     v, p0 = Sym("v", True), Sym("P0", True)
-    names = (Norm(v, True), Scaled(2, _dot(p0, v)), Terms((Norm(p0, True), -(sp.Symbol("r") ** 2))))
+    names = (Norm(v, True), Scaled(2, Dot(p0, v)), Terms((Norm(p0, True), -(sp.Symbol("r") ** 2))))
     i = off[0]
     return wrong(
         "meets-coefficient",
@@ -212,12 +213,6 @@ def _sphere_coefficients(e: sp.Expr, state: State) -> Finding | None:
         right=right[i],
         given=simplest(given[i] * scale),
     )
-
-
-def _dot(a: Any, b: Any) -> Any:
-    from ...core.working import Dot
-
-    return Dot(a, b)
 
 
 def _face(teq: TEquation, state: State) -> Finding | None:
@@ -332,7 +327,7 @@ def _formula(quadratic: sp.Expr, pm: tuple[sp.Expr, sp.Expr]) -> Finding | None:
     """t = (−b ± √(b² − 4ac))/2a with 2a, −b or b² − 4ac wrong (found from the sum and the
     difference of the two values)."""
     a, b, c = coefficients(quadratic)
-    disc = simplest(b**2 - 4 * a * c)
+    disc = discriminant(a, b, c)
     s_plus, s_minus = pm
     total, gap = simplest(s_plus + s_minus), simplest(abs(s_plus - s_minus))
     right_total = simplest(-b / a)
