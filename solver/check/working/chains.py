@@ -22,6 +22,7 @@ from .slips import Given, diagnose
 from .text import phrase
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
+XYZ = Vec3(X, Y, Z)
 Values = tuple[Any, ...]
 
 
@@ -103,7 +104,9 @@ def _face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
         if i == axis and sign(simplest(v - value)) == 0:
             return right("face", "face", face=face)
     plane = facts.plane
-    if plane is not None and _proportional_xyz((X, Y, Z)[axis] - value, _plane_expr(facts)):
+    if plane is not None and _proportional_xyz(
+        (X, Y, Z)[axis] - value, plane.value_at(Vec3(X, Y, Z))
+    ):
         return right("object-equation", "equation", object=plane)
     return None
 
@@ -277,19 +280,11 @@ def _fits(target: Any, value: Any) -> bool:
     return constant and not vector  # a coordinate, a dot product, a length: numbers
 
 
-def _plane_expr(facts: Facts) -> sp.Expr:
-    plane = facts.plane
-    return plane.normal.dot(Vec3(X, Y, Z)) - plane.offset  # type: ignore[union-attr]
-
-
 def _objects(facts: Facts) -> list[sp.Expr]:
-    out = []
-    if facts.plane is not None:
-        out.append(_plane_expr(facts))
-    if facts.sphere is not None:
-        out.append((Vec3(X, Y, Z) - facts.sphere.centre).norm2() - facts.sphere.r2)
-    out += [(X, Y, Z)[i] - v for i, v in facts.faces()]
-    return out
+    """The object's equations in x, y, z (each left minus right): its surface function, or
+    its faces."""
+    out = [s.value_at(XYZ) for s in (facts.plane, facts.sphere) if s is not None]
+    return out + [(X, Y, Z)[i] - v for i, v in facts.faces()]
 
 
 def _proportional_xyz(a: sp.Expr, b: sp.Expr) -> bool:
