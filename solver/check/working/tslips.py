@@ -161,7 +161,7 @@ def _plane_substitution(e: sp.Expr, state: State) -> Finding | None:
     plane, coords = facts.plane, state.coordinates()
     if plane is None or coords is None:
         return None
-    right = sp.expand(plane.normal.dot(coords) - plane.offset)
+    right = sp.expand(plane.value_at(coords))
     for i, (n, c) in enumerate(zip(plane.normal, coords, strict=True)):
         if n == 0:
             continue
