@@ -128,6 +128,8 @@ def _own_equations(state: State) -> list[tuple[sp.Expr, int | None]]:
     facts, out = state.facts, []
     if state.coords is not None and "equation" in facts.graph:  # the graph's, at their P(t)
         out.append((state.follow("equation", "P(t)"), state.coords.line))
+    elif state.coords is not None and facts.sphere is not None:  # a sphere without a ray
+        out.append((facts.sphere.value_at(state.coords.value), state.coords.line))
     if facts.sphere is not None and facts.ray is not None and facts.sphere.at_origin():
         q = state.quantities
         keys = {

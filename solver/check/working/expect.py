@@ -8,7 +8,7 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest, unit_vec
+from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
@@ -238,12 +238,17 @@ def reflected(state: State) -> Expect:
     """R = 2(n·L)n − L: the true R, and R from the student's own n, L and n·L."""
     true = _vec(state.facts.names.get("R"))
     own = []
-    if true is not None and state.units():
+    n, L = state.value("n"), state.value("L")
+    if isinstance(n, Vec3) and isinstance(L, Vec3) and state.units():
         # R from an n or L that is not a unit vector is a slip of its own (marked once)
         nl = state.quantities.get(PRODUCTS["n·L"])
         lines = [s.line for k, s in state.names.items() if k in ("n", "L")]
         lines += [nl.line] if nl is not None else []
-        own.append((state.follow("R", "n", "L", "n·L"), max(lines) if lines else None))
+        if true is not None:  # the graph's R from their own n, L and n·L
+            redo = state.follow("R", "n", "L", "n·L")
+        else:  # a problem with no R of its own: the notes' formula with their values
+            redo = simplest_vec(n * (2 * (nl.value if nl is not None else n.dot(L))) - L)
+        own.append((redo, max(lines) if lines else None))
     own.extend(_own(state, "R"))  # the student's own R again
     return Expect(Sym("R", vector=True), "reflected", _one(true), tuple(own), "", "R", "reflected")
 
