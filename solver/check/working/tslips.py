@@ -235,30 +235,15 @@ def _face_with(teq: TEquation, state: State, coords: Vec3 | None) -> Finding | N
             continue
         axes = [i for i in range(3) if same(moving, coords[i])]
         owners = [i for i, v in facts.faces() if same(v, fixed)]
-        if axes and not set(axes) & set(owners):
+        if owners and not set(axes) & set(owners):  # a face's value, set to another coordinate
+            j = owners[0]
+            key = "face-axis" if axes else "face-coordinate"
+            face = eq(Sym(AXES[j]), fixed)
+            return wrong(key, "face", face=face, axis=AXES[j], right=coords[j], given=moving)
+        if axes and not owners:  # a coordinate of the ray set to no face's value
             i = axes[0]
             own_faces = tuple(eq(Sym(AXES[i]), v) for j, v in facts.faces() if j == i)
-            if owners:
-                j = owners[0]
-                return wrong(
-                    "face-axis",
-                    "face",
-                    face=eq(Sym(AXES[j]), fixed),
-                    axis=AXES[j],
-                    right=coords[j],
-                    given=moving,
-                )
             return wrong("face-value", "face", axis=AXES[i], faces=own_faces, given=fixed)
-        if not axes and owners:
-            j = owners[0]
-            return wrong(
-                "face-coordinate",
-                "face",
-                face=eq(Sym(AXES[j]), fixed),
-                axis=AXES[j],
-                right=coords[j],
-                given=moving,
-            )
     return None
 
 
