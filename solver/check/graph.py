@@ -177,7 +177,7 @@ def _ray(g: Graph) -> None:
         for i, name in enumerate("abc"):
             g.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i), optional=True)
         a, b, c = poly.all_coeffs()
-        g.add("Δ", simplest(b**2 - 4 * a * c), ("a", "b", "c"), _disc)
+        g.add("Δ", discriminant(a, b, c), ("a", "b", "c"), _disc)
 
 
 def _dot(a: str, b: str):
@@ -188,18 +188,28 @@ def _coefficient(i: int):
     return lambda q: sp.Poly(q("equation"), T).all_coeffs()[i]
 
 
+def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
+    """b² − 4ac of a t² + b t + c."""
+    return simplest(b**2 - 4 * a * c)
+
+
 def _disc(q) -> sp.Expr:
-    return simplest(q("b") ** 2 - 4 * q("a") * q("c"))
+    return discriminant(q("a"), q("b"), q("c"))
 
 
 def _at(ts: tuple, coords: Vec3) -> tuple[Vec3, ...]:
     return tuple(simplest_vec(Vec3(*(c.subs(T, t) for c in coords))) for t in ts)
 
 
-def _first_of(q) -> Vec3 | None:
-    ts, points = q("t"), q("points")
+def first_ahead(ts: Iterable[sp.Expr], points: Iterable[Vec3]) -> Vec3 | None:
+    """The point of the smallest t ≥ 0 (where a ray with these crossings first meets the
+    shape), or None when every t is behind the start."""
     ahead = [(sp.N(t, 30), p) for t, p in zip(ts, points, strict=False) if sign(t) >= 0]
     return min(ahead, key=lambda tp: tp[0])[1] if ahead else None
+
+
+def _first_of(q) -> Vec3 | None:
+    return first_ahead(q("t"), q("points"))
 
 
 def _crossings(g: Graph) -> None:

@@ -14,15 +14,15 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
 from ...errors import ParseError
 from . import expect as E
-from .facts import Facts
+from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
 from .numbers import agrees, component_texts, places_of, same
 from .read import VECTORS, Chain, Line, Span
 from .slips import Given, diagnose
-from .state import State, Stated
-from .words import phrase
+from .text import phrase
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
+XYZ = Vec3(X, Y, Z)
 Values = tuple[Any, ...]
 
 
@@ -104,7 +104,9 @@ def _face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
         if i == axis and sign(simplest(v - value)) == 0:
             return right("face", "face", face=face)
     plane = facts.plane
-    if plane is not None and _proportional_xyz((X, Y, Z)[axis] - value, _plane_expr(facts)):
+    if plane is not None and _proportional_xyz(
+        (X, Y, Z)[axis] - value, plane.value_at(Vec3(X, Y, Z))
+    ):
         return right("object-equation", "equation", object=plane)
     return None
 
@@ -278,19 +280,11 @@ def _fits(target: Any, value: Any) -> bool:
     return constant and not vector  # a coordinate, a dot product, a length: numbers
 
 
-def _plane_expr(facts: Facts) -> sp.Expr:
-    plane = facts.plane
-    return plane.normal.dot(Vec3(X, Y, Z)) - plane.offset  # type: ignore[union-attr]
-
-
 def _objects(facts: Facts) -> list[sp.Expr]:
-    out = []
-    if facts.plane is not None:
-        out.append(_plane_expr(facts))
-    if facts.sphere is not None:
-        out.append((Vec3(X, Y, Z) - facts.sphere.centre).norm2() - facts.sphere.r2)
-    out += [(X, Y, Z)[i] - v for i, v in facts.faces()]
-    return out
+    """The object's equations in x, y, z (each left minus right): its surface function, or
+    its faces."""
+    out = [s.value_at(XYZ) for s in (facts.plane, facts.sphere) if s is not None]
+    return out + [(X, Y, Z)[i] - v for i, v in facts.faces()]
 
 
 def _proportional_xyz(a: sp.Expr, b: sp.Expr) -> bool:

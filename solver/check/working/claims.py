@@ -16,9 +16,10 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from . import expect as E
 from .chains import check_member, evaluate
+from .facts import PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
+from .numbers import real_roots
 from .read import Chain, Line, Words
-from .state import State, Stated
 
 #: words that give the point after them (or before them, at the end of a line) a role
 ROLES = {
@@ -116,11 +117,8 @@ def word_claims(line: Line, roles: dict[int, str], number: int, state: State) ->
 def _side(claim: str, number: int, state: State) -> Finding:
     facts = state.facts
     true = facts.graph.get("side")
-    stated = state.quantities.get(sp.Symbol("n") * sp.Symbol("v"))
-    own = None
-    if stated is not None and not isinstance(stated.value, Vec3):
-        s = sign(simplest(stated.value))
-        own = "front" if s < 0 else "behind" if s > 0 else None
+    stated = state.quantities.get(PRODUCTS["n·v"])  # the side their own n·v gives (the graph's)
+    own = state.follow("side", "n·v") if stated is not None else None
     state.side = Stated(claim, number, claim)
     if claim == true:
         return right("follows-true", "side")
@@ -146,8 +144,6 @@ def _miss(number: int, state: State) -> Finding:
 
 
 def _real(state: State) -> bool:
-    from .algebra import real_roots
-
     roots = real_roots(state.equation.value.expr)  # type: ignore[union-attr]
     return bool(roots) and any(sign(r) >= 0 for r in roots)
 
@@ -174,7 +170,7 @@ PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "a
 
 
 def _sign(sgn: int, line: Line, state: State) -> Finding:
-    subject = _last_scalar(line, state)
+    subject = state.last_scalar
     tvals = state.tvals
     if tvals is not None and (
         subject is None or tvals.line > subject.line or set(line.words) & PLURAL
@@ -192,10 +188,6 @@ def _sign(sgn: int, line: Line, state: State) -> Finding:
     return wrong(
         "sign-wrong-positive" if sgn > 0 else "sign-wrong-negative", "sign", value=subject.value
     )
-
-
-def _last_scalar(line: Line, state: State) -> Stated | None:
-    return state.last_scalar
 
 
 def _subject_point(line: Line, state: State) -> Any:

@@ -12,12 +12,11 @@ import sympy as sp
 from ...core.exact import T, sign, simplest
 from ...core.vector import Vec3
 from ...printing import fmt
-from .algebra import degree, equivalent, proportional, real_roots
 from .chains import evaluate, symbols
+from .facts import State, Stated, TEquation
 from .findings import Finding, right, wrong
-from .numbers import agrees, places_of
+from .numbers import agrees, degree, equivalent, places_of, proportional, real_roots, same
 from .read import Chain, Line, Span
-from .state import State, Stated, TEquation
 from .tslips import covers, equation_slip, t_slip
 
 
@@ -127,14 +126,10 @@ def _own_equations(state: State) -> list[tuple[sp.Expr, int | None]]:
     """The notes' equation from the student's own ray (P(t) as they wrote it), and the sphere's
     ‖v‖²t² + 2(P0·v)t + ‖P0‖² − r² = 0 with the values they stated."""
     facts, out = state.facts, []
-    if state.coords is not None:
-        coords = state.coords.value
-        if facts.plane is not None and facts.ray is not None:
-            out.append((facts.plane.normal.dot(coords) - facts.plane.offset, state.coords.line))
-        if facts.sphere is not None:
-            out.append(
-                ((coords - facts.sphere.centre).norm2() - facts.sphere.r2, state.coords.line)
-            )
+    if state.coords is not None and "equation" in facts.graph:  # the graph's, at their P(t)
+        out.append((state.follow("equation", "P(t)"), state.coords.line))
+    elif state.coords is not None and facts.sphere is not None:  # a sphere without a ray
+        out.append((facts.sphere.value_at(state.coords.value), state.coords.line))
     if facts.sphere is not None and facts.ray is not None and facts.sphere.at_origin():
         q = state.quantities
         keys = {
@@ -278,7 +273,6 @@ def _roots_of(prev: Stated) -> tuple:
 def _note_rounding(values: list[Any], roots: tuple, state: State) -> None:
     """A t that agrees with a root only under the number rule (rounded, or cut short) is
     remembered: a value worked on from it may be off by more than the rule allows."""
-    from .numbers import same
 
     if any(not any(same(v, r) for r in roots) for v in values):
         state.rounded_lines.add(state.number)

@@ -12,7 +12,8 @@ from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
-from .state import State
+from ..graph import first_ahead
+from .facts import PRODUCTS, State
 
 Value = sp.Expr | Vec3
 
@@ -83,10 +84,8 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
         step = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}[name]
         own = _own(state, name)
         return Expect(Sym(name, vector=name != "r"), step, (true,), own, target=name, kind=name)
-    if name in ("a", "b", "c"):
-        return _coefficient("abc".index(name), state)
-    if name == "Δ":
-        return _discriminant(state)
+    if name in ("a", "b", "c", "Δ"):
+        return _coefficient(name, state)
     if "_" in name:
         base, axis = name.split("_")
         vec = _vec(facts.names.get(base))
@@ -103,57 +102,48 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
     return None
 
 
+def _one(value: Any) -> tuple:
+    return (value,) if value is not None else ()
+
+
+def _mine(value: Any, line: int | None) -> tuple:
+    """The student's own value and its line, when both are known."""
+    return ((value, line),) if value is not None and line is not None else ()
+
+
 def _axis(i: int, has_t: bool, state: State) -> Expect:
     """x = 1 + t (the ray's coordinate) or x = 5/3 (a coordinate of the point at the t found)."""
     what = Sym(AXES[i])
     if has_t or not (state.t_values() or state.facts.t_values):
-        true = state.coordinates(own=False)
-        own = state.coordinates(own=True)
-        line = state.coords.line if state.coords is not None else None
+        true, own = state.coordinates(own=False), state.coordinates(own=True)
         return Expect(
             what,
             "parametric",
-            (true[i],) if true is not None else (),
-            ((own[i], line),) if own is not None and line is not None else (),
+            _one(true[i] if true is not None else None),
+            _mine(own[i] if own is not None else None, _ray_line(state)),
             target=("coord", i),
             kind="coordinate-t",
         )
     true = tuple(p[i] for p in state.facts.points)
-    own = []
-    ts, line = state.own_ts() or ((), None)
-    for t in ts:
-        at = state.at(t)
-        if at is not None:
-            own.append((at[i], line))
-    return Expect(what, "point", true, tuple(own), target=("point-coord", i), kind="coordinate")
+    points, line = state.own_points()
+    own = tuple((p[i], line) for p in points)
+    return Expect(what, "point", true, own, target=("point-coord", i), kind="coordinate")
+
+
+def _ray_line(state: State) -> int | None:
+    return state.coords.line if state.coords is not None else None
 
 
 def _point_at(arg: sp.Expr, state: State) -> Expect:
-    true = state.at(arg, own=False)
-    own = state.at(arg, own=True)
-    line = state.coords.line if state.coords is not None else None
-    return Expect(
-        Applied(P, arg),
-        "point",
-        (true,) if true is not None else (),
-        ((own, line),) if own is not None and line is not None else (),
-        target=("point", arg),
-        kind="point",
-    )
+    true, own = state.at(arg, own=False), state.at(arg, own=True)
+    mine = _mine(own, _ray_line(state))
+    return Expect(Applied(P, arg), "point", _one(true), mine, target=("point", arg), kind="point")
 
 
 def _parametric(state: State) -> Expect:
-    true = state.coordinates(own=False)
-    own = state.coordinates(own=True)
-    line = state.coords.line if state.coords is not None else None
-    return Expect(
-        Applied(P, T),
-        "parametric",
-        (true,) if true is not None else (),
-        ((own, line),) if own is not None and line is not None else (),
-        target="coords",
-        kind="parametric",
-    )
+    true, own = state.coordinates(own=False), state.coordinates(own=True)
+    mine = _mine(own, _ray_line(state))
+    return Expect(Applied(P, T), "parametric", _one(true), mine, target="coords", kind="parametric")
 
 
 def point(state: State, role: str, what: Any = None) -> Expect:
@@ -175,11 +165,8 @@ def point(state: State, role: str, what: Any = None) -> Expect:
         true = (found.items[0].point,) if found is not None and found.items else ()
     else:
         true = facts.points
-        ts, line = state.own_ts() or ((), None)
-        for t in ts:
-            at = state.at(t)
-            if at is not None:
-                own.append((at, line))
+        points, line = state.own_points()
+        own.extend((p, line) for p in points)
     step = {"start": "start", "first": "first", "entry": "entry-exit", "exit": "entry-exit"}
     return Expect(
         what,
@@ -193,13 +180,9 @@ def point(state: State, role: str, what: Any = None) -> Expect:
 
 def _own_first(state: State) -> list[tuple[Value, int | None]]:
     """The point the student's own t values put first: the smallest t ≥ 0."""
-    ts, line = state.own_ts() or ((), None)
-    ahead = [t for t in ts if sign(t) >= 0]
-    if not ahead:
-        return []
-    t = min(ahead, key=lambda v: sp.N(v, 30))
-    at = state.at(t)
-    return [(at, line)] if at is not None else []
+    points, line = state.own_points()
+    first = first_ahead(state.own_ts()[0], points) if points else None  # type: ignore[index]
+    return [(first, line)] if first is not None else []
 
 
 def _own_hits(state: State) -> list[tuple[Vec3, int | None]]:
@@ -226,10 +209,9 @@ def normal(state: State) -> Expect:
     if unit is not None and unit not in true:
         true.append(unit)
     own: list[tuple[Value, int | None]] = []
-    if facts.sphere is not None:
+    if facts.sphere is not None:  # P − C and the sphere's own unit normal at their own hit
         for point, line in _own_hits(state):
-            outward = point - facts.sphere.centre
-            own += [(outward, line), (simplest_vec(outward / facts.sphere.radius), line)]
+            own += [(point - facts.sphere.centre, line), (facts.sphere.normal_at(point), line)]
         how = ""
     else:
         how = "positive" if facts.sided else "any"
@@ -238,17 +220,18 @@ def normal(state: State) -> Expect:
 
 
 def light(state: State) -> Expect:
-    """L = −v/‖v‖, towards the light (from the student's v too)."""
-    true = _vec(state.facts.names.get("L"))
-    if true is None and isinstance(state.facts.names.get("v"), Vec3):
-        true = unit_vec(-state.facts.names["v"])
+    """L = −v/‖v‖, towards the light (from the student's v too, as the graph works it out)."""
+    facts = state.facts
+    v, true = facts.names.get("v"), _vec(facts.names.get("L"))
+    if true is None and isinstance(v, Vec3):
+        true = unit_vec(-v)
     own = []
-    if "v" in state.names and isinstance(state.names["v"].value, Vec3):
-        own.append((unit_vec(-state.names["v"].value), state.names["v"].line))
+    mine = state.names.get("v")
+    if mine is not None and isinstance(mine.value, Vec3):
+        redo = state.follow("L", "v") if "L" in facts.graph else unit_vec(-mine.value)
+        own.append((redo, mine.line))
     own.extend(_own(state, "L"))
-    return Expect(
-        Sym("L", vector=True), "light", (true,) if true else (), tuple(own), "", "L", "light"
-    )
+    return Expect(Sym("L", vector=True), "light", _one(true), tuple(own), "", "L", "light")
 
 
 def reflected(state: State) -> Expect:
@@ -258,49 +241,23 @@ def reflected(state: State) -> Expect:
     n, L = state.value("n"), state.value("L")
     if isinstance(n, Vec3) and isinstance(L, Vec3) and state.units():
         # R from an n or L that is not a unit vector is a slip of its own (marked once)
-        nl = state.quantities.get(sp.Symbol("n") * sp.Symbol("L"))
-        dot = nl.value if nl is not None else n.dot(L)
+        nl = state.quantities.get(PRODUCTS["n·L"])
         lines = [s.line for k, s in state.names.items() if k in ("n", "L")]
         lines += [nl.line] if nl is not None else []
-        own.append((simplest_vec(n * (2 * dot) - L), max(lines) if lines else None))
+        if true is not None:  # the graph's R from their own n, L and n·L
+            redo = state.follow("R", "n", "L", "n·L")
+        else:  # a problem with no R of its own: the notes' formula with their values
+            redo = simplest_vec(n * (2 * (nl.value if nl is not None else n.dot(L))) - L)
+        own.append((redo, max(lines) if lines else None))
     own.extend(_own(state, "R"))  # the student's own R again
-    return Expect(
-        Sym("R", vector=True),
-        "reflected",
-        (true,) if true else (),
-        tuple(own),
-        "",
-        "R",
-        "reflected",
-    )
+    return Expect(Sym("R", vector=True), "reflected", _one(true), tuple(own), "", "R", "reflected")
 
 
-def _coefficient(i: int, state: State) -> Expect:
-    true = state.quadratic(own=False)
-    own = state.quadratic(own=True)
+def _coefficient(name: str, state: State) -> Expect:
+    """a, b, c or Δ = b² − 4ac of the latest quadratic (the student's, and the true one)."""
     line = state.equation.line if state.equation is not None else None
-    return Expect(
-        Sym("abc"[i]),
-        "coefficients",
-        (true[i],) if true else (),
-        ((own[i], line),) if own and line is not None else (),
-    )
-
-
-def _discriminant(state: State) -> Expect:
-    """Δ = b² − 4ac of the latest quadratic (the student's, and the true one)."""
-
-    def disc(quad: tuple | None) -> tuple:
-        return (simplest(quad[1] ** 2 - 4 * quad[0] * quad[2]),) if quad else ()
-
-    line = state.equation.line if state.equation is not None else None
-    own = disc(state.quadratic(own=True))
-    return Expect(
-        Sym("Δ"),
-        "coefficients",
-        disc(state.quadratic(own=False)),
-        ((own[0], line),) if own and line is not None else (),
-    )
+    true, own = state.coefficients(own=False).get(name), state.coefficients(own=True).get(name)
+    return Expect(Sym(name), "coefficients", _one(true), _mine(own, line))
 
 
 def for_expression(what: str, true: Value | None, own: Value | None, key: Any) -> Expect:
@@ -314,8 +271,8 @@ def for_expression(what: str, true: Value | None, own: Value | None, key: Any) -
     return Expect(
         what,
         step,
-        (true,) if true is not None else (),
-        ((own, None),) if own is not None else (),
+        _one(true),
+        _one((own, None) if own is not None else None),
         target=("quantity", key) if key is not None else None,
         kind="expression",
     )

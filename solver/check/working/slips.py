@@ -11,10 +11,11 @@ from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
+from ..follow import reflect_formula
 from .expect import Expect, multiple_of
+from .facts import State
 from .findings import Finding, wrong
 from .numbers import Places, agrees, decimal_slip, near_misses, same
-from .state import State
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")
@@ -55,11 +56,9 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
     step, name = expect.step, expect.what
     if ref is None:
         return [wrong("no-value", step, name=name, given=given.text)]
-    out = [
-        decimal_slip(d, step, _part(given, i))
-        for i, d in near_misses(given.value, ref, given.places)
-    ]
-    near = {i for i, _ in near_misses(given.value, ref, given.places)}
+    found = near_misses(given.value, ref, given.places)
+    out = [decimal_slip(d, step, _part(given, i)) for i, d in found]
+    near = {i for i, _ in found}
     if isinstance(ref, Vec3) and isinstance(given.value, Vec3):
         off = [
             i
@@ -161,7 +160,7 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     n, light_s = state.value("n"), state.value("L")
     if isinstance(n, Vec3) and isinstance(light_s, Vec3):
         if sign(simplest(n.norm2() - 1)) != 0:
-            with_n = simplest_vec(n * (2 * n.dot(light_s)) - light_s)
+            with_n = reflect_formula(n, light_s)
             if same(value, with_n) or agrees(value, with_n, given.places):
                 state.marked.add("unit")
                 return [

@@ -9,11 +9,20 @@ import sympy as sp
 
 from ...core.exact import T, sign, simplest
 from ...core.vector import AXES, Vec3
-from ...core.working import Listing, Norm, Scaled, Squared, Sym, Terms, eq
-from .algebra import coefficients, degree, proportional, real_roots
+from ...core.working import Dot, Listing, Norm, Scaled, Squared, Sym, Terms, eq
+from ..graph import discriminant
+from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
-from .numbers import decimal_slip, near_misses, same
-from .state import State, Stated, TEquation
+from .numbers import (
+    agrees,
+    coefficients,
+    decimal_slip,
+    degree,
+    near_misses,
+    proportional,
+    real_roots,
+    same,
+)
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 
@@ -152,7 +161,7 @@ def _plane_substitution(e: sp.Expr, state: State) -> Finding | None:
     plane, coords = facts.plane, state.coordinates()
     if plane is None or coords is None:
         return None
-    right = sp.expand(plane.normal.dot(coords) - plane.offset)
+    right = sp.expand(plane.value_at(coords))
     for i, (n, c) in enumerate(zip(plane.normal, coords, strict=True)):
         if n == 0:
             continue
@@ -195,7 +204,7 @@ def _sphere_coefficients(e: sp.Expr, state: State) -> Finding | None:
     if len(off) != 1:
         return None
     v, p0 = Sym("v", True), Sym("P0", True)
-    names = (Norm(v, True), Scaled(2, _dot(p0, v)), Terms((Norm(p0, True), -(sp.Symbol("r") ** 2))))
+    names = (Norm(v, True), Scaled(2, Dot(p0, v)), Terms((Norm(p0, True), -(sp.Symbol("r") ** 2))))
     i = off[0]
     return wrong(
         "meets-coefficient",
@@ -204,12 +213,6 @@ def _sphere_coefficients(e: sp.Expr, state: State) -> Finding | None:
         right=right[i],
         given=simplest(given[i] * scale),
     )
-
-
-def _dot(a: Any, b: Any) -> Any:
-    from ...core.working import Dot
-
-    return Dot(a, b)
 
 
 def _face(teq: TEquation, state: State) -> Finding | None:
@@ -232,30 +235,15 @@ def _face_with(teq: TEquation, state: State, coords: Vec3 | None) -> Finding | N
             continue
         axes = [i for i in range(3) if same(moving, coords[i])]
         owners = [i for i, v in facts.faces() if same(v, fixed)]
-        if axes and not set(axes) & set(owners):
+        if owners and not set(axes) & set(owners):  # a face's value, set to another coordinate
+            j = owners[0]
+            key = "face-axis" if axes else "face-coordinate"
+            face = eq(Sym(AXES[j]), fixed)
+            return wrong(key, "face", face=face, axis=AXES[j], right=coords[j], given=moving)
+        if axes and not owners:  # a coordinate of the ray set to no face's value
             i = axes[0]
             own_faces = tuple(eq(Sym(AXES[i]), v) for j, v in facts.faces() if j == i)
-            if owners:
-                j = owners[0]
-                return wrong(
-                    "face-axis",
-                    "face",
-                    face=eq(Sym(AXES[j]), fixed),
-                    axis=AXES[j],
-                    right=coords[j],
-                    given=moving,
-                )
             return wrong("face-value", "face", axis=AXES[i], faces=own_faces, given=fixed)
-        if not axes and owners:
-            j = owners[0]
-            return wrong(
-                "face-coordinate",
-                "face",
-                face=eq(Sym(AXES[j]), fixed),
-                axis=AXES[j],
-                right=coords[j],
-                given=moving,
-            )
     return None
 
 
@@ -264,8 +252,6 @@ def _face_with(teq: TEquation, state: State, coords: Vec3 | None) -> Finding | N
 
 def covers(values: list[Any], places: list[tuple], roots: tuple[sp.Expr, ...]) -> bool:
     """Each value is a different one of the roots (exactly, or rounded to its places)."""
-    from .numbers import agrees
-
     left = list(roots)
     for v, p in zip(values, places, strict=True):
         match = next((r for r in left if agrees(v, r, p)), None)
@@ -326,7 +312,7 @@ def _formula(quadratic: sp.Expr, pm: tuple[sp.Expr, sp.Expr]) -> Finding | None:
     """t = (−b ± √(b² − 4ac))/2a with 2a, −b or b² − 4ac wrong (found from the sum and the
     difference of the two values)."""
     a, b, c = coefficients(quadratic)
-    disc = simplest(b**2 - 4 * a * c)
+    disc = discriminant(a, b, c)
     s_plus, s_minus = pm
     total, gap = simplest(s_plus + s_minus), simplest(abs(s_plus - s_minus))
     right_total = simplest(-b / a)
