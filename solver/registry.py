@@ -156,6 +156,10 @@ class Kind:
     #: ray reflected off it), or "" for none: data, read by solver.practice, never imported here
     practice: str = ""
     practice_reflect: str = ""
+    #: its entries in the accuracy study, 'module:NAME' in solver/numeric/kinds (a ray and the
+    #: shape; a ray reflected off it), or "" for none: data, read by solver.numeric.kinds
+    study: str = ""
+    study_reflect: str = ""
 
     @property
     def option(self) -> str:
@@ -178,6 +182,7 @@ SHAPES: dict[str, Kind] = {
             _marker("plane"),
             _form("PLANE"),
             practice="plane:draw",
+            study="plane:PLANE",
         ),
         Kind(
             "box",
@@ -192,6 +197,7 @@ SHAPES: dict[str, Kind] = {
             _marker("box"),
             _form("BOX"),
             practice="box:draw",
+            study="box:BOX",
         ),
         Kind(
             "sphere",
@@ -207,6 +213,8 @@ SHAPES: dict[str, Kind] = {
             words={"object": "sphere", "line": "line", "first": "first"},
             practice="sphere:draw",
             practice_reflect="sphere:draw_reflect",
+            study="sphere:SPHERE",
+            study_reflect="reflect:REFLECT_SPHERE",
         ),
         Kind(
             "cylinder",
@@ -247,6 +255,19 @@ def practice_kinds() -> dict[str, tuple[str, str]]:
     out |= {
         f"reflect-{k}": (s.practice_reflect, "1.4") for k, s in SHAPES.items() if s.practice_reflect
     }
+    return out
+
+
+#: the accuracy study's light along a direction off a mirror plane (§1.4)
+MIRROR_STUDY = "reflect:REFLECT"
+
+
+def study_kinds() -> dict[str, str]:
+    """Every kind the accuracy study measures, in the bench's order, with its entry
+    ('module:NAME' in solver/numeric/kinds): the shapes', the mirror's, the reflections'."""
+    out = {k: s.study for k, s in SHAPES.items() if s.study}
+    out["reflect"] = MIRROR_STUDY
+    out |= {f"reflect-{k}": s.study_reflect for k, s in SHAPES.items() if s.study_reflect}
     return out
 
 

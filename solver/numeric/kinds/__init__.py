@@ -1,19 +1,23 @@
 """The workload kinds of the accuracy study, each described once (:class:`.entry.StudyKind`)
-and collected here: the study, the bench and the near-tie workload look a kind up in
-:data:`STUDY_KINDS` instead of testing its name."""
+in its kind's module here, and named by the registry (``Kind.study``, ``Kind.study_reflect``:
+:func:`solver.registry.study_kinds`): the study, the bench and the near-tie workload look a kind
+up in :data:`STUDY_KINDS` instead of testing its name."""
 
 from __future__ import annotations
 
-from .box import BOX
+from importlib import import_module
+
+from ...registry import study_kinds
 from .entry import StudyKind
-from .plane import PLANE
-from .reflect import REFLECT, REFLECT_SPHERE
-from .sphere import SPHERE
+
+
+def _entry(where: str) -> StudyKind:
+    module, name = where.split(":")
+    return getattr(import_module(f"{__name__}.{module}"), name)
+
 
 #: every kind of the study, in the bench's order
-STUDY_KINDS: dict[str, StudyKind] = {
-    k.name: k for k in (PLANE, BOX, SPHERE, REFLECT, REFLECT_SPHERE)
-}
+STUDY_KINDS: dict[str, StudyKind] = {k: _entry(w) for k, w in study_kinds().items()}
 
 
 def study_kind(name: str) -> StudyKind:
