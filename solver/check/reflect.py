@@ -278,10 +278,7 @@ def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
     s, r = ctx.solution, _Claims(ctx)
     shape = _shape(ctx)
     for h in (h for h in anyshape.target(ctx).roots if h.ahead and h.point != r.point):
-        if isinstance(shape, Sphere):
-            far_r = _reflected_at(h.point, shape, r.light)
-        else:
-            far_r = reflect_formula(shape.normal_at(h.point, h.part), r.light)
+        far_r = reflect_formula(shape.normal_at(h.point, h.part), r.light)
         if point_how(piece, far_r, ctx.rules):
             m.add(
                 "far-root",
@@ -296,12 +293,6 @@ def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
             )
             return True
     return False
-
-
-@lru_cache(maxsize=1024)
-def _reflected_at(point: Vec3, sphere, light: Vec3) -> Vec3:
-    """R as reflected at another point of the sphere (its unit normal (P − C)/r)."""
-    return reflect_formula((point - sphere.centre) / sphere.radius, light)
 
 
 def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only: bool) -> None:
