@@ -7,13 +7,12 @@ typed in (``--check ANSWER``), ``check_exercise(id, answer_text, course=...)`` f
 """
 
 from ..parse.answer.grammar import Answer, Piece, parse_answer
-from .codes import CODES
 from .engine import check_exercise, check_solution, rules_for
 from .feedback import expected_text, rule_sentence, sentences
 from .jsonout import verdict_json
 from .rules import Rules
 from .settings import Course, CourseError, Settings, load_course, settings_for
-from .verdict import Diagnosis, Part, Remark, Verdict
+from .verdict import CODES, Diagnosis, Part, Remark, Verdict
 
 __all__ = [
     "CODES",

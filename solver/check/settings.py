@@ -37,8 +37,8 @@ from .. import problems
 from ..errors import RaysolveError
 from ..resources import exercises_dir
 from ..words import wording
-from .codes import CODES
 from .rules import DIGITS, Rules, RulesError, from_table
+from .verdict import CODES
 
 #: the parts whose weights an exercise may set, by kind
 STATUSES = ("right", "partly", "wrong")
