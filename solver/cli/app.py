@@ -79,7 +79,11 @@ def _load_frozen() -> None:
         import sympy  # noqa: F401
         import sympy.tensor.tensor  # noqa: F401 - what sympy's Add loads on its first use
 
-        from . import commands  # noqa: F401
+        from . import commands
+
+        words = [a for a in sys.argv[1:] if not a.startswith("-")]
+        if words and words[0] in commands.HOMES:  # the command's own module, frozen too
+            commands.registered(commands.HOMES[words[0]])
     finally:
         gc.freeze()
         gc.enable()

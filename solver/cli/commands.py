@@ -1,13 +1,15 @@
 """The ``raysolve`` typer app: one group, each command group in its own module.
 
-Start-up matters (issue 14): the command modules import no sympy at import time, and a
-command's typer function becomes a click command only when it is run or its help is shown
-(:class:`_LazyCommands`), so ``raysolve plane …`` does not build the other thirteen. The console
+Start-up matters (issues 14 and 24): the command modules import no sympy at import time, a
+command's module is imported only when that command runs or the help lists it (:data:`HOMES`),
+and its typer function becomes a click command only when it is run or its help is shown
+(:class:`_LazyCommands`), so ``raysolve plane …`` neither loads nor builds the others. The console
 script itself is :func:`solver.cli.app.main`, which loads this module only when it needs typer.
 """
 
 from __future__ import annotations
 
+import importlib
 import inspect
 from collections.abc import Iterator, MutableMapping
 from dataclasses import dataclass
@@ -18,21 +20,58 @@ import typer.main
 from typer.core import TyperGroup
 
 from .. import __version__
-from . import bench, check, exercise, export, generate, practice, question, solve, trace, tutor
+from ..registry import SHAPES
 from .common import one_line_errors, state
 
-# The commands are registered here; ``app`` below finds them by name, one at a time.
-_registry = typer.Typer()
-solve.register(_registry)
-question.register(_registry)
-_registry.add_typer(exercise.app, name="exercise")
-check.register(_registry)
-generate.register(_registry)
-practice.register(_registry)
-trace.register(_registry)
-bench.register(_registry)
-export.register(_registry)
-tutor.register(_registry)
+#: the top-level commands in the order of the help's list (typer's: the commands, then the
+#: groups), each with the module of this package that registers it: a run imports only its
+#: command's module, the help's list all of them (``tests/test_cli_lazy.py`` holds this table
+#: to what the modules register)
+HOMES: dict[str, str] = {
+    **{name: "solve" for name in SHAPES},
+    "reflect": "solve",
+    "normal": "solve",
+    "solve": "question",
+    "check": "check",
+    "generate": "generate",
+    "practice": "practice",
+    "trace": "trace",
+    "render": "trace",
+    "bench": "bench",
+    "tutor": "tutor",
+    "exercise": "exercise",
+    "export": "export",
+}
+
+_registries: dict[str, typer.Typer] = {}
+
+
+def registered(module: str) -> typer.Typer:
+    """The typer app holding what ``module`` registers (imported on first use)."""
+    if module not in _registries:
+        found = importlib.import_module(f"{__package__}.{module}")
+        made = typer.Typer()
+        if module == "exercise":
+            made.add_typer(found.app, name="exercise")
+        else:
+            found.register(made)
+        _registries[module] = made
+    return _registries[module]
+
+
+def _name(info: Any) -> str:
+    if isinstance(info, typer.models.TyperInfo):
+        return info.name
+    return info.name or typer.main.get_command_name(info.callback.__name__)
+
+
+def _info(name: str) -> Any:
+    """The typer registration of the top-level command ``name`` (KeyError if there is none)."""
+    made = registered(HOMES[name])
+    for info in [*made.registered_commands, *made.registered_groups]:
+        if _name(info) == name:
+            return info
+    raise KeyError(name)
 
 
 @dataclass(frozen=True)
@@ -59,26 +98,26 @@ class _LazyCommands(MutableMapping[str, Any]):
     they were registered without converting anything.
     """
 
-    def __init__(self, registry: typer.Typer, markup_mode: Any) -> None:
+    def __init__(self, markup_mode: Any) -> None:
         self._made: dict[str, Any] = {}
         self._markup = markup_mode
-        self._todo: dict[str, Any] = {}
-        for info in registry.registered_commands:
-            self._todo[info.name or typer.main.get_command_name(info.callback.__name__)] = info
-        for group in registry.registered_groups:
-            self._todo[group.name] = group
+        self._todo: dict[str, Any] = dict.fromkeys(HOMES)  # a name's registration, once read
+
+    def _registration(self, name: str) -> Any:
+        if self._todo[name] is None:  # KeyError for an unknown command, as a dict would
+            self._todo[name] = _info(name)
+        return self._todo[name]
 
     def __getitem__(self, name: str) -> Any:
         if name not in self._made:
-            info = self._todo[name]  # KeyError for an unknown command, as a dict would
-            self._made[name] = self._convert(info)
+            self._made[name] = self._convert(self._registration(name))
         return self._made[name]
 
     def summary(self, name: str) -> Any:
         """The command if it is already made, else its :class:`_Summary` (nothing converted)."""
         if name in self._made:
             return self._made[name]
-        info = self._todo[name]
+        info = self._registration(name)
         if isinstance(info, typer.models.TyperInfo):
             solved = typer.main.solve_typer_info_defaults(info)
             return _Summary(
@@ -109,7 +148,7 @@ class _LazyCommands(MutableMapping[str, Any]):
         )
 
     def __setitem__(self, name: str, command: Any) -> None:
-        self._todo.setdefault(name, None)
+        self._todo.setdefault(name, command)
         self._made[name] = command
 
     def __delitem__(self, name: str) -> None:
@@ -131,7 +170,7 @@ class _LazyGroup(TyperGroup):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.commands = _LazyCommands(_registry, kwargs.get("rich_markup_mode"))
+        self.commands = _LazyCommands(kwargs.get("rich_markup_mode"))
 
     _listing = False
 
