@@ -1,17 +1,23 @@
-"""The commands load lazily: a run imports only its command's module (``commands.HOMES``),
-and that table is what the modules register, in the help's order (issue 24)."""
+"""The commands load lazily (issue 24): a run imports only its command's module
+(``commands.HOMES``), that table is what the modules register, in the help's order, and
+``exercise list`` is answered without typer, printing what the typer command prints."""
 
 from __future__ import annotations
 
 import importlib
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
+from typing import Any
 
 import pytest
 import typer
+from typer.testing import CliRunner
 
 from solver.cli import commands
+from solver.cli.app import app
 
 _MODULES = ("solve", "question", "check", "generate", "practice", "trace", "bench", "tutor")
 
@@ -78,4 +84,68 @@ def test_an_unknown_command_is_still_one_line_with_a_suggestion(capsys):
     assert done.value.code == 2
     assert capsys.readouterr().err.startswith(
         "raysolve: error: No such command 'plne'. Did you mean 'plane'?"
+    )
+
+
+# ----- `exercise list` without typer (solver/cli/quick.py) -------------------------------------
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _console_script(args: list[str], stdout: Any = subprocess.PIPE, **env: str):
+    """``raysolve ARGS`` run whole (the console script, as a user runs it), reporting on stderr
+    whether typer was loaded."""
+    code = (
+        "import atexit, sys\n"
+        "said = lambda: sys.stderr.write('typer loaded: %s\\n' % ('typer' in sys.modules))\n"
+        "atexit.register(said)\n"
+        f"sys.argv = ['raysolve', *{args!r}]\n"
+        "from solver.cli import main\nmain()\n"
+    )
+    return subprocess.run(
+        [sys.executable, "-c", code],
+        stdout=stdout,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT), "COLUMNS": "90", **env},
+        timeout=120,
+    )
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["exercise", "list"],
+        ["exercise", "list", "--plain"],
+        ["exercise", "list", "--json"],
+        ["exercise", "list", "--plain", "--json"],
+    ],
+)
+def test_exercise_list_needs_no_typer_and_prints_what_the_typer_command_prints(args):
+    done = _console_script(args)
+    typer_said = CliRunner().invoke(app, args, env={"COLUMNS": "90"})
+    assert done.returncode == typer_said.exit_code == 0
+    assert done.stdout == typer_said.stdout
+    assert done.stderr == "typer loaded: False\n"
+    assert "plane-example" in done.stdout
+
+
+def test_exercise_list_with_another_word_is_typers():
+    done = _console_script(["exercise", "list", "--help"])
+    assert done.returncode == 0
+    assert done.stdout.split("\n")[1].rstrip() == " Usage: raysolve exercise list [OPTIONS]"
+    assert done.stderr == "typer loaded: True\n"
+
+
+@pytest.mark.parametrize("args", [["exercise", "list"], ["exercise", "list", "--json"]])
+def test_exercise_list_into_a_full_disc_is_the_commands_one_line(args):
+    """Standard output that cannot be written (``/dev/full``): the line and exit status the
+    typer command gives (its error handling, loaded on this path only)."""
+    if not Path("/dev/full").exists():
+        pytest.skip("no /dev/full here")
+    with open("/dev/full", "w") as full:
+        done = _console_script(args, stdout=full)
+    assert done.returncode == 2
+    assert done.stderr == (
+        "raysolve: error: cannot use No space left on device\ntyper loaded: True\n"
     )

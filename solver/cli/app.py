@@ -3,7 +3,8 @@
 Start-up is most of a command's cost (issue 24), so :func:`main` does three things besides
 running the app (:mod:`solver.cli.commands`, loaded here only when it is needed):
 
-- ``raysolve --version`` prints the version without loading typer at all;
+- ``raysolve --version`` prints the version without loading typer at all, and ``exercise
+  list`` is listed without it (:mod:`solver.cli.quick`);
 - a command that solves loads sympy first, with the cyclic garbage collector off, and then
   freezes what it loaded (``gc.freeze``): the collections during the run no longer walk the
   million objects of sympy's modules, which only the end of the process frees;
@@ -146,6 +147,12 @@ def main() -> None:
     if args == ["--version"] and _version():
         _leave(0)
         return
+    from . import quick
+
+    code = quick.run(args)  # `exercise list`, without typer
+    if code is not None:
+        _leave(code)
+        sys.exit(code)
     if _solves(args):
         _load_frozen()
     from .commands import app

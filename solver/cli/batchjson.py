@@ -11,7 +11,7 @@ import tempfile
 from collections.abc import Iterator
 from typing import IO, Any
 
-from .common import _encodable, _json_line, state
+from .streams import _encodable, _json_line, state
 
 
 class Spool:

@@ -9,7 +9,6 @@ script itself is :func:`solver.cli.app.main`, which loads this module only when 
 
 from __future__ import annotations
 
-import importlib
 import inspect
 from collections.abc import Iterator, MutableMapping
 from dataclasses import dataclass
@@ -46,10 +45,37 @@ HOMES: dict[str, str] = {
 _registries: dict[str, typer.Typer] = {}
 
 
+def _load(module: str) -> Any:
+    """The command module named ``module`` (plain imports: nothing here imports by name)."""
+    if module == "solve":
+        from . import solve as found
+    elif module == "question":
+        from . import question as found
+    elif module == "check":
+        from . import check as found
+    elif module == "generate":
+        from . import generate as found
+    elif module == "practice":
+        from . import practice as found
+    elif module == "trace":
+        from . import trace as found
+    elif module == "bench":
+        from . import bench as found
+    elif module == "tutor":
+        from . import tutor as found
+    elif module == "exercise":
+        from . import exercise as found
+    elif module == "export":
+        from . import export as found
+    else:
+        raise KeyError(module)
+    return found
+
+
 def registered(module: str) -> typer.Typer:
     """The typer app holding what ``module`` registers (imported on first use)."""
     if module not in _registries:
-        found = importlib.import_module(f"{__package__}.{module}")
+        found = _load(module)
         made = typer.Typer()
         if module == "exercise":
             made.add_typer(found.app, name="exercise")

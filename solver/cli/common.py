@@ -9,7 +9,6 @@ own errors; :func:`one_line_errors` for typer's usage errors, before a command r
 from __future__ import annotations
 
 import errno
-import json
 import os
 import re
 import sys
@@ -28,10 +27,13 @@ from .streams import (
     STDOUT_CLOSED,
     STDOUT_GONE,
     STOPPED,
+    _encodable,
     console,
     err_console,
+    print_json,
     sane_size,
     silence_stdout,
+    state,
     stopped,
 )
 
@@ -41,39 +43,6 @@ JsonOpt = Annotated[
 PlainOpt = Annotated[
     bool, typer.Option("--plain", help="ASCII only and no colour (also when NO_COLOR is set).")
 ]
-
-#: debug: show tracebacks; json: the running command was given --json; printed: it has printed
-#: its JSON object already (so an error adds no second one).
-state: dict[str, Any] = {"debug": False, "json": False, "printed": False}
-
-
-def _encodable(text: str, stream: Any) -> str:
-    """``text`` as ``stream`` can write it: escaped where its encoding (ASCII, on a C locale)
-    has no such character."""
-    encoding = getattr(stream, "encoding", None) or "utf-8"
-    try:
-        text.encode(encoding)
-    except (UnicodeEncodeError, LookupError):
-        return text.encode("ascii", "backslashreplace").decode("ascii")
-    return text
-
-
-def print_json(obj: Any) -> None:
-    state["printed"] = True
-    text = json.dumps(obj, indent=2, ensure_ascii=False)
-    if _encodable(text, sys.stdout) != text:  # a terminal that cannot show √: JSON's own escapes
-        text = json.dumps(obj, indent=2, ensure_ascii=True)
-    elif not text.replace("\n", "").isprintable():  # C1 controls, bidi: JSON's escapes
-        text = "\n".join(map(_json_line, text.split("\n")))
-    sys.stdout.write(text + "\n")
-
-
-def _json_line(line: str) -> str:
-    """A line of JSON with every character Python does not print written as JSON's own
-    ``\\u…`` escape (only strings can hold one: outside them JSON has spaces alone)."""
-    if line.isprintable():
-        return line
-    return "".join(c if c.isprintable() else json.dumps(c)[1:-1] for c in line)
 
 
 def fail(message: str, detail: str = "", where: dict | None = None) -> typer.Exit:
@@ -174,24 +143,31 @@ def friendly(fn: Callable | None = None, *, seconds: float | None = None) -> Cal
                 what="command" if whole else "problem",
             ):
                 return fn(*args, **kwargs)
-        except (RaysolveError, BudgetError) as err:
-            raise fail(str(err), _caret(err), where(err)) from None
         except (typer.Exit, typer.Abort, KeyboardInterrupt):
             raise
-        except _click_exception() as err:  # typer.BadParameter raised by a command itself
-            said = cut_long(" ".join(err.format_message().split()))
-            raise fail(said, "", _usage_where(err)) from None
-        except Exception as err:  # a bug, unless it is one of the few plain errors
-            message = None if state["debug"] else _plain_error(err)
-            if message is not None:
-                raise fail(message, "", where(err)) from None
-            if state["debug"]:
+        except Exception as err:
+            done = failure(err)
+            if done is None:
                 raise
-            raise fail(
-                f"internal error ({type(err).__name__}: {err}); run with --debug for the details"
-            ) from None
+            raise done from None
 
     return wrapper
+
+
+def failure(err: Exception) -> typer.Exit | None:
+    """What a command's error ends in: its one line on stderr (:func:`fail`) and the exit to
+    raise; None for a bug under --debug, which the caller raises, traceback and all."""
+    if isinstance(err, (RaysolveError, BudgetError)):
+        return fail(str(err), _caret(err), where(err))
+    if isinstance(err, _click_exception()):  # typer.BadParameter raised by a command itself
+        said = cut_long(" ".join(err.format_message().split()))
+        return fail(said, "", _usage_where(err))
+    message = None if state["debug"] else _plain_error(err)  # a bug, unless a plain error
+    if message is not None:
+        return fail(message, "", where(err))
+    if state["debug"]:
+        return None
+    return fail(f"internal error ({type(err).__name__}: {err}); run with --debug for the details")
 
 
 # ----- before a command runs: the command line itself ----------------------------------------
@@ -366,6 +342,7 @@ __all__ = [
     "debug_first",
     "err_console",
     "fail",
+    "failure",
     "friendly",
     "one_line_errors",
     "print_json",

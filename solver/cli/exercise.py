@@ -8,6 +8,7 @@ import typer
 
 from .. import catalogue
 from .common import JsonOpt, PlainOpt, console, friendly, print_json
+from .quick import exercise_list
 
 app = typer.Typer(help="The examples and exercises of the notes, solved step by step.")
 
@@ -44,27 +45,7 @@ def _show(ex: catalogue.Exercise, plain: bool) -> None:
 @friendly
 def list_(json: JsonOpt = False, plain: PlainOpt = False) -> None:
     """List every example and exercise of the notes, with its id."""
-    items = list(catalogue.catalogue().values())
-    if json:
-        print_json(
-            [
-                {
-                    "id": e.id,
-                    "kind": e.kind,
-                    "section": e.section,
-                    "title": e.title,
-                    "errata": len(e.errata),
-                }
-                for e in items
-            ]
-        )
-        return
-    from rich.table import Table
-
-    table = Table("id", "§", "what", "errata", box=None, header_style="bold")
-    for e in items:
-        table.add_row(e.id, e.section, e.title, str(len(e.errata)) if e.errata else "")
-    console(plain).print(table)
+    exercise_list(json, plain)
 
 
 @app.command(epilog="Example: raysolve exercise show sphere-example")

@@ -2,12 +2,15 @@
 
 Every console is a :class:`SafeConsole`: it never interprets markup, writes every control
 character it did not make itself visibly (through :func:`solver.errors.shown`), and has a sane
-width whatever ``COLUMNS`` says. The rest is what a closed stream or Ctrl-C prints.
+width whatever ``COLUMNS`` says. Here too: printing a JSON object (:func:`print_json`), the
+state a command shares with its error handling, and what a closed stream or Ctrl-C prints.
+Nothing here needs typer (:mod:`solver.cli.quick` answers ``exercise list`` without it).
 """
 
 from __future__ import annotations
 
 import errno
+import json
 import os
 import sys
 from typing import Any
@@ -73,6 +76,40 @@ def console(plain: bool = False) -> Console:
 
 def err_console() -> Console:
     return SafeConsole(stderr=True)
+
+
+#: debug: show tracebacks; json: the running command was given --json; printed: it has printed
+#: its JSON object already (so an error adds no second one).
+state: dict[str, Any] = {"debug": False, "json": False, "printed": False}
+
+
+def _encodable(text: str, stream: Any) -> str:
+    """``text`` as ``stream`` can write it: escaped where its encoding (ASCII, on a C locale)
+    has no such character."""
+    encoding = getattr(stream, "encoding", None) or "utf-8"
+    try:
+        text.encode(encoding)
+    except (UnicodeEncodeError, LookupError):
+        return text.encode("ascii", "backslashreplace").decode("ascii")
+    return text
+
+
+def print_json(obj: Any) -> None:
+    state["printed"] = True
+    text = json.dumps(obj, indent=2, ensure_ascii=False)
+    if _encodable(text, sys.stdout) != text:  # a terminal that cannot show √: JSON's own escapes
+        text = json.dumps(obj, indent=2, ensure_ascii=True)
+    elif not text.replace("\n", "").isprintable():  # C1 controls, bidi: JSON's escapes
+        text = "\n".join(map(_json_line, text.split("\n")))
+    sys.stdout.write(text + "\n")
+
+
+def _json_line(line: str) -> str:
+    """A line of JSON with every character Python does not print written as JSON's own
+    ``\\u…`` escape (only strings can hold one: outside them JSON has spaces alone)."""
+    if line.isprintable():
+        return line
+    return "".join(c if c.isprintable() else json.dumps(c)[1:-1] for c in line)
 
 
 #: errors of writing to a stream whose other end is gone (a pipe's reader, a closed descriptor)
