@@ -131,9 +131,9 @@ def test_exercise_list_needs_no_typer_and_prints_what_the_typer_command_prints(a
 
 
 def test_exercise_list_with_another_word_is_typers():
-    done = _console_script(["exercise", "list", "--help"])
+    done = _console_script(["--debug", "exercise", "list"])
     assert done.returncode == 0
-    assert done.stdout.split("\n")[1].rstrip() == " Usage: raysolve exercise list [OPTIONS]"
+    assert done.stdout == _console_script(["exercise", "list"]).stdout
     assert done.stderr == "typer loaded: True\n"
 
 

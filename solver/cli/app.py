@@ -150,6 +150,10 @@ def main() -> None:
     from . import quick
 
     code = quick.run(args)  # `exercise list`, without typer
+    if code is None and wants_help(args):
+        from .helpmodel import show
+
+        code = show(args)  # typer's help, replayed without typer
     if code is not None:
         _leave(code)
         sys.exit(code)

@@ -295,13 +295,15 @@ def one_line_errors(group_cls: type) -> type:
             code = done.exit_code
         except KeyboardInterrupt:  # Ctrl-C outside the command (typer turns it into 130)
             code = STOPPED
-        except SystemExit as done:  # typer's exit when a pipe's reader has gone: say so
-            context = done.__context__
-            if not (isinstance(context, OSError) and context.errno == errno.EPIPE):
+        except SystemExit as done:  # rich's exit when a pipe's reader has gone: say so
+            code = pipe_gone(done)
+            if code is None:
                 raise
-            silence_stdout()
-            fail(STDOUT_GONE)
-            code = 2
+        except OSError as err:  # writing the help (into a full disc…): one line, not a traceback
+            ended = failure(err)
+            if ended is None:
+                raise
+            code = ended.exit_code
         if code == STOPPED:
             stopped()
         code = _flushed(code)
@@ -310,6 +312,31 @@ def one_line_errors(group_cls: type) -> type:
         sys.exit(code if isinstance(code, int) else 0)
 
     return type(group_cls.__name__, (group_cls,), {"main": main, "_one_line": True})
+
+
+def pipe_gone(done: SystemExit) -> int | None:
+    """The exit rich (and click) make when a pipe's reader has gone, ``SystemExit(1)`` after
+    EPIPE, said in one line with exit status 2; None for any other exit."""
+    context = done.__context__
+    if not (isinstance(context, OSError) and context.errno == errno.EPIPE):
+        return None
+    silence_stdout()
+    fail(STDOUT_GONE)
+    return 2
+
+
+def ended(err: BaseException) -> int:
+    """The exit status a run answered without typer (:mod:`.quick`, :mod:`.helpmodel`) ends
+    with when printing fails, said as the typer command would say it; a bug under --debug, or
+    an exit of another kind, is raised again."""
+    if isinstance(err, SystemExit):
+        code = pipe_gone(err)
+    else:
+        done = failure(err) if isinstance(err, Exception) else None
+        code = None if done is None else done.exit_code
+    if code is None:
+        raise err
+    return code
 
 
 def _flushed(code: Any) -> Any:
@@ -340,11 +367,13 @@ __all__ = [
     "PlainOpt",
     "console",
     "debug_first",
+    "ended",
     "err_console",
     "fail",
     "failure",
     "friendly",
     "one_line_errors",
+    "pipe_gone",
     "print_json",
     "state",
     "where",

@@ -4,7 +4,7 @@ Python's start-up and typer's import are most of what listing the catalogue cost
 :func:`solver.cli.app.main` asks :func:`run` first: the exact command lines ``exercise list``,
 with ``--plain`` or ``--json`` or both, are answered here by :func:`exercise_list`, the same
 function the typer command calls, so the two cannot print differently; an error ends as the
-command's own wrapper (:func:`solver.cli.common.failure`) ends it, and any other command line
+typer command ends (:func:`solver.cli.common.ended`), and any other command line
 is left to typer. What this path does not do is run the listing under the time and memory
 budget (:func:`solver.limits.budget`): it reads the catalogue's files and nothing a user typed.
 """
@@ -61,11 +61,10 @@ def run(args: list[str]) -> int | None:
     state["json"], state["printed"] = "--json" in args, False  # as the command's own wrapper
     try:
         exercise_list("--json" in args, "--plain" in args)
-    except Exception as err:  # ended as the typer command's wrapper ends it (loaded only now)
-        from .common import failure
+    except (Exception, SystemExit) as err:  # as the typer command ends (loaded only now)
+        from .common import ended
 
-        done = failure(err)
-        return 2 if done is None else done.exit_code
+        return ended(err)
     try:
         sys.stdout.flush()
     except (OSError, ValueError):  # as the typer command's end does
