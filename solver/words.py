@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import string
 import tomllib
 from collections.abc import Callable, Mapping
@@ -14,24 +15,95 @@ if TYPE_CHECKING:  # the working's model (sympy) loads with the first value show
     from .core.derivation import Derivation, Step
 
 
-@cache
-def wording() -> dict[str, dict[str, str]]:
-    """{'titles': {...}, 'steps': {...}} from templates/steps.toml and steps-*.toml beside it.
+#: a table's header line, ``[section]``: how the template files name their sections
+_HEADER = re.compile(r"^\[([A-Za-z0-9_-]+)\][ \t]*(?:#.*)?$", re.MULTILINE)
 
-    Each area (scenes, checking, accuracy modes) keeps its words in its own file; a key
-    defined twice is an error, so one sentence never silently replaces another.
-    """
-    merged: dict[str, dict[str, str]] = {"titles": {}, "steps": {}}
-    for path in sorted(templates_dir().glob("steps*.toml")):
-        with open(path, "rb") as f:
-            data = tomllib.load(f)
-        for section, table in data.items():
-            target = merged.setdefault(section, {})
-            clash = set(target) & set(table)
+
+class Wording(dict):
+    """The sections of the words (``titles``, ``steps``, ``messages``…), each read when first
+    asked for from the template files that hold it (a file's sections are its ``[section]``
+    header lines), so a command parses only the files it uses: all eleven took about 0.04 of
+    ``import sympy`` (issue 24). Reading everything at once (``items()``, ``len``…) reads the
+    rest. A key defined twice in a section is an error, so one sentence never silently
+    replaces another."""
+
+    def __init__(self, texts: dict[str, str]) -> None:
+        super().__init__()
+        self._texts = texts  # file name -> its text, in name order
+        self._homes: dict[str, list[str]] = {}  # section not read yet -> the files holding it
+        for name, text in texts.items():
+            for section in dict.fromkeys(_HEADER.findall(text)):
+                self._homes.setdefault(section, []).append(name)
+        self._parsed: dict[str, dict[str, Any]] = {}
+
+    def _read(self, section: Any) -> None:
+        names = self._homes.pop(section, None) if isinstance(section, str) else None
+        if names is None:
+            return
+        merged: dict[str, str] = {}
+        for name in names:
+            if name not in self._parsed:
+                self._parsed[name] = tomllib.loads(self._texts[name])
+            table = self._parsed[name].get(section, {})
+            clash = set(merged) & set(table)
             if clash:
-                raise KeyError(f"{path.name} defines {sorted(clash)} again")
-            target.update(table)
-    return merged
+                raise KeyError(f"{name} defines {sorted(clash)} again")
+            merged.update(table)
+        super().setdefault(section, merged)
+
+    def _read_all(self) -> None:
+        for section in list(self._homes):
+            self._read(section)
+
+    def __missing__(self, section: str) -> dict[str, str]:
+        self._read(section)
+        if dict.__contains__(self, section):
+            return dict.__getitem__(self, section)
+        raise KeyError(section)
+
+    def __contains__(self, section: object) -> bool:
+        self._read(section)
+        return super().__contains__(section)
+
+    def get(self, section: str, default: Any = None) -> Any:
+        self._read(section)
+        return super().get(section, default)
+
+    def setdefault(self, section: str, default: Any = None) -> Any:
+        self._read(section)
+        return super().setdefault(section, default)
+
+    def __iter__(self) -> Any:
+        self._read_all()
+        return super().__iter__()
+
+    def __len__(self) -> int:
+        self._read_all()
+        return super().__len__()
+
+    def keys(self) -> Any:
+        self._read_all()
+        return super().keys()
+
+    def values(self) -> Any:
+        self._read_all()
+        return super().values()
+
+    def items(self) -> Any:
+        self._read_all()
+        return super().items()
+
+    def __repr__(self) -> str:
+        self._read_all()
+        return super().__repr__()
+
+
+@cache
+def wording() -> Wording:
+    """{'titles': {...}, 'steps': {...}, ...} from templates/steps.toml and steps-*.toml beside
+    it; each area (scenes, checking, accuracy modes) keeps its words in its own file."""
+    paths = sorted(templates_dir().glob("steps*.toml"))
+    return Wording({p.name: p.read_text(encoding="utf-8") for p in paths})
 
 
 def fill(template: str, values: Mapping[str, Any], show: Callable[[Any], str]) -> str:

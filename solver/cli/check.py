@@ -8,7 +8,6 @@ from typing import Annotated
 import typer
 
 from ..errors import BudgetError, RaysolveError, shown
-from ..fileout import refuse_existing, write_atomic
 from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, err_console, fail, friendly, print_json
 from .working import WorkingOpt
@@ -118,6 +117,7 @@ def register(app: typer.Typer) -> None:
             if exercise_id is not None or answer is not None or batch is not None:
                 raise RaysolveError("--sample FILE goes on its own")
             from ..check.batch import SAMPLE
+            from ..fileout import write_atomic
 
             write_atomic(sample, SAMPLE, force=force)
             console(plain).print(f"wrote {shown(str(sample))}", markup=False)
@@ -181,6 +181,7 @@ def _batch(
     path: Path, outputs, force: bool, tolerance, course, budgets, as_json: bool, plain: bool
 ) -> int:
     from ..check.batch import BATCH_SECONDS, gradebook_csv, report_object, stream_batch
+    from ..fileout import refuse_existing, write_atomic  # a batch writes files; one answer none
     from ..render.verdict import BatchView
 
     report, gradebook = outputs
@@ -251,6 +252,7 @@ def _write_report(report: Path | None, batch, rows, force: bool) -> None:
     """The report written as the rows are checked and named when the last one is (a batch
     that keeps its rows, for a working column or --json, is checked first, then written)."""
     from ..check.report import report_csv, report_csv_lines, report_json, report_json_chunks
+    from ..fileout import write_atomic
 
     json_report = report is not None and report.suffix.lower() == ".json"
     if report is None or batch.kept:

@@ -18,7 +18,6 @@ from typing import TYPE_CHECKING, Annotated, Any, Protocol, get_type_hints
 import typer
 
 from ..errors import RaysolveError
-from ..fileout import refuse_existing
 from ..words import message
 from .common import JsonOpt, PlainOpt, console, err_console, print_json
 
@@ -220,7 +219,10 @@ def _refuse(out: Output) -> None:
         raise RaysolveError("--json prints the solution as JSON; leave out --format (or --json)")
     if out.plot is not None and not str(out.plot).lower().endswith(".svg"):
         need_matplotlib("--plot")  # a PNG is drawn with matplotlib; an SVG needs nothing
-    refuse_existing(out.plot, out.output, force=out.force)
+    if out.plot is not None or out.output is not None:  # fileout (and its secrets) only then
+        from ..fileout import refuse_existing
+
+        refuse_existing(out.plot, out.output, force=out.force)
 
 
 def need_matplotlib(option: str) -> None:
