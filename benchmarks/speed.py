@@ -1,6 +1,6 @@
 """Issue 24's speed targets, all measured in one interleaved run as ratios to ``import sympy``.
 
-    python benchmarks/speed.py [--runs 7] [--rows 1000,10000] [--json]
+    python benchmarks/speed.py [--runs 7] [--rows 1000,10000] [--skip REGEX] [--before DIR] [--json]
 
 Every figure is CPU time (user + system of the child, ``RUSAGE_CHILDREN``), so the other work on
 a shared machine counts as little as it can; each round runs every command once, in turn, so a
@@ -14,6 +14,9 @@ run. Three kinds of figure:
 - ``check --batch``: a child marks N all-different answers through ``run_batch`` and reports
   the CPU milliseconds per distinct answer (not a ratio: the target is ≤ 0.2 ms, the same at
   every N) and the memory the process grew by per row (its peak RSS after / before, KB per row).
+
+``--before DIR`` runs each whole command of another copy (a checkout of an earlier commit) right
+after this copy's, in the same rounds, so a before/after comparison sees the same load.
 
 PYTHONDONTWRITEBYTECODE is dropped from the children's environment and everything runs once
 before timing, so the .pyc files exist, as after ``pip install``.
@@ -122,17 +125,19 @@ def scene_text(n: int, seed: int = 24) -> str:
     return "\n".join(out) + "\n"
 
 
-def _child_env() -> dict[str, str]:
+def _child_env(root: Path = ROOT) -> dict[str, str]:
     env = dict(os.environ)
     env.pop("PYTHONDONTWRITEBYTECODE", None)
-    env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
+    env["PYTHONPATH"] = str(root) + os.pathsep + env.get("PYTHONPATH", "")
     return env
 
 
 def _cpu(cmd: list[str], env: dict[str, str]) -> tuple[float, str]:
-    """(child CPU seconds, its stdout) of one run."""
+    """(child CPU seconds, its stdout) of one run, in the folder of the copy it runs (``-m``
+    puts the current folder first on the path)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False)
+    cwd = env["PYTHONPATH"].split(os.pathsep)[0]
+    done = subprocess.run(cmd, env=env, cwd=cwd, capture_output=True, text=True, check=False)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode not in (0, 1):
         raise SystemExit(f"{cmd} failed ({done.returncode}): {done.stderr[-500:]}")
@@ -178,7 +183,11 @@ def child_batch(rows: int) -> None:
 # ----- the run -----------------------------------------------------------------------------------
 
 
-def measure(runs: int, rows: list[int], skip: str = "") -> dict:
+#: the suffix of a figure of the other copy (``--before``)
+BEFORE = " (before)"
+
+
+def measure(runs: int, rows: list[int], skip: str = "", before: Path | None = None) -> dict:
     env = _child_env()
     tmp = Path(tempfile.mkdtemp(prefix="raysolve-speed-"))
     big, small = tmp / "objects-1000.toml", tmp / "objects-100.toml"
@@ -202,13 +211,22 @@ def measure(runs: int, rows: list[int], skip: str = "") -> dict:
         jobs[f"check --batch {n} rows"] = [*here, "batch", str(n)]
     if skip:
         jobs = {k: v for k, v in jobs.items() if k == "import sympy" or not re.search(skip, k)}
+    envs = dict.fromkeys(jobs, env)
+    if before is not None:  # the same commands of another copy, each right after this one's
+        paired: dict[str, list[str]] = {}
+        for name, cmd in jobs.items():
+            paired[name] = cmd
+            if cmd[:3] == RAYSOLVE:
+                paired[name + BEFORE] = cmd
+                envs[name + BEFORE] = _child_env(before)
+        jobs = paired
     cpu: dict[str, list[float]] = {name: [] for name in jobs}
     inner: dict[str, list[dict]] = {name: [] for name in jobs}
-    for cmd in jobs.values():  # the .pyc files; the file cache
-        _cpu(cmd, env)
+    for name, cmd in jobs.items():  # the .pyc files; the file cache
+        _cpu(cmd, envs[name])
     for _ in range(runs):
         for name, cmd in jobs.items():
-            seconds, out = _cpu(cmd, env)
+            seconds, out = _cpu(cmd, envs[name])
             cpu[name].append(seconds)
             if "--child" in cmd:
                 inner[name].append(json.loads(out.strip().splitlines()[-1]))
@@ -228,7 +246,8 @@ def measure(runs: int, rows: list[int], skip: str = "") -> dict:
                 "target_ms": BATCH_TARGET_MS,
             }
             continue
-        target = COMMANDS[name][1] if name in COMMANDS else RENDER_TARGETS[name]
+        mine = name.removesuffix(BEFORE)
+        target = COMMANDS[mine][1] if mine in COMMANDS else RENDER_TARGETS[mine]
         table[name] = {
             "cpu_s": statistics.median(cpu[name]),
             "ratio": statistics.median(cpu[name]) / base,
@@ -244,6 +263,11 @@ def main() -> None:
     ap.add_argument("--rows", default="1000,10000", help="check --batch sizes, comma-separated")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--skip", default="", help="leave out the figures whose name matches")
+    ap.add_argument(
+        "--before",
+        type=Path,
+        help="another copy of raysolve (a checkout): its commands too, interleaved with these",
+    )
     ap.add_argument("--child", nargs=2, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
@@ -251,7 +275,7 @@ def main() -> None:
         sys.path.insert(0, str(ROOT))
         child_render(value) if what == "render" else child_batch(int(value))
         return
-    table = measure(args.runs, [int(n) for n in args.rows.split(",") if n], args.skip)
+    table = measure(args.runs, [int(n) for n in args.rows.split(",") if n], args.skip, args.before)
     load = os.getloadavg()
     if args.json:
         print(json.dumps({"load": load, "runs": args.runs, "table": table}, indent=2))

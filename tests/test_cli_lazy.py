@@ -149,3 +149,35 @@ def test_exercise_list_into_a_full_disc_is_the_commands_one_line(args):
     assert done.stderr == (
         "raysolve: error: cannot use No space left on device\ntyper loaded: True\n"
     )
+
+
+def test_a_solving_command_collects_with_a_larger_young_generation():
+    """After sympy is loaded and frozen the collector is on again, its young generation
+    ``GC_YOUNG`` objects: a plane solve runs without the two dozen collections of the default."""
+    from solver.cli.app import GC_YOUNG
+
+    code = (
+        "import atexit, gc, sys\n"
+        "seen = []\n"
+        "def saw(phase, info):\n"
+        "    if phase == 'start' and gc.get_freeze_count():  # after sympy is frozen\n"
+        "        seen.append(1)\n"
+        "gc.callbacks.append(saw)\n"
+        "atexit.register(lambda: sys.stderr.write(f'{gc.isenabled()} {gc.get_threshold()[0]} "
+        "{len(seen)}\\n'))\n"
+        "sys.argv = ['raysolve', 'plane', '--ray', '(1, 0, 0) + t(1, 0, -2)', '--plane', "
+        "'x + 2y - z - 3 = 0', '--plain']\n"
+        "from solver.cli import main\nmain()\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        timeout=120,
+    )
+    assert done.returncode == 0
+    assert "t = 2/3" in done.stdout
+    enabled, young, collections = done.stderr.split()
+    assert (enabled, int(young)) == ("True", GC_YOUNG)
+    assert int(collections) <= 3

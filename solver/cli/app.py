@@ -70,6 +70,12 @@ def _solves(args: list[str]) -> bool:
     return bool(words) and words[:2] != ["exercise", "list"]
 
 
+#: the young generation's size for a command that solves (Python's default is 700): a plane
+#: solve makes about 18,000 objects, which at 700 took 26 collections (1–3 % of the command); a
+#: run is short, and a batch or a picture still collects, every 20,000 new objects
+GC_YOUNG = 20_000
+
+
 def _load_frozen() -> None:
     """Import sympy and the commands with the collector off, then move everything loaded so
     far out of its reach (the objects of modules live until the process ends anyway)."""
@@ -87,6 +93,7 @@ def _load_frozen() -> None:
             commands.registered(commands.HOMES[words[0]])
     finally:
         gc.freeze()
+        gc.set_threshold(GC_YOUNG, *gc.get_threshold()[1:])
         gc.enable()
 
 
