@@ -3,7 +3,6 @@ it, what the notes print, the right answer, and every erratum with what is wrong
 
 from __future__ import annotations
 
-import difflib
 import tomllib
 from functools import cache
 from typing import Any
@@ -62,6 +61,8 @@ NEAR = 0.75
 def nearest(exercise_id: str) -> list[str]:
     """The catalogue's ids nearest a mistyped one (those tied for nearest), in the notes' order;
     none when no id is near enough to be what was meant."""
+    import difflib
+
     typed = exercise_id.strip().lower()
     ratios = {i: difflib.SequenceMatcher(None, typed, i).ratio() for i in catalogue()}
     best = max(ratios.values(), default=0.0)

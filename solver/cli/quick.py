@@ -14,8 +14,7 @@ from __future__ import annotations
 import os
 import sys
 
-from .. import catalogue
-from .streams import console, print_json, state
+from .streams import state
 
 #: the options ``exercise list`` takes here; any other word goes to typer
 LIST_OPTIONS = frozenset({"--plain", "--json"})
@@ -23,6 +22,9 @@ LIST_OPTIONS = frozenset({"--plain", "--json"})
 
 def exercise_list(json: bool, plain: bool) -> None:
     """Print every example and exercise of the notes with its id: a table, or JSON."""
+    from .. import catalogue
+    from .streams import console, print_json
+
     items = list(catalogue.catalogue().values())
     if json:
         print_json(
