@@ -3,17 +3,21 @@ prints."""
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from rich.box import SIMPLE_HEAVY, Box
 from rich.console import Console, ConsoleOptions, RenderResult
 from rich.table import Table
 from rich.text import Text
 
-from ..check.batch import Batch, summary
 from ..check.feedback import say, sentences, shower
 from ..check.verdict import Verdict
 from ..errors import shown as outside
 from ..words import ascii_text
 from .prose import Prose
+
+if TYPE_CHECKING:  # a batch's machinery (csv, the report, the tallies) loads with a batch
+    from ..check.batch import Batch
 
 _STYLE = {"right": "bold green", "partly": "bold yellow", "wrong": "bold red"}
 _MARK = {True: ("✓", "ok"), False: ("✗", "x"), "follow-through": ("✓ ft", "ok ft")}
@@ -107,6 +111,8 @@ class BatchView:
 
     def __init__(self, batch: Batch, plain: bool = False):
         self.batch = batch
+        from ..check.batch import summary
+
         self.summary = summary(batch)
         self.plain = plain
         self._box = _ASCII_SIMPLE if plain else SIMPLE_HEAVY
