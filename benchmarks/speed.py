@@ -254,6 +254,9 @@ def measure(runs: int, rows: list[int], skip: str = "", before: Path | None = No
             "ratio_min": min(cpu[name]) / base,
             "target": target,
         }
+        if name + BEFORE in jobs:  # round by round, this copy's run over the other's, just after
+            pairs = zip(cpu[name], cpu[name + BEFORE], strict=True)
+            table[name]["paired"] = statistics.median(a / b for a, b in pairs)
     return table
 
 
@@ -301,6 +304,10 @@ def main() -> None:
         print(
             f"{name:38} {f['cpu_s'] * 1e3:7.0f}ms {f['ratio']:6.2f} ({f['ratio_min']:.2f})  {mark}"
         )
+    paired = {name: f["paired"] for name, f in table.items() if "paired" in f}
+    if paired:
+        print("this copy / --before, the median of the rounds' ratios (each pair back to back):")
+        print("  " + ", ".join(f"{name} {r:.2f}" for name, r in paired.items()))
 
 
 if __name__ == "__main__":
