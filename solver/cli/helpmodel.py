@@ -164,6 +164,9 @@ def record() -> dict[str, Any]:
     from .app import app
     from .helptext import load_help_renderer
 
+    if any(os.environ.get(k) for k in TYPER_ENV):
+        raise SystemExit(f"unset {', '.join(TYPER_ENV)} to record typer's own help")
+    os.environ["COLUMNS"] = "200"  # click's usage line at its widest (78): wrapped only if long
     load_help_renderer()
     made: dict[str, Any] = {}
     prints: list[tuple[tuple, dict]] = []
