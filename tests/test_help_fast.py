@@ -17,7 +17,7 @@ import pytest
 import typer.main
 import typer.rich_utils
 
-from solver.cli import helpmodel
+from solver.cli import commands, helpmodel
 from solver.cli.app import app
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -178,6 +178,12 @@ def test_other_command_lines_are_typers(args):
     assert helpmodel.show(args) is None
 
 
+@pytest.mark.parametrize("name", helpmodel.TYPER_ENV)
+def test_with_a_variable_typer_reads_typer_answers(name, monkeypatch):
+    monkeypatch.setenv(name, "1")
+    assert helpmodel.show(["--help"]) is None
+
+
 def test_help_into_a_full_disc_is_one_line_either_way():
     if not Path("/dev/full").exists():
         pytest.skip("no /dev/full here")
@@ -195,3 +201,13 @@ def test_help_into_a_full_disc_is_one_line_either_way():
             )
         assert done.returncode == 2
         assert done.stderr == "raysolve: error: cannot use No space left on device\n"
+
+
+def test_without_rich_help_typer_lists_every_command():
+    """``TYPER_USE_RICH=0``: click's own help, whose list asks each command for its short help
+    (the lazy list once crashed on it)."""
+    done = _run(["--help"], TYPER_USE_RICH="0")
+    assert done.returncode == 0
+    assert done.stdout.startswith("Usage: raysolve [OPTIONS] COMMAND [ARGS]...\n")
+    listed = done.stdout.split("Commands:\n")[1].split("\n")
+    assert [line.split()[0] for line in listed if line.strip()] == list(commands.HOMES)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Annotated, Any
 
 import typer
+import typer.core
 import typer.main
 from typer.core import TyperGroup
 
@@ -210,8 +211,10 @@ class _LazyGroup(TyperGroup):
 
     def format_help(self, ctx: Any, formatter: Any) -> None:
         """The help, whose command list reads each command's one-line help from its
-        registration instead of converting all of them to click (a tenth of ``import sympy``)."""
-        self._listing = True
+        registration instead of converting all of them to click (a tenth of ``import sympy``);
+        click's own formatter (``TYPER_USE_RICH=0``) asks the commands for more, so it gets
+        them converted."""
+        self._listing = typer.core.HAS_RICH
         try:
             super().format_help(ctx, formatter)
         finally:

@@ -40,8 +40,16 @@ HERE = Path(__file__).resolve().parent
 SOLVER = HERE.parent
 MODEL = HERE / "help.jsonl"
 
-#: what typer's help console reads from the environment when typer is imported
-TYPER_ENV = ("TERMINAL_WIDTH", "GITHUB_ACTIONS", "FORCE_COLOR", "PY_COLORS")
+#: what typer reads from the environment for its help when it is imported (typer.core,
+#: typer.rich_utils): with any of them set, typer answers
+TYPER_ENV = (
+    "TYPER_USE_RICH",
+    "TERMINAL_WIDTH",
+    "GITHUB_ACTIONS",
+    "FORCE_COLOR",
+    "PY_COLORS",
+    "_TYPER_FORCE_DISABLE_TERMINAL",
+)
 #: the program name help is recorded under, replaced in the usage line at run time
 PROG = "raysolve"
 
