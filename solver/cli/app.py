@@ -3,7 +3,8 @@
 Start-up is most of a command's cost (issue 24), so :func:`main` does three things besides
 running the app (:mod:`solver.cli.commands`, loaded here only when it is needed):
 
-- ``raysolve --version`` prints the version without loading typer at all;
+- ``raysolve --version`` prints the version without loading typer at all, and ``exercise
+  list`` is listed without it (:mod:`solver.cli.quick`);
 - a command that solves loads sympy first, with the cyclic garbage collector off, and then
   freezes what it loaded (``gc.freeze``): the collections during the run no longer walk the
   million objects of sympy's modules, which only the end of the process frees;
@@ -69,6 +70,12 @@ def _solves(args: list[str]) -> bool:
     return bool(words) and words[:2] != ["exercise", "list"]
 
 
+#: the young generation's size for a command that solves (Python's default is 700): a plane
+#: solve makes about 18,000 objects, which at 700 took 26 collections (1–3 % of the command); a
+#: run is short, and a batch or a picture still collects, every 20,000 new objects
+GC_YOUNG = 20_000
+
+
 def _load_frozen() -> None:
     """Import sympy and the commands with the collector off, then move everything loaded so
     far out of its reach (the objects of modules live until the process ends anyway)."""
@@ -79,9 +86,14 @@ def _load_frozen() -> None:
         import sympy  # noqa: F401
         import sympy.tensor.tensor  # noqa: F401 - what sympy's Add loads on its first use
 
-        from . import commands  # noqa: F401
+        from . import commands
+
+        words = [a for a in sys.argv[1:] if not a.startswith("-")]
+        if words and words[0] in commands.HOMES:  # the command's own module, frozen too
+            commands.registered(commands.HOMES[words[0]])
     finally:
         gc.freeze()
+        gc.set_threshold(GC_YOUNG, *gc.get_threshold()[1:])
         gc.enable()
 
 
@@ -142,6 +154,16 @@ def main() -> None:
     if args == ["--version"] and _version():
         _leave(0)
         return
+    from . import quick
+
+    code = quick.run(args)  # `exercise list`, without typer
+    if code is None and wants_help(args):
+        from .helpmodel import show
+
+        code = show(args)  # typer's help, replayed without typer
+    if code is not None:
+        _leave(code)
+        sys.exit(code)
     if _solves(args):
         _load_frozen()
     from .commands import app
