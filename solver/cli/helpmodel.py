@@ -169,7 +169,7 @@ def record() -> dict[str, Any]:
     import typer.main
     import typer.rich_utils as ru
 
-    from .app import app
+    from .commands import app
     from .helptext import load_help_renderer
 
     if any(os.environ.get(k) for k in TYPER_ENV):
