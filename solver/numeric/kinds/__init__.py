@@ -5,15 +5,17 @@ up in :data:`STUDY_KINDS` instead of testing its name."""
 
 from __future__ import annotations
 
-from importlib import import_module
-
 from ...registry import study_kinds
+from . import box, plane, reflect, sphere
 from .entry import StudyKind
+
+#: the modules an entry may be in ('module:NAME' in the registry), by their file's name
+MODULES = {m.__name__.rsplit(".", 1)[-1]: m for m in (plane, box, sphere, reflect)}
 
 
 def _entry(where: str) -> StudyKind:
     module, name = where.split(":")
-    return getattr(import_module(f"{__name__}.{module}"), name)
+    return getattr(MODULES[module], name)
 
 
 #: every kind of the study, in the bench's order
