@@ -45,11 +45,12 @@ SEEN: set[str] = set()
 
 def fresh(kind: str, rng: random.Random) -> tuple[str, str]:
     """A problem of ``kind`` in the notes' style with numbers not seen before in this run."""
-    while True:
+    for _ in range(10_000):
         ray, obj = _draw(kind, rng)
         if ray not in SEEN and obj not in SEEN:
             SEEN.update((ray, obj))
             return ray, obj
+    raise SystemExit(f"warm_solve: no new {kind} text left to draw; use fewer --repeats")
 
 
 def _draw(kind: str, rng: random.Random) -> tuple[str, str]:
@@ -60,7 +61,8 @@ def _draw(kind: str, rng: random.Random) -> tuple[str, str]:
         return ray, f"{d}x + {e}y - {f}z - {a + b} = 0"
     if kind == "box":
         return ray, f"x = {a - 20}, x = {d + 20}, y = {b - 20}, y = {e + 20}, z = {c - 20}, z = {f}"
-    return ray, f"(x - {d})^2 + (y + {e})^2 + z^2 = {f * f + 3}"
+    g, h = rng.randint(0, 9), rng.randint(0, 9)  # without them only 729 spheres can be drawn
+    return ray, f"(x - {d})^2 + (y + {e})^2 + (z - {g})^2 = {f * f + 3 + h}"
 
 
 def _best(run: Callable[[], float], repeats: int) -> float:

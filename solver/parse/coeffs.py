@@ -15,6 +15,9 @@ from collections.abc import Sequence
 
 import sympy as sp
 
+from . import exact as E
+from .values import SYMBOL_OF, Term
+
 Monomial = tuple[int, ...]
 Coefficients = dict[Monomial, sp.Expr]
 
@@ -51,6 +54,51 @@ def sides(
         if value != 0:
             diff[mono] = value
     return left, right, diff
+
+
+def of_term(value: Term | sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients:
+    """:func:`coefficients` of a value of the grammar, read off its exact polynomial when it has
+    one (no sympy tree is walked or made but each coefficient's)."""
+    if isinstance(value, Term):
+        read = from_poly(value.poly, gens) if value.poly is not None else None
+        return read if read is not None else coefficients(value.expr, gens)
+    return coefficients(value, gens)
+
+
+def term_sides(
+    lhs: Term, rhs: Term, gens: Sequence[sp.Symbol]
+) -> tuple[Coefficients, Coefficients, Coefficients]:
+    """:func:`sides` of two values of the grammar, read off their polynomials where they can be."""
+    if lhs.poly is not None and rhs.poly is not None:
+        left, right = from_poly(lhs.poly, gens), from_poly(rhs.poly, gens)
+        diff = from_poly(E.add(lhs.poly, rhs.poly, -1), gens)
+        if left is not None and right is not None and diff is not None:
+            return left, right, diff
+    return sides(lhs.expr, rhs.expr, gens)
+
+
+def difference(lhs: Term, rhs: Term, gens: Sequence[sp.Symbol]) -> Coefficients:
+    """:func:`coefficients` of lhs − rhs for two values of the grammar."""
+    if lhs.poly is not None and rhs.poly is not None:
+        read = from_poly(E.add(lhs.poly, rhs.poly, -1), gens)
+        if read is not None:
+            return read
+    return coefficients(lhs.expr - rhs.expr, gens)
+
+
+def from_poly(poly: E.Poly, gens: Sequence[sp.Symbol]) -> Coefficients | None:
+    """The coefficients of an exact polynomial in ``gens``, in Poly's forms (each the sum of its
+    terms, which is what expanding gives), or None when a variable outside ``gens`` is in it."""
+    at = [SYMBOL_OF.index(g) if g in SYMBOL_OF else -1 for g in gens]
+    if -1 in at:
+        return None
+    parts: dict[Monomial, E.Poly] = {}
+    for (mono, s), q in poly.items():
+        if any(mono[k] for k in range(4) if k not in at):
+            return None
+        key = tuple(mono[k] for k in at)
+        parts.setdefault(key, {})[(E.ONE, s)] = q
+    return {key: E.build(part) for key, part in parts.items()}
 
 
 def _read(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients | None:

@@ -12,6 +12,7 @@ from ..core.vector import Vec3
 from ..errors import ParseError
 from ..limits import check_expression
 from .tokens import Token, tokenize
+from .values import Value, unwrap
 
 VARIABLES = ("x", "y", "z", "t")
 SYMBOLS: dict[str, sp.Symbol] = {name: sp.Symbol(name, real=True) for name in VARIABLES}
@@ -26,14 +27,56 @@ KEYWORDS = frozenset(
 _T = TypeVar("_T")
 
 
-@dataclass(frozen=True)
 class Equation:
-    """``lhs = rhs`` as sympy values (scalars or Vec3), with the columns it spans."""
+    """``lhs = rhs`` as sympy values (scalars or Vec3), with the columns it spans.
 
-    lhs: sp.Expr | Vec3
-    rhs: sp.Expr | Vec3
-    column: int = 0
-    end: int = 0
+    The grammar makes it from its own values (:meth:`of`): ``terms`` holds them, and each side's
+    sympy value is made when it is first asked for (a plane read off ``terms`` never needs it).
+    """
+
+    __slots__ = ("_lhs", "_rhs", "column", "end", "terms")
+
+    def __init__(
+        self, lhs: sp.Expr | Vec3 | None, rhs: sp.Expr | Vec3 | None, column: int = 0, end: int = 0
+    ) -> None:
+        self._lhs, self._rhs = lhs, rhs
+        self.column, self.end = column, end
+        self.terms: tuple[Value, Value] | None = None
+
+    @classmethod
+    def of(cls, lhs: Value, rhs: Value, column: int, end: int) -> Equation:
+        eq = cls(None, None, column, end)
+        eq.terms = (lhs, rhs)
+        return eq
+
+    @property
+    def lhs(self) -> sp.Expr | Vec3:
+        if self._lhs is None:
+            self._lhs = unwrap(self.terms[0])  # type: ignore[index]
+        return self._lhs
+
+    @property
+    def rhs(self) -> sp.Expr | Vec3:
+        if self._rhs is None:
+            self._rhs = unwrap(self.terms[1])  # type: ignore[index]
+        return self._rhs
+
+    def _key(self) -> tuple[object, ...]:
+        return (self.lhs, self.rhs, self.column, self.end)
+
+    def __eq__(self, other: object) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return self._key() == other._key()  # type: ignore[attr-defined]
+
+    def __hash__(self) -> int:
+        return hash(self._key())
+
+    def __repr__(self) -> str:
+        return (
+            f"Equation(lhs={self.lhs!r}, rhs={self.rhs!r}, column={self.column!r}, "
+            f"end={self.end!r})"
+        )
 
 
 @dataclass(frozen=True)

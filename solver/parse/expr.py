@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
+from fractions import Fraction
 from typing import TypeVar
 
 import sympy as sp
@@ -118,7 +119,7 @@ class Parser(Mistakes, Operators):
         rhs = self._right_side()
         if self.at("="):
             raise self.error("two '=' signs in one equation", hint="separate equations with commas")
-        return Equation(unwrap(lhs), unwrap(rhs), start.pos, self.end_column())
+        return Equation.of(lhs, rhs, start.pos, self.end_column())
 
     def item(self) -> Item:
         """A word (any name that cannot start an expression), an equation, or an expression."""
@@ -129,7 +130,7 @@ class Parser(Mistakes, Operators):
         lhs = self.expression()
         if self.accept("="):
             rhs = self._right_side()
-            return Equation(unwrap(lhs), unwrap(rhs), tok.pos, self.end_column())
+            return Equation.of(lhs, rhs, tok.pos, self.end_column())
         return unwrap(lhs)
 
     def sequence(self, item: Callable[[], _T] | None = None) -> list[Located[_T]]:
@@ -242,14 +243,16 @@ class Parser(Mistakes, Operators):
         value = self._atom()
         while self.at("sup"):
             tok = self.advance()
-            value = self._raise(value, Term(sp.Integer(tok.value)), tok)  # type: ignore[arg-type]
+            value = self._raise(value, V.number(Fraction(tok.value)), tok)  # type: ignore[arg-type]
         return value
 
     def _atom(self) -> Value:
         tok = self.peek()
         if tok.kind == "num":
             self.advance()
-            return Term(tok.value)  # type: ignore[arg-type]
+            if tok.exact is None:
+                return Term(tok.value)  # type: ignore[arg-type]
+            return V.number(tok.exact, tok.value)  # type: ignore[arg-type]
         if tok.kind == "(":
             return self._group()
         if tok.kind == "sqrt":
@@ -330,18 +333,18 @@ class Parser(Mistakes, Operators):
         tok = self.advance()
         name = tok.text
         if name in self.variables:
-            return Term(SYMBOLS[name], 1)
+            return V.variable(VARIABLES.index(name))
         if self.basis and name in _UNITS:
-            return VecTerm(tuple(Term(sp.Integer(c)) for c in _UNITS[name]))  # type: ignore[arg-type]
+            return VecTerm(tuple(V.number(Fraction(c)) for c in _UNITS[name]))  # type: ignore[arg-type]
         if name == "sqrt":
             return self._sqrt(tok)
         match = _SQRT_NAME.match(name)
         if match:
-            return self._root(Term(sp.Integer(int(match.group(1)))), tok)
+            return self._root(V.number(Fraction(int(match.group(1)))), tok)
         if len(name) > 1 and all(c in self.variables for c in name):  # xy, 2xyz
-            value: Term = Term(SYMBOLS[name[0]], 1)
+            value: Term = V.variable(VARIABLES.index(name[0]))
             for c in name[1:]:
-                value = V.mul(value, Term(SYMBOLS[c], 1))
+                value = V.mul(value, V.variable(VARIABLES.index(c)))
             return value
         match = _VAR_DIGITS.match(name)
         if match:

@@ -14,10 +14,18 @@ import sympy as sp
 
 from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
-from .coeffs import Coefficients, coeff, coefficients, degree_in, is_zero, sides, total_degree
+from .coeffs import (
+    coeff,
+    degree_in,
+    difference,
+    is_zero,
+    term_sides,
+    total_degree,
+)
 from .expr import Equation, Parser, T, X, Y, Z
 from .front import plain
 from .tokens import Token
+from .values import Term
 
 GENS = (X, Y, Z)
 _INTERVAL = r"\[([^\[\]]*)\]"
@@ -83,20 +91,20 @@ def _is_power(tok: Token) -> bool:
     return tok.kind == "sup" or (tok.kind == "op" and tok.text == "^")
 
 
-def _scalar_sides(eq: Equation, p: Parser, what: str) -> tuple[sp.Expr, sp.Expr]:
-    if isinstance(eq.lhs, Vec3) or isinstance(eq.rhs, Vec3):
+def _scalar_sides(eq: Equation, p: Parser, what: str) -> tuple[Term, Term]:
+    """The two sides of a scalar equation without t, as values of the grammar."""
+    if eq.terms is not None and all(isinstance(v, Term) for v in eq.terms):
+        lhs, rhs = eq.terms
+    elif isinstance(eq.lhs, Vec3) or isinstance(eq.rhs, Vec3):
         raise p.error(f"an equation between vectors is not {what}", eq.column)
-    if T in eq.lhs.free_symbols or T in eq.rhs.free_symbols:
+    else:
+        lhs, rhs = Term(eq.lhs), Term(eq.rhs)
+    if T in lhs.symbols or T in rhs.symbols:  # type: ignore[union-attr]
         raise p.error(
             f"an equation with t in it is not {what}: t is the ray's parameter",
             column_of(p, eq, _has_var("t")),
         )
-    return eq.lhs, eq.rhs
-
-
-def _poly(expr: sp.Expr) -> Coefficients:
-    """``expr`` as a polynomial in x, y, z: {(i, j, k): coefficient} (no sympy Poly)."""
-    return coefficients(expr, GENS)
+    return lhs, rhs  # type: ignore[return-value]
 
 
 _ONE = (0, 0, 0)
@@ -116,10 +124,10 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
     read the other way round, so the normal is the coefficients as written, (1, 2, −1), as a
     student reads them, and not their negative."""
     lhs, rhs = _scalar_sides(eq, p, "a plane")
-    left, right, diff = sides(lhs, rhs, GENS)
+    left, right, diff = term_sides(lhs, rhs, GENS)
     if total_degree(left) <= 0 and total_degree(right) > 0:
         lhs, rhs = rhs, lhs
-        left, right, diff = sides(lhs, rhs, GENS)
+        left, right, diff = term_sides(lhs, rhs, GENS)
     degree = total_degree(diff)
     if is_zero(diff) or degree == 0:
         raise p.error(f"'{_source(p, eq)}' has no x, y or z in it, so it is not a plane", eq.column)
@@ -137,7 +145,7 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
 def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
     """``x = a`` (or ``2x = 10``, ``5 = x``) → (axis index, a)."""
     lhs, rhs = _scalar_sides(eq, p, "a face of a box")
-    diff = _poly(lhs - rhs)
+    diff = difference(lhs, rhs, GENS)
     used = [i for i in range(3) if degree_in(diff, i) > 0]
     if total_degree(diff) != 1 or len(used) != 1:
         raise p.error(
@@ -181,7 +189,7 @@ def box_from_faces(faces: list[tuple[int, sp.Expr, int]], p: Parser) -> Box:
 def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     """k(x² + y² + z²) + linear + constant = 0, completing the square → Sphere(centre, r²)."""
     lhs, rhs = _scalar_sides(eq, p, "a sphere")
-    diff = _poly(lhs - rhs)
+    diff = difference(lhs, rhs, GENS)
     degree = total_degree(diff)
     source = _source(p, eq)
     if is_zero(diff) or degree == 0:

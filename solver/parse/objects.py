@@ -8,7 +8,7 @@ from ..core.entities import Ray
 from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
 from ..errors import ParseError
-from .coeffs import coeff, coefficients, total_degree
+from .coeffs import coeff, of_term, total_degree
 from .expr import VARIABLES, Parser, T, X, Y, Z
 from .forms import (
     BOX_HINT,
@@ -22,7 +22,7 @@ from .forms import (
     sphere_from_equation,
 )
 from .letters import parameter_of, respelled
-from .rays import other_form
+from .rays import other_form, with_t
 from .tokens import Token
 from .values import Term, VecTerm, guarded, remembered
 
@@ -93,11 +93,11 @@ def _ray(text: str) -> Ray:
     p.expect_end()
     if not isinstance(value, VecTerm):
         raise p.error("expected a ray, but this is a single number or expression", tok)
-    return _ray_from(p, [c.expr for c in value.items], [tok.pos] * 3)
+    return _ray_from(p, list(value.items), [tok.pos] * 3)
 
 
 def _ray_parametric(p: Parser) -> Ray:
-    coords: dict[int, tuple[sp.Expr, int]] = {}
+    coords: dict[int, tuple[sp.Expr | Term, int]] = {}
     for item in p.sequence(lambda: None if _ray_domain(p) else p.equation()):
         eq = item.value
         if eq is None:
@@ -114,6 +114,9 @@ def _ray_parametric(p: Parser) -> Ray:
         axis = (X, Y, Z).index(lhs)
         if axis in coords:
             raise p.error(f"{AXES[axis]} is given twice", item.column)
+        terms = eq.terms
+        if terms is not None and all(isinstance(v, Term) for v in terms):
+            rhs = terms[0] if rhs is eq.lhs else terms[1]  # its polynomial is read, not its tree
         coords[axis] = (rhs, item.column)
     p.expect_end()
     missing = [AXES[i] for i in range(3) if i not in coords]
@@ -175,18 +178,20 @@ def _ray_domain(p: Parser) -> bool:
     return True
 
 
-def _ray_from(p: Parser, components: list[sp.Expr], columns: list[int]) -> Ray:
+def _ray_from(p: Parser, components: list[sp.Expr | Term], columns: list[int]) -> Ray:
     origin, direction = [], []
-    for axis, (expr, column) in enumerate(zip(components, columns, strict=True)):
-        others = expr.free_symbols - {T}
+    for axis, (value, column) in enumerate(zip(components, columns, strict=True)):
+        symbols = value.symbols if isinstance(value, Term) else value.free_symbols
+        others = symbols - {T}
         if others:
             names = ", ".join(sorted(str(s) for s in others))
             raise p.error(
                 f"the ray's {AXES[axis]}-coordinate contains {names}: it may only contain t",
                 column,
             )
-        poly = coefficients(expr, (T,))
+        poly = of_term(value, (T,))
         if total_degree(poly) > 1:
+            expr = value.expr if isinstance(value, Term) else value
             raise p.error(
                 f"the ray's {AXES[axis]}-coordinate {expr} is not linear in t",
                 column,
@@ -197,24 +202,13 @@ def _ray_from(p: Parser, components: list[sp.Expr], columns: list[int]) -> Ray:
     if all(d == 0 for d in direction) and not any(
         tok.kind == "name" and "t" in tok.text for tok in p.tokens
     ):
-        fixed = _with_t(p)
+        fixed = with_t(p)
         raise p.error(
             "this has no t in it, so it is a point, not a ray",
             0,
             f"put t before the direction: {fixed}" if fixed else RAY_HINT,
         )
     return Ray(Vec3(*origin), Vec3(*direction))
-
-
-def _with_t(p: Parser) -> str:
-    """``(1, 0, 0) + (1, 0, -2)`` with the missing t put in: ``(1, 0, 0) + t(1, 0, -2)``."""
-    depth = 0
-    for k, tok in enumerate(p.tokens[:-1]):
-        depth += {"(": 1, ")": -1}.get(tok.kind, 0)
-        after = p.tokens[k + 1]
-        if depth == 0 and tok.kind == "op" and tok.text in "+-" and after.kind == "(" and k:
-            return (p.text[: after.pos] + "t" + p.text[after.pos :]).strip()
-    return ""
 
 
 @remembered
@@ -380,7 +374,7 @@ def _constant_vector(p: Parser, what: str) -> Vec3:
     value = p.expression()
     if not isinstance(value, VecTerm):
         raise p.error(f"{what} must be a vector such as (1, 0, -2)", tok, VECTOR_HINT)
-    _check_constant([c.expr for c in value.items], p, tok, what)
+    _check_constant(list(value.items), p, tok, what)
     return value.vec3()
 
 
@@ -389,11 +383,11 @@ def _constant_scalar(p: Parser, what: str) -> sp.Expr:
     value = p.expression()
     if not isinstance(value, Term):
         raise p.error(f"{what} must be a number, not a vector", tok, NUMBER_HINT)
-    _check_constant([value.expr], p, tok, what)
+    _check_constant([value], p, tok, what)
     return value.expr
 
 
-def _check_constant(exprs: list[sp.Expr], p: Parser, tok: Token, what: str) -> None:
-    names = sorted({str(s) for e in exprs for s in e.free_symbols})
+def _check_constant(terms: list[Term], p: Parser, tok: Token, what: str) -> None:
+    names = sorted({str(s) for term in terms for s in term.symbols})
     if names:
         raise p.error(f"{what} must be numbers, but it contains {', '.join(names)}", tok)

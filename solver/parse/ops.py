@@ -56,13 +56,13 @@ def div(a: Value, b: Value) -> Value:
     """a / b for a non-zero constant b."""
     if isinstance(b, VecTerm):
         raise Problem("cannot divide by a vector")
-    if b.expr.free_symbols:
-        names = ", ".join(sorted(str(s) for s in b.expr.free_symbols))
+    if b.symbols:
+        names = ", ".join(sorted(str(s) for s in b.symbols))
         raise Problem(
             f"cannot divide by an expression with {names} in it",
             "divide by numbers only, e.g. x/2",
         )
-    if V.is_zero(b.expr):
+    if (not b.poly) if b.flat else V.is_zero(b.expr):
         raise Problem("division by zero")
     if isinstance(a, VecTerm):
         return VecTerm(tuple(V.div(c, b) for c in a.items))  # type: ignore[arg-type]
@@ -74,6 +74,9 @@ def power(base: Value, exponent: Value, column: int) -> Value:
     hint = f"use whole-number powers from 0 to {V.MAX_POWER}, such as x^2 or x²"
     if isinstance(exponent, VecTerm):
         raise Problem("an exponent cannot be a vector", hint)
+    n = exponent.rational()
+    if isinstance(base, Term) and n is not None and n.denominator == 1 and 0 <= n <= V.MAX_POWER:
+        return V.power(base, int(n))  # the common case, read without sympy
     e = exponent.expr
     if e.free_symbols:
         raise Problem("an exponent must be a number, not an expression", hint)
@@ -98,6 +101,9 @@ def root(arg: Value, column: int) -> Term:
     """√arg for a non-negative rational arg."""
     if isinstance(arg, VecTerm):
         raise Problem("cannot take the square root of a vector")
+    q = arg.rational()
+    if q is not None and q >= 0:
+        return V.root(q)
     value = arg.expr
     if value.free_symbols:
         names = ", ".join(sorted(str(s) for s in value.free_symbols))
@@ -125,7 +131,7 @@ class Operators(Cursor):
     def _add(self, a: Value, b: Value, tok: Token) -> Value:
         if isinstance(a, Term) != isinstance(b, Term):
             scalar = a if isinstance(a, Term) else b
-            if T in scalar.expr.free_symbols:  # (1, 0, 0) + t
+            if T in scalar.symbols:  # (1, 0, 0) + t
                 raise self.error(
                     "t must multiply the ray's direction vector",
                     tok,

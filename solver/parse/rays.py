@@ -88,3 +88,14 @@ def _symmetric(text: str) -> Ray:
             p.expect("=")
     p.expect_end()
     return Ray(Vec3(*(point[k] for k in range(3))), Vec3(*(direction[k] for k in range(3))))
+
+
+def with_t(p: Parser) -> str:
+    """``(1, 0, 0) + (1, 0, -2)`` with the missing t put in: ``(1, 0, 0) + t(1, 0, -2)``."""
+    depth = 0
+    for k, tok in enumerate(p.tokens[:-1]):
+        depth += {"(": 1, ")": -1}.get(tok.kind, 0)
+        after = p.tokens[k + 1]
+        if depth == 0 and tok.kind == "op" and tok.text in "+-" and after.kind == "(" and k:
+            return (p.text[: after.pos] + "t" + p.text[after.pos :]).strip()
+    return ""

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
+from fractions import Fraction
+from functools import lru_cache
 
 import sympy as sp
 
@@ -54,9 +56,21 @@ class Token:
     plain: bool = False
     newline: bool = False
     typed: str = ""  # the characters as typed, where they differ from ``text`` ('.' for '*')
+    #: a number's value as an exact Python fraction (``value`` is the same as a sympy Rational)
+    exact: Fraction | None = field(default=None, compare=False, repr=False)
 
     def __str__(self) -> str:
         return "the end of the input" if self.kind == "end" else f"'{self.typed or self.text}'"
+
+
+@lru_cache(maxsize=4096)
+def _number(mantissa: int, places: int, exponent: int) -> tuple[Fraction, sp.Rational]:
+    """mantissa · 10^(exponent − places), exactly, as a Fraction and as a sympy Rational."""
+    shift = exponent - places
+    exact = Fraction(mantissa * 10**shift) if shift >= 0 else Fraction(mantissa, 10**-shift)
+    if exact.denominator == 1:
+        return exact, sp.Integer(exact.numerator)
+    return exact, sp.Rational(exact.numerator, exact.denominator)
 
 
 def check_length(text: str) -> None:
@@ -230,11 +244,9 @@ class _Lexer:
                 f"the number starting '{text[start : start + 12]}…' has {len(mantissa)} digits; "
                 f"raysolve allows at most {MAX_DIGITS}"
             )
-        value = sp.Rational(int(mantissa), 10 ** len(frac))
-        if exponent:
-            value *= sp.Rational(10) ** exponent
+        exact, value = _number(int(mantissa), len(frac), exponent)
         plain = not pointed and j == self.i
-        self.add("num", text[start : self.i], start, self.i, value=value, plain=plain)
+        self.add("num", text[start : self.i], start, self.i, value=value, plain=plain, exact=exact)
 
     def name(self) -> None:
         text, start = self.text, self.i

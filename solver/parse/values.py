@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import lru_cache, wraps
 from math import comb
 from typing import Any, ParamSpec, TypeVar
@@ -19,6 +20,7 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import LimitError, RaysolveError
+from . import exact as E
 
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
@@ -27,15 +29,74 @@ MAX_POWER = 4  # the largest exponent
 MAX_DEGREE = 4  # the largest total degree of a polynomial in x, y, z, t
 MAX_TERMS = 1000  # the most terms an expression may have when multiplied out
 MAX_BITS = 665  # about 200 decimal digits in any numerator or denominator
+SYMBOL_OF = tuple(sp.Symbol(name, real=True) for name in ("x", "y", "z", "t"))
 
 
-@dataclass(frozen=True)
 class Term:
-    """A scalar: ``expr`` with bounds on its ``degree`` and its expanded ``size`` (terms)."""
+    """A scalar: ``expr`` with bounds on its ``degree`` and its expanded ``size`` (terms).
 
-    expr: sp.Expr
-    degree: int = 0
-    size: int = 1
+    A Term the grammar builds also holds ``poly``, the same value multiplied out in exact
+    Python numbers (:mod:`.exact`), and, while ``flat``, the sympy value is just that polynomial
+    summed (what sympy's own arithmetic gives while it keeps the value multiplied out), made
+    only when ``expr`` is first asked for. Once an operation leaves sympy's value unexpanded,
+    such as ``(x - 1)^2`` or ``√2·(x + 1)``, the result's ``expr`` is sympy's, computed as it
+    always was, and ``poly`` still gives its coefficients.
+    """
+
+    __slots__ = ("_expr", "degree", "flat", "poly", "size")
+
+    def __init__(
+        self,
+        expr: sp.Expr | None = None,
+        degree: int = 0,
+        size: int = 1,
+        *,
+        poly: E.Poly | None = None,
+        flat: bool = False,
+    ) -> None:
+        self._expr = expr
+        self.degree = degree
+        self.size = size
+        self.poly = poly
+        self.flat = flat and poly is not None
+
+    @property
+    def expr(self) -> sp.Expr:
+        if self._expr is None:
+            self._expr = E.build(self.poly)  # type: ignore[arg-type]
+        return self._expr
+
+    @property
+    def symbols(self) -> frozenset[sp.Symbol]:
+        """The variables in ``expr`` (from the polynomial while it is flat)."""
+        if self.flat:
+            return frozenset(SYMBOL_OF[k] for k in E.variables(self.poly))  # type: ignore[arg-type]
+        return frozenset(self.expr.free_symbols)
+
+    def rational(self) -> Fraction | None:
+        """The rational number this is, read without sympy (None: not one, or not flat)."""
+        return E.rational_value(self.poly) if self.flat else None  # type: ignore[arg-type]
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Term):
+            return NotImplemented
+        return (self.expr, self.degree, self.size) == (other.expr, other.degree, other.size)
+
+    def __hash__(self) -> int:
+        return hash((self.expr, self.degree, self.size))
+
+    def __repr__(self) -> str:
+        return f"Term(expr={self.expr!r}, degree={self.degree}, size={self.size})"
+
+
+def number(value: Fraction, expr: sp.Expr | None = None) -> Term:
+    """A typed number (``expr``, when given, is its sympy value already made)."""
+    return Term(expr, poly=E.constant(value), flat=True)
+
+
+def variable(index: int) -> Term:
+    """x, y, z or t (index 0 … 3)."""
+    return Term(SYMBOL_OF[index], 1, poly=E.variable(index), flat=True)
 
 
 @dataclass(frozen=True)
@@ -59,10 +120,13 @@ def unwrap(value: Value) -> sp.Expr | Vec3:
 def check_size(expr: sp.Expr) -> None:
     """Refuse numbers with more than about 200 digits."""
     if _too_big(expr):
-        raise LimitError(
-            "a number in this calculation has more than 200 digits: raysolve refuses "
-            "numbers that large"
-        )
+        _refuse_size()
+
+
+def _refuse_size() -> None:
+    raise LimitError(
+        "a number in this calculation has more than 200 digits: raysolve refuses numbers that large"
+    )
 
 
 def _too_big(expr: sp.Expr) -> bool:
@@ -73,7 +137,7 @@ def _too_big(expr: sp.Expr) -> bool:
     return any(_too_big(arg) for arg in expr.args)
 
 
-def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
+def _limits(degree: int, size: int) -> None:
     if degree > MAX_DEGREE:
         raise LimitError(
             f"this expression has degree {degree} in the variables: raysolve allows at most "
@@ -84,6 +148,10 @@ def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
             f"this expression would have about {size} terms multiplied out: raysolve allows "
             f"at most {MAX_TERMS}"
         )
+
+
+def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
+    _limits(degree, size)
     if not expr.is_Atom and not expr.is_Add and (degree == 0 or not expr.free_symbols):
         expr = sp.expand(expr)  # a constant: keep it in the canonical a + b√c form
         size = len(expr.args) if expr.is_Add else 1
@@ -91,36 +159,128 @@ def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
     return Term(expr, degree, size)
 
 
+def _flat(poly: E.Poly, degree: int, size: int, recount: bool = False) -> Term:
+    """The checks of :func:`_checked` on a value sympy keeps multiplied out. ``recount``: sympy's
+    unexpanded value is a product or power that :func:`_checked` expands when it is constant
+    (then its terms are counted, as there); a sum or a single number keeps ``size``."""
+    _limits(degree, size)
+    if recount and E.is_constant(poly):
+        size = len(poly) if len(poly) > 1 else 1
+    if E.too_big(poly, MAX_BITS):
+        _refuse_size()
+    return Term(None, degree, size, poly=poly, flat=True)
+
+
+def _also(term: Term, poly: E.Poly | None) -> Term:
+    """``term`` (sympy's value) with its multiplied-out polynomial, for reading coefficients."""
+    term.poly = poly
+    return term
+
+
+def _both(a: Term, b: Term) -> bool:
+    return a.poly is not None and b.poly is not None
+
+
+def _single(t: Term) -> bool:
+    return len(t.poly) == 1  # type: ignore[arg-type]
+
+
+def _recount(a: E.Poly, b: E.Poly, product: E.Poly) -> bool:
+    """Whether sympy's a·b, for constants a and b, is a product :func:`_checked` expands: not
+    a zero, not one number (two single terms collapse), not a sum (a rational distributes)."""
+    if not a or not b:
+        return False
+    if len(a) == 1 and len(b) == 1:
+        return E.rational_value(product) is None
+    return E.rational_value(a) is None and E.rational_value(b) is None
+
+
 def add(a: Term, b: Term, sign: int = 1) -> Term:
     """a + b (sign 1) or a − b (sign −1)."""
+    if a.flat and b.flat:
+        poly = E.add(a.poly, b.poly, sign)  # type: ignore[arg-type]
+        size = a.size + b.size
+        if a.degree == b.degree == 0 or E.is_constant(poly):
+            size = len(poly) if len(poly) > 1 else 1
+        return _flat(poly, max(a.degree, b.degree), size)
     expr = a.expr + b.expr if sign > 0 else a.expr - b.expr
     size = a.size + b.size
     if a.degree == b.degree == 0 or not expr.free_symbols:  # degree 0: no variable in it
         size = len(expr.args) if expr.is_Add else 1
-    return _checked(expr, max(a.degree, b.degree), size)
+    term = _checked(expr, max(a.degree, b.degree), size)
+    return _also(term, E.add(a.poly, b.poly, sign) if _both(a, b) else None)  # type: ignore[arg-type]
 
 
 def mul(a: Term, b: Term) -> Term:
     """a·b."""
-    return _checked(a.expr * b.expr, a.degree + b.degree, a.size * b.size)
+    degree, size = a.degree + b.degree, a.size * b.size
+    if a.flat and b.flat and _keeps_flat(a, b):
+        poly = E.mul(a.poly, b.poly)  # type: ignore[arg-type]
+        if poly is not None:
+            return _flat(poly, degree, size, _recount(a.poly, b.poly, poly))  # type: ignore[arg-type]
+    term = _checked(a.expr * b.expr, degree, size)
+    return _also(term, E.mul(a.poly, b.poly) if _both(a, b) else None)  # type: ignore[arg-type]
+
+
+def _keeps_flat(a: Term, b: Term) -> bool:
+    """Whether sympy's a·b is multiplied out: a rational times anything (it distributes), two
+    constants (expanded), or two single terms."""
+    if a.rational() is not None or b.rational() is not None:
+        return True
+    if E.is_constant(a.poly) and E.is_constant(b.poly):  # type: ignore[arg-type]
+        return True
+    return _single(a) and _single(b)
 
 
 def div(a: Term, b: Term) -> Term:
     """a / b, where b is a non-zero constant (the caller checks)."""
-    return _checked(a.expr / b.expr, a.degree, a.size)
+    inverse = E.inverse(b.poly) if b.flat else None  # type: ignore[arg-type]
+    if a.flat and inverse is not None:
+        one_over = Term(None, poly=inverse, flat=True)
+        if _keeps_flat(a, one_over):
+            poly = E.mul(a.poly, inverse)  # type: ignore[arg-type]
+            if poly is not None:
+                return _flat(poly, a.degree, a.size, _recount(a.poly, inverse, poly))  # type: ignore[arg-type]
+    term = _checked(a.expr / b.expr, a.degree, a.size)
+    poly = E.mul(a.poly, inverse) if a.poly is not None and inverse is not None else None
+    return _also(term, poly)
 
 
 def power(base: Term, n: int) -> Term:
     """base**n for a whole number 0 ≤ n ≤ MAX_POWER (the caller checks n)."""
     size = comb(base.size + n - 1, n) if base.size > 1 else 1
-    return _checked(base.expr**n, base.degree * n, size)
+    if base.flat and (n <= 1 or _single(base) or E.is_constant(base.poly)):  # type: ignore[arg-type]
+        poly = E.power(base.poly, n)  # type: ignore[arg-type]
+        if poly is not None:
+            if n == 0:
+                recount = False  # 1
+            elif n == 1:
+                recount = len(base.poly) == 1 and E.rational_value(poly) is None  # type: ignore[arg-type]
+            elif len(base.poly) == 1:  # type: ignore[arg-type]
+                recount = E.rational_value(poly) is None
+            else:
+                recount = bool(base.poly)
+            return _flat(poly, base.degree * n, size, recount)
+    term = _checked(base.expr**n, base.degree * n, size)
+    return _also(term, E.power(base.poly, n) if base.poly is not None else None)
 
 
 def neg(a: Value) -> Value:
     """−a."""
     if isinstance(a, VecTerm):
         return VecTerm(tuple(neg(c) for c in a.items))  # type: ignore[arg-type]
-    return Term(-a.expr, a.degree, a.size)
+    poly = E.neg(a.poly) if a.poly is not None else None
+    if a.flat:
+        return Term(None, a.degree, a.size, poly=poly, flat=True)
+    return Term(-a.expr, a.degree, a.size, poly=poly)
+
+
+def root(value: Fraction) -> Term:
+    """√value for a rational value ≥ 0, in sympy's form."""
+    poly = E.root(value)
+    if poly is not None:
+        return Term(None, poly=poly, flat=True)
+    return Term(sp.sqrt(E.sympy_rational(value)), poly=None)
 
 
 def is_zero(expr: sp.Expr) -> bool:

@@ -1,0 +1,191 @@
+"""The grammar's exact arithmetic in plain Python: polynomials in x, y, z, t whose coefficients
+are sums of rationals times square roots, and the sympy value each stands for, built once.
+
+A polynomial is a dict ``{(monomial, radicand): coefficient}``: the monomial is the powers of
+x, y, z and t, the radicand the whole number under the square root (1 for none) and the
+coefficient a :class:`~fractions.Fraction`, never zero. ``3 + 2√2·x`` is
+``{((0, 0, 0, 0), 1): 3, ((1, 0, 0, 0), 2): 2}``.
+
+:func:`build` makes the sympy value: the sum of ``q·√s·xᵃyᵇzᶜtᵈ`` over the terms, which is what
+sympy's own arithmetic gives for the same sums and products whenever it keeps them multiplied
+out (see :mod:`.values` for when it does). Each square root is sympy's ``sqrt`` of the whole
+number (cached), so a radicand is always in the form sympy gives it (√8 is 2√2, √(1/6) is √6/6).
+Nothing here reads text.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from functools import lru_cache
+
+import sympy as sp
+
+Monomial = tuple[int, int, int, int]
+Key = tuple[Monomial, int]
+Poly = dict[Key, Fraction]
+
+ONE: Monomial = (0, 0, 0, 0)
+#: radicands at most this big are split exactly by sympy's trial division (up to 2**15), so
+#: a product of two is again in sympy's form; a bigger one leaves the arithmetic to sympy
+MAX_RADICAND = 2**30
+_NAMES = ("x", "y", "z", "t")
+_SYMBOLS = tuple(sp.Symbol(n, real=True) for n in _NAMES)
+
+
+def constant(q: Fraction) -> Poly:
+    return {(ONE, 1): q} if q else {}
+
+
+def variable(index: int) -> Poly:
+    mono = tuple(1 if k == index else 0 for k in range(4))
+    return {(mono, 1): Fraction(1)}  # type: ignore[dict-item]
+
+
+def is_constant(p: Poly) -> bool:
+    return all(mono == ONE for mono, _ in p)
+
+
+def rational_value(p: Poly) -> Fraction | None:
+    """The rational number ``p`` is, or None (a variable or a root in it)."""
+    if not p:
+        return Fraction(0)
+    if len(p) == 1:
+        ((mono, s), q) = next(iter(p.items()))
+        if mono == ONE and s == 1:
+            return q
+    return None
+
+
+def variables(p: Poly) -> frozenset[int]:
+    """The indices (0 x … 3 t) of the variables with a non-zero term."""
+    return frozenset(k for mono, _ in p for k in range(4) if mono[k])
+
+
+def add(a: Poly, b: Poly, sign: int = 1) -> Poly:
+    out = dict(a)
+    for key, q in b.items():
+        total = out.get(key, 0) + (q if sign > 0 else -q)
+        if total:
+            out[key] = total
+        else:
+            out.pop(key, None)
+    return out
+
+
+def neg(a: Poly) -> Poly:
+    return {key: -q for key, q in a.items()}
+
+
+def mul(a: Poly, b: Poly) -> Poly | None:
+    """a·b, or None when a product of roots leaves the radicands sympy splits exactly."""
+    out: Poly = {}
+    for (ma, sa), qa in a.items():
+        for (mb, sb), qb in b.items():
+            k, s = _root_product(sa, sb)
+            if s == 0:
+                return None
+            mono = (ma[0] + mb[0], ma[1] + mb[1], ma[2] + mb[2], ma[3] + mb[3])
+            key = (mono, s)
+            total = out.get(key, 0) + qa * qb * k
+            if total:
+                out[key] = total
+            else:
+                out.pop(key, None)
+    return out
+
+
+def power(a: Poly, n: int) -> Poly | None:
+    out: Poly | None = constant(Fraction(1))
+    for _ in range(n):
+        out = mul(out, a) if out is not None else None
+    return out
+
+
+def inverse(a: Poly) -> Poly | None:
+    """1/a for a constant of one term q·√s (√s/(q·s)); None for anything else."""
+    if len(a) != 1:
+        return None
+    ((mono, s), q) = next(iter(a.items()))
+    if mono != ONE:
+        return None
+    return {(ONE, s): 1 / (q * s)}
+
+
+def root(q: Fraction) -> Poly | None:
+    """√q for a rational q ≥ 0 in sympy's form k·√s; None for a radicand too big."""
+    if not q:
+        return {}
+    k, s = _root(q.numerator, q.denominator)
+    return {(ONE, s): k} if s else None
+
+
+def too_big(p: Poly, bits: int) -> bool:
+    """Whether a numerator, a denominator or a radicand has more than ``bits`` bits."""
+    return any(
+        max(q.numerator.bit_length(), q.denominator.bit_length(), s.bit_length()) > bits
+        for (_, s), q in p.items()
+    )
+
+
+def sympy_rational(q: Fraction) -> sp.Rational:
+    if q.denominator == 1:
+        return sp.Integer(q.numerator)
+    return sp.Rational(q.numerator, q.denominator)
+
+
+def build(p: Poly) -> sp.Expr:
+    """The sympy value of ``p``: the sum of its terms q·√s·monomial."""
+    terms = [_term(q, s, mono) for (mono, s), q in p.items()]
+    if not terms:
+        return sp.S.Zero
+    return terms[0] if len(terms) == 1 else sp.Add(*terms)
+
+
+def _term(q: Fraction, s: int, mono: Monomial) -> sp.Expr:
+    value = sympy_rational(q)
+    if s != 1:
+        value = value * _sqrt(s)
+    if mono != ONE:
+        value = value * _monomial(mono)
+    return value
+
+
+@lru_cache(maxsize=4096)
+def _sqrt(s: int) -> sp.Expr:
+    return sp.sqrt(sp.Integer(s))
+
+
+@lru_cache(maxsize=1024)
+def _monomial(mono: Monomial) -> sp.Expr:
+    out: sp.Expr = sp.S.One
+    for symbol, n in zip(_SYMBOLS, mono, strict=True):
+        if n:
+            out = out * symbol**n
+    return out
+
+
+@lru_cache(maxsize=4096)
+def _root(p: int, q: int) -> tuple[Fraction, int]:
+    """√(p/q) = k·√s as sympy writes it; s is 0 when the radicand is too big to be sure."""
+    if p * q > MAX_RADICAND:
+        return Fraction(0), 0
+    return _split(sp.sqrt(sp.Rational(p, q)))
+
+
+@lru_cache(maxsize=4096)
+def _root_product(a: int, b: int) -> tuple[Fraction, int]:
+    """√a·√b = k·√s as sympy writes it (s 0: too big to be sure)."""
+    if a == 1 or b == 1:
+        return Fraction(1), a * b
+    if a * b > MAX_RADICAND:
+        return Fraction(0), 0
+    return _split(_sqrt(a) * _sqrt(b))
+
+
+def _split(value: sp.Expr) -> tuple[Fraction, int]:
+    if value.is_Rational:
+        return Fraction(value.p, value.q), 1
+    k, rest = value.as_coeff_Mul()
+    if rest.is_Pow and rest.exp == sp.S.Half and rest.base.is_Integer and k.is_Rational:
+        return Fraction(k.p, k.q), int(rest.base)
+    return Fraction(0), 0
