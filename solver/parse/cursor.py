@@ -155,7 +155,10 @@ class Cursor:
         return tok
 
     def at(self, kind: str, text: str | None = None) -> bool:
-        tok = self.peek()
+        try:
+            tok = self.tokens[self.i]
+        except IndexError:  # past the end: the end token
+            tok = self.tokens[-1]
         return tok.kind == kind and (text is None or tok.text == text)
 
     def accept(self, kind: str, text: str | None = None) -> Token | None:

@@ -3,7 +3,8 @@ are sums of rationals times square roots, and the sympy value each stands for, b
 
 A polynomial is a dict ``{(monomial, radicand): coefficient}``: the monomial is the powers of
 x, y, z and t, the radicand the whole number under the square root (1 for none) and the
-coefficient a :class:`~fractions.Fraction`, never zero. ``3 + 2√2·x`` is
+coefficient a rational, never zero: an ``int`` while it is whole (Python's ints are much faster),
+else a :class:`~fractions.Fraction`. ``3 + 2√2·x`` is
 ``{((0, 0, 0, 0), 1): 3, ((1, 0, 0, 0), 2): 2}``.
 
 :func:`build` makes the sympy value: the sum of ``q·√s·xᵃyᵇzᶜtᵈ`` over the terms, which is what
@@ -22,7 +23,7 @@ import sympy as sp
 
 Monomial = tuple[int, int, int, int]
 Key = tuple[Monomial, int]
-Poly = dict[Key, Fraction]
+Poly = dict[Key, int | Fraction]
 
 ONE: Monomial = (0, 0, 0, 0)
 #: radicands at most this big are split exactly by sympy's trial division (up to 2**15), so
@@ -32,26 +33,27 @@ _NAMES = ("x", "y", "z", "t")
 _SYMBOLS = tuple(sp.Symbol(n, real=True) for n in _NAMES)
 
 
-def constant(q: Fraction) -> Poly:
-    return {(ONE, 1): q} if q else {}
+def constant(q: int | Fraction) -> Poly:
+    """A rational number (an int while it is whole: Python's ints are much faster)."""
+    return {(ONE, 1): q} if q else {}  # type: ignore[dict-item]
 
 
 def variable(index: int) -> Poly:
     mono = tuple(1 if k == index else 0 for k in range(4))
-    return {(mono, 1): Fraction(1)}  # type: ignore[dict-item]
+    return {(mono, 1): 1}  # type: ignore[dict-item]
 
 
 def is_constant(p: Poly) -> bool:
     return all(mono == ONE for mono, _ in p)
 
 
-def rational_value(p: Poly) -> Fraction | None:
+def rational_value(p: Poly) -> int | Fraction | None:
     """The rational number ``p`` is, or None (a variable or a root in it)."""
     if not p:
-        return Fraction(0)
+        return 0  # type: ignore[return-value]
     if len(p) == 1:
-        ((mono, s), q) = next(iter(p.items()))
-        if mono == ONE and s == 1:
+        q = p.get((ONE, 1))
+        if q is not None:
             return q
     return None
 
@@ -95,7 +97,7 @@ def mul(a: Poly, b: Poly) -> Poly | None:
 
 
 def power(a: Poly, n: int) -> Poly | None:
-    out: Poly | None = constant(Fraction(1))
+    out: Poly | None = constant(1)
     for _ in range(n):
         out = mul(out, a) if out is not None else None
     return out
@@ -108,10 +110,10 @@ def inverse(a: Poly) -> Poly | None:
     ((mono, s), q) = next(iter(a.items()))
     if mono != ONE:
         return None
-    return {(ONE, s): 1 / (q * s)}
+    return {(ONE, s): Fraction(1, 1) / (q * s)}
 
 
-def root(q: Fraction) -> Poly | None:
+def root(q: int | Fraction) -> Poly | None:
     """√q for a rational q ≥ 0 in sympy's form k·√s; None for a radicand too big."""
     if not q:
         return {}
@@ -119,15 +121,20 @@ def root(q: Fraction) -> Poly | None:
     return {(ONE, s): k} if s else None
 
 
-def too_big(p: Poly, bits: int) -> bool:
-    """Whether a numerator, a denominator or a radicand has more than ``bits`` bits."""
-    return any(
-        max(q.numerator.bit_length(), q.denominator.bit_length(), s.bit_length()) > bits
-        for (_, s), q in p.items()
-    )
+def too_big(p: Poly, most: int) -> bool:
+    """Whether a numerator, a denominator or a radicand has more than ``most`` bits."""
+    return bits(p) > most
 
 
-def sympy_rational(q: Fraction) -> sp.Rational:
+def bits(p: Poly) -> int:
+    """The most bits of a numerator, a denominator or a radicand in ``p``."""
+    most = 0
+    for (_, s), q in p.items():
+        most = max(most, q.numerator.bit_length(), q.denominator.bit_length(), s.bit_length())
+    return most
+
+
+def sympy_rational(q: int | Fraction) -> sp.Rational:
     if q.denominator == 1:
         return sp.Integer(q.numerator)
     return sp.Rational(q.numerator, q.denominator)
@@ -141,7 +148,7 @@ def build(p: Poly) -> sp.Expr:
     return terms[0] if len(terms) == 1 else sp.Add(*terms)
 
 
-def _term(q: Fraction, s: int, mono: Monomial) -> sp.Expr:
+def _term(q: int | Fraction, s: int, mono: Monomial) -> sp.Expr:
     value = sympy_rational(q)
     if s != 1:
         value = value * _sqrt(s)
@@ -165,27 +172,31 @@ def _monomial(mono: Monomial) -> sp.Expr:
 
 
 @lru_cache(maxsize=4096)
-def _root(p: int, q: int) -> tuple[Fraction, int]:
+def _root(p: int, q: int) -> tuple[int | Fraction, int]:
     """√(p/q) = k·√s as sympy writes it; s is 0 when the radicand is too big to be sure."""
     if p * q > MAX_RADICAND:
-        return Fraction(0), 0
+        return 0, 0
     return _split(sp.sqrt(sp.Rational(p, q)))
 
 
 @lru_cache(maxsize=4096)
-def _root_product(a: int, b: int) -> tuple[Fraction, int]:
+def _root_product(a: int, b: int) -> tuple[int | Fraction, int]:
     """√a·√b = k·√s as sympy writes it (s 0: too big to be sure)."""
     if a == 1 or b == 1:
-        return Fraction(1), a * b
+        return 1, a * b
     if a * b > MAX_RADICAND:
-        return Fraction(0), 0
+        return 0, 0
     return _split(_sqrt(a) * _sqrt(b))
 
 
-def _split(value: sp.Expr) -> tuple[Fraction, int]:
+def _split(value: sp.Expr) -> tuple[int | Fraction, int]:
     if value.is_Rational:
-        return Fraction(value.p, value.q), 1
+        return _python(value), 1
     k, rest = value.as_coeff_Mul()
     if rest.is_Pow and rest.exp == sp.S.Half and rest.base.is_Integer and k.is_Rational:
-        return Fraction(k.p, k.q), int(rest.base)
-    return Fraction(0), 0
+        return _python(k), int(rest.base)
+    return 0, 0
+
+
+def _python(q: sp.Rational) -> int | Fraction:
+    return int(q.p) if q.q == 1 else Fraction(int(q.p), int(q.q))

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
-from fractions import Fraction
 from typing import TypeVar
 
 import sympy as sp
@@ -243,7 +242,7 @@ class Parser(Mistakes, Operators):
         value = self._atom()
         while self.at("sup"):
             tok = self.advance()
-            value = self._raise(value, V.number(Fraction(tok.value)), tok)  # type: ignore[arg-type]
+            value = self._raise(value, V.number(tok.value), tok)  # type: ignore[arg-type]
         return value
 
     def _atom(self) -> Value:
@@ -335,12 +334,12 @@ class Parser(Mistakes, Operators):
         if name in self.variables:
             return V.variable(VARIABLES.index(name))
         if self.basis and name in _UNITS:
-            return VecTerm(tuple(V.number(Fraction(c)) for c in _UNITS[name]))  # type: ignore[arg-type]
+            return VecTerm(tuple(V.number(c) for c in _UNITS[name]))  # type: ignore[arg-type]
         if name == "sqrt":
             return self._sqrt(tok)
         match = _SQRT_NAME.match(name)
         if match:
-            return self._root(V.number(Fraction(int(match.group(1)))), tok)
+            return self._root(V.number(int(match.group(1))), tok)
         if len(name) > 1 and all(c in self.variables for c in name):  # xy, 2xyz
             value: Term = V.variable(VARIABLES.index(name[0]))
             for c in name[1:]:

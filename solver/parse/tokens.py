@@ -57,19 +57,23 @@ class Token:
     newline: bool = False
     typed: str = ""  # the characters as typed, where they differ from ``text`` ('.' for '*')
     #: a number's value as an exact Python fraction (``value`` is the same as a sympy Rational)
-    exact: Fraction | None = field(default=None, compare=False, repr=False)
+    exact: int | Fraction | None = field(default=None, compare=False, repr=False)
 
     def __str__(self) -> str:
         return "the end of the input" if self.kind == "end" else f"'{self.typed or self.text}'"
 
 
 @lru_cache(maxsize=4096)
-def _number(mantissa: int, places: int, exponent: int) -> tuple[Fraction, sp.Rational]:
-    """mantissa · 10^(exponent − places), exactly, as a Fraction and as a sympy Rational."""
+def _number(mantissa: int, places: int, exponent: int) -> tuple[int | Fraction, sp.Rational]:
+    """mantissa · 10^(exponent − places), exactly, as a Python int or Fraction and as a sympy
+    Rational."""
     shift = exponent - places
-    exact = Fraction(mantissa * 10**shift) if shift >= 0 else Fraction(mantissa, 10**-shift)
+    if shift >= 0:
+        whole = mantissa * 10**shift
+        return whole, sp.Integer(whole)
+    exact = Fraction(mantissa, 10**-shift)
     if exact.denominator == 1:
-        return exact, sp.Integer(exact.numerator)
+        return exact.numerator, sp.Integer(exact.numerator)
     return exact, sp.Rational(exact.numerator, exact.denominator)
 
 

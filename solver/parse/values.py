@@ -8,22 +8,20 @@ value grow checks the limits first and raises :class:`~solver.errors.LimitError`
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
-from functools import lru_cache, wraps
 from math import comb
-from typing import Any, ParamSpec, TypeVar
 
 import sympy as sp
 
 from ..core.vector import Vec3
-from ..errors import LimitError, RaysolveError
+from ..errors import LimitError
 from . import exact as E
+from .guard import PARSE_CACHE_SIZE, guarded, remembered, sympy_guard
 
-_P = ParamSpec("_P")
-_R = TypeVar("_R")
+__all__ = ["PARSE_CACHE_SIZE", "guarded", "remembered", "sympy_guard"]  # and the values below
+
 
 MAX_POWER = 4  # the largest exponent
 MAX_DEGREE = 4  # the largest total degree of a polynomial in x, y, z, t
@@ -40,10 +38,12 @@ class Term:
     summed (what sympy's own arithmetic gives while it keeps the value multiplied out), made
     only when ``expr`` is first asked for. Once an operation leaves sympy's value unexpanded,
     such as ``(x - 1)^2`` or ``√2·(x + 1)``, the result's ``expr`` is sympy's, computed as it
-    always was, and ``poly`` still gives its coefficients.
+    always was (the same operation on the operands' sympy values, deferred until it is asked
+    for while ``bits`` bounds every rational in it well inside the size limit), and ``poly``
+    still gives its coefficients.
     """
 
-    __slots__ = ("_expr", "degree", "flat", "poly", "size")
+    __slots__ = ("_expr", "_make", "bits", "degree", "flat", "poly", "size")
 
     def __init__(
         self,
@@ -59,11 +59,16 @@ class Term:
         self.size = size
         self.poly = poly
         self.flat = flat and poly is not None
+        self._make: Callable[[], sp.Expr] | None = None
+        self.bits = 0
 
     @property
     def expr(self) -> sp.Expr:
         if self._expr is None:
-            self._expr = E.build(self.poly)  # type: ignore[arg-type]
+            if self._make is not None:
+                self._expr, self._make = self._make(), None
+            else:
+                self._expr = E.build(self.poly)  # type: ignore[arg-type]
         return self._expr
 
     @property
@@ -73,7 +78,7 @@ class Term:
             return frozenset(SYMBOL_OF[k] for k in E.variables(self.poly))  # type: ignore[arg-type]
         return frozenset(self.expr.free_symbols)
 
-    def rational(self) -> Fraction | None:
+    def rational(self) -> int | Fraction | None:
         """The rational number this is, read without sympy (None: not one, or not flat)."""
         return E.rational_value(self.poly) if self.flat else None  # type: ignore[arg-type]
 
@@ -89,7 +94,7 @@ class Term:
         return f"Term(expr={self.expr!r}, degree={self.degree}, size={self.size})"
 
 
-def number(value: Fraction, expr: sp.Expr | None = None) -> Term:
+def number(value: int | Fraction, expr: sp.Expr | None = None) -> Term:
     """A typed number (``expr``, when given, is its sympy value already made)."""
     return Term(expr, poly=E.constant(value), flat=True)
 
@@ -177,6 +182,27 @@ def _also(term: Term, poly: E.Poly | None) -> Term:
     return term
 
 
+def _bits(t: Term) -> int:
+    """A bound on the bits of every rational in ``t``'s sympy value."""
+    if t.flat:
+        return E.bits(t.poly)  # type: ignore[arg-type]
+    if t._make is not None:
+        return t.bits
+    return MAX_BITS + 1  # a value sympy has made: not deferred
+
+
+def _later(
+    make: Callable[[], sp.Expr], poly: E.Poly | None, degree: int, size: int, bits: int
+) -> Term | None:
+    """A non-constant result whose sympy value ``make`` makes when asked (None: make it now)."""
+    if poly is None or E.is_constant(poly) or bits > MAX_BITS:
+        return None
+    _limits(degree, size)
+    term = Term(None, degree, size, poly=poly)
+    term._make, term.bits = make, bits
+    return term
+
+
 def _both(a: Term, b: Term) -> bool:
     return a.poly is not None and b.poly is not None
 
@@ -203,6 +229,16 @@ def add(a: Term, b: Term, sign: int = 1) -> Term:
         if a.degree == b.degree == 0 or E.is_constant(poly):
             size = len(poly) if len(poly) > 1 else 1
         return _flat(poly, max(a.degree, b.degree), size)
+    if _both(a, b):
+        later = _later(
+            (lambda: a.expr + b.expr) if sign > 0 else (lambda: a.expr - b.expr),
+            E.add(a.poly, b.poly, sign),  # type: ignore[arg-type]
+            max(a.degree, b.degree),
+            a.size + b.size,
+            _bits(a) + _bits(b) + 1,
+        )
+        if later is not None:
+            return later
     expr = a.expr + b.expr if sign > 0 else a.expr - b.expr
     size = a.size + b.size
     if a.degree == b.degree == 0 or not expr.free_symbols:  # degree 0: no variable in it
@@ -218,8 +254,11 @@ def mul(a: Term, b: Term) -> Term:
         poly = E.mul(a.poly, b.poly)  # type: ignore[arg-type]
         if poly is not None:
             return _flat(poly, degree, size, _recount(a.poly, b.poly, poly))  # type: ignore[arg-type]
-    term = _checked(a.expr * b.expr, degree, size)
-    return _also(term, E.mul(a.poly, b.poly) if _both(a, b) else None)  # type: ignore[arg-type]
+    poly = E.mul(a.poly, b.poly) if _both(a, b) else None  # type: ignore[arg-type]
+    later = _later(lambda: a.expr * b.expr, poly, degree, size, _bits(a) + _bits(b) + 1)
+    if later is not None:
+        return later
+    return _also(_checked(a.expr * b.expr, degree, size), poly)
 
 
 def _keeps_flat(a: Term, b: Term) -> bool:
@@ -241,9 +280,11 @@ def div(a: Term, b: Term) -> Term:
             poly = E.mul(a.poly, inverse)  # type: ignore[arg-type]
             if poly is not None:
                 return _flat(poly, a.degree, a.size, _recount(a.poly, inverse, poly))  # type: ignore[arg-type]
-    term = _checked(a.expr / b.expr, a.degree, a.size)
     poly = E.mul(a.poly, inverse) if a.poly is not None and inverse is not None else None
-    return _also(term, poly)
+    later = _later(lambda: a.expr / b.expr, poly, a.degree, a.size, _bits(a) + _bits(b) + 1)
+    if later is not None:
+        return later
+    return _also(_checked(a.expr / b.expr, a.degree, a.size), poly)
 
 
 def power(base: Term, n: int) -> Term:
@@ -261,8 +302,12 @@ def power(base: Term, n: int) -> Term:
             else:
                 recount = bool(base.poly)
             return _flat(poly, base.degree * n, size, recount)
-    term = _checked(base.expr**n, base.degree * n, size)
-    return _also(term, E.power(base.poly, n) if base.poly is not None else None)
+    poly = E.power(base.poly, n) if base.poly is not None else None
+    bits = n * (_bits(base) + 1)
+    later = _later(lambda: base.expr**n, poly, base.degree * n, size, bits)
+    if later is not None:
+        return later
+    return _also(_checked(base.expr**n, base.degree * n, size), poly)
 
 
 def neg(a: Value) -> Value:
@@ -272,10 +317,14 @@ def neg(a: Value) -> Value:
     poly = E.neg(a.poly) if a.poly is not None else None
     if a.flat:
         return Term(None, a.degree, a.size, poly=poly, flat=True)
+    if a._make is not None:
+        term = Term(None, a.degree, a.size, poly=poly)
+        term._make, term.bits = (lambda: -a.expr), a.bits
+        return term
     return Term(-a.expr, a.degree, a.size, poly=poly)
 
 
-def root(value: Fraction) -> Term:
+def root(value: int | Fraction) -> Term:
     """√value for a rational value ≥ 0, in sympy's form."""
     poly = E.root(value)
     if poly is not None:
@@ -290,61 +339,3 @@ def is_zero(expr: sp.Expr) -> bool:
     if expr.is_zero is not None:
         return bool(expr.is_zero)
     return sp.expand(sp.radsimp(expr)) == 0
-
-
-@contextmanager
-def sympy_guard() -> Iterator[None]:
-    """Turn sympy 1.14's factorisation bug (sympy#28621, some integers of 19+ digits under √)
-    into a LimitError instead of a bare ValueError."""
-    try:
-        yield
-    except RaysolveError:
-        raise
-    except ValueError as err:
-        if "is not a prime factor of" not in str(err):
-            raise
-        raise LimitError(
-            "sympy cannot take the square root of a number this large (a known sympy bug): "
-            "use smaller numbers"
-        ) from err
-
-
-def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
-    """Run ``func`` inside :func:`sympy_guard`."""
-
-    @wraps(func)
-    def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
-        with sympy_guard():
-            return func(*args, **kwargs)
-
-    return wrapper
-
-
-PARSE_CACHE_SIZE = 2048  # distinct texts remembered by each entry point
-
-
-def remembered(func: Callable[..., _R]) -> Callable[..., _R]:
-    """Parse each distinct text once: the result for the same arguments comes from a cache.
-
-    Parsing is pure and what it returns is immutable (sympy values, frozen entities, tuples),
-    so a checker marking a class's answers, a batch of problems or a REPL asking again pays
-    for the parse once. A text that fails raises every time (exceptions are not cached).
-    ``variables`` (any iterable) is made a tuple, so that it can be a key.
-    """
-    cached = lru_cache(maxsize=PARSE_CACHE_SIZE)(func)
-
-    @wraps(func)
-    def wrapper(text: str, *args: Any, **kwargs: Any) -> _R:
-        if "variables" in kwargs:
-            kwargs["variables"] = tuple(kwargs["variables"])
-        args = tuple(tuple(a) if not isinstance(a, str) else a for a in args)
-        try:
-            return cached(text, *args, **kwargs)
-        except TypeError as err:  # an unhashable argument: parse it without the cache
-            if "unhashable" not in str(err):
-                raise
-            return func(text, *args, **kwargs)
-
-    wrapper.cache_info = cached.cache_info  # type: ignore[attr-defined]
-    wrapper.cache_clear = cached.cache_clear  # type: ignore[attr-defined]
-    return wrapper

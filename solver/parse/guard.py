@@ -1,0 +1,72 @@
+"""The parser's entry points' wrappers: sympy's factorisation bug made a LimitError, and each
+distinct text parsed once (a bounded cache)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from functools import lru_cache, wraps
+from typing import Any, ParamSpec, TypeVar
+
+from ..errors import LimitError, RaysolveError
+
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
+
+@contextmanager
+def sympy_guard() -> Iterator[None]:
+    """Turn sympy 1.14's factorisation bug (sympy#28621, some integers of 19+ digits under √)
+    into a LimitError instead of a bare ValueError."""
+    try:
+        yield
+    except RaysolveError:
+        raise
+    except ValueError as err:
+        if "is not a prime factor of" not in str(err):
+            raise
+        raise LimitError(
+            "sympy cannot take the square root of a number this large (a known sympy bug): "
+            "use smaller numbers"
+        ) from err
+
+
+def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
+    """Run ``func`` inside :func:`sympy_guard`."""
+
+    @wraps(func)
+    def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+        with sympy_guard():
+            return func(*args, **kwargs)
+
+    return wrapper
+
+
+PARSE_CACHE_SIZE = 2048  # distinct texts remembered by each entry point
+
+
+def remembered(func: Callable[..., _R]) -> Callable[..., _R]:
+    """Parse each distinct text once: the result for the same arguments comes from a cache.
+
+    Parsing is pure and what it returns is immutable (sympy values, frozen entities, tuples),
+    so a checker marking a class's answers, a batch of problems or a REPL asking again pays
+    for the parse once. A text that fails raises every time (exceptions are not cached).
+    ``variables`` (any iterable) is made a tuple, so that it can be a key.
+    """
+    cached = lru_cache(maxsize=PARSE_CACHE_SIZE)(func)
+
+    @wraps(func)
+    def wrapper(text: str, *args: Any, **kwargs: Any) -> _R:
+        if "variables" in kwargs:
+            kwargs["variables"] = tuple(kwargs["variables"])
+        args = tuple(tuple(a) if not isinstance(a, str) else a for a in args)
+        try:
+            return cached(text, *args, **kwargs)
+        except TypeError as err:  # an unhashable argument: parse it without the cache
+            if "unhashable" not in str(err):
+                raise
+            return func(text, *args, **kwargs)
+
+    wrapper.cache_info = cached.cache_info  # type: ignore[attr-defined]
+    wrapper.cache_clear = cached.cache_clear  # type: ignore[attr-defined]
+    return wrapper
