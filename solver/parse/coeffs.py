@@ -12,6 +12,7 @@ such as 1/(1 + √2) (whose written form Poly's domain arithmetic decides), fall
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 
 import sympy as sp
 
@@ -89,16 +90,28 @@ def difference(lhs: Term, rhs: Term, gens: Sequence[sp.Symbol]) -> Coefficients:
 def from_poly(poly: E.Poly, gens: Sequence[sp.Symbol]) -> Coefficients | None:
     """The coefficients of an exact polynomial in ``gens``, in Poly's forms (each the sum of its
     terms, which is what expanding gives), or None when a variable outside ``gens`` is in it."""
-    at = [SYMBOL_OF.index(g) if g in SYMBOL_OF else -1 for g in gens]
-    if -1 in at:
+    places = _places(tuple(gens))
+    if places is None:
         return None
+    at, others = places
     parts: dict[Monomial, E.Poly] = {}
     for (mono, s), q in poly.items():
-        if any(mono[k] for k in range(4) if k not in at):
-            return None
+        for k in others:
+            if mono[k]:
+                return None
         key = tuple(mono[k] for k in at)
         parts.setdefault(key, {})[(E.ONE, s)] = q
     return {key: E.build(part) for key, part in parts.items()}
+
+
+@lru_cache(maxsize=64)
+def _places(gens: tuple[sp.Symbol, ...]) -> tuple[tuple[int, ...], tuple[int, ...]] | None:
+    """Where each of ``gens`` is among x, y, z, t, and the places of the others."""
+    index = {s: k for k, s in enumerate(SYMBOL_OF)}
+    if any(g not in index for g in gens):
+        return None
+    at = tuple(index[g] for g in gens)
+    return at, tuple(k for k in range(4) if k not in at)
 
 
 def _read(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients | None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from fractions import Fraction
 
 import sympy as sp
 
@@ -22,6 +23,7 @@ from .coeffs import (
     term_sides,
     total_degree,
 )
+from .exact import sympy_rational
 from .expr import Equation, Parser, T, X, Y, Z
 from .front import plain
 from .tokens import Token
@@ -229,8 +231,14 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
             eq.column,
             SPHERE_HINT,
         )
-    linear = [coeff(diff, *m) / k for m in _LINEAR]
-    constant = coeff(diff, *_ONE) / k
+    raw = [coeff(diff, *m) for m in (*_LINEAR, _ONE)]
+    if k.is_Rational and all(v.is_Rational for v in raw):  # the same sums in Python's rationals
+        q = Fraction(int(k.p), int(k.q))
+        *line, last = (Fraction(int(v.p), int(v.q)) / q for v in raw)
+        centre = Vec3(*(sympy_rational(-b / 2) for b in line))
+        return Sphere(centre, sympy_rational(sum(b * b for b in line) / 4 - last))
+    linear = [v / k for v in raw[:3]]
+    constant = raw[3] / k
     centre = Vec3(*(clean(-b / 2) for b in linear))
     r2 = clean(sum(b**2 for b in linear) / 4 - constant)
     return Sphere(centre, r2)

@@ -43,7 +43,7 @@ class Term:
     still gives its coefficients.
     """
 
-    __slots__ = ("_expr", "_make", "bits", "degree", "flat", "poly", "size")
+    __slots__ = ("_expr", "_make", "bits", "degree", "flat", "names", "poly", "size")
 
     def __init__(
         self,
@@ -61,6 +61,7 @@ class Term:
         self.flat = flat and poly is not None
         self._make: Callable[[], sp.Expr] | None = None
         self.bits = 0
+        self.names: frozenset[int] = frozenset()  # a deferred value's variables (0 x … 3 t)
 
     @property
     def expr(self) -> sp.Expr:
@@ -76,6 +77,8 @@ class Term:
         """The variables in ``expr`` (from the polynomial while it is flat)."""
         if self.flat:
             return frozenset(SYMBOL_OF[k] for k in E.variables(self.poly))  # type: ignore[arg-type]
+        if self._make is not None and self.names == E.variables(self.poly):  # type: ignore[arg-type]
+            return frozenset(SYMBOL_OF[k] for k in self.names)  # none of them cancelled
         return frozenset(self.expr.free_symbols)
 
     def rational(self) -> int | Fraction | None:
@@ -191,8 +194,18 @@ def _bits(t: Term) -> int:
     return MAX_BITS + 1  # a value sympy has made: not deferred
 
 
+def _names(t: Term) -> frozenset[int]:
+    """The variables of a flat or deferred value's sympy value (its operands' together)."""
+    return E.variables(t.poly) if t.flat else t.names  # type: ignore[arg-type]
+
+
 def _later(
-    make: Callable[[], sp.Expr], poly: E.Poly | None, degree: int, size: int, bits: int
+    make: Callable[[], sp.Expr],
+    poly: E.Poly | None,
+    degree: int,
+    size: int,
+    bits: int,
+    *operands: Term,
 ) -> Term | None:
     """A non-constant result whose sympy value ``make`` makes when asked (None: make it now)."""
     if poly is None or E.is_constant(poly) or bits > MAX_BITS:
@@ -200,6 +213,7 @@ def _later(
     _limits(degree, size)
     term = Term(None, degree, size, poly=poly)
     term._make, term.bits = make, bits
+    term.names = frozenset().union(*(_names(t) for t in operands))
     return term
 
 
@@ -236,6 +250,8 @@ def add(a: Term, b: Term, sign: int = 1) -> Term:
             max(a.degree, b.degree),
             a.size + b.size,
             _bits(a) + _bits(b) + 1,
+            a,
+            b,
         )
         if later is not None:
             return later
@@ -255,7 +271,7 @@ def mul(a: Term, b: Term) -> Term:
         if poly is not None:
             return _flat(poly, degree, size, _recount(a.poly, b.poly, poly))  # type: ignore[arg-type]
     poly = E.mul(a.poly, b.poly) if _both(a, b) else None  # type: ignore[arg-type]
-    later = _later(lambda: a.expr * b.expr, poly, degree, size, _bits(a) + _bits(b) + 1)
+    later = _later(lambda: a.expr * b.expr, poly, degree, size, _bits(a) + _bits(b) + 1, a, b)
     if later is not None:
         return later
     return _also(_checked(a.expr * b.expr, degree, size), poly)
@@ -281,7 +297,7 @@ def div(a: Term, b: Term) -> Term:
             if poly is not None:
                 return _flat(poly, a.degree, a.size, _recount(a.poly, inverse, poly))  # type: ignore[arg-type]
     poly = E.mul(a.poly, inverse) if a.poly is not None and inverse is not None else None
-    later = _later(lambda: a.expr / b.expr, poly, a.degree, a.size, _bits(a) + _bits(b) + 1)
+    later = _later(lambda: a.expr / b.expr, poly, a.degree, a.size, _bits(a) + _bits(b) + 1, a)
     if later is not None:
         return later
     return _also(_checked(a.expr / b.expr, a.degree, a.size), poly)
@@ -304,7 +320,7 @@ def power(base: Term, n: int) -> Term:
             return _flat(poly, base.degree * n, size, recount)
     poly = E.power(base.poly, n) if base.poly is not None else None
     bits = n * (_bits(base) + 1)
-    later = _later(lambda: base.expr**n, poly, base.degree * n, size, bits)
+    later = _later(lambda: base.expr**n, poly, base.degree * n, size, bits, base)
     if later is not None:
         return later
     return _also(_checked(base.expr**n, base.degree * n, size), poly)
@@ -319,7 +335,7 @@ def neg(a: Value) -> Value:
         return Term(None, a.degree, a.size, poly=poly, flat=True)
     if a._make is not None:
         term = Term(None, a.degree, a.size, poly=poly)
-        term._make, term.bits = (lambda: -a.expr), a.bits
+        term._make, term.bits, term.names = (lambda: -a.expr), a.bits, a.names
         return term
     return Term(-a.expr, a.degree, a.size, poly=poly)
 
