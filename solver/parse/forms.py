@@ -156,7 +156,10 @@ def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
             "give each face as x = a, y = b or z = c",
         )
     axis = used[0]
-    return axis, clean(-coeff(diff, *_ONE) / coeff(diff, *_LINEAR[axis]))
+    c, a = coeff(diff, *_ONE), coeff(diff, *_LINEAR[axis])
+    if c.is_Rational and a.is_Rational:  # the same quotient in Python's rationals
+        return axis, sympy_rational(-Fraction(int(c.p), int(c.q)) / Fraction(int(a.p), int(a.q)))
+    return axis, clean(-c / a)
 
 
 def box_from_faces(faces: list[tuple[int, sp.Expr, int]], p: Parser) -> Box:
