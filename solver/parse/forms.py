@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
-from fractions import Fraction
 
 import sympy as sp
 
@@ -23,7 +22,6 @@ from .coeffs import (
     term_sides,
     total_degree,
 )
-from .exact import sympy_rational
 from .expr import Equation, Parser, T, X, Y, Z
 from .front import plain
 from .tokens import Token
@@ -156,10 +154,7 @@ def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
             "give each face as x = a, y = b or z = c",
         )
     axis = used[0]
-    c, a = coeff(diff, *_ONE), coeff(diff, *_LINEAR[axis])
-    if c.is_Rational and a.is_Rational:  # the same quotient in Python's rationals
-        return axis, sympy_rational(-Fraction(int(c.p), int(c.q)) / Fraction(int(a.p), int(a.q)))
-    return axis, clean(-c / a)
+    return axis, clean(-coeff(diff, *_ONE) / coeff(diff, *_LINEAR[axis]))
 
 
 def box_from_faces(faces: list[tuple[int, sp.Expr, int]], p: Parser) -> Box:
@@ -234,14 +229,8 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
             eq.column,
             SPHERE_HINT,
         )
-    raw = [coeff(diff, *m) for m in (*_LINEAR, _ONE)]
-    if k.is_Rational and all(v.is_Rational for v in raw):  # the same sums in Python's rationals
-        q = Fraction(int(k.p), int(k.q))
-        *line, last = (Fraction(int(v.p), int(v.q)) / q for v in raw)
-        centre = Vec3(*(sympy_rational(-b / 2) for b in line))
-        return Sphere(centre, sympy_rational(sum(b * b for b in line) / 4 - last))
-    linear = [v / k for v in raw[:3]]
-    constant = raw[3] / k
+    linear = [coeff(diff, *m) / k for m in _LINEAR]
+    constant = coeff(diff, *_ONE) / k
     centre = Vec3(*(clean(-b / 2) for b in linear))
     r2 = clean(sum(b**2 for b in linear) / 4 - constant)
     return Sphere(centre, r2)
