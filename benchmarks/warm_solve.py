@@ -12,7 +12,7 @@ time, so that other work on a shared machine does not count):
   the box and sphere figures are not helped by the plane run's parse cache;
 - ``parse share``: parse / (parse + solve) of the new-text figure.
 
-Target (issue 14): a warm typed-in solve ≤ 0.3 ms (300 µs) for a plane, box or sphere.
+Targets (issue 24): fresh text ≤ 0.3 / 0.4 / 0.8 ms for a plane / box / sphere (docs/speed.md).
 """
 
 from __future__ import annotations
