@@ -19,10 +19,12 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from solver.errors import ParseError, RaysolveError
+from solver.errors import LimitError, ParseError, RaysolveError
+from solver.limits import check_expression
 from solver.parse import Parser, parse_expression, parse_number
 from solver.parse.coeffs import coefficients, of_term
 from solver.parse.cursor import SYMBOLS
+from solver.parse.tokens import tokenize
 from solver.parse.values import Term
 
 GENS = (SYMBOLS["x"], SYMBOLS["y"], SYMBOLS["z"])
@@ -132,6 +134,16 @@ def expressions(draw: st.DrawFn, depth: int = 3, variables: bool = True) -> tupl
     return f"({a_text}) {op} ({b_text})", old_add(a, b, 1 if op == "+" else -1)
 
 
+def refused_as_typed(text: str) -> bool:
+    """Whether the input's own limits (how many roots, how many digits) refuse it, before any
+    arithmetic: the oracle does only the arithmetic."""
+    try:
+        check_expression(tokenize(text))
+    except LimitError:
+        return True
+    return False
+
+
 def read(text: str) -> Term:
     p = Parser(text)
     value = p.expression()
@@ -155,7 +167,8 @@ def test_values_are_sympys_own(case: tuple[str, Old]) -> None:
     try:
         term = read(text)
     except RaysolveError as err:  # a limit of the reader: the oracle's bounds say so too
-        assert old.size > 1000 or old.degree > 4 or "200 digits" in str(err), (text, err)
+        limited = old.size > 1000 or old.degree > 4 or "200 digits" in str(err)
+        assert limited or refused_as_typed(text), (text, err)
         return
     same(term, old)
 
@@ -167,7 +180,8 @@ def test_constants_are_sympys_own(case: tuple[str, Old]) -> None:
     try:
         term = read(text)
     except RaysolveError as err:
-        assert "200 digits" in str(err) or old.size > 1000, (text, err)
+        limited = "200 digits" in str(err) or old.size > 1000
+        assert limited or refused_as_typed(text), (text, err)
         return
     same(term, old)
     assert parse_number(text) == old.expr
