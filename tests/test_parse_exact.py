@@ -349,3 +349,12 @@ def test_the_command_line_refuses_a_hostile_number_in_one_line() -> None:
     result = invoke(["plane", "--ray", "(0, 0, 0) + t(1, 1, 1)", "--plane", "x = 9^4^4"])
     assert_own_error(result, "too large")
     assert result.stderr.count("raysolve: error:") == 1
+
+
+def test_a_variable_that_cancels_in_a_deferred_value_is_asked_of_sympy() -> None:
+    """(x + t)² − ((x + t)² + x) is −x: its operands had t, its value has not, as sympy says."""
+    from solver.parse import parse_plane
+
+    assert parse_plane("(x + t)^2 - ((x + t)^2 + x) = 1") == parse_plane("-x = 1")
+    with pytest.raises(ParseError, match="an equation with t in it is not a plane"):
+        parse_plane("(x + t)^2 - ((x + t)^2 + x) + t = 1")
