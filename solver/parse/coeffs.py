@@ -12,8 +12,12 @@ such as 1/(1 + √2) (whose written form Poly's domain arithmetic decides), fall
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 
 import sympy as sp
+
+from . import exact as E
+from .values import SYMBOL_OF, Term
 
 Monomial = tuple[int, ...]
 Coefficients = dict[Monomial, sp.Expr]
@@ -51,6 +55,63 @@ def sides(
         if value != 0:
             diff[mono] = value
     return left, right, diff
+
+
+def of_term(value: Term | sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients:
+    """:func:`coefficients` of a value of the grammar, read off its exact polynomial when it has
+    one (no sympy tree is walked or made but each coefficient's)."""
+    if isinstance(value, Term):
+        read = from_poly(value.poly, gens) if value.poly is not None else None
+        return read if read is not None else coefficients(value.expr, gens)
+    return coefficients(value, gens)
+
+
+def term_sides(
+    lhs: Term, rhs: Term, gens: Sequence[sp.Symbol]
+) -> tuple[Coefficients, Coefficients, Coefficients]:
+    """:func:`sides` of two values of the grammar, read off their polynomials where they can be."""
+    if lhs.poly is not None and rhs.poly is not None:
+        left, right = from_poly(lhs.poly, gens), from_poly(rhs.poly, gens)
+        diff = from_poly(E.add(lhs.poly, rhs.poly, -1), gens)
+        if left is not None and right is not None and diff is not None:
+            return left, right, diff
+    return sides(lhs.expr, rhs.expr, gens)
+
+
+def difference(lhs: Term, rhs: Term, gens: Sequence[sp.Symbol]) -> Coefficients:
+    """:func:`coefficients` of lhs − rhs for two values of the grammar."""
+    if lhs.poly is not None and rhs.poly is not None:
+        read = from_poly(E.add(lhs.poly, rhs.poly, -1), gens)
+        if read is not None:
+            return read
+    return coefficients(lhs.expr - rhs.expr, gens)
+
+
+def from_poly(poly: E.Poly, gens: Sequence[sp.Symbol]) -> Coefficients | None:
+    """The coefficients of an exact polynomial in ``gens``, in Poly's forms (each the sum of its
+    terms, which is what expanding gives), or None when a variable outside ``gens`` is in it."""
+    places = _places(tuple(gens))
+    if places is None:
+        return None
+    at, others = places
+    parts: dict[Monomial, E.Poly] = {}
+    for (mono, s), q in poly.items():
+        for k in others:
+            if mono[k]:
+                return None
+        key = tuple(mono[k] for k in at)
+        parts.setdefault(key, {})[(E.ONE, s)] = q
+    return {key: E.build(part) for key, part in parts.items()}
+
+
+@lru_cache(maxsize=64)
+def _places(gens: tuple[sp.Symbol, ...]) -> tuple[tuple[int, ...], tuple[int, ...]] | None:
+    """Where each of ``gens`` is among x, y, z, t, and the places of the others."""
+    index = {s: k for k, s in enumerate(SYMBOL_OF)}
+    if any(g not in index for g in gens):
+        return None
+    at = tuple(index[g] for g in gens)
+    return at, tuple(k for k in range(4) if k not in at)
 
 
 def _read(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> Coefficients | None:

@@ -8,34 +8,103 @@ value grow checks the limits first and raises :class:`~solver.errors.LimitError`
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from dataclasses import dataclass
-from functools import lru_cache, wraps
+from fractions import Fraction
 from math import comb
-from typing import Any, ParamSpec, TypeVar
 
 import sympy as sp
 
 from ..core.vector import Vec3
-from ..errors import LimitError, RaysolveError
+from ..errors import LimitError
+from . import exact as E
+from .guard import PARSE_CACHE_SIZE, guarded, remembered, sympy_guard
 
-_P = ParamSpec("_P")
-_R = TypeVar("_R")
+__all__ = ["PARSE_CACHE_SIZE", "guarded", "remembered", "sympy_guard"]  # and the values below
+
 
 MAX_POWER = 4  # the largest exponent
 MAX_DEGREE = 4  # the largest total degree of a polynomial in x, y, z, t
 MAX_TERMS = 1000  # the most terms an expression may have when multiplied out
 MAX_BITS = 665  # about 200 decimal digits in any numerator or denominator
+SYMBOL_OF = tuple(sp.Symbol(name, real=True) for name in ("x", "y", "z", "t"))
 
 
-@dataclass(frozen=True)
 class Term:
-    """A scalar: ``expr`` with bounds on its ``degree`` and its expanded ``size`` (terms)."""
+    """A scalar: ``expr`` with bounds on its ``degree`` and its expanded ``size`` (terms).
 
-    expr: sp.Expr
-    degree: int = 0
-    size: int = 1
+    A Term the grammar builds also holds ``poly``, the same value multiplied out in exact
+    Python numbers (:mod:`.exact`), and, while ``flat``, the sympy value is just that polynomial
+    summed (what sympy's own arithmetic gives while it keeps the value multiplied out), made
+    only when ``expr`` is first asked for. Once an operation leaves sympy's value unexpanded,
+    such as ``(x - 1)^2`` or ``√2·(x + 1)``, the result's ``expr`` is sympy's, computed as it
+    always was (the same operation on the operands' sympy values, deferred until it is asked
+    for while ``bits`` bounds every rational in it well inside the size limit), and ``poly``
+    still gives its coefficients.
+    """
+
+    __slots__ = ("_expr", "_make", "bits", "degree", "flat", "names", "poly", "size")
+
+    def __init__(
+        self,
+        expr: sp.Expr | None = None,
+        degree: int = 0,
+        size: int = 1,
+        *,
+        poly: E.Poly | None = None,
+        flat: bool = False,
+    ) -> None:
+        self._expr = expr
+        self.degree = degree
+        self.size = size
+        self.poly = poly
+        self.flat = flat and poly is not None
+        self._make: Callable[[], sp.Expr] | None = None
+        self.bits = 0
+        self.names: frozenset[int] = frozenset()  # a deferred value's variables (0 x … 3 t)
+
+    @property
+    def expr(self) -> sp.Expr:
+        if self._expr is None:
+            if self._make is not None:
+                self._expr, self._make = self._make(), None
+            else:
+                self._expr = E.build(self.poly)  # type: ignore[arg-type]
+        return self._expr
+
+    @property
+    def symbols(self) -> frozenset[sp.Symbol]:
+        """The variables in ``expr`` (from the polynomial while it is flat)."""
+        if self.flat:
+            return frozenset(SYMBOL_OF[k] for k in E.variables(self.poly))  # type: ignore[arg-type]
+        if self._make is not None and self.names == E.variables(self.poly):  # type: ignore[arg-type]
+            return frozenset(SYMBOL_OF[k] for k in self.names)  # none of them cancelled
+        return frozenset(self.expr.free_symbols)
+
+    def rational(self) -> int | Fraction | None:
+        """The rational number this is, read without sympy (None: not one, or not flat)."""
+        return E.rational_value(self.poly) if self.flat else None  # type: ignore[arg-type]
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Term):
+            return NotImplemented
+        return (self.expr, self.degree, self.size) == (other.expr, other.degree, other.size)
+
+    def __hash__(self) -> int:
+        return hash((self.expr, self.degree, self.size))
+
+    def __repr__(self) -> str:
+        return f"Term(expr={self.expr!r}, degree={self.degree}, size={self.size})"
+
+
+def number(value: int | Fraction, expr: sp.Expr | None = None) -> Term:
+    """A typed number (``expr``, when given, is its sympy value already made)."""
+    return Term(expr, poly=E.constant(value), flat=True)
+
+
+def variable(index: int) -> Term:
+    """x, y, z or t (index 0 … 3)."""
+    return Term(SYMBOL_OF[index], 1, poly=E.variable(index), flat=True)
 
 
 @dataclass(frozen=True)
@@ -59,10 +128,13 @@ def unwrap(value: Value) -> sp.Expr | Vec3:
 def check_size(expr: sp.Expr) -> None:
     """Refuse numbers with more than about 200 digits."""
     if _too_big(expr):
-        raise LimitError(
-            "a number in this calculation has more than 200 digits: raysolve refuses "
-            "numbers that large"
-        )
+        _refuse_size()
+
+
+def _refuse_size() -> None:
+    raise LimitError(
+        "a number in this calculation has more than 200 digits: raysolve refuses numbers that large"
+    )
 
 
 def _too_big(expr: sp.Expr) -> bool:
@@ -73,7 +145,7 @@ def _too_big(expr: sp.Expr) -> bool:
     return any(_too_big(arg) for arg in expr.args)
 
 
-def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
+def _limits(degree: int, size: int) -> None:
     if degree > MAX_DEGREE:
         raise LimitError(
             f"this expression has degree {degree} in the variables: raysolve allows at most "
@@ -84,6 +156,10 @@ def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
             f"this expression would have about {size} terms multiplied out: raysolve allows "
             f"at most {MAX_TERMS}"
         )
+
+
+def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
+    _limits(degree, size)
     if not expr.is_Atom and not expr.is_Add and (degree == 0 or not expr.free_symbols):
         expr = sp.expand(expr)  # a constant: keep it in the canonical a + b√c form
         size = len(expr.args) if expr.is_Add else 1
@@ -91,36 +167,185 @@ def _checked(expr: sp.Expr, degree: int, size: int) -> Term:
     return Term(expr, degree, size)
 
 
+def _flat(poly: E.Poly, degree: int, size: int, recount: bool = False) -> Term:
+    """The checks of :func:`_checked` on a value sympy keeps multiplied out. ``recount``: sympy's
+    unexpanded value is a product or power that :func:`_checked` expands when it is constant
+    (then its terms are counted, as there); a sum or a single number keeps ``size``."""
+    _limits(degree, size)
+    if recount and E.is_constant(poly):
+        size = len(poly) if len(poly) > 1 else 1
+    if E.too_big(poly, MAX_BITS):
+        _refuse_size()
+    return Term(None, degree, size, poly=poly, flat=True)
+
+
+def _also(term: Term, poly: E.Poly | None) -> Term:
+    """``term`` (sympy's value) with its multiplied-out polynomial, for reading coefficients."""
+    term.poly = poly
+    return term
+
+
+def _bits(t: Term) -> int:
+    """A bound on the bits of every rational in ``t``'s sympy value."""
+    if t.flat:
+        return E.bits(t.poly)  # type: ignore[arg-type]
+    if t._make is not None:
+        return t.bits
+    return MAX_BITS + 1  # a value sympy has made: not deferred
+
+
+def _names(t: Term) -> frozenset[int]:
+    """The variables of a flat or deferred value's sympy value (its operands' together)."""
+    return E.variables(t.poly) if t.flat else t.names  # type: ignore[arg-type]
+
+
+def _later(
+    make: Callable[[], sp.Expr],
+    poly: E.Poly | None,
+    degree: int,
+    size: int,
+    bits: int,
+    *operands: Term,
+) -> Term | None:
+    """A non-constant result whose sympy value ``make`` makes when asked (None: make it now)."""
+    if poly is None or E.is_constant(poly) or bits > MAX_BITS:
+        return None
+    _limits(degree, size)
+    term = Term(None, degree, size, poly=poly)
+    term._make, term.bits = make, bits
+    term.names = frozenset().union(*(_names(t) for t in operands))
+    return term
+
+
+def _both(a: Term, b: Term) -> bool:
+    return a.poly is not None and b.poly is not None
+
+
+def _single(t: Term) -> bool:
+    return len(t.poly) == 1  # type: ignore[arg-type]
+
+
+def _recount(a: E.Poly, b: E.Poly, product: E.Poly) -> bool:
+    """Whether sympy's a·b, for constants a and b, is a product :func:`_checked` expands: not
+    a zero, not one number (two single terms collapse), not a sum (a rational distributes)."""
+    if not a or not b:
+        return False
+    if len(a) == 1 and len(b) == 1:
+        return E.rational_value(product) is None
+    return E.rational_value(a) is None and E.rational_value(b) is None
+
+
 def add(a: Term, b: Term, sign: int = 1) -> Term:
     """a + b (sign 1) or a − b (sign −1)."""
+    if a.flat and b.flat:
+        poly = E.add(a.poly, b.poly, sign)  # type: ignore[arg-type]
+        size = a.size + b.size
+        if a.degree == b.degree == 0 or E.is_constant(poly):
+            size = len(poly) if len(poly) > 1 else 1
+        return _flat(poly, max(a.degree, b.degree), size)
+    if _both(a, b):
+        later = _later(
+            (lambda: a.expr + b.expr) if sign > 0 else (lambda: a.expr - b.expr),
+            E.add(a.poly, b.poly, sign),  # type: ignore[arg-type]
+            max(a.degree, b.degree),
+            a.size + b.size,
+            _bits(a) + _bits(b) + 1,
+            a,
+            b,
+        )
+        if later is not None:
+            return later
     expr = a.expr + b.expr if sign > 0 else a.expr - b.expr
     size = a.size + b.size
     if a.degree == b.degree == 0 or not expr.free_symbols:  # degree 0: no variable in it
         size = len(expr.args) if expr.is_Add else 1
-    return _checked(expr, max(a.degree, b.degree), size)
+    term = _checked(expr, max(a.degree, b.degree), size)
+    return _also(term, E.add(a.poly, b.poly, sign) if _both(a, b) else None)  # type: ignore[arg-type]
 
 
 def mul(a: Term, b: Term) -> Term:
     """a·b."""
-    return _checked(a.expr * b.expr, a.degree + b.degree, a.size * b.size)
+    degree, size = a.degree + b.degree, a.size * b.size
+    if a.flat and b.flat and _keeps_flat(a, b):
+        poly = E.mul(a.poly, b.poly)  # type: ignore[arg-type]
+        if poly is not None:
+            return _flat(poly, degree, size, _recount(a.poly, b.poly, poly))  # type: ignore[arg-type]
+    poly = E.mul(a.poly, b.poly) if _both(a, b) else None  # type: ignore[arg-type]
+    later = _later(lambda: a.expr * b.expr, poly, degree, size, _bits(a) + _bits(b) + 1, a, b)
+    if later is not None:
+        return later
+    return _also(_checked(a.expr * b.expr, degree, size), poly)
+
+
+def _keeps_flat(a: Term, b: Term) -> bool:
+    """Whether sympy's a·b is multiplied out: a rational times anything (it distributes), two
+    constants (expanded), or two single terms."""
+    if a.rational() is not None or b.rational() is not None:
+        return True
+    if E.is_constant(a.poly) and E.is_constant(b.poly):  # type: ignore[arg-type]
+        return True
+    return _single(a) and _single(b)
 
 
 def div(a: Term, b: Term) -> Term:
     """a / b, where b is a non-zero constant (the caller checks)."""
-    return _checked(a.expr / b.expr, a.degree, a.size)
+    inverse = E.inverse(b.poly) if b.flat else None  # type: ignore[arg-type]
+    if a.flat and inverse is not None:
+        one_over = Term(None, poly=inverse, flat=True)
+        if _keeps_flat(a, one_over):
+            poly = E.mul(a.poly, inverse)  # type: ignore[arg-type]
+            if poly is not None:
+                return _flat(poly, a.degree, a.size, _recount(a.poly, inverse, poly))  # type: ignore[arg-type]
+    poly = E.mul(a.poly, inverse) if a.poly is not None and inverse is not None else None
+    later = _later(lambda: a.expr / b.expr, poly, a.degree, a.size, _bits(a) + _bits(b) + 1, a)
+    if later is not None:
+        return later
+    return _also(_checked(a.expr / b.expr, a.degree, a.size), poly)
 
 
 def power(base: Term, n: int) -> Term:
     """base**n for a whole number 0 ≤ n ≤ MAX_POWER (the caller checks n)."""
     size = comb(base.size + n - 1, n) if base.size > 1 else 1
-    return _checked(base.expr**n, base.degree * n, size)
+    if base.flat and (n <= 1 or _single(base) or E.is_constant(base.poly)):  # type: ignore[arg-type]
+        poly = E.power(base.poly, n)  # type: ignore[arg-type]
+        if poly is not None:
+            if n == 0:
+                recount = False  # 1
+            elif n == 1:
+                recount = len(base.poly) == 1 and E.rational_value(poly) is None  # type: ignore[arg-type]
+            elif len(base.poly) == 1:  # type: ignore[arg-type]
+                recount = E.rational_value(poly) is None
+            else:
+                recount = bool(base.poly)
+            return _flat(poly, base.degree * n, size, recount)
+    poly = E.power(base.poly, n) if base.poly is not None else None
+    bits = n * (_bits(base) + 1)
+    later = _later(lambda: base.expr**n, poly, base.degree * n, size, bits, base)
+    if later is not None:
+        return later
+    return _also(_checked(base.expr**n, base.degree * n, size), poly)
 
 
 def neg(a: Value) -> Value:
     """−a."""
     if isinstance(a, VecTerm):
         return VecTerm(tuple(neg(c) for c in a.items))  # type: ignore[arg-type]
-    return Term(-a.expr, a.degree, a.size)
+    poly = E.neg(a.poly) if a.poly is not None else None
+    if a.flat:
+        return Term(None, a.degree, a.size, poly=poly, flat=True)
+    if a._make is not None:
+        term = Term(None, a.degree, a.size, poly=poly)
+        term._make, term.bits, term.names = (lambda: -a.expr), a.bits, a.names
+        return term
+    return Term(-a.expr, a.degree, a.size, poly=poly)
+
+
+def root(value: int | Fraction) -> Term:
+    """√value for a rational value ≥ 0, in sympy's form."""
+    poly = E.root(value)
+    if poly is not None:
+        return Term(None, poly=poly, flat=True)
+    return Term(sp.sqrt(E.sympy_rational(value)), poly=None)
 
 
 def is_zero(expr: sp.Expr) -> bool:
@@ -130,61 +355,3 @@ def is_zero(expr: sp.Expr) -> bool:
     if expr.is_zero is not None:
         return bool(expr.is_zero)
     return sp.expand(sp.radsimp(expr)) == 0
-
-
-@contextmanager
-def sympy_guard() -> Iterator[None]:
-    """Turn sympy 1.14's factorisation bug (sympy#28621, some integers of 19+ digits under √)
-    into a LimitError instead of a bare ValueError."""
-    try:
-        yield
-    except RaysolveError:
-        raise
-    except ValueError as err:
-        if "is not a prime factor of" not in str(err):
-            raise
-        raise LimitError(
-            "sympy cannot take the square root of a number this large (a known sympy bug): "
-            "use smaller numbers"
-        ) from err
-
-
-def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
-    """Run ``func`` inside :func:`sympy_guard`."""
-
-    @wraps(func)
-    def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
-        with sympy_guard():
-            return func(*args, **kwargs)
-
-    return wrapper
-
-
-PARSE_CACHE_SIZE = 2048  # distinct texts remembered by each entry point
-
-
-def remembered(func: Callable[..., _R]) -> Callable[..., _R]:
-    """Parse each distinct text once: the result for the same arguments comes from a cache.
-
-    Parsing is pure and what it returns is immutable (sympy values, frozen entities, tuples),
-    so a checker marking a class's answers, a batch of problems or a REPL asking again pays
-    for the parse once. A text that fails raises every time (exceptions are not cached).
-    ``variables`` (any iterable) is made a tuple, so that it can be a key.
-    """
-    cached = lru_cache(maxsize=PARSE_CACHE_SIZE)(func)
-
-    @wraps(func)
-    def wrapper(text: str, *args: Any, **kwargs: Any) -> _R:
-        if "variables" in kwargs:
-            kwargs["variables"] = tuple(kwargs["variables"])
-        args = tuple(tuple(a) if not isinstance(a, str) else a for a in args)
-        try:
-            return cached(text, *args, **kwargs)
-        except TypeError as err:  # an unhashable argument: parse it without the cache
-            if "unhashable" not in str(err):
-                raise
-            return func(text, *args, **kwargs)
-
-    wrapper.cache_info = cached.cache_info  # type: ignore[attr-defined]
-    wrapper.cache_clear = cached.cache_clear  # type: ignore[attr-defined]
-    return wrapper
