@@ -86,6 +86,10 @@ def test_plane_coefficients_read_from_the_text(left, right):
             parse_plane(text)
         return
     plane = parse_plane(text)
+    if (a, b, c) == (0, 0, 0):  # k = n·P is read the notes' way round, as n·P = k
+        assert tuple(plane.normal) == (e, f, g)
+        assert (plane.constant, plane.rhs) == (h, d)
+        return
     assert tuple(plane.normal) == (a - e, b - f, c - g)
     assert (plane.constant, plane.rhs) == (d, h)
 
