@@ -38,7 +38,8 @@ def same_as_exact(kind: str, problem: dict) -> None:
     exact = solve_exact(kind, problem).result.crossings
     ar = cases.ExactArith()
     try:
-        line, items = cases.SHAPES[kind](ar, shape, ar.vec(ray.origin), ar.vec(ray.direction))
+        run = getattr(cases, kind)  # the case analysis of this shape, in sympy
+        line, items = run(ar, shape, ar.vec(ray.origin), ar.vec(ray.direction))
     except cases.Lying as err:  # the exact engine's lying-in branch
         if str(err) == "cap-plane":
             assert shape.analyse(ray).in_cap_plane(shape) is not None, (problem, exact)

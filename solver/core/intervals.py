@@ -184,8 +184,8 @@ class CaseIntervals:
     """A cylinder (capped or not), a box or a triangle: its case analysis of
     :mod:`.shapes.cases` in intervals, so a case it decides is the exact engine's."""
 
-    def __init__(self, shape) -> None:
-        self.shape, self.run = shape, cases.SHAPES[shape.kind]
+    def __init__(self, shape, run, normal) -> None:
+        self.shape, self.run, self._normal = shape, run, normal
 
     def hits(self, o, d, leaving: bool, part: int) -> list:
         """(t, part bits) of the line's crossings (the part it leaves at t = 0 left out)."""
@@ -202,7 +202,7 @@ class CaseIntervals:
         return self.run(ARITH, self.shape, o, d, 0)
 
     def normal(self, p, part: int):
-        return unit(cases.normal(ARITH, self.shape, p, part))
+        return unit(self._normal(ARITH, self.shape, p, part))
 
 
 class PlaneIntervals:
@@ -235,11 +235,6 @@ class PlaneIntervals:
 
 
 def form(shape):
-    """The shape's interval form, or None where this rung has none."""
-    from .shapes.plane import Plane
-    from .shapes.sphere import Sphere
-
-    if shape.kind in cases.SHAPES:
-        return CaseIntervals(shape)
-    make = {Sphere: SphereIntervals, Plane: PlaneIntervals}.get(type(shape))
-    return make(shape) if make else None
+    """The shape's interval form (its ``intervals()``), or None where this rung has none."""
+    make = getattr(shape, "intervals", None)
+    return make() if make is not None else None

@@ -45,8 +45,6 @@ _DECISIONS = {"rim": "part", "cap-plane": "part", "along": "parallel", "edge": "
 
 
 def _decision(form, why: str) -> str:
-    if why == "edge" and getattr(getattr(form, "shape", None), "kind", "") == "box":
-        return "face"  # two slabs' t nearly tied: which face it enters or leaves by
     return _DECISIONS.get(why, why)
 
 

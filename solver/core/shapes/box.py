@@ -229,6 +229,14 @@ class Box:
 
         return BoxBounded(self)
 
+    def intervals(self):
+        """The shape in mpmath intervals at the precision in force (adaptive's middle rungs):
+        its case analysis of :mod:`.cases` run in intervals."""
+        from ..intervals import CaseIntervals
+        from . import cases
+
+        return CaseIntervals(self, cases.box, cases.box_normal)
+
     def outline(self, ray: Ray, found: Crossings) -> Outline:
         """The twelve edges; the ray drawn a little past the box's middle and its crossings."""
         import itertools

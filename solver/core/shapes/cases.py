@@ -216,7 +216,7 @@ def _extreme(ar, slabs: list, s: int):
     """The largest (s = 1) or smallest (s = −1) t, with the bits of every slab that ties it."""
     best, bits = slabs[0]
     for t, b in slabs[1:]:
-        k = ar.sign(t - best, "edge") * s
+        k = ar.sign(t - best, "face") * s  # two slabs' t nearly tied: which face
         if k > 0:
             best, bits = t, b
         elif k == 0:
@@ -251,17 +251,21 @@ def triangle(ar, tri, o, d, left: int = 0) -> tuple[Line, list]:
     return Line.MEETS, [(t, 0, Event.FRONT if s < 0 else Event.BACK)]
 
 
-def normal(ar, shape, p, bits: int) -> tuple:
-    """The outward normal at a crossing, in the arithmetic, unnormalised for a box's corner or
-    a cylinder's rim (the faces' unit normals summed) and made unit by the caller."""
-    kind = shape.kind
-    if kind == "box":
-        return tuple(
-            ar.num(((bits >> (2 * i + 1)) & 1) - ((bits >> (2 * i)) & 1)) for i in range(3)
-        )
-    if kind == "triangle":
-        a, b, c = ar.vec(shape.a), ar.vec(shape.b), ar.vec(shape.c)
-        return cross(sub(b, a), sub(c, a))
+def box_normal(ar, shape, p, bits: int) -> tuple:
+    """The outward normal at a box's crossing: the faces' unit normals summed (an edge, a
+    corner), made unit by the caller."""
+    return tuple(ar.num(((bits >> (2 * i + 1)) & 1) - ((bits >> (2 * i)) & 1)) for i in range(3))
+
+
+def triangle_normal(ar, shape, p, bits: int) -> tuple:
+    """The triangle's normal (B − A) × (C − A), made unit by the caller."""
+    a, b, c = ar.vec(shape.a), ar.vec(shape.b), ar.vec(shape.c)
+    return cross(sub(b, a), sub(c, a))
+
+
+def cylinder_normal(ar, shape, p, bits: int) -> tuple:
+    """The outward normal at a cylinder's crossing: the side's and the caps' unit normals
+    summed (a rim), made unit by the caller."""
     A, u, r = ar.vec(shape.point), ar.vec(shape.axis), ar.sqrt(ar.num(shape.r2))
     uu = dot(u, u)
     w = sub(p, A)
@@ -274,6 +278,3 @@ def normal(ar, shape, p, bits: int) -> tuple:
     if bits & BASE:
         total = sub(total, cap)
     return total
-
-
-SHAPES = {"cylinder": cylinder, "box": box, "triangle": triangle}

@@ -168,6 +168,14 @@ class Cylinder:
 
         return CylinderBounded(self)
 
+    def intervals(self):
+        """The shape in mpmath intervals at the precision in force (adaptive's middle rungs):
+        its case analysis of :mod:`.cases` run in intervals."""
+        from ..intervals import CaseIntervals
+        from . import cases
+
+        return CaseIntervals(self, cases.cylinder, cases.cylinder_normal)
+
     def outline(self, ray: Ray, found: Crossings) -> Outline:
         """A wireframe of the side and the rims of the caps; an infinite cylinder drawn along
         the stretch of its axis beside the ray's start and crossings."""

@@ -117,6 +117,12 @@ class Plane:
     def bounded(self) -> PlaneBounded:
         return PlaneBounded(self)
 
+    def intervals(self):
+        """The shape in mpmath intervals at the precision in force (adaptive's middle rungs)."""
+        from ..intervals import PlaneIntervals
+
+        return PlaneIntervals(self)
+
     def outline(self, ray: Ray, found: Crossings) -> Outline:
         """A square patch about the crossing (else the point nearest the start), wide enough to
         be seen from the start, with the normal n drawn at its middle."""

@@ -118,6 +118,12 @@ class Sphere:
 
         return SphereBounded(self)
 
+    def intervals(self):
+        """The shape in mpmath intervals at the precision in force (adaptive's middle rungs)."""
+        from ..intervals import SphereIntervals
+
+        return SphereIntervals(self)
+
     def outline(self, ray: Ray | None = None, found: Crossings | None = None) -> Outline:
         """A wireframe of meridians and parallels; the eye over the first point met. Without
         a ray (a normal at a point), the wireframe alone."""

@@ -149,6 +149,14 @@ class Triangle:
 
         return TriangleBounded(self)
 
+    def intervals(self):
+        """The shape in mpmath intervals at the precision in force (adaptive's middle rungs):
+        its case analysis of :mod:`.cases` run in intervals."""
+        from ..intervals import CaseIntervals
+        from . import cases
+
+        return CaseIntervals(self, cases.triangle, cases.triangle_normal)
+
     def outline(self, ray: Ray, found: Crossings) -> Outline:
         """The triangle shaded, its three edges, and its normal n = (B − A) × (C − A) at the
         hit (else at its middle)."""
