@@ -40,8 +40,9 @@ def _plain_points(state: State) -> list[Stated]:
 
 
 def _roots_points(state: State) -> list[str]:
-    """The points P(t) at the student's last t values (or the points they named)."""
-    ts = state.t_values()
+    """The points P(t) at the student's t values (every t line since their last equation: t = 1
+    then t = 2), or the points they named."""
+    ts = state.t_set or state.t_values()
     chosen: dict[int, str] = {}
     for s in state.points:
         arg = s.value[0]

@@ -23,12 +23,13 @@ from ..settings import NO_COURSE, Course, settings_for
 from . import facts
 from .answer import answer_text
 from .chains import evaluate, judge_chain, symbols
-from .claims import assign_roles, role_findings, word_claims
+from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
 from .equations import judge_equation, judge_t
 from .facts import State, Stated
 from .findings import Finding, LineCheck, WorkingCheck, right, say
 from .numbers import RULES
 from .read import Chain, Line, read_line
+from .subjects import is_t
 
 MAX_LINES = 200
 X, Y, Z = (sp.Symbol(a, real=True) for a in "xyz")
@@ -266,7 +267,8 @@ def _judge_line(number: int, raw: str, state: State) -> LineCheck:
 
 
 def _findings(line: Line, number: int, state: State) -> list[Finding]:
-    roles = assign_roles(line)
+    roles = assign_roles(line, state.carried)
+    state.carried = trailing_role(line)
     findings: list[Finding] = []
     t_chains = [c for c in line.chains if _is_t_values(c)]
     if t_chains:
@@ -274,6 +276,9 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
         state.last = None
     for i, part in enumerate(line.parts):
         if not isinstance(part, Chain) or part in t_chains:
+            continue
+        if is_t(part, line, state):  # t > 0 among words: a claim about the line's t
+            findings.append(t_relation(part, line, state))
             continue
         split = _coordinate_equation(part, line, state)
         if split is not None:  # x = 8 − t = 5: the ray's x, then an equation for its face

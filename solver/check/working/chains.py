@@ -63,6 +63,9 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
         return [_relation(chain, line, state, own[0])]  # n·v > 0
     if len(chain.members) == 1:
         value = own[0]
+        named = line.formula(head)
+        if isinstance(value, Vec3) and named is not None and named.free_symbols and not role:
+            return []  # "the unit vector along −v": a vector named in words claims nothing
         if isinstance(value, Vec3):
             expect = E.point(state, role or "point")
             return _members(expect, chain.members, chain, line, number, state)

@@ -15,7 +15,8 @@ from ...core.exact import sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from . import expect as E
-from .chains import check_member, evaluate
+from . import subjects as S
+from .chains import check_member, evaluate, symbols
 from .facts import PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
 from .numbers import real_roots
@@ -42,37 +43,75 @@ SIGNS = {"positive": 1, "negative": -1}
 
 
 def role_of(words: tuple[str, ...]) -> str:
+    """The role a run of words gives the point next to it: its last role word's (the ray
+    "starts inside the sphere and meets it at" a point it meets)."""
     found = set(words)
-    if found & BEHIND and "start" in found:
-        return ""
     if "just" in found and found & (ROLES["hit"] | ROLES["touch"]):
         return "touch"  # "which just hits the edge of the box"
-    for role, vocabulary in ROLES.items():
-        if found & vocabulary:
-            return role
-    return ""
+    if found & ROLES["facing"]:
+        return "facing"  # "it could hit the box at x = 5 or y = 4"
+    found_roles = []
+    for k, word in enumerate(words):
+        role = next((r for r, vocabulary in ROLES.items() if word in vocabulary), "")
+        if role == "start" and found & BEHIND and k != len(words) - 1:
+            role = ""  # "it is behind the start": not the start itself
+        if role:
+            found_roles.append(role)
+    if not found_roles:
+        return ""
+    if found_roles[-1] == "hit":  # "the first intersection": first says which hit
+        specific = [r for r in found_roles if r not in ("hit", "start")]
+        return specific[-1] if specific else "hit"
+    return found_roles[-1]
 
 
-def assign_roles(line: Line) -> dict[int, str]:
-    """The role of each chain (by its index in ``line.parts``) that words give one."""
+def _is_face(part: Chain) -> bool:
+    return part.label is not None and part.label.name in AXES and part.label.arg is None
+
+
+def assign_roles(line: Line, carried: str = "") -> dict[int, str]:
+    """The role of each chain (by its index in ``line.parts``) that words give one, within its
+    clause; ``carried``: the role the line before ended with ("… enters the box at"), given to
+    the first point of this one. A face (z = 0) is not a point: it takes no role."""
     roles: dict[int, str] = {}
-    pending, last_chain = "", None
+    pending, last_chain, clause = carried, None, None
     parts = line.parts
     for i, part in enumerate(parts):
+        if clause is not None and part.clause != clause:
+            pending, last_chain = "", None
+        clause = part.clause
         if isinstance(part, Words):
             role = role_of(part.words)
-            later = any(isinstance(p, Chain) for p in parts[i + 1 :])
+            later = any(isinstance(p, Chain) and p.clause == clause for p in parts[i + 1 :])
             if role:
                 pending = role
                 if not later and last_chain is not None and role != "facing":
                     roles[last_chain] = role
             elif not set(part.words) <= CONNECTORS:
                 pending = ""
-        else:
+        elif not _is_face(part) or pending == "facing":
             if pending:
                 roles[i] = pending
             last_chain = i
     return roles
+
+
+def trailing_role(line: Line) -> str:
+    """The role a line's last words give the point on the next line ("and leaves it through
+    y = 10 at"), or '' (a line ending in its point, or in words that give no role)."""
+    words: list[str] = []
+    parts = line.parts
+    if not parts:
+        return ""
+    for part in reversed(parts):
+        if part.clause != parts[-1].clause or not (isinstance(part, Words) or _is_face(part)):
+            break
+        if isinstance(part, Words):
+            words[:0] = part.words
+    if not isinstance(parts[-1], Words) or parts[-1].words[-1] not in ("at", "through"):
+        return ""
+    role = role_of(tuple(words))
+    return role if role not in ("facing", "hit") else ""
 
 
 def role_findings(chain: Chain, role: str, line: Line, number: int, state: State) -> list[Finding]:
@@ -87,15 +126,27 @@ def role_findings(chain: Chain, role: str, line: Line, number: int, state: State
 
 
 def word_claims(line: Line, roles: dict[int, str], number: int, state: State) -> list[Finding]:
-    """Every claim the words of a line make."""
-    words = set(line.words)
+    """Every claim the words of a line make, clause by clause (each about its own subject)."""
+    out: list[Finding] = []
+    for clause in sorted({p.clause for p in line.parts}):
+        keep = [i for i, p in enumerate(line.parts) if p.clause == clause]
+        part = Line(line.text, tuple(line.parts[i] for i in keep), line.parsers)
+        own = {k: roles[i] for k, i in enumerate(keep) if i in roles}
+        out += _clause_claims(part, line, own, number, state)
+    return out
+
+
+def _clause_claims(
+    clause: Line, line: Line, roles: dict[int, str], number: int, state: State
+) -> list[Finding]:
+    words = set(clause.words)
     out: list[Finding] = []
     facts = state.facts
-    out += _facing(line, roles, state)
+    out += _facing(clause, roles, state)
     if facts.sided and words & (FRONT | BEHIND):
         out.append(_side("front" if words & FRONT else "behind", number, state))
-    if words & BEHIND and not facts.sided and "start" in words:
-        out.append(_behind_start(state))
+    if words & BEHIND and not facts.sided and words & {"start", "starts"}:
+        out.append(_behind_start(line, state))
     if (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
         words & MISS
     ):
@@ -107,11 +158,25 @@ def word_claims(line: Line, roles: dict[int, str], number: int, state: State) ->
             out.append(_sign(sgn, line, state))
     for word, where in LOCATION.items():
         if word in words:
-            out.append(_location(where, line, state))
+            out.append(_location(where, line, clause, state, word))
     if "on" in words and words & {"box", "surface", "sphere"} and not words & set(LOCATION):
-        out.append(_location("on", line, state))
-    out += _on_faces(line, state)
+        out.append(_location("on", line, clause, state, "on"))
+    out += _on_faces(clause, state)
     return out
+
+
+def t_relation(chain: Chain, line: Line, state: State) -> Finding:
+    """``t > 0`` among words: true of the t the line is about (:func:`.subjects.subject_ts`)."""
+    op, span = chain.relation  # type: ignore[misc]
+    bound = evaluate(line, span, state)[0]
+    ts = S.subject_ts(line, state)
+    if isinstance(bound, Vec3) or symbols((bound,)) or not ts:
+        return right("note", "sign")
+    for t in ts:
+        s = sign(simplest(t - bound))
+        if not {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]:
+            return wrong("relation-wrong", "sign", value=t, relation=op, bound=bound)
+    return right("follows-true", "sign")
 
 
 def _side(claim: str, number: int, state: State) -> Finding:
@@ -159,8 +224,8 @@ def _touch(number: int, state: State) -> Finding:
     return wrong("touch-wrong", "status", points=facts.points)
 
 
-def _behind_start(state: State) -> Finding:
-    ts = state.t_values() or state.facts.t_values
+def _behind_start(line: Line, state: State) -> Finding:
+    ts = S.subject_ts(line, state)
     if ts and all(sign(t) < 0 for t in ts):
         return right("follows-true", "status")
     return wrong("not-behind", "status", t=max(ts, key=lambda v: sp.N(v, 30)) if ts else None)
@@ -172,12 +237,18 @@ PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "a
 def _sign(sgn: int, line: Line, state: State) -> Finding:
     subject = state.last_scalar
     tvals = state.tvals
-    if tvals is not None and (
-        subject is None or tvals.line > subject.line or set(line.words) & PLURAL
-    ):  # "both are negative": the t values found, each of them
-        wrong_one = next((t for t in state.t_values() if sign(simplest(t)) != sgn), None)
+    words = set(line.words)
+    one_root = bool(words & S.ROOT_WORDS and words & (S.FIRST_ROOT | S.OTHER_ROOT))
+    about_t = one_root or S.face_t(line, state) is not None
+    listed = tvals is not None and (
+        subject is None or tvals.line > subject.line or bool(words & PLURAL)
+    )
+    if "discriminant" not in words and (listed or about_t):
+        # "both are negative": the t values found, each of them; "the first root": that one
+        ts = S.subject_ts(line, state)
+        wrong_one = next((t for t in ts if sign(simplest(t)) != sgn), None)
         if wrong_one is None:
-            return right("follows-true", "sign")
+            return right("follows-true", "sign") if ts else right("note", "sign")
         key = "sign-wrong-positive" if sgn > 0 else "sign-wrong-negative"
         return wrong(key, "sign", value=wrong_one)
     if subject is None:
@@ -190,20 +261,9 @@ def _sign(sgn: int, line: Line, state: State) -> Finding:
     )
 
 
-def _subject_point(line: Line, state: State) -> Any:
-    for part in reversed(line.chains):
-        if part.label is None or part.label.name in ("P", "Q"):
-            value = evaluate(line, part.members[-1], state)[0]
-            if isinstance(value, Vec3) and not any(c.free_symbols for c in value):
-                return value
-    if state.points:
-        return state.points[-1].value[1]
-    return None
-
-
-def _location(where: str, line: Line, state: State) -> Finding:
+def _location(where: str, line: Line, clause: Line, state: State, word: str) -> Finding:
     """Outside, inside, on the box (or the sphere), on an edge or at a corner."""
-    point, facts = _subject_point(line, state), state.facts
+    point, facts = S.subject_point(line, state, clause, word), state.facts
     if not isinstance(point, Vec3):
         return right("note", "location")
     actual = _where(point, facts)

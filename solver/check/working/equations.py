@@ -260,6 +260,9 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         _note_rounding(values, state.facts.t_values, state)
     else:
         findings = t_slip(values, places, texts, pm, prev, state, step) + findings
+    eq, before = state.equation, state.tvals
+    same_roots = before is not None and (eq is None or before.line > eq.line)
+    state.t_set = tuple(dict.fromkeys([*(state.t_set if same_roots else ()), *values]))
     state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
     return findings
 

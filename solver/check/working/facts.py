@@ -182,6 +182,8 @@ class State:
     wrong_lines: set[int] = field(default_factory=set)  # lines already marked wrong
     rounded_lines: set[int] = field(default_factory=set)  # lines with a value rounded, not exact
     slipped: list[Stated] = field(default_factory=list)  # values already marked wrong, by line
+    t_set: tuple = ()  # every t the t lines since the last equation gave (t = 1, then t = 2)
+    carried: str = ""  # the role the line before gave the next line's point ("enters … at")
 
     def units(self) -> bool:
         """Whether the student's n and L are unit vectors, or that slip was already marked

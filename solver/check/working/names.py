@@ -27,6 +27,8 @@ _COMPONENT = re.compile(r"([nvLRPC])_([xyz])\Z")
 _COMBO = re.compile(r"[abc]{2,3}\Z")  # 4ac, ab: products of the quadratic's coefficients
 _SUBSCRIPTS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
 _P0 = {"p0", "P_0", "p_0", "P0"}
+#: a value of t named by a subscript: t_in, t_out, t₁ (t1), t_x, t_min …
+T_NAMED = re.compile(r"t(?:_[A-Za-z0-9]+|[0-9]+)\Z")
 
 
 def canon(name: str) -> str:
@@ -44,6 +46,7 @@ def is_math_name(name: str) -> bool:
         or name in VARIABLES
         or bool(_COMPONENT.match(name))
         or bool(_COMBO.match(name))
+        or bool(T_NAMED.match(name))
         or all(c in "xyzt" for c in name)
         or name == "sqrt"
         or bool(re.match(r"sqrt\d+\Z", name))

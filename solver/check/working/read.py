@@ -10,7 +10,7 @@ that line, through :class:`~.names.WorkParser`.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
@@ -20,7 +20,7 @@ from ...parse import VARIABLES, Token, tokenize
 from ...parse import values as V
 from ...parse.letters import writes_basis
 from ...parse.values import Term, Value
-from .names import _COMPONENT, SCALARS, VECTORS, NamedVec, WorkParser, canon, is_math_name
+from .names import _COMPONENT, SCALARS, T_NAMED, VECTORS, NamedVec, WorkParser, canon, is_math_name
 from .text import BarError, phrase, prepare
 
 __all__ = [
@@ -69,6 +69,7 @@ class Chain:
     label: Label | None = None
     continued: bool = False
     relation: tuple[str, Span] | None = None  # a trailing "> 0", as in n·v = 3 > 0
+    clause: int = 0  # which clause of its sentence (split at ':', ';' and brackets of words)
 
     @property
     def text(self) -> str:
@@ -81,6 +82,7 @@ class Words:
 
     words: tuple[str, ...]
     column: int
+    clause: int = 0
 
 
 Part = Chain | Words
@@ -153,10 +155,11 @@ def _classify(tokens: list[Token], basis: bool = False) -> list[str]:
     line writes vectors with i, j, k (5/3 i − 4/3 k), which are then maths."""
     units = ("i", "j", "k") if basis else ()
     basic = ["math" if t.kind == "name" and t.text in units else _basic(t) for t in tokens]
+    _prose_brackets(tokens, basic)
     for i, tok in enumerate(tokens[:-1]):  # sin(t), sqrt(2): a name touching '(' is maths,
-        after = tokens[i + 1]  # so the parser says what it knows of it
+        after = tokens[i + 1]  # so the parser says what it knows of it (point(s) is words)
         if basic[i] == "word" and after.kind == "(" and after.pos == tok.end:
-            basic[i] = "math"
+            basic[i] = "math" if basic[i + 1] != "punct" else "word"
     kinds = list(basic)
     for i, tok in enumerate(tokens):
         if basic[i] != "math" or tok.kind != "name" or len(canon(tok.text)) != 1:
@@ -164,6 +167,8 @@ def _classify(tokens: list[Token], basis: bool = False) -> list[str]:
         before = basic[i - 1] if i else "edge"
         after = tokens[i + 1] if i + 1 < len(tokens) else None
         after_kind = basic[i + 1] if after is not None and after.kind != "end" else "edge"
+        if after is not None and after.kind in (",", ";", ":") and before != "edge":
+            after_kind = "edge"  # "the terms in t:", "the smallest exit t,": a word
         lone = before in ("word", "edge", "punct") and after_kind in ("word", "edge")
         article = tok.text == "a" and after_kind == "word"
         if lone or article:
@@ -172,6 +177,23 @@ def _classify(tokens: list[Token], basis: bool = False) -> list[str]:
         if tok.kind in (",", ";", ":") and ((i and kinds[i - 1] == "word") or tok.kind == ":"):
             kinds[i] = "punct"
     return kinds
+
+
+def _prose_brackets(tokens: list[Token], kinds: list[str]) -> None:
+    """A bracket in a sentence around words or a step of its own — "(t < 0: behind the start)",
+    "(‖v‖ = √3)" — is punctuation: what is inside is read as words and steps of their own."""
+    opens: list[int] = []
+    for k, tok in enumerate(tokens):
+        if tok.kind == "(":
+            opens.append(k)
+        elif tok.kind == ")" and opens:
+            start, depth, prose = opens.pop(), 0, False
+            for j in range(start + 1, k):
+                depth += {"(": 1, ")": -1}.get(tokens[j].kind, 0)
+                direct = depth == 0 and tokens[j].kind in ("=", ":", ";", "rel")
+                prose = prose or direct or (depth == 0 and kinds[j] == "word")
+            if prose:
+                kinds[start] = kinds[k] = "punct"
 
 
 def _basic(tok: Token) -> str:
@@ -185,21 +207,29 @@ def _basic(tok: Token) -> str:
 
 
 def _parts(tokens: list[Token], kinds: list[str], raw: str) -> list[Part]:
+    """The line's runs of words and chains, each with the number of its clause: a sentence's
+    clauses end at ':' and ';' and at a bracket round words ("(this point is outside the box)")."""
     parts: list[Part] = []
-    i, n = 0, len(tokens) - 1  # the last token is 'end'
+    i, n, clause = 0, len(tokens) - 1, 0  # the last token is 'end'
     while i < n:
         j = i
         if kinds[i] in ("word", "punct"):
+            words: list[str] = []
+            start = tokens[i].pos
             while j < n and kinds[j] in ("word", "punct"):
+                if kinds[j] == "word":
+                    words.append(tokens[j].text.lower())
+                elif tokens[j].kind in (":", ";", "(", ")"):
+                    if words:
+                        parts.append(Words(tuple(words), start, clause))
+                    words, start, clause = [], tokens[j].end, clause + 1
                 j += 1
-            run = zip(tokens[i:j], kinds[i:j], strict=True)
-            found = tuple(t.text.lower() for t, k in run if k == "word")
-            if found:
-                parts.append(Words(found, tokens[i].pos))
+            if words:
+                parts.append(Words(tuple(words), start, clause))
         else:
             while j < n and kinds[j] == "math":
                 j += 1
-            parts.extend(_clauses(tokens, i, j, raw))
+            parts.extend(replace(c, clause=clause) for c in _clauses(tokens, i, j, raw))
         i = j
     return parts
 
@@ -289,6 +319,8 @@ def _label(tokens: list[Token], head: Span, text: str) -> Label | None:
     if first.kind != "name":
         return None
     name = canon(first.text)
+    if T_NAMED.match(name) and head.end - head.start == 1:
+        return Label("t")  # t_in = 5, t₁ = 2: a value of t, named
     labelled = name in VECTORS or name in SCALARS or name in VARIABLES or _COMPONENT.match(name)
     if not labelled:
         return None

@@ -1,7 +1,8 @@
 """A line of working as typed → text the problem parser reads, with the same columns.
 
 Students write what the parser's grammar has no token for: ``‖v‖`` and ``|v|`` for a length,
-``±`` in the quadratic formula, ``∴`` and ``=>`` between steps, ``≈`` before a decimal, a full stop
+``±`` (or ``+/-``) in the quadratic formula, ``'s`` (the ray's start), ``∴`` and ``=>`` between
+steps, ``≈`` before a decimal, a full stop
 at the end of a sentence, ``x-plane`` for a face. Each is rewritten in place by a character of the
 same width, so every column the parser reports is still a column of the student's line; a length
 becomes a bracket whose column is remembered, and ``±`` gives two texts, one per sign. The
@@ -23,6 +24,8 @@ _FACE_WORD = re.compile(r"\b([xyz])[-‐‑–](?=[a-z])")  # x-plane, y-value, 
 _STOP = re.compile(r"(?<=[A-Za-z)\]])\.(?=\s|$)")  # a full stop after a word or a bracket
 _PM = "±∓"
 _NOT = re.compile(r"n['’]t\b")
+_POSSESSIVE = re.compile(r"(?<=[A-Za-z])['’]s\b|(?<=[a-z]s)['’](?=\s|[,;:.)]|$)")  # ray's, rays'
+_ASCII_PM = {"+/-": "±  ", "-/+": "∓  "}  # --plain prints ± as +/-
 
 
 @dataclass(frozen=True)
@@ -48,6 +51,9 @@ class BarError(ValueError):
 
 def prepare(line: str) -> Prepared:
     """The line with the notes' extra symbols rewritten, column for column."""
+    line = _POSSESSIVE.sub(lambda m: m.group(0)[1:] + " ", line)  # the ray's → the rays
+    for ascii_pm, pm in _ASCII_PM.items():
+        line = line.replace(ascii_pm, pm)
     line = respelled(line, _parameter(line))  # 3λ = 2, s = 2/3: the notes' t, column for column
     chars = list(line)
     text = line

@@ -1,0 +1,106 @@
+"""What a sentence's claim is about (its subject), so that a true sentence is judged true:
+"On the plane x = 0 (t < 0; this point is outside the box):" heads the step that finds where the
+ray meets x = 0, so its t and "this point" are that crossing's, on the student's own ray; "the
+first root is negative" is about the smaller root, not every root; "the ray starts inside the
+sphere" is about the start; "it is inside the box while …" (the line) is about no point."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy as sp
+
+from ...core.exact import T, simplest
+from ...core.vector import AXES, Vec3
+from .chains import evaluate
+from .facts import State
+from .read import Chain, Line
+
+#: words that say which root a claim is about
+FIRST_ROOT, OTHER_ROOT = {"first", "smaller", "smallest", "lower"}, {"second", "larger", "other"}
+ROOT_WORDS = {"root", "roots", "solution", "value"}
+#: words that point back at a point already stated ("which is outside", "this point is on")
+POINTING = {"point", "which", "this", "that", "these", "those", "intersection", "hit"}
+STARTING = {"starts", "start", "starting", "begins"}
+
+
+def face(line: Line, state: State) -> tuple[int, sp.Expr] | None:
+    """The face a heading names (``On the plane x = 0:``): its axis and value, when the line
+    names one face and states no point of its own."""
+    found = None
+    for part in line.chains:
+        value = evaluate(line, part.members[-1], state)[0]
+        if isinstance(value, Vec3):
+            return None
+        if part.label is not None and part.label.name in AXES and part.label.arg is None:
+            if value.free_symbols or found is not None:
+                return None
+            found = (AXES.index(part.label.name), value)
+    return found
+
+
+def face_t(line: Line, state: State) -> sp.Expr | None:
+    """The t at which the student's own ray (or the problem's) meets the face the line heads."""
+    named = face(line, state)
+    coords = state.coordinates()
+    if named is None or coords is None:
+        return None
+    axis, value = named
+    roots = sp.solve(sp.Eq(coords[axis], value), T)
+    return simplest(roots[0]) if len(roots) == 1 else None
+
+
+def face_point(line: Line, state: State) -> Vec3 | None:
+    t = face_t(line, state)
+    return state.at(t) if t is not None else None
+
+
+def subject_ts(line: Line, state: State) -> tuple[sp.Expr, ...]:
+    """The t values a claim about t (``t > 0``, "is negative", "behind the start") is about:
+    the t of the face the line heads, the one root it names, or every t the student found."""
+    t = face_t(line, state)
+    if t is not None:
+        return (t,)
+    ts = state.t_set or state.facts.t_values
+    words = set(line.words)
+    if ts and words & ROOT_WORDS and words & (FIRST_ROOT | OTHER_ROOT):
+        order = sorted(ts, key=lambda v: sp.N(v, 30))
+        return (order[0],) if words & FIRST_ROOT else (order[-1],)
+    return tuple(ts)
+
+
+def subject_point(line: Line, state: State, clause: Line, word: str) -> Any:
+    """The point a location ``word`` ("outside", "on an edge") in ``clause`` is about, from
+    what comes before the word: a point the clause states, the start when it says the ray
+    starts there, the point of the face the line heads, or the last point stated when the
+    words point back to it; else None (the sentence is about the line, not a point)."""
+    point, starting, pointing = None, False, False
+    for part in clause.parts:
+        if isinstance(part, Chain):
+            if part.label is None or part.label.name in ("P", "Q"):
+                value = evaluate(line, part.members[-1], state)[0]
+                if isinstance(value, Vec3) and not any(c.free_symbols for c in value):
+                    point, starting = value, False
+            continue
+        before = part.words[: part.words.index(word)] if word in part.words else part.words
+        starting = starting or bool(set(before) & STARTING)
+        pointing = pointing or bool(set(before) & POINTING)
+        if word in part.words:
+            break
+    if starting:
+        return state.value("P0")
+    if point is not None:
+        return point
+    point = face_point(line, state)
+    if point is not None:
+        return point
+    if state.points and pointing:
+        return state.points[-1].value[1]
+    return None
+
+
+def is_t(chain: Chain, line: Line, state: State) -> bool:
+    """A chain that is t alone with a relation after it: ``t > 0``, ``t < 0``."""
+    if chain.relation is None or len(chain.members) != 1 or chain.label is not None:
+        return False
+    return evaluate(line, chain.members[0], state)[0] == T
