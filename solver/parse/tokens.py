@@ -257,7 +257,8 @@ class _Lexer:
         if c in "<>" and self.text.startswith("=", self.i):
             op += "="
             self.i += 1
-        self.add("rel", op, start, self.i)
+        typed = self.text[start : self.i]
+        self.add("rel", op, start, self.i, typed="" if op == typed else typed)  # '≤' as typed
 
     def superscript(self) -> None:
         start = self.i

@@ -27,6 +27,7 @@ from .claims import assign_roles, role_findings, t_relation, trailing_role, word
 from .equations import judge_equation, judge_t
 from .facts import State, Stated
 from .findings import Finding, LineCheck, WorkingCheck, right, say
+from .intervals import judge_interval
 from .numbers import RULES
 from .read import Chain, Line, read_line
 from .subjects import is_t
@@ -252,8 +253,9 @@ def _judge_line(number: int, raw: str, state: State) -> LineCheck:
             ),
         )
     try:
-        line = read_line(raw)
-        findings = _findings(line, number, state)
+        findings = judge_interval(raw, state)  # 0 ≤ x ≤ 5, t ∈ [−2, 8]
+        if findings is None:
+            findings = _findings(read_line(raw), number, state)
     except RaysolveError as err:
         return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": str(err)}),))
     except (ValueError, TypeError, ZeroDivisionError) as err:  # sympy refusing a value

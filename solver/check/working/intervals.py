@@ -1,0 +1,57 @@
+"""A line the box's working prints, ``0 ≤ x ≤ 5, t ∈ [−2, 8]`` (``0 <= x <= 5, t in [-2, 8]``):
+the line is between a pair of faces while t is in that interval. Each number is read by the
+problem parser; the interval is judged against the student's own ray P(t) (or the problem's)."""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ...core.exact import T, simplest
+from ...core.vector import AXES, Vec3
+from ...core.working import Sym, eq
+from .chains import evaluate
+from .facts import State
+from .findings import Finding, right, wrong
+from .numbers import agrees, places_of
+from .read import read_line
+
+_LE = r"\s*(?:≤|<=)\s*"
+_INTERVAL = re.compile(
+    rf"\s*(?P<lo>[^,≤<]+?){_LE}(?P<axis>[xyz]){_LE}(?P<hi>[^,]+?)\s*,\s*t\s*(?:∈|in)\s*"
+    r"\[(?P<a>[^,\]]+),(?P<b>[^,\]]+)\]\s*\Z"
+)
+
+
+def judge_interval(raw: str, state: State) -> list[Finding] | None:
+    """The findings of an interval line, or None for a line that is not one."""
+    found = _INTERVAL.match(raw)
+    if found is None:
+        return None
+    values, places = {}, {}
+    for key in ("lo", "hi", "a", "b"):
+        line = read_line(found.group(key))
+        if len(line.chains) != 1 or len(line.chains[0].members) != 1 or line.words:
+            return None
+        span = line.chains[0].members[0]
+        value = evaluate(line, span, state)[0]
+        if isinstance(value, Vec3) or value.free_symbols:
+            return None
+        values[key], places[key] = value, places_of(line, span)
+    axis = AXES.index(found.group("axis"))
+    coords = state.coordinates()
+    if coords is None:
+        return [right("note", "face")]
+    along = coords[axis]
+    slope = sp.diff(along, T)
+    if slope.free_symbols or slope == 0:
+        return [right("note", "face")]
+    ends = sorted(
+        (simplest((values[k] - along.subs(T, 0)) / slope) for k in ("lo", "hi")),
+        key=lambda v: sp.N(v, 30),
+    )
+    if agrees(values["a"], ends[0], places["a"]) and agrees(values["b"], ends[1], places["b"]):
+        return [right("follows-true", "face")]
+    face = eq(Sym(AXES[axis]), values["lo"]), eq(Sym(AXES[axis]), values["hi"])
+    return [wrong("interval-wrong", "face", lo=face[0], hi=face[1], a=ends[0], b=ends[1])]
