@@ -5,7 +5,7 @@ value read as the point P(t): ``t = 3, t = 6``)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from decimal import Decimal
 from functools import cached_property, lru_cache
@@ -255,9 +255,15 @@ def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
 
 def unit_length(piece: Piece, rules: Rules) -> bool:
     """Whether the vector may be a unit vector, given the digits it is written to."""
-    g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
+    return unit_within(piece.value, piece.comps, rules)  # type: ignore[arg-type]
+
+
+def unit_within(value: Vec3, comps: Sequence[Written], rules: Rules) -> bool:
+    """Whether ``value``, its components written as ``comps``, may be a unit vector to the
+    digits written (the answer's test, and a working's)."""
+    g = [approx(c) for c in value]
     length = sum(c * c for c in g).sqrt()
-    bound = sum((slack(w, rules) * 2 * abs(c) for w, c in zip(piece.comps, g, strict=True)))
+    bound = sum((slack(w, rules) * 2 * abs(c) for w, c in zip(comps, g, strict=True)))
     return abs(length * length - 1) <= bound + Decimal("1e-30")
 
 

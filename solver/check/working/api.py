@@ -24,10 +24,12 @@ from . import facts
 from .answer import answer_text
 from .chains import evaluate, judge_chain, symbols
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
+from .entryt import judge_entry_t
 from .equations import judge_equation, judge_t
 from .facts import State, Stated
 from .findings import Finding, LineCheck, WorkingCheck, right, say
 from .intervals import judge_interval
+from .names import T_ENTRY, T_EXIT
 from .numbers import RULES
 from .read import Chain, Line, read_line
 from .subjects import is_t
@@ -272,12 +274,23 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
     roles = assign_roles(line, state.carried)
     state.carried = trailing_role(line)
     findings: list[Finding] = []
-    t_chains = [c for c in line.chains if _is_t_values(c)]
-    if t_chains:
-        findings += judge_t(t_chains, line, number, state)
-        state.last = None
+    runs: list[list[Chain]] = [[]]  # the runs of t = … chains, each judged where it stands
+    for chain in line.chains:
+        if _is_t_values(chain):
+            runs[-1].append(chain)
+        elif runs[-1]:
+            runs.append([])
+    t_chains = {id(c): run for run in runs for c in run}
     for i, part in enumerate(line.parts):
-        if not isinstance(part, Chain) or part in t_chains:
+        if not isinstance(part, Chain):
+            continue
+        if id(part) in t_chains:
+            if part is t_chains[id(part)][0]:  # y = 10: 3 + t = 10, t = 7: after its equation
+                findings += judge_t(t_chains[id(part)], line, number, state)
+                state.last = None
+            continue
+        if part.label is not None and part.label.name in T_ENTRY | T_EXIT and not part.continued:
+            findings += judge_entry_t(part, line, number, state)  # t_in = 5, t_out = 7
             continue
         if is_t(part, line, state):  # t > 0 among words: a claim about the line's t
             findings.append(t_relation(part, line, state))

@@ -136,7 +136,7 @@ def _members(
             state.slipped.append(Stated(value, number, span.text))
         findings.extend(found)
         before = value if slipped else None
-        last = Stated(value, number, span.text)
+        last = Stated(value, number, span.text, places_of(line, span))
     state.last_wrong = before is not None
     if chain.relation is not None and last is not None:
         findings.append(_relation(chain, line, state, last.value))

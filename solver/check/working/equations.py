@@ -264,6 +264,7 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     same_roots = before is not None and (eq is None or before.line > eq.line)
     state.t_set = tuple(dict.fromkeys([*(state.t_set if same_roots else ()), *values]))
     state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
+    state.t_seen.append(Stated(tuple(values), number, state.tvals.text))
     return findings
 
 

@@ -14,6 +14,7 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
 from ..graph import first_ahead
 from .facts import PRODUCTS, State
+from .names import T_ENTRY, T_EXIT
 
 Value = sp.Expr | Vec3
 
@@ -160,6 +161,7 @@ def point(state: State, role: str, what: Any = None) -> Expect:
         own.extend(_own_first(state))
     elif role in ("entry", "exit") and facts.solid:
         true = (facts.graph.get(role),) if role in facts.graph else ()
+        own.extend(own_point(state, role))  # P(t_in) on their own ray
     elif role == "touch" and facts.box is not None:
         found = facts.graph.crossings
         true = (found.items[0].point,) if found is not None and found.items else ()
@@ -176,6 +178,16 @@ def point(state: State, role: str, what: Any = None) -> Expect:
         target=("point", None),
         kind=f"point-{role}" if role != "point" else "point",
     )
+
+
+def own_point(state: State, role: str) -> list[tuple[Value, int | None]]:
+    """The student's own entry (or exit) point: P(t_in) (P(t_out)) on their own ray."""
+    for name in T_ENTRY if role == "entry" else T_EXIT:
+        stated = state.names.get(name)
+        point = state.at(stated.value) if stated is not None else None
+        if point is not None:
+            return [(point, stated.line)]  # type: ignore[union-attr]
+    return []
 
 
 def _own_first(state: State) -> list[tuple[Value, int | None]]:

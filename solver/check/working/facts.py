@@ -16,14 +16,14 @@ from typing import Any
 import sympy as sp
 
 from ...core.entities import Ray
-from ...core.exact import T, sign, simplest, simplest_vec
+from ...core.exact import T, simplest_vec
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
 from ...core.vector import Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
 from ..graph import Graph, discriminant, graph_of
-from .numbers import proportional, real_roots
+from .numbers import may_be_unit, proportional, real_roots
 from .read import NamedVec
 
 Value = sp.Expr | Vec3
@@ -144,6 +144,7 @@ class Stated:
     value: Any
     line: int
     text: str = ""
+    places: tuple = ()  # the decimal places of each component as written (None: exact)
 
 
 @dataclass(frozen=True)
@@ -183,6 +184,7 @@ class State:
     rounded_lines: set[int] = field(default_factory=set)  # lines with a value rounded, not exact
     slipped: list[Stated] = field(default_factory=list)  # values already marked wrong, by line
     t_set: tuple = ()  # every t the t lines since the last equation gave (t = 1, then t = 2)
+    t_seen: list[Stated] = field(default_factory=list)  # every t line's values, in order
     carried: str = ""  # the role the line before gave the next line's point ("enters … at")
 
     def units(self) -> bool:
@@ -190,10 +192,12 @@ class State:
         (after it, their own values are followed through)."""
         if "unit" in self.marked:
             return True
-        return all(
-            not isinstance(u, Vec3) or sign(simplest(u.norm2() - 1)) == 0
-            for u in (self.value("n"), self.value("L"))
-        )
+        for name in ("n", "L"):  # a unit vector to the digits written is one (0.89, 0, −0.45)
+            u, stated = self.value(name), self.names.get(name)
+            places = stated.places if stated is not None else ()
+            if isinstance(u, Vec3) and not may_be_unit(u, places):
+                return False
+        return True
 
     def value(self, name: str, own: bool = True) -> Any:
         """The student's value of a name (when ``own`` and stated), else the true one."""

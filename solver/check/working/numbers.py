@@ -112,6 +112,23 @@ def _one_agrees(v: sp.Expr, e: sp.Expr, p: int | None) -> bool:
     return w is not None and agree(w, e, RULES.get()) is not None
 
 
+def may_be_unit(value: Vec3, places: Places) -> bool:
+    """Whether a vector may be a unit vector to the digits it is written to (0.89, 0, −0.45 is
+    (2, 0, −1)/√5 to 2 figures), by the answer checker's test (:func:`~..marks.unit_within`)
+    under the number rule in force."""
+    from ..marks import unit_within
+
+    if sign(simplest(value.norm2() - 1)) == 0:
+        return True
+    if len(places) != 3 or all(p is None for p in places):
+        return False
+    comps = [
+        (_written(c, p) if p is not None else None) or Written(c)
+        for c, p in zip(value, places, strict=True)
+    ]
+    return unit_within(value, comps, RULES.get())
+
+
 def agrees(value: Value, exact: Value, places: Places) -> bool:
     """The value is the exact one, or each decimal component passes the number rule in force."""
     if same(value, exact):

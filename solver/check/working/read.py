@@ -20,7 +20,18 @@ from ...parse import VARIABLES, Token, tokenize
 from ...parse import values as V
 from ...parse.letters import writes_basis
 from ...parse.values import Term, Value
-from .names import _COMPONENT, SCALARS, T_NAMED, VECTORS, NamedVec, WorkParser, canon, is_math_name
+from .names import (
+    _COMPONENT,
+    SCALARS,
+    T_ENTRY,
+    T_EXIT,
+    T_NAMED,
+    VECTORS,
+    NamedVec,
+    WorkParser,
+    canon,
+    is_math_name,
+)
 from .text import BarError, phrase, prepare
 
 __all__ = [
@@ -319,8 +330,8 @@ def _label(tokens: list[Token], head: Span, text: str) -> Label | None:
     if first.kind != "name":
         return None
     name = canon(first.text)
-    if T_NAMED.match(name) and head.end - head.start == 1:
-        return Label("t")  # t_in = 5, t₁ = 2: a value of t, named
+    if T_NAMED.match(name) and head.end - head.start == 1:  # t₁ = 2: a value of t, named;
+        return Label(name if name in T_ENTRY | T_EXIT else "t")  # t_in = 5: the entry's t
     labelled = name in VECTORS or name in SCALARS or name in VARIABLES or _COMPONENT.match(name)
     if not labelled:
         return None
