@@ -29,7 +29,7 @@ def _claim(state: State, role: str) -> Stated | None:
 
 
 def _status(state: State) -> str:
-    claim = _claim(state, "miss")
+    claim = _claim(state, "miss") or _claim(state, "contained")
     if claim is not None and claim.line >= max((s.line for _, s in state.claims), default=0):
         return claim.text
     return ""

@@ -333,10 +333,22 @@ def _is_t_values(chain: Chain) -> bool:
 
 
 def _in_t(chain: Chain, line: Line, state: State) -> bool:
-    """An equation whose sides are in t only (not x, y, z)."""
+    """An equation whose sides are in t only (not x, y, z): t as written, though its terms may
+    cancel (a ray parallel to the plane), or an equation of numbers only after the ray's
+    equation has lost its t (0 = −5)."""
     if len(chain.members) < 2:
         return False
     found = set()
     for span in chain.members:
         found |= symbols(evaluate(line, span, state))
-    return T in found and not found & {X, Y, Z}
+    if found & {X, Y, Z}:
+        return False
+    tokens = line.parsers[0].tokens
+    written = any(
+        tok.kind == "name" and tok.text == "t"
+        for span in chain.members
+        for tok in tokens[span.start : span.end]
+    )
+    true = state.facts.equation
+    cancelled = true is not None and not true.free_symbols and state.equation is not None
+    return T in found or written or (cancelled and not found and len(chain.members) == 2)

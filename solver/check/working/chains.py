@@ -227,16 +227,19 @@ def restated(own: Any, places: tuple, expect: E.Expect, state: State) -> Stated 
 
 
 def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:
-    """n·v = 3 > 0: is the value on that side of the bound?"""
-    op, span = chain.relation  # type: ignore[misc]
-    bound = evaluate(line, span, state)[0]
-    if isinstance(value, Vec3) or isinstance(bound, Vec3) or symbols((value, bound)):
-        return wrong("relation-unread", "sign", relation=op)
-    s = sign(simplest(value - bound))
-    holds = {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]
-    if holds:
-        return right("follows-true", "sign")
-    return wrong("relation-wrong", "sign", value=value, relation=op, bound=bound)
+    """n·v = 3 > 0, 0 ≤ 3 ≤ 4: is each value on that side of the next? (0 ≤ x ≤ 5 names a
+    slab of space, and claims nothing.)"""
+    for op, span in (chain.relation, *chain.more):  # type: ignore[misc]
+        bound = evaluate(line, span, state)[0]
+        if symbols((value, bound)) & {X, Y, Z}:
+            return right("note", "sign")
+        if isinstance(value, Vec3) or isinstance(bound, Vec3) or symbols((value, bound)):
+            return wrong("relation-unread", "sign", relation=op)
+        s = sign(simplest(value - bound))
+        if not {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]:
+            return wrong("relation-wrong", "sign", value=value, relation=op, bound=bound)
+        value = bound
+    return right("follows-true", "sign")
 
 
 def _store(target: Any, stated: Stated, state: State) -> None:

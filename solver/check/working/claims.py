@@ -36,6 +36,7 @@ ROLES = {
 CONNECTORS = {"and", "or", "then", "at", "the", "point", "points", "also", "again"}
 NEGATIVE = {"no", "not", "doesnt", "dont", "never", "cannot", "cant", "isnt", "none"}
 MISS = {"miss", "misses", "missed", "missing"}
+CONTAINED = {"lies", "contained", "within"}
 LATER = {"anymore", "any", "more", "further", "again", "after", "longer"}
 FRONT, BEHIND = {"front"}, {"behind", "back"}
 LOCATION = {"outside": "outside", "inside": "inside", "edge": "edge", "corner": "corner"}
@@ -151,6 +152,8 @@ def _clause_claims(
         words & MISS
     ):
         out.append(_miss(number, state))
+    elif words & CONTAINED and words & {"plane", "mirror"}:
+        out.append(_contained(number, state))
     elif (words & ROLES["touch"] or {"just", "one"} <= words) and "touch" not in roles.values():
         out.append(_touch(number, state))
     for word, sgn in SIGNS.items():
@@ -208,6 +211,18 @@ def _miss(number: int, state: State) -> Finding:
     return wrong("miss-wrong", "status", point=where)
 
 
+def _contained(number: int, state: State) -> Finding:
+    """ "The whole line lies in the plane": what the ray does (``Crossings.fate()``), or an
+    equation of theirs true for every t (0 = 0)."""
+    state.claims.append(("contained", Stated(None, number, "the line lies in the plane")))
+    if state.facts.graph.fate() == "lies-in":
+        return right("follows-true", "status")
+    eq = state.equation
+    if eq is not None and sign(simplest(eq.value.expr)) == 0:
+        return right("follows-own", "status", line=eq.line)
+    return wrong("contained-wrong", "status")
+
+
 def _real(state: State) -> bool:
     roots = real_roots(state.equation.value.expr)  # type: ignore[union-attr]
     return bool(roots) and any(sign(r) >= 0 for r in roots)
@@ -225,7 +240,7 @@ def _touch(number: int, state: State) -> Finding:
 
 
 def _behind_start(line: Line, state: State) -> Finding:
-    ts = S.subject_ts(line, state)
+    ts = S.subject_ts(line, state, next((w for w in line.words if w in BEHIND), ""))
     if ts and all(sign(t) < 0 for t in ts):
         return right("follows-true", "status")
     return wrong("not-behind", "status", t=max(ts, key=lambda v: sp.N(v, 30)) if ts else None)
@@ -236,6 +251,8 @@ PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "a
 
 def _sign(sgn: int, line: Line, state: State) -> Finding:
     subject = state.last_scalar
+    if "discriminant" in line.words and "Δ" in state.coefficients():  # its quadratic's b² − 4ac
+        subject = Stated(state.coefficients()["Δ"], state.number)
     tvals = state.tvals
     words = set(line.words)
     one_root = bool(words & S.ROOT_WORDS and words & (S.FIRST_ROOT | S.OTHER_ROOT))
@@ -245,7 +262,7 @@ def _sign(sgn: int, line: Line, state: State) -> Finding:
     )
     if "discriminant" not in words and (listed or about_t):
         # "both are negative": the t values found, each of them; "the first root": that one
-        ts = S.subject_ts(line, state)
+        ts = S.subject_ts(line, state, "positive" if sgn > 0 else "negative")
         wrong_one = next((t for t in ts if sign(simplest(t)) != sgn), None)
         if wrong_one is None:
             return right("follows-true", "sign") if ts else right("note", "sign")

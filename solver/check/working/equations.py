@@ -38,11 +38,12 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
     e, facts = teq.expr, state.facts
     step = _step(state)
     if T not in e.free_symbols:
-        return (
-            right("follows-true", step)
-            if sign(simplest(e)) == 0
-            else wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
-        )
+        if sign(simplest(e)) == 0:
+            return right("follows-true", step)
+        true = facts.equation
+        if true is not None and T not in true.free_symbols and sign(simplest(true)) != 0:
+            return right("follows-true", step)  # a parallel ray: the t terms cancel, 0 = −5
+        return wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
     if facts.box is not None and _sets_a_coordinate(teq, state):
         if _on_a_face(teq, state, own=False):
             return right("follows-true", "face")

@@ -8,7 +8,7 @@ import re
 
 import sympy as sp
 
-from ...core.exact import T, simplest
+from ...core.exact import T, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
 from .chains import evaluate
@@ -20,8 +20,9 @@ from .read import read_line
 _LE = r"\s*(?:≤|<=)\s*"
 _INTERVAL = re.compile(
     rf"\s*(?P<lo>[^,≤<]+?){_LE}(?P<axis>[xyz]){_LE}(?P<hi>[^,]+?)\s*,\s*t\s*(?:∈|in)\s*"
-    r"\[(?P<a>[^,\]]+),(?P<b>[^,\]]+)\]\s*\Z"
+    r"[\[(](?P<a>[^,\])]+),(?P<b>[^,\])]+)[\])]\s*\Z"
 )
+_INFINITE = {"∞": 1, "+∞": 1, "inf": 1, "oo": 1, "−∞": -1, "-∞": -1, "-inf": -1, "-oo": -1}
 
 
 def judge_interval(raw: str, state: State) -> list[Finding] | None:
@@ -30,7 +31,10 @@ def judge_interval(raw: str, state: State) -> list[Finding] | None:
     if found is None:
         return None
     values, places = {}, {}
+    ends_given = tuple(_INFINITE.get(found.group(k).strip()) for k in ("a", "b"))
     for key in ("lo", "hi", "a", "b"):
+        if key in ("a", "b") and any(ends_given):
+            continue
         line = read_line(found.group(key))
         if len(line.chains) != 1 or len(line.chains[0].members) != 1 or line.words:
             return None
@@ -45,8 +49,19 @@ def judge_interval(raw: str, state: State) -> list[Finding] | None:
         return [right("note", "face")]
     along = coords[axis]
     slope = sp.diff(along, T)
-    if slope.free_symbols or slope == 0:
+    if slope.free_symbols:
         return [right("note", "face")]
+    if slope == 0 or any(ends_given):  # v has no such component: all t or none
+        inside = sign(simplest(along - values["lo"])) >= 0 >= sign(simplest(along - values["hi"]))
+        if slope == 0 and inside and ends_given == (-1, 1):
+            return [right("follows-true", "face")]
+        return (
+            [right("note", "face")]
+            if slope == 0 and not inside
+            else [
+                wrong("interval-all" if slope == 0 else "interval-finite", "face", axis=AXES[axis])
+            ]
+        )
     ends = sorted(
         (simplest((values[k] - along.subs(T, 0)) / slope) for k in ("lo", "hi")),
         key=lambda v: sp.N(v, 30),

@@ -80,6 +80,7 @@ class Chain:
     label: Label | None = None
     continued: bool = False
     relation: tuple[str, Span] | None = None  # a trailing "> 0", as in n·v = 3 > 0
+    more: tuple[tuple[str, Span], ...] = ()  # the relations after it: 0 ≤ 3 ≤ 4
     clause: int = 0  # which clause of its sentence (split at ':', ';' and brackets of words)
 
     @property
@@ -289,17 +290,20 @@ def _starts_equation(tokens: list[Token], k: int) -> bool:
 
 
 def _chain(tokens: list[Token], start: int, end: int, text: str) -> Chain:
-    relation = None
-    depth = 0
+    relations, depth = [], 0
     for k in range(start, end):
         depth += {"(": 1, ")": -1}.get(tokens[k].kind, 0)
         if depth == 0 and tokens[k].kind == "rel":
-            if k + 1 >= end:
-                message = phrase("relation-empty", relation=tokens[k].text)
-                raise ParseError(message, text, tokens[k].pos, phrase("hint"))
-            relation = (tokens[k].text, _span(tokens, k + 1, end, text))
-            end = k
-            break
+            relations.append(k)
+    compared = []
+    for n, k in enumerate(relations):  # a ≤ b ≤ c: b after the first, c after the second
+        stop = relations[n + 1] if n + 1 < len(relations) else end
+        if k + 1 >= stop:
+            message = phrase("relation-empty", relation=tokens[k].typed or tokens[k].text)
+            raise ParseError(message, text, tokens[k].pos, phrase("hint"))
+        compared.append((tokens[k].text, _span(tokens, k + 1, stop, text)))
+    relation = compared[0] if compared else None
+    end = relations[0] if relations else end
     cuts, depth = [], 0
     for k in range(start, end):
         depth += {"(": 1, ")": -1}.get(tokens[k].kind, 0)
@@ -316,7 +320,7 @@ def _chain(tokens: list[Token], start: int, end: int, text: str) -> Chain:
     label = _label(tokens, members[0], text) if len(members) > 1 and not continued else None
     if label is not None:
         members = members[1:]
-    return Chain(tuple(members), label, continued, relation)
+    return Chain(tuple(members), label, continued, relation, tuple(compared[1:]))
 
 
 def _span(tokens: list[Token], start: int, end: int, text: str) -> Span:

@@ -14,6 +14,7 @@ from ...core.exact import T, simplest
 from ...core.vector import AXES, Vec3
 from .chains import evaluate
 from .facts import State
+from .names import T_ENTRY, T_EXIT
 from .read import Chain, Line
 
 #: words that say which root a claim is about
@@ -22,6 +23,8 @@ ROOT_WORDS = {"root", "roots", "solution", "value"}
 #: words that point back at a point already stated ("which is outside", "this point is on")
 POINTING = {"point", "which", "this", "that", "these", "those", "intersection", "hit"}
 STARTING = {"starts", "start", "starting", "begins"}
+#: the nouns a claim about t may be about
+SUBJECTS = {"entry": "entry", "exit": "exit", "both": "both", "they": "both"}
 
 
 def face(line: Line, state: State) -> tuple[int, sp.Expr] | None:
@@ -55,17 +58,31 @@ def face_point(line: Line, state: State) -> Vec3 | None:
     return state.at(t) if t is not None else None
 
 
-def subject_ts(line: Line, state: State) -> tuple[sp.Expr, ...]:
+def subject_ts(line: Line, state: State, claim: str = "") -> tuple[sp.Expr, ...]:
     """The t values a claim about t (``t > 0``, "is negative", "behind the start") is about:
-    the t of the face the line heads, the one root it names, or every t the student found."""
+    the t of the face the line heads; the entry's or the exit's t (t_in, t_out) when the
+    words before the ``claim`` word name one ("the entry is behind the start"), both when they
+    say both; the one root they name; else every t the student found."""
     t = face_t(line, state)
     if t is not None:
         return (t,)
+    words = list(line.words)
+    before = words[: words.index(claim)] if claim in words else words
+    named = {
+        role: state.names[n].value
+        for role, names in (("entry", T_ENTRY), ("exit", T_EXIT))
+        for n in names
+        if n in state.names
+    }
+    noun = next((w for w in reversed(before) if w in SUBJECTS), "")
+    if named and SUBJECTS.get(noun) in named:
+        return (named[SUBJECTS[noun]],)
+    if named and SUBJECTS.get(noun) == "both" and len(named) == 2:
+        return tuple(named.values())
     ts = state.t_set or state.facts.t_values
-    words = set(line.words)
-    if ts and words & ROOT_WORDS and words & (FIRST_ROOT | OTHER_ROOT):
+    if ts and set(words) & ROOT_WORDS and set(words) & (FIRST_ROOT | OTHER_ROOT):
         order = sorted(ts, key=lambda v: sp.N(v, 30))
-        return (order[0],) if words & FIRST_ROOT else (order[-1],)
+        return (order[0],) if set(words) & FIRST_ROOT else (order[-1],)
     return tuple(ts)
 
 
