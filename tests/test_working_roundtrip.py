@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 from typer.testing import CliRunner
 
-from solver import catalogue
+from solver import catalogue, practice
 from solver.check.working import check_exercise_working
 from solver.cli.app import app
 
@@ -46,3 +46,21 @@ def test_the_printed_working_is_a_right_working(exercise, style):
     assert bad == []
     assert checked.answer is not None, checked.answer_error
     assert checked.answer.correct, (checked.answer_text, checked.answer.status)
+
+
+#: generated problems of every kind whose working the reader reads (a cylinder's and a
+#: triangle's workings use w⊥, (P − A)·u and AB = 64 ≥ 0, which it does not read yet); a hard
+#: reflect-sphere problem may graze, where the printed "R = v" is only true for a unit v
+PRACTICE = [
+    practice.problem(kind, level, 7, index).id
+    for kind in ("plane", "box", "sphere", "reflect", "reflect-sphere")
+    for level in ("easy", "notes", "hard")
+    for index in (1, 2, 3)
+    if (kind, level) != ("reflect-sphere", "hard")
+]
+
+
+@pytest.mark.parametrize("style", [(), ("--plain",)], ids=["unicode", "plain"])
+@pytest.mark.parametrize("problem", PRACTICE)
+def test_a_practice_problems_printed_working_is_a_right_working(problem, style):
+    test_the_printed_working_is_a_right_working(problem, style)

@@ -293,7 +293,8 @@ def _location(where: str, line: Line, clause: Line, state: State, word: str) -> 
     )
     if ok:
         return right("follows-true", "location")
-    return wrong(f"location-{actual}", "location", point=point)
+    shape = "" if facts.box is not None else "sphere-"  # the words name the object's shape
+    return wrong(f"location-{shape}{actual}", "location", point=point)
 
 
 def _where(point: Vec3, facts: Any) -> str | None:
