@@ -23,12 +23,16 @@ from ..settings import NO_COURSE, Course, settings_for
 from . import facts
 from .answer import answer_text
 from .chains import evaluate, judge_chain, symbols
-from .claims import assign_roles, role_findings, word_claims
+from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
+from .entryt import judge_entry_t
 from .equations import judge_equation, judge_t
 from .facts import State, Stated
 from .findings import Finding, LineCheck, WorkingCheck, right, say
+from .intervals import judge_interval
+from .names import T_ENTRY, T_EXIT
 from .numbers import RULES
 from .read import Chain, Line, read_line
+from .subjects import is_t
 
 MAX_LINES = 200
 X, Y, Z = (sp.Symbol(a, real=True) for a in "xyz")
@@ -251,8 +255,9 @@ def _judge_line(number: int, raw: str, state: State) -> LineCheck:
             ),
         )
     try:
-        line = read_line(raw)
-        findings = _findings(line, number, state)
+        findings = judge_interval(raw, state)  # 0 ≤ x ≤ 5, t ∈ [−2, 8]
+        if findings is None:
+            findings = _findings(read_line(raw), number, state)
     except RaysolveError as err:
         return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": str(err)}),))
     except (ValueError, TypeError, ZeroDivisionError) as err:  # sympy refusing a value
@@ -266,14 +271,29 @@ def _judge_line(number: int, raw: str, state: State) -> LineCheck:
 
 
 def _findings(line: Line, number: int, state: State) -> list[Finding]:
-    roles = assign_roles(line)
+    roles = assign_roles(line, state.carried)
+    state.carried = trailing_role(line)
     findings: list[Finding] = []
-    t_chains = [c for c in line.chains if _is_t_values(c)]
-    if t_chains:
-        findings += judge_t(t_chains, line, number, state)
-        state.last = None
+    runs: list[list[Chain]] = [[]]  # the runs of t = … chains, each judged where it stands
+    for chain in line.chains:
+        if _is_t_values(chain):
+            runs[-1].append(chain)
+        elif runs[-1]:
+            runs.append([])
+    t_chains = {id(c): run for run in runs for c in run}
     for i, part in enumerate(line.parts):
-        if not isinstance(part, Chain) or part in t_chains:
+        if not isinstance(part, Chain):
+            continue
+        if id(part) in t_chains:
+            if part is t_chains[id(part)][0]:  # y = 10: 3 + t = 10, t = 7: after its equation
+                findings += judge_t(t_chains[id(part)], line, number, state)
+                state.last = None
+            continue
+        if part.label is not None and part.label.name in T_ENTRY | T_EXIT and not part.continued:
+            findings += judge_entry_t(part, line, number, state)  # t_in = 5, t_out = 7
+            continue
+        if is_t(part, line, state):  # t > 0 among words: a claim about the line's t
+            findings.append(t_relation(part, line, state))
             continue
         split = _coordinate_equation(part, line, state)
         if split is not None:  # x = 8 − t = 5: the ray's x, then an equation for its face
@@ -313,10 +333,22 @@ def _is_t_values(chain: Chain) -> bool:
 
 
 def _in_t(chain: Chain, line: Line, state: State) -> bool:
-    """An equation whose sides are in t only (not x, y, z)."""
+    """An equation whose sides are in t only (not x, y, z): t as written, though its terms may
+    cancel (a ray parallel to the plane), or an equation of numbers only after the ray's
+    equation has lost its t (0 = −5)."""
     if len(chain.members) < 2:
         return False
     found = set()
     for span in chain.members:
         found |= symbols(evaluate(line, span, state))
-    return T in found and not found & {X, Y, Z}
+    if found & {X, Y, Z}:
+        return False
+    tokens = line.parsers[0].tokens
+    written = any(
+        tok.kind == "name" and tok.text == "t"
+        for span in chain.members
+        for tok in tokens[span.start : span.end]
+    )
+    true = state.facts.equation
+    cancelled = true is not None and not true.free_symbols and state.equation is not None
+    return T in found or written or (cancelled and not found and len(chain.members) == 2)

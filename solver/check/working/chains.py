@@ -63,6 +63,9 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
         return [_relation(chain, line, state, own[0])]  # n·v > 0
     if len(chain.members) == 1:
         value = own[0]
+        named = line.formula(head)
+        if isinstance(value, Vec3) and named is not None and named.free_symbols and not role:
+            return []  # "the unit vector along −v": a vector named in words claims nothing
         if isinstance(value, Vec3):
             expect = E.point(state, role or "point")
             return _members(expect, chain.members, chain, line, number, state)
@@ -133,7 +136,7 @@ def _members(
             state.slipped.append(Stated(value, number, span.text))
         findings.extend(found)
         before = value if slipped else None
-        last = Stated(value, number, span.text)
+        last = Stated(value, number, span.text, places_of(line, span))
     state.last_wrong = before is not None
     if chain.relation is not None and last is not None:
         findings.append(_relation(chain, line, state, last.value))
@@ -224,16 +227,19 @@ def restated(own: Any, places: tuple, expect: E.Expect, state: State) -> Stated 
 
 
 def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:
-    """n·v = 3 > 0: is the value on that side of the bound?"""
-    op, span = chain.relation  # type: ignore[misc]
-    bound = evaluate(line, span, state)[0]
-    if isinstance(value, Vec3) or isinstance(bound, Vec3) or symbols((value, bound)):
-        return wrong("relation-unread", "sign", relation=op)
-    s = sign(simplest(value - bound))
-    holds = {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]
-    if holds:
-        return right("follows-true", "sign")
-    return wrong("relation-wrong", "sign", value=value, relation=op, bound=bound)
+    """n·v = 3 > 0, 0 ≤ 3 ≤ 4: is each value on that side of the next? (0 ≤ x ≤ 5 names a
+    slab of space, and claims nothing.)"""
+    for op, span in (chain.relation, *chain.more):  # type: ignore[misc]
+        bound = evaluate(line, span, state)[0]
+        if symbols((value, bound)) & {X, Y, Z}:
+            return right("note", "sign")
+        if isinstance(value, Vec3) or isinstance(bound, Vec3) or symbols((value, bound)):
+            return wrong("relation-unread", "sign", relation=op)
+        s = sign(simplest(value - bound))
+        if not {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]:
+            return wrong("relation-wrong", "sign", value=value, relation=op, bound=bound)
+        value = bound
+    return right("follows-true", "sign")
 
 
 def _store(target: Any, stated: Stated, state: State) -> None:

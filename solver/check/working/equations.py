@@ -38,11 +38,12 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
     e, facts = teq.expr, state.facts
     step = _step(state)
     if T not in e.free_symbols:
-        return (
-            right("follows-true", step)
-            if sign(simplest(e)) == 0
-            else wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
-        )
+        if sign(simplest(e)) == 0:
+            return right("follows-true", step)
+        true = facts.equation
+        if true is not None and T not in true.free_symbols and sign(simplest(true)) != 0:
+            return right("follows-true", step)  # a parallel ray: the t terms cancel, 0 = −5
+        return wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
     if facts.box is not None and _sets_a_coordinate(teq, state):
         if _on_a_face(teq, state, own=False):
             return right("follows-true", "face")
@@ -260,7 +261,11 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         _note_rounding(values, state.facts.t_values, state)
     else:
         findings = t_slip(values, places, texts, pm, prev, state, step) + findings
+    eq, before = state.equation, state.tvals
+    same_roots = before is not None and (eq is None or before.line > eq.line)
+    state.t_set = tuple(dict.fromkeys([*(state.t_set if same_roots else ()), *values]))
     state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
+    state.t_seen.append(Stated(tuple(values), number, state.tvals.text))
     return findings
 
 
