@@ -242,7 +242,7 @@ def _done(
     else:
         w.step("mode-adaptive", *lines, bound=F(bound))
     if result.grazing:
-        w.step("reflect-grazing", eq(_R, Scaled(-1, Sym("L", vector=True)), Sym("v", vector=True)))
+        w.step("reflect-grazing", eq(_R, Scaled(-1, Sym("L", vector=True))))
     return Solution(kind, problem, result, w.done())
 
 

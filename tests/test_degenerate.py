@@ -180,7 +180,7 @@ def test_a_grazing_mirror_ray_is_said_in_words(mode):
     assert "the light runs along the mirror's surface, so it is not turned at all" in " ".join(
         result.stdout.split()
     )
-    assert "R = -L = v" in result.stdout
+    assert "    R = -L\n" in result.stdout  # -L is v made a unit vector: R = v only for a unit v
 
 
 @pytest.mark.parametrize("mode", MODES)
@@ -245,8 +245,8 @@ def test_a_grazing_mirror_ray_is_said_in_words_in_float_mode():
         ["reflect", "--direction", "(1, 0, 0)", "--mirror", "z = 0", "--mode", "float", "--plain"]
     )
     assert (
-        "n.L = 0: the light runs along the mirror's surface, so it is not turned at all: R = v."
-        in (" ".join(result.stdout.split()))
+        "n.L = 0: the light runs along the mirror's surface, so it is not turned at all: "
+        "R = -L, the unit vector along v." in (" ".join(result.stdout.split()))
     )
 
 

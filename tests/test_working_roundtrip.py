@@ -49,14 +49,12 @@ def test_the_printed_working_is_a_right_working(exercise, style):
 
 
 #: generated problems of every kind whose working the reader reads (a cylinder's and a
-#: triangle's workings use w⊥, (P − A)·u and AB = 64 ≥ 0, which it does not read yet); a hard
-#: reflect-sphere problem may graze, where the printed "R = v" is only true for a unit v
+#: triangle's workings use w⊥, (P − A)·u and AB = 64 ≥ 0, which it does not read yet)
 PRACTICE = [
     practice.problem(kind, level, 7, index).id
     for kind in ("plane", "box", "sphere", "reflect", "reflect-sphere")
     for level in ("easy", "notes", "hard")
     for index in (1, 2, 3)
-    if (kind, level) != ("reflect-sphere", "hard")
 ]
 
 

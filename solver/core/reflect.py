@@ -48,7 +48,7 @@ def _reflect_steps(w: Working, direction: Vec3, normal: Vec3) -> tuple[Vec3, sp.
         ),
     )
     if sign(n_dot_l) == 0:
-        w.step("reflect-grazing", eq(R, Scaled(-1, L), V))
+        w.step("reflect-grazing", eq(R, Scaled(-1, L)))
     w.step("reflect-result", eq(R, reflected), reflected=reflected)
     return light, n_dot_l, reflected
 
