@@ -225,6 +225,7 @@ SHAPES: dict[str, Kind] = {
             "from (0, 0, 0) to (0, 2, 0) radius 1",
             "(-5, 1, 0) + t(1, 0, 0)",
             "Every point where a ray meets a cylinder (its side and caps), and which comes first",
+            graph=_of("cylinder", "graph"),
             practice="cylinder:draw",
         ),
         Kind(
@@ -236,6 +237,7 @@ SHAPES: dict[str, Kind] = {
             "(0, 0, 0), (1, 0, 0), (0, 1, 0)",
             "(1/4, 1/4, 5) + t(0, 0, -1)",
             "Where a ray meets a triangle: its plane, then inside or outside",
+            graph=_of("triangle", "graph"),
             practice="triangle:draw",
         ),
     )

@@ -42,7 +42,7 @@ def _plain_points(state: State) -> list[Stated]:
 def _roots_points(state: State) -> list[str]:
     """The points P(t) at the student's t values (every t line since their last equation: t = 1
     then t = 2), or the points they named."""
-    ts = state.t_set or state.t_values()
+    ts = state.kept(state.t_set or state.t_values())  # not a cap's plane off its disc
     chosen: dict[int, str] = {}
     for s in state.points:
         arg = s.value[0]

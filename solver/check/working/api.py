@@ -21,13 +21,14 @@ from ..engine import check_exercise, check_solution, solved
 from ..rules import DIGITS, Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
 from . import facts
+from . import subjects as S
 from .answer import answer_text
 from .chains import evaluate, judge_chain, symbols
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
 from .entryt import judge_entry_t
 from .equations import judge_equation, judge_t
 from .facts import State, Stated
-from .findings import Finding, LineCheck, WorkingCheck, right, say
+from .findings import Finding, LineCheck, WorkingCheck, right, say, wrong
 from .intervals import judge_interval
 from .names import T_ENTRY, T_EXIT
 from .numbers import RULES
@@ -243,6 +244,8 @@ def judge_line(number: int, raw: str, state: State) -> LineCheck:
 
 
 def _judge_line(number: int, raw: str, state: State) -> LineCheck:
+    if raw.rstrip().endswith("?"):  # a question (the problem as asked) claims nothing
+        return LineCheck(number, raw, "note", (right("note", ""),))
     if len(raw) > MAX_LENGTH:
         return LineCheck(
             number,
@@ -284,36 +287,60 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
     for i, part in enumerate(line.parts):
         if not isinstance(part, Chain):
             continue
-        if id(part) in t_chains:
-            if part is t_chains[id(part)][0]:  # y = 10: 3 + t = 10, t = 7: after its equation
-                findings += judge_t(t_chains[id(part)], line, number, state)
-                state.last = None
-            continue
-        if part.label is not None and part.label.name in T_ENTRY | T_EXIT and not part.continued:
-            findings += judge_entry_t(part, line, number, state)  # t_in = 5, t_out = 7
-            continue
-        if is_t(part, line, state):  # t > 0 among words: a claim about the line's t
-            findings.append(t_relation(part, line, state))
-            continue
-        split = _coordinate_equation(part, line, state)
-        if split is not None:  # x = 8 − t = 5: the ray's x, then an equation for its face
-            findings += judge_chain(split[0], line, number, state, "")
-            findings += judge_equation(split[1], line, number, state)
-            state.last = None
-            continue
-        if not part.continued and part.label is None and _in_t(part, line, state):
-            findings += judge_equation(part, line, number, state)
-            state.last = None  # an equation is not carried on by a line that starts with '='
-            continue
-        role = roles.get(i, "")
-        findings += judge_chain(part, line, number, state, role)
-        if role and part.label is not None:
-            findings += role_findings(part, role, line, number, state)
-        elif role and part.label is None and len(part.members) == 1:
-            value = evaluate(line, part.members[0], state)[0]
-            if isinstance(value, Vec3):
-                state.claims.append((role, Stated(value, number, part.members[0].text)))
+        before = S.words_before(line, i)
+        try:
+            found = _chain_findings(part, i, line, number, state, roles, t_chains, before)
+        except RaysolveError:
+            if not before & S.CONDITION:
+                raise
+            found = [right("note", "")]  # "on the side when ‖w⊥ + t v⊥‖ = r": a condition
+        findings += found
     findings += word_claims(line, roles, number, state)
+    return findings
+
+
+def _chain_findings(part, i, line, number, state, roles, t_chains, before) -> list[Finding]:
+    findings: list[Finding] = []
+    if before & S.DENIED and part.relation is not None and part.label is None:
+        held = [f for f in judge_chain(part, line, number, state, "") if f.key != "note"]
+        if not held:
+            return [right("note", "")]  # outside 0 ≤ x ≤ 8: a slab of space, no claim
+        if all(f.ok for f in held):
+            last = (part.relation, *part.more)[-1][1]
+            said = line.text[part.members[0].column : last.column + len(last.text)]
+            return [wrong("relation-denied", "sign", given=said)]
+        return [right("follows-true", "sign")]
+    if not roles.get(i) and S.restated(part, line, state):
+        return [right("note", "")]
+    if id(part) in t_chains:
+        if part is t_chains[id(part)][0]:  # y = 10: 3 + t = 10, t = 7: after its equation
+            findings += judge_t(t_chains[id(part)], line, number, state)
+            state.last = None
+        return findings
+    if part.label is not None and part.label.name in T_ENTRY | T_EXIT and not part.continued:
+        findings += judge_entry_t(part, line, number, state)  # t_in = 5, t_out = 7
+        return findings
+    if is_t(part, line, state):  # t > 0 among words: a claim about the line's t
+        findings.append(t_relation(part, line, state))
+        return findings
+    split = _coordinate_equation(part, line, state)
+    if split is not None:  # x = 8 − t = 5: the ray's x, then an equation for its face
+        findings += judge_chain(split[0], line, number, state, "")
+        findings += judge_equation(split[1], line, number, state)
+        state.last = None
+        return findings
+    if not part.continued and part.label is None and _in_t(part, line, state):
+        findings += judge_equation(part, line, number, state)
+        state.last = None  # an equation is not carried on by a line that starts with '='
+        return findings
+    role = roles.get(i, "")
+    findings += judge_chain(part, line, number, state, role)
+    if role and part.label is not None:
+        findings += role_findings(part, role, line, number, state)
+    elif role and part.label is None and len(part.members) == 1:
+        value = evaluate(line, part.members[0], state)[0]
+        if isinstance(value, Vec3):
+            state.claims.append((role, Stated(value, number, part.members[0].text)))
     return findings
 
 

@@ -41,6 +41,8 @@ LATER = {"anymore", "any", "more", "further", "again", "after", "longer"}
 FRONT, BEHIND = {"front"}, {"behind", "back"}
 LOCATION = {"outside": "outside", "inside": "inside", "edge": "edge", "corner": "corner"}
 SIGNS = {"positive": 1, "negative": -1}
+#: a part of the shape: a claim about it ("never crosses the caps") is not about the object
+PARTS = {"cap", "caps", "face", "faces"}
 
 
 def role_of(words: tuple[str, ...]) -> str:
@@ -148,7 +150,9 @@ def _clause_claims(
         out.append(_side("front" if words & FRONT else "behind", number, state))
     if words & BEHIND and not facts.sided and words & {"start", "starts"}:
         out.append(_behind_start(line, state))
-    if (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
+    if words & PARTS:
+        pass  # "the ray is parallel to the caps and never crosses them": about the caps
+    elif (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
         words & MISS
     ):
         out.append(_miss(number, state))
@@ -330,7 +334,7 @@ def _on_faces(line: Line, state: State) -> list[Finding]:
                         wrong("not-on-face", "location", point=point, face=eq(Sym(AXES[i]), value))
                     )
         elif isinstance(value, Vec3) and not any(c.free_symbols for c in value):
-            point = value
+            point = None if state.restates(value) else value  # "along (1, −1, 0) off y = 0"
     return out
 
 

@@ -14,7 +14,7 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
 from ..graph import first_ahead
 from .facts import PRODUCTS, State
-from .names import T_ENTRY, T_EXIT
+from .names import DERIVED, T_ENTRY, T_EXIT
 
 Value = sp.Expr | Vec3
 
@@ -87,6 +87,13 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
         return Expect(Sym(name, vector=name != "r"), step, (true,), own, target=name, kind=name)
     if name in ("a", "b", "c", "Δ"):
         return _coefficient(name, state)
+    if name in DERIVED:  # a shape's own step (a cylinder's w⊥, a triangle's AB): its graph's
+        true = facts.names.get(name)
+        if true is None:
+            return None
+        vector = isinstance(true, Vec3)
+        own = _own(state, name)
+        return Expect(Sym(name, vector=vector), "derived", (true,), own, target=name, kind=name)
     if "_" in name:
         base, axis = name.split("_")
         vec = _vec(facts.names.get(base))

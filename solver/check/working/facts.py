@@ -23,7 +23,8 @@ from ...core.vector import Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
 from ..graph import Graph, discriminant, graph_of
-from .numbers import may_be_unit, proportional, real_roots
+from .names import DERIVED
+from .numbers import may_be_unit, proportional, real_roots, same
 from .read import NamedVec
 
 Value = sp.Expr | Vec3
@@ -92,7 +93,7 @@ def facts_of(solution: Solution) -> Facts:
     g = graph_of(solution)
     problem, shape, ray = solution.problem, g.shape, g.ray
     names: dict[str, Value] = {
-        k: g.get(k) for k in ("P0", "v", "C", "r", "n", "L", "R", "P") if k in g
+        k: g.get(k) for k in ("P0", "v", "C", "r", "n", "L", "R", "P", *sorted(DERIVED)) if k in g
     }
     plane = shape if isinstance(shape, Plane) else problem.get("mirror")
     normal = problem.get("normal")
@@ -116,6 +117,8 @@ def facts_of(solution: Solution) -> Facts:
         found = {t for s in shape.slabs(ray) if s.near is not None for t in (s.t_near, s.t_far)}
         ts = sorted(found, key=lambda t: t.evalf(30))
         points = tuple(simplest_vec(ray.at(t)) for t in ts)
+    if "t tried" in g:  # every t a shape's working finds (a cylinder's cap planes too)
+        ts = tuple(sorted(set(ts) | set(g.get("t tried")), key=lambda t: t.evalf(30)))
     if "P − C" in g:
         points = (g.get("P"),)
     return Facts(
@@ -282,12 +285,41 @@ class State:
         a, b, c = quad
         return {"a": a, "b": b, "c": c, "Δ": discriminant(a, b, c)}
 
+    def kept(self, ts) -> tuple:
+        """``ts`` without the t values the shape's working tries and rejects (a cylinder's cap
+        plane met off its disc: ``t tried`` in its graph, not a crossing's t)."""
+        g = self.facts.graph
+        crossing = g.get("t", ())
+        off = [t for t in g.get("t tried", ()) if not any(same(t, u) for u in crossing)]
+        return tuple(t for t in ts if not any(same(t, u) for u in off))
+
+    def restates(self, value: Any) -> bool:
+        """Whether ``value`` is a vector the question gives (the ray's start or direction, a
+        triangle's corner) and no point the ray meets: a sentence with it restates the
+        question."""
+        g = self.facts.graph
+        given = [q.value for q in g.quantities.values() if q.given and isinstance(q.value, Vec3)]
+        return any(value == v for v in given) and not any(value == p for p in g.get("points", ()))
+
+    def point_here(self) -> Vec3 | None:
+        """The point at the one t the line before stated, where the shape's working visits
+        its points one t at a time (``t tried`` in its graph: at t = 4, (P − A)·u = 5)."""
+        ts = self.t_values()
+        if "t tried" not in self.facts.graph or len(ts) != 1 or self.tvals is None:
+            return None
+        if self.tvals.line < self.number - 1:
+            return None
+        return self.at(ts[0])
+
     def env(self, own: bool = True) -> dict[str, ParsedValue]:
         """Every name's value as the parser takes it: the student's (``own``) or the facts'."""
         values: dict[str, Any] = dict(self.facts.names)
         if own:
             values.update({k: s.value for k, s in self.names.items()})
         values.update(self.coefficients(own))
+        here = self.point_here()
+        if here is not None and "P" not in self.names:
+            values["P"] = here
         out: dict[str, ParsedValue] = {}
         for name, value in values.items():
             if isinstance(value, Vec3):

@@ -23,6 +23,10 @@ from .text import phrase
 #: names that stand for vectors and numbers of the problem (P0 also as P₀, p0, P_0)
 VECTORS = frozenset({"n", "v", "L", "R", "P0", "C", "P", "Q"})
 SCALARS = frozenset({"r", "a", "b", "c", "Δ"})
+#: names a shape's own derivation gives its values (a cylinder's axis A, u, w = P0 − A and the
+#: parts v⊥, w⊥ across it; a triangle's corners and its edge tests AB, BC, CA): bound only where
+#: the problem's solution graph has them (``Kind.graph``)
+DERIVED = frozenset({"A", "B", "u", "w", "v_perp", "w_perp", "AB", "BC", "CA"})
 _COMPONENT = re.compile(r"([nvLRPC])_([xyz])\Z")
 _COMBO = re.compile(r"[abc]{2,3}\Z")  # 4ac, ab: products of the quadratic's coefficients
 _SUBSCRIPTS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
@@ -37,6 +41,8 @@ T_EXIT = frozenset({"t_out", "t_exit", "t_leave", "t_leaving"})
 def canon(name: str) -> str:
     """A name as the working knows it: P₀, p0 and P_0 are P0."""
     name = name.translate(_SUBSCRIPTS)
+    if name in ("v_", "w_"):  # v⊥ (⊥ is read as '_'), v_perp
+        return name + "perp"
     return "P0" if name in _P0 else name
 
 
@@ -46,6 +52,7 @@ def is_math_name(name: str) -> bool:
     return (
         name in VECTORS
         or name in SCALARS
+        or name in DERIVED
         or name in VARIABLES
         or bool(_COMPONENT.match(name))
         or bool(_COMBO.match(name))
@@ -119,6 +126,8 @@ class WorkParser(Parser):
         return Term(sp.Abs(inner.expr))
 
     def _mul(self, a: Value, b: Value, tok: Token) -> Value:
+        if isinstance(a, VecTerm) and isinstance(b, VecTerm) and tok.typed == "×":
+            return _cross(a, b)  # (B − A) × (C − A): a triangle's normal
         if isinstance(a, VecTerm) and isinstance(b, VecTerm):
             if isinstance(a, NamedVec) and isinstance(b, NamedVec):
                 key = sp.Symbol(a.name) * sp.Symbol(b.name)
@@ -135,7 +144,7 @@ class WorkParser(Parser):
         name = canon(tok.text)
         if name in VARIABLES:
             return super()._name()
-        if self.symbolic and (name in VECTORS or name in SCALARS):
+        if self.symbolic and (name in VECTORS or name in SCALARS or name in DERIVED):
             self.advance()
             return Term(sp.Symbol(name), 1)
         found = self._named(name)
@@ -156,3 +165,12 @@ class WorkParser(Parser):
                 value = V.mul(value, self.env[c])  # type: ignore[arg-type]
             return value
         return None
+
+
+def _cross(a: VecTerm, b: VecTerm) -> VecTerm:
+    """a × b of two written or named vectors (each component by the parser's own rules)."""
+    p, q = a.items, b.items
+    parts = []
+    for i, j in ((1, 2), (2, 0), (0, 1)):
+        parts.append(V.add(V.mul(p[i], q[j]), V.mul(p[j], q[i]), -1))
+    return VecTerm(tuple(parts))

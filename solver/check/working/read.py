@@ -22,6 +22,7 @@ from ...parse.letters import writes_basis
 from ...parse.values import Term, Value
 from .names import (
     _COMPONENT,
+    DERIVED,
     SCALARS,
     T_ENTRY,
     T_EXIT,
@@ -206,6 +207,19 @@ def _prose_brackets(tokens: list[Token], kinds: list[str]) -> None:
                 prose = prose or direct or (depth == 0 and kinds[j] == "word")
             if prose:
                 kinds[start] = kinds[k] = "punct"
+                if _worded(tokens, kinds, start, k):  # (n·(edge × (P − corner)) ≥ 0 for AB …)
+                    for j in range(start + 1, k):
+                        kinds[j] = "word" if tokens[j].kind == "name" else "punct"
+
+
+def _worded(tokens: list[Token], kinds: list[str], start: int, end: int) -> bool:
+    """A bracket of words with a formula in it whose terms are words (``n·(edge × (P −
+    corner))``): a rule said in words, not a value (a bracket of words right after an
+    operator)."""
+    return any(
+        tokens[j].kind == "(" and kinds[j] == "punct" and tokens[j - 1].kind == "op"
+        for j in range(start + 2, end)
+    )
 
 
 def _basic(tok: Token) -> str:
@@ -336,7 +350,8 @@ def _label(tokens: list[Token], head: Span, text: str) -> Label | None:
     name = canon(first.text)
     if T_NAMED.match(name) and head.end - head.start == 1:  # t₁ = 2: a value of t, named;
         return Label(name if name in T_ENTRY | T_EXIT else "t")  # t_in = 5: the entry's t
-    labelled = name in VECTORS or name in SCALARS or name in VARIABLES or _COMPONENT.match(name)
+    labelled = name in VECTORS or name in SCALARS or name in DERIVED or name in VARIABLES
+    labelled = labelled or _COMPONENT.match(name)
     if not labelled:
         return None
     if head.end - head.start == 1:

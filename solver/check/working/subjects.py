@@ -15,7 +15,7 @@ from ...core.vector import AXES, Vec3
 from .chains import evaluate
 from .facts import State
 from .names import T_ENTRY, T_EXIT
-from .read import Chain, Line
+from .read import Chain, Line, Words
 
 #: words that say which root a claim is about
 FIRST_ROOT, OTHER_ROOT = {"first", "smaller", "smallest", "lower"}, {"second", "larger", "other"}
@@ -79,7 +79,7 @@ def subject_ts(line: Line, state: State, claim: str = "") -> tuple[sp.Expr, ...]
         return (named[SUBJECTS[noun]],)
     if named and SUBJECTS.get(noun) == "both" and len(named) == 2:
         return tuple(named.values())
-    ts = state.t_set or state.facts.t_values
+    ts = state.kept(state.t_set or state.facts.t_values)  # not a cap's plane off its disc
     if ts and set(words) & ROOT_WORDS and set(words) & (FIRST_ROOT | OTHER_ROOT):
         order = sorted(ts, key=lambda v: sp.N(v, 30))
         return (order[0],) if set(words) & FIRST_ROOT else (order[-1],)
@@ -121,3 +121,25 @@ def is_t(chain: Chain, line: Line, state: State) -> bool:
     if chain.relation is None or len(chain.members) != 1 or chain.label is not None:
         return False
     return evaluate(line, chain.members[0], state)[0] == T
+
+
+#: words before maths that make it a condition, not a claim ("when ‖w⊥ + t v⊥‖ = r")
+CONDITION = {"when", "if"}
+#: words before a comparison that deny it ("outside 0 ≤ (P − A)·u ≤ 16")
+DENIED = {"outside", "beyond"}
+
+
+def words_before(line: Line, i: int) -> set[str]:
+    """The last word of the run of words just before part ``i`` in its clause, if any."""
+    before = line.parts[i - 1] if i else None
+    if isinstance(before, Words) and before.clause == line.parts[i].clause and before.words:
+        return {before.words[-1]}
+    return set()
+
+
+def restated(chain: Chain, line: Line, state: State) -> bool:
+    """A vector in a sentence that the question gives (a triangle's corner, the ray's start)
+    and that is no point the ray meets: the sentence restates the question."""
+    if chain.label is not None or len(chain.members) != 1 or not line.words:
+        return False
+    return state.restates(evaluate(line, chain.members[0], state)[0])

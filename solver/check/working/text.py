@@ -25,6 +25,7 @@ _STOP = re.compile(r"(?<=[A-Za-z)\]])\.(?=\s|$)")  # a full stop after a word or
 _PM = "±∓"
 _NOT = re.compile(r"n['’]t\b")
 _POSSESSIVE = re.compile(r"(?<=[A-Za-z])['’]s\b|(?<=[a-z]s)['’](?=\s|[,;:.)]|$)")  # ray's, rays'
+_CROSS = re.compile(r"(?<=\) )x(?= \()")  # ") x (" between two brackets: a cross product
 _ASCII_PM = {"+/-": "±  ", "-/+": "∓  "}  # --plain prints ± as +/-
 
 
@@ -66,6 +67,8 @@ def prepare(line: str) -> Prepared:
             chars[i], chars[i + 1] = ";", " "
     text = "".join(chars)
     text = _FACE_WORD.sub(lambda m: m.group(1) + "_", text)
+    text = text.replace("⊥", "_")  # v⊥, w⊥: the parts across a cylinder's axis (v_perp)
+    text = _CROSS.sub("×", text)  # (B - A) x (C - A): --plain's cross product
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
     text = _STOP.sub(" ", text)
     text, norms = _bars(text)

@@ -115,3 +115,29 @@ def _caps_steps(w: Working, cyl: Cylinder, an: Analysis) -> None:
 def conclude(w: Working, ray: Ray, shape: Cylinder, result: CylinderResult) -> None:
     """What the ray itself does (the end of the working, and all a float mode says)."""
     fate_step(w, ray, result.crossings)
+
+
+def graph(g) -> None:
+    """The cylinder's own quantities in its solution graph (``Kind.graph``): the axis A and u,
+    w = P0 − A, the parts v⊥ and w⊥ across the axis, the side's quadratic (as ``equation``,
+    with its a, b, c and discriminant Δ) and every t its working finds (``t tried``: the side's
+    roots and each cap's plane, on the cap or not)."""
+    cyl, ray = g.shape, g.ray
+    if ray is None:
+        return
+    an = cyl.analyse(ray)
+    g.add("A", cyl.point, given=True)
+    g.add("u", cyl.axis, given=True)
+    if "r" not in g:
+        g.add("r", simplest(sp.sqrt(cyl.r2)), given=True)
+    g.add("w", an.f, ("P0", "A"), lambda q: q("P0") - q("A"), optional=True)
+    g.add("v_perp", an.vp, ("v", "u"), optional=True)
+    g.add("w_perp", an.fp, ("w", "u"), optional=True)
+    if "equation" not in g:
+        g.add("equation", sp.expand(an.a * T**2 + an.b * T + an.c), ("v_perp", "w_perp"))
+        for name, value in zip("abc", (an.a, an.b, an.c), strict=True):
+            g.add(name, value, ("equation",), optional=True)
+        if an.disc is not None:
+            g.add("Δ", an.disc, ("a", "b", "c"), optional=True)
+    tried = [t for t, *_ in an.side] + [t for _, t, *_ in an.caps]
+    g.add("t tried", tuple(tried), ("equation",), optional=True)

@@ -275,3 +275,23 @@ def _in_plane_steps(w: Working, ray: Ray, tri: Triangle, found: Crossings) -> No
 def conclude(w: Working, ray: Ray, shape: Triangle, result: TriangleResult) -> None:
     """What the ray itself does (the end of the working, and all a float mode says)."""
     fate_step(w, ray, result.crossings)
+
+
+def graph(g) -> None:
+    """The triangle's own quantities in its solution graph (``Kind.graph``): its corners A, B,
+    C, its normal n = (B − A) × (C − A) (where no reflection gives n), and each edge's test
+    AB, BC, CA at the point where the line meets its plane."""
+    tri = g.shape
+    for name, corner in zip(_NAMES, tri.corners, strict=True):
+        if name not in g:
+            g.add(name, corner, given=True)
+    if "n" not in g:
+        g.add("n", tri.normal, ("A", "B", "C"))
+    found = g.crossings
+    point = found.items[0].point if found is not None and len(found.items) == 1 else None
+    if point is None and g.ray is not None and sign(simplest(tri.normal.dot(g.ray.direction))):
+        t = simplest(tri.normal.dot(tri.a - g.ray.origin) / tri.normal.dot(g.ray.direction))
+        point = point_at(g.ray, t)
+    if point is not None:
+        for i, (_, value) in enumerate(tri.edges(point)):
+            g.add(f"{_NAMES[i]}{_NAMES[(i + 1) % 3]}", value, ("n",), optional=True)
