@@ -1,7 +1,8 @@
 """Every registered problem kind, through the registry (not a list of names), with every shared
 option its command takes: --json, --plain, --mode, --check, --working, --format, --plot. None
 ends in an internal error; each exits 0 or 1 (checked) or 0 (solved), and --json prints one
-JSON object whatever happens."""
+JSON object whatever happens. And each kind's own example, as typed in, printed and copied
+back into --working, is a right working: every line follows or is a note, the answer right."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from typer.testing import CliRunner
 from solver import problems, registry
 from solver.cli.app import app
 from solver.problems import Family
+from tests.test_working_roundtrip import working_lines
 
 SPHERE = "x^2 + y^2 + z^2 = 9"
 
@@ -90,3 +92,24 @@ def test_the_working_checks_every_line_of_every_kind(kind):
     data = json.loads(result.output)
     assert data["kind"] == kind
     assert [line["verdict"] for line in data["lines"]] in (["follows"], ["wrong"], ["note"])
+
+
+@pytest.mark.parametrize("style", [(), ("--plain",)], ids=["unicode", "plain"])
+@pytest.mark.parametrize("kind", sorted(COMMANDS))
+def test_the_printed_working_of_every_kind_is_a_right_working(kind, style):
+    """The working the command prints (question included, at full width, without colour),
+    fed back to the same command with --working: nothing in it is wrong or unread."""
+    env = {"NO_COLOR": "1", "COLUMNS": "400"}
+    base = [*COMMANDS[kind], *style]
+    printed = CliRunner().invoke(app, base, env=env)
+    assert printed.exit_code == 0, printed.output
+    text = working_lines(printed.output)
+    result = CliRunner().invoke(app, [*base, "--working", "-", "--json"], input=text, env=env)
+    data = json.loads(result.output)
+    assert data["kind"] == kind
+    bad = [(x["line"], x["text"], x["verdict"]) for x in data["lines"]]
+    bad = [b for b in bad if b[2] not in ("follows", "note")]
+    assert bad == []
+    assert sum(x["verdict"] == "follows" for x in data["lines"]) >= 3  # its maths is judged
+    assert data["answer"]["correct"] is True, data["answer"]
+    assert result.exit_code == 0

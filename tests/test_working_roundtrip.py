@@ -22,11 +22,16 @@ def printed_working(exercise: str, *style: str) -> str:
     env = {"NO_COLOR": "1", "COLUMNS": "400"}
     out = CliRunner().invoke(app, ["exercise", "show", exercise, *style], env=env)
     assert out.exit_code == 0, out.output
-    body = out.output.split("\n\n", 2)[2]  # after the title and the notes' question
+    return working_lines(out.output.split("\n\n", 2)[2])  # after the title and the question
+
+
+def working_lines(body: str) -> str:
+    """Printed output as a student copies it: each line stripped, without the decimals beside
+    its maths, up to the errata panel (its top edge: what the notes print, not the working)."""
     lines = []
     for line in body.splitlines():
         if line.lstrip().startswith(("╭", "+-")):
-            break  # the errata panel (its top edge): what the notes print, not the working
+            break
         for mark in ("   ≈", "   ~"):
             line = line.split(mark)[0]
         lines.append(line.strip())
@@ -48,11 +53,11 @@ def test_the_printed_working_is_a_right_working(exercise, style):
     assert checked.answer.correct, (checked.answer_text, checked.answer.status)
 
 
-#: generated problems of every kind whose working the reader reads (a cylinder's and a
-#: triangle's workings use w⊥, (P − A)·u and AB = 64 ≥ 0, which it does not read yet)
+#: generated problems of every kind practice makes (a cylinder's working with its w⊥,
+#: (P − A)·u and caps, a triangle's with n = (B − A) × (C − A) and AB = 64 ≥ 0 among them)
 PRACTICE = [
     practice.problem(kind, level, 7, index).id
-    for kind in ("plane", "box", "sphere", "reflect", "reflect-sphere")
+    for kind in practice.KINDS
     for level in ("easy", "notes", "hard")
     for index in (1, 2, 3)
 ]

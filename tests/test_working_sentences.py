@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import pytest
 
+from solver import practice
 from solver.check.working import check_exercise_working
 from tests.test_working_roundtrip import printed_working
 
@@ -181,6 +182,23 @@ SUBJECTS = [
         ["t_in = 5", "t_out = 7", "The entry is behind the start"],
         "wrong",
         "Not every root is behind the start: t = 5 ≥ 0.",
+    ),
+    # after "starts inside … and leaves it through the edge", the edge is where it leaves
+    (
+        practice.problem("box", "hard", 3, 3).id,
+        [
+            "The ray starts inside the box and leaves it through the edge where y = 5 and z = 0 meet at (-2, 5, 0)"
+        ],
+        "follows",
+        "",
+    ),
+    (
+        practice.problem("box", "hard", 3, 3).id,
+        [
+            "The ray starts inside the box and leaves it through the edge where y = 5 and z = 0 meet at (-2, 4, 1)"
+        ],
+        "wrong",
+        "(-2, 4, 1) is on the line (at t = 0) but is not where it meets the object: that is at (−2, 0, 5) and (−2, 5, 0). (−2, 4, 1) is inside the box, not on its surface.",
     ),
     (
         "box-example-2",

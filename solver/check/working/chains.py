@@ -153,6 +153,8 @@ def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list
     """One member against what it should be: why it follows, or every slip in it."""
     own = evaluate(line, span, state)[0]
     true = evaluate(line, span, state, own=False)[0]
+    if own == 0 and any(isinstance(r, Vec3) and r.is_zero() for r in expect.true):
+        own = true = Vec3(*(sp.Integer(0),) * 3)  # v⊥ = 0: the zero vector, written 0
     places = places_of(line, span)
     found = _match(expect, own, true, places, state, span.text)
     if found is not None:

@@ -146,10 +146,11 @@ def _clause_claims(
     out: list[Finding] = []
     facts = state.facts
     out += _facing(clause, roles, state)
-    if facts.sided and words & (FRONT | BEHIND):
-        out.append(_side("front" if words & FRONT else "behind", number, state))
-    if words & BEHIND and not facts.sided and words & {"start", "starts"}:
+    start = words & BEHIND and (words & {"start"} or not facts.sided and words & {"starts"})
+    if start:  # "behind the ray's start": about the t values, not the side of a surface
         out.append(_behind_start(line, state))
+    elif facts.sided and words & (FRONT | BEHIND):
+        out.append(_side("front" if words & FRONT else "behind", number, state))
     if words & PARTS:
         pass  # "the ray is parallel to the caps and never crosses them": about the caps
     elif (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
@@ -254,6 +255,8 @@ PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "a
 
 
 def _sign(sgn: int, line: Line, state: State) -> Finding:
+    if {"below", "following"} & set(line.words):
+        return right("note", "sign")  # "a value below is negative": the next lines say which
     subject = state.last_scalar
     if "discriminant" in line.words and "Δ" in state.coefficients():  # its quadratic's b² − 4ac
         subject = Stated(state.coefficients()["Δ"], state.number)

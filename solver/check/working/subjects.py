@@ -23,6 +23,8 @@ ROOT_WORDS = {"root", "roots", "solution", "value"}
 #: words that point back at a point already stated ("which is outside", "this point is on")
 POINTING = {"point", "which", "this", "that", "these", "those", "intersection", "hit"}
 STARTING = {"starts", "start", "starting", "begins"}
+#: verbs after which a location is about where the ray goes, not where it starts
+MOVING = {"leaves", "enters", "meets", "hits", "reaches", "crosses", "exits"}
 #: the nouns a claim about t may be about
 SUBJECTS = {"entry": "entry", "exit": "exit", "both": "both", "they": "both"}
 
@@ -91,23 +93,31 @@ def subject_point(line: Line, state: State, clause: Line, word: str) -> Any:
     what comes before the word: a point the clause states, the start when it says the ray
     starts there, the point of the face the line heads, or the last point stated when the
     words point back to it; else None (the sentence is about the line, not a point)."""
-    point, starting, pointing = None, False, False
+    point, starting, pointing, after = None, False, False, None
+    seen = False
     for part in clause.parts:
         if isinstance(part, Chain):
             if part.label is None or part.label.name in ("P", "Q"):
                 value = evaluate(line, part.members[-1], state)[0]
                 if isinstance(value, Vec3) and not any(c.free_symbols for c in value):
-                    point, starting = value, False
+                    if seen:
+                        after = value if after is None else after
+                    else:
+                        point, starting = value, False
+            continue
+        if seen:
             continue
         before = part.words[: part.words.index(word)] if word in part.words else part.words
-        starting = starting or bool(set(before) & STARTING)
+        for w in before:  # the last verb decides: "starts inside … and leaves it through"
+            starting = (starting or w in STARTING) and w not in MOVING
         pointing = pointing or bool(set(before) & POINTING)
-        if word in part.words:
-            break
+        seen = word in part.words
     if starting:
         return state.value("P0")
     if point is not None:
         return point
+    if after is not None and not pointing:  # "leaves through the edge … at (−2, 5, 0)"
+        return after
     point = face_point(line, state)
     if point is not None:
         return point

@@ -292,6 +292,7 @@ def graph(g) -> None:
     if point is None and g.ray is not None and sign(simplest(tri.normal.dot(g.ray.direction))):
         t = simplest(tri.normal.dot(tri.a - g.ray.origin) / tri.normal.dot(g.ray.direction))
         point = point_at(g.ray, t)
+        g.add("t tried", (t,), ("n",), optional=True)  # the plane's t, the point outside
     if point is not None:
         for i, (_, value) in enumerate(tri.edges(point)):
             g.add(f"{_NAMES[i]}{_NAMES[(i + 1) % 3]}", value, ("n",), optional=True)
