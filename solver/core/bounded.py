@@ -76,8 +76,8 @@ class Bounded:
 
     def __mul__(self, other: object) -> Bounded:
         o = Bounded.of(other)
-        z = self.v * o.v
-        with np.errstate(invalid="ignore"):
+        with np.errstate(over="ignore", invalid="ignore"):  # an overflow's bound is ∞: undecided
+            z = self.v * o.v
             e = np.abs(self.v) * o.e + np.abs(o.v) * self.e + self.e * o.e + U * np.abs(z)
         bad = np.isnan(e)
         if bad.any():  # 0·∞ in a term: recompute those with 0·∞ = 0 (see _times)
