@@ -25,28 +25,8 @@ from typer.testing import CliRunner  # noqa: E402
 from solver.classwork.batchio import read_table  # noqa: E402
 from solver.cli.app import app  # noqa: E402
 
-CORRIDOR = """name = "glass corridor"
-max_bounces = 30
-[camera]
-eye = "(0, 0, 0)"
-look_at = "(1, 0.3, 0.2)"
-fov = 90
-[material.g]
-kind = "glass"
-fresnel = true
-[[object]]
-plane = "x = 1"
-material = "g"
-[[object]]
-plane = "x = -1"
-material = "g"
-[[object]]
-plane = "y = 1"
-material = "g"
-[[object]]
-plane = "y = -1"
-material = "g"
-"""
+#: the reliability tests' glass corridor: four glass walls round the camera, every hit splits
+CORRIDOR = (ROOT / "tests" / "data" / "scenes" / "glass-corridor.toml").read_text("utf-8")
 
 
 def cpu(fn):

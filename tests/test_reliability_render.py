@@ -6,6 +6,7 @@ glass that would pass on more light than it gets (a colour above 1) is refused."
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
@@ -19,28 +20,7 @@ from solver.scene.picture import render
 
 runner = CliRunner()
 #: four glass walls round the camera: every hit splits, and the parts go on bouncing
-CORRIDOR = """name = "glass corridor"
-max_bounces = 30
-[camera]
-eye = "(0, 0, 0)"
-look_at = "(1, 0.3, 0.2)"
-fov = 90
-[material.g]
-kind = "glass"
-fresnel = true
-[[object]]
-plane = "x = 1"
-material = "g"
-[[object]]
-plane = "x = -1"
-material = "g"
-[[object]]
-plane = "y = 1"
-material = "g"
-[[object]]
-plane = "y = -1"
-material = "g"
-"""
+CORRIDOR = (Path(__file__).parent / "data" / "scenes" / "glass-corridor.toml").read_text("utf-8")
 
 
 def test_a_branching_scene_traces_more_rays_than_foreseen():
