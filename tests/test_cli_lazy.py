@@ -14,6 +14,7 @@ from typing import Any
 
 import pytest
 import typer
+from fresh_run import fresh_run
 from typer.testing import CliRunner
 
 from solver.cli import commands
@@ -41,21 +42,6 @@ def test_the_table_is_what_the_modules_register_in_the_helps_order():
     assert home == commands.HOMES
 
 
-_PROBE = """
-import contextlib, io, json, sys
-from solver.cli.app import app
-out = io.StringIO()
-with contextlib.redirect_stdout(out):
-    try:
-        app({args!r})
-    except SystemExit as exit:
-        code = exit.code
-loaded = sorted(m.split(".")[2] for m in sys.modules if m.count(".") == 2
-                and m.startswith("solver.cli.") and m.split(".")[2] in {modules!r})
-print(json.dumps({{"code": code, "loaded": loaded, "out": out.getvalue()}}))
-"""
-
-
 @pytest.mark.parametrize(
     ("args", "loaded"),
     [
@@ -67,10 +53,12 @@ print(json.dumps({{"code": code, "loaded": loaded, "out": out.getvalue()}}))
     ],
 )
 def test_a_run_loads_only_its_commands_module(args, loaded):
-    probe = _PROBE.format(args=args, modules=set((*_MODULES, "exercise", "export")))
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
-    got = json.loads(done.stdout)
-    assert got["loaded"] == loaded
+    got = fresh_run(args)
+    ours = {*_MODULES, "exercise", "export"}
+    found = sorted(
+        m.split(".")[2] for m in got["modules"] if m.count(".") == 2 and m.startswith("solver.cli.")
+    )
+    assert [m for m in found if m in ours] == loaded
     assert got["code"] in (0, 1, None)
     if "--json" in args and args[0] == "plane":
         assert json.loads(got["out"])["t"] == "1/2"

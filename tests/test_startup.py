@@ -11,29 +11,14 @@ import subprocess
 import sys
 
 import pytest
+from fresh_run import fresh_run
 
-_PROBE = """
-import contextlib, io, json, sys
-from solver.cli.app import app
-out = io.StringIO()
-with contextlib.redirect_stdout(out):
-    try:
-        app({args!r})
-    except SystemExit as exit:
-        code = exit.code
-heavy = sorted(m for m in ("sympy", "numpy", "jinja2", "matplotlib") if m in sys.modules)
-print(json.dumps({{"code": code, "heavy": heavy, "out": out.getvalue()}}))
-"""
+HEAVY = ("sympy", "numpy", "jinja2", "matplotlib")
 
 
 def _run(args: list[str]) -> dict:
-    done = subprocess.run(
-        [sys.executable, "-c", _PROBE.format(args=args)],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    return json.loads(done.stdout)
+    got = fresh_run(args)
+    return {**got, "heavy": [m for m in HEAVY if m in got["modules"]]}
 
 
 @pytest.mark.parametrize(
