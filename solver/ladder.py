@@ -28,7 +28,7 @@ def crossings(shape, ray: Ray, part_of, start_of) -> tuple[Crossings, float, int
     for prec in ci.PRECISIONS:
         with ci.at(prec):
             form = ci.form(shape)
-            if not hasattr(form, "line"):
+            if form is None:
                 return None  # (a shape with no interval form: the exact engine's)
             try:
                 got = _found(shape, form, ray, part_of, start_of)

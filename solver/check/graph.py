@@ -23,7 +23,7 @@ from typing import Any
 import sympy as sp
 
 from ..core.crossings import Crossings, Event
-from ..core.exact import T, sign, simplest, simplest_vec, unit_vec
+from ..core.exact import T, discriminant, sign, simplest, simplest_vec, unit_vec
 from ..core.results import Solution
 from ..core.vector import Vec3
 
@@ -186,11 +186,6 @@ def _dot(a: str, b: str):
 
 def _coefficient(i: int):
     return lambda q: sp.Poly(q("equation"), T).all_coeffs()[i]
-
-
-def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
-    """b² − 4ac of a t² + b t + c."""
-    return simplest(b**2 - 4 * a * c)
 
 
 def _disc(q) -> sp.Expr:

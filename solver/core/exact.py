@@ -35,6 +35,11 @@ def simplest(value: sp.Expr) -> sp.Expr:
     return sp.radsimp(sp.sqrtdenest(value))
 
 
+def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
+    """b² − 4ac of a t² + b t + c, in its simplest form."""
+    return simplest(b**2 - 4 * a * c)
+
+
 def simplest_vec(v: Vec3) -> Vec3:
     """Each component of ``v`` in its simplest form."""
     return Vec3(*(simplest(c) for c in v))

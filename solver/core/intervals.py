@@ -22,10 +22,9 @@ import sympy as sp
 from mpmath import iv
 
 from .crossings import Event, Line
+from .scalar import PRECISIONS  # noqa: F401 - the rungs' precisions, read as ci.PRECISIONS
 from .shapes import cases
-
-#: the rung's precisions, in bits: 2×, 4× and 8× float64's 53
-PRECISIONS = (106, 212, 424)
+from .shapes.cases import add, dot, scale, sub  # noqa: F401 - the vector steps, as ci.add …
 
 
 @contextmanager
@@ -84,22 +83,6 @@ def width(x) -> float:
     """A bound on the distance of the exact value from :func:`mid`, the double nearest the
     interval's middle: half the width, and that double's own rounding."""
     return (float(x.delta.b) / 2 + 2.0**-53 * abs(mid(x))) * (1 + 2.0**-40) + 2.0**-1074
-
-
-def add(a, b):
-    return tuple(x + y for x, y in zip(a, b, strict=True))
-
-
-def sub(a, b):
-    return tuple(x - y for x, y in zip(a, b, strict=True))
-
-
-def scale(a, k):
-    return tuple(x * k for x in a)
-
-
-def dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def unit(a):

@@ -44,7 +44,7 @@ class IVecs:
 _DECISIONS = {"rim": "part", "cap-plane": "part", "along": "parallel", "edge": "part"}
 
 
-def _decision(form, why: str) -> str:
+def _decision(why: str) -> str:
     return _DECISIONS.get(why, why)
 
 
@@ -78,7 +78,7 @@ class Intervals:
             try:
                 found = form.hits(O.rows[i], D.rows[i], bool(left[i]), int(part[i]))
             except ci.Unsure as err:
-                unsure[i], why[i] = True, _decision(form, str(err))
+                unsure[i], why[i] = True, _decision(str(err))
                 continue
             signs = [ci.sign(x) for x, _ in found]
             if 2 in signs:

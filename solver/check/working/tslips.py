@@ -7,10 +7,9 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest
+from ...core.exact import T, discriminant, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Dot, Listing, Norm, Scaled, Squared, Sym, Terms, eq
-from ..graph import discriminant
 from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
 from .numbers import (

@@ -19,7 +19,7 @@ import sympy as sp
 from ...errors import GeometryError
 from ..crossings import Crossing, Crossings, Event, Line, Start, crossing, lying
 from ..entities import Ray
-from ..exact import compare, sign, simplest, simplest_vec, unit_vec
+from ..exact import compare, discriminant, sign, simplest, simplest_vec, unit_vec
 from ..labels import Label
 from ..raylines import point_at
 from ..vector import Vec3, exact
@@ -85,7 +85,7 @@ class Cylinder:
         a, b, c = simplest(vp.norm2()), simplest(2 * fp.dot(vp)), simplest(fp.norm2() - self.r2)
         out = Analysis(f, vp, fp, a, b, c)
         if sign(a) != 0:
-            out.disc = simplest(b**2 - 4 * a * c)
+            out.disc = discriminant(a, b, c)
             if sign(out.disc) >= 0:
                 root = sp.sqrt(out.disc)
                 ts = {simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))}

@@ -17,7 +17,7 @@ import sympy as sp
 from ...errors import GeometryError
 from ..crossings import Crossings, Event, Line, Start, crossing
 from ..entities import Ray, real, vector
-from ..exact import sign, simplest, simplest_vec
+from ..exact import discriminant, sign, simplest, simplest_vec
 from ..raylines import point_at
 from ..results import SphereResult
 from ..vector import Scalar, Vec3
@@ -175,8 +175,7 @@ class Quadratic:
 
     @cached_property
     def disc(self) -> sp.Expr:
-        a, b, c = self.reduced
-        return simplest(b**2 - 4 * a * c)
+        return discriminant(*self.reduced)
 
     def roots(self) -> tuple[sp.Expr, ...]:
         """The real roots in increasing order: two, one (a double root) or none."""
