@@ -25,7 +25,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import RaysolveError
-from .filein import kind_of
+from .filein import _short, kind_of
 
 
 class OutputExists(RaysolveError):
@@ -91,12 +91,6 @@ def _special(path: Path) -> str | None:
         if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
             return kind_of(mode)
     return None
-
-
-def _short(path: Path) -> str:
-    """A path for a one-line message: a very long name cut in the middle."""
-    text = str(path)
-    return text if len(text) <= 120 else f"{text[:60]}…{text[-40:]}"
 
 
 def _os_error(target: Path, err: OSError) -> OutputError:

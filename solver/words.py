@@ -192,5 +192,12 @@ def message(key: str, **values: object) -> str:
     return fill(wording()["messages"][key], {k: str(v) for k, v in values.items()}, str)
 
 
+def tutor_line(key: str, plain: bool = False, **values: Any) -> str:
+    """A sentence of the tutor ([tutor] in templates/steps-tutor.toml), filled as text; ASCII
+    when ``plain``."""
+    text = wording()["tutor"][key].format(**values)
+    return ascii_text(text) if plain else text
+
+
 def title(derivation: Derivation, show: Callable[[Any], str]) -> str:
     return fill(wording()["titles"][derivation.key], derivation.values, show)

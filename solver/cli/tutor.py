@@ -95,9 +95,9 @@ def register(app: typer.Typer) -> None:
 
 
 def _say(key: str, **values: Any) -> str:
-    from ..words import wording
+    from ..words import tutor_line
 
-    return wording()["tutor"][key].format(**values)
+    return tutor_line(key, **values)
 
 
 def _session(problem, texts: dict, shapes: dict, reflect: bool, course_path) -> Any:

@@ -7,15 +7,11 @@ from typing import Any
 
 from rich.text import Text
 
-from ..words import ascii_text, wording
+from ..words import ascii_text
+from ..words import tutor_line as _say
 
 _COLOURS = {"follows": "green", "wrong": "bold red", "unread": "yellow", "note": "dim"}
 _MARKS = {"follows": "✓", "wrong": "✗", "unread": "?", "note": "·"}
-
-
-def _say(key: str, plain: bool, **values: Any) -> str:
-    text = wording()["tutor"][key].format(**values)
-    return ascii_text(text) if plain else text
 
 
 def verdict(reply: Any, plain: bool) -> Text:

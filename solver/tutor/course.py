@@ -16,14 +16,10 @@ from typing import Any
 
 import sympy as sp
 
-from ..words import wording
+from ..words import tutor_line as _say
 from .judge import TutorError
 
 LEVELS = ("pointing", "teaching", "bottom-out")
-
-
-def _say(key: str, **values: Any) -> str:
-    return wording()["tutor"][key].format(**values)
 
 
 @dataclass(frozen=True)

@@ -14,15 +14,11 @@ from typing import Any
 
 from ..core.results import Solution
 from ..errors import RaysolveError
-from ..words import wording
+from ..words import tutor_line as _say
 
 
 class TutorError(RaysolveError):
     """A problem or a session the tutor cannot take (one clear line, exit 2)."""
-
-
-def _say(key: str, **values: Any) -> str:
-    return wording()["tutor"][key].format(**values)
 
 
 @dataclass(frozen=True)

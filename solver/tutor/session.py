@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..core.results import Solution
-from ..words import ascii_text, wording
+from ..words import tutor_line, wording
 from .course import LEVELS, HintCosts
 from .judge import Judge, TutorError, line_json
 from .plan import Step, hint_words, plan_of
@@ -23,8 +23,7 @@ MAX_LINES = 200
 
 
 def say(key: str, style: str = "unicode", **values: Any) -> str:
-    text = wording()["tutor"][key].format(**values)
-    return ascii_text(text) if style == "ascii" else text
+    return tutor_line(key, style == "ascii", **values)
 
 
 @dataclass
