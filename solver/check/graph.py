@@ -24,6 +24,7 @@ import sympy as sp
 
 from ..core.crossings import Crossings, Event
 from ..core.exact import T, discriminant, sign, simplest, simplest_vec, unit_vec
+from ..core.raylines import coordinates_at
 from ..core.results import Solution
 from ..core.vector import Vec3
 
@@ -193,7 +194,7 @@ def _disc(q) -> sp.Expr:
 
 
 def _at(ts: tuple, coords: Vec3) -> tuple[Vec3, ...]:
-    return tuple(simplest_vec(Vec3(*(c.subs(T, t) for c in coords))) for t in ts)
+    return tuple(coordinates_at(coords, t) for t in ts)
 
 
 def first_ahead(ts: Iterable[sp.Expr], points: Iterable[Vec3]) -> Vec3 | None:

@@ -48,6 +48,11 @@ def point_at(ray: Ray, t: sp.Expr) -> Vec3:
     return simplest_vec(ray.at(t))
 
 
+def coordinates_at(coords: Vec3, t: sp.Expr) -> Vec3:
+    """P(t) = (x(t), y(t), z(t)) at a value of t, each coordinate in its simplest form."""
+    return simplest_vec(Vec3(*(c.subs(T, t) for c in coords)))
+
+
 def evaluated_point(ray: Ray, t: sp.Expr, point: Vec3 | None = None) -> Eq:
     """P(1) = (−3, 0, 0) + 1(1, 1, 0) = (−2, 1, 0) (``point``: P(t), if already worked out)."""
     point = point_at(ray, t) if point is None else point

@@ -17,6 +17,7 @@ import sympy as sp
 
 from ...core.entities import Ray
 from ...core.exact import T, discriminant, simplest_vec
+from ...core.raylines import coordinates_at
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
 from ...core.vector import Vec3
@@ -248,7 +249,7 @@ class State:
         coords = self.coordinates(own)
         if coords is None:
             return None
-        return simplest_vec(Vec3(*(c.subs(T, t) for c in coords)))
+        return coordinates_at(coords, t)
 
     def t_values(self) -> tuple[sp.Expr, ...]:
         return tuple(self.tvals.value[0]) if self.tvals is not None else ()
