@@ -15,7 +15,7 @@ from ..core.exact import sign
 from ..core.vector import AXES
 from ..core.working import Eq, Sym
 from ..parse.answer.pieces import Answer, Piece
-from .diagnose import early, wrong_point
+from .diagnose import early, wrong_point, wrong_t
 from .follow import point_from_t
 from .marks import (
     Context,
@@ -154,7 +154,7 @@ def _events(answer: Answer, ctx: Context, reading: str | None, names=("entry", "
         ):
             _wrong_point(m, item.piece, event, name, ctx)
         elif item.as_t is not None:
-            m.add("wrong-value", name, "t", given=item.piece.text, expected=event.t)
+            wrong_t(m, name, item.piece, event.t, ctx.rules)
     t_values(m, ts, [events[n] for n in names], ctx)
     for extra in items:
         if extra not in slots.values():

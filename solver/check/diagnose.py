@@ -22,7 +22,8 @@ import sympy as sp
 from ..core.entities import Ray
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
-from .marks import Context, Marked, on_ray, point_how
+from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
+from .mistakes import T_SIGN, coordinate_variant, known_of, mistakes
 from .numbers import agree, approx, at_place, near_miss, same, suggestion
 from .rules import Rules
 
@@ -77,18 +78,6 @@ def _rounded_at(w, e: sp.Expr) -> str:
     if w.place is None or w.literal != "decimal":
         return w.text
     return format(at_place(approx(e), w.place), "f")
-
-
-def sign_slip(piece: Piece, target: Vec3, rules: Rules) -> list[str]:
-    """The coordinates that are right but for their sign (only when every wrong one is so)."""
-    wrong = [
-        (a, w, e)
-        for a, w, e in zip(AXES, piece.comps, target, strict=True)
-        if agree(w, e, rules) is None
-    ]
-    if wrong and all(agree(w.negated(), e, rules) is not None for _, w, e in wrong):
-        return [a for a, _, _ in wrong]
-    return []
 
 
 def _how(short: sp.Rational, exact: sp.Expr) -> str:
@@ -178,25 +167,43 @@ def _short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
     return tuple(out)
 
 
-__all__ = ["early", "early_t", "rounded", "short_values", "short_vectors", "sign_slip"]
+__all__ = ["early", "early_t", "named", "rounded", "short_values", "short_vectors", "wrong_t"]
 
 
 def coordinate(m: Marked, piece: Piece, target: Vec3, part: str, rules: Rules) -> None:
-    """Name the coordinates of a point (or components of a direction) that are wrong."""
-    wrong = [
-        a for a, w, e in zip(AXES, piece.comps, target, strict=True) if agree(w, e, rules) is None
-    ]
-    if not wrong:
+    """Name the coordinates of a point (or components of a direction) that are wrong, and
+    whether only their sign is (the catalogue's ``coordinate`` mistake)."""
+    comps = list(zip(piece.comps, target, strict=True))
+    off = [i for i, (w, e) in enumerate(comps) if agree(w, e, rules) is None]
+    if not off:
         return
-    signs = sign_slip(piece, target, rules)
-    if signs and len(signs) < 3:
-        variant = "sign-two" if len(signs) == 2 else "sign"
-        m.add("coordinate", part, variant, names=_names(signs), given=piece.text, expected=target)
-    elif wrong and len(wrong) < 3:
-        variant = "two" if len(wrong) == 2 else ""
-        m.add("coordinate", part, variant, names=_names(wrong), given=piece.text, expected=target)
-    else:
-        m.add("coordinate", part, "all", given=piece.text, expected=target)
+    variant = coordinate_variant(off, lambda i: agree(comps[i][0].negated(), comps[i][1], rules))
+    names = {} if variant == "all" else {"names": _names([AXES[i] for i in off])}
+    m.add("coordinate", part, variant, given=piece.text, expected=target, **names)
+
+
+def wrong_t(m: Marked, part: str, piece: Piece, expected: sp.Expr, rules: Rules) -> None:
+    """A t that is not the root: the root but for its sign (the catalogue's ``T_SIGN``, the
+    working's ``t-sign``), else simply a wrong value."""
+    negated = any(number_how(piece, w, rules) for w, _ in T_SIGN.wrong(expected))
+    variant = T_SIGN.variant if negated else "t"
+    m.add("wrong-value", part, variant, given=piece.text, expected=expected)
+
+
+def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bool = True):
+    """The first mistake of the catalogue (:mod:`solver.check.mistakes`) with quantity ``of``
+    (R, n or L) whose wrong value the piece is, under the number rule: added with its code."""
+    rules = ctx.rules
+    for mistake, wrong, values in mistakes(of, known_of(ctx.graph, outward=outward)):
+        how = point_how(piece, wrong, rules) is not None
+        if mistake.along == "positive":
+            how = how or parallel(piece, wrong, rules) == 1
+        elif mistake.along == "longer":
+            how = parallel(piece, wrong, rules) == 1 and not unit_length(piece, rules)
+        if how:
+            m.add(mistake.code, part, mistake.variant, **{**values, "given": piece.text})
+            return True
+    return False
 
 
 def _names(names: list[str]) -> str:

@@ -11,27 +11,12 @@ with: the points from the student's t, R from their n or L), and compared under 
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import sympy as sp
 
-from ..core.exact import simplest, unit_vec
+from ..core.exact import unit_vec
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Piece
 from .marks import Context, Marked, point_how
-
-
-def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
-    """R = 2(n·L)n − L with any n (the engine's own reflection takes a unit normal; the checker
-    needs the formula with the student's own vectors: a normal that is not a unit vector, a
-    rounded L). ``sign_of_dot=-1`` gives −2(n·L)n − L, what comes of the sign of n·L confused."""
-    return _reflect(normal, light, sign_of_dot)
-
-
-@lru_cache(maxsize=4096)
-def _reflect(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
-    k = 2 * sign_of_dot * normal.dot(light)
-    return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
 
 
 def credit(m: Marked, part: str, variant: str, **values) -> None:

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
-from .diagnose import coordinate, nearly_right, rounded
+from .diagnose import coordinate, named, nearly_right, rounded
 from .follow import unit_from
-from .marks import Context, Marked, claim, parallel, point_how, unit_length
+from .marks import Context, Marked, claim, parallel, point_how
 from .reflect import near_vector
 
 
@@ -27,7 +27,7 @@ def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
         m.remarks.append(_multiple(first, r.normal))
     if not m.part("normal", r.normal, first, how):
         if parallel(first, r.normal, rules) == -1:
-            m.add("inward-normal", "normal", given=first.text, normal=r.normal)
+            m.add("inward-normal", "normal", given=first.text, unit=r.normal)
         elif not _nearly_normal(m, first, r, ctx):
             coordinate(m, first, r.normal, "normal", rules)
     second = points[1] if len(points) > 1 else None
@@ -57,12 +57,9 @@ def _wrong_unit(m: Marked, second: Piece, first: Piece, r, ctx: Context) -> None
     normal = m.get("normal")
     if normal is not None and not normal.correct and unit_from(m, ctx, second, first):
         return
-    side = parallel(second, r.normal, rules)
-    if side > 0 and not unit_length(second, rules):
-        m.add("not-unit", "unit_normal", "normal", given=second.text, unit=r.unit_normal)
-    elif side < 0:
-        m.add("inward-normal", "unit_normal", given=second.text, normal=r.unit_normal)
-    elif not near_vector(m, second, r.unit_normal, "unit_normal", ctx):
+    if not named(m, second, "n", "unit_normal", ctx) and not near_vector(
+        m, second, r.unit_normal, "unit_normal", ctx
+    ):
         coordinate(m, second, r.unit_normal, "unit_normal", rules)
 
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..parse.answer.pieces import Answer, Piece
-from .diagnose import early, rounded, wrong_point
+from .diagnose import early, rounded, wrong_point, wrong_t
 from .follow import point_from_t
 from .marks import (
     Context,
@@ -59,7 +59,7 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
     if not m.part("point", point, given, how, asked=ctx.asks("point")):
         if from_t:  # the t alone: a near miss, or a wrong t
             if not rounded(m, t_piece, t, "point", rules):
-                m.add("wrong-value", "point", "t", given=t_piece.text, expected=t)
+                wrong_t(m, "point", t_piece, t, rules)
         elif given is None:
             if "miss" in answer.words():
                 m.add("miss-claimed", "point", "plane", point=point, t=t)
@@ -81,7 +81,7 @@ def _hit(answer: Answer, ctx: Context, reading: str | None) -> Marked:
         if t_piece is None:
             m.add("missing-part", "t", "t", expected=t)
         elif not rounded(m, t_piece, t, "t", rules):
-            m.add("wrong-value", "t", "t", given=t_piece.text, expected=t)
+            wrong_t(m, "t", t_piece, t, rules)
     if show_side and not claim(m, ctx, "side", side_piece, asked=ask_side):
         if side_piece is None and (given is not None or "miss" not in answer.words()):
             m.add("missing-part", "side", "side")

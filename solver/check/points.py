@@ -18,7 +18,7 @@ from typing import Any
 from ..core.crossings import Crossing, Event
 from ..core.exact import compare
 from ..parse.answer.pieces import Answer, Piece
-from .diagnose import coordinate, early, nearly, rounded, wrong_point
+from .diagnose import coordinate, early, nearly, rounded, wrong_point, wrong_t
 from .follow import point_from_t
 from .marks import (
     Context,
@@ -179,7 +179,7 @@ def t_values(m: Marked, ts: list[Piece], roots, ctx: Context) -> None:
         expected = found.t if found else roots[min(i, len(roots) - 1)].t
         how = number_how(piece, found.t, ctx.rules) if found else None
         if not m.part(name, expected, piece, how, asked=False):
-            m.add("wrong-value", name, "t", given=piece.text, expected=expected)
+            wrong_t(m, name, piece, expected, ctx.rules)
 
 
 def _behind_only(m: Marked, matched: list[Crossing], unmatched, ctx: Context, tg: Target) -> bool:
@@ -250,7 +250,7 @@ def _wrong_point(m: Marked, item: Item, hit: Crossing, name: str, ctx: Context, 
     piece = item.piece
     if item.as_t is not None:
         if not rounded(m, piece, hit.t, name, ctx.rules):
-            m.add("wrong-value", name, "t", given=piece.text, expected=hit.t)
+            wrong_t(m, name, piece, hit.t, ctx.rules)
         return
     if early(m, piece, ctx.ray, [h.t for h in tg.roots], name, ctx.rules):
         return

@@ -8,16 +8,14 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-import sympy as sp
-
-from ..core.exact import sign, simplest
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
 from . import anyshape
-from .diagnose import IMPRECISE, coordinate, near_whys, nearly, short_vectors
-from .follow import normal_at, reflect_formula, reflected_from
+from .diagnose import IMPRECISE, coordinate, named, near_whys, nearly, short_vectors
+from .follow import normal_at, reflected_from
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
+from .mistakes import known_of, reflect_formula
 from .points import diagnose_first
 
 
@@ -136,97 +134,16 @@ def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
     return any(point_how(piece, h.point, ctx.rules) for h in anyshape.target(ctx).roots)
 
 
-def _incoming(ctx: Context) -> Vec3:
-    p = ctx.solution.problem
-    return p["ray"].direction if "ray" in p else p["direction"]
-
-
-def _raw_normal(ctx: Context) -> Vec3:
-    """The normal before it is made a unit vector: P − C off a sphere, the mirror's n (a plane's
-    or a triangle's own n), else the unit normal itself (a box's face, a cylinder's)."""
-    s = ctx.solution
-    if _sphere(ctx):
-        return _Claims(ctx).point - _shape(ctx).centre
-    shape = _shape(ctx)
-    if shape is not None:
-        raw = getattr(shape, "normal", None)
-        return raw if isinstance(raw, Vec3) else _Claims(ctx).normal
-    return s.problem["normal"]
-
-
-def _divisors(ctx: Context) -> tuple[tuple[str, sp.Expr, Vec3, Vec3], ...]:
-    """The wrong lengths a normal is divided by — ‖v‖ (the notes' slip), r² or ‖n‖² — each with
-    the normal so divided and the R it gives."""
-    v = _incoming(ctx) if _sphere(ctx) else None
-    return _wrong_divisors(_raw_normal(ctx), v, _Claims(ctx).light)
-
-
-@lru_cache(maxsize=1024)
-def _wrong_divisors(raw: Vec3, v: Vec3 | None, light: Vec3):
-    out = [("squared", simplest(raw.norm2()))]
-    if v is not None:
-        out.insert(0, ("v", sp.sqrt(simplest(v.norm2()))))
-    return tuple(
-        (name, d, raw / d, reflect_formula(raw / d, light))
-        for name, d in out
-        if sign(d - raw.norm()) != 0 and sign(d) != 0
-    )
-
-
-@lru_cache(maxsize=4096)
-def _neg(v: Vec3) -> Vec3:
-    """−v, made once per vector (the same few are reversed for every answer)."""
-    return -v
-
-
-@lru_cache(maxsize=1024)
-def _n_dot_l(normal: Vec3, light: Vec3) -> sp.Expr:
-    return simplest(normal.dot(light))
-
-
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
-    """Why a reflected direction is wrong, in the order the notes' mistakes are likeliest."""
-    r, rules = _Claims(ctx), ctx.rules
-    v, light, big_r = _incoming(ctx), r.light, r.reflected
-    values = {"given": piece.text, "reflected": big_r, "light": light, "incoming": v}
-    if point_how(piece, _neg(big_r), rules):
-        m.add("reflected-sign", "reflected", **values)
+    """Why a reflected direction is wrong: the catalogue's mistakes with R, in its order; then
+    the wrong way and not a unit vector, too few digits or rounded too early, the coordinates."""
+    if named(m, piece, "R", "reflected", ctx):
         return
-    n_l = _n_dot_l(r.normal, light)
-    wrong_dot = reflect_formula(r.normal, light, -1)  # −2(n·L)n − L: the sign of n·L dropped
-    if sign(n_l) != 0 and any(point_how(piece, d, rules) for d in (wrong_dot, _neg(wrong_dot))):
-        m.add("reflected-sign", "reflected", "n-dot-l", n_dot_l=n_l, **values)
-        return
-    for name, vec in (("v", v), ("L", light)):
-        if point_how(piece, vec, rules) or parallel(piece, vec, rules) == 1:
-            m.add("incoming-not-reflected", "reflected", name, **values)
-            return
-    if _shape(ctx) is not None and _far_reflection(m, piece, ctx):
-        return
-    raw = _raw_normal(ctx)
-    if raw.norm2() != 1 and any(
-        point_how(piece, reflect_formula(n, light), rules) for n in (raw, _neg(raw))
-    ):
-        m.add("normal-not-unit", "reflected", normal=raw, unit=r.normal, **values)
-        return
-    for name, divisor, wrong, wrong_r in _divisors(ctx):
-        if point_how(piece, wrong_r, rules):
-            m.add(
-                "wrong-divisor",
-                "reflected",
-                name,
-                normal=wrong,
-                divisor=divisor,
-                radius=raw.norm(),
-                unit=r.normal,
-                **values,
-            )
-            return
-    side = parallel(piece, big_r, rules)
-    if side and not unit_length(piece, rules):  # to the digits written, it cannot be a unit
-        m.add("not-unit", "reflected", "" if side > 0 else "opposite", **values)
-        if side < 0:
-            m.add("reflected-sign", "reflected", **values)
+    big_r, rules = _Claims(ctx).reflected, ctx.rules
+    if parallel(piece, big_r, rules) < 0 and not unit_length(piece, rules):
+        values = known_of(ctx.graph).values()
+        m.add("not-unit", "reflected", "opposite", given=piece.text, **values)
+        m.add("reflected-sign", "reflected", given=piece.text, **values)
         return
     if near_vector(m, piece, big_r, "reflected", ctx):
         return
@@ -273,57 +190,17 @@ def _early_candidates(normal: Vec3, light: Vec3) -> tuple[tuple[str, str, Vec3, 
     return tuple(out)
 
 
-def _far_reflection(m: Marked, piece: Piece, ctx: Context) -> bool:
-    """R as reflected at the second point the line meets, not where the ray hits first."""
-    s, r = ctx.solution, _Claims(ctx)
-    shape = _shape(ctx)
-    for h in (h for h in anyshape.target(ctx).roots if h.ahead and h.point != r.point):
-        far_r = reflect_formula(shape.normal_at(h.point, h.part), r.light)
-        if point_how(piece, far_r, ctx.rules):
-            m.add(
-                "far-root",
-                "reflected",
-                "reflected",
-                given=piece.text,
-                first=r.point,
-                t_first=r.t,
-                t_given=h.t,
-                point=h.point,
-                start=s.problem["ray"].origin,
-            )
-            return True
-    return False
-
-
 def _normal_part(m: Marked, piece: Piece, unit: Vec3, ctx: Context, outward_only: bool) -> None:
     rules = ctx.rules
     how = point_how(piece, unit, rules) or (
-        None if outward_only else point_how(piece, _neg(unit), rules)
+        None if outward_only else point_how(piece, -unit, rules)
     )
     m.expected.append(("normal", unit))
     if m.part("normal", unit, piece, how, asked=ctx.asks("normal")):
         return
-    raw = _raw_normal(ctx)
-    for name, divisor, wrong, _ in _divisors(ctx):
-        if point_how(piece, wrong, rules) or (
-            not outward_only and point_how(piece, _neg(wrong), rules)
-        ):
-            m.add(
-                "wrong-divisor",
-                "normal",
-                f"normal-{name}",
-                given=piece.text,
-                divisor=divisor,
-                radius=raw.norm(),
-                unit=unit,
-            )
-            return
-    side = parallel(piece, unit, rules)
-    if (side > 0 or (side < 0 and not outward_only)) and not unit_length(piece, rules):
-        m.add("not-unit", "normal", "normal", given=piece.text, unit=unit)
-    elif side < 0 and outward_only:
-        m.add("inward-normal", "normal", given=piece.text, normal=unit)
-    elif not near_vector(m, piece, unit, "normal", ctx):
+    if not named(m, piece, "n", "normal", ctx, outward_only) and not near_vector(
+        m, piece, unit, "normal", ctx
+    ):
         coordinate(m, piece, unit, "normal", rules)
 
 
@@ -332,12 +209,7 @@ def _light_part(m: Marked, piece: Piece, ctx: Context) -> None:
     m.expected.append(("light", r.light))
     if claim(m, ctx, "L", piece, "light"):
         return
-    side = parallel(piece, r.light, rules)
-    if side < 0:
-        m.add("reflected-sign", "light", "light", given=piece.text, light=r.light)
-    elif side > 0 and not unit_length(piece, rules):
-        m.add("not-unit", "light", "light", given=piece.text, unit=r.light)
-    elif not near_vector(m, piece, r.light, "light", ctx):
+    if not named(m, piece, "L", "light", ctx) and not near_vector(m, piece, r.light, "light", ctx):
         coordinate(m, piece, r.light, "light", rules)
 
 

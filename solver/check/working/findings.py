@@ -20,21 +20,31 @@ VERDICTS = ("follows", "wrong", "unread", "note")
 
 @dataclass(frozen=True)
 class Finding:
-    """One judgement in a line: ``ok`` or not, the sentence ``key`` and its ``values``, and the
-    ``step`` of the working it is about (a stable code: 'expand', 'quadratic-formula' …)."""
+    """One judgement in a line: ``ok`` or not, the sentence ``key`` and its ``values``, the
+    ``step`` of the working it is about (a stable code: 'expand', 'quadratic-formula' …) and,
+    for a slip, its ``mistake`` code."""
 
     ok: bool
     key: str
     values: dict[str, Any] = field(default_factory=dict, compare=False)
     step: str = ""
+    code: str = field(default="", compare=False)  # the catalogue's, for a mistake it names
+
+    @property
+    def mistake(self) -> str:
+        """The slip's stable code: the answer checker's for the same mistake (the catalogue's,
+        :mod:`solver.check.mistakes`), else the sentence key itself."""
+        from ..mistakes import CODES
+
+        return self.code or CODES.get(self.key, self.key)
 
 
 def right(key: str, step: str, **values: Any) -> Finding:
     return Finding(True, key, values, step)
 
 
-def wrong(key: str, step: str, **values: Any) -> Finding:
-    return Finding(False, key, values, step)
+def wrong(key: str, step: str, code: str = "", **values: Any) -> Finding:
+    return Finding(False, key, values, step, code)
 
 
 @dataclass(frozen=True)

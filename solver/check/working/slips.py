@@ -11,7 +11,7 @@ from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
-from ..follow import reflect_formula
+from ..mistakes import coordinate_variant, known_of, mistakes
 from .expect import Expect, multiple_of
 from .facts import State
 from .findings import Finding, wrong
@@ -65,23 +65,25 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
             for i in range(3)
             if i not in near and not agrees(given.value[i], ref[i], _one(given.places, i))
         ]
+        value = given.value
+        variant = coordinate_variant(off, lambda i: same(-value[i], ref[i]))  # type: ignore[index]
+        code = "coordinate" + (f".{variant}" if variant else "")
         if len(off) == 1:
             i = off[0]
             key = "coordinate" if expect.step in ("point", "parametric", "start") else "component"
-            out.insert(
-                0,
-                wrong(
-                    key,
-                    step,
-                    name=name,
-                    right=ref,
-                    axis=AXES[i],
-                    part=ref[i],
-                    given=_part(given, i),
-                ),
+            found = wrong(
+                key,
+                step,
+                code,
+                name=name,
+                right=ref,
+                axis=AXES[i],
+                part=ref[i],
+                given=_part(given, i),
             )
+            out.insert(0, found)
         elif off:
-            out.insert(0, wrong("value-wrong", step, name=name, right=ref, given=given.text))
+            out.insert(0, wrong("value-wrong", step, code, name=name, right=ref, given=given.text))
     elif not near:
         out.append(wrong("value-wrong", step, name=name, right=ref, given=given.text))
     return out
@@ -103,34 +105,33 @@ def _part(given: Given, i: int | None) -> str:
 # ----- one diagnosis per quantity -----------------------------------------------------------------
 
 
+def _named(of: str, given: Given, state: State, step: str, own: bool = False) -> list[Finding]:
+    """The first mistake of the catalogue (:mod:`solver.check.mistakes`) with quantity ``of``
+    whose wrong value the student's is: its [working] sentence, with the answer's code. With
+    ``own``, the mistakes worked from n and L use the student's own n and L."""
+    value = given.value
+    if not isinstance(value, Vec3):
+        return []
+    mine = {"n": state.value("n"), "L": state.value("L")} if own else None
+    for mistake, w, values in mistakes(of, known_of(state.facts.graph, mine)):
+        if mistake.along == "exact":
+            hit = same(value, w) or agrees(value, w, given.places)
+        else:
+            hit = multiple_of(value, w, "positive") and not (
+                mistake.along == "longer" and same(value, w)
+            )
+        if hit:
+            return [wrong(mistake.working, step, mistake.key, **{**values, "given": given.text})]
+    return []
+
+
 def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
     facts, value = state.facts, given.value
     if not isinstance(value, Vec3) or facts.normal is None:
         return []
     raw = facts.normal
     if facts.sphere is not None:
-        r = facts.sphere.radius
-        unit = simplest_vec(raw / r)
-        v = facts.names.get("v")
-        if multiple_of(value, raw, "positive"):
-            if isinstance(v, Vec3) and same(simplest_vec(value * v.norm()), raw):
-                return [
-                    wrong("n-over-v", "normal", given=given.text, norm=v.norm(), r=r, unit=unit)
-                ]
-            return [wrong("n-not-unit-sphere", "normal", given=given.text, r=r, unit=unit)]
-        if multiple_of(value, raw, "any"):
-            return [wrong("n-inward", "normal", given=given.text, normal=raw, unit=unit)]
-        hit = facts.first
-        for p in facts.points:
-            if (
-                hit is not None
-                and not same(p, hit)
-                and multiple_of(value, p - facts.sphere.centre, "positive")
-            ):
-                return [
-                    wrong("n-far-point", "normal", given=given.text, point=hit, other=p, unit=unit)
-                ]
-        return []
+        return _named("n", given, state, "normal")
     if facts.sided and multiple_of(value, raw, "any"):
         return [wrong("n-reversed", "normal", given=given.text, normal=raw, plane=facts.plane)]
     if facts.plane is not None:
@@ -139,44 +140,23 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
 
 
 def _light(expect: Expect, given: Given, state: State) -> list[Finding]:
-    v = state.value("v")
-    if not isinstance(v, Vec3) or not isinstance(given.value, Vec3):
-        return []
-    unit = unit_vec(-v)
-    if multiple_of(given.value, -v, "positive"):
-        return [wrong("L-not-unit", "light", given=given.text, norm=v.norm(), light=unit)]
-    if multiple_of(given.value, v, "positive"):
-        return [wrong("L-sign", "light", given=given.text, light=unit)]
-    return []
+    return _named("L", given, state, "light")
 
 
 def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     f = given.formula
     if f is not None and f.free_symbols & {N, L, V}:
         return [_formula_slip(sp.expand(f), given)]
-    value, true = given.value, _ref(expect)
-    if not isinstance(value, Vec3) or not isinstance(true, Vec3):
-        return []
-    n, light_s = state.value("n"), state.value("L")
-    if isinstance(n, Vec3) and isinstance(light_s, Vec3):
-        if sign(simplest(n.norm2() - 1)) != 0:
-            with_n = reflect_formula(n, light_s)
-            if same(value, with_n) or agrees(value, with_n, given.places):
-                state.marked.add("unit")
-                return [
-                    wrong("R-n-not-unit", "reflected", normal=n, unit=unit_vec(n), reflected=true)
-                ]
-        if sign(simplest(light_s.norm2() - 1)) != 0:
-            state.marked.add("unit")
-            return [wrong("R-L-not-unit", "reflected", light=light_s, unit=unit_vec(light_s))]
-    if same(value, -true):
-        return [wrong("R-negated", "reflected", given=given.text, reflected=true)]
-    for name, other in (("v", state.facts.names.get("v")), ("L", state.facts.names.get("L"))):
-        if isinstance(other, Vec3) and same(value, other):
-            return [wrong(f"R-is-{name}", "reflected", given=given.text, reflected=true)]
-    if multiple_of(value, true, "positive"):
-        return [wrong("R-not-unit", "reflected", given=given.text, reflected=true)]
-    return []
+    found = _named("R", given, state, "reflected", own=True)
+    n, light = state.value("n"), state.value("L")
+    with_n = bool(found) and found[0].key == "R-n-not-unit"
+    own = isinstance(n, Vec3) and isinstance(light, Vec3)
+    if not with_n and own and sign(simplest(light.norm2() - 1)) != 0:  # type: ignore[union-attr]
+        state.marked.add("unit")
+        return [wrong("R-L-not-unit", "reflected", light=light, unit=unit_vec(light))]
+    if with_n:
+        state.marked.add("unit")
+    return found
 
 
 def _formula_slip(f: sp.Expr, given: Given) -> Finding:

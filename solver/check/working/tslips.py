@@ -10,6 +10,7 @@ import sympy as sp
 from ...core.exact import T, discriminant, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Dot, Listing, Norm, Scaled, Squared, Sym, Terms, eq
+from ..mistakes import T_SIGN
 from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
 from .numbers import (
@@ -291,8 +292,8 @@ def t_slip(
         return decimals
     if roots and len(values) == len(roots) and all(any(same(-v, r) for r in roots) for v in values):
         if len(values) == 1:
-            return [wrong("t-sign", step, right=roots[0], given=texts[0])]
-        return [wrong("t-signs", step, right=solutions(roots), given=", ".join(texts))]
+            return [wrong(T_SIGN.working, step, T_SIGN.key, right=roots[0], given=texts[0])]
+        return [wrong("t-signs", step, T_SIGN.key, right=solutions(roots), given=", ".join(texts))]
     if before is not None and degree(before.expr) == 1 and len(values) == 1:
         for term in _moved_terms(before):
             if same(sp.expand(before.expr - 2 * term).subs(T, values[0]), 0):
@@ -301,8 +302,8 @@ def t_slip(
         right = simplest(-beta / alpha)
         if beta != 0 and same(values[0], simplest(-alpha / beta)):
             return [wrong("divided-wrong-way", step, right=right, given=texts[0], by=alpha)]
-        if same(values[0], -right):
-            return [wrong("t-sign", step, right=right, given=texts[0])]
+        if any(same(values[0], w) for w, _ in T_SIGN.wrong(right)):
+            return [wrong(T_SIGN.working, step, T_SIGN.key, right=right, given=texts[0])]
     key = "t-not-solutions" if roots else "t-no-solutions"
     return [wrong(key, step, right=solutions(roots), given=", ".join(texts))]
 

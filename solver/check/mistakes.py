@@ -1,0 +1,315 @@
+"""The one catalogue of the mistakes a student makes with n, L and R (§1.4), each defined once:
+the wrong value it produces from the problem's quantities (read from its solution graph), its
+stable code (``code`` and ``variant``: the answer checker's diagnosis, docs/diagnoses.md) and its
+two sentences (``[diagnosis]`` of templates/steps-check.toml for a final answer, ``[working]`` of
+templates/steps-working.toml for a line). The answer checker (:mod:`solver.check.reflect`) and
+the working checker (:mod:`solver.check.working.slips`) walk the same list in the same order,
+each matching a student's value under its own number rule, so one slip gets one code wherever
+it is written.
+
+Mistakes of an equation in t (a square expanded without its middle term, a term moved across
+'=' with its sign unchanged, the quadratic formula's slips) only a working shows; they are found
+in :mod:`solver.check.working.tslips`, and their codes are their [working] keys (``CODES``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Any
+
+import sympy as sp
+
+from ..core.exact import sign, simplest, unit_vec
+from ..core.shapes import Sphere
+from ..core.vector import Vec3
+
+
+def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
+    """R = 2(n·L)n − L with any n (the engine's own reflection takes a unit normal; a mistake
+    needs the formula with other vectors: a normal that is not a unit vector, a rounded L).
+    ``sign_of_dot=-1`` gives −2(n·L)n − L, what comes of the sign of n·L confused."""
+    return _reflect(normal, light, sign_of_dot)
+
+
+@lru_cache(maxsize=4096)
+def _reflect(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
+    k = 2 * sign_of_dot * normal.dot(light)
+    return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
+
+
+@dataclass(frozen=True)
+class Known:
+    """The quantities a mistake is worked from: R, L, v, the unit normal n at the hit and the
+    normal before it is made a unit vector (``raw``), the hit P, the crossings ahead of it (the
+    far points), and, in a working, the student's own n (``own_n``) when it is not a unit
+    vector. ``outward``: only the outward normal is a normal (a solid's)."""
+
+    R: Vec3 | None
+    L: Vec3 | None
+    v: Vec3 | None
+    n: Vec3 | None
+    raw: Vec3 | None
+    sphere: Sphere | None = None
+    shape: Any = None
+    hit: Vec3 | None = None
+    t_hit: Any = None
+    start: Vec3 | None = None
+    far: tuple = ()
+    own_n: Vec3 | None = None
+    outward: bool = True
+
+    def values(self) -> dict[str, Any]:
+        """The values every mistake's sentences may name."""
+        v = self.v
+        return {
+            "reflected": self.R,
+            "light": self.L,
+            "incoming": v,
+            "unit": self.n,
+            "norm": sp.sqrt(simplest(v.norm2())) if isinstance(v, Vec3) else None,
+            "r": self.sphere.radius if self.sphere is not None else None,
+            "radius": self.raw.norm() if isinstance(self.raw, Vec3) else None,
+            "first": self.hit,
+            "t_first": self.t_hit,
+            "start": self.start,
+        }
+
+
+def known_of(graph: Any, own: Mapping[str, Any] | None = None, outward: bool = True) -> Known:
+    """The quantities of a problem's solution graph, with the student's own n and L in place of
+    the true ones (``own``: a working's values) for the mistakes worked out from them."""
+    own = own or {}
+    g, shape = graph, graph.shape
+    problem = g.solution.problem
+    sphere = shape if isinstance(shape, Sphere) else problem.get("sphere")
+    hit = g.get("P")
+    first = g.crossings.first_hit if g.crossings is not None else None
+    far = tuple(
+        c
+        for c in (g.crossings.items if g.crossings is not None and g.ray is not None else ())
+        if c.ahead and hit is not None and c.point != hit
+    )
+    n_own, l_own = own.get("n"), own.get("L")
+    unit_own = isinstance(n_own, Vec3) and sign(simplest(n_own.norm2() - 1)) == 0
+    return Known(
+        R=g.get("R"),
+        L=l_own if isinstance(l_own, Vec3) else g.get("L"),
+        v=g.get("v"),
+        n=g.get("n"),
+        raw=_raw_normal(g, sphere),
+        sphere=sphere,
+        shape=shape if g.ray is not None else None,
+        hit=hit,
+        t_hit=first.t if first is not None else None,
+        start=g.ray.origin if g.ray is not None else None,
+        far=far,
+        own_n=n_own if isinstance(n_own, Vec3) and not unit_own and not n_own.is_zero() else None,
+        outward=outward,
+    )
+
+
+def _raw_normal(g: Any, sphere: Sphere | None) -> Vec3 | None:
+    """The normal before it is made a unit vector: P − C on a sphere, a plane's (or a
+    triangle's) own n, the normal a question gives, else the unit normal itself."""
+    if "P − C" in g:
+        return g.get("P − C")
+    if isinstance(g.shape, Sphere) and g.get("P") is not None:
+        return g.get("P") - g.shape.centre
+    raw = getattr(g.shape, "normal", None) if g.ray is not None else None
+    if isinstance(raw, Vec3):
+        return raw
+    given = g.solution.problem.get("normal")
+    return given if isinstance(given, Vec3) else g.get("n")
+
+
+# ----- the catalogue ------------------------------------------------------------------------
+
+#: (a wrong value, the values its sentences name beyond ``Known.values``)
+Wrong = tuple[Vec3, dict[str, Any]]
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """One mistake: the quantity it is a wrong value ``of`` (R, n or L), its ``code`` and
+    ``variant`` (the answer's sentence is ``code.variant`` of [diagnosis]), its ``working``
+    sentence key, and the wrong values it gives (``wrong(known)``). ``along``: 'exact' (the
+    value itself), 'positive' (any positive multiple of it) or 'longer' (a positive multiple
+    that cannot be a unit vector)."""
+
+    of: str
+    code: str
+    variant: str
+    working: str
+    wrong: Callable[[Any], Iterator[Any]] = field(compare=False)
+    along: str = "exact"
+
+    @property
+    def key(self) -> str:
+        return f"{self.code}.{self.variant}" if self.variant else self.code
+
+
+def _negated(k: Known) -> Iterator[Wrong]:
+    yield -k.R, {}
+
+
+def _dot_sign(k: Known) -> Iterator[Wrong]:
+    n_l = simplest(k.n.dot(k.L))
+    if sign(n_l) != 0:
+        wrong = reflect_formula(k.n, k.L, -1)  # −2(n·L)n − L: the sign of n·L dropped
+        for w in (wrong, -wrong):
+            yield w, {"n_dot_l": n_l}
+
+
+def _incoming(k: Known) -> Iterator[Wrong]:
+    yield k.v, {}
+
+
+def _light(k: Known) -> Iterator[Wrong]:
+    yield k.L, {}
+
+
+def _far_reflected(k: Known) -> Iterator[Wrong]:
+    if k.shape is not None:
+        for c in k.far:
+            yield reflect_formula(k.shape.normal_at(c.point, c.part), k.L), _far(c)
+
+
+def _far(c) -> dict[str, Any]:
+    return {"point": c.point, "t_given": c.t}
+
+
+def _not_unit_normal(k: Known) -> Iterator[Wrong]:
+    """R worked out with a normal that is not a unit vector: the raw normal (either way) or,
+    in a working, the student's own n."""
+    if k.own_n is not None:
+        yield reflect_formula(k.own_n, k.L), {"normal": k.own_n, "unit": unit_vec(k.own_n)}
+    raw = k.raw  # (−raw gives the same R: 2(n·L)n is even in n)
+    if raw is not None and sign(simplest(raw.norm2() - 1)) != 0:
+        yield reflect_formula(raw, k.L), {"normal": raw}
+
+
+def _divisors(k: Known) -> list[tuple[str, sp.Expr]]:
+    """The wrong lengths a normal is divided by: ‖v‖ (the notes' slip, off a sphere), and its
+    length squared; each only when it is not its length."""
+    raw = k.raw
+    if raw is None:
+        return []
+    out = [("squared", simplest(raw.norm2()))]
+    if k.sphere is not None and isinstance(k.v, Vec3):
+        out.insert(0, ("v", sp.sqrt(simplest(k.v.norm2()))))
+    return [(name, d) for name, d in out if sign(d - raw.norm()) != 0 and sign(d) != 0]
+
+
+def _over(name: str, to_r: bool) -> Callable[[Known], Iterator[Wrong]]:
+    def wrong(k: Known) -> Iterator[Wrong]:
+        for which, d in _divisors(k):
+            if which == name:
+                normal = k.raw / d
+                shown = {"normal": normal, "divisor": d}
+                if to_r:
+                    yield reflect_formula(normal, k.L), shown
+                else:
+                    yield normal, shown
+                    if not k.outward:
+                        yield -normal, shown
+
+    return wrong
+
+
+def _unit(k: Known) -> Iterator[Wrong]:
+    yield k.n, {}
+    if not k.outward:
+        yield -k.n, {}
+
+
+def _inward(k: Known) -> Iterator[Wrong]:
+    if k.outward:
+        yield -k.n, {"normal": k.raw}
+
+
+def _far_normal(k: Known) -> Iterator[Wrong]:
+    if k.shape is not None:
+        for c in k.far:
+            yield k.shape.normal_at(c.point, c.part), _far(c)
+
+
+def _away(k: Known) -> Iterator[Wrong]:
+    yield -k.L, {}
+
+
+def _light_long(k: Known) -> Iterator[Wrong]:
+    yield k.L, {"unit": k.L}
+
+
+#: every mistake with n, L and R, in the order the notes' mistakes are likeliest
+CATALOGUE: tuple[Mistake, ...] = (
+    Mistake("R", "reflected-sign", "", "R-negated", _negated),
+    Mistake("R", "reflected-sign", "n-dot-l", "R-n-dot-l", _dot_sign),
+    Mistake("R", "incoming-not-reflected", "v", "R-is-v", _incoming, "positive"),
+    Mistake("R", "incoming-not-reflected", "L", "R-is-L", _light, "positive"),
+    Mistake("R", "far-root", "reflected", "R-far-point", _far_reflected),
+    Mistake("R", "normal-not-unit", "", "R-n-not-unit", _not_unit_normal),
+    Mistake("R", "wrong-divisor", "v", "n-over-v", _over("v", True)),
+    Mistake("R", "wrong-divisor", "squared", "R-n-not-unit", _over("squared", True)),
+    Mistake("R", "not-unit", "", "R-not-unit", lambda k: iter([(k.R, {})]), "longer"),
+    Mistake("n", "wrong-divisor", "normal-v", "n-over-v", _over("v", False)),
+    Mistake("n", "wrong-divisor", "normal-squared", "n-not-unit-sphere", _over("squared", False)),
+    Mistake("n", "not-unit", "normal", "n-not-unit-sphere", _unit, "longer"),
+    Mistake("n", "inward-normal", "", "n-inward", _inward, "positive"),
+    Mistake("n", "far-root", "normal", "n-far-point", _far_normal, "positive"),
+    Mistake("L", "reflected-sign", "light", "L-sign", _away, "positive"),
+    Mistake("L", "not-unit", "light", "L-not-unit", _light_long, "longer"),
+)
+
+
+def _t_negated(t: sp.Expr) -> Iterator[tuple[sp.Expr, dict[str, Any]]]:
+    if sign(t) != 0:
+        yield -t, {}
+
+
+#: a root given with the wrong sign (worked from the root itself, not from ``Known``)
+T_SIGN = Mistake("t", "wrong-value", "t-sign", "t-sign", _t_negated)
+
+
+def mistakes(of: str, known: Known) -> Iterator[tuple[Mistake, Vec3, dict[str, Any]]]:
+    """Each mistake with quantity ``of``, each wrong value it gives, and its sentences' values,
+    in the catalogue's order (a mistake whose quantities the problem lacks gives none)."""
+    needs = {"R": ("R", "L", "n"), "n": ("n",), "L": ("L",)}[of]
+    if any(getattr(known, name) is None for name in needs):
+        return
+    base = known.values()
+    for mistake in CATALOGUE:
+        if mistake.of != of:
+            continue
+        for value, extra in mistake.wrong(known):
+            if isinstance(value, Vec3):
+                yield mistake, value, {**base, **extra}
+
+
+def coordinate_variant(off: list[int], negated: Callable[[int], bool]) -> str:
+    """The mistake of components ``off`` (their indices) of a point or a direction, as the
+    variant of the code ``coordinate``: 'sign' or 'sign-two' when one or two are right but for
+    their sign, '' or 'two' when one or two are wrong, 'all' when every one is."""
+    if len(off) >= 3:
+        return "all"
+    if all(negated(i) for i in off):
+        return "sign-two" if len(off) == 2 else "sign"
+    return "two" if len(off) == 2 else ""
+
+
+#: the code of each working slip that is not a mistake of n, L or R but has an answer's code
+CODES = {
+    "coordinate": "coordinate",
+    "component": "coordinate",
+    "first-far": "far-root",
+    "first-none": "behind-start",
+    "entry-exit-swapped": "entry-exit-swapped",
+    "point-not-a-crossing": "not-on-object",
+    "side-front": "wrong-side",
+    "side-behind": "wrong-side",
+    "miss-wrong": "miss-claimed",
+    "touch-wrong": "touch-claimed",
+    "t-signs": T_SIGN.key,
+}
