@@ -9,7 +9,7 @@ import pytest
 
 from solver.check import CODES, check_exercise
 from solver.check.jsonout import verdict_json
-from solver.check.mistakes import CATALOGUE, T_SIGN
+from solver.check.mistakes import CATALOGUE, EQUATIONS, T_SIGN
 from solver.check.working import check_exercise_working
 from solver.words import wording
 
@@ -133,9 +133,25 @@ def test_every_mistake_has_its_code_and_both_sentences():
         assert mistake.key in diagnosis, mistake
         assert mistake.working in working, mistake
     assert len({(m.of, m.key) for m in CATALOGUE}) == len(CATALOGUE)  # each defined once
+    for mistake in EQUATIONS:  # only a working shows them: their code is their sentence's key
+        assert (mistake.key, mistake.working in working) == (mistake.working, True)
 
 
-def test_a_working_slip_outside_the_catalogue_keeps_its_own_key_as_its_code():
-    check = check_exercise_working("plane-example", "(1 + t) + 2(0) - (-2t) - 3 = 0\n3t = -2")
+@pytest.mark.parametrize(
+    ("lines", "why"),
+    [
+        (
+            ["(1 + t) + 2(0) - (-2t) - 3 = 0", "3t = -2"],
+            "−2 was moved to the other side without changing its sign.",
+        ),
+        (
+            ["(1 + t) + 2(0) - (-2t) - 3 = 0", "t = -4/3"],
+            "−3 was moved to the other side without changing its sign.",
+        ),
+    ],
+)
+def test_a_term_moved_without_its_sign_is_one_mistake_in_an_equation_and_in_t(lines, why):
+    check = check_exercise_working("plane-example", "\n".join(lines))
     slips = [f for f in check.lines[1].findings if not f.ok]
     assert [(f.key, f.mistake) for f in slips] == [("moved-sign", "moved-sign")]
+    assert check.lines[1].why() == why

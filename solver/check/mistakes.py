@@ -21,9 +21,10 @@ from typing import Any
 
 import sympy as sp
 
-from ..core.exact import sign, simplest, unit_vec
+from ..core.exact import T, sign, simplest, unit_vec
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
+from ..core.working import Squared, Terms
 
 
 def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
@@ -297,6 +298,66 @@ def coordinate_variant(off: list[int], negated: Callable[[int], bool]) -> str:
     if all(negated(i) for i in off):
         return "sign-two" if len(off) == 2 else "sign"
     return "two" if len(off) == 2 else ""
+
+
+# ----- mistakes of an equation in t (only a working shows them: their code is their key) ----
+
+
+def _degree(term: sp.Expr) -> int:
+    return sp.Poly(term, T).degree() if not term.free_symbols - {T} else 0
+
+
+def _moved(before: Any) -> Iterator[tuple[sp.Expr, dict[str, Any]]]:
+    """A term taken across '=' with its sign unchanged: the equation (L − R) − 2·side·term, for
+    a term as written or for the collected constant (3t − 2 = 0 → 3t = −2); a number first,
+    the likelier slip. ``before`` is the equation it was worked from (its ``expr``, ``terms``)."""
+    out = [side * term for term, side in before.terms if term != 0 and _degree(term) < 2]
+    constant = sp.Poly(before.expr, T).coeff_monomial(1)
+    if constant != 0:
+        out.append(constant)
+    out.sort(key=lambda term: bool(term.free_symbols))
+    for term in dict.fromkeys(out):
+        shown = next((w for w, side in before.terms if sp.expand(side * w - term) == 0), term)
+        yield sp.expand(before.expr - 2 * term), {"term": shown}  # as it stood on its side
+
+
+def _expanded(before: Any) -> Iterator[tuple[sp.Expr, dict[str, Any]]]:
+    """(a + b)² expanded without 2ab, with −2ab or with ab, for one square (or its equal
+    copies) or for every square alike: the equation ``before`` so changed."""
+    every = sp.expand(sum(sgn * 2 * a * b for a, b, sgn in before.squares))
+    for k in (-1, -2, sp.Rational(-1, 2)):  # 2ab left out, −2ab, or ab
+        for a, b, sgn in before.squares:
+            cross = sp.expand(2 * a * b)
+            copies = sum(1 for x, y, s in before.squares if _same((x, y, s), (a, b, sgn)))
+            given = Terms(tuple(t for t in (a**2, sp.expand((1 + k) * cross), b**2) if t != 0))
+            values = {
+                "square": Squared(Terms((a, b))),
+                "given": given,
+                "right": Terms((sp.expand(a**2), cross, sp.expand(b**2))),
+            }
+            for change in [sgn * m * k * cross for m in range(1, copies + 1)] + [k * every]:
+                yield sp.expand(before.expr + change), values
+
+
+def _same(one: tuple, other: tuple) -> bool:
+    """The same square: (a, b, its sign) alike."""
+    (a, b, s), (x, y, t) = one, other
+    return s == t and sp.expand(a - x) == 0 and sp.expand(b - y) == 0
+
+
+def _divided(before: Any) -> Iterator[tuple[sp.Expr, dict[str, Any]]]:
+    """αt + β = 0 solved as t = −α/β: divided the wrong way round."""
+    poly = sp.Poly(before.expr, T)
+    beta, alpha = poly.coeff_monomial(1), poly.LC()
+    if beta != 0:
+        yield simplest(-alpha / beta), {"right": simplest(-beta / alpha), "by": alpha}
+
+
+MOVED = Mistake("equation", "moved-sign", "", "moved-sign", _moved)
+EXPAND = Mistake("equation", "expand", "", "expand", _expanded)
+DIVIDED = Mistake("t", "divided-wrong-way", "", "divided-wrong-way", _divided)
+#: the mistakes only a working shows (an equation, or t read from a linear one)
+EQUATIONS = (MOVED, EXPAND, DIVIDED)
 
 
 #: the code of each working slip that is not a mistake of n, L or R but has an answer's code

@@ -9,8 +9,8 @@ import sympy as sp
 
 from ...core.exact import T, discriminant, sign, simplest
 from ...core.vector import AXES, Vec3
-from ...core.working import Dot, Listing, Norm, Scaled, Squared, Sym, Terms, eq
-from ..mistakes import T_SIGN
+from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
+from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
 from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
 from .numbers import (
@@ -79,24 +79,14 @@ def equation_slip(
 
 
 def _expansion(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
-    """(a + b)² expanded without 2ab, with −2ab or with ab: e differs from the line before by
-    that much, for one square (or its equal copies) or for every square alike."""
+    """A square multiplied out without its middle term (or with it wrong): the catalogue's
+    ``EXPAND``, compared with e scaled to the line before."""
     scale = _scale(before.expr, e)
-    delta = sp.expand(scale * e - before.expr)
-    if delta == 0 or not before.squares:
+    if sp.expand(scale * e - before.expr) == 0 or not before.squares:
         return None
-    every = sp.expand(sum(sgn * 2 * a * b for a, b, sgn in before.squares))
-    for k in (-1, -2, sp.Rational(-1, 2)):  # 2ab left out, −2ab, or ab
-        for a, b, sgn in before.squares:
-            cross = sp.expand(2 * a * b)
-            copies = sum(1 for x, y, s in before.squares if same(x, a) and same(y, b) and s == sgn)
-            changes = [sgn * m * k * cross for m in range(1, copies + 1)] + [k * every]
-            if any(sp.expand(delta - change) == 0 for change in changes):
-                given = Terms(tuple(t for t in (a**2, sp.expand((1 + k) * cross), b**2) if t != 0))
-                right = Terms((sp.expand(a**2), cross, sp.expand(b**2)))
-                return wrong(
-                    "expand", "expand", square=Squared(Terms((a, b))), given=given, right=right
-                )
+    for w, values in EXPAND.wrong(before):
+        if sp.expand(scale * e - w) == 0:
+            return wrong(EXPAND.working, "expand", **values)
     return None
 
 
@@ -111,30 +101,11 @@ def _scale(before: sp.Expr, e: sp.Expr) -> sp.Expr:
 
 
 def _moved(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
-    """A term taken across '=' with its sign unchanged: e ∝ (L − R) − 2·side·term, for a term as
-    written or for the collected constant (3t − 2 = 0 → 3t = −2)."""
-    for term in _moved_terms(before):
-        if proportional(e, sp.expand(before.expr - 2 * term)):
-            return wrong("moved-sign", step, term=_shown(term, before))
+    """A term taken across '=' with its sign unchanged (the catalogue's ``MOVED``)."""
+    for w, values in MOVED.wrong(before):
+        if proportional(e, w):
+            return wrong(MOVED.working, step, **values)
     return None
-
-
-def _moved_terms(before: TEquation) -> list[sp.Expr]:
-    """Each term that could have been moved, signed as it counts on the left (side · term)."""
-    out = [side * term for term, side in before.terms if term != 0 and (degree(term) or 0) < 2]
-    constant = sp.Poly(before.expr, T).coeff_monomial(1)
-    if constant != 0:
-        out.append(constant)
-    out.sort(key=lambda term: bool(term.free_symbols))  # a number first: the likelier slip
-    return list(dict.fromkeys(out))
-
-
-def _shown(term: sp.Expr, before: TEquation) -> sp.Expr:
-    """The term as it stood on its own side (5 on the right, not −5)."""
-    for written, side in before.terms:
-        if sp.expand(side * written - term) == 0:
-            return written
-    return term
 
 
 def _factored(teq: TEquation) -> bool:
@@ -295,13 +266,13 @@ def t_slip(
             return [wrong(T_SIGN.working, step, T_SIGN.key, right=roots[0], given=texts[0])]
         return [wrong("t-signs", step, T_SIGN.key, right=solutions(roots), given=", ".join(texts))]
     if before is not None and degree(before.expr) == 1 and len(values) == 1:
-        for term in _moved_terms(before):
-            if same(sp.expand(before.expr - 2 * term).subs(T, values[0]), 0):
-                return [wrong("moved-sign", step, term=_shown(term, before))]
-        beta, alpha = sp.Poly(before.expr, T).coeff_monomial(1), sp.Poly(before.expr, T).LC()
-        right = simplest(-beta / alpha)
-        if beta != 0 and same(values[0], simplest(-alpha / beta)):
-            return [wrong("divided-wrong-way", step, right=right, given=texts[0], by=alpha)]
+        for w, found in MOVED.wrong(before):
+            if same(w.subs(T, values[0]), 0):
+                return [wrong(MOVED.working, step, **found)]
+        for w, found in DIVIDED.wrong(before):
+            if same(values[0], w):
+                return [wrong(DIVIDED.working, step, given=texts[0], **found)]
+        right = simplest(-sp.Poly(before.expr, T).coeff_monomial(1) / sp.Poly(before.expr, T).LC())
         if any(same(values[0], w) for w, _ in T_SIGN.wrong(right)):
             return [wrong(T_SIGN.working, step, T_SIGN.key, right=right, given=texts[0])]
     key = "t-not-solutions" if roots else "t-no-solutions"
