@@ -14,7 +14,7 @@ in :mod:`solver.check.working.tslips`, and their codes are their [working] keys 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
@@ -143,16 +143,12 @@ class Mistake:
     code: str
     variant: str
     working: str
-    wrong: Callable[[Any], Iterator[Any]] = field(compare=False)
+    wrong: Callable[[Any], Iterable[Any]] = field(compare=False)
     along: str = "exact"
 
     @property
     def key(self) -> str:
         return f"{self.code}.{self.variant}" if self.variant else self.code
-
-
-def _negated(k: Known) -> Iterator[Wrong]:
-    yield -k.R, {}
 
 
 def _dot_sign(k: Known) -> Iterator[Wrong]:
@@ -161,14 +157,6 @@ def _dot_sign(k: Known) -> Iterator[Wrong]:
         wrong = reflect_formula(k.n, k.L, -1)  # −2(n·L)n − L: the sign of n·L dropped
         for w in (wrong, -wrong):
             yield w, {"n_dot_l": n_l}
-
-
-def _incoming(k: Known) -> Iterator[Wrong]:
-    yield k.v, {}
-
-
-def _light(k: Known) -> Iterator[Wrong]:
-    yield k.L, {}
 
 
 def _far_reflected(k: Known) -> Iterator[Wrong]:
@@ -204,25 +192,23 @@ def _divisors(k: Known) -> list[tuple[str, sp.Expr]]:
 
 
 def _over(name: str, to_r: bool) -> Callable[[Known], Iterator[Wrong]]:
+    """R from the normal over a wrong length (``to_r``), or that normal itself (either way
+    round where the inward normal is a normal too)."""
+
     def wrong(k: Known) -> Iterator[Wrong]:
-        for which, d in _divisors(k):
-            if which == name:
-                normal = k.raw / d
-                shown = {"normal": normal, "divisor": d}
-                if to_r:
-                    yield reflect_formula(normal, k.L), shown
-                else:
-                    yield normal, shown
-                    if not k.outward:
-                        yield -normal, shown
+        for normal, d in ((k.raw / d, d) for which, d in _divisors(k) if which == name):
+            shown = {"normal": normal, "divisor": d}
+            yield from [(reflect_formula(normal, k.L), shown)] if to_r else _ways(k, normal, shown)
 
     return wrong
 
 
-def _unit(k: Known) -> Iterator[Wrong]:
-    yield k.n, {}
-    if not k.outward:
-        yield -k.n, {}
+def _ways(k: Known, normal: Vec3, shown: dict[str, Any]) -> list[Wrong]:
+    return [(normal, shown)] + ([] if k.outward else [(-normal, shown)])
+
+
+def _either(normal: Callable[[Known], Vec3]) -> Callable[[Known], list[Wrong]]:
+    return lambda k: _ways(k, normal(k), {})
 
 
 def _inward(k: Known) -> Iterator[Wrong]:
@@ -236,32 +222,24 @@ def _far_normal(k: Known) -> Iterator[Wrong]:
             yield k.shape.normal_at(c.point, c.part), _far(c)
 
 
-def _away(k: Known) -> Iterator[Wrong]:
-    yield -k.L, {}
-
-
-def _light_long(k: Known) -> Iterator[Wrong]:
-    yield k.L, {"unit": k.L}
-
-
 #: every mistake with n, L and R, in the order the notes' mistakes are likeliest
 CATALOGUE: tuple[Mistake, ...] = (
-    Mistake("R", "reflected-sign", "", "R-negated", _negated),
+    Mistake("R", "reflected-sign", "", "R-negated", lambda k: [(-k.R, {})]),
     Mistake("R", "reflected-sign", "n-dot-l", "R-n-dot-l", _dot_sign),
-    Mistake("R", "incoming-not-reflected", "v", "R-is-v", _incoming, "positive"),
-    Mistake("R", "incoming-not-reflected", "L", "R-is-L", _light, "positive"),
+    Mistake("R", "incoming-not-reflected", "v", "R-is-v", lambda k: [(k.v, {})], "positive"),
+    Mistake("R", "incoming-not-reflected", "L", "R-is-L", lambda k: [(k.L, {})], "positive"),
     Mistake("R", "far-root", "reflected", "R-far-point", _far_reflected),
     Mistake("R", "normal-not-unit", "", "R-n-not-unit", _not_unit_normal),
     Mistake("R", "wrong-divisor", "v", "n-over-v", _over("v", True)),
     Mistake("R", "wrong-divisor", "squared", "R-n-not-unit", _over("squared", True)),
-    Mistake("R", "not-unit", "", "R-not-unit", lambda k: iter([(k.R, {})]), "longer"),
+    Mistake("R", "not-unit", "", "R-not-unit", lambda k: [(k.R, {})], "longer"),
     Mistake("n", "wrong-divisor", "normal-v", "n-over-v", _over("v", False)),
     Mistake("n", "wrong-divisor", "normal-squared", "n-not-unit-sphere", _over("squared", False)),
-    Mistake("n", "not-unit", "normal", "n-not-unit-sphere", _unit, "longer"),
+    Mistake("n", "not-unit", "normal", "n-not-unit-sphere", _either(lambda k: k.n), "longer"),
     Mistake("n", "inward-normal", "", "n-inward", _inward, "positive"),
     Mistake("n", "far-root", "normal", "n-far-point", _far_normal, "positive"),
-    Mistake("L", "reflected-sign", "light", "L-sign", _away, "positive"),
-    Mistake("L", "not-unit", "light", "L-not-unit", _light_long, "longer"),
+    Mistake("L", "reflected-sign", "light", "L-sign", lambda k: [(-k.L, {})], "positive"),
+    Mistake("L", "not-unit", "light", "L-not-unit", lambda k: [(k.L, {"unit": k.L})], "longer"),
 )
 
 
