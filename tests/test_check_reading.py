@@ -7,12 +7,12 @@ import pytest
 import sympy as sp
 from typer.testing import CliRunner
 
-from solver.check.working.read import read_line
 from solver.cli.app import app
 from solver.core.vector import Vec3
 from solver.errors import ParseError
 from solver.parse.answer.grammar import parse_answer
 from solver.parse.answers import Face
+from solver.parse.working import read_line
 
 runner = CliRunner()
 R = sp.Rational

@@ -12,8 +12,8 @@ from solver import catalogue
 from solver.check import check_exercise
 from solver.check.settings import Course
 from solver.check.working import check_exercise_working, working_json
-from solver.check.working.names import WorkParser
 from solver.parse import Parser
+from solver.parse.working import WorkParser
 
 DATA = Path(__file__).parent / "data" / "working"
 #: the errata count a decimal cut short as a misprint (4·85 for 34/7): the notes are read under

@@ -8,11 +8,10 @@ import pytest
 import sympy as sp
 
 from solver.check.working import check_exercise_working
-from solver.check.working.read import Chain, NamedVec, Words, read_line
-from solver.check.working.text import prepare
 from solver.core.vector import Vec3
 from solver.errors import ParseError
 from solver.parse.values import Term
+from solver.parse.working import Chain, NamedVec, Words, prepare, read_line
 
 T = sp.Symbol("t", real=True)
 

@@ -1,4 +1,5 @@
-"""Exact decisions on algebraic numbers: signs and comparisons that never guess."""
+"""Exact decisions on algebraic numbers: signs and comparisons that never guess; and equations in t
+compared as the notes compare them (the same step when they have the same solutions)."""
 
 from __future__ import annotations
 
@@ -8,11 +9,19 @@ from .scalar import exact, one_surd, sign
 from .vector import Vec3
 
 __all__ = [
+    "MAX_DEGREE",
     "T",
+    "coefficients",
     "compare",
+    "degree",
+    "equivalent",
     "exact",
     "is_unit",
     "is_zero",
+    "poly",
+    "proportional",
+    "real_roots",
+    "same",
     "sign",
     "simplest",
     "simplest_vec",
@@ -63,3 +72,71 @@ def compare(a: sp.Expr, b: sp.Expr) -> int:
 
 def is_zero(value: sp.Expr) -> bool:
     return sign(value) == 0
+
+
+def same(a: sp.Expr | Vec3, b: sp.Expr | Vec3) -> bool:
+    """Exact equality of two numbers, two vectors or two expressions in t."""
+    if isinstance(a, Vec3) != isinstance(b, Vec3):
+        return False
+    if isinstance(a, Vec3):
+        return all(same(p, q) for p, q in zip(a, b, strict=True))  # type: ignore[arg-type]
+    diff = sp.expand(a - b)
+    return not diff.free_symbols and is_zero(diff)
+
+
+# ----- polynomials in t ---------------------------------------------------------------------
+
+MAX_DEGREE = 4
+
+
+def poly(expr: sp.Expr) -> sp.Poly | None:
+    """``expr`` as a polynomial in t (None when it is not one, or is of degree above 4)."""
+    if expr.free_symbols - {T}:
+        return None
+    p = sp.Poly(sp.expand(expr), T)
+    return p if p.degree() <= MAX_DEGREE else None
+
+
+def proportional(a: sp.Expr, b: sp.Expr) -> bool:
+    """a = k·b for a constant k ≠ 0 (as polynomials in t)."""
+    pa, pb = poly(a), poly(b)
+    if pa is None or pb is None or pa.is_zero or pb.is_zero or pa.degree() != pb.degree():
+        return False
+    cross = sp.Poly(sp.expand(pa.as_expr() * pb.LC() - pb.as_expr() * pa.LC()), T)
+    return all(is_zero(simplest(c)) for c in cross.all_coeffs())
+
+
+def real_roots(expr: sp.Expr) -> tuple[sp.Expr, ...] | None:
+    """The real solutions of expr = 0, smallest first (None: not a polynomial in t, or 0 = 0)."""
+    p = poly(expr)
+    if p is None or p.is_zero:
+        return None
+    if p.degree() == 0:
+        return ()
+    found = sp.roots(p, T)
+    if sum(found.values()) != p.degree():  # a quartic sympy cannot solve in radicals
+        return None
+    real = {simplest(r) for r in found if r.is_real}
+    return tuple(sorted(real, key=lambda r: sp.N(r, 30)))
+
+
+def equivalent(a: sp.Expr, b: sp.Expr) -> bool:
+    """Same solutions: proportional, or the same non-empty set of real roots."""
+    if proportional(a, b):
+        return True
+    ra, rb = real_roots(a), real_roots(b)
+    if not ra or not rb or len(ra) != len(rb):
+        return False
+    return all(is_zero(simplest(x - y)) for x, y in zip(ra, rb, strict=True))
+
+
+def degree(expr: sp.Expr) -> int | None:
+    """The degree in t of a polynomial (None: not one, or zero)."""
+    p = poly(expr)
+    return None if p is None or p.is_zero else p.degree()
+
+
+def coefficients(expr: sp.Expr) -> tuple[sp.Expr, ...]:
+    """(a, b, c) of a t² + b t + c (or (a, b) of a linear one), highest power first."""
+    p = poly(expr)
+    return tuple(p.all_coeffs()) if p is not None else ()

@@ -80,7 +80,7 @@ class Judge:
     def about(self, text: str, check: Any) -> About:
         """What the line ``text`` (judged as ``check``) is about."""
         from ..check.working.claims import role_of
-        from ..check.working.read import Chain, Words, canon, read_line
+        from ..parse.working import Chain, Words, canon, read_line
 
         steps = frozenset(f.step for f in check.findings if f.step)
         heads: set[str] = set()

@@ -6,10 +6,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...core.exact import sign
+from ...core.exact import same, sign
 from ...core.vector import AXES
 from .facts import State, Stated
-from .numbers import same
 
 
 def answer_text(state: State) -> str | None:

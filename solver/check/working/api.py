@@ -16,6 +16,7 @@ from ...errors import LimitError, RaysolveError
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
 from ...parse import MAX_LENGTH
+from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line
 from ...tutor.transcript import working_of
 from ..engine import check_exercise, check_solution, solved
 from ..rules import DIGITS, Rules, relative_option
@@ -30,9 +31,7 @@ from .equations import judge_equation, judge_t
 from .facts import State, Stated
 from .findings import Finding, LineCheck, WorkingCheck, right, say, wrong
 from .intervals import judge_interval
-from .names import T_ENTRY, T_EXIT
 from .numbers import RULES
-from .read import Chain, Line, read_line
 from .subjects import is_t
 
 MAX_LINES = 200

@@ -9,17 +9,16 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest
+from ...core.exact import T, same, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
 from ...errors import ParseError
+from ...parse.working import VECTORS, Chain, Line, Span, component_texts, phrase, places_of
 from . import expect as E
 from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
-from .numbers import agrees, component_texts, places_of, same
-from .read import VECTORS, Chain, Line, Span
+from .numbers import agrees
 from .slips import Given, diagnose
-from .text import phrase
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 XYZ = Vec3(X, Y, Z)

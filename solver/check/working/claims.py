@@ -11,16 +11,15 @@ import sympy as sp
 
 from ...core.crossings import Event
 from ...core.entities import Ray
-from ...core.exact import sign, simplest
+from ...core.exact import real_roots, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
+from ...parse.working import Chain, Line, Words
 from . import expect as E
 from . import subjects as S
 from .chains import check_member, evaluate, symbols
 from .facts import PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
-from .numbers import real_roots
-from .read import Chain, Line, Words
 
 #: words that give the point after them (or before them, at the end of a line) a role
 ROLES = {

@@ -6,13 +6,13 @@ from __future__ import annotations
 
 from typing import Any
 
+from ...core.exact import same
 from ...core.vector import Vec3
+from ...parse.working import T_ENTRY, Chain, Line, places_of
 from .chains import evaluate, symbols
 from .facts import State, Stated
 from .findings import Finding, right, wrong
-from .names import T_ENTRY
-from .numbers import agrees, places_of, same
-from .read import Chain, Line
+from .numbers import agrees
 
 
 def role_of_t(name: str) -> str:

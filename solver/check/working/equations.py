@@ -9,14 +9,14 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest
+from ...core.exact import T, degree, equivalent, proportional, real_roots, same, sign, simplest
 from ...core.vector import Vec3
+from ...parse.working import Chain, Line, Span, places_of
 from ...printing import fmt
 from .chains import evaluate, symbols
 from .facts import State, Stated, TEquation
 from .findings import Finding, right, wrong
-from .numbers import agrees, degree, equivalent, places_of, proportional, real_roots, same
-from .read import Chain, Line, Span
+from .numbers import agrees
 from .tslips import covers, equation_slip, t_slip
 
 

@@ -12,9 +12,9 @@ from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
+from ...parse.working import DERIVED, T_ENTRY, T_EXIT
 from ..graph import first_ahead
 from .facts import PRODUCTS, State
-from .names import DERIVED, T_ENTRY, T_EXIT
 
 Value = sp.Expr | Vec3
 

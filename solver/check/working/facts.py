@@ -16,17 +16,16 @@ from typing import Any
 import sympy as sp
 
 from ...core.entities import Ray
-from ...core.exact import T, discriminant, simplest_vec
+from ...core.exact import T, discriminant, proportional, real_roots, same, simplest_vec
 from ...core.raylines import coordinates_at
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
 from ...core.vector import Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
+from ...parse.working import DERIVED, NamedVec
 from ..graph import Graph, graph_of
-from .names import DERIVED
-from .numbers import may_be_unit, proportional, real_roots, same
-from .read import NamedVec
+from .numbers import may_be_unit
 
 Value = sp.Expr | Vec3
 

@@ -11,11 +11,11 @@ import sympy as sp
 from ...core.exact import T, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
+from ...parse.working import places_of, read_line
 from .chains import evaluate
 from .facts import State
 from .findings import Finding, right, wrong
-from .numbers import agrees, places_of
-from .read import read_line
+from .numbers import agrees
 
 _LE = r"\s*(?:≤|<=)\s*"
 _INTERVAL = re.compile(

@@ -7,15 +7,16 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
+from ...core.exact import T, same, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
+from ...parse.working import Places
 from ..follow import reflect_formula
 from .expect import Expect, multiple_of
 from .facts import State
 from .findings import Finding, wrong
-from .numbers import Places, agrees, decimal_slip, near_misses, same
+from .numbers import agrees, decimal_slip, near_misses
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")

@@ -12,10 +12,9 @@ import sympy as sp
 
 from ...core.exact import T, simplest
 from ...core.vector import AXES, Vec3
+from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, Words
 from .chains import evaluate
 from .facts import State
-from .names import T_ENTRY, T_EXIT
-from .read import Chain, Line, Words
 
 #: words that say which root a claim is about
 FIRST_ROOT, OTHER_ROOT = {"first", "smaller", "smallest", "lower"}, {"second", "larger", "other"}

@@ -7,21 +7,22 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, discriminant, sign, simplest
+from ...core.exact import (
+    T,
+    coefficients,
+    degree,
+    discriminant,
+    proportional,
+    real_roots,
+    same,
+    sign,
+    simplest,
+)
 from ...core.vector import AXES, Vec3
 from ...core.working import Dot, Listing, Norm, Scaled, Squared, Sym, Terms, eq
 from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
-from .numbers import (
-    agrees,
-    coefficients,
-    decimal_slip,
-    degree,
-    near_misses,
-    proportional,
-    real_roots,
-    same,
-)
+from .numbers import agrees, decimal_slip, near_misses
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 

@@ -15,8 +15,8 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
-from ...parse.letters import parameter_of, respelled
 from ...words import wording
+from ..letters import parameter_of, respelled
 
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
 _APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway

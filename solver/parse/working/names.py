@@ -15,9 +15,10 @@ import sympy as sp
 
 from ...core.exact import simplest
 from ...core.vector import AXES
-from ...parse import VARIABLES, Parser, Token
-from ...parse import values as V
-from ...parse.values import Term, Value, VecTerm
+from .. import VARIABLES, Parser, Token
+from .. import values as V
+from ..tokens import SUBSCRIPTS
+from ..values import Term, Value, VecTerm
 from .text import phrase
 
 #: names that stand for vectors and numbers of the problem (P0 also as P₀, p0, P_0)
@@ -29,7 +30,7 @@ SCALARS = frozenset({"r", "a", "b", "c", "Δ"})
 DERIVED = frozenset({"A", "B", "u", "w", "v_perp", "w_perp", "AB", "BC", "CA"})
 _COMPONENT = re.compile(r"([nvLRPC])_([xyz])\Z")
 _COMBO = re.compile(r"[abc]{2,3}\Z")  # 4ac, ab: products of the quadratic's coefficients
-_SUBSCRIPTS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
+_SUBSCRIPTS = str.maketrans(SUBSCRIPTS, "0123456789")
 _P0 = {"p0", "P_0", "p_0", "P0"}
 #: a value of t named by a subscript: t_in, t_out, t₁ (t1), t_x, t_min …
 T_NAMED = re.compile(r"t(?:_[A-Za-z0-9]+|[0-9]+)\Z")

@@ -16,10 +16,10 @@ import sympy as sp
 
 from ...core.vector import Vec3
 from ...errors import ParseError, RaysolveError
-from ...parse import VARIABLES, Token, tokenize
-from ...parse import values as V
-from ...parse.letters import writes_basis
-from ...parse.values import Term, Value
+from .. import VARIABLES, Token, tokenize
+from .. import values as V
+from ..letters import writes_basis
+from ..values import Term, Value
 from .names import (
     _COMPONENT,
     DERIVED,
@@ -28,27 +28,13 @@ from .names import (
     T_EXIT,
     T_NAMED,
     VECTORS,
-    NamedVec,
     WorkParser,
     canon,
     is_math_name,
 )
 from .text import BarError, phrase, prepare
 
-__all__ = [
-    "SCALARS",
-    "VECTORS",
-    "Chain",
-    "Label",
-    "Line",
-    "NamedVec",
-    "Span",
-    "Words",
-    "WorkParser",
-    "canon",
-    "is_math_name",
-    "read_line",
-]
+__all__ = ["Chain", "Label", "Line", "Span", "Words", "read_line"]
 
 
 # ----- the structure of a line -------------------------------------------------------------------
