@@ -42,9 +42,16 @@ def _decimal(v: sp.Expr, e: sp.Expr, p: int | None) -> bool:
 
 
 def _passes(v: sp.Expr, e: sp.Expr, p: int | None) -> bool:
+    """Exactly the value, or passing the rule as the answer checker judges it: a decimal by its
+    digits, and, under a tolerance rule, any number within it (33/20 for 5/3 within ±0.05)."""
     if same(v, e):
         return True
-    return _decimal(v, e, p) and agree(written_at(v, p), e, RULES.get()) is not None
+    rules = RULES.get()
+    if _decimal(v, e, p):
+        return agree(written_at(v, p), e, rules) is not None
+    if rules.by_digits or v.free_symbols or e.free_symbols:
+        return False
+    return agree(written_at(v, None), e, rules) is not None
 
 
 def agrees(value: Value, exact: Value, places: Places) -> bool:
