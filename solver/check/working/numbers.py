@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ...core.exact import same, sign, simplest
+from ...core.exact import is_unit, same, simplest
 from ...core.vector import Vec3
 from ...parse.working import Places, written_at
 from ..numbers import agree, near_miss
@@ -111,7 +111,7 @@ def may_be_unit(value: Vec3, places: Places) -> bool:
     under the number rule in force."""
     from ..marks import unit_within
 
-    if sign(simplest(value.norm2() - 1)) == 0:
+    if is_unit(value):
         return True
     if len(places) != 3 or all(p is None for p in places):
         return False
