@@ -4,7 +4,6 @@ words on the project's tokens; :class:`Line` reads a span into values with names
 (:class:`WorkParser`, never ``eval``); :func:`places_of` and :func:`written_at` say how each
 number was written, as the answer reader says it (:class:`~solver.parse.answer.Written`)."""
 
-from .digits import Places, component_texts, places_of, written_at
 from .names import (
     DERIVED,
     SCALARS,
@@ -17,7 +16,18 @@ from .names import (
     canon,
     is_math_name,
 )
-from .read import Chain, Label, Line, Span, Words, read_line
+from .read import (
+    Chain,
+    Label,
+    Line,
+    Places,
+    Span,
+    Words,
+    component_texts,
+    places_of,
+    read_line,
+    written_at,
+)
 from .text import BarError, Prepared, phrase, prepare
 
 __all__ = [

@@ -2,7 +2,9 @@
 small extensions for a working — names bound to values (n, v, L, R, P0, C, P, r, a, b, c), ``a·b``
 of two vectors as their dot product, and ``‖v‖`` as a length — and a ``symbolic`` mode in which
 every name is a plain symbol, so that a formula can be compared with the notes' formula. Nothing
-is ever evaluated as text: values are built by the parser's own rules.
+is ever evaluated as text: values are built by the parser's own rules. :func:`classify` says
+which tokens of a line are maths (a name the working knows, a number, an operator) and which are
+words.
 """
 
 from __future__ import annotations
@@ -175,3 +177,75 @@ def _cross(a: VecTerm, b: VecTerm) -> VecTerm:
     for i, j in ((1, 2), (2, 0), (0, 1)):
         parts.append(V.add(V.mul(p[i], q[j]), V.mul(p[j], q[i]), -1))
     return VecTerm(tuple(parts))
+
+
+# ----- which tokens of a line are maths ---------------------------------------------------------
+
+
+def classify(tokens: list[Token], basis: bool = False) -> list[str]:
+    """'word', 'punct' (a comma or colon among words) or 'math' for each token; ``basis``: the
+    line writes vectors with i, j, k (5/3 i − 4/3 k), which are then maths."""
+    units = ("i", "j", "k") if basis else ()
+    basic = ["math" if t.kind == "name" and t.text in units else _basic(t) for t in tokens]
+    _prose_brackets(tokens, basic)
+    for i, tok in enumerate(tokens[:-1]):  # sin(t), sqrt(2): a name touching '(' is maths,
+        after = tokens[i + 1]  # so the parser says what it knows of it (point(s) is words)
+        if basic[i] == "word" and after.kind == "(" and after.pos == tok.end:
+            basic[i] = "math" if basic[i + 1] != "punct" else "word"
+    kinds = list(basic)
+    for i, tok in enumerate(tokens):
+        if basic[i] != "math" or tok.kind != "name" or len(canon(tok.text)) != 1:
+            continue
+        before = basic[i - 1] if i else "edge"
+        after = tokens[i + 1] if i + 1 < len(tokens) else None
+        after_kind = basic[i + 1] if after is not None and after.kind != "end" else "edge"
+        if after is not None and after.kind in (",", ";", ":") and before != "edge":
+            after_kind = "edge"  # "the terms in t:", "the smallest exit t,": a word
+        lone = before in ("word", "edge", "punct") and after_kind in ("word", "edge")
+        article = tok.text == "a" and after_kind == "word"
+        if lone or article:
+            kinds[i] = "word"
+    for i, tok in enumerate(tokens):  # a comma or colon between two words is punctuation
+        if tok.kind in (",", ";", ":") and ((i and kinds[i - 1] == "word") or tok.kind == ":"):
+            kinds[i] = "punct"
+    return kinds
+
+
+def _prose_brackets(tokens: list[Token], kinds: list[str]) -> None:
+    """A bracket in a sentence around words or a step of its own — "(t < 0: behind the start)",
+    "(‖v‖ = √3)" — is punctuation: what is inside is read as words and steps of their own."""
+    opens: list[int] = []
+    for k, tok in enumerate(tokens):
+        if tok.kind == "(":
+            opens.append(k)
+        elif tok.kind == ")" and opens:
+            start, depth, prose = opens.pop(), 0, False
+            for j in range(start + 1, k):
+                depth += {"(": 1, ")": -1}.get(tokens[j].kind, 0)
+                direct = depth == 0 and tokens[j].kind in ("=", ":", ";", "rel")
+                prose = prose or direct or (depth == 0 and kinds[j] == "word")
+            if prose:
+                kinds[start] = kinds[k] = "punct"
+                if _worded(tokens, kinds, start, k):  # (n·(edge × (P − corner)) ≥ 0 for AB …)
+                    for j in range(start + 1, k):
+                        kinds[j] = "word" if tokens[j].kind == "name" else "punct"
+
+
+def _worded(tokens: list[Token], kinds: list[str], start: int, end: int) -> bool:
+    """A bracket of words with a formula in it whose terms are words (``n·(edge × (P −
+    corner))``): a rule said in words, not a value (a bracket of words right after an
+    operator)."""
+    return any(
+        tokens[j].kind == "(" and kinds[j] == "punct" and tokens[j - 1].kind == "op"
+        for j in range(start + 2, end)
+    )
+
+
+def _basic(tok: Token) -> str:
+    if tok.kind == "end":
+        return "edge"
+    if tok.kind == "name":
+        return "math" if is_math_name(tok.text) else "word"
+    if tok.kind == ":":
+        return "punct"
+    return "math"

@@ -4,20 +4,28 @@ as a chain ``head = member = member …``, read by the problem parser (never eva
 Reading is in two stages, as pbrt intersects before it shades: :func:`read_line` finds the
 structure once (token spans, labels such as ``P(3) =`` or ``n =``, runs of words), and
 :meth:`Line.values` reads a span into sympy values with the names bound to the values in force at
-that line, through :class:`~.names.WorkParser`.
+that line, through :class:`~.names.WorkParser`. How each number was written (its decimal
+places, the text of each component of a bracket) is read here too, and :func:`written_at` makes
+the :class:`~solver.parse.answer.Written` the number rule reads with the answer reader's own
+:func:`~solver.parse.answer.literal`, so ``x = 1.66`` is the same number, written the same way,
+in a working and in an answer.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
+from decimal import Decimal
 
 import sympy as sp
 
+from ...core.exact import sign
 from ...core.vector import Vec3
 from ...errors import ParseError, RaysolveError
 from .. import VARIABLES, Token, tokenize
 from .. import values as V
+from ..answer.reader import _components
+from ..answer.written import Written, literal
 from ..letters import writes_basis
 from ..values import Term, Value
 from .names import (
@@ -30,11 +38,22 @@ from .names import (
     VECTORS,
     WorkParser,
     canon,
-    is_math_name,
+    classify,
 )
 from .text import BarError, phrase, prepare
 
-__all__ = ["Chain", "Label", "Line", "Span", "Words", "read_line"]
+__all__ = [
+    "Chain",
+    "Label",
+    "Line",
+    "Places",
+    "Span",
+    "Words",
+    "component_texts",
+    "places_of",
+    "read_line",
+    "written_at",
+]
 
 
 # ----- the structure of a line -------------------------------------------------------------------
@@ -142,80 +161,11 @@ def read_line(raw: str) -> Line:
     except BarError as err:
         raise ParseError(phrase("lone-bar"), raw, err.column, phrase("bar-hint")) from None
     tokens = tokenize(prepared.text)
-    kinds = _classify(tokens, writes_basis(prepared.text))
+    kinds = classify(tokens, writes_basis(prepared.text))
     words = frozenset(t.text.lower() for t, k in zip(tokens, kinds, strict=True) if k == "word")
     parts = tuple(_parts(tokens, kinds, raw))
     parsers = tuple(WorkParser(text, words, prepared.norms) for text in prepared.texts)
     return Line(raw, parts, parsers)
-
-
-def _classify(tokens: list[Token], basis: bool = False) -> list[str]:
-    """'word', 'punct' (a comma or colon among words) or 'math' for each token; ``basis``: the
-    line writes vectors with i, j, k (5/3 i − 4/3 k), which are then maths."""
-    units = ("i", "j", "k") if basis else ()
-    basic = ["math" if t.kind == "name" and t.text in units else _basic(t) for t in tokens]
-    _prose_brackets(tokens, basic)
-    for i, tok in enumerate(tokens[:-1]):  # sin(t), sqrt(2): a name touching '(' is maths,
-        after = tokens[i + 1]  # so the parser says what it knows of it (point(s) is words)
-        if basic[i] == "word" and after.kind == "(" and after.pos == tok.end:
-            basic[i] = "math" if basic[i + 1] != "punct" else "word"
-    kinds = list(basic)
-    for i, tok in enumerate(tokens):
-        if basic[i] != "math" or tok.kind != "name" or len(canon(tok.text)) != 1:
-            continue
-        before = basic[i - 1] if i else "edge"
-        after = tokens[i + 1] if i + 1 < len(tokens) else None
-        after_kind = basic[i + 1] if after is not None and after.kind != "end" else "edge"
-        if after is not None and after.kind in (",", ";", ":") and before != "edge":
-            after_kind = "edge"  # "the terms in t:", "the smallest exit t,": a word
-        lone = before in ("word", "edge", "punct") and after_kind in ("word", "edge")
-        article = tok.text == "a" and after_kind == "word"
-        if lone or article:
-            kinds[i] = "word"
-    for i, tok in enumerate(tokens):  # a comma or colon between two words is punctuation
-        if tok.kind in (",", ";", ":") and ((i and kinds[i - 1] == "word") or tok.kind == ":"):
-            kinds[i] = "punct"
-    return kinds
-
-
-def _prose_brackets(tokens: list[Token], kinds: list[str]) -> None:
-    """A bracket in a sentence around words or a step of its own — "(t < 0: behind the start)",
-    "(‖v‖ = √3)" — is punctuation: what is inside is read as words and steps of their own."""
-    opens: list[int] = []
-    for k, tok in enumerate(tokens):
-        if tok.kind == "(":
-            opens.append(k)
-        elif tok.kind == ")" and opens:
-            start, depth, prose = opens.pop(), 0, False
-            for j in range(start + 1, k):
-                depth += {"(": 1, ")": -1}.get(tokens[j].kind, 0)
-                direct = depth == 0 and tokens[j].kind in ("=", ":", ";", "rel")
-                prose = prose or direct or (depth == 0 and kinds[j] == "word")
-            if prose:
-                kinds[start] = kinds[k] = "punct"
-                if _worded(tokens, kinds, start, k):  # (n·(edge × (P − corner)) ≥ 0 for AB …)
-                    for j in range(start + 1, k):
-                        kinds[j] = "word" if tokens[j].kind == "name" else "punct"
-
-
-def _worded(tokens: list[Token], kinds: list[str], start: int, end: int) -> bool:
-    """A bracket of words with a formula in it whose terms are words (``n·(edge × (P −
-    corner))``): a rule said in words, not a value (a bracket of words right after an
-    operator)."""
-    return any(
-        tokens[j].kind == "(" and kinds[j] == "punct" and tokens[j - 1].kind == "op"
-        for j in range(start + 2, end)
-    )
-
-
-def _basic(tok: Token) -> str:
-    if tok.kind == "end":
-        return "edge"
-    if tok.kind == "name":
-        return "math" if is_math_name(tok.text) else "word"
-    if tok.kind == ":":
-        return "punct"
-    return "math"
 
 
 def _parts(tokens: list[Token], kinds: list[str], raw: str) -> list[Part]:
@@ -356,3 +306,46 @@ def _label(tokens: list[Token], head: Span, text: str) -> Label | None:
             return None
         return Label(name, _span(tokens, head.start + 2, head.end - 1, text))
     return None
+
+
+# ----- how each number was written -------------------------------------------------------------
+
+Places = tuple[int | None, ...]  # per component (one for a number): decimal places, or exact
+
+
+def places_of(line: Line, span: Span) -> Places:
+    """How many decimal places each component of a span is written with (None: exact)."""
+    tokens = line.parsers[0].tokens[span.start : span.end]
+    groups = _components(tokens)
+    if groups is not None:
+        return tuple(_number_places(g) for g in groups)
+    return (_number_places(tokens),)
+
+
+def _number_places(tokens: list[Token]) -> int | None:
+    """A decimal number (with an optional sign): its places, as the answer reader reads its
+    digits. An expression with decimals in it (``1 + 0.67``, ``-2(0.67)``) is known to the
+    places of its least precise decimal. None: exact (no decimal written; a number with an
+    exponent, ``2e-3``, is read as exact here)."""
+    read = [literal(t.value, t.text, t.plain, False) for t in tokens if t.kind == "num"]
+    found = [w.places for w in read if w.literal == "decimal" and "e" not in w.text.lower()]
+    return min(found) if found else None
+
+
+def component_texts(line: Line, span: Span) -> tuple[str, ...] | None:
+    """The text of each component of a span written as one bracket (a, b, c), else None."""
+    groups = _components(line.parsers[0].tokens[span.start : span.end])
+    if groups is None or any(not g for g in groups):
+        return None
+    return tuple(line.text[g[0].pos : g[-1].end] for g in groups)
+
+
+def written_at(value: sp.Expr, places: int | None) -> Written:
+    """The number a component stands for, as the number rule reads it: its value written to
+    ``places`` decimal places (a decimal literal, read by the answer reader's :func:`literal`),
+    or an exact form (``places`` None, or a value that is not a rational)."""
+    if places is None or not getattr(value, "is_Rational", False):
+        return Written(value)
+    d = Decimal(int(value.p)) / Decimal(int(value.q))
+    text = format(abs(d).quantize(Decimal(1).scaleb(-places)), "f")
+    return literal(value, text, False, sign(value) < 0)
