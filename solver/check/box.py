@@ -8,24 +8,18 @@ event's ``ahead``), never decided here.
 
 from __future__ import annotations
 
-from decimal import Decimal
-from functools import lru_cache
-
-from ..core.exact import sign
-from ..core.vector import AXES
-from ..core.working import Eq, Sym
+from ..core.shapes.box import faces_math
 from ..parse.answer.pieces import Answer, Piece
+from . import marks
 from .diagnose import early, wrong_point
 from .follow import point_from_t
 from .marks import (
     Context,
     Item,
     Marked,
-    approx,
     items_of,
     pieces_for,
     point_how,
-    slack,
 )
 from .points import claim_word, t_values, touches
 
@@ -57,36 +51,14 @@ def mark_box(answer: Answer, ctx: Context) -> list[Marked]:
 
 def face_crossing(piece: Piece, ctx: Context):
     """(face, point) when the piece is where the ray crosses the plane of a face, off the box."""
-    ray, box = ctx.solution.problem["ray"], ctx.shape
-    for face, point in _outside_crossings(ray, box):
+    for face, point in ctx.shape.off_crossings(ctx.ray):
         if point_how(piece, point, ctx.rules) is not None:
-            return face, point
+            return faces_math((face,))[0], point
     return None
 
 
-@lru_cache(maxsize=1024)
-def _outside_crossings(ray, box) -> tuple:
-    """Where the ray's line crosses the plane of each face outside the box (once per problem)."""
-    out = []
-    for axis, value in box.faces():
-        v = ray.direction[axis]
-        if sign(v) == 0:
-            continue
-        point = ray.at((value - ray.origin[axis]) / v)
-        if not box.contains(point):
-            out.append((Eq((Sym(AXES[axis]), value)), point))
-    return tuple(out)
-
-
 def on_surface(piece: Piece, ctx: Context, tight: bool = False) -> bool:
-    box = ctx.shape
-    g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
-    u = [slack(w, ctx.rules, tight) for w in piece.comps]
-    lo, hi = [approx(c) for c in box.lo], [approx(c) for c in box.hi]
-    tiny = Decimal("1e-40")
-    inside = all(lo[i] - u[i] - tiny <= g[i] <= hi[i] + u[i] + tiny for i in range(3))
-    touching = any(min(abs(g[i] - lo[i]), abs(g[i] - hi[i])) <= u[i] + tiny for i in range(3))
-    return inside and touching
+    return marks.on_surface(piece, ctx.shape, ctx.rules, tight)
 
 
 def _slots(items: list[Item], names: tuple[str, ...]) -> dict[str, Item]:

@@ -23,7 +23,7 @@ from typing import Any
 import sympy as sp
 
 from ..core.crossings import Crossings, Event
-from ..core.exact import T, discriminant, sign, simplest, simplest_vec, unit_vec
+from ..core.exact import T, discriminant, order_key, sign, simplest, simplest_vec, unit_vec
 from ..core.raylines import coordinates_at
 from ..core.results import Solution
 from ..core.vector import Vec3
@@ -200,7 +200,7 @@ def _at(ts: tuple, coords: Vec3) -> tuple[Vec3, ...]:
 def first_ahead(ts: Iterable[sp.Expr], points: Iterable[Vec3]) -> Vec3 | None:
     """The point of the smallest t ≥ 0 (where a ray with these crossings first meets the
     shape), or None when every t is behind the start."""
-    ahead = [(sp.N(t, 30), p) for t, p in zip(ts, points, strict=False) if sign(t) >= 0]
+    ahead = [(order_key(t), p) for t, p in zip(ts, points, strict=False) if sign(t) >= 0]
     return min(ahead, key=lambda tp: tp[0])[1] if ahead else None
 
 

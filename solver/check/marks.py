@@ -182,14 +182,24 @@ def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) ->
     return abs(approx(found)) <= bound
 
 
+def has_surface_test(shape: Any) -> bool:
+    """Whether :func:`on_surface` can test a point on the shape (one surface function, or the
+    shape's own test to a slack)."""
+    return getattr(shape, "value_at", None) is not None or hasattr(shape, "near_surface")
+
+
 def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> bool:
     """Whether the point is on the shape's surface f = 0 (``shape.value_at``, of degree 2 at
     most), to the digits written: f at the point is within how far f can move when each
     coordinate moves by its slack u, Σ|∂f/∂xᵢ|·uᵢ + Σ|∂²f/∂xᵢ∂xⱼ|·uᵢuⱼ/2 (for a plane
-    Σ|nᵢ|·uᵢ, for a sphere Σ(2|xᵢ − cᵢ| + uᵢ)·uᵢ)."""
+    Σ|nᵢ|·uᵢ, for a sphere Σ(2|xᵢ − cᵢ| + uᵢ)·uᵢ). A shape with no one surface function (a
+    box) tests the point itself (``shape.near_surface``) to the same slack."""
+    u = [slack(w, rules, tight) for w in piece.comps]
+    if getattr(shape, "value_at", None) is None:
+        g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
+        return shape.near_surface(g, [x + Decimal("1e-40") for x in u], approx)
     g0, hess = _derivatives(shape)
     at = [value_of(w) for w in piece.comps]
-    u = [slack(w, rules, tight) for w in piece.comps]
     bound = Decimal(0)
     for i in range(3):  # ∂f/∂xᵢ at the point: its value at 0 plus Σⱼ Hᵢⱼ·xⱼ (f is quadratic)
         grad = g0[i] + sum((hess[i][j] * at[j] for j in range(3)), Decimal(0))

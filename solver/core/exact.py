@@ -13,6 +13,7 @@ __all__ = [
     "exact",
     "is_unit",
     "is_zero",
+    "order_key",
     "sign",
     "simplest",
     "simplest_vec",
@@ -59,6 +60,11 @@ def is_unit(v: Vec3) -> bool:
 def compare(a: sp.Expr, b: sp.Expr) -> int:
     """The sign of a − b."""
     return sign(a - b)
+
+
+def order_key(value: sp.Expr) -> sp.Float:
+    """A sort key for exact reals (t values, roots): the value to 30 digits."""
+    return sp.N(value, 30)
 
 
 def is_zero(value: sp.Expr) -> bool:

@@ -4,9 +4,7 @@ decimals kept, since the number rule reads the digits)."""
 
 from __future__ import annotations
 
-import sympy as sp
-
-from ...core.exact import sign
+from ...core.exact import order_key, sign
 from ...core.vector import AXES
 from .facts import State, Stated
 from .numbers import same
@@ -112,7 +110,7 @@ def _first_hit(state: State) -> str:
         return f"first {first.text}"
     ahead = [t for t in state.t_values() if sign(t) >= 0]
     if ahead:
-        t = min(ahead, key=lambda v: sp.N(v, 30))
+        t = min(ahead, key=order_key)
         for s in state.points:
             if s.value[0] is not None and same(s.value[0], t):
                 return f"first {s.text}"

@@ -11,7 +11,7 @@ import sympy as sp
 
 from ...core.crossings import Event
 from ...core.entities import Ray
-from ...core.exact import sign, simplest
+from ...core.exact import order_key, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from . import expect as E
@@ -248,7 +248,7 @@ def _behind_start(line: Line, state: State) -> Finding:
     ts = S.subject_ts(line, state, next((w for w in line.words if w in BEHIND), ""))
     if ts and all(sign(t) < 0 for t in ts):
         return right("follows-true", "status")
-    return wrong("not-behind", "status", t=max(ts, key=lambda v: sp.N(v, 30)) if ts else None)
+    return wrong("not-behind", "status", t=max(ts, key=order_key) if ts else None)
 
 
 PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "are"}

@@ -16,7 +16,7 @@ from typing import Any
 import sympy as sp
 
 from ...core.entities import Ray
-from ...core.exact import T, discriminant, simplest_vec
+from ...core.exact import T, discriminant, order_key, simplest_vec
 from ...core.raylines import coordinates_at
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
@@ -116,10 +116,10 @@ def facts_of(solution: Solution) -> Facts:
     ts, points = g.get("t", ()), g.get("points", ())
     if isinstance(shape, Box) and ray is not None:  # every face plane the line crosses
         found = {t for s in shape.slabs(ray) if s.near is not None for t in (s.t_near, s.t_far)}
-        ts = sorted(found, key=lambda t: t.evalf(30))
+        ts = sorted(found, key=order_key)
         points = tuple(simplest_vec(ray.at(t)) for t in ts)
     if "t tried" in g:  # every t a shape's working finds (a cylinder's cap planes too)
-        ts = tuple(sorted(set(ts) | set(g.get("t tried")), key=lambda t: t.evalf(30)))
+        ts = tuple(sorted(set(ts) | set(g.get("t tried")), key=order_key))
     if "P − C" in g:
         points = (g.get("P"),)
     return Facts(

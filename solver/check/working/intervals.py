@@ -8,7 +8,7 @@ import re
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest
+from ...core.exact import T, order_key, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
 from .chains import evaluate
@@ -64,7 +64,7 @@ def judge_interval(raw: str, state: State) -> list[Finding] | None:
         )
     ends = sorted(
         (simplest((values[k] - along.subs(T, 0)) / slope) for k in ("lo", "hi")),
-        key=lambda v: sp.N(v, 30),
+        key=order_key,
     )
     if agrees(values["a"], ends[0], places["a"]) and agrees(values["b"], ends[1], places["b"]):
         return [right("follows-true", "face")]

@@ -15,7 +15,7 @@ from decimal import Decimal as DecimalNumber
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest
+from ...core.exact import T, order_key, sign, simplest
 from ...core.vector import Vec3
 from ...parse import Token
 from ..numbers import Written, agree, approx, at_place, literal, near_miss
@@ -249,7 +249,7 @@ def real_roots(expr: sp.Expr) -> tuple[sp.Expr, ...] | None:
     if sum(found.values()) != p.degree():  # a quartic sympy cannot solve in radicals
         return None
     real = {simplest(r) for r in found if r.is_real}
-    return tuple(sorted(real, key=lambda r: sp.N(r, 30)))
+    return tuple(sorted(real, key=order_key))
 
 
 def equivalent(a: sp.Expr, b: sp.Expr) -> bool:

@@ -9,6 +9,7 @@ import sympy as sp
 
 from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
+from ...core.shapes.box import t_at
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ..follow import reflect_formula
@@ -306,11 +307,8 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
 
 def _t_on_ray(p0: Vec3, v: Vec3, point: Vec3) -> sp.Expr | None:
     """The t with P0 + t·v = point, or None when the point is not on the line."""
-    for i in range(3):
-        if sign(v[i]) != 0:
-            t = simplest((point[i] - p0[i]) / v[i])
-            return t if same(simplest_vec(p0 + v * t), point) else None
-    return None
+    t = next((t for i in range(3) if (t := t_at(p0, v, i, point[i])) is not None), None)
+    return t if t is not None and same(simplest_vec(p0 + v * t), point) else None
 
 
 def _radius(expect: Expect, given: Given, state: State) -> list[Finding]:

@@ -10,7 +10,7 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, simplest
+from ...core.exact import T, order_key, simplest
 from ...core.vector import AXES, Vec3
 from .chains import evaluate
 from .facts import State
@@ -83,7 +83,7 @@ def subject_ts(line: Line, state: State, claim: str = "") -> tuple[sp.Expr, ...]
         return tuple(named.values())
     ts = state.kept(state.t_set or state.facts.t_values)  # not a cap's plane off its disc
     if ts and set(words) & ROOT_WORDS and set(words) & (FIRST_ROOT | OTHER_ROOT):
-        order = sorted(ts, key=lambda v: sp.N(v, 30))
+        order = sorted(ts, key=order_key)
         return (order[0],) if set(words) & FIRST_ROOT else (order[-1],)
     return tuple(ts)
 

@@ -87,7 +87,7 @@ class Box:
                 out.append(Slab(i, v, None, None, None, None, compare(p, lo), compare(hi, p)))
                 continue
             near, far = (Face(i, lo), Face(i, hi)) if s > 0 else (Face(i, hi), Face(i, lo))
-            t_near, t_far = (simplest((f.value - p) / v) for f in (near, far))
+            t_near, t_far = (t_at(ray.origin, ray.direction, i, f.value) for f in (near, far))
             out.append(Slab(i, v, near, far, t_near, t_far))
         return out
 
@@ -136,6 +136,28 @@ class Box:
             else Start.OUTSIDE
         )
         return Crossings("box", Line.MEETS, items, start), entry, exit_
+
+    def off_crossings(self, ray: Ray) -> tuple[tuple[Face, Vec3], ...]:
+        """Where the ray's line crosses the plane of each face outside the box (the answer
+        checker's "that point is outside the box")."""
+        out = []
+        for axis, value in self.faces():
+            t = t_at(ray.origin, ray.direction, axis, value)
+            point = None if t is None else point_at(ray, t)
+            if point is not None and not self.contains(point):
+                out.append((Face(axis, value), point))
+        return tuple(out)
+
+    def near_surface(self, point, slack, num) -> bool:
+        """Whether a point may be on the surface when each coordinate may be off by its
+        ``slack``: inside the box grown by the slack, and that close to one of its faces. The
+        point and slack are in an arithmetic of the caller's (Decimal digits written), ``num``
+        puts the box's exact corners into it."""
+        lo, hi = [num(c) for c in self.lo], [num(c) for c in self.hi]
+        inside = all(lo[i] - slack[i] <= point[i] <= hi[i] + slack[i] for i in range(3))
+        return inside and any(
+            min(abs(point[i] - lo[i]), abs(point[i] - hi[i])) <= slack[i] for i in range(3)
+        )
 
     def faces_ahead(self, ray: Ray) -> tuple[Face, ...]:
         """For each axis v moves along, the first of its two face planes the ray crosses after
@@ -307,6 +329,13 @@ def _at(slabs: list[Slab], t: sp.Expr, near: bool) -> tuple[Face, ...]:
 def _ordered(faces: tuple[Face, ...]) -> tuple[Face, ...]:
     """Faces once each, in the order of their axes (the float forms' bits give the same)."""
     return tuple(sorted(dict.fromkeys(faces), key=lambda f: f.axis))
+
+
+def t_at(origin: Vec3, direction: Vec3, axis: int, value: sp.Expr) -> sp.Expr | None:
+    """The t where the line P₀ + t·v meets the plane x_axis = value (None when v moves along
+    no such plane: its component there is zero)."""
+    v = direction[axis]
+    return None if sign(v) == 0 else simplest((value - origin[axis]) / v)
 
 
 def faces_math(faces: tuple[Face, ...]) -> tuple:

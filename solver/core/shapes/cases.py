@@ -22,6 +22,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..crossings import Event, Line
+from ..exact import order_key
 
 SIDE, BASE, TOP = 1, 2, 4
 
@@ -173,7 +174,7 @@ def cylinder(ar, cyl, o, d, left: int = 0) -> tuple[Line, list]:
 
 
 def _mid(ar, x) -> float:
-    return float(x.mid) if hasattr(x, "mid") else float(sp.N(x, 30))
+    return float(x.mid) if hasattr(x, "mid") else float(order_key(x))
 
 
 def box(ar, bx, o, d, left: int = 0) -> tuple[Line, list]:
