@@ -96,11 +96,10 @@ def _modules() -> dict[str, Any]:
 
 
 def _markers() -> dict[str, Any]:
+    from .check import box, plane
     from .check.anyshape import mark_any
-    from .check.box import mark_box
-    from .check.plane import mark_plane
 
-    return {"any": mark_any, "plane": mark_plane, "box": mark_box}
+    return {"any": mark_any, "box": box.mark_box, "plane-side": plane.side}
 
 
 def _form(name: str) -> _Later:
@@ -149,6 +148,9 @@ class Kind:
     mark: Callable[..., Any] = _marker("any")  # (answer, Context) → readings' marks
     answer: Any = _form("SHAPE")  # an AnswerForm: its parts, its sentence, its Moodle blanks
     graph: Callable[[Any], None] | None = None  # adds its own quantities to the solution graph
+    #: (optional) the parts of its answer the any-shape marker leaves to it, marked from the
+    #: solution graph after the points: ``(marked, answer, Context)`` (the plane's side)
+    own_marks: Callable[..., None] | None = None
     #: the variants of the checker's sentences about it (``object``, ``line``, ``first`` in
     #: templates/steps-check.toml), where it has its own; else any shape's, with its name
     words: Mapping[str, str] | None = None
@@ -179,8 +181,9 @@ SHAPES: dict[str, Kind] = {
             "(1, 0, 0) + t(1, 0, -2)",
             "Where a ray meets a plane, and whether it hits the front or the back",
             "§1.1",
-            _marker("plane"),
-            _form("PLANE"),
+            answer=_form("PLANE"),
+            own_marks=_marker("plane-side"),
+            words={"object": "plane", "line": "plane", "first": "plane", "t": "plane-t"},
             practice="plane:draw",
             study="plane:PLANE",
         ),

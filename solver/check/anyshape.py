@@ -12,10 +12,11 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .. import registry
 from ..core.crossings import Crossing
 from ..parse.answer.pieces import Answer, Piece
 from ..words import wording
-from .marks import Context, Item, Marked, items_of, on_surface
+from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface
 from .points import SHAPE, Target, mark_points
 
 LABELS = (None, "point", "entry", "exit")
@@ -28,28 +29,33 @@ def noun(kind: str) -> str:
 
 def target(ctx: Context) -> Target:
     """Any shape as the points marker reads it: its crossings; the test of a point on its
-    surface, when it has one surface function (``value_at``: a plane, a sphere); and its
-    sentences, its own where its registry line names them (``Kind.words``), else any shape's
-    with its name in them."""
+    surface, when it has one (:func:`~solver.check.marks.on_surface`); its sentences, its own
+    where its registry line names them (``Kind.words``), else any shape's with its name in
+    them; and what the answer is when the line meets it nowhere (the crossings' fate)."""
     shape = ctx.shape
     on = None
-    if getattr(shape, "value_at", None) is not None:
+    if has_surface_test(shape):
 
         def on(piece: Piece, tight: bool = False) -> bool:
             return on_surface(piece, shape, ctx.rules, tight)
 
     words = ctx.graph.words
-    values = {} if words else {"shape": noun(shape.kind)}
-    return Target(ctx.graph.crossings.items, shape.solid, on, words or SHAPE, values)
+    values = {"shape": noun(shape.kind), "surface": shape}
+    status = "contained" if ctx.graph.fate() == "lies-in" else "miss"
+    return Target(ctx.graph.crossings.items, shape.solid, on, words or SHAPE, values, status)
 
 
 def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
-    """The points of any shape; the part each is on, where the answer names it."""
-    given = items_of(answer, ctx.ray, LABELS)
+    """The points of any shape; the part each is on, where the answer names it; then what is
+    the kind's own (``Kind.own_marks``: the plane's side)."""
     tg = target(ctx)
+    given = items_of(answer, ctx.ray, LABELS if tg.solid else (*LABELS, "first"))
     marked = mark_points(answer, ctx, tg, given)
+    own = registry.of(ctx.shape).own_marks
     for m in marked:
         _parts(m, answer, given[0], tg, ctx)
+        if own is not None:
+            own(m, answer, ctx)
     return marked
 
 

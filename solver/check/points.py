@@ -11,7 +11,7 @@ facts (each crossing's ``where`` and ``event``), never decided here.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from decimal import Decimal
 from typing import Any
 
@@ -34,6 +34,9 @@ from .marks import (
 #: (``Kind.words`` in the registry)
 SHAPE = {"object": "shape", "line": "shape-line", "first": "shape-first"}
 
+#: the words an answer says the line meets the shape nowhere with
+STATUS = ("miss", "contained")
+
 
 @dataclass(frozen=True)
 class Target:
@@ -47,6 +50,7 @@ class Target:
     on: Callable[..., bool] | None
     names: Mapping[str, str] = field(default_factory=lambda: SHAPE)
     values: Mapping[str, Any] = field(default_factory=dict)
+    status: str = "miss"  # the answer when the line meets it nowhere: 'contained' in it
 
     def add(self, m: Marked, code: str, part: str | None, which: str = "object", **values):
         """A diagnosis in this shape's words (``which`` of its variants)."""
@@ -88,7 +92,7 @@ def points(
 ) -> Marked:
     """One reading's marks: the points ``want`` (the line's, or the ray's), in any order."""
     roots = tg.roots
-    m = Marked(reading, [("points", [h.point for h in want])] if want else [("status", "miss")])
+    m = Marked(reading, [("points", [h.point for h in want])] if want else [("status", tg.status)])
     items, ts = given
     words = answer.words()
     _first(answer, ctx, m, tg)
@@ -101,7 +105,8 @@ def points(
             m.part(_name(i, len(want)), hit.point, None, None)
         ahead = [h for h in roots if h.ahead]  # the ray's points, whichever the reading
         variant, met = ("object", ahead) if ahead else ("line", list(want))
-        tg.add(m, "miss-claimed", None, variant, points=tuple(h.point for h in met))
+        at = dict(points=tuple(h.point for h in met), point=met[0].point, t=met[0].t)
+        tg.add(m, "miss-claimed", "point" if len(want) == 1 else None, variant, **at)
         return m
     tangent = tg.solid and touches(roots)
     claimed_touch = tg.solid and bool(roots) and not tangent and "touch" in words
@@ -113,12 +118,13 @@ def points(
         if found is not None:
             left.remove(found)
             matched.append(hit)
-            m.part(
-                _name(i, len(want)),
-                hit.point,
-                found.piece,
-                found.matches(hit.t, hit.point, ctx.rules),
-            )
+            said = len(m.remarks)
+            how = found.matches(hit.t, hit.point, ctx.rules)
+            m.part(_name(i, len(want)), hit.point, found.piece, how)
+            if found.as_t is not None and len(m.remarks) > said:  # a t accepted as t, to its digits
+                m.remarks[-1] = replace(
+                    m.remarks[-1], values={"given": found.piece.text, "exact": hit.t}
+                )
         else:
             unmatched.append((i, hit))
     said_behind_only = False
@@ -146,7 +152,6 @@ def points(
             touch = tangent and "touch" in words
             m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
-    t_values(m, ts, roots, ctx)
     for extra in left:
         m.extra(extra.piece)
         behind = _behind(extra, roots, want, ctx)
@@ -156,7 +161,10 @@ def points(
         elif tangent:
             tg.add(m, "cross-claimed", "extra", point=roots[0].point, t=roots[0].t)
         else:
-            tg.add(m, "extra-root", "extra", given=extra.piece.text, count=len(want))
+            variant = "t" if extra.as_t is not None and "t" in tg.names else "object"
+            values = dict(given=extra.piece.text, count=len(want), point=want[0].point)
+            tg.add(m, "extra-root", "extra", variant, t=want[0].t, **values)
+    t_values(m, ts, want, ctx, tg, items)
     if claimed_touch:
         _claim(m, answer, tg, "touch-claimed", points=tuple(h.point for h in roots))
     elif tangent and "cross" in words and not left:
@@ -171,15 +179,32 @@ def _paired_t(item: Item, items: list[Item], ts: list[Piece]) -> Piece | None:
     return ts[items.index(item)]
 
 
-def t_values(m: Marked, ts: list[Piece], roots, ctx: Context) -> None:
-    """t values given beside the points: marked, but not asked (a right one weighs nothing)."""
+def t_values(m: Marked, ts: list[Piece], roots, ctx: Context, tg=None, items=()) -> None:
+    """t values given beside the points: marked, but not asked unless the question asks for t
+    (a right one then weighs nothing); one t too many where the shape's words say so. A
+    question that asks for t and an answer of t values alone: each is t too."""
+    if not ts and ctx.asks("t") and items and all(i.as_t is not None for i in items):
+        ts = [i.piece for i in items]
+    asked = ctx.asks("t")
+    if tg is not None and "t" in tg.names:  # more t values than crossings: one too many
+        for piece in ts[len(roots) :]:
+            m.extra(piece)
+            tg.add(m, "extra-root", "extra", "t", given=piece.text, t=roots[0].t)
+        ts = ts[: len(roots)]
     for i, piece in enumerate(ts):
         name = "t" if len(ts) == 1 else f"t {i + 1}"
         found = next((h for h in roots if number_how(piece, h.t, ctx.rules)), None)
         expected = found.t if found else roots[min(i, len(roots) - 1)].t
         how = number_how(piece, found.t, ctx.rules) if found else None
-        if not m.part(name, expected, piece, how, asked=False):
+        if not m.part(name, expected, piece, how, asked=asked) and not rounded(
+            m, piece, expected, name, ctx.rules
+        ):
             m.add("wrong-value", name, "t", given=piece.text, expected=expected)
+    if asked and not ts:
+        for i, hit in enumerate(roots):
+            name = "t" if len(roots) == 1 else f"t {i + 1}"
+            m.part(name, hit.t, None, None)
+            m.add("missing-part", name, "t", expected=hit.t)
 
 
 def _behind_only(m: Marked, matched: list[Crossing], unmatched, ctx: Context, tg: Target) -> bool:
@@ -258,21 +283,29 @@ def _wrong_point(m: Marked, item: Item, hit: Crossing, name: str, ctx: Context, 
 
 
 def _none_expected(answer: Answer, ctx: Context, m: Marked, items: list[Item], tg: Target):
-    """The ray (or the line) never meets the shape: 'no intersection' is the answer."""
-    roots = tg.roots
-    said = "miss" in answer.words() and not items
+    """The ray (or the line) never meets the shape: 'no intersection' is the answer, or, for a
+    line that lies in it (``lies-in``, the crossings' fact), 'contained'."""
+    roots, want = tg.roots, tg.status
+    said = next((p for p in answer.pieces if p.kind == "word" and p.value in STATUS), None)
+    right = said is not None and said.value == want and not items
     word = next((p for p in answer.pieces if p.kind == "word"), None)
-    m.part("status", "miss", word or (items[0].piece if items else None), "exact" if said else None)
-    if said:
+    m.part("status", want, said or (items[0].piece if items else word), "exact" if right else None)
+    if right:
         return m
     if not items:
-        m.add("missing-part", "status", "miss")
+        if said is not None and want == "contained":
+            m.add("miss-claimed", "status", "contained")
+        else:
+            m.add("missing-part", "status", want)
         return m
     item = items[0]
     behind = next((h for h in roots if not h.ahead and item.matches(h.t, h.point, ctx.rules)), None)
     if behind is not None:
         start = ctx.solution.problem["ray"].origin
         tg.add(m, "behind-start", "status", given=behind.point, t=behind.t, start=start)
+        return m
+    if want == "contained":
+        m.add("wrong-value", "status", "contained")
         return m
     tg.add(m, "hit-claimed", "status", given=item.piece.text)
     if item.as_t is None and tg.on is not None and not tg.on(item.piece):
@@ -281,10 +314,12 @@ def _none_expected(answer: Answer, ctx: Context, m: Marked, items: list[Item], t
 
 
 def _first(answer: Answer, ctx: Context, m: Marked, tg: Target) -> None:
-    """A point labelled 'first' is marked against where the ray meets the shape first."""
+    """A point labelled 'first' is marked against where the ray meets the shape first (a solid:
+    a surface that a line meets at one point at most has that point only, and 'first' says
+    nothing more than the point)."""
     roots = tg.roots
     piece = next((p for p in answer.pieces if p.kind == "point" and p.label == "first"), None)
-    if piece is None:
+    if piece is None or not tg.solid:
         return
     first = next((h for h in roots if h.ahead), None)
     target = first.point if first else "none"
