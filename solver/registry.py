@@ -99,7 +99,7 @@ def _markers() -> dict[str, Any]:
     from .check import box, plane
     from .check.anyshape import mark_any
 
-    return {"any": mark_any, "box": box.mark_box, "plane-side": plane.side}
+    return {"any": mark_any, "box-entry-exit": box.ENTRY_EXIT, "plane-side": plane.side}
 
 
 def _form(name: str) -> _Later:
@@ -151,6 +151,9 @@ class Kind:
     #: (optional) the parts of its answer the any-shape marker leaves to it, marked from the
     #: solution graph after the points: ``(marked, answer, Context)`` (the plane's side)
     own_marks: Callable[..., None] | None = None
+    #: (optional) how its points are told apart where they are not a set (the box's entry and
+    #: exit: ``pair`` and ``misplaced``, see :mod:`solver.check.box`)
+    apart: Any = None
     #: the variants of the checker's sentences about it (``object``, ``line``, ``first`` in
     #: templates/steps-check.toml), where it has its own; else any shape's, with its name
     words: Mapping[str, str] | None = None
@@ -197,8 +200,16 @@ SHAPES: dict[str, Kind] = {
             "(9, 0, 0) + t(-1, 0.5, -0.5)",
             "Which faces of an axis-aligned box a ray crosses: entry and exit",
             "§1.2",
-            _marker("box"),
-            _form("BOX"),
+            answer=_form("BOX"),
+            apart=_marker("box-entry-exit"),
+            words={
+                "object": "box",
+                "line": "box",
+                "first": "box",
+                "touch": "touch",  # the ray only touches it
+                "off": "box-plane",  # on a face's plane, outside the box
+                "behind": "shape",  # one point more, behind the start
+            },
             practice="box:draw",
             study="box:BOX",
         ),

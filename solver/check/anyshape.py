@@ -39,17 +39,21 @@ def target(ctx: Context) -> Target:
         def on(piece: Piece, tight: bool = False) -> bool:
             return on_surface(piece, shape, ctx.rules, tight)
 
-    words = ctx.graph.words
+    words, roots = ctx.graph.words, ctx.graph.crossings.items
     values = {"shape": noun(shape.kind), "surface": shape}
+    if roots:
+        values["t_last"] = roots[-1].t  # where the line leaves it
     status = "contained" if ctx.graph.fate() == "lies-in" else "miss"
-    return Target(ctx.graph.crossings.items, shape.solid, on, words or SHAPE, values, status)
+    apart, off = registry.of(shape).apart, getattr(shape, "off_crossings", None)
+    return Target(roots, shape.solid, on, words or SHAPE, values, status, apart, off)
 
 
 def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
     """The points of any shape; the part each is on, where the answer names it; then what is
     the kind's own (``Kind.own_marks``: the plane's side)."""
-    tg = target(ctx)
-    given = items_of(answer, ctx.ray, LABELS if tg.solid else (*LABELS, "first"))
+    tg = target(ctx)  # 'first' is a label of the point itself where no first hit is marked
+    labels = LABELS if tg.solid and tg.apart is None else (*LABELS, "first")
+    given = items_of(answer, ctx.ray, labels)
     marked = mark_points(answer, ctx, tg, given)
     own = registry.of(ctx.shape).own_marks
     for m in marked:

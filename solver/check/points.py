@@ -20,15 +20,7 @@ from ..core.exact import compare
 from ..parse.answer.pieces import Answer, Piece
 from .diagnose import coordinate, early, nearly, rounded, wrong_point
 from .follow import point_from_t
-from .marks import (
-    Context,
-    Item,
-    Marked,
-    approx,
-    number_how,
-    on_ray,
-    point_how,
-)
+from .marks import Context, Item, Marked, approx, number_how, on_ray, point_how
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own
 #: (``Kind.words`` in the registry)
@@ -51,6 +43,15 @@ class Target:
     names: Mapping[str, str] = field(default_factory=lambda: SHAPE)
     values: Mapping[str, Any] = field(default_factory=dict)
     status: str = "miss"  # the answer when the line meets it nowhere: 'contained' in it
+    apart: Any = None  # how the kind tells its points apart (the box: entry, exit), else a set
+    off: Callable[..., tuple] | None = None  # the line's crossings of its faces' planes, off it
+
+    def off_face(self, piece: Piece, ctx: Context):
+        """The face whose plane the point is where the line crosses, outside the shape."""
+        for face, point in self.off(ctx.ray) if self.off is not None else ():
+            if point_how(piece, point, ctx.rules) is not None:
+                return face
+        return None
 
     def add(self, m: Marked, code: str, part: str | None, which: str = "object", **values):
         """A diagnosis in this shape's words (``which`` of its variants)."""
@@ -90,86 +91,117 @@ def _name(i: int, count: int) -> str:
 def points(
     answer: Answer, ctx: Context, reading: str | None, want: tuple, given, tg: Target
 ) -> Marked:
-    """One reading's marks: the points ``want`` (the line's, or the ray's), in any order."""
-    roots = tg.roots
-    m = Marked(reading, [("points", [h.point for h in want])] if want else [("status", tg.status)])
-    items, ts = given
-    words = answer.words()
-    _first(answer, ctx, m, tg)
-    if not items and m.parts:  # a point given as the first hit is one of the points too
-        items = [Item(p) for p in answer.pieces if p.kind == "point" and p.label == "first"]
+    """One reading's marks: the points ``want`` (the line's, or the ray's), in any order (or
+    told apart, as the kind tells them: ``Target.apart``)."""
+    roots, (items, ts), words = tg.roots, given, answer.words()
     if not want:
+        m = Marked(reading, [("status", tg.status)])
+        if tg.apart is None:
+            _first(answer, ctx, m, tg)
+        if not items and m.parts:  # a point given as the first hit is one of the points too
+            items = [Item(p) for p in answer.pieces if p.kind == "point" and p.label == "first"]
         return _none_expected(answer, ctx, m, items, tg)
+    tangent = tg.solid and touches(roots)
+    names, slots, left = (tg.apart or SET).pair(items, want, roots, ctx)
+    shown = [(n, h.point) for n, h in names] if tg.apart else [("points", [h.point for h in want])]
+    m = Marked(reading, shown)
+    if tg.apart is None:
+        _first(answer, ctx, m, tg)
+        if not items and m.parts:  # a point given as the first hit is one of the points too
+            items = [Item(p) for p in answer.pieces if p.kind == "point" and p.label == "first"]
+            names, slots, left = SET.pair(items, want, roots, ctx)
     if not items and "miss" in words:
-        for i, hit in enumerate(want, 1):
-            m.part(_name(i, len(want)), hit.point, None, None)
+        for name, hit in names:
+            m.part(name, hit.point, None, None)
         ahead = [h for h in roots if h.ahead]  # the ray's points, whichever the reading
         variant, met = ("object", ahead) if ahead else ("line", list(want))
-        at = dict(points=tuple(h.point for h in met), point=met[0].point, t=met[0].t)
-        tg.add(m, "miss-claimed", "point" if len(want) == 1 else None, variant, **at)
+        variant = "touch" if tangent and "touch" in tg.names else variant
+        at = dict(points=tuple(h.point for h in met), point=names[0][1].point, t=names[0][1].t)
+        tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, variant, **at)
         return m
-    tangent = tg.solid and touches(roots)
     claimed_touch = tg.solid and bool(roots) and not tangent and "touch" in words
-    left = list(items)
-    unmatched: list[tuple[int, Crossing]] = []
-    matched: list[Crossing] = []
-    for i, hit in enumerate(want, 1):
-        found = next((g for g in left if g.matches(hit.t, hit.point, ctx.rules)), None)
-        if found is not None:
-            left.remove(found)
-            matched.append(hit)
-            said = len(m.remarks)
-            how = found.matches(hit.t, hit.point, ctx.rules)
-            m.part(_name(i, len(want)), hit.point, found.piece, how)
-            if found.as_t is not None and len(m.remarks) > said:  # a t accepted as t, to its digits
-                m.remarks[-1] = replace(
-                    m.remarks[-1], values={"given": found.piece.text, "exact": hit.t}
-                )
-        else:
-            unmatched.append((i, hit))
+    right = {n for n, h in names if n in slots and slots[n].matches(h.t, h.point, ctx.rules)}
+    matched = [h for n, h in names if n in right]
+    unmatched = [(n, h) for n, h in names if n not in right]
     said_behind_only = False
-    paired = _pairs(unmatched, [g for g in left if not _behind(g, roots, want, ctx)])
-    for i, hit in unmatched:
-        name = _name(i, len(want))
-        wrong = paired.get(i)
-        if wrong is not None:
-            left.remove(wrong)
-            m.part(name, hit.point, wrong.piece, None)
-            t_piece = _paired_t(wrong, items, ts)
-            if wrong.as_t is not None or not point_from_t(
-                m, ctx, name, wrong.piece, t_piece, hit.t
-            ):
-                _wrong_point(m, wrong, hit, name, ctx, tg)
-            continue
-        m.part(name, hit.point, None, None)
-        if not said_behind_only and _behind_only(m, matched, unmatched, ctx, tg):
+    for name, hit in names:
+        item = slots.get(name)
+        how = item.matches(hit.t, hit.point, ctx.rules) if item is not None else None
+        said = len(m.remarks)
+        if m.part(name, hit.point, item.piece if item else None, how):
+            if item.as_t is not None and len(m.remarks) > said:  # a t accepted as t, to its digits
+                m.remarks[-1] = replace(
+                    m.remarks[-1], values={"given": item.piece.text, "exact": hit.t}
+                )
+        elif item is not None:
+            if tg.apart is not None and tg.apart.misplaced(m, name, item, names, slots, ctx):
+                continue
+            t_piece = _paired_t(item, items, ts)
+            if item.as_t is not None or not point_from_t(m, ctx, name, item.piece, t_piece, hit.t):
+                _wrong_point(m, item, hit, name, ctx, tg)
+        elif not said_behind_only and _behind_only(m, matched, unmatched, ctx, tg):
             said_behind_only = True
         elif said_behind_only or claimed_touch:
             pass
-        elif len(want) > 1:
-            tg.add(m, "missing-root", name, point=hit.point, t=hit.t, count=len(want))
+        elif len(names) > 1:
+            if tg.apart is not None:  # said by the part's own name: entry, exit
+                m.add("missing-root", name, name, point=hit.point, t=hit.t)
+            else:
+                tg.add(m, "missing-root", name, point=hit.point, t=hit.t, count=len(want))
         else:
             touch = tangent and "touch" in words
             m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
+    t_values(m, ts, [h for _, h in names], ctx, tg, items)
     for extra in left:
         m.extra(extra.piece)
         behind = _behind(extra, roots, want, ctx)
+        off = tg.off_face(extra.piece, ctx) if extra.as_t is None else None
         if behind is not None:
             start = ctx.solution.problem["ray"].origin
-            tg.add(m, "behind-start", "extra", given=behind.point, t=behind.t, start=start)
+            at = dict(given=behind.point, t=behind.t, start=start)
+            tg.add(m, "behind-start", "extra", "behind" if "behind" in tg.names else "object", **at)
         elif tangent:
-            tg.add(m, "cross-claimed", "extra", point=roots[0].point, t=roots[0].t)
+            at = dict(point=roots[0].point, t=roots[0].t, given=extra.piece.text)
+            tg.add(m, "cross-claimed", "extra", **at)
+        elif off is not None:
+            tg.add(m, "extra-root", "extra", "off", given=extra.piece.text, face=off)
         else:
             variant = "t" if extra.as_t is not None and "t" in tg.names else "object"
             values = dict(given=extra.piece.text, count=len(want), point=want[0].point)
             tg.add(m, "extra-root", "extra", variant, t=want[0].t, **values)
-    t_values(m, ts, want, ctx, tg, items)
+    ends = dict(entry=roots[0].point, exit=roots[-1].point)
     if claimed_touch:
-        _claim(m, answer, tg, "touch-claimed", points=tuple(h.point for h in roots))
+        _claim(m, answer, tg, "touch-claimed", points=tuple(h.point for h in roots), **ends)
     elif tangent and "cross" in words and not left:
-        _claim(m, answer, tg, "cross-claimed", point=roots[0].point, t=roots[0].t)
+        _claim(m, answer, tg, "cross-claimed", point=roots[0].point, t=roots[0].t, given=None)
     return m
+
+
+class AsSet:
+    """The points of an answer paired with the crossings as a set: each crossing with a point
+    given that is it, in any order; the rest with the wrong points nearest them."""
+
+    @staticmethod
+    def pair(items: list[Item], want: tuple, roots: tuple, ctx: Context):
+        """(each part's name and crossing, the item given for each part, the items left)."""
+        names = [(_name(i, len(want)), h) for i, h in enumerate(want, 1)]
+        left, slots = list(items), {}
+        for name, hit in names:
+            found = next((g for g in left if g.matches(hit.t, hit.point, ctx.rules)), None)
+            if found is not None:
+                left.remove(found)
+                slots[name] = found
+        unmatched = [(n, h) for n, h in names if n not in slots]
+        for name, item in _pairs(
+            unmatched, [g for g in left if not _behind(g, roots, want, ctx)]
+        ).items():
+            left.remove(item)
+            slots[name] = item
+        return names, slots, left
+
+
+SET = AsSet()
 
 
 def _paired_t(item: Item, items: list[Item], ts: list[Piece]) -> Piece | None:
@@ -212,32 +244,19 @@ def _behind_only(m: Marked, matched: list[Crossing], unmatched, ctx: Context, tg
     ahead = [h for _, h in unmatched if h.ahead]
     if m.reading != "line" or not matched or any(h.ahead for h in matched) or not ahead:
         return False
-    behind = matched[0]
-    tg.add(
-        m,
-        "behind-only",
-        None,
-        given=behind.point,
-        t=behind.t,
-        start=ctx.ray.origin,
-        point=ahead[0].point,
-        t_ahead=ahead[0].t,
-    )
+    behind, start = matched[0], ctx.ray.origin
+    at = dict(given=behind.point, t=behind.t, point=ahead[0].point, t_ahead=ahead[0].t)
+    tg.add(m, "behind-only", None, start=start, **at)
     return True
 
 
 def _claim(m: Marked, answer: Answer, tg: Target, code: str, **values) -> None:
-    claim_word(m, answer, code, tg.names["object"], **values, **tg.values)
-
-
-def claim_word(m: Marked, answer: Answer, code: str, variant: str, **values) -> None:
     """A wrong claim about how the ray meets the shape (touches, crosses): a wrong part."""
-    word = next(
-        (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross")), None
-    )
+    words = (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross"))
+    word = next(words, None)
     if word is not None:
         m.extra(word, "claim")
-    m.add(code, "claim", variant, **values)
+    tg.add(m, code, "claim", **values)
 
 
 def _distance(item: Item, hit: Crossing) -> Decimal:
@@ -247,18 +266,23 @@ def _distance(item: Item, hit: Crossing) -> Decimal:
     )
 
 
-def _pairs(unmatched: list[tuple[int, Crossing]], left: list[Item]) -> dict[int, Item]:
+def _pairs(unmatched: list[tuple[str, Crossing]], left: list[Item]) -> dict[str, Item]:
     """Each wrong point given paired with the expected point nearest it, nearest pairs first
     (so (1.83, 0.83, 0) is told about the point near it, not about the first in t)."""
     ranked = sorted(
-        ((_distance(g, hit), i, k) for i, hit in unmatched for k, g in enumerate(left)),
+        (
+            (_distance(g, hit), i, k)
+            for i, (_, hit) in enumerate(unmatched)
+            for k, g in enumerate(left)
+        ),
         key=lambda x: x[0],
     )
-    out: dict[int, Item] = {}
+    out: dict[str, Item] = {}
     used: set[int] = set()
     for _, i, k in ranked:
-        if i not in out and k not in used:
-            out[i] = left[k]
+        name = unmatched[i][0]
+        if name not in out and k not in used:
+            out[name] = left[k]
             used.add(k)
     return out
 
@@ -278,6 +302,10 @@ def _wrong_point(m: Marked, item: Item, hit: Crossing, name: str, ctx: Context, 
             m.add("wrong-value", name, "t", given=piece.text, expected=hit.t)
         return
     if early(m, piece, ctx.ray, [h.t for h in tg.roots], name, ctx.rules):
+        return
+    off = tg.off_face(piece, ctx)
+    if off is not None:  # on the plane of a face, outside the shape
+        tg.add(m, "not-on-object", name, "off", given=piece.text, face=off)
         return
     tg.wrong_point(m, piece, hit.point, name, ctx)
 
@@ -368,4 +396,4 @@ def _far_root(m: Marked, name: str, start, first: Crossing, given: Crossing) -> 
     )
 
 
-__all__ = ["Target", "claim_word", "diagnose_first", "mark_points", "t_values", "touches"]
+__all__ = ["Target", "diagnose_first", "mark_points", "t_values", "touches"]

@@ -26,7 +26,7 @@ from ..exact import compare, sign, simplest, unit_vec
 from ..raylines import point_at
 from ..results import BoxEvent, BoxResult, Face
 from ..vector import AXES, Vec3
-from ..working import Listing, Phrase, Relation, Sym, eq
+from ..working import Eq, Listing, Phrase, Relation, Sym, eq
 
 if TYPE_CHECKING:
     from ..outline import Outline
@@ -137,15 +137,15 @@ class Box:
         )
         return Crossings("box", Line.MEETS, items, start), entry, exit_
 
-    def off_crossings(self, ray: Ray) -> tuple[tuple[Face, Vec3], ...]:
-        """Where the ray's line crosses the plane of each face outside the box (the answer
-        checker's "that point is outside the box")."""
+    def off_crossings(self, ray: Ray) -> tuple[tuple[Eq, Vec3], ...]:
+        """Where the ray's line crosses the plane of each face outside the box, each with the
+        face's equation (the answer checker's "that point is outside the box")."""
         out = []
         for axis, value in self.faces():
             t = t_at(ray.origin, ray.direction, axis, value)
             point = None if t is None else point_at(ray, t)
             if point is not None and not self.contains(point):
-                out.append((Face(axis, value), point))
+                out.append((eq(Sym(AXES[axis]), value), point))
         return tuple(out)
 
     def near_surface(self, point, slack, num) -> bool:
