@@ -13,6 +13,7 @@ from typing import Any
 
 import sympy as sp
 
+from ..core.exact import order_key
 from ..core.results import Solution
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
@@ -329,5 +330,5 @@ def items_of(answer: Answer, ray, labels: tuple[str | None, ...]) -> tuple[list[
     numbers = dedupe(pieces_for(answer, "number", T_LABELS))
     if points:
         return [Item(p) for p in points], numbers
-    ordered = sorted(numbers, key=lambda p: float(p.value))  # type: ignore[arg-type]
+    ordered = sorted(numbers, key=lambda p: order_key(p.value))  # type: ignore[arg-type]
     return [Item(p, ray) for p in ordered], []
