@@ -12,10 +12,11 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .. import registry
 from ..core.crossings import Crossing
 from ..parse.answer.pieces import Answer, Piece
 from ..words import wording
-from .marks import Context, Item, Marked, items_of, on_surface
+from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface
 from .points import SHAPE, Target, mark_points
 
 LABELS = (None, "point", "entry", "exit")
@@ -28,28 +29,37 @@ def noun(kind: str) -> str:
 
 def target(ctx: Context) -> Target:
     """Any shape as the points marker reads it: its crossings; the test of a point on its
-    surface, when it has one surface function (``value_at``: a plane, a sphere); and its
-    sentences, its own where its registry line names them (``Kind.words``), else any shape's
-    with its name in them."""
+    surface, when it has one (:func:`~solver.check.marks.on_surface`); its sentences, its own
+    where its registry line names them (``Kind.words``), else any shape's with its name in
+    them; and what the answer is when the line meets it nowhere (the crossings' fate)."""
     shape = ctx.shape
     on = None
-    if getattr(shape, "value_at", None) is not None:
+    if has_surface_test(shape):
 
         def on(piece: Piece, tight: bool = False) -> bool:
             return on_surface(piece, shape, ctx.rules, tight)
 
-    words = ctx.graph.words
-    values = {} if words else {"shape": noun(shape.kind)}
-    return Target(ctx.graph.crossings.items, shape.solid, on, words or SHAPE, values)
+    words, roots = ctx.graph.words, ctx.graph.crossings.items
+    values = {"shape": noun(shape.kind), "surface": shape}
+    if roots:
+        values["t_last"] = roots[-1].t  # where the line leaves it
+    status = "contained" if ctx.graph.fate() == "lies-in" else "miss"
+    apart, off = registry.of(shape).apart, getattr(shape, "off_crossings", None)
+    return Target(roots, shape.solid, on, words or SHAPE, values, status, apart, off)
 
 
 def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
-    """The points of any shape; the part each is on, where the answer names it."""
-    given = items_of(answer, ctx.ray, LABELS)
-    tg = target(ctx)
+    """The points of any shape; the part each is on, where the answer names it; then what is
+    the kind's own (``Kind.own_marks``: the plane's side)."""
+    tg = target(ctx)  # 'first' is a label of the point itself where no first hit is marked
+    labels = LABELS if tg.solid and tg.apart is None else (*LABELS, "first")
+    given = items_of(answer, ctx.ray, labels)
     marked = mark_points(answer, ctx, tg, given)
+    own = registry.of(ctx.shape).own_marks
     for m in marked:
         _parts(m, answer, given[0], tg, ctx)
+        if own is not None:
+            own(m, answer, ctx)
     return marked
 
 

@@ -18,6 +18,7 @@ __all__ = [
     "exact",
     "is_unit",
     "is_zero",
+    "order_key",
     "poly",
     "proportional",
     "real_roots",
@@ -70,6 +71,11 @@ def compare(a: sp.Expr, b: sp.Expr) -> int:
     return sign(a - b)
 
 
+def order_key(value: sp.Expr) -> sp.Float:
+    """A sort key for exact reals (t values, roots): the value to 30 digits."""
+    return sp.N(value, 30)
+
+
 def is_zero(value: sp.Expr) -> bool:
     return sign(value) == 0
 
@@ -117,7 +123,7 @@ def real_roots(expr: sp.Expr) -> tuple[sp.Expr, ...] | None:
     if sum(found.values()) != p.degree():  # a quartic sympy cannot solve in radicals
         return None
     real = {simplest(r) for r in found if r.is_real}
-    return tuple(sorted(real, key=lambda r: sp.N(r, 30)))
+    return tuple(sorted(real, key=order_key))
 
 
 def equivalent(a: sp.Expr, b: sp.Expr) -> bool:
