@@ -196,6 +196,7 @@ SHAPES: dict[str, Kind] = {
             "§1.2",
             _marker("box"),
             _form("BOX"),
+            graph=_of("box", "graph"),
             practice="box:draw",
             study="box:BOX",
         ),

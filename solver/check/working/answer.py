@@ -4,10 +4,8 @@ decimals kept, since the number rule reads the digits)."""
 
 from __future__ import annotations
 
-import sympy as sp
-
-from ...core.exact import sign
 from ...core.vector import AXES
+from ..graph import first_ahead
 from .facts import State, Stated
 from .numbers import same
 
@@ -110,9 +108,8 @@ def _first_hit(state: State) -> str:
     first = _claim(state, "first")
     if first is not None and first.text:
         return f"first {first.text}"
-    ahead = [t for t in state.t_values() if sign(t) >= 0]
-    if ahead:
-        t = min(ahead, key=lambda v: sp.N(v, 30))
+    t = first_ahead(state.t_values(), state.t_values())  # their smallest t ≥ 0
+    if t is not None:
         for s in state.points:
             if s.value[0] is not None and same(s.value[0], t):
                 return f"first {s.text}"

@@ -23,13 +23,11 @@ from ..settings import NO_COURSE, Course, settings_for
 from . import facts
 from . import subjects as S
 from .answer import answer_text
-from .chains import evaluate, judge_chain, symbols
+from .chains import evaluate, judge_chain, judge_interval, symbols
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
-from .entryt import judge_entry_t
-from .equations import judge_equation, judge_t
+from .equations import judge_entry_t, judge_equation, judge_t
 from .facts import State, Stated
 from .findings import Finding, LineCheck, WorkingCheck, right, say, wrong
-from .intervals import judge_interval
 from .names import T_ENTRY, T_EXIT
 from .numbers import RULES
 from .read import Chain, Line, read_line
@@ -92,24 +90,31 @@ def check_working(
     if not text.strip():
         raise WorkingError("the working is empty: write one step a line")
     settings = settings_for(exercise, solution.kind, course)
-    lines, state = judge_lines(solution, text, relative_option(tolerance, settings.rules))
-    final = answer if answer is not None else answer_text(state)
-    if final is None:
-        return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution), exercise)
-    try:
-        verdict = check_solution(
+    rules = relative_option(tolerance, settings.rules)
+
+    def mark(final: str):
+        return check_solution(
             solution, final, tolerance, require=require, exercise=exercise, settings=settings
         )
+
+    return _checked(solution, text, rules, answer, mark, exercise)
+
+
+def _checked(solution: Solution, text: str, rules: Rules, answer, mark, ex_id) -> WorkingCheck:
+    """The lines judged under ``rules``, and the final answer (``answer``, or the one the
+    working reaches) marked by ``mark``, as ``raysolve check`` marks it."""
+    lines, state = judge_lines(solution, text, rules)
+    final = answer if answer is not None else answer_text(state)
+    if final is None:
+        from ...parse.answer.grammar import hint
+
+        no_answer = say("no-answer", {"hint": hint(solution.kind)})
+        return WorkingCheck(solution.kind, lines, None, None, no_answer, ex_id)
+    try:
+        verdict = mark(final)
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
-        return WorkingCheck(solution.kind, lines, None, final, str(err), exercise)
-    return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
-
-
-def _no_answer(solution: Solution) -> str:
-    """Say there is no final answer, and how this kind's answer is written."""
-    from ...parse.answer.grammar import hint
-
-    return say("no-answer", {"hint": hint(solution.kind)})
+        return WorkingCheck(solution.kind, lines, None, final, str(err), ex_id)
+    return WorkingCheck(solution.kind, lines, verdict, final, None, ex_id)
 
 
 def rules_in_force(
@@ -133,15 +138,11 @@ def check_exercise_working(
     if not text.strip():
         raise WorkingError("the working is empty: write one step a line")
     rules = rules_in_force(solution.kind, ex.id, tolerance, course)
-    lines, state = judge_lines(solution, text, rules)
-    final = answer if answer is not None else answer_text(state)
-    if final is None:
-        return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution), ex.id)
-    try:
-        verdict = check_exercise(ex.id, final, tolerance, course=course)
-    except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
-        return WorkingCheck(solution.kind, lines, None, final, str(err), ex.id)
-    return WorkingCheck(solution.kind, lines, verdict, final, None, ex.id)
+
+    def mark(final: str):
+        return check_exercise(ex.id, final, tolerance, course=course)
+
+    return _checked(solution, text, rules, answer, mark, ex.id)
 
 
 class Session:

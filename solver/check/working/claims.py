@@ -14,6 +14,7 @@ from ...core.entities import Ray
 from ...core.exact import sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
+from ...parse.answer import vocabulary as V
 from . import expect as E
 from . import subjects as S
 from .chains import check_member, evaluate, symbols
@@ -21,24 +22,13 @@ from .facts import PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
 from .numbers import real_roots
 from .read import Chain, Line, Words
+from .subjects import ROLES
 
-#: words that give the point after them (or before them, at the end of a line) a role
-ROLES = {
-    "facing": {"facing", "faces", "could"},
-    "start": {"starts", "start", "starting", "begins", "source"},
-    "first": {"first", "nearest", "nearer", "closest"},
-    "entry": {"enters", "enter", "entry", "entering"},
-    "exit": {"leaves", "leave", "exits", "exit", "leaving"},
-    "touch": {"touches", "touch", "tangent", "tangential", "grazes"},
-    "hit": {"hits", "hit", "meets", "meet", "intersects", "intersect", "intersection"}
-    | {"intersections", "crosses", "reaches"},
-}
 CONNECTORS = {"and", "or", "then", "at", "the", "point", "points", "also", "again"}
-NEGATIVE = {"no", "not", "doesnt", "dont", "never", "cannot", "cant", "isnt", "none"}
+NEGATIVE, CONTAINED = V.NEGATIVE, V.MEANINGS["contained"]  # the answer reader's words
+FRONT, BEHIND = V.MEANINGS["front"], V.MEANINGS["behind"]
 MISS = {"miss", "misses", "missed", "missing"}
-CONTAINED = {"lies", "contained", "within"}
 LATER = {"anymore", "any", "more", "further", "again", "after", "longer"}
-FRONT, BEHIND = {"front"}, {"behind", "back"}
 LOCATION = {"outside": "outside", "inside": "inside", "edge": "edge", "corner": "corner"}
 SIGNS = {"positive": 1, "negative": -1}
 #: a part of the shape: a claim about it ("never crosses the caps") is not about the object
@@ -267,9 +257,13 @@ def _sign(sgn: int, line: Line, state: State) -> Finding:
     listed = tvals is not None and (
         subject is None or tvals.line > subject.line or bool(words & PLURAL)
     )
-    if "discriminant" not in words and (listed or about_t):
-        # "both are negative": the t values found, each of them; "the first root": that one
-        ts = S.subject_ts(line, state, "positive" if sgn > 0 else "negative")
+    said = "positive" if sgn > 0 else "negative"
+    before = set(line.words[: line.words.index(said)])  # "both roots are …": their own roots
+    roots = state.own_ts() if tvals is None and before & (S.ROOT_WORDS | PLURAL) else None
+    if "discriminant" not in words and (listed or about_t or roots is not None):
+        # "both are negative": the t values found, each of them; "the first root": that one;
+        # "both roots are negative" before any t line: the roots of their own equation
+        ts = roots[0] if roots is not None and not about_t else S.subject_ts(line, state, said)
         wrong_one = next((t for t in ts if sign(simplest(t)) != sgn), None)
         if wrong_one is None:
             return right("follows-true", "sign") if ts else right("note", "sign")

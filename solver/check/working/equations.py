@@ -15,6 +15,7 @@ from ...printing import fmt
 from .chains import evaluate, symbols
 from .facts import State, Stated, TEquation
 from .findings import Finding, right, wrong
+from .names import T_ENTRY
 from .numbers import agrees, degree, equivalent, places_of, proportional, real_roots, same
 from .read import Chain, Line, Span
 from .tslips import covers, equation_slip, t_slip
@@ -311,3 +312,43 @@ def _listing(values: tuple) -> Any:
     from .tslips import solutions
 
     return solutions(tuple(values))
+
+
+# ----- t_in = 5, t_out = 7: the t at which the line enters (the largest entry t) and leaves
+# (the smallest exit t) the box; true of the problem, or following from a t of the student's own
+
+
+def role_of_t(name: str) -> str:
+    return "entry" if name in T_ENTRY else "exit"
+
+
+def true_t(state: State, role: str) -> Any:
+    """The problem's t at its entry (or exit) point, from the graph."""
+    graph = state.facts.graph
+    point = graph.get(role) if role in graph else None
+    found = graph.crossings
+    if not isinstance(point, Vec3) and found is not None and len(found.items) == 1:
+        point = found.items[0].point  # a touch: it enters and leaves at one point
+    if not isinstance(point, Vec3):
+        return None
+    return next((t for t in state.facts.t_values if same(state.at(t, own=False), point)), None)
+
+
+def judge_entry_t(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:
+    name = chain.label.name  # type: ignore[union-attr]
+    role = role_of_t(name)
+    span = chain.members[-1]
+    found = evaluate(line, span, state)
+    if len(found) != 1 or isinstance(found[0], Vec3) or symbols(found):
+        return [wrong("mixed-equation", "entry-exit", given=chain.text)]
+    value = found[0]
+    state.names[name] = Stated(value, number, span.text)
+    true = true_t(state, role)
+    if true is not None and agrees(value, true, places_of(line, span)):
+        return [right("follows-true", "entry-exit")]
+    own = next((s for s in state.t_seen if any(same(value, t) for t in s.value)), None)
+    if own is not None and own.line in state.wrong_lines:
+        return [right("follows-own", "entry-exit", line=own.line)]
+    if true is None:
+        return [right("note", "entry-exit")]  # the problem has no such t (a miss)
+    return [wrong(f"t-{role}-wrong", "entry-exit", name=name, right=true, given=value)]

@@ -59,6 +59,10 @@ def multiple_of(value: Value, ref: Value, how: str) -> bool:
     return k > 0 or (how == "any" and k != 0)
 
 
+#: the question's givens a chain may name, and the step each is
+_GIVEN = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}
+
+
 def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") -> Expect | None:
     """The expectation for a chain ``name = …`` (``arg``: the value in P(…)); None for t."""
     facts = state.facts
@@ -78,22 +82,16 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
         return light(state)
     if name == "R":
         return reflected(state)
-    if name in ("v", "P0", "C", "r"):
-        true = facts.names.get(name)
-        if true is None:
-            return None
-        step = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}[name]
-        own = _own(state, name)
-        return Expect(Sym(name, vector=name != "r"), step, (true,), own, target=name, kind=name)
     if name in ("a", "b", "c", "Δ"):
         return _coefficient(name, state)
-    if name in DERIVED:  # a shape's own step (a cylinder's w⊥, a triangle's AB): its graph's
-        true = facts.names.get(name)
+    if name in _GIVEN or name in DERIVED:  # the question's givens, a shape's own steps (w⊥, AB)
+        true = facts.graph.value(name)
         if true is None:
             return None
-        vector = isinstance(true, Vec3)
-        own = _own(state, name)
-        return Expect(Sym(name, vector=vector), "derived", (true,), own, target=name, kind=name)
+        what = Sym(name, vector=isinstance(true, Vec3))
+        return Expect(
+            what, _GIVEN.get(name, "derived"), (true,), _own(state, name), target=name, kind=name
+        )
     if "_" in name:
         base, axis = name.split("_")
         vec = _vec(facts.names.get(base))

@@ -11,12 +11,13 @@ marked once."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import sympy as sp
 
 from ...core.entities import Ray
-from ...core.exact import T, discriminant, simplest_vec
+from ...core.exact import T, discriminant
 from ...core.raylines import coordinates_at
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
@@ -33,26 +34,20 @@ Value = sp.Expr | Vec3
 
 @dataclass(frozen=True)
 class Facts:
-    """The true values of one problem.
+    """The true values of one problem: a view of its solution graph under the names a working
+    uses, reading each from the graph (nothing is worked out here).
 
-    ``names``: the values of the names a working uses (P0, v, n, L, R, C, r, P). ``normal``: the
-    normal before it is made a unit vector (the plane's coefficients, P − C on a sphere).
-    ``equation``: the equation in t of the shape's surface (left side minus right side), None
-    when the shape has no one surface function (a box, a cylinder) or there is no ray.
-    ``t_values``: every t the working may find (a box: where the line crosses each face's plane).
-    ``points``: where the line meets the object. ``first``: where the ray meets it first.
+    ``names``: the values of the names a working uses (P0, v, n, L, R, C, r, P and a shape's own
+    steps). ``normal``: the normal before it is made a unit vector (the plane's coefficients,
+    P − C on a sphere). ``equation``: the equation in t of the shape's surface (left side minus
+    right side), None when the shape has no one surface function or there is no ray.
+    ``t_values``: every t the working may find (the crossings', and ``t tried``: a box's face
+    planes, a cylinder's caps). ``points``: where the line meets the object (``points tried``
+    where the shape's working visits more). ``first``: where the ray meets it first.
     """
 
     solution: Solution
     graph: Graph
-    plane: Plane | None = None
-    box: Box | None = None
-    sphere: Sphere | None = None
-    names: dict[str, Value] = field(default_factory=dict)
-    normal: Vec3 | None = None
-    t_values: tuple[sp.Expr, ...] = ()
-    points: tuple[Vec3, ...] = ()
-    first: Vec3 | None = None
 
     @property
     def kind(self) -> str:
@@ -65,6 +60,20 @@ class Facts:
     @property
     def equation(self) -> sp.Expr | None:
         return self.graph.get("equation")
+
+    @property
+    def plane(self) -> Plane | None:
+        shape = self.graph.shape
+        return shape if isinstance(shape, Plane) else self.solution.problem.get("mirror")
+
+    @property
+    def box(self) -> Box | None:
+        return self.graph.shape if isinstance(self.graph.shape, Box) else None
+
+    @property
+    def sphere(self) -> Sphere | None:
+        shape = self.graph.shape
+        return shape if isinstance(shape, Sphere) else self.solution.problem.get("sphere")
 
     @property
     def sided(self) -> bool:
@@ -85,55 +94,61 @@ class Facts:
         """The ray never reaches the shape (read from ``Crossings.fate()``)."""
         return self.graph.fate() in ("misses", "parallel", "behind")
 
+    @cached_property
+    def names(self) -> dict[str, Value]:
+        g, shape = self.graph, self.graph.shape
+        keys = ("P0", "v", "C", "r", "n", "L", "R", "P", *sorted(DERIVED))
+        names: dict[str, Value] = {k: g.get(k) for k in keys if k in g}
+        if isinstance(shape, Plane) and not self.reflection:
+            names["n"] = shape.normal  # the plane's own coefficients, as the notes use them
+        found = g.crossings
+        if "P" in names or found is None or not found.items:
+            return names
+        if isinstance(shape, Sphere):  # P: the hit, where the graph has no P of its own
+            if g.get("first") is not None:
+                names["P"] = g.get("first")
+        else:
+            events = [c for c in found.items if c.event.value in ("enter", "leave", "touch")]
+            names["P"] = (events or found.items)[0].point
+        return names
+
+    @property
+    def normal(self) -> Vec3 | None:
+        g, shape = self.graph, self.graph.shape
+        if isinstance(shape, Plane) and not self.reflection:
+            return shape.normal
+        if isinstance(shape, Sphere) and "P" in g:
+            return g.get("P") - shape.centre
+        if "P − C" in g:
+            return g.get("P − C")
+        normal = self.solution.problem.get("normal")
+        return normal if normal is not None else self.names.get("n")
+
+    @property
+    def t_values(self) -> tuple[sp.Expr, ...]:
+        ts = self.graph.get("t", ())
+        if "t tried" in self.graph:  # every t a shape's working finds (a box's face planes too)
+            ts = sorted(set(ts) | set(self.graph.get("t tried")), key=lambda t: t.evalf(30))
+        return tuple(ts)
+
+    @property
+    def points(self) -> tuple[Vec3, ...]:
+        g = self.graph
+        if "P − C" in g:
+            return (g.get("P"),)
+        return tuple(g.get("points tried", g.get("points", ())))
+
+    @property
+    def first(self) -> Vec3 | None:
+        return self.graph.get("P" if "P − C" in self.graph else "first")
+
     def faces(self) -> list[tuple[int, sp.Expr]]:
         return self.box.faces() if self.box is not None else []
 
 
 def facts_of(solution: Solution) -> Facts:
     """The facts of a solved problem, of any kind, from its solution graph."""
-    g = graph_of(solution)
-    problem, shape, ray = solution.problem, g.shape, g.ray
-    names: dict[str, Value] = {
-        k: g.get(k) for k in ("P0", "v", "C", "r", "n", "L", "R", "P", *sorted(DERIVED)) if k in g
-    }
-    plane = shape if isinstance(shape, Plane) else problem.get("mirror")
-    normal = problem.get("normal")
-    if isinstance(shape, Plane) and "R" not in g:
-        normal = names["n"] = shape.normal  # the plane's own coefficients, as the notes use them
-    elif isinstance(shape, Sphere) and "P" in g:
-        normal = g.get("P") - shape.centre
-    elif "P − C" in g:
-        normal = g.get("P − C")
-    elif normal is None:
-        normal = names.get("n")
-    found = g.crossings
-    if "P" not in names and isinstance(shape, Sphere):
-        if g.get("first") is not None:
-            names["P"] = g.get("first")
-    elif "P" not in names and found is not None and found.items:
-        events = [c for c in found.items if c.event.value in ("enter", "leave", "touch")]
-        names["P"] = (events or found.items)[0].point
-    ts, points = g.get("t", ()), g.get("points", ())
-    if isinstance(shape, Box) and ray is not None:  # every face plane the line crosses
-        found = {t for s in shape.slabs(ray) if s.near is not None for t in (s.t_near, s.t_far)}
-        ts = sorted(found, key=lambda t: t.evalf(30))
-        points = tuple(simplest_vec(ray.at(t)) for t in ts)
-    if "t tried" in g:  # every t a shape's working finds (a cylinder's cap planes too)
-        ts = tuple(sorted(set(ts) | set(g.get("t tried")), key=lambda t: t.evalf(30)))
-    if "P − C" in g:
-        points = (g.get("P"),)
-    return Facts(
-        solution,
-        g,
-        plane=plane,
-        box=shape if isinstance(shape, Box) else None,
-        sphere=shape if isinstance(shape, Sphere) else problem.get("sphere"),
-        names=names,
-        normal=normal,
-        t_values=tuple(ts),
-        points=tuple(points),
-        first=g.get("first") if "P − C" not in g else g.get("P"),
-    )
+    return Facts(solution, graph_of(solution))
 
 
 #: the quantities the student's P(t) follows from, and the products they may state by name

@@ -12,17 +12,31 @@ import sympy as sp
 
 from ...core.exact import T, simplest
 from ...core.vector import AXES, Vec3
+from ...parse.answer import vocabulary as V
 from .chains import evaluate
 from .facts import State
 from .names import T_ENTRY, T_EXIT
 from .read import Chain, Line, Words
 
+#: words that give the point after them (or before them, at the end of a line) a role: the
+#: answer reader's words for a first point, an entry, an exit and a touch (its ``in``, ``out``
+#: and ``edge`` aside: in a working's sentences they say where a point is, not which it is)
+ROLES = {
+    "facing": {"facing", "faces", "could"},
+    "start": {"starts", "start", "starting", "begins", "source"},
+    "first": V.LABEL_WORDS["first"],
+    "entry": V.LABEL_WORDS["entry"] - {"in", "into"},
+    "exit": V.LABEL_WORDS["exit"] - {"out", "leaves at"},
+    "touch": V.MEANINGS["touch"] - {"edge"},
+    "hit": {"hits", "hit", "meets", "meet", "intersects", "intersect", "intersection"}
+    | {"intersections", "crosses", "reaches"},
+}
+STARTING = ROLES["start"] - {"source"}
 #: words that say which root a claim is about
 FIRST_ROOT, OTHER_ROOT = {"first", "smaller", "smallest", "lower"}, {"second", "larger", "other"}
 ROOT_WORDS = {"root", "roots", "solution", "value"}
 #: words that point back at a point already stated ("which is outside", "this point is on")
 POINTING = {"point", "which", "this", "that", "these", "those", "intersection", "hit"}
-STARTING = {"starts", "start", "starting", "begins"}
 #: verbs after which a location is about where the ray goes, not where it starts
 MOVING = {"leaves", "enters", "meets", "hits", "reaches", "crosses", "exits"}
 #: the nouns a claim about t may be about

@@ -167,3 +167,16 @@ def conclude(w: Working, ray: Ray, box: Box, result: BoxResult) -> None:
     elif found.line is Line.MEETS and found.items[0].event is Event.TOUCH:
         w.step("box-touch", part=part(found.items[0]))
     ray_step(w, found, result)
+
+
+def graph(g) -> None:
+    """The box's own quantities in its solution graph (``Kind.graph``): every t its working
+    finds (``t tried``: where the line crosses each face's plane, on the box or not) and the
+    point of each (``points tried``)."""
+    ray = g.ray
+    if ray is None:
+        return
+    found = {t for s in g.shape.slabs(ray) if s.near is not None for t in (s.t_near, s.t_far)}
+    tried = tuple(sorted(found, key=lambda t: t.evalf(30)))
+    g.add("t tried", tried, ("P(t)",), optional=True)
+    g.add("points tried", tuple(point_at(ray, t) for t in tried), ("t tried",), optional=True)
