@@ -285,14 +285,9 @@ def _note_rounding(values: list[Any], roots: tuple, state: State) -> None:
 
 
 def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bool:
-    if isinstance(prev.value, TEquation):
-        roots = real_roots(prev.value.expr)
-        if not roots:
-            return False
-        if degree(prev.value.expr) == 2 and len(values) == 1:
-            return covers(values, places, roots)  # one root at a time is fine
-        return covers(values, places, roots)
-    return covers(values, places, tuple(prev.value[0]))
+    """Every value a solution of the line before (one root of a quadratic at a time is fine)."""
+    roots = _roots_of(prev)
+    return bool(roots or not isinstance(prev.value, TEquation)) and covers(values, places, roots)
 
 
 def _t_step(line: Line, prev: Stated | None) -> str:

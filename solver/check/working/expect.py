@@ -159,7 +159,7 @@ def point(state: State, role: str, what: Any = None) -> Expect:
     what = what if what is not None else Sym("P")
     own: list[tuple[Value, int | None]] = []
     if role == "start":
-        true: tuple[Value, ...] = (facts.names["P0"],) if "P0" in facts.names else ()
+        true: tuple[Value, ...] = _one(facts.graph.get("P0"))
         own.extend(_own(state, "P0"))
     elif role == "first":
         true = (facts.first,) if facts.first is not None else ()
@@ -239,7 +239,7 @@ def normal(state: State) -> Expect:
 def light(state: State) -> Expect:
     """L = −v/‖v‖, towards the light (from the student's v too, as the graph works it out)."""
     facts = state.facts
-    v, true = facts.names.get("v"), _vec(facts.names.get("L"))
+    v, true = facts.graph.get("v"), _vec(facts.graph.get("L"))
     if true is None and isinstance(v, Vec3):
         true = unit_vec(-v)
     own = []
@@ -253,7 +253,7 @@ def light(state: State) -> Expect:
 
 def reflected(state: State) -> Expect:
     """R = 2(n·L)n − L: the true R, and R from the student's own n, L and n·L."""
-    true = _vec(state.facts.names.get("R"))
+    true = _vec(state.facts.graph.get("R"))
     own = []
     n, L = state.value("n"), state.value("L")
     if isinstance(n, Vec3) and isinstance(L, Vec3) and state.units():

@@ -38,7 +38,8 @@ ROOT_WORDS = {"root", "roots", "solution", "value"}
 #: words that point back at a point already stated ("which is outside", "this point is on")
 POINTING = {"point", "which", "this", "that", "these", "those", "intersection", "hit"}
 #: verbs after which a location is about where the ray goes, not where it starts
-MOVING = {"leaves", "enters", "meets", "hits", "reaches", "crosses", "exits"}
+MOVING = {w for r in ("entry", "exit", "hit") for w in ROLES[r] if w.endswith("s")}
+MOVING -= {"intersections"}  # the verbs of entering, leaving and meeting, not the noun
 #: the nouns a claim about t may be about
 SUBJECTS = {"entry": "entry", "exit": "exit", "both": "both", "they": "both"}
 
