@@ -210,6 +210,7 @@ SHAPES: dict[str, Kind] = {
                 "off": "box-plane",  # on a face's plane, outside the box
                 "behind": "shape",  # one point more, behind the start
             },
+            graph=_of("box", "graph"),
             practice="box:draw",
             study="box:BOX",
         ),

@@ -4,8 +4,9 @@ decimals kept, since the number rule reads the digits)."""
 
 from __future__ import annotations
 
-from ...core.exact import order_key, same, sign
+from ...core.exact import same
 from ...core.vector import AXES
+from ..graph import first_ahead
 from .facts import State, Stated
 
 
@@ -107,9 +108,8 @@ def _first_hit(state: State) -> str:
     first = _claim(state, "first")
     if first is not None and first.text:
         return f"first {first.text}"
-    ahead = [t for t in state.t_values() if sign(t) >= 0]
-    if ahead:
-        t = min(ahead, key=order_key)
+    t = first_ahead(state.t_values(), state.t_values())  # their smallest t ≥ 0
+    if t is not None:
         for s in state.points:
             if s.value[0] is not None and same(s.value[0], t):
                 return f"first {s.text}"

@@ -11,7 +11,7 @@ import sympy as sp
 
 from ...core.exact import T, degree, equivalent, proportional, real_roots, same, sign, simplest
 from ...core.vector import Vec3
-from ...parse.working import Chain, Line, Span, places_of
+from ...parse.working import T_ENTRY, Chain, Line, Span, places_of
 from ...printing import fmt
 from .chains import evaluate, symbols
 from .facts import State, Stated, TEquation
@@ -284,14 +284,9 @@ def _note_rounding(values: list[Any], roots: tuple, state: State) -> None:
 
 
 def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bool:
-    if isinstance(prev.value, TEquation):
-        roots = real_roots(prev.value.expr)
-        if not roots:
-            return False
-        if degree(prev.value.expr) == 2 and len(values) == 1:
-            return covers(values, places, roots)  # one root at a time is fine
-        return covers(values, places, roots)
-    return covers(values, places, tuple(prev.value[0]))
+    """Every value a solution of the line before (one root of a quadratic at a time is fine)."""
+    roots = _roots_of(prev)
+    return bool(roots or not isinstance(prev.value, TEquation)) and covers(values, places, roots)
 
 
 def _t_step(line: Line, prev: Stated | None) -> str:
@@ -311,3 +306,43 @@ def _listing(values: tuple) -> Any:
     from .tslips import solutions
 
     return solutions(tuple(values))
+
+
+# ----- t_in = 5, t_out = 7: the t at which the line enters (the largest entry t) and leaves
+# (the smallest exit t) the box; true of the problem, or following from a t of the student's own
+
+
+def role_of_t(name: str) -> str:
+    return "entry" if name in T_ENTRY else "exit"
+
+
+def true_t(state: State, role: str) -> Any:
+    """The problem's t at its entry (or exit) point, from the graph."""
+    graph = state.facts.graph
+    point = graph.get(role) if role in graph else None
+    found = graph.crossings
+    if not isinstance(point, Vec3) and found is not None and len(found.items) == 1:
+        point = found.items[0].point  # a touch: it enters and leaves at one point
+    if not isinstance(point, Vec3):
+        return None
+    return next((t for t in state.facts.t_values if same(state.at(t, own=False), point)), None)
+
+
+def judge_entry_t(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:
+    name = chain.label.name  # type: ignore[union-attr]
+    role = role_of_t(name)
+    span = chain.members[-1]
+    found = evaluate(line, span, state)
+    if len(found) != 1 or isinstance(found[0], Vec3) or symbols(found):
+        return [wrong("mixed-equation", "entry-exit", given=chain.text)]
+    value = found[0]
+    state.names[name] = Stated(value, number, span.text)
+    true = true_t(state, role)
+    if true is not None and agrees(value, true, places_of(line, span)):
+        return [right("follows-true", "entry-exit")]
+    own = next((s for s in state.t_seen if any(same(value, t) for t in s.value)), None)
+    if own is not None and own.line in state.wrong_lines:
+        return [right("follows-own", "entry-exit", line=own.line)]
+    if true is None:
+        return [right("note", "entry-exit")]  # the problem has no such t (a miss)
+    return [wrong(f"t-{role}-wrong", "entry-exit", name=name, right=true, given=value)]

@@ -59,6 +59,10 @@ def multiple_of(value: Value, ref: Value, how: str) -> bool:
     return k > 0 or (how == "any" and k != 0)
 
 
+#: the question's givens a chain may name, and the step each is
+_GIVEN = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}
+
+
 def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") -> Expect | None:
     """The expectation for a chain ``name = …`` (``arg``: the value in P(…)); None for t."""
     facts = state.facts
@@ -78,22 +82,16 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
         return light(state)
     if name == "R":
         return reflected(state)
-    if name in ("v", "P0", "C", "r"):
-        true = facts.names.get(name)
-        if true is None:
-            return None
-        step = {"v": "direction", "P0": "start", "C": "centre", "r": "radius"}[name]
-        own = _own(state, name)
-        return Expect(Sym(name, vector=name != "r"), step, (true,), own, target=name, kind=name)
     if name in ("a", "b", "c", "Δ"):
         return _coefficient(name, state)
-    if name in DERIVED:  # a shape's own step (a cylinder's w⊥, a triangle's AB): its graph's
-        true = facts.names.get(name)
+    if name in _GIVEN or name in DERIVED:  # the question's givens, a shape's own steps (w⊥, AB)
+        true = facts.graph.value(name)
         if true is None:
             return None
-        vector = isinstance(true, Vec3)
-        own = _own(state, name)
-        return Expect(Sym(name, vector=vector), "derived", (true,), own, target=name, kind=name)
+        what = Sym(name, vector=isinstance(true, Vec3))
+        return Expect(
+            what, _GIVEN.get(name, "derived"), (true,), _own(state, name), target=name, kind=name
+        )
     if "_" in name:
         base, axis = name.split("_")
         vec = _vec(facts.names.get(base))
@@ -161,7 +159,7 @@ def point(state: State, role: str, what: Any = None) -> Expect:
     what = what if what is not None else Sym("P")
     own: list[tuple[Value, int | None]] = []
     if role == "start":
-        true: tuple[Value, ...] = (facts.names["P0"],) if "P0" in facts.names else ()
+        true: tuple[Value, ...] = _one(facts.graph.get("P0"))
         own.extend(_own(state, "P0"))
     elif role == "first":
         true = (facts.first,) if facts.first is not None else ()
@@ -241,7 +239,7 @@ def normal(state: State) -> Expect:
 def light(state: State) -> Expect:
     """L = −v/‖v‖, towards the light (from the student's v too, as the graph works it out)."""
     facts = state.facts
-    v, true = facts.names.get("v"), _vec(facts.names.get("L"))
+    v, true = facts.graph.get("v"), _vec(facts.graph.get("L"))
     if true is None and isinstance(v, Vec3):
         true = unit_vec(-v)
     own = []
@@ -255,7 +253,7 @@ def light(state: State) -> Expect:
 
 def reflected(state: State) -> Expect:
     """R = 2(n·L)n − L: the true R, and R from the student's own n, L and n·L."""
-    true = _vec(state.facts.names.get("R"))
+    true = _vec(state.facts.graph.get("R"))
     own = []
     n, L = state.value("n"), state.value("L")
     if isinstance(n, Vec3) and isinstance(L, Vec3) and state.units():
