@@ -35,9 +35,13 @@ SUPERSCRIPTS = {c: i for i, c in enumerate("⁰¹²³⁴⁵⁶⁷⁸⁹")}
 OPENERS = {"(": ")", "[": "]", "{": "}"}
 _SPACED_DOT = re.compile(r"(?<![\d.·⋅∙])(\d+)(?: +[·⋅∙] *| *[·⋅∙] +)(?=\d+(?![\d.·⋅∙]))")
 CLOSERS = {v: k for k, v in OPENERS.items()}
+_DIGIT_RUN = re.compile("[0-9]*")  # DIGITS: ASCII digits only
+_AFTER_WHOLE = "." + DOTS + "eE"  # what may follow a number's whole digits within it
+#: characters that are a token of their own, kind by character ('-' and '/' as typed)
+_SINGLE = {",": ",", ";": ";", ":": ":", "+": "op", "^": "op", "-": "op", "/": "op"}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Token:
     """One token.
 
@@ -58,6 +62,24 @@ class Token:
     typed: str = ""  # the characters as typed, where they differ from ``text`` ('.' for '*')
     #: a number's value as an exact Python fraction (``value`` is the same as a sympy Rational)
     exact: int | Fraction | None = field(default=None, compare=False, repr=False)
+
+    def __init__(
+        self,
+        kind: str,
+        text: str,
+        pos: int,
+        end: int,
+        value: object = None,
+        plain: bool = False,
+        newline: bool = False,
+        typed: str = "",
+        exact: int | Fraction | None = None,
+    ) -> None:
+        # the dataclass's own __init__ of a frozen class sets each field through
+        # object.__setattr__: half of tokenizing went there
+        d = self.__dict__
+        d["kind"], d["text"], d["pos"], d["end"], d["value"] = kind, text, pos, end, value
+        d["plain"], d["newline"], d["typed"], d["exact"] = plain, newline, typed, exact
 
     def __str__(self) -> str:
         return "the end of the input" if self.kind == "end" else f"'{self.typed or self.text}'"
@@ -130,10 +152,19 @@ class _Lexer:
 
     def run(self) -> list[Token]:
         text = self.text
+        tokens = self.tokens
         while self.i < len(text):
             c = text[self.i]
             start = self.i
-            if c.isspace():
+            if c == " ":
+                self.i += 1
+                continue
+            single = _SINGLE.get(c)
+            if single is not None:  # the commonest punctuation: one character, one token
+                self.i += 1
+                tokens.append(Token(single, c, start, start + 1, None, False, self.newline))
+                self.newline = False
+            elif c.isspace():
                 if c in "\n\r":
                     self.newline = True
                 self.i += 1
@@ -203,14 +234,17 @@ class _Lexer:
 
     def digits(self) -> str:
         start = self.i
-        while self._digit_at(self.i):
-            self.i += 1
+        self.i = _DIGIT_RUN.match(self.text, start).end()  # type: ignore[union-attr]
         return self.text[start : self.i]
 
     def number(self) -> None:
         """digits [(. | · between digits) digits] [e [sign] digits] → an exact Rational."""
         text, start = self.text, self.i
         whole = self.digits()
+        if (self.i == len(text) or text[self.i] not in _AFTER_WHOLE) and len(whole) <= MAX_DIGITS:
+            exact, value = _number(int(whole), 0, 0)  # bare digits, the commonest number
+            self.add("num", whole, start, self.i, value=value, plain=True, exact=exact)
+            return
         frac = ""
         pointed = False
         if self.i < len(text) and (
