@@ -11,9 +11,11 @@ exercise count once, by the course's ``[batch] attempts`` rule (the best by defa
 
 from __future__ import annotations
 
+import gc
 import time
 from collections import OrderedDict
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 
 from ..check.engine import check_exercise
 from ..check.feedback import expected_text, sentences
@@ -124,29 +126,49 @@ def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: b
     names = header(table.columns)
     memo = _Memo()
     budget = _Budget(batch_seconds)
-    for line, cells, error in table.rows:
-        student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
-        row = Row(line, cells, student, exercise, answer)
-        key = (exercise.lower(), answer)
-        found = memo.get(key)
-        if error is not None:  # an open quote, another encoding, a long cell, too many cells
-            row.error = error
-        elif not exercise:
-            row.error = "the row has no exercise"
-        elif not answer:  # a blank cell: no answer, a 0 counted apart (if the exercise exists)
-            row.status, row.error = _missing(key[0])
-        elif found is not None:
-            row.status, row.verdict, row.error, row.feedback, row.expected = found
-        elif budget.spent():
-            row.status, row.error = "over budget", budget.message()
-        else:
-            found = _check(key[0], answer, tolerance, course, budget.row(row_seconds))
-            memo.put(key, found)
-            row.status, row.verdict, row.error, row.feedback, row.expected = found
-        batch.add(row, keep)
-        if done is not None:
-            done(batch.tally.rows, table.count)
-        yield row
+    with _young_collections():  # a class is thousands of answers
+        for line, cells, error in table.rows:
+            student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
+            row = Row(line, cells, student, exercise, answer)
+            key = (exercise.lower(), answer)
+            found = memo.get(key)
+            if error is not None:  # an open quote, another encoding, a long cell, too many cells
+                row.error = error
+            elif not exercise:
+                row.error = "the row has no exercise"
+            elif not answer:  # a blank cell: no answer, a 0 counted apart (if the exercise exists)
+                row.status, row.error = _missing(key[0])
+            elif found is not None:
+                row.status, row.verdict, row.error, row.feedback, row.expected = found
+            elif budget.spent():
+                row.status, row.error = "over budget", budget.message()
+            else:
+                found = _check(key[0], answer, tolerance, course, budget.row(row_seconds))
+                memo.put(key, found)
+                row.status, row.verdict, row.error, row.feedback, row.expected = found
+            batch.add(row, keep)
+            if done is not None:
+                done(batch.tally.rows, table.count)
+            yield row
+
+
+#: the young generation while a batch runs (the command's own setting, ``cli.app.GC_YOUNG``):
+#: marking an answer makes thousands of short-lived sympy objects, and with Python's default
+#: of 700 the collector ran every few answers over everything young
+GC_YOUNG = 20_000
+
+
+@contextmanager
+def _young_collections() -> Iterator[None]:
+    """The collector's young threshold at least :data:`GC_YOUNG` while the rows are checked,
+    and what it was afterwards (the older generations' thresholds are left alone, so cyclic
+    garbage is still found and memory stays flat)."""
+    before = gc.get_threshold()
+    gc.set_threshold(max(before[0], GC_YOUNG), *before[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*before)
 
 
 class _Memo:

@@ -73,32 +73,37 @@ class Tally:
     def add(self, row: Any) -> None:
         """Count one checked row in."""
         self.rows += 1
-        self.statuses[row.status] += 1
-        codes = row.verdict.codes if row.marked and row.verdict else []
-        if row.marked:
+        status, marked = row.status, row.marked  # properties: each read once
+        self.statuses[status] += 1
+        codes = row.verdict.codes if marked and row.verdict else []
+        if marked:
             self.marked += 1
-            self.mistakes.update(codes)
+            if codes:
+                self.mistakes.update(codes)
         elif len(self.unmarked) < KEPT_UNMARKED:
             self.unmarked.append(row)
-        if row.status == "bad":
+        if status == "bad":
             return
         ex = row.exercise.lower()
         pair = (row.student, ex)
-        if row.counts:
-            if pair in self.tries:
-                self.tries[pair].add(row.score)
+        if marked or status == "missing":  # row.counts
+            tries = self.tries.get(pair)
+            if tries is not None:
+                tries.add(row.score)
             else:
                 s = row.score
                 self.tries[pair] = Tries(s, s, s, s)
                 for by, key in enumerate(pair):
                     self._group(by, key).pairs.append(pair)
+        missing, not_read, right = status == "missing", status == "not read", status == "right"
         for by, key in enumerate(pair):
             g = self._group(by, key)
-            g.answers += row.marked
-            g.missing += row.status == "missing"
-            g.not_read += row.status == "not read"
-            g.right += row.status == "right"
-            g.codes.update(codes)
+            g.answers += marked
+            g.missing += missing
+            g.not_read += not_read
+            g.right += right
+            if codes:
+                g.codes.update(codes)
         if row.student:
             self._pupil(row, ex)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Generic, TypeVar
 
 import sympy as sp
@@ -25,6 +26,12 @@ KEYWORDS = frozenset(
 )
 
 _T = TypeVar("_T")
+
+
+@lru_cache(maxsize=64)
+def _keywords(words: tuple[str, ...]) -> frozenset[str]:
+    """:data:`KEYWORDS` and a grammar's own ``words``, lower-cased (made once per grammar)."""
+    return KEYWORDS | {w.lower() for w in words}
 
 
 class Equation:
@@ -99,6 +106,16 @@ class Located(Generic[_T]):
 Item = sp.Expr | Vec3 | Equation | Word
 
 
+def _writes_basis(tokens: list[Token]) -> bool:
+    """Whether a name i or j is among the tokens, or a k not followed by '(' (k(1, 0, 0) is a
+    parameter); the last token is the end, never a name."""
+    for k, tok in enumerate(tokens):
+        if tok.kind == "name" and tok.text in ("i", "j", "k"):  # noqa: SIM102 - reads as said
+            if tok.text != "k" or tokens[k + 1].kind != "(":
+                return True
+    return False
+
+
 class Cursor:
     """A position in the tokens of ``text``, with look-ahead, matching and placed errors.
 
@@ -121,18 +138,12 @@ class Cursor:
         unknown = set(self.variables) - set(VARIABLES)
         if unknown:
             raise ValueError(f"unsupported variables {sorted(unknown)}: use some of {VARIABLES}")
-        self.words = KEYWORDS | {w.lower() for w in words}
+        self.words = _keywords(tuple(words))
         self.what = what
         self.hint = hint
         self.tokens: list[Token] = tokenize(text)
         #: i, j, k are the unit vectors when the text writes a vector with them (3i − j + 2k)
-        self.basis = (
-            any(t.kind == "name" and t.text in ("i", "j") for t in self.tokens)
-            or any(
-                t.kind == "name" and t.text == "k" and after.kind != "("  # k(1, 0, 0): a parameter
-                for t, after in zip(self.tokens, self.tokens[1:], strict=False)
-            )
-        )
+        self.basis = _writes_basis(self.tokens)
         check_expression(self.tokens)  # surds and digits, before sympy is asked
         self.i = 0
         if self.at("end"):

@@ -158,11 +158,13 @@ class Parser(Mistakes, Operators):
     def expression(self) -> Value:
         """A scalar or vector expression (unwrap it with :func:`unwrap`)."""
         left = self._term()
-        while self.at("op", "+") or self.at("op", "-"):
-            tok = self.advance()
+        while True:
+            tok = self.peek()
+            if tok.kind != "op" or (tok.text != "+" and tok.text != "-"):
+                return left
+            self.advance()
             right = self._term()
             left = self._add(left, right, tok)
-        return left
 
     def _term(self) -> Value:
         left = self._unary()
@@ -215,6 +217,9 @@ class Parser(Mistakes, Operators):
         )
 
     def _unary(self) -> Value:
+        tok = self.peek()
+        if tok.kind != "op" or (tok.text != "+" and tok.text != "-"):
+            return self._power()  # the commonest case: no sign
         negative = False
         while self.at("op", "+") or self.at("op", "-"):
             negative ^= self.advance().text == "-"
@@ -223,6 +228,9 @@ class Parser(Mistakes, Operators):
 
     def _power(self) -> Value:
         base = self._postfix()
+        tok = self.peek()
+        if tok.kind != "op" or tok.text != "^":
+            return base
         chain: list[tuple[Token, Value]] = []
         while self.at("op", "^"):
             tok = self.advance()
@@ -240,7 +248,7 @@ class Parser(Mistakes, Operators):
 
     def _postfix(self) -> Value:
         value = self._atom()
-        while self.at("sup"):
+        while self.peek().kind == "sup":
             tok = self.advance()
             value = self._raise(value, V.number(tok.value), tok)  # type: ignore[arg-type]
         return value
