@@ -11,8 +11,9 @@ such as 1/(1 + √2) (whose written form Poly's domain arithmetic decides), fall
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from functools import lru_cache
+from operator import itemgetter
 
 import sympy as sp
 
@@ -94,14 +95,30 @@ def from_poly(poly: E.Poly, gens: Sequence[sp.Symbol]) -> Coefficients | None:
     if places is None:
         return None
     at, others = places
+    pick = _picker(at)
     parts: dict[Monomial, E.Poly] = {}
     for (mono, s), q in poly.items():
         for k in others:
             if mono[k]:
                 return None
-        key = tuple(mono[k] for k in at)
-        parts.setdefault(key, {})[(E.ONE, s)] = q
+        key = pick(mono)
+        part = parts.get(key)
+        if part is None:
+            parts[key] = {(E.ONE, s): q}
+        else:
+            part[(E.ONE, s)] = q
     return {key: E.build(part) for key, part in parts.items()}
+
+
+@lru_cache(maxsize=64)
+def _picker(at: tuple[int, ...]) -> Callable[[tuple[int, ...]], Monomial]:
+    """The powers of a monomial at the places ``at``, as a tuple (itemgetter's own speed)."""
+    if len(at) == 1:
+        (k,) = at
+        return lambda mono: (mono[k],)
+    if not at:
+        return lambda mono: ()
+    return itemgetter(*at)  # type: ignore[return-value]
 
 
 @lru_cache(maxsize=64)

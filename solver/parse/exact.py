@@ -38,13 +38,18 @@ def constant(q: int | Fraction) -> Poly:
     return {(ONE, 1): q} if q else {}  # type: ignore[dict-item]
 
 
+_UNIT_MONOMIALS = ((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1))
+
+
 def variable(index: int) -> Poly:
-    mono = tuple(1 if k == index else 0 for k in range(4))
-    return {(mono, 1): 1}  # type: ignore[dict-item]
+    return {(_UNIT_MONOMIALS[index], 1): 1}  # type: ignore[dict-item]
 
 
 def is_constant(p: Poly) -> bool:
-    return all(mono == ONE for mono, _ in p)
+    for mono, _ in p:  # noqa: SIM110 - a loop: all() over a generator is slower here
+        if mono != ONE:
+            return False
+    return True
 
 
 def rational_value(p: Poly) -> int | Fraction | None:
@@ -130,14 +135,28 @@ def bits(p: Poly) -> int:
     """The most bits of a numerator, a denominator or a radicand in ``p``."""
     most = 0
     for (_, s), q in p.items():
-        most = max(most, q.numerator.bit_length(), q.denominator.bit_length(), s.bit_length())
+        if q.__class__ is int:  # a whole number (never 0): its denominator's 1 bit is no more
+            n = q.bit_length()  # type: ignore[union-attr]
+        else:
+            n = max(q.numerator.bit_length(), q.denominator.bit_length())
+        n = max(n, s.bit_length())
+        if n > most:
+            most = n
     return most
 
 
 def sympy_rational(q: int | Fraction) -> sp.Rational:
+    if q.__class__ is int:
+        return _integer(q)  # type: ignore[arg-type]
     if q.denominator == 1:
-        return sp.Integer(q.numerator)
+        return _integer(q.numerator)
     return sp.Rational(q.numerator, q.denominator)
+
+
+@lru_cache(maxsize=4096)
+def _integer(n: int) -> sp.Integer:
+    """sympy's Integer of ``n``, the same object sympy's own cache gives, found faster."""
+    return sp.Integer(n)
 
 
 def build(p: Poly) -> sp.Expr:

@@ -23,12 +23,20 @@ def sympy_guard() -> Iterator[None]:
     except RaysolveError:
         raise
     except ValueError as err:
-        if "is not a prime factor of" not in str(err):
+        limit = sympy_bug(err)
+        if limit is None:
             raise
-        raise LimitError(
-            "sympy cannot take the square root of a number this large (a known sympy bug): "
-            "use smaller numbers"
-        ) from err
+        raise limit from err
+
+
+def sympy_bug(err: ValueError) -> LimitError | None:
+    """The LimitError :func:`sympy_guard` makes of ``err`` (None: not sympy's bug)."""
+    if isinstance(err, RaysolveError) or "is not a prime factor of" not in str(err):
+        return None
+    return LimitError(
+        "sympy cannot take the square root of a number this large (a known sympy bug): "
+        "use smaller numbers"
+    )
 
 
 def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:

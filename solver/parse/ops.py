@@ -14,6 +14,7 @@ import sympy as sp
 from ..errors import LimitError
 from . import values as V
 from .cursor import Cursor, T
+from .guard import sympy_bug
 from .tokens import Token
 from .values import Term, Value, VecTerm
 
@@ -152,8 +153,12 @@ class Operators(Cursor):
         return self._apply(tok, root, arg, tok.pos)  # type: ignore[return-value]
 
     def _apply(self, tok: Token, op: Callable[..., Value], *args: object) -> Value:
-        try:
-            with V.sympy_guard():
-                return op(*args)
+        try:  # what V.sympy_guard() does, without a context manager made per operation
+            return op(*args)
         except Problem as problem:
             raise self.error(problem.message, tok, problem.hint) from None
+        except ValueError as err:
+            limit = sympy_bug(err)
+            if limit is None:
+                raise
+            raise limit from err
