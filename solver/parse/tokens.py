@@ -36,6 +36,16 @@ OPENERS = {"(": ")", "[": "]", "{": "}"}
 _SPACED_DOT = re.compile(r"(?<![\d.·⋅∙])(\d+)(?: +[·⋅∙] *| *[·⋅∙] +)(?=\d+(?![\d.·⋅∙]))")
 CLOSERS = {v: k for k, v in OPENERS.items()}
 _DIGIT_RUN = re.compile("[0-9]*")  # DIGITS: ASCII digits only
+_ASCII_NAME = re.compile("[A-Za-z_][A-Za-z0-9_]*")
+
+
+def _in_name(c: str) -> bool:
+    """Whether ``c`` goes on a name: a letter, '_', a digit, a subscript or a combining mark
+    (the arrow of P⃗)."""
+    return c.isalpha() or c in _NAME_MARKS or bool(unicodedata.combining(c))
+
+
+_NAME_MARKS = "_" + DIGITS + SUBSCRIPTS
 _AFTER_WHOLE = "." + DOTS + "eE"  # what may follow a number's whole digits within it
 #: characters that are a token of their own, kind by character ('-' and '/' as typed)
 _SINGLE = {",": ",", ";": ";", ":": ":", "+": "op", "^": "op", "-": "op", "/": "op"}
@@ -288,11 +298,15 @@ class _Lexer:
 
     def name(self) -> None:
         text, start = self.text, self.i
-        while self.i < len(text) and (
-            text[self.i].isalpha()
-            or text[self.i] in "_" + DIGITS + SUBSCRIPTS
-            or unicodedata.combining(text[self.i])  # the arrow of P⃗
-        ):
+        m = _ASCII_NAME.match(text, start)
+        end = m.end() if m is not None else start
+        if m is not None and (end == len(text) or not _in_name(text[end])):  # x, t, sqrt, front
+            typed = text[start:end]
+            self.i = end
+            shown = CAPITAL_AXES.get(typed, typed)
+            self.add("name", shown, start, end, typed="" if shown == typed else typed)
+            return
+        while self.i < len(text) and _in_name(text[self.i]):
             self.i += 1
         typed = text[start : self.i]
         name = "".join(c for c in typed if not unicodedata.combining(c))
