@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from fractions import Fraction
 
 import sympy as sp
 
 from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
+from . import exact as E
 from .coeffs import (
     coeff,
     degree_in,
@@ -22,12 +24,14 @@ from .coeffs import (
     term_sides,
     total_degree,
 )
+from .exact import sympy_rational
 from .expr import Equation, Parser, T, X, Y, Z
 from .front import plain
 from .tokens import Token
 from .values import Term
 
 GENS = (X, Y, Z)
+Mono3 = tuple[int, int, int]
 _INTERVAL = r"\[([^\[\]]*)\]"
 #: a box as the product of its three ranges, [0, 1] × [0, 2] × [0, 3], or a cube [0, 1]³
 _PRODUCT = re.compile(rf"\s*{_INTERVAL}\s*[×x*]\s*{_INTERVAL}\s*[×x*]\s*{_INTERVAL}\s*\Z")
@@ -154,6 +158,9 @@ def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
             "give each face as x = a, y = b or z = c",
         )
     axis = used[0]
+    exact = _rational_coefficients(lhs, rhs)
+    if exact is not None:  # x = a with rational numbers: -c/b in Python's fractions
+        return axis, sympy_rational(-Fraction(exact.get(_ONE, 0)) / exact[_LINEAR[axis]])
     return axis, clean(-coeff(diff, *_ONE) / coeff(diff, *_LINEAR[axis]))
 
 
@@ -229,11 +236,33 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
             eq.column,
             SPHERE_HINT,
         )
+    exact = _rational_coefficients(lhs, rhs)
+    if exact is not None:  # the common case: completing the square in Python's fractions
+        q = Fraction(exact[(2, 0, 0)])
+        half = [Fraction(exact.get(m, 0)) / q / 2 for m in _LINEAR]
+        r2 = sum(h * h for h in half) - Fraction(exact.get(_ONE, 0)) / q
+        return Sphere(Vec3(*(sympy_rational(-h) for h in half)), sympy_rational(r2))
     linear = [coeff(diff, *m) / k for m in _LINEAR]
     constant = coeff(diff, *_ONE) / k
     centre = Vec3(*(clean(-b / 2) for b in linear))
     r2 = clean(sum(b**2 for b in linear) / 4 - constant)
     return Sphere(centre, r2)
+
+
+def _rational_coefficients(
+    lhs: Term, rhs: Term
+) -> dict[tuple[int, int, int], int | Fraction] | None:
+    """The coefficients of lhs − rhs in x, y, z as Python rationals, read off the exact
+    polynomials (None: no polynomial, a root or t in it). Exact rational arithmetic on them gives
+    the same numbers sympy's arithmetic on the sympy coefficients gives."""
+    if lhs.poly is None or rhs.poly is None:
+        return None
+    out: dict[Mono3, int | Fraction] = {}
+    for (mono, root), q in E.add(lhs.poly, rhs.poly, -1).items():
+        if root != 1 or mono[3]:
+            return None
+        out[mono[:3]] = q
+    return out
 
 
 __all__ = [
