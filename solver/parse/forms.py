@@ -149,7 +149,8 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
 def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
     """``x = a`` (or ``2x = 10``, ``5 = x``) → (axis index, a)."""
     lhs, rhs = _scalar_sides(eq, p, "a face of a box")
-    diff = difference(lhs, rhs, GENS)
+    exact = _rational_coefficients(lhs, rhs)  # its monomials are diff's: the same checks
+    diff = exact if exact is not None else difference(lhs, rhs, GENS)
     used = [i for i in range(3) if degree_in(diff, i) > 0]
     if total_degree(diff) != 1 or len(used) != 1:
         raise p.error(
@@ -158,7 +159,6 @@ def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
             "give each face as x = a, y = b or z = c",
         )
     axis = used[0]
-    exact = _rational_coefficients(lhs, rhs)
     if exact is not None:  # x = a with rational numbers: -c/b in Python's fractions
         return axis, sympy_rational(-Fraction(exact.get(_ONE, 0)) / exact[_LINEAR[axis]])
     return axis, clean(-coeff(diff, *_ONE) / coeff(diff, *_LINEAR[axis]))
@@ -196,7 +196,11 @@ def box_from_faces(faces: list[tuple[int, sp.Expr, int]], p: Parser) -> Box:
 def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     """k(x² + y² + z²) + linear + constant = 0, completing the square → Sphere(centre, r²)."""
     lhs, rhs = _scalar_sides(eq, p, "a sphere")
-    diff = difference(lhs, rhs, GENS)
+    exact = _rational_coefficients(lhs, rhs)
+    if exact is not None:  # the coefficients difference() would build, made straight from it
+        diff = {mono: sympy_rational(q) for mono, q in exact.items()}
+    else:
+        diff = difference(lhs, rhs, GENS)
     degree = total_degree(diff)
     source = _source(p, eq)
     if is_zero(diff) or degree == 0:
@@ -236,7 +240,6 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
             eq.column,
             SPHERE_HINT,
         )
-    exact = _rational_coefficients(lhs, rhs)
     if exact is not None:  # the common case: completing the square in Python's fractions
         q = Fraction(exact[(2, 0, 0)])
         half = [Fraction(exact.get(m, 0)) / q / 2 for m in _LINEAR]
