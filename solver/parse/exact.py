@@ -65,7 +65,16 @@ def rational_value(p: Poly) -> int | Fraction | None:
 
 def variables(p: Poly) -> frozenset[int]:
     """The indices (0 x … 3 t) of the variables with a non-zero term."""
-    return frozenset(k for mono, _ in p for k in range(4) if mono[k])
+    found: set[int] | None = None
+    for mono, _ in p:
+        if mono != ONE:
+            if found is None:
+                found = set()
+            found.update(k for k in range(4) if mono[k])
+    return _NO_VARIABLES if found is None else frozenset(found)
+
+
+_NO_VARIABLES: frozenset[int] = frozenset()
 
 
 def add(a: Poly, b: Poly, sign: int = 1) -> Poly:
@@ -150,7 +159,12 @@ def sympy_rational(q: int | Fraction) -> sp.Rational:
         return _integer(q)  # type: ignore[arg-type]
     if q.denominator == 1:
         return _integer(q.numerator)
-    return sp.Rational(q.numerator, q.denominator)
+    return _rational(q.numerator, q.denominator)
+
+
+@lru_cache(maxsize=4096)
+def _rational(p: int, q: int) -> sp.Rational:
+    return sp.Rational(p, q)
 
 
 @lru_cache(maxsize=4096)

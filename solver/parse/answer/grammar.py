@@ -41,8 +41,11 @@ def hint(kind: str | None = None) -> str:
 
 def _normalise(text: str) -> str:
     """Same-length clean-ups: subscript digits, apostrophes in doesn't, curly quotes."""
-    text = text.translate(str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789"))
-    return re.sub(r"n['’]t\b", "nt ", text)
+    return _NT.sub("nt ", text.translate(_SUBSCRIPT_DIGITS))
+
+
+_SUBSCRIPT_DIGITS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
+_NT = re.compile(r"n['’]t\b")
 
 
 def parse_answer(text: str, hint_text: str | None = None) -> Answer:
