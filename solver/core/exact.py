@@ -37,6 +37,9 @@ def simplest(value: sp.Expr) -> sp.Expr:
 
 def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
     """b² − 4ac of a t² + b t + c, in its simplest form."""
+    if all(getattr(v, "is_Rational", False) for v in (a, b, c)):  # in whole numbers: sympy's
+        den = b.q * b.q * a.q * c.q  # Rational arithmetic gives this value, more slowly
+        return sp.Rational(b.p * b.p * a.q * c.q - 4 * a.p * c.p * b.q * b.q, den)
     return simplest(b**2 - 4 * a * c)
 
 
