@@ -11,7 +11,7 @@ import pytest
 import sympy as sp
 
 from solver.core.vector import Vec3
-from solver.parse import parse_box, parse_sphere
+from solver.parse import parse_box, parse_plane, parse_sphere
 
 
 def _q(rng: random.Random, low: int = -9, high: int = 9) -> Fraction:
@@ -73,3 +73,17 @@ def test_box_faces_written_the_other_way_round_and_with_a_surd() -> None:
     assert (box.lo, box.hi) == (Vec3(0, -1, sp.Rational(-1, 6)), Vec3(5, 4, 0))
     root = parse_box("x = 0, x = √2, y = 0, y = 1, z = 0, z = 1")
     assert root.hi == Vec3(sp.sqrt(2), 1, 1)
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_a_plane_with_rational_coefficients_either_way_round(seed: int) -> None:
+    rng = random.Random(200 + seed)
+    a, b, c, d, e = (_q(rng) for _ in range(5))
+    if not (a or b or c):
+        a = Fraction(1)
+    left = f"{_typed(a)}x {_sign(b)}y {_sign(c)}z {_sign(d)}"
+    A, B, C, D, E = (sp.Rational(q.numerator, q.denominator) for q in (a, b, c, d, e))
+    plane = parse_plane(f"{left} = {_typed(e)}")
+    assert (plane.normal, plane.constant, plane.rhs) == (Vec3(A, B, C), D, E)
+    turned = parse_plane(f"{_typed(e)} = {left}")  # x, y, z only on the right: read as written
+    assert (turned.normal, turned.constant, turned.rhs) == (Vec3(A, B, C), D, E)

@@ -128,10 +128,10 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
     read the other way round, so the normal is the coefficients as written, (1, 2, −1), as a
     student reads them, and not their negative."""
     lhs, rhs = _scalar_sides(eq, p, "a plane")
-    left, right, diff = term_sides(lhs, rhs, GENS)
+    left, right, diff = _rational_sides(lhs, rhs) or term_sides(lhs, rhs, GENS)
     if total_degree(left) <= 0 and total_degree(right) > 0:
         lhs, rhs = rhs, lhs
-        left, right, diff = term_sides(lhs, rhs, GENS)
+        left, right, diff = _rational_sides(lhs, rhs) or term_sides(lhs, rhs, GENS)
     degree = total_degree(diff)
     if is_zero(diff) or degree == 0:
         raise p.error(f"'{_source(p, eq)}' has no x, y or z in it, so it is not a plane", eq.column)
@@ -250,6 +250,22 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     centre = Vec3(*(clean(-b / 2) for b in linear))
     r2 = clean(sum(b**2 for b in linear) / 4 - constant)
     return Sphere(centre, r2)
+
+
+def _rational_sides(lhs: Term, rhs: Term) -> tuple[dict, dict, dict] | None:
+    """:func:`term_sides` when both sides' numbers are all rational: each coefficient made
+    straight from the exact polynomial (None: a root, t or no polynomial in it)."""
+    if lhs.poly is None or rhs.poly is None:
+        return None
+    out = []
+    for poly in (lhs.poly, rhs.poly, E.add(lhs.poly, rhs.poly, -1)):
+        sympy: dict[Mono3, sp.Expr] = {}
+        for (mono, root), q in poly.items():
+            if root != 1 or mono[3]:
+                return None
+            sympy[mono[:3]] = sympy_rational(q)
+        out.append(sympy)
+    return out[0], out[1], out[2]
 
 
 def _rational_coefficients(
