@@ -158,13 +158,10 @@ class Parser(Mistakes, Operators):
     def expression(self) -> Value:
         """A scalar or vector expression (unwrap it with :func:`unwrap`)."""
         left = self._term()
-        while True:
-            tok = self.peek()
-            if tok.kind != "op" or (tok.text != "+" and tok.text != "-"):
-                return left
+        while (tok := self.peek()).kind == "op" and tok.text in ("+", "-"):
             self.advance()
-            right = self._term()
-            left = self._add(left, right, tok)
+            left = self._add(left, self._term(), tok)
+        return left
 
     def _term(self) -> Value:
         left = self._unary()
@@ -217,8 +214,7 @@ class Parser(Mistakes, Operators):
         )
 
     def _unary(self) -> Value:
-        tok = self.peek()
-        if tok.kind != "op" or (tok.text != "+" and tok.text != "-"):
+        if not ((tok := self.peek()).kind == "op" and tok.text in ("+", "-")):
             return self._power()  # the commonest case: no sign
         negative = False
         while self.at("op", "+") or self.at("op", "-"):
@@ -228,8 +224,7 @@ class Parser(Mistakes, Operators):
 
     def _power(self) -> Value:
         base = self._postfix()
-        tok = self.peek()
-        if tok.kind != "op" or tok.text != "^":
+        if not self.at("op", "^"):
             return base
         chain: list[tuple[Token, Value]] = []
         while self.at("op", "^"):
