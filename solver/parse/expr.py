@@ -158,10 +158,9 @@ class Parser(Mistakes, Operators):
     def expression(self) -> Value:
         """A scalar or vector expression (unwrap it with :func:`unwrap`)."""
         left = self._term()
-        while self.at("op", "+") or self.at("op", "-"):
-            tok = self.advance()
-            right = self._term()
-            left = self._add(left, right, tok)
+        while (tok := self.peek()).kind == "op" and tok.text in ("+", "-"):
+            self.advance()
+            left = self._add(left, self._term(), tok)
         return left
 
     def _term(self) -> Value:
@@ -215,6 +214,8 @@ class Parser(Mistakes, Operators):
         )
 
     def _unary(self) -> Value:
+        if not ((tok := self.peek()).kind == "op" and tok.text in ("+", "-")):
+            return self._power()  # the commonest case: no sign
         negative = False
         while self.at("op", "+") or self.at("op", "-"):
             negative ^= self.advance().text == "-"
@@ -223,6 +224,8 @@ class Parser(Mistakes, Operators):
 
     def _power(self) -> Value:
         base = self._postfix()
+        if not self.at("op", "^"):
+            return base
         chain: list[tuple[Token, Value]] = []
         while self.at("op", "^"):
             tok = self.advance()
@@ -240,7 +243,7 @@ class Parser(Mistakes, Operators):
 
     def _postfix(self) -> Value:
         value = self._atom()
-        while self.at("sup"):
+        while self.peek().kind == "sup":
             tok = self.advance()
             value = self._raise(value, V.number(tok.value), tok)  # type: ignore[arg-type]
         return value

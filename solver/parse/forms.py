@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from fractions import Fraction
 
 import sympy as sp
 
 from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
+from . import exact as E
 from .coeffs import (
     coeff,
     degree_in,
@@ -22,12 +24,14 @@ from .coeffs import (
     term_sides,
     total_degree,
 )
+from .exact import sympy_rational
 from .expr import Equation, Parser, T, X, Y, Z
 from .front import plain
 from .tokens import Token
 from .values import Term
 
 GENS = (X, Y, Z)
+Mono3 = tuple[int, int, int]
 _INTERVAL = r"\[([^\[\]]*)\]"
 #: a box as the product of its three ranges, [0, 1] × [0, 2] × [0, 3], or a cube [0, 1]³
 _PRODUCT = re.compile(rf"\s*{_INTERVAL}\s*[×x*]\s*{_INTERVAL}\s*[×x*]\s*{_INTERVAL}\s*\Z")
@@ -124,10 +128,10 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
     read the other way round, so the normal is the coefficients as written, (1, 2, −1), as a
     student reads them, and not their negative."""
     lhs, rhs = _scalar_sides(eq, p, "a plane")
-    left, right, diff = term_sides(lhs, rhs, GENS)
+    left, right, diff = _rational_sides(lhs, rhs) or term_sides(lhs, rhs, GENS)
     if total_degree(left) <= 0 and total_degree(right) > 0:
         lhs, rhs = rhs, lhs
-        left, right, diff = term_sides(lhs, rhs, GENS)
+        left, right, diff = _rational_sides(lhs, rhs) or term_sides(lhs, rhs, GENS)
     degree = total_degree(diff)
     if is_zero(diff) or degree == 0:
         raise p.error(f"'{_source(p, eq)}' has no x, y or z in it, so it is not a plane", eq.column)
@@ -145,7 +149,8 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
 def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
     """``x = a`` (or ``2x = 10``, ``5 = x``) → (axis index, a)."""
     lhs, rhs = _scalar_sides(eq, p, "a face of a box")
-    diff = difference(lhs, rhs, GENS)
+    exact = _rational_coefficients(lhs, rhs)  # its monomials are diff's: the same checks
+    diff = exact if exact is not None else difference(lhs, rhs, GENS)
     used = [i for i in range(3) if degree_in(diff, i) > 0]
     if total_degree(diff) != 1 or len(used) != 1:
         raise p.error(
@@ -154,6 +159,8 @@ def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
             "give each face as x = a, y = b or z = c",
         )
     axis = used[0]
+    if exact is not None:  # x = a with rational numbers: -c/b in Python's fractions
+        return axis, sympy_rational(-Fraction(exact.get(_ONE, 0)) / exact[_LINEAR[axis]])
     return axis, clean(-coeff(diff, *_ONE) / coeff(diff, *_LINEAR[axis]))
 
 
@@ -189,7 +196,11 @@ def box_from_faces(faces: list[tuple[int, sp.Expr, int]], p: Parser) -> Box:
 def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     """k(x² + y² + z²) + linear + constant = 0, completing the square → Sphere(centre, r²)."""
     lhs, rhs = _scalar_sides(eq, p, "a sphere")
-    diff = difference(lhs, rhs, GENS)
+    exact = _rational_coefficients(lhs, rhs)
+    if exact is not None:  # the coefficients difference() would build, made straight from it
+        diff = {mono: sympy_rational(q) for mono, q in exact.items()}
+    else:
+        diff = difference(lhs, rhs, GENS)
     degree = total_degree(diff)
     source = _source(p, eq)
     if is_zero(diff) or degree == 0:
@@ -229,11 +240,48 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
             eq.column,
             SPHERE_HINT,
         )
+    if exact is not None:  # the common case: completing the square in Python's fractions
+        q = Fraction(exact[(2, 0, 0)])
+        half = [Fraction(exact.get(m, 0)) / q / 2 for m in _LINEAR]
+        r2 = sum(h * h for h in half) - Fraction(exact.get(_ONE, 0)) / q
+        return Sphere(Vec3(*(sympy_rational(-h) for h in half)), sympy_rational(r2))
     linear = [coeff(diff, *m) / k for m in _LINEAR]
     constant = coeff(diff, *_ONE) / k
     centre = Vec3(*(clean(-b / 2) for b in linear))
     r2 = clean(sum(b**2 for b in linear) / 4 - constant)
     return Sphere(centre, r2)
+
+
+def _rational_sides(lhs: Term, rhs: Term) -> tuple[dict, dict, dict] | None:
+    """:func:`term_sides` when both sides' numbers are all rational: each coefficient made
+    straight from the exact polynomial (None: a root, t or no polynomial in it)."""
+    if lhs.poly is None or rhs.poly is None:
+        return None
+    out = []
+    for poly in (lhs.poly, rhs.poly, E.add(lhs.poly, rhs.poly, -1)):
+        sympy: dict[Mono3, sp.Expr] = {}
+        for (mono, root), q in poly.items():
+            if root != 1 or mono[3]:
+                return None
+            sympy[mono[:3]] = sympy_rational(q)
+        out.append(sympy)
+    return out[0], out[1], out[2]
+
+
+def _rational_coefficients(
+    lhs: Term, rhs: Term
+) -> dict[tuple[int, int, int], int | Fraction] | None:
+    """The coefficients of lhs − rhs in x, y, z as Python rationals, read off the exact
+    polynomials (None: no polynomial, a root or t in it). Exact rational arithmetic on them gives
+    the same numbers sympy's arithmetic on the sympy coefficients gives."""
+    if lhs.poly is None or rhs.poly is None:
+        return None
+    out: dict[Mono3, int | Fraction] = {}
+    for (mono, root), q in E.add(lhs.poly, rhs.poly, -1).items():
+        if root != 1 or mono[3]:
+            return None
+        out[mono[:3]] = q
+    return out
 
 
 __all__ = [
