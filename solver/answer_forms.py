@@ -11,7 +11,6 @@ Only keys and values live here; the words are in ``templates/``, the printing el
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import sympy as sp
@@ -29,11 +28,12 @@ from .moodle_asks import (
     status_ask,
     wrong_reflections,
 )
+from .record import frozen
 
 Sentence = tuple[str, dict[str, Any]]
 
 
-@dataclass(frozen=True)
+@frozen
 class Noun:
     """A shape named in a sentence (``{shape}``): its word is ``[shape-nouns]`` of ``kind``."""
 

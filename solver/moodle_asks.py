@@ -5,16 +5,16 @@ discriminant), and the reflected directions the checker names a mistake for. The
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import sympy as sp
 
 from .core.crossings import Crossings
 from .core.vector import Vec3
+from .record import frozen
 
 
-@dataclass(frozen=True)
+@frozen
 class Ask:
     """One line of a Moodle question: the part it asks for, its sentence (a key of
     ``[moodle]``), and either a vector (three numerical blanks) or a drop-down of ``choices``

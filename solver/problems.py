@@ -6,12 +6,12 @@ text into it and the modes choose its arithmetic from the family, never from the
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from enum import Enum
 from typing import Any
 
 from . import answer_forms, core, registry
 from .errors import RaysolveError
+from .record import frozen
 
 
 class Family(Enum):
@@ -21,7 +21,7 @@ class Family(Enum):
     NORMAL = "the normal to a sphere"
 
 
-@dataclass(frozen=True)
+@frozen
 class Problem:
     """A kind of problem: its name (the Solution's ``kind``), its family, its exact solver,
     the title of its working (which may depend on the problem), how the checker marks an

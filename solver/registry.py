@@ -12,10 +12,10 @@ come from its crossings (``Kind.graph`` adds quantities of its own); see docs/ad
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
 from typing import Any
 
 from .errors import RaysolveError
+from .record import frozen
 
 
 class _Later:
@@ -128,7 +128,7 @@ def _of(kind: str, name: str) -> _Later:
     return _Later(f"{kind}'s {name}", lambda: getattr(_modules()[kind], name))
 
 
-@dataclass(frozen=True)
+@frozen
 class Kind:
     """One kind of shape: ``name`` (the command, the option, the JSON kind and the scene
     file's key), its class, its reader, the help a student sees, and how the checker marks an

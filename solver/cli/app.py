@@ -77,8 +77,9 @@ GC_YOUNG = 20_000
 
 
 def _load_frozen() -> None:
-    """Import sympy and the commands with the collector off, then move everything loaded so
-    far out of its reach (the objects of modules live until the process ends anyway)."""
+    """Import sympy and the commands with the collector off (:func:`main` turned it off at its
+    start), then move everything loaded so far out of its reach (the objects of modules live
+    until the process ends anyway)."""
     import gc
 
     gc.disable()
@@ -154,6 +155,11 @@ def main() -> None:
     if args == ["--version"] and _version():
         _leave(0)
         return
+    solves = _solves(args)
+    if solves:  # no collections while the modules load: they would only walk them (13 a run)
+        import gc
+
+        gc.disable()
     from . import quick
 
     code = quick.run(args)  # `exercise list`, without typer
@@ -164,7 +170,7 @@ def main() -> None:
     if code is not None:
         _leave(code)
         sys.exit(code)
-    if _solves(args):
+    if solves:
         _load_frozen()
     from .commands import app
 

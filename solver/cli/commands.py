@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Iterator, MutableMapping
-from dataclasses import dataclass
 from typing import Annotated, Any
 
 import typer
@@ -20,6 +19,7 @@ import typer.main
 from typer.core import TyperGroup
 
 from .. import __version__
+from ..record import frozen
 from ..registry import SHAPES
 from .common import one_line_errors, state
 
@@ -101,7 +101,7 @@ def _info(name: str) -> Any:
     raise KeyError(name)
 
 
-@dataclass(frozen=True)
+@frozen
 class _Summary:
     """What the top-level help lists of a command, read from its typer registration.
 

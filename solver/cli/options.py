@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Callable
-from dataclasses import dataclass
 from enum import StrEnum
 from functools import wraps
 from pathlib import Path
@@ -18,6 +17,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Protocol, get_type_hints
 import typer
 
 from ..errors import RaysolveError
+from ..record import frozen
 from ..words import message
 from .common import JsonOpt, PlainOpt, console, err_console, print_json
 
@@ -168,7 +168,7 @@ def with_output(modes: bool = True) -> Callable[[Callable], Callable]:
     return decorate
 
 
-@dataclass(frozen=True)
+@frozen
 class Output:
     """What the user asked for beyond the solution itself."""
 

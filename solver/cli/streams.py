@@ -1,9 +1,11 @@
 """The consoles raysolve prints on, and its standard streams (issue 26).
 
-Every console is a :class:`SafeConsole`: it never interprets markup, writes every control
-character it did not make itself visibly (through :func:`solver.errors.shown`), and has a sane
-width whatever ``COLUMNS`` says. Here too: printing a JSON object (:func:`print_json`), the
-state a command shares with its error handling, and what a closed stream or Ctrl-C prints.
+Every console is a :class:`~solver.cli.consoles.SafeConsole` (rich is imported with the first
+one, so a command that prints JSON alone never loads it): it never interprets markup, writes
+every control character it did not make itself visibly (through :func:`solver.errors.shown`),
+and has a sane width whatever ``COLUMNS`` says. Here too: printing a JSON object
+(:func:`print_json`), the state a command shares with its error handling, and what a closed
+stream or Ctrl-C prints.
 Nothing here needs typer (:mod:`solver.cli.quick` answers ``exercise list`` without it).
 """
 
@@ -13,12 +15,10 @@ import errno
 import json
 import os
 import sys
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from rich.console import Console
-from rich.segment import Segment
-
-from ..errors import shown
+if TYPE_CHECKING:  # rich loads with the first console, not here: --json prints none
+    from rich.console import Console
 
 #: the terminal size when COLUMNS or LINES is 0, not a number or absurd (issue 26)
 FALLBACK_WIDTH, FALLBACK_HEIGHT, MOST_COLUMNS = 80, 25, 4096
@@ -45,36 +45,27 @@ def sane_size() -> None:
             os.environ[name] = str(size)
 
 
-class SafeConsole(Console):
-    """A rich console that never interprets markup and never sends a control character it did
-    not make itself: every piece of text is passed through :func:`~solver.errors.shown` as it
-    is written, so an escape sequence or bidi override from a file is shown as ``\\x1b`` or
-    ``\\u202e`` however it got into the output. Its width is sane whatever COLUMNS says."""
+def __getattr__(name: str) -> Any:
+    """``SafeConsole``, from :mod:`solver.cli.consoles`, on first use (it loads rich)."""
+    if name == "SafeConsole":
+        from .consoles import SafeConsole
 
-    def __init__(self, **kwargs: Any) -> None:
-        kwargs.setdefault("markup", False)
-        kwargs.setdefault("highlight", False)
-        kwargs.setdefault("emoji", False)
-        if "width" not in kwargs:
-            kwargs["width"] = _size("COLUMNS", FALLBACK_WIDTH)
-        if "height" not in kwargs:
-            kwargs["height"] = _size("LINES", FALLBACK_HEIGHT)
-        super().__init__(**kwargs)
-
-    def _render_buffer(self, buffer: Any) -> str:
-        return super()._render_buffer(
-            seg if seg.control else Segment(shown(seg.text, "\n"), seg.style) for seg in buffer
-        )
+        return SafeConsole
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def console(plain: bool = False) -> Console:
     """Standard output; ``plain``: no colour and no styles at all (NO_COLOR is honoured too)."""
+    from .consoles import SafeConsole
+
     if plain:
         return SafeConsole(color_system=None)
     return SafeConsole()
 
 
 def err_console() -> Console:
+    from .consoles import SafeConsole
+
     return SafeConsole(stderr=True)
 
 

@@ -11,12 +11,12 @@ and decide nothing again.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from enum import StrEnum
 from typing import Any
 
 import sympy as sp
 
+from ..record import frozen
 from .scalar import sign
 from .vector import Vec3
 
@@ -63,7 +63,7 @@ class Start(StrEnum):
     INSIDE = "inside"
 
 
-@dataclass(frozen=True)
+@frozen
 class Crossing:
     """One point where the line meets the shape: t, P(t), its class and the part met."""
 
@@ -84,7 +84,7 @@ def crossing(t: Any, point: Vec3, event: Event, part: tuple = ()) -> Crossing:
     return Crossing(t, point, event, tuple(part), where(t))
 
 
-@dataclass(frozen=True)
+@frozen
 class Crossings:
     """Every point where the line meets one shape, in order of t, and what the ray does.
 

@@ -8,13 +8,14 @@ below that sentence. Every output format renders the same steps, so they always 
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any
 
+from ..record import frozen
 from .working import Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Step:
     """One step of the working: a sentence (by ``key``) and the maths shown under it."""
 
@@ -23,7 +24,7 @@ class Step:
     lines: tuple[Math, ...] = ()
 
 
-@dataclass(frozen=True)
+@frozen
 class Derivation:
     """A titled list of steps, in the order the notes take them."""
 

@@ -7,11 +7,10 @@ student understands.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import sympy as sp
 
 from ..errors import GeometryError
+from ..record import frozen
 from .vector import AXES, Vec3, exact
 
 
@@ -29,7 +28,7 @@ def vector(value: object, what: str) -> Vec3:
     return Vec3(*(real(c, f"{what}'s {a}-component") for a, c in zip(AXES, v, strict=True)))
 
 
-@dataclass(frozen=True)
+@frozen
 class Ray:
     """P = P0 + t·v: ``origin`` is P0, ``direction`` is v (any non-zero length)."""
 

@@ -8,19 +8,19 @@ draws it in :mod:`solver.render.plotparts` and knows no kind of shape.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import sympy as sp
 
+from ..record import frozen
 from .crossings import Crossings
 from .entities import Ray
 
 Grid = tuple[np.ndarray, np.ndarray, np.ndarray]  # x, y, z over a rectangle of parameters
 
 
-@dataclass(frozen=True)
+@frozen
 class Patch:
     """A piece of surface, shaded: the grid of its points and its border (or none)."""
 
@@ -28,7 +28,7 @@ class Patch:
     border: np.ndarray | None = None  # k×3, a closed polyline
 
 
-@dataclass(frozen=True)
+@frozen
 class Arrow:
     """A surface's normal drawn at a point: where, the arrow, and the vector its label shows."""
 
@@ -37,7 +37,7 @@ class Arrow:
     value: Any
 
 
-@dataclass(frozen=True)
+@frozen
 class Outline:
     """What the picture draws of a shape and how it frames the ray.
 

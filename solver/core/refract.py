@@ -11,11 +11,10 @@ T = η d + (η cos θi − cos θt) n.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import sympy as sp
 
 from ..errors import GeometryError
+from ..record import frozen
 from .derivation import Working
 from .exact import is_unit, sign, simplest, simplest_vec, unit_vec
 from .labels import Label
@@ -32,7 +31,7 @@ ETA = Label("eta", "η", r"\eta")
 N1, N2, K, R0 = sp.Symbol("n1"), sp.Symbol("n2"), sp.Symbol("k"), sp.Symbol("R0")
 
 
-@dataclass(frozen=True)
+@frozen
 class RefractResult:
     """``status`` is 'refracted' or 'total-internal-reflection'.
 
@@ -139,7 +138,7 @@ def refract(
     return Solution("refract", {"direction": direction, "normal": outward_normal}, result, w.done())
 
 
-@dataclass(frozen=True)
+@frozen
 class FresnelResult:
     """How a refracted ray's light divides: ``reflectance`` R and ``transmittance`` 1 − R."""
 

@@ -2,18 +2,18 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import sympy as sp
 
+from ..record import frozen
 from .crossings import Crossing, Crossings, Event, Line
 from .derivation import Derivation
 from .exact import sign
 from .vector import AXES, Vec3
 
 
-@dataclass(frozen=True)
+@frozen
 class Hit:
     """A parameter value and the point P(t) of the ray there."""
 
@@ -26,7 +26,7 @@ class Hit:
         return sign(self.t) >= 0
 
 
-@dataclass(frozen=True)
+@frozen
 class PlaneResult:
     """The plane's crossings, and n·v. ``status`` is the line's: 'hit', 'parallel' (it misses)
     or 'contained' (it lies in the plane); ``crossings`` says what the ray itself does."""
@@ -51,7 +51,7 @@ class PlaneResult:
         return "front" if self.hit.event is Event.FRONT else "behind"
 
 
-@dataclass(frozen=True)
+@frozen
 class Face:
     """A face of a box: the plane x_axis = value (axis 0, 1, 2 for x, y, z)."""
 
@@ -63,7 +63,7 @@ class Face:
         return AXES[self.axis]
 
 
-@dataclass(frozen=True)
+@frozen
 class BoxEvent:
     """Where the line enters or leaves the box, and through which face(s)."""
 
@@ -77,7 +77,7 @@ class BoxEvent:
         return sign(self.t) >= 0
 
 
-@dataclass(frozen=True)
+@frozen
 class BoxResult:
     """``status`` is the line's: 'hit', 'touch' (a single point) or 'miss'; ``entry`` and
     ``exit`` are where the line enters and leaves the box over all real t (each with the faces
@@ -102,7 +102,7 @@ class BoxResult:
         return self.crossings.first_hit
 
 
-@dataclass(frozen=True)
+@frozen
 class SphereResult:
     """``status`` is the line's: 'two', 'tangent' or 'miss'; ``roots`` every crossing, by t."""
 
@@ -122,7 +122,7 @@ class SphereResult:
         return self.crossings.first_hit
 
 
-@dataclass(frozen=True)
+@frozen
 class ReflectResult:
     """Unit normal n, L towards the light, n·L, R = 2(n·L)n − L; and, off a shape, the hit and
     the shape's own :class:`Crossings` for the ray (so nothing solves the shape again)."""
@@ -141,7 +141,7 @@ class ReflectResult:
         return self.n_dot_l is not None and sign(self.n_dot_l) == 0
 
 
-@dataclass(frozen=True)
+@frozen
 class NormalResult:
     """The outward normal P − C at a point of a sphere, and that over r."""
 
@@ -150,7 +150,7 @@ class NormalResult:
     unit_normal: Vec3
 
 
-@dataclass(frozen=True)
+@frozen
 class Solution:
     """A solved problem: its ``kind``, its inputs, what was found, and the working."""
 

@@ -3,16 +3,16 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
 
 import sympy as sp
 
+from ..record import frozen
 from .scalar import Scalar, exact, sign
 
 __all__ = ["AXES", "ORIGIN", "Scalar", "Vec3", "exact"]
 
 
-@dataclass(frozen=True)
+@frozen
 class Vec3:
     """An exact vector (x, y, z); immutable, hashable, and iterable as three sympy values."""
 

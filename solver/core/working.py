@@ -7,13 +7,14 @@ format prints them once, in :mod:`solver.printing`. None of them is ever a pre-f
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
+
+from ..record import frozen
 
 Math = Any  # a sympy Expr, a Vec3, or one of the classes below
 
 
-@dataclass(frozen=True)
+@frozen
 class Sym:
     """A named quantity: ``t``, ``x``; with ``vector=True`` a vector such as n, v, L, R, P0, C."""
 
@@ -21,7 +22,7 @@ class Sym:
     vector: bool = False
 
 
-@dataclass(frozen=True)
+@frozen
 class Norm:
     """‖expr‖, or ‖expr‖² with ``squared=True``."""
 
@@ -29,7 +30,7 @@ class Norm:
     squared: bool = False
 
 
-@dataclass(frozen=True)
+@frozen
 class Scaled:
     """coef(expr) written as the notes write it: 2(0), −(−2t), (1/√3)(1, 1, 1)."""
 
@@ -37,21 +38,21 @@ class Scaled:
     expr: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Squared:
     """(expr)², brackets kept."""
 
     expr: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Terms:
     """a + b − c …: the terms in this order, a negative term joined with a minus sign."""
 
     items: tuple[Math, ...]
 
 
-@dataclass(frozen=True)
+@frozen
 class Dot:
     """a·b, unevaluated."""
 
@@ -59,14 +60,14 @@ class Dot:
     right: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Product:
     """a·b·c for scalars, unevaluated (√14·√57)."""
 
     items: tuple[Math, ...]
 
 
-@dataclass(frozen=True)
+@frozen
 class Over:
     """numerator / denominator, unevaluated: (1, 1, 1)/‖v‖, (4, 0, 0)/4."""
 
@@ -74,7 +75,7 @@ class Over:
     denominator: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Applied:
     """f(arg): P(1), P(11/3)."""
 
@@ -82,14 +83,14 @@ class Applied:
     arg: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Eq:
     """a = b = c …: a chain of equal things, as the notes align them."""
 
     items: tuple[Math, ...]
 
 
-@dataclass(frozen=True)
+@frozen
 class Relation:
     """left op right for op in '<', '>', '≤', '≥', '≠', '∈'."""
 
@@ -98,7 +99,7 @@ class Relation:
     right: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Range:
     """The closed interval [lo, hi] of t (lo may be −∞, hi may be ∞)."""
 
@@ -106,14 +107,14 @@ class Range:
     hi: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class Approx:
     """A decimal beside an exact value: ≈ 0.6667."""
 
     value: Math
 
 
-@dataclass(frozen=True)
+@frozen
 class PlusMinus:
     """a ± b (the quadratic formula)."""
 
@@ -129,21 +130,21 @@ def terms(*items: Math) -> Terms:
     return Terms(tuple(items))
 
 
-@dataclass(frozen=True)
+@frozen
 class Implicit:
     """A product written by juxtaposition, no sign between: ‖v‖²t², 2(P0·v)t, 2(−3)t."""
 
     items: tuple[Math, ...]
 
 
-@dataclass(frozen=True)
+@frozen
 class Listing:
     """Items separated by commas, no brackets: x = 0, x = 5, y = 0 …"""
 
     items: tuple[Math, ...]
 
 
-@dataclass(frozen=True)
+@frozen
 class Phrase:
     """Words inside a sentence, by key (``[phrases]`` in templates/): 'the edge where x = 5
     and z = −2 meet'. ``values`` fill its {placeholders} as a step's values fill a sentence."""

@@ -14,12 +14,13 @@ made unit (an edge is taken as rounded), in every arithmetic.
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ...errors import GeometryError
+from ...record import frozen
 from ..crossings import Crossings, Event, Line, Start, crossing, lying
 from ..entities import Ray, vector
 from ..exact import compare, sign, simplest, unit_vec
@@ -33,7 +34,7 @@ if TYPE_CHECKING:
     from .box_floats import BoxBounded, BoxFloats
 
 
-@dataclass(frozen=True)
+@frozen
 class Box:
     """An axis-aligned box lo ≤ P ≤ hi (each axis with positive thickness)."""
 
@@ -264,7 +265,7 @@ class Box:
         )
 
 
-@dataclass(frozen=True)
+@frozen
 class Slab:
     """One axis against the line: with v moving along it, the face met first (``near``) and
     last (``far``) and their t; with that component zero, where the start is against the two

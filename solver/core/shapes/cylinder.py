@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from ...errors import GeometryError
+from ...record import frozen
 from ..crossings import Crossing, Crossings, Event, Line, Start, crossing, lying
 from ..entities import Ray
 from ..exact import compare, discriminant, sign, simplest, simplest_vec, unit_vec
@@ -34,7 +35,7 @@ if TYPE_CHECKING:
     from .cylinder_floats import CylinderBounded, CylinderFloats
 
 
-@dataclass(frozen=True)
+@frozen
 class Cylinder:
     """Radius² ``r2`` about the axis through ``point`` along ``axis``.
 
@@ -286,7 +287,7 @@ class Analysis:
         )
 
 
-@dataclass(frozen=True)
+@frozen
 class CylinderResult:
     """``status`` is the line's: 'hit', 'miss', 'parallel' (v along the axis, off the side: an
     infinite tube never meets the line) or 'along' (v along the axis at distance r: the line

@@ -9,12 +9,12 @@ of n·v. Bounded: the same with a rigorous bound on every value. The normal is n
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ...errors import GeometryError
+from ...record import frozen
 from ..crossings import Crossings, Event, Line, Where, crossing
 from ..derivation import Working
 from ..entities import Ray, real, vector
@@ -36,7 +36,7 @@ _WHERE = {
 }
 
 
-@dataclass(frozen=True)
+@frozen
 class Plane:
     """a·x + b·y + c·z + ``constant`` = ``rhs``, kept in the form it was written.
 

@@ -8,13 +8,14 @@ point is (P − C)/r, pointing away from the centre (the notes' remark).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from functools import cached_property
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ...errors import GeometryError
+from ...record import frozen
 from ..crossings import Crossings, Event, Line, Start, crossing
 from ..entities import Ray, real, vector
 from ..exact import discriminant, sign, simplest, simplest_vec
@@ -30,7 +31,7 @@ if TYPE_CHECKING:
 XYZ = sp.symbols("x y z")
 
 
-@dataclass(frozen=True)
+@frozen
 class Sphere:
     """(x − a)² + (y − b)² + (z − c)² = r²: ``centre`` (a, b, c) and ``r2`` = r² > 0."""
 
@@ -149,7 +150,7 @@ class Sphere:
         )
 
 
-@dataclass(frozen=True)
+@frozen
 class Quadratic:
     """a t² + b t + c = 0 along the ray (a = ‖v‖², b = 2 f·v, c = ‖f‖² − r², f = P0 − C),
     and the same divided by the content of its rational coefficients (as the notes divide

@@ -8,12 +8,12 @@ n·((A − C) × (P − C)) ≥ 0 (a zero is on the edge, which counts as a hit)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ...errors import GeometryError
+from ...record import frozen
 from ..crossings import Crossing, Crossings, Event, Line, crossing, lying
 from ..derivation import Working
 from ..entities import Ray
@@ -31,7 +31,7 @@ N, V, P0 = Sym("n", vector=True), Sym("v", vector=True), Sym("P0", vector=True)
 _NAMES = ("A", "B", "C")
 
 
-@dataclass(frozen=True)
+@frozen
 class Triangle:
     """The triangle with corners ``a``, ``b``, ``c``; its front is the side n = (B − A) × (C − A)
     points to (corners anticlockwise seen from the front)."""
@@ -183,7 +183,7 @@ class Triangle:
         )
 
 
-@dataclass(frozen=True)
+@frozen
 class TriangleResult:
     """``status`` is the line's: 'hit', 'along' (the line lies in the triangle's plane and runs
     across the triangle), 'outside' (the plane is met outside the triangle, or the line lies in

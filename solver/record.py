@@ -1,0 +1,186 @@
+"""``@frozen``: a frozen dataclass whose methods are written once, here, not compiled per class.
+
+``@dataclass(frozen=True)`` writes the source of six methods for each class (``__init__``,
+``__repr__``, ``__eq__``, ``__hash__``, ``__setattr__``, ``__delattr__``) and compiles it at
+every start: about 0.5 ms a class, some 30 ms of a solving command's start for the 55 it makes
+(issue 24). :func:`frozen` makes the same dataclass — the same fields, ``dataclasses.fields``,
+``replace``, ``asdict``, ``__match_args__`` — and gives it methods that read the fields instead:
+the same values, the same equality and hash (the fields' tuple), the same repr, the same
+``FrozenInstanceError``, ``__post_init__`` called as the generated ``__init__`` calls it. It
+takes a class decorated as ``@dataclass(frozen=True)`` would be, with no other options, and no
+``InitVar`` or keyword-only fields; a dataclass may not subclass one (dataclasses would take it
+for a mutable one: ``__dataclass_params__.frozen`` is False, the class's own methods freeze it).
+``tests/test_record.py`` holds each method to the generated one's behaviour.
+"""
+
+from __future__ import annotations
+
+import reprlib
+from dataclasses import MISSING, FrozenInstanceError, dataclass, fields
+from typing import Any, TypeVar
+
+__all__ = ["frozen"]
+
+T = TypeVar("T", bound=type)
+
+_set = object.__setattr__
+
+
+class _Spec:
+    """What a record's methods need of its class, worked out once at decoration."""
+
+    __slots__ = (
+        "cls",
+        "compared",
+        "defaults",
+        "every",
+        "hashed",
+        "names",
+        "post",
+        "shown",
+        "unset",
+    )
+
+    def __init__(self, cls: type) -> None:
+        every = fields(cls)
+        self.cls = cls
+        self.every = frozenset(f.name for f in every)
+        self.names = tuple(f.name for f in every if f.init)  # the __init__ parameters, in order
+        #: name → (default, factory) of each parameter that has one
+        self.defaults = {
+            f.name: (f.default, f.default_factory)
+            for f in every
+            if f.init and (f.default is not MISSING or f.default_factory is not MISSING)
+        }
+        #: the fields __init__ sets without a parameter (init=False, a factory): (name, factory)
+        self.unset = tuple(
+            (f.name, f.default_factory)
+            for f in every
+            if not f.init and f.default_factory is not MISSING
+        )
+        self.compared = tuple(f.name for f in every if f.compare)
+        self.hashed = tuple(f.name for f in every if (f.compare if f.hash is None else f.hash))
+        self.shown = tuple(f.name for f in every if f.repr)
+        self.post = hasattr(cls, "__post_init__")
+        defaulted = False
+        for name in self.names:  # as the generated __init__'s own check at decoration
+            if name in self.defaults:
+                defaulted = True
+            elif defaulted:
+                raise TypeError(f"non-default argument {name!r} follows default argument")
+
+
+def _value(default: Any, factory: Any) -> Any:
+    return default if factory is MISSING else factory()
+
+
+def _listed(names: list[str]) -> str:
+    """'a', 'a' and 'b', 'a', 'b', and 'c': as Python lists missing arguments."""
+    quoted = [repr(n) for n in names]
+    if len(quoted) < 3:
+        return " and ".join(quoted)
+    return ", ".join(quoted[:-1]) + ", and " + quoted[-1]
+
+
+def _bad_call(self: Any, spec: _Spec, args: tuple, kwargs: dict) -> dict[str, Any]:
+    """The arguments of a call that does not give every field in order, by name; the
+    TypeError Python gives a generated ``__init__`` when they do not fit."""
+    where = f"{type(self).__qualname__}.__init__()"
+    names = spec.names
+    if len(args) > len(names):
+        least = len(names) - len(spec.defaults) + 1
+        takes = f"from {least} to {len(names) + 1}" if least <= len(names) else str(least)
+        plural = "s" if len(names) + 1 > 1 else ""
+        raise TypeError(
+            f"{where} takes {takes} positional argument{plural} but {len(args) + 1} were given"
+        )
+    given = dict(zip(names, args, strict=False))
+    for name, value in kwargs.items():
+        if name not in names:
+            raise TypeError(f"{where} got an unexpected keyword argument {name!r}")
+        if name in given:
+            raise TypeError(f"{where} got multiple values for argument {name!r}")
+        given[name] = value
+    missing = [n for n in names if n not in given and n not in spec.defaults]
+    if missing:
+        plural = "s" if len(missing) > 1 else ""
+        raise TypeError(
+            f"{where} missing {len(missing)} required positional argument{plural}: "
+            f"{_listed(missing)}"
+        )
+    return given
+
+
+def _init(self: Any, *args: Any, **kwargs: Any) -> None:
+    spec: _Spec = type(self).__record__
+    names = spec.names
+    if len(args) == len(names) and not kwargs:  # the common call: every field, in order
+        for name, value in zip(names, args, strict=True):
+            _set(self, name, value)
+    else:
+        given = _bad_call(self, spec, args, kwargs)
+        for name in names:
+            _set(self, name, given[name] if name in given else _value(*spec.defaults[name]))
+    for name, factory in spec.unset:  # a plain default stays the class's, as dataclass leaves it
+        _set(self, name, factory())
+    if spec.post:
+        self.__post_init__()
+
+
+@reprlib.recursive_repr()
+def _repr(self: Any) -> str:
+    spec: _Spec = type(self).__record__
+    shown = ", ".join(f"{name}={getattr(self, name)!r}" for name in spec.shown)
+    return f"{type(self).__qualname__}({shown})"
+
+
+def _eq(self: Any, other: Any) -> Any:
+    if other.__class__ is self.__class__:
+        names = type(self).__record__.compared
+        return tuple(getattr(self, n) for n in names) == tuple(getattr(other, n) for n in names)
+    return NotImplemented
+
+
+def _hash(self: Any) -> int:
+    return hash(tuple(getattr(self, n) for n in type(self).__record__.hashed))
+
+
+def _setattr(self: Any, name: str, value: Any) -> None:
+    spec: _Spec = type(self).__record__
+    if type(self) is spec.cls or name in spec.every:
+        raise FrozenInstanceError(f"cannot assign to field {name!r}")
+    super(spec.cls, self).__setattr__(name, value)
+
+
+def _delattr(self: Any, name: str) -> None:
+    spec: _Spec = type(self).__record__
+    if type(self) is spec.cls or name in spec.every:
+        raise FrozenInstanceError(f"cannot delete field {name!r}")
+    super(spec.cls, self).__delattr__(name)
+
+
+_METHODS = {
+    "__init__": _init,
+    "__repr__": _repr,
+    "__eq__": _eq,
+    "__setattr__": _setattr,
+    "__delattr__": _delattr,
+}
+
+
+def frozen(cls: T) -> T:
+    """``@dataclass(frozen=True)``, without compiling its methods (see the module)."""
+    own = cls.__dict__
+    if "__setattr__" in own or "__delattr__" in own:
+        raise TypeError(f"cannot overwrite attribute __setattr__ in class {cls.__name__}")
+    for name, method in _METHODS.items():
+        if name not in own:
+            setattr(cls, name, method)
+    # __hash__ as dataclass sets it for eq and frozen: the fields', unless the class has its own
+    # (a __hash__ of None that Python set because the class wrote __eq__ is not its own)
+    class_hash = own.get("__hash__", MISSING)
+    if class_hash is MISSING or (class_hash is None and "__eq__" in own):
+        cls.__hash__ = _hash  # type: ignore[assignment]
+    cls = dataclass(cls, init=False, repr=False, eq=False)
+    cls.__record__ = _Spec(cls)  # type: ignore[attr-defined]
+    return cls
