@@ -50,6 +50,39 @@ def test_the_probe_sees_sympy_when_a_command_solves():
     assert json.loads(got["out"])["t"] == "1/2"
 
 
+def test_json_output_loads_no_rich_and_the_working_does():
+    """rich is loaded with the first console: a solve printed as JSON never makes one, the
+    working printed on the terminal does (and both print the solution)."""
+    ray, sphere = "(-3, 0, 0) + t(1, 1, 0)", "x^2 + y^2 + z^2 = 5"
+    as_json = fresh_run(["sphere", "--ray", ray, "--sphere", sphere, "--json"])
+    assert as_json["code"] in (0, None)
+    assert json.loads(as_json["out"])["status"] == "two"
+    assert [m for m in as_json["modules"] if m.split(".")[0] == "rich"] == []
+    working = fresh_run(["sphere", "--ray", ray, "--sphere", sphere, "--plain"])
+    assert working["code"] in (0, None)
+    assert "rich.console" in working["modules"]
+    assert working["out"].endswith("point (-2, 1, 0), the nearer of the two.\n")
+
+
+def test_a_solving_run_collects_nothing_before_sympy_is_frozen():
+    """The collector is off from the start of a solving command (the modules it loads live
+    until the end anyway): no collection runs before they are frozen."""
+    code = (
+        "import atexit, gc, sys\n"
+        "early = []\n"
+        "gc.callbacks.append(lambda phase, info: phase == 'start' and not gc.get_freeze_count()"
+        " and 'solver.cli.app' in sys.modules and early.append(info['generation']))\n"
+        "atexit.register(lambda: sys.stderr.write(f'early {early}\\n'))\n"
+        "sys.argv = ['raysolve', 'plane', '--ray', '(1, 0, 0) + t(1, 0, -2)', '--plane', "
+        "'x + 2y - z - 3 = 0', '--plain']\n"
+        "from solver.cli import main\nmain()\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0
+    assert "t = 2/3" in done.stdout
+    assert done.stderr == "early []\n"
+
+
 def test_version_and_list_print_what_they_did():
     assert _run(["--version"])["out"] == "raysolve 0.1.0\n"
     listed = json.loads(_run(["exercise", "list", "--json"])["out"])

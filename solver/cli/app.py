@@ -144,6 +144,12 @@ def _version() -> bool:
 
 def main() -> None:
     """The console script ``raysolve``."""
+    args = sys.argv[1:]
+    solves = _solves(args)
+    if solves:  # no collections while the modules load: they would only walk them (13 a run)
+        import gc
+
+        gc.disable()
     import signal
 
     for name in ("SIGTERM", "SIGHUP"):
@@ -151,15 +157,9 @@ def main() -> None:
             signal.signal(getattr(signal, name), _terminate)
     if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
         signal.signal(signal.SIGINT, _interrupt)
-    args = sys.argv[1:]
     if args == ["--version"] and _version():
         _leave(0)
         return
-    solves = _solves(args)
-    if solves:  # no collections while the modules load: they would only walk them (13 a run)
-        import gc
-
-        gc.disable()
     from . import quick
 
     code = quick.run(args)  # `exercise list`, without typer
