@@ -16,7 +16,9 @@ for a mutable one: ``__dataclass_params__.frozen`` is False, the class's own met
 from __future__ import annotations
 
 import reprlib
+from collections.abc import Callable
 from dataclasses import MISSING, FrozenInstanceError, dataclass, fields
+from operator import attrgetter
 from typing import Any, TypeVar
 
 __all__ = ["frozen"]
@@ -33,6 +35,7 @@ class _Spec:
         "cls",
         "compared",
         "defaults",
+        "direct",
         "every",
         "hashed",
         "names",
@@ -58,8 +61,15 @@ class _Spec:
             for f in every
             if not f.init and f.default_factory is not MISSING
         )
-        self.compared = tuple(f.name for f in every if f.compare)
-        self.hashed = tuple(f.name for f in every if (f.compare if f.hash is None else f.hash))
+        #: the tuples equality and the hash compare, as the generated methods build them
+        self.compared = _key(tuple(f.name for f in every if f.compare))
+        self.hashed = _key(
+            tuple(f.name for f in every if (f.compare if f.hash is None else f.hash))
+        )
+        #: __init__ may fill the instance's __dict__ at once: no field is a class's descriptor
+        self.direct = not any(
+            hasattr(type(getattr(cls, name, None)), "__set__") for name in self.names
+        ) and not any("__slots__" in vars(c) for c in cls.__mro__[:-1])
         self.shown = tuple(f.name for f in every if f.repr)
         self.post = hasattr(cls, "__post_init__")
         defaulted = False
@@ -68,6 +78,16 @@ class _Spec:
                 defaulted = True
             elif defaulted:
                 raise TypeError(f"non-default argument {name!r} follows default argument")
+
+
+def _key(names: tuple[str, ...]) -> Callable[[Any], tuple]:
+    """The tuple of these attributes of an object (attrgetter's own for two or more)."""
+    if len(names) > 1:
+        return attrgetter(*names)
+    if names:
+        one = attrgetter(names[0])
+        return lambda obj: (one(obj),)
+    return lambda obj: ()
 
 
 def _value(default: Any, factory: Any) -> Any:
@@ -115,8 +135,11 @@ def _init(self: Any, *args: Any, **kwargs: Any) -> None:
     spec: _Spec = type(self).__record__
     names = spec.names
     if len(args) == len(names) and not kwargs:  # the common call: every field, in order
-        for name, value in zip(names, args, strict=True):
-            _set(self, name, value)
+        if spec.direct:  # what object.__setattr__ of each would do, at once
+            self.__dict__.update(zip(names, args, strict=True))
+        else:
+            for name, value in zip(names, args, strict=True):
+                _set(self, name, value)
     else:
         given = _bad_call(self, spec, args, kwargs)
         for name in names:
@@ -136,13 +159,13 @@ def _repr(self: Any) -> str:
 
 def _eq(self: Any, other: Any) -> Any:
     if other.__class__ is self.__class__:
-        names = type(self).__record__.compared
-        return tuple(getattr(self, n) for n in names) == tuple(getattr(other, n) for n in names)
+        key = type(self).__record__.compared
+        return key(self) == key(other)
     return NotImplemented
 
 
 def _hash(self: Any) -> int:
-    return hash(tuple(getattr(self, n) for n in type(self).__record__.hashed))
+    return hash(type(self).__record__.hashed(self))
 
 
 def _setattr(self: Any, name: str, value: Any) -> None:
