@@ -77,8 +77,9 @@ GC_YOUNG = 20_000
 
 
 def _load_frozen() -> None:
-    """Import sympy and the commands with the collector off, then move everything loaded so
-    far out of its reach (the objects of modules live until the process ends anyway)."""
+    """Import sympy and the commands with the collector off (:func:`main` turned it off at its
+    start), then move everything loaded so far out of its reach (the objects of modules live
+    until the process ends anyway)."""
     import gc
 
     gc.disable()
@@ -143,6 +144,12 @@ def _version() -> bool:
 
 def main() -> None:
     """The console script ``raysolve``."""
+    args = sys.argv[1:]
+    solves = _solves(args)
+    if solves:  # no collections while the modules load: they would only walk them (13 a run)
+        import gc
+
+        gc.disable()
     import signal
 
     for name in ("SIGTERM", "SIGHUP"):
@@ -150,7 +157,6 @@ def main() -> None:
             signal.signal(getattr(signal, name), _terminate)
     if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
         signal.signal(signal.SIGINT, _interrupt)
-    args = sys.argv[1:]
     if args == ["--version"] and _version():
         _leave(0)
         return
@@ -164,7 +170,7 @@ def main() -> None:
     if code is not None:
         _leave(code)
         sys.exit(code)
-    if _solves(args):
+    if solves:
         _load_frozen()
     from .commands import app
 
