@@ -36,15 +36,16 @@ def obj(values) -> np.ndarray:
     return out
 
 
-def put(mask, sub, full):
-    """``full`` with ``sub`` in the places ``mask`` marks (arrays, or Bounded): a test of some
-    rays of a batch (the ones that reach an object's bounding box) spread back over all."""
+def put(where, sub, full):
+    """``full`` with ``sub`` in the places ``where`` (a mask, or indices) picks (arrays, or
+    Bounded): the answers for some rays of a batch (the ones that reach an object's bounding
+    box) put back among all of them."""
     if isinstance(full, Bounded):
         v, e = full.v.copy(), np.array(full.e, dtype=np.float64)
-        v[mask], e[mask] = sub.v, sub.e
+        v[where], e[where] = sub.v, sub.e
         return Bounded(v, e)
     out = full.copy()
-    out[mask] = sub
+    out[where] = sub
     return out
 
 

@@ -21,11 +21,17 @@ from .model import Scene
 from .png import to_rgb8
 from .tracer import Tracer
 
+#: a picture's rays travel in batches of whole rows, ``chunks`` of them (for the progress bar)
+#: but of at least this many rays: each bounce's array work, and each object's, is then done
+#: once for many rays instead of once for each few rows
+MIN_BATCH = 16384
 
-def camera_rays(scene: Scene, w: int, h: int, rows: slice | None = None):
-    """(origins, directions) of the camera's pixel rays, row by row from the top left."""
+
+def camera_rays(scene: Scene, w: int, h: int, rows: slice | None = None, basis=None):
+    """(origins, directions) of the camera's pixel rays, row by row from the top left;
+    ``basis``: the camera's (f, r, u) in floats, if already worked out."""
     cam = scene.camera
-    f, r, u = (vec(v) for v in cam.basis())
+    f, r, u = basis if basis is not None else (vec(v) for v in cam.basis())
     width = float(cam.width)
     height = width * h / w
     ys = np.arange(h)[rows] if rows is not None else np.arange(h)
@@ -53,10 +59,11 @@ def render(
     counts = counts if counts is not None else fx.Counts()
     tracer = Tracer(scene, "float", counts, everything)
     out = np.zeros((h, w, 3))
-    step = max(1, -(-h // chunks))
+    step = max(1, -(-h // chunks), -(-MIN_BATCH // w))
+    basis = [vec(v) for v in scene.camera.basis()]
     for y0 in range(0, h, step):
         rows = slice(y0, min(h, y0 + step))
-        O, D = camera_rays(scene, w, h, rows)
+        O, D = camera_rays(scene, w, h, rows, basis)
         out[rows] = tracer.run(O, unit(D)).reshape(-1, w, 3)
         if progress:
             progress(rows.stop, h)

@@ -11,15 +11,17 @@ import numpy as np
 
 from ..core.floats import NEAR
 from . import effects as fx
+from .arith import put
 from .records import Batch, Shadow
 
 
 class Shading:
     """The tracer's matte surfaces: shading, shadow rays, and every effect at every hit."""
 
-    def _matte(self, b: Batch, P, N, k: int, part, image) -> list[Batch]:
-        ar, mat = self.ar, self.scene.primitives[k].material
-        albedo = ar.colour(mat.colour, len(b))
+    def _matte(self, b: Batch, P, N, k, part, image, albedo=None) -> list[Batch]:
+        """Shade rays that met object ``k`` (or each its own, an array: :meth:`_mattes`)."""
+        if albedo is None:
+            albedo = self.ar.colour(self.scene.primitives[k].material.colour, len(b))
         colour = albedo * self._shade(b, P, N, k, part) if self.lit else albedo
         np.add.at(image, b.pix, b.W * colour)
         if self.records is not None:
@@ -27,7 +29,26 @@ class Shading:
                 self._set(i, effect="matte", colour=tuple(colour[j]))
         return []
 
-    def _shade(self, b: Batch, P, N, k: int, part) -> np.ndarray:
+    def _mattes(self, hits: list[tuple], image) -> None:
+        """A picture's matte hits of one bounce, (rays, P, N, object, part) per object, shaded
+        as one batch: one walk of the shadow rays through the scene instead of one per object.
+        Each ray's colour is what its object's own batch gives it, and the colours reach the
+        image in the same order (object by object), so the picture is the same to the bit."""
+        if len(hits) < 2:
+            for hit in hits:
+                self._matte(*hit, image)
+            return
+        ar, prims = self.ar, self.scene.primitives
+        b = self._join([h[0] for h in hits])
+        P = ar.join([h[1] for h in hits])
+        # a vector for each ray: a form may give one for all (a plane's bounded normal)
+        N = ar.join([ar.vwhere(np.ones(len(h[0]), bool), h[2], h[2]) for h in hits])
+        k = np.concatenate([np.full(len(h[0]), h[3]) for h in hits])
+        part = np.concatenate([h[4] for h in hits])
+        albedo = np.concatenate([ar.colour(prims[h[3]].material.colour, len(h[0])) for h in hits])
+        self._matte(b, P, N, k, part, image, albedo)
+
+    def _shade(self, b: Batch, P, N, k, part) -> np.ndarray:
         """ambient + Σ lit lights' colour × intensity × cos θ, per ray (n, 3)."""
         ar, n = self.ar, len(b)
         side = ar.sign(ar.dot(N, b.D))
@@ -69,8 +90,9 @@ class Shading:
                     )
         return total
 
-    def _blocked(self, b: Batch, P, L, k: int, part, cast):
-        """Which shadow rays P + sL (0 < s < 1) meet an object; the first blocker and its s."""
+    def _blocked(self, b: Batch, P, L, k, part, cast):
+        """Which shadow rays P + sL (0 < s < 1) meet an object; the first blocker and its s.
+        ``k``: the object the rays start on (one for all, or an array of one per ray)."""
         ar, n = self.ar, len(b)
         blocked = np.zeros(n, bool)
         blocker, s_at = [None] * n, [None] * n
@@ -78,42 +100,46 @@ class Shading:
         idx = np.flatnonzero(cast)
         if not len(idx):
             return blocked, blocker, s_at, rows
-        Ps, Ls, parts = P[idx], L[idx], part[idx]
+        Ps, Ls, parts, starts = P[idx], L[idx], part[idx], np.broadcast_to(k, n)[idx]
         best = ar.none(len(idx))
+        everyone = np.arange(len(idx))
         for j, some, _ in self.tests(Ps, Ls, np.ones(len(idx))):  # blockers before the light
-            s, _, extra = self.ahead(j, Ps, Ls, np.full(len(idx), k == j), parts, some)
+            s, _, extra = self.ahead(j, Ps, Ls, starts, parts, some)
+            some = everyone if some is None else some  # the answers are for these rays
             below, unsure = ar.below(s, 1)
             if self.mode == "adaptive":
                 unsure = unsure | extra[0]
             elif self.mode == "float":
-                self._near(b[idx], extra, j, s, best, "shadow")
+                self._near(b.seg[idx[some]], extra, j, s, best[some], "shadow")
             elif extra is not None and self.records is not None:
                 for r, found in zip(idx, extra, strict=True):
                     rows[r].append((self.scene.primitives[j], found))
-            self._unsure(b[idx], unsure, "shadow")
-            first = below & ar.less(s, best)
-            best = ar.where(first, s, best)
-            if self.records is not None:
-                for r, f in zip(idx, first, strict=True):
-                    if f:
-                        blocker[r] = self.scene.primitives[j]
-            blocked[idx] |= below
+            if unsure.any():
+                self._unsure(b[idx], put(some, unsure, np.zeros(len(idx), bool)), "shadow")
+            blocked[idx[some]] |= below
+            if self.records is None:
+                continue  # the first blocker and its s are for a traced ray's record
+            first = below & ar.less(s, best[some])
+            best = put(some[first], s[first], best)
+            for r in idx[some[first]]:
+                blocker[r] = self.scene.primitives[j]
         if self.records is not None:
             for r, v in zip(idx, ar.value(best), strict=True):
                 s_at[r] = v if blocker[r] is not None else None
         return blocked, blocker, s_at, rows
 
-    def _near(self, b: Batch, why, k: int, t, best, ray: str = "ray") -> None:
+    def _near(self, seg, why, k: int, t, best, ray: str = "ray") -> None:
         """Float: each decision within the rounding on a traced ray's way (the shape forms'
         ``why``, and two objects met at t within the rounding of each other), kept in
-        ``near`` as (segment, 'decision:object'); float's answer is then its best guess."""
+        ``near`` as (segment, 'decision:object'); float's answer is then its best guess.
+        ``seg``: the segments of the rays ``why``, ``t`` and ``best`` are for."""
         if self.records is None or why is None:
             return
         name = self.scene.primitives[k].name
         with np.errstate(invalid="ignore"):
             tie = np.abs(t - best) <= NEAR * np.maximum(np.abs(t), np.abs(best))
         tail = "" if ray == "ray" else f":{ray}"
-        for j, i in enumerate(b.seg):
+        for j, i in enumerate(seg):
             if why[j]:
                 self.near.append((int(i), f"{why[j]}:{name}{tail}"))
             if tie[j] and ray == "ray":  # two objects at one t: which is nearest

@@ -107,9 +107,11 @@ class Tracer(Shading):
                     for i in b.seg[gone]:
                         self._set(i, effect="leaves-scene", colour=tuple(bg[0]))
             children: list[Batch] = []
-            for obj in np.unique(k[~gone]):
+            mattes: list[tuple] = []  # a picture's matte hits, shaded together after the loop
+            for obj in np.flatnonzero(np.bincount(k[~gone])):  # np.unique would load numpy.ma
                 m = k == obj
-                children += self._hit(b[m], t[m], int(obj), part[m], image)
+                children += self._hit(b[m], t[m], int(obj), part[m], image, mattes)
+            self._mattes(mattes, image)
             b = self._join(children)
             if record and len(self.records) >= MAX_SEGMENTS:
                 break
@@ -118,39 +120,37 @@ class Tracer(Shading):
         return ar.tidy(image)
 
     def nearest(self, b: Batch):
-        """(t, object, part) of each ray's nearest hit ahead; object −1 where it escapes."""
+        """(t, object, part) of each ray's nearest hit ahead; object −1 where it escapes. Each
+        object's answers are compared, and kept, for the rays that reach its box alone."""
         ar = self.ar
         n = len(b)
         best_t, best_k, best_p = ar.none(n), np.full(n, -1), ar.no_part(n)
         unsure, why = np.zeros(n, bool), np.full(n, "", dtype=object)
+        everyone = np.arange(n)
         for k, rays, entry in self.tests(b.O, b.D):
             if rays is not None and self.mode == "float":
                 rays = rays[~(entry > best_t[rays])]  # its box is beyond the nearest hit so far
                 if not len(rays):
                     continue
-            t, part, extra = self.ahead(k, b.O, b.D, b.left == k, b.part, rays)
+            t, part, extra = self.ahead(k, b.O, b.D, b.left, b.part, rays)
+            rays = everyone if rays is None else rays
             if self.mode == "adaptive":
-                new = extra[0] & ~unsure
-                why = np.where(
-                    new, [f"{w}:{self.scene.primitives[k].shape.kind}" for w in extra[1]], why
-                )
-                unsure |= extra[0]
+                new = extra[0] & ~unsure[rays]
+                kind = self.scene.primitives[k].shape.kind
+                why[rays[new]] = [f"{w}:{kind}" for w in extra[1][new]]
+                unsure[rays] |= extra[0]
             elif self.mode == "float":
-                self._near(b, extra, k, t, best_t)
+                self._near(b.seg[rays], extra, k, t, best_t[rays])
             elif extra is not None and self.records is not None:
                 for i, found in zip(b.seg, extra, strict=True):
                     self.records[i].candidates.append((self.scene.primitives[k], found))
-            tie = ar.unsure(t, best_t) & ~unsure
-            why = np.where(tie, "nearest", why)
-            unsure |= tie
-            closer = ar.less(t, best_t)
-            best_t = ar.where(closer, t, best_t)
-            best_k = np.where(closer, k, best_k)
-            best_p = (
-                np.where(closer, part, best_p)
-                if self.mode != "exact"
-                else ar.where(closer, part, best_p)
-            )
+            tie = ar.unsure(t, best_t[rays]) & ~unsure[rays]
+            why[rays[tie]] = "nearest"
+            unsure[rays[tie]] = True
+            closer = ar.less(t, best_t[rays])
+            best_t = put(rays[closer], t[closer], best_t)
+            best_k[rays[closer]] = k
+            best_p = put(rays[closer], part[closer], best_p)
         self._give_up(b, unsure, why)
         return best_t, np.where(unsure, -2, best_k), best_p
 
@@ -179,25 +179,21 @@ class Tracer(Shading):
             else:
                 yield obj, None, None
 
-    def ahead(self, k: int, O, D, left, part, rays=None):
-        """The arithmetic's ``ahead`` for object ``k``: for every ray, or for the ``rays``
-        given, spread back over the batch (the others: no crossing)."""
-        ar, form, n = self.ar, self.forms[k], len(D)
+    def ahead(self, k: int, O, D, starts, part, rays=None):
+        """The arithmetic's ``ahead`` for object ``k`` (t, part, extra): for every ray, or for
+        the ``rays`` given (indices, ascending), in their order; ``starts``: the object each ray
+        starts on."""
+        ar, form = self.ar, self.forms[k]
         if rays is None:
-            self.counts["intersection"] += n
-            return ar.ahead(form, O, D, left, part)
+            self.counts["intersection"] += len(D)
+            return ar.ahead(form, O, D, starts == k, part)
         self.counts["intersection"] += len(rays)
-        m = np.zeros(n, bool)
-        m[rays] = True
-        t, p, extra = ar.ahead(form, O[m], D[m], left[m], part[m])
-        t, p = put(m, t, ar.none(n)), put(m, p, ar.no_part(n))
-        if self.mode == "adaptive":
-            extra = (put(m, extra[0], np.zeros(n, bool)), put(m, extra[1], np.full(n, "", object)))
+        t, p, extra = ar.ahead(form, O[rays], D[rays], starts[rays] == k, part[rays])
         return t, p, (extra if self.mode == "adaptive" else None)
 
     # --- one object's hits ----------------------------------------------------------------
 
-    def _hit(self, b: Batch, t, k: int, part, image) -> list[Batch]:
+    def _hit(self, b: Batch, t, k: int, part, image, mattes: list) -> list[Batch]:
         if k < 0:  # -2: unsure rays, already given up
             return []
         ar, prim = self.ar, self.scene.primitives[k]
@@ -216,6 +212,9 @@ class Tracer(Shading):
                 )
         if self.everything:
             self._every_effect(b, P, N, prim.material.kind)
+        if prim.material.kind == "matte" and self.records is None:
+            mattes.append((b, P, N, k, part))
+            return []
         return self.handlers[prim.material.kind](b, P, N, k, part, image)
 
     def _children(self, b: Batch, P, directions, weights, k: int, part, keep=None) -> Batch:
@@ -362,7 +361,8 @@ class Tracer(Shading):
             np.concatenate([p.part for p in parts]),
             np.concatenate([p.seg for p in parts]),
         )
-        b.parents = np.concatenate([p.parents for p in parts])  # type: ignore[attr-defined]
+        parents = [getattr(p, "parents", np.full(len(p), -1)) for p in parts]
+        b.parents = np.concatenate(parents)  # type: ignore[attr-defined]
         return b
 
 
