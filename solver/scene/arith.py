@@ -14,6 +14,8 @@ the exact arithmetic also hands back the core's working (Solutions) of each step
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from ..core import bounded as cb
@@ -47,6 +49,13 @@ def put(where, sub, full):
     out = full.copy()
     out[where] = sub
     return out
+
+
+@lru_cache(maxsize=4096)
+def _floats(values: tuple) -> tuple[float, ...]:
+    """Exact values (a colour) as the nearest doubles, worked out once for each colour: a
+    picture asks for a material's colour at every batch of hits on it."""
+    return tuple(float(x) for x in values)
 
 
 class Exact:
@@ -240,7 +249,7 @@ class Float:
         return cf.dot(N, units), units
 
     def colour(self, c, n: int) -> np.ndarray:
-        return np.broadcast_to(np.array([float(x) for x in c]), (n, 3)).copy()
+        return np.broadcast_to(np.array(_floats(tuple(c))), (n, 3)).copy()
 
     def value(self, x):
         return x
@@ -353,7 +362,7 @@ class Adaptive:
         return N.dot(units), units
 
     def colour(self, c, n: int) -> np.ndarray:
-        return np.broadcast_to(np.array([float(x) for x in c]), (n, 3)).copy()
+        return np.broadcast_to(np.array(_floats(tuple(c))), (n, 3)).copy()
 
     def value(self, x: Bounded):
         return x.v

@@ -16,12 +16,28 @@ skip a test whose answer was "no crossing ahead", whatever the arithmetic, and t
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
 
 #: relative widening of every box (and of each ray's origin), far above float64's rounding
 WIDEN = 1e-7
+
+
+def nearest_double(x) -> float:
+    """An exact number as the nearest double: a rational by Python's division of its integers
+    (correctly rounded, as sympy's own ``float`` is, and many times faster), anything else (a
+    surd, a rational beyond the normal doubles) by ``float``."""
+    p, q = getattr(x, "p", None), getattr(x, "q", None)
+    if type(p) is int and type(q) is int:
+        try:
+            f = p / q
+        except OverflowError:
+            return float(x)
+        if p == 0 or abs(f) >= 2.2250738585072014e-308:  # not a subnormal (rounded twice)
+            return f
+    return float(x)
 
 
 def extent_box(shape) -> tuple[np.ndarray, np.ndarray] | None:
@@ -31,13 +47,14 @@ def extent_box(shape) -> tuple[np.ndarray, np.ndarray] | None:
     if found is None:
         return None
     points, radius = found
-    P = np.array([[float(c) for c in p] for p in points], dtype=np.float64)
-    r = abs(float(radius))
-    lo, hi = P.min(axis=0) - r, P.max(axis=0) + r
-    pad = WIDEN * (1.0 + np.abs(lo).max() + np.abs(hi).max() + (hi - lo).max())
-    if not (np.isfinite(lo).all() and np.isfinite(hi).all()):
+    axes = list(zip(*([nearest_double(c) for c in p] for p in points), strict=True))
+    r = abs(nearest_double(radius))
+    lo, hi = [min(a) - r for a in axes], [max(a) + r for a in axes]  # in plain floats: small
+    if not all(math.isfinite(v) for v in (*lo, *hi)):
         return None
-    return lo - pad, hi + pad
+    size = max(h - low for low, h in zip(lo, hi, strict=True))
+    pad = WIDEN * (1.0 + max(abs(v) for v in lo) + max(abs(v) for v in hi) + size)
+    return np.array(lo) - pad, np.array(hi) + pad
 
 
 class Hierarchy:
@@ -59,6 +76,8 @@ class Hierarchy:
             hi = np.array([boxes[k][1] for k in ids])
             self._build(np.array(ids), lo, hi)
         self._lo, self._hi = np.array(self.lo).reshape(-1, 3), np.array(self.hi).reshape(-1, 3)
+        self._lo_axes = [np.ascontiguousarray(self._lo[:, a]) for a in range(3)]
+        self._hi_axes = [np.ascontiguousarray(self._hi[:, a]) for a in range(3)]
         self._left, self._right = np.array(self.left, np.int64), np.array(self.right, np.int64)
         self._obj = np.array(self.obj, np.int64)
 
@@ -97,11 +116,14 @@ class Hierarchy:
         # t there is ±huge (or 0 on the face), so "inside that slab or never in it" falls out
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             inv = np.clip(1.0 / np.where(D == 0, 1e-300, D), -1e300, 1e300)
+        columns = [
+            (np.ascontiguousarray(O[:, a]), np.ascontiguousarray(inv[:, a])) for a in range(3)
+        ]
         rays = np.arange(n)
         nodes = np.zeros(n, np.int64)
         found_r, found_k, found_t = [], [], []
         while len(rays):
-            entry, reach = self._slab(O[rays], inv[rays], slack[rays], nodes)
+            entry, reach = self._slab(columns, slack, rays, nodes)
             if tmax is not None:
                 limit = tmax[rays]
                 reach &= ~(entry > limit + WIDEN * (1.0 + np.abs(limit)))
@@ -117,11 +139,18 @@ class Hierarchy:
             nodes = np.concatenate([self._left[nodes], self._right[nodes]])
         return np.concatenate(found_r), np.concatenate(found_k), np.concatenate(found_t)
 
-    def _slab(self, O, inv, slack, nodes) -> tuple[np.ndarray, np.ndarray]:
-        """Each ray against its node's box: (entry t, whether it reaches the box at t ≥ 0)."""
+    def _slab(self, columns, slack, rays, nodes) -> tuple[np.ndarray, np.ndarray]:
+        """Each ray against its node's box: (entry t, whether it reaches the box at t ≥ 0).
+        ``columns``: each axis's (origins, 1/directions) of every ray; an axis at a time, on
+        flat arrays (the same values as the (n, 3) arrays' rows, and faster)."""
+        s = slack[rays]
+        entry = leave = None
         with np.errstate(invalid="ignore", over="ignore"):
-            t1 = (self._lo[nodes] - slack[:, None] - O) * inv
-            t2 = (self._hi[nodes] + slack[:, None] - O) * inv
-        entry = np.fmin(t1, t2).max(axis=1)
-        leave = np.fmax(t1, t2).min(axis=1)
+            for (o, inv), lo, hi in zip(columns, self._lo_axes, self._hi_axes, strict=True):
+                o, inv = o[rays], inv[rays]
+                t1 = (lo[nodes] - s - o) * inv
+                t2 = (hi[nodes] + s - o) * inv
+                near, far = np.fmin(t1, t2), np.fmax(t1, t2)
+                entry = near if entry is None else np.maximum(entry, near)
+                leave = far if leave is None else np.minimum(leave, far)
         return entry, (entry <= leave) & (leave >= 0)

@@ -139,18 +139,21 @@ class Tracer(Shading):
                 kind = self.scene.primitives[k].shape.kind
                 why[rays[new]] = [f"{w}:{kind}" for w in extra[1][new]]
                 unsure[rays] |= extra[0]
-            elif self.mode == "float":
+            elif self.mode == "float" and self.records is not None:
                 self._near(b.seg[rays], extra, k, t, best_t[rays])
             elif extra is not None and self.records is not None:
                 for i, found in zip(b.seg, extra, strict=True):
                     self.records[i].candidates.append((self.scene.primitives[k], found))
-            tie = ar.unsure(t, best_t[rays]) & ~unsure[rays]
-            why[rays[tie]] = "nearest"
-            unsure[rays[tie]] = True
-            closer = ar.less(t, best_t[rays])
-            best_t = put(rays[closer], t[closer], best_t)
-            best_k[rays[closer]] = k
-            best_p = put(rays[closer], part[closer], best_p)
+            so_far = best_t[rays]
+            tie = ar.unsure(t, so_far) & ~unsure[rays]
+            if tie.any():
+                why[rays[tie]] = "nearest"
+                unsure[rays[tie]] = True
+            closer = ar.less(t, so_far)
+            if closer.any():
+                won = rays[closer]
+                best_t, best_k[won] = put(won, t[closer], best_t), k
+                best_p = put(won, part[closer], best_p)
         self._give_up(b, unsure, why)
         return best_t, np.where(unsure, -2, best_k), best_p
 
