@@ -25,6 +25,7 @@ from ..core.crossings import Line
 from ..core.entities import Ray
 from ..core.exact import compare, sign, simplest, simplest_vec
 from ..core.reflect import reflect_direction
+from ..core.refract import fresnel_split, refract
 from ..core.vector import Vec3, exact
 
 
@@ -161,8 +162,6 @@ class Exact:
 
     def refract(self, D, N, ior, fresnel):
         """(T, R, tir, reflectance, sure, working) with the core's refraction at each ray."""
-        from ..core.refract import fresnel_split, refract  # the exact working: not a picture's
-
         sols = [refract(d, n, ior) for d, n in zip(D, N, strict=True)]
         res = [s.result for s in sols]
         tir = np.array([r.total_internal_reflection for r in res], bool)
