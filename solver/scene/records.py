@@ -84,6 +84,18 @@ class Batch:
         )
 
 
+def by_object(k: np.ndarray, keep: np.ndarray) -> list[tuple[int, np.ndarray]]:
+    """(object, the indices of its rays, ascending) for each object ``k`` names among the rays
+    ``keep`` marks, objects in ascending order: one sort of the batch, not a pass over the
+    whole batch for each object (nor ``np.unique``, which loads numpy.ma)."""
+    rays = np.flatnonzero(keep)
+    rays = rays[np.argsort(k[rays], kind="stable")]
+    objects = k[rays]
+    cuts = np.flatnonzero(objects[1:] != objects[:-1]) + 1
+    starts = [0, *cuts.tolist()] if len(rays) else []
+    return [(int(objects[a]), r) for a, r in zip(starts, np.split(rays, cuts), strict=False)]
+
+
 class Unsure(Exception):  # noqa: N818 - a decision, not a failure
     """The first decision the bounds could not make on a traced ray: ``code`` names it
     (``[decisions]`` in templates/steps-scene.toml), ``decision`` says it in words."""

@@ -34,7 +34,7 @@ from . import effects as fx
 from .arith import ARITHMETICS, put
 from .bvh import Hierarchy
 from .model import Scene
-from .records import Batch, Segment, Unsure
+from .records import Batch, Segment, Unsure, by_object
 from .shading import Shading, _col
 
 MIN_WEIGHT = 2.0**-10
@@ -108,9 +108,8 @@ class Tracer(Shading):
                         self._set(i, effect="leaves-scene", colour=tuple(bg[0]))
             children: list[Batch] = []
             mattes: list[tuple] = []  # a picture's matte hits, shaded together after the loop
-            for obj in np.flatnonzero(np.bincount(k[~gone])):  # np.unique would load numpy.ma
-                m = k == obj
-                children += self._hit(b[m], t[m], int(obj), part[m], image, mattes)
+            for obj, rays in by_object(k, ~gone):
+                children += self._hit(b[rays], t[rays], obj, part[rays], image, mattes)
             self._mattes(mattes, image)
             b = self._join(children)
             if record and len(self.records) >= MAX_SEGMENTS:
