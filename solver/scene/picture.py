@@ -1,7 +1,8 @@
 """The camera's picture: every pixel's ray through the one tracer in float64 (numpy).
 
-Rays travel in batches (a wavefront): every ray of a batch is tested against every object,
-then each material's rays get that material's effect (:mod:`.tracer`). ``everything=True``
+Rays travel in batches of whole rows (a wavefront): every ray of a batch is tested against
+every object its bounding boxes let it meet, then each material's rays get that material's
+effect (:mod:`.tracer`). ``everything=True``
 computes every effect at every hit (shading with its shadow rays, reflection and refraction),
 whatever the material, but follows only the rays the material sends: the way a tracer that
 does not look at its scene would work; the benchmark compares the two.
