@@ -39,9 +39,8 @@ def obj(values) -> np.ndarray:
 
 
 def put(where, sub, full):
-    """``full`` with ``sub`` in the places ``where`` (a mask, or indices) picks (arrays, or
-    Bounded): the answers for some rays of a batch (the ones that reach an object's bounding
-    box) put back among all of them."""
+    """``full`` with ``sub`` where ``where`` (a mask, or indices) picks (arrays, or Bounded):
+    the answers for the rays of a batch that reach an object's box, among all of them."""
     if isinstance(full, Bounded):
         v, e = full.v.copy(), np.array(full.e, dtype=np.float64)
         v[where], e[where] = sub.v, sub.e
@@ -53,8 +52,7 @@ def put(where, sub, full):
 
 @lru_cache(maxsize=4096)
 def _floats(values: tuple) -> tuple[float, ...]:
-    """Exact values (a colour) as the nearest doubles, worked out once for each colour: a
-    picture asks for a material's colour at every batch of hits on it."""
+    """A colour's exact values as the nearest doubles, once (a picture asks at every batch)."""
     return tuple(float(x) for x in values)
 
 
