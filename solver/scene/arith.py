@@ -14,6 +14,8 @@ the exact arithmetic also hands back the core's working (Solutions) of each step
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from ..core import bounded as cb
@@ -36,16 +38,22 @@ def obj(values) -> np.ndarray:
     return out
 
 
-def put(mask, sub, full):
-    """``full`` with ``sub`` in the places ``mask`` marks (arrays, or Bounded): a test of some
-    rays of a batch (the ones that reach an object's bounding box) spread back over all."""
+def put(where, sub, full):
+    """``full`` with ``sub`` where ``where`` (a mask, or indices) picks (arrays, or Bounded):
+    the answers for the rays of a batch that reach an object's box, among all of them."""
     if isinstance(full, Bounded):
         v, e = full.v.copy(), np.array(full.e, dtype=np.float64)
-        v[mask], e[mask] = sub.v, sub.e
+        v[where], e[where] = sub.v, sub.e
         return Bounded(v, e)
     out = full.copy()
-    out[mask] = sub
+    out[where] = sub
     return out
+
+
+@lru_cache(maxsize=4096)
+def _floats(values: tuple) -> tuple[float, ...]:
+    """A colour's exact values as the nearest doubles, once (a picture asks at every batch)."""
+    return tuple(float(x) for x in values)
 
 
 class Exact:
@@ -239,7 +247,7 @@ class Float:
         return cf.dot(N, units), units
 
     def colour(self, c, n: int) -> np.ndarray:
-        return np.broadcast_to(np.array([float(x) for x in c]), (n, 3)).copy()
+        return np.broadcast_to(np.array(_floats(tuple(c))), (n, 3)).copy()
 
     def value(self, x):
         return x
@@ -352,7 +360,7 @@ class Adaptive:
         return N.dot(units), units
 
     def colour(self, c, n: int) -> np.ndarray:
-        return np.broadcast_to(np.array([float(x) for x in c]), (n, 3)).copy()
+        return np.broadcast_to(np.array(_floats(tuple(c))), (n, 3)).copy()
 
     def value(self, x: Bounded):
         return x.v
