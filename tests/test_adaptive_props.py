@@ -14,7 +14,7 @@ from fractions import Fraction
 
 import numpy as np
 import sympy as sp
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from solver.core import Ray, Sphere, Vec3, solve_sphere
@@ -96,8 +96,19 @@ def within(got: float, want, bound: float) -> bool:
     return float(err) <= bound * (1 + 1e-9) + abs(float(want)) * 2**-53
 
 
+#: b = −0.0 exactly (every product −0): the bounded form once took +√disc where the float form
+#: took −√disc, and its roots came out one unit in the last place from the float form's
+_SIGNED_ZERO_B = (
+    np.array([[0.0, 0.0, 0.49999999]]),
+    np.array([[-1.0, -1.0, 0.0]]),
+    np.array([0.0, 0.0, 0.5]),
+    1.0000000000000001e-16,
+)
+
+
 @SETTINGS
 @given(sphere_problems())
+@example(problem=_SIGNED_ZERO_B)
 def test_adaptive_sphere_decisions_exact_and_stable_within_bound(problem):
     O, D, centre, r2 = problem
     obj = {"centre": centre, "r2": r2}

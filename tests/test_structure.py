@@ -92,8 +92,13 @@ def test_no_module_is_over_400_lines():
     assert long == {}
 
 
-def test_core_imports_nothing_but_itself_sympy_and_the_errors():
+LEAVES = {"solver.errors", "solver.record"}  # modules that import nothing of raysolve
+
+
+def test_core_imports_nothing_but_itself_sympy_the_errors_and_the_records():
     graph = _graph()
     core = [m for m in graph if m.startswith("solver.core")]
     outside = {(m, d) for m in core for d in graph[m] if not d.startswith("solver.core")}
-    assert outside == {(m, "solver.errors") for m, d in outside}
+    assert {d for _, d in outside} <= LEAVES
+    assert ("solver.core.vector", "solver.record") in outside
+    assert {leaf: graph[leaf] for leaf in LEAVES} == {leaf: set() for leaf in LEAVES}

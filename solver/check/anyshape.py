@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import registry
 from ..core.crossings import Crossing
 from ..parse.answer.pieces import Answer, Piece
 from ..words import wording
@@ -44,7 +43,7 @@ def target(ctx: Context) -> Target:
     if roots:
         values["t_last"] = roots[-1].t  # where the line leaves it
     status = "contained" if ctx.graph.fate() == "lies-in" else "miss"
-    apart, off = registry.of(shape).apart, getattr(shape, "off_crossings", None)
+    apart, off = ctx.graph.own.apart, getattr(shape, "off_crossings", None)
     return Target(roots, shape.solid, on, words or SHAPE, values, status, apart, off)
 
 
@@ -55,7 +54,7 @@ def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
     labels = LABELS if tg.solid and tg.apart is None else (*LABELS, "first")
     given = items_of(answer, ctx.ray, labels)
     marked = mark_points(answer, ctx, tg, given)
-    own = registry.of(ctx.shape).own_marks
+    own = ctx.graph.own.own_marks
     for m in marked:
         _parts(m, answer, given[0], tg, ctx)
         if own is not None:

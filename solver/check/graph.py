@@ -52,6 +52,7 @@ class Graph:
     ray: Any = None
     shape: Any = None
     words: Mapping[str, str] | None = None  # the shape's own sentences' variants (Kind.words)
+    own: Any = None  # the shape's registry line (its Kind), for its optional marking hooks
 
     def add(self, name: str, value: Any, after: Iterable[str] = (), redo=None, **how) -> None:
         if value is not None:
@@ -136,7 +137,7 @@ def _build(solution: Solution) -> Graph:
     g = Graph(solution)
     g.ray, g.shape = problem.get("ray"), registry.shape_in(problem)
     own = registry.SHAPES.get(getattr(g.shape, "kind", None))
-    g.words = own.words if own is not None else None
+    g.own, g.words = own, (own.words if own is not None else None)
     g.crossings = getattr(result, "crossings", None)
     if g.ray is not None:
         _ray(g)

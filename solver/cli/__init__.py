@@ -5,11 +5,13 @@ while they load, ends the run with one line and exit code 130, never a traceback
 from __future__ import annotations
 
 import contextlib
+import gc
 import sys
 
 
 def main() -> None:
     """``raysolve``: the commands (:func:`solver.cli.app.main`), Ctrl-C anywhere one line."""
+    gc.disable()  # no collections while the modules load (app.main turns it on again)
     try:
         from .app import main as run
 

@@ -146,10 +146,10 @@ def main() -> None:
     """The console script ``raysolve``."""
     args = sys.argv[1:]
     solves = _solves(args)
-    if solves:  # no collections while the modules load: they would only walk them (13 a run)
-        import gc
+    if not solves:  # solver.cli.main turned the collector off while the modules load (they
+        import gc  # would only walk them: 13 collections a run); a solving run keeps it off
 
-        gc.disable()
+        gc.enable()  # until they are frozen (_load_frozen)
     import signal
 
     for name in ("SIGTERM", "SIGHUP"):

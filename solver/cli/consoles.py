@@ -9,7 +9,7 @@ from rich.console import Console
 from rich.segment import Segment
 
 from ..errors import shown
-from .streams import FALLBACK_HEIGHT, FALLBACK_WIDTH, _size
+from .terminal import FALLBACK_HEIGHT, FALLBACK_WIDTH, _size
 
 
 class SafeConsole(Console):

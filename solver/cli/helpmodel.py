@@ -305,7 +305,7 @@ def show(args: list[str]) -> int | None:
     if found is None or found[1]["usage"] is None or program is None:
         return None
     model, entry = found
-    from .streams import sane_size
+    from .terminal import sane_size
 
     sane_size()  # as typer's path does first
     usage = _usage(program, path, entry["usage"])

@@ -17,32 +17,10 @@ import os
 import sys
 from typing import TYPE_CHECKING, Any
 
+from .terminal import FALLBACK_HEIGHT, FALLBACK_WIDTH, sane_size  # noqa: F401
+
 if TYPE_CHECKING:  # rich loads with the first console, not here: --json prints none
     from rich.console import Console
-
-#: the terminal size when COLUMNS or LINES is 0, not a number or absurd (issue 26)
-FALLBACK_WIDTH, FALLBACK_HEIGHT, MOST_COLUMNS = 80, 25, 4096
-
-
-def _size(name: str, fallback: int) -> int | None:
-    """COLUMNS or LINES when it is a sane number; ``fallback`` when it is set but 0, garbage or
-    absurd (rich would print nothing at width 0); None when unset (rich asks the terminal)."""
-    raw = os.environ.get(name)
-    if raw is None:
-        return None
-    raw = raw.strip()
-    if raw.isascii() and raw.isdigit() and 0 < int(raw) <= MOST_COLUMNS:
-        return int(raw)
-    return fallback
-
-
-def sane_size() -> None:
-    """Set COLUMNS and LINES to 80 and 25 where they are 0, garbage or absurd, for the consoles
-    raysolve does not make itself (typer's help)."""
-    for name, fallback in (("COLUMNS", FALLBACK_WIDTH), ("LINES", FALLBACK_HEIGHT)):
-        size = _size(name, fallback)
-        if size is not None and os.environ.get(name) != str(size):
-            os.environ[name] = str(size)
 
 
 def __getattr__(name: str) -> Any:

@@ -127,7 +127,7 @@ class SphereBounded:
         lperp = f - D.scale(b / a)
         disc = a * (self.r2 - lperp.dot(lperp))
         where = sign3(disc)
-        s = b + disc.sqrt() * Bounded(np.where(b.v < 0, -1.0, 1.0))
+        s = b + disc.sqrt() * Bounded(np.copysign(1.0, b.v))  # the float form's sign, −0 too
         ta, tb = -s / a, -c / s
         swap = ta.v > tb.v
         t0 = Bounded(np.where(swap, tb.v, ta.v), np.where(swap, tb.e, ta.e))
