@@ -79,7 +79,7 @@ SLOW = (
     "test_startup.py::test_import_solver_is_cheap_and_names_load_on_first_use",
     "test_startup.py::test_the_probe_sees_sympy_when_a_command_solves",
     "test_startup.py::test_version_and_list_print_what_they_did",
-    "test_structure.py::test_core_imports_nothing_but_itself_sympy_and_the_errors",
+    "test_structure.py::test_core_imports_nothing_but_itself_sympy_the_errors_and_the_records",
     "test_structure.py::test_no_import_circles_in_solver",
     "test_study_kinds.py::test_every_kind_has_every_mode_shaped_as_its_reference",
     "test_working.py::test_a_misprinted_line_is_wrong_for_the_reason_of_its_erratum",
