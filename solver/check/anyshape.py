@@ -43,7 +43,13 @@ def target(ctx: Context) -> Target:
     if roots:
         values["t_last"] = roots[-1].t  # where the line leaves it
     status = "contained" if ctx.graph.fate() == "lies-in" else "miss"
-    apart, off = ctx.graph.own.apart, getattr(shape, "off_crossings", None)
+    apart, crossings = ctx.graph.own.apart, getattr(shape, "off_crossings", None)
+    off = None
+    if crossings is not None:  # the line's crossings of the faces' planes: the exercise's own
+
+        def off(ray) -> tuple:
+            return ctx.kept(("off-crossings", ray), lambda: tuple(crossings(ray)))
+
     return Target(roots, shape.solid, on, words or SHAPE, values, status, apart, off)
 
 

@@ -194,7 +194,10 @@ def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bo
     """The first mistake of the catalogue (:mod:`solver.check.mistakes`) with quantity ``of``
     (R, n or L) whose wrong value the piece is, under the number rule: added with its code."""
     rules = ctx.rules
-    for mistake, wrong, values in mistakes(of, known_of(ctx.graph, outward=outward)):
+    found = ctx.kept(
+        ("mistakes", of, outward), lambda: tuple(mistakes(of, known_of(ctx.graph, outward=outward)))
+    )
+    for mistake, wrong, values in found:
         how = point_how(piece, wrong, rules) is not None
         if mistake.along == "positive":
             how = how or parallel(piece, wrong, rules) == 1

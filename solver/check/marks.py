@@ -54,6 +54,15 @@ class Context:
             return self.weights[key] != 0
         return key in self.asked or key in self.require
 
+    def kept(self, key: Any, make: Callable[[], Any]) -> Any:
+        """What ``make()`` gives for this problem, worked out once and kept with its solution
+        graph (nothing changes a graph once built): the work of marking that depends only on
+        the exercise (the catalogue's wrong values, the target's points), not on the answer."""
+        store = vars(self.graph).setdefault("_kept", {})
+        if key not in store:
+            store[key] = make()
+        return store[key]
+
 
 @dataclass
 class Marked:
