@@ -96,10 +96,10 @@ def _modules() -> dict[str, Any]:
 
 
 def _markers() -> dict[str, Any]:
-    from .check import box, plane
+    from .check import kindhooks
     from .check.anyshape import mark_any
 
-    return {"any": mark_any, "box-entry-exit": box.ENTRY_EXIT, "plane-side": plane.side}
+    return {"any": mark_any, "box-entry-exit": kindhooks.ENTRY_EXIT, "plane-side": kindhooks.side}
 
 
 def _form(name: str) -> _Later:
@@ -152,7 +152,7 @@ class Kind:
     #: solution graph after the points: ``(marked, answer, Context)`` (the plane's side)
     own_marks: Callable[..., None] | None = None
     #: (optional) how its points are told apart where they are not a set (the box's entry and
-    #: exit: ``pair`` and ``misplaced``, see :mod:`solver.check.box`)
+    #: exit: ``pair`` and ``misplaced``, see :mod:`solver.check.kindhooks`)
     apart: Any = None
     #: the variants of the checker's sentences about it (``object``, ``line``, ``first`` in
     #: templates/steps-check.toml), where it has its own; else any shape's, with its name

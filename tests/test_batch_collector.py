@@ -48,3 +48,25 @@ def test_a_higher_young_threshold_is_kept_and_the_marks_are_the_same() -> None:
         assert gc.get_threshold() == (50_000, 10, 10)
     finally:
         gc.set_threshold(*before)
+
+
+def test_what_was_loaded_is_frozen_while_the_rows_are_checked_and_given_back_after() -> None:
+    if gc.get_freeze_count():  # another test froze the heap: start from an unfrozen one
+        gc.unfreeze()
+    _, rows = stream_batch(SAMPLE)
+    next(rows)
+    frozen = gc.get_freeze_count()
+    assert frozen > 10_000  # sympy's modules and the solved exercise, out of the collector's way
+    list(rows)
+    assert gc.get_freeze_count() == 0
+
+
+def test_a_heap_frozen_before_the_batch_stays_frozen() -> None:
+    gc.freeze()
+    try:
+        held = gc.get_freeze_count()
+        batch = run_batch(SAMPLE)
+        assert [r.status for r in batch.rows][:3] == ["right", "wrong", "partly"]
+        assert gc.get_freeze_count() >= held
+    finally:
+        gc.unfreeze()

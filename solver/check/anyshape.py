@@ -30,13 +30,18 @@ def target(ctx: Context) -> Target:
     """Any shape as the points marker reads it: its crossings; the test of a point on its
     surface, when it has one (:func:`~solver.check.marks.on_surface`); its sentences, its own
     where its registry line names them (``Kind.words``), else any shape's with its name in
-    them; and what the answer is when the line meets it nowhere (the crossings' fate)."""
-    shape = ctx.shape
+    them; and what the answer is when the line meets it nowhere (the crossings' fate). Made
+    once per exercise and number rule (``Context.kept``)."""
+    return ctx.kept(("target", ctx.rules), lambda: _target(ctx))
+
+
+def _target(ctx: Context) -> Target:
+    shape, rules = ctx.shape, ctx.rules
     on = None
     if has_surface_test(shape):
 
         def on(piece: Piece, tight: bool = False) -> bool:
-            return on_surface(piece, shape, ctx.rules, tight)
+            return on_surface(piece, shape, rules, tight)
 
     words, roots = ctx.graph.words, ctx.graph.crossings.items
     values = {"shape": noun(shape.kind), "surface": shape}
@@ -46,9 +51,12 @@ def target(ctx: Context) -> Target:
     apart, crossings = ctx.graph.own.apart, getattr(shape, "off_crossings", None)
     off = None
     if crossings is not None:  # the line's crossings of the faces' planes: the exercise's own
+        kept: dict = {}
 
         def off(ray) -> tuple:
-            return ctx.kept(("off-crossings", ray), lambda: tuple(crossings(ray)))
+            if ray not in kept:
+                kept[ray] = tuple(crossings(ray))
+            return kept[ray]
 
     return Target(roots, shape.solid, on, words or SHAPE, values, status, apart, off)
 

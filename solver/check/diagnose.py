@@ -24,7 +24,7 @@ from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
 from .mistakes import T_SIGN, coordinate_variant, known_of, mistakes
-from .numbers import agree, approx, at_place, near_miss, same, suggestion
+from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, same, suggestion
 from .rules import Rules
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers
@@ -192,19 +192,43 @@ def wrong_t(m: Marked, part: str, piece: Piece, expected: sp.Expr, rules: Rules)
 
 def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bool = True):
     """The first mistake of the catalogue (:mod:`solver.check.mistakes`) with quantity ``of``
-    (R, n or L) whose wrong value the piece is, under the number rule: added with its code."""
+    (R, n or L) whose wrong value the piece is, under the number rule: added with its code.
+    The wrong values (and their decimals) are the exercise's: worked out once (``Context.kept``)."""
     rules = ctx.rules
-    found = ctx.kept(
-        ("mistakes", of, outward), lambda: tuple(mistakes(of, known_of(ctx.graph, outward=outward)))
-    )
-    for mistake, wrong, values in found:
-        how = point_how(piece, wrong, rules) is not None
-        if mistake.along == "positive":
-            how = how or parallel(piece, wrong, rules) == 1
-        elif mistake.along == "longer":
+    found = ctx.kept(("mistakes", of, outward), lambda: _wrong_values(of, ctx.graph, outward))
+    for mistake, wrong, values, decimals in found:
+        if mistake.along == "longer":
             how = parallel(piece, wrong, rules) == 1 and not unit_length(piece, rules)
+        else:
+            near = not _surely_not(piece, decimals, rules)
+            how = near and point_how(piece, wrong, rules) is not None
+            if mistake.along == "positive":
+                how = how or parallel(piece, wrong, rules) == 1
         if how:
             m.add(mistake.code, part, mistake.variant, **{**values, "given": piece.text})
+            return True
+    return False
+
+
+def _wrong_values(of: str, graph, outward: bool) -> tuple:
+    """Each mistake with quantity ``of``, its wrong value, its sentences' values and the wrong
+    value's decimals (:func:`~solver.check.numbers.approx`)."""
+    known = known_of(graph, outward=outward)
+    return tuple(
+        (mistake, wrong, values, tuple(approx(c) for c in wrong))
+        for mistake, wrong, values in mistakes(of, known)
+    )
+
+
+def _surely_not(piece: Piece, decimals: tuple[Decimal, ...], rules: Rules) -> bool:
+    """Whether a decimal of the piece is further from its value than any digits rule allows
+    (its last place, or the zero band): then :func:`point_how` is None, found without it."""
+    if not rules.by_digits or piece.kind != "point":
+        return False
+    for w, e in zip(piece.comps, decimals, strict=True):
+        exact, place = w.decimal, w.place
+        known = w.literal == "decimal" and place is not None and exact is not None
+        if known and abs(exact - e) > place + ZERO_TOL:  # type: ignore[operator]
             return True
     return False
 

@@ -161,7 +161,14 @@ def point_how(piece: Piece | None, target: Vec3, rules: Rules) -> str | None:
     """How a point or direction piece is ``target``, component by component (None: it is not)."""
     if piece is None or piece.kind != "point":
         return None
-    return weakest(agree(w, e, rules) for w, e in zip(piece.comps, target, strict=True))
+    out, rank = "exact", 0  # weakest() written out: the checker's commonest comparison
+    for w, e in zip(piece.comps, target, strict=True):
+        how = agree(w, e, rules)
+        if how is None:
+            return None
+        if _ORDER[how] > rank:
+            out, rank = how, _ORDER[how]
+    return out
 
 
 def number_how(piece: Piece | None, target: sp.Expr, rules: Rules) -> str | None:

@@ -141,7 +141,7 @@ def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
         return
     big_r, rules = _Claims(ctx).reflected, ctx.rules
     if parallel(piece, big_r, rules) < 0 and not unit_length(piece, rules):
-        values = known_of(ctx.graph).values()
+        values = ctx.kept("known", lambda: known_of(ctx.graph).values())
         m.add("not-unit", "reflected", "opposite", given=piece.text, **values)
         m.add("reflected-sign", "reflected", given=piece.text, **values)
         return

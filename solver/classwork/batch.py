@@ -162,13 +162,19 @@ GC_YOUNG = 20_000
 def _young_collections() -> Iterator[None]:
     """The collector's young threshold at least :data:`GC_YOUNG` while the rows are checked,
     and what it was afterwards (the older generations' thresholds are left alone, so cyclic
-    garbage is still found and memory stays flat)."""
-    before = gc.get_threshold()
+    garbage is still found and memory stays flat). What was loaded before the batch (sympy's
+    modules, the exercises solved so far) is out of the collector's reach while it runs
+    (``gc.freeze``, as the command does after its imports): a full collection walks the batch's
+    own objects, not the million of sympy's. Given back afterwards, unless it was frozen before."""
+    before, frozen = gc.get_threshold(), gc.get_freeze_count()
     gc.set_threshold(max(before[0], GC_YOUNG), *before[1:])
+    gc.freeze()
     try:
         yield
     finally:
         gc.set_threshold(*before)
+        if not frozen:  # a library caller's heap, as it was; the command's stays frozen
+            gc.unfreeze()
 
 
 class _Memo:
