@@ -50,7 +50,30 @@ def _approx(value: Any, style: str) -> str | None:
 
 
 def say(section: str, key: str, values: dict[str, Any], style: str = "unicode") -> str:
-    """One sentence of [section] key, filled; {name_approx} is the decimal of value name."""
+    """One sentence of [section] key, filled; {name_approx} is the decimal of value name. A
+    sentence met again (an exercise's headline, the rule in force) is filled once."""
+    try:
+        found = _said(section, key, _typed(values), style)
+    except TypeError:  # an unhashable value (a working's)
+        return _say(section, key, values, style)
+    return found
+
+
+def _typed(values: dict[str, Any]) -> tuple:
+    """The values as a key that tells 1 from 1.0 and 2 from Integer(2), item by item."""
+    out = []
+    for name, value in values.items():
+        kinds = tuple(map(type, value)) if isinstance(value, tuple) else ()
+        out.append((name, type(value), kinds, value))
+    return tuple(out)
+
+
+@lru_cache(maxsize=16384)
+def _said(section: str, key: str, typed: tuple, style: str) -> str:
+    return _say(section, key, {name: value for name, _, _, value in typed}, style)
+
+
+def _say(section: str, key: str, values: dict[str, Any], style: str) -> str:
     template = wording()[section][key]
     full = dict(values)
     for name, value in values.items():

@@ -215,27 +215,42 @@ def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> b
     if getattr(shape, "value_at", None) is None:
         g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
         return shape.near_surface(g, [x + Decimal("1e-40") for x in u], approx)
-    g0, hess = _derivatives(shape)
+    f0, g0, hess = _derivatives(shape)
     at = [value_of(w) for w in piece.comps]
     bound = Decimal(0)
     for i in range(3):  # ∂f/∂xᵢ at the point: its value at 0 plus Σⱼ Hᵢⱼ·xⱼ (f is quadratic)
         grad = g0[i] + sum((hess[i][j] * at[j] for j in range(3)), Decimal(0))
         bound += abs(grad) * u[i] + sum(abs(hess[i][j]) * u[i] * u[j] / 2 for j in range(3))
+    if bound != 0 and f0 is not None:  # f in decimals first; exactly only near the bound
+        terms = [f0] + [g0[i] * at[i] for i in range(3)]
+        terms += [hess[i][j] * at[i] * at[j] / 2 for i in range(3) for j in range(3)]
+        found = abs(sum(terms, Decimal(0)))
+        margin = _MARGIN * (1 + sum(abs(t) for t in terms) + bound)
+        if found < bound - margin:
+            return True
+        if found > bound + margin:
+            return False
     return near_zero(piece, shape.value_at, bound)
+
+
+#: how far f in decimals (28 digits) may be from f worked out exactly, relative to its terms
+_MARGIN = Decimal("1e-18")
 
 
 _XYZ = sp.symbols("x y z", real=True)
 
 
 @lru_cache(maxsize=256)
-def _derivatives(shape: Any) -> tuple[tuple[Decimal, ...], tuple[tuple[Decimal, ...], ...]]:
-    """The surface function's gradient at the origin and its (constant) second derivatives."""
+def _derivatives(shape: Any):
+    """The surface function's value and gradient at the origin and its (constant) second
+    derivatives, as decimals."""
     f = sp.expand(shape.value_at(Vec3(*_XYZ)))
     grad = [sp.diff(f, x) for x in _XYZ]
     origin = dict.fromkeys(_XYZ, 0)
     g0 = tuple(approx(g.subs(origin)) for g in grad)
     hess = tuple(tuple(approx(sp.diff(g, x)) for x in _XYZ) for g in grad)
-    return g0, hess
+    quadratic = sp.Poly(f, *_XYZ).total_degree() <= 2  # else f is not its Taylor terms
+    return (approx(f.subs(origin)) if quadratic else None), g0, hess
 
 
 def on_ray(piece: Piece, ctx: Context) -> bool:
