@@ -51,7 +51,10 @@ def _approx(value: Any, style: str) -> str | None:
 
 def say(section: str, key: str, values: dict[str, Any], style: str = "unicode") -> str:
     """One sentence of [section] key, filled; {name_approx} is the decimal of value name. A
-    sentence met again (an exercise's headline, the rule in force) is filled once."""
+    sentence met again (an exercise's headline, the rule in force) is filled once; one that
+    quotes the answer (``given``) is met once, and is not kept."""
+    if "given" in values:
+        return _say(section, key, values, style)
     try:
         found = _said(section, key, _typed(values), style)
     except TypeError:  # an unhashable value (a working's)
