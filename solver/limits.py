@@ -297,13 +297,13 @@ def check_expression(tokens: Iterable[Any]) -> None:
     instead of after minutes of sympy (the cost of exact working grows steeply with the number
     of different surds: see docs/limits.md).
     """
-    tokens = list(tokens)
+    tokens = tokens if isinstance(tokens, list) else list(tokens)
     most_distinct = int(_setting(SURD_ENV_VAR, MAX_DISTINCT_SURDS)) or len(tokens)
     seen: dict[str, int] = {}
     surds = digits = 0
     for k, tok in enumerate(tokens):
-        if tok.kind == "num":
-            digits += sum(c.isdigit() for c in tok.text)
+        if tok.kind == "num":  # bare digits (most numbers) counted at once
+            digits += len(tok.text) if tok.text.isdigit() else sum(c.isdigit() for c in tok.text)
             if digits > MAX_TOTAL_DIGITS:
                 raise LimitError(
                     f"the numbers in this input have more than {MAX_TOTAL_DIGITS} digits in all "

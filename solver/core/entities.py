@@ -11,11 +11,14 @@ import sympy as sp
 
 from ..errors import GeometryError
 from ..record import frozen
+from .scalar import one_surd
 from .vector import AXES, Vec3, exact
 
 
 def real(value: object, what: str) -> sp.Expr:
     v = exact(value)
+    if v.is_Rational or one_surd(v) is not None:  # finite and real: sympy's checks not needed
+        return v
     if not isinstance(v, sp.Expr) or v.free_symbols or v.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
         raise GeometryError(f"{what} must be a finite real number, not {v}")
     if v.is_real is False:

@@ -3,9 +3,13 @@ compared as the notes compare them (the same step when they have the same soluti
 
 from __future__ import annotations
 
-import sympy as sp
+import math
+from fractions import Fraction
 
-from .scalar import exact, one_surd, sign
+import sympy as sp
+from sympy.core.add import _addsort
+
+from .scalar import _count, exact, one_surd, sign
 from .vector import Vec3
 
 __all__ = [
@@ -21,11 +25,15 @@ __all__ = [
     "order_key",
     "poly",
     "proportional",
+    "rational_gcd",
     "real_roots",
     "same",
     "sign",
     "simplest",
     "simplest_vec",
+    "t_poly",
+    "sqrt_rational",
+    "surd",
     "unit_vec",
 ]
 
@@ -53,6 +61,123 @@ def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
     return simplest(b**2 - 4 * a * c)
 
 
+#: trial division below this bound (sympy's own, for the square root of a whole number)
+_LIMIT = 2**15
+_PRIMES: list[int] = []
+
+
+def _primes() -> list[int]:
+    if not _PRIMES:
+        sieve = bytearray([1]) * _LIMIT
+        sieve[0:2] = b"\0\0"
+        for i in range(2, int(_LIMIT**0.5) + 1):
+            if sieve[i]:
+                sieve[i * i :: i] = bytearray(len(range(i * i, _LIMIT, i)))
+        _PRIMES.extend(i for i in range(_LIMIT) if sieve[i])
+    return _PRIMES
+
+
+def _square_part(n: int) -> tuple[int, int] | None:
+    """(k, m) with n = k²·m and m square-free, when trial division below 2¹⁵ factors n fully
+    (what is left is 1 or a prime); None otherwise (sympy is asked then)."""
+    k = m = 1
+    for p in _primes():
+        if p * p > n:
+            break
+        if n % p == 0:
+            e = 0
+            while n % p == 0:
+                n //= p
+                e += 1
+            k *= p ** (e // 2)
+            if e % 2:
+                m *= p
+    else:
+        return None
+    return k, m * n
+
+
+def _rational(n: int, d: int = 1) -> sp.Rational:
+    return sp.Integer(n) if d == 1 else sp.Rational(n, d)
+
+
+def _root(m: int) -> sp.Expr:
+    """√m of a square-free m > 1, as sympy writes it."""
+    return sp.Pow(sp.Integer(m), sp.S.Half, evaluate=False)
+
+
+def surd(p: sp.Rational, q: sp.Rational, m: int) -> sp.Expr:
+    """The sympy number p + q·√m (p, q rational, m > 1 square-free) built directly: the same
+    tree as sympy's arithmetic makes (a sum's number first, a product's coefficient first)."""
+    if q == 0:
+        return p
+    term = _root(m) if q == 1 else sp.Mul._from_args((q, _root(m)))
+    return term if p == 0 else sp.Add._from_args((p, term))
+
+
+def sqrt_rational(value: sp.Rational) -> sp.Expr:
+    """sp.sqrt of a positive rational p/q: √(pq)/q = (k/q)·√m for pq = k²m, built directly
+    where the whole numbers factor by trial division (sympy's own sqrt otherwise)."""
+    p, q = int(value.p), int(value.q)
+    found = _square_part(p * q) if p > 0 else None
+    if found is None:
+        return sp.sqrt(value)
+    k, m = found
+    g = math.gcd(k, q)
+    coeff = _rational(k // g, q // g)
+    return coeff if m == 1 else surd(sp.S.Zero, coeff, m)
+
+
+def line_at(p: sp.Rational, v: sp.Rational, t: tuple[sp.Rational, sp.Rational, int]) -> sp.Expr:
+    """p + v·t for rational p, v and t = r + s·√m (``one_surd``'s triple), as sympy's
+    arithmetic and :func:`simplest` give it."""
+    r, s, m = t
+    pn, pd, vn, vd = int(p.p), int(p.q), int(v.p), int(v.q)
+    rn, rd = int(r.p), int(r.q)
+    rat = sp.Rational(pn * vd * rd + vn * rn * pd, pd * vd * rd)
+    if m == 1 or vn == 0 or s == 0:
+        return rat
+    b = Fraction(vn * int(s.p), vd * int(s.q))
+    return surd(rat, _rational(b.numerator, b.denominator), m)
+
+
+#: t², made once
+T2 = T**2
+
+
+def t_poly(*coeffs: sp.Expr) -> sp.Expr:
+    """c0·tⁿ + … + cn (highest power first, n ≤ 2) as sympy's arithmetic writes it; for
+    rational coefficients the sum is put together as ``Add.flatten`` does (each c·tᵏ, sorted
+    by ``_addsort``, the number first), without its general machinery."""
+    coeffs = tuple(sp.Integer(c) if type(c) is int else c for c in coeffs)
+    if len(coeffs) > 3 or not all(getattr(c, "is_Rational", False) for c in coeffs):
+        return sp.Add(*(c * T**k for k, c in enumerate(reversed(coeffs))))
+    *varying, constant = coeffs
+    terms = []
+    for c, power in zip(reversed(varying), (T, T2), strict=False):
+        if c.p:
+            terms.append(power if c.p == c.q == 1 else sp.Mul._from_args((c, power)))
+    if len(terms) > 1:
+        _addsort(terms)
+    if constant.p:
+        terms.insert(0, constant)
+    if not terms:
+        return sp.S.Zero
+    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms)
+
+
+def rational_gcd(values: list[sp.Rational]) -> sp.Rational:
+    """sp.gcd_list of rationals, in whole numbers: as sympy's, the first value, then the gcd
+    with each next (numerators' gcd over denominators' lcm), stopping once it is 1."""
+    n, d = int(values[0].p), int(values[0].q)
+    for x in values[1:]:
+        n = math.gcd(n, int(x.p))
+        d = d * int(x.q) // math.gcd(d, int(x.q))
+        if n == d == 1:
+            break
+    return _rational(n, d)
+
+
 def simplest_vec(v: Vec3) -> Vec3:
     """Each component of ``v`` in its simplest form."""
     return Vec3(*(simplest(c) for c in v))
@@ -70,7 +195,11 @@ def is_unit(v: Vec3) -> bool:
 
 
 def compare(a: sp.Expr, b: sp.Expr) -> int:
-    """The sign of a − b."""
+    """The sign of a − b (of two rationals, by whole numbers: a − b is not made)."""
+    if getattr(a, "is_Rational", False) and getattr(b, "is_Rational", False):
+        _count("rational")  # as sign() counts it
+        x, y = int(a.p) * int(b.q), int(b.p) * int(a.q)
+        return (x > y) - (x < y)
     return sign(a - b)
 
 

@@ -5,9 +5,10 @@ from __future__ import annotations
 import sympy as sp
 
 from .entities import Ray
-from .exact import T, simplest, simplest_vec
+from .exact import T, line_at, simplest, simplest_vec, t_poly
+from .scalar import one_surd
 from .vector import AXES, Vec3
-from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq
+from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq, sym
 
 P = Sym("P")
 
@@ -16,7 +17,8 @@ def coordinate(p: sp.Expr, v: sp.Expr) -> Math:
     """p + v·t written as the notes write it: 1 + t, 9 − t, 5 − 2t, t/2, 0."""
     if v == 0:
         return p
-    return Terms((p, v * T)) if p != 0 else v * T
+    vt = t_poly(v, 0)  # v·t, as sympy writes it
+    return Terms((p, vt)) if p != 0 else vt
 
 
 def coordinates(ray: Ray) -> tuple[Math, Math, Math]:
@@ -25,7 +27,7 @@ def coordinates(ray: Ray) -> tuple[Math, Math, Math]:
 
 def parametric_lines(ray: Ray) -> list[Eq]:
     """x = 1 + t, y = 0, z = −2t."""
-    return [eq(Sym(a), c) for a, c in zip(AXES, coordinates(ray), strict=True)]
+    return [eq(sym(a), c) for a, c in zip(AXES, coordinates(ray), strict=True)]
 
 
 def parametric_point(ray: Ray) -> Eq:
@@ -40,11 +42,16 @@ def point_lines(ray: Ray, t: sp.Expr) -> list[Eq]:
         value = simplest(p + v * t)
         moved = t if v == 1 else Scaled(v, t)
         shown = p if v == 0 else Terms((p, moved)) if p != 0 else moved
-        lines.append(eq(Sym(axis), value) if shown == value else eq(Sym(axis), shown, value))
+        lines.append(eq(sym(axis), value) if shown == value else eq(sym(axis), shown, value))
     return lines
 
 
 def point_at(ray: Ray, t: sp.Expr) -> Vec3:
+    """P(t), each coordinate in its simplest form (in rationals when the ray's numbers are
+    rational and t is p + q·√m, as a sphere's roots are)."""
+    found = one_surd(t) if isinstance(t, sp.Expr) else None
+    if found is not None and all(c.is_Rational for c in (*ray.origin, *ray.direction)):
+        return Vec3(*(line_at(p, v, found) for p, v in zip(ray.origin, ray.direction, strict=True)))
     return simplest_vec(ray.at(t))
 
 

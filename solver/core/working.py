@@ -7,6 +7,7 @@ format prints them once, in :mod:`solver.printing`. None of them is ever a pre-f
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any
 
 from ..record import frozen
@@ -120,6 +121,12 @@ class PlusMinus:
 
     left: Math
     right: Math
+
+
+@lru_cache(maxsize=512)
+def sym(name: str, vector: bool = False) -> Sym:
+    """Sym(name, vector), made once for each name (the working names x, y, z, t … often)."""
+    return Sym(name, vector)
 
 
 def eq(*items: Math) -> Eq:

@@ -27,7 +27,7 @@ from ..exact import compare, sign, simplest, unit_vec
 from ..raylines import point_at
 from ..results import BoxEvent, BoxResult, Face
 from ..vector import AXES, Vec3
-from ..working import Eq, Listing, Phrase, Relation, Sym, eq
+from ..working import Eq, Listing, Phrase, Relation, eq, sym
 
 if TYPE_CHECKING:
     from ..outline import Outline
@@ -59,7 +59,7 @@ class Box:
     def contains(self, point: Vec3) -> bool:
         """True when the point is inside the box or on its surface."""
         return all(
-            sign(p - a) >= 0 and sign(b - p) >= 0
+            compare(p, a) >= 0 and compare(b, p) >= 0
             for p, a, b in zip(point, self.lo, self.hi, strict=True)
         )
 
@@ -71,7 +71,7 @@ class Box:
         """0 ≤ x ≤ 5, 0 ≤ y ≤ 4, −2 ≤ z ≤ 0."""
         return Listing(
             tuple(
-                Relation(lo, "≤", Relation(Sym(a), "≤", hi))
+                Relation(lo, "≤", Relation(sym(a), "≤", hi))
                 for a, lo, hi in zip(AXES, self.lo, self.hi, strict=True)
             )
         )
@@ -95,9 +95,12 @@ class Box:
     def crossings(self, ray: Ray) -> Crossings:
         return self.interval(ray)[0]
 
-    def interval(self, ray: Ray) -> tuple[Crossings, BoxEvent | None, BoxEvent | None]:
-        """The crossings, and the line's entry and exit (over all real t) with their faces."""
-        slabs = self.slabs(ray)
+    def interval(
+        self, ray: Ray, slabs: list[Slab] | None = None
+    ) -> tuple[Crossings, BoxEvent | None, BoxEvent | None]:
+        """The crossings, and the line's entry and exit (over all real t) with their faces
+        (``slabs``: the ray's, if the caller has them already)."""
+        slabs = self.slabs(ray) if slabs is None else slabs
         flat = [s for s in slabs if s.near is None]
         if any(s.below < 0 or s.above < 0 for s in flat):  # outside a slab for every t
             return Crossings("box", Line.MISSES, start=Start.OUTSIDE), None, None
@@ -146,7 +149,7 @@ class Box:
             t = t_at(ray.origin, ray.direction, axis, value)
             point = None if t is None else point_at(ray, t)
             if point is not None and not self.contains(point):
-                out.append((eq(Sym(AXES[axis]), value), point))
+                out.append((eq(sym(AXES[axis]), value), point))
         return tuple(out)
 
     def near_surface(self, point, slack, num) -> bool:
@@ -341,4 +344,4 @@ def t_at(origin: Vec3, direction: Vec3, axis: int, value: sp.Expr) -> sp.Expr | 
 
 def faces_math(faces: tuple[Face, ...]) -> tuple:
     """x = 5, z = −2: faces as the working writes them."""
-    return tuple(eq(Sym(f.name), f.value) for f in faces)
+    return tuple(eq(sym(f.name), f.value) for f in faces)

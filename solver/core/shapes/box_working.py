@@ -18,7 +18,7 @@ from ..exact import T, sign
 from ..raylines import P, coordinate, parametric_point, point_at
 from ..results import BoxResult, Face, Solution
 from ..vector import AXES
-from ..working import Applied, Listing, Phrase, Range, Relation, Sym, eq
+from ..working import Applied, Listing, Phrase, Range, Relation, eq, sym
 from .box import Box, Slab, overlap
 from .box import faces_math as _faces
 
@@ -41,7 +41,7 @@ def _face_step(w: Working, ray: Ray, box: Box, face: Face, t: sp.Expr) -> None:
         f"box-face-{on}{behind}",
         *solve_for_t,
         eq(Applied(P, t), point),
-        face=eq(Sym(face.name), face.value),
+        face=eq(sym(face.name), face.value),
     )
 
 
@@ -60,8 +60,8 @@ def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab) -> Listing:
         )
         w.step(
             key,
-            Relation(lo, "≤", Relation(p, "≤", hi)) if inside else eq(Sym(axis), p),
-            axis=Sym(axis),
+            Relation(lo, "≤", Relation(p, "≤", hi)) if inside else eq(sym(axis), p),
+            axis=sym(axis),
             value=p,
             lo=lo,
             hi=hi,
@@ -69,9 +69,9 @@ def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab) -> Listing:
         return _range(axis, lo, hi, Range(-sp.oo, sp.oo))
     w.step(
         "box-axis-positive" if sign(s.v) > 0 else "box-axis-negative",
-        component=eq(Sym(f"v_{axis}"), s.v),
-        near=eq(Sym(axis), s.near.value),
-        far=eq(Sym(axis), s.far.value),
+        component=eq(sym(f"v_{axis}"), s.v),
+        near=eq(sym(axis), s.near.value),
+        far=eq(sym(axis), s.far.value),
     )
     _face_step(w, ray, box, s.near, s.t_near)
     _face_step(w, ray, box, s.far, s.t_far)
@@ -80,22 +80,22 @@ def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab) -> Listing:
 
 def _range(axis: str, lo: sp.Expr, hi: sp.Expr, when: Range) -> Listing:
     """0 ≤ x ≤ 5, t ∈ [−2, 8]: where the line is between one pair of faces."""
-    return Listing((Relation(lo, "≤", Relation(Sym(axis), "≤", hi)), Relation(T, "∈", when)))
+    return Listing((Relation(lo, "≤", Relation(sym(axis), "≤", hi)), Relation(T, "∈", when)))
 
 
 def solve_box(ray: Ray, box: Box) -> Solution:
     """Which faces the line crosses, where it enters and leaves the box, and what the ray
     itself does (misses, starts inside, starts on the surface, meets it ahead or behind)."""
-    result = BoxResult(*box.interval(ray))
+    slabs = box.slabs(ray)
+    result = BoxResult(*box.interval(ray, slabs))
     found = result.crossings
     w = Working("box", ray=ray, box=box)
     w.step(
         "box-planes",
-        *(eq(Sym(a), v) for i, a in enumerate(AXES) for v in (box.lo[i], box.hi[i])),
+        *(eq(sym(a), v) for i, a in enumerate(AXES) for v in (box.lo[i], box.hi[i])),
         box=box,
     )
     w.step("box-parametric", parametric_point(ray))
-    slabs = box.slabs(ray)
     ranges = [_slab_steps(w, ray, box, s) for s in slabs]
     problem = {"ray": ray, "box": box}
     if any(s.below < 0 or s.above < 0 for s in slabs if s.near is None):
@@ -103,7 +103,7 @@ def solve_box(ray: Ray, box: Box) -> Solution:
         return Solution("box", problem, result, w.done())
     w.step("box-ranges", *ranges)
     t_in, t_out = overlap(slabs)
-    w.step("box-overlap", eq(Sym("t_in"), t_in), eq(Sym("t_out"), t_out))
+    w.step("box-overlap", eq(sym("t_in"), t_in), eq(sym("t_out"), t_out))
     if found.line is Line.MISSES:
         w.step("box-miss", Relation(t_in, ">", t_out))
         ray_step(w, found, result)

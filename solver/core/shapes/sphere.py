@@ -18,9 +18,18 @@ from ...errors import GeometryError
 from ...record import frozen
 from ..crossings import Crossings, Event, Line, Start, crossing
 from ..entities import Ray, real, vector
-from ..exact import discriminant, sign, simplest, simplest_vec
+from ..exact import (
+    discriminant,
+    rational_gcd,
+    sign,
+    simplest,
+    simplest_vec,
+    sqrt_rational,
+    surd,
+)
 from ..raylines import point_at
 from ..results import SphereResult
+from ..scalar import one_surd
 from ..vector import Scalar, Vec3
 from ..working import Squared, Terms, eq
 
@@ -166,10 +175,10 @@ class Quadratic:
         f, v = ray.origin - sphere.centre, ray.direction
         a, b, c = simplest(v.norm2()), simplest(2 * f.dot(v)), simplest(f.norm2() - sphere.r2)
         rational = all(x.is_Rational for x in (a, b, c))
-        content = sp.gcd_list([a, b, c]) if rational else sp.Integer(1)
+        content = rational_gcd([a, b, c]) if rational else sp.Integer(1)  # sp.gcd_list's
         return cls(a, b, c, sp.Integer(1) if content == 0 else content)
 
-    @property
+    @cached_property
     def reduced(self) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         k = self.content
         return self.a / k, self.b / k, self.c / k
@@ -187,6 +196,24 @@ class Quadratic:
             return ()
         if s == 0:
             return (simplest(-b / (2 * a)),)
-        root = sp.sqrt(disc)
-        less, more = simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))
+        if a.is_Rational and b.is_Rational and disc.is_Rational:
+            less, more = _rational_roots(a, b, disc)
+        else:
+            root = sp.sqrt(disc)
+            less, more = simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))
         return (less, more) if sign(a) > 0 else (more, less)  # √disc > 0
+
+
+def _rational_roots(a: sp.Rational, b: sp.Rational, disc: sp.Rational) -> tuple[sp.Expr, sp.Expr]:
+    """(−b ∓ √disc)/2a of rational a, b and disc > 0, in rationals: −b/2a ∓ (k/2a)·√m where
+    √disc = k·√m (the values sympy's arithmetic and ``simplest`` give)."""
+    found = one_surd(sqrt_rational(disc))
+    if found is None:  # sympy's own √ left a form of another shape
+        root = sp.sqrt(disc)
+        return simplest((-b - root) / (2 * a)), simplest((-b + root) / (2 * a))
+    k, s, m = found  # √disc = k + s·√m: k = 0 or s = 0
+    r = -b / (2 * a)
+    if m == 1:
+        return simplest(r - k / (2 * a)), simplest(r + k / (2 * a))
+    s = s / (2 * a)
+    return surd(r, -s, m), surd(r, s, m)

@@ -12,7 +12,7 @@ import sympy as sp
 from ..crossings import Crossings, Event, Where
 from ..derivation import Working
 from ..entities import Ray
-from ..exact import T, sign, simplest
+from ..exact import T2, T, sign, simplest, sqrt_rational, t_poly
 from ..raylines import coordinates, evaluated_point
 from ..results import Solution, SphereResult
 from ..working import Dot, Eq, Implicit, Norm, Over, PlusMinus, Scaled, Squared, Sym, Terms, eq
@@ -20,6 +20,11 @@ from .sphere import Quadratic, Sphere
 
 P0, V, C = Sym("P0", vector=True), Sym("v", vector=True), Sym("C", vector=True)
 R, A, B, CC = sp.symbols("r a b c")
+R2, MINUS_R2, B2, MINUS_4AC = R**2, -(R**2), B**2, -4 * A * CC
+
+
+def _sqrt(value: sp.Expr) -> sp.Expr:
+    return sqrt_rational(value) if value.is_Rational else sp.sqrt(value)
 
 
 def _meets_equation(ray: Ray, sphere: Sphere) -> Eq:
@@ -47,13 +52,16 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
     if not sphere.at_origin():
         w.step("sphere-shift", eq(Terms((P0, Scaled(-1, C))), f), centre=sphere.centre)
     start = P0 if sphere.at_origin() else Terms((P0, Scaled(-1, C)))
-    vv, fv, ff = simplest(v.norm2()), simplest(f.dot(v)), simplest(f.norm2())
+    if all(x.is_Rational for x in (*v, *f, sphere.r2)):  # Quadratic.of worked them out
+        vv, fv, ff = q.a, q.b / 2, q.c + sphere.r2
+    else:
+        vv, fv, ff = simplest(v.norm2()), simplest(f.dot(v)), simplest(f.norm2())
     general = Terms(
         (
-            Implicit((Norm(V, True), T**2)),
+            Implicit((Norm(V, True), T2)),
             Implicit((Scaled(2, Dot(start, V)), T)),
             Norm(start, True),
-            -(R**2),
+            MINUS_R2,
         )
     )
     w.step("sphere-general", eq(general, 0))
@@ -62,12 +70,12 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
         eq(Norm(V, True), vv),
         eq(Dot(start, V), fv),
         eq(Norm(start, True), ff),
-        eq(R**2, sphere.r2),
+        eq(R2, sphere.r2),
     )
-    poly = q.a * T**2 + q.b * T + q.c
+    poly = t_poly(q.a, q.b, q.c)
     w.step(
         "sphere-substituted",
-        eq(Terms((vv * T**2, Implicit((Scaled(2, fv), T)), ff, -sphere.r2)), 0),
+        eq(Terms((t_poly(vv, 0, 0), Implicit((Scaled(2, fv), T)), ff, -sphere.r2)), 0),
         eq(poly, 0),
     )
     a, b, c = q.reduced
@@ -77,12 +85,12 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
             if q.content.is_Integer
             else ("sphere-multiply", 1 / q.content)
         )
-        w.step(key, eq(a * T**2 + b * T + c, 0), by=by)
+        w.step(key, eq(t_poly(a, b, c), 0), by=by)
     disc = q.disc
     where = sign(disc)
     w.step(
         {1: "sphere-disc-two", 0: "sphere-disc-tangent", -1: "sphere-disc-miss"}[where],
-        eq(Terms((B**2, -4 * A * CC)), Terms((Squared(b), Scaled(Scaled(-4, a), c))), disc),
+        eq(Terms((B2, MINUS_4AC)), Terms((Squared(b), Scaled(Scaled(-4, a), c))), disc),
         disc=disc,
     )
     result = SphereResult(found)
@@ -91,7 +99,7 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
         return Solution("sphere", problem, result, w.done())
     w.step(
         "sphere-roots",
-        eq(T, Over(PlusMinus(-b, sp.sqrt(disc)), 2 * a)),
+        eq(T, Over(PlusMinus(-b, _sqrt(disc)), 2 * a)),
         *(eq(T, x.t) for x in found.items),
     )
     w.step("sphere-points", *(evaluated_point(ray, x.t, x.point) for x in found.items))
