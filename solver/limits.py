@@ -309,7 +309,7 @@ def check_expression(tokens: Iterable[Any]) -> None:
                     f"the numbers in this input have more than {MAX_TOTAL_DIGITS} digits in all "
                     f"(the limit is passed at column {tok.pos + 1}); use fewer or shorter numbers"
                 )
-        elif _is_surd(tok):
+        elif tok.kind in ("sqrt", "name") and _is_surd(tok):
             surds += 1
             if surds > MAX_SURDS:
                 raise LimitError(

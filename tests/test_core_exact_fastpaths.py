@@ -22,6 +22,7 @@ from solver.core.exact import (
     sqrt_rational,
     surd,
     t_poly,
+    times_t,
 )
 from solver.core.raylines import coordinate, point_at
 from solver.core.scalar import one_surd
@@ -123,10 +124,11 @@ def test_comparing_rationals_is_the_sign_of_the_difference(seed: int) -> None:
     assert compare(sp.sqrt(2), sp.Rational(141, 100)) == 1
 
 
-def test_coordinate_v_t_is_sympys() -> None:
-    for v in (sp.S.One, sp.S.NegativeOne, sp.Rational(-5, 2), sp.Integer(3)):
-        assert coordinate(sp.S.Zero, v) == v * T
-        assert sp.srepr(coordinate(sp.S.Zero, v)) == sp.srepr(v * T)
+def test_v_t_is_sympys() -> None:
+    for v in (sp.S.One, sp.S.NegativeOne, sp.Rational(-5, 2), sp.Integer(3), sp.sqrt(2)):
+        same(times_t(v), v * T)
+        same(coordinate(sp.S.Zero, v), v * T)
+    assert coordinate(sp.Integer(4), sp.S.Zero) == 4
 
 
 @pytest.mark.parametrize("seed", range(4))

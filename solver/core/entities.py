@@ -28,7 +28,10 @@ def real(value: object, what: str) -> sp.Expr:
 
 def vector(value: object, what: str) -> Vec3:
     v = Vec3.of(value)
-    return Vec3(*(real(c, f"{what}'s {a}-component") for a, c in zip(AXES, v, strict=True)))
+    for a, c in zip(AXES, v, strict=True):
+        if not (c.is_Rational or one_surd(c) is not None):  # real(c) is c, or it raises
+            real(c, f"{what}'s {a}-component")
+    return v
 
 
 @frozen

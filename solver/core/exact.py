@@ -32,6 +32,7 @@ __all__ = [
     "simplest",
     "simplest_vec",
     "t_poly",
+    "times_t",
     "sqrt_rational",
     "surd",
     "unit_vec",
@@ -143,6 +144,13 @@ def line_at(p: sp.Rational, v: sp.Rational, t: tuple[sp.Rational, sp.Rational, i
 
 #: t², made once
 T2 = T**2
+
+
+def times_t(v: sp.Expr) -> sp.Expr:
+    """v·t as sympy writes it (``t_poly(v, 0)``): for a rational v ≠ 0 built directly."""
+    if getattr(v, "is_Rational", False) and v.p:
+        return T if v.p == v.q == 1 else sp.Mul._from_args((v, T))
+    return v * T
 
 
 def t_poly(*coeffs: sp.Expr) -> sp.Expr:

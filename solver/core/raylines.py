@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .entities import Ray
-from .exact import T, line_at, simplest, simplest_vec, t_poly
+from .exact import T, line_at, simplest_vec, times_t
 from .scalar import one_surd
 from .vector import AXES, Vec3
 from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq, sym
@@ -15,10 +15,15 @@ P = Sym("P")
 
 def coordinate(p: sp.Expr, v: sp.Expr) -> Math:
     """p + v·t written as the notes write it: 1 + t, 9 − t, 5 − 2t, t/2, 0."""
-    if v == 0:
+    if _zero(v):
         return p
-    vt = t_poly(v, 0)  # v·t, as sympy writes it
-    return Terms((p, vt)) if p != 0 else vt
+    vt = times_t(v)
+    return vt if _zero(p) else Terms((p, vt))
+
+
+def _zero(x: sp.Expr) -> bool:
+    """x == 0, structurally (a rational's numerator read at once)."""
+    return x.p == 0 if getattr(x, "is_Rational", False) else x == 0
 
 
 def coordinates(ray: Ray) -> tuple[Math, Math, Math]:
@@ -38,10 +43,9 @@ def parametric_point(ray: Ray) -> Eq:
 def point_lines(ray: Ray, t: sp.Expr) -> list[Eq]:
     """x = 1 + 2/3 = 5/3, y = 0, z = −2(2/3) = −4/3: each coordinate with t put in."""
     lines = []
-    for axis, p, v in zip(AXES, ray.origin, ray.direction, strict=True):
-        value = simplest(p + v * t)
+    for axis, p, v, value in zip(AXES, ray.origin, ray.direction, point_at(ray, t), strict=True):
         moved = t if v == 1 else Scaled(v, t)
-        shown = p if v == 0 else Terms((p, moved)) if p != 0 else moved
+        shown = p if _zero(v) else moved if _zero(p) else Terms((p, moved))
         lines.append(eq(sym(axis), value) if shown == value else eq(sym(axis), shown, value))
     return lines
 

@@ -48,11 +48,12 @@ class Box:
         hi = vector(self.hi, "the box's corner")
         ordered = []
         for axis, a, b in zip(AXES, lo, hi, strict=True):
-            if sign(a - b) == 0:
+            order = compare(a, b)
+            if order == 0:
                 raise GeometryError(
                     f"the box has zero thickness in {axis}: both {axis}-faces are {axis} = {a}"
                 )
-            ordered.append((a, b) if sign(b - a) > 0 else (b, a))
+            ordered.append((a, b) if order < 0 else (b, a))
         object.__setattr__(self, "lo", Vec3(*(p[0] for p in ordered)))
         object.__setattr__(self, "hi", Vec3(*(p[1] for p in ordered)))
 

@@ -18,7 +18,7 @@ from ...record import frozen
 from ..crossings import Crossings, Event, Line, Where, crossing
 from ..derivation import Working
 from ..entities import Ray, real, vector
-from ..exact import T, sign, simplest, unit_vec
+from ..exact import T, sign, simplest, times_t, unit_vec
 from ..raylines import P, coordinates, parametric_lines, point_at, point_lines
 from ..results import PlaneResult, Solution
 from ..vector import Scalar, Vec3
@@ -173,7 +173,8 @@ def solve_plane(ray: Ray, plane: Plane) -> Solution:
     n, v = plane.normal, ray.direction
     w.step("plane-parametric", *parametric_lines(ray), ray=ray)
     w.step("plane-substitute", substitution(ray, plane), plane=plane)
-    w.step("plane-collect", eq(result.n_dot_v * T, simplest(plane.offset - n.dot(ray.origin))))
+    k = simplest(plane.offset - n.dot(ray.origin))
+    w.step("plane-collect", eq(times_t(result.n_dot_v), k))  # (n·v)t = k − n·P0
     if result.hit is not None:
         c = result.hit
         w.step("plane-t", eq(T, c.t))
