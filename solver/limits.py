@@ -297,19 +297,19 @@ def check_expression(tokens: Iterable[Any]) -> None:
     instead of after minutes of sympy (the cost of exact working grows steeply with the number
     of different surds: see docs/limits.md).
     """
-    tokens = tokens if isinstance(tokens, list) else list(tokens)
+    tokens = list(tokens)
     most_distinct = int(_setting(SURD_ENV_VAR, MAX_DISTINCT_SURDS)) or len(tokens)
     seen: dict[str, int] = {}
     surds = digits = 0
     for k, tok in enumerate(tokens):
-        if tok.kind == "num":  # bare digits (most numbers) counted at once
-            digits += len(tok.text) if tok.text.isdigit() else sum(c.isdigit() for c in tok.text)
+        if tok.kind == "num":
+            digits += sum(c.isdigit() for c in tok.text)
             if digits > MAX_TOTAL_DIGITS:
                 raise LimitError(
                     f"the numbers in this input have more than {MAX_TOTAL_DIGITS} digits in all "
                     f"(the limit is passed at column {tok.pos + 1}); use fewer or shorter numbers"
                 )
-        elif tok.kind in ("sqrt", "name") and _is_surd(tok):
+        elif _is_surd(tok):
             surds += 1
             if surds > MAX_SURDS:
                 raise LimitError(
