@@ -5,18 +5,25 @@ from __future__ import annotations
 import sympy as sp
 
 from .entities import Ray
-from .exact import T, simplest, simplest_vec
+from .exact import T, line_at, simplest_vec, times_t
+from .scalar import one_surd
 from .vector import AXES, Vec3
-from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq
+from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq, sym
 
 P = Sym("P")
 
 
 def coordinate(p: sp.Expr, v: sp.Expr) -> Math:
     """p + v·t written as the notes write it: 1 + t, 9 − t, 5 − 2t, t/2, 0."""
-    if v == 0:
+    if _zero(v):
         return p
-    return Terms((p, v * T)) if p != 0 else v * T
+    vt = times_t(v)
+    return vt if _zero(p) else Terms((p, vt))
+
+
+def _zero(x: sp.Expr) -> bool:
+    """x == 0, structurally (a rational's numerator read at once)."""
+    return x.p == 0 if getattr(x, "is_Rational", False) else x == 0
 
 
 def coordinates(ray: Ray) -> tuple[Math, Math, Math]:
@@ -25,7 +32,7 @@ def coordinates(ray: Ray) -> tuple[Math, Math, Math]:
 
 def parametric_lines(ray: Ray) -> list[Eq]:
     """x = 1 + t, y = 0, z = −2t."""
-    return [eq(Sym(a), c) for a, c in zip(AXES, coordinates(ray), strict=True)]
+    return [eq(sym(a), c) for a, c in zip(AXES, coordinates(ray), strict=True)]
 
 
 def parametric_point(ray: Ray) -> Eq:
@@ -36,15 +43,19 @@ def parametric_point(ray: Ray) -> Eq:
 def point_lines(ray: Ray, t: sp.Expr) -> list[Eq]:
     """x = 1 + 2/3 = 5/3, y = 0, z = −2(2/3) = −4/3: each coordinate with t put in."""
     lines = []
-    for axis, p, v in zip(AXES, ray.origin, ray.direction, strict=True):
-        value = simplest(p + v * t)
+    for axis, p, v, value in zip(AXES, ray.origin, ray.direction, point_at(ray, t), strict=True):
         moved = t if v == 1 else Scaled(v, t)
-        shown = p if v == 0 else Terms((p, moved)) if p != 0 else moved
-        lines.append(eq(Sym(axis), value) if shown == value else eq(Sym(axis), shown, value))
+        shown = p if _zero(v) else moved if _zero(p) else Terms((p, moved))
+        lines.append(eq(sym(axis), value) if shown == value else eq(sym(axis), shown, value))
     return lines
 
 
 def point_at(ray: Ray, t: sp.Expr) -> Vec3:
+    """P(t), each coordinate in its simplest form (in rationals when the ray's numbers are
+    rational and t is p + q·√m, as a sphere's roots are)."""
+    found = one_surd(t) if isinstance(t, sp.Expr) else None
+    if found is not None and all(c.is_Rational for c in (*ray.origin, *ray.direction)):
+        return Vec3(*(line_at(p, v, found) for p, v in zip(ray.origin, ray.direction, strict=True)))
     return simplest_vec(ray.at(t))
 
 
