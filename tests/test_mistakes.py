@@ -155,3 +155,40 @@ def test_a_term_moved_without_its_sign_is_one_mistake_in_an_equation_and_in_t(li
     slips = [f for f in check.lines[1].findings if not f.ok]
     assert [(f.key, f.mistake) for f in slips] == [("moved-sign", "moved-sign")]
     assert check.lines[1].why() == why
+
+
+def test_one_walk_of_the_catalogue_counts_a_multiple_only_where_the_mistake_allows_it():
+    """first(): the same walk for answers and workings, each with its own number rule. An
+    'exact' mistake is met only by its value (−R, not −2R), a 'positive' one by any positive
+    multiple (2v for R = v), a 'longer' one only by a multiple that is not a unit vector (2R)."""
+    from solver import catalogue
+    from solver.check.graph import graph_of
+    from solver.check.mistakes import first, known_of
+    from solver.check.working.expect import multiple_of
+    from solver.core.exact import is_unit, same
+
+    known = known_of(graph_of(catalogue.get("reflect-example").solve()))
+    R, v = known.R, known.v
+
+    def walked(given):
+        return first(
+            "R",
+            known,
+            lambda w: same(given, w),
+            lambda w: multiple_of(given, w, "positive"),
+            lambda: is_unit(given),
+        )
+
+    def key(given):
+        found = walked(given)
+        return found[0].key if found is not None else None
+
+    assert [key(g) for g in (-R, -2 * R, 2 * v, 2 * R, R)] == [
+        "reflected-sign",
+        None,
+        "incoming-not-reflected.v",
+        "not-unit",
+        None,
+    ]
+    values = walked(2 * v)[1]  # type: ignore[index]
+    assert (values["incoming"], values["reflected"], values["light"]) == (v, R, known.L)

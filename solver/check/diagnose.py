@@ -23,7 +23,7 @@ from ..core.entities import Ray
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
-from .mistakes import T_SIGN, coordinate_variant, known_of, mistakes
+from .mistakes import T_SIGN, coordinate_variant, first, known_of
 from .numbers import agree, approx, at_place, near_miss, same, suggestion
 from .rules import Rules
 
@@ -194,16 +194,17 @@ def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bo
     """The first mistake of the catalogue (:mod:`solver.check.mistakes`) with quantity ``of``
     (R, n or L) whose wrong value the piece is, under the number rule: added with its code."""
     rules = ctx.rules
-    for mistake, wrong, values in mistakes(of, known_of(ctx.graph, outward=outward)):
-        how = point_how(piece, wrong, rules) is not None
-        if mistake.along == "positive":
-            how = how or parallel(piece, wrong, rules) == 1
-        elif mistake.along == "longer":
-            how = parallel(piece, wrong, rules) == 1 and not unit_length(piece, rules)
-        if how:
-            m.add(mistake.code, part, mistake.variant, **{**values, "given": piece.text})
-            return True
-    return False
+    found = first(
+        of,
+        known_of(ctx.graph, outward=outward),
+        lambda w: point_how(piece, w, rules) is not None,
+        lambda w: parallel(piece, w, rules) == 1,
+        lambda: unit_length(piece, rules),
+    )
+    if found is not None:
+        mistake, values = found
+        m.add(mistake.code, part, mistake.variant, **{**values, "given": piece.text})
+    return found is not None
 
 
 def _names(names: list[str]) -> str:

@@ -3,7 +3,7 @@ the wrong value it produces from the problem's quantities (read from its solutio
 stable code (``code`` and ``variant``: the answer checker's diagnosis, docs/diagnoses.md) and its
 two sentences (``[diagnosis]`` of templates/steps-check.toml for a final answer, ``[working]`` of
 templates/steps-working.toml for a line). The answer checker (:mod:`solver.check.reflect`) and
-the working checker (:mod:`solver.check.working.slips`) walk the same list in the same order,
+the working checker (:mod:`solver.check.working.slips`) take the same walk of it (:func:`first`),
 each matching a student's value under its own number rule, so one slip gets one code wherever
 it is written.
 
@@ -21,21 +21,17 @@ from typing import Any
 
 import sympy as sp
 
-from ..core.exact import T, sign, simplest, unit_vec
+from ..core.exact import coefficients, degree, sign, simplest, unit_vec
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from ..core.working import Squared, Terms
 
 
+@lru_cache(maxsize=4096)
 def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
     """R = 2(n·L)n − L with any n (the engine's own reflection takes a unit normal; a mistake
     needs the formula with other vectors: a normal that is not a unit vector, a rounded L).
     ``sign_of_dot=-1`` gives −2(n·L)n − L, what comes of the sign of n·L confused."""
-    return _reflect(normal, light, sign_of_dot)
-
-
-@lru_cache(maxsize=4096)
-def _reflect(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
     k = 2 * sign_of_dot * normal.dot(light)
     return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
 
@@ -252,19 +248,32 @@ def _t_negated(t: sp.Expr) -> Iterator[tuple[sp.Expr, dict[str, Any]]]:
 T_SIGN = Mistake("t", "wrong-value", "t-sign", "t-sign", _t_negated)
 
 
-def mistakes(of: str, known: Known) -> Iterator[tuple[Mistake, Vec3, dict[str, Any]]]:
-    """Each mistake with quantity ``of``, each wrong value it gives, and its sentences' values,
-    in the catalogue's order (a mistake whose quantities the problem lacks gives none)."""
+def first(
+    of: str,
+    known: Known,
+    equal: Callable[[Vec3], bool],
+    along: Callable[[Vec3], bool],
+    unit: Callable[[], bool],
+) -> tuple[Mistake, dict[str, Any]] | None:
+    """The one walk of the catalogue, for answers and workings: the first mistake with quantity
+    ``of`` whose wrong value the student's is (``equal(w)``, or a positive multiple: ``along(w)``,
+    ``unit()``: theirs is a unit vector, each under its checker's number rule), with its
+    sentences' values; None when none is (or the problem lacks the mistake's quantities)."""
     needs = {"R": ("R", "L", "n"), "n": ("n",), "L": ("L",)}[of]
     if any(getattr(known, name) is None for name in needs):
-        return
+        return None
     base = known.values()
-    for mistake in CATALOGUE:
-        if mistake.of != of:
-            continue
-        for value, extra in mistake.wrong(known):
-            if isinstance(value, Vec3):
-                yield mistake, value, {**base, **extra}
+    for mistake in (m for m in CATALOGUE if m.of == of):
+        for w, extra in mistake.wrong(known):
+            if not isinstance(w, Vec3):
+                continue
+            if mistake.along == "longer":
+                hit = along(w) and not unit()
+            else:
+                hit = equal(w) or (mistake.along == "positive" and along(w))
+            if hit:
+                return mistake, {**base, **extra}
+    return None
 
 
 def coordinate_variant(off: list[int], negated: Callable[[int], bool]) -> str:
@@ -281,16 +290,12 @@ def coordinate_variant(off: list[int], negated: Callable[[int], bool]) -> str:
 # ----- mistakes of an equation in t (only a working shows them: their code is their key) ----
 
 
-def _degree(term: sp.Expr) -> int:
-    return sp.Poly(term, T).degree() if not term.free_symbols - {T} else 0
-
-
 def _moved(before: Any) -> Iterator[tuple[sp.Expr, dict[str, Any]]]:
     """A term taken across '=' with its sign unchanged: the equation (L − R) − 2·side·term, for
     a term as written or for the collected constant (3t − 2 = 0 → 3t = −2); a number first,
     the likelier slip. ``before`` is the equation it was worked from (its ``expr``, ``terms``)."""
-    out = [side * term for term, side in before.terms if term != 0 and _degree(term) < 2]
-    constant = sp.Poly(before.expr, T).coeff_monomial(1)
+    out = [side * term for term, side in before.terms if term != 0 and (degree(term) or 0) < 2]
+    constant = (coefficients(before.expr) or (0,))[-1]
     if constant != 0:
         out.append(constant)
     out.sort(key=lambda term: bool(term.free_symbols))
@@ -325,8 +330,7 @@ def _same(one: tuple, other: tuple) -> bool:
 
 def _divided(before: Any) -> Iterator[tuple[sp.Expr, dict[str, Any]]]:
     """αt + β = 0 solved as t = −α/β: divided the wrong way round."""
-    poly = sp.Poly(before.expr, T)
-    beta, alpha = poly.coeff_monomial(1), poly.LC()
+    alpha, beta = coefficients(before.expr)
     if beta != 0:
         yield simplest(-alpha / beta), {"right": simplest(-beta / alpha), "by": alpha}
 

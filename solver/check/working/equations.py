@@ -49,7 +49,7 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
             return right("follows-true", "face")
         if state.coords is not None and _on_a_face(teq, state, own=True):
             return right("follows-own", "face", line=state.coords.line)
-        return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", None, state, step)
+        return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", state, step)
     prev = _previous(state)
     if (
         isinstance(prev, Stated)
@@ -71,7 +71,7 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
             )
     if facts.box is not None and _is_face_equation(e, state, own=True):
         return right("follows-own", "face", line=state.coords.line if state.coords else 0)
-    return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", prev, state, step)
+    return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", state, step)
 
 
 def _on_a_face(teq: TEquation, state: State, own: bool) -> bool:

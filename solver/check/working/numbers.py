@@ -54,34 +54,35 @@ def _passes(v: sp.Expr, e: sp.Expr, p: int | None) -> bool:
     return agree(written_at(v, None), e, rules) is not None
 
 
+def _pairs(value: Value, exact: Value, places: Places) -> list[tuple] | None:
+    """(index or None, component, exact value, places) of each; None: a vector and a number."""
+    if isinstance(value, Vec3) != isinstance(exact, Vec3):
+        return None
+    if not isinstance(value, Vec3):
+        return [(None, value, exact, p) for p in places[:1]]
+    spread = places if len(places) == 3 else (None,) * 3
+    return list(zip(range(3), value, exact, spread, strict=True))  # type: ignore[arg-type]
+
+
 def agrees(value: Value, exact: Value, places: Places) -> bool:
     """The value is the exact one, or each decimal component passes the number rule in force."""
     if same(value, exact):
         return True
-    if isinstance(value, Vec3) != isinstance(exact, Vec3):
-        return False
-    pairs = zip(value, exact, strict=True) if isinstance(value, Vec3) else [(value, exact)]
-    spread = places if len(places) == 3 or not isinstance(value, Vec3) else (None,) * 3
-    return all(_passes(v, e, p) for (v, e), p in zip(pairs, spread, strict=False))
+    pairs = _pairs(value, exact, places)
+    return pairs is not None and all(_passes(v, e, p) for _, v, e, p in pairs)
 
 
 def near_misses(value: Value, exact: Value, places: Places) -> list[tuple[int | None, Miss]]:
     """The decimal components that are nearly their exact value under the rule in force (the
     answer checker's near misses) but not right: each with its component index (None for a
     number)."""
-    if isinstance(value, Vec3) and isinstance(exact, Vec3) and len(places) == 3:
-        items = [(i, v, e, p) for i, (v, e, p) in enumerate(zip(value, exact, places, strict=True))]
-    elif not isinstance(value, Vec3) and not isinstance(exact, Vec3):
-        items = [(None, value, exact, places[0])]
-    else:
-        return []
     out: list[tuple[int | None, Miss]] = []
-    for i, v, e, p in items:
+    for i, v, e, p in _pairs(value, exact, places) or ():
         if not _decimal(v, e, p) or _passes(v, e, p):
             continue
         reason = near_miss(written_at(v, p), e, RULES.get())
         if reason is not None:
-            out.append((i, Miss(simplest(e), p, reason)))  # type: ignore[arg-type]
+            out.append((i, Miss(simplest(e), p, reason)))
     return out
 
 

@@ -7,13 +7,12 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...core.exact import T, same, sign, simplest, simplest_vec, unit_vec
+from ...core.exact import T, is_unit, same, sign, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
-from ...core.shapes.box import t_at
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
-from ..mistakes import coordinate_variant, known_of, mistakes
+from ..mistakes import coordinate_variant, first, known_of
 from .expect import Expect, multiple_of
 from .facts import State
 from .findings import Finding, wrong
@@ -108,23 +107,24 @@ def _part(given: Given, i: int | None) -> str:
 
 
 def _named(of: str, given: Given, state: State, step: str, own: bool = False) -> list[Finding]:
-    """The first mistake of the catalogue (:mod:`solver.check.mistakes`) with quantity ``of``
+    """The catalogue's first mistake (:func:`solver.check.mistakes.first`) with quantity ``of``
     whose wrong value the student's is: its [working] sentence, with the answer's code. With
     ``own``, the mistakes worked from n and L use the student's own n and L."""
     value = given.value
     if not isinstance(value, Vec3):
         return []
     mine = {"n": state.value("n"), "L": state.value("L")} if own else None
-    for mistake, w, values in mistakes(of, known_of(state.facts.graph, mine)):
-        if mistake.along == "exact":
-            hit = same(value, w) or agrees(value, w, given.places)
-        else:
-            hit = multiple_of(value, w, "positive") and not (
-                mistake.along == "longer" and same(value, w)
-            )
-        if hit:
-            return [wrong(mistake.working, step, mistake.key, **{**values, "given": given.text})]
-    return []
+    found = first(
+        of,
+        known_of(state.facts.graph, mine),
+        lambda w: same(value, w) or agrees(value, w, given.places),
+        lambda w: multiple_of(value, w, "positive"),
+        lambda: is_unit(value),
+    )
+    if found is None:
+        return []
+    mistake, values = found
+    return [wrong(mistake.working, step, mistake.key, **{**values, "given": given.text})]
 
 
 def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
@@ -207,17 +207,12 @@ def _ray_coordinate(expect: Expect, given: Given, state: State) -> list[Finding]
     ref = _ref(expect)
     if ref is None:
         return []
-    axis = AXES.index(expect.what.name)
-    return [
-        wrong(
-            "ray-coordinate",
-            "parametric",
-            axis=AXES[axis],
-            right=ref,
-            given=given.text,
-            ray=state.facts.ray,
-        )
-    ]
+    return [_ray_slip(AXES.index(expect.what.name), ref, given.text, state)]
+
+
+def _ray_slip(i: int, right: Value, given: str, state: State) -> Finding:
+    ray = state.facts.ray
+    return wrong("ray-coordinate", "parametric", axis=AXES[i], right=right, given=given, ray=ray)
 
 
 def _parametric(expect: Expect, given: Given, state: State) -> list[Finding]:
@@ -226,17 +221,7 @@ def _parametric(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     off = [i for i in range(3) if not same(given.value[i], ref[i])]
     if len(off) == 1:
-        i = off[0]
-        return [
-            wrong(
-                "ray-coordinate",
-                "parametric",
-                axis=AXES[i],
-                right=ref[i],
-                given=_part(given, i),
-                ray=state.facts.ray,
-            )
-        ]
+        return [_ray_slip(off[0], ref[off[0]], _part(given, off[0]), state)]
     return [wrong("value-wrong", "parametric", name=Applied(P, T), right=ref, given=given.text)]
 
 
@@ -288,8 +273,8 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
 
 def _t_on_ray(p0: Vec3, v: Vec3, point: Vec3) -> sp.Expr | None:
     """The t with P0 + t·v = point, or None when the point is not on the line."""
-    t = next((t for i in range(3) if (t := t_at(p0, v, i, point[i])) is not None), None)
-    return t if t is not None and same(simplest_vec(p0 + v * t), point) else None
+    t = simplest((point - p0).dot(v) / v.norm2())  # the foot of the point on the line
+    return t if same(simplest_vec(p0 + v * t), point) else None
 
 
 def _radius(expect: Expect, given: Given, state: State) -> list[Finding]:

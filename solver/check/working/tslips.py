@@ -36,12 +36,10 @@ def solutions(roots: tuple[sp.Expr, ...] | None) -> Any:
 # ----- equations ------------------------------------------------------------------------------
 
 
-def equation_slip(
-    teq: TEquation, text: str, prev: Stated | None, state: State, step: str
-) -> Finding:
-    """The slip in an equation that has neither the previous line's solutions nor the true ones."""
-    e, facts = teq.expr, state.facts
-    prev = state.equation  # the latest equation, even with t values written after it
+def equation_slip(teq: TEquation, text: str, state: State, step: str) -> Finding:
+    """The slip in an equation that has neither the previous line's solutions nor the true ones
+    (compared with the latest equation, even with t values written after it)."""
+    e, facts, prev = teq.expr, state.facts, state.equation
     before = prev.value if prev is not None else None
     if before is not None:
         if _factored(teq):
@@ -93,11 +91,10 @@ def _expansion(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
 
 def _scale(before: sp.Expr, e: sp.Expr) -> sp.Expr:
     """k with k·e comparable to ``before``: the ratio of their t² (or t) coefficients."""
-    pb, pe = sp.Poly(before, T), sp.Poly(e, T)
+    cb, ce = coefficients(before)[::-1], coefficients(e)[::-1]  # lowest power first
     for power in (2, 1):
-        cb, ce = pb.coeff_monomial(T**power), pe.coeff_monomial(T**power)
-        if ce != 0 and cb != 0:
-            return simplest(cb / ce)
+        if len(cb) > power < len(ce) and ce[power] != 0 and cb[power] != 0:
+            return simplest(cb[power] / ce[power])
     return sp.Integer(1)
 
 
@@ -273,9 +270,6 @@ def t_slip(
         for w, found in DIVIDED.wrong(before):
             if same(values[0], w):
                 return [wrong(DIVIDED.working, step, given=texts[0], **found)]
-        right = simplest(-sp.Poly(before.expr, T).coeff_monomial(1) / sp.Poly(before.expr, T).LC())
-        if any(same(values[0], w) for w, _ in T_SIGN.wrong(right)):
-            return [wrong(T_SIGN.working, step, T_SIGN.key, right=right, given=texts[0])]
     key = "t-not-solutions" if roots else "t-no-solutions"
     return [wrong(key, step, right=solutions(roots), given=", ".join(texts))]
 
