@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...core.exact import T, is_unit, same, sign, simplest, simplest_vec, unit_vec
+from ...core.exact import T, is_unit, same, simplest, simplest_vec, unit_vec
 from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
@@ -150,14 +150,12 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     if f is not None and f.free_symbols & {N, L, V}:
         return [_formula_slip(sp.expand(f), given)]
     found = _named("R", given, state, "reflected", own=True)
-    n, light = state.value("n"), state.value("L")
-    with_n = bool(found) and found[0].key == "R-n-not-unit"
-    own = isinstance(n, Vec3) and isinstance(light, Vec3)
-    if not with_n and own and sign(simplest(light.norm2() - 1)) != 0:  # type: ignore[union-attr]
+    light = state.value("L")
+    if found and found[0].key == "R-n-not-unit":
+        state.marked.add("unit")
+    elif isinstance(state.value("n"), Vec3) and isinstance(light, Vec3) and not is_unit(light):
         state.marked.add("unit")
         return [wrong("R-L-not-unit", "reflected", light=light, unit=unit_vec(light))]
-    if with_n:
-        state.marked.add("unit")
     return found
 
 
@@ -293,7 +291,7 @@ def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
     if head == N * L and not state.units():
         state.marked.add("unit")
         n, light = state.value("n"), state.value("L")
-        if isinstance(n, Vec3) and sign(simplest(n.norm2() - 1)) != 0:
+        if isinstance(n, Vec3) and not is_unit(n):
             return [wrong("dot-n-not-unit", "dot", normal=n, unit=unit_vec(n))]
         if isinstance(light, Vec3):
             return [wrong("R-L-not-unit", "dot", light=light, unit=unit_vec(light))]
