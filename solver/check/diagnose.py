@@ -23,7 +23,7 @@ from ..core.entities import Ray
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
-from .mistakes import T_SIGN, coordinate_variant, known_of, mistakes
+from .mistakes import T_SIGN, coordinate_variant, first, known_of, wrong_values
 from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, same, suggestion
 from .rules import Rules
 
@@ -195,29 +195,28 @@ def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bo
     (R, n or L) whose wrong value the piece is, under the number rule: added with its code.
     The wrong values (and their decimals) are the exercise's: worked out once (``Context.kept``)."""
     rules = ctx.rules
-    found = ctx.kept(("mistakes", of, outward), lambda: _wrong_values(of, ctx.graph, outward))
-    for mistake, wrong, values, decimals in found:
-        if mistake.along == "longer":
-            how = parallel(piece, wrong, rules) == 1 and not unit_length(piece, rules)
-        else:
-            near = not _surely_not(piece, decimals, rules)
-            how = near and point_how(piece, wrong, rules) is not None
-            if mistake.along == "positive":
-                how = how or parallel(piece, wrong, rules) == 1
-        if how:
-            m.add(mistake.code, part, mistake.variant, **{**values, "given": piece.text})
-            return True
-    return False
+    found, decimals = ctx.kept(
+        ("mistakes", of, outward), lambda: _wrong_values(of, ctx.graph, outward)
+    )
+    hit = first(
+        found,
+        lambda w: (
+            not _surely_not(piece, decimals[w], rules) and point_how(piece, w, rules) is not None
+        ),
+        lambda w: parallel(piece, w, rules) == 1,
+        lambda: unit_length(piece, rules),
+    )
+    if hit is not None:
+        mistake, values = hit
+        m.add(mistake.code, part, mistake.variant, **{**values, "given": piece.text})
+    return hit is not None
 
 
 def _wrong_values(of: str, graph, outward: bool) -> tuple:
-    """Each mistake with quantity ``of``, its wrong value, its sentences' values and the wrong
-    value's decimals (:func:`~solver.check.numbers.approx`)."""
-    known = known_of(graph, outward=outward)
-    return tuple(
-        (mistake, wrong, values, tuple(approx(c) for c in wrong))
-        for mistake, wrong, values in mistakes(of, known)
-    )
+    """Each mistake with quantity ``of``, its wrong value and its sentences' values; and each
+    wrong value's decimals (:func:`~solver.check.numbers.approx`)."""
+    found = tuple(wrong_values(of, known_of(graph, outward=outward)))
+    return found, {w: tuple(approx(c) for c in w) for _, w, _ in found}
 
 
 def _surely_not(piece: Piece, decimals: tuple[Decimal, ...], rules: Rules) -> bool:
