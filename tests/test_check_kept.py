@@ -37,10 +37,10 @@ def test_kept_works_a_value_out_once_per_solution_graph() -> None:
 def test_the_catalogue_s_wrong_values_are_kept_after_one_answer() -> None:
     _, solution = solved("reflect-example")
     check_exercise("reflect-example", "(-1/√6, 1/√6, -2/√6)")  # R negated: a named mistake
-    kept = vars(graph_of(solution))["_kept"][("mistakes", "R", True)]
+    kept, decimals = vars(graph_of(solution))["_kept"][("mistakes", "R", True)]
     negated = next(k for k in kept if k[0].code == "reflected-sign" and not k[0].variant)
     assert negated[1] == -graph_of(solution).get("R")
-    assert negated[3] == tuple(marks.approx(c) for c in negated[1])
+    assert decimals[negated[1]] == tuple(marks.approx(c) for c in negated[1])
     verdict = check_exercise("reflect-example", "(-0.408, 0.408, -0.816)")
     assert [d.code for d in verdict.diagnoses] == ["reflected-sign"]
 
@@ -53,9 +53,10 @@ def _decimals_near(value: sp.Expr, place: Decimal) -> list[str]:
 @pytest.mark.parametrize("rules", [DIGITS, from_table({"rule": "places", "at_least": 3}, "c")])
 def test_a_decimal_surely_off_is_never_one_that_matches(rules) -> None:
     _, solution = solved("reflect-example")
-    found = _wrong_values("R", graph_of(solution), True)
+    found, decimals_of = _wrong_values("R", graph_of(solution), True)
     surely = matched = 0
-    for _, wrong, _, decimals in found:
+    for _, wrong, _ in found:
+        decimals = decimals_of[wrong]
         for place in (Decimal("0.1"), Decimal("0.01"), Decimal("0.001")):
             for x in _decimals_near(wrong.x, place):
                 piece = point(f"({x}, {marks.approx(wrong.y):.4f}, {marks.approx(wrong.z):.4f})")

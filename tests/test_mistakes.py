@@ -163,7 +163,7 @@ def test_one_walk_of_the_catalogue_counts_a_multiple_only_where_the_mistake_allo
     multiple (2v for R = v), a 'longer' one only by a multiple that is not a unit vector (2R)."""
     from solver import catalogue
     from solver.check.graph import graph_of
-    from solver.check.mistakes import first, known_of
+    from solver.check.mistakes import first, known_of, wrong_values
     from solver.check.working.expect import multiple_of
     from solver.core.exact import is_unit, same
 
@@ -172,8 +172,7 @@ def test_one_walk_of_the_catalogue_counts_a_multiple_only_where_the_mistake_allo
 
     def walked(given):
         return first(
-            "R",
-            known,
+            wrong_values("R", known),
             lambda w: same(given, w),
             lambda w: multiple_of(given, w, "positive"),
             lambda: is_unit(given),
