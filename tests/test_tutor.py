@@ -137,7 +137,9 @@ def test_the_verdicts_are_in_the_words_of_check_working_json():
         tutor.answer(line)
     batch = working_json(check_exercise_working("plane-example", "\n".join(lines)))["lines"]
     events = [e for e in tutor.transcript() if e["event"] == "line"]
-    assert [{k: e[k] for k in ("line", "text", "verdict", "why", "step")} for e in events] == batch
+    assert [
+        {k: e[k] for k in ("line", "text", "verdict", "why", "step", "mistakes")} for e in events
+    ] == batch
 
 
 def _practice_ids() -> list[str]:

@@ -106,9 +106,10 @@ def test_the_transcript_is_json_lines_in_the_words_of_check_working_json(tmp_pat
         "verdict": "follows",
         "why": "Right: this is true of the problem.",
         "step": "parametric",
+        "mistakes": [],
     }
     assert events[1]["level"] == "pointing"
-    assert events[2]["verdict"] == "wrong"
+    assert events[2]["verdict"] == "wrong" and len(events[2]["mistakes"]) == 1
     assert events[3]["slips"] == [2] and events[3]["done"] is False
 
 
@@ -198,7 +199,9 @@ def test_check_marks_a_transcript_as_the_working_it_holds(tmp_path):
     lines = [e for e in events if e["event"] == "line"]
     checked = run("check", "plane-example", "--working", str(path), "--json")
     got = json.loads(checked.output)["lines"]
-    assert got == [{k: e[k] for k in ("line", "text", "verdict", "why", "step")} for e in lines]
+    assert got == [
+        {k: e[k] for k in ("line", "text", "verdict", "why", "step", "mistakes")} for e in lines
+    ]
     assert json.loads(checked.output)["first_wrong"] == 2
     batch = tmp_path / "class.csv"
     cell = path.read_text("utf-8").replace('"', '""')

@@ -10,6 +10,7 @@ import pytest
 
 from solver import catalogue
 from solver.check import check_exercise
+from solver.check.jsonout import verdict_json
 from solver.check.settings import Course
 from solver.check.working import check_exercise_working, working_json
 from solver.parse import Parser
@@ -145,11 +146,31 @@ def test_the_json_has_the_documented_fields():
         "verdict": "follows",
         "why": "Right: this is true of the problem.",
         "step": "parametric",
+        "mistakes": [],
     }
     assert data["lines"][5]["verdict"] == "note"
     assert data["first_wrong"] is None
     assert data["answer"]["correct"] is True
     assert data["answer"]["answer"] == "(5/3, 0, -4/3), behind"
+
+
+@pytest.mark.parametrize(
+    ("exercise", "line", "answer", "codes"),
+    [
+        ("reflect-example", "R = (-1/√6, 1/√6, -2/√6)", "(-1/√6, 1/√6, -2/√6)", ["reflected-sign"]),
+        ("plane-example", "P = (5/3, 0, 4/3)", "(5/3, 0, 4/3), behind", ["coordinate.sign"]),
+    ],
+)
+def test_a_wrong_line_s_json_names_its_slip_by_the_answer_checker_s_code(
+    exercise, line, answer, codes
+):
+    """The same slip, in a working line and in an answer: one code (``code.variant``, as
+    docs/diagnoses.md lists them) in both JSON objects."""
+    lines = working_json(check_exercise_working(exercise, line + "\n"))["lines"]
+    assert [(x["verdict"], x["mistakes"]) for x in lines] == [("wrong", codes)]
+    details = verdict_json(check_exercise(exercise, answer))["details"]
+    named = {d["code"] + (f".{d['variant']}" if d["variant"] else "") for d in details}
+    assert set(codes) <= named
 
 
 def test_line_numbers_count_blank_lines():

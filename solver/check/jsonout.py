@@ -82,8 +82,23 @@ def error_json(answer: str, message: str, exercise: str | None = None) -> dict[s
 __all__ = ["Vec3", "error_json", "verdict_json"]
 
 
+def line_json(check: Any) -> dict[str, Any]:
+    """One checked line of a working (a ``LineCheck``), as ``check --working --json`` and the
+    tutor's transcript write it."""
+    return {
+        "line": check.line,
+        "text": check.text,
+        "verdict": check.verdict,
+        "why": check.why(),
+        "step": check.step,
+        "mistakes": check.mistakes,
+    }
+
+
 def working_json(check) -> dict[str, Any]:
-    """lines (line, text, verdict, why, step), first_wrong, and the answer as check --json gives."""
+    """lines (line, text, verdict, why, step, mistakes), first_wrong, and the answer as check
+    --json gives. ``mistakes``: the codes of a wrong line's slips, the same codes the answer's
+    ``diagnoses`` give for the same mistake (the catalogue's, :mod:`solver.check.mistakes`)."""
     if check.answer is not None:
         answer = verdict_json(check.answer)
     else:
@@ -91,16 +106,7 @@ def working_json(check) -> dict[str, Any]:
     return {
         "exercise": check.exercise,
         "kind": check.kind,
-        "lines": [
-            {
-                "line": c.line,
-                "text": c.text,
-                "verdict": c.verdict,
-                "why": c.why(),
-                "step": c.step,
-            }
-            for c in check.lines
-        ],
+        "lines": [line_json(c) for c in check.lines],
         "first_wrong": check.first_wrong,
         "answer": answer,
     }

@@ -144,14 +144,3 @@ def _head(chain: Any, canon: Any) -> str:
     if len(chain.members) > 1 and "t" in first and not set(first) & set("xyzPnLR"):
         return "eq"
     return first
-
-
-def line_json(check: Any) -> dict[str, Any]:
-    """One line as ``check --working --json`` writes it (line, text, verdict, why, step)."""
-    return {
-        "line": check.line,
-        "text": check.text,
-        "verdict": check.verdict,
-        "why": check.why(),
-        "step": check.step,
-    }

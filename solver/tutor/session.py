@@ -12,10 +12,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..check.jsonout import line_json
 from ..core.results import Solution
 from ..words import tutor_line, wording
 from .course import LEVELS, HintCosts
-from .judge import Judge, TutorError, line_json
+from .judge import Judge, TutorError
 from .plan import Step, hint_words, plan_of
 from .records import Hint, Reply, Summary
 

@@ -62,6 +62,13 @@ class LineCheck:
         pick = [f for f in self.findings if not f.ok] or list(self.findings)
         return pick[0].step if pick and pick[0].step else None
 
+    @property
+    def mistakes(self) -> list[str]:
+        """The codes of a wrong line's slips, each once, in order (none for any other line)."""
+        if self.verdict != "wrong":
+            return []
+        return list(dict.fromkeys(f.mistake for f in self.findings if not f.ok))
+
     def why(self, style: str = "unicode") -> str:
         """The reason, in words: every slip for a wrong line; for a line that follows, where it
         follows from the student's own values if any part of it does (a line with one true
