@@ -25,6 +25,7 @@ import sympy as sp
 from ..core.crossings import Crossings, Event
 from ..core.exact import T, discriminant, order_key, sign, simplest, simplest_vec, unit_vec
 from ..core.raylines import coordinates_at
+from ..core.reflect import reflection
 from ..core.results import Solution
 from ..core.vector import Vec3
 
@@ -257,7 +258,7 @@ def _reflection(g: Graph, problem: dict, result: Any) -> None:
 
 
 def _reflected(q) -> Vec3:
-    return simplest_vec(q("n") * (2 * q("n·L")) - q("L"))
+    return reflection(q("n"), q("L"), q("n·L"))
 
 
 def _normal(g: Graph, problem: dict, result: Any) -> None:

@@ -16,24 +16,15 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
 from typing import Any
 
 import sympy as sp
 
 from ..core.exact import coefficients, degree, sign, simplest, unit_vec
+from ..core.reflect import reflection
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from ..core.working import Squared, Terms
-
-
-@lru_cache(maxsize=4096)
-def reflect_formula(normal: Vec3, light: Vec3, sign_of_dot: int = 1) -> Vec3:
-    """R = 2(n·L)n − L with any n (the engine's own reflection takes a unit normal; a mistake
-    needs the formula with other vectors: a normal that is not a unit vector, a rounded L).
-    ``sign_of_dot=-1`` gives −2(n·L)n − L, what comes of the sign of n·L confused."""
-    k = 2 * sign_of_dot * normal.dot(light)
-    return Vec3(*(simplest(k * a - b) for a, b in zip(normal, light, strict=True)))
 
 
 @dataclass(frozen=True)
@@ -150,7 +141,7 @@ class Mistake:
 def _dot_sign(k: Known) -> Iterator[Wrong]:
     n_l = simplest(k.n.dot(k.L))
     if sign(n_l) != 0:
-        wrong = reflect_formula(k.n, k.L, -1)  # −2(n·L)n − L: the sign of n·L dropped
+        wrong = reflection(k.n, k.L, -k.n.dot(k.L))  # −2(n·L)n − L: the sign of n·L dropped
         for w in (wrong, -wrong):
             yield w, {"n_dot_l": n_l}
 
@@ -158,7 +149,7 @@ def _dot_sign(k: Known) -> Iterator[Wrong]:
 def _far_reflected(k: Known) -> Iterator[Wrong]:
     if k.shape is not None:
         for c in k.far:
-            yield reflect_formula(k.shape.normal_at(c.point, c.part), k.L), _far(c)
+            yield reflection(k.shape.normal_at(c.point, c.part), k.L), _far(c)
 
 
 def _far(c) -> dict[str, Any]:
@@ -169,10 +160,10 @@ def _not_unit_normal(k: Known) -> Iterator[Wrong]:
     """R worked out with a normal that is not a unit vector: the raw normal (either way) or,
     in a working, the student's own n."""
     if k.own_n is not None:
-        yield reflect_formula(k.own_n, k.L), {"normal": k.own_n, "unit": unit_vec(k.own_n)}
+        yield reflection(k.own_n, k.L), {"normal": k.own_n, "unit": unit_vec(k.own_n)}
     raw = k.raw  # (−raw gives the same R: 2(n·L)n is even in n)
     if raw is not None and sign(simplest(raw.norm2() - 1)) != 0:
-        yield reflect_formula(raw, k.L), {"normal": raw}
+        yield reflection(raw, k.L), {"normal": raw}
 
 
 def _divisors(k: Known) -> list[tuple[str, sp.Expr]]:
@@ -194,7 +185,7 @@ def _over(name: str, to_r: bool) -> Callable[[Known], Iterator[Wrong]]:
     def wrong(k: Known) -> Iterator[Wrong]:
         for normal, d in ((k.raw / d, d) for which, d in _divisors(k) if which == name):
             shown = {"normal": normal, "divisor": d}
-            yield from [(reflect_formula(normal, k.L), shown)] if to_r else _ways(k, normal, shown)
+            yield from [(reflection(normal, k.L), shown)] if to_r else _ways(k, normal, shown)
 
     return wrong
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from ..core.reflect import reflection
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
@@ -15,7 +16,7 @@ from . import anyshape
 from .diagnose import IMPRECISE, coordinate, named, near_whys, nearly, short_vectors
 from .follow import normal_at, reflected_from
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
-from .mistakes import known_of, reflect_formula
+from .mistakes import known_of
 from .points import diagnose_first
 
 
@@ -186,7 +187,7 @@ def _early_candidates(normal: Vec3, light: Vec3) -> tuple[tuple[str, str, Vec3, 
     for what, vector in (("n", normal), ("l", light)):
         for shown, short in short_vectors(vector):
             n, l_ = (short, light) if what == "n" else (normal, short)
-            out.append((what, shown, vector, reflect_formula(n, l_)))
+            out.append((what, shown, vector, reflection(n, l_)))
     return tuple(out)
 
 

@@ -4,6 +4,8 @@ R = 2(n·L)n − L; off any shape the normal at the first hit P is the shape's o
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from ..errors import GeometryError
@@ -22,6 +24,16 @@ PT, C = Sym("P", vector=True), Sym("C", vector=True)
 
 def _unit(v: Vec3) -> Vec3:
     return simplest_vec(v / v.norm())
+
+
+@lru_cache(maxsize=4096)
+def reflection(normal: Vec3, light: Vec3, n_dot_l: sp.Expr | None = None) -> Vec3:
+    """R = 2(n·L)n − L for any n and L, in its simplest form. The engine's own reflection below
+    takes a unit normal and writes its working; a slip (a normal that is not a unit vector, a
+    rounded L) or a student's own values need the bare formula. ``n_dot_l``: the value of n·L to
+    use (a student's own, or −n·L for the sign of n·L confused), else n·L itself."""
+    nl = normal.dot(light) if n_dot_l is None else n_dot_l
+    return simplest_vec(normal * (2 * nl) - light)
 
 
 def _reflect_steps(w: Working, direction: Vec3, normal: Vec3) -> tuple[Vec3, sp.Expr, Vec3]:

@@ -8,8 +8,9 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest, simplest_vec, unit_vec
+from ...core.exact import T, sign, simplest, unit_vec
 from ...core.raylines import P
+from ...core.reflect import reflection
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
 from ...parse.working import DERIVED, T_ENTRY, T_EXIT
@@ -264,7 +265,7 @@ def reflected(state: State) -> Expect:
         if true is not None:  # the graph's R from their own n, L and n·L
             redo = state.follow("R", "n", "L", "n·L")
         else:  # a problem with no R of its own: the notes' formula with their values
-            redo = simplest_vec(n * (2 * (nl.value if nl is not None else n.dot(L))) - L)
+            redo = reflection(n, L, nl.value if nl is not None else None)
         own.append((redo, max(lines) if lines else None))
     own.extend(_own(state, "R"))  # the student's own R again
     return Expect(Sym("R", vector=True), "reflected", _one(true), tuple(own), "", "R", "reflected")
