@@ -5,6 +5,7 @@ imported."""
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -21,9 +22,14 @@ print(json.dumps({{"code": code, "modules": sorted(sys.modules), "out": out.getv
 """
 
 
-def fresh_run(args: list[str]) -> dict:
-    """``{"code", "modules", "out"}`` of ``raysolve ARGS`` run in a new interpreter."""
+def fresh_run(args: list[str], env: dict[str, str] | None = None) -> dict:
+    """``{"code", "modules", "out"}`` of ``raysolve ARGS`` run in a new interpreter (``env``:
+    variables added to its environment)."""
     done = subprocess.run(
-        [sys.executable, "-c", _PROBE.format(args=args)], capture_output=True, text=True, check=True
+        [sys.executable, "-c", _PROBE.format(args=args)],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={**os.environ, **(env or {})},
     )
     return json.loads(done.stdout)

@@ -20,7 +20,7 @@ from solver.classwork.batch import (
     summary,
 )
 from solver.classwork.report import gradebook_csv
-from solver.render.verdict import BatchView
+from solver.render.batch import BatchView
 
 DATA = Path(__file__).parent / "data" / "check"
 

@@ -17,7 +17,7 @@ from solver.classwork.batch import BatchError, gradebook_csv, report_csv, run_ba
 from solver.classwork.batchio import MAX_CELL, decode
 from solver.cli.app import app
 from solver.limits import TimeLimitError
-from solver.render.verdict import BatchView
+from solver.render.batch import BatchView
 
 ROWS = 'student,exercise,answer\nbéa,plane-example,"(5/3, 0, -4/3), behind"\n'
 

@@ -20,7 +20,8 @@ from solver.classwork import batch as batch_module
 from solver.classwork.batch import SAMPLE, report_csv, run_batch
 from solver.cli.app import app
 from solver.parse.answer.grammar import parse_answer
-from solver.render.verdict import BatchView, VerdictView
+from solver.render.batch import BatchView
+from solver.render.verdict import VerdictView
 
 R = sp.Rational
 README = (Path(__file__).parent.parent / "docs/checking.md").read_text(encoding="utf-8")

@@ -10,7 +10,8 @@ from typer.testing import CliRunner
 from solver.api import solve_text
 from solver.catalogue import catalogue
 from solver.cli.app import app
-from solver.parse.question import read_question
+from solver.parse import parse_plane
+from solver.parse.question import QuestionError, read_question
 from solver.render.reading import reading_line
 
 runner = CliRunner()
@@ -101,3 +102,39 @@ def test_every_mode_solves_as_the_matching_command(exercise, mode):
     got = json.loads(pasted.stdout)
     got.pop("question")
     assert got == json.loads(typed.stdout)
+
+
+@pytest.mark.parametrize(
+    ("question", "plane"),
+    [
+        ("Find where the ray (1,0,0)+t(1,0,-2) meets the plane x+2y-z-3=0", "x+2y-z-3=0"),
+        ("ray (1,0,0)+t(1,0,-2), plane x-y-z=3: where do they meet", "x-y-z=3"),
+        ("Where does (0,0,1)+t(1,1,1) meet 2y-x=3?", "2y-x=3"),
+        ("Where does (0,0,1)+t(1,1,1) meet the plane z-y-x+1=0?", "z-y-x+1=0"),
+    ],
+)
+def test_a_minus_between_two_axes_is_maths_not_a_hyphen(question, plane):
+    """'y-z' in an unspaced equation is y minus z (it was read as the 'y-' of 'the y-plane',
+    which cut x+2y-z-3=0 in two and solved the plane z − 3 = 0 instead)."""
+    reading = read_question(question)
+    assert reading.values["plane"] == parse_plane(plane)
+
+
+@pytest.mark.parametrize(
+    "question",
+    [
+        "The ray (0,0,5)+t(0,0,-1) meets the z-plane z = 0: where?",
+        "Where does the ray (1,1,5)+t(0,0,-1) cross the xy-plane z = 0?",
+        "The ray (0,3,5)+t(0,0,-1) runs parallel to the y-axis? It meets z = 0 where?",
+    ],
+)
+def test_a_hyphen_to_a_word_is_still_prose(question):
+    assert read_question(question).values["plane"] == parse_plane("z = 0")
+
+
+def test_maths_cut_where_nothing_parts_it_is_refused_not_half_read():
+    """A run of maths cut in two with no space between the halves, one half unreadable: the
+    question is refused, naming the half not read, never solved with the other half alone."""
+    with pytest.raises(QuestionError) as info:
+        read_question("Find where the ray (1,0,0)+t(1,0,-2) meets the plane x+2y-z-3=0w+1=2")
+    assert "cannot read" in str(info.value)

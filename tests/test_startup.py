@@ -50,18 +50,24 @@ def test_the_probe_sees_sympy_when_a_command_solves():
     assert json.loads(got["out"])["t"] == "1/2"
 
 
-def test_json_output_loads_no_rich_and_the_working_does():
-    """rich is loaded with the first console: a solve printed as JSON never makes one, the
-    working printed on the terminal does (and both print the solution)."""
+def test_json_and_piped_output_load_no_rich_and_a_terminal_does():
+    """rich is loaded with the first console: a solve printed as JSON never makes one, nor does
+    the working written to a pipe (its plain lines are what rich would print); the working on a
+    terminal does, and prints the same lines."""
     ray, sphere = "(-3, 0, 0) + t(1, 1, 0)", "x^2 + y^2 + z^2 = 5"
     as_json = fresh_run(["sphere", "--ray", ray, "--sphere", sphere, "--json"])
     assert as_json["code"] in (0, None)
     assert json.loads(as_json["out"])["status"] == "two"
     assert [m for m in as_json["modules"] if m.split(".")[0] == "rich"] == []
-    working = fresh_run(["sphere", "--ray", ray, "--sphere", sphere, "--plain"])
-    assert working["code"] in (0, None)
-    assert "rich.console" in working["modules"]
-    assert working["out"].endswith("point (-2, 1, 0), the nearer of the two.\n")
+    piped = fresh_run(["sphere", "--ray", ray, "--sphere", sphere, "--plain"])
+    assert piped["code"] in (0, None)
+    assert [m for m in piped["modules"] if m.split(".")[0] == "rich"] == []
+    assert piped["out"].endswith("point (-2, 1, 0), the nearer of the two.\n")
+    terminal = fresh_run(
+        ["sphere", "--ray", ray, "--sphere", sphere, "--plain"], env={"TTY_COMPATIBLE": "1"}
+    )
+    assert "rich.console" in terminal["modules"]
+    assert terminal["out"] == piped["out"]
 
 
 def test_a_solving_run_collects_nothing_before_sympy_is_frozen():
@@ -182,3 +188,44 @@ def test_help_loads_no_traceback_renderer_and_a_traceback_is_still_real():
     )
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     assert done.stdout.split() == ["False", "False", "True", "True"]
+
+
+def test_a_solving_command_leaves_sympys_tensors_out():
+    """sympy's first Add imports its tensors, and they its polyhedral groups (30 ms): the
+    command line puts a stand-in there (solver.cli.lean), and solves the same."""
+    code = (
+        "import atexit, sys\n"
+        "atexit.register(lambda: sys.stderr.write("
+        "f\"loaded {'sympy.combinatorics' in sys.modules}\\n\"))\n"
+        "sys.argv = ['raysolve', 'sphere', '--ray', '(-3, 0, 0) + t(1, 1, 0)', '--sphere', "
+        "'x^2 + y^2 + z^2 = 5', '--plain']\n"
+        "from solver.cli import main\nmain()\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0
+    assert done.stderr == "loaded False\n"
+    assert done.stdout.endswith("point (-2, 1, 0), the nearer of the two.\n")
+
+
+def test_the_tensor_stand_in_answers_only_what_add_asks():
+    code = (
+        "import sys\nfrom solver.cli.lean import leave_out_tensors\nleave_out_tensors()\n"
+        "import sympy\nx = sympy.Symbol('x')\n"
+        "print(x + 1 + x, 'sympy.combinatorics' in sys.modules)\n"
+        "import sympy.tensor.tensor as t\n"
+        "try:\n    t.TensorIndexType\nexcept AttributeError as err:\n    print(err)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.stdout == (
+        "2*x + 1 False\nsympy.tensor.tensor.TensorIndexType: raysolve's command line leaves "
+        "sympy's tensors out (solver.cli.lean)\n"
+    )
+
+
+def test_a_loaded_tensor_module_is_left_as_it_is():
+    import sympy.tensor.tensor as real
+
+    from solver.cli.lean import leave_out_tensors
+
+    leave_out_tensors()
+    assert sys.modules["sympy.tensor.tensor"] is real

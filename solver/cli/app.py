@@ -85,7 +85,10 @@ def _load_frozen() -> None:
     gc.disable()
     try:
         import sympy  # noqa: F401
-        import sympy.tensor.tensor  # noqa: F401 - what sympy's Add loads on its first use
+
+        from .lean import leave_out_tensors
+
+        leave_out_tensors()  # what sympy's Add would load on its first use, 30 ms
 
         from . import commands
 

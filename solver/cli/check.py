@@ -10,6 +10,7 @@ import typer
 from ..errors import BudgetError, RaysolveError, shown
 from ..limits import time_limit
 from .common import JsonOpt, PlainOpt, console, err_console, fail, friendly, print_json
+from .streams import print_view
 from .working import WorkingOpt
 
 EPILOG = (
@@ -173,7 +174,7 @@ def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, pla
     if as_json:
         print_json(verdict_json(verdict))
     else:
-        console(plain).print(VerdictView(verdict, plain))
+        print_view(VerdictView(verdict, plain), plain)
     return 0 if verdict.correct else 1
 
 
@@ -182,7 +183,7 @@ def _batch(
 ) -> int:
     from ..classwork.batch import BATCH_SECONDS, gradebook_csv, report_object, stream_batch
     from ..fileout import refuse_existing, write_atomic  # a batch writes files; one answer none
-    from ..render.verdict import BatchView
+    from ..render.batch import BatchView
 
     report, gradebook = outputs
     row_budget, budget = budgets

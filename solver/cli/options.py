@@ -19,7 +19,8 @@ import typer
 from ..errors import RaysolveError
 from ..record import frozen
 from ..words import message
-from .common import JsonOpt, PlainOpt, console, err_console, print_json
+from .common import JsonOpt, PlainOpt, err_console, print_json
+from .streams import print_line, print_view
 
 if TYPE_CHECKING:
     from ..core.results import Solution
@@ -196,11 +197,14 @@ class Note(Protocol):
 def _say(note: Note | None, out: Output, stderr: bool = False, gap: bool = True) -> None:
     """The note's one line (never wrapped) and a blank line: on stdout, or on stderr when
     stdout is a document."""
-    if note is not None:
-        target = err_console() if stderr else console(out.plain)
-        target.print(note.line(out.plain), markup=False, soft_wrap=True)
-        if gap and not stderr:
-            target.print()
+    if note is None:
+        return
+    if stderr:
+        err_console().print(note.line(out.plain), markup=False, soft_wrap=True)
+        return
+    print_line(note.line(out.plain), out.plain)
+    if gap:
+        print_line("", out.plain)
 
 
 def _refuse(out: Output) -> None:
@@ -275,7 +279,7 @@ def finish(solution: Solution, out: Output, note: Note | None = None) -> None:
     from ..render.terminal import DerivationView
 
     _say(note, out)
-    console(out.plain).print(DerivationView(solution.derivation, plain=out.plain), crop=False)
+    print_view(DerivationView(solution.derivation, plain=out.plain), out.plain, crop=False)
 
 
 def _verdict(solution: Solution, out: Output):
@@ -301,6 +305,6 @@ def _show_verdict(verdict, out: Output, note: Note | None = None) -> None:
         print_json({**verdict_json(verdict), **(note.fields() if note else {})})
     else:
         _say(note, out)
-        console(out.plain).print(VerdictView(verdict, plain=out.plain))
+        print_view(VerdictView(verdict, plain=out.plain), out.plain)
     if not verdict.correct:
         raise typer.Exit(1)

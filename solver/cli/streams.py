@@ -17,7 +17,7 @@ import os
 import sys
 from typing import TYPE_CHECKING, Any
 
-from .terminal import FALLBACK_HEIGHT, FALLBACK_WIDTH, sane_size  # noqa: F401
+from .terminal import FALLBACK_HEIGHT, FALLBACK_WIDTH, piped_width, sane_size  # noqa: F401
 
 if TYPE_CHECKING:  # rich loads with the first console, not here: --json prints none
     from rich.console import Console
@@ -39,6 +39,32 @@ def console(plain: bool = False) -> Console:
     if plain:
         return SafeConsole(color_system=None)
     return SafeConsole()
+
+
+def print_view(view: Any, plain: bool = False, crop: bool = True) -> None:
+    """Print ``view`` as ``console(plain).print(view, crop=crop)`` does. When standard output
+    is no terminal and no colour is forced (:func:`~solver.cli.terminal.piped_width`), rich
+    would print the view's plain lines, so they are written without loading it: the view's
+    ``printed(width)``, unless that says rich would change them, or stdout cannot take them."""
+    width = piped_width()
+    lines = None if width is None else view.printed(width)
+    if lines is not None:
+        text = "".join(line + "\n" for line in lines)
+        if _encodable(text, sys.stdout) == text:
+            sys.stdout.write(text)
+            sys.stdout.flush()  # as rich flushes after each print
+            return
+    console(plain).print(view, crop=crop)
+
+
+def print_line(text: str, plain: bool = False) -> None:
+    """Print ``text`` whole, as ``console(plain).print(text, markup=False, soft_wrap=True)``
+    does: without rich when that would print just the text (:func:`print_view`)."""
+    if piped_width() is not None and text.isprintable() and _encodable(text, sys.stdout) == text:
+        sys.stdout.write(text + "\n")
+        sys.stdout.flush()
+        return
+    console(plain).print(text, markup=False, soft_wrap=True)
 
 
 def err_console() -> Console:

@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import os
+import sys
 
 #: the terminal size when COLUMNS or LINES is 0, not a number or absurd (issue 26)
 FALLBACK_WIDTH, FALLBACK_HEIGHT, MOST_COLUMNS = 80, 25, 4096
@@ -29,3 +30,38 @@ def sane_size() -> None:
         size = _size(name, fallback)
         if size is not None and os.environ.get(name) != str(size):
             os.environ[name] = str(size)
+
+
+def piped_width() -> int | None:
+    """The width a raysolve console has when standard output is no terminal, or None when rich
+    would take it for one (or cannot be asked the same way here: Windows, no stdout). rich
+    decides it so: TTY_COMPATIBLE=1 is a terminal and 0 is not; else FORCE_COLOR set and not
+    empty is one; else ``isatty()``. The width is then COLUMNS when it is set (sane, or 80: see
+    :func:`_size`), else the size of whichever of stdin, stdout and stderr is a terminal, else 80.
+    """
+    if os.name == "nt" or sys.stdout is None:
+        return None
+    tty = os.environ.get("TTY_COMPATIBLE", "")
+    if tty == "1":
+        return None
+    if tty != "0":
+        force = os.environ.get("FORCE_COLOR")
+        if force is not None and force != "":
+            return None
+        if force is None:
+            isatty = getattr(sys.stdout, "isatty", None)
+            try:
+                if isatty is not None and isatty():
+                    return None
+            except ValueError:  # a closed stream: rich takes it for no terminal
+                pass
+    width = _size("COLUMNS", FALLBACK_WIDTH)
+    if width is not None:
+        return width
+    for fd in (0, 1, 2):
+        try:
+            width = os.get_terminal_size(fd).columns
+        except (AttributeError, ValueError, OSError):
+            continue
+        break
+    return width or FALLBACK_WIDTH

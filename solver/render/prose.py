@@ -16,9 +16,11 @@ Only a piece of maths wider than the whole line is broken: after a comma, else a
 from __future__ import annotations
 
 import re
+from typing import TYPE_CHECKING, Any
 
-from rich.console import Console, ConsoleOptions, RenderResult
-from rich.text import Text
+if TYPE_CHECKING:  # rich loads with the first Prose, not with this module (wrap needs none)
+    from rich.console import Console, ConsoleOptions, RenderResult
+    from rich.text import Text
 
 #: stands for a space inside a piece of maths until the sentence is laid out
 GLUE = "\x1f"
@@ -131,12 +133,19 @@ def _cut(text: str, line: int, width: int) -> tuple[int, int]:
     return 3, line + width
 
 
+def rich_text() -> Any:
+    """rich's Text class, imported on first use."""
+    from rich.text import Text
+
+    return Text
+
+
 class Prose:
     """A sentence (a str, or a styled rich Text) as a renderable, wrapped by :func:`line_starts`
     at the width it is given; ``indent`` goes before every line."""
 
     def __init__(self, text: str | Text, style: str = "", indent: str = ""):
-        self.text = text if isinstance(text, Text) else Text(text, style=style)
+        self.text = text if not isinstance(text, str) else rich_text()(text, style=style)
         self.indent = indent
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
@@ -146,6 +155,6 @@ class Prose:
                 line.rstrip()
                 line.plain = line.plain.replace(GLUE, " ")
                 if self.indent:
-                    line = Text(self.indent) + line
+                    line = rich_text()(self.indent) + line
                 line.no_wrap, line.overflow = True, "ignore"
                 yield line

@@ -1,21 +1,25 @@
-"""The working in a terminal: a rich renderable that describes, and the console prints."""
+"""The working in a terminal: a rich renderable that describes, and the console prints; and the
+same lines as plain text, which a command writes without rich when rich would print just them
+(:func:`solver.cli.streams.print_view`)."""
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 from functools import partial
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import sympy as sp
-from rich.console import Console, ConsoleOptions, RenderResult
-from rich.text import Text
+
+if TYPE_CHECKING:  # rich loads when a console prints the view, not with this module
+    from rich.console import Console, ConsoleOptions, RenderResult
+    from rich.text import Text
 
 from ..core.derivation import Derivation
 from ..core.vector import Vec3
 from ..core.working import Eq
 from ..printing import decimal, decimal_vec, fmt
 from ..words import for_output, step_sentence, title
-from .prose import Prose, keep
+from .prose import Prose, keep, rich_text, wrap
 
 
 def needs_decimal(value: Any) -> bool:
@@ -51,8 +55,9 @@ class DerivationView:
         self.style = "ascii" if plain else "unicode"
         self.decimals = decimals
 
-    def _lines(self, math: Any, width: int) -> Iterator[Text]:
-        """A line of maths; a long chain a = b = c … breaks before each '=', aligned."""
+    def _pieces(self, math: Any, width: int) -> Iterator[tuple[str, str, str]]:
+        """A line of maths as (indent, maths, decimal); a long chain a = b = c … breaks before
+        each '=', aligned."""
         whole = fmt(math, self.style)
         last = math.items[-1] if isinstance(math, Eq) else None
         tail = ""
@@ -63,17 +68,18 @@ class DerivationView:
             head = fmt(math.items[0], self.style)
             pieces = [fmt(item, self.style) for item in math.items[1:]]
             for i, piece in enumerate(pieces):
-                line = _maths("    " + (head if i == 0 else " " * len(head)) + " = ")
-                line.append(piece, style="bold cyan")
-                if i == len(pieces) - 1 and tail:
-                    line.append(tail, style="dim")
-                yield line
+                lead = "    " + (head if i == 0 else " " * len(head)) + " = "
+                yield lead, piece, tail if i == len(pieces) - 1 else ""
             return
-        line = _maths("    ")
-        line.append(whole, style="bold cyan")
-        if tail:
-            line.append(tail, style="dim")
-        yield line
+        yield "    ", whole, tail
+
+    def _lines(self, math: Any, width: int) -> Iterator[Text]:
+        for lead, maths, tail in self._pieces(math, width):
+            line = _maths(lead)
+            line.append(maths, style="bold cyan")
+            if tail:
+                line.append(tail, style="dim")
+            yield line
 
     def _words(self, text: str) -> str:
         return for_output(text, self.style == "ascii")
@@ -93,8 +99,8 @@ class DerivationView:
                 yield from self._lines(item, width)
                 continue
             if kind == "sentence":
-                yield Text("")
-            yield Text(item, style="bold underline" if kind == "title" else "")
+                yield rich_text()("")
+            yield rich_text()(item, style="bold underline" if kind == "title" else "")
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         def shown(value: Any) -> str:
@@ -105,14 +111,28 @@ class DerivationView:
                 yield from self._lines(item, options.max_width)
                 continue
             if kind == "sentence":
-                yield Text("")
+                yield rich_text()("")
             yield Prose(item, style="bold underline" if kind == "title" else "")
 
     def plain_text(self, width: int = 80) -> str:
         """The same view as plain text (no colour), for files and tests."""
         return "\n".join(t.plain for t in self.lines(width))
 
+    def printed(self, width: int) -> list[str] | None:
+        """The lines a console without colour, ``width`` wide, prints of this view (with
+        ``crop=False``), made without rich; None when rich would change a character of them
+        (a tab, a control character: only rich's own printing says what it does with one)."""
+        out: list[str] = []
+        for kind, item in self._sentences(lambda value: keep(fmt(value, self.style))):
+            if kind == "maths":
+                out += ["".join(piece) for piece in self._pieces(item, width)]
+                continue
+            if kind == "sentence":
+                out.append("")
+            out += wrap(item, width)
+        return out if all(line.isprintable() for line in out) else None
+
 
 def _maths(start: str) -> Text:
     """A line of maths: never wrapped (and never cut, when printed with ``crop=False``)."""
-    return Text(start, no_wrap=True, overflow="ignore")
+    return rich_text()(start, no_wrap=True, overflow="ignore")

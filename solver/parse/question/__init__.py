@@ -43,7 +43,7 @@ def read_question(text: str) -> Reading:
         raise QuestionError(say("empty"))
     letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
     cleaned = respelled(cleaned, letter)
-    reading = choose(gather(cleaned), set(words(cleaned)))
+    reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
     notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
     if letter:
         notes += (("parameter", {"letter": letter}),)

@@ -14,8 +14,10 @@ _ORDER = ("ray", "plane", "box", "sphere", "direction", "point", "normal")
 _USEFUL = ("ray", *OBJECTS)
 
 
-def choose(found: list[Found], text_words: Set[str]) -> Reading:
-    """The reading of a question whose pieces are ``found`` and whose words are ``text_words``."""
+def choose(found: list[Found], text_words: Set[str], text: str = "") -> Reading:
+    """The reading of a question whose pieces are ``found`` and whose words are ``text_words``
+    (``text``: the cleaned question they were found in)."""
+    _none_glued(found, text)
     offers = candidates(found)
     ready = [k for k in KINDS if all(offers[role] for role, _ in k.needs)]
     asked = [k for k in ready if k.asks & text_words]
@@ -24,6 +26,20 @@ def choose(found: list[Found], text_words: Set[str]) -> Reading:
     if kind is None:
         raise QuestionError(_why_not(found, offers, text_words))
     return _reading(kind, offers)
+
+
+def _none_glued(found: list[Found], text: str) -> None:
+    """Refuse a question whose maths was cut in two where nothing parts it ('x+2y-z-3=0' read as
+    'x+2' and 'z-3=0'), one side not read: the other would stand for the whole, and another
+    problem would be solved than the one asked."""
+    pieces = sorted((f for f in found if f.piece is not None), key=lambda f: f.piece.start)
+    for a, b in zip(pieces, pieces[1:], strict=False):
+        gap = text[a.piece.end : b.piece.start]
+        if "unread" in (a.what, b.what) and not any(c.isspace() or c in ",;" for c in gap):
+            unread = a if a.what == "unread" else b
+            what = unread.role or "maths"
+            values = {"what": what, "text": unread.source, "error": error_text(unread.error)}
+            raise QuestionError(say("unread", found=joined(_found_list(found)), **values))
 
 
 def _object(kind: Kind) -> str:

@@ -48,7 +48,8 @@ def words(text: str) -> tuple[str, ...]:
 
 def _math_word(text: str, start: int, end: int, axis: frozenset[str] = _AXIS) -> bool:
     """Whether the word text[start:end] is maths: x, y, z, t (and runs such as xy), sqrt, or
-    the e of 2.5e-3 — but not the y of 'the y-plane'."""
+    the e of 2.5e-3 — but not the y of 'the y-plane' or the x of 'x-axis' (a hyphen to a word
+    that is not maths itself)."""
     word = text[start:end]
     if word == "sqrt":
         return True
@@ -56,8 +57,10 @@ def _math_word(text: str, start: int, end: int, axis: frozenset[str] = _AXIS) ->
         return end < len(text) and (text[end].isdigit() or text[end] in "+-")
     if not set(word) <= axis or len(word) > 3 or (len(word) > 1 and set(word) & set("ijk")):
         return False
-    follows = text[end : end + 2]
-    return not (follows[:1] == "-" and follows[1:].isalpha())
+    if text[end : end + 1] != "-":
+        return True
+    after = _WORD.match(text, end + 1)  # the y of 'the y-plane' is prose; of 'y-z = 3' maths
+    return after is None or _math_word(text, end + 1, after.end(), axis)
 
 
 def _starts_math(text: str, i: int, axis: frozenset[str] = _AXIS) -> bool:
