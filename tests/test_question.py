@@ -138,3 +138,17 @@ def test_maths_cut_where_nothing_parts_it_is_refused_not_half_read():
     with pytest.raises(QuestionError) as info:
         read_question("Find where the ray (1,0,0)+t(1,0,-2) meets the plane x+2y-z-3=0w+1=2")
     assert "cannot read" in str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("question", "plane"),
+    [
+        ("The ray P = (3, 4, 5) + t(4,1,-4) hits the plane -y - 2x =2. Find the point.", "-y-2x=2"),
+        ("Where does the ray (-2, 3, 1) + t(5, 4, 3) meet the plane -x= -6?", "-x=-6"),
+        ("Let the plane be -z- 0.5x=8 and the ray (-3, -5, 0)+t(5,5,-4). Where?", "-z-0.5x=8"),
+        ("Find the intersection of (1, 2, -2)+ t(1, -3, 5) with −y + 1/2z = −8", "-y+z/2=-8"),
+    ],
+)
+def test_a_minus_before_the_first_axis_is_kept(question, plane):
+    """'the plane -y - 2x = 2' was read from its y on, so the plane solved was y - 2x = 2."""
+    assert read_question(question).values["plane"] == parse_plane(plane)

@@ -69,8 +69,10 @@ def _starts_math(text: str, i: int, axis: frozenset[str] = _AXIS) -> bool:
         return True
     if c in "+-":
         rest = text[i + 1 :].lstrip()
-        if rest and rest[0] in axis - _AXIS:  # −i + 3k
-            return _math_word(text, len(text) - len(rest), len(text) - len(rest) + 1, axis)
+        if rest and rest[0] in axis:  # −y − 2x = 2, −i + 3k: the minus is the equation's
+            at = len(text) - len(rest)
+            word = _WORD.match(text, at)
+            return word is not None and _math_word(text, at, word.end(), axis)
         return bool(rest) and (rest[0].isdigit() or rest[0] in "(√")
     if c.isalpha() and (i == 0 or not text[i - 1].isalpha()):
         m = _WORD.match(text, i)
