@@ -6,12 +6,16 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import os
 import sys
 
 
 def main() -> None:
     """``raysolve``: the commands (:func:`solver.cli.app.main`), Ctrl-C anywhere one line."""
     gc.disable()  # no collections while the modules load (app.main turns it on again)
+    # numpy's BLAS starts a thread per core as it loads, 20–40 ms of CPU: raysolve's arrays are
+    # worked element by element and never call BLAS (a user's own setting is kept)
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     try:
         from .app import main as run
 
