@@ -93,6 +93,9 @@ def test_faces_named_in_a_box_answer_are_read_with_their_points():
         ("sphere-example", "{(-2, 1, 0), (-1, 2, 0)}"),
         ("sphere-example", "[(-2, 1, 0), (-1, 2, 0)]"),
         ("plane-exercise-2", "the origin, behind"),
+        ("plane-example", "t: 2/3, P: (5/3, 0, -4/3), side: behind"),  # a word and a colon
+        ("plane-example", "Answer: (5/3, 0, -4/3); side: back"),
+        ("sphere-example", "points: (-2, 1, 0), (-1, 2, 0)"),
         ("plane-exercise-2", "the origin (0, 0, 0), behind"),
         ("plane-exercise-2", "(0, 0, 0) (the start of the ray), behind"),
         ("sphere-exercise-iii", "There is just one point of intersection at  $(0, 2, 1)$ ."),

@@ -49,6 +49,8 @@ def read_pieces(text: str, how: str) -> list[Piece]:
                 continue
             if tok.text.lower() in WORDS:
                 run.append(p.advance())
+                if p.peek().kind == ":":  # 'side: behind', 'points: (…)', 'Answer: …'
+                    p.advance()
                 continue
         label = _run_label(run)
         pieces.extend(_flush(p, run))
