@@ -211,3 +211,20 @@ def test_without_rich_help_typer_lists_every_command():
     assert done.stdout.startswith("Usage: raysolve [OPTIONS] COMMAND [ARGS]...\n")
     listed = done.stdout.split("Commands:\n")[1].split("\n")
     assert [line.split()[0] for line in listed if line.strip()] == list(commands.HOMES)
+
+
+def test_no_help_breaks_a_line_where_its_docstring_did():
+    """Each paragraph of a command's help is wrapped at the terminal's width alone: typer kept
+    the docstring's own line breaks after the first paragraph ('in any\\n valid\\n order')."""
+    from typer.testing import CliRunner
+
+    lines = CliRunner().invoke(app, ["tutor", "--help"], env={"COLUMNS": "80"}).output.split("\n")
+    assert (
+        " valid order; the session ends when your working states the answer, with a      " in lines
+    )
+    group = typer.main.get_command(app)
+    for name in commands.HOMES:
+        command = group.get_command(None, name)
+        for one in [command, *getattr(command, "commands", {}).values()]:
+            paragraphs = (one.help or "").split("\n\n")
+            assert [p for p in paragraphs if "\n" in p] == [], (name, one.name)

@@ -164,14 +164,18 @@ class _LazyCommands(MutableMapping[str, Any]):
     def _convert(self, info: Any) -> Any:
         short = app.pretty_exceptions_short
         if isinstance(info, typer.models.TyperInfo):
-            return typer.main.get_group_from_info(
-                info,
-                pretty_exceptions_short=short,
-                suggest_commands=app.suggest_commands,
-                rich_markup_mode=self._markup,
+            return _rewrapped(
+                typer.main.get_group_from_info(
+                    info,
+                    pretty_exceptions_short=short,
+                    suggest_commands=app.suggest_commands,
+                    rich_markup_mode=self._markup,
+                )
             )
-        return typer.main.get_command_from_info(
-            info, pretty_exceptions_short=short, rich_markup_mode=self._markup
+        return _rewrapped(
+            typer.main.get_command_from_info(
+                info, pretty_exceptions_short=short, rich_markup_mode=self._markup
+            )
         )
 
     def __setitem__(self, name: str, command: Any) -> None:
@@ -190,6 +194,20 @@ class _LazyCommands(MutableMapping[str, Any]):
 
     def __len__(self) -> int:
         return len(self._todo)
+
+
+def _rewrapped(command: Any) -> Any:
+    """``command`` (and a group's commands) with each paragraph of its help one line, as the
+    help's first paragraph is: typer keeps the later paragraphs' line breaks, and the docstring's
+    were printed where the source broke its lines ('in any\n valid\n order')."""
+    if command.help:
+        paragraphs = command.help.split("\n\n")
+        command.help = "\n\n".join(
+            p if p.startswith("\b") else " ".join(p.split("\n")) for p in paragraphs
+        )
+    for sub in getattr(command, "commands", {}).values():
+        _rewrapped(sub)
+    return command
 
 
 class _LazyGroup(TyperGroup):
