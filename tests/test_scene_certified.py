@@ -215,13 +215,6 @@ def test_a_shipped_scene_by_name_from_any_folder(app, tmp_path, monkeypatch):
     assert "no-such-scene: cannot read the scene file (No such file or directory)" in res.output
 
 
-def test_the_view_lives_in_render_and_the_old_import_still_works():
-    from solver.render.scene import TraceView, trace_json
-    from solver.scene import view
-
-    assert view.TraceView is TraceView and view.trace_json is trace_json
-
-
 # --- bad files -------------------------------------------------------------------------------
 
 

@@ -1,7 +1,4 @@
-"""A scene trace in the terminal (a rich renderable: the tables as tables) and as a JSON object.
-
-(It lived in ``solver.scene.view``, which still re-exports it.)
-"""
+"""A scene trace in the terminal (a rich renderable: the tables as tables) and as a JSON object."""
 
 from __future__ import annotations
 
