@@ -69,6 +69,21 @@ class Graph:
     def names(self) -> dict[str, Any]:
         return {k: q.value for k, q in self.quantities.items()}
 
+    def raw_normal(self) -> Vec3 | None:
+        """The normal before it is made a unit vector (§1.4: the plane y = 4 "has normal vector
+        n = (0, 1, 0)"): P − C on a sphere, a plane's (or a triangle's) own coefficients, the
+        normal a question gives, else the unit normal itself."""
+        if "P − C" in self:
+            return self.get("P − C")
+        centre = getattr(self.shape, "centre", None)
+        if isinstance(centre, Vec3) and self.get("P") is not None:
+            return self.get("P") - centre
+        raw = getattr(self.shape, "normal", None) if self.ray is not None else None
+        if isinstance(raw, Vec3):
+            return raw
+        given = self.solution.problem.get("normal")
+        return given if isinstance(given, Vec3) else self.get("n")
+
     def fate(self) -> str | None:
         """What the ray does (``Crossings.fate()``), or None for a problem without a ray."""
         return self.crossings.fate() if self.crossings is not None else None

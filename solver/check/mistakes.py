@@ -86,7 +86,7 @@ def known_of(graph: Any, own: Mapping[str, Any] | None = None, outward: bool = T
         L=l_own if isinstance(l_own, Vec3) else g.get("L"),
         v=g.get("v"),
         n=g.get("n"),
-        raw=_raw_normal(g, sphere),
+        raw=g.raw_normal(),
         sphere=sphere,
         shape=shape if g.ray is not None else None,
         hit=hit,
@@ -96,20 +96,6 @@ def known_of(graph: Any, own: Mapping[str, Any] | None = None, outward: bool = T
         own_n=n_own if isinstance(n_own, Vec3) and not unit_own and not n_own.is_zero() else None,
         outward=outward,
     )
-
-
-def _raw_normal(g: Any, sphere: Sphere | None) -> Vec3 | None:
-    """The normal before it is made a unit vector: P − C on a sphere, a plane's (or a
-    triangle's) own n, the normal a question gives, else the unit normal itself."""
-    if "P − C" in g:
-        return g.get("P − C")
-    if isinstance(g.shape, Sphere) and g.get("P") is not None:
-        return g.get("P") - g.shape.centre
-    raw = getattr(g.shape, "normal", None) if g.ray is not None else None
-    if isinstance(raw, Vec3):
-        return raw
-    given = g.solution.problem.get("normal")
-    return given if isinstance(given, Vec3) else g.get("n")
 
 
 # ----- the catalogue ------------------------------------------------------------------------

@@ -113,15 +113,7 @@ class Facts:
 
     @property
     def normal(self) -> Vec3 | None:
-        g, shape = self.graph, self.graph.shape
-        if isinstance(shape, Plane) and not self.reflection:
-            return shape.normal
-        if isinstance(shape, Sphere) and "P" in g:
-            return g.get("P") - shape.centre
-        if "P − C" in g:
-            return g.get("P − C")
-        normal = self.solution.problem.get("normal")
-        return normal if normal is not None else self.names.get("n")
+        return self.graph.raw_normal()
 
     @property
     def t_values(self) -> tuple[sp.Expr, ...]:
