@@ -106,6 +106,16 @@ SAME = [
         "t-sign",
         "t = 2/3, not -2/3: the sign is wrong.",
     ),
+    (  # one root of two but for its sign: the working said 't-not-solutions' before
+        "sphere-example",
+        "t = -1, t = 2",
+        "wrong-value.t-sign",
+        "t = -1 has the wrong sign: t = 1.",
+        ["t = -1, t = 2"],
+        1,
+        "t-sign",
+        "t = 1, not -1: the sign is wrong.",
+    ),
 ]
 
 

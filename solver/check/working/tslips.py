@@ -259,9 +259,10 @@ def t_slip(
                 decimals.append(decimal_slip(d, step, text))
     if decimals:
         return decimals
-    if roots and len(values) == len(roots) and all(any(same(-v, r) for r in roots) for v in values):
-        if len(values) == 1:
-            return [wrong(T_SIGN.working, step, T_SIGN.key, right=roots[0], given=texts[0])]
+    negated = _negated(values, places, texts, roots or ())
+    if len(negated) == 1:  # one root but for its sign: the answer checker's wrong-value.t-sign
+        return [wrong(T_SIGN.working, step, T_SIGN.key, right=negated[0][0], given=negated[0][1])]
+    if negated:
         return [wrong("t-signs", step, T_SIGN.key, right=solutions(roots), given=", ".join(texts))]
     if before is not None and degree(before.expr) == 1 and len(values) == 1:
         for w, found in MOVED.wrong(before):
@@ -272,6 +273,20 @@ def t_slip(
                 return [wrong(DIVIDED.working, step, given=texts[0], **found)]
     key = "t-not-solutions" if roots else "t-no-solutions"
     return [wrong(key, step, right=solutions(roots), given=", ".join(texts))]
+
+
+def _negated(values: list, places: list, texts: list, roots: tuple) -> list[tuple]:
+    """(the root, the text) of each value that is a root but for its sign, when every other
+    value is a root; none when any value is neither."""
+    out = []
+    for v, p, text in zip(values, places, texts, strict=True):
+        if any(agrees(v, r, p) for r in roots):
+            continue
+        root = next((r for r in roots if any(same(v, n) for n, _ in T_SIGN.wrong(r))), None)
+        if root is None:
+            return []
+        out.append((root, text))
+    return out
 
 
 def _formula(quadratic: sp.Expr, pm: tuple[sp.Expr, sp.Expr]) -> Finding | None:
