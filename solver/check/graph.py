@@ -203,7 +203,13 @@ def _dot(a: str, b: str):
 
 
 def _coefficient(i: int):
-    return lambda q: sp.Poly(q("equation"), T).all_coeffs()[i]
+    """a, b or c of an equation in t, None when it is no quadratic (a student's 3t = 2)."""
+
+    def coefficient(q) -> sp.Expr | None:
+        poly = sp.Poly(q("equation"), T)
+        return poly.all_coeffs()[i] if poly.degree() == 2 else None
+
+    return coefficient
 
 
 def _disc(q) -> sp.Expr:

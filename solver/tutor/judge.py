@@ -127,9 +127,7 @@ class Judge:
         and a, b, c of their quadratic: the numbers a teaching hint is written with."""
         out: dict[str, Any] = dict(self.state.facts.names)
         out.update({k: s.value for k, s in self.state.names.items()})
-        quad = self.state.quadratic(own=True)
-        if quad is not None:
-            out.update(zip("abc", quad, strict=True))
+        out.update((k, v) for k, v in self.state.coefficients(own=True).items() if k != "Δ")
         return out
 
 

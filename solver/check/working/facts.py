@@ -17,7 +17,7 @@ from typing import Any
 import sympy as sp
 
 from ...core.entities import Ray
-from ...core.exact import T, discriminant, proportional, real_roots, same
+from ...core.exact import T, proportional, real_roots, same
 from ...core.raylines import coordinates_at
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
@@ -272,25 +272,20 @@ class State:
         roots = real_roots(eq.value.expr)
         return (roots, eq.line) if roots else None
 
-    def quadratic(self, own: bool = True) -> tuple[sp.Expr, sp.Expr, sp.Expr] | None:
-        """(a, b, c) of the latest equation in t when it is a quadratic."""
+    def coefficients(self, own: bool = True) -> dict[str, sp.Expr]:
+        """a, b, c and Δ = b² − 4ac of the latest quadratic: the graph's, worked out again from
+        the student's equation (:meth:`~solver.check.graph.Graph.value`); none when it is not
+        a quadratic. Not ``own``: the true ones, in the student's own scaling when theirs is a
+        multiple of the notes' (7t² − 62t + 136)."""
         expr = self.equation.value.expr if self.equation is not None else None
         true = self.facts.equation
         if not own and (expr is None or true is None or not proportional(expr, true)):
-            expr = true  # the student's own scaling is as true as the notes' (7t² − 62t + 136)
-        poly = sp.Poly(expr, T) if expr is not None else None
-        if poly is None or poly.degree() != 2:
-            return None
-        a, b, c = poly.all_coeffs()
-        return a, b, c
-
-    def coefficients(self, own: bool = True) -> dict[str, sp.Expr]:
-        """a, b, c and Δ = b² − 4ac of the latest quadratic (none when it is not one)."""
-        quad = self.quadratic(own)
-        if quad is None:
+            expr = true
+        g = self.facts.graph
+        found = {k: g.value(k, {"equation": expr}) for k in "abc"} if expr is not None else {}
+        if not found or None in found.values():
             return {}
-        a, b, c = quad
-        return {"a": a, "b": b, "c": c, "Δ": discriminant(a, b, c)}
+        return {**found, "Δ": g.value("Δ", found)}
 
     def kept(self, ts) -> tuple:
         """``ts`` without the t values the shape's working tries and rejects (a cylinder's cap
