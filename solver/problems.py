@@ -66,7 +66,7 @@ def _mark_reflect(answer, ctx):
 
 
 def _mark_normal(answer, ctx):
-    from .check.normal import mark_normal
+    from .check.reflect import mark_normal
 
     return mark_normal(answer, ctx)
 

@@ -9,6 +9,8 @@ nearly right, told apart so that every message about decimals is true:
   point P(t) from t rounded, R from n or L rounded), so the claim is never a guess;
 * a sign slip is never a rounding slip, and a value the student could have written exactly to
   the digits given has nothing to round: it is simply wrong (the coordinate diagnosis says so).
+
+And follow-through credit: a part wrong, but right from the student's own earlier wrong value.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.entities import Ray
+from ..core.exact import unit_vec
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
@@ -167,9 +170,6 @@ def _short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
     return tuple(out)
 
 
-__all__ = ["early", "early_t", "named", "rounded", "short_values", "short_vectors", "wrong_t"]
-
-
 def coordinate(m: Marked, piece: Piece, target: Vec3, part: str, rules: Rules) -> None:
     """Name the coordinates of a point (or components of a direction) that are wrong, and
     whether only their sign is (the catalogue's ``coordinate`` mistake)."""
@@ -295,3 +295,71 @@ def wrong_point(
     elif on_object(piece, True) and not on_ray(piece, ctx):
         m.add("not-on-ray", part, variant, given=piece.text, start=ctx.ray.origin, **values)
     coordinate(m, piece, target, part, ctx.rules)
+
+
+# ----- follow-through credit (error carried forward) -------------------------------------------
+# A later part that is wrong, but right from the student's own earlier wrong value, earns its
+# marks and says so (code ``follow-through``). Each two-part answer has its pair: a point and the
+# t it is P(t) of; R and the hit point it reflects at; R and the answer's own n or L; a unit
+# normal and the normal it is the unit vector of. The later value is worked out again from the
+# student's own by the solution graph (:meth:`solver.check.graph.Graph.value`, the recompute
+# the working checker follows through with), and compared under the number rule.
+
+
+def credit(m: Marked, part: str, variant: str, **values) -> None:
+    """Turn part ``part`` (wrong) into follow-through: it earns its marks, with its sentence."""
+    m.replace_part(part, how="follow-through")
+    m.add("follow-through", part, variant, **values)
+
+
+def point_from_t(m: Marked, ctx: Context, part: str, piece: Piece, t_piece: Piece | None, t):
+    """The point is P(t') for the answer's own t' (which is not the root ``t``)."""
+    if t_piece is None or t_piece.kind != "number" or not _is_wrong(m, part):
+        return False
+    t_given: sp.Expr = t_piece.value  # type: ignore[assignment]
+    if point_how(piece, _own(ctx, "points", t=(t_given,))[0], ctx.rules) is None:
+        return False
+    credit(m, part, "point-t", given=piece.text, t_given=t_piece.text, t=t)
+    return True
+
+
+def reflected_from(
+    m: Marked, ctx: Context, piece: Piece, own: tuple[Vec3, Vec3], variant: str, **values
+) -> bool:
+    """R is 2(n'·L')n' − L' for ``own`` = (n', L'): the answer's own n or L (or the normal at
+    its own hit point), the other the engine's."""
+    n_own, l_own = own
+    if not _is_wrong(m, "reflected") or n_own.is_zero():
+        return False
+    follow = _own(ctx, "R", n=n_own, L=l_own)
+    if point_how(piece, follow, ctx.rules) is None:
+        return False
+    credit(m, "reflected", variant, given=piece.text, follow=follow, **values)
+    return True
+
+
+def _own(ctx: Context, name: str, **own):
+    """Quantity ``name`` of the solution graph worked out again from the student's own values."""
+    return ctx.graph.value(name, own)
+
+
+def normal_at(point: Vec3, centre: Vec3) -> Vec3 | None:
+    """The unit normal a student's own hit point gives: (P' − C)/‖P' − C‖."""
+    raw = point - centre
+    return None if raw.is_zero() else unit_vec(raw)
+
+
+def unit_from(m: Marked, ctx: Context, piece: Piece, normal_piece: Piece) -> bool:
+    """The unit normal is the answer's own (wrong) normal over its length."""
+    raw: Vec3 = normal_piece.value  # type: ignore[assignment]
+    if not _is_wrong(m, "unit_normal") or raw.is_zero():
+        return False
+    if point_how(piece, unit_vec(raw), ctx.rules) is None:
+        return False
+    credit(m, "unit_normal", "unit-normal", given=piece.text, normal_given=normal_piece.text)
+    return True
+
+
+def _is_wrong(m: Marked, part: str) -> bool:
+    found = m.get(part)
+    return found is not None and found.how == "wrong"

@@ -18,8 +18,7 @@ from typing import Any
 from ..core.crossings import Crossing, Event
 from ..core.exact import compare
 from ..parse.answer.pieces import Answer, Piece
-from .diagnose import coordinate, early, nearly, rounded, wrong_point, wrong_t
-from .follow import point_from_t
+from .diagnose import coordinate, early, nearly, point_from_t, rounded, wrong_point, wrong_t
 from .marks import Context, Item, Marked, approx, number_how, on_ray, point_how
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own

@@ -1,8 +1,8 @@
 """Marking reflection answers (§1.4): R off a mirror; off any shape (a sphere, a plane, a box, a
-cylinder, a triangle), R after the hit point; and the normal to a sphere at a point. Where the
-ray meets the shape, and so the hit, is read from the shape's crossings (the sphere's with its
-own sentences and on-the-sphere test, any other shape's as :mod:`solver.check.anyshape` reads
-them)."""
+cylinder, a triangle), R after the hit point; and the normal to a sphere at a point (P − C,
+then the unit normal). Where the ray meets the shape, and so the hit, is read from the shape's
+crossings (the sphere's with its own sentences and on-the-sphere test, any other shape's as
+:mod:`solver.check.anyshape` reads them)."""
 
 from __future__ import annotations
 
@@ -13,11 +13,23 @@ from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
 from . import anyshape
-from .diagnose import IMPRECISE, coordinate, named, near_whys, nearly, short_vectors
-from .follow import normal_at, reflected_from
+from .diagnose import (
+    IMPRECISE,
+    coordinate,
+    named,
+    near_whys,
+    nearly,
+    nearly_right,
+    normal_at,
+    reflected_from,
+    rounded,
+    short_vectors,
+    unit_from,
+)
 from .marks import Context, Marked, claim, parallel, point_how, unit_length
 from .mistakes import known_of
 from .points import diagnose_first
+from .verdict import Remark
 
 
 def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, dict]:
@@ -96,34 +108,15 @@ def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, c
             m, ctx, piece, (normal, r.light), "reflected-hit", hit_given=wrong_hit.text
         ):
             return True
-    own_n, own_l = labelled.get("normal"), labelled.get("light")
-    if (
-        own_n is not None
-        and point_how(own_n, r.normal, ctx.rules) is None
-        and reflected_from(
-            m,
-            ctx,
-            piece,
-            (own_n.value, r.light),
-            "reflected-normal",
-            normal_given=own_n.text,
-            normal=r.normal,
-        )
-    ):
-        return True
-    return (
-        own_l is not None
-        and point_how(own_l, r.light, ctx.rules) is None
-        and reflected_from(
-            m,
-            ctx,
-            piece,
-            (r.normal, own_l.value),
-            "reflected-light",
-            light_given=own_l.text,
-            light=r.light,
-        )
-    )
+    for name, true in (("normal", r.normal), ("light", r.light)):
+        own = labelled.get(name)
+        if own is None or point_how(own, true, ctx.rules) is not None:
+            continue
+        pair = (own.value, r.light) if name == "normal" else (r.normal, own.value)
+        values = {f"{name}_given": own.text, name: true}
+        if reflected_from(m, ctx, piece, pair, f"reflected-{name}", **values):
+            return True
+    return False
 
 
 def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
@@ -226,3 +219,42 @@ def _miss(answer: Answer, ctx: Context) -> Marked:
         else:
             m.add("missing-part", "status", "miss")
     return m
+
+
+# ----- the normal to a sphere at a point (§1.4, the remark) -----------------------------------
+# n = P − C (any positive multiple is a normal) and, if given after it, the unit normal.
+
+
+def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
+    """The normal P − C (any positive multiple is a normal) and, if given, the unit normal n,
+    against the solution graph's."""
+    normal, unit, rules = ctx.graph.get("P − C"), ctx.graph.get("n"), ctx.rules
+    points = [p for p in answer.pieces if p.kind == "point"]
+    m = Marked(None, [("normal", normal), ("unit_normal", unit)])
+    if not points:
+        m.part("normal", normal, None, None)
+        m.add("missing-part", "normal", "normal", expected=normal)
+        return [m]
+    first = points[0]
+    how = point_how(first, normal, rules) or point_how(first, unit, rules)
+    if how is None and parallel(first, normal, rules) == 1:
+        how = "exact"
+        m.remarks.append(Remark("accepted-multiple", {"given": first.text, "normal": normal}))
+    if not m.part("normal", normal, first, how):
+        if parallel(first, normal, rules) == -1:
+            m.add("inward-normal", "normal", given=first.text, unit=normal)
+        elif nearly_right(first, unit, rules):  # a rounded unit normal: judged by its digits
+            rounded(m, first, unit, "normal", rules)
+        else:
+            coordinate(m, first, normal, "normal", rules)
+    second = points[1] if len(points) > 1 else None
+    if second is None or claim(m, ctx, "n", second, "unit_normal"):
+        return [m]
+    given = m.get("normal")
+    if given is not None and not given.correct and unit_from(m, ctx, second, first):
+        return [m]
+    if not named(m, second, "n", "unit_normal", ctx) and not near_vector(
+        m, second, unit, "unit_normal", ctx
+    ):
+        coordinate(m, second, unit, "unit_normal", rules)
+    return [m]
