@@ -5,7 +5,7 @@ value read as the point P(t): ``t = 3, t = 6``)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from decimal import Decimal
 from functools import cached_property, lru_cache
@@ -147,21 +147,11 @@ def claim(
     return m.part(part, value, piece, how_of(piece, value, ctx.rules), asked=asked)
 
 
-def weakest(hows: Iterable[str | None]) -> str | None:
-    """The loosest way several numbers matched (None if any did not)."""
-    out = "exact"
-    for how in hows:
-        if how is None:
-            return None
-        out = max(out, how, key=_ORDER.__getitem__)
-    return out
-
-
 def point_how(piece: Piece | None, target: Vec3, rules: Rules) -> str | None:
     """How a point or direction piece is ``target``, component by component (None: it is not)."""
     if piece is None or piece.kind != "point":
         return None
-    out, rank = "exact", 0  # weakest() written out: the checker's commonest comparison
+    out, rank = "exact", 0  # the loosest way its numbers matched
     for w, e in zip(piece.comps, target, strict=True):
         how = agree(w, e, rules)
         if how is None:

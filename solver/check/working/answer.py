@@ -16,8 +16,9 @@ def answer_text(state: State) -> str | None:
     from ... import problems
 
     asked = problems.of(state.facts.kind).answer.asked
-    pieces = next(build for part, build in _PIECES if part in asked)(state)
-    pieces = [p for p in pieces if p]
+    part, build = next((part, build) for part, build in _PIECES if part in asked)
+    miss = _status(state) if part in ("hit", "entry", "points") else ""
+    pieces = [p for p in ([miss] if miss else build(state)) if p]
     return ", ".join(dict.fromkeys(pieces)) or None
 
 
@@ -77,9 +78,6 @@ def _plane(state: State) -> list[str]:
 
 
 def _box(state: State) -> list[str]:
-    miss = _status(state)
-    if miss:
-        return [miss]
     out = []
     for role, word in (
         ("touch", "touches"),
@@ -94,9 +92,6 @@ def _box(state: State) -> list[str]:
 
 
 def _sphere(state: State) -> list[str]:
-    miss = _status(state)
-    if miss:
-        return [miss]
     out = _roots_points(state)
     first = _claim(state, "first")
     if first is not None and first.text:
@@ -126,9 +121,6 @@ def _reflect(state: State) -> list[str]:
 
 
 def _reflect_sphere(state: State) -> list[str]:
-    miss = _status(state)
-    if miss:
-        return [miss]
     return [_first_hit(state), _named(state, "R")]
 
 
@@ -138,7 +130,8 @@ def _normal(state: State) -> list[str]:
     return [f"n = {t}" for t in texts[-2:]]
 
 
-#: the pieces of an answer, by the first part the question asks for that is here
+#: the pieces of an answer, by the first part the question asks for that is here (where it
+#: asks for a hit, an entry or the points, "no intersection" said last is the whole answer)
 _PIECES = (
     ("normal", _normal),
     ("hit", _reflect_sphere),

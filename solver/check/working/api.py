@@ -89,7 +89,7 @@ def check_working(
     if not text.strip():
         raise WorkingError("the working is empty: write one step a line")
     settings = settings_for(exercise, solution.kind, course)
-    rules = relative_option(tolerance, settings.rules)
+    rules = rules_in_force(solution.kind, exercise, tolerance, course)
 
     def mark(final: str):
         return check_solution(
@@ -246,25 +246,15 @@ def judge_line(number: int, raw: str, state: State) -> LineCheck:
 def _judge_line(number: int, raw: str, state: State) -> LineCheck:
     if raw.rstrip().endswith("?"):  # a question (the problem as asked) claims nothing
         return LineCheck(number, raw, "note", (right("note", ""),))
-    if len(raw) > MAX_LENGTH:
-        return LineCheck(
-            number,
-            raw,
-            "unread",
-            (
-                Finding(
-                    False, "unread", {"message": f"the line is longer than {MAX_LENGTH} characters"}
-                ),
-            ),
-        )
     try:
+        if len(raw) > MAX_LENGTH:
+            raise RaysolveError(f"the line is longer than {MAX_LENGTH} characters")
         findings = judge_interval(raw, state)  # 0 ≤ x ≤ 5, t ∈ [−2, 8]
         if findings is None:
             findings = _findings(read_line(raw), number, state)
-    except RaysolveError as err:
-        return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": str(err)}),))
-    except (ValueError, TypeError, ZeroDivisionError) as err:  # sympy refusing a value
-        message = f"this line cannot be worked out ({type(err).__name__})"
+    except (RaysolveError, ValueError, TypeError, ZeroDivisionError) as err:
+        message = str(err) if isinstance(err, RaysolveError) else None  # sympy refusing a value
+        message = message or f"this line cannot be worked out ({type(err).__name__})"
         return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": message}),))
     judged = [f for f in findings if f.key != "note"]
     if not judged:

@@ -236,6 +236,12 @@ def restated(own: Any, places: tuple, expect: E.Expect, state: State) -> Stated 
     return found
 
 
+def holds(op: str, value: Any, bound: Any) -> bool:
+    """Whether ``value op bound`` is true (op one of <, >, <=, >=)."""
+    s = sign(simplest(value - bound))
+    return {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]
+
+
 def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:
     """n·v = 3 > 0, 0 ≤ 3 ≤ 4: is each value on that side of the next? (0 ≤ x ≤ 5 names a
     slab of space, and claims nothing.)"""
@@ -245,8 +251,7 @@ def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:
             return right("note", "sign")
         if isinstance(value, Vec3) or isinstance(bound, Vec3) or symbols((value, bound)):
             return wrong("relation-unread", "sign", relation=op)
-        s = sign(simplest(value - bound))
-        if not {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]:
+        if not holds(op, value, bound):
             return wrong("relation-wrong", "sign", value=value, relation=op, bound=bound)
         value = bound
     return right("follows-true", "sign")

@@ -18,7 +18,7 @@ from ...parse.answer import vocabulary as V
 from ...parse.working import Chain, Line, Words
 from . import expect as E
 from . import subjects as S
-from .chains import check_member, evaluate, symbols
+from .chains import check_member, evaluate, holds, symbols
 from .facts import PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
 from .subjects import ROLES
@@ -170,8 +170,7 @@ def t_relation(chain: Chain, line: Line, state: State) -> Finding:
     if isinstance(bound, Vec3) or symbols((bound,)) or not ts:
         return right("note", "sign")
     for t in ts:
-        s = sign(simplest(t - bound))
-        if not {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]:
+        if not holds(op, t, bound):
             return wrong("relation-wrong", "sign", value=t, relation=op, bound=bound)
     return right("follows-true", "sign")
 
