@@ -91,3 +91,16 @@ def test_a_box_working_s_points_are_where_the_line_crosses_each_face_plane():
     outside = solution.problem["ray"].at(9)  # on the plane x = 0, outside the box
     assert outside in facts_of(solution).points
     assert outside not in graph_of(solution).get("points")  # not where the ray meets the box
+
+
+def test_a_coordinate_put_in_with_its_sign_wrong_is_found_from_any_shapes_surface_function():
+    """The substitution slips are read off the shape's own f(P(t)) = 0, not a plane's table: a
+    sphere off the origin gets the plane's sentence for the same slip."""
+    solution = api.solve_text(
+        "sphere", ray="(-3, 0, 0) + t(1, 1, 0)", sphere="(x - 1)^2 + y^2 + z^2 = 4"
+    )
+    check = check_working(solution, "(-3 - t - 1)^2 + t^2 + 0^2 = 4\n")
+    assert check.lines[0].why() == (
+        "With x = −3 + t, the term x² − 2x is t² − 8t + 15, not t² + 8t + 15."
+    )
+    assert [f.key for f in check.lines[0].findings] == ["substitute-sign"]

@@ -20,12 +20,14 @@ from ...core.exact import (
 )
 from ...core.vector import AXES, Vec3
 from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
+from ...words import wording
 from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
 from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
 from .numbers import agrees, decimal_slip, near_misses
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
+XYZ = Vec3(X, Y, Z)
 
 
 def solutions(roots: tuple[sp.Expr, ...] | None) -> Any:
@@ -48,12 +50,9 @@ def equation_slip(teq: TEquation, text: str, state: State, step: str) -> Finding
             found = _expansion(before, e, step) or _moved(before, e, step)
         if found is not None:
             return found
-    if before is None and facts.plane is not None and facts.ray is not None:
-        found = _plane_substitution(e, state)
-        if found is not None:
-            return found
-    if before is None and facts.sphere is not None and facts.ray is not None:
-        found = _sphere_coefficients(e, state)
+    if before is None and facts.ray is not None:
+        found = _sphere_coefficients(e, state) if facts.sphere is not None else None
+        found = found or _substitution(e, state)
         if found is not None:
             return found
     if facts.box is not None:
@@ -123,42 +122,35 @@ def _factor_signs(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
     return None
 
 
-def _plane_substitution(e: sp.Expr, state: State) -> Finding | None:
-    """x = 1 + t, y = 0, z = −2t put into x + 2y − z − 3 = 0 with one term's sign wrong, one term
-    left out, or the plane's constant left out."""
-    facts = state.facts
-    plane, coords = facts.plane, state.coordinates()
-    if plane is None or coords is None:
+def _substitution(e: sp.Expr, state: State) -> Finding | None:
+    """P(t) put into the shape's equation f = 0 (x + 2y − z − 3 = 0) with one coordinate's sign
+    wrong (its t-part, its constant part, or both), one coordinate left out, or the shape's
+    constant left out: f(P(t)) so changed, for any shape with one surface function."""
+    shape, coords = state.facts.graph.shape, state.coordinates()
+    f = getattr(shape, "value_at", None)
+    if f is None or coords is None:
         return None
-    right = sp.expand(plane.value_at(coords))
-    for i, (n, c) in enumerate(zip(plane.normal, coords, strict=True)):
-        if n == 0:
+    right = sp.expand(f(coords))
+    for i, c in enumerate(coords):
+        axis = (X, Y, Z)[i]
+        term = sp.expand(f(XYZ) - f(Vec3(*(0 if a == axis else a for a in XYZ))))  # n_i x_i
+        if term == 0:
             continue
+        values = dict(axis=AXES[i], coordinate=c, term=term, right=sp.expand(term.subs(axis, c)))
         p, v = c.subs(T, 0), sp.expand(c - c.subs(T, 0))
-        term = n * (X, Y, Z)[i]
         flips = ((v, p - v), (p, -p + v), (c, -c))  # the t-part, the constant part, or both
         for part, swapped in flips:
-            if part != 0 and sp.expand(e - (right - 2 * n * part)) == 0:
-                return wrong(
-                    "substitute-sign",
-                    "substitute",
-                    axis=AXES[i],
-                    coordinate=c,
-                    term=term,
-                    right=sp.expand(n * c),
-                    given=sp.expand(n * swapped),
-                )
-        if sp.expand(e - (right - n * c)) == 0:
-            return wrong(
-                "substitute-missing",
-                "substitute",
-                axis=AXES[i],
-                coordinate=c,
-                term=term,
-                right=sp.expand(n * c),
-            )
-    if plane.offset != 0 and sp.expand(e - (right + plane.offset)) == 0:
-        return wrong("substitute-constant", "substitute", constant=-plane.offset, plane=plane)
+            given = sp.expand(term.subs(axis, swapped))
+            if part != 0 and sp.expand(e - (right - values["right"] + given)) == 0:
+                return wrong("substitute-sign", "substitute", given=given, **values)
+        if sp.expand(e - (right - values["right"])) == 0:
+            return wrong("substitute-missing", "substitute", **values)
+    constant = f(Vec3(0, 0, 0))
+    if constant != 0 and sp.expand(e - (right - constant)) == 0:
+        noun = wording()["shape-nouns"][shape.kind]
+        return wrong(
+            "substitute-constant", "substitute", constant=constant, plane=shape, shape=noun
+        )
     return None
 
 
