@@ -42,10 +42,13 @@ def _cached_approx(value: Any, style: str) -> str | None:
 
 
 def _approx(value: Any, style: str) -> str | None:
-    if isinstance(value, Vec3):
-        return decimal_vec(value, 4, style)
-    if isinstance(value, sp.Expr) and value.is_number:
-        return decimal(value, 4, style)
+    try:
+        if isinstance(value, Vec3):
+            return decimal_vec(value, 4, style)
+        if isinstance(value, sp.Expr) and value.is_number:
+            return decimal(value, 4, style)
+    except (TypeError, ValueError):  # a working's value with no decimal (a complex root)
+        return None
     return None
 
 

@@ -3,16 +3,10 @@ and the sentences themselves, written from ``templates/steps-working.toml`` in a
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
-from decimal import ROUND_HALF_UP
-from decimal import Decimal as DecimalNumber
 from typing import Any
 
-import sympy as sp
-
-from ...printing import decimal, decimal_vec, fmt
-from ...words import ascii_text, fill, wording
+from .. import feedback
 from ..verdict import Verdict
 
 VERDICTS = ("follows", "wrong", "unread", "note")
@@ -108,54 +102,7 @@ class WorkingCheck:
         return 0 if self.every_line_follows and answer_right else 1
 
 
-@dataclass(frozen=True)
-class Fixed:
-    """An exact value shown to a fixed number of decimal places (−0.380, 4.86)."""
-
-    value: Any
-    places: int
-
-    def text(self, style: str) -> str:
-        digits = DecimalNumber(str(sp.N(self.value, 40)))
-        shown = format(digits.quantize(DecimalNumber(1).scaleb(-self.places), ROUND_HALF_UP), "f")
-        return "−" + shown[1:] if style == "unicode" and shown.startswith("-") else shown
-
-
-def show(style: str) -> Callable[[Any], str]:
-    """How a value is written in a sentence: text as it is (spelt in ASCII for 'ascii')."""
-
-    def written(value: Any) -> str:
-        if isinstance(value, str):
-            return ascii_text(value) if style == "ascii" else value
-        if isinstance(value, int):
-            return str(value)
-        if isinstance(value, Fixed):
-            return value.text(style)
-        return fmt(value, style)
-
-    return written
-
-
 def say(key: str, values: dict[str, Any], style: str = "unicode") -> str:
-    """One sentence of [working], filled; ``{name_approx}`` is the value's decimal."""
-    template = wording()["working"][key]
-    full = dict(values)
-    for name, value in values.items():
-        approx = _approx(value, style)
-        if approx is not None:
-            full[f"{name}_approx"] = approx
-    text = fill(template, full, show(style))
-    return ascii_text(text) if style == "ascii" else text
-
-
-def _approx(value: Any, style: str) -> str | None:
-    from ...core.vector import Vec3
-
-    try:
-        if isinstance(value, Vec3):
-            return decimal_vec(value, 4, style)
-        if hasattr(value, "is_number") and value.is_number:
-            return decimal(value, 4, style)
-    except (TypeError, ValueError):
-        return None
-    return None
+    """One sentence of [working], filled as the answer's sentences are
+    (:func:`solver.check.feedback.say`): ``{name_approx}`` is the value's decimal."""
+    return feedback.say(section="working", key=key, values=values, style=style)

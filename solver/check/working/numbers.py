@@ -10,6 +10,7 @@ that writes it is wrong, and says why, in the answer checker's terms."""
 from __future__ import annotations
 
 from contextvars import ContextVar
+from decimal import Decimal
 from typing import NamedTuple
 
 import sympy as sp
@@ -17,7 +18,7 @@ import sympy as sp
 from ...core.exact import is_unit, same, simplest
 from ...core.vector import Vec3
 from ...parse.working import Places, written_at
-from ..numbers import agree, near_miss
+from ..numbers import agree, approx, at_place, near_miss
 from ..rules import DIGITS, Rules
 
 Value = sp.Expr | Vec3
@@ -90,7 +91,7 @@ def decimal_slip(d: Miss, step: str, given: str):
     """The finding for a decimal that nearly passes the rule: why, in the answer checker's
     terms (cut short, off in its last digit, too few figures …), with the exact value rounded
     at the decimal's last place."""
-    from .findings import Fixed, wrong
+    from .findings import wrong
 
     values = dict(d.reason)
     why = values.pop("why")
@@ -101,9 +102,15 @@ def decimal_slip(d: Miss, step: str, given: str):
         given=given,
         exact=d.exact,
         places=d.places,
-        rounded=Fixed(d.exact, d.places),
+        rounded=_fixed(d.exact, d.places),
         **{k: v for k, v in values.items() if k not in ("exact", "given", "places")},
     )
+
+
+def _fixed(value: sp.Expr, places: int) -> str:
+    """The exact value rounded to a decimal's places, as a sentence shows it (−0.380, 4.86)."""
+    shown = format(at_place(approx(value), Decimal(1).scaleb(-places)), "f")
+    return "−" + shown[1:] if shown.startswith("-") else shown
 
 
 def may_be_unit(value: Vec3, places: Places) -> bool:
