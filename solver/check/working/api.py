@@ -18,7 +18,7 @@ from ...limits import MAX_WORKING_BYTES
 from ...parse import MAX_LENGTH
 from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line
 from ...tutor.transcript import working_of
-from ..engine import check_exercise, check_solution, solved
+from ..engine import check_solution, solved
 from ..rules import DIGITS, Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
 from . import facts
@@ -90,30 +90,20 @@ def check_working(
         raise WorkingError("the working is empty: write one step a line")
     settings = settings_for(exercise, solution.kind, course)
     rules = rules_in_force(solution.kind, exercise, tolerance, course)
-
-    def mark(final: str):
-        return check_solution(
-            solution, final, tolerance, require=require, exercise=exercise, settings=settings
-        )
-
-    return _checked(solution, text, rules, answer, mark, exercise)
-
-
-def _checked(solution: Solution, text: str, rules: Rules, answer, mark, ex_id) -> WorkingCheck:
-    """The lines judged under ``rules``, and the final answer (``answer``, or the one the
-    working reaches) marked by ``mark``, as ``raysolve check`` marks it."""
     lines, state = judge_lines(solution, text, rules)
     final = answer if answer is not None else answer_text(state)
     if final is None:
         from ...parse.answer.grammar import hint
 
         no_answer = say("no-answer", {"hint": hint(solution.kind)})
-        return WorkingCheck(solution.kind, lines, None, None, no_answer, ex_id)
+        return WorkingCheck(solution.kind, lines, None, None, no_answer, exercise)
     try:
-        verdict = mark(final)
+        verdict = check_solution(
+            solution, final, tolerance, require=require, exercise=exercise, settings=settings
+        )
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
-        return WorkingCheck(solution.kind, lines, None, final, str(err), ex_id)
-    return WorkingCheck(solution.kind, lines, verdict, final, None, ex_id)
+        return WorkingCheck(solution.kind, lines, None, final, str(err), exercise)
+    return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
 
 
 def rules_in_force(
@@ -131,17 +121,20 @@ def check_exercise_working(
     tolerance: float | None = None,
     course: Course = NO_COURSE,
 ) -> WorkingCheck:
-    """Check a working of a catalogue exercise (``raysolve check ID --working FILE``); the final
-    answer is marked by :func:`solver.check.check_exercise`, the lines under its rule."""
+    """Check a working of a catalogue exercise (``raysolve check ID --working FILE``): its lines
+    under the exercise's rule, its final answer as :func:`solver.check.check_exercise` marks it
+    (the side too where the exercise asks it)."""
     ex, solution = solved(exercise_id)
-    if not text.strip():
-        raise WorkingError("the working is empty: write one step a line")
-    rules = rules_in_force(solution.kind, ex.id, tolerance, course)
-
-    def mark(final: str):
-        return check_exercise(ex.id, final, tolerance, course=course)
-
-    return _checked(solution, text, rules, answer, mark, ex.id)
+    require = ("side",) if "side" in ex.answer else ()
+    return check_working(
+        solution,
+        text,
+        answer=answer,
+        tolerance=tolerance,
+        require=require,
+        exercise=ex.id,
+        course=course,
+    )
 
 
 class Session:
