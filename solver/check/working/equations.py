@@ -76,29 +76,17 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
 
 def _on_a_face(teq: TEquation, state: State, own: bool) -> bool:
     """One side is the ray's i-th coordinate and the other the value of an i-face."""
-    coords = state.coordinates(own)
-    if coords is None:
-        return False
-    for side, other in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)):
-        if isinstance(other, Vec3) or other.free_symbols:
-            continue
-        for i, value in state.facts.faces():
-            if sp.expand(side - coords[i]) == 0 and sign(simplest(other - value)) == 0:
-                return True
-    return False
+    return any(set(axes) & set(owners) for axes, owners, _, _ in state.face_sides(teq, own))
 
 
 def _sets_a_coordinate(teq: TEquation, state: State) -> bool:
     """8 − t = 5: one side is a coordinate of the ray (the student's or the true one), the other
     a number — a new face, not a rearrangement of the line before."""
-    for side, other in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)):
-        if getattr(other, "free_symbols", {T}) or not getattr(side, "free_symbols", None):
-            continue
-        for own in (False, True):
-            coords = state.coordinates(own)
-            if coords is not None and any(sp.expand(side - c) == 0 for c in coords):
-                return True
-    return False
+    return any(
+        axes and getattr(moving, "free_symbols", None)
+        for own in (False, True)
+        for axes, _, moving, _ in state.face_sides(teq, own)
+    )
 
 
 def _step(state: State) -> str:

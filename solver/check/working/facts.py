@@ -287,6 +287,19 @@ class State:
             return {}
         return {**found, "Δ": g.value("Δ", found)}
 
+    def face_sides(self, teq: TEquation, own: bool = True) -> list[tuple]:
+        """Each way ``teq`` sets a side to a number (8 − t = 5): (the axes whose coordinate of
+        the ray, the student's when ``own``, that side is; the axes of the box's faces at that
+        number; the side; the number)."""
+        coords, out = self.coordinates(own), []
+        for moving, fixed in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)) if coords else ():
+            if isinstance(fixed, Vec3) or isinstance(moving, Vec3) or fixed.free_symbols:
+                continue
+            axes = [i for i in range(3) if same(moving, coords[i])]  # type: ignore[index]
+            owners = [i for i, v in self.facts.faces() if same(v, fixed)]
+            out.append((axes, owners, moving, fixed))
+        return out
+
     def kept(self, ts) -> tuple:
         """``ts`` without the t values the shape's working tries and rejects (a cylinder's cap
         plane met off its disc: ``t tried`` in its graph, not a crossing's t)."""

@@ -177,34 +177,21 @@ def _sphere_coefficients(e: sp.Expr, state: State) -> Finding | None:
 
 
 def _face(teq: TEquation, state: State) -> Finding | None:
-    """8 − t = 6 (not a face of the box), 7 − t = 5 (the y-coordinate set to an x-face)."""
+    """8 − t = 6 (not a face of the box), 7 − t = 5 (the y-coordinate set to an x-face), on the
+    true ray and then on the student's own."""
+    faces = state.facts.faces()
     for own in (False, True):
-        found = _face_with(teq, state, state.coordinates(own))
-        if found is not None:
-            return found
-    return None
-
-
-def _face_with(teq: TEquation, state: State, coords: Vec3 | None) -> Finding | None:
-    facts = state.facts
-    if coords is None:
-        return None
-    sides = [teq.lhs, teq.rhs]
-    for k in (0, 1):
-        moving, fixed = sides[k], sides[1 - k]
-        if isinstance(fixed, Vec3) or fixed.free_symbols:
-            continue
-        axes = [i for i in range(3) if same(moving, coords[i])]
-        owners = [i for i, v in facts.faces() if same(v, fixed)]
-        if owners and not set(axes) & set(owners):  # a face's value, set to another coordinate
-            j = owners[0]
-            key = "face-axis" if axes else "face-coordinate"
-            face = eq(Sym(AXES[j]), fixed)
-            return wrong(key, "face", face=face, axis=AXES[j], right=coords[j], given=moving)
-        if axes and not owners:  # a coordinate of the ray set to no face's value
-            i = axes[0]
-            own_faces = tuple(eq(Sym(AXES[i]), v) for j, v in facts.faces() if j == i)
-            return wrong("face-value", "face", axis=AXES[i], faces=own_faces, given=fixed)
+        for axes, owners, moving, fixed in state.face_sides(teq, own):
+            if owners and not set(axes) & set(owners):  # a face's value, another coordinate
+                j = owners[0]
+                right = state.coordinates(own)[j]  # type: ignore[index]
+                key = "face-axis" if axes else "face-coordinate"
+                face = eq(Sym(AXES[j]), fixed)
+                return wrong(key, "face", face=face, axis=AXES[j], right=right, given=moving)
+            if axes and not owners:  # a coordinate of the ray set to no face's value
+                i = axes[0]
+                own_faces = tuple(eq(Sym(AXES[i]), v) for j, v in faces if j == i)
+                return wrong("face-value", "face", axis=AXES[i], faces=own_faces, given=fixed)
     return None
 
 
