@@ -353,3 +353,31 @@ def items_of(answer: Answer, ray, labels: tuple[str | None, ...]) -> tuple[list[
         return [Item(p) for p in points], numbers
     ordered = sorted(numbers, key=lambda p: order_key(p.value))  # type: ignore[arg-type]
     return [Item(p, ray) for p in ordered], []
+
+
+def _distance(item: Item, hit: Any) -> Decimal:
+    return sum(
+        (abs(approx(a) - approx(b)) for a, b in zip(item.point, hit.point, strict=True)),
+        Decimal(0),
+    )
+
+
+def nearest_pairs(unmatched: list[tuple[str, Any]], left: list[Item]) -> dict[str, Item]:
+    """Each wrong point given paired with the expected point nearest it, nearest pairs first
+    (so (1.83, 0.83, 0) is told about the point near it, not about the first in t)."""
+    ranked = sorted(
+        (
+            (_distance(g, hit), i, k)
+            for i, (_, hit) in enumerate(unmatched)
+            for k, g in enumerate(left)
+        ),
+        key=lambda x: x[0],
+    )
+    out: dict[str, Item] = {}
+    used: set[int] = set()
+    for _, i, k in ranked:
+        name = unmatched[i][0]
+        if name not in out and k not in used:
+            out[name] = left[k]
+            used.add(k)
+    return out

@@ -12,14 +12,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
-from decimal import Decimal
 from typing import Any
 
 from ..core.crossings import Crossing, Event
 from ..core.exact import compare
 from ..parse.answer.pieces import Answer, Piece
 from .diagnose import coordinate, early, nearly, point_from_t, rounded, wrong_point, wrong_t
-from .marks import Context, Item, Marked, approx, number_how, on_ray, point_how
+from .marks import Context, Item, Marked, nearest_pairs, number_how, on_ray, point_how
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own
 #: (``Kind.words`` in the registry)
@@ -94,21 +93,20 @@ def points(
     told apart, as the kind tells them: ``Target.apart``)."""
     roots, (items, ts), words = tg.roots, given, answer.words()
     if not want:
-        m = Marked(reading, [("status", tg.status)])
-        if tg.apart is None:
-            _first(answer, ctx, m, tg)
-        if not items and m.parts:  # a point given as the first hit is one of the points too
-            items = [Item(p) for p in answer.pieces if p.kind == "point" and p.label == "first"]
-        return _none_expected(answer, ctx, m, items, tg)
-    tangent = tg.solid and touches(roots)
-    names, slots, left = (tg.apart or SET).pair(items, want, roots, ctx)
-    shown = [(n, h.point) for n, h in names] if tg.apart else [("points", [h.point for h in want])]
+        shown = [("status", tg.status)]
+    elif tg.apart:  # each part by its name (entry, exit), whichever item is given for it
+        shown = [(n, h.point) for n, h in tg.apart.pair([], want, roots, ctx)[0]]
+    else:
+        shown = [("points", [h.point for h in want])]
     m = Marked(reading, shown)
     if tg.apart is None:
         _first(answer, ctx, m, tg)
         if not items and m.parts:  # a point given as the first hit is one of the points too
             items = [Item(p) for p in answer.pieces if p.kind == "point" and p.label == "first"]
-            names, slots, left = SET.pair(items, want, roots, ctx)
+    if not want:
+        return _none_expected(answer, ctx, m, items, tg)
+    tangent = tg.solid and touches(roots)
+    names, slots, left = (tg.apart or SET).pair(items, want, roots, ctx)
     if not items and "miss" in words:
         for name, hit in names:
             m.part(name, hit.point, None, None)
@@ -192,7 +190,7 @@ class AsSet:
                 left.remove(found)
                 slots[name] = found
         unmatched = [(n, h) for n, h in names if n not in slots]
-        for name, item in _pairs(
+        for name, item in nearest_pairs(
             unmatched, [g for g in left if not _behind(g, roots, want, ctx)]
         ).items():
             left.remove(item)
@@ -256,34 +254,6 @@ def _claim(m: Marked, answer: Answer, tg: Target, code: str, **values) -> None:
     if word is not None:
         m.extra(word, "claim")
     tg.add(m, code, "claim", **values)
-
-
-def _distance(item: Item, hit: Crossing) -> Decimal:
-    return sum(
-        (abs(approx(a) - approx(b)) for a, b in zip(item.point, hit.point, strict=True)),
-        Decimal(0),
-    )
-
-
-def _pairs(unmatched: list[tuple[str, Crossing]], left: list[Item]) -> dict[str, Item]:
-    """Each wrong point given paired with the expected point nearest it, nearest pairs first
-    (so (1.83, 0.83, 0) is told about the point near it, not about the first in t)."""
-    ranked = sorted(
-        (
-            (_distance(g, hit), i, k)
-            for i, (_, hit) in enumerate(unmatched)
-            for k, g in enumerate(left)
-        ),
-        key=lambda x: x[0],
-    )
-    out: dict[str, Item] = {}
-    used: set[int] = set()
-    for _, i, k in ranked:
-        name = unmatched[i][0]
-        if name not in out and k not in used:
-            out[name] = left[k]
-            used.add(k)
-    return out
 
 
 def _behind(item: Item, roots: tuple, want: tuple, ctx: Context) -> Crossing | None:
