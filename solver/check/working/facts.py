@@ -98,8 +98,8 @@ class Facts:
         g, shape = self.graph, self.graph.shape
         keys = ("P0", "v", "C", "r", "n", "L", "R", "P", *sorted(DERIVED))
         names: dict[str, Value] = {k: g.get(k) for k in keys if k in g}
-        if isinstance(shape, Plane) and not self.reflection:
-            names["n"] = shape.normal  # the plane's own coefficients, as the notes use them
+        if not self.reflection and self.normal is not None and "n" not in names:
+            names["n"] = self.normal  # a plane's own coefficients, as the notes use them
         found = g.crossings
         if "P" in names or found is None or not found.items:
             return names
