@@ -8,6 +8,7 @@ import pytest
 import sympy as sp
 
 from solver import api, catalogue
+from solver.check import check_solution
 from solver.check.engine import solved
 from solver.check.graph import graph_of
 from solver.check.working import check_exercise_working, check_working
@@ -104,3 +105,19 @@ def test_a_coordinate_put_in_with_its_sign_wrong_is_found_from_any_shapes_surfac
         "With x = −3 + t, the term x² − 2x is t² − 8t + 15, not t² + 8t + 15."
     )
     assert [f.key for f in check.lines[0].findings] == ["substitute-sign"]
+
+
+def test_a_crossing_behind_the_start_given_as_the_first_hit_is_behind_not_further_along():
+    """Whether a crossing is ahead of the start is the crossings' fact, for a line of working as
+    for an answer (both: behind-start); it was 'further along' in a working before."""
+    solution = api.solve_text("sphere", ray="(0, 0, 0) + t(1, 0, 0)", sphere="x^2 + y^2 + z^2 = 1")
+    check = check_working(solution, "t = -1, t = 1\nit meets the sphere first at (-1, 0, 0)\n")
+    line = check.lines[1]
+    assert line.verdict == "wrong"
+    assert line.mistakes == ["behind-start"]
+    assert line.why() == (
+        "(-1, 0, 0) is at t = −1 < 0, behind the ray's start (0, 0, 0): the ray never reaches "
+        "it, so it cannot meet it first."
+    )
+    answer = check_solution(solution, "first (-1, 0, 0)")
+    assert [d.code for d in answer.diagnoses][0] == "behind-start"

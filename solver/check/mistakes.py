@@ -331,6 +331,7 @@ CODES = {
     "component": "coordinate",
     "first-far": "far-root",
     "first-none": "behind-start",
+    "first-behind": "behind-start",
     "entry-exit-swapped": "entry-exit-swapped",
     "point-not-a-crossing": "not-on-object",
     "side-front": "wrong-side",

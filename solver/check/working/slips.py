@@ -228,10 +228,14 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     role = expect.kind.removeprefix("point-")
     start = facts.names.get("P0")
+    found = facts.graph.crossings
+    crossing = next((c for c in found.items if same(c.point, value)), None) if found else None
     others = [p for p in facts.points if same(p, value)]
     if role == "first" and facts.first is None:
         return [wrong("first-none", "first", given=given.text)]
-    if role == "first" and others:
+    if role == "first" and crossing is not None and not crossing.ahead:  # the engine's fact
+        return [wrong("first-behind", "first", given=given.text, t=crossing.t, start=start)]
+    if role == "first" and crossing is not None:
         return [wrong("first-far", "first", given=given.text, first=facts.first, start=start)]
     if role == "first" and isinstance(start, Vec3) and same(value, start):
         return [wrong("first-is-start", "first", given=given.text, first=facts.first)]
