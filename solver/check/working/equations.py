@@ -9,6 +9,7 @@ from typing import Any
 
 import sympy as sp
 
+from ...core.crossings import Event
 from ...core.exact import T, degree, equivalent, proportional, real_roots, same, sign, simplest
 from ...core.vector import Vec3
 from ...parse.working import T_ENTRY, Chain, Line, Span, places_of
@@ -305,15 +306,13 @@ def role_of_t(name: str) -> str:
 
 
 def true_t(state: State, role: str) -> Any:
-    """The problem's t at its entry (or exit) point, from the graph."""
-    graph = state.facts.graph
-    point = graph.get(role) if role in graph else None
-    found = graph.crossings
-    if not isinstance(point, Vec3) and found is not None and len(found.items) == 1:
-        point = found.items[0].point  # a touch: it enters and leaves at one point
-    if not isinstance(point, Vec3):
-        return None
-    return next((t for t in state.facts.t_values if same(state.at(t, own=False), point)), None)
+    """The problem's t where the line enters (or leaves) the shape: its crossing's own t (a
+    touch's, where it enters and leaves at one point)."""
+    found = state.facts.graph.crossings
+    items = found.items if found is not None else ()
+    event = Event.ENTER if role == "entry" else Event.LEAVE
+    hit = next((c for c in items if c.event is event), items[0] if len(items) == 1 else None)
+    return hit.t if hit is not None else None
 
 
 def judge_entry_t(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:

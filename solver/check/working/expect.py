@@ -8,6 +8,7 @@ from typing import Any
 
 import sympy as sp
 
+from ...core.crossings import Event
 from ...core.exact import T, sign, simplest, unit_vec
 from ...core.raylines import P
 from ...core.reflect import reflection
@@ -168,9 +169,8 @@ def point(state: State, role: str, what: Any = None) -> Expect:
     elif role in ("entry", "exit") and facts.solid:
         true = (facts.graph.get(role),) if role in facts.graph else ()
         own.extend(own_point(state, role))  # P(t_in) on their own ray
-    elif role == "touch" and facts.box is not None:
-        found = facts.graph.crossings
-        true = (found.items[0].point,) if found is not None and found.items else ()
+    elif role == "touch" and facts.graph.crossings is not None:  # where the line only touches
+        true = tuple(c.point for c in facts.graph.crossings.items if c.event is Event.TOUCH)
     else:
         true = facts.points
         points, line = state.own_points()
