@@ -200,26 +200,22 @@ def _coordinate(expect: Expect, given: Given, state: State) -> list[Finding]:
 
 
 def _ray_coordinate(expect: Expect, given: Given, state: State) -> list[Finding]:
-    """x = 1 + t: one coordinate of the ray, p + t·v."""
-    ref = _ref(expect)
+    """x = 1 + t (a coordinate of the ray, p + t·v), or P(t) with one coordinate of it wrong."""
+    ref, value = _ref(expect), given.value
     if ref is None:
         return []
-    return [_ray_slip(AXES.index(expect.what.name), ref, given.text, state)]
-
-
-def _ray_slip(i: int, right: Value, given: str, state: State) -> Finding:
-    ray = state.facts.ray
-    return wrong("ray-coordinate", "parametric", axis=AXES[i], right=right, given=given, ray=ray)
-
-
-def _parametric(expect: Expect, given: Given, state: State) -> list[Finding]:
-    ref = _ref(expect)
-    if not isinstance(ref, Vec3) or not isinstance(given.value, Vec3):
+    if expect.kind == "coordinate-t":
+        i, right, text = AXES.index(expect.what.name), ref, given.text
+    elif isinstance(ref, Vec3) and isinstance(value, Vec3):
+        off = [i for i in range(3) if not same(value[i], ref[i])]
+        if len(off) != 1:
+            name = Applied(P, T)
+            return [wrong("value-wrong", "parametric", name=name, right=ref, given=given.text)]
+        i, right, text = off[0], ref[off[0]], _part(given, off[0])
+    else:
         return []
-    off = [i for i in range(3) if not same(given.value[i], ref[i])]
-    if len(off) == 1:
-        return [_ray_slip(off[0], ref[off[0]], _part(given, off[0]), state)]
-    return [wrong("value-wrong", "parametric", name=Applied(P, T), right=ref, given=given.text)]
+    ray = state.facts.ray
+    return [wrong("ray-coordinate", "parametric", axis=AXES[i], right=right, given=text, ray=ray)]
 
 
 def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
@@ -339,7 +335,7 @@ _SPECIAL = {
     "reflected": _reflected,
     "coordinate": _coordinate,
     "coordinate-t": _ray_coordinate,
-    "parametric": _parametric,
+    "parametric": _ray_coordinate,
     "point": _point_role,
     "r": _radius,
     "expression": _expression,
