@@ -77,32 +77,25 @@ def _plane(state: State) -> list[str]:
     return out + [_status(state)]
 
 
+def _said(state: State, role: str, word: str) -> str:
+    """The point the student last gave ``role`` (entry, first …), after ``word``; or ''."""
+    claim = _claim(state, role)
+    return f"{word} {claim.text}" if claim is not None and claim.text else ""
+
+
 def _box(state: State) -> list[str]:
-    out = []
-    for role, word in (
-        ("touch", "touches"),
-        ("entry", "enters"),
-        ("first", "enters"),
-        ("exit", "leaves"),
-    ):
-        claim = _claim(state, role)
-        if claim is not None and claim.text:
-            out.append(f"{word} {claim.text}")
-    return out
+    roles = (("touch", "touches"), ("entry", "enters"), ("first", "enters"), ("exit", "leaves"))
+    return [_said(state, role, word) for role, word in roles]
 
 
 def _sphere(state: State) -> list[str]:
-    out = _roots_points(state)
-    first = _claim(state, "first")
-    if first is not None and first.text:
-        out.append(f"first {first.text}")
-    return out
+    return [*_roots_points(state), _said(state, "first", "first")]
 
 
 def _first_hit(state: State) -> str:
-    first = _claim(state, "first")
-    if first is not None and first.text:
-        return f"first {first.text}"
+    said = _said(state, "first", "first")
+    if said:
+        return said
     t = first_ahead(state.t_values(), state.t_values())  # their smallest t ≥ 0
     if t is not None:
         for s in state.points:
