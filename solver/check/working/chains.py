@@ -26,7 +26,7 @@ from ...parse.working import (
 from . import expect as E
 from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
-from .numbers import agrees
+from .numbers import agrees, holds
 from .slips import Given, diagnose
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
@@ -234,12 +234,6 @@ def restated(own: Any, places: tuple, expect: E.Expect, state: State) -> Stated 
             return None
         found = s if found is None or s.line > found.line else found
     return found
-
-
-def holds(op: str, value: Any, bound: Any) -> bool:
-    """Whether ``value op bound`` is true (op one of <, >, <=, >=)."""
-    s = sign(simplest(value - bound))
-    return {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]
 
 
 def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:

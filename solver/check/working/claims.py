@@ -18,9 +18,10 @@ from ...parse.answer import vocabulary as V
 from ...parse.working import Chain, Line, Words
 from . import expect as E
 from . import subjects as S
-from .chains import check_member, evaluate, holds, symbols
+from .chains import check_member, evaluate, symbols
 from .facts import PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
+from .numbers import holds
 from .subjects import ROLES
 
 CONNECTORS = {"and", "or", "then", "at", "the", "point", "points", "also", "again"}

@@ -15,7 +15,7 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ...core.exact import is_unit, same, simplest
+from ...core.exact import is_unit, same, sign, simplest
 from ...core.vector import Vec3
 from ...parse.working import Places, written_at
 from ..numbers import agree, approx, at_place, near_miss
@@ -111,6 +111,12 @@ def _fixed(value: sp.Expr, places: int) -> str:
     """The exact value rounded to a decimal's places, as a sentence shows it (−0.380, 4.86)."""
     shown = format(at_place(approx(value), Decimal(1).scaleb(-places)), "f")
     return "−" + shown[1:] if shown.startswith("-") else shown
+
+
+def holds(op: str, value: sp.Expr, bound: sp.Expr) -> bool:
+    """Whether ``value op bound`` is true (op one of <, >, <=, >=)."""
+    s = sign(simplest(value - bound))
+    return {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]
 
 
 def may_be_unit(value: Vec3, places: Places) -> bool:
