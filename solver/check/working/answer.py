@@ -16,8 +16,9 @@ def answer_text(state: State) -> str | None:
     from ... import problems
 
     asked = problems.of(state.facts.kind).answer.asked
-    pieces = next(build for part, build in _PIECES if part in asked)(state)
-    pieces = [p for p in pieces if p]
+    part, build = next((part, build) for part, build in _PIECES if part in asked)
+    miss = _status(state) if part in ("hit", "entry", "points") else ""
+    pieces = [p for p in ([miss] if miss else build(state)) if p]
     return ", ".join(dict.fromkeys(pieces)) or None
 
 
@@ -76,38 +77,25 @@ def _plane(state: State) -> list[str]:
     return out + [_status(state)]
 
 
+def _said(state: State, role: str, word: str) -> str:
+    """The point the student last gave ``role`` (entry, first …), after ``word``; or ''."""
+    claim = _claim(state, role)
+    return f"{word} {claim.text}" if claim is not None and claim.text else ""
+
+
 def _box(state: State) -> list[str]:
-    miss = _status(state)
-    if miss:
-        return [miss]
-    out = []
-    for role, word in (
-        ("touch", "touches"),
-        ("entry", "enters"),
-        ("first", "enters"),
-        ("exit", "leaves"),
-    ):
-        claim = _claim(state, role)
-        if claim is not None and claim.text:
-            out.append(f"{word} {claim.text}")
-    return out
+    roles = (("touch", "touches"), ("entry", "enters"), ("first", "enters"), ("exit", "leaves"))
+    return [_said(state, role, word) for role, word in roles]
 
 
 def _sphere(state: State) -> list[str]:
-    miss = _status(state)
-    if miss:
-        return [miss]
-    out = _roots_points(state)
-    first = _claim(state, "first")
-    if first is not None and first.text:
-        out.append(f"first {first.text}")
-    return out
+    return [*_roots_points(state), _said(state, "first", "first")]
 
 
 def _first_hit(state: State) -> str:
-    first = _claim(state, "first")
-    if first is not None and first.text:
-        return f"first {first.text}"
+    said = _said(state, "first", "first")
+    if said:
+        return said
     t = first_ahead(state.t_values(), state.t_values())  # their smallest t ≥ 0
     if t is not None:
         for s in state.points:
@@ -126,9 +114,6 @@ def _reflect(state: State) -> list[str]:
 
 
 def _reflect_sphere(state: State) -> list[str]:
-    miss = _status(state)
-    if miss:
-        return [miss]
     return [_first_hit(state), _named(state, "R")]
 
 
@@ -138,7 +123,8 @@ def _normal(state: State) -> list[str]:
     return [f"n = {t}" for t in texts[-2:]]
 
 
-#: the pieces of an answer, by the first part the question asks for that is here
+#: the pieces of an answer, by the first part the question asks for that is here (where it
+#: asks for a hit, an entry or the points, "no intersection" said last is the whole answer)
 _PIECES = (
     ("normal", _normal),
     ("hit", _reflect_sphere),

@@ -26,7 +26,7 @@ from ...parse.working import (
 from . import expect as E
 from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
-from .numbers import agrees
+from .numbers import agrees, holds
 from .slips import Given, diagnose
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
@@ -245,8 +245,7 @@ def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:
             return right("note", "sign")
         if isinstance(value, Vec3) or isinstance(bound, Vec3) or symbols((value, bound)):
             return wrong("relation-unread", "sign", relation=op)
-        s = sign(simplest(value - bound))
-        if not {"<": s < 0, ">": s > 0, "<=": s <= 0, ">=": s >= 0}[op]:
+        if not holds(op, value, bound):
             return wrong("relation-wrong", "sign", value=value, relation=op, bound=bound)
         value = bound
     return right("follows-true", "sign")

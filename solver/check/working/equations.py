@@ -9,6 +9,7 @@ from typing import Any
 
 import sympy as sp
 
+from ...core.crossings import Event
 from ...core.exact import T, degree, equivalent, proportional, real_roots, same, sign, simplest
 from ...core.vector import Vec3
 from ...parse.working import T_ENTRY, Chain, Line, Span, places_of
@@ -76,29 +77,17 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
 
 def _on_a_face(teq: TEquation, state: State, own: bool) -> bool:
     """One side is the ray's i-th coordinate and the other the value of an i-face."""
-    coords = state.coordinates(own)
-    if coords is None:
-        return False
-    for side, other in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)):
-        if isinstance(other, Vec3) or other.free_symbols:
-            continue
-        for i, value in state.facts.faces():
-            if sp.expand(side - coords[i]) == 0 and sign(simplest(other - value)) == 0:
-                return True
-    return False
+    return any(set(axes) & set(owners) for axes, owners, _, _ in state.face_sides(teq, own))
 
 
 def _sets_a_coordinate(teq: TEquation, state: State) -> bool:
     """8 − t = 5: one side is a coordinate of the ray (the student's or the true one), the other
     a number — a new face, not a rearrangement of the line before."""
-    for side, other in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)):
-        if getattr(other, "free_symbols", {T}) or not getattr(side, "free_symbols", None):
-            continue
-        for own in (False, True):
-            coords = state.coordinates(own)
-            if coords is not None and any(sp.expand(side - c) == 0 for c in coords):
-                return True
-    return False
+    return any(
+        axes and getattr(moving, "free_symbols", None)
+        for own in (False, True)
+        for axes, _, moving, _ in state.face_sides(teq, own)
+    )
 
 
 def _step(state: State) -> str:
@@ -317,15 +306,13 @@ def role_of_t(name: str) -> str:
 
 
 def true_t(state: State, role: str) -> Any:
-    """The problem's t at its entry (or exit) point, from the graph."""
-    graph = state.facts.graph
-    point = graph.get(role) if role in graph else None
-    found = graph.crossings
-    if not isinstance(point, Vec3) and found is not None and len(found.items) == 1:
-        point = found.items[0].point  # a touch: it enters and leaves at one point
-    if not isinstance(point, Vec3):
-        return None
-    return next((t for t in state.facts.t_values if same(state.at(t, own=False), point)), None)
+    """The problem's t where the line enters (or leaves) the shape: its crossing's own t (a
+    touch's, where it enters and leaves at one point)."""
+    found = state.facts.graph.crossings
+    items = found.items if found is not None else ()
+    event = Event.ENTER if role == "entry" else Event.LEAVE
+    hit = next((c for c in items if c.event is event), items[0] if len(items) == 1 else None)
+    return hit.t if hit is not None else None
 
 
 def judge_entry_t(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:

@@ -17,7 +17,7 @@ from typing import Any
 import sympy as sp
 
 from ...core.entities import Ray
-from ...core.exact import T, discriminant, proportional, real_roots, same
+from ...core.exact import T, proportional, real_roots, same
 from ...core.raylines import coordinates_at
 from ...core.results import Solution
 from ...core.shapes import Box, Plane, Sphere
@@ -98,8 +98,8 @@ class Facts:
         g, shape = self.graph, self.graph.shape
         keys = ("P0", "v", "C", "r", "n", "L", "R", "P", *sorted(DERIVED))
         names: dict[str, Value] = {k: g.get(k) for k in keys if k in g}
-        if isinstance(shape, Plane) and not self.reflection:
-            names["n"] = shape.normal  # the plane's own coefficients, as the notes use them
+        if not self.reflection and self.normal is not None and "n" not in names:
+            names["n"] = self.normal  # a plane's own coefficients, as the notes use them
         found = g.crossings
         if "P" in names or found is None or not found.items:
             return names
@@ -113,15 +113,7 @@ class Facts:
 
     @property
     def normal(self) -> Vec3 | None:
-        g, shape = self.graph, self.graph.shape
-        if isinstance(shape, Plane) and not self.reflection:
-            return shape.normal
-        if isinstance(shape, Sphere) and "P" in g:
-            return g.get("P") - shape.centre
-        if "P − C" in g:
-            return g.get("P − C")
-        normal = self.solution.problem.get("normal")
-        return normal if normal is not None else self.names.get("n")
+        return self.graph.raw_normal()
 
     @property
     def t_values(self) -> tuple[sp.Expr, ...]:
@@ -280,25 +272,33 @@ class State:
         roots = real_roots(eq.value.expr)
         return (roots, eq.line) if roots else None
 
-    def quadratic(self, own: bool = True) -> tuple[sp.Expr, sp.Expr, sp.Expr] | None:
-        """(a, b, c) of the latest equation in t when it is a quadratic."""
+    def coefficients(self, own: bool = True) -> dict[str, sp.Expr]:
+        """a, b, c and Δ = b² − 4ac of the latest quadratic: the graph's, worked out again from
+        the student's equation (:meth:`~solver.check.graph.Graph.value`); none when it is not
+        a quadratic. Not ``own``: the true ones, in the student's own scaling when theirs is a
+        multiple of the notes' (7t² − 62t + 136)."""
         expr = self.equation.value.expr if self.equation is not None else None
         true = self.facts.equation
         if not own and (expr is None or true is None or not proportional(expr, true)):
-            expr = true  # the student's own scaling is as true as the notes' (7t² − 62t + 136)
-        poly = sp.Poly(expr, T) if expr is not None else None
-        if poly is None or poly.degree() != 2:
-            return None
-        a, b, c = poly.all_coeffs()
-        return a, b, c
-
-    def coefficients(self, own: bool = True) -> dict[str, sp.Expr]:
-        """a, b, c and Δ = b² − 4ac of the latest quadratic (none when it is not one)."""
-        quad = self.quadratic(own)
-        if quad is None:
+            expr = true
+        g = self.facts.graph
+        found = {k: g.value(k, {"equation": expr}) for k in "abc"} if expr is not None else {}
+        if not found or None in found.values():
             return {}
-        a, b, c = quad
-        return {"a": a, "b": b, "c": c, "Δ": discriminant(a, b, c)}
+        return {**found, "Δ": g.value("Δ", found)}
+
+    def face_sides(self, teq: TEquation, own: bool = True) -> list[tuple]:
+        """Each way ``teq`` sets a side to a number (8 − t = 5): (the axes whose coordinate of
+        the ray, the student's when ``own``, that side is; the axes of the box's faces at that
+        number; the side; the number)."""
+        coords, out = self.coordinates(own), []
+        for moving, fixed in ((teq.lhs, teq.rhs), (teq.rhs, teq.lhs)) if coords else ():
+            if isinstance(fixed, Vec3) or isinstance(moving, Vec3) or fixed.free_symbols:
+                continue
+            axes = [i for i in range(3) if same(moving, coords[i])]  # type: ignore[index]
+            owners = [i for i, v in self.facts.faces() if same(v, fixed)]
+            out.append((axes, owners, moving, fixed))
+        return out
 
     def kept(self, ts) -> tuple:
         """``ts`` without the t values the shape's working tries and rejects (a cylinder's cap

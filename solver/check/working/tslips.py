@@ -20,12 +20,14 @@ from ...core.exact import (
 )
 from ...core.vector import AXES, Vec3
 from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
+from ...words import wording
 from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
 from .facts import State, Stated, TEquation
 from .findings import Finding, wrong
 from .numbers import agrees, decimal_slip, near_misses
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
+XYZ = Vec3(X, Y, Z)
 
 
 def solutions(roots: tuple[sp.Expr, ...] | None) -> Any:
@@ -48,12 +50,9 @@ def equation_slip(teq: TEquation, text: str, state: State, step: str) -> Finding
             found = _expansion(before, e, step) or _moved(before, e, step)
         if found is not None:
             return found
-    if before is None and facts.plane is not None and facts.ray is not None:
-        found = _plane_substitution(e, state)
-        if found is not None:
-            return found
-    if before is None and facts.sphere is not None and facts.ray is not None:
-        found = _sphere_coefficients(e, state)
+    if before is None and facts.ray is not None:
+        found = _sphere_coefficients(e, state) if facts.sphere is not None else None
+        found = found or _substitution(e, state)
         if found is not None:
             return found
     if facts.box is not None:
@@ -123,42 +122,35 @@ def _factor_signs(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
     return None
 
 
-def _plane_substitution(e: sp.Expr, state: State) -> Finding | None:
-    """x = 1 + t, y = 0, z = −2t put into x + 2y − z − 3 = 0 with one term's sign wrong, one term
-    left out, or the plane's constant left out."""
-    facts = state.facts
-    plane, coords = facts.plane, state.coordinates()
-    if plane is None or coords is None:
+def _substitution(e: sp.Expr, state: State) -> Finding | None:
+    """P(t) put into the shape's equation f = 0 (x + 2y − z − 3 = 0) with one coordinate's sign
+    wrong (its t-part, its constant part, or both), one coordinate left out, or the shape's
+    constant left out: f(P(t)) so changed, for any shape with one surface function."""
+    shape, coords = state.facts.graph.shape, state.coordinates()
+    f = getattr(shape, "value_at", None)
+    if f is None or coords is None:
         return None
-    right = sp.expand(plane.value_at(coords))
-    for i, (n, c) in enumerate(zip(plane.normal, coords, strict=True)):
-        if n == 0:
+    right = sp.expand(f(coords))
+    for i, c in enumerate(coords):
+        axis = (X, Y, Z)[i]
+        term = sp.expand(f(XYZ) - f(Vec3(*(0 if a == axis else a for a in XYZ))))  # n_i x_i
+        if term == 0:
             continue
+        values = dict(axis=AXES[i], coordinate=c, term=term, right=sp.expand(term.subs(axis, c)))
         p, v = c.subs(T, 0), sp.expand(c - c.subs(T, 0))
-        term = n * (X, Y, Z)[i]
         flips = ((v, p - v), (p, -p + v), (c, -c))  # the t-part, the constant part, or both
         for part, swapped in flips:
-            if part != 0 and sp.expand(e - (right - 2 * n * part)) == 0:
-                return wrong(
-                    "substitute-sign",
-                    "substitute",
-                    axis=AXES[i],
-                    coordinate=c,
-                    term=term,
-                    right=sp.expand(n * c),
-                    given=sp.expand(n * swapped),
-                )
-        if sp.expand(e - (right - n * c)) == 0:
-            return wrong(
-                "substitute-missing",
-                "substitute",
-                axis=AXES[i],
-                coordinate=c,
-                term=term,
-                right=sp.expand(n * c),
-            )
-    if plane.offset != 0 and sp.expand(e - (right + plane.offset)) == 0:
-        return wrong("substitute-constant", "substitute", constant=-plane.offset, plane=plane)
+            given = sp.expand(term.subs(axis, swapped))
+            if part != 0 and sp.expand(e - (right - values["right"] + given)) == 0:
+                return wrong("substitute-sign", "substitute", given=given, **values)
+        if sp.expand(e - (right - values["right"])) == 0:
+            return wrong("substitute-missing", "substitute", **values)
+    constant = f(Vec3(0, 0, 0))
+    if constant != 0 and sp.expand(e - (right - constant)) == 0:
+        noun = wording()["shape-nouns"][shape.kind]
+        return wrong(
+            "substitute-constant", "substitute", constant=constant, plane=shape, shape=noun
+        )
     return None
 
 
@@ -185,34 +177,21 @@ def _sphere_coefficients(e: sp.Expr, state: State) -> Finding | None:
 
 
 def _face(teq: TEquation, state: State) -> Finding | None:
-    """8 − t = 6 (not a face of the box), 7 − t = 5 (the y-coordinate set to an x-face)."""
+    """8 − t = 6 (not a face of the box), 7 − t = 5 (the y-coordinate set to an x-face), on the
+    true ray and then on the student's own."""
+    faces = state.facts.faces()
     for own in (False, True):
-        found = _face_with(teq, state, state.coordinates(own))
-        if found is not None:
-            return found
-    return None
-
-
-def _face_with(teq: TEquation, state: State, coords: Vec3 | None) -> Finding | None:
-    facts = state.facts
-    if coords is None:
-        return None
-    sides = [teq.lhs, teq.rhs]
-    for k in (0, 1):
-        moving, fixed = sides[k], sides[1 - k]
-        if isinstance(fixed, Vec3) or fixed.free_symbols:
-            continue
-        axes = [i for i in range(3) if same(moving, coords[i])]
-        owners = [i for i, v in facts.faces() if same(v, fixed)]
-        if owners and not set(axes) & set(owners):  # a face's value, set to another coordinate
-            j = owners[0]
-            key = "face-axis" if axes else "face-coordinate"
-            face = eq(Sym(AXES[j]), fixed)
-            return wrong(key, "face", face=face, axis=AXES[j], right=coords[j], given=moving)
-        if axes and not owners:  # a coordinate of the ray set to no face's value
-            i = axes[0]
-            own_faces = tuple(eq(Sym(AXES[i]), v) for j, v in facts.faces() if j == i)
-            return wrong("face-value", "face", axis=AXES[i], faces=own_faces, given=fixed)
+        for axes, owners, moving, fixed in state.face_sides(teq, own):
+            if owners and not set(axes) & set(owners):  # a face's value, another coordinate
+                j = owners[0]
+                right = state.coordinates(own)[j]  # type: ignore[index]
+                key = "face-axis" if axes else "face-coordinate"
+                face = eq(Sym(AXES[j]), fixed)
+                return wrong(key, "face", face=face, axis=AXES[j], right=right, given=moving)
+            if axes and not owners:  # a coordinate of the ray set to no face's value
+                i = axes[0]
+                own_faces = tuple(eq(Sym(AXES[i]), v) for j, v in faces if j == i)
+                return wrong("face-value", "face", axis=AXES[i], faces=own_faces, given=fixed)
     return None
 
 
@@ -259,9 +238,10 @@ def t_slip(
                 decimals.append(decimal_slip(d, step, text))
     if decimals:
         return decimals
-    if roots and len(values) == len(roots) and all(any(same(-v, r) for r in roots) for v in values):
-        if len(values) == 1:
-            return [wrong(T_SIGN.working, step, T_SIGN.key, right=roots[0], given=texts[0])]
+    negated = _negated(values, places, texts, roots or ())
+    if len(negated) == 1:  # one root but for its sign: the answer checker's wrong-value.t-sign
+        return [wrong(T_SIGN.working, step, T_SIGN.key, right=negated[0][0], given=negated[0][1])]
+    if negated:
         return [wrong("t-signs", step, T_SIGN.key, right=solutions(roots), given=", ".join(texts))]
     if before is not None and degree(before.expr) == 1 and len(values) == 1:
         for w, found in MOVED.wrong(before):
@@ -272,6 +252,20 @@ def t_slip(
                 return [wrong(DIVIDED.working, step, given=texts[0], **found)]
     key = "t-not-solutions" if roots else "t-no-solutions"
     return [wrong(key, step, right=solutions(roots), given=", ".join(texts))]
+
+
+def _negated(values: list, places: list, texts: list, roots: tuple) -> list[tuple]:
+    """(the root, the text) of each value that is a root but for its sign, when every other
+    value is a root; none when any value is neither."""
+    out = []
+    for v, p, text in zip(values, places, texts, strict=True):
+        if any(agrees(v, r, p) for r in roots):
+            continue
+        root = next((r for r in roots if any(same(v, n) for n, _ in T_SIGN.wrong(r))), None)
+        if root is None:
+            return []
+        out.append((root, text))
+    return out
 
 
 def _formula(quadratic: sp.Expr, pm: tuple[sp.Expr, sp.Expr]) -> Finding | None:
