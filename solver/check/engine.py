@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from functools import lru_cache
 
 from .. import catalogue, problems
@@ -37,13 +38,40 @@ def check_solution(
     ``require`` names parts the question asks for beyond the main one (``"side"`` for a plane
     question that asks it); ``settings`` are the teacher's rule, weights and sentences.
     """
-    settings = settings or Settings()
+    setup = _setup(solution, tolerance, frozenset(require), exercise, settings or Settings())
+    return _mark(setup, answer_text)
+
+
+@dataclass(frozen=True)
+class _Setup:
+    """What marking an answer to one problem needs that is the same for every answer: the
+    problem's kind, the rule in force, the marking context (its solution graph) and the hint
+    of a message about an answer not read. An exercise's is made once (:data:`_SETUPS`)."""
+
+    solution: Solution
+    exercise: str | None
+    settings: Settings
+    rules: Rules
+    how: str
+    ctx: Context
+    mark: Callable[[Answer, Context], list[Marked]]
+
+
+def _setup(solution, tolerance, require, exercise, settings: Settings) -> _Setup:
     rules = relative_option(tolerance, settings.rules)
-    answer = parse_answer(answer_text, hint(solution.kind))
-    asked = problems.of(solution.kind).answer.asked
+    problem = problems.of(solution.kind)
     graph = graph_of(solution)  # what each claim is marked against, as a working's lines are
-    ctx = Context(solution, rules, frozenset(require), settings.weights, asked, graph)
-    marked: list[Marked] = problems.of(solution.kind).mark(answer, ctx)  # the kind's marker
+    ctx = Context(solution, rules, require, settings.weights, problem.answer.asked, graph)
+    how = hint(solution.kind)
+    return _Setup(solution, exercise, settings, rules, how, ctx, problem.mark)
+
+
+def _mark(setup: _Setup, answer_text: str) -> Verdict:
+    """One answer marked under each reading, the best kept (see :func:`check_solution`)."""
+    solution, rules, ctx, settings = setup.solution, setup.rules, setup.ctx, setup.settings
+    exercise = setup.exercise
+    answer = parse_answer(answer_text, setup.how)
+    marked: list[Marked] = setup.mark(answer, ctx)  # the kind's marker
     for m in marked:
         named_faces(m, answer, ctx)
         finish(m, ctx)
@@ -127,8 +155,17 @@ def check_exercise(
     """Mark an answer to an exercise by its id (``raysolve check ID ANSWER``); the id is read
     whatever its case, and ``course`` is the teacher's course file."""
     ex, solution = solved(exercise_id.strip().lower())
-    require = ("side",) if "side" in ex.answer else ()
     settings = settings_for(ex.id, ex.kind, course)
-    return check_solution(
-        solution, answer_text, tolerance, require=require, exercise=ex.id, settings=settings
-    )
+    key = (ex.id, tolerance, course)
+    setup = _SETUPS.get(key)
+    if setup is None or setup.solution is not solution or setup.settings is not settings:
+        if len(_SETUPS) >= 256:
+            _SETUPS.clear()
+        require = frozenset(("side",) if "side" in ex.answer else ())
+        setup = _SETUPS[key] = _setup(solution, tolerance, require, ex.id, settings)
+    return _mark(setup, answer_text)
+
+
+#: each exercise's setup (by id, tolerance and course), made once for every answer to it (a
+#: class's batch); made again when its solution or its settings are no longer the ones in force
+_SETUPS: dict[tuple, _Setup] = {}

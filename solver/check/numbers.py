@@ -24,7 +24,7 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.exact import sign
-from ..parse.answer.written import Written, literal, written
+from ..parse.answer.written import KEPT, Written, literal, written
 from .rules import DIGITS, Rules
 
 ZERO_LEVEL = Decimal("0.001")
@@ -35,17 +35,48 @@ CLOSE = 10
 _CTX = Context(prec=60)
 
 
-@lru_cache(maxsize=65536)
+def _key(value: sp.Expr):
+    """A number's key in the caches below: a Rational's (p, q), whose hash is Python's own
+    (sympy's takes three Python calls, and the checker looks values up all the time); any
+    other value itself."""
+    return (value.p, value.q) if value.is_Rational else value
+
+
+class _Kept(dict):
+    """A cache of at most :data:`KEPT` entries, emptied when full: a class of answers that
+    each hold numbers of their own keeps no more than that, and what is met again and again
+    (the exercise's own values) is back after the next answer."""
+
+    def put(self, key, value):
+        if len(self) >= KEPT:
+            self.clear()
+        self[key] = value
+        return value
+
+
+_MISSING = object()
+_APPROX, _FRACTION, _TERMINATES, _SAME, _AGREE, _NEAR = (_Kept() for _ in range(6))
+
+
 def approx(value: sp.Expr) -> Decimal:
     """``value`` to 50 significant figures, for fast comparisons and rounding."""
-    if value.is_Rational:
-        return _CTX.divide(Decimal(int(value.p)), Decimal(int(value.q)))
-    return Decimal(str(sp.N(value, 50)))
+    key = _key(value)
+    found = _APPROX.get(key)
+    if found is None:
+        if value.is_Rational:
+            found = _CTX.divide(Decimal(int(value.p)), Decimal(int(value.q)))
+        else:
+            found = Decimal(str(sp.N(value, 50)))
+        _APPROX.put(key, found)
+    return found
 
 
-@lru_cache(maxsize=65536)
 def _fraction(value: sp.Expr) -> Fraction | None:
-    return Fraction(int(value.p), int(value.q)) if value.is_Rational else None
+    if not value.is_Rational:
+        return None
+    key = (value.p, value.q)
+    found = _FRACTION.get(key)
+    return found if found is not None else _FRACTION.put(key, Fraction(int(value.p), int(value.q)))
 
 
 def is_exactly(w: Written, exact: sp.Expr) -> bool:
@@ -55,12 +86,15 @@ def is_exactly(w: Written, exact: sp.Expr) -> bool:
     return _terminates(exact) and approx(exact) == w.decimal
 
 
-@lru_cache(maxsize=65536)
 def _terminates(value: sp.Expr) -> bool:
     """Whether ``value`` is a decimal short enough for :func:`approx` (60 digits) to hold it
     exactly: only such a value can equal a literal (which has at most 40 digits)."""
     if not value.is_Rational:
         return False
+    key = (value.p, value.q)
+    found = _TERMINATES.get(key)
+    if found is not None:
+        return found
     q = int(value.q)
     twos = fives = 0
     while q % 2 == 0:
@@ -69,19 +103,23 @@ def _terminates(value: sp.Expr) -> bool:
     while q % 5 == 0:
         q //= 5
         fives += 1
-    return q == 1 and len(str(abs(int(value.p)))) + max(twos, fives) <= 55  # approx is exact
+    short = q == 1 and len(str(abs(int(value.p)))) + max(twos, fives) <= 55  # approx is exact
+    return _TERMINATES.put(key, short)
 
 
-@lru_cache(maxsize=65536)
 def same(a: sp.Expr, b: sp.Expr) -> bool:
     """Exact equality of two constants; a cheap 50-digit test first, a proof only when close."""
     if a.is_Rational and b.is_Rational:
-        return a == b
+        return a.p == b.p and a.q == b.q
+    key = (_key(a), _key(b))
+    found = _SAME.get(key)
+    if found is not None:
+        return found
     fa, fb = approx(a), approx(b)
     scale = max(abs(fa), abs(fb), Decimal(1))
     if abs(fa - fb) > scale * Decimal("1e-40"):
-        return False
-    return sign(a - b) == 0
+        return _SAME.put(key, False)
+    return _SAME.put(key, sign(a - b) == 0)
 
 
 def at_place(exact: Decimal, place: Decimal, how: str = ROUND_HALF_UP) -> Decimal:
@@ -115,10 +153,17 @@ def enough(w: Written, rules: Rules) -> bool:
     return w.figures >= rules.at_least
 
 
-@lru_cache(maxsize=65536)
 def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
     """How ``w`` is the exact value: 'exact', 'digits' (rounded), 'truncated' (cut short),
     'zero' (near zero) or 'tolerance'; None when it is not."""
+    key = (w, _key(exact), rules)
+    found = _AGREE.get(key, _MISSING)
+    if found is _MISSING:
+        found = _AGREE.put(key, _agree(w, exact, rules))
+    return found  # type: ignore[return-value]
+
+
+def _agree(w: Written, exact: sp.Expr, rules: Rules) -> str | None:
     if is_exactly(w, exact):
         return "exact"
     if w.decimal is None and rules.by_digits:
@@ -148,8 +193,16 @@ def near_miss(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> dict | None:
     return None if found is None else dict(found)
 
 
-@lru_cache(maxsize=65536)
 def _near_miss(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
+    """Each number's near miss, worked out once (see :func:`_why_near`)."""
+    key = (w, _key(exact), rules)
+    found = _NEAR.get(key, _MISSING)
+    if found is _MISSING:
+        found = _NEAR.put(key, _why_near(w, exact, rules))
+    return found  # type: ignore[return-value]
+
+
+def _why_near(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
     """Why a number that is not the value is nearly it, or None when it is simply wrong.
 
     ``why`` is 'few' (right to the digit written, but too few figures or places), 'truncated'

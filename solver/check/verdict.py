@@ -130,12 +130,28 @@ class Verdict:
         """Whether some part earned its marks by follow-through."""
         return any(p.how == "follow-through" for p in self.parts)
 
-    @property
+    @cached_property
     def status(self) -> str:
         """'right', 'partly' (some marks) or 'wrong': the headline, the batch row, the colour."""
-        return "right" if self.correct else "partly" if self.score != 0 else "wrong"
+        score = self.score  # a Rational's numerator: sympy's own != builds a comparison
+        zero = score.p == 0 if isinstance(score, sp.Rational) else score == 0
+        return "right" if self.correct else "wrong" if zero else "partly"
+
+    @cached_property
+    def share(self) -> float:
+        """The score as a float (``float(score)``, worked out once: a class's report and tally
+        read it for every row)."""
+        return as_float(self.score)
 
     @property
     def codes(self) -> list[str]:
         """The diagnosis codes, each once, in the order found."""
         return list(dict.fromkeys(d.code for d in self.diagnoses))
+
+
+def as_float(value: sp.Rational) -> float:
+    """``float(value)``: for a Rational, its numerator over its denominator in Python's own
+    division, which is correctly rounded as sympy's is (the same float), without sympy's."""
+    if isinstance(value, sp.Rational):
+        return value.p / value.q
+    return float(value)

@@ -99,7 +99,7 @@ def _added(row: Row) -> dict[str, str]:
     return {
         "status": row.status,
         "correct": "" if v is None else str(v.correct).lower(),
-        "score": "" if v is None else f"{float(v.score):.4g}",
+        "score": "" if v is None else f"{v.share:.4g}",
         "diagnoses": "" if v is None else " ".join(v.codes),
         "feedback": row.feedback,
         "expected": row.expected,

@@ -46,7 +46,7 @@ class Row:
 
     @property
     def score(self) -> float:
-        return float(self.verdict.score) if self.verdict else 0.0
+        return self.verdict.share if self.verdict else 0.0
 
 
 @dataclass

@@ -17,10 +17,11 @@ import sympy as sp
 
 from ...core.vector import Vec3
 from ...errors import ParseError
-from .. import tokenize
+from .. import MAX_DIGITS, tokenize
 from .pieces import Piece
 from .reader import read_pieces
-from .written import written
+from .vocabulary import LABELS
+from .written import KEPT, literal, written
 
 
 def pieces_by_part(text: str, how: str) -> list[Piece]:
@@ -67,13 +68,13 @@ def _shifted(piece: Piece, by: int) -> Piece:
     return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps)
 
 
-@lru_cache(maxsize=65536)
+@lru_cache(maxsize=KEPT)
 def _part(text: str, how: str) -> tuple[Piece, ...]:
     """The pieces of one part of an answer (columns from the part's start)."""
     point = _plain_point(text, how)
     if point is not None:
         return (point,)
-    number = _plain_number(text) if _NUMBER_ONLY.fullmatch(text) else None
+    number = _plain_number(text) if _NUMBER_ONLY.fullmatch(text) else _labelled_number(text)
     return (number,) if number is not None else tuple(read_pieces(text, how))
 
 
@@ -81,9 +82,16 @@ def _part(text: str, how: str) -> tuple[Piece, ...]:
 _NUMBER_ONLY = re.compile(r"\s*[-+\u2212]?\s*[0-9][0-9.\u00b7]*(?:[eE][-+\u2212]?[0-9]+)?\s*")
 
 
+#: a number in plain ASCII (a sign, digits, a point and digits): read without the tokenizer
+_ASCII_NUMBER = re.compile(r"( *)([-+]?)([0-9]+)(?:\.([0-9]+))? *")
+
+
 def _plain_number(text: str) -> Piece | None:
     """A part that the tokenizer reads as one number (with its sign): the piece the grammar
     would build from it, without the descent through the grammar's rules."""
+    found = _ascii_number(text)
+    if found is not None:
+        return found
     tokens = tokenize(text)[:-1]
     signs, num = tokens[:-1], tokens[-1] if tokens else None
     if num is None or num.kind != "num" or any(t.kind != "op" or t.text not in "+-" for t in signs):
@@ -93,6 +101,43 @@ def _plain_number(text: str) -> Piece | None:
         value = -value
     source = text[tokens[0].pos : num.end]
     return Piece("number", value, source, tokens[0].pos, None, (written(value, tokens),))
+
+
+#: a label, '=' or ':', and a number in plain ASCII: ``t = 2.5``, ``x = 7.5``, ``R: 3``
+_LABELLED = re.compile(r" *([A-Za-z]+) *[=:]")
+
+
+def _labelled_number(text: str) -> Piece | None:
+    """``t = 2.5``, ``x = 7.5``: the piece the reader gives (the number, labelled with the part
+    its label names), read without the reader when the label is one of its own and the number
+    is plain ASCII; None for any other text (it is read whole)."""
+    m = _LABELLED.match(text)
+    if m is None:
+        return None
+    label = LABELS.get(m.group(1).lower())
+    p = _ascii_number(text, m.end()) if label is not None else None
+    return None if p is None else Piece(p.kind, p.value, p.text, p.column, label, p.comps)
+
+
+def _ascii_number(text: str, at: int = 0) -> Piece | None:
+    """The piece :func:`_plain_number` reads from the tokens, read from the digits themselves
+    when ``text[at:]`` is a number in plain ASCII (None otherwise, or when it has more digits
+    than the tokenizer allows: it says so): the same exact value, the same digits as written."""
+    m = _ASCII_NUMBER.fullmatch(text, at)
+    if m is None:
+        return None
+    sign, whole, frac = m.group(2), m.group(3), m.group(4) or ""
+    if len(whole) + len(frac) > MAX_DIGITS:
+        return None
+    negative = sign == "-"
+    value: sp.Expr = sp.Rational(
+        -int(whole + frac) if negative else int(whole + frac), 10 ** len(frac)
+    )
+    start = m.start(2)
+    source = text[start : m.end(4) if frac else m.end(3)]
+    digits = f"{whole}.{frac}" if frac else whole
+    comps = (literal(value, digits, not frac, negative),)
+    return Piece("number", value, source, start, None, comps)
 
 
 def _plain_point(text: str, how: str) -> Piece | None:

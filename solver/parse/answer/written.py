@@ -13,6 +13,10 @@ import sympy as sp
 
 from ..tokens import Token
 
+#: how many of the distinct numbers met are kept read (here, and in the number rule's caches):
+#: a class of answers that each hold numbers of their own would otherwise keep every one
+KEPT = 4096
+
 _NUMBER = re.compile(r"(\d*)(?:[.\u00b7\u22c5\u2219](\d*))?(?:[eE]([+\-\u2212]?)(\d+))?\Z")
 
 
@@ -50,7 +54,7 @@ class Written:
         return _negated(self)
 
 
-@lru_cache(maxsize=65536)
+@lru_cache(maxsize=KEPT)
 def _negated(w: Written) -> Written:
     text = w.text[1:] if w.text.startswith("-") else "-" + w.text
     d = None if w.decimal is None else -w.decimal
@@ -69,7 +73,7 @@ def written(value: sp.Expr, tokens: list[Token]) -> Written:
     return literal(value, rest[0].text, rest[0].plain, negative)
 
 
-@lru_cache(maxsize=65536)
+@lru_cache(maxsize=KEPT)
 def literal(value: sp.Expr, digits_text: str, plain: bool, negative: bool) -> Written:
     """A number literal (``1.667``, ``0·5``, ``2e-3``, ``120``) with its sign."""
     m = _NUMBER.match(digits_text)
@@ -79,7 +83,7 @@ def literal(value: sp.Expr, digits_text: str, plain: bool, negative: bool) -> Wr
     frac = frac or ""
     exponent = int(exp or 0) * (-1 if esign in ("-", "\u2212") else 1)
     raw = (whole + frac) or "0"
-    exact = Decimal((int(negative), tuple(int(c) for c in raw), exponent - len(frac)))
+    exact = Decimal(f"{'-' if negative else ''}{raw}E{exponent - len(frac)}")  # the digits as typed
     digits = raw.lstrip("0")
     kind = "integer" if plain else "decimal"
     if kind == "integer" and digits.rstrip("0"):
