@@ -13,7 +13,9 @@ run. Three kinds of figure:
   once at 64×48 and reports the CPU time of the render alone, / ``import sympy``'s;
 - ``check --batch``: a child marks N all-different answers through ``run_batch`` and reports
   the CPU milliseconds per distinct answer (not a ratio: the target is ≤ 0.2 ms, the same at
-  every N) and the memory the process grew by per row (its peak RSS after / before, KB per row).
+  every N) and the memory the process grew by per row (its peak RSS after / before, KB per row);
+  ", streamed" takes the rows one by one and keeps none, as the command does
+  (``stream_batch``), so its memory is what checking keeps, not the rows the caller asked for.
 
 ``--before DIR`` runs each whole command of another copy (a checkout of an earlier commit) right
 after this copy's, in the same rounds, so a before/after comparison sees the same load.
@@ -25,6 +27,8 @@ before timing, so the .pyc files exist, as after ``pip install``.
 from __future__ import annotations
 
 import argparse
+import csv
+import io
 import json
 import os
 import random
@@ -160,23 +164,32 @@ def child_render(path: str) -> None:
     print(json.dumps({"cpu_s": time.process_time() - start}))
 
 
-def child_batch(rows: int) -> None:
+def child_batch(rows: int, streamed: bool = False) -> None:
+    """``run_batch`` of ``rows`` all-different answers (every row kept, as the library's caller
+    gets them), or, ``streamed``, the rows taken one by one and dropped, as the command writes
+    its report (``stream_batch``): CPU ms per distinct answer, peak memory grown per row."""
     import time
 
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from bench_check import POOL, class_csv, distinct_csv
 
-    from solver.classwork.batch import run_batch
+    from solver.classwork.batch import run_batch, stream_batch
 
     rng = random.Random(1)
     run_batch(class_csv(len(POOL), rng))  # solve each exercise once
     text = distinct_csv(rows, rng)
+    cells = list(csv.reader(io.StringIO(text)))[1:]
+    distinct = len({(exercise, answer.strip()) for _, exercise, answer in cells})
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     start = time.process_time()
-    batch = run_batch(text)
+    if streamed:
+        _, taken = stream_batch(text)
+        for _row in taken:
+            pass
+    else:
+        run_batch(text)
     cpu = time.process_time() - start
     grown = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss
-    distinct = len({(r.exercise, r.answer) for r in batch.rows})
     print(json.dumps({"ms": 1e3 * cpu / distinct, "kb_per_row": grown / rows}))
 
 
@@ -209,6 +222,7 @@ def measure(runs: int, rows: list[int], skip: str = "", before: Path | None = No
     jobs["render 1000 objects in-process"] = [*here, "render", str(big)]
     for n in rows:
         jobs[f"check --batch {n} rows"] = [*here, "batch", str(n)]
+        jobs[f"check --batch {n} rows, streamed"] = [*here, "stream", str(n)]
     if skip:
         jobs = {k: v for k, v in jobs.items() if k == "import sympy" or not re.search(skip, k)}
     envs = dict.fromkeys(jobs, env)
@@ -276,7 +290,10 @@ def main() -> None:
     if args.child:
         what, value = args.child
         sys.path.insert(0, str(ROOT))
-        child_render(value) if what == "render" else child_batch(int(value))
+        if what == "render":
+            child_render(value)
+        else:
+            child_batch(int(value), streamed=what == "stream")
         return
     table = measure(args.runs, [int(n) for n in args.rows.split(",") if n], args.skip, args.before)
     load = os.getloadavg()

@@ -14,7 +14,7 @@ NOT_MARKED = ("not read", "over budget", "bad", "missing")
 ATTEMPTS = ("best", "last", "first", "mean")
 
 
-@dataclass
+@dataclass(slots=True)
 class Row:
     """One input row: its line in the file, every cell, and what the check made of it.
 

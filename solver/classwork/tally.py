@@ -12,7 +12,7 @@ from typing import Any
 KEPT_UNMARKED = 200
 
 
-@dataclass
+@dataclass(slots=True)
 class Group:
     """One student's or one exercise's rows (bad rows left out)."""
 
@@ -24,7 +24,7 @@ class Group:
     pairs: list[tuple[str, str]] = field(default_factory=list)  # the pairs counted, in order
 
 
-@dataclass
+@dataclass(slots=True)
 class Tries:
     """A student's answers to one exercise: what each attempts rule needs."""
 
@@ -46,7 +46,7 @@ class Tries:
         return {"best": self.best, "last": self.last, "first": self.first}[rule]
 
 
-@dataclass
+@dataclass(slots=True)
 class Pupil:
     """A student's gradebook line: the exercises met (in order), answered, missing, not read."""
 
