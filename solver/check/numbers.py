@@ -60,7 +60,7 @@ _APPROX, _FRACTION, _TERMINATES, _SAME, _AGREE, _NEAR = (_Kept() for _ in range(
 
 def approx(value: sp.Expr) -> Decimal:
     """``value`` to 50 significant figures, for fast comparisons and rounding."""
-    key = _key(value)
+    key = (value.p, value.q) if value.is_Rational else value  # _key, written out: called most
     found = _APPROX.get(key)
     if found is None:
         if value.is_Rational:
@@ -156,7 +156,7 @@ def enough(w: Written, rules: Rules) -> bool:
 def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
     """How ``w`` is the exact value: 'exact', 'digits' (rounded), 'truncated' (cut short),
     'zero' (near zero) or 'tolerance'; None when it is not."""
-    key = (w, _key(exact), rules)
+    key = (w, (exact.p, exact.q) if exact.is_Rational else exact, rules)  # _key, written out
     found = _AGREE.get(key, _MISSING)
     if found is _MISSING:
         found = _AGREE.put(key, _agree(w, exact, rules))
