@@ -14,7 +14,7 @@ NOT_MARKED = ("not read", "over budget", "bad", "missing")
 ATTEMPTS = ("best", "last", "first", "mean")
 
 
-@dataclass
+@dataclass(slots=True)
 class Row:
     """One input row: its line in the file, every cell, and what the check made of it.
 
@@ -46,7 +46,7 @@ class Row:
 
     @property
     def score(self) -> float:
-        return float(self.verdict.score) if self.verdict else 0.0
+        return self.verdict.share if self.verdict else 0.0
 
 
 @dataclass
