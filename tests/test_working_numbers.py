@@ -101,3 +101,30 @@ def test_equations_in_t_compare_by_their_solutions_in_the_core():
     assert coefficients(2 * T**2 - 3) == (2, 0, -3)
     assert same(Vec3(1, sp.sqrt(2) / 2, 0), Vec3(1, 1 / sp.sqrt(2), 0))
     assert not same(T + 1, T + 2)
+
+
+@pytest.mark.parametrize(
+    ("working", "line", "why"),
+    [
+        (
+            "3t = 2\nt = 0.67\n",
+            2,
+            "The solution of line 1, 2/3 ≈ 0.6667, rounded to 0.67 as the rule allows; keep 2/3 "
+            "in what follows.",
+        ),
+        (
+            "t = 0.667\n",
+            1,
+            "Right to the digits written: t = 2/3 ≈ 0.6667, rounded to 0.667 as the rule allows; "
+            "keep 2/3 in what follows.",
+        ),
+        ("3t = 2\nt = 2/3\n", 2, ""),  # exact: nothing to say beside it
+    ],
+)
+def test_a_t_rounded_as_the_rule_allows_follows_and_says_so(working, line, why):
+    """A rounded t is not 'the same solutions' as the equation before it: it follows, and the
+    line says what it rounds and that the exact value is to be kept."""
+    checked = check_exercise_working("plane-example", working)
+    found = checked.lines[line - 1]
+    assert found.verdict == "follows"
+    assert (found.why() if found.noted else "") == why

@@ -62,11 +62,7 @@ class WorkingView:
         return say("headline-answer", {}, self.style)
 
     def _why(self, c: LineCheck) -> str:
-        if c.verdict in ("wrong", "unread"):
-            return c.why(self.style)
-        if c.verdict == "follows" and any(f.key.startswith("follows-own") for f in c.findings):
-            return c.why(self.style)
-        return ""
+        return c.why(self.style) if c.noted else ""
 
     def _text(self, text: str) -> str:
         text = shown(text)  # a line of the student's working

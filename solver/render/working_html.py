@@ -18,9 +18,7 @@ def working_view(check: WorkingCheck) -> dict[str, Any]:
     first = check.first_wrong
     lines = []
     for c in check.lines:
-        show_why = c.verdict in ("wrong", "unread") or any(
-            f.key.startswith("follows-own") for f in c.findings
-        )
+        show_why = c.noted
         lines.append(
             {
                 "line": c.line,

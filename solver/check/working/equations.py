@@ -243,11 +243,13 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     prev = _previous(state)
     step = _t_step(line, state.equation)
     if prev is not None and _covers_previous(values, places, prev):
-        findings.insert(0, right("follows-previous", step, line=prev.line))
-        _note_rounding(values, _roots_of(prev), state)
+        rounded = _note_rounding(values, texts, _roots_of(prev), state)
+        key = "follows-previous" if rounded is None else "follows-previous-rounded"
+        findings.insert(0, right(key, step, line=prev.line, **(rounded or {})))
     elif state.facts.t_values and covers(values, places, state.facts.t_values):
-        findings.insert(0, right("follows-true", step))
-        _note_rounding(values, state.facts.t_values, state)
+        rounded = _note_rounding(values, texts, state.facts.t_values, state)
+        key = "follows-true" if rounded is None else "follows-true-rounded"
+        findings.insert(0, right(key, step, **(rounded or {})))
     else:
         findings = t_slip(values, places, texts, pm, prev, state, step) + findings
     eq, before = state.equation, state.tvals
@@ -264,12 +266,18 @@ def _roots_of(prev: Stated) -> tuple:
     return tuple(prev.value[0])
 
 
-def _note_rounding(values: list[Any], roots: tuple, state: State) -> None:
+def _note_rounding(
+    values: list[Any], texts: list[str], roots: tuple, state: State
+) -> dict[str, Any] | None:
     """A t that agrees with a root only under the number rule (rounded, or cut short) is
-    remembered: a value worked on from it may be off by more than the rule allows."""
-
-    if any(not any(same(v, r) for r in roots) for v in values):
-        state.rounded_lines.add(state.number)
+    remembered: a value worked on from it may be off by more than the rule allows. Returns the
+    first such t and its root, for the sentence (None when every t is exact)."""
+    for v, text in zip(values, texts, strict=True):
+        if not any(same(v, r) for r in roots):
+            state.rounded_lines.add(state.number)
+            root = min(roots, key=lambda r: abs(float(r - v)))
+            return {"given": text.split("=")[-1].strip(), "exact": root}
+    return None
 
 
 def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bool:

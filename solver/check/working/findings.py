@@ -63,6 +63,12 @@ class LineCheck:
             return []
         return list(dict.fromkeys(f.mistake for f in self.findings if not f.ok))
 
+    @property
+    def noted(self) -> bool:
+        """Whether the reason is shown beside the line: a slip, an unread line, or a line that
+        follows from the student's own values or from a value rounded as the rule allows."""
+        return self.verdict in ("wrong", "unread") or any(_noted(f.key) for f in self.findings)
+
     def why(self, style: str = "unicode") -> str:
         """The reason, in words: every slip for a wrong line; for a line that follows, where it
         follows from the student's own values if any part of it does (a line with one true
@@ -70,9 +76,13 @@ class LineCheck:
         if self.verdict == "wrong":
             chosen = [f for f in self.findings if not f.ok]
         else:
-            own = [f for f in self.findings if f.key.startswith("follows-own")]
+            own = [f for f in self.findings if _noted(f.key)]
             chosen = own or list(self.findings[:1])
         return " ".join(dict.fromkeys(say(f.key, f.values, style) for f in chosen))
+
+
+def _noted(key: str) -> bool:
+    return key.startswith("follows-own") or key.endswith("-rounded")
 
 
 @dataclass(frozen=True)
