@@ -291,25 +291,29 @@ def _is_surd(tok: Any) -> bool:
 
 def check_expression(tokens: Iterable[Any]) -> None:
     """Refuse one input whose exact working would be too big, from its tokens alone (kind,
-    text, pos): too many square roots, too many different ones, or too many digits.
+    text, pos, plain): too many square roots, too many different ones, or too many digits.
 
     The parser calls this before it builds anything, so the limit is met in microseconds
     instead of after minutes of sympy (the cost of exact working grows steeply with the number
     of different surds: see docs/limits.md).
     """
     tokens = list(tokens)
-    most_distinct = int(_setting(SURD_ENV_VAR, MAX_DISTINCT_SURDS)) or len(tokens)
+    most_distinct = 0  # read from the environment at the first square root
     seen: dict[str, int] = {}
     surds = digits = 0
     for k, tok in enumerate(tokens):
-        if tok.kind == "num":
-            digits += sum(c.isdigit() for c in tok.text)
+        kind = tok.kind
+        if kind == "num":
+            # bare digits (``plain``) are all digits: no need to look at each
+            digits += len(tok.text) if tok.plain else sum(c.isdigit() for c in tok.text)
             if digits > MAX_TOTAL_DIGITS:
                 raise LimitError(
                     f"the numbers in this input have more than {MAX_TOTAL_DIGITS} digits in all "
                     f"(the limit is passed at column {tok.pos + 1}); use fewer or shorter numbers"
                 )
-        elif _is_surd(tok):
+        elif kind == "sqrt" or (kind == "name" and _is_surd(tok)):
+            if not surds:
+                most_distinct = int(_setting(SURD_ENV_VAR, MAX_DISTINCT_SURDS)) or len(tokens)
             surds += 1
             if surds > MAX_SURDS:
                 raise LimitError(

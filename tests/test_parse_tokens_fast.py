@@ -9,8 +9,12 @@ from fractions import Fraction
 
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from solver.parse.tokens import Token, tokenize
+from solver.errors import RaysolveError
+from solver.parse.lexeme import quick_tokens
+from solver.parse.tokens import Token, _Lexer, tokenize
 
 
 def _facts(text: str) -> list[tuple[object, ...]]:
@@ -111,3 +115,78 @@ def test_a_token_is_frozen_compared_without_its_exact_value_and_replaceable() ->
         repr(tok)
         == "Token(kind='num', text='2', pos=0, end=1, value=2, plain=True, newline=False, typed='')"
     )
+
+
+# ----- the quick lane (lexeme.quick_tokens) against the loop ------------------------------------
+
+_QUICK_ALPHABET = "0123456789xyztXYZabe_ +-*/^(),;:=" + "0123456789  ()"
+
+
+def _loop_facts(text: str) -> list[tuple[object, ...]] | str:
+    """What the loop reads (its tokens' every field), or the error it raises."""
+    try:
+        tokens = _Lexer(text).run()
+    except RaysolveError as err:
+        return f"{type(err).__name__}: {err}"
+    return [
+        (t.kind, t.text, t.pos, t.end, t.value, t.plain, t.newline, t.typed, t.exact)
+        for t in tokens
+    ]
+
+
+def _quick_facts(text: str) -> list[tuple[object, ...]] | None:
+    tokens = quick_tokens(text)
+    if tokens is None:
+        return None
+    return [
+        (t.kind, t.text, t.pos, t.end, t.value, t.plain, t.newline, t.typed, t.exact)
+        for t in tokens
+    ]
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.text(alphabet=_QUICK_ALPHABET, max_size=60))
+def test_the_quick_lane_reads_what_the_loop_reads(text: str) -> None:
+    quick, loop = _quick_facts(text), _loop_facts(text)
+    if quick is not None:  # what it takes it reads as the loop does, and the loop does not fail
+        assert quick == loop
+        assert [type(f[-1]) for f in quick] == [type(f[-1]) for f in loop]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "(1, 0, 0) + t(1, 0, -2)",
+        "x + 2y - z - 3 = 0",
+        "X = 0, x=5; y:4",
+        "2*x^2 - _a1/3",
+        "((1))",
+        "",
+        "   ",
+    ],
+)
+def test_the_quick_lane_takes_the_commonest_text(text: str) -> None:
+    assert _quick_facts(text) == _loop_facts(text)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "2e3",  # an exponent, perhaps
+        "2E",
+        "x**2",
+        "x == 1",
+        "1" * 41,  # too many digits: the loop says so
+        "(1, 2",  # unbalanced: the loop says where
+        "1)",
+        "(" * 31 + ")" * 31,  # too deep
+        "1.5",
+        "x\t+ 1",
+        "x\n= 1",
+        "x ≤ 1",
+        "λ + 1",
+        "[1, 2, 3]",
+    ],
+)
+def test_the_quick_lane_leaves_the_rest_to_the_loop(text: str) -> None:
+    assert quick_tokens(text) is None

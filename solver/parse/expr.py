@@ -34,15 +34,15 @@ from .cursor import T as T  # T, X, Y, Z: objects and forms import them from her
 from .cursor import X as X
 from .cursor import Y as Y
 from .cursor import Z as Z
-from .mistakes import Mistakes, _superscript
+from .mistakes import Mistakes
 from .ops import Operators
 from .tokens import Token
 from .values import Term, Value, VecTerm, unwrap
 
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
-_VAR_DIGITS = re.compile(r"([xyzt])(\d+)\Z")
 _T = TypeVar("_T")
 _UNITS = {"i": (1, 0, 0), "j": (0, 1, 0), "k": (0, 0, 1)}  # when the text writes 3i − j + 2k
+_FACTOR_KINDS = frozenset({"num", "(", "sqrt", "name"})  # the kinds that can start a factor
 
 __all__ = [
     "KEYWORDS",
@@ -164,20 +164,27 @@ class Parser(Mistakes, Operators):
         return left
 
     def _term(self) -> Value:
-        left = self._unary()
+        left = self._unary() if self.peek().kind == "op" else self._power()
         while True:
             tok = self.peek()
-            if tok.kind == "op" and tok.text in "*/":
+            kind = tok.kind
+            if kind == "op":
+                if tok.text not in "*/":  # + - end the term
+                    return left
                 self.advance()
-                right = self._unary()
+                right = self._unary() if self.peek().kind == "op" else self._power()
                 left = (
                     self._mul(left, right, tok) if tok.text == "*" else self._div(left, right, tok)
                 )
-            elif self._starts_factor(tok) and not tok.newline and not self._next_equation(tok):
-                if tok.kind == "num":
+            elif (
+                kind in _FACTOR_KINDS
+                and self._starts_factor(tok)
+                and not tok.newline
+                and not self._next_equation(tok)
+            ):
+                if kind == "num":
                     raise self._missing_operator(tok)
-                right = self._power()
-                left = self._mul(left, right, tok)
+                left = self._mul(left, self._power(), tok)
             else:
                 return left
 
@@ -223,8 +230,11 @@ class Parser(Mistakes, Operators):
         return V.neg(value) if negative else value
 
     def _power(self) -> Value:
-        base = self._postfix()
-        if not self.at("op", "^"):
+        base = self._atom()
+        while (tok := self.peek()).kind == "sup":  # what _postfix reads, without a call more
+            self.advance()
+            base = self._raise(base, V.number(tok.value), tok)  # type: ignore[arg-type]
+        if tok.kind != "op" or tok.text != "^":
             return base
         chain: list[tuple[Token, Value]] = []
         while self.at("op", "^"):
@@ -234,8 +244,6 @@ class Parser(Mistakes, Operators):
                 negative ^= self.advance().text == "-"
             operand = self._postfix()
             chain.append((tok, V.neg(operand) if negative else operand))
-        if not chain:
-            return base
         exponent = chain[-1][1]  # right-associative: a^b^c = a^(b^c), each exponent checked
         for k in range(len(chain) - 1, 0, -1):
             exponent = self._raise(chain[k - 1][1], exponent, chain[k][0])
@@ -251,7 +259,7 @@ class Parser(Mistakes, Operators):
     def _atom(self) -> Value:
         tok = self.peek()
         if tok.kind == "num":
-            self.advance()
+            self.i += 1  # advance(): a number is never the end
             if tok.exact is None:
                 return Term(tok.value)  # type: ignore[arg-type]
             return V.number(tok.exact, tok.value)  # type: ignore[arg-type]
@@ -348,33 +356,7 @@ class Parser(Mistakes, Operators):
             for c in name[1:]:
                 value = V.mul(value, V.variable(VARIABLES.index(c)))
             return value
-        match = _VAR_DIGITS.match(name)
-        if match:
-            v, n = match.groups()
-            raise self.error(
-                f"unknown name '{name}'",
-                tok,
-                f"write {v}^{n} or {v}{_superscript(n)} for a power, or {n}{v} for {n} times {v}",
-            )
-        if name in VARIABLES or all(c in VARIABLES for c in name):
-            allowed = ", ".join(self.variables) if self.variables else "no variables"
-            raise self.error(
-                f"'{self.source(tok)}' is not allowed in {self.what}",
-                tok,
-                self.hint or f"this may contain {allowed}",
-            )
-        known = self._known_mistake(tok)
-        if known is not None:
-            raise self.error(known[0], tok, known[1])
-        if name.lower() in self.words:
-            raise self.error(f"unexpected word '{name}'", tok)
-        known = ", ".join(self.variables)
-        raise self.error(
-            f"unknown name '{name}'",
-            tok,
-            f"raysolve knows {known + ', ' if known else ''}sqrt and √, and numbers such as "
-            "1/2, 0.5 and 0·5",
-        )
+        raise self._unknown_name(tok)
 
 
 @V.remembered

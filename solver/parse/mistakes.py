@@ -6,6 +6,8 @@ A mixin of :class:`~solver.parse.expr.Parser`: each method reads the parser's pl
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 from ..errors import ParseError
@@ -19,6 +21,8 @@ _FUNCTIONS = frozenset(
     | {"symbol", "lambda", "eval", "exec", "import", "print", "open", "dot", "cross"}
 )
 _GREEK = frozenset({"λ", "μ", "α", "β", "σ", "θ", "lambda", "mu", "alpha", "s", "k", "u"})
+
+_VAR_DIGITS = re.compile(r"([xyzt])(\d+)\Z")
 
 
 class Mistakes(Cursor):
@@ -133,6 +137,38 @@ class Mistakes(Cursor):
                 f"write {fixed.strip()}",
             )
         return None
+
+    def _unknown_name(self, tok: Token) -> ParseError:
+        """A name the grammar does not know: x2 (a power?), a variable not allowed here, a known
+        slip (sin, λ …), a keyword out of place, or any other name."""
+        name = tok.text
+        match = _VAR_DIGITS.match(name)
+        if match:
+            v, n = match.groups()
+            return self.error(
+                f"unknown name '{name}'",
+                tok,
+                f"write {v}^{n} or {v}{_superscript(n)} for a power, or {n}{v} for {n} times {v}",
+            )
+        if name in VARIABLES or all(c in VARIABLES for c in name):
+            allowed = ", ".join(self.variables) if self.variables else "no variables"
+            return self.error(
+                f"'{self.source(tok)}' is not allowed in {self.what}",
+                tok,
+                self.hint or f"this may contain {allowed}",
+            )
+        known = self._known_mistake(tok)
+        if known is not None:
+            return self.error(known[0], tok, known[1])
+        if name.lower() in self.words:
+            return self.error(f"unexpected word '{name}'", tok)
+        known = ", ".join(self.variables)
+        return self.error(
+            f"unknown name '{name}'",
+            tok,
+            f"raysolve knows {known + ', ' if known else ''}sqrt and √, and numbers such as "
+            "1/2, 0.5 and 0·5",
+        )
 
 
 def _superscript(digits: str) -> str:

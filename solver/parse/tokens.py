@@ -11,19 +11,15 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass, field, replace
-from fractions import Fraction
-from functools import lru_cache
-
-import sympy as sp
+from dataclasses import replace
 
 from ..errors import LimitError, ParseError
 from .front import Plain, is_marked_up, plain
+from .lexeme import MAX_DEPTH, MAX_DIGITS, Token, quick_tokens
+from .lexeme import number as _number
 from .lookalike import CAPITAL_AXES, explain_char
 
 MAX_LENGTH = 1000
-MAX_DIGITS = 40
-MAX_DEPTH = 30
 
 DIGITS = "0123456789"
 MINUS = "-\u2212\u2010\u2011\u2012\u2013\u2014\u2015\ufe63\uff0d"  # - − ‐ ‑ ‒ – — ― ﹣ －
@@ -51,64 +47,6 @@ _AFTER_WHOLE = "." + DOTS + "eE"  # what may follow a number's whole digits with
 _SINGLE = {",": ",", ";": ";", ":": ":", "+": "op", "^": "op", "-": "op", "/": "op"}
 
 
-@dataclass(frozen=True, init=False)
-class Token:
-    """One token.
-
-    ``kind`` is one of ``num``, ``name`` (also ``∈``), ``op`` (``text`` is ``+ - * / ^``),
-    ``sup`` (a superscript power, ``value`` the int), ``sqrt`` (√), ``rel`` (``text`` is
-    ``< > <= >=``), ``(``, ``)``, ``,``, ``;``, ``=``, ``:`` or ``end``; ``text`` is normalised
-    (``−`` is ``-``) while ``pos``/``end`` are columns into the original text. ``plain`` marks a
-    number written as bare digits (no point, no exponent). ``newline``: a line break precedes it.
-    """
-
-    kind: str
-    text: str
-    pos: int
-    end: int
-    value: object = None
-    plain: bool = False
-    newline: bool = False
-    typed: str = ""  # the characters as typed, where they differ from ``text`` ('.' for '*')
-    #: a number's value as an exact Python fraction (``value`` is the same as a sympy Rational)
-    exact: int | Fraction | None = field(default=None, compare=False, repr=False)
-
-    def __init__(
-        self,
-        kind: str,
-        text: str,
-        pos: int,
-        end: int,
-        value: object = None,
-        plain: bool = False,
-        newline: bool = False,
-        typed: str = "",
-        exact: int | Fraction | None = None,
-    ) -> None:
-        # the dataclass's own __init__ of a frozen class sets each field through
-        # object.__setattr__: half of tokenizing went there
-        d = self.__dict__
-        d["kind"], d["text"], d["pos"], d["end"], d["value"] = kind, text, pos, end, value
-        d["plain"], d["newline"], d["typed"], d["exact"] = plain, newline, typed, exact
-
-    def __str__(self) -> str:
-        return "the end of the input" if self.kind == "end" else f"'{self.typed or self.text}'"
-
-
-@lru_cache(maxsize=4096)
-def _number(mantissa: int, places: int, exponent: int) -> tuple[int | Fraction, sp.Rational]:
-    """mantissa · 10^(exponent − places), exactly, as a Python int or Fraction and as a sympy
-    Rational."""
-    shift = exponent - places
-    if shift >= 0:
-        whole = mantissa * 10**shift
-        return whole, sp.Integer(whole)
-    exact = Fraction(mantissa, 10**-shift)
-    if exact.denominator == 1:
-        return exact.numerator, sp.Integer(exact.numerator)
-    return exact, sp.Rational(exact.numerator, exact.denominator)
-
-
 def check_length(text: str) -> None:
     """Refuse input longer than :data:`MAX_LENGTH` characters."""
     if len(text) > MAX_LENGTH:
@@ -120,7 +58,10 @@ def check_length(text: str) -> None:
 def tokenize(text: str) -> list[Token]:
     """Split ``text`` into tokens, ending with an ``end`` token. Raises ParseError/LimitError."""
     check_length(text)
-    if not is_marked_up(text):  # the common case: nothing for the front end to do
+    quick = quick_tokens(text)  # the commonest text: plain ASCII, read by one pattern
+    if quick is not None:
+        return quick
+    if not is_marked_up(text):  # nothing for the front end to do
         return _Lexer(text).run()
     front = plain(text)
     if not front.changed:
