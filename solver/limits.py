@@ -298,22 +298,18 @@ def check_expression(tokens: Iterable[Any]) -> None:
     of different surds: see docs/limits.md).
     """
     tokens = list(tokens)
-    most_distinct = 0  # read from the environment at the first square root
+    most_distinct = int(_setting(SURD_ENV_VAR, MAX_DISTINCT_SURDS)) or len(tokens)
     seen: dict[str, int] = {}
     surds = digits = 0
     for k, tok in enumerate(tokens):
-        kind = tok.kind
-        if kind == "num":
-            # bare digits (``plain``) are all digits: no need to look at each
+        if tok.kind == "num":
             digits += len(tok.text) if tok.plain else sum(c.isdigit() for c in tok.text)
             if digits > MAX_TOTAL_DIGITS:
                 raise LimitError(
                     f"the numbers in this input have more than {MAX_TOTAL_DIGITS} digits in all "
                     f"(the limit is passed at column {tok.pos + 1}); use fewer or shorter numbers"
                 )
-        elif kind == "sqrt" or (kind == "name" and _is_surd(tok)):
-            if not surds:
-                most_distinct = int(_setting(SURD_ENV_VAR, MAX_DISTINCT_SURDS)) or len(tokens)
+        elif tok.kind == "sqrt" or (tok.kind == "name" and _is_surd(tok)):
             surds += 1
             if surds > MAX_SURDS:
                 raise LimitError(

@@ -26,6 +26,7 @@ Key = tuple[Monomial, int]
 Poly = dict[Key, int | Fraction]
 
 ONE: Monomial = (0, 0, 0, 0)
+_RATIONAL: Key = (ONE, 1)  # the key of a rational number's one term
 #: radicands at most this big are split exactly by sympy's trial division (up to 2**15), so
 #: a product of two is again in sympy's form; a bigger one leaves the arithmetic to sympy
 MAX_RADICAND = 2**30
@@ -94,6 +95,12 @@ def neg(a: Poly) -> Poly:
 
 def mul(a: Poly, b: Poly) -> Poly | None:
     """a·b, or None when a product of roots leaves the radicands sympy splits exactly."""
+    if len(a) == 1 and _RATIONAL in a:  # a rational times b: b's terms, each scaled
+        q = a[_RATIONAL]
+        return {key: q * c for key, c in b.items()}
+    if len(b) == 1 and _RATIONAL in b:
+        q = b[_RATIONAL]
+        return {key: c * q for key, c in a.items()}
     out: Poly = {}
     for (ma, sa), qa in a.items():
         for (mb, sb), qb in b.items():
@@ -124,6 +131,8 @@ def inverse(a: Poly) -> Poly | None:
     ((mono, s), q) = next(iter(a.items()))
     if mono != ONE:
         return None
+    if s == 1 and q.__class__ is int:  # 1/q: the same Fraction, made in one step
+        return {_RATIONAL: Fraction(1, q)}
     return {(ONE, s): Fraction(1, 1) / (q * s)}
 
 

@@ -22,7 +22,7 @@ from .forms import (
     sphere_from_equation,
 )
 from .letters import parameter_of, respelled
-from .rays import other_form, with_t
+from .rays import linear_in_t, other_form, with_t
 from .tokens import Token
 from .values import Term, VecTerm, guarded, remembered
 
@@ -181,6 +181,11 @@ def _ray_domain(p: Parser) -> bool:
 def _ray_from(p: Parser, components: list[sp.Expr | Term], columns: list[int]) -> Ray:
     origin, direction = [], []
     for axis, (value, column) in enumerate(zip(components, columns, strict=True)):
+        split = linear_in_t(value) if isinstance(value, Term) and value.flat else None
+        if split is not None:  # a + b·t read off the polynomial: what the lines below make
+            origin.append(split[0])
+            direction.append(split[1])
+            continue
         symbols = value.symbols if isinstance(value, Term) else value.free_symbols
         others = symbols - {T}
         if others:

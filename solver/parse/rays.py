@@ -12,9 +12,11 @@ import sympy as sp
 from ..core.entities import Ray
 from ..core.vector import AXES, Vec3
 from ..errors import ParseError
+from . import exact as E
 from .coeffs import coeff, coefficients, total_degree
 from .cursor import SYMBOLS
 from .expr import Parser
+from .values import Term
 
 TWO_POINTS_HINT = "write a ray through two points as 'through (1, 0, 0) and (3, 1, 2)'"
 SYMMETRIC_HINT = "write a line in symmetric form as (x - 1)/2 = (y + 1)/3 = z/(-1)"
@@ -99,3 +101,14 @@ def with_t(p: Parser) -> str:
         if depth == 0 and tok.kind == "op" and tok.text in "+-" and after.kind == "(" and k:
             return (p.text[: after.pos] + "t" + p.text[after.pos :]).strip()
     return ""
+
+
+def linear_in_t(value: Term) -> tuple[sp.Expr, sp.Expr] | None:
+    """(a, b) of a flat value a + b·t, each built from its terms as :func:`~.coeffs.of_term` builds
+    a coefficient (None: x, y, z or a power of t in it, for the lines that say so)."""
+    parts: tuple[E.Poly, E.Poly] = ({}, {})
+    for (mono, s), q in value.poly.items():  # type: ignore[union-attr]
+        if mono[0] or mono[1] or mono[2] or mono[3] > 1:
+            return None
+        parts[mono[3]][(E.ONE, s)] = q
+    return E.build(parts[0]), E.build(parts[1])

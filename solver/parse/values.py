@@ -97,14 +97,27 @@ class Term:
         return f"Term(expr={self.expr!r}, degree={self.degree}, size={self.size})"
 
 
+_new = object.__new__
+_NO_NAMES: frozenset[int] = frozenset()
+
+
+def flat_term(poly: E.Poly, degree: int = 0, size: int = 1, expr: sp.Expr | None = None) -> Term:
+    """``Term(expr, degree, size, poly=poly, flat=True)`` for a polynomial (never None), made
+    without the keyword call (a value of the grammar is made at every operation)."""
+    term = _new(Term)
+    term._expr, term.degree, term.size, term.poly, term.flat = expr, degree, size, poly, True
+    term._make, term.bits, term.names = None, 0, _NO_NAMES
+    return term
+
+
 def number(value: int | Fraction, expr: sp.Expr | None = None) -> Term:
     """A typed number (``expr``, when given, is its sympy value already made)."""
-    return Term(expr, poly=E.constant(value), flat=True)
+    return flat_term(E.constant(value), 0, 1, expr)
 
 
 def variable(index: int) -> Term:
     """x, y, z or t (index 0 … 3)."""
-    return Term(SYMBOL_OF[index], 1, poly=E.variable(index), flat=True)
+    return flat_term(E.variable(index), 1, 1, SYMBOL_OF[index])
 
 
 @dataclass(frozen=True)
@@ -176,7 +189,7 @@ def _flat(poly: E.Poly, degree: int, size: int, recount: bool = False) -> Term:
         size = len(poly) if len(poly) > 1 else 1
     if E.too_big(poly, MAX_BITS):
         _refuse_size()
-    return Term(None, degree, size, poly=poly, flat=True)
+    return flat_term(poly, degree, size)
 
 
 def _also(term: Term, poly: E.Poly | None) -> Term:
@@ -291,7 +304,7 @@ def div(a: Term, b: Term) -> Term:
     """a / b, where b is a non-zero constant (the caller checks)."""
     inverse = E.inverse(b.poly) if b.flat else None  # type: ignore[arg-type]
     if a.flat and inverse is not None:
-        one_over = Term(None, poly=inverse, flat=True)
+        one_over = flat_term(inverse)
         if _keeps_flat(a, one_over):
             poly = E.mul(a.poly, inverse)  # type: ignore[arg-type]
             if poly is not None:
@@ -332,7 +345,7 @@ def neg(a: Value) -> Value:
         return VecTerm(tuple(neg(c) for c in a.items))  # type: ignore[arg-type]
     poly = E.neg(a.poly) if a.poly is not None else None
     if a.flat:
-        return Term(None, a.degree, a.size, poly=poly, flat=True)
+        return flat_term(poly, a.degree, a.size)  # type: ignore[arg-type]
     if a._make is not None:
         term = Term(None, a.degree, a.size, poly=poly)
         term._make, term.bits, term.names = (lambda: -a.expr), a.bits, a.names
@@ -344,7 +357,7 @@ def root(value: int | Fraction) -> Term:
     """√value for a rational value ≥ 0, in sympy's form."""
     poly = E.root(value)
     if poly is not None:
-        return Term(None, poly=poly, flat=True)
+        return flat_term(poly)
     return Term(sp.sqrt(E.sympy_rational(value)), poly=None)
 
 
