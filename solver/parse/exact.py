@@ -66,16 +66,21 @@ def rational_value(p: Poly) -> int | Fraction | None:
 
 def variables(p: Poly) -> frozenset[int]:
     """The indices (0 x … 3 t) of the variables with a non-zero term."""
-    found: set[int] | None = None
+    return INDEX_SETS[variable_mask(p)]
+
+
+def variable_mask(p: Poly) -> int:
+    """:func:`variables` as bits: 1 x, 2 y, 4 z, 8 t."""
+    mask = 0
     for mono, _ in p:
         if mono != ONE:
-            if found is None:
-                found = set()
-            found.update(k for k in range(4) if mono[k])
-    return _NO_VARIABLES if found is None else frozenset(found)
+            a, b, c, d = mono
+            mask |= (a and 1) | (b and 2) | (c and 4) | (d and 8)
+    return mask
 
 
-_NO_VARIABLES: frozenset[int] = frozenset()
+#: the set of variable indices for each mask of :func:`variable_mask`
+INDEX_SETS = tuple(frozenset(k for k in range(4) if mask >> k & 1) for mask in range(16))
 
 
 def add(a: Poly, b: Poly, sign: int = 1) -> Poly:

@@ -128,6 +128,9 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
     read the other way round, so the normal is the coefficients as written, (1, 2, −1), as a
     student reads them, and not their negative."""
     lhs, rhs = _scalar_sides(eq, p, "a plane")
+    plane = _plane_of(lhs, rhs)
+    if plane is not None:  # the commonest case, read off the exact polynomials
+        return plane
     left, right, diff = _rational_sides(lhs, rhs) or term_sides(lhs, rhs, GENS)
     if total_degree(left) <= 0 and total_degree(right) > 0:
         lhs, rhs = rhs, lhs
@@ -198,6 +201,9 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     lhs, rhs = _scalar_sides(eq, p, "a sphere")
     exact = _rational_coefficients(lhs, rhs)
     if exact is not None:  # the coefficients difference() would build, made straight from it
+        sphere = _sphere_of(exact)
+        if sphere is not None:  # the commonest case, with no sympy arithmetic
+            return sphere
         diff = {mono: sympy_rational(q) for mono, q in exact.items()}
     else:
         diff = difference(lhs, rhs, GENS)
@@ -250,6 +256,55 @@ def sphere_from_equation(eq: Equation, p: Parser) -> Sphere:
     centre = Vec3(*(clean(-b / 2) for b in linear))
     r2 = clean(sum(b**2 for b in linear) / 4 - constant)
     return Sphere(centre, r2)
+
+
+def _plane_of(lhs: Term, rhs: Term) -> Plane | None:
+    """The plane of a linear equation with rational coefficients, as the lines after the call
+    make it (sides swapped when x, y, z are only on the right); None when it is not one."""
+    if lhs.poly is None or rhs.poly is None:
+        return None
+    degrees = []
+    for poly in (lhs.poly, rhs.poly):
+        most = -1  # the zero polynomial's −∞ and a constant's 0 read alike below
+        for (mono, root), _ in poly.items():
+            if root != 1 or mono[3]:
+                return None
+            most = max(most, mono[0] + mono[1] + mono[2])
+        degrees.append(most)
+    left, right = (rhs.poly, lhs.poly) if degrees[0] <= 0 < degrees[1] else (lhs.poly, rhs.poly)
+    diff = E.add(left, right, -1)
+    if not diff or any(mono[0] + mono[1] + mono[2] != 1 for mono, _ in diff if mono != E.ONE):
+        return None  # no x, y or z, or a square: the lines after the call say so
+    if all(mono == E.ONE for mono, _ in diff):
+        return None
+    normal = Vec3(*(sympy_rational(diff.get((m, 1), 0)) for m in _LINEAR4))
+    constants = (sympy_rational(side.get(_CONSTANT, 0)) for side in (left, right))
+    return Plane(normal, *constants)
+
+
+_LINEAR4 = ((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0))
+_CONSTANT = (E.ONE, 1)
+_SPHERE_TERMS = frozenset((*_SQUARES, *_LINEAR, _ONE))
+
+
+def _sphere_of(exact: dict[Mono3, int | Fraction]) -> Sphere | None:
+    """The sphere k(x² + y² + z²) + linear + constant = 0 with rational coefficients, completed
+    in Python's exact numbers (what the checks and the arithmetic below give for one); None
+    when it is not one, for the checks below to say why."""
+    k = exact.get((2, 0, 0))
+    if k is None or k != exact.get((0, 2, 0)) or k != exact.get((0, 0, 2)):
+        return None
+    if not _SPHERE_TERMS.issuperset(exact):
+        return None
+    b = [exact.get(m, 0) for m in _LINEAR]
+    c = exact.get(_ONE, 0)
+    if k.__class__ is int and c.__class__ is int and all(v.__class__ is int for v in b):
+        centre = [Fraction(-v, 2 * k) for v in b]  # -b/2k and Σb²/4k² − c/k, in lowest terms
+        r2 = Fraction(sum(v * v for v in b) - 4 * k * c, 4 * k * k)
+    else:
+        half = [Fraction(v) / k / 2 for v in b]
+        centre, r2 = [-h for h in half], sum(h * h for h in half) - Fraction(c) / k
+    return Sphere(Vec3(*(sympy_rational(v) for v in centre)), sympy_rational(r2))
 
 
 def _rational_sides(lhs: Term, rhs: Term) -> tuple[dict, dict, dict] | None:

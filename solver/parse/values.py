@@ -28,6 +28,7 @@ MAX_DEGREE = 4  # the largest total degree of a polynomial in x, y, z, t
 MAX_TERMS = 1000  # the most terms an expression may have when multiplied out
 MAX_BITS = 665  # about 200 decimal digits in any numerator or denominator
 SYMBOL_OF = tuple(sp.Symbol(name, real=True) for name in ("x", "y", "z", "t"))
+_SYMBOL_SETS = tuple(frozenset(SYMBOL_OF[k] for k in ks) for ks in E.INDEX_SETS)
 
 
 class Term:
@@ -76,7 +77,7 @@ class Term:
     def symbols(self) -> frozenset[sp.Symbol]:
         """The variables in ``expr`` (from the polynomial while it is flat)."""
         if self.flat:
-            return frozenset(SYMBOL_OF[k] for k in E.variables(self.poly))  # type: ignore[arg-type]
+            return _SYMBOL_SETS[E.variable_mask(self.poly)]  # type: ignore[arg-type]
         if self._make is not None and self.names == E.variables(self.poly):  # type: ignore[arg-type]
             return frozenset(SYMBOL_OF[k] for k in self.names)  # none of them cancelled
         return frozenset(self.expr.free_symbols)
