@@ -149,6 +149,9 @@ class Cursor:
         if self.at("end"):
             raise ParseError(f"the input is empty: expected {what}", text, 0, hint)
 
+    # ``self.i`` never passes the end token (the last), so the grammar's hottest lines read
+    # ``self.tokens[self.i]`` for ``peek()``
+
     def peek(self, k: int = 0) -> Token:
         try:
             return self.tokens[self.i + k]

@@ -158,21 +158,21 @@ class Parser(Mistakes, Operators):
     def expression(self) -> Value:
         """A scalar or vector expression (unwrap it with :func:`unwrap`)."""
         left = self._term()
-        while (tok := self.peek()).kind == "op" and tok.text in ("+", "-"):
-            self.advance()
+        while (tok := self.tokens[self.i]).kind == "op" and tok.text in ("+", "-"):
+            self.i += 1  # advance() past an operator: the grammar reads self.tokens[self.i]
             left = self._add(left, self._term(), tok)
         return left
 
     def _term(self) -> Value:
-        left = self._unary() if self.peek().kind == "op" else self._power()
+        left = self._unary() if self.tokens[self.i].kind == "op" else self._power()
         while True:
-            tok = self.peek()
+            tok = self.tokens[self.i]
             kind = tok.kind
             if kind == "op":
                 if tok.text not in "*/":  # + - end the term
                     return left
-                self.advance()
-                right = self._unary() if self.peek().kind == "op" else self._power()
+                self.i += 1
+                right = self._unary() if self.tokens[self.i].kind == "op" else self._power()
                 left = (
                     self._mul(left, right, tok) if tok.text == "*" else self._div(left, right, tok)
                 )
@@ -221,7 +221,7 @@ class Parser(Mistakes, Operators):
         )
 
     def _unary(self) -> Value:
-        if not ((tok := self.peek()).kind == "op" and tok.text in ("+", "-")):
+        if not ((tok := self.tokens[self.i]).kind == "op" and tok.text in ("+", "-")):
             return self._power()  # the commonest case: no sign
         negative = False
         while self.at("op", "+") or self.at("op", "-"):
@@ -231,7 +231,7 @@ class Parser(Mistakes, Operators):
 
     def _power(self) -> Value:
         base = self._atom()
-        while (tok := self.peek()).kind == "sup":  # what _postfix reads, without a call more
+        while (tok := self.tokens[self.i]).kind == "sup":  # _postfix, without its call
             self.advance()
             base = self._raise(base, V.number(tok.value), tok)  # type: ignore[arg-type]
         if tok.kind != "op" or tok.text != "^":
@@ -251,13 +251,13 @@ class Parser(Mistakes, Operators):
 
     def _postfix(self) -> Value:
         value = self._atom()
-        while self.peek().kind == "sup":
+        while self.tokens[self.i].kind == "sup":
             tok = self.advance()
             value = self._raise(value, V.number(tok.value), tok)  # type: ignore[arg-type]
         return value
 
     def _atom(self) -> Value:
-        tok = self.peek()
+        tok = self.tokens[self.i]
         if tok.kind == "num":
             self.i += 1  # advance(): a number is never the end
             if tok.exact is None:

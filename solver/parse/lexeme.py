@@ -86,9 +86,13 @@ def number(mantissa: int, places: int, exponent: int) -> tuple[int | Fraction, s
 _QUICK_TEXT = re.compile(r"[0-9A-Za-z_ +\-*/^(),;:=]*\Z")
 _LEFT_TO_LOOP = re.compile(rf"[0-9][eE]|\*\*|==|[0-9]{{{MAX_DIGITS + 1}}}")
 #: one token after any spaces: digits, an ASCII name, or one character of its own
-_QUICK_TOKEN = re.compile(r" *(?:([0-9]+)|([A-Za-z_][A-Za-z0-9_]*)|([-+*/^,;:=])|(\()|(\)))")
+_QUICK_TOKEN = re.compile(r"( *)([0-9]+|[A-Za-z_][A-Za-z0-9_]*|[-+*/^,;:=()])")
 _KIND = {"+": "op", "-": "op", "*": "op", "/": "op", "^": "op", ",": ",", ";": ";", ":": ":"}
-_KIND["="] = "="
+_KIND.update({"=": "=", "(": "(", ")": ")"})
+#: the tokens made before, by (text, column): a token is a frozen value, so one made for the
+#: same characters at the same column is the same token (bounded: cleared when full)
+_MADE: dict[tuple[str, int], Token] = {}
+_MADE_MOST = 8192
 
 
 def quick_tokens(text: str) -> list[Token] | None:
@@ -97,35 +101,42 @@ def quick_tokens(text: str) -> list[Token] | None:
         return None
     tokens: list[Token] = []
     append = tokens.append
-    depth = 0
-    for m in _QUICK_TOKEN.finditer(text):
-        kind = m.lastindex
-        start, end = m.span(kind)
-        if kind == 1:
-            whole = m.group(1)
-            exact, value = number(int(whole), 0, 0)
-            append(Token("num", whole, start, end, value, True, False, "", exact))
-        elif kind == 2:
-            typed = m.group(2)
-            shown = CAPITAL_AXES.get(typed)
-            if shown is None:
-                append(Token("name", typed, start, end))
-            else:
-                append(Token("name", shown, start, end, None, False, False, typed))
-        elif kind == 3:
-            c = text[start]
-            append(Token(_KIND[c], c, start, end))
-        elif kind == 4:
+    made = _MADE
+    depth = end = 0
+    for spaces, word in _QUICK_TOKEN.findall(text):  # each match starts where the last ended
+        start = end + len(spaces)
+        end = start + len(word)
+        tok = made.get((word, start))
+        if tok is None:
+            tok = _token(word, start, end)
+            if len(made) >= _MADE_MOST:
+                made.clear()
+            made[(word, start)] = tok
+        append(tok)
+        if word == "(":
             depth += 1
             if depth > MAX_DEPTH:
                 return None
-            append(Token("(", "(", start, end))
-        else:
+        elif word == ")":
             depth -= 1
             if depth < 0:
                 return None
-            append(Token(")", ")", start, end))
     if depth:
         return None
-    append(Token("end", "", len(text), len(text)))
+    tok = made.get(("", end := len(text)))
+    append(tok if tok is not None else made.setdefault(("", end), Token("end", "", end, end)))
     return tokens
+
+
+def _token(word: str, start: int, end: int) -> Token:
+    """The token the loop in :mod:`.tokens` makes of ``word`` at ``start``."""
+    c = word[0]
+    if c in "0123456789":
+        exact, value = number(int(word), 0, 0)
+        return Token("num", word, start, end, value, True, False, "", exact)
+    if c.isalpha() or c == "_":
+        shown = CAPITAL_AXES.get(word)
+        if shown is None:
+            return Token("name", word, start, end)
+        return Token("name", shown, start, end, None, False, False, word)
+    return Token(_KIND[c], c, start, end)

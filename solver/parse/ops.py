@@ -138,10 +138,26 @@ class Operators(Cursor):
                     tok,
                     "write a ray as (1, 0, 0) + t(1, 0, -2)",
                 )
-        return self._apply(tok, add, a, b, -1 if tok.text == "-" else 1)
+        try:  # what _apply does, without its call (a sum and a product are the commonest)
+            return add(a, b, -1 if tok.text == "-" else 1)
+        except Problem as problem:
+            raise self.error(problem.message, tok, problem.hint) from None
+        except ValueError as err:
+            limit = sympy_bug(err)
+            if limit is None:
+                raise
+            raise limit from err
 
     def _mul(self, a: Value, b: Value, tok: Token) -> Value:
-        return self._apply(tok, mul, a, b)
+        try:  # as _add
+            return mul(a, b)
+        except Problem as problem:
+            raise self.error(problem.message, tok, problem.hint) from None
+        except ValueError as err:
+            limit = sympy_bug(err)
+            if limit is None:
+                raise
+            raise limit from err
 
     def _div(self, a: Value, b: Value, tok: Token) -> Value:
         return self._apply(tok, div, a, b)
