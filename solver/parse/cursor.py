@@ -94,13 +94,18 @@ class Word:
     column: int = 0
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Located(Generic[_T]):
     """An item of a sequence and the columns [column, end) it came from."""
 
     value: _T
     column: int
     end: int
+
+    def __init__(self, value: _T, column: int, end: int) -> None:
+        # as Token's: the frozen dataclass's own __init__ sets each field through __setattr__
+        d = self.__dict__
+        d["value"], d["column"], d["end"] = value, column, end
 
 
 Item = sp.Expr | Vec3 | Equation | Word

@@ -152,6 +152,9 @@ def plane_from_equation(eq: Equation, p: Parser) -> Plane:
 def box_face(eq: Equation, p: Parser) -> tuple[int, sp.Expr]:
     """``x = a`` (or ``2x = 10``, ``5 = x``) → (axis index, a)."""
     lhs, rhs = _scalar_sides(eq, p, "a face of a box")
+    face = _face_of(lhs, rhs)
+    if face is not None:  # the commonest case, read off the exact polynomials
+        return face
     exact = _rational_coefficients(lhs, rhs)  # its monomials are diff's: the same checks
     diff = exact if exact is not None else difference(lhs, rhs, GENS)
     used = [i for i in range(3) if degree_in(diff, i) > 0]
@@ -280,6 +283,26 @@ def _plane_of(lhs: Term, rhs: Term) -> Plane | None:
     normal = Vec3(*(sympy_rational(diff.get((m, 1), 0)) for m in _LINEAR4))
     constants = (sympy_rational(side.get(_CONSTANT, 0)) for side in (left, right))
     return Plane(normal, *constants)
+
+
+def _face_of(lhs: Term, rhs: Term) -> tuple[int, sp.Expr] | None:
+    """(axis, a) of ``b·x + c = 0`` (any one of x, y, z) with rational b and c, as the lines
+    after the call give it; None for anything else (they say what is wrong)."""
+    if lhs.poly is None or rhs.poly is None:
+        return None
+    axis, b, c = -1, 0, 0
+    for (mono, root), q in E.add(lhs.poly, rhs.poly, -1).items():
+        if root != 1:
+            return None
+        if mono == E.ONE:
+            c = q
+        elif axis < 0 and mono in _LINEAR4:
+            axis, b = _LINEAR4.index(mono), q
+        else:  # a second axis, a square, t
+            return None
+    if axis < 0:
+        return None
+    return axis, sympy_rational(-Fraction(c) / b)
 
 
 _LINEAR4 = ((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0))
