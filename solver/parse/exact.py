@@ -83,14 +83,39 @@ def variable_mask(p: Poly) -> int:
 INDEX_SETS = tuple(frozenset(k for k in range(4) if mask >> k & 1) for mask in range(16))
 
 
+def times(p: int | Fraction, q: int | Fraction) -> int | Fraction:
+    """p·q, the value and type ``p * q`` gives (an int for two ints, else a Fraction in lowest
+    terms), made in one step: Fraction's own operators convert an int operand to a Fraction
+    first (and check its type against numbers.Rational), several times slower."""
+    if p.__class__ is int:
+        if q.__class__ is int:
+            return p * q
+        return Fraction(p * q.numerator, q.denominator)
+    if q.__class__ is int:
+        return Fraction(p.numerator * q, p.denominator)
+    return Fraction(p.numerator * q.numerator, p.denominator * q.denominator)
+
+
+def plus(p: int | Fraction, q: int | Fraction) -> int | Fraction:
+    """p + q, as :func:`times` makes p·q."""
+    if p.__class__ is int and q.__class__ is int:
+        return p + q
+    return Fraction(
+        p.numerator * q.denominator + q.numerator * p.denominator, p.denominator * q.denominator
+    )
+
+
 def add(a: Poly, b: Poly, sign: int = 1) -> Poly:
     out = dict(a)
     for key, q in b.items():
-        total = out.get(key, 0) + (q if sign > 0 else -q)
+        before = out.get(key)
+        if sign <= 0:  # a − b
+            q = -q
+        total = q if before is None else plus(before, q)
         if total:
             out[key] = total
         else:
-            out.pop(key, None)
+            del out[key]
     return out
 
 
@@ -102,10 +127,10 @@ def mul(a: Poly, b: Poly) -> Poly | None:
     """a·b, or None when a product of roots leaves the radicands sympy splits exactly."""
     if len(a) == 1 and _RATIONAL in a:  # a rational times b: b's terms, each scaled
         q = a[_RATIONAL]
-        return {key: q * c for key, c in b.items()}
+        return {key: times(q, c) for key, c in b.items()}
     if len(b) == 1 and _RATIONAL in b:
         q = b[_RATIONAL]
-        return {key: c * q for key, c in a.items()}
+        return {key: times(c, q) for key, c in a.items()}
     out: Poly = {}
     for (ma, sa), qa in a.items():
         for (mb, sb), qb in b.items():
@@ -114,11 +139,13 @@ def mul(a: Poly, b: Poly) -> Poly | None:
                 return None
             mono = (ma[0] + mb[0], ma[1] + mb[1], ma[2] + mb[2], ma[3] + mb[3])
             key = (mono, s)
-            total = out.get(key, 0) + qa * qb * k
+            product = times(times(qa, qb), k)
+            before = out.get(key)
+            total = product if before is None else plus(before, product)
             if total:
                 out[key] = total
             else:
-                out.pop(key, None)
+                del out[key]
     return out
 
 

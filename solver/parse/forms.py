@@ -302,6 +302,8 @@ def _face_of(lhs: Term, rhs: Term) -> tuple[int, sp.Expr] | None:
             return None
     if axis < 0:
         return None
+    if c.__class__ is int and b.__class__ is int:  # -c/b, in lowest terms, in one step
+        return axis, sympy_rational(Fraction(-c, b))
     return axis, sympy_rational(-Fraction(c) / b)
 
 
