@@ -16,6 +16,7 @@ from .tokens import Token, tokenize
 from .values import Value, unwrap
 
 VARIABLES = ("x", "y", "z", "t")
+_KNOWN = frozenset(VARIABLES)
 SYMBOLS: dict[str, sp.Symbol] = {name: sp.Symbol(name, real=True) for name in VARIABLES}
 X, Y, Z, T = (SYMBOLS[n] for n in VARIABLES)
 
@@ -140,8 +141,8 @@ class Cursor:
     ) -> None:
         self.text = text
         self.variables = tuple(variables)
-        unknown = set(self.variables) - set(VARIABLES)
-        if unknown:
+        if not _KNOWN.issuperset(self.variables):
+            unknown = set(self.variables) - _KNOWN
             raise ValueError(f"unsupported variables {sorted(unknown)}: use some of {VARIABLES}")
         self.words = _keywords(tuple(words))
         self.what = what

@@ -44,8 +44,15 @@ def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
 
     @wraps(func)
     def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
-        with sympy_guard():
+        try:  # what sympy_guard() does, without a context manager made per call
             return func(*args, **kwargs)
+        except RaysolveError:
+            raise
+        except ValueError as err:
+            limit = sympy_bug(err)
+            if limit is None:
+                raise
+            raise limit from err
 
     return wrapper
 
@@ -65,9 +72,10 @@ def remembered(func: Callable[..., _R]) -> Callable[..., _R]:
 
     @wraps(func)
     def wrapper(text: str, *args: Any, **kwargs: Any) -> _R:
-        if "variables" in kwargs:
+        if kwargs and "variables" in kwargs:
             kwargs["variables"] = tuple(kwargs["variables"])
-        args = tuple(tuple(a) if not isinstance(a, str) else a for a in args)
+        if args:  # most calls give the text alone
+            args = tuple(tuple(a) if not isinstance(a, str) else a for a in args)
         try:
             return cached(text, *args, **kwargs)
         except TypeError as err:  # an unhashable argument: parse it without the cache

@@ -33,7 +33,8 @@ def add(a: Value, b: Value, sign: int) -> Value:
     if isinstance(a, Term) and isinstance(b, Term):
         return V.add(a, b, sign)
     if isinstance(a, VecTerm) and isinstance(b, VecTerm):
-        return VecTerm(tuple(V.add(p, q, sign) for p, q in zip(a.items, b.items, strict=True)))  # type: ignore[arg-type]
+        (a0, a1, a2), (b0, b1, b2) = a.items, b.items
+        return VecTerm((V.add(a0, b0, sign), V.add(a1, b1, sign), V.add(a2, b2, sign)))
     raise Problem(
         f"cannot {'add' if sign > 0 else 'subtract'} a number and a vector",
         "write a vector as (1, 0, -2) and a ray as (1, 0, 0) + t(1, 0, -2)",
@@ -50,7 +51,8 @@ def mul(a: Value, b: Value) -> Value:
             "multiply a vector by a number, as in t(1, 0, -2)",
         )
     k, vec = (a, b) if isinstance(a, Term) else (b, a)
-    return VecTerm(tuple(V.mul(k, c) for c in vec.items))  # type: ignore[union-attr,arg-type]
+    c0, c1, c2 = vec.items  # type: ignore[union-attr]
+    return VecTerm((V.mul(k, c0), V.mul(k, c1), V.mul(k, c2)))  # type: ignore[arg-type]
 
 
 def div(a: Value, b: Value) -> Value:

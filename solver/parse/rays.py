@@ -24,6 +24,7 @@ _FIRST = ("through", "from", "between", "passes", "passing", "joining", "start",
 _SECOND = ("and", "to", "towards", "toward", "through", "via")
 #: a point's name written before it: A(1, 0, 0), P_1(…), Q₂(…)
 _POINT_NAME = re.compile(r"(?<![^\W\d_])([A-Z][₀-₉0-9_]{0,2})\s*(?=\()")
+_WORD = re.compile(r"[A-Za-z]+")
 _AXIS_FRACTION = re.compile(r"[xyz][^=]*=[^=]*[xyz][^=]*=")
 
 
@@ -36,8 +37,8 @@ def other_form(text: str) -> Ray | None:
     """The ray of ``text`` in a form besides P₀ + t·v, or None when it is not in one."""
     if is_symmetric(text):
         return _symmetric(text)
-    words = {w.lower() for w in re.findall(r"[A-Za-z]+", text)}
-    if words & set(_FIRST) and words & set(_SECOND) and "t" not in words:
+    words = {w.lower() for w in _WORD.findall(text)}
+    if not words.isdisjoint(_FIRST) and not words.isdisjoint(_SECOND) and "t" not in words:
         return _two_points(text)
     return None
 
