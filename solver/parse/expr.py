@@ -42,6 +42,8 @@ from .values import Term, Value, VecTerm, unwrap
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
 _T = TypeVar("_T")
 _UNITS = {"i": (1, 0, 0), "j": (0, 1, 0), "k": (0, 0, 1)}  # when the text writes 3i − j + 2k
+#: the kinds of token after which a number is an expression alone (none continues a term)
+_AFTER_ALONE = frozenset({",", ")", "end", "=", ";", ":", "rel"})
 _FACTOR_KINDS = frozenset({"num", "(", "sqrt", "name"})  # the kinds that can start a factor
 
 __all__ = [
@@ -67,6 +69,15 @@ class Parser(Mistakes, Operators):
     """
 
     _in_right_side = False  # set while reading the right side of an equation
+    #: whether expression() may read a number alone at once: not where a subclass reads
+    #: atoms, terms or signs its own way
+    _quick = True
+
+    def __init_subclass__(cls, **kwargs: object) -> None:
+        super().__init_subclass__(**kwargs)
+        rules = ("_atom", "_power", "_postfix", "_unary", "_term")
+        cls._quick = all(getattr(cls, name) is getattr(Parser, name) for name in rules)
+
     _depth = 0  # how many brackets deep the expression being read is
 
     # ----- public grammar ---------------------------------------------------------------------
@@ -157,6 +168,20 @@ class Parser(Mistakes, Operators):
 
     def expression(self) -> Value:
         """A scalar or vector expression (unwrap it with :func:`unwrap`)."""
+        tokens, i = self.tokens, self.i
+        tok = tokens[i]
+        if self._quick and tok.exact is not None and tokens[i + 1].kind in _AFTER_ALONE:
+            self.i = i + 1  # a number alone, as in (1, 0, -2) or x = 5: what _atom makes
+            return V.number(tok.exact, tok.value)  # type: ignore[arg-type]
+        if (
+            self._quick
+            and tok.text == "-"
+            and tok.kind == "op"
+            and (num := tokens[i + 1]).exact is not None
+            and tokens[i + 2].kind in _AFTER_ALONE
+        ):
+            self.i = i + 2  # minus a number alone: what _unary makes
+            return V.neg(V.number(num.exact, num.value))  # type: ignore[arg-type]
         left = self._term()
         while (tok := self.tokens[self.i]).kind == "op" and tok.text in ("+", "-"):
             self.i += 1  # advance() past an operator: the grammar reads self.tokens[self.i]
@@ -310,14 +335,7 @@ class Parser(Mistakes, Operators):
         if len(items) == 1:
             return items[0]
         if len(items) != 3:
-            tight = [index for index in commas if self.tight_comma(index)]
-            if tight and len(items) - len(tight) == 3:  # (0,5, 1, 2): 0,5 meant 0.5
-                self.comma_decimal_error(tight[0])
-            raise self.error(
-                f"a vector has 3 components (x, y, z), but this one has {len(items)}",
-                opener,
-                "write a vector as (1, 0, -2)",
-            )
+            raise self._not_three(len(items), commas, opener)
         if any(isinstance(c, VecTerm) for c in items):
             raise self.error("a vector cannot have a vector as a component", opener)
         return VecTerm(tuple(items))  # type: ignore[arg-type]

@@ -138,6 +138,17 @@ class Mistakes(Cursor):
             )
         return None
 
+    def _not_three(self, count: int, commas: list[int], opener: Token) -> ParseError:
+        """A bracket of ``count`` items with commas at token indices ``commas``, not 3."""
+        tight = [index for index in commas if self.tight_comma(index)]
+        if tight and count - len(tight) == 3:  # (0,5, 1, 2): 0,5 meant 0.5
+            self.comma_decimal_error(tight[0])
+        return self.error(
+            f"a vector has 3 components (x, y, z), but this one has {count}",
+            opener,
+            "write a vector as (1, 0, -2)",
+        )
+
     def _unknown_name(self, tok: Token) -> ParseError:
         """A name the grammar does not know: x2 (a power?), a variable not allowed here, a known
         slip (sin, λ …), a keyword out of place, or any other name."""
