@@ -20,8 +20,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from solver.errors import ParseError, RaysolveError
+from solver.limits import check_expression
 from solver.parse import exact, forms, objects, tokens
+from solver.parse.cursor import _within_limits
 from solver.parse.expr import Parser
+from solver.parse.tokens import tokenize
 
 SETTINGS = settings(max_examples=150, deadline=None)
 
@@ -218,3 +221,22 @@ def test_table_of_exact_products_and_sums() -> None:
     for p, q in itertools.product(values, values):
         assert type(exact.times(p, q)) is type(p * q) and exact.times(p, q) == p * q
         assert type(exact.plus(p, q)) is type(p + q) and exact.plus(p, q) == p + q
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(alphabet="0123456789sqrtSQRT√xyz+-*/^(),.= $<>\\", max_size=170))
+def test_text_within_the_limits_passes_check_expression(text: str) -> None:
+    """The Cursor skips check_expression only where it cannot refuse."""
+    if not _within_limits(text):
+        return
+    try:
+        found = tokenize(text)
+    except RaysolveError:
+        return
+    check_expression(found)  # raises nothing
+
+
+def test_text_with_a_root_or_too_long_is_checked() -> None:
+    assert _within_limits("(1, 0, 0) + t(1, 0, -2)")
+    assert not _within_limits("SQRT(2)") and not _within_limits("√2")
+    assert not _within_limits("\\sqrt{2}") and not _within_limits("1" * 161)

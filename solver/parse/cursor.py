@@ -11,7 +11,7 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import ParseError
-from ..limits import check_expression
+from ..limits import MAX_TOTAL_DIGITS, check_expression
 from .tokens import Token, tokenize
 from .values import Value, unwrap
 
@@ -122,6 +122,17 @@ def _writes_basis(tokens: list[Token]) -> bool:
     return False
 
 
+def _within_limits(text: str) -> bool:
+    """Whether ``text`` surely passes :func:`check_expression`: plain ASCII (no LaTeX) of at
+    most MAX_TOTAL_DIGITS characters, so fewer digits, with no ``sqrt`` (no square root)."""
+    return (
+        len(text) <= MAX_TOTAL_DIGITS
+        and text.isascii()
+        and "\\" not in text
+        and "sqrt" not in text.lower()
+    )
+
+
 class Cursor:
     """A position in the tokens of ``text``, with look-ahead, matching and placed errors.
 
@@ -150,7 +161,8 @@ class Cursor:
         self.tokens: list[Token] = tokenize(text)
         #: i, j, k are the unit vectors when the text writes a vector with them (3i − j + 2k)
         self.basis = _writes_basis(self.tokens)
-        check_expression(self.tokens)  # surds and digits, before sympy is asked
+        if not _within_limits(text):
+            check_expression(self.tokens)  # surds and digits, before sympy is asked
         self.i = 0
         if self.at("end"):
             raise ParseError(f"the input is empty: expected {what}", text, 0, hint)

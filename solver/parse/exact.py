@@ -177,8 +177,17 @@ def root(q: int | Fraction) -> Poly | None:
 
 
 def too_big(p: Poly, most: int) -> bool:
-    """Whether a numerator, a denominator or a radicand has more than ``most`` bits."""
-    return bits(p) > most
+    """Whether a numerator, a denominator or a radicand has more than ``most`` bits (``bits(p)
+    > most``, stopping at the first)."""
+    for (_, s), q in p.items():
+        if q.__class__ is int:
+            if q.bit_length() > most:  # type: ignore[union-attr]
+                return True
+        elif q.numerator.bit_length() > most or q.denominator.bit_length() > most:
+            return True
+        if s.bit_length() > most:
+            return True
+    return False
 
 
 def bits(p: Poly) -> int:

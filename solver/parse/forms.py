@@ -269,10 +269,11 @@ def _plane_of(lhs: Term, rhs: Term) -> Plane | None:
     degrees = []
     for poly in (lhs.poly, rhs.poly):
         most = -1  # the zero polynomial's −∞ and a constant's 0 read alike below
-        for (mono, root), _ in poly.items():
+        for mono, root in poly:
             if root != 1 or mono[3]:
                 return None
-            most = max(most, mono[0] + mono[1] + mono[2])
+            if mono[0] + mono[1] + mono[2] > most:
+                most = mono[0] + mono[1] + mono[2]
         degrees.append(most)
     left, right = (rhs.poly, lhs.poly) if degrees[0] <= 0 < degrees[1] else (lhs.poly, rhs.poly)
     diff = E.add(left, right, -1)
