@@ -223,13 +223,10 @@ class Parser(Mistakes, Operators):
 
     def _next_equation(self, tok: Token) -> bool:
         """``x = 1 + t y = 0``: on a right side, a spaced ``y =`` starts the next equation."""
+        if not self._in_right_side:
+            return False
         prev = self.previous
-        return (
-            self._in_right_side
-            and self.at_equation_start()
-            and prev is not None
-            and prev.end < tok.pos
-        )
+        return self.at_equation_start() and prev is not None and prev.end < tok.pos
 
     def _starts_factor(self, tok: Token) -> bool:
         if tok.kind in ("num", "(", "sqrt"):

@@ -256,7 +256,12 @@ def add(a: Term, b: Term, sign: int = 1) -> Term:
         size = a.size + b.size
         if a.degree == b.degree == 0 or E.is_constant(poly):
             size = len(poly) if len(poly) > 1 else 1
-        return _flat(poly, max(a.degree, b.degree), size)
+        degree = a.degree if a.degree >= b.degree else b.degree
+        if degree > MAX_DEGREE or size > MAX_TERMS:  # what _flat checks, without its call
+            _limits(degree, size)
+        if E.too_big(poly, MAX_BITS):
+            _refuse_size()
+        return flat_term(poly, degree, size)
     if _both(a, b):
         later = _later(
             (lambda: a.expr + b.expr) if sign > 0 else (lambda: a.expr - b.expr),
