@@ -291,7 +291,7 @@ def _is_surd(tok: Any) -> bool:
 
 def check_expression(tokens: Iterable[Any]) -> None:
     """Refuse one input whose exact working would be too big, from its tokens alone (kind,
-    text, pos, plain): too many square roots, too many different ones, or too many digits.
+    text, pos): too many square roots, too many different ones, or too many digits.
 
     The parser calls this before it builds anything, so the limit is met in microseconds
     instead of after minutes of sympy (the cost of exact working grows steeply with the number
@@ -303,13 +303,13 @@ def check_expression(tokens: Iterable[Any]) -> None:
     surds = digits = 0
     for k, tok in enumerate(tokens):
         if tok.kind == "num":
-            digits += len(tok.text) if tok.plain else sum(c.isdigit() for c in tok.text)
+            digits += sum(c.isdigit() for c in tok.text)
             if digits > MAX_TOTAL_DIGITS:
                 raise LimitError(
                     f"the numbers in this input have more than {MAX_TOTAL_DIGITS} digits in all "
                     f"(the limit is passed at column {tok.pos + 1}); use fewer or shorter numbers"
                 )
-        elif tok.kind == "sqrt" or (tok.kind == "name" and _is_surd(tok)):
+        elif _is_surd(tok):
             surds += 1
             if surds > MAX_SURDS:
                 raise LimitError(
