@@ -21,8 +21,8 @@ from hypothesis import strategies as st
 
 from solver.errors import ParseError, RaysolveError
 from solver.limits import check_expression
-from solver.parse import exact, forms, objects, tokens
-from solver.parse.cursor import _within_limits
+from solver.parse import cursor, exact, forms, objects, tokens
+from solver.parse.cursor import _may_name_basis, _within_limits, _writes_basis
 from solver.parse.expr import Parser
 from solver.parse.tokens import tokenize
 
@@ -38,6 +38,8 @@ def general() -> Iterator[None]:
         for name in ("_plane_of", "_sphere_of", "_face_of"):
             stack.enter_context(mock.patch.object(forms, name, lambda *args: None))
         stack.enter_context(mock.patch.object(objects, "linear_in_t", lambda value: None))
+        stack.enter_context(mock.patch.object(cursor, "_may_name_basis", lambda text: True))
+        stack.enter_context(mock.patch.object(cursor, "_within_limits", lambda text: False))
         yield
 
 
@@ -240,3 +242,20 @@ def test_text_with_a_root_or_too_long_is_checked() -> None:
     assert _within_limits("(1, 0, 0) + t(1, 0, -2)")
     assert not _within_limits("SQRT(2)") and not _within_limits("√2")
     assert not _within_limits("\\sqrt{2}") and not _within_limits("1" * 161)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(alphabet="ijkIJKxyz0123456789 +-*/^()$<>\\λ⃗", max_size=40))
+def test_text_that_cannot_name_i_j_or_k_writes_no_basis(text: str) -> None:
+    """The Cursor looks for 3i − j + 2k only where an i, j or k can be."""
+    try:
+        found = tokenize(text)
+    except RaysolveError:
+        return
+    assert _may_name_basis(text) or not _writes_basis(found)
+
+
+def test_the_basis_is_looked_for_where_it_may_be() -> None:
+    assert not _may_name_basis("(1, 0, 0) + t(1, 0, -2)")
+    assert _may_name_basis("3i - j + 2k") and _may_name_basis("\\hat{\\imath}")
+    assert _may_name_basis("λ(1, 0, 0)")

@@ -122,6 +122,12 @@ def _writes_basis(tokens: list[Token]) -> bool:
     return False
 
 
+def _may_name_basis(text: str) -> bool:
+    """Whether a name i, j or k can be among the tokens of ``text``: not in plain ASCII (no
+    LaTeX, whose commands could make one) without an i, j or k in it."""
+    return not (text.isascii() and "\\" not in text) or "i" in text or "j" in text or "k" in text
+
+
 def _within_limits(text: str) -> bool:
     """Whether ``text`` surely passes :func:`check_expression`: plain ASCII (no LaTeX) of at
     most MAX_TOTAL_DIGITS characters, so fewer digits, with no ``sqrt`` (no square root)."""
@@ -160,7 +166,7 @@ class Cursor:
         self.hint = hint
         self.tokens: list[Token] = tokenize(text)
         #: i, j, k are the unit vectors when the text writes a vector with them (3i − j + 2k)
-        self.basis = _writes_basis(self.tokens)
+        self.basis = _writes_basis(self.tokens) if _may_name_basis(text) else False
         if not _within_limits(text):
             check_expression(self.tokens)  # surds and digits, before sympy is asked
         self.i = 0

@@ -139,7 +139,10 @@ def mul(a: Poly, b: Poly) -> Poly | None:
                 return None
             mono = (ma[0] + mb[0], ma[1] + mb[1], ma[2] + mb[2], ma[3] + mb[3])
             key = (mono, s)
-            product = times(times(qa, qb), k)
+            if qa.__class__ is int and qb.__class__ is int and k.__class__ is int:
+                product = qa * qb * k  # what times() gives, without its calls
+            else:
+                product = times(times(qa, qb), k)
             before = out.get(key)
             total = product if before is None else plus(before, product)
             if total:

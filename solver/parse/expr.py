@@ -42,7 +42,8 @@ from .values import Term, Value, VecTerm, unwrap
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
 _T = TypeVar("_T")
 _UNITS = {"i": (1, 0, 0), "j": (0, 1, 0), "k": (0, 0, 1)}  # when the text writes 3i − j + 2k
-#: the kinds of token after which a number is an expression alone (none continues a term)
+_MORE = ("sup", "op")  # what may follow an exponent and change it; after _AFTER_ALONE, a
+# number is an expression alone (no kind of them continues a term)
 _AFTER_ALONE = frozenset({",", ")", "end", "=", ";", ":", "rel"})
 _FACTOR_KINDS = frozenset({"num", "(", "sqrt", "name"})  # the kinds that can start a factor
 
@@ -69,9 +70,7 @@ class Parser(Mistakes, Operators):
     """
 
     _in_right_side = False  # set while reading the right side of an equation
-    #: whether expression() may read a number alone at once: not where a subclass reads
-    #: atoms, terms or signs its own way
-    _quick = True
+    _quick = True  # whether the quick paths may be taken: not where a subclass reads atoms
 
     def __init_subclass__(cls, **kwargs: object) -> None:
         super().__init_subclass__(**kwargs)
@@ -258,6 +257,10 @@ class Parser(Mistakes, Operators):
             base = self._raise(base, V.number(tok.value), tok)  # type: ignore[arg-type]
         if tok.kind != "op" or tok.text != "^":
             return base
+        n = self.tokens[self.i + 1]  # '^' is not the end; a number after it is not either
+        if self._quick and n.exact is not None and self.tokens[self.i + 2].kind not in _MORE:
+            self.i += 2  # base ^ a number alone: what the chain below makes of it
+            return self._raise(base, V.number(n.exact, n.value), tok)  # type: ignore[arg-type]
         chain: list[tuple[Token, Value]] = []
         while self.at("op", "^"):
             tok = self.advance()
