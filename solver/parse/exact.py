@@ -181,14 +181,15 @@ def root(q: int | Fraction) -> Poly | None:
 
 def too_big(p: Poly, most: int) -> bool:
     """Whether a numerator, a denominator or a radicand has more than ``most`` bits (``bits(p)
-    > most``, stopping at the first)."""
+    > most``, stopping at the first): n has more than ``most`` bits when |n| ≥ 2^most."""
+    limit = 1 << most
     for (_, s), q in p.items():
         if q.__class__ is int:
-            if q.bit_length() > most:  # type: ignore[union-attr]
+            if not -limit < q < limit:
                 return True
-        elif q.numerator.bit_length() > most or q.denominator.bit_length() > most:
+        elif not (-limit < q.numerator < limit and q.denominator < limit):
             return True
-        if s.bit_length() > most:
+        if s >= limit:
             return True
     return False
 
