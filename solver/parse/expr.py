@@ -36,15 +36,14 @@ from .cursor import Y as Y
 from .cursor import Z as Z
 from .mistakes import Mistakes
 from .ops import Operators
+from .quick import alone
 from .tokens import Token
 from .values import Term, Value, VecTerm, unwrap
 
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
 _T = TypeVar("_T")
 _UNITS = {"i": (1, 0, 0), "j": (0, 1, 0), "k": (0, 0, 1)}  # when the text writes 3i − j + 2k
-_MORE = ("sup", "op")  # what may follow an exponent and change it; after _AFTER_ALONE, a
-# number is an expression alone (no kind of them continues a term)
-_AFTER_ALONE = frozenset({",", ")", "end", "=", ";", ":", "rel"})
+_MORE = ("sup", "op")  # what may follow an exponent and change it
 _FACTOR_KINDS = frozenset({"num", "(", "sqrt", "name"})  # the kinds that can start a factor
 
 __all__ = [
@@ -74,7 +73,7 @@ class Parser(Mistakes, Operators):
 
     def __init_subclass__(cls, **kwargs: object) -> None:
         super().__init_subclass__(**kwargs)
-        rules = ("_atom", "_power", "_postfix", "_unary", "_term")
+        rules = ("_atom", "_power", "_postfix", "_unary", "_term", "_name")
         cls._quick = all(getattr(cls, name) is getattr(Parser, name) for name in rules)
 
     _depth = 0  # how many brackets deep the expression being read is
@@ -167,20 +166,8 @@ class Parser(Mistakes, Operators):
 
     def expression(self) -> Value:
         """A scalar or vector expression (unwrap it with :func:`unwrap`)."""
-        tokens, i = self.tokens, self.i
-        tok = tokens[i]
-        if self._quick and tok.exact is not None and tokens[i + 1].kind in _AFTER_ALONE:
-            self.i = i + 1  # a number alone, as in (1, 0, -2) or x = 5: what _atom makes
-            return V.number(tok.exact, tok.value)  # type: ignore[arg-type]
-        if (
-            self._quick
-            and tok.text == "-"
-            and tok.kind == "op"
-            and (num := tokens[i + 1]).exact is not None
-            and tokens[i + 2].kind in _AFTER_ALONE
-        ):
-            self.i = i + 2  # minus a number alone: what _unary makes
-            return V.neg(V.number(num.exact, num.value))  # type: ignore[arg-type]
+        if self._quick and (value := alone(self)) is not None:
+            return value  # a number, minus one or a variable alone: what the rules make
         left = self._term()
         while (tok := self.tokens[self.i]).kind == "op" and tok.text in ("+", "-"):
             self.i += 1  # advance() past an operator: the grammar reads self.tokens[self.i]
