@@ -11,11 +11,12 @@ import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import ParseError
-from ..limits import check_expression
+from ..limits import MAX_TOTAL_DIGITS, check_expression
 from .tokens import Token, tokenize
 from .values import Value, unwrap
 
 VARIABLES = ("x", "y", "z", "t")
+_KNOWN = frozenset(VARIABLES)
 SYMBOLS: dict[str, sp.Symbol] = {name: sp.Symbol(name, real=True) for name in VARIABLES}
 X, Y, Z, T = (SYMBOLS[n] for n in VARIABLES)
 
@@ -94,13 +95,18 @@ class Word:
     column: int = 0
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Located(Generic[_T]):
     """An item of a sequence and the columns [column, end) it came from."""
 
     value: _T
     column: int
     end: int
+
+    def __init__(self, value: _T, column: int, end: int) -> None:
+        # as Token's: the frozen dataclass's own __init__ sets each field through __setattr__
+        d = self.__dict__
+        d["value"], d["column"], d["end"] = value, column, end
 
 
 Item = sp.Expr | Vec3 | Equation | Word
@@ -114,6 +120,23 @@ def _writes_basis(tokens: list[Token]) -> bool:
             if tok.text != "k" or tokens[k + 1].kind != "(":
                 return True
     return False
+
+
+def _may_name_basis(text: str) -> bool:
+    """Whether a name i, j or k can be among the tokens of ``text``: not in plain ASCII (no
+    LaTeX, whose commands could make one) without an i, j or k in it."""
+    return not (text.isascii() and "\\" not in text) or "i" in text or "j" in text or "k" in text
+
+
+def _within_limits(text: str) -> bool:
+    """Whether ``text`` surely passes :func:`check_expression`: plain ASCII (no LaTeX) of at
+    most MAX_TOTAL_DIGITS characters, so fewer digits, with no ``sqrt`` (no square root)."""
+    return (
+        len(text) <= MAX_TOTAL_DIGITS
+        and text.isascii()
+        and "\\" not in text
+        and "sqrt" not in text.lower()
+    )
 
 
 class Cursor:
@@ -135,19 +158,23 @@ class Cursor:
     ) -> None:
         self.text = text
         self.variables = tuple(variables)
-        unknown = set(self.variables) - set(VARIABLES)
-        if unknown:
+        if not _KNOWN.issuperset(self.variables):
+            unknown = set(self.variables) - _KNOWN
             raise ValueError(f"unsupported variables {sorted(unknown)}: use some of {VARIABLES}")
         self.words = _keywords(tuple(words))
         self.what = what
         self.hint = hint
         self.tokens: list[Token] = tokenize(text)
         #: i, j, k are the unit vectors when the text writes a vector with them (3i − j + 2k)
-        self.basis = _writes_basis(self.tokens)
-        check_expression(self.tokens)  # surds and digits, before sympy is asked
+        self.basis = _writes_basis(self.tokens) if _may_name_basis(text) else False
+        if not _within_limits(text):
+            check_expression(self.tokens)  # surds and digits, before sympy is asked
         self.i = 0
         if self.at("end"):
             raise ParseError(f"the input is empty: expected {what}", text, 0, hint)
+
+    # ``self.i`` never passes the end token (the last), so the grammar's hottest lines read
+    # ``self.tokens[self.i]`` for ``peek()``
 
     def peek(self, k: int = 0) -> Token:
         try:

@@ -26,6 +26,7 @@ Key = tuple[Monomial, int]
 Poly = dict[Key, int | Fraction]
 
 ONE: Monomial = (0, 0, 0, 0)
+_RATIONAL: Key = (ONE, 1)  # the key of a rational number's one term
 #: radicands at most this big are split exactly by sympy's trial division (up to 2**15), so
 #: a product of two is again in sympy's form; a bigger one leaves the arithmetic to sympy
 MAX_RADICAND = 2**30
@@ -65,26 +66,56 @@ def rational_value(p: Poly) -> int | Fraction | None:
 
 def variables(p: Poly) -> frozenset[int]:
     """The indices (0 x … 3 t) of the variables with a non-zero term."""
-    found: set[int] | None = None
+    return INDEX_SETS[variable_mask(p)]
+
+
+def variable_mask(p: Poly) -> int:
+    """:func:`variables` as bits: 1 x, 2 y, 4 z, 8 t."""
+    mask = 0
     for mono, _ in p:
         if mono != ONE:
-            if found is None:
-                found = set()
-            found.update(k for k in range(4) if mono[k])
-    return _NO_VARIABLES if found is None else frozenset(found)
+            a, b, c, d = mono
+            mask |= (a and 1) | (b and 2) | (c and 4) | (d and 8)
+    return mask
 
 
-_NO_VARIABLES: frozenset[int] = frozenset()
+#: the set of variable indices for each mask of :func:`variable_mask`
+INDEX_SETS = tuple(frozenset(k for k in range(4) if mask >> k & 1) for mask in range(16))
+
+
+def times(p: int | Fraction, q: int | Fraction) -> int | Fraction:
+    """p·q, the value and type ``p * q`` gives (an int for two ints, else a Fraction in lowest
+    terms), made in one step: Fraction's own operators convert an int operand to a Fraction
+    first (and check its type against numbers.Rational), several times slower."""
+    if p.__class__ is int:
+        if q.__class__ is int:
+            return p * q
+        return Fraction(p * q.numerator, q.denominator)
+    if q.__class__ is int:
+        return Fraction(p.numerator * q, p.denominator)
+    return Fraction(p.numerator * q.numerator, p.denominator * q.denominator)
+
+
+def plus(p: int | Fraction, q: int | Fraction) -> int | Fraction:
+    """p + q, as :func:`times` makes p·q."""
+    if p.__class__ is int and q.__class__ is int:
+        return p + q
+    return Fraction(
+        p.numerator * q.denominator + q.numerator * p.denominator, p.denominator * q.denominator
+    )
 
 
 def add(a: Poly, b: Poly, sign: int = 1) -> Poly:
     out = dict(a)
     for key, q in b.items():
-        total = out.get(key, 0) + (q if sign > 0 else -q)
+        before = out.get(key)
+        if sign <= 0:  # a − b
+            q = -q
+        total = q if before is None else plus(before, q)
         if total:
             out[key] = total
         else:
-            out.pop(key, None)
+            del out[key]
     return out
 
 
@@ -94,6 +125,12 @@ def neg(a: Poly) -> Poly:
 
 def mul(a: Poly, b: Poly) -> Poly | None:
     """a·b, or None when a product of roots leaves the radicands sympy splits exactly."""
+    if len(a) == 1 and _RATIONAL in a:  # a rational times b: b's terms, each scaled
+        q = a[_RATIONAL]
+        return {key: times(q, c) for key, c in b.items()}
+    if len(b) == 1 and _RATIONAL in b:
+        q = b[_RATIONAL]
+        return {key: times(c, q) for key, c in a.items()}
     out: Poly = {}
     for (ma, sa), qa in a.items():
         for (mb, sb), qb in b.items():
@@ -102,11 +139,16 @@ def mul(a: Poly, b: Poly) -> Poly | None:
                 return None
             mono = (ma[0] + mb[0], ma[1] + mb[1], ma[2] + mb[2], ma[3] + mb[3])
             key = (mono, s)
-            total = out.get(key, 0) + qa * qb * k
+            if qa.__class__ is int and qb.__class__ is int and k.__class__ is int:
+                product = qa * qb * k  # what times() gives, without its calls
+            else:
+                product = times(times(qa, qb), k)
+            before = out.get(key)
+            total = product if before is None else plus(before, product)
             if total:
                 out[key] = total
             else:
-                out.pop(key, None)
+                del out[key]
     return out
 
 
@@ -124,6 +166,8 @@ def inverse(a: Poly) -> Poly | None:
     ((mono, s), q) = next(iter(a.items()))
     if mono != ONE:
         return None
+    if s == 1 and q.__class__ is int:  # 1/q: the same Fraction, made in one step
+        return {_RATIONAL: Fraction(1, q)}
     return {(ONE, s): Fraction(1, 1) / (q * s)}
 
 
@@ -136,8 +180,18 @@ def root(q: int | Fraction) -> Poly | None:
 
 
 def too_big(p: Poly, most: int) -> bool:
-    """Whether a numerator, a denominator or a radicand has more than ``most`` bits."""
-    return bits(p) > most
+    """Whether a numerator, a denominator or a radicand has more than ``most`` bits (``bits(p)
+    > most``, stopping at the first): n has more than ``most`` bits when |n| ≥ 2^most."""
+    limit = 1 << most
+    for (_, s), q in p.items():
+        if q.__class__ is int:
+            if not -limit < q < limit:
+                return True
+        elif not (-limit < q.numerator < limit and q.denominator < limit):
+            return True
+        if s >= limit:
+            return True
+    return False
 
 
 def bits(p: Poly) -> int:

@@ -34,15 +34,17 @@ from .cursor import T as T  # T, X, Y, Z: objects and forms import them from her
 from .cursor import X as X
 from .cursor import Y as Y
 from .cursor import Z as Z
-from .mistakes import Mistakes, _superscript
+from .mistakes import Mistakes
 from .ops import Operators
+from .quick import alone
 from .tokens import Token
 from .values import Term, Value, VecTerm, unwrap
 
 _SQRT_NAME = re.compile(r"sqrt(\d+)\Z")
-_VAR_DIGITS = re.compile(r"([xyzt])(\d+)\Z")
 _T = TypeVar("_T")
 _UNITS = {"i": (1, 0, 0), "j": (0, 1, 0), "k": (0, 0, 1)}  # when the text writes 3i − j + 2k
+_MORE = ("sup", "op")  # what may follow an exponent and change it
+_FACTOR_KINDS = frozenset({"num", "(", "sqrt", "name"})  # the kinds that can start a factor
 
 __all__ = [
     "KEYWORDS",
@@ -67,6 +69,13 @@ class Parser(Mistakes, Operators):
     """
 
     _in_right_side = False  # set while reading the right side of an equation
+    _quick = True  # whether the quick paths may be taken: not where a subclass reads atoms
+
+    def __init_subclass__(cls, **kwargs: object) -> None:
+        super().__init_subclass__(**kwargs)
+        rules = ("_atom", "_power", "_postfix", "_unary", "_term", "_name")
+        cls._quick = all(getattr(cls, name) is getattr(Parser, name) for name in rules)
+
     _depth = 0  # how many brackets deep the expression being read is
 
     # ----- public grammar ---------------------------------------------------------------------
@@ -157,27 +166,36 @@ class Parser(Mistakes, Operators):
 
     def expression(self) -> Value:
         """A scalar or vector expression (unwrap it with :func:`unwrap`)."""
+        if self._quick and (value := alone(self)) is not None:
+            return value  # a number, minus one or a variable alone: what the rules make
         left = self._term()
-        while (tok := self.peek()).kind == "op" and tok.text in ("+", "-"):
-            self.advance()
+        while (tok := self.tokens[self.i]).kind == "op" and tok.text in ("+", "-"):
+            self.i += 1  # advance() past an operator: the grammar reads self.tokens[self.i]
             left = self._add(left, self._term(), tok)
         return left
 
     def _term(self) -> Value:
-        left = self._unary()
+        left = self._unary() if self.tokens[self.i].kind == "op" else self._power()
         while True:
-            tok = self.peek()
-            if tok.kind == "op" and tok.text in "*/":
-                self.advance()
-                right = self._unary()
+            tok = self.tokens[self.i]
+            kind = tok.kind
+            if kind == "op":
+                if tok.text not in "*/":  # + - end the term
+                    return left
+                self.i += 1
+                right = self._unary() if self.tokens[self.i].kind == "op" else self._power()
                 left = (
                     self._mul(left, right, tok) if tok.text == "*" else self._div(left, right, tok)
                 )
-            elif self._starts_factor(tok) and not tok.newline and not self._next_equation(tok):
-                if tok.kind == "num":
+            elif (
+                kind in _FACTOR_KINDS
+                and self._starts_factor(tok)
+                and not tok.newline
+                and not self._next_equation(tok)
+            ):
+                if kind == "num":
                     raise self._missing_operator(tok)
-                right = self._power()
-                left = self._mul(left, right, tok)
+                left = self._mul(left, self._power(), tok)
             else:
                 return left
 
@@ -191,13 +209,10 @@ class Parser(Mistakes, Operators):
 
     def _next_equation(self, tok: Token) -> bool:
         """``x = 1 + t y = 0``: on a right side, a spaced ``y =`` starts the next equation."""
+        if not self._in_right_side:
+            return False
         prev = self.previous
-        return (
-            self._in_right_side
-            and self.at_equation_start()
-            and prev is not None
-            and prev.end < tok.pos
-        )
+        return self.at_equation_start() and prev is not None and prev.end < tok.pos
 
     def _starts_factor(self, tok: Token) -> bool:
         if tok.kind in ("num", "(", "sqrt"):
@@ -214,7 +229,7 @@ class Parser(Mistakes, Operators):
         )
 
     def _unary(self) -> Value:
-        if not ((tok := self.peek()).kind == "op" and tok.text in ("+", "-")):
+        if not ((tok := self.tokens[self.i]).kind == "op" and tok.text in ("+", "-")):
             return self._power()  # the commonest case: no sign
         negative = False
         while self.at("op", "+") or self.at("op", "-"):
@@ -223,9 +238,16 @@ class Parser(Mistakes, Operators):
         return V.neg(value) if negative else value
 
     def _power(self) -> Value:
-        base = self._postfix()
-        if not self.at("op", "^"):
+        base = self._atom()
+        while (tok := self.tokens[self.i]).kind == "sup":  # _postfix, without its call
+            self.advance()
+            base = self._raise(base, V.number(tok.value), tok)  # type: ignore[arg-type]
+        if tok.kind != "op" or tok.text != "^":
             return base
+        n = self.tokens[self.i + 1]  # '^' is not the end; a number after it is not either
+        if self._quick and n.exact is not None and self.tokens[self.i + 2].kind not in _MORE:
+            self.i += 2  # base ^ a number alone: what the chain below makes of it
+            return self._raise(base, V.number(n.exact, n.value), tok)  # type: ignore[arg-type]
         chain: list[tuple[Token, Value]] = []
         while self.at("op", "^"):
             tok = self.advance()
@@ -234,8 +256,6 @@ class Parser(Mistakes, Operators):
                 negative ^= self.advance().text == "-"
             operand = self._postfix()
             chain.append((tok, V.neg(operand) if negative else operand))
-        if not chain:
-            return base
         exponent = chain[-1][1]  # right-associative: a^b^c = a^(b^c), each exponent checked
         for k in range(len(chain) - 1, 0, -1):
             exponent = self._raise(chain[k - 1][1], exponent, chain[k][0])
@@ -243,15 +263,15 @@ class Parser(Mistakes, Operators):
 
     def _postfix(self) -> Value:
         value = self._atom()
-        while self.peek().kind == "sup":
+        while self.tokens[self.i].kind == "sup":
             tok = self.advance()
             value = self._raise(value, V.number(tok.value), tok)  # type: ignore[arg-type]
         return value
 
     def _atom(self) -> Value:
-        tok = self.peek()
+        tok = self.tokens[self.i]
         if tok.kind == "num":
-            self.advance()
+            self.i += 1  # advance(): a number is never the end
             if tok.exact is None:
                 return Term(tok.value)  # type: ignore[arg-type]
             return V.number(tok.exact, tok.value)  # type: ignore[arg-type]
@@ -302,14 +322,7 @@ class Parser(Mistakes, Operators):
         if len(items) == 1:
             return items[0]
         if len(items) != 3:
-            tight = [index for index in commas if self.tight_comma(index)]
-            if tight and len(items) - len(tight) == 3:  # (0,5, 1, 2): 0,5 meant 0.5
-                self.comma_decimal_error(tight[0])
-            raise self.error(
-                f"a vector has 3 components (x, y, z), but this one has {len(items)}",
-                opener,
-                "write a vector as (1, 0, -2)",
-            )
+            raise self._not_three(len(items), commas, opener)
         if any(isinstance(c, VecTerm) for c in items):
             raise self.error("a vector cannot have a vector as a component", opener)
         return VecTerm(tuple(items))  # type: ignore[arg-type]
@@ -348,33 +361,7 @@ class Parser(Mistakes, Operators):
             for c in name[1:]:
                 value = V.mul(value, V.variable(VARIABLES.index(c)))
             return value
-        match = _VAR_DIGITS.match(name)
-        if match:
-            v, n = match.groups()
-            raise self.error(
-                f"unknown name '{name}'",
-                tok,
-                f"write {v}^{n} or {v}{_superscript(n)} for a power, or {n}{v} for {n} times {v}",
-            )
-        if name in VARIABLES or all(c in VARIABLES for c in name):
-            allowed = ", ".join(self.variables) if self.variables else "no variables"
-            raise self.error(
-                f"'{self.source(tok)}' is not allowed in {self.what}",
-                tok,
-                self.hint or f"this may contain {allowed}",
-            )
-        known = self._known_mistake(tok)
-        if known is not None:
-            raise self.error(known[0], tok, known[1])
-        if name.lower() in self.words:
-            raise self.error(f"unexpected word '{name}'", tok)
-        known = ", ".join(self.variables)
-        raise self.error(
-            f"unknown name '{name}'",
-            tok,
-            f"raysolve knows {known + ', ' if known else ''}sqrt and √, and numbers such as "
-            "1/2, 0.5 and 0·5",
-        )
+        raise self._unknown_name(tok)
 
 
 @V.remembered

@@ -33,7 +33,8 @@ def add(a: Value, b: Value, sign: int) -> Value:
     if isinstance(a, Term) and isinstance(b, Term):
         return V.add(a, b, sign)
     if isinstance(a, VecTerm) and isinstance(b, VecTerm):
-        return VecTerm(tuple(V.add(p, q, sign) for p, q in zip(a.items, b.items, strict=True)))  # type: ignore[arg-type]
+        (a0, a1, a2), (b0, b1, b2) = a.items, b.items
+        return VecTerm((V.add(a0, b0, sign), V.add(a1, b1, sign), V.add(a2, b2, sign)))
     raise Problem(
         f"cannot {'add' if sign > 0 else 'subtract'} a number and a vector",
         "write a vector as (1, 0, -2) and a ray as (1, 0, 0) + t(1, 0, -2)",
@@ -50,7 +51,8 @@ def mul(a: Value, b: Value) -> Value:
             "multiply a vector by a number, as in t(1, 0, -2)",
         )
     k, vec = (a, b) if isinstance(a, Term) else (b, a)
-    return VecTerm(tuple(V.mul(k, c) for c in vec.items))  # type: ignore[union-attr,arg-type]
+    c0, c1, c2 = vec.items  # type: ignore[union-attr]
+    return VecTerm((V.mul(k, c0), V.mul(k, c1), V.mul(k, c2)))  # type: ignore[arg-type]
 
 
 def div(a: Value, b: Value) -> Value:
@@ -138,10 +140,26 @@ class Operators(Cursor):
                     tok,
                     "write a ray as (1, 0, 0) + t(1, 0, -2)",
                 )
-        return self._apply(tok, add, a, b, -1 if tok.text == "-" else 1)
+        try:  # what _apply does, without its call (a sum and a product are the commonest)
+            return add(a, b, -1 if tok.text == "-" else 1)
+        except Problem as problem:
+            raise self.error(problem.message, tok, problem.hint) from None
+        except ValueError as err:
+            limit = sympy_bug(err)
+            if limit is None:
+                raise
+            raise limit from err
 
     def _mul(self, a: Value, b: Value, tok: Token) -> Value:
-        return self._apply(tok, mul, a, b)
+        try:  # as _add
+            return mul(a, b)
+        except Problem as problem:
+            raise self.error(problem.message, tok, problem.hint) from None
+        except ValueError as err:
+            limit = sympy_bug(err)
+            if limit is None:
+                raise
+            raise limit from err
 
     def _div(self, a: Value, b: Value, tok: Token) -> Value:
         return self._apply(tok, div, a, b)
