@@ -3,8 +3,6 @@ about at their line (a mistyped table, colour and color, TOML nested or dotted t
 
 from __future__ import annotations
 
-import time
-
 import pytest
 import sympy as sp
 
@@ -123,11 +121,16 @@ def test_a_scene_mistake_is_named_at_its_line(text, message):
         "[" + "a." * 20000 + "a]",
     ],
 )
-def test_toml_that_would_make_tomllib_work_too_hard_is_refused_first(text):
-    start = time.process_time()
+def test_toml_that_would_make_tomllib_work_too_hard_is_refused_first(text, monkeypatch):
+    """Refused before tomllib reads a character of it (tomllib is not called at all)."""
+    import solver.scene.load as load
+
+    def unread(*args, **kwargs):
+        raise AssertionError("tomllib was asked to read it")
+
+    monkeypatch.setattr(load.tomllib, "loads", unread)
     with pytest.raises(RaysolveError, match=r"^scene\.toml:1: (arrays or tables are nested|a key)"):
         parse_scene(text)
-    assert time.process_time() - start < 0.5
 
 
 def test_brackets_and_dots_inside_strings_and_comments_are_not_counted():
@@ -147,14 +150,18 @@ def test_a_huge_scene_file_is_not_read_into_memory(tmp_path):
         load_scene(big)
 
 
-def test_too_many_objects_are_refused_before_they_are_parsed():
+def test_too_many_objects_are_refused_before_they_are_parsed(monkeypatch):
+    import solver.scene.load as load
+
+    def unread(*args, **kwargs):
+        raise AssertionError("an object was read")
+
+    monkeypatch.setattr(load, "_object", unread)
     text = 'ray = "(0, 1, 6) + t(0, 0, -1)"\n' + '[[object]]\nplane = "y = 0"\n' * 1001
-    start = time.process_time()
     with pytest.raises(
         RaysolveError, match=r"the scene has 1001 objects; raysolve takes at most 1000"
     ):
         parse_scene(text)
-    assert time.process_time() - start < 1.0
 
 
 @pytest.mark.parametrize(
