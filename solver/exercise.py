@@ -3,16 +3,17 @@ the right answer, and every erratum. Shared by the catalogue and practice sets."
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import TYPE_CHECKING
 
 from .errors import RaysolveError
+from .record import frozen
 
 if TYPE_CHECKING:
     from .core.results import Solution
 
 
-@dataclass(frozen=True)
+@frozen
 class Erratum:
     """A misprint in the notes: which value, what they print, what is right, and why."""
 
@@ -22,7 +23,7 @@ class Erratum:
     why: str
 
 
-@dataclass(frozen=True)
+@frozen
 class Exercise:
     id: str
     kind: str

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
 from functools import lru_cache
 
 from .. import catalogue, problems
 from ..core.results import Solution
 from ..parse.answer.grammar import Answer, hint, parse_answer
+from ..record import frozen
 from .anyshape import named_faces
 from .graph import graph_of
 from .marks import Context, Marked
@@ -42,7 +42,7 @@ def check_solution(
     return _mark(setup, answer_text)
 
 
-@dataclass(frozen=True)
+@frozen
 class _Setup:
     """What marking an answer to one problem needs that is the same for every answer: the
     problem's kind, the rule in force, the marking context (its solution graph) and the hint

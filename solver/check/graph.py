@@ -28,9 +28,10 @@ from ..core.raylines import coordinates_at
 from ..core.reflect import reflection
 from ..core.results import Solution
 from ..core.vector import Vec3
+from ..record import frozen
 
 
-@dataclass(frozen=True)
+@frozen
 class Quantity:
     """One named value of the solution, what it follows from, and how to work it out again
     from those (``redo(value)``: ``value(name)`` gives each of ``after``'s values)."""

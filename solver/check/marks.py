@@ -17,6 +17,7 @@ from ..core.exact import order_key
 from ..core.results import Solution
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
+from ..record import frozen
 from .numbers import ZERO_TOL, Written, agree, approx, same, value_of
 from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
@@ -24,7 +25,7 @@ from .verdict import Diagnosis, Part, Remark
 _ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}
 
 
-@dataclass(frozen=True)
+@frozen
 class Context:
     """What a marker needs: the solved problem, the number rule, the parts the question asks
     beyond its kind's own (``require``), and the teacher's part weights (0 leaves a part out).

@@ -15,7 +15,7 @@ in :mod:`solver.check.working.tslips`, and their codes are their [working] keys 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any
 
 import sympy as sp
@@ -25,9 +25,10 @@ from ..core.reflect import reflection
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from ..core.working import Squared, Terms
+from ..record import frozen
 
 
-@dataclass(frozen=True)
+@frozen
 class Known:
     """The quantities a mistake is worked from: R, L, v, the unit normal n at the hit and the
     normal before it is made a unit vector (``raw``), the hit P, the crossings ahead of it (the
@@ -104,7 +105,7 @@ def known_of(graph: Any, own: Mapping[str, Any] | None = None, outward: bool = T
 Wrong = tuple[Vec3, dict[str, Any]]
 
 
-@dataclass(frozen=True)
+@frozen
 class Mistake:
     """One mistake: the quantity it is a wrong value ``of`` (R, n or L), its ``code`` and
     ``variant`` (the answer's sentence is ``code.variant`` of [diagnosis]), its ``working``

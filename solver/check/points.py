@@ -11,12 +11,13 @@ facts (each crossing's ``where`` and ``event``), never decided here.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import field, replace
 from typing import Any
 
 from ..core.crossings import Crossing, Event
 from ..core.exact import compare
 from ..parse.answer.pieces import Answer, Piece
+from ..record import frozen
 from .diagnose import coordinate, early, nearly, point_from_t, rounded, wrong_point, wrong_t
 from .marks import Context, Item, Marked, nearest_pairs, number_how, on_ray, point_how
 
@@ -28,7 +29,7 @@ SHAPE = {"object": "shape", "line": "shape-line", "first": "shape-first"}
 STATUS = ("miss", "contained")
 
 
-@dataclass(frozen=True)
+@frozen
 class Target:
     """What the points marker needs of the shape: every crossing of the line (in order of t),
     whether the line may only touch it (a solid), the test of a point on it to the digits

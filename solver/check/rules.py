@@ -15,10 +15,10 @@ Exact forms (1/√6, 5/3) always compare exactly, whatever the rule.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Any
 
 from ..errors import RaysolveError
+from ..record import frozen
 
 KINDS = ("figures", "places", "relative", "absolute")
 #: the keys a [numbers] table may hold, and what each must be
@@ -34,7 +34,7 @@ class RulesError(RaysolveError):
     """A number rule that cannot be used (an unknown key, a tolerance of 0 …)."""
 
 
-@dataclass(frozen=True)
+@frozen
 class Rules:
     """How numbers are compared. ``Rules(relative=0.01)`` is a relative tolerance of 1 %.
 

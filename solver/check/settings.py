@@ -35,6 +35,7 @@ import sympy as sp
 
 from .. import problems
 from ..errors import RaysolveError
+from ..record import frozen
 from ..resources import exercises_dir
 from ..words import wording
 from .rules import DIGITS, Rules, RulesError, from_table
@@ -55,7 +56,7 @@ class CourseError(RaysolveError):
     """A course file (or an exercise's [check] table) that cannot be used."""
 
 
-@dataclass(frozen=True)
+@frozen
 class Settings:
     """The number rule, part weights and teacher's sentences in force for one exercise."""
 

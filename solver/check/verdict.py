@@ -6,12 +6,13 @@ remarks by :mod:`solver.check.feedback`, in the words of ``templates/steps-check
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from functools import cached_property
 from typing import Any
 
 import sympy as sp
 
+from ..record import frozen
 from .rules import DIGITS, Rules
 
 #: every diagnosis code, stable: a code is never renamed or given a new meaning (STACK's answer
@@ -44,7 +45,7 @@ CODES = (
 )
 
 
-@dataclass(frozen=True)
+@frozen
 class Diagnosis:
     """A recognised mistake: its stable ``code``, the ``part`` it is in, values for its sentence.
 
@@ -62,7 +63,7 @@ class Diagnosis:
         return f"{self.code}.{self.variant}" if self.variant else self.code
 
 
-@dataclass(frozen=True)
+@frozen
 class Remark:
     """Something worth saying about a right answer (a decimal accepted, the reading used)."""
 
@@ -70,7 +71,7 @@ class Remark:
     values: dict[str, Any] = field(default_factory=dict, compare=False)
 
 
-@dataclass(frozen=True)
+@frozen
 class Part:
     """One marked part: its ``name`` (point, side, t, entry, exit, point 1, reflected …).
 
@@ -96,7 +97,7 @@ class Part:
         return self.correct or self.how == "follow-through"
 
 
-@dataclass(frozen=True)
+@frozen
 class Verdict:
     kind: str
     answer: str

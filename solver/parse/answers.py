@@ -14,12 +14,12 @@
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 
 import sympy as sp
 
 from ..core.vector import Vec3
 from ..errors import RaysolveError
+from ..record import frozen
 from .front import ANGLE
 
 _BOLD = re.compile(r"\*\*|__")
@@ -46,7 +46,7 @@ _ASIDE_WORD = re.compile(r"[A-Za-z]{3,}")
 _MATH_WORDS = frozenset({"sqrt", "cdot", "frac", "left", "right", "vec", "text", "times"})
 
 
-@dataclass(frozen=True)
+@frozen
 class Face:
     """A face of a box named in an answer: its axis ('x', 'y', 'z'), its value when the answer
     gives it (``y = 10``), the word it is named by ('top', 'front', '' for none), and the point
@@ -58,7 +58,7 @@ class Face:
     point: Vec3 | None = None
 
 
-@dataclass(frozen=True)
+@frozen
 class Aside:
     """Text set aside from the maths: ``kind`` 'face' (with the :class:`Face`) or 'aside'."""
 

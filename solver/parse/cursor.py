@@ -12,6 +12,7 @@ import sympy as sp
 from ..core.vector import Vec3
 from ..errors import ParseError
 from ..limits import MAX_TOTAL_DIGITS, check_expression
+from ..record import frozen
 from .tokens import Token, tokenize
 from .values import Value, unwrap
 
@@ -87,7 +88,7 @@ class Equation:
         )
 
 
-@dataclass(frozen=True)
+@frozen
 class Word:
     """A bare word in a sequence (``front``, ``miss``), lower-cased."""
 

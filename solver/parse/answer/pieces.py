@@ -3,15 +3,14 @@ student's text into — points, numbers and words, each with the text it was wri
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import sympy as sp
 
 from ...core.vector import Vec3
+from ...record import frozen
 from .written import Written
 
 
-@dataclass(frozen=True)
+@frozen
 class Piece:
     """One item of an answer: a ``point`` (Vec3), a ``number`` or a ``word``.
 
@@ -29,7 +28,7 @@ class Piece:
     comps: tuple[Written, ...] = ()
 
 
-@dataclass(frozen=True)
+@frozen
 class Answer:
     """The pieces of an answer, and the reasons given with it (read, never marked)."""
 
