@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from functools import lru_cache, wraps
-from typing import Any, ParamSpec, TypeVar
+from typing import Any, NoReturn, ParamSpec, TypeVar
 
 from ..errors import LimitError, RaysolveError
 
@@ -20,13 +20,8 @@ def sympy_guard() -> Iterator[None]:
     into a LimitError instead of a bare ValueError."""
     try:
         yield
-    except RaysolveError:
-        raise
     except ValueError as err:
-        limit = sympy_bug(err)
-        if limit is None:
-            raise
-        raise limit from err
+        _reraised(err)
 
 
 def sympy_bug(err: ValueError) -> LimitError | None:
@@ -39,6 +34,15 @@ def sympy_bug(err: ValueError) -> LimitError | None:
     )
 
 
+def _reraised(err: ValueError) -> NoReturn:
+    """``err`` raised again: as a LimitError if it is sympy's bug, else as it was (a
+    RaysolveError, itself a ValueError, among them)."""
+    limit = sympy_bug(err)
+    if limit is None:
+        raise err
+    raise limit from err
+
+
 def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
     """Run ``func`` inside :func:`sympy_guard`."""
 
@@ -46,13 +50,8 @@ def guarded(func: Callable[_P, _R]) -> Callable[_P, _R]:
     def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
         try:  # what sympy_guard() does, without a context manager made per call
             return func(*args, **kwargs)
-        except RaysolveError:
-            raise
         except ValueError as err:
-            limit = sympy_bug(err)
-            if limit is None:
-                raise
-            raise limit from err
+            _reraised(err)
 
     return wrapper
 

@@ -8,6 +8,7 @@ too big for the engine raises :class:`~solver.errors.LimitError` at once.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import NoReturn
 
 import sympy as sp
 
@@ -142,24 +143,14 @@ class Operators(Cursor):
                 )
         try:  # what _apply does, without its call (a sum and a product are the commonest)
             return add(a, b, -1 if tok.text == "-" else 1)
-        except Problem as problem:
-            raise self.error(problem.message, tok, problem.hint) from None
-        except ValueError as err:
-            limit = sympy_bug(err)
-            if limit is None:
-                raise
-            raise limit from err
+        except (Problem, ValueError) as err:
+            self._failed(err, tok)
 
     def _mul(self, a: Value, b: Value, tok: Token) -> Value:
         try:  # as _add
             return mul(a, b)
-        except Problem as problem:
-            raise self.error(problem.message, tok, problem.hint) from None
-        except ValueError as err:
-            limit = sympy_bug(err)
-            if limit is None:
-                raise
-            raise limit from err
+        except (Problem, ValueError) as err:
+            self._failed(err, tok)
 
     def _div(self, a: Value, b: Value, tok: Token) -> Value:
         return self._apply(tok, div, a, b)
@@ -173,10 +164,15 @@ class Operators(Cursor):
     def _apply(self, tok: Token, op: Callable[..., Value], *args: object) -> Value:
         try:  # what V.sympy_guard() does, without a context manager made per operation
             return op(*args)
-        except Problem as problem:
-            raise self.error(problem.message, tok, problem.hint) from None
-        except ValueError as err:
-            limit = sympy_bug(err)
-            if limit is None:
-                raise
-            raise limit from err
+        except (Problem, ValueError) as err:
+            self._failed(err, tok)
+
+    def _failed(self, err: Exception, tok: Token) -> NoReturn:
+        """Raise an operation's failure at ``tok``: a Problem as the parser's error there,
+        sympy's factorisation bug as a LimitError, any other ValueError as it was."""
+        if isinstance(err, Problem):
+            raise self.error(err.message, tok, err.hint) from None
+        limit = sympy_bug(err)
+        if limit is None:
+            raise err
+        raise limit from err
