@@ -14,7 +14,12 @@ from __future__ import annotations
 
 import sys
 from importlib.machinery import PathFinder
-from typing import TYPE_CHECKING, Any
+
+#: typing is not imported here (it and re are most of what this package's first lines would
+#: cost): ``python -m solver`` runs these lines before solver/__main__.py can catch a Ctrl-C
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any
 
 __version__ = "0.1.0"
 

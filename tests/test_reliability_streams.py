@@ -88,7 +88,23 @@ def test_a_pipe_whose_reader_has_gone_is_one_line_and_a_non_zero_exit(extra):
 @pytest.mark.parametrize("delay", [0.02, 0.1, 0.3])
 def test_ctrl_c_while_raysolve_is_still_importing_is_one_line_and_130(delay):
     """The child says when it has started Python (so the signal cannot land before Python's
-    own handler exists), then runs the module as ``python -m solver`` does."""
+    own handler exists), then runs the module as ``python -m solver`` does. On a loaded
+    machine the signal can still land before a line of raysolve has run (in the import
+    machinery finding and loading the package: a traceback with no frame of raysolve's),
+    which is Python's, not raysolve's: that run is tried again, up to five times."""
+    for _ in range(5):
+        code, err = _interrupted(delay)
+        if code == -signal.SIGINT and "/solver/" not in err:
+            continue  # it landed before raysolve's first line
+        assert code == 130, err
+        assert err.splitlines()[-1] == "raysolve: stopped"
+        assert "Traceback" not in err
+        return
+    pytest.fail("the signal landed before raysolve's code in five runs out of five")
+
+
+def _interrupted(delay: float) -> tuple[int, str]:
+    """The exit status and standard error of ``python -m solver`` sent SIGINT after ``delay``."""
     read_end, write_end = os.pipe()
     code = (
         f"import os, runpy, sys; os.write({write_end}, b'R'); "
@@ -106,10 +122,8 @@ def test_ctrl_c_while_raysolve_is_still_importing_is_one_line_and_130(delay):
     os.close(read_end)
     time.sleep(delay)
     child.send_signal(signal.SIGINT)
-    out, err = child.communicate(timeout=120)
-    assert child.returncode == 130
-    assert err.decode().splitlines()[-1] == "raysolve: stopped"
-    assert "Traceback" not in err.decode()
+    _, err = child.communicate(timeout=120)
+    return child.returncode, err.decode()
 
 
 @pytest.fixture
