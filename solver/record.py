@@ -131,23 +131,38 @@ def _bad_call(self: Any, spec: _Spec, args: tuple, kwargs: dict) -> dict[str, An
     return given
 
 
-def _init(self: Any, *args: Any, **kwargs: Any) -> None:
-    spec: _Spec = type(self).__record__
-    names = spec.names
-    if len(args) == len(names) and not kwargs:  # the common call: every field, in order
-        if spec.direct:  # what object.__setattr__ of each would do, at once
-            self.__dict__.update(zip(names, args, strict=True))
-        else:
-            for name, value in zip(names, args, strict=True):
-                _set(self, name, value)
+def _slow_init(self: Any, spec: _Spec, args: tuple, kwargs: dict) -> None:
+    """Any call but every field in order: defaults, keywords, factories, ``__post_init__``."""
+    if len(args) == len(spec.names) and not kwargs:
+        for name, value in zip(spec.names, args, strict=True):
+            _set(self, name, value)
     else:
         given = _bad_call(self, spec, args, kwargs)
-        for name in names:
+        for name in spec.names:
             _set(self, name, given[name] if name in given else _value(*spec.defaults[name]))
     for name, factory in spec.unset:  # a plain default stays the class's, as dataclass leaves it
         _set(self, name, factory())
     if spec.post:
         self.__post_init__()
+
+
+def _initializer(spec: _Spec) -> Callable[..., None]:
+    """The class's ``__init__``: a closure over its field names, made at decoration (not
+    compiled). The common call — every field, in order, into the instance's ``__dict__`` at once
+    — is one ``dict.update``; every other call goes through :func:`_slow_init`."""
+    names, count, post = spec.names, len(spec.names), spec.post
+    if not (spec.direct and not spec.unset):
+        return lambda self, *args, **kwargs: _slow_init(self, type(self).__record__, args, kwargs)
+
+    def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
+        if len(args) == count and not kwargs:  # what object.__setattr__ of each would do
+            self.__dict__.update(zip(names, args, strict=False))  # the lengths are equal
+            if post:
+                self.__post_init__()
+        else:
+            _slow_init(self, type(self).__record__, args, kwargs)
+
+    return __init__
 
 
 @reprlib.recursive_repr()
@@ -183,7 +198,6 @@ def _delattr(self: Any, name: str) -> None:
 
 
 _METHODS = {
-    "__init__": _init,
     "__repr__": _repr,
     "__eq__": _eq,
     "__setattr__": _setattr,
@@ -205,5 +219,7 @@ def frozen(cls: T) -> T:
     if class_hash is MISSING or (class_hash is None and "__eq__" in own):
         cls.__hash__ = _hash  # type: ignore[assignment]
     cls = dataclass(cls, init=False, repr=False, eq=False)
-    cls.__record__ = _Spec(cls)  # type: ignore[attr-defined]
+    spec = cls.__record__ = _Spec(cls)  # type: ignore[attr-defined]
+    if "__init__" not in own:
+        cls.__init__ = _initializer(spec)  # type: ignore[misc]
     return cls

@@ -85,13 +85,15 @@ def test_a_pipe_whose_reader_has_gone_is_one_line_and_a_non_zero_exit(extra):
     assert done.stderr.decode() == f"raysolve: error: {STDOUT_GONE}\n"
 
 
-@pytest.mark.parametrize("delay", [0.02, 0.1, 0.3])
+@pytest.mark.parametrize("delay", [0.02, 0.1])
 def test_ctrl_c_while_raysolve_is_still_importing_is_one_line_and_130(delay):
     """The child says when it has started Python (so the signal cannot land before Python's
     own handler exists), then runs the module as ``python -m solver`` does. On a loaded
     machine the signal can still land before a line of raysolve has run (in the import
     machinery finding and loading the package: a traceback with no frame of raysolve's),
-    which is Python's, not raysolve's: that run is tried again, up to five times."""
+    which is Python's, not raysolve's: that run is tried again, up to five times. (A later
+    moment is not left to a timer: a whole plane solve can end in 0.3 s, so the next test
+    sends the signal as a given module starts to load.)"""
     for _ in range(5):
         code, err = _interrupted(delay)
         if code == -signal.SIGINT and "/solver/" not in err:
@@ -101,6 +103,28 @@ def test_ctrl_c_while_raysolve_is_still_importing_is_one_line_and_130(delay):
         assert "Traceback" not in err
         return
     pytest.fail("the signal landed before raysolve's code in five runs out of five")
+
+
+@pytest.mark.parametrize(
+    "module", ["solver.cli", "solver.cli.app", "sympy", "solver.cli.lean", "solver.cli.commands"]
+)
+def test_ctrl_c_as_a_module_starts_to_load_is_one_line_and_130(module):
+    """The signal sent by the child to itself the moment the import system looks for
+    ``module`` (a finder first on ``sys.meta_path``): the same moment on any machine, fast or
+    loaded, from the command line's first import to the commands' own."""
+    hook = (
+        "import os, runpy, signal, sys\n"
+        "class Hook:\n"
+        "    def find_spec(self, name, path=None, target=None):\n"
+        f"        if name == {module!r}:\n"
+        "            os.kill(os.getpid(), signal.SIGINT)\n"
+        "sys.meta_path.insert(0, Hook())\n"
+        f"sys.argv = ['raysolve', *{PLANE!r}]; runpy.run_module('solver', run_name='__main__')\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", hook], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
+    assert (done.returncode, done.stdout, done.stderr) == (130, "", "raysolve: stopped\n")
 
 
 def _interrupted(delay: float) -> tuple[int, str]:
