@@ -243,3 +243,49 @@ def test_a_face_named_beside_a_point_is_marked_from_the_crossings(answer, right)
         assert (
             sentences(v)[1] == "(5, 4, 3) is where the ray crosses x = 5 and z = 3, not on y = 0."
         )
+
+
+SPHERE_I = "t^2 + t^2 + (-3+2t)^2 = 16.5\n6t^2 - 12t - 7.5 = 0\n"
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text", "verdicts", "why"),
+    [
+        # a wrong b² − 4ac, then the miss it gives: the slip is marked once, on its line
+        (
+            "sphere-exercise-i",
+            SPHERE_I + "b^2 - 4ac = 144 - 180 = -36\nnegative so the ray misses the sphere\n",
+            ["follows", "follows", "wrong", "follows"],
+            OWN.format(3),
+        ),
+        (
+            "sphere-exercise-i",
+            SPHERE_I + "Δ = -36\nso there is no intersection\n",
+            ["follows", "follows", "wrong", "follows"],
+            OWN.format(3),
+        ),
+        (
+            "sphere-example",
+            "2t^2 - 6t + 4 = 0\nb^2 - 4ac = 36 - 48 = -12\nthe ray misses the sphere\n",
+            ["follows", "wrong", "follows"],
+            OWN.format(2),
+        ),
+        # a right b² − 4ac that is positive: the miss is wrong, and the sentence names the shape
+        (
+            "sphere-exercise-i",
+            SPHERE_I + "b^2 - 4ac = 144 + 180 = 324\nso the ray misses the sphere\n",
+            ["follows", "follows", "follows", "wrong"],
+            "The ray does meet the sphere: at (5/2, 5/2, 2).",
+        ),
+        (
+            "box-exercise",
+            "the ray just touches the box\n",
+            ["wrong"],
+            "The ray does not just touch: it meets the box at (5, 4, 3) and (2, 1, 0).",
+        ),
+    ],
+)
+def test_a_miss_follows_from_the_students_own_discriminant(exercise, text, verdicts, why):
+    check = check_exercise_working(exercise, text)
+    assert _verdicts(check) == verdicts
+    assert check.lines[-1].why() == why

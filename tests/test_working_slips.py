@@ -130,7 +130,7 @@ BOX_SLIPS = [
         "x = 5, y = 0, z = 3; x = 0, z = 0 is not (each such face is behind the start, or met "
         "only after the other face of its axis).",
     ),
-    ("box-exercise", ["the ray misses the box"], 1, "The ray does meet the object: at (5, 4, 3)."),
+    ("box-exercise", ["the ray misses the box"], 1, "The ray does meet the box: at (5, 4, 3)."),
     (
         "box-example-1",
         ["P(4) = (5, 2, -2) which is inside the box"],

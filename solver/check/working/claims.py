@@ -16,10 +16,11 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from ...parse.answer import vocabulary as V
 from ...parse.working import Chain, Line, Words
+from ...words import wording
 from . import expect as E
 from . import subjects as S
 from .chains import check_member, evaluate, symbols
-from .facts import PRODUCTS, State, Stated
+from .facts import DISCRIMINANT, PRODUCTS, State, Stated
 from .findings import Finding, right, wrong
 from .numbers import holds
 from .subjects import ROLES
@@ -199,10 +200,15 @@ def _miss(number: int, state: State) -> Finding:
         return right("follows-own", "status", line=state.tvals.line)
     if state.equation is not None and not _real(state):
         return right("follows-own", "status", line=state.equation.line)
-    where = facts.first or (facts.points[0] if facts.points else None)
+    disc = state.quantities.get(DISCRIMINANT)  # their own b² − 4ac, once they have worked it out
+    latest = state.equation.line if state.equation is not None else 0
+    if disc is not None and disc.line >= latest and sign(simplest(disc.value)) < 0:
+        return right("follows-own", "status", line=disc.line)
+    met = facts.graph.get("points", ())  # where the line meets it, not the planes it tries
+    where = facts.first or (met[0] if met else None)
     if where is None:
         return right("note", "status")  # a mirror problem has nothing to miss
-    return wrong("miss-wrong", "status", point=where)
+    return wrong("miss-wrong", "status", point=where, shape=_noun(facts))
 
 
 def _contained(number: int, state: State) -> Finding:
@@ -215,6 +221,11 @@ def _contained(number: int, state: State) -> Finding:
     if eq is not None and sign(simplest(eq.value.expr)) == 0:
         return right("follows-own", "status", line=eq.line)
     return wrong("contained-wrong", "status")
+
+
+def _noun(facts: Any) -> str:
+    """The shape's name in a sentence ('sphere'); 'object' for a shape with none in templates/."""
+    return wording()["shape-nouns"].get(getattr(facts.graph.shape, "kind", None), "object")
 
 
 def _real(state: State) -> bool:
@@ -230,7 +241,8 @@ def _touch(number: int, state: State) -> Finding:
         return right("follows-true", "status")
     if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:
         return right("follows-own", "status", line=state.tvals.line)
-    return wrong("touch-wrong", "status", points=facts.points)
+    met = tuple(facts.graph.get("points", ()))  # not the face planes a box's working tries
+    return wrong("touch-wrong", "status", points=met, shape=_noun(facts))
 
 
 def _behind_start(line: Line, state: State) -> Finding:

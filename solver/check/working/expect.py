@@ -16,7 +16,7 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
 from ...parse.working import DERIVED, T_ENTRY, T_EXIT
 from ..graph import first_ahead
-from .facts import PRODUCTS, State
+from .facts import DISCRIMINANT, PRODUCTS, State
 
 Value = sp.Expr | Vec3
 
@@ -275,7 +275,8 @@ def _coefficient(name: str, state: State) -> Expect:
     """a, b, c or Δ = b² − 4ac of the latest quadratic (the student's, and the true one)."""
     line = state.equation.line if state.equation is not None else None
     true, own = state.coefficients(own=False).get(name), state.coefficients(own=True).get(name)
-    return Expect(Sym(name), "coefficients", _one(true), _mine(own, line))
+    kept = ("quantity", DISCRIMINANT) if name == "Δ" else None  # a miss may follow from it
+    return Expect(Sym(name), "coefficients", _one(true), _mine(own, line), target=kept)
 
 
 def for_expression(what: str, true: Value | None, own: Value | None, key: Any) -> Expect:

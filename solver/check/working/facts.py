@@ -145,6 +145,8 @@ def facts_of(solution: Solution) -> Facts:
 #: the quantities the student's P(t) follows from, and the products they may state by name
 RAY = ("P(t)", "P0", "v")
 PRODUCTS = {"n·L": sp.Symbol("n") * sp.Symbol("L"), "n·v": sp.Symbol("n") * sp.Symbol("v")}
+#: b² − 4ac (Δ), the key the value a student works out for it is kept under
+DISCRIMINANT = sp.Symbol("b") ** 2 - 4 * sp.Symbol("a") * sp.Symbol("c")
 
 
 @dataclass(frozen=True)

@@ -150,6 +150,9 @@ class WorkParser(Parser):
         if self.symbolic and (name in VECTORS or name in SCALARS or name in DERIVED):
             self.advance()
             return Term(sp.Symbol(name), 1)
+        if self.symbolic and _COMBO.match(name):  # 4ac: a·c, as its value is read
+            self.advance()
+            return Term(sp.Mul(*(sp.Symbol(c) for c in name)), len(name))
         found = self._named(name)
         if found is None:
             return super()._name()
