@@ -289,3 +289,24 @@ def test_a_miss_follows_from_the_students_own_discriminant(exercise, text, verdi
     check = check_exercise_working(exercise, text)
     assert _verdicts(check) == verdicts
     assert check.lines[-1].why() == why
+
+
+@pytest.mark.parametrize(
+    ("lines", "answer"),
+    [
+        # the point named first again is not a third point: the student's two, in their order
+        (
+            ["(-2, 1, 0) and (-1, 2, 0), first (-2, 1, 0)"],
+            "(-2, 1, 0), (-1, 2, 0), first (-2, 1, 0)",
+        ),
+        (
+            ["(-1, 2, 0) and (-2, 1, 0)", "first (-2, 1, 0)"],
+            "(-1, 2, 0), (-2, 1, 0), first (-2, 1, 0)",
+        ),
+        # a point given wrong, then the two right ones: the last two given
+        (["(1, 1, 1)", "(-2, 1, 0) and (-1, 2, 0)"], "(-2, 1, 0), (-1, 2, 0)"),
+    ],
+)
+def test_the_workings_answer_is_the_points_given_each_once(lines, answer):
+    text = "2t^2 - 6t + 4 = 0\nt = 1 or t = 2\n" + "\n".join(lines) + "\n"
+    assert check_exercise_working("sphere-example", text).answer_text == answer

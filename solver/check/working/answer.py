@@ -53,7 +53,8 @@ def _roots_points(state: State) -> list[str]:
     if chosen:
         return [chosen[k] for k in sorted(chosen)]
     hits = [s.text for r, s in state.claims if r == "hit" and s.text]
-    return hits or [s.text for s in _plain_points(state)[-2:]]
+    # the last two points given, each once in the order first given ('A and B, first A': A, B)
+    return hits or list(dict.fromkeys(s.text for s in _plain_points(state)))[-2:]
 
 
 def _coordinates(state: State) -> str:
