@@ -310,3 +310,26 @@ def test_a_miss_follows_from_the_students_own_discriminant(exercise, text, verdi
 def test_the_workings_answer_is_the_points_given_each_once(lines, answer):
     text = "2t^2 - 6t + 4 = 0\nt = 1 or t = 2\n" + "\n".join(lines) + "\n"
     assert check_exercise_working("sphere-example", text).answer_text == answer
+
+
+@pytest.mark.parametrize(
+    ("line", "verdict", "t_values"),
+    [
+        # the roots written twice in one line (by the formula, then listed): each once
+        ("t = (6 ± 2)/4 so t = 1 or t = 2", "follows", (2, 1)),
+        ("t = (6 ± 2)/4, so t = 2 or t = 1", "follows", (2, 1)),
+        # the formula's value listed on after it, with a comma, 'or' or 'and'
+        ("t = (6 ± 2)/4 = 2, 1", "follows", (2, 1)),
+        ("t = (6 ± 2)/4 = 2 or 1", "follows", (2, 1)),
+        ("t = 2 or 1", "follows", (2, 1)),
+        ("t = 1 and 2", "follows", (1, 2)),
+        # a number listed after 'or' is judged too (it was left out: t = 2 or 3 was right)
+        ("t = 2 or 3", "wrong", (2, 3)),
+        ("t = (6 ± 2)/4 = 2", "wrong", (2, 1)),
+    ],
+)
+def test_the_t_values_of_one_line_are_each_root_once(line, verdict, t_values):
+    check = check_exercise_working("sphere-example", "2t^2 - 6t + 4 = 0\n" + line + "\n")
+    assert check.lines[1].verdict == verdict
+    session, _ = _session("sphere-example", ["2t^2 - 6t + 4 = 0", line])
+    assert session.state.t_values() == tuple(sp.Integer(t) for t in t_values)

@@ -260,13 +260,7 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
     roles = assign_roles(line, state.carried)
     state.carried = trailing_role(line)
     findings: list[Finding] = []
-    runs: list[list[Chain]] = [[]]  # the runs of t = … chains, each judged where it stands
-    for chain in line.chains:
-        if _is_t_values(chain):
-            runs[-1].append(chain)
-        elif runs[-1]:
-            runs.append([])
-    t_chains = {id(c): run for run in runs for c in run}
+    t_chains = {id(c): run for run in _t_runs(line) for c in run}
     for i, part in enumerate(line.parts):
         if not isinstance(part, Chain):
             continue
@@ -336,6 +330,24 @@ def _coordinate_equation(chain: Chain, line: Line, state: State) -> tuple[Chain,
     if T not in first or last:
         return None
     return Chain(members[:-1], label), Chain((members[-2], members[-1]))
+
+
+def _t_runs(line: Line) -> list[list[Chain]]:
+    """The runs of t = … chains, each judged where it stands; a lone number after 'or' or
+    'and' lists the run on (t = (6 ± 2)/4 = 2 or 1)."""
+    runs: list[list[Chain]] = [[]]
+    listing = False
+    for part in line.parts:
+        if not isinstance(part, Chain):
+            listing = bool(runs[-1]) and set(getattr(part, "words", ())) <= {"or", "and"}
+            continue
+        lone = part.label is None and len(part.members) == 1 and part.relation is None
+        if _is_t_values(part) or (listing and lone):
+            runs[-1].append(part)
+        elif runs[-1]:
+            runs.append([])
+        listing = False
+    return runs
 
 
 def _is_t_values(chain: Chain) -> bool:

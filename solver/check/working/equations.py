@@ -220,7 +220,7 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     texts: list[str] = []
     pm = None
     findings: list[Finding] = []
-    for chain in chains:
+    for i, chain in enumerate(chains):
         sets = [evaluate(line, m, state) for m in chain.members]
         if any(symbols(s) for s in sets):  # t = 2t − 1 or t = x: not a value of t
             return [wrong("mixed-equation", "solve", given=chain.text)]
@@ -232,13 +232,20 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         k = exact[0] if exact else len(sets) - 1  # t = 2/3 ≈ 0.667: the value is 2/3
         last, member_k = sets[k], chain.members[k]
         for member, found in zip(chain.members, sets, strict=True):
-            if member is not member_k and not _same_set(found, last, places_of(line, member)):
-                findings.append(wrong("t-link", "solve", given=member.text, right=_listing(last)))
+            if member is member_k or _same_set(found, last, places_of(line, member)):
+                continue
+            listed = (*found, *_listed_on(chains[i + 1 :], line, state))  # = 2, 1 or = 2 or 1
+            if member is chain.members[-1] and _same_set(listed, last, places_of(line, member)):
+                continue
+            findings.append(wrong("t-link", "solve", given=member.text, right=_listing(last)))
         if len(last) == 2:
             pm = last
+        where = places_of(line, member_k)
         for v in last:
+            if any(same(v, u) or agrees(v, u, where) for u in values):
+                continue  # t = (6 ± 2)/4 so t = 1 or t = 2: each root once
             values.append(v)
-            places.append(places_of(line, member_k))
+            places.append(where)
             texts.append(member_k.text if len(last) == 1 else fmt(v, "unicode"))
     prev = _previous(state)
     step = _t_step(line, state.equation)
@@ -258,6 +265,17 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
     state.t_seen.append(Stated(tuple(values), number, state.tvals.text))
     return findings
+
+
+def _listed_on(chains: list[Chain], line: Line, state: State) -> tuple:
+    """The values of the one-member chains that follow a chain in its line (``t = (6 ± 2)/4 =
+    2, 1``: the 1), which list its last member on."""
+    out: list[Any] = []
+    for chain in chains:
+        if len(chain.members) != 1:
+            break
+        out += evaluate(line, chain.members[0], state)
+    return tuple(out)
 
 
 def _roots_of(prev: Stated) -> tuple:
