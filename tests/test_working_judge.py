@@ -333,3 +333,30 @@ def test_the_t_values_of_one_line_are_each_root_once(line, verdict, t_values):
     assert check.lines[1].verdict == verdict
     session, _ = _session("sphere-example", ["2t^2 - 6t + 4 = 0", line])
     assert session.state.t_values() == tuple(sp.Integer(t) for t in t_values)
+
+
+@pytest.mark.parametrize(
+    ("text", "answer", "error"),
+    [
+        # the last line is a formula, no answer: there is nothing to mark, and it says so
+        (
+            "3t^2 - 14t + 11 = 0\nt = 1 or t = 11/3\nR = 2(n.L)n - L\n",
+            None,
+            "The working does not reach a final answer to mark: end it with the answer (write "
+            "where the ray hits and then R, as in (4, 0, 0), R = (1/√3, -1/√3, -1/√3)).",
+        ),
+        ("3t^2 - 14t + 11 = 0\n", None, None),
+        # an answer given that cannot be read: its own error, not 'no answer'
+        ("3t^2 - 14t + 11 = 0\n", "R = (1, 2", None),
+    ],
+)
+def test_a_working_with_no_answer_to_mark_says_so(text, answer, error):
+    from solver.render.working import WorkingView
+
+    check = check_exercise_working("reflect-sphere-example-1", text, answer=answer)
+    assert check.answer is None
+    assert WorkingView(check).headline() == "Every line follows, but there is no answer to mark."
+    if error is not None:
+        assert check.answer_error == error
+    if answer is not None:
+        assert "does not reach a final answer" not in check.answer_error

@@ -57,7 +57,9 @@ class WorkingView:
             return say("headline-lines", {"line": c.first_wrong}, self.style)
         if unread:
             return say("headline-unread", {"count": unread}, self.style)
-        if c.answer is not None and c.answer.correct:
+        if c.answer is None:
+            return say("headline-no-answer", {}, self.style)
+        if c.answer.correct:
             return say("headline-right", {}, self.style)
         return say("headline-answer", {}, self.style)
 

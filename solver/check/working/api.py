@@ -92,17 +92,19 @@ def check_working(
     rules = rules_in_force(solution.kind, exercise, tolerance, course)
     lines, state = judge_lines(solution, text, rules)
     final = answer if answer is not None else answer_text(state)
-    if final is None:
-        from ...parse.answer.grammar import hint
+    from ...parse.answer.grammar import hint
 
-        no_answer = say("no-answer", {"hint": hint(solution.kind)})
+    no_answer = say("no-answer", {"hint": hint(solution.kind)})
+    if final is None:
         return WorkingCheck(solution.kind, lines, None, None, no_answer, exercise)
     try:
         verdict = check_solution(
             solution, final, tolerance, require=require, exercise=exercise, settings=settings
         )
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
-        return WorkingCheck(solution.kind, lines, None, final, str(err), exercise)
+        # an answer the lines gave that is no answer (R = 2(n·L)n − L): nothing to mark
+        said = str(err) if answer is not None else no_answer
+        return WorkingCheck(solution.kind, lines, None, final, said, exercise)
     return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
 
 
