@@ -106,6 +106,12 @@ def wording() -> Wording:
     return Wording({p.name: p.read_text(encoding="utf-8") for p in paths})
 
 
+def noun(kind: str | None) -> str:
+    """A shape's name in a sentence ('cylinder'), from ``[shape-nouns]`` in templates/ (a
+    registered shape adds its own); 'object' where there is no one shape."""
+    return wording()["shape-nouns"].get(kind, "object")
+
+
 def fill(template: str, values: Mapping[str, Any], show: Callable[[Any], str]) -> str:
     """The template with each {name} replaced by ``show`` of that value (as the notes write it)."""
     out = []

@@ -177,3 +177,37 @@ def test_the_t_where_a_line_meets_a_face_plane_and_the_sort_key():
     roots = [5 + sp.sqrt(3), 5 - sp.sqrt(3), sp.Rational(13, 2)]
     assert sorted(roots, key=order_key) == [5 - sp.sqrt(3), sp.Rational(13, 2), 5 + sp.sqrt(3)]
     assert str(order_key(sp.sqrt(2))) == "1.41421356237309504880168872421"  # 30 digits
+
+
+@pytest.mark.parametrize(
+    ("exercise", "answer", "said"),
+    [
+        # a point of the ray at the wrong t: the t is the slip, and the sentence says which
+        (
+            "plane-example",
+            "(2, 0, -2), behind",
+            "(2, 0, -2) is the ray's point at t = 1, which is not on the plane: the answer is at t = 2/3.",
+        ),
+        (
+            "plane-example",
+            "(7/3, 0, -8/3), behind",
+            "(7/3, 0, -8/3) is the ray's point at t = 4/3, which is not on the plane: the answer is at t = 2/3.",
+        ),
+        (
+            "reflect-sphere-example-1",
+            "(3, -1, -1), R = (1/sqrt3, -1/sqrt3, -1/sqrt3)",
+            "(3, -1, -1) is the ray's point at t = 2, which is not on the sphere: the answer is at t = 1.",
+        ),
+        # off the ray too: the plane's own sentence
+        (
+            "plane-example",
+            "(2, 1, -2), behind",
+            "(2, 1, -2) is not on the plane x + 2y − z − 3 = 0: putting its coordinates into the plane's equation does not give a true equation.",
+        ),
+    ],
+)
+def test_a_point_of_the_ray_at_the_wrong_t_is_named_so(exercise, answer, said):
+    v = check_exercise(exercise, answer)
+    assert said in sentences(v)
+    codes = [(d.code, d.variant) for d in v.diagnoses]
+    assert ("not-on-object", "at-t" if "ray's point" in said else "plane") in codes

@@ -14,16 +14,11 @@ import sympy as sp
 
 from ..core.crossings import Crossing
 from ..parse.answer.pieces import Answer, Piece
-from ..words import wording
+from ..words import noun, wording
 from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface
 from .points import SHAPE, Target, mark_points
 
 LABELS = (None, "point", "entry", "exit")
-
-
-def noun(kind: str) -> str:
-    """The shape's name in a sentence ('cylinder')."""
-    return wording()["shape-nouns"][kind]
 
 
 def target(ctx: Context) -> Target:

@@ -22,9 +22,10 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.entities import Ray
-from ..core.exact import unit_vec
+from ..core.exact import simplest, unit_vec
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
+from ..words import noun
 from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
 from .mistakes import T_SIGN, coordinate_variant, first, known_of, wrong_values
 from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, same, suggestion
@@ -291,10 +292,27 @@ def wrong_point(
     if nearly(m, piece, target, part, ctx.rules):
         return
     if not on_object(piece):
-        m.add("not-on-object", part, variant, given=piece.text, **values)
+        given_t = ray_t(ctx.ray, piece.value) if piece.kind == "point" else None
+        right_t = ray_t(ctx.ray, target) if given_t is not None else None
+        if right_t is not None:  # P(1) where the answer is P(2/3): the t is the slip
+            shape = noun(getattr(ctx.shape, "kind", None))
+            at = {"at": given_t, "t": right_t, "shape": shape}
+            m.add("not-on-object", part, "at-t", given=piece.text, **at)
+        else:
+            m.add("not-on-object", part, variant, given=piece.text, **values)
     elif on_object(piece, True) and not on_ray(piece, ctx):
         m.add("not-on-ray", part, variant, given=piece.text, start=ctx.ray.origin, **values)
     coordinate(m, piece, target, part, ctx.rules)
+
+
+def ray_t(ray: Ray | None, point: object) -> sp.Expr | None:
+    """The t at which the ray's line passes exactly through ``point`` (None: it does not, or
+    there is no ray)."""
+    if ray is None or not isinstance(point, Vec3):
+        return None
+    v = ray.direction
+    t = simplest((point - ray.origin).dot(v) / v.dot(v))
+    return t if all(same(a, b) for a, b in zip(ray.at(t), point, strict=True)) else None
 
 
 # ----- follow-through credit (error carried forward) -------------------------------------------

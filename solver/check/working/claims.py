@@ -16,7 +16,6 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from ...parse.answer import vocabulary as V
 from ...parse.working import Chain, Line, Words
-from ...words import wording
 from . import expect as E
 from . import subjects as S
 from .chains import check_member, evaluate, symbols
@@ -208,7 +207,7 @@ def _miss(number: int, state: State) -> Finding:
     where = facts.first or (met[0] if met else None)
     if where is None:
         return right("note", "status")  # a mirror problem has nothing to miss
-    return wrong("miss-wrong", "status", point=where, shape=_noun(facts))
+    return wrong("miss-wrong", "status", point=where, shape=facts.noun)
 
 
 def _contained(number: int, state: State) -> Finding:
@@ -221,11 +220,6 @@ def _contained(number: int, state: State) -> Finding:
     if eq is not None and sign(simplest(eq.value.expr)) == 0:
         return right("follows-own", "status", line=eq.line)
     return wrong("contained-wrong", "status")
-
-
-def _noun(facts: Any) -> str:
-    """The shape's name in a sentence ('sphere'); 'object' for a shape with none in templates/."""
-    return wording()["shape-nouns"].get(getattr(facts.graph.shape, "kind", None), "object")
 
 
 def _real(state: State) -> bool:
@@ -242,7 +236,7 @@ def _touch(number: int, state: State) -> Finding:
     if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:
         return right("follows-own", "status", line=state.tvals.line)
     met = tuple(facts.graph.get("points", ()))  # not the face planes a box's working tries
-    return wrong("touch-wrong", "status", points=met, shape=_noun(facts))
+    return wrong("touch-wrong", "status", points=met, shape=facts.noun)
 
 
 def _behind_start(line: Line, state: State) -> Finding:

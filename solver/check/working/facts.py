@@ -25,6 +25,7 @@ from ...core.vector import Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
 from ...parse.working import DERIVED, NamedVec
+from ...words import noun
 from ..graph import Graph, graph_of
 from .numbers import may_be_unit
 
@@ -64,6 +65,11 @@ class Facts:
     def plane(self) -> Plane | None:
         shape = self.graph.shape
         return shape if isinstance(shape, Plane) else self.solution.problem.get("mirror")
+
+    @property
+    def noun(self) -> str:
+        """The shape's name in a sentence ('sphere', a mirror's own)."""
+        return noun(getattr(self.graph.shape, "kind", None))
 
     @property
     def box(self) -> Box | None:
