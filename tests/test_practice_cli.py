@@ -167,3 +167,20 @@ def test_a_format_that_contradicts_the_files_ending_is_refused_before_anything_i
     assert sorted(p.name for p in tmp_path.iterdir()) == []
     res = run("plane", "--seed", "1", "--format", "tex", "-o", "sheet.tex")
     assert res.exit_code == 0 and (tmp_path / "sheet.tex").read_text("utf-8").startswith("\\")
+
+
+def test_a_long_question_wraps_under_itself_and_never_inside_its_maths():
+    from solver.practice.sheet import _wrapped
+
+    text = (
+        "Determine if the ray P = (11, 3, −5) + t(0, 3/2, 2/3) intersects the box defined by "
+        "the planes x = 0, x = 8, y = 0, y = 8, z = 0, z = −7, and if so, determine the points."
+    )
+    assert _wrapped(text, 40) == [
+        "Determine if the ray",
+        "P = (11, 3, −5) + t(0, 3/2, 2/3)",
+        "intersects the box defined by the planes",
+        "x = 0, x = 8, y = 0, y = 8, z = 0,",
+        "z = −7, and if so, determine the points.",
+    ]
+    assert " ".join(_wrapped(text, 40)) == text

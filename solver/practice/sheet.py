@@ -4,6 +4,8 @@ LaTeX or HTML document (the worked answers go through :mod:`solver.render.docume
 from __future__ import annotations
 
 import html
+import re
+import textwrap
 from collections.abc import Iterator, Sequence
 
 from rich.console import Console, ConsoleOptions, RenderResult
@@ -30,23 +32,42 @@ class ProblemList:
     def _say(self, text: str) -> str:
         return ascii_text(text) if self.plain else text
 
-    def lines(self) -> Iterator[Text]:
+    def lines(self, width: int | None = None) -> Iterator[Text]:
+        """The lines; ``width``: each question wrapped to it under its number, so that a long
+        question goes on under itself, not at the margin (None: one line each, for a file)."""
         yield Text(self._say(self.heading), style="bold underline")
         for i, ex in enumerate(self.problems, 1):
             yield Text("")
             line = Text(f"{i}. ", style="bold")
             line.append(ex.id, style="cyan")
             yield line
-            yield Text("   " + self._say(ex.question))
+            said = self._say(ex.question)
+            wrapped = [said] if width is None else _wrapped(said, width - 3)
+            yield from (Text("   " + part) for part in wrapped)
         yield Text("")
         yield Text(self._say(cli_words("check")), style="dim")
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
-        yield from self.lines()
+        yield from self.lines(options.max_width)
 
     def plain_text(self) -> str:
         """The same list as plain text (for a file): one line per question, not wrapped."""
         return "\n".join(t.plain for t in self.lines()) + "\n"
+
+
+def _wrapped(text: str, width: int) -> list[str]:
+    """``text`` in lines of at most ``width``, never broken inside its maths: not at the signs
+    of an equation (x² + y² + z² = 20), not inside a vector's brackets (a longer piece of
+    maths has a line of its own)."""
+    glued = _SIGNS.sub("\xa0\\1\xa0", text)
+    glued = _BRACKETS.sub(lambda m: m.group(0).replace(" ", "\xa0"), glued)
+    lines = textwrap.wrap(glued, max(width, 20), break_long_words=False, break_on_hyphens=False)
+    return [line.replace("\xa0", " ") for line in lines]
+
+
+#: a sign between two terms, and a bracket's contents: kept on one line
+_SIGNS = re.compile(r" ([=+−×·<>≤≥]|-(?= )) ")
+_BRACKETS = re.compile(r"\([^()]*\)")
 
 
 def _question_in(ex: Exercise, fmt: str) -> str:
