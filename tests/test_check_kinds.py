@@ -211,3 +211,31 @@ def test_a_point_of_the_ray_at_the_wrong_t_is_named_so(exercise, answer, said):
     assert said in sentences(v)
     codes = [(d.code, d.variant) for d in v.diagnoses]
     assert ("not-on-object", "at-t" if "ray's point" in said else "plane") in codes
+
+
+@pytest.mark.parametrize(
+    ("kind", "fields", "answer", "said"),
+    [
+        (
+            "triangle",
+            {"ray": "(0.2,0.2,1)+t(0,0,-1)", "triangle": "(0,0,0), (1,0,0), (0,1,0)"},
+            "(0.2, 0.2, -1)",
+            "(0.2, 0.2, -1) is the ray's point at t = 2, which is not on the triangle: the answer is at t = 1.",
+        ),
+        (
+            "cylinder",
+            {"ray": "(3,1,0)+t(-1,0,0)", "cylinder": "from (0,0,0) to (0,2,0) radius 1"},
+            "(0, 1, 0), (-1, 1, 0)",
+            "(0, 1, 0) is the ray's point at t = 3, which is not on the cylinder: the answer is at t = 2.",
+        ),
+    ],
+)
+def test_a_point_of_the_ray_at_the_wrong_t_is_named_so_for_any_shape(kind, fields, answer, said):
+    v = check_solution(solve_text(kind, **fields), answer)
+    assert said in sentences(v)
+
+
+def test_a_point_of_a_line_lying_in_the_shape_is_not_said_to_be_off_it():
+    solution = solve_text("plane", ray="(0,0,0)+t(1,0,0)", plane="z = 0")
+    v = check_solution(solution, "(1, 0, 0)")
+    assert not any(d.variant == "at-t" for d in v.diagnoses)

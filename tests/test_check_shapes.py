@@ -40,7 +40,7 @@ SHAPES = [
     ('cylinder', '(-5, 1, 1) + t(1, 0, 0)', CAPPED, 'crosses at (0, 1, 1)', '1/2', ['cross-claimed'], ['Partly right (1/2 of the marks). The answer is (0, 1, 1).', 'The ray only touches the cylinder, at (0, 1, 1) (t = 5): it does not go through it, so there is no second point.']),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, '(1/4, 1/4, 0)', '1', [], ['Right: (1/4, 1/4, 0).']),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, 't = 5', '1', [], ['Right: (1/4, 1/4, 0).', T_AS_POINTS]),
-    ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, '(1/4, 1/4, 1)', '0', ['coordinate'], ['Not right. The answer is (1/4, 1/4, 0).', 'In (1/4, 1/4, 1) the z-coordinate is wrong: the answer is (1/4, 1/4, 0).']),
+    ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, '(1/4, 1/4, 1)', '0', ['not-on-object', 'coordinate'], ['Not right. The answer is (1/4, 1/4, 0).', "(1/4, 1/4, 1) is the ray's point at t = 4, which is not on the triangle: the answer is at t = 5.", 'In (1/4, 1/4, 1) the z-coordinate is wrong: the answer is (1/4, 1/4, 0).']),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, '(1/2, 1/4, 0)', '0', ['not-on-ray', 'coordinate'], ['Not right. The answer is (1/4, 1/4, 0).', '(1/2, 1/4, 0) is not on the ray: no t gives P₀ + t·v = (1/2, 1/4, 0) (the ray starts at (1/4, 1/4, 5)), so the ray cannot meet the triangle there.', 'In (1/2, 1/4, 0) the x-coordinate is wrong: the answer is (1/4, 1/4, 0).']),
     ('triangle', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, 'no intersection', '0', ['miss-claimed'], ['Not right. The answer is (1/4, 1/4, 0).', 'The ray does meet the triangle: at (1/4, 1/4, 0).']),
     ('triangle', '(2, 2, 5) + t(0, 0, -1)', TRI, 'misses', '1', [], ['Right: no intersection.']),

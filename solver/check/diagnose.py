@@ -21,6 +21,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..core.crossings import Line
 from ..core.entities import Ray
 from ..core.exact import simplest, unit_vec
 from ..core.vector import AXES, Vec3
@@ -292,17 +293,26 @@ def wrong_point(
     if nearly(m, piece, target, part, ctx.rules):
         return
     if not on_object(piece):
-        given_t = ray_t(ctx.ray, piece.value) if piece.kind == "point" else None
-        right_t = ray_t(ctx.ray, target) if given_t is not None else None
-        if right_t is not None:  # P(1) where the answer is P(2/3): the t is the slip
-            shape = noun(getattr(ctx.shape, "kind", None))
-            at = {"at": given_t, "t": right_t, "shape": shape}
-            m.add("not-on-object", part, "at-t", given=piece.text, **at)
-        else:
+        if not at_another_t(m, piece, target, part, ctx):
             m.add("not-on-object", part, variant, given=piece.text, **values)
     elif on_object(piece, True) and not on_ray(piece, ctx):
         m.add("not-on-ray", part, variant, given=piece.text, start=ctx.ray.origin, **values)
     coordinate(m, piece, target, part, ctx.rules)
+
+
+def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) -> bool:
+    """A point of the ray at a t where the line does not meet the shape, where the answer is
+    its point at another t (P(1) for P(2/3): the t is the slip): said so, with both t."""
+    found = ctx.graph.crossings
+    if piece.kind != "point" or found is None or found.line is not Line.MEETS:
+        return False  # a line that runs in the surface meets it at every t of a stretch
+    given_t = ray_t(ctx.ray, piece.value)
+    right_t = ray_t(ctx.ray, target) if given_t is not None else None
+    if right_t is None or any(same(given_t, c.t) for c in found.items):
+        return False
+    at = {"at": given_t, "t": right_t, "shape": noun(getattr(ctx.shape, "kind", None))}
+    m.add("not-on-object", part, "at-t", given=piece.text, **at)
+    return True
 
 
 def ray_t(ray: Ray | None, point: object) -> sp.Expr | None:

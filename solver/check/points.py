@@ -18,7 +18,16 @@ from ..core.crossings import Crossing, Event
 from ..core.exact import compare
 from ..parse.answer.pieces import Answer, Piece
 from ..record import frozen
-from .diagnose import coordinate, early, nearly, point_from_t, rounded, wrong_point, wrong_t
+from .diagnose import (
+    at_another_t,
+    coordinate,
+    early,
+    nearly,
+    point_from_t,
+    rounded,
+    wrong_point,
+    wrong_t,
+)
 from .marks import Context, Item, Marked, nearest_pairs, number_how, on_ray, point_how
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own
@@ -63,6 +72,8 @@ class Target:
         elif not nearly(m, piece, target, part, ctx.rules):
             if not on_ray(piece, ctx):
                 self.add(m, "not-on-ray", part, given=piece.text, start=ctx.ray.origin)
+            else:
+                at_another_t(m, piece, target, part, ctx)
             coordinate(m, piece, target, part, ctx.rules)
 
 
