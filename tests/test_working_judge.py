@@ -360,3 +360,35 @@ def test_a_working_with_no_answer_to_mark_says_so(text, answer, error):
         assert check.answer_error == error
     if answer is not None:
         assert "does not reach a final answer" not in check.answer_error
+
+
+@pytest.mark.parametrize(
+    ("kind", "fields", "lines", "why"),
+    [
+        # no equation of the student's: the t is judged against where the line meets the shape
+        (
+            "triangle",
+            {"ray": "(0.2,0.2,1)+t(0,0,-1)", "triangle": "(0,0,0), (1,0,0), (0,1,0)"},
+            "n = (0, 0, 1)\nt = 2\n",
+            "t = 2 is not where the line meets the triangle: it meets it at t = 1.",
+        ),
+        # a box's: its crossings, not every face plane its working tries
+        (
+            "box",
+            {"ray": "(8,7,6)+t(-1,-1,-1)", "box": "x=0,x=5,y=0,y=10,z=0,z=3"},
+            "t = 4\n",
+            "t = 4 is not where the line meets the box: it meets it at t = 3, t = 6.",
+        ),
+        # one root: 'its solution is'
+        (
+            "plane",
+            {"ray": "(1,0,0)+t(1,0,-2)", "plane": "x + 2y - z - 3 = 0"},
+            "3t = 2\nt = 5\n",
+            "t = 5 does not solve the equation: its solution is t = 2/3.",
+        ),
+    ],
+)
+def test_a_wrong_t_is_judged_against_what_the_working_has(kind, fields, lines, why):
+    check = check_working(api.solve_text(kind, **fields), lines)
+    assert check.lines[-1].verdict == "wrong"
+    assert check.lines[-1].why() == why

@@ -27,7 +27,7 @@ def test_a_t_slip_is_told_the_solution_of_its_own_line():
     found = _verdicts(
         "box-example-2", ["P(t) = (1 + t/2, 3 + t, 5 - t)", "y = 10: 3 + t = 10, t = 6"]
     )
-    assert found[1] == ("wrong", "t = 6 does not solve the equation: its solutions are t = 7.")
+    assert found[1] == ("wrong", "t = 6 does not solve the equation: its solution is t = 7.")
 
 
 def _box_example_2_with_a_slip() -> list[str]:
@@ -48,7 +48,7 @@ def test_after_a_t_slip_its_exit_follows_and_the_slip_is_marked_once():
     check = check_exercise_working("box-example-2", "\n".join(lines))
     wrong = [c for c in check.lines if c.verdict == "wrong"]
     assert [(c.text, c.why()) for c in wrong] == [
-        ("t = 6", "t = 6 does not solve the equation: its solutions are t = 7.")
+        ("t = 6", "t = 6 does not solve the equation: its solution is t = 7.")
     ]
     by_text = {c.text: c for c in check.lines}
     assert by_text["t_in = 5, t_out = 6"].verdict == "follows"

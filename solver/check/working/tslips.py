@@ -225,6 +225,7 @@ def t_slip(
     roots = real_roots(before.expr) if before is not None else None
     if prev is not None and isinstance(prev.value, tuple) and prev is not latest:
         roots = tuple(prev.value[0]) if roots is None else roots
+    own = roots is not None  # the roots of a line of theirs, not only the problem's
     if roots is None:
         roots = state.facts.t_values
     if pm is not None and before is not None and degree(before.expr) == 2:
@@ -250,8 +251,19 @@ def t_slip(
         for w, found in DIVIDED.wrong(before):
             if same(values[0], w):
                 return [wrong(DIVIDED.working, step, given=texts[0], **found)]
-    key = "t-not-solutions" if roots else "t-no-solutions"
-    return [wrong(key, step, right=solutions(roots), given=", ".join(texts))]
+    given = ", ".join(texts)
+    met = tuple(state.facts.graph.get("t", ()))  # the crossings' t, not the planes a box tries
+    if not own and met:  # no equation of theirs to solve: where the line meets the shape
+        found = {"right": solutions(met), "given": given, "shape": state.facts.noun}
+        return [wrong("t-not-crossing", step, **found)]
+    key = (
+        "t-no-solutions"
+        if not roots
+        else "t-not-solution"
+        if len(roots) == 1
+        else "t-not-solutions"
+    )
+    return [wrong(key, step, right=solutions(roots), given=given)]
 
 
 def _negated(values: list, places: list, texts: list, roots: tuple) -> list[tuple]:
