@@ -73,7 +73,8 @@ READ_AS = {
     "box-example-1": "Read as: a ray and a box: P = (9, 0, 0) + t(−1, 1/2, −1/2) and 0 ≤ x ≤ 5,"
     " 0 ≤ y ≤ 4, −2 ≤ z ≤ 0; asked whether the ray meets the box, and where it enters and leaves.",
     "sphere-exercise-i": "Read as: a ray and a sphere: P = (0, 0, −3) + t(1, 1, 2) and"
-    " x² + y² + z² = 33/2; asked where the ray meets the sphere, and which point it meets first.",
+    " x² + y² + z² = 33/2; asked where the ray meets the sphere (the working says which point it"
+    " meets first, too).",
     "reflect-example": "Read as: light off a mirror plane: light travelling along"
     " v = (1/√6, 1/√6, 2/√6) and the mirror y = 4; asked the direction of the reflected ray.",
     "normal-example-2": "Read as: a sphere and a point on it: x² + y² + z² = 25 and the point"
@@ -152,3 +153,25 @@ def test_maths_cut_where_nothing_parts_it_is_refused_not_half_read():
 def test_a_minus_before_the_first_axis_is_kept(question, plane):
     """'the plane -y - 2x = 2' was read from its y on, so the plane solved was y - 2x = 2."""
     assert read_question(question).values["plane"] == parse_plane(plane)
+
+
+@pytest.mark.parametrize(
+    ("question", "asks"),
+    [
+        ("Find where the ray P = (1,2,3) + t(1,0,0) meets the plane 2x = 4.", "where"),
+        ("Where does P = (1,2,3) + t(1,0,0) hit the plane 2x = 4, and from which side?", "both"),
+        ("Does the ray P = (1,2,3) + t(1,0,0) hit the plane 2x = 4 from the front?", "both"),
+        ("Where does the ray P = (0,0,0) + t(1,0,0) meet the sphere x^2+y^2+z^2=4?", "where"),
+        ("Which point of x^2+y^2+z^2=4 does P = (-5,0,0) + t(1,0,0) meet first?", "both"),
+        (
+            "Where does the ray P = (0,0,0) + t(1,0,0) hit the box x=1, x=2, y=-1, y=1, z=-1, z=1?",
+            "both",
+        ),
+    ],
+)
+def test_the_line_says_only_what_the_question_asks(question, asks):
+    from solver.parse.question import read_question
+    from solver.render.reading import reading_line
+
+    line = reading_line(read_question(question))
+    assert ("(the working says" in line) is (asks == "where")

@@ -15,7 +15,7 @@ SPHERE_Q = "Find where the ray P = (−3, 0, 0) + t·(1, 1, 0) meets the sphere 
 SPHERE_ARGS = ["sphere", "--ray", "(-3, 0, 0) + t(1, 1, 0)", "--sphere", "x^2 + y^2 + z^2 = 5"]
 READ_AS = (
     "Read as: a ray and a sphere: P = (−3, 0, 0) + t(1, 1, 0) and x² + y² + z² = 5; asked where "
-    "the ray meets the sphere, and which point it meets first."
+    "the ray meets the sphere (the working says which point it meets first, too)."
 )
 NOTHING = (
     "found no ray, plane, box or sphere in the question: write the ray as "

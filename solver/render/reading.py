@@ -14,7 +14,8 @@ from ..words import fill, for_output, wording
 def reading_line(reading: Reading, plain: bool = False) -> str:
     """'Read as: a ray and a sphere — the ray P = … and the sphere …; asked …'."""
     show = partial(fmt, style="ascii" if plain else "unicode")
-    said = [fill(wording()["question"][reading.key], reading.values, show)]
+    key = f"{reading.key}-where" if reading.only_where else reading.key
+    said = [fill(wording()["question"][key], reading.values, show)]
     for key, values in reading.notes:
         template = wording()["question-notes"][key]
         for name, value in values.items():  # what was typed is said as typed

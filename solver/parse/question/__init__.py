@@ -43,11 +43,23 @@ def read_question(text: str) -> Reading:
         raise QuestionError(say("empty"))
     letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
     cleaned = respelled(cleaned, letter)
-    reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
+    said = set(words(cleaned))
+    reading = choose(gather(cleaned), said, cleaned)
     notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
     if letter:
         notes += (("parameter", {"letter": letter}),)
-    return replace(reading, text=cleaned, notes=notes + reading.notes)
+    where = reading.key in ASKED_TOO and not said & ASKED_TOO[reading.key]
+    return replace(reading, text=cleaned, notes=notes + reading.notes, only_where=where)
+
+
+#: the words that ask a kind's second question (the side a plane is hit from, the point met
+#: first); a question without them asks only where, and the line that says how it was read
+#: says so
+ASKED_TOO = {
+    "plane": frozenset({"front", "behind", "back", "side", "sides"}),
+    "sphere": frozenset({"first", "nearest", "nearer", "closest", "closer"}),
+    "cylinder": frozenset({"first", "nearest", "nearer", "closest", "closer"}),
+}
 
 
 def gather(text: str) -> list[Found]:

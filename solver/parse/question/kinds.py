@@ -87,6 +87,9 @@ class Reading:
     #: what the reading took where the text allows two readings: (key of [question-notes],
     #: its values), said after the "Read as" line's sentence
     notes: tuple[tuple[str, dict[str, object]], ...] = field(default=(), compare=False)
+    #: the question asks only where (not the side, nor the point met first): its sentence
+    #: (``key``-where) says the working gives the rest too
+    only_where: bool = False
 
 
 def _distinct(items: Iterable[Given]) -> list[Given]:
