@@ -392,3 +392,31 @@ def test_a_wrong_t_is_judged_against_what_the_working_has(kind, fields, lines, w
     check = check_working(api.solve_text(kind, **fields), lines)
     assert check.lines[-1].verdict == "wrong"
     assert check.lines[-1].why() == why
+
+
+BOX_1 = "x = 9 - t, y = t/2, z = -t/2\n"
+
+
+@pytest.mark.parametrize(
+    ("lines", "verdicts", "why"),
+    [
+        # an axis as a line's heading ('x:'), as students set out a box's slabs
+        (
+            "x: t = 4 and t = 9\ny: t = 0 and t = 8\nz: t = 0 and t = 4\n",
+            ["follows"] * 4,
+            "",
+        ),
+        ("x: x = 0 gives t = 9\n", ["follows"] * 2, ""),
+        # only the t that is no face plane's is named
+        (
+            "x: t = 4 and t = 10\n",
+            ["follows", "wrong"],
+            "t = 10 is not where the line meets the box: it meets it at t = 4.",
+        ),
+    ],
+)
+def test_a_box_working_set_out_axis_by_axis(lines, verdicts, why):
+    check = check_exercise_working("box-example-1", BOX_1 + lines)
+    assert _verdicts(check) == verdicts
+    if why:
+        assert check.lines[-1].why() == why

@@ -254,7 +254,15 @@ def t_slip(
     given = ", ".join(texts)
     met = tuple(state.facts.graph.get("t", ()))  # the crossings' t, not the planes a box tries
     if not own and met:  # no equation of theirs to solve: where the line meets the shape
-        found = {"right": solutions(met), "given": given, "shape": state.facts.noun}
+        tried = state.facts.t_values  # a t the shape's working tries is no slip: only the rest
+        off = [
+            x for v, p, x in zip(values, places, texts, strict=True) if not covers([v], [p], tried)
+        ]
+        found = {
+            "right": solutions(met),
+            "given": ", ".join(off or texts),
+            "shape": state.facts.noun,
+        }
         return [wrong("t-not-crossing", step, **found)]
     key = (
         "t-no-solutions"

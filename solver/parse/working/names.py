@@ -204,6 +204,8 @@ def classify(tokens: list[Token], basis: bool = False) -> list[str]:
         after_kind = basic[i + 1] if after is not None and after.kind != "end" else "edge"
         if after is not None and after.kind in (",", ";", ":") and before != "edge":
             after_kind = "edge"  # "the terms in t:", "the smallest exit t,": a word
+        elif after is not None and after.kind == ":" and before == "edge" and tok.text in AXES:
+            after_kind = "edge"  # "x: t = 4 and t = 9": the axis a line is about, a heading
         lone = before in ("word", "edge", "punct") and after_kind in ("word", "edge")
         article = tok.text == "a" and after_kind == "word"
         if lone or article:
