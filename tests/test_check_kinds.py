@@ -198,6 +198,12 @@ def test_the_t_where_a_line_meets_a_face_plane_and_the_sort_key():
             "(3, -1, -1), R = (1/sqrt3, -1/sqrt3, -1/sqrt3)",
             "(3, -1, -1) is the ray's point at t = 2, which is not on the sphere: the answer is at t = 1.",
         ),
+        # the line's point behind the start: not called the ray's
+        (
+            "plane-example",
+            "(0, 0, 2), behind",
+            "(0, 0, 2) is the line's point at t = −1, behind the ray's start, and it is not on the plane: the answer is at t = 2/3.",
+        ),
         # off the ray too: the plane's own sentence
         (
             "plane-example",
@@ -210,7 +216,10 @@ def test_a_point_of_the_ray_at_the_wrong_t_is_named_so(exercise, answer, said):
     v = check_exercise(exercise, answer)
     assert said in sentences(v)
     codes = [(d.code, d.variant) for d in v.diagnoses]
-    assert ("not-on-object", "at-t" if "ray's point" in said else "plane") in codes
+    variant = (
+        "at-t" if "ray's point" in said else "at-t-behind" if "line's point" in said else "plane"
+    )
+    assert ("not-on-object", variant) in codes
 
 
 @pytest.mark.parametrize(

@@ -164,6 +164,12 @@ def test_a_minus_before_the_first_axis_is_kept(question, plane):
         ("Where does the ray P = (0,0,0) + t(1,0,0) meet the sphere x^2+y^2+z^2=4?", "where"),
         ("Which point of x^2+y^2+z^2=4 does P = (-5,0,0) + t(1,0,0) meet first?", "both"),
         (
+            "Where does P = (1,2,3) + t(1,0,0) meet the plane 2x = 4? Which face does it hit?",
+            "both",
+        ),
+        ("Where does P = (1,2,3) + t(1,0,0) meet 2x = 4, even if behind the start?", "where"),
+        ("Where does P = (-5,0,0) + t(1,0,0) meet x^2+y^2+z^2=4, and which is earlier?", "both"),
+        (
             "Where does the ray P = (0,0,0) + t(1,0,0) hit the box x=1, x=2, y=-1, y=1, z=-1, z=1?",
             "both",
         ),

@@ -305,6 +305,11 @@ def test_a_miss_follows_from_the_students_own_discriminant(exercise, text, verdi
         ),
         # a point given wrong, then the two right ones: the last two given
         (["(1, 1, 1)", "(-2, 1, 0) and (-1, 2, 0)"], "(-2, 1, 0), (-1, 2, 0)"),
+        # each point where it was last given: a wrong one between is not one of the last two
+        (
+            ["(-2, 1, 0)", "(0, 3, 0)", "(-1, 2, 0)", "(-2, 1, 0) and (-1, 2, 0)"],
+            "(-2, 1, 0), (-1, 2, 0)",
+        ),
     ],
 )
 def test_the_workings_answer_is_the_points_given_each_once(lines, answer):
@@ -325,6 +330,8 @@ def test_the_workings_answer_is_the_points_given_each_once(lines, answer):
         ("t = 1 and 2", "follows", (1, 2)),
         # a number listed after 'or' is judged too (it was left out: t = 2 or 3 was right)
         ("t = 2 or 3", "wrong", (2, 3)),
+        # a point after 'and' is a point, not a t
+        ("t = 1 and (-2, 1, 0)", "follows", (1,)),
         ("t = (6 ± 2)/4 = 2", "wrong", (2, 1)),
     ],
 )
@@ -420,3 +427,34 @@ def test_a_box_working_set_out_axis_by_axis(lines, verdicts, why):
     assert _verdicts(check) == verdicts
     if why:
         assert check.lines[-1].why() == why
+
+
+@pytest.mark.parametrize(
+    ("exercise", "why"),
+    [
+        # the line meets the sphere only behind the start: the ray meets nothing to touch
+        (
+            "sphere-exercise-ii",
+            "The ray does not touch the sphere: the line meets it at (0, 0, −1) and"
+            " (2/3, 2/3, −1/3), behind the ray's start, and the ray itself never reaches it.",
+        ),
+        # it starts inside: only the point ahead is where the ray meets it
+        ("sphere-exercise-i", "The ray does not just touch: it meets the sphere at (5/2, 5/2, 2)."),
+        (
+            "sphere-example",
+            "The ray does not just touch: it meets the sphere at (−2, 1, 0) and (−1, 2, 0).",
+        ),
+    ],
+)
+def test_a_wrong_touch_says_what_the_ray_itself_meets(exercise, why):
+    check = check_exercise_working(exercise, "the ray just touches the sphere\n")
+    assert (check.lines[0].verdict, check.lines[0].why()) == ("wrong", why)
+
+
+def test_a_touch_claimed_where_the_line_misses_says_so():
+    solution = api.solve_text("sphere", ray="(5,5,5)+t(1,0,0)", sphere="x^2+y^2+z^2=1")
+    check = check_working(solution, "the ray just touches it\n")
+    assert (
+        check.lines[0].why()
+        == "The ray does not touch the sphere: the line does not meet it at all."
+    )

@@ -23,7 +23,7 @@ import sympy as sp
 
 from ..core.crossings import Line
 from ..core.entities import Ray
-from ..core.exact import simplest, unit_vec
+from ..core.exact import sign, simplest, unit_vec
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from ..words import noun
@@ -311,7 +311,8 @@ def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context)
     if right_t is None or any(same(given_t, c.t) for c in found.items):
         return False
     at = {"at": given_t, "t": right_t, "shape": noun(getattr(ctx.shape, "kind", None))}
-    m.add("not-on-object", part, "at-t", given=piece.text, **at)
+    behind = sign(given_t) < 0  # the line's point, behind the ray's start: no point of the ray
+    m.add("not-on-object", part, "at-t-behind" if behind else "at-t", given=piece.text, **at)
     return True
 
 

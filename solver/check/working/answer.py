@@ -53,8 +53,21 @@ def _roots_points(state: State) -> list[str]:
     if chosen:
         return [chosen[k] for k in sorted(chosen)]
     hits = [s.text for r, s in state.claims if r == "hit" and s.text]
-    # the last two points given, each once in the order first given ('A and B, first A': A, B)
-    return hits or list(dict.fromkeys(s.text for s in _plain_points(state)))[-2:]
+    return hits or _last_two(state)
+
+
+def _last_two(state: State) -> list[str]:
+    """The last two points given, each once, where it was last given, and not the point a
+    'first …' names again ('A and B, first A': A, B; 'A, W, B, then A and B': A, B)."""
+    plain = _plain_points(state)
+    for role, said in state.claims:
+        if role != "first":
+            continue
+        again = [i for i, s in enumerate(plain) if s.line == said.line and s.value[1] == said.value]
+        if again:
+            del plain[again[-1]]
+    last = {s.text: i for i, s in enumerate(plain)}  # each point where it was last given
+    return sorted(last, key=last.__getitem__)[-2:]
 
 
 def _coordinates(state: State) -> str:

@@ -344,6 +344,7 @@ def _t_runs(line: Line) -> list[list[Chain]]:
             listing = bool(runs[-1]) and set(getattr(part, "words", ())) <= {"or", "and"}
             continue
         lone = part.label is None and len(part.members) == 1 and part.relation is None
+        lone = lone and "," not in part.members[0].text  # a number, not a point
         if _is_t_values(part) or (listing and lone):
             runs[-1].append(part)
         elif runs[-1]:

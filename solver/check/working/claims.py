@@ -235,8 +235,15 @@ def _touch(number: int, state: State) -> Finding:
         return right("follows-true", "status")
     if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:
         return right("follows-own", "status", line=state.tvals.line)
-    met = tuple(facts.graph.get("points", ()))  # not the face planes a box's working tries
-    return wrong("touch-wrong", "status", points=met, shape=facts.noun)
+    items = found.items if found is not None else ()  # not the face planes a box tries
+    ahead = tuple(c.point for c in items if c.ahead)
+    if ahead or not items:  # what the ray itself meets; or, a mirror's, the graph's points
+        met = ahead or tuple(facts.graph.get("points", ()))
+        if met:
+            return wrong("touch-wrong", "status", points=met, shape=facts.noun)
+        return wrong("touch-wrong-none", "status", shape=facts.noun)
+    points = tuple(c.point for c in items)  # the line's, all behind the ray's start
+    return wrong("touch-wrong-behind", "status", points=points, shape=facts.noun)
 
 
 def _behind_start(line: Line, state: State) -> Finding:
