@@ -234,10 +234,13 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         for member, found in zip(chain.members, sets, strict=True):
             if member is member_k or _same_set(found, last, places_of(line, member)):
                 continue
-            listed = (*found, *_listed_on(chains[i + 1 :], line, state))  # = 2, 1 or = 2 or 1
-            if member is chain.members[-1] and _same_set(listed, last, places_of(line, member)):
-                continue
-            findings.append(wrong("t-link", "solve", given=member.text, right=_listing(last)))
+            given = member.text
+            if member is chain.members[-1]:  # = 2, 1 or = 2 or 1: the values listed on
+                more, listed = _listed_on(chains[i + 1 :], line, state)
+                if _same_set((*found, *more), last, places_of(line, member)):
+                    continue
+                given = ", ".join((given, *listed))
+            findings.append(wrong("t-link", "solve", given=given, right=_listing(last)))
         if len(last) == 2:
             pm = last
         where = places_of(line, member_k)
@@ -267,15 +270,17 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     return findings
 
 
-def _listed_on(chains: list[Chain], line: Line, state: State) -> tuple:
-    """The values of the one-member chains that follow a chain in its line (``t = (6 ± 2)/4 =
-    2, 1``: the 1), which list its last member on."""
+def _listed_on(chains: list[Chain], line: Line, state: State) -> tuple[tuple, tuple[str, ...]]:
+    """The values (and texts) of the one-member chains that follow a chain in its line
+    (``t = (6 ± 2)/4 = 2, 1``: the 1), which list its last member on."""
     out: list[Any] = []
+    texts: list[str] = []
     for chain in chains:
         if len(chain.members) != 1:
             break
         out += evaluate(line, chain.members[0], state)
-    return tuple(out)
+        texts.append(chain.members[0].text)
+    return tuple(out), tuple(texts)
 
 
 def _roots_of(prev: Stated) -> tuple:
