@@ -86,3 +86,21 @@ def test_the_json_of_a_batch_has_the_working_summary():
     result = CliRunner().invoke(app, ["check", "--batch", str(CLASS), "--json"])
     data = json.loads(result.output)
     assert data["working"]["exercises"][0]["steps"] == {"substitute": 1, "side": 1}
+
+
+def test_a_blank_answer_cell_is_marked_on_the_answer_its_working_reaches():
+    text = (
+        "student,exercise,answer,working\n"
+        'ann,sphere-example,,"2t^2 - 6t + 4 = 0\nt = 1 or t = 2\n(-2, 1, 0) and (-1, 2, 0)"\n'
+        'bob,sphere-exercise-i,,"6t^2 - 12t - 7.5 = 0\nb^2 - 4ac = 144 - 180 = -36\nso the ray misses the sphere"\n'
+        'cat,plane-example,,"3t = 2"\n'  # a working that reaches no answer: still missing
+        'dan,plane-example,"(5/3, 0, -4/3), front","3t = 2\nt = 2/3"\n'  # the cell's answer wins
+    )
+    rows = report_object(run_batch(text))["rows"]
+    assert [(r["status"], r["check"]["score"] if r["check"] else None) for r in rows] == [
+        ("right", 1),
+        ("wrong", 0),
+        ("missing", None),
+        ("partly", 0.5),
+    ]
+    assert rows[1]["check"]["diagnoses"] == ["miss-claimed"]

@@ -126,9 +126,16 @@ def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: b
     names = header(table.columns)
     memo = _Memo()
     budget = _Budget(batch_seconds)
+    from .workings import column
+
+    working = column(table.columns)
     with _young_collections():  # a class is thousands of answers
         for line, cells, error in table.rows:
             student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
+            if not answer and working is not None and error is None:  # the working's own
+                from .workings import answer_of
+
+                answer = answer_of(exercise, cells.get(working))
             row = Row(line, cells, student, exercise, answer)
             key = (exercise.lower(), answer)
             found = memo.get(key)

@@ -54,6 +54,17 @@ def row_workings(batch: Any) -> list[RowWorking]:
     return out
 
 
+def answer_of(exercise: str, cell: str | None) -> str:
+    """The answer a working cell reaches (the last lines' claims, as ``check ID --working``
+    reads it), or '' when it reaches none or cannot be checked: what a row with a blank answer
+    cell is marked on."""
+    text = working_of((cell or "").replace("\r\n", "\n"))
+    if not text.strip() or not exercise:
+        return ""
+    check, _ = _checked(exercise.lower(), text)
+    return (check.answer_text or "") if check is not None else ""
+
+
 def _row(line: int, student: str, exercise: str, text: str) -> RowWorking:
     check, error = _checked(exercise.lower(), text)
     if check is None:
