@@ -221,7 +221,7 @@ def test_why_explains_the_last_line():
     assert tutor.why() == "Nothing to explain yet: write a line of working first."
     tutor.answer("3t = 3")
     assert tutor.why() == (
-        "Line 1: 3t = 3 is not where the ray meets the object: that is −2 + 3t = 0."
+        "Line 1: 3t = 3 is not where the ray meets the plane: that is −2 + 3t = 0."
     )
 
 

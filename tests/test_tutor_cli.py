@@ -46,8 +46,8 @@ def test_the_commands_hint_why_show_and_quit():
     result = run("tutor", "plane-example", "--plain", input="3t = 3\nwhy\nhint\nhint\nshow\nquit\n")
     assert result.exit_code == 1  # ended before the answer
     out = result.output.splitlines()
-    assert "1 wrong: 3t = 3 is not where the ray meets the object: that is -2 + 3t = 0." in out
-    assert "Line 1: 3t = 3 is not where the ray meets the object: that is -2 + 3t = 0." in out
+    assert "1 wrong: 3t = 3 is not where the ray meets the plane: that is -2 + 3t = 0." in out
+    assert "Line 1: 3t = 3 is not where the ray meets the plane: that is -2 + 3t = 0." in out
     assert any(ln.startswith("Hint (what to do): ") for ln in out)
     assert any(ln.startswith("Hint (how): ") for ln in out)
     assert "  1 wrong    3t = 3" in out
@@ -223,3 +223,14 @@ def test_hostile_lines_are_not_read_and_the_session_goes_on():
     verdicts = [ln.split(":", 1)[0] for ln in out if ln[:1].isdigit()]
     assert verdicts == [f"{n} not read" for n in range(1, 6)] + ["6 follows"]
     assert "Lines not read: 5." in out
+
+
+def test_a_session_left_with_a_wrong_answer_says_the_answer_is_not_yet_right():
+    lines = ["hint", "hint", "hint", "n = (0, 1, 0)", "L = (1, 1, 1)/sqrt3", "n.L = 1/sqrt3"]
+    lines.append("R = (-1/sqrt3, 1/sqrt3, -1/sqrt3)")
+    result = run("tutor", "reflect-example", "--plain", input="\n".join(lines) + "\n")
+    out = result.output.splitlines()
+    assert result.exit_code == 1
+    assert "Session ended: the answer your working states is not yet right." in out
+    assert "Session ended before the answer." not in out
+    assert "Answer: R = (-1/sqrt3, 1/sqrt3, -1/sqrt3)." in out

@@ -207,7 +207,7 @@ def test_a_box_slip_said_again_is_marked_once_and_a_face_point_is_not_a_crossing
     last = check.lines[3]
     assert [f.key for f in last.findings if not f.ok] == ["point-not-a-crossing"]
     assert last.why() == (
-        "(5, 11, -3) is on the line (at t = 8) but is not where it meets the object: that is at "
+        "(5, 11, -3) is on the line (at t = 8) but is not where it meets the box: that is at "
         "(7/2, 8, 0) and (9/2, 10, −2)."
     )
     assert any(f.key == "follows-own" and f.values["line"] == 3 for f in last.findings)

@@ -198,7 +198,7 @@ SUBJECTS = [
             "The ray starts inside the box and leaves it through the edge where y = 5 and z = 0 meet at (-2, 4, 1)"
         ],
         "wrong",
-        "(-2, 4, 1) is on the line (at t = 0) but is not where it meets the object: that is at (−2, 0, 5) and (−2, 5, 0). (−2, 4, 1) is inside the box, not on its surface.",
+        "(-2, 4, 1) is on the line (at t = 0) but is not where it meets the box: that is at (−2, 0, 5) and (−2, 5, 0). (−2, 4, 1) is inside the box, not on its surface.",
     ),
     (
         "box-example-2",
@@ -278,6 +278,6 @@ def test_a_role_at_the_end_of_a_line_goes_to_the_next_lines_point():
     check = check_exercise_working("box-example-2", "\n".join(lines))
     assert [c.verdict for c in check.lines] == ["follows", "follows", "follows", "wrong"]
     assert check.lines[3].why() == (
-        "(5, 11, -3) is on the line (at t = 8) but is not where it meets the object: that is at (7/2, 8, 0) and (9/2, 10, −2)."
+        "(5, 11, -3) is on the line (at t = 8) but is not where it meets the box: that is at (7/2, 8, 0) and (9/2, 10, −2)."
     )
     assert check.answer_text == "enters (7/2, 8, 0), leaves (5, 11, -3)"

@@ -341,7 +341,7 @@ REFLECT_SPHERE_SLIPS = [
         "reflect-sphere-example-1",
         ["the ray starts at (4, 0, 0)"],
         1,
-        "The ray starts at P₀ = (5, 1, 1); (4, 0, 0) is where it meets the object.",
+        "The ray starts at P₀ = (5, 1, 1); (4, 0, 0) is where it meets the sphere.",
     ),
 ]
 NORMAL_SLIPS = [

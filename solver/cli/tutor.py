@@ -207,9 +207,11 @@ def run(session: Any, plain: bool, transcript: Path | None) -> int:
         if transcript is not None:
             _write(transcript, session.transcript())
     say("")
-    if not revealed:
-        say(_say("done") if session.done else _say("quit"), markup=False)
-    for row in view.summary(session.summary(), plain):
+    summary = session.summary()
+    if not revealed:  # a session left with an answer stated that is not yet right says so
+        ended = "done" if session.done else "quit-not-right" if summary.answer else "quit"
+        say(_say(ended), markup=False)
+    for row in view.summary(summary, plain):
         say(row, soft_wrap=True)
     return 0 if session.done else 1
 

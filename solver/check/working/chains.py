@@ -23,6 +23,7 @@ from ...parse.working import (
     places_of,
     read_line,
 )
+from ...words import noun
 from . import expect as E
 from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
@@ -118,7 +119,7 @@ def _face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
     if plane is not None and _proportional_xyz(
         (X, Y, Z)[axis] - value, plane.value_at(Vec3(X, Y, Z))
     ):
-        return right("object-equation", "equation", object=plane)
+        return right("object-equation", "equation", object=plane, shape=noun(plane.kind))
     return None
 
 
@@ -332,8 +333,9 @@ def _space_values(first: Any, others: list[Any], text: str, facts: Facts) -> Fin
         if shape is None:
             return wrong("mixed-equation", "equation", given=text)
         if not any(_proportional_xyz(first - other, o) for o in _objects(facts)):
-            return wrong("not-object-equation", "equation", given=text, object=shape)
-    return right("object-equation", "equation", object=shape)
+            what = {"object": shape, "shape": noun(shape.kind)}
+            return wrong("not-object-equation", "equation", given=text, **what)
+    return right("object-equation", "equation", object=shape, shape=noun(shape.kind))
 
 
 # ----- 0 ≤ x ≤ 5, t ∈ [−2, 8] (0 <= x <= 5, t in [-2, 8]): a line the box's working prints,

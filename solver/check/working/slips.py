@@ -234,9 +234,11 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
     if role == "first" and crossing is not None:
         return [wrong("first-far", "first", given=given.text, first=facts.first, start=start)]
     if role == "first" and isinstance(start, Vec3) and same(value, start):
-        return [wrong("first-is-start", "first", given=given.text, first=facts.first)]
+        return [
+            wrong("first-is-start", "first", given=given.text, first=facts.first, shape=facts.noun)
+        ]
     if role == "start" and isinstance(start, Vec3) and (others or facts.first is not None):
-        return [wrong("start-swapped", "start", given=given.text, start=start)]
+        return [wrong("start-swapped", "start", given=given.text, start=start, shape=facts.noun)]
     g = facts.graph
     if role in ("entry", "exit") and "entry" in g and "exit" in g:
         other = g.get("exit" if role == "entry" else "entry")
@@ -264,7 +266,10 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
     t = _t_on_ray(facts.ray.origin, facts.ray.direction, value)
     if t is not None:
         met = facts.graph.get("points") or facts.points  # where it meets the shape itself
-        return [wrong("point-not-a-crossing", "point", given=given.text, t=t, points=met)]
+        shape = facts.noun
+        return [
+            wrong("point-not-a-crossing", "point", given=given.text, t=t, points=met, shape=shape)
+        ]
     return []
 
 

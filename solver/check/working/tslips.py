@@ -72,8 +72,10 @@ def equation_slip(teq: TEquation, text: str, state: State, step: str) -> Finding
             given=text,
         )
     if facts.equation is None:
-        return wrong("not-the-equation-unknown", step, given=text)
-    return wrong("not-the-equation", step, right=eq(facts.equation, 0), given=text)
+        return wrong("not-the-equation-unknown", step, given=text, shape=facts.noun)
+    return wrong(
+        "not-the-equation", step, right=eq(facts.equation, 0), given=text, shape=facts.noun
+    )
 
 
 def _expansion(before: TEquation, e: sp.Expr, step: str) -> Finding | None:
