@@ -265,6 +265,12 @@ SPHERE_I = "t^2 + t^2 + (-3+2t)^2 = 16.5\n6t^2 - 12t - 7.5 = 0\n"
             OWN.format(3),
         ),
         (
+            "sphere-exercise-i",
+            SPHERE_I + "D = -36\nso there is no intersection\n",  # D for Δ
+            ["follows", "follows", "wrong", "follows"],
+            OWN.format(3),
+        ),
+        (
             "sphere-example",
             "2t^2 - 6t + 4 = 0\nb^2 - 4ac = 36 - 48 = -12\nthe ray misses the sphere\n",
             ["follows", "wrong", "follows"],

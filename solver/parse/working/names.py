@@ -42,10 +42,12 @@ T_EXIT = frozenset({"t_out", "t_exit", "t_leave", "t_leaving"})
 
 
 def canon(name: str) -> str:
-    """A name as the working knows it: P₀, p0 and P_0 are P0."""
+    """A name as the working knows it: P₀, p0 and P_0 are P0; D is Δ."""
     name = name.translate(_SUBSCRIPTS)
     if name in ("v_", "w_"):  # v⊥ (⊥ is read as '_'), v_perp
         return name + "perp"
+    if name == "D":  # the discriminant, as many write Δ
+        return "Δ"
     return "P0" if name in _P0 else name
 
 
