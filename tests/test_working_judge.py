@@ -455,6 +455,7 @@ def test_a_box_working_set_out_axis_by_axis(lines, verdicts, why):
 def test_a_wrong_touch_says_what_the_ray_itself_meets(exercise, why):
     check = check_exercise_working(exercise, "the ray just touches the sphere\n")
     assert (check.lines[0].verdict, check.lines[0].why()) == ("wrong", why)
+    assert check.lines[0].mistakes == ["touch-claimed"]  # the answer checker's code, every way
 
 
 def test_a_touch_claimed_where_the_line_misses_says_so():

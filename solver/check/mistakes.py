@@ -339,5 +339,7 @@ CODES = {
     "side-behind": "wrong-side",
     "miss-wrong": "miss-claimed",
     "touch-wrong": "touch-claimed",
+    "touch-wrong-behind": "touch-claimed",
+    "touch-wrong-none": "touch-claimed",
     "t-signs": T_SIGN.key,
 }
