@@ -405,6 +405,7 @@ def test_a_wrong_t_is_judged_against_what_the_working_has(kind, fields, lines, w
     check = check_working(api.solve_text(kind, **fields), lines)
     assert check.lines[-1].verdict == "wrong"
     assert check.lines[-1].why() == why
+    assert check.lines[-1].mistakes == ["t-not-solutions"]  # one stable code, however said
 
 
 BOX_1 = "x = 9 - t, y = t/2, z = -t/2\n"

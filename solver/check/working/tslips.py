@@ -265,7 +265,7 @@ def t_slip(
             "given": ", ".join(off or texts),
             "shape": state.facts.noun,
         }
-        return [wrong("t-not-crossing", step, **found)]
+        return [wrong("t-not-crossing", step, NOT_SOLUTIONS, **found)]
     key = (
         "t-no-solutions"
         if not roots
@@ -273,7 +273,12 @@ def t_slip(
         if len(roots) == 1
         else "t-not-solutions"
     )
-    return [wrong(key, step, right=solutions(roots), given=given)]
+    code = NOT_SOLUTIONS if roots else ""  # one code for a wrong t, however it is said
+    return [wrong(key, step, code, right=solutions(roots), given=given)]
+
+
+#: the stable code of a t that is not a solution (codes are never renamed: docs/diagnoses.md)
+NOT_SOLUTIONS = "t-not-solutions"
 
 
 def _negated(values: list, places: list, texts: list, roots: tuple) -> list[tuple]:
