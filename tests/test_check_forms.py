@@ -23,6 +23,8 @@ FORMS = [
     ("plane-example", "(5/3, 0, -4/3), behind, since n·v = 3 > 0"),  # a reason after it
     ("plane-example", "(5/3, 0, -4/3) behind because n.v is positive"),
     ("plane-example", "n·v = 3 > 0, so (5/3, 0, -4/3), behind"),  # working before it
+    ("plane-example", "(5/3, 0, -4/3) n.v = 3 > 0 so behind"),  # working after it, no comma
+    ("plane-example", "P = (5/3, 0, -4/3) n·v = 3 > 0, so behind"),
     ("plane-example", "P = 5/3, 0, -4/3, from behind"),
     ("box-exercise", "t = 3, t = 6"),  # t values for a box
     ("box-exercise", "t = 6, t = 3"),

@@ -25,6 +25,7 @@ from .reader import read_pieces
 from .vocabulary import (
     CONCLUSION,
     COORDINATES,
+    DOT,
     OUTSIDE,
     PLUS_MINUS,
     REASONS,
@@ -150,6 +151,9 @@ def _reasons(text: str) -> tuple[str, list[str]]:
         part = text[start:end]
         found = REASONS.search(part)
         cut = start + found.start() if found else (start if WORKING.search(part) else None)
+        dot = DOT.search(part) if found is None else None
+        if dot is not None and part[: dot.start()].rstrip().endswith(")"):
+            cut = start + dot.start()  # '(5/3, 0, −4/3) n·v = 3 > 0 so behind': the point stays
         if cut is None:
             continue
         then = CONCLUSION.search(text, cut, end)  # 'n·v > 0 so behind': the verdict stays

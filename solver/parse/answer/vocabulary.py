@@ -72,7 +72,8 @@ OUTSIDE = re.compile(r"(?i)\boutside (?:of )?(?:the )?(?:box|cube|cuboid)\b")
 #: a word after a reason that starts the verdict again: 'n·v > 0 so behind'
 CONCLUSION = re.compile(r"(?i)(?<![\w])(so|hence|therefore|thus|meaning|∴|⇒|=>)(?![\w])")
 #: a segment that is working, not an answer: an inequality or a dot product such as n·v
-WORKING = re.compile(r"[<>≤≥]|(?<![\w])[nvlNVL]\s*[·⋅.*]\s*[nvlNVL](?![\w])")
+DOT = re.compile(r"(?<![\w])[nvlNVL]\s*[·⋅.*]\s*[nvlNVL](?![\w])")
+WORKING = re.compile(r"[<>≤≥]|" + DOT.pattern)
 WORDS = (
     set(FILLER)
     | NEGATIVE
