@@ -23,7 +23,8 @@ import sympy as sp
 
 from ..core.crossings import Line
 from ..core.entities import Ray
-from ..core.exact import sign, simplest, unit_vec
+from ..core.exact import sign, unit_vec
+from ..core.raylines import t_through
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from ..words import noun
@@ -306,24 +307,14 @@ def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context)
     found = ctx.graph.crossings
     if piece.kind != "point" or found is None or found.line is not Line.MEETS:
         return False  # a line that runs in the surface meets it at every t of a stretch
-    given_t = ray_t(ctx.ray, piece.value)
-    right_t = ray_t(ctx.ray, target) if given_t is not None else None
+    given_t = t_through(ctx.ray, piece.value) if isinstance(piece.value, Vec3) else None
+    right_t = t_through(ctx.ray, target) if given_t is not None else None
     if right_t is None or any(same(given_t, c.t) for c in found.items):
         return False
     at = {"at": given_t, "t": right_t, "shape": noun(getattr(ctx.shape, "kind", None))}
     behind = sign(given_t) < 0  # the line's point, behind the ray's start: no point of the ray
     m.add("not-on-object", part, "at-t-behind" if behind else "at-t", given=piece.text, **at)
     return True
-
-
-def ray_t(ray: Ray | None, point: object) -> sp.Expr | None:
-    """The t at which the ray's line passes exactly through ``point`` (None: it does not, or
-    there is no ray)."""
-    if ray is None or not isinstance(point, Vec3):
-        return None
-    v = ray.direction
-    t = simplest((point - ray.origin).dot(v) / v.dot(v))
-    return t if all(same(a, b) for a, b in zip(ray.at(t), point, strict=True)) else None
 
 
 # ----- follow-through credit (error carried forward) -------------------------------------------

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .entities import Ray
-from .exact import T, line_at, simplest_vec, times_t
+from .exact import T, line_at, same, simplest, simplest_vec, times_t
 from .scalar import one_surd
 from .vector import AXES, Vec3
 from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq, sym
@@ -57,6 +57,14 @@ def point_at(ray: Ray, t: sp.Expr) -> Vec3:
     if found is not None and all(c.is_Rational for c in (*ray.origin, *ray.direction)):
         return Vec3(*(line_at(p, v, found) for p, v in zip(ray.origin, ray.direction, strict=True)))
     return simplest_vec(ray.at(t))
+
+
+def t_through(ray: Ray, point: Vec3) -> sp.Expr | None:
+    """The t with P0 + t·v = ``point`` (the foot of the point on the line), or None when the
+    point is not on the ray's line."""
+    p0, v = ray.origin, ray.direction
+    t = simplest((point - p0).dot(v) / v.norm2())
+    return t if same(simplest_vec(p0 + v * t), point) else None
 
 
 def coordinates_at(coords: Vec3, t: sp.Expr) -> Vec3:

@@ -92,20 +92,24 @@ def check_working(
     rules = rules_in_force(solution.kind, exercise, tolerance, course)
     lines, state = judge_lines(solution, text, rules)
     final = answer if answer is not None else answer_text(state)
-    from ...parse.answer.grammar import hint
-
-    no_answer = say("no-answer", {"hint": hint(solution.kind)})
     if final is None:
-        return WorkingCheck(solution.kind, lines, None, None, no_answer, exercise)
+        return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution.kind), exercise)
     try:
         verdict = check_solution(
             solution, final, tolerance, require=require, exercise=exercise, settings=settings
         )
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         # an answer the lines gave that is no answer (R = 2(n·L)n − L): nothing to mark
-        said = str(err) if answer is not None else no_answer
+        said = str(err) if answer is not None else _no_answer(solution.kind)
         return WorkingCheck(solution.kind, lines, None, final, said, exercise)
     return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
+
+
+def _no_answer(kind: str) -> str:
+    """What a working that reaches no answer to mark is told: how to end it with one."""
+    from ...parse.answer.grammar import hint
+
+    return say("no-answer", {"hint": hint(kind)})
 
 
 def rules_in_force(

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...core.exact import T, is_unit, same, simplest, simplest_vec, unit_vec
-from ...core.raylines import P
+from ...core.exact import T, is_unit, same, unit_vec
+from ...core.raylines import P, t_through
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
@@ -263,7 +263,7 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
     facts, value = state.facts, given.value
     if facts.ray is None or not isinstance(value, Vec3) or not facts.points:
         return []
-    t = _t_on_ray(facts.ray.origin, facts.ray.direction, value)
+    t = t_through(facts.ray, value)
     if t is not None:
         met = facts.graph.get("points") or facts.points  # where it meets the shape itself
         shape = facts.noun
@@ -271,12 +271,6 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
             wrong("point-not-a-crossing", "point", given=given.text, t=t, points=met, shape=shape)
         ]
     return []
-
-
-def _t_on_ray(p0: Vec3, v: Vec3, point: Vec3) -> sp.Expr | None:
-    """The t with P0 + t·v = point, or None when the point is not on the line."""
-    t = simplest((point - p0).dot(v) / v.norm2())  # the foot of the point on the line
-    return t if same(simplest_vec(p0 + v * t), point) else None
 
 
 def _radius(expect: Expect, given: Given, state: State) -> list[Finding]:

@@ -43,27 +43,11 @@ def read_question(text: str) -> Reading:
         raise QuestionError(say("empty"))
     letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
     cleaned = respelled(cleaned, letter)
-    said = set(words(cleaned))
-    reading = choose(gather(cleaned), said, cleaned)
+    reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
     notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
     if letter:
         notes += (("parameter", {"letter": letter}),)
-    asking = said - {"behind"} if said & START else said  # 'behind the start' is about t
-    where = reading.key in ASKED_TOO and not asking & ASKED_TOO[reading.key]
-    return replace(reading, text=cleaned, notes=notes + reading.notes, only_where=where)
-
-
-#: the words that ask a kind's second question (the side a plane is hit from, the point met
-#: first); a question without them asks only where, and the line that says how it was read
-#: says so
-_FIRST = frozenset({"first", "nearest", "nearer", "closest", "closer", "earlier", "earliest"})
-ASKED_TOO = {
-    "plane": frozenset({"front", "behind", "back", "side", "sides", "face"}),
-    "sphere": _FIRST,
-    "cylinder": _FIRST,
-}
-#: words with which 'behind' is about the ray's start, not a side of the plane
-START = frozenset({"start", "starts", "started", "origin"})
+    return replace(reading, text=cleaned, notes=notes + reading.notes)
 
 
 def gather(text: str) -> list[Found]:

@@ -25,7 +25,7 @@ def choose(found: list[Found], text_words: Set[str], text: str = "") -> Reading:
     kind = asked[0] if asked else _one_object(plain, offers) if plain else None
     if kind is None:
         raise QuestionError(_why_not(found, offers, text_words))
-    return _reading(kind, offers)
+    return _reading(kind, offers, kind.only_where(text_words))
 
 
 def _none_glued(found: list[Found], text: str) -> None:
@@ -61,7 +61,7 @@ def _named(given: Given, name: str) -> bool:
     return any(f.named == name for f in given.sources)
 
 
-def _reading(kind: Kind, offers: dict[str, list[Given]]) -> Reading:
+def _reading(kind: Kind, offers: dict[str, list[Given]], only_where: bool) -> Reading:
     inputs, values = {}, {}
     notes: list[tuple[str, dict[str, object]]] = []
     for role, name in kind.needs:
@@ -72,7 +72,15 @@ def _reading(kind: Kind, offers: dict[str, list[Given]]) -> Reading:
             raise QuestionError(say("two", what=what, first=first, second=second))
         inputs[name], values[name] = given[0].text, given[0].value
         notes += notes_of(given[0])
-    return Reading(kind.key, kind.solve, inputs, values, kind.exact_only, notes=tuple(notes))
+    return Reading(
+        kind.key,
+        kind.solve,
+        inputs,
+        values,
+        kind.exact_only,
+        notes=tuple(notes),
+        only_where=only_where,
+    )
 
 
 def _why_not(found: list[Found], offers: dict[str, list[Given]], text_words: Set[str]) -> str:

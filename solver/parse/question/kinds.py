@@ -7,7 +7,7 @@ problem is one entry in the table; a new shape one more entry in :data:`found.SH
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Set
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -25,6 +25,11 @@ REFLECT = frozenset(
     | {"bounce", "bounces", "bounced"}
 )
 NORMAL = frozenset({"normal"})
+#: the words that ask a kind's second question: the side a plane is hit from, the point met first
+SIDE = frozenset({"front", "behind", "back", "side", "sides", "face"})
+FIRST = frozenset({"first", "nearest", "nearer", "closest", "closer", "earlier", "earliest"})
+#: words with which 'behind' is about the ray's start, not a side of the plane
+START = frozenset({"start", "starts", "started", "origin"})
 
 
 class QuestionError(RaysolveError):
@@ -35,13 +40,21 @@ class QuestionError(RaysolveError):
 class Kind:
     """A problem: the sentence that says how it was read (``key``), the solver's kind, the
     roles it needs (``"plane:mirror"``: the role plane, handed to the solver as ``mirror``),
-    and the words that ask for it (any one will do; none needed when empty)."""
+    and the words that ask for it (any one will do; none needed when empty). ``also``: the
+    words that ask its second question (the side, the point met first); a question with none
+    of them asks only where, and the line that says how it was read says so."""
 
     key: str
     solve: str
     roles: tuple[str, ...]
     asks: frozenset[str] = frozenset()
     exact_only: bool = False
+    also: frozenset[str] | None = None
+
+    def only_where(self, words: Set[str]) -> bool:
+        """Whether a question of these words asks only where ('behind the start' is about t)."""
+        asking = words - {"behind"} if words & START else words
+        return self.also is not None and not asking & self.also
 
     @property
     def needs(self) -> tuple[tuple[str, str], ...]:
@@ -56,9 +69,9 @@ KINDS: tuple[Kind, ...] = (
     Kind("reflect-normal", "reflect", ("direction", "normal"), REFLECT),
     Kind("reflect-ray", "reflect", ("ray", "plane:mirror"), REFLECT),
     Kind("box", "box", ("ray", "box")),
-    Kind("sphere", "sphere", ("ray", "sphere")),
-    Kind("plane", "plane", ("ray", "plane")),
-    Kind("cylinder", "cylinder", ("ray", "cylinder")),
+    Kind("sphere", "sphere", ("ray", "sphere"), also=FIRST),
+    Kind("plane", "plane", ("ray", "plane"), also=SIDE),
+    Kind("cylinder", "cylinder", ("ray", "cylinder"), also=FIRST),
     Kind("triangle", "triangle", ("ray", "triangle")),
 )
 OBJECTS = tuple(s.name for s in SHAPES)
