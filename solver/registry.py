@@ -165,6 +165,9 @@ class Kind:
     #: shape; a ray reflected off it), or "" for none: data, read by solver.numeric.kinds
     study: str = ""
     study_reflect: str = ""
+    #: (optional) its form in a scene file other than a string, by name in solver/scene/geometry
+    #: (``FORMS``: a triangle's corners as a list, a cylinder as a table): data, never imported
+    scene: str = ""
 
     @property
     def option(self) -> str:
@@ -242,6 +245,7 @@ SHAPES: dict[str, Kind] = {
             "Every point where a ray meets a cylinder (its side and caps), and which comes first",
             graph=_of("cylinder", "graph"),
             practice="cylinder:draw",
+            scene="table",
         ),
         Kind(
             "triangle",
@@ -254,6 +258,7 @@ SHAPES: dict[str, Kind] = {
             "Where a ray meets a triangle: its plane, then inside or outside",
             graph=_of("triangle", "graph"),
             practice="triangle:draw",
+            scene="corners",
         ),
     )
 }

@@ -20,22 +20,24 @@ _CYL_HINT = (
 
 def _shape(r: _Reader, kind: str, value: Any, i: int):
     where = ("object", i, kind)
-    if kind == "triangle" and isinstance(value, list):
-        if len(value) != 3:
-            raise r.fail(
-                'a triangle is three corners: ["(0, 0, 0)", "(1, 0, 0)", "(0, 1, 0)"]', *where
-            )
-        corners = [r.parsed(parse_vector, v, "a corner", *where) for v in value]
-        return _make(r, Triangle, corners, where)
-    if kind == "cylinder" and isinstance(value, dict):
-        return _cylinder(r, value, where)
     k = kind_of(kind)
+    form = FORMS.get(k.scene) if k.scene else None  # its registry line names its own form
+    if form is not None and isinstance(value, form[0]):
+        return form[1](r, value, where)
     if not isinstance(value, str):
         raise r.fail(f'the {kind} is written as a string such as "{k.example}"', *where)
     return r.parsed(k.read, value, f"the {kind}", *where)
 
 
-def _cylinder(r: _Reader, value: dict, where: tuple) -> Cylinder:
+def triangle_corners(r: _Reader, value: list, where: tuple) -> Triangle:
+    """A triangle as its three corners: ["(0, 0, 0)", "(1, 0, 0)", "(0, 1, 0)"]."""
+    if len(value) != 3:
+        raise r.fail('a triangle is three corners: ["(0, 0, 0)", "(1, 0, 0)", "(0, 1, 0)"]', *where)
+    corners = [r.parsed(parse_vector, v, "a corner", *where) for v in value]
+    return _make(r, Triangle, corners, where)
+
+
+def cylinder_table(r: _Reader, value: dict, where: tuple) -> Cylinder:
     unknown = set(value) - {"from", "to", "through", "axis", "radius", "r2", "capped"}
     if unknown:
         raise r.fail(f"the cylinder has no setting {sorted(unknown)[0]!r}; {_CYL_HINT}", *where)
@@ -58,3 +60,8 @@ def _cylinder(r: _Reader, value: dict, where: tuple) -> Cylinder:
         u = r.parsed(parse_vector, value["axis"], "axis", *where)
         return _make(r, Cylinder, [a, u, r2, False], where)
     raise r.fail(_CYL_HINT, *where)
+
+
+#: the forms of a shape in a scene file other than the string the solving commands take, by
+#: the name a registry line gives (``Kind.scene``): (the value's type, its reader)
+FORMS = {"corners": (list, triangle_corners), "table": (dict, cylinder_table)}
