@@ -102,3 +102,49 @@ def test_core_imports_nothing_but_itself_sympy_the_errors_and_the_records():
     assert {d for _, d in outside} <= LEAVES
     assert ("solver.core.vector", "solver.record") in outside
     assert {leaf: graph[leaf] for leaf in LEAVES} == {leaf: set() for leaf in LEAVES}
+
+
+#: every comparison of a string with a kind's name left in solver/ outside the registry and the
+#: question reader's shape words (issue 21: at most five); none of them tells a problem's kind
+#: apart: an option's name, or a label a student writes
+NAME_COMPARES = {
+    ("cli/solve.py", "'plane' in given"),  # --plane given to reflect is the notes' --mirror
+    ("cli/solve.py", "k.name != 'plane'"),  # the options listed beside --mirror, not again
+    ("parse/objects.py", "kw.text.lower() == 'normal'"),  # the word 'normal' in a mirror
+    ("check/reflect.py", "'normal' in labelled"),  # an answer's 'normal' label
+    ("check/reflect.py", "name == 'normal'"),
+}
+
+
+def _name_compares(names: set[str], root: Path = SOLVER) -> set[tuple[str, str]]:
+    """(module, comparison) of each comparison below ``root`` with a string that is a kind's
+    name."""
+    found = set()
+    for path in root.rglob("*.py"):
+        where = path.relative_to(root).as_posix()
+        if where == "registry.py" or where.startswith("parse/question/"):
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.Compare):
+                continue
+            sides = [node.left, *node.comparators]
+            flat = [e for s in sides for e in getattr(s, "elts", [s])]
+            if any(isinstance(e, ast.Constant) and e.value in names for e in flat):
+                found.add((where, ast.unparse(node)))
+    return found
+
+
+def test_kinds_are_told_apart_by_the_registry_not_by_their_names():
+    from solver import problems
+
+    assert _name_compares(set(problems.KINDS)) == NAME_COMPARES
+
+
+def test_the_name_finder_finds_a_name_test(tmp_path):
+    (tmp_path / "x.py").write_text(
+        'if kind == "sphere" or k in ("box", "a") or k == "b":\n    pass\n'
+    )
+    assert _name_compares({"sphere", "box"}, tmp_path) == {
+        ("x.py", "kind == 'sphere'"),
+        ("x.py", "k in ('box', 'a')"),
+    }
