@@ -102,10 +102,20 @@ def test_the_notes_points_from_the_cut_short_root_follow_through():
 
 def test_a_decimal_cut_short_has_the_answer_checkers_verdict_in_a_working():
     """Under the default rule (rounded or cut short, two figures) 4·85 for 34/7 and −0·379 for
-    −27/(19√14) pass, in a working as in an answer; the notes' R is still wrong in y."""
+    −27/(19√14) pass, in a working as in an answer; the notes' R is still wrong in y, and
+    P(4·85) worked out from the 4·85 is wrong where it is worked out (the notes' erratum)."""
     text = _working("reflect-sphere-example-2")
     check = check_exercise_working("reflect-sphere-example-2", text)
-    assert [c.line for c in check.lines if c.verdict == "wrong"] == [7, 9, 12]
+    assert [c.line for c in check.lines if c.verdict == "wrong"] == [5, 7, 9, 12]
+    assert check.lines[3].why() == (
+        "The solution of line 3, 34/7 ≈ 4.857, cut short to 4·85 as the rule allows; keep 34/7 "
+        "in what follows."
+    )
+    assert check.lines[4].why() == (
+        "(2, 10, 15) + 4·85(-1, -3, -2) is worked out from a value rounded on line 4; it should "
+        "be (−20/7, −32/7, 37/7). Keep exact values (or more digits) until the end, and round "
+        "once."
+    )
     assert check.lines[11].why() == (
         "R = (−27/(19√14), −65/(19√14), −10/(19√14)): its y-component is −65/(19√14), not -0·379."
     )

@@ -42,8 +42,8 @@ def _generate(*args: str):
 
 
 def test_each_line_has_its_verdict_and_the_first_wrong_is_marked():
-    # under the default rule 4·85 (34/7 cut short) passes, as it does in an answer: line 7 is
-    # the first wrong line of the notes' working
+    # under the default rule 4·85 (34/7 cut short) passes, as it does in an answer: line 5, the
+    # point P(4·85) worked out from it, is the first wrong line of the notes' working
     result = _generate(
         "reflect-sphere-example-2",
         "--format",
@@ -56,11 +56,12 @@ def test_each_line_has_its_verdict_and_the_first_wrong_is_marked():
     parser.feed(result.output)
     classes = [c for c, _ in parser.items]
     assert len(classes) == 12
-    assert classes[6] == "wrong first"
+    assert classes[4] == "wrong first"
     assert classes.count("wrong first") == 1
-    assert [c for c in classes if c.startswith("wrong")] == ["wrong first", "wrong", "wrong"]
+    assert [c for c in classes if c.startswith("wrong")] == ["wrong first", *["wrong"] * 3]
+    assert classes[6] == "wrong"
     assert "(2, 10, 15) is the ray's start" in parser.items[6][1]
-    assert "Line 7 is the first that goes wrong." in result.output
+    assert "Line 5 is the first that goes wrong." in result.output
 
 
 def test_without_a_working_the_page_is_as_before():

@@ -118,6 +118,18 @@ def test_equations_in_t_compare_by_their_solutions_in_the_core():
             "Right to the digits written: t = 2/3 ≈ 0.6667, rounded to 0.667 as the rule allows; "
             "keep 2/3 in what follows.",
         ),
+        (
+            "3t = 2\nt = 0.66\n",
+            2,
+            "The solution of line 1, 2/3 ≈ 0.6667, cut short to 0.66 as the rule allows; keep 2/3 "
+            "in what follows.",
+        ),
+        (
+            "t = 0.666\n",
+            1,
+            "Right to the digits written: t = 2/3 ≈ 0.6667, cut short to 0.666 as the rule allows; "
+            "keep 2/3 in what follows.",
+        ),
         ("3t = 2\nt = 2/3\n", 2, ""),  # exact: nothing to say beside it
     ],
 )

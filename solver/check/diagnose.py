@@ -86,7 +86,7 @@ def _rounded_at(w, e: sp.Expr) -> str:
     return format(at_place(approx(e), w.place), "f")
 
 
-def _how(short: sp.Rational, exact: sp.Expr) -> str:
+def how_short(short: sp.Rational, exact: sp.Expr) -> str:
     """'rounded' when ``short`` is ``exact`` rounded at its last digit, else 'cut short' (the
     words of [rules]): a sentence names only what the number really was."""
     from ..words import wording
@@ -144,7 +144,7 @@ def early(m: Marked, piece: Piece, ray: Ray, ts: Iterable[sp.Expr], part: str, r
     found = early_t(piece, ray, ts, rules)
     if found is not None:
         short = str(approx(found[0]).normalize())
-        how = _how(found[0], found[1])
+        how = how_short(found[0], found[1])
         m.add("rounding", part, "early-t", given=piece.text, short=short, t=found[1], how=how)
     return found
 

@@ -203,6 +203,9 @@ def _match(
                 prior = restated(own, places, expect, state)
                 if prior is not None:
                     return right("follows-own", expect.step, line=prior.line)
+                if f"rounded-early {line}" in state.marked:  # the same rounding, marked once
+                    return right("follows-own", expect.step, line=line)
+                state.marked.add(f"rounded-early {line}")
                 return wrong(
                     "rounded-early", expect.step, line=line, given=text, right=expect.true[0]
                 )

@@ -14,6 +14,7 @@ from ...core.exact import T, degree, equivalent, proportional, real_roots, same,
 from ...core.vector import Vec3
 from ...parse.working import T_ENTRY, Chain, Line, Span, places_of
 from ...printing import fmt
+from ..diagnose import how_short
 from .chains import evaluate, symbols
 from .facts import State, Stated, TEquation
 from .findings import Finding, right, wrong
@@ -62,6 +63,8 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
         return right("follows-true", step)
     if facts.box is not None and _is_face_equation(e, state, own=False):
         return right("follows-true", "face")
+    if degree(e) == 1 and any(same(r, t) for r in real_roots(e) for t in _tried(state)):
+        return right("follows-true", step)  # 1 + t = 4: a plane the shape's working visits
     own = _own_equations(state)
     for other, line_no in own:
         if equivalent(e, other):
@@ -73,6 +76,12 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
     if facts.box is not None and _is_face_equation(e, state, own=True):
         return right("follows-own", "face", line=state.coords.line if state.coords else 0)
     return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", state, step)
+
+
+def _tried(state: State) -> tuple:
+    """The t values at which the line meets a plane the shape's working tries beside its
+    surface (a cylinder's caps: ``t tried`` in its graph, crossings or not)."""
+    return tuple(state.facts.graph.get("t tried", ()))
 
 
 def _on_a_face(teq: TEquation, state: State, own: bool) -> bool:
@@ -256,7 +265,9 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         rounded = _note_rounding(values, texts, _roots_of(prev), state)
         key = "follows-previous" if rounded is None else "follows-previous-rounded"
         findings.insert(0, right(key, step, line=prev.line, **(rounded or {})))
-    elif state.facts.t_values and covers(values, places, state.facts.t_values):
+    elif state.facts.t_values and covers(values, places, state.facts.t_values) and not (
+        _solvable(prev, state)
+    ):  # a true t of the problem, but not after a right line of theirs it does not solve
         rounded = _note_rounding(values, texts, state.facts.t_values, state)
         key = "follows-true" if rounded is None else "follows-true-rounded"
         findings.insert(0, right(key, step, **(rounded or {})))
@@ -299,7 +310,7 @@ def _note_rounding(
         if not any(same(v, r) for r in roots):
             state.rounded_lines.add(state.number)
             root = min(roots, key=lambda r: abs(float(r - v)))
-            return {"given": text.split("=")[-1].strip(), "exact": root}
+            return {"given": text.split("=")[-1].strip(), "exact": root, "how": how_short(v, root)}
     return None
 
 
@@ -307,6 +318,15 @@ def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bo
     """Every value a solution of the line before (one root of a quadratic at a time is fine)."""
     roots = _roots_of(prev)
     return bool(roots or not isinstance(prev.value, TEquation)) and covers(values, places, roots)
+
+
+def _solvable(prev: Stated | None, state: State) -> bool:
+    """Whether the line before is a right equation in t of the student's, with real roots: a t
+    that does not solve it is a slip, though it be a t of the problem (8 − t = 5, then t = −3:
+    where the line crosses y = 10)."""
+    if prev is None or not isinstance(prev.value, TEquation) or prev.line in state.wrong_lines:
+        return False
+    return bool(real_roots(prev.value.expr))
 
 
 def _t_step(line: Line, prev: Stated | None) -> str:

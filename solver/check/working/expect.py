@@ -9,7 +9,7 @@ from typing import Any
 import sympy as sp
 
 from ...core.crossings import Event
-from ...core.exact import T, sign, simplest, unit_vec
+from ...core.exact import T, same, sign, simplest, unit_vec
 from ...core.raylines import P
 from ...core.reflect import reflection
 from ...core.vector import AXES, Vec3
@@ -143,8 +143,16 @@ def _ray_line(state: State) -> int | None:
 
 
 def _point_at(arg: sp.Expr, state: State) -> Expect:
+    """P(2/3) = …: the ray's point at that t. At a t of theirs rounded from a root (P(0.67)),
+    it is the point they take for the answer: true at the root, theirs from the rounded line."""
     true, own = state.at(arg, own=False), state.at(arg, own=True)
     mine = _mine(own, _ray_line(state))
+    rounded = state.tvals is not None and state.tvals.line in state.rounded_lines
+    roots = state.facts.t_values
+    theirs = any(same(arg, t) for t in state.t_values())
+    if rounded and roots and theirs and not any(same(arg, r) for r in roots):
+        root = min(roots, key=lambda r: abs(float(r - arg)))
+        true, mine = state.at(root, own=False), _mine(own, state.tvals.line)  # type: ignore[union-attr]
     return Expect(Applied(P, arg), "point", _one(true), mine, target=("point", arg), kind="point")
 
 

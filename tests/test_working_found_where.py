@@ -1,0 +1,112 @@
+"""A slip is found on the line where it happens: a t that does not solve the student's own
+right equation, though it be a t of the problem (a box's other face planes); a plane the
+shape's working visits beside its surface (a cylinder's cap) is a new equation, not a slip; a
+point worked out at a t rounded too early is wrong on its own line, and the lines that say it
+again follow from it."""
+
+from __future__ import annotations
+
+import pytest
+
+from solver import api
+from solver.check.working import check_exercise_working, check_working
+
+BOX_RAY = "P(t) = (8 - t, 7 - t, 6 - t)\n"
+CYLINDER = {
+    "ray": "(3,0,1)+t(-1,0,1)",
+    "cylinder": "from (0,0,0) to (0,0,4) radius 2",
+}
+
+
+def _lines(check) -> list[tuple[str, str]]:
+    return [(c.verdict, c.why()) for c in check.lines]
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text", "why"),
+    [
+        # −3 and 8 are where the line crosses y = 10 and x = 0: not solutions of 8 − t = 5
+        ("box-exercise", BOX_RAY + "8 - t = 5\nt = -3\n", "t = 3, not -3: the sign is wrong."),
+        (
+            "box-exercise",
+            BOX_RAY + "8 - t = 5\nt = 8\n",
+            "t = 8 does not solve the equation: its solution is t = 3.",
+        ),
+        (
+            "box-exercise",
+            BOX_RAY + "8 - t = 0\nt = 3\n",
+            "t = 3 does not solve the equation: its solution is t = 8.",
+        ),
+        (
+            "box-example-2",
+            "P(t) = (1 + 0.5t, 3 + t, 5 - t)\nz = 0: 5 - t = 0\nt = 7\n",
+            "t = 7 does not solve the equation: its solution is t = 5.",
+        ),
+    ],
+)
+def test_a_t_of_another_face_after_a_right_equation_is_a_slip(exercise, text, why):
+    check = check_exercise_working(exercise, text)
+    assert check.first_wrong == 3
+    assert _lines(check)[2] == ("wrong", why)
+
+
+def test_after_a_wrong_equation_a_true_t_is_still_true():
+    text = "x = 1 + t, y = 0, z = -2t\n(1 + t) + 2(0) - (-2t) - 3 = 0\n3t = 3\nt = 2/3\n"
+    check = check_exercise_working("plane-example", text)
+    assert [c.verdict for c in check.lines] == ["follows", "follows", "wrong", "follows"]
+
+
+def test_the_box_slip_is_marked_once_and_the_rest_follows():
+    text = BOX_RAY + "8 - t = 5\nt = -3\nP(-3) = (11, 10, 9)\n6 - t = 0\nt = 6\nP(6) = (2, 1, 0)\n"
+    text += "t_in = -3, t_out = 6\nenters (11, 10, 9), leaves (2, 1, 0)\n"
+    check = check_exercise_working("box-exercise", text)
+    assert [c.line for c in check.lines if c.verdict == "wrong"] == [3]
+    assert (
+        check.lines[7].why() == "Follows from your line 3 (judged on your own values from there)."
+    )
+
+
+@pytest.mark.parametrize(
+    "caps",
+    [
+        "On the top cap z = 4:\n1 + t = 4\nt = 3\nP(3) = (0, 0, 4)\n",
+        "top cap z = 4: 1 + t = 4, t = 3\n1 + t = 0\nt = -1\n",  # and the base cap, off its disc
+    ],
+)
+def test_a_cylinders_cap_equation_is_a_new_equation_not_a_slip(caps):
+    text = "P(t) = (3 - t, 0, 1 + t)\n(3 - t)^2 = 4\nt^2 - 6t + 5 = 0\nt = 1 or t = 5\n" + caps
+    check = check_working(api.solve_text("cylinder", **CYLINDER), text)
+    assert check.first_wrong is None
+    assert all(c.verdict == "follows" for c in check.lines)
+
+
+def test_a_point_at_a_t_rounded_too_early_is_wrong_where_it_is_worked_out():
+    text = "(1 + t) + 2(0) - (-2t) - 3 = 0\n3t = 2\nt = 0.67\nP(0.67) = (1.67, 0, -1.34)\n"
+    text += "so the point is (1.67, 0, -1.34), behind\n"
+    check = check_exercise_working("plane-example", text)
+    assert [c.verdict for c in check.lines] == ["follows"] * 3 + ["wrong", "follows"]
+    assert check.lines[3].findings[0].key == "rounded-early"
+    assert check.lines[3].why() == (
+        "(1.67, 0, -1.34) is worked out from a value rounded on line 3; it should be "
+        "(5/3, 0, −4/3). Keep exact values (or more digits) until the end, and round once."
+    )
+    assert (
+        check.lines[4].why() == "Follows from your line 4 (judged on your own values from there)."
+    )
+
+
+def test_each_root_rounded_too_early_is_judged_by_its_own_point():
+    """(1.76, −1.62, 2.24) is off P((7 − √13)/9) ≈ (1.753, −1.623, 2.247) to two places; the
+    other point, (3.36, −0.82, 0.64), is the true one to the digits written."""
+    solution = api.solve_text(
+        "sphere", ray="(1,-2,3)+t(2,1,-2)", sphere="(x-1)^2+(y-1)^2+(z-1)^2=9"
+    )
+    text = "9t^2 - 14t + 4 = 0\nt = (14 ± √52)/18\nt = 0.38 or t = 1.18\n"
+    text += "P(0.38) = (1.76, -1.62, 2.24)\nP(1.18) = (3.36, -0.82, 0.64)\n"
+    text += "first hit at (1.76, -1.62, 2.24)\n"
+    check = check_working(solution, text)
+    assert [c.verdict for c in check.lines] == ["follows"] * 3 + ["wrong"] + ["follows"] * 2
+    assert check.lines[3].findings[0].key == "rounded-early"
+    assert (
+        check.lines[5].why() == "Follows from your line 4 (judged on your own values from there)."
+    )
