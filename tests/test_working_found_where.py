@@ -110,3 +110,33 @@ def test_each_root_rounded_too_early_is_judged_by_its_own_point():
     assert (
         check.lines[5].why() == "Follows from your line 4 (judged on your own values from there)."
     )
+
+
+@pytest.mark.parametrize(
+    ("exercise", "lines", "why"),
+    [
+        (
+            "reflect-example",
+            "n = (0, -1, 0)\nL = (-1/√6, -1/√6, -2/√6)\nn·L = -1/√6\n",
+            "n·L = 0(−1/√6) − 1(−1/√6) + 0(−2/√6) = 1/√6, not -1/√6.",
+        ),
+        (
+            "reflect-exercise",
+            "n = (-2/√5, 0, 1/√5)\nL = -v\nL = (-1/2, 1/√2, -1/2)\nn·L = 1/√5\n",
+            "n·L = −(2/√5)(−1/2) + 0(1/√2) + (1/√5)(−1/2) = 1/(2√5), not 1/√5.",
+        ),
+    ],
+)
+def test_with_the_other_normal_n_dot_l_is_judged_by_the_students_own_n(exercise, lines, why):
+    """n of the other sign is right (R = 2(n·L)n − L is the same with −n), so n·L is judged
+    against their n: the problem's n·L is not right for it, and the products shown are theirs."""
+    check = check_exercise_working(exercise, lines)
+    assert check.first_wrong == len(lines.splitlines())
+    assert check.lines[-1].why() == why
+
+
+def test_with_the_other_normal_the_working_reaches_the_right_r():
+    text = "n = (0, -1, 0)\nL = (-1/√6, -1/√6, -2/√6)\nn·L = 1/√6\nR = 2(n·L)n - L\n"
+    check = check_exercise_working("reflect-example", text + "R = (1/√6, -1/√6, 2/√6)\n")
+    assert [c.verdict for c in check.lines] == ["follows"] * 5
+    assert check.answer.correct

@@ -84,7 +84,10 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
     own_value = own[0] if own[0] != true[0] else None
     if key == sp.Symbol("n") * sp.Symbol("L") and not state.units():
         own_value = None  # n·L with an n that is not a unit vector: the slip is marked here
-    expect = E.for_expression(head.text, true[0], own_value, key)
+    truth = true[0]
+    if own_value is not None and key is not None and state.accepted(key):
+        truth, own_value = own_value, None  # n = (0, −1, 0) was right: n·L is +1/√6 with it
+    expect = E.for_expression(head.text, truth, own_value, key)
     return _members(expect, chain.members[1:], chain, line, number, state)
 
 

@@ -265,8 +265,10 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         rounded = _note_rounding(values, texts, _roots_of(prev), state)
         key = "follows-previous" if rounded is None else "follows-previous-rounded"
         findings.insert(0, right(key, step, line=prev.line, **(rounded or {})))
-    elif state.facts.t_values and covers(values, places, state.facts.t_values) and not (
-        _solvable(prev, state)
+    elif (
+        state.facts.t_values
+        and covers(values, places, state.facts.t_values)
+        and not _solvable(prev, state)
     ):  # a true t of the problem, but not after a right line of theirs it does not solve
         rounded = _note_rounding(values, texts, state.facts.t_values, state)
         key = "follows-true" if rounded is None else "follows-true-rounded"

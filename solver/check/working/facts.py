@@ -204,6 +204,7 @@ class State:
     t_set: tuple = ()  # every t the t lines since the last equation gave (t = 1, then t = 2)
     t_seen: list[Stated] = field(default_factory=list)  # every t line's values, in order
     carried: str = ""  # the role the line before gave the next line's point ("enters … at")
+    point_coords: list[tuple] = field(default_factory=list)  # x = 7.5: (axis, t line, t, Stated)
 
     def units(self) -> bool:
         """Whether the student's n and L are unit vectors, or that slip was already marked
@@ -216,6 +217,14 @@ class State:
             if isinstance(u, Vec3) and not may_be_unit(u, places):
                 return False
         return True
+
+    def accepted(self, key: sp.Expr) -> bool:
+        """Whether the student stated a name of ``key`` and every one they stated was judged
+        right (another right choice, as the normal of the other sign): then what ``key`` is
+        worked out from their values is its value, and the problem's is not."""
+        stated = [self.names[s.name] for s in key.free_symbols if s.name in self.names]
+        exact = all(p is None for s in stated for p in s.places)  # not a decimal to the digits
+        return bool(stated) and exact and all(s.line not in self.wrong_lines for s in stated)
 
     def value(self, name: str, own: bool = True) -> Any:
         """The student's value of a name (when ``own`` and stated), else the true one."""

@@ -293,7 +293,7 @@ def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
             return [wrong("dot-n-not-unit", "dot", normal=n, unit=unit_vec(n))]
         if isinstance(light, Vec3):
             return [wrong("R-L-not-unit", "dot", light=light, unit=unit_vec(light))]
-    env = state.env(own=False)
+    env = state.env(own=state.accepted(head))
     if head.is_Mul and len(head.args) == 2 and all(a.is_Symbol for a in head.args):
         names = sorted((s.name for s in head.args), key=lambda n: str(expect.what).find(n))
         a, b = (env.get(n) for n in names)
