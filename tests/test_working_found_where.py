@@ -140,3 +140,47 @@ def test_with_the_other_normal_the_working_reaches_the_right_r():
     check = check_exercise_working("reflect-example", text + "R = (1/√6, -1/√6, 2/√6)\n")
     assert [c.verdict for c in check.lines] == ["follows"] * 5
     assert check.answer.correct
+
+
+def test_a_box_exit_at_the_students_own_wrong_t_follows_from_it():
+    text = BOX_RAY + "x = 5: 8 - t = 5\nt = 3\nP(3) = (5, 4, 3)\nz = 0: 6 - t = 0\nt = 5\n"
+    text += "P(5) = (3, 2, 1)\nenters (5, 4, 3), leaves (3, 2, 1)\n"
+    check = check_exercise_working("box-exercise", text)
+    assert [c.line for c in check.lines if c.verdict == "wrong"] == [6]
+    assert (
+        check.lines[7].why() == "Follows from your line 7 (judged on your own values from there)."
+    )
+
+
+@pytest.mark.parametrize(
+    ("solution", "text", "wrong"),
+    [
+        (  # n divided by ‖v‖: marked on its line; n·L = 6/14 is right for that n
+            ("exercise", "reflect-sphere-example-2"),
+            "P = (2 - t, 10 - 3t, 15 - 2t)\n7t^2 - 62t + 136 = 0\nt = 4 or t = 34/7\n"
+            "P(4) = (-2, -2, 7)\nfirst hit at (-2, -2, 7)\nL = (1, 3, 2)/√14\n"
+            "n = (-2, -2, 7)/√14\nn.L = 6/14\nR = 2(n.L)n - L\nR = (-0.725, -1.260, 1.069)\n",
+            [7],
+        ),
+        (  # L not a unit vector: marked on its line; n·L = 1 is right for that L
+            ("reflect", {"ray": "(-1,0,1)+t(1,1,0)", "box": "x=0,x=2,y=0,y=2,z=0,z=2"}),
+            "P(t) = (-1 + t, t, 1)\n-1 + t = 0\nt = 1\nP(1) = (0, 1, 1)\nn = (-1, 0, 0)\n"
+            "L = (-1, -1, 0)\nn.L = 1\nR = 2(n.L)n - L\n"
+            "R = (-2, 0, 0) - (-1, -1, 0) = (-1, 1, 0)\n",
+            [6],
+        ),
+        (  # P − C with a slip, then that n made a unit vector
+            ("normal", {"sphere": "(x-1)^2+(y-2)^2+(z+1)^2=9", "point": "(3,3,1)"}),
+            "n = P - C = (3, 3, 1) - (1, 2, -1) = (2, 1, 0)\n|n| = √(4 + 1) = √5\n"
+            "n = (2/√5, 1/√5, 0)\n",
+            [1],
+        ),
+    ],
+)
+def test_a_vector_slip_is_marked_once_and_what_is_worked_from_it_follows(solution, text, wrong):
+    how, given = solution
+    if how == "exercise":
+        check = check_exercise_working(given, text)
+    else:
+        check = check_working(api.solve_text(how, **given), text)
+    assert [c.line for c in check.lines if c.verdict == "wrong"] == wrong

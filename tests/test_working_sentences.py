@@ -78,10 +78,23 @@ def test_a_unit_normal_to_the_digits_written_is_a_unit_normal():
 def test_a_normal_that_is_not_a_unit_vector_to_its_digits_is_still_told_so():
     found = _verdicts(
         "reflect-exercise",
+        ["n = (2, 0, -1)", "L = -v = (-1/2, 1/√2, -1/2)", "n·L = -1/2"],
+    )
+    assert found[2] == (
+        "wrong",
+        "n = (2, 0, −1) is not a unit vector: the notes make n a unit normal before n·L, "
+        "n = (2/√5, 0, −1/√5).",
+    )
+
+
+def test_a_normal_already_marked_wrong_is_not_marked_again_for_its_length():
+    """(0.9, 0, −0.9) is no normal to 2x − z = −2 (marked on its line); n·L worked out from it
+    follows, not a second mark for its length."""
+    found = _verdicts(
+        "reflect-exercise",
         ["n = (0.9, 0, -0.9)", "L = -v = (-0.5, 0.71, -0.5)", "n·L = 0.9(-0.5) + (-0.9)(-0.5) = 0"],
     )
-    assert found[2][0] == "wrong"
-    assert "is not a unit vector" in found[2][1]
+    assert [v for v, _ in found] == ["wrong", "follows", "follows"]
 
 
 # ----- a claim's subject ----------------------------------------------------------------------

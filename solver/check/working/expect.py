@@ -201,7 +201,18 @@ def own_point(state: State, role: str) -> list[tuple[Value, int | None]]:
         point = state.at(stated.value) if stated is not None else None
         if point is not None:
             return [(point, stated.line)]  # type: ignore[union-attr]
-    return []
+    return _slipped_points(state)
+
+
+def _slipped_points(state: State) -> list[tuple[Value, int | None]]:
+    """The points the student worked out at a t of theirs already marked wrong (t = 5, then
+    P(5) = (3, 2, 1)), latest first: a point said after it follows from that slip."""
+    slipped = [t for s in state.t_seen if s.line in state.wrong_lines for t in s.value]
+    return [
+        (s.value[1], s.line)
+        for s in reversed(state.points)
+        if s.value[0] is not None and any(same(s.value[0], t) for t in slipped)
+    ]
 
 
 def _own_first(state: State) -> list[tuple[Value, int | None]]:
@@ -241,7 +252,9 @@ def normal(state: State) -> Expect:
         how = ""
     else:
         how = "positive" if facts.sided else "any"
-    own.extend(_own(state, "n"))
+    mine = _own(state, "n")
+    own.extend(mine)  # and their n made a unit vector: n = (2, 1, 0), then (2/√5, 1/√5, 0)
+    own += [(unit_vec(v), line) for v, line in mine if isinstance(v, Vec3) and not v.is_zero()]
     return Expect(Sym("n", vector=True), "normal", tuple(true), tuple(own), how, "n", "normal")
 
 

@@ -213,6 +213,8 @@ class State:
             return True
         for name in ("n", "L"):  # a unit vector to the digits written is one (0.89, 0, −0.45)
             u, stated = self.value(name), self.names.get(name)
+            if stated is not None and stated.line in self.wrong_lines:
+                continue  # its slip (not a unit vector, among others) is marked on its line
             places = stated.places if stated is not None else ()
             if isinstance(u, Vec3) and not may_be_unit(u, places):
                 return False
