@@ -184,3 +184,18 @@ def test_a_vector_slip_is_marked_once_and_what_is_worked_from_it_follows(solutio
     else:
         check = check_working(api.solve_text(how, **given), text)
     assert [c.line for c in check.lines if c.verdict == "wrong"] == wrong
+
+
+def test_the_true_point_after_a_t_off_in_its_last_digit_is_right():
+    """t = 1.179 for (7 + √13)/9 ≈ 1.1784 is wrong on its line; (3.357, −0.821, 0.643), the
+    true point to the digits written (as the answer checker takes it), is right after it, and
+    so is P(1.179) worked out from the student's own t."""
+    solution = api.solve_text(
+        "sphere", ray="(1,-2,3)+t(2,1,-2)", sphere="(x-1)^2+(y-1)^2+(z-1)^2=9"
+    )
+    start = "9t^2 - 14t + 4 = 0\nt = 0.377 or t = 1.179\n"
+    for point in ("(3.357, -0.821, 0.643)", "(3.358, -0.821, 0.642)"):
+        check = check_working(solution, start + f"P(1.179) = {point}\n")
+        assert [c.verdict for c in check.lines] == ["follows", "wrong", "follows"]
+    check = check_working(solution, start + "P(1.179) = (3.5, -0.821, 0.642)\n")
+    assert check.lines[2].verdict == "wrong"

@@ -143,17 +143,31 @@ def _ray_line(state: State) -> int | None:
 
 
 def _point_at(arg: sp.Expr, state: State) -> Expect:
-    """P(2/3) = …: the ray's point at that t. At a t of theirs rounded from a root (P(0.67)),
-    it is the point they take for the answer: true at the root, theirs from the rounded line."""
-    true, own = state.at(arg, own=False), state.at(arg, own=True)
+    """P(2/3) = …: the ray's point at that t. At a decimal t of theirs for a root (P(0.67)) it
+    is the point they take for the answer: the true point at the root is right; and when that
+    t passed as rounded, the point at it is rounded too early (theirs, from the t's line)."""
+    true, own = _one(state.at(arg, own=False)), state.at(arg, own=True)
     mine = _mine(own, _ray_line(state))
-    rounded = state.tvals is not None and state.tvals.line in state.rounded_lines
+    root = _root_for(arg, state)
+    if root is not None and state.tvals is not None:
+        at_root = _one(state.at(root, own=False))
+        if state.tvals.line in state.rounded_lines:
+            true, mine = at_root, _mine(own, state.tvals.line)
+        else:  # a t off in its last digit: its point, or the true one worked from the root
+            true = (*true, *at_root)
+    return Expect(Applied(P, arg), "point", true, mine, target=("point", arg), kind="point")
+
+
+def _root_for(arg: sp.Expr, state: State) -> sp.Expr | None:
+    """The root a t of the student's stands for, when it is a decimal near one (within 1%)
+    and not the root itself."""
     roots = state.facts.t_values
-    theirs = any(same(arg, t) for t in state.t_values())
-    if rounded and roots and theirs and not any(same(arg, r) for r in roots):
-        root = min(roots, key=lambda r: abs(float(r - arg)))
-        true, mine = state.at(root, own=False), _mine(own, state.tvals.line)  # type: ignore[union-attr]
-    return Expect(Applied(P, arg), "point", _one(true), mine, target=("point", arg), kind="point")
+    if not roots or not any(same(arg, t) for t in state.t_values()):
+        return None
+    if any(same(arg, r) for r in roots) or not getattr(arg, "is_Rational", False):
+        return None
+    root = min(roots, key=lambda r: abs(float(r - arg)))
+    return root if abs(float(root - arg)) <= 0.01 * max(1.0, abs(float(root))) else None
 
 
 def _parametric(state: State) -> Expect:
