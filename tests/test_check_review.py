@@ -98,7 +98,13 @@ def test_mirror_sphere_hit_point_alone():
     assert (v.score, v.codes) == (R(1, 2), ["missing-part"])
     v = check_exercise("reflect-sphere-example-1", "(4/3, -8/3, -8/3)")
     assert (v.score, v.codes) == (0, ["far-root", "missing-part"])
-    assert check_exercise("reflect-sphere-example-1", "(1/√3, -1/√3, -1/√3)").correct
+    v = check_exercise("reflect-sphere-example-1", "(1/√3, -1/√3, -1/√3)")  # R alone
+    assert [(p.name, p.correct, p.how) for p in v.parts] == [
+        ("hit", False, "missing"),
+        ("reflected", True, "exact"),
+    ]
+    assert (v.score, v.codes) == (R(1, 2), ["missing-part"])
+    assert sentences(v)[-1] == "The question also asks where the ray hits the mirror: at (4, 0, 0)."
 
 
 # ----- rounding sentences that were not true ------------------------------------------------------
@@ -112,9 +118,8 @@ def test_whole_numbers_and_zero_in_the_rounding_diagnosis():
     assert near_miss(_w("12"), R(123, 10)) == {"why": "whole"}  # was 'fewer than two figures'
     assert near_miss(_w("120"), sp.Integer(123)) == {"why": "whole"}  # was 'to 1 figure'
     assert _w("120").place == 10 and _w("120").figures == 2
-    assert near_miss(_w("5"), R(34, 7)) == {
-        "why": "few", "figures": 1, "places": 0, "at_least": 2, "suggest": "4.9"
-    }  # fmt: skip
+    # a whole number is exact, however few its figures: never 'right to the digits written'
+    assert near_miss(_w("5"), R(34, 7)) == {"why": "whole"}
     assert near_miss(_w("0"), -1 / sp.sqrt(3)) is None
     v = check_exercise("reflect-sphere-example-1", "(4, 0, 0), (1, 0, 0)")
     assert v.codes == ["coordinate"]  # no '0 has fewer than two significant figures'

@@ -57,7 +57,7 @@ SHAPES = [
 REFLECTIONS = [
     ('reflect', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, 'cylinder', '(-1, 1, 0), R = (-1, 0, 0)', '1', [], ['Right: hits at (−1, 1, 0), R = (−1, 0, 0).']),
     ('reflect', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, 'cylinder', '(1, 1, 0), R = (-1, 0, 0)', '1/2', ['far-root'], ['Partly right (1/2 of the marks). The answer is hits at (−1, 1, 0), R = (−1, 0, 0).', 'The ray starts at (−5, 1, 0), so it meets (−1, 1, 0) first (t = 4); (1, 1, 0) is the second point the line meets (t = 6).']),
-    ('reflect', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, 'cylinder', 'R = (-1, 0, 0)', '1', [], ['Right: hits at (−1, 1, 0), R = (−1, 0, 0).']),
+    ('reflect', '(-5, 1, 0) + t(1, 0, 0)', CAPPED, 'cylinder', 'R = (-1, 0, 0)', '1/2', ['missing-part'], ['Partly right (1/2 of the marks). The answer is hits at (−1, 1, 0), R = (−1, 0, 0).', 'The question also asks where the ray hits the mirror: at (−1, 1, 0).']),
     ('reflect', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, 'triangle', '(1/4, 1/4, 0), R = (0, 0, 1)', '1', [], ['Right: hits at (1/4, 1/4, 0), R = (0, 0, 1).']),
     ('reflect', '(1/4, 1/4, 5) + t(0, 0, -1)', TRI, 'triangle', '(1/4, 1/4, 0), R = (0, 0, -1)', '1/2', ['reflected-sign'], ['Partly right (1/2 of the marks). The answer is hits at (1/4, 1/4, 0), R = (0, 0, 1).', '(0, 0, -1) is −R, the reflected direction reversed: R = 2(n·L)n − L = (0, 0, 1). Check the sign of L (it points towards the light, L = −v/‖v‖ = (0, 0, 1)) and of n·L.']),
     ('reflect', '(2, 2, 5) + t(0, 0, -1)', TRI, 'triangle', 'no intersection', '1', [], ['Right: no intersection.']),
@@ -107,5 +107,5 @@ def test_every_kind_of_problem_has_its_own_answer_hint(kind):
 def test_an_unreadable_answer_to_a_cylinder_says_how_to_write_one():
     s = api.solve_text("cylinder", ray="(-5, 1, 0) + t(1, 0, 0)", cylinder=CAPPED)
     with pytest.raises(ParseError) as err:
-        check_solution(s, "the ray hits it")
+        check_solution(s, "the ray touches it and crosses it")
     assert err.value.hint == hint("cylinder")

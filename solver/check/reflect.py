@@ -87,6 +87,8 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
         if not hit_right:
             first = next((h for h in tg.roots if h.ahead), None)
             diagnose_first(m, hit_piece, first, tg, "hit", ctx)
+    elif off and not claim(m, ctx, "P", None, "hit", asked=True):  # the question asks it
+        m.add("missing-part", "hit", "hit", expected=r.point)
     if not claim(m, ctx, "R", piece, "reflected", asked=True):
         if piece is None:
             m.add("missing-part", "reflected", "reflected", expected=r.reflected)
