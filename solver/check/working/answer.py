@@ -4,9 +4,11 @@ decimals kept, since the number rule reads the digits)."""
 
 from __future__ import annotations
 
-from ...core.exact import same
-from ...core.vector import AXES
+from ...core.exact import order_key, same
+from ...core.vector import AXES, Vec3
+from ...parse.working import Line
 from ..graph import first_ahead
+from .chains import evaluate, symbols
 from .facts import State, Stated
 
 
@@ -34,8 +36,48 @@ def _status(state: State) -> str:
     return ""
 
 
-def _plain_points(state: State) -> list[Stated]:
-    return [s for s in state.points if s.value[0] is None]
+def keep_coordinates(line: Line, number: int, state: State) -> None:
+    """Keep each coordinate of a point the line gives, with the t it is at (the answer's point,
+    when a working gives it a coordinate a line): the x = 7.5 the judge stored, and a z = 0 on a
+    line of its own that it read as the plane z = 0 or a face. Before any t, none is kept (a
+    box's faces listed)."""
+    ts = state.own_ts()
+    if ts is None:
+        return
+    for part in line.chains:
+        label = part.label if not part.continued else None
+        if label is None or label.name not in AXES or label.arg is not None:
+            continue
+        stated = state.names.get(label.name)
+        if stated is None or stated.line != number:
+            if line.words or len(part.members) != 1 or part.relation is not None:
+                continue  # "On the plane x = 0:" names a face
+            value = evaluate(line, part.members[0], state)[0]
+            if isinstance(value, Vec3) or symbols((value,)):
+                continue
+            stated = Stated(value, number, part.members[0].text)
+        t = ts[0][0] if len(ts[0]) == 1 else None
+        state.point_coords.append((AXES.index(label.name), ts[1], t, stated))
+
+
+def _stated_points(state: State) -> list[Stated]:
+    """Every point the working states, in the order of its lines, each as (its t or None, the
+    point): P = (…), P(t) = (…) at a number t, and x = …, y = …, z = … on lines of their own,
+    after the same t (at that t when it is one)."""
+    out = [s for s in state.points if s.value[0] is None or not s.value[0].free_symbols]
+    group: dict[int, Stated] = {}
+    at = None
+    for axis, line, t, stated in state.point_coords:
+        if (line, t) != at:
+            group, at = {}, (line, t)
+        group[axis] = stated
+        if len(group) == 3:
+            parts = [group[i] for i in range(3)]
+            text = "(" + ", ".join(p.text for p in parts) + ")"
+            point = Vec3(*(p.value for p in parts))
+            out.append(Stated((t, point), max(p.line for p in parts), text))
+            group = {}
+    return sorted(out, key=lambda s: s.line)
 
 
 def _roots_points(state: State) -> list[str]:
@@ -43,31 +85,31 @@ def _roots_points(state: State) -> list[str]:
     then t = 2), or the points they named."""
     ts = state.kept(state.t_set or state.t_values())  # not a cap's plane off its disc
     chosen: dict[int, str] = {}
-    for s in state.points:
+    for s in _stated_points(state):
         arg = s.value[0]
-        if arg is None or arg.free_symbols:
-            continue
-        for k, t in enumerate(ts):
+        for k, t in enumerate(ts if arg is not None else ()):
             if same(arg, t):
                 chosen[k] = s.text
     if chosen:
         return [chosen[k] for k in sorted(chosen)]
     hits = [s.text for r, s in state.claims if r == "hit" and s.text]
-    return hits or _last_two(state)
+    return hits or [s.text for s in _last_two(state)]
 
 
-def _last_two(state: State) -> list[str]:
+def _last_two(state: State) -> list[Stated]:
     """The last two points given, each once, where it was last given, and not the point a
     'first …' names again ('A and B, first A': A, B; 'A, W, B, then A and B': A, B)."""
-    plain = _plain_points(state)
+    points = _stated_points(state)
     for role, said in state.claims:
         if role != "first":
             continue
-        again = [i for i, s in enumerate(plain) if s.line == said.line and s.value[1] == said.value]
+        again = [
+            i for i, s in enumerate(points) if s.line == said.line and s.value[1] == said.value
+        ]
         if again:
-            del plain[again[-1]]
-    last = {s.text: i for i, s in enumerate(plain)}  # each point where it was last given
-    return sorted(last, key=last.__getitem__)[-2:]
+            del points[again[-1]]
+    last = {s.text: s for s in points}  # each point where it was last given
+    return sorted(last.values(), key=points.index)[-2:]
 
 
 def _coordinates(state: State) -> str:
@@ -78,11 +120,9 @@ def _coordinates(state: State) -> str:
 
 
 def _plane(state: State) -> list[str]:
-    points = _plain_points(state)
-    point = points[-1].text if points else _coordinates(state)
-    if not point:
-        hits = [s.text for r, s in state.claims if r == "hit"]
-        point = hits[-1] if hits else ""
+    hits = [s for r, s in state.claims if r == "hit" and s.text]
+    given = sorted([*_stated_points(state), *hits], key=lambda s: s.line)
+    point = given[-1].text if given else _coordinates(state)  # the last point written
     out = [point]
     if not point and state.tvals is not None:
         out.append(", ".join(f"t = {t}" for t in state.tvals.text.split(", ")))
@@ -98,8 +138,24 @@ def _said(state: State, role: str, word: str) -> str:
 
 
 def _box(state: State) -> list[str]:
+    """The points said to be where the line touches, enters and leaves (the exit, unsaid, the
+    last point after the entry); without those words, the last two points given, the entry
+    first (at the smaller of their t, when both have one), or the one point."""
     roles = (("touch", "touches"), ("entry", "enters"), ("first", "enters"), ("exit", "leaves"))
-    return [_said(state, role, word) for role, word in roles]
+    said = [_said(state, role, word) for role, word in roles]
+    entry = _claim(state, "entry") or _claim(state, "first")
+    if entry is not None and not said[0] and not said[3]:  # enters A, then P(6) = B: leaves B
+        later = [s for s in _stated_points(state) if s.line > entry.line]
+        later = [s for s in later if s.value[1] != entry.value]
+        said[3] = f"leaves {later[-1].text}" if later else ""
+    if any(said):
+        return said
+    points = _last_two(state)
+    if len(points) == 2 and all(s.value[0] is not None for s in points):
+        points.sort(key=lambda s: order_key(s.value[0]))
+    if len(points) == 2:
+        return [f"enters {points[0].text}", f"leaves {points[1].text}"]
+    return [s.text for s in points]
 
 
 def _sphere(state: State) -> list[str]:
@@ -107,14 +163,19 @@ def _sphere(state: State) -> list[str]:
 
 
 def _first_hit(state: State) -> str:
+    """The point said to be the first hit; else the point at the student's smallest t ≥ 0, or
+    the one point the working gives."""
     said = _said(state, "first", "first")
     if said:
         return said
+    points = _stated_points(state)
     t = first_ahead(state.t_values(), state.t_values())  # their smallest t ≥ 0
     if t is not None:
-        for s in state.points:
+        for s in points:
             if s.value[0] is not None and same(s.value[0], t):
                 return f"first {s.text}"
+    if len({s.text for s in points}) == 1:
+        return f"first {points[0].text}"
     return ""
 
 

@@ -23,7 +23,7 @@ from ..rules import DIGITS, Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
 from . import facts
 from . import subjects as S
-from .answer import answer_text
+from .answer import answer_text, keep_coordinates
 from .chains import evaluate, judge_chain, judge_interval, symbols
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
 from .equations import judge_entry_t, judge_equation, judge_t
@@ -51,7 +51,7 @@ def read_working(source: str) -> str:
         try:
             data = read_regular(path, most, "working")
             size = len(data)
-            text = data[:most].decode("utf-8-sig") if size <= most else ""
+            text = data[:most].decode("utf-8") if size <= most else ""
         except FileNotFoundError:
             raise WorkingError(f"cannot read the working {source}: there is no such file") from None
         except IsADirectoryError:
@@ -65,6 +65,7 @@ def read_working(source: str) -> str:
             f"the working is more than {most:,} bytes long; raysolve reads at most {most:,} "
             "(a working is one step a line)"
         )
+    text = text.removeprefix("\ufeff")  # a byte-order mark (Notepad's), from a file or stdin
     if "\x00" in text:
         raise WorkingError("the working is not plain text (it has NUL bytes in it)")
     text = working_of(text)  # a tutor's transcript (raysolve tutor --transcript) is its lines
@@ -279,6 +280,7 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
             found = [right("note", "")]  # "on the side when ‖w⊥ + t v⊥‖ = r": a condition
         findings += found
     findings += word_claims(line, roles, number, state)
+    keep_coordinates(line, number, state)  # for the answer's point
     return findings
 
 
