@@ -199,3 +199,14 @@ def test_the_true_point_after_a_t_off_in_its_last_digit_is_right():
         assert [c.verdict for c in check.lines] == ["follows", "wrong", "follows"]
     check = check_working(solution, start + "P(1.179) = (3.5, -0.821, 0.642)\n")
     assert check.lines[2].verdict == "wrong"
+
+
+@pytest.mark.parametrize(
+    ("formula", "code"),
+    [("R = 2(n.L)n + L", "reflected-sign.n-dot-l"), ("R = L - 2(n.L)n", "reflected-sign")],
+)
+def test_r_written_as_a_wrong_formula_has_the_answer_checkers_code(formula, code):
+    text = f"n = (0, 1, 0)\nL = -v = (-1/√6, -1/√6, -2/√6)\nn.L = -1/√6\n{formula}\n"
+    check = check_exercise_working("reflect-example", text)
+    assert check.lines[3].verdict == "wrong"
+    assert [f.mistake for f in check.lines[3].findings] == [code]

@@ -342,4 +342,7 @@ CODES = {
     "touch-wrong-behind": "touch-claimed",
     "touch-wrong-none": "touch-claimed",
     "t-signs": T_SIGN.key,
+    # R written as a formula the wrong way: the value is the catalogue's, and so is the code
+    "R-sign-L": "reflected-sign.n-dot-l",  # 2(n·L)n + L = −(−2(n·L)n − L)
+    "R-reversed": "reflected-sign",  # L − 2(n·L)n = −R
 }

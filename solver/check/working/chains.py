@@ -23,6 +23,7 @@ from ...parse.working import (
     places_of,
     read_line,
 )
+from ...printing import fmt
 from ...words import noun
 from . import expect as E
 from .facts import Facts, State, Stated
@@ -175,17 +176,11 @@ def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list
     if prior is not None:  # the slip of an earlier line said again: it is marked once, there
         return [right("follows-own", expect.step, line=prior.line, again=True)]
     named = re.fullmatch(r"[A-Za-z][A-Za-z0-9_₀]*", span.text.strip())
-    text = _shown(own) if named else span.text  # v → the vector it stands for
+    text = fmt(own, "unicode") if named else span.text  # v → the vector it stands for
     given = Given(own, text, places, component_texts(line, span), line.formula(span))
     return diagnose(expect, given, state) or [
         wrong("value-unknown", expect.step, name=expect.what, given=span.text)
     ]
-
-
-def _shown(value: Any) -> str:
-    from ...printing import fmt
-
-    return fmt(value, "unicode")
 
 
 def _match(
