@@ -15,12 +15,13 @@ from dataclasses import replace
 
 from ...core.vector import Vec3
 from ...errors import LimitError
+from ...words import wording
 from ..letters import parameter_of, respelled
 from .choose import choose
 from .clean import clean, decimals_of
-from .found import Found, classify, corners, gap_words, worded
-from .kinds import KINDS, Kind, QuestionError, Reading
-from .messages import say
+from .found import Found, RoleClash, bound_after, classify, corners, gap_words, worded
+from .kinds import KINDS, Kind, Reading
+from .messages import QuestionError, say
 from .scan import Piece, scan, words
 
 __all__ = ["KINDS", "MAX_LENGTH", "Kind", "QuestionError", "Reading", "clean", "read_question"]
@@ -65,6 +66,12 @@ def gather(text: str) -> list[Found]:
             current, k = joined, k + 1
         found.append(current)
         k += 1
+    try:
+        found = bound_after(found, text)
+    except RoleClash as clash:
+        names = wording()["question-found"]
+        roles = {"before": names[clash.before], "after": names[clash.after]}
+        raise QuestionError(say("two-roles", text=clash.found.source, **roles)) from None
     for pattern, role in _ORIGIN_PHRASES:
         for m in re.finditer(pattern, text, re.IGNORECASE):
             piece = Piece("the origin", m.start(), m.end())

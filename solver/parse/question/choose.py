@@ -7,8 +7,9 @@ from collections.abc import Set
 
 from ...words import wording
 from .found import Found
-from .kinds import KINDS, OBJECTS, Given, Kind, QuestionError, Reading, candidates, notes_of
-from .messages import describe, error_text, joined, missing_words, say
+from .guard import guard
+from .kinds import KINDS, OBJECTS, Given, Kind, Reading, candidates, notes_of
+from .messages import QuestionError, describe, error_text, joined, missing_words, say
 
 _ORDER = ("ray", "plane", "box", "sphere", "direction", "point", "normal")
 _USEFUL = ("ray", *OBJECTS)
@@ -25,7 +26,9 @@ def choose(found: list[Found], text_words: Set[str], text: str = "") -> Reading:
     kind = asked[0] if asked else _one_object(plain, offers) if plain else None
     if kind is None:
         raise QuestionError(_why_not(found, offers, text_words))
-    return _reading(kind, offers, kind.only_where(text_words))
+    reading = _reading(kind, offers, kind.only_where(text_words))
+    guard(reading, found, text)
+    return reading
 
 
 def _none_glued(found: list[Found], text: str) -> None:
@@ -64,6 +67,7 @@ def _named(given: Given, name: str) -> bool:
 def _reading(kind: Kind, offers: dict[str, list[Given]], only_where: bool) -> Reading:
     inputs, values = {}, {}
     notes: list[tuple[str, dict[str, object]]] = []
+    sources: tuple[Found, ...] = ()
     for role, name in kind.needs:
         given = offers[role]
         if len(given) > 1:
@@ -72,6 +76,7 @@ def _reading(kind: Kind, offers: dict[str, list[Given]], only_where: bool) -> Re
             raise QuestionError(say("two", what=what, first=first, second=second))
         inputs[name], values[name] = given[0].text, given[0].value
         notes += notes_of(given[0])
+        sources += given[0].sources
     return Reading(
         kind.key,
         kind.solve,
@@ -80,6 +85,7 @@ def _reading(kind: Kind, offers: dict[str, list[Given]], only_where: bool) -> Re
         kind.exact_only,
         notes=tuple(notes),
         only_where=only_where,
+        sources=sources,
     )
 
 

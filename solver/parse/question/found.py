@@ -58,11 +58,15 @@ VECTOR_CUES = {
 }
 LABEL_ROLES = {"v": "direction", "d": "direction", "n": "normal", "c": "centre", "p0": "origin"}
 #: the notes' L: a direction TOWARDS the light ('the light source lies in the direction …',
-#: 'the direction to the light', 'L = …'), not the direction the light travels
+#: 'the direction to the light', 'L = …'), not the direction the light travels; where a giver of
+#: light (a source, the sun, a lamp) is, or light comes from one, in a direction: 'the sun is in
+#: the direction …', 'light comes from a source in the direction …'
+_GIVERS = r"(?:source|lamp|sun|star|bulb|torch|lantern)s?"
 _TOWARDS_LIGHT = re.compile(
-    r"\b(?:(?:towards?|to|of) (?:the )?(?:light|lamp|source)|(?:source|lamp|light) "
+    r"\b(?:(?:towards?|to|of) (?:the )?(?:light|lamp|source|sun)|(?:source|lamp|light|sun) "
     r"(?:\w+ )?(?:lies|lie|lying|is|located|situated|placed|sits)(?: \w+)? (?:in )?(?:the )?"
-    r"(?:direction|along))\b(?: source)?(?: (?:is|lies|direction))*(?: (?:in )?(?:the )?direction)?"
+    r"(?:direction|along)|" + _GIVERS + r" (?:is |lies |lying |that is |which is )?(?:in|along) "
+    r"(?:the )?direction)\b(?: source)?(?: (?:is|lies|direction))*(?: (?:in )?(?:the )?direction)?"
     r"(?: of)?(?: the)?(?: vector)?\Z"
 )
 #: words that make a vector after 'light … direction' the direction the light travels
@@ -232,3 +236,64 @@ def _vectors(found: list[Found], k: int, n: int) -> bool:
     """Whether found[k : k + n] are n vectors."""
     run = found[k : k + n]
     return len(run) == n and all(g.what == "vector" for g in run)
+
+
+_OWNER = r"(?:ray|beam|line|light|sphere|cylinder|plane|mirror)"
+_THE = r"(?:which |that )?is (?:its|the|the " + _OWNER + r" s) "
+#: role words AFTER a vector or number, which name it: '(0, 1, −1) is its direction',
+#: '(0, 0, 5) is where the ray starts', '(1, 1, 1) is the start', '5 is its radius'
+_AFTER = (
+    (re.compile(_THE + r"(?:direction|direction vector)\b"), "direction"),
+    (
+        re.compile(
+            r"(?:which |that )?is where (?:the (?:ray|beam|line|light) |it )?"
+            r"(?:starts|begins|leaves|sets out|is fired)\b|"
+            + _THE
+            + r"(?:start|starting point|start point|initial point|beginning)\b"
+            r"|(?:which |that )?is (?:its|the (?:ray|beam|line) s) origin\b"
+        ),
+        "origin",
+    ),
+    (re.compile(_THE + r"(?:centre|center)\b"), "centre"),
+    (re.compile(_THE + r"(?:unit )?normal\b"), "normal"),
+    (re.compile(_THE + r"radius\b"), "radius"),
+)
+_WEAK = ("", "point")
+
+
+class RoleClash(RaysolveError):
+    """The words before a vector and the words after it give it two roles."""
+
+    def __init__(self, found: Found, before: str, after: str) -> None:
+        super().__init__(found.source)
+        self.found, self.before, self.after = found, before, after
+
+
+def bound_after(found: list[Found], text: str) -> list[Found]:
+    """Each vector (or radius) that role words after it name — '(0, 1, −1) is its direction' —
+    given that role; the words are then no longer read as the lead of the next piece (in
+    '(0, 0, 5) is where the ray starts and (0, 1, −1) …', 'starts' names the first vector)."""
+    out: list[Found] = []
+    strip = 0
+    for k, f in enumerate(found):
+        piece = f.piece
+        if piece is None:
+            out.append(f)
+            continue
+        if strip and f.what in ("vector", "number"):
+            f = classify(replace(piece, lead=piece.lead[strip:]))
+        strip = 0
+        end = found[k + 1].piece.start if k + 1 < len(found) and found[k + 1].piece else None
+        trail = " ".join(words(text[piece.end : end]))
+        for pattern, role in _AFTER:
+            m = pattern.match(trail)
+            if m is None or f.what not in ("vector", "number"):
+                continue
+            if (role == "radius") != (f.what == "number"):
+                continue
+            if f.role not in _WEAK and f.role != role:
+                raise RoleClash(f, f.role, role)
+            f, strip = replace(f, role=role), len(m.group(0).split())
+            break
+        out.append(f)
+    return out

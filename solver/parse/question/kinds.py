@@ -8,17 +8,16 @@ problem is one entry in the table; a new shape one more entry in :data:`found.SH
 from __future__ import annotations
 
 from collections.abc import Iterable, Set
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
 from ...core.entities import Ray
 from ...core.vector import Vec3
-from ...errors import RaysolveError
 from ..objects import parse_plane, parse_ray, parse_sphere
 from ..rays import is_symmetric
+from .agree import oriented, restated_ray, restated_sphere, shown
 from .found import SHAPES, Found
-from .messages import say
 
 REFLECT = frozenset(
     {"reflect", "reflects", "reflected", "reflection", "reflective", "reflecting", "mirror"}
@@ -30,10 +29,6 @@ SIDE = frozenset({"front", "behind", "back", "side", "sides", "face"})
 FIRST = frozenset({"first", "nearest", "nearer", "closest", "closer", "earlier", "earliest"})
 #: words with which 'behind' is about the ray's start, not a side of the plane
 START = frozenset({"start", "starts", "started", "origin"})
-
-
-class QuestionError(RaysolveError):
-    """A question that cannot be read: the message names what was found and what is missing."""
 
 
 @dataclass(frozen=True)
@@ -84,6 +79,8 @@ class Given:
     text: str
     value: object
     sources: tuple[Found, ...]
+    #: what reading it took that the question could have meant otherwise (see :func:`notes_of`)
+    notes: tuple[tuple[str, dict[str, object]], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -103,6 +100,8 @@ class Reading:
     #: the question asks only where (not the side, nor the point met first): its sentence
     #: (``key``-where) says the working gives the rest too
     only_where: bool = False
+    #: the pieces of the question the reading is made of
+    sources: tuple[Found, ...] = field(default=(), compare=False)
 
 
 def _distinct(items: Iterable[Given]) -> list[Given]:
@@ -121,6 +120,10 @@ def _of(found: list[Found], what: str, role: str = "") -> list[Given]:
 
 def _rays(found: list[Found]) -> list[Given]:
     rays = _of(found, "ray")
+    if len(rays) == 1:  # a start or direction said again must be the ray's own
+        again = [f for f in found if f.what == "vector" and f.role in ("origin", "direction")]
+        notes = restated_ray(rays[0].value, shown(rays[0].sources[0]), again)  # type: ignore[arg-type]
+        return [replace(rays[0], notes=notes)]
     if rays:
         return rays
     starts, directions = _of(found, "vector", "origin"), _of(found, "vector", "direction")
@@ -158,22 +161,17 @@ def _two_points(starts: list[Given], throughs: list[Given]) -> list[Given]:
 
 
 def _spheres(found: list[Found]) -> list[Given]:
+    """Spheres as written, or 'the sphere of radius 2 centred at (1, 2, 0)'; a radius or a
+    centre in words beside an equation must be the equation's."""
     written = _of(found, "sphere")
     radii, centres = _of(found, "number", "radius"), _of(found, "vector", "centre")
-    if len(radii) == 1 and len(centres) == 1:
-        text = f"centre {centres[0].text} radius {radii[0].text}"
-        worded = Given(text, parse_sphere(text), centres[0].sources + radii[0].sources)
-        for sphere in written:
-            if sphere.value != worded.value:
-                raise QuestionError(
-                    say(
-                        "disagree",
-                        sphere=sphere.sources[0].source,
-                        radius=radii[0].text,
-                        centre=centres[0].sources[0].source,
-                    )
-                )
-        return written or [worded]
+    radius = radii[0].sources[0] if len(radii) == 1 else None
+    centre = centres[0].sources[0] if len(centres) == 1 else None
+    for sphere in written:
+        restated_sphere(sphere.value, sphere.sources[0].source, radius, centre)  # type: ignore[arg-type]
+    if not written and radius is not None and centre is not None:
+        text = f"centre {centre.text} radius {radius.text}"
+        return [Given(text, parse_sphere(text), (centre, radius))]
     return written
 
 
@@ -191,6 +189,10 @@ def _planes(found: list[Found]) -> list[Given]:
         and f.role in ("point", "origin", "through", "")
     )
     normals = _of(found, "vector", "normal")
+    if len(written) == 1 and len(normals) == 1:  # 'the plane z = 0 with normal (0, 0, −1)'
+        plane = written[0]
+        text, value, notes = oriented(plane.value, plane.text, normals[0].sources[0])  # type: ignore[arg-type]
+        return [Given(text, value, plane.sources + normals[0].sources, notes)]
     if written or len(points) != 1 or len(normals) != 1:
         return written
     text = f"point {points[0].text} normal {normals[0].text}"
@@ -225,6 +227,10 @@ def _travels(light: Given) -> Given:
 
 def notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
     """What a reading of ``given`` took that the words could have meant otherwise."""
+    return given.notes + _notes_of(given)
+
+
+def _notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
     light = next((f for f in given.sources if f.role == "light"), None)
     if light is not None:
         return (("light", {"light": light.value, "direction": given.value}),)

@@ -9,6 +9,10 @@ from ...words import wording
 from .found import Found
 
 
+class QuestionError(RaysolveError):
+    """A question that cannot be read: the message names what was found and what is missing."""
+
+
 def say(key: str, **values: object) -> str:
     """The message ``key`` of [question-errors] with its {names} filled in."""
     return wording()["question-errors"][key].format(**values)
