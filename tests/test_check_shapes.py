@@ -13,6 +13,7 @@ import sympy as sp
 from solver import api, problems
 from solver.check import check_solution
 from solver.check.feedback import sentences
+from solver.core.vector import Vec3
 from solver.errors import ParseError
 from solver.parse.answer.grammar import hint
 
@@ -109,3 +110,16 @@ def test_an_unreadable_answer_to_a_cylinder_says_how_to_write_one():
     with pytest.raises(ParseError) as err:
         check_solution(s, "the ray touches it and crosses it")
     assert err.value.hint == hint("cylinder")
+
+
+def test_r_off_a_mirror_cylinder_with_its_normal_not_made_unit_is_named():
+    """R = 2(n·L)n − L with n = (2, 0, 0), the radial vector at (2, 0, 2) not made a unit
+    vector, is named as off a mirror sphere (the shape's own raw normal, ``raw_normal_at``)."""
+    solution = api.solve_text(
+        "reflect", ray="(3,0,1)+t(-1,0,1)", cylinder="from (0,0,0) to (0,0,4) radius 2"
+    )
+    v = check_solution(solution, "(2,0,2), R = (7/√2, 0, 1/√2)")
+    assert (v.score, v.codes) == (sp.Rational(1, 2), ["normal-not-unit"])
+    cylinder = solution.problem["cylinder"]
+    assert cylinder.raw_normal_at(Vec3(2, 0, 2)) == Vec3(2, 0, 0)
+    assert cylinder.raw_normal_at(Vec3(0, 0, 4)) == Vec3(0, 0, 4)  # the top cap: u

@@ -79,6 +79,9 @@ class Graph:
         centre = getattr(self.shape, "centre", None)
         if isinstance(centre, Vec3) and self.get("P") is not None:
             return self.get("P") - centre
+        at = getattr(self.shape, "raw_normal_at", None)  # the shape's own (a cylinder's radial)
+        if callable(at) and self.get("P") is not None:
+            return at(self.get("P"))
         raw = getattr(self.shape, "normal", None) if self.ray is not None else None
         if isinstance(raw, Vec3):
             return raw

@@ -138,6 +138,14 @@ class Cylinder:
             total = total + normals[p]()
         return total if len(parts) == 1 else unit_vec(total)
 
+    def raw_normal_at(self, point: Vec3, part: tuple = ()) -> Vec3:
+        """The normal before it is made a unit vector: on the side the radial vector (P less
+        its foot on the axis), on a cap ±u; at a rim the unit normal itself."""
+        parts = part or self.parts_at(point) or ("side",)
+        if len(parts) != 1:
+            return self.normal_at(point, part)
+        return {"side": self.radial(point), "base": -self.axis, "top": self.axis}[parts[0]]
+
     def result(self, ray: Ray, found: Crossings | None = None) -> CylinderResult:
         if found is None:
             an = self.analyse(ray)
