@@ -109,15 +109,15 @@ CONFLICTS = [
     (
         ["reflect", "--direction", "(1, 0, 0)", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1"],
         (
-            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
-            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
+            "--direction goes with --mirror or --normal (light along a direction reflected off "
+            "a mirror), not with --ray and --sphere"
         ),
     ),
     (
         ["reflect", "--ray", R],
         (
-            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
-            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
+            "--ray goes with one shape: give --plane, --box, --sphere, --cylinder, --triangle, "
+            "or --mirror"
         ),
     ),
     (
@@ -130,10 +130,7 @@ CONFLICTS = [
             "--triangle",
             "(0,0,0), (1,0,0), (0,1,0)",
         ],
-        (
-            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
-            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
-        ),
+        "--ray goes with one shape: --box and --triangle were given",
     ),
     (
         ["reflect", "--direction", "(1, 0, 0)", "--cylinder", "from (0,0,0) to (0,2,0) radius 1"],
@@ -141,10 +138,7 @@ CONFLICTS = [
     ),
     (
         ["reflect", "--ray", R, "--sphere", "x^2 + y^2 + z^2 = 1", "--mirror", "z = 0"],
-        (
-            "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one of "
-            "--box, --sphere, --cylinder, --triangle (and no --direction or --normal)"
-        ),
+        "--ray goes with one shape: --sphere and --mirror were given",
     ),
 ]
 

@@ -108,8 +108,6 @@ def test_core_imports_nothing_but_itself_sympy_the_errors_and_the_records():
 #: question reader's shape words (issue 21: at most five); none of them tells a problem's kind
 #: apart: an option's name, or a label a student writes
 NAME_COMPARES = {
-    ("cli/solve.py", "'plane' in given"),  # --plane given to reflect is the notes' --mirror
-    ("cli/solve.py", "k.name != 'plane'"),  # the options listed beside --mirror, not again
     ("parse/objects.py", "kw.text.lower() == 'normal'"),  # the word 'normal' in a mirror
     ("check/reflect.py", "'normal' in labelled"),  # an answer's 'normal' label
     ("check/reflect.py", "name == 'normal'"),

@@ -112,7 +112,8 @@ def _reflect_command(app: typer.Typer) -> None:
             if direction is not None:
                 raise RaysolveError("give the light as --direction v or as --light L, not both")
             direction = _travelling(light)
-        finish(_reflect(direction, mirror, normal, ray, shapes, out.mode.value), out)
+        labels = {"direction": "--light"} if light is not None else {}
+        finish(_reflect(direction, mirror, normal, ray, shapes, out.mode.value, labels), out)
 
     sig = inspect.signature(reflect)
     params = [p for p in sig.parameters.values() if p.kind is not p.VAR_KEYWORD]
@@ -141,30 +142,12 @@ def _travelling(light: str) -> str:
         raise InputError("light", err) from err
 
 
-def _reflect(direction, mirror, normal, ray, shapes: dict, mode: str) -> Solution:
-    """Check which form of reflect was asked for; conflicting options get a clear message."""
-    given = {name: text for name, text in shapes.items() if text is not None}
-    if "plane" in given and mirror is None:  # --plane is the notes' --mirror
-        mirror = given.pop("plane")
-    options = ", ".join(k.option for k in _MIRRORS if k.name != "plane")
-    if ray is not None:
-        if direction or normal or len(given) + (mirror is not None) != 1:
-            raise RaysolveError(
-                "a ray is reflected off one mirror: give --ray with --mirror PLANE or with one "
-                f"of {options} (and no --direction or --normal)"
-            )
-        return solve_text("reflect", mode=mode, ray=ray, mirror=mirror, **given)
-    if given:
-        raise RaysolveError(
-            f"off a {next(iter(given))}, give --ray too (a direction has no hit point)"
-        )
-    if direction is None:
-        raise RaysolveError(
-            "give --direction with --mirror or --normal "
-            f"(or --ray with --mirror or one of {options})"
-        )
-    if mirror is not None and normal is not None:
-        raise RaysolveError("give the mirror as --mirror PLANE or as --normal VECTOR, not both")
-    if mirror is None and normal is None:
-        raise RaysolveError("give the mirror as --mirror PLANE or as --normal VECTOR")
-    return solve_text("reflect", mode=mode, direction=direction, mirror=mirror, normal=normal)
+def _reflect(direction, mirror, normal, ray, shapes: dict, mode: str, labels: dict) -> Solution:
+    """The form of reflect asked for (solver.api.kind_of): every option given is used, or the
+    options that do not go together are named in one line."""
+    from ..api import kind_of
+
+    texts = {"direction": direction, "mirror": mirror, "normal": normal, "ray": ray, **shapes}
+    texts = {name: text for name, text in texts.items() if text is not None}
+    kind = kind_of(texts, reflect=True, labels=labels)
+    return solve_text(kind, mode=mode, **texts)

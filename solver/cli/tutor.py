@@ -1,13 +1,14 @@
 """``raysolve tutor``: the student writes the working one line at a time and each line is judged
-at once; ``hint``, ``why``, ``show``, ``answer`` and ``quit`` at any moment. Piped, each verdict is
-printed as its line is read; at a terminal, a prompt with history and editing. Parses, calls,
-renders: the session is :class:`solver.tutor.Tutor`."""
+at once; ``hint``, ``why``, ``show``, ``answer``, ``quit`` and ``help`` (or ``?``) at any moment.
+Piped, each verdict is printed as its line is read; at a terminal, a prompt with history and
+editing. Parses, calls, renders: the session is :class:`solver.tutor.Tutor`."""
 
 from __future__ import annotations
 
 import contextlib
 import inspect
 import json as jsonlib
+import os
 import sys
 import typing
 from collections.abc import Callable, Iterator
@@ -27,7 +28,8 @@ EPILOG = (
     "raysolve tutor 'Find where the ray P = (-3, 0, 0) + t(1, 1, 0) meets the sphere "
     "x^2 + y^2 + z^2 = 5.' --transcript session.jsonl --course course.toml"
 )
-COMMANDS = ("hint", "why", "show", "answer", "quit")
+COMMANDS = ("hint", "why", "show", "answer", "quit", "help")
+ALIASES = {"?": "help"}
 
 
 def register(app: typer.Typer) -> None:
@@ -59,6 +61,9 @@ def register(app: typer.Typer) -> None:
             Path | None,
             typer.Option("--transcript", metavar="FILE", help="Write the session as JSON lines."),
         ] = None,
+        force: Annotated[
+            bool, typer.Option("--force", help="Overwrite the transcript file if it exists.")
+        ] = False,
         plain: PlainOpt = False,
         **shapes: str | None,
     ) -> None:
@@ -69,10 +74,10 @@ def register(app: typer.Typer) -> None:
         given = {k: v for k, v in shapes.items() if v is not None}
         texts = {"ray": ray, "direction": direction, "mirror": mirror, "normal": normal}
         texts |= {"point": point}
-        if transcript is not None and not transcript.parent.is_dir():
-            raise RaysolveError(_say("transcript-folder", path=transcript))
+        if transcript is not None:
+            _writable(transcript, force)  # before the session, not after it
         session = _session(problem, texts, given, reflect, course)
-        raise typer.Exit(run(session, plain, transcript))
+        raise typer.Exit(run(session, plain, transcript, force))
 
     hints = typing.get_type_hints(tutor, include_extras=True)  # resolved here, not in friendly's
     tutor.__annotations__ = hints
@@ -100,6 +105,19 @@ def _say(key: str, **values: Any) -> str:
     return tutor_line(key, **values)
 
 
+def _writable(path: Path, force: bool) -> None:
+    """Refuse a transcript that cannot be written, as every output file is refused before the
+    work: a folder, an existing file without --force, a device; a missing or read-only folder."""
+    from ..fileout import refuse_existing
+
+    refuse_existing(path, force=force)
+    folder = path.parent
+    if not folder.is_dir():
+        raise RaysolveError(_say("transcript-folder", path=path))
+    if not os.access(folder, os.W_OK):
+        raise RaysolveError(_say("transcript-read-only", path=path, folder=folder))
+
+
 def _session(problem, texts: dict, shapes: dict, reflect: bool, course_path) -> Any:
     """The session asked for: by id, by question, or by the solving commands' options."""
     from ..api import Tutor
@@ -121,15 +139,11 @@ def _session(problem, texts: dict, shapes: dict, reflect: bool, course_path) -> 
         return Tutor.for_question(problem, **options)
     if not typed and not shapes:
         raise RaysolveError(_say("no-problem"))
-    if "point" in typed:
-        return Tutor.for_problem("normal", **typed, **shapes, **options)
-    if "direction" in typed or "mirror" in typed or reflect:
-        if reflect and not ("ray" in typed and len(shapes) == 1):
-            raise RaysolveError(_say("reflect-needs"))
-        return Tutor.for_problem("reflect", **typed, **shapes, **options)
-    if len(shapes) != 1 or "ray" not in typed:
-        raise RaysolveError(_say("no-problem"))
-    kind = next(iter(shapes))
+    if reflect and "ray" not in typed:
+        raise RaysolveError(_say("reflect-needs"))
+    from ..api import kind_of
+
+    kind = kind_of([*typed, *shapes], reflect=reflect)  # every option used, or refused
     return Tutor.for_problem(kind, **typed, **shapes, **options)
 
 
@@ -163,7 +177,7 @@ def _asker() -> Callable[[str], str]:
     return input
 
 
-def run(session: Any, plain: bool, transcript: Path | None) -> int:
+def run(session: Any, plain: bool, transcript: Path | None, force: bool = True) -> int:
     """The session's loop; exit 0 when the working states the answer, 1 otherwise."""
     from ..render import tutor as view
 
@@ -180,11 +194,15 @@ def run(session: Any, plain: bool, transcript: Path | None) -> int:
         prompt = "prompt-plain" if plain else "prompt"
         for raw in _lines(lambda: _say(prompt, number=session.number)):
             command = raw.strip().lower()
+            command = ALIASES.get(command, command)
             if not command:
                 continue
             if command == "quit":
                 break
-            if command == "hint":
+            if command == "help":
+                for row in _commands(fix):
+                    say(row, markup=False, soft_wrap=True)
+            elif command == "hint":
                 say(view.hint(session.hint(), plain), soft_wrap=True)
             elif command == "why":
                 say(fix(session.why()), markup=False, soft_wrap=True)
@@ -205,7 +223,7 @@ def run(session: Any, plain: bool, transcript: Path | None) -> int:
         pass
     finally:
         if transcript is not None:
-            _write(transcript, session.transcript())
+            _write(transcript, session.transcript(), force)
     say("")
     summary = session.summary()
     if not revealed:  # a session left with an answer stated that is not yet right says so
@@ -216,11 +234,20 @@ def run(session: Any, plain: bool, transcript: Path | None) -> int:
     return 0 if session.done else 1
 
 
-def _write(path: Path, events: list[dict]) -> None:
+def _commands(fix: Callable[[str], str]) -> list[str]:
+    """What ``help`` (or ``?``) prints: the commands the tutor takes, a line each."""
+    from ..words import wording
+
+    words = wording()["tutor-commands"]
+    width = max(len(c) for c in COMMANDS)
+    return [fix(_say("help"))] + [fix(f"  {c:<{width}}  {words[c]}") for c in COMMANDS]
+
+
+def _write(path: Path, events: list[dict], force: bool) -> None:
     from ..fileout import write_atomic
 
     text = "".join(jsonlib.dumps(e, ensure_ascii=False) + "\n" for e in events)
-    write_atomic(path, text, force=True)
+    write_atomic(path, text, force=force)
 
 
 __all__ = ["COMMANDS", "EPILOG", "register", "run"]
