@@ -18,7 +18,7 @@ from ..words import noun, wording
 from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface
 from .points import SHAPE, Target, mark_points
 
-LABELS = (None, "point", "entry", "exit")
+LABELS = (None, "point", "entry", "exit", "first")
 
 
 def target(ctx: Context) -> Target:
@@ -59,9 +59,8 @@ def _target(ctx: Context) -> Target:
 def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
     """The points of any shape; the part each is on, where the answer names it; then what is
     the kind's own (``Kind.own_marks``: the plane's side)."""
-    tg = target(ctx)  # 'first' is a label of the point itself where no first hit is marked
-    labels = LABELS if tg.solid and tg.apart is None else (*LABELS, "first")
-    given = items_of(answer, ctx.ray, labels)
+    tg = target(ctx)  # a point given as the first hit is one of the points too
+    given = items_of(answer, ctx.ray, LABELS)
     marked = mark_points(answer, ctx, tg, given)
     own = ctx.graph.own.own_marks
     for m in marked:

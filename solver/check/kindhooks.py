@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from ..core.crossings import Event
 from ..parse.answer.pieces import Answer
+from .labels import named, said_wrongly
 from .marks import Context, Item, Marked, claim
 from .points import touches
 
@@ -47,12 +48,19 @@ def side(m: Marked, answer: Answer, ctx: Context) -> None:
 
 
 class EntryExit:
-    """The box's crossings told apart: ``entry`` and ``exit`` (one ``point`` for a touch)."""
+    """The box's crossings told apart: ``entry`` and ``exit`` (one ``point`` for a touch). Its
+    labels are the parts the question asks, so a point under the other end's label is wrong.
+    ``Kind.apart``'s interface is the set's (:class:`solver.check.labels.AsSet`): ``pair``,
+    ``fits``, ``misplaced``, ``labelled`` and ``asks_labels``."""
+
+    asks_labels = True
 
     @staticmethod
     def pair(items: list[Item], want: tuple, roots: tuple, ctx: Context):
         """(each part's name and crossing, the item given for each, the items left): labelled
-        items to their parts, the rest in order (the first given is the entry)."""
+        items to their parts; a labelled one whose part is taken (or not there: the ray starts
+        inside) to the part it is, by value; a touch's one point by value; the rest in order
+        (the first given is the entry)."""
         if touches(roots):
             names = [("point", roots[0])]
         else:
@@ -60,14 +68,26 @@ class EntryExit:
         wanted = [n for n, _ in names]
         slots: dict[str, Item] = {}
         for item in items:
-            name = "entry" if item.label == "first" else item.label
+            name = named(item, names)
             if name in wanted and name not in slots:
                 slots[name] = item
         left = [item for item in items if item not in slots.values()]
+        for name, hit in names:
+            by_value = [g for g in left if g.label in ("entry", "exit", "first") or name == "point"]
+            found = next((g for g in by_value if g.matches(hit.t, hit.point, ctx.rules)), None)
+            if name not in slots and found is not None:
+                slots[name] = found
+                left.remove(found)
         for name in wanted:
             if name not in slots and left:
                 slots[name] = left.pop(0)
         return names, slots, left
+
+    @staticmethod
+    def fits(item: Item, name: str, hit, names) -> bool:
+        """Whether the item's label is its part's (a touch's one point: any label)."""
+        telling = item.label in ("entry", "exit", "first")
+        return name == "point" or not telling or named(item, names) == name
 
     @staticmethod
     def misplaced(m: Marked, name: str, item: Item, names, slots, ctx: Context) -> bool:
@@ -90,8 +110,14 @@ class EntryExit:
             if name == "entry":  # both swapped: said once
                 m.add("entry-exit-swapped", None, **points)
             return True
-        m.add("entry-exit-swapped", name, "one" if name == "entry" else "one-exit", **points)
+        said_wrongly(m, other, name, ctx)
         return True
+
+    @staticmethod
+    def labelled(m: Marked, wrong: list, ctx: Context) -> None:
+        """Each point under the other end's label (its part is wrong): said so."""
+        for name, _, _ in wrong:
+            said_wrongly(m, name, name, ctx)
 
 
 ENTRY_EXIT = EntryExit()

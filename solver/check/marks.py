@@ -304,13 +304,24 @@ def pieces_for(answer: Answer, kind: str, labels: tuple[str | None, ...]) -> lis
     return [p for p in answer.pieces if p.kind == kind and p.label in labels]
 
 
+#: the labels that say which end of a solid a point is (another on the same point: two claims)
+_ENDS = ("entry", "exit")
+
+
 def dedupe(pieces: list[Piece]) -> list[Piece]:
-    """The same point given twice counts once (a tangent's double root)."""
+    """The same point given twice counts once (a tangent's double root), unless each time it
+    is given as another part (``enters (5, 4, 3) leaves (5, 4, 3)`` says where it leaves)."""
     out: list[Piece] = []
     for p in pieces:
-        if not any(q.kind == p.kind and q.value == p.value for q in out):
+        if not any(q.kind == p.kind and q.value == p.value and not _apart(p, q) for q in out):
             out.append(p)
     return out
+
+
+def _apart(p: Piece, q: Piece) -> bool:
+    """Two claims: the point as one end and as the other (or as an end and as a point)."""
+    ends = {p.label, q.label} & set(_ENDS)
+    return bool(ends) and p.label != q.label and {p.label, q.label} <= {*_ENDS, None, "point"}
 
 
 #: the labels a t value of an answer may carry

@@ -29,7 +29,6 @@ from .rules import DIGITS, Rules
 
 ZERO_LEVEL = Decimal("0.001")
 ZERO_TOL = Decimal("0.0005")
-MIN_FIGURES = 2
 #: how many units of the tolerance a number may be off and still be called close to the value
 CLOSE = 10
 _CTX = Context(prec=60)
@@ -205,9 +204,10 @@ def _near_miss(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
 def _why_near(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
     """Why a number that is not the value is nearly it, or None when it is simply wrong.
 
-    ``why`` is 'few' (right to the digit written, but too few figures or places), 'truncated'
-    (cut short where the rule asks for rounding), 'whole' (a whole number that is the value
-    rounded: whole numbers are exact), 'fewer' (right only to fewer figures than written),
+    ``why`` is 'few' (a decimal right to the digit written, but too few figures or places),
+    'truncated' (cut short where the rule asks for rounding), 'whole' (a whole number that is
+    the value rounded, however few its figures: whole numbers are exact, so one that is not the
+    value rounded is simply wrong), 'fewer' (right only to fewer figures than written),
     'last-digit' (one unit out in its last digit) or 'tolerance' (close, outside the
     tolerance). A sign slip, a number of another size, and a value the student could have
     written exactly to the digits given are never near misses.
@@ -227,9 +227,9 @@ def _why_near(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
     if w.place > Decimal(1).scaleb(e.adjusted()):
         return None  # written to a place above the value's first digit: another size of number
     rounded, cut = at_place(e, w.place), at_place(e, w.place, ROUND_DOWN)
+    if w.literal == "integer":  # exact, never 'right to the digits written' (number-rules.md)
+        return {"why": "whole"} if g == rounded else None
     if g in (rounded, cut):
-        if w.literal == "integer":
-            return {"why": "whole"} if w.figures >= MIN_FIGURES else _few(w, e, rules)
         if not enough(w, rules):
             return _few(w, e, rules)
         if g != rounded and not rules.truncation:
@@ -292,7 +292,6 @@ def _short(d: Decimal) -> str:
 
 
 __all__ = [
-    "MIN_FIGURES",
     "ZERO_LEVEL",
     "ZERO_TOL",
     "Written",

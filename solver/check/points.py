@@ -28,7 +28,8 @@ from .diagnose import (
     wrong_point,
     wrong_t,
 )
-from .marks import Context, Item, Marked, nearest_pairs, number_how, on_ray, point_how
+from .labels import SET, behind, repeats
+from .marks import Context, Item, Marked, number_how, on_ray, point_how
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own
 #: (``Kind.words`` in the registry)
@@ -94,10 +95,6 @@ def mark_points(answer: Answer, ctx: Context, tg: Target, given) -> list[Marked]
     ]
 
 
-def _name(i: int, count: int) -> str:
-    return f"point {i}" if count > 1 else "point"
-
-
 def points(
     answer: Answer, ctx: Context, reading: str | None, want: tuple, given, tg: Target
 ) -> Marked:
@@ -113,12 +110,11 @@ def points(
     m = Marked(reading, shown)
     if tg.apart is None:
         _first(answer, ctx, m, tg)
-        if not items and m.parts:  # a point given as the first hit is one of the points too
-            items = [Item(p) for p in answer.pieces if p.kind == "point" and p.label == "first"]
     if not want:
         return _none_expected(answer, ctx, m, items, tg)
     tangent = tg.solid and touches(roots)
-    names, slots, left = (tg.apart or SET).pair(items, want, roots, ctx)
+    pairing = tg.apart or SET
+    names, slots, left = pairing.pair(items, want, roots, ctx)
     if not items and "miss" in words:
         for name, hit in names:
             m.part(name, hit.point, None, None)
@@ -129,7 +125,11 @@ def points(
         tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, variant, **at)
         return m
     claimed_touch = tg.solid and bool(roots) and not tangent and "touch" in words
-    right = {n for n, h in names if n in slots and slots[n].matches(h.t, h.point, ctx.rules)}
+    found = [(n, slots[n], h) for n, h in names if n in slots]
+    found = [(n, g, h) for n, g, h in found if g.matches(h.t, h.point, ctx.rules)]
+    mislabelled = [(n, g, h) for n, g, h in found if not pairing.fits(g, n, h, names)]
+    wrong_label = {n for n, _, _ in mislabelled} if pairing.asks_labels else set()
+    right = {n for n, _, _ in found if n not in wrong_label}
     matched = [h for n, h in names if n in right]
     unmatched = [(n, h) for n, h in names if n not in right]
     said_behind_only = False
@@ -137,20 +137,22 @@ def points(
         item = slots.get(name)
         how = item.matches(hit.t, hit.point, ctx.rules) if item is not None else None
         said = len(m.remarks)
-        if m.part(name, hit.point, item.piece if item else None, how):
+        if name in wrong_label:  # the point, under the other part's label: the part is wrong
+            m.part(name, hit.point, item.piece, None)
+        elif m.part(name, hit.point, item.piece if item else None, how):
             if item.as_t is not None and len(m.remarks) > said:  # a t accepted as t, to its digits
                 m.remarks[-1] = replace(
                     m.remarks[-1], values={"given": item.piece.text, "exact": hit.t}
                 )
         elif item is not None:
-            if tg.apart is not None and tg.apart.misplaced(m, name, item, names, slots, ctx):
+            if pairing.misplaced(m, name, item, names, slots, ctx):
                 continue
             t_piece = _paired_t(item, items, ts)
             if item.as_t is not None or not point_from_t(m, ctx, name, item.piece, t_piece, hit.t):
                 _wrong_point(m, item, hit, name, ctx, tg)
         elif not said_behind_only and _behind_only(m, matched, unmatched, ctx, tg):
             said_behind_only = True
-        elif said_behind_only or claimed_touch:
+        elif said_behind_only or claimed_touch or _given_elsewhere(hit, slots, ctx):
             pass
         elif len(names) > 1:
             if tg.apart is not None:  # said by the part's own name: entry, exit
@@ -161,14 +163,17 @@ def points(
             touch = tangent and "touch" in words
             m.add("missing-part", name, "touch" if touch else "point", expected=hit.point)
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
+    if mislabelled:
+        pairing.labelled(m, mislabelled, ctx)
     t_values(m, ts, [h for _, h in names], ctx, tg, items)
+    left = [g for g in left if not repeats(g, slots)]  # a point again, another label: one point
     for extra in left:
         m.extra(extra.piece)
-        behind = _behind(extra, roots, want, ctx)
+        back = behind(extra, roots, want, ctx)
         off = tg.off_face(extra.piece, ctx) if extra.as_t is None else None
-        if behind is not None:
+        if back is not None:
             start = ctx.solution.problem["ray"].origin
-            at = dict(given=behind.point, t=behind.t, start=start)
+            at = dict(given=back.point, t=back.t, start=start)
             tg.add(m, "behind-start", "extra", "behind" if "behind" in tg.names else "object", **at)
         elif tangent:
             at = dict(point=roots[0].point, t=roots[0].t, given=extra.piece.text)
@@ -187,30 +192,10 @@ def points(
     return m
 
 
-class AsSet:
-    """The points of an answer paired with the crossings as a set: each crossing with a point
-    given that is it, in any order; the rest with the wrong points nearest them."""
-
-    @staticmethod
-    def pair(items: list[Item], want: tuple, roots: tuple, ctx: Context):
-        """(each part's name and crossing, the item given for each part, the items left)."""
-        names = [(_name(i, len(want)), h) for i, h in enumerate(want, 1)]
-        left, slots = list(items), {}
-        for name, hit in names:
-            found = next((g for g in left if g.matches(hit.t, hit.point, ctx.rules)), None)
-            if found is not None:
-                left.remove(found)
-                slots[name] = found
-        unmatched = [(n, h) for n, h in names if n not in slots]
-        for name, item in nearest_pairs(
-            unmatched, [g for g in left if not _behind(g, roots, want, ctx)]
-        ).items():
-            left.remove(item)
-            slots[name] = item
-        return names, slots, left
-
-
-SET = AsSet()
+def _given_elsewhere(hit: Crossing, slots: dict, ctx: Context) -> bool:
+    """Whether the answer gives this crossing's point for another part (its sentence says
+    which part the point is): then it is not said to be missing."""
+    return any(g.matches(hit.t, hit.point, ctx.rules) for g in slots.values())
 
 
 def _paired_t(item: Item, items: list[Item], ts: list[Piece]) -> Piece | None:
@@ -266,14 +251,6 @@ def _claim(m: Marked, answer: Answer, tg: Target, code: str, **values) -> None:
     if word is not None:
         m.extra(word, "claim")
     tg.add(m, code, "claim", **values)
-
-
-def _behind(item: Item, roots: tuple, want: tuple, ctx: Context) -> Crossing | None:
-    """The root behind the ray's start that the item is, when the reading leaves it out."""
-    for hit in roots:
-        if hit not in want and not hit.ahead and item.matches(hit.t, hit.point, ctx.rules):
-            return hit
-    return None
 
 
 def _wrong_point(m: Marked, item: Item, hit: Crossing, name: str, ctx: Context, tg: Target):
