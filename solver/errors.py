@@ -79,6 +79,15 @@ class LimitError(RaysolveError):
     """Input that would make the engine work too hard (huge numbers, deep nesting)."""
 
 
+class NegativeRoot(LimitError):
+    """√ of a negative number: not a real number. ``value`` is the number under the root (a
+    working's b² − 4ac worked out negative, to be judged as the student's own Δ)."""
+
+    def __init__(self, message: str, value: object = None) -> None:
+        super().__init__(message)
+        self.value = value
+
+
 class BudgetError(Exception):
     """The work ran out of its budget (CPU time, memory) while it ran.
 

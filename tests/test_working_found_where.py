@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 
 from solver import api
+from solver.check.engine import solved
 from solver.check.working import check_exercise_working, check_working
 
 BOX_RAY = "P(t) = (8 - t, 7 - t, 6 - t)\n"
@@ -210,3 +211,33 @@ def test_r_written_as_a_wrong_formula_has_the_answer_checkers_code(formula, code
     check = check_exercise_working("reflect-example", text)
     assert check.lines[3].verdict == "wrong"
     assert [f.mistake for f in check.lines[3].findings] == [code]
+
+
+@pytest.mark.parametrize(
+    ("exercise", "given", "lines", "verdicts", "why"),
+    [
+        (  # 144 − 180 for 144 + 180: the slip is the discriminant, and the miss follows from it
+            ("exercise", "sphere-exercise-i"),
+            "6t^2 - 12t - 7.5 = 0\nt = (12 ± √(144 - 180))/12\n",
+            "no real roots so the ray does not intersect the sphere\n",
+            ["follows", "wrong", "follows"],
+            "Δ = 324, not −36.",
+        ),
+        (
+            ("sphere", {"ray": "(0,5,0)+t(1,0,0)", "sphere": "x^2+y^2+z^2=1"}),
+            "t^2 + 24 = 0\nt = (0 ± √(0 - 96))/2\n",
+            "so the ray misses the sphere\n",
+            ["follows", "follows", "follows"],
+            "Right: this is true of the problem.",
+        ),
+    ],
+)
+def test_a_negative_discriminant_in_the_formula_is_judged_not_unread(
+    exercise, given, lines, verdicts, why
+):
+    how, what = exercise
+    solution = solved(what)[1] if how == "exercise" else api.solve_text(how, **what)
+    check = check_working(solution, given + lines)
+    assert [c.verdict for c in check.lines] == verdicts
+    assert check.lines[1].why() == why
+    assert check.answer.correct is (verdicts == ["follows"] * 3)  # the miss said, right or not

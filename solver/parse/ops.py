@@ -12,7 +12,7 @@ from typing import NoReturn
 
 import sympy as sp
 
-from ..errors import LimitError
+from ..errors import LimitError, NegativeRoot
 from . import values as V
 from .cursor import Cursor, T
 from .guard import sympy_bug
@@ -121,9 +121,10 @@ def root(arg: Value, column: int) -> Term:
             "raysolve takes square roots of rational numbers only"
         )
     if value < 0:
-        raise LimitError(
+        raise NegativeRoot(
             f"√({value}) at column {column + 1} is not a real number: "
-            "raysolve works with real numbers only"
+            "raysolve works with real numbers only",
+            value,
         )
     return Term(sp.sqrt(value))
 

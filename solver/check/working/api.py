@@ -12,7 +12,7 @@ import sympy as sp
 from ...core.exact import T
 from ...core.results import Solution
 from ...core.vector import Vec3
-from ...errors import LimitError, RaysolveError
+from ...errors import LimitError, NegativeRoot, RaysolveError
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
 from ...parse import MAX_LENGTH
@@ -31,6 +31,7 @@ from .facts import State, Stated
 from .findings import Finding, LineCheck, WorkingCheck, right, say, wrong
 from .numbers import RULES
 from .subjects import is_t
+from .tslips import negative_root
 
 MAX_LINES = 200
 X, Y, Z = (sp.Symbol(a, real=True) for a in "xyz")
@@ -252,6 +253,13 @@ def _judge_line(number: int, raw: str, state: State) -> LineCheck:
         findings = judge_interval(raw, state)  # 0 ≤ x ≤ 5, t ∈ [−2, 8]
         if findings is None:
             findings = _findings(read_line(raw), number, state)
+    except NegativeRoot as err:  # t = (12 ± √(144 − 180))/12: their own Δ, worked out negative
+        findings = negative_root(err.value, raw, number, state)
+        if findings is None:
+            message = str(err)
+            return LineCheck(
+                number, raw, "unread", (Finding(False, "unread", {"message": message}),)
+            )
     except (RaysolveError, ValueError, TypeError, ZeroDivisionError) as err:
         message = str(err) if isinstance(err, RaysolveError) else None  # sympy refusing a value
         message = message or f"this line cannot be worked out ({type(err).__name__})"

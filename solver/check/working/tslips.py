@@ -317,3 +317,27 @@ def _formula(quadratic: sp.Expr, pm: tuple[sp.Expr, sp.Expr]) -> Finding | None:
     if not same(divisor, 2 * a) and same(gap, simplest(2 * sp.sqrt(disc) / abs(divisor))):
         return wrong("formula-divisor", "quadratic-formula", two_a=simplest(2 * a), given=divisor)
     return None
+
+
+def negative_root(value: Any, raw: str, number: int, state: State) -> list[Finding] | None:
+    """``t = (12 ± √(144 − 180))/12``: the quadratic formula with b² − 4ac worked out negative,
+    judged as the student's own Δ (kept, so that a miss said next follows from it): their
+    quadratic's, or a slip. None: no ± in the line, so nothing a formula claims."""
+    from .facts import DISCRIMINANT
+    from .findings import right
+
+    if not any(pm in raw for pm in ("±", "+/-", "+-")):
+        return None
+    own, true = state.coefficients(own=True).get("Δ"), state.coefficients(own=False).get("Δ")
+    state.quantities[DISCRIMINANT] = Stated(value, number, raw)
+    line = state.equation.line if state.equation is not None else None
+    if own is not None and same(value, own):
+        if true is not None and same(own, true):
+            return [right("follows-true", "quadratic-formula")]
+        return [right("follows-own", "quadratic-formula", line=line)]
+    right_value = own if own is not None else true
+    if right_value is None:
+        return None
+    return [
+        wrong("value-wrong", "quadratic-formula", name=Sym("Δ"), right=right_value, given=value)
+    ]
