@@ -11,7 +11,7 @@ from ..parse.answer.grammar import Answer, hint, parse_answer
 from ..record import frozen
 from .anyshape import named_faces
 from .graph import graph_of
-from .marks import Context, Marked
+from .marks import T_LABELS, Context, Marked
 from .rules import Rules, relative_option
 from .scoring import finish, score
 from .settings import NO_COURSE, Course, Settings, settings_for
@@ -115,7 +115,7 @@ def _mark(setup: _Setup, answer_text: str) -> Verdict:
 def _t_only(answer: Answer) -> bool:
     """t values and no point: each t is read as the point of the ray there, for every kind."""
     kinds = {p.kind for p in answer.pieces}
-    has_t = any(p.kind == "number" and p.label in (None, "t") for p in answer.pieces)
+    has_t = any(p.kind == "number" and p.label in T_LABELS for p in answer.pieces)
     return has_t and "point" not in kinds
 
 

@@ -104,7 +104,7 @@ def _plain_number(text: str) -> Piece | None:
 
 
 #: a label, '=' or ':', and a number in plain ASCII: ``t = 2.5``, ``x = 7.5``, ``R: 3``
-_LABELLED = re.compile(r" *([A-Za-z]+) *[=:]")
+_LABELLED = re.compile(r" *([A-Za-z]+(?:_[A-Za-z]+)?) *[=:]")
 
 
 def _labelled_number(text: str) -> Piece | None:

@@ -6,12 +6,14 @@ evaluated. On top of that an answer may hold labels (``t =``, ``R =``, ``P(1) =`
 ``first``), words (``front``, ``behind``, ``no intersection``, ``tangent``), a point without
 brackets (``5/3, 0, -4/3``) or by coordinates (``x = 5/3, y = 0, z = -4/3``), ``±`` (``t = (3 ±
 √5)/2`` is two values), and a reason after the answer (``behind, since n·v = 3 > 0``), which is
-kept but not marked. Each number keeps the text it was written as, because the number rule reads
-the digits (``0.50`` has two significant figures).
+kept but not marked, as is a formula in names before the value (``R = 2(n·L)n − L = (…)`` is
+``R = (…)``). Each number keeps the text it was written as, because the number rule reads the
+digits (``0.50`` has two significant figures).
 """
 
 from __future__ import annotations
 
+import itertools
 import re
 from dataclasses import replace
 
@@ -26,10 +28,14 @@ from .vocabulary import (
     CONCLUSION,
     COORDINATES,
     DOT,
+    LABELS,
     OUTSIDE,
     PLUS_MINUS,
     REASONS,
+    T_INDEX,
+    UNSAID,
     VECTOR_LABELS,
+    WORDS,
     WORKING,
 )
 
@@ -69,7 +75,9 @@ def parse_answer(text: str, hint_text: str | None = None) -> Answer:
 
 
 def _read(text: str, how: str) -> tuple[list[Piece], list[str]]:
+    text, formulas = _formulas(text)
     cleaned, reasons = _reasons(text)
+    reasons = formulas + reasons
     if reasons and not cleaned.strip():
         raise ParseError("the answer gives only a reason: give the answer itself too", text, 0, how)
     variants = _plus_minus(cleaned)
@@ -81,10 +89,28 @@ def _read(text: str, how: str) -> tuple[list[Piece], list[str]]:
         except ParseError as err:  # said with the ± as typed, not the + or − read for it
             raise ParseError(_as_typed(err.message, text), text, err.column, err.hint) from None
         pieces = _merge(plus, minus, text, how)
-    pieces = _bare_points(_coordinates(pieces, text, how), text)
+    pieces = _claimed(_bare_points(_coordinates(pieces, text, how), text), text, how)
     if not pieces:
         raise ParseError("the answer has no point, number or word in it", text, 0, how)
     return pieces, reasons
+
+
+def _claimed(pieces: list[Piece], text: str, how: str) -> list[Piece]:
+    """The pieces, without the claims that say nothing marked: 'it meets it' beside a point or
+    another claim (it is the whole claim only alone: 'the ray does intersect the sphere'), and a
+    negation that leaves it open ('not tangent'), which alone is refused."""
+    unsaid = [p for p in pieces if p.kind == "word" and p.value == UNSAID]
+    out = [p for p in pieces if p not in unsaid]
+    if unsaid and not out:
+        raise ParseError(
+            f"'{unsaid[0].text}' says only what the ray does not do: say how it meets it "
+            "(where), or that it does not (no intersection)",
+            text,
+            unsaid[0].column,
+            how,
+        )
+    meets = [p for p in out if p.kind == "word" and p.value == "meet"]
+    return meets[:1] if len(meets) == len(out) else [p for p in out if p not in meets]
 
 
 def _outside(pieces: list[Piece], text: str) -> list[Piece]:
@@ -162,6 +188,63 @@ def _reasons(text: str) -> tuple[str, list[str]]:
             reasons.append(text[cut:stop].strip())
         chars[cut:stop] = " " * (stop - cut)
     return "".join(chars), reasons
+
+
+def _formulas(text: str) -> tuple[str, list[str]]:
+    """``R = 2(n·L)n − L = (…)`` read as ``R = (…)``: in a chain label = formula = value, each
+    formula written in names only (no value in it) is blanked (same length) and kept as
+    working, never marked nor worked out; the chains' text is returned beside."""
+    if text.count("=") < 2:
+        return text, []  # no chain: the common case, at once
+    chars, kept = list(text), []
+    for start, end in _segments(text):
+        part = text[start:end]
+        equals = _top_equals(part)
+        label = _LABEL_BEFORE.search(part, 0, equals[0]) if len(equals) > 1 else None
+        if label is None or not _labels_a_value(label.group(1)):
+            continue
+        middles = [part[a + 1 : b] for a, b in itertools.pairwise(equals)]
+        if not all(_names_only(m) for m in middles):
+            continue
+        kept.append(part[label.start(1) : equals[-1]].strip())
+        cut = start + equals[0] + 1
+        chars[cut : start + equals[-1] + 1] = " " * (equals[-1] - equals[0])
+    return "".join(chars), kept
+
+
+#: the label a chain starts with: 'R =', 'n =', 't =', 'P(1) ='
+_LABEL_BEFORE = re.compile(r"(?:^|(?<=[\s:]))([A-Za-z][\w]*(?:\([^()]*\))?)\s*\Z")
+#: a formula in names: letters, coefficients, brackets, operators, roots and ± (no value)
+_FORMULA = re.compile(r"[\s\w()|‖+\-−*·⋅./^²√±∓]+")
+_DECIMAL = re.compile(r"\d\s*[.·⋅]\s*\d")
+#: a name after a value with only a space between: the next label ('t = 1 or t = 2')
+_NEXT_LABEL = re.compile(r"[\w)]\s+[^\W\d_]\w*\s*\Z")
+
+
+def _top_equals(part: str) -> list[int]:
+    out, depth = [], 0
+    for i, ch in enumerate(part):
+        depth += {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}.get(ch, 0)
+        if ch == "=" and depth == 0:
+            out.append(i)
+    return out
+
+
+def _labels_a_value(name: str) -> bool:
+    low = name.lower().split("(")[0]
+    return low in LABELS or bool(T_INDEX.match(low))
+
+
+def _names_only(formula: str) -> bool:
+    """Whether a formula is written in names only: 2(n·L)n − L, (P − C)/r, (−b ± √Δ)/2a."""
+    runs = re.findall(r"[^\W\d_]+", formula)
+    return (
+        bool(runs)
+        and _FORMULA.fullmatch(formula) is not None
+        and _DECIMAL.search(formula) is None
+        and _NEXT_LABEL.search(formula) is None
+        and all(len(r) == 1 or r == "sqrt" or (len(r) == 2 and r not in WORDS) for r in runs)
+    )
 
 
 def _plus_minus(text: str) -> tuple[str, str] | None:

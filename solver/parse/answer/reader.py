@@ -4,19 +4,25 @@ meaning, and values (a point, a number) with their digits as written."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ...core.vector import Vec3
 from .. import KEYWORDS, Parser, Token
 from .pieces import Piece
 from .vocabulary import (
+    AHEAD_ONLY,
     COORDINATES,
     LABEL_WORDS,
     LABELS,
+    LATER,
     MEANINGS,
-    NEGATIVE,
     PARTS,
     T_INDEX,
+    THEN,
+    UNSAID,
     VECTOR_LABELS,
     WORDS,
+    claims,
 )
 from .written import written
 
@@ -31,32 +37,86 @@ def read_pieces(text: str, how: str) -> list[Piece]:
     p.words = _ENDS  # the same set as words=WORDS gives, built once rather than per answer
     pieces: list[Piece] = []
     run: list[Token] = []
+    # the values of the part read so far (index, label given with '='), and the words before
+    # its first value, then after each: a label word labels the value before it or after it
+    values: list[tuple[int, str | None]] = []
+    gaps: list[list[str]] = [[]]
     while not p.at_end():
         tok = p.peek()
         if tok.kind in (",", ";"):
             p.check_comma_decimal(p.i)
             p.advance()
+            gaps[-1] = [t.text.lower() for t in run]
             pieces.extend(_flush(p, run))
+            _relabel(pieces, values, gaps)
+            values, gaps = [], [[]]
             continue
+        label = None
         if tok.kind == "name":
             label = _label(p)
-            if label is not None:
-                pieces.extend(_flush(p, run))
-                if label in VECTOR_LABELS and _at_coordinate(p):  # R: x = …, y = …, z = …
-                    pieces.append(Piece("label", label, p.text[tok.pos : tok.end], tok.pos))
-                    continue
-                pieces.append(_value(p, label))
-                continue
-            if tok.text.lower() in WORDS:
+            if label is None and tok.text.lower() in WORDS:
                 run.append(p.advance())
                 if p.peek().kind == ":":  # 'side: behind', 'points: (…)', 'Answer: …'
                     p.advance()
                 continue
-        label = _run_label(run)
+        gaps[-1] = [t.text.lower() for t in run]
         pieces.extend(_flush(p, run))
+        if label in VECTOR_LABELS and label is not None and _at_coordinate(p):
+            pieces.append(Piece("label", label, p.text[tok.pos : tok.end], tok.pos))
+            continue  # R: x = …, y = …, z = …
+        values.append((len(pieces), label))
+        gaps.append([])
         pieces.append(_value(p, label))
+    gaps[-1] = [t.text.lower() for t in run]
     pieces.extend(_flush(p, run))
+    _relabel(pieces, values, gaps)
     return pieces
+
+
+def _relabel(pieces: list[Piece], values: list[tuple[int, str | None]], gaps) -> None:
+    """Each value of one part labelled by the label words around it: a word before it
+    (``first (…)``, ``enters at t = 3``), or after it (``(…) first``, ``(…) is hit first, then
+    …``, ``t = 3 entry``) where nothing comes after the word, or a word such as 'then', 'and'
+    or 'second' does; a label given with '=' other than t or P stays (``x =``, ``R =``)."""
+    labels: list[str | None] = []
+    for i, (_, given) in enumerate(values):
+        ahead = _ahead(gaps[i], after_value=i > 0)
+        back = _back(gaps[i + 1], before_value=i + 1 < len(values))
+        labels.append(given if given not in (None, "t", "point") else ahead or back or given)
+        if (
+            ahead == labels[i] == "first"
+            and i
+            and labels[i - 1] is None
+            and LATER & set(gaps[i + 1])
+        ):
+            labels[i - 1 :] = ["first", given]  # '(…) first (…) second': first is the one before
+    for (index, _), label in zip(values, labels, strict=True):
+        if pieces[index].label != label:
+            pieces[index] = replace(pieces[index], label=label)
+
+
+def _label_words(words: list[str]) -> list[tuple[int, str]]:
+    return [(k, part) for k, w in enumerate(words) for part, ws in LABEL_WORDS.items() if w in ws]
+
+
+def _ahead(words: list[str], after_value: bool) -> str | None:
+    """The part named by the last label word before a value; after another value, only one
+    with no 'then' or 'and' after it ('(…) first and (…)': the first is the one before)."""
+    found = [
+        part for k, part in _label_words(words) if not (after_value and THEN & set(words[k + 1 :]))
+    ]
+    return found[-1] if found else None
+
+
+def _back(words: list[str], before_value: bool) -> str | None:
+    """The part named by a label word after a value: the first with nothing after it but
+    filler, or with a 'then' or 'and' after it before the next value."""
+    for k, part in _label_words(words):
+        if words[k] in AHEAD_ONLY:
+            continue
+        if not before_value or THEN & set(words[k + 1 :]):
+            return part
+    return None
 
 
 def _label(p: Parser) -> str | None:
@@ -89,31 +149,18 @@ def _at_coordinate(p: Parser) -> bool:
     return p.peek().text.lower() in COORDINATES and p.peek(1).kind in ("=", ":")
 
 
-def _run_label(run: list[Token]) -> str | None:
-    """The part named by the last label word of a run of words before a value."""
-    for tok in reversed(run):
-        for part, words in LABEL_WORDS.items():
-            if tok.text.lower() in words:
-                return part
-    return None
-
-
 def _flush(p: Parser, run: list[Token]) -> list[Piece]:
-    """A run of words → at most one word piece (its meaning), or a ParseError if it is unclear."""
+    """A run of words → at most one word piece (its claim, :func:`claims`: negation is read
+    there), or a ParseError if it says two things."""
     if not run:
         return []
     words = [t.text.lower() for t in run]
     start, end = run[0].pos, run[-1].end
     run.clear()
-    found = [m for m, ws in MEANINGS.items() if ws & set(words)]
-    sides = [m for m in found if m in ("front", "behind")]
-    if NEGATIVE & set(words) and len(sides) == 1 and len(found) == 1:
-        found = ["behind" if sides[0] == "front" else "front"]  # not the front: from behind
-    elif NEGATIVE & set(words):
-        found = ["miss"] + [m for m in found if m not in ("front", "behind", "parallel", "touch")]
-        found = [m for m in found if m != "cross"]
-    elif "parallel" in found:
-        found = ["miss" if m == "parallel" else m for m in found]
+    said = claims(words)
+    order = list(MEANINGS)
+    strong = {"miss" if m == "parallel" else m for m in said if m is not None and m != "meet"}
+    found = sorted(strong, key=order.index)
     if len(found) > 1:
         raise p.error(
             f"'{p.text[start:end]}' says both {found[0]} and {found[1]}: which is it?",
@@ -121,8 +168,8 @@ def _flush(p: Parser, run: list[Token]) -> list[Piece]:
         )
     if not found:
         part = next((f"part-{name}" for name, ws in PARTS.items() if ws & set(words)), None)
-        return [Piece("word", part, p.text[start:end], start)] if part else []
-    return [Piece("word", found[0], p.text[start:end], start)]
+        found = [part] if part else ["meet"] if "meet" in said else [UNSAID] if said else []
+    return [Piece("word", found[0], p.text[start:end], start)] if found else []
 
 
 def _value(p: Parser, label: str | None) -> Piece:

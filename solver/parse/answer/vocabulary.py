@@ -1,6 +1,7 @@
 """The words an answer may use: labels (``t =``, ``R =``, ``x =``), words that label the value
 after them (``enters``), words with a meaning (``front``, ``tangent``, ``misses``), words that
-start a reason (``since``), and filler that carries nothing (``the ray hits … at``)."""
+start a reason (``since``), and filler that carries nothing (``the ray … at``); and
+:func:`claims`, the one reader of what a run of them claims, negation and all."""
 
 from __future__ import annotations
 
@@ -25,6 +26,9 @@ LABELS = {
     "normal": "normal",
     "reflected": "reflected",
     "direction": "reflected",
+    # the t at which the line enters a box and leaves it, as the working reader names them
+    **dict.fromkeys(("t_in", "t_enter", "t_entry", "t_entering"), "entry"),
+    **dict.fromkeys(("t_out", "t_exit", "t_leave", "t_leaving"), "exit"),
 }
 T_INDEX = re.compile(r"(t|p|q|n|r)_?\d\Z")
 #: labels of one coordinate (``x = 5/3, y = 0, z = -4/3`` is a point)
@@ -40,16 +44,47 @@ LABEL_WORDS = {
     "normal": {"normal"},
     "reflected": {"reflected"},
 }
-NEGATIVE = {"no", "not", "doesnt", "dont", "never", "none", "miss", "misses", "missed"}
-NEGATIVE |= {"nothing", "cannot", "cant", "isnt"}
+#: words that negate the claim after them (``not``, ``never``), and the words of a miss
+#: label words that label only the value after them (``(5/3, 0, -4/3) in front`` is no entry)
+AHEAD_ONLY = {"in", "into", "out", "leaves at"}
+#: words after a label word that say it labels the value before them: '(…) first, then (…)'
+THEN = {"then", "and", "second", "next", "later", "afterwards", "after"}
+#: words after a value that say it is not the first: '(…) first (…) second'
+LATER = {"second", "later", "next"}
+NEGATORS = {"no", "not", "doesnt", "dont", "never", "none", "nothing", "cannot", "cant", "isnt"}
+MISSES = {"miss", "misses", "missed"}
+#: every word that says no (the working checker reads claims with it)
+NEGATIVE = NEGATORS | MISSES
 MEANINGS = {
+    "miss": MISSES,
     "front": {"front"},
     "behind": {"behind", "back", "rear", "backside", "underneath"},
     "touch": {"tangent", "touch", "touches", "touching", "tangential", "grazes", "edge"},
     "cross": {"crosses", "cross", "crossing", "pierces", "cuts", "twice"},
     "contained": {"contained", "lies", "within"},
     "parallel": {"parallel"},
+    # the weakest claim: it meets the shape somewhere (dropped beside any other claim or point)
+    "meet": {"meets", "meet", "met", "hits", "hit", "intersects", "intersect", "intersection"}
+    | {"intersections", "reaches"},
 }
+#: what a claim means when it is negated (``does not miss``: it meets; ``does not hit the
+#: front``: from behind); None where the negation leaves it open (``not tangent``: it may miss
+#: or cross), and a word's own entry before its meaning's
+NEGATED = {
+    "miss": "meet",
+    "meet": "miss",
+    "front": "behind",
+    "behind": "front",
+    "cross": "miss",
+    "touch": "miss",
+    "parallel": "meet",
+    "contained": None,
+}
+NEGATED_WORDS = {"tangent": None, "tangential": None, "grazes": None, "edge": None}
+#: ``does not just touch``: it goes through
+ONLY = {"just", "only"}
+#: the claim of a negation that leaves it open (``not tangent``): nothing to mark
+UNSAID = "unsaid"
 #: words that name the part of a shape a point is on (``side``, ``cap``); a run of words with
 #: another meaning keeps that one (``the front side`` is the front)
 PARTS = {
@@ -63,7 +98,8 @@ _FILLER = """a an the at it its ray line hits hit meets meet and intersects inte
     reflected reflection direction so does do just only one two both there roots root when answer
     mirror vector surface second again by comes coming goes passes through all hence t p r n l v q
     x y z unit or therefore thus which this that these must will would be been can could just
-    firsts outside inside positive negative π ω answer solution hence we find found gives"""
+    firsts outside inside positive negative π ω answer solution hence we find found gives
+    next later afterwards after"""
 FILLER = set(_FILLER.split())
 #: words that start a reason, which runs to the next top-level ',' or ';' and is not marked
 REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)(?![\w])")
@@ -84,3 +120,33 @@ WORDS = (
 )
 #: the ways of writing plus-or-minus, each with its plus and minus spelling (same length)
 PLUS_MINUS = (("±", "+", "-"), ("∓", "-", "+"), ("+/-", "+  ", "-  "), ("+-", "+ ", "- "))
+
+#: each word's claim (the meanings above, word by word)
+_CLAIM = {w: m for m, ws in reversed(MEANINGS.items()) for w in ws}
+
+
+def claims(words: list[str]) -> list[str | None]:
+    """The claims a run of (lower-cased) words makes, negation applied: the one place that
+    reads it. A negator (``not``, ``never``, ``no``) negates the claims after it, up to the next
+    negator: the strong ones where there are any (``does not hit the front``: behind), else the
+    meet (``does not meet``, ``no intersection``: a miss; ``does not miss``: it meets). With
+    no claim after it, it negates the one before (``hits nothing``), and with none at all it is
+    a miss (``none``). A claim negated into nothing definite (``not tangent``) is None."""
+    said = {k: _CLAIM[w] for k, w in enumerate(words) if w in _CLAIM}
+    negators = [k for k, w in enumerate(words) if w in NEGATORS]
+    if not said:
+        return ["miss"] if negators else []
+    flipped: set[int] = set()
+    for i, k in enumerate(negators):
+        end = negators[i + 1] if i + 1 < len(negators) else len(words)
+        scope = [j for j in said if k < j < end]
+        targets = [j for j in scope if said[j] != "meet"] or scope
+        flipped ^= set(targets or [j for j in said if j < k][-1:])
+    out: list[str | None] = []
+    for j, claim in said.items():
+        if j in flipped:
+            claim = NEGATED_WORDS.get(words[j], NEGATED[claim])
+            if said[j] == "touch" and ONLY & set(words):
+                claim = "cross"  # 'does not just touch it': it goes through
+        out.append(claim)
+    return out
