@@ -241,3 +241,19 @@ def test_a_negative_discriminant_in_the_formula_is_judged_not_unread(
     assert [c.verdict for c in check.lines] == verdicts
     assert check.lines[1].why() == why
     assert check.answer.correct is (verdicts == ["follows"] * 3)  # the miss said, right or not
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        "the plane is z = 0\n2 - 2t = 0\nt = 1\n",  # z(t) = 0 in the triangle's plane z = 0
+        "P(t) = (t, t, 2 - 2t)\nn = (0, 0, 16)\nn.(P(t) - A) = 0\n16(2 - 2t) = 0\nt = 1\n",
+    ],
+)
+def test_a_triangles_plane_equation_in_t_is_its_equation(lines):
+    solution = api.solve_text(
+        "triangle", ray="(0,0,2)+t(1,1,-2)", triangle="(0,0,0), (4,0,0), (0,4,0)"
+    )
+    check = check_working(solution, lines + "the ray hits the triangle at (1, 1, 0)\n")
+    assert all(c.verdict == "follows" for c in check.lines)
+    assert check.answer.correct

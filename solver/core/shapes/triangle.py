@@ -287,6 +287,9 @@ def graph(g) -> None:
             g.add(name, corner, given=True)
     if "n" not in g:
         g.add("n", tri.normal, ("A", "B", "C"))
+    if g.ray is not None and "equation" not in g:  # its plane's: n·(P(t) − A) = 0
+        plane = lambda q: sp.expand(tri.normal.dot(q("P(t)") - tri.a))  # noqa: E731
+        g.add("equation", sp.expand(tri.normal.dot(g.get("P(t)") - tri.a)), ("P(t)", "n"), plane)
     found = g.crossings
     point = found.items[0].point if found is not None and len(found.items) == 1 else None
     if point is None and g.ray is not None and sign(simplest(tri.normal.dot(g.ray.direction))):
