@@ -329,3 +329,19 @@ def test_a_question_that_would_be_misread_is_refused_in_one_line(question, messa
     assert result.exit_code == 2
     assert result.stderr == f"raysolve: error: {message}\n"
     assert result.stdout == ""
+
+
+# a question's marks are no part of its maths
+@pytest.mark.parametrize(
+    "question",
+    [
+        "Exercise 1.1: Find where the ray (1,0,0)+t(1,0,-2) meets the plane z = 4 (3 marks)",
+        "Find where the ray (1,0,0)+t(1,0,-2) meets the plane z = 4 [3 marks]",
+        "Find where the ray (1,0,0)+t(1,0,-2) meets the plane z = 4. [2]",
+        "(1 mark) Find where the ray (1,0,0)+t(1,0,-2) meets the plane z = 4.",
+    ],
+)
+def test_marks_beside_the_maths_are_not_read_as_maths(question):
+    assert read_as(question) == (
+        "Read as: a ray and a plane: P = (1, 0, 0) + t(1, 0, −2) and z = 4; " + WHERE_PLANE
+    )
