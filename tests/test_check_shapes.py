@@ -123,3 +123,15 @@ def test_r_off_a_mirror_cylinder_with_its_normal_not_made_unit_is_named():
     cylinder = solution.problem["cylinder"]
     assert cylinder.raw_normal_at(Vec3(2, 0, 2)) == Vec3(2, 0, 0)
     assert cylinder.raw_normal_at(Vec3(0, 0, 4)) == Vec3(0, 0, 4)  # the top cap: u
+
+
+def test_a_point_on_a_cylinders_side_beyond_its_cap_is_said_to_be_so():
+    solution = api.solve_text(
+        "cylinder", ray="(3,0,1)+t(-1,0,1)", cylinder="from (0,0,0) to (0,0,4) radius 2"
+    )
+    v = check_solution(solution, "(2,0,2) and (-2,0,6)")
+    assert v.score == sp.Rational(1, 2)
+    assert sentences(v)[1] == (
+        "(-2,0,6) is the ray's point at t = 5, where the line meets the cylinder's surface "
+        "extended beyond the cylinder itself, so it is not on the cylinder: the answer is at t = 3."
+    )

@@ -313,7 +313,9 @@ def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context)
         return False
     at = {"at": given_t, "t": right_t, "shape": noun(getattr(ctx.shape, "kind", None))}
     behind = sign(given_t) < 0  # the line's point, behind the ray's start: no point of the ray
-    m.add("not-on-object", part, "at-t-behind" if behind else "at-t", given=piece.text, **at)
+    tried = any(same(given_t, t) for t in ctx.graph.get("t tried", ()))  # its surface extended
+    variant = "at-t-behind" if behind else "at-t-tried" if tried else "at-t"
+    m.add("not-on-object", part, variant, given=piece.text, **at)
     return True
 
 
