@@ -345,3 +345,21 @@ def test_marks_beside_the_maths_are_not_read_as_maths(question):
     assert read_as(question) == (
         "Read as: a ray and a plane: P = (1, 0, 0) + t(1, 0, −2) and z = 4; " + WHERE_PLANE
     )
+
+
+RAY_Q = "Where does the ray (1,0,0)+t(1,0,-2) meet the plane "
+
+
+@pytest.mark.parametrize(
+    ("question", "plane"),
+    [
+        (RAY_Q + "with normal (0,0,1) through (0,0,2)?", "z = 2"),
+        (RAY_Q + "with normal (0,0,-1) through the point (0,0,2)?", "−z = −2"),
+        (RAY_Q + "through (0,0,2) with normal (0,0,1)?", "z = 2"),
+        ("Where does the ray (x, y, z) = (1, 0, 0) + t(1, 0, -2) meet the plane z = 2?", "z = 2"),
+    ],
+)
+def test_a_plane_by_its_normal_and_a_point_in_either_order_and_a_ray_named_by_xyz(question, plane):
+    assert read_as(question) == (
+        f"Read as: a ray and a plane: P = (1, 0, 0) + t(1, 0, −2) and {plane}; " + WHERE_PLANE
+    )

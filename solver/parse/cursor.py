@@ -272,8 +272,14 @@ class Cursor:
         raise self.error(f"a comma cannot be a decimal point: '{a},{b}'", tok, hint)
 
     def skip_label(self) -> bool:
-        """Skip a leading name such as ``P =``, ``P(t) =``, ``P(11/3) =``, ``v =``, ``Π:``
-        (never ``x =``: that is an equation)."""
+        """Skip a leading name such as ``P =``, ``P(t) =``, ``P(11/3) =``, ``v =``, ``Π:``, or
+        the point named by its coordinates, ``(x, y, z) =`` (never ``x =``: an equation)."""
+        kinds = [self.peek(k).kind for k in range(8)]
+        if kinds == ["(", "name", ",", "name", ",", "name", ")", "="] and [
+            self.peek(k).text for k in (1, 3, 5)
+        ] == ["x", "y", "z"]:
+            self.i += 8
+            return True
         tok = self.peek()
         if tok.kind != "name" or tok.text in VARIABLES or tok.text.lower() in self.words:
             return False

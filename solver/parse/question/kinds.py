@@ -181,12 +181,14 @@ _ON_PLANE = ("point", "origin", "through", "")
 def _planes(found: list[Found]) -> list[Given]:
     """Planes as written, or 'the plane through (0, 0, 0) with normal (0, 0, 1)'."""
     written = _of(found, "plane")
+    named = [  # 'the plane with normal (0, 0, 1) through (0, 0, 2)': the phrase names both
+        f.named or (found[k - 1].named if k and found[k - 1].what == "vector" else "")
+        for k, f in enumerate(found)
+    ]
     points = _distinct(
         Given(f.text, f.value, (f,))
-        for f in found
-        if f.what == "vector"
-        and f.named == "plane"
-        and f.role in ("point", "origin", "through", "")
+        for f, owner in zip(found, named, strict=True)
+        if f.what == "vector" and owner == "plane" and f.role in _ON_PLANE
     )
     normals = _of(found, "vector", "normal")
     if len(written) == 1 and len(normals) == 1:  # 'the plane z = 0 with normal (0, 0, −1)'
