@@ -123,11 +123,33 @@ class Judge:
             return None
 
     def own(self) -> dict[str, Any]:
-        """The student's own values of the problem's names (the true ones where they gave none),
-        and a, b, c of their quadratic: the numbers a teaching hint is written with."""
-        out: dict[str, Any] = dict(self.state.facts.names)
-        out.update({k: s.value for k, s in self.state.names.items()})
-        out.update((k, v) for k, v in self.state.coefficients(own=True).items() if k != "Δ")
+        """The student's own accepted values of the problem's names (where they gave none, the
+        graph's value worked out again from theirs, else the true one), and a, b, c of their
+        quadratic: the numbers a teaching hint is written with."""
+        state, own = self.state, self.accepted()
+        graph = state.facts.graph
+        out: dict[str, Any] = dict(state.facts.names)
+        out.update((k, graph.value(k, own)) for k in list(out) if k in graph)
+        out.update(own)
+        mine = state.equation is not None and state.equation.line not in state.wrong_lines
+        out.update((k, v) for k, v in state.coefficients(own=mine).items() if k != "Δ")
+        return out
+
+    def accepted(self, exact: bool = False) -> dict[str, Any]:
+        """The values the student stated on lines not marked wrong (``exact``: and written
+        exactly, not as decimals to the digits written), by name: n, L, P, n·L, n·v …"""
+        from ..check.working.facts import PRODUCTS
+
+        state = self.state
+        found = dict(state.names)
+        found.update((k, state.quantities[p]) for k, p in PRODUCTS.items() if p in state.quantities)
+        out: dict[str, Any] = {}
+        for name, stated in found.items():
+            if stated.line in state.wrong_lines:
+                continue
+            if exact and any(p is not None for p in stated.places):
+                continue
+            out[name] = stated.value
         return out
 
 

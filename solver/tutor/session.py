@@ -16,6 +16,7 @@ from ..check.jsonout import line_json
 from ..core.results import Solution
 from ..words import tutor_line, wording
 from .course import LEVELS, HintCosts
+from .follow import line_of, reworked
 from .judge import Judge, TutorError
 from .plan import Step, hint_words, plan_of
 from .records import Hint, Reply, Summary
@@ -65,6 +66,7 @@ class Session:
         self._by_hints = False  # the line that ended the session was a bottom-out hint
         self._entries: list[_Entry] = []
         self._level: dict[int, int] = {}
+        self._slip: tuple[int, str, int | None] | None = None  # the last line, when wrong
         self.hints_used = dict.fromkeys(LEVELS, 0)
         self.events: list[dict[str, Any]] = []
         self.done = False
@@ -124,12 +126,18 @@ class Session:
         thing it is about, the first step not yet reached that is about the same (P = … reaches
         the first P(t) = … not yet reached), and the earlier steps with the same name (the
         substituted equation is behind the collected one)."""
+        self._slip = None
         if check.verdict == "unread":
             return
-        self._reach_lines(text, check)
+        found = self._reach_lines(text, check)
         self._reach_names()
+        if check.verdict == "wrong":  # the next hint is about this line: how to redo its step
+            self._slip = (check.line, check.text, found)
+            if found is not None:
+                self._level[found] = 0
 
-    def _reach_lines(self, text: str, check: Any) -> None:
+    def _reach_lines(self, text: str, check: Any) -> int | None:
+        """Reach the steps this line is about; the first of them (None: none)."""
         about = self._judge.about(text, check)
         same = _plain(text)
         exact = next(
@@ -142,7 +150,8 @@ class Session:
         )
         if exact is not None:
             self._reach_step(exact, self.plan[exact].about.heads)
-            return
+            return exact
+        first = None
         for head in sorted(about.heads):
             one = type(about)(frozenset({head}), about.steps)
             found = self._first(one, loose=False)
@@ -150,6 +159,8 @@ class Session:
                 found = self._first(one, loose=True)
             if found is not None:
                 self._reach_step(found, one.heads)
+                first = found if first is None else min(first, found)
+        return first
 
     def _reach_names(self) -> None:
         """The steps whose quantities the graph counts as reached (a value reached reaches what
@@ -209,20 +220,31 @@ class Session:
 
     def hint(self) -> Hint:
         """The next hint for the next step: pointing, then teaching, then the line itself (which
-        then joins the working, so the next hint is about the step after it)."""
-        i = self.next_step()
+        then joins the working, so the next hint is about the step after it). After a line
+        marked wrong the step is the one that line took, to be done again, and the first hint
+        names the line."""
+        plan = self.plan  # made now, placing the lines judged before it (and their slip)
+        slip = self._slip if not self.done else None
+        i = slip[2] if slip is not None and slip[2] is not None else self.next_step()
         if i is None or self.done:
             return Hint("none", say("hint-none", self.style), "")
         level = self._level.get(i, 0)
-        step = self.plan[i]
+        step = plan[i]
         name = LEVELS[level]
-        text = step.text if name == "bottom-out" else self._words(step, name)
+        if name == "bottom-out":  # worked out from the student's own accepted values
+            own = self._judge.accepted(exact=True)
+            text = line_of(plan, i, reworked(self.solution, own, self.style))
+        else:
+            text = self._words(step, name)
+        if slip is not None and name == "pointing":
+            text = say("pointing-redo", self.style, number=slip[0], line=slip[1], hint=text)
         self.hints_used[name] += 1
         self._level[i] = min(level + 1, 2)
-        hint = Hint(name, text, step.key, step.text if name == "bottom-out" else "")
+        hint = Hint(name, text, step.key, text if name == "bottom-out" else "")
         self.events.append({"event": "hint", "level": name, "step": step.key, "text": text})
         if name == "bottom-out":
-            check = self._judge.line(self.number, step.text)
+            self._slip = None
+            check = self._judge.line(self.number, text)
             self._entries.append(_Entry(check, given=True))
             self._given.add(i)
             self._reach_step(i, step.about.heads)
@@ -242,7 +264,11 @@ class Session:
             part = wording()["tutor-part"].get(step.values.get("part", ""), "")
             return say(f"{level}-answer", self.style, part=part)
         head = ", ".join(sorted(step.about.heads - {"eq", "words"})) or step.text.split("=")[0]
-        return say(f"{level}-default", self.style, head=head, sentence=step.sentence.rstrip(":"))
+        key = f"{level}-default"
+        lines = any(e.check.verdict in ("follows", "wrong") for e in self._entries)
+        if level == "teaching" and not lines:
+            key = "teaching-default-question"  # no earlier lines: it comes from the question
+        return say(key, self.style, head=head, sentence=step.sentence.rstrip(":"))
 
     def why(self) -> str:
         """Why the last line got its verdict, in the words of ``check --working``."""
