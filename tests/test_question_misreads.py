@@ -363,3 +363,14 @@ def test_a_plane_by_its_normal_and_a_point_in_either_order_and_a_ray_named_by_xy
     assert read_as(question) == (
         f"Read as: a ray and a plane: P = (1, 0, 0) + t(1, 0, −2) and {plane}; " + WHERE_PLANE
     )
+
+
+@pytest.mark.parametrize(
+    "start",
+    ["$\\vec{P}_0 = (1, 0, 0)$", "$P_{0} = (1,0,0)$", "P_0 = (1,0,0)", "$\\mathbf{P}_0 = (1,0,0)$"],
+)
+def test_the_start_written_with_a_latex_or_ascii_subscript_is_p0(start):
+    question = f"Where does the ray with {start} and v = (1,0,-2) meet the plane z = 4?"
+    assert read_as(question) == (
+        "Read as: a ray and a plane: P = (1, 0, 0) + t(1, 0, −2) and z = 4; " + WHERE_PLANE
+    )
