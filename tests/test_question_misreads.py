@@ -374,3 +374,24 @@ def test_the_start_written_with_a_latex_or_ascii_subscript_is_p0(start):
     assert read_as(question) == (
         "Read as: a ray and a plane: P = (1, 0, 0) + t(1, 0, −2) and z = 4; " + WHERE_PLANE
     )
+
+
+@pytest.mark.parametrize(
+    ("sphere", "read"),
+    [
+        ("the sphere of diameter 4 centred at the origin", "x² + y² + z² = 4"),
+        ("the sphere with centre (1,0,0) and diameter 3", "(x − 1)² + y² + z² = 9/4"),
+    ],
+)
+def test_a_sphere_given_by_its_diameter_has_half_of_it_as_radius(sphere, read):
+    line = read_as(f"Where does the ray (5,0,0)+t(-1,0,0) meet {sphere}?")
+    assert line.startswith(f"Read as: a ray and a sphere: P = (5, 0, 0) + t(−1, 0, 0) and {read};")
+
+
+def test_a_diameter_that_disagrees_with_the_equation_is_refused():
+    result = runner.invoke(
+        app,
+        ["solve", "Where does (5,0,0)+t(-1,0,0) meet the sphere x^2+y^2+z^2 = 4 of diameter 2?"],
+    )
+    assert result.exit_code == 2
+    assert result.output.strip().endswith("x^2+y^2+z^2 = 4 is not a sphere of radius 1")

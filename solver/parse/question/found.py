@@ -13,6 +13,8 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
+from sympy import sstr
+
 from ...errors import RaysolveError
 from ..forms import is_product
 from ..letters import writes_basis
@@ -173,6 +175,9 @@ def classify(piece: Piece) -> Found:
     role = role_of(piece) if good.what == "vector" else ""
     if good.what == "number" and ("radius" in piece.lead[-3:] or piece.label.lower() == "r"):
         role = "radius"
+    if good.what == "number" and "diameter" in piece.lead[-3:]:  # 'of diameter 4': r = 4/2
+        half = good.value / 2  # type: ignore[operator]
+        return Found("number", sstr(half), half, "radius", piece, good.error, named)
     return Found(good.what, good.text, good.value, role or good.role, piece, good.error, named)
 
 
