@@ -22,8 +22,7 @@ R = sp.Rational
 
 MISSING_II = [
     "Not right. The answer is (0, 0, −1) and (2/3, 2/3, −1/3).",
-    "The line meets the sphere at two points: (0, 0, −1) (t = −1/4) is missing.",
-    "The line meets the sphere at two points: (2/3, 2/3, −1/3) (t = −1/12) is missing.",
+    "The ray does not meet it: the answer is no intersection.",
     "Read as the ray itself (t ≥ 0), only the points ahead of its start count: the answer is "
     "then no intersection.",
 ]
@@ -98,7 +97,7 @@ def test_each_claim_of_a_run_of_words_with_its_negation(words, said):
     ],
 )
 def test_a_claim_that_it_meets_a_sphere_the_ray_misses_is_wrong(answer):
-    assert marked("sphere-exercise-ii", answer) == (0, ["missing-root"], MISSING_II)
+    assert marked("sphere-exercise-ii", answer) == (0, ["missing-part"], MISSING_II)
 
 
 @pytest.mark.parametrize(

@@ -357,12 +357,15 @@ class Item:
 def items_of(answer: Answer, ray, labels: tuple[str | None, ...]) -> tuple[list[Item], list[Piece]]:
     """The items of an answer, and the t values it gives beside its points (for follow-through).
 
-    With no point given, the t values are the items, in increasing order of t.
+    With no point given, the t values are the items, in increasing order of t. A t given with
+    a point (``Piece.at``: ``P(2) = (…)``, ``(…) at t = 2``) is one of them, each time it is given.
     """
     points = dedupe(pieces_for(answer, "point", labels))
     numbers = dedupe(pieces_for(answer, "number", T_LABELS))
     if points:
-        return [Item(p) for p in points], numbers
+        given_with = {p.at.column: p.at for p in points if p.at is not None}
+        ts = [p for p in numbers if p.column not in given_with] + list(given_with.values())
+        return [Item(p) for p in points], sorted(ts, key=lambda p: p.column)
     ordered = sorted(numbers, key=lambda p: order_key(p.value))  # type: ignore[arg-type]
     return [Item(p, ray) for p in ordered], []
 

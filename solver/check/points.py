@@ -115,6 +115,11 @@ def points(
     tangent = tg.solid and touches(roots)
     pairing = tg.apart or SET
     names, slots, left = pairing.pair(items, want, roots, ctx)
+    if not items and words == ["meet"] and not any(h.ahead for h in roots):
+        for name, hit in names:  # 'the ray does meet it', where it meets it only behind
+            m.part(name, hit.point, None, None)
+        m.add("missing-part", None, "miss")
+        return m
     if not items and "miss" in words:
         for name, hit in names:
             m.part(name, hit.point, None, None)
@@ -165,7 +170,10 @@ def points(
     m.parts.sort(key=lambda p: p.name)  # point 1, point 2 … in the order of t
     if mislabelled:
         pairing.labelled(m, mislabelled, ctx)
-    t_values(m, ts, [h for _, h in names], ctx, tg, items)
+    right_points = [g for _, g, _ in found]  # right as points (under a wrong label too)
+    slotted = [(slots[n], h) for n, h in names if n in slots and slots[n].piece.at is not None]
+    given_with = {g.piece.at.column: (h, g in right_points) for g, h in slotted}
+    t_values(m, ts, [h for _, h in names], ctx, tg, items, given_with)
     left = [g for g in left if not repeats(g, slots)]  # a point again, another label: one point
     for extra in left:
         m.extra(extra.piece)
@@ -199,16 +207,27 @@ def _given_elsewhere(hit: Crossing, slots: dict, ctx: Context) -> bool:
 
 
 def _paired_t(item: Item, items: list[Item], ts: list[Piece]) -> Piece | None:
-    """The t value given in the same place as the point (when as many t values as points)."""
-    if len(ts) != len(items) or item not in items:
+    """The t value given with the point (``P(2) = (…)``, ``(…) at t = 2``), else the one given
+    in the same place as the point, among those given with none (when as many as points)."""
+    if item.piece.at is not None:
+        return item.piece.at
+    taken = {i.piece.at.column for i in items if i.piece.at is not None}
+    free = [i for i in items if i.piece.at is None]
+    ts = [t for t in ts if t.column not in taken]
+    if len(ts) != len(free) or item not in free:
         return None
-    return ts[items.index(item)]
+    return ts[free.index(item)]
 
 
-def t_values(m: Marked, ts: list[Piece], roots, ctx: Context, tg=None, items=()) -> None:
+def t_values(
+    m: Marked, ts: list[Piece], roots, ctx: Context, tg=None, items=(), given_with=None
+) -> None:
     """t values given beside the points: marked, but not asked unless the question asks for t
     (a right one then weighs nothing); one t too many where the shape's words say so. A
-    question that asks for t and an answer of t values alone: each is t too."""
+    question that asks for t and an answer of t values alone: each is t too. A t given with a
+    point (``given_with``: its column → the crossing the point is given for, and whether the
+    point is right) is a claim that the point is P(t): with a right point it is marked against
+    that point's t (``wrong-value.at-point``), and a wrong one is told that crossing's t."""
     if not ts and ctx.asks("t") and items and all(i.as_t is not None for i in items):
         ts = [i.piece for i in items]
     asked = ctx.asks("t")
@@ -219,8 +238,15 @@ def t_values(m: Marked, ts: list[Piece], roots, ctx: Context, tg=None, items=())
         ts = ts[: len(roots)]
     for i, piece in enumerate(ts):
         name = "t" if len(ts) == 1 else f"t {i + 1}"
+        hit, right_point = (given_with or {}).get(piece.column, (None, False))
+        if right_point:
+            right = m.part(name, hit.t, piece, number_how(piece, hit.t, ctx.rules), asked=asked)
+            if not right and not rounded(m, piece, hit.t, name, ctx.rules):
+                where = "at-point" if hit.ahead else "at-point-behind"
+                m.add("wrong-value", name, where, given=piece.text, point=hit.point, t=hit.t)
+            continue
         found = next((h for h in roots if number_how(piece, h.t, ctx.rules)), None)
-        expected = found.t if found else roots[min(i, len(roots) - 1)].t
+        expected = found.t if found else (hit or roots[min(i, len(roots) - 1)]).t
         how = number_how(piece, found.t, ctx.rules) if found else None
         if not m.part(name, expected, piece, how, asked=asked) and not rounded(
             m, piece, expected, name, ctx.rules

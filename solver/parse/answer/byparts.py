@@ -65,7 +65,8 @@ def _shifted(piece: Piece, by: int) -> Piece:
     if not by:
         return piece
     p = piece
-    return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps)
+    at = None if p.at is None else _shifted(p.at, by)
+    return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps, at)
 
 
 @lru_cache(maxsize=KEPT)

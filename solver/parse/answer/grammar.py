@@ -38,6 +38,7 @@ from .vocabulary import (
     WORDS,
     WORKING,
 )
+from .withpoint import with_t
 
 
 def hint(kind: str | None = None) -> str:
@@ -90,6 +91,7 @@ def _read(text: str, how: str) -> tuple[list[Piece], list[str]]:
             raise ParseError(_as_typed(err.message, text), text, err.column, err.hint) from None
         pieces = _merge(plus, minus, text, how)
     pieces = _claimed(_bare_points(_coordinates(pieces, text, how), text), text, how)
+    pieces = with_t(pieces, text)  # '(…) at t = 2': the point is P(2), the answer says
     if not pieces:
         raise ParseError("the answer has no point, number or word in it", text, 0, how)
     return pieces, reasons
@@ -269,6 +271,8 @@ def _merge(plus: list[Piece], minus: list[Piece], text: str, how: str) -> list[P
 
 def _source(piece: Piece, text: str) -> Piece:
     """The piece with its text as the student typed it (±, reasons and all)."""
+    if piece.at is not None:
+        piece = replace(piece, at=_source(piece.at, text))
     shown = text[piece.column : piece.column + len(piece.text)]
     return piece if shown == piece.text else replace(piece, text=shown)
 
@@ -281,7 +285,8 @@ def _point(run: list[Piece], text: str, label: str | None) -> Piece:
     first, last = run[0], run[-1]
     source = text[first.column : last.column + len(last.text)]
     value = Vec3(*(p.value for p in run))
-    return Piece("point", value, source, first.column, label, tuple(p.comps[0] for p in run))
+    comps = tuple(p.comps[0] for p in run)
+    return Piece("point", value, source, first.column, label, comps, first.at)  # P(1) = 1, 2, 3
 
 
 def _coordinates(pieces: list[Piece], text: str, how: str) -> list[Piece]:

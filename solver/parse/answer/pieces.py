@@ -18,6 +18,8 @@ class Piece:
     ``first``, ``point``, ``reflected``, ``normal``, ``light``, ``incoming``), else None.
     ``comps`` are its numbers as written (three for a point, one for a number; a component
     written as an expression such as ``1/√2`` is exact). ``text`` is the source of the piece.
+    ``at`` is the t a point is given with (``P(2) = (…)``, ``(…) at t = 2``, ``at t = 2, (…)``,
+    ``t = 2: (…)``): the answer's claim that the point is the ray's point P(t) there.
     """
 
     kind: str
@@ -26,6 +28,7 @@ class Piece:
     column: int
     label: str | None = None
     comps: tuple[Written, ...] = ()
+    at: Piece | None = None
 
 
 @frozen

@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ...core.vector import Vec3
+from ...errors import RaysolveError
 from .. import KEYWORDS, Parser, Token
 from .pieces import Piece
 from .vocabulary import (
@@ -43,17 +44,18 @@ def read_pieces(text: str, how: str) -> list[Piece]:
     gaps: list[list[str]] = [[]]
     while not p.at_end():
         tok = p.peek()
-        if tok.kind in (",", ";"):
-            p.check_comma_decimal(p.i)
-            p.advance()
+        if tok.kind in (",", ";") or (tok.kind == ":" and pieces and pieces[-1].kind == "number"):
+            if tok.kind == ",":
+                p.check_comma_decimal(p.i)
+            p.advance()  # 't = 1: (…)': the t, then the point it is given with
             gaps[-1] = [t.text.lower() for t in run]
             pieces.extend(_flush(p, run))
             _relabel(pieces, values, gaps)
             values, gaps = [], [[]]
             continue
-        label = None
+        label = at = None
         if tok.kind == "name":
-            label = _label(p)
+            label, at = _label(p)
             if label is None and tok.text.lower() in WORDS:
                 run.append(p.advance())
                 if p.peek().kind == ":":  # 'side: behind', 'points: (…)', 'Answer: …'
@@ -66,7 +68,8 @@ def read_pieces(text: str, how: str) -> list[Piece]:
             continue  # R: x = …, y = …, z = …
         values.append((len(pieces), label))
         gaps.append([])
-        pieces.append(_value(p, label))
+        piece = _value(p, label)
+        pieces.append(piece if at is None else replace(piece, at=at))  # P(2) = (…): its t
     gaps[-1] = [t.text.lower() for t in run]
     pieces.extend(_flush(p, run))
     _relabel(pieces, values, gaps)
@@ -119,16 +122,17 @@ def _back(words: list[str], before_value: bool) -> str | None:
     return None
 
 
-def _label(p: Parser) -> str | None:
-    """``t =``, ``R:``, ``t1 =``, ``x =``, ``P(1) =`` (skipped, returning the part named)."""
+def _label(p: Parser) -> tuple[str | None, Piece | None]:
+    """``t =``, ``R:``, ``t1 =``, ``x =``, ``P(1) =`` (skipped, returning the part named, and
+    for ``P(1) =`` the t it names, a number piece labelled t: None for ``P(t) =``)."""
     low = p.peek().text.lower()
     name = LABELS.get(low) or (LABELS.get(low[0]) if T_INDEX.match(low) else None)
     if name is None:
-        return None
+        return None, None
     if p.peek(1).kind in ("=", ":"):
         p.advance()
         p.advance()
-        return name
+        return name, None
     if p.peek(1).kind == "(" and name == "point":
         depth, k = 0, 1
         while p.peek(k).kind != "end":
@@ -138,10 +142,33 @@ def _label(p: Parser) -> str | None:
                 break
             k += 1
         if p.peek(k + 1).kind == "=":
+            at = _argument(p, p.i + 2, p.i + k)
             for _ in range(k + 2):
                 p.advance()
-            return name
-    return None
+            return name, at
+    return None, None
+
+
+def _argument(p: Parser, start: int, end: int) -> Piece | None:
+    """The number between tokens ``start`` and ``end`` (P(2/3): 2/3) as a piece labelled t, or
+    None when it is not one number (P(t), P(t1)); the parser is left where it was."""
+    if start >= end:
+        return None
+    here = p.i
+    p.i = start
+    try:
+        value = p.value()
+        ends = p.i == end
+    except RaysolveError:  # not a number the parser reads: no t (the label stays, as before)
+        value, ends = None, False
+    p.i = here
+    if not ends or isinstance(value, Vec3) or value is None or value.free_symbols:
+        return None
+    tokens = p.tokens[start:end]
+    first, last = tokens[0], tokens[-1]
+    return Piece(
+        "number", value, p.text[first.pos : last.end], first.pos, "t", (written(value, tokens),)
+    )
 
 
 def _at_coordinate(p: Parser) -> bool:
