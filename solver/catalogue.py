@@ -11,7 +11,7 @@ from .exercise import Erratum, Exercise, UnknownExercise
 from .resources import exercises_dir
 from .words import message
 
-__all__ = ["Erratum", "Exercise", "UnknownExercise", "catalogue", "get"]
+__all__ = ["Erratum", "Exercise", "UnknownExercise", "catalogue", "find", "get"]
 
 
 def _load(path) -> Exercise:
@@ -52,6 +52,20 @@ def get(exercise_id: str) -> Exercise:
         return catalogue()[exercise_id]
     except KeyError:
         raise _unknown(exercise_id) from None
+
+
+def find(typed: str) -> Exercise:
+    """An exercise by its id as someone typed it (any case, spaces around it ignored, as
+    ``check`` reads ids); an id that names none is echoed as it was typed, not case-folded."""
+    key = typed.strip().lower()
+    try:
+        return get(key)
+    except UnknownExercise as err:
+        if key == typed:
+            raise
+        if key.startswith("practice-"):  # the practice id's own message, with the id as typed
+            raise UnknownExercise(str(err).replace(repr(key), repr(typed), 1)) from None
+        raise _unknown(typed) from None
 
 
 #: how alike (difflib's ratio, 0 to 1) a mistyped id must be to an id to be offered in its place

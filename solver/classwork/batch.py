@@ -137,20 +137,20 @@ def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: b
 
                 answer = answer_of(exercise, cells.get(working))
             row = Row(line, cells, student, exercise, answer)
-            key = (exercise.lower(), answer)
+            key = (exercise, answer)  # the id as typed: an unknown one is named so
             found = memo.get(key)
             if error is not None:  # an open quote, another encoding, a long cell, too many cells
                 row.error = error
             elif not exercise:
                 row.error = "the row has no exercise"
             elif not answer:  # a blank cell: no answer, a 0 counted apart (if the exercise exists)
-                row.status, row.error = _missing(key[0])
+                row.status, row.error = _missing(exercise)
             elif found is not None:
                 row.status, row.verdict, row.error, row.feedback, row.expected = found
             elif budget.spent():
                 row.status, row.error = "over budget", budget.message()
             else:
-                found = _check(key[0], answer, tolerance, course, budget.row(row_seconds))
+                found = _check(exercise, answer, tolerance, course, budget.row(row_seconds))
                 memo.put(key, found)
                 row.status, row.verdict, row.error, row.feedback, row.expected = found
             batch.add(row, keep)
@@ -212,11 +212,12 @@ MISSING = "no answer (the cell is blank): it counts 0"
 
 
 def _missing(exercise: str) -> tuple[str, str]:
-    """A blank answer: 'missing' when the exercise exists, 'bad' when it does not."""
+    """A blank answer: 'missing' when the exercise exists, 'bad' when it does not (the id
+    named as it was typed)."""
     from .. import catalogue
 
     try:
-        catalogue.get(exercise)
+        catalogue.find(exercise)
     except UnknownExercise as err:
         return "bad", str(err)
     return "missing", MISSING
@@ -257,8 +258,11 @@ class _Budget:
 
 def _check(exercise: str, answer: str, tolerance, course: Course, seconds: float) -> Checked:
     """One distinct answer marked, its feedback written; whatever goes wrong stays in its row."""
+    from ..catalogue import find
+
     try:
         with time_limit(seconds, what="answer"):  # one slow answer cannot stop the class
+            find(exercise)  # an unknown id is named as it was typed, not case-folded
             verdict = check_exercise(exercise, answer, tolerance, course=course)
             feedback, expected = " ".join(sentences(verdict)), expected_text(verdict)
     except UnknownExercise as err:

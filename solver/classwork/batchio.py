@@ -17,6 +17,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
 from ..errors import RaysolveError
+from ..words import message
 
 REQUIRED = ("student", "exercise", "answer")
 #: the longest cell a row may have (csv's own default limit): a longer one makes its row bad
@@ -349,11 +350,21 @@ def _delimiter_hint(text: str) -> str:
     return ""
 
 
-#: the error of a row with more cells than the header (an answer's commas not in quotes)
-UNQUOTED = (
-    "this row has more cells than the header: an answer with commas in it must be in double "
-    'quotes, as in "(5/3, 0, -4/3), behind"'
-)
+def more_cells(cells: list[str], width: int) -> str:
+    """The error of a row with more cells than the header's ``width``: how many each has, and
+    the advice to quote the answer only when an unquoted comma is the likely cause."""
+    if _cut_at_commas(cells, width):
+        return message("batch-more-cells-unquoted")
+    return message("batch-more-cells", cells=len(cells), width=width)
+
+
+def _cut_at_commas(cells: list[str], width: int) -> bool:
+    """Whether a row's cells look like an answer cut at its unquoted commas: a cell whose
+    brackets do not balance ('(5/3', ' -4/3)'), or a cell past the header's that begins with a
+    space (', behind', typed by hand). A quoted answer beside one cell too many is neither."""
+    if any(c.count(o) != c.count(e) for c in cells for o, e in ("()", "[]", "{}")):
+        return True
+    return any(c[:1].isspace() for c in cells[width:])
 
 
 def too_long(length: int) -> str:

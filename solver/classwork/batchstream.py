@@ -9,7 +9,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 from . import batchio  # its limits read when used (a test may lower them)
-from .batchio import UNQUOTED, BatchError, _header, record_cells, records, too_long
+from .batchio import BatchError, _header, more_cells, record_cells, records, too_long
 
 
 @dataclass(frozen=True)
@@ -80,5 +80,5 @@ def _stream(text: str, width: int, problems: dict[int, str]):
         if said is None and longest > batchio.MAX_CELL:
             said = too_long(longest)
         if said is None and len(cells) > width:
-            said = UNQUOTED
+            said = more_cells(cells, width)
         yield line, clean, said

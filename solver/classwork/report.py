@@ -4,28 +4,31 @@ per student, one column per exercise, ready for a spreadsheet)."""
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 from collections import Counter
 from collections.abc import Iterable, Iterator
 from typing import Any
 
 from ..check.jsonout import verdict_json
+from ..errors import shown
 from .rows import Batch, Row
 from .tally import Group
 
 ADDED = ("status", "correct", "score", "diagnoses", "feedback", "expected", "reading", "error")
 #: a cell starting with one of these could run as a formula in a spreadsheet
 FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+#: the characters from outside a file keeps as they are: they lay text out (a quoted cell
+#: holds them), they drive no terminal
+LAYOUT = "\t\n\r"
 
 
 def summary(batch: Batch) -> dict[str, Any]:
     """Totals, per student, per exercise, and how often each mistake occurred. A blank answer
     is 'missing': it scores 0 in every mean and is counted apart; answers not read, over
     budget or bad weigh in no mark. A student's repeated answers to an exercise count once,
-    by the batch's attempts rule (the best by default), in every view. Read from the batch's
-    tally, so the rows need not be kept."""
+    by the batch's attempts rule (the best by default), in every view; a mean with no score
+    to take it of (no row, or none marked or blank) is None. Read from the batch's tally, so
+    the rows need not be kept."""
     t = batch.marks
     counts = t.statuses
     scores = batch.counted()
@@ -53,8 +56,9 @@ def summary(batch: Batch) -> dict[str, Any]:
     }
 
 
-def _mean(scores: list[float]) -> float:
-    return round(sum(scores) / len(scores), 4) if scores else 0.0
+def _mean(scores: list[float]) -> float | None:
+    """The mean of the counted scores; None when there is none (a mean of nothing is no 0)."""
+    return round(sum(scores) / len(scores), 4) if scores else None
 
 
 def top(codes: Counter[str]) -> list[str]:
@@ -90,8 +94,25 @@ def _groups(groups: dict[str, Group], scores: dict[tuple[str, str], float]) -> l
 
 
 def escape_cell(text: str) -> str:
-    """A cell a spreadsheet shows as text: one starting with = + - @ gets a leading '."""
+    """A cell as every file the batch writes holds it: what a terminal would act on (escape
+    sequences, other controls, bidi overrides, invisible characters) written as the terminal
+    view writes it (:func:`~solver.errors.shown`: ``\\x1b``, ``\\u202e``), so ``cat`` of the
+    file shows a student's cell and never obeys it; tabs and line breaks (\\n, \\r) are kept,
+    since they lay text out and do not drive a terminal, and a quoted cell reads back as it was
+    (a working spans lines); and a cell a spreadsheet would run as a formula (= + - @, a tab
+    or a carriage return first) gets a leading '."""
+    text = shown(text, keep=LAYOUT)
     return "'" + text if text.startswith(FORMULA_START) else text
+
+
+def json_text(text: str) -> str:
+    """JSON text with every character Python does not print (C1 controls, bidi overrides,
+    invisible characters; json.dumps already escapes C0 controls) written as JSON's own
+    ``\\u202e`` escape, so the file reads back the same and never drives a terminal; only
+    strings can hold one (outside them JSON has spaces and line breaks alone)."""
+    if all(line.isprintable() for line in text.split("\n")):
+        return text
+    return "".join(c if c.isprintable() or c == "\n" else json.dumps(c)[1:-1] for c in text)
 
 
 def _added(row: Row) -> dict[str, str]:
@@ -163,11 +184,11 @@ def json_chunks(batch: Batch, items: Iterable[dict[str, Any]]) -> Iterator[str]:
     yield '{\n  "rows": ['
     n = 0
     for item in items:
-        text = json.dumps(item, indent=2, ensure_ascii=False)  # split at \n alone (not U+0085)
+        text = json_text(json.dumps(item, indent=2, ensure_ascii=False))  # split at \n alone
         yield ("," if n else "") + "\n" + "\n".join("    " + line for line in text.split("\n"))
         n += 1
     yield "\n  ]" if n else "]"
-    tail = json.dumps({"summary": summary(batch)}, indent=2, ensure_ascii=False)
+    tail = json_text(json.dumps({"summary": summary(batch)}, indent=2, ensure_ascii=False))
     yield "," + tail[1:] + "\n"
 
 
@@ -184,7 +205,7 @@ def _item(row: Row) -> dict[str, Any]:
 
 
 def report_json(batch: Batch) -> str:
-    return json.dumps(report_object(batch), indent=2, ensure_ascii=False) + "\n"
+    return json_text(json.dumps(report_object(batch), indent=2, ensure_ascii=False)) + "\n"
 
 
 def report_object(batch: Batch) -> dict[str, Any]:
@@ -217,16 +238,16 @@ def _two_places(x: float) -> str:
 
 def gradebook_csv(batch: Batch) -> str:
     """``student, <exercise>…, total, answered, not read, missing``: scores 0 to 1, two
-    places (a blank answer is a 0 and counted in ``missing``)."""
+    places (a blank answer is a 0 and counted in ``missing``); every cell escaped as the
+    report's are (:func:`escape_cell`)."""
     exercises, table = gradebook(batch)
-    out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(["student", *exercises, "total", "answered", "not read", "missing"])
+    head = ["student", *exercises, "total", "answered", "not read", "missing"]
+    out = [csv_line([escape_cell(c) for c in head])]
     for entry in table:
         scores = entry["scores"]
         cells = [_two_places(scores[ex]) if ex in scores else "" for ex in exercises]
         total = _two_places(sum(scores.values()))
-        answered = len(entry["answered"])
-        row = [escape_cell(entry["student"]), *cells, total, answered, entry["not_read"]]
-        writer.writerow([*row, entry["missing"]])
-    return out.getvalue()
+        answered = str(len(entry["answered"]))
+        row = [entry["student"], *cells, total, answered, str(entry["not_read"])]
+        out.append(csv_line([escape_cell(c) for c in [*row, str(entry["missing"])]]))
+    return "".join(out)

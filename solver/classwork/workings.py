@@ -61,12 +61,12 @@ def answer_of(exercise: str, cell: str | None) -> str:
     text = working_of((cell or "").replace("\r\n", "\n"))
     if not text.strip() or not exercise:
         return ""
-    check, _ = _checked(exercise.lower(), text)
+    check, _ = _checked(exercise, text)
     return (check.answer_text or "") if check is not None else ""
 
 
 def _row(line: int, student: str, exercise: str, text: str) -> RowWorking:
-    check, error = _checked(exercise.lower(), text)
+    check, error = _checked(exercise, text)
     if check is None:
         return RowWorking(line, student, exercise, None, None, "", 0, error)
     wrong = next((c for c in check.lines if c.verdict == "wrong"), None)
@@ -83,9 +83,14 @@ def _row(line: int, student: str, exercise: str, text: str) -> RowWorking:
 
 @lru_cache(maxsize=4096)
 def _checked(exercise: str, text: str) -> tuple[WorkingCheck | None, str | None]:
+    """A working checked against the exercise its row names (in any case; an unknown id is
+    named as it was typed), or why it cannot be."""
+    from ..catalogue import find
+
     try:
         with time_limit(what="working"):  # one slow working cannot stop the class
-            return check_exercise_working(exercise, text), None
+            find(exercise)
+            return check_exercise_working(exercise.strip().lower(), text), None
     except RaysolveError as err:
         return None, str(err)
     except TimeLimitError as err:  # this working's own budget; the command's stops the command
@@ -154,29 +159,6 @@ def headline(rows: list[RowWorking]) -> str:
 
 
 __all__ = ["ADDED", "COLUMN", "RowWorking", "added_cells", "column", "row_workings", "summary"]
-
-
-def with_working_columns(batch: Any, text: str) -> str:
-    """A batch's CSV report with the working's columns added (unchanged without a working
-    column); the cells are escaped as the report escapes its own."""
-    import csv
-    import io
-
-    cells = added_cells(batch)
-    if column(batch.columns) is None:
-        return text
-    rows = list(csv.reader(io.StringIO(text)))
-    out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(rows[0] + [f"check_{n}" if n in rows[0] else n for n in ADDED])
-    for row, data in zip(batch.rows, rows[1:], strict=True):
-        found = cells.get(row.line, {})
-        writer.writerow(data + [_escape(found.get(n, "")) for n in ADDED])
-    return out.getvalue()
-
-
-def _escape(text: str) -> str:
-    return "'" + text if text.startswith(("=", "+", "-", "@", "\t", "\r")) else text
 
 
 def with_working(batch: Any, report: dict[str, Any]) -> dict[str, Any]:

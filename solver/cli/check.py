@@ -160,12 +160,14 @@ def _course(path: Path | None):
 
 
 def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, plain: bool):
+    from ..catalogue import find
     from ..check import check_exercise, verdict_json
     from ..check.jsonout import error_json
     from ..render.verdict import VerdictView
 
     try:
         with time_limit(what="answer"):
+            find(exercise_id)  # an unknown id is named as it was typed, not case-folded
             verdict = check_exercise(exercise_id, answer, tolerance, course=course)
     except (RaysolveError, BudgetError) as err:
         if as_json:
@@ -230,7 +232,7 @@ def _batch(
         _write_report(report, result, rows, force)
     if result.encoding != "UTF-8":
         err_console().print(
-            f"note: {path} is not UTF-8, so it was read as {result.encoding}",
+            f"note: {shown(str(path))} is not UTF-8, so it was read as {result.encoding}",
             markup=False,
             soft_wrap=True,
         )

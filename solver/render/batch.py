@@ -11,6 +11,7 @@ from rich.table import Table
 from rich.text import Text
 
 from ..errors import shown as outside
+from ..words import message
 
 if TYPE_CHECKING:  # a batch's machinery (csv, the report, the tallies) loads with a batch
     from ..classwork.batch import Batch
@@ -60,6 +61,9 @@ class BatchView:
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         s = self.summary
+        if not s["rows"]:  # a header and nothing under it: no tables of nothing, no mean
+            yield Text(message("batch-no-rows"), style="bold")
+            return
         yield self._groups("student", s["students"])
         yield Text("")
         yield self._groups("exercise", s["exercises"])
@@ -95,10 +99,11 @@ class BatchView:
         yield Text("")
         over = f", {s['over_budget']} over budget" if s["over_budget"] else ""
         missing = f", {s['missing']} missing (counted 0)" if s["missing"] else ""
+        mean = s["mean_score"]
         yield Text(
             f"{s['rows']} rows: {s['right']} right, {s['partly']} partly right, "
             f"{s['wrong']} wrong{missing}, {s['not_read']} not read{over}, {s['bad']} bad; "
-            f"mean score {s['mean_score']:.2f}",
+            + (message("batch-no-mean") if mean is None else f"mean score {mean:.2f}"),
             style="bold",
         )
         if s["repeated"]:
