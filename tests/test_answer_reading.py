@@ -423,3 +423,33 @@ def test_the_check_command_refuses_not_tangent_alone():
         "meets the sphere, as in (-2, 1, 0), (-1, 2, 0) (or the t values: t = 1, t = 2, or "
         "t = (3 ± √5)/2); first (…) names the point met first; a miss is no intersection"
     )
+
+
+@pytest.mark.parametrize(
+    ("kind", "fields", "answer", "said"),
+    [
+        (
+            "cylinder",
+            {"ray": "(-5,5,0)+t(1,0,0)", "cylinder": "from (0,0,0) to (0,2,0) radius 1"},
+            "it misses the cylinder",
+            "Right: no intersection.",
+        ),
+        (
+            "triangle",
+            {"ray": "(2,2,5)+t(0,0,-1)", "triangle": "(0,0,0), (1,0,0), (0,1,0)"},
+            "the ray does not meet the triangle",
+            "Right: no intersection.",
+        ),
+        (
+            "cylinder",
+            {"ray": "(-5,1,0)+t(1,0,0)", "cylinder": "from (0,0,0) to (0,2,0) radius 1"},
+            "it meets the cylinder at (-1, 1, 0) and (1, 1, 0)",
+            "Right: (−1, 1, 0) and (1, 1, 0).",
+        ),
+    ],
+)
+def test_every_shapes_noun_is_a_word_of_an_answer(kind, fields, answer, said):
+    from solver.api import solve_text
+    from solver.check import check_solution, sentences
+
+    assert sentences(check_solution(solve_text(kind, **fields), answer))[0] == said

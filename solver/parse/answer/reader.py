@@ -5,6 +5,7 @@ meaning, and values (a point, a number) with their digits as written."""
 from __future__ import annotations
 
 from dataclasses import replace
+from functools import lru_cache
 
 from ...core.vector import Vec3
 from ...errors import RaysolveError
@@ -31,11 +32,21 @@ from .written import written
 _ENDS = frozenset(KEYWORDS | {w.lower() for w in WORDS})
 
 
+@lru_cache(maxsize=1)
+def _known() -> tuple[frozenset[str], frozenset[str]]:
+    """The answer's words and the words that end an expression, with every registered shape's
+    noun (``[shape-nouns]``: 'it misses the cylinder'), read once."""
+    from ...words import wording
+
+    nouns = {w.lower() for w in wording()["shape-nouns"].values()}
+    return frozenset(WORDS | nouns), frozenset(_ENDS | nouns)
+
+
 def read_pieces(text: str, how: str) -> list[Piece]:
     """The pieces of ``text``, read left to right; a ParseError (with ``how`` as its hint)
     for text that is not an answer."""
     p = Parser(text, (), what="an answer", hint=how)
-    p.words = _ENDS  # the same set as words=WORDS gives, built once rather than per answer
+    known, p.words = _known()  # the same set as words=WORDS gives, built once
     pieces: list[Piece] = []
     run: list[Token] = []
     # the values of the part read so far (index, label given with '='), and the words before
@@ -56,7 +67,7 @@ def read_pieces(text: str, how: str) -> list[Piece]:
         label = at = None
         if tok.kind == "name":
             label, at = _label(p)
-            if label is None and tok.text.lower() in WORDS:
+            if label is None and tok.text.lower() in known:
                 run.append(p.advance())
                 if p.peek().kind == ":":  # 'side: behind', 'points: (…)', 'Answer: …'
                     p.advance()
