@@ -16,6 +16,7 @@ from typer.testing import CliRunner
 
 from solver import catalogue
 from solver.classwork.batch import run_batch, summary
+from solver.classwork.batchio import BatchError
 from solver.classwork.report import escape_cell, gradebook_csv, report_csv, report_json
 from solver.cli.app import app
 
@@ -26,6 +27,10 @@ FEEDBACK = (
 )
 HEAD = "status,correct,score,diagnoses,feedback,expected,reading,error"
 KNOWN = ", ".join(catalogue.catalogue())
+EMPTY = (
+    "the batch file is empty: it needs a header row with the columns student, exercise, "
+    "answer (in any order), then one row per answer"
+)
 NO_ROWS = "the batch file has a header row and no rows under it: there is nothing to mark"
 NO_MEAN = "no mean score (no answer was marked or left blank)"
 
@@ -254,7 +259,19 @@ def test_find_names_a_practice_id_as_typed():
     assert catalogue.find(" Box-Exercise ").id == "box-exercise"
 
 
-# ----- 4. a header alone, a mean of nothing -------------------------------------
+# ----- 4. an empty file, a header alone, a mean of nothing -------------------------------------
+
+
+@pytest.mark.parametrize("data", [b"", b"\n", b"\r\n\r\n", b"\xef\xbb\xbf", b"  \n"])
+def test_an_empty_file_says_it_is_empty(tmp_path, monkeypatch, data):
+    (tmp_path / "a.csv").write_bytes(data)
+    result = _run(tmp_path, monkeypatch, "check", "--batch", "a.csv", "--report", "r.csv")
+    assert result.exit_code == 2
+    assert result.stderr == f"raysolve: error: {EMPTY}\n"
+    assert not (tmp_path / "r.csv").exists()
+    with pytest.raises(BatchError) as info:
+        run_batch(data)
+    assert str(info.value) == EMPTY
 
 
 def test_a_header_alone_has_no_rows_to_mark(tmp_path, monkeypatch):

@@ -268,6 +268,8 @@ _LINE = re.compile(r"[^\r\n]*(?:\r\n?|\n)|[^\r\n]+")
 
 
 def _header(found: Iterator[tuple[int, int, list[str], bool]], text: str) -> list[str]:
+    if not text.strip():  # nothing at all, or blank lines only: no header is missing, no row
+        raise BatchError(message("batch-empty"))
     columns: list[str] = []
     for _, _, cells, _ in found:
         if cells:  # the header: the first record with anything in it
