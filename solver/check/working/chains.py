@@ -124,6 +124,8 @@ def _face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
         (X, Y, Z)[axis] - value, plane.value_at(Vec3(X, Y, Z))
     ):
         return right("object-equation", "equation", object=plane, shape=noun(plane.kind))
+    if any(_proportional_xyz((X, Y, Z)[axis] - value, e) for e in facts.equations_xyz(XYZ)):
+        return right("surface-plane", "equation", face=face, shape=noun(facts.graph.shape.kind))
     return None
 
 
@@ -297,13 +299,6 @@ def _fits(target: Any, value: Any) -> bool:
     return constant and not vector  # a coordinate, a dot product, a length: numbers
 
 
-def _objects(facts: Facts) -> list[sp.Expr]:
-    """The object's equations in x, y, z (each left minus right): its surface function, or
-    its faces."""
-    out = [s.value_at(XYZ) for s in (facts.plane, facts.sphere) if s is not None]
-    return out + [(X, Y, Z)[i] - v for i, v in facts.faces()]
-
-
 def _proportional_xyz(a: sp.Expr, b: sp.Expr) -> bool:
     pa, pb = sp.Poly(sp.expand(a), X, Y, Z), sp.Poly(sp.expand(b), X, Y, Z)
     if pa.is_zero or pb.is_zero:
@@ -327,13 +322,13 @@ def _space(chain: Chain, line: Line, state: State) -> Finding:
 
 
 def _space_values(first: Any, others: list[Any], text: str, facts: Facts) -> Finding:
-    shape = facts.plane or facts.sphere or facts.box
+    shape = facts.plane or facts.sphere or facts.graph.shape
     for other in others:
         if isinstance(first, Vec3) or isinstance(other, Vec3) or T in symbols((first, other)):
             return wrong("mixed-equation", "equation", given=text)
         if shape is None:
             return wrong("mixed-equation", "equation", given=text)
-        if not any(_proportional_xyz(first - other, o) for o in _objects(facts)):
+        if not any(_proportional_xyz(first - other, o) for o in facts.equations_xyz(XYZ)):
             what = {"object": shape, "shape": noun(shape.kind)}
             return wrong("not-object-equation", "equation", given=text, **what)
     return right("object-equation", "equation", object=shape, shape=noun(shape.kind))

@@ -142,6 +142,15 @@ class Facts:
     def faces(self) -> list[tuple[int, sp.Expr]]:
         return self.box.faces() if self.box is not None else []
 
+    def equations_xyz(self, xyz: Vec3) -> list[sp.Expr]:
+        """The object's equations in x, y, z (each left minus right): its surface function, its
+        faces, or the surfaces the shape says it lies on (``surface_equations``: a cylinder's
+        side and caps, a triangle's plane)."""
+        out = [s.value_at(xyz) for s in (self.plane, self.sphere) if s is not None]
+        own = getattr(self.graph.shape, "surface_equations", None)
+        out += list(own(xyz)) if callable(own) else []
+        return out + [xyz[i] - v for i, v in self.faces()]
+
 
 def facts_of(solution: Solution) -> Facts:
     """The facts of a solved problem, of any kind, from its solution graph."""

@@ -70,6 +70,13 @@ class Cylinder:
         k = w.dot(self.axis) / self.axis.norm2()
         return simplest_vec(w - self.axis * k)
 
+    def surface_equations(self, point: Vec3) -> tuple[sp.Expr, ...]:
+        """The equations (left minus right) of the surfaces it lies on, at ``point``: the side's
+        ‖(P − A)⊥‖² − r² (x² + y² − 4 for the z-axis and r = 2) and, capped, its caps' planes."""
+        side = self.radial(point).norm2() - self.r2
+        along = (point - self.point).dot(self.axis)
+        return (side, along, along - self.axis.norm2()) if self.capped else (side,)
+
     def math(self):
         items = [eq(A, self.point), eq(U, self.axis), eq(sp.Symbol("r") ** 2, self.r2)]
         if self.capped:

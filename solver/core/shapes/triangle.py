@@ -61,6 +61,10 @@ class Triangle:
     def math(self):
         return Listing(self.corners)
 
+    def surface_equations(self, point: Vec3) -> tuple[sp.Expr, ...]:
+        """The equation (left minus right) of its plane at ``point``: n·(P − A)."""
+        return (self.normal.dot(point - self.a),)
+
     def edges(self, point: Vec3) -> list[tuple[int, sp.Expr]]:
         """n·((end − start) × (P − start)) for the edges AB, BC, CA: all ≥ 0 inside."""
         n = self.normal
