@@ -171,6 +171,12 @@ _ASCII = str.maketrans(
         "×": "x",
         "³": "^3",
         "µ": "u",  # µs (the bench's times)
+        "∴": "so",  # a student's own line, echoed
+        "∵": "since",
+        "⇒": "=>",
+        "∓": "-/+",
+        "⋅": ".",
+        "Δ": "D",  # b² − 4ac, as the readers read D
     }
 )
 

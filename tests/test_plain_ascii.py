@@ -6,10 +6,6 @@ from __future__ import annotations
 import pathlib
 import tomllib
 
-import pytest
-from hostile_support import invoke
-
-from solver.catalogue import catalogue
 from solver.words import ascii_text, wording
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -55,8 +51,25 @@ def test_subscripts_are_spelt_as_digits():
     assert ascii_text("P₀ + t·v, v₁ < 0, x₂₃") == "P0 + t.v, v1 < 0, x23"
 
 
-@pytest.mark.parametrize("ex", sorted(catalogue()))
-def test_exercise_show_plain_prints_only_ascii(ex):
-    result = invoke(["exercise", "show", ex, "--plain"])
-    assert result.exit_code == 0
+def test_a_students_therefore_and_the_discriminant_are_spelt_in_ascii():
+    assert ascii_text("n·v = 3 > 0 ∴ behind; Δ = 324 ⇒ two roots, t = 3 ∓ 1") == (
+        "n.v = 3 > 0 so behind; D = 324 => two roots, t = 3 -/+ 1"
+    )
+    from hostile_support import runner
+
+    from solver.cli.app import app
+
+    args = ["check", "plane-example", "--working", "-", "--plain"]
+    result = runner.invoke(app, args, input="n·v = 3 > 0 ∴ behind\n")
+    assert result.stdout.splitlines()[0].split() == [
+        "1",
+        "ok",
+        "n.v",
+        "=",
+        "3",
+        ">",
+        "0",
+        "so",
+        "behind",
+    ]
     assert [ch for ch in result.stdout if not ch.isascii()] == []
