@@ -104,3 +104,14 @@ def test_a_blank_answer_cell_is_marked_on_the_answer_its_working_reaches():
         ("partly", 0.5),
     ]
     assert rows[1]["check"]["diagnoses"] == ["miss-claimed"]
+
+
+def test_a_row_is_named_by_the_line_its_record_starts_on():
+    """A working over three lines in a quoted cell: its row is line 2, where the record starts
+    (as a spreadsheet or an editor shows it), and the next row line 5."""
+    text = (
+        "student,exercise,answer,working\n"
+        'ada,plane-example,,"3t = 2\nt = 2/3\nP = (5/3, 0, -4/3), behind"\n'
+        'bob,plane-example,"(5/3, 0, -4/3), behind",\n'
+    )
+    assert [(r.line, r.student) for r in run_batch(text).rows] == [(2, "ada"), (5, "bob")]

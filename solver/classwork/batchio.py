@@ -302,13 +302,13 @@ def _read(text: str, encoding: str, problems: dict[int, str]) -> Table:
                 f"{line}); split the class into smaller files"
             )
         said, clean, longest = record_cells(columns, first, line, cells, whole, problems)
-        if len(cells) > width:
-            overflow.add(line)
+        if len(cells) > width:  # a row is named by the line its record starts on
+            overflow.add(first)
         if longest > MAX_CELL:
-            too_long[line] = longest
+            too_long[first] = longest
         if said:
-            bad[line] = said
-        rows.append((line, clean))
+            bad[first] = said
+        rows.append((first, clean))
     if overflow and "extra" not in columns:
         columns.append("extra")
     return Table(columns, rows, overflow, too_long, encoding, bad)

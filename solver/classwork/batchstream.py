@@ -81,4 +81,4 @@ def _stream(text: str, width: int, problems: dict[int, str]):
             said = too_long(longest)
         if said is None and len(cells) > width:
             said = more_cells(cells, width)
-        yield line, clean, said
+        yield first, clean, said  # a row is named by the line its record starts on
