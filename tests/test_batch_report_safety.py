@@ -313,3 +313,20 @@ def test_a_batch_with_nothing_marked_has_no_mean_score(tmp_path, monkeypatch):
 def test_a_blank_answer_still_counts_0_in_the_mean():
     s = summary(run_batch("student,exercise,answer\nann,plane-example,\n"))
     assert (s["missing"], s["mean_score"]) == (1, 0.0)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [["tutor", "Plane-Exampel"], ["export", "moodle", "Plane-Exampel"]],
+)
+def test_every_command_names_an_unknown_id_as_typed(tmp_path, monkeypatch, args):
+    result = _run(tmp_path, monkeypatch, *args)
+    assert result.exit_code == 2
+    assert result.stderr.startswith("raysolve: error: no exercise 'Plane-Exampel'; did you mean")
+
+
+def test_the_library_check_names_an_unknown_id_as_typed():
+    from solver.check import check_exercise
+
+    with pytest.raises(catalogue.UnknownExercise, match="no exercise 'Plane-Exampel'"):
+        check_exercise("Plane-Exampel", "(1, 2, 3)")

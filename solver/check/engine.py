@@ -154,7 +154,11 @@ def check_exercise(
 ) -> Verdict:
     """Mark an answer to an exercise by its id (``raysolve check ID ANSWER``); the id is read
     whatever its case, and ``course`` is the teacher's course file."""
-    ex, solution = solved(exercise_id.strip().lower())
+    try:
+        ex, solution = solved(exercise_id.strip().lower())
+    except catalogue.UnknownExercise:
+        catalogue.find(exercise_id)  # raises it again, naming the id as typed
+        raise
     settings = settings_for(ex.id, ex.kind, course)
     key = (ex.id, tolerance, course)
     setup = _SETUPS.get(key)

@@ -72,7 +72,7 @@ def moodle(
     from ..check.settings import NO_COURSE, load_course
     from ..export.moodle import quiz_xml
 
-    chosen = [catalogue.get(i.strip().lower()) for i in ids or []]
+    chosen = [catalogue.find(i) for i in ids or []]
     if all_:
         chosen += list(catalogue.catalogue().values())
     if practice is not None:

@@ -346,7 +346,7 @@ class Tutor(Session):
         if exercise_id is not None:
             from .. import catalogue
 
-            ex = catalogue.get(exercise_id.strip().lower())
+            ex = catalogue.find(exercise_id)  # any case; an unknown id named as typed
             found = {"solution": ex.solve(), "question": ex.question, "exercise": ex.id}
             options = found | options
         super().__init__(**options)
