@@ -123,6 +123,19 @@ class Graph:
         except (TypeError, ValueError, ZeroDivisionError, AttributeError):
             return q.value
 
+    def quadratic(self, equation: sp.Expr, after: Iterable[str], redo=None) -> None:
+        """A shape's equation in t (``equation``, left minus right) and, when it is a quadratic,
+        its a, b, c and discriminant Δ, each worked out again from the student's own equation
+        (and their own a, b, c): an expansion slip before them is marked once."""
+        self.add("equation", sp.expand(equation), after, redo)
+        poly = sp.Poly(sp.expand(equation), T)
+        if poly.degree() != 2:
+            return
+        for i, name in enumerate("abc"):
+            self.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i), optional=True)
+        a, b, c = poly.all_coeffs()
+        self.add("Δ", discriminant(a, b, c), ("a", "b", "c"), _disc)
+
     def next_unreached(self, reached: Iterable[str]) -> Quantity | None:
         """The first step of the solution, in the working's order, not yet reached (the tutor's
         hint); what the question gives and the optional steps are never next."""
@@ -192,14 +205,8 @@ def _ray(g: Graph) -> None:
     surface = getattr(g.shape, "value_at", None)
     if surface is None:
         return
-    equation = sp.expand(surface(ray.origin + ray.direction * T))
-    g.add("equation", equation, ("P(t)",), lambda q: sp.expand(surface(q("P(t)"))))
-    poly = sp.Poly(equation, T)
-    if poly.degree() == 2:
-        for i, name in enumerate("abc"):
-            g.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i), optional=True)
-        a, b, c = poly.all_coeffs()
-        g.add("Δ", discriminant(a, b, c), ("a", "b", "c"), _disc)
+    equation = surface(ray.origin + ray.direction * T)
+    g.quadratic(equation, ("P(t)",), lambda q: sp.expand(surface(q("P(t)"))))
 
 
 def _dot(a: str, b: str):

@@ -386,6 +386,7 @@ def judge_interval(raw: str, state: State) -> list[Finding] | None:
         (simplest((values[k] - along.subs(T, 0)) / slope) for k in ("lo", "hi")),
         key=order_key,
     )
+    state.note_interval(axis, values["a"], values["b"], raw)  # their t_in, t_out follow
     if agrees(values["a"], ends[0], places["a"]) and agrees(values["b"], ends[1], places["b"]):
         return [right("follows-true", "face")]
     face = eq(Sym(AXES[axis]), values["lo"]), eq(Sym(AXES[axis]), values["hi"])

@@ -16,6 +16,7 @@ from ...parse.working import T_ENTRY, Chain, Line, Span, places_of
 from ...printing import fmt
 from ..diagnose import how_short
 from .chains import evaluate, symbols
+from .expect import own_plane_t
 from .facts import State, Stated, TEquation
 from .findings import Finding, right, wrong
 from .numbers import agrees
@@ -273,6 +274,8 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
         rounded = _note_rounding(values, texts, state.facts.t_values, state)
         key = "follows-true" if rounded is None else "follows-true-rounded"
         findings.insert(0, right(key, step, **(rounded or {})))
+    elif (slip := own_plane_t(state)) and covers(values, places, (slip[0],)):
+        findings.insert(0, right("follows-own", step, line=slip[1]))  # n·(A − P0)/(n·v), theirs
     else:
         findings = t_slip(values, places, texts, pm, prev, state, step) + findings
     eq, before = state.equation, state.tvals
@@ -365,7 +368,10 @@ def true_t(state: State, role: str) -> Any:
     items = found.items if found is not None else ()
     event = Event.ENTER if role == "entry" else Event.LEAVE
     hit = next((c for c in items if c.event is event), items[0] if len(items) == 1 else None)
-    return hit.t if hit is not None else None
+    return hit.t if hit is not None else state.facts.graph.get(_SLAB_T[role])  # a miss too
+
+
+_SLAB_T = {"entry": "t_in", "exit": "t_out"}  # a box's largest entry t, smallest exit t
 
 
 def judge_entry_t(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:
@@ -383,6 +389,11 @@ def judge_entry_t(chain: Chain, line: Line, number: int, state: State) -> list[F
     own = next((s for s in state.t_seen if any(same(value, t) for t in s.value)), None)
     if own is not None and own.line in state.wrong_lines:
         return [right("follows-own", "entry-exit", line=own.line)]
+    slabs, slip = state.own_slabs()  # max and min of their own ranges of t, after a slip there
+    if slip is not None:
+        mine = state.facts.graph.value(_SLAB_T[role], {"slabs": slabs})
+        if mine is not None and agrees(value, mine, places_of(line, span)):
+            return [right("follows-own", "entry-exit", line=slip)]
     if true is None:
         return [right("note", "entry-exit")]  # the problem has no such t (a miss)
     return [wrong(f"t-{role}-wrong", "entry-exit", name=name, right=true, given=value)]

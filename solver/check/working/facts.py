@@ -24,7 +24,7 @@ from ...core.shapes import Box, Plane, Sphere
 from ...core.vector import Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
-from ...parse.working import DERIVED, NamedVec
+from ...parse.working import DERIVED, T_ENTRY, T_EXIT, NamedVec
 from ...words import noun
 from ..graph import Graph, graph_of
 from .numbers import may_be_unit
@@ -160,6 +160,7 @@ def facts_of(solution: Solution) -> Facts:
 #: the quantities the student's P(t) follows from, and the products they may state by name
 RAY = ("P(t)", "P0", "v")
 PRODUCTS = {"n·L": sp.Symbol("n") * sp.Symbol("L"), "n·v": sp.Symbol("n") * sp.Symbol("v")}
+PRODUCTS["n·(A − P0)"] = sp.Symbol("n") * (sp.Symbol("A") - sp.Symbol("P0"))  # a triangle's
 #: b² − 4ac (Δ), the key the value a student works out for it is kept under
 DISCRIMINANT = sp.Symbol("b") ** 2 - 4 * sp.Symbol("a") * sp.Symbol("c")
 
@@ -214,6 +215,28 @@ class State:
     t_seen: list[Stated] = field(default_factory=list)  # every t line's values, in order
     carried: str = ""  # the role the line before gave the next line's point ("enters … at")
     point_coords: list[tuple] = field(default_factory=list)  # x = 7.5: (axis, t line, t, Stated)
+    intervals: dict[int, Stated] = field(default_factory=dict)  # axis: t ∈ [a, b], as written
+
+    def note_interval(self, axis: int, a: sp.Expr, b: sp.Expr, text: str) -> None:
+        self.intervals[axis] = Stated((a, b), self.number, text)
+
+    def slab_ts(self, own: bool = True) -> dict[str, Any]:
+        """t_in, t_out (t_enter, t_exit …) as a comparison reads them (t_in > t_out): the box's,
+        from the student's own ranges of t when ``own`` (a t_in they stated comes first)."""
+        g, mine = self.facts.graph, {"slabs": self.own_slabs()[0]} if own else None
+        pairs = ((T_ENTRY, "t_in"), (T_EXIT, "t_out")) if "t_in" in g else ()
+        return {n: g.value(key, mine) for names, key in pairs for n in names}
+
+    def own_slabs(self) -> tuple[tuple | None, int | None]:
+        """The graph's ``slabs`` with the student's own ranges, and their latest wrong one."""
+        true = self.facts.graph.get("slabs")
+        if true is None or not self.intervals:
+            return true, None
+        own = tuple(
+            self.intervals[i].value if i in self.intervals else r for i, r in enumerate(true)
+        )
+        wrong = [s.line for s in self.intervals.values() if s.line in self.wrong_lines]
+        return own, max(wrong) if wrong else None
 
     def units(self) -> bool:
         """Whether the student's n and L are unit vectors, or that slip was already marked
@@ -360,6 +383,7 @@ class State:
         if own:
             values.update({k: s.value for k, s in self.names.items()})
         values.update(self.coefficients(own))
+        values.update({k: v for k, v in self.slab_ts(own).items() if k not in values})
         here = self.point_here()
         if here is not None and "P" not in self.names:
             values["P"] = here

@@ -180,3 +180,20 @@ def graph(g) -> None:
     tried = tuple(sorted(found, key=lambda t: t.evalf(30)))
     g.add("t tried", tried, ("P(t)",), optional=True)
     g.add("points tried", tuple(point_at(ray, t) for t in tried), ("t tried",), optional=True)
+    slabs = g.shape.slabs(ray)
+    if any(s.below < 0 or s.above < 0 for s in slabs if s.near is None) or all(
+        s.near is None for s in slabs
+    ):
+        return  # between a pair of faces never (or always): no t_in, no t_out
+    ranges = tuple((s.t_near, s.t_far) if s.near is not None else None for s in slabs)
+    g.add("slabs", ranges, ("P(t)",), optional=True)  # each axis's t ∈ [t_near, t_far]
+    t_in, t_out = overlap(slabs)
+    g.add("t_in", t_in, ("slabs",), lambda q: _extreme(q("slabs"), 0), optional=True)
+    g.add("t_out", t_out, ("slabs",), lambda q: _extreme(q("slabs"), 1), optional=True)
+
+
+def _extreme(ranges: tuple, end: int) -> sp.Expr:
+    """The largest entry t (``end`` 0) or the smallest exit t (1) of the slabs' ranges of t:
+    t_in and t_out, from the student's own ranges too."""
+    ts = [r[end] for r in ranges if r is not None]
+    return (sp.Max if end == 0 else sp.Min)(*ts)

@@ -294,6 +294,12 @@ def graph(g) -> None:
     if g.ray is not None and "equation" not in g:  # its plane's: n·(P(t) − A) = 0
         plane = lambda q: sp.expand(tri.normal.dot(q("P(t)") - tri.a))  # noqa: E731
         g.add("equation", sp.expand(tri.normal.dot(g.get("P(t)") - tri.a)), ("P(t)", "n"), plane)
+    if g.ray is not None and "n·v" in g and sign(simplest(tri.normal.dot(g.ray.direction))):
+        num = simplest(tri.normal.dot(tri.a - g.ray.origin))  # the notes' t = n·(A − P0)/(n·v)
+        key, over = "n·(A − P0)", lambda q: simplest(q("n·(A − P0)") / q("n·v"))  # noqa: E731
+        redo = lambda q: simplest(q("n").dot(q("A") - q("P0")))  # noqa: E731
+        g.add(key, num, ("n", "A", "P0"), redo, optional=True)
+        g.add("t plane", simplest(num / g.get("n·v")), ("n·v", key), over, optional=True)
     found = g.crossings
     point = found.items[0].point if found is not None and len(found.items) == 1 else None
     if point is None and g.ray is not None and sign(simplest(tri.normal.dot(g.ray.direction))):
