@@ -57,7 +57,7 @@ def test_a_quoted_answer_over_several_lines_is_still_one_cell():
         ("ann", "(5/3, 0, -4/3),\nbehind"),
         ("bob", "(5/3, 0, -4/3), behind"),
     ]
-    assert batch.rows[0].line == 3 and batch.rows[1].line == 4  # a row's line is where it ends
+    assert batch.rows[0].line == 2 and batch.rows[1].line == 4  # a row is where its record starts
 
 
 def test_a_stray_quote_inside_one_line_is_read_as_csv_reads_it():
