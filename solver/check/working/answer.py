@@ -19,9 +19,20 @@ def answer_text(state: State) -> str | None:
 
     asked = problems.of(state.facts.kind).answer.asked
     part, build = next((part, build) for part, build in _PIECES if part in asked)
-    miss = _status(state) if part in ("hit", "entry", "points") else ""
+    meets = part in ("hit", "entry", "points", "point")
+    miss = _status(state, last=True) if meets else ""
     pieces = [p for p in ([miss] if miss else build(state)) if p]
+    said = _meeting(state) if meets and part != "point" and not miss else ""
+    if said and not any(said in p for p in pieces):
+        pieces.append(said)  # "the ray crosses the sphere at (0, 2, 1)": the claim is marked too
     return ", ".join(dict.fromkeys(pieces)) or None
+
+
+def _meeting(state: State) -> str:
+    """How the working last said the ray meets the shape, as the answer reader reads it:
+    'touches' or 'crosses' (it only touches, it goes through), or ''."""
+    said = [r for r, _ in state.claims if r in ("touch", "cross")]
+    return {"touch": "touches", "cross": "crosses"}[said[-1]] if said else ""
 
 
 def _claim(state: State, role: str) -> Stated | None:
@@ -29,9 +40,12 @@ def _claim(state: State, role: str) -> Stated | None:
     return found[-1] if found else None
 
 
-def _status(state: State) -> str:
+def _status(state: State, last: bool = False) -> str:
+    """ "No intersection" (or "the line lies in the plane") when it is the working's last claim;
+    ``last``: and no point is stated after it (then it is the whole answer)."""
     claim = _claim(state, "miss") or _claim(state, "contained")
-    if claim is not None and claim.line >= max((s.line for _, s in state.claims), default=0):
+    lines = [s.line for _, s in state.claims] + [s.line for s in _stated_points(state)] * last
+    if claim is not None and claim.line >= max(lines, default=0):
         return claim.text
     return ""
 

@@ -39,14 +39,14 @@ def role_of(words: tuple[str, ...]) -> str:
     """The role a run of words gives the point next to it: its last role word's (the ray
     "starts inside the sphere and meets it at" a point it meets)."""
     found = set(words)
-    if "just" in found and found & (ROLES["hit"] | ROLES["touch"]):
+    if "just" in found and found & (ROLES["hit"] | ROLES["touch"] | {"one"}):
         return "touch"  # "which just hits the edge of the box"
     if found & ROLES["facing"]:
         return "facing"  # "it could hit the box at x = 5 or y = 4"
     found_roles = []
     for k, word in enumerate(words):
         role = next((r for r, vocabulary in ROLES.items() if word in vocabulary), "")
-        if role == "start" and found & BEHIND and k != len(words) - 1:
+        if role == "start" and found & BEHIND and (k != len(words) - 1 or BEHIND & {*words[:k]}):
             role = ""  # "it is behind the start": not the start itself
         if role:
             found_roles.append(role)
@@ -86,7 +86,9 @@ def assign_roles(line: Line, carried: str = "") -> dict[int, str]:
             if pending:
                 roles[i] = pending
             last_chain = i
-    return roles
+    # "just touches at (−2, 1, 0)": the point is where the ray meets the shape; the touch is a
+    # claim of the words (:func:`_touch`), so a crossing said to be a touch is that slip
+    return {i: "hit" if r == "touch" else r for i, r in roles.items()}
 
 
 def trailing_role(line: Line) -> str:
@@ -133,6 +135,7 @@ def _clause_claims(
     clause: Line, line: Line, roles: dict[int, str], number: int, state: State
 ) -> list[Finding]:
     words = set(clause.words)
+    said = set(V.claims(list(clause.words)))  # the answer reader's claims, negation read
     out: list[Finding] = []
     facts = state.facts
     out += _facing(clause, roles, state)
@@ -149,8 +152,10 @@ def _clause_claims(
         out.append(_miss(number, state))
     elif words & CONTAINED and words & {"plane", "mirror"}:
         out.append(_contained(number, state))
-    elif (words & ROLES["touch"] or {"just", "one"} <= words) and "touch" not in roles.values():
-        out.append(_touch(number, state))
+    elif "cross" in said and not words & ROLES["facing"]:  # crosses, passes through, twice
+        out += _cross(number, state)
+    elif (words & ROLES["touch"] or role_of(clause.words) == "touch") and None not in said:
+        out.append(_touch(number, state))  # not "it is not tangent": that leaves it open
     for word, sgn in SIGNS.items():
         if word in words:
             out.append(_sign(sgn, line, state))
@@ -227,9 +232,23 @@ def _real(state: State) -> bool:
     return bool(roots) and any(sign(r) >= 0 for r in roots)
 
 
+def _cross(number: int, state: State) -> list[Finding]:
+    """ "The ray crosses (passes through) the sphere": wrong where it only touches it, as the
+    answer checker marks it (``cross-claimed``); right from the student's own two roots."""
+    state.claims.append(("cross", Stated(None, number, "crosses")))
+    found = state.facts.graph.crossings
+    items = found.items if found is not None else ()
+    if not items or not all(c.event is Event.TOUCH for c in items):
+        return []  # the points it gives are judged as points
+    if state.tvals is not None and len(state.t_values()) > 1:
+        return [right("follows-own", "status", line=state.tvals.line)]
+    at = items[0]
+    return [wrong("cross-claimed", "status", point=at.point, t=at.t, shape=state.facts.noun)]
+
+
 def _touch(number: int, state: State) -> Finding:
     facts = state.facts
-    state.claims.append(("touch", Stated(None, number, "touches")))
+    state.claims.append(("touch", S.said_point(number, state)))
     found = facts.graph.crossings
     if found is not None and found.items and all(c.event is Event.TOUCH for c in found.items):
         return right("follows-true", "status")
@@ -247,10 +266,14 @@ def _touch(number: int, state: State) -> Finding:
 
 
 def _behind_start(line: Line, state: State) -> Finding:
-    ts = S.subject_ts(line, state, next((w for w in line.words if w in BEHIND), ""))
+    said = next((w for w in line.words if w in BEHIND), "")
+    ts = S.subject_ts(line, state, said)
     if ts and all(sign(t) < 0 for t in ts):
         return right("follows-true", "status")
-    return wrong("not-behind", "status", t=max(ts, key=order_key) if ts else None)
+    t = max(ts, key=order_key) if ts else None
+    if S.named_ts_of(line, state, said):  # "t = 2.5 is behind the start": that t
+        return wrong("not-behind-one", "status", code="not-behind", t=t)
+    return wrong("not-behind", "status", t=t)
 
 
 PLURAL = {"both", "all", "they", "these", "those", "roots", "values", "each", "are"}
@@ -296,7 +319,7 @@ def _location(where: str, line: Line, clause: Line, state: State, word: str) -> 
     point, facts = S.subject_point(line, state, clause, word), state.facts
     if not isinstance(point, Vec3):
         return right("note", "location")
-    actual = _where(point, facts)
+    actual = S.where(point, facts)
     if actual is None:
         return right("note", "location")
     ok = (
@@ -308,23 +331,6 @@ def _location(where: str, line: Line, clause: Line, state: State, word: str) -> 
         return right("follows-true", "location")
     shape = "" if facts.box is not None else "sphere-"  # the words name the object's shape
     return wrong(f"location-{shape}{actual}", "location", point=point)
-
-
-def _where(point: Vec3, facts: Any) -> str | None:
-    if facts.box is not None:
-        box = facts.box
-        if not box.contains(point):
-            return "outside"
-        on = sum(
-            1
-            for i in range(3)
-            if sign(point[i] - box.lo[i]) == 0 or sign(point[i] - box.hi[i]) == 0
-        )
-        return ("inside", "on", "edge", "corner")[on]
-    if facts.sphere is not None:
-        s = sign(simplest(facts.sphere.value_at(point)))
-        return "inside" if s < 0 else "outside" if s > 0 else "on"
-    return None
 
 
 def _on_faces(line: Line, state: State) -> list[Finding]:

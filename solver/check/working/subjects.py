@@ -10,12 +10,12 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, order_key, simplest
+from ...core.exact import T, order_key, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...parse.answer import vocabulary as V
-from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, Words
+from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, Span, Words
 from .chains import evaluate
-from .facts import State
+from .facts import State, Stated
 
 #: words that give the point after them (or before them, at the end of a line) a role: the
 #: answer reader's words for a first point, an entry, an exit and a touch (its ``in``, ``out``
@@ -76,9 +76,14 @@ def face_point(line: Line, state: State) -> Vec3 | None:
 
 def subject_ts(line: Line, state: State, claim: str = "") -> tuple[sp.Expr, ...]:
     """The t values a claim about t (``t > 0``, "is negative", "behind the start") is about:
-    the t of the face the line heads; the entry's or the exit's t (t_in, t_out) when the
-    words before the ``claim`` word name one ("the entry is behind the start"), both when they
-    say both; the one root they name; else every t the student found."""
+    the t its clause names before the ``claim`` word ("t = −0.5 is behind the start",
+    "P(−0.5) is behind", "the root t = −0.5 is"); the t of the face the line heads; the
+    entry's or the exit's t (t_in, t_out) when the words before the ``claim`` word name one
+    ("the entry is behind the start"), both when they say both; the one root they name; else
+    every t the student found."""
+    named_ts = named_ts_of(line, state, claim) if claim else ()
+    if named_ts:
+        return named_ts
     t = face_t(line, state)
     if t is not None:
         return (t,)
@@ -100,6 +105,48 @@ def subject_ts(line: Line, state: State, claim: str = "") -> tuple[sp.Expr, ...]
         order = sorted(ts, key=order_key)
         return (order[0],) if set(words) & FIRST_ROOT else (order[-1],)
     return tuple(ts)
+
+
+def named_ts_of(line: Line, state: State, claim: str) -> tuple[sp.Expr, ...]:
+    """The numbers t the clause of the ``claim`` word names before it: ``t = −0.5`` (also
+    ``t = −0.5 < 0``) and ``P(−0.5)``; none when it names none."""
+    at = next((p for p in line.parts if isinstance(p, Words) and claim in p.words), None)
+    if at is None:
+        return ()
+    out: list[sp.Expr] = []
+    for part in line.parts[: line.parts.index(at)]:
+        if not isinstance(part, Chain) or part.clause != at.clause or part.continued:
+            continue
+        span = _t_of(part, line)
+        if span is None:
+            continue
+        value = evaluate(line, span, state)[0]
+        if not isinstance(value, Vec3) and not value.free_symbols:
+            out.append(simplest(value))
+    return tuple(out)
+
+
+def _t_of(part: Chain, line: Line) -> Span | None:
+    """The span of the t a chain names: the value of ``t = …``, the argument of ``P(…)``."""
+    label = part.label
+    if label is not None and label.name == "t" and label.arg is None and part.members:
+        return part.members[-1]
+    if label is not None and label.name in ("P", "Q") and label.arg is not None:
+        return label.arg
+    head = part.members[0] if label is None and len(part.members) == 1 else None
+    tokens = line.parsers[0].tokens if head is not None else []
+    if head is None or head.end - head.start < 4 or tokens[head.start].text not in ("P", "Q"):
+        return None
+    if tokens[head.start + 1].kind != "(" or tokens[head.end - 1].kind != ")":
+        return None  # P(−0.5) on its own: its argument
+    inner = tokens[head.start + 2 : head.end - 1]
+    depth = 0
+    for tok in inner:  # P(1) + (2, 0, 0) is no P(…) alone
+        depth += {"(": 1, ")": -1}.get(tok.kind, 0)
+        if depth < 0:
+            return None
+    text = line.text[inner[0].pos : inner[-1].end]
+    return Span(head.start + 2, head.end - 1, text, inner[0].pos)
 
 
 def subject_point(line: Line, state: State, clause: Line, word: str) -> Any:
@@ -167,3 +214,28 @@ def restated(chain: Chain, line: Line, state: State) -> bool:
     if chain.label is not None or len(chain.members) != 1 or not line.words:
         return False
     return state.restates(evaluate(line, chain.members[0], state)[0])
+
+
+def where(point: Vec3, facts: Any) -> str | None:
+    """Where a point is on the box or the sphere: inside, outside, on a face, an edge, a corner."""
+    if facts.box is not None:
+        box = facts.box
+        if not box.contains(point):
+            return "outside"
+        on = sum(
+            1
+            for i in range(3)
+            if sign(point[i] - box.lo[i]) == 0 or sign(point[i] - box.hi[i]) == 0
+        )
+        return ("inside", "on", "edge", "corner")[on]
+    if facts.sphere is not None:
+        s = sign(simplest(facts.sphere.value_at(point)))
+        return "inside" if s < 0 else "outside" if s > 0 else "on"
+    return None
+
+
+def said_point(number: int, state: State) -> Stated:
+    """The point the line gives (its last), as a claim's text, or an empty claim."""
+    given = [s for r, s in state.claims if r == "hit" and s.line == number]
+    given += [Stated(s.value[1], s.line, s.text) for s in state.points if s.line == number]
+    return given[-1] if given else Stated(None, number, "")

@@ -60,7 +60,7 @@ MEANINGS = {
     "front": {"front"},
     "behind": {"behind", "back", "rear", "backside", "underneath"},
     "touch": {"tangent", "touch", "touches", "touching", "tangential", "grazes", "edge"},
-    "cross": {"crosses", "cross", "crossing", "pierces", "cuts", "twice"},
+    "cross": {"crosses", "cross", "crossing", "pierces", "cuts", "twice", "passes"},
     "contained": {"contained", "lies", "within"},
     "parallel": {"parallel"},
     # the weakest claim: it meets the shape somewhere (dropped beside any other claim or point)
