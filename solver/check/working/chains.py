@@ -28,8 +28,8 @@ from ...words import noun
 from . import expect as E
 from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
-from .numbers import agrees, holds
-from .slips import Given, diagnose
+from .numbers import agrees, allowance, holds, within
+from .slips import Given, diagnose, restated
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 XYZ = Vec3(X, Y, Z)
@@ -141,9 +141,9 @@ def _members(
     last = None
     # a member equal to a wrong member before it carries that slip on: it is marked only once
     before = state.last_value if chain.continued and state.last_wrong else None
-    for span in members:
+    for span, after in zip(members, (*members[1:], None), strict=True):
         value = evaluate(line, span, state)[0]
-        found = check_member(expect, line, span, state)
+        found = check_member(expect, line, span, state, after)
         slipped = not all(f.ok for f in found) or any(f.values.get("again") for f in found)
         if slipped and before is not None and agrees(value, before, places_of(line, span)):
             found, slipped = [right("follows-link", expect.step)], True
@@ -164,14 +164,18 @@ def _members(
     return findings
 
 
-def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list[Finding]:
-    """One member against what it should be: why it follows, or every slip in it."""
+def check_member(
+    expect: E.Expect, line: Line, span: Span, state: State, after: Span | None = None
+) -> list[Finding]:
+    """One member against what it should be: why it follows, or every slip in it (``after``:
+    the member written after it, its value worked out)."""
     own = evaluate(line, span, state)[0]
     true = evaluate(line, span, state, own=False)[0]
     if own == 0 and any(isinstance(r, Vec3) and r.is_zero() for r in expect.true):
         own = true = Vec3(*(sp.Integer(0),) * 3)  # v⊥ = 0: the zero vector, written 0
     places = places_of(line, span)
-    found = _match(expect, own, true, places, state, span.text)
+    bounds = lambda: _bounds(expect, line, span, after, own, state)  # noqa: E731
+    found = _match(expect, own, true, places, state, span.text, bounds)
     if found is not None:
         return [found]
     prior = restated(own, places, expect, state)
@@ -186,10 +190,10 @@ def check_member(expect: E.Expect, line: Line, span: Span, state: State) -> list
 
 
 def _match(
-    expect: E.Expect, own: Any, true: Any, places: tuple, state: State, text: str
+    expect: E.Expect, own: Any, true: Any, places: tuple, state: State, text: str, bounds: Any
 ) -> Finding | None:
-    for ref in expect.true:
-        if agrees(own, ref, places) or agrees(true, ref, places):
+    for ref in expect.true:  # an expression of decimals: to the digits written (within bounds)
+        if agrees(own, ref, places) or agrees(true, ref, places) or within(own, ref, bounds()):
             if not (same(own, ref) or same(true, ref)):
                 state.rounded_lines.add(state.number)  # right under the rule, but rounded
             return right("follows-true", expect.step)
@@ -209,35 +213,33 @@ def _match(
                 return wrong(
                     "rounded-early", expect.step, line=line, given=text, right=expect.true[0]
                 )
-            return right("follows-own", expect.step, line=line)
+            slip = _slip(line, state)  # the note names a slip, and only where there is one
+            return (
+                right("follows-own", expect.step, line=slip)
+                if slip
+                else right("follows-true", expect.step)
+            )
     return None
 
 
-def restated(own: Any, places: tuple, expect: E.Expect, state: State) -> Stated | None:
-    """The latest earlier line whose wrong value this value says again (each component of a
-    vector true, or a value already marked wrong), or None."""
-    for s in reversed(state.slipped):
-        if s.line != state.number and agrees(own, s.value, places):
-            return s
-    if not isinstance(own, Vec3) or not expect.true or not isinstance(expect.true[0], Vec3):
-        return None
-    ref, found = expect.true[0], None
-    for i, c in enumerate(own):
-        p = (places[i],) if len(places) == 3 else (None,)
-        if agrees(c, ref[i], p):
-            continue
-        s = next(
-            (
-                s
-                for s in reversed(state.slipped)
-                if s.line != state.number and agrees(c, s.value, p)
-            ),
-            None,
-        )
-        if s is None:
+def _slip(line: int, state: State) -> int | None:
+    """The line whose slip a value worked out from line ``line`` follows from: that line when
+    it is wrong or follows from a slip before it (``t = 5`` after a wrong ``6 - t = 0``), else
+    the latest wrong line since (a right t, then a wrong edge test); None when none is wrong."""
+    if any(n <= line for n in state.wrong_lines):
+        return line
+    return max((n for n in state.wrong_lines if n < state.number), default=None)
+
+
+def _bounds(expect: E.Expect, line: Line, span: Span, after: Span | None, own: Any, state: State):
+    """How far an expression of decimals may be from its value (:func:`.allowance`); none when
+    the value written after it is the expression's to its digits and off the true one (``2(−0.22)
+    (0.89, 0, −0.45) − … = (0.11, −0.71, 0.70)``): it is judged by those digits, and is off."""
+    if after is not None:
+        shown, digits = evaluate(line, after, state)[0], places_of(line, after)
+        if agrees(shown, own, digits) and not any(agrees(shown, r, digits) for r in expect.true):
             return None
-        found = s if found is None or s.line > found.line else found
-    return found
+    return allowance(line, span, state.env(), state.stated())
 
 
 def _relation(chain: Chain, line: Line, state: State, value: Any) -> Finding:

@@ -9,15 +9,19 @@ that writes it is wrong, and says why, in the answer checker's terms."""
 
 from __future__ import annotations
 
+import re
 from contextvars import ContextVar
 from decimal import Decimal
+from fractions import Fraction
 from typing import NamedTuple
 
 import sympy as sp
 
 from ...core.exact import is_unit, same, sign, simplest
 from ...core.vector import Vec3
-from ...parse.working import Places, written_at
+from ...parse import Token
+from ...parse.answer.written import literal
+from ...parse.working import Line, Places, Span, component_texts, written_at
 from ..numbers import agree, approx, at_place, near_miss
 from ..rules import DIGITS, Rules
 
@@ -131,3 +135,66 @@ def may_be_unit(value: Vec3, places: Places) -> bool:
         return False
     comps = [written_at(c, p) for c, p in zip(value, places, strict=True)]
     return unit_within(value, comps, RULES.get())
+
+
+#: a number written out on its own, with its sign (−0.408, 2, 0·5)
+_NUMBER = re.compile(r"\s*[-−+]?\s*(\d+([.·]\d*)?|[.·]\d+)\s*")
+
+
+def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.Expr, ...] | None:
+    """How far the value of an expression of decimals (``-0.4472(0.894, 0, -0.447) - L``) may
+    be from the value it stands for, by the digits written: each decimal is known to its last
+    digit (the answer checker's slack, :func:`~..marks.slack`), carried through the expression
+    (to first order, with the square of the whole slack for the products), a bound per
+    component. None for a number or a bracket of numbers written out (those are judged digit
+    by digit, as an answer is), a line with ±, or an expression with no decimal in it."""
+    from ..marks import slack
+
+    texts = component_texts(line, span) or (span.text,)
+    if line.has_pm or all(_NUMBER.fullmatch(t) for t in texts):
+        return None
+    parser = line.parsers[0]
+    whole = parser.tokens
+    bumps = []
+    for i in range(span.start, span.end):
+        tok = whole[i]
+        if tok.kind != "num" or tok.exact is None or "e" in tok.text.lower():
+            continue
+        written = literal(tok.value, tok.text, tok.plain, False)
+        if written.literal == "decimal":
+            bumps.append((i, Fraction(str(slack(written, RULES.get())))))
+    if not bumps:
+        return None
+    base = line.values(span, env, quantities)[0]
+    total = [sp.Integer(0)] * (3 if isinstance(base, Vec3) else 1)
+    try:
+        for i, h in bumps:
+            parser.tokens = [*whole[:i], _bumped(whole[i], h), *whole[i + 1 :]]
+            moved = line.values(span, env, quantities)[0]
+            if isinstance(moved, Vec3) != isinstance(base, Vec3):
+                return None
+            pairs = zip(moved, base, strict=True) if isinstance(base, Vec3) else [(moved, base)]
+            total = [a + abs(m - b) for a, (m, b) in zip(total, pairs, strict=True)]
+    finally:
+        parser.tokens = whole
+    square = sp.Rational(sum(h for _, h in bumps)) ** 2
+    return tuple(a + square for a in total)
+
+
+def _bumped(tok: Token, h: Fraction) -> Token:
+    """A number token moved by ``h``: what the expression is worked out from at that end."""
+    exact = tok.exact + h  # type: ignore[operator]
+    value = sp.Rational(exact.numerator, exact.denominator)
+    return Token("num", tok.text, tok.pos, tok.end, value, tok.plain, tok.newline, tok.typed, exact)
+
+
+def within(value: Value, exact: Value, bounds: tuple[sp.Expr, ...] | None) -> bool:
+    """Whether each component of ``value`` is within its bound of the exact value."""
+    if bounds is None or isinstance(value, Vec3) != isinstance(exact, Vec3):
+        return False
+    pairs = zip(value, exact, strict=True) if isinstance(value, Vec3) else [(value, exact)]
+    for (v, e), bound in zip(pairs, bounds, strict=True):
+        gap = v - e
+        if gap.free_symbols or bound.free_symbols or abs(approx(gap)) > approx(bound):
+            return False
+    return True

@@ -14,9 +14,9 @@ from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
 from ..mistakes import coordinate_variant, first, known_of, wrong_values
 from .expect import Expect, multiple_of
-from .facts import State
+from .facts import State, Stated
 from .findings import Finding, wrong
-from .numbers import agrees, decimal_slip, near_misses
+from .numbers import agrees, decimal_slip, may_be_unit, near_misses
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")
@@ -90,6 +90,33 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
     return out
 
 
+def restated(own: Value, places: Places, expect: Expect, state: State) -> Stated | None:
+    """The latest earlier line whose wrong value this value says again (each component of a
+    vector true, or a value already marked wrong), or None."""
+    for s in reversed(state.slipped):
+        if s.line != state.number and agrees(own, s.value, places):
+            return s
+    if not isinstance(own, Vec3) or not expect.true or not isinstance(expect.true[0], Vec3):
+        return None
+    ref, found = expect.true[0], None
+    for i, c in enumerate(own):
+        p = (places[i],) if len(places) == 3 else (None,)
+        if agrees(c, ref[i], p):
+            continue
+        s = next(
+            (
+                s
+                for s in reversed(state.slipped)
+                if s.line != state.number and agrees(c, s.value, p)
+            ),
+            None,
+        )
+        if s is None:
+            return None
+        found = s if found is None or s.line > found.line else found
+    return found
+
+
 def _one(places: Places, i: int) -> Places:
     return (places[i],) if len(places) == 3 else (None,)
 
@@ -152,10 +179,17 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     light = state.value("L")
     if found and found[0].key == "R-n-not-unit":
         state.marked.add("unit")
-    elif isinstance(state.value("n"), Vec3) and isinstance(light, Vec3) and not is_unit(light):
+    elif isinstance(state.value("n"), Vec3) and isinstance(light, Vec3) and not _unit(state, "L"):
         state.marked.add("unit")
         return [wrong("R-L-not-unit", "reflected", light=light, unit=unit_vec(light))]
     return found
+
+
+def _unit(state: State, name: str) -> bool:
+    """Whether the student's ``name`` (the problem's, until they state it) is a unit vector to
+    the digits it is written to: (−0.5, 0.707, −0.5) is one, as on its own line."""
+    u, stated = state.value(name), state.names.get(name)
+    return not isinstance(u, Vec3) or may_be_unit(u, stated.places if stated else ())
 
 
 def _formula_slip(f: sp.Expr, given: Given) -> Finding:
