@@ -257,3 +257,22 @@ def test_a_triangles_plane_equation_in_t_is_its_equation(lines):
     check = check_working(solution, lines + "the ray hits the triangle at (1, 1, 0)\n")
     assert all(c.verdict == "follows" for c in check.lines)
     assert check.answer.correct
+
+
+@pytest.mark.parametrize(
+    ("text", "verdicts"),
+    [
+        (  # a, b and c named from ‖v‖² and P0·v, with no quadratic line: b² − 4ac reads them
+            "|v|^2 = 2, P0.v = -3, |P0|^2 = 9, r^2 = 5\na = 2, b = -6, c = 4\n"
+            "b^2 - 4ac = 36 - 32 = 4\nt = (6 +/- 2)/4\nt = 1 or t = 2\n",
+            ["follows"] * 5,
+        ),
+        (  # c wrong: b² − 4ac and the miss follow from the student's own a, b, c
+            "a = 2, b = -6, c = 5\nb^2 - 4ac = 36 - 40 = -4\nso the ray misses the sphere\n",
+            ["wrong", "follows", "follows"],
+        ),
+    ],
+)
+def test_the_students_own_a_b_c_are_what_b2_4ac_is_worked_from(text, verdicts):
+    check = check_exercise_working("sphere-example", text)
+    assert [c.verdict for c in check.lines] == verdicts

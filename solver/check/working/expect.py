@@ -310,7 +310,7 @@ def _coefficient(name: str, state: State) -> Expect:
     """a, b, c or Δ = b² − 4ac of the latest quadratic (the student's, and the true one)."""
     line = state.equation.line if state.equation is not None else None
     true, own = state.coefficients(own=False).get(name), state.coefficients(own=True).get(name)
-    kept = ("quantity", DISCRIMINANT) if name == "Δ" else None  # a miss may follow from it
+    kept = ("quantity", DISCRIMINANT) if name == "Δ" else name  # a miss may follow from Δ
     return Expect(Sym(name), "coefficients", _one(true), _mine(own, line), target=kept)
 
 
