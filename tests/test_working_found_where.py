@@ -276,3 +276,16 @@ def test_a_triangles_plane_equation_in_t_is_its_equation(lines):
 def test_the_students_own_a_b_c_are_what_b2_4ac_is_worked_from(text, verdicts):
     check = check_exercise_working("sphere-example", text)
     assert [c.verdict for c in check.lines] == verdicts
+
+
+@pytest.mark.parametrize(
+    "ending",
+    ["enters (0.5, 0, 4), leaves (0.5, 0, 0)\n", ""],  # said, or only the two P(t) lines
+)
+def test_a_cylinder_met_through_both_caps_has_both_points_as_its_answer(ending):
+    solution = api.solve_text(
+        "cylinder", ray="(0.5, 0, 6) + t(0, 0, -1)", cylinder="from (0,0,0) to (0,0,4) radius 2"
+    )
+    text = "P(t) = (0.5, 0, 6 - t)\n6 - t = 4\nt = 2\nP(2) = (0.5, 0, 4)\n6 - t = 0\nt = 6\n"
+    check = check_working(solution, text + "P(6) = (0.5, 0, 0)\n" + ending)
+    assert check.answer.correct and check.exit_code == 0

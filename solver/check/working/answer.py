@@ -97,7 +97,10 @@ def _stated_points(state: State) -> list[Stated]:
 def _roots_points(state: State) -> list[str]:
     """The points P(t) at the student's t values (every t line since their last equation: t = 1
     then t = 2), or the points they named."""
-    ts = state.kept(state.t_set or state.t_values())  # not a cap's plane off its disc
+    ts = state.t_set or state.t_values()
+    if "t tried" in state.facts.graph:  # met on several surfaces (a cylinder's side, its caps)
+        ts = tuple(dict.fromkeys(t for s in state.t_seen for t in s.value)) or ts
+    ts = state.kept(ts)  # not a cap's plane off its disc
     chosen: dict[int, str] = {}
     for s in _stated_points(state):
         arg = s.value[0]
@@ -173,7 +176,9 @@ def _box(state: State) -> list[str]:
 
 
 def _sphere(state: State) -> list[str]:
-    return [*_roots_points(state), _said(state, "first", "first")]
+    ends = [_said(state, role, word) for role, word in (("entry", "enters"), ("exit", "leaves"))]
+    points = ends if all(ends) else _roots_points(state)  # enters A, leaves B: the two it said
+    return [*points, _said(state, "first", "first")]
 
 
 def _first_hit(state: State) -> str:
