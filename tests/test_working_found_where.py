@@ -289,3 +289,14 @@ def test_a_cylinder_met_through_both_caps_has_both_points_as_its_answer(ending):
     text = "P(t) = (0.5, 0, 6 - t)\n6 - t = 4\nt = 2\nP(2) = (0.5, 0, 4)\n6 - t = 0\nt = 6\n"
     check = check_working(solution, text + "P(6) = (0.5, 0, 0)\n" + ending)
     assert check.answer.correct and check.exit_code == 0
+
+
+def test_a_list_of_face_crossings_after_one_faces_equation_is_not_a_slip():
+    """More t than the equation before has roots list the faces' crossings (x = 5 at t = 3,
+    x = 0 at t = 8): true of the problem; one t that does not solve it is still a slip."""
+    text = BOX_RAY + "8 - t = 5, t = 3\nt_x1 = 3, t_x2 = 8\n"
+    assert [c.verdict for c in check_exercise_working("box-exercise", text).lines] == [
+        "follows"
+    ] * 3
+    text = BOX_RAY + "8 - t = 5\nt = 8\n"
+    assert check_exercise_working("box-exercise", text).first_wrong == 3

@@ -269,7 +269,7 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     elif (
         state.facts.t_values
         and covers(values, places, state.facts.t_values)
-        and not _solvable(prev, state)
+        and not _solvable(prev, state, len(values))
     ):  # a true t of the problem, but not after a right line of theirs it does not solve
         rounded = _note_rounding(values, texts, state.facts.t_values, state)
         key = "follows-true" if rounded is None else "follows-true-rounded"
@@ -325,13 +325,14 @@ def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bo
     return bool(roots or not isinstance(prev.value, TEquation)) and covers(values, places, roots)
 
 
-def _solvable(prev: Stated | None, state: State) -> bool:
-    """Whether the line before is a right equation in t of the student's, with real roots: a t
-    that does not solve it is a slip, though it be a t of the problem (8 − t = 5, then t = −3:
-    where the line crosses y = 10)."""
+def _solvable(prev: Stated | None, state: State, given: int) -> bool:
+    """Whether the line before is a right equation in t of the student's, with real roots, and
+    the ``given`` t values are no more than it has: a t that does not solve it is a slip, though
+    it be a t of the problem (8 − t = 5, then t = −3: where the line crosses y = 10); more t
+    than its roots list the faces' crossings (t_x1 = 3, t_x2 = 8)."""
     if prev is None or not isinstance(prev.value, TEquation) or prev.line in state.wrong_lines:
         return False
-    return bool(real_roots(prev.value.expr))
+    return 0 < given <= len(real_roots(prev.value.expr))
 
 
 def _t_step(line: Line, prev: Stated | None) -> str:
