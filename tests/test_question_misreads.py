@@ -395,3 +395,11 @@ def test_a_diameter_that_disagrees_with_the_equation_is_refused():
     )
     assert result.exit_code == 2
     assert result.output.strip().endswith("x^2+y^2+z^2 = 4 is not a sphere of radius 1")
+
+
+def test_a_vector_labelled_n_is_a_normal_whatever_words_come_before():
+    line = read_as("Find the reflected direction R for n = (0, 1, 0) and L = (1/√2, 1/√2, 0).")
+    assert line.startswith(
+        "Read as: light off a mirror: light travelling along v = (−1/√2, −1/√2, 0) and a mirror "
+        "with normal n = (0, 1, 0); asked the direction of the reflected ray."
+    )

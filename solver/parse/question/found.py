@@ -119,6 +119,8 @@ def role_of(piece: Piece) -> str:
     ):
         return "light"
     by_label = LABEL_ROLES.get(piece.label.lower().replace("₀", "0"), "")
+    if by_label == "normal":  # 'the reflected direction R for n = (0, 1, 0)': n is a normal
+        return by_label
     for k in range(len(lead) - 1, -1, -1):
         role = VECTOR_CUES.get(lead[k])
         if role == "point":  # 'source at', 'centred at', 'starts at the point'
