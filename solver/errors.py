@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 
 
@@ -13,6 +14,16 @@ def _escape(c: str) -> str:
     if ord(c) < 0x100:
         return f"\\x{ord(c):02x}"
     return f"\\u{ord(c):04x}" if ord(c) <= 0xFFFF else f"\\U{ord(c):08x}"
+
+
+def json_shown(text: str) -> str:
+    """JSON text with every character Python does not print (C1 controls, bidi overrides,
+    invisible characters; json.dumps already escapes C0 controls) written as JSON's own
+    ``\\u202e`` escape, line breaks kept: it reads back the same and never drives a terminal
+    (only strings can hold one; outside them JSON has spaces and line breaks alone)."""
+    if all(line.isprintable() for line in text.split("\n")):
+        return text
+    return "".join(c if c.isprintable() or c == "\n" else json.dumps(c)[1:-1] for c in text)
 
 
 def shown(text: str, keep: str = "") -> str:

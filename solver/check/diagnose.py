@@ -27,7 +27,7 @@ from ..core.exact import sign, unit_vec
 from ..core.raylines import t_through
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
-from ..words import noun
+from ..words import noun, wording
 from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
 from .mistakes import T_SIGN, coordinate_variant, first, known_of, wrong_values
 from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, same, suggestion
@@ -89,8 +89,6 @@ def _rounded_at(w, e: sp.Expr) -> str:
 def how_short(short: sp.Rational, exact: sp.Expr) -> str:
     """'rounded' when ``short`` is ``exact`` rounded at its last digit, else 'cut short' (the
     words of [rules]): a sentence names only what the number really was."""
-    from ..words import wording
-
     d = approx(short).normalize()
     place = Decimal(1).scaleb(min(d.as_tuple().exponent, 0))
     key = "rounded" if at_place(approx(exact), place) == approx(short) else "cut"

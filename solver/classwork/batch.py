@@ -257,12 +257,10 @@ class _Budget:
 
 
 def _check(exercise: str, answer: str, tolerance, course: Course, seconds: float) -> Checked:
-    """One distinct answer marked, its feedback written; whatever goes wrong stays in its row."""
-    from ..catalogue import find
-
+    """One distinct answer marked, its feedback written; whatever goes wrong stays in its row
+    (an unknown id is named as it was typed: :func:`~solver.check.check_exercise` says so)."""
     try:
         with time_limit(seconds, what="answer"):  # one slow answer cannot stop the class
-            find(exercise)  # an unknown id is named as it was typed, not case-folded
             verdict = check_exercise(exercise, answer, tolerance, course=course)
             feedback, expected = " ".join(sentences(verdict)), expected_text(verdict)
     except UnknownExercise as err:

@@ -10,7 +10,7 @@ from collections.abc import Iterable, Iterator
 from typing import Any
 
 from ..check.jsonout import verdict_json
-from ..errors import shown
+from ..errors import json_shown, shown
 from .rows import Batch, Row
 from .tally import Group
 
@@ -105,16 +105,6 @@ def escape_cell(text: str) -> str:
     return "'" + text if text.startswith(FORMULA_START) else text
 
 
-def json_text(text: str) -> str:
-    """JSON text with every character Python does not print (C1 controls, bidi overrides,
-    invisible characters; json.dumps already escapes C0 controls) written as JSON's own
-    ``\\u202e`` escape, so the file reads back the same and never drives a terminal; only
-    strings can hold one (outside them JSON has spaces and line breaks alone)."""
-    if all(line.isprintable() for line in text.split("\n")):
-        return text
-    return "".join(c if c.isprintable() or c == "\n" else json.dumps(c)[1:-1] for c in text)
-
-
 def _added(row: Row) -> dict[str, str]:
     v = row.verdict
     return {
@@ -184,11 +174,11 @@ def json_chunks(batch: Batch, items: Iterable[dict[str, Any]]) -> Iterator[str]:
     yield '{\n  "rows": ['
     n = 0
     for item in items:
-        text = json_text(json.dumps(item, indent=2, ensure_ascii=False))  # split at \n alone
+        text = json_shown(json.dumps(item, indent=2, ensure_ascii=False))  # split at \n alone
         yield ("," if n else "") + "\n" + "\n".join("    " + line for line in text.split("\n"))
         n += 1
     yield "\n  ]" if n else "]"
-    tail = json_text(json.dumps({"summary": summary(batch)}, indent=2, ensure_ascii=False))
+    tail = json_shown(json.dumps({"summary": summary(batch)}, indent=2, ensure_ascii=False))
     yield "," + tail[1:] + "\n"
 
 
@@ -205,7 +195,7 @@ def _item(row: Row) -> dict[str, Any]:
 
 
 def report_json(batch: Batch) -> str:
-    return json_text(json.dumps(report_object(batch), indent=2, ensure_ascii=False)) + "\n"
+    return json_shown(json.dumps(report_object(batch), indent=2, ensure_ascii=False)) + "\n"
 
 
 def report_object(batch: Batch) -> dict[str, Any]:

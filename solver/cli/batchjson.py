@@ -11,7 +11,8 @@ import tempfile
 from collections.abc import Iterator
 from typing import IO, Any
 
-from .streams import _encodable, _json_line, state
+from ..errors import json_shown
+from .streams import _encodable, state
 
 
 class Spool:
@@ -44,6 +45,6 @@ class Spool:
             if ascii_only:  # what ensure_ascii=True writes: every other character escaped
                 chunk = "".join(c if c.isascii() else json.dumps(c)[1:-1] for c in chunk)
             else:
-                chunk = "\n".join(map(_json_line, chunk.split("\n")))
+                chunk = json_shown(chunk)
             sys.stdout.write(chunk)
         self.file.close()

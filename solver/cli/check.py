@@ -160,14 +160,12 @@ def _course(path: Path | None):
 
 
 def _single(exercise_id: str, answer: str, tolerance, course, as_json: bool, plain: bool):
-    from ..catalogue import find
     from ..check import check_exercise, verdict_json
     from ..check.jsonout import error_json
     from ..render.verdict import VerdictView
 
     try:
         with time_limit(what="answer"):
-            find(exercise_id)  # an unknown id is named as it was typed, not case-folded
             verdict = check_exercise(exercise_id, answer, tolerance, course=course)
     except (RaysolveError, BudgetError) as err:
         if as_json:

@@ -17,6 +17,7 @@ import os
 import sys
 from typing import TYPE_CHECKING, Any
 
+from ..errors import json_shown
 from .terminal import FALLBACK_HEIGHT, FALLBACK_WIDTH, piped_width, sane_size  # noqa: F401
 
 if TYPE_CHECKING:  # rich loads with the first console, not here: --json prints none
@@ -95,16 +96,8 @@ def print_json(obj: Any) -> None:
     if _encodable(text, sys.stdout) != text:  # a terminal that cannot show √: JSON's own escapes
         text = json.dumps(obj, indent=2, ensure_ascii=True)
     elif not text.replace("\n", "").isprintable():  # C1 controls, bidi: JSON's escapes
-        text = "\n".join(map(_json_line, text.split("\n")))
+        text = json_shown(text)
     sys.stdout.write(text + "\n")
-
-
-def _json_line(line: str) -> str:
-    """A line of JSON with every character Python does not print written as JSON's own
-    ``\\u…`` escape (only strings can hold one: outside them JSON has spaces alone)."""
-    if line.isprintable():
-        return line
-    return "".join(c if c.isprintable() else json.dumps(c)[1:-1] for c in line)
 
 
 #: errors of writing to a stream whose other end is gone (a pipe's reader, a closed descriptor)

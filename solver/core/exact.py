@@ -4,6 +4,7 @@ compared as the notes compare them (the same step when they have the same soluti
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from fractions import Fraction
 
 import sympy as sp
@@ -214,6 +215,11 @@ def compare(a: sp.Expr, b: sp.Expr) -> int:
 def order_key(value: sp.Expr) -> sp.Float:
     """A sort key for exact reals (t values, roots): the value to 30 digits."""
     return sp.N(value, 30)
+
+
+def nearest(values: Iterable[sp.Expr], x: sp.Expr) -> sp.Expr:
+    """The one of ``values`` closest to ``x`` (the root a rounded t stands for)."""
+    return min(values, key=lambda v: abs(float(v - x)))
 
 
 def is_zero(value: sp.Expr) -> bool:

@@ -16,6 +16,7 @@ from ...errors import LimitError, NegativeRoot, RaysolveError
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
 from ...parse import MAX_LENGTH
+from ...parse.answer.grammar import hint
 from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line
 from ...tutor.transcript import working_of
 from ..engine import check_solution, solved
@@ -109,8 +110,6 @@ def check_working(
 
 def _no_answer(kind: str) -> str:
     """What a working that reaches no answer to mark is told: how to end it with one."""
-    from ...parse.answer.grammar import hint
-
     return say("no-answer", {"hint": hint(kind)})
 
 
@@ -256,19 +255,22 @@ def _judge_line(number: int, raw: str, state: State) -> LineCheck:
     except NegativeRoot as err:  # t = (12 ± √(144 − 180))/12: their own Δ, worked out negative
         findings = negative_root(err.value, raw, number, state)
         if findings is None:
-            message = str(err)
-            return LineCheck(
-                number, raw, "unread", (Finding(False, "unread", {"message": message}),)
-            )
+            return _unread(number, raw, str(err))
     except (RaysolveError, ValueError, TypeError, ZeroDivisionError) as err:
         message = str(err) if isinstance(err, RaysolveError) else None  # sympy refusing a value
-        message = message or f"this line cannot be worked out ({type(err).__name__})"
-        return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": message}),))
+        return _unread(
+            number, raw, message or f"this line cannot be worked out ({type(err).__name__})"
+        )
     judged = [f for f in findings if f.key != "note"]
     if not judged:
         return LineCheck(number, raw, "note", (right("note", ""),))
     verdict = "follows" if all(f.ok for f in judged) else "wrong"
     return LineCheck(number, raw, verdict, tuple(judged))
+
+
+def _unread(number: int, raw: str, message: str) -> LineCheck:
+    """A line that cannot be read: 'unread', and why."""
+    return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": message}),))
 
 
 def _findings(line: Line, number: int, state: State) -> list[Finding]:

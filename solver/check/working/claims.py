@@ -9,13 +9,13 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.crossings import Event
 from ...core.entities import Ray
 from ...core.exact import order_key, real_roots, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...core.working import Listing, Sym, eq
 from ...parse.answer import vocabulary as V
 from ...parse.working import Chain, Line, Words
+from ..points import touches
 from . import expect as E
 from . import subjects as S
 from .chains import check_member, evaluate, symbols
@@ -238,7 +238,7 @@ def _cross(number: int, state: State) -> list[Finding]:
     state.claims.append(("cross", Stated(None, number, "crosses")))
     found = state.facts.graph.crossings
     items = found.items if found is not None else ()
-    if not items or not all(c.event is Event.TOUCH for c in items):
+    if not touches(items):
         return []  # the points it gives are judged as points
     if state.tvals is not None and len(state.t_values()) > 1:
         return [right("follows-own", "status", line=state.tvals.line)]
@@ -250,7 +250,7 @@ def _touch(number: int, state: State) -> Finding:
     facts = state.facts
     state.claims.append(("touch", S.said_point(number, state)))
     found = facts.graph.crossings
-    if found is not None and found.items and all(c.event is Event.TOUCH for c in found.items):
+    if found is not None and touches(found.items):
         return right("follows-true", "status")
     if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:
         return right("follows-own", "status", line=state.tvals.line)

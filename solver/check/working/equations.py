@@ -10,7 +10,17 @@ from typing import Any
 import sympy as sp
 
 from ...core.crossings import Event
-from ...core.exact import T, degree, equivalent, proportional, real_roots, same, sign, simplest
+from ...core.exact import (
+    T,
+    degree,
+    equivalent,
+    nearest,
+    proportional,
+    real_roots,
+    same,
+    sign,
+    simplest,
+)
 from ...core.vector import Vec3
 from ...parse.working import T_ENTRY, Chain, Line, Span, places_of
 from ...printing import fmt
@@ -20,7 +30,7 @@ from .expect import own_plane_t
 from .facts import State, Stated, TEquation
 from .findings import Finding, right, wrong
 from .numbers import agrees
-from .tslips import covers, equation_slip, t_slip
+from .tslips import covers, equation_slip, solutions, t_slip
 
 
 def judge_equation(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:
@@ -64,7 +74,9 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
         return right("follows-true", step)
     if facts.box is not None and _is_face_equation(e, state, own=False):
         return right("follows-true", "face")
-    if degree(e) == 1 and any(same(r, t) for r in real_roots(e) for t in _tried(state)):
+    if degree(e) == 1 and any(
+        same(r, t) for r in real_roots(e) for t in state.facts.graph.get("t tried", ())
+    ):
         return right("follows-true", step)  # 1 + t = 4: a plane the shape's working visits
     own = _own_equations(state)
     for other, line_no in own:
@@ -77,12 +89,6 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
     if facts.box is not None and _is_face_equation(e, state, own=True):
         return right("follows-own", "face", line=state.coords.line if state.coords else 0)
     return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", state, step)
-
-
-def _tried(state: State) -> tuple:
-    """The t values at which the line meets a plane the shape's working tries beside its
-    surface (a cylinder's caps: ``t tried`` in its graph, crossings or not)."""
-    return tuple(state.facts.graph.get("t tried", ()))
 
 
 def _on_a_face(teq: TEquation, state: State, own: bool) -> bool:
@@ -250,7 +256,7 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
                 if _same_set((*found, *more), last, places_of(line, member)):
                     continue
                 given = ", ".join((given, *listed))
-            findings.append(wrong("t-link", "solve", given=given, right=_listing(last)))
+            findings.append(wrong("t-link", "solve", given=given, right=solutions(tuple(last))))
         if len(last) == 2:
             pm = last
         where = places_of(line, member_k)
@@ -305,16 +311,14 @@ def _roots_of(prev: Stated) -> tuple:
     return tuple(prev.value[0])
 
 
-def _note_rounding(
-    values: list[Any], texts: list[str], roots: tuple, state: State
-) -> dict[str, Any] | None:
+def _note_rounding(values: list, texts: list[str], roots: tuple, state: State) -> dict | None:
     """A t that agrees with a root only under the number rule (rounded, or cut short) is
     remembered: a value worked on from it may be off by more than the rule allows. Returns the
     first such t and its root, for the sentence (None when every t is exact)."""
     for v, text in zip(values, texts, strict=True):
         if not any(same(v, r) for r in roots):
             state.rounded_lines.add(state.number)
-            root = min(roots, key=lambda r: abs(float(r - v)))
+            root = nearest(roots, v)
             return {"given": text.split("=")[-1].strip(), "exact": root, "how": how_short(v, root)}
     return None
 
@@ -326,13 +330,12 @@ def _covers_previous(values: list[Any], places: list[tuple], prev: Stated) -> bo
 
 
 def _solvable(prev: Stated | None, state: State, given: int) -> bool:
-    """Whether the line before is a right equation in t of the student's, with real roots, and
-    the ``given`` t values are no more than it has: a t that does not solve it is a slip, though
-    it be a t of the problem (8 − t = 5, then t = −3: where the line crosses y = 10); more t
-    than its roots list the faces' crossings (t_x1 = 3, t_x2 = 8)."""
+    """Whether the line before is a right equation in t of the student's with real roots, no
+    fewer than the ``given`` t: a t that does not solve it is a slip, though it be a t of the
+    problem (8 − t = 5, then t = −3: y = 10); more t list the faces' crossings (t_x1, t_x2)."""
     if prev is None or not isinstance(prev.value, TEquation) or prev.line in state.wrong_lines:
         return False
-    return 0 < given <= len(real_roots(prev.value.expr))
+    return 0 < given <= len(_roots_of(prev))
 
 
 def _t_step(line: Line, prev: Stated | None) -> str:
@@ -346,12 +349,6 @@ def _t_step(line: Line, prev: Stated | None) -> str:
 def _same_set(a: tuple, b: tuple, places: tuple) -> bool:
     """Each of ``a`` (written with ``places``) is one of ``b``."""
     return len(a) == len(b) and all(any(agrees(x, y, places) for y in b) for x in a)
-
-
-def _listing(values: tuple) -> Any:
-    from .tslips import solutions
-
-    return solutions(tuple(values))
 
 
 # ----- t_in = 5, t_out = 7: the t at which the line enters (the largest entry t) and leaves

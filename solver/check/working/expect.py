@@ -9,7 +9,7 @@ from typing import Any
 import sympy as sp
 
 from ...core.crossings import Event
-from ...core.exact import T, same, sign, simplest, unit_vec
+from ...core.exact import T, nearest, same, sign, simplest, unit_vec
 from ...core.raylines import P
 from ...core.reflect import reflection
 from ...core.vector import AXES, Vec3
@@ -166,7 +166,7 @@ def _root_for(arg: sp.Expr, state: State) -> sp.Expr | None:
         return None
     if any(same(arg, r) for r in roots) or not getattr(arg, "is_Rational", False):
         return None
-    root = min(roots, key=lambda r: abs(float(r - arg)))
+    root = nearest(roots, arg)
     return root if abs(float(root - arg)) <= 0.01 * max(1.0, abs(float(root))) else None
 
 

@@ -241,16 +241,14 @@ class State:
     def units(self) -> bool:
         """Whether the student's n and L are unit vectors, or that slip was already marked
         (after it, their own values are followed through)."""
-        if "unit" in self.marked:
-            return True
-        for name in ("n", "L"):  # a unit vector to the digits written is one (0.89, 0, −0.45)
-            u, stated = self.value(name), self.names.get(name)
-            if stated is not None and stated.line in self.wrong_lines:
-                continue  # its slip (not a unit vector, among others) is marked on its line
-            places = stated.places if stated is not None else ()
-            if isinstance(u, Vec3) and not may_be_unit(u, places):
-                return False
-        return True
+        wrong = {n for n, s in self.names.items() if s.line in self.wrong_lines}  # marked there
+        return "unit" in self.marked or all(self.is_unit(n) for n in {"n", "L"} - wrong)
+
+    def is_unit(self, name: str) -> bool:
+        """Whether the student's ``name`` (the problem's, until they state it) is a unit vector
+        to the digits it is written to: (0.89, 0, −0.45) is one, as (−0.5, 0.707, −0.5) is."""
+        u, stated = self.value(name), self.names.get(name)
+        return not isinstance(u, Vec3) or may_be_unit(u, stated.places if stated else ())
 
     def accepted(self, key: sp.Expr) -> bool:
         """Whether the student stated a name of ``key`` and every one they stated was judged

@@ -22,6 +22,7 @@ from ...core.vector import Vec3
 from ...parse import Token
 from ...parse.answer.written import literal
 from ...parse.working import Line, Places, Span, component_texts, written_at
+from ..marks import slack, unit_within
 from ..numbers import agree, approx, at_place, near_miss
 from ..rules import DIGITS, Rules
 
@@ -127,8 +128,6 @@ def may_be_unit(value: Vec3, places: Places) -> bool:
     """Whether a vector may be a unit vector to the digits it is written to (0.89, 0, −0.45 is
     (2, 0, −1)/√5 to 2 figures), by the answer checker's test (:func:`~..marks.unit_within`)
     under the number rule in force."""
-    from ..marks import unit_within
-
     if is_unit(value):
         return True
     if len(places) != 3 or all(p is None for p in places):
@@ -148,8 +147,6 @@ def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.E
     (to first order, with the square of the whole slack for the products), a bound per
     component. None for a number or a bracket of numbers written out (those are judged digit
     by digit, as an answer is), a line with ±, or an expression with no decimal in it."""
-    from ..marks import slack
-
     texts = component_texts(line, span) or (span.text,)
     if line.has_pm or all(_NUMBER.fullmatch(t) for t in texts):
         return None

@@ -16,7 +16,7 @@ from ..mistakes import coordinate_variant, first, known_of, wrong_values
 from .expect import Expect, multiple_of
 from .facts import State, Stated
 from .findings import Finding, wrong
-from .numbers import agrees, decimal_slip, may_be_unit, near_misses
+from .numbers import agrees, decimal_slip, near_misses
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")
@@ -179,17 +179,10 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     light = state.value("L")
     if found and found[0].key == "R-n-not-unit":
         state.marked.add("unit")
-    elif isinstance(state.value("n"), Vec3) and isinstance(light, Vec3) and not _unit(state, "L"):
+    elif isinstance(state.value("n"), Vec3) and isinstance(light, Vec3) and not state.is_unit("L"):
         state.marked.add("unit")
         return [wrong("R-L-not-unit", "reflected", light=light, unit=unit_vec(light))]
     return found
-
-
-def _unit(state: State, name: str) -> bool:
-    """Whether the student's ``name`` (the problem's, until they state it) is a unit vector to
-    the digits it is written to: (−0.5, 0.707, −0.5) is one, as on its own line."""
-    u, stated = state.value(name), state.names.get(name)
-    return not isinstance(u, Vec3) or may_be_unit(u, stated.places if stated else ())
 
 
 def _formula_slip(f: sp.Expr, given: Given) -> Finding:

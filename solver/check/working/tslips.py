@@ -20,10 +20,11 @@ from ...core.exact import (
 )
 from ...core.vector import AXES, Vec3
 from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
-from ...words import wording
+from ...parse.answer.vocabulary import PLUS_MINUS
+from ...words import noun
 from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
-from .facts import State, Stated, TEquation
-from .findings import Finding, wrong
+from .facts import DISCRIMINANT, State, Stated, TEquation
+from .findings import Finding, right, wrong
 from .numbers import agrees, decimal_slip, near_misses
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
@@ -149,9 +150,12 @@ def _substitution(e: sp.Expr, state: State) -> Finding | None:
             return wrong("substitute-missing", "substitute", **values)
     constant = f(Vec3(0, 0, 0))
     if constant != 0 and sp.expand(e - (right - constant)) == 0:
-        noun = wording()["shape-nouns"][shape.kind]
         return wrong(
-            "substitute-constant", "substitute", constant=constant, plane=shape, shape=noun
+            "substitute-constant",
+            "substitute",
+            constant=constant,
+            plane=shape,
+            shape=noun(shape.kind),
         )
     return None
 
@@ -323,10 +327,7 @@ def negative_root(value: Any, raw: str, number: int, state: State) -> list[Findi
     """``t = (12 ± √(144 − 180))/12``: the quadratic formula with b² − 4ac worked out negative,
     judged as the student's own Δ (kept, so that a miss said next follows from it): their
     quadratic's, or a slip. None: no ± in the line, so nothing a formula claims."""
-    from .facts import DISCRIMINANT
-    from .findings import right
-
-    if not any(pm in raw for pm in ("±", "+/-", "+-")):
+    if not any(pm in raw for pm, _, _ in PLUS_MINUS):  # the answer reader's spellings of ±
         return None
     own, true = state.coefficients(own=True).get("Δ"), state.coefficients(own=False).get("Δ")
     state.quantities[DISCRIMINANT] = Stated(value, number, raw)

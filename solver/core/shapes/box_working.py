@@ -176,11 +176,11 @@ def graph(g) -> None:
     ray = g.ray
     if ray is None:
         return
-    found = {t for s in g.shape.slabs(ray) if s.near is not None for t in (s.t_near, s.t_far)}
+    slabs = g.shape.slabs(ray)
+    found = {t for s in slabs if s.near is not None for t in (s.t_near, s.t_far)}
     tried = tuple(sorted(found, key=lambda t: t.evalf(30)))
     g.add("t tried", tried, ("P(t)",), optional=True)
     g.add("points tried", tuple(point_at(ray, t) for t in tried), ("t tried",), optional=True)
-    slabs = g.shape.slabs(ray)
     if any(s.below < 0 or s.above < 0 for s in slabs if s.near is None) or all(
         s.near is None for s in slabs
     ):

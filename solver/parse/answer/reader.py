@@ -9,6 +9,7 @@ from functools import lru_cache
 
 from ...core.vector import Vec3
 from ...errors import RaysolveError
+from ...words import wording
 from .. import KEYWORDS, Parser, Token
 from .pieces import Piece
 from .vocabulary import (
@@ -36,8 +37,6 @@ _ENDS = frozenset(KEYWORDS | {w.lower() for w in WORDS})
 def _known() -> tuple[frozenset[str], frozenset[str]]:
     """The answer's words and the words that end an expression, with every registered shape's
     noun (``[shape-nouns]``: 'it misses the cylinder'), read once."""
-    from ...words import wording
-
     nouns = {w.lower() for w in wording()["shape-nouns"].values()}
     return frozenset(WORDS | nouns), frozenset(_ENDS | nouns)
 

@@ -7,6 +7,10 @@ from __future__ import annotations
 
 import re
 
+#: the names of the t at which the line enters a box, and leaves it (t_in, t_out …): the one
+#: place both readers take them from
+T_ENTRY = frozenset({"t_in", "t_enter", "t_entry", "t_entering"})
+T_EXIT = frozenset({"t_out", "t_exit", "t_leave", "t_leaving"})
 #: label names that may stand before '=' or ':' (lower-cased), and the part each names.
 LABELS = {
     "t": "t",
@@ -27,8 +31,8 @@ LABELS = {
     "reflected": "reflected",
     "direction": "reflected",
     # the t at which the line enters a box and leaves it, as the working reader names them
-    **dict.fromkeys(("t_in", "t_enter", "t_entry", "t_entering"), "entry"),
-    **dict.fromkeys(("t_out", "t_exit", "t_leave", "t_leaving"), "exit"),
+    **dict.fromkeys(T_ENTRY, "entry"),
+    **dict.fromkeys(T_EXIT, "exit"),
 }
 T_INDEX = re.compile(r"(t|p|q|n|r)_?\d\Z")
 #: labels of one coordinate (``x = 5/3, y = 0, z = -4/3`` is a point)
@@ -44,13 +48,13 @@ LABEL_WORDS = {
     "normal": {"normal"},
     "reflected": {"reflected"},
 }
-#: words that negate the claim after them (``not``, ``never``), and the words of a miss
 #: label words that label only the value after them (``(5/3, 0, -4/3) in front`` is no entry)
-AHEAD_ONLY = {"in", "into", "out", "leaves at"}
+AHEAD_ONLY = {"in", "into", "out"}
 #: words after a label word that say it labels the value before them: '(…) first, then (…)'
 THEN = {"then", "and", "second", "next", "later", "afterwards", "after"}
 #: words after a value that say it is not the first: '(…) first (…) second'
 LATER = {"second", "later", "next"}
+#: words that negate the claim after them (``not``, ``never``), and the words of a miss
 NEGATORS = {"no", "not", "doesnt", "dont", "never", "none", "nothing", "cannot", "cant", "isnt"}
 MISSES = {"miss", "misses", "missed"}
 #: every word that says no (the working checker reads claims with it)

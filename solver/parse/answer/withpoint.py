@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import replace
+from itertools import pairwise
 
 from .pieces import Piece
 
@@ -35,11 +36,11 @@ def with_t(pieces: list[Piece], text: str) -> list[Piece]:
     shared = {c for c in columns if columns.count(c) > 1}  # a ± reading: two values in one place
     out, taken = list(pieces), set()
     after = [k for k in order if not _names_part(pieces[k])]  # '(…) on the side at t = 2'
-    for a, b in zip(after, after[1:], strict=False):
+    for a, b in pairwise(after):
         point, t = out[a], out[b]
         if _is_t(t, shared) and _is_point(point, shared) and _AFTER.match(_between(point, t, text)):
             out[a], taken = replace(point, at=t), taken | {b}
-    for a, b in zip(order, order[1:], strict=False):
+    for a, b in pairwise(order):
         t, point = out[a], out[b]
         if a in taken or not (_is_t(t, shared) and _is_point(point, shared)):
             continue

@@ -14,7 +14,7 @@ import unicodedata
 
 from ..front import plain
 from ..lookalike import invisible
-from ..tokens import DOTS, MINUS
+from ..tokens import DOTS, MINUS, SUBSCRIPTS
 
 #: blocks whose characters mean what NFKC makes of them: ligatures, mathematical
 #: alphanumerics (𝑥, 𝐏, 𝟓) and fullwidth forms (ｘ, ５)
@@ -24,11 +24,11 @@ _HYPHENATED = re.compile(r"([A-Za-z]{2})-[ \t]*\n\s*([a-z])")
 _SPACED_DOT = re.compile(r"(?<![\d.·])(?<!· )(\d+) *· *(?=\d+(?![\d·]|\.\d| ·))")
 _LOST_SQUARE = re.compile(r"(?<![A-Za-z])([xyzXYZ])2(?![\d.·A-Za-z(])")
 _LOST_SQUARE_BRACKET = re.compile(r"\)2(?=\s*[-+=])")
-#: what the notes add after a ray, which changes nothing: ', t ∈ ℝ', 'where t in R', '(t ≥ 0)'
 #: a subscript written as LaTeX or ASCII, 'P_0' or 'P_{0}' (after the LaTeX is read): P₀
 _SUBSCRIPT = re.compile(r"\b([A-Za-z])_\{?([0-9])\}?(?![0-9])")
 #: a question's marks, '(3 marks)', '[5 marks]', '[2]' at the end: not part of its maths
 _MARKS = re.compile(r"\s*(?:\(\s*\d{1,3}\s*marks?\s*\)|\[\s*\d{1,3}(?:\s*marks?)?\s*\])", re.I)
+#: what the notes add after a ray, which changes nothing: ', t ∈ ℝ', 'where t in R', '(t ≥ 0)'
 _DOMAIN = re.compile(
     r"[,;]?\s*(\()?\s*(?:(?:where|for|with)\s+)?\bt\s*(?:∈|\bin\b|≥|>=|>)\s*"
     r"(?:ℝ|\bR\b|\breals?\b|0\b)\s*(?(1)\))",
@@ -92,5 +92,5 @@ def clean(text: str) -> str:
     text = _SPACED_DOT.sub(r"\1·", text)
     if _LOST_SQUARE.search(text):
         text = _LOST_SQUARE_BRACKET.sub(")²", _LOST_SQUARE.sub(r"\1²", text))
-    text = _SUBSCRIPT.sub(lambda m: m[1] + "₀₁₂₃₄₅₆₇₈₉"[int(m[2])], text)
+    text = _SUBSCRIPT.sub(lambda m: m[1] + SUBSCRIPTS[int(m[2])], text)
     return _DOMAIN.sub("", _MARKS.sub("", text))

@@ -9,7 +9,7 @@ import re
 
 from ...words import wording
 from .found import Found
-from .kinds import Reading
+from .kinds import OBJECTS, Reading
 from .messages import QuestionError, say
 
 #: what a question may ask that no problem of raysolve's works out
@@ -33,7 +33,6 @@ _PART = re.compile(
 _BOUND_LEAD = frozenset({"between", "for", "from", "where", "when", "with", "above", "below"})
 _BOUND_LEAD |= frozenset({"within", "inside", "outside"})
 _INEQUALITY = ("≤", "≥", "<", ">")
-_SHAPES = ("plane", "box", "sphere", "cylinder", "triangle")
 
 
 def guard(reading: Reading, found: list[Found], text: str) -> None:
@@ -110,6 +109,6 @@ def _phrase(text: str, start: int, found: list[Found]) -> str:
 def _object(reading: Reading) -> str:
     """The object of the reading's problem ('plane', 'sphere' …)."""
     for f in reading.sources:
-        if f.what in _SHAPES:
+        if f.what in OBJECTS:
             return f.what
-    return next((name for name in _SHAPES if name in reading.inputs), "plane")
+    return next((name for name in OBJECTS if name in reading.inputs), "plane")

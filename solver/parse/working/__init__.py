@@ -4,11 +4,10 @@ words on the project's tokens; :class:`Line` reads a span into values with names
 (:class:`WorkParser`, never ``eval``); :func:`places_of` and :func:`written_at` say how each
 number was written, as the answer reader says it (:class:`~solver.parse.answer.Written`)."""
 
+from ..answer.vocabulary import T_ENTRY, T_EXIT
 from .names import (
     DERIVED,
     SCALARS,
-    T_ENTRY,
-    T_EXIT,
     T_NAMED,
     VECTORS,
     NamedVec,

@@ -36,9 +36,6 @@ _SUBSCRIPTS = str.maketrans(SUBSCRIPTS, "0123456789")
 _P0 = {"p0", "P_0", "p_0", "P0"}
 #: a value of t named by a subscript: t_in, t_out, t₁ (t1), t_x, t_min …
 T_NAMED = re.compile(r"t(?:_[A-Za-z0-9]+|[0-9]+)\Z")
-#: the names of the t at which the line enters a box, and leaves it (t_in, t_out …)
-T_ENTRY = frozenset({"t_in", "t_enter", "t_entry", "t_entering"})
-T_EXIT = frozenset({"t_out", "t_exit", "t_leave", "t_leaving"})
 
 
 def canon(name: str) -> str:

@@ -25,6 +25,7 @@ from ...errors import ParseError, RaysolveError
 from .. import VARIABLES, Token, tokenize
 from .. import values as V
 from ..answer.reader import _components
+from ..answer.vocabulary import T_ENTRY, T_EXIT
 from ..answer.written import Written, literal
 from ..letters import writes_basis
 from ..values import Term, Value
@@ -32,8 +33,6 @@ from .names import (
     _COMPONENT,
     DERIVED,
     SCALARS,
-    T_ENTRY,
-    T_EXIT,
     T_NAMED,
     VECTORS,
     WorkParser,
