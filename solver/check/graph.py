@@ -123,10 +123,13 @@ class Graph:
         except (TypeError, ValueError, ZeroDivisionError, AttributeError):
             return q.value
 
-    def quadratic(self, equation: sp.Expr, after: Iterable[str], redo=None) -> None:
+    def quadratic(
+        self, equation: sp.Expr, after: Iterable[str], redo=None, optional_disc: bool = False
+    ) -> None:
         """A shape's equation in t (``equation``, left minus right) and, when it is a quadratic,
         its a, b, c and discriminant Δ, each worked out again from the student's own equation
-        (and their own a, b, c): an expansion slip before them is marked once."""
+        (and their own a, b, c): an expansion slip before them is marked once. ``optional_disc``:
+        Δ is not a step of its working (a cylinder's sets it out by its roots)."""
         self.add("equation", sp.expand(equation), after, redo)
         poly = sp.Poly(sp.expand(equation), T)
         if poly.degree() != 2:
@@ -134,7 +137,7 @@ class Graph:
         for i, name in enumerate("abc"):
             self.add(name, poly.all_coeffs()[i], ("equation",), _coefficient(i), optional=True)
         a, b, c = poly.all_coeffs()
-        self.add("Δ", discriminant(a, b, c), ("a", "b", "c"), _disc)
+        self.add("Δ", discriminant(a, b, c), ("a", "b", "c"), _disc, optional=optional_disc)
 
     def next_unreached(self, reached: Iterable[str]) -> Quantity | None:
         """The first step of the solution, in the working's order, not yet reached (the tutor's

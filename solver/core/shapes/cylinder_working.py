@@ -4,8 +4,6 @@ from :meth:`Cylinder.analyse` and its crossings (:mod:`.cylinder`)."""
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import sympy as sp
 
 from ..crossings import Line
@@ -136,11 +134,9 @@ def graph(g) -> None:
     g.add("v_perp", an.vp, ("v", "u"), optional=True)
     g.add("w_perp", an.fp, ("w", "u"), optional=True)
     if "equation" not in g:
-        g.quadratic(an.a * T**2 + an.b * T + an.c, ("v_perp", "w_perp"))
+        g.quadratic(an.a * T**2 + an.b * T + an.c, ("v_perp", "w_perp"), optional_disc=True)
         for name, value in zip("abc", (an.a, an.b, an.c), strict=True):
             if name not in g:  # a ray parallel to the axis: a = 0, no quadratic
                 g.add(name, value, ("equation",), optional=True)
-        if an.disc is not None and "Δ" in g:  # optional as the cylinder's working sets it out
-            g.quantities["Δ"] = replace(g.quantities["Δ"], optional=True)
     tried = [t for t, *_ in an.side] + [t for _, t, *_ in an.caps]
     g.add("t tried", tuple(tried), ("equation",), optional=True)

@@ -75,12 +75,16 @@ class Triangle:
             out.append((sign(value), value))
         return out
 
+    def plane_t(self, ray: Ray) -> tuple[sp.Expr, sp.Expr]:
+        """The notes' t = n·(A − P0)/(n·v) as its two dot products (n·v, n·(A − P0)): the
+        engine, the working and the solution graph read them here."""
+        n = self.normal
+        return simplest(n.dot(ray.direction)), simplest(n.dot(self.a - ray.origin))
+
     def crossings(self, ray: Ray) -> Crossings:
         """The line through the triangle's plane, if the point there is inside (an edge or a
         corner counts as inside)."""
-        n = self.normal
-        nv = simplest(n.dot(ray.direction))
-        num = simplest(n.dot(self.a - ray.origin))
+        nv, num = self.plane_t(ray)
         if sign(nv) == 0:
             if sign(num) != 0:
                 return Crossings("triangle", Line.PARALLEL)
@@ -219,7 +223,7 @@ def solve_triangle(ray: Ray, tri: Triangle) -> Solution:
     w = Working("triangle", ray=ray, triangle=tri)
     n = tri.normal
     w.step("triangle-normal", eq(N, n), corners=tri.corners)
-    nv = simplest(n.dot(ray.direction))
+    nv, num = tri.plane_t(ray)
     problem = {"ray": ray, "triangle": tri}
     if found.line is Line.PARALLEL:
         w.step("triangle-parallel", eq(Dot(N, V), Dot(n, ray.direction), 0))
@@ -231,7 +235,6 @@ def solve_triangle(ray: Ray, tri: Triangle) -> Solution:
         result = TriangleResult(found, nv)
         conclude(w, ray, tri, result)
         return Solution("triangle", problem, result, w.done())
-    num = simplest(n.dot(tri.a - ray.origin))
     t = simplest(num / nv)
     point = point_at(ray, t)
     w.step(
@@ -294,16 +297,16 @@ def graph(g) -> None:
     if g.ray is not None and "equation" not in g:  # its plane's: n·(P(t) − A) = 0
         plane = lambda q: sp.expand(tri.normal.dot(q("P(t)") - tri.a))  # noqa: E731
         g.add("equation", sp.expand(tri.normal.dot(g.get("P(t)") - tri.a)), ("P(t)", "n"), plane)
-    if g.ray is not None and "n·v" in g and sign(simplest(tri.normal.dot(g.ray.direction))):
-        num = simplest(tri.normal.dot(tri.a - g.ray.origin))  # the notes' t = n·(A − P0)/(n·v)
+    nv, num = tri.plane_t(g.ray) if g.ray is not None else (0, 0)
+    if "n·v" in g and sign(nv):  # the notes' t = n·(A − P0)/(n·v)
         key, over = "n·(A − P0)", lambda q: simplest(q("n·(A − P0)") / q("n·v"))  # noqa: E731
         redo = lambda q: simplest(q("n").dot(q("A") - q("P0")))  # noqa: E731
         g.add(key, num, ("n", "A", "P0"), redo, optional=True)
         g.add("t plane", simplest(num / g.get("n·v")), ("n·v", key), over, optional=True)
     found = g.crossings
     point = found.items[0].point if found is not None and len(found.items) == 1 else None
-    if point is None and g.ray is not None and sign(simplest(tri.normal.dot(g.ray.direction))):
-        t = simplest(tri.normal.dot(tri.a - g.ray.origin) / tri.normal.dot(g.ray.direction))
+    if point is None and sign(nv):
+        t = simplest(num / nv)
         point = point_at(g.ray, t)
         g.add("t tried", (t,), ("n",), optional=True)  # the plane's t, the point outside
     if point is not None:
