@@ -9,7 +9,7 @@ import re
 
 from ...words import wording
 from .found import Found
-from .kinds import OBJECTS, Reading
+from .kinds import BY_KEY, OBJECTS, Reading
 from .messages import QuestionError, say
 
 #: what a question may ask that no problem of raysolve's works out
@@ -20,7 +20,6 @@ _BEYOND = re.compile(
 )
 #: the normal at the point met, which the working of these problems does not give
 _NORMAL = re.compile(r"\b(?:the |a |its )?(?:unit |outward |surface )?normals?\b", re.IGNORECASE)
-_NO_NORMAL = frozenset({"box", "sphere", "cylinder", "triangle"})
 #: words that bound an object: only a part of it is meant
 _PART = re.compile(
     r"\b(?:(?:the |an? )?(?:(?:upper|lower|top|bottom|front|back|left|right|near|far|northern"
@@ -38,7 +37,7 @@ _INEQUALITY = ("≤", "≥", "<", ">")
 def guard(reading: Reading, found: list[Found], text: str) -> None:
     """Refuse a reading that would leave out part of what the question asks or gives."""
     asked = _BEYOND.search(text)
-    if asked is None and reading.key in _NO_NORMAL:
+    if asked is None and not BY_KEY[reading.key].normal:
         asked = _NORMAL.search(text)
     if asked is not None:
         what = wording()["question-found"][_object(reading)]

@@ -37,7 +37,9 @@ class Kind:
     roles it needs (``"plane:mirror"``: the role plane, handed to the solver as ``mirror``),
     and the words that ask for it (any one will do; none needed when empty). ``also``: the
     words that ask its second question (the side, the point met first); a question with none
-    of them asks only where, and the line that says how it was read says so."""
+    of them asks only where, and the line that says how it was read says so. ``normal``:
+    whether its working gives a normal (a question that asks for one of a problem whose
+    working has none is refused, not answered without it)."""
 
     key: str
     solve: str
@@ -45,6 +47,7 @@ class Kind:
     asks: frozenset[str] = frozenset()
     exact_only: bool = False
     also: frozenset[str] | None = None
+    normal: bool = True
 
     def only_where(self, words: Set[str]) -> bool:
         """Whether a question of these words asks only where ('behind the start' is about t)."""
@@ -63,12 +66,13 @@ KINDS: tuple[Kind, ...] = (
     Kind("reflect", "reflect", ("direction", "plane:mirror"), REFLECT),
     Kind("reflect-normal", "reflect", ("direction", "normal"), REFLECT),
     Kind("reflect-ray", "reflect", ("ray", "plane:mirror"), REFLECT),
-    Kind("box", "box", ("ray", "box")),
-    Kind("sphere", "sphere", ("ray", "sphere"), also=FIRST),
+    Kind("box", "box", ("ray", "box"), normal=False),
+    Kind("sphere", "sphere", ("ray", "sphere"), also=FIRST, normal=False),
     Kind("plane", "plane", ("ray", "plane"), also=SIDE),
-    Kind("cylinder", "cylinder", ("ray", "cylinder"), also=FIRST),
-    Kind("triangle", "triangle", ("ray", "triangle")),
+    Kind("cylinder", "cylinder", ("ray", "cylinder"), also=FIRST, normal=False),
+    Kind("triangle", "triangle", ("ray", "triangle"), normal=False),
 )
+BY_KEY = {k.key: k for k in KINDS}
 OBJECTS = tuple(s.name for s in SHAPES)
 
 
