@@ -13,8 +13,10 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
+import sympy as sp
 from sympy import sstr
 
+from ...core.exact import simplest
 from ...errors import RaysolveError
 from ..forms import is_product
 from ..letters import writes_basis
@@ -177,6 +179,9 @@ def classify(piece: Piece) -> Found:
     role = role_of(piece) if good.what == "vector" else ""
     if good.what == "number" and ("radius" in piece.lead[-3:] or piece.label.lower() == "r"):
         role = "radius"
+        if {"squared", "square"} & set(piece.lead[-4:]):  # 'radius squared 5': r = √5
+            root = simplest(sp.sqrt(good.value))
+            return Found("number", sstr(root), root, "radius", piece, good.error, named)
     if good.what == "number" and "diameter" in piece.lead[-3:]:  # 'of diameter 4': r = 4/2
         half = good.value / 2  # type: ignore[operator]
         return Found("number", sstr(half), half, "radius", piece, good.error, named)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import re
 
+from ...core.vector import Vec3
 from ...words import wording
 from .found import Found
 from .kinds import BY_KEY, OBJECTS, Reading
@@ -24,13 +25,17 @@ _NORMAL = re.compile(r"\b(?:the |a |its )?(?:unit |outward |surface )?normals?\b
 _PART = re.compile(
     r"\b(?:(?:the |an? )?(?:(?:upper|lower|top|bottom|front|back|left|right|near|far|northern"
     r"|southern|positive|negative) )?(?:half|halves)(?!-line)(?: of)?|(?:the |an? )?(?:hemispheres?"
-    r"|squares?|rectangles?|rectangular|dis[ck]s?|circles?|annulus|segments?|portions?|patch"
-    r"|slab|strip|quadrant|octant)|part of|section of)\b",
+    r"|squares?(?! of (?:the |its )?radius)|rectangles?|rectangular|dis[ck]s?|circles?|annulus"
+    r"|segments?|portions?|patch|slab|strip|quadrant|octant)|part of|section of)\b",
     re.IGNORECASE,
 )
 #: words before an equation that make it a bound ('between y = 0 and y = 2', 'for 0 ≤ y ≤ 2')
 _BOUND_LEAD = frozenset({"between", "for", "from", "where", "when", "with", "above", "below"})
-_BOUND_LEAD |= frozenset({"within", "inside", "outside"})
+_BOUND_LEAD |= frozenset({"within", "inside", "outside", "before", "after", "until", "till"})
+#: words that join a bound on t to its numbers ('between 0 and 1', 'in [0, 5]', 'up to 2')
+_T_JOIN = frozenset({("between",), ("and",), ("in",), ("to",), ("up", "to"), ("than",)})
+_T_JOIN |= {(w, "than") for w in ("less", "greater", "more", "smaller", "larger", "bigger")}
+_T_JOIN |= {("at", "most"), ("at", "least"), ("from",)}
 _INEQUALITY = ("≤", "≥", "<", ">")
 
 
@@ -42,9 +47,60 @@ def guard(reading: Reading, found: list[Found], text: str) -> None:
     if asked is not None:
         what = wording()["question-found"][_object(reading)]
         raise QuestionError(say("beyond", asked=_phrase(text, asked.start(), found), object=what))
+    _t_bound(reading, found, text)
     bound = _bound(reading, found, text)
     if bound is not None:
         raise QuestionError(bound)
+    _unused_vector(reading, found, text)
+
+
+def _t_bound(reading: Reading, found: list[Found], text: str) -> None:
+    """Refuse a bound on t the ray's own text does not carry ('for t between 0 and 1', 'before
+    t = 1', 'for 0 ≤ t ≤ 5'), as the ray's reader refuses ', t ≥ 1' after it: solving without it
+    would answer another question."""
+    used = {id(f) for f in reading.sources}
+    for k, f in enumerate(found):
+        if id(f) in used or f.piece is None or f.what not in ("unread", "number", "unsolved"):
+            continue
+        if re.search(r"(?<![\w(])t(?![\w(])", f.source):
+            end = f.piece.end
+            for g in found[k + 1 :]:  # 'for t between 0 and 1', 'for t in [0, 5]'
+                if g.piece is None or g.piece.lead not in _T_JOIN:
+                    break
+                end = g.piece.end
+            words = text[_lead_start(text, f) : end]
+            raise QuestionError(say("t-bound", words=words))
+
+
+def _unused_vector(reading: Reading, found: list[Found], text: str) -> None:
+    """Refuse a vector the reading leaves out that restates none of its own ('its front is on
+    the side (−1, −2, 1) points to'): solving without it could answer another question."""
+    used = {id(f) for f in reading.sources}
+    own = [v for value in reading.values.values() for v in _vectors(value)]
+    for f in found:
+        if id(f) in used or f.what != "vector" or f.role or not isinstance(f.value, Vec3):
+            continue
+        if f.value.is_zero() or any(_along(f.value, v) for v in own):
+            continue
+        start = max(text.rfind(stop, 0, f.piece.start) for stop in (". ", "? ", "! ", ": "))
+        words = _phrase(text, start + 2 if start >= 0 else 0, found)
+        raise QuestionError(say("unused", vector=f.source, words=words))
+
+
+def _along(a: Vec3, b: Vec3) -> bool:
+    """a is a positive multiple of b (a normal of the other sign is another question)."""
+    return a.cross(b).is_zero() and (a.dot(b) > 0)
+
+
+def _vectors(value: object) -> list[Vec3]:
+    """The vectors an input holds: itself, or its fields that are vectors (a ray's start and
+    direction, a plane's normal, a sphere's centre …)."""
+    if isinstance(value, Vec3):
+        return [value]
+    fields = vars(value) if hasattr(value, "__dict__") else {}
+    if not fields and hasattr(value, "__slots__"):
+        fields = {k: getattr(value, k, None) for k in value.__slots__}
+    return [v for v in fields.values() if isinstance(v, Vec3)]
 
 
 def _bound(reading: Reading, found: list[Found], text: str) -> str | None:
@@ -63,11 +119,11 @@ def _bound(reading: Reading, found: list[Found], text: str) -> str | None:
                 if g.piece is None or id(g) in used or g.piece.lead not in ((), ("and",)):
                     break
                 end = g.piece.end
-            return say("bounded", words=text[start:end], object=name, text=whole)
+            return say("bounded", words=text[start:end], object=name, text=_shown(whole))
     part = _PART.search(text)
     if part is not None and reading.key != "box":
         words = _phrase(text, part.start(), found)
-        return say("bounded", words=words, object=name, text=whole)
+        return say("bounded", words=words, object=name, text=_shown(whole))
     return None
 
 
@@ -111,3 +167,8 @@ def _object(reading: Reading) -> str:
         if f.what in OBJECTS:
             return f.what
     return next((name for name in OBJECTS if name in reading.inputs), "plane")
+
+
+def _shown(source: str) -> str:
+    """' (x² + y² + z² = 4)' after the object's name, or nothing when it came from words."""
+    return f" ({source})" if source else ""
