@@ -358,8 +358,27 @@ def _usage_failure(err: Any) -> int:
     message = cut_long(" ".join(err.format_message().split()))
     ctx = getattr(err, "ctx", None)
     hint = f" ({ctx.command_path} --help shows what it takes)" if ctx is not None else ""
+    negative = _negative_value(err)
+    if negative is not None and ctx is not None:
+        words = [a for a in sys.argv[1:] if not a.startswith("-")]
+        given = shown(words[1]) if len(words) > 1 else "ID"
+        message = (
+            f"'{shown(negative)}' starts with '-', so it reads as an option: give the options "
+            f"first and -- before it ({ctx.command_path} [OPTIONS] {given} -- '{shown(negative)}'),"
+            " or write its minus as −"
+        )
+        hint = ""
     fail(f"{message}{hint}", "", _usage_where(err))
     return 2
+
+
+def _negative_value(err: Any) -> str | None:
+    """The argument an unknown option came from when it is a negative value ('-2, 1, 0',
+    '-1/√6'): no option of raysolve's starts with a digit, a point, a bracket or a root."""
+    name = getattr(err, "option_name", None) or ""
+    if not re.match(r"-[\d.(\[√]", name):
+        return None
+    return next((a for a in sys.argv[1:] if a.startswith(name)), name)
 
 
 __all__ = [
