@@ -212,6 +212,7 @@ SHAPES: dict[str, Kind] = {
                 "touch": "touch",  # the ray only touches it
                 "off": "box-plane",  # on a face's plane, outside the box
                 "behind": "shape",  # one point more, behind the start
+                "inside": "box-inside",  # the ray starts inside: it only leaves
             },
             graph=_of("box", "graph"),
             practice="box:draw",

@@ -87,8 +87,8 @@ def test_columns_in_any_order_and_exit_codes():
 def test_class_summary_counts_mistakes():
     text = "student,exercise,answer\n" + "\n".join(
         [
-            'a,box-exercise,"(2, 1, 0), (5, 4, 3)"',
-            'b,box-exercise,"(2, 1, 0), (5, 4, 3)"',
+            'a,box-exercise,"enters (2, 1, 0), leaves (5, 4, 3)"',
+            'b,box-exercise,"enters (2, 1, 0), leaves (5, 4, 3)"',
             'c,box-exercise,"(5, 4, 3), (2, 1, 0)"',
             'a,plane-example,"(5/3, 0, -4/3), front"',
         ]

@@ -113,7 +113,7 @@ def test_an_answer_not_read_is_not_marked_and_is_counted_apart():
     assert [r.status for r in batch.rows] == ["right", "not read", "partly"]
     assert batch.rows[1].error.endswith(
         "write where the ray enters and where it leaves, as in enters (5, 4, 3) leaves (2, 1, 0) "
-        "(or the two points in that order, or t = 3, t = 6); a touch is one point, a miss is no "
+        "(or the two points in any order, or t = 3, t = 6); a touch is one point, a miss is no "
         "intersection"
     )
     s = summary(batch)

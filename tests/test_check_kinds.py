@@ -133,15 +133,14 @@ def test_a_box_point_behind_the_start_is_one_the_line_meets_there():
     v = check_solution(
         solve_text("box", ray="(1, 1, -1) + t(1, 0, 0)", box=BOX), "(5, 1, -1), (0, 1, -1)"
     )
-    assert v.score == sp.Rational(1, 2) and v.reading == "ray"
-    assert (
-        sentences(v)[1]
-        == "(0, 1, −1) is at t = −1 < 0, behind the ray's start (1, 1, −1): the line meets the box there, the ray does not."
-    )
+    # an unlabelled list claims no order: both points are where the line meets the box
+    assert v.score == 1 and v.reading == "line"
+    assert sentences(v)[1].startswith("This answer reads the problem as the line")
 
 
 def test_the_box_swapped_and_off_box_crossings_stay_its_own():
-    assert check_exercise("box-exercise", "(2, 1, 0), (5, 4, 3)").codes == ["entry-exit-swapped"]
+    swapped = "enters (2, 1, 0), leaves (5, 4, 3)"
+    assert check_exercise("box-exercise", swapped).codes == ["entry-exit-swapped"]
     # box-example-2's ray crosses the plane x = 5 at (5, 11, −3), outside the box
     v = check_exercise("box-example-2", "(7/2, 8, 0), (9/2, 10, -2), (5, 11, -3)")
     assert v.codes == ["extra-root"]

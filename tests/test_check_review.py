@@ -203,7 +203,8 @@ def test_negated_side():
     assert parse_answer("does not intersect").words() == ["miss"]
     assert check_exercise("plane-example", "(5/3, 0, -4/3), it does not hit the front").correct
     v = check_exercise("plane-example", "(5/3, 0, -4/3), no intersection")
-    assert (v.score, v.codes) == (R(1, 2), ["missing-part"])  # was no sentence at all
+    # the miss beside the point is a wrong claim (the point says it meets it), and no side
+    assert (v.score, v.codes) == (R(1, 3), ["miss-claimed", "missing-part"])
 
 
 # ----- the terminal table -------------------------------------------------------------------------

@@ -58,9 +58,9 @@ class EntryExit:
     @staticmethod
     def pair(items: list[Item], want: tuple, roots: tuple, ctx: Context):
         """(each part's name and crossing, the item given for each, the items left): labelled
-        items to their parts; a labelled one whose part is taken (or not there: the ray starts
-        inside) to the part it is, by value; a touch's one point by value; the rest in order
-        (the first given is the entry)."""
+        items to their parts; every other item (an unlabelled list claims no order, and a
+        labelled one whose part is taken, or not there: the ray starts inside) to the part it
+        is, by value; the rest in order (the first given is the entry)."""
         if touches(roots):
             names = [("point", roots[0])]
         else:
@@ -73,8 +73,7 @@ class EntryExit:
                 slots[name] = item
         left = [item for item in items if item not in slots.values()]
         for name, hit in names:
-            by_value = [g for g in left if g.label in ("entry", "exit", "first") or name == "point"]
-            found = next((g for g in by_value if g.matches(hit.t, hit.point, ctx.rules)), None)
+            found = next((g for g in left if g.matches(hit.t, hit.point, ctx.rules)), None)
             if name not in slots and found is not None:
                 slots[name] = found
                 left.remove(found)

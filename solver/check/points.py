@@ -123,11 +123,7 @@ def points(
     if not items and "miss" in words:
         for name, hit in names:
             m.part(name, hit.point, None, None)
-        ahead = [h for h in roots if h.ahead]  # the ray's points, whichever the reading
-        variant, met = ("object", ahead) if ahead else ("line", list(want))
-        variant = "touch" if tangent and "touch" in tg.names else variant
-        at = dict(points=tuple(h.point for h in met), point=names[0][1].point, t=names[0][1].t)
-        tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, variant, **at)
+        tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, **_met(m, tg, want))
         return m
     claimed_touch = tg.solid and bool(roots) and not tangent and "touch" in words
     found = [(n, slots[n], h) for n, h in names if n in slots]
@@ -197,7 +193,21 @@ def points(
         _claim(m, answer, tg, "touch-claimed", points=tuple(h.point for h in roots), **ends)
     elif tangent and "cross" in words and not left:
         _claim(m, answer, tg, "cross-claimed", point=roots[0].point, t=roots[0].t, given=None)
+    if "miss" in words:  # '(…), (…), no intersection': the points say it does meet it
+        _claim(m, answer, tg, "miss-claimed", **_met(m, tg, want))
     return m
+
+
+def _met(m: Marked, tg: Target, want: tuple) -> dict:
+    """``miss-claimed``'s variant and values: where the ray meets it ahead, else the line behind."""
+    ahead = [h for h in tg.roots if h.ahead]  # the ray's points, whichever the reading
+    which, met = ("object", ahead) if ahead else ("line", list(want))
+    if tg.solid and touches(tg.roots) and "touch" in tg.names:
+        which = "touch"
+    elif ahead and ahead[0].event is Event.LEAVE and "inside" in tg.names:
+        which = "inside"  # the ray starts inside: it only leaves (the engine's event)
+    points = tuple(h.point for h in met)
+    return dict(which=which, points=points, point=met[0].point, t=met[0].t)
 
 
 def _given_elsewhere(hit: Crossing, slots: dict, ctx: Context) -> bool:
@@ -270,13 +280,15 @@ def _behind_only(m: Marked, matched: list[Crossing], unmatched, ctx: Context, tg
     return True
 
 
-def _claim(m: Marked, answer: Answer, tg: Target, code: str, **values) -> None:
-    """A wrong claim about how the ray meets the shape (touches, crosses): a wrong part."""
-    words = (p for p in answer.pieces if p.kind == "word" and p.value in ("touch", "cross"))
-    word = next(words, None)
+def _claim(
+    m: Marked, answer: Answer, tg: Target, code: str, which: str = "object", **values
+) -> None:
+    """A wrong claim about how the ray meets the shape (touches, crosses, misses): a wrong part."""
+    claims = ("touch", "cross", "miss")
+    word = next((p for p in answer.pieces if p.kind == "word" and p.value in claims), None)
     if word is not None:
         m.extra(word, "claim")
-    tg.add(m, code, "claim", **values)
+    tg.add(m, code, "claim", which, **values)
 
 
 def _wrong_point(m: Marked, item: Item, hit: Crossing, name: str, ctx: Context, tg: Target):
@@ -299,7 +311,11 @@ def _none_expected(answer: Answer, ctx: Context, m: Marked, items: list[Item], t
     line that lies in it (``lies-in``, the crossings' fact), 'contained'."""
     roots, want = tg.roots, tg.status
     said = next((p for p in answer.pieces if p.kind == "word" and p.value in STATUS), None)
-    right = said is not None and said.value == want and not items
+    # the line's points behind the start beside 'no intersection': the ray misses it too
+    back = all(
+        any(not h.ahead and i.matches(h.t, h.point, ctx.rules) for h in roots) for i in items
+    )
+    right = said is not None and said.value == want and back
     word = next((p for p in answer.pieces if p.kind == "word"), None)
     m.part("status", want, said or (items[0].piece if items else word), "exact" if right else None)
     if right:
@@ -329,17 +345,18 @@ def _first(answer: Answer, ctx: Context, m: Marked, tg: Target) -> None:
     """A point labelled 'first' is marked against where the ray meets the shape first (a solid:
     a surface that a line meets at one point at most has that point only, and 'first' says
     nothing more than the point)."""
-    roots = tg.roots
     piece = next((p for p in answer.pieces if p.kind == "point" and p.label == "first"), None)
-    if piece is None or not tg.solid:
-        return
-    first = next((h for h in roots if h.ahead), None)
+    first = next((h for h in tg.roots if h.ahead), None)
+    if not tg.solid or (piece is None and (first is None or not ctx.asks("first"))):
+        return  # asked by the question and not given: missing (an unlabelled list has no order)
     target = first.point if first else "none"
-    how = point_how(piece, first.point, ctx.rules) if first else None
     if first is not None:  # no first hit: the status says so once
         m.expected.append(("first", target))
+    how = point_how(piece, first.point, ctx.rules) if first else None
     if m.part("first", target, piece, how, asked=ctx.asks("first")):
         return
+    if piece is None:
+        return m.add("missing-part", "first", "first", expected=target)
     diagnose_first(m, piece, first, tg, "first", ctx)
 
 

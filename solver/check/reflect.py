@@ -12,6 +12,7 @@ from ..core.reflect import reflection
 from ..core.shapes import Sphere
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
+from ..words import noun
 from . import anyshape
 from .diagnose import (
     IMPRECISE,
@@ -25,10 +26,21 @@ from .diagnose import (
     rounded,
     short_vectors,
     unit_from,
+    wrong_t,
 )
-from .marks import Context, Marked, claim, parallel, point_how, unit_length
+from .marks import (
+    T_LABELS,
+    Context,
+    Item,
+    Marked,
+    claim,
+    number_how,
+    parallel,
+    point_how,
+    unit_length,
+)
 from .mistakes import known_of
-from .points import diagnose_first
+from .points import diagnose_first, t_values
 from .verdict import Remark
 
 
@@ -81,12 +93,19 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     expected = ([("hit", r.point)] if off else []) + [("reflected", r.reflected)]
     m = Marked(None, expected)
     hit_right = True
+    ts = [p for p in answer.pieces if p.kind == "number" and p.label in T_LABELS]
     if off and hit_piece is not None:
         tg = anyshape.target(ctx)
         hit_right = claim(m, ctx, "P", hit_piece, "hit", asked=True)
         if not hit_right:
             first = next((h for h in tg.roots if h.ahead), None)
             diagnose_first(m, hit_piece, first, tg, "hit", ctx)
+        if ts:  # a t beside the hit point, or given with it: its claim marked, as for any kind
+            hit = next(h for h in tg.roots if h.ahead)
+            with_it = {hit_piece.at.column: (hit, hit_right)} if hit_piece.at is not None else {}
+            t_values(m, ts, [hit], ctx, tg, [Item(hit_piece)], with_it)
+    elif off and ts:  # t alone is read as the hit point P(t), as for every kind
+        _hit_by_t(m, ts, r, ctx)
     elif off and not claim(m, ctx, "P", None, "hit", asked=True):  # the question asks it
         m.add("missing-part", "hit", "hit", expected=r.point)
     if not claim(m, ctx, "R", piece, "reflected", asked=True):
@@ -98,7 +117,24 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
         _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=off and shape.solid)
     if "light" in labelled:
         _light_part(m, labelled["light"], ctx)
+    used = {id(p) for p in (hit_piece, piece, *labelled.values())}
+    for extra in (p for p in answer.pieces if p.kind == "point" and id(p) not in used):
+        m.extra(extra)  # a vector too many: the middle one of three, say
+        where = dict(point=r.point, shape=noun(shape.kind)) if off else {}
+        m.add("extra-root", "extra", "hit" if off else "reflected", given=extra.text, **where)
     return [m]
+
+
+def _hit_by_t(m: Marked, ts: list[Piece], r: _Claims, ctx: Context) -> None:
+    """The hit point given as its t (``t = 1, R = …``): read as P(t); a second t is one too many."""
+    first, *more = ts
+    how = number_how(first, r.t, ctx.rules)
+    if not m.part("hit", r.point, first, how) and not rounded(m, first, r.t, "hit", ctx.rules):
+        wrong_t(m, "hit", first, r.t, ctx.rules)
+    m.remarks.append(Remark("t-as-points"))
+    for extra in more:
+        m.extra(extra)
+        m.add("extra-root", "extra", "hit-t", given=extra.text, t=r.t)
 
 
 def _follows(m: Marked, piece: Piece, wrong_hit: Piece | None, labelled: dict, ctx: Context):
@@ -130,10 +166,19 @@ def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
     return any(point_how(piece, h.point, ctx.rules) for h in anyshape.target(ctx).roots)
 
 
+def zero(m: Marked, piece: Piece, part: str) -> bool:
+    """The zero vector given for a direction (R, n, L): it has no direction to be right or wrong
+    (not 'into the sphere', nor 'the wrong way'): said so."""
+    if piece.kind != "point" or not all(c == 0 for c in piece.value):  # type: ignore[union-attr]
+        return False
+    m.add("coordinate", part, "zero", given=piece.text)
+    return True
+
+
 def _wrong_direction(m: Marked, piece: Piece, ctx: Context) -> None:
     """Why a reflected direction is wrong: the catalogue's mistakes with R, in its order; then
     the wrong way and not a unit vector, too few digits or rounded too early, the coordinates."""
-    if named(m, piece, "R", "reflected", ctx):
+    if zero(m, piece, "reflected") or named(m, piece, "R", "reflected", ctx):
         return
     big_r, rules = _Claims(ctx).reflected, ctx.rules
     if parallel(piece, big_r, rules) < 0 and not unit_length(piece, rules):
@@ -243,14 +288,21 @@ def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
         how = "exact"
         m.remarks.append(Remark("accepted-multiple", {"given": first.text, "normal": normal}))
     if not m.part("normal", normal, first, how):
-        if parallel(first, normal, rules) == -1:
+        if zero(m, first, "normal"):
+            pass
+        elif parallel(first, normal, rules) == -1:
             m.add("inward-normal", "normal", given=first.text, unit=normal)
         elif nearly_right(first, unit, rules):  # a rounded unit normal: judged by its digits
             rounded(m, first, unit, "normal", rules)
         else:
             coordinate(m, first, normal, "normal", rules)
+    for extra in points[2:]:  # the normal and the unit normal are two vectors: one too many
+        m.extra(extra)
+        m.add("extra-root", "extra", "normal", given=extra.text, normal=normal, unit=unit)
     second = points[1] if len(points) > 1 else None
     if second is None or claim(m, ctx, "n", second, "unit_normal"):
+        return [m]
+    if zero(m, second, "unit_normal"):
         return [m]
     given = m.get("normal")
     if given is not None and not given.correct and unit_from(m, ctx, second, first):

@@ -46,7 +46,7 @@ bob,plane-example,"(1.67, 0, -1.33), front",B
 bob,box-exercise,"(5, 4, 3), (2, 1, 0)",B
 bob,sphere-example,"(-2, 1, 0), (-1, 2, 0)",B
 cat,plane-example,=1+1,A
-cat,box-exercise,"(2, 1, 0), (5, 4, 3)",A
+cat,box-exercise,"t_in = 6, t_out = 3",A
 cat,sphere-exercise-9,"(0, 2, 1)",A
 """
 #: seconds one answer may take (``--row-budget``; None: the limit in force, 20 s or

@@ -193,6 +193,8 @@ class Note(Protocol):
 
     def fields(self) -> dict[str, Any]: ...
 
+    def asks(self) -> tuple[str, ...]: ...
+
 
 def _say(note: Note | None, out: Output, stderr: bool = False, gap: bool = True) -> None:
     """The note's one line (never wrapped) and a blank line: on stdout, or on stderr when
@@ -248,7 +250,7 @@ def finish(solution: Solution, out: Output, note: Note | None = None) -> None:
         raise typer.Exit(
             run_solution(solution, out.working, out.check, out.tolerance, out.json, out.plain)
         )
-    verdict = _verdict(solution, out) if out.check is not None else None  # may refuse the answer
+    verdict = _verdict(solution, out, note) if out.check is not None else None  # may refuse it
     if out.plot is not None:
         from ..render.documents import save_plot
 
@@ -282,12 +284,15 @@ def finish(solution: Solution, out: Output, note: Note | None = None) -> None:
     print_view(DerivationView(solution.derivation, plain=out.plain), out.plain, crop=False)
 
 
-def _verdict(solution: Solution, out: Output):
-    """--check ANSWER marked; an unreadable answer is bad input (one JSON object with --json)."""
+def _verdict(solution: Solution, out: Output, note: Note | None = None):
+    """--check ANSWER marked (with what the question asks, when a pasted question was read:
+    its side, its point met first); an unreadable answer is bad input (one JSON object with
+    --json)."""
     from ..check import check_solution
 
+    require = note.asks() if note is not None else ()
     try:
-        return check_solution(solution, out.check, out.tolerance)
+        return check_solution(solution, out.check, out.tolerance, require=require)
     except RaysolveError as err:
         if out.json:  # bad input is still one JSON object, as with 'raysolve check --json'
             from ..check.jsonout import error_json

@@ -5,7 +5,8 @@
 - ``≈`` after a name (``t ≈ 0.67``) is ``=``: a decimal is judged by its digits anyway;
 - ``the origin`` is (0, 0, 0) where no point follows it;
 - ``{…}`` and ``[…]`` around a list of points are separators, not a vector;
-- an aside in brackets, ``(the start of the ray)``, is set aside (kept, never marked);
+- an aside in brackets, ``(the start of the ray)``, and a remark in brackets beside the answer,
+  ``behind (n·v > 0)``, ``(−2, 1, 0) (t = 1)``, are set aside (kept as reasons, never marked);
 - a face of a box named in the answer, ``on z = 0``, ``the top y-plane``, ``the front z-plane,
   z = 0``, is read as a :class:`Face` (its axis, its value or word, and the point it goes with)
   and set aside from the maths, so that the grammar reads the points and the judge marks the faces.
@@ -143,10 +144,24 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
                 continue
             if text[start] in "[{" and "(" in inner:
                 chars[start] = chars[i] = " "
-            elif text[start] == "(" and _is_aside(inner):
+            elif (text[start] == "(" and _is_aside(inner)) or _is_remark(text, start, inner):
                 asides.append(Aside("aside", text[start : i + 1], start))
                 _blank(chars, start, i + 1)
     return "".join(chars)
+
+
+#: a relation or a dot product in brackets: ``(n·v > 0)``, ``[n·v = 3]``, ``(t = 1)``
+_RELATION = re.compile(r"[=<>≤≥≠]|(?<![\w])[nvlrNVLR]\s*[·⋅.*]\s*[nvlrNVLR](?![\w])")
+_COORDINATE = re.compile(r"\s*[xyzXYZ]\s*=")
+
+
+def _is_remark(text: str, start: int, inner: str) -> bool:
+    """Whether a bracket is a remark beside the answer, read as a reason (never as a part):
+    working in brackets (``behind (n·v > 0)``, ``(5/3, 0, −4/3) (n·v = 3)``, ``(t = 1)``) after
+    something of the answer; a point by its coordinates (``(x = 1, y = 0, z = 2)``) is none."""
+    if text[start] not in "([" or not text[:start].strip() or text[start - 1 : start].isalnum():
+        return False
+    return _RELATION.search(inner) is not None and _COORDINATE.match(inner) is None
 
 
 def _is_aside(inner: str) -> bool:

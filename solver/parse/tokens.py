@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import replace
+from fractions import Fraction
 
 from ..errors import LimitError, ParseError
 from .front import Plain, is_marked_up, plain
@@ -32,6 +33,7 @@ OPENERS = {"(": ")", "[": "]", "{": "}"}
 _SPACED_DOT = re.compile(r"(?<![\d.·⋅∙])(\d+)(?: +[·⋅∙] *| *[·⋅∙] +)(?=\d+(?![\d.·⋅∙]))")
 CLOSERS = {v: k for k, v in OPENERS.items()}
 _DIGIT_RUN = re.compile("[0-9]*")  # DIGITS: ASCII digits only
+_RECURRING = re.compile(r"\(([0-9]+)\)")  # 1.(6): the digits that recur
 _ASCII_NAME = re.compile("[A-Za-z_][A-Za-z0-9_]*")
 
 
@@ -204,6 +206,7 @@ class _Lexer:
             pointed = True
             self.i += 1
             frac = self.digits()
+            self._recurring(start, whole, frac)
             if self.i < len(text) and text[self.i] in "." + DOTS and self._digit_at(self.i + 1):
                 raise self.error(
                     "a number with two decimal points",
@@ -236,6 +239,25 @@ class _Lexer:
         exact, value = _number(int(mantissa), len(frac), exponent)
         plain = not pointed and j == self.i
         self.add("num", text[start : self.i], start, self.i, value=value, plain=plain, exact=exact)
+
+    def _recurring(self, start: int, whole: str, frac: str) -> None:
+        """``1.(6)``, ``0.1(23)``: a recurring decimal's notation, or a product (1. × 6): refused,
+        naming the fraction the recurring decimal is, never read as either."""
+        m = _RECURRING.match(self.text, self.i)
+        if m is None:
+            return
+        rep = m.group(1)
+        whole = whole or "0"
+        value = Fraction(
+            int(whole + frac + rep) - int(whole + frac), 10 ** len(frac) * (10 ** len(rep) - 1)
+        )
+        typed = self.text[start : m.end()]
+        raise self.error(
+            f"'{typed}' may be a recurring decimal ({value}) or a product: raysolve reads neither",
+            start,
+            f"write the fraction {value} (or a decimal to the digits you mean), or put × "
+            "between for a product",
+        )
 
     def name(self) -> None:
         text, start = self.text, self.i

@@ -57,3 +57,7 @@ class ReadingNote:
 
     def fields(self) -> dict[str, Any]:
         return {"question": reading_json(self.reading)}
+
+    def asks(self) -> tuple[str, ...]:
+        """The parts the question asks beyond where: an answer checked with it must give them."""
+        return self.reading.asks

@@ -91,7 +91,8 @@ def _read(text: str, how: str) -> tuple[list[Piece], list[str]]:
             raise ParseError(_as_typed(err.message, text), text, err.column, err.hint) from None
         pieces = _merge(plus, minus, text, how)
     pieces = _claimed(_bare_points(_coordinates(pieces, text, how), text), text, how)
-    pieces = with_t(pieces, text)  # '(…) at t = 2': the point is P(2), the answer says
+    pieces = with_t(pieces, text)  # '(…) at t = 2': the point is P(t), the answer says
+    _one_side(pieces, text, how)
     if not pieces:
         raise ParseError("the answer has no point, number or word in it", text, 0, how)
     return pieces, reasons
@@ -113,6 +114,22 @@ def _claimed(pieces: list[Piece], text: str, how: str) -> list[Piece]:
         )
     meets = [p for p in out if p.kind == "word" and p.value == "meet"]
     return meets[:1] if len(meets) == len(out) else [p for p in out if p not in meets]
+
+
+def _one_side(pieces: list[Piece], text: str, how: str) -> None:
+    """Both sides named, in any order and anywhere in the answer ('(…), behind, front'), are
+    refused as 'front and behind' in one run of words is: the answer says two things."""
+    sides = [p for p in pieces if p.kind == "word" and p.value in ("front", "behind")]
+    other = next((p for p in sides if p.value != sides[0].value), None)
+    if other is not None:
+        first = sides[0]
+        raise ParseError(
+            f"'{first.text}' and '{other.text}' say both {first.value} and {other.value}: "
+            "which is it?",
+            text,
+            other.column,
+            how,
+        )
 
 
 def _outside(pieces: list[Piece], text: str) -> list[Piece]:

@@ -85,6 +85,7 @@ def _reading(kind: Kind, offers: dict[str, list[Given]], only_where: bool) -> Re
         kind.exact_only,
         notes=tuple(notes),
         only_where=only_where,
+        asks=(kind.second,) if kind.second and not only_where else (),
         sources=sources,
     )
 

@@ -39,7 +39,8 @@ class Kind:
     words that ask its second question (the side, the point met first); a question with none
     of them asks only where, and the line that says how it was read says so. ``normal``:
     whether its working gives a normal (a question that asks for one of a problem whose
-    working has none is refused, not answered without it)."""
+    working has none is refused, not answered without it). ``second``: the part of the answer
+    its second question asks for ('side', 'first'), marked when the question asks it."""
 
     key: str
     solve: str
@@ -48,6 +49,7 @@ class Kind:
     exact_only: bool = False
     also: frozenset[str] | None = None
     normal: bool = True
+    second: str = ""
 
     def only_where(self, words: Set[str]) -> bool:
         """Whether a question of these words asks only where ('behind the start' is about t)."""
@@ -67,9 +69,9 @@ KINDS: tuple[Kind, ...] = (
     Kind("reflect-normal", "reflect", ("direction", "normal"), REFLECT),
     Kind("reflect-ray", "reflect", ("ray", "plane:mirror"), REFLECT),
     Kind("box", "box", ("ray", "box"), normal=False),
-    Kind("sphere", "sphere", ("ray", "sphere"), also=FIRST, normal=False),
-    Kind("plane", "plane", ("ray", "plane"), also=SIDE),
-    Kind("cylinder", "cylinder", ("ray", "cylinder"), also=FIRST, normal=False),
+    Kind("sphere", "sphere", ("ray", "sphere"), also=FIRST, normal=False, second="first"),
+    Kind("plane", "plane", ("ray", "plane"), also=SIDE, second="side"),
+    Kind("cylinder", "cylinder", ("ray", "cylinder"), also=FIRST, normal=False, second="first"),
     Kind("triangle", "triangle", ("ray", "triangle"), normal=False),
 )
 BY_KEY = {k.key: k for k in KINDS}
@@ -104,6 +106,9 @@ class Reading:
     #: the question asks only where (not the side, nor the point met first): its sentence
     #: (``key``-where) says the working gives the rest too
     only_where: bool = False
+    #: the parts of the answer the question asks beyond where (the side, the point met first):
+    #: what an answer checked against this reading must give (``check_solution``'s ``require``)
+    asks: tuple[str, ...] = ()
     #: the pieces of the question the reading is made of
     sources: tuple[Found, ...] = field(default=(), compare=False)
 

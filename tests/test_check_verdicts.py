@@ -1,0 +1,263 @@
+"""Verdicts that must not drop what an answer says (the tester's classes A–C): a second side, a
+miss beside the points, a bracketed remark, a vector too many, a t beside a mirror's hit point,
+a recurring decimal; each class tested on kinds and values of its own."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from solver.api import solve_text
+from solver.check import check_solution
+from solver.check.feedback import sentences
+from solver.errors import ParseError
+
+R = sp.Rational
+
+
+def said(verdict) -> str:
+    return "\n".join(sentences(verdict))
+
+
+def _plane():
+    # P = (0, 0, 6) + t(1, 2, -3), plane z = 0 (n = (0, 0, 1)): t = 2, (2, 4, 0), n·v = −3: front
+    return solve_text("plane", ray="(0, 0, 6) + t(1, 2, -3)", plane="z = 0")
+
+
+# ----- C3: a recurring decimal is refused, naming its fraction ------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("answer", "typed", "fraction"),
+    [
+        ("(2, 4.(3), 0), front", "4.(3)", "13/3"),
+        ("(0.1(6), 4, 0)", "0.1(6)", "1/6"),
+        ("t = 2.(09)", "2.(09)", "23/11"),
+    ],
+)
+def test_recurring_decimal_is_refused_naming_its_fraction(answer, typed, fraction):
+    with pytest.raises(ParseError) as err:
+        check_solution(_plane(), answer)
+    assert err.value.message == (
+        f"'{typed}' may be a recurring decimal ({fraction}) or a product: raysolve reads neither"
+    )
+    assert err.value.hint.startswith(f"write the fraction {fraction} (or a decimal")
+
+
+# ----- A5: a bracketed remark is a reason, never a part left out ----------------------------------
+
+
+@pytest.mark.parametrize(
+    "answer",
+    [
+        "(2, 4, 0), front (n·v < 0)",
+        "(2, 4, 0), front (n.v = -3)",
+        "(2, 4, 0), front [n·v = -3]",
+        "(2, 4, 0) (n·v = -3), front",
+        "(2, 4, 0) (t = 2), from the front",
+    ],
+)
+def test_bracketed_remark_is_a_reason(answer):
+    v = check_solution(_plane(), answer, require=("side",))
+    assert (v.score, v.codes) == (1, [])
+
+
+def test_bracketed_remark_on_other_kinds():
+    sphere = solve_text("sphere", ray="(0, 0, -5) + t(0, 0, 1)", sphere="x^2 + y^2 + z^2 = 4")
+    v = check_solution(sphere, "(0, 0, -2) (t = 3), (0, 0, 2) (t = 7)")
+    assert (v.score, v.codes) == (1, [])
+    away = solve_text("sphere", ray="(0, 0, 5) + t(0, 0, 1)", sphere="x^2 + y^2 + z^2 = 4")
+    assert check_solution(away, "no intersection (t < 0)").score == 1
+    mirror = solve_text("reflect", direction="(1, 0, -1)", mirror="z = 0")
+    v = check_solution(mirror, "R = (1/√2, 0, 1/√2) (n·L = 1/√2)")
+    assert (v.score, v.codes) == (1, [])
+
+
+def test_point_by_coordinates_in_brackets_is_no_remark():
+    """Not set aside as a remark (the answer would lose its point): read, and refused as before."""
+    with pytest.raises(ParseError) as err:
+        check_solution(_plane(), "(x = 2, y = 4, z = 0), front")
+    assert err.value.message == "'x' is not allowed in an answer"
+
+
+# ----- A1: two sides named are refused, in either order -------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("answer", "first", "second"),
+    [
+        ("(2, 4, 0), front, behind", "front", "behind"),
+        ("(2, 4, 0), behind, front", "behind", "front"),
+        ("front (2, 4, 0), hits from behind", "front", "hits from behind"),
+    ],
+)
+def test_two_sides_are_refused(answer, first, second):
+    with pytest.raises(ParseError) as err:
+        check_solution(_plane(), answer)
+    a, b = ("front", "behind") if "front" in first else ("behind", "front")
+    assert err.value.message == f"'{first}' and '{second}' say both {a} and {b}: which is it?"
+
+
+def test_the_same_side_twice_is_one_side():
+    assert check_solution(_plane(), "(2, 4, 0), front, hits the front").score == 1
+
+
+# ----- A2: a miss said beside the points is a wrong claim -----------------------------------------
+
+
+def _sphere(start: str = "(0, 0, -5)"):
+    # the line meets x² + y² + z² = 4 at (0, 0, ±2)
+    return solve_text("sphere", ray=f"{start} + t(0, 0, 1)", sphere="x^2 + y^2 + z^2 = 4")
+
+
+def test_miss_beside_points_is_a_wrong_claim():
+    v = check_solution(_sphere(), "(0, 0, -2), (0, 0, 2), misses")
+    assert (v.score, v.codes) == (R(2, 3), ["miss-claimed"])
+    assert said(v).splitlines()[1] == "The ray does meet the sphere: at (0, 0, −2) and (0, 0, 2)."
+    v = check_solution(_plane(), "(2, 4, 0), front, it does not meet the plane")
+    assert (v.score, v.codes) == (R(1, 2), ["miss-claimed"])
+    assert said(v).splitlines()[1] == "The ray does meet the plane: at (2, 4, 0), when t = 2."
+    assert check_solution(_plane(), "(2, 4, 0), front, parallel").codes == ["miss-claimed"]
+
+
+def test_miss_beside_the_lines_points_behind_the_start_is_the_rays_reading():
+    v = check_solution(_sphere("(0, 0, 5)"), "(0, 0, 2), (0, 0, -2), no intersection")
+    assert (v.score, v.reading) == (1, "ray")
+
+
+# ----- C1: a ray that starts inside a box only leaves it ------------------------------------------
+
+
+def test_miss_claimed_from_inside_a_box_says_where_it_leaves():
+    box = solve_text("box", ray="(2, 2, 2) + t(0, 1, 0)", box="x=0, x=4, y=0, y=4, z=0, z=4")
+    v = check_solution(box, "misses")
+    assert v.codes == ["miss-claimed"]
+    assert said(v).splitlines()[1] == (
+        "The ray does meet the box: it starts inside it and leaves it at (2, 4, 2), when t = 2."
+    )
+
+
+# ----- A3, C2: a vector too many in a normal answer; the zero vector ------------------------------
+
+
+def _normal():
+    return solve_text("normal", sphere="(x - 1)^2 + y^2 + z^2 = 4", point="(1, 2, 0)")
+
+
+def test_a_third_vector_in_a_normal_answer_is_one_too_many():
+    v = check_solution(_normal(), "(0, 2, 0), (0, 1, 0), (0, -1, 0)")
+    assert v.codes == ["extra-root"]
+    assert [(p.name, p.correct) for p in v.parts] == [
+        ("normal", True),
+        ("extra", False),
+        ("unit_normal", True),
+    ]
+    assert said(v).splitlines()[1] == (
+        "(0, -1, 0) is one vector too many: the answer is the normal (0, 2, 0) and, if you give "
+        "it, the unit normal (0, 1, 0)."
+    )
+
+
+@pytest.mark.parametrize("answer", ["(0, 0, 0)", "(0, 2, 0), (0, 0, 0)"])
+def test_the_zero_vector_has_no_direction(answer):
+    v = check_solution(_normal(), answer)
+    assert [d.key for d in v.diagnoses] == ["coordinate.zero"]
+    assert said(v).splitlines()[1] == (
+        "(0, 0, 0) is the zero vector: it has no direction, so it cannot be a direction at all "
+        "(a normal, L or R)."
+    )
+
+
+# ----- A4: a t in an answer about a mirror shape is read as P(t), and marked beside the point -----
+
+
+def _mirror_sphere():
+    # down the z-axis onto x² + y² + z² = 4: hits (0, 0, 2) at t = 3, R = (0, 0, 1)
+    return solve_text("reflect", ray="(0, 0, 5) + t(0, 0, -1)", sphere="x^2 + y^2 + z^2 = 4")
+
+
+@pytest.mark.parametrize(
+    ("answer", "score", "codes", "line"),
+    [
+        ("t = 3, (0, 0, 2), (0, 0, 1)", 1, [], None),
+        ("t = 4, (0, 0, 2), (0, 0, 1)", R(2, 3), ["wrong-value"], "t = 4 is not right: t = 3."),
+        (
+            "(0, 0, 2) at t = 4, (0, 0, 1)",
+            R(2, 3),
+            ["wrong-value"],
+            "(0, 0, 2) is the ray's point at t = 3, not t = 4.",
+        ),
+        ("t = 3, (0, 0, 1)", 1, [], None),
+        ("t = 5, R = (0, 0, 1)", R(1, 2), ["wrong-value"], "t = 5 is not right: t = 3."),
+        (
+            "(0, 0, 2), (0, 0, -2), (0, 0, 1)",
+            R(2, 3),
+            ["extra-root"],
+            "(0, 0, -2) is one vector too many: the answer is the point where the ray meets the "
+            "sphere first, (0, 0, 2), and R.",
+        ),
+    ],
+)
+def test_mirror_shape_reads_t_and_extra_points(answer, score, codes, line):
+    v = check_solution(_mirror_sphere(), answer)
+    assert (v.score, v.codes) == (score, codes)
+    if line is not None:
+        assert said(v).splitlines()[1] == line
+
+
+def test_t_alone_off_a_mirror_shape_is_its_hit_point():
+    v = check_solution(_mirror_sphere(), "t = 3")
+    assert (v.score, v.codes) == (R(1, 2), ["missing-part"])
+    assert [(p.name, p.correct) for p in v.parts] == [("hit", True), ("reflected", False)]
+    assert "The question also asks where the ray hits the mirror" not in said(v)
+
+
+# ----- B2: an unlabelled list of a box's points claims no order -----------------------------------
+
+
+def test_box_points_unlabelled_are_marked_by_value():
+    box = solve_text("box", ray="(-1, 1, 1) + t(1, 0, 0)", box="x=0, x=4, y=0, y=4, z=0, z=4")
+    assert check_solution(box, "(4, 1, 1), (0, 1, 1)").score == 1
+    assert check_solution(box, "t = 5, t = 1").score == 1
+    assert check_solution(box, "(4, 1, 1)").score == R(1, 2)
+    v = check_solution(box, "enters (4, 1, 1), leaves (0, 1, 1)")  # labels claim the order
+    assert (v.score, v.codes) == (0, ["entry-exit-swapped"])
+    assert check_solution(box, "t_in = 5, t_out = 1").codes == ["entry-exit-swapped"]
+
+
+# ----- B1: what a pasted question asks is what is marked ------------------------------------------
+
+
+def test_a_pasted_question_marks_what_its_reading_asks():
+    from solver.parse.question import read_question
+
+    side = read_question(
+        "Where does the ray (0, 0, 6) + t(1, 2, -3) hit the plane z = 0? Front or back?"
+    )
+    first = read_question(
+        "Find where the ray (0, 0, -5) + t(0, 0, 1) meets the sphere x^2 + y^2 + z^2 = 4, and "
+        "which point it meets first."
+    )
+    where = read_question("Where does the ray (0, 0, 6) + t(1, 2, -3) hit the plane z = 0?")
+    assert (side.asks, first.asks, where.asks) == (("side",), ("first",), ())
+    v = check_solution(_plane(), "(2, 4, 0)", require=side.asks)
+    assert (v.score, v.codes) == (R(1, 2), ["missing-part"])
+    v = check_solution(_sphere(), "(0, 0, -2), (0, 0, 2)", require=first.asks)
+    assert (v.score, v.codes) == (R(1, 2), ["missing-part"])
+    assert said(v).splitlines()[1] == (
+        "The question also asks which point the ray meets first: (0, 0, −2) (write first (…))."
+    )
+    assert check_solution(_sphere(), "first (0, 0, -2), (0, 0, 2)", require=first.asks).score == 1
+
+
+def test_the_catalogue_asks_what_its_questions_ask():
+    """check ID requires the side where the exercise's answer has one: the same parts its
+    question's reading asks (one rule for check ID and solve "QUESTION")."""
+    from solver import catalogue
+    from solver.parse.question import read_question
+
+    for ex in catalogue.catalogue().values():
+        if ex.kind not in ("plane", "sphere"):
+            continue
+        asked = ("side",) if "side" in ex.answer else ()
+        assert read_question(ex.question).asks == asked, ex.id
