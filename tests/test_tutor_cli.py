@@ -184,7 +184,7 @@ def _piped_transcripts():
 def test_the_transcripts_of_docs_tutor_are_the_real_output(monkeypatch):
     monkeypatch.setenv("COLUMNS", "100")
     found = list(_piped_transcripts())
-    assert len(found) == 3
+    assert len(found) == 4
     for text, args, expected, code in found:
         result = run(*args, input=text)
         assert result.exit_code == code, args

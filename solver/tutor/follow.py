@@ -1,8 +1,14 @@
 """The next step worked out from the student's own accepted values: what a hint shows must be
 true of their working, not only of the notes'. A value they stated on a line that was not marked
-wrong is theirs (the normal of the other sign, right for a reflection): the bottom-out line is
-the engine's line worked out again from it (the judge gives the values, and fills the teaching
-hint with them: :meth:`~solver.tutor.judge.Judge.accepted`, :meth:`~.Judge.own`).
+wrong is theirs (the normal of the other sign, right for a reflection; an equation in t that
+follows from their own slip, or is the notes' scaled): the bottom-out line is the engine's line
+worked out again from it, in the form of the notes' line (the judge gives the values, and fills
+the teaching hint with them: :meth:`~solver.tutor.judge.Judge.accepted`, :meth:`~.Judge.own`).
+
+A reflection is solved again from the student's normal (:func:`reworked`); every other line is
+written again by what it is (:func:`own_line`): a collected equation from their latest equation,
+the notes' division by their own common factor, t from their equation, b² − 4ac and the
+quadratic formula from their a, b, c, a point at their t, an answer from their values.
 """
 
 from __future__ import annotations
@@ -10,11 +16,34 @@ from __future__ import annotations
 from functools import partial
 from typing import Any
 
-from ..core.exact import is_unit
+import sympy as sp
+
+from ..core.exact import (
+    T,
+    coefficients,
+    discriminant,
+    is_unit,
+    proportional,
+    real_roots,
+    sign,
+    sqrt_rational,
+    t_poly,
+    times_t,
+)
+from ..core.raylines import P as POINT
+from ..core.raylines import evaluated_point, point_at, point_lines
 from ..core.results import ReflectResult, Solution
-from ..core.vector import Vec3
+from ..core.vector import AXES, Vec3
+from ..core.working import Applied, Eq, Over, PlusMinus, Scaled, Squared, Terms, eq
 from ..printing import fmt
 from ..words import fill, wording
+from . import forms
+from .judge import Judge
+from .plan import Step, answer_line
+from .reach import equations, mapped
+
+A, B, C = sp.symbols("a b c")
+SKIP = object()  # the step has nothing to do on the student's own values
 
 
 def reworked(solution: Solution, own: dict[str, Any], style: str) -> dict[str, list[str]]:
@@ -65,3 +94,134 @@ def line_of(plan: tuple, i: int, lines: dict[str, list[str]]) -> str:
         return step.text
     same = [j for j, s in enumerate(plan) if s.key == step.key and s.values == step.values]
     return mine[same.index(i)] if len(same) == len(mine) else step.text
+
+
+def own_line(
+    judge: Judge, plan: tuple[Step, ...], i: int, style: str, placed: dict[int, int]
+) -> tuple[Any, dict]:
+    """Step ``i`` of the plan worked out again from the student's own accepted values, in the
+    form of the notes' line, and the values its hints are filled with (the common factor the
+    student's own quadratic is divided by); None for the line when theirs give the notes' line,
+    or the step is not one worked out from earlier lines; :data:`SKIP` when their own values
+    make the step one with nothing to do (a quadratic with no common factor to divide by).
+    ``placed``: the step each line's equation in t reached (by line): the student's latest
+    equation is theirs to work from only for the steps of the same equation (a box's faces
+    each have their own)."""
+    step = plan[i]
+    try:
+        math, values = _own(judge, plan, i, style, placed)
+    except (TypeError, ValueError, ZeroDivisionError, AttributeError, IndexError):
+        return None, {}
+    if math is None or math is SKIP:
+        return math, values
+    text = math if isinstance(math, str) else fmt(math, style)
+    if "".join(text.split()) == "".join(step.text.split()):
+        return None, values
+    return text, values
+
+
+def _own(
+    judge: Judge, plan: tuple[Step, ...], i: int, style: str, placed: dict[int, int]
+) -> tuple[Any, dict]:
+    step = plan[i]
+    if step.final and step.math is None:
+        return _answer(judge, step, style), {}
+    eqs = equations(plan)
+    before = [(j, e) for j, e, _ in eqs if j <= i]
+    mine = judge.latest("equation")
+    at = placed.get(mine.line) if mine is not None else None
+    if (
+        at is None
+        or not before
+        or not proportional(plan[at].seen.equation.expr, before[-1][1].expr)
+    ):
+        mine = None  # their equation is not this step's (another face of a box), or none
+    before = [(j, e) for j, e in before if j < i]
+    if step.seen is not None and step.seen.equation is not None:
+        divided = any(j == i and d for j, _, d in eqs)
+        if mine is None or not forms.collected(step.seen.equation):
+            return None, {}
+        return _collected(mine.equation, step.seen.equation, divided)
+    if "b²−4ac" in step.about.heads and mine is not None:
+        return _discriminant(mine.equation.expr, step.math), {}
+    if "t" in step.about.heads and "quadratic-formula" in step.about.steps and mine is not None:
+        return _formula(mine.equation.expr), {}
+    if not before:
+        return None, {}
+    true = real_roots(before[-1][1].expr) or ()
+    own = (real_roots(mine.equation.expr) or None) if mine is not None else None
+    if "t" in step.about.heads and step.seen is not None and step.seen.ts:
+        t = mapped(step.seen.ts[0], true, own)
+        return (eq(T, t) if t is not None else None), {}
+    ray = judge.solution.problem.get("ray")
+    if ray is None:
+        return None, {}
+    if step.seen is not None and step.seen.point is not None:
+        t = mapped(step.seen.point[0], true, own)
+        if t is None:
+            return None, {}
+        long = isinstance(step.math, Eq) and len(step.math.items) == 3
+        return (evaluated_point(ray, t) if long else eq(Applied(POINT, t), point_at(ray, t))), {}
+    axis = next((AXES.index(h) for h in step.about.heads if h in AXES), None)
+    if axis is not None and "point" in step.about.steps and own and len(own) == 1:
+        return point_lines(ray, own[0])[axis], {}
+    return None, {}
+
+
+def _collected(mine: Any, notes: Any, divided: bool) -> tuple[Any, dict]:
+    """The notes' collected equation (or its division) made from the student's own."""
+    expr = sp.expand(mine.expr)
+    if divided:
+        k = forms.content(expr)
+        if k == 1:
+            return SKIP, {}
+        return eq(t_poly(*(c / k for c in coefficients(expr))), 0), {"by": k}
+    cs = list(coefficients(expr))
+    lead = coefficients(sp.expand(notes.expr))
+    if not cs or not lead or len(cs) != len(lead):
+        return None, {}
+    if notes.rhs != 0 and len(cs) == 2:  # (n·v)t = k − n·P₀: their t on the left, as written
+        return eq(times_t(cs[0]), -cs[1]), {}
+    if sign(cs[0]) != sign(lead[0]):  # a quadratic = 0, its first sign as the notes' is
+        cs = [-c for c in cs]
+    return eq(t_poly(*cs), 0), {}
+
+
+def _discriminant(expr: sp.Expr, notes: Any) -> Any:
+    cs = coefficients(expr)
+    if len(cs) != 3:
+        return None
+    a, b, c = cs
+    disc = discriminant(a, b, c)
+    if isinstance(notes, Eq) and len(notes.items) == 2:
+        return eq(Terms((B**2, -4 * A * C)), disc)
+    return eq(Terms((B**2, -4 * A * C)), Terms((Squared(b), Scaled(Scaled(-4, a), c))), disc)
+
+
+def _formula(expr: sp.Expr) -> Any:
+    cs = coefficients(expr)
+    if len(cs) != 3:
+        return None
+    a, b, c = cs
+    disc = discriminant(a, b, c)
+    if sign(disc) < 0:
+        return None
+    root = sqrt_rational(disc) if disc.is_Rational else sp.sqrt(disc)
+    return eq(T, Over(PlusMinus(-b, root), 2 * a))
+
+
+def _answer(judge: Judge, step: Step, style: str) -> str | None:
+    """An answer line of the plan with the student's own value of its part."""
+    part = step.values.get("part")
+    own = judge.own_ts()
+    graph = judge.state.facts.graph
+    mine: dict[str, Any] = {"t": own} if own else {}
+    value: Any = None
+    if part == "roots" and own:
+        value = list(own)
+    elif part in ("first", "point") and own:
+        value = graph.value("first", mine)
+    elif part == "side":
+        nv = judge.accepted().get("n·v")
+        value = graph.value("side", {"n·v": nv}) if nv is not None else None
+    return answer_line(part, value, style) if value is not None else None

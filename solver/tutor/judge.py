@@ -9,6 +9,7 @@ judge over the solution graph lands, it is the module to switch to it.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from copy import deepcopy
 from dataclasses import dataclass
 from typing import Any
 
@@ -36,6 +37,17 @@ class About:
         return frozenset(h.split("(", 1)[0] if not h.startswith("(") else h for h in self.heads)
 
 
+@dataclass(frozen=True)
+class Seen:
+    """What the judge took from one line (numbered from 1): its equation in t (a TEquation),
+    its t values, its point (t, P); None where the line gave none."""
+
+    line: int
+    equation: Any = None
+    ts: tuple | None = None
+    point: tuple | None = None
+
+
 class Judge:
     """One session's judge: the facts of the problem and what the lines so far have said."""
 
@@ -61,6 +73,7 @@ class Judge:
         except (KeyError, AttributeError, TypeError):
             raise TutorError(_say("cannot-judge", kind=solution.kind)) from None
         self.state = self.session.state  # the lines under the answer's number rule
+        self.seen: list[Seen] = []  # what each line gave, in order
 
     def line(self, number: int, text: str) -> Any:
         """The verdict of one line (a LineCheck: verdict, findings, why()), given the lines
@@ -68,9 +81,47 @@ class Judge:
         remembered for those after it."""
         assert number == len(self.session.lines) + 1, (number, len(self.session.lines))
         try:
-            return self.session.judge(text)
+            check = self.session.judge(text)
         except (KeyError, AttributeError, IndexError) as err:  # a kind the checker half-knows
             raise TutorError(_say("cannot-judge-line", kind=self.solution.kind)) from err
+        self.seen.append(_seen(self.state, number))
+        return check
+
+    def trial(self, text: str) -> str:
+        """The verdict ``text`` would get as the next line, the session left as it was (the
+        judge works on a copy of its state: a bottom-out line is tried before it is given)."""
+        from ..check.working.api import judge_line
+
+        st = self.state
+        memo = {id(st.facts): st.facts, id(st.rules): st.rules}
+        copy = deepcopy(st, memo)
+        try:
+            return judge_line(len(self.session.lines) + 1, text, copy).verdict
+        except (RaysolveError, KeyError, AttributeError, IndexError, ValueError, TypeError):
+            return "unread"
+
+    def latest(self, what: str) -> Seen | None:
+        """The latest line that gave ``what`` (equation, ts, point) and is not marked wrong."""
+        wrong = self.state.wrong_lines
+        return next(
+            (
+                s
+                for s in reversed(self.seen)
+                if getattr(s, what) is not None and s.line not in wrong
+            ),
+            None,
+        )
+
+    def own_ts(self) -> tuple | None:
+        """The student's own t values: the real roots of their latest equation in t not marked
+        wrong, else the values of their latest t line not marked wrong (None: neither)."""
+        from ..core.exact import T, real_roots
+
+        eq = self.latest("equation")
+        if eq is not None and T in eq.equation.expr.free_symbols:
+            return real_roots(eq.equation.expr) or None
+        ts = self.latest("ts")
+        return ts.ts if ts is not None else None
 
     def reached(self) -> frozenset[str]:
         """The solution graph's quantities the lines that follow have reached (with what each
@@ -151,6 +202,18 @@ class Judge:
                 continue
             out[name] = stated.value
         return out
+
+
+def _seen(state: Any, number: int) -> Seen:
+    """What the state took from line ``number``."""
+
+    def at(st: Any) -> bool:
+        return st is not None and st.line == number
+
+    equation = state.equation.value if at(state.equation) else None
+    ts = tuple(state.tvals.value[0]) if at(state.tvals) else None
+    point = state.points[-1].value if state.points and at(state.points[-1]) else None
+    return Seen(number, equation, ts, point)
 
 
 def _head(chain: Any, canon: Any) -> str:

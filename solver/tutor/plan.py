@@ -6,14 +6,14 @@ student's line reaches, in whatever order they take them.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 from typing import Any
 
 from ..core.results import Solution
 from ..printing import fmt
 from ..words import fill, step_sentence, wording
-from .judge import About, Judge
+from .judge import About, Judge, Seen
 
 
 @dataclass(frozen=True)
@@ -28,6 +28,8 @@ class Step:
     sentence: str = ""
     final: bool = False
     names: frozenset[str] = frozenset()  # the solution graph's quantities this line first reaches
+    math: Any = None  # the derivation's line (an Eq of core.working), None for an answer line
+    seen: Seen | None = None  # what the judge took from the line: its equation, t, point
 
     def matches(self, about: About, loose: bool = False) -> bool:
         """Whether a line about ``about`` reaches this step (the same name, the same kind of
@@ -43,34 +45,41 @@ def _answer_lines(solution: Solution, style: str) -> list[tuple[str, dict[str, A
     from ..answers import expected
     from ..problems import of
 
-    words = wording()["tutor-answer"]
     out = []
     for name in of(solution.kind).answer.fields(solution):
         try:
             value = expected(solution, name)
         except (AttributeError, KeyError, TypeError, IndexError):
             continue
-        key = f"{name}-{value}" if isinstance(value, str) else name
-        template = words.get(key)
-        if not template:
-            continue
-        if isinstance(value, list):
-            shown = words["roots-joiner"].join(fmt(v, style) for v in value)
-        else:
-            shown = value if isinstance(value, str) else fmt(value, style)
-        out.append((fill(template, {"value": shown}, str), {"part": name}))
+        line = answer_line(name, value, style)
+        if line is not None:
+            out.append((line, {"part": name}))
     return out
 
 
-def _candidates(solution: Solution, style: str) -> list[tuple[str, str, dict, str, bool]]:
+def answer_line(name: str, value: Any, style: str) -> str | None:
+    """The line stating answer part ``name`` as ``value`` (None: the part has no line)."""
+    words = wording()["tutor-answer"]
+    key = f"{name}-{value}" if isinstance(value, str) else name
+    template = words.get(key)
+    if not template:
+        return None
+    if isinstance(value, list):
+        shown = words["roots-joiner"].join(fmt(v, style) for v in value)
+    else:
+        shown = value if isinstance(value, str) else fmt(value, style)
+    return fill(template, {"value": shown}, str)
+
+
+def _candidates(solution: Solution, style: str) -> list[tuple]:
     show = partial(fmt, style=style)
     out = []
     for step in solution.derivation:
         sentence = step_sentence(step, show) if step.lines else ""
         for math in step.lines:
-            out.append((step.key, fmt(math, style), dict(step.values), sentence, False))
+            out.append((step.key, fmt(math, style), dict(step.values), sentence, False, math))
     for text, values in _answer_lines(solution, style):
-        out.append(("answer", text, values, "", True))
+        out.append(("answer", text, values, "", True, None))
     return out
 
 
@@ -87,16 +96,16 @@ def plan_of(judge_for: Any, solution: Solution, style: str = "unicode") -> tuple
             check = judge.line(n, item[1])
             if check.verdict == "follows":
                 now = judge.reached()
-                kept.append((item, judge.about(item[1], check), now - seen))
+                kept.append((item, judge.about(item[1], check), now - seen, judge.seen[-1]))
                 seen = now
             else:
                 dropped = True
-        candidates = [item for item, _, _ in kept]
+        candidates = [item for item, *_ in kept]
         if not dropped:
             break
     steps = [
-        Step(key, text, values, about, sentence, final, names)
-        for (key, text, values, sentence, final), about, names in kept
+        Step(key, text, values, about, sentence, final, names, math, seen)
+        for (key, text, values, sentence, final, math), about, names, seen in kept
     ]
     return _without_repeats(steps)
 
@@ -122,7 +131,7 @@ def _without_repeats(steps: list[Step]) -> tuple[Step, ...]:
             out.append(step)
         else:
             s = out[twin]
-            out[twin] = Step(s.key, s.text, s.values, s.about, s.sentence, True, s.names)
+            out[twin] = replace(s, final=True)
     return tuple(out)
 
 

@@ -16,9 +16,10 @@ from ..check.jsonout import line_json
 from ..core.results import Solution
 from ..words import tutor_line, wording
 from .course import LEVELS, HintCosts
-from .follow import line_of, reworked
+from .follow import SKIP, line_of, own_line, reworked
 from .judge import Judge, TutorError
 from .plan import Step, hint_words, plan_of
+from .reach import place, reach
 from .records import Hint, Reply, Summary
 
 MAX_LINES = 200
@@ -66,6 +67,7 @@ class Session:
         self._by_hints = False  # the line that ended the session was a bottom-out hint
         self._entries: list[_Entry] = []
         self._level: dict[int, int] = {}
+        self._placed: dict[int, int] = {}  # a line's equation in t: the step it reached
         self._slip: tuple[int, str, int | None] | None = None  # the last line, when wrong
         self.hints_used = dict.fromkeys(LEVELS, 0)
         self.events: list[dict[str, Any]] = []
@@ -122,45 +124,18 @@ class Session:
         )
 
     def _reach(self, text: str, check: Any) -> None:
-        """Mark the steps this line reaches: the step it writes out word for word, else for each
-        thing it is about, the first step not yet reached that is about the same (P = … reaches
-        the first P(t) = … not yet reached), and the earlier steps with the same name (the
-        substituted equation is behind the collected one)."""
+        """Mark the steps this line reaches (:func:`~solver.tutor.reach.place`) and those the
+        graph counts as reached."""
         self._slip = None
         if check.verdict == "unread":
             return
-        found = self._reach_lines(text, check)
+        found = place(self.plan, self._reached, self._judge, text, check)
+        self._placed_at(check.line, found)
         self._reach_names()
         if check.verdict == "wrong":  # the next hint is about this line: how to redo its step
             self._slip = (check.line, check.text, found)
             if found is not None:
                 self._level[found] = 0
-
-    def _reach_lines(self, text: str, check: Any) -> int | None:
-        """Reach the steps this line is about; the first of them (None: none)."""
-        about = self._judge.about(text, check)
-        same = _plain(text)
-        exact = next(
-            (
-                i
-                for i, s in enumerate(self.plan)
-                if i not in self._reached and _plain(s.text) == same
-            ),
-            None,
-        )
-        if exact is not None:
-            self._reach_step(exact, self.plan[exact].about.heads)
-            return exact
-        first = None
-        for head in sorted(about.heads):
-            one = type(about)(frozenset({head}), about.steps)
-            found = self._first(one, loose=False)
-            if found is None and "(" not in head:
-                found = self._first(one, loose=True)
-            if found is not None:
-                self._reach_step(found, one.heads)
-                first = found if first is None else min(first, found)
-        return first
 
     def _reach_names(self) -> None:
         """The steps whose quantities the graph counts as reached (a value reached reaches what
@@ -171,23 +146,13 @@ class Session:
                 self._reached.add(i)
 
     def _reach_step(self, found: int, heads: frozenset[str]) -> None:
-        """Step ``found`` reached, and the earlier steps it stands on: those with the same
-        name, and for a value of t the equations in t before it (t is found from them)."""
-        self._reached.add(found)
-        behind = set(heads) | ({"eq"} if "t" in heads else set())
-        for i, step in enumerate(self.plan[:found]):
-            if i not in self._reached and step.about.heads & behind:
-                self._reached.add(i)
+        reach(self.plan, self._reached, found, heads)
 
-    def _first(self, about: Any, loose: bool) -> int | None:
-        return next(
-            (
-                i
-                for i, step in enumerate(self.plan)
-                if i not in self._reached and step.matches(about, loose)
-            ),
-            None,
-        )
+    def _placed_at(self, line: int, found: int | None) -> None:
+        """Remember the step a line's equation in t reached: the t and the points after it
+        are worked out from the student's equation only for the steps that follow from it."""
+        if found is not None and self._judge.seen[line - 1].equation is not None:
+            self._placed[line] = found
 
     def _update_done(self) -> None:
         """The session is over when the working's answer, marked as ``check`` marks it, has
@@ -228,14 +193,27 @@ class Session:
         i = slip[2] if slip is not None and slip[2] is not None else self.next_step()
         if i is None or self.done:
             return Hint("none", say("hint-none", self.style), "")
+        mine, values = own_line(
+            self._judge, plan, i, self.style, self._placed
+        )  # from the student's values
+        while mine is SKIP and slip is None:  # nothing to do on their values: the step after
+            self._reached.add(i)
+            i = self.next_step()
+            if i is None:
+                return Hint("none", say("hint-none", self.style), "")
+            mine, values = own_line(self._judge, plan, i, self.style, self._placed)
+        if mine is SKIP:
+            mine = None
         level = self._level.get(i, 0)
         step = plan[i]
         name = LEVELS[level]
-        if name == "bottom-out":  # worked out from the student's own accepted values
+        if name == "bottom-out":
             own = self._judge.accepted(exact=True)
             text = line_of(plan, i, reworked(self.solution, own, self.style))
+            if mine is not None and self._judge.trial(mine) != "unread":
+                text = mine  # their own values' line (the notes' would contradict their lines)
         else:
-            text = self._words(step, name)
+            text = self._words(step, name, values)
         if slip is not None and name == "pointing":
             text = say("pointing-redo", self.style, number=slip[0], line=slip[1], hint=text)
         self.hints_used[name] += 1
@@ -248,14 +226,15 @@ class Session:
             self._entries.append(_Entry(check, given=True))
             self._given.add(i)
             self._reach_step(i, step.about.heads)
+            self._placed_at(check.line, i)
             self._reach_names()
             self._update_done()
             self._by_hints = self.done
             self.events.append({"event": "line", "given": True, **line_json(check)})
         return hint
 
-    def _words(self, step: Step, level: str) -> str:
-        values = {**self._judge.own(), **step.values}
+    def _words(self, step: Step, level: str, mine: dict[str, Any]) -> str:
+        values = {**self._judge.own(), **step.values, **mine}
         section = "tutor-pointing" if level == "pointing" else "tutor-teaching"
         found = hint_words(section, step.key, values, self.style)
         if found is not None:
@@ -319,11 +298,6 @@ class Session:
         """The session as JSON objects, one per event (a line judged, a hint shown), then the
         summary: what ``--transcript FILE`` writes, a line each."""
         return [*self.events, {"event": "summary", **self.summary().json()}]
-
-
-def _plain(text: str) -> str:
-    """A line with its spaces taken out, and - as −: to find a step written out as it is."""
-    return "".join(text.split()).replace("-", "−")
 
 
 def title_of(solution: Solution, style: str = "unicode") -> str:
