@@ -219,3 +219,22 @@ def test_the_triangle_hints_are_its_own():
             "then P(t).",
         ),
     ]
+
+
+# ----- the student's own values take another branch ---------------------------------------------
+
+
+def test_a_quadratic_of_the_students_with_no_real_root_is_said_to_miss():
+    tutor = _session("sphere-example", "(−3 + t)² + t² + 0² = 4", "2t² − 6t + 5 = 0")
+    assert _bottom_outs(tutor, 1) == [("b² − 4ac = (−6)² − 4(2)(5) = −4", "follows")]
+    assert _hints(tutor, 3) == [
+        ("pointing", "Your b² − 4ac is negative: say what that means for the ray."),
+        (
+            "teaching",
+            "A negative b² − 4ac means your quadratic has no real t: the line never meets the "
+            "sphere, so the ray does not either.",
+        ),
+        ("bottom-out", "so the ray misses the sphere"),
+    ]
+    assert tutor.working()[-1][0].verdict == "follows"
+    assert tutor.hint().level == "none"

@@ -44,6 +44,7 @@ from .reach import equations, mapped
 
 A, B, C = sp.symbols("a b c")
 SKIP = object()  # the step has nothing to do on the student's own values
+MISSES = object()  # their own quadratic has no real root: what is left is to say it misses
 
 
 def reworked(solution: Solution, own: dict[str, Any], style: str) -> dict[str, list[str]]:
@@ -112,7 +113,7 @@ def own_line(
         math, values = _own(judge, plan, i, style, placed)
     except (TypeError, ValueError, ZeroDivisionError, AttributeError, IndexError):
         return None, {}
-    if math is None or math is SKIP:
+    if math is None or math is SKIP or math is MISSES:
         return math, values
     text = math if isinstance(math, str) else fmt(math, style)
     if "".join(text.split()) == "".join(step.text.split()):
@@ -137,6 +138,8 @@ def _own(
     ):
         mine = None  # their equation is not this step's (another face of a box), or none
     before = [(j, e) for j, e in before if j < i]
+    if mine is not None and _misses(mine.equation.expr) and _after_discriminant(plan, i):
+        return MISSES, {"noun": judge.state.facts.noun}
     if step.seen is not None and step.seen.equation is not None:
         divided = any(j == i and d for j, _, d in eqs)
         if mine is None or not forms.collected(step.seen.equation):
@@ -166,6 +169,17 @@ def _own(
     if axis is not None and "point" in step.about.steps and own and len(own) == 1:
         return point_lines(ray, own[0])[axis], {}
     return None, {}
+
+
+def _misses(expr: sp.Expr) -> bool:
+    """A quadratic with no real root (b² − 4ac < 0)."""
+    cs = coefficients(expr)
+    return len(cs) == 3 and sign(discriminant(*cs)) < 0
+
+
+def _after_discriminant(plan: tuple[Step, ...], i: int) -> bool:
+    """Step ``i`` comes after the notes' b² − 4ac, so stands on the roots it says there are."""
+    return any("b²−4ac" in s.about.heads for s in plan[:i])
 
 
 def _collected(mine: Any, notes: Any, divided: bool) -> tuple[Any, dict]:

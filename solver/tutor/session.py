@@ -16,7 +16,7 @@ from ..check.jsonout import line_json
 from ..core.results import Solution
 from ..words import tutor_line, wording
 from .course import LEVELS, HintCosts
-from .follow import SKIP, line_of, own_line, reworked
+from .follow import MISSES, SKIP, line_of, own_line, reworked
 from .judge import Judge, TutorError
 from .plan import Step, hint_words, plan_of
 from .reach import place, reach
@@ -207,6 +207,8 @@ class Session:
         level = self._level.get(i, 0)
         step = plan[i]
         name = LEVELS[level]
+        if mine is MISSES:  # no real root on their values: the rest is that it misses
+            return self._misses(i, level, values)
         if name == "bottom-out":
             own = self._judge.accepted(exact=True)
             text = line_of(plan, i, reworked(self.solution, own, self.style))
@@ -232,6 +234,25 @@ class Session:
             self._by_hints = self.done
             self.events.append({"event": "line", "given": True, **line_json(check)})
         return hint
+
+    def _misses(self, i: int, level: int, values: dict[str, Any]) -> Hint:
+        """The hint when the student's own quadratic has no real root though the notes' has:
+        say that the ray misses (their own conclusion, which the judge follows through); once
+        given, the steps that stand on the roots are not theirs to take."""
+        name = LEVELS[level]
+        text = say(f"misses-{name}", self.style, **values)
+        self.hints_used[name] += 1
+        self._level[i] = min(level + 1, 2)
+        self.events.append({"event": "hint", "level": name, "step": "misses", "text": text})
+        if name == "bottom-out":
+            check = self._judge.line(self.number, text)
+            self._entries.append(_Entry(check, given=True))
+            self._reached.update(range(len(self.plan)))  # their working is at its own end
+            self._update_done()
+            self.done = self.done or self._judge.answer_text() is not None
+            self._by_hints = self.done
+            self.events.append({"event": "line", "given": True, **line_json(check)})
+        return Hint(name, text, "misses", text if name == "bottom-out" else "")
 
     def _words(self, step: Step, level: str, mine: dict[str, Any]) -> str:
         values = {**self._judge.own(), **step.values, **mine}
