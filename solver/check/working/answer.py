@@ -8,8 +8,8 @@ from ...core.exact import order_key, same
 from ...core.vector import AXES, Vec3
 from ...parse.working import Line
 from ..graph import first_ahead
-from .chains import evaluate, symbols
-from .facts import State, Stated
+from .state import State, Stated
+from .values import evaluate, symbols
 
 
 def answer_text(state: State) -> str | None:

@@ -1,41 +1,26 @@
-"""The entry points: a working (text) checked against a solved problem or a catalogue exercise,
-and the judge they share: each line read, its maths and its words judged against the facts and
-the student's own earlier lines, and given a verdict (follows, wrong, unread, note)."""
+"""The entry points: a working (a file, standard input or text) checked against a solved problem
+or a catalogue exercise, its final answer marked as ``raysolve check`` marks it, and the tutor's
+:class:`Session`, which takes one line at a time; every line is judged by :mod:`.judge`."""
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 from pathlib import Path
 
-import sympy as sp
-
-from ...core.exact import T
 from ...core.results import Solution
-from ...core.vector import Vec3
-from ...errors import LimitError, NegativeRoot, RaysolveError
+from ...errors import RaysolveError
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
-from ...parse import MAX_LENGTH
 from ...parse.answer.grammar import hint
-from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line
 from ...tutor.transcript import working_of
 from ..engine import check_solution, solved
-from ..rules import DIGITS, Rules, relative_option
+from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
 from . import facts
-from . import subjects as S
-from .answer import answer_text, keep_coordinates
-from .chains import evaluate, judge_chain, judge_interval, symbols
-from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
-from .equations import judge_entry_t, judge_equation, judge_t
-from .facts import State, Stated
-from .findings import Finding, LineCheck, WorkingCheck, right, say, wrong
-from .numbers import RULES
-from .subjects import is_t
-from .tslips import negative_root
-
-MAX_LINES = 200
-X, Y, Z = (sp.Symbol(a, real=True) for a in "xyz")
+from .answer import answer_text
+from .findings import WorkingCheck, say
+from .judge import judge_line, judge_lines
+from .state import State
 
 
 class WorkingError(RaysolveError):
@@ -206,190 +191,3 @@ class Session:
     def answer(self) -> str | None:
         """The final answer the lines reach so far, as ``raysolve check`` reads it."""
         return answer_text(self.state)
-
-
-# ----- the judge of each line ------------------------------------------------------------------
-
-
-def judge_lines(
-    solution: Solution, text: str, rules: Rules = DIGITS
-) -> tuple[tuple[LineCheck, ...], State]:
-    """Every non-blank line of ``text`` judged in order (numbered from 1, blank lines counted)."""
-    lines = text.splitlines()
-    if len([ln for ln in lines if ln.strip()]) > MAX_LINES:
-        raise LimitError(
-            f"the working has more than {MAX_LINES} lines: raysolve checks at most that"
-        )
-    state = State(facts.facts_of(solution), rules=rules)
-    out = []
-    for number, raw in enumerate(lines, 1):
-        if raw.strip():
-            out.append(judge_line(number, raw.rstrip(), state))
-    return tuple(out), state
-
-
-def judge_line(number: int, raw: str, state: State) -> LineCheck:
-    """One line's verdict, given the state the lines before it left (state in, verdict out; the
-    state takes the line's values). A line that cannot be read is 'unread', and the rest goes
-    on. Every number is judged under ``state.rules``."""
-    token = RULES.set(state.rules)
-    state.number = number
-    try:
-        check = _judge_line(number, raw, state)
-    finally:
-        RULES.reset(token)
-    if check.verdict == "wrong":
-        state.wrong_lines.add(number)
-    return check
-
-
-def _judge_line(number: int, raw: str, state: State) -> LineCheck:
-    if raw.rstrip().endswith("?"):  # a question (the problem as asked) claims nothing
-        return LineCheck(number, raw, "note", (right("note", ""),))
-    try:
-        if len(raw) > MAX_LENGTH:
-            raise RaysolveError(f"the line is longer than {MAX_LENGTH} characters")
-        findings = judge_interval(raw, state)  # 0 ≤ x ≤ 5, t ∈ [−2, 8]
-        if findings is None:
-            findings = _findings(read_line(raw), number, state)
-    except NegativeRoot as err:  # t = (12 ± √(144 − 180))/12: their own Δ, worked out negative
-        findings = negative_root(err.value, raw, number, state)
-        if findings is None:
-            return _unread(number, raw, str(err))
-    except (RaysolveError, ValueError, TypeError, ZeroDivisionError) as err:
-        message = str(err) if isinstance(err, RaysolveError) else None  # sympy refusing a value
-        return _unread(
-            number, raw, message or f"this line cannot be worked out ({type(err).__name__})"
-        )
-    judged = [f for f in findings if f.key != "note"]
-    if not judged:
-        return LineCheck(number, raw, "note", (right("note", ""),))
-    verdict = "follows" if all(f.ok for f in judged) else "wrong"
-    return LineCheck(number, raw, verdict, tuple(judged))
-
-
-def _unread(number: int, raw: str, message: str) -> LineCheck:
-    """A line that cannot be read: 'unread', and why."""
-    return LineCheck(number, raw, "unread", (Finding(False, "unread", {"message": message}),))
-
-
-def _findings(line: Line, number: int, state: State) -> list[Finding]:
-    roles = assign_roles(line, state.carried)
-    state.carried = trailing_role(line)
-    findings: list[Finding] = []
-    t_chains = {id(c): run for run in _t_runs(line) for c in run}
-    for i, part in enumerate(line.parts):
-        if not isinstance(part, Chain):
-            continue
-        before = S.words_before(line, i)
-        try:
-            found = _chain_findings(part, i, line, number, state, roles, t_chains, before)
-        except RaysolveError:
-            if not before & S.CONDITION:
-                raise
-            found = [right("note", "")]  # "on the side when ‖w⊥ + t v⊥‖ = r": a condition
-        findings += found
-    findings += word_claims(line, roles, number, state)
-    keep_coordinates(line, number, state)  # for the answer's point
-    return findings
-
-
-def _chain_findings(part, i, line, number, state, roles, t_chains, before) -> list[Finding]:
-    findings: list[Finding] = []
-    if before & S.DENIED and part.relation is not None and part.label is None:
-        held = [f for f in judge_chain(part, line, number, state, "") if f.key != "note"]
-        if not held:
-            return [right("note", "")]  # outside 0 ≤ x ≤ 8: a slab of space, no claim
-        if all(f.ok for f in held):
-            last = (part.relation, *part.more)[-1][1]
-            said = line.text[part.members[0].column : last.column + len(last.text)]
-            return [wrong("relation-denied", "sign", given=said)]
-        return [right("follows-true", "sign")]
-    if not roles.get(i) and S.restated(part, line, state):
-        return [right("note", "")]
-    if id(part) in t_chains:
-        if part is t_chains[id(part)][0]:  # y = 10: 3 + t = 10, t = 7: after its equation
-            findings += judge_t(t_chains[id(part)], line, number, state)
-            state.last = None
-        return findings
-    if part.label is not None and part.label.name in T_ENTRY | T_EXIT and not part.continued:
-        findings += judge_entry_t(part, line, number, state)  # t_in = 5, t_out = 7
-        return findings
-    if is_t(part, line, state):  # t > 0 among words: a claim about the line's t
-        findings.append(t_relation(part, line, state))
-        return findings
-    split = _coordinate_equation(part, line, state)
-    if split is not None:  # x = 8 − t = 5: the ray's x, then an equation for its face
-        findings += judge_chain(split[0], line, number, state, "")
-        findings += judge_equation(split[1], line, number, state)
-        state.last = None
-        return findings
-    if not part.continued and part.label is None and _in_t(part, line, state):
-        findings += judge_equation(part, line, number, state)
-        state.last = None  # an equation is not carried on by a line that starts with '='
-        return findings
-    role = roles.get(i, "")
-    findings += judge_chain(part, line, number, state, role)
-    if role and part.label is not None:
-        findings += role_findings(part, role, line, number, state)
-    elif role and part.label is None and len(part.members) == 1:
-        value = evaluate(line, part.members[0], state)[0]
-        if isinstance(value, Vec3):
-            state.claims.append((role, Stated(value, number, part.members[0].text)))
-    return findings
-
-
-def _coordinate_equation(chain: Chain, line: Line, state: State) -> tuple[Chain, Chain] | None:
-    """``x = 8 − t = 5`` as ``x = 8 − t`` and ``8 − t = 5`` (None for any other chain)."""
-    label, members = chain.label, chain.members
-    if label is None or label.name not in "xyz" or len(members) < 2 or chain.continued:
-        return None
-    first, last = (symbols(evaluate(line, m, state)) for m in (members[0], members[-1]))
-    if T not in first or last:
-        return None
-    return Chain(members[:-1], label), Chain((members[-2], members[-1]))
-
-
-def _t_runs(line: Line) -> list[list[Chain]]:
-    """The runs of t = … chains, each judged where it stands; a lone number after 'or' or
-    'and' lists the run on (t = (6 ± 2)/4 = 2 or 1)."""
-    runs: list[list[Chain]] = [[]]
-    listing = False
-    for part in line.parts:
-        if not isinstance(part, Chain):
-            listing = bool(runs[-1]) and set(getattr(part, "words", ())) <= {"or", "and"}
-            continue
-        lone = part.label is None and len(part.members) == 1 and part.relation is None
-        lone = lone and "," not in part.members[0].text  # a number, not a point
-        if _is_t_values(part) or (listing and lone):
-            runs[-1].append(part)
-        elif runs[-1]:
-            runs.append([])
-        listing = False
-    return runs
-
-
-def _is_t_values(chain: Chain) -> bool:
-    return chain.label is not None and chain.label.name == "t" and not chain.continued
-
-
-def _in_t(chain: Chain, line: Line, state: State) -> bool:
-    """An equation whose sides are in t only (not x, y, z): t as written, though its terms may
-    cancel (a ray parallel to the plane), or an equation of numbers only after the ray's
-    equation has lost its t (0 = −5)."""
-    if len(chain.members) < 2:
-        return False
-    found = set()
-    for span in chain.members:
-        found |= symbols(evaluate(line, span, state))
-    if found & {X, Y, Z}:
-        return False
-    tokens = line.parsers[0].tokens
-    written = any(
-        tok.kind == "name" and tok.text == "t"
-        for span in chain.members
-        for tok in tokens[span.start : span.end]
-    )
-    true = state.facts.equation
-    cancelled = true is not None and not true.free_symbols and state.equation is not None
-    return T in found or written or (cancelled and not found and len(chain.members) == 2)

@@ -9,44 +9,18 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, order_key, same, sign, simplest
+from ...core.exact import T, same
 from ...core.vector import AXES, Vec3
-from ...core.working import Sym, eq
 from ...errors import ParseError
-from ...parse.working import (
-    VECTORS,
-    Chain,
-    Line,
-    Span,
-    component_texts,
-    phrase,
-    places_of,
-    read_line,
-)
+from ...parse.working import VECTORS, Chain, Line, Span, component_texts, phrase, places_of
 from ...printing import fmt
-from ...words import noun
 from . import expect as E
-from .facts import Facts, State, Stated
 from .findings import Finding, right, wrong
 from .numbers import agrees, allowance, holds, within
 from .slips import Given, diagnose, restated
-
-X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
-XYZ = Vec3(X, Y, Z)
-Values = tuple[Any, ...]
-
-
-def evaluate(line: Line, span: Span, state: State, own: bool = True) -> Values:
-    return line.values(span, state.env(own), state.stated(own))
-
-
-def symbols(values: Values) -> set[sp.Symbol]:
-    found: set[sp.Symbol] = set()
-    for v in values:
-        parts = v if isinstance(v, Vec3) else (v,)
-        for p in parts:
-            found |= p.free_symbols
-    return found
+from .space import face_or_plane, space, space_values
+from .state import State, Stated
+from .values import X, Y, Z, evaluate, symbols
 
 
 def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) -> list[Finding]:
@@ -61,7 +35,7 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
     head = chain.members[0]
     own, true = evaluate(line, head, state), evaluate(line, head, state, own=False)
     if symbols(own) & {X, Y, Z}:
-        return [_space(chain, line, state)]
+        return [space(chain, line, state)]
     if len(chain.members) == 1 and T in symbols(own):
         raise ParseError(
             phrase("no-equals-t", given=head.text),
@@ -100,33 +74,15 @@ def _labelled(chain: Chain, line: Line, number: int, state: State, role: str) ->
     has_t = any(T in symbols(v) for v in values)
     if label.name in AXES and any(symbols(v) & {X, Y, Z} for v in values):  # x = 2y: a plane
         first = (X, Y, Z)[AXES.index(label.name)]
-        return [_space_values(first, [v[0] for v in values], chain.text, state.facts)]
+        return [space_values(first, [v[0] for v in values], chain.text, state.facts)]
     if label.name in AXES and not has_t and len(chain.members) == 1:
-        face = _face_or_plane(AXES.index(label.name), values[0][0], state.facts)
+        face = face_or_plane(AXES.index(label.name), values[0][0], state.facts)
         if face is not None:
             return [face]
     expect = E.for_label(label.name, arg, has_t, state, role)
     if expect is None:
         return []
     return _members(expect, chain.members, chain, line, number, state)
-
-
-def _face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
-    """x = 5 in a box problem is a face; z = 0 may be the plane itself."""
-    if isinstance(value, Vec3) or symbols((value,)):
-        return None
-    face = eq(Sym(AXES[axis]), value)
-    for i, v in facts.faces():
-        if i == axis and sign(simplest(v - value)) == 0:
-            return right("face", "face", face=face)
-    plane = facts.plane
-    if plane is not None and _proportional_xyz(
-        (X, Y, Z)[axis] - value, plane.value_at(Vec3(X, Y, Z))
-    ):
-        return right("object-equation", "equation", object=plane, shape=noun(plane.kind))
-    if any(_proportional_xyz((X, Y, Z)[axis] - value, e) for e in facts.equations_xyz(XYZ)):
-        return right("surface-plane", "equation", face=face, shape=noun(facts.graph.shape.kind))
-    return None
 
 
 def _members(
@@ -282,9 +238,6 @@ def _store(target: Any, stated: Stated, state: State) -> None:
         state.quantities[arg] = stated
 
 
-# ----- equations in x, y, z: the object itself ----------------------------------------------
-
-
 def _fits(target: Any, value: Any) -> bool:
     """Whether a value can stand where ``target`` keeps it (a vector for n, a number for r …)."""
     vector = isinstance(value, Vec3)
@@ -299,97 +252,3 @@ def _fits(target: Any, value: Any) -> bool:
     if what == "point":
         return vector and constant
     return constant and not vector  # a coordinate, a dot product, a length: numbers
-
-
-def _proportional_xyz(a: sp.Expr, b: sp.Expr) -> bool:
-    pa, pb = sp.Poly(sp.expand(a), X, Y, Z), sp.Poly(sp.expand(b), X, Y, Z)
-    if pa.is_zero or pb.is_zero:
-        return False
-    return sp.expand(pa.as_expr() * pb.LC() - pb.as_expr() * pa.LC()) == 0
-
-
-def _space(chain: Chain, line: Line, state: State) -> Finding:
-    """x + 2y − z − 3 = 0, x² + y² + z² = 5, x = 5: the object's own equation."""
-    facts = state.facts
-    if len(chain.members) < 2:
-        raise ParseError(
-            phrase("no-equals-xyz", given=chain.members[0].text),
-            line.text,
-            chain.members[0].column,
-            phrase("no-equals-xyz-hint"),
-        )
-    first = evaluate(line, chain.members[0], state)[0]
-    others = [evaluate(line, span, state)[0] for span in chain.members[1:]]
-    return _space_values(first, others, chain.text, facts)
-
-
-def _space_values(first: Any, others: list[Any], text: str, facts: Facts) -> Finding:
-    shape = facts.plane or facts.sphere or facts.graph.shape
-    for other in others:
-        if isinstance(first, Vec3) or isinstance(other, Vec3) or T in symbols((first, other)):
-            return wrong("mixed-equation", "equation", given=text)
-        if shape is None:
-            return wrong("mixed-equation", "equation", given=text)
-        if not any(_proportional_xyz(first - other, o) for o in facts.equations_xyz(XYZ)):
-            what = {"object": shape, "shape": noun(shape.kind)}
-            return wrong("not-object-equation", "equation", given=text, **what)
-    return right("object-equation", "equation", object=shape, shape=noun(shape.kind))
-
-
-# ----- 0 ≤ x ≤ 5, t ∈ [−2, 8] (0 <= x <= 5, t in [-2, 8]): a line the box's working prints,
-# the line between a pair of faces while t is in that interval, judged on the student's own ray
-
-_LE = r"\s*(?:≤|<=)\s*"
-_INTERVAL = re.compile(
-    rf"\s*(?P<lo>[^,≤<]+?){_LE}(?P<axis>[xyz]){_LE}(?P<hi>[^,]+?)\s*,\s*t\s*(?:∈|in)\s*"
-    r"[\[(](?P<a>[^,\])]+),(?P<b>[^,\])]+)[\])]\s*\Z"
-)
-_INFINITE = {"∞": 1, "+∞": 1, "inf": 1, "oo": 1, "−∞": -1, "-∞": -1, "-inf": -1, "-oo": -1}
-
-
-def judge_interval(raw: str, state: State) -> list[Finding] | None:
-    """The findings of an interval line, or None for a line that is not one."""
-    found = _INTERVAL.match(raw)
-    if found is None:
-        return None
-    values, places = {}, {}
-    ends_given = tuple(_INFINITE.get(found.group(k).strip()) for k in ("a", "b"))
-    for key in ("lo", "hi", "a", "b"):
-        if key in ("a", "b") and any(ends_given):
-            continue
-        line = read_line(found.group(key))
-        if len(line.chains) != 1 or len(line.chains[0].members) != 1 or line.words:
-            return None
-        span = line.chains[0].members[0]
-        value = evaluate(line, span, state)[0]
-        if isinstance(value, Vec3) or value.free_symbols:
-            return None
-        values[key], places[key] = value, places_of(line, span)
-    axis = AXES.index(found.group("axis"))
-    coords = state.coordinates()
-    if coords is None:
-        return [right("note", "face")]
-    along = coords[axis]
-    slope = sp.diff(along, T)
-    if slope.free_symbols:
-        return [right("note", "face")]
-    if slope == 0 or any(ends_given):  # v has no such component: all t or none
-        inside = sign(simplest(along - values["lo"])) >= 0 >= sign(simplest(along - values["hi"]))
-        if slope == 0 and inside and ends_given == (-1, 1):
-            return [right("follows-true", "face")]
-        return (
-            [right("note", "face")]
-            if slope == 0 and not inside
-            else [
-                wrong("interval-all" if slope == 0 else "interval-finite", "face", axis=AXES[axis])
-            ]
-        )
-    ends = sorted(
-        (simplest((values[k] - along.subs(T, 0)) / slope) for k in ("lo", "hi")),
-        key=order_key,
-    )
-    state.note_interval(axis, values["a"], values["b"], raw)  # their t_in, t_out follow
-    if agrees(values["a"], ends[0], places["a"]) and agrees(values["b"], ends[1], places["b"]):
-        return [right("follows-true", "face")]
-    face = eq(Sym(AXES[axis]), values["lo"]), eq(Sym(AXES[axis]), values["hi"])
-    return [wrong("interval-wrong", "face", lo=face[0], hi=face[1], a=ends[0], b=ends[1])]

@@ -16,7 +16,8 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
 from ...parse.working import DERIVED, T_ENTRY, T_EXIT
 from ..graph import first_ahead
-from .facts import DISCRIMINANT, PRODUCTS, State
+from .facts import DISCRIMINANT, PRODUCTS
+from .state import State
 
 Value = sp.Expr | Vec3
 

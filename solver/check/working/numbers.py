@@ -19,8 +19,6 @@ import sympy as sp
 
 from ...core.exact import is_unit, same, sign, simplest
 from ...core.vector import Vec3
-from ...parse import Token
-from ...parse.answer.written import literal
 from ...parse.working import Line, Places, Span, component_texts, written_at
 from ..marks import slack, unit_within
 from ..numbers import agree, approx, at_place, near_miss
@@ -150,39 +148,19 @@ def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.E
     texts = component_texts(line, span) or (span.text,)
     if line.has_pm or all(_NUMBER.fullmatch(t) for t in texts):
         return None
-    parser = line.parsers[0]
-    whole = parser.tokens
-    bumps = []
-    for i in range(span.start, span.end):
-        tok = whole[i]
-        if tok.kind != "num" or tok.exact is None or "e" in tok.text.lower():
-            continue
-        written = literal(tok.value, tok.text, tok.plain, False)
-        if written.literal == "decimal":
-            bumps.append((i, Fraction(str(slack(written, RULES.get())))))
+    bumps = [(i, Fraction(str(slack(w, RULES.get())))) for i, w in line.decimals(span)]
     if not bumps:
         return None
     base = line.values(span, env, quantities)[0]
     total = [sp.Integer(0)] * (3 if isinstance(base, Vec3) else 1)
-    try:
-        for i, h in bumps:
-            parser.tokens = [*whole[:i], _bumped(whole[i], h), *whole[i + 1 :]]
-            moved = line.values(span, env, quantities)[0]
-            if isinstance(moved, Vec3) != isinstance(base, Vec3):
-                return None
-            pairs = zip(moved, base, strict=True) if isinstance(base, Vec3) else [(moved, base)]
-            total = [a + abs(m - b) for a, (m, b) in zip(total, pairs, strict=True)]
-    finally:
-        parser.tokens = whole
+    for i, h in bumps:
+        moved = line.values(span, env, quantities, {i: h})[0]
+        if isinstance(moved, Vec3) != isinstance(base, Vec3):
+            return None
+        pairs = zip(moved, base, strict=True) if isinstance(base, Vec3) else [(moved, base)]
+        total = [a + abs(m - b) for a, (m, b) in zip(total, pairs, strict=True)]
     square = sp.Rational(sum(h for _, h in bumps)) ** 2
     return tuple(a + square for a in total)
-
-
-def _bumped(tok: Token, h: Fraction) -> Token:
-    """A number token moved by ``h``: what the expression is worked out from at that end."""
-    exact = tok.exact + h  # type: ignore[operator]
-    value = sp.Rational(exact.numerator, exact.denominator)
-    return Token("num", tok.text, tok.pos, tok.end, value, tok.plain, tok.newline, tok.typed, exact)
 
 
 def within(value: Value, exact: Value, bounds: tuple[sp.Expr, ...] | None) -> bool:

@@ -14,9 +14,9 @@ from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
 from ..mistakes import coordinate_variant, first, known_of, wrong_values
 from .expect import Expect, multiple_of
-from .facts import State, Stated
 from .findings import Finding, wrong
 from .numbers import agrees, decimal_slip, near_misses
+from .state import State, Stated
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")

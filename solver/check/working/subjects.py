@@ -14,8 +14,8 @@ from ...core.exact import T, order_key, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...parse.answer import vocabulary as V
 from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, Span, Words
-from .chains import evaluate
-from .facts import State, Stated
+from .state import State, Stated
+from .values import evaluate
 
 #: words that give the point after them (or before them, at the end of a line) a role: the
 #: answer reader's words for a first point, an entry, an exit and a touch (its ``in``, ``out``
@@ -133,20 +133,9 @@ def _t_of(part: Chain, line: Line) -> Span | None:
         return part.members[-1]
     if label is not None and label.name in ("P", "Q") and label.arg is not None:
         return label.arg
-    head = part.members[0] if label is None and len(part.members) == 1 else None
-    tokens = line.parsers[0].tokens if head is not None else []
-    if head is None or head.end - head.start < 4 or tokens[head.start].text not in ("P", "Q"):
-        return None
-    if tokens[head.start + 1].kind != "(" or tokens[head.end - 1].kind != ")":
-        return None  # P(−0.5) on its own: its argument
-    inner = tokens[head.start + 2 : head.end - 1]
-    depth = 0
-    for tok in inner:  # P(1) + (2, 0, 0) is no P(…) alone
-        depth += {"(": 1, ")": -1}.get(tok.kind, 0)
-        if depth < 0:
-            return None
-    text = line.text[inner[0].pos : inner[-1].end]
-    return Span(head.start + 2, head.end - 1, text, inner[0].pos)
+    if label is None and len(part.members) == 1:
+        return line.argument(part.members[0])  # P(−0.5) on its own: its argument
+    return None
 
 
 def subject_point(line: Line, state: State, clause: Line, word: str) -> Any:

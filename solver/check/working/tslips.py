@@ -23,9 +23,10 @@ from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
 from ...parse.answer.vocabulary import PLUS_MINUS
 from ...words import noun
 from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
-from .facts import DISCRIMINANT, State, Stated, TEquation
+from .facts import DISCRIMINANT
 from .findings import Finding, right, wrong
 from .numbers import agrees, decimal_slip, near_misses
+from .state import State, Stated, TEquation
 
 X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 XYZ = Vec3(X, Y, Z)

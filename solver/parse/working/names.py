@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
+from fractions import Fraction
 
 import sympy as sp
 
@@ -85,11 +86,15 @@ class WorkParser(Parser):
         self.quantities: Mapping[sp.Expr, sp.Expr] = {}
         self.symbolic = False
 
-    def span(self, start: int, end: int) -> Value:
-        """The value of the tokens [start, end), which must be one expression."""
+    def span(self, start: int, end: int, moved: Mapping[int, Fraction] | None = None) -> Value:
+        """The value of the tokens [start, end), which must be one expression; ``moved``: the
+        numbers (by token index) read as moved by an amount."""
         whole = self.tokens
         stop = whole[end]
-        self.tokens = [*whole[:end], Token("end", "", stop.pos, stop.pos)]
+        tokens = [*whole[:end], Token("end", "", stop.pos, stop.pos)]
+        for i, h in (moved or {}).items():
+            tokens[i] = _moved(tokens[i], h)
+        self.tokens = tokens
         self.i = start
         try:
             value = self.expression()
@@ -170,6 +175,13 @@ class WorkParser(Parser):
                 value = V.mul(value, self.env[c])  # type: ignore[arg-type]
             return value
         return None
+
+
+def _moved(tok: Token, h: Fraction) -> Token:
+    """A number token read as moved by ``h`` (its text, where it was written, kept)."""
+    exact = tok.exact + h  # type: ignore[operator]
+    value = sp.Rational(exact.numerator, exact.denominator)
+    return Token("num", tok.text, tok.pos, tok.end, value, tok.plain, tok.newline, tok.typed, exact)
 
 
 def _cross(a: VecTerm, b: VecTerm) -> VecTerm:

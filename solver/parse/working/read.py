@@ -16,6 +16,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from decimal import Decimal
+from fractions import Fraction
 
 import sympy as sp
 
@@ -126,17 +127,40 @@ class Line:
         return len(self.parsers) > 1
 
     def values(
-        self, span: Span, env: Mapping[str, Value], quantities: Mapping[sp.Expr, sp.Expr]
+        self,
+        span: Span,
+        env: Mapping[str, Value],
+        quantities: Mapping[sp.Expr, sp.Expr],
+        moved: Mapping[int, Fraction] | None = None,
     ) -> tuple[sp.Expr | Vec3, ...]:
-        """The value(s) of a span with names bound by ``env``: two for a span with ±."""
+        """The value(s) of a span with names bound by ``env``: two for a span with ±.
+        ``moved``: numbers read as moved by an amount (by token index), as a decimal known to
+        its last digit may be."""
         out: list[sp.Expr | Vec3] = []
         for p in self.parsers:
             p.env, p.quantities, p.symbolic = env, quantities, False
             with V.sympy_guard():
-                value = V.unwrap(p.span(span.start, span.end))
+                value = V.unwrap(p.span(span.start, span.end, moved))
             if value not in out:
                 out.append(value)
         return tuple(out)
+
+    def argument(self, span: Span) -> Span | None:
+        """The argument of ``P(…)`` written as the whole span (``P(−0.5)``), else None."""
+        return _argument(self.parsers[0].tokens, span, self.text)
+
+    def decimals(self, span: Span) -> list[tuple[int, Written]]:
+        """Each decimal written in a span (not one with an exponent): its token index and how
+        it was written, as the answer reader reads it."""
+        out = []
+        for i in range(span.start, span.end):
+            tok = self.parsers[0].tokens[i]
+            if tok.kind != "num" or tok.exact is None or "e" in tok.text.lower():
+                continue
+            written = literal(tok.value, tok.text, tok.plain, False)
+            if written.literal == "decimal":
+                out.append((i, written))
+        return out
 
     def formula(self, span: Span) -> sp.Expr | None:
         """The span with every name a symbol (R = 2(n·L)n − L → 2·L·n² − L), or None when it
@@ -291,20 +315,24 @@ def _label(tokens: list[Token], head: Span, text: str) -> Label | None:
         return None
     if head.end - head.start == 1:
         return Label(name)
-    if (
-        name in ("P", "Q")
-        and tokens[head.start + 1].kind == "("
-        and tokens[head.end - 1].kind == ")"
-    ):
-        depth = 0
-        for k in range(head.start + 1, head.end):
-            depth += {"(": 1, ")": -1}.get(tokens[k].kind, 0)
-            if depth == 0 and k != head.end - 1:
-                return None  # P(1)(2): not one bracket
-        if head.end - 1 <= head.start + 2:
-            return None
-        return Label(name, _span(tokens, head.start + 2, head.end - 1, text))
-    return None
+    arg = _argument(tokens, head, text)
+    return Label(name, arg) if arg is not None else None
+
+
+def _argument(tokens: list[Token], head: Span, text: str) -> Span | None:
+    """The argument of ``P(…)`` (or ``Q(…)``) when ``head`` is that and nothing more: the t
+    the point is at."""
+    first = tokens[head.start]
+    if first.kind != "name" or canon(first.text) not in ("P", "Q") or head.end - head.start < 4:
+        return None
+    if tokens[head.start + 1].kind != "(" or tokens[head.end - 1].kind != ")":
+        return None
+    depth = 0
+    for k in range(head.start + 1, head.end):
+        depth += {"(": 1, ")": -1}.get(tokens[k].kind, 0)
+        if depth == 0 and k != head.end - 1:
+            return None  # P(1)(2), P(1) + (2, 0, 0): not one bracket
+    return _span(tokens, head.start + 2, head.end - 1, text)
 
 
 # ----- how each number was written -------------------------------------------------------------
