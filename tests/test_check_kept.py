@@ -40,7 +40,7 @@ def test_the_catalogue_s_wrong_values_are_kept_after_one_answer() -> None:
     kept, decimals = vars(graph_of(solution))["_kept"][("mistakes", "R", True)]
     negated = next(k for k in kept if k[0].code == "reflected-sign" and not k[0].variant)
     assert negated[1] == -graph_of(solution).get("R")
-    assert decimals[negated[1]] == tuple(marks.approx(c) for c in negated[1])
+    assert decimals[id(negated[1])] == tuple(marks.approx(c) for c in negated[1])  # by the object
     verdict = check_exercise("reflect-example", "(-0.408, 0.408, -0.816)")
     assert [d.code for d in verdict.diagnoses] == ["reflected-sign"]
 
@@ -56,7 +56,7 @@ def test_a_decimal_surely_off_is_never_one_that_matches(rules) -> None:
     found, decimals_of = _wrong_values("R", graph_of(solution), True)
     surely = matched = 0
     for _, wrong, _ in found:
-        decimals = decimals_of[wrong]
+        decimals = decimals_of[id(wrong)]
         for place in (Decimal("0.1"), Decimal("0.01"), Decimal("0.001")):
             for x in _decimals_near(wrong.x, place):
                 piece = point(f"({x}, {marks.approx(wrong.y):.4f}, {marks.approx(wrong.z):.4f})")

@@ -28,9 +28,9 @@ from ..core.raylines import t_through
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from ..words import noun, wording
-from .marks import Context, Marked, number_how, on_ray, parallel, point_how, unit_length
+from .marks import Context, Marked, number_how, on_ray, point_how, through, unit_length
 from .mistakes import T_SIGN, coordinate_variant, first, known_of, wrong_values
-from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, same, suggestion
+from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, parallel, same, suggestion
 from .rules import Rules
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers
@@ -124,14 +124,21 @@ def _short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
 
 
 @lru_cache(maxsize=4096)
-def _points_from_short_t(ray: Ray, t: sp.Expr) -> tuple[tuple[str, Vec3], ...]:
-    return tuple((shown, ray.at(short)) for shown, short in short_values(t))
+def _points_from_short_t(ray: Ray, t: sp.Expr) -> tuple[tuple[str, Vec3, tuple], ...]:
+    """P(t') for each t' of :func:`short_values`, with its decimals (for :func:`_surely_not`)."""
+    out = []
+    for shown, short in short_values(t):
+        point = ray.at(short)
+        out.append((shown, point, tuple(approx(c) for c in point)))
+    return tuple(out)
 
 
 def early_t(piece: Piece, ray: Ray, ts: Iterable[sp.Expr], rules: Rules):
     """(t', t) when the point is P(t') for t' the root t rounded or truncated too early."""
     for t in ts:
-        for shown, point in _points_from_short_t(ray, t):
+        for shown, point, decimals in _points_from_short_t(ray, t):
+            if _surely_not(piece, decimals, rules):
+                continue
             if point_how(piece, point, rules) is not None:
                 return sp.Rational(shown), t
     return None
@@ -202,7 +209,8 @@ def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bo
     hit = first(
         found,
         lambda w: (
-            not _surely_not(piece, decimals[w], rules) and point_how(piece, w, rules) is not None
+            not _surely_not(piece, decimals[id(w)], rules)
+            and point_how(piece, w, rules) is not None
         ),
         lambda w: parallel(piece, w, rules) == 1,
         lambda: unit_length(piece, rules),
@@ -215,9 +223,9 @@ def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bo
 
 def _wrong_values(of: str, graph, outward: bool) -> tuple:
     """Each mistake with quantity ``of``, its wrong value and its sentences' values; and each
-    wrong value's decimals (:func:`~solver.check.numbers.approx`)."""
+    wrong value's decimals (:func:`~solver.check.numbers.approx`), by the value object."""
     found = tuple(wrong_values(of, known_of(graph, outward=outward)))
-    return found, {w: tuple(approx(c) for c in w) for _, w, _ in found}
+    return found, {id(w): tuple(approx(c) for c in w) for _, w, _ in found}  # w kept in found
 
 
 def _surely_not(piece: Piece, decimals: tuple[Decimal, ...], rules: Rules) -> bool:
@@ -305,8 +313,10 @@ def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context)
     found = ctx.graph.crossings
     if piece.kind != "point" or found is None or found.line is not Line.MEETS:
         return False  # a line that runs in the surface meets it at every t of a stretch
-    given_t = t_through(ctx.ray, piece.value) if isinstance(piece.value, Vec3) else None
-    right_t = t_through(ctx.ray, target) if given_t is not None else None
+    given_t = through(ctx.ray, piece.value) if isinstance(piece.value, Vec3) else None
+    if given_t is None:
+        return False
+    right_t = ctx.kept(("t through", target), lambda: t_through(ctx.ray, target))
     if right_t is None or any(same(given_t, c.t) for c in found.items):
         return False
     at = {"at": given_t, "t": right_t, "shape": noun(getattr(ctx.shape, "kind", None))}

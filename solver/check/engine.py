@@ -91,18 +91,19 @@ def _mark(setup: _Setup, answer_text: str) -> Verdict:
     if _has_decimal(answer) or rules.source != "default":
         remarks.append(Remark("rule", {"rules": rules}))
     readings = tuple((m.reading, tuple(m.expected)) for m in marked) if len(marked) > 1 else ()
-    verdict = Verdict(
-        kind=solution.kind,
-        answer=answer_text,
-        parts=tuple(best.parts),
-        diagnoses=tuple(best.diagnoses),
-        expected=tuple(best.expected),
-        remarks=tuple(remarks),
-        reading=best.reading if len(marked) > 1 and not tie else None,
-        rules=rules,
-        exercise=exercise,
-        readings=readings,
-        marks=best_score,
+    verdict = Verdict(  # every field in order: the record's quick __init__
+        solution.kind,
+        answer_text,
+        tuple(best.parts),
+        tuple(best.diagnoses),
+        tuple(best.expected),
+        tuple(remarks),
+        best.reading if len(marked) > 1 and not tie else None,
+        rules,
+        exercise,
+        readings,
+        (),  # the teacher's sentences: below
+        best_score,
     )
     teacher = _teacher(verdict, settings)
     if teacher:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import string
 from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
@@ -54,33 +55,45 @@ def _approx(value: Any, style: str) -> str | None:
 
 def say(section: str, key: str, values: dict[str, Any], style: str = "unicode") -> str:
     """One sentence of [section] key, filled; {name_approx} is the decimal of value name. A
-    sentence met again (an exercise's headline, the rule in force) is filled once; one that
-    quotes the answer (``given``) is met once, and is not kept."""
-    if "given" in values:
-        return _say(section, key, values, style)
+    sentence met again (an exercise's headline, the rule in force) is filled once; so is the
+    rest of one that quotes the answer: its words and every value that is not text are filled
+    once (:func:`_chunks`), and the texts it quotes (``given``, as typed) are put in each time."""
+    texts, rest = {}, []
+    for name, value in values.items():
+        if type(value) is str:
+            texts[name] = value
+        else:
+            kinds = tuple(map(type, value)) if isinstance(value, tuple) else ()
+            rest.append((name, type(value), kinds, value))
     try:
-        found = _said(section, key, _typed(values), style)
+        chunks = _chunks(section, key, tuple(rest), tuple(texts), style)
     except TypeError:  # an unhashable value (a working's)
         return _say(section, key, values, style)
-    return found
-
-
-def _typed(values: dict[str, Any]) -> tuple:
-    """The values as a key that tells 1 from 1.0 and 2 from Integer(2), item by item."""
-    out = []
-    for name, value in values.items():
-        kinds = tuple(map(type, value)) if isinstance(value, tuple) else ()
-        out.append((name, type(value), kinds, value))
-    return tuple(out)
+    text = "".join(c if type(c) is str else texts[c[0]] for c in chunks)
+    return ascii_text(text) if style == "ascii" else text
 
 
 @lru_cache(maxsize=16384)
-def _said(section: str, key: str, typed: tuple, style: str) -> str:
-    return _say(section, key, {name: value for name, _, _, value in typed}, style)
-
-
-def _say(section: str, key: str, values: dict[str, Any], style: str) -> str:
+def _chunks(section: str, key: str, typed: tuple, texts: tuple, style: str) -> tuple:
+    """The sentence in pieces: each a filled str, or (name,) for a text value of ``texts``,
+    which a sentence shows as it is (:func:`~solver.words.fill` shows a str unchanged)."""
+    values = {name: value for name, _, _, value in typed}
     template = wording()[section][key]
+    full = _with_approx(values, style)
+    show = shower(style)
+    out: list = []
+    for literal_text, name, _spec, _conv in string.Formatter().parse(template):
+        out.append(literal_text)
+        if name is None:
+            continue
+        if name in texts:
+            out.append((name,))
+        else:
+            out.append(fill("{v}", {"v": full[name]}, show))  # as fill shows it
+    return tuple(c for c in out if c != "")
+
+
+def _with_approx(values: dict[str, Any], style: str) -> dict[str, Any]:
     full = dict(values)
     for name, value in values.items():
         if not isinstance(value, (sp.Basic, Vec3)):
@@ -91,7 +104,12 @@ def _say(section: str, key: str, values: dict[str, Any], style: str) -> str:
             approx = _approx(value, style)
         if approx is not None:
             full[f"{name}_approx"] = approx
-    text = fill(template, full, shower(style))
+    return full
+
+
+def _say(section: str, key: str, values: dict[str, Any], style: str) -> str:
+    template = wording()[section][key]
+    text = fill(template, _with_approx(values, style), shower(style))
     return ascii_text(text) if style == "ascii" else text
 
 
@@ -101,11 +119,36 @@ def expected_text(verdict: Verdict, style: str = "unicode") -> str:
 
 
 def _expected(items, style: str) -> str:
+    values = tuple(v for name, v in items)  # the exercise's own objects, answer after answer
+    ids = (style, *((name, _ids(v)) for name, v in items))
+    kept = _EXPECTED.get(ids)
+    if kept is not None and all(map(_same, kept[0], values)):
+        return kept[1]
     key = tuple((name, tuple(v) if isinstance(v, list) else v) for name, v in items)
     try:
-        return _expected_cached(key, style)
+        text = _expected_cached(key, style)
     except TypeError:  # an unhashable value
         return _expected_text(key, style)
+    if len(_EXPECTED) >= 4096:
+        _EXPECTED.clear()
+    _EXPECTED[ids] = (tuple(list(v) if isinstance(v, list) else v for v in values), text)
+    return text
+
+
+def _ids(value: Any):
+    return tuple(map(id, value)) if isinstance(value, list) else id(value)
+
+
+def _same(kept: Any, value: Any) -> bool:
+    """The same objects: the value itself, or each of a list's."""
+    if isinstance(value, list):
+        return len(kept) == len(value) and all(a is b for a, b in zip(kept, value, strict=True))
+    return kept is value
+
+
+#: each expected answer's text by its values' objects (their hash is Python's, a vector's three
+#: sympy hashes): an exercise's expected answer is the same objects for every answer to it
+_EXPECTED: dict[tuple, tuple] = {}
 
 
 @lru_cache(maxsize=4096)

@@ -5,24 +5,32 @@ value read as the point P(t): ``t = 3, t = 6``)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+import itertools
+import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from decimal import Decimal
-from functools import cached_property, lru_cache
+from fractions import Fraction
+from functools import lru_cache
 from typing import Any
 
 import sympy as sp
 
 from ..core.exact import order_key
+from ..core.raylines import t_through
 from ..core.results import Solution
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
 from ..record import frozen
-from .numbers import ZERO_TOL, Written, agree, approx, same, value_of
+from .numbers import agree, apart, approx, near_zero, slack, value_of
+from .numbers import parallel as parallel  # the number rule's tests of a vector, read from here
+from .numbers import unit_length as unit_length
+from .numbers import unit_within as unit_within
 from .rules import DIGITS, Rules
 from .verdict import Diagnosis, Part, Remark
 
 _ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}
+_ONE = sp.Integer(1)  # a Part's weight before scoring: every field given, its quick __init__
 
 
 @frozen
@@ -82,19 +90,19 @@ class Marked:
         """Add a part: right when ``how`` is a match, else wrong (or missing when no piece)."""
         given = None if piece is None else piece.text
         if how is not None and how not in ("wrong", "missing", "extra", "follow-through"):
-            self.parts.append(Part(name, expected, given, True, how, asked=asked))
+            self.parts.append(Part(name, expected, given, True, how, _ONE, asked))
             if how != "exact" and piece is not None:
                 self.remarks.append(
                     Remark(f"accepted-{how}", {"given": piece.text, "exact": expected})
                 )
             return True
         status = how or ("missing" if piece is None else "wrong")
-        self.parts.append(Part(name, expected, given, False, status, asked=asked))
+        self.parts.append(Part(name, expected, given, False, status, _ONE, asked))
         return False
 
     def extra(self, piece: Piece, name: str = "extra") -> None:
         """A point (or a claim) too many: a wrong part the question did not ask for."""
-        self.parts.append(Part(name, None, piece.text, False, "extra", asked=False))
+        self.parts.append(Part(name, None, piece.text, False, "extra", _ONE, False))
 
     def add(self, code: str, part: str | None = None, variant: str = "", **values: Any) -> None:
         self.diagnoses.append(Diagnosis(code, part, values, variant))
@@ -152,13 +160,19 @@ def point_how(piece: Piece | None, target: Vec3, rules: Rules) -> str | None:
     """How a point or direction piece is ``target``, component by component (None: it is not)."""
     if piece is None or piece.kind != "point":
         return None
+    kept = vars(piece).setdefault("_how", {})  # asked again and again of one answer's point
+    found = kept.get((id(target), id(rules)))
+    if found is not None and found[0] is target and found[1] is rules:
+        return found[2]
     out, rank = "exact", 0  # the loosest way its numbers matched
     for w, e in zip(piece.comps, target, strict=True):
         how = agree(w, e, rules)
         if how is None:
-            return None
+            out = None
+            break
         if _ORDER[how] > rank:
             out, rank = how, _ORDER[how]
+    kept[(id(target), id(rules))] = (target, rules, out)  # both kept: their ids stay theirs
     return out
 
 
@@ -166,28 +180,6 @@ def number_how(piece: Piece | None, target: sp.Expr, rules: Rules) -> str | None
     if piece is None or piece.kind != "number":
         return None
     return agree(piece.comps[0], target, rules)
-
-
-def slack(w: Written, rules: Rules, tight: bool = False) -> Decimal:
-    """How far the written number may be from what it stands for (0 for exact forms): a unit
-    in its last place (rounded or cut short), or half of one when ``tight`` (rounded only)."""
-    if rules.relative is not None:
-        return abs(approx(w.value)) * Decimal(repr(rules.relative)) + ZERO_TOL
-    if rules.absolute is not None:
-        return Decimal(repr(rules.absolute))
-    if w.literal == "decimal" and w.place is not None:
-        return w.place / 2 if tight else w.place
-    return Decimal(0)
-
-
-def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) -> bool:
-    """Whether ``value`` (zero on the object) is zero at the point, to the digits written."""
-    found = value(piece.value)  # type: ignore[arg-type]
-    if not found.is_Rational:
-        found = sp.expand(found)
-    if bound == 0:
-        return same(found, sp.Integer(0))
-    return abs(approx(found)) <= bound
 
 
 def has_surface_test(shape: Any) -> bool:
@@ -206,7 +198,12 @@ def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> b
     if getattr(shape, "value_at", None) is None:
         g = [approx(c) for c in piece.value]  # type: ignore[union-attr]
         return shape.near_surface(g, [x + Decimal("1e-40") for x in u], approx)
-    f0, g0, hess = _derivatives(shape)
+    kept = _DERIVATIVES.get(id(shape))  # by the object: a shape's hash walks its vectors
+    if kept is None or kept[0] is not shape:
+        if len(_DERIVATIVES) >= 256:
+            _DERIVATIVES.clear()
+        kept = _DERIVATIVES[id(shape)] = (shape, _derivatives(shape))  # its id stays its own
+    f0, g0, hess = kept[1]
     at = [value_of(w) for w in piece.comps]
     bound = Decimal(0)
     for i in range(3):  # ∂f/∂xᵢ at the point: its value at 0 plus Σⱼ Hᵢⱼ·xⱼ (f is quadratic)
@@ -228,6 +225,7 @@ def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> b
 _MARGIN = Decimal("1e-18")
 
 
+_DERIVATIVES: dict[int, tuple] = {}
 _XYZ = sp.symbols("x y z", real=True)
 
 
@@ -260,44 +258,21 @@ def on_ray(piece: Piece, ctx: Context) -> bool:
     return True
 
 
-def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
-    """1 when the piece points along ``target`` (any length), −1 when opposite, 0 otherwise.
-
-    Each component may be off by what its digits allow (its last place), no more.
-    """
-    if piece.kind != "point":
-        return 0
-    g: Vec3 = piece.value  # type: ignore[assignment]
-    if all(w.literal != "decimal" for w in piece.comps) and rules.by_digits:
-        if not (g.cross(target)).is_zero():
-            return 0
-        return 1 if approx(sp.expand(g.dot(target))) > 0 else -1
-    gs = [approx(c) for c in g]
-    ts = [approx(c) for c in target]
-    norm_g = sum(c * c for c in gs).sqrt()
-    norm_t = sum(c * c for c in ts).sqrt()
-    if norm_g == 0 or norm_t == 0:
-        return 0
-    u = [slack(w, rules) + Decimal("1e-30") for w in piece.comps]
-    for s in (1, -1):
-        k = s * norm_g / norm_t
-        if all(abs(a - k * b) <= e for a, b, e in zip(gs, ts, u, strict=True)):
-            return s
-    return 0
-
-
-def unit_length(piece: Piece, rules: Rules) -> bool:
-    """Whether the vector may be a unit vector, given the digits it is written to."""
-    return unit_within(piece.value, piece.comps, rules)  # type: ignore[arg-type]
-
-
-def unit_within(value: Vec3, comps: Sequence[Written], rules: Rules) -> bool:
-    """Whether ``value``, its components written as ``comps``, may be a unit vector to the
-    digits written (the answer's test, and a working's)."""
-    g = [approx(c) for c in value]
-    length = sum(c * c for c in g).sqrt()
-    bound = sum((slack(w, rules) * 2 * abs(c) for w, c in zip(comps, g, strict=True)))
-    return abs(length * length - 1) <= bound + Decimal("1e-30")
+def through(ray: Any, point: Vec3) -> sp.Expr | None:
+    """:func:`~solver.core.raylines.t_through` (the t with P0 + t·v = ``point``, None when the
+    point is off the line), in whole numbers when every number is rational (an answer's point,
+    the notes' rays): each scaled by their common denominator, Q = O + t·V, so t is
+    (Q − O)·V / V·V, the same t, without sympy's arithmetic."""
+    nums = [c for v in (point, ray.origin, ray.direction) for c in v]
+    if not all(c.is_Rational for c in nums):
+        return t_through(ray, point)
+    d = math.lcm(*(int(c.q) for c in nums))
+    q, o, v = (tuple(int(c.p) * (d // int(c.q)) for c in nums[k : k + 3]) for k in (0, 3, 6))
+    num = sum((a - b) * c for a, b, c in zip(q, o, v, strict=True))
+    den = sum(c * c for c in v)  # t = num / den where Q − O = t·V
+    if any((a - b) * den != num * c for a, b, c in zip(q, o, v, strict=True)):
+        return None
+    return sp.Rational(num, den)
 
 
 def pieces_for(answer: Answer, kind: str, labels: tuple[str | None, ...]) -> list[Piece]:
@@ -336,12 +311,13 @@ class Item:
         self.piece = piece
         self.as_t: sp.Expr | None = piece.value if ray is not None else None  # type: ignore[assignment]
         self._ray = ray
+        self._point: Vec3 | None = None if ray is not None else piece.value  # type: ignore[assignment]
 
-    @cached_property
+    @property
     def point(self) -> Vec3:
-        if self.as_t is None:
-            return self.piece.value  # type: ignore[return-value]
-        return self._ray.at(self.as_t)
+        if self._point is None:  # worked out once (a plain attribute: cached_property locks)
+            self._point = self._ray.at(self.as_t)
+        return self._point
 
     @property
     def label(self) -> str | None:
@@ -366,15 +342,25 @@ def items_of(answer: Answer, ray, labels: tuple[str | None, ...]) -> tuple[list[
         given_with = {p.at.column: p.at for p in points if p.at is not None}
         ts = [p for p in numbers if p.column not in given_with] + list(given_with.values())
         return [Item(p) for p in points], sorted(ts, key=lambda p: p.column)
-    ordered = sorted(numbers, key=lambda p: order_key(p.value))  # type: ignore[arg-type]
+    ordered = in_order(numbers)
     return [Item(p, ray) for p in ordered], []
 
 
-def _distance(item: Item, hit: Any) -> Decimal:
-    return sum(
-        (abs(approx(a) - approx(b)) for a, b in zip(item.point, hit.point, strict=True)),
-        Decimal(0),
-    )
+def in_order(numbers: list[Piece]) -> list[Piece]:
+    """The number pieces in order of their values to 30 digits (``order_key``), the first given
+    first among equals: rationals by their exact values, the same order unless two are equal to
+    30 digits (then sympy's)."""
+    values = [p.value for p in numbers]
+    if len(values) > 1 and all(v.is_Rational for v in values):  # type: ignore[union-attr]
+        exact = [Fraction(int(v.p), int(v.q)) for v in values]  # type: ignore[union-attr]
+        ranked = sorted(range(len(numbers)), key=exact.__getitem__)
+        pairs = [(exact[a], exact[b]) for a, b in itertools.pairwise(ranked)]
+        if all(x == y or y - x > max(abs(x), abs(y)) * _APART for x, y in pairs):
+            return [numbers[i] for i in ranked]
+    return sorted(numbers, key=lambda p: order_key(p.value))  # type: ignore[arg-type]
+
+
+_APART = Fraction(1, 10**25)  # two values this far apart (relative) are apart to 30 digits
 
 
 def nearest_pairs(unmatched: list[tuple[str, Any]], left: list[Item]) -> dict[str, Item]:
@@ -382,7 +368,7 @@ def nearest_pairs(unmatched: list[tuple[str, Any]], left: list[Item]) -> dict[st
     (so (1.83, 0.83, 0) is told about the point near it, not about the first in t)."""
     ranked = sorted(
         (
-            (_distance(g, hit), i, k)
+            (apart(g.point, hit.point), i, k)
             for i, (_, hit) in enumerate(unmatched)
             for k, g in enumerate(left)
         ),

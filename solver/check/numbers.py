@@ -17,6 +17,7 @@ exact value its 50-digit approximation, so judging a decimal never builds a symp
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Context, Decimal
 from fractions import Fraction
 from functools import lru_cache
@@ -24,6 +25,8 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.exact import sign
+from ..core.vector import Vec3
+from ..parse.answer.pieces import Piece
 from ..parse.answer.written import KEPT, Written, literal, written
 from .rules import DIGITS, Rules
 
@@ -53,20 +56,22 @@ class _Kept(dict):
         return value
 
 
-_MISSING = object()
-_APPROX, _FRACTION, _TERMINATES, _SAME, _AGREE, _NEAR = (_Kept() for _ in range(6))
+_APPROX, _FRACTION, _TERMINATES, _SAME, _AGREE, _NEAR, _NORMED = (_Kept() for _ in range(7))
 
 
 def approx(value: sp.Expr) -> Decimal:
     """``value`` to 50 significant figures, for fast comparisons and rounding."""
-    key = (value.p, value.q) if value.is_Rational else value  # _key, written out: called most
-    found = _APPROX.get(key)
-    if found is None:
-        if value.is_Rational:
-            found = _CTX.divide(Decimal(int(value.p)), Decimal(int(value.q)))
-        else:
-            found = Decimal(str(sp.N(value, 50)))
-        _APPROX.put(key, found)
+    if value.is_Rational:
+        key = (value.p, value.q)  # _key, written out: called most
+        found = _APPROX.get(key)
+        if found is None:
+            found = _APPROX.put(key, _CTX.divide(Decimal(int(value.p)), Decimal(int(value.q))))
+        return found
+    kept = _APPROX.get(id(value))  # a surd by the object itself: no sympy hash nor ==
+    if kept is not None and kept[0] is value:
+        return kept[1]
+    found = Decimal(str(sp.N(value, 50)))
+    _APPROX.put(id(value), (value, found))  # the value kept with it: its id stays its own
     return found
 
 
@@ -155,11 +160,26 @@ def enough(w: Written, rules: Rules) -> bool:
 def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
     """How ``w`` is the exact value: 'exact', 'digits' (rounded), 'truncated' (cut short),
     'zero' (near zero) or 'tolerance'; None when it is not."""
-    key = (w, (exact.p, exact.q) if exact.is_Rational else exact, rules)  # _key, written out
-    found = _AGREE.get(key, _MISSING)
-    if found is _MISSING:
-        found = _AGREE.put(key, _agree(w, exact, rules))
-    return found  # type: ignore[return-value]
+    return _by_objects(_AGREE, w, exact, rules, _agree)
+
+
+def _by_objects(kept: _Kept, w: Written, exact: sp.Expr, rules: Rules, work: Callable):
+    """``work(w, exact, rules)``, kept by the objects themselves, each held in its entry so
+    that its id stays its own (a Rational by its p and q): no Python ``__hash__`` nor sympy's
+    ``==`` on each of the many calls."""
+    rational = exact.is_Rational
+    key = (id(w), id(rules), exact.p, exact.q) if rational else (id(w), id(rules), id(exact))
+    found = kept.get(key)
+    if (
+        found is not None
+        and found[0] is w
+        and found[1] is rules
+        and (rational or found[2] is exact)
+    ):
+        return found[3]
+    result = work(w, exact, rules)
+    kept.put(key, (w, rules, exact, result))
+    return result
 
 
 def _agree(w: Written, exact: sp.Expr, rules: Rules) -> str | None:
@@ -194,11 +214,7 @@ def near_miss(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> dict | None:
 
 def _near_miss(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
     """Each number's near miss, worked out once (see :func:`_why_near`)."""
-    key = (w, _key(exact), rules)
-    found = _NEAR.get(key, _MISSING)
-    if found is _MISSING:
-        found = _NEAR.put(key, _why_near(w, exact, rules))
-    return found  # type: ignore[return-value]
+    return _by_objects(_NEAR, w, exact, rules, _why_near)
 
 
 def _why_near(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
@@ -289,6 +305,82 @@ def _short(d: Decimal) -> str:
     if d == 0:
         return "0"
     return _plain(at_place(d, Decimal(1).scaleb(d.adjusted() - 1)))
+
+
+def slack(w: Written, rules: Rules, tight: bool = False) -> Decimal:
+    """How far the written number may be from what it stands for (0 for exact forms): a unit
+    in its last place (rounded or cut short), or half of one when ``tight`` (rounded only)."""
+    if rules.relative is not None:
+        return abs(approx(w.value)) * Decimal(repr(rules.relative)) + ZERO_TOL
+    if rules.absolute is not None:
+        return Decimal(repr(rules.absolute))
+    if w.literal == "decimal" and w.place is not None:
+        return w.place / 2 if tight else w.place
+    return Decimal(0)
+
+
+def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
+    """1 when the piece points along ``target`` (any length), −1 when opposite, 0 otherwise.
+
+    Each component may be off by what its digits allow (its last place), no more.
+    """
+    if piece.kind != "point":
+        return 0
+    g: Vec3 = piece.value  # type: ignore[assignment]
+    if all(w.literal != "decimal" for w in piece.comps) and rules.by_digits:
+        if not (g.cross(target)).is_zero():
+            return 0
+        return 1 if approx(sp.expand(g.dot(target))) > 0 else -1
+    gs, norm_g = _normed(g)
+    ts, norm_t = _normed(target)
+    if norm_g == 0 or norm_t == 0:
+        return 0
+    u = [slack(w, rules) + Decimal("1e-30") for w in piece.comps]
+    for s in (1, -1):
+        k = s * norm_g / norm_t
+        if all(abs(a - k * b) <= e for a, b, e in zip(gs, ts, u, strict=True)):
+            return s
+    return 0
+
+
+def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) -> bool:
+    """Whether ``value`` (zero on the object) is zero at the point, to the digits written."""
+    found = value(piece.value)  # type: ignore[arg-type]
+    if not found.is_Rational:
+        found = sp.expand(found)
+    if bound == 0:
+        return same(found, sp.Integer(0))
+    return abs(approx(found)) <= bound
+
+
+def _normed(v: Vec3) -> tuple[list[Decimal], Decimal]:
+    """The decimals of ``v`` and their length, kept by the vector object (an answer's is
+    compared with each of the catalogue's wrong values; theirs are the exercise's)."""
+    kept = _NORMED.get(id(v))
+    if kept is None or kept[0] is not v:
+        ds = [approx(c) for c in v]
+        kept = _NORMED.put(id(v), (v, ds, sum(c * c for c in ds).sqrt()))  # its id its own
+    return kept[1], kept[2]
+
+
+def apart(p: Vec3, q: Vec3) -> Decimal:
+    """Σ|pᵢ − qᵢ| of two points in decimals (how far a wrong point is from a crossing)."""
+    a, b = _normed(p)[0], _normed(q)[0]
+    return abs(a[0] - b[0]) + abs(a[1] - b[1]) + abs(a[2] - b[2])
+
+
+def unit_length(piece: Piece, rules: Rules) -> bool:
+    """Whether the vector may be a unit vector, given the digits it is written to."""
+    return unit_within(piece.value, piece.comps, rules)  # type: ignore[arg-type]
+
+
+def unit_within(value: Vec3, comps: Sequence[Written], rules: Rules) -> bool:
+    """Whether ``value``, its components written as ``comps``, may be a unit vector to the
+    digits written (the answer's test, and a working's)."""
+    g = [approx(c) for c in value]
+    length = sum(c * c for c in g).sqrt()
+    bound = sum((slack(w, rules) * 2 * abs(c) for w, c in zip(comps, g, strict=True)))
+    return abs(length * length - 1) <= bound + Decimal("1e-30")
 
 
 __all__ = [

@@ -83,6 +83,8 @@ def _number(text: str) -> sp.Expr | None:
 
 def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
     """``text`` made plain for the answer grammar (same length), and what was set aside."""
+    if _plain_already(text):
+        return text, ()
     chars = list(text)
     asides: list[Aside] = []
     for m in _BOLD.finditer(text):
@@ -128,6 +130,30 @@ def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
             chars[i] = "=" if before and (before.isalnum() or before in ")]}") else " "
     asides.sort(key=lambda a: a.column)
     return "".join(chars), tuple(asides)
+
+
+#: text that none of :func:`plain_answer`'s rewrites can touch (the common answer: ASCII
+#: digits, brackets, commas and words): no Markdown, $, ≈, [ ] { } < >, and a '.' only between
+#: digits (no full stop)
+_ALREADY = re.compile(r"[0-9A-Za-z ,()=+\-/]*(?:(?<=[0-9])\.(?=[0-9])[0-9A-Za-z ,()=+\-/]*)*")
+#: a bracket with a letter in it before the next bracket (an aside, a nested bracket …)
+_LETTER_INSIDE = re.compile(r"\([^()]*(?:[A-Za-z(]|\Z)")
+#: the words a rewrite starts from: a face by its equation ('on z = 0'), the origin
+_STARTS = frozenset({"on", "at", "through", "via", "in", "onto", "origin"})
+_LETTERS = re.compile(r"[A-Za-z]+")
+
+
+def _plain_already(text: str) -> bool:
+    """Whether every rewrite of :func:`plain_answer` leaves ``text`` as it is: each one needs
+    a character outside :data:`_ALREADY`, a word in a bracket (an aside, 'the origin'), a word
+    of :data:`_STARTS`, or a word starting 'plane' or 'face' (a face named: 'the top y-plane')."""
+    if _ALREADY.fullmatch(text) is None or _LETTER_INSIDE.search(text) is not None:
+        return False
+    for word in _LETTERS.findall(text):
+        low = word.lower()
+        if low in _STARTS or low.startswith(("plane", "face")):
+            return False
+    return True
 
 
 def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:

@@ -38,11 +38,15 @@ def pieces_by_part(text: str, how: str) -> list[Piece]:
     return out
 
 
+_SPECIAL = re.compile(r"[()\[\]{},;]")
+
+
 def _top_commas(text: str) -> list[tuple[int, int]] | None:
     """The parts between top-level ',' and ';', or None when a comma touches a digit on each
     side (16,5 may be a decimal comma: the whole text is read, to say so)."""
     out, depth, start = [], 0, 0
-    for i, ch in enumerate(text):
+    for m in _SPECIAL.finditer(text):  # the brackets, commas and semicolons alone
+        i, ch = m.start(), m.group()
         if ch in "([{":
             depth += 1
         elif ch in ")]}":
@@ -101,7 +105,7 @@ def _plain_number(text: str) -> Piece | None:
     if sum(t.text == "-" for t in signs) % 2:
         value = -value
     source = text[tokens[0].pos : num.end]
-    return Piece("number", value, source, tokens[0].pos, None, (written(value, tokens),))
+    return Piece("number", value, source, tokens[0].pos, None, (written(value, tokens),), None)
 
 
 #: a label, '=' or ':', and a number in plain ASCII: ``t = 2.5``, ``x = 7.5``, ``R: 3``
@@ -117,7 +121,7 @@ def _labelled_number(text: str) -> Piece | None:
         return None
     label = LABELS.get(m.group(1).lower())
     p = _ascii_number(text, m.end()) if label is not None else None
-    return None if p is None else Piece(p.kind, p.value, p.text, p.column, label, p.comps)
+    return None if p is None else Piece(p.kind, p.value, p.text, p.column, label, p.comps, None)
 
 
 def _ascii_number(text: str, at: int = 0) -> Piece | None:
@@ -138,7 +142,7 @@ def _ascii_number(text: str, at: int = 0) -> Piece | None:
     source = text[start : m.end(4) if frac else m.end(3)]
     digits = f"{whole}.{frac}" if frac else whole
     comps = (literal(value, digits, not frac, negative),)
-    return Piece("number", value, source, start, None, comps)
+    return Piece("number", value, source, start, None, comps, None)
 
 
 def _plain_point(text: str, how: str) -> Piece | None:
@@ -150,14 +154,12 @@ def _plain_point(text: str, how: str) -> Piece | None:
     inner = stripped[1:-1]
     if any(c in inner for c in "()[]{};") or inner.count(",") != 2:
         return None
-    lead = text.index("(") + 1
-    comps, at = [], lead
+    values, comps = [], []
     for chunk in inner.split(","):
         found = _part(chunk, how) if chunk.strip() else ()
         if len(found) != 1 or found[0].kind != "number" or found[0].label is not None:
             return None
-        comps.append(_shifted(found[0], at))
-        at += len(chunk) + 1
+        values.append(found[0].value)
+        comps.append(found[0].comps[0])
     start = text.index("(")
-    value = Vec3(*(p.value for p in comps))
-    return Piece("point", value, stripped, start, None, tuple(p.comps[0] for p in comps))
+    return Piece("point", Vec3(*values), stripped, start, None, tuple(comps), None)

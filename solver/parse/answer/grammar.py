@@ -140,7 +140,9 @@ def _face(aside: Aside, pieces: list[Piece]) -> Piece:
     face = aside.face
     assert face is not None
     label = next((p.label for p in pieces if p.kind == "point" and p.value == face.point), None)
-    return Piece("face", face, aside.text.strip(), aside.column + _lead(aside.text), label)  # type: ignore[arg-type]
+    return Piece(
+        "face", face, aside.text.strip(), aside.column + _lead(aside.text), label, (), None
+    )  # type: ignore[arg-type]
 
 
 def _lead(text: str) -> int:

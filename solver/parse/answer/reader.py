@@ -74,7 +74,7 @@ def read_pieces(text: str, how: str) -> list[Piece]:
         gaps[-1] = [t.text.lower() for t in run]
         pieces.extend(_flush(p, run))
         if label in VECTOR_LABELS and label is not None and _at_coordinate(p):
-            pieces.append(Piece("label", label, p.text[tok.pos : tok.end], tok.pos))
+            pieces.append(Piece("label", label, p.text[tok.pos : tok.end], tok.pos, None, (), None))
             continue  # R: x = …, y = …, z = …
         values.append((len(pieces), label))
         gaps.append([])
@@ -177,7 +177,13 @@ def _argument(p: Parser, start: int, end: int) -> Piece | None:
     tokens = p.tokens[start:end]
     first, last = tokens[0], tokens[-1]
     return Piece(
-        "number", value, p.text[first.pos : last.end], first.pos, "t", (written(value, tokens),)
+        "number",
+        value,
+        p.text[first.pos : last.end],
+        first.pos,
+        "t",
+        (written(value, tokens),),
+        None,
     )
 
 
@@ -206,7 +212,7 @@ def _flush(p: Parser, run: list[Token]) -> list[Piece]:
     if not found:
         part = next((f"part-{name}" for name, ws in PARTS.items() if ws & set(words)), None)
         found = [part] if part else ["meet"] if "meet" in said else [UNSAID] if said else []
-    return [Piece("word", found[0], p.text[start:end], start)] if found else []
+    return [Piece("word", found[0], p.text[start:end], start, None, (), None)] if found else []
 
 
 def _value(p: Parser, label: str | None) -> Piece:
@@ -225,8 +231,8 @@ def _value(p: Parser, label: str | None) -> Piece:
             if groups
             else tuple(written(c, []) for c in value)
         )
-        return Piece("point", value, source, tok.pos, label, comps)
-    return Piece("number", value, source, tok.pos, label, (written(value, tokens),))
+        return Piece("point", value, source, tok.pos, label, comps, None)
+    return Piece("number", value, source, tok.pos, label, (written(value, tokens),), None)
 
 
 def _components(tokens: list[Token]) -> list[list[Token]] | None:

@@ -50,11 +50,15 @@ class Written:
         return -int(self.place.as_tuple().exponent) if self.place is not None else 0
 
     def negated(self) -> Written:
-        """The same digits with the other sign (to tell a sign slip from a wrong value)."""
-        return _negated(self)
+        """The same digits with the other sign (to tell a sign slip from a wrong value), made
+        once and kept with the number (no cache to hash it in)."""
+        found = self.__dict__.get("_negated")
+        if found is None:
+            found = _negated(self)
+            object.__setattr__(self, "_negated", found)
+        return found
 
 
-@lru_cache(maxsize=KEPT)
 def _negated(w: Written) -> Written:
     text = w.text[1:] if w.text.startswith("-") else "-" + w.text
     d = None if w.decimal is None else -w.decimal
