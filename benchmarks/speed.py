@@ -18,7 +18,8 @@ run. Three kinds of figure:
   (``stream_batch``), so its memory is what checking keeps, not the rows the caller asked for.
 
 ``--before DIR`` runs each whole command of another copy (a checkout of an earlier commit) right
-after this copy's, in the same rounds, so a before/after comparison sees the same load.
+after this copy's, in the same rounds, so a before/after comparison sees the same load; and each
+``check --batch`` child through that copy's own ``benchmarks/speed.py`` (its code, its rows).
 
 PYTHONDONTWRITEBYTECODE is dropped from the children's environment and everything runs once
 before timing, so the .pyc files exist, as after ``pip install``.
@@ -233,6 +234,9 @@ def measure(runs: int, rows: list[int], skip: str = "", before: Path | None = No
             if cmd[:3] == RAYSOLVE:
                 paired[name + BEFORE] = cmd
                 envs[name + BEFORE] = _child_env(before)
+            elif cmd[3:4] in (["batch"], ["stream"]):  # the other copy's own child measures it
+                paired[name + BEFORE] = [PY, str(before / "benchmarks" / "speed.py"), *cmd[2:]]
+                envs[name + BEFORE] = _child_env(before)
         jobs = paired
     cpu: dict[str, list[float]] = {name: [] for name in jobs}
     inner: dict[str, list[dict]] = {name: [] for name in jobs}
@@ -259,6 +263,10 @@ def measure(runs: int, rows: list[int], skip: str = "", before: Path | None = No
                 "kb_per_row": statistics.median(kb),
                 "target_ms": BATCH_TARGET_MS,
             }
+            if name + BEFORE in jobs:  # round by round, as the commands' ratios below
+                theirs = [f["ms"] for f in inner[name + BEFORE]]
+                pairs = zip(ms, theirs, strict=True)
+                table[name]["paired"] = statistics.median(a / b for a, b in pairs)
             continue
         mine = name.removesuffix(BEFORE)
         target = COMMANDS[mine][1] if mine in COMMANDS else RENDER_TARGETS[mine]
