@@ -34,6 +34,9 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
         return _labelled(chain, line, number, state, role)
     head = chain.members[0]
     own, true = evaluate(line, head, state), evaluate(line, head, state, own=False)
+    if symbols(own) & {X, Y, Z} and chain.relation is not None and len(chain.members) > 1:
+        expect = E.at_point(head.text, own[0], state)  # x + y = 2 ≤ 4: at the point found
+        return _members(expect, chain.members[1:], chain, line, number, state)
     if symbols(own) & {X, Y, Z}:
         return [space(chain, line, state)]
     if len(chain.members) == 1 and T in symbols(own):

@@ -12,8 +12,8 @@ from ...parse.working import Chain, Line, Words
 from . import expect as E
 from . import subjects as S
 from .chains import check_member
-from .facts import PRODUCTS
-from .fate import behind_start, contained, cross, miss, touch
+from .facts import DISCRIMINANT, PRODUCTS
+from .fate import behind_start, contained, cross, hit, miss, no_root, touch
 from .findings import Finding, right, wrong
 from .location import facing, location, on_faces
 from .numbers import holds
@@ -141,6 +141,9 @@ def _clause_claims(
         out.append(behind_start(line, state))
     elif facts.sided and words & (FRONT | BEHIND):
         out.append(_side("front" if words & FRONT else "behind", number, state))
+    no_real = _no_real_root(words, state)
+    if no_real:  # "no real roots", "sqrt of a negative": the line misses it
+        out.append(no_root(number, state))
     if words & PARTS:
         pass  # "the ray is parallel to the caps and never crosses them": about the caps
     elif (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
@@ -150,11 +153,13 @@ def _clause_claims(
     elif words & CONTAINED and words & {"plane", "mirror"}:
         out.append(contained(number, state))
     elif "cross" in said and not words & ROLES["facing"]:  # crosses, passes through, twice
-        out += cross(number, state)
+        out += cross(number, state, alone=not clause.chains and _names_object(words, state))
     elif (words & ROLES["touch"] or role_of(clause.words) == "touch") and None not in said:
         out.append(touch(number, state))  # not "it is not tangent": that leaves it open
+    elif _hit_claimed(clause, words, state):
+        out.append(hit(number, state))  # "the ray hits the box", "so it enters the box"
     for word, sgn in SIGNS.items():
-        if word in words:
+        if word in words and not no_real:
             out.append(_sign(sgn, line, state))
     for word, where in LOCATION.items():
         if word in words:
@@ -163,6 +168,47 @@ def _clause_claims(
         out.append(location("on", line, clause, state, "on"))
     out += on_faces(clause, state)
     return out
+
+
+#: words that say the equation in t has no real root: "no real roots", "the roots are not
+#: real", "complex roots", "the square root of a negative (number)"
+ROOT_NOUNS = {"root", "roots", "solution", "solutions"}
+SQUARE_ROOT = {"sqrt", "√", "root"}
+
+
+def _no_real_root(words: set[str], state: State) -> bool:
+    """Whether a clause says the equation in t has no real root (so the line misses); "the
+    discriminant is negative" too, when the student has stated no quadratic of their own (then
+    it is about theirs, a sign: :func:`_sign`)."""
+    if words & ROOT_NOUNS and ("real" in words and words & NEGATIVE or words & {"complex"}):
+        return True
+    if words & {"imaginary"} or (words & SQUARE_ROOT and {"of", "negative"} <= words):
+        return True
+    own = state.coefficients() or DISCRIMINANT in state.quantities
+    return {"discriminant", "negative"} <= words and not own
+
+
+#: verbs that claim the ray meets the object; words that make them no claim (a condition, a
+#: question, a face that could be hit, a hedge)
+HITTING = {"hits", "hit", "meets", "meet", "intersects", "intersect", "enters", "enter", "reaches"}
+OPEN = {"if", "when", "whether", "could", "would", "might", "may", "can"}
+
+
+def _hit_claimed(clause: Line, words: set[str], state: State) -> bool:
+    """A clause that says, with no point in it, that the ray meets the object ("the ray hits
+    the box", "so it enters the box"): not a side (hits the front), not one that ends where
+    the next line's point goes ("… enters the box at"), not under a condition."""
+    if not words & HITTING or words & (NEGATIVE | OPEN | FRONT | BEHIND) or clause.chains:
+        return False
+    if clause.words and clause.words[-1] in ("at", "through"):
+        return False
+    return _names_object(words, state)
+
+
+def _names_object(words: set[str], state: State) -> bool:
+    """Whether a clause names the object the ray meets (its noun, or 'it'), not a part of the
+    working such as the axis."""
+    return bool(words & {state.facts.noun, "it", "object", "shape"})
 
 
 def t_relation(chain: Chain, line: Line, state: State) -> Finding:

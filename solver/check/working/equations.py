@@ -19,20 +19,56 @@ from .values import evaluate
 
 
 def judge_equation(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:
-    """An equation in t: ``(1 + t) + 2(0) − (−2t) − 3 = 0``, ``2t² − 6t + 4 = 0``, ``8 − t = 5``."""
-    sides = [evaluate(line, m, state)[0] for m in chain.members]
-    if any(isinstance(s, Vec3) for s in sides) or len(sides) < 2:
+    """An equation in t: ``(1 + t) + 2(0) − (−2t) − 3 = 0``, ``2t² − 6t + 4 = 0``, ``8 − t = 5``;
+    with ± (``t − 3/2 = ±1/2``), the equations of both signs at once (:func:`either`)."""
+    sides = [evaluate(line, m, state) for m in chain.members]
+    if any(isinstance(v, Vec3) for s in sides for v in s) or len(sides) < 2:
         return [wrong("mixed-equation", "equation", given=chain.text)]
     findings: list[Finding] = []
     for k in range(len(sides) - 1):
         spans = chain.members[k], chain.members[k + 1]
-        teq = _structure(line, spans, sides[k], sides[k + 1], state)
-        findings.append(_judge(teq, spans, line, state))
+        if len(sides[k]) > 1 or len(sides[k + 1]) > 1:
+            teq = either(_signs(sides[k], sides[k + 1]))
+        else:
+            teq = _structure(line, spans, sides[k][0], sides[k + 1][0], state)
+        findings.append(_judge(teq, f"{spans[0].text} = {spans[1].text}", state))
         state.equation = Stated(teq, number)
     return findings
 
 
-def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -> Finding:
+def judge_either(chains: list[Chain], line: Line, number: int, state: State) -> list[Finding]:
+    """Equations joined by 'or' (``t − 2 = 1 or t − 2 = −1``): one equation, whose solutions are
+    all of theirs (:func:`either`), judged as one line of the working."""
+    pairs: list[tuple[Any, Any]] = []
+    for chain in chains:
+        sides = [evaluate(line, m, state) for m in chain.members]
+        if any(isinstance(v, Vec3) for s in sides for v in s) or len(sides) != 2:
+            return [wrong("mixed-equation", "equation", given=chain.text)]
+        pairs += _signs(*sides)
+    teq = either(pairs)
+    found = _judge(teq, " or ".join(c.text for c in chains), state)
+    state.equation = Stated(teq, number)
+    return [found]
+
+
+def either(pairs: list[tuple[Any, Any]]) -> TEquation:
+    """The equation that holds where one of ``pairs`` (left, right) does: the product of their
+    differences = 0, written as one factored side (as ``(t − 1)(t − 2) = 0`` is)."""
+    parts = list(dict.fromkeys(sp.expand(a - b) for a, b in pairs))
+    if len(parts) == 1:
+        return TEquation(*pairs[0])
+    product = sp.Mul(*parts)
+    return TEquation(product, sp.Integer(0), terms=((sp.expand(product), 1),))
+
+
+def _signs(lhs: tuple, rhs: tuple) -> list[tuple[Any, Any]]:
+    """The equation of each sign of a ±: its two readings (a side without ± is the same in
+    both)."""
+    n = max(len(lhs), len(rhs))
+    return [(lhs[min(r, len(lhs) - 1)], rhs[min(r, len(rhs) - 1)]) for r in range(n)]
+
+
+def _judge(teq: TEquation, text: str, state: State) -> Finding:
     e, facts = teq.expr, state.facts
     step = _step(state)
     if T not in e.free_symbols:
@@ -41,13 +77,13 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
         true = facts.equation
         if true is not None and T not in true.free_symbols and sign(simplest(true)) != 0:
             return right("follows-true", step)  # a parallel ray: the t terms cancel, 0 = −5
-        return wrong("false-equation", step, given=f"{spans[0].text} = {spans[1].text}")
+        return wrong("false-equation", step, given=text)
     if facts.box is not None and _sets_a_coordinate(teq, state):
         if _on_a_face(teq, state, own=False):
             return right("follows-true", "face")
         if state.coords is not None and _on_a_face(teq, state, own=True):
             return right("follows-own", "face", line=state.coords.line)
-        return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", state, step)
+        return equation_slip(teq, text, state, step)
     prev = state.previous()
     if (
         isinstance(prev, Stated)
@@ -73,7 +109,7 @@ def _judge(teq: TEquation, spans: tuple[Span, Span], line: Line, state: State) -
             )
     if facts.box is not None and _is_face_equation(e, state, own=True):
         return right("follows-own", "face", line=state.coords.line if state.coords else 0)
-    return equation_slip(teq, f"{spans[0].text} = {spans[1].text}", state, step)
+    return equation_slip(teq, text, state, step)
 
 
 def _on_a_face(teq: TEquation, state: State, own: bool) -> bool:

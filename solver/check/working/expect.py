@@ -20,6 +20,7 @@ from .facts import DISCRIMINANT, PRODUCTS
 from .state import State
 
 Value = sp.Expr | Vec3
+X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 
 
 @dataclass(frozen=True)
@@ -207,6 +208,25 @@ def point(state: State, role: str, what: Any = None) -> Expect:
         target=("point", None),
         kind=f"point-{role}" if role != "point" else "point",
     )
+
+
+def at_point(what: str, expr: sp.Expr, state: State) -> Expect:
+    """An expression in x, y, z worked out at the point just found (``x + y = 2 ≤ 4``, a
+    triangle's inside test): its value at each point the working may find (where the line meets
+    the object, or the plane it tries) and at the student's own points (at their own t on their
+    own ray, or as they stated them)."""
+    xyz = (X, Y, Z)
+
+    def at(p: Vec3) -> sp.Expr:
+        return simplest(expr.subs(dict(zip(xyz, p, strict=True))))
+
+    facts = state.facts
+    found = [*facts.points, *(state.at(t, own=False) for t in facts.t_values)]
+    true = tuple(dict.fromkeys(at(p) for p in found if isinstance(p, Vec3)))
+    points, line = state.own_points()
+    own = [(at(p), line) for p in points]
+    own += [(at(s.value[1]), s.line) for s in state.points[-1:] if isinstance(s.value[1], Vec3)]
+    return Expect(what, "location", true, tuple(own))
 
 
 def own_point(state: State, role: str) -> list[tuple[Value, int | None]]:

@@ -5,9 +5,9 @@ student's own values (a miss from their equation with no real root, or their own
 
 from __future__ import annotations
 
-from ...core.exact import order_key, real_roots, sign, simplest
+from ...core.exact import T, order_key, real_roots, sign, simplest
 from ...parse.answer import vocabulary as V
-from ...parse.working import Line
+from ...parse.working import T_ENTRY, T_EXIT, Line
 from ..points import touches
 from . import subjects as S
 from .facts import DISCRIMINANT
@@ -26,15 +26,107 @@ def miss(number: int, state: State) -> Finding:
         return right("follows-own", "status", line=state.tvals.line)
     if state.equation is not None and not _real(state):
         return right("follows-own", "status", line=state.equation.line)
-    disc = state.quantities.get(DISCRIMINANT)  # their own b² − 4ac, once they have worked it out
+    disc = _negative_discriminant(state)
+    if disc is not None:
+        return right("follows-own", "status", line=disc)
+    return _meets(facts)
+
+
+def _negative_discriminant(state: State) -> int | None:
+    """The line of the student's own b² − 4ac, when it is negative and after their latest
+    equation (once they have worked it out, it decides)."""
+    disc = state.quantities.get(DISCRIMINANT)
     latest = state.equation.line if state.equation is not None else 0
     if disc is not None and disc.line >= latest and sign(simplest(disc.value)) < 0:
-        return right("follows-own", "status", line=disc.line)
+        return disc.line
+    return None
+
+
+def no_root(number: int, state: State) -> Finding:
+    """ "No real roots", "the square root of a negative": the line never meets the shape, as
+    its equation in t (the problem's, or the student's own, or their own b² − 4ac) says; a miss
+    claimed, so wrong where the ray meets it as "it misses" is (the answer checker's
+    ``miss-claimed``), and where the line meets it only behind the start (the roots are real)."""
+    facts = state.facts
+    state.claims.append(("miss", Stated(None, number, "no intersection")))
+    true = facts.equation
+    if true is None and "equation" not in facts.graph and not facts.graph.get("points", ()):
+        return right("note", "status")  # a problem with no equation in t (a mirror's)
+    if true is not None and not _roots(true):
+        return right("follows-true", "status")
+    eq = state.equation
+    if eq is not None and not _roots(eq.value.expr):
+        return right("follows-own", "status", line=eq.line)
+    disc = _negative_discriminant(state)
+    if disc is not None:
+        return right("follows-own", "status", line=disc)
+    found = facts.graph.crossings
+    items = found.items if found is not None else ()
+    if items and not any(c.ahead for c in items):  # the line's points, all behind the start
+        points = tuple(c.point for c in items)
+        return wrong(
+            "no-root-behind", "status", code="miss-claimed", points=points, shape=facts.noun
+        )
+    return _meets(facts)
+
+
+def _roots(e) -> bool:
+    """Whether an equation in t (left minus right) has a real root: 0 = −5, a parallel ray's,
+    has none, and 0 = 0 has every t."""
+    if T not in e.free_symbols:
+        return sign(simplest(e)) == 0
+    return bool(real_roots(e))
+
+
+def _meets(facts) -> Finding:
+    """A miss claimed where the ray meets the shape: where it does."""
     met = facts.graph.get("points", ())  # where the line meets it, not the planes it tries
     where = facts.first or (met[0] if met else None)
     if where is None:
         return right("note", "status")  # a mirror problem has nothing to miss
     return wrong("miss-wrong", "status", point=where, shape=facts.noun)
+
+
+def hit(number: int, state: State) -> Finding:
+    """ "The ray hits the box", "so it enters the box", said with no point: right where the ray
+    meets the shape; on a miss wrong, as the answer checker marks the word 'hits' there
+    (``missing-part``: the answer is no intersection), unless the student's own values say it
+    hits (their t_in ≤ t_out, or a root of theirs ahead, after a slip)."""
+    facts = state.facts
+    if facts.ray is None:
+        return right("note", "status")  # a normal at a given point: no ray to meet anything
+    if not facts.missed:
+        return right("follows-true", "status")
+    own = _own_hit(state)
+    if own is not None:
+        return right("follows-own", "status", line=own)
+    found = facts.graph.crossings
+    items = found.items if found is not None else ()
+    if items:  # the line meets it, but only behind the ray's start
+        points = tuple(c.point for c in items)
+        return wrong(
+            "hit-wrong-behind", "status", code="missing-part", points=points, shape=facts.noun
+        )
+    return wrong("hit-wrong", "status", code="missing-part", shape=facts.noun)
+
+
+def _own_hit(state: State) -> int | None:
+    """The line of the slip after which the student's own values say the ray meets the shape:
+    their t_in ≤ t_out with t_out ≥ 0, or a t of theirs ≥ 0; None when none says so."""
+    names = state.names
+    ins = [names[n] for n in sorted(T_ENTRY) if n in names]
+    outs = [names[n] for n in sorted(T_EXIT) if n in names]
+    if ins and outs:
+        t_in, t_out = ins[-1], outs[-1]
+        hits = sign(simplest(t_out.value - t_in.value)) >= 0 <= sign(simplest(t_out.value))
+        line = max(t_in.line, t_out.line)
+    else:
+        ts = state.own_ts()
+        if ts is None:
+            return None
+        hits, line = any(sign(simplest(t)) >= 0 for t in ts[0]), ts[1]
+    slips = [n for n in state.wrong_lines if n <= line]
+    return max(slips) if hits and slips else None
 
 
 def contained(number: int, state: State) -> Finding:
@@ -54,10 +146,13 @@ def _real(state: State) -> bool:
     return bool(roots) and any(sign(r) >= 0 for r in roots)
 
 
-def cross(number: int, state: State) -> list[Finding]:
+def cross(number: int, state: State, alone: bool = False) -> list[Finding]:
     """ "The ray crosses (passes through) the sphere": wrong where it only touches it, as the
-    answer checker marks it (``cross-claimed``); right from the student's own two roots."""
+    answer checker marks it (``cross-claimed``); right from the student's own two roots. On a
+    miss, with no point beside it (``alone``), a hit claimed (:func:`hit`)."""
     state.claims.append(("cross", Stated(None, number, "crosses")))
+    if state.facts.missed:
+        return [hit(number, state)] if alone else []
     found = state.facts.graph.crossings
     items = found.items if found is not None else ()
     if not touches(items):

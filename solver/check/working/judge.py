@@ -17,7 +17,7 @@ from . import subjects as S
 from .answer import keep_coordinates
 from .chains import judge_chain
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
-from .equations import judge_equation
+from .equations import judge_either, judge_equation
 from .findings import Finding, LineCheck, right, wrong
 from .intervals import judge_interval
 from .numbers import RULES
@@ -97,6 +97,7 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
     state.carried = trailing_role(line)
     findings: list[Finding] = []
     t_chains = {id(c): run for run in _t_runs(line) for c in run}
+    t_chains |= {id(c): run for run in _either_runs(line, state) for c in run}
     for i, part in enumerate(line.parts):
         if not isinstance(part, Chain):
             continue
@@ -127,9 +128,12 @@ def _chain_findings(part, i, line, number, state, roles, t_chains, before) -> li
     if not roles.get(i) and S.restated(part, line, state):
         return [right("note", "")]
     if id(part) in t_chains:
-        if part is t_chains[id(part)][0]:  # y = 10: 3 + t = 10, t = 7: after its equation
-            findings += judge_t(t_chains[id(part)], line, number, state)
-            state.last = None
+        run = t_chains[id(part)]
+        if part is run[0] and _is_t_values(part):  # y = 10: 3 + t = 10, t = 7: after its equation
+            findings += judge_t(run, line, number, state)
+        elif part is run[0]:  # t − 2 = 1 or t − 2 = −1: one equation
+            findings += judge_either(run, line, number, state)
+        state.last = None
         return findings
     if part.label is not None and part.label.name in T_ENTRY | T_EXIT and not part.continued:
         findings += judge_entry_t(part, line, number, state)  # t_in = 5, t_out = 7
@@ -186,6 +190,30 @@ def _t_runs(line: Line) -> list[list[Chain]]:
             runs.append([])
         listing = False
     return runs
+
+
+def _either_runs(line: Line, state: State) -> list[list[Chain]]:
+    """The runs of two or more equations in t joined by 'or' (``t − 2 = 1 or t − 2 = −1``):
+    equations any of which may hold, judged as one."""
+    runs: list[list[Chain]] = [[]]
+    joined = False
+    for part in line.parts:
+        if not isinstance(part, Chain):
+            joined = bool(runs[-1]) and part.words == ("or",)
+            if not joined:
+                runs.append([])
+            continue
+        equation = part.label is None and not part.continued and part.relation is None
+        try:
+            equation = equation and len(part.members) == 2 and _in_t(part, line, state)
+        except RaysolveError:
+            equation = False  # judged, and said, where it stands
+        if equation and (joined or not runs[-1]):
+            runs[-1].append(part)
+        else:
+            runs.append([part] if equation else [])
+        joined = False
+    return [run for run in runs if len(run) > 1]
 
 
 def _is_t_values(chain: Chain) -> bool:

@@ -7,9 +7,10 @@ from __future__ import annotations
 from typing import Any
 
 from ...core.crossings import Event
-from ...core.exact import degree, nearest, real_roots, same
-from ...core.vector import Vec3
-from ...parse.working import T_ENTRY, Chain, Line, places_of
+from ...core.exact import T, degree, nearest, real_roots, same
+from ...core.vector import AXES, Vec3
+from ...core.working import Sym, eq
+from ...parse.working import T_ENTRY, Chain, Line, Words, places_of
 from ...printing import fmt
 from ..diagnose import how_short
 from .expect import own_plane_t
@@ -60,7 +61,10 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
             texts.append(member_k.text if len(last) == 1 else fmt(v, "unicode"))
     prev = state.previous()
     step = _t_step(line, state.equation)
-    if prev is not None and _covers_previous(values, places, prev):
+    face = _on_face(chains, values, places, texts, line, state)
+    if face:  # t = 0 on y = 0: the t of that plane, whatever the line before
+        findings = face + findings
+    elif prev is not None and _covers_previous(values, places, prev):
         rounded = _note_rounding(values, texts, _roots_of(prev), state)
         key = "follows-previous" if rounded is None else "follows-previous-rounded"
         findings.insert(0, right(key, step, line=prev.line, **(rounded or {})))
@@ -82,6 +86,59 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
     state.t_seen.append(Stated(tuple(values), number, state.tvals.text))
     return findings
+
+
+#: words that put a plane beside a t: "t = 0 on y = 0", "t = 8 at x = 5", "t_y = 2 (y = 4 face)"
+BESIDE = {"on", "at", "through", "face", "plane"}
+
+
+def named_face(chains: list[Chain], line: Line, state: State) -> tuple[int, Any] | None:
+    """The plane ``x = k`` (a face) a line names just after its t values, with words that put
+    it beside them ('t = 0 on y = 0', 't_y = 2 (y = 4 face)'): its axis and k."""
+    after = line.parts[line.parts.index(chains[-1]) + 1 :]
+    words: set[str] = set()
+    for k, part in enumerate(after):
+        if isinstance(part, Words):
+            words |= set(part.words)
+            continue
+        label = part.label
+        if label is None or label.name not in AXES or label.arg is not None:
+            return None
+        if len(part.members) != 1 or part.continued or part.relation is not None:
+            return None
+        value = evaluate(line, part.members[0], state)[0]
+        if isinstance(value, Vec3) or value.free_symbols:
+            return None
+        later = after[k + 1] if k + 1 < len(after) else None  # "(y = 4 face)"
+        words |= set(later.words) if isinstance(later, Words) else set()
+        return (AXES.index(label.name), value) if words & BESIDE else None
+    return None
+
+
+def _on_face(chains, values, places, texts, line: Line, state: State) -> list[Finding]:
+    """A t said to be where the line crosses a plane x = k (``t = 0 on y = 0``): the student's
+    own ray (P(t)) must be on it there, whatever the line before it (that plane's equation is
+    the one the t solves)."""
+    named = named_face(chains, line, state) if len(values) == 1 else None
+    if named is None:
+        return []
+    axis, value = named
+    found = []
+    for own in (False, True):
+        coords = state.coordinates(own)
+        along = coords[axis] if coords is not None else None
+        roots = real_roots(along - value) if along is not None and T in along.free_symbols else ()
+        found.append(roots[0] if len(roots) == 1 else None)
+    true, mine = found
+    if true is not None and agrees(values[0], true, places[0]):
+        return [right("follows-true", "face")]
+    if mine is not None and agrees(values[0], mine, places[0]) and state.coords is not None:
+        return [right("follows-own", "face", line=state.coords.line)]
+    if mine is None:
+        return []  # a plane their ray never crosses (or runs in): nothing said of its t
+    return [
+        wrong("t-face-wrong", "face", face=eq(Sym(AXES[axis]), value), right=mine, given=texts[0])
+    ]
 
 
 def _listed_on(chains: list[Chain], line: Line, state: State) -> tuple[tuple, tuple[str, ...]]:

@@ -202,6 +202,9 @@ def classify(tokens: list[Token], basis: bool = False) -> list[str]:
     units = ("i", "j", "k") if basis else ()
     basic = ["math" if t.kind == "name" and t.text in units else _basic(t) for t in tokens]
     _prose_brackets(tokens, basic)
+    for i, tok in enumerate(tokens[:-1]):  # "sqrt of a negative": the word, not a root of a value
+        if (tok.kind == "sqrt" or tok.text == "sqrt") and basic[i + 1] == "word":
+            basic[i] = "word"
     for i, tok in enumerate(tokens[:-1]):  # sin(t), sqrt(2): a name touching '(' is maths,
         after = tokens[i + 1]  # so the parser says what it knows of it (point(s) is words)
         if basic[i] == "word" and after.kind == "(" and after.pos == tok.end:
