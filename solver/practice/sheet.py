@@ -72,7 +72,7 @@ _BRACKETS = re.compile(r"\([^()]*\)")
 
 def _question_in(ex: Exercise, fmt: str) -> str:
     """The question with its maths printed for ``fmt`` and its words escaped for it."""
-    from ..render.documents.text import TEXT, inline_math
+    from ..render.documents.text import TEXT, inline_math, with_maths
 
     _, solution, _ = solved(parse_id(ex.id))
     pieces: list[str] = []
@@ -81,10 +81,7 @@ def _question_in(ex: Exercise, fmt: str) -> str:
         pieces.append(TEXT[fmt](value) if isinstance(value, str) else inline_math(value, fmt))
         return f"{_MARK}{len(pieces) - 1}{_MARK}"
 
-    words = str(TEXT[fmt](question(ex.kind, solution.problem, ex.input, show)))
-    for i, piece in enumerate(pieces):
-        words = words.replace(f"{_MARK}{i}{_MARK}", str(piece))
-    return words
+    return with_maths(question(ex.kind, solution.problem, ex.input, show), pieces, fmt)
 
 
 def render_sheet(problems: Sequence[Exercise], fmt: str, title: str) -> str:

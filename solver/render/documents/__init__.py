@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import base64
 import io
+import os
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -25,7 +26,7 @@ from markupsafe import Markup
 
 from ...core.results import Solution
 from ...errors import RaysolveError, xml_safe
-from ...fileout import write_all
+from ...fileout import OutputError, OutputExists, check_outputs, write_all
 from ...resources import templates_dir
 from .model import ItemView, item_view
 from .text import FORMATS, TEXT
@@ -35,6 +36,7 @@ __all__ = [
     "DocItem",
     "emit_solution",
     "diagrams_available",
+    "document_files",
     "exercise_item",
     "render_document",
     "save_plot",
@@ -133,7 +135,34 @@ def _views(items: list[DocItem], fmt: str, diagrams: bool, done=None) -> list[It
         views.append(item_view(item, fmt, i, _figure(item.solution, fmt) if diagrams else None))
         if done is not None:  # a progress bar: a diagram takes a second or two
             done(i + 1)
-    return views
+    return _unique_ids(views) if fmt == "html" else views
+
+
+_SVG_ID = re.compile(r'<title id="(rs[0-9a-f]+)-title">')
+
+
+def _unique_ids(views: list[ItemView]) -> list[ItemView]:
+    """No two HTML ids alike in one page: an exercise given twice (or two with the same
+    picture) gets ``plane-example-2`` and its picture's ids ``rs1a2b3c4d-2-title``."""
+    used: set[str] = set()
+
+    def fresh(ident: str) -> str:
+        new, n = ident, 1
+        while new in used:
+            n += 1
+            new = f"{ident}-{n}"
+        used.add(new)
+        return new
+
+    out = []
+    for view in views:
+        figure = view.figure
+        svg = (figure or {}).get("svg")
+        m = _SVG_ID.search(svg or "")
+        if m and (new := fresh(m[1])) != m[1]:
+            figure = {**figure, "svg": Markup(svg.replace(f"{m[1]}-", f"{new}-"))}
+        out.append(replace(view, anchor=fresh(view.anchor), figure=figure))
+    return out
 
 
 def _css() -> str:
@@ -204,6 +233,33 @@ def _figure_files(text: str, path: Path) -> tuple[str, list[tuple[Path, bytes]]]
     return _MD_FIGURE.sub(to_file, text), files
 
 
+def document_files(text_or_bytes: str | bytes, path, force: bool = False) -> list[tuple]:
+    """The files a document is written as: itself, then (Markdown) its diagrams, each checked
+    like the document (:func:`~solver.fileout.check_outputs`), a diagram's message naming
+    the document it belongs to, since the user never named it."""
+    target = Path(path)
+    files: list[tuple[Path, bytes]] = []
+    data = text_or_bytes
+    if isinstance(data, str) and target.suffix.lower() in (".md", ".markdown"):
+        data, files = _figure_files(data, target)
+    check_outputs(target, force=force)
+    for figure, _ in files:  # named after the document: the user never named them
+        where = f"{figure}, where {target.name}'s diagram goes,"
+        if _is_dir(figure):
+            raise OutputError(f"{where} is a folder: move it, or give the document another name")
+        if not force and os.path.lexists(figure):
+            raise OutputExists(f"{where} already exists; pass --force to overwrite it")
+    check_outputs(*(f for f, _ in files), force=force)
+    return [(target, data), *files]
+
+
+def _is_dir(path: Path) -> bool:
+    try:
+        return path.is_dir()
+    except OSError:
+        return False
+
+
 def write_document(text_or_bytes: str | bytes, path, force: bool = False) -> Path:
     """Write a document (or a picture) atomically; an existing file only with ``force``.
 
@@ -212,12 +268,7 @@ def write_document(text_or_bytes: str | bytes, path, force: bool = False) -> Pat
     are written as one (:func:`~solver.fileout.write_all`): an interrupted run leaves none of
     them, so nothing stops the next.
     """
-    target = Path(path)
-    files: list[tuple[Path, bytes]] = []
-    data = text_or_bytes
-    if isinstance(data, str) and target.suffix.lower() in (".md", ".markdown"):
-        data, files = _figure_files(data, target)
-    return write_all([(target, data), *files], force=force)[0]  # all of them, or none
+    return write_all(document_files(text_or_bytes, path, force), force=force)[0]
 
 
 def emit_solution(

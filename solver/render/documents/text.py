@@ -17,68 +17,12 @@ from markupsafe import Markup, escape
 from ...core.derivation import Derivation, Step
 from ...printing import to_latex, to_mathml
 from ...words import fill, step_sentence, title
+from .latex import TexUnsupported, tex_text
 
 FORMATS = ("md", "tex", "html")
+__all__ = ["FORMATS", "TEXT", "TexUnsupported", "html_text", "md_text", "tex_text"]
 
-# The notes' symbols in running text, as LaTeX (inline maths works in pdflatex and MathJax).
-_TEX_SYMBOLS = {
-    "·": r"$\cdot$",
-    "−": r"$-$",
-    "–": "--",
-    "—": "---",
-    "‖": r"$\|$",
-    "≤": r"$\leq$",
-    "≥": r"$\geq$",
-    "≠": r"$\neq$",
-    "≈": r"$\approx$",
-    "²": r"$^{2}$",
-    "³": r"$^{3}$",
-    "√": r"$\surd$",
-    "∈": r"$\in$",
-    "±": r"$\pm$",
-    "→": r"$\to$",
-    "∞": r"$\infty$",
-    "₀": r"$_0$",
-    "ℝ": r"$\mathbb{R}$",
-    "…": r"\ldots{}",
-    "§": r"\S{}",
-    "Ω": r"$\Omega$",
-    "Π": r"$\Pi$",
-    "α": r"$\alpha$",
-    "θ": r"$\theta$",
-    "π": r"$\pi$",
-    "×": r"$\times$",
-    "“": "``",
-    "”": "''",
-    "‘": "`",
-    "’": "'",
-}
-_TEX_SPECIAL = {
-    "\\": r"\textbackslash{}",
-    "{": r"\{",
-    "}": r"\}",
-    "$": r"\$",
-    "&": r"\&",
-    "#": r"\#",
-    "^": r"\^{}",
-    "_": r"\_",
-    "%": r"\%",
-    "~": r"\~{}",
-    "<": r"$<$",
-    ">": r"$>$",
-}
-_TEX = str.maketrans(_TEX_SPECIAL | _TEX_SYMBOLS)
 _MD_SPECIAL = re.compile(r"([\\`*_\[\]$<])")
-
-
-def tex_text(text: str) -> str:
-    """Running text for LaTeX: its special characters escaped, the notes' symbols as commands.
-
-    Any other character outside Latin-1 (which pdflatex's utf8 input cannot typeset) becomes a
-    ``?`` rather than breaking the document.
-    """
-    out = text.translate(_TEX)
-    return "".join(c if ord(c) < 256 else "?" for c in out)
 
 
 def md_text(text: str) -> str:
@@ -123,9 +67,15 @@ def _sentence(fmt: str, render: Callable[[Callable[[Any], str]], str]) -> str:
         maths.append(inline_math(value, fmt))
         return f"\x00{len(maths) - 1}\x00"
 
-    words = str(TEXT[fmt](render(show)))
-    out = re.sub("\x00([0-9]+)\x00", lambda m: maths[int(m[1])], words)
+    out = with_maths(render(show), maths, fmt)
     return Markup(out) if fmt == "html" else out
+
+
+def with_maths(words: str, maths: list[str], fmt: str) -> str:
+    """``words`` escaped for ``fmt`` around its markers (``\x00N\x00``), each replaced by the
+    printed ``maths[N]``, which is never escaped."""
+    parts = re.split("\x00([0-9]+)\x00", words)
+    return "".join(maths[int(p)] if i % 2 else str(TEXT[fmt](p)) for i, p in enumerate(parts))
 
 
 def sentence(step: Step, fmt: str) -> str:
