@@ -51,23 +51,26 @@ def _exists(path: Path) -> bool:
         return False
 
 
-def _folder_error(target: Path) -> OutputError:
-    return OutputError(
-        f"{target} is a folder, not a file: give a file name such as {target / 'out'}"
-        f"{target.suffix or ''}"
-    )
+def _folder_error(target: Path, ending: str = "") -> OutputError:
+    """``target`` is a folder: a name in it is suggested, with the ``ending`` the command takes."""
+    hint = f"a file name such as {target / 'out'}{ending}"
+    if target.suffix:  # 'x.md/out.md' would be no better
+        hint = "the name of a file, not of a folder"
+    return OutputError(f"{target} is a folder, not a file: give {hint}")
 
 
-def refuse_existing(*paths: str | os.PathLike | None, force: bool = False) -> None:
+def refuse_existing(
+    *paths: str | os.PathLike | None, force: bool = False, ending: str = ""
+) -> None:
     """Raise ``OutputExists`` for the first of ``paths`` that exists (None skipped), unless
-    ``force``; a folder is refused even with ``force``. A command checks every output this way
-    before it starts its work; the write itself decides again (:func:`write_atomic`)."""
+    ``force``; a folder is refused even with ``force`` (``ending``, the one the command writes,
+    makes the file name it suggests), a device or FIFO always."""
     for path in paths:
         if path is None:
             continue
         target = Path(path)
         if _is_folder(target):
-            raise _folder_error(target)
+            raise _folder_error(target, ending)
         if not force and _exists(target):
             raise OutputExists(f"{path} already exists; pass --force to overwrite it")
         special = _special(target)
@@ -76,6 +79,19 @@ def refuse_existing(*paths: str | os.PathLike | None, force: bool = False) -> No
                 f"{_short(target)} is {special}, not a regular file: raysolve replaces only "
                 "regular files, even with --force"
             )
+
+
+def check_outputs(*paths: str | os.PathLike | None, force: bool = False, ending: str = "") -> None:
+    """Every output a command will write, checked before it writes or prints anything (None
+    skipped): :func:`refuse_existing`, and each one's folder must exist. The write itself
+    decides again (:func:`write_all`)."""
+    refuse_existing(*paths, force=force, ending=ending)
+    for target in (Path(p) for p in paths if p is not None):
+        folder = target.parent if str(target.parent) else Path(".")
+        if not _is_folder(folder):
+            problem = "is not a folder" if _exists(folder) else "does not exist"
+            where = folder if _exists(folder) else f"the folder {_short(folder)}"
+            raise OutputError(f"cannot write {_short(target)}: {where} {problem}")
 
 
 def _special(path: Path) -> str | None:
@@ -277,15 +293,7 @@ def write_all(
     :class:`OutputExists` is raised: nothing is left that would stop the next run.
     """
     targets = [Path(p) for p, _ in files]
-    refuse_existing(*targets, force=force)
-    for target in targets:
-        folder = target.parent if str(target.parent) else Path(".")
-        if not _is_folder(folder):
-            if _exists(folder):
-                raise OutputError(f"cannot write {_short(target)}: {folder} is not a folder")
-            raise OutputError(
-                f"cannot write {_short(target)}: the folder {_short(folder)} does not exist"
-            )
+    check_outputs(*targets, force=force)
     for folder in {t.parent if str(t.parent) else Path(".") for t in targets}:
         _sweep(folder)
     pending: list[_Pending] = []
@@ -376,17 +384,14 @@ def _folder_lock(folder: Path) -> Iterator[None]:
 def write_atomic(
     path: str | os.PathLike, data: str | bytes | Iterable[str], force: bool = False
 ) -> Path:
-    """Write ``data`` to ``path`` whole, or not at all.
-
-    Refuses (``OutputExists``) when the file exists and ``force`` is false, so a user's file is
-    never lost; of several runs writing the same new name at once, exactly one succeeds. A
-    failure part-way leaves the old file, if any, untouched, and no temporary file.
-    """
+    """Write ``data`` to ``path`` whole, or not at all (see the module): never over a file
+    unless ``force``; a failure part-way leaves the old file, if any, and no temporary file."""
     return write_all([(path, data)], force)[0]
 
 
 __all__ = [
     "OutputError",
+    "check_outputs",
     "OutputExists",
     "refuse_existing",
     "write_all",

@@ -169,7 +169,7 @@ def test_output_to_a_folder_says_it_is_a_folder_even_with_force(here):
                 "adir",
                 *force,
             ),
-            "adir is a folder, not a file: give a file name such as adir/out",
+            "adir is a folder, not a file: give a file name such as adir/out.html",
         )
 
 

@@ -9,9 +9,9 @@ from typing import Annotated
 import typer
 
 from ..errors import RaysolveError, shown
-from ..fileout import write_atomic
+from ..fileout import check_outputs, write_atomic
 from .common import console, friendly
-from .practice import Kind, Level  # the kinds and levels of a practice set, said once
+from .practice import Kind, Level, check_student  # a practice set's options, said once
 
 EPILOG = (
     "Examples: raysolve export moodle --all -o notes.xml ; "
@@ -44,7 +44,8 @@ def moodle(
     seed: Annotated[int, typer.Option("--seed", help="The practice set's seed.")] = 0,
     count: Annotated[int, typer.Option("--count", help="Problems in the practice set.")] = 5,
     student: Annotated[
-        str | None, typer.Option("--student", help="A student's own practice variant.")
+        str | None,
+        typer.Option("--student", callback=check_student, help="A student's own practice variant."),
     ] = None,
     output: Annotated[
         Path | None, typer.Option("-o", "--output", help="The .xml file (default: stdout).")
@@ -72,6 +73,18 @@ def moodle(
     from ..check.settings import NO_COURSE, load_course
     from ..export.moodle import quiz_xml
 
+    if student is not None and practice is None:
+        raise RaysolveError(
+            "--student goes with --practice KIND (a student's own variant of a practice set); "
+            "exercises are the same for every student"
+        )
+    if any(part.strip() in ("", ".", "..") for part in category.split("/")):
+        raise RaysolveError(
+            f"--category {shown(category)!r} is not a category name: give a name such as "
+            "'raysolve' or 'ray tracing/week 3' (a / starts a subcategory)"
+        )
+    if output is not None:
+        check_outputs(output, force=force, ending=".xml")
     chosen = [catalogue.find(i) for i in ids or []]
     if all_:
         chosen += list(catalogue.catalogue().values())

@@ -9,6 +9,7 @@ import typer
 
 from .. import catalogue
 from ..errors import shown
+from ..fileout import check_outputs
 from .common import err_console, fail, friendly
 from .options import DocFormat, format_for
 from .working import WorkingOpt, with_working
@@ -63,6 +64,8 @@ def register(app: typer.Typer) -> None:
         )
         from ..render.progress import progress
 
+        if output is not None:  # every output checked before the work (a folder first)
+            check_outputs(output, force=force, ending=f".{format.value if format else 'html'}")
         format = format_for(format, output)
         ids = list(ids or [])
         if all_ and ids:

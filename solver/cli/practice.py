@@ -10,7 +10,7 @@ from typing import Annotated
 import typer
 
 from ..errors import RaysolveError, shown
-from ..fileout import refuse_existing, write_atomic
+from ..fileout import check_outputs, write_all
 from ..practice import KINDS, MAX_SEED, practice_set, student_tag
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 from .options import DocFormat, implied_format
@@ -33,11 +33,23 @@ class Level(StrEnum):
     hard = "hard"
 
 
-def _refuse_existing(paths: list[Path], force: bool) -> None:
-    """Check every output before writing any, so a refused run writes nothing."""
-    if len(set(paths)) < len(paths):
+def _check_outputs(output: Path | None, answers: Path | None, fmt, force: bool) -> None:
+    """Check every output before writing or printing any, so a refused run leaves nothing."""
+    if output is not None and output == answers:
         raise RaysolveError("-o and --answers must name different files")
-    refuse_existing(*paths, force=force)
+    for path, asked in ((output, fmt), (answers, None)):
+        if path is not None:
+            ending = implied_format(path, asked)
+            check_outputs(path, force=force, ending=f".{ending or 'txt'}")
+
+
+def _files(text: str, path: Path, fmt: str | None, force: bool) -> list[tuple]:
+    """What writing ``text`` to ``path`` writes: a document with its diagrams, or plain text."""
+    if fmt is None:
+        return [(path, text)]
+    from ..render.documents import document_files
+
+    return document_files(text, path, force)
 
 
 def _answer_key(problems, fmt: str | None, title: str, diagrams: bool) -> str:
@@ -68,16 +80,9 @@ def _answer_key(problems, fmt: str | None, title: str, diagrams: bool) -> str:
     return "\n".join(parts) + "\n"
 
 
-def _write(text: str, path: Path, fmt: str | None, force: bool) -> None:
-    if fmt is not None:
-        from ..render.documents import write_document
-
-        write_document(text, path, force)
-    else:
-        write_atomic(path, text, force)
-
-
-def _check_student(name: str | None) -> str | None:
+def check_student(name: str | None) -> str | None:
+    """``--student``: a name with a letter or digit (its tag is what ids carry); the one rule
+    for every command that takes one (practice, export moodle)."""
     if name is not None and not student_tag(name):
         raise typer.BadParameter("a student's name needs at least one letter or digit")
     return name
@@ -103,7 +108,7 @@ def register(app: typer.Typer) -> None:
         student: Annotated[
             str | None,
             typer.Option(
-                callback=_check_student, help="A student's name: their own variant of the set."
+                callback=check_student, help="A student's name: their own variant of the set."
             ),
         ] = None,
         format: Annotated[
@@ -129,8 +134,9 @@ def register(app: typer.Typer) -> None:
         """New practice problems in the notes' style, each with an id, and an answer key."""
         if json and (format or output):
             raise RaysolveError("--json prints the set; leave out --format and -o")
-        _refuse_existing([p for p in (output, answers) if p is not None], force)
+        _check_outputs(output, answers, format, force)
         chosen = seed if seed is not None else secrets.randbelow(10**6)
+        from ..practice.sheet import cli_words
         from ..words import wording  # loads the working's model (sympy): not at registration
 
         problems = practice_set(kind.value, level.value, chosen, count, student)
@@ -139,39 +145,55 @@ def register(app: typer.Typer) -> None:
         whose = "-student" if student else ""  # a student's own variant says whose it is
         if student:
             names["student"] = student
-        if json:
-            print_json(_set_json(kind.value, level.value, chosen, student, problems))
-        else:
-            _show_problems(problems, format, output, plain, force, names, count)
+        # Everything is made, and every file checked, before anything is written or printed.
+        files, said = [], []
+        sheet = None if json else _sheet(problems, format, output, plain, names, count)
+        if output is not None and sheet is not None:
+            files += _files(sheet[1], output, sheet[0], force)
+            said.append(cli_words("sheet-written", path=shown(str(output))))
         if answers is not None:
-            from ..practice.sheet import cli_words
-
             fmt = implied_format(answers)
             title = cli_words(f"answers-title{whose}", **names)
-            key = _answer_key(problems, fmt, title, diagrams)
-            _write(key, answers, fmt, force)
-            err_console().print(
-                cli_words("answers-written", path=shown(str(answers))), markup=False
-            )
+            files += _files(_answer_key(problems, fmt, title, diagrams), answers, fmt, force)
+            said.append(cli_words("answers-written", path=shown(str(answers))))
+        _write_all(files, force)
+        if json:
+            print_json(_set_json(kind.value, level.value, chosen, student, problems))
+        elif output is None and sheet is not None:
+            if sheet[0] is not None:
+                typer.echo(sheet[1], nl=False)
+            else:
+                console(plain).print(sheet[1])
+        for line in said:
+            err_console().print(line, markup=False)
 
 
-def _show_problems(problems, fmt, output, plain, force, names, count) -> None:
+def _sheet(problems, fmt, output, plain, names, count) -> tuple:
+    """The problems as they are shown: (document format, its text), or (None, the plain text
+    to write or the renderable to print)."""
     from ..practice.sheet import ProblemList, cli_words, render_sheet
 
     whose = "-student" if "student" in names else ""
     heading = cli_words(f"heading{whose}", count=count, **names)
     doc_fmt = implied_format(output, fmt) if output else (fmt.value if fmt else None)
     if doc_fmt is not None:
-        text = render_sheet(problems, doc_fmt, cli_words(f"sheet-title{whose}", **names))
-    else:
-        text = ProblemList(heading, problems, plain=plain or output is not None).plain_text()
+        return doc_fmt, render_sheet(problems, doc_fmt, cli_words(f"sheet-title{whose}", **names))
     if output is not None:
-        _write(text, output, doc_fmt, force)
-        err_console().print(cli_words("sheet-written", path=shown(str(output))), markup=False)
-    elif doc_fmt is not None:
-        typer.echo(text, nl=False)
-    else:
-        console(plain).print(ProblemList(heading, problems, plain=plain))
+        return None, ProblemList(heading, problems, plain=True).plain_text()
+    return None, ProblemList(heading, problems, plain=plain)
+
+
+def _write_all(files: list[tuple], force: bool) -> None:
+    """The sheet, the key and their diagrams, written as one: all of them or none."""
+    if not files:
+        return
+    names = [Path(f) for f, _ in files]
+    for i, name in enumerate(names):
+        if name in names[:i]:
+            raise RaysolveError(
+                f"{shown(str(name))} would be written twice: rename -o or --answers"
+            )
+    write_all(files, force)
 
 
 def _set_json(kind: str, level: str, seed: int, student: str | None, problems) -> dict:
