@@ -53,12 +53,34 @@ def answer(asks: tuple[Ask, ...], swap: int | None = None, value: Any = None) ->
     return ", ".join(parts) if parts else None
 
 
-def _sentence(exercise_id: str, text: str, course: Course) -> str | None:
+def _notes_forms(asks: tuple[Ask, ...], swap: int, value: Any) -> dict[str, str]:
+    """Each vector (and coordinate) typed in an answer, as typed (``1/sqrt(3)``) → as the notes
+    print it (``1/√3``): the checker's sentence quotes what was typed, and a student reads the
+    notes' forms, as in the rest of the feedback."""
+    forms: dict[str, str] = {}
+    for i, ask in enumerate(asks):
+        if ask.number is None and not ask.choices:
+            vector = value if i == swap else ask.vector
+            for v in (vector, *vector):
+                forms[fmt(v, "ascii")] = fmt(v, "unicode")
+    return forms
+
+
+def _sentence(exercise_id: str, text: str, course: Course, forms: dict[str, str]) -> str | None:
     verdict = check_exercise(exercise_id, text, course=course)
     named = [d for d in verdict.diagnoses if d.code not in PLAIN]
     if verdict.correct or not named:
         return None
-    return " ".join(dict.fromkeys(say("diagnosis", d.key, d.values) for d in named))
+    return " ".join(
+        dict.fromkeys(
+            say(
+                "diagnosis",
+                d.key,
+                {k: forms.get(v, v) if type(v) is str else v for k, v in d.values.items()},
+            )
+            for d in named
+        )
+    )
 
 
 def why(exercise_id: str, asks: tuple[Ask, ...], course: Course) -> dict[int, dict]:
@@ -70,7 +92,7 @@ def why(exercise_id: str, asks: tuple[Ask, ...], course: Course) -> dict[int, di
         vectors = []
         for m in ask.mistakes:
             text = answer(asks, i, m)
-            sentence = text and _sentence(exercise_id, text, course)
+            sentence = text and _sentence(exercise_id, text, course, _notes_forms(asks, i, m))
             if sentence:
                 vectors.append((m, sentence))
         if vectors:
@@ -78,7 +100,7 @@ def why(exercise_id: str, asks: tuple[Ask, ...], course: Course) -> dict[int, di
         choices = {}
         for c in ask.choices[1:]:
             text = answer(asks, i, c)
-            sentence = text and _sentence(exercise_id, text, course)
+            sentence = text and _sentence(exercise_id, text, course, _notes_forms(asks, i, c))
             if sentence:
                 choices[c] = sentence
         if choices:
