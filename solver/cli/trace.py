@@ -126,7 +126,7 @@ def register(app: typer.Typer) -> None:
 
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-        from ..fileout import refuse_existing, write_atomic
+        from ..fileout import check_outputs, write_atomic
         from ..limits import check_render, counted_render
         from ..render.image import image_bytes, image_format
         from ..render.progress import shows
@@ -134,11 +134,14 @@ def register(app: typer.Typer) -> None:
         from ..scene.effects import Counts, effects_for
         from ..scene.picture import render as draw
         from ..scene.png import to_rgb8
+        from ..scene.reader import SceneError
 
         sc = load_scene(scene)
+        if sc.camera is None:  # said as every scene error is, before any work
+            raise SceneError(scene.name, None, "the scene has no [camera], so it cannot be drawn")
         w, h = parse_size(size) if size else sc.size
         check_render(sc, (w, h))  # pixels × bounces × objects, before any work
-        refuse_existing(output, force=force)
+        check_outputs(output, force=force, ending=".png")
         kind = image_format(output)  # .jpg gets JPEG bytes, or a refusal before drawing
         counts = counted_render(Counts(), sc, (w, h))  # the rays traced, Fresnel splits too
         start = time.perf_counter()

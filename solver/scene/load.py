@@ -68,14 +68,13 @@ def load_scene(path: str | Path) -> Scene:
             None,
             f"the file is larger than {MAX_SCENE_BYTES // 1024} KB: too big for a scene",
         )
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise SceneError(str(given), None, "this is not a text file (a scene is TOML)") from None
-    return parse_scene(text, path.name)
+    from .reader import scene_text  # UTF-8, a byte-order mark dropped
+
+    return parse_scene(scene_text(data, path.name), path.name)
 
 
 def parse_scene(text: str, source: str = "scene.toml") -> Scene:
+    text = text.removeprefix("\ufeff")  # a byte-order mark, as Windows editors write one
     if len(text) > MAX_SCENE_BYTES:
         raise SceneError(source, None, f"the text is longer than {MAX_SCENE_BYTES // 1024} KB")
     check_shape(source, text)

@@ -31,6 +31,24 @@ class SceneError(RaysolveError):
         super().__init__(f"{where}: {message}")
 
 
+def scene_text(data: bytes, source: str) -> str:
+    """A scene file's text: UTF-8, with the byte-order mark some editors write dropped; a text
+    in another encoding (Latin-1, Windows-1252) is said to be one, with the line of its first
+    such byte, and a binary file (with a NUL byte) is not text at all."""
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        if b"\x00" in data:
+            raise SceneError(source, None, "this is not a text file (a scene is TOML)") from None
+        line = data[: err.start].count(b"\n") + 1
+        raise SceneError(
+            source,
+            line,
+            f"this text is not UTF-8 (byte 0x{data[err.start]:02X}): save the file as UTF-8, "
+            "which TOML requires",
+        ) from None
+
+
 class _Lines:
     """Where each table and key is in the text: (table, index, key) → 1-based line."""
 

@@ -31,6 +31,32 @@ _SAID = {
     fx.FRESNEL: "the Fresnel split",
 }
 N, L_ = Sym("n", vector=True), Sym("L", vector=True)
+_TEX = {c: "\\" + c for c in "{}$&#_%"} | {"\\": r"\textbackslash{}", "^": r"\^{}", "~": r"\~{}"}
+
+
+class Name(Sym):
+    """A name from the scene file (the scene's, an object's, a light's): text, printed as it
+    is in every style (``week3``, never ``week₃`` as the symbol P0 is P₀)."""
+
+    def _sympystr(self, printer) -> str:
+        return self.name
+
+    def _latex(self, printer) -> str:
+        return r"\text{" + "".join(_TEX.get(c, c) for c in self.name) + "}"
+
+    def _mathml_presentation(self, printer):
+        el = printer.dom.createElement("mtext")
+        el.appendChild(printer.dom.createTextNode(self.name))
+        return el
+
+
+def _light_words(name: str) -> dict[str, Name]:
+    """A light in a sentence: 'the light lamp', or 'light 1' (its default name, like any that
+    starts with the word light, already says what it is)."""
+    said = name if name.split(" ", 1)[0].lower() == "light" else f"the light {name}"
+    return {"light": Name(said), "Light": Name(said[0].upper() + said[1:])}
+
+
 COS = Label("cos(theta)", "cos θ", r"\cos\theta")
 
 
@@ -53,14 +79,14 @@ def _row(prim, found: Crossings, shadow: bool = False) -> Listing:
         said = "in the way" if inside else "not between"
     else:
         said = {"ahead": "ahead", "left": "t = 0 only", "behind": "behind"}.get(verdict(found))
-    items = [Sym(prim.name), Sym(prim.shape.kind), ts]
+    items = [Name(prim.name), Sym(prim.shape.kind), ts]
     if found.items:
         items.append(Sym(said))
     return Listing(tuple(items))
 
 
 def derivation(scene, ray: Ray, segments: list[Segment], colour, effects, **title) -> Derivation:
-    w = Working("scene-trace", scene=Sym(scene.name), ray=ray, **title)
+    w = Working("scene-trace", scene=Name(scene.name), ray=ray, **title)
     names = tuple(Sym(_SAID.get(e, e)) for e in effects)
     w.step("scene-effects" if effects else "scene-no-effects", effects=names)
     for seg in segments:
@@ -86,7 +112,7 @@ def _segment(w: Working, scene, seg: Segment) -> None:
     w.step(
         "scene-nearest",
         eq(Applied(P, seg.t), seg.point),
-        object=Sym(prim.name),
+        object=Name(prim.name),
         material=Sym(prim.material.kind),
         t=seg.t,
     )
@@ -96,14 +122,14 @@ def _segment(w: Working, scene, seg: Segment) -> None:
         if p is not prim and f.next is not None and compare(f.next.t, seg.t) == 0
     ]
     if ties:  # coincident or touching surfaces: say which one the path takes
-        w.step("scene-tie", others=Sym(", ".join(ties)), object=Sym(prim.name), t=seg.t)
+        w.step("scene-tie", others=Name(", ".join(ties)), object=Name(prim.name), t=seg.t)
     if isinstance(prim.shape, Sphere):
         _copy(w, sphere_normal(prim.shape, seg.point), skip=("normal-on-sphere",))
     elif len(seg.part) > 1 and hasattr(prim.shape, "part_phrase"):  # an edge or a corner
         phrase = prim.shape.part_phrase(seg.part)
-        w.step("scene-normal-edge", eq(N, seg.normal), object=Sym(prim.name), part=phrase)
+        w.step("scene-normal-edge", eq(N, seg.normal), object=Name(prim.name), part=phrase)
     else:
-        w.step("scene-normal", eq(N, seg.normal), object=Sym(prim.name), kind=Sym(prim.shape.kind))
+        w.step("scene-normal", eq(N, seg.normal), object=Name(prim.name), kind=Sym(prim.shape.kind))
     getattr(_Effects, prim.material.kind)(w, scene, seg)
 
 
@@ -112,7 +138,7 @@ class _Effects:
 
     @staticmethod
     def matte(w: Working, scene, seg: Segment) -> None:
-        name = Sym(seg.hit.name)
+        name = Name(seg.hit.name)
         if not seg.shadows:
             w.step("scene-matte-unlit", colour=seg.hit.material.colour, object=name)
             return
@@ -133,20 +159,20 @@ class _Effects:
     @staticmethod
     def mirror(w: Working, scene, seg: Segment) -> None:
         if seg.effect == "max-bounces":
-            w.step("scene-mirror-end", object=Sym(seg.hit.name), max_bounces=scene.max_bounces)
+            w.step("scene-mirror-end", object=Name(seg.hit.name), max_bounces=scene.max_bounces)
             return
-        w.step("scene-mirror", object=Sym(seg.hit.name))
+        w.step("scene-mirror", object=Name(seg.hit.name))
         _copy(w, seg.working["reflect"])
 
     @staticmethod
     def glass(w: Working, scene, seg: Segment) -> None:
         mat = seg.hit.material
         if seg.effect == "max-bounces":
-            w.step("scene-glass-end", object=Sym(seg.hit.name), max_bounces=scene.max_bounces)
+            w.step("scene-glass-end", object=Name(seg.hit.name), max_bounces=scene.max_bounces)
             return
-        w.step("scene-glass", object=Sym(seg.hit.name), ior=mat.ior)
+        w.step("scene-glass", object=Name(seg.hit.name), ior=mat.ior)
         if seg.effect == "graze":
-            w.step("scene-graze", object=Sym(seg.hit.name))
+            w.step("scene-graze", object=Name(seg.hit.name))
             return
         _copy(w, seg.working["refract"])
         fresnel = seg.working.get("fresnel")
@@ -157,9 +183,9 @@ class _Effects:
 
 
 def _shadow(w: Working, seg: Segment, n: Vec3, sh) -> None:
-    light = Sym(sh.light.name)
+    light = _light_words(sh.light.name)
     if sh.at_point:
-        w.step("scene-light-at-point", light=light)
+        w.step("scene-light-at-point", **light)
         return
     to_light = simplest_vec(sh.light.position - seg.point)
     towards = simplest_vec(to_light / to_light.norm())
@@ -168,16 +194,16 @@ def _shadow(w: Working, seg: Segment, n: Vec3, sh) -> None:
         eq(COS, Dot(N, L_), Dot(n, towards), sh.cos),
     )
     if not sh.cast:
-        w.step("scene-light-behind", *lambert, light=light)
+        w.step("scene-light-behind", *lambert, **light)
         return
     w.step(
         "scene-shadow-ray",
         eq(Sym("S", True), Terms((seg.point, Implicit((sp.Symbol("s"), to_light))))),
         *(_row(p, f, shadow=True) for p, f in sh.rows),
-        light=light,
+        light=light["light"],
         position=sh.light.position,
     )
     if sh.blocker is not None:
-        w.step("scene-shadowed", light=light, blocker=Sym(sh.blocker.name), s=sh.s)
+        w.step("scene-shadowed", light=light["light"], blocker=Name(sh.blocker.name), s=sh.s)
     else:
-        w.step("scene-lit", *lambert, light=light, cos=COS)
+        w.step("scene-lit", *lambert, light=light["light"], cos=COS)
