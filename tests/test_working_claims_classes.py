@@ -225,3 +225,50 @@ def test_a_hit_follows_the_students_own_entry_and_exit_after_a_slip():
 )
 def test_a_hit_that_is_no_claim_is_not_judged_as_one(line):
     assert all(c.step != "status" for c in _check("BOX_MISS", line + "\n").lines)
+
+
+# ----- a t worked from the student's own line before it -------------------------------------
+
+OFF_CENTRE = {"ray": "(0, 0, 0) + t(1, 1, 0)", "sphere": "(x - 1)^2 + (y - 1)^2 + z^2 = 1/2"}
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "2t^2 - 4t + 3/2 = 0\nt = (2 - sqrt(1))/2\nt = (2 + sqrt(1))/2\n",
+        "4t^2 - 8t + 3 = 0\nt = 1/2\nt = 3/2\n",
+        "4t^2 - 8t + 3 = 0\nt = 3/2\nt = 1/2\n",
+    ],
+)
+def test_a_quadratics_roots_one_line_each_each_follow_from_it(text):
+    result = check_working(api.solve_text("sphere", **OFF_CENTRE), text)
+    assert [(c.verdict, c.why()) for c in result.lines[1:]] == [
+        ("follows", "Same solutions as line 1."),
+        ("follows", "Same solutions as line 1."),
+    ]
+
+
+def test_a_root_after_the_roots_that_is_none_of_them_is_wrong():
+    text = "4t^2 - 8t + 3 = 0\nt = 1/2\nt = 3/2\nt = 5/2\n"
+    last = check_working(api.solve_text("sphere", **OFF_CENTRE), text).lines[-1]
+    assert (last.verdict, last.mistakes, last.why()) == (
+        "wrong",
+        ["t-not-solutions"],
+        "t = 5/2 does not solve the equation: its solutions are t = 1/2, t = 3/2.",
+    )
+
+
+@pytest.mark.parametrize(
+    ("where", "text", "slip"),
+    [
+        ("TRIANGLE", "n = (0, 0, 16)\nn.v = 16\nt = -5\n", 2),
+        ("TRIANGLE_2", "n.v = 3\nt = -16/3\n", 1),
+    ],
+)
+def test_a_triangles_t_follows_from_the_students_own_n_dot_v_alone(where, text, slip):
+    assert _lines(where, text)[-1] == (
+        "follows",
+        "solve",
+        [],
+        f"Follows from your line {slip} (judged on your own values from there).",
+    )

@@ -354,14 +354,14 @@ def for_expression(what: str, true: Value | None, own: Value | None, key: Any) -
 
 
 def own_plane_t(state: State) -> tuple[Value, int] | None:
-    """The graph's ``t plane`` (a triangle's n·(A − P0)/(n·v)) from the student's own n·v and
-    n·(A − P0) after a slip in them or in their n, and the first wrong line among those."""
+    """The graph's ``t plane`` (a triangle's n·(A − P0)/(n·v)) from the student's own n·v or
+    n·(A − P0) (the true one for a part they did not write) after a slip in them or in their
+    n, and the first wrong line among those."""
     parts = ("n·v", "n·(A − P0)")
-    if "t plane" not in state.facts.graph or any(
-        PRODUCTS[k] not in state.quantities for k in parts
-    ):
+    stated = [k for k in parts if PRODUCTS[k] in state.quantities]
+    if "t plane" not in state.facts.graph or not stated:
         return None
-    lines = [state.quantities[PRODUCTS[k]].line for k in parts]
+    lines = [state.quantities[PRODUCTS[k]].line for k in stated]
     lines += [state.names["n"].line] if "n" in state.names else []
     slips = sorted(n for n in lines if n in state.wrong_lines)
     mine = state.follow("t plane", *parts)

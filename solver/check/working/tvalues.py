@@ -59,7 +59,7 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
             values.append(v)
             places.append(where)
             texts.append(member_k.text if len(last) == 1 else fmt(v, "unicode"))
-    prev = state.previous()
+    prev = _before(state, values, places)
     step = _t_step(line, state.equation)
     face = _on_face(chains, values, places, texts, line, state)
     if face:  # t = 0 on y = 0: the t of that plane, whatever the line before
@@ -152,6 +152,22 @@ def _listed_on(chains: list[Chain], line: Line, state: State) -> tuple[tuple, tu
         out += evaluate(line, chain.members[0], state)
         texts.append(chain.members[0].text)
     return tuple(out), tuple(texts)
+
+
+def _before(state: State, values: list, places: list) -> Stated | None:
+    """The line a t line is worked from: the latest equation or t values; but the equation
+    still when the t values written since it are fewer than its roots and roots of it, and
+    this line's are none of them (t = (3 − √3)/2, then t = (3 + √3)/2: a quadratic's roots one
+    line each)."""
+    prev, eq = state.previous(), state.equation
+    if prev is None or eq is None or prev is eq or not isinstance(eq.value, TEquation):
+        return prev
+    roots, (before, where) = _roots_of(eq), prev.value
+    if not roots or covers(values, places, _roots_of(prev)):
+        return prev
+    since = state.t_set  # every t written since the equation, one line or more
+    some = len(since) < len(roots) and covers(list(before), list(where), roots)
+    return eq if some else prev
 
 
 def _roots_of(prev: Stated) -> tuple:
