@@ -261,3 +261,27 @@ def test_the_catalogue_asks_what_its_questions_ask():
             continue
         asked = ("side",) if "side" in ex.answer else ()
         assert read_question(ex.question).asks == asked, ex.id
+
+
+# ----- A6: a side named on a shape whose graph has one (a triangle) is marked as on a plane ------
+
+_TRIANGLES = [  # n = (0, 0, 16) for both; n·v < 0: the front, n·v > 0: the back
+    ("(1, 1, 5) + t(0, 0, -1)", "(1, 1, 0)", "front", "behind"),
+    ("(1, 1, -5) + t(0, 0, 2)", "(1, 1, 0)", "behind", "front"),
+]
+
+
+@pytest.mark.parametrize(("ray", "point", "side", "other"), _TRIANGLES)
+def test_a_wrong_side_on_a_triangle_counts_against(ray, point, side, other):
+    solved = solve_text("triangle", ray=ray, triangle="(0, 0, 0), (4, 0, 0), (0, 4, 0)")
+    verdict = check_solution(solved, f"{point}, {other}")
+    assert (verdict.score, [d.code for d in verdict.diagnoses]) == (R(1, 2), ["wrong-side"])
+    right = check_solution(solved, f"{point}, {side}")
+    assert (right.score, right.diagnoses) == (1, ())
+
+
+def test_a_triangle_answer_without_a_side_is_not_asked_for_one():
+    solved = solve_text(
+        "triangle", ray="(1, 1, 5) + t(0, 0, -1)", triangle="(0, 0, 0), (4, 0, 0), (0, 4, 0)"
+    )
+    assert check_solution(solved, "(1, 1, 0)").score == 1

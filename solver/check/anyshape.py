@@ -15,6 +15,7 @@ import sympy as sp
 from ..core.crossings import Crossing
 from ..parse.answer.pieces import Answer, Piece
 from ..words import noun, wording
+from . import kindhooks
 from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface
 from .points import SHAPE, Target, mark_points
 
@@ -67,6 +68,8 @@ def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
         _parts(m, answer, given[0], tg, ctx)
         if own is not None:
             own(m, answer, ctx)
+        else:
+            kindhooks.side_said(m, answer, ctx)
     return marked
 
 

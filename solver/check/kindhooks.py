@@ -29,9 +29,7 @@ def side(m: Marked, answer: Answer, ctx: Context) -> None:
         return
     point, t, side = ctx.graph.get("points")[0], ctx.graph.get("t")[0], ctx.graph.get("side")
     m.expected[:1] = [("point", point), ("t", t)]
-    piece = next(
-        (p for p in answer.pieces if p.kind == "word" and p.value in ("front", "behind")), None
-    )
+    piece = _side_word(answer)
     ask = ctx.asks("side")
     if not ask and piece is None:
         return
@@ -42,6 +40,25 @@ def side(m: Marked, answer: Answer, ctx: Context) -> None:
         m.add("wrong-side", "side", side, given=piece.text, n_dot_v=ctx.graph.get("n·v"))
     elif any(p.kind in ("point", "number") for p in answer.pieces) or "miss" not in answer.words():
         m.add("missing-part", "side", "side")
+
+
+def side_said(m: Marked, answer: Answer, ctx: Context) -> None:
+    """A side the answer names where the question does not ask it, on any shape whose graph
+    has one (a triangle: front where n·v < 0): right, it weighs nothing; wrong, it counts
+    against, as on a plane."""
+    piece = _side_word(answer)
+    side = ctx.graph.get("side")
+    if piece is None or side is None or not m.expected or m.expected[0][0] != "points":
+        return
+    if not claim(m, ctx, "side", piece, asked=False):
+        m.add("wrong-side", "side", side, given=piece.text, n_dot_v=ctx.graph.get("n·v"))
+
+
+def _side_word(answer: Answer):
+    return next((p for p in answer.pieces if p.kind == "word" and p.value in _SIDES), None)
+
+
+_SIDES = ("front", "behind")
 
 
 # ----- the box: entry and exit ----------------------------------------------------------------
