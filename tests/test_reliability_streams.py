@@ -23,6 +23,12 @@ PLANE = ["plane", "--ray", "(1, 0, 0) + t(1, 0, -2)", "--plane", "x + 2y - z - 3
 runner = CliRunner()
 
 
+def _default_sigint() -> None:
+    """Ctrl-C as a terminal sends it: a suite run from a background job (where the shell starts
+    its children with SIGINT ignored, and Python and raysolve keep it so) tests the same."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def raysolve(args: list[str], close: tuple[int, ...] = (), **kwargs) -> subprocess.CompletedProcess:
     """``python -m solver ARGS`` in a child whose descriptors ``close`` are closed."""
 
@@ -122,7 +128,12 @@ def test_ctrl_c_as_a_module_starts_to_load_is_one_line_and_130(module):
         f"sys.argv = ['raysolve', *{PLANE!r}]; runpy.run_module('solver', run_name='__main__')\n"
     )
     done = subprocess.run(
-        [sys.executable, "-c", hook], cwd=ROOT, capture_output=True, text=True, timeout=120
+        [sys.executable, "-c", hook],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        preexec_fn=_default_sigint,
     )
     assert (done.returncode, done.stdout, done.stderr) == (130, "", "raysolve: stopped\n")
 
@@ -140,6 +151,7 @@ def _interrupted(delay: float) -> tuple[int, str]:
         pass_fds=(write_end,),
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
+        preexec_fn=_default_sigint,
     )
     os.close(write_end)
     assert os.read(read_end, 1) == b"R"
