@@ -146,6 +146,7 @@ def test_names_in_every_script_latex_sets_compile(tmp_path):
 # ----- F3, F12: every destination checked before anything is written or printed -------------
 
 
+PLANE = ["plane", "--ray", "(1, 0, 0) + t(1, 0, -2)", "--plane", "x + 2y - z - 3 = 0"]
 NO_K = "cannot write nowhere/k.md: the folder nowhere does not exist"
 TWICE = "rename -o or --answers"
 FOLDER = "adir is a folder, not a file: give a file name such as adir/out"
@@ -208,6 +209,9 @@ def test_practice_writes_the_sheet_and_key_together(here):
         (["export", "moodle", "--all", "-o", "adir"], FOLDER + ".xml"),
         (["render", "sample", "-o", "adir"], FOLDER + ".png"),
         (["generate", "plane-example", "sphere-example", "-o", "w.md", "--force"], FIG),
+        ([*PLANE, "--plot", "adir"], FOLDER + ".png"),
+        ([*PLANE, "--format", "tex", "--output", "adir"], FOLDER + ".tex"),
+        ([*PLANE, "--format", "html", "--output", "x.html", "--plot", "adir"], FOLDER + ".png"),
     ],
 )
 def test_a_folder_in_the_way_is_said_with_a_name_that_would_do(here, args, message):

@@ -228,7 +228,9 @@ def _refuse(out: Output) -> None:
     if out.plot is not None or out.output is not None:  # fileout (and its secrets) only then
         from ..fileout import refuse_existing
 
-        refuse_existing(out.plot, out.output, force=out.force)
+        svg = out.plot is not None and str(out.plot).lower().endswith(".svg")
+        refuse_existing(out.plot, force=out.force, ending=".svg" if svg else ".png")
+        refuse_existing(out.output, force=out.force, ending=f".{out.format or 'md'}")
 
 
 def need_matplotlib(option: str) -> None:
