@@ -37,7 +37,7 @@ class OutputError(RaysolveError):
     folder, its name is too long…"""
 
 
-def _is_folder(path: Path) -> bool:
+def is_folder(path: Path) -> bool:
     try:
         return path.is_dir()
     except OSError:
@@ -69,7 +69,7 @@ def refuse_existing(
         if path is None:
             continue
         target = Path(path)
-        if _is_folder(target):
+        if is_folder(target):
             raise _folder_error(target, ending)
         if not force and _exists(target):
             raise OutputExists(f"{path} already exists; pass --force to overwrite it")
@@ -88,7 +88,7 @@ def check_outputs(*paths: str | os.PathLike | None, force: bool = False, ending:
     refuse_existing(*paths, force=force, ending=ending)
     for target in (Path(p) for p in paths if p is not None):
         folder = target.parent if str(target.parent) else Path(".")
-        if not _is_folder(folder):
+        if not is_folder(folder):
             problem = "is not a folder" if _exists(folder) else "does not exist"
             where = folder if _exists(folder) else f"the folder {_short(folder)}"
             raise OutputError(f"cannot write {_short(target)}: {where} {problem}")
@@ -111,7 +111,7 @@ def _special(path: Path) -> str | None:
 
 def _os_error(target: Path, err: OSError) -> OutputError:
     folder = target.parent if str(target.parent) else Path(".")
-    if err.errno == errno.ENOENT and _is_folder(folder):
+    if err.errno == errno.ENOENT and is_folder(folder):
         return OutputError(f"cannot write {_short(target)}: {folder} does not take new files")
     reason = {
         errno.ENAMETOOLONG: "the file name is too long",
@@ -338,7 +338,7 @@ def _name_all(pending: list[_Pending], force: bool) -> None:
                 os.replace(old, target)
             else:
                 target.unlink(missing_ok=True)
-        if isinstance(err, OSError) and _is_folder(p.target):
+        if isinstance(err, OSError) and is_folder(p.target):
             raise _folder_error(p.target) from None
         if isinstance(err, FileExistsError):
             raise OutputExists(f"{p.target} already exists; pass --force to overwrite it") from None
@@ -353,7 +353,7 @@ def _name_all(pending: list[_Pending], force: bool) -> None:
 def _set_aside(target: Path) -> Path | None:
     """A hidden second name for the file at ``target`` (a hard link: no bytes copied), so that
     it can be put back if the rest of its set cannot be written; None if there is none."""
-    if not _exists(target) or _is_folder(target):
+    if not _exists(target) or is_folder(target):
         return None
     spare = _temp_name(target.parent if str(target.parent) else Path("."))
     try:

@@ -223,3 +223,18 @@ def frozen(cls: T) -> T:
     if "__init__" not in own:
         cls.__init__ = _initializer(spec)  # type: ignore[misc]
     return cls
+
+
+class once:  # noqa: N801 - a decorator, named as functools.cached_property is
+    """functools.cached_property without its lock (Python 3.11 takes one at every first read,
+    and a class's batch makes a verdict per answer): the value, worked out at the first read,
+    is put in the instance's ``__dict__``, where every later read finds it."""
+
+    def __init__(self, func: Any) -> None:
+        self.func, self.__doc__, self.name = func, func.__doc__, func.__name__
+
+    def __get__(self, obj: Any, owner: Any = None) -> Any:
+        if obj is None:
+            return self
+        value = obj.__dict__[self.name] = self.func(obj)
+        return value

@@ -17,8 +17,9 @@ from hypothesis import strategies as st
 from solver.check import diagnose, feedback, numbers
 from solver.check.engine import check_exercise, solved
 from solver.check.graph import graph_of
-from solver.check.marks import point_how, through
+from solver.check.marks import point_how
 from solver.check.rules import DIGITS, from_table
+from solver.core import exact as ex
 from solver.core.entities import Ray
 from solver.core.raylines import t_through
 from solver.core.vector import Vec3
@@ -90,12 +91,22 @@ def test_t_through_a_point_in_whole_numbers_is_sympy_s() -> None:
             continue
         ray = Ray(Vec3(r(), r(), r()), direction)
         point = ray.at(r()) if rng.random() < 0.5 else Vec3(r(), r(), r())
-        fast, slow = through(ray, point), t_through(ray, point)
+        fast, slow = t_through(ray, point), _t_through_in_sympy(ray, point)
         assert fast == slow and type(fast) is type(slow)
         on_line += fast is not None
     assert on_line > 500  # both cases happen
     surd = Ray(Vec3(0, 0, 0), Vec3(sp.sqrt(2), 1, 0))  # not rational: sympy's own way
-    assert through(surd, Vec3(sp.sqrt(2), 1, 0)) == t_through(surd, Vec3(sp.sqrt(2), 1, 0)) == 1
+    assert (
+        t_through(surd, Vec3(sp.sqrt(2), 1, 0))
+        == _t_through_in_sympy(surd, Vec3(sp.sqrt(2), 1, 0))
+        == 1
+    )
+
+
+def _t_through_in_sympy(ray, point):
+    """The long way: t = (Q − P0)·v / v·v, checked by putting it back."""
+    t = ex.simplest((point - ray.origin).dot(ray.direction) / ray.direction.norm2())
+    return t if ex.same(ex.simplest_vec(ray.origin + ray.direction * t), point) else None
 
 
 def _numbers(rng: random.Random) -> list:

@@ -28,7 +28,7 @@ from ..core.raylines import t_through
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from ..words import noun, wording
-from .marks import Context, Marked, number_how, on_ray, point_how, through, unit_length
+from .marks import Context, Marked, number_how, on_ray, point_how, unit_length
 from .mistakes import T_SIGN, coordinate_variant, first, known_of, wrong_values
 from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, parallel, same, suggestion
 from .rules import Rules
@@ -313,7 +313,7 @@ def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context)
     found = ctx.graph.crossings
     if piece.kind != "point" or found is None or found.line is not Line.MEETS:
         return False  # a line that runs in the surface meets it at every t of a stretch
-    given_t = through(ctx.ray, piece.value) if isinstance(piece.value, Vec3) else None
+    given_t = t_through(ctx.ray, piece.value) if isinstance(piece.value, Vec3) else None
     if given_t is None:
         return False
     right_t = ctx.kept(("t through", target), lambda: t_through(ctx.ray, target))

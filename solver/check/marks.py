@@ -6,7 +6,6 @@ value read as the point P(t): ``t = 3, t = 6``)."""
 from __future__ import annotations
 
 import itertools
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from decimal import Decimal
@@ -17,11 +16,10 @@ from typing import Any
 import sympy as sp
 
 from ..core.exact import order_key
-from ..core.raylines import t_through
 from ..core.results import Solution
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
-from ..record import frozen
+from ..record import frozen, once
 from .numbers import agree, apart, approx, near_zero, slack, value_of
 from .numbers import parallel as parallel  # the number rule's tests of a vector, read from here
 from .numbers import unit_length as unit_length
@@ -258,23 +256,6 @@ def on_ray(piece: Piece, ctx: Context) -> bool:
     return True
 
 
-def through(ray: Any, point: Vec3) -> sp.Expr | None:
-    """:func:`~solver.core.raylines.t_through` (the t with P0 + t·v = ``point``, None when the
-    point is off the line), in whole numbers when every number is rational (an answer's point,
-    the notes' rays): each scaled by their common denominator, Q = O + t·V, so t is
-    (Q − O)·V / V·V, the same t, without sympy's arithmetic."""
-    nums = [c for v in (point, ray.origin, ray.direction) for c in v]
-    if not all(c.is_Rational for c in nums):
-        return t_through(ray, point)
-    d = math.lcm(*(int(c.q) for c in nums))
-    q, o, v = (tuple(int(c.p) * (d // int(c.q)) for c in nums[k : k + 3]) for k in (0, 3, 6))
-    num = sum((a - b) * c for a, b, c in zip(q, o, v, strict=True))
-    den = sum(c * c for c in v)  # t = num / den where Q − O = t·V
-    if any((a - b) * den != num * c for a, b, c in zip(q, o, v, strict=True)):
-        return None
-    return sp.Rational(num, den)
-
-
 def pieces_for(answer: Answer, kind: str, labels: tuple[str | None, ...]) -> list[Piece]:
     return [p for p in answer.pieces if p.kind == kind and p.label in labels]
 
@@ -311,13 +292,12 @@ class Item:
         self.piece = piece
         self.as_t: sp.Expr | None = piece.value if ray is not None else None  # type: ignore[assignment]
         self._ray = ray
-        self._point: Vec3 | None = None if ray is not None else piece.value  # type: ignore[assignment]
+        if ray is None:
+            self.__dict__["point"] = piece.value  # a point piece: its point is itself
 
-    @property
+    @once
     def point(self) -> Vec3:
-        if self._point is None:  # worked out once (a plain attribute: cached_property locks)
-            self._point = self._ray.at(self.as_t)
-        return self._point
+        return self._ray.at(self.as_t)
 
     @property
     def label(self) -> str | None:

@@ -11,7 +11,7 @@ from typing import Any
 
 import sympy as sp
 
-from ..record import frozen
+from ..record import frozen, once
 from .rules import DIGITS, Rules
 
 #: every diagnosis code, stable: a code is never renamed or given a new meaning (STACK's answer
@@ -96,21 +96,6 @@ class Part:
         return self.correct or self.how == "follow-through"
 
 
-class _once:  # noqa: N801 - a decorator, named as functools.cached_property is
-    """functools.cached_property without its lock (Python 3.11 takes one at every first read,
-    and a class's batch makes a verdict per answer): the value, worked out at the first read,
-    is put in the instance's ``__dict__``, where every later read finds it."""
-
-    def __init__(self, func: Any) -> None:
-        self.func, self.__doc__, self.name = func, func.__doc__, func.__name__
-
-    def __get__(self, obj: Any, owner: Any = None) -> Any:
-        if obj is None:
-            return self
-        value = obj.__dict__[self.name] = self.func(obj)
-        return value
-
-
 @frozen
 class Verdict:
     kind: str
@@ -126,7 +111,7 @@ class Verdict:
     teacher: tuple[str, ...] = ()
     marks: sp.Rational | None = field(default=None, compare=False, repr=False)
 
-    @_once
+    @once
     def score(self) -> sp.Rational:
         """The credited parts' share of all the parts' weight (an extra part counts against)."""
         if self.marks is not None:
@@ -145,14 +130,14 @@ class Verdict:
         """Whether some part earned its marks by follow-through."""
         return any(p.how == "follow-through" for p in self.parts)
 
-    @_once
+    @once
     def status(self) -> str:
         """'right', 'partly' (some marks) or 'wrong': the headline, the batch row, the colour."""
         score = self.score  # a Rational's numerator: sympy's own != builds a comparison
         zero = score.p == 0 if isinstance(score, sp.Rational) else score == 0
         return "right" if self.correct else "wrong" if zero else "partly"
 
-    @_once
+    @once
     def share(self) -> float:
         """The score as a float (``float(score)``, worked out once: a class's report and tally
         read it for every row)."""

@@ -362,10 +362,10 @@ def _usage_failure(err: Any) -> int:
     if negative is not None and ctx is not None:
         words = [a for a in sys.argv[1:] if not a.startswith("-")]
         given = shown(words[1]) if len(words) > 1 else "ID"
-        message = (
-            f"'{shown(negative)}' starts with '-', so it reads as an option: give the options "
-            f"first and -- before it ({ctx.command_path} [OPTIONS] {given} -- '{shown(negative)}'),"
-            " or write its minus as −"
+        from ..words import message as said
+
+        message = said(
+            "negative-answer", value=shown(negative), command=ctx.command_path, given=given
         )
         hint = ""
     fail(f"{message}{hint}", "", _usage_where(err))

@@ -10,6 +10,7 @@ import typer
 
 from ..errors import RaysolveError, shown
 from ..fileout import check_outputs, write_atomic
+from ..words import message
 from .common import console, friendly
 from .practice import Kind, Level, check_student  # a practice set's options, said once
 
@@ -74,15 +75,9 @@ def moodle(
     from ..export.moodle import quiz_xml
 
     if student is not None and practice is None:
-        raise RaysolveError(
-            "--student goes with --practice KIND (a student's own variant of a practice set); "
-            "exercises are the same for every student"
-        )
+        raise RaysolveError(message("export-student-alone"))
     if any(part.strip() in ("", ".", "..") for part in category.split("/")):
-        raise RaysolveError(
-            f"--category {shown(category)!r} is not a category name: give a name such as "
-            "'raysolve' or 'ray tracing/week 3' (a / starts a subcategory)"
-        )
+        raise RaysolveError(message("export-category", category=repr(shown(category))))
     if output is not None:
         check_outputs(output, force=force, ending=".xml")
     chosen = [catalogue.find(i) for i in ids or []]

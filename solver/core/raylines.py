@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import sympy as sp
 
 from .entities import Ray
@@ -61,8 +63,19 @@ def point_at(ray: Ray, t: sp.Expr) -> Vec3:
 
 def t_through(ray: Ray, point: Vec3) -> sp.Expr | None:
     """The t with P0 + t·v = ``point`` (the foot of the point on the line), or None when the
-    point is not on the ray's line."""
+    point is not on the ray's line. In whole numbers when every number is rational (an
+    answer's point, the notes' rays): each scaled by their common denominator, Q = O + t·V,
+    so t is (Q − O)·V / V·V, the same t, without sympy's arithmetic."""
     p0, v = ray.origin, ray.direction
+    nums = [c for w in (point, p0, v) for c in w]
+    if all(c.is_Rational for c in nums):
+        d = math.lcm(*(int(c.q) for c in nums))
+        q, o, w = (tuple(int(c.p) * (d // int(c.q)) for c in nums[k : k + 3]) for k in (0, 3, 6))
+        num = sum((a - b) * c for a, b, c in zip(q, o, w, strict=True))
+        den = sum(c * c for c in w)  # t = num / den where Q − O = t·V
+        if any((a - b) * den != num * c for a, b, c in zip(q, o, w, strict=True)):
+            return None
+        return sp.Rational(num, den)
     t = simplest((point - p0).dot(v) / v.norm2())
     return t if same(simplest_vec(p0 + v * t), point) else None
 

@@ -296,7 +296,7 @@ def graph(g) -> None:
         g.add("n", tri.normal, ("A", "B", "C"))
     if g.ray is not None and "equation" not in g:  # its plane's: n·(P(t) − A) = 0
         plane = lambda q: sp.expand(tri.normal.dot(q("P(t)") - tri.a))  # noqa: E731
-        g.add("equation", sp.expand(tri.normal.dot(g.get("P(t)") - tri.a)), ("P(t)", "n"), plane)
+        g.add("equation", plane(g.get), ("P(t)", "n"), plane)
     nv, num = tri.plane_t(g.ray) if g.ray is not None else (0, 0)
     if "n·v" in g and sign(nv):  # the notes' t = n·(A − P0)/(n·v)
         key, over = "n·(A − P0)", lambda q: simplest(q("n·(A − P0)") / q("n·v"))  # noqa: E731

@@ -9,6 +9,7 @@ import re
 
 from ...core.vector import Vec3
 from ...words import wording
+from .agree import factor
 from .found import Found
 from .kinds import BY_KEY, OBJECTS, Reading
 from .messages import QuestionError, say
@@ -89,7 +90,8 @@ def _unused_vector(reading: Reading, found: list[Found], text: str) -> None:
 
 def _along(a: Vec3, b: Vec3) -> bool:
     """a is a positive multiple of b (a normal of the other sign is another question)."""
-    return a.cross(b).is_zero() and (a.dot(b) > 0)
+    k = None if b.is_zero() else factor(a, b)
+    return k is not None and bool(k > 0)
 
 
 def _vectors(value: object) -> list[Vec3]:

@@ -26,7 +26,7 @@ from markupsafe import Markup
 
 from ...core.results import Solution
 from ...errors import RaysolveError, xml_safe
-from ...fileout import OutputError, OutputExists, check_outputs, write_all
+from ...fileout import OutputError, OutputExists, check_outputs, is_folder, write_all
 from ...resources import templates_dir
 from .model import ItemView, item_view
 from .text import FORMATS, TEXT
@@ -245,19 +245,12 @@ def document_files(text_or_bytes: str | bytes, path, force: bool = False) -> lis
     check_outputs(target, force=force)
     for figure, _ in files:  # named after the document: the user never named them
         where = f"{figure}, where {target.name}'s diagram goes,"
-        if _is_dir(figure):
+        if is_folder(figure):
             raise OutputError(f"{where} is a folder: move it, or give the document another name")
         if not force and os.path.lexists(figure):
             raise OutputExists(f"{where} already exists; pass --force to overwrite it")
     check_outputs(*(f for f, _ in files), force=force)
     return [(target, data), *files]
-
-
-def _is_dir(path: Path) -> bool:
-    try:
-        return path.is_dir()
-    except OSError:
-        return False
 
 
 def write_document(text_or_bytes: str | bytes, path, force: bool = False) -> Path:
