@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from ..core.crossings import Event
 from ..parse.answer.pieces import Answer
+from ..parse.answer.vocabulary import SIDES
 from .labels import named, said_wrongly
 from .marks import Context, Item, Marked, claim
 from .points import touches
@@ -55,10 +56,7 @@ def side_said(m: Marked, answer: Answer, ctx: Context) -> None:
 
 
 def _side_word(answer: Answer):
-    return next((p for p in answer.pieces if p.kind == "word" and p.value in _SIDES), None)
-
-
-_SIDES = ("front", "behind")
+    return next((p for p in answer.pieces if p.kind == "word" and p.value in SIDES), None)
 
 
 # ----- the box: entry and exit ----------------------------------------------------------------

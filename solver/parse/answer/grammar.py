@@ -32,6 +32,7 @@ from .vocabulary import (
     OUTSIDE,
     PLUS_MINUS,
     REASONS,
+    SIDES,
     T_INDEX,
     UNSAID,
     VECTOR_LABELS,
@@ -119,7 +120,7 @@ def _claimed(pieces: list[Piece], text: str, how: str) -> list[Piece]:
 def _one_side(pieces: list[Piece], text: str, how: str) -> None:
     """Both sides named, in any order and anywhere in the answer ('(…), behind, front'), are
     refused as 'front and behind' in one run of words is: the answer says two things."""
-    sides = [p for p in pieces if p.kind == "word" and p.value in ("front", "behind")]
+    sides = [p for p in pieces if p.kind == "word" and p.value in SIDES]
     other = next((p for p in sides if p.value != sides[0].value), None)
     if other is not None:
         first = sides[0]

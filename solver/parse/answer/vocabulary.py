@@ -71,6 +71,8 @@ MEANINGS = {
     "meet": {"meets", "meet", "met", "hits", "hit", "intersects", "intersect", "intersection"}
     | {"intersections", "reaches"},
 }
+#: the words of the side a plane (or a triangle) is hit from, as an answer's pieces hold them
+SIDES = ("front", "behind")
 #: what a claim means when it is negated (``does not miss``: it meets; ``does not hit the
 #: front``: from behind); None where the negation leaves it open (``not tangent``: it may miss
 #: or cross), and a word's own entry before its meaning's
