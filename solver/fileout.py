@@ -26,6 +26,7 @@ from pathlib import Path
 
 from .errors import RaysolveError
 from .filein import _short, kind_of
+from .words import message, wording
 
 
 class OutputExists(RaysolveError):
@@ -38,60 +39,80 @@ class OutputError(RaysolveError):
 
 
 def is_folder(path: Path) -> bool:
-    try:
-        return path.is_dir()
-    except OSError:
-        return False
+    return os.path.isdir(path)  # False for a name the system refuses too
 
 
-def _exists(path: Path) -> bool:
-    try:
-        return os.path.lexists(path)
-    except (OSError, ValueError):
-        return False
+_exists = os.path.lexists  # a symbolic link to nothing exists; a name refused does not
 
 
-def _folder_error(target: Path, ending: str = "") -> OutputError:
+def _said(key: str, path: object, of: Path | None = None, **values: object) -> str:
+    """A refusal; a diagram of the document ``of`` (never named by the user) said as its own."""
+    if of is not None:
+        return message(f"{key}-diagram", path=path, document=of.name)
+    return message(key, path=path, **values)
+
+
+def _folder_error(target: Path, ending: str = "", of: Path | None = None) -> OutputError:
     """``target`` is a folder: a name in it is suggested, with the ``ending`` the command takes."""
-    hint = f"a file name such as {target / 'out'}{ending}"
+    hint = message("output-folder-name", name=f"{target / 'out'}{ending}")
     if target.suffix:  # 'x.md/out.md' would be no better
-        hint = "the name of a file, not of a folder"
-    return OutputError(f"{target} is a folder, not a file: give {hint}")
+        hint = message("output-folder-file")
+    return OutputError(_said("output-folder", target, of, hint=hint))
+
+
+_Name = str | os.PathLike | None
 
 
 def refuse_existing(
-    *paths: str | os.PathLike | None, force: bool = False, ending: str = ""
+    *paths: _Name, force: bool = False, ending: str = "", of: Path | None = None
 ) -> None:
     """Raise ``OutputExists`` for the first of ``paths`` that exists (None skipped), unless
-    ``force``; a folder is refused even with ``force`` (``ending``, the one the command writes,
-    makes the file name it suggests), a device or FIFO always."""
+    ``force``; a folder even with ``force`` (a name in it suggested with the command's
+    ``ending``), a device or FIFO always. ``of``: the document whose diagrams ``paths`` are."""
     for path in paths:
         if path is None:
             continue
         target = Path(path)
         if is_folder(target):
-            raise _folder_error(target, ending)
+            raise _folder_error(target, ending, of)
         if not force and _exists(target):
-            raise OutputExists(f"{path} already exists; pass --force to overwrite it")
+            raise OutputExists(_said("output-exists", path, of))
         special = _special(target)
         if special:
-            raise OutputError(
-                f"{_short(target)} is {special}, not a regular file: raysolve replaces only "
-                "regular files, even with --force"
-            )
+            raise OutputError(message("output-special", path=_short(target), kind=special))
 
 
-def check_outputs(*paths: str | os.PathLike | None, force: bool = False, ending: str = "") -> None:
+def check_outputs(
+    *paths: _Name, force: bool = False, ending: str | tuple = "", of: Path | None = None, options=""
+) -> None:
     """Every output a command will write, checked before it writes or prints anything (None
-    skipped): :func:`refuse_existing`, and each one's folder must exist. The write itself
-    decides again (:func:`write_all`)."""
-    refuse_existing(*paths, force=force, ending=ending)
-    for target in (Path(p) for p in paths if p is not None):
+    skipped): no file named twice (``options``, the options that named them, say what to
+    rename), then :func:`refuse_existing` (``ending`` one for all, or one per path), and each
+    one's folder must exist and take files. The write itself decides again (:func:`write_all`)."""
+    endings = (ending,) * len(paths) if isinstance(ending, str) else ending
+    given = [(p, e) for p, e in zip(paths, endings, strict=True) if p is not None]
+    seen = [_same(Path(p)) for p, _ in given]
+    for i, (path, _) in enumerate(given):
+        if seen[i] in seen[:i]:
+            fix = message("output-rename", options=options) if options else message("output-own")
+            raise OutputError(message("output-twice", path=path, fix=fix))
+    for path, end in given:
+        refuse_existing(path, force=force, ending=end, of=of)
+    for target in (Path(p) for p, _ in given):
         folder = target.parent if str(target.parent) else Path(".")
         if not is_folder(folder):
-            problem = "is not a folder" if _exists(folder) else "does not exist"
-            where = folder if _exists(folder) else f"the folder {_short(folder)}"
-            raise OutputError(f"cannot write {_short(target)}: {where} {problem}")
+            key = "output-not-folder" if _exists(folder) else "output-no-folder"
+            raise OutputError(message(key, path=_short(target), folder=_short(folder)))
+        if not os.access(folder, os.W_OK):
+            raise OutputError(message("output-read-only", path=_short(target), folder=folder))
+
+
+def _same(path: Path) -> str:
+    """The one name two names of a file share: resolved, symbolic links followed."""
+    try:
+        return str(path.resolve())
+    except (OSError, RuntimeError, ValueError):
+        return os.path.abspath(path)
 
 
 def _special(path: Path) -> str | None:
@@ -112,18 +133,10 @@ def _special(path: Path) -> str | None:
 def _os_error(target: Path, err: OSError) -> OutputError:
     folder = target.parent if str(target.parent) else Path(".")
     if err.errno == errno.ENOENT and is_folder(folder):
-        return OutputError(f"cannot write {_short(target)}: {folder} does not take new files")
-    reason = {
-        errno.ENAMETOOLONG: "the file name is too long",
-        errno.EACCES: "permission denied",
-        errno.EPERM: "permission denied",
-        errno.EROFS: "the folder is on a read-only file system",
-        errno.ENOSPC: "the disk is full",
-        errno.EDQUOT: "the disk quota is used up",
-        errno.ENOENT: "the folder does not exist",
-        errno.ENOTDIR: "a part of the path is not a folder",
-    }.get(err.errno or 0, err.strerror or str(err))
-    return OutputError(f"cannot write {_short(target)}: {reason}")
+        return OutputError(message("output-no-new-files", path=_short(target), folder=folder))
+    said = wording()["write-errors"].get(errno.errorcode.get(err.errno or 0, ""))
+    reason = said or err.strerror or str(err)
+    return OutputError(message("output-cannot", path=_short(target), reason=reason))
 
 
 #: whether to try Linux's unnamed files; off once this system has shown it cannot name one
@@ -150,11 +163,9 @@ def _sweep(folder: Path) -> None:
             continue
         pid = name[len(_PREFIX) :].split("-", 1)[0]
         try:
-            if now - entry.stat(follow_symlinks=False).st_mtime < _STALE or not pid.isdigit():
-                continue
-            if _alive(int(pid)):
-                continue
-            os.unlink(entry.path)
+            old = now - entry.stat(follow_symlinks=False).st_mtime >= _STALE
+            if old and pid.isdigit() and not _alive(int(pid)):
+                os.unlink(entry.path)
         except OSError:
             continue
 
@@ -162,10 +173,8 @@ def _sweep(folder: Path) -> None:
 def _alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except OSError:
-        return True
+    except OSError as err:  # another user's process is alive too
+        return not isinstance(err, ProcessLookupError)
     return True
 
 
@@ -194,9 +203,8 @@ class _Pending:
         self._write()
 
     def write_chunks(self, chunks: Iterable[str | bytes]) -> None:
-        """Like :meth:`write`, the data made as it is written (a report written as its rows
-        are marked): only one chunk is held at a time. Always a named temporary file, which
-        can be named without writing the data again."""
+        """Like :meth:`write`, the data made as it is written (a report's rows as they are
+        marked), a chunk held at a time, in a named temporary file (named without a rewrite)."""
         self._named()
         held, size = [], 0
         for chunk in chunks:
@@ -229,13 +237,10 @@ class _Pending:
         over what is there, in one rename."""
         try:
             self._link(force)
-        except FileExistsError:
-            raise
-        except OSError:
-            if self.tmp is not None:
+        except OSError as err:
+            if self.tmp is not None or isinstance(err, FileExistsError):
                 raise
-            # an unnamed file this system cannot name (no /proc, or another mount of it)
-            _unnamed[0] = False
+            _unnamed[0] = False  # an unnamed file this system cannot name (no /proc…)
             self.discard()
             self._named()
             self._write()
@@ -283,17 +288,19 @@ def _as_bytes(data: str | bytes) -> bytes:
 
 
 def write_all(
-    files: Sequence[tuple[str | os.PathLike, str | bytes | Iterable[str]]], force: bool = False
+    files: Sequence[tuple[str | os.PathLike, str | bytes | Iterable[str]]],
+    force: bool = False,
+    options: str = "",
 ) -> list[Path]:
     """Write several files (a document and its figures) as one: all of them or none.
 
-    The first is the main file (the document): its folder is checked first and it is named
-    last. Each is written unnamed first; then they are named together, with signals held. Without
-    ``force``, if any name is taken the ones named so far are removed again and
-    :class:`OutputExists` is raised: nothing is left that would stop the next run.
+    All are checked (:func:`check_outputs`; ``options``, the options that named them, for a name
+    given twice), each written unnamed, then named together with signals held, the first (the
+    document) last. Without ``force``, if any name is taken the ones named so far are removed
+    again and :class:`OutputExists` is raised: nothing is left that would stop the next run.
     """
     targets = [Path(p) for p, _ in files]
-    check_outputs(*targets, force=force)
+    check_outputs(*targets, force=force, options=options)
     for folder in {t.parent if str(t.parent) else Path(".") for t in targets}:
         _sweep(folder)
     pending: list[_Pending] = []
@@ -341,7 +348,7 @@ def _name_all(pending: list[_Pending], force: bool) -> None:
         if isinstance(err, OSError) and is_folder(p.target):
             raise _folder_error(p.target) from None
         if isinstance(err, FileExistsError):
-            raise OutputExists(f"{p.target} already exists; pass --force to overwrite it") from None
+            raise OutputExists(_said("output-exists", p.target)) from None
         if isinstance(err, OSError):
             raise _os_error(p.target, err) from None
         raise
@@ -389,11 +396,5 @@ def write_atomic(
     return write_all([(path, data)], force)[0]
 
 
-__all__ = [
-    "OutputError",
-    "check_outputs",
-    "OutputExists",
-    "refuse_existing",
-    "write_all",
-    "write_atomic",
-]
+__all__ = ["OutputError", "OutputExists", "check_outputs", "refuse_existing", "write_all"]
+__all__ += ["write_atomic"]

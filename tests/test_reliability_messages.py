@@ -195,7 +195,7 @@ def test_a_folder_that_cannot_be_written_is_one_line(here):
     locked.mkdir(mode=0o555)
     one_line(
         run("generate", "plane-example", "--format", "html", "-o", "locked/x.html"),
-        "cannot write locked/x.html: permission denied",
+        "cannot write locked/x.html: the folder locked cannot be written to",
     )
 
 

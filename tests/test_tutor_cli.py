@@ -151,7 +151,7 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path):
     )
     _one_line_error(
         run("tutor", "plane-example", "--transcript", str(tmp_path / "no" / "s.jsonl")),
-        f"cannot write the transcript {tmp_path / 'no' / 's.jsonl'}: there is no such folder",
+        f"cannot write {tmp_path / 'no' / 's.jsonl'}: the folder {tmp_path / 'no'} does not exist",
     )
     result = run("tutor", "nosuch-exercise")
     assert result.exit_code == 2 and len(result.output.splitlines()) == 1

@@ -235,7 +235,7 @@ def test_the_problems_the_options_make_are_the_ones_asked_for():
 def test_a_transcript_that_is_a_folder_is_refused_before_the_question(tmp_path):
     refused(
         run("tutor", "plane-example", "--transcript", f"{tmp_path}/", input="quit\n"),
-        f"{tmp_path} is a folder, not a file: give a file name such as {tmp_path / 'out'}",
+        f"{tmp_path} is a folder, not a file: give a file name such as {tmp_path / 'out.jsonl'}",
     )
 
 
@@ -259,20 +259,19 @@ def test_a_transcript_in_a_missing_or_read_only_folder_or_on_a_device_is_refused
     missing = tmp_path / "no" / "s.jsonl"
     refused(
         run("tutor", "plane-example", "--transcript", str(missing)),
-        f"cannot write the transcript {missing}: there is no such folder",
+        f"cannot write {missing}: the folder {missing.parent} does not exist",
     )
     refused(
         run("tutor", "plane-example", "--transcript", "/dev/null", "--force"),
         "/dev/null is a device, not a regular file: raysolve replaces only regular files, even "
         "with --force",
     )
-    import solver.cli.tutor as tutor
+    import solver.fileout as fileout
 
-    monkeypatch.setattr(tutor.os, "access", lambda path, mode: False)
+    monkeypatch.setattr(fileout.os, "access", lambda path, mode: False)
     refused(
         run("tutor", "plane-example", "--transcript", str(tmp_path / "s.jsonl")),
-        f"cannot write the transcript {tmp_path / 's.jsonl'}: the folder {tmp_path} cannot be "
-        "written to",
+        f"cannot write {tmp_path / 's.jsonl'}: the folder {tmp_path} cannot be written to",
     )
 
 

@@ -8,7 +8,6 @@ from __future__ import annotations
 import contextlib
 import inspect
 import json as jsonlib
-import os
 import sys
 import typing
 from collections.abc import Callable, Iterator
@@ -74,8 +73,10 @@ def register(app: typer.Typer) -> None:
         given = {k: v for k, v in shapes.items() if v is not None}
         texts = {"ray": ray, "direction": direction, "mirror": mirror, "normal": normal}
         texts |= {"point": point}
-        if transcript is not None:
-            _writable(transcript, force)  # before the session, not after it
+        if transcript is not None:  # refused before the session, as every output file is
+            from ..fileout import check_outputs
+
+            check_outputs(transcript, force=force, ending=".jsonl")
         session = _session(problem, texts, given, reflect, course)
         raise typer.Exit(run(session, plain, transcript, force))
 
@@ -103,19 +104,6 @@ def _say(key: str, **values: Any) -> str:
     from ..words import tutor_line
 
     return tutor_line(key, **values)
-
-
-def _writable(path: Path, force: bool) -> None:
-    """Refuse a transcript that cannot be written, as every output file is refused before the
-    work: a folder, an existing file without --force, a device; a missing or read-only folder."""
-    from ..fileout import refuse_existing
-
-    refuse_existing(path, force=force)
-    folder = path.parent
-    if not folder.is_dir():
-        raise RaysolveError(_say("transcript-folder", path=path))
-    if not os.access(folder, os.W_OK):
-        raise RaysolveError(_say("transcript-read-only", path=path, folder=folder))
 
 
 def _session(problem, texts: dict, shapes: dict, reflect: bool, course_path) -> Any:

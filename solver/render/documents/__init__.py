@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import base64
 import io
-import os
 import re
 from dataclasses import dataclass, replace
 from functools import cache
@@ -26,7 +25,7 @@ from markupsafe import Markup
 
 from ...core.results import Solution
 from ...errors import RaysolveError, xml_safe
-from ...fileout import OutputError, OutputExists, check_outputs, is_folder, write_all
+from ...fileout import check_outputs, write_all
 from ...resources import templates_dir
 from .model import ItemView, item_view
 from .text import FORMATS, TEXT
@@ -243,13 +242,7 @@ def document_files(text_or_bytes: str | bytes, path, force: bool = False) -> lis
     if isinstance(data, str) and target.suffix.lower() in (".md", ".markdown"):
         data, files = _figure_files(data, target)
     check_outputs(target, force=force)
-    for figure, _ in files:  # named after the document: the user never named them
-        where = f"{figure}, where {target.name}'s diagram goes,"
-        if is_folder(figure):
-            raise OutputError(f"{where} is a folder: move it, or give the document another name")
-        if not force and os.path.lexists(figure):
-            raise OutputExists(f"{where} already exists; pass --force to overwrite it")
-    check_outputs(*(f for f, _ in files), force=force)
+    check_outputs(*(f for f, _ in files), force=force, of=target)
     return [(target, data), *files]
 
 
