@@ -132,13 +132,41 @@ def test_sheet_and_answer_key_documents(run, tmp_path):
         (("plane", "--seed", "-1"), "Invalid value for '--seed'"),
         (("plane", "--student", "!!"), "a student's name needs at least one letter or digit"),
         (("plane", "--json", "--format", "md"), "--json prints the set"),
-        (("plane", "-o", "a.md", "--answers", "a.md"), "-o and --answers must name different"),
+        (("plane", "-o", "a.md", "--answers", "a.md"), "a.md would be written twice: rename -o"),
     ],
 )
 def test_bad_input_exits_2(run, args, message):
     res = run(*args)
     assert res.exit_code == 2
     assert message in res.output
+
+
+@pytest.mark.parametrize(
+    ("sheet", "key", "twice"),
+    [
+        ("a.md", "a.md", "a.md"),
+        ("a.md", "./sub/../a.md", "sub/../a.md"),
+        ("x-fig1.png", "x.md", "x-fig1.png"),  # the key's diagram, found as it is written
+        ("k.txt", "k.txt", "k.txt"),
+    ],
+)
+def test_one_file_named_twice_is_one_sentence_and_nothing_is_written(
+    run, tmp_path, sheet, key, twice
+):
+    (tmp_path / "sub").mkdir()
+    res = run("sphere", "-n", "2", "--seed", "1", "-o", sheet, "--answers", key)
+    assert (res.exit_code, res.output) == (
+        2,
+        f"raysolve: error: {twice} would be written twice: rename -o or --answers\n",
+    )
+    assert [p.name for p in tmp_path.iterdir()] == ["sub"]
+
+
+def test_one_file_named_twice_is_said_before_it_is_said_to_exist(run, tmp_path):
+    (tmp_path / "a.md").write_text("mine", encoding="utf-8")
+    res = run("plane", "-o", "a.md", "--answers", "a.md", "--force")
+    assert res.output == "raysolve: error: a.md would be written twice: rename -o or --answers\n"
+    assert (tmp_path / "a.md").read_text(encoding="utf-8") == "mine"
 
 
 def test_a_students_sheet_and_key_say_whose_they_are(run, tmp_path):

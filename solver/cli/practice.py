@@ -33,14 +33,16 @@ class Level(StrEnum):
     hard = "hard"
 
 
+#: what a file named twice says to rename (fileout.check_outputs decides it, before the work
+#: for -o and --answers, and again with their diagrams as they are written)
+RENAME = "-o or --answers"
+
+
 def _check_outputs(output: Path | None, answers: Path | None, fmt, force: bool) -> None:
     """Check every output before writing or printing any, so a refused run leaves nothing."""
-    if output is not None and output == answers:
-        raise RaysolveError("-o and --answers must name different files")
-    for path, asked in ((output, fmt), (answers, None)):
-        if path is not None:
-            ending = implied_format(path, asked)
-            check_outputs(path, force=force, ending=f".{ending or 'txt'}")
+    endings = [implied_format(path, asked) for path, asked in ((output, fmt), (answers, None))]
+    suggested = tuple(f".{ending or 'txt'}" for ending in endings)
+    check_outputs(output, answers, force=force, ending=suggested, options=RENAME)
 
 
 def _files(text: str, path: Path, fmt: str | None, force: bool) -> list[tuple]:
@@ -184,16 +186,10 @@ def _sheet(problems, fmt, output, plain, names, count) -> tuple:
 
 
 def _write_all(files: list[tuple], force: bool) -> None:
-    """The sheet, the key and their diagrams, written as one: all of them or none."""
-    if not files:
-        return
-    names = [Path(f) for f, _ in files]
-    for i, name in enumerate(names):
-        if name in names[:i]:
-            raise RaysolveError(
-                f"{shown(str(name))} would be written twice: rename -o or --answers"
-            )
-    write_all(files, force)
+    """The sheet, the key and their diagrams, written as one: all of them or none (a diagram
+    named as the sheet is refused as one file named twice)."""
+    if files:
+        write_all(files, force, options=RENAME)
 
 
 def _set_json(kind: str, level: str, seed: int, student: str | None, problems) -> dict:
