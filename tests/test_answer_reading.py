@@ -453,3 +453,46 @@ def test_every_shapes_noun_is_a_word_of_an_answer(kind, fields, answer, said):
     from solver.check import check_solution, sentences
 
     assert sentences(check_solution(solve_text(kind, **fields), answer))[0] == said
+
+
+# ----- words that are no answer: said as words, with the word meant ------------------------------
+
+PLANE_HOW = (
+    "write the point and the side, as in (5/3, 0, -4/3), behind (or x = 5/3, y = 0, z = -4/3, "
+    "behind; t = 2/3 may go with it), or no intersection"
+)
+
+
+@pytest.mark.parametrize(
+    ("answer", "message", "hint"),
+    [
+        # a letter among words is a word, not a look-alike of a digit
+        ("I dont know", "unknown word 'I' in an answer", PLANE_HOW),
+        ("I think it misses", "unknown word 'I' in an answer", PLANE_HOW),
+        ("no idea", "unknown word 'idea' in an answer", PLANE_HOW),
+        # a misspelt word of the answer's: the word meant
+        (
+            "(5/3, 0, -4/3), bheind",
+            "unknown word 'bheind' in an answer",
+            "did you mean 'behind'? " + PLANE_HOW,
+        ),
+        (
+            "no intersectoin",
+            "unknown word 'intersectoin' in an answer",
+            "did you mean 'intersection'? " + PLANE_HOW,
+        ),
+        # a look-alike among numbers is still one
+        ("(5/3, O, -4/3), behind", "'O' is the letter O, not the number 0", "type the digit 0"),
+        ("(l, 0, 0)", "'l' is the letter l, not the number 1", "type the digit 1"),
+        # an e with no power after it, where the e touches its number
+        (
+            "(2.5e, 0, 0)",
+            "'2.5e' has no digits after the e",
+            "write a power of ten as in 2.5e-3, or leave out the e",
+        ),
+    ],
+)
+def test_words_no_answer_is_made_of(answer, message, hint):
+    with pytest.raises(ParseError) as err:
+        check_exercise("plane-example", answer)
+    assert (err.value.message, err.value.hint) == (message, hint)

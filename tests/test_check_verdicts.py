@@ -73,11 +73,45 @@ def test_bracketed_remark_on_other_kinds():
     assert (v.score, v.codes) == (1, [])
 
 
-def test_point_by_coordinates_in_brackets_is_no_remark():
-    """Not set aside as a remark (the answer would lose its point): read, and refused as before."""
-    with pytest.raises(ParseError) as err:
-        check_solution(_plane(), "(x = 2, y = 4, z = 0), front")
-    assert err.value.message == "'x' is not allowed in an answer"
+@pytest.mark.parametrize(
+    ("bracketed", "plain"),
+    [
+        ("(x = 2, y = 4, z = 0), front", "x = 2, y = 4, z = 0, front"),
+        ("(x = 2, y = 4, z = 0), behind", "x = 2, y = 4, z = 0, behind"),
+        ("front (x = 2, y = 4, z = 0)", "front, x = 2, y = 4, z = 0"),
+        ("(t = 2)", "t = 2"),
+        ("(t = 2), (2, 4, 0), front", "t = 2, (2, 4, 0), front"),
+        ("(2, 4, 0) (t = 2), front", "(2, 4, 0), t = 2, front"),
+        ("(2, 4, 0) (t = 7), front", "(2, 4, 0), t = 7, front"),
+        ("(x = 2, y = 4, z = 0) (t = 7), front", "x = 2, y = 4, z = 0, t = 7, front"),
+    ],
+)
+def test_named_values_in_brackets_are_read_as_without_them(bracketed, plain):
+    """A bracket of named values (a point by its coordinates, a t) is no remark: it is read as
+    the same values unbracketed, so a wrong t in brackets is marked (it was dropped as a reason,
+    and ``(2, 4, 0) (t = 7), front`` was Right), and a point in brackets is a point (it was
+    refused: "'x' is not allowed in an answer")."""
+    got, want = check_solution(_plane(), bracketed), check_solution(_plane(), plain)
+    assert (got.score, got.codes, got.correct) == (want.score, want.codes, want.correct)
+    assert [(p.name, p.correct) for p in got.parts] == [(p.name, p.correct) for p in want.parts]
+
+
+def test_a_wrong_t_in_brackets_costs_what_it_costs_unbracketed():
+    v = check_solution(_plane(), "(2, 4, 0) (t = 7), front")
+    assert (v.score, v.correct) == (sp.Rational(1, 2), False)
+    assert [(p.name, p.given, p.correct) for p in v.parts] == [
+        ("point", "(2, 4, 0)", True),
+        ("t", "7", False),
+        ("side", "front", True),
+    ]
+
+
+def test_working_in_brackets_is_still_a_remark():
+    """``(t = 2 > 0)`` is working beside the answer, not a claim of t: a reason, not marked."""
+    v = check_solution(_plane(), "(2, 4, 0), front (t = 2 > 0)")
+    assert (v.score, v.codes) == (1, [])
+    v = check_solution(_plane(), "(2, 4, 0) (n·v = -3), front")
+    assert (v.score, v.codes) == (1, [])
 
 
 # ----- A1: two sides named are refused, in either order -------------------------------------------

@@ -170,10 +170,35 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
                 continue
             if text[start] in "[{" and "(" in inner:
                 chars[start] = chars[i] = " "
+            elif text[start] == "(" and _named(inner):
+                chars[start] = chars[i] = " "  # (x = 1, y = 0, z = 2), (t = 1): as unbracketed
             elif (text[start] == "(" and _is_aside(inner)) or _is_remark(text, start, inner):
                 asides.append(Aside("aside", text[start : i + 1], start))
                 _blank(chars, start, i + 1)
     return "".join(chars)
+
+
+#: one value named as an answer names it: a coordinate or t, then '='
+_NAMED = re.compile(r"\s*[xyztXYZT]\s*=(?!=)")
+
+
+def _named(inner: str) -> bool:
+    """Whether a bracket holds only named values (``x = 1, y = 0, z = 2``, ``t = 1``), each
+    part between its top-level commas its name, '=' and a value with no other relation in it
+    (``t = 2/3 > 0`` is working): the point or t, bracketed."""
+    parts, depth, start = [], 0, 0
+    for k, c in enumerate(inner):
+        depth += c in "([{"
+        depth -= c in ")]}"
+        if c == "," and depth == 0:
+            parts.append(inner[start:k])
+            start = k + 1
+    parts.append(inner[start:])
+    for part in parts:
+        named = _NAMED.match(part)
+        if named is None or _RELATION.search(part, named.end()) is not None:
+            return False  # not a name, or working (t = 2/3 > 0): a remark
+    return True
 
 
 #: a relation or a dot product in brackets: ``(n·v > 0)``, ``[n·v = 3]``, ``(t = 1)``
@@ -183,8 +208,9 @@ _COORDINATE = re.compile(r"\s*[xyzXYZ]\s*=")
 
 def _is_remark(text: str, start: int, inner: str) -> bool:
     """Whether a bracket is a remark beside the answer, read as a reason (never as a part):
-    working in brackets (``behind (n·v > 0)``, ``(5/3, 0, −4/3) (n·v = 3)``, ``(t = 1)``) after
-    something of the answer; a point by its coordinates (``(x = 1, y = 0, z = 2)``) is none."""
+    working in brackets (``behind (n·v > 0)``, ``(5/3, 0, −4/3) (n·v = 3)``, ``(t < 0)``) after
+    something of the answer. A bracket of named values (``(t = 7)``, ``(x = 1, y = 0, z = 2)``)
+    is none: it is read as those values, a claim that is marked (:func:`_named`)."""
     if text[start] not in "([" or not text[:start].strip() or text[start - 1 : start].isalnum():
         return False
     return _RELATION.search(inner) is not None and _COORDINATE.match(inner) is None

@@ -7,6 +7,7 @@ A mixin of :class:`~solver.parse.expr.Parser`: each method reads the parser's pl
 from __future__ import annotations
 
 import re
+from difflib import get_close_matches
 
 import sympy as sp
 
@@ -95,7 +96,9 @@ class Mistakes(Cursor):
         lookalike = explain_name(name)
         if lookalike is not None:
             return lookalike
-        prev = self.previous
+        at = self.tokens.index(tok)
+        prev = self.tokens[at - 1] if at > 0 else None
+        in_words = _beside_words(self, tok)
         if low == "e" and prev is not None and prev.kind == "num" and prev.end == tok.pos:
             return (
                 f"'{self.source(prev)}e' has no digits after the e",
@@ -107,9 +110,9 @@ class Mistakes(Cursor):
                 "write point (0, 0, 0) normal (1, 2, -1), or the plane's equation such as "
                 "x + 2y - z = 3",
             )
-        if name in ("O", "o"):
+        if name in ("O", "o") and not in_words:
             return f"'{name}' is the letter {name}, not the number 0", "type the digit 0"
-        if name in ("l", "I"):
+        if name in ("l", "I") and not in_words:
             return f"'{name}' is the letter {name}, not the number 1", "type the digit 1"
         if low in ("pi", "π", "e", "tau"):
             return (
@@ -173,6 +176,17 @@ class Mistakes(Cursor):
             return self.error(known[0], tok, known[1])
         if name.lower() in self.words:
             return self.error(f"unexpected word '{name}'", tok)
+        if (
+            self.what == "an answer"
+            and name.isalpha()
+            and (len(name) > 1 or _beside_words(self, tok))
+        ):
+            low = name.lower()
+            near = [
+                w for w in get_close_matches(low, sorted(self.words), 3, 0.75) if w[0] == low[0]
+            ]
+            how = " ".join(filter(None, (f"did you mean '{near[0]}'?" if near else "", self.hint)))
+            return self.error(f"unknown word '{name}' in an answer", tok, how or None)
         known = ", ".join(self.variables)
         return self.error(
             f"unknown name '{name}'",
@@ -180,6 +194,13 @@ class Mistakes(Cursor):
             f"raysolve knows {known + ', ' if known else ''}sqrt and √, and numbers such as "
             "1/2, 0.5 and 0·5",
         )
+
+
+def _beside_words(p, tok: Token) -> bool:
+    """Whether a name stands in words (a name before or after it: 'I dont know'), where a
+    letter is a word, not a look-alike of a digit."""
+    at = p.tokens.index(tok)
+    return any(0 <= k < len(p.tokens) and p.tokens[k].kind == "name" for k in (at - 1, at + 1))
 
 
 def _superscript(digits: str) -> str:
