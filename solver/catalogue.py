@@ -42,30 +42,24 @@ def catalogue() -> dict[str, Exercise]:
     return {e.id: e for e in items}
 
 
-def get(exercise_id: str) -> Exercise:
-    """An exercise of the notes by id, or a practice problem rebuilt from its id."""
+def get(exercise_id: str, typed: str | None = None) -> Exercise:
+    """An exercise of the notes by id, or a practice problem rebuilt from its id; an unknown id
+    is named as ``typed`` when that is how someone typed it (:func:`find`)."""
+    said = exercise_id if typed is None else typed
     if exercise_id.startswith("practice-"):
         from .practice import lookup
 
-        return lookup(exercise_id)
+        return lookup(exercise_id, said)
     try:
         return catalogue()[exercise_id]
     except KeyError:
-        raise _unknown(exercise_id) from None
+        raise _unknown(said) from None
 
 
 def find(typed: str) -> Exercise:
     """An exercise by its id as someone typed it (any case, spaces around it ignored, as
     ``check`` reads ids); an id that names none is echoed as it was typed, not case-folded."""
-    key = typed.strip().lower()
-    try:
-        return get(key)
-    except UnknownExercise as err:
-        if key == typed:
-            raise
-        if key.startswith("practice-"):  # the practice id's own message, with the id as typed
-            raise UnknownExercise(str(err).replace(repr(key), repr(typed), 1)) from None
-        raise _unknown(typed) from None
+    return get(typed.strip().lower(), typed)
 
 
 #: how alike (difflib's ratio, 0 to 1) a mistyped id must be to an id to be offered in its place

@@ -50,14 +50,15 @@ def practice_set(
     return [problem(kind, level, seed, i, student) for i in range(1, count + 1)]
 
 
-def lookup(practice_id: str) -> Exercise:
+def lookup(practice_id: str, typed: str | None = None) -> Exercise:
     """The practice problem an id names, rebuilt from the id alone.
 
-    Raises :class:`solver.catalogue.UnknownExercise` for a malformed id.
+    Raises :class:`solver.catalogue.UnknownExercise` for a malformed id, naming it as ``typed``
+    when that is how someone typed it (before its case was folded).
     """
     from .build import exercise
 
-    return exercise(parse_id(practice_id))
+    return exercise(parse_id(practice_id, typed))
 
 
 def __getattr__(name: str) -> Any:

@@ -91,18 +91,20 @@ class PracticeId:
         return Draw(int.from_bytes(digest[:16], "big"))
 
 
-def parse_id(text: str) -> PracticeId:
-    """The parts of a practice id; :class:`UnknownExercise` with the expected form if malformed."""
+def parse_id(text: str, typed: str | None = None) -> PracticeId:
+    """The parts of a practice id; :class:`UnknownExercise` with the expected form if malformed,
+    naming the id as ``typed`` when that is how someone typed it (before its case was folded)."""
+    said = text if typed is None else typed
     m = _ID.fullmatch(text.strip())
     if m is None:
         raise UnknownExercise(
-            f"{text!r} is not a practice id; they look like practice-sphere-notes-s42-3 "
+            f"{said!r} is not a practice id; they look like practice-sphere-notes-s42-3 "
             "(kind, level, seed, problem number) or practice-sphere-notes-s42-3-ada-byron"
         )
     try:
         seed, index = int(m["seed"]), int(m["index"])
     except ValueError:  # more digits than int() accepts
-        raise UnknownExercise(f"{text!r}: the seed or problem number is too long") from None
+        raise UnknownExercise(f"{said!r}: the seed or problem number is too long") from None
     return PracticeId(m["kind"], m["level"], seed, index, m["student"] or "")
 
 
