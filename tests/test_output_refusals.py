@@ -158,3 +158,46 @@ def test_a_write_refused_by_the_system_says_why_in_the_templates_words(here):
     assert (
         str(fileout._os_error(fileout.Path("x.md"), odd)) == "cannot write x.md: Input/output error"
     )
+
+
+# ----- generate: the format decided once, from --format or -o's ending, the suggestion its own --
+
+ENDINGS = ".md, .markdown, .tex, .html, .htm"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["-o", "adir"], "adir is a folder, not a file: give a file name such as adir/out.html"),
+        (["-f", "tex", "-o", "adir"], "adir is a folder, not a file: give a file name such as adir/out.tex"),
+        (["-o", "x.md"], "x.md is a folder, not a file: give the name of a file, not of a folder"),
+        (["-f", "html", "-o", "x.md"], "x.md is a folder, not a file: give the name of a file, not of a folder"),
+        (["-o", "new"], f"the file new has no ending raysolve writes ({ENDINGS}): give --format md, tex or html, or one of those endings"),
+        (["-f", "html", "-o", "new.tex"], "--format html does not match the file new.tex, whose ending .tex means LaTeX: leave out --format or change the ending"),
+        (["-o", "mine.tex"], "mine.tex already exists; pass --force to overwrite it"),
+        (["-f", "md", "-o", "mine.tex"], "mine.tex already exists; pass --force to overwrite it"),
+    ],
+)  # fmt: skip
+def test_generate_decides_the_format_once_and_checks_the_file_first(here, args, message):
+    (here / "adir").mkdir()
+    (here / "x.md").mkdir()
+    (here / "mine.tex").write_text("mine", encoding="utf-8")
+    refused(run("generate", "plane-example", *args), message)
+    assert sorted(p.name for p in here.iterdir()) == ["adir", "mine.tex", "x.md"]
+    assert list((here / "adir").iterdir()) == list((here / "x.md").iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("name", "start"),
+    [("w.md", "## §1.1"), ("w.tex", "\\documentclass"), ("w.htm", "<!DOCTYPE html>")],
+)
+def test_generate_writes_the_format_of_the_files_ending(here, name, start):
+    result = run("generate", "plane-example", "--no-diagrams", "-o", name)
+    assert (result.exit_code, result.stderr) == (0, f"wrote {name}\n")
+    assert (here / name).read_text(encoding="utf-8").startswith(start)
+
+
+def test_generate_help_says_where_the_default_format_comes_from():
+    result = runner.invoke(app, ["generate", "--help"], env={"COLUMNS": "200"})
+    said = " ".join(result.output.replace("│", " ").split())
+    assert "default: -o FILE's ending (.md, .tex, .html), html on stdout." in said

@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from .. import catalogue
-from ..errors import shown
+from ..errors import RaysolveError, shown
 from ..fileout import check_outputs
 from .common import err_console, fail, friendly
 from .options import DocFormat, format_for
@@ -26,7 +26,7 @@ FormatOpt = Annotated[
         "--format",
         "-f",
         help="md (LaTeX maths), tex (pdflatex) or html (MathML); "
-        "default: from -o FILE's ending, else html.",
+        "default: -o FILE's ending (.md, .tex, .html), html on stdout.",
     ),
 ]
 OutputOpt = Annotated[
@@ -64,9 +64,7 @@ def register(app: typer.Typer) -> None:
         )
         from ..render.progress import progress
 
-        if output is not None:  # every output checked before the work (a folder first)
-            check_outputs(output, force=force, ending=f".{format.value if format else 'html'}")
-        format = format_for(format, output)
+        format = _format(format, output, force)  # and -o FILE checked, before the work
         ids = list(ids or [])
         if all_ and ids:
             raise fail("give exercise ids or --all, not both")
@@ -93,3 +91,18 @@ def register(app: typer.Typer) -> None:
             return
         path = write_document(text, output, force)
         err_console().print(f"wrote {shown(str(path))}", markup=False, soft_wrap=True)
+
+
+def _format(asked: DocFormat | None, output: str | None, force: bool) -> DocFormat:
+    """The document's format, decided once (:func:`format_for`: --format, else -o FILE's
+    ending; HTML on stdout), and -o FILE checked before the work, a folder's suggested name
+    taking that format's ending."""
+    try:
+        decided = format_for(asked, output)
+    except RaysolveError:  # -o FILE names no format: the file's own refusal first, if any
+        if output is not None:  # a folder: a name in it with the format had it no -o FILE
+            check_outputs(output, force=force, ending=f".{format_for(asked, None).value}")
+        raise
+    if output is not None:
+        check_outputs(output, force=force, ending=f".{decided.value}")
+    return decided
