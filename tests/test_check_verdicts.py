@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 from solver.api import solve_text
-from solver.check import check_solution
+from solver.check import check_exercise, check_solution
 from solver.check.feedback import sentences
 from solver.errors import ParseError
 
@@ -319,3 +319,41 @@ def test_a_triangle_answer_without_a_side_is_not_asked_for_one():
         "triangle", ray="(1, 1, 5) + t(0, 0, -1)", triangle="(0, 0, 0), (4, 0, 0), (0, 4, 0)"
     )
     assert check_solution(solved, "(1, 1, 0)").score == 1
+
+
+# ----- "no intersection" beside a mirror's hit point is a wrong claim ---------------------------
+
+
+def test_a_miss_said_beside_the_hit_off_a_mirror_plane_is_wrong():
+    """It was dropped: ``(0, 0, 0), (0, 0, 1), misses`` was Right."""
+    mirror = solve_text("reflect", ray="(0, 0, 5) + t(0, 0, -1)", mirror="z = 0")
+    v = check_solution(mirror, "(0, 0, 0), (0, 0, 1), misses")
+    assert (v.score, v.correct, v.codes) == (sp.Rational(2, 3), False, ["miss-claimed"])
+    assert [(p.name, p.given, p.correct) for p in v.parts] == [
+        ("hit", "(0, 0, 0)", True),
+        ("reflected", "(0, 0, 1)", True),
+        ("claim", "misses", False),
+    ]
+    assert sentences(v)[-1] == "The ray does meet the plane: at (0, 0, 0), when t = 5."
+    right = check_solution(mirror, "(0, 0, 0), (0, 0, 1)")
+    assert (right.score, right.codes) == (1, [])
+
+
+def test_a_miss_said_beside_the_hit_off_a_sphere_is_wrong():
+    r = "(-27/(19*sqrt(14)), -65/(19*sqrt(14)), -10/(19*sqrt(14)))"
+    v = check_exercise("reflect-sphere-example-2", f"(-2, -2, 7), {r}, no intersection")
+    assert (v.score, v.codes) == (sp.Rational(2, 3), ["miss-claimed"])
+    assert sentences(v)[-1] == (
+        "The ray does meet the sphere: at (−2, −2, 7) and (−20/7, −32/7, 37/7)."
+    )
+
+
+def test_a_ray_that_misses_the_mirror_is_still_right_to_say_so():
+    away = solve_text("reflect", ray="(0, 0, 5) + t(0, 0, 1)", mirror="z = 0")
+    assert (
+        check_solution(away, "no intersection").score,
+        check_solution(away, "misses").codes,
+    ) == (
+        1,
+        [],
+    )

@@ -123,7 +123,7 @@ def points(
     if not items and "miss" in words:
         for name, hit in names:
             m.part(name, hit.point, None, None)
-        tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, **_met(m, tg, want))
+        tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, **met_at(m, tg, want))
         return m
     claimed_touch = tg.solid and bool(roots) and not tangent and "touch" in words
     found = [(n, slots[n], h) for n, h in names if n in slots]
@@ -190,15 +190,15 @@ def points(
             tg.add(m, "extra-root", "extra", variant, t=want[0].t, **values)
     ends = dict(entry=roots[0].point, exit=roots[-1].point)
     if claimed_touch:
-        _claim(m, answer, tg, "touch-claimed", points=tuple(h.point for h in roots), **ends)
+        claim_wrong(m, answer, tg, "touch-claimed", points=tuple(h.point for h in roots), **ends)
     elif tangent and "cross" in words and not left:
-        _claim(m, answer, tg, "cross-claimed", point=roots[0].point, t=roots[0].t, given=None)
+        claim_wrong(m, answer, tg, "cross-claimed", point=roots[0].point, t=roots[0].t, given=None)
     if "miss" in words:  # '(…), (…), no intersection': the points say it does meet it
-        _claim(m, answer, tg, "miss-claimed", **_met(m, tg, want))
+        claim_wrong(m, answer, tg, "miss-claimed", **met_at(m, tg, want))
     return m
 
 
-def _met(m: Marked, tg: Target, want: tuple) -> dict:
+def met_at(m: Marked, tg: Target, want: tuple) -> dict:
     """``miss-claimed``'s variant and values: where the ray meets it ahead, else the line behind."""
     ahead = [h for h in tg.roots if h.ahead]  # the ray's points, whichever the reading
     which, met = ("object", ahead) if ahead else ("line", list(want))
@@ -280,7 +280,7 @@ def _behind_only(m: Marked, matched: list[Crossing], unmatched, ctx: Context, tg
     return True
 
 
-def _claim(
+def claim_wrong(
     m: Marked, answer: Answer, tg: Target, code: str, which: str = "object", **values
 ) -> None:
     """A wrong claim about how the ray meets the shape (touches, crosses, misses): a wrong part."""

@@ -40,7 +40,7 @@ from .marks import (
     unit_length,
 )
 from .mistakes import known_of
-from .points import diagnose_first, t_values
+from .points import claim_wrong, diagnose_first, met_at, t_values
 from .verdict import Remark
 
 
@@ -113,6 +113,10 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
             m.add("missing-part", "reflected", "reflected", expected=r.reflected)
         elif not _follows(m, piece, hit_piece if not hit_right else None, labelled, ctx):
             _wrong_direction(m, piece, ctx)
+    if off and "miss" in answer.words():  # 'no intersection' beside the hit: it does meet it
+        tg = anyshape.target(ctx)
+        ahead = tuple(h for h in tg.roots if h.ahead)
+        claim_wrong(m, answer, tg, "miss-claimed", **met_at(m, tg, ahead))
     if "normal" in labelled:
         _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=off and shape.solid)
     if "light" in labelled:
