@@ -163,21 +163,32 @@ def test_a_write_refused_by_the_system_says_why_in_the_templates_words(here):
 # ----- generate: the format decided once, from --format or -o's ending, the suggestion its own --
 
 ENDINGS = ".md, .markdown, .tex, .html, .htm"
+A_FOLDER = "adir is a folder, not a file: give a file name such as adir/out"
+X_FOLDER = "x.md is a folder, not a file: give the name of a file, not of a folder"
+NO_ENDING = (
+    f"the file new has no ending raysolve writes ({ENDINGS}): give --format md, tex or html, or "
+    "one of those endings"
+)
+NOT_TEX = (
+    "--format html does not match the file new.tex, whose ending .tex means LaTeX: leave out "
+    "--format or change the ending"
+)
+MINE = "mine.tex already exists; pass --force to overwrite it"
 
 
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["-o", "adir"], "adir is a folder, not a file: give a file name such as adir/out.html"),
-        (["-f", "tex", "-o", "adir"], "adir is a folder, not a file: give a file name such as adir/out.tex"),
-        (["-o", "x.md"], "x.md is a folder, not a file: give the name of a file, not of a folder"),
-        (["-f", "html", "-o", "x.md"], "x.md is a folder, not a file: give the name of a file, not of a folder"),
-        (["-o", "new"], f"the file new has no ending raysolve writes ({ENDINGS}): give --format md, tex or html, or one of those endings"),
-        (["-f", "html", "-o", "new.tex"], "--format html does not match the file new.tex, whose ending .tex means LaTeX: leave out --format or change the ending"),
-        (["-o", "mine.tex"], "mine.tex already exists; pass --force to overwrite it"),
-        (["-f", "md", "-o", "mine.tex"], "mine.tex already exists; pass --force to overwrite it"),
+        (["-o", "adir"], A_FOLDER + ".html"),
+        (["-f", "tex", "-o", "adir"], A_FOLDER + ".tex"),
+        (["-o", "x.md"], X_FOLDER),
+        (["-f", "html", "-o", "x.md"], X_FOLDER),
+        (["-o", "new"], NO_ENDING),
+        (["-f", "html", "-o", "new.tex"], NOT_TEX),
+        (["-o", "mine.tex"], MINE),
+        (["-f", "md", "-o", "mine.tex"], MINE),
     ],
-)  # fmt: skip
+)
 def test_generate_decides_the_format_once_and_checks_the_file_first(here, args, message):
     (here / "adir").mkdir()
     (here / "x.md").mkdir()

@@ -229,11 +229,10 @@ def _batch(
             rows = spool.tee(rows)
         _write_report(report, result, rows, force)
     if result.encoding != "UTF-8":
-        err_console().print(
-            f"note: {shown(str(path))} is not UTF-8, so it was read as {result.encoding}",
-            markup=False,
-            soft_wrap=True,
-        )
+        from ..words import message
+
+        said = message("batch-read-as", file=shown(str(path)), encoding=result.encoding)
+        err_console().print(said, markup=False, soft_wrap=True)
     if gradebook is not None:
         write_atomic(gradebook, gradebook_csv(result), force=force)
     if as_json and not result.kept:

@@ -198,17 +198,16 @@ def _undecodable(args: Sequence[str]) -> str | None:
     for n, arg in enumerate(args):
         bad = next((i for i, c in enumerate(arg) if "\ud800" <= c <= "\udfff"), None)
         if bad is not None:
-            option = args[n - 1] if n and args[n - 1].startswith("--") else None
-            given = f"given for {option}" if option else f"of argument {n + 1}"
+            from ..words import message  # its words, in templates/steps-messages.toml
+
+            option = args[n - 1] if n and args[n - 1].startswith("--") else ""
+            given = message(f"argument-{'for' if option else 'n'}", option=option, n=n + 1)
             code = ord(arg[bad])
-            what = (
-                f"the byte 0x{code - 0xDC00:02x}"
-                if 0xDC80 <= code <= 0xDCFF
-                else "a lone surrogate"
-            )
-            return (
-                f"the text {shown(arg)[:60]!s} {given} has {what} at character {bad + 1}, "
-                "which is not UTF-8: raysolve reads UTF-8 text"
+            what = message("argument-surrogate")
+            if 0xDC80 <= code <= 0xDCFF:  # a byte Python could not decode, carried as U+DC80–DCFF
+                what = message("argument-byte", byte=f"{code - 0xDC00:02x}")
+            return message(
+                "argument-not-utf8", text=shown(arg)[:60], given=given, what=what, at=bad + 1
             )
     return None
 
