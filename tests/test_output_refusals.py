@@ -212,3 +212,25 @@ def test_generate_help_says_where_the_default_format_comes_from():
     result = runner.invoke(app, ["generate", "--help"], env={"COLUMNS": "200"})
     said = " ".join(result.output.replace("│", " ").split())
     assert "default: -o FILE's ending (.md, .tex, .html), html on stdout." in said
+
+
+# ----- check --batch: --report and --gradebook checked by the same check, before the batch ------
+
+ROWS = "student,exercise,answer\nada,plane-example,x = 1\n"
+TWICE = "r.csv would be written twice: rename --report or --gradebook"  # Paths: ./ is dropped
+NO_G = "cannot write nowhere/g.csv: the folder nowhere does not exist"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--report", "r.csv", "--gradebook", "./r.csv"], TWICE),
+        (["--report", "r.csv", "--gradebook", "nowhere/g.csv"], NO_G),
+        (["--gradebook", "mine.csv"], "mine.csv already exists; pass --force to overwrite it"),
+    ],
+)
+def test_a_batchs_outputs_are_refused_before_the_batch(here, args, message):
+    (here / "a.csv").write_text(ROWS, encoding="utf-8")
+    (here / "mine.csv").write_text("mine", encoding="utf-8")
+    refused(run("check", "--batch", "a.csv", *args), message)
+    assert sorted(p.name for p in here.iterdir()) == ["a.csv", "mine.csv"]

@@ -182,7 +182,7 @@ def _batch(
     path: Path, outputs, force: bool, tolerance, course, budgets, as_json: bool, plain: bool
 ) -> int:
     from ..classwork.batch import BATCH_SECONDS, gradebook_csv, report_object, stream_batch
-    from ..fileout import refuse_existing, write_atomic  # a batch writes files; one answer none
+    from ..fileout import check_outputs, write_atomic  # a batch writes files; one answer none
     from ..render.batch import BatchView
 
     report, gradebook = outputs
@@ -194,9 +194,7 @@ def _batch(
         raise RaysolveError(f"the report must be a .csv or .json file, not {report.name}")
     if gradebook is not None and gradebook.suffix.lower() != ".csv":
         raise RaysolveError(f"the gradebook must be a .csv file, not {gradebook.name}")
-    if report is not None and gradebook is not None and report.resolve() == gradebook.resolve():
-        raise RaysolveError("--report and --gradebook must name different files")
-    refuse_existing(report, gradebook, force=force)
+    check_outputs(report, gradebook, force=force, options="--report or --gradebook")
     from ..classwork.batchio import MAX_BATCH_BYTES
     from ..filein import read_regular
 
