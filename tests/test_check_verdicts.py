@@ -357,3 +357,44 @@ def test_a_ray_that_misses_the_mirror_is_still_right_to_say_so():
         1,
         [],
     )
+
+
+# ----- a normal beside the answer on a plane or a triangle is marked ----------------------------
+
+
+@pytest.mark.parametrize(
+    ("normal", "right"),
+    [
+        ("(0, 0, 1)", True),
+        ("(0, 0, -3)", True),  # any non-zero multiple, either way
+        ("(0, 0, 0.5)", True),
+        ("(1, 2, -3)", False),  # the ray's direction, not the normal
+        ("(0, 0, 0)", False),
+    ],
+)
+def test_a_normal_beside_a_planes_point_is_marked(normal, right):
+    """It was dropped: ``n = (9, 9, 9)`` beside a right point and side was Right."""
+    v = check_solution(_plane(), f"(2, 4, 0), front, n = {normal}")
+    assert [(p.name, p.given, p.correct, p.asked) for p in v.parts][-1] == (
+        "normal",
+        normal,
+        right,
+        False,
+    )
+    if right:
+        assert (v.score, v.codes) == (1, [])
+    else:
+        assert (v.score, v.codes) == (sp.Rational(1, 2), ["wrong-value"])
+        assert sentences(v)[-1] == (
+            f"{normal} is not a normal of the plane: its normal is (0, 0, 1), "
+            "or any non-zero multiple of it."
+        )
+
+
+def test_a_normal_beside_a_triangles_point_is_marked():
+    tri = solve_text(
+        "triangle", ray="(1/4, 1/4, 5) + t(0, 0, -1)", triangle="(0, 0, 0), (1, 0, 0), (0, 1, 0)"
+    )
+    assert check_solution(tri, "(1/4, 1/4, 0), n = (0, 0, 2)").score == 1
+    v = check_solution(tri, "(1/4, 1/4, 0), n = (0, 1, 2)")
+    assert (v.score, v.codes) == (sp.Rational(1, 2), ["wrong-value"])

@@ -13,10 +13,11 @@ from __future__ import annotations
 import sympy as sp
 
 from ..core.crossings import Crossing
+from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
 from ..words import noun, wording
 from . import kindhooks
-from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface
+from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface, parallel
 from .points import SHAPE, Target, mark_points
 
 LABELS = (None, "point", "entry", "exit", "first")
@@ -70,7 +71,23 @@ def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
             own(m, answer, ctx)
         else:
             kindhooks.side_said(m, answer, ctx)
+        _normal_said(m, answer, ctx)
     return marked
+
+
+def _normal_said(m: Marked, answer: Answer, ctx: Context) -> None:
+    """A normal the answer gives beside its points (``n = (1, 2, -1)``), on a shape with one
+    normal (a plane, a triangle): not asked; any multiple of it (not zero, either way) is right
+    and weighs nothing, another vector is a wrong part. It was dropped, so ``n = (9, 9, 9)``
+    beside a right point was Right."""
+    normal = getattr(ctx.graph.shape, "normal", None)
+    if not isinstance(normal, Vec3):
+        return
+    for piece in (p for p in answer.pieces if p.kind == "point" and p.label == "normal"):
+        right = not piece.value.is_zero() and parallel(piece, normal, ctx.rules) != 0
+        if not m.part("normal", normal, piece, "exact" if right else None, asked=False):
+            shape = noun(ctx.shape.kind)
+            m.add("wrong-value", "normal", "normal", given=piece.text, normal=normal, shape=shape)
 
 
 def _parts(m: Marked, answer: Answer, items: list[Item], tg: Target, ctx: Context) -> None:
