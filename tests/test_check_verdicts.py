@@ -398,3 +398,17 @@ def test_a_normal_beside_a_triangles_point_is_marked():
     assert check_solution(tri, "(1/4, 1/4, 0), n = (0, 0, 2)").score == 1
     v = check_solution(tri, "(1/4, 1/4, 0), n = (0, 1, 2)")
     assert (v.score, v.codes) == (sp.Rational(1, 2), ["wrong-value"])
+
+
+@pytest.mark.parametrize(("label", "what"), [("R", "R"), ("L", "L"), ("reflected", "R")])
+def test_a_reflections_vector_where_nothing_reflects_is_one_too_many(label, what):
+    """It was dropped: ``(2, 4, 0), front, R = (1, 2, 3)`` was Right. It is a vector too many,
+    as an unlabelled third vector is."""
+    v = check_solution(_plane(), f"(2, 4, 0), front, {label} = (1, 2, 3)")
+    assert (v.score, v.codes) == (sp.Rational(1, 2), ["extra-root"])
+    assert sentences(v)[-1] == (
+        f"{what} = (1, 2, 3) is one vector too many: nothing reflects in this question, so it "
+        f"has no {what}."
+    )
+    box = check_exercise("box-exercise", f"enters (5, 4, 3), leaves (2, 1, 0), {label} = (1, 2, 3)")
+    assert (box.score, box.codes) == (sp.Rational(2, 3), ["extra-root"])

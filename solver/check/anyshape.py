@@ -72,7 +72,15 @@ def mark_any(answer: Answer, ctx: Context) -> list[Marked]:
         else:
             kindhooks.side_said(m, answer, ctx)
         _normal_said(m, answer, ctx)
+        for piece in (p for p in answer.pieces if _NAMES.get(p.label) in ("L", "R")):
+            m.extra(piece)  # L or R where nothing reflects: a vector too many, not dropped
+            what = _NAMES[piece.label]
+            m.add("extra-root", "extra", "no-reflection", given=piece.text, what=what)
     return marked
+
+
+#: the name of each vector an answer's label gives (L and R: a reflection's)
+_NAMES = {"normal": "n", "light": "L", "reflected": "R"}
 
 
 def _normal_said(m: Marked, answer: Answer, ctx: Context) -> None:
@@ -83,7 +91,7 @@ def _normal_said(m: Marked, answer: Answer, ctx: Context) -> None:
     normal = getattr(ctx.graph.shape, "normal", None)
     if not isinstance(normal, Vec3):
         return
-    for piece in (p for p in answer.pieces if p.kind == "point" and p.label == "normal"):
+    for piece in (p for p in answer.pieces if p.kind == "point" and _NAMES.get(p.label) == "n"):
         right = not piece.value.is_zero() and parallel(piece, normal, ctx.rules) != 0
         if not m.part("normal", normal, piece, "exact" if right else None, asked=False):
             shape = noun(ctx.shape.kind)
