@@ -279,7 +279,8 @@ def test_a_transcript_in_a_missing_or_read_only_folder_or_on_a_device_is_refused
 
 HELP = [
     "Commands, each on a line of its own (any other line is a line of your working):",
-    "  hint    the next hint for the next step: what to do, then how, then the line itself",
+    "  hint    the next hint for the next step: what to do, then how, then the line itself (or"
+    " say so: I don't know, I'm stuck)",
     "  why     why your last line got its verdict",
     "  show    your working so far, each line with its verdict",
     "  answer  end the session, with the solution beside your working",
@@ -308,3 +309,14 @@ def test_help_names_every_command_the_tutor_takes():
 
     listed = [line.split()[0] for line in HELP[1:]]
     assert listed == list(COMMANDS)
+
+
+@pytest.mark.parametrize(
+    "typed", ["I don't know", "idk", "No idea.", "I'm stuck", "stuck?", "What next?"]
+)
+def test_asking_for_help_in_words_is_a_hint(typed):
+    """Such a line was a line of working ("A note: words only."), which no student means."""
+    asked = run("tutor", "plane-example", "--plain", input=f"{typed}\n")
+    hinted = run("tutor", "plane-example", "--plain", input="hint\n")
+    assert (asked.exit_code, asked.output) == (hinted.exit_code, hinted.output)
+    assert "Hints: 1 pointing, 0 teaching, 0 bottom-out." in asked.output

@@ -8,6 +8,7 @@ from __future__ import annotations
 import contextlib
 import inspect
 import json as jsonlib
+import re
 import sys
 import typing
 from collections.abc import Callable, Iterator
@@ -183,6 +184,8 @@ def run(session: Any, plain: bool, transcript: Path | None, force: bool = True) 
         for raw in _lines(lambda: _say(prompt, number=session.number)):
             command = raw.strip().lower()
             command = ALIASES.get(command, command)
+            if command not in COMMANDS and _asks_hint(command):
+                command = "hint"
             if not command:
                 continue
             if command == "quit":
@@ -220,6 +223,15 @@ def run(session: Any, plain: bool, transcript: Path | None, force: bool = True) 
     for row in view.summary(summary, plain):
         say(row, soft_wrap=True)
     return 0 if session.done else 1
+
+
+def _asks_hint(line: str) -> bool:
+    """Whether a line asks for the next hint in words ("I don't know", "stuck?"): the words'
+    table, ``[tutor-asking]`` of templates/steps-tutor.toml."""
+    from ..words import wording
+
+    plain = " ".join(re.sub(r"['’?!.]", "", line).split())
+    return plain in wording()["tutor-asking"]["hint"]
 
 
 def _commands(fix: Callable[[str], str]) -> list[str]:
