@@ -412,3 +412,38 @@ def test_a_reflections_vector_where_nothing_reflects_is_one_too_many(label, what
     )
     box = check_exercise("box-exercise", f"enters (5, 4, 3), leaves (2, 1, 0), {label} = (1, 2, 3)")
     assert (box.score, box.codes) == (sp.Rational(2, 3), ["extra-root"])
+
+
+# ----- a t, or a 'first' point, where the question has no ray --------------------------------
+
+R_EXAMPLE = "R = (1/√6, -1/√6, 2/√6)"
+
+
+@pytest.mark.parametrize(
+    ("exercise", "answer"),
+    [
+        ("reflect-example", f"{R_EXAMPLE}, t = 7"),
+        ("reflect-example", f"t = 1, {R_EXAMPLE}"),
+        ("normal-example-2", "n = (0, 3, 4), unit normal (0, 3/5, 4/5), t = 7"),
+    ],
+)
+def test_a_t_where_there_is_no_ray_is_one_value_too_many(exercise, answer):
+    """It was dropped: each answer was Right."""
+    v = check_exercise(exercise, answer)
+    assert (v.correct, v.codes) == (False, ["extra-root"])
+    given = "7" if "7" in answer else "1"
+    assert sentences(v)[-1] == (
+        f"t = {given} is one value too many: this question has no ray, so it has no t."
+    )
+
+
+def test_a_first_point_where_there_is_no_ray_is_one_vector_too_many():
+    """It was taken as the hit point and then dropped (there is none): Right."""
+    v = check_exercise("reflect-example", f"{R_EXAMPLE}, first (9, 9, 9)")
+    assert (v.score, v.codes) == (sp.Rational(1, 2), ["extra-root"])
+    assert [(p.name, p.given, p.correct) for p in v.parts][-1] == ("extra", "(9, 9, 9)", False)
+
+
+def test_off_a_shape_a_first_point_is_still_the_hit():
+    v = check_exercise("reflect-sphere-example-1", "first (4, 0, 0), R = (1/√3, −1/√3, −1/√3)")
+    assert (v.score, v.codes) == (1, [])

@@ -50,7 +50,7 @@ def _split(answer: Answer, with_hit: bool) -> tuple[Piece | None, Piece | None, 
     labelled = {p.label: p for p in reversed(points) if p.label not in (None, "point")}
     free = [p for p in points if p.label in (None, "point")]
     reflected = labelled.get("reflected")
-    hit = labelled.get("first") or labelled.get("entry")
+    hit = (labelled.get("first") or labelled.get("entry")) if with_hit else None
     if reflected is None and free:
         reflected = free.pop()
     if with_hit and hit is None and free:
@@ -121,12 +121,25 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
         _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=off and shape.solid)
     if "light" in labelled:
         _light_part(m, labelled["light"], ctx)
-    used = {id(p) for p in (hit_piece, piece, *labelled.values())}
+    kept = (labelled.get("normal"), labelled.get("light"))  # a 'first' point: the hit, or extra
+    used = {id(p) for p in (hit_piece, piece, *(kept if not off else labelled.values()))}
     for extra in (p for p in answer.pieces if p.kind == "point" and id(p) not in used):
         m.extra(extra)  # a vector too many: the middle one of three, say
         where = dict(point=r.point, shape=noun(shape.kind)) if off else {}
         m.add("extra-root", "extra", "hit" if off else "reflected", given=extra.text, **where)
+    if not off:
+        no_ray(m, answer, ctx)
     return [m]
+
+
+def no_ray(m: Marked, answer: Answer, ctx: Context) -> None:
+    """A t given where the question has no ray (light along a direction, the normal at a point):
+    one value too many, said so (it was dropped)."""
+    if ctx.graph.ray is not None:
+        return
+    for piece in (p for p in answer.pieces if p.kind == "number" and p.label in T_LABELS):
+        m.extra(piece)
+        m.add("extra-root", "extra", "no-ray", given=piece.text)
 
 
 def _hit_by_t(m: Marked, ts: list[Piece], r: _Claims, ctx: Context) -> None:
@@ -278,7 +291,13 @@ def _miss(answer: Answer, ctx: Context) -> Marked:
 
 def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     """The normal P − C (any positive multiple is a normal) and, if given, the unit normal n,
-    against the solution graph's."""
+    against the solution graph's; a t given is one value too many (there is no ray)."""
+    marked = _mark_normal(answer, ctx)
+    no_ray(marked[0], answer, ctx)
+    return marked
+
+
+def _mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     normal, unit, rules = ctx.graph.get("P − C"), ctx.graph.get("n"), ctx.rules
     points = [p for p in answer.pieces if p.kind == "point"]
     m = Marked(None, [("normal", normal), ("unit_normal", unit)])
