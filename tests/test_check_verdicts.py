@@ -447,3 +447,25 @@ def test_a_first_point_where_there_is_no_ray_is_one_vector_too_many():
 def test_off_a_shape_a_first_point_is_still_the_hit():
     v = check_exercise("reflect-sphere-example-1", "first (4, 0, 0), R = (1/√3, −1/√3, −1/√3)")
     assert (v.score, v.codes) == (1, [])
+
+
+# ----- too few figures: the number that is too short named, the others kept ---------------------
+
+
+def test_too_few_figures_names_the_one_number_and_keeps_the_exact_ones():
+    """(0.1, -0.7, 0.7) for (1/10, -1/√2, 7/10): 0.1 and 0.7 are exact. The sentence said the
+    whole vector had too few figures and advised (0.10, -0.71, 0.70), when (0.1, -0.71, 0.7)
+    is what counts."""
+    v = check_exercise("reflect-exercise", "(0.1, -0.7, 0.7)")
+    assert sentences(v)[1] == (
+        "-0.7 has too few significant figures: the rule asks for at least 2. It is right to the "
+        "digits written, so give (0.1, -0.71, 0.7), or the exact value (1/10, −1/√2, 7/10) ≈ "
+        "(0.1, −0.7071, 0.7)."
+    )
+    assert check_exercise("reflect-exercise", "(0.1, -0.71, 0.7)").correct
+
+
+def test_too_few_figures_in_every_number_names_the_vector():
+    v = check_exercise("reflect-example", "(0.4, -0.4, 0.8)")
+    assert sentences(v)[1].startswith("(0.4, -0.4, 0.8) has too few significant figures")
+    assert "so give (0.41, -0.41, 0.82)" in sentences(v)[1]

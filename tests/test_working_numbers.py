@@ -52,7 +52,9 @@ CUT_ANSWER = (
             PLACES,
             "1.7",
             FEW.format("1.7", "1.67", "5/3 ≈ 1.667"),
-            FEW.format("(1.7, 0, -4/3)", "(1.67, 0, -1.33)", "(5/3, 0, −4/3) ≈ (1.667, 0, −1.333)"),
+            # the answer's sentence names the one number too short, as the line does, and keeps
+            # the numbers that count as written (-4/3 is exact)
+            FEW.format("1.7", "(1.67, 0, -4/3)", "(5/3, 0, −4/3) ≈ (1.667, 0, −1.333)"),
         ),
         (ROUNDED_PLACES, "1.66", CUT_LINE, CUT_ANSWER),
     ],

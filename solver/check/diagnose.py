@@ -56,11 +56,13 @@ def rounded(m: Marked, piece: Piece, target: Vec3 | sp.Expr, part: str, rules: R
         if why in whys:
             first = reasons[whys.index(why)]
             values = {k: v for k, v in first.items() if k in ("at_least",)}  # type: ignore[union-attr]
+            alone = why != "truncated" and len(wrong) == 1 < len(targets)
+            one = wrong[0][0].text if alone else piece.text
             m.add(
                 "rounding",
                 part,
                 why,
-                given=piece.text,
+                given=one,  # the one number too short, where the others count
                 exact=target,
                 suggest=_suggest(piece, targets, rules, why),
                 **values,
@@ -76,7 +78,10 @@ def _suggest(piece: Piece, targets: list[sp.Expr], rules: Rules, why: str) -> st
     if why == "truncated":
         shown = [_rounded_at(w, e) for w, e in zip(piece.comps, targets, strict=True)]
     else:
-        shown = [suggestion(e, rules, w) for w, e in zip(piece.comps, targets, strict=True)]
+        shown = [  # a number that counts as written is kept as written
+            w.text if agree(w, e, rules) else suggestion(e, rules, w)
+            for w, e in zip(piece.comps, targets, strict=True)
+        ]
     return shown[0] if len(shown) == 1 else "(" + ", ".join(shown) + ")"
 
 
