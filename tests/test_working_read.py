@@ -231,3 +231,21 @@ def test_common_ways_of_writing_a_step_follow():
     assert (
         slip.lines[1].why() == "The x-faces of the box are x = 0 and x = 5; 6 is not one of them."
     )
+
+
+def test_a_point_by_its_coordinates_in_brackets_is_the_point():
+    """``P = (x = 5/3, y = 0, z = -4/3)`` could not be read ("'=' with nothing on one side"); the
+    answer reader reads the same bracket, so the working reads it too, column for column."""
+    assert prepare("P = (x = 5/3, y = 0, z = -4/3)").texts == ("P = (    5/3,     0,     -4/3)",)
+    assert prepare("(t = 2/3)").texts == ("(t = 2/3)",)  # t alone: not a point, left as it is
+    start = "x = 1 + t, y = 0, z = -2t\n(1 + t) + 0 + 2t - 3 = 0\n3t = 2\nt = 2/3\n"
+    right = check_exercise_working(
+        "plane-example", start + "P = (x = 5/3, y = 0, z = -4/3), behind\n"
+    )
+    assert [line.verdict for line in right.lines] == ["follows"] * 5
+    assert right.answer.correct
+    wrong = check_exercise_working("plane-example", start + "P = (x = 5/3, y = 1, z = -4/3)\n")
+    assert (wrong.lines[4].verdict, wrong.lines[4].why()) == (
+        "wrong",
+        "P = (5/3, 0, −4/3): its y-coordinate is 0, not 1.",
+    )

@@ -26,6 +26,8 @@ _PM = "±∓"
 _NOT = re.compile(r"n['’]t\b")
 _POSSESSIVE = re.compile(r"(?<=[A-Za-z])['’]s\b|(?<=[a-z]s)['’](?=\s|[,;:.)]|$)")  # ray's, rays'
 _CROSS = re.compile(r"(?<=\) )x(?= \()")  # ") x (" between two brackets: a cross product
+#: a point by its coordinates in brackets, (x = 5/3, y = 0, z = -4/3): read as (5/3, 0, -4/3)
+_NAMED_POINT = re.compile(r"\(\s*[xX]\s*=[^,()=]+,\s*[yY]\s*=[^,()=]+,\s*[zZ]\s*=[^,()=]+\)")
 _ASCII_PM = {"+/-": "±  ", "-/+": "∓  "}  # --plain prints ± as +/-
 
 
@@ -71,6 +73,9 @@ def prepare(line: str) -> Prepared:
     text = _CROSS.sub("×", text)  # (B - A) x (C - A): --plain's cross product
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
     text = _STOP.sub(" ", text)
+    text = _NAMED_POINT.sub(
+        lambda m: re.sub(r"[xyzXYZ]\s*=", lambda n: " " * len(n[0]), m[0]), text
+    )
     text, norms = _bars(text)
     if not any(c in _PM for c in text):
         return Prepared((text,), norms)
