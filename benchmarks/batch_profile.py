@@ -30,7 +30,11 @@ PARTS = {
         ("check/feedback.py", "sentences"),
         ("check/feedback.py", "expected_text"),
     ],
-    "the row's time limit": [("solver/limits.py", "time_limit")],
+    "the row's time limit": [
+        ("solver/limits.py", "time_limit"),
+        ("solver/rowlimits.py", "start"),
+        ("solver/rowlimits.py", "stop"),
+    ],
     "the tally": [("classwork/rows.py", "add")],
 }
 

@@ -169,16 +169,20 @@ def _expected_text(items, style: str) -> str:
     return ", ".join(out)
 
 
-def headline(verdict: Verdict, style: str = "unicode") -> str:
+def headline(verdict: Verdict, style: str = "unicode", expected: str | None = None) -> str:
+    """The verdict's first sentence (``expected``: its :func:`expected_text` in ``style``, when
+    the caller has it)."""
     key = verdict.status
-    values = {"expected": expected_text(verdict, style), "score": verdict.score}
+    if expected is None:
+        expected = expected_text(verdict, style)
+    values = {"expected": expected, "score": verdict.score}
     return say("check", key, values, style)
 
 
-def sentences(verdict: Verdict, style: str = "unicode") -> list[str]:
+def sentences(verdict: Verdict, style: str = "unicode", expected: str | None = None) -> list[str]:
     """The headline, a sentence per mistake recognised, the remarks (digits, reading, the rule
-    in force), then the teacher's own sentences."""
-    out = [headline(verdict, style)]
+    in force), then the teacher's own sentences (``expected``: as :func:`headline` takes it)."""
+    out = [headline(verdict, style, expected)]
     for d in verdict.diagnoses:
         out.append(say("diagnosis", d.key, d.values, style))
     for r in verdict.remarks:

@@ -23,7 +23,8 @@ from ..check.settings import NO_COURSE, Course
 from ..check.verdict import Verdict
 from ..errors import RaysolveError
 from ..exercise import UnknownExercise
-from ..limits import TimeLimitError, default_seconds, time_limit
+from ..limits import TimeLimitError, default_seconds
+from ..rowlimits import Limits
 from .batchio import (
     REQUIRED,
     BatchError,
@@ -124,14 +125,15 @@ def stream_batch(
 def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: bool):
     row_seconds, batch_seconds = budgets
     names = header(table.columns)
+    columns = [names[n] for n in REQUIRED]  # the header has them all (open_table checked)
     memo = _Memo()
     budget = _Budget(batch_seconds)
     from .workings import column
 
     working = column(table.columns)
-    with _young_collections():  # a class is thousands of answers
+    with _young_collections(), Limits("answer") as limits:  # a class is thousands of answers
         for line, cells, error in table.rows:
-            student, exercise, answer = (cells.get(names[n], "").strip() for n in REQUIRED)
+            student, exercise, answer = (cells.get(c, "").strip() for c in columns)
             if not answer and working is not None and error is None:  # the working's own
                 from .workings import answer_of
 
@@ -150,7 +152,8 @@ def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: b
             elif budget.spent():
                 row.status, row.error = "over budget", budget.message()
             else:
-                found = _check(exercise, answer, tolerance, course, budget.row(row_seconds))
+                seconds = budget.row(row_seconds)
+                found = _check(exercise, answer, tolerance, course, seconds, limits)
                 memo.put(key, found)
                 row.status, row.verdict, row.error, row.feedback, row.expected = found
             batch.add(row, keep)
@@ -256,13 +259,20 @@ class _Budget:
         )
 
 
-def _check(exercise: str, answer: str, tolerance, course: Course, seconds: float) -> Checked:
-    """One distinct answer marked, its feedback written; whatever goes wrong stays in its row
-    (an unknown id is named as it was typed: :func:`~solver.check.check_exercise` says so)."""
+def _check(
+    exercise: str, answer: str, tolerance, course: Course, seconds: float, limits: Limits
+) -> Checked:
+    """One distinct answer marked, its feedback written, within ``seconds`` of CPU time (the
+    batch's ``limits``: one slow answer cannot stop the class); whatever goes wrong stays in its
+    row (an unknown id is named as it was typed: :func:`~solver.check.check_exercise` says so)."""
     try:
-        with time_limit(seconds, what="answer"):  # one slow answer cannot stop the class
+        limits.start(seconds)
+        try:
             verdict = check_exercise(exercise, answer, tolerance, course=course)
-            feedback, expected = " ".join(sentences(verdict)), expected_text(verdict)
+            expected = expected_text(verdict)
+            feedback = " ".join(sentences(verdict, expected=expected))
+        finally:
+            limits.stop()
     except UnknownExercise as err:
         return "bad", None, str(err), "", ""
     except TimeLimitError as err:

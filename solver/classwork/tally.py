@@ -71,57 +71,57 @@ class Tally:
         self.unmarked: list[Any] = []  # the first rows not marked (for the terminal's table)
 
     def add(self, row: Any) -> None:
-        """Count one checked row in."""
+        """Count one checked row in (each count as the rows' own properties say; the groups
+        and the student made where first met, in the order the rows meet them)."""
         self.rows += 1
         status, marked = row.status, row.marked  # properties: each read once
         self.statuses[status] += 1
-        codes = row.verdict.codes if marked and row.verdict else []
+        verdict = row.verdict
+        codes = verdict.codes if marked and verdict else ()
         if marked:
             self.marked += 1
-            if codes:
-                self.mistakes.update(codes)
+            _count(self.mistakes, codes)
         elif len(self.unmarked) < KEPT_UNMARKED:
             self.unmarked.append(row)
         if status == "bad":
             return
-        ex = row.exercise.lower()
-        pair = (row.student, ex)
-        if marked or status == "missing":  # row.counts
+        student, ex = row.student, row.exercise.lower()
+        pair = (student, ex)
+        by_student, by_exercise = self.groups
+        g, h = by_student.get(student), by_exercise.get(ex)
+        if g is None:
+            g = by_student[student] = Group()
+        if h is None:
+            h = by_exercise[ex] = Group()
+        missing = status == "missing"
+        if marked or missing:  # row.counts
             tries = self.tries.get(pair)
             if tries is not None:
                 tries.add(row.score)
             else:
                 s = row.score
                 self.tries[pair] = Tries(s, s, s, s)
-                for by, key in enumerate(pair):
-                    self._group(by, key).pairs.append(pair)
-        missing, not_read, right = status == "missing", status == "not read", status == "right"
-        for by, key in enumerate(pair):
-            g = self._group(by, key)
-            g.answers += marked
-            g.missing += missing
-            g.not_read += not_read
-            g.right += right
-            if codes:
-                g.codes.update(codes)
-        if row.student:
-            self._pupil(row, ex)
+                g.pairs.append(pair)
+                h.pairs.append(pair)
+        not_read, right = status == "not read", status == "right"
+        for group in (g, h):
+            group.answers += marked
+            group.missing += missing
+            group.not_read += not_read
+            group.right += right
+            _count(group.codes, codes)
+        if student:
+            self._pupil(student, ex, marked, missing)
 
-    def _group(self, by: int, key: str) -> Group:
-        found = self.groups[by].get(key)
-        if found is None:
-            found = self.groups[by][key] = Group()
-        return found
-
-    def _pupil(self, row: Any, ex: str) -> None:
+    def _pupil(self, student: str, ex: str, marked: bool, missing: bool) -> None:
         self.exercises.setdefault(ex)
-        p = self.pupils.get(row.student)
+        p = self.pupils.get(student)
         if p is None:
-            p = self.pupils[row.student] = Pupil()
+            p = self.pupils[student] = Pupil()
         p.seen.setdefault(ex)
-        if row.marked:
+        if marked:
             p.answered.add(ex)
-        elif row.status == "missing":
+        elif missing:
             p.missing += 1
         else:
             p.not_read += 1
@@ -140,3 +140,9 @@ class Tally:
         if self.statuses["bad"]:
             return 2
         return 0 if self.statuses["right"] == self.rows else 1
+
+
+def _count(counter: Counter[str], codes) -> None:
+    """``counter.update(codes)`` for a few codes: the same counts, in the same order."""
+    for code in codes:
+        counter[code] = counter.get(code, 0) + 1

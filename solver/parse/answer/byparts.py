@@ -12,15 +12,17 @@ from __future__ import annotations
 
 import re
 from functools import lru_cache
+from math import gcd
 
 import sympy as sp
 
 from ...core.vector import Vec3
 from ...errors import ParseError
 from .. import MAX_DIGITS, tokenize
+from ..answers import _plain_already
 from .pieces import Piece
 from .reader import read_pieces
-from .vocabulary import LABELS
+from .vocabulary import LABELS, OUTSIDE, REASONS, SIDES, WORKING
 from .written import KEPT, literal, written
 
 
@@ -38,6 +40,36 @@ def pieces_by_part(text: str, how: str) -> list[Piece]:
     return out
 
 
+def plain_pieces(text: str, how: str) -> list[Piece] | None:
+    """The pieces of an answer that is points in brackets and at most one side, in plain ASCII
+    (``(1.66, 0, -1.33), behind``, ``(-2, 1, 0), (-1, 2, 0)``), which every step of the grammar
+    after :func:`pieces_by_part` leaves as they are (no ``=``, ``+``, ``;``, tab, reason, label,
+    number, claim or ``outside``); None for any other text, which the grammar reads whole."""
+    if (
+        _PLAIN.fullmatch(text) is None
+        or not _plain_already(text)
+        or REASONS.search(text)
+        or WORKING.search(text)
+        or OUTSIDE.search(text)
+    ):
+        return None
+    try:
+        pieces = pieces_by_part(text, how)
+    except ParseError:
+        return None  # said by the grammar, of the whole text
+    side = None
+    for p in pieces:
+        if p.label is not None or p.at is not None:
+            return None
+        if p.kind == "word" and p.value in SIDES and side in (None, p.value):
+            side = p.value
+        elif p.kind != "point":
+            return None
+    return pieces or None
+
+
+#: the characters of a plain answer (:func:`plain_pieces`)
+_PLAIN = re.compile(r"[0-9A-Za-z ,()./\-]*")
 _SPECIAL = re.compile(r"[()\[\]{},;]")
 
 
@@ -135,9 +167,9 @@ def _ascii_number(text: str, at: int = 0) -> Piece | None:
     if len(whole) + len(frac) > MAX_DIGITS:
         return None
     negative = sign == "-"
-    value: sp.Expr = sp.Rational(
-        -int(whole + frac) if negative else int(whole + frac), 10 ** len(frac)
-    )
+    p, q = int(whole + frac), 10 ** len(frac)
+    g = gcd(p, q)  # sp.Rational(±p, q) made as sympy makes it, without its checks of the types
+    value: sp.Expr = sp.Rational.from_coprime_ints(-p // g if negative else p // g, q // g)
     start = m.start(2)
     source = text[start : m.end(4) if frac else m.end(3)]
     digits = f"{whole}.{frac}" if frac else whole

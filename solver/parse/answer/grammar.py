@@ -21,7 +21,7 @@ from ...core.vector import Vec3
 from ...errors import ParseError
 from ...words import wording
 from ..answers import Aside, plain_answer, with_points
-from .byparts import pieces_by_part
+from .byparts import pieces_by_part, plain_pieces
 from .pieces import Answer, Piece
 from .reader import read_pieces
 from .vocabulary import (
@@ -61,6 +61,10 @@ def parse_answer(text: str, hint_text: str | None = None) -> Answer:
     """Read an answer; raises :class:`ParseError` (with the column, and ``hint_text`` saying how
     to write one) for text that is not one."""
     how = hint_text or hint()
+    plain = plain_pieces(text, how)  # points and a side: what the steps below leave alone
+    if plain is not None:
+        plain.sort(key=lambda p: p.column)
+        return Answer(text, tuple(_source(p, text) for p in plain), ())
     typed = text
     text, asides = plain_answer(_normalise(text))  # the same length: columns stay the typed ones
     try:
