@@ -4,12 +4,15 @@ is not JSON, so piped output, files and ``--json`` stay clean."""
 
 from __future__ import annotations
 
+import builtins
+import os
+import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
-from rich.console import Console
-from rich.text import Text
+if TYPE_CHECKING:  # rich loads with the first bar, not with this module (issue 24)
+    from rich.text import Text
 
 
 class Done(Protocol):
@@ -22,7 +25,37 @@ def _nothing(done: int, total: int | None = None) -> None:
 
 def shows(quiet: bool = False) -> bool:
     """True when a progress bar would show: stderr is a terminal and nothing asked for quiet."""
-    return not quiet and Console(stderr=True).is_terminal
+    if quiet:
+        return False
+    known = _stderr_terminal()
+    if known is not None:
+        return known
+    from rich.console import Console
+
+    return Console(stderr=True).is_terminal
+
+
+def _stderr_terminal() -> bool | None:
+    """Whether rich takes standard error for a terminal (``Console(stderr=True).is_terminal``),
+    decided as rich decides it but without loading rich: IDLE is not one; TTY_COMPATIBLE=0 is
+    not and 1 is; else FORCE_COLOR set is one unless empty; else ``isatty()``. None inside
+    IPython or Jupyter, where rich looks further (its notebook test)."""
+    if getattr(sys.stdin, "__module__", "").startswith("idlelib"):
+        return False
+    if hasattr(builtins, "get_ipython"):
+        return None
+    tty = os.environ.get("TTY_COMPATIBLE", "")
+    if tty in ("0", "1"):
+        return tty == "1"
+    force = os.environ.get("FORCE_COLOR")
+    if force is not None:
+        return force != ""
+    stream = getattr(sys.stderr, "rich_proxied_file", sys.stderr)
+    isatty = getattr(stream, "isatty", None)
+    try:
+        return False if isatty is None else bool(isatty())
+    except ValueError:  # a closed stream
+        return False
 
 
 @contextmanager
@@ -36,7 +69,9 @@ def progress(what: str, total: int | None, unit: str, quiet: bool = False) -> It
     if total == 0 or not shows(quiet):
         yield _nothing
         return
+    from rich.console import Console
     from rich.progress import BarColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
+    from rich.text import Text
 
     class Count(ProgressColumn):
         """``3/10 answers``, or ``3 answers`` while the total is not known (never ``3/None``)."""

@@ -95,23 +95,34 @@ class Shading:
         ``k``: the object the rays start on (one for all, or an array of one per ray)."""
         ar, n = self.ar, len(b)
         blocked = np.zeros(n, bool)
-        blocker, s_at = [None] * n, [None] * n
-        rows: list[list] = [[] for _ in range(n)]
+        kept = self.records is not None  # a traced ray's record: each blocker, the first one
+        blocker, s_at = ([None] * n, [None] * n) if kept else (_NONE, _NONE)
+        rows: list[list] = [[] for _ in range(n)] if kept else _NONE  # type: ignore[assignment]
         idx = np.flatnonzero(cast)
         if not len(idx):
             return blocked, blocker, s_at, rows
         Ps, Ls, parts, starts = P[idx], L[idx], part[idx], np.broadcast_to(k, n)[idx]
         best = ar.none(len(idx))
         everyone = np.arange(len(idx))
+        # a picture asks only whether a shadow ray is blocked: a ray blocked for certain need
+        # not meet the later objects (bounded floats ask them still: one may be unsure)
+        any_hit = not kept and self.mode != "adaptive"
         for j, some, _ in self.tests(Ps, Ls, np.ones(len(idx))):  # blockers before the light
+            if any_hit:
+                free = ~blocked[idx if some is None else idx[some]]
+                if not free.all():
+                    some = np.flatnonzero(free) if some is None else some[free]
+                    if not len(some):
+                        continue
             s, _, extra = self.ahead(j, Ps, Ls, starts, parts, some)
             some = everyone if some is None else some  # the answers are for these rays
             below, unsure = ar.below(s, 1)
             if self.mode == "adaptive":
                 unsure = unsure | extra[0]
             elif self.mode == "float":
-                self._near(b.seg[idx[some]], extra, j, s, best[some], "shadow")
-            elif extra is not None and self.records is not None:
+                if kept:
+                    self._near(b.seg[idx[some]], extra, j, s, best[some], "shadow")
+            elif extra is not None and kept:
                 for r, found in zip(idx, extra, strict=True):
                     rows[r].append((self.scene.primitives[j], found))
             if unsure.any():
@@ -158,6 +169,16 @@ class Shading:
             ar.refract(b.D, N, 1.5, "schlick")
             self.counts[fx.REFRACTION] += len(b)
             self.counts[fx.FRESNEL] += len(b)
+
+
+class _Nothing:
+    """What a picture's shadow rays keep of each ray's blockers (no record): nothing."""
+
+    def __getitem__(self, j):
+        return None
+
+
+_NONE = _Nothing()
 
 
 def light_scale(ar, light):

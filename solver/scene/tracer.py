@@ -335,10 +335,9 @@ class Tracer(Shading):
     def _give_up(self, b: Batch, mask: np.ndarray, why: np.ndarray) -> None:
         """Bounded floats: rays whose decisions are not certain are dropped; the first is
         reported (a traced ray then goes to the exact tracer, whole)."""
-        for i, m, w in zip(b.seg, mask, why, strict=True):
-            if m:
-                self.unsure.append((int(i), str(w)))
-        if mask.any() and self.records is not None:
+        dropped = np.flatnonzero(mask)
+        self.unsure += [(int(b.seg[j]), str(why[j])) for j in dropped]
+        if len(dropped) and self.records is not None:
             raise Unsure(int(b.seg[np.flatnonzero(mask)[0]]), str(why[np.flatnonzero(mask)[0]]))
 
     def _join(self, parts: list[Batch]) -> Batch:
