@@ -496,3 +496,17 @@ def test_words_no_answer_is_made_of(answer, message, hint):
     with pytest.raises(ParseError) as err:
         check_exercise("plane-example", answer)
     assert (err.value.message, err.value.hint) == (message, hint)
+
+
+@pytest.mark.parametrize(
+    "answer", ["(5/3, 0, -4/3) - back", "(5/3, 0, -4/3) – from behind", "(5/3, 0, -4/3) —behind"]
+)
+def test_a_dash_between_the_point_and_its_side_is_a_separator(answer):
+    """It was "unexpected word 'back'": the dash was read as a minus."""
+    v = check_exercise("plane-example", answer)
+    assert (v.score, v.codes) == (1, [])
+
+
+def test_a_dash_before_other_words_is_still_a_minus():
+    v = check_exercise("reflect-example", "R = 2(n·L)(n) - L = (1/√6, -1/√6, 2/√6)")
+    assert (v.score, v.codes) == (1, [])
