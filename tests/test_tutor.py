@@ -182,12 +182,12 @@ def test_every_registered_kind_runs_a_scripted_session(kind):
 
 
 def test_a_kind_the_judge_has_no_facts_for_is_refused_in_one_line(monkeypatch):
-    import solver.check.working.facts as facts
+    import solver.check.working.api as api
 
     def no_facts(solution):
         raise KeyError(solution.kind)
 
-    monkeypatch.setattr(facts, "facts_of", no_facts)
+    monkeypatch.setattr(api, "graph_of", no_facts)
     with pytest.raises(TutorError) as err:
         Tutor("plane-example")
     assert str(err.value) == (

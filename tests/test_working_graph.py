@@ -11,8 +11,7 @@ from solver import api, catalogue
 from solver.check import check_solution
 from solver.check.engine import solved
 from solver.check.graph import graph_of
-from solver.check.working import check_exercise_working, check_working
-from solver.check.working.facts import facts_of
+from solver.check.working import Session, check_exercise_working, check_working
 from solver.check.working.subjects import ROLES
 from solver.parse.answer import vocabulary
 
@@ -24,8 +23,8 @@ def _verdicts(check) -> list[str]:
 @pytest.mark.parametrize("exercise", sorted(catalogue.catalogue()))
 def test_the_facts_are_the_graphs_quantities(exercise):
     _, solution = solved(exercise)
-    facts, g = facts_of(solution), graph_of(solution)
-    assert facts.graph is g
+    facts = g = graph_of(solution)
+    assert Session(solution).state.facts is g  # the working's facts are the graph itself
     for name in ("P0", "v", "L", "R", "C", "r"):
         if name in g:
             assert facts.names[name] == g.get(name)
@@ -47,7 +46,7 @@ def test_a_box_s_face_plane_t_values_come_from_its_graph_hook():
     assert list(g.get("t tried")) == sorted(planes)
     assert g.get("points tried") == tuple(ray.at(t) for t in sorted(planes))
     assert set(g.get("t")) < planes  # the crossing is one of the face planes, not all of them
-    facts = facts_of(solution)
+    facts = graph_of(solution)
     assert facts.t_values == tuple(sorted(planes))
     assert facts.points == g.get("points tried")
     assert g.quantities["t tried"].optional  # a step some workings take, never the next hint
@@ -90,7 +89,7 @@ def test_every_word_the_answer_reader_takes_for_behind_is_a_side_in_a_working(wo
 def test_a_box_working_s_points_are_where_the_line_crosses_each_face_plane():
     _, solution = solved("box-example-1")
     outside = solution.problem["ray"].at(9)  # on the plane x = 0, outside the box
-    assert outside in facts_of(solution).points
+    assert outside in graph_of(solution).points
     assert outside not in graph_of(solution).get("points")  # not where the ray meets the box
 
 

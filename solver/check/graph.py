@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any
 
 import sympy as sp
@@ -27,8 +28,11 @@ from ..core.exact import T, discriminant, order_key, sign, simplest, simplest_ve
 from ..core.raylines import coordinates_at
 from ..core.reflect import reflection
 from ..core.results import Solution
+from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import Vec3
+from ..parse.working import DERIVED
 from ..record import frozen
+from ..words import noun
 
 
 @frozen
@@ -66,9 +70,6 @@ class Graph:
     def get(self, name: str, default: Any = None) -> Any:
         q = self.quantities.get(name)
         return q.value if q is not None else default
-
-    def names(self) -> dict[str, Any]:
-        return {k: q.value for k, q in self.quantities.items()}
 
     def raw_normal(self) -> Vec3 | None:
         """The normal before it is made a unit vector (§1.4: the plane y = 4 "has normal vector
@@ -151,6 +152,94 @@ class Graph:
             ),
             None,
         )
+
+    # ----- the problem as a working names it: views of the quantities, nothing worked out ------
+
+    @property
+    def equation(self) -> sp.Expr | None:
+        """The equation in t of the shape's surface (left minus right), None when it has none."""
+        return self.get("equation")
+
+    @property
+    def plane(self) -> Plane | None:
+        shape = self.shape
+        return shape if isinstance(shape, Plane) else self.solution.problem.get("mirror")
+
+    @property
+    def noun(self) -> str:
+        """The shape's name in a sentence ('sphere', a mirror's own)."""
+        return noun(getattr(self.shape, "kind", None))
+
+    @property
+    def box(self) -> Box | None:
+        return self.shape if isinstance(self.shape, Box) else None
+
+    @property
+    def sphere(self) -> Sphere | None:
+        shape = self.shape
+        return shape if isinstance(shape, Sphere) else self.solution.problem.get("sphere")
+
+    @property
+    def sided(self) -> bool:
+        """A surface the ray crosses from its front or its back, whose side is asked (a plane)."""
+        return "side" in self or ("n·v" in self and "R" not in self)
+
+    @property
+    def missed(self) -> bool:
+        """The ray never reaches the shape (read from ``Crossings.fate()``)."""
+        return self.fate() in ("misses", "parallel", "behind")
+
+    @cached_property
+    def names(self) -> dict[str, Any]:
+        """The values of the names a working uses (P0, v, C, r, n, L, R, P and a shape's own
+        steps); n a plane's own coefficients, P the hit where the graph has no P of its own."""
+        keys = ("P0", "v", "C", "r", "n", "L", "R", "P", *sorted(DERIVED))
+        names: dict[str, Any] = {k: self.get(k) for k in keys if k in self}
+        if "R" not in self and "n" not in names and self.raw_normal() is not None:
+            names["n"] = self.raw_normal()  # a plane's own coefficients, as the notes use them
+        found = self.crossings
+        if "P" in names or found is None or not found.items:
+            return names
+        if isinstance(self.shape, Sphere):
+            if self.get("first") is not None:
+                names["P"] = self.get("first")
+        else:
+            events = [c for c in found.items if c.event.value in ("enter", "leave", "touch")]
+            names["P"] = (events or found.items)[0].point
+        return names
+
+    @property
+    def t_values(self) -> tuple[sp.Expr, ...]:
+        """Every t the working may find: the crossings', and ``t tried`` (a box's face planes,
+        a cylinder's caps)."""
+        ts = self.get("t", ())
+        if "t tried" in self:
+            ts = sorted(set(ts) | set(self.get("t tried")), key=lambda t: t.evalf(30))
+        return tuple(ts)
+
+    @property
+    def points(self) -> tuple[Vec3, ...]:
+        """Where the line meets the object (``points tried`` where the shape's working visits
+        more)."""
+        if "P − C" in self:
+            return (self.get("P"),)
+        return tuple(self.get("points tried", self.get("points", ())))
+
+    @property
+    def first(self) -> Vec3 | None:
+        return self.get("P" if "P − C" in self else "first")
+
+    def faces(self) -> list[tuple[int, sp.Expr]]:
+        return self.box.faces() if self.box is not None else []
+
+    def equations_xyz(self, xyz: Vec3) -> list[sp.Expr]:
+        """The object's equations in x, y, z (each left minus right): its surface function, its
+        faces, or the surfaces the shape says it lies on (``surface_equations``: a cylinder's
+        side and caps, a triangle's plane)."""
+        out = [s.value_at(xyz) for s in (self.plane, self.sphere) if s is not None]
+        own = getattr(self.shape, "surface_equations", None)
+        out += list(own(xyz)) if callable(own) else []
+        return out + [xyz[i] - v for i, v in self.faces()]
 
 
 def graph_of(solution: Solution) -> Graph:

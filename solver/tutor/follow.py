@@ -228,7 +228,7 @@ def _answer(judge: Judge, step: Step, style: str) -> str | None:
     """An answer line of the plan with the student's own value of its part."""
     part = step.values.get("part")
     own = judge.own_ts()
-    graph = judge.state.facts.graph
+    graph = judge.state.facts
     mine: dict[str, Any] = {"t": own} if own else {}
     value: Any = None
     if part == "roots" and own:

@@ -178,7 +178,7 @@ class Judge:
         graph's value worked out again from theirs, else the true one), and a, b, c of their
         quadratic: the numbers a teaching hint is written with."""
         state, own = self.state, self.accepted()
-        graph = state.facts.graph
+        graph = state.facts
         out: dict[str, Any] = dict(state.facts.names)
         out.update((k, graph.value(k, own)) for k in list(out) if k in graph)
         out.update(own)
@@ -189,7 +189,7 @@ class Judge:
     def accepted(self, exact: bool = False) -> dict[str, Any]:
         """The values the student stated on lines not marked wrong (``exact``: and written
         exactly, not as decimals to the digits written), by name: n, L, P, n·L, n·v …"""
-        from ..check.working.facts import PRODUCTS
+        from ..check.working.state import PRODUCTS
 
         state = self.state
         found = dict(state.names)

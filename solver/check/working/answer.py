@@ -8,8 +8,7 @@ from ...core.exact import order_key, same
 from ...core.vector import AXES, Vec3
 from ...parse.working import Line
 from ..graph import first_ahead
-from .state import State, Stated
-from .values import evaluate, symbols
+from .state import State, Stated, evaluate, symbols
 
 
 def answer_text(state: State) -> str | None:
@@ -17,7 +16,7 @@ def answer_text(state: State) -> str | None:
     the kind's question asks for (its answer form's ``asked``), whatever the kind."""
     from ... import problems
 
-    asked = problems.of(state.facts.kind).answer.asked
+    asked = problems.of(state.facts.solution.kind).answer.asked
     part, build = next((part, build) for part, build in _PIECES if part in asked)
     meets = part in ("hit", "entry", "points", "point")
     miss = _status(state, last=True) if meets else ""
@@ -98,7 +97,7 @@ def _roots_points(state: State) -> list[str]:
     """The points P(t) at the student's t values (every t line since their last equation: t = 1
     then t = 2), or the points they named."""
     ts = state.t_set or state.t_values()
-    if "t tried" in state.facts.graph:  # met on several surfaces (a cylinder's side, its caps)
+    if "t tried" in state.facts:  # met on several surfaces (a cylinder's side, its caps)
         ts = tuple(dict.fromkeys(t for s in state.t_seen for t in s.value)) or ts
     ts = state.kept(ts)  # not a cap's plane off its disc
     chosen: dict[int, str] = {}

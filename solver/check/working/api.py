@@ -14,9 +14,9 @@ from ...limits import MAX_WORKING_BYTES
 from ...parse.answer.grammar import hint
 from ...tutor.transcript import working_of
 from ..engine import check_solution, solved
+from ..graph import graph_of
 from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
-from . import facts
 from .answer import answer_text
 from .findings import WorkingCheck, say
 from .judge import judge_line, judge_lines
@@ -138,13 +138,13 @@ class Session:
     or ``tolerance``: :func:`rules_in_force`)."""
 
     def __init__(self, solution: Solution, rules: Rules | None = None) -> None:
-        self.state = State(facts.facts_of(solution), rules=rules or relative_option(None))
+        self.state = State(graph_of(solution), rules=rules or relative_option(None))
         self.lines: list = []
 
     @property
     def graph(self):
         """The solution graph (:class:`solver.check.graph.Graph`) the lines are judged against."""
-        return self.state.facts.graph
+        return self.state.facts
 
     def judge(self, text: str):
         """The verdict (a :class:`LineCheck`) of the next line, judged after the lines before it

@@ -19,8 +19,7 @@ from .findings import Finding, right, wrong
 from .numbers import agrees, allowance, holds, within
 from .slips import Given, diagnose, restated
 from .space import face_or_plane, space, space_values
-from .state import State, Stated
-from .values import X, Y, Z, evaluate, symbols
+from .state import State, Stated, X, Y, Z, evaluate, symbols
 
 
 def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) -> list[Finding]:

@@ -12,14 +12,12 @@ from ...parse.working import Chain, Line, Words
 from . import expect as E
 from . import subjects as S
 from .chains import check_member
-from .facts import DISCRIMINANT, PRODUCTS
 from .fate import behind_start, contained, cross, hit, miss, no_root, touch
 from .findings import Finding, right, wrong
-from .location import facing, location, on_faces
 from .numbers import holds
-from .state import State, Stated
+from .space import facing, location, on_faces
+from .state import DISCRIMINANT, PRODUCTS, State, Stated, evaluate, symbols
 from .subjects import ROLES
-from .values import evaluate, symbols
 
 CONNECTORS = {"and", "or", "then", "at", "the", "point", "points", "also", "again"}
 NEGATIVE, CONTAINED = V.NEGATIVE, V.MEANINGS["contained"]  # the answer reader's words
@@ -226,7 +224,7 @@ def t_relation(chain: Chain, line: Line, state: State) -> Finding:
 
 def _side(claim: str, number: int, state: State) -> Finding:
     facts = state.facts
-    true = facts.graph.get("side")
+    true = facts.get("side")
     stated = state.quantities.get(PRODUCTS["n·v"])  # the side their own n·v gives (the graph's)
     own = state.follow("side", "n·v") if stated is not None else None
     state.side = Stated(claim, number, claim)
@@ -234,7 +232,7 @@ def _side(claim: str, number: int, state: State) -> Finding:
         return right("follows-true", "side")
     if own == claim:
         return right("follows-own", "side", line=stated.line)  # type: ignore[union-attr]
-    n_dot_v = facts.graph.get("n·v")
+    n_dot_v = facts.get("n·v")
     return wrong(f"side-{true}" if true else "side-parallel", "side", n_dot_v=n_dot_v)
 
 

@@ -13,9 +13,8 @@ from ...core.exact import T, degree, equivalent, proportional, real_roots, same,
 from ...core.vector import Vec3
 from ...parse.working import Chain, Line, Span
 from .findings import Finding, right, wrong
-from .state import State, Stated, TEquation
+from .state import State, Stated, TEquation, evaluate
 from .tslips import equation_slip
-from .values import evaluate
 
 
 def judge_equation(chain: Chain, line: Line, number: int, state: State) -> list[Finding]:
@@ -96,7 +95,7 @@ def _judge(teq: TEquation, text: str, state: State) -> Finding:
     if facts.box is not None and _is_face_equation(e, state, own=False):
         return right("follows-true", "face")
     if degree(e) == 1 and any(
-        same(r, t) for r in real_roots(e) for t in state.facts.graph.get("t tried", ())
+        same(r, t) for r in real_roots(e) for t in state.facts.get("t tried", ())
     ):
         return right("follows-true", step)  # 1 + t = 4: a plane the shape's working visits
     own = _own_equations(state)
@@ -147,7 +146,7 @@ def _own_equations(state: State) -> list[tuple[sp.Expr, int | None]]:
     """The notes' equation from the student's own ray (P(t) as they wrote it), and the sphere's
     ‖v‖²t² + 2(P0·v)t + ‖P0‖² − r² = 0 with the values they stated."""
     facts, out = state.facts, []
-    if state.coords is not None and "equation" in facts.graph:  # the graph's, at their P(t)
+    if state.coords is not None and "equation" in facts:  # the graph's, at their P(t)
         out.append((state.follow("equation", "P(t)"), state.coords.line))
     elif state.coords is not None and facts.sphere is not None:  # a sphere without a ray
         out.append((facts.sphere.value_at(state.coords.value), state.coords.line))

@@ -16,11 +16,9 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
 from ...parse.working import DERIVED, T_ENTRY, T_EXIT
 from ..graph import first_ahead
-from .facts import DISCRIMINANT, PRODUCTS
-from .state import State
+from .state import DISCRIMINANT, PRODUCTS, State, X, Y, Z
 
 Value = sp.Expr | Vec3
-X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
 
 
 @dataclass(frozen=True)
@@ -89,7 +87,7 @@ def for_label(name: str, arg: Any, has_t: bool, state: State, role: str = "") ->
     if name in ("a", "b", "c", "Δ"):
         return _coefficient(name, state)
     if name in _GIVEN or name in DERIVED:  # the question's givens, a shape's own steps (w⊥, AB)
-        true = facts.graph.value(name)
+        true = facts.value(name)
         if true is None:
             return None
         what = Sym(name, vector=isinstance(true, Vec3))
@@ -185,16 +183,16 @@ def point(state: State, role: str, what: Any = None) -> Expect:
     what = what if what is not None else Sym("P")
     own: list[tuple[Value, int | None]] = []
     if role == "start":
-        true: tuple[Value, ...] = _one(facts.graph.get("P0"))
+        true: tuple[Value, ...] = _one(facts.get("P0"))
         own.extend(_own(state, "P0"))
     elif role == "first":
         true = (facts.first,) if facts.first is not None else ()
         own.extend(_own_first(state))
-    elif role in ("entry", "exit") and facts.solid:
-        true = (facts.graph.get(role),) if role in facts.graph else ()
+    elif role in ("entry", "exit") and ("entry" in facts or "exit" in facts):
+        true = (facts.get(role),) if role in facts else ()
         own.extend(own_point(state, role))  # P(t_in) on their own ray
-    elif role == "touch" and facts.graph.crossings is not None:  # where the line only touches
-        true = tuple(c.point for c in facts.graph.crossings.items if c.event is Event.TOUCH)
+    elif role == "touch" and facts.crossings is not None:  # where the line only touches
+        true = tuple(c.point for c in facts.crossings.items if c.event is Event.TOUCH)
     else:
         true = facts.points
         points, line = state.own_points()
@@ -275,7 +273,7 @@ def normal(state: State) -> Expect:
     """n: the plane's coefficients (or any positive multiple), a mirror's normal or its unit
     vector (either sign), P − C or (P − C)/r on a sphere (at the student's own hit point too)."""
     facts = state.facts
-    raw = facts.normal
+    raw = facts.raw_normal()
     true: list[Value] = [raw] if raw is not None else []
     unit = _vec(facts.names.get("n"))
     if unit is not None and unit not in true:
@@ -296,13 +294,13 @@ def normal(state: State) -> Expect:
 def light(state: State) -> Expect:
     """L = −v/‖v‖, towards the light (from the student's v too, as the graph works it out)."""
     facts = state.facts
-    v, true = facts.graph.get("v"), _vec(facts.graph.get("L"))
+    v, true = facts.get("v"), _vec(facts.get("L"))
     if true is None and isinstance(v, Vec3):
         true = unit_vec(-v)
     own = []
     mine = state.names.get("v")
     if mine is not None and isinstance(mine.value, Vec3):
-        redo = state.follow("L", "v") if "L" in facts.graph else unit_vec(-mine.value)
+        redo = state.follow("L", "v") if "L" in facts else unit_vec(-mine.value)
         own.append((redo, mine.line))
     own.extend(_own(state, "L"))
     return Expect(Sym("L", vector=True), "light", _one(true), tuple(own), "", "L", "light")
@@ -310,7 +308,7 @@ def light(state: State) -> Expect:
 
 def reflected(state: State) -> Expect:
     """R = 2(n·L)n − L: the true R, and R from the student's own n, L and n·L."""
-    true = _vec(state.facts.graph.get("R"))
+    true = _vec(state.facts.get("R"))
     own = []
     n, L = state.value("n"), state.value("L")
     if isinstance(n, Vec3) and isinstance(L, Vec3) and state.units():
@@ -359,7 +357,7 @@ def own_plane_t(state: State) -> tuple[Value, int] | None:
     n, and the first wrong line among those."""
     parts = ("n·v", "n·(A − P0)")
     stated = [k for k in parts if PRODUCTS[k] in state.quantities]
-    if "t plane" not in state.facts.graph or not stated:
+    if "t plane" not in state.facts or not stated:
         return None
     lines = [state.quantities[PRODUCTS[k]].line for k in stated]
     lines += [state.names["n"].line] if "n" in state.names else []

@@ -10,9 +10,8 @@ from ...parse.answer import vocabulary as V
 from ...parse.working import T_ENTRY, T_EXIT, Line
 from ..points import touches
 from . import subjects as S
-from .facts import DISCRIMINANT
 from .findings import Finding, right, wrong
-from .state import State, Stated
+from .state import DISCRIMINANT, State, Stated
 
 BEHIND = V.MEANINGS["behind"]
 
@@ -50,7 +49,7 @@ def no_root(number: int, state: State) -> Finding:
     facts = state.facts
     state.claims.append(("miss", Stated(None, number, "no intersection")))
     true = facts.equation
-    if true is None and "equation" not in facts.graph and not facts.graph.get("points", ()):
+    if true is None and "equation" not in facts and not facts.get("points", ()):
         return right("note", "status")  # a problem with no equation in t (a mirror's)
     if true is not None and not _roots(true):
         return right("follows-true", "status")
@@ -60,7 +59,7 @@ def no_root(number: int, state: State) -> Finding:
     disc = _negative_discriminant(state)
     if disc is not None:
         return right("follows-own", "status", line=disc)
-    found = facts.graph.crossings
+    found = facts.crossings
     items = found.items if found is not None else ()
     if items and not any(c.ahead for c in items):  # the line's points, all behind the start
         points = tuple(c.point for c in items)
@@ -80,7 +79,7 @@ def _roots(e) -> bool:
 
 def _meets(facts) -> Finding:
     """A miss claimed where the ray meets the shape: where it does."""
-    met = facts.graph.get("points", ())  # where the line meets it, not the planes it tries
+    met = facts.get("points", ())  # where the line meets it, not the planes it tries
     where = facts.first or (met[0] if met else None)
     if where is None:
         return right("note", "status")  # a mirror problem has nothing to miss
@@ -100,7 +99,7 @@ def hit(number: int, state: State) -> Finding:
     own = _own_hit(state)
     if own is not None:
         return right("follows-own", "status", line=own)
-    found = facts.graph.crossings
+    found = facts.crossings
     items = found.items if found is not None else ()
     if items:  # the line meets it, but only behind the ray's start
         points = tuple(c.point for c in items)
@@ -133,7 +132,7 @@ def contained(number: int, state: State) -> Finding:
     """ "The whole line lies in the plane": what the ray does (``Crossings.fate()``), or an
     equation of theirs true for every t (0 = 0)."""
     state.claims.append(("contained", Stated(None, number, "the line lies in the plane")))
-    if state.facts.graph.fate() == "lies-in":
+    if state.facts.fate() == "lies-in":
         return right("follows-true", "status")
     eq = state.equation
     if eq is not None and sign(simplest(eq.value.expr)) == 0:
@@ -153,7 +152,7 @@ def cross(number: int, state: State, alone: bool = False) -> list[Finding]:
     state.claims.append(("cross", Stated(None, number, "crosses")))
     if state.facts.missed:
         return [hit(number, state)] if alone else []
-    found = state.facts.graph.crossings
+    found = state.facts.crossings
     items = found.items if found is not None else ()
     if not touches(items):
         return []  # the points it gives are judged as points
@@ -166,7 +165,7 @@ def cross(number: int, state: State, alone: bool = False) -> list[Finding]:
 def touch(number: int, state: State) -> Finding:
     facts = state.facts
     state.claims.append(("touch", S.said_point(number, state)))
-    found = facts.graph.crossings
+    found = facts.crossings
     if found is not None and touches(found.items):
         return right("follows-true", "status")
     if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:
@@ -174,7 +173,7 @@ def touch(number: int, state: State) -> Finding:
     items = found.items if found is not None else ()  # not the face planes a box tries
     ahead = tuple(c.point for c in items if c.ahead)
     if ahead or not items:  # what the ray itself meets; or, a mirror's, the graph's points
-        met = ahead or tuple(facts.graph.get("points", ()))
+        met = ahead or tuple(facts.get("points", ()))
         if met:
             return wrong("touch-wrong", "status", points=met, shape=facts.noun)
         return wrong("touch-wrong-none", "status", shape=facts.noun)

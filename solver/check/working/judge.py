@@ -11,21 +11,20 @@ from ...core.vector import Vec3
 from ...errors import LimitError, NegativeRoot, RaysolveError
 from ...parse import MAX_LENGTH
 from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line
+from ..graph import graph_of
 from ..rules import DIGITS, Rules
-from . import facts
 from . import subjects as S
 from .answer import keep_coordinates
 from .chains import judge_chain
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
 from .equations import judge_either, judge_equation
 from .findings import Finding, LineCheck, right, wrong
-from .intervals import judge_interval
 from .numbers import RULES
-from .state import State, Stated
+from .space import judge_interval
+from .state import State, Stated, X, Y, Z, evaluate, symbols
 from .subjects import is_t
 from .tslips import negative_root
 from .tvalues import judge_entry_t, judge_t
-from .values import X, Y, Z, evaluate, symbols
 
 MAX_LINES = 200
 
@@ -39,7 +38,7 @@ def judge_lines(
         raise LimitError(
             f"the working has more than {MAX_LINES} lines: raysolve checks at most that"
         )
-    state = State(facts.facts_of(solution), rules=rules)
+    state = State(graph_of(solution), rules=rules)
     out = []
     for number, raw in enumerate(lines, 1):
         if raw.strip():

@@ -142,7 +142,7 @@ def _named(of: str, given: Given, state: State, step: str, own: bool = False) ->
         return []
     mine = {"n": state.value("n"), "L": state.value("L")} if own else None
     found = first(
-        wrong_values(of, known_of(state.facts.graph, mine)),
+        wrong_values(of, known_of(state.facts, mine)),
         lambda w: same(value, w) or agrees(value, w, given.places),
         lambda w: multiple_of(value, w, "positive"),
         lambda: is_unit(value),
@@ -155,9 +155,9 @@ def _named(of: str, given: Given, state: State, step: str, own: bool = False) ->
 
 def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
     facts, value = state.facts, given.value
-    if not isinstance(value, Vec3) or facts.normal is None:
+    if not isinstance(value, Vec3) or facts.raw_normal() is None:
         return []
-    raw = facts.normal
+    raw = facts.raw_normal()
     if facts.sphere is not None:
         return _named("n", given, state, "normal")
     if facts.sided and multiple_of(value, raw, "any"):
@@ -251,7 +251,7 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     role = expect.kind.removeprefix("point-")
     start = facts.names.get("P0")
-    found = facts.graph.crossings
+    found = facts.crossings
     crossing = next((c for c in found.items if same(c.point, value)), None) if found else None
     others = [p for p in facts.points if same(p, value)]
     if role == "first" and facts.first is None:
@@ -266,7 +266,7 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         ]
     if role == "start" and isinstance(start, Vec3) and (others or facts.first is not None):
         return [wrong("start-swapped", "start", given=given.text, start=start, shape=facts.noun)]
-    g = facts.graph
+    g = facts
     if role in ("entry", "exit") and "entry" in g and "exit" in g:
         other = g.get("exit" if role == "entry" else "entry")
         if same(other, value):
@@ -292,7 +292,7 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     t = t_through(facts.ray, value)
     if t is not None:
-        met = facts.graph.get("points") or facts.points  # where it meets the shape itself
+        met = facts.get("points") or facts.points  # where it meets the shape itself
         shape = facts.noun
         return [
             wrong("point-not-a-crossing", "point", given=given.text, t=t, points=met, shape=shape)

@@ -1,26 +1,33 @@
-"""Equations in x, y, z: the object itself (``x + 2y − z − 3 = 0``, ``x² + y² + z² = 5``), a
-face of a box (``x = 5``), or a plane the shape lies on (a cylinder's cap, a triangle's plane),
-each judged against the equations the facts give the object."""
+"""Claims about space, judged against the equations and the shape the graph gives the object:
+its equations in x, y, z (``x + 2y − z − 3 = 0``, ``x² + y² + z² = 5``, a box's face ``x = 5``,
+a plane the shape lies on: a cylinder's cap, a triangle's plane); a box's slab as its working
+prints it (``0 ≤ x ≤ 5, t ∈ [−2, 8]``), on the student's own ray; and where a point is, said in
+words: outside, inside, on the box (or the sphere), on an edge or at a corner, on the face it is
+said to be on (``which is the plane z = 0``), and the faces that face the ray (``it could hit
+the box at x = 5 or y = 4``)."""
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, sign, simplest
+from ...core.entities import Ray
+from ...core.exact import T, order_key, sign, simplest
 from ...core.vector import AXES, Vec3
-from ...core.working import Sym, eq
+from ...core.working import Listing, Sym, eq
 from ...errors import ParseError
-from ...parse.working import Chain, Line, phrase
+from ...parse.working import Chain, Line, phrase, places_of, read_line
 from ...words import noun
-from .facts import Facts
+from ..graph import Graph
+from . import subjects as S
 from .findings import Finding, right, wrong
-from .state import State
-from .values import XYZ, X, Y, Z, evaluate, symbols
+from .numbers import agrees
+from .state import XYZ, State, X, Y, Z, evaluate, symbols
 
 
-def face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
+def face_or_plane(axis: int, value: Any, facts: Graph) -> Finding | None:
     """x = 5 in a box problem is a face; z = 0 may be the plane itself."""
     if isinstance(value, Vec3) or symbols((value,)):
         return None
@@ -34,7 +41,7 @@ def face_or_plane(axis: int, value: Any, facts: Facts) -> Finding | None:
     ):
         return right("object-equation", "equation", object=plane, shape=noun(plane.kind))
     if any(_proportional_xyz((X, Y, Z)[axis] - value, e) for e in facts.equations_xyz(XYZ)):
-        return right("surface-plane", "equation", face=face, shape=noun(facts.graph.shape.kind))
+        return right("surface-plane", "equation", face=face, shape=noun(facts.shape.kind))
     return None
 
 
@@ -60,8 +67,8 @@ def space(chain: Chain, line: Line, state: State) -> Finding:
     return space_values(first, others, chain.text, facts)
 
 
-def space_values(first: Any, others: list[Any], text: str, facts: Facts) -> Finding:
-    shape = facts.plane or facts.sphere or facts.graph.shape
+def space_values(first: Any, others: list[Any], text: str, facts: Graph) -> Finding:
+    shape = facts.plane or facts.sphere or facts.shape
     for other in others:
         if isinstance(first, Vec3) or isinstance(other, Vec3) or T in symbols((first, other)):
             return wrong("mixed-equation", "equation", given=text)
@@ -71,3 +78,150 @@ def space_values(first: Any, others: list[Any], text: str, facts: Facts) -> Find
             what = {"object": shape, "shape": noun(shape.kind)}
             return wrong("not-object-equation", "equation", given=text, **what)
     return right("object-equation", "equation", object=shape, shape=noun(shape.kind))
+
+
+# ----- a box's slab: 0 ≤ x ≤ 5, t ∈ [−2, 8] -------------------------------------------------------
+
+
+_LE = r"\s*(?:≤|<=)\s*"
+_INTERVAL = re.compile(
+    rf"\s*(?P<lo>[^,≤<]+?){_LE}(?P<axis>[xyz]){_LE}(?P<hi>[^,]+?)\s*,\s*t\s*(?:∈|in)\s*"
+    r"[\[(](?P<a>[^,\])]+),(?P<b>[^,\])]+)[\])]\s*\Z"
+)
+_INFINITE = {"∞": 1, "+∞": 1, "inf": 1, "oo": 1, "−∞": -1, "-∞": -1, "-inf": -1, "-oo": -1}
+
+
+def judge_interval(raw: str, state: State) -> list[Finding] | None:
+    """The findings of an interval line, or None for a line that is not one."""
+    found = _INTERVAL.match(raw)
+    if found is None:
+        return None
+    values, places = {}, {}
+    ends_given = tuple(_INFINITE.get(found.group(k).strip()) for k in ("a", "b"))
+    for key in ("lo", "hi", "a", "b"):
+        if key in ("a", "b") and any(ends_given):
+            continue
+        line = read_line(found.group(key))
+        if len(line.chains) != 1 or len(line.chains[0].members) != 1 or line.words:
+            return None
+        span = line.chains[0].members[0]
+        value = evaluate(line, span, state)[0]
+        if isinstance(value, Vec3) or value.free_symbols:
+            return None
+        values[key], places[key] = value, places_of(line, span)
+    axis = AXES.index(found.group("axis"))
+    coords = state.coordinates()
+    if coords is None:
+        return [right("note", "face")]
+    along = coords[axis]
+    slope = sp.diff(along, T)
+    if slope.free_symbols:
+        return [right("note", "face")]
+    if slope == 0 or any(ends_given):  # v has no such component: all t or none
+        inside = sign(simplest(along - values["lo"])) >= 0 >= sign(simplest(along - values["hi"]))
+        if slope == 0 and inside and ends_given == (-1, 1):
+            return [right("follows-true", "face")]
+        return (
+            [right("note", "face")]
+            if slope == 0 and not inside
+            else [
+                wrong("interval-all" if slope == 0 else "interval-finite", "face", axis=AXES[axis])
+            ]
+        )
+    ends = sorted(
+        (simplest((values[k] - along.subs(T, 0)) / slope) for k in ("lo", "hi")),
+        key=order_key,
+    )
+    state.note_interval(axis, values["a"], values["b"], raw)  # their t_in, t_out follow
+    if agrees(values["a"], ends[0], places["a"]) and agrees(values["b"], ends[1], places["b"]):
+        return [right("follows-true", "face")]
+    face = eq(Sym(AXES[axis]), values["lo"]), eq(Sym(AXES[axis]), values["hi"])
+    return [wrong("interval-wrong", "face", lo=face[0], hi=face[1], a=ends[0], b=ends[1])]
+
+
+# ----- where a point is, in words -----------------------------------------------------------------
+
+
+def location(where: str, line: Line, clause: Line, state: State, word: str) -> Finding:
+    """Outside, inside, on the box (or the sphere), on an edge or at a corner."""
+    point, facts = S.subject_point(line, state, clause, word), state.facts
+    if not isinstance(point, Vec3):
+        return right("note", "location")
+    actual = S.where(point, facts)
+    if actual is None:
+        return right("note", "location")
+    ok = (
+        where == actual
+        or (where == "on" and actual in ("on", "edge", "corner"))
+        or (where == "edge" and actual == "corner")
+    )
+    if ok:
+        return right("follows-true", "location")
+    shape = "" if facts.box is not None else "sphere-"  # the words name the object's shape
+    return wrong(f"location-{shape}{actual}", "location", point=point)
+
+
+def on_faces(line: Line, state: State) -> list[Finding]:
+    """P(5) = (3.5, 8, 0) which is the plane z = 0: the point's z is 0."""
+    out = []
+    point = None
+    for part in line.parts:
+        if not isinstance(part, Chain):
+            continue
+        value = evaluate(line, part.members[-1], state)[0]
+        if part.label is not None and part.label.name in AXES and point is not None:
+            if not isinstance(value, Vec3) and not value.free_symbols:
+                i = AXES.index(part.label.name)
+                if sign(simplest(point[i] - value)) != 0:
+                    out.append(
+                        wrong("not-on-face", "location", point=point, face=eq(Sym(AXES[i]), value))
+                    )
+        elif isinstance(value, Vec3) and not any(c.free_symbols for c in value):
+            point = None if state.restates(value) else value  # "along (1, −1, 0) off y = 0"
+    return out
+
+
+def facing(line: Line, roles: dict[int, str], state: State) -> list[Finding]:
+    """'it could hit the box at x = 5 or y = 4 or z = −2': the faces that face the ray."""
+    faces = []
+    for i, part in enumerate(line.parts):
+        if roles.get(i) != "facing" or not isinstance(part, Chain) or part.label is None:
+            continue
+        value = evaluate(line, part.members[-1], state)[0]
+        if part.label.name in AXES and not isinstance(value, Vec3) and not value.free_symbols:
+            faces.append((AXES.index(part.label.name), value))
+    facts = state.facts
+    if not faces or facts.box is None or facts.ray is None:
+        return []
+    true = _facing_faces(facts.ray, facts.box)
+    own_v = state.value("v")
+    own = _facing_faces(Ray(facts.ray.origin, own_v), facts.box) if _moving(own_v) else true
+    given = {(i, simplest(v)) for i, v in faces}
+    if given == true:
+        return [right("follows-true", "facing")]
+    if given == own and "v" in state.names:
+        return [right("follows-own", "facing", line=state.names["v"].line)]
+
+    def listing(items: set) -> Listing:
+        return Listing(tuple(eq(Sym(AXES[i]), v) for i, v in sorted(items, key=lambda f: f[0])))
+
+    away = {(i, v) for i, v in given if (i, v) not in true}
+    return [
+        wrong(
+            "facing",
+            "facing",
+            v=facts.ray.direction,
+            right=listing(true),
+            away=listing(away) if away else listing(given),
+        )
+    ]
+
+
+def _facing_faces(ray: Ray, box: Any) -> set[tuple[int, sp.Expr]]:
+    """The faces the ray can cross, as the box decides them (the first face plane of each
+    axis met after the start: which depends on where the ray starts, not only on v)."""
+    return {(f.axis, simplest(f.value)) for f in box.faces_ahead(ray)}
+
+
+def _moving(v: Any) -> bool:
+    return isinstance(v, Vec3) and not v.is_zero()

@@ -12,12 +12,22 @@ import sympy as sp
 
 from ...core.exact import T, proportional, real_roots, same
 from ...core.raylines import coordinates_at
-from ...core.vector import Vec3
+from ...core.vector import AXES, Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
-from ...parse.working import T_ENTRY, T_EXIT, NamedVec
-from .facts import PRODUCTS, RAY, Facts
+from ...parse.working import T_ENTRY, T_EXIT, Line, NamedVec, Span
+from ..graph import Graph
 from .numbers import may_be_unit
+
+#: the quantities the student's P(t) follows from, and the products they may state by name
+RAY = ("P(t)", "P0", "v")
+PRODUCTS = {"n·L": sp.Symbol("n") * sp.Symbol("L"), "n·v": sp.Symbol("n") * sp.Symbol("v")}
+PRODUCTS["n·(A − P0)"] = sp.Symbol("n") * (sp.Symbol("A") - sp.Symbol("P0"))  # a triangle's
+#: b² − 4ac (Δ), the key the value a student works out for it is kept under
+DISCRIMINANT = sp.Symbol("b") ** 2 - 4 * sp.Symbol("a") * sp.Symbol("c")
+#: the names of space a line's values may keep (x, y, z); t is :data:`~solver.core.exact.T`
+X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
+XYZ = Vec3(X, Y, Z)
 
 
 @dataclass(frozen=True)
@@ -46,7 +56,7 @@ class TEquation:
 
 @dataclass
 class State:
-    facts: Facts
+    facts: Graph  # what is true of the problem: its solution graph
     names: dict[str, Stated] = field(default_factory=dict)
     quantities: dict[sp.Expr, Stated] = field(default_factory=dict)
     coords: Stated | None = None  # the ray P(t) as the student wrote it (a Vec3 in t)
@@ -78,13 +88,13 @@ class State:
     def slab_ts(self, own: bool = True) -> dict[str, Any]:
         """t_in, t_out (t_enter, t_exit …) as a comparison reads them (t_in > t_out): the box's,
         from the student's own ranges of t when ``own`` (a t_in they stated comes first)."""
-        g, mine = self.facts.graph, {"slabs": self.own_slabs()[0]} if own else None
+        g, mine = self.facts, {"slabs": self.own_slabs()[0]} if own else None
         pairs = ((T_ENTRY, "t_in"), (T_EXIT, "t_out")) if "t_in" in g else ()
         return {n: g.value(key, mine) for names, key in pairs for n in names}
 
     def own_slabs(self) -> tuple[tuple | None, int | None]:
         """The graph's ``slabs`` with the student's own ranges, and their latest wrong one."""
-        true = self.facts.graph.get("slabs")
+        true = self.facts.get("slabs")
         if true is None or not self.intervals:
             return true, None
         own = tuple(
@@ -140,7 +150,7 @@ class State:
     def follow(self, name: str, *using: str) -> Any:
         """The graph's ``name`` worked out again from the student's own values of ``using``
         (:meth:`~solver.check.graph.Graph.value`): what a line after a slip should say."""
-        return self.facts.graph.value(name, self.own(*using))
+        return self.facts.value(name, self.own(*using))
 
     def coordinates(self, own: bool = True) -> Vec3 | None:
         """The ray's P(t): the student's when they wrote one (or P0 + t·v from their own P0
@@ -151,7 +161,7 @@ class State:
         """The points at the student's own t values, on their own ray, and the line of those t
         (none when they have found no t)."""
         ts = self.own_ts()
-        if ts is None or "points" not in self.facts.graph:
+        if ts is None or "points" not in self.facts:
             return (), None
         return tuple(self.follow("points", "t", *RAY)), ts[1]
 
@@ -190,7 +200,7 @@ class State:
         true = self.facts.equation
         if not own and (expr is None or true is None or not proportional(expr, true)):
             expr = true
-        g = self.facts.graph
+        g = self.facts
         found = {k: g.value(k, {"equation": expr}) for k in "abc"} if expr is not None else {}
         if not found or None in found.values():
             return {}
@@ -212,7 +222,7 @@ class State:
     def kept(self, ts) -> tuple:
         """``ts`` without the t values the shape's working tries and rejects (a cylinder's cap
         plane met off its disc: ``t tried`` in its graph, not a crossing's t)."""
-        g = self.facts.graph
+        g = self.facts
         crossing = g.get("t", ())
         off = [t for t in g.get("t tried", ()) if not any(same(t, u) for u in crossing)]
         return tuple(t for t in ts if not any(same(t, u) for u in off))
@@ -221,7 +231,7 @@ class State:
         """Whether ``value`` is a vector the question gives (the ray's start or direction, a
         triangle's corner) and no point the ray meets: a sentence with it restates the
         question."""
-        g = self.facts.graph
+        g = self.facts
         given = [q.value for q in g.quantities.values() if q.given and isinstance(q.value, Vec3)]
         return any(value == v for v in given) and not any(value == p for p in g.get("points", ()))
 
@@ -229,7 +239,7 @@ class State:
         """The point at the one t the line before stated, where the shape's working visits
         its points one t at a time (``t tried`` in its graph: at t = 4, (P − A)·u = 5)."""
         ts = self.t_values()
-        if "t tried" not in self.facts.graph or len(ts) != 1 or self.tvals is None:
+        if "t tried" not in self.facts or len(ts) != 1 or self.tvals is None:
             return None
         if self.tvals.line < self.number - 1:
             return None
@@ -256,3 +266,22 @@ class State:
     def stated(self, own: bool = True) -> dict[sp.Expr, sp.Expr]:
         """The dot products and lengths the student stated (none for the facts)."""
         return {k: s.value for k, s in self.quantities.items()} if own else {}
+
+
+# ----- a span of a line as values ---------------------------------------------------------------
+
+
+def evaluate(line: Line, span: Span, state: State, own: bool = True) -> tuple[Any, ...]:
+    """The value(s) of ``span`` (two for a span with ±), read with the working's names bound to
+    the student's values (or, not ``own``, the problem's); x, y, z and t are left in it."""
+    return line.values(span, state.env(own), state.stated(own))
+
+
+def symbols(values: tuple[Any, ...]) -> set[sp.Symbol]:
+    """The symbols (x, y, z, t) left in values."""
+    found: set[sp.Symbol] = set()
+    for v in values:
+        parts = v if isinstance(v, Vec3) else (v,)
+        for p in parts:
+            found |= p.free_symbols
+    return found

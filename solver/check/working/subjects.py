@@ -14,8 +14,7 @@ from ...core.exact import T, order_key, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...parse.answer import vocabulary as V
 from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, Span, Words
-from .state import State, Stated
-from .values import evaluate
+from .state import State, Stated, evaluate
 
 #: words that give the point after them (or before them, at the end of a line) a role: the
 #: answer reader's words for a first point, an entry, an exit and a touch (its ``in``, ``out``

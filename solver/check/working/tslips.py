@@ -23,13 +23,9 @@ from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
 from ...parse.answer.vocabulary import PLUS_MINUS
 from ...words import noun
 from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
-from .facts import DISCRIMINANT
 from .findings import Finding, right, wrong
 from .numbers import agrees, decimal_slip, near_misses
-from .state import State, Stated, TEquation
-
-X, Y, Z = (sp.Symbol(a, real=True) for a in AXES)
-XYZ = Vec3(X, Y, Z)
+from .state import DISCRIMINANT, XYZ, State, Stated, TEquation, X, Y, Z
 
 
 def solutions(roots: tuple[sp.Expr, ...] | None) -> Any:
@@ -130,7 +126,7 @@ def _substitution(e: sp.Expr, state: State) -> Finding | None:
     """P(t) put into the shape's equation f = 0 (x + 2y − z − 3 = 0) with one coordinate's sign
     wrong (its t-part, its constant part, or both), one coordinate left out, or the shape's
     constant left out: f(P(t)) so changed, for any shape with one surface function."""
-    shape, coords = state.facts.graph.shape, state.coordinates()
+    shape, coords = state.facts.shape, state.coordinates()
     f = getattr(shape, "value_at", None)
     if f is None or coords is None:
         return None
@@ -259,7 +255,7 @@ def t_slip(
             if same(values[0], w):
                 return [wrong(DIVIDED.working, step, given=texts[0], **found)]
     given = ", ".join(texts)
-    met = tuple(state.facts.graph.get("t", ()))  # the crossings' t, not the planes a box tries
+    met = tuple(state.facts.get("t", ()))  # the crossings' t, not the planes a box tries
     if not own and met:  # no equation of theirs to solve: where the line meets the shape
         tried = state.facts.t_values  # a t the shape's working tries is no slip: only the rest
         off = [

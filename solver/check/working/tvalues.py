@@ -16,9 +16,8 @@ from ..diagnose import how_short
 from .expect import own_plane_t
 from .findings import Finding, right, wrong
 from .numbers import agrees
-from .state import State, Stated, TEquation
+from .state import State, Stated, TEquation, evaluate, symbols
 from .tslips import covers, solutions, t_slip
-from .values import evaluate, symbols
 
 
 def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[Finding]:
@@ -227,11 +226,11 @@ def role_of_t(name: str) -> str:
 def true_t(state: State, role: str) -> Any:
     """The problem's t where the line enters (or leaves) the shape: its crossing's own t (a
     touch's, where it enters and leaves at one point)."""
-    found = state.facts.graph.crossings
+    found = state.facts.crossings
     items = found.items if found is not None else ()
     event = Event.ENTER if role == "entry" else Event.LEAVE
     hit = next((c for c in items if c.event is event), items[0] if len(items) == 1 else None)
-    return hit.t if hit is not None else state.facts.graph.get(_SLAB_T[role])  # a miss too
+    return hit.t if hit is not None else state.facts.get(_SLAB_T[role])  # a miss too
 
 
 _SLAB_T = {"entry": "t_in", "exit": "t_out"}  # a box's largest entry t, smallest exit t
@@ -254,7 +253,7 @@ def judge_entry_t(chain: Chain, line: Line, number: int, state: State) -> list[F
         return [right("follows-own", "entry-exit", line=own.line)]
     slabs, slip = state.own_slabs()  # max and min of their own ranges of t, after a slip there
     if slip is not None:
-        mine = state.facts.graph.value(_SLAB_T[role], {"slabs": slabs})
+        mine = state.facts.value(_SLAB_T[role], {"slabs": slabs})
         if mine is not None and agrees(value, mine, places_of(line, span)):
             return [right("follows-own", "entry-exit", line=slip)]
     if true is None:
