@@ -98,14 +98,10 @@ def how_short(short: sp.Rational, exact: sp.Expr) -> str:
 # ----- rounded too early, reproduced ------------------------------------------------------------
 
 
+@lru_cache(maxsize=4096)
 def short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
     """``value`` rounded and cut short to 0–4 decimal places (each with two figures or more),
     each once, as (how it is written, the exact Rational)."""
-    return _short_values(value)
-
-
-@lru_cache(maxsize=4096)
-def _short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
     exact = approx(value)
     out: list[tuple[str, sp.Rational]] = []
     seen: set[Decimal] = set()
@@ -154,27 +150,20 @@ def early(m: Marked, piece: Piece, ray: Ray, ts: Iterable[sp.Expr], part: str, r
     return found
 
 
+@lru_cache(maxsize=4096)
 def short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
     """``vector`` with every component rounded to 1–4 decimal places (rounded, never cut short:
     a sentence that says a value was rounded to it names only what it really rounds to)."""
-    return _short_vectors(vector)
-
-
-@lru_cache(maxsize=4096)
-def _short_vectors(vector: Vec3) -> tuple[tuple[str, Vec3], ...]:
     out: list[tuple[str, Vec3]] = []
     seen: set[tuple[Decimal, ...]] = set()
     for place in PLACES[1:]:
-        for how in (ROUND_HALF_UP,):
-            comps = tuple(at_place(approx(c), place, how) for c in vector)
-            if comps in seen:
-                continue
-            seen.add(comps)
-            short = Vec3(*(sp.Rational(str(c.normalize())) for c in comps))
-            if short == vector:
-                continue
-            shown = "(" + ", ".join(format(c, "f") for c in comps) + ")"
-            out.append((shown, short))
+        comps = tuple(at_place(approx(c), place, ROUND_HALF_UP) for c in vector)
+        if comps in seen:
+            continue
+        seen.add(comps)
+        short = Vec3(*(sp.Rational(str(c.normalize())) for c in comps))
+        if short != vector:
+            out.append(("(" + ", ".join(format(c, "f") for c in comps) + ")", short))
     return tuple(out)
 
 

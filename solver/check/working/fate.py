@@ -59,14 +59,19 @@ def no_root(number: int, state: State) -> Finding:
     disc = _negative_discriminant(state)
     if disc is not None:
         return right("follows-own", "status", line=disc)
-    found = facts.crossings
-    items = found.items if found is not None else ()
+    items = crossings_of(facts)
     if items and not any(c.ahead for c in items):  # the line's points, all behind the start
         points = tuple(c.point for c in items)
         return wrong(
             "no-root-behind", "status", code="miss-claimed", points=points, shape=facts.noun
         )
     return _meets(facts)
+
+
+def crossings_of(facts) -> tuple:
+    """Every crossing of the line with the shape (none for a problem without crossings)."""
+    found = facts.crossings
+    return found.items if found is not None else ()
 
 
 def _roots(e) -> bool:
@@ -99,8 +104,7 @@ def hit(number: int, state: State) -> Finding:
     own = _own_hit(state)
     if own is not None:
         return right("follows-own", "status", line=own)
-    found = facts.crossings
-    items = found.items if found is not None else ()
+    items = crossings_of(facts)
     if items:  # the line meets it, but only behind the ray's start
         points = tuple(c.point for c in items)
         return wrong(
@@ -152,8 +156,7 @@ def cross(number: int, state: State, alone: bool = False) -> list[Finding]:
     state.claims.append(("cross", Stated(None, number, "crosses")))
     if state.facts.missed:
         return [hit(number, state)] if alone else []
-    found = state.facts.crossings
-    items = found.items if found is not None else ()
+    items = crossings_of(state.facts)
     if not touches(items):
         return []  # the points it gives are judged as points
     if state.tvals is not None and len(state.t_values()) > 1:
@@ -165,12 +168,11 @@ def cross(number: int, state: State, alone: bool = False) -> list[Finding]:
 def touch(number: int, state: State) -> Finding:
     facts = state.facts
     state.claims.append(("touch", S.said_point(number, state)))
-    found = facts.crossings
-    if found is not None and touches(found.items):
+    items = crossings_of(facts)  # not the face planes a box tries
+    if touches(items):
         return right("follows-true", "status")
     if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:
         return right("follows-own", "status", line=state.tvals.line)
-    items = found.items if found is not None else ()  # not the face planes a box tries
     ahead = tuple(c.point for c in items if c.ahead)
     if ahead or not items:  # what the ray itself meets; or, a mirror's, the graph's points
         met = ahead or tuple(facts.get("points", ()))

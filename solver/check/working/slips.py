@@ -93,24 +93,21 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
 def restated(own: Value, places: Places, expect: Expect, state: State) -> Stated | None:
     """The latest earlier line whose wrong value this value says again (each component of a
     vector true, or a value already marked wrong), or None."""
-    for s in reversed(state.slipped):
-        if s.line != state.number and agrees(own, s.value, places):
-            return s
-    if not isinstance(own, Vec3) or not expect.true or not isinstance(expect.true[0], Vec3):
-        return None
+
+    def slipped(value: Value, p: Places) -> Stated | None:
+        before = (s for s in reversed(state.slipped) if s.line != state.number)
+        return next((s for s in before if agrees(value, s.value, p)), None)
+
+    whole = slipped(own, places)
+    if whole is not None or not isinstance(own, Vec3) or not expect.true:
+        return whole
     ref, found = expect.true[0], None
+    if not isinstance(ref, Vec3):
+        return None
     for i, c in enumerate(own):
-        p = (places[i],) if len(places) == 3 else (None,)
-        if agrees(c, ref[i], p):
+        if agrees(c, ref[i], _one(places, i)):
             continue
-        s = next(
-            (
-                s
-                for s in reversed(state.slipped)
-                if s.line != state.number and agrees(c, s.value, p)
-            ),
-            None,
-        )
+        s = slipped(c, _one(places, i))
         if s is None:
             return None
         found = s if found is None or s.line > found.line else found
@@ -165,10 +162,6 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
     if facts.plane is not None:
         return [wrong("n-plane", "normal", given=given.text, normal=raw, plane=facts.plane)]
     return []
-
-
-def _light(expect: Expect, given: Given, state: State) -> list[Finding]:
-    return _named("L", given, state, "light")
 
 
 def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
@@ -357,7 +350,7 @@ def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
 
 _SPECIAL = {
     "normal": _normal,
-    "light": _light,
+    "light": lambda expect, given, state: _named("L", given, state, "light"),
     "reflected": _reflected,
     "coordinate": _coordinate,
     "coordinate-t": _ray_coordinate,

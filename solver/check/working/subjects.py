@@ -206,16 +206,11 @@ def restated(chain: Chain, line: Line, state: State) -> bool:
 
 def where(point: Vec3, facts: Any) -> str | None:
     """Where a point is on the box or the sphere: inside, outside, on a face, an edge, a corner."""
-    if facts.box is not None:
-        box = facts.box
-        if not box.contains(point):
+    if facts.box is not None:  # the faces it lies on, as the box decides them
+        if not facts.box.contains(point):
             return "outside"
-        on = sum(
-            1
-            for i in range(3)
-            if sign(point[i] - box.lo[i]) == 0 or sign(point[i] - box.hi[i]) == 0
-        )
-        return ("inside", "on", "edge", "corner")[on]
+        on = {face.axis for face in facts.box.faces_at(point)}
+        return ("inside", "on", "edge", "corner")[len(on)]
     if facts.sphere is not None:
         s = sign(simplest(facts.sphere.value_at(point)))
         return "inside" if s < 0 else "outside" if s > 0 else "on"

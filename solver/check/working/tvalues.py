@@ -14,6 +14,7 @@ from ...parse.working import T_ENTRY, Chain, Line, Words, places_of
 from ...printing import fmt
 from ..diagnose import how_short
 from .expect import own_plane_t
+from .fate import crossings_of
 from .findings import Finding, right, wrong
 from .numbers import agrees
 from .state import State, Stated, TEquation, evaluate, symbols
@@ -226,8 +227,7 @@ def role_of_t(name: str) -> str:
 def true_t(state: State, role: str) -> Any:
     """The problem's t where the line enters (or leaves) the shape: its crossing's own t (a
     touch's, where it enters and leaves at one point)."""
-    found = state.facts.crossings
-    items = found.items if found is not None else ()
+    items = crossings_of(state.facts)
     event = Event.ENTER if role == "entry" else Event.LEAVE
     hit = next((c for c in items if c.event is event), items[0] if len(items) == 1 else None)
     return hit.t if hit is not None else state.facts.get(_SLAB_T[role])  # a miss too
