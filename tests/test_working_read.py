@@ -198,7 +198,7 @@ def test_every_sentence_the_checker_can_say_is_in_the_templates():
     import re
     from pathlib import Path
 
-    from solver.check.mistakes import CATALOGUE, EQUATIONS, T_SIGN
+    from solver.check.mistakes import CATALOGUE, EQUATIONS, FORMULAS, T_SIGN
     from solver.words import wording
 
     source = Path(__file__).parent.parent / "solver" / "check" / "working"
@@ -209,6 +209,7 @@ def test_every_sentence_the_checker_can_say_is_in_the_templates():
         keys |= set(re.findall(r'say\(\s*"([a-zA-Z-]+)"', text))
     keys = {k for k in keys if not k.endswith("-")}
     keys |= {m.working for m in (*CATALOGUE, *EQUATIONS, T_SIGN)}  # the catalogue's sentences
+    keys |= {key for key, _ in FORMULAS.values()} | {"R-v-for-L", "R-formula"}  # R as a formula
     missing = sorted(k for k in keys if k not in wording()["working"])
     assert len(keys) > 60
     assert missing == []

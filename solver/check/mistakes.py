@@ -342,7 +342,30 @@ CODES = {
     "touch-wrong-behind": "touch-claimed",
     "touch-wrong-none": "touch-claimed",
     "t-signs": T_SIGN.key,
-    # R written as a formula the wrong way: the value is the catalogue's, and so is the code
-    "R-sign-L": "reflected-sign.n-dot-l",  # 2(n·L)n + L = −(−2(n·L)n − L)
-    "R-reversed": "reflected-sign",  # L − 2(n·L)n = −R
 }
+
+
+# ----- R written as a formula in n, L (and v) that is not the notes' R = 2(n·L)n − L ---------
+
+_N, _L, _V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")
+_NOTES_R = 2 * _L * _N**2 - _L  # every name a symbol
+#: each formula's [working] key and code; one that gives a value of the catalogue has its code
+FORMULAS = {
+    sp.expand(2 * _L * _N**2 + _L): ("R-sign-L", "reflected-sign.n-dot-l"),  # −(−2(n·L)n − L)
+    sp.expand(_L - 2 * _L * _N**2): ("R-reversed", "reflected-sign"),  # −R
+    sp.expand(_L * _N**2 - _L): ("R-no-2", ""),
+    sp.expand(2 * _N * _L - _L): ("R-no-n", ""),
+}
+
+
+def formula_slip(f: sp.Expr) -> tuple[str, str]:
+    """The [working] key and code of R written as ``f`` (expanded): a formula of
+    :data:`FORMULAS`, v where the formula has L (either sign), or simply another formula."""
+    if f in FORMULAS:
+        return FORMULAS[f]
+    if f.has(_V) and (
+        sp.expand(f.subs(_V, -_L)) in (_NOTES_R, sp.expand(-_NOTES_R))
+        or sp.expand(f.subs(_V, _L)) == _NOTES_R
+    ):
+        return "R-v-for-L", ""
+    return "R-formula", ""

@@ -12,7 +12,7 @@ from ...core.raylines import P, t_through
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
-from ..mistakes import coordinate_variant, first, known_of, wrong_values
+from ..mistakes import coordinate_variant, first, formula_slip, known_of, wrong_values
 from .expect import Expect, multiple_of
 from .findings import Finding, wrong
 from .numbers import agrees, decimal_slip, near_misses
@@ -20,7 +20,6 @@ from .state import State, Stated
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")
-NOTES_R = 2 * L * N**2 - L  # R = 2(n·L)n − L with every name a symbol
 
 
 @dataclass(frozen=True)
@@ -167,7 +166,8 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
 def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     f = given.formula
     if f is not None and f.free_symbols & {N, L, V}:
-        return [_formula_slip(sp.expand(f), given)]
+        key, code = formula_slip(sp.expand(f))  # R written as a formula in n, L (and v)
+        return [wrong(key, "reflected", code, given=given.text)]
     found = _named("R", given, state, "reflected", own=True)
     light = state.value("L")
     if found and found[0].key == "R-n-not-unit":
@@ -176,23 +176,6 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
         state.marked.add("unit")
         return [wrong("R-L-not-unit", "reflected", light=light, unit=unit_vec(light))]
     return found
-
-
-def _formula_slip(f: sp.Expr, given: Given) -> Finding:
-    """R written as a formula in n, L (and v) that is not the notes' R = 2(n·L)n − L."""
-    known = {
-        sp.expand(2 * L * N**2 + L): "R-sign-L",
-        sp.expand(L - 2 * L * N**2): "R-reversed",
-        sp.expand(L * N**2 - L): "R-no-2",
-        sp.expand(2 * N * L - L): "R-no-n",
-        sp.expand(L - 2 * L * N**2 + 2 * L): "R-formula",
-    }
-    key = known.get(f)
-    if key is None and f.has(V) and sp.expand(f.subs(V, -L)) in (NOTES_R, sp.expand(-NOTES_R)):
-        key = "R-v-for-L"
-    if key is None and f.has(V) and sp.expand(f.subs(V, L)) == NOTES_R:
-        key = "R-v-for-L"
-    return wrong(key or "R-formula", "reflected", given=given.text)
 
 
 def _coordinate(expect: Expect, given: Given, state: State) -> list[Finding]:
