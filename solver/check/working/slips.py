@@ -12,7 +12,7 @@ from ...core.raylines import P, t_through
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
-from ..mistakes import coordinate_variant, first, known_of, wrong_values
+from ..mistakes import coordinate_variant, first, formula_slip, known_of, wrong_values
 from .expect import Expect, multiple_of
 from .findings import Finding, wrong
 from .numbers import agrees, decimal_slip, near_misses
@@ -20,7 +20,6 @@ from .state import State, Stated
 
 Value = sp.Expr | Vec3
 N, L, V = sp.Symbol("n"), sp.Symbol("L"), sp.Symbol("v")
-NOTES_R = 2 * L * N**2 - L  # R = 2(n·L)n − L with every name a symbol
 
 
 @dataclass(frozen=True)
@@ -93,24 +92,21 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
 def restated(own: Value, places: Places, expect: Expect, state: State) -> Stated | None:
     """The latest earlier line whose wrong value this value says again (each component of a
     vector true, or a value already marked wrong), or None."""
-    for s in reversed(state.slipped):
-        if s.line != state.number and agrees(own, s.value, places):
-            return s
-    if not isinstance(own, Vec3) or not expect.true or not isinstance(expect.true[0], Vec3):
-        return None
+
+    def slipped(value: Value, p: Places) -> Stated | None:
+        before = (s for s in reversed(state.slipped) if s.line != state.number)
+        return next((s for s in before if agrees(value, s.value, p)), None)
+
+    whole = slipped(own, places)
+    if whole is not None or not isinstance(own, Vec3) or not expect.true:
+        return whole
     ref, found = expect.true[0], None
+    if not isinstance(ref, Vec3):
+        return None
     for i, c in enumerate(own):
-        p = (places[i],) if len(places) == 3 else (None,)
-        if agrees(c, ref[i], p):
+        if agrees(c, ref[i], _one(places, i)):
             continue
-        s = next(
-            (
-                s
-                for s in reversed(state.slipped)
-                if s.line != state.number and agrees(c, s.value, p)
-            ),
-            None,
-        )
+        s = slipped(c, _one(places, i))
         if s is None:
             return None
         found = s if found is None or s.line > found.line else found
@@ -142,7 +138,7 @@ def _named(of: str, given: Given, state: State, step: str, own: bool = False) ->
         return []
     mine = {"n": state.value("n"), "L": state.value("L")} if own else None
     found = first(
-        wrong_values(of, known_of(state.facts.graph, mine)),
+        wrong_values(of, known_of(state.facts, mine)),
         lambda w: same(value, w) or agrees(value, w, given.places),
         lambda w: multiple_of(value, w, "positive"),
         lambda: is_unit(value),
@@ -155,9 +151,9 @@ def _named(of: str, given: Given, state: State, step: str, own: bool = False) ->
 
 def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
     facts, value = state.facts, given.value
-    if not isinstance(value, Vec3) or facts.normal is None:
+    if not isinstance(value, Vec3) or facts.raw_normal() is None:
         return []
-    raw = facts.normal
+    raw = facts.raw_normal()
     if facts.sphere is not None:
         return _named("n", given, state, "normal")
     if facts.sided and multiple_of(value, raw, "any"):
@@ -167,14 +163,11 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
     return []
 
 
-def _light(expect: Expect, given: Given, state: State) -> list[Finding]:
-    return _named("L", given, state, "light")
-
-
 def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
     f = given.formula
     if f is not None and f.free_symbols & {N, L, V}:
-        return [_formula_slip(sp.expand(f), given)]
+        key, code = formula_slip(sp.expand(f))  # R written as a formula in n, L (and v)
+        return [wrong(key, "reflected", code, given=given.text)]
     found = _named("R", given, state, "reflected", own=True)
     light = state.value("L")
     if found and found[0].key == "R-n-not-unit":
@@ -183,23 +176,6 @@ def _reflected(expect: Expect, given: Given, state: State) -> list[Finding]:
         state.marked.add("unit")
         return [wrong("R-L-not-unit", "reflected", light=light, unit=unit_vec(light))]
     return found
-
-
-def _formula_slip(f: sp.Expr, given: Given) -> Finding:
-    """R written as a formula in n, L (and v) that is not the notes' R = 2(n·L)n − L."""
-    known = {
-        sp.expand(2 * L * N**2 + L): "R-sign-L",
-        sp.expand(L - 2 * L * N**2): "R-reversed",
-        sp.expand(L * N**2 - L): "R-no-2",
-        sp.expand(2 * N * L - L): "R-no-n",
-        sp.expand(L - 2 * L * N**2 + 2 * L): "R-formula",
-    }
-    key = known.get(f)
-    if key is None and f.has(V) and sp.expand(f.subs(V, -L)) in (NOTES_R, sp.expand(-NOTES_R)):
-        key = "R-v-for-L"
-    if key is None and f.has(V) and sp.expand(f.subs(V, L)) == NOTES_R:
-        key = "R-v-for-L"
-    return wrong(key or "R-formula", "reflected", given=given.text)
 
 
 def _coordinate(expect: Expect, given: Given, state: State) -> list[Finding]:
@@ -251,7 +227,7 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     role = expect.kind.removeprefix("point-")
     start = facts.names.get("P0")
-    found = facts.graph.crossings
+    found = facts.crossings
     crossing = next((c for c in found.items if same(c.point, value)), None) if found else None
     others = [p for p in facts.points if same(p, value)]
     if role == "first" and facts.first is None:
@@ -266,7 +242,7 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         ]
     if role == "start" and isinstance(start, Vec3) and (others or facts.first is not None):
         return [wrong("start-swapped", "start", given=given.text, start=start, shape=facts.noun)]
-    g = facts.graph
+    g = facts
     if role in ("entry", "exit") and "entry" in g and "exit" in g:
         other = g.get("exit" if role == "entry" else "entry")
         if same(other, value):
@@ -292,7 +268,7 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     t = t_through(facts.ray, value)
     if t is not None:
-        met = facts.graph.get("points") or facts.points  # where it meets the shape itself
+        met = facts.get("points") or facts.points  # where it meets the shape itself
         shape = facts.noun
         return [
             wrong("point-not-a-crossing", "point", given=given.text, t=t, points=met, shape=shape)
@@ -357,7 +333,7 @@ def _expression(expect: Expect, given: Given, state: State) -> list[Finding]:
 
 _SPECIAL = {
     "normal": _normal,
-    "light": _light,
+    "light": lambda expect, given, state: _named("L", given, state, "light"),
     "reflected": _reflected,
     "coordinate": _coordinate,
     "coordinate-t": _ray_coordinate,
