@@ -510,3 +510,18 @@ def test_a_dash_between_the_point_and_its_side_is_a_separator(answer):
 def test_a_dash_before_other_words_is_still_a_minus():
     v = check_exercise("reflect-example", "R = 2(n·L)(n) - L = (1/√6, -1/√6, 2/√6)")
     assert (v.score, v.codes) == (1, [])
+
+
+@pytest.mark.parametrize(
+    ("answer", "score", "codes"),
+    [
+        ("P(t = 2/3) = (5/3, 0, -4/3), behind", 1, []),
+        ("P(t=2/3) = (5/3, 0, -4/3) behind", 1, []),
+        # the t it names is marked as P(7) = … is: it was dropped, and the answer was Right
+        ("P(t = 7) = (5/3, 0, -4/3), behind", R(2, 3), ["wrong-value"]),
+        ("P(7) = (5/3, 0, -4/3), behind", R(2, 3), ["wrong-value"]),
+    ],
+)
+def test_the_t_named_in_p_of_t_is_the_point_s_t(answer, score, codes):
+    v = check_exercise("plane-example", answer)
+    assert (v.score, v.codes) == (score, codes)

@@ -173,7 +173,7 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
                 continue
             if text[start] in "[{" and "(" in inner:
                 chars[start] = chars[i] = " "
-            elif text[start] == "(" and _named(inner):
+            elif text[start] == "(" and not text[start - 1 : start].isalnum() and _named(inner):
                 chars[start] = chars[i] = " "  # (x = 1, y = 0, z = 2), (t = 1): as unbracketed
             elif (text[start] == "(" and _is_aside(inner)) or _is_remark(text, start, inner):
                 asides.append(Aside("aside", text[start : i + 1], start))

@@ -134,7 +134,8 @@ def _back(words: list[str], before_value: bool) -> str | None:
 
 def _label(p: Parser) -> tuple[str | None, Piece | None]:
     """``t =``, ``R:``, ``t1 =``, ``x =``, ``P(1) =`` (skipped, returning the part named, and
-    for ``P(1) =`` the t it names, a number piece labelled t: None for ``P(t) =``)."""
+    for ``P(1) =`` or ``P(t = 1) =`` the t it names, a number piece labelled t: None for
+    ``P(t) =``)."""
     low = p.peek().text.lower()
     name = LABELS.get(low) or (LABELS.get(low[0]) if T_INDEX.match(low) else None)
     if name is None:
@@ -152,7 +153,8 @@ def _label(p: Parser) -> tuple[str | None, Piece | None]:
                 break
             k += 1
         if p.peek(k + 1).kind == "=":
-            at = _argument(p, p.i + 2, p.i + k)
+            named = p.peek(2).text.lower() == "t" and p.peek(3).kind == "="  # P(t = 2/3) =
+            at = _argument(p, p.i + (4 if named else 2), p.i + k)
             for _ in range(k + 2):
                 p.advance()
             return name, at
