@@ -234,3 +234,22 @@ def test_a_batchs_outputs_are_refused_before_the_batch(here, args, message):
     (here / "mine.csv").write_text("mine", encoding="utf-8")
     refused(run("check", "--batch", "a.csv", *args), message)
     assert sorted(p.name for p in here.iterdir()) == ["a.csv", "mine.csv"]
+
+
+SOLVE = ("plane", "--ray", "(1, 0, 0) + t(1, 0, -2)", "--plane", "x + 2y - z = 3")
+
+
+def test_a_solving_commands_outputs_are_checked_before_the_working_is_printed(here):
+    """--plot and --output went through refuse_existing alone: one file named by both was
+    written as the plot, then refused as the document ("a.svg already exists"), leaving the
+    plot behind; now nothing is written. A missing folder gets the same sentence as before."""
+    refused(
+        run(*SOLVE, "--plot", "no/x.svg"), "cannot write no/x.svg: the folder no does not exist"
+    )
+    refused(
+        run(*SOLVE, "--plot", "a.svg", "--output", "a.svg", "--format", "md"),
+        "a.svg would be written twice: rename --plot or --output",
+    )
+    assert not (here / "a.svg").exists()
+    ok = run(*SOLVE, "--plot", "p.svg", "--output", "w.md", "--format", "md")
+    assert ok.exit_code == 0 and (here / "p.svg").is_file() and (here / "w.md").is_file()

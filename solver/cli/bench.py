@@ -17,7 +17,7 @@ import typer
 from rich.box import Box
 from rich.console import Console  # noqa: F401
 
-from ..fileout import refuse_existing, write_atomic
+from ..fileout import check_outputs, write_atomic
 from ..words import ascii_text
 from .common import PlainOpt, console, err_console, friendly
 
@@ -304,7 +304,7 @@ def register(app: typer.Typer) -> None:
             raise typer.BadParameter(
                 "--problems must be at least 100, --rays at least 1 and --ties at least 10"
             )
-        refuse_existing(plot_file, force=force)  # before the long run
+        check_outputs(plot_file, force=force)  # before the long run
         baseline = _read_baseline(compare) if compare is not None else None
         err = err_console()
         load_before = _load()

@@ -226,11 +226,15 @@ def _refuse(out: Output) -> None:
     if out.plot is not None and not str(out.plot).lower().endswith(".svg"):
         need_matplotlib("--plot")  # a PNG is drawn with matplotlib; an SVG needs nothing
     if out.plot is not None or out.output is not None:  # fileout (and its secrets) only then
-        from ..fileout import refuse_existing
+        from ..fileout import check_outputs
 
         svg = out.plot is not None and str(out.plot).lower().endswith(".svg")
-        refuse_existing(out.plot, force=out.force, ending=".svg" if svg else ".png")
-        refuse_existing(out.output, force=out.force, ending=f".{out.format or 'md'}")
+        endings = (".svg" if svg else ".png", f".{out.format or 'md'}")
+        check_outputs(out.plot, out.output, force=out.force, ending=endings, options=_RENAME)
+
+
+#: what a file named by both --plot and --output says to rename
+_RENAME = "--plot or --output"
 
 
 def need_matplotlib(option: str) -> None:
