@@ -250,3 +250,26 @@ def test_a_point_by_its_coordinates_in_brackets_is_the_point():
         "wrong",
         "P = (5/3, 0, −4/3): its y-coordinate is 0, not 1.",
     )
+
+
+START_PLANE = "x = 1 + t, y = 0, z = -2t\n(1 + t) + 0 + 2t - 3 = 0\n3t = 2\nt = 2/3\n"
+
+
+@pytest.mark.parametrize("line", ["P(1) = (5/3, 0, -4/3), behind", "P(t = 1) = (5/3, 0, -4/3)"])
+def test_the_crossing_under_another_t_is_said_so_as_the_answer_checker_says_it(line):
+    """It was "(5/3, 0, -4/3) is on the line (at t = 2/3) but is not where it meets the plane:
+    that is at (5/3, 0, -4/3)", a sentence that contradicts itself; P(t = 1) could not be read."""
+    checked = check_exercise_working("plane-example", START_PLANE + line + "\n")
+    assert (checked.lines[4].verdict, checked.lines[4].why()) == (
+        "wrong",
+        "(5/3, 0, -4/3) is the ray's point at t = 2/3, not t = 1.",
+    )
+
+
+def test_p_of_t_named_reads_as_p_of_t():
+    assert prepare("P(t = 2/3) = (5/3, 0, -4/3)").texts == ("P(    2/3) = (5/3, 0, -4/3)",)
+    checked = check_exercise_working(
+        "plane-example", START_PLANE + "P(t = 2/3) = (5/3, 0, -4/3) - back\n"
+    )
+    assert [line.verdict for line in checked.lines] == ["follows"] * 5
+    assert checked.answer.correct

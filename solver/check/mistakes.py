@@ -335,6 +335,7 @@ CODES = {
     "first-behind": "behind-start",
     "entry-exit-swapped": "entry-exit-swapped",
     "point-not-a-crossing": "not-on-object",
+    "point-at-other-t": "wrong-value",
     "side-front": "wrong-side",
     "side-behind": "wrong-side",
     "miss-wrong": "miss-claimed",

@@ -25,7 +25,7 @@ from .front import ANGLE
 
 _BOLD = re.compile(r"\*\*|__")
 #: a dash between a point and its side, '(5/3, 0, -4/3) - back': a separator, as a comma is
-_DASH = re.compile(r"(?<=[)\]])\s*([-–—])(?=\s*(?:front|back|behind|from)\b)", re.IGNORECASE)
+SIDE_DASH = re.compile(r"(?<=[)\]])\s*([-–—])(?=\s*(?:front|back|behind|from)\b)", re.IGNORECASE)
 _STOP = re.compile(r"(?<![\d])[.!?](?=[\s$]|\Z)|[.!?]+(?=\s*\Z)")
 _SENTENCE = re.compile(r"\s+[A-Z]")  # what follows a full stop that ends a sentence
 _ORIGIN = re.compile(r"(?i)\b(?:the\s+)?origin\b(?!\s*[$(\[⟨<])")
@@ -86,7 +86,7 @@ def _number(text: str) -> sp.Expr | None:
 
 def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
     """``text`` made plain for the answer grammar (same length), and what was set aside."""
-    text = _DASH.sub(lambda m: m[0].replace(m[1], ","), text)  # '(…) - back': a separator
+    text = SIDE_DASH.sub(lambda m: m[0].replace(m[1], ","), text)  # '(…) - back': a separator
     if _plain_already(text):
         return text, ()
     chars = list(text)

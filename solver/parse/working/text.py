@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ...words import wording
+from ..answers import SIDE_DASH
 from ..letters import parameter_of, respelled
 
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
@@ -26,6 +27,8 @@ _PM = "±∓"
 _NOT = re.compile(r"n['’]t\b")
 _POSSESSIVE = re.compile(r"(?<=[A-Za-z])['’]s\b|(?<=[a-z]s)['’](?=\s|[,;:.)]|$)")  # ray's, rays'
 _CROSS = re.compile(r"(?<=\) )x(?= \()")  # ") x (" between two brackets: a cross product
+#: the t named in P(t = 2/3): P(2/3), the point at t = 2/3
+_P_OF_T = re.compile(r"(?<=\bP\()\s*t\s*=(?!=)")
 #: a point by its coordinates in brackets, (x = 5/3, y = 0, z = -4/3): read as (5/3, 0, -4/3)
 _NAMED_POINT = re.compile(r"\(\s*[xX]\s*=[^,()=]+,\s*[yY]\s*=[^,()=]+,\s*[zZ]\s*=[^,()=]+\)")
 _ASCII_PM = {"+/-": "±  ", "-/+": "∓  "}  # --plain prints ± as +/-
@@ -73,6 +76,8 @@ def prepare(line: str) -> Prepared:
     text = _CROSS.sub("×", text)  # (B - A) x (C - A): --plain's cross product
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
     text = _STOP.sub(" ", text)
+    text = _P_OF_T.sub(lambda m: " " * len(m[0]), text)  # P(t = 2/3) is P(2/3)
+    text = SIDE_DASH.sub(lambda m: m[0].replace(m[1], ","), text)  # '(…) - back', as an answer
     text = _NAMED_POINT.sub(
         lambda m: re.sub(r"[xyzXYZ]\s*=", lambda n: " " * len(n[0]), m[0]), text
     )
