@@ -161,6 +161,11 @@ class Graph:
         return self.get("equation")
 
     @property
+    def crossing_items(self) -> tuple:
+        """Every crossing of the line with the shape (none for a problem without crossings)."""
+        return self.crossings.items if self.crossings is not None else ()
+
+    @property
     def plane(self) -> Plane | None:
         shape = self.shape
         return shape if isinstance(shape, Plane) else self.solution.problem.get("mirror")

@@ -123,7 +123,7 @@ def points(
     if not items and "miss" in words:
         for name, hit in names:
             m.part(name, hit.point, None, None)
-        tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, **met_at(m, tg, want))
+        tg.add(m, "miss-claimed", names[0][0] if len(names) == 1 else None, **met_at(tg, want))
         return m
     claimed_touch = tg.solid and bool(roots) and not tangent and "touch" in words
     found = [(n, slots[n], h) for n, h in names if n in slots]
@@ -194,11 +194,11 @@ def points(
     elif tangent and "cross" in words and not left:
         claim_wrong(m, answer, tg, "cross-claimed", point=roots[0].point, t=roots[0].t, given=None)
     if "miss" in words:  # '(…), (…), no intersection': the points say it does meet it
-        claim_wrong(m, answer, tg, "miss-claimed", **met_at(m, tg, want))
+        claim_wrong(m, answer, tg, "miss-claimed", **met_at(tg, want))
     return m
 
 
-def met_at(m: Marked, tg: Target, want: tuple) -> dict:
+def met_at(tg: Target, want: tuple) -> dict:
     """``miss-claimed``'s variant and values: where the ray meets it ahead, else the line behind."""
     ahead = [h for h in tg.roots if h.ahead]  # the ray's points, whichever the reading
     which, met = ("object", ahead) if ahead else ("line", list(want))

@@ -36,6 +36,7 @@ from .marks import (
     claim,
     number_how,
     parallel,
+    pieces_for,
     point_how,
     unit_length,
 )
@@ -93,7 +94,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     expected = ([("hit", r.point)] if off else []) + [("reflected", r.reflected)]
     m = Marked(None, expected)
     hit_right = True
-    ts = [p for p in answer.pieces if p.kind == "number" and p.label in T_LABELS]
+    ts = pieces_for(answer, "number", T_LABELS)
     if off and hit_piece is not None:
         tg = anyshape.target(ctx)
         hit_right = claim(m, ctx, "P", hit_piece, "hit", asked=True)
@@ -116,7 +117,7 @@ def mark_reflect(answer: Answer, ctx: Context) -> list[Marked]:
     if off and "miss" in answer.words():  # 'no intersection' beside the hit: it does meet it
         tg = anyshape.target(ctx)
         ahead = tuple(h for h in tg.roots if h.ahead)
-        claim_wrong(m, answer, tg, "miss-claimed", **met_at(m, tg, ahead))
+        claim_wrong(m, answer, tg, "miss-claimed", **met_at(tg, ahead))
     if "normal" in labelled:
         _normal_part(m, labelled["normal"], r.normal, ctx, outward_only=off and shape.solid)
     if "light" in labelled:
@@ -137,7 +138,7 @@ def no_ray(m: Marked, answer: Answer, ctx: Context) -> None:
     one value too many, said so (it was dropped)."""
     if ctx.graph.ray is not None:
         return
-    for piece in (p for p in answer.pieces if p.kind == "number" and p.label in T_LABELS):
+    for piece in pieces_for(answer, "number", T_LABELS):
         m.extra(piece)
         m.add("extra-root", "extra", "no-ray", given=piece.text)
 
@@ -186,7 +187,7 @@ def _is_hit(piece: Piece, labelled: dict, ctx: Context) -> bool:
 def zero(m: Marked, piece: Piece, part: str) -> bool:
     """The zero vector given for a direction (R, n, L): it has no direction to be right or wrong
     (not 'into the sphere', nor 'the wrong way'): said so."""
-    if piece.kind != "point" or not all(c == 0 for c in piece.value):  # type: ignore[union-attr]
+    if piece.kind != "point" or not piece.value.is_zero():  # type: ignore[union-attr]
         return False
     m.add("coordinate", part, "zero", given=piece.text)
     return True

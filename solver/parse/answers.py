@@ -25,7 +25,7 @@ from .front import ANGLE
 
 _BOLD = re.compile(r"\*\*|__")
 #: a dash between a point and its side, '(5/3, 0, -4/3) - back': a separator, as a comma is
-SIDE_DASH = re.compile(r"(?<=[)\]])\s*([-–—])(?=\s*(?:front|back|behind|from)\b)", re.IGNORECASE)
+_SIDE_DASH = re.compile(r"(?<=[)\]])\s*([-–—])(?=\s*(?:front|back|behind|from)\b)", re.IGNORECASE)
 _STOP = re.compile(r"(?<![\d])[.!?](?=[\s$]|\Z)|[.!?]+(?=\s*\Z)")
 _SENTENCE = re.compile(r"\s+[A-Z]")  # what follows a full stop that ends a sentence
 _ORIGIN = re.compile(r"(?i)\b(?:the\s+)?origin\b(?!\s*[$(\[⟨<])")
@@ -86,7 +86,7 @@ def _number(text: str) -> sp.Expr | None:
 
 def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
     """``text`` made plain for the answer grammar (same length), and what was set aside."""
-    text = SIDE_DASH.sub(lambda m: m[0].replace(m[1], ","), text)  # '(…) - back': a separator
+    text = side_dashes(text)
     if _plain_already(text):
         return text, ()
     chars = list(text)
@@ -147,6 +147,27 @@ _STARTS = frozenset({"on", "at", "through", "via", "in", "onto", "origin"})
 _LETTERS = re.compile(r"[A-Za-z]+")
 
 
+def segments(text: str) -> list[tuple[int, int]]:
+    """The [start, end) of each part of the text between top-level ',' ';' and line breaks."""
+    out, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth = max(depth - 1, 0)
+        elif (ch in ",;" and depth == 0) or ch in "\n\r":
+            out.append((start, i))
+            start = i + 1
+    out.append((start, len(text)))
+    return out
+
+
+def side_dashes(text: str) -> str:
+    """``text`` with each dash between a point and its side (``(5/3, 0, -4/3) - back``) made a
+    comma, the same length: a separator, as the answer and a line of working both read it."""
+    return _SIDE_DASH.sub(lambda m: m[0].replace(m[1], ","), text)
+
+
 def _plain_already(text: str) -> bool:
     """Whether every rewrite of :func:`plain_answer` leaves ``text`` as it is: each one needs
     a character outside :data:`_ALREADY`, a word in a bracket (an aside, 'the origin'), a word
@@ -187,17 +208,9 @@ _NAMED = re.compile(r"\s*[xyztXYZT]\s*=(?!=)")
 
 def _named(inner: str) -> bool:
     """Whether a bracket holds only named values (``x = 1, y = 0, z = 2``, ``t = 1``), each
-    part between its top-level commas its name, '=' and a value with no other relation in it
-    (``t = 2/3 > 0`` is working): the point or t, bracketed."""
-    parts, depth, start = [], 0, 0
-    for k, c in enumerate(inner):
-        depth += c in "([{"
-        depth -= c in ")]}"
-        if c == "," and depth == 0:
-            parts.append(inner[start:k])
-            start = k + 1
-    parts.append(inner[start:])
-    for part in parts:
+    part between its top-level commas (:func:`segments`) its name, '=' and a value with no
+    other relation in it (``t = 2/3 > 0`` is working): the point or t, bracketed."""
+    for part in (inner[start:end] for start, end in segments(inner)):
         named = _NAMED.match(part)
         if named is None or _RELATION.search(part, named.end()) is not None:
             return False  # not a name, or working (t = 2/3 > 0): a remark

@@ -98,7 +98,7 @@ class Mistakes(Cursor):
             return lookalike
         at = self.tokens.index(tok)
         prev = self.tokens[at - 1] if at > 0 else None
-        in_words = _beside_words(self, tok)
+        in_words = _beside_words(self.tokens, at)
         if low == "e" and prev is not None and prev.kind == "num" and prev.end == tok.pos:
             return (
                 f"'{self.source(prev)}e' has no digits after the e",
@@ -179,7 +179,7 @@ class Mistakes(Cursor):
         if (
             self.what == "an answer"
             and name.isalpha()
-            and (len(name) > 1 or _beside_words(self, tok))
+            and (len(name) > 1 or _beside_words(self.tokens, self.tokens.index(tok)))
         ):
             low = name.lower()
             near = [
@@ -196,11 +196,10 @@ class Mistakes(Cursor):
         )
 
 
-def _beside_words(p, tok: Token) -> bool:
-    """Whether a name stands in words (a name before or after it: 'I dont know'), where a
-    letter is a word, not a look-alike of a digit."""
-    at = p.tokens.index(tok)
-    return any(0 <= k < len(p.tokens) and p.tokens[k].kind == "name" for k in (at - 1, at + 1))
+def _beside_words(tokens: list[Token], at: int) -> bool:
+    """Whether the name at ``tokens[at]`` stands in words (a name before or after it: 'I dont
+    know'), where a letter is a word, not a look-alike of a digit."""
+    return any(0 <= k < len(tokens) and tokens[k].kind == "name" for k in (at - 1, at + 1))
 
 
 def _superscript(digits: str) -> str:

@@ -338,7 +338,7 @@ class Tracer(Shading):
         dropped = np.flatnonzero(mask)
         self.unsure += [(int(b.seg[j]), str(why[j])) for j in dropped]
         if len(dropped) and self.records is not None:
-            raise Unsure(int(b.seg[np.flatnonzero(mask)[0]]), str(why[np.flatnonzero(mask)[0]]))
+            raise Unsure(int(b.seg[dropped[0]]), str(why[dropped[0]]))
 
     def _join(self, parts: list[Batch]) -> Batch:
         parts = [p for p in parts if len(p)]

@@ -59,19 +59,13 @@ def no_root(number: int, state: State) -> Finding:
     disc = _negative_discriminant(state)
     if disc is not None:
         return right("follows-own", "status", line=disc)
-    items = crossings_of(facts)
+    items = facts.crossing_items
     if items and not any(c.ahead for c in items):  # the line's points, all behind the start
         points = tuple(c.point for c in items)
         return wrong(
             "no-root-behind", "status", code="miss-claimed", points=points, shape=facts.noun
         )
     return _meets(facts)
-
-
-def crossings_of(facts) -> tuple:
-    """Every crossing of the line with the shape (none for a problem without crossings)."""
-    found = facts.crossings
-    return found.items if found is not None else ()
 
 
 def _roots(e) -> bool:
@@ -104,7 +98,7 @@ def hit(number: int, state: State) -> Finding:
     own = _own_hit(state)
     if own is not None:
         return right("follows-own", "status", line=own)
-    items = crossings_of(facts)
+    items = facts.crossing_items
     if items:  # the line meets it, but only behind the ray's start
         points = tuple(c.point for c in items)
         return wrong(
@@ -156,7 +150,7 @@ def cross(number: int, state: State, alone: bool = False) -> list[Finding]:
     state.claims.append(("cross", Stated(None, number, "crosses")))
     if state.facts.missed:
         return [hit(number, state)] if alone else []
-    items = crossings_of(state.facts)
+    items = state.facts.crossing_items
     if not touches(items):
         return []  # the points it gives are judged as points
     if state.tvals is not None and len(state.t_values()) > 1:
@@ -168,7 +162,7 @@ def cross(number: int, state: State, alone: bool = False) -> list[Finding]:
 def touch(number: int, state: State) -> Finding:
     facts = state.facts
     state.claims.append(("touch", S.said_point(number, state)))
-    items = crossings_of(facts)  # not the face planes a box tries
+    items = facts.crossing_items  # not the face planes a box tries
     if touches(items):
         return right("follows-true", "status")
     if state.tvals is not None and len(state.t_values()) == 1 and not facts.sided:

@@ -269,9 +269,9 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
     t = t_through(facts.ray, value)
     if t is not None:
         met = facts.get("points") or facts.points  # where it meets the shape itself
-        at = expect.target[1] if isinstance(expect.target, tuple) else None
-        if expect.target == ("point", at) and any(same(value, p) for p in met):
-            return [wrong("point-at-other-t", "point", given=given.text, t=t, at=at)]  # P(1) = it
+        named, at = expect.target if isinstance(expect.target, tuple) else (None, None)
+        if named == "point" and at is not None and any(same(value, p) for p in met):  # P(1) =
+            return [wrong("point-at-other-t", "point", given=given.text, t=t, at=at)]
         shape = facts.noun
         return [
             wrong("point-not-a-crossing", "point", given=given.text, t=t, points=met, shape=shape)

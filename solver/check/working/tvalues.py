@@ -14,7 +14,6 @@ from ...parse.working import T_ENTRY, Chain, Line, Words, places_of
 from ...printing import fmt
 from ..diagnose import how_short
 from .expect import own_plane_t
-from .fate import crossings_of
 from .findings import Finding, right, wrong
 from .numbers import agrees
 from .state import State, Stated, TEquation, evaluate, symbols
@@ -227,7 +226,7 @@ def role_of_t(name: str) -> str:
 def true_t(state: State, role: str) -> Any:
     """The problem's t where the line enters (or leaves) the shape: its crossing's own t (a
     touch's, where it enters and leaves at one point)."""
-    items = crossings_of(state.facts)
+    items = state.facts.crossing_items
     event = Event.ENTER if role == "entry" else Event.LEAVE
     hit = next((c for c in items if c.event is event), items[0] if len(items) == 1 else None)
     return hit.t if hit is not None else state.facts.get(_SLAB_T[role])  # a miss too

@@ -20,7 +20,7 @@ from dataclasses import replace
 from ...core.vector import Vec3
 from ...errors import ParseError
 from ...words import wording
-from ..answers import Aside, plain_answer, with_points
+from ..answers import Aside, plain_answer, segments, with_points
 from .byparts import pieces_by_part, plain_pieces
 from .pieces import Answer, Piece
 from .reader import read_pieces
@@ -174,21 +174,6 @@ def _lead(text: str) -> int:
 # ----- reasons and working: read, blanked out, never marked --------------------------------------
 
 
-def _segments(text: str) -> list[tuple[int, int]]:
-    """The [start, end) of each part of the text between top-level ',' ';' and line breaks."""
-    out, depth, start = [], 0, 0
-    for i, ch in enumerate(text):
-        if ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth = max(depth - 1, 0)
-        elif (ch in ",;" and depth == 0) or ch in "\n\r":
-            out.append((start, i))
-            start = i + 1
-    out.append((start, len(text)))
-    return out
-
-
 def _reasons(text: str) -> tuple[str, list[str]]:
     """The text with its reasons blanked (same length, so columns stay true), and the reasons.
 
@@ -199,7 +184,7 @@ def _reasons(text: str) -> tuple[str, list[str]]:
     if not (REASONS.search(text) or WORKING.search(text)):
         return text, reasons  # nothing that could start a reason: the common case, at once
     chars = list(text)
-    for start, end in _segments(text):
+    for start, end in segments(text):
         part = text[start:end]
         found = REASONS.search(part)
         cut = start + found.start() if found else (start if WORKING.search(part) else None)
@@ -223,7 +208,7 @@ def _formulas(text: str) -> tuple[str, list[str]]:
     if text.count("=") < 2:
         return text, []  # no chain: the common case, at once
     chars, kept = list(text), []
-    for start, end in _segments(text):
+    for start, end in segments(text):
         part = text[start:end]
         equals = _top_equals(part)
         label = _LABEL_BEFORE.search(part, 0, equals[0]) if len(equals) > 1 else None

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ...words import wording
-from ..answers import SIDE_DASH
+from ..answers import side_dashes
 from ..letters import parameter_of, respelled
 
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
@@ -77,7 +77,7 @@ def prepare(line: str) -> Prepared:
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
     text = _STOP.sub(" ", text)
     text = _P_OF_T.sub(lambda m: " " * len(m[0]), text)  # P(t = 2/3) is P(2/3)
-    text = SIDE_DASH.sub(lambda m: m[0].replace(m[1], ","), text)  # '(…) - back', as an answer
+    text = side_dashes(text)  # '(…) - back', as an answer reads it
     text = _NAMED_POINT.sub(
         lambda m: re.sub(r"[xyzXYZ]\s*=", lambda n: " " * len(n[0]), m[0]), text
     )
