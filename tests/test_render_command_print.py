@@ -9,9 +9,9 @@ import sys
 
 import pytest
 
+from solver.cli import progress
 from solver.cli.consoles import SafeConsole
-from solver.cli.trace import _say, folded
-from solver.render import progress
+from solver.cli.streams import folded, print_wrapped
 
 
 def rich_lines(text: str, width: int) -> list[str]:
@@ -48,7 +48,7 @@ def test_the_summary_line_is_printed_as_rich_prints_it(capsys, monkeypatch, colu
         "wrote " + "/long" * 30 + ".png (8x6) in 0.00 s; effects computed: none",
         "wrote caf\u00e9.png (8x6) in 0.00 s; effects computed: none",  # not ASCII: rich prints
     ):
-        _say(text)
+        print_wrapped(text)
         assert capsys.readouterr().out.split("\n")[:-1] == rich_lines(text, width)
 
 

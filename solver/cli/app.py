@@ -82,11 +82,10 @@ def _load_frozen() -> None:
     until the process ends anyway)."""
     import gc
 
-    gc.disable()
-    try:
-        import sympy  # noqa: F401
+    from .lean import imported_then_frozen, leave_out_tensors
 
-        from .lean import leave_out_tensors
+    with imported_then_frozen(always=True):
+        import sympy  # noqa: F401
 
         leave_out_tensors()  # what sympy's Add would load on its first use, 30 ms
 
@@ -95,10 +94,7 @@ def _load_frozen() -> None:
         words = [a for a in sys.argv[1:] if not a.startswith("-")]
         if words and words[0] in commands.HOMES:  # the command's own module, frozen too
             commands.registered(commands.HOMES[words[0]])
-    finally:
-        gc.freeze()
-        gc.set_threshold(GC_YOUNG, *gc.get_threshold()[1:])
-        gc.enable()
+    gc.set_threshold(GC_YOUNG, *gc.get_threshold()[1:])
 
 
 def _flushed() -> bool:

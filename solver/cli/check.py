@@ -207,7 +207,7 @@ def _batch(
             f"{path} is larger than {MAX_BATCH_BYTES // 2**20} MB: raysolve reads a batch file "
             "of at most that; split the class into smaller files"
         )
-    from ..render.progress import progress
+    from .progress import progress
 
     with progress("checking", None, "answers", quiet=as_json) as done:
         result, rows = stream_batch(

@@ -62,7 +62,7 @@ def register(app: typer.Typer) -> None:
             render_document,
             write_document,
         )
-        from ..render.progress import progress
+        from .progress import progress
 
         format = _format(format, output, force)  # and -o FILE checked, before the work
         ids = list(ids or [])

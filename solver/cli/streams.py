@@ -14,6 +14,7 @@ from __future__ import annotations
 import errno
 import json
 import os
+import re
 import sys
 from typing import TYPE_CHECKING, Any
 
@@ -66,6 +67,52 @@ def print_line(text: str, plain: bool = False) -> None:
         sys.stdout.flush()
         return
     console(plain).print(text, markup=False, soft_wrap=True)
+
+
+def print_wrapped(text: str) -> None:
+    """Print ``text`` as ``console().print(text, markup=False)`` does; on a pipe, without
+    loading rich when the text is plain ASCII (:func:`folded`: rich's own wrapping)."""
+    width = piped_width()
+    if width is not None and text.isascii() and text.isprintable():
+        sys.stdout.write("".join(line + "\n" for line in folded(text, width)))
+        sys.stdout.flush()  # as rich flushes after each print
+        return
+    console().print(text, markup=False)
+
+
+def folded(text: str, width: int) -> list[str]:
+    """One line of printable ASCII as rich lays it out at ``width`` columns (its ``Text.wrap``
+    with ``divide_line``): words (with the spaces after them) fill a line; a word longer than a
+    line is cut into pieces of ``width``; a line's spaces past the width are dropped."""
+    breaks: list[int] = []
+    column = 0
+    for word in re.finditer(r"\s*\S+\s*", text):
+        start, piece = word.start(), word.group()
+        length = len(piece.rstrip())
+        if width - column >= length:
+            column += len(piece)
+        elif length > width:  # folded across lines
+            chunks = [piece[i : i + width] for i in range(0, len(piece), width)]
+            for i, chunk in enumerate(chunks, 1):
+                if start:
+                    breaks.append(start)
+                if i < len(chunks):
+                    start += len(chunk)
+                else:
+                    column = len(chunk)
+        elif column and start:
+            breaks.append(start)
+            column = len(piece)
+    edges = [0, *breaks, len(text)]
+    lines = []
+    for a, b in zip(edges, edges[1:], strict=False):
+        line = text[a:b]
+        if len(line) > width:
+            excess = len(line) - width
+            spaces = len(line) - len(line.rstrip())
+            line = line[: len(line) - min(spaces, excess)][:width]
+        lines.append(line)
+    return lines
 
 
 def err_console() -> Console:

@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+import builtins
 import os
 import sys
 
@@ -32,29 +33,37 @@ def sane_size() -> None:
             os.environ[name] = str(size)
 
 
-def piped_width() -> int | None:
-    """The width a raysolve console has when standard output is no terminal, or None when rich
-    would take it for one (or cannot be asked the same way here: Windows, no stdout). rich
-    decides it so: TTY_COMPATIBLE=1 is a terminal and 0 is not; else FORCE_COLOR set and not
-    empty is one; else ``isatty()``. The width is then COLUMNS when it is set (sane, or 80: see
-    :func:`_size`), else the size of whichever of stdin, stdout and stderr is a terminal, else 80.
-    """
-    if os.name == "nt" or sys.stdout is None:
+def taken_for_terminal(stream) -> bool | None:
+    """Whether rich takes ``stream`` for a terminal (its ``Console.is_terminal``), decided as rich
+    decides it but without loading rich: IDLE is not one; TTY_COMPATIBLE=0 is not and 1 is; else
+    FORCE_COLOR set is one unless empty; else ``isatty()``. None inside IPython or Jupyter, where
+    rich looks further (its notebook test)."""
+    if getattr(sys.stdin, "__module__", "").startswith("idlelib"):
+        return False
+    if hasattr(builtins, "get_ipython"):
         return None
     tty = os.environ.get("TTY_COMPATIBLE", "")
-    if tty == "1":
+    if tty in ("0", "1"):
+        return tty == "1"
+    force = os.environ.get("FORCE_COLOR")
+    if force is not None:
+        return force != ""
+    stream = getattr(stream, "rich_proxied_file", stream)
+    isatty = getattr(stream, "isatty", None)
+    try:
+        return False if isatty is None else bool(isatty())
+    except ValueError:  # a closed stream
+        return False
+
+
+def piped_width() -> int | None:
+    """The width a raysolve console has when standard output is no terminal, or None when rich
+    would take it for one or decides it another way (:func:`taken_for_terminal`; Windows; no
+    stdout). The width is then COLUMNS when it is set (sane, or 80: see :func:`_size`), else the
+    size of whichever of stdin, stdout and stderr is a terminal, else 80.
+    """
+    if os.name == "nt" or sys.stdout is None or taken_for_terminal(sys.stdout) is not False:
         return None
-    if tty != "0":
-        force = os.environ.get("FORCE_COLOR")
-        if force is not None and force != "":
-            return None
-        if force is None:
-            isatty = getattr(sys.stdout, "isatty", None)
-            try:
-                if isatty is not None and isatty():
-                    return None
-            except ValueError:  # a closed stream: rich takes it for no terminal
-                pass
     width = _size("COLUMNS", FALLBACK_WIDTH)
     if width is not None:
         return width

@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import re
-import sys
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated
 
@@ -13,8 +10,9 @@ import typer
 
 from ..errors import RaysolveError, shown
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
+from .lean import imported_then_frozen
 from .options import Mode
-from .terminal import piped_width
+from .streams import print_wrapped
 
 TRACE_EXAMPLE = (
     "Examples: raysolve trace glass-slab (a shipped scene, by name) ; "
@@ -60,7 +58,7 @@ def register(app: typer.Typer) -> None:
         plain: PlainOpt = False,
     ) -> None:
         """Follow one ray through a scene exactly, with the working of every effect on its way."""
-        with _frozen():
+        with imported_then_frozen():
             from ..render.scene import TraceView, trace_json
             from ..scene import load_scene, parse_size
             from ..scene.trace import pixel_ray, trace
@@ -129,16 +127,16 @@ def register(app: typer.Typer) -> None:
         """Draw the scene through its camera with the float path (numpy), as a picture."""
         import time
 
-        with _frozen():
+        with imported_then_frozen():
             from ..fileout import check_outputs, write_atomic
             from ..limits import check_render, counted_render
             from ..render.image import image_bytes, image_format
-            from ..render.progress import shows
             from ..scene import load_scene, parse_size
             from ..scene.effects import Counts, effects_for
             from ..scene.picture import render as draw
             from ..scene.png import to_rgb8
             from ..scene.reader import SceneError
+            from .progress import progress
 
         sc = load_scene(scene)
         if sc.camera is None:  # said as every scene error is, before any work
@@ -149,23 +147,8 @@ def register(app: typer.Typer) -> None:
         kind = image_format(output)  # .jpg gets JPEG bytes, or a refusal before drawing
         counts = counted_render(Counts(), sc, (w, h))  # the rays traced, Fresnel splits too
         start = time.perf_counter()
-        if shows(quiet=json):  # none when stderr is piped (and rich is then not loaded)
-            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-            with Progress(
-                TextColumn("rendering"),
-                BarColumn(),
-                TextColumn("{task.completed}/{task.total} rows"),
-                TimeElapsedColumn(),
-                console=err_console(),
-                transient=True,
-            ) as bar:
-                task = bar.add_task("render", total=h)
-                image = draw(
-                    sc, (w, h), counts, everything, lambda done, _: bar.update(task, completed=done)
-                )
-        else:
-            image = draw(sc, (w, h), counts, everything)
+        with progress("rendering", h, "rows", quiet=json) as done:
+            image = draw(sc, (w, h), counts, everything, done)
         seconds = time.perf_counter() - start
         write_atomic(output, image_bytes(to_rgb8(image), kind), force=force)
         summary = {
@@ -181,76 +164,10 @@ def register(app: typer.Typer) -> None:
             print_json(summary)
             return
         counted = ", ".join(f"{k} {v}" for k, v in counts.effects().items() if v)
-        _say(
+        print_wrapped(
             f"wrote {shown(str(output))} ({w}x{h}) in {seconds:.2f} s; "
             f"effects computed: {counted or 'none'}"
         )
-
-
-@contextmanager
-def _frozen() -> Iterator[None]:
-    """The command's own modules (numpy's, the scene's) imported with the collector off and
-    then frozen with those the command line froze before them (:mod:`solver.cli.app`): their
-    objects live until the process ends, and a collection during their import walked all of
-    numpy's (one, 9-18 ms, in a picture of 100 objects). In a process that froze nothing (a
-    test's runner) the collector is left as it is."""
-    import gc
-
-    if not gc.get_freeze_count() or not gc.isenabled():
-        yield
-        return
-    gc.disable()
-    try:
-        yield
-    finally:
-        gc.freeze()
-        gc.enable()
-
-
-def _say(text: str) -> None:
-    """Print ``text`` as ``console().print(text, markup=False)`` does; on a pipe, without
-    loading rich when the text is plain ASCII (:func:`folded`: rich's own wrapping)."""
-    width = piped_width()
-    if width is not None and text.isascii() and text.isprintable():
-        sys.stdout.write("".join(line + "\n" for line in folded(text, width)))
-        sys.stdout.flush()  # as rich flushes after each print
-        return
-    console().print(text, markup=False)
-
-
-def folded(text: str, width: int) -> list[str]:
-    """One line of printable ASCII as rich lays it out at ``width`` columns (its ``Text.wrap``
-    with ``divide_line``): words (with the spaces after them) fill a line; a word longer than a
-    line is cut into pieces of ``width``; a line's spaces past the width are dropped."""
-    breaks: list[int] = []
-    column = 0
-    for word in re.finditer(r"\s*\S+\s*", text):
-        start, piece = word.start(), word.group()
-        length = len(piece.rstrip())
-        if width - column >= length:
-            column += len(piece)
-        elif length > width:  # folded across lines
-            chunks = [piece[i : i + width] for i in range(0, len(piece), width)]
-            for i, chunk in enumerate(chunks, 1):
-                if start:
-                    breaks.append(start)
-                if i < len(chunks):
-                    start += len(chunk)
-                else:
-                    column = len(chunk)
-        elif column and start:
-            breaks.append(start)
-            column = len(piece)
-    edges = [0, *breaks, len(text)]
-    lines = []
-    for a, b in zip(edges, edges[1:], strict=False):
-        line = text[a:b]
-        if len(line) > width:
-            excess = len(line) - width
-            spaces = len(line) - len(line.rstrip())
-            line = line[: len(line) - min(spaces, excess)][:width]
-        lines.append(line)
-    return lines
 
 
 def _show_float(ft, mode: str, extra: dict, as_json: bool, plain: bool) -> None:

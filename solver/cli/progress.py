@@ -1,15 +1,16 @@
-"""A progress bar on stderr for the long commands (``generate --all``, ``check --batch``; render
-and bench use rich's own with the same rule): shown only when stderr is a terminal and the output
-is not JSON, so piped output, files and ``--json`` stay clean."""
+"""A progress bar on stderr for the long commands (``generate --all``, ``check --batch``,
+``render``; bench uses rich's own, its tasks nested, with the same rule): shown only when
+stderr is a terminal and the output is not JSON, so piped output, files and ``--json`` stay
+clean."""
 
 from __future__ import annotations
 
-import builtins
-import os
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import TYPE_CHECKING, Protocol
+
+from .terminal import taken_for_terminal
 
 if TYPE_CHECKING:  # rich loads with the first bar, not with this module (issue 24)
     from rich.text import Text
@@ -27,35 +28,12 @@ def shows(quiet: bool = False) -> bool:
     """True when a progress bar would show: stderr is a terminal and nothing asked for quiet."""
     if quiet:
         return False
-    known = _stderr_terminal()
+    known = taken_for_terminal(sys.stderr)
     if known is not None:
         return known
     from rich.console import Console
 
     return Console(stderr=True).is_terminal
-
-
-def _stderr_terminal() -> bool | None:
-    """Whether rich takes standard error for a terminal (``Console(stderr=True).is_terminal``),
-    decided as rich decides it but without loading rich: IDLE is not one; TTY_COMPATIBLE=0 is
-    not and 1 is; else FORCE_COLOR set is one unless empty; else ``isatty()``. None inside
-    IPython or Jupyter, where rich looks further (its notebook test)."""
-    if getattr(sys.stdin, "__module__", "").startswith("idlelib"):
-        return False
-    if hasattr(builtins, "get_ipython"):
-        return None
-    tty = os.environ.get("TTY_COMPATIBLE", "")
-    if tty in ("0", "1"):
-        return tty == "1"
-    force = os.environ.get("FORCE_COLOR")
-    if force is not None:
-        return force != ""
-    stream = getattr(sys.stderr, "rich_proxied_file", sys.stderr)
-    isatty = getattr(stream, "isatty", None)
-    try:
-        return False if isatty is None else bool(isatty())
-    except ValueError:  # a closed stream
-        return False
 
 
 @contextmanager
