@@ -26,15 +26,15 @@ from ..core.exact import (
     proportional,
     real_roots,
     sign,
-    sqrt_rational,
     t_poly,
     times_t,
 )
 from ..core.raylines import P as POINT
 from ..core.raylines import evaluated_point, point_at, point_lines
 from ..core.results import ReflectResult, Solution
+from ..core.shapes.sphere_working import discriminant_line, roots_line
 from ..core.vector import AXES, Vec3
-from ..core.working import Applied, Eq, Over, PlusMinus, Scaled, Squared, Terms, eq
+from ..core.working import Applied, Eq, eq
 from ..printing import fmt
 from ..words import fill, wording
 from . import forms
@@ -42,7 +42,6 @@ from .judge import Judge
 from .plan import Step, answer_line
 from .reach import equations, mapped
 
-A, B, C = sp.symbols("a b c")
 SKIP = object()  # the step has nothing to do on the student's own values
 MISSES = object()  # their own quadratic has no real root: what is left is to say it misses
 
@@ -205,11 +204,8 @@ def _discriminant(expr: sp.Expr, notes: Any) -> Any:
     cs = coefficients(expr)
     if len(cs) != 3:
         return None
-    a, b, c = cs
-    disc = discriminant(a, b, c)
-    if isinstance(notes, Eq) and len(notes.items) == 2:
-        return eq(Terms((B**2, -4 * A * C)), disc)
-    return eq(Terms((B**2, -4 * A * C)), Terms((Squared(b), Scaled(Scaled(-4, a), c))), disc)
+    short = isinstance(notes, Eq) and len(notes.items) == 2  # the notes' line as they wrote it
+    return discriminant_line(*cs, worked=not short)
 
 
 def _formula(expr: sp.Expr) -> Any:
@@ -218,10 +214,7 @@ def _formula(expr: sp.Expr) -> Any:
         return None
     a, b, c = cs
     disc = discriminant(a, b, c)
-    if sign(disc) < 0:
-        return None
-    root = sqrt_rational(disc) if disc.is_Rational else sp.sqrt(disc)
-    return eq(T, Over(PlusMinus(-b, root), 2 * a))
+    return None if sign(disc) < 0 else roots_line(a, b, disc)
 
 
 def _answer(judge: Judge, step: Step, style: str) -> str | None:

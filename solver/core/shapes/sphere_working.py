@@ -27,6 +27,19 @@ def _sqrt(value: sp.Expr) -> sp.Expr:
     return sqrt_rational(value) if value.is_Rational else sp.sqrt(value)
 
 
+def discriminant_line(a: sp.Expr, b: sp.Expr, c: sp.Expr, worked: bool = True) -> Eq:
+    """b² − 4ac = b² − 4·a·c (with ``worked``) = its value, for a t² + b t + c = 0."""
+    disc = b**2 - 4 * a * c
+    if not worked:
+        return eq(Terms((B2, MINUS_4AC)), disc)
+    return eq(Terms((B2, MINUS_4AC)), Terms((Squared(b), Scaled(Scaled(-4, a), c))), disc)
+
+
+def roots_line(a: sp.Expr, b: sp.Expr, disc: sp.Expr) -> Eq:
+    """t = (−b ± √(b² − 4ac))/2a, its square root worked out; ``disc`` ≥ 0."""
+    return eq(T, Over(PlusMinus(-b, _sqrt(disc)), 2 * a))
+
+
 def _meets_equation(ray: Ray, sphere: Sphere) -> Eq:
     """(x0 + tv1)² + … = r², or (x0 + tv1 − a)² + … for a centre (a, b, c)."""
     squares = []
@@ -90,7 +103,7 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
     where = sign(disc)
     w.step(
         {1: "sphere-disc-two", 0: "sphere-disc-tangent", -1: "sphere-disc-miss"}[where],
-        eq(Terms((B2, MINUS_4AC)), Terms((Squared(b), Scaled(Scaled(-4, a), c))), disc),
+        discriminant_line(a, b, c),
         disc=disc,
     )
     result = SphereResult(found)
@@ -99,7 +112,7 @@ def solve_sphere(ray: Ray, sphere: Sphere) -> Solution:
         return Solution("sphere", problem, result, w.done())
     w.step(
         "sphere-roots",
-        eq(T, Over(PlusMinus(-b, _sqrt(disc)), 2 * a)),
+        roots_line(a, b, disc),
         *(eq(T, x.t) for x in found.items),
     )
     w.step("sphere-points", *(evaluated_point(ray, x.t, x.point) for x in found.items))
