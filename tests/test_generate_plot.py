@@ -118,3 +118,50 @@ def test_several_pictures_in_one_page_share_no_id():
     assert [k for k, n in defined.items() if n > 1] == []
     refs = {r for refs in re.findall(r'aria-labelledby="([^"]+)"', page) for r in refs.split()}
     assert len(refs) == 6 and refs <= set(defined)
+
+
+def _meet(a, b) -> bool:
+    return not (a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1])
+
+
+@pytest.mark.parametrize("ex_id", list(catalogue.catalogue()) + list(LONG_LABELS[1:]))
+def test_no_label_covers_another(ex_id):
+    """reflect-sphere-example-2's R label, brought back inside the picture on the other side of
+    its arrow, lay over 't = 4: (−2, −2, 7)': a label that meets one placed before it moves a
+    line at a time, with a thin line back to its point."""
+    from solver.practice import lookup
+
+    ex = lookup(ex_id) if ex_id.startswith("practice-") else catalogue.get(ex_id)
+    for titled in (True, False):
+        pic = plot.diagram(ex.solve(), titled=titled).picture
+        boxes = [box_of(m) for m in pic.marks if m.role == "label"]
+        assert not [(a, b) for i, a in enumerate(boxes) for b in boxes[:i] if _meet(a, b)], ex_id
+
+
+def test_a_moved_label_has_a_line_back_to_its_point():
+    pic = plot.diagram(catalogue.get("reflect-sphere-example-2").solve()).picture
+    (leader,) = [m for m in pic.marks if m.role == "leader"]
+    (label,) = [m for m in pic.marks if m.role == "label" and m.lines[0].startswith("R =")]
+    x0, y0, x1, y1 = box_of(label)
+    end = leader.points[-1]
+    assert x0 <= end[0] <= x1 and y0 <= end[1] <= y1
+
+
+def test_a_title_breaks_between_words_never_inside_a_formula():
+    from solver.render.svgview import heading_lines
+
+    assert heading_lines(
+        "Where does the ray P = (2, 10, 15) + t(−1, −3, −2) hit the mirror sphere"
+        " x² + y² + z² = 57, and how is it reflected?"
+    ) == (
+        "Where does the ray P = (2, 10, 15) + t(−1, −3, −2) hit the mirror sphere",
+        "x² + y² + z² = 57, and how is it reflected?",
+    )
+    assert heading_lines(
+        "Does the ray P = (9, 0, 0) + t(−1, 1/2, −1/2) meet the box"
+        " 0 ≤ x ≤ 5, 0 ≤ y ≤ 4, −2 ≤ z ≤ 0?"
+    ) == (
+        "Does the ray P = (9, 0, 0) + t(−1, 1/2, −1/2) meet the box 0 ≤ x ≤ 5,",
+        "0 ≤ y ≤ 4, −2 ≤ z ≤ 0?",
+    )
+    assert heading_lines("a (" + "1, " * 40 + "2) b", 20) == ("a", "(" + "1, " * 40 + "2)", "b")

@@ -7,7 +7,6 @@ SVG; :mod:`.svgpng` draws the same picture as a PNG.
 
 from __future__ import annotations
 
-import textwrap
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -95,7 +94,7 @@ def picture(drawing: Drawing, view: View, heading: str | None) -> Picture:
     """The drawing seen through ``view``: the axes box first, then the shape's wireframes and
     surfaces, its edges, the ray and the arrows (in the order drawn), the labels, each kept
     inside the picture, and the dots on top."""
-    out = Picture(heading=tuple(textwrap.wrap(heading, 80)) if heading is not None else ())
+    out = Picture(heading=heading_lines(heading) if heading is not None else ())
     cam = camera(view, len(out.heading))
     _axes_box(out, cam, svgaxes.frame(view, _axes(len(out.heading))[0]))
     parts = drawing.parts
@@ -106,11 +105,70 @@ def picture(drawing: Drawing, view: View, heading: str | None) -> Picture:
     )
     for part in order:
         out.marks.extend(_marks(part, cam))
+    placed: list[Mark] = []
     for part in drawing.of("label"):
-        out.marks.append(_fit(_label(part, cam), cam(part.at)[0]))
+        at = cam(part.at)[0]
+        fitted = _fit(_label(part, cam), at)
+        label = _clear(fitted, placed)
+        if label is not fitted:  # moved off another label: a thin line back to its point
+            x0, y0, x1, y1 = box_of(label)
+            edge = np.array([min(max(at[0], x0), x1), min(max(at[1], y0), y1)])
+            line = np.array([at, edge])
+            out.marks.append(Mark("path", line, part.color, 0.5 * PX, 0.6, role="leader"))
+        placed.append(label)
+        out.marks.append(label)
     for part in drawing.of("dot"):  # over the labels' white boxes, as they were
         out.marks.extend(_marks(part, cam))
     return out
+
+
+def heading_lines(heading: str, width: int = 80) -> tuple[str, ...]:
+    """The title in lines of at most ``width`` characters, broken only at a space between
+    words: never inside brackets or beside an operator, so ``x² + y² + z² = 57`` and
+    ``(2, 10, 15)`` stay whole on one line (a piece longer than a line is a line of its own)."""
+    words: list[str] = []
+    depth, start = 0, 0
+    for i, ch in enumerate(heading):
+        depth += (ch in "([") - (ch in ")]")
+        if ch == " " and depth <= 0 and _breaks(heading, i):
+            words.append(heading[start:i])
+            start = i + 1
+    words.append(heading[start:])
+    lines: list[str] = []
+    for word in filter(None, words):
+        if lines and len(lines[-1]) + 1 + len(word) <= width:
+            lines[-1] += " " + word
+        else:
+            lines.append(word)
+    return tuple(lines)
+
+
+_OPERATORS = "+−-=×·/≤≥<>"
+
+
+def _breaks(text: str, i: int) -> bool:
+    """A line may break at the space ``text[i]``: no operator on either side of it."""
+    before, after = text[:i].rstrip()[-1:], text[i + 1 :].lstrip()[:1]
+    return before not in _OPERATORS and after not in _OPERATORS
+
+
+def _clear(mark: Mark, placed: list[Mark]) -> Mark:
+    """``mark`` moved up or down the picture, a line at a time, until its box meets no label
+    placed before it (nor the edge of the picture); as it is when it meets none, or when no
+    move within four lines clears them all."""
+    if not any(_meet(box_of(mark), box_of(p)) for p in placed):
+        return mark
+    step = box_of(mark)[3] - box_of(mark)[1] + 1
+    for k in (1, -1, 2, -2, 3, -3, 4, -4):
+        moved = Mark(**{**mark.__dict__, "points": mark.points + np.array([0.0, k * step])})
+        box = box_of(moved)
+        if _overrun(box) == (0.0, 0.0) and not any(_meet(box, box_of(p)) for p in placed):
+            return moved
+    return mark
+
+
+def _meet(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
+    return not (a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1])
 
 
 def _marks(part: Part, cam: Camera) -> list[Mark]:
