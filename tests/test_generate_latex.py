@@ -58,3 +58,28 @@ def test_a_long_practice_id_does_not_run_off_the_heading(tmp_path):
     assert run.returncode == 0, run.stdout[-3000:]
     log = (tmp_path / "key.log").read_text(errors="replace")
     assert "Overfull \\hbox" not in log  # the id went past the margin after \hfill
+
+
+@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed")
+def test_a_point_of_long_fractions_in_a_sentence_breaks_at_its_commas(tmp_path):
+    """The hard sphere key's 'the first intersection is at the point ((−22 − √66)/11, …)' ran
+    32 pt past the margin: inside \\left( … \\right) TeX may not break."""
+    from solver.practice import practice_set
+
+    problems = practice_set("sphere", "hard", 2, 6)
+    text = render_document([exercise_item(p) for p in problems], "tex", title="Key")
+    assert (
+        r"the first intersection is at the point $\bigl(\frac{-22 - \sqrt{66}}{11},\allowbreak "
+        r"\frac{11 - 3 \sqrt{66}}{11},\allowbreak \frac{11 + \sqrt{66}}{11}\bigr)$"
+    ) in text
+    (tmp_path / "key.tex").write_text(text, encoding="utf-8")
+    run = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "key.tex"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert run.returncode == 0, run.stdout[-3000:]
+    log = (tmp_path / "key.log").read_text(errors="replace")
+    assert "Overfull \\hbox" not in log, [ln for ln in log.splitlines() if "Overfull" in ln]

@@ -56,7 +56,31 @@ def inline_math(value: Any, fmt: str) -> str:
         return to_mathml(value)
     if fmt == "md":
         return f"${md_latex(value)}$"
-    return f"${to_latex(value)}$"
+    return f"${_breakable(to_latex(value))}$"
+
+
+def _breakable(s: str) -> str:
+    r"""A bracketed list in running text that pdflatex may break after its commas: TeX breaks
+    inline maths only after an operator, and never inside ``\left( … \right)``, so a point of
+    long fractions ran past the margin. Its brackets become ``\bigl( … \bigr)`` (the size
+    ``\left`` gives an inline fraction) and each top-level comma takes an ``\allowbreak``."""
+    stretched = s.startswith(r"\left(") and s.endswith(r"\right)")
+    inner = s[6:-7] if stretched else s[1:-1] if s[:1] == "(" and s[-1:] == ")" else None
+    if inner is None:
+        return s
+    pieces, depth, start = [], 0, 0
+    for i, ch in enumerate(inner):
+        depth += (ch in "{(") - (ch in "})")
+        if depth < 0:
+            return s  # "(a) + (b)": not one bracket round the whole
+        if ch == "," and depth == 0:
+            pieces.append(inner[start:i])
+            start = i + 1
+    if not pieces:
+        return s
+    pieces.append(inner[start:])
+    left, right = (r"\bigl(", r"\bigr)") if stretched else ("(", ")")
+    return left + r",\allowbreak".join(pieces) + right
 
 
 def _sentence(fmt: str, render: Callable[[Callable[[Any], str]], str]) -> str:
