@@ -42,9 +42,14 @@ def here(tmp_path, monkeypatch):
 @pytest.mark.parametrize(
     ("text", "tex"),
     [
-        ("Along x with v₁ < 0", "Along x with $v_{1}$ $<$ 0"),
-        ("x² + y² = r²", "$x^{2}$ + $y^{2}$ = $r^{2}$"),
-        ("P₀ = (2, 10, 15) and ab₁₂", "$P_{0}$ = (2, 10, 15) and ab$_{12}$"),
+        ("Along x with v₁ < 0", "Along x with $v_{1} < 0$"),
+        ("x² + y² = r²", "$x^{2} + y^{2} = r^{2}$"),
+        ("P₀ = (2, 10, 15) and ab₁₂", "$P_{0} = (2, 10, 15)$ and ab$_{12}$"),
+        # a formula in the words is one formula, in maths italic as the working sets it
+        ("ahead of the ray's start (t > 0): the", "ahead of the ray's start $(t > 0)$: the"),
+        ("R = 2(n·L)n − L, and n·v < 0", r"$R = 2(n\cdot L)n - L$, and $n\cdot v < 0$"),
+        ("behind (t = 1, then x) = 3 (", r"behind ($t = 1$, then x) = 3 ("),
+        ("Zoë O'Neil is a student", "Zoë O'Neil is a student"),
         ("λάμδα Ω ε", r"$\lambda\acute{\alpha}\mu\delta\alpha$ $\Omega$ $\varepsilon$"),
         ("Łukasz Żółw", r"\L{}ukasz \.{Z}ó\l{}w"),
         ("Zoë Ørsted Straße", "Zoë Ørsted Straße"),  # Latin-1: utf8 inputenc reads it
@@ -75,7 +80,7 @@ def test_tex_text_refuses_what_pdflatex_cannot_set(text, char):
 
 def test_the_catalogue_note_keeps_its_subscript():
     text = render_document([exercise_item(catalogue.get("box-example-1"))], "tex")
-    assert "Along x with $v_{1}$ $<$ 0" in text and "v?" not in text
+    assert "Along x with $v_{1} < 0$" in text and "v?" not in text
 
 
 def test_a_practice_sheet_prints_the_id_check_reads_back(here):

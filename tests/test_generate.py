@@ -138,8 +138,8 @@ def test_errata_are_boxed(documents, fmt):
 def test_tex_has_no_unicode_maths_left(documents):
     tex = documents["tex"]
     assert not [c for c in tex if ord(c) > 255]
-    assert r"n$\cdot$v = 0" in tex or r"$\cdot$" in tex
-    assert r"t $>$ 0, so the point is ahead" in tex
+    assert r"n$\cdot$v" not in tex  # a formula in the words is one formula
+    assert r"$t > 0$, so the point is ahead" in tex
 
 
 def test_md_and_html_keep_the_symbols_as_text(documents):

@@ -312,7 +312,7 @@ def test_every_key_format_has_the_one_line_answer(tmp_path, suffix):
     assert result.exit_code == 0, result.output
     text = key.read_text(encoding="utf-8")
     assert text.count("Answer: ") == 6
-    assert BEHIND in text
+    assert (BEHIND if suffix != "tex" else "Answer: the line is inside the box from $t = ") in text
     if suffix == "txt":
         assert answer_text(ex.solve()) + "\n\nstatus = miss\n" in text
     if suffix == "html":

@@ -3,6 +3,8 @@
 * TeX's special characters are escaped, and the notes' symbols (·, −, ≤, √ …) written as
   commands;
 * subscripts and superscripts (v₁, x²) and Greek letters (λ, Ω, ά) are maths: ``$v_{1}$``;
+* a formula in the words (``t > 0``, ``n·v``, ``x² + y² + z² = 57``, ``P = (1, 3, 5) + t·v``,
+  ``3/√14``) is one formula, in maths italic as the working sets it: ``$t > 0$``;
 * Latin-1 letters stay as they are (``\\usepackage[utf8]{inputenc}`` reads them); every other
   Latin letter is its base letter with LaTeX's accent commands (``Ł`` → ``\\L{}``, ``ż`` →
   ``\\.{z}``, ``ą`` → ``\\k{a}``), which ``\\usepackage[T1]{fontenc}`` sets;
@@ -192,6 +194,86 @@ def _scripts(m: re.Match) -> str:
     return f"${letter}^{{{''.join(_SUP[c] for c in run)}}}$"
 
 
+#: the pieces of a formula in running text: a letter standing alone (with its scripts: t, x²,
+#: v₁), a number, an operator of the notes, a bracket, spaces
+_TOKEN = re.compile(
+    rf"(?P<letter>(?<![A-Za-z'’])[A-Za-z](?:[{''.join(_SUB)}]+|[{''.join(_SUP)}]+)?(?![A-Za-z'’]))"
+    r"|(?P<num>√?\d+(?:\.\d+)?)|(?P<op>[=<>≤≥≠≈·⋅+−/±])|(?P<paren>[()])|(?P<space> +)"
+    r"|(?P<comma>, ?)|(?P<bars>‖)"
+)
+_TEX_OP = {"−": "-", "·": r"\cdot ", "⋅": r"\cdot ", "≤": r"\leq ", "≥": r"\geq ", "≠": r"\neq "}
+_TEX_OP |= {"‖": r"\|", "≈": r"\approx ", "±": r"\pm "}
+#: an operator that ends a formula whose value follows it (``$t =$ $5$`` is one formula)
+TRAILING_OP = re.compile(r"([=<>+-]|\\leq|\\geq|\\neq|\\cdot)\$ \$")
+
+
+def _formulas(text: str) -> list[tuple[int, int, str]]:
+    """The formulas in ``text`` (``t = ``, ``t > 0``, ``n·v``, ``x² + y² + z² = 57``, ``R =
+    2(n·L)n − L``): each run of letters standing alone, numbers, operators and brackets that
+    holds a letter and an operator, as (start, end, its LaTeX), trimmed of spaces and of
+    brackets that close nothing within it."""
+    out, i = [], 0
+    while i < len(text):
+        run, j = [], i
+        while (m := _TOKEN.match(text, j)) and m.end() > j:
+            run.append(m)
+            j = m.end()
+        i = j if run else i + 1
+        for piece in _apart(run):
+            while piece and piece[0]["space"]:
+                piece = piece[1:]
+            while piece and piece[-1]["space"]:
+                piece = piece[:-1]
+            if _is_formula(piece):
+                out.append((piece[0].start(), piece[-1].end(), "".join(map(_tex_token, piece))))
+    return out
+
+
+def _apart(run: list[re.Match]) -> list[list[re.Match]]:
+    """The run cut into the pieces that may each be a formula: at a bracket that closes nothing
+    or is never closed (``P₀ = (2, 10`` gives ``P₀ =``, ``t = −3)`` gives ``t = −3``), and at
+    a comma outside brackets (``x = 0, x = 5`` are two; ``(1, 3, 5)`` is one)."""
+    depth, opened, first = 0, [], None
+    for k, m in enumerate(run):
+        if m[0] == "(":
+            opened.append(k)
+        elif m[0] == ")":
+            if not opened:
+                first = k
+                break
+            opened.pop()
+    if first is None and opened:
+        first = opened[0]
+    if first is not None:
+        return _apart(run[:first]) + _apart(run[first + 1 :])
+    pieces, start = [], 0
+    for k, m in enumerate(run):
+        depth += (m[0] == "(") - (m[0] == ")")
+        if m["comma"] and depth == 0:
+            pieces.append(run[start:k])
+            start = k + 1
+    return [*pieces, run[start:]]
+
+
+def _is_formula(run: list[re.Match]) -> bool:
+    """A run that holds a letter and an operator, or a square root (``√57``, ``3/√14``), and
+    starts and ends with neither a comma nor an operator other than =, < or > (``t =`` is
+    one: its value follows)."""
+    root = any(m["num"] and m[0][0] == "√" for m in run)
+    if not root and not (any(m["op"] for m in run) and any(m["letter"] for m in run)):
+        return False
+    return not run[0]["comma"] and not run[-1]["comma"] and run[0][0] not in "=<>≈·⋅/"
+
+
+def _tex_token(m: re.Match) -> str:
+    if m["letter"]:
+        letter, scripts = m[0][0], m[0][1:]
+        return _scripts(_SCRIPTS.match(m[0]))[1:-1] if scripts else letter
+    if m["num"] and m[0][0] == "√":
+        return rf"\sqrt{{{m[0][1:]}}}"
+    return _TEX_OP.get(m[0], m[0])
+
+
 def _joined(pieces: list[str]) -> str:
     """The pieces as one text, neighbouring maths in one ``$…$`` (λα → ``$\\lambda\\alpha$``)."""
     out: list[str] = []
@@ -213,9 +295,12 @@ def tex_text(text: str) -> str:
     text = unicodedata.normalize("NFC", text)
     pieces: list[str] = []
     pos = 0
-    for m in _SCRIPTS.finditer(text):
-        pieces += [_cluster(c) for c in _CLUSTER.findall(text, pos, m.start())]
-        pieces.append(_scripts(m))
-        pos = m.end()
-    pieces += [_cluster(c) for c in _CLUSTER.findall(text, pos)]
+    for start, end, formula in [*_formulas(text), (len(text), len(text), "")]:
+        for m in _SCRIPTS.finditer(text, pos, start):
+            pieces += [_cluster(c) for c in _CLUSTER.findall(text, pos, m.start())]
+            pieces.append(_scripts(m))
+            pos = m.end()
+        pieces += [_cluster(c) for c in _CLUSTER.findall(text, pos, start)]
+        pieces += [f"${formula}$"] if formula else []
+        pos = end
     return _joined(pieces)

@@ -17,7 +17,7 @@ from markupsafe import Markup, escape
 from ...core.derivation import Derivation, Step
 from ...printing import to_latex, to_mathml
 from ...words import fill, step_sentence, title
-from .latex import TexUnsupported, tex_text
+from .latex import TRAILING_OP, TexUnsupported, tex_text
 
 FORMATS = ("md", "tex", "html")
 __all__ = ["FORMATS", "TEXT", "TexUnsupported", "html_text", "md_text", "tex_text"]
@@ -99,7 +99,8 @@ def with_maths(words: str, maths: list[str], fmt: str) -> str:
     """``words`` escaped for ``fmt`` around its markers (``\x00N\x00``), each replaced by the
     printed ``maths[N]``, which is never escaped."""
     parts = re.split("\x00([0-9]+)\x00", words)
-    return "".join(maths[int(p)] if i % 2 else str(TEXT[fmt](p)) for i, p in enumerate(parts))
+    out = "".join(maths[int(p)] if i % 2 else str(TEXT[fmt](p)) for i, p in enumerate(parts))
+    return TRAILING_OP.sub(r"\1 ", out) if fmt == "tex" else out  # $t =$ $5$ is $t = 5$
 
 
 def sentence(step: Step, fmt: str) -> str:
