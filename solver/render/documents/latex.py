@@ -21,6 +21,7 @@ import re
 import unicodedata
 
 from ...errors import RaysolveError, shown
+from ...words import message
 
 
 class TexUnsupported(RaysolveError):
@@ -179,10 +180,7 @@ def _cluster(cluster: str) -> str:
             return "".join(_SPECIAL.get(x, x) for x in shown(c))  # \x1b, \u202e, as typed
     done = _accented(cluster) or _greek(cluster)
     if done is None:
-        raise TexUnsupported(
-            f"LaTeX (pdflatex) cannot set {c!r} (U+{ord(c):04X}) with the packages raysolve "
-            "loads (Latin letters, Greek and the notes' symbols): write Markdown or HTML instead"
-        )
+        raise TexUnsupported(message("tex-unsupported", char=repr(c), code=f"{ord(c):04X}"))
     return done
 
 
