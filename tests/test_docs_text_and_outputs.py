@@ -365,3 +365,28 @@ def test_an_exercise_given_twice_gets_ids_of_its_own():
         "sphere-example",
     ]
     assert 'href="#plane-example-2"' in page
+
+
+M = '<math xmlns="http://www.w3.org/1998/Math/MathML">'
+
+
+def test_a_formula_of_the_words_is_maths_in_every_format():
+    """'(t > 0)' and 'when t =' were text beside the working's maths in every document."""
+    from solver.render.documents.text import filled, html_text, md_text
+
+    sentence = "vₓ = {v} > 0, so (t > 0) when t = {t}; a <b>bold</b> A heading."
+    assert filled(sentence, {"v": 5, "t": 3}, "tex") == (
+        r"$v_{x} = 5 > 0$, so $(t > 0)$ when $t = 3$; a $<$b$>$bold$<$/b$>$ A heading."
+    )
+    assert filled(sentence, {"v": 5, "t": 3}, "md") == (
+        r"$v_{x} = 5 > 0$, so $(t > 0)$ when $t = 3$; a \<b>bold\</b> A heading."
+    )
+    assert str(filled(sentence, {"v": 5, "t": 3}, "html")) == (
+        f"{M}<msub><mi>v</mi><mi>x</mi></msub><mo>=</mo><mn>5</mn><mo>&gt;</mo><mn>0</mn></math>"
+        f", so {M}<mrow><mo>(</mo><mi>t</mi><mo>&gt;</mo><mn>0</mn><mo>)</mo></mrow></math>"
+        f" when {M}<mi>t</mi><mo>=</mo><mn>3</mn></math>; a &lt;b&gt;bold&lt;/b&gt; A heading."
+    )
+    assert md_text("‖v‖ = √14") == r"$\Vert v\Vert  = \sqrt{14}$"
+    # a long formula is cut after a comma or an operator: a browser never breaks inside <math>
+    long = str(html_text("R = (−27/(19√14), −65/(19√14), −10/(19√14))"))
+    assert long.count("<math") == 3 and long.startswith(f"{M}<mi>R</mi><mo>=</mo><mo>(</mo>")

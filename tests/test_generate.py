@@ -142,9 +142,10 @@ def test_tex_has_no_unicode_maths_left(documents):
     assert r"$t > 0$, so the point is ahead" in tex
 
 
-def test_md_and_html_keep_the_symbols_as_text(documents):
-    assert "x + 2y − z − 3 = 0" in documents["md"]
-    assert "t·(0.5, 1, −1)" in documents["html"]
+def test_md_and_html_keep_the_symbols_in_words_and_set_formulas_as_maths(documents):
+    assert "$x + 2y - z - 3 = 0$" in documents["md"]  # a formula of the words is maths
+    assert "(−2, −2, 7) is where it hits" in documents["md"]  # the notes' symbols in words
+    assert "<mi>t</mi><mo>·</mo><mo>(</mo><mn>0.5</mn><mo>,</mo>" in documents["html"]
 
 
 def test_html_escapes_text_and_has_no_script_or_network(documents):

@@ -312,11 +312,15 @@ def test_every_key_format_has_the_one_line_answer(tmp_path, suffix):
     assert result.exit_code == 0, result.output
     text = key.read_text(encoding="utf-8")
     assert text.count("Answer: ") == 6
-    assert (BEHIND if suffix != "tex" else "Answer: the line is inside the box from $t = ") in text
+    # in a document, 't =' and its value are one formula
+    said = {
+        "md": "$t = ",
+        "tex": "$t = ",
+        "html": '<math xmlns="http://www.w3.org/1998/Math/MathML"><mi>t</mi><mo>=</mo><m',
+    }
+    assert BEHIND.replace("t = ", said.get(suffix, "t = ")) in text
     if suffix == "txt":
         assert answer_text(ex.solve()) + "\n\nstatus = miss\n" in text
-    if suffix == "html":
-        assert '<p class="answer"><strong>Answer: the line is inside the box from t = <math' in text
 
 
 def test_the_json_set_has_a_summary_per_problem():

@@ -22,6 +22,7 @@ import unicodedata
 
 from ...errors import RaysolveError, shown
 from ...words import message
+from .formulas import SUB, SUP, Token, formulas, is_root, scripts
 
 
 class TexUnsupported(RaysolveError):
@@ -76,14 +77,8 @@ _SPECIAL = {
     "<": r"$<$",
     ">": r"$>$",
 }
-_SUB = dict(zip("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₕₖₗₘₙₚₛₜ", "0123456789+-=()aeoxhklmnpst", strict=True))
-_SUP = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁱⁿ", "0123456789+-=()in", strict=True)) | {
-    "¹": "1",
-    "²": "2",
-    "³": "3",
-}
 #: a run of subscripts or of superscripts, with the one letter it belongs to (v₁, x²)
-_SCRIPTS = re.compile(rf"(?:(?<!\w)([A-Za-z]))?([{''.join(_SUB)}]+|[{''.join(_SUP)}]+)")
+_SCRIPTS = re.compile(rf"(?:(?<!\w)([A-Za-z]))?([{''.join(SUB)}]+|[{''.join(SUP)}]+)")
 
 #: Greek letters, as maths (Unicode's ε and φ are the open and loopy forms)
 _GREEK_NAMES = (
@@ -187,89 +182,32 @@ def _cluster(cluster: str) -> str:
 def _scripts(m: re.Match) -> str:
     """v₁ → $v_{1}$, x² → $x^{2}$, a run alone → $_{12}$."""
     letter, run = m[1] or "", m[2]
-    if run[0] in _SUB:
-        return f"${letter}_{{{''.join(_SUB[c] for c in run)}}}$"
-    return f"${letter}^{{{''.join(_SUP[c] for c in run)}}}$"
+    if run[0] in SUB:
+        return f"${letter}_{{{''.join(SUB[c] for c in run)}}}$"
+    return f"${letter}^{{{''.join(SUP[c] for c in run)}}}$"
 
 
-#: the pieces of a formula in running text: a letter standing alone (with its scripts: t, x²,
-#: v₁), a number, an operator of the notes, a bracket, spaces
-_TOKEN = re.compile(
-    rf"(?P<letter>(?<![A-Za-z'’])[A-Za-z](?:[{''.join(_SUB)}]+|[{''.join(_SUP)}]+)?(?![A-Za-z'’]))"
-    r"|(?P<num>√?\d+(?:\.\d+)?)|(?P<op>[=<>≤≥≠≈·⋅+−/±])|(?P<paren>[()])|(?P<space> +)"
-    r"|(?P<comma>, ?)|(?P<bars>‖)"
-)
 _TEX_OP = {"−": "-", "·": r"\cdot ", "⋅": r"\cdot ", "≤": r"\leq ", "≥": r"\geq ", "≠": r"\neq "}
 _TEX_OP |= {"‖": r"\|", "≈": r"\approx ", "±": r"\pm "}
-#: an operator that ends a formula whose value follows it (``$t =$ $5$`` is one formula)
-TRAILING_OP = re.compile(r"([=<>+-]|\\leq|\\geq|\\neq|\\cdot)\$ \$")
+#: an operator that ends a formula whose value follows it, or starts the rest of a value's
+#: formula (``$t =$ $5$`` and ``$\frac{1}{2}$ $> 0$`` are one formula each)
+TRAILING_OP = re.compile(
+    r"([=<>+-]|\\leq|\\geq|\\neq|\\cdot)\$ \$|\$ \$(?=[=<>]|\\leq|\\geq|\\approx)"
+)
 
 
-def _formulas(text: str) -> list[tuple[int, int, str]]:
-    """The formulas in ``text`` (``t = ``, ``t > 0``, ``n·v``, ``x² + y² + z² = 57``, ``R =
-    2(n·L)n − L``): each run of letters standing alone, numbers, operators and brackets that
-    holds a letter and an operator, as (start, end, its LaTeX), trimmed of spaces and of
-    brackets that close nothing within it."""
-    out, i = [], 0
-    while i < len(text):
-        run, j = [], i
-        while (m := _TOKEN.match(text, j)) and m.end() > j:
-            run.append(m)
-            j = m.end()
-        i = j if run else i + 1
-        for piece in _apart(run):
-            while piece and piece[0]["space"]:
-                piece = piece[1:]
-            while piece and piece[-1]["space"]:
-                piece = piece[:-1]
-            if _is_formula(piece):
-                out.append((piece[0].start(), piece[-1].end(), "".join(map(_tex_token, piece))))
-    return out
-
-
-def _apart(run: list[re.Match]) -> list[list[re.Match]]:
-    """The run cut into the pieces that may each be a formula: at a bracket that closes nothing
-    or is never closed (``P₀ = (2, 10`` gives ``P₀ =``, ``t = −3)`` gives ``t = −3``), and at
-    a comma outside brackets (``x = 0, x = 5`` are two; ``(1, 3, 5)`` is one)."""
-    depth, opened, first = 0, [], None
-    for k, m in enumerate(run):
-        if m[0] == "(":
-            opened.append(k)
-        elif m[0] == ")":
-            if not opened:
-                first = k
-                break
-            opened.pop()
-    if first is None and opened:
-        first = opened[0]
-    if first is not None:
-        return _apart(run[:first]) + _apart(run[first + 1 :])
-    pieces, start = [], 0
-    for k, m in enumerate(run):
-        depth += (m[0] == "(") - (m[0] == ")")
-        if m["comma"] and depth == 0:
-            pieces.append(run[start:k])
-            start = k + 1
-    return [*pieces, run[start:]]
-
-
-def _is_formula(run: list[re.Match]) -> bool:
-    """A run that holds a letter and an operator, or a square root (``√57``, ``3/√14``), and
-    starts and ends with neither a comma nor an operator other than =, < or > (``t =`` is
-    one: its value follows)."""
-    root = any(m["num"] and m[0][0] == "√" for m in run)
-    if not root and not (any(m["op"] for m in run) and any(m["letter"] for m in run)):
-        return False
-    return not run[0]["comma"] and not run[-1]["comma"] and run[0][0] not in "=<>≈·⋅/"
-
-
-def _tex_token(m: re.Match) -> str:
-    if m["letter"]:
-        letter, scripts = m[0][0], m[0][1:]
-        return _scripts(_SCRIPTS.match(m[0]))[1:-1] if scripts else letter
-    if m["num"] and m[0][0] == "√":
-        return rf"\sqrt{{{m[0][1:]}}}"
-    return _TEX_OP.get(m[0], m[0])
+def formula_tex(pieces: list[Token]) -> str:
+    """A formula of the words (:mod:`.formulas`) as LaTeX maths, without its ``$``."""
+    out = []
+    for m in pieces:
+        if m["letter"]:
+            letter, where, run = scripts(m)
+            out.append(letter + ({"sub": f"_{{{run}}}", "sup": f"^{{{run}}}"}.get(where, "")))
+        elif is_root(m):
+            out.append(rf"\sqrt{{{m[0][1:]}}}")
+        else:
+            out.append(_TEX_OP.get(m[0], m[0]))
+    return "".join(out)
 
 
 def _joined(pieces: list[str]) -> str:
@@ -293,7 +231,8 @@ def tex_text(text: str) -> str:
     text = unicodedata.normalize("NFC", text)
     pieces: list[str] = []
     pos = 0
-    for start, end, formula in [*_formulas(text), (len(text), len(text), "")]:
+    found = [(a, b, formula_tex(f)) for a, b, f in formulas(text)]
+    for start, end, formula in [*found, (len(text), len(text), "")]:
         for m in _SCRIPTS.finditer(text, pos, start):
             pieces += [_cluster(c) for c in _CLUSTER.findall(text, pos, m.start())]
             pieces.append(_scripts(m))

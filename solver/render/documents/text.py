@@ -17,7 +17,8 @@ from markupsafe import Markup, escape
 from ...core.derivation import Derivation, Step
 from ...printing import to_latex, to_mathml
 from ...words import fill, step_sentence, title
-from .latex import TRAILING_OP, TexUnsupported, tex_text
+from .formulas import formulas, is_root, scripts
+from .latex import TRAILING_OP, TexUnsupported, formula_tex, tex_text
 
 FORMATS = ("md", "tex", "html")
 __all__ = ["FORMATS", "TEXT", "TexUnsupported", "html_text", "md_text", "tex_text"]
@@ -27,13 +28,88 @@ _MD_SPECIAL = re.compile(r"([\\`*_\[\]$<])")
 
 def md_text(text: str) -> str:
     """Running text for Markdown: characters that would start markup or maths escaped; the
-    notes' symbols (·, −, ‖, √ …) stay as they are."""
-    return _MD_SPECIAL.sub(r"\\\1", text)
+    notes' symbols (·, −, ‖, √ …) stay as they are, and a formula of the words is maths
+    (``$t > 0$``, :mod:`.formulas`)."""
+    return _with_formulas(
+        text, lambda f: f"${_md_bars(formula_tex(f))}$", lambda s: _MD_SPECIAL.sub(r"\\\1", s)
+    )
 
 
 def html_text(text: str) -> Markup:
-    """Running text for HTML, escaped (as Markup, so the autoescaping templates keep it)."""
-    return escape(text)
+    """Running text for HTML, escaped (as Markup, so the autoescaping templates keep it), a
+    formula of the words as MathML (:mod:`.formulas`)."""
+    return Markup(_with_formulas(text, formula_mathml, lambda s: str(escape(s))))
+
+
+def _with_formulas(text: str, maths: Callable[[list], str], words: Callable[[str], str]) -> str:
+    out, pos = [], 0
+    for start, end, pieces in formulas(text):
+        out += [words(text[pos:start]), maths(pieces)]
+        pos = end
+    return "".join([*out, words(text[pos:])])
+
+
+_MATHML = '<math xmlns="http://www.w3.org/1998/Math/MathML">{}</math>'
+#: a formula of the words that ends in an operator and the value after it, or a value and the
+#: relation after it (``> 0``): one formula
+_HTML_TRAILING_OP = re.compile(
+    r'(<mo>(?:[=≤≥≈+−·]|&lt;|&gt;)</mo>)</math> <math xmlns="http://www.w3.org/1998/Math/MathML">'
+    r'|</math> <math xmlns="http://www.w3.org/1998/Math/MathML">(?=<mo>(?:[=≤≥≈]|&lt;|&gt;)</mo>)'
+)
+
+
+def formula_mathml(pieces: list) -> str:
+    """A formula of the words (:mod:`.formulas`) as inline MathML, as the working's values are
+    (each bracket's contents an ``<mrow>``, so the brackets sit close); a long one (the
+    errata's R = (…) ≈ (…)) as several of about 12 characters or more, each ending at a comma
+    or an operator outside brackets, since a browser never breaks a line inside one
+    ``<math>``."""
+    chunks, depth = [[]], 0
+    for m in pieces:
+        chunks[-1].append(m)
+        depth += (m[0] == "(") - (m[0] == ")")
+        binary = depth == 0 and m["op"] and m[0] in "=≈+−<>≤≥" and len(chunks[-1]) > 1
+        if (binary or m["comma"]) and sum(len(p[0]) for p in chunks[-1]) >= 12:
+            chunks.append([])
+    return " ".join(_MATHML.format(_mathml_row(c)) for c in chunks if c)
+
+
+def _mathml_row(pieces: list) -> str:
+    """The pieces as MathML, a bracket and what it holds in an ``<mrow>`` of their own."""
+    rows: list[list[str]] = [[]]
+    for m in pieces:
+        if m[0] == "(":
+            rows.append([])
+        rows[-1].append(_mathml_token(m))
+        if m[0] == ")" and len(rows) > 1:
+            inner = rows.pop()
+            rows[-1].append(f"<mrow>{''.join(inner)}</mrow>")
+    while len(rows) > 1:  # a chunk of a long formula may end inside a bracket
+        inner = rows.pop()
+        rows[-1].append("".join(inner))
+    return "".join(rows[0])
+
+
+def _mathml_token(m) -> str:
+    if m["letter"]:
+        letter, where, run = scripts(m)
+        base = f"<mi>{letter}</mi>"
+        script = f"<mi>{escape(run)}</mi>" if run.isalpha() else f"<mn>{escape(run)}</mn>"
+        return f"<m{where}>{base}{script}</m{where}>" if where else base
+    if is_root(m):
+        return f"<msqrt><mn>{m[0][1:]}</mn></msqrt>"
+    if m["num"]:
+        return f"<mn>{m[0]}</mn>"
+    return "" if m["space"] else f"<mo>{escape(m[0].strip())}</mo>"
+
+
+def _md_bars(s: str) -> str:
+    r"""``\|`` spelt ``\Vert`` so no Markdown renderer reads it as an escaped ``|``."""
+    return (
+        s.replace(r"\left\|", r"\left\Vert ")
+        .replace(r"\right\|", r"\right\Vert ")
+        .replace(r"\|", r"\Vert ")
+    )
 
 
 TEXT: dict[str, Callable[[str], str]] = {"md": md_text, "tex": tex_text, "html": html_text}
@@ -42,12 +118,7 @@ TEXT: dict[str, Callable[[str], str]] = {"md": md_text, "tex": tex_text, "html":
 def md_latex(value: Any) -> str:
     r"""LaTeX for Markdown maths: ``\|`` spelt ``\Vert`` so no Markdown renderer reads it as an
     escaped ``|``."""
-    s = to_latex(value)
-    return (
-        s.replace(r"\left\|", r"\left\Vert ")
-        .replace(r"\right\|", r"\right\Vert ")
-        .replace(r"\|", r"\Vert ")
-    )
+    return _md_bars(to_latex(value))
 
 
 def inline_math(value: Any, fmt: str) -> str:
@@ -100,7 +171,9 @@ def with_maths(words: str, maths: list[str], fmt: str) -> str:
     printed ``maths[N]``, which is never escaped."""
     parts = re.split("\x00([0-9]+)\x00", words)
     out = "".join(maths[int(p)] if i % 2 else str(TEXT[fmt](p)) for i, p in enumerate(parts))
-    return TRAILING_OP.sub(r"\1 ", out) if fmt == "tex" else out  # $t =$ $5$ is $t = 5$
+    if fmt == "html":  # <math>t =</math> <math>5</math> is <math>t = 5</math>
+        return _HTML_TRAILING_OP.sub(lambda m: m[1] or "", out)
+    return TRAILING_OP.sub(lambda m: (m[1] or "") + " ", out)  # $t =$ $5$ is $t = 5$
 
 
 def sentence(step: Step, fmt: str) -> str:
