@@ -14,7 +14,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from solver.check import diagnose, feedback, numbers
+from solver.check import diagnose, feedback, numbers, values
 from solver.check.engine import check_exercise, solved
 from solver.check.graph import graph_of
 from solver.check.marks import point_how
@@ -173,7 +173,7 @@ def test_a_vector_s_decimals_kept_by_object_judge_as_before(rules) -> None:
         k = rng.choice([1, -1, 2, -0.5])
         comps = [float(numbers.approx(c)) * k + rng.choice([0, 0, 0.001, -0.01]) for c in target]
         piece = parse_answer("({:.3f}, {:.3f}, {:.3f})".format(*comps)).pieces[0]
-        found = numbers.parallel(piece, target, rules)
+        found = values.parallel(piece, target, rules)
         assert found == _parallel_long(piece, target, rules)
         seen.add(found)
     assert seen == {-1, 0, 1}
@@ -252,4 +252,4 @@ def test_how_far_apart_two_points_are_in_decimals_as_the_sum_was() -> None:
             (abs(numbers.approx(a) - numbers.approx(b)) for a, b in zip(p, q, strict=True)),
             Decimal(0),
         )
-        assert numbers.apart(p, q) == long
+        assert values.apart(p, q) == long

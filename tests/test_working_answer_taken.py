@@ -1,5 +1,5 @@
 # ruff: noqa: E501  (exact messages are easier to read unwrapped)
-"""The final answer a working reaches is the student's own (solver/check/working/answer.py): a
+"""The final answer a working reaches is the student's own (solver/check/working/final.py): a
 point written P(t) = (…), as the notes write it, or by its coordinates on lines of their own,
 is their point for every kind; a box's points given without 'enters' or 'leaves' are its entry
 and exit; and a byte-order mark at the start of a working (Notepad's) is no character of line 1."""

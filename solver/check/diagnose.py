@@ -30,8 +30,9 @@ from ..parse.answer.pieces import Piece
 from ..words import noun, wording
 from .marks import Context, Marked, number_how, on_ray, point_how, unit_length
 from .mistakes import T_SIGN, coordinate_variant, first, known_of, wrong_values
-from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, parallel, same, suggestion
+from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, same, suggestion
 from .rules import Rules
+from .values import parallel
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers
 _POINT_LEVEL = ("few", "few-places", "truncated")

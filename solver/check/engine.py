@@ -25,7 +25,7 @@ def rules_for(tolerance: float | None) -> Rules:
 
 def check_solution(
     solution: Solution,
-    answer_text: str,
+    answer_text: str | Answer,
     tolerance: float | None = None,
     *,
     require: Iterable[str] = (),
@@ -33,6 +33,7 @@ def check_solution(
     settings: Settings | None = None,
 ) -> Verdict:
     """Mark ``answer_text`` as an answer to ``solution``; raises ParseError for unreadable text.
+    An :class:`Answer` already in pieces (a working's final claims) is marked as it is.
 
     ``tolerance`` is a relative tolerance that overrides every other rule (``--tolerance``);
     ``require`` names parts the question asks for beyond the main one (``"side"`` for a plane
@@ -66,11 +67,11 @@ def _setup(solution, tolerance, require, exercise, settings: Settings) -> _Setup
     return _Setup(solution, exercise, settings, rules, how, ctx, problem.mark)
 
 
-def _mark(setup: _Setup, answer_text: str) -> Verdict:
+def _mark(setup: _Setup, given: str | Answer) -> Verdict:
     """One answer marked under each reading, the best kept (see :func:`check_solution`)."""
     solution, rules, ctx, settings = setup.solution, setup.rules, setup.ctx, setup.settings
     exercise = setup.exercise
-    answer = parse_answer(answer_text, setup.how)
+    answer = given if isinstance(given, Answer) else parse_answer(given, setup.how)
     marked: list[Marked] = setup.mark(answer, ctx)  # the kind's marker
     for m in marked:
         named_faces(m, answer, ctx)
@@ -93,7 +94,7 @@ def _mark(setup: _Setup, answer_text: str) -> Verdict:
     readings = tuple((m.reading, tuple(m.expected)) for m in marked) if len(marked) > 1 else ()
     verdict = Verdict(  # every field in order: the record's quick __init__
         solution.kind,
-        answer_text,
+        answer.text,
         tuple(best.parts),
         tuple(best.diagnoses),
         tuple(best.expected),
@@ -148,7 +149,7 @@ def solved(exercise_id: str) -> tuple[catalogue.Exercise, Solution]:
 
 def check_exercise(
     exercise_id: str,
-    answer_text: str,
+    answer_text: str | Answer,
     tolerance: float | None = None,
     *,
     course: Course = NO_COURSE,

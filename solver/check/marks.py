@@ -20,11 +20,11 @@ from ..core.results import Solution
 from ..core.vector import Vec3
 from ..parse.answer.pieces import Answer, Piece
 from ..record import frozen, once
-from .numbers import agree, apart, approx, near_zero, slack, value_of
-from .numbers import parallel as parallel  # the number rule's tests of a vector, read from here
-from .numbers import unit_length as unit_length
-from .numbers import unit_within as unit_within
+from .numbers import agree, approx, slack, value_of
 from .rules import DIGITS, Rules
+from .values import apart, near_zero
+from .values import parallel as parallel  # the number rule's tests of a vector, read from here
+from .values import unit_length as unit_length
 from .verdict import Diagnosis, Part, Remark
 
 _ORDER = {"exact": 0, "digits": 1, "truncated": 2, "zero": 3, "tolerance": 4}

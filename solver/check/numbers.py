@@ -11,13 +11,16 @@
 * Near zero (``|exact| < 0.001``) the figures and relative rules are absolute: within 0.0005.
 * A tolerance rule accepts any number (a decimal, a whole number or an exact form) within it.
 
+A value of several numbers (a point, a direction) and a line of working's values are judged
+under the same rule in :mod:`.values`.
+
 Everything here works on :class:`~decimal.Decimal` values: a literal is its exact decimal, an
 exact value its 50-digit approximation, so judging a decimal never builds a sympy expression.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Context, Decimal
 from fractions import Fraction
 from functools import lru_cache
@@ -25,8 +28,6 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.exact import sign
-from ..core.vector import Vec3
-from ..parse.answer.pieces import Piece
 from ..parse.answer.written import KEPT, Written, literal, written
 from .rules import DIGITS, Rules
 
@@ -44,7 +45,7 @@ def _key(value: sp.Expr):
     return (value.p, value.q) if value.is_Rational else value
 
 
-class _Kept(dict):
+class Kept(dict):
     """A cache of at most :data:`KEPT` entries, emptied when full: a class of answers that
     each hold numbers of their own keeps no more than that, and what is met again and again
     (the exercise's own values) is back after the next answer."""
@@ -56,7 +57,7 @@ class _Kept(dict):
         return value
 
 
-_APPROX, _FRACTION, _TERMINATES, _SAME, _AGREE, _NEAR, _NORMED = (_Kept() for _ in range(7))
+_APPROX, _FRACTION, _TERMINATES, _SAME, _AGREE, _NEAR = (Kept() for _ in range(6))
 
 
 def approx(value: sp.Expr) -> Decimal:
@@ -163,7 +164,7 @@ def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
     return _by_objects(_AGREE, w, exact, rules, _agree)
 
 
-def _by_objects(kept: _Kept, w: Written, exact: sp.Expr, rules: Rules, work: Callable):
+def _by_objects(kept: Kept, w: Written, exact: sp.Expr, rules: Rules, work: Callable):
     """``work(w, exact, rules)``, kept by the objects themselves, each held in its entry so
     that its id stays its own (a Rational by its p and q): no Python ``__hash__`` nor sympy's
     ``==`` on each of the many calls."""
@@ -295,6 +296,12 @@ def suggestion(exact: sp.Expr, rules: Rules, w: Written | None = None) -> str:
     return written_to(approx(exact), rules, w)
 
 
+def rounded_to(exact: sp.Expr, places: int) -> str:
+    """The exact value rounded to ``places`` decimal places, as a sentence shows it (−0.380)."""
+    shown = _plain(at_place(approx(exact), Decimal(1).scaleb(-places)))
+    return "−" + shown[1:] if shown.startswith("-") else shown
+
+
 def _plain(d: Decimal) -> str:
     """A Decimal in positional notation (no exponent): 0.0017, 1.70, 12."""
     return format(d, "f")
@@ -319,70 +326,6 @@ def slack(w: Written, rules: Rules, tight: bool = False) -> Decimal:
     return Decimal(0)
 
 
-def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
-    """1 when the piece points along ``target`` (any length), −1 when opposite, 0 otherwise.
-
-    Each component may be off by what its digits allow (its last place), no more.
-    """
-    if piece.kind != "point":
-        return 0
-    g: Vec3 = piece.value  # type: ignore[assignment]
-    if all(w.literal != "decimal" for w in piece.comps) and rules.by_digits:
-        if not (g.cross(target)).is_zero():
-            return 0
-        return 1 if approx(sp.expand(g.dot(target))) > 0 else -1
-    gs, norm_g = _normed(g)
-    ts, norm_t = _normed(target)
-    if norm_g == 0 or norm_t == 0:
-        return 0
-    u = [slack(w, rules) + Decimal("1e-30") for w in piece.comps]
-    for s in (1, -1):
-        k = s * norm_g / norm_t
-        if all(abs(a - k * b) <= e for a, b, e in zip(gs, ts, u, strict=True)):
-            return s
-    return 0
-
-
-def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) -> bool:
-    """Whether ``value`` (zero on the object) is zero at the point, to the digits written."""
-    found = value(piece.value)  # type: ignore[arg-type]
-    if not found.is_Rational:
-        found = sp.expand(found)
-    if bound == 0:
-        return same(found, sp.Integer(0))
-    return abs(approx(found)) <= bound
-
-
-def _normed(v: Vec3) -> tuple[list[Decimal], Decimal]:
-    """The decimals of ``v`` and their length, kept by the vector object (an answer's is
-    compared with each of the catalogue's wrong values; theirs are the exercise's)."""
-    kept = _NORMED.get(id(v))
-    if kept is None or kept[0] is not v:
-        ds = [approx(c) for c in v]
-        kept = _NORMED.put(id(v), (v, ds, sum(c * c for c in ds).sqrt()))  # its id its own
-    return kept[1], kept[2]
-
-
-def apart(p: Vec3, q: Vec3) -> Decimal:
-    """Σ|pᵢ − qᵢ| of two points in decimals (how far a wrong point is from a crossing)."""
-    a, b = _normed(p)[0], _normed(q)[0]
-    return abs(a[0] - b[0]) + abs(a[1] - b[1]) + abs(a[2] - b[2])
-
-
-def unit_length(piece: Piece, rules: Rules) -> bool:
-    """Whether the vector may be a unit vector, given the digits it is written to."""
-    return unit_within(piece.value, piece.comps, rules)  # type: ignore[arg-type]
-
-
-def unit_within(value: Vec3, comps: Sequence[Written], rules: Rules) -> bool:
-    """Whether ``value``, its components written as ``comps``, may be a unit vector to the
-    digits written (the answer's test, and a working's)."""
-    g = [approx(c) for c in value]
-    length = sum(c * c for c in g).sqrt()
-    bound = sum((slack(w, rules) * 2 * abs(c) for w, c in zip(comps, g, strict=True)))
-    return abs(length * length - 1) <= bound + Decimal("1e-30")
-
-
 __all__ = [
     "ZERO_LEVEL",
     "ZERO_TOL",
@@ -393,6 +336,7 @@ __all__ = [
     "is_exactly",
     "literal",
     "near_miss",
+    "rounded_to",
     "same",
     "suggestion",
     "value_of",

@@ -149,15 +149,19 @@ class Judge:
         return About(frozenset(heads or {"words"}), steps)
 
     def answer_text(self) -> str | None:
-        """The answer the lines so far reach, as ``check`` reads it (None: none yet)."""
-        from ..check.working.answer import answer_text
+        """The answer the lines so far reach, as ``check`` shows it (None: none yet)."""
+        final = self._answer()
+        return final.text if final is not None else None
 
-        return answer_text(self.state)
+    def _answer(self) -> Any:
+        from ..check.working.final import final_answer
+
+        return final_answer(self.state)
 
     def final(self) -> Any:
         """The answer the lines reach, marked as ``check`` marks it (a Verdict), or None."""
-        text = self.answer_text()
-        if text is None:
+        answer = self._answer()  # the lines' final claims, as the pieces check marks
+        if answer is None or not answer.pieces:
             return None
         from ..check.engine import check_exercise, check_solution
         from ..check.settings import NO_COURSE, settings_for
@@ -165,10 +169,10 @@ class Judge:
         course = self.course if self.course is not None else NO_COURSE
         try:
             if self.exercise is not None:
-                return check_exercise(self.exercise, text, self.tolerance, course=course)
+                return check_exercise(self.exercise, answer, self.tolerance, course=course)
             settings = settings_for(None, self.solution.kind, course)
             return check_solution(
-                self.solution, text, self.tolerance, require=self.require, settings=settings
+                self.solution, answer, self.tolerance, require=self.require, settings=settings
             )
         except (ValueError, TypeError):  # a ParseError: the answer cannot be marked yet
             return None

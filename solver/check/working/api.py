@@ -17,7 +17,7 @@ from ..engine import check_solution, solved
 from ..graph import graph_of
 from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
-from .answer import answer_text
+from .final import final_answer
 from .findings import WorkingCheck, say
 from .judge import judge_line, judge_lines
 from .state import State
@@ -79,18 +79,20 @@ def check_working(
     settings = settings_for(exercise, solution.kind, course)
     rules = rules_in_force(solution.kind, exercise, tolerance, course)
     lines, state = judge_lines(solution, text, rules)
-    final = answer if answer is not None else answer_text(state)
+    final = answer if answer is not None else final_answer(state)  # its claims, as pieces
     if final is None:
         return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution.kind), exercise)
+    shown = final if isinstance(final, str) else final.text
+    if not isinstance(final, str) and not final.pieces:  # R = 2(n·L)n − L: nothing to mark
+        return WorkingCheck(solution.kind, lines, None, shown, _no_answer(solution.kind), exercise)
     try:
         verdict = check_solution(
             solution, final, tolerance, require=require, exercise=exercise, settings=settings
         )
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
-        # an answer the lines gave that is no answer (R = 2(n·L)n − L): nothing to mark
         said = str(err) if answer is not None else _no_answer(solution.kind)
-        return WorkingCheck(solution.kind, lines, None, final, said, exercise)
-    return WorkingCheck(solution.kind, lines, verdict, final, None, exercise)
+        return WorkingCheck(solution.kind, lines, None, shown, said, exercise)
+    return WorkingCheck(solution.kind, lines, verdict, shown, None, exercise)
 
 
 def _no_answer(kind: str) -> str:
@@ -189,5 +191,6 @@ class Session:
         return self.graph.next_unreached(self.reached())
 
     def answer(self) -> str | None:
-        """The final answer the lines reach so far, as ``raysolve check`` reads it."""
-        return answer_text(self.state)
+        """The final answer the lines reach so far, as ``raysolve check`` shows it."""
+        final = final_answer(self.state)
+        return final.text if final is not None else None

@@ -12,11 +12,20 @@ import sympy as sp
 from ...core.exact import T, same
 from ...core.vector import AXES, Vec3
 from ...errors import ParseError
-from ...parse.working import VECTORS, Chain, Line, Span, component_texts, phrase, places_of
+from ...parse.working import (
+    VECTORS,
+    Chain,
+    Line,
+    Span,
+    component_texts,
+    phrase,
+    places_of,
+    written_of,
+)
 from ...printing import fmt
+from ..values import agrees, allowance, holds, within
 from . import expect as E
 from .findings import Finding, right, wrong
-from .numbers import agrees, allowance, holds, within
 from .slips import Given, diagnose, restated
 from .space import face_or_plane, space, space_values
 from .state import State, Stated, X, Y, Z, evaluate, symbols
@@ -109,7 +118,9 @@ def _members(
             state.slipped.append(Stated(value, number, span.text))
         findings.extend(found)
         before = value if slipped else None
-        last = Stated(value, number, span.text, places_of(line, span))
+        last = Stated(
+            value, number, span.text, places_of(line, span), written_of(line, span, value)
+        )
     state.last_wrong = before is not None
     if chain.relation is not None and last is not None:
         findings.append(_relation(chain, line, state, last.value))
@@ -235,7 +246,9 @@ def _store(target: Any, stated: Stated, state: State) -> None:
     elif what == "point-coord":
         state.names[AXES[arg]] = stated
     elif what == "point":
-        state.points.append(Stated((arg, stated.value), stated.line, stated.text))
+        state.points.append(
+            Stated((arg, stated.value), stated.line, stated.text, (), stated.written)
+        )
     elif what == "quantity":
         state.quantities[arg] = stated
 

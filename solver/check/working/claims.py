@@ -8,13 +8,13 @@ from __future__ import annotations
 from ...core.exact import sign, simplest
 from ...core.vector import AXES, Vec3
 from ...parse.answer import vocabulary as V
-from ...parse.working import Chain, Line, Words
+from ...parse.working import Chain, Line, Words, written_of
+from ..values import holds
 from . import expect as E
 from . import subjects as S
 from .chains import check_member
 from .fate import behind_start, contained, cross, hit, miss, no_root, touch
 from .findings import Finding, right, wrong
-from .numbers import holds
 from .space import facing, location, on_faces
 from .state import DISCRIMINANT, PRODUCTS, State, Stated, evaluate, symbols
 from .subjects import ROLES
@@ -111,7 +111,8 @@ def role_findings(chain: Chain, role: str, line: Line, number: int, state: State
         return []
     expect = E.point(state, role)
     found = check_member(expect, line, chain.members[-1], state)
-    state.claims.append((role, Stated(value, number, chain.members[-1].text)))
+    span = chain.members[-1]
+    state.claims.append((role, Stated(value, number, span.text, (), written_of(line, span, value))))
     return found
 
 

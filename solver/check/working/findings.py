@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .. import feedback
+from ..numbers import rounded_to
+from ..values import Miss
 from ..verdict import Verdict
 
 VERDICTS = ("follows", "wrong", "unread", "note")
@@ -39,6 +41,24 @@ def right(key: str, step: str, **values: Any) -> Finding:
 
 def wrong(key: str, step: str, code: str = "", **values: Any) -> Finding:
     return Finding(False, key, values, step, code)
+
+
+def decimal_slip(d: Miss, step: str, given: str) -> Finding:
+    """The finding for a decimal that nearly passes the rule: why, in the answer checker's
+    terms (cut short, off in its last digit, too few figures …), with the exact value rounded
+    at the decimal's last place."""
+    values = dict(d.reason)
+    why = values.pop("why")
+    key = {"truncated": "decimal-cut", "last-digit": "decimal-last"}.get(why, f"decimal-{why}")
+    return wrong(
+        key,
+        step,
+        given=given,
+        exact=d.exact,
+        places=d.places,
+        rounded=rounded_to(d.exact, d.places),
+        **{k: v for k, v in values.items() if k not in ("exact", "given", "places")},
+    )
 
 
 @dataclass(frozen=True)

@@ -10,16 +10,15 @@ from ...core.results import Solution
 from ...core.vector import Vec3
 from ...errors import LimitError, NegativeRoot, RaysolveError
 from ...parse import MAX_LENGTH
-from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line
+from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line, written_of
 from ..graph import graph_of
 from ..rules import DIGITS, Rules
+from ..values import RULES
 from . import subjects as S
-from .answer import keep_coordinates
 from .chains import judge_chain
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
 from .equations import judge_either, judge_equation
 from .findings import Finding, LineCheck, right, wrong
-from .numbers import RULES
 from .space import judge_interval
 from .state import State, Stated, X, Y, Z, evaluate, symbols
 from .subjects import is_t
@@ -109,7 +108,7 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
             found = [right("note", "")]  # "on the side when ‖w⊥ + t v⊥‖ = r": a condition
         findings += found
     findings += word_claims(line, roles, number, state)
-    keep_coordinates(line, number, state)  # for the answer's point
+    state.keep_coordinates(line, number)  # for the answer's point
     return findings
 
 
@@ -157,7 +156,10 @@ def _chain_findings(part, i, line, number, state, roles, t_chains, before) -> li
     elif role and part.label is None and len(part.members) == 1:
         value = evaluate(line, part.members[0], state)[0]
         if isinstance(value, Vec3):
-            state.claims.append((role, Stated(value, number, part.members[0].text)))
+            span = part.members[0]
+            state.claims.append(
+                (role, Stated(value, number, span.text, (), written_of(line, span, value)))
+            )
     return findings
 
 

@@ -13,9 +13,9 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
 from ..mistakes import coordinate_variant, first, formula_slip, known_of, wrong_values
+from ..values import agrees, near_misses
 from .expect import Expect, multiple_of
-from .findings import Finding, wrong
-from .numbers import agrees, decimal_slip, near_misses
+from .findings import Finding, decimal_slip, wrong
 from .state import State, Stated
 
 Value = sp.Expr | Vec3

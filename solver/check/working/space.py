@@ -21,9 +21,9 @@ from ...errors import ParseError
 from ...parse.working import Chain, Line, phrase, places_of, read_line
 from ...words import noun
 from ..graph import Graph
+from ..values import agrees
 from . import subjects as S
 from .findings import Finding, right, wrong
-from .numbers import agrees
 from .state import XYZ, State, X, Y, Z, evaluate, symbols
 
 

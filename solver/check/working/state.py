@@ -15,9 +15,9 @@ from ...core.raylines import coordinates_at
 from ...core.vector import AXES, Vec3
 from ...parse.values import Term
 from ...parse.values import Value as ParsedValue
-from ...parse.working import T_ENTRY, T_EXIT, Line, NamedVec, Span
+from ...parse.working import T_ENTRY, T_EXIT, Line, NamedVec, Span, written_of
 from ..graph import Graph
-from .numbers import may_be_unit
+from ..values import may_be_unit
 
 #: the quantities the student's P(t) follows from, and the products they may state by name
 RAY = ("P(t)", "P0", "v")
@@ -38,6 +38,7 @@ class Stated:
     line: int
     text: str = ""
     places: tuple = ()  # the decimal places of each component as written (None: exact)
+    written: tuple = ()  # how each component was written (Written), as an answer's are read
 
 
 @dataclass(frozen=True)
@@ -84,6 +85,28 @@ class State:
 
     def note_interval(self, axis: int, a: sp.Expr, b: sp.Expr, text: str) -> None:
         self.intervals[axis] = Stated((a, b), self.number, text)
+
+    def keep_coordinates(self, line: Line, number: int) -> None:
+        """Keep each coordinate of a point the line gives, with the t it is at (the answer's
+        point, when a working gives it a coordinate a line): the x = 7.5 the judge stored, and a
+        z = 0 on a line of its own that it read as the plane z = 0 or a face. Before any t, none
+        is kept (a box's faces listed)."""
+        ts = self.own_ts()
+        for part in line.chains if ts is not None else ():
+            label = part.label if not part.continued else None
+            if label is None or label.name not in AXES or label.arg is not None:
+                continue
+            stated = self.names.get(label.name)
+            if stated is None or stated.line != number:
+                if line.words or len(part.members) != 1 or part.relation is not None:
+                    continue  # "On the plane x = 0:" names a face
+                span = part.members[0]
+                value = evaluate(line, span, self)[0]
+                if isinstance(value, Vec3) or symbols((value,)):
+                    continue
+                stated = Stated(value, number, span.text, (), written_of(line, span, value))
+            t = ts[0][0] if len(ts[0]) == 1 else None  # type: ignore[index]
+            self.point_coords.append((AXES.index(label.name), ts[1], t, stated))  # type: ignore[index]
 
     def slab_ts(self, own: bool = True) -> dict[str, Any]:
         """t_in, t_out (t_enter, t_exit …) as a comparison reads them (t_in > t_out): the box's,

@@ -220,5 +220,7 @@ def where(point: Vec3, facts: Any) -> str | None:
 def said_point(number: int, state: State) -> Stated:
     """The point the line gives (its last), as a claim's text, or an empty claim."""
     given = [s for r, s in state.claims if r == "hit" and s.line == number]
-    given += [Stated(s.value[1], s.line, s.text) for s in state.points if s.line == number]
+    given += [
+        Stated(s.value[1], s.line, s.text, (), s.written) for s in state.points if s.line == number
+    ]
     return given[-1] if given else Stated(None, number, "")

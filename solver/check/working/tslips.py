@@ -23,8 +23,8 @@ from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
 from ...parse.answer.vocabulary import PLUS_MINUS
 from ...words import noun
 from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
-from .findings import Finding, right, wrong
-from .numbers import agrees, decimal_slip, near_misses
+from ..values import agrees, near_misses
+from .findings import Finding, decimal_slip, right, wrong
 from .state import DISCRIMINANT, XYZ, State, Stated, TEquation, X, Y, Z
 
 

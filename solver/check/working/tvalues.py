@@ -13,9 +13,9 @@ from ...core.working import Sym, eq
 from ...parse.working import T_ENTRY, Chain, Line, Words, places_of
 from ...printing import fmt
 from ..diagnose import how_short
+from ..values import agrees
 from .expect import own_plane_t
 from .findings import Finding, right, wrong
-from .numbers import agrees
 from .state import State, Stated, TEquation, evaluate, symbols
 from .tslips import covers, solutions, t_slip
 

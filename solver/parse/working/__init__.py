@@ -26,6 +26,7 @@ from .read import (
     places_of,
     read_line,
     written_at,
+    written_of,
 )
 from .text import BarError, Prepared, phrase, prepare
 
@@ -54,4 +55,5 @@ __all__ = [
     "prepare",
     "read_line",
     "written_at",
+    "written_of",
 ]

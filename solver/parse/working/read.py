@@ -27,7 +27,7 @@ from .. import VARIABLES, Token, tokenize
 from .. import values as V
 from ..answer.reader import _components
 from ..answer.vocabulary import T_ENTRY, T_EXIT
-from ..answer.written import Written, literal
+from ..answer.written import Written, literal, written
 from ..letters import writes_basis
 from ..values import Term, Value
 from .names import (
@@ -53,6 +53,7 @@ __all__ = [
     "places_of",
     "read_line",
     "written_at",
+    "written_of",
 ]
 
 
@@ -357,6 +358,23 @@ def _number_places(tokens: list[Token]) -> int | None:
     read = [literal(t.value, t.text, t.plain, False) for t in tokens if t.kind == "num"]
     found = [w.places for w in read if w.literal == "decimal" and "e" not in w.text.lower()]
     return min(found) if found else None
+
+
+def written_of(line: Line, span: Span, value: sp.Expr | Vec3) -> tuple[Written, ...]:
+    """How each component of a span worth ``value`` was written, as the answer reader reads a
+    value's digits (each component of one bracket; a vector worked out, as exact); none for a
+    span written in the working's names (P0 + v, 2(n·L)n − L), which no answer reader reads."""
+    tokens = line.parsers[0].tokens[span.start : span.end]
+    if any(t.kind == "name" and t.text not in _READ_NAMES for t in tokens):
+        return ()
+    if not isinstance(value, Vec3):
+        return (written(value, tokens),)
+    groups = _components(tokens) or [[], [], []]
+    return tuple(written(c, g) for c, g in zip(value, groups, strict=True))
+
+
+#: the names an answer's value may be written with (√ as sqrt, and i, j, k)
+_READ_NAMES = frozenset({"sqrt", "i", "j", "k"})
 
 
 def component_texts(line: Line, span: Span) -> tuple[str, ...] | None:

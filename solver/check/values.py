@@ -1,15 +1,15 @@
-"""When a value in a working is the value it should be: exactly, or as a decimal that passes the
-number rule in force. The rule is the answer checker's (:mod:`solver.check.rules`, the course's,
-the exercise's or the option's), each decimal is the answer reader's
-:class:`~solver.parse.answer.Written` (:func:`~solver.parse.working.written_at`), and it is
-judged by the answer checker's own :func:`~..numbers.agree` and :func:`~..numbers.near_miss`: so
-``x = 1.66`` gets one verdict in a working and in an answer. A decimal that nearly passes (cut
-short under a rounding rule, off in its last digit, too few figures) is not the value: the line
-that writes it is wrong, and says why, in the answer checker's terms."""
+"""A value a student wrote — a number or a vector, in an answer or a line of working — against
+the value it should be, under the number rule (:mod:`.numbers` judges each number): a point or
+a direction component by component, along another vector, of unit length to the digits written;
+and a working's values, exact or as decimals that pass the rule, so ``x = 1.66`` gets one verdict
+in a working and in an answer (a decimal that nearly passes is a slip, said in the answer
+checker's terms). Each decimal of a working is the answer reader's
+:class:`~solver.parse.answer.Written` (:func:`~solver.parse.working.written_at`)."""
 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Sequence
 from contextvars import ContextVar
 from decimal import Decimal
 from fractions import Fraction
@@ -17,12 +17,83 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ...core.exact import is_unit, same, sign, simplest
-from ...core.vector import Vec3
-from ...parse.working import Line, Places, Span, component_texts, written_at
-from ..marks import slack, unit_within
-from ..numbers import agree, approx, at_place, near_miss
-from ..rules import DIGITS, Rules
+from ..core.exact import is_unit, same, sign, simplest
+from ..core.vector import Vec3
+from ..parse.answer.pieces import Piece
+from ..parse.answer.written import Written
+from ..parse.working import Line, Places, Span, component_texts, written_at
+from .numbers import Kept, agree, approx, near_miss, slack
+from .numbers import same as same_constant
+from .rules import DIGITS, Rules
+
+_NORMED = Kept()
+
+
+def parallel(piece: Piece, target: Vec3, rules: Rules) -> int:
+    """1 when the piece points along ``target`` (any length), −1 when opposite, 0 otherwise.
+
+    Each component may be off by what its digits allow (its last place), no more.
+    """
+    if piece.kind != "point":
+        return 0
+    g: Vec3 = piece.value  # type: ignore[assignment]
+    if all(w.literal != "decimal" for w in piece.comps) and rules.by_digits:
+        if not (g.cross(target)).is_zero():
+            return 0
+        return 1 if approx(sp.expand(g.dot(target))) > 0 else -1
+    gs, norm_g = _normed(g)
+    ts, norm_t = _normed(target)
+    if norm_g == 0 or norm_t == 0:
+        return 0
+    u = [slack(w, rules) + Decimal("1e-30") for w in piece.comps]
+    for s in (1, -1):
+        k = s * norm_g / norm_t
+        if all(abs(a - k * b) <= e for a, b, e in zip(gs, ts, u, strict=True)):
+            return s
+    return 0
+
+
+def near_zero(piece: Piece, value: Callable[[Vec3], sp.Expr], bound: Decimal) -> bool:
+    """Whether ``value`` (zero on the object) is zero at the point, to the digits written."""
+    found = value(piece.value)  # type: ignore[arg-type]
+    if not found.is_Rational:
+        found = sp.expand(found)
+    if bound == 0:
+        return same_constant(found, sp.Integer(0))
+    return abs(approx(found)) <= bound
+
+
+def _normed(v: Vec3) -> tuple[list[Decimal], Decimal]:
+    """The decimals of ``v`` and their length, kept by the vector object (an answer's is
+    compared with each of the catalogue's wrong values; theirs are the exercise's)."""
+    kept = _NORMED.get(id(v))
+    if kept is None or kept[0] is not v:
+        ds = [approx(c) for c in v]
+        kept = _NORMED.put(id(v), (v, ds, sum(c * c for c in ds).sqrt()))  # its id its own
+    return kept[1], kept[2]
+
+
+def apart(p: Vec3, q: Vec3) -> Decimal:
+    """Σ|pᵢ − qᵢ| of two points in decimals (how far a wrong point is from a crossing)."""
+    a, b = _normed(p)[0], _normed(q)[0]
+    return abs(a[0] - b[0]) + abs(a[1] - b[1]) + abs(a[2] - b[2])
+
+
+def unit_length(piece: Piece, rules: Rules) -> bool:
+    """Whether the vector may be a unit vector, given the digits it is written to."""
+    return unit_within(piece.value, piece.comps, rules)  # type: ignore[arg-type]
+
+
+def unit_within(value: Vec3, comps: Sequence[Written], rules: Rules) -> bool:
+    """Whether ``value``, its components written as ``comps``, may be a unit vector to the
+    digits written (the answer's test, and a working's)."""
+    g = [approx(c) for c in value]
+    length = sum(c * c for c in g).sqrt()
+    bound = sum((slack(w, rules) * 2 * abs(c) for w, c in zip(comps, g, strict=True)))
+    return abs(length * length - 1) <= bound + Decimal("1e-30")
+
+
+# ----- a line of working's values ---------------------------------------------------------------
 
 Value = sp.Expr | Vec3
 
@@ -90,32 +161,6 @@ def near_misses(value: Value, exact: Value, places: Places) -> list[tuple[int | 
     return out
 
 
-def decimal_slip(d: Miss, step: str, given: str):
-    """The finding for a decimal that nearly passes the rule: why, in the answer checker's
-    terms (cut short, off in its last digit, too few figures …), with the exact value rounded
-    at the decimal's last place."""
-    from .findings import wrong
-
-    values = dict(d.reason)
-    why = values.pop("why")
-    key = {"truncated": "decimal-cut", "last-digit": "decimal-last"}.get(why, f"decimal-{why}")
-    return wrong(
-        key,
-        step,
-        given=given,
-        exact=d.exact,
-        places=d.places,
-        rounded=_fixed(d.exact, d.places),
-        **{k: v for k, v in values.items() if k not in ("exact", "given", "places")},
-    )
-
-
-def _fixed(value: sp.Expr, places: int) -> str:
-    """The exact value rounded to a decimal's places, as a sentence shows it (−0.380, 4.86)."""
-    shown = format(at_place(approx(value), Decimal(1).scaleb(-places)), "f")
-    return "−" + shown[1:] if shown.startswith("-") else shown
-
-
 def holds(op: str, value: sp.Expr, bound: sp.Expr) -> bool:
     """Whether ``value op bound`` is true (op one of <, >, <=, >=)."""
     s = sign(simplest(value - bound))
@@ -124,7 +169,7 @@ def holds(op: str, value: sp.Expr, bound: sp.Expr) -> bool:
 
 def may_be_unit(value: Vec3, places: Places) -> bool:
     """Whether a vector may be a unit vector to the digits it is written to (0.89, 0, −0.45 is
-    (2, 0, −1)/√5 to 2 figures), by the answer checker's test (:func:`~..marks.unit_within`)
+    (2, 0, −1)/√5 to 2 figures), by the answer checker's test (:func:`unit_within`)
     under the number rule in force."""
     if is_unit(value):
         return True
@@ -141,7 +186,7 @@ _NUMBER = re.compile(r"\s*[-−+]?\s*(\d+([.·]\d*)?|[.·]\d+)\s*")
 def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.Expr, ...] | None:
     """How far the value of an expression of decimals (``-0.4472(0.894, 0, -0.447) - L``) may
     be from the value it stands for, by the digits written: each decimal is known to its last
-    digit (the answer checker's slack, :func:`~..marks.slack`), carried through the expression
+    digit (the answer checker's slack, :func:`~.numbers.slack`), carried through the expression
     (to first order, with the square of the whole slack for the products), a bound per
     component. None for a number or a bracket of numbers written out (those are judged digit
     by digit, as an answer is), a line with ±, or an expression with no decimal in it."""
