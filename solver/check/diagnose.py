@@ -16,26 +16,26 @@ And follow-through credit: a part wrong, but right from the student's own earlie
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from decimal import ROUND_HALF_UP, Decimal
 from functools import lru_cache
 
 import sympy as sp
 
 from ..core.crossings import Line
 from ..core.entities import Ray
-from ..core.exact import sign, unit_vec
+from ..core.exact import unit_vec
 from ..core.raylines import t_through
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
-from ..words import noun, wording
+from ..words import noun
 from .marks import Context, Marked, number_how, on_ray, point_how, unit_length
-from .mistakes import T_SIGN, coordinate_variant, first, known_of, wrong_values
-from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, parallel, same, suggestion
+from .mistakes import T_SIGN, first, known_of, wrong_values
+from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, parallel, suggestion
 from .rules import Rules
+from .why import PLACES, along_ray, how_short, negated_root, off_coordinates, short_values
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers
 _POINT_LEVEL = ("few", "few-places", "truncated")
-PLACES = tuple(Decimal(1).scaleb(-k) for k in range(0, 5))
 
 
 def rounded(m: Marked, piece: Piece, target: Vec3 | sp.Expr, part: str, rules: Rules) -> bool:
@@ -91,37 +91,7 @@ def _rounded_at(w, e: sp.Expr) -> str:
     return format(at_place(approx(e), w.place), "f")
 
 
-def how_short(short: sp.Rational, exact: sp.Expr) -> str:
-    """'rounded' when ``short`` is ``exact`` rounded at its last digit, else 'cut short' (the
-    words of [rules]): a sentence names only what the number really was."""
-    d = approx(short).normalize()
-    place = Decimal(1).scaleb(min(d.as_tuple().exponent, 0))
-    key = "rounded" if at_place(approx(exact), place) == approx(short) else "cut"
-    return wording()["rules"][key]
-
-
 # ----- rounded too early, reproduced ------------------------------------------------------------
-
-
-@lru_cache(maxsize=4096)
-def short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
-    """``value`` rounded and cut short to 0–4 decimal places (each with two figures or more),
-    each once, as (how it is written, the exact Rational)."""
-    exact = approx(value)
-    out: list[tuple[str, sp.Rational]] = []
-    seen: set[Decimal] = set()
-    for place in PLACES:
-        for how in (ROUND_HALF_UP, ROUND_DOWN):
-            short = at_place(exact, place, how)
-            if short in seen:
-                continue
-            seen.add(short)
-            shown = str(short.normalize())
-            as_rational = sp.Rational(shown)
-            if same(as_rational, value) or len(shown.lstrip("-").strip("0.")) < 2:
-                continue
-            out.append((shown, as_rational))
-    return tuple(out)
 
 
 @lru_cache(maxsize=4096)
@@ -176,10 +146,12 @@ def coordinate(m: Marked, piece: Piece, target: Vec3, part: str, rules: Rules) -
     """Name the coordinates of a point (or components of a direction) that are wrong, and
     whether only their sign is (the catalogue's ``coordinate`` mistake)."""
     comps = list(zip(piece.comps, target, strict=True))
-    off = [i for i, (w, e) in enumerate(comps) if agree(w, e, rules) is None]
+    off, variant = off_coordinates(
+        lambda i: agree(comps[i][0], comps[i][1], rules) is not None,
+        lambda i: agree(comps[i][0].negated(), comps[i][1], rules) is not None,
+    )
     if not off:
         return
-    variant = coordinate_variant(off, lambda i: agree(comps[i][0].negated(), comps[i][1], rules))
     names = {} if variant == "all" else {"names": _names([AXES[i] for i in off])}
     m.add("coordinate", part, variant, given=piece.text, expected=target, **names)
 
@@ -187,8 +159,8 @@ def coordinate(m: Marked, piece: Piece, target: Vec3, part: str, rules: Rules) -
 def wrong_t(m: Marked, part: str, piece: Piece, expected: sp.Expr, rules: Rules) -> None:
     """A t that is not the root: the root but for its sign (the catalogue's ``T_SIGN``, the
     working's ``t-sign``), else simply a wrong value."""
-    negated = any(number_how(piece, w, rules) for w, _ in T_SIGN.wrong(expected))
-    variant = T_SIGN.variant if negated else "t"
+    negated = negated_root([expected], lambda w: bool(number_how(piece, w, rules)))
+    variant = T_SIGN.variant if negated is not None else "t"
     m.add("wrong-value", part, variant, given=piece.text, expected=expected)
 
 
@@ -307,16 +279,14 @@ def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context)
     found = ctx.graph.crossings
     if piece.kind != "point" or found is None or found.line is not Line.MEETS:
         return False  # a line that runs in the surface meets it at every t of a stretch
-    given_t = t_through(ctx.ray, piece.value) if isinstance(piece.value, Vec3) else None
-    if given_t is None:
-        return False
+    tried = ctx.graph.get("t tried", ())  # where the line meets its surfaces, extended
+    on = along_ray(ctx.ray, piece.value, found.items, tried)
     right_t = ctx.kept(("t through", target), lambda: t_through(ctx.ray, target))
-    if right_t is None or any(same(given_t, c.t) for c in found.items):
+    if on is None or right_t is None or on[1] == "crossing":
         return False
+    given_t, where = on
     at = {"at": given_t, "t": right_t, "shape": noun(getattr(ctx.shape, "kind", None))}
-    behind = sign(given_t) < 0  # the line's point, behind the ray's start: no point of the ray
-    tried = any(same(given_t, t) for t in ctx.graph.get("t tried", ()))  # its surface extended
-    variant = "at-t-behind" if behind else "at-t-tried" if tried else "at-t"
+    variant = {"behind": "at-t-behind", "tried": "at-t-tried"}.get(where, "at-t")
     m.add("not-on-object", part, variant, given=piece.text, **at)
     return True
 

@@ -260,17 +260,6 @@ def first(
     return None
 
 
-def coordinate_variant(off: list[int], negated: Callable[[int], bool]) -> str:
-    """The mistake of components ``off`` (their indices) of a point or a direction, as the
-    variant of the code ``coordinate``: 'sign' or 'sign-two' when one or two are right but for
-    their sign, '' or 'two' when one or two are wrong, 'all' when every one is."""
-    if len(off) >= 3:
-        return "all"
-    if all(negated(i) for i in off):
-        return "sign-two" if len(off) == 2 else "sign"
-    return "two" if len(off) == 2 else ""
-
-
 # ----- mistakes of an equation in t (only a working shows them: their code is their key) ----
 
 

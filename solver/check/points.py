@@ -30,6 +30,7 @@ from .diagnose import (
 )
 from .labels import SET, behind, repeats
 from .marks import Context, Item, Marked, number_how, on_ray, point_how
+from .why import not_first
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own
 #: (``Kind.words`` in the registry)
@@ -362,19 +363,17 @@ def _first(answer: Answer, ctx: Context, m: Marked, tg: Target) -> None:
 
 def diagnose_first(m: Marked, piece: Piece, first, tg: Target, name: str, ctx: Context) -> None:
     """Why a point given as the first hit is not it: the far root, behind the start, off …"""
-    roots = tg.roots
-    ray = ctx.solution.problem["ray"]
-    start = ray.origin
-    for hit in roots:
-        if hit is first or not point_how(piece, hit.point, ctx.rules):
-            continue
-        if not hit.ahead:
+    roots, ray = tg.roots, ctx.solution.problem["ray"]
+    start, at = ray.origin, first.point if first is not None else None
+    why = not_first(roots, at, lambda p: point_how(piece, p, ctx.rules) is not None)
+    if why is not None:
+        which, hit = why
+        if hit is not None and not hit.ahead:
             tg.add(m, "behind-start", name, "first", given=hit.point, t=hit.t, start=start)
-        elif first is not None:
+        elif which == "far":
             _far_root(m, name, start, first, hit)
-        return
-    if first is None:
-        tg.add(m, "hit-claimed", name, given=piece.text)
+        else:
+            tg.add(m, "hit-claimed", name, given=piece.text)
         return
     found = early(m, piece, ray, [h.t for h in roots], name, ctx.rules)
     if found is not None:

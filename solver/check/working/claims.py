@@ -12,7 +12,7 @@ from ...parse.working import Chain, Line, Words
 from . import expect as E
 from . import subjects as S
 from .chains import check_member
-from .fate import behind_start, contained, cross, hit, miss, no_root, touch
+from .fate import behind_start, contained, cross, hit, miss, touch
 from .findings import Finding, right, wrong
 from .numbers import holds
 from .space import facing, location, on_faces
@@ -141,7 +141,7 @@ def _clause_claims(
         out.append(_side("front" if words & FRONT else "behind", number, state))
     no_real = _no_real_root(words, state)
     if no_real:  # "no real roots", "sqrt of a negative": the line misses it
-        out.append(no_root(number, state))
+        out.append(miss(number, state, roots=True))
     if words & PARTS:
         pass  # "the ray is parallel to the caps and never crosses them": about the caps
     elif (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (

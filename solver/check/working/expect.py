@@ -9,13 +9,14 @@ from typing import Any
 import sympy as sp
 
 from ...core.crossings import Event
-from ...core.exact import T, nearest, same, sign, simplest, unit_vec
+from ...core.exact import T, same, sign, simplest, unit_vec
 from ...core.raylines import P
 from ...core.reflect import reflection
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Sym
 from ...parse.working import DERIVED, T_ENTRY, T_EXIT
 from ..graph import first_ahead
+from ..why import shortened
 from .state import DISCRIMINANT, PRODUCTS, State, X, Y, Z
 
 Value = sp.Expr | Vec3
@@ -159,15 +160,11 @@ def _point_at(arg: sp.Expr, state: State) -> Expect:
 
 
 def _root_for(arg: sp.Expr, state: State) -> sp.Expr | None:
-    """The root a t of the student's stands for, when it is a decimal near one (within 1%)
-    and not the root itself."""
-    roots = state.facts.t_values
-    if not roots or not any(same(arg, t) for t in state.t_values()):
+    """The root a t of the student's stands for, when it is that root rounded or cut short
+    (:func:`solver.check.why.shortened`, as a point rounded too early is found in an answer)."""
+    if not any(same(arg, t) for t in state.t_values()):
         return None
-    if any(same(arg, r) for r in roots) or not getattr(arg, "is_Rational", False):
-        return None
-    root = nearest(roots, arg)
-    return root if abs(float(root - arg)) <= 0.01 * max(1.0, abs(float(root))) else None
+    return shortened(arg, state.facts.t_values)
 
 
 def _parametric(state: State) -> Expect:

@@ -16,19 +16,39 @@ from .state import DISCRIMINANT, State, Stated
 BEHIND = V.MEANINGS["behind"]
 
 
-def miss(number: int, state: State) -> Finding:
+def miss(number: int, state: State, roots: bool = False) -> Finding:
+    """ "No intersection", or (``roots``) "no real roots", "the square root of a negative": a
+    miss claimed, judged by what the problem's crossings say (``Crossings.fate()``): the ray
+    misses (its line meets it nowhere, or only behind the start), or, for ``roots``, the line
+    itself meets it nowhere. Else right from the student's own values (their t all behind the
+    start, their equation with no real root (ahead), their own b² − 4ac < 0); else wrong, as
+    the answer checker's ``miss-claimed``: where the ray meets it, or that the roots are real
+    though only behind the start."""
     facts = state.facts
     state.claims.append(("miss", Stated(None, number, "no intersection")))
-    if facts.missed:  # what the ray does, from Crossings.fate()
+    fate = facts.fate()
+    if roots and facts.equation is None and "equation" not in facts and not facts.get("points"):
+        return right("note", "status")  # a problem with no equation in t (a mirror's)
+    if fate in (NOWHERE if roots else (*NOWHERE, "behind")):
         return right("follows-true", "status")
-    if state.tvals is not None and not any(sign(t) >= 0 for t in state.t_values()):
+    if not roots and state.tvals is not None and not any(sign(t) >= 0 for t in state.t_values()):
         return right("follows-own", "status", line=state.tvals.line)
-    if state.equation is not None and not _real(state):
-        return right("follows-own", "status", line=state.equation.line)
+    eq = state.equation
+    if eq is not None and not _roots(eq.value.expr, ahead=not roots):
+        return right("follows-own", "status", line=eq.line)
     disc = _negative_discriminant(state)
     if disc is not None:
         return right("follows-own", "status", line=disc)
+    if roots and fate == "behind":  # the line's points, all behind the start
+        points = tuple(c.point for c in facts.crossing_items)
+        return wrong(
+            "no-root-behind", "status", code="miss-claimed", points=points, shape=facts.noun
+        )
     return _meets(facts)
+
+
+#: what the ray does (``Crossings.fate()``) where its line meets the shape nowhere
+NOWHERE = ("misses", "parallel")
 
 
 def _negative_discriminant(state: State) -> int | None:
@@ -41,39 +61,13 @@ def _negative_discriminant(state: State) -> int | None:
     return None
 
 
-def no_root(number: int, state: State) -> Finding:
-    """ "No real roots", "the square root of a negative": the line never meets the shape, as
-    its equation in t (the problem's, or the student's own, or their own b² − 4ac) says; a miss
-    claimed, so wrong where the ray meets it as "it misses" is (the answer checker's
-    ``miss-claimed``), and where the line meets it only behind the start (the roots are real)."""
-    facts = state.facts
-    state.claims.append(("miss", Stated(None, number, "no intersection")))
-    true = facts.equation
-    if true is None and "equation" not in facts and not facts.get("points", ()):
-        return right("note", "status")  # a problem with no equation in t (a mirror's)
-    if true is not None and not _roots(true):
-        return right("follows-true", "status")
-    eq = state.equation
-    if eq is not None and not _roots(eq.value.expr):
-        return right("follows-own", "status", line=eq.line)
-    disc = _negative_discriminant(state)
-    if disc is not None:
-        return right("follows-own", "status", line=disc)
-    items = facts.crossing_items
-    if items and not any(c.ahead for c in items):  # the line's points, all behind the start
-        points = tuple(c.point for c in items)
-        return wrong(
-            "no-root-behind", "status", code="miss-claimed", points=points, shape=facts.noun
-        )
-    return _meets(facts)
-
-
-def _roots(e) -> bool:
-    """Whether an equation in t (left minus right) has a real root: 0 = −5, a parallel ray's,
-    has none, and 0 = 0 has every t."""
+def _roots(e, ahead: bool = False) -> bool:
+    """Whether an equation in t (left minus right) has a real root (``ahead``: one ≥ 0): 0 = −5,
+    a parallel ray's, has none, and 0 = 0 has every t."""
     if T not in e.free_symbols:
         return sign(simplest(e)) == 0
-    return bool(real_roots(e))
+    found = real_roots(e)
+    return any(sign(r) >= 0 for r in found) if ahead else bool(found)
 
 
 def _meets(facts) -> Finding:
@@ -136,11 +130,6 @@ def contained(number: int, state: State) -> Finding:
     if eq is not None and sign(simplest(eq.value.expr)) == 0:
         return right("follows-own", "status", line=eq.line)
     return wrong("contained-wrong", "status")
-
-
-def _real(state: State) -> bool:
-    roots = real_roots(state.equation.value.expr)  # type: ignore[union-attr]
-    return bool(roots) and any(sign(r) >= 0 for r in roots)
 
 
 def cross(number: int, state: State, alone: bool = False) -> list[Finding]:

@@ -8,11 +8,12 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ...core.exact import T, is_unit, same, unit_vec
-from ...core.raylines import P, t_through
+from ...core.raylines import P
 from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
-from ..mistakes import coordinate_variant, first, formula_slip, known_of, wrong_values
+from ..mistakes import first, formula_slip, known_of, wrong_values
+from ..why import along_ray, not_first, off_coordinates
 from .expect import Expect, multiple_of
 from .findings import Finding, wrong
 from .numbers import agrees, decimal_slip, near_misses
@@ -60,13 +61,12 @@ def compare(expect: Expect, given: Given, ref: Value | None = None) -> list[Find
     out = [decimal_slip(d, step, _part(given, i)) for i, d in found]
     near = {i for i, _ in found}
     if isinstance(ref, Vec3) and isinstance(given.value, Vec3):
-        off = [
-            i
-            for i in range(3)
-            if i not in near and not agrees(given.value[i], ref[i], _one(given.places, i))
-        ]
         value = given.value
-        variant = coordinate_variant(off, lambda i: same(-value[i], ref[i]))  # type: ignore[index]
+        off, variant = off_coordinates(
+            lambda i: agrees(value[i], ref[i], _one(given.places, i)),  # type: ignore[index]
+            lambda i: same(-value[i], ref[i]),  # type: ignore[index]
+            near,
+        )
         code = "coordinate" + (f".{variant}" if variant else "")
         if len(off) == 1:
             i = off[0]
@@ -227,14 +227,14 @@ def _point_role(expect: Expect, given: Given, state: State) -> list[Finding]:
         return []
     role = expect.kind.removeprefix("point-")
     start = facts.names.get("P0")
-    found = facts.crossings
-    crossing = next((c for c in found.items if same(c.point, value)), None) if found else None
     others = [p for p in facts.points if same(p, value)]
-    if role == "first" and facts.first is None:
-        return [wrong("first-none", "first", given=given.text)]
-    if role == "first" and crossing is not None and not crossing.ahead:  # the engine's fact
-        return [wrong("first-behind", "first", given=given.text, t=crossing.t, start=start)]
-    if role == "first" and crossing is not None:
+    why = not_first(facts.crossing_items, facts.first, lambda p: same(p, value))
+    if role == "first" and why is not None:  # read from the problem's crossings
+        which, crossing = why
+        if which == "none":
+            return [wrong("first-none", "first", given=given.text)]
+        if which == "behind":
+            return [wrong("first-behind", "first", given=given.text, t=crossing.t, start=start)]
         return [wrong("first-far", "first", given=given.text, first=facts.first, start=start)]
     if role == "first" and isinstance(start, Vec3) and same(value, start):
         return [
@@ -266,8 +266,9 @@ def _off_object(expect: Expect, given: Given, state: State) -> list[Finding]:
     facts, value = state.facts, given.value
     if facts.ray is None or not isinstance(value, Vec3) or not facts.points:
         return []
-    t = t_through(facts.ray, value)
-    if t is not None:
+    on = along_ray(facts.ray, value, facts.crossing_items)
+    if on is not None:
+        t = on[0]
         met = facts.get("points") or facts.points  # where it meets the shape itself
         named, at = expect.target if isinstance(expect.target, tuple) else (None, None)
         if named == "point" and at is not None and any(same(value, p) for p in met):  # P(1) =

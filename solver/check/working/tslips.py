@@ -23,6 +23,7 @@ from ...core.working import Dot, Listing, Norm, Scaled, Sym, Terms, eq
 from ...parse.answer.vocabulary import PLUS_MINUS
 from ...words import noun
 from ..mistakes import DIVIDED, EXPAND, MOVED, T_SIGN
+from ..why import negated_root
 from .findings import Finding, right, wrong
 from .numbers import agrees, decimal_slip, near_misses
 from .state import DISCRIMINANT, XYZ, State, Stated, TEquation, X, Y, Z
@@ -289,7 +290,7 @@ def _negated(values: list, places: list, texts: list, roots: tuple) -> list[tupl
     for v, p, text in zip(values, places, texts, strict=True):
         if any(agrees(v, r, p) for r in roots):
             continue
-        root = next((r for r in roots if any(same(v, n) for n, _ in T_SIGN.wrong(r))), None)
+        root = negated_root(roots, lambda w, v=v: same(v, w))
         if root is None:
             return []
         out.append((root, text))

@@ -12,7 +12,7 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
 from ...parse.working import T_ENTRY, Chain, Line, Words, places_of
 from ...printing import fmt
-from ..diagnose import how_short
+from ..why import how_short
 from .expect import own_plane_t
 from .findings import Finding, right, wrong
 from .numbers import agrees

@@ -1,0 +1,120 @@
+"""Why a value is wrong, decided once for answers and workings: which coordinates are off (and
+whether only their sign is), which root a t is but for its sign, where on the ray a point is,
+why a point is not the first hit (from the problem's crossings), and which root a decimal t is
+cut short or rounded from (rounded too early). Each checker matches the student's value under
+its number rule (the callables passed in) and says the finding in its own sentences
+(templates/steps-check.toml for an answer, templates/steps-working.toml for a line)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from functools import lru_cache
+
+import sympy as sp
+
+from ..core.crossings import Crossing
+from ..core.entities import Ray
+from ..core.exact import sign
+from ..core.raylines import t_through
+from ..core.vector import Vec3
+from ..words import wording
+from .mistakes import T_SIGN
+from .numbers import approx, at_place, same
+
+PLACES = tuple(Decimal(1).scaleb(-k) for k in range(0, 5))
+
+
+def off_coordinates(
+    right: Callable[[int], bool], negated: Callable[[int], bool], skip: Iterable[int] = ()
+) -> tuple[list[int], str]:
+    """The components of a point or a direction that are not ``right(i)`` (but for ``skip``,
+    said to be nearly right), and their variant of the code ``coordinate``: 'sign' or
+    'sign-two' when one or two are right but for their sign (``negated(i)``), '' or 'two' when
+    one or two are wrong, 'all' when every one is."""
+    left = set(skip)
+    off = [i for i in range(3) if i not in left and not right(i)]
+    if len(off) >= 3:
+        return off, "all"
+    if all(negated(i) for i in off):
+        return off, "sign-two" if len(off) == 2 else "sign"
+    return off, "two" if len(off) == 2 else ""
+
+
+def negated_root(roots: Iterable[sp.Expr], matches: Callable[[sp.Expr], bool]) -> sp.Expr | None:
+    """The root whose sign alone the student's t gets wrong (the catalogue's ``T_SIGN``):
+    ``matches(w)`` says whether their value is ``w`` under their checker's rule."""
+    return next((r for r in roots if any(matches(w) for w, _ in T_SIGN.wrong(r))), None)
+
+
+def not_first(
+    crossings: Iterable[Crossing], first: Vec3 | None, given: Callable[[Vec3], bool]
+) -> tuple[str, Crossing | None] | None:
+    """Why a point given as the first hit is not it, read from the problem's crossings: ('none',
+    c) the ray meets nothing ahead (c: the crossing behind the start the point is, if any),
+    ('behind', c) it is where the line meets the shape behind the ray's start, ('far', c) a
+    crossing further along the ray; None when it is none of these (``given(p)``: whether the
+    student's point is ``p``)."""
+    hit = next((c for c in crossings if c.point != first and given(c.point)), None)
+    if first is None:
+        return "none", hit
+    if hit is None:
+        return None
+    return ("behind" if not hit.ahead else "far"), hit
+
+
+def along_ray(
+    ray: Ray, point: Vec3, crossings: Iterable[Crossing], tried: Iterable[sp.Expr] = ()
+) -> tuple[sp.Expr, str] | None:
+    """Where a point the student gives is on the ray's line: its t, and 'crossing' (a t where
+    the line meets the shape), 'behind' (t < 0), 'tried' (where the line meets a surface the
+    shape's working tries, extended) or 'other'; None when it is off the line."""
+    t = t_through(ray, point)
+    if t is None:
+        return None
+    if any(same(t, c.t) for c in crossings):
+        return t, "crossing"
+    if sign(t) < 0:
+        return t, "behind"
+    return t, "tried" if any(same(t, u) for u in tried) else "other"
+
+
+# ----- rounded too early ------------------------------------------------------------------------
+
+
+@lru_cache(maxsize=4096)
+def short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
+    """``value`` rounded and cut short to 0–4 decimal places (each with two figures or more),
+    each once, as (how it is written, the exact Rational)."""
+    exact = approx(value)
+    out: list[tuple[str, sp.Rational]] = []
+    seen: set[Decimal] = set()
+    for place in PLACES:
+        for how in (ROUND_HALF_UP, ROUND_DOWN):
+            short = at_place(exact, place, how)
+            if short in seen:
+                continue
+            seen.add(short)
+            shown = str(short.normalize())
+            as_rational = sp.Rational(shown)
+            if same(as_rational, value) or len(shown.lstrip("-").strip("0.")) < 2:
+                continue
+            out.append((shown, as_rational))
+    return tuple(out)
+
+
+def how_short(short: sp.Rational, exact: sp.Expr) -> str:
+    """'rounded' when ``short`` is ``exact`` rounded at its last digit, else 'cut short' (the
+    words of [rules]): a sentence names only what the number really was."""
+    d = approx(short).normalize()
+    place = Decimal(1).scaleb(min(d.as_tuple().exponent, 0))
+    key = "rounded" if at_place(approx(exact), place) == approx(short) else "cut"
+    return wording()["rules"][key]
+
+
+def shortened(value: sp.Expr, roots: Iterable[sp.Expr]) -> sp.Expr | None:
+    """The root a decimal t is written short for: the root it is rounded or cut short from
+    (:func:`short_values`), the one test of a t rounded too early for answers and workings."""
+    if not getattr(value, "is_Rational", False):
+        return None
+    return next((r for r in roots if any(s == value for _, s in short_values(r))), None)
