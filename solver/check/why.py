@@ -112,9 +112,18 @@ def how_short(short: sp.Rational, exact: sp.Expr) -> str:
     return wording()["rules"][key]
 
 
-def shortened(value: sp.Expr, roots: Iterable[sp.Expr]) -> sp.Expr | None:
+def shortened(value: sp.Expr, roots: Iterable[sp.Expr], near: bool = False) -> sp.Expr | None:
     """The root a decimal t is written short for: the root it is rounded or cut short from
-    (:func:`short_values`), the one test of a t rounded too early for answers and workings."""
+    (:func:`short_values`), the one test of a t rounded too early for answers and workings;
+    with ``near``, or the root it is one unit out from in its last place (t = 1.179 for
+    1.1784…: a slip, but the t the student goes on to work with)."""
     if not getattr(value, "is_Rational", False):
         return None
-    return next((r for r in roots if any(s == value for _, s in short_values(r))), None)
+    roots = tuple(roots)
+    found = next((r for r in roots if any(s == value for _, s in short_values(r))), None)
+    places = approx(value).normalize().as_tuple().exponent
+    if found is not None or not near or not isinstance(places, int) or places >= 0:
+        return found  # near: a decimal, one unit of its last place from a root, not the root
+    unit = Decimal(1).scaleb(places)
+    near_root = (r for r in roots if not same(r, value) and abs(approx(r) - approx(value)) <= unit)
+    return next(near_root, None)

@@ -160,11 +160,12 @@ def _point_at(arg: sp.Expr, state: State) -> Expect:
 
 
 def _root_for(arg: sp.Expr, state: State) -> sp.Expr | None:
-    """The root a t of the student's stands for, when it is that root rounded or cut short
-    (:func:`solver.check.why.shortened`, as a point rounded too early is found in an answer)."""
+    """The root a t of the student's stands for, when it is that root rounded or cut short (as
+    a point rounded too early is found in an answer), or one unit out in its last place
+    (:func:`solver.check.why.shortened`)."""
     if not any(same(arg, t) for t in state.t_values()):
         return None
-    return shortened(arg, state.facts.t_values)
+    return shortened(arg, state.facts.t_values, near=True)
 
 
 def _parametric(state: State) -> Expect:
