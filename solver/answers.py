@@ -11,6 +11,7 @@ from typing import Any
 import sympy as sp
 
 from . import parse, problems
+from .core.crossings import Line
 from .core.exact import T, sign
 from .core.results import Solution
 from .core.shapes.sphere_working import quadratic
@@ -125,7 +126,7 @@ def expected(solution: Solution, name: str) -> Any:
         "point": lambda: hit.point,
         "side": lambda: r.side,
         "n_dot_v": lambda: r.n_dot_v,
-        "status": lambda: r.status,
+        "status": lambda: getattr(r, "status", None) or _LINE_STATUS[r.crossings.line],
         "entry_t": lambda: r.entry.t,
         "exit_t": lambda: r.exit.t,
         "entry": lambda: r.entry.point,
@@ -147,6 +148,17 @@ def expected(solution: Solution, name: str) -> Any:
         "normal_divisor": lambda: p["sphere"].radius,
     }
     return table[name]()
+
+
+#: the status of a result record that has none of its own (a shape's added with its crossings
+#: alone): the line's, as the built-in shapes' records say it
+_LINE_STATUS = {
+    Line.MEETS: "hit",
+    Line.MISSES: "miss",
+    Line.PARALLEL: "parallel",
+    Line.LIES_IN: "contained",
+    Line.ALONG: "along",
+}
 
 
 def _poly(coefficients: tuple[sp.Expr, sp.Expr, sp.Expr]) -> sp.Expr:

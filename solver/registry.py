@@ -158,9 +158,10 @@ class Kind:
     #: templates/steps-check.toml), where it has its own; else any shape's, with its name
     words: Mapping[str, str] | None = None
     #: its practice generators, 'module:function' in solver/practice (a ray and the shape; a
-    #: ray reflected off it), or "" for none: data, read by solver.practice, never imported here
-    practice: str = ""
-    practice_reflect: str = ""
+    #: ray reflected off it), or "" for none: data, read by solver.practice, never imported here;
+    #: a shape registered at run time (a plug-in, a test) gives the function ``draw(d, level)``
+    practice: str | Callable[..., Any] = ""
+    practice_reflect: str | Callable[..., Any] = ""
     #: its entries in the accuracy study, 'module:NAME' in solver/numeric/kinds (a ray and the
     #: shape; a ray reflected off it), or "" for none: data, read by solver.numeric.kinds
     study: str = ""
@@ -269,9 +270,9 @@ SHAPES: dict[str, Kind] = {
 MIRROR_PRACTICE = "reflect:draw"
 
 
-def practice_kinds() -> dict[str, tuple[str, str]]:
+def practice_kinds() -> dict[str, tuple[Any, str]]:
     """Every kind of problem a practice set can be drawn for: (its generator, 'module:function'
-    in solver/practice, and the notes' section). A shape's come from its registration, a
+    in solver/practice or the function, and the notes' section). A shape's come from its registration, a
     reflection off it from ``practice_reflect``; the mirror is §1.4's."""
     out = {k: (s.practice, s.section.lstrip("§")) for k, s in SHAPES.items() if s.practice}
     out["reflect"] = (MIRROR_PRACTICE, "1.4")

@@ -6,20 +6,28 @@ of kinds anywhere else to add it to. What it does not reach (float and adaptive 
 need its float forms; practice sheets, which draw problems of the notes' kinds; scenes, which
 read objects through their own readers) is said in docs/adding-a-shape.md."""
 
+# ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
 
+import dataclasses
 import json
+import re
 from dataclasses import dataclass
+from fractions import Fraction
 
+import numpy as np
 import pytest
 import sympy as sp
 import typer
 from typer.testing import CliRunner
 
-from solver import api, problems, registry, words
+from solver import api, practice, problems, registry, words
+from solver.answers import read
 from solver.check.graph import graph_of
 from solver.check.working import Session, check_working
 from solver.cli import solve as solve_cli
+from solver.core import bounded as cb
+from solver.core import floats as cf
 from solver.core.crossings import Crossings, Line
 from solver.core.derivation import Working
 from solver.core.entities import Ray
@@ -31,6 +39,15 @@ from solver.core.vector import Vec3
 from solver.core.working import Listing, Sym, eq
 from solver.errors import ParseError
 from solver.parse import parse_number, parse_vector
+from solver.practice import build as practice_build
+from solver.practice import key, text
+from solver.practice.draft import Draft, vec
+from solver.scene import parse_scene, trace_pixel, trace_scene
+from solver.scene.picture import render_rgb8
+from solver.scene.png import to_rgb8
+from solver.scene.trace import trace
+
+LIES_IN, PARALLEL = cf.LINES.index(Line.LIES_IN), cf.LINES.index(Line.PARALLEL)
 
 
 @dataclass(frozen=True)
@@ -79,6 +96,75 @@ class Disc:
     def outline(self, ray: Ray, found: Crossings):
         return self.plane.outline(ray, self.plane.crossings(ray))
 
+    def extent(self):
+        return (self.centre,), sp.sqrt(self.r2)
+
+    def floats(self, dtype=None) -> DiscFloats:
+        return DiscFloats(self)
+
+    def bounded(self) -> DiscBounded:
+        return DiscBounded(self)
+
+
+class DiscFloats:
+    """The disc in float64: its plane's form, then |P − C|² ≤ r² (a rim within the rounding
+    is named 'edge'); a line in its plane is parallel to it, as exactly."""
+
+    m = 1
+
+    def __init__(self, disc: Disc):
+        self.plane = disc.plane.floats()
+        self.c, self.r2 = cf.vec(disc.centre), float(disc.r2)
+        self.near = True
+
+    def hits(self, O, D, leaving=None, part=None):
+        O, D = cf.rows(O), cf.rows(D)
+        self.plane.near = self.near
+        out = self.plane.hits(O, D, leaving, part)
+        d2 = cf.dot(O + out.t[:, :1] * D - self.c, O + out.t[:, :1] * D - self.c)
+        meets = out.line == cf.LINES.index(Line.MEETS)
+        outside = meets & (d2 > self.r2)
+        out.t[:, 0] = np.where(outside, np.nan, out.t[:, 0])
+        out.event[:, 0] = np.where(outside, cf.NONE, out.event[:, 0])
+        out.line[:] = np.where(outside, cf.LINES.index(Line.MISSES), out.line)
+        out.line[:] = np.where(out.line == LIES_IN, PARALLEL, out.line)
+        if self.near:
+            rim = meets & (np.abs(d2 - self.r2) <= cf.NEAR * (d2 + self.r2))
+            out.why = cf.near(out.why, rim, "edge")
+        return out
+
+    def normals(self, P, part):
+        return self.plane.normals(P, part)
+
+
+class DiscBounded:
+    """The same in bounded floats: certain unless the sign of |P − C|² − r² is not ('part')."""
+
+    m = 1
+
+    def __init__(self, disc: Disc):
+        self.plane = disc.plane.bounded()
+        self.c, self.r2 = cb.bvec(disc.centre), cb.bounded(disc.r2)
+
+    def hits(self, O, D, leaving=None, part=None):
+        h = self.plane.hits(O, D, leaving, part)
+        offset = O + D.scale(cb.Bounded(h.t.v[:, 0], h.t.e[:, 0])) - self.c
+        s = cb.sign3(offset.dot(offset) - self.r2)
+        meets = h.line == cf.LINES.index(Line.MEETS)
+        outside, unsure = meets & (s == 1), meets & (s == 2)
+        line = np.where(outside, cf.LINES.index(Line.MISSES), h.line)
+        return cb.BoundedHits(
+            cb.Bounded(np.where(outside[:, None], np.nan, h.t.v), h.t.e),
+            np.where(outside[:, None], cf.NONE, h.event),
+            h.part,
+            np.where(line == LIES_IN, PARALLEL, line),
+            h.certain & ~unsure,
+            np.where(h.certain & unsure, "part", h.why),
+        )
+
+    def normals(self, P, part):
+        return self.plane.normals(P, part)
+
 
 def parse_disc(text: str) -> Disc:
     """'centre (0, 0, 0) normal (0, 0, 1) radius² 4' (no eval: the parser's own readers)."""
@@ -108,6 +194,37 @@ def conclude(w: Working, ray: Ray, disc: Disc, result: DiscResult) -> None:
     fate_step(w, ray, result.crossings)
 
 
+#: the cases of a practice set of discs at each level (as docs/practice.md gives the shapes')
+CASES = {
+    "easy": ("inside",),
+    "notes": ("inside", "rim"),
+    "hard": ("inside", "rim", "outside", "behind"),
+}
+
+
+def draw_disc(d, level: str) -> Draft | None:
+    """A disc problem built backwards from its answer: a centre C, a normal along an axis, a
+    radius r, the point Q where the ray meets its plane (inside the disc, on its rim, or beyond
+    it), a direction v and t; the start is P0 = Q − t·v (reversed, for the line's crossing
+    behind the start)."""
+    case = d.choice(CASES[level])
+    axis = d.below(3)
+    c = [d.between(-3, 3) for _ in range(3)]
+    r = d.between(2, 4)
+    q = list(c)
+    q[(axis + 1) % 3] += d.sign() * {"inside": d.below(r), "rim": r}.get(case, r + 1)
+    v = [d.between(-2, 2) for _ in range(3)]
+    v[axis] = d.nonzero(-2, 2)
+    t = Fraction(d.between(1, 4)) if level == "easy" else Fraction(d.between(1, 8), 2)
+    p0 = [a - t * b for a, b in zip(q, v, strict=True)]
+    if case == "behind":
+        v = [-b for b in v]
+    normal = [int(i == axis) for i in range(3)]
+    disc = f"centre {text.vector(c)} normal {text.vector(normal)} radius² {r * r}"
+    inputs = {"ray": text.ray(p0, v), "disc": disc}
+    return Draft(case, inputs, {"first": vec(*q) if case in ("inside", "rim") else "none"})
+
+
 DISC = "centre (0, 0, 0) normal (0, 0, 1) radius² 4"
 RAY = "(1, 0, 5) + t(0, 0, -1)"
 WORDS = {
@@ -118,14 +235,45 @@ WORDS = {
         "reflect-disc-no-hit": "The ray never meets the disc, so nothing is reflected.",
     },
     "shape-nouns": {"disc": "disc"},
+    "practice-questions": {"disc": "Find where the ray {ray} meets the disc {typed_disc}."},
+    "practice-titles": {"disc": "a ray and a disc"},
 }
+COIN = """
+[[object]]
+name = "coin"
+disc = "centre (0, 0, 0) normal (0, 0, 1) radius² 4"
+material = "mirror"
+"""
+FLOOR = """
+[[object]]
+name = "floor"
+plane = "z = -3"
+colour = [0.9, 0.1, 0.1]
+"""
+SCENE = f"""
+ray = "{RAY}"
+max_bounces = 2
+[camera]
+eye = "(0, 3, 12)"
+look_at = "(0, 0, 0)"
+[[light]]
+position = "(4, 6, 6)"
+{COIN}{FLOOR}"""
 
 
 @pytest.fixture
 def disc():
     """The disc registered (its one line) and its words added, then taken out again."""
     kind = registry.Kind(
-        "disc", Disc, parse_disc, solve_disc, conclude, DISC, RAY, "Where a ray meets a disc"
+        "disc",
+        Disc,
+        parse_disc,
+        solve_disc,
+        conclude,
+        DISC,
+        RAY,
+        "Where a ray meets a disc",
+        practice=draw_disc,
     )
     table = words.wording()
     saved = {k: dict(v) for k, v in table.items()}
@@ -142,17 +290,28 @@ def disc():
         problems.KINDS.update(before[1])
         table.clear()
         table.update(saved)
+        practice_build.forget()
 
 
 def _app(kind) -> typer.Typer:
+    """The disc's command and ``reflect``, built as the raysolve app builds them."""
     app = typer.Typer()
     solve_cli._shape_command(app, kind)
+    solve_cli._reflect_command(app)
     return app
 
 
-def _run(kind, *args: str, input: str | None = None):
-    base = ["--ray", RAY, "--disc", DISC]
+def _run(kind, *args: str, input: str | None = None, ray: str = RAY):
+    base = ["disc", "--ray", ray, "--disc", DISC]
     return CliRunner().invoke(_app(kind), [*base, *args], input=input)
+
+
+def _raysolve(*args: str, input: str | None = None):
+    """The raysolve app itself (its practice, check, tutor, export, trace and render read the
+    registry when they run)."""
+    from solver.cli.app import app
+
+    return CliRunner().invoke(app, list(args), input=input)
 
 
 def test_the_command_solves_it_with_every_exact_output(disc, tmp_path):
@@ -174,7 +333,77 @@ def test_the_command_solves_it_with_every_exact_output(disc, tmp_path):
     assert (tmp_path / "disc.svg").read_text(encoding="utf-8").startswith("<?xml")
 
 
-def test_float_modes_need_its_float_forms(disc):
+#: rays and what the exact engine finds: (ray, fate, t, point)
+RAYS = [
+    (RAY, "hits", 5, (1, 0, 0)),  # from the front, inside the disc
+    ("(1, 0, -2) + t(0, 1/2, 1)", "hits", 2, (1, 1, 0)),  # from the back
+    ("(1, 0, -1) + t(0, 0, -1)", "behind", -1, (1, 0, 0)),  # the line's, behind the start
+    ("(3, 0, 5) + t(0, 0, -1)", "misses", None, None),  # its plane, beyond the radius
+    ("(1, 0, 5) + t(1, 0, 0)", "parallel", None, None),
+]
+
+
+@pytest.mark.parametrize(("ray", "fate", "t", "point"), RAYS)
+def test_json_in_every_mode_gives_the_exact_values(disc, ray, fate, t, point):
+    exact = api.solve_text("disc", ray=ray, disc=DISC).result.crossings
+    assert exact.fate() == fate
+    assert [c.t for c in exact] == ([] if t is None else [t])
+    assert [c.point for c in exact] == ([] if point is None else [Vec3(*point)])
+    for mode in ("exact", "float", "adaptive"):
+        done = _run(disc, "--mode", mode, "--json", ray=ray)
+        assert done.exit_code == 0, done.output
+        data = json.loads(done.stdout)
+        assert data["ray"] == fate
+        assert [c["where"] for c in data["crossings"]] == [c.where.value for c in exact]
+        assert [c["event"] for c in data["crossings"]] == [c.event.value for c in exact]
+        if mode == "exact":
+            assert [c["t"] for c in data["crossings"]] == [str(c.t) for c in exact]
+            assert [c["point"] for c in data["crossings"]] == [
+                [str(x) for x in c.point] for c in exact
+            ]
+            continue
+        assert data["mode"]["mode"] == mode and data["mode"]["fell_back"] is False
+        assert data["steps"][0]["key"] == f"mode-{mode}"
+        for got, want in zip(data["crossings"], exact, strict=True):
+            assert got["t_float"] == pytest.approx(float(want.t), abs=1e-12)
+            assert got["point_float"] == pytest.approx([float(x) for x in want.point], abs=1e-12)
+
+
+def test_on_its_rim_float_says_it_is_unsure_and_adaptive_asks_the_exact_engine(disc):
+    rim = "(2, 0, 5) + t(0, 0, -1)"  # |P − C|² = r² exactly: it meets the disc, on its edge
+    assert api.solve_text("disc", ray=rim, disc=DISC).result.crossings.first_hit.point == Vec3(
+        2, 0, 0
+    )
+    floats = json.loads(_run(disc, "--mode", "float", "--json", ray=rim).stdout)
+    assert floats["mode"]["uncertain"] == ["edge"]
+    assert floats["first_hit"]["point_float"] == [2.0, 0.0, 0.0]
+    adaptive = json.loads(_run(disc, "--mode", "adaptive", "--json", ray=rim).stdout)
+    assert adaptive["mode"] == {
+        "mode": "adaptive",
+        "fell_back": True,
+        "reason": "part",
+        "bound": None,
+    }
+    assert adaptive["first_hit"]["point"] == ["2", "0", "0"]
+
+
+@pytest.mark.parametrize("mode", ["float", "adaptive"])
+def test_a_float_mode_never_calls_the_exact_engine(disc, mode, monkeypatch):
+    def boom(*args, **kw):
+        raise AssertionError("solved exactly in a float mode")
+
+    monkeypatch.setitem(registry.SHAPES, "disc", dataclasses.replace(disc, solve=boom))
+    monkeypatch.setattr(Disc, "crossings", boom)
+    monkeypatch.setattr(Plane, "crossings", boom)
+    for kind in ("disc", "reflect-disc"):
+        solution = api.solve_text(kind, mode=mode, ray=RAY, disc=DISC)
+        assert solution.derivation.steps[0].key == f"mode-{mode}"
+    assert [float(c) for c in solution.result.reflected] == [0.0, 0.0, 1.0]
+
+
+def test_without_float_forms_a_float_mode_says_so(disc, monkeypatch):
+    monkeypatch.delattr(Disc, "floats")
+    monkeypatch.delattr(Disc, "bounded")
     for mode in ("float", "adaptive"):
         done = _run(disc, "--mode", mode, "--json")
         assert done.exit_code == 2
@@ -225,9 +454,159 @@ def test_a_reflection_off_it(disc):
     assert [c.verdict for c in check.lines] == ["follows", "follows"]
 
 
+@pytest.mark.parametrize("mode", ["exact", "float", "adaptive"])
+def test_the_reflect_command_takes_it_as_the_mirror_in_every_mode(disc, mode):
+    ray = "(1, 0, -2) + t(0, 1/2, 1)"  # from the back: R = v/|v| turned about the normal
+    done = CliRunner().invoke(
+        _app(disc), ["reflect", "--ray", ray, "--disc", DISC, "--mode", mode, "--json"]
+    )
+    assert done.exit_code == 0, done.output
+    out = json.loads(done.stdout)
+    exact = api.solve_text("reflect", ray=ray, disc=DISC).result
+    assert exact.reflected == Vec3(0, 1 / sp.sqrt(5), -2 / sp.sqrt(5))
+    assert out["status"] == "reflected"
+    if mode == "exact":
+        assert out["reflected"] == [str(c) for c in exact.reflected]
+    else:
+        assert out["reflected_float"] == pytest.approx([float(c) for c in exact.reflected])
+
+
 def test_its_answer_form_gives_the_key_and_the_moodle_blanks(disc):
     solution = api.solve_text("disc", ray=RAY, disc=DISC)
     form = problems.of("disc").answer
     assert form.sentence(solution)[0] == "shape-hits"
     asks = form.blanks(solution)
     assert [a.vector for a in asks] == [Vec3(1, 0, 0)]
+
+
+# --- practice: its generator, through the registry ---------------------------------------
+
+
+def _key_is_right(ex) -> None:
+    """The key's parts are what the exact engine finds for the input, and what the disc's own
+    geometry says: the first point is on the ray ahead, in the disc's plane, within its radius."""
+    solution = api.solve_text("disc", **ex.input)
+    found = solution.result.crossings
+    assert ex.answer == key.texts(key.parts(solution))
+    disc = solution.problem["disc"]
+    ray = solution.problem["ray"]
+    first = read("first", ex.answer["first"])
+    if first == "none":
+        assert ex.answer["status"] == "miss"
+        assert found.first_hit is None
+        return
+    assert ex.answer["status"] == "hit"
+    (t,) = read("roots", ex.answer["roots"])
+    assert t > 0 and ray.origin + ray.direction * t == first
+    assert disc.normal.dot(first - disc.centre) == 0
+    assert (first - disc.centre).norm2() <= disc.r2
+    assert found.first_hit.point == first and found.first_hit.t == t
+
+
+def test_a_practice_set_of_discs_at_every_level(disc):
+    assert "disc" in practice.kinds()
+    cases = {}
+    for level in ("easy", "notes", "hard"):
+        for ex in practice.practice_set("disc", level, seed=3, count=8):
+            assert ex.kind == "disc" and ex.id.startswith(f"practice-disc-{level}-s3-")
+            _key_is_right(ex)
+            assert practice.lookup(ex.id).input == ex.input  # the id rebuilds it
+            cases.setdefault(level, set()).add(ex.answer["status"])
+    assert cases["easy"] == {"hit"} and cases["hard"] == {"hit", "miss"}
+    first = practice.problem("disc", "easy", 1, 1)
+    assert first.input == {
+        "ray": "(0, 2, -1) + t(-2, 2, -1)",
+        "disc": "centre (-2, 3, -2) normal (1, 0, 0) radius² 4",
+    }
+    assert first.answer == {
+        "status": "hit",
+        "roots": "1",
+        "points": "(-2, 4, -2)",
+        "first": "(-2, 4, -2)",
+    }
+    assert first.question == (
+        "Find where the ray P = (0, 2, −1) + t(−2, 2, −1) meets the disc centre (−2, 3, −2) "
+        "normal (1, 0, 0) radius² 4."
+    )
+
+
+def test_the_practice_command_prints_a_sheet_and_its_key(disc, tmp_path):
+    done = _raysolve("practice", "disc", "--count", "3", "--seed", "1", "--level", "easy", "--json")
+    assert done.exit_code == 0, done.output
+    sheet = json.loads(done.stdout)
+    assert sheet["kind"] == "disc"
+    assert [p["id"] for p in sheet["problems"]] == [f"practice-disc-easy-s1-{i}" for i in (1, 2, 3)]
+    assert sheet["problems"][0]["answer"]["first"] == "(-2, 4, -2)"
+    assert sheet["problems"][0]["summary"] == (
+        "Answer: the ray meets the disc first at (-2, 4, -2) (t = 1)."
+    )
+    for p in sheet["problems"]:
+        _key_is_right(practice.lookup(p["id"]))
+    answers = tmp_path / "key.md"
+    sheet_md = tmp_path / "sheet.md"
+    args = ("practice", "disc", "--count", "2", "--seed", "1", "--level", "easy")
+    done = _raysolve(*args, "-o", str(sheet_md), "--answers", str(answers), "--no-diagrams")
+    assert done.exit_code == 0, done.output
+    assert sheet_md.read_text(encoding="utf-8").splitlines()[3] == (
+        r"   Find where the ray $\vec{P} = (0, 2, -1) + t(-2, 2, -1)$ meets the disc centre "
+        "(−2, 3, −2) normal (1, 0, 0) radius² 4."
+    )
+    key_md = answers.read_text(encoding="utf-8")
+    assert "**Answer: the ray meets the disc first at $(-2, 4, -2)$ (t = $1$).**" in key_md
+
+
+def test_its_practice_ids_go_through_check_tutor_generate_and_the_moodle_export(disc):
+    pid = "practice-disc-easy-s1-1"
+    assert _raysolve("check", pid, "(-2, 4, -2)").exit_code == 0
+    wrong = _raysolve("check", pid, "(-2, 4, -1)")
+    assert wrong.exit_code == 1 and "the z-coordinate is wrong" in wrong.output
+    tutored = _raysolve("tutor", pid, "--plain", input="t = 1\nP = (-2, 4, -2)\n")
+    assert tutored.exit_code == 0, tutored.output
+    assert "Answer: (-2, 4, -2)." in tutored.output
+    generated = _raysolve("generate", pid, "-f", "md", "--no-diagrams")
+    assert "The ray itself meets it first at $(-2, 4, -2)$, when t = $1$." in generated.output
+    for args in ([pid], ["--practice", "disc", "--level", "easy", "--seed", "1", "--count", "1"]):
+        quiz = _raysolve("export", "moodle", *args, "--solution", "text")
+        assert quiz.exit_code == 0, quiz.output
+        blanks = re.findall(r"\{1:NUMERICAL:=(-?\d+):0#", quiz.output)
+        assert blanks == ["-2", "4", "-2"]  # the point where the ray meets it
+
+
+# --- scenes: read through its registry line, traced through its forms ---------------------
+
+
+def test_a_scene_with_a_disc_traced_in_every_mode(disc, tmp_path):
+    sc = parse_scene(SCENE)
+    assert [p.shape.kind for p in sc.primitives] == ["disc", "plane"]
+    exact = api.solve_text("disc", ray=RAY, disc=DISC).result.crossings.first_hit
+    traced = trace_scene(sc)
+    first, back = traced.segments[0], traced.segments[1]
+    assert first.hit.name == "coin" and (first.t, first.point) == (exact.t, exact.point)
+    assert first.normal == Vec3(0, 0, 1) and back.direction == Vec3(0, 0, 1)
+    assert back.hit is None  # straight back up, past the floor below
+    for mode in ("float", "adaptive"):
+        got = trace(sc, sc.ray, mode)
+        assert got.fallback is None
+        assert [s.hit.name if s.hit else None for s in got.segments] == ["coin", None]
+        assert float(got.segments[0].t) == float(exact.t)
+    path = tmp_path / "coin.toml"
+    path.write_text(SCENE, encoding="utf-8")
+    out = json.loads(_raysolve("trace", str(path), "--json").stdout)
+    assert (out["segments"][0]["hit"], out["segments"][0]["t"]) == ("coin", "5")
+
+
+def test_a_scene_with_a_disc_renders_it(disc, tmp_path):
+    sc = parse_scene(SCENE)
+    picture = render_rgb8(sc, (9, 9))
+    centre = trace_pixel(sc, 4, 4, (9, 9))  # towards (0, 0, 0), the disc's centre
+    assert centre.segments[0].hit.name == "coin"
+    assert centre.segments[0].point == Vec3(0, 0, 0)
+    assert (picture[4, 4] == to_rgb8(np.array([float(c) for c in centre.colour]))).all()
+    floor = trace_pixel(parse_scene(SCENE.replace(COIN, "")), 4, 4, (9, 9))
+    assert floor.segments[0].hit.name == "floor"  # without the disc, that pixel is the floor's
+    assert floor.colour != centre.colour
+    path = tmp_path / "coin.toml"
+    path.write_text(SCENE, encoding="utf-8")
+    done = _raysolve("render", str(path), "-o", str(tmp_path / "coin.png"), "--size", "9x9")
+    assert done.exit_code == 0, done.output
+    assert (tmp_path / "coin.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

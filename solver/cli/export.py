@@ -12,7 +12,7 @@ from ..errors import RaysolveError, shown
 from ..fileout import check_outputs, write_atomic
 from ..words import message
 from .common import console, friendly
-from .practice import Kind, Level, check_student  # a practice set's options, said once
+from .practice import KINDS, Level, check_student  # a practice set's options, said once
 
 EPILOG = (
     "Examples: raysolve export moodle --all -o notes.xml ; "
@@ -37,7 +37,8 @@ def moodle(
     ] = None,
     all_: Annotated[bool, typer.Option("--all", help="Every exercise of the catalogue.")] = False,
     practice: Annotated[
-        Kind | None, typer.Option("--practice", help="A practice set of this kind.")
+        str | None,
+        typer.Option("--practice", click_type=KINDS, help="A practice set of this kind."),
     ] = None,
     level: Annotated[
         Level, typer.Option("--level", help="The practice set's level.")
@@ -88,7 +89,7 @@ def moodle(
             raise RaysolveError(f"--count must be from 1 to 50, not {count}")
         from ..practice import practice_set
 
-        chosen += practice_set(practice.value, level.value, seed, count, student)
+        chosen += practice_set(practice, level.value, seed, count, student)
     if not chosen:
         raise RaysolveError("say what to export: exercise ids, --all, or --practice KIND")
     if output is not None and output.suffix.lower() != ".xml":

@@ -11,7 +11,7 @@ import typer
 
 from ..errors import RaysolveError, shown
 from ..fileout import check_outputs, write_all
-from ..practice import KINDS, MAX_SEED, practice_set, student_tag
+from ..practice import MAX_SEED, kinds, practice_set, student_tag
 from .common import JsonOpt, PlainOpt, console, err_console, friendly, print_json
 from .options import DocFormat, implied_format
 
@@ -23,8 +23,37 @@ EPILOG = (
 )
 
 
-#: the kinds of a practice set, as the registry finds them (each with a generator)
-Kind = StrEnum("Kind", {k.replace("-", "_"): k for k in KINDS})
+def _choice() -> type:
+    """The choice type of the click typer runs on: typer's own (it carries its click since
+    0.2x), else click's, as :func:`.common._click_exception` finds its exceptions."""
+    try:
+        from typer._types import TyperChoice
+
+        return TyperChoice
+    except ImportError:  # an older typer, on click itself
+        import click
+
+        return click.Choice
+
+
+class _Kinds(_choice()):  # type: ignore[misc]
+    """The kinds of a practice set, as the registry finds them (each with a generator) when
+    the command runs, so a shape registered at run time is one."""
+
+    def __init__(self) -> None:
+        super().__init__((), case_sensitive=True)
+
+    @property
+    def choices(self) -> tuple[str, ...]:
+        return kinds()
+
+    @choices.setter
+    def choices(self, _: object) -> None:
+        pass
+
+
+#: the choice of a practice set's kind (``practice KIND``, ``export moodle --practice KIND``)
+KINDS = _Kinds()
 
 
 class Level(StrEnum):
@@ -94,7 +123,7 @@ def register(app: typer.Typer) -> None:
     @app.command(epilog=EPILOG)
     @friendly
     def practice(
-        kind: Annotated[Kind, typer.Argument(help="What the problems are about.")],
+        kind: Annotated[str, typer.Argument(click_type=KINDS, help="What the problems are about.")],
         count: Annotated[
             int, typer.Option("--count", "-n", min=1, max=MAX_COUNT, help="How many problems.")
         ] = 5,
@@ -141,8 +170,8 @@ def register(app: typer.Typer) -> None:
         from ..practice.sheet import cli_words
         from ..words import wording  # loads the working's model (sympy): not at registration
 
-        problems = practice_set(kind.value, level.value, chosen, count, student)
-        what = wording()["practice-titles"][kind.value]
+        problems = practice_set(kind, level.value, chosen, count, student)
+        what = wording()["practice-titles"][kind]
         names = {"what": what, "level": level.value, "seed": chosen}
         whose = "-student" if student else ""  # a student's own variant says whose it is
         if student:
@@ -160,7 +189,7 @@ def register(app: typer.Typer) -> None:
             said.append(cli_words("answers-written", path=shown(str(answers))))
         _write_all(files, force)
         if json:
-            print_json(_set_json(kind.value, level.value, chosen, student, problems))
+            print_json(_set_json(kind, level.value, chosen, student, problems))
         elif output is None and sheet is not None:
             if sheet[0] is not None:
                 typer.echo(sheet[1], nl=False)

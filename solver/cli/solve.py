@@ -80,13 +80,10 @@ def register(app: typer.Typer) -> None:
         finish(solve_text("normal", sphere=sphere, point=point), out)
 
 
-#: the mirrors a ray can be reflected off: every registered shape (a plane also as --mirror)
-_MIRRORS = tuple(SHAPES.values())
-
-
 def _reflect_command(app: typer.Typer) -> None:
     """``raysolve reflect``: a direction off a mirror plane, or a ray off any registered shape
-    (an option per shape, from the registry, as the shape commands are built)."""
+    (an option per shape of the registry when it is built, as the shape commands are: every
+    registered shape is a mirror, a plane also as --mirror)."""
 
     def reflect(
         out: Output,
@@ -117,7 +114,7 @@ def _reflect_command(app: typer.Typer) -> None:
 
     sig = inspect.signature(reflect)
     params = [p for p in sig.parameters.values() if p.kind is not p.VAR_KEYWORD]
-    for k in _MIRRORS:
+    for k in SHAPES.values():
         option = Annotated[
             str | None, typer.Option(k.option, help=f"A mirror {k.name}, e.g. '{k.example}'.")
         ]

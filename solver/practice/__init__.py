@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from .ids import KINDS, LEVELS, MAX_INDEX, MAX_SEED, PracticeId, parse_id, student_tag
+from .ids import LEVELS, MAX_INDEX, MAX_SEED, PracticeId, kinds, parse_id, student_tag
 
 if TYPE_CHECKING:
     from ..exercise import Exercise
@@ -29,6 +29,7 @@ __all__ = [
     "GenerationError",
     "PracticeId",
     "lookup",
+    "kinds",
     "parse_id",
     "practice_set",
     "problem",
@@ -62,6 +63,8 @@ def lookup(practice_id: str, typed: str | None = None) -> Exercise:
 
 
 def __getattr__(name: str) -> Any:
+    if name == "KINDS":  # the kinds as the registry has them now (:func:`kinds`)
+        return kinds()
     if name == "GenerationError":
         from .build import GenerationError
 

@@ -36,10 +36,16 @@ MODULES = {
 }
 
 
-@lru_cache(maxsize=32)
 def generator(kind: str) -> Callable[[Draw, str], Draft | None]:
-    """The generator of a kind, as its registration names it ('module:function' here)."""
-    module, function = registry.practice_kinds()[kind][0].split(":")
+    """The generator of a kind, as its registration gives it: 'module:function' here, or the
+    function itself (a shape registered at run time, by a plug-in or a test)."""
+    named = registry.practice_kinds()[kind][0]
+    return named if callable(named) else _named(named)
+
+
+@lru_cache(maxsize=32)
+def _named(name: str) -> Callable[[Draw, str], Draft | None]:
+    module, function = name.split(":")
     return getattr(MODULES[module], function)
 
 

@@ -20,13 +20,19 @@ import re
 import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TypeVar
 
 from .. import registry
 from ..exercise import UnknownExercise
 
-#: every kind a practice set can be drawn for, found through the registry (its generators)
-KINDS = tuple(registry.practice_kinds())
+
+def kinds() -> tuple[str, ...]:
+    """Every kind a practice set can be drawn for, found through the registry (its generators)
+    when asked, so a shape registered at run time (``problems.register_shape``) is one."""
+    return tuple(registry.practice_kinds())
+
+
 LEVELS = ("easy", "notes", "hard")
 MAX_SEED = 10**12
 MAX_INDEX = 1000
@@ -34,12 +40,17 @@ MAX_STUDENT = 40
 # Part of every hash: changing it would change every set, so it never changes.
 _SALT = "raysolve-practice-v1"
 
-_ID = re.compile(
-    r"practice-(?P<kind>"
-    + "|".join(re.escape(k) for k in sorted(KINDS, key=len, reverse=True))
-    + r")-(?P<level>easy|notes|hard)"
-    r"-s(?P<seed>0|[1-9][0-9]*)-(?P<index>[1-9][0-9]*)(?:-(?P<student>[^\s-]+(?:-[^\s-]+)*))?"
-)
+
+@lru_cache(maxsize=8)
+def _pattern(names: tuple[str, ...]) -> re.Pattern[str]:
+    """An id's form, for these kinds (the longest first, so reflect-sphere is not reflect)."""
+    return re.compile(
+        r"practice-(?P<kind>"
+        + "|".join(re.escape(k) for k in sorted(names, key=len, reverse=True))
+        + r")-(?P<level>easy|notes|hard)"
+        r"-s(?P<seed>0|[1-9][0-9]*)-(?P<index>[1-9][0-9]*)(?:-(?P<student>[^\s-]+(?:-[^\s-]+)*))?"
+    )
+
 
 T = TypeVar("T")
 
@@ -65,8 +76,9 @@ class PracticeId:
     student: str = ""
 
     def __post_init__(self) -> None:
-        if self.kind not in KINDS:
-            raise UnknownExercise(f"no practice kind {self.kind!r}; use one of {', '.join(KINDS)}")
+        if self.kind not in kinds():
+            known = ", ".join(kinds())
+            raise UnknownExercise(f"no practice kind {self.kind!r}; use one of {known}")
         if self.level not in LEVELS:
             raise UnknownExercise(f"no level {self.level!r}; use one of {', '.join(LEVELS)}")
         if not 0 <= self.seed < MAX_SEED:
@@ -95,7 +107,7 @@ def parse_id(text: str, typed: str | None = None) -> PracticeId:
     """The parts of a practice id; :class:`UnknownExercise` with the expected form if malformed,
     naming the id as ``typed`` when that is how someone typed it (before its case was folded)."""
     said = text if typed is None else typed
-    m = _ID.fullmatch(text.strip())
+    m = _pattern(kinds()).fullmatch(text.strip())
     if m is None:
         raise UnknownExercise(
             f"{said!r} is not a practice id; they look like practice-sphere-notes-s42-3 "

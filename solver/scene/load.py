@@ -28,7 +28,7 @@ from .reader import MAX_SCENE_BYTES, SceneError, _make, _Reader, check_shape, to
 
 _TOP = {"name", "max_bounces", "background", "ambient", "size", "ray", "camera"}
 _TOP |= {"object", "light", "material"}
-_OBJECT = {"name", "material", "colour", "color", "ior", "fresnel", *SHAPES}
+_OBJECT = {"name", "material", "colour", "color", "ior", "fresnel"}  # and a kind of SHAPES
 _MATERIAL = {"kind", "colour", "color", "ior", "fresnel"}
 _LIGHT = {"name", "position", "colour", "color", "intensity"}
 _CAMERA = {"eye", "look_at", "up", "width", "fov"}
@@ -259,13 +259,13 @@ def _materials(r: _Reader, data: Any) -> dict[str, Material]:
 
 
 def _object(r: _Reader, i: int, obj: dict, materials: dict[str, Material]) -> Primitive:
-    r.check_keys(obj, _OBJECT, f"object {i + 1}", "object", i)
+    r.check_keys(obj, _OBJECT | set(SHAPES), f"object {i + 1}", "object", i)
     kinds = [k for k in SHAPES if k in obj]
     if len(kinds) != 1:
         said = ", ".join(kinds) if kinds else "none"
+        *most, last = SHAPES
         raise r.fail(
-            f"object {i + 1} must be exactly one of plane, box, sphere, cylinder or triangle "
-            f"(it has {said})",
+            f"object {i + 1} must be exactly one of {', '.join(most)} or {last} (it has {said})",
             "object",
             i,
         )
