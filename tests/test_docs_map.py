@@ -14,8 +14,8 @@ SKIP = {"__pycache__", ".git", ".hypothesis", ".ruff_cache", ".benchmarks", "sit
 
 
 def _folders() -> set[str]:
-    """The repository's folders: those git tracks a file in (a clone's build/, egg-info or a
-    venv are not the project's), at the top and under solver/."""
+    """The repository's folders, at every depth: those git tracks a file in, and the folders
+    holding them (a clone's build/, egg-info or a venv are not the project's)."""
     done = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
     if done.returncode != 0:
         pytest.skip("not a git checkout: the tracked folders are unknown")
@@ -23,17 +23,19 @@ def _folders() -> set[str]:
     for name in done.stdout.splitlines():
         parts = Path(name).parts[:-1]
         if parts and parts[0] not in SKIP:
-            out.add(parts[0])
-        if parts[:1] == ("solver",):
-            out |= {"/".join(parts[:k]) for k in range(2, len(parts) + 1)}
+            out |= {"/".join(parts[:k]) for k in range(1, len(parts) + 1)}
     return out
+
+
+#: what a page names as a file: a path with a slash, or a name with one of these endings
+ENDINGS = "py|md|toml|j2|css|json|jsonl|csv|txt|yml|yaml|svg|png|sh|cfg"
 
 
 def _named(page: str) -> set[str]:
     text = (ROOT / "docs" / page).read_text(encoding="utf-8")
     return {
         m.rstrip("/")
-        for m in re.findall(r"`([\w./-]+/[\w./-]*|[\w-]+\.(?:py|md|toml|j2|css))`", text)
+        for m in re.findall(rf"`([\w./-]+/[\w./-]*|[\w.-]+\.(?:{ENDINGS}))`", text)
     }
 
 

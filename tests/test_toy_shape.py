@@ -1,10 +1,12 @@
 """docs/adding-a-shape.md held to its word: a toy shape defined here (a disc: a plane and a
-radius), registered at run time with one call, goes through the shape's command (every exact
-output, --check, --working, a document, a plot), a reflection off it, the solution graph and
-the judge, its answer form (the practice key's sentence, the Moodle blanks) — with no table
-of kinds anywhere else to add it to. What it does not reach (float and adaptive modes, which
-need its float forms; practice sheets, which draw problems of the notes' kinds; scenes, which
-read objects through their own readers) is said in docs/adding-a-shape.md."""
+radius), registered at run time with one call, goes through every path with no table of kinds
+anywhere else to add it to: the shape's command (every exact output, --check, --working, a
+document, a plot), --json in every mode (its float and bounded forms, never the exact engine),
+reflect, the solution graph and the judge, its answer form, practice sets from its generator
+(their keys checked) and the commands that take their ids (practice, check, tutor, generate,
+exercise show, export moodle), and a scene holding it, traced in every mode and rendered. The
+two paths it does not reach (raysolve solve's question reader, raysolve bench's study) are
+said, with why, in docs/adding-a-shape.md."""
 
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
@@ -563,6 +565,8 @@ def test_its_practice_ids_go_through_check_tutor_generate_and_the_moodle_export(
     tutored = _raysolve("tutor", pid, "--plain", input="t = 1\nP = (-2, 4, -2)\n")
     assert tutored.exit_code == 0, tutored.output
     assert "Answer: (-2, 4, -2)." in tutored.output
+    shown = _raysolve("exercise", "show", pid)
+    assert shown.exit_code == 0 and "radius² 4." in shown.output
     generated = _raysolve("generate", pid, "-f", "md", "--no-diagrams")
     assert "The ray itself meets it first at $(-2, 4, -2)$, when t = $1$." in generated.output
     for args in ([pid], ["--practice", "disc", "--level", "easy", "--seed", "1", "--count", "1"]):
