@@ -163,9 +163,10 @@ class Kind:
     practice: str | Callable[..., Any] = ""
     practice_reflect: str | Callable[..., Any] = ""
     #: its entries in the accuracy study, 'module:NAME' in solver/numeric/kinds (a ray and the
-    #: shape; a ray reflected off it), or "" for none: data, read by solver.numeric.kinds
-    study: str = ""
-    study_reflect: str = ""
+    #: shape; a ray reflected off it), or "" for none: data, read by solver.numeric.kinds; a
+    #: shape registered at run time gives its StudyKind itself
+    study: Any = ""
+    study_reflect: Any = ""
     #: (optional) its form in a scene file other than a string, by name in solver/scene/geometry
     #: (``FORMS``: a triangle's corners as a list, a cylinder as a table): data, never imported
     scene: str = ""
@@ -272,8 +273,8 @@ MIRROR_PRACTICE = "reflect:draw"
 
 def practice_kinds() -> dict[str, tuple[Any, str]]:
     """Every kind of problem a practice set can be drawn for: (its generator, 'module:function'
-    in solver/practice or the function, and the notes' section). A shape's come from its registration, a
-    reflection off it from ``practice_reflect``; the mirror is §1.4's."""
+    in solver/practice or the function, and the notes' section). A shape's come from its
+    registration, a reflection off it from ``practice_reflect``; the mirror is §1.4's."""
     out = {k: (s.practice, s.section.lstrip("§")) for k, s in SHAPES.items() if s.practice}
     out["reflect"] = (MIRROR_PRACTICE, "1.4")
     out |= {
@@ -286,7 +287,7 @@ def practice_kinds() -> dict[str, tuple[Any, str]]:
 MIRROR_STUDY = "reflect:REFLECT"
 
 
-def study_kinds() -> dict[str, str]:
+def study_kinds() -> dict[str, Any]:
     """Every kind the accuracy study measures, in the bench's order, with its entry
     ('module:NAME' in solver/numeric/kinds): the shapes', the mirror's, the reflections'."""
     out = {k: s.study for k, s in SHAPES.items() if s.study}

@@ -4,9 +4,9 @@ anywhere else to add it to: the shape's command (every exact output, --check, --
 document, a plot), --json in every mode (its float and bounded forms, never the exact engine),
 reflect, the solution graph and the judge, its answer form, practice sets from its generator
 (their keys checked) and the commands that take their ids (practice, check, tutor, generate,
-exercise show, export moodle), and a scene holding it, traced in every mode and rendered. The
-two paths it does not reach (raysolve solve's question reader, raysolve bench's study) are
-said, with why, in docs/adding-a-shape.md."""
+exercise show, export moodle), a scene holding it (traced in every mode, rendered), and the
+accuracy study (raysolve bench). The one path it does not reach (raysolve solve's question
+reader, whose table of shapes is its own) is said, with why, in docs/adding-a-shape.md."""
 
 # ruff: noqa: E741 - O and D are origins and directions
 from __future__ import annotations
@@ -17,20 +17,21 @@ import re
 from dataclasses import dataclass
 from fractions import Fraction
 
+import mpmath
 import numpy as np
 import pytest
 import sympy as sp
 import typer
 from typer.testing import CliRunner
 
-from solver import api, practice, problems, registry, words
+from solver import api, modes, practice, problems, registry, words
 from solver.answers import read
 from solver.check.graph import graph_of
 from solver.check.working import Session, check_working
 from solver.cli import solve as solve_cli
 from solver.core import bounded as cb
 from solver.core import floats as cf
-from solver.core.crossings import Crossings, Line
+from solver.core.crossings import Crossings, Event, Line
 from solver.core.derivation import Working
 from solver.core.entities import Ray
 from solver.core.exact import T, exact, sign, unit_vec
@@ -40,6 +41,12 @@ from solver.core.shapes import Plane
 from solver.core.vector import Vec3
 from solver.core.working import Listing, Sym, eq
 from solver.errors import ParseError
+from solver.modes import solve_in_mode
+from solver.numeric import benchrun, study, ties
+from solver.numeric import kinds as study_kinds_module
+from solver.numeric.kinds import exactnum as xn
+from solver.numeric.kinds import study_kind
+from solver.numeric.kinds.entry import StudyKind, bv, float_inputs
 from solver.parse import parse_number, parse_vector
 from solver.practice import build as practice_build
 from solver.practice import key, text
@@ -102,7 +109,7 @@ class Disc:
         return (self.centre,), sp.sqrt(self.r2)
 
     def floats(self, dtype=None) -> DiscFloats:
-        return DiscFloats(self)
+        return DiscFloats(self, dtype)
 
     def bounded(self) -> DiscBounded:
         return DiscBounded(self)
@@ -114,9 +121,9 @@ class DiscFloats:
 
     m = 1
 
-    def __init__(self, disc: Disc):
-        self.plane = disc.plane.floats()
-        self.c, self.r2 = cf.vec(disc.centre), float(disc.r2)
+    def __init__(self, disc: Disc, dtype=None):
+        self.plane = disc.plane.floats(dtype)
+        self.c, self.r2 = cf.vec(disc.centre, self.plane.dtype), float(disc.r2)
         self.near = True
 
     def hits(self, O, D, leaving=None, part=None):
@@ -227,6 +234,113 @@ def draw_disc(d, level: str) -> Draft | None:
     return Draft(case, inputs, {"first": vec(*q) if case in ("inside", "rim") else "none"})
 
 
+# --- its entry in the accuracy study (raysolve bench): rays against a disc of doubles -------
+
+
+def _study_disc(obj: dict) -> Disc:
+    """The disc whose numbers are exactly these doubles."""
+    return Disc(xn.vec(obj["centre"]), xn.vec(obj["normal"]), sp.Rational(float(obj["r2"])))
+
+
+def _study_random(rng: np.random.Generator, per: int, spread) -> tuple:
+    """A disc, and rays from anywhere towards points about it (so some meet it, some miss)."""
+    centre, r = spread(3), abs(float(spread(()))) + 1e-3
+    target = centre + rng.normal(size=(per, 3)) * r
+    return spread((per, 3)), target, {"centre": centre, "normal": rng.normal(size=3), "r2": r * r}
+
+
+def _study_floats(b, mode: str) -> tuple:
+    if mode == "naive":  # the plane's textbook t, then the radius test as written
+        form = b.shape.floats()
+        (t,) = form.plane.naive(b.O, b.D)
+        d2 = cf.dot(b.O + t[:, None] * b.D - form.c, b.O + t[:, None] * b.D - form.c)
+        return (np.where(d2 <= form.r2, t, np.nan),)
+    form, O, D = float_inputs(b, mode)
+    return (form.hits(O, D).t[:, 0],)
+
+
+def _study_bounded(b) -> tuple:
+    h = b.shape.bounded().hits(bv(b.O), bv(b.D))
+    return (h.t.v[:, 0],), h.certain
+
+
+def _study_codes(vals: tuple, b) -> tuple:
+    """0 where it misses, else 10·sign(n·v) + sign(t) + 2 (as the plane's), and t."""
+    (t,) = vals
+    nd = b.D @ np.asarray(b.obj["normal"], dtype=np.float64)
+    code = np.where(np.isnan(t), 0, 10 * np.sign(nd) + np.sign(np.nan_to_num(t)) + 2)
+    return code.astype(int), t[:, None]
+
+
+def _decided(o, d, obj, num, dot) -> tuple:
+    """The decision and t in the arithmetic ``num`` (Fraction, or mpmath's mpf)."""
+    n, c = obj["normal"], obj["centre"]
+    nd = dot(n, d)
+    if nd == 0:
+        return 0, [np.nan]
+    t = (dot(n, c) - dot(n, o)) / nd
+    off = [num(a) + t * num(v) - num(x) for a, v, x in zip(o, d, c, strict=True)]
+    if sum(x * x for x in off) > num(obj["r2"]):
+        return 0, [np.nan]
+    return 10 * xn.sign(nd) + xn.sign(t) + 2, [t]
+
+
+def _study_exact(o, d, obj) -> tuple:
+    return _decided(o, d, obj, xn.fr, xn.fdot)
+
+
+def _study_peer(o, d, obj) -> tuple:
+    def mdot(a, b):
+        return sum(mpmath.mpf(float(x)) * mpmath.mpf(float(y)) for x, y in zip(a, b, strict=True))
+
+    code, (t,) = _decided(o, d, obj, lambda x: mpmath.mpf(float(x)), mdot)
+    return code, [+t if code else t]
+
+
+def _study_from(problem: dict) -> tuple:
+    disc = problem["disc"]
+    obj = {
+        "centre": modes.floats(disc.centre)[0],
+        "normal": modes.floats(disc.normal)[0],
+        "r2": float(sp.N(disc.r2, 20)),
+    }
+    return (*xn.ray_doubles(problem), obj)
+
+
+def _study_to(b, i: int) -> dict:
+    return {"ray": Ray(xn.vec(b.O[i]), xn.vec(b.D[i])), "disc": _study_disc(b.obj)}
+
+
+def _study_solution(r) -> tuple:
+    if not r.crossings.items:
+        return 0, [np.nan]
+    (c,) = r.crossings.items
+    return 10 * (-1 if c.event is Event.FRONT else 1) + sign(c.t) + 2, [float(sp.N(c.t, 20))]
+
+
+def _study_hard() -> list[dict]:
+    """A ray onto its rim: |P − C|² = r² exactly."""
+    return [{"ray": Ray(Vec3(2, 0, 5), Vec3(0, 0, -1)), "disc": parse_disc(DISC)}]
+
+
+STUDY = StudyKind(
+    name="disc",
+    exact_shape=_study_disc,
+    random=_study_random,
+    big_obj=None,
+    floats=_study_floats,
+    bounded=_study_bounded,
+    codes=_study_codes,
+    exact=_study_exact,
+    peer=_study_peer,
+    unit_values=False,
+    from_problem=_study_from,
+    to_problem=_study_to,
+    solution_codes=_study_solution,
+    hard=_study_hard,
+)
+
+
 DISC = "centre (0, 0, 0) normal (0, 0, 1) radius² 4"
 RAY = "(1, 0, 5) + t(0, 0, -1)"
 WORDS = {
@@ -276,6 +390,7 @@ def disc():
         RAY,
         "Where a ray meets a disc",
         practice=draw_disc,
+        study=STUDY,
     )
     table = words.wording()
     saved = {k: dict(v) for k, v in table.items()}
@@ -614,3 +729,59 @@ def test_a_scene_with_a_disc_renders_it(disc, tmp_path):
     done = _raysolve("render", str(path), "-o", str(tmp_path / "coin.png"), "--size", "9x9")
     assert done.exit_code == 0, done.output
     assert (tmp_path / "coin.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# --- the accuracy study: its entry, through the registry ----------------------------------
+
+
+def test_the_study_has_it_and_its_references_and_the_engine_decide_alike(disc):
+    assert "disc" in study.KINDS and "disc" not in ties.KINDS  # no near-tie workload
+    assert study_kind("disc") is STUDY
+    batches = study.random_batches("disc", 400, np.random.default_rng(7))
+    codes = np.concatenate([study.exact_reference(b)[0] for b in batches])
+    assert set(codes.tolist()) == {0, -9, -7, 11, 13}  # misses, and the line's t on both sides
+    for b in batches[:8]:
+        for i in range(len(b.O)):
+            problem = STUDY.to_problem(b, i)
+            O, D, obj = STUDY.from_problem(problem)
+            assert np.array_equal(O[0], b.O[i]) and np.array_equal(D[0], b.D[i])
+            assert STUDY.exact_shape(obj) == b.shape
+            want, values = study.exact_values("disc", b.O[i], b.D[i], b.obj)
+            got, _ = benchrun.codes_from_solution(solve_in_mode("disc", problem, "exact"))
+            assert got == want == study.mp_solve("disc", b.O[i], b.D[i], b.obj)[0]
+        out, certain = study.adaptive_mode(b)
+        got, _ = study._codes("disc", out, b)
+        assert (got[certain] == study.exact_reference(b)[0][certain]).all()
+
+
+def test_the_bench_measures_it(disc):
+    rows = list(
+        benchrun.random_rows("disc", 200, 2000, np.random.default_rng(1), lambda: None, 2, False, 1)
+    )
+    by_mode = {r.mode: r for r in rows}
+    assert set(by_mode) >= {
+        "exact",
+        "adaptive",
+        "f64 stable",
+        "f64 naive",
+        "f32 stable",
+        "mpmath 50d",
+    }
+    assert by_mode["adaptive"].wrong_decisions == 0 and by_mode["adaptive"].problems == 200
+    assert by_mode["f64 stable"].max_rel_error < 1e-9 < by_mode["f32 stable"].max_rel_error
+    hard = {r.mode: r for r in benchrun.problem_rows("disc", "hard", STUDY.hard(), False)}
+    assert hard["adaptive"].fallbacks == 1 and hard["adaptive"].wrong_decisions == 0
+
+
+def test_raysolve_bench_measures_it(disc, monkeypatch):
+    """The command itself, on the disc alone (the study's table narrowed to its entry)."""
+    monkeypatch.setattr(study_kinds_module, "study_kinds", lambda: {"disc": STUDY})
+    done = _raysolve("bench", "--quick", "--json")
+    assert done.exit_code == 0, done.output
+    rows = json.loads(done.stdout)["rows"]
+    assert {r["kind"] for r in rows} == {"disc"}
+    assert {r["workload"] for r in rows} == {"notes", "random", "hard"}
+    assert {r["problems"] for r in rows if r["workload"] == "notes"} == {0}  # the notes: no disc
+    adaptive = {r["workload"]: r for r in rows if r["mode"] == "adaptive"}
+    assert adaptive["random"]["wrong_decisions"] == adaptive["hard"]["wrong_decisions"] == 0
+    assert adaptive["random"]["problems"] == 200 and adaptive["hard"]["fallbacks"] == 1

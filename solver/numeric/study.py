@@ -22,15 +22,19 @@ import numpy as np
 from .batch import Batch, big_batch, random_batches
 from .floatmodes import _codes as _codes  # benchrun and the tests use it through study
 from .floatmodes import adaptive_mode, float_mode, reflect_sphere_adaptive
-from .kinds import STUDY_KINDS, study_kind
+from .kinds import study_kind, study_table
 from .reference import _exact_one as _exact_one  # the tests use it through study
 from .reference import box_code, exact_reference, exact_values, mp_errors, mp_solve
 
-KINDS = tuple(STUDY_KINDS)  # plane, box, sphere, reflect, reflect-sphere: see .kinds
+
+def __getattr__(name: str) -> tuple[str, ...]:
+    if name == "KINDS":  # plane, box, sphere, reflect, reflect-sphere (and any registered since)
+        return tuple(study_table())
+    raise AttributeError(name)
+
 
 # the study's whole API, defined here or in batch, reference and floatmodes
-__all__ = [
-    "KINDS",
+__all__ = [  # and KINDS (:func:`__getattr__`)
     "Batch",
     "Row",
     "adaptive_mode",

@@ -25,13 +25,18 @@ import numpy as np
 from ..core.scalar import RUNGS
 from .batch import Batch
 from .floatmodes import _codes, adaptive_mode, float_mode
-from .kinds import STUDY_KINDS, study_kind
+from .kinds import study_kind, study_table
 from .reference import exact_reference
 from .rungs import rung_rows
 from .study import Row, best_seconds, rel_errors
 
-KINDS = tuple(name for name, k in STUDY_KINDS.items() if k.near_ties)  # plane, box, sphere
 WORKLOAD = "near-tie"
+
+
+def __getattr__(name: str) -> tuple[str, ...]:
+    if name == "KINDS":  # the kinds with a near-tie workload: plane, box, sphere
+        return tuple(name for name, k in study_table().items() if k.near_ties)
+    raise AttributeError(name)
 
 
 def near_tie_batches(kind: str, problems: int, rng: np.random.Generator) -> list[Batch]:
