@@ -34,8 +34,7 @@ ENDINGS = "py|md|toml|j2|css|json|jsonl|csv|txt|yml|yaml|svg|png|sh|cfg"
 def _named(page: str) -> set[str]:
     text = (ROOT / "docs" / page).read_text(encoding="utf-8")
     return {
-        m.rstrip("/")
-        for m in re.findall(rf"`([\w./-]+/[\w./-]*|[\w.-]+\.(?:{ENDINGS}))`", text)
+        m.rstrip("/") for m in re.findall(rf"`([\w./-]+/[\w./-]*|[\w.-]+\.(?:{ENDINGS}))`", text)
     }
 
 
