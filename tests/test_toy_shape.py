@@ -28,6 +28,7 @@ from solver import api, modes, practice, problems, registry, words
 from solver.answers import read
 from solver.check.graph import graph_of
 from solver.check.working import Session, check_working
+from solver.cli import commands
 from solver.cli import solve as solve_cli
 from solver.core import bounded as cb
 from solver.core import floats as cf
@@ -395,6 +396,7 @@ def disc():
     table = words.wording()
     saved = {k: dict(v) for k, v in table.items()}
     before = dict(registry.SHAPES), dict(problems.KINDS)
+    made = dict(commands._registries)  # the app's command groups built so far (see below)
     for section, entries in WORDS.items():
         table.setdefault(section, {}).update(entries)
     problems.register_shape(kind)
@@ -408,6 +410,10 @@ def disc():
         table.clear()
         table.update(saved)
         practice_build.forget()
+        # a command group the app built while the disc was registered (the tutor's and reflect's
+        # shape options) holds it: built again without it by the next test that asks
+        commands._registries.clear()
+        commands._registries.update(made)
 
 
 def _app(kind) -> typer.Typer:
@@ -509,7 +515,7 @@ def test_a_float_mode_never_calls_the_exact_engine(disc, mode, monkeypatch):
     def boom(*args, **kw):
         raise AssertionError("solved exactly in a float mode")
 
-    monkeypatch.setitem(registry.SHAPES, "disc", dataclasses.replace(disc, solve=boom))
+    registry.SHAPES["disc"] = dataclasses.replace(disc, solve=boom)  # the fixture restores it
     monkeypatch.setattr(Disc, "crossings", boom)
     monkeypatch.setattr(Plane, "crossings", boom)
     for kind in ("disc", "reflect-disc"):

@@ -24,9 +24,9 @@ class Batch:
     D: np.ndarray
     obj: dict
 
-    @property
+    @cached_property
     def study(self) -> StudyKind:
-        """The study's entry for this batch's kind."""
+        """The study's entry for this batch's kind (looked up once: the timed paths read it)."""
         return study_kind(self.kind)
 
     @cached_property
