@@ -300,7 +300,7 @@ def mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
 
 def _mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     normal, unit, rules = ctx.graph.get("P − C"), ctx.graph.get("n"), ctx.rules
-    points = [p for p in answer.pieces if p.kind == "point"]
+    points = _normal_first([p for p in answer.pieces if p.kind == "point"])
     m = Marked(None, [("normal", normal), ("unit_normal", unit)])
     if not points:
         m.part("normal", normal, None, None)
@@ -329,6 +329,8 @@ def _mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     if zero(m, second, "unit_normal"):
         return [m]
     given = m.get("normal")
+    if second is first and given is not None and not given.correct:  # one vector, said once
+        return [m]
     if given is not None and not given.correct and unit_from(m, ctx, second, first):
         return [m]
     if not named(m, second, "n", "unit_normal", ctx) and not near_vector(
@@ -336,3 +338,14 @@ def _mark_normal(answer: Answer, ctx: Context) -> list[Marked]:
     ):
         coordinate(m, second, unit, "unit_normal", rules)
     return [m]
+
+
+def _normal_first(points: list[Piece]) -> list[Piece]:
+    """The normal, then the unit normal: a vector the answer calls a unit normal is marked as
+    the unit normal wherever it stands, and given alone it is the normal too (its length is
+    still judged: ``unit normal (0, 3, 4)`` points the right way but is not of length 1)."""
+    unit = next((p for p in points if p.unit), None)
+    if unit is None:
+        return points
+    rest = [p for p in points if p is not unit]
+    return [rest[0] if rest else unit, unit, *rest[1:]]

@@ -11,6 +11,7 @@ read) the whole text is read instead, so every error is the whole text's own, wi
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from functools import lru_cache
 from math import gcd
 
@@ -102,7 +103,7 @@ def _shifted(piece: Piece, by: int) -> Piece:
         return piece
     p = piece
     at = None if p.at is None else _shifted(p.at, by)
-    return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps, at)
+    return replace(p, column=p.column + by, at=at)
 
 
 @lru_cache(maxsize=KEPT)

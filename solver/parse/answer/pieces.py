@@ -20,6 +20,8 @@ class Piece:
     written as an expression such as ``1/√2`` is exact). ``text`` is the source of the piece.
     ``at`` is the t a point is given with (``P(2) = (…)``, ``(…) at t = 2``, ``at t = 2, (…)``,
     ``t = 2: (…)``): the answer's claim that the point is the ray's point P(t) there.
+    ``unit``: the student called the vector a unit vector (``unit normal (…)``): a claim that
+    its length is 1, judged whatever else the answer gives.
     """
 
     kind: str
@@ -29,6 +31,7 @@ class Piece:
     label: str | None = None
     comps: tuple[Written, ...] = ()
     at: Piece | None = None
+    unit: bool = False
 
 
 @frozen

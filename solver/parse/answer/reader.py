@@ -103,9 +103,11 @@ def _relabel(pieces: list[Piece], values: list[tuple[int, str | None]], gaps) ->
             and LATER & set(gaps[i + 1])
         ):
             labels[i - 1 :] = ["first", given]  # '(…) first (…) second': first is the one before
-    for (index, _), label in zip(values, labels, strict=True):
+    for i, ((index, _), label) in enumerate(zip(values, labels, strict=True)):
         if pieces[index].label != label:
             pieces[index] = replace(pieces[index], label=label)
+        if label == "normal" and "unit" in gaps[i]:  # 'unit normal (…)': it says its length is 1
+            pieces[index] = replace(pieces[index], unit=True)
 
 
 def _label_words(words: list[str]) -> list[tuple[int, str]]:
