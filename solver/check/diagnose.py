@@ -97,9 +97,10 @@ def _rounded_at(w, e: sp.Expr) -> str:
 
 @lru_cache(maxsize=4096)
 def _points_from_short_t(ray: Ray, t: sp.Expr) -> tuple[tuple[str, Vec3, tuple], ...]:
-    """P(t') for each t' of :func:`short_values`, with its decimals (for :func:`_surely_not`)."""
+    """P(t') for each t' of :func:`short_values`, with its decimals (for :func:`_surely_not`):
+    a t' of one figure too (t = 2/3 cut short to 0.6), since the point, not the t', is judged."""
     out = []
-    for shown, short in short_values(t):
+    for shown, short in short_values(t, least=1):
         point = ray.at(short)
         out.append((shown, point, tuple(approx(c) for c in point)))
     return tuple(out)

@@ -83,9 +83,9 @@ def along_ray(
 
 
 @lru_cache(maxsize=4096)
-def short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
-    """``value`` rounded and cut short to 0–4 decimal places (each with two figures or more),
-    each once, as (how it is written, the exact Rational)."""
+def short_values(value: sp.Expr, least: int = 2) -> tuple[tuple[str, sp.Rational], ...]:
+    """``value`` rounded and cut short to 0–4 decimal places (each with ``least`` figures or
+    more; a whole number always with two), each once, as (how it is written, the Rational)."""
     exact = approx(value)
     out: list[tuple[str, sp.Rational]] = []
     seen: set[Decimal] = set()
@@ -97,7 +97,8 @@ def short_values(value: sp.Expr) -> tuple[tuple[str, sp.Rational], ...]:
             seen.add(short)
             shown = str(short.normalize())
             as_rational = sp.Rational(shown)
-            if same(as_rational, value) or len(shown.lstrip("-").strip("0.")) < 2:
+            figures = len(shown.lstrip("-").strip("0."))
+            if same(as_rational, value) or figures < (least if place < 1 else 2):
                 continue
             out.append((shown, as_rational))
     return tuple(out)
