@@ -45,6 +45,11 @@ _FACE_NAMED = re.compile(
     + r")(?:\s+side)?)\s+)?([xyz])\s*[-‐‑– ]\s*"
     r"(?:plane|face)\b(?:\s*,?\s*\$?\s*([xyz])\s*=\s*" + _NUMBER + r"\s*,?)?"
 )
+#: a value given again as a decimal, 't = 2/3 ≈ 0.667', 'P = (5/3, 0, -4/3) ≈ (1.667, 0, -1.333)':
+#: the '≈ …' is set aside (the value before it is the answer)
+_RESTATED = re.compile(
+    r"=\s*(?:\([^()]*\)|[^,;=≈≃≅()]*\w)\s*([≈≃≅]\s*(?:[-−+]?\s*\d[\d.]*|\([^()]*\)))"
+)
 _ASIDE_WORD = re.compile(r"[A-Za-z]{3,}")
 _MATH_WORDS = frozenset({"sqrt", "cdot", "frac", "left", "right", "vec", "text", "times"})
 
@@ -113,9 +118,9 @@ def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
         _blank(chars, m.start(), m.end())
     text = "".join(chars)
     for m in _ORIGIN.finditer(text):
-        shown = "(0, 0, 0)"
-        if m.end() - m.start() >= len(shown):
-            chars[m.start() : m.end()] = shown.ljust(m.end() - m.start())
+        shown, width = "(0, 0, 0)", m.end() - m.start()
+        if width >= len(shown):  # padded inside the bracket: the point spans the words typed
+            chars[m.start() : m.end()] = shown[:-1].ljust(width - 1) + ")"
     for m in _ORIGIN_WORD.finditer(text):
         _blank(chars, m.start(), m.end())
     text = "".join(chars)
@@ -127,6 +132,10 @@ def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
         _blank(chars, m.start(), m.end())
         if m.end() - m.start() == 1 and _SENTENCE.match(text, m.end()):
             chars[m.start()] = ";"
+    text = "".join(chars)
+    for m in _RESTATED.finditer(text):
+        asides.append(Aside("aside", m.group(1), m.start(1)))
+        _blank(chars, m.start(1), m.end(1))
     text = "".join(chars)
     for i, c in enumerate(text):
         if c in "≈≃≅":

@@ -30,6 +30,7 @@ from .vocabulary import (
     DOT,
     LABELS,
     OUTSIDE,
+    OUTSIDE_LEAD,
     PLUS_MINUS,
     REASONS,
     SIDES,
@@ -138,14 +139,21 @@ def _one_side(pieces: list[Piece], text: str, how: str) -> None:
 
 
 def _outside(pieces: list[Piece], text: str) -> list[Piece]:
-    """A point the answer says is outside the box ('(5, 11, −3) outside the box', the notes'
-    way of listing the planes' points) is labelled 'outside': it is no answer to mark."""
+    """A point the answer says is outside the shape ('(5, 11, −3) outside the box', the notes'
+    way of listing the planes' points) is labelled 'outside': it is no answer to mark. Where
+    the answer says nothing else, saying so is its claim: the ray misses the shape there."""
     out = list(pieces)
+    said = []
     for m in OUTSIDE.finditer(text):
         before = [k for k, p in enumerate(out) if p.kind == "point" and p.column < m.start()]
-        if before and ";" not in text[out[before[-1]].column : m.start()]:
-            out[before[-1]] = replace(out[before[-1]], label="outside")
-    return out
+        if not before:
+            continue
+        point = out[before[-1]]
+        if OUTSIDE_LEAD.fullmatch(text, point.column + len(point.text), m.start()):
+            out[before[-1]] = replace(point, label="outside")
+            said.append(Piece("word", "miss", m.group(0), m.start()))
+    rest = [p for p in out if p.kind in ("point", "number", "word") and p.label != "outside"]
+    return out + said[:1] if said and not rest else out
 
 
 def _as_typed(message: str, text: str) -> str:

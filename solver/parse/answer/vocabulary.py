@@ -105,12 +105,17 @@ _FILLER = """a an the at it its ray line hits hit meets meet and intersects inte
     mirror vector surface second again by comes coming goes passes through all hence t p r n l v q
     x y z unit or therefore thus which this that these must will would be been can could just
     firsts outside inside positive negative π ω answer solution hence we find found gives
-    next later afterwards after"""
+    next later afterwards after start starts started starting begins"""
 FILLER = set(_FILLER.split())
 #: words that start a reason, which runs to the next top-level ',' or ';' and is not marked
 REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)(?![\w])")
-#: what says a point of the answer is not on the box (the notes list the planes' points too)
-OUTSIDE = re.compile(r"(?i)\boutside (?:of )?(?:the )?(?:box|cube|cuboid)\b")
+#: what says a point of the answer is not on the shape (the notes list the planes' points too:
+#: "(5, 11, −3) outside the box", "(2, 2, 0) which is outside the triangle")
+OUTSIDE = re.compile(
+    r"(?i)\boutside (?:of )?(?:the )?(?:box|cube|cuboid|triangle|sphere|ball|cylinder)\b"
+)
+#: what may stand between a point and the words saying it is outside: "(…) which is outside"
+OUTSIDE_LEAD = re.compile(r"(?i)[\s,]*(?:(?:which|that|it)\s+)?(?:is|lies|are)?\s*")
 #: a word after a reason that starts the verdict again: 'n·v > 0 so behind'
 CONCLUSION = re.compile(r"(?i)(?<![\w])(so|hence|therefore|thus|meaning|∴|⇒|=>)(?![\w])")
 #: a segment that is working, not an answer: an inequality or a dot product such as n·v
