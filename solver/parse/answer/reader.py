@@ -106,7 +106,7 @@ def _relabel(pieces: list[Piece], values: list[tuple[int, str | None]], gaps) ->
     for i, ((index, _), label) in enumerate(zip(values, labels, strict=True)):
         if pieces[index].label != label:
             pieces[index] = replace(pieces[index], label=label)
-        if label == "normal" and "unit" in gaps[i]:  # 'unit normal (…)': it says its length is 1
+        if label == LABELS["n"] and "unit" in gaps[i]:  # 'unit normal (…)': it says its length is 1
             pieces[index] = replace(pieces[index], unit=True)
 
 
