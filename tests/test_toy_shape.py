@@ -675,7 +675,7 @@ def test_the_practice_command_prints_a_sheet_and_its_key(disc, tmp_path):
         "(−2, 3, −2) normal (1, 0, 0) radius² 4."
     )
     key_md = answers.read_text(encoding="utf-8")
-    assert "**Answer: the ray meets the disc first at $(-2, 4, -2)$ (t = $1$).**" in key_md
+    assert "**Answer: the ray meets the disc first at $(-2, 4, -2)$ ($t = 1$).**" in key_md
 
 
 def test_its_practice_ids_go_through_check_tutor_generate_and_the_moodle_export(disc):
@@ -689,7 +689,7 @@ def test_its_practice_ids_go_through_check_tutor_generate_and_the_moodle_export(
     shown = _raysolve("exercise", "show", pid)
     assert shown.exit_code == 0 and "radius² 4." in shown.output
     generated = _raysolve("generate", pid, "-f", "md", "--no-diagrams")
-    assert "The ray itself meets it first at $(-2, 4, -2)$, when t = $1$." in generated.output
+    assert "The ray itself meets it first at $(-2, 4, -2)$, when $t = 1$." in generated.output
     for args in ([pid], ["--practice", "disc", "--level", "easy", "--seed", "1", "--count", "1"]):
         quiz = _raysolve("export", "moodle", *args, "--solution", "text")
         assert quiz.exit_code == 0, quiz.output
