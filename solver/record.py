@@ -156,7 +156,8 @@ def _initializer(spec: _Spec) -> Callable[..., None]:
 
     def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
         if len(args) == count and not kwargs:  # what object.__setattr__ of each would do
-            self.__dict__.update(zip(names, args, strict=False))  # the lengths are equal
+            # the lengths are equal; zip's keyword would cost a third of the call (issue 24)
+            self.__dict__.update(zip(names, args))  # noqa: B905
             if post:
                 self.__post_init__()
         else:

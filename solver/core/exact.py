@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
-from fractions import Fraction
 
 import sympy as sp
 from sympy.core.add import _addsort
@@ -26,6 +25,7 @@ __all__ = [
     "order_key",
     "poly",
     "proportional",
+    "rational",
     "rational_gcd",
     "real_roots",
     "same",
@@ -59,7 +59,7 @@ def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
     """b² − 4ac of a t² + b t + c, in its simplest form."""
     if all(getattr(v, "is_Rational", False) for v in (a, b, c)):  # in whole numbers: sympy's
         den = b.q * b.q * a.q * c.q  # Rational arithmetic gives this value, more slowly
-        return sp.Rational(b.p * b.p * a.q * c.q - 4 * a.p * c.p * b.q * b.q, den)
+        return rational(b.p * b.p * a.q * c.q - 4 * a.p * c.p * b.q * b.q, den)
     return simplest(b**2 - 4 * a * c)
 
 
@@ -99,8 +99,16 @@ def _square_part(n: int) -> tuple[int, int] | None:
     return k, m * n
 
 
-def _rational(n: int, d: int = 1) -> sp.Rational:
-    return sp.Integer(n) if d == 1 else sp.Rational(n, d)
+def rational(n: int, d: int = 1) -> sp.Rational:
+    """sp.Rational(n, d) of whole numbers (d ≠ 0), the same value, made from the pair in
+    lowest terms: sympy's constructor reads every kind of argument and caches each new number
+    (2 µs a fresh one on this machine, against 0.6)."""
+    if d < 0:
+        n, d = -n, -d
+    g = math.gcd(n, d)
+    if g != 1:
+        n, d = n // g, d // g
+    return sp.Integer(n) if d == 1 else sp.Rational.from_coprime_ints(n, d)
 
 
 def _root(m: int) -> sp.Expr:
@@ -126,7 +134,7 @@ def sqrt_rational(value: sp.Rational) -> sp.Expr:
         return sp.sqrt(value)
     k, m = found
     g = math.gcd(k, q)
-    coeff = _rational(k // g, q // g)
+    coeff = rational(k // g, q // g)
     return coeff if m == 1 else surd(sp.S.Zero, coeff, m)
 
 
@@ -136,11 +144,10 @@ def line_at(p: sp.Rational, v: sp.Rational, t: tuple[sp.Rational, sp.Rational, i
     r, s, m = t
     pn, pd, vn, vd = int(p.p), int(p.q), int(v.p), int(v.q)
     rn, rd = int(r.p), int(r.q)
-    rat = sp.Rational(pn * vd * rd + vn * rn * pd, pd * vd * rd)
-    if m == 1 or vn == 0 or s == 0:
+    rat = rational(pn * vd * rd + vn * rn * pd, pd * vd * rd)
+    if m == 1 or vn == 0 or not s.p:
         return rat
-    b = Fraction(vn * int(s.p), vd * int(s.q))
-    return surd(rat, _rational(b.numerator, b.denominator), m)
+    return surd(rat, rational(vn * int(s.p), vd * int(s.q)), m)
 
 
 #: t², made once
@@ -184,7 +191,7 @@ def rational_gcd(values: list[sp.Rational]) -> sp.Rational:
         d = d * int(x.q) // math.gcd(d, int(x.q))
         if n == d == 1:
             break
-    return _rational(n, d)
+    return rational(n, d)
 
 
 def simplest_vec(v: Vec3) -> Vec3:

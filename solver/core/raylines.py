@@ -37,9 +37,9 @@ def parametric_lines(ray: Ray) -> list[Eq]:
     return [eq(sym(a), c) for a, c in zip(AXES, coordinates(ray), strict=True)]
 
 
-def parametric_point(ray: Ray) -> Eq:
-    """P(t) = (9 − t, t/2, −t/2)."""
-    return eq(Applied(P, T), coordinates(ray))
+def parametric_point(ray: Ray, coords: tuple[Math, Math, Math] | None = None) -> Eq:
+    """P(t) = (9 − t, t/2, −t/2) (``coords``: the ray's coordinates, if already written)."""
+    return eq(Applied(P, T), coordinates(ray) if coords is None else coords)
 
 
 def point_lines(ray: Ray, t: sp.Expr) -> list[Eq]:

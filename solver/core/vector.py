@@ -21,8 +21,10 @@ class Vec3:
     z: Scalar
 
     def __post_init__(self) -> None:
-        for name in ("x", "y", "z"):
-            object.__setattr__(self, name, exact(getattr(self, name)))
+        x, y, z = self.x, self.y, self.z
+        if not (isinstance(x, sp.Basic) and isinstance(y, sp.Basic) and isinstance(z, sp.Basic)):
+            for name, value in zip(("x", "y", "z"), (x, y, z), strict=True):
+                object.__setattr__(self, name, exact(value))  # sympy values are kept as they are
 
     @classmethod
     def of(cls, values: object) -> Vec3:

@@ -23,7 +23,7 @@ from ...errors import GeometryError
 from ...record import frozen
 from ..crossings import Crossings, Event, Line, Start, crossing, lying
 from ..entities import Ray, vector
-from ..exact import compare, sign, simplest, unit_vec
+from ..exact import compare, rational, sign, simplest, unit_vec
 from ..raylines import point_at
 from ..results import BoxEvent, BoxResult, Face
 from ..vector import AXES, Vec3
@@ -82,15 +82,21 @@ class Box:
     def slabs(self, ray: Ray) -> list[Slab]:
         """Each axis's pair of faces against the line (see :class:`Slab`)."""
         out = []
+        origin, direction = ray.origin, ray.direction
         for i in range(3):
-            p, v, lo, hi = ray.origin[i], ray.direction[i], self.lo[i], self.hi[i]
+            p, v, lo, hi = origin[i], direction[i], self.lo[i], self.hi[i]
             s = sign(v)
             if s == 0:
-                out.append(Slab(i, v, None, None, None, None, compare(p, lo), compare(hi, p)))
+                below, above = compare(p, lo), compare(hi, p)
+                out.append(Slab(i, v, None, None, None, None, below, above, None, None))
                 continue
             near, far = (Face(i, lo), Face(i, hi)) if s > 0 else (Face(i, hi), Face(i, lo))
-            t_near, t_far = (t_at(ray.origin, ray.direction, i, f.value) for f in (near, far))
-            out.append(Slab(i, v, near, far, t_near, t_far))
+            t_near, t_far = (
+                t_at(origin, direction, i, near.value),
+                t_at(origin, direction, i, far.value),
+            )
+            at_near, at_far = point_at(ray, t_near), point_at(ray, t_far)
+            out.append(Slab(i, v, near, far, t_near, t_far, 1, 1, at_near, at_far))
         return out
 
     def crossings(self, ray: Ray) -> Crossings:
@@ -109,8 +115,7 @@ class Box:
         t_in, t_out = overlap(slabs)
         if compare(t_in, t_out) > 0:
             return Crossings("box", Line.MISSES, start=Start.OUTSIDE), None, None
-        entry = BoxEvent(t_in, point_at(ray, t_in), _at(moving, t_in, near=True))
-        exit_ = BoxEvent(t_out, point_at(ray, t_out), _at(moving, t_out, near=False))
+        entry, exit_ = _event(moving, t_in, near=True), _event(moving, t_out, near=False)
         # a zero component with the start in a face plane: the line runs in that face
         faces_in = tuple(
             Face(s.axis, self.lo[s.axis] if s.below == 0 else self.hi[s.axis])
@@ -211,8 +216,9 @@ class Box:
             return BoxResult(*self.interval(ray))
         if not found.items:
             return BoxResult(found)
-        near = {s.near for s in self.slabs(ray) if s.near is not None}
-        far = {s.far for s in self.slabs(ray) if s.far is not None}
+        slabs = self.slabs(ray)
+        near = {s.near for s in slabs if s.near is not None}
+        far = {s.far for s in slabs if s.far is not None}
         first, last = found.items[0], found.items[-1]
         entry = BoxEvent(first.t, first.point, tuple(f for f in first.part if f in near))
         exit_ = BoxEvent(last.t, last.point, tuple(f for f in last.part if f in far))
@@ -294,8 +300,9 @@ class Box:
 @frozen
 class Slab:
     """One axis against the line: with v moving along it, the face met first (``near``) and
-    last (``far``) and their t; with that component zero, where the start is against the two
-    faces (``below`` = sign(p − lo), ``above`` = sign(hi − p))."""
+    last (``far``), their t and the line's point there (``at_near``, ``at_far``: P(t), which
+    the entry, the exit and the working read); with that component zero, where the start is
+    against the two faces (``below`` = sign(p − lo), ``above`` = sign(hi − p))."""
 
     axis: int
     v: sp.Expr
@@ -305,6 +312,8 @@ class Slab:
     t_far: sp.Expr | None
     below: int = 1
     above: int = 1
+    at_near: Vec3 | None = None
+    at_far: Vec3 | None = None
 
 
 def overlap(slabs: list[Slab]) -> tuple[sp.Expr, sp.Expr]:
@@ -324,11 +333,16 @@ def _extreme(ts: list[sp.Expr], largest: bool) -> sp.Expr:
     return best
 
 
-def _at(slabs: list[Slab], t: sp.Expr, near: bool) -> tuple[Face, ...]:
-    """The faces (of the moving slabs) the line meets exactly at t, entering or leaving."""
-    return tuple(
-        (s.near if near else s.far) for s in slabs if compare(s.t_near if near else s.t_far, t) == 0
-    )
+def _event(slabs: list[Slab], t: sp.Expr, near: bool) -> BoxEvent:
+    """Where the line enters (``near``) or leaves the box at t, one of the moving slabs' t:
+    P(t) and the faces of those slabs it meets exactly there."""
+    faces, point = [], None
+    for s in slabs:
+        if compare(s.t_near if near else s.t_far, t) == 0:
+            faces.append(s.near if near else s.far)
+            if point is None:  # the first such slab's t is t itself (see _extreme)
+                point = s.at_near if near else s.at_far
+    return BoxEvent(t, point, tuple(faces))
 
 
 def _ordered(faces: tuple[Face, ...]) -> tuple[Face, ...]:
@@ -339,8 +353,10 @@ def _ordered(faces: tuple[Face, ...]) -> tuple[Face, ...]:
 def t_at(origin: Vec3, direction: Vec3, axis: int, value: sp.Expr) -> sp.Expr | None:
     """The t where the line P₀ + t·v meets the plane x_axis = value (None when v moves along
     no such plane: its component there is zero)."""
-    v = direction[axis]
-    return None if sign(v) == 0 else simplest((value - origin[axis]) / v)
+    v, p = direction[axis], origin[axis]
+    if v.is_Rational and p.is_Rational and value.is_Rational:  # in whole numbers
+        return rational((value.p * p.q - p.p * value.q) * v.q, value.q * p.q * v.p) if v.p else None
+    return None if sign(v) == 0 else simplest((value - p) / v)
 
 
 def faces_math(faces: tuple[Face, ...]) -> tuple:

@@ -15,10 +15,10 @@ from ..crossings import Crossing, Event, Line, Start
 from ..derivation import Working
 from ..entities import Ray
 from ..exact import T, sign
-from ..raylines import P, coordinate, parametric_point, point_at
-from ..results import BoxResult, Face, Solution
-from ..vector import AXES
-from ..working import Applied, Listing, Phrase, Range, Relation, eq, sym
+from ..raylines import P, coordinates, parametric_point
+from ..results import BoxResult, Solution
+from ..vector import AXES, Vec3
+from ..working import Applied, Eq, Listing, Math, Phrase, Range, Relation, eq, sym
 from .box import Box, Slab, overlap
 from .box import faces_math as _faces
 
@@ -28,25 +28,21 @@ def part(c: Crossing) -> Phrase:
     return Box.part_phrase(c.part)
 
 
-def _face_step(w: Working, ray: Ray, box: Box, face: Face, t: sp.Expr) -> None:
-    """Solve coordinate(t) = face value for t, give P(t) and say if it is on the box."""
-    i = face.axis
-    point = point_at(ray, t)
+def _face_step(w: Working, box: Box, face: Eq, coord: Math, t: sp.Expr, point: Vec3) -> None:
+    """Solve coordinate(t) = face value for t, give P(t) and say if it is on the box (``face``:
+    x = 5, as the box's planes were listed; ``point``: P(t), from the slab)."""
+    value = face.items[1]
     on = "on" if box.contains(point) else "off"
     behind = "-behind" if sign(t) < 0 else ""
-    solve_for_t = [eq(coordinate(ray.origin[i], ray.direction[i]), face.value), eq(T, t)]
-    if solve_for_t[0] == solve_for_t[1]:  # the coordinate is t itself: t = 1 once, not twice
+    solve_for_t = [eq(coord, value), eq(T, t)]
+    if coord is T and t == value:  # the coordinate is t itself: t = 1 once, not twice
         solve_for_t.pop()
-    w.step(
-        f"box-face-{on}{behind}",
-        *solve_for_t,
-        eq(Applied(P, t), point),
-        face=eq(sym(face.name), face.value),
-    )
+    w.step(f"box-face-{on}{behind}", *solve_for_t, eq(Applied(P, t), point), face=face)
 
 
-def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab) -> Listing:
-    """The working of one axis, and the range of t over which the line is between its faces."""
+def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab, coord: Math, planes: tuple) -> Listing:
+    """The working of one axis, and the range of t over which the line is between its faces
+    (``coord``: the ray's coordinate along it; ``planes``: its two faces' x = lo, x = hi)."""
     axis, lo, hi = AXES[s.axis], box.lo[s.axis], box.hi[s.axis]
     if s.near is None:
         p = ray.origin[s.axis]
@@ -67,14 +63,16 @@ def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab) -> Listing:
             hi=hi,
         )
         return _range(axis, lo, hi, Range(-sp.oo, sp.oo))
+    positive = sign(s.v) > 0  # the near face is the low one (as Box.slabs chose it)
+    near, far = planes if positive else planes[::-1]
     w.step(
-        "box-axis-positive" if sign(s.v) > 0 else "box-axis-negative",
+        "box-axis-positive" if positive else "box-axis-negative",
         component=eq(sym(f"v_{axis}"), s.v),
-        near=eq(sym(axis), s.near.value),
-        far=eq(sym(axis), s.far.value),
+        near=near,
+        far=far,
     )
-    _face_step(w, ray, box, s.near, s.t_near)
-    _face_step(w, ray, box, s.far, s.t_far)
+    _face_step(w, box, near, coord, s.t_near, s.at_near)
+    _face_step(w, box, far, coord, s.t_far, s.at_far)
     return _range(axis, lo, hi, Range(s.t_near, s.t_far))
 
 
@@ -90,13 +88,11 @@ def solve_box(ray: Ray, box: Box) -> Solution:
     result = BoxResult(*box.interval(ray, slabs))
     found = result.crossings
     w = Working("box", ray=ray, box=box)
-    w.step(
-        "box-planes",
-        *(eq(sym(a), v) for i, a in enumerate(AXES) for v in (box.lo[i], box.hi[i])),
-        box=box,
-    )
-    w.step("box-parametric", parametric_point(ray))
-    ranges = [_slab_steps(w, ray, box, s) for s in slabs]
+    planes = [(eq(sym(a), box.lo[i]), eq(sym(a), box.hi[i])) for i, a in enumerate(AXES)]
+    w.step("box-planes", *(e for pair in planes for e in pair), box=box)
+    coords = coordinates(ray)
+    w.step("box-parametric", parametric_point(ray, coords))
+    ranges = [_slab_steps(w, ray, box, s, coords[s.axis], planes[s.axis]) for s in slabs]
     problem = {"ray": ray, "box": box}
     if any(s.below < 0 or s.above < 0 for s in slabs if s.near is None):
         w.step("box-miss-slab")
@@ -177,10 +173,14 @@ def graph(g) -> None:
     if ray is None:
         return
     slabs = g.shape.slabs(ray)
-    found = {t for s in slabs if s.near is not None for t in (s.t_near, s.t_far)}
+    found: dict = {}  # each t once (the first slab's), with P(t)
+    for s in slabs:
+        if s.near is not None:
+            found.setdefault(s.t_near, s.at_near)
+            found.setdefault(s.t_far, s.at_far)
     tried = tuple(sorted(found, key=lambda t: t.evalf(30)))
     g.add("t tried", tried, ("P(t)",), optional=True)
-    g.add("points tried", tuple(point_at(ray, t) for t in tried), ("t tried",), optional=True)
+    g.add("points tried", tuple(found[t] for t in tried), ("t tried",), optional=True)
     if any(s.below < 0 or s.above < 0 for s in slabs if s.near is None) or all(
         s.near is None for s in slabs
     ):
