@@ -7,7 +7,7 @@ import math
 import sympy as sp
 
 from .entities import Ray
-from .exact import T, line_at, same, simplest, simplest_vec, times_t
+from .exact import T, line_at, rational, same, simplest, simplest_vec, times_t
 from .scalar import one_surd
 from .vector import AXES, Vec3
 from .working import Applied, Eq, Math, Scaled, Sym, Terms, eq, sym
@@ -56,9 +56,14 @@ def point_at(ray: Ray, t: sp.Expr) -> Vec3:
     """P(t), each coordinate in its simplest form (in rationals when the ray's numbers are
     rational and t is p + q·√m, as a sphere's roots are)."""
     found = one_surd(t) if isinstance(t, sp.Expr) else None
-    if found is not None and all(c.is_Rational for c in (*ray.origin, *ray.direction)):
-        return Vec3(*(line_at(p, v, found) for p, v in zip(ray.origin, ray.direction, strict=True)))
-    return simplest_vec(ray.at(t))
+    o, d = ray.origin, ray.direction
+    if found is None or not all(c.is_Rational for c in (o.x, o.y, o.z, d.x, d.y, d.z)):
+        return simplest_vec(ray.at(t))
+    if found[2] == 1:  # a rational t = n/m: p + v·t = (p.p·v.q·m + v.p·n·p.q) / (p.q·v.q·m)
+        n, m = t.p, t.q
+        pairs = ((o.x, d.x), (o.y, d.y), (o.z, d.z))
+        return Vec3(*[rational(p.p * v.q * m + v.p * n * p.q, p.q * v.q * m) for p, v in pairs])
+    return Vec3(*(line_at(p, v, found) for p, v in zip(o, d, strict=True)))
 
 
 def t_through(ray: Ray, point: Vec3) -> sp.Expr | None:

@@ -34,9 +34,7 @@ class Vec3:
         return cls(x, y, z)
 
     def __iter__(self) -> Iterator[Scalar]:
-        yield self.x
-        yield self.y
-        yield self.z
+        return iter((self.x, self.y, self.z))  # a tuple's iterator: no generator to resume
 
     def __getitem__(self, i: int) -> Scalar:
         return (self.x, self.y, self.z)[i]

@@ -98,7 +98,8 @@ def solve_box(ray: Ray, box: Box) -> Solution:
         w.step("box-miss-slab")
         return Solution("box", problem, result, w.done())
     w.step("box-ranges", *ranges)
-    t_in, t_out = overlap(slabs)
+    entry, exit_ = result.entry, result.exit  # None when t_in > t_out
+    t_in, t_out = (entry.t, exit_.t) if entry is not None else overlap(slabs)
     w.step("box-overlap", eq(sym("t_in"), t_in), eq(sym("t_out"), t_out))
     if found.line is Line.MISSES:
         w.step("box-miss", Relation(t_in, ">", t_out))
