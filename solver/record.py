@@ -149,19 +149,57 @@ def _slow_init(self: Any, spec: _Spec, args: tuple, kwargs: dict) -> None:
 def _initializer(spec: _Spec) -> Callable[..., None]:
     """The class's ``__init__``: a closure over its field names, made at decoration (not
     compiled). The common call — every field, in order, into the instance's ``__dict__`` at once
-    — is one ``dict.update``; every other call goes through :func:`_slow_init`."""
+    — stores each value under its name (for one to three fields one item assignment each, half
+    the time of ``dict.update`` over a ``zip``); every other call goes through
+    :func:`_slow_init`."""
     names, count, post = spec.names, len(spec.names), spec.post
     if not (spec.direct and not spec.unset):
         return lambda self, *args, **kwargs: _slow_init(self, type(self).__record__, args, kwargs)
+    if count == 1:
+        (a,) = names
 
-    def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
-        if len(args) == count and not kwargs:  # what object.__setattr__ of each would do
-            # the lengths are equal; zip's keyword would cost a third of the call (issue 24)
-            self.__dict__.update(zip(names, args))  # noqa: B905
-            if post:
-                self.__post_init__()
-        else:
-            _slow_init(self, type(self).__record__, args, kwargs)
+        def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
+            if len(args) == 1 and not kwargs:  # what object.__setattr__ of each would do
+                self.__dict__[a] = args[0]
+                if post:
+                    self.__post_init__()
+            else:
+                _slow_init(self, type(self).__record__, args, kwargs)
+
+    elif count == 2:
+        a, b = names
+
+        def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
+            if len(args) == 2 and not kwargs:
+                d = self.__dict__
+                d[a], d[b] = args
+                if post:
+                    self.__post_init__()
+            else:
+                _slow_init(self, type(self).__record__, args, kwargs)
+
+    elif count == 3:
+        a, b, c = names
+
+        def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
+            if len(args) == 3 and not kwargs:
+                d = self.__dict__
+                d[a], d[b], d[c] = args
+                if post:
+                    self.__post_init__()
+            else:
+                _slow_init(self, type(self).__record__, args, kwargs)
+
+    else:
+
+        def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
+            if len(args) == count and not kwargs:
+                # the lengths are equal; zip's keyword would cost a third of the call
+                self.__dict__.update(zip(names, args))  # noqa: B905
+                if post:
+                    self.__post_init__()
+            else:
+                _slow_init(self, type(self).__record__, args, kwargs)
 
     return __init__
 

@@ -74,23 +74,51 @@ def _bodies() -> dict[str, Any]:
 
         return Own
 
-    return {"point": point, "checked": checked, "empty": empty, "hidden": hidden, "own": own}
+    def wide():
+        class Wide:
+            """Four fields (the quick __init__ past three), checked after __init__."""
+
+            a: int
+            b: int
+            c: int
+            d: int
+
+            def __post_init__(self) -> None:
+                object.__setattr__(self, "d", self.a + self.b + self.c + self.d)
+
+        return Wide
+
+    return {
+        "point": point,
+        "checked": checked,
+        "empty": empty,
+        "hidden": hidden,
+        "own": own,
+        "wide": wide,
+    }
 
 
 BODIES = _bodies()
-ARGS = {
-    "point": [((1, 2), {}), ((1,), {"y": 5}), ((), {"x": 0, "y": 0, "label": "q"})],
-    "checked": [((-4,), {}), ((), {"value": -2})],
+ARGS = {  # every field given in order (the quick __init__ of 1, 2, 3 and 4 fields) and not
+    "point": [
+        ((1, 2), {}),
+        ((1, 2, "r"), {}),
+        ((1,), {"y": 5}),
+        ((), {"x": 0, "y": 0, "label": "q"}),
+    ],
+    "checked": [((-4,), {}), ((-4, [1]), {}), ((), {"value": -2})],
     "empty": [((), {})],
     "hidden": [((1,), {}), ((1, 2), {})],
     "own": [((1,), {})],
+    "wide": [((1, 2, 3, 4), {}), ((1, 2, 3), {"d": 0})],
 }
 BAD_CALLS = {
     "point": [((), {}), ((1,), {}), ((1, 2, 3, 4), {}), ((1, 2), {"x": 1}), ((1, 2), {"z": 1})],
     "checked": [((), {}), ((1, 2), {}), ((), {"nope": 1})],
     "empty": [((1,), {})],
     "hidden": [((1, 2, 3), {}), ((), {"c": 1})],
-    "own": [((), {})],
+    "own": [((), {}), ((1, 2), {})],
+    "wide": [((1, 2, 3), {}), ((1, 2, 3, 4, 5), {}), ((1, 2, 3, 4), {"a": 1})],
 }
 
 
