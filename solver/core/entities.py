@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import GeometryError
-from ..record import frozen
+from ..record import frozen, once
 from .scalar import one_surd
 from .vector import AXES, Vec3, exact
 
@@ -46,6 +46,13 @@ class Ray:
         object.__setattr__(self, "direction", vector(self.direction, "the ray's direction"))
         if self.direction.is_zero():
             raise GeometryError("the ray's direction is the zero vector (0, 0, 0): it goes nowhere")
+
+    @once
+    def rational(self) -> bool:
+        """Whether every number of the ray is rational (then P(t) is worked out in whole
+        numbers); found at the first question and kept, as the ray is immutable."""
+        o, d = self.origin, self.direction
+        return all(c.is_Rational for c in (o.x, o.y, o.z, d.x, d.y, d.z))
 
     def at(self, t: object) -> Vec3:
         """The point P(t) = P0 + t·v."""

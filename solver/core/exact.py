@@ -9,7 +9,7 @@ from collections.abc import Iterable
 import sympy as sp
 from sympy.core.add import _addsort
 
-from .scalar import _count, exact, one_surd, sign
+from .scalar import RUNGS, exact, one_surd, sign
 from .vector import Vec3
 
 __all__ = [
@@ -213,8 +213,8 @@ def is_unit(v: Vec3) -> bool:
 def compare(a: sp.Expr, b: sp.Expr) -> int:
     """The sign of a − b (of two rationals, by whole numbers: a − b is not made)."""
     if getattr(a, "is_Rational", False) and getattr(b, "is_Rational", False):
-        _count("rational")  # as sign() counts it
-        x, y = int(a.p) * int(b.q), int(b.p) * int(a.q)
+        RUNGS["rational"] = RUNGS.get("rational", 0) + 1  # as sign() counts it
+        x, y = a.p * b.q, b.p * a.q  # a sympy Rational's p and q are Python ints
         return (x > y) - (x < y)
     return sign(a - b)
 

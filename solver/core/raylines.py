@@ -56,9 +56,9 @@ def point_at(ray: Ray, t: sp.Expr) -> Vec3:
     """P(t), each coordinate in its simplest form (in rationals when the ray's numbers are
     rational and t is p + q·√m, as a sphere's roots are)."""
     found = one_surd(t) if isinstance(t, sp.Expr) else None
-    o, d = ray.origin, ray.direction
-    if found is None or not all(c.is_Rational for c in (o.x, o.y, o.z, d.x, d.y, d.z)):
+    if found is None or not ray.rational:
         return simplest_vec(ray.at(t))
+    o, d = ray.origin, ray.direction
     if found[2] == 1:  # a rational t = n/m: p + v·t = (p.p·v.q·m + v.p·n·p.q) / (p.q·v.q·m)
         n, m = t.p, t.q
         pairs = ((o.x, d.x), (o.y, d.y), (o.z, d.z))

@@ -152,10 +152,11 @@ def sign(value: sp.Expr) -> int:
     """−1, 0 or 1, decided exactly: rationals and p + q√m by rational arithmetic; otherwise
     intervals at rising precision where they exclude 0, then sympy's assumptions, a proof of
     zero, and 60 digits."""
-    value = exact(value)
-    if value.is_Rational:
-        _count("rational")
-        return _rational_sign(value)
+    if not isinstance(value, sp.Basic):
+        value = exact(value)
+    if value.is_Rational:  # the commonest: the numerator's sign, counted, without more calls
+        RUNGS["rational"] = RUNGS.get("rational", 0) + 1
+        return (value.p > 0) - (value.p < 0)
     surd = one_surd(value)
     if surd is not None:
         _count("surd")

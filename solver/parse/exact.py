@@ -213,12 +213,9 @@ def sympy_rational(q: int | Fraction) -> sp.Rational:
         return _integer(q)  # type: ignore[arg-type]
     if q.denominator == 1:
         return _integer(q.numerator)
-    return _rational(q.numerator, q.denominator)
-
-
-@lru_cache(maxsize=4096)
-def _rational(p: int, q: int) -> sp.Rational:
-    return sp.Rational(p, q)
+    # a Fraction is in lowest terms, its denominator positive: sympy's Rational of the pair,
+    # without sympy's constructor (it reads any kind of argument and caches each new number)
+    return sp.Rational.from_coprime_ints(q.numerator, q.denominator)
 
 
 @lru_cache(maxsize=4096)

@@ -13,6 +13,7 @@ from fractions import Fraction
 
 import sympy as sp
 
+from ..core.exact import rational
 from ..core.shapes import Box, Plane, Sphere
 from ..core.vector import AXES, Vec3
 from . import exact as E
@@ -304,7 +305,7 @@ def _face_of(lhs: Term, rhs: Term) -> tuple[int, sp.Expr] | None:
     if axis < 0:
         return None
     if c.__class__ is int and b.__class__ is int:  # -c/b, in lowest terms, in one step
-        return axis, sympy_rational(Fraction(-c, b))
+        return axis, rational(-c, b)
     return axis, sympy_rational(-Fraction(c) / b)
 
 

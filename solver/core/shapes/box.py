@@ -46,7 +46,7 @@ class Box:
     def __post_init__(self) -> None:
         lo = vector(self.lo, "the box's corner")
         hi = vector(self.hi, "the box's corner")
-        ordered = []
+        ordered, swapped = [], False
         for axis, a, b in zip(AXES, lo, hi, strict=True):
             order = compare(a, b)
             if order == 0:
@@ -54,8 +54,11 @@ class Box:
                     f"the box has zero thickness in {axis}: both {axis}-faces are {axis} = {a}"
                 )
             ordered.append((a, b) if order < 0 else (b, a))
-        object.__setattr__(self, "lo", Vec3(*(p[0] for p in ordered)))
-        object.__setattr__(self, "hi", Vec3(*(p[1] for p in ordered)))
+            swapped = swapped or order > 0
+        if swapped:  # else the corners are lo and hi already
+            lo, hi = Vec3(*(p[0] for p in ordered)), Vec3(*(p[1] for p in ordered))
+        object.__setattr__(self, "lo", lo)
+        object.__setattr__(self, "hi", hi)
 
     def contains(self, point: Vec3) -> bool:
         """True when the point is inside the box or on its surface."""
