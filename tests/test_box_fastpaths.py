@@ -109,3 +109,27 @@ def test_a_face_step_writes_t_once_when_the_coordinate_is_t():
     )
     assert x_near.values["face"] == Eq((sym("x"), sp.Integer(3)))
     assert x_near.lines[1] == Eq((Applied(P, sp.Integer(3)), Vec3(3, 6, 1)))
+
+
+@pytest.mark.parametrize("seed", range(2))
+def test_a_face_point_is_on_the_box_when_its_t_is_between_entry_and_exit(seed: int) -> None:
+    """The working's on/off of each face's P(t), from t_in ≤ t ≤ t_out, is Box.contains."""
+    rng = random.Random(seed)
+    pick = [0, 1, -1, 2, 3, -2, 5, sp.Rational(1, 2), sp.Rational(-5, 2), 1 + sp.sqrt(2)]
+    seen = set()
+    for _ in range(600):
+        lo = [rng.choice([0, 1, -2, sp.Rational(1, 2)]) for _ in range(3)]
+        box = Box(tuple(lo), tuple(a + rng.choice([1, 3, sp.sqrt(3)]) for a in lo))
+        origin = tuple(rng.choice(pick + list(lo)) for _ in range(3))
+        direction = [rng.choice([0, 0, 1, -1, 2, sp.Rational(-1, 2)]) for _ in range(3)]
+        direction[rng.randrange(3)] = rng.choice([1, -1, 3])
+        ray = Ray(origin, tuple(direction))
+        solution = solve_box(ray, box)
+        steps = [s for s in solution.derivation if s.key.startswith("box-face-")]
+        points = [p for s in box.slabs(ray) if s.near is not None for p in (s.at_near, s.at_far)]
+        assert len(steps) == len(points)
+        for step, point in zip(steps, points, strict=True):
+            on = step.key.startswith("box-face-on")
+            assert on == box.contains(point)
+            seen.add(on)
+    assert seen == {True, False}

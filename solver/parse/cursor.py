@@ -274,13 +274,14 @@ class Cursor:
     def skip_label(self) -> bool:
         """Skip a leading name such as ``P =``, ``P(t) =``, ``P(11/3) =``, ``v =``, ``Π:``, or
         the point named by its coordinates, ``(x, y, z) =`` (never ``x =``: an equation)."""
-        kinds = [self.peek(k).kind for k in range(8)]
-        if kinds == ["(", "name", ",", "name", ",", "name", ")", "="] and [
-            self.peek(k).text for k in (1, 3, 5)
-        ] == ["x", "y", "z"]:
-            self.i += 8
-            return True
         tok = self.peek()
+        if tok.kind == "(" and self.peek(1).kind == "name":  # the point named (x, y, z) =
+            kinds = [self.peek(k).kind for k in range(8)]
+            if kinds == ["(", "name", ",", "name", ",", "name", ")", "="] and [
+                self.peek(k).text for k in (1, 3, 5)
+            ] == ["x", "y", "z"]:
+                self.i += 8
+                return True
         if tok.kind != "name" or tok.text in VARIABLES or tok.text.lower() in self.words:
             return False
         if self.peek(1).kind in ("=", ":"):
@@ -304,4 +305,5 @@ class Cursor:
 
     def end_column(self) -> int:
         """The column just after the last token read."""
-        return self.previous.end if self.previous else 0
+        previous = self.previous
+        return previous.end if previous else 0

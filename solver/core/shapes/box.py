@@ -62,10 +62,10 @@ class Box:
 
     def contains(self, point: Vec3) -> bool:
         """True when the point is inside the box or on its surface."""
-        return all(
-            compare(p, a) >= 0 and compare(b, p) >= 0
-            for p, a, b in zip(point, self.lo, self.hi, strict=True)
-        )
+        for p, a, b in zip(point, self.lo, self.hi, strict=True):
+            if compare(p, a) < 0 or compare(b, p) < 0:
+                return False
+        return True
 
     def faces(self) -> list[tuple[int, sp.Expr]]:
         """The six faces as (axis index, value): x = lo, x = hi, y = lo, …"""
@@ -85,19 +85,15 @@ class Box:
     def slabs(self, ray: Ray) -> list[Slab]:
         """Each axis's pair of faces against the line (see :class:`Slab`)."""
         out = []
-        origin, direction = ray.origin, ray.direction
-        for i in range(3):
-            p, v, lo, hi = origin[i], direction[i], self.lo[i], self.hi[i]
+        axes = zip(ray.origin, ray.direction, self.lo, self.hi, strict=True)
+        for i, (p, v, lo, hi) in enumerate(axes):
             s = sign(v)
             if s == 0:
                 below, above = compare(p, lo), compare(hi, p)
                 out.append(Slab(i, v, None, None, None, None, below, above, None, None))
                 continue
             near, far = (Face(i, lo), Face(i, hi)) if s > 0 else (Face(i, hi), Face(i, lo))
-            t_near, t_far = (
-                t_at(origin, direction, i, near.value),
-                t_at(origin, direction, i, far.value),
-            )
+            t_near, t_far = _t_on(p, v, near.value), _t_on(p, v, far.value)
             at_near, at_far = point_at(ray, t_near), point_at(ray, t_far)
             out.append(Slab(i, v, near, far, t_near, t_far, 1, 1, at_near, at_far))
         return out
@@ -356,7 +352,11 @@ def _ordered(faces: tuple[Face, ...]) -> tuple[Face, ...]:
 def t_at(origin: Vec3, direction: Vec3, axis: int, value: sp.Expr) -> sp.Expr | None:
     """The t where the line P₀ + t·v meets the plane x_axis = value (None when v moves along
     no such plane: its component there is zero)."""
-    v, p = direction[axis], origin[axis]
+    return _t_on(origin[axis], direction[axis], value)
+
+
+def _t_on(p: sp.Expr, v: sp.Expr, value: sp.Expr) -> sp.Expr | None:
+    """(value − p)/v, the t where p + v·t = value (None for v = 0)."""
     if v.is_Rational and p.is_Rational and value.is_Rational:  # in whole numbers
         return rational((value.p * p.q - p.p * value.q) * v.q, value.q * p.q * v.p) if v.p else None
     return None if sign(v) == 0 else simplest((value - p) / v)

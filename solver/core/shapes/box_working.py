@@ -14,7 +14,7 @@ import sympy as sp
 from ..crossings import Crossing, Event, Line, Start
 from ..derivation import Working
 from ..entities import Ray
-from ..exact import T, sign
+from ..exact import T, compare, sign
 from ..raylines import P, coordinates, parametric_point
 from ..results import BoxResult, Solution
 from ..vector import AXES, Vec3
@@ -28,19 +28,29 @@ def part(c: Crossing) -> Phrase:
     return Box.part_phrase(c.part)
 
 
-def _face_step(w: Working, box: Box, face: Eq, coord: Math, t: sp.Expr, point: Vec3) -> None:
+def _on(result: BoxResult, t: sp.Expr) -> bool:
+    """Whether the line's point at t (where it meets a face plane) is on the box: t between
+    the line's entry and exit, as a point of the line is in the box exactly when it is between
+    every pair of faces (the slab method; no entry: the line misses, so no point is on it)."""
+    entry = result.entry
+    return entry is not None and compare(t, entry.t) >= 0 and compare(result.exit.t, t) >= 0
+
+
+def _face_step(w: Working, face: Eq, coord: Math, t: sp.Expr, point: Vec3, on: bool) -> None:
     """Solve coordinate(t) = face value for t, give P(t) and say if it is on the box (``face``:
     x = 5, as the box's planes were listed; ``point``: P(t), from the slab)."""
     value = face.items[1]
-    on = "on" if box.contains(point) else "off"
+    where = "on" if on else "off"
     behind = "-behind" if sign(t) < 0 else ""
     solve_for_t = [eq(coord, value), eq(T, t)]
     if coord is T and t == value:  # the coordinate is t itself: t = 1 once, not twice
         solve_for_t.pop()
-    w.step(f"box-face-{on}{behind}", *solve_for_t, eq(Applied(P, t), point), face=face)
+    w.step(f"box-face-{where}{behind}", *solve_for_t, eq(Applied(P, t), point), face=face)
 
 
-def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab, coord: Math, planes: tuple) -> Listing:
+def _slab_steps(
+    w: Working, ray: Ray, box: Box, s: Slab, coord: Math, planes: tuple, result: BoxResult
+) -> Listing:
     """The working of one axis, and the range of t over which the line is between its faces
     (``coord``: the ray's coordinate along it; ``planes``: its two faces' x = lo, x = hi)."""
     axis, lo, hi = AXES[s.axis], box.lo[s.axis], box.hi[s.axis]
@@ -71,8 +81,8 @@ def _slab_steps(w: Working, ray: Ray, box: Box, s: Slab, coord: Math, planes: tu
         near=near,
         far=far,
     )
-    _face_step(w, box, near, coord, s.t_near, s.at_near)
-    _face_step(w, box, far, coord, s.t_far, s.at_far)
+    _face_step(w, near, coord, s.t_near, s.at_near, _on(result, s.t_near))
+    _face_step(w, far, coord, s.t_far, s.at_far, _on(result, s.t_far))
     return _range(axis, lo, hi, Range(s.t_near, s.t_far))
 
 
@@ -92,7 +102,7 @@ def solve_box(ray: Ray, box: Box) -> Solution:
     w.step("box-planes", *(e for pair in planes for e in pair), box=box)
     coords = coordinates(ray)
     w.step("box-parametric", parametric_point(ray, coords))
-    ranges = [_slab_steps(w, ray, box, s, coords[s.axis], planes[s.axis]) for s in slabs]
+    ranges = [_slab_steps(w, ray, box, s, coords[s.axis], planes[s.axis], result) for s in slabs]
     problem = {"ray": ray, "box": box}
     if any(s.below < 0 or s.above < 0 for s in slabs if s.near is None):
         w.step("box-miss-slab")
