@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from functools import lru_cache
 
 import sympy as sp
 from sympy.core.add import _addsort
@@ -20,6 +21,7 @@ __all__ = [
     "degree",
     "equivalent",
     "exact",
+    "integer",
     "is_unit",
     "is_zero",
     "order_key",
@@ -108,7 +110,13 @@ def rational(n: int, d: int = 1) -> sp.Rational:
     g = math.gcd(n, d)
     if g != 1:
         n, d = n // g, d // g
-    return sp.Integer(n) if d == 1 else sp.Rational.from_coprime_ints(n, d)
+    return integer(n) if d == 1 else sp.Rational.from_coprime_ints(n, d)
+
+
+@lru_cache(maxsize=4096)
+def integer(n: int) -> sp.Integer:
+    """sympy's Integer of ``n``, the same object sympy's own cache gives, found faster."""
+    return sp.Integer(n)
 
 
 def _root(m: int) -> sp.Expr:

@@ -21,6 +21,8 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..core.exact import integer
+
 Monomial = tuple[int, int, int, int]
 Key = tuple[Monomial, int]
 Poly = dict[Key, int | Fraction]
@@ -210,18 +212,12 @@ def bits(p: Poly) -> int:
 
 def sympy_rational(q: int | Fraction) -> sp.Rational:
     if q.__class__ is int:
-        return _integer(q)  # type: ignore[arg-type]
+        return integer(q)  # type: ignore[arg-type]
     if q.denominator == 1:
-        return _integer(q.numerator)
+        return integer(q.numerator)
     # a Fraction is in lowest terms, its denominator positive: sympy's Rational of the pair,
     # without sympy's constructor (it reads any kind of argument and caches each new number)
     return sp.Rational.from_coprime_ints(q.numerator, q.denominator)
-
-
-@lru_cache(maxsize=4096)
-def _integer(n: int) -> sp.Integer:
-    """sympy's Integer of ``n``, the same object sympy's own cache gives, found faster."""
-    return sp.Integer(n)
 
 
 def build(p: Poly) -> sp.Expr:

@@ -26,7 +26,7 @@ from .coeffs import (
     total_degree,
 )
 from .exact import sympy_rational
-from .expr import Equation, Parser, T, X, Y, Z
+from .expr import VARIABLES, Equation, Parser, X, Y, Z
 from .front import plain
 from .tokens import Token
 from .values import Term
@@ -96,15 +96,19 @@ def _is_power(tok: Token) -> bool:
     return tok.kind == "sup" or (tok.kind == "op" and tok.text == "^")
 
 
+_T = VARIABLES.index("t")
+
+
 def _scalar_sides(eq: Equation, p: Parser, what: str) -> tuple[Term, Term]:
     """The two sides of a scalar equation without t, as values of the grammar."""
-    if eq.terms is not None and all(isinstance(v, Term) for v in eq.terms):
-        lhs, rhs = eq.terms
+    terms = eq.terms
+    if terms is not None and isinstance(terms[0], Term) and isinstance(terms[1], Term):
+        lhs, rhs = terms
     elif isinstance(eq.lhs, Vec3) or isinstance(eq.rhs, Vec3):
         raise p.error(f"an equation between vectors is not {what}", eq.column)
     else:
         lhs, rhs = Term(eq.lhs), Term(eq.rhs)
-    if T in lhs.symbols or T in rhs.symbols:  # type: ignore[union-attr]
+    if lhs.uses(_T) or rhs.uses(_T):  # type: ignore[union-attr]
         raise p.error(
             f"an equation with t in it is not {what}: t is the ray's parameter",
             column_of(p, eq, _has_var("t")),

@@ -261,7 +261,7 @@ def parse_box(text: str) -> Box:
         second = _constant_vector(p, "the box's corner")
         p.expect_end()
         return Box(first, second)
-    if any(tok.kind == "rel" for tok in p.tokens):
+    if "rel" in {tok.kind for tok in p.tokens}:  # a range 0 ≤ x ≤ 5
         faces = [face for item in p.sequence(lambda: _box_range(p)) for face in item.value]
     else:
         faces = [(*box_face(item.value, p), item.column) for item in p.sequence(p.equation)]

@@ -82,6 +82,13 @@ class Term:
             return frozenset(SYMBOL_OF[k] for k in self.names)  # none of them cancelled
         return frozenset(self.expr.free_symbols)
 
+    def uses(self, index: int) -> bool:
+        """Whether the variable ``index`` (0 x … 3 t) is in ``expr``, as ``symbols`` says (read
+        off the polynomial's bits while it is flat: no sympy symbol hashed)."""
+        if self.flat:
+            return bool(E.variable_mask(self.poly) >> index & 1)  # type: ignore[arg-type]
+        return SYMBOL_OF[index] in self.symbols
+
     def rational(self) -> int | Fraction | None:
         """The rational number this is, read without sympy (None: not one, or not flat)."""
         return E.rational_value(self.poly) if self.flat else None  # type: ignore[arg-type]
