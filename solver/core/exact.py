@@ -129,8 +129,8 @@ def surd(p: sp.Rational, q: sp.Rational, m: int) -> sp.Expr:
     tree as sympy's arithmetic makes (a sum's number first, a product's coefficient first)."""
     if q == 0:
         return p
-    term = _root(m) if q == 1 else sp.Mul._from_args((q, _root(m)))
-    return term if p == 0 else sp.Add._from_args((p, term))
+    term = _root(m) if q == 1 else sp.Mul._from_args((q, _root(m)), True)
+    return term if p == 0 else sp.Add._from_args((p, term), True)
 
 
 def sqrt_rational(value: sp.Rational) -> sp.Expr:
@@ -165,7 +165,7 @@ T2 = T**2
 def times_t(v: sp.Expr) -> sp.Expr:
     """v·t as sympy writes it (``t_poly(v, 0)``): for a rational v ≠ 0 built directly."""
     if getattr(v, "is_Rational", False) and v.p:
-        return T if v.p == v.q == 1 else sp.Mul._from_args((v, T))
+        return T if v.p == v.q == 1 else sp.Mul._from_args((v, T), True)
     return v * T
 
 
@@ -180,14 +180,14 @@ def t_poly(*coeffs: sp.Expr) -> sp.Expr:
     terms = []
     for c, power in zip(reversed(varying), (T, T2), strict=False):
         if c.p:
-            terms.append(power if c.p == c.q == 1 else sp.Mul._from_args((c, power)))
+            terms.append(power if c.p == c.q == 1 else sp.Mul._from_args((c, power), True))
     if len(terms) > 1:
         _addsort(terms)
     if constant.p:
         terms.insert(0, constant)
     if not terms:
         return sp.S.Zero
-    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms)
+    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms, True)
 
 
 def rational_gcd(values: list[sp.Rational]) -> sp.Rational:

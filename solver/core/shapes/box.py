@@ -109,11 +109,11 @@ class Box:
         slabs = self.slabs(ray) if slabs is None else slabs
         flat = [s for s in slabs if s.near is None]
         if any(s.below < 0 or s.above < 0 for s in flat):  # outside a slab for every t
-            return Crossings("box", Line.MISSES, start=Start.OUTSIDE), None, None
+            return Crossings("box", Line.MISSES, (), Start.OUTSIDE, None), None, None
         moving = [s for s in slabs if s.near is not None]
         t_in, t_out = overlap(slabs)
         if compare(t_in, t_out) > 0:
-            return Crossings("box", Line.MISSES, start=Start.OUTSIDE), None, None
+            return Crossings("box", Line.MISSES, (), Start.OUTSIDE, None), None, None
         entry, exit_ = _event(moving, t_in, near=True), _event(moving, t_out, near=False)
         # a zero component with the start in a face plane: the line runs in that face
         faces_in = tuple(
@@ -144,7 +144,7 @@ class Box:
             if (s_in == 0 or s_out == 0)
             else Start.OUTSIDE
         )
-        return Crossings("box", Line.MEETS, items, start), entry, exit_
+        return Crossings("box", Line.MEETS, items, start, None), entry, exit_
 
     def off_crossings(self, ray: Ray) -> tuple[tuple[Eq, Vec3], ...]:
         """Where the ray's line crosses the plane of each face outside the box, each with the

@@ -99,7 +99,7 @@ def solve_box(ray: Ray, box: Box) -> Solution:
     found = result.crossings
     w = Working("box", ray=ray, box=box)
     planes = [(eq(sym(a), box.lo[i]), eq(sym(a), box.hi[i])) for i, a in enumerate(AXES)]
-    w.step("box-planes", *(e for pair in planes for e in pair), box=box)
+    w.step("box-planes", *planes[0], *planes[1], *planes[2], box=box)
     coords = coordinates(ray)
     w.step("box-parametric", parametric_point(ray, coords))
     ranges = [_slab_steps(w, ray, box, s, coords[s.axis], planes[s.axis], result) for s in slabs]
