@@ -357,7 +357,7 @@ def t_at(origin: Vec3, direction: Vec3, axis: int, value: sp.Expr) -> sp.Expr | 
 
 def _t_on(p: sp.Expr, v: sp.Expr, value: sp.Expr) -> sp.Expr | None:
     """(value − p)/v, the t where p + v·t = value (None for v = 0)."""
-    if v.is_Rational and p.is_Rational and value.is_Rational:  # in whole numbers
+    if all(getattr(x, "is_Rational", False) for x in (v, p, value)):  # in whole numbers
         return rational((value.p * p.q - p.p * value.q) * v.q, value.q * p.q * v.p) if v.p else None
     return None if sign(v) == 0 else simplest((value - p) / v)
 
