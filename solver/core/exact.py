@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
-from fractions import Fraction
+from functools import lru_cache
 
 import sympy as sp
 from sympy.core.add import _addsort
 
-from .scalar import _count, exact, one_surd, sign
+from .scalar import RUNGS, exact, one_surd, sign
 from .vector import Vec3
 
 __all__ = [
@@ -21,11 +21,13 @@ __all__ = [
     "degree",
     "equivalent",
     "exact",
+    "integer",
     "is_unit",
     "is_zero",
     "order_key",
     "poly",
     "proportional",
+    "rational",
     "rational_gcd",
     "real_roots",
     "same",
@@ -59,7 +61,7 @@ def discriminant(a: sp.Expr, b: sp.Expr, c: sp.Expr) -> sp.Expr:
     """b² − 4ac of a t² + b t + c, in its simplest form."""
     if all(getattr(v, "is_Rational", False) for v in (a, b, c)):  # in whole numbers: sympy's
         den = b.q * b.q * a.q * c.q  # Rational arithmetic gives this value, more slowly
-        return sp.Rational(b.p * b.p * a.q * c.q - 4 * a.p * c.p * b.q * b.q, den)
+        return rational(b.p * b.p * a.q * c.q - 4 * a.p * c.p * b.q * b.q, den)
     return simplest(b**2 - 4 * a * c)
 
 
@@ -99,8 +101,22 @@ def _square_part(n: int) -> tuple[int, int] | None:
     return k, m * n
 
 
-def _rational(n: int, d: int = 1) -> sp.Rational:
-    return sp.Integer(n) if d == 1 else sp.Rational(n, d)
+def rational(n: int, d: int = 1) -> sp.Rational:
+    """sp.Rational(n, d) of whole numbers (d ≠ 0), the same value, made from the pair in
+    lowest terms: sympy's constructor reads every kind of argument and caches each new number
+    (2 µs a fresh one on this machine, against 0.6)."""
+    if d < 0:
+        n, d = -n, -d
+    g = math.gcd(n, d)
+    if g != 1:
+        n, d = n // g, d // g
+    return integer(n) if d == 1 else sp.Rational.from_coprime_ints(n, d)
+
+
+@lru_cache(maxsize=4096)
+def integer(n: int) -> sp.Integer:
+    """sympy's Integer of ``n``, the same object sympy's own cache gives, found faster."""
+    return sp.Integer(n)
 
 
 def _root(m: int) -> sp.Expr:
@@ -113,8 +129,8 @@ def surd(p: sp.Rational, q: sp.Rational, m: int) -> sp.Expr:
     tree as sympy's arithmetic makes (a sum's number first, a product's coefficient first)."""
     if q == 0:
         return p
-    term = _root(m) if q == 1 else sp.Mul._from_args((q, _root(m)))
-    return term if p == 0 else sp.Add._from_args((p, term))
+    term = _root(m) if q == 1 else sp.Mul._from_args((q, _root(m)), True)
+    return term if p == 0 else sp.Add._from_args((p, term), True)
 
 
 def sqrt_rational(value: sp.Rational) -> sp.Expr:
@@ -126,7 +142,7 @@ def sqrt_rational(value: sp.Rational) -> sp.Expr:
         return sp.sqrt(value)
     k, m = found
     g = math.gcd(k, q)
-    coeff = _rational(k // g, q // g)
+    coeff = rational(k // g, q // g)
     return coeff if m == 1 else surd(sp.S.Zero, coeff, m)
 
 
@@ -136,11 +152,10 @@ def line_at(p: sp.Rational, v: sp.Rational, t: tuple[sp.Rational, sp.Rational, i
     r, s, m = t
     pn, pd, vn, vd = int(p.p), int(p.q), int(v.p), int(v.q)
     rn, rd = int(r.p), int(r.q)
-    rat = sp.Rational(pn * vd * rd + vn * rn * pd, pd * vd * rd)
-    if m == 1 or vn == 0 or s == 0:
+    rat = rational(pn * vd * rd + vn * rn * pd, pd * vd * rd)
+    if m == 1 or vn == 0 or not s.p:
         return rat
-    b = Fraction(vn * int(s.p), vd * int(s.q))
-    return surd(rat, _rational(b.numerator, b.denominator), m)
+    return surd(rat, rational(vn * int(s.p), vd * int(s.q)), m)
 
 
 #: t², made once
@@ -150,7 +165,7 @@ T2 = T**2
 def times_t(v: sp.Expr) -> sp.Expr:
     """v·t as sympy writes it (``t_poly(v, 0)``): for a rational v ≠ 0 built directly."""
     if getattr(v, "is_Rational", False) and v.p:
-        return T if v.p == v.q == 1 else sp.Mul._from_args((v, T))
+        return T if v.p == v.q == 1 else sp.Mul._from_args((v, T), True)
     return v * T
 
 
@@ -165,14 +180,14 @@ def t_poly(*coeffs: sp.Expr) -> sp.Expr:
     terms = []
     for c, power in zip(reversed(varying), (T, T2), strict=False):
         if c.p:
-            terms.append(power if c.p == c.q == 1 else sp.Mul._from_args((c, power)))
+            terms.append(power if c.p == c.q == 1 else sp.Mul._from_args((c, power), True))
     if len(terms) > 1:
         _addsort(terms)
     if constant.p:
         terms.insert(0, constant)
     if not terms:
         return sp.S.Zero
-    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms)
+    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms, True)
 
 
 def rational_gcd(values: list[sp.Rational]) -> sp.Rational:
@@ -184,7 +199,7 @@ def rational_gcd(values: list[sp.Rational]) -> sp.Rational:
         d = d * int(x.q) // math.gcd(d, int(x.q))
         if n == d == 1:
             break
-    return _rational(n, d)
+    return rational(n, d)
 
 
 def simplest_vec(v: Vec3) -> Vec3:
@@ -206,8 +221,8 @@ def is_unit(v: Vec3) -> bool:
 def compare(a: sp.Expr, b: sp.Expr) -> int:
     """The sign of a − b (of two rationals, by whole numbers: a − b is not made)."""
     if getattr(a, "is_Rational", False) and getattr(b, "is_Rational", False):
-        _count("rational")  # as sign() counts it
-        x, y = int(a.p) * int(b.q), int(b.p) * int(a.q)
+        RUNGS["rational"] = RUNGS.get("rational", 0) + 1  # as sign() counts it
+        x, y = a.p * b.q, b.p * a.q  # a sympy Rational's p and q are Python ints
         return (x > y) - (x < y)
     return sign(a - b)
 
