@@ -207,7 +207,7 @@ def test_a_box_s_faces_listed_before_any_t_are_no_point():
             "1",
         ),
         # one point only: the entry, and the exit missing
-        ("8 - t = 5\nt = 3\nP(3) = (5, 4, 3)\n", "(5, 4, 3)", "1/2"),
+        ("8 - t = 5\nt = 3\nP(3) = (5, 4, 3)\n", "P(3) = (5, 4, 3)", "1/2"),
     ],
 )
 def test_a_box_s_last_points_are_its_entry_and_exit(working, answer, score):
@@ -229,7 +229,7 @@ def test_the_tester_s_box_working_reaches_its_answer():
 
 def test_a_touch_given_as_one_point_is_right():
     working = "P(t) = (9 - t, t/2, -t/2)\n9 - t = 5\nt = 4\nP(4) = (5, 2, -2)\n"
-    assert answer_of("box-example-1", working) == ("(5, 2, -2)", 1, 0)
+    assert answer_of("box-example-1", working) == ("P(4) = (5, 2, -2)", 1, 0)
 
 
 # ----- 3. a byte-order mark at the start of the working ---------------------------------------

@@ -70,7 +70,7 @@ def test_json_has_lines_first_wrong_and_the_answer_as_check_json(slip):
         (4, "follows", "point"),
     ]
     assert data["lines"][0]["why"] == "With z = −2t, the term −z is 2t, not −2t."
-    direct = json.loads(run("check", "plane-example", "(-1, 0, 4), behind", "--json").output)
+    direct = json.loads(run("check", "plane-example", "so P = (-1, 0, 4), behind", "--json").output)
     assert data["answer"] == direct
 
 

@@ -303,18 +303,18 @@ def test_a_miss_follows_from_the_students_own_discriminant(exercise, text, verdi
         # the point named first again is not a third point: the student's two, in their order
         (
             ["(-2, 1, 0) and (-1, 2, 0), first (-2, 1, 0)"],
-            "(-2, 1, 0), (-1, 2, 0), first (-2, 1, 0)",
+            "(-2, 1, 0) and (-1, 2, 0), first (-2, 1, 0)",  # its own answer line, as typed
         ),
         (
             ["(-1, 2, 0) and (-2, 1, 0)", "first (-2, 1, 0)"],
             "(-1, 2, 0), (-2, 1, 0), first (-2, 1, 0)",
         ),
         # a point given wrong, then the two right ones: the last two given
-        (["(1, 1, 1)", "(-2, 1, 0) and (-1, 2, 0)"], "(-2, 1, 0), (-1, 2, 0)"),
+        (["(1, 1, 1)", "(-2, 1, 0) and (-1, 2, 0)"], "(-2, 1, 0) and (-1, 2, 0)"),
         # each point where it was last given: a wrong one between is not one of the last two
         (
             ["(-2, 1, 0)", "(0, 3, 0)", "(-1, 2, 0)", "(-2, 1, 0) and (-1, 2, 0)"],
-            "(-2, 1, 0), (-1, 2, 0)",
+            "(-2, 1, 0) and (-1, 2, 0)",
         ),
     ],
 )

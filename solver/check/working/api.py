@@ -11,7 +11,7 @@ from ...core.results import Solution
 from ...errors import RaysolveError
 from ...filein import read_regular, read_stdin
 from ...limits import MAX_WORKING_BYTES
-from ...parse.answer.grammar import hint
+from ...parse.answer.grammar import Answer, hint
 from ...tutor.transcript import working_of
 from ..engine import check_solution, solved
 from ..graph import graph_of
@@ -20,6 +20,7 @@ from ..settings import NO_COURSE, Course, settings_for
 from .final import final_answer
 from .findings import WorkingCheck, say
 from .judge import judge_line, judge_lines
+from .lastlines import answer_lines
 from .state import State
 
 
@@ -79,7 +80,7 @@ def check_working(
     settings = settings_for(exercise, solution.kind, course)
     rules = rules_in_force(solution.kind, exercise, tolerance, course)
     lines, state = judge_lines(solution, text, rules)
-    final = answer if answer is not None else final_answer(state)  # its claims, as pieces
+    final = answer if answer is not None else _reached(solution, lines, state)
     if final is None:
         return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution.kind), exercise)
     shown = final if isinstance(final, str) else final.text
@@ -93,6 +94,17 @@ def check_working(
         said = str(err) if answer is not None else _no_answer(solution.kind)
         return WorkingCheck(solution.kind, lines, None, shown, said, exercise)
     return WorkingCheck(solution.kind, lines, verdict, shown, None, exercise)
+
+
+def _reached(solution: Solution, lines: tuple, state: State) -> Answer | None:
+    """The answer the working reaches: its last lines' own text where they hold only answer
+    claims (read as ``raysolve check`` reads it) and give every point the working reached;
+    else the claims its lines built, as pieces."""
+    said = answer_lines([ln.text for ln in lines], hint(solution.kind))
+    built = final_answer(state)
+    if said is None or (built is not None and len(said.of("point")) < len(built.of("point"))):
+        return built  # the last lines give only some of the points the working reached
+    return said
 
 
 def _no_answer(kind: str) -> str:
@@ -141,6 +153,7 @@ class Session:
 
     def __init__(self, solution: Solution, rules: Rules | None = None) -> None:
         self.state = State(graph_of(solution), rules=rules or relative_option(None))
+        self.solution = solution
         self.lines: list = []
 
     @property
@@ -192,5 +205,5 @@ class Session:
 
     def answer(self) -> str | None:
         """The final answer the lines reach so far, as ``raysolve check`` shows it."""
-        final = final_answer(self.state)
+        final = _reached(self.solution, tuple(self.lines), self.state)
         return final.text if final is not None else None
