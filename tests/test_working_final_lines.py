@@ -73,3 +73,19 @@ def test_maths_last_line_keeps_the_workings_claims():
     working = check_exercise_working("sphere-example", text)
     assert working.answer is not None
     assert working.answer.score == 1
+
+
+@pytest.mark.parametrize(("exercise", "before", "answer"), CASES)
+def test_the_tutor_marks_the_answer_as_check_does(exercise, before, answer):
+    """The tutor read the working's built claims only, so '(-1, 2, 0) first, then (-2, 1, 0)'
+    got full marks there while check and --working gave 2/3."""
+    from solver import catalogue
+    from solver.tutor.judge import Judge
+
+    judge = Judge(catalogue.get(exercise).solve(), exercise)
+    for number, line in enumerate([*before, *answer], 1):
+        judge.line(number, line)
+    checked = check_exercise(exercise, ", ".join(answer))
+    final = judge.final()
+    assert final is not None and final.score == checked.score
+    assert final.parts == checked.parts

@@ -154,9 +154,11 @@ class Judge:
         return final.text if final is not None else None
 
     def _answer(self) -> Any:
-        from ..check.working.final import final_answer
+        """The answer the lines reach, read as ``--working`` reads it (its last line's own text
+        where that holds only answer claims, else the claims its lines built)."""
+        from ..check.working.api import reached_answer
 
-        return final_answer(self.state)
+        return reached_answer(self.solution, tuple(self.session.lines), self.state)
 
     def final(self) -> Any:
         """The answer the lines reach, marked as ``check`` marks it (a Verdict), or None."""

@@ -80,7 +80,7 @@ def check_working(
     settings = settings_for(exercise, solution.kind, course)
     rules = rules_in_force(solution.kind, exercise, tolerance, course)
     lines, state = judge_lines(solution, text, rules)
-    final = answer if answer is not None else _reached(solution, lines, state)
+    final = answer if answer is not None else reached_answer(solution, lines, state)
     if final is None:
         return WorkingCheck(solution.kind, lines, None, None, _no_answer(solution.kind), exercise)
     shown = final if isinstance(final, str) else final.text
@@ -96,7 +96,7 @@ def check_working(
     return WorkingCheck(solution.kind, lines, verdict, shown, None, exercise)
 
 
-def _reached(solution: Solution, lines: tuple, state: State) -> Answer | None:
+def reached_answer(solution: Solution, lines: tuple, state: State) -> Answer | None:
     """The answer the working reaches: its last lines' own text where they hold only answer
     claims (read as ``raysolve check`` reads it) and give every point the working reached;
     else the claims its lines built, as pieces."""
@@ -205,5 +205,5 @@ class Session:
 
     def answer(self) -> str | None:
         """The final answer the lines reach so far, as ``raysolve check`` shows it."""
-        final = _reached(self.solution, tuple(self.lines), self.state)
+        final = reached_answer(self.solution, tuple(self.lines), self.state)
         return final.text if final is not None else None
