@@ -89,3 +89,10 @@ def test_the_tutor_marks_the_answer_as_check_does(exercise, before, answer):
     final = judge.final()
     assert final is not None and final.score == checked.score
     assert final.parts == checked.parts
+
+
+def test_a_side_said_before_the_last_point_is_kept():
+    """'behind' on a line of its own, then 'P = (…)': the last line gives no side, so the claims
+    the lines built are the answer (the last line alone would lose the side)."""
+    working = check_exercise_working("plane-example", "behind\nP = (5/3, 0, -4/3)\n")
+    assert working.answer is not None and working.answer.score == 1

@@ -97,14 +97,21 @@ def check_working(
 
 
 def reached_answer(solution: Solution, lines: tuple, state: State) -> Answer | None:
-    """The answer the working reaches: its last lines' own text where they hold only answer
-    claims (read as ``raysolve check`` reads it) and give every point the working reached;
+    """The answer the working reaches: its last line's own text where it holds only answer
+    claims (read as ``raysolve check`` reads it) and gives every claim the working reached;
     else the claims its lines built, as pieces."""
     said = answer_lines([ln.text for ln in lines], hint(solution.kind))
     built = final_answer(state)
-    if said is None or (built is not None and len(said.of("point")) < len(built.of("point"))):
-        return built  # the last lines give only some of the points the working reached
+    if said is None or (built is not None and _short_of(said, built)):
+        return built  # the last line gives only some of what the working reached
     return said
+
+
+def _short_of(said: Answer, built: Answer) -> bool:
+    """The last line gives fewer claims of some kind than the working built: fewer points
+    (``P(6) = B`` after ``P(3) = A``), or no side where an earlier line said it (``behind``
+    before ``P = (…)``)."""
+    return any(len(said.of(k)) < len(built.of(k)) for k in {p.kind for p in built.pieces})
 
 
 def _no_answer(kind: str) -> str:
