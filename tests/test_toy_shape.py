@@ -685,7 +685,7 @@ def test_its_practice_ids_go_through_check_tutor_generate_and_the_moodle_export(
     assert wrong.exit_code == 1 and "the z-coordinate is wrong" in wrong.output
     tutored = _raysolve("tutor", pid, "--plain", input="t = 1\nP = (-2, 4, -2)\n")
     assert tutored.exit_code == 0, tutored.output
-    assert "Answer: (-2, 4, -2)." in tutored.output
+    assert "Answer: t = 1." in tutored.output
     shown = _raysolve("exercise", "show", pid)
     assert shown.exit_code == 0 and "radius² 4." in shown.output
     generated = _raysolve("generate", pid, "-f", "md", "--no-diagrams")
