@@ -246,3 +246,16 @@ def test_adaptive_reports_the_double_nearest_an_interval_and_bounds_it():
     assert mode_info(solved)["rung"] == "interval-106"
     assert float(solved.result.crossings.items[1].t) == 3.0
     check("cylinder", problem)
+
+
+def test_a_ray_all_but_parallel_to_a_triangle_is_named_not_given_a_loose_t():
+    """Found by the property above: n·v ≈ 4e-13, so float t = −1.2504… for the exact −5/4, and
+    the float answer said nothing; t's own bound (0.09) is far past a millionth of it."""
+    R = sp.Rational
+    ray = Ray(
+        Vec3(R(7500000000001, 5000000000000), R(1, 2), R(-14999999999997, 10000000000000)),
+        Vec3(R(10000000000001, 10000000000000), 0, R(-9999999999997, 10000000000000)),
+    )
+    problem = {"ray": ray, "triangle": Triangle(Vec3(0, 0, 0), Vec3(1, 0, -1), Vec3(0, 1, 0))}
+    assert mode_info(solve_in_mode("triangle", problem, "float"))["uncertain"] == ["parallel"]
+    check("triangle", problem)

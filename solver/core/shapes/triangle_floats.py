@@ -19,6 +19,11 @@ MEETS, MISSES, PARALLEL, LIES_IN = (
 )
 
 
+#: a t whose rounding bound is past this part of it (1 + |t|) is not a float answer's t: the
+#: ray is so nearly parallel to the plane (det ≈ 4e-13) that t = −1.2504 stands for −5/4
+T_LOOSE = 1e-6
+
+
 def _norm(x: np.ndarray) -> np.ndarray:
     return np.sqrt(dot(x, x))
 
@@ -67,7 +72,9 @@ class TriangleFloats:
             start &= ~leaving  # its own surface: t = 0 by algebra
         why = None
         if self.near:
-            code = np.select([in_plane, near_flat, on_edge, start], [1, 2, 3, 4], 0)
+            # so nearly parallel that t's own bound is past a millionth of it: named too
+            loose = inside & (e_t > T_LOOSE * (1 + np.abs(t)))
+            code = np.select([in_plane, near_flat | loose, on_edge, start], [1, 2, 3, 4], 0)
             why = np.array(("", "along", "parallel", "edge", "ahead"), dtype=object)[code]
         out = hits(len(O), 1)
         out.t[:, 0] = np.where(inside, t, np.nan)
