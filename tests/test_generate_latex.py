@@ -40,6 +40,20 @@ def test_whole_catalogue_compiles(tmp_path):
     assert "Overfull \\hbox" not in log, [ln for ln in log.splitlines() if "Overfull" in ln]
 
 
+def _compiled_log(folder, text: str) -> str:
+    """pdflatex's log of ``text`` compiled in ``folder`` (the run must succeed)."""
+    (folder / "key.tex").write_text(text, encoding="utf-8")
+    run = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "key.tex"],
+        cwd=folder,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert run.returncode == 0, run.stdout[-3000:]
+    return (folder / "key.log").read_text(errors="replace")
+
+
 @pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed")
 def test_a_long_practice_id_does_not_run_off_the_heading(tmp_path):
     from solver.practice import practice_set
@@ -47,16 +61,7 @@ def test_a_long_practice_id_does_not_run_off_the_heading(tmp_path):
     problems = practice_set("reflect-sphere", "hard", 5, 2, "Zoë O'Neil")
     text = render_document([exercise_item(p) for p in problems], "tex", title="Key")
     assert r"\hfill\allowbreak\mbox{}\hfill{\normalfont\small\texttt{" in text
-    (tmp_path / "key.tex").write_text(text, encoding="utf-8")
-    run = subprocess.run(
-        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "key.tex"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert run.returncode == 0, run.stdout[-3000:]
-    log = (tmp_path / "key.log").read_text(errors="replace")
+    log = _compiled_log(tmp_path, text)
     assert "Overfull \\hbox" not in log  # the id went past the margin after \hfill
 
 
@@ -72,14 +77,5 @@ def test_a_point_of_long_fractions_in_a_sentence_breaks_at_its_commas(tmp_path):
         r"the first intersection is at the point $\bigl(\frac{-22 - \sqrt{66}}{11},\allowbreak "
         r"\frac{11 - 3 \sqrt{66}}{11},\allowbreak \frac{11 + \sqrt{66}}{11}\bigr)$"
     ) in text
-    (tmp_path / "key.tex").write_text(text, encoding="utf-8")
-    run = subprocess.run(
-        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "key.tex"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert run.returncode == 0, run.stdout[-3000:]
-    log = (tmp_path / "key.log").read_text(errors="replace")
+    log = _compiled_log(tmp_path, text)
     assert "Overfull \\hbox" not in log, [ln for ln in log.splitlines() if "Overfull" in ln]
