@@ -96,3 +96,16 @@ def test_a_side_said_before_the_last_point_is_kept():
     the lines built are the answer (the last line alone would lose the side)."""
     working = check_exercise_working("plane-example", "behind\nP = (5/3, 0, -4/3)\n")
     assert working.answer is not None and working.answer.score == 1
+
+
+def test_a_rounded_unit_vector_is_not_called_not_a_unit_vector():
+    """number-rules.md: a decimal vector with too few figures is never called 'not a unit
+    vector'. The working said it of R = (0.4, -0.4, 0.8), which the answer calls too few
+    figures; a vector twice as long still is not a unit vector."""
+    from solver.check.working.api import check_exercise_working
+
+    rounded = check_exercise_working("reflect-example", "R = (0.4, -0.4, 0.8)\n")
+    why = rounded.lines[0].why()
+    assert "too few significant figures" in why and "not a unit vector" not in why
+    longer = check_exercise_working("reflect-example", "R = (0.8, -0.8, 1.6)\n")
+    assert "points the right way but is not a unit vector" in longer.lines[0].why()

@@ -13,7 +13,7 @@ from ...core.vector import AXES, Vec3
 from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
 from ..mistakes import first, formula_slip, known_of, wrong_values
-from ..values import agrees, near_misses
+from ..values import agrees, may_be_unit, near_misses
 from ..why import along_ray, not_first, off_coordinates
 from .expect import Expect, multiple_of
 from .findings import Finding, decimal_slip, wrong
@@ -141,7 +141,7 @@ def _named(of: str, given: Given, state: State, step: str, own: bool = False) ->
         wrong_values(of, known_of(state.facts, mine)),
         lambda w: same(value, w) or agrees(value, w, given.places),
         lambda w: multiple_of(value, w, "positive"),
-        lambda: is_unit(value),
+        lambda: may_be_unit(value, given.places),  # a decimal to its digits, as an answer's
     )
     if found is None:
         return []
