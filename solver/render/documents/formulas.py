@@ -105,10 +105,13 @@ def is_root(m: Token) -> bool:
     return bool(m["num"]) and m[0][0] == "√"
 
 
+def script_run(run: str) -> tuple[str, str]:
+    """A run of subscripts or superscripts as ("sub" or "sup", what it stands for: ₁₂ → 12)."""
+    table = SUB if run[0] in SUB else SUP
+    return "sub" if table is SUB else "sup", "".join(table[c] for c in run)
+
+
 def scripts(m: Token) -> tuple[str, str, str]:
     """A letter's piece as (its letter, "sub", "sup" or "", what its scripts stand for)."""
     letter, run = m[0][0], m[0][1:]
-    if not run:
-        return letter, "", ""
-    table = SUB if run[0] in SUB else SUP
-    return letter, "sub" if table is SUB else "sup", "".join(table[c] for c in run)
+    return (letter, *script_run(run)) if run else (letter, "", "")

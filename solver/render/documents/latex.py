@@ -22,7 +22,7 @@ import unicodedata
 
 from ...errors import RaysolveError, shown
 from ...words import message
-from .formulas import SUB, SUP, Token, formulas, is_root, scripts
+from .formulas import SUB, SUP, Token, formulas, is_root, script_run
 
 
 class TexUnsupported(RaysolveError):
@@ -181,14 +181,13 @@ def _cluster(cluster: str) -> str:
 
 def _scripts(m: re.Match) -> str:
     """v₁ → $v_{1}$, x² → $x^{2}$, a run alone → $_{12}$."""
-    letter, run = m[1] or "", m[2]
-    if run[0] in SUB:
-        return f"${letter}_{{{''.join(SUB[c] for c in run)}}}$"
-    return f"${letter}^{{{''.join(SUP[c] for c in run)}}}$"
+    where, run = script_run(m[2])
+    return f"${m[1] or ''}{'_' if where == 'sub' else '^'}{{{run}}}$"
 
 
-_TEX_OP = {"−": "-", "·": r"\cdot ", "⋅": r"\cdot ", "≤": r"\leq ", "≥": r"\geq ", "≠": r"\neq "}
-_TEX_OP |= {"‖": r"\|", "≈": r"\approx ", "±": r"\pm "}
+#: the notes' symbols inside a formula: their running-text forms (:data:`_SYMBOLS`) without
+#: the ``$``, a command followed by a space (``\cdot v``)
+_TEX_OP = {c: m + " " * m[1:].isalpha() for c in "−·⋅≤≥≠≈±‖" for m in [_SYMBOLS[c].strip("$")]}
 #: an operator that ends a formula whose value follows it, or starts the rest of a value's
 #: formula (``$t =$ $5$`` and ``$\frac{1}{2}$ $> 0$`` are one formula each)
 TRAILING_OP = re.compile(
@@ -201,8 +200,7 @@ def formula_tex(pieces: list[Token]) -> str:
     out = []
     for m in pieces:
         if m["letter"]:
-            letter, where, run = scripts(m)
-            out.append(letter + ({"sub": f"_{{{run}}}", "sup": f"^{{{run}}}"}.get(where, "")))
+            out.append(_scripts(_SCRIPTS.match(m[0]))[1:-1] if len(m[0]) > 1 else m[0])
         elif is_root(m):
             out.append(rf"\sqrt{{{m[0][1:]}}}")
         else:
