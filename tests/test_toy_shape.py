@@ -688,6 +688,11 @@ def test_its_practice_ids_go_through_check_tutor_generate_and_the_moodle_export(
     assert "Answer: t = 1." in tutored.output
     shown = _raysolve("exercise", "show", pid)
     assert shown.exit_code == 0 and "radius² 4." in shown.output
+    # a kind with no section of the notes: its title alone, not "(§, …)"
+    assert (
+        shown.output.splitlines()[0]
+        == "practice-disc-easy-s1-1  (Practice 1: a ray and a disc (easy))"
+    )
     generated = _raysolve("generate", pid, "-f", "md", "--no-diagrams")
     assert "The ray itself meets it first at $(-2, 4, -2)$, when $t = 1$." in generated.output
     for args in ([pid], ["--practice", "disc", "--level", "easy", "--seed", "1", "--count", "1"]):

@@ -17,7 +17,8 @@ def question_text(ex: Exercise, plain: bool = False) -> Prose:
     """The id, the section and title, then the question (wrapped, never inside its maths)."""
     text = Text()
     text.append(f"{ex.id}", style="bold")
-    text.append(_words(f"  (§{ex.section}, {ex.title})\n", plain), style="dim")
+    where = f"§{ex.section}, {ex.title}" if ex.section else ex.title  # a kind with no section
+    text.append(_words(f"  ({where})\n", plain), style="dim")
     text.append(_words(ex.question, plain))
     return Prose(text)
 
