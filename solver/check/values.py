@@ -181,6 +181,8 @@ def may_be_unit(value: Vec3, places: Places) -> bool:
 
 #: a number written out on its own, with its sign (−0.408, 2, 0·5)
 _NUMBER = re.compile(r"\s*[-−+]?\s*(\d+([.·]\d*)?|[.·]\d+)\s*")
+#: a decimal in a component's text (an expression with none in it is exact: 5/3, 1/√6)
+_DECIMAL = re.compile(r"\d[.·]|[.·]\d")
 
 
 def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.Expr, ...] | None:
@@ -191,8 +193,8 @@ def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.E
     component. None for a number or a bracket of numbers written out (those are judged digit
     by digit, as an answer is), a line with ±, or an expression with no decimal in it."""
     texts = component_texts(line, span) or (span.text,)
-    if line.has_pm or all(_NUMBER.fullmatch(t) for t in texts):
-        return None
+    if line.has_pm or not any(_DECIMAL.search(t) and not _NUMBER.fullmatch(t) for t in texts):
+        return None  # (5/3, 0, −1.4): numbers and exact forms written out, judged by digits
     bumps = [(i, Fraction(str(slack(w, RULES.get())))) for i, w in line.decimals(span)]
     if not bumps:
         return None

@@ -35,6 +35,11 @@ class Finding:
         return self.code or CODES.get(self.key, self.key)
 
 
+#: the key of a decimal slip in a line: the prefix, then the answer checker's reason (its
+#: [diagnosis] rounding.<reason> sentence says it: 'decimal-last-digit', 'decimal-truncated')
+_DECIMAL = "decimal-"
+
+
 def right(key: str, step: str, **values: Any) -> Finding:
     return Finding(True, key, values, step)
 
@@ -49,9 +54,8 @@ def decimal_slip(d: Miss, step: str, given: str) -> Finding:
     at the decimal's last place."""
     values = dict(d.reason)
     why = values.pop("why")
-    key = {"truncated": "decimal-cut", "last-digit": "decimal-last"}.get(why, f"decimal-{why}")
     return wrong(
-        key,
+        _DECIMAL + why,
         step,
         given=given,
         exact=d.exact,
@@ -134,5 +138,10 @@ class WorkingCheck:
 
 def say(key: str, values: dict[str, Any], style: str = "unicode") -> str:
     """One sentence of [working], filled as the answer's sentences are
-    (:func:`solver.check.feedback.say`): ``{name_approx}`` is the value's decimal."""
+    (:func:`solver.check.feedback.say`): ``{name_approx}`` is the value's decimal. A decimal
+    slip is said in the answer checker's own sentence for it ([diagnosis] rounding.*): one
+    diagnosis, one sentence, in a line and in an answer."""
+    if key.startswith(_DECIMAL):
+        key, section = "rounding." + key.removeprefix(_DECIMAL), "diagnosis"
+        return feedback.say(section=section, key=key, values=values, style=style)
     return feedback.say(section="working", key=key, values=values, style=style)
