@@ -78,7 +78,7 @@ def test_a_misprinted_line_is_wrong_for_the_reason_of_its_erratum(exercise_id, l
     ).why()
     recorded = _plain(" ".join((erratum.printed, erratum.correct, erratum.why)))
     for maths in KEY_MATHS[(exercise_id, field)]:
-        assert maths in why, (maths, why)
+        assert _plain(maths) in _plain(why), (maths, why)  # the suggestion in the student's digits
         assert _plain(maths) in recorded, (maths, recorded)  # the erratum turns on it too
 
 

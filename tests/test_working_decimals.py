@@ -72,7 +72,8 @@ def test_an_expression_of_decimals_that_is_off_is_still_wrong():
     check = check_working(BOX, base + shown)
     assert _verdicts(check) == ["follows"] * 4 + ["wrong"]
     assert check.lines[4].why() == (
-        "0.448 is off in its last place: 1/√5 ≈ 0.4472 is 0.447 to 3 decimal places."
+        "0.448 is wrong in its last digit: 1/√5 ≈ 0.4472 is 0.447 to the same digit. Round once, "
+        "at the end, from the exact value (or from one with more digits)."
     )
 
 

@@ -42,7 +42,8 @@ def test_a_slip_is_marked_once_and_a_line_saying_it_again_follows():
     check = check_exercise_working("plane-example", text, course=ROUNDING)
     assert check.first_wrong == 5
     assert check.lines[4].why() == (
-        "1.66 cuts 5/3 ≈ 1.667 short: to 2 decimal places it rounds to 1.67."
+        "1.66 is 5/3 ≈ 1.667 cut short rather than rounded, and the rule in force asks for "
+        "rounding: rounded at the same digit it is 1.67."
     )
     assert check.lines[5].verdict == "follows"
     assert (

@@ -33,7 +33,10 @@ FEW = (
     "{} has too few decimal places: the rule asks for at least 2. It is right to the digits "
     "written, so give {}, or the exact value {}."
 )
-CUT_LINE = "1.66 cuts 5/3 ≈ 1.667 short: to 2 decimal places it rounds to 1.67."
+CUT_LINE = (
+    "1.66 is 5/3 ≈ 1.667 cut short rather than rounded, and the rule in force asks for rounding: "
+    "rounded at the same digit it is 1.67."
+)
 CUT_ANSWER = (
     "(1.66, 0, -4/3) is (5/3, 0, −4/3) ≈ (1.667, 0, −1.333) cut short rather than rounded, and "
     "the rule in force asks for rounding: rounded at the same digit it is (1.67, 0, -4/3)."
