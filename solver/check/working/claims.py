@@ -13,7 +13,7 @@ from ..values import holds
 from . import expect as E
 from . import subjects as S
 from .chains import check_member
-from .fate import behind_start, contained, cross, hit, miss, touch
+from .fate import behind_start, contained, cross, hit, miss, parallel, touch
 from .findings import Finding, right, wrong
 from .space import facing, location, on_faces
 from .state import DISCRIMINANT, PRODUCTS, State, Stated, evaluate, symbols
@@ -143,6 +143,8 @@ def _clause_claims(
     no_real = _no_real_root(words, state)
     if no_real:  # "no real roots", "sqrt of a negative": the line misses it
         out.append(miss(number, state, roots=True))
+    if "parallel" in said and not words & PARTS:  # "parallel", "parallel to the axis"
+        out.append(parallel(number, state))
     if words & PARTS:
         pass  # "the ray is parallel to the caps and never crosses them": about the caps
     elif (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (

@@ -5,13 +5,15 @@ student's own values (a miss from their equation with no real root, or their own
 
 from __future__ import annotations
 
+from ...core.crossings import Line as Meets
 from ...core.exact import T, order_key, real_roots, sign, simplest
+from ...core.vector import Vec3
 from ...parse.answer import vocabulary as V
 from ...parse.working import T_ENTRY, T_EXIT, Line
 from ..points import touches
 from . import subjects as S
 from .findings import Finding, right, wrong
-from .state import DISCRIMINANT, State, Stated
+from .state import DISCRIMINANT, PRODUCTS, State, Stated
 
 BEHIND = V.MEANINGS["behind"]
 
@@ -45,6 +47,33 @@ def miss(number: int, state: State, roots: bool = False) -> Finding:
             "no-root-behind", "status", code="miss-claimed", points=points, shape=facts.noun
         )
     return _meets(facts)
+
+
+def parallel(number: int, state: State) -> Finding:
+    """ "Parallel": the ray runs parallel to the object, as the problem's crossings and steps
+    say: a plane's or a triangle's (its line misses the plane, or lies in it: n·v = 0), a
+    cylinder's axis (v⊥ = 0), a box's faces (a component of v is 0). Else right from the
+    student's own n·v = 0; else wrong, with the value that says it is not. As an answer,
+    "parallel" is a miss (the answer reader's reading of it), so the working's answer is too."""
+    facts = state.facts
+    state.claims.append(("miss", Stated(None, number, "parallel")))  # as the answer reads it
+    v, v_perp, crossings = facts.get("v"), facts.get("v_perp"), facts.crossings
+    if isinstance(v_perp, Vec3):
+        true, why = v_perp.is_zero(), ("parallel-wrong-axis", {"v_perp": v_perp})
+    elif facts.box is not None:
+        true = isinstance(v, Vec3) and any(sign(c) == 0 for c in v)
+        why = ("parallel-wrong-faces", {"v": v})
+    else:
+        true = crossings is not None and crossings.line in (Meets.PARALLEL, Meets.LIES_IN)
+        n_dot_v = facts.get("n·v")
+        why = ("parallel-wrong", {"n_dot_v": n_dot_v}) if n_dot_v is not None else ("", {})
+    if true:
+        return right("follows-true", "status")
+    own = state.quantities.get(PRODUCTS["n·v"])
+    if own is not None and not isinstance(own.value, Vec3) and sign(simplest(own.value)) == 0:
+        return right("follows-own", "status", line=own.line)
+    key, values = why
+    return wrong(key or "parallel-meets", "status", shape=facts.noun, **values)
 
 
 #: what the ray does (``Crossings.fate()``) where its line meets the shape nowhere

@@ -233,11 +233,9 @@ def _in_t(chain: Chain, line: Line, state: State) -> bool:
     if found & {X, Y, Z}:
         return False
     tokens = line.parsers[0].tokens
-    written = any(
-        tok.kind == "name" and tok.text == "t"
-        for span in chain.members
-        for tok in tokens[span.start : span.end]
-    )
+    names = {tok.text for span in chain.members for tok in tokens[span.start : span.end]}
+    names &= {tok.text for tok in tokens if tok.kind == "name"}
     true = state.facts.equation
-    cancelled = true is not None and not true.free_symbols and state.equation is not None
-    return T in found or written or (cancelled and not found and len(chain.members) == 2)
+    cancelled = true is not None and not true.free_symbols  # the ray's equation has no t
+    cancelled = cancelled and (state.equation is not None or not names)  # 1 = 0, not n·v = 0
+    return T in found or "t" in names or (cancelled and not found and len(chain.members) == 2)
