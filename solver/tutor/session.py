@@ -142,7 +142,8 @@ class Session:
         it follows from: t reaches the equation in t)."""
         reached = self._judge.reached()
         for i, step in enumerate(self.plan):
-            if step.names and step.names <= reached:
+            said = step.final and step.math is None  # an answer line: reached by a line saying it
+            if step.names and step.names <= reached and not said:
                 self._reached.add(i)
 
     def _reach_step(self, found: int, heads: frozenset[str]) -> None:

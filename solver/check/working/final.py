@@ -120,7 +120,7 @@ def _grouped(parts: list[Stated], t) -> Stated:
 def _roots_points(state: State) -> list[Claim]:
     """The points P(t) at the student's t values (every t line since their last equation: t = 1
     then t = 2), or the points they named."""
-    ts = state.t_set or state.t_values()
+    ts = state.found_ts()
     if "t tried" in state.facts:  # met on several surfaces (a cylinder's side, its caps)
         ts = tuple(dict.fromkeys(t for s in state.t_seen for t in s.value)) or ts
     ts = state.kept(ts)  # not a cap's plane off its disc
@@ -232,7 +232,7 @@ def _first_hit(state: State) -> Claim:
     the one point the working gives."""
     said = _said(state, "first", "first")
     points = _stated_points(state)
-    t = first_ahead(state.t_values(), state.t_values())  # their smallest t ≥ 0
+    t = first_ahead(state.found_ts(), state.found_ts())  # their smallest t ≥ 0
     at_t = [s for s in points if t is not None and s.value[0] is not None and same(s.value[0], t)]
     if not said and (at_t or len({s.text for s in points}) == 1):
         said = (_point((at_t or points)[0].value[1], (at_t or points)[0], "first"),)

@@ -197,6 +197,11 @@ class State:
     def t_values(self) -> tuple[sp.Expr, ...]:
         return tuple(self.tvals.value[0]) if self.tvals is not None else ()
 
+    def found_ts(self) -> tuple[sp.Expr, ...]:
+        """Every t the working found since its last equation (``t = 4`` then ``t = 34/7``: both),
+        else its latest t line's."""
+        return self.t_set or self.t_values()
+
     def previous(self) -> Stated | None:
         """The student's latest equation or t values, whichever came last."""
         options = [s for s in (self.equation, self.tvals) if s is not None]
