@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 from typer.testing import CliRunner
 
 from solver.cli.app import app
@@ -234,3 +235,23 @@ def test_a_session_left_with_a_wrong_answer_says_the_answer_is_not_yet_right():
     assert "Session ended: the answer your working states is not yet right." in out
     assert "Session ended before the answer." not in out
     assert "Answer: R = (-1/sqrt3, 1/sqrt3, -1/sqrt3)." in out
+
+
+@pytest.mark.parametrize(
+    ("typed", "starts"),
+    [
+        ("Hint?", "Hint (what to do): "),
+        ("hint!", "Hint (what to do): "),
+        ("HINT.", "Hint (what to do): "),
+        (" hint ? ", "Hint (what to do): "),
+        ("Stuck?!", "Hint (what to do): "),
+        ("hint please?", "Hint (what to do): "),
+        ("Help?", "Commands"),
+        ("??", "Commands"),
+    ],
+)
+def test_a_short_request_with_punctuation_is_the_command_not_a_note(typed, starts):
+    result = run("tutor", "plane-example", "--plain", input=typed + "\n")
+    out = result.output.splitlines()
+    assert out[2].startswith(starts), out
+    assert not any("A note" in ln for ln in out)

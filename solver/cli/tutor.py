@@ -8,7 +8,6 @@ from __future__ import annotations
 import contextlib
 import inspect
 import json as jsonlib
-import re
 import sys
 import typing
 from collections.abc import Callable, Iterator
@@ -21,6 +20,8 @@ from ..errors import RaysolveError
 from ..registry import SHAPES
 from .common import PlainOpt, console, friendly
 
+#: the commands a session takes (solver.tutor.asking reads a line as one)
+COMMANDS = ("hint", "why", "show", "answer", "quit", "help")
 EPILOG = (
     "Examples: printf 'x = 1 + t, y = 0, z = -2t\\nhint\\n' | raysolve tutor plane-example ; "
     "raysolve tutor sphere-example --plain ; "
@@ -28,8 +29,6 @@ EPILOG = (
     "raysolve tutor 'Find where the ray P = (-3, 0, 0) + t(1, 1, 0) meets the sphere "
     "x^2 + y^2 + z^2 = 5.' --transcript session.jsonl --course course.toml"
 )
-COMMANDS = ("hint", "why", "show", "answer", "quit", "help")
-ALIASES = {"?": "help"}
 
 
 def register(app: typer.Typer) -> None:
@@ -169,6 +168,7 @@ def _asker() -> Callable[[str], str]:
 def run(session: Any, plain: bool, transcript: Path | None, force: bool = True) -> int:
     """The session's loop; exit 0 when the working states the answer, 1 otherwise."""
     from ..render import tutor as view
+    from ..tutor.asking import request
 
     out = console(plain)
     say = out.print
@@ -182,12 +182,9 @@ def run(session: Any, plain: bool, transcript: Path | None, force: bool = True) 
     try:
         prompt = "prompt-plain" if plain else "prompt"
         for raw in _lines(lambda: _say(prompt, number=session.number)):
-            command = raw.strip().lower()
-            command = ALIASES.get(command, command)
-            if command not in COMMANDS and _asks_hint(command):
-                command = "hint"
-            if not command:
+            if not raw.strip():
                 continue
+            command = request(raw)  # a command, "Hint?", "I'm stuck": None for working
             if command == "quit":
                 break
             if command == "help":
@@ -223,15 +220,6 @@ def run(session: Any, plain: bool, transcript: Path | None, force: bool = True) 
     for row in view.summary(summary, plain):
         say(row, soft_wrap=True)
     return 0 if session.done else 1
-
-
-def _asks_hint(line: str) -> bool:
-    """Whether a line asks for the next hint in words ("I don't know", "stuck?"): the words'
-    table, ``[tutor-asking]`` of templates/steps-tutor.toml."""
-    from ..words import wording
-
-    plain = " ".join(re.sub(r"['’?!.]", "", line).split())
-    return plain in wording()["tutor-asking"]["hint"]
 
 
 def _commands(fix: Callable[[str], str]) -> list[str]:
