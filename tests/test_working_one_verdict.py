@@ -141,3 +141,44 @@ def test_a_false_equation_of_numbers_is_still_wrong_where_the_ray_is_not_paralle
     hit = _solved("plane", ray="(0,0,1)+t(1,0,-1)", plane="z = 0")
     check = check_working(hit, "1 = 0")
     assert check.lines[0].verdict == "wrong"
+
+
+# ----- 5. a line holding only an answer is read as the answer reader reads it -----------------
+
+
+@pytest.mark.parametrize(
+    ("exercise", "answer"),
+    [
+        ("sphere-example", "{(-2,1,0), (-1,2,0)}"),
+        ("sphere-example", "{(-2, 1, 0), (-1, 3, 0)}"),
+        ("sphere-example", "the points are {(-2, 1, 0), (-1, 2, 0)}"),
+        ("sphere-example", "x = -2, y = 1, z = 0 and x = -1, y = 2, z = 0"),
+        ("sphere-example", "x = -2, y = 1, z = 0 and x = -1, y = 3, z = 0"),
+        ("plane-example", "t = 2/3, (5/3, 0, -4/3), behind"),
+        ("plane-example", "t = 1, (2, 0, -2)"),
+        ("plane-example", "P = 5/3 i - 4/3 k, behind"),
+        ("reflect-example", "(1/√6)i - (1/√6)j + (2/√6)k"),
+        ("reflect-example", "(1/√6)i - (1/√6)j + (2/√5)k"),
+        ("reflect-example", "(1/√6, -1/√6, 2/√6)"),
+        ("reflect-example", "R = i/√6 - j/√6 + 2k/√6"),
+    ],
+)
+def test_a_working_line_holding_an_answer_gets_the_answers_verdict(exercise, answer):
+    said = check_exercise(exercise, answer)
+    check = check_exercise_working(exercise, answer)
+    assert check.lines[0].verdict != "unread", check.lines[0].why()
+    assert check.lines[0].verdict == ("follows" if said.correct else "wrong")
+    assert check.answer is not None
+    assert (check.answer.correct, check.answer.score) == (said.correct, said.score)
+
+
+def test_t_then_a_point_after_a_comma_is_the_point_not_a_second_t():
+    from solver.parse.working import read_line
+
+    chains = read_line("t = 1, (2, 0, -2)").parts
+    assert [(c.label.name if c.label else None, c.members[0].text) for c in chains] == [
+        ("t", "1"),
+        (None, "(2, 0, -2)"),
+    ]
+    listed = read_line("t = 1, 2").parts
+    assert [c.label.name for c in listed] == ["t", "t"]  # t = 1, 2: both are t

@@ -20,13 +20,14 @@ def uses_basis(text: str) -> bool:
 
 
 _WRITTEN_BASIS = re.compile(
-    r"(?<![^\W\d_])[ijk](?![^\W\d_])\s*[-+−]\s*(?:[\d./]+\s*)?[ijk](?![^\W\d_])"
+    r"(?<![^\W\d_])[ijk](?![^\W\d_])\s*[-+−]\s*(?:[\d./]+\s*|\([^()]*\)\s*)?[ijk](?![^\W\d_])"
     r"|(?:[-−]|\d)\s*[ijk](?![^\W\d_])"  # −k, 5k: one unit vector with a sign or a number
 )
 
 
 def writes_basis(text: str) -> bool:
-    """Whether prose ``text`` writes a vector with i, j, k: two of them in a sum (i + 2j)."""
+    """Whether prose ``text`` writes a vector with i, j, k: two of them in a sum (i + 2j,
+    (1/√6)i − (1/√6)j: a coefficient in brackets too, as the answer reader reads it)."""
     return _WRITTEN_BASIS.search(text) is not None
 
 

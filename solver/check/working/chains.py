@@ -62,7 +62,9 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
         if isinstance(value, Vec3) and named is not None and named.free_symbols and not role:
             return []  # "the unit vector along −v": a vector named in words claims nothing
         if isinstance(value, Vec3):
-            expect = E.point(state, role or "point")
+            asked = _asked_vector(state) if not role else None  # R, n: as the answer reads it
+            expect = E.for_label(asked, None, False, state) if asked else None
+            expect = expect or E.point(state, role or "point")
             return _members(expect, chain.members, chain, line, number, state)
         return []  # a number on its own among words: nothing to judge
     key = line.formula(head)
@@ -75,6 +77,21 @@ def judge_chain(chain: Chain, line: Line, number: int, state: State, role: str) 
         truth, own_value = own_value, None  # n = (0, −1, 0) was right: n·L is +1/√6 with it
     expect = E.for_expression(head.text, truth, own_value, key)
     return _members(expect, chain.members[1:], chain, line, number, state)
+
+
+#: the name a working gives each vector an answer may ask for (a vector given alone is it)
+_ASKED = {"reflected": "R", "normal": "n", "unit_normal": "n"}
+
+
+def _asked_vector(state: State) -> str | None:
+    """The name of the vector the question asks for, where it asks for no point (a mirror's
+    R, a sphere's normal): a vector written alone on a line is that, as the answer reads it."""
+    from ... import problems
+
+    if state.facts.points:
+        return None
+    asked = problems.of(state.facts.solution.kind).answer.asked
+    return next((_ASKED[part] for part in asked if part in _ASKED), None)
 
 
 def _labelled(chain: Chain, line: Line, number: int, state: State, role: str) -> list[Finding]:

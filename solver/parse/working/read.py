@@ -224,10 +224,16 @@ def _clauses(tokens: list[Token], start: int, end: int, text: str) -> list[Chain
     """Split a run of maths at top-level commas into chains; each chain at top-level '='."""
     out: list[Chain] = []
     for chain in _split(tokens, start, end, text):
-        if out and chain.label is None and len(chain.members) == 1 and _is_t(out[-1]):
-            chain = Chain(chain.members, out[-1].label)  # t = 1, 2: the 2 is a t too
-        out.append(chain)
+        listed = out and chain.label is None and len(chain.members) == 1 and _is_t(out[-1])
+        if listed and not _is_bracket(tokens, chain.members[0]):
+            chain = Chain(chain.members, out[-1].label)  # t = 1, 2: the 2 is a t too (a point
+        out.append(chain)  # after it, t = 1, (2, 0, −2), is the point, as the answer reads it)
     return out
+
+
+def _is_bracket(tokens: list[Token], span: Span) -> bool:
+    """A bracket of components, (2, 0, −2): a point or a vector, never a value of t."""
+    return _components(tokens[span.start : span.end]) is not None
 
 
 def _is_t(chain: Chain) -> bool:

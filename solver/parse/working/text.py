@@ -55,6 +55,11 @@ class BarError(ValueError):
         self.column = column
 
 
+#: a set of points in braces, {(−2, 1, 0), (−1, 2, 0)}: its points, as the answer reader
+#: reads them (the braces become spaces, column for column)
+_POINT_SET = re.compile(r"\{(\s*[(\[][^{}]*[)\]]\s*)\}")
+
+
 def prepare(line: str) -> Prepared:
     """The line with the notes' extra symbols rewritten, column for column."""
     line = _POSSESSIVE.sub(lambda m: m.group(0)[1:] + " ", line)  # the ray's → the rays
@@ -78,6 +83,7 @@ def prepare(line: str) -> Prepared:
     text = _STOP.sub(" ", text)
     text = _P_OF_T.sub(lambda m: " " * len(m[0]), text)  # P(t = 2/3) is P(2/3)
     text = side_dashes(text)  # '(…) - back', as an answer reads it
+    text = _POINT_SET.sub(lambda m: " " + m[1] + " ", text)  # {A, B}: the points A and B
     text = _NAMED_POINT.sub(
         lambda m: re.sub(r"[xyzXYZ]\s*=", lambda n: " " * len(n[0]), m[0]), text
     )
