@@ -182,3 +182,24 @@ def test_t_then_a_point_after_a_comma_is_the_point_not_a_second_t():
     ]
     listed = read_line("t = 1, 2").parts
     assert [c.label.name for c in listed] == ["t", "t"]  # t = 1, 2: both are t
+
+
+# ----- 6. a t's digits are the reader's Written, kept with it, never read again ---------------
+
+
+@pytest.mark.parametrize(
+    ("t", "literal", "places"),
+    [("0.67", "decimal", 2), ("2/3", None, 0), ("1", "integer", 0), ("-1", "integer", 0)],
+)
+def test_the_answers_t_carries_the_readers_own_written_record(t, literal, places):
+    from solver.check.engine import solved
+    from solver.check.working.final import final_answer
+    from solver.check.working.judge import judge_lines
+
+    _, solution = solved("plane-example")
+    _, state = judge_lines(solution, f"3t = 2\nt = {t}\nit hits from behind")
+    (w,) = state.tvals.written
+    assert (w.text, w.literal, w.places) == (t, literal, places)
+    answer = final_answer(state)
+    (piece,) = answer.of("number")
+    assert piece.comps[0] is w  # the reader's own record, not a second reading of the text

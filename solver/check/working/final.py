@@ -6,14 +6,12 @@ own text after the words that label it (``enters (5, 4, 3)``, ``R = (…)``)."""
 
 from __future__ import annotations
 
-import re
 from dataclasses import replace
 
 from ...core.exact import order_key, same
 from ...core.vector import AXES, Vec3
 from ...parse.answer import Answer, Piece
-from ...parse.answer.written import Written, literal
-from ...parse.working import written_at
+from ...parse.answer.written import Written
 from ...printing import fmt
 from ..graph import first_ahead
 from .state import State, Stated
@@ -167,27 +165,19 @@ def _plane(state: State) -> list[Claim]:
     return [*out, _status(state)]
 
 
-#: a t written as a whole number (its digits are the number rule's: 5 is exact, not 5.0)
-_WHOLE = re.compile(r"[-−]?\d+\Z")
-
-
 def _ts(tvals: Stated) -> list[Claim]:
-    """The student's t values, each as ``t = …`` with its digits: a decimal to its places, a
-    whole number, or an exact form."""
-    values, places = tvals.value
+    """The student's t values, each as ``t = …`` with its digits as the reader read them (its
+    :class:`Written`: a decimal to its places, a whole number, an exact form), never read again."""
+    values = tvals.value[0]
     texts = tvals.text.split(", ")
     if len(texts) != len(values):
         texts = [fmt(t, "unicode") for t in values]
-    out = []
-    for t, p, text in zip(values, places, texts, strict=True):
-        if p and p[0] is not None:
-            w = written_at(t, p[0])
-        elif _WHOLE.match(text):
-            w = literal(t, text.lstrip("-−"), True, text[0] in "-−")
-        else:
-            w = Written(t, text)
-        out.append((Piece("number", t, text, 0, "t", (w,), None),))
-    return out
+    writtens = tvals.written if len(tvals.written) == len(values) else ()
+    writtens = writtens or tuple(Written(t, text) for t, text in zip(values, texts, strict=True))
+    return [
+        (Piece("number", t, text, 0, "t", (w,), None),)
+        for t, text, w in zip(values, texts, writtens, strict=True)
+    ]
 
 
 def _said(state: State, role: str, label: str | None) -> Claim:

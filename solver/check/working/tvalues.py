@@ -10,7 +10,8 @@ from ...core.crossings import Event
 from ...core.exact import T, degree, nearest, real_roots, same
 from ...core.vector import AXES, Vec3
 from ...core.working import Sym, eq
-from ...parse.working import T_ENTRY, Chain, Line, Words, places_of
+from ...parse.answer.written import Written
+from ...parse.working import T_ENTRY, Chain, Line, Words, places_of, written_of
 from ...printing import fmt
 from ..values import agrees
 from ..why import how_short
@@ -26,6 +27,7 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     values: list[Any] = []
     places: list[tuple] = []
     texts: list[str] = []
+    writtens: list[Written] = []  # how the reader read each t's digits (the number rule's)
     pm = None
     findings: list[Finding] = []
     for i, chain in enumerate(chains):
@@ -58,6 +60,8 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
             values.append(v)
             places.append(where)
             texts.append(member_k.text if len(last) == 1 else fmt(v, "unicode"))
+            read = written_of(line, member_k, v) if len(last) == 1 else ()
+            writtens.append(read[0] if read else Written(v, texts[-1]))  # ± roots: worked out
     prev = _before(state, values, places)
     step = _t_step(line, state.equation)
     face = _on_face(chains, values, places, texts, line, state)
@@ -82,7 +86,9 @@ def judge_t(chains: list[Chain], line: Line, number: int, state: State) -> list[
     eq, before = state.equation, state.tvals
     same_roots = before is not None and (eq is None or before.line > eq.line)
     state.t_set = tuple(dict.fromkeys([*(state.t_set if same_roots else ()), *values]))
-    state.tvals = Stated((tuple(values), tuple(places)), number, ", ".join(texts))
+    state.tvals = Stated(
+        (tuple(values), tuple(places)), number, ", ".join(texts), written=tuple(writtens)
+    )
     state.t_seen.append(Stated(tuple(values), number, state.tvals.text))
     return findings
 
