@@ -225,15 +225,11 @@ def _clauses(tokens: list[Token], start: int, end: int, text: str) -> list[Chain
     out: list[Chain] = []
     for chain in _split(tokens, start, end, text):
         listed = out and chain.label is None and len(chain.members) == 1 and _is_t(out[-1])
-        if listed and not _is_bracket(tokens, chain.members[0]):
-            chain = Chain(chain.members, out[-1].label)  # t = 1, 2: the 2 is a t too (a point
-        out.append(chain)  # after it, t = 1, (2, 0, −2), is the point, as the answer reads it)
+        span = chain.members[0]  # t = 1, 2: the 2 is a t too; t = 1, (2, 0, −2): a point
+        if listed and _components(tokens[span.start : span.end]) is None:
+            chain = Chain(chain.members, out[-1].label)
+        out.append(chain)
     return out
-
-
-def _is_bracket(tokens: list[Token], span: Span) -> bool:
-    """A bracket of components, (2, 0, −2): a point or a vector, never a value of t."""
-    return _components(tokens[span.start : span.end]) is not None
 
 
 def _is_t(chain: Chain) -> bool:
