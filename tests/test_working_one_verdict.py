@@ -38,6 +38,8 @@ def _lines(check) -> list[tuple[str, str]]:
         ),
         ("plane-example", "P = (5/3, 0, -1.4), behind", "(5/3, 0, -1.4), behind", 1, LAST),
         ("plane-example", "t = 2/3\nP = (5/3, 0, -1.4)", "(5/3, 0, -1.4)", 2, LAST),
+        # a component written out beside an expression of decimals: judged by its digits too
+        ("plane-example", "t = 2/3\nP = (1 + 0.667, 0, -1.4)", "(1.667, 0, -1.4)", 2, LAST),
         ("reflect-example", "R = (1/√6, -0.4, 0.816)", "R = (1/√6, -0.4, 0.816)", 1, FEW),
         ("reflect-example", "R = (0.41, -0.4, 0.82)", "R = (0.41, -0.4, 0.82)", 1, FEW),
     ],

@@ -207,15 +207,27 @@ def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.E
         pairs = zip(moved, base, strict=True) if isinstance(base, Vec3) else [(moved, base)]
         total = [a + abs(m - b) for a, (m, b) in zip(total, pairs, strict=True)]
     square = sp.Rational(sum(h for _, h in bumps)) ** 2
-    return tuple(a + square for a in total)
+    plain = [bool(_NUMBER.fullmatch(t) or not _DECIMAL.search(t)) for t in texts]
+    if len(plain) != len(total):
+        plain = [False] * len(total)
+    # a component written out, in (1 + 0.667, 0, −1.4), is judged by its digits: no bound
+    return tuple(None if p else a + square for a, p in zip(total, plain, strict=True))
 
 
-def within(value: Value, exact: Value, bounds: tuple[sp.Expr, ...] | None) -> bool:
-    """Whether each component of ``value`` is within its bound of the exact value."""
+def within(
+    value: Value, exact: Value, bounds: tuple[sp.Expr | None, ...] | None, places: Places = ()
+) -> bool:
+    """Whether each component of ``value`` is within its bound of the exact value; one with
+    no bound (written out) passes by its digits, as an answer's component does."""
     if bounds is None or isinstance(value, Vec3) != isinstance(exact, Vec3):
         return False
     pairs = zip(value, exact, strict=True) if isinstance(value, Vec3) else [(value, exact)]
-    for (v, e), bound in zip(pairs, bounds, strict=True):
+    spread = places if len(places) == len(bounds) else (None,) * len(bounds)
+    for (v, e), bound, p in zip(pairs, bounds, spread, strict=True):
+        if bound is None:
+            if not _passes(v, e, p):
+                return False
+            continue
         gap = v - e
         if gap.free_symbols or bound.free_symbols or abs(approx(gap)) > approx(bound):
             return False

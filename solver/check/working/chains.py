@@ -179,7 +179,11 @@ def _match(
     expect: E.Expect, own: Any, true: Any, places: tuple, state: State, text: str, bounds: Any
 ) -> Finding | None:
     for ref in expect.true:  # an expression of decimals: to the digits written (within bounds)
-        if agrees(own, ref, places) or agrees(true, ref, places) or within(own, ref, bounds()):
+        if (
+            agrees(own, ref, places)
+            or agrees(true, ref, places)
+            or within(own, ref, bounds(), places)
+        ):
             if not (same(own, ref) or same(true, ref)):
                 state.rounded_lines.add(state.number)  # right under the rule, but rounded
             return right("follows-true", expect.step)
