@@ -205,3 +205,23 @@ def test_the_answers_t_carries_the_readers_own_written_record(t, literal, places
     answer = final_answer(state)
     (piece,) = answer.of("number")
     assert piece.comps[0] is w  # the reader's own record, not a second reading of the text
+
+
+BOX_FLAT = dict(ray="(11,3,-5)+t(0,3/2,2/3)", box="x=0, x=8, y=0, y=8, z=0, z=-7")
+
+
+@pytest.mark.parametrize(
+    ("text", "verdict"),
+    [
+        ("11 + 0t = 0", "follows"),  # the face x = 0 with v_x = 0: no t satisfies it
+        ("11 = 8", "follows"),
+        ("0 = 11", "follows"),
+        ("12 = 0", "wrong"),  # not the ray's x
+        ("11 + 0t = 5", "wrong"),  # not a face
+    ],
+)
+def test_a_box_face_the_ray_runs_parallel_to_gives_an_equation_of_numbers(text, verdict):
+    from solver.check.working import check_working
+
+    check = check_working(_solved("box", **BOX_FLAT), text)
+    assert check.lines[0].verdict == verdict, check.lines[0].why()

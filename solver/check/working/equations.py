@@ -76,6 +76,8 @@ def _judge(teq: TEquation, text: str, state: State) -> Finding:
         true = facts.equation
         if true is not None and T not in true.free_symbols and sign(simplest(true)) != 0:
             return right("follows-true", step)  # a parallel ray: the t terms cancel, 0 = −5
+        if e in flat_faces(facts):
+            return right("follows-true", step)  # a box face the ray runs parallel to: 11 = 0
         return wrong("false-equation", step, given=text)
     if facts.box is not None and _sets_a_coordinate(teq, state):
         if _on_a_face(teq, state, own=False):
@@ -240,3 +242,13 @@ def _square(line: Line, term: Span, state: State) -> tuple[Any, Any] | None:
         return None
     a, b = (s * evaluate(line, part, state)[0] for s, part in inner)
     return a, b
+
+
+def flat_faces(facts: Any) -> set:
+    """Each equation of numbers (left minus right, either way round) a box's face plane gives
+    where the ray runs parallel to it (v's component 0): x = 11 on the face x = 0 is 11 = 0."""
+    box, start, v = facts.box, facts.get("P0"), facts.get("v")
+    if box is None or not isinstance(start, Vec3) or not isinstance(v, Vec3):
+        return set()
+    gaps = [start[i] - k for i, k in box.faces() if sign(v[i]) == 0]
+    return {sp.expand(s * g) for g in gaps for s in (1, -1)}

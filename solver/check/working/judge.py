@@ -17,7 +17,7 @@ from ..values import RULES
 from . import subjects as S
 from .chains import judge_chain
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
-from .equations import judge_either, judge_equation
+from .equations import flat_faces, judge_either, judge_equation
 from .findings import Finding, LineCheck, right, wrong
 from .space import judge_interval
 from .state import State, Stated, X, Y, Z, evaluate, symbols
@@ -237,5 +237,6 @@ def _in_t(chain: Chain, line: Line, state: State) -> bool:
     names &= {tok.text for tok in tokens if tok.kind == "name"}
     true = state.facts.equation
     cancelled = true is not None and not true.free_symbols  # the ray's equation has no t
+    cancelled = cancelled or bool(flat_faces(state.facts))  # a box face it runs parallel to
     cancelled = cancelled and (state.equation is not None or not names)  # 1 = 0, not n·v = 0
     return T in found or "t" in names or (cancelled and not found and len(chain.members) == 2)
