@@ -225,3 +225,13 @@ def test_a_box_face_the_ray_runs_parallel_to_gives_an_equation_of_numbers(text, 
 
     check = check_working(_solved("box", **BOX_FLAT), text)
     assert check.lines[0].verdict == verdict, check.lines[0].why()
+
+
+def test_parallel_to_an_axis_claims_nothing_where_the_shape_has_no_axis():
+    from solver.check.working import check_working
+
+    box = _solved("box", **BOX_FLAT)
+    assert check_working(box, "the ray is parallel to the y-axis").lines[0].verdict == "note"
+    assert check_working(box, "parallel").lines[0].verdict == "follows"  # v_x = 0
+    cylinder = _solved("cylinder", **CYLINDER)
+    assert check_working(cylinder, "parallel to the axis").lines[0].verdict == "follows"

@@ -143,8 +143,9 @@ def _clause_claims(
     no_real = _no_real_root(words, state)
     if no_real:  # "no real roots", "sqrt of a negative": the line misses it
         out.append(miss(number, state, roots=True))
-    if "parallel" in said and not words & PARTS:  # "parallel", "parallel to the axis"
-        out.append(parallel(number, state))
+    axis = any(w == "axis" or w.endswith("_axis") for w in words)
+    if "parallel" in said and not words & PARTS and (not axis or "v_perp" in facts):
+        out.append(parallel(number, state))  # "parallel", a cylinder's "parallel to the axis"
     if words & PARTS:
         pass  # "the ray is parallel to the caps and never crosses them": about the caps
     elif (words & NEGATIVE and words & (ROLES["hit"] | {"intersection"}) and not words & LATER) or (
