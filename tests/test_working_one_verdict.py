@@ -134,7 +134,12 @@ def test_parallel_on_its_own_line_is_a_claim_judged_from_the_crossings():
     assert check.lines[0].verdict == "wrong"
     assert check.first_wrong == 1
     through = _solved("cylinder", ray="(0,-1,0.5)+t(0,1,1)", **{"cylinder": CYLINDER["cylinder"]})
-    assert check_working(through, "parallel to the axis").lines[0].verdict == "wrong"
+    axis = check_working(through, "parallel to the axis").lines[0]
+    assert (axis.verdict, axis.why()) == (
+        "wrong",
+        "The part of v across the axis is (0, 0, 1), not 0: the ray is not parallel to the "
+        "cylinder's axis.",
+    )
 
 
 def test_a_false_equation_of_numbers_is_still_wrong_where_the_ray_is_not_parallel():
