@@ -181,6 +181,8 @@ def may_be_unit(value: Vec3, places: Places) -> bool:
 
 #: a number written out on its own, with its sign (−0.408, 2, 0·5)
 _NUMBER = re.compile(r"\s*[-−+]?\s*(\d+([.·]\d*)?|[.·]\d+)\s*")
+#: a decimal in a component's text (an expression with none in it is exact: 5/3, 1/√6)
+_DECIMAL = re.compile(r"\d[.·]|[.·]\d")
 
 
 def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.Expr, ...] | None:
@@ -191,8 +193,8 @@ def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.E
     component. None for a number or a bracket of numbers written out (those are judged digit
     by digit, as an answer is), a line with ±, or an expression with no decimal in it."""
     texts = component_texts(line, span) or (span.text,)
-    if line.has_pm or all(_NUMBER.fullmatch(t) for t in texts):
-        return None
+    if line.has_pm or not any(_DECIMAL.search(t) and not _NUMBER.fullmatch(t) for t in texts):
+        return None  # (5/3, 0, −1.4): numbers and exact forms written out, judged by digits
     bumps = [(i, Fraction(str(slack(w, RULES.get())))) for i, w in line.decimals(span)]
     if not bumps:
         return None
@@ -205,15 +207,27 @@ def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.E
         pairs = zip(moved, base, strict=True) if isinstance(base, Vec3) else [(moved, base)]
         total = [a + abs(m - b) for a, (m, b) in zip(total, pairs, strict=True)]
     square = sp.Rational(sum(h for _, h in bumps)) ** 2
-    return tuple(a + square for a in total)
+    plain = [bool(_NUMBER.fullmatch(t) or not _DECIMAL.search(t)) for t in texts]
+    if len(plain) != len(total):
+        plain = [False] * len(total)
+    # a component written out, in (1 + 0.667, 0, −1.4), is judged by its digits: no bound
+    return tuple(None if p else a + square for a, p in zip(total, plain, strict=True))
 
 
-def within(value: Value, exact: Value, bounds: tuple[sp.Expr, ...] | None) -> bool:
-    """Whether each component of ``value`` is within its bound of the exact value."""
+def within(
+    value: Value, exact: Value, bounds: tuple[sp.Expr | None, ...] | None, places: Places = ()
+) -> bool:
+    """Whether each component of ``value`` is within its bound of the exact value; one with
+    no bound (written out) passes by its digits, as an answer's component does."""
     if bounds is None or isinstance(value, Vec3) != isinstance(exact, Vec3):
         return False
     pairs = zip(value, exact, strict=True) if isinstance(value, Vec3) else [(value, exact)]
-    for (v, e), bound in zip(pairs, bounds, strict=True):
+    spread = places if len(places) == len(bounds) else (None,) * len(bounds)
+    for (v, e), bound, p in zip(pairs, bounds, spread, strict=True):
+        if bound is None:
+            if not _passes(v, e, p):
+                return False
+            continue
         gap = v - e
         if gap.free_symbols or bound.free_symbols or abs(approx(gap)) > approx(bound):
             return False

@@ -6,14 +6,12 @@ own text after the words that label it (``enters (5, 4, 3)``, ``R = (…)``)."""
 
 from __future__ import annotations
 
-import re
 from dataclasses import replace
 
 from ...core.exact import order_key, same
 from ...core.vector import AXES, Vec3
 from ...parse.answer import Answer, Piece
-from ...parse.answer.written import Written, literal
-from ...parse.working import written_at
+from ...parse.answer.written import Written
 from ...printing import fmt
 from ..graph import first_ahead
 from .state import State, Stated
@@ -120,7 +118,7 @@ def _grouped(parts: list[Stated], t) -> Stated:
 def _roots_points(state: State) -> list[Claim]:
     """The points P(t) at the student's t values (every t line since their last equation: t = 1
     then t = 2), or the points they named."""
-    ts = state.t_set or state.t_values()
+    ts = state.found_ts()
     if "t tried" in state.facts:  # met on several surfaces (a cylinder's side, its caps)
         ts = tuple(dict.fromkeys(t for s in state.t_seen for t in s.value)) or ts
     ts = state.kept(ts)  # not a cap's plane off its disc
@@ -167,27 +165,19 @@ def _plane(state: State) -> list[Claim]:
     return [*out, _status(state)]
 
 
-#: a t written as a whole number (its digits are the number rule's: 5 is exact, not 5.0)
-_WHOLE = re.compile(r"[-−]?\d+\Z")
-
-
 def _ts(tvals: Stated) -> list[Claim]:
-    """The student's t values, each as ``t = …`` with its digits: a decimal to its places, a
-    whole number, or an exact form."""
-    values, places = tvals.value
+    """The student's t values, each as ``t = …`` with its digits as the reader read them (its
+    :class:`Written`: a decimal to its places, a whole number, an exact form), never read again."""
+    values = tvals.value[0]
     texts = tvals.text.split(", ")
     if len(texts) != len(values):
         texts = [fmt(t, "unicode") for t in values]
-    out = []
-    for t, p, text in zip(values, places, texts, strict=True):
-        if p and p[0] is not None:
-            w = written_at(t, p[0])
-        elif _WHOLE.match(text):
-            w = literal(t, text.lstrip("-−"), True, text[0] in "-−")
-        else:
-            w = Written(t, text)
-        out.append((Piece("number", t, text, 0, "t", (w,), None),))
-    return out
+    writtens = tvals.written if len(tvals.written) == len(values) else ()
+    writtens = writtens or tuple(Written(t, text) for t, text in zip(values, texts, strict=True))
+    return [
+        (Piece("number", t, text, 0, "t", (w,), None),)
+        for t, text, w in zip(values, texts, writtens, strict=True)
+    ]
 
 
 def _said(state: State, role: str, label: str | None) -> Claim:
@@ -232,7 +222,7 @@ def _first_hit(state: State) -> Claim:
     the one point the working gives."""
     said = _said(state, "first", "first")
     points = _stated_points(state)
-    t = first_ahead(state.t_values(), state.t_values())  # their smallest t ≥ 0
+    t = first_ahead(state.found_ts(), state.found_ts())  # their smallest t ≥ 0
     at_t = [s for s in points if t is not None and s.value[0] is not None and same(s.value[0], t)]
     if not said and (at_t or len({s.text for s in points}) == 1):
         said = (_point((at_t or points)[0].value[1], (at_t or points)[0], "first"),)

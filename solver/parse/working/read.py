@@ -224,8 +224,10 @@ def _clauses(tokens: list[Token], start: int, end: int, text: str) -> list[Chain
     """Split a run of maths at top-level commas into chains; each chain at top-level '='."""
     out: list[Chain] = []
     for chain in _split(tokens, start, end, text):
-        if out and chain.label is None and len(chain.members) == 1 and _is_t(out[-1]):
-            chain = Chain(chain.members, out[-1].label)  # t = 1, 2: the 2 is a t too
+        listed = out and chain.label is None and len(chain.members) == 1 and _is_t(out[-1])
+        span = chain.members[0]  # t = 1, 2: the 2 is a t too; t = 1, (2, 0, −2): a point
+        if listed and _components(tokens[span.start : span.end]) is None:
+            chain = Chain(chain.members, out[-1].label)
         out.append(chain)
     return out
 
