@@ -11,7 +11,6 @@ come from its crossings (``Kind.graph`` adds quantities of its own); see docs/ad
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -159,12 +158,12 @@ class Kind:
     #: templates/steps-check.toml), where it has its own; else any shape's, with its name
     words: Mapping[str, str] | None = None
     #: its practice generators, 'module:function' in solver/practice (a ray and the shape; a
-    #: ray reflected off it), or "" for none: data, imported by :func:`named` when practice asks;
+    #: ray reflected off it), or "" for none: data, read by solver.practice, never imported here;
     #: a shape registered at run time (a plug-in, a test) gives the function ``draw(d, level)``
     practice: str | Callable[..., Any] = ""
     practice_reflect: str | Callable[..., Any] = ""
     #: its entries in the accuracy study, 'module:NAME' in solver/numeric/kinds (a ray and the
-    #: shape; a ray reflected off it), or "" for none: data, imported by :func:`named`; a
+    #: shape; a ray reflected off it), or "" for none: data, read by solver.numeric.kinds; a
     #: shape registered at run time gives its StudyKind itself
     study: Any = ""
     study_reflect: Any = ""
@@ -295,19 +294,6 @@ def study_kinds() -> dict[str, Any]:
     out["reflect"] = MIRROR_STUDY
     out |= {f"reflect-{k}": s.study_reflect for k, s in SHAPES.items() if s.study_reflect}
     return out
-
-
-def named(where: Any, package: str) -> Any:
-    """What a registration's 'module:NAME' names in ``package`` (its module imported when first
-    asked), or ``where`` itself where a shape registered at run time gave the object. The
-    registration is the only place a kind names its module; the names are this file's code,
-    never a user's text."""
-    if not isinstance(where, str):
-        return where
-    module, name = where.split(":")
-    if not (module.isidentifier() and name.isidentifier()):
-        raise ValueError(f"a registration names {where!r}, not 'module:NAME'")
-    return getattr(importlib.import_module(f"{package}.{module}"), name)
 
 
 def kind(name: str) -> Kind:

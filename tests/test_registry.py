@@ -254,13 +254,3 @@ def test_the_checker_marks_a_reflection_off_each_shape(kind):
     flipped = "(" + ", ".join(sp.sstr(-x) for x in r.reflected) + ")"
     v = check_solution(solution, f"{point}, R = {flipped}")
     assert (v.score, v.codes) == (sp.Rational(1, 2), ["reflected-sign"])
-
-
-def test_a_registration_names_its_module_once_and_named_imports_it():
-    import solver.practice.plane
-    from solver.registry import named
-
-    assert named("plane:draw", "solver.practice") is solver.practice.plane.draw
-    assert named(len, "solver.practice") is len  # a shape registered at run time gives it
-    with pytest.raises(ValueError, match=r"a registration names 'os\.path:join', not"):
-        named("os.path:join", "solver.practice")

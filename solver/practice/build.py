@@ -21,7 +21,7 @@ from ..exercise import Exercise
 from ..printing import fmt
 from ..problems import of
 from ..words import fill, wording
-from . import forms, key
+from . import box, cylinder, forms, key, plane, reflect, sphere, triangle
 from .draft import Draft, agrees
 from .ids import Draw, PracticeId
 
@@ -30,15 +30,23 @@ MAX_DRAWS = 500
 LIMIT = 20
 
 
+#: the generator modules a registration may name (no module is imported by a name in text)
+MODULES = {
+    m.__name__.rsplit(".", 1)[-1]: m for m in (plane, box, sphere, cylinder, triangle, reflect)
+}
+
+
 def generator(kind: str) -> Callable[[Draw, str], Draft | None]:
-    """The generator of a kind, as its registration gives it: 'module:function' in this
-    package, or the function itself (a shape registered at run time, by a plug-in or a test)."""
-    return _named(registry.practice_kinds()[kind][0])
+    """The generator of a kind, as its registration gives it: 'module:function' here, or the
+    function itself (a shape registered at run time, by a plug-in or a test)."""
+    named = registry.practice_kinds()[kind][0]
+    return named if callable(named) else _named(named)
 
 
 @lru_cache(maxsize=32)
-def _named(where: object) -> Callable[[Draw, str], Draft | None]:
-    return registry.named(where, __package__)
+def _named(name: str) -> Callable[[Draw, str], Draft | None]:
+    module, function = name.split(":")
+    return getattr(MODULES[module], function)
 
 
 def section(kind: str) -> str:
