@@ -83,12 +83,12 @@ def _mark(setup: _Setup, given: str | Answer) -> Verdict:
     # An answer that scores the same under every reading does not say which one it used.
     tie = len(marked) > 1 and all(s == best_score for s in scores)
     if len(marked) > 1 and best_score != 0 and not tie:
-        remarks.append(Remark(f"reading-{best.reading}"))
+        remarks.append(Remark(f"reading-{best.reading}", {}))
     if tie and best_score == 0:  # wrong either way: say what the other reading expects too
         for other in (m for m in marked[1:] if m.expected != best.expected):
             remarks.append(Remark(f"other-reading-{other.reading}", {"items": other.expected}))
     if _t_only(answer):
-        remarks.append(Remark("t-as-points"))
+        remarks.append(Remark("t-as-points", {}))
     if _has_decimal(answer) or rules.source != "default":
         remarks.append(Remark("rule", {"rules": rules}))
     readings = tuple((m.reading, tuple(m.expected)) for m in marked) if len(marked) > 1 else ()

@@ -346,6 +346,8 @@ _APART = Fraction(1, 10**25)  # two values this far apart (relative) are apart t
 def nearest_pairs(unmatched: list[tuple[str, Any]], left: list[Item]) -> dict[str, Item]:
     """Each wrong point given paired with the expected point nearest it, nearest pairs first
     (so (1.83, 0.83, 0) is told about the point near it, not about the first in t)."""
+    if len(unmatched) == 1 and len(left) == 1:  # one of each: paired, however far apart
+        return {unmatched[0][0]: left[0]}
     ranked = sorted(
         (
             (apart(g.point, hit.point), i, k)

@@ -16,6 +16,7 @@ from ..words import noun
 from . import anyshape
 from .diagnose import (
     IMPRECISE,
+    _surely_not,
     coordinate,
     named,
     near_whys,
@@ -41,6 +42,7 @@ from .marks import (
     unit_length,
 )
 from .mistakes import known_of
+from .numbers import approx
 from .points import claim_wrong, diagnose_first, met_at, t_values
 from .verdict import Remark
 
@@ -222,8 +224,10 @@ def near_vector(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) 
 def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
     """R worked out from n or L rounded too early (the answer is reproduced from it)."""
     r, rules = _Claims(ctx), ctx.rules
-    for what, shown, exact, early_r in _early_candidates(r.normal, r.light):
-        if point_how(piece, early_r, rules) is not None:
+    # the candidates and their decimals are the exercise's: kept with its graph
+    found = ctx.kept("early", lambda: _with_decimals(_early_candidates(r.normal, r.light)))
+    for (what, shown, exact, early_r), decimals in found:
+        if not _surely_not(piece, decimals, rules) and point_how(piece, early_r, rules) is not None:
             m.add(
                 "rounding",
                 part,
@@ -235,6 +239,12 @@ def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
             )
             return True
     return False
+
+
+def _with_decimals(candidates: tuple) -> tuple:
+    """Each candidate with its R's decimals (:func:`~solver.check.numbers.approx`), for the
+    "surely not" test before the exact comparison."""
+    return tuple((c, tuple(approx(x) for x in c[3])) for c in candidates)
 
 
 @lru_cache(maxsize=1024)

@@ -11,7 +11,6 @@ read) the whole text is read instead, so every error is the whole text's own, wi
 from __future__ import annotations
 
 import re
-from dataclasses import replace
 from functools import lru_cache
 from math import gcd
 
@@ -103,7 +102,8 @@ def _shifted(piece: Piece, by: int) -> Piece:
         return piece
     p = piece
     at = None if p.at is None else _shifted(p.at, by)
-    return replace(p, column=p.column + by, at=at)
+    # every field in order: the record's quick ``__init__`` (``replace`` takes the slow one)
+    return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps, at, p.unit)
 
 
 @lru_cache(maxsize=KEPT)
@@ -138,7 +138,9 @@ def _plain_number(text: str) -> Piece | None:
     if sum(t.text == "-" for t in signs) % 2:
         value = -value
     source = text[tokens[0].pos : num.end]
-    return Piece("number", value, source, tokens[0].pos, None, (written(value, tokens),), None)
+    return Piece(
+        "number", value, source, tokens[0].pos, None, (written(value, tokens),), None, False
+    )
 
 
 #: a label, '=' or ':', and a number in plain ASCII: ``t = 2.5``, ``x = 7.5``, ``R: 3``
@@ -154,7 +156,9 @@ def _labelled_number(text: str) -> Piece | None:
         return None
     label = LABELS.get(m.group(1).lower())
     p = _ascii_number(text, m.end()) if label is not None else None
-    return None if p is None else Piece(p.kind, p.value, p.text, p.column, label, p.comps, None)
+    return (
+        None if p is None else Piece(p.kind, p.value, p.text, p.column, label, p.comps, None, False)
+    )
 
 
 def _ascii_number(text: str, at: int = 0) -> Piece | None:
@@ -175,7 +179,7 @@ def _ascii_number(text: str, at: int = 0) -> Piece | None:
     source = text[start : m.end(4) if frac else m.end(3)]
     digits = f"{whole}.{frac}" if frac else whole
     comps = (literal(value, digits, not frac, negative),)
-    return Piece("number", value, source, start, None, comps, None)
+    return Piece("number", value, source, start, None, comps, None, False)
 
 
 def _plain_point(text: str, how: str) -> Piece | None:
@@ -195,4 +199,4 @@ def _plain_point(text: str, how: str) -> Piece | None:
         values.append(found[0].value)
         comps.append(found[0].comps[0])
     start = text.index("(")
-    return Piece("point", Vec3(*values), stripped, start, None, tuple(comps), None)
+    return Piece("point", Vec3(*values), stripped, start, None, tuple(comps), None, False)

@@ -303,7 +303,8 @@ def _point(run: list[Piece], text: str, label: str | None) -> Piece:
     source = text[first.column : last.column + len(last.text)]
     value = Vec3(*(p.value for p in run))
     comps = tuple(p.comps[0] for p in run)
-    return Piece("point", value, source, first.column, label, comps, first.at)  # P(1) = 1, 2, 3
+    # P(1) = 1, 2, 3
+    return Piece("point", value, source, first.column, label, comps, first.at, False)
 
 
 def _coordinates(pieces: list[Piece], text: str, how: str) -> list[Piece]:

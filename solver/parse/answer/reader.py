@@ -74,7 +74,9 @@ def read_pieces(text: str, how: str) -> list[Piece]:
         gaps[-1] = [t.text.lower() for t in run]
         pieces.extend(_flush(p, run))
         if label in VECTOR_LABELS and label is not None and _at_coordinate(p):
-            pieces.append(Piece("label", label, p.text[tok.pos : tok.end], tok.pos, None, (), None))
+            pieces.append(
+                Piece("label", label, p.text[tok.pos : tok.end], tok.pos, None, (), None, False)
+            )
             continue  # R: x = …, y = …, z = …
         values.append((len(pieces), label))
         gaps.append([])
@@ -216,7 +218,9 @@ def _flush(p: Parser, run: list[Token]) -> list[Piece]:
     if not found:
         part = next((f"part-{name}" for name, ws in PARTS.items() if ws & set(words)), None)
         found = [part] if part else ["meet"] if "meet" in said else [UNSAID] if said else []
-    return [Piece("word", found[0], p.text[start:end], start, None, (), None)] if found else []
+    return (
+        [Piece("word", found[0], p.text[start:end], start, None, (), None, False)] if found else []
+    )
 
 
 def _value(p: Parser, label: str | None) -> Piece:
@@ -235,8 +239,8 @@ def _value(p: Parser, label: str | None) -> Piece:
             if groups
             else tuple(written(c, []) for c in value)
         )
-        return Piece("point", value, source, tok.pos, label, comps, None)
-    return Piece("number", value, source, tok.pos, label, (written(value, tokens),), None)
+        return Piece("point", value, source, tok.pos, label, comps, None, False)
+    return Piece("number", value, source, tok.pos, label, (written(value, tokens),), None, False)
 
 
 def _components(tokens: list[Token]) -> list[list[Token]] | None:
