@@ -69,7 +69,7 @@ def say(section: str, key: str, values: dict[str, Any], style: str = "unicode") 
         chunks = _chunks(section, key, tuple(rest), tuple(texts), style)
     except TypeError:  # an unhashable value (a working's)
         return _say(section, key, values, style)
-    text = "".join(c if type(c) is str else texts[c[0]] for c in chunks)
+    text = "".join([c if type(c) is str else texts[c[0]] for c in chunks])  # a list: no generator
     return ascii_text(text) if style == "ascii" else text
 
 

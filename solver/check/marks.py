@@ -158,7 +158,10 @@ def point_how(piece: Piece | None, target: Vec3, rules: Rules) -> str | None:
     """How a point or direction piece is ``target``, component by component (None: it is not)."""
     if piece is None or piece.kind != "point":
         return None
-    kept = vars(piece).setdefault("_how", {})  # asked again and again of one answer's point
+    own = vars(piece)
+    kept = own.get("_how")  # asked again and again of one answer's point
+    if kept is None:
+        kept = own["_how"] = {}
     found = kept.get((id(target), id(rules)))
     if found is not None and found[0] is target and found[1] is rules:
         return found[2]

@@ -125,7 +125,8 @@ def stream_batch(
 def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: bool):
     row_seconds, batch_seconds = budgets
     names = header(table.columns)
-    columns = [names[n] for n in REQUIRED]  # the header has them all (open_table checked)
+    # each required column's name in the file (the header has them all: open_table checked)
+    by_student, by_exercise, by_answer = (names[n] for n in REQUIRED)
     memo = _Memo()
     budget = _Budget(batch_seconds)
     from .workings import column
@@ -133,7 +134,9 @@ def _rows(batch: Batch, table, tolerance, done, course: Course, budgets, keep: b
     working = column(table.columns)
     with _young_collections(), Limits("answer") as limits:  # a class is thousands of answers
         for line, cells, error in table.rows:
-            student, exercise, answer = (cells.get(c, "").strip() for c in columns)
+            student = cells.get(by_student, "").strip()
+            exercise = cells.get(by_exercise, "").strip()
+            answer = cells.get(by_answer, "").strip()
             if not answer and working is not None and error is None:  # the working's own
                 from .workings import answer_of
 
