@@ -5,14 +5,19 @@ the feedback's sentences, the row's time limit, the tally and the rest of the ba
 Not a test. Run ``python benchmarks/batch_profile.py [N]`` (default 2000); it prints each part's
 share of the batch's time under the profiler (which slows small calls most: read the shares, not
 the milliseconds) and the Python calls made per answer, a figure the machine's load does not move.
+Then, without the profiler, the collector's share of the CPU time of streamed batches of 1,000
+and 10,000 distinct answers (``stream_batch``, as the command runs them), timed by
+``gc.callbacks``: the part of an answer's cost that grows with the rows the batch keeps alive.
 """
 
 from __future__ import annotations
 
 import cProfile
+import gc
 import pstats
 import random
 import sys
+import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
@@ -20,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench_check import POOL, class_csv, distinct_csv  # noqa: E402
 
-from solver.classwork.batch import run_batch  # noqa: E402
+from solver.classwork.batch import run_batch, stream_batch  # noqa: E402
 
 #: each part of the work, by the functions whose time (with what they call) is that part's
 PARTS = {
@@ -71,5 +76,33 @@ def main() -> None:
         print(f"  {part:40} {100 * share:5.1f} %")
 
 
+def collector(rows: int) -> None:
+    """The CPU time of a streamed batch of ``rows`` distinct answers, and the collector's part."""
+    text = distinct_csv(rows, random.Random(1))
+    spent, began, count = [0.0], [0.0], [0]
+
+    def timed(phase: str, info: dict) -> None:
+        if phase == "start":
+            began[0] = time.process_time()
+        else:
+            spent[0] += time.process_time() - began[0]
+            count[0] += 1
+
+    gc.callbacks.append(timed)
+    start = time.process_time()
+    _, taken = stream_batch(text)
+    for _row in taken:
+        pass
+    cpu = time.process_time() - start
+    gc.callbacks.remove(timed)
+    print(
+        f"  {rows:>6} rows streamed: {1e3 * cpu / rows:.3f} ms an answer, the collector "
+        f"{100 * spent[0] / cpu:4.1f} % ({count[0]} collections)"
+    )
+
+
 if __name__ == "__main__":
     main()
+    print("the collector, without the profiler:")
+    for size in (1000, 10_000):
+        collector(size)
