@@ -191,27 +191,51 @@ def _young_collections() -> Iterator[None]:
 
 
 class _Memo:
-    """Each distinct answer's check, kept once: the most recent :data:`MEMO_SIZE` of them, so
-    a class of a million distinct answers does not keep a million checks."""
+    """Each distinct answer's check, kept once: the most recent :data:`MEMO_SIZE` of those met
+    more than once, and the last :data:`ONCE_SIZE` met once so far. A class of a million
+    distinct answers does not keep a million checks, and one of thousands of one-off answers
+    (each new) does not keep thousands: their checks are what a streamed batch's collections
+    walk and the caches' memory holds. An answer met again after more than ONCE_SIZE new ones
+    is checked again (the same result) and kept from then on, its key remembered (``seen``)."""
 
     def __init__(self) -> None:
         self.found: OrderedDict[tuple[str, str], Checked] = OrderedDict()
+        self.once: OrderedDict[tuple[str, str], Checked] = OrderedDict()
+        self.seen: dict[tuple[str, str], None] = {}  # met once, its check let go
 
     def get(self, key: tuple[str, str]) -> Checked | None:
         found = self.found.get(key)
         if found is not None:
             self.found.move_to_end(key)
+            return found
+        found = self.once.pop(key, None)
+        if found is not None:  # met again: kept with the answers that repeat
+            self._keep(key, found)
         return found
 
     def put(self, key: tuple[str, str], checked: Checked) -> None:
+        if self.seen.pop(key, 0) is None:  # met before: an answer that repeats
+            self._keep(key, checked)
+            return
+        self.once[key] = checked
+        if len(self.once) > ONCE_SIZE:
+            if len(self.seen) >= SEEN_SIZE:
+                self.seen.clear()
+            self.seen[self.once.popitem(last=False)[0]] = None
+
+    def _keep(self, key: tuple[str, str], checked: Checked) -> None:
         self.found[key] = checked
         if len(self.found) > MEMO_SIZE:
             self.found.popitem(last=False)
 
 
-#: the distinct answers whose checks a batch keeps at once (an answer met again after more
-#: than this many others is checked again, with the same result)
+#: the distinct answers met more than once whose checks a batch keeps at once (an answer met
+#: again after more than this many others is checked again, with the same result)
 MEMO_SIZE = 4096
+#: the answers met once so far whose checks a batch keeps (the last this many new answers)
+ONCE_SIZE = 256
+#: the keys of answers met once whose checks were let go, remembered (emptied when full)
+SEEN_SIZE = 16384
 
 
 MISSING = "no answer (the cell is blank): it counts 0"
