@@ -158,7 +158,10 @@ def point_how(piece: Piece | None, target: Vec3, rules: Rules) -> str | None:
     """How a point or direction piece is ``target``, component by component (None: it is not)."""
     if piece is None or piece.kind != "point":
         return None
-    kept = vars(piece).setdefault("_how", {})  # asked again and again of one answer's point
+    own = vars(piece)
+    kept = own.get("_how")  # asked again and again of one answer's point
+    if kept is None:
+        kept = own["_how"] = {}
     found = kept.get((id(target), id(rules)))
     if found is not None and found[0] is target and found[1] is rules:
         return found[2]
@@ -346,6 +349,8 @@ _APART = Fraction(1, 10**25)  # two values this far apart (relative) are apart t
 def nearest_pairs(unmatched: list[tuple[str, Any]], left: list[Item]) -> dict[str, Item]:
     """Each wrong point given paired with the expected point nearest it, nearest pairs first
     (so (1.83, 0.83, 0) is told about the point near it, not about the first in t)."""
+    if len(unmatched) == 1 and len(left) == 1:  # one of each: paired, however far apart
+        return {unmatched[0][0]: left[0]}
     ranked = sorted(
         (
             (apart(g.point, hit.point), i, k)
