@@ -23,7 +23,8 @@ from .lookalike import CAPITAL_AXES, explain_char
 MAX_LENGTH = 1000
 
 DIGITS = "0123456789"
-MINUS = "-\u2212\u2010\u2011\u2012\u2013\u2014\u2015\ufe63\uff0d"  # - − ‐ ‑ ‒ – — ― ﹣ －
+#: - − ‐ ‑ ‒ – — ― ﹣ － ˗ ➖
+MINUS = "-\u2212\u2010\u2011\u2012\u2013\u2014\u2015\ufe63\uff0d\u02d7\u2796"
 DOTS = "\u00b7\u22c5\u2219"  # · ⋅ ∙ : decimal point between digits, times elsewhere
 TIMES = "*\u00d7" + DOTS  # * ×
 DIVIDE = "/\u00f7\u2215"  # / ÷ ∕
@@ -47,6 +48,14 @@ _NAME_MARKS = "_" + DIGITS + SUBSCRIPTS
 _AFTER_WHOLE = "." + DOTS + "eE"  # what may follow a number's whole digits within it
 #: characters that are a token of their own, kind by character ('-' and '/' as typed)
 _SINGLE = {",": ",", ";": ";", ":": ":", "+": "op", "^": "op", "-": "op", "/": "op"}
+
+
+def unexpected(c: str) -> tuple[str, str]:
+    """What a character the tokenizer cannot read is, and what to type (message, hint)."""
+    known = explain_char(c)
+    if known is not None:
+        return known
+    return f"unexpected character '{c}'", "use digits, x, y, z, t, + − × / ^ √ and brackets"
 
 
 def check_length(text: str) -> None:
@@ -350,9 +359,5 @@ class _Lexer:
 
     def _unexpected(self, c: str, start: int) -> ParseError:
         """An unreadable character: say what it is (a look-alike, invisible …) and what to type."""
-        known = explain_char(c)
-        if known is not None:
-            return self.error(known[0], start, known[1])
-        return self.error(
-            f"unexpected character '{c}'", start, "use digits, x, y, z, t, + − × / ^ √ and brackets"
-        )
+        message, hint = unexpected(c)
+        return self.error(message, start, hint)

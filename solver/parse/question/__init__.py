@@ -17,12 +17,22 @@ from ...core.vector import Vec3
 from ...errors import LimitError
 from ...words import wording
 from ..letters import parameter_of, respelled
+from ..tokens import unexpected
 from .choose import choose
 from .clean import clean, decimals_of
-from .found import Found, RoleClash, bound_after, classify, corners, gap_words, worded
+from .found import (
+    Found,
+    RoleClash,
+    bound_after,
+    classify,
+    corners,
+    gap_words,
+    naming_word,
+    worded,
+)
 from .kinds import KINDS, Kind, Reading
 from .messages import QuestionError, say
-from .scan import Piece, scan, words
+from .scan import Piece, scan, stray, words
 
 __all__ = ["KINDS", "MAX_LENGTH", "Kind", "QuestionError", "Reading", "clean", "read_question"]
 
@@ -55,15 +65,23 @@ def gather(text: str) -> list[Found]:
     """Every piece of maths in the cleaned question, read; pieces that belong together (the six
     faces of a box split by 'and', a box's two corners) joined first."""
     pieces = scan(text)
+    odd = stray(text, pieces)
+    if odd is not None:
+        message, hint = unexpected(odd[0])
+        raise QuestionError(say("stray", text=odd[1], error=f"{message}; {hint}"))
     found: list[Found] = []
     k = 0
+    listed = ""  # the naming word of the list of equations being read ('the planes …')
     while k < len(pieces):
-        current = classify(pieces[k])
+        listed = _listed(text, found[-1] if found else None, pieces[k], listed)
+        current, last = classify(pieces[k], listed), k
         while k + 1 < len(pieces):
             joined = _join(text, current, pieces[k + 1])
             if joined is None:
                 break
             current, k = joined, k + 1
+        if k == last and current.what not in ("ray", "box"):
+            current, k = _run(text, pieces, k, current)
         found.append(current)
         k += 1
     try:
@@ -77,6 +95,40 @@ def gather(text: str) -> list[Found]:
             piece = Piece("the origin", m.start(), m.end())
             found.append(Found("vector", "(0, 0, 0)", Vec3(0, 0, 0), role, piece))
     return worded(found)
+
+
+_LIST = ((), ("and",), ("or",))
+
+
+def _listed(text: str, before: Found | None, piece: Piece, listed: str) -> str:
+    """The naming word an equation shares with the equations before it in a list joined by
+    commas, 'and' or 'or' ('the planes z = 1 and z = 2': both are named by 'planes'), or ''."""
+    if before is None or before.piece is None or "=" not in piece.text or naming_word(piece.lead):
+        return ""
+    if "=" not in before.source or gap_words(text, before.piece, piece) not in _LIST:
+        return ""
+    if "between" in before.piece.lead[-3:]:  # 'between y = 0 and y = 2': a bound, not a list
+        return ""
+    return naming_word(before.piece.lead) or listed
+
+
+def _run(text: str, pieces: list[Piece], k: int, current: Found) -> tuple[Found, int]:
+    """The longest run of equations from pieces[k] parted only by commas and 'and' that reads
+    as one box or ray ('the planes x = 0 and x = 2, y = 0 and y = 2, z = 0 and z = 2'), and
+    the index of its last piece; ``current`` (pieces[k] alone) when none does."""
+    m = k
+    while m + 1 < len(pieces) and "=" in pieces[m + 1].text and not pieces[m + 1].label:
+        if "=" not in pieces[m].text or gap_words(text, pieces[m], pieces[m + 1]) not in _LIST[:2]:
+            break
+        m += 1
+    for end in range(m, k, -1):
+        joined = pieces[k]
+        for nxt in pieces[k + 1 : end + 1]:
+            joined = joined.joined(nxt)
+        found = classify(joined)
+        if found.what in ("ray", "box"):
+            return found, end
+    return current, k
 
 
 def _join(text: str, current: Found, nxt: Piece) -> Found | None:

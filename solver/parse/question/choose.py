@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Set
 
 from ...words import wording
-from .found import Found
+from .found import Found, among_planes
 from .guard import guard
 from .kinds import KINDS, OBJECTS, Given, Kind, Reading, candidates, notes_of
 from .messages import QuestionError, describe, error_text, joined, missing_words, say
@@ -19,9 +19,10 @@ def choose(found: list[Found], text_words: Set[str], text: str = "") -> Reading:
     """The reading of a question whose pieces are ``found`` and whose words are ``text_words``
     (``text``: the cleaned question they were found in)."""
     _none_glued(found, text)
+    _none_unread(found)
     offers = candidates(found)
     ready = [k for k in KINDS if all(offers[role] for role, _ in k.needs)]
-    asked = [k for k in ready if k.asks & text_words]
+    asked = _fullest([k for k in ready if k.asks & text_words], offers)
     plain = [k for k in ready if not k.asks]
     kind = asked[0] if asked else _one_object(plain, offers) if plain else None
     if kind is None:
@@ -43,6 +44,24 @@ def _none_glued(found: list[Found], text: str) -> None:
             what = unread.role or "maths"
             values = {"what": what, "text": unread.source, "error": error_text(unread.error)}
             raise QuestionError(say("unread", found=joined(_found_list(found)), **values))
+
+
+def _fullest(kinds: list[Kind], offers: dict[str, list[Given]]) -> list[Kind]:
+    """``kinds`` with those that take the whole ray first: a question that gives where the light
+    starts ('a ray starts at (0, 5, 0) with direction (1, −1, 0)') asks where it meets the
+    mirror too, which a kind taking its direction alone would leave out."""
+    if not offers["ray"]:
+        return kinds
+    whole = [k for k in kinds if any(role == "ray" for role, _ in k.needs)]
+    return whole + [k for k in kinds if k not in whole]
+
+
+def _none_unread(found: list[Found]) -> None:
+    """Refuse equations named by 'the planes' or 'the faces' that are not one box ('the planes
+    z = 1, z = 2 and z = 3'): the one plane read beside them would stand for them all."""
+    for f in found:
+        if f.what == "unread" and f.piece is not None and among_planes(f.piece) and "=" in f.source:
+            raise QuestionError(say("planes", text=f.source, error=error_text(f.error)))
 
 
 def _object(kind: Kind) -> str:

@@ -28,10 +28,11 @@ _LOST_SQUARE_BRACKET = re.compile(r"\)2(?=\s*[-+=])")
 _SUBSCRIPT = re.compile(r"\b([A-Za-z])_\{?([0-9])\}?(?![0-9])")
 #: a question's marks, '(3 marks)', '[5 marks]', '[2]' at the end: not part of its maths
 _MARKS = re.compile(r"\s*(?:\(\s*\d{1,3}\s*marks?\s*\)|\[\s*\d{1,3}(?:\s*marks?)?\s*\])", re.I)
-#: what the notes add after a ray, which changes nothing: ', t ∈ ℝ', 'where t in R', '(t ≥ 0)'
+#: what the notes add after a ray, which changes nothing: ', t ∈ ℝ', 'where t in R', '(t ≥ 0)',
+#: ', t ∈ ℝ⁺' (a ray is t ≥ 0 already)
 _DOMAIN = re.compile(
     r"[,;]?\s*(\()?\s*(?:(?:where|for|with)\s+)?\bt\s*(?:∈|\bin\b|≥|>=|>)\s*"
-    r"(?:ℝ|\bR\b|\breals?\b|0\b)\s*(?(1)\))",
+    r"(?:(?:ℝ|\bR\b)(?:⁺|\+)?|\breals?\b|0\b)\s*(?(1)\))",
     re.IGNORECASE,
 )
 

@@ -54,6 +54,10 @@ VECTOR_CUES = {
     **dict.fromkeys(("travels", "moving", "moves", "heading", "parallel"), "direction"),
     **dict.fromkeys(("source", "start", "starts", "starting", "origin", "from"), "origin"),
     **dict.fromkeys(("leaves", "emitted", "fired"), "origin"),
+    # where a giver of light or an eye stands ('a laser at (0, 5, 0)') is where the ray starts
+    **dict.fromkeys(
+        ("lamp", "laser", "torch", "bulb", "lantern", "emitter", "camera", "eye"), "origin"
+    ),
     **dict.fromkeys(("through", "passes", "passing", "towards", "toward", "via"), "through"),
     **dict.fromkeys(("centre", "center", "centred", "centered"), "centre"),
     **dict.fromkeys(("corner", "corners", "vertices", "opposite"), "corner"),
@@ -68,13 +72,18 @@ LABEL_ROLES = {"v": "direction", "d": "direction", "n": "normal", "c": "centre",
 _GIVERS = r"(?:source|lamp|sun|star|bulb|torch|lantern)s?"
 _TOWARDS_LIGHT = re.compile(
     r"\b(?:(?:towards?|to|of) (?:the )?(?:light|lamp|source|sun)|(?:source|lamp|light|sun) "
-    r"(?:\w+ )?(?:lies|lie|lying|is|located|situated|placed|sits)(?: \w+)? (?:in )?(?:the )?"
-    r"(?:direction|along)|" + _GIVERS + r" (?:is |lies |lying |that is |which is )?(?:in|along) "
+    r"(?:\w+ )?(?:lies|lie|lying|is|located|situated|placed|sits)(?: \w+){0,4} (?:in )?(?:the )?"
+    r"(?:direction|along)|" + _GIVERS + r" (?:(?:is|lies|lying|that is|which is)(?: \w+){0,4} )?"
+    r"(?:in|along) "
     r"(?:the )?direction)\b(?: source)?(?: (?:is|lies|direction))*(?: (?:in )?(?:the )?direction)?"
     r"(?: of)?(?: the)?(?: vector)?\Z"
 )
-#: words that make a vector after 'light … direction' the direction the light travels
+#: words that make a vector after 'light … direction' the direction the light travels (a few
+#: words may stand between where the light is and 'in the direction': 'the light source is at
+#: infinity in the direction …' is L; 'the lamp is pointing in the direction …' is v)
 _TRAVELS = frozenset({"travelling", "traveling", "travels", "moving", "moves", "heading", "coming"})
+_TRAVELS |= frozenset({"pointing", "points", "pointed", "aimed", "aiming", "shining", "shines"})
+_TRAVELS |= frozenset({"directed", "facing", "faces", "going", "goes", "sent", "emitted"})
 _REACH = 6  # how many words back a cue may stand
 _T = re.compile(r"(?<![A-Za-z])t(?![A-Za-z])")
 
@@ -98,17 +107,35 @@ class Found:
         return self.piece.text if self.piece is not None else self.text
 
 
+#: the plural nouns of a box's faces: 'the planes x = 0 and x = 5' are planes, unless together
+#: they are the six faces of a box
+PLANES = frozenset({"planes", "faces"})
+
+
+def _object_of(word: str) -> str:
+    if word in RAY_NOUNS:
+        return "ray"
+    for s in SHAPES:
+        if word in s.nouns:
+            return s.name
+    return word if word in UNSOLVED else ""
+
+
+def among_planes(piece: Piece, word: str = "") -> bool:
+    """Whether 'the planes' or 'the faces' name the piece (``word``: the list's naming word, when
+    the piece continues one), but not as a bound ('between the planes y = 0 and y = 2')."""
+    word = naming_word(piece.lead) or word
+    return word in PLANES and "between" not in piece.lead[-3:]
+
+
+def naming_word(lead: Iterable[str]) -> str:
+    """The last word before a piece that names an object ('sphere', 'planes', 'ray'), or ''."""
+    return next((w for w in reversed(tuple(lead)) if _object_of(w)), "")
+
+
 def named_object(lead: Iterable[str]) -> str:
     """The object the last naming word before a piece names: 'ray', a shape's name, or ''."""
-    for word in reversed(tuple(lead)):
-        if word in RAY_NOUNS:
-            return "ray"
-        for s in SHAPES:
-            if word in s.nouns:
-                return s.name
-        if word in UNSOLVED:
-            return word
-    return ""
+    return _object_of(naming_word(lead))
 
 
 def role_of(piece: Piece) -> str:
@@ -116,9 +143,10 @@ def role_of(piece: Piece) -> str:
     the ray starts, 'the direction v = …' is its direction, 'centred at' a centre, 'at' a point.
     The label (v, n, C, P₀) decides when the words say no more than 'at' or 'point'."""
     lead = piece.lead[-_REACH:]
-    if piece.label == "L" or (
-        _TOWARDS_LIGHT.search(" ".join(piece.lead[-8:])) and not _TRAVELS & set(lead)
-    ):
+    near = piece.lead[-10:]
+    towards = _TOWARDS_LIGHT.search(" ".join(near))
+    said = towards is not None and towards.group(0).startswith(("toward", "to ", "of "))
+    if piece.label == "L" or said or (towards and not _TRAVELS & set(near)):
         return "light"
     by_label = LABEL_ROLES.get(piece.label.lower().replace("₀", "0"), "")
     if by_label == "normal":  # 'the reflected direction R for n = (0, 1, 0)': n is a normal
@@ -144,10 +172,15 @@ def _attempt(what: str, parse: Callable[[str], object], piece: Piece, text: str)
 
 
 @lru_cache(maxsize=256)
-def classify(piece: Piece) -> Found:
-    """Read one piece with the first parser that takes it; the named shape is tried first."""
+def classify(piece: Piece, listed: str = "") -> Found:
+    """Read one piece with the first parser that takes it; the named shape is tried first.
+    ``listed``: the naming word of the list the piece continues ('the planes x = 0 and x = 5':
+    'planes' names x = 5 too), used when no word of its own names it."""
     text = piece.text
-    named = named_object(piece.lead)
+    word = naming_word(piece.lead) or listed
+    named = _object_of(word)
+    if text.count("=") == 1 and among_planes(piece, word):  # one of 'the planes …', not a box
+        named = "plane"
     if named in UNSOLVED and "=" in text:
         return Found("unsolved", text, role=named, piece=piece, named=named)
     tries: list[tuple[str, Callable[[str], object]]] = []

@@ -12,9 +12,16 @@ import re
 from dataclasses import dataclass
 
 from ..letters import writes_basis
-from ..tokens import SUBSCRIPTS, SUPERSCRIPTS
+from ..lookalike import QUOTES, VULGAR
+from ..tokens import DIGITS, DIVIDE, MINUS, SUBSCRIPTS, SUPERSCRIPTS, TIMES
 
-_MATH = set("0123456789()[]{},;=+-*/^·×√≤≥<>_") | set(SUPERSCRIPTS) | set(SUBSCRIPTS)
+#: what the expression parser reads (its digits, signs and brackets) is maths to the scanner too,
+#: so a run is never cut at a sign the option reader reads (÷, ∕) or explains (½)
+_MATH = set(DIGITS + MINUS + TIMES + DIVIDE + VULGAR + "()[]{},;=+^√≤≥<>_∈")
+_MATH |= set(SUPERSCRIPTS) | set(SUBSCRIPTS)
+#: punctuation that prose puts beside maths ('the plane z = 0.', '(see above)', 'Π: x = 0');
+#: between two runs of maths with nothing else there, ':' or a quote is refused (see :func:`stray`)
+_PROSE = set(".,;:?!()[]{}…") | set(QUOTES)
 _OPENERS, _CLOSERS = "([{", ")]}"
 _AXIS = frozenset("xyztXYZ")
 _IJK = _AXIS | frozenset("ijk")  # in a question that writes vectors as 3i − j + 2k
@@ -126,6 +133,30 @@ def _trim(text: str, start: int, end: int) -> tuple[int, int]:
             end -= 1  # 'x² + y² + z² = 25 (radius 5)': the bracket opens an aside
             continue
         return start, end
+
+
+def _odd(c: str) -> bool:
+    """A sign that is neither maths nor prose's punctuation (±, •, %, #, @, ✕, ∓ …)."""
+    return bool(c) and not c.isalnum() and not c.isspace() and c not in _MATH | _PROSE
+
+
+def stray(text: str, pieces: list[Piece]) -> tuple[str, str] | None:
+    """A sign touching a run of maths that no reader of maths reads (±, •, %, #, @ …; ':' or a
+    quote only between two runs): the sign and the maths around it. The run was cut there, and
+    reading a part of it would solve another problem than the one asked."""
+    for k, piece in enumerate(pieces):
+        nxt = pieces[k + 1] if k + 1 < len(pieces) else None
+        at = len(text) - len(text[piece.end :].lstrip(" "))  # the first sign after the run
+        sign = text[at : at + 1]
+        after = at + 1 + len(text[at + 1 :]) - len(text[at + 1 :].lstrip(" "))
+        touching = nxt is not None and nxt.start == after
+        if _odd(sign) or (touching and sign in ":" + QUOTES):
+            end = nxt.end if touching and nxt is not None else at + 1
+            return sign, text[piece.start : end]
+        before = text[: piece.start].rstrip(" ")  # a sign just before it: '#5', '@ z = 1'
+        if _odd(before[-1:]):
+            return before[-1], text[len(before) - 1 : piece.end]
+    return None
 
 
 def scan(text: str) -> list[Piece]:
