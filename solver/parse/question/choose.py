@@ -24,6 +24,9 @@ def choose(found: list[Found], text_words: Set[str], text: str = "") -> Reading:
     ready = [k for k in KINDS if all(offers[role] for role, _ in k.needs)]
     asked = _fullest([k for k in ready if k.asks & text_words], offers)
     plain = [k for k in ready if not k.asks]
+    rays = [k for k in asked if any(role == "ray" for role, _ in k.needs)]
+    if len({_object(k) for k in rays}) > 1:  # 'reflect the ray off the box … the mirror y = 0'
+        asked = [_one_object(rays, offers)]
     kind = asked[0] if asked else _one_object(plain, offers) if plain else None
     if kind is None:
         raise QuestionError(_why_not(found, offers, text_words))

@@ -14,6 +14,7 @@ import sympy as sp
 
 from ...core.entities import Ray
 from ...core.vector import Vec3
+from ...registry import SHAPES as REGISTERED
 from ..objects import parse_plane, parse_ray, parse_sphere
 from ..rays import is_symmetric
 from .agree import oriented, restated_ray, restated_sphere, shown
@@ -62,8 +63,7 @@ class Kind:
         return tuple((r.split(":")[0], r.split(":")[-1]) for r in self.roles)
 
 
-KINDS: tuple[Kind, ...] = (
-    Kind("reflect-sphere", "reflect", ("ray", "sphere"), REFLECT),
+_TABLE: tuple[Kind, ...] = (
     Kind("normal", "normal", ("sphere", "point"), NORMAL, exact_only=True),
     Kind("reflect", "reflect", ("direction", "plane:mirror"), REFLECT),
     Kind("reflect-normal", "reflect", ("direction", "normal"), REFLECT),
@@ -74,8 +74,20 @@ KINDS: tuple[Kind, ...] = (
     Kind("cylinder", "cylinder", ("ray", "cylinder"), also=FIRST, normal=False, second="first"),
     Kind("triangle", "triangle", ("ray", "triangle"), normal=False),
 )
-BY_KEY = {k.key: k for k in KINDS}
 OBJECTS = tuple(s.name for s in SHAPES)
+
+
+def _reflections() -> tuple[Kind, ...]:
+    """A ray reflected off each shape of the registry that a question can name (its key
+    'reflect-<shape>', its words in templates/), but one the table reflects a ray off already
+    (the mirror plane's 'reflect-ray'): ``raysolve reflect --ray … --<shape> …``."""
+    taken = {r.split(":")[0] for k in _TABLE if k.solve == "reflect" for r in k.roles}
+    names = [name for name in REGISTERED if name in OBJECTS and name not in taken]
+    return tuple(Kind(f"reflect-{name}", "reflect", ("ray", name), REFLECT) for name in names)
+
+
+KINDS: tuple[Kind, ...] = _reflections() + _TABLE
+BY_KEY = {k.key: k for k in KINDS}
 
 
 @dataclass(frozen=True)
