@@ -38,6 +38,11 @@ _T_JOIN = frozenset({("between",), ("and",), ("in",), ("to",), ("up", "to"), ("t
 _T_JOIN |= {(w, "than") for w in ("less", "greater", "more", "smaller", "larger", "bigger")}
 _T_JOIN |= {("at", "most"), ("at", "least"), ("from",)}
 _INEQUALITY = ("≤", "≥", "<", ">")
+#: words just before a t that make it bounded ('for t between …', 'until t = 3')
+_T_LEAD = frozenset({"for", "when", "whenever", "while", "before", "after", "until", "till"})
+_T_LEAD |= frozenset({"within", "between", "if", "unless", "only"})
+#: words after a t that bound it ('t between 0 and 1'); 'and' and 'to' alone do not
+_T_AFTER = _T_JOIN - {("and",), ("to",)}
 
 
 def guard(reading: Reading, found: list[Found], text: str) -> None:
@@ -63,7 +68,7 @@ def _t_bound(reading: Reading, found: list[Found], text: str) -> None:
     for k, f in enumerate(found):
         if id(f) in used or f.piece is None or f.what not in ("unread", "number", "unsolved"):
             continue
-        if re.search(r"(?<![\w(])t(?![\w(])", f.source):
+        if re.search(r"(?<![\w(])t(?![\w(])", f.source) and _bounds_t(f, found[k + 1 :]):
             end = f.piece.end
             for g in found[k + 1 :]:  # 'for t between 0 and 1', 'for t in [0, 5]'
                 if g.piece is None or g.piece.lead not in _T_JOIN:
@@ -71,6 +76,23 @@ def _t_bound(reading: Reading, found: list[Found], text: str) -> None:
                 end = g.piece.end
             words = text[_lead_start(text, f) : end]
             raise QuestionError(say("t-bound", words=words))
+
+
+def _bounds_t(f: Found, after: list[Found]) -> bool:
+    """Whether a piece with t in it, and the words around it, bound t: a relation ('t ≥ 1'),
+    a bounding word just before ('for t …', 'before t = 1', 'where t is negative') or a joining
+    word after ('t between 0 and 1', 't in [0, 5]', 't up to 2'); not 'Give t to 2 d.p.',
+    'Is t positive?', 'The answer is at t = 1' or 'Substitute into y = 5 − t'."""
+    assert f.piece is not None
+    lead = f.piece.lead
+    if (
+        any(c in f.source for c in _INEQUALITY)
+        or _T_LEAD & set(lead[-2:])
+        or lead[-1:] == ("where",)
+    ):
+        return True
+    nxt = after[0].piece if after else None
+    return nxt is not None and nxt.lead in _T_AFTER
 
 
 def _unused_vector(reading: Reading, found: list[Found], text: str) -> None:
