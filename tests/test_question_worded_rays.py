@@ -54,3 +54,33 @@ def test_a_direction_alone_and_a_mirror_still_ask_only_r():
         "Light travelling along (1, -1, 0) hits the mirror y = 0. Find the reflected direction."
     )
     assert (reading.key, reading.inputs["direction"]) == ("reflect", "(1, -1, 0)")
+
+
+@pytest.mark.parametrize(
+    ("question", "vector", "words"),
+    [
+        (
+            "A spot at (0, 5, 0) is aimed in the direction (1,-1,0) at the mirror y = 0. Where "
+            "does it hit?",
+            "(0, 5, 0)",
+            "a spot at … is aimed in the direction … at the …",
+        ),
+        (
+            "Light from (0, 5, 0) travels along (1,-1,0) and meets the mirror y = 0, then from "
+            "(1,1,1) again. Find the reflected direction.",
+            "(0, 5, 0)",
+            "light from … travels along … and meets the mirror …, then …",
+        ),
+    ],
+)
+def test_a_start_that_no_ray_can_be_made_with_is_refused_not_dropped(question, vector, words):
+    from typer.testing import CliRunner
+
+    from solver.cli.app import app
+
+    result = CliRunner().invoke(app, ["solve", question])
+    assert result.exit_code == 2
+    assert result.stderr == (
+        f"raysolve: error: found the vector {vector} in '{words}' but not what it is for: say it "
+        "as the ray's start or direction, or the normal (n = …), or leave it out\n"
+    )

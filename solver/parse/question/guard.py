@@ -95,15 +95,23 @@ def _bounds_t(f: Found, after: list[Found]) -> bool:
     return nxt is not None and nxt.lead in _T_AFTER
 
 
+#: the roles of a point the light starts at or passes through
+_WHERE = ("origin", "through", "point")
+
+
 def _unused_vector(reading: Reading, found: list[Found], text: str) -> None:
     """Refuse a vector the reading leaves out that restates none of its own ('its front is on
     the side (−1, −2, 1) points to'): solving without it could answer another question."""
     used = {id(f) for f in reading.sources}
     own = [v for value in reading.values.values() for v in _vectors(value)]
+    rayless = not any(f.what == "ray" or f.role in _WHERE for f in reading.sources)
     for f in found:
-        if id(f) in used or f.what != "vector" or f.role or not isinstance(f.value, Vec3):
+        if id(f) in used or f.what != "vector" or not isinstance(f.value, Vec3):
             continue
-        if f.value.is_zero() or any(_along(f.value, v) for v in own):
+        dropped = rayless and f.role in _WHERE  # where the light starts, left out
+        if f.role and not dropped:
+            continue
+        if not dropped and (f.value.is_zero() or any(_along(f.value, v) for v in own)):
             continue
         start = max(text.rfind(stop, 0, f.piece.start) for stop in (". ", "? ", "! ", ": "))
         words = _phrase(text, start + 2 if start >= 0 else 0, found)
