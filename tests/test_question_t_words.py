@@ -40,6 +40,11 @@ T_BOUND = "raysolve cannot restrict t, and solving without it would answer anoth
             Vec3(-3, 1, 1),
         ),
         (
+            "The ray P = (1, 2, 0) + t(1, 0, -2) hits the plane z = -4. Where? (Take x = 1 + t.)",
+            2,
+            Vec3(3, 2, -4),
+        ),
+        (
             "Where does the ray P = P₀ + t·v with P₀ = (1,0,0) and v = (1,0,−2) meet the plane "
             "z = -4?",
             2,

@@ -38,6 +38,7 @@ _T_JOIN = frozenset({("between",), ("and",), ("in",), ("to",), ("up", "to"), ("t
 _T_JOIN |= {(w, "than") for w in ("less", "greater", "more", "smaller", "larger", "bigger")}
 _T_JOIN |= {("at", "most"), ("at", "least"), ("from",)}
 _INEQUALITY = ("≤", "≥", "<", ">")
+_T = re.compile(r"(?<![\w(])t(?![\w(])")  # a t of its own, not the t of t(1, 0, 0)
 #: words just before a t that make it bounded ('for t between …', 'until t = 3')
 _T_LEAD = frozenset({"for", "when", "whenever", "while", "before", "after", "until", "till"})
 _T_LEAD |= frozenset({"within", "between", "if", "unless", "only"})
@@ -68,7 +69,7 @@ def _t_bound(reading: Reading, found: list[Found], text: str) -> None:
     for k, f in enumerate(found):
         if id(f) in used or f.piece is None or f.what not in ("unread", "number", "unsolved"):
             continue
-        if re.search(r"(?<![\w(])t(?![\w(])", f.source) and _bounds_t(f, found[k + 1 :]):
+        if _T.search(f.source) and _bounds_t(f, found[k + 1 :]):
             end = f.piece.end
             for g in found[k + 1 :]:  # 'for t between 0 and 1', 'for t in [0, 5]'
                 if g.piece is None or g.piece.lead not in _T_JOIN:
@@ -142,6 +143,8 @@ def _bound(reading: Reading, found: list[Found], text: str) -> str | None:
     for k, f in enumerate(found):
         if id(f) in used or f.piece is None or f.what == "ray" or f.what == "vector":
             continue
+        if _T.search(f.source) and not any(c in f.source for c in _INEQUALITY):
+            continue  # 'Where? (Take x = 1 + t.)': about the ray (its bounds are _t_bound's)
         maths = "=" in f.source or any(c in f.source for c in _INEQUALITY)
         lead = set(f.piece.lead[-3:])
         if maths and (any(c in f.source for c in _INEQUALITY) or lead & _BOUND_LEAD):
