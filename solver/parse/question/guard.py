@@ -38,6 +38,12 @@ _T_JOIN = frozenset({("between",), ("and",), ("in",), ("to",), ("up", "to"), ("t
 _T_JOIN |= {(w, "than") for w in ("less", "greater", "more", "smaller", "larger", "bigger")}
 _T_JOIN |= {("at", "most"), ("at", "least"), ("from",)}
 _INEQUALITY = ("≤", "≥", "<", ">")
+_T = re.compile(r"(?<![\w(])t(?![\w(])")  # a t of its own, not the t of t(1, 0, 0)
+#: words just before a t that make it bounded ('for t between …', 'until t = 3')
+_T_LEAD = frozenset({"for", "when", "whenever", "while", "before", "after", "until", "till"})
+_T_LEAD |= frozenset({"within", "between", "if", "unless", "only"})
+#: words after a t that bound it ('t between 0 and 1'); 'and' and 'to' alone do not
+_T_AFTER = _T_JOIN - {("and",), ("to",)}
 
 
 def guard(reading: Reading, found: list[Found], text: str) -> None:
@@ -63,7 +69,7 @@ def _t_bound(reading: Reading, found: list[Found], text: str) -> None:
     for k, f in enumerate(found):
         if id(f) in used or f.piece is None or f.what not in ("unread", "number", "unsolved"):
             continue
-        if re.search(r"(?<![\w(])t(?![\w(])", f.source):
+        if _T.search(f.source) and _bounds_t(f, found[k + 1 :]):
             end = f.piece.end
             for g in found[k + 1 :]:  # 'for t between 0 and 1', 'for t in [0, 5]'
                 if g.piece is None or g.piece.lead not in _T_JOIN:
@@ -73,15 +79,40 @@ def _t_bound(reading: Reading, found: list[Found], text: str) -> None:
             raise QuestionError(say("t-bound", words=words))
 
 
+def _bounds_t(f: Found, after: list[Found]) -> bool:
+    """Whether a piece with t in it, and the words around it, bound t: a relation ('t ≥ 1'),
+    a bounding word just before ('for t …', 'before t = 1', 'where t is negative') or a joining
+    word after ('t between 0 and 1', 't in [0, 5]', 't up to 2'); not 'Give t to 2 d.p.',
+    'Is t positive?', 'The answer is at t = 1' or 'Substitute into y = 5 − t'."""
+    assert f.piece is not None
+    lead = f.piece.lead
+    if (
+        any(c in f.source for c in _INEQUALITY)
+        or _T_LEAD & set(lead[-2:])
+        or lead[-1:] == ("where",)
+    ):
+        return True
+    nxt = after[0].piece if after else None
+    return nxt is not None and nxt.lead in _T_AFTER
+
+
+#: the roles of a point the light starts at or passes through
+_WHERE = ("origin", "through", "point")
+
+
 def _unused_vector(reading: Reading, found: list[Found], text: str) -> None:
     """Refuse a vector the reading leaves out that restates none of its own ('its front is on
     the side (−1, −2, 1) points to'): solving without it could answer another question."""
     used = {id(f) for f in reading.sources}
     own = [v for value in reading.values.values() for v in _vectors(value)]
+    rayless = not any(f.what == "ray" or f.role in _WHERE for f in reading.sources)
     for f in found:
-        if id(f) in used or f.what != "vector" or f.role or not isinstance(f.value, Vec3):
+        if id(f) in used or f.what != "vector" or not isinstance(f.value, Vec3):
             continue
-        if f.value.is_zero() or any(_along(f.value, v) for v in own):
+        dropped = rayless and f.role in _WHERE  # where the light starts, left out
+        if f.role and not dropped:
+            continue
+        if not dropped and (f.value.is_zero() or any(_along(f.value, v) for v in own)):
             continue
         start = max(text.rfind(stop, 0, f.piece.start) for stop in (". ", "? ", "! ", ": "))
         words = _phrase(text, start + 2 if start >= 0 else 0, found)
@@ -112,6 +143,8 @@ def _bound(reading: Reading, found: list[Found], text: str) -> str | None:
     for k, f in enumerate(found):
         if id(f) in used or f.piece is None or f.what == "ray" or f.what == "vector":
             continue
+        if _T.search(f.source) and not any(c in f.source for c in _INEQUALITY):
+            continue  # 'Where? (Take x = 1 + t.)': about the ray (its bounds are _t_bound's)
         maths = "=" in f.source or any(c in f.source for c in _INEQUALITY)
         lead = set(f.piece.lead[-3:])
         if maths and (any(c in f.source for c in _INEQUALITY) or lead & _BOUND_LEAD):
