@@ -38,9 +38,11 @@ _PARSERS: dict[str, Callable[[str], Any]] = {
 
 def read(field: str, text: str) -> Any:
     """Parse one input by its field name; errors name the field."""
+    from .parse.question.option import read_option
+
     parser = _PARSERS.get(field) or registry.kind(field).read  # a shape added at run time too
     try:
-        return parser(text)
+        return read_option(field, text, parser)
     except RaysolveError as err:
         raise InputError(field, err) from err
 

@@ -32,7 +32,7 @@ from .found import (
 )
 from .kinds import KINDS, Kind, Reading
 from .messages import QuestionError, say
-from .scan import Piece, scan, stray, words
+from .scan import Piece, coordinate_planes, scan, stray, words
 
 __all__ = ["KINDS", "MAX_LENGTH", "Kind", "QuestionError", "Reading", "clean", "read_question"]
 
@@ -53,7 +53,7 @@ def read_question(text: str) -> Reading:
     if not cleaned:
         raise QuestionError(say("empty"))
     letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
-    cleaned = respelled(cleaned, letter)
+    cleaned = coordinate_planes(respelled(cleaned, letter))
     reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
     notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
     if letter:

@@ -33,6 +33,26 @@ _LABEL = re.compile(
 )
 
 
+#: a coordinate plane by its name: 'the xy-plane', 'the xy plane', 'the x-y plane' (the plane of
+#: the two axes it names, where the third coordinate is 0), unless its equation follows the name
+_COORDINATE_PLANE = re.compile(
+    r"(?<![\w.·^(])(?:(the) )?([xyz]) ?[-‐–]? ?((?!\2)[xyz])[- ]plane\b"
+    r"(?!,? ?:? ?(?:[xyz] ?[-+=]|[-+(\d]))",  # 'the xy-plane z = 0': its equation follows
+    re.IGNORECASE,
+)
+
+
+def coordinate_planes(text: str) -> str:
+    """``text`` with each coordinate plane named as its equation: 'the yz-plane' is 'the plane
+    x = 0' (a plane with words the reader names it by, and maths the parser reads)."""
+
+    def equation(m: re.Match[str]) -> str:
+        axis = ({"x", "y", "z"} - {m[2].lower(), m[3].lower()}).pop()
+        return f"{m[1] or 'the'} plane {axis} = 0"
+
+    return _COORDINATE_PLANE.sub(equation, text)
+
+
 @dataclass(frozen=True)
 class Piece:
     """One run of maths: its text, where it is, its label and the words before it."""
@@ -156,7 +176,16 @@ def stray(text: str, pieces: list[Piece]) -> tuple[str, str] | None:
         before = text[: piece.start].rstrip(" ")  # a sign just before it: '#5', '@ z = 1'
         if _odd(before[-1:]):
             return before[-1], text[len(before) - 1 : piece.end]
+        letter = _GLUED.search(text, 0, piece.start) if piece.text[:1] in _JOINS else None
+        if letter is not None:  # 'х + 2y - z = 3' (a Cyrillic х): not the plane 2y - z = 3
+            return letter[1], text[letter.start(1) : piece.end]
     return None
+
+
+#: signs that join what is before them to what is after: a run of maths never starts with one
+_JOINS = frozenset("+*/^=·×÷")
+#: one letter that is not maths, standing alone just before a run that starts with such a sign
+_GLUED = re.compile(r"(?<![^\W\d_])(" + _LETTER + r") ?\Z")
 
 
 def scan(text: str) -> list[Piece]:
