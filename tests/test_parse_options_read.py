@@ -107,3 +107,36 @@ def test_a_look_alike_letter_in_an_option_is_refused_not_dropped():
         "--plane: 'х' is not 'x': 'х' is the cyrillic small letter ha, U+0445, which only looks "
         "like 'x' at column 1; retype it as x on an ordinary keyboard"
     )
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "(1,1,1)·P = 6",
+        "(1, 1, 1) · P = 6",
+        "(1,1,1)·(x,y,z) = 6",
+        "(x, y, z)·(1, 1, 1) = 6",
+        "P·(1,1,1) = 6",
+        "n·P = 6, n = (1,1,1)",
+        "n·P = 6 with n = (1, 1, 1)",
+        "n = (1,1,1) and n·P = 6",
+    ],
+)
+def test_a_plane_written_n_dot_p_equals_d_is_read(text):
+    assert read("plane", text) == Plane(Vec3(1, 1, 1), 0, 6)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("(1,1,x)·P = 6", "--plane: 'x' is not allowed in a vector at column 6"),
+        ("(1,1)·P = 6", "--plane: a vector has 3 components (x, y, z), but this one has 2"),
+        ("(1,1,1)·P = y", "--plane: 'y' is not allowed in a number at column 13"),
+        ("n·P = 6", "--plane: a plane needs a point as well as its normal n at column 1"),
+        ("(0,0,0)·P = 6", "--plane: the plane's normal is the zero vector"),
+    ],
+)
+def test_an_n_dot_p_plane_that_is_not_one_says_what_is_wrong(text, message):
+    with pytest.raises(InputError) as err:
+        read("plane", text)
+    assert str(err.value).startswith(message)

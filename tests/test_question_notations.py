@@ -122,3 +122,68 @@ def test_a_coordinate_plane_that_is_not_the_one_asked_about_is_not_guessed(quest
 )
 def test_a_letter_glued_to_a_plane_is_refused_not_dropped(question, message):
     assert refused(question) == message
+
+
+BOX = (
+    "Read as: a ray and a box: P = (1, 1, 5) + t(0, 0, −1) and 0 ≤ x ≤ 2, 0 ≤ y ≤ 3, "
+    "0 ≤ z ≤ 4; asked whether the ray meets the box, and where it enters and leaves."
+)
+RANGES = [
+    "0 ≤ x ≤ 2, 0 ≤ y ≤ 3 and 0 ≤ z ≤ 4",
+    "0 ≤ x ≤ 2 and 0 ≤ y ≤ 3 and 0 ≤ z ≤ 4",
+    "0 <= x <= 2, 0 <= y <= 3, 0 <= z <= 4",
+    "0 <= x <= 2, 0 <= y <= 3 and 0 <= z <= 4",
+    "x in [0,2], y in [0,3], z in [0,4]",
+    "x in [0, 2], y in [0, 3] and z in [0, 4]",
+    "x∈[0,2], y∈[0,3], z∈[0,4]",
+    "x ∈ [0,2], y ∈ [0,3] and z ∈ [0,4]",
+    "0 ≤ x ≤ 2, y ∈ [0, 3], z in [0, 4]",
+    "[0,2]×[0,3]×[0,4]",
+]
+
+
+@pytest.mark.parametrize("box", RANGES + [r"$x \in [0,2]$, $y \in [0,3]$ and $z \in [0,4]$"])
+def test_a_box_as_ranges_is_read_in_a_question(box):
+    lines = solved(["solve", f"Does the ray (1, 1, 5) + t(0, 0, -1) hit the box {box}?"])
+    assert lines[0] == BOX
+    at = lines.index("The line enters the box through z = 4 at")
+    assert lines[at + 1 : at + 5] == [
+        "    P(1) = (1, 1, 4)",
+        "",
+        "and leaves it through z = 0 at",
+        "    P(5) = (1, 1, 0)",
+    ]
+
+
+@pytest.mark.parametrize("box", RANGES)
+def test_a_box_as_ranges_is_read_as_an_option(box):
+    lines = solved(["box", "--ray", "(1, 1, 5) + t(0, 0, -1)", "--box", box])
+    assert "    P(1) = (1, 1, 4)" in lines
+    assert "    P(5) = (1, 1, 0)" in lines
+
+
+@pytest.mark.parametrize(
+    ("box", "message"),
+    [
+        (
+            "x ∈ (0,2), y ∈ [0,3], z ∈ [0,4]",
+            "raysolve: error: --box: expected a closed interval such as x ∈ [0, 5] but found '(' "
+            "at column 5; write each pair of faces as x ∈ [a, b] or a ≤ x ≤ b",
+        ),
+        (
+            "x ∈ [0,2], y ∈ [0,3]",
+            "raysolve: error: --box: the box has no z-faces: it needs z = a and z = b at column "
+            "21; write a box as its six planes x = 0, x = 5, y = 0, y = 4, z = 0, z = -2, as "
+            "ranges 0 ≤ x ≤ 5, 0 ≤ y ≤ 4, -2 ≤ z ≤ 0, or as corners (0, 0, -2) to (5, 4, 0)",
+        ),
+        (
+            "x ∈ [0], y ∈ [0,3], z ∈ [0,4]",
+            "raysolve: error: --box: expected ',' between the bounds, as in x ∈ [0, 5] at "
+            "column 7; write each pair of faces as x ∈ [a, b] or a ≤ x ≤ b",
+        ),
+    ],
+)
+def test_a_range_that_is_not_a_closed_interval_is_refused(box, message):
+    result = runner.invoke(app, ["box", "--ray", "(1, 1, 5) + t(0, 0, -1)", "--box", box])
+    assert result.exit_code == 2
+    assert result.stderr.splitlines()[0] == message

@@ -22,6 +22,8 @@ from .forms import (
     sphere_from_equation,
 )
 from .letters import parameter_of, respelled
+from .normalform import dot_form
+from .ranges import box_range, is_range
 from .rays import linear_in_t, other_form, with_t
 from .tokens import Token
 from .values import Term, VecTerm, guarded, remembered
@@ -220,7 +222,10 @@ def _ray_from(p: Parser, components: list[sp.Expr | Term], columns: list[int]) -
 @guarded
 def parse_plane(text: str) -> Plane:
     """A plane, kept in its written form: ``x + 2y - z - 3 = 0`` → Plane((1, 2, -1), -3, 0);
-    also ``point (0, 0, 0) normal (0, 0, 1)``."""
+    also ``point (0, 0, 0) normal (0, 0, 1)`` and the notes' n·P = d (:mod:`.normalform`)."""
+    dotted = dot_form(text)
+    if dotted is not None:
+        return _dotted(text, *dotted)
     p = Parser(text, VARIABLES, what="a plane", hint=PLANE_HINT)
     _skip_colon_label(p)
     if p.at_word("point", "through", "normal"):
@@ -244,11 +249,20 @@ def parse_plane(text: str) -> Plane:
     return plane_from_equation(eq, p)
 
 
+def _dotted(text: str, normal: tuple[str, int], d: tuple[str, int]) -> Plane:
+    """The plane n·P = d from the texts (and columns) of n and d; errors point into ``text``."""
+    try:
+        return Plane(parse_vector(normal[0]), 0, parse_number(d[0]))
+    except ParseError as err:
+        column = err.column + (normal[1] if err.text == normal[0] else d[1])
+        raise ParseError(err.message, text, column, err.hint) from None
+
+
 @remembered
 @guarded
 def parse_box(text: str) -> Box:
     """An axis-aligned box: six planes ``x = 0, x = 5, y = 0, y = 4, z = 0, z = -2`` (any
-    order) or corners ``(0, 0, -2) to (5, 4, 0)``."""
+    order), corners ``(0, 0, -2) to (5, 4, 0)``, or ranges ``0 ≤ x ≤ 5`` / ``x ∈ [0, 5]``."""
     if is_product(text):
         return box_product(text)
     p = Parser(text, VARIABLES, what="a box", hint=BOX_HINT)
@@ -261,47 +275,13 @@ def parse_box(text: str) -> Box:
         second = _constant_vector(p, "the box's corner")
         p.expect_end()
         return Box(first, second)
-    if "rel" in {tok.kind for tok in p.tokens}:  # a range 0 ≤ x ≤ 5
-        faces = [face for item in p.sequence(lambda: _box_range(p)) for face in item.value]
+    if is_range(p):  # a range 0 ≤ x ≤ 5, or x ∈ [0, 5]
+        ranges = p.sequence(lambda: box_range(p, _constant_scalar))
+        faces = [face for item in ranges for face in item.value]
     else:
         faces = [(*box_face(item.value, p), item.column) for item in p.sequence(p.equation)]
     p.expect_end()
     return box_from_faces(faces, p)
-
-
-def _box_range(p: Parser) -> list[tuple[int, sp.Expr, int]]:
-    """``0 ≤ x ≤ 5`` (or with <, or both > / ≥) → the two faces x = 0 and x = 5."""
-    start = p.peek()
-    if start.kind == "name" and start.text in AXES and p.peek(1).kind == "rel":
-        raise p.error(
-            f"a range needs two bounds, as in 0 ≤ {start.text} ≤ 5",
-            start,
-            "write each pair of faces as a ≤ x ≤ b",
-        )
-    low = _constant_scalar(p, "a bound of the box")
-    first = p.accept("rel")
-    axis_tok = p.peek()
-    if first is None or axis_tok.kind != "name" or axis_tok.text not in AXES:
-        raise p.error(
-            "expected a range such as 0 ≤ x ≤ 5", start, "write each pair of faces as a ≤ x ≤ b"
-        )
-    p.advance()
-    second = p.accept("rel")
-    if second is None:
-        raise p.error(
-            f"expected a second bound, as in 0 ≤ {axis_tok.text} ≤ 5",
-            hint="write each pair of faces as a ≤ x ≤ b",
-        )
-    if (first.text[0] == "<") != (second.text[0] == "<"):
-        raise p.error(
-            f"the two inequalities point opposite ways ('{p.source(first)}' and "
-            f"'{p.source(second)}')",
-            second,
-            f"write a range as a ≤ {axis_tok.text} ≤ b",
-        )
-    high = _constant_scalar(p, "a bound of the box")
-    axis = AXES.index(axis_tok.text)
-    return [(axis, low, start.pos), (axis, high, start.pos)]
 
 
 @remembered

@@ -32,7 +32,7 @@ from .found import (
 )
 from .kinds import KINDS, Kind, Reading
 from .messages import QuestionError, say
-from .scan import Piece, coordinate_planes, scan, stray, words
+from .scan import Piece, scan, stray, words, words_as_maths
 
 __all__ = ["KINDS", "MAX_LENGTH", "Kind", "QuestionError", "Reading", "clean", "read_question"]
 
@@ -53,7 +53,7 @@ def read_question(text: str) -> Reading:
     if not cleaned:
         raise QuestionError(say("empty"))
     letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
-    cleaned = coordinate_planes(respelled(cleaned, letter))
+    cleaned = words_as_maths(respelled(cleaned, letter))
     reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
     notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
     if letter:
@@ -117,8 +117,9 @@ def _run(text: str, pieces: list[Piece], k: int, current: Found) -> tuple[Found,
     as one box or ray ('the planes x = 0 and x = 2, y = 0 and y = 2, z = 0 and z = 2'), and
     the index of its last piece; ``current`` (pieces[k] alone) when none does."""
     m = k
-    while m + 1 < len(pieces) and "=" in pieces[m + 1].text and not pieces[m + 1].label:
-        if "=" not in pieces[m].text or gap_words(text, pieces[m], pieces[m + 1]) not in _LIST[:2]:
+    while m + 1 < len(pieces) and _related(pieces[m + 1].text) and not pieces[m + 1].label:
+        gap = gap_words(text, pieces[m], pieces[m + 1])
+        if not _related(pieces[m].text) or gap not in _LIST[:2]:
             break
         m += 1
     for end in range(m, k, -1):
@@ -131,6 +132,12 @@ def _run(text: str, pieces: list[Piece], k: int, current: Found) -> tuple[Found,
     return current, k
 
 
+def _related(text: str) -> bool:
+    """Whether a piece is an equation or a range ('x = 0', '0 ≤ x ≤ 2', 'x ∈ [0, 2]'): one of a
+    box's faces or of a ray's equations, which may be joined to the next."""
+    return any(c in text for c in "=≤≥<>∈")
+
+
 def _join(text: str, current: Found, nxt: Piece) -> Found | None:
     """``current`` and the next piece as one, when together they read as a ray or a box."""
     piece = current.piece
@@ -138,7 +145,7 @@ def _join(text: str, current: Found, nxt: Piece) -> Found | None:
     gap = gap_words(text, piece, nxt)
     if nxt.label or gap not in ((), ("and",), ("to",)):
         return None
-    if "=" in piece.text and "=" in nxt.text and gap != ("to",):
+    if _related(piece.text) and _related(nxt.text) and gap != ("to",):
         joined = classify(piece.joined(nxt))
         return joined if joined.what in ("ray", "box") else None
     vectors = current.what == "vector" and classify(nxt).what == "vector"

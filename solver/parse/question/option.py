@@ -19,7 +19,7 @@ from collections.abc import Callable
 from ...errors import RaysolveError
 from .clean import clean
 from .kinds import candidates, notes_of
-from .scan import coordinate_planes
+from .scan import words_as_maths
 
 #: the role of the question reader each option fills, and the noun that names it in a question
 #: (an option not here is a shape: its role and noun are its name)
@@ -54,14 +54,14 @@ def described(field: str, text: str) -> object | None:
 
     role, noun = _ROLES.get(field, (field, field))
     try:
-        found = gather(coordinate_planes(clean(f"the {noun} {text}")))
+        found = gather(words_as_maths(clean(f"the {noun} {text}")))
         given = candidates(found).get(role, [])
     except RaysolveError:
         return None
     if len(given) != 1 or not found:
         return None
     used = {id(f) for f in given[0].sources}
-    typed = coordinate_planes(" ".join(text.split()))
+    typed = words_as_maths(" ".join(text.split()))
     if any(id(f) not in used or f.source not in typed for f in found) or notes_of(given[0]):
         return None
     for f in found:

@@ -53,6 +53,17 @@ def coordinate_planes(text: str) -> str:
     return _COORDINATE_PLANE.sub(equation, text)
 
 
+#: 'x in [0, 2]': the word 'in' of an axis in a closed interval (a box's range), as ∈
+_IN_INTERVAL = re.compile(r"(?<![\w.·^])([xyz]) in (?=\[)", re.IGNORECASE)
+
+
+def words_as_maths(text: str) -> str:
+    """``text`` with the words that stand for maths written as maths: the coordinate planes
+    (:func:`coordinate_planes`) and the 'in' of 'x in [0, 2]' (∈), so that a run of maths is
+    not cut at a word."""
+    return _IN_INTERVAL.sub(r"\1 ∈ ", coordinate_planes(text))
+
+
 @dataclass(frozen=True)
 class Piece:
     """One run of maths: its text, where it is, its label and the words before it."""
