@@ -187,3 +187,45 @@ def test_a_range_that_is_not_a_closed_interval_is_refused(box, message):
     result = runner.invoke(app, ["box", "--ray", "(1, 1, 5) + t(0, 0, -1)", "--box", box])
     assert result.exit_code == 2
     assert result.stderr.splitlines()[0] == message
+
+
+DOT_PLANE = (
+    "Read as: a ray and a plane: P = (1, 1, 1) + t(1, 2, 3) and x + y + z = 6; asked where the "
+    "ray meets the plane (the working says which side it hits, too)."
+)
+ASK = "Where does the ray P = (1, 1, 1) + t(1, 2, 3) meet the plane "
+
+
+@pytest.mark.parametrize(
+    "question",
+    [
+        ASK + "(1, 1, 1)·P = 6?",
+        ASK + "(1,1,1)·(x,y,z) = 6?",
+        ASK + "P·(1, 1, 1) = 6?",
+        ASK + "n·P = 6 with n = (1, 1, 1)?",
+        ASK + "n · P = 6, where n = (1, 1, 1)?",
+        "Let n = (1, 1, 1). " + ASK + "n·P = 6?",
+    ],
+)
+def test_a_plane_written_n_dot_p_equals_d_is_read_in_a_question(question):
+    lines = solved(["solve", question])
+    assert lines[0] == DOT_PLANE
+    assert "    P(1/2) = (3/2, 2, 5/2)   ≈ (1.5, 2, 2.5)" in lines
+
+
+@pytest.mark.parametrize(
+    ("question", "message"),
+    [
+        (
+            ASK + "n·P = 6?",
+            "raysolve: error: found a ray (P = (1, 1, 1) + t(1, 2, 3)) but no plane, box or sphere",
+        ),
+        (
+            ASK + "n·P = 6 with n = (1, 1, 1) and n = (1, 2, 3)?",
+            "raysolve: error: found a ray (P = (1, 1, 1) + t(1, 2, 3)), a normal (n = (1, 1, 1)) "
+            "and a normal (n = (1, 2, 3)) but no plane, box or sphere",
+        ),
+    ],
+)
+def test_an_n_dot_p_plane_without_one_n_is_refused(question, message):
+    assert refused(question) == message

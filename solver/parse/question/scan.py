@@ -57,11 +57,29 @@ def coordinate_planes(text: str) -> str:
 _IN_INTERVAL = re.compile(r"(?<![\w.·^])([xyz]) in (?=\[)", re.IGNORECASE)
 
 
+#: the notes' P in n·P beside a bracketed vector, '(1, 1, 1)·P' or 'P·(1, 1, 1)': the point
+#: (x, y, z) of the plane
+_DOT_P = re.compile(r"(?<=\))(\s*·\s*)P(?![\w(])|(?<![\w.])P(?=\s*·\s*\()")
+#: n = (a, b, c) given beside n·P = d (the normal's own brackets, none inside), and that n·P
+_N_GIVEN = re.compile(r"(?<![\w.])n\s*=\s*(\([^()]*\))")
+_N_DOT = re.compile(r"(?<![\w.])n(?=\s*·\s*P(?![\w(]))")
+
+
+def dot_planes(text: str) -> str:
+    """``text`` with the notes' n·P = d as a plane the parser reads: n as its vector when
+    ``n = (…)`` is given once, then P beside a vector as (x, y, z): 'n·P = 6 with n = (1, 1, 1)'
+    is '(1, 1, 1)·(x, y, z) = 6 with n = (1, 1, 1)'."""
+    given = set(_N_GIVEN.findall(text))
+    if len(given) == 1:
+        text = _N_DOT.sub(given.pop(), text)
+    return _DOT_P.sub(lambda m: (m[1] or "") + "(x, y, z)", text)
+
+
 def words_as_maths(text: str) -> str:
     """``text`` with the words that stand for maths written as maths: the coordinate planes
-    (:func:`coordinate_planes`) and the 'in' of 'x in [0, 2]' (∈), so that a run of maths is
-    not cut at a word."""
-    return _IN_INTERVAL.sub(r"\1 ∈ ", coordinate_planes(text))
+    (:func:`coordinate_planes`), the 'in' of 'x in [0, 2]' (∈) and the P and n of n·P = d
+    (:func:`dot_planes`), so that a run of maths is not cut at a letter or a word."""
+    return dot_planes(_IN_INTERVAL.sub(r"\1 ∈ ", coordinate_planes(text)))
 
 
 @dataclass(frozen=True)
