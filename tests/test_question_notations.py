@@ -139,6 +139,8 @@ RANGES = [
     "x ∈ [0,2], y ∈ [0,3] and z ∈ [0,4]",
     "0 ≤ x ≤ 2, y ∈ [0, 3], z in [0, 4]",
     "[0,2]×[0,3]×[0,4]",
+    "x from 0 to 2, y from 0 to 3, z from 0 to 4",
+    "x between 0 and 2, y between 0 and 3 and z between 0 and 4",
 ]
 
 

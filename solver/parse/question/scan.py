@@ -75,11 +75,25 @@ def dot_planes(text: str) -> str:
     return _DOT_P.sub(lambda m: (m[1] or "") + "(x, y, z)", text)
 
 
+_BOUND = r"(-?\d+(?:[.·/]\d+)?)"
+#: 'x from 0 to 2', 'x between 0 and 2': a box's range in words, 0 ≤ x ≤ 2
+_FROM_TO = re.compile(
+    r"(?<![\w.·^])([xyz]) (?:from (?=\S+ to )|between (?=\S+ and ))"
+    + _BOUND
+    + r" (?:to|and) "
+    + _BOUND
+    + r"(?![\w.·/(])",
+    re.IGNORECASE,
+)
+
+
 def words_as_maths(text: str) -> str:
     """``text`` with the words that stand for maths written as maths: the coordinate planes
-    (:func:`coordinate_planes`), the 'in' of 'x in [0, 2]' (∈) and the P and n of n·P = d
-    (:func:`dot_planes`), so that a run of maths is not cut at a letter or a word."""
-    return dot_planes(_IN_INTERVAL.sub(r"\1 ∈ ", coordinate_planes(text)))
+    (:func:`coordinate_planes`), the 'in' of 'x in [0, 2]' (∈), a range 'x from 0 to 2' (0 ≤ x ≤ 2)
+    and the P and n of n·P = d (:func:`dot_planes`), so that a run of maths is not cut at a letter
+    or a word."""
+    text = _FROM_TO.sub(r"\2 ≤ \1 ≤ \3", _IN_INTERVAL.sub(r"\1 ∈ ", coordinate_planes(text)))
+    return dot_planes(text)
 
 
 @dataclass(frozen=True)
