@@ -30,9 +30,22 @@ _ROLES = {
     "direction": ("direction", "direction"),
     "ray": ("ray", "ray"),
 }
-#: what an option's text may hold besides its maths: words, parted by spaces or commas (a stray
-#: quote, a control character or a comma at the end is refused as the option's parser refuses it)
-_WORDS = re.compile(r"\s*(?:[^\W\d_]+(?:\s*,?\s*[^\W\d_]+)*)?\s*\Z")
+_MATHS = "\x00"  # where a piece of maths stood, once read
+_TOKEN = re.compile(r"\x00|,|[^\W\d_]+|\S")
+
+
+def _only_words(rest: str) -> bool:
+    """Whether what an option's text holds besides its maths is words, parted by spaces or by
+    commas between two things (a stray quote, a control character or a comma at the end is
+    refused, as the option's parser refuses it)."""
+    tokens = _TOKEN.findall(rest)
+    for k, tok in enumerate(tokens):
+        if tok == ",":
+            if k == 0 or k == len(tokens) - 1 or tokens[k - 1] == ",":
+                return False
+        elif tok != _MATHS and not tok.isalpha():
+            return False
+    return True
 
 
 def read_option(field: str, text: str, parse: Callable[[str], object]) -> object:
@@ -53,6 +66,8 @@ def described(field: str, text: str) -> object | None:
     from . import gather  # the package imports this module's neighbours first
 
     role, noun = _ROLES.get(field, (field, field))
+    if _MATHS in text:
+        return None
     try:
         found = gather(words_as_maths(clean(f"the {noun} {text}")))
         given = candidates(found).get(role, [])
@@ -62,8 +77,23 @@ def described(field: str, text: str) -> object | None:
         return None
     used = {id(f) for f in given[0].sources}
     typed = words_as_maths(" ".join(text.split()))
-    if any(id(f) not in used or f.source not in typed for f in found) or notes_of(given[0]):
+    # a piece joined to the next ('0 ≤ x ≤ 2 and 0 ≤ y ≤ 3') is both, parted by ', '
+    parts = [part for f in found for part in _parts(f.source)]
+    if any(id(f) not in used for f in found) or notes_of(given[0]):
         return None
-    for f in found:
-        typed = typed.replace(f.source, " ", 1)
-    return given[0].value if _WORDS.match(typed) else None
+    for part in parts:
+        if part not in typed:
+            return None
+        typed = typed.replace(part, _MATHS, 1)
+    return given[0].value if _only_words(typed) else None
+
+
+def _parts(source: str) -> list[str]:
+    """A piece's text cut at each ', ' outside brackets (where two pieces were joined)."""
+    parts, depth, start = [], 0, 0
+    for k, c in enumerate(source):
+        depth += {"(": 1, "[": 1, ")": -1, "]": -1}.get(c, 0)
+        if depth == 0 and source.startswith(", ", k):
+            parts.append(source[start:k])
+            start = k + 2
+    return [*parts, source[start:]]
