@@ -5,6 +5,7 @@ or a catalogue exercise, its final answer marked as ``raysolve check`` marks it,
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import replace
 from pathlib import Path
 
 from ...core.results import Solution
@@ -18,7 +19,7 @@ from ..graph import graph_of
 from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
 from .final import final_answer
-from .findings import WorkingCheck, say
+from .findings import WorkingCheck, say, wrong
 from .judge import judge_line, judge_lines
 from .lastlines import answer_lines
 from .state import State
@@ -93,7 +94,23 @@ def check_working(
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         said = str(err) if answer is not None else _no_answer(solution.kind)
         return WorkingCheck(solution.kind, lines, None, shown, said, exercise)
-    return WorkingCheck(solution.kind, lines, verdict, shown, None, exercise)
+    return WorkingCheck(
+        solution.kind, _as_marked(lines, final, verdict), verdict, shown, None, exercise
+    )
+
+
+def _as_marked(lines: tuple, final: str | Answer, verdict) -> tuple:
+    """The lines, the last one marked as ``raysolve check`` marks it when it is the answer
+    marked (its own text): below full marks it is ✗, with check's reasons, even where each
+    claim in it is true of the problem (one point of two, ``unit normal (5, 0, 0)``)."""
+    if isinstance(final, str) or not lines or final.text != lines[-1].text:
+        return lines
+    last = lines[-1]
+    if verdict.score >= 1 or last.verdict == "wrong":
+        return lines
+    code = verdict.codes[0] if verdict.codes else ""
+    finding = wrong("answer-marked", "answer", code, verdict=verdict)
+    return (*lines[:-1], replace(last, verdict="wrong", findings=(*last.findings, finding)))
 
 
 def reached_answer(solution: Solution, lines: tuple, state: State) -> Answer | None:

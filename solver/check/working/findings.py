@@ -140,7 +140,10 @@ def say(key: str, values: dict[str, Any], style: str = "unicode") -> str:
     """One sentence of [working], filled as the answer's sentences are
     (:func:`solver.check.feedback.say`): ``{name_approx}`` is the value's decimal. A decimal
     slip is said in the answer checker's own sentence for it ([diagnosis] rounding.*): one
-    diagnosis, one sentence, in a line and in an answer."""
+    diagnosis, one sentence, in a line and in an answer. The answer's last line, marked as
+    ``raysolve check`` marks it, is said in check's own sentences."""
+    if key == "answer-marked":
+        return " ".join(feedback.sentences(values["verdict"], style))
     if key.startswith(_DECIMAL):
         key, section = "rounding." + key.removeprefix(_DECIMAL), "diagnosis"
         return feedback.say(section=section, key=key, values=values, style=style)

@@ -1,0 +1,168 @@
+"""One judge (issue #21): the same number gets one verdict from ``raysolve check`` and from
+``--working``. For every catalogue exercise and a practice problem of every practice kind and
+level, the right answer as ``check`` prints it is bent mechanically into wrong variants (each
+number rounded to 1, 2 or 3 places, cut short, off in its last digit; a coordinate's sign
+flipped; t negated; the side swapped; the points swapped; a point dropped). Each variant is
+marked by ``check`` and, as the last line of the exercise's own right working (the tutor's
+bottom-out lines, minus the last), by ``--working``: the working's answer gets check's score
+and codes, and its last line is ✗ exactly when check's score is below full."""
+
+from __future__ import annotations
+
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from functools import cache
+
+import pytest
+import sympy as sp
+
+from solver import catalogue
+from solver.api import Tutor
+from solver.check import check_exercise, expected_text, parse_answer
+from solver.check.working import check_exercise_working
+from solver.practice import practice_set
+from solver.practice.ids import LEVELS, kinds
+
+MOST_HINTS = 600
+SIDES = {"it hits from behind": "it hits the front", "it hits the front": "it hits from behind"}
+
+
+def _ids() -> list[str]:
+    practice = [
+        p.id for k in kinds() for lv in LEVELS for p in practice_set(k, lv, seed=7, count=1)
+    ]
+    return [*catalogue.catalogue(), *practice]
+
+
+@cache
+def _right(exercise: str) -> tuple[tuple[str, ...], str]:
+    """The exercise's own right working (the tutor's bottom-out lines) and its right answer as
+    ``check`` prints it."""
+    tutor, lines = Tutor(exercise), []
+    for _ in range(MOST_HINTS):
+        if tutor.done:
+            break
+        hint = tutor.hint()
+        if hint.line:
+            lines.append(hint.line)
+    shown = expected_text(check_exercise(exercise, "no intersection"))
+    return tuple(lines), shown
+
+
+def _decimal(value: sp.Expr, places: int, how: str) -> str:
+    exact = Decimal(repr(float(value)))
+    return str(exact.quantize(Decimal(1).scaleb(-places), rounding=how)).replace("-", "−")
+
+
+def _numbers(answer) -> list:
+    """Every coordinate and t of the answer, in the order written: (piece, index, Written)."""
+    return [
+        (p, i, w)
+        for p in answer.pieces
+        if p.kind in ("point", "number")
+        for i, w in enumerate(p.comps)
+    ]
+
+
+def _rewrite(answer, texts: dict) -> str:
+    """The answer's text with each piece in ``texts`` (piece → its new text) put in its place."""
+    out, text = [], answer.text
+    at = 0
+    for p in sorted(texts, key=lambda p: p.column):
+        out.append(text[at : p.column])
+        out.append(texts[p])
+        at = p.column + len(p.text)
+    out.append(text[at:])
+    return "".join(out)
+
+
+def _written(piece, comps: list[str]) -> str:
+    if piece.kind == "point":
+        return "(" + ", ".join(comps) + ")"
+    return comps[0]
+
+
+def _with_numbers(answer, change) -> str | None:
+    """The answer with each number ``w`` written as ``change(w)`` (None: as it is)."""
+    texts = {}
+    for p in (p for p in answer.pieces if p.kind in ("point", "number")):
+        comps = [change(w) for w in p.comps]
+        if any(c is not None for c in comps):
+            texts[p] = _written(p, [c or w.text for c, w in zip(comps, p.comps, strict=True)])
+    return _rewrite(answer, texts) if texts else None
+
+
+def _inexact(w) -> bool:
+    return not isinstance(w.value, (int, sp.Integer))
+
+
+def _negated(text: str) -> str:
+    text = text.replace("-", "−")
+    return text[1:] if text.startswith("−") else "−" + text
+
+
+def variants(shown: str) -> list[str]:
+    """The wrong answers made from the right one, mechanically."""
+    answer = parse_answer(shown)
+    out: list[str | None] = []
+    for places in (1, 2, 3):
+        out.append(
+            _with_numbers(
+                answer,
+                lambda w, k=places: _decimal(w.value, k, ROUND_HALF_UP) if _inexact(w) else None,
+            )
+        )
+    out.append(
+        _with_numbers(answer, lambda w: _decimal(w.value, 2, ROUND_DOWN) if _inexact(w) else None)
+    )
+    first = next((w for _, _, w in _numbers(answer) if _inexact(w)), None)
+
+    def last_digit(w):
+        if not _inexact(w):
+            return None
+        text = _decimal(w.value, 3, ROUND_HALF_UP)
+        if w is not first:
+            return text
+        digit = (int(text[-1]) + 1) % 10
+        return text[:-1] + str(digit)
+
+    out.append(_with_numbers(answer, last_digit) if first is not None else None)
+    points = [p for p in answer.pieces if p.kind == "point"]
+    coords = [(p, i, w) for p in points[:1] for i, w in enumerate(p.comps) if w.value != 0]
+    if coords:
+        flip = coords[0][2]
+        out.append(_with_numbers(answer, lambda w: _negated(w.text) if w is flip else None))
+    ts = [p for p in answer.pieces if p.kind == "number" and p.label == "t" and p.value != 0]
+    if ts:
+        out.append(_rewrite(answer, {ts[0]: _negated(ts[0].text)}))
+    for side, other in SIDES.items():
+        if side in shown:
+            out.append(shown.replace(side, other))
+    if len(points) == 2:
+        a, b = points
+        out.append(_rewrite(answer, {a: b.text, b: a.text}))
+        end = b.column + len(b.text)
+        cut = a.column + len(a.text)
+        out.append(shown[:cut] + shown[end:])
+    return [v for v in dict.fromkeys(out) if v is not None and v != shown]
+
+
+def _cases() -> list[tuple[str, str]]:
+    return [(ex, v) for ex in _ids() for v in variants(_right(ex)[1])]
+
+
+CASES = _cases()
+
+
+def test_the_harness_compares_enough_variants():
+    assert len(CASES) == 166
+
+
+@pytest.mark.parametrize(("exercise", "variant"), CASES)
+def test_check_and_the_working_give_one_verdict(exercise, variant):
+    lines, _ = _right(exercise)
+    check = check_exercise(exercise, variant)
+    working = check_exercise_working(exercise, "\n".join([*lines[:-1], variant]))
+    assert working.answer is not None, working.answer_error
+    last = working.lines[-1]
+    assert (working.answer.score, working.answer.codes) == (check.score, check.codes)
+    assert (last.verdict == "wrong") == (check.score < 1), (last.verdict, last.why())
