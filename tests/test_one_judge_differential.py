@@ -5,7 +5,8 @@ number rounded to 1, 2 or 3 places, cut short, off in its last digit; a coordina
 flipped; t negated; the side swapped; the points swapped; a point dropped). Each variant is
 marked by ``check`` and, as the last line of the exercise's own right working (the tutor's
 bottom-out lines, minus the last), by ``--working``: the working's answer gets check's score
-and codes, and its last line is ✗ exactly when check's score is below full."""
+and codes, and its last line is ✗ exactly when check marks a part it gives wrong (a part it leaves
+out makes the score below full, not the line wrong: a working may stop short)."""
 
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from solver import catalogue
 from solver.api import Tutor
 from solver.check import check_exercise, expected_text, parse_answer
 from solver.check.working import check_exercise_working
+from solver.check.working.api import marked_wrong
 from solver.practice import practice_set
 from solver.practice.ids import LEVELS, kinds
 
@@ -165,4 +167,4 @@ def test_check_and_the_working_give_one_verdict(exercise, variant):
     assert working.answer is not None, working.answer_error
     last = working.lines[-1]
     assert (working.answer.score, working.answer.codes) == (check.score, check.codes)
-    assert (last.verdict == "wrong") == (check.score < 1), (last.verdict, last.why())
+    assert (last.verdict == "wrong") == marked_wrong(check), (last.verdict, last.why())

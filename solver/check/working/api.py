@@ -101,16 +101,32 @@ def check_working(
 
 def _as_marked(lines: tuple, final: str | Answer, verdict) -> tuple:
     """The lines, the last one marked as ``raysolve check`` marks it when it is the answer
-    marked (its own text): below full marks it is ✗, with check's reasons, even where each
-    claim in it is true of the problem (one point of two, ``unit normal (5, 0, 0)``)."""
+    marked (its own text): a part of it that check marks wrong makes it ✗, with check's
+    reasons, even where the line judge found each claim true of the problem (``unit normal
+    (5, 0, 0)``, a root given twice). A part it leaves out does not (a working may stop
+    short), nor a line with no point (``t = −1`` is a step), nor one after a slip (it is judged
+    on the student's own values: the slip is marked once, where it was made) or after a note
+    (``the point is off the cap:``, the point a step aside)."""
     if isinstance(final, str) or not lines or final.text != lines[-1].text:
         return lines
     last = lines[-1]
-    if verdict.score >= 1 or last.verdict == "wrong":
+    if not final.of("point") or last.verdict == "wrong" or not marked_wrong(verdict):
+        return lines
+    if _own(last) or any(ln.verdict in ("wrong", "note") for ln in lines[:-1]):
         return lines
     code = verdict.codes[0] if verdict.codes else ""
     finding = wrong("answer-marked", "answer", code, verdict=verdict)
     return (*lines[:-1], replace(last, verdict="wrong", findings=(*last.findings, finding)))
+
+
+def _own(line) -> bool:
+    """The line follows from the student's own values (after a slip, marked once there)."""
+    return any(f.key.startswith("follows-own") for f in line.findings)
+
+
+def marked_wrong(verdict) -> bool:
+    """Whether check marks a part the answer gives wrong (not one it leaves out)."""
+    return any(p.given is not None and not p.credit for p in verdict.parts)
 
 
 def reached_answer(solution: Solution, lines: tuple, state: State) -> Answer | None:

@@ -143,7 +143,7 @@ def say(key: str, values: dict[str, Any], style: str = "unicode") -> str:
     diagnosis, one sentence, in a line and in an answer. The answer's last line, marked as
     ``raysolve check`` marks it, is said in check's own sentences."""
     if key == "answer-marked":
-        return " ".join(feedback.sentences(values["verdict"], style))
+        values = {"check": " ".join(feedback.sentences(values["verdict"], style))}
     if key.startswith(_DECIMAL):
         key, section = "rounding." + key.removeprefix(_DECIMAL), "diagnosis"
         return feedback.say(section=section, key=key, values=values, style=style)
