@@ -168,3 +168,13 @@ def test_check_and_the_working_give_one_verdict(exercise, variant):
     last = working.lines[-1]
     assert (working.answer.score, working.answer.codes) == (check.score, check.codes)
     assert (last.verdict == "wrong") == marked_wrong(check), (last.verdict, last.why())
+
+
+@pytest.mark.parametrize(
+    "line", ["n = (0, 3, 4), unit normal (0, 3/5, 4/5)", "unit normal (0, 0.6, 0.8)"]
+)
+def test_a_vector_called_the_unit_normal_is_n_not_a_point(line):
+    """'unit normal (…)' names n: the line judge read the vector as P and marked it wrong."""
+    check = check_exercise_working("normal-example-2", f"n = P − C = (0, 3, 4)\n{line}")
+    assert [c.verdict for c in check.lines] == ["follows", "follows"]
+    assert check.answer.score == 1

@@ -5,12 +5,14 @@ values for the lines after it."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ...core.exact import T
 from ...core.results import Solution
 from ...core.vector import Vec3
 from ...errors import LimitError, NegativeRoot, RaysolveError
 from ...parse import MAX_LENGTH
-from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, read_line, written_of
+from ...parse.working import T_ENTRY, T_EXIT, Chain, Label, Line, read_line, written_of
 from ..graph import graph_of
 from ..rules import DIGITS, Rules
 from ..values import RULES
@@ -100,6 +102,8 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
         if not isinstance(part, Chain):
             continue
         before = S.words_before(line, i)
+        if part.label is None and before & S.NORMAL_WORDS:  # "unit normal (…)": n, not a point
+            part = replace(part, label=Label("n", None))
         try:
             found = _chain_findings(part, i, line, number, state, roles, t_chains, before)
         except RaysolveError:

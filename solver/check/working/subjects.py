@@ -187,6 +187,9 @@ CONDITION = {"when", "if"}
 #: words before a comparison that deny it ("outside 0 ≤ (P − A)·u ≤ 16")
 DENIED = {"outside", "beyond"}
 
+#: the words that name the vector after them the normal: "unit normal (0, 3/5, 4/5)" is n
+NORMAL_WORDS = {"normal"}
+
 
 def words_before(line: Line, i: int) -> set[str]:
     """The last word of the run of words just before part ``i`` in its clause, if any."""
