@@ -178,3 +178,14 @@ def test_a_vector_called_the_unit_normal_is_n_not_a_point(line):
     check = check_exercise_working("normal-example-2", f"n = P − C = (0, 3, 4)\n{line}")
     assert [c.verdict for c in check.lines] == ["follows", "follows"]
     assert check.answer.score == 1
+
+
+@pytest.mark.parametrize("point", ["P = (1 + 0.667, 0, -1.33)", "(1 + 0.6, 0, −4/3)"])
+def test_a_brackets_sum_of_decimals_is_the_number_it_is_worth_in_a_line_as_in_check(point):
+    """1 + 0.667 and 1 + 0.6 are not 5/3 (check: a point from a rounded t, a wrong x); a line
+    of working took each to the places of its decimal and let it follow."""
+    text = f"(1 + t) + 2(0) − (−2t) − 3 = 0\n3t = 2\nt = 2/3\n{point}\nso it hits from behind"
+    check = check_exercise_working("plane-example", text)
+    assert [c.verdict for c in check.lines] == ["follows"] * 3 + ["wrong", "follows"]
+    assert check.lines[3].mistakes == ["coordinate"]
+    assert check_exercise("plane-example", f"{point}, behind").score == sp.Rational(1, 2)

@@ -38,8 +38,15 @@ def _lines(check) -> list[tuple[str, str]]:
         ),
         ("plane-example", "P = (5/3, 0, -1.4), behind", "(5/3, 0, -1.4), behind", 1, LAST),
         ("plane-example", "t = 2/3\nP = (5/3, 0, -1.4)", "(5/3, 0, -1.4)", 2, LAST),
-        # a component written out beside an expression of decimals: judged by its digits too
-        ("plane-example", "t = 2/3\nP = (1 + 0.667, 0, -1.4)", "(1.667, 0, -1.4)", 2, LAST),
+        # a bracket's expression of decimals is the number it is worth, as check reads it
+        # (1 + 0.667 is 1667/1000, not 5/3), beside a component judged by its digits
+        (
+            "plane-example",
+            "t = 2/3\nP = (1 + 0.667, 0, -1.4)",
+            "(1 + 0.667, 0, -1.4)",
+            2,
+            "P = (5/3, 0, −4/3): its x-coordinate is 5/3, not 1 + 0.667. " + LAST,
+        ),
         ("reflect-example", "R = (1/√6, -0.4, 0.816)", "R = (1/√6, -0.4, 0.816)", 1, FEW),
         ("reflect-example", "R = (0.41, -0.4, 0.82)", "R = (0.41, -0.4, 0.82)", 1, FEW),
     ],

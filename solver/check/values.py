@@ -207,11 +207,18 @@ def allowance(line: Line, span: Span, env: dict, quantities: dict) -> tuple[sp.E
         pairs = zip(moved, base, strict=True) if isinstance(base, Vec3) else [(moved, base)]
         total = [a + abs(m - b) for a, (m, b) in zip(total, pairs, strict=True)]
     square = sp.Rational(sum(h for _, h in bumps)) ** 2
-    plain = [bool(_NUMBER.fullmatch(t) or not _DECIMAL.search(t)) for t in texts]
+    bracket = component_texts(line, span) is not None
+    plain = [_NUMBER.fullmatch(t) or not _DECIMAL.search(t) or _numbers(t, bracket) for t in texts]
     if len(plain) != len(total):
         plain = [False] * len(total)
-    # a component written out, in (1 + 0.667, 0, −1.4), is judged by its digits: no bound
+    # a bracket's component of numbers alone, in (1 + 0.667, 0, −1.4), is the number it is
+    # worth, as the answer checker reads it (1 + 0.6 is 8/5, not 5/3 to 0.6's digits): no bound
     return tuple(None if p else a + square for a, p in zip(total, plain, strict=True))
+
+
+def _numbers(text: str, bracket: bool) -> bool:
+    """A bracket's component written in numbers alone (no name: not t, not n·L)."""
+    return bracket and not any(ch.isalpha() for ch in text)
 
 
 def within(

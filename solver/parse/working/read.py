@@ -347,8 +347,10 @@ def places_of(line: Line, span: Span) -> Places:
     """How many decimal places each component of a span is written with (None: exact)."""
     tokens = line.parsers[0].tokens[span.start : span.end]
     groups = _components(tokens)
-    if groups is not None:
-        return tuple(_number_places(g) for g in groups)
+    if groups is not None:  # a bracket's expression (1 + 0.6) is the number it is worth
+        return tuple(
+            None if [t.kind for t in g].count("num") > 1 else _number_places(g) for g in groups
+        )
     return (_number_places(tokens),)
 
 
