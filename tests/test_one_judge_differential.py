@@ -23,6 +23,7 @@ from solver.check.working import check_exercise_working
 from solver.check.working.api import marked_wrong
 from solver.practice import practice_set
 from solver.practice.ids import LEVELS, kinds
+from solver.tutor.judge import TutorError
 
 MOST_HINTS = 600
 SIDES = {"it hits from behind": "it hits the front", "it hits the front": "it hits from behind"}
@@ -189,3 +190,25 @@ def test_a_brackets_sum_of_decimals_is_the_number_it_is_worth_in_a_line_as_in_ch
     assert [c.verdict for c in check.lines] == ["follows"] * 3 + ["wrong", "follows"]
     assert check.lines[3].mistakes == ["coordinate"]
     assert check_exercise("plane-example", f"{point}, behind").score == sp.Rational(1, 2)
+
+
+def test_a_hint_request_is_the_hint_in_the_library_as_in_the_cli():
+    """Tutor.answer("Hint?") judged "Hint?" as a line of working, while ``raysolve tutor``
+    reads it as the hint command: now both give the next hint, and a line of working after it
+    is judged as before."""
+    from typer.testing import CliRunner
+
+    from solver.cli.app import app
+
+    library = Tutor("plane-example")
+    asked = library.answer("Hint?")
+    assert asked == Tutor("plane-example").hint()
+    assert asked.level == "pointing"
+    assert library.answer("I'm stuck").level == "teaching"
+    assert library.answer("x = 1 + t").verdict == "follows"
+    with pytest.raises(TutorError) as err:
+        library.answer("why?")
+    assert str(err.value).startswith('"why" asks the tutor for something')
+    result = CliRunner().invoke(app, ["tutor", "plane-example", "--plain"], input="Hint?\nquit\n")
+    assert result.exit_code == 1
+    assert asked.text in " ".join(result.output.split())

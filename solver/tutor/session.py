@@ -15,6 +15,7 @@ from typing import Any
 from ..check.jsonout import line_json
 from ..core.results import Solution
 from ..words import tutor_line, wording
+from .asking import request
 from .course import LEVELS, HintCosts
 from .follow import MISSES, SKIP, line_of, own_line, reworked
 from .judge import Judge, TutorError
@@ -101,8 +102,16 @@ class Session:
         """The number the next line gets (from 1)."""
         return len(self._entries) + 1
 
-    def answer(self, text: str) -> Reply:
-        """Judge one line of the student's working, given the lines before it."""
+    def answer(self, text: str) -> Reply | Hint:
+        """Judge one line of the student's working, given the lines before it. A line that asks
+        for a hint ("Hint?", "I'm stuck": :func:`~.asking.request`, as ``raysolve tutor`` reads
+        it) is no line of working: it gets the next hint, a :class:`Hint`. Another command
+        (why, show, answer, quit, help) is refused: it has its own method."""
+        command = request(text)
+        if command == "hint":
+            return self.hint()
+        if command is not None:
+            raise TutorError(say("command-not-line", command=command))
         if self.done:
             raise TutorError(say("done"))
         if len(self._entries) >= MAX_LINES:
@@ -335,8 +344,9 @@ def title_of(solution: Solution, style: str = "unicode") -> str:
 class Tutor(Session):
     """A tutoring session (``raysolve tutor``): ``Tutor("plane-example")`` (a catalogue or
     practice id), ``Tutor.for_question(text)`` or ``Tutor.for_problem("sphere", ray=…,
-    sphere=…)``; then ``.question``, ``.answer(line)`` (a verdict), ``.hint()``, ``.why()``,
-    ``.summary()`` and ``.transcript()``. Options: ``costs`` (HintCosts), ``course``, ``style``."""
+    sphere=…)``; then ``.question``, ``.answer(line)`` (a verdict; the hint for "Hint?"),
+    ``.hint()``, ``.why()``, ``.summary()`` and ``.transcript()``. Options: ``costs``
+    (HintCosts), ``course``, ``style``."""
 
     def __init__(self, exercise_id: str | None = None, **options: Any) -> None:
         if exercise_id is not None:
