@@ -19,7 +19,7 @@ import sympy as sp
 from solver import catalogue
 from solver.api import Tutor
 from solver.check import check_exercise, expected_text, parse_answer
-from solver.check.working import check_exercise_working
+from solver.check.working import check_exercise_working, check_working
 from solver.check.working.api import marked_wrong
 from solver.practice import practice_set
 from solver.practice.ids import LEVELS, kinds
@@ -212,3 +212,24 @@ def test_a_hint_request_is_the_hint_in_the_library_as_in_the_cli():
     result = CliRunner().invoke(app, ["tutor", "plane-example", "--plain"], input="Hint?\nquit\n")
     assert result.exit_code == 1
     assert asked.text in " ".join(result.output.split())
+
+
+@pytest.mark.parametrize(
+    ("text", "verdict"),
+    [("9 = 1", "follows"), ("0 = -8", "follows"), ("8 = 1", "wrong"), ("1 = 0", "wrong")],
+)
+def test_a_parallel_rays_equation_of_numbers_is_right_only_with_its_own_numbers(text, verdict):
+    """(3, −1, 0) + t(0, 1, 0) runs along the axis of a radius-1 cylinder: x² + z² = 1 reads
+    9 = 1 (8 = 0). Any false equation of numbers used to follow, 8 = 1 and 1 = 0 too."""
+    from solver import api
+
+    solution = api.solve_text(
+        "cylinder", ray="(3,-1,0)+t(0,1,0)", cylinder="from (0, 0, 0) to (0, 2, 0) radius 1"
+    )
+    line = check_working(solution, text).lines[0]
+    assert line.verdict == verdict
+    if verdict == "wrong":
+        assert line.why() == (
+            f"{text} is not the equation this ray gives: with its own numbers the t terms "
+            "cancel and it reads 8 = 0, which no t satisfies."
+        )

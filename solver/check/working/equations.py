@@ -75,7 +75,9 @@ def _judge(teq: TEquation, text: str, state: State) -> Finding:
             return right("follows-true", step)
         true = facts.equation
         if true is not None and T not in true.free_symbols and sign(simplest(true)) != 0:
-            return right("follows-true", step)  # a parallel ray: the t terms cancel, 0 = −5
+            if any(sign(simplest(e - s * true)) == 0 for s in (1, -1)):
+                return right("follows-true", step)  # a parallel ray: the t terms cancel, 0 = −5
+            return wrong("parallel-equation", step, given=text, right=true)  # not the ray's own
         if e in flat_faces(facts):
             return right("follows-true", step)  # a box face the ray runs parallel to: 11 = 0
         return wrong("false-equation", step, given=text)
