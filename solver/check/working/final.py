@@ -7,6 +7,7 @@ own text after the words that label it (``enters (5, 4, 3)``, ``R = (…)``)."""
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import Any
 
 from ...core.exact import order_key, same
 from ...core.vector import AXES, Vec3
@@ -134,10 +135,11 @@ def _roots_points(state: State) -> list[Claim]:
     return hits or [(_point(s.value[1], s),) for s in _last_two(state)]
 
 
-def _last_two(state: State) -> list[Stated]:
+def _last_two(state: State, off: Any = None) -> list[Stated]:
     """The last two points given, each once, where it was last given, and not the point a
-    'first …' names again ('A and B, first A': A, B; 'A, W, B, then A and B': A, B)."""
-    points = _stated_points(state)
+    'first …' names again ('A and B, first A': A, B; 'A, W, B, then A and B': A, B), nor one
+    ``off`` says is a step aside (a box's slab crossing)."""
+    points = [s for s in _stated_points(state) if off is None or not off(s)]
     for role, said in state.claims:
         if role != "first":
             continue
@@ -200,11 +202,21 @@ def _box(state: State) -> list[Claim]:
         said[3] = (_point(later[-1].value[1], later[-1], "exit"),) if later else ()
     if any(said):
         return said
-    points = _last_two(state)
+    points = _last_two(state, lambda s: _slab_point(state, s))
     if len(points) == 2 and all(s.value[0] is not None for s in points):
         points.sort(key=lambda s: order_key(s.value[0]))
     labels = ("entry", "exit") if len(points) == 2 else (None,)
     return [(_point(s.value[1], s, label),) for s, label in zip(points, labels, strict=False)]
+
+
+def _slab_point(state: State, s: Stated) -> bool:
+    """P(t) worked out right at a t where the line crosses a slab's plane off the box (P(14)
+    = (1, −20, 6)): a step of the slab method, not a claim of where the ray meets the box."""
+    t, point = s.value
+    start, v, box = state.facts.get("P0"), state.facts.get("v"), state.facts.box
+    if t is None or not isinstance(start, Vec3) or not isinstance(v, Vec3) or box is None:
+        return False
+    return point == start + v * t and not box.contains(point)
 
 
 #: the roles a box's ends are said with, and the labels their points take
