@@ -236,12 +236,11 @@ def test_a_parallel_rays_equation_of_numbers_is_right_only_with_its_own_numbers(
 
 
 def test_a_slab_crossing_off_the_box_is_no_point_of_the_answer():
-    """practice-box-notes-s7-1 touches the box at (1, −8, 0) (t_in = t_out = 2); its working
-    states P(14) = (1, −20, 6), where the line leaves the z slab off the box. A last line
+    """practice-box-notes-s7-1 touches the box at (1, −8, 0) (t_in = t_out = 2); a working may
+    state P(14) = (1, −20, 6), where the line leaves the z slab off the box. A last line
     '(1, −8, 0)' was marked as the built 'enters (1, −20, 6), leaves (1, −8, 0)'."""
-    lines, _ = _right("practice-box-notes-s7-1")
-    assert lines[-2:] == ("P(14) = (1, −20, 6)", "enters (1, −8, 0)")
-    check = check_exercise_working(
-        "practice-box-notes-s7-1", "\n".join([*lines[:-1], "(1, −8, 0)"])
-    )
+    text = "P(t) = (1, −6 − t, −1 + t/2)\nt_in = 2\nt_out = 2\nP(14) = (1, −20, 6)\n"
+    check = check_exercise_working("practice-box-notes-s7-1", text + "(1, −8, 0)")
     assert (check.answer_text, check.answer.score, check.exit_code) == ("(1, −8, 0)", 1, 0)
+    wrong = check_exercise_working("practice-box-notes-s7-1", text + "(−1, −8, 0)")
+    assert wrong.answer.codes == check_exercise("practice-box-notes-s7-1", "(−1, −8, 0)").codes
