@@ -1,12 +1,13 @@
 """One judge (issue #21): the same number gets one verdict from ``raysolve check`` and from
 ``--working``. For every catalogue exercise and a practice problem of every practice kind and
-level, the right answer as ``check`` prints it is bent mechanically into wrong variants (each
-number rounded to 1, 2 or 3 places, cut short, off in its last digit; a coordinate's sign
-flipped; t negated; the side swapped; the points swapped; a point dropped). Each variant is
-marked by ``check`` and, as the last line of the exercise's own right working (the tutor's
-bottom-out lines, minus the last), by ``--working``: the working's answer gets check's score
-and codes, and its last line is ✗ exactly when check marks a part it gives wrong (a part it leaves
-out makes the score below full, not the line wrong: a working may stop short)."""
+level, the right answer as ``check`` prints it is bent mechanically into wrong variants (every
+number rounded to 1, 2 or 3 places, each alone to 2, cut short, off in its last digit; a
+coordinate's sign flipped; t negated; the side swapped; the points swapped; a point dropped).
+Each variant is marked by ``check`` and, as the last line of the exercise's own right working
+(the tutor's bottom-out lines, minus the last), by ``--working``: the working's answer gets
+check's score and codes, and its last line is ✗ exactly when check marks a part it gives wrong
+(a part it leaves out makes the score below full, not the line wrong: a working may stop
+short)."""
 
 from __future__ import annotations
 
@@ -117,6 +118,12 @@ def variants(shown: str) -> list[str]:
     out.append(
         _with_numbers(answer, lambda w: _decimal(w.value, 2, ROUND_DOWN) if _inexact(w) else None)
     )
+    for _, _, alone in (n for n in _numbers(answer) if _inexact(n[2])):  # one number rounded
+        out.append(
+            _with_numbers(
+                answer, lambda w, a=alone: _decimal(w.value, 2, ROUND_HALF_UP) if w is a else None
+            )
+        )
     first = next((w for _, _, w in _numbers(answer) if _inexact(w)), None)
 
     def last_digit(w):
@@ -157,7 +164,7 @@ CASES = _cases()
 
 
 def test_the_harness_compares_enough_variants():
-    assert len(CASES) == 166
+    assert len(CASES) == 213
 
 
 @pytest.mark.parametrize(("exercise", "variant"), CASES)
