@@ -5,6 +5,7 @@ or a catalogue exercise, its final answer marked as ``raysolve check`` marks it,
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import replace
 from pathlib import Path
 
 from ...core.results import Solution
@@ -18,7 +19,7 @@ from ..graph import graph_of
 from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
 from .final import final_answer
-from .findings import WorkingCheck, say
+from .findings import WorkingCheck, say, wrong
 from .judge import judge_line, judge_lines
 from .lastlines import answer_lines
 from .state import State
@@ -93,7 +94,39 @@ def check_working(
     except (ValueError, TypeError) as err:  # ParseError, and anything else the marker refuses
         said = str(err) if answer is not None else _no_answer(solution.kind)
         return WorkingCheck(solution.kind, lines, None, shown, said, exercise)
-    return WorkingCheck(solution.kind, lines, verdict, shown, None, exercise)
+    return WorkingCheck(
+        solution.kind, _as_marked(lines, final, verdict), verdict, shown, None, exercise
+    )
+
+
+def _as_marked(lines: tuple, final: str | Answer, verdict) -> tuple:
+    """The lines, the last one marked as ``raysolve check`` marks it when it is the answer
+    marked (its own text): a part of it that check marks wrong makes it ✗, with check's
+    reasons, even where the line judge found each claim true of the problem (``unit normal
+    (5, 0, 0)``, a root given twice). A part it leaves out does not (a working may stop
+    short), nor a line with no point (``t = −1`` is a step), nor one after a slip (it is judged
+    on the student's own values: the slip is marked once, where it was made) or after a note
+    (``the point is off the cap:``, the point a step aside)."""
+    if isinstance(final, str) or not lines or final.text != lines[-1].text:
+        return lines
+    last = lines[-1]
+    if not final.of("point") or last.verdict == "wrong" or not marked_wrong(verdict):
+        return lines
+    if _own(last) or any(ln.verdict in ("wrong", "note") for ln in lines[:-1]):
+        return lines
+    code = verdict.codes[0] if verdict.codes else ""
+    finding = wrong("answer-marked", "answer", code, verdict=verdict)
+    return (*lines[:-1], replace(last, verdict="wrong", findings=(*last.findings, finding)))
+
+
+def _own(line) -> bool:
+    """The line follows from the student's own values (after a slip, marked once there)."""
+    return any(f.key.startswith("follows-own") for f in line.findings)
+
+
+def marked_wrong(verdict) -> bool:
+    """Whether check marks a part the answer gives wrong (not one it leaves out)."""
+    return any(p.given is not None and not p.credit for p in verdict.parts)
 
 
 def reached_answer(solution: Solution, lines: tuple, state: State) -> Answer | None:
