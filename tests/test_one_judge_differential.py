@@ -16,38 +16,22 @@ from functools import cache
 
 import pytest
 import sympy as sp
+from tutor_support import hinted_lines, problem_ids
 
-from solver import catalogue
 from solver.api import Tutor
 from solver.check import check_exercise, expected_text, parse_answer
 from solver.check.working import check_exercise_working, check_working
 from solver.check.working.api import marked_wrong
-from solver.practice import practice_set
-from solver.practice.ids import LEVELS, kinds
 from solver.tutor.judge import TutorError
 
-MOST_HINTS = 600
 SIDES = {"it hits from behind": "it hits the front", "it hits the front": "it hits from behind"}
-
-
-def _ids() -> list[str]:
-    practice = [
-        p.id for k in kinds() for lv in LEVELS for p in practice_set(k, lv, seed=7, count=1)
-    ]
-    return [*catalogue.catalogue(), *practice]
 
 
 @cache
 def _right(exercise: str) -> tuple[tuple[str, ...], str]:
     """The exercise's own right working (the tutor's bottom-out lines) and its right answer as
     ``check`` prints it."""
-    tutor, lines = Tutor(exercise), []
-    for _ in range(MOST_HINTS):
-        if tutor.done:
-            break
-        hint = tutor.hint()
-        if hint.line:
-            lines.append(hint.line)
+    lines, _ = hinted_lines(exercise)
     shown = expected_text(check_exercise(exercise, "no intersection"))
     return tuple(lines), shown
 
@@ -157,7 +141,7 @@ def variants(shown: str) -> list[str]:
 
 
 def _cases() -> list[tuple[str, str]]:
-    return [(ex, v) for ex in _ids() for v in variants(_right(ex)[1])]
+    return [(ex, v) for ex in problem_ids() for v in variants(_right(ex)[1])]
 
 
 CASES = _cases()

@@ -6,39 +6,15 @@ answer they reach is right."""
 from __future__ import annotations
 
 import pytest
+from tutor_support import hinted_lines, problem_ids
 
-from solver import catalogue
 from solver.api import Tutor
 from solver.check.working import check_exercise_working
-from solver.practice import practice_set
-from solver.practice.ids import LEVELS, kinds
-
-MOST_HINTS = 600
 
 
-def _ids() -> list[str]:
-    practice = [
-        p.id for k in kinds() for lv in LEVELS for p in practice_set(k, lv, seed=7, count=1)
-    ]
-    return [*catalogue.catalogue(), *practice]
-
-
-def _hinted_lines(exercise: str) -> tuple[list[str], Tutor]:
-    """The lines the tutor's bottom-out hints give, asking for hints until the session ends."""
-    tutor = Tutor(exercise)
-    lines = []
-    for _ in range(MOST_HINTS):
-        if tutor.done:
-            break
-        hint = tutor.hint()
-        if hint.line:
-            lines.append(hint.line)
-    return lines, tutor
-
-
-@pytest.mark.parametrize("exercise", _ids())
+@pytest.mark.parametrize("exercise", problem_ids())
 def test_the_tutors_own_lines_get_full_marks(exercise):
-    lines, tutor = _hinted_lines(exercise)
+    lines, tutor = hinted_lines(exercise)
     assert tutor.done, lines
     assert [c.verdict for c, _ in tutor.working()] == ["follows"] * len(lines)
     assert tutor.summary().answer_score == 1
