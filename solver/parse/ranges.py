@@ -66,25 +66,22 @@ def _member(p: Parser, scalar: Scalar) -> list[tuple[int, sp.Expr, int]]:
     axis_tok = p.advance()
     p.advance()  # ∈ or in
     name = axis_tok.text
-    opening = p.peek()
-    if opening.kind != "(" or opening.text != "[":
-        raise p.error(
-            f"expected a closed interval such as {name} ∈ [0, 5] but found {opening}",
-            opening,
-            _MEMBER_HINT,
-        )
-    p.advance()
+    _bracket(p, "(", "[", f"expected a closed interval such as {name} ∈ [0, 5] but found {{}}")
     low = scalar(p, "a bound of the box")
     if not p.accept(","):
         raise p.error(f"expected ',' between the bounds, as in {name} ∈ [0, 5]", hint=_MEMBER_HINT)
     high = scalar(p, "a bound of the box")
-    closing = p.peek()
-    if closing.kind != ")" or closing.text != "]":
-        raise p.error(
-            f"expected ']' to close the interval, as in {name} ∈ [0, 5], but found {closing}",
-            closing,
-            _MEMBER_HINT,
-        )
-    p.advance()
+    _bracket(
+        p, ")", "]", f"expected ']' to close the interval, as in {name} ∈ [0, 5], but found {{}}"
+    )
     axis = AXES.index(name)
     return [(axis, low, axis_tok.pos), (axis, high, axis_tok.pos)]
+
+
+def _bracket(p: Parser, kind: str, text: str, message: str) -> None:
+    """Take the square bracket ``text`` (a token of ``kind``), or refuse with ``message``
+    naming the token found instead (only a closed interval is a pair of faces)."""
+    found = p.peek()
+    if found.kind != kind or found.text != text:
+        raise p.error(message.format(found), found, _MEMBER_HINT)
+    p.advance()
