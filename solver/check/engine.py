@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
+from fractions import Fraction
 from functools import lru_cache
 
 from .. import catalogue, problems
@@ -77,11 +78,10 @@ def _mark(setup: _Setup, given: str | Answer) -> Verdict:
         named_faces(m, answer, ctx)
         finish(m, ctx)
     scores = [score(m) for m in marked]
-    best_score = max(scores)
-    best = marked[scores.index(best_score)]  # the first reading wins a tie
+    at, tie = _best(scores)  # the first reading wins a tie
+    best, best_score = marked[at], scores[at]
     remarks = list(best.remarks)
     # An answer that scores the same under every reading does not say which one it used.
-    tie = len(marked) > 1 and all(s == best_score for s in scores)
     if len(marked) > 1 and best_score != 0 and not tie:
         remarks.append(Remark(f"reading-{best.reading}", {}))
     if tie and best_score == 0:  # wrong either way: say what the other reading expects too
@@ -112,6 +112,19 @@ def _mark(setup: _Setup, given: str | Answer) -> Verdict:
 
         verdict = replace(verdict, teacher=teacher)
     return verdict
+
+
+def _best(scores: list) -> tuple[int, bool]:
+    """The first highest score's place, and whether every reading scores it (a tie): compared
+    as Python's fractions when they are all Rationals (sympy's ``>`` is several calls each)."""
+    if len(scores) == 1:
+        return 0, False
+    if all(s.is_Rational for s in scores):
+        ranks = [Fraction(int(s.p), int(s.q)) for s in scores]
+    else:
+        ranks = scores
+    top = max(ranks)
+    return ranks.index(top), all(r == top for r in ranks)
 
 
 def _t_only(answer: Answer) -> bool:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import operator
 import string
 from collections.abc import Callable
 from functools import lru_cache
@@ -58,19 +59,38 @@ def say(section: str, key: str, values: dict[str, Any], style: str = "unicode") 
     sentence met again (an exercise's headline, the rule in force) is filled once; so is the
     rest of one that quotes the answer: its words and every value that is not text are filled
     once (:func:`_chunks`), and the texts it quotes (``given``, as typed) are put in each time."""
-    texts, rest = {}, []
+    texts, objects, ids = {}, [], [section, key, style]
     for name, value in values.items():
         if type(value) is str:
             texts[name] = value
+            ids.append(name)
         else:
-            kinds = tuple(map(type, value)) if isinstance(value, tuple) else ()
-            rest.append((name, type(value), kinds, value))
-    try:
-        chunks = _chunks(section, key, tuple(rest), tuple(texts), style)
-    except TypeError:  # an unhashable value (a working's)
-        return _say(section, key, values, style)
+            objects.append(value)
+            ids.append((name, id(value)))
+    front = tuple(ids)  # the sentence by its values' objects: no hash of a sympy value
+    kept = _SAID.get(front)
+    if kept is not None and all(map(operator.is_, kept[0], objects)):
+        chunks = kept[1]
+    else:
+        rest = []
+        for name, value in values.items():
+            if type(value) is not str:
+                kinds = tuple(map(type, value)) if isinstance(value, tuple) else ()
+                rest.append((name, type(value), kinds, value))
+        try:
+            chunks = _chunks(section, key, tuple(rest), tuple(texts), style)
+        except TypeError:  # an unhashable value (a working's)
+            return _say(section, key, values, style)
+        if len(_SAID) >= 4096:
+            _SAID.clear()
+        _SAID[front] = (tuple(objects), chunks)  # the objects kept: their ids stay theirs
     text = "".join([c if type(c) is str else texts[c[0]] for c in chunks])  # a list: no generator
     return ascii_text(text) if style == "ascii" else text
+
+
+#: each sentence's chunks by its section, key, style, text names and its other values' ids,
+#: with those values (:func:`say`)
+_SAID: dict[tuple, tuple] = {}
 
 
 @lru_cache(maxsize=16384)

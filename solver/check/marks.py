@@ -203,9 +203,20 @@ def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> b
     if kept is None or kept[0] is not shape:
         if len(_DERIVATIVES) >= 256:
             _DERIVATIVES.clear()
-        kept = _DERIVATIVES[id(shape)] = (shape, _derivatives(shape))  # its id stays its own
-    f0, g0, hess = kept[1]
+        d = _derivatives(shape)
+        flat = not any(any(row) for row in d[2])  # a plane: no second derivatives
+        kept = _DERIVATIVES[id(shape)] = (shape, d, flat)  # its id stays its own
+    (f0, g0, hess), flat = kept[1], kept[2]
     at = [value_of(w) for w in piece.comps]
+    if flat:  # the sums below without their zero terms: the same decimals, term by term
+        return _on_plane(piece, shape, f0, g0, at, u)
+    return _on_quadric(piece, shape, (f0, g0, hess), at, u)
+
+
+def _on_quadric(piece: Piece, shape: Any, derivatives: tuple, at: list, u: list) -> bool:
+    """:func:`on_surface` from f's Taylor terms at the origin (``derivatives``), at most
+    quadratic: decimals first, exactly only near the bound."""
+    f0, g0, hess = derivatives
     bound = Decimal(0)
     for i in range(3):  # ∂f/∂xᵢ at the point: its value at 0 plus Σⱼ Hᵢⱼ·xⱼ (f is quadratic)
         grad = g0[i] + sum((hess[i][j] * at[j] for j in range(3)), Decimal(0))
@@ -215,6 +226,25 @@ def on_surface(piece: Piece, shape: Any, rules: Rules, tight: bool = False) -> b
         terms += [hess[i][j] * at[i] * at[j] / 2 for i in range(3) for j in range(3)]
         found = abs(sum(terms, Decimal(0)))
         margin = _MARGIN * (1 + sum(abs(t) for t in terms) + bound)
+        if found < bound - margin:
+            return True
+        if found > bound + margin:
+            return False
+    return near_zero(piece, shape.value_at, bound)
+
+
+def _on_plane(piece: Piece, shape: Any, f0, g0, at: list, u: list) -> bool:
+    """:func:`_on_quadric` for f of degree 1: the bound Σ|∂f/∂xᵢ|·uᵢ and f's terms summed in
+    the same order and context, without the second derivatives' terms, each an exact zero
+    (adding one rounds nothing the unary plus does not): the same decimals, the same answer."""
+    bound = Decimal(0)
+    for i in range(3):
+        bound += abs(+g0[i]) * u[i]
+    if bound != 0 and f0 is not None:
+        terms = (f0, g0[0] * at[0], g0[1] * at[1], g0[2] * at[2])
+        found = abs(Decimal(0) + terms[0] + terms[1] + terms[2] + terms[3])
+        size = Decimal(0) + abs(terms[0]) + abs(terms[1]) + abs(terms[2]) + abs(terms[3])
+        margin = _MARGIN * (1 + size + bound)
         if found < bound - margin:
             return True
         if found > bound + margin:

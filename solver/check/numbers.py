@@ -160,8 +160,21 @@ def enough(w: Written, rules: Rules) -> bool:
 
 def agree(w: Written, exact: sp.Expr, rules: Rules = DIGITS) -> str | None:
     """How ``w`` is the exact value: 'exact', 'digits' (rounded), 'truncated' (cut short),
-    'zero' (near zero) or 'tolerance'; None when it is not."""
-    return _by_objects(_AGREE, w, exact, rules, _agree)
+    'zero' (near zero) or 'tolerance'; None when it is not. Kept as :func:`_by_objects`
+    keeps it, written out here: about ten calls an answer."""
+    if exact.is_Rational:
+        key = (id(w), id(rules), exact.p, exact.q)
+        found = _AGREE.get(key)
+        if found is not None and found[0] is w and found[1] is rules:
+            return found[3]
+    else:
+        key = (id(w), id(rules), id(exact))
+        found = _AGREE.get(key)
+        if found is not None and found[0] is w and found[1] is rules and found[2] is exact:
+            return found[3]
+    result = _agree(w, exact, rules)
+    _AGREE.put(key, (w, rules, exact, result))
+    return result
 
 
 def _by_objects(kept: Kept, w: Written, exact: sp.Expr, rules: Rules, work: Callable):

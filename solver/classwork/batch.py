@@ -264,6 +264,7 @@ class _Budget:
     def __init__(self, seconds: float | None) -> None:
         self.seconds = seconds or 0.0
         self.start = cpu_seconds()
+        self.own = default_seconds()  # a row's limit in force, read once for the batch
 
     def left(self) -> float:
         return self.seconds - (cpu_seconds() - self.start)
@@ -273,7 +274,7 @@ class _Budget:
 
     def row(self, seconds: float | None) -> float:
         """The budget of the next row: its own, or what the batch has left if that is less."""
-        own = default_seconds() if seconds is None else seconds
+        own = self.own if seconds is None else seconds
         if self.seconds <= 0:
             return own
         left = max(self.left(), 1e-3)
