@@ -106,10 +106,26 @@ def _points_from_short_t(ray: Ray, t: sp.Expr) -> tuple[tuple[str, Vec3, tuple],
     return tuple(out)
 
 
+def _short_t_points(ray: Ray, t: sp.Expr) -> tuple:
+    """:func:`_points_from_short_t`, kept by the objects (a ray's hash is six sympy hashes),
+    each held in its entry so that its id stays its own."""
+    kept = _SHORT_T.get((id(ray), id(t)))
+    if kept is not None and kept[0] is ray and kept[1] is t:
+        return kept[2]
+    found = _points_from_short_t(ray, t)
+    if len(_SHORT_T) >= 4096:
+        _SHORT_T.clear()
+    _SHORT_T[(id(ray), id(t))] = (ray, t, found)
+    return found
+
+
+_SHORT_T: dict[tuple[int, int], tuple] = {}
+
+
 def early_t(piece: Piece, ray: Ray, ts: Iterable[sp.Expr], rules: Rules):
     """(t', t) when the point is P(t') for t' the root t rounded or truncated too early."""
     for t in ts:
-        for shown, point, decimals in _points_from_short_t(ray, t):
+        for shown, point, decimals in _short_t_points(ray, t):
             if _surely_not(piece, decimals, rules):
                 continue
             if point_how(piece, point, rules) is not None:
@@ -283,7 +299,8 @@ def at_another_t(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context)
         return False  # a line that runs in the surface meets it at every t of a stretch
     tried = ctx.graph.get("t tried", ())  # where the line meets its surfaces, extended
     on = along_ray(ctx.ray, piece.value, found.items, tried)
-    right_t = ctx.kept(("t through", target), lambda: t_through(ctx.ray, target))
+    kept = ctx.kept(("t through", id(target)), lambda: (target, t_through(ctx.ray, target)))
+    right_t = kept[1] if kept[0] is target else t_through(ctx.ray, target)  # by the object
     if on is None or right_t is None or on[1] == "crossing":
         return False
     given_t, where = on

@@ -72,13 +72,15 @@ def t_through(ray: Ray, point: Vec3) -> sp.Expr | None:
     answer's point, the notes' rays): each scaled by their common denominator, Q = O + t·V,
     so t is (Q − O)·V / V·V, the same t, without sympy's arithmetic."""
     p0, v = ray.origin, ray.direction
-    nums = [c for w in (point, p0, v) for c in w]
-    if all(c.is_Rational for c in nums):
-        d = math.lcm(*(int(c.q) for c in nums))
-        q, o, w = (tuple(int(c.p) * (d // int(c.q)) for c in nums[k : k + 3]) for k in (0, 3, 6))
-        num = sum((a - b) * c for a, b, c in zip(q, o, w, strict=True))
-        den = sum(c * c for c in w)  # t = num / den where Q − O = t·V
-        if any((a - b) * den != num * c for a, b, c in zip(q, o, w, strict=True)):
+    nums = (point.x, point.y, point.z, p0.x, p0.y, p0.z, v.x, v.y, v.z)
+    if all([c.is_Rational for c in nums]):
+        d = math.lcm(*[int(c.q) for c in nums])
+        n = [int(c.p) * (d // int(c.q)) for c in nums]  # Q, O and V over the one denominator
+        a, b, c = n[0] - n[3], n[1] - n[4], n[2] - n[5]  # Q − O
+        vx, vy, vz = n[6], n[7], n[8]
+        num = a * vx + b * vy + c * vz
+        den = vx * vx + vy * vy + vz * vz  # t = num / den where Q − O = t·V
+        if a * den != num * vx or b * den != num * vy or c * den != num * vz:
             return None
         return sp.Rational(num, den)
     t = simplest((point - p0).dot(v) / v.norm2())
