@@ -103,7 +103,10 @@ def _shifted(piece: Piece, by: int) -> Piece:
     p = piece
     at = None if p.at is None else _shifted(p.at, by)
     # every field in order: the record's quick ``__init__`` (``replace`` takes the slow one)
-    return Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps, at, p.unit)
+    moved = Piece(p.kind, p.value, p.text, p.column + by, p.label, p.comps, at, p.unit)
+    if p.kind == "point":  # its judgements, which its numbers alone decide, shared with it
+        moved.__dict__["_how"] = p.__dict__.setdefault("_how", {})
+    return moved
 
 
 @lru_cache(maxsize=KEPT)
