@@ -334,7 +334,7 @@ def record_cells(
         clean.update(dict.fromkeys(columns[len(cells) :], ""))
     elif len(cells) > width:
         clean["extra"] = ",".join(cells[width:])
-    return said, clean, max((len(v) for v in clean.values()), default=0)
+    return said, clean, max(map(len, clean.values()), default=0)
 
 
 def _said(problems: dict[int, str], first: int, last: int) -> str | None:
