@@ -129,13 +129,20 @@ def _best(scores: list) -> tuple[int, bool]:
 
 def _t_only(answer: Answer) -> bool:
     """t values and no point: each t is read as the point of the ray there, for every kind."""
-    kinds = {p.kind for p in answer.pieces}
-    has_t = any(p.kind == "number" and p.label in T_LABELS for p in answer.pieces)
-    return has_t and "point" not in kinds
+    has_t = False
+    for p in answer.pieces:  # a loop, not generators: once an answer
+        if p.kind == "point":
+            return False
+        has_t = has_t or (p.kind == "number" and p.label in T_LABELS)
+    return has_t
 
 
 def _has_decimal(answer: Answer) -> bool:
-    return any(w.literal == "decimal" for p in answer.pieces for w in p.comps)
+    for p in answer.pieces:
+        for w in p.comps:
+            if w.literal == "decimal":
+                return True
+    return False
 
 
 def _teacher(verdict: Verdict, settings: Settings) -> tuple[str, ...]:
