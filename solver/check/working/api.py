@@ -18,10 +18,9 @@ from ..engine import check_solution, solved
 from ..graph import graph_of
 from ..rules import Rules, relative_option
 from ..settings import NO_COURSE, Course, settings_for
-from .final import final_answer
+from .final import final_answer, said_answer
 from .findings import WorkingCheck, say, wrong
 from .judge import judge_line, judge_lines
-from .lastlines import answer_lines
 from .state import State
 
 
@@ -133,7 +132,7 @@ def reached_answer(solution: Solution, lines: tuple, state: State) -> Answer | N
     """The answer the working reaches: its last line's own text where it holds only answer
     claims (read as ``raysolve check`` reads it) and gives every claim the working reached;
     else the claims its lines built, as pieces."""
-    said = answer_lines([ln.text for ln in lines], hint(solution.kind))
+    said = said_answer(lines[-1].text, hint(solution.kind)) if lines else None
     built = final_answer(state)
     if said is None or (built is not None and _short_of(said, built)):
         return built  # the last line gives only some of what the working reached

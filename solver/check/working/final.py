@@ -1,5 +1,9 @@
 """The final answer a working reaches, as the pieces the answer checker marks (an
-:class:`~solver.parse.answer.Answer`): the student's own last point, side, t values, entry and
+:class:`~solver.parse.answer.Answer`). Where its last line holds only answer claims (points, t
+values, labels, a side, "no intersection"), that line's own text read by the answer reader
+(:func:`said_answer`): a working ending ``(−2, 1, 0) first, then (−1, 2, 0)`` is marked as
+``raysolve check ID '(−2, 1, 0) first, then (−1, 2, 0)'`` is, by construction. Else the claims
+its lines built (:func:`final_answer`): the student's own last point, side, t values, entry and
 exit, first hit or R, each as their lines read it — its value and its digits as written (the
 number rule reads them) — never printed and read again. Its text, for showing, is each piece's
 own text after the words that label it (``enters (5, 4, 3)``, ``R = (…)``)."""
@@ -12,6 +16,7 @@ from typing import Any
 from ...core.exact import order_key, same
 from ...core.vector import AXES, Vec3
 from ...parse.answer import Answer, Piece
+from ...parse.answer.grammar import parse_answer
 from ...parse.answer.written import Written
 from ...printing import fmt
 from ..graph import first_ahead
@@ -22,6 +27,24 @@ Claim = tuple[Piece, ...]
 #: the words shown before a piece with each label (an answer's label words)
 _SHOWN = {"entry": "enters ", "exit": "leaves ", "first": "first ", "t": "t = "}
 _SHOWN |= {"reflected": "R = ", "normal": "n = "}
+
+
+def said_answer(text: str, how: str) -> Answer | None:
+    """The answer the working's last line ``text`` gives, read by the answer reader; None when
+    it is maths the reader cannot read, or holds no point or t of its own (then the working's
+    own claims are its answer): a side or a word alone leans on the lines before it."""
+    try:
+        answer = parse_answer(text, how)
+    except (ValueError, TypeError):  # ParseError: maths, or words the answer reader has not
+        return None
+    if not any(p.kind in ("point", "number") for p in answer.pieces):
+        return None
+    if any(p.kind == "number" and p.label is None for p in answer.pieces):
+        return None  # a bare number: maths read as numbers ("3t = 2"), not a t given
+    points = [p for p in answer.pieces if p.kind == "point"]
+    if points and all(p.label == "outside" for p in points):
+        return None  # a point said to be off the shape: a step, not the answer
+    return answer
 
 
 def final_answer(state: State) -> Answer | None:

@@ -42,21 +42,6 @@ from .names import (
 )
 from .text import BarError, phrase, prepare
 
-__all__ = [
-    "Chain",
-    "Label",
-    "Line",
-    "Places",
-    "Span",
-    "Words",
-    "component_texts",
-    "places_of",
-    "read_line",
-    "written_at",
-    "written_of",
-]
-
-
 # ----- the structure of a line -------------------------------------------------------------------
 
 
