@@ -12,12 +12,22 @@ from ...core.results import Solution
 from ...core.vector import Vec3
 from ...errors import LimitError, NegativeRoot, RaysolveError
 from ...parse import MAX_LENGTH
-from ...parse.working import T_ENTRY, T_EXIT, Chain, Label, Line, read_line, written_of
+from ...parse.working import (
+    T_ENTRY,
+    T_EXIT,
+    Chain,
+    Label,
+    Line,
+    places_of,
+    read_line,
+    written_of,
+)
 from ..graph import graph_of
 from ..rules import DIGITS, Rules
-from ..values import RULES
+from ..values import RULES, may_be_unit
+from . import expect as E
 from . import subjects as S
-from .chains import judge_chain
+from .chains import check_member, judge_chain
 from .claims import assign_roles, role_findings, t_relation, trailing_role, word_claims
 from .equations import flat_faces, judge_either, judge_equation
 from .findings import Finding, LineCheck, right, wrong
@@ -102,10 +112,13 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
         if not isinstance(part, Chain):
             continue
         before = S.words_before(line, i)
-        if part.label is None and before & S.NORMAL_WORDS:  # "unit normal (…)": n, not a point
+        normal, unit = S.names_normal(line, i)
+        if part.label is None and normal:  # "unit normal (…)", "the normal is (…)": n, not P
             part = replace(part, label=Label("n", None))
         try:
             found = _chain_findings(part, i, line, number, state, roles, t_chains, before)
+            if unit and all(f.ok for f in found):
+                found = _unit_normal(part, line, state) or found
         except RaysolveError:
             if not before & S.CONDITION:
                 raise
@@ -114,6 +127,20 @@ def _findings(line: Line, number: int, state: State) -> list[Finding]:
     findings += word_claims(line, roles, number, state)
     state.keep_coordinates(line, number)  # for the answer's point
     return findings
+
+
+def _unit_normal(part: Chain, line: Line, state: State) -> list[Finding] | None:
+    """A vector the words call the unit normal must be one: on a sphere, P − C is n but not
+    the unit normal (the catalogue's not-unit slip, as the answer checker marks it)."""
+    span = part.members[-1]
+    value = evaluate(line, span, state)[0]
+    if state.facts.sphere is None or not isinstance(value, Vec3):
+        return None
+    if may_be_unit(value, places_of(line, span)):
+        return None
+    expect = E.normal(state)
+    units = tuple(v for v in expect.true if isinstance(v, Vec3) and may_be_unit(v, ()))
+    return check_member(replace(expect, true=units, own=(), multiples=""), line, span, state)
 
 
 def _chain_findings(part, i, line, number, state, roles, t_chains, before) -> list[Finding]:

@@ -187,8 +187,22 @@ CONDITION = {"when", "if"}
 #: words before a comparison that deny it ("outside 0 ≤ (P − A)·u ≤ 16")
 DENIED = {"outside", "beyond"}
 
-#: the words that name the vector after them the normal: "unit normal (0, 3/5, 4/5)" is n
-NORMAL_WORDS = {"normal"}
+#: the words that name the vector after them the normal: "unit normal (0, 3/5, 4/5)" is n, and
+#: the words that may stand between the name and its vector ("the normal is (0, 6, 8)")
+NORMAL_WORDS, COPULA = {"normal"}, {"is", "was", "becomes"}
+
+
+def names_normal(line: Line, i: int) -> tuple[bool, bool]:
+    """Whether the words just before part ``i`` in its clause name it the normal ("normal
+    (…)", "the normal is (…)"), and whether they call it the unit normal."""
+    before = line.parts[i - 1] if i else None
+    if not isinstance(before, Words) or before.clause != line.parts[i].clause:
+        return False, False
+    words = list(before.words)
+    while words and words[-1] in COPULA:
+        words.pop()
+    named = bool(words) and words[-1] in NORMAL_WORDS
+    return named, named and "unit" in words[-2:-1]
 
 
 def words_before(line: Line, i: int) -> set[str]:
