@@ -7,6 +7,7 @@ import pytest
 import sympy as sp
 from typer.testing import CliRunner
 
+from solver.check import check_exercise
 from solver.cli.app import app
 from solver.core.vector import Vec3
 from solver.errors import ParseError
@@ -77,6 +78,31 @@ def test_faces_named_in_a_box_answer_are_read_with_their_points():
     ]
     outside = [p for p in parse_answer(notes).pieces if p.label == "outside"]
     assert [p.value for p in outside if p.kind == "point"] == [Vec3(5, 11, -3)]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "enters through z=0 at (3.5,8,0) and exits through y=10 at (4.5,10,-2)",
+        "enters the z = 0 face at (7/2, 8, 0), leaves through the y = 10 face at (9/2, 10, -2)",
+        "enters (3.5, 8, 0) on the z = 0 face, leaves (4.5, 10, -2) on the y = 10 plane",
+        "enters (3.5, 8, 0) on z = 0 at t = 5, leaves (4.5, 10, -2) on y = 10 at t = 7",
+        "enters on the front z-plane at (3.5, 8, 0), leaves on the top y-plane at (4.5, 10, -2)",
+    ],
+)
+def test_a_face_goes_with_the_point_said_at_it(text):
+    """A face followed by 'at (…)' goes with that point, whatever word names it ('through y = 10
+    at (4.5, 10, -2)' was paired with the point before it, and marked the wrong face)."""
+    entry, exit_ = Vec3(R(7, 2), 8, 0), Vec3(R(9, 2), 10, -2)
+    assert [(label, f.axis, f.point) for label, f in faces(text)] == [
+        ("entry", "z", entry),
+        ("exit", "y", exit_),
+    ]
+    verdict = check_exercise("box-example-2", text)
+    assert (verdict.score, verdict.codes) == (1, [])
+    swapped = text.replace("z", "Z").replace("y", "z").replace("Z", "y")
+    wrong = check_exercise("box-example-2", swapped)
+    assert (wrong.score, wrong.codes) == (R(1, 2), ["wrong-side"])
 
 
 @pytest.mark.parametrize(

@@ -38,6 +38,14 @@ _FACE_EQUATION = re.compile(
     + _NUMBER
     + r"(?=\s*(?:[,;)]|\s(?:and|then|at|when|where|so|which)\b|\Z))"
 )
+#: 'the z = 0 face', 'through y = 10 face': the equation before the word
+_FACE_EQUATION_FIRST = re.compile(
+    r"(?i)\b(?:(?:on|at|through|via|in|onto)\s+)?(?:the\s+)?\$?\s*([xyz])\s*=\s*"
+    + _NUMBER
+    + r"\s*(?:face|plane|side)\b"
+)
+#: a point that follows the face it goes with: 'through y = 10 at (4.5, 10, -2)'
+_AT_POINT = re.compile(r"\s*,?\s*at\s*\$?\s*[(\[⟨<]")
 #: 'the top y-plane', 'the front z-plane, z = 0,', 'the right side x-plane'
 _FACE_NAMED = re.compile(
     r"(?i)\b(?:(?:on|at|through|via|in|onto)\s+)?(?:the\s+)?(?:((?:"
@@ -74,6 +82,8 @@ class Aside:
     text: str
     column: int
     face: Face | None = None
+    #: whether the point it goes with follows it ('… at (4.5, 10, -2)'), whatever its words
+    after: bool = False
 
 
 def _blank(chars: list[str], start: int, end: int) -> None:
@@ -101,20 +111,23 @@ def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
     if "$" in text:  # an answer's $ only ever delimits LaTeX
         chars = [" " if c == "$" else c for c in chars]
     text = "".join(chars)
-    for m in _FACE_EQUATION.finditer(text):
-        at = _number(m.group(2))
-        if at is not None:
-            face = Face(m.group(1).lower(), at, "")
-            asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), face))
-            _blank(chars, m.start(), m.end())
-    text = "".join(chars)
+    for pattern in (_FACE_EQUATION_FIRST, _FACE_EQUATION):
+        for m in pattern.finditer(text):
+            at = _number(m.group(2))
+            if at is not None:
+                face = Face(m.group(1).lower(), at, "")
+                after = _AT_POINT.match(text, m.end()) is not None
+                asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), face, after))
+                _blank(chars, m.start(), m.end())
+        text = "".join(chars)
     for m in _FACE_NAMED.finditer(text):
         word = " ".join((m.group(1) or "").lower().split())
         at = _number(m.group(4)) if m.group(4) else None
         axis = m.group(2).lower()
         if m.group(3) and m.group(3).lower() != axis:
             continue
-        asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), Face(axis, at, word)))
+        face, after = Face(axis, at, word), _AT_POINT.match(text, m.end()) is not None
+        asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), face, after))
         _blank(chars, m.start(), m.end())
     text = "".join(chars)
     for m in _ORIGIN.finditer(text):
@@ -260,7 +273,8 @@ def with_points(asides: tuple[Aside, ...], points: list[tuple[int, Vec3]]) -> tu
         before = [v for col, v in points if col < aside.column]
         after = [v for col, v in points if col > aside.column]
         where = aside.text.lstrip().lower().startswith(("on", "at", "through", "via", "in"))
+        where = where and not aside.after
         point = (before[-1:] or after[:1]) if where else (after[:1] or before[-1:])
         face = Face(aside.face.axis, aside.face.at, aside.face.word, point[0] if point else None)
-        out.append(Aside(aside.kind, aside.text, aside.column, face))
+        out.append(Aside(aside.kind, aside.text, aside.column, face, aside.after))
     return tuple(out)
