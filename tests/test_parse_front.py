@@ -99,3 +99,17 @@ def test_reflect_light_is_the_notes_L():
     bad = runner.invoke(app, ["reflect", "--light", "(0, 3/5", "--mirror", "y = 0"])
     assert bad.exit_code == 2
     assert "--light: unbalanced brackets" in bad.output
+
+
+def test_a_fraction_of_a_vector_is_no_set_of_points():
+    """``\\frac{(4, 0, 0)}{4}``'s braces are the fraction's, not a set {(4, 0, 0)}: the answer
+    reader and the working reader read the notes' own line (they blanked the braces, and the
+    fraction lost its parts: "empty brackets '()'")."""
+    from solver.check import check_exercise
+    from solver.check.working.api import check_exercise_working
+
+    assert plain(r"\frac{(4, 0, 0)}{4}").text == "(4, 0, 0)/4"
+    verdict = check_exercise("normal-example-1", r"$\vec{n} = \frac{(5, 0, 0)}{5}$")
+    assert (verdict.score, verdict.codes) == (1, [])
+    report = check_exercise_working("normal-example-1", r"$$\vec{n} = \frac{(5, 0, 0)}{5}$$")
+    assert [line.verdict for line in report.lines] == ["follows"]

@@ -214,7 +214,7 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
             inner = text[start + 1 : i]
             if stack:
                 continue
-            if text[start] in "[{" and "(" in inner:
+            if text[start] in "[{" and "(" in inner and not _latex_group(text, start):
                 chars[start] = chars[i] = " "
             elif text[start] == "(" and not text[start - 1 : start].isalnum() and _named(inner):
                 chars[start] = chars[i] = " "  # (x = 1, y = 0, z = 2), (t = 1): as unbracketed
@@ -222,6 +222,14 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
                 asides.append(Aside("aside", text[start : i + 1], start))
                 _blank(chars, start, i + 1)
     return "".join(chars)
+
+
+def _latex_group(text: str, start: int) -> bool:
+    """Whether the brace at ``start`` is a LaTeX command's group (``\\frac{(4, 0, 0)}{4}``,
+    after a command's name or another group), not a set of points."""
+    return (
+        text[start] == "{" and start > 0 and (text[start - 1].isalpha() or text[start - 1] == "}")
+    )
 
 
 #: one value named as an answer names it: a coordinate or t, then '='

@@ -110,6 +110,7 @@ FRACTIONS = frozenset({"frac", "dfrac", "tfrac", "cfrac"})
 SPACES = {",": " ", ";": " ", ":": " ", "!": "", " ": " ", "|": "‖", "{": "{", "}": "}"}
 MATRICES = frozenset({"pmatrix", "bmatrix", "matrix", "vmatrix", "Bmatrix", "smallmatrix"})
 _SIMPLE = re.compile(r"[-−]?[\w.·]+\Z")
+_PART = re.compile(r"[-−]?[\w.·]+\Z|\([^()]*\)\Z")  # a fraction's part it brackets no more
 ANGLE = _ANGLE = re.compile(r"[<⟨〈]([^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*)[>⟩〉]")
 
 
@@ -137,11 +138,8 @@ class Plain:
         """The original column just after a span of the plain text ending at ``end``."""
         if end <= 0:
             return 0
-        return (
-            self.cols[min(end - 1, len(self.cols) - 1)] + 1
-            if end < len(self.cols)
-            else len(self.original)
-        )
+        last = self.cols[min(end - 1, len(self.cols) - 1)] + 1
+        return last if end < len(self.cols) else len(self.original)
 
 
 def is_marked_up(text: str) -> bool:
@@ -328,7 +326,7 @@ class _Writer:
             self.put(text[i:j], i)
             return j
         for n, (a, b) in enumerate(parts):
-            simple = _SIMPLE.match(text[a:b].strip()) is not None or not text[a:b].strip()
+            simple = _PART.match(part := text[a:b].strip()) is not None or not part
             if n:
                 self.put("/", i)
             if not simple:

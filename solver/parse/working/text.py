@@ -57,7 +57,7 @@ class BarError(ValueError):
 
 #: a set of points in braces, {(−2, 1, 0), (−1, 2, 0)}: its points, as the answer reader
 #: reads them (the braces become spaces, column for column)
-_POINT_SET = re.compile(r"\{(\s*[(\[][^{}]*[)\]]\s*)\}")
+_POINT_SET = re.compile(r"(?<![A-Za-z}])\{(\s*[(\[][^{}]*[)\]]\s*)\}")  # not \\frac{(…)}
 
 
 def prepare(line: str) -> Prepared:
