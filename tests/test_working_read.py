@@ -89,6 +89,8 @@ def test_the_notes_symbols_keep_every_column():
     )
     assert prepared.norms == frozenset({2})
     assert prepare("||v|| = 3").texts == ("( v ) = 3",)
+    latex = prepare(r"$\|\vec{P}_0\|^2 = 9$")  # the notes' \|…\| is ||…||, column for column
+    assert (latex.texts, latex.norms) == ((r"$( \vec{P}_0 )^2 = 9$",), frozenset({1}))
 
 
 def _vec(*xs, name=""):
@@ -273,3 +275,15 @@ def test_p_of_t_named_reads_as_p_of_t():
     )
     assert [line.verdict for line in checked.lines] == ["follows"] * 5
     assert checked.answer.correct
+
+
+def test_the_notes_latex_lengths_are_judged():
+    """§1.3's own line, pasted: its ‖v‖² and ‖P₀‖² follow, and a wrong one is marked (they were
+    'a vector cannot be raised to a power')."""
+    from solver.check.working.api import check_exercise_working
+
+    notes = r"Also  $\|\vec{v}\|^2 = 2$  and  $\|\vec{P}_0\|^2 = 9$ ."
+    report = check_exercise_working("sphere-example", notes)
+    assert [line.verdict for line in report.lines] == ["follows"]
+    wrong = check_exercise_working("sphere-example", r"$\|\vec{v}\|^2 = 3$")
+    assert [line.verdict for line in wrong.lines] == ["wrong"]

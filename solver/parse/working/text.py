@@ -22,7 +22,8 @@ from ..letters import parameter_of, respelled
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
 _APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway
 _FACE_WORD = re.compile(r"\b([xyz])[-‐‑–](?=[a-z])")  # x-plane, y-value, z-component
-_STOP = re.compile(r"(?<=[A-Za-z)\]])\.(?=\s|$)")  # a full stop after a word or a bracket
+#: a full stop after a word, a bracket or the notes' '$ .' (spaces before it)
+_STOP = re.compile(r"(?<=[A-Za-z)\]$])\s*\.(?=\s|$)")
 _PM = "±∓"
 _NOT = re.compile(r"n['’]t\b")
 _POSSESSIVE = re.compile(r"(?<=[A-Za-z])['’]s\b|(?<=[a-z]s)['’](?=\s|[,;:.)]|$)")  # ray's, rays'
@@ -80,14 +81,14 @@ def prepare(line: str) -> Prepared:
     text = text.replace("⊥", "_")  # v⊥, w⊥: the parts across a cylinder's axis (v_perp)
     text = _CROSS.sub("×", text)  # (B - A) x (C - A): --plain's cross product
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
-    text = _STOP.sub(" ", text)
+    text = _STOP.sub(lambda m: " " * len(m[0]), text)
     text = _P_OF_T.sub(lambda m: " " * len(m[0]), text)  # P(t = 2/3) is P(2/3)
     text = side_dashes(text)  # '(…) - back', as an answer reads it
     text = _POINT_SET.sub(lambda m: " " + m[1] + " ", text)  # {A, B}: the points A and B
     text = _NAMED_POINT.sub(
         lambda m: re.sub(r"[xyzXYZ]\s*=", lambda n: " " * len(n[0]), m[0]), text
     )
-    text, norms = _bars(text)
+    text, norms = _bars(text.replace("\\|", "||"))  # LaTeX's \|v\| is ||v||, column for column
     if not any(c in _PM for c in text):
         return Prepared((text,), norms)
     plus = text.replace("±", "+").replace("∓", "-")
