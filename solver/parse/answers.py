@@ -23,7 +23,15 @@ from ..errors import RaysolveError
 from ..record import frozen
 from .front import ANGLE
 
-_BOLD = re.compile(r"\*\*|__")
+#: Markdown's emphasis (``**towards the light**``, ``*Solution:*``: a '*' at a word's start
+#: after a space, or at its end before one), a list's bullet with the notes' numeral
+#: (``- ii The ray …``: a '-' then a word, never a minus sign before maths), the
+#: abbreviations i.e. and e.g.: blanked by the answer and the working readers, none is maths
+MARKDOWN = re.compile(
+    r"\*\*|__|(?:^|(?<=\s))\*(?=[A-Za-z])|(?<=[A-Za-z:.!?])\*(?=\s|$|[,;.])"
+    r"|^\s*(?:•|-(?=\s+(?:i{1,3}\s+)?[A-Za-z]{2}))\s*(?:i{1,3}\s+(?=[A-Za-z]{2}))?"
+    r"|\b(?:i\.e|e\.g)\.,?"
+)
 #: a dash between a point and its side, '(5/3, 0, -4/3) - back': a separator, as a comma is
 _SIDE_DASH = re.compile(r"(?<=[)\]])\s*([-–—])(?=\s*(?:front|back|behind|from)\b)", re.IGNORECASE)
 _STOP = re.compile(r"(?<![\d])[.!?](?=[\s$]|\Z)|[.!?]+(?=\s*\Z)")
@@ -106,7 +114,7 @@ def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
         return text, ()
     chars = list(text)
     asides: list[Aside] = []
-    for m in _BOLD.finditer(text):
+    for m in MARKDOWN.finditer(text):
         _blank(chars, m.start(), m.end())
     if "$" in text:  # an answer's $ only ever delimits LaTeX
         chars = [" " if c == "$" else c for c in chars]

@@ -12,6 +12,7 @@ from ...core.results import Solution
 from ...core.vector import Vec3
 from ...errors import LimitError, NegativeRoot, RaysolveError
 from ...parse import MAX_LENGTH
+from ...parse.answers import MARKDOWN
 from ...parse.working import T_ENTRY, T_EXIT, Chain, Label, Line, read_line, written_of
 from ..graph import graph_of
 from ..rules import DIGITS, Rules
@@ -63,8 +64,8 @@ def judge_line(number: int, raw: str, state: State) -> LineCheck:
 
 
 def _judge_line(number: int, raw: str, state: State) -> LineCheck:
-    if raw.rstrip().endswith("?"):  # a question (the problem as asked) claims nothing
-        return LineCheck(number, raw, "note", (right("note", ""),))
+    if raw.rstrip().endswith("?") or not MARKDOWN.sub("", raw).strip():
+        return LineCheck(number, raw, "note", (right("note", ""),))  # a question; 'i.e.,' alone
     try:
         if len(raw) > MAX_LENGTH:
             raise RaysolveError(f"the line is longer than {MAX_LENGTH} characters")

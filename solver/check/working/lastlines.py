@@ -20,6 +20,8 @@ def answer_lines(texts: list[str], how: str) -> Answer | None:
 
 
 def _read(text: str, how: str) -> Answer | None:
+    if "\\\\" in text:  # rows of LaTeX (an aligned block): steps, each judged as a line's
+        return None
     try:
         answer = parse_answer(text, how)
     except (ValueError, TypeError):  # ParseError: maths, or words the answer reader has not

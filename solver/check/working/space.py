@@ -165,12 +165,16 @@ def on_faces(line: Line, state: State) -> list[Finding]:
     """P(5) = (3.5, 8, 0) which is the plane z = 0: the point's z is 0."""
     out = []
     point = None
-    for part in line.parts:
+    parts = line.parts
+    for n, part in enumerate(parts):
         if not isinstance(part, Chain):
             continue
         value = evaluate(line, part.members[-1], state)[0]
-        if part.label is not None and part.label.name in AXES and point is not None:
-            if not isinstance(value, Vec3) and not value.free_symbols:
+        if part.label is not None and part.label.name in AXES:
+            at = _said_at(line, parts[n + 1 : n + 3], state)  # 'y = 10, at (4.5, 10, −2)'
+            if at is not None:
+                point = at
+            if point is not None and not isinstance(value, Vec3) and not value.free_symbols:
                 i = AXES.index(part.label.name)
                 if sign(simplest(point[i] - value)) != 0:
                     out.append(
@@ -179,6 +183,17 @@ def on_faces(line: Line, state: State) -> list[Finding]:
         elif isinstance(value, Vec3) and not any(c.free_symbols for c in value):
             point = None if state.restates(value) else value  # "along (1, −1, 0) off y = 0"
     return out
+
+
+def _said_at(line: Line, after: tuple, state: State) -> Vec3 | None:
+    """The point a face goes with when the words after it are 'at' and a point, as the answer
+    reader pairs them (``parse.answers.with_points``): the point after it, not the one before."""
+    if len(after) != 2 or isinstance(after[0], Chain) or not isinstance(after[1], Chain):
+        return None
+    if after[0].words != ("at",):  # "y = 10, at (…)", not "… meet at (…)"
+        return None
+    value = evaluate(line, after[1].members[-1], state)[0]
+    return value if isinstance(value, Vec3) and not any(c.free_symbols for c in value) else None
 
 
 def facing(line: Line, roles: dict[int, str], state: State) -> list[Finding]:

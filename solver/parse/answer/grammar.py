@@ -149,8 +149,12 @@ def _outside(pieces: list[Piece], text: str) -> list[Piece]:
         if not before:
             continue
         point = out[before[-1]]
-        if OUTSIDE_LEAD.fullmatch(text, point.column + len(point.text), m.start()):
+        end = point.column + len(point.text)
+        if OUTSIDE_LEAD.fullmatch(text, end, m.start()):
             out[before[-1]] = replace(point, label="outside")
+            for k, p in enumerate(out):  # its own t: "(…), when t = 7, which is outside"
+                if p.kind == "number" and end <= p.column < m.start():
+                    out[k] = replace(p, label="outside")
             said.append(Piece("word", "miss", m.group(0), m.start()))
     rest = [p for p in out if p.kind in ("point", "number", "word") and p.label != "outside"]
     return out + said[:1] if said and not rest else out

@@ -114,8 +114,12 @@ REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)
 OUTSIDE = re.compile(
     r"(?i)\boutside (?:of )?(?:the )?(?:box|cube|cuboid|triangle|sphere|ball|cylinder)\b"
 )
-#: what may stand between a point and the words saying it is outside: "(…) which is outside"
-OUTSIDE_LEAD = re.compile(r"(?i)[\s,]*(?:(?:which|that|it)\s+)?(?:is|lies|are)?\s*")
+#: what may stand between a point and the words saying it is outside: "(…) which is outside",
+#: "(…), when t = 7, which is outside" (the notes' own way: that t is the outside point's too)
+OUTSIDE_LEAD = re.compile(
+    r"(?i)[\s,]*(?:(?:when|at|for)\s+t\s*=\s*[^,;()]+,)?[\s,]*(?:(?:which|that|it)\s+)?"
+    r"(?:is|lies|are)?\s*"
+)
 #: a word after a reason that starts the verdict again: 'n·v > 0 so behind'
 CONCLUSION = re.compile(r"(?i)(?<![\w])(so|hence|therefore|thus|meaning|∴|⇒|=>)(?![\w])")
 #: a segment that is working, not an answer: an inequality or a dot product such as n·v

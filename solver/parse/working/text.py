@@ -16,14 +16,14 @@ from dataclasses import dataclass
 from typing import Any
 
 from ...words import wording
-from ..answers import side_dashes
+from ..answers import MARKDOWN, side_dashes
 from ..letters import parameter_of, respelled
 
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
 _APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway
 _FACE_WORD = re.compile(r"\b([xyz])[-‐‑–](?=[a-z])")  # x-plane, y-value, z-component
 #: a full stop after a word, a bracket or the notes' '$ .' (spaces before it)
-_STOP = re.compile(r"(?<=[A-Za-z)\]$])\s*\.(?=\s|$)")
+_STOP = re.compile(r"(?<=[A-Za-z)\]$])\s*\.(?=\s|$|[}$])")
 _PM = "±∓"
 _NOT = re.compile(r"n['’]t\b")
 _POSSESSIVE = re.compile(r"(?<=[A-Za-z])['’]s\b|(?<=[a-z]s)['’](?=\s|[,;:.)]|$)")  # ray's, rays'
@@ -33,6 +33,10 @@ _P_OF_T = re.compile(r"(?<=\bP\()\s*t\s*=(?!=)")
 #: a point by its coordinates in brackets, (x = 5/3, y = 0, z = -4/3): read as (5/3, 0, -4/3)
 _NAMED_POINT = re.compile(r"\(\s*[xX]\s*=[^,()=]+,\s*[yY]\s*=[^,()=]+,\s*[zZ]\s*=[^,()=]+\)")
 _ASCII_PM = {"+/-": "±  ", "-/+": "∓  "}  # --plain prints ± as +/-
+#: a LaTeX row break that starts another step (``\\begin{aligned} … \\\\ 3t &= 2``): read as ';'; a
+#: row that goes on (``\\\\ &= 3``) or a matrix's row is left to the front end
+_ROW = re.compile(r"\\\\(?!\s*&)")
+_MATRIX = re.compile(r"\\begin\{[a-zA-Z]*matrix\*?\}.*?(?:\\end\{[a-zA-Z]*matrix\*?\}|$)")
 
 
 @dataclass(frozen=True)
@@ -67,6 +71,10 @@ def prepare(line: str) -> Prepared:
     for ascii_pm, pm in _ASCII_PM.items():
         line = line.replace(ascii_pm, pm)
     line = respelled(line, _parameter(line))  # 3λ = 2, s = 2/3: the notes' t, column for column
+    line = MARKDOWN.sub(lambda m: " " * len(m[0]), line)
+    if "\\\\" in line:
+        kept = [m.span() for m in _MATRIX.finditer(line)]
+        line = _ROW.sub(lambda m: m[0] if any(a <= m.start() < b for a, b in kept) else "; ", line)
     chars = list(line)
     text = line
     for i, c in enumerate(text):
