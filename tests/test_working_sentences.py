@@ -294,3 +294,16 @@ def test_a_role_at_the_end_of_a_line_goes_to_the_next_lines_point():
         "(5, 11, -3) is on the line (at t = 8) but is not where it meets the box: that is at (7/2, 8, 0) and (9/2, 10, −2)."
     )
     assert check.answer_text == "enters (7/2, 8, 0), leaves (5, 11, -3)"
+
+
+def test_a_triangles_normal_the_other_way_is_named_not_a_crash():
+    """n = (16, 0, 16) for a triangle whose (B − A) × (C − A) is (−16, 0, −16): the sentence had
+    the triangle's plane equation to show, which it has none of ('internal error (TypeError)'
+    in --working, the tutor and a whole --batch)."""
+    report = check_exercise_working("practice-triangle-notes-s5-1", "n = (16, 0, 16)")
+    (line,) = report.lines
+    assert (line.verdict, line.why()) == (
+        "wrong",
+        "(16, 0, 16) points the other way: the normal is n = (B − A) × (C − A) = (−16, 0, −16),"
+        " the corners taken in their order, and the front is the side it points to.",
+    )

@@ -157,7 +157,8 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
     if facts.sphere is not None:
         return _named("n", given, state, "normal")
     if facts.sided and multiple_of(value, raw, "any"):
-        return [wrong("n-reversed", "normal", given=given.text, normal=raw, plane=facts.plane)]
+        key = "n-reversed" if facts.plane is not None else "n-reversed-corners"  # a triangle
+        return [wrong(key, "normal", given=given.text, normal=raw, plane=facts.plane)]
     if facts.plane is not None:
         return [wrong("n-plane", "normal", given=given.text, normal=raw, plane=facts.plane)]
     return []
