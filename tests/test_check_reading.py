@@ -171,3 +171,25 @@ def test_a_refusal_names_only_what_was_typed(text):
         quoted = err.message.split("'")[1::2]
         assert all(all(c in text for c in q) for q in quoted), err.message
         assert err.text == text
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text"),
+    [
+        ("reflect-example", "The reflected ray is in the direction (1/√6, -1/√6, 2/√6)"),
+        ("reflect-example", "R points in the direction (1/√6, -1/√6, 2/√6)"),
+        ("reflect-exercise", "the reflected ray goes in the direction (1/10, -1/√2, 7/10)"),
+        (
+            "reflect-sphere-example-1",
+            "hits at (4, 0, 0); the reflected ray is in the direction (1/√3, -1/√3, -1/√3)",
+        ),
+        ("sphere-exercise-i", "the ray starts in the sphere and meets it at (2.5, 2.5, 2)"),
+        ("sphere-example", "in at (-2, 1, 0), out at (-1, 2, 0)"),
+        ("box-exercise", "goes into the box at (5, 4, 3) and out at (2, 1, 0)"),
+    ],
+)
+def test_in_labels_an_entry_only_when_it_says_one(exercise, text):
+    """'in the direction (…)' and 'starts in the sphere and meets it at (…)' name no entry (the
+    notes' own 'the reflected ray is in the direction …' scored 0: its R was taken as an entry)."""
+    verdict = check_exercise(exercise, text)
+    assert (verdict.score, verdict.codes) == (1, [])

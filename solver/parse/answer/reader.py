@@ -19,6 +19,7 @@ from .vocabulary import (
     LABELS,
     LATER,
     MEANINGS,
+    NOT_AN_ENTRY,
     PARTS,
     T_INDEX,
     THEN,
@@ -113,7 +114,12 @@ def _relabel(pieces: list[Piece], values: list[tuple[int, str | None]], gaps) ->
 
 
 def _label_words(words: list[str]) -> list[tuple[int, str]]:
-    return [(k, part) for k, w in enumerate(words) for part, ws in LABEL_WORDS.items() if w in ws]
+    return [
+        (k, part)
+        for k, w in enumerate(words)
+        for part, ws in LABEL_WORDS.items()
+        if w in ws and not (w in ("in", "into") and NOT_AN_ENTRY & set(words[k + 1 :]))
+    ]
 
 
 def _ahead(words: list[str], after_value: bool) -> str | None:

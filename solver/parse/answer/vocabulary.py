@@ -50,6 +50,10 @@ LABEL_WORDS = {
 }
 #: label words that label only the value after them (``(5/3, 0, -4/3) in front`` is no entry)
 AHEAD_ONLY = {"in", "into", "out"}
+#: words after 'in' that make it no entry: 'in the direction (…)', 'starts in the sphere and
+#: meets it at (…)' (the notes' 'the reflected ray is in the direction …')
+NOT_AN_ENTRY = {"direction", "directions", "and", "but", "so", "then", "meets", "meet", "hits"}
+NOT_AN_ENTRY |= {"hit", "touches", "leaves", "exits", "is", "lies", "along", "of"}
 #: words after a label word that say it labels the value before them: '(…) first, then (…)'
 THEN = {"then", "and", "second", "next", "later", "afterwards", "after"}
 #: words after a value that say it is not the first: '(…) first (…) second'
