@@ -307,3 +307,18 @@ def test_a_triangles_normal_the_other_way_is_named_not_a_crash():
         "(16, 0, 16) points the other way: the normal is n = (B − A) × (C − A) = (−16, 0, −16),"
         " the corners taken in their order, and the front is the side it points to.",
     )
+
+
+def test_a_met_point_said_outside_a_shape_with_no_inside_is_wrong():
+    """'(1, 4, 1), which is outside the triangle' where the ray meets the triangle at (1, 4, 1)
+    was a note (only a box or a sphere had a where): a point the ray meets is on the shape."""
+    report = check_exercise_working(
+        "practice-triangle-notes-s5-1", "(1, 4, 1), which is outside the triangle"
+    )
+    (line,) = report.lines
+    assert (line.verdict, line.why()) == (
+        "wrong",
+        "(1, 4, 1) is on the triangle: the ray meets it there.",
+    )
+    said_on = check_exercise_working("practice-triangle-notes-s5-1", "(1, 4, 1) is on the triangle")
+    assert [c.verdict for c in said_on.lines] == ["follows"]

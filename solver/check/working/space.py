@@ -148,8 +148,8 @@ def location(where: str, line: Line, clause: Line, state: State, word: str) -> F
     if not isinstance(point, Vec3):
         return right("note", "location")
     actual = S.where(point, facts)
-    if actual is None:
-        return right("note", "location")
+    if actual is None or (facts.box is None and facts.sphere is None and where != "outside"):
+        return right("note", "location")  # of another shape only 'outside' is judged: met there
     ok = (
         where == actual
         or (where == "on" and actual in ("on", "edge", "corner"))
@@ -157,6 +157,8 @@ def location(where: str, line: Line, clause: Line, state: State, word: str) -> F
     )
     if ok:
         return right("follows-true", "location")
+    if facts.box is None and facts.sphere is None:  # met there: on the shape, whatever it is
+        return wrong("location-shape-on", "location", point=point, shape=facts.noun)
     shape = "" if facts.box is not None else "sphere-"  # the words name the object's shape
     return wrong(f"location-{shape}{actual}", "location", point=point)
 

@@ -208,7 +208,8 @@ def restated(chain: Chain, line: Line, state: State) -> bool:
 
 
 def where(point: Vec3, facts: Any) -> str | None:
-    """Where a point is on the box or the sphere: inside, outside, on a face, an edge, a corner."""
+    """Where a point is on the box or the sphere: inside, outside, on a face, an edge, a corner;
+    on any other shape, 'on' where the ray meets it (else None: not judged)."""
     if facts.box is not None:  # the faces it lies on, as the box decides them
         if not facts.box.contains(point):
             return "outside"
@@ -217,7 +218,14 @@ def where(point: Vec3, facts: Any) -> str | None:
     if facts.sphere is not None:
         s = sign(simplest(facts.sphere.value_at(point)))
         return "inside" if s < 0 else "outside" if s > 0 else "on"
+    found = facts.crossings  # any other shape: a point where the ray meets it is on it
+    if found is not None and any(_same(c.point, point) for c in found if c.point is not None):
+        return "on"
     return None
+
+
+def _same(a: Vec3, b: Vec3) -> bool:
+    return all(sign(simplest(x - y)) == 0 for x, y in zip(a, b, strict=True))
 
 
 def said_point(number: int, state: State) -> Stated:
