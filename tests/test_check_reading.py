@@ -193,3 +193,44 @@ def test_in_labels_an_entry_only_when_it_says_one(exercise, text):
     notes' own 'the reflected ray is in the direction …' scored 0: its R was taken as an entry)."""
     verdict = check_exercise(exercise, text)
     assert (verdict.score, verdict.codes) == (1, [])
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text"),
+    [
+        ("sphere-exercise-ii", "no real roots"),
+        ("sphere-exercise-ii", "the discriminant is negative so no intersection"),
+        ("sphere-exercise-ii", "the roots are complex, so it misses"),
+        ("sphere-example", "the roots are t = 1 and t = 2"),
+        (
+            "practice-reflect-notes-s4-1",
+            "the reflected ray travels along R = (3/(5√2), −4/(5√2), 1/√2)",
+        ),
+        (
+            "practice-reflect-sphere-notes-s9-2",
+            "the beam hits the sphere at (3, 0, 0) (t = 1) and is reflected along R = (2/3, −2/3, −1/3)",
+        ),
+    ],
+)
+def test_the_words_of_a_miss_and_of_raysolves_own_key_are_read(exercise, text):
+    """A miss said by its roots or its discriminant, and the answer key's own sentences
+    ('travels along R = …', 'the beam hits …'), were refused as unknown words."""
+    verdict = check_exercise(exercise, text)
+    assert (verdict.score, verdict.codes) == (1, [])
+    if exercise == "sphere-exercise-ii":
+        assert check_exercise("sphere-example", text).score == 0
+
+
+def test_a_face_named_as_the_plane_it_lies_in():
+    """'it hits the plane y = 0 at (1, 0, −1)', the notes' words for a face, was refused ('the
+    answer gives y = but not all three coordinates')."""
+    text = "hits the plane z = 0 at (3.5, 8, 0), then the plane y = 10 at (4.5, 10, -2)"
+    assert [(f.axis, f.at, f.point) for _, f in faces(text)] == [
+        ("z", 0, Vec3(R(7, 2), 8, 0)),
+        ("y", 10, Vec3(R(9, 2), 10, -2)),
+    ]
+    assert check_exercise("box-example-2", text).score == 1
+    outside = (
+        "enters (5,4,3) leaves (2,1,0); it hits the plane y = 0 at (1, 0, -1), outside the box"
+    )
+    assert check_exercise("box-exercise", outside).score == 1

@@ -40,9 +40,10 @@ _ORIGIN = re.compile(r"(?i)\b(?:the\s+)?origin\b(?!\s*[$(\[⟨<])")
 _ORIGIN_WORD = re.compile(r"(?i)\borigin\b(?=\s*[$(\[⟨<])")
 _SIDE_WORDS = "top|bottom|base|front|back|rear|left|right|near|far|upper|lower"
 _NUMBER = r"\$?\s*([-−+]?\s*[\d.·/√]+(?:\s*\\cdot\s*\d+)?)\s*\$?"
-#: 'on z = 0', 'at the face x = 5', 'through the plane y = 10'
+#: 'on z = 0', 'at the face x = 5', 'through the plane y = 10', 'hits the plane y = 0 at (…)'
 _FACE_EQUATION = re.compile(
-    r"(?i)\b(?:on|at|through|via|in|onto)\s+(?:the\s+)?(?:(?:face|plane|side)\s+)?\$?\s*([xyz])\s*=\s*"
+    r"(?i)\b(?:(?:on|at|through|via|in|onto)\s+(?:the\s+)?(?:(?:face|plane|side)\s+)?"
+    r"|(?:the\s+)?(?:face|plane|side)\s+)\$?\s*([xyz])\s*=\s*"
     + _NUMBER
     + r"(?=\s*(?:[,;)]|\s(?:and|then|at|when|where|so|which)\b|\Z))"
 )

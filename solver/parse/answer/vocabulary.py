@@ -73,7 +73,7 @@ MEANINGS = {
     "parallel": {"parallel"},
     # the weakest claim: it meets the shape somewhere (dropped beside any other claim or point)
     "meet": {"meets", "meet", "met", "hits", "hit", "intersects", "intersect", "intersection"}
-    | {"intersections", "reaches"},
+    | {"intersections", "reaches", "roots", "root"},  # 'no real roots': no point of meeting
 }
 #: the words of the side a plane (or a triangle) is hit from, as an answer's pieces hold them
 SIDES = ("front", "behind")
@@ -109,7 +109,8 @@ _FILLER = """a an the at it its ray line hits hit meets meet and intersects inte
     mirror vector surface second again by comes coming goes passes through all hence t p r n l v q
     x y z unit or therefore thus which this that these must will would be been can could just
     firsts outside inside positive negative π ω answer solution hence we find found gives
-    next later afterwards after start starts started starting begins"""
+    next later afterwards after start starts started starting begins real discriminant beam
+    travels travel travelling traveling along light complex imaginary"""
 FILLER = set(_FILLER.split())
 #: words that start a reason, which runs to the next top-level ',' or ';' and is not marked
 REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)(?![\w])")
