@@ -7,6 +7,7 @@ import pytest
 import sympy as sp
 from typer.testing import CliRunner
 
+from solver.check import check_exercise
 from solver.cli.app import app
 from solver.core.vector import Vec3
 from solver.errors import ParseError
@@ -80,6 +81,31 @@ def test_faces_named_in_a_box_answer_are_read_with_their_points():
 
 
 @pytest.mark.parametrize(
+    "text",
+    [
+        "enters through z=0 at (3.5,8,0) and exits through y=10 at (4.5,10,-2)",
+        "enters the z = 0 face at (7/2, 8, 0), leaves through the y = 10 face at (9/2, 10, -2)",
+        "enters (3.5, 8, 0) on the z = 0 face, leaves (4.5, 10, -2) on the y = 10 plane",
+        "enters (3.5, 8, 0) on z = 0 at t = 5, leaves (4.5, 10, -2) on y = 10 at t = 7",
+        "enters on the front z-plane at (3.5, 8, 0), leaves on the top y-plane at (4.5, 10, -2)",
+    ],
+)
+def test_a_face_goes_with_the_point_said_at_it(text):
+    """A face followed by 'at (…)' goes with that point, whatever word names it ('through y = 10
+    at (4.5, 10, -2)' was paired with the point before it, and marked the wrong face)."""
+    entry, exit_ = Vec3(R(7, 2), 8, 0), Vec3(R(9, 2), 10, -2)
+    assert [(label, f.axis, f.point) for label, f in faces(text)] == [
+        ("entry", "z", entry),
+        ("exit", "y", exit_),
+    ]
+    verdict = check_exercise("box-example-2", text)
+    assert (verdict.score, verdict.codes) == (1, [])
+    swapped = text.replace("z", "Z").replace("y", "z").replace("Z", "y")
+    wrong = check_exercise("box-example-2", swapped)
+    assert (wrong.score, wrong.codes) == (R(1, 2), ["wrong-side"])
+
+
+@pytest.mark.parametrize(
     ("exercise", "answer"),
     [
         ("box-example-2", "enters (3.5, 8, 0) on z = 0, leaves (4.5, 10, -2) on y = 10"),
@@ -145,3 +171,66 @@ def test_a_refusal_names_only_what_was_typed(text):
         quoted = err.message.split("'")[1::2]
         assert all(all(c in text for c in q) for q in quoted), err.message
         assert err.text == text
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text"),
+    [
+        ("reflect-example", "The reflected ray is in the direction (1/√6, -1/√6, 2/√6)"),
+        ("reflect-example", "R points in the direction (1/√6, -1/√6, 2/√6)"),
+        ("reflect-exercise", "the reflected ray goes in the direction (1/10, -1/√2, 7/10)"),
+        (
+            "reflect-sphere-example-1",
+            "hits at (4, 0, 0); the reflected ray is in the direction (1/√3, -1/√3, -1/√3)",
+        ),
+        ("sphere-exercise-i", "the ray starts in the sphere and meets it at (2.5, 2.5, 2)"),
+        ("sphere-example", "in at (-2, 1, 0), out at (-1, 2, 0)"),
+        ("box-exercise", "goes into the box at (5, 4, 3) and out at (2, 1, 0)"),
+    ],
+)
+def test_in_labels_an_entry_only_when_it_says_one(exercise, text):
+    """'in the direction (…)' and 'starts in the sphere and meets it at (…)' name no entry (the
+    notes' own 'the reflected ray is in the direction …' scored 0: its R was taken as an entry)."""
+    verdict = check_exercise(exercise, text)
+    assert (verdict.score, verdict.codes) == (1, [])
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text"),
+    [
+        ("sphere-exercise-ii", "no real roots"),
+        ("sphere-exercise-ii", "the discriminant is negative so no intersection"),
+        ("sphere-exercise-ii", "the roots are complex, so it misses"),
+        ("sphere-example", "the roots are t = 1 and t = 2"),
+        (
+            "practice-reflect-notes-s4-1",
+            "the reflected ray travels along R = (3/(5√2), −4/(5√2), 1/√2)",
+        ),
+        (
+            "practice-reflect-sphere-notes-s9-2",
+            "the beam hits the sphere at (3, 0, 0) (t = 1) and is reflected along R = (2/3, −2/3, −1/3)",
+        ),
+    ],
+)
+def test_the_words_of_a_miss_and_of_raysolves_own_key_are_read(exercise, text):
+    """A miss said by its roots or its discriminant, and the answer key's own sentences
+    ('travels along R = …', 'the beam hits …'), were refused as unknown words."""
+    verdict = check_exercise(exercise, text)
+    assert (verdict.score, verdict.codes) == (1, [])
+    if exercise == "sphere-exercise-ii":
+        assert check_exercise("sphere-example", text).score == 0
+
+
+def test_a_face_named_as_the_plane_it_lies_in():
+    """'it hits the plane y = 0 at (1, 0, −1)', the notes' words for a face, was refused ('the
+    answer gives y = but not all three coordinates')."""
+    text = "hits the plane z = 0 at (3.5, 8, 0), then the plane y = 10 at (4.5, 10, -2)"
+    assert [(f.axis, f.at, f.point) for _, f in faces(text)] == [
+        ("z", 0, Vec3(R(7, 2), 8, 0)),
+        ("y", 10, Vec3(R(9, 2), 10, -2)),
+    ]
+    assert check_exercise("box-example-2", text).score == 1
+    outside = (
+        "enters (5,4,3) leaves (2,1,0); it hits the plane y = 0 at (1, 0, -1), outside the box"
+    )
+    assert check_exercise("box-exercise", outside).score == 1

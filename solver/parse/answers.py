@@ -23,7 +23,15 @@ from ..errors import RaysolveError
 from ..record import frozen
 from .front import ANGLE
 
-_BOLD = re.compile(r"\*\*|__")
+#: Markdown's emphasis (``**towards the light**``, ``*Solution:*``: a '*' at a word's start
+#: after a space, or at its end before one), a list's bullet with the notes' numeral
+#: (``- ii The ray …``: a '-' then a word, never a minus sign before maths), the
+#: abbreviations i.e. and e.g.: blanked by the answer and the working readers, none is maths
+MARKDOWN = re.compile(
+    r"\*\*|__|(?:^|(?<=\s))\*(?=[A-Za-z])|(?<=[A-Za-z:.!?])\*(?=\s|$|[,;.])"
+    r"|^\s*(?:•|-(?=\s+(?:i{1,3}\s+)?[A-Za-z]{2}))\s*(?:i{1,3}\s+(?=[A-Za-z]{2}))?"
+    r"|\b(?:i\.e|e\.g)\.,?"
+)
 #: a dash between a point and its side, '(5/3, 0, -4/3) - back': a separator, as a comma is
 _SIDE_DASH = re.compile(r"(?<=[)\]])\s*([-–—])(?=\s*(?:front|back|behind|from)\b)", re.IGNORECASE)
 _STOP = re.compile(r"(?<![\d])[.!?](?=[\s$]|\Z)|[.!?]+(?=\s*\Z)")
@@ -32,12 +40,21 @@ _ORIGIN = re.compile(r"(?i)\b(?:the\s+)?origin\b(?!\s*[$(\[⟨<])")
 _ORIGIN_WORD = re.compile(r"(?i)\borigin\b(?=\s*[$(\[⟨<])")
 _SIDE_WORDS = "top|bottom|base|front|back|rear|left|right|near|far|upper|lower"
 _NUMBER = r"\$?\s*([-−+]?\s*[\d.·/√]+(?:\s*\\cdot\s*\d+)?)\s*\$?"
-#: 'on z = 0', 'at the face x = 5', 'through the plane y = 10'
+#: 'on z = 0', 'at the face x = 5', 'through the plane y = 10', 'hits the plane y = 0 at (…)'
 _FACE_EQUATION = re.compile(
-    r"(?i)\b(?:on|at|through|via|in|onto)\s+(?:the\s+)?(?:(?:face|plane|side)\s+)?\$?\s*([xyz])\s*=\s*"
+    r"(?i)\b(?:(?:on|at|through|via|in|onto)\s+(?:the\s+)?(?:(?:face|plane|side)\s+)?"
+    r"|(?:the\s+)?(?:face|plane|side)\s+)\$?\s*([xyz])\s*=\s*"
     + _NUMBER
     + r"(?=\s*(?:[,;)]|\s(?:and|then|at|when|where|so|which)\b|\Z))"
 )
+#: 'the z = 0 face', 'through y = 10 face': the equation before the word
+_FACE_EQUATION_FIRST = re.compile(
+    r"(?i)\b(?:(?:on|at|through|via|in|onto)\s+)?(?:the\s+)?\$?\s*([xyz])\s*=\s*"
+    + _NUMBER
+    + r"\s*(?:face|plane|side)\b"
+)
+#: a point that follows the face it goes with: 'through y = 10 at (4.5, 10, -2)'
+_AT_POINT = re.compile(r"\s*,?\s*at\s*\$?\s*[(\[⟨<]")
 #: 'the top y-plane', 'the front z-plane, z = 0,', 'the right side x-plane'
 _FACE_NAMED = re.compile(
     r"(?i)\b(?:(?:on|at|through|via|in|onto)\s+)?(?:the\s+)?(?:((?:"
@@ -74,6 +91,8 @@ class Aside:
     text: str
     column: int
     face: Face | None = None
+    #: whether the point it goes with follows it ('… at (4.5, 10, -2)'), whatever its words
+    after: bool = False
 
 
 def _blank(chars: list[str], start: int, end: int) -> None:
@@ -96,25 +115,28 @@ def plain_answer(text: str) -> tuple[str, tuple[Aside, ...]]:
         return text, ()
     chars = list(text)
     asides: list[Aside] = []
-    for m in _BOLD.finditer(text):
+    for m in MARKDOWN.finditer(text):
         _blank(chars, m.start(), m.end())
     if "$" in text:  # an answer's $ only ever delimits LaTeX
         chars = [" " if c == "$" else c for c in chars]
     text = "".join(chars)
-    for m in _FACE_EQUATION.finditer(text):
-        at = _number(m.group(2))
-        if at is not None:
-            face = Face(m.group(1).lower(), at, "")
-            asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), face))
-            _blank(chars, m.start(), m.end())
-    text = "".join(chars)
+    for pattern in (_FACE_EQUATION_FIRST, _FACE_EQUATION):
+        for m in pattern.finditer(text):
+            at = _number(m.group(2))
+            if at is not None:
+                face = Face(m.group(1).lower(), at, "")
+                after = _AT_POINT.match(text, m.end()) is not None
+                asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), face, after))
+                _blank(chars, m.start(), m.end())
+        text = "".join(chars)
     for m in _FACE_NAMED.finditer(text):
         word = " ".join((m.group(1) or "").lower().split())
         at = _number(m.group(4)) if m.group(4) else None
         axis = m.group(2).lower()
         if m.group(3) and m.group(3).lower() != axis:
             continue
-        asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), Face(axis, at, word)))
+        face, after = Face(axis, at, word), _AT_POINT.match(text, m.end()) is not None
+        asides.append(Aside("face", m.group(0).rstrip(" ,;"), m.start(), face, after))
         _blank(chars, m.start(), m.end())
     text = "".join(chars)
     for m in _ORIGIN.finditer(text):
@@ -201,7 +223,7 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
             inner = text[start + 1 : i]
             if stack:
                 continue
-            if text[start] in "[{" and "(" in inner:
+            if text[start] in "[{" and "(" in inner and not _latex_group(text, start):
                 chars[start] = chars[i] = " "
             elif text[start] == "(" and not text[start - 1 : start].isalnum() and _named(inner):
                 chars[start] = chars[i] = " "  # (x = 1, y = 0, z = 2), (t = 1): as unbracketed
@@ -209,6 +231,14 @@ def _separators(text: str, chars: list[str], asides: list[Aside]) -> str:
                 asides.append(Aside("aside", text[start : i + 1], start))
                 _blank(chars, start, i + 1)
     return "".join(chars)
+
+
+def _latex_group(text: str, start: int) -> bool:
+    """Whether the brace at ``start`` is a LaTeX command's group (``\\frac{(4, 0, 0)}{4}``,
+    after a command's name or another group), not a set of points."""
+    return (
+        text[start] == "{" and start > 0 and (text[start - 1].isalpha() or text[start - 1] == "}")
+    )
 
 
 #: one value named as an answer names it: a coordinate or t, then '='
@@ -260,7 +290,8 @@ def with_points(asides: tuple[Aside, ...], points: list[tuple[int, Vec3]]) -> tu
         before = [v for col, v in points if col < aside.column]
         after = [v for col, v in points if col > aside.column]
         where = aside.text.lstrip().lower().startswith(("on", "at", "through", "via", "in"))
+        where = where and not aside.after
         point = (before[-1:] or after[:1]) if where else (after[:1] or before[-1:])
         face = Face(aside.face.axis, aside.face.at, aside.face.word, point[0] if point else None)
-        out.append(Aside(aside.kind, aside.text, aside.column, face))
+        out.append(Aside(aside.kind, aside.text, aside.column, face, aside.after))
     return tuple(out)

@@ -33,6 +33,8 @@ def said_answer(text: str, how: str) -> Answer | None:
     """The answer the working's last line ``text`` gives, read by the answer reader; None when
     it is maths the reader cannot read, or holds no point or t of its own (then the working's
     own claims are its answer): a side or a word alone leans on the lines before it."""
+    if "\\\\" in text:  # rows of LaTeX (an aligned block): steps, each judged as a line's
+        return None
     try:
         answer = parse_answer(text, how)
     except (ValueError, TypeError):  # ParseError: maths, or words the answer reader has not

@@ -50,6 +50,10 @@ LABEL_WORDS = {
 }
 #: label words that label only the value after them (``(5/3, 0, -4/3) in front`` is no entry)
 AHEAD_ONLY = {"in", "into", "out"}
+#: words after 'in' that make it no entry: 'in the direction (…)', 'starts in the sphere and
+#: meets it at (…)' (the notes' 'the reflected ray is in the direction …')
+NOT_AN_ENTRY = {"direction", "directions", "and", "but", "so", "then", "meets", "meet", "hits"}
+NOT_AN_ENTRY |= {"hit", "touches", "leaves", "exits", "is", "lies", "along", "of"}
 #: words after a label word that say it labels the value before them: '(…) first, then (…)'
 THEN = {"then", "and", "second", "next", "later", "afterwards", "after"}
 #: words after a value that say it is not the first: '(…) first (…) second'
@@ -69,7 +73,7 @@ MEANINGS = {
     "parallel": {"parallel"},
     # the weakest claim: it meets the shape somewhere (dropped beside any other claim or point)
     "meet": {"meets", "meet", "met", "hits", "hit", "intersects", "intersect", "intersection"}
-    | {"intersections", "reaches"},
+    | {"intersections", "reaches", "roots", "root"},  # 'no real roots': no point of meeting
 }
 #: the words of the side a plane (or a triangle) is hit from, as an answer's pieces hold them
 SIDES = ("front", "behind")
@@ -105,7 +109,8 @@ _FILLER = """a an the at it its ray line hits hit meets meet and intersects inte
     mirror vector surface second again by comes coming goes passes through all hence t p r n l v q
     x y z unit or therefore thus which this that these must will would be been can could just
     firsts outside inside positive negative π ω answer solution hence we find found gives
-    next later afterwards after start starts started starting begins"""
+    next later afterwards after start starts started starting begins real discriminant beam
+    travels travel travelling traveling along light complex imaginary"""
 FILLER = set(_FILLER.split())
 #: words that start a reason, which runs to the next top-level ',' or ';' and is not marked
 REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)(?![\w])")
@@ -114,8 +119,12 @@ REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)
 OUTSIDE = re.compile(
     r"(?i)\boutside (?:of )?(?:the )?(?:box|cube|cuboid|triangle|sphere|ball|cylinder)\b"
 )
-#: what may stand between a point and the words saying it is outside: "(…) which is outside"
-OUTSIDE_LEAD = re.compile(r"(?i)[\s,]*(?:(?:which|that|it)\s+)?(?:is|lies|are)?\s*")
+#: what may stand between a point and the words saying it is outside: "(…) which is outside",
+#: "(…), when t = 7, which is outside" (the notes' own way: that t is the outside point's too)
+OUTSIDE_LEAD = re.compile(
+    r"(?i)[\s,]*(?:(?:when|at|for)\s+t\s*=\s*[^,;()]+,)?[\s,]*(?:(?:which|that|it)\s+)?"
+    r"(?:is|lies|are)?\s*"
+)
 #: a word after a reason that starts the verdict again: 'n·v > 0 so behind'
 CONCLUSION = re.compile(r"(?i)(?<![\w])(so|hence|therefore|thus|meaning|∴|⇒|=>)(?![\w])")
 #: a segment that is working, not an answer: an inequality or a dot product such as n·v

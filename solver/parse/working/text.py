@@ -16,13 +16,14 @@ from dataclasses import dataclass
 from typing import Any
 
 from ...words import wording
-from ..answers import side_dashes
+from ..answers import MARKDOWN, side_dashes
 from ..letters import parameter_of, respelled
 
 _ARROWS = "∴∵⇒⟹→⟶"  # therefore, because, implies: each ends the step before it (as ';')
 _APPROX = "≈≃≅"  # read as '=': a decimal is judged by its digits anyway
 _FACE_WORD = re.compile(r"\b([xyz])[-‐‑–](?=[a-z])")  # x-plane, y-value, z-component
-_STOP = re.compile(r"(?<=[A-Za-z)\]])\.(?=\s|$)")  # a full stop after a word or a bracket
+#: a full stop after a word, a bracket or the notes' '$ .' (spaces before it)
+_STOP = re.compile(r"(?<=[A-Za-z)\]$])\s*\.(?=\s|$|[}$])")
 _PM = "±∓"
 _NOT = re.compile(r"n['’]t\b")
 _POSSESSIVE = re.compile(r"(?<=[A-Za-z])['’]s\b|(?<=[a-z]s)['’](?=\s|[,;:.)]|$)")  # ray's, rays'
@@ -32,6 +33,10 @@ _P_OF_T = re.compile(r"(?<=\bP\()\s*t\s*=(?!=)")
 #: a point by its coordinates in brackets, (x = 5/3, y = 0, z = -4/3): read as (5/3, 0, -4/3)
 _NAMED_POINT = re.compile(r"\(\s*[xX]\s*=[^,()=]+,\s*[yY]\s*=[^,()=]+,\s*[zZ]\s*=[^,()=]+\)")
 _ASCII_PM = {"+/-": "±  ", "-/+": "∓  "}  # --plain prints ± as +/-
+#: a LaTeX row break that starts another step (``\\begin{aligned} … \\\\ 3t &= 2``): read as ';'; a
+#: row that goes on (``\\\\ &= 3``) or a matrix's row is left to the front end
+_ROW = re.compile(r"\\\\(?!\s*&)")
+_MATRIX = re.compile(r"\\begin\{[a-zA-Z]*matrix\*?\}.*?(?:\\end\{[a-zA-Z]*matrix\*?\}|$)")
 
 
 @dataclass(frozen=True)
@@ -57,7 +62,7 @@ class BarError(ValueError):
 
 #: a set of points in braces, {(−2, 1, 0), (−1, 2, 0)}: its points, as the answer reader
 #: reads them (the braces become spaces, column for column)
-_POINT_SET = re.compile(r"\{(\s*[(\[][^{}]*[)\]]\s*)\}")
+_POINT_SET = re.compile(r"(?<![A-Za-z}])\{(\s*[(\[][^{}]*[)\]]\s*)\}")  # not \\frac{(…)}
 
 
 def prepare(line: str) -> Prepared:
@@ -66,6 +71,10 @@ def prepare(line: str) -> Prepared:
     for ascii_pm, pm in _ASCII_PM.items():
         line = line.replace(ascii_pm, pm)
     line = respelled(line, _parameter(line))  # 3λ = 2, s = 2/3: the notes' t, column for column
+    line = MARKDOWN.sub(lambda m: " " * len(m[0]), line)
+    if "\\\\" in line:
+        kept = [m.span() for m in _MATRIX.finditer(line)]
+        line = _ROW.sub(lambda m: m[0] if any(a <= m.start() < b for a, b in kept) else "; ", line)
     chars = list(line)
     text = line
     for i, c in enumerate(text):
@@ -80,14 +89,14 @@ def prepare(line: str) -> Prepared:
     text = text.replace("⊥", "_")  # v⊥, w⊥: the parts across a cylinder's axis (v_perp)
     text = _CROSS.sub("×", text)  # (B - A) x (C - A): --plain's cross product
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
-    text = _STOP.sub(" ", text)
+    text = _STOP.sub(lambda m: " " * len(m[0]), text)
     text = _P_OF_T.sub(lambda m: " " * len(m[0]), text)  # P(t = 2/3) is P(2/3)
     text = side_dashes(text)  # '(…) - back', as an answer reads it
     text = _POINT_SET.sub(lambda m: " " + m[1] + " ", text)  # {A, B}: the points A and B
     text = _NAMED_POINT.sub(
         lambda m: re.sub(r"[xyzXYZ]\s*=", lambda n: " " * len(n[0]), m[0]), text
     )
-    text, norms = _bars(text)
+    text, norms = _bars(text.replace("\\|", "||"))  # LaTeX's \|v\| is ||v||, column for column
     if not any(c in _PM for c in text):
         return Prepared((text,), norms)
     plus = text.replace("±", "+").replace("∓", "-")
