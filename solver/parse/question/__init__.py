@@ -33,6 +33,7 @@ from .found import (
 from .kinds import KINDS, Kind, Reading
 from .messages import QuestionError, say
 from .scan import Piece, scan, stray, words, words_as_maths
+from .worked import worked
 
 __all__ = ["KINDS", "MAX_LENGTH", "Kind", "QuestionError", "Reading", "clean", "read_question"]
 
@@ -53,12 +54,40 @@ def read_question(text: str) -> Reading:
     if not cleaned:
         raise QuestionError(say("empty"))
     letter = parameter_of(cleaned)  # (1, 0, 0) + λ(1, 0, −2): λ is the notes' t
-    cleaned = words_as_maths(respelled(cleaned, letter))
+    spelled = respelled(cleaned, letter)
+    question, working = worked(spelled)
+    if working:  # pasted with its worked solution: the question is the text before it
+        try:
+            return _read(text, question, letter, working)
+        except QuestionError:  # not a whole question without it: read as typed, as before
+            pass
+    return _read(text, spelled, letter, "")
+
+
+def _read(typed: str, spelled: str, letter: str, working: str) -> Reading:
+    """The reading of the question ``spelled`` (cleaned, its parameter written t), the notes
+    that say how it could have been read otherwise, ``working`` said as not read."""
+    cleaned = words_as_maths(spelled)
     reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
-    notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals_of(text))
+    decimals = [(a, b) for a, b in decimals_of(typed) if _holds(spelled, b.replace(".", "·"))]
+    notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals)
     if letter:
         notes += (("parameter", {"letter": letter}),)
-    return replace(reading, text=cleaned, notes=notes + reading.notes)
+    notes += reading.notes
+    if working:
+        notes += (("worked", {"working": _opening(working)}),)
+    return replace(reading, text=cleaned, notes=notes)
+
+
+def _holds(text: str, number: str) -> bool:
+    """Whether ``number`` stands in ``text`` as a number of its own (0·5, not the end of 10·5)."""
+    return re.search(rf"(?<![\d·]){re.escape(number)}(?![\d·])", text) is not None
+
+
+def _opening(working: str, most: int = 6) -> str:
+    """The first words of the text taken as a worked solution, as the reading line quotes them."""
+    said = working.split()
+    return " ".join(said[:most]) + ("…" if len(said) > most else "")
 
 
 def gather(text: str) -> list[Found]:
