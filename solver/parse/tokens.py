@@ -19,6 +19,7 @@ from .front import Plain, is_marked_up, plain
 from .lexeme import MAX_DEPTH, MAX_DIGITS, Token, quick_tokens
 from .lexeme import number as _number
 from .lookalike import CAPITAL_AXES, explain_char
+from .semicolons import semicolon_vectors
 
 MAX_LENGTH = 1000
 
@@ -69,6 +70,10 @@ def check_length(text: str) -> None:
 def tokenize(text: str) -> list[Token]:
     """Split ``text`` into tokens, ending with an ``end`` token. Raises ParseError/LimitError."""
     check_length(text)
+    return semicolon_vectors(_tokens(text), text)
+
+
+def _tokens(text: str) -> list[Token]:
     quick = quick_tokens(text)  # the commonest text: plain ASCII, read by one pattern
     if quick is not None:
         return quick

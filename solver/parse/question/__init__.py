@@ -17,9 +17,10 @@ from ...core.vector import Vec3
 from ...errors import LimitError
 from ...words import wording
 from ..letters import parameter_of, respelled
+from ..semicolons import decimal_commas
 from ..tokens import unexpected
 from .choose import choose
-from .clean import clean, decimals_of
+from .clean import clean, decimals_of, interval_domain
 from .found import (
     Found,
     RoleClash,
@@ -71,8 +72,12 @@ def _read(typed: str, spelled: str, letter: str, working: str) -> Reading:
     reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
     decimals = [(a, b) for a, b in decimals_of(typed) if _holds(spelled, b.replace(".", "·"))]
     notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals)
+    notes += tuple(("comma", {"typed": a, "read": b}) for a, b in decimal_commas(spelled))
     if letter:
         notes += (("parameter", {"letter": letter}),)
+    domain = interval_domain(typed)
+    if domain and not working:
+        notes += (("domain", {"domain": domain}),)
     notes += reading.notes
     if working:
         notes += (("worked", {"working": _opening(working)}),)

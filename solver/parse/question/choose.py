@@ -128,6 +128,8 @@ def _why_not(found: list[Found], offers: dict[str, list[Given]], text_words: Set
     if unsolved is not None:
         return say("unsolved", what=unsolved.role, text=unsolved.source, shapes=_solvable())
     unread = next((f for f in found if f.what == "unread" and f.role in missing), None)
+    if unread is None and {"point", "direction", "normal"} & set(missing):  # '(0,6, 0,8, 0)'
+        unread = next((f for f in found if f.what == "unread" and f.role == "vector"), None)
     if unread is not None:
         values = {"what": unread.role, "text": unread.source, "error": error_text(unread.error)}
         if not shown:

@@ -13,7 +13,7 @@ import re
 import unicodedata
 
 from ..front import plain
-from ..lookalike import invisible
+from ..lookalike import VULGAR, invisible
 from ..tokens import DOTS, MINUS, SUBSCRIPTS
 
 #: blocks whose characters mean what NFKC makes of them: ligatures, mathematical
@@ -32,9 +32,23 @@ _MARKS = re.compile(r"\s*(?:\(\s*\d{1,3}\s*marks?\s*\)|\[\s*\d{1,3}(?:\s*marks?)
 #: ', t ∈ ℝ⁺' (a ray is t ≥ 0 already)
 _DOMAIN = re.compile(
     r"[,;]?\s*(\()?\s*(?:(?:where|for|with)\s+)?\bt\s*(?:∈|\bin\b|≥|>=|>)\s*"
-    r"(?:(?:ℝ|\bR\b)(?:⁺|\+)?|\breals?\b|0\b)\s*(?(1)\))",
+    r"(?:(?:ℝ|\bR\b)(?:⁺|\+)?|\breals?\b|0\b|(?P<interval>[\[(]\s*0\s*,\s*(?:∞|\+∞|inf(?:inity)?)"
+    r"\s*[)\[]))\s*(?(1)\))",
     re.IGNORECASE,
 )
+#: a spaced dash before words ('z = −2 — front or back?') and an ellipsis: prose, not a minus
+_DASH = re.compile(r"\s[—―–]\s+(?=[A-Za-z]{2})")
+_ELLIPSIS = re.compile(r"\.{2,}")
+
+
+#: a vulgar fraction character, ½ or ⅔, with no number beside it (2½ and 2 ½ could be a mixed
+#: number or a product: the tokenizer refuses them)
+_VULGAR = re.compile(rf"(?<![\d.·])(?<![\d.·] )[{VULGAR}](?! ?[\d.·])")
+
+
+def _vulgar(m: re.Match[str]) -> str:
+    """½ as (1/2): the exact fraction it is, in the notation every reader reads."""
+    return "(" + unicodedata.normalize("NFKC", m[0]).replace("\u2044", "/") + ")"
 
 
 def _compat(c: str) -> bool:
@@ -87,6 +101,18 @@ def decimals_of(text: str) -> tuple[tuple[str, str], ...]:
 
 def clean(text: str) -> str:
     """``text`` on one line with plain characters, the notes' maths typography kept (·, ², √)."""
+    return _DOMAIN.sub("", _tidy(text))
+
+
+def interval_domain(text: str) -> str:
+    """The ray's own domain written as an interval, 't ∈ [0, ∞)', when the question states it
+    ('' when it does not): read as t ≥ 0, which a ray is, and said."""
+    m = next((m for m in _DOMAIN.finditer(_tidy(text)) if m["interval"]), None)
+    return "" if m is None else "t ∈ " + " ".join(m["interval"].split())
+
+
+def _tidy(text: str) -> str:
+    text = _ELLIPSIS.sub("…", _DASH.sub(" … ", text))
     text = "".join(_char(c) for c in markdown(text))
     text = _HYPHENATED.sub(r"\1\2", text)
     text = " ".join(text.split())
@@ -94,4 +120,5 @@ def clean(text: str) -> str:
     if _LOST_SQUARE.search(text):
         text = _LOST_SQUARE_BRACKET.sub(")²", _LOST_SQUARE.sub(r"\1²", text))
     text = _SUBSCRIPT.sub(lambda m: m[1] + SUBSCRIPTS[int(m[2])], text)
-    return _DOMAIN.sub("", _MARKS.sub("", text))
+    text = _VULGAR.sub(_vulgar, text)
+    return _MARKS.sub("", text)
