@@ -21,6 +21,7 @@ from ..semicolons import decimal_commas
 from ..tokens import unexpected
 from .choose import choose
 from .clean import clean, decimals_of, interval_domain
+from .derived import asked_by_letter, centre_starts, three_point_planes
 from .found import (
     Found,
     RoleClash,
@@ -33,6 +34,7 @@ from .found import (
 )
 from .kinds import KINDS, Kind, Reading
 from .messages import QuestionError, say
+from .phrases import phrased
 from .scan import Piece, scan, stray, words, words_as_maths
 from .worked import worked
 
@@ -68,8 +70,8 @@ def read_question(text: str) -> Reading:
 def _read(typed: str, spelled: str, letter: str, working: str) -> Reading:
     """The reading of the question ``spelled`` (cleaned, its parameter written t), the notes
     that say how it could have been read otherwise, ``working`` said as not read."""
-    cleaned = words_as_maths(spelled)
-    reading = choose(gather(cleaned), set(words(cleaned)), cleaned)
+    cleaned = words_as_maths(phrased(spelled))
+    reading = choose(gather(cleaned), set(words(cleaned)) | asked_by_letter(cleaned), cleaned)
     decimals = [(a, b) for a, b in decimals_of(typed) if _holds(spelled, b.replace(".", "·"))]
     notes = tuple(("decimal", {"typed": a, "read": b}) for a, b in decimals)
     notes += tuple(("comma", {"typed": a, "read": b}) for a, b in decimal_commas(spelled))
@@ -128,7 +130,7 @@ def gather(text: str) -> list[Found]:
         for m in re.finditer(pattern, text, re.IGNORECASE):
             piece = Piece("the origin", m.start(), m.end())
             found.append(Found("vector", "(0, 0, 0)", Vec3(0, 0, 0), role, piece))
-    return worded(found)
+    return worded(centre_starts(text, three_point_planes(text, found)))
 
 
 _LIST = ((), ("and",), ("or",))

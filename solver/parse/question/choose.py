@@ -7,7 +7,7 @@ from collections.abc import Set
 
 from ...words import wording
 from .found import Found, among_planes
-from .guard import guard
+from .guard import guard, unsolvable
 from .kinds import KINDS, OBJECTS, Given, Kind, Reading, candidates, notes_of
 from .messages import QuestionError, describe, error_text, joined, missing_words, say
 
@@ -29,7 +29,7 @@ def choose(found: list[Found], text_words: Set[str], text: str = "") -> Reading:
         asked = [_one_object(rays, offers)]
     kind = asked[0] if asked else _one_object(plain, offers) if plain else None
     if kind is None:
-        raise QuestionError(_why_not(found, offers, text_words))
+        raise QuestionError(unsolvable(text, _solvable()) or _why_not(found, offers, text_words))
     reading = _reading(kind, offers, kind.only_where(text_words))
     guard(reading, found, text)
     return reading

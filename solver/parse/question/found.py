@@ -52,6 +52,7 @@ UNSOLVED = frozenset({"cone", "torus", "disc", "disk", "ellipsoid"})
 VECTOR_CUES = {
     **dict.fromkeys(("direction", "directions", "along", "travelling", "traveling"), "direction"),
     **dict.fromkeys(("travels", "moving", "moves", "heading", "parallel"), "direction"),
+    **dict.fromkeys(("incoming", "incident", "reflection"), "direction"),
     **dict.fromkeys(("source", "start", "starts", "starting", "origin", "from"), "origin"),
     **dict.fromkeys(("leaves", "emitted", "fired"), "origin"),
     # where a giver of light or an eye stands ('a laser at (0, 5, 0)') is where the ray starts
@@ -154,7 +155,10 @@ def role_of(piece: Piece) -> str:
     for k in range(len(lead) - 1, -1, -1):
         role = VECTOR_CUES.get(lead[k])
         if role == "point":  # 'source at', 'centred at', 'starts at the point'
-            for word in lead[max(0, k - 3) : k]:
+            for j in range(max(0, k - 3), k):
+                word = lead[j]
+                if word == "origin" and lead[j - 1 : j] == ("the",):  # 'centred at the origin'
+                    continue
                 if VECTOR_CUES.get(word) in ("origin", "centre", "through"):
                     return VECTOR_CUES[word]
             return by_label or role

@@ -46,6 +46,22 @@ _T_LEAD |= frozenset({"within", "between", "if", "unless", "only"})
 _T_AFTER = _T_JOIN - {("and",), ("to",)}
 
 
+_REFRACT = re.compile(r"\brefract(?:s|ed|ion|ing|ive)?\b|\bsnell'?s?\b", re.IGNORECASE)
+#: the notes' sides of a box, u1 = 2: raysolve reads a box by its faces
+_SIDES = re.compile(r"\bu ?[123₁₂₃] ?= ?[-\d.·/√]+(?:(?:, ?| and )u ?[123₁₂₃] ?= ?[-\d.·/√]+)*")
+
+
+def unsolvable(text: str, shapes: str) -> str | None:
+    """Why a question that could not be read asks what raysolve does not solve: refraction, or
+    a box by the notes' u1, u2, u3 — or None."""
+    if _REFRACT.search(text):
+        return say("refraction", shapes=shapes)
+    sides = _SIDES.search(text)
+    if sides is not None:
+        return say("sides", text=sides[0])
+    return None
+
+
 def guard(reading: Reading, found: list[Found], text: str) -> None:
     """Refuse a reading that would leave out part of what the question asks or gives."""
     asked = _BEYOND.search(text)
