@@ -164,3 +164,11 @@ def test_what_is_not_solved_is_refused_saying_why(question, message):
 def test_the_sphere_radius_squared_reads_a_fraction():
     reading = read_question(RAY + "the sphere centred at the origin with r^2 = 9/4")
     assert reading.values["sphere"].r2 == sp.Rational(9, 4)
+
+
+def test_a_reflection_named_R_is_not_taken_for_the_light_s_direction():
+    with pytest.raises(QuestionError) as refused:
+        read_question(
+            "The mirror y = 0 gives the reflection R = (1, 1, 0). Find the incoming light."
+        )
+    assert str(refused.value) == "found a plane (y = 0) but no ray or direction for the light"

@@ -65,7 +65,7 @@ def test_the_notes_question_with_its_solution_is_the_catalogue_problem(exercise_
 )
 def test_the_reading_says_where_the_working_was_taken_to_start(exercise_id, working):
     assert reading_line(read_question(WORKED[exercise_id])).endswith(
-        f" The text from “{working}”{NOT_READ}"
+        f" The text from '{working}'{NOT_READ}"
     )
 
 
@@ -99,7 +99,7 @@ def test_a_question_with_a_result_after_it_is_read_without_the_result(working, s
     assert reading.values["ray"].origin == Vec3(1, 2, 0)
     assert reading.values["ray"].direction == Vec3(1, 0, -2)
     assert reading.inputs["plane"] == "z = -4"
-    assert reading_line(reading, plain=False).endswith(f" The text from “{said}”{NOT_READ}")
+    assert reading_line(reading, plain=False).endswith(f" The text from '{said}'{NOT_READ}")
 
 
 def test_the_brief_examples_of_working_are_cut_where_the_working_starts():
@@ -153,3 +153,12 @@ def test_what_the_question_itself_says_is_refused_as_without_the_working(questio
     with pytest.raises(QuestionError) as refused:
         read_question(question)
     assert str(refused.value) == message
+
+
+def test_a_normal_given_as_data_is_read_not_taken_for_working():
+    reading = read_question(
+        "Where does the ray P = (1, 2, 3) + t(1, 1, 1) meet the plane z = 0? The plane's normal"
+        " is given as n = (0, 0, -1)."
+    )
+    assert reading.values["plane"].normal == Vec3(0, 0, -1)
+    assert NOT_READ not in reading_line(reading)

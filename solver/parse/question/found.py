@@ -52,7 +52,7 @@ UNSOLVED = frozenset({"cone", "torus", "disc", "disk", "ellipsoid"})
 VECTOR_CUES = {
     **dict.fromkeys(("direction", "directions", "along", "travelling", "traveling"), "direction"),
     **dict.fromkeys(("travels", "moving", "moves", "heading", "parallel"), "direction"),
-    **dict.fromkeys(("incoming", "incident", "reflection"), "direction"),
+    **dict.fromkeys(("incoming", "incident"), "direction"),
     **dict.fromkeys(("source", "start", "starts", "starting", "origin", "from"), "origin"),
     **dict.fromkeys(("leaves", "emitted", "fired"), "origin"),
     # where a giver of light or an eye stands ('a laser at (0, 5, 0)') is where the ray starts
@@ -65,6 +65,8 @@ VECTOR_CUES = {
     **dict.fromkeys(("normal", "perpendicular"), "normal"),
     **dict.fromkeys(("point", "at", "surface"), "point"),
 }
+#: 'the reflection of (the vector) …': the light's direction, reflected
+_REFLECTION_OF = re.compile(r"\breflection of(?: the)?(?: vector| direction)?\Z")
 LABEL_ROLES = {"v": "direction", "d": "direction", "n": "normal", "c": "centre", "p0": "origin"}
 #: the notes' L: a direction TOWARDS the light ('the light source lies in the direction …',
 #: 'the direction to the light', 'L = …'), not the direction the light travels; where a giver of
@@ -152,6 +154,8 @@ def role_of(piece: Piece) -> str:
     by_label = LABEL_ROLES.get(piece.label.lower().replace("₀", "0"), "")
     if by_label == "normal":  # 'the reflected direction R for n = (0, 1, 0)': n is a normal
         return by_label
+    if _REFLECTION_OF.search(" ".join(lead[-4:])):  # 'the reflection of the vector (1, −1, 0)'
+        return "direction"
     for k in range(len(lead) - 1, -1, -1):
         role = VECTOR_CUES.get(lead[k])
         if role == "point":  # 'source at', 'centred at', 'starts at the point'

@@ -30,8 +30,9 @@ _OPENS = re.compile(
     r"|\b(?:the|my|our) answer (?:is|should be|will be|was)\b",
     re.IGNORECASE,
 )
-#: 'The normal vector … at the point (5, 0, 0) is given as': the working starts after it
-_GIVEN_AS = re.compile(r"\bis given as\b", re.IGNORECASE)
+#: 'The normal vector to the surface at the point (5, 0, 0) is given as': the notes' answer
+#: follows ('n = (5, 0, 0)'); not 'the plane's normal is given as (0, 0, −1)', which is data
+_GIVEN_AS = re.compile(r"\bat the point \([^()]*\) is given as\b", re.IGNORECASE)
 #: sentences that state a result (cut at the start of the sentence)
 _STATES = re.compile(
     r"(?<![\w])P\s*\(\s*-?[\d.·/]+\s*\)\s*="  # P(1) = (8, 0·5, −0·5)
