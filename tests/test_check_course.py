@@ -95,6 +95,23 @@ def test_a_weight_can_ask_for_a_part_and_a_zero_leaves_one_out():
     assert v.score == R(1, 2)  # the side is still marked when given wrong, as an extra part
 
 
+def test_a_weight_for_t_is_shared_by_every_t_as_points_share_theirs():
+    """weights = {entry = 1, exit = 1, t = 1} weighs t as one part: its two t values 1/6 each (each
+    t weighed 1, so t counted twice: 'enters (5, 4, 3), leaves (2, 1, 0)' was 1/2, not 2/3)."""
+    course = course_from(
+        {"exercises": {"box-exercise": {"weights": {"entry": 1, "exit": 1, "t": 1}}}}
+    )
+    v = check_exercise("box-exercise", "enters (5, 4, 3), leaves (2, 1, 0)", course=course)
+    assert (v.score, [(p.name, p.weight) for p in v.parts]) == (
+        R(2, 3),
+        [("entry", R(1, 3)), ("exit", R(1, 3)), ("t 1", R(1, 6)), ("t 2", R(1, 6))],
+    )
+    both = "enters (5, 4, 3) at t = 3, leaves (2, 1, 0) at t = 6"
+    assert check_exercise("box-exercise", both, course=course).score == 1
+    default = check_exercise("box-exercise", both)
+    assert [(p.name, p.weight) for p in default.parts][2:] == [("t 1", 0), ("t 2", 0)]
+
+
 def test_layers_exercise_data_then_course_exercise_then_option(monkeypatch):
     from solver.check import settings as settings_module
 

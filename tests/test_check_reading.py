@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 from typer.testing import CliRunner
 
-from solver.check import check_exercise
+from solver.check import check_exercise, sentences
 from solver.cli.app import app
 from solver.core.vector import Vec3
 from solver.errors import ParseError
@@ -234,3 +234,17 @@ def test_a_face_named_as_the_plane_it_lies_in():
         "enters (5,4,3) leaves (2,1,0); it hits the plane y = 0 at (1, 0, -1), outside the box"
     )
     assert check_exercise("box-exercise", outside).score == 1
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text", "t"),
+    [
+        ("practice-cylinder-notes-s3-1", "(1 - 2√5, -3 - √5, 3 + 2√5)", "3 − √5"),
+        ("practice-triangle-notes-s5-1", "(2 - √2, 3 + √2, 2 - √2)", "√2"),
+    ],
+)
+def test_an_exact_point_of_the_ray_is_said_to_be_on_it(exercise, text, t):
+    """A point given in surds that is P(t) was 'not on the ray: no t gives P₀ + t·v = …' (its 50
+    figures, put through a 28-figure division, missed the line by more than 10⁻³⁰)."""
+    said = " ".join(sentences(check_exercise(exercise, text)))
+    assert "not on the ray" not in said and f"the ray's point at t = {t}" in said

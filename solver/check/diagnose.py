@@ -28,12 +28,12 @@ from ..core.raylines import t_through
 from ..core.vector import AXES, Vec3
 from ..parse.answer.pieces import Piece
 from ..words import noun
-from .marks import Context, Marked, number_how, on_ray, point_how, unit_length
+from .marks import Context, Marked, number_how, point_how, unit_length
 from .mistakes import T_SIGN, first, known_of, wrong_values
 from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, suggestion
 from .rules import Rules
 from .values import parallel
-from .why import PLACES, along_ray, how_short, negated_root, off_coordinates, short_values
+from .why import PLACES, along_ray, how_short, negated_root, off_coordinates, on_ray, short_values
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers
 _POINT_LEVEL = ("few", "few-places", "truncated")

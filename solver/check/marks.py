@@ -273,22 +273,6 @@ def _derivatives(shape: Any):
     return (approx(f.subs(origin)) if quadratic else None), g0, hess
 
 
-def on_ray(piece: Piece, ctx: Context) -> bool:
-    """Whether the point is P(t) for some t, to the digits written: the foot of the point on
-    the line, P(t*) with t* = (Q − P₀)·v / v·v, agrees with it under the rule (or its slack)."""
-    ray = ctx.solution.problem.get("ray")
-    if ray is None or piece.kind != "point":
-        return True
-    g = [value_of(w) for w in piece.comps]
-    o = [approx(c) for c in ray.origin]
-    v = [approx(c) for c in ray.direction]
-    t_star = sum((a - b) * c for a, b, c in zip(g, o, v, strict=True)) / sum(c * c for c in v)
-    for w, gi, oi, vi in zip(piece.comps, g, o, v, strict=True):
-        if abs(gi - (oi + t_star * vi)) > slack(w, ctx.rules) + Decimal("1e-30"):
-            return False
-    return True
-
-
 def pieces_for(answer: Answer, kind: str, labels: tuple[str | None, ...]) -> list[Piece]:
     return [p for p in answer.pieces if p.kind == kind and p.label in labels]
 

@@ -29,8 +29,8 @@ from .diagnose import (
     wrong_t,
 )
 from .labels import SET, behind, repeats
-from .marks import Context, Item, Marked, number_how, on_ray, point_how
-from .why import not_first
+from .marks import Context, Item, Marked, number_how, point_how
+from .why import not_first, on_ray
 
 #: the sentences' variants of any shape ({shape} in them); a kind may have its own
 #: (``Kind.words`` in the registry)

@@ -1,8 +1,9 @@
 """The one scoring rule, the same for every kind of question.
 
 1. Each part the question asks for has a weight: 1 each unless the exercise sets them
-   (``[check.weights]``; a set of points shares its weight equally, and a weight of 0 leaves a
-   part out). The weights are scaled to add up to 1.
+   (``[check.weights]``; a set of points shares its weight equally, as the t values do a
+   weight given to ``t``, and a weight of 0 leaves a part out). The weights are scaled to add
+   up to 1.
 2. A part earns its weight when it is right, or right from the answer's own earlier wrong value
    (follow-through).
 3. Whatever else the answer states is marked too: right, it weighs nothing; wrong (a point too
@@ -27,12 +28,15 @@ from .verdict import Part
 ZERO = sp.Integer(0)
 
 
-def key(name: str, kind: str) -> str:
+def key(name: str, kind: str, table: dict | None = None) -> str:
     """The weight a part takes: 'points' for each point of a set of points (a kind whose answer
-    form weighs 'points': any shape met at several points), else its own name."""
+    form weighs 'points': any shape met at several points); a numbered part ('t 1', 't 2') the
+    weight the teacher gives its name ('t'), shared as a set of points shares its; else its own
+    name."""
     if (name == "point" or name.startswith("point ")) and "points" in _weighable(kind):
         return "points"
-    return name
+    base, _, number = name.rpartition(" ")
+    return base if table and number.isdigit() and base in table else name
 
 
 @lru_cache(maxsize=64)
@@ -69,9 +73,10 @@ def _shares(kind: str, shape: tuple, table: dict) -> tuple[sp.Rational, ...]:
         return tuple(sp.Integer(1) for _ in shape)
     shares: dict[str, int] = {}
     for name in asked:
-        shares[key(name, kind)] = shares.get(key(name, kind), 0) + 1
+        shares[key(name, kind, table)] = shares.get(key(name, kind, table), 0) + 1
     raw = {
-        name: sp.Rational(table.get(key(name, kind), 1)) / shares[key(name, kind)] for name in asked
+        name: sp.Rational(table.get(key(name, kind, table), 1)) / shares[key(name, kind, table)]
+        for name in asked
     }
     total = sum(raw.values(), ZERO)
     if total == 0:

@@ -20,7 +20,7 @@ from ..core.raylines import t_through
 from ..core.vector import Vec3
 from ..words import wording
 from .mistakes import T_SIGN
-from .numbers import approx, at_place, same
+from .numbers import approx, at_place, same, slack, value_of
 
 PLACES = tuple(Decimal(1).scaleb(-k) for k in range(0, 5))
 
@@ -80,6 +80,26 @@ def along_ray(
 
 
 # ----- rounded too early ------------------------------------------------------------------------
+
+
+def on_ray(piece, ctx) -> bool:
+    """Whether an answer's point is P(t) for some t, to its digits: exactly, when every number
+    is an exact form (−3 + √2 is no decimal: 50 figures of it are not the point), else the foot
+    of the point on the line, P(t*) with t* = (Q − P₀)·v / v·v, agrees with it under the rule
+    (or its slack)."""
+    ray = ctx.solution.problem.get("ray")
+    if ray is None or piece.kind != "point":
+        return True
+    if not any(slack(w, ctx.rules) for w in piece.comps):
+        return t_through(ray, Vec3(*(w.value for w in piece.comps))) is not None
+    g = [value_of(w) for w in piece.comps]
+    o = [approx(c) for c in ray.origin]
+    v = [approx(c) for c in ray.direction]
+    t_star = sum((a - b) * c for a, b, c in zip(g, o, v, strict=True)) / sum(c * c for c in v)
+    for w, gi, oi, vi in zip(piece.comps, g, o, v, strict=True):
+        if abs(gi - (oi + t_star * vi)) > slack(w, ctx.rules) + Decimal("1e-30"):
+            return False
+    return True
 
 
 @lru_cache(maxsize=4096)
