@@ -366,7 +366,8 @@ def test_a_ray_that_misses_the_mirror_is_still_right_to_say_so():
     ("normal", "right"),
     [
         ("(0, 0, 1)", True),
-        ("(0, 0, -3)", True),  # any non-zero multiple, either way
+        ("(0, 0, -3)", False),  # the other way: a normal, but it gives the wrong side
+        ("(0, 0, 3)", True),  # any positive multiple
         ("(0, 0, 0.5)", True),
         ("(1, 2, -3)", False),  # the ray's direction, not the normal
         ("(0, 0, 0)", False),
@@ -385,10 +386,18 @@ def test_a_normal_beside_a_planes_point_is_marked(normal, right):
         assert (v.score, v.codes) == (1, [])
     else:
         assert (v.score, v.codes) == (sp.Rational(1, 2), ["wrong-value"])
-        assert sentences(v)[-1] == (
+        other = (
             f"{normal} is not a normal of the plane: its normal is (0, 0, 1), "
-            "or any non-zero multiple of it."
+            "or any positive multiple of it (the other way gives the wrong side)."
         )
+        assert sentences(v)[-1] == _NOT_NORMAL.get(normal, other).format(normal)
+
+
+_NOT_NORMAL = {
+    "(0, 0, -3)": "{} points the other way: the normal of z = 0 is read from its coefficients,"
+    " n = (0, 0, 1); the other way is a normal too, but it gives the wrong side (the front of"
+    " the plane is the side n points to).",
+}
 
 
 def test_a_normal_beside_a_triangles_point_is_marked():

@@ -19,6 +19,7 @@ from ..words import noun, wording
 from . import kindhooks
 from .marks import Context, Item, Marked, has_surface_test, items_of, on_surface, parallel
 from .points import SHAPE, Target, mark_points
+from .why import normal_way
 
 LABELS = (None, "point", "entry", "exit", "first")
 
@@ -85,17 +86,26 @@ _NAMES = {"normal": "n", "light": "L", "reflected": "R"}
 
 def _normal_said(m: Marked, answer: Answer, ctx: Context) -> None:
     """A normal the answer gives beside its points (``n = (1, 2, -1)``), on a shape with one
-    normal (a plane, a triangle): not asked; any multiple of it (not zero, either way) is right
-    and weighs nothing, another vector is a wrong part. It was dropped, so ``n = (9, 9, 9)``
-    beside a right point was Right."""
+    normal (a plane, a triangle): not asked; right (weighing nothing) or wrong as
+    :func:`~solver.check.why.normal_way` decides, the one rule the working's ``n = …`` line is
+    marked by: a multiple of it, and on a shape with a front and a back the same way
+    (``n = (-1, -2, 1)`` for x + 2y − z = 3 gives the wrong side)."""
     normal = getattr(ctx.graph.shape, "normal", None)
     if not isinstance(normal, Vec3):
         return
     for piece in (p for p in answer.pieces if p.kind == "point" and _NAMES.get(p.label) == "n"):
-        right = not piece.value.is_zero() and parallel(piece, normal, ctx.rules) != 0
-        if not m.part("normal", normal, piece, "exact" if right else None, asked=False):
-            shape = noun(ctx.shape.kind)
-            m.add("wrong-value", "normal", "normal", given=piece.text, normal=normal, shape=shape)
+        along = 0 if piece.value.is_zero() else parallel(piece, normal, ctx.rules)
+        way = normal_way(ctx.graph, along)
+        if m.part("normal", normal, piece, "exact" if way == "right" else None, asked=False):
+            continue
+        plane = ctx.graph.plane
+        if way == "reversed":
+            variant = "normal-reversed" if plane is not None else "normal-reversed-corners"
+            m.add("wrong-value", "normal", variant, given=piece.text, normal=normal, plane=plane)
+            continue
+        variant = "normal" if ctx.graph.sided else "normal-any"
+        shape = noun(ctx.shape.kind)
+        m.add("wrong-value", "normal", variant, given=piece.text, normal=normal, shape=shape)
 
 
 def _parts(m: Marked, answer: Answer, items: list[Item], tg: Target, ctx: Context) -> None:

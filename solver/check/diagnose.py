@@ -31,7 +31,7 @@ from ..words import noun
 from .marks import Context, Marked, number_how, point_how, unit_length
 from .mistakes import T_SIGN, first, known_of, wrong_values
 from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, suggestion
-from .rules import Rules
+from .rules import DIGITS, Rules
 from .values import parallel
 from .why import PLACES, along_ray, how_short, negated_root, off_coordinates, on_ray, short_values
 
@@ -122,9 +122,25 @@ def _short_t_points(ray: Ray, t: sp.Expr) -> tuple:
 _SHORT_T: dict[tuple[int, int], tuple] = {}
 
 
+def early_rules(rules: Rules, piece: Piece, exact: Vec3) -> Rules | None:
+    """The rule by which ``piece`` is said to be worked out from a value rounded too early
+    (``exact``: the value it should be): the course's digits rule; under a tolerance, the digits
+    written (a tolerance would call any point near P(t') P(t'): (1.677, 0, −1.333) is within
+    ±0.01 of P(0.67) = (1.67, 0, −1.34), yet nearer P(2/3)), and None when to its digits it is
+    ``exact`` itself ((1.66, 0, −1.33) is 5/3 and −4/3 cut short: nothing shows an early t)."""
+    if rules.by_digits:
+        return rules
+    return None if point_how(piece, exact, DIGITS) is not None else DIGITS
+
+
 def early_t(piece: Piece, ray: Ray, ts: Iterable[sp.Expr], rules: Rules):
-    """(t', t) when the point is P(t') for t' the root t rounded or truncated too early."""
+    """(t', t) when the point is P(t') for t' the root t rounded or truncated too early (by
+    :func:`early_rules`)."""
+    course = rules
     for t in ts:
+        rules = early_rules(course, piece, ray.at(t))
+        if rules is None:
+            continue
         for shown, point, decimals in _short_t_points(ray, t):
             if _surely_not(piece, decimals, rules):
                 continue

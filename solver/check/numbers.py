@@ -252,7 +252,8 @@ def _why_near(w: Written, exact: sp.Expr, rules: Rules) -> dict | None:
     if not rules.by_digits:
         off, limit = abs(g - e), allowed(e, rules)
         if off <= CLOSE * limit:
-            return {"why": "tolerance", "off": _short(off), "allowed": _short(limit)}
+            shown_off, shown_limit = _apart(off, limit)
+            return {"why": "tolerance", "off": shown_off, "allowed": shown_limit}
         return None
     if w.place > Decimal(1).scaleb(e.adjusted()):
         return None  # written to a place above the value's first digit: another size of number
@@ -320,11 +321,16 @@ def _plain(d: Decimal) -> str:
     return format(d, "f")
 
 
-def _short(d: Decimal) -> str:
-    """A small distance to two significant figures: 0.0066666… → 0.0067."""
-    if d == 0:
-        return "0"
-    return _plain(at_place(d, Decimal(1).scaleb(d.adjusted() - 1)))
+def _apart(off: Decimal, limit: Decimal) -> tuple[str, str]:
+    """How far a number is and how far it may be, each to the same place, with the figures
+    that make the one larger than the other as it is: 0.0103… beyond ±0.01 is "0.0103" and
+    "0.01" (both "0.010" said it was no further than allowed)."""
+    for figures in range(2, 30):
+        place = Decimal(1).scaleb(off.adjusted() - figures + 1)
+        shown_off, shown_limit = at_place(off, place), at_place(limit, place)
+        if shown_off > shown_limit:
+            break
+    return _plain(shown_off.normalize()), _plain(shown_limit.normalize())
 
 
 def slack(w: Written, rules: Rules, tight: bool = False) -> Decimal:

@@ -18,6 +18,7 @@ from .diagnose import (
     IMPRECISE,
     _surely_not,
     coordinate,
+    early_rules,
     named,
     near_whys,
     nearly,
@@ -223,7 +224,10 @@ def near_vector(m: Marked, piece: Piece, target: Vec3, part: str, ctx: Context) 
 
 def _early(m: Marked, piece: Piece, ctx: Context, part: str) -> bool:
     """R worked out from n or L rounded too early (the answer is reproduced from it)."""
-    r, rules = _Claims(ctx), ctx.rules
+    r = _Claims(ctx)
+    rules = early_rules(ctx.rules, piece, r.reflected)
+    if rules is None:
+        return False
     # the candidates and their decimals are the exercise's: kept with its graph
     found = ctx.kept("early", lambda: _with_decimals(_early_candidates(r.normal, r.light)))
     for (what, shown, exact, early_r), decimals in found:

@@ -79,6 +79,18 @@ def along_ray(
     return t, "tried" if any(same(t, u) for u in tried) else "other"
 
 
+def normal_way(graph, along: int) -> str:
+    """How a vector ``along`` the problem's normal is judged (1: the same way, −1: the other
+    way, 0: not along it), decided once for answers and workings: 'right'; 'reversed' on a
+    shape with a front and a back (a plane or a triangle whose side is asked: ``graph.sided``),
+    where the notes' normal is read from the coefficients or (B − A) × (C − A) and the other
+    way is a normal that gives the wrong side; 'wrong' when it is not along it. A mirror's
+    reflection is the same either way (R = 2(n·L)n − L), so there either way is right."""
+    if along == 0:
+        return "wrong"
+    return "reversed" if along < 0 and graph.sided else "right"
+
+
 # ----- rounded too early ------------------------------------------------------------------------
 
 

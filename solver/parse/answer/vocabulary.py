@@ -110,14 +110,17 @@ _FILLER = """a an the at it its ray line hits hit meets meet and intersects inte
     x y z unit or therefore thus which this that these must will would be been can could just
     firsts outside inside positive negative π ω answer solution hence we find found gives
     next later afterwards after start starts started starting begins real discriminant beam
-    travels travel travelling traveling along light complex imaginary"""
+    travels travel travelling traveling along light complex imaginary lie lies"""
 FILLER = set(_FILLER.split())
 #: words that start a reason, which runs to the next top-level ',' or ';' and is not marked
 REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)(?![\w])")
 #: what says a point of the answer is not on the shape (the notes list the planes' points too:
-#: "(5, 11, −3) outside the box", "(2, 2, 0) which is outside the triangle")
+#: "(5, 11, −3) outside the box", "(2, 2, 0) which is outside the triangle"), or denies it is
+#: on it ("(2.5, 2.5, 2) which is not on the sphere", "… does not lie on the plane")
 OUTSIDE = re.compile(
-    r"(?i)\boutside (?:of )?(?:the )?(?:box|cube|cuboid|triangle|sphere|ball|cylinder)\b"
+    r"(?i)\b(?:outside\s+(?:of\s+)?|(?:(?:is|are)\s*n[o']?t|not|never)\s+(?:on|in|a point of)\s+|"
+    r"(?:does|do)\s*n[o']?t\s+(?:lie|sit)\s+(?:on|in)\s+)"
+    r"(?:the\s+)?(?:box|cube|cuboid|triangle|sphere|ball|cylinder|plane|mirror|surface|shape)\b"
 )
 #: what may stand between a point and the words saying it is outside: "(…) which is outside",
 #: "(…), when t = 7, which is outside" (the notes' own way: that t is the outside point's too)
