@@ -96,12 +96,12 @@ def _absolute(tmp_path):
     [
         (
             "(1.677, 0, -1.333), behind",
-            "1.677 is 0.0103 from 5/3 ≈ 1.667, more than the tolerance allows (±0.01): give more"
+            "1.677 is 0.0103 from 5/3 ≈ 1.667, more than the tolerance allows (±0.0100): give more"
             " digits, or the exact value.",
         ),
         (
             "(1.68, 0, -1.33), behind",
-            "1.68 is 0.013 from 5/3 ≈ 1.667, more than the tolerance allows (±0.01): give more"
+            "1.68 is 0.013 from 5/3 ≈ 1.667, more than the tolerance allows (±0.010): give more"
             " digits, or the exact value.",
         ),
     ],
@@ -133,8 +133,8 @@ def test_b_the_distance_is_shown_to_the_figures_that_make_it_beyond_the_limit():
 
     from solver.check.numbers import _apart
 
-    assert _apart(Decimal("0.010333"), Decimal("0.01")) == ("0.0103", "0.01")
-    assert _apart(Decimal("0.0100004"), Decimal("0.01")) == ("0.0100004", "0.01")
+    assert _apart(Decimal("0.010333"), Decimal("0.01")) == ("0.0103", "0.0100")
+    assert _apart(Decimal("0.0100004"), Decimal("0.01")) == ("0.0100004", "0.0100000")
     assert _apart(Decimal("0.0066667"), Decimal("0.0016667")) == ("0.0067", "0.0017")
 
 
@@ -174,3 +174,112 @@ def test_c_a_point_denied_to_be_on_the_shape_is_no_answer(said):
 def test_c_the_denial_on_a_triangle_and_a_plane(exercise, text):
     v = check_exercise(exercise, text)
     assert (v.status, str(v.score)) == ("wrong", "0")
+
+
+# ----- F: answers that were refused -----------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("exercise", "text", "status", "first"),
+    [
+        ("normal-example-1", "outward normal (5, 0, 0)", "right", None),
+        ("normal-example-1", "n = (5, 0, 0), pointing outwards", "right", None),
+        ("practice-box-hard-s7-3", "just touches the corner at (4, 2, 0)", "right", None),
+        ("practice-box-hard-s7-3", "touches the vertex (4, 2, 0)", "right", None),
+        ("practice-triangle-notes-s5-1", "it hits the vertex (1, 4, 1)", "right", None),
+        (
+            "normal-example-1",
+            "the outward normal is (-5, 0, 0)",
+            "wrong",
+            "(-5, 0, 0) points into the sphere: the normal points away from the centre,"
+            " n = (5, 0, 0).",
+        ),
+        (
+            "plane-example",
+            "no intersection: t < 0",
+            "wrong",
+            "The ray does meet the plane: at (5/3, 0, −4/3), when t = 2/3.",
+        ),
+    ],
+)
+def test_f_answers_once_refused_are_read(exercise, text, status, first):
+    v = check_exercise(exercise, text)
+    assert v.status == status
+    if first is not None:
+        assert sentences(v)[1] == first
+
+
+@pytest.mark.parametrize(
+    ("text", "reasons", "words"),
+    [
+        ("no intersection: t < 0", ["t < 0"], ["miss"]),
+        ("no intersection (t < 0)", ["(t < 0)"], ["miss"]),
+        ("t < 0: no intersection", ["t < 0"], ["miss"]),
+        ("no intersection since t < 0", ["since t < 0"], ["miss"]),
+    ],
+)
+def test_f_a_reason_after_the_answer_leaves_the_answer(text, reasons, words):
+    from solver.parse.answer.grammar import parse_answer
+
+    answer = parse_answer(text)
+    assert list(answer.reasons) == reasons
+    assert [p.value for p in answer.pieces] == words
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "every point of the ray is on the plane",
+        "the whole ray lies in the plane",
+        "infinitely many points",
+        "the ray lies entirely in the plane",
+    ],
+)
+def test_f_a_ray_lying_in_the_plane_said_in_words(text):
+    from solver.api import solve_text
+    from solver.check.engine import check_solution
+
+    contained = solve_text("plane", ray="(0, 0, 0) + t(1, 0, 0)", plane="z = 0")
+    v = check_solution(contained, text)
+    assert sentences(v) == ["Right: the line lies in the plane."]
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "t = 1 2/3",
+            "'1 2/3' reads as a mixed number, 1 and 2/3: write it as one fraction, 5/3, or as"
+            " 1 + 2/3",
+        ),
+        (
+            "(5/3, 0, -4/3), t = 0 2/3",
+            "'0 2/3' reads as a mixed number, 0 and 2/3: write it as one fraction, 2/3, or as"
+            " 0 + 2/3",
+        ),
+    ],
+)
+def test_f_a_mixed_number_is_refused_by_name(text, message):
+    from solver.errors import ParseError
+    from solver.parse.answer.grammar import parse_answer
+
+    with pytest.raises(ParseError) as err:
+        parse_answer(text)
+    assert err.value.message == message
+
+
+# ----- G: a ± t names its wrong root ----------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "said"),
+    [
+        ("t = (6 ± 2)/2", "t = 4 (from (6 ± 2)/2) is not right: t = 1."),
+        ("t = (2 ± 2)/2", "t = 0 (from (2 ± 2)/2) is not right: t = 1."),
+        ("t = 2, t = 4", "t = 4 is not right: t = 1."),
+    ],
+)
+def test_g_a_wrong_t_of_a_plus_minus_is_named_by_its_value(text, said):
+    v = check_exercise("sphere-example", text)
+    assert str(v.score) == "1/2"
+    assert sentences(v)[1] == said

@@ -33,7 +33,16 @@ from .mistakes import T_SIGN, first, known_of, wrong_values
 from .numbers import ZERO_TOL, agree, approx, at_place, near_miss, suggestion
 from .rules import DIGITS, Rules
 from .values import parallel
-from .why import PLACES, along_ray, how_short, negated_root, off_coordinates, on_ray, short_values
+from .why import (
+    PLACES,
+    along_ray,
+    how_short,
+    negated_root,
+    off_coordinates,
+    on_ray,
+    one_root,
+    short_values,
+)
 
 #: point-level reasons first: they describe the whole answer, not one of its numbers
 _POINT_LEVEL = ("few", "few-places", "truncated")
@@ -123,19 +132,15 @@ _SHORT_T: dict[tuple[int, int], tuple] = {}
 
 
 def early_rules(rules: Rules, piece: Piece, exact: Vec3) -> Rules | None:
-    """The rule by which ``piece`` is said to be worked out from a value rounded too early
-    (``exact``: the value it should be): the course's digits rule; under a tolerance, the digits
-    written (a tolerance would call any point near P(t') P(t'): (1.677, 0, −1.333) is within
-    ±0.01 of P(0.67) = (1.67, 0, −1.34), yet nearer P(2/3)), and None when to its digits it is
-    ``exact`` itself ((1.66, 0, −1.33) is 5/3 and −4/3 cut short: nothing shows an early t)."""
-    if rules.by_digits:
-        return rules
-    return None if point_how(piece, exact, DIGITS) is not None else DIGITS
+    """The rule to say ``piece`` is from a value rounded too early by: the course's digits
+    rule, or the digits written (a tolerance calls any point near P(t') P(t')); None when to
+    its digits the piece is ``exact`` itself ((1.66, 0, −1.33): 5/3 and −4/3 cut short)."""
+    mine = rules if rules.by_digits else DIGITS
+    return mine if rules.by_digits or point_how(piece, exact, DIGITS) is None else None
 
 
 def early_t(piece: Piece, ray: Ray, ts: Iterable[sp.Expr], rules: Rules):
-    """(t', t) when the point is P(t') for t' the root t rounded or truncated too early (by
-    :func:`early_rules`)."""
+    """(t', t): the point is P(t') for t' the root t rounded (or cut short) too early."""
     course = rules
     for t in ts:
         rules = early_rules(course, piece, ray.at(t))
@@ -195,7 +200,7 @@ def wrong_t(m: Marked, part: str, piece: Piece, expected: sp.Expr, rules: Rules)
     working's ``t-sign``), else simply a wrong value."""
     negated = negated_root([expected], lambda w: bool(number_how(piece, w, rules)))
     variant = T_SIGN.variant if negated is not None else "t"
-    m.add("wrong-value", part, variant, given=piece.text, expected=expected)
+    m.add("wrong-value", part, variant, given=one_root(piece), expected=expected)
 
 
 def named(m: Marked, piece: Piece, of: str, part: str, ctx: Context, outward: bool = True):

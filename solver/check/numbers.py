@@ -324,13 +324,13 @@ def _plain(d: Decimal) -> str:
 def _apart(off: Decimal, limit: Decimal) -> tuple[str, str]:
     """How far a number is and how far it may be, each to the same place, with the figures
     that make the one larger than the other as it is: 0.0103… beyond ±0.01 is "0.0103" and
-    "0.01" (both "0.010" said it was no further than allowed)."""
+    "0.0100" (both "0.010" said it was no further than allowed)."""
     for figures in range(2, 30):
         place = Decimal(1).scaleb(off.adjusted() - figures + 1)
         shown_off, shown_limit = at_place(off, place), at_place(limit, place)
         if shown_off > shown_limit:
             break
-    return _plain(shown_off.normalize()), _plain(shown_limit.normalize())
+    return _plain(shown_off), _plain(shown_limit)
 
 
 def slack(w: Written, rules: Rules, tight: bool = False) -> Decimal:

@@ -18,6 +18,7 @@ from ..core.entities import Ray
 from ..core.exact import sign
 from ..core.raylines import t_through
 from ..core.vector import Vec3
+from ..printing import fmt
 from ..words import wording
 from .mistakes import T_SIGN
 from .numbers import approx, at_place, same, slack, value_of
@@ -89,6 +90,14 @@ def normal_way(graph, along: int) -> str:
     if along == 0:
         return "wrong"
     return "reversed" if along < 0 and graph.sided else "right"
+
+
+def one_root(piece) -> str:
+    """A t as a sentence names it: the value of its own root when it is one of a ± (``4 (from
+    (6 ± 2)/2)``: the text alone is both roots, one of them right)."""
+    if not any(pm in piece.text for pm in ("±", "∓", "+/-", "+-")):
+        return piece.text
+    return f"{fmt(piece.value)} (from {piece.text})"
 
 
 # ----- rounded too early ------------------------------------------------------------------------

@@ -24,21 +24,18 @@ from ..answers import Aside, plain_answer, segments, with_points
 from .byparts import pieces_by_part, plain_pieces
 from .pieces import Answer, Piece
 from .reader import read_pieces
+from .reasons import mixed_number, reasons_of
 from .vocabulary import (
-    CONCLUSION,
     COORDINATES,
-    DOT,
     LABELS,
     OUTSIDE,
     OUTSIDE_LEAD,
     PLUS_MINUS,
-    REASONS,
     SIDES,
     T_INDEX,
     UNSAID,
     VECTOR_LABELS,
     WORDS,
-    WORKING,
 )
 from .withpoint import with_t
 
@@ -62,6 +59,7 @@ def parse_answer(text: str, hint_text: str | None = None) -> Answer:
     """Read an answer; raises :class:`ParseError` (with the column, and ``hint_text`` saying how
     to write one) for text that is not one."""
     how = hint_text or hint()
+    mixed_number(text, how)
     plain = plain_pieces(text, how)  # points and a side: what the steps below leave alone
     if plain is not None:
         plain.sort(key=lambda p: p.column)
@@ -83,7 +81,7 @@ def parse_answer(text: str, hint_text: str | None = None) -> Answer:
 
 def _read(text: str, how: str) -> tuple[list[Piece], list[str]]:
     text, formulas = _formulas(text)
-    cleaned, reasons = _reasons(text)
+    cleaned, reasons = reasons_of(text)
     reasons = formulas + reasons
     if reasons and not cleaned.strip():
         raise ParseError("the answer gives only a reason: give the answer itself too", text, 0, how)
@@ -184,33 +182,6 @@ def _lead(text: str) -> int:
 
 
 # ----- reasons and working: read, blanked out, never marked --------------------------------------
-
-
-def _reasons(text: str) -> tuple[str, list[str]]:
-    """The text with its reasons blanked (same length, so columns stay true), and the reasons.
-
-    A reason runs from a word such as 'since' or 'because' to the end of its part of the text;
-    a part that is working (an inequality, a dot product such as n·v) is a reason too.
-    """
-    reasons: list[str] = []
-    if not (REASONS.search(text) or WORKING.search(text)):
-        return text, reasons  # nothing that could start a reason: the common case, at once
-    chars = list(text)
-    for start, end in segments(text):
-        part = text[start:end]
-        found = REASONS.search(part)
-        cut = start + found.start() if found else (start if WORKING.search(part) else None)
-        dot = DOT.search(part) if found is None else None
-        if dot is not None and part[: dot.start()].rstrip().endswith(")"):
-            cut = start + dot.start()  # '(5/3, 0, −4/3) n·v = 3 > 0 so behind': the point stays
-        if cut is None:
-            continue
-        then = CONCLUSION.search(text, cut, end)  # 'n·v > 0 so behind': the verdict stays
-        stop = then.start() if then is not None else end
-        if text[cut:stop].strip():
-            reasons.append(text[cut:stop].strip())
-        chars[cut:stop] = " " * (stop - cut)
-    return "".join(chars), reasons
 
 
 def _formulas(text: str) -> tuple[str, list[str]]:

@@ -69,7 +69,8 @@ MEANINGS = {
     "behind": {"behind", "back", "rear", "backside", "underneath"},
     "touch": {"tangent", "touch", "touches", "touching", "tangential", "grazes", "edge"},
     "cross": {"crosses", "cross", "crossing", "pierces", "cuts", "twice", "passes"},
-    "contained": {"contained", "lies", "within"},
+    "contained": {"contained", "lies", "within", "every", "everywhere", "whole", "entirely"}
+    | {"infinitely", "infinite"},  # 'every point of the ray is on the plane'
     "parallel": {"parallel"},
     # the weakest claim: it meets the shape somewhere (dropped beside any other claim or point)
     "meet": {"meets", "meet", "met", "hits", "hit", "intersects", "intersect", "intersection"}
@@ -110,7 +111,8 @@ _FILLER = """a an the at it its ray line hits hit meets meet and intersects inte
     x y z unit or therefore thus which this that these must will would be been can could just
     firsts outside inside positive negative π ω answer solution hence we find found gives
     next later afterwards after start starts started starting begins real discriminant beam
-    travels travel travelling traveling along light complex imaginary lie lies"""
+    travels travel travelling traveling along light complex imaginary lie lies outward outwards
+    pointing corner vertex vertices many"""
 FILLER = set(_FILLER.split())
 #: words that start a reason, which runs to the next top-level ',' or ';' and is not marked
 REASONS = re.compile(r"(?i)(?<![\w])(since|because|as|given|due to|which is|∵)(?![\w])")
