@@ -18,6 +18,7 @@ from ..core.entities import Ray
 from ..core.exact import sign
 from ..core.raylines import t_through
 from ..core.vector import Vec3
+from ..printing import fmt
 from ..words import wording
 from .mistakes import T_SIGN
 from .numbers import approx, at_place, same, slack, value_of
@@ -77,6 +78,26 @@ def along_ray(
     if sign(t) < 0:
         return t, "behind"
     return t, "tried" if any(same(t, u) for u in tried) else "other"
+
+
+def normal_way(graph, along: int) -> str:
+    """How a vector ``along`` the problem's normal is judged (1: the same way, −1: the other
+    way, 0: not along it), decided once for answers and workings: 'right'; 'reversed' on a
+    shape with a front and a back (a plane or a triangle whose side is asked: ``graph.sided``),
+    where the notes' normal is read from the coefficients or (B − A) × (C − A) and the other
+    way is a normal that gives the wrong side; 'wrong' when it is not along it. A mirror's
+    reflection is the same either way (R = 2(n·L)n − L), so there either way is right."""
+    if along == 0:
+        return "wrong"
+    return "reversed" if along < 0 and graph.sided else "right"
+
+
+def one_root(piece) -> str:
+    """A t as a sentence names it: the value of its own root when it is one of a ± (``4 (from
+    (6 ± 2)/2)``: the text alone is both roots, one of them right)."""
+    if not any(pm in piece.text for pm in ("±", "∓", "+/-", "+-")):
+        return piece.text
+    return f"{fmt(piece.value)} (from {piece.text})"
 
 
 # ----- rounded too early ------------------------------------------------------------------------
