@@ -14,11 +14,13 @@ import unicodedata
 from dataclasses import replace
 from fractions import Fraction
 
+import sympy as sp
+
 from ..errors import LimitError, ParseError
 from .front import Plain, is_marked_up, plain
 from .lexeme import MAX_DEPTH, MAX_DIGITS, Token, quick_tokens
 from .lexeme import number as _number
-from .lookalike import CAPITAL_AXES, explain_char
+from .lookalike import CAPITAL_AXES, VULGAR, explain_char
 from .semicolons import semicolon_vectors
 
 MAX_LENGTH = 1000
@@ -184,6 +186,8 @@ class _Lexer:
             elif c == "∈":
                 self.i += 1
                 self.add("name", c, start, self.i)
+            elif c in VULGAR:
+                self.vulgar(c, start)
             else:
                 raise self._unexpected(c, start)
         if self.stack:
@@ -195,6 +199,29 @@ class _Lexer:
             )
         self.tokens.append(Token("end", "", len(text), len(text), newline=self.newline))
         return self.tokens
+
+    def _beside_number(self, at: int) -> bool:
+        """A digit (or a decimal point) next to ``at``, or one space away: 2½ and 2 ½ could be a
+        mixed number or a product, so the fraction character is refused there."""
+        text, number = self.text, DIGITS + "." + DOTS
+        before = text[max(0, at - 2) : at].replace(" ", "")[-1:]
+        after = text[at + 1 : at + 3].lstrip(" ")[:1]
+        return (before != "" and before in number) or (after != "" and after in number)
+
+    def vulgar(self, c: str, start: int) -> None:
+        """½, ⅔ …: the exact fraction the character is, one number (as 1/2 in brackets)."""
+        num, _, den = unicodedata.normalize("NFKC", c).partition("\u2044")
+        if self._beside_number(start):
+            raise self.error(
+                unexpected(c)[0],
+                start,
+                f"a number beside it could be added to it or multiplied by it: "
+                f"type it as {num}/{den} with the + or * you mean",
+            )
+        exact = Fraction(int(num), int(den))
+        value = sp.Rational(exact.numerator, exact.denominator)
+        self.i += 1
+        self.add("num", f"{num}/{den}", start, self.i, value=value, typed=c, exact=exact)
 
     def _digit_at(self, i: int) -> bool:
         return i < len(self.text) and self.text[i] in DIGITS

@@ -13,7 +13,7 @@ import re
 import unicodedata
 
 from ..front import plain
-from ..lookalike import VULGAR, invisible
+from ..lookalike import invisible
 from ..tokens import DOTS, MINUS, SUBSCRIPTS
 
 #: blocks whose characters mean what NFKC makes of them: ligatures, mathematical
@@ -39,16 +39,6 @@ _DOMAIN = re.compile(
 #: a spaced dash before words ('z = −2 — front or back?') and an ellipsis: prose, not a minus
 _DASH = re.compile(r"\s[—―–]\s+(?=[A-Za-z]{2})")
 _ELLIPSIS = re.compile(r"\.{2,}")
-
-
-#: a vulgar fraction character, ½ or ⅔, with no number beside it (2½ and 2 ½ could be a mixed
-#: number or a product: the tokenizer refuses them)
-_VULGAR = re.compile(rf"(?<![\d.·])(?<![\d.·] )[{VULGAR}](?! ?[\d.·])")
-
-
-def _vulgar(m: re.Match[str]) -> str:
-    """½ as (1/2): the exact fraction it is, in the notation every reader reads."""
-    return "(" + unicodedata.normalize("NFKC", m[0]).replace("\u2044", "/") + ")"
 
 
 def _compat(c: str) -> bool:
@@ -120,5 +110,4 @@ def _tidy(text: str) -> str:
     if _LOST_SQUARE.search(text):
         text = _LOST_SQUARE_BRACKET.sub(")²", _LOST_SQUARE.sub(r"\1²", text))
     text = _SUBSCRIPT.sub(lambda m: m[1] + SUBSCRIPTS[int(m[2])], text)
-    text = _VULGAR.sub(_vulgar, text)
     return _MARKS.sub("", text)
