@@ -233,8 +233,8 @@ REFUSED = [
     ),
     (
         "Find where the ray (0,0,-5)+t(0,0,1) meets the hemisphere x² + y² + z² = 4, z ≥ 0.",
-        "found a ray ((0,0,-5)+t(0,0,1)) but cannot read the box 'x² + y² + z² = 4, z ≥ 0': a "
-        "bound of the box must be numbers, but it contains x, y, z",
+        "cannot read 'the hemisphere …, z ≥ 0': it bounds the sphere, and raysolve solves only "
+        "the whole sphere (x² + y² + z² = 4)",
     ),
     (
         "Does the ray (0,0,5)+t(0,0,-1) hit the rectangle in the plane z = 0 with corners (0,0,0) "

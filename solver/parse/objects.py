@@ -174,6 +174,12 @@ def _ray_domain(p: Parser) -> bool:
                 relation,
                 "leave it out: raysolve solves for every t and says which roots have t ≥ 0",
             )
+    elif p.at("("):  # t ∈ [0, 5]: an interval that is not ℝ
+        raise p.error(
+            f"raysolve cannot restrict t to '{p.text[p.peek().pos :].strip()}'",
+            relation,
+            "leave it out: raysolve solves for every t and says which roots have t ≥ 0",
+        )
     elif not p.at_word("r", "ℝ", "reals"):
         raise p.error(f"expected ℝ after '{relation.text}' but found {p.peek()}")
     p.advance()

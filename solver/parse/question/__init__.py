@@ -19,9 +19,10 @@ from ...words import wording
 from ..letters import parameter_of, respelled
 from ..semicolons import decimal_commas
 from ..tokens import unexpected
+from .axes import axis_cylinders
 from .choose import choose
-from .clean import clean, decimals_of, interval_domain
-from .derived import asked_by_letter, centre_starts, three_point_planes
+from .clean import clean, decimals_of, interval_domain, t_interval
+from .derived import asked_by_letter, centre_starts, coordinate_points, three_point_planes
 from .found import (
     Found,
     RoleClash,
@@ -48,6 +49,9 @@ _ORIGIN_PHRASES = (
     (r"\b(?:starts?|starting|from|leaves|through)(?: at)? the origin\b", "origin"),
 )
 
+#: 'the plane through the origin', 'a plane that passes through the origin': the plane's point
+_PLANE_BEFORE = re.compile(r"\bplane (?:that |which )?(?:passes |passing |goes |going )?\Z", re.I)
+
 
 def read_question(text: str) -> Reading:
     """What the question asks, and the text of each input for the solver."""
@@ -70,6 +74,9 @@ def read_question(text: str) -> Reading:
 def _read(typed: str, spelled: str, letter: str, working: str) -> Reading:
     """The reading of the question ``spelled`` (cleaned, its parameter written t), the notes
     that say how it could have been read otherwise, ``working`` said as not read."""
+    bound = t_interval(spelled)
+    if bound:  # 't ∈ [0, 5]' after the ray: read with it, the ray's reader would misname it
+        raise QuestionError(say("t-bound", words=bound))
     cleaned = words_as_maths(phrased(spelled))
     reading = choose(gather(cleaned), set(words(cleaned)) | asked_by_letter(cleaned), cleaned)
     decimals = [(a, b) for a, b in decimals_of(typed) if _holds(spelled, b.replace(".", "·"))]
@@ -129,8 +136,14 @@ def gather(text: str) -> list[Found]:
     for pattern, role in _ORIGIN_PHRASES:
         for m in re.finditer(pattern, text, re.IGNORECASE):
             piece = Piece("the origin", m.start(), m.end())
+            if _PLANE_BEFORE.search(text, 0, m.start()):  # 'the plane through the origin'
+                found.append(
+                    Found("vector", "(0, 0, 0)", Vec3(0, 0, 0), "point", piece, None, "plane")
+                )
+                continue
             found.append(Found("vector", "(0, 0, 0)", Vec3(0, 0, 0), role, piece))
-    return worded(centre_starts(text, three_point_planes(text, found)))
+    found = coordinate_points(centre_starts(text, three_point_planes(text, found)))
+    return worded(axis_cylinders(text, found))
 
 
 _LIST = ((), ("and",), ("or",))

@@ -7,9 +7,10 @@ from collections.abc import Set
 
 from ...words import wording
 from .found import Found, among_planes
-from .guard import guard, unsolvable
+from .guard import guard, part_word, unsolvable
 from .kinds import KINDS, OBJECTS, Given, Kind, Reading, candidates, notes_of
 from .messages import QuestionError, describe, error_text, joined, missing_words, say
+from .parts import restricted_shape
 
 _ORDER = ("ray", "plane", "box", "sphere", "direction", "point", "normal")
 _USEFUL = ("ray", *OBJECTS)
@@ -29,7 +30,8 @@ def choose(found: list[Found], text_words: Set[str], text: str = "") -> Reading:
         asked = [_one_object(rays, offers)]
     kind = asked[0] if asked else _one_object(plain, offers) if plain else None
     if kind is None:
-        raise QuestionError(unsolvable(text, _solvable()) or _why_not(found, offers, text_words))
+        why = unsolvable(text, _solvable()) or restricted_shape(found, text, part_word(text))
+        raise QuestionError(why or _why_not(found, offers, text_words))
     reading = _reading(kind, offers, kind.only_where(text_words))
     guard(reading, found, text)
     return reading

@@ -94,6 +94,20 @@ def clean(text: str) -> str:
     return _DOMAIN.sub("", _tidy(text))
 
 
+#: t in an interval that is not the ray's own [0, ∞) (which :data:`_DOMAIN` takes out first)
+_T_INTERVAL = re.compile(
+    r"(?:\b(?:for|where|with|when)\s+)?(?<![\w(])t\s*(?:∈|\bin\b)\s*[\[(][^\[\]()]*[\])]",
+    re.IGNORECASE,
+)
+
+
+def t_interval(text: str) -> str:
+    """A bound on t written as an interval in the cleaned question, 't ∈ [0, 5]' or
+    't ∈ [1, ∞)' ('' when there is none): raysolve cannot restrict t."""
+    m = _T_INTERVAL.search(text)
+    return "" if m is None else m[0]
+
+
 def interval_domain(text: str) -> str:
     """The ray's own domain written as an interval, 't ∈ [0, ∞)', when the question states it
     ('' when it does not): read as t ≥ 0, which a ray is, and said."""

@@ -68,6 +68,53 @@ def centre_starts(text: str, found: list[Found]) -> list[Found]:
     return found
 
 
+#: 'at the point where x = 0, y = 3, z = 4': the point's three coordinates as equations
+_COORDINATE = re.compile(r"\s*(?:and\s+)?([xyz])\s*=\s*([^,=]+?)\s*(?:,|\band\b|$)")
+_POINT_WHERE = (("point", "where"), ("point", "at", "which"), ("point", "with"))
+
+
+def coordinate_points(found: list[Found]) -> list[Found]:
+    """``found`` with 'the point where x = 0, y = 3, z = 4' read as the point (0, 3, 4): each
+    axis once, each value a number; left as it was otherwise."""
+    out: list[Found] = []
+    k = 0
+    while k < len(found):
+        f, nxt = found[k], found[k + 1] if k + 1 < len(found) else None
+        point = _coordinates(f.piece) if f.piece is not None else None
+        if (
+            point is None
+            and f.piece is not None
+            and nxt is not None
+            and nxt.piece is not None
+            and nxt.piece.lead == ("and",)
+        ):
+            point = _coordinates(f.piece.joined(nxt.piece))  # 'where x = 0, y = 3 and z = 4'
+            k += point is not None
+        out.append(f if point is None else point)
+        k += 1
+    return out
+
+
+def _coordinates(piece: Piece) -> Found | None:
+    if not any(piece.lead[-len(w) :] == w for w in _POINT_WHERE):
+        return None
+    text, at, values = piece.text, 0, {}
+    while at < len(text):
+        m = _COORDINATE.match(text, at)
+        if m is None or m[1] in values or m.end() == at:
+            return None
+        values[m[1]] = m[2]
+        at = m.end()
+    if sorted(values) != ["x", "y", "z"]:
+        return None
+    shown = "(" + ", ".join(values[a] for a in "xyz") + ")"
+    try:
+        value = parse_vector(shown)
+    except RaysolveError:
+        return None
+    return Found("vector", shown, value, "point", piece)
+
+
 def asked_by_letter(text: str) -> set[str]:
     """The words a question asks in the notes' letters: 'Find R' the reflected ray, 'What is n
     at …' the normal."""

@@ -166,6 +166,8 @@ def role_of(piece: Piece) -> str:
                 if VECTOR_CUES.get(word) in ("origin", "centre", "through"):
                     return VECTOR_CUES[word]
             return by_label or role
+        if role == "direction" and "normal" in lead[max(0, k - 4) : k]:
+            return "normal"  # 'whose normal points in the direction (0, 0, −1)': the plane's
         if role is not None:
             return role
     return by_label

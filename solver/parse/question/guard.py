@@ -178,6 +178,12 @@ def _bound(reading: Reading, found: list[Found], text: str) -> str | None:
     return None
 
 
+def part_word(text: str) -> int | None:
+    """Where a word that names a part of a shape ('hemisphere', 'half of') starts, or None."""
+    part = _PART.search(text)
+    return None if part is None else part.start()
+
+
 def _lead_start(text: str, f: Found) -> int:
     """Where the bounding word before ``f`` starts ('between', 'for' …), or ``f`` itself."""
     assert f.piece is not None

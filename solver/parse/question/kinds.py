@@ -18,6 +18,7 @@ from ...registry import SHAPES as REGISTERED
 from ..objects import parse_plane, parse_ray, parse_sphere
 from ..rays import is_symmetric
 from .agree import oriented, restated_ray, restated_sphere, shown
+from .axes import about_axis
 from .found import SHAPES, Found
 
 REFLECT = frozenset(
@@ -193,7 +194,38 @@ def _spheres(found: list[Found]) -> list[Given]:
     if not written and radius is not None and centre is not None:
         text = f"centre {centre.text} radius {radius.text}"
         return [Given(text, parse_sphere(text), (centre, radius))]
+    if not written and not radii and centre is not None:
+        return _through_sphere(found, centre)
     return written
+
+
+#: words between a sphere's centre and a point it passes through that make the point another's
+_OTHER_OWNER = frozenset({"ray", "line", "light", "plane", "beam", "starts", "start", "from"})
+
+
+def _through_sphere(found: list[Found], centre: Found) -> list[Given]:
+    """'the sphere centred at the origin passing through (10, 0, 0)': its radius is the distance
+    from the centre to that point (said in the reading line); [] without one such point."""
+    assert centre.piece is not None
+    points = [
+        f
+        for f in found
+        if f.what == "vector"
+        and f.role == "through"
+        and f.piece is not None
+        and f.piece.start > centre.piece.start
+        and not _OTHER_OWNER & set(f.piece.lead)
+    ]
+    if len(points) != 1:
+        return []
+    point = points[0]
+    gap = point.value - centre.value  # type: ignore[operator]
+    radius = sp.sqrt(gap.dot(gap))
+    if radius == 0:
+        return []
+    text = f"centre {centre.text} radius {sp.sstr(radius)}"
+    note = ("sphere-through", {"point": point.value, "centre": centre.value, "radius": radius})
+    return [Given(text, parse_sphere(text), (centre, point), (note,))]
 
 
 _ON_PLANE = ("point", "origin", "through", "")
@@ -261,6 +293,9 @@ def _notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
     if symmetric is not None:  # a line: which way along it the ray goes is a reading
         ray = given.value
         return (("symmetric", {"start": ray.origin, "direction": ray.direction}),)  # type: ignore[attr-defined]
+    about = next((f for f in given.sources if about_axis(f)), None)
+    if about is not None:  # 'whose axis is the y-axis': no ends given, so infinite
+        return (("axis-cylinder", {"axis": about_axis(about)}),)
     vectors = [f for f in given.sources if f.what == "vector"]
     if len(vectors) == 2 and all(f.role in ("origin", "through") for f in vectors):
         a, b = vectors
