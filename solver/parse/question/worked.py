@@ -18,6 +18,15 @@ from .scan import Piece, scan
 
 #: the notes' labels: 'Solution:', 'Solutions:', 'Answer:' (cut at the label)
 _LABEL = re.compile(r"\b(?:worked )?(?:solutions?|answers?|working)\s*:", re.IGNORECASE)
+#: a label that starts a sentence with a full stop or a dash after it, or none ('Solution. The
+#: ray …', 'Soln - …', '**Solution** The ray …' once its bold is gone); a bare 'Answer' is not
+#: one ('Answer the following'), and 'Give your answer.' does not start a sentence
+_OPENING_LABEL = re.compile(
+    r"(?:^|(?<=[.?!] ))(?:(?:worked |model )?(?:solutions?|answers?|working)|soln|sol|ans)"
+    r"\s*(?:[.:]|[-—–…](?= ))"
+    r"|(?:^|(?<=[.?!] ))(?:worked solutions?|model answers?|solutions?|soln)(?= [A-Za-z(])",
+    re.IGNORECASE,
+)
 #: phrases that open the notes' working (cut at the phrase)
 _OPENS = re.compile(
     r"\bnow,? to (?:calculate|find|determine|work out)\b"
@@ -38,7 +47,9 @@ _STATES = re.compile(
     r"(?<![\w])P\s*\(\s*-?[\d.·/]+\s*\)\s*="  # P(1) = (8, 0·5, −0·5)
     r"|‖\s*\w₀?\s*‖"  # ‖v‖² = 2, ‖P₀‖² = 9
     r"|\b(?:the (?:ray|line|beam)|it)(?: first| then| also)?"
-    r" (?:hits|meets|intersects|enters|leaves|touches|exits)\b[^.?!]*?\bat (?:the point )?\(",
+    r" (?:hits|meets|intersects|enters|leaves|touches|exits)\b[^.?!]*?\bat (?:the point )?\("
+    r"|\b(?:the (?:ray|line|beam)(?: [^.?!]*?)?|it)(?: first| then| also)?"  # '… at t = 2'
+    r" (?:hits|meets|intersects|enters|leaves|touches|exits)\b[^.?!]*?\bat t ?= ?-?[\d.·/]",
     re.IGNORECASE,
 )
 #: the words before 't = 3' that make it a restriction asked for, not a result ('when t = 3')
@@ -53,6 +64,7 @@ def worked(text: str) -> tuple[str, str]:
     (``text``, '') when nothing in it is working."""
     pieces = scan(text)
     cuts = [m.start() for m in _LABEL.finditer(text)]
+    cuts += [m.start() for m in _OPENING_LABEL.finditer(text)]
     cuts += [m.start() for m in _OPENS.finditer(text)]
     cuts += [m.end() for m in _GIVEN_AS.finditer(text)]
     cuts += [_sentence(text, m.start(), pieces) for m in _STATES.finditer(text)]
