@@ -23,7 +23,7 @@ from .forms import (
 )
 from .letters import parameter_of, respelled
 from .normalform import dot_form
-from .ranges import box_range, is_range
+from .ranges import box_range, is_range, paired_faces
 from .rays import linear_in_t, other_form, with_t
 from .tokens import Token
 from .values import Term, VecTerm, guarded, remembered
@@ -271,6 +271,9 @@ def parse_box(text: str) -> Box:
     order), corners ``(0, 0, -2) to (5, 4, 0)``, or ranges ``0 ≤ x ≤ 5`` / ``x ∈ [0, 5]``."""
     if is_product(text):
         return box_product(text)
+    faces = paired_faces(text)  # 'x = 0, 2; y = 0, 2; z = 0, 2': each axis's two faces
+    if faces is not None:
+        return parse_box(faces)
     p = Parser(text, VARIABLES, what="a box", hint=BOX_HINT)
     _skip_colon_label(p)
     if p.at_word("from", "between", "corners") or p.at("("):

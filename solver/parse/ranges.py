@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 
 import sympy as sp
@@ -85,3 +86,17 @@ def _bracket(p: Parser, kind: str, text: str, message: str) -> None:
     if found.kind != kind or found.text != text:
         raise p.error(message.format(found), found, _MEMBER_HINT)
     p.advance()
+
+
+#: one axis's two faces as 'x = 0, 2' (a value, a comma, a value), the axes parted by ';'
+_PAIR = r"\s*([xyzXYZ])\s*=\s*([^,;=]+?)\s*,\s*([^,;=]+?)\s*"
+_PAIRED = re.compile(rf"{_PAIR};{_PAIR};{_PAIR};?\s*\Z")
+
+
+def paired_faces(text: str) -> str | None:
+    """'x = 0, 2; y = 0, 2; z = 0, 2' (each axis once) as the six faces 'x = 0, x = 2, y = 0, …'
+    the box's reader reads, or None when ``text`` is not written so."""
+    m = _PAIRED.match(text)
+    if m is None or len({m[k].lower() for k in (1, 4, 7)}) != 3:
+        return None
+    return ", ".join(f"{m[k]} = {m[k + j]}" for k in (1, 4, 7) for j in (1, 2))

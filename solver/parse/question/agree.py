@@ -87,6 +87,21 @@ def restated_sphere(sphere: Sphere, text: str, radius: Found | None, centre: Fou
         raise QuestionError(say("disagree-centre", sphere=text, centre=centre.source))
 
 
+#: the words before an equation that restate the one before it: '(i.e. z = −4)', 'that is …'
+RESTATES = frozenset({("i", "e"), ("ie",), ("that", "is"), ("or", "equivalently")})
+RESTATES |= {("equivalently",), ("i", "e", "the", "plane"), ("that", "is", "the", "plane")}
+
+
+def restated_plane(first: Plane, text: str, again: Plane, again_text: str) -> Note:
+    """The plane written again ('z + 4 = 0 (i.e. z = −4)'): one plane, said in a note; two
+    different planes are refused, never settled by choosing one."""
+    k = factor(again.normal, first.normal)
+    d1, d2 = first.rhs - first.constant, again.rhs - again.constant
+    if k is None or sp.simplify(d2 - k * d1) != 0:
+        raise QuestionError(say("disagree-plane", plane=text, again=again_text))
+    return ("restated-plane", {"plane": text, "again": again_text})
+
+
 def oriented(plane: Plane, text: str, normal: Found) -> tuple[str, Plane, tuple[Note, ...]]:
     """The plane ``text`` written so that its normal is the one the question gives: z = 0 with
     normal (0, 0, −1) is −z = 0. A normal that is not normal to the plane is refused."""

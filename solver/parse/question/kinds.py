@@ -16,8 +16,9 @@ from ...core.entities import Ray
 from ...core.vector import Vec3
 from ...registry import SHAPES as REGISTERED
 from ..objects import parse_plane, parse_ray, parse_sphere
+from ..ranges import paired_faces
 from ..rays import is_symmetric
-from .agree import oriented, restated_ray, restated_sphere, shown
+from .agree import RESTATES, oriented, restated_plane, restated_ray, restated_sphere, shown
 from .axes import about_axis
 from .found import SHAPES, Found
 
@@ -231,9 +232,21 @@ def _through_sphere(found: list[Found], centre: Found) -> list[Given]:
 _ON_PLANE = ("point", "origin", "through", "")
 
 
+def _restated(planes: list[Given]) -> list[Given]:
+    """Two planes, the second restating the first ('z + 4 = 0 (i.e. z = −4)'), as one."""
+    if len(planes) != 2:
+        return planes
+    first, again = planes
+    piece = again.sources[0].piece
+    if piece is None or not any(piece.lead[-len(w) :] == w for w in RESTATES):
+        return planes
+    note = restated_plane(first.value, first.text, again.value, again.text)  # type: ignore[arg-type]
+    return [Given(first.text, first.value, first.sources + again.sources, (note,))]
+
+
 def _planes(found: list[Found]) -> list[Given]:
     """Planes as written, or 'the plane through (0, 0, 0) with normal (0, 0, 1)'."""
-    written = _of(found, "plane")
+    written = _restated(_of(found, "plane"))
     named = [  # 'the plane with normal (0, 0, 1) through (0, 0, 2)': the phrase names both
         f.named or (found[k - 1].named if k and found[k - 1].what == "vector" else "")
         for k, f in enumerate(found)
@@ -293,6 +306,9 @@ def _notes_of(given: Given) -> tuple[tuple[str, dict[str, object]], ...]:
     if symmetric is not None:  # a line: which way along it the ray goes is a reading
         ray = given.value
         return (("symmetric", {"start": ray.origin, "direction": ray.direction}),)  # type: ignore[attr-defined]
+    paired = next((f for f in given.sources if f.what == "box" and paired_faces(f.text)), None)
+    if paired is not None:  # 'x = 0, 2; y = 0, 2; z = 0, 2': each axis's two faces
+        return (("paired-faces", {"typed": paired.text, "faces": paired_faces(paired.text)}),)
     about = next((f for f in given.sources if about_axis(f)), None)
     if about is not None:  # 'whose axis is the y-axis': no ends given, so infinite
         return (("axis-cylinder", {"axis": about_axis(about)}),)
