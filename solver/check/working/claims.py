@@ -156,7 +156,7 @@ def _clause_claims(
         out.append(contained(number, state))
     elif "cross" in said and not words & ROLES["facing"]:  # crosses, passes through, twice
         out += cross(number, state, alone=not clause.chains and _names_object(words, state))
-    elif (words & ROLES["touch"] or role_of(clause.words) == "touch") and None not in said:
+    elif (words & ROLES["touch"] or _touch_said(clause)) and None not in said:
         out.append(touch(number, state))  # not "it is not tangent": that leaves it open
     elif _hit_claimed(clause, words, state):
         out.append(hit(number, state))  # "the ray hits the box", "so it enters the box"
@@ -170,6 +170,13 @@ def _clause_claims(
         out.append(location("on", line, clause, state, "on"))
     out += on_faces(clause, state)
     return out
+
+
+def _touch_said(clause: Line) -> bool:
+    """A run of words that says the ray only touches ("which just hits the edge"): within the
+    run, not "hits the x-plane at (5, 4, 3), when t = 3, which is just on the edge", whose
+    'just' says where the point is."""
+    return any(isinstance(p, Words) and role_of(p.words) == "touch" for p in clause.parts)
 
 
 #: words that say the equation in t has no real root: "no real roots", "the roots are not

@@ -281,12 +281,32 @@ def normal(state: State) -> Expect:
         for point, line in _own_hits(state):
             own += [(point - facts.sphere.centre, line), (facts.sphere.normal_at(point), line)]
         how = ""
+    elif not true and hasattr(facts.shape, "normal_at"):  # a cylinder's: no n in its graph
+        true = _normals(facts.shape, [c.point for c in facts.crossing_items])
+        own += [
+            (v, line) for point, line in _own_hits(state) for v in _normals(facts.shape, [point])
+        ]
+        how = ""
     else:
         how = "positive" if facts.sided else "any"
     mine = _own(state, "n")
     own.extend(mine)  # and their n made a unit vector: n = (2, 1, 0), then (2/√5, 1/√5, 0)
     own += [(unit_vec(v), line) for v, line in mine if isinstance(v, Vec3) and not v.is_zero()]
     return Expect(Sym("n", vector=True), "normal", tuple(true), tuple(own), how, "n", "normal")
+
+
+def _normals(shape: Any, points: list[Vec3]) -> list[Value]:
+    """The shape's normals at these points (each once): the unit one and the one before it is
+    made unit (P less its foot on a cylinder's axis, a cap's u)."""
+    out: list[Value] = []
+    for point in points:
+        for normal in (
+            shape.normal_at(point),
+            getattr(shape, "raw_normal_at", shape.normal_at)(point),
+        ):
+            if normal not in out:
+                out.append(normal)
+    return out
 
 
 def light(state: State) -> Expect:

@@ -33,6 +33,8 @@ def miss(number: int, state: State, roots: bool = False) -> Finding:
         return right("note", "status")  # a problem with no equation in t (a mirror's)
     if fate in (NOWHERE if roots else (*NOWHERE, "behind")):
         return right("follows-true", "status")
+    if not roots and state.off_shape is not None:  # "(1, 4, 1) is outside it": their own slip
+        return right("follows-own", "status", line=state.off_shape.line)
     if not roots and state.tvals is not None and not any(sign(t) >= 0 for t in state.t_values()):
         return right("follows-own", "status", line=state.tvals.line)
     eq = state.equation

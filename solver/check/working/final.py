@@ -43,9 +43,6 @@ def said_answer(text: str, how: str) -> Answer | None:
         return None
     if any(p.kind == "number" and p.label is None for p in answer.pieces):
         return None  # a bare number: maths read as numbers ("3t = 2"), not a t given
-    points = [p for p in answer.pieces if p.kind == "point"]
-    if points and all(p.label == "outside" for p in points):
-        return None  # a point said to be off the shape: a step, not the answer
     return answer
 
 

@@ -24,7 +24,7 @@ from ..graph import Graph
 from ..values import agrees
 from . import subjects as S
 from .findings import Finding, right, wrong
-from .state import XYZ, State, X, Y, Z, evaluate, symbols
+from .state import XYZ, State, Stated, X, Y, Z, evaluate, symbols
 
 
 def face_or_plane(axis: int, value: Any, facts: Graph) -> Finding | None:
@@ -157,10 +157,29 @@ def location(where: str, line: Line, clause: Line, state: State, word: str) -> F
     )
     if ok:
         return right("follows-true", "location")
+    slip = _own_edges(state, where)
+    if slip is not None:  # "AB = −128 < 0, so it is outside": their edge test, marked there
+        state.off_shape = Stated(point, state.number, where)
+        return right("follows-own", "location", line=slip)
     if facts.box is None and facts.sphere is None:  # met there: on the shape, whatever it is
         return wrong("location-shape-on", "location", point=point, shape=facts.noun)
     shape = "" if facts.box is not None else "sphere-"  # the words name the object's shape
     return wrong(f"location-{shape}{actual}", "location", point=point)
+
+
+#: a triangle's edge tests: the point is inside where every one is ≥ 0
+EDGE_TESTS = ("AB", "BC", "CA")
+
+
+def _own_edges(state: State, where: str) -> int | None:
+    """The line of the student's wrong edge test (AB, BC, CA) when their own tests say the point
+    is ``where`` ('outside': one is negative; 'inside': none is): the claim follows from it."""
+    tests = [state.names[n] for n in EDGE_TESTS if n in state.names]
+    wrong_at = [s.line for s in tests if s.line in state.wrong_lines]
+    if not wrong_at or any(isinstance(s.value, Vec3) or symbols((s.value,)) for s in tests):
+        return None
+    outside = any(sign(simplest(s.value)) < 0 for s in tests)
+    return max(wrong_at) if where == ("outside" if outside else "inside") else None
 
 
 def on_faces(line: Line, state: State) -> list[Finding]:

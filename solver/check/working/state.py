@@ -82,6 +82,7 @@ class State:
     carried: str = ""  # the role the line before gave the next line's point ("enters … at")
     point_coords: list[tuple] = field(default_factory=list)  # x = 7.5: (axis, t line, t, Stated)
     intervals: dict[int, Stated] = field(default_factory=dict)  # axis: t ∈ [a, b], as written
+    off_shape: Stated | None = None  # the point they said is off it, from their own slip
 
     def note_interval(self, axis: int, a: sp.Expr, b: sp.Expr, text: str) -> None:
         self.intervals[axis] = Stated((a, b), self.number, text)

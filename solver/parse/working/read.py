@@ -30,6 +30,7 @@ from ..answer.vocabulary import T_ENTRY, T_EXIT
 from ..answer.written import Written, literal, written
 from ..letters import writes_basis
 from ..values import Term, Value
+from .clauses import clause_ends, component_of
 from .names import (
     _COMPONENT,
     DERIVED,
@@ -172,6 +173,7 @@ def read_line(raw: str) -> Line:
     tokens = tokenize(prepared.text)
     kinds = classify(tokens, writes_basis(prepared.text))
     words = frozenset(t.text.lower() for t, k in zip(tokens, kinds, strict=True) if k == "word")
+    words -= {"t"}  # "the value of t where ‖v‖²t² + …": the prose's t is the maths' t
     parts = tuple(_parts(tokens, kinds, raw))
     parsers = tuple(WorkParser(text, words, prepared.norms) for text in prepared.texts)
     return Line(raw, parts, parsers)
@@ -200,7 +202,16 @@ def _parts(tokens: list[Token], kinds: list[str], raw: str) -> list[Part]:
         else:
             while j < n and kinds[j] == "math":
                 j += 1
-            parts.extend(replace(c, clause=clause) for c in _clauses(tokens, i, j, raw))
+            ends = clause_ends(tokens, i, j)  # a ';' among the maths ends a clause too
+            for c in _clauses(tokens, i, j, raw):
+                named = (
+                    component_of(getattr(parts[-1], "words", None), c)
+                    if parts and c.label
+                    else None
+                )
+                c = replace(c, label=Label(named)) if named else c  # the z-value of v = −0·5
+                parts.append(replace(c, clause=clause + sum(k < c.members[0].start for k in ends)))
+            clause += len(ends)
         i = j
     return parts
 

@@ -89,7 +89,7 @@ def prepare(line: str) -> Prepared:
     text = text.replace("⊥", "_")  # v⊥, w⊥: the parts across a cylinder's axis (v_perp)
     text = _CROSS.sub("×", text)  # (B - A) x (C - A): --plain's cross product
     text = _NOT.sub("nt ", text)  # doesn't → doesnt (a quote is no token)
-    text = _STOP.sub(lambda m: " " * len(m[0]), text)
+    text = _STOP.sub(_stop, text)
     text = _P_OF_T.sub(lambda m: " " * len(m[0]), text)  # P(t = 2/3) is P(2/3)
     text = side_dashes(text)  # '(…) - back', as an answer reads it
     text = _POINT_SET.sub(lambda m: " " + m[1] + " ", text)  # {A, B}: the points A and B
@@ -102,6 +102,13 @@ def prepare(line: str) -> Prepared:
     plus = text.replace("±", "+").replace("∓", "-")
     minus = text.replace("±", "-").replace("∓", "+")
     return Prepared((plus, minus), norms)
+
+
+def _stop(m: re.Match[str]) -> str:
+    """A full stop blanked; one with a sentence after it ends that clause, as ';' does ("n =
+    (0, 1, 0). The vector L … the light source": the source is not n's)."""
+    rest = m.string[m.end() :].strip(" $")
+    return " " * (len(m[0]) - 1) + (";" if rest else " ")
 
 
 def _parameter(line: str) -> str:
