@@ -32,7 +32,10 @@ _SHOWN |= {"reflected": "R = ", "normal": "n = "}
 def said_answer(text: str, how: str) -> Answer | None:
     """The answer the working's last line ``text`` gives, read by the answer reader; None when
     it is maths the reader cannot read, or holds no point or t of its own (then the working's
-    own claims are its answer): a side or a word alone leans on the lines before it."""
+    own claims are its answer): a side or a word alone leans on the lines before it. A point
+    said to be off the shape ("(1, 4, 1), which is outside the triangle") is read as check
+    reads it, a miss claimed; where the line gives fewer points than the working reached (a
+    box's slab step last), :func:`~.api.reached_answer` keeps the working's."""
     if "\\\\" in text:  # rows of LaTeX (an aligned block): steps, each judged as a line's
         return None
     try:
