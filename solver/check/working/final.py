@@ -32,7 +32,10 @@ _SHOWN |= {"reflected": "R = ", "normal": "n = "}
 def said_answer(text: str, how: str) -> Answer | None:
     """The answer the working's last line ``text`` gives, read by the answer reader; None when
     it is maths the reader cannot read, or holds no point or t of its own (then the working's
-    own claims are its answer): a side or a word alone leans on the lines before it."""
+    own claims are its answer): a side or a word alone leans on the lines before it. A point
+    said to be off the shape ("(1, 4, 1), which is outside the triangle") is read as check
+    reads it, a miss claimed; where the line gives fewer points than the working reached (a
+    box's slab step last), :func:`~.api.reached_answer` keeps the working's."""
     if "\\\\" in text:  # rows of LaTeX (an aligned block): steps, each judged as a line's
         return None
     try:
@@ -43,9 +46,6 @@ def said_answer(text: str, how: str) -> Answer | None:
         return None
     if any(p.kind == "number" and p.label is None for p in answer.pieces):
         return None  # a bare number: maths read as numbers ("3t = 2"), not a t given
-    points = [p for p in answer.pieces if p.kind == "point"]
-    if points and all(p.label == "outside" for p in points):
-        return None  # a point said to be off the shape: a step, not the answer
     return answer
 
 
