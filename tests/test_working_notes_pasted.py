@@ -1,7 +1,6 @@
-"""The notes' own worked solutions, pasted as the notes' Markdown/LaTeX has them (cut from
-../shared/notes/ray-tracing-notes.md: from the end of each example's question, as
-tests/data/notes/questions.toml holds it, to the next example or heading; and, for every
-catalogue example and exercise, the solution part of tests/data/notes/worked.toml), are read
+"""The notes' own worked solutions, pasted as the notes' Markdown/LaTeX has them (for every
+catalogue example and exercise, the solution part of tests/data/notes/worked.toml, which
+tests/test_question_worked.py holds to ../shared/notes/ray-tracing-notes.md), are read
 line by line as a working: Markdown emphasis (``**towards the light**``), LaTeX's aligned
 rows (each row a step, ``&= …`` rows one chain), ``\\|v\\|^2``, a fraction of a vector, the
 notes' ``$ .`` and 'i.e.,' lines, a sentence with several inline maths pieces (a full stop
@@ -14,7 +13,6 @@ start and the hit swapped (line 25), n = (−2, −2, 7)/‖v‖ (line 37) and R
 −0·141) (line 45), so its final R is not right. Its t = 4·85 (line 21) is 34/7 cut short,
 which the default rule allows (noted, and kept exact after)."""
 
-import re
 import tomllib
 from pathlib import Path
 
@@ -24,50 +22,6 @@ from solver.check.working.api import check_exercise_working
 
 HERE = Path(__file__).parent
 QUESTIONS = tomllib.loads((HERE / "data/notes/questions.toml").read_text("utf-8"))
-
-
-def _notes() -> str | None:
-    for up in HERE.resolve().parents[1:4]:
-        notes = up / "shared/notes/ray-tracing-notes.md"
-        if notes.exists():
-            return notes.read_text("utf-8")
-    return None
-
-
-NOTES = _notes()
-
-
-def solution(exercise_id: str) -> str:
-    question = QUESTIONS[exercise_id]
-    start = NOTES.index(question) + len(question)
-    end = re.search(r"\n(\*\*(Example|Exercise)\*\*|#)", NOTES[start:])
-    return NOTES[start : start + end.start()] if end else NOTES[start:]
-
-
-F, N, W, U = "follows", "note", "wrong", "unread"
-
-
-@pytest.mark.skipif(NOTES is None, reason="the course's notes are not beside the project")
-@pytest.mark.parametrize(
-    ("exercise_id", "verdicts", "score"),
-    [
-        ("plane-example", [F, N, F, N, F, F, F, F], 1),
-        ("box-example-1", [F, F, F, F, F, F, F, F], 1),
-        ("box-example-2", [W, F, F, F, F], 1),
-        ("sphere-example", [F, F, F, F, F, F], 1),
-        (
-            "reflect-sphere-example-1",
-            [N, F, N, F, N, F, N, F, F, F, F, F, F, N, F, N, F, N, F, N, F],
-            1,
-        ),
-    ],
-)
-def test_the_notes_worked_solution_is_read_as_a_working(exercise_id, verdicts, score):
-    report = check_exercise_working(exercise_id, solution(exercise_id))
-    assert [line.verdict for line in report.lines] == verdicts
-    assert report.answer.score == score
-
-
 WORKED = tomllib.loads((HERE / "data/notes/worked.toml").read_text("utf-8"))
 
 
@@ -77,6 +31,7 @@ def worked_solution(exercise_id: str) -> str:
     return text[text.index(question) + len(question) :]
 
 
+F, N, W = "follows", "note", "wrong"
 REFLECT_SPHERE = [N, F, N, F, N, F, N, F, F, F, F, F, F, N, F, N, F, N, F, N, F]
 #: every catalogue example and exercise: the verdict of each line of its solution, its score
 EVERY = {
