@@ -14,7 +14,7 @@ from ...core.working import Applied, Implicit, Norm, Squared, Sym, Terms
 from ...parse.working import Places
 from ..mistakes import first, formula_slip, known_of, wrong_values
 from ..values import agrees, may_be_unit, near_misses
-from ..why import along_ray, not_first, off_coordinates
+from ..why import along_ray, normal_way, not_first, off_coordinates
 from .expect import Expect, multiple_of
 from .findings import Finding, decimal_slip, wrong
 from .state import State, Stated
@@ -156,7 +156,7 @@ def _normal(expect: Expect, given: Given, state: State) -> list[Finding]:
     raw = facts.raw_normal()
     if facts.sphere is not None:
         return _named("n", given, state, "normal")
-    if facts.sided and multiple_of(value, raw, "any"):
+    if multiple_of(value, raw, "any") and normal_way(facts, -1) == "reversed":  # as check says
         key = "n-reversed" if facts.plane is not None else "n-reversed-corners"  # a triangle
         return [wrong(key, "normal", given=given.text, normal=raw, plane=facts.plane)]
     if facts.plane is not None:
