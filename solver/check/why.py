@@ -97,7 +97,7 @@ def one_root(piece) -> str:
     (6 ± 2)/2)``: the text alone is both roots, one of them right)."""
     if not any(pm in piece.text for pm in ("±", "∓", "+/-", "+-")):
         return piece.text
-    return f"{fmt(piece.value)} (from {piece.text})"
+    return wording()["check"]["one-root"].format(value=fmt(piece.value), written=piece.text)
 
 
 # ----- rounded too early ------------------------------------------------------------------------

@@ -110,7 +110,7 @@ FRACTIONS = frozenset({"frac", "dfrac", "tfrac", "cfrac"})
 SPACES = {",": " ", ";": " ", ":": " ", "!": "", " ": " ", "|": "‖", "{": "{", "}": "}"}
 MATRICES = frozenset({"pmatrix", "bmatrix", "matrix", "vmatrix", "Bmatrix", "smallmatrix"})
 _SIMPLE = re.compile(r"[-−]?[\w.·]+\Z")
-_PART = re.compile(r"[-−]?[\w.·]+\Z|\([^()]*\)\Z")  # a fraction's part it brackets no more
+_PART = re.compile(_SIMPLE.pattern + r"|\([^()]*\)\Z")  # a fraction's part it brackets no more
 ANGLE = _ANGLE = re.compile(r"[<⟨〈]([^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*,[^<>⟨⟩〈〉=]*)[>⟩〉]")
 
 

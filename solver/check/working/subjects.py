@@ -10,7 +10,7 @@ from typing import Any
 
 import sympy as sp
 
-from ...core.exact import T, order_key, sign, simplest
+from ...core.exact import T, order_key, same, sign, simplest
 from ...core.vector import AXES, Vec3
 from ...parse.answer import vocabulary as V
 from ...parse.working import T_ENTRY, T_EXIT, Chain, Line, Span, Words
@@ -233,13 +233,9 @@ def where(point: Vec3, facts: Any) -> str | None:
         s = sign(simplest(facts.sphere.value_at(point)))
         return "inside" if s < 0 else "outside" if s > 0 else "on"
     found = facts.crossings  # any other shape: a point where the ray meets it is on it
-    if found is not None and any(_same(c.point, point) for c in found if c.point is not None):
+    if found is not None and any(same(c.point, point) for c in found if c.point is not None):
         return "on"
     return None
-
-
-def _same(a: Vec3, b: Vec3) -> bool:
-    return all(sign(simplest(x - y)) == 0 for x, y in zip(a, b, strict=True))
 
 
 def said_point(number: int, state: State) -> Stated:

@@ -31,6 +31,12 @@ N, V, P0 = Sym("n", vector=True), Sym("v", vector=True), Sym("P0", vector=True)
 _NAMES = ("A", "B", "C")
 
 
+def corner_normal(a: Vec3, b: Vec3, c: Vec3) -> Vec3:
+    """n = (B − A) × (C − A), the normal of the plane through A, B and C whose front is the
+    side they go anticlockwise round (the zero vector when they are on one line)."""
+    return (b - a).cross(c - a)
+
+
 @frozen
 class Triangle:
     """The triangle with corners ``a``, ``b``, ``c``; its front is the side n = (B − A) × (C − A)
@@ -52,7 +58,7 @@ class Triangle:
 
     @property
     def normal(self) -> Vec3:
-        return simplest_vec((self.b - self.a).cross(self.c - self.a))
+        return simplest_vec(corner_normal(self.a, self.b, self.c))
 
     @property
     def corners(self) -> tuple[Vec3, Vec3, Vec3]:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import re
 
+from ...core.shapes.triangle import corner_normal
 from ...core.vector import Vec3
 from ...errors import RaysolveError
 from ..objects import parse_plane, parse_vector
@@ -40,7 +41,7 @@ def three_point_planes(text: str, found: list[Found]) -> list[Found]:
             a, b, c = (parse_vector(m[k]) for k in (1, 2, 3))
         except RaysolveError:
             continue
-        normal = (b - a).cross(c - a)
+        normal = corner_normal(a, b, c)
         if normal.is_zero():
             raise QuestionError(say("collinear", a=m[1], b=m[2], c=m[3]))
         start, end = m.start(1), m.end(3)

@@ -220,8 +220,7 @@ def _through_sphere(found: list[Found], centre: Found) -> list[Given]:
     if len(points) != 1:
         return []
     point = points[0]
-    gap = point.value - centre.value  # type: ignore[operator]
-    radius = sp.sqrt(gap.dot(gap))
+    radius = (point.value - centre.value).norm()  # type: ignore[operator]
     if radius == 0:
         return []
     text = f"centre {centre.text} radius {sp.sstr(radius)}"
